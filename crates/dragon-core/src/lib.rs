@@ -1,0 +1,29 @@
+//! Exact kinematics of the bench dragon (板凳龙): the route its handles ride, the chain of
+//! rigid benches placed along it, and the solvers of the contest's questions.
+//!
+//! The crate does no I/O. Positions are in metres, times in seconds, angles in radians, with
+//! the spiral centre at the origin.
+
+pub mod arc;
+pub mod chain;
+pub mod dragon;
+pub mod error;
+pub mod rect;
+pub mod roots;
+pub mod route;
+pub mod solve;
+pub mod spiral;
+pub mod table;
+
+#[cfg(test)]
+pub(crate) mod testutil;
+
+pub use arc::Arc;
+pub use chain::{Formation, Handle, Motion, PlaceError};
+pub use dragon::{Dragon, DragonError};
+pub use error::InputError;
+pub use rect::Rect;
+pub use route::{Route, RoutePoint, Segment};
+pub use solve::coil::{CoilIn, coil_table};
+pub use spiral::Spiral;
+pub use table::{StateTable, time_grid};

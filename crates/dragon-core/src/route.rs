@@ -1,0 +1,404 @@
+//! A route: the planar path the handles ride, as a sequence of segments parameterised by a
+//! single arc length σ (metres) that grows in the direction of motion.
+//!
+//! Each segment keeps its own natural parameter (θ on a spiral, arc length on an arc), so
+//! that handle placement never has to invert the spiral's arc length except for the head.
+//! A [`RoutePoint`] names a segment and that natural parameter. The chord query
+//! [`Route::chord_behind`] walks backwards segment by segment, so a follower may lie on an
+//! earlier segment than its predecessor.
+
+use glam::DVec2;
+
+use crate::arc::Arc;
+use crate::spiral::Spiral;
+
+/// Residual target for chord solves on spirals, as |distance² − L²| relative to L².
+const CHORD_REL_TOL: f64 = 1e-15;
+
+/// A spiral piece of a route: the part of a (possibly mirrored) spiral with θ ≥ `theta_join_rad`.
+///
+/// The join end (θ = `theta_join_rad`) is where the piece meets the rest of the route. A coil-in
+/// piece runs towards the join (σ grows as θ falls) and ends there; a coil-out piece starts at
+/// the join and runs outwards.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpiralPiece {
+    /// The spiral.
+    pub spiral: Spiral,
+    /// Point reflection through the centre (the coil-out spiral of the turnaround).
+    pub mirrored: bool,
+    /// Whether motion runs inwards (coil in) rather than outwards (coil out).
+    pub inward: bool,
+    /// Polar angle of the join end.
+    pub theta_join_rad: f64,
+}
+
+impl SpiralPiece {
+    #[inline]
+    fn sign(&self) -> f64 {
+        if self.mirrored { -1.0 } else { 1.0 }
+    }
+
+    /// Point at θ.
+    #[inline]
+    pub fn point(&self, theta_rad: f64) -> DVec2 {
+        self.sign() * self.spiral.point(theta_rad)
+    }
+
+    /// Unit tangent in the direction of motion at θ.
+    #[inline]
+    pub fn tangent(&self, theta_rad: f64) -> DVec2 {
+        let d = self.sign() * self.spiral.derivative(theta_rad).normalize();
+        if self.inward { -d } else { d }
+    }
+
+    /// Arc length from the join to θ (non-negative).
+    #[inline]
+    pub fn distance_from_join_m(&self, theta_rad: f64) -> f64 {
+        self.spiral.arc_length_m(theta_rad) - self.spiral.arc_length_m(self.theta_join_rad)
+    }
+
+    /// Walk backwards (against the motion) from θ = `theta_from` and return the first θ whose
+    /// point lies at distance `chord_m` from `anchor`. `anchor` must be closer than `chord_m`
+    /// to the point at `theta_from`. `hint` is a guess of |Δθ| (e.g. the previous bench's).
+    fn chord_behind(
+        &self,
+        anchor: DVec2,
+        chord_m: f64,
+        theta_from: f64,
+        hint: Option<f64>,
+    ) -> Option<f64> {
+        // Backwards is outwards on a coil-in piece, inwards on a coil-out piece.
+        let dir = if self.inward { 1.0 } else { -1.0 };
+        let b = self.spiral.b();
+        let l2 = chord_m * chord_m;
+        let tol = CHORD_REL_TOL * l2;
+        let g = |theta: f64| -> (f64, f64) {
+            let d = self.point(theta) - anchor;
+            let dp = self.sign() * self.spiral.derivative(theta);
+            (d.length_squared() - l2, 2.0 * dir * d.dot(dp))
+        };
+        // The largest step allowed: half a chord of arc, so that Newton cannot leap past the
+        // first root into a later one.
+        let cap = |theta: f64| 0.5 * chord_m / (b * (1.0 + theta * theta).sqrt());
+        let limit = if self.inward {
+            f64::INFINITY
+        } else {
+            theta_from - self.theta_join_rad
+        };
+        // Work in the offset δ ≥ 0 from theta_from in the backwards direction.
+        let theta_at = |delta: f64| theta_from + dir * delta;
+        let mut lo = 0.0_f64;
+        let mut hi = f64::INFINITY;
+        let mut delta =
+            hint.unwrap_or_else(|| chord_m / (b * (1.0 + theta_from * theta_from).sqrt()));
+        if !delta.is_finite() || delta <= 0.0 {
+            delta = cap(theta_from);
+        }
+        if delta > limit {
+            let (f_end, _) = g(theta_at(limit));
+            if f_end < 0.0 {
+                return None;
+            }
+            delta = 0.5 * limit;
+        }
+        for _ in 0..100 {
+            let (f, df) = g(theta_at(delta));
+            if f.abs() <= tol {
+                return Some(theta_at(delta));
+            }
+            if f < 0.0 {
+                lo = delta;
+            } else {
+                hi = delta;
+            }
+            let newton = delta - f / df;
+            let mut next = if df > 0.0 && newton > lo && newton < hi {
+                newton
+            } else if hi.is_finite() {
+                0.5 * (lo + hi)
+            } else {
+                lo + cap(theta_at(lo))
+            };
+            if !hi.is_finite() {
+                next = next.min(lo + cap(theta_at(lo)));
+            }
+            if next >= limit {
+                let (f_end, _) = g(theta_at(limit));
+                if f_end < 0.0 {
+                    return None;
+                }
+                hi = hi.min(limit);
+                next = 0.5 * (lo + hi);
+            }
+            if (next - delta).abs() <= 2.0 * f64::EPSILON * theta_at(delta).abs().max(1.0) {
+                return Some(theta_at(next));
+            }
+            delta = next;
+        }
+        Some(theta_at(delta))
+    }
+}
+
+/// An arc piece of a route.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArcPiece {
+    /// The arc, traversed from its start in the direction of motion.
+    pub arc: Arc,
+}
+
+/// One segment of a route.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Segment {
+    /// A piece of an Archimedean spiral.
+    Spiral(SpiralPiece),
+    /// A circular arc.
+    Arc(ArcPiece),
+}
+
+/// A place on a route: a segment index and that segment's natural parameter
+/// (θ in radians on a spiral, arc length in metres from the arc's start on an arc).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RoutePoint {
+    /// Index of the segment in [`Route::segments`].
+    pub segment: usize,
+    /// Natural parameter on that segment.
+    pub param: f64,
+}
+
+/// A segment placed on the route's σ axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlacedSegment {
+    /// The geometry.
+    pub segment: Segment,
+    /// σ at the segment's start (−∞ for a coil-in spiral).
+    pub sigma_start_m: f64,
+    /// σ at the segment's end (+∞ for a coil-out spiral).
+    pub sigma_end_m: f64,
+}
+
+/// A route made of consecutive segments along one arc-length axis σ.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Route {
+    segments: Vec<PlacedSegment>,
+}
+
+impl Route {
+    /// The coil-in spiral alone, all the way to the centre. σ = 0 at the centre and σ < 0 before.
+    pub fn coil_in(spiral: Spiral) -> Self {
+        Self {
+            segments: vec![PlacedSegment {
+                segment: Segment::Spiral(SpiralPiece {
+                    spiral,
+                    mirrored: false,
+                    inward: true,
+                    theta_join_rad: 0.0,
+                }),
+                sigma_start_m: f64::NEG_INFINITY,
+                sigma_end_m: 0.0,
+            }],
+        }
+    }
+
+    /// Coil in along `spiral` to θ = `theta_entry_rad` (σ = 0 there), follow the arcs, then
+    /// coil out along the mirrored spiral from θ = `theta_entry_rad`.
+    ///
+    /// The caller is responsible for tangency at the joins; see `TurnGeometry`.
+    pub fn with_turn(spiral: Spiral, theta_entry_rad: f64, arcs: &[Arc]) -> Self {
+        let mut segments = vec![PlacedSegment {
+            segment: Segment::Spiral(SpiralPiece {
+                spiral,
+                mirrored: false,
+                inward: true,
+                theta_join_rad: theta_entry_rad,
+            }),
+            sigma_start_m: f64::NEG_INFINITY,
+            sigma_end_m: 0.0,
+        }];
+        let mut sigma = 0.0;
+        for arc in arcs {
+            let end = sigma + arc.length_m();
+            segments.push(PlacedSegment {
+                segment: Segment::Arc(ArcPiece { arc: *arc }),
+                sigma_start_m: sigma,
+                sigma_end_m: end,
+            });
+            sigma = end;
+        }
+        segments.push(PlacedSegment {
+            segment: Segment::Spiral(SpiralPiece {
+                spiral,
+                mirrored: true,
+                inward: false,
+                theta_join_rad: theta_entry_rad,
+            }),
+            sigma_start_m: sigma,
+            sigma_end_m: f64::INFINITY,
+        });
+        Self { segments }
+    }
+
+    /// The segments in route order.
+    pub fn segments(&self) -> &[PlacedSegment] {
+        &self.segments
+    }
+
+    /// Largest σ the route reaches (0 at the centre for [`Route::coil_in`], +∞ with a turn).
+    pub fn sigma_end_m(&self) -> f64 {
+        self.segments.last().map_or(0.0, |s| s.sigma_end_m)
+    }
+
+    /// The place at route arc length σ, or `None` beyond the route's end.
+    pub fn locate(&self, sigma_m: f64) -> Option<RoutePoint> {
+        if !sigma_m.is_finite() || sigma_m > self.sigma_end_m() {
+            return None;
+        }
+        let index = self
+            .segments
+            .iter()
+            .position(|s| sigma_m <= s.sigma_end_m)
+            .unwrap_or(self.segments.len() - 1);
+        let placed = &self.segments[index];
+        let param = match placed.segment {
+            Segment::Spiral(p) => {
+                let join_arc = p.spiral.arc_length_m(p.theta_join_rad);
+                let from_join = if p.inward {
+                    placed.sigma_end_m - sigma_m
+                } else {
+                    sigma_m - placed.sigma_start_m
+                };
+                p.spiral
+                    .theta_at_arc_length(join_arc + from_join.max(0.0))?
+            }
+            Segment::Arc(_) => (sigma_m - placed.sigma_start_m).max(0.0),
+        };
+        Some(RoutePoint {
+            segment: index,
+            param,
+        })
+    }
+
+    /// Route arc length σ of a place.
+    pub fn sigma_m(&self, at: RoutePoint) -> f64 {
+        let placed = &self.segments[at.segment];
+        match placed.segment {
+            Segment::Spiral(p) => {
+                let from_join = p.distance_from_join_m(at.param);
+                if p.inward {
+                    placed.sigma_end_m - from_join
+                } else {
+                    placed.sigma_start_m + from_join
+                }
+            }
+            Segment::Arc(_) => placed.sigma_start_m + at.param,
+        }
+    }
+
+    /// Position of a place.
+    #[inline]
+    pub fn point(&self, at: RoutePoint) -> DVec2 {
+        match self.segments[at.segment].segment {
+            Segment::Spiral(p) => p.point(at.param),
+            Segment::Arc(a) => a.arc.point(at.param),
+        }
+    }
+
+    /// Unit tangent in the direction of motion at a place.
+    #[inline]
+    pub fn tangent(&self, at: RoutePoint) -> DVec2 {
+        match self.segments[at.segment].segment {
+            Segment::Spiral(p) => p.tangent(at.param),
+            Segment::Arc(a) => a.arc.tangent(at.param),
+        }
+    }
+
+    /// Signed curvature (1/m, positive turning left) at a place.
+    pub fn curvature_per_m(&self, at: RoutePoint) -> f64 {
+        match self.segments[at.segment].segment {
+            Segment::Spiral(p) => {
+                let t = at.param;
+                let k = (2.0 + t * t) / (p.spiral.b() * (1.0 + t * t).powf(1.5));
+                // Inward motion on the unmirrored spiral turns clockwise; reflection keeps the sense.
+                if p.inward { -k } else { k }
+            }
+            Segment::Arc(a) => a.arc.curvature_per_m(),
+        }
+    }
+
+    /// The first place behind `from` (against the motion) at straight-line distance `chord_m`
+    /// from `anchor`, which must be the point at `from`. `hint` is a guess of the natural
+    /// parameter's step, used on spirals to start Newton close to the root.
+    ///
+    /// Returns `None` if the route has no such place behind (it ran out of route).
+    pub fn chord_behind(
+        &self,
+        from: RoutePoint,
+        anchor: DVec2,
+        chord_m: f64,
+        hint: Option<f64>,
+    ) -> Option<RoutePoint> {
+        let mut index = from.segment;
+        let mut param = from.param;
+        let mut hint = hint;
+        loop {
+            let found = match self.segments[index].segment {
+                Segment::Spiral(p) => p.chord_behind(anchor, chord_m, param, hint),
+                Segment::Arc(a) => a.arc.chord_behind(anchor, chord_m, param),
+            };
+            if let Some(found) = found {
+                return Some(RoutePoint {
+                    segment: index,
+                    param: found,
+                });
+            }
+            if index == 0 {
+                return None;
+            }
+            // Continue on the previous segment from its far end (the join with this one).
+            index -= 1;
+            hint = None;
+            param = match self.segments[index].segment {
+                Segment::Spiral(p) => p.theta_join_rad,
+                Segment::Arc(a) => a.arc.length_m(),
+            };
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::testutil::assert_close;
+
+    #[test]
+    fn locate_and_sigma_round_trip_on_the_coil_in_spiral() {
+        let route = Route::coil_in(Spiral::new(0.55));
+        for sigma in [-400.0, -10.0, -0.5] {
+            let at = route.locate(sigma).unwrap();
+            assert_close(route.sigma_m(at), sigma, 1e-10);
+        }
+        assert!(route.locate(0.1).is_none());
+    }
+
+    #[test]
+    fn coil_in_tangent_points_along_growing_sigma() {
+        let route = Route::coil_in(Spiral::new(0.55));
+        let h = 1e-6;
+        let a = route.point(route.locate(-100.0 - h).unwrap());
+        let b = route.point(route.locate(-100.0 + h).unwrap());
+        let t = route.tangent(route.locate(-100.0).unwrap());
+        let fd = (b - a) / (2.0 * h);
+        assert_close(fd.x, t.x, 1e-6);
+        assert_close(fd.y, t.y, 1e-6);
+    }
+
+    #[test]
+    fn chord_behind_on_spiral_is_exact_and_behind() {
+        let route = Route::coil_in(Spiral::new(0.55));
+        let from = route.locate(-300.0).unwrap();
+        let anchor = route.point(from);
+        let back = route.chord_behind(from, anchor, 1.65, None).unwrap();
+        assert!((route.point(back) - anchor).length() - 1.65 < 1e-13);
+        assert!(route.sigma_m(back) < -300.0);
+        assert!(route.sigma_m(back) > -300.0 - 1.7);
+    }
+}

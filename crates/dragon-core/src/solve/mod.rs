@@ -1,0 +1,3 @@
+//! The drivers of the five questions, each built from the core's parts.
+
+pub mod coil;
