@@ -14,6 +14,7 @@ pub mod route;
 pub mod solve;
 pub mod spiral;
 pub mod table;
+pub mod turn;
 
 #[cfg(test)]
 pub(crate) mod testutil;
@@ -27,3 +28,4 @@ pub use route::{Route, RoutePoint, Segment};
 pub use solve::coil::{CoilIn, coil_table};
 pub use spiral::Spiral;
 pub use table::{StateTable, time_grid};
+pub use turn::TurnGeometry;
