@@ -6,6 +6,7 @@
 
 pub mod arc;
 pub mod chain;
+pub mod collide;
 pub mod dragon;
 pub mod error;
 pub mod rect;
