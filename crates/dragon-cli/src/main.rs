@@ -1,1 +1,54 @@
-fn main() {}
+//! `dragon`: the command line of bench-dragon. A thin shell: it parses arguments, loads the
+//! configuration, calls the library and prints. See the README for every subcommand.
+
+mod cmd;
+mod common;
+
+use clap::{Parser, Subcommand};
+
+use common::{CliError, CommonArgs, Section};
+
+/// Exact motion of a bench dragon (板凳龙): positions, speeds, collisions, turnaround.
+#[derive(Parser, Debug)]
+#[command(name = "dragon", version, about, propagate_version = true)]
+struct Cli {
+    #[command(flatten)]
+    common: CommonArgs,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Question 1: positions and speeds along the coil-in spiral (result1.xlsx).
+    Coil(cmd::coil::CoilArgs),
+    /// Every question, with one summary.md.
+    Solve(cmd::solve::SolveArgs),
+}
+
+fn run(cli: Cli) -> Result<(), CliError> {
+    let common = &cli.common;
+    match &cli.command {
+        Command::Coil(a) => cmd::coil::run(a, common.context(Section::Coil)?),
+        Command::Solve(a) => cmd::solve::run(a, common.context(Section::Coil)?),
+    }
+}
+
+fn main() {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            let code = match e.kind() {
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => 0,
+                _ => 2,
+            };
+            let _ = e.print();
+            std::process::exit(code);
+        }
+    };
+    if let Err(e) = run(cli) {
+        eprintln!("dragon: {e}");
+        std::process::exit(e.exit_code());
+    }
+}

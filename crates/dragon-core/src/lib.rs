@@ -21,6 +21,7 @@ pub mod turn;
 pub(crate) mod testutil;
 
 pub use arc::Arc;
+pub use glam::DVec2;
 pub use chain::{Formation, Handle, Motion, PlaceError};
 pub use dragon::{Dragon, DragonError};
 pub use error::InputError;

@@ -1,1 +1,11 @@
-//! Configuration and result writers.
+//! Input and output of bench-dragon: the TOML configuration, the official xlsx result files,
+//! their CSV twins, and atomic file writes. The numbers all come from `dragon-core`.
+
+pub mod atomic;
+pub mod config;
+pub mod csv;
+pub mod labels;
+pub mod xlsx;
+
+pub use atomic::write_atomic;
+pub use config::{Config, ConfigError};

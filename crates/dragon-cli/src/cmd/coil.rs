@@ -1,0 +1,136 @@
+//! `dragon coil`: question 1, every handle's position and speed along the coil-in spiral.
+
+use clap::Args;
+use dragon_core::{StateTable, coil_table};
+use serde_json::json;
+
+use crate::common::{CliError, Context, Part, print_json, spread_columns, summary_table};
+
+/// Flags of `dragon coil`.
+#[derive(Args, Clone, Debug, Default)]
+pub struct CoilArgs {
+    /// Also write the tables as CSV (result1_positions.csv, result1_speeds.csv).
+    #[arg(long)]
+    pub csv: bool,
+    /// Last time of the table in seconds (coil.duration_s).
+    #[arg(long, value_name = "S")]
+    pub duration: Option<f64>,
+    /// Step of the table in seconds (coil.step_s).
+    #[arg(long, value_name = "S")]
+    pub step: Option<f64>,
+}
+
+/// The computed question-1 table and the files it went to.
+pub struct CoilResult {
+    /// The table.
+    pub table: StateTable,
+    /// Columns of the summary.
+    pub columns: Vec<usize>,
+    /// Files written.
+    pub files: Vec<std::path::PathBuf>,
+}
+
+/// Compute question 1 and write its files.
+pub fn compute(args: &CoilArgs, ctx: &mut Context) -> Result<CoilResult, CliError> {
+    if let Some(d) = args.duration {
+        ctx.config.coil.duration_s = d;
+    }
+    if let Some(s) = args.step {
+        ctx.config.coil.step_s = s;
+    }
+    ctx.config.validate()?;
+    let setup = ctx.config.coil_in()?;
+    let table = coil_table(&setup, ctx.config.coil.duration_s, ctx.config.coil.step_s)?;
+    let dragon = setup.dragon;
+    let bytes = dragon_io::xlsx::state_table_workbook(&table, &dragon)
+        .map_err(|e| CliError::Failure(e.to_string()))?;
+    let mut files = vec![ctx.out_path("result1.xlsx")];
+    ctx.write(&files[0], &bytes)?;
+    if args.csv {
+        for (name, text) in [
+            (
+                "result1_positions.csv",
+                dragon_io::csv::positions_csv(&table, &dragon),
+            ),
+            (
+                "result1_speeds.csv",
+                dragon_io::csv::speeds_csv(&table, &dragon),
+            ),
+        ] {
+            let path = ctx.out_path(name);
+            ctx.write(&path, text.as_bytes())?;
+            files.push(path);
+        }
+    }
+    let columns = spread_columns(table.times_s.len(), 6);
+    Ok(CoilResult {
+        table,
+        columns,
+        files,
+    })
+}
+
+/// Run `dragon coil`.
+pub fn run(args: &CoilArgs, mut ctx: Context) -> Result<(), CliError> {
+    let result = compute(args, &mut ctx)?;
+    let dragon = ctx.dragon()?;
+    let handles = dragon.summary_handles();
+    if ctx.json {
+        let rows: Vec<_> = handles
+            .iter()
+            .map(|&h| {
+                let states: Vec<_> = result
+                    .columns
+                    .iter()
+                    .map(|&c| {
+                        let p = result.table.position(c, h);
+                        json!({ "time_s": result.table.times_s[c], "x_m": p.x, "y_m": p.y,
+                                "speed_m_s": result.table.speed_m_s(c, h) })
+                    })
+                    .collect();
+                json!({ "handle": h, "name": dragon.handle_name(h), "states": states })
+            })
+            .collect();
+        return print_json(&json!({
+            "question": 1,
+            "times": result.table.times_s.len(),
+            "handles": dragon.handles(),
+            "summary": rows,
+            "files": result.files,
+        }));
+    }
+    println!(
+        "Question 1: {} handles at {} times, pitch {} m, head speed {} m/s\n",
+        dragon.handles(),
+        result.table.times_s.len(),
+        ctx.config.coil.pitch_m,
+        ctx.config.coil.head_speed_m_s
+    );
+    print!(
+        "{}",
+        summary_table(&result.table, &dragon, &result.columns, &handles, false)
+    );
+    for f in &result.files {
+        println!("\nwrote {}", f.display());
+    }
+    Ok(())
+}
+
+/// Question 1's part of `dragon solve`.
+pub fn part(ctx: &Context) -> Result<Part, CliError> {
+    let mut ctx = ctx.clone();
+    let result = compute(&CoilArgs::default(), &mut ctx)?;
+    let dragon = ctx.dragon()?;
+    let markdown = summary_table(
+        &result.table,
+        &dragon,
+        &result.columns,
+        &dragon.summary_handles(),
+        true,
+    );
+    Ok(Part {
+        title: "Question 1: coiling in".into(),
+        markdown,
+        files: result.files,
+    })
+}

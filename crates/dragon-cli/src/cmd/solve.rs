@@ -1,0 +1,68 @@
+//! `dragon solve`: every question with the configuration's values, their files, and one
+//! `summary.md` with the paper tables and how long each part took.
+
+use std::time::Instant;
+
+use clap::Args;
+use serde_json::json;
+
+use crate::common::{CliError, Context, Part, print_json};
+
+/// Flags of `dragon solve`.
+#[derive(Args, Clone, Debug, Default)]
+pub struct SolveArgs {}
+
+type PartFn = fn(&Context) -> Result<Part, CliError>;
+
+/// The parts in order: one per implemented question.
+fn parts() -> Vec<(&'static str, PartFn)> {
+    vec![("coil", super::coil::part)]
+}
+
+/// Run `dragon solve`.
+pub fn run(_args: &SolveArgs, ctx: Context) -> Result<(), CliError> {
+    let started = Instant::now();
+    let mut done = Vec::new();
+    for (name, part) in parts() {
+        eprintln!("solving {name} …");
+        let t = Instant::now();
+        let p = part(&ctx)?;
+        done.push((name, p, t.elapsed()));
+    }
+    let total = started.elapsed();
+    let mut md = String::from("# bench-dragon: results\n\n");
+    md.push_str("| part | time (ms) | files |\n|---|---|---|\n");
+    for (name, p, dt) in &done {
+        let files: Vec<String> = p
+            .files
+            .iter()
+            .map(|f| format!("`{}`", f.display()))
+            .collect();
+        md.push_str(&format!(
+            "| {name} | {:.1} | {} |\n",
+            dt.as_secs_f64() * 1e3,
+            files.join(", ")
+        ));
+    }
+    md.push_str(&format!(
+        "| total | {:.1} | |\n\n",
+        total.as_secs_f64() * 1e3
+    ));
+    for (_, p, _) in &done {
+        md.push_str(&format!("## {}\n\n{}\n", p.title, p.markdown));
+    }
+    let summary = ctx.out_path("summary.md");
+    ctx.write(&summary, md.as_bytes())?;
+    if ctx.json {
+        let parts: Vec<_> = done
+            .iter()
+            .map(|(name, p, dt)| json!({ "part": name, "title": p.title, "time_ms": dt.as_secs_f64() * 1e3, "files": p.files }))
+            .collect();
+        return print_json(
+            &json!({ "parts": parts, "summary": summary, "time_ms": total.as_secs_f64() * 1e3 }),
+        );
+    }
+    print!("{md}");
+    println!("wrote {}", summary.display());
+    Ok(())
+}

@@ -1,0 +1,314 @@
+//! What every subcommand shares: the common flags, the loaded configuration, the error type
+//! with its exit code, atomic output, and the paper-style summary tables.
+
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use dragon_core::{Dragon, InputError, StateTable};
+use dragon_io::{Config, ConfigError};
+
+/// A failure, with the exit code it maps to.
+#[derive(Debug)]
+pub enum CliError {
+    /// Bad input: unreadable or invalid configuration, impossible geometry (exit code 2).
+    Input(String),
+    /// Anything else (exit code 1).
+    Failure(String),
+}
+
+impl CliError {
+    /// The process exit code.
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            Self::Input(_) => 2,
+            Self::Failure(_) => 1,
+        }
+    }
+}
+
+impl std::fmt::Display for CliError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Input(m) | Self::Failure(m) => f.write_str(m),
+        }
+    }
+}
+
+impl From<InputError> for CliError {
+    fn from(e: InputError) -> Self {
+        Self::Input(e.to_string())
+    }
+}
+
+impl From<ConfigError> for CliError {
+    fn from(e: ConfigError) -> Self {
+        Self::Input(e.to_string())
+    }
+}
+
+/// Which configuration section the flags `--pitch` and `--head-speed` refer to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Section {
+    /// `[coil]`: questions 1–3.
+    Coil,
+    /// `[turn]`: questions 4–5.
+    Turn,
+}
+
+/// Flags every subcommand takes.
+#[derive(Args, Clone, Debug, Default)]
+pub struct CommonArgs {
+    /// TOML configuration file (every key optional; contest values by default).
+    #[arg(long, global = true, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Print exactly one JSON document on stdout instead of tables.
+    #[arg(long, global = true)]
+    pub json: bool,
+    /// Directory for result files.
+    #[arg(long, global = true, value_name = "DIR", default_value = "results")]
+    pub out: PathBuf,
+    /// Number of benches, head + body + tail (dragon.benches).
+    #[arg(long, global = true)]
+    pub benches: Option<i64>,
+    /// Board width in metres (dragon.width_m).
+    #[arg(long, global = true, value_name = "M")]
+    pub width: Option<f64>,
+    /// Spiral pitch in metres (coil.pitch_m; turn.pitch_m for `turn` and `max-speed`).
+    #[arg(long, global = true, value_name = "M")]
+    pub pitch: Option<f64>,
+    /// Head speed in m/s (coil.head_speed_m_s; turn.head_speed_m_s for `turn` and `max-speed`).
+    #[arg(long, global = true, value_name = "M_S")]
+    pub head_speed: Option<f64>,
+    /// Turns at the head's start, θ₀ = 2π·N (coil.start_turn).
+    #[arg(long, global = true, value_name = "N")]
+    pub start_turn: Option<f64>,
+    /// Turnaround circle radius in metres (turn.radius_m).
+    #[arg(long, global = true, value_name = "M")]
+    pub radius: Option<f64>,
+    /// First arc radius over second (turn.ratio).
+    #[arg(long, global = true, value_name = "K")]
+    pub ratio: Option<f64>,
+}
+
+/// The configuration and output settings of one run.
+#[derive(Clone, Debug)]
+pub struct Context {
+    /// The validated configuration, flags applied.
+    pub config: Config,
+    /// `--json` was given.
+    pub json: bool,
+    /// Output directory.
+    pub out_dir: PathBuf,
+}
+
+impl CommonArgs {
+    /// Load the configuration, apply the flags for `section`, and validate.
+    pub fn context(&self, section: Section) -> Result<Context, CliError> {
+        let mut config = match &self.config {
+            Some(path) => Config::load(path)?,
+            None => Config::default(),
+        };
+        let d = &mut config.dragon;
+        if let Some(v) = self.benches {
+            d.benches = v;
+        }
+        if let Some(v) = self.width {
+            d.width_m = v;
+        }
+        match section {
+            Section::Coil => {
+                if let Some(v) = self.pitch {
+                    config.coil.pitch_m = v;
+                }
+                if let Some(v) = self.head_speed {
+                    config.coil.head_speed_m_s = v;
+                }
+            }
+            Section::Turn => {
+                if let Some(v) = self.pitch {
+                    config.turn.pitch_m = v;
+                }
+                if let Some(v) = self.head_speed {
+                    config.turn.head_speed_m_s = v;
+                }
+            }
+        }
+        if let Some(v) = self.start_turn {
+            config.coil.start_turn = v;
+        }
+        if let Some(v) = self.radius {
+            config.turn.radius_m = v;
+        }
+        if let Some(v) = self.ratio {
+            config.turn.ratio = v;
+        }
+        config.validate()?;
+        Ok(Context {
+            config,
+            json: self.json,
+            out_dir: self.out.clone(),
+        })
+    }
+}
+
+impl Context {
+    /// The dragon of the configuration.
+    pub fn dragon(&self) -> Result<Dragon, CliError> {
+        Ok(self.config.dragon()?)
+    }
+
+    /// Path of a result file in the output directory.
+    pub fn out_path(&self, name: &str) -> PathBuf {
+        self.out_dir.join(name)
+    }
+
+    /// Write a result file atomically.
+    pub fn write(&self, path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+        dragon_io::write_atomic(path, bytes)
+            .map_err(|e| CliError::Failure(format!("cannot write {}: {e}", path.display())))
+    }
+}
+
+/// Print a JSON document on stdout.
+pub fn print_json(value: &serde_json::Value) -> Result<(), CliError> {
+    let text = serde_json::to_string_pretty(value).map_err(|e| CliError::Failure(e.to_string()))?;
+    println!("{text}");
+    Ok(())
+}
+
+/// Indices of `count` evenly spread columns of a table of `n` columns, ends included.
+pub fn spread_columns(n: usize, count: usize) -> Vec<usize> {
+    if n == 0 {
+        return Vec::new();
+    }
+    let count = count.min(n).max(1);
+    if count == 1 {
+        return vec![0];
+    }
+    let mut v: Vec<usize> = (0..count)
+        .map(|k| (k * (n - 1) + (count - 1) / 2) / (count - 1))
+        .collect();
+    v.dedup();
+    v
+}
+
+/// The paper's summary table: for each chosen handle, x, y and speed at the chosen columns.
+/// `markdown` selects a Markdown table; otherwise aligned plain text.
+pub fn summary_table(
+    table: &StateTable,
+    dragon: &Dragon,
+    columns: &[usize],
+    handles: &[usize],
+    markdown: bool,
+) -> String {
+    let mut head = vec!["handle".to_string(), String::new()];
+    head.extend(
+        columns
+            .iter()
+            .map(|&c| dragon_io::labels::time_header(table.times_s[c])),
+    );
+    let mut rows = vec![head];
+    for &h in handles {
+        let name = format!("{} ({})", dragon.handle_name_en(h), dragon.handle_name(h));
+        for (what, unit) in [("x", "m"), ("y", "m"), ("speed", "m/s")] {
+            let mut row = vec![
+                if what == "x" {
+                    name.clone()
+                } else {
+                    String::new()
+                },
+                format!("{what} ({unit})"),
+            ];
+            for &c in columns {
+                let v = match what {
+                    "x" => table.position(c, h).x,
+                    "y" => table.position(c, h).y,
+                    _ => table.speed_m_s(c, h),
+                };
+                row.push(format!("{:.6}", dragon_io::labels::round6(v)));
+            }
+            rows.push(row);
+        }
+    }
+    render_rows(&rows, markdown)
+}
+
+/// Render rows (the first is the header) as Markdown or aligned text.
+pub fn render_rows(rows: &[Vec<String>], markdown: bool) -> String {
+    let mut out = String::new();
+    if markdown {
+        for (i, row) in rows.iter().enumerate() {
+            out.push_str("| ");
+            out.push_str(&row.join(" | "));
+            out.push_str(" |\n");
+            if i == 0 {
+                out.push_str(&"|---".repeat(row.len()));
+                out.push_str("|\n");
+            }
+        }
+        return out;
+    }
+    let cols = rows.iter().map(Vec::len).max().unwrap_or(0);
+    let width = |c: usize| {
+        rows.iter()
+            .filter_map(|r| r.get(c))
+            .map(|s| display_width(s))
+            .max()
+            .unwrap_or(0)
+    };
+    let widths: Vec<usize> = (0..cols).map(width).collect();
+    for row in rows {
+        let mut line = String::new();
+        for (c, cell) in row.iter().enumerate() {
+            let pad = widths[c].saturating_sub(display_width(cell));
+            if c < 2 {
+                line.push_str(cell);
+                line.push_str(&" ".repeat(pad + 2));
+            } else {
+                line.push_str(&" ".repeat(pad));
+                line.push_str(cell);
+                line.push_str("  ");
+            }
+        }
+        out.push_str(line.trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+/// Terminal columns taken by `s`: CJK ideographs and full-width forms take two.
+fn display_width(s: &str) -> usize {
+    s.chars()
+        .map(|c| {
+            if ('\u{2E80}'..='\u{FFEF}').contains(&c) {
+                2
+            } else {
+                1
+            }
+        })
+        .sum()
+}
+
+/// One question's share of `dragon solve`: its Markdown section and the files it wrote.
+#[derive(Clone, Debug, Default)]
+pub struct Part {
+    /// Section title.
+    pub title: String,
+    /// Markdown body.
+    pub markdown: String,
+    /// Files written.
+    pub files: Vec<PathBuf>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spread_columns_hit_the_paper_times() {
+        assert_eq!(spread_columns(301, 6), vec![0, 60, 120, 180, 240, 300]);
+        assert_eq!(spread_columns(201, 5), vec![0, 50, 100, 150, 200]);
+        assert_eq!(spread_columns(3, 6), vec![0, 1, 2]);
+        assert_eq!(spread_columns(1, 6), vec![0]);
+    }
+}

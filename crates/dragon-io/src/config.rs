@@ -1,0 +1,319 @@
+//! The TOML configuration of interface.md: every key optional, contest values by default,
+//! unknown keys rejected, every value validated with the key named in the error.
+
+use dragon_core::{CoilIn, Dragon, InputError};
+use serde::Deserialize;
+
+/// The `[dragon]` table.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct DragonConfig {
+    /// Head + body sections + tail.
+    pub benches: i64,
+    /// Board length of the head.
+    pub head_length_m: f64,
+    /// Board length of every body bench and the tail.
+    pub body_length_m: f64,
+    /// Board width.
+    pub width_m: f64,
+    /// Hole centre to the nearest board end.
+    pub hole_offset_m: f64,
+}
+
+impl Default for DragonConfig {
+    fn default() -> Self {
+        let d = Dragon::CONTEST;
+        Self {
+            benches: d.benches() as i64,
+            head_length_m: d.head_length_m(),
+            body_length_m: d.body_length_m(),
+            width_m: d.width_m(),
+            hole_offset_m: d.hole_offset_m(),
+        }
+    }
+}
+
+/// The `[coil]` table (questions 1–3).
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct CoilConfig {
+    /// Spiral pitch.
+    pub pitch_m: f64,
+    /// The head starts at θ = 2π·start_turn.
+    pub start_turn: f64,
+    /// Head speed.
+    pub head_speed_m_s: f64,
+    /// Last time of the question-1 table.
+    pub duration_s: f64,
+    /// Step of the question-1 table.
+    pub step_s: f64,
+}
+
+impl Default for CoilConfig {
+    fn default() -> Self {
+        Self {
+            pitch_m: 0.55,
+            start_turn: 16.0,
+            head_speed_m_s: 1.0,
+            duration_s: 300.0,
+            step_s: 1.0,
+        }
+    }
+}
+
+/// The `[turn]` table (questions 3–5).
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct TurnConfig {
+    /// Radius of the turnaround circle.
+    pub radius_m: f64,
+    /// Spiral pitch of the question-4 route.
+    pub pitch_m: f64,
+    /// Radius of the first arc over the radius of the second.
+    pub ratio: f64,
+    /// Head speed.
+    pub head_speed_m_s: f64,
+    /// First time of the question-4 table.
+    pub from_s: f64,
+    /// Last time of the question-4 table.
+    pub to_s: f64,
+    /// Step of the question-4 table.
+    pub step_s: f64,
+    /// Question-5 limit on every handle's speed.
+    pub max_handle_speed_m_s: f64,
+}
+
+impl Default for TurnConfig {
+    fn default() -> Self {
+        Self {
+            radius_m: 4.5,
+            pitch_m: 1.7,
+            ratio: 2.0,
+            head_speed_m_s: 1.0,
+            from_s: -100.0,
+            to_s: 100.0,
+            step_s: 1.0,
+            max_handle_speed_m_s: 2.0,
+        }
+    }
+}
+
+/// The whole configuration file.
+#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct Config {
+    /// The dragon.
+    pub dragon: DragonConfig,
+    /// Questions 1–3.
+    pub coil: CoilConfig,
+    /// Questions 3–5.
+    pub turn: TurnConfig,
+}
+
+/// Why a configuration could not be used.
+#[derive(Debug)]
+pub enum ConfigError {
+    /// The file could not be read.
+    Read(String, std::io::Error),
+    /// The TOML is malformed or has unknown keys or wrong types.
+    Parse(String),
+    /// A value is out of range.
+    Invalid(InputError),
+}
+
+impl std::fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Read(path, e) => write!(f, "cannot read configuration {path}: {e}"),
+            Self::Parse(msg) => write!(f, "{msg}"),
+            Self::Invalid(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for ConfigError {}
+
+impl From<InputError> for ConfigError {
+    fn from(e: InputError) -> Self {
+        Self::Invalid(e)
+    }
+}
+
+fn finite(key: &'static str, v: f64) -> Result<f64, InputError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(InputError::new(
+            key,
+            format!("must be a finite number, got {v}"),
+        ))
+    }
+}
+
+fn positive(key: &'static str, v: f64) -> Result<f64, InputError> {
+    dragon_core::error::positive(key, v)
+}
+
+impl Config {
+    /// Parse TOML text. `origin` names the source in messages.
+    pub fn from_toml(text: &str, origin: &str) -> Result<Self, ConfigError> {
+        let config: Config = toml::from_str(text)
+            .map_err(|e| ConfigError::Parse(one_line_toml_error(origin, text, &e)))?;
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// Read and parse a TOML file.
+    pub fn load(path: &std::path::Path) -> Result<Self, ConfigError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| ConfigError::Read(path.display().to_string(), e))?;
+        Self::from_toml(&text, &path.display().to_string())
+    }
+
+    /// Check every value, naming the key at fault.
+    pub fn validate(&self) -> Result<(), InputError> {
+        self.dragon()?;
+        let c = &self.coil;
+        positive("coil.pitch_m", c.pitch_m)?;
+        positive("coil.start_turn", c.start_turn)?;
+        positive("coil.head_speed_m_s", c.head_speed_m_s)?;
+        if !(c.duration_s.is_finite() && c.duration_s >= 0.0) {
+            return Err(InputError::new(
+                "coil.duration_s",
+                format!("must be a finite non-negative time, got {}", c.duration_s),
+            ));
+        }
+        positive("coil.step_s", c.step_s)?;
+        let t = &self.turn;
+        positive("turn.radius_m", t.radius_m)?;
+        positive("turn.pitch_m", t.pitch_m)?;
+        positive("turn.ratio", t.ratio)?;
+        positive("turn.head_speed_m_s", t.head_speed_m_s)?;
+        finite("turn.from_s", t.from_s)?;
+        finite("turn.to_s", t.to_s)?;
+        if t.to_s < t.from_s {
+            return Err(InputError::new(
+                "turn.to_s",
+                format!("must not be before turn.from_s ({} < {})", t.to_s, t.from_s),
+            ));
+        }
+        positive("turn.step_s", t.step_s)?;
+        positive("turn.max_handle_speed_m_s", t.max_handle_speed_m_s)?;
+        let rows = |from: f64, to: f64, step: f64| (to - from) / step;
+        if rows(0.0, c.duration_s, c.step_s) > 1e6 {
+            return Err(InputError::new(
+                "coil.step_s",
+                "gives more than a million table columns",
+            ));
+        }
+        if rows(t.from_s, t.to_s, t.step_s) > 1e6 {
+            return Err(InputError::new(
+                "turn.step_s",
+                "gives more than a million table columns",
+            ));
+        }
+        Ok(())
+    }
+
+    /// The dragon described by `[dragon]`.
+    pub fn dragon(&self) -> Result<Dragon, InputError> {
+        let d = &self.dragon;
+        if d.benches < 2 {
+            return Err(InputError::new(
+                "dragon.benches",
+                format!("a dragon needs at least 2 benches, got {}", d.benches),
+            ));
+        }
+        if d.benches > 100_000 {
+            return Err(InputError::new(
+                "dragon.benches",
+                format!("at most 100000 benches are supported, got {}", d.benches),
+            ));
+        }
+        for (key, v) in [
+            ("dragon.head_length_m", d.head_length_m),
+            ("dragon.body_length_m", d.body_length_m),
+            ("dragon.width_m", d.width_m),
+            ("dragon.hole_offset_m", d.hole_offset_m),
+        ] {
+            positive(key, v)?;
+        }
+        if 2.0 * d.hole_offset_m >= d.head_length_m.min(d.body_length_m) {
+            return Err(InputError::new(
+                "dragon.hole_offset_m",
+                format!(
+                    "must be under half of the shortest board ({} m), got {}",
+                    0.5 * d.head_length_m.min(d.body_length_m),
+                    d.hole_offset_m
+                ),
+            ));
+        }
+        Dragon::new(
+            d.benches as usize,
+            d.head_length_m,
+            d.body_length_m,
+            d.width_m,
+            d.hole_offset_m,
+        )
+        .map_err(|e| InputError::new("dragon", e.to_string()))
+    }
+
+    /// The coil-in setting of questions 1–3.
+    pub fn coil_in(&self) -> Result<CoilIn, InputError> {
+        let setup = CoilIn {
+            dragon: self.dragon()?,
+            pitch_m: self.coil.pitch_m,
+            start_turn: self.coil.start_turn,
+            head_speed_m_s: self.coil.head_speed_m_s,
+        };
+        setup.validate()?;
+        Ok(setup)
+    }
+}
+
+/// toml's messages span several lines with a source excerpt; keep one line with the key.
+fn one_line_toml_error(origin: &str, text: &str, e: &toml::de::Error) -> String {
+    let message = e.message().trim().replace('\n', " ");
+    match e.span() {
+        Some(span) => {
+            let line = 1 + text[..span.start.min(text.len())].matches('\n').count();
+            format!("{origin} line {line}: {message}")
+        }
+        None => format!("{origin}: {message}"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn empty_file_gives_contest_values() {
+        let c = Config::from_toml("", "test").unwrap();
+        assert_eq!(c, Config::default());
+        assert_eq!(c.dragon().unwrap(), Dragon::CONTEST);
+    }
+
+    #[test]
+    fn unknown_key_is_named() {
+        let e = Config::from_toml("[coil]\npitch = 0.5\n", "test")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("unknown field `pitch`"), "{e}");
+    }
+
+    #[test]
+    fn bad_values_name_their_key() {
+        for (text, key) in [
+            ("[coil]\npitch_m = -1.0", "coil.pitch_m"),
+            ("[coil]\npitch_m = nan", "coil.pitch_m"),
+            ("[dragon]\nbenches = 1", "dragon.benches"),
+            ("[dragon]\nhole_offset_m = 2.0", "dragon.hole_offset_m"),
+            ("[turn]\nratio = 0.0", "turn.ratio"),
+            ("[turn]\nfrom_s = 10.0\nto_s = 0.0", "turn.to_s"),
+        ] {
+            let e = Config::from_toml(text, "test").unwrap_err().to_string();
+            assert!(e.starts_with(key), "{text}: {e}");
+        }
+    }
+}
