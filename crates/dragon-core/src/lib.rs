@@ -7,6 +7,7 @@
 pub mod arc;
 pub mod chain;
 pub mod collide;
+pub mod contact;
 pub mod dragon;
 pub mod error;
 pub mod rect;
