@@ -1,0 +1,139 @@
+//! The animated GIF: frames rendered and LZW-compressed in parallel, in bounded batches,
+//! then written in order with one global palette.
+
+use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use rayon::prelude::*;
+
+use super::frame::{FrameRenderer, Palette};
+use super::{Performance, Progress};
+use crate::colour;
+use crate::error::{PlotError, Result, draw_err};
+use crate::fonts::Font;
+use crate::lang::Lang;
+use crate::render::write_atomic;
+
+/// How the GIF looks and plays.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GifOptions {
+    /// Frame width in pixels.
+    pub width_px: u32,
+    /// Frame height in pixels.
+    pub height_px: u32,
+    /// Frames per second of playback.
+    pub fps: f64,
+    /// Label language.
+    pub lang: Lang,
+}
+
+impl Default for GifOptions {
+    fn default() -> Self {
+        Self {
+            width_px: 720,
+            height_px: 720,
+            fps: 20.0,
+            lang: Lang::En,
+        }
+    }
+}
+
+/// Frames rendered and compressed together, bounding memory to a few dozen frames.
+const BATCH: usize = 48;
+
+/// Delay of frame `k` in centiseconds, so that frame k starts at round(100 k / fps) and the
+/// animation keeps time even when 100 / fps is not whole.
+fn delay_cs(k: usize, fps: f64) -> u16 {
+    let at = |k: usize| (100.0 * k as f64 / fps).round();
+    (at(k + 1) - at(k)).clamp(1.0, 65535.0) as u16
+}
+
+/// Encode the whole animation as GIF bytes.
+pub fn gif_bytes(
+    perf: &Performance,
+    options: &GifOptions,
+    progress: Progress<'_>,
+) -> Result<Vec<u8>> {
+    if !(options.fps.is_finite() && options.fps > 0.0 && options.fps <= 100.0) {
+        return Err(PlotError::BadInput(format!(
+            "{} frames per second: a GIF plays 0 to 100",
+            options.fps
+        )));
+    }
+    let font = Font::for_lang(options.lang)?.glyphs()?;
+    let renderer = FrameRenderer::new(
+        perf,
+        options.width_px,
+        options.height_px,
+        font,
+        options.lang,
+    )?;
+    let palette = Palette::new(&colour::speed_levels());
+    let (w, h) = (options.width_px as u16, options.height_px as u16);
+    let mut out = Vec::new();
+    {
+        let mut encoder = gif::Encoder::new(&mut out, w, h, &palette.bytes()).map_err(draw_err)?;
+        encoder
+            .set_repeat(gif::Repeat::Infinite)
+            .map_err(draw_err)?;
+        let total = perf.frames();
+        let done = AtomicUsize::new(0);
+        for start in (0..total).step_by(BATCH) {
+            let end = (start + BATCH).min(total);
+            let frames: Vec<gif::Frame<'static>> = (start..end)
+                .into_par_iter()
+                .map(|k| {
+                    let pixels = palette.map(&renderer.render(k));
+                    let mut frame = gif::Frame::from_indexed_pixels(w, h, pixels, None);
+                    frame.delay = delay_cs(k, options.fps);
+                    frame.make_lzw_pre_encoded();
+                    progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
+                    frame
+                })
+                .collect();
+            for frame in &frames {
+                encoder
+                    .write_lzw_pre_encoded_frame(frame)
+                    .map_err(draw_err)?;
+            }
+        }
+        encoder.into_inner().map_err(draw_err)?;
+    }
+    Ok(out)
+}
+
+/// Write the animation to `path` as a GIF (atomically).
+pub fn write_gif(
+    perf: &Performance,
+    options: &GifOptions,
+    path: &Path,
+    progress: Progress<'_>,
+) -> Result<()> {
+    let bytes = gif_bytes(perf, options, progress)?;
+    write_atomic(path, &bytes)
+}
+
+/// The pixel position of world point `p` in the GIF's frames, for checks.
+pub fn gif_pixel(perf: &Performance, options: &GifOptions, p: glam::DVec2) -> Result<glam::DVec2> {
+    let font = Font::for_lang(options.lang)?.glyphs()?;
+    let r = FrameRenderer::new(
+        perf,
+        options.width_px,
+        options.height_px,
+        font,
+        options.lang,
+    )?;
+    Ok(r.view.to_px(p))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn delays_keep_time() {
+        let total: u32 = (0..30).map(|k| delay_cs(k, 30.0) as u32).sum();
+        assert_eq!(total, 100);
+        assert_eq!(delay_cs(0, 20.0), 5);
+    }
+}

@@ -1,0 +1,429 @@
+//! The self-contained HTML page: one file with a canvas, the sampled performance embedded
+//! (positions as base64 float32, speed levels as bytes), play/pause, a time slider, benches
+//! coloured by speed and contacts highlighted. It needs no network and no other file.
+//!
+//! The page opens playing. A URL fragment `#paused` opens it paused, `#frame=K` at frame K.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use glam::DVec2;
+
+use super::Performance;
+use super::view::View;
+use crate::colour::{self, SPEED_LEVELS};
+use crate::error::{PlotError, Result};
+use crate::lang::Lang;
+use crate::render::write_atomic;
+
+/// How the page looks and plays.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HtmlOptions {
+    /// Canvas width in CSS pixels.
+    pub width_px: u32,
+    /// Canvas height in CSS pixels.
+    pub height_px: u32,
+    /// Frames per second of playback.
+    pub fps: f64,
+    /// Label language.
+    pub lang: Lang,
+}
+
+impl Default for HtmlOptions {
+    fn default() -> Self {
+        Self {
+            width_px: 800,
+            height_px: 800,
+            fps: 20.0,
+            lang: Lang::En,
+        }
+    }
+}
+
+impl HtmlOptions {
+    /// Where world point `p` appears on the canvas (CSS pixels from its top-left corner).
+    pub fn canvas_view(&self, perf: &Performance) -> View {
+        let m = 8.0;
+        View::fit(
+            &perf.bounds(),
+            DVec2::splat(m),
+            DVec2::new(self.width_px as f64 - m, self.height_px as f64 - m),
+        )
+    }
+}
+
+/// Standard base64 with padding.
+fn base64(bytes: &[u8]) -> String {
+    const ABC: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut s = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for chunk in bytes.chunks(3) {
+        let b = [
+            chunk[0],
+            *chunk.get(1).unwrap_or(&0),
+            *chunk.get(2).unwrap_or(&0),
+        ];
+        let n = (b[0] as u32) << 16 | (b[1] as u32) << 8 | b[2] as u32;
+        for k in 0..4 {
+            if k <= chunk.len() {
+                s.push(ABC[(n >> (18 - 6 * k) & 63) as usize] as char);
+            } else {
+                s.push('=');
+            }
+        }
+    }
+    s
+}
+
+fn f32_base64(values: impl Iterator<Item = f64>) -> String {
+    let bytes: Vec<u8> = values.flat_map(|v| (v as f32).to_le_bytes()).collect();
+    base64(&bytes)
+}
+
+/// A JSON string literal, safe inside a `<script>` element.
+fn json_str(s: &str) -> String {
+    let mut out = String::with_capacity(s.len() + 2);
+    out.push('"');
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '<' => out.push_str("\\u003c"),
+            '>' => out.push_str("\\u003e"),
+            '&' => out.push_str("\\u0026"),
+            c if (c as u32) < 0x20 => {
+                let _ = write!(out, "\\u{:04x}", c as u32);
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+/// Text escaped for HTML element content.
+fn html_text(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+fn num(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:.6}")
+    } else {
+        "null".into()
+    }
+}
+
+/// The embedded data as one JSON document.
+fn data_json(perf: &Performance, options: &HtmlOptions) -> String {
+    let lang = options.lang;
+    let view = options.canvas_view(perf);
+    let (lo, hi) = perf.speed_range_m_s();
+    let d = &perf.dragon;
+    let frames = perf.frames();
+    let benches = d.benches();
+    let levels: Vec<u8> = (0..frames)
+        .flat_map(|f| {
+            (0..benches).map(move |b| colour::speed_level(perf.bench_speed_m_s(f, b), lo, hi) as u8)
+        })
+        .collect();
+    let vmax: Vec<String> = (0..frames)
+        .map(|f| {
+            let row = &perf.table.speeds_m_s[f * d.handles()..(f + 1) * d.handles()];
+            format!(
+                "{:.4}",
+                row.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            )
+        })
+        .collect();
+    let times: Vec<String> = perf
+        .table
+        .times_s
+        .iter()
+        .map(|t| format!("{t:.4}"))
+        .collect();
+    let mut contacts = Vec::new();
+    for (f, pairs) in perf.contacts.iter().enumerate() {
+        for &(a, b) in pairs {
+            let p = perf.contact_point(f, a, b);
+            contacts.push(format!("[{f},{a},{b},{},{}]", num(p.x), num(p.y)));
+        }
+    }
+    let level_colours: Vec<String> = colour::speed_levels()
+        .iter()
+        .map(|c| json_str(&c.hex()))
+        .collect();
+    let labels = [
+        ("play", lang.pick("Play", "播放")),
+        ("pause", lang.pick("Pause", "暂停")),
+        ("fastest", lang.pick("fastest handle", "最快把手")),
+        ("contact", lang.pick("benches in contact", "碰撞板凳")),
+        ("bench", lang.pick("bench", "板凳")),
+    ];
+    let labels: Vec<String> = labels
+        .iter()
+        .map(|(k, v)| format!("{}:{}", json_str(k), json_str(v)))
+        .collect();
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        "{{\"fps\":{},\"frames\":{frames},\"handles\":{},\"benches\":{benches},\
+         \"board\":[{},{}],\"spacing\":[{},{}],\"width\":{},\
+         \"view\":{{\"ox\":{},\"oy\":{},\"s\":{}}},\"canvas\":[{},{}],\
+         \"levels\":[{}],\"speedRange\":[{},{}],\"mark\":{},\"ink\":{},\"pathColour\":{},\
+         \"circle\":{},\"labels\":{{{}}},\"times\":[{}],\"vmax\":[{}],\"contacts\":[{}],\
+         \"path\":\"{}\",\"pos\":\"{}\",\"level\":\"{}\"}}",
+        num(options.fps),
+        d.handles(),
+        num(d.head_length_m()),
+        num(d.body_length_m()),
+        num(d.spacing_m(0)),
+        num(d.spacing_m(1.min(benches - 1))),
+        num(d.width_m()),
+        num(view.origin.x),
+        num(view.origin.y),
+        num(view.scale),
+        options.width_px,
+        options.height_px,
+        level_colours.join(","),
+        num(lo),
+        num(hi),
+        json_str(&colour::MARK.hex()),
+        json_str(&colour::INK.hex()),
+        json_str(&colour::PATH.hex()),
+        perf.circle_radius_m.map_or("null".to_string(), num),
+        labels.join(","),
+        times.join(","),
+        vmax.join(","),
+        contacts.join(","),
+        f32_base64(perf.path.iter().flat_map(|p| [p.x, p.y])),
+        f32_base64(perf.table.positions.iter().flat_map(|p| [p.x, p.y])),
+        base64(&levels),
+    );
+    s
+}
+
+const SCRIPT: &str = r##"
+(function () {
+  "use strict";
+  const D = JSON.parse(document.getElementById("data").textContent);
+  function bytes(b64) {
+    const s = atob(b64), u = new Uint8Array(s.length);
+    for (let i = 0; i < s.length; i++) u[i] = s.charCodeAt(i);
+    return u;
+  }
+  function floats(b64) {
+    const u = bytes(b64), dv = new DataView(u.buffer), out = new Float32Array(u.length / 4);
+    for (let i = 0; i < out.length; i++) out[i] = dv.getFloat32(4 * i, true);
+    return out;
+  }
+  const pos = floats(D.pos), path = floats(D.path), level = bytes(D.level);
+  const H = D.handles, B = D.benches, N = D.frames;
+  const contacts = new Map();
+  for (const c of D.contacts) {
+    if (!contacts.has(c[0])) contacts.set(c[0], []);
+    contacts.get(c[0]).push(c);
+  }
+  const cv = document.getElementById("canvas");
+  const dpr = window.devicePixelRatio || 1;
+  cv.width = Math.round(D.canvas[0] * dpr);
+  cv.height = Math.round(D.canvas[1] * dpr);
+  const ctx = cv.getContext("2d");
+  ctx.scale(dpr, dpr);
+  const X = (x) => D.view.ox + D.view.s * x, Y = (y) => D.view.oy - D.view.s * y;
+  function bench(f, b) {
+    const i = 2 * (f * H + b);
+    const fx = pos[i], fy = pos[i + 1], rx = pos[i + 2], ry = pos[i + 3];
+    const k = b === 0 ? 0 : 1, L = D.spacing[k], hl = D.board[k] / 2, hw = D.width / 2;
+    const ux = (fx - rx) / L, uy = (fy - ry) / L, nx = -uy, ny = ux;
+    const cx = (fx + rx) / 2, cy = (fy + ry) / 2;
+    ctx.beginPath();
+    ctx.moveTo(X(cx + ux * hl + nx * hw), Y(cy + uy * hl + ny * hw));
+    ctx.lineTo(X(cx - ux * hl + nx * hw), Y(cy - uy * hl + ny * hw));
+    ctx.lineTo(X(cx - ux * hl - nx * hw), Y(cy - uy * hl - ny * hw));
+    ctx.lineTo(X(cx + ux * hl - nx * hw), Y(cy + uy * hl - ny * hw));
+    ctx.closePath();
+  }
+  const slider = document.getElementById("slider");
+  const button = document.getElementById("play");
+  const timeEl = document.getElementById("time");
+  const infoEl = document.getElementById("info");
+  slider.max = String(N - 1);
+  function draw(f) {
+    ctx.fillStyle = "#ffffff";
+    ctx.fillRect(0, 0, D.canvas[0], D.canvas[1]);
+    ctx.lineWidth = 1.2;
+    ctx.strokeStyle = D.pathColour;
+    ctx.beginPath();
+    for (let i = 0; i < path.length; i += 2) {
+      if (i === 0) ctx.moveTo(X(path[i]), Y(path[i + 1]));
+      else ctx.lineTo(X(path[i]), Y(path[i + 1]));
+    }
+    ctx.stroke();
+    if (D.circle !== null) {
+      ctx.setLineDash([6, 5]);
+      ctx.strokeStyle = D.ink;
+      ctx.beginPath();
+      ctx.arc(X(0), Y(0), D.circle * D.view.s, 0, 2 * Math.PI);
+      ctx.stroke();
+      ctx.setLineDash([]);
+    }
+    const cs = contacts.get(f) || [];
+    const hit = new Set();
+    for (const c of cs) { hit.add(c[1]); hit.add(c[2]); }
+    for (let b = B - 1; b >= 0; b--) {
+      bench(f, b);
+      ctx.fillStyle = hit.has(b) ? D.mark : D.levels[level[f * B + b]];
+      ctx.fill();
+    }
+    ctx.lineWidth = 2;
+    ctx.strokeStyle = D.ink;
+    bench(f, 0);
+    ctx.stroke();
+    ctx.fillStyle = D.ink;
+    ctx.beginPath();
+    ctx.arc(X(pos[2 * f * H]), Y(pos[2 * f * H + 1]), 3.5, 0, 2 * Math.PI);
+    ctx.fill();
+    for (const c of cs) {
+      ctx.strokeStyle = D.ink;
+      bench(f, c[1]); ctx.stroke();
+      bench(f, c[2]); ctx.stroke();
+      ctx.strokeStyle = D.mark;
+      ctx.beginPath();
+      ctx.arc(X(c[3]), Y(c[4]), 9, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+    timeEl.textContent = "t = " + D.times[f].toFixed(1) + " s";
+    let info = D.labels.fastest + ": " + D.vmax[f].toFixed(3) + " m/s";
+    if (cs.length > 0) {
+      info += " \u2014 " + D.labels.contact + ": " +
+        cs.map((c) => c[1] + 1 + " & " + (c[2] + 1)).join(", ");
+    }
+    infoEl.textContent = info;
+    slider.value = String(f);
+  }
+  let frame = 0, playing = true, last = null, acc = 0;
+  const m = /frame=(\d+)/.exec(location.hash);
+  if (m) frame = Math.min(N - 1, parseInt(m[1], 10));
+  if (/paused/.test(location.hash)) playing = false;
+  function label() { button.textContent = playing ? D.labels.pause : D.labels.play; }
+  button.addEventListener("click", () => { playing = !playing; last = null; acc = 0; label(); });
+  slider.addEventListener("input", () => { frame = parseInt(slider.value, 10); draw(frame); });
+  document.addEventListener("keydown", (e) => {
+    if (e.code === "Space") { e.preventDefault(); button.click(); }
+  });
+  function tick(ts) {
+    if (playing) {
+      if (last !== null) {
+        acc += (ts - last) / 1000;
+        const step = Math.floor(acc * D.fps);
+        if (step > 0) { acc -= step / D.fps; frame = (frame + step) % N; draw(frame); }
+      }
+      last = ts;
+    }
+    requestAnimationFrame(tick);
+  }
+  label();
+  draw(frame);
+  requestAnimationFrame(tick);
+})();
+"##;
+
+/// The page as one HTML document.
+pub fn html_page(perf: &Performance, options: &HtmlOptions) -> Result<String> {
+    perf.validate()?;
+    if !(options.fps.is_finite() && options.fps > 0.0) {
+        return Err(PlotError::BadInput(format!(
+            "{} frames per second: must be positive",
+            options.fps
+        )));
+    }
+    if !(100..=8192).contains(&options.width_px) || !(100..=8192).contains(&options.height_px) {
+        return Err(PlotError::BadInput(format!(
+            "a {}×{} canvas: each side must be 100 to 8192 pixels",
+            options.width_px, options.height_px
+        )));
+    }
+    let lang = options.lang;
+    let title = html_text(perf.title(lang));
+    let (lo, hi) = perf.speed_range_m_s();
+    let stops: Vec<String> = colour::speed_levels()
+        .iter()
+        .enumerate()
+        .map(|(k, c)| {
+            format!(
+                "{} {:.2}%",
+                c.hex(),
+                100.0 * k as f64 / (SPEED_LEVELS - 1) as f64
+            )
+        })
+        .collect();
+    let w = options.width_px;
+    let mut page = String::new();
+    let _ = write!(
+        page,
+        r##"<!DOCTYPE html>
+<html lang="{code}">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>{title}</title>
+<style>
+body {{ margin: 0; background: #ffffff; color: #000000; font-family: "DejaVu Sans", "WenQuanYi Micro Hei", sans-serif; }}
+#canvas {{ display: block; width: {w}px; height: {h}px; }}
+.bar {{ display: flex; align-items: center; gap: 12px; width: {w}px; box-sizing: border-box; padding: 6px 10px; font-size: 14px; }}
+#slider {{ flex: 1; }}
+#ramp {{ width: 200px; height: 12px; background: linear-gradient(to right, {stops}); }}
+.swatch {{ display: inline-block; width: 12px; height: 12px; background: {mark}; }}
+h1 {{ font-size: 16px; font-weight: normal; margin: 0; padding: 6px 10px; }}
+</style>
+</head>
+<body>
+<canvas id="canvas" width="{w}" height="{h}"></canvas>
+<div class="bar"><button id="play" type="button">{pause}</button><input id="slider" type="range" min="0" max="0" value="0" step="1" aria-label="{time_label}"><span id="time"></span></div>
+<div class="bar"><span>{speed}</span><span>{lo:.3}</span><span id="ramp"></span><span>{hi:.3}</span><span class="swatch"></span><span>{contact}</span></div>
+<div class="bar"><span id="info"></span></div>
+<h1>{title}</h1>
+<script id="data" type="application/json">{data}</script>
+<script>{SCRIPT}</script>
+</body>
+</html>
+"##,
+        code = lang.code(),
+        h = options.height_px,
+        stops = stops.join(", "),
+        mark = colour::MARK.hex(),
+        pause = lang.pick("Pause", "暂停"),
+        time_label = lang.pick("time", "时间"),
+        speed = lang.pick("speed (m/s)", "速度 (m/s)"),
+        contact = lang.pick("contact", "碰撞"),
+        data = data_json(perf, options),
+    );
+    Ok(page)
+}
+
+/// Write the page to `path` (atomically).
+pub fn write_html(perf: &Performance, options: &HtmlOptions, path: &Path) -> Result<()> {
+    let page = html_page(perf, options)?;
+    write_atomic(path, page.as_bytes())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn base64_matches_the_standard() {
+        assert_eq!(base64(b""), "");
+        assert_eq!(base64(b"f"), "Zg==");
+        assert_eq!(base64(b"fo"), "Zm8=");
+        assert_eq!(base64(b"foo"), "Zm9v");
+        assert_eq!(base64(b"foobar"), "Zm9vYmFy");
+    }
+
+    #[test]
+    fn json_strings_cannot_close_the_script() {
+        assert_eq!(json_str("a</script>\"b"), "\"a\\u003c/script\\u003e\\\"b\"");
+    }
+}

@@ -1,0 +1,227 @@
+//! Turning a figure into files: plotters lays it out as SVG, resvg rasterises that SVG into
+//! the PNG, so the two files always show the same picture. Files are written atomically.
+
+use std::path::{Path, PathBuf};
+
+use glam::DVec2;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use resvg::{tiny_skia, usvg};
+
+use crate::error::{PlotError, Result, draw_err};
+use crate::fonts::Font;
+use crate::lang::Lang;
+
+/// A drawing area of the SVG backend: what every figure draws into.
+pub type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+
+/// Default PNG resolution: two pixels per SVG unit, for print.
+pub const DEFAULT_PNG_SCALE: f32 = 2.0;
+
+/// How figures are labelled: the language and its font.
+#[derive(Clone, Copy, Debug)]
+pub struct Theme {
+    /// Label language.
+    pub lang: Lang,
+    /// The font of every label.
+    pub font: &'static Font,
+}
+
+impl Theme {
+    /// The theme for `lang` with its default font; fails clearly if the font is missing.
+    pub fn new(lang: Lang) -> Result<Self> {
+        Ok(Self {
+            lang,
+            font: Font::for_lang(lang)?,
+        })
+    }
+
+    /// Text of `size` SVG units in `colour`.
+    pub fn text(&self, size: f64) -> TextStyle<'static> {
+        let family: &'static str = &self.font.family;
+        TextStyle::from((family, size)).color(&BLACK)
+    }
+
+    /// A figure title.
+    pub fn title(&self) -> TextStyle<'static> {
+        self.text(26.0)
+    }
+
+    /// A panel caption or a legend entry.
+    pub fn caption(&self) -> TextStyle<'static> {
+        self.text(20.0)
+    }
+
+    /// An axis description.
+    pub fn axis(&self) -> TextStyle<'static> {
+        self.text(19.0)
+    }
+
+    /// Tick labels and annotations.
+    pub fn tick(&self) -> TextStyle<'static> {
+        self.text(16.0)
+    }
+
+    /// The label in the theme's language.
+    pub fn pick<'a>(&self, en: &'a str, zh: &'a str) -> &'a str {
+        self.lang.pick(en, zh)
+    }
+}
+
+/// The map from world coordinates (metres, or the plotted units) to SVG units in one panel:
+/// `px = origin + scale · p` per axis (the y scale is negative: SVG y grows downwards).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PanelMap {
+    /// What the panel shows, e.g. "t = 60 s" or "zoom".
+    pub name: String,
+    /// SVG position of the world origin.
+    pub origin: DVec2,
+    /// SVG units per world unit, per axis.
+    pub scale: DVec2,
+}
+
+impl PanelMap {
+    /// SVG position of world point `p`.
+    pub fn to_svg(&self, p: DVec2) -> DVec2 {
+        self.origin + self.scale * p
+    }
+}
+
+/// Where a figure put its panels, so callers (and tests) can find world points in the image.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Layout {
+    /// Panels in drawing order.
+    pub panels: Vec<PanelMap>,
+}
+
+impl Layout {
+    /// The panel named `name`.
+    pub fn panel(&self, name: &str) -> Option<&PanelMap> {
+        self.panels.iter().find(|p| p.name == name)
+    }
+}
+
+/// A figure: plain data that knows how to draw itself.
+pub trait Figure {
+    /// The file stem, e.g. `q1-formation`.
+    fn stem(&self) -> String;
+    /// Width and height in SVG units.
+    fn size(&self) -> (u32, u32);
+    /// Draw onto `root` (already filled with the background).
+    fn draw(&self, root: &Area<'_>, theme: &Theme) -> Result<Layout>;
+}
+
+/// A figure as SVG text and PNG bytes.
+#[derive(Clone, Debug)]
+pub struct Rendered {
+    /// The SVG document.
+    pub svg: String,
+    /// The PNG file's bytes.
+    pub png: Vec<u8>,
+    /// PNG pixels per SVG unit.
+    pub png_scale: f32,
+    /// Where the panels are, in SVG units.
+    pub layout: Layout,
+}
+
+/// Draw `figure` into SVG and rasterise it into PNG at `png_scale` pixels per SVG unit.
+pub fn render(figure: &dyn Figure, theme: &Theme, png_scale: f32) -> Result<Rendered> {
+    let (w, h) = figure.size();
+    let mut svg = String::new();
+    let layout = {
+        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
+        root.fill(&crate::colour::BACKGROUND.plotters())
+            .map_err(draw_err)?;
+        let layout = figure.draw(&root, theme)?;
+        root.present().map_err(draw_err)?;
+        layout
+    };
+    let png = rasterise(&svg, theme, png_scale)?;
+    Ok(Rendered {
+        svg,
+        png,
+        png_scale,
+        layout,
+    })
+}
+
+/// Rasterise an SVG document with the theme's font into PNG bytes.
+pub fn rasterise(svg: &str, theme: &Theme, scale: f32) -> Result<Vec<u8>> {
+    let options = usvg::Options {
+        font_family: theme.font.family.clone(),
+        fontdb: theme.font.db.clone(),
+        ..usvg::Options::default()
+    };
+    let tree = usvg::Tree::from_str(svg, &options).map_err(draw_err)?;
+    let size = tree.size();
+    let (w, h) = (
+        (size.width() * scale).ceil() as u32,
+        (size.height() * scale).ceil() as u32,
+    );
+    let mut pixmap = tiny_skia::Pixmap::new(w, h)
+        .ok_or_else(|| PlotError::BadInput(format!("a {w}×{h} image is too large")))?;
+    pixmap.fill(tiny_skia::Color::WHITE);
+    resvg::render(
+        &tree,
+        tiny_skia::Transform::from_scale(scale, scale),
+        &mut pixmap.as_mut(),
+    );
+    pixmap.encode_png().map_err(draw_err)
+}
+
+/// The files written for one figure.
+#[derive(Clone, Debug)]
+pub struct Written {
+    /// The SVG file.
+    pub svg: PathBuf,
+    /// The PNG file.
+    pub png: PathBuf,
+    /// Where the panels are, in SVG units.
+    pub layout: Layout,
+    /// PNG pixels per SVG unit.
+    pub png_scale: f32,
+}
+
+/// Render `figure` and write `<dir>/<stem>.svg` and `<dir>/<stem>.png`.
+pub fn write_figure(
+    figure: &dyn Figure,
+    theme: &Theme,
+    dir: &Path,
+    png_scale: f32,
+) -> Result<Written> {
+    let rendered = render(figure, theme, png_scale)?;
+    let stem = figure.stem();
+    let svg = dir.join(format!("{stem}.svg"));
+    let png = dir.join(format!("{stem}.png"));
+    write_atomic(&svg, rendered.svg.as_bytes())?;
+    write_atomic(&png, &rendered.png)?;
+    Ok(Written {
+        svg,
+        png,
+        layout: rendered.layout,
+        png_scale,
+    })
+}
+
+/// Write `bytes` to `path` through a temporary file in the same directory and a rename, so
+/// that no half-written file is ever left at `path`.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let io = |source| PlotError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
+    if let Some(dir) = dir {
+        std::fs::create_dir_all(dir).map_err(io)?;
+    }
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
+    std::fs::write(&tmp, bytes).map_err(io)?;
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        io(e)
+    })
+}

@@ -1,0 +1,364 @@
+//! Every figure is written and valid, and the pixels show what the library computed: the
+//! head where the chain solver put it, the contact pair in its highlight colours.
+
+mod common;
+
+use common::{Image, coil_motion, out_dir, svg_to_png, turn_motion};
+use dragon_core::collide::{Collider, PairFilter};
+use dragon_core::solve::turnaround::Turnaround;
+use dragon_core::{CoilIn, Dragon, Formation, StateTable, TurnGeometry, coil_table, time_grid};
+use dragon_plot::colour;
+use dragon_plot::figures::contact::{MAIN_PANEL, ZOOM_PANEL};
+use dragon_plot::figures::formation::panel_name;
+use dragon_plot::{
+    ContactFigure, DEFAULT_PNG_SCALE, Figure, FormationFigure, Lang, PitchScan, PitchScanFigure,
+    RatioFigure, RatioProfile, SeparationFigure, SeparationTrace, SpeedFigure, Theme, TurnFigure,
+    TurnShape, Written, snapshots, write_figure,
+};
+use glam::DVec2;
+
+/// A moment of first contact for the contest dragon, as question 2 finds it.
+const T_CONTACT_S: f64 = 412.473838;
+
+fn check_files(w: &Written) -> Image {
+    let svg = std::fs::read_to_string(&w.svg).expect("SVG written");
+    roxmltree::Document::parse(&svg).expect("SVG is well-formed XML");
+    resvg::usvg::Tree::from_str(&svg, &resvg::usvg::Options::default()).expect("SVG parses");
+    let img = Image::png(&std::fs::read(&w.png).expect("PNG written"));
+    assert!(img.width > 100 && img.height > 100);
+    img
+}
+
+fn contact_formation() -> (Formation, (usize, usize)) {
+    let m = CoilIn::CONTEST.motion();
+    let f = m.formation_at(T_CONTACT_S).expect("placed at T");
+    let pair = Collider::new()
+        .closest_pair(&m.dragon, &f, PairFilter::All)
+        .expect("a closest pair")
+        .benches;
+    (f, pair)
+}
+
+fn separation_trace() -> SeparationTrace {
+    let m = coil_motion();
+    let mut times = time_grid(0.0, 412.0, 0.5);
+    times.push(T_CONTACT_S);
+    let trace = dragon_core::contact::separation_trace(&m, &times, PairFilter::All).unwrap();
+    let mut windows = Vec::new();
+    let mut open: Option<f64> = None;
+    for p in &trace {
+        match (p.separation_m <= 0.0, open) {
+            (true, None) => open = Some(p.time_s),
+            (false, Some(a)) => {
+                windows.push((a, p.time_s));
+                open = None;
+            }
+            _ => {}
+        }
+    }
+    SeparationTrace {
+        times_s: trace.iter().map(|p| p.time_s).collect(),
+        min_sep_m: trace.iter().map(|p| p.separation_m).collect(),
+        contact_windows_s: windows,
+        contact_time_s: T_CONTACT_S,
+    }
+}
+
+fn ratio_profile() -> RatioProfile {
+    let m = turn_motion();
+    let times = time_grid(-100.0, 100.0, 0.25);
+    let mut f = Formation::new(&m.dragon);
+    let mut ratios = Vec::new();
+    let mut peak = (f64::NEG_INFINITY, 0.0, 0);
+    for &t in &times {
+        m.place(&mut f, t).unwrap();
+        let (r, h) = f.max_speed_ratio();
+        if r > peak.0 {
+            peak = (r, t, h);
+        }
+        ratios.push(r);
+    }
+    let length = TurnGeometry::contest().length_m();
+    RatioProfile {
+        times_s: times,
+        max_ratio: ratios,
+        peak_time_s: peak.1,
+        peak_ratio: peak.0,
+        peak_handle: peak.2,
+        turn_s: Some((0.0, length)),
+        limit: Some((2.0, 2.0 / peak.0)),
+    }
+}
+
+/// An illustrative scan: the limiting separation rises with the pitch through zero at
+/// `p_min` and dips below zero again in a window above it.
+fn pitch_scan() -> PitchScan {
+    let p_min = 0.4503;
+    let pitches: Vec<f64> = (0..=300).map(|k| 0.40 + 0.0005 * k as f64).collect();
+    let sep = pitches
+        .iter()
+        .map(|&p| 0.8 * (p - p_min) - 0.01 * (-((p - 0.47) / 0.004).powi(2)).exp())
+        .collect();
+    PitchScan {
+        pitches_m: pitches,
+        limiting_sep_m: sep,
+        feasible_m: vec![(p_min, 0.4655), (0.4745, 0.55)],
+        min_pitch_m: p_min,
+    }
+}
+
+fn turn_figure() -> TurnFigure {
+    let g = TurnGeometry::contest();
+    let shorter = TurnGeometry::new(1.7, 4.2, 2.0).unwrap();
+    TurnFigure {
+        stem: "q4-turn".into(),
+        pitch_m: 1.7,
+        turn: TurnShape {
+            arcs: g.arcs().to_vec(),
+            circle_radius_m: 4.5,
+        },
+        shortest: Some(TurnShape {
+            arcs: shorter.arcs().to_vec(),
+            circle_radius_m: 4.2,
+        }),
+    }
+}
+
+fn write_all(lang: Lang, dir: &std::path::Path) -> Vec<Written> {
+    let theme = Theme::new(lang).expect("font");
+    let dragon = Dragon::CONTEST;
+    let q1 = coil_motion();
+    let snaps = snapshots(&q1, &time_grid(0.0, 300.0, 60.0)).unwrap();
+    let q1_table = coil_table(&CoilIn::CONTEST, 300.0, 1.0).unwrap();
+    let q4 = turn_motion();
+    let q4_table = StateTable::compute(&q4, &time_grid(-100.0, 100.0, 1.0)).unwrap();
+    let handles = dragon.summary_handles();
+    let (contact, pair) = contact_formation();
+    let trace = separation_trace();
+    let scan = pitch_scan();
+    let profile = ratio_profile();
+    let length = TurnGeometry::contest().length_m();
+    let figures: Vec<Box<dyn Figure>> = vec![
+        Box::new(FormationFigure {
+            stem: "q1-formation".into(),
+            route: &q1.route,
+            dragon: &dragon,
+            snapshots: &snaps,
+            columns: 3,
+        }),
+        Box::new(SpeedFigure {
+            stem: "q1-speed".into(),
+            title: (
+                "Question 1: handle speeds while coiling in".into(),
+                "问题 1：盘入过程中各把手的速度".into(),
+            ),
+            table: &q1_table,
+            dragon: &dragon,
+            handles: &handles,
+            shade: None,
+        }),
+        Box::new(SpeedFigure {
+            stem: "q4-speed".into(),
+            title: (
+                "Question 4: handle speeds through the turn".into(),
+                "问题 4：调头前后各把手的速度".into(),
+            ),
+            table: &q4_table,
+            dragon: &dragon,
+            handles: &handles,
+            shade: Some((
+                0.0,
+                length,
+                "head on the turn".into(),
+                "龙头在调头曲线上".into(),
+            )),
+        }),
+        Box::new(ContactFigure {
+            stem: "q2-contact".into(),
+            route: &q1.route,
+            dragon: &dragon,
+            formation: &contact,
+            benches: pair,
+            time_s: T_CONTACT_S,
+            zoom_half_m: 1.2,
+        }),
+        Box::new(SeparationFigure {
+            stem: "q2-separation".into(),
+            trace: &trace,
+        }),
+        Box::new(PitchScanFigure {
+            stem: "q3-pitch-scan".into(),
+            scan: &scan,
+        }),
+        Box::new(turn_figure()),
+        Box::new(RatioFigure {
+            stem: "q5-ratio".into(),
+            dragon: &dragon,
+            profile: &profile,
+        }),
+    ];
+    figures
+        .iter()
+        .map(|f| write_figure(f.as_ref(), &theme, dir, DEFAULT_PNG_SCALE).expect("figure written"))
+        .collect()
+}
+
+#[test]
+fn every_figure_is_written_and_valid() {
+    let (dir, _keep) = out_dir("en");
+    let written = write_all(Lang::En, &dir);
+    assert_eq!(written.len(), 8);
+    for w in &written {
+        let img = check_files(w);
+        // Nothing drawn off the page: the PNG is the SVG at scale.
+        let svg = std::fs::read_to_string(&w.svg).unwrap();
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let width: f64 = doc
+            .root_element()
+            .attribute("width")
+            .unwrap()
+            .parse()
+            .unwrap();
+        assert_eq!(img.width as f64, (width * DEFAULT_PNG_SCALE as f64).ceil());
+        assert!(svg.contains("DejaVu Sans"), "{}", w.svg.display());
+    }
+}
+
+#[test]
+fn chinese_labels_use_the_chinese_font() {
+    if !dragon_plot::Font::default_path(Lang::Zh).exists() {
+        eprintln!("SKIPPED: fonts-wqy-microhei is not installed");
+        return;
+    }
+    let (dir, _keep) = out_dir("zh");
+    for w in write_all(Lang::Zh, &dir) {
+        check_files(&w);
+        let svg = std::fs::read_to_string(&w.svg).unwrap();
+        assert!(svg.contains("WenQuanYi Micro Hei"), "{}", w.svg.display());
+    }
+    let svg = std::fs::read_to_string(dir.join("q1-formation.svg")).unwrap();
+    assert!(svg.contains("龙头"));
+}
+
+#[test]
+fn formation_figure_puts_the_head_where_the_chain_solver_does() {
+    let (dir, _keep) = out_dir("head");
+    let theme = Theme::new(Lang::En).unwrap();
+    let dragon = Dragon::CONTEST;
+    let m = coil_motion();
+    let times = time_grid(0.0, 300.0, 60.0);
+    let snaps = snapshots(&m, &times).unwrap();
+    let fig = FormationFigure {
+        stem: "head".into(),
+        route: &m.route,
+        dragon: &dragon,
+        snapshots: &snaps,
+        columns: 3,
+    };
+    let w = write_figure(&fig, &theme, &dir, DEFAULT_PNG_SCALE).unwrap();
+    let img = check_files(&w);
+    for snap in &snaps {
+        let panel = w
+            .layout
+            .panel(&panel_name(snap.time_s))
+            .expect("panel per time");
+        let px = |p: DVec2| svg_to_png(panel.to_svg(p), w.png_scale);
+        let head = snap.formation.outline(&dragon, 0);
+        // The head bench is red along its axis, between its front dot and its rear.
+        for along in [-0.6, 0.0, 0.6] {
+            let p = head.centre + along * head.half_length_m * head.axis;
+            assert!(
+                img.has_near(px(p), 1, colour::HEAD_FILL, 40),
+                "head not red at t = {} s, {p}",
+                snap.time_s
+            );
+        }
+        // Body benches are blue at their centres (no other bench covers them).
+        for b in [20, 100, 200] {
+            let c = snap.formation.outline(&dragon, b).centre;
+            assert!(
+                img.has_near(px(c), 1, colour::BODY_FILL, 40),
+                "bench {b} not blue at t = {} s",
+                snap.time_s
+            );
+            assert!(!img.has_near(px(c), 1, colour::HEAD_FILL, 40));
+        }
+    }
+    // The head moved: t = 0 and t = 300 s put it in different places of their panels.
+    let p0 = w.layout.panels[0].to_svg(snaps[0].formation.handles()[0].position);
+    let p5 = w.layout.panels[5].to_svg(snaps[5].formation.handles()[0].position);
+    assert!(((p0 - w.layout.panels[0].origin) - (p5 - w.layout.panels[5].origin)).length() > 20.0);
+}
+
+#[test]
+fn contact_figure_highlights_the_touching_pair() {
+    let (dir, _keep) = out_dir("contact");
+    let theme = Theme::new(Lang::En).unwrap();
+    let dragon = Dragon::CONTEST;
+    let m = coil_motion();
+    let (formation, pair) = contact_formation();
+    let fig = ContactFigure {
+        stem: "contact".into(),
+        route: &m.route,
+        dragon: &dragon,
+        formation: &formation,
+        benches: pair,
+        time_s: T_CONTACT_S,
+        zoom_half_m: 1.2,
+    };
+    let w = write_figure(&fig, &theme, &dir, DEFAULT_PNG_SCALE).unwrap();
+    let img = check_files(&w);
+    let main = w.layout.panel(MAIN_PANEL).unwrap();
+    let zoom = w.layout.panel(ZOOM_PANEL).unwrap();
+    let (a, b) = pair;
+    let (ra, rb) = (formation.outline(&dragon, a), formation.outline(&dragon, b));
+    let on = |panel: &dragon_plot::PanelMap, p: DVec2| svg_to_png(panel.to_svg(p), w.png_scale);
+    assert!(img.has_near(on(main, ra.centre), 1, colour::CONTACT_A, 30));
+    assert!(img.has_near(on(main, rb.centre), 1, colour::CONTACT_B, 30));
+    // In the zoom, both colours lie right beside the contact point, and the zoom is larger.
+    let c = fig.contact_point();
+    let radius = (0.25 * zoom.scale.x * w.png_scale as f64) as i64;
+    assert!(img.has_near(on(zoom, c), radius, colour::CONTACT_A, 30));
+    assert!(img.has_near(on(zoom, c), radius, colour::CONTACT_B, 30));
+    assert!(zoom.scale.x > 4.0 * main.scale.x);
+    // Only the pair is highlighted: no other bench centre shows either colour.
+    for other in (0..dragon.benches())
+        .filter(|&k| k != a && k != b)
+        .step_by(17)
+    {
+        let p = on(main, formation.outline(&dragon, other).centre);
+        assert!(!img.has_near(p, 0, colour::CONTACT_A, 30));
+        assert!(!img.has_near(p, 0, colour::CONTACT_B, 30));
+    }
+}
+
+#[test]
+fn bad_input_is_an_error_not_a_panic() {
+    let theme = Theme::new(Lang::En).unwrap();
+    let trace = SeparationTrace {
+        times_s: vec![0.0, 1.0],
+        min_sep_m: vec![0.1],
+        contact_windows_s: vec![],
+        contact_time_s: 1.0,
+    };
+    let fig = SeparationFigure {
+        stem: "bad".into(),
+        trace: &trace,
+    };
+    let err = dragon_plot::render(&fig, &theme, 1.0).unwrap_err();
+    assert!(
+        err.to_string().contains("2 abscissae but 1 values"),
+        "{err}"
+    );
+    let setup = Turnaround::CONTEST;
+    let table = StateTable::compute(&setup.motion().unwrap(), &[0.0, 1.0]).unwrap();
+    let fig = SpeedFigure {
+        stem: "bad".into(),
+        title: (String::new(), String::new()),
+        table: &table,
+        dragon: &setup.dragon,
+        handles: &[999],
+        shade: None,
+    };
+    assert!(dragon_plot::render(&fig, &theme, 1.0).is_err());
+}
