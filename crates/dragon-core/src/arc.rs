@@ -51,6 +51,17 @@ impl Arc {
         self.turn_sign() * DVec2::new(-sn, cs)
     }
 
+    /// Point and unit tangent after `s_m`, sharing one sine and cosine.
+    #[inline]
+    pub fn point_and_tangent(&self, s_m: f64) -> (DVec2, DVec2) {
+        let (sn, cs) = self.angle_at(s_m).sin_cos();
+        let radial = DVec2::new(cs, sn);
+        (
+            self.centre + self.radius_m * radial,
+            self.turn_sign() * radial.perp(),
+        )
+    }
+
     /// Curvature (1/m), signed positive for a left turn.
     #[inline]
     pub fn curvature_per_m(&self) -> f64 {

@@ -108,34 +108,40 @@ impl Formation {
             self.handles.resize(dragon.handles(), self.handles[0]);
         }
         self.head_sigma_m = head_sigma_m;
+        let (position, tangent) = route.point_and_tangent(head);
         let mut prev = Handle {
             at: head,
-            position: route.point(head),
-            tangent: route.tangent(head),
+            position,
+            tangent,
             speed_ratio: 1.0,
         };
         self.handles[0] = prev;
-        let mut last_step: Option<(f64, f64, usize)> = None; // (|Δθ|, θ, segment) of the last same-spacing bench
+        // (|Δθ|, θ of its front handle, spacing, segment) of the last bench placed on one spiral.
+        let mut last_step: Option<(f64, f64, f64, usize)> = None;
         for bench in 0..dragon.benches() {
             let spacing = dragon.spacing_m(bench);
             let hint = match (last_step, route.segments()[prev.at.segment].segment) {
-                (Some((dtheta, theta, seg)), Segment::Spiral(_))
-                    if bench > 1 && seg == prev.at.segment =>
+                (Some((dtheta, theta, last_spacing, seg)), Segment::Spiral(_))
+                    if seg == prev.at.segment =>
                 {
-                    // Δθ ≈ L / (bθ) on a spiral: scale the last step by the change of radius.
-                    Some(dtheta * theta / prev.at.param)
+                    // Δθ ≈ L / (bθ) on a spiral: scale the last step by spacing and radius.
+                    Some(dtheta * (spacing / last_spacing) * (theta / prev.at.param))
                 }
                 _ => None,
             };
             let at = route
                 .chord_behind(prev.at, prev.position, spacing, hint)
                 .ok_or(PlaceError::NoRoomBehind { handle: bench + 1 })?;
-            let position = route.point(at);
-            let tangent = route.tangent(at);
+            let (position, tangent) = route.point_and_tangent(at);
             let e = (prev.position - position) / spacing;
             let speed_ratio = prev.speed_ratio * prev.tangent.dot(e) / tangent.dot(e);
             last_step = if at.segment == prev.at.segment {
-                Some(((at.param - prev.at.param).abs(), prev.at.param, at.segment))
+                Some((
+                    (at.param - prev.at.param).abs(),
+                    prev.at.param,
+                    spacing,
+                    at.segment,
+                ))
             } else {
                 None
             };
@@ -261,7 +267,7 @@ mod tests {
     #[test]
     fn speeds_match_finite_differences() {
         let m = contest_motion();
-        let h = 1e-5;
+        let h = 1e-4; // θ near 100 rad carries ~1e-14 rad of rounding, so keep h well above it
         let (a, b, c) = (
             m.formation_at(50.0 - h).unwrap(),
             m.formation_at(50.0 + h).unwrap(),

@@ -7,6 +7,8 @@
 //! [`Route::chord_behind`] walks backwards segment by segment, so a follower may lie on an
 //! earlier segment than its predecessor.
 
+use std::f64::consts::FRAC_PI_2;
+
 use glam::DVec2;
 
 use crate::arc::Arc;
@@ -44,6 +46,14 @@ impl SpiralPiece {
         self.sign() * self.spiral.point(theta_rad)
     }
 
+    /// Point and unit tangent in the direction of motion at θ, sharing one sine and cosine.
+    #[inline]
+    pub fn point_and_tangent(&self, theta_rad: f64) -> (DVec2, DVec2) {
+        let (p, dp) = self.spiral.point_and_derivative(theta_rad);
+        let t = self.sign() * dp.normalize();
+        (self.sign() * p, if self.inward { -t } else { t })
+    }
+
     /// Unit tangent in the direction of motion at θ.
     #[inline]
     pub fn tangent(&self, theta_rad: f64) -> DVec2 {
@@ -60,6 +70,13 @@ impl SpiralPiece {
     /// Walk backwards (against the motion) from θ = `theta_from` and return the first θ whose
     /// point lies at distance `chord_m` from `anchor`. `anchor` must be closer than `chord_m`
     /// to the point at `theta_from`. `hint` is a guess of |Δθ| (e.g. the previous bench's).
+    ///
+    /// Fast path: Newton from the hint. Its root is accepted only when the tangent turns by
+    /// less than π/2 between `theta_from` and the root: then every tangent lies within π/2 of
+    /// the chord's direction, the chord grows strictly along the way, and the root is the first.
+    /// Otherwise (and without a hint) the root is reached by conservative marching, which
+    /// cannot pass it: the chord changes no faster than the arc, so a point with chord c is at
+    /// least L − c of arc from the root.
     fn chord_behind(
         &self,
         anchor: DVec2,
@@ -67,44 +84,103 @@ impl SpiralPiece {
         theta_from: f64,
         hint: Option<f64>,
     ) -> Option<f64> {
-        // Backwards is outwards on a coil-in piece, inwards on a coil-out piece.
         let dir = if self.inward { 1.0 } else { -1.0 };
-        let b = self.spiral.b();
-        let l2 = chord_m * chord_m;
-        let tol = CHORD_REL_TOL * l2;
-        let g = |theta: f64| -> (f64, f64) {
-            let d = self.point(theta) - anchor;
-            let dp = self.sign() * self.spiral.derivative(theta);
-            (d.length_squared() - l2, 2.0 * dir * d.dot(dp))
-        };
-        // The largest step allowed: half a chord of arc, so that Newton cannot leap past the
-        // first root into a later one.
-        let cap = |theta: f64| 0.5 * chord_m / (b * (1.0 + theta * theta).sqrt());
+        // Backwards is outwards on a coil-in piece, inwards (to the join) on a coil-out piece.
         let limit = if self.inward {
             f64::INFINITY
         } else {
             theta_from - self.theta_join_rad
         };
-        // Work in the offset δ ≥ 0 from theta_from in the backwards direction.
-        let theta_at = |delta: f64| theta_from + dir * delta;
-        let mut lo = 0.0_f64;
-        let mut hi = f64::INFINITY;
-        let mut delta =
-            hint.unwrap_or_else(|| chord_m / (b * (1.0 + theta_from * theta_from).sqrt()));
-        if !delta.is_finite() || delta <= 0.0 {
-            delta = cap(theta_from);
+        // Any guess will do for the fast path, since its root is verified; the arc-length
+        // estimate L / |dP/dθ| serves when the caller has none.
+        let guess = hint.unwrap_or_else(|| {
+            chord_m / (self.spiral.b() * (1.0 + theta_from * theta_from).sqrt())
+        });
+        if let Some(h) = Some(guess).filter(|h| h.is_finite() && *h > 0.0 && *h < limit) {
+            if let Some(delta) = self.newton_root(anchor, chord_m, theta_from, 0.0, h, limit) {
+                // Tangent angle on r = bθ is θ + atan θ, so the turning is at most 2·Δθ.
+                if 2.0 * delta < FRAC_PI_2 {
+                    return Some(theta_from + dir * delta);
+                }
+            }
         }
-        if delta > limit {
-            let (f_end, _) = g(theta_at(limit));
-            if f_end < 0.0 {
+        let lo = self.march(anchor, chord_m, theta_from, limit)?;
+        self.newton_root(anchor, chord_m, theta_from, lo, lo, limit)
+            .map(|delta| theta_from + dir * delta)
+    }
+
+    /// Squared-distance residual D² − L² at offset δ ≥ 0 behind `theta_from`, with its
+    /// derivative in δ.
+    #[inline]
+    fn residual(&self, anchor: DVec2, l2: f64, theta_from: f64, delta: f64) -> (f64, f64) {
+        let dir = if self.inward { 1.0 } else { -1.0 };
+        let (p, dp) = self.spiral.point_and_derivative(theta_from + dir * delta);
+        let d = self.sign() * p - anchor;
+        (d.length_squared() - l2, 2.0 * dir * self.sign() * d.dot(dp))
+    }
+
+    /// Conservative march from δ = 0 to just short of the first root (within 1e-9·L of chord),
+    /// or `None` if the piece ends first. Each step covers at most L − c of arc.
+    fn march(&self, anchor: DVec2, chord_m: f64, theta_from: f64, limit: f64) -> Option<f64> {
+        let dir = if self.inward { 1.0 } else { -1.0 };
+        let b = self.spiral.b();
+        let mut delta = 0.0;
+        for _ in 0..100_000 {
+            let theta = theta_from + dir * delta;
+            let c = (self.point(theta) - anchor).length();
+            let gap = chord_m - c;
+            if gap <= 1e-9 * chord_m {
+                return Some(delta);
+            }
+            // The spiral's speed |dP/dθ| = b√(1+θ²) is largest at the outer end of the step.
+            let speed_max = if self.inward {
+                let theta_far = theta + gap / (b * (1.0 + theta * theta).sqrt());
+                b * (1.0 + theta_far * theta_far).sqrt()
+            } else {
+                b * (1.0 + theta * theta).sqrt()
+            };
+            delta += gap / speed_max;
+            if delta >= limit {
                 return None;
             }
-            delta = 0.5 * limit;
         }
-        for _ in 0..100 {
-            let (f, df) = g(theta_at(delta));
+        None
+    }
+
+    /// Newton on the residual from `start`, safeguarded by the bracket [`lo`, hi] where the
+    /// residual is negative at `lo`; `hi` is found by capped steps if not known.
+    fn newton_root(
+        &self,
+        anchor: DVec2,
+        chord_m: f64,
+        theta_from: f64,
+        lo: f64,
+        start: f64,
+        limit: f64,
+    ) -> Option<f64> {
+        let b = self.spiral.b();
+        let l2 = chord_m * chord_m;
+        let tol = CHORD_REL_TOL * l2;
+        let dir = if self.inward { 1.0 } else { -1.0 };
+        // Half a chord of arc: Newton may not leap further than that before a bracket exists.
+        let cap = |delta: f64| {
+            let theta = theta_from + dir * delta;
+            0.5 * chord_m / (b * (1.0 + theta * theta).sqrt())
+        };
+        let (mut lo, mut hi) = (lo, f64::INFINITY);
+        let mut delta = start;
+        for _ in 0..200 {
+            if delta >= limit {
+                let (f_end, _) = self.residual(anchor, l2, theta_from, limit);
+                if f_end < 0.0 {
+                    return None;
+                }
+                hi = hi.min(limit);
+                delta = 0.5 * (lo + hi);
+            }
+            let (f, df) = self.residual(anchor, l2, theta_from, delta);
             if f.abs() <= tol {
-                return Some(theta_at(delta));
+                return Some(delta);
             }
             if f < 0.0 {
                 lo = delta;
@@ -112,30 +188,27 @@ impl SpiralPiece {
                 hi = delta;
             }
             let newton = delta - f / df;
-            let mut next = if df > 0.0 && newton > lo && newton < hi {
+            let newton_ok = df > 0.0 && newton > lo && newton < hi;
+            // Newton converges quadratically: once its step is below 1e-8 rad the next error is
+            // of order 1e-16 rad, so take the step without another evaluation.
+            if newton_ok && (newton - delta).abs() < 1e-8 {
+                return Some(newton);
+            }
+            let next = if newton_ok && (hi.is_finite() || newton <= lo + cap(lo)) {
                 newton
             } else if hi.is_finite() {
                 0.5 * (lo + hi)
             } else {
-                lo + cap(theta_at(lo))
+                lo + cap(lo)
             };
-            if !hi.is_finite() {
-                next = next.min(lo + cap(theta_at(lo)));
-            }
-            if next >= limit {
-                let (f_end, _) = g(theta_at(limit));
-                if f_end < 0.0 {
-                    return None;
-                }
-                hi = hi.min(limit);
-                next = 0.5 * (lo + hi);
-            }
-            if (next - delta).abs() <= 2.0 * f64::EPSILON * theta_at(delta).abs().max(1.0) {
-                return Some(theta_at(next));
+            if (next - delta).abs()
+                <= 2.0 * f64::EPSILON * (theta_from + dir * delta).abs().max(1.0)
+            {
+                return Some(next);
             }
             delta = next;
         }
-        Some(theta_at(delta))
+        Some(delta)
     }
 }
 
@@ -308,6 +381,15 @@ impl Route {
         match self.segments[at.segment].segment {
             Segment::Spiral(p) => p.tangent(at.param),
             Segment::Arc(a) => a.arc.tangent(at.param),
+        }
+    }
+
+    /// Position and unit tangent (direction of motion) of a place, computed together.
+    #[inline]
+    pub fn point_and_tangent(&self, at: RoutePoint) -> (DVec2, DVec2) {
+        match self.segments[at.segment].segment {
+            Segment::Spiral(p) => p.point_and_tangent(at.param),
+            Segment::Arc(a) => a.arc.point_and_tangent(at.param),
         }
     }
 

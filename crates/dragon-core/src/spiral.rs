@@ -51,6 +51,17 @@ impl Spiral {
         self.b() * DVec2::new(c - theta_rad * s, s + theta_rad * c)
     }
 
+    /// The point and dP/dθ at θ together, sharing one sine and cosine.
+    #[inline]
+    pub fn point_and_derivative(&self, theta_rad: f64) -> (DVec2, DVec2) {
+        let (s, c) = theta_rad.sin_cos();
+        let b = self.b();
+        (
+            b * theta_rad * DVec2::new(c, s),
+            b * DVec2::new(c - theta_rad * s, s + theta_rad * c),
+        )
+    }
+
     /// Arc length from the centre (θ = 0) to θ: (b/2)(θ√(1+θ²) + asinh θ).
     #[inline]
     pub fn arc_length_m(&self, theta_rad: f64) -> f64 {
