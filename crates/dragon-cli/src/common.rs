@@ -68,25 +68,25 @@ pub struct CommonArgs {
     #[arg(long, global = true, value_name = "DIR", default_value = "results")]
     pub out: PathBuf,
     /// Number of benches, head + body + tail (dragon.benches).
-    #[arg(long, global = true)]
+    #[arg(long, global = true, allow_negative_numbers = true)]
     pub benches: Option<i64>,
     /// Board width in metres (dragon.width_m).
-    #[arg(long, global = true, value_name = "M")]
+    #[arg(long, global = true, allow_negative_numbers = true, value_name = "M")]
     pub width: Option<f64>,
     /// Spiral pitch in metres (coil.pitch_m; turn.pitch_m for `turn` and `max-speed`).
-    #[arg(long, global = true, value_name = "M")]
+    #[arg(long, global = true, allow_negative_numbers = true, value_name = "M")]
     pub pitch: Option<f64>,
     /// Head speed in m/s (coil.head_speed_m_s; turn.head_speed_m_s for `turn` and `max-speed`).
-    #[arg(long, global = true, value_name = "M_S")]
+    #[arg(long, global = true, allow_negative_numbers = true, value_name = "M_S")]
     pub head_speed: Option<f64>,
     /// Turns at the head's start, θ₀ = 2π·N (coil.start_turn).
-    #[arg(long, global = true, value_name = "N")]
+    #[arg(long, global = true, allow_negative_numbers = true, value_name = "N")]
     pub start_turn: Option<f64>,
     /// Turnaround circle radius in metres (turn.radius_m).
-    #[arg(long, global = true, value_name = "M")]
+    #[arg(long, global = true, allow_negative_numbers = true, value_name = "M")]
     pub radius: Option<f64>,
     /// First arc radius over second (turn.ratio).
-    #[arg(long, global = true, value_name = "K")]
+    #[arg(long, global = true, allow_negative_numbers = true, value_name = "K")]
     pub ratio: Option<f64>,
 }
 

@@ -13,10 +13,10 @@ pub struct CoilArgs {
     #[arg(long)]
     pub csv: bool,
     /// Last time of the table in seconds (coil.duration_s).
-    #[arg(long, value_name = "S")]
+    #[arg(long, allow_negative_numbers = true, value_name = "S")]
     pub duration: Option<f64>,
     /// Step of the table in seconds (coil.step_s).
-    #[arg(long, value_name = "S")]
+    #[arg(long, allow_negative_numbers = true, value_name = "S")]
     pub step: Option<f64>,
 }
 
