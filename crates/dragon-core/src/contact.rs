@@ -45,6 +45,15 @@
 //! practice. A contact window can therefore never be jumped over, however short it is:
 //! unlike a fixed-step scan, the walk slows down wherever any pair comes close.
 //!
+//! # Focused stretches
+//!
+//! Late in a coil the step is limited by a few pairs near the head while every other pair has
+//! seconds of budget. The walk then places only the first K benches (those the limiting pairs
+//! need) until the untracked pairs' budgets from the last full snapshot run out. At the end of
+//! such a stretch, or at a contact found inside it, a full snapshot checks that the untracked
+//! pairs and the far pairs kept within those budgets; if not, the stretch is undone and tried
+//! again half as long.
+//!
 //! # Refinement
 //!
 //! Near a contact the gap shrinks geometrically with each step. Once the limiting pair's gap
@@ -89,7 +98,7 @@ impl Default for ContactOptions {
             level_m: 0.0,
             time_tol_s: 1e-9,
             touch_m: 1e-11,
-            margin_m: 1.0,
+            margin_m: 0.8,
             safety: 1.25,
             max_step_s: 2.0,
             pairs: PairFilter::All,
@@ -145,6 +154,8 @@ pub struct Contact {
     pub separation_m: f64,
     /// Conservative-advancement steps taken.
     pub steps: usize,
+    /// Formations placed in all: steps, retried steps and refinement.
+    pub placements: usize,
 }
 
 /// The smallest separation over an interval.
@@ -161,6 +172,8 @@ pub struct Extreme {
     pub lower_bound_m: f64,
     /// Steps taken.
     pub steps: usize,
+    /// Formations placed in all: steps, retried steps and refinement.
+    pub placements: usize,
 }
 
 /// One sample of a formation's smallest separation.
@@ -235,9 +248,14 @@ struct NearPair {
 #[derive(Clone, Debug, Default)]
 struct Snapshot {
     time_s: f64,
+    /// Whether every bench was placed and the broad phase run (else: a focused snapshot).
+    full: bool,
     rects: Vec<Rect>,
     motions: Vec<BenchMotion>,
+    /// Point-speed bounds in the fitted common frame (see [`common_frame_bounds`]).
+    speed_bounds: Vec<f64>,
     pairs: Vec<NearPair>,
+    /// Sum of the two largest speed bounds: the rate bound for pairs beyond the margin.
     far_rate: f64,
 }
 
@@ -251,15 +269,136 @@ impl Snapshot {
     }
 }
 
-/// Reusable storage for contact searches: a formation, two snapshots and the broad phase.
+/// Point-speed bounds of every bench in one common rigid frame, fitted by least squares to the
+/// benches' motion, and the sum of the two largest.
+///
+/// Distances do not change under a rigid motion of the whole plane, so any frame gives valid
+/// bounds; the frame that follows the dragon's overall swirl makes them several times smaller
+/// than world-frame speeds, which lets the walk take longer steps.
+fn common_frame_bounds(motions: &[BenchMotion], out: &mut Vec<f64>) -> f64 {
+    out.clear();
+    let n = motions.len().max(1) as f64;
+    let (mut c_bar, mut u_bar) = (DVec2::ZERO, DVec2::ZERO);
+    for m in motions {
+        c_bar += m.centre;
+        u_bar += m.velocity;
+    }
+    c_bar /= n;
+    u_bar /= n;
+    let (mut num, mut den) = (0.0, 0.0);
+    for m in motions {
+        let dc = m.centre - c_bar;
+        num += (m.velocity - u_bar).dot(dc.perp());
+        den += dc.length_squared();
+    }
+    let w = if den > 0.0 { num / den } else { 0.0 };
+    let (mut top1, mut top2) = (0.0_f64, 0.0_f64);
+    for m in motions {
+        let p = (m.velocity - u_bar - w * (m.centre - c_bar).perp()).length()
+            + (m.omega_rad_s - w).abs() * m.reach_m;
+        if p > top1 {
+            top2 = top1;
+            top1 = p;
+        } else if p > top2 {
+            top2 = p;
+        }
+        out.push(p);
+    }
+    (top1 + top2).max(1e-12)
+}
+
+/// Place handles `0..=benches` of `motion` at `time_s` into `out`, exactly as
+/// [`Formation::place`] does (same chord query, same rigid-bench speed identity), for the
+/// focused stretches of the walk that only need the first few benches.
+fn place_prefix(
+    motion: &Motion,
+    time_s: f64,
+    benches: usize,
+    out: &mut Vec<Handle>,
+) -> Result<(), PlaceError> {
+    let route = &motion.route;
+    let sigma_m = motion.head_sigma_m(time_s);
+    let head = route
+        .locate(sigma_m)
+        .ok_or(PlaceError::HeadOffRoute { sigma_m })?;
+    out.clear();
+    let mut prev = Handle {
+        at: head,
+        position: route.point(head),
+        tangent: route.tangent(head),
+        speed_ratio: 1.0,
+    };
+    out.push(prev);
+    for bench in 0..benches {
+        let spacing = motion.dragon.spacing_m(bench);
+        let at = route
+            .chord_behind(prev.at, prev.position, spacing, None)
+            .ok_or(PlaceError::NoRoomBehind { handle: bench + 1 })?;
+        let position = route.point(at);
+        let tangent = route.tangent(at);
+        let e = (prev.position - position) / spacing;
+        let speed_ratio = prev.speed_ratio * prev.tangent.dot(e) / tangent.dot(e);
+        prev = Handle {
+            at,
+            position,
+            tangent,
+            speed_ratio,
+        };
+        out.push(prev);
+    }
+    Ok(())
+}
+
+/// A focused stretch of the walk: until `end_s`, no pair outside the first `benches` benches
+/// can reach `level_m` (their budgets at `start_s` say so), so only those benches are placed.
+#[derive(Clone, Copy, Debug)]
+struct Focus {
+    benches: usize,
+    start_s: f64,
+    end_s: f64,
+    level_m: f64,
+    samples_at_start: usize,
+}
+
+/// What the walk wants.
+#[derive(Clone, Copy, Debug)]
+enum Goal {
+    /// The first time any separation reaches this level.
+    First { level_m: f64 },
+    /// The smallest separation, certified to within `tol_m`.
+    Min { tol_m: f64 },
+}
+
+/// How a walk ended.
+#[derive(Clone, Copy, Debug)]
+enum Stop {
+    /// The pair stands within `touch_m` of the level at the walk's time.
+    Touch(NearPair),
+    /// The pair's separation went below the level between the two times.
+    Crossed(NearPair, f64, f64),
+    /// The end of the interval was reached.
+    End,
+}
+
+/// One sample of the walk: time, smallest gap and its pair.
+type Sample = (f64, f64, u32, u32);
+
+/// Reusable storage for contact searches: a formation, snapshots and the broad phase.
 /// After the first search on a dragon of a given size, searches allocate nothing per step.
 #[derive(Clone, Debug)]
 pub struct ContactSearch {
     formation: Formation,
+    prefix: Vec<Handle>,
     broad: BroadPhase,
     now: Snapshot,
     next: Snapshot,
-    samples: Vec<(f64, f64, u32, u32)>,
+    base: Snapshot,
+    focus: Option<Focus>,
+    focus_limit_s: f64,
+    by_bench: Vec<f64>,
+    samples: Vec<Sample>,
+    placements: usize,
+    steps: usize,
 }
 
 impl ContactSearch {
@@ -267,119 +406,321 @@ impl ContactSearch {
     pub fn new(dragon: &Dragon) -> Self {
         Self {
             formation: Formation::new(dragon),
+            prefix: Vec::new(),
             broad: BroadPhase::new(),
             now: Snapshot::default(),
             next: Snapshot::default(),
+            base: Snapshot::default(),
+            focus: None,
+            focus_limit_s: f64::INFINITY,
+            by_bench: Vec::new(),
             samples: Vec::new(),
+            placements: 0,
+            steps: 0,
         }
     }
 
-    /// Place the motion at `time_s` and fill `snap` (a field of `self`, selected by `which`).
+    /// Fill `next` (or `now`) at `time_s`: every bench and the broad phase when `full`,
+    /// else the focused benches and their tracked pairs (the pairs of `now`).
     fn snapshot(
         &mut self,
         motion: &Motion,
         time_s: f64,
+        level_m: f64,
         opts: &ContactOptions,
+        full: bool,
         into_next: bool,
     ) -> Result<(), PlaceError> {
-        motion.place(&mut self.formation, time_s)?;
-        let snap = if into_next {
-            &mut self.next
-        } else {
-            &mut self.now
-        };
+        self.placements += 1;
         let dragon = &motion.dragon;
-        let handles = self.formation.handles();
+        let benches = if full {
+            dragon.benches()
+        } else {
+            self.focus.map_or(dragon.benches(), |f| f.benches)
+        };
+        let handles: &[Handle] = if benches == dragon.benches() {
+            motion.place(&mut self.formation, time_s)?;
+            self.formation.handles()
+        } else {
+            place_prefix(motion, time_s, benches, &mut self.prefix)?;
+            &self.prefix
+        };
+        let (snap, tracked) = if into_next {
+            (&mut self.next, &self.now.pairs)
+        } else {
+            (&mut self.now, &self.next.pairs)
+        };
         snap.time_s = time_s;
+        snap.full = full;
         snap.rects.clear();
         snap.motions.clear();
-        let (mut top1, mut top2) = (0.0_f64, 0.0_f64);
-        for bench in 0..dragon.benches() {
-            let r = self.formation.outline(dragon, bench);
-            let m = BenchMotion::of(
+        for bench in 0..benches {
+            let r = dragon.outline(bench, handles[bench].position, handles[bench + 1].position);
+            snap.rects.push(r);
+            snap.motions.push(BenchMotion::of(
                 &handles[bench],
                 &handles[bench + 1],
                 &r,
                 motion.head_speed_m_s,
-            );
-            let p = m.point_speed_bound();
-            if p > top1 {
-                top2 = top1;
-                top1 = p;
-            } else if p > top2 {
-                top2 = p;
-            }
-            snap.rects.push(r);
-            snap.motions.push(m);
+            ));
         }
-        snap.far_rate = (top1 + top2).max(1e-12);
-        snap.pairs.clear();
-        let (rects, motions, pairs) = (&snap.rects, &snap.motions, &mut snap.pairs);
-        self.broad
-            .for_each_pair(rects, opts.margin_m, opts.pairs, |i, j| {
-                pairs.push(NearPair {
-                    i: i as u32,
-                    j: j as u32,
-                    gap_m: sat_gap_m(&rects[i], &rects[j]),
-                    rate: closing_rate_bound(&motions[i], &motions[j]).max(1e-12),
-                });
+        snap.far_rate = common_frame_bounds(&snap.motions, &mut snap.speed_bounds);
+        let (rects, motions, bounds) = (&snap.rects, &snap.motions, &snap.speed_bounds);
+        let pairs = &mut snap.pairs;
+        pairs.clear();
+        // A pair whose gap lasts longer than the far-pair step even at the crude rate
+        // P_i + P_j cannot limit the step: skip its exact rate.
+        let horizon =
+            ((opts.margin_m - level_m) / snap.far_rate).min(opts.safety * opts.max_step_s);
+        let mut push = |i: usize, j: usize| {
+            let gap_m = sat_gap_m(&rects[i], &rects[j]);
+            let crude = bounds[i] + bounds[j];
+            let rate = if gap_m - level_m >= crude * horizon {
+                crude
+            } else {
+                closing_rate_bound(&motions[i], &motions[j]).min(crude)
+            };
+            pairs.push(NearPair {
+                i: i as u32,
+                j: j as u32,
+                gap_m,
+                rate: rate.max(1e-12),
             });
+        };
+        if full {
+            self.broad
+                .for_each_pair(rects, opts.margin_m, opts.pairs, |i, j| push(i, j));
+        } else {
+            // The tracked pairs are those of the other snapshot.
+            for p in tracked {
+                push(p.i as usize, p.j as usize);
+            }
+        }
         Ok(())
     }
 
     /// The longest safe step from `now` for separations to stay above `level_m`.
     fn budget(&self, level_m: f64, opts: &ContactOptions) -> f64 {
         let k = opts.safety;
-        let mut dt = ((opts.margin_m - level_m) / (k * self.now.far_rate)).min(opts.max_step_s);
+        let mut dt = opts.max_step_s;
+        match self.focus {
+            Some(f) => dt = dt.min(f.end_s - self.now.time_s),
+            None => dt = dt.min((opts.margin_m - level_m) / (k * self.now.far_rate)),
+        }
         for p in &self.now.pairs {
             dt = dt.min((p.gap_m - level_m) / (k * p.rate));
         }
         dt.max(0.0)
     }
 
-    /// Whether the rates at `next` stay within the safety factor of those at `now`.
-    fn rates_hold(&self, opts: &ContactOptions) -> bool {
-        let k = opts.safety;
-        if self.next.far_rate > k * self.now.far_rate {
+    /// Whether the step from `now` to `next`, of length `dt`, was safe at the rates found at
+    /// its end: no pair's rate may exceed the one that would close its gap within `dt`.
+    fn rates_hold(&self, level_m: f64, dt: f64, opts: &ContactOptions) -> bool {
+        if self.focus.is_none() && self.next.far_rate * dt > opts.margin_m - level_m {
             return false;
         }
-        let m = &self.next.motions;
-        self.now
-            .pairs
-            .iter()
-            .all(|p| closing_rate_bound(&m[p.i as usize], &m[p.j as usize]) <= k * p.rate + 1e-12)
+        pairs_hold(&self.now.pairs, &self.next, level_m, dt, |_| true)
     }
 
-    /// Take one validated step of at most `dt` from `now` into `next`; returns its length.
+    /// Take one validated step of at most `dt` from `now` into `next`, landing exactly on
+    /// `t1_s` when it reaches it; returns its length. A step that reaches the end of a focused
+    /// stretch lands on it with a full snapshot.
     fn step(
         &mut self,
         motion: &Motion,
+        level_m: f64,
         mut dt: f64,
+        t1_s: f64,
         opts: &ContactOptions,
     ) -> Result<f64, PlaceError> {
         let t = self.now.time_s;
         loop {
-            self.snapshot(motion, t + dt, opts, true)?;
-            if self.rates_hold(opts) || dt <= 1e-15 * t.abs().max(1.0) {
-                return Ok(dt);
+            let mut target = if t + dt >= t1_s { t1_s } else { t + dt };
+            let full = self.focus.is_none_or(|f| target >= f.end_s);
+            if let Some(f) = self.focus
+                && full
+            {
+                target = f.end_s;
             }
-            dt *= 0.5;
+            self.snapshot(motion, target, level_m, opts, full, true)?;
+            let taken = target - t;
+            if self.rates_hold(level_m, taken, opts) || taken <= 1e-15 * t.abs().max(1.0) {
+                return Ok(taken);
+            }
+            dt = 0.5 * taken;
         }
     }
 
-    /// Exact signed distance of benches `i < j` at `time_s`.
-    fn pair_distance(
+    /// From a full snapshot `now` whose smallest budget is `dt`: start a focused stretch if the
+    /// pairs among the first few benches limit the step far more than everything else.
+    fn try_focus(&mut self, level_m: f64, dt: f64, t1_s: f64, opts: &ContactOptions) {
+        const GAIN: f64 = 3.0;
+        let n = self.now.rects.len();
+        let k = opts.safety;
+        let far = (opts.margin_m - level_m) / (k * self.now.far_rate);
+        let cap = far.min(self.focus_limit_s).min(opts.max_step_s * 64.0);
+        if cap < GAIN * dt || n < 8 {
+            return;
+        }
+        self.by_bench.clear();
+        self.by_bench.resize(n + 1, f64::INFINITY);
+        for p in &self.now.pairs {
+            let b = (p.gap_m - level_m) / (k * p.rate);
+            let slot = &mut self.by_bench[p.j as usize];
+            *slot = slot.min(b);
+        }
+        // Suffix minima: by_bench[j] = smallest budget of any pair whose larger bench is ≥ j.
+        for j in (0..n).rev() {
+            self.by_bench[j] = self.by_bench[j].min(self.by_bench[j + 1]);
+        }
+        let Some(benches) = (2..=n / 2).find(|&b| self.by_bench[b] >= GAIN * dt) else {
+            return;
+        };
+        let end_s = (self.now.time_s + cap.min(self.by_bench[benches])).min(t1_s);
+        self.base.clone_from(&self.now);
+        self.now.pairs.retain(|p| (p.j as usize) < benches);
+        self.focus = Some(Focus {
+            benches,
+            start_s: self.now.time_s,
+            end_s,
+            level_m,
+            samples_at_start: self.samples.len(),
+        });
+    }
+
+    /// At the end of a focused stretch (or at a contact inside it), with a full snapshot in
+    /// `check`: did the untracked pairs and the far pairs keep to their budgets?
+    fn focus_held(&self, f: &Focus, check: &Snapshot, opts: &ContactOptions) -> bool {
+        let dt = check.time_s - f.start_s;
+        if dt <= 0.0 {
+            return true;
+        }
+        check.far_rate * dt <= opts.margin_m - f.level_m
+            && pairs_hold(&self.base.pairs, check, f.level_m, dt, |p| {
+                (p.j as usize) >= f.benches
+            })
+    }
+
+    /// Undo a focused stretch whose assumptions failed and forbid one as long again.
+    fn abandon_focus(&mut self, f: &Focus) {
+        self.now.clone_from(&self.base);
+        self.samples.truncate(f.samples_at_start);
+        self.focus = None;
+        self.focus_limit_s = 0.5 * (f.end_s - f.start_s);
+    }
+
+    /// Conservative advancement over `[t0, t1]` towards `goal`.
+    fn walk(
+        &mut self,
+        motion: &Motion,
+        t0_s: f64,
+        t1_s: f64,
+        goal: Goal,
+        opts: &ContactOptions,
+    ) -> Result<(Stop, f64), ContactError> {
+        self.placements = 0;
+        self.steps = 0;
+        self.focus = None;
+        self.focus_limit_s = f64::INFINITY;
+        self.samples.clear();
+        let mut best = f64::INFINITY;
+        let level_of = |best: f64| match goal {
+            Goal::First { level_m } => level_m,
+            Goal::Min { tol_m } => best.min(opts.margin_m) - tol_m,
+        };
+        self.snapshot(motion, t0_s, level_of(best), opts, true, false)?;
+        loop {
+            let t = self.now.time_s;
+            let limiting = self.now.limiting();
+            if let Some(p) = limiting {
+                best = best.min(p.gap_m);
+            }
+            if let Goal::Min { .. } = goal {
+                let (g, i, j) = limiting.map_or((f64::INFINITY, 0, 0), |p| (p.gap_m, p.i, p.j));
+                self.samples.push((t, g, i, j));
+            }
+            let level = level_of(best);
+            let mut stop = None;
+            if let (Goal::First { .. }, Some(p)) = (goal, limiting)
+                && p.gap_m - level <= opts.touch_m
+            {
+                stop = Some(Stop::Touch(p));
+            }
+            if stop.is_none() && t >= t1_s && self.focus.is_none() {
+                return Ok((Stop::End, best));
+            }
+            if let Some(s) = stop {
+                if let Some(f) = self.focus {
+                    // Check the untracked pairs at this moment before trusting the contact.
+                    self.snapshot(motion, t, f.level_m, opts, true, true)?;
+                    if !self.focus_held(&f, &self.next, opts) {
+                        self.abandon_focus(&f);
+                        continue;
+                    }
+                }
+                return Ok((s, best));
+            }
+            if self.steps >= opts.max_steps {
+                return Err(ContactError::StepLimit { time_s: t });
+            }
+            let mut dt = self.budget(level, opts).min(t1_s - t);
+            if self.focus.is_none() && dt < t1_s - t {
+                self.try_focus(level, dt, t1_s, opts);
+                dt = self.budget(level, opts).min(t1_s - t);
+            }
+            let dt = self.step(motion, level, dt, t1_s, opts)?;
+            self.steps += 1;
+            if let (Goal::First { level_m }, Some(p)) = (goal, self.next.limiting())
+                && p.gap_m < level_m
+            {
+                // The bound was beaten (only by rounding): the crossing lies in this step.
+                let stop = Stop::Crossed(p, t, t + dt);
+                if let Some(f) = self.focus {
+                    let held = if self.next.full {
+                        self.focus_held(&f, &self.next, opts)
+                    } else {
+                        self.snapshot(motion, t + dt, f.level_m, opts, true, false)?;
+                        self.focus_held(&f, &self.now, opts)
+                    };
+                    if !held {
+                        self.abandon_focus(&f);
+                        continue;
+                    }
+                }
+                return Ok((stop, best));
+            }
+            let landed_full = self.next.full;
+            std::mem::swap(&mut self.now, &mut self.next);
+            if let Some(f) = self.focus
+                && landed_full
+            {
+                if self.focus_held(&f, &self.now, opts) {
+                    self.focus = None;
+                    self.focus_limit_s = f64::INFINITY;
+                } else {
+                    self.abandon_focus(&f);
+                }
+            }
+            if dt == 0.0 {
+                return Err(ContactError::StepLimit { time_s: t });
+            }
+        }
+    }
+
+    /// Exact separation of benches `i < j` at `time_s`, placing only the benches needed.
+    fn pair_separation(
         &mut self,
         motion: &Motion,
         i: usize,
         j: usize,
         time_s: f64,
     ) -> Result<Separation, PlaceError> {
-        motion.place(&mut self.formation, time_s)?;
-        let d = &motion.dragon;
+        self.placements += 1;
+        place_prefix(motion, time_s, j + 1, &mut self.prefix)?;
+        let (h, d) = (&self.prefix, &motion.dragon);
         Ok(separation(
-            &self.formation.outline(d, i),
-            &self.formation.outline(d, j),
+            &d.outline(i, h[i].position, h[i + 1].position),
+            &d.outline(j, h[j].position, h[j + 1].position),
         ))
     }
 
@@ -393,87 +734,53 @@ impl ContactSearch {
         opts: &ContactOptions,
     ) -> Result<Option<Contact>, ContactError> {
         let level = opts.level_m;
-        self.snapshot(motion, t0_s, opts, false)?;
-        let mut steps = 0usize;
-        if let Some(p) = self.now.limiting()
-            && p.gap_m <= level
-        {
-            return Ok(Some(self.contact_at(motion, p, t0_s, steps)?));
-        }
-        loop {
-            let t = self.now.time_s;
-            if let Some(p) = self.now.limiting()
-                && p.gap_m - level <= opts.touch_m
-            {
-                return Ok(Some(self.refine(motion, p, opts, steps)?));
+        let (stop, _) = self.walk(motion, t0_s, t1_s, Goal::First { level_m: level }, opts)?;
+        let (p, lo, hi) = match stop {
+            Stop::End => return Ok(None),
+            Stop::Crossed(p, lo, hi) => (p, lo, hi),
+            Stop::Touch(p) => {
+                let t = self.now.time_s;
+                if p.gap_m <= level {
+                    // Already at or past the level where the walk stands (e.g. at t0).
+                    return Ok(Some(self.contact_at(motion, p, t)?));
+                }
+                match self.probe_crossing(motion, p, opts)? {
+                    Some((lo, hi)) => (p, lo, hi),
+                    // A graze within touch_m that does not cross: a touch at t.
+                    None => return Ok(Some(self.contact_at(motion, p, t)?)),
+                }
             }
-            if t >= t1_s {
-                return Ok(None);
-            }
-            if steps >= opts.max_steps {
-                return Err(ContactError::StepLimit { time_s: t });
-            }
-            let dt = self.budget(level, opts).min(t1_s - t);
-            let dt = self.step(motion, dt, opts)?;
-            steps += 1;
-            let t_next = t + dt;
-            if let Some(p) = self.next.limiting()
-                && p.gap_m < level
-            {
-                // The bound was beaten (only by rounding): the crossing lies in this step.
-                let (i, j) = (p.i as usize, p.j as usize);
-                let root = brent_root(
-                    |tau| {
-                        self.pair_distance(motion, i, j, tau)
-                            .map_or(f64::NAN, |s| s.distance_m - level)
-                    },
-                    t,
-                    t_next,
-                    0.1 * opts.time_tol_s,
-                )
-                .unwrap_or(t_next);
-                return Ok(Some(self.contact_at(motion, p, root, steps)?));
-            }
-            std::mem::swap(&mut self.now, &mut self.next);
-            if dt == 0.0 {
-                return Err(ContactError::StepLimit { time_s: t });
-            }
-        }
-    }
-
-    /// A contact of pair `p` at `time_s`.
-    fn contact_at(
-        &mut self,
-        motion: &Motion,
-        p: NearPair,
-        time_s: f64,
-        steps: usize,
-    ) -> Result<Contact, PlaceError> {
+        };
         let (i, j) = (p.i as usize, p.j as usize);
-        let s = self.pair_distance(motion, i, j, time_s)?;
-        Ok(Contact {
-            time_s,
-            benches: (i, j),
-            feature: s.feature,
-            separation_m: s.distance_m,
-            steps,
-        })
+        let root = brent_root(
+            |tau| {
+                self.pair_separation(motion, i, j, tau)
+                    .map_or(f64::NAN, |s| s.distance_m - level)
+            },
+            lo,
+            hi,
+            0.1 * opts.time_tol_s,
+        )
+        .unwrap_or(hi);
+        Ok(Some(self.contact_at(motion, p, root)?))
     }
 
-    /// The walk stands within `touch_m` of the level with pair `p`: find where it crosses.
-    fn refine(
+    /// The walk stands within `touch_m` of the level with pair `p`: probe at growing offsets,
+    /// never beyond what the other pairs' budgets allow, for a time where `p` has crossed.
+    fn probe_crossing(
         &mut self,
         motion: &Motion,
         p: NearPair,
         opts: &ContactOptions,
-        steps: usize,
-    ) -> Result<Contact, PlaceError> {
+    ) -> Result<Option<(f64, f64)>, PlaceError> {
         let t = self.now.time_s;
         let (i, j) = (p.i as usize, p.j as usize);
         let level = opts.level_m;
-        // No other pair can reach the level before t + other_budget.
         let k = opts.safety;
-        let mut other = (opts.margin_m - level) / (k * self.now.far_rate);
+        let mut other = match self.focus {
+            Some(f) => f.end_s - t,
+            None => (opts.margin_m - level) / (k * self.now.far_rate),
+        };
         for q in &self.now.pairs {
             if (q.i, q.j) != (p.i, p.j) {
                 other = other.min((q.gap_m - level) / (k * q.rate));
@@ -483,25 +790,32 @@ impl ContactSearch {
         let mut h = opts.time_tol_s;
         while h <= other.min(1e-3) {
             let tau = t + h;
-            let f = self.pair_distance(motion, i, j, tau)?.distance_m - level;
-            if f < 0.0 {
-                let root = brent_root(
-                    |x| {
-                        self.pair_distance(motion, i, j, x)
-                            .map_or(f64::NAN, |s| s.distance_m - level)
-                    },
-                    lo,
-                    tau,
-                    0.1 * opts.time_tol_s,
-                )
-                .unwrap_or(tau);
-                return self.contact_at(motion, p, root, steps);
+            if self.pair_separation(motion, i, j, tau)?.distance_m - level < 0.0 {
+                return Ok(Some((lo, tau)));
             }
             lo = tau;
             h *= 2.0;
         }
-        // A graze within touch_m that does not cross (yet): a touch at t.
-        self.contact_at(motion, p, t, steps)
+        Ok(None)
+    }
+
+    /// A contact of pair `p` at `time_s`.
+    fn contact_at(
+        &mut self,
+        motion: &Motion,
+        p: NearPair,
+        time_s: f64,
+    ) -> Result<Contact, PlaceError> {
+        let (i, j) = (p.i as usize, p.j as usize);
+        let s = self.pair_separation(motion, i, j, time_s)?;
+        Ok(Contact {
+            time_s,
+            benches: (i, j),
+            feature: s.feature,
+            separation_m: s.distance_m,
+            steps: self.steps,
+            placements: self.placements,
+        })
     }
 
     /// The smallest signed separation of any accepted pair over `[t0, t1]`.
@@ -521,39 +835,13 @@ impl ContactSearch {
         opts: &ContactOptions,
     ) -> Result<Option<Extreme>, ContactError> {
         let tol_m = tol_m.max(1e-12);
-        self.samples.clear();
-        self.snapshot(motion, t0_s, opts, false)?;
-        let mut best = f64::INFINITY;
-        let mut steps = 0usize;
-        loop {
-            let t = self.now.time_s;
-            if let Some(p) = self.now.limiting() {
-                best = best.min(p.gap_m);
-                self.samples.push((t, p.gap_m, p.i, p.j));
-            } else {
-                self.samples.push((t, f64::INFINITY, 0, 0));
-            }
-            if t >= t1_s {
-                break;
-            }
-            if steps >= opts.max_steps {
-                return Err(ContactError::StepLimit { time_s: t });
-            }
-            let level = best.min(opts.margin_m) - tol_m;
-            let dt = self.budget(level, opts).min(t1_s - t);
-            let dt = self.step(motion, dt, opts)?;
-            steps += 1;
-            std::mem::swap(&mut self.now, &mut self.next);
-            if dt == 0.0 {
-                return Err(ContactError::StepLimit { time_s: t });
-            }
-        }
+        let (_, best) = self.walk(motion, t0_s, t1_s, Goal::Min { tol_m }, opts)?;
         if !best.is_finite() {
             return Ok(None);
         }
         let samples = std::mem::take(&mut self.samples);
         let n = samples.len();
-        let mut result: Option<Extreme> = None;
+        let mut result: Option<(f64, f64, (usize, usize))> = None;
         for k in 0..n {
             let g = samples[k].1;
             let left = if k > 0 {
@@ -571,65 +859,85 @@ impl ContactSearch {
             }
             let lo = samples[k.saturating_sub(1)].0;
             let hi = samples[(k + 1).min(n - 1)].0;
-            let mut pairs = [(samples[k].2, samples[k].3); 3];
+            let mut pairs = [(samples[k].2 as usize, samples[k].3 as usize); 3];
             if k > 0 {
-                pairs[1] = (samples[k - 1].2, samples[k - 1].3);
+                pairs[1] = (samples[k - 1].2 as usize, samples[k - 1].3 as usize);
             }
             if k + 1 < n {
-                pairs[2] = (samples[k + 1].2, samples[k + 1].3);
+                pairs[2] = (samples[k + 1].2 as usize, samples[k + 1].3 as usize);
             }
-            let mut eval = |tau: f64| -> f64 {
-                if motion.place(&mut self.formation, tau).is_err() {
-                    return f64::NEG_INFINITY;
+            for (n_seen, &pair) in pairs.iter().enumerate() {
+                if pairs[..n_seen].contains(&pair) {
+                    continue;
                 }
-                let d = &motion.dragon;
-                let mut m = f64::INFINITY;
-                for &(i, j) in &pairs {
-                    let (i, j) = (i as usize, j as usize);
-                    m = m.min(crate::collide::signed_distance_m(
-                        &self.formation.outline(d, i),
-                        &self.formation.outline(d, j),
-                    ));
+                let (tau, value) = self.pair_minimum(motion, pair, lo, hi, opts.time_tol_s)?;
+                if result.is_none_or(|r| value < r.1) {
+                    result = Some((tau, value, pair));
                 }
-                -m
-            };
-            let (tau, neg) = if hi > lo {
-                golden_max(&mut eval, lo, hi, opts.time_tol_s)
-            } else {
-                (lo, eval(lo))
-            };
-            let value = -neg;
-            if result.is_none_or(|r| value < r.separation.distance_m) {
-                // Name the pair that attains the minimum at tau.
-                motion.place(&mut self.formation, tau)?;
-                let d = &motion.dragon;
-                let mut pick = (pairs[0].0 as usize, pairs[0].1 as usize);
-                let mut sep = separation(
-                    &self.formation.outline(d, pick.0),
-                    &self.formation.outline(d, pick.1),
-                );
-                for &(i, j) in &pairs[1..] {
-                    let s = separation(
-                        &self.formation.outline(d, i as usize),
-                        &self.formation.outline(d, j as usize),
-                    );
-                    if s.distance_m < sep.distance_m {
-                        sep = s;
-                        pick = (i as usize, j as usize);
-                    }
-                }
-                result = Some(Extreme {
-                    time_s: tau,
-                    benches: pick,
-                    separation: sep,
-                    lower_bound_m: best - tol_m,
-                    steps,
-                });
             }
         }
         self.samples = samples;
-        Ok(result)
+        let Some((tau, _, (i, j))) = result else {
+            return Ok(None);
+        };
+        let separation = self.pair_separation(motion, i, j, tau)?;
+        Ok(Some(Extreme {
+            time_s: tau,
+            benches: (i, j),
+            separation,
+            lower_bound_m: best - tol_m,
+            steps: self.steps,
+            placements: self.placements,
+        }))
     }
+
+    /// Golden-section minimum of the exact signed distance of `pair` over `[lo, hi]`.
+    fn pair_minimum(
+        &mut self,
+        motion: &Motion,
+        (i, j): (usize, usize),
+        lo: f64,
+        hi: f64,
+        tol_s: f64,
+    ) -> Result<(f64, f64), PlaceError> {
+        if hi <= lo {
+            return Ok((lo, self.pair_separation(motion, i, j, lo)?.distance_m));
+        }
+        let mut failed = None;
+        let (tau, neg) = golden_max(
+            |x| match self.pair_separation(motion, i, j, x) {
+                Ok(s) => -s.distance_m,
+                Err(e) => {
+                    failed = Some(e);
+                    f64::NEG_INFINITY
+                }
+            },
+            lo,
+            hi,
+            tol_s,
+        );
+        match failed {
+            Some(e) => Err(e),
+            None => Ok((tau, -neg)),
+        }
+    }
+}
+
+/// Whether every pair of `pairs` accepted by `select`, with the gap it had `dt` earlier,
+/// still moves no faster than the rate that would close that gap within `dt`, at `check`.
+fn pairs_hold(
+    pairs: &[NearPair],
+    check: &Snapshot,
+    level_m: f64,
+    dt: f64,
+    select: impl Fn(&NearPair) -> bool,
+) -> bool {
+    let (m, crude) = (&check.motions, &check.speed_bounds);
+    pairs.iter().filter(|p| select(p)).all(|p| {
+        let (i, j) = (p.i as usize, p.j as usize);
+        let allowed = (p.gap_m - level_m) / dt;
+        crude[i] + crude[j] <= allowed || closing_rate_bound(&m[i], &m[j]) <= allowed
+    })
 }
 
 /// The first contact of `motion` in `[t0_s, t1_s]` (see the module doc), or `None`.
@@ -679,6 +987,7 @@ pub fn separation_trace(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::collide::PairFilter;
     use crate::solve::coil::CoilIn;
     use crate::testutil::assert_close;
 
@@ -716,6 +1025,40 @@ mod tests {
                 assert!((s1 - s0).abs() / h <= closing_rate_bound(&ma, &mb) * 1.001 + 1e-9);
             }
         }
+    }
+
+    #[test]
+    fn prefix_placement_matches_the_formation() {
+        let m = CoilIn::CONTEST.motion();
+        let f = m.formation_at(333.3).unwrap();
+        let mut prefix = Vec::new();
+        place_prefix(&m, 333.3, 30, &mut prefix).unwrap();
+        assert_eq!(prefix.len(), 31);
+        for (a, b) in prefix.iter().zip(f.handles()) {
+            assert_close(a.position.x, b.position.x, 1e-12);
+            assert_close(a.position.y, b.position.y, 1e-12);
+            assert_close(a.speed_ratio, b.speed_ratio, 1e-12);
+        }
+    }
+
+    #[test]
+    fn min_separation_agrees_with_dense_sampling() {
+        // Over a stretch with near-contact valleys, the refined minimum is no larger than any
+        // directly sampled separation and lies above the certified bound.
+        let m = CoilIn::CONTEST.motion();
+        let opts = ContactOptions::default();
+        let e = min_separation(&m, 395.0, 405.0, 1e-4, &opts)
+            .unwrap()
+            .unwrap();
+        let times: Vec<f64> = (0..=2000).map(|k| 395.0 + k as f64 * 0.005).collect();
+        let trace = separation_trace(&m, &times, PairFilter::All).unwrap();
+        let sampled = trace
+            .iter()
+            .map(|p| p.separation_m)
+            .fold(f64::INFINITY, f64::min);
+        assert!(e.separation.distance_m <= sampled + 1e-12);
+        assert!(e.separation.distance_m >= e.lower_bound_m);
+        assert!(sampled - e.separation.distance_m < 1e-4);
     }
 
     #[test]

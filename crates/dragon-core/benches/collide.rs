@@ -1,0 +1,45 @@
+//! Collision benchmarks: one formation's broad plus narrow phase, the question-2 first
+//! contact, and the question-3 minimum-pitch search, all for the contest dragon.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use dragon_core::collide::{Collider, PairFilter};
+use dragon_core::contact::{ContactOptions, ContactSearch};
+use dragon_core::{CoilIn, Formation};
+
+fn broad_and_narrow(c: &mut Criterion) {
+    let setup = CoilIn::CONTEST;
+    let motion = setup.motion();
+    let dragon = setup.dragon;
+    let formation = motion.formation_at(400.0).expect("placeable");
+    let mut collider = Collider::new();
+    c.bench_function("closest pair of one formation (223 benches)", |b| {
+        b.iter(|| black_box(collider.closest_pair(&dragon, black_box(&formation), PairFilter::All)))
+    });
+    let mut f = Formation::new(&dragon);
+    c.bench_function("place one formation (224 handles)", |b| {
+        b.iter(|| black_box(motion.place(&mut f, black_box(400.0))))
+    });
+}
+
+fn first_contact(c: &mut Criterion) {
+    let setup = CoilIn::CONTEST;
+    let motion = setup.motion();
+    let t_centre = setup.time_to_centre_s();
+    let opts = ContactOptions::default();
+    let mut search = ContactSearch::new(&setup.dragon);
+    let found = search
+        .first_contact(&motion, 0.0, t_centre, &opts)
+        .expect("walk");
+    eprintln!("first contact: {found:?}");
+    let mut g = c.benchmark_group("question 2");
+    g.sample_size(20);
+    g.bench_function("first_contact, contest coil", |b| {
+        b.iter(|| black_box(search.first_contact(&motion, 0.0, t_centre, &opts)))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, broad_and_narrow, first_contact);
+criterion_main!(benches);
