@@ -95,7 +95,7 @@ impl TurnGeometry {
         let dn = d.dot(n);
         // D·n vanishes only if the spiral ran radially at the entry, which it never does for
         // θ > 0; guard the ratio anyway so tiny circles give an error, not infinities.
-        if !(dn < -1e-12 * d.length_squared()) {
+        if dn.is_nan() || dn >= -1e-12 * d.length_squared() {
             return Err(InputError::new(
                 "turn.radius_m",
                 format!("no S-curve joins the tangent points on the circle of radius {radius_m} m"),

@@ -1,4 +1,6 @@
 //! The drivers of the five questions, each built from the core's parts.
 
 pub mod coil;
+pub mod max_speed;
 pub mod terminate;
+pub mod turnaround;

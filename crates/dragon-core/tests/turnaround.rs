@@ -1,0 +1,212 @@
+//! The turnaround route tested hard across its joins: chords, "first point behind", speeds
+//! against finite differences and the question-4 table.
+
+use dragon_core::solve::turnaround::{Turnaround, first_jump, turn_table};
+use dragon_core::{Dragon, Formation, Route, TurnGeometry};
+
+fn point_at(route: &Route, sigma_m: f64) -> dragon_core::DVec2 {
+    route.point(route.locate(sigma_m).expect("on the route"))
+}
+
+/// Head positions that put the head, or some handle, on or next to each join.
+fn join_heavy_head_sigmas(setup: &Turnaround) -> Vec<f64> {
+    let g = setup.geometry().unwrap();
+    let [l1, l2] = g.arc_lengths_m();
+    let joins = [0.0, l1, l1 + l2];
+    let motion = setup.motion().unwrap();
+    let mut out = Vec::new();
+    for &j in &joins {
+        for d in [-1e-9, 0.0, 1e-9, 1e-3, 0.3, 1.4] {
+            out.push(j + d);
+            out.push(j - d);
+        }
+    }
+    // Head positions at which handle 1, 2, 5, 40 sits exactly on a join (found by bisection
+    // on the handle's own σ, which grows with the head's).
+    let mut f = Formation::new(&setup.dragon);
+    for handle in [1usize, 2, 5, 40] {
+        for &j in &joins {
+            let (mut lo, mut hi) = (j, j + 3.0 * handle as f64 + 10.0);
+            for _ in 0..80 {
+                let mid = 0.5 * (lo + hi);
+                f.place(&motion.route, &motion.dragon, mid).unwrap();
+                if motion.route.sigma_m(f.handles()[handle].at) < j {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            out.push(lo);
+            out.push(lo + 1e-4);
+        }
+    }
+    let (_, end) = setup.passage_sigma_m().unwrap();
+    out.extend((0..400).map(|i| -5.0 + (end + 10.0) * i as f64 / 399.0));
+    out
+}
+
+fn setups() -> Vec<Turnaround> {
+    let c = Turnaround::CONTEST;
+    // Turns the chain can follow (first_jump is None): tighter second arcs make the head
+    // bench's rear handle leap, see `first_jump_sets_in_where_the_second_arc_gets_too_tight`.
+    vec![
+        c,
+        c.with_ratio(1.0),
+        c.with_ratio(1.5),
+        c.with_radius(5.5),
+        Turnaround {
+            pitch_m: 1.0,
+            radius_m: 3.2,
+            ratio: 1.2,
+            dragon: Dragon::new(40, 3.0, 2.0, 0.3, 0.2).unwrap(),
+            head_speed_m_s: 1.3,
+        },
+    ]
+}
+
+#[test]
+fn chords_are_exact_and_each_follower_is_the_first_point_behind() {
+    for setup in setups() {
+        assert!(first_jump(&setup).unwrap().is_none());
+        let motion = setup.motion().unwrap();
+        let route = &motion.route;
+        let mut f = Formation::new(&setup.dragon);
+        for head in join_heavy_head_sigmas(&setup) {
+            f.place(route, &setup.dragon, head).unwrap();
+            for (i, w) in f.handles().windows(2).enumerate() {
+                let spacing = setup.dragon.spacing_m(i);
+                let chord = (w[0].position - w[1].position).length();
+                assert!(
+                    (chord - spacing).abs() <= 1e-12,
+                    "head σ {head}: bench {i} chord {chord} vs {spacing}"
+                );
+                let (s_front, s_rear) = (route.sigma_m(w[0].at), route.sigma_m(w[1].at));
+                assert!(s_rear < s_front, "bench {i} rear not behind its front");
+                // Every route point strictly between the two handles is closer than the spacing.
+                let n = 64;
+                for k in 1..n {
+                    let s = s_rear + (s_front - s_rear) * k as f64 / n as f64;
+                    let d = (point_at(route, s) - w[0].position).length();
+                    assert!(
+                        d < spacing - 1e-9,
+                        "head σ {head}: bench {i} has an earlier chord root at σ {s} ({d})"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn speeds_match_finite_differences_away_from_and_across_joins() {
+    for setup in setups() {
+        let motion = setup.motion().unwrap();
+        let v = setup.head_speed_m_s;
+        let h = 1e-5;
+        let mut a = Formation::new(&setup.dragon);
+        let mut b = Formation::new(&setup.dragon);
+        let mut c = Formation::new(&setup.dragon);
+        for head in join_heavy_head_sigmas(&setup) {
+            let t = head / v;
+            motion.place(&mut a, t - h).unwrap();
+            motion.place(&mut b, t + h).unwrap();
+            motion.place(&mut c, t).unwrap();
+            for i in 0..setup.dragon.handles() {
+                let fd = (b.handles()[i].position - a.handles()[i].position) / (2.0 * h);
+                let vel = c.handles()[i].velocity(v);
+                // Central differences are O(h²) on smooth stretches and O(h) where a handle
+                // crosses a join (curvature jumps there), so the bound allows for the latter.
+                assert!(
+                    (fd - vel).length() <= 5e-5,
+                    "head σ {head}, handle {i}: fd {fd} vs {vel}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn speeds_match_finite_differences_tightly_away_from_joins() {
+    let setup = Turnaround::CONTEST;
+    let motion = setup.motion().unwrap();
+    let h = 1e-5;
+    for t in [-100.0, -37.3, 2.1, 7.7, 55.5, 100.0] {
+        let (a, b, c) = (
+            motion.formation_at(t - h).unwrap(),
+            motion.formation_at(t + h).unwrap(),
+            motion.formation_at(t).unwrap(),
+        );
+        for i in 0..setup.dragon.handles() {
+            let fd = (b.handles()[i].position - a.handles()[i].position) / (2.0 * h);
+            let vel = c.handles()[i].velocity(1.0);
+            assert!((fd - vel).length() <= 1e-7, "t {t}, handle {i}");
+        }
+    }
+}
+
+#[test]
+fn question_four_table_has_exact_chords_at_every_second() {
+    let setup = Turnaround::CONTEST;
+    let table = turn_table(&setup, -100.0, 100.0, 1.0).unwrap();
+    for ti in 0..table.times_s.len() {
+        for bench in 0..setup.dragon.benches() {
+            let chord = (table.position(ti, bench) - table.position(ti, bench + 1)).length();
+            assert!((chord - setup.dragon.spacing_m(bench)).abs() <= 1e-12);
+        }
+        assert_eq!(table.speed_m_s(ti, 0), 1.0);
+    }
+}
+
+#[test]
+fn followers_lie_on_the_coil_in_spiral_or_the_arcs_while_the_head_turns() {
+    let setup = Turnaround::CONTEST;
+    let motion = setup.motion().unwrap();
+    let g = setup.geometry().unwrap();
+    for t in [0.0, 3.0, 9.0, 13.0] {
+        let f = motion.formation_at(t).unwrap();
+        for h in &f.handles()[1..] {
+            assert!(
+                h.at.segment <= 2,
+                "a follower is on the coil-out spiral at {t} s"
+            );
+            assert!(motion.route.sigma_m(h.at) < t.min(g.length_m()) + 1e-12);
+        }
+    }
+}
+
+#[test]
+fn the_turn_starts_on_the_circle_and_ends_at_the_mirror_point() {
+    let g = TurnGeometry::contest();
+    let route = g.route();
+    let start = point_at(&route, 0.0);
+    let end = point_at(&route, g.length_m());
+    assert!((start - g.entry).length() < 1e-12);
+    assert!((end + g.entry).length() < 1e-12);
+    assert!((start.length() - 4.5).abs() < 1e-12);
+}
+
+#[test]
+fn first_jump_sets_in_where_the_second_arc_gets_too_tight() {
+    // The contest turn's second arc (r2 = 1.5027 m) is just wide enough for the head bench
+    // (2.86 m between handles); k = 3 makes it 1.127 m and the rear handle leaps.
+    let c = Turnaround::CONTEST;
+    assert!(first_jump(&c).unwrap().is_none());
+    let j = first_jump(&c.with_ratio(3.0)).unwrap().unwrap();
+    assert_eq!(j.bench, 0);
+    // Recomputed independently: the head bench's rear handle moves by far more than its
+    // speed allows between two close head positions around the reported place.
+    let motion = c.with_ratio(3.0).motion().unwrap();
+    let mut f = Formation::new(&c.dragon);
+    let mut worst: f64 = 0.0;
+    let mut last = None;
+    for i in 0..4000 {
+        let s = j.front_sigma_m - 0.2 + 1e-4 * i as f64;
+        f.place(&motion.route, &motion.dragon, s).unwrap();
+        let rear = motion.route.sigma_m(f.handles()[1].at);
+        if let Some(prev) = last {
+            worst = worst.max(rear - prev);
+        }
+        last = Some(rear);
+    }
+    assert!(worst > 0.01, "no leap seen: {worst}");
+}
