@@ -210,3 +210,124 @@ fn first_jump_sets_in_where_the_second_arc_gets_too_tight() {
     }
     assert!(worst > 0.01, "no leap seen: {worst}");
 }
+
+mod shortest_and_max_speed {
+    use dragon_core::Formation;
+    use dragon_core::contact::{ContactOptions, ContactSearch};
+    use dragon_core::solve::max_speed::{max_head_speed, ratio_profile};
+    use dragon_core::solve::turnaround::{
+        Obstacle, ShortestOptions, Turnaround, first_jump, shortest_turn,
+    };
+
+    /// The largest |speed| over every handle at head speed `v`, sampled every `step_m` of
+    /// head route position over `[from, to]`, with full formations.
+    fn largest_speed(setup: &Turnaround, v: f64, from: f64, to: f64, step_m: f64) -> f64 {
+        let motion = setup.motion().unwrap();
+        let mut f = Formation::new(&setup.dragon);
+        let n = ((to - from) / step_m).ceil() as usize;
+        let mut worst: f64 = 0.0;
+        for k in 0..=n {
+            let s = (from + step_m * k as f64).min(to);
+            f.place(&motion.route, &motion.dragon, s).unwrap();
+            for h in f.handles() {
+                worst = worst.max((h.speed_ratio * v).abs());
+            }
+        }
+        worst
+    }
+
+    #[test]
+    fn at_v_max_no_handle_exceeds_the_limit_and_just_above_one_does() {
+        let setup = Turnaround::CONTEST;
+        let m = max_head_speed(&setup, 2.0).unwrap();
+        assert!(((m.head_speed_m_s * 1e6).round() / 1e6 - 1.246266).abs() < 1e-9);
+        let (from, to) = setup.passage_sigma_m().unwrap();
+        // Dense over the passage and beyond it on both spirals.
+        let coarse = largest_speed(&setup, m.head_speed_m_s, from - 60.0, to + 60.0, 0.02);
+        assert!(coarse <= 2.0 + 1e-9, "{coarse}");
+        let near = largest_speed(
+            &setup,
+            m.head_speed_m_s,
+            m.head_sigma_m - 1e-4,
+            m.head_sigma_m + 1e-4,
+            1e-7,
+        );
+        assert!(near <= 2.0 + 1e-9, "{near}");
+        let above = largest_speed(
+            &setup,
+            m.head_speed_m_s * (1.0 + 1e-6),
+            m.head_sigma_m - 1e-4,
+            m.head_sigma_m + 1e-4,
+            1e-7,
+        );
+        assert!(above > 2.0, "{above}");
+    }
+
+    #[test]
+    fn ratio_table_is_consistent_with_each_profile() {
+        let base = Turnaround::CONTEST;
+        let mut last = f64::INFINITY;
+        for k in [1.0, 1.5, 2.0] {
+            let setup = base.with_ratio(k);
+            let m = max_head_speed(&setup, 2.0).unwrap();
+            let profile = ratio_profile(&setup, 0.01).unwrap();
+            let top = profile.iter().map(|p| p.ratio).fold(0.0, f64::max);
+            assert!(top <= m.max_ratio + 1e-12);
+            assert!(
+                top >= m.max_ratio * (1.0 - 1e-3),
+                "k {k}: {top} vs {}",
+                m.max_ratio
+            );
+            // A larger first arc leaves a tighter second one, and faster handles.
+            assert!(m.head_speed_m_s < last);
+            last = m.head_speed_m_s;
+        }
+        // k = 3: the second arc is too tight for the head bench; speeds are unbounded.
+        let e = max_head_speed(&base.with_ratio(3.0), 2.0).unwrap_err();
+        assert_eq!(e.key, "turn.ratio");
+    }
+
+    #[test]
+    fn shortest_turn_is_passable_and_just_below_it_is_not() {
+        let setup = Turnaround::CONTEST;
+        let s = shortest_turn(&setup, &ShortestOptions::default()).unwrap();
+        assert!(s.radius_m < setup.radius_m);
+        assert!(s.saving_m > 0.0);
+        assert!(s.radius_m - s.blocked_radius_m <= 1e-7 + 1e-12);
+        let g = setup.geometry().unwrap();
+        assert!((g.length_m() - s.geometry.length_m() - s.saving_m).abs() < 1e-12);
+        // At R′: no jump, and no contact over the whole passage (recomputed here).
+        let at = setup.with_radius(s.radius_m);
+        assert!(first_jump(&at).unwrap().is_none());
+        let motion = at.motion().unwrap();
+        let (from, to) = at.passage_sigma_m().unwrap();
+        let mut search = ContactSearch::new(&setup.dragon);
+        let contact = search
+            .first_contact(&motion, from, to, &ContactOptions::default())
+            .unwrap();
+        assert!(contact.is_none(), "{contact:?}");
+        // Slightly below: the head bench's rear handle leaps, seen in full formations.
+        let below = setup.with_radius(s.radius_m - 1e-6);
+        assert!(matches!(s.obstacle, Obstacle::Jump(_)));
+        let motion = below.motion().unwrap();
+        let mut f = Formation::new(&setup.dragon);
+        let (mut prev, mut worst): (Option<f64>, f64) = (None, 0.0);
+        let Obstacle::Jump(j) = s.obstacle else {
+            unreachable!()
+        };
+        for i in 0..20000 {
+            let head = j.front_sigma_m - 0.5 + 5e-5 * i as f64;
+            f.place(&motion.route, &motion.dragon, head).unwrap();
+            let rear = motion.route.sigma_m(f.handles()[1].at);
+            if let Some(p) = prev {
+                worst = worst.max((rear - p).abs());
+            }
+            prev = Some(rear);
+        }
+        assert!(worst > 1e-3, "no leap below R′: {worst}");
+        // The tighter turn has faster handles.
+        let q5 = max_head_speed(&setup, 2.0).unwrap();
+        let tight = max_head_speed(&at, 2.0).unwrap();
+        assert!(tight.head_speed_m_s < q5.head_speed_m_s);
+    }
+}
