@@ -108,43 +108,34 @@ impl Formation {
             self.handles.resize(dragon.handles(), self.handles[0]);
         }
         self.head_sigma_m = head_sigma_m;
-        let (position, tangent) = route.point_and_tangent(head);
+        let mut frame = route.frame(head);
         let mut prev = Handle {
             at: head,
-            position,
-            tangent,
+            position: frame.position,
+            tangent: frame.tangent,
             speed_ratio: 1.0,
         };
         self.handles[0] = prev;
-        // (|Δθ|, θ of its front handle, spacing, segment) of the last bench placed on one spiral.
-        let mut last_step: Option<(f64, f64, f64, usize)> = None;
+        let mut history = StepHistory::default();
         for bench in 0..dragon.benches() {
             let spacing = dragon.spacing_m(bench);
-            let hint = match (last_step, route.segments()[prev.at.segment].segment) {
-                (Some((dtheta, theta, last_spacing, seg)), Segment::Spiral(_))
-                    if seg == prev.at.segment =>
-                {
-                    // Δθ ≈ L / (bθ) on a spiral: scale the last step by spacing and radius.
-                    Some(dtheta * (spacing / last_spacing) * (theta / prev.at.param))
-                }
-                _ => None,
-            };
-            let at = route
-                .chord_behind(prev.at, prev.position, spacing, hint)
-                .ok_or(PlaceError::NoRoomBehind { handle: bench + 1 })?;
-            let (position, tangent) = route.point_and_tangent(at);
-            let e = (prev.position - position) / spacing;
-            let speed_ratio = prev.speed_ratio * prev.tangent.dot(e) / tangent.dot(e);
-            last_step = if at.segment == prev.at.segment {
-                Some((
-                    (at.param - prev.at.param).abs(),
-                    prev.at.param,
-                    spacing,
-                    at.segment,
-                ))
+            let on_spiral = matches!(
+                route.segments()[prev.at.segment].segment,
+                Segment::Spiral(_)
+            );
+            let hint = if on_spiral {
+                history.hint(prev.at, spacing)
             } else {
                 None
             };
+            let (at, framed) = route
+                .chord_behind_framed(prev.at, &frame, spacing, hint)
+                .ok_or(PlaceError::NoRoomBehind { handle: bench + 1 })?;
+            let (position, tangent) = (framed.position, framed.tangent);
+            frame = framed;
+            let e = (prev.position - position) / spacing;
+            let speed_ratio = prev.speed_ratio * prev.tangent.dot(e) / tangent.dot(e);
+            history.record(prev.at, at, spacing);
             prev = Handle {
                 at,
                 position,
@@ -190,6 +181,58 @@ impl Formation {
                     best
                 }
             })
+    }
+}
+
+/// The last few spiral steps Δθ of one spacing, to guess the next one.
+///
+/// Along a spiral r² falls almost linearly from bench to bench (each bench sweeps about
+/// pitch × spacing / π of area), and 1/Δθ² ∝ r², so a quadratic extrapolation of 1/Δθ²
+/// lands within about 1e-8 m of the root on open coils: Newton then needs a single evaluation.
+#[derive(Clone, Copy, Debug, Default)]
+struct StepHistory {
+    /// 1/Δθ² of the last steps, newest last.
+    inv_sq: [f64; 3],
+    count: usize,
+    /// (segment, spacing) the history belongs to.
+    key: (usize, f64),
+    /// θ of the last step's front handle.
+    last_theta: f64,
+}
+
+impl StepHistory {
+    fn hint(&self, from: RoutePoint, spacing_m: f64) -> Option<f64> {
+        if self.count == 0 || self.key.0 != from.segment {
+            return None;
+        }
+        let [a, b, c] = self.inv_sq;
+        let w = if self.key.1 != spacing_m {
+            // Another spacing: Δθ scales with the spacing and (on a spiral) 1/θ.
+            let dtheta = 1.0 / c.sqrt() * (spacing_m / self.key.1) * (self.last_theta / from.param);
+            return Some(dtheta);
+        } else if self.count >= 3 {
+            3.0 * c - 3.0 * b + a
+        } else if self.count == 2 {
+            2.0 * c - b
+        } else {
+            c * (from.param / self.last_theta).powi(2)
+        };
+        (w > 0.0).then(|| 1.0 / w.sqrt())
+    }
+
+    fn record(&mut self, front: RoutePoint, rear: RoutePoint, spacing_m: f64) {
+        let dtheta = (rear.param - front.param).abs();
+        if rear.segment != front.segment || !(dtheta > 0.0) {
+            self.count = 0;
+            return;
+        }
+        if self.key != (rear.segment, spacing_m) {
+            self.count = 0;
+            self.key = (rear.segment, spacing_m);
+        }
+        self.inv_sq = [self.inv_sq[1], self.inv_sq[2], 1.0 / (dtheta * dtheta)];
+        self.count = (self.count + 1).min(3);
+        self.last_theta = front.param;
     }
 }
 

@@ -80,11 +80,11 @@ impl SpiralPiece {
     fn chord_behind(
         &self,
         anchor: DVec2,
+        anchor_sin_cos: Option<(f64, f64)>,
         chord_m: f64,
         theta_from: f64,
         hint: Option<f64>,
-    ) -> Option<f64> {
-        let dir = if self.inward { 1.0 } else { -1.0 };
+    ) -> Option<Framed> {
         // Backwards is outwards on a coil-in piece, inwards (to the join) on a coil-out piece.
         let limit = if self.inward {
             f64::INFINITY
@@ -96,33 +96,127 @@ impl SpiralPiece {
         let guess = hint.unwrap_or_else(|| {
             chord_m / (self.spiral.b() * (1.0 + theta_from * theta_from).sqrt())
         });
-        if let Some(h) = Some(guess).filter(|h| h.is_finite() && *h > 0.0 && *h < limit) {
-            if let Some(delta) = self.newton_root(anchor, chord_m, theta_from, 0.0, h, limit) {
+        if guess.is_finite() && guess > 0.0 && guess < limit {
+            // The anchor on this very spiral: solve in polar form, with sines of small angles only.
+            if let Some(sc) = anchor_sin_cos {
+                if let Some(root) = self.polar_root(theta_from, sc, chord_m, guess, limit) {
+                    return Some(root);
+                }
+            }
+            if let Some(root) = self.newton_root(anchor, chord_m, theta_from, 0.0, guess, limit) {
                 // Tangent angle on r = bθ is θ + atan θ, so the turning is at most 2·Δθ.
-                if 2.0 * delta < FRAC_PI_2 {
-                    return Some(theta_from + dir * delta);
+                if 2.0 * (root.param - theta_from).abs() < FRAC_PI_2 {
+                    return Some(root);
                 }
             }
         }
         let lo = self.march(anchor, chord_m, theta_from, limit)?;
         self.newton_root(anchor, chord_m, theta_from, lo, lo, limit)
-            .map(|delta| theta_from + dir * delta)
     }
 
-    /// Squared-distance residual D² − L² at offset δ ≥ 0 behind `theta_from`, with its
-    /// derivative in δ.
     #[inline]
-    fn residual(&self, anchor: DVec2, l2: f64, theta_from: f64, delta: f64) -> (f64, f64) {
-        let dir = if self.inward { 1.0 } else { -1.0 };
-        let (p, dp) = self.spiral.point_and_derivative(theta_from + dir * delta);
-        let d = self.sign() * p - anchor;
-        (d.length_squared() - l2, 2.0 * dir * self.sign() * d.dot(dp))
+    fn dir(&self) -> f64 {
+        if self.inward { 1.0 } else { -1.0 }
+    }
+
+    /// θ, sin θ and cos θ at offset δ behind `theta_from`.
+    #[inline]
+    fn sample(&self, theta_from: f64, delta: f64) -> Sample {
+        let theta = theta_from + self.dir() * delta;
+        let (sin, cos) = theta.sin_cos();
+        Sample { theta, sin, cos }
+    }
+
+    /// Point and dP/dθ (in the spiral's own sense, before mirroring) of a sample.
+    #[inline]
+    fn point_and_derivative(&self, q: Sample) -> (DVec2, DVec2) {
+        let b = self.spiral.b();
+        let sign = self.sign();
+        (
+            sign * b * q.theta * DVec2::new(q.cos, q.sin),
+            sign * b * DVec2::new(q.cos - q.theta * q.sin, q.sin + q.theta * q.cos),
+        )
+    }
+
+    /// The root at θ = `q.theta + ε` for a tiny ε, with its point and tangent, from the sine
+    /// and cosine already known at `q` (angle addition to second order: the error is O(ε³)).
+    #[inline]
+    fn framed_near(&self, q: Sample, epsilon: f64) -> Framed {
+        let (e2, theta) = (0.5 * epsilon * epsilon, q.theta + epsilon);
+        let near = Sample {
+            theta,
+            sin: q.sin + q.cos * epsilon - q.sin * e2,
+            cos: q.cos - q.sin * epsilon - q.cos * e2,
+        };
+        let (position, dp) = self.point_and_derivative(near);
+        let t = dp.normalize();
+        Framed {
+            param: theta,
+            position,
+            tangent: if self.inward { -t } else { t },
+            sin_cos: Some((near.sin, near.cos)),
+        }
+    }
+
+    /// Fast path for an anchor on this spiral at θ₁ = `theta_from` (with its sine and cosine):
+    /// Newton on the polar chord equation in Δ = |θ₂ − θ₁|,
+    /// (L/b)² = Δ² + 4θ₁θ₂ sin²(Δ/2), written so that nothing cancels. The root is accepted only
+    /// under the turning test of [`SpiralPiece::chord_behind`]; `None` leaves it to the general path.
+    fn polar_root(
+        &self,
+        theta_from: f64,
+        (sin1, cos1): (f64, f64),
+        chord_m: f64,
+        guess: f64,
+        limit: f64,
+    ) -> Option<Framed> {
+        let dir = self.dir();
+        let b = self.spiral.b();
+        let target = (chord_m / b) * (chord_m / b);
+        let t1 = theta_from;
+        let mut delta = guess;
+        for _ in 0..30 {
+            if !(delta > 0.0 && delta < limit && 2.0 * delta < FRAC_PI_2) {
+                return None;
+            }
+            let t2 = t1 + dir * delta;
+            let (sh, ch) = (0.5 * delta).sin_cos();
+            let f = delta * delta + 4.0 * t1 * t2 * sh * sh - target;
+            let df = 2.0 * delta + 4.0 * t1 * dir * sh * sh + 4.0 * t1 * t2 * sh * ch;
+            if !(df > 0.0) {
+                return None;
+            }
+            let step = f / df;
+            // Newton converges quadratically: a last step under 1e-7 m of arc leaves an error
+            // under 1e-14 m (see `newton_root`), so take it without another evaluation.
+            if (step * b).abs() * (1.0 + t2 * t2).sqrt() < 1e-7 {
+                let final_delta = delta - step;
+                if !(final_delta > 0.0 && 2.0 * final_delta < FRAC_PI_2) {
+                    return None;
+                }
+                // sin and cos of Δ by the double angle, then of Δ − step to second order.
+                let (sd, cd) = (2.0 * sh * ch, 1.0 - 2.0 * sh * sh);
+                let (e, e2) = (-step, 0.5 * step * step);
+                let (sd, cd) = (sd + cd * e - sd * e2, cd - sd * e - cd * e2);
+                // θ₂ = θ₁ + dir·Δ by angle addition.
+                let sin2 = sin1 * cd + dir * cos1 * sd;
+                let cos2 = cos1 * cd - dir * sin1 * sd;
+                let q = Sample {
+                    theta: t1 + dir * final_delta,
+                    sin: sin2,
+                    cos: cos2,
+                };
+                return Some(self.framed_near(q, 0.0));
+            }
+            delta -= step;
+        }
+        None
     }
 
     /// Conservative march from δ = 0 to just short of the first root (within 1e-9·L of chord),
     /// or `None` if the piece ends first. Each step covers at most L − c of arc.
     fn march(&self, anchor: DVec2, chord_m: f64, theta_from: f64, limit: f64) -> Option<f64> {
-        let dir = if self.inward { 1.0 } else { -1.0 };
+        let dir = self.dir();
         let b = self.spiral.b();
         let mut delta = 0.0;
         for _ in 0..100_000 {
@@ -147,8 +241,9 @@ impl SpiralPiece {
         None
     }
 
-    /// Newton on the residual from `start`, safeguarded by the bracket [`lo`, hi] where the
-    /// residual is negative at `lo`; `hi` is found by capped steps if not known.
+    /// Newton on the residual D² − L² in the offset δ behind `theta_from`, from `start`,
+    /// safeguarded by the bracket [`lo`, hi] where the residual is negative at `lo`; `hi` is
+    /// found by capped steps if not known.
     fn newton_root(
         &self,
         anchor: DVec2,
@@ -157,30 +252,30 @@ impl SpiralPiece {
         lo: f64,
         start: f64,
         limit: f64,
-    ) -> Option<f64> {
-        let b = self.spiral.b();
+    ) -> Option<Framed> {
         let l2 = chord_m * chord_m;
         let tol = CHORD_REL_TOL * l2;
-        let dir = if self.inward { 1.0 } else { -1.0 };
-        // Half a chord of arc: Newton may not leap further than that before a bracket exists.
-        let cap = |delta: f64| {
-            let theta = theta_from + dir * delta;
-            0.5 * chord_m / (b * (1.0 + theta * theta).sqrt())
+        let dir = self.dir();
+        let residual = |q: Sample| {
+            let (p, dp) = self.point_and_derivative(q);
+            let d = p - anchor;
+            (d.length_squared() - l2, 2.0 * dir * d.dot(dp), dp.length())
         };
         let (mut lo, mut hi) = (lo, f64::INFINITY);
         let mut delta = start;
         for _ in 0..200 {
             if delta >= limit {
-                let (f_end, _) = self.residual(anchor, l2, theta_from, limit);
+                let (f_end, _, _) = residual(self.sample(theta_from, limit));
                 if f_end < 0.0 {
                     return None;
                 }
                 hi = hi.min(limit);
                 delta = 0.5 * (lo + hi);
             }
-            let (f, df) = self.residual(anchor, l2, theta_from, delta);
+            let q = self.sample(theta_from, delta);
+            let (f, df, speed) = residual(q);
             if f.abs() <= tol {
-                return Some(delta);
+                return Some(self.framed_near(q, 0.0));
             }
             if f < 0.0 {
                 lo = delta;
@@ -189,27 +284,50 @@ impl SpiralPiece {
             }
             let newton = delta - f / df;
             let newton_ok = df > 0.0 && newton > lo && newton < hi;
-            // Newton converges quadratically: once its step is below 1e-8 rad the next error is
-            // of order 1e-16 rad, so take the step without another evaluation.
-            if newton_ok && (newton - delta).abs() < 1e-8 {
-                return Some(newton);
+            // Newton converges quadratically: after a step of Δs metres of arc the error is
+            // about Δs²/(2L cos α). Below 1e-7 m of arc that is under 1e-14 m, so take the
+            // step without another evaluation.
+            if newton_ok && (newton - delta).abs() * speed < 1e-7 {
+                return Some(self.framed_near(q, dir * (newton - delta)));
             }
-            let next = if newton_ok && (hi.is_finite() || newton <= lo + cap(lo)) {
+            // Half a chord of arc: Newton may not leap further than that before a bracket exists.
+            let cap = 0.5 * chord_m / speed;
+            let next = if newton_ok && (hi.is_finite() || newton <= lo + cap) {
                 newton
             } else if hi.is_finite() {
                 0.5 * (lo + hi)
             } else {
-                lo + cap(lo)
+                lo + cap
             };
-            if (next - delta).abs()
-                <= 2.0 * f64::EPSILON * (theta_from + dir * delta).abs().max(1.0)
-            {
-                return Some(next);
+            if (next - delta).abs() <= 2.0 * f64::EPSILON * q.theta.abs().max(1.0) {
+                return Some(self.framed_near(q, dir * (next - delta)));
             }
             delta = next;
         }
-        Some(delta)
+        Some(self.framed_near(self.sample(theta_from, delta), 0.0))
     }
+}
+
+/// θ with its sine and cosine.
+#[derive(Clone, Copy, Debug)]
+struct Sample {
+    theta: f64,
+    sin: f64,
+    cos: f64,
+}
+
+/// A place found by a chord query, with its position and unit tangent (direction of motion).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Framed {
+    /// The segment's natural parameter.
+    pub param: f64,
+    /// Position.
+    pub position: DVec2,
+    /// Unit tangent in the direction of motion.
+    pub tangent: DVec2,
+    /// (sin θ, cos θ) of the parameter on a spiral piece, so the next chord query on the same
+    /// spiral needs no sine of a large angle; `None` on arcs.
+    pub sin_cos: Option<(f64, f64)>,
 }
 
 /// An arc piece of a route.
@@ -393,6 +511,21 @@ impl Route {
         }
     }
 
+    /// Position, unit tangent and (on spirals) the sine and cosine of θ at a place.
+    pub fn frame(&self, at: RoutePoint) -> Framed {
+        let (position, tangent) = self.point_and_tangent(at);
+        let sin_cos = match self.segments[at.segment].segment {
+            Segment::Spiral(_) => Some(at.param.sin_cos()),
+            Segment::Arc(_) => None,
+        };
+        Framed {
+            param: at.param,
+            position,
+            tangent,
+            sin_cos,
+        }
+    }
+
     /// Signed curvature (1/m, positive turning left) at a place.
     pub fn curvature_per_m(&self, at: RoutePoint) -> f64 {
         match self.segments[at.segment].segment {
@@ -418,19 +551,53 @@ impl Route {
         chord_m: f64,
         hint: Option<f64>,
     ) -> Option<RoutePoint> {
+        let anchor = Framed {
+            param: from.param,
+            position: anchor,
+            tangent: DVec2::ZERO,
+            sin_cos: None,
+        };
+        self.chord_behind_framed(from, &anchor, chord_m, hint)
+            .map(|(at, _)| at)
+    }
+
+    /// [`Route::chord_behind`], also giving the place's position and unit tangent, which the
+    /// solver has at hand anyway.
+    ///
+    /// `anchor` is the place at `from`, as [`Route::frame`] or an earlier query gives it.
+    pub fn chord_behind_framed(
+        &self,
+        from: RoutePoint,
+        anchor: &Framed,
+        chord_m: f64,
+        hint: Option<f64>,
+    ) -> Option<(RoutePoint, Framed)> {
         let mut index = from.segment;
         let mut param = from.param;
         let mut hint = hint;
+        let mut anchor_sin_cos = anchor.sin_cos;
+        let anchor = anchor.position;
         loop {
             let found = match self.segments[index].segment {
-                Segment::Spiral(p) => p.chord_behind(anchor, chord_m, param, hint),
-                Segment::Arc(a) => a.arc.chord_behind(anchor, chord_m, param),
+                Segment::Spiral(p) => p.chord_behind(anchor, anchor_sin_cos, chord_m, param, hint),
+                Segment::Arc(a) => a.arc.chord_behind(anchor, chord_m, param).map(|s| {
+                    let (position, tangent) = a.arc.point_and_tangent(s);
+                    Framed {
+                        param: s,
+                        position,
+                        tangent,
+                        sin_cos: None,
+                    }
+                }),
             };
             if let Some(found) = found {
-                return Some(RoutePoint {
-                    segment: index,
-                    param: found,
-                });
+                return Some((
+                    RoutePoint {
+                        segment: index,
+                        param: found.param,
+                    },
+                    found,
+                ));
             }
             if index == 0 {
                 return None;
@@ -438,6 +605,7 @@ impl Route {
             // Continue on the previous segment from its far end (the join with this one).
             index -= 1;
             hint = None;
+            anchor_sin_cos = None;
             param = match self.segments[index].segment {
                 Segment::Spiral(p) => p.theta_join_rad,
                 Segment::Arc(a) => a.arc.length_m(),
