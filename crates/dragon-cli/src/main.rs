@@ -22,6 +22,10 @@ struct Cli {
 enum Command {
     /// Question 1: positions and speeds along the coil-in spiral (result1.xlsx).
     Coil(cmd::coil::CoilArgs),
+    /// Question 4: the S-curve turnaround and its state table (result4.xlsx).
+    Turn(cmd::turn::TurnArgs),
+    /// Question 5: the largest head speed under the handle-speed limit.
+    MaxSpeed(cmd::max_speed::MaxSpeedArgs),
     /// Every question, with one summary.md.
     Solve(cmd::solve::SolveArgs),
 }
@@ -30,6 +34,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
     let common = &cli.common;
     match &cli.command {
         Command::Coil(a) => cmd::coil::run(a, common.context(Section::Coil)?),
+        Command::Turn(a) => cmd::turn::run(a, common.context(Section::Turn)?),
+        Command::MaxSpeed(a) => cmd::max_speed::run(a, common.context(Section::Turn)?),
         Command::Solve(a) => cmd::solve::run(a, common.context(Section::Coil)?),
     }
 }

@@ -57,7 +57,7 @@ pub struct RatioPeak {
     pub head_sigma_m: f64,
     /// The largest |handle speed| / head speed.
     pub ratio: f64,
-    /// The handle (0-based) that has it.
+    /// The handle (0-based) that has it; the frontmost of several that share it to 1e-12.
     pub handle: usize,
 }
 
@@ -114,9 +114,13 @@ impl RatioEvaluator<'_> {
             let (p, t) = (route.point(next), route.tangent(next));
             let e = (pos - p) / spacing;
             ratio *= tan.dot(e) / t.dot(e);
-            if ratio.abs() > best.ratio {
+            // Handles on one arc share a ratio (equal chords of a circle): report the
+            // frontmost of them, and so ignore gains at the rounding level.
+            if ratio.abs() > best.ratio * (1.0 + 1e-12) {
                 best.ratio = ratio.abs();
                 best.handle = bench + 1;
+            } else if ratio.abs() > best.ratio {
+                best.ratio = ratio.abs();
             }
             if next.segment == 0 && at.segment == 0 {
                 break;

@@ -360,7 +360,7 @@ impl std::fmt::Display for Obstacle {
             ),
             Self::Jump(j) => write!(
                 f,
-                "the rear handle of bench {} (spacing {} m) cannot follow: it would leap {:.3} m \
+                "the rear handle of bench {} (spacing {:.3} m) cannot follow: it would leap {:.3} m \
                  along the route (grip {:.2e}) with its front handle at route position {:.6} m",
                 j.bench + 1,
                 j.spacing_m,

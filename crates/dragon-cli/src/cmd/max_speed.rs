@@ -1,0 +1,204 @@
+//! `dragon max-speed`: question 5, the largest head speed on the turnaround route for which
+//! no handle moves faster than the limit.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use dragon_core::solve::max_speed::{MaxSpeed, max_head_speed, ratio_profile};
+use dragon_core::solve::turnaround::{ShortestOptions, Turnaround, shortest_turn};
+use serde_json::{Value, json};
+
+use crate::cmd::turn::{setup, shortest_json};
+use crate::common::{CliError, Context, Part, print_json, render_rows};
+
+/// Radius ratios of the table of how the limit moves with k.
+pub const RATIOS: [f64; 3] = [1.0, 2.0, 3.0];
+
+/// Step of the `--profile` CSV, in seconds at 1 m/s.
+pub const PROFILE_STEP_S: f64 = 0.05;
+
+/// Flags of `dragon max-speed`.
+#[derive(Args, Clone, Debug, Default)]
+pub struct MaxSpeedArgs {
+    /// Handle-speed limit in m/s (turn.max_handle_speed_m_s).
+    #[arg(long, allow_negative_numbers = true, value_name = "M_S")]
+    pub limit: Option<f64>,
+    /// Write the largest speed ratio against time (at 1 m/s) as CSV.
+    #[arg(long, value_name = "FILE")]
+    pub profile: Option<PathBuf>,
+    /// Use the shortest passable turn instead of the configured one.
+    #[arg(long)]
+    pub shortest: bool,
+}
+
+/// One row of the table over k: the answer, or why there is none.
+pub type RatioRow = (f64, Result<MaxSpeed, String>);
+
+/// Everything `dragon max-speed` computes.
+pub struct MaxSpeedResult {
+    /// The setting searched (the shortest turn's radius with `--shortest`).
+    pub setup: Turnaround,
+    /// The answer.
+    pub answer: MaxSpeed,
+    /// The answers over k at the same radius.
+    pub ratios: Vec<RatioRow>,
+    /// The JSON of the shortest turn, with `--shortest`.
+    pub shortest: Option<Value>,
+    /// Files written.
+    pub files: Vec<PathBuf>,
+}
+
+/// Compute question 5.
+pub fn compute(args: &MaxSpeedArgs, ctx: &mut Context) -> Result<MaxSpeedResult, CliError> {
+    if let Some(v) = args.limit {
+        ctx.config.turn.max_handle_speed_m_s = v;
+    }
+    ctx.config.validate()?;
+    let limit = ctx.config.turn.max_handle_speed_m_s;
+    let mut setup = setup(ctx)?;
+    let mut shortest = None;
+    if args.shortest {
+        let s = shortest_turn(&setup, &ShortestOptions::default())?;
+        shortest = Some(shortest_json(&s));
+        setup = setup.with_radius(s.radius_m);
+    }
+    let answer = max_head_speed(&setup, limit)?;
+    let ratios = RATIOS
+        .iter()
+        .map(|&k| {
+            let r = if k == setup.ratio {
+                Ok(answer)
+            } else {
+                max_head_speed(&setup.with_ratio(k), limit).map_err(|e| e.reason)
+            };
+            (k, r)
+        })
+        .collect();
+    let mut files = Vec::new();
+    if let Some(path) = &args.profile {
+        let mut csv = String::from("time_s,max_ratio,handle\n");
+        for p in ratio_profile(&setup, PROFILE_STEP_S)? {
+            csv.push_str(&format!("{:.6},{:.12},{}\n", p.time_s, p.ratio, p.handle));
+        }
+        ctx.write(path, csv.as_bytes())?;
+        files.push(path.clone());
+    }
+    Ok(MaxSpeedResult {
+        setup,
+        answer,
+        ratios,
+        shortest,
+        files,
+    })
+}
+
+fn ratio_table(rows: &[RatioRow]) -> Vec<Vec<String>> {
+    let mut out = vec![vec![
+        "k = r1/r2".to_string(),
+        "max ratio".into(),
+        "v_max (m/s)".into(),
+        "at t (s)".into(),
+    ]];
+    for (k, r) in rows {
+        out.push(match r {
+            Ok(m) => vec![
+                format!("{k}"),
+                format!("{:.9}", m.max_ratio),
+                format!("{:.9}", m.head_speed_m_s),
+                format!("{:.6}", m.time_s),
+            ],
+            Err(_) => vec![format!("{k}"), "unbounded*".into(), "—".into(), "—".into()],
+        });
+    }
+    out
+}
+
+fn ratio_notes(rows: &[RatioRow]) -> String {
+    rows.iter()
+        .filter_map(|(k, r)| r.as_ref().err().map(|why| format!("* k = {k}: {why}\n")))
+        .collect()
+}
+
+fn answer_text(r: &MaxSpeedResult) -> String {
+    let m = &r.answer;
+    let d = &r.setup.dragon;
+    format!(
+        "v_max = {:.9} m/s (limit {} m/s): the largest speed ratio is {:.9}, reached by handle {} \
+         ({}, {}) at t = {:.6} s on the question-4 clock at 1 m/s\n\
+         searched head positions {:.3}..{:.3} m of route (the dragon's passage through the turn), \
+         scan step {:.4} m, Lipschitz bound {:.3} per m, {} formations\n",
+        m.head_speed_m_s,
+        m.limit_m_s,
+        m.max_ratio,
+        m.handle,
+        d.handle_name_en(m.handle),
+        d.handle_name(m.handle),
+        m.time_s,
+        m.range_sigma_m.0,
+        m.range_sigma_m.1,
+        m.scan_step_m,
+        m.lipschitz_per_m,
+        m.evaluations
+    )
+}
+
+/// Run `dragon max-speed`.
+pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), CliError> {
+    let r = compute(args, &mut ctx)?;
+    let m = &r.answer;
+    if ctx.json {
+        let table: Vec<Value> = r
+            .ratios
+            .iter()
+            .map(|(k, res)| match res {
+                Ok(a) => json!({ "ratio": k, "head_speed_m_s": a.head_speed_m_s,
+                                 "max_ratio": a.max_ratio, "time_s": a.time_s, "handle": a.handle }),
+                Err(why) => json!({ "ratio": k, "head_speed_m_s": null, "reason": why }),
+            })
+            .collect();
+        return print_json(&json!({
+            "question": 5,
+            "head_speed_m_s": m.head_speed_m_s,
+            "max_ratio": m.max_ratio,
+            "time_s": m.time_s,
+            "handle": m.handle,
+            "handle_name": r.setup.dragon.handle_name(m.handle),
+            "limit_m_s": m.limit_m_s,
+            "radius_m": r.setup.radius_m,
+            "ratio": r.setup.ratio,
+            "range_sigma_m": [m.range_sigma_m.0, m.range_sigma_m.1],
+            "evaluations": m.evaluations,
+            "ratio_table": table,
+            "shortest": r.shortest,
+            "files": r.files,
+        }));
+    }
+    println!(
+        "Question 5: turn on r = {} m, pitch {} m, ratio {}\n",
+        r.setup.radius_m, r.setup.pitch_m, r.setup.ratio
+    );
+    print!("{}", answer_text(&r));
+    println!("\nHow the limit moves with the arc-radius ratio:\n");
+    print!("{}", render_rows(&ratio_table(&r.ratios), false));
+    print!("{}", ratio_notes(&r.ratios));
+    for f in &r.files {
+        println!("\nwrote {}", f.display());
+    }
+    Ok(())
+}
+
+/// Question 5's part of `dragon solve`.
+#[allow(dead_code)] // for `dragon solve`, wired in by its owner
+pub fn part(ctx: &Context) -> Result<Part, CliError> {
+    let mut ctx = ctx.clone();
+    let r = compute(&MaxSpeedArgs::default(), &mut ctx)?;
+    let mut markdown = answer_text(&r);
+    markdown.push('\n');
+    markdown.push_str(&render_rows(&ratio_table(&r.ratios), true));
+    markdown.push_str(&ratio_notes(&r.ratios));
+    Ok(Part {
+        title: "Question 5: maximum head speed".into(),
+        markdown,
+        files: r.files,
+    })
+}

@@ -1,0 +1,314 @@
+//! `dragon turn`: question 4, the S-curve turnaround, its state table from `turn.from_s` to
+//! `turn.to_s`, the ratio table that answers "can the arcs be changed to shorten the turn?",
+//! and with `--shortest` the shortest passable turn.
+
+use clap::Args;
+use dragon_core::solve::turnaround::{
+    Obstacle, RATIO_TABLE, RatioStudy, ShortestOptions, ShortestTurn, Turnaround, turn_table,
+};
+use dragon_core::{StateTable, TurnGeometry};
+use serde_json::{Value, json};
+
+use crate::common::{
+    CliError, Context, Part, print_json, render_rows, spread_columns, summary_table,
+};
+
+/// Flags of `dragon turn`.
+#[derive(Args, Clone, Debug, Default)]
+pub struct TurnArgs {
+    /// Also find the shortest passable turn: tangent points moved in to a smaller circle.
+    #[arg(long)]
+    pub shortest: bool,
+    /// First time of the table in seconds (turn.from_s).
+    #[arg(long, allow_negative_numbers = true, value_name = "S")]
+    pub from: Option<f64>,
+    /// Last time of the table in seconds (turn.to_s).
+    #[arg(long, allow_negative_numbers = true, value_name = "S")]
+    pub to: Option<f64>,
+    /// Step of the table in seconds (turn.step_s).
+    #[arg(long, allow_negative_numbers = true, value_name = "S")]
+    pub step: Option<f64>,
+}
+
+/// The turnaround setting of the configuration.
+pub fn setup(ctx: &Context) -> Result<Turnaround, CliError> {
+    let t = &ctx.config.turn;
+    let setup = Turnaround {
+        dragon: ctx.dragon()?,
+        pitch_m: t.pitch_m,
+        radius_m: t.radius_m,
+        ratio: t.ratio,
+        head_speed_m_s: t.head_speed_m_s,
+    };
+    setup.validate()?;
+    Ok(setup)
+}
+
+/// Everything `dragon turn` computes.
+pub struct TurnResult {
+    /// The setting.
+    pub setup: Turnaround,
+    /// The turn.
+    pub geometry: TurnGeometry,
+    /// The state table.
+    pub table: StateTable,
+    /// Columns of the printed summary.
+    pub columns: Vec<usize>,
+    /// Lengths over the radius ratio.
+    pub study: RatioStudy,
+    /// The shortest passable turn, if asked for.
+    pub shortest: Option<ShortestTurn>,
+    /// Files written.
+    pub files: Vec<std::path::PathBuf>,
+}
+
+/// Compute question 4 and write result4.xlsx.
+pub fn compute(args: &TurnArgs, ctx: &mut Context) -> Result<TurnResult, CliError> {
+    let t = &mut ctx.config.turn;
+    if let Some(v) = args.from {
+        t.from_s = v;
+    }
+    if let Some(v) = args.to {
+        t.to_s = v;
+    }
+    if let Some(v) = args.step {
+        t.step_s = v;
+    }
+    ctx.config.validate()?;
+    let setup = setup(ctx)?;
+    let geometry = setup.geometry()?;
+    let t = &ctx.config.turn;
+    let table = turn_table(&setup, t.from_s, t.to_s, t.step_s)?;
+    let study = RatioStudy::compute(&setup, &RATIO_TABLE)?;
+    let shortest = if args.shortest {
+        Some(dragon_core::solve::turnaround::shortest_turn(
+            &setup,
+            &ShortestOptions::default(),
+        )?)
+    } else {
+        None
+    };
+    let bytes = dragon_io::xlsx::state_table_workbook(&table, &setup.dragon)
+        .map_err(|e| CliError::Failure(e.to_string()))?;
+    let path = ctx.out_path("result4.xlsx");
+    ctx.write(&path, &bytes)?;
+    let columns = spread_columns(table.times_s.len(), 5);
+    Ok(TurnResult {
+        setup,
+        geometry,
+        table,
+        columns,
+        study,
+        shortest,
+        files: vec![path],
+    })
+}
+
+fn point(p: dragon_core::DVec2) -> Value {
+    json!({ "x_m": p.x, "y_m": p.y })
+}
+
+fn obstacle_json(o: &Obstacle) -> Value {
+    match o {
+        Obstacle::Contact {
+            contact,
+            head_sigma_m,
+        } => json!({
+            "kind": "contact",
+            "time_s": contact.time_s,
+            "head_sigma_m": head_sigma_m,
+            "benches": [contact.benches.0 + 1, contact.benches.1 + 1],
+            "description": o.to_string(),
+        }),
+        Obstacle::Jump(j) => json!({
+            "kind": "jump",
+            "bench": j.bench + 1,
+            "spacing_m": j.spacing_m,
+            "front_sigma_m": j.front_sigma_m,
+            "leap_m": j.leap_m,
+            "grip": j.grip,
+            "description": o.to_string(),
+        }),
+    }
+}
+
+/// The `shortest` JSON object.
+pub fn shortest_json(s: &ShortestTurn) -> Value {
+    json!({
+        "radius_m": s.radius_m,
+        "length_m": s.geometry.length_m(),
+        "saving_m": s.saving_m,
+        "radii_m": s.geometry.radii_m,
+        "blocked_radius_m": s.blocked_radius_m,
+        "obstacle": obstacle_json(&s.obstacle),
+        "contact_checks": s.contact_checks,
+    })
+}
+
+fn geometry_rows(g: &TurnGeometry) -> Vec<Vec<String>> {
+    let f = |v: f64| format!("{v:.6}");
+    let p = |v: dragon_core::DVec2| format!("({:.6}, {:.6})", v.x, v.y);
+    vec![
+        vec!["quantity".into(), "value".into()],
+        vec!["tangent-point circle radius (m)".into(), f(g.radius_m)],
+        vec!["entry point (m)".into(), p(g.entry)],
+        vec!["exit point (m)".into(), p(g.exit)],
+        vec!["arc 1 centre (m)".into(), p(g.centres[0])],
+        vec!["arc 2 centre (m)".into(), p(g.centres[1])],
+        vec![
+            "arc radii (m)".into(),
+            format!("{} / {}", f(g.radii_m[0]), f(g.radii_m[1])),
+        ],
+        vec![
+            "turning angle of each arc (rad)".into(),
+            format!("{} / {}", f(g.angles_rad[0]), f(g.angles_rad[1])),
+        ],
+        vec!["junction (m)".into(), p(g.junction)],
+        vec!["length of the turn (m)".into(), f(g.length_m())],
+    ]
+}
+
+fn ratio_rows(study: &RatioStudy) -> Vec<Vec<String>> {
+    let mut rows = vec![vec![
+        "k = r1/r2".to_string(),
+        "r1 (m)".into(),
+        "r2 (m)".into(),
+        "angle (rad)".into(),
+        "length (m)".into(),
+    ]];
+    for r in &study.rows {
+        let g = &r.geometry;
+        rows.push(vec![
+            format!("{}", r.ratio),
+            format!("{:.6}", g.radii_m[0]),
+            format!("{:.6}", g.radii_m[1]),
+            format!("{:.6}", g.angles_rad[0]),
+            format!("{:.6}", g.length_m()),
+        ]);
+    }
+    rows
+}
+
+fn shortest_text(s: &ShortestTurn, base: &TurnGeometry) -> String {
+    format!(
+        "Shortest passable turn (same tangencies, same ratio): tangent points on r = {:.7} m\n  \
+         length {:.6} m, {:.6} m ({:.2}%) shorter than the {:.6} m turn; radii {:.6} / {:.6} m\n  \
+         at r = {:.7} m: {}\n",
+        s.radius_m,
+        s.geometry.length_m(),
+        s.saving_m,
+        100.0 * s.saving_m / base.length_m(),
+        base.length_m(),
+        s.geometry.radii_m[0],
+        s.geometry.radii_m[1],
+        s.blocked_radius_m,
+        s.obstacle
+    )
+}
+
+/// Run `dragon turn`.
+pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), CliError> {
+    let r = compute(args, &mut ctx)?;
+    let dragon = r.setup.dragon;
+    let handles = dragon.summary_handles();
+    let g = &r.geometry;
+    if ctx.json {
+        let ratio_table: Vec<Value> = r
+            .study
+            .rows
+            .iter()
+            .map(|row| {
+                json!({
+                    "ratio": row.ratio,
+                    "radii_m": row.geometry.radii_m,
+                    "angle_rad": row.geometry.angles_rad[0],
+                    "length_m": row.geometry.length_m(),
+                })
+            })
+            .collect();
+        let summary: Vec<Value> = handles
+            .iter()
+            .map(|&h| {
+                let states: Vec<Value> = r
+                    .columns
+                    .iter()
+                    .map(|&c| {
+                        let p = r.table.position(c, h);
+                        json!({ "time_s": r.table.times_s[c], "x_m": p.x, "y_m": p.y,
+                                "speed_m_s": r.table.speed_m_s(c, h) })
+                    })
+                    .collect();
+                json!({ "handle": h, "name": dragon.handle_name(h), "states": states })
+            })
+            .collect();
+        return print_json(&json!({
+            "question": 4,
+            "length_m": g.length_m(),
+            "radii_m": g.radii_m,
+            "angle_rad": g.angles_rad[0],
+            "angles_rad": g.angles_rad,
+            "entry": point(g.entry),
+            "exit": point(g.exit),
+            "centres": [point(g.centres[0]), point(g.centres[1])],
+            "junction": point(g.junction),
+            "theta_entry_rad": g.theta_entry_rad,
+            "ratio_table": ratio_table,
+            "length_independent_of_ratio": r.study.length_is_independent_of_ratio(),
+            "conclusion": r.study.conclusion(),
+            "shortest": r.shortest.as_ref().map(shortest_json),
+            "summary": summary,
+            "files": r.files,
+        }));
+    }
+    println!(
+        "Question 4: turnaround on r = {} m, pitch {} m, ratio {}, head speed {} m/s (t = 0 at the start of the turn)\n",
+        g.radius_m, g.spiral.pitch_m, g.ratio, r.setup.head_speed_m_s
+    );
+    print!("{}", render_rows(&geometry_rows(g), false));
+    println!("\nCan the arcs be changed to shorten the turn?\n");
+    print!("{}", render_rows(&ratio_rows(&r.study), false));
+    println!("{}\n", r.study.conclusion());
+    if let Some(s) = &r.shortest {
+        println!("{}", shortest_text(s, g));
+    }
+    print!(
+        "{}",
+        summary_table(&r.table, &dragon, &r.columns, &handles, false)
+    );
+    for f in &r.files {
+        println!("\nwrote {}", f.display());
+    }
+    Ok(())
+}
+
+/// Question 4's part of `dragon solve` (with the shortest turn).
+#[allow(dead_code)] // for `dragon solve`, wired in by its owner
+pub fn part(ctx: &Context) -> Result<Part, CliError> {
+    let mut ctx = ctx.clone();
+    let args = TurnArgs {
+        shortest: true,
+        ..TurnArgs::default()
+    };
+    let r = compute(&args, &mut ctx)?;
+    let dragon = r.setup.dragon;
+    let mut markdown = render_rows(&geometry_rows(&r.geometry), true);
+    markdown.push('\n');
+    markdown.push_str(&render_rows(&ratio_rows(&r.study), true));
+    markdown.push_str(&format!("\n{}\n\n", r.study.conclusion()));
+    if let Some(s) = &r.shortest {
+        markdown.push_str(&shortest_text(s, &r.geometry));
+        markdown.push('\n');
+    }
+    markdown.push_str(&summary_table(
+        &r.table,
+        &dragon,
+        &r.columns,
+        &dragon.summary_handles(),
+        true,
+    ));
+    Ok(Part {
+        title: "Question 4: turnaround".into(),
+        markdown,
+        files: r.files,
+    })
+}
