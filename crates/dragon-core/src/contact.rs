@@ -70,6 +70,13 @@ use crate::dragon::Dragon;
 use crate::rect::Rect;
 use crate::roots::{brent_root, golden_max};
 
+/// The span over which [`ContactSearch::min_separation`] follows one pair's valley directly.
+pub const VALLEY_SPAN_S: f64 = 0.5;
+
+/// How close to the best separation so far a pair must come for
+/// [`ContactSearch::min_separation`] to search its valley directly rather than walk through it.
+pub const VALLEY_TRIGGER_M: f64 = 1e-3;
+
 /// How a contact search walks and what counts as a contact.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ContactOptions {
@@ -357,16 +364,15 @@ struct Focus {
     start_s: f64,
     end_s: f64,
     level_m: f64,
-    samples_at_start: usize,
 }
 
-/// What the walk wants.
-#[derive(Clone, Copy, Debug)]
-enum Goal {
-    /// The first time any separation reaches this level.
-    First { level_m: f64 },
-    /// The smallest separation, certified to within `tol_m`.
-    Min { tol_m: f64 },
+/// A pair left out of the walk until `until_s`, because its valley there was searched
+/// directly (see [`ContactSearch::min_separation`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Skip {
+    i: u32,
+    j: u32,
+    until_s: f64,
 }
 
 /// How a walk ended.
@@ -379,9 +385,6 @@ enum Stop {
     /// The end of the interval was reached.
     End,
 }
-
-/// One sample of the walk: time, smallest gap and its pair.
-type Sample = (f64, f64, u32, u32);
 
 /// Reusable storage for contact searches: a formation, snapshots and the broad phase.
 /// After the first search on a dragon of a given size, searches allocate nothing per step.
@@ -396,7 +399,7 @@ pub struct ContactSearch {
     focus: Option<Focus>,
     focus_limit_s: f64,
     by_bench: Vec<f64>,
-    samples: Vec<Sample>,
+    skips: Vec<Skip>,
     placements: usize,
     steps: usize,
 }
@@ -414,7 +417,7 @@ impl ContactSearch {
             focus: None,
             focus_limit_s: f64::INFINITY,
             by_bench: Vec::new(),
-            samples: Vec::new(),
+            skips: Vec::new(),
             placements: 0,
             steps: 0,
         }
@@ -487,13 +490,25 @@ impl ContactSearch {
                 rate: rate.max(1e-12),
             });
         };
+        let skips = &self.skips;
+        let skipped = |i: usize, j: usize| {
+            skips
+                .iter()
+                .any(|k| time_s < k.until_s && (k.i as usize, k.j as usize) == (i, j))
+        };
         if full {
             self.broad
-                .for_each_pair(rects, opts.margin_m, opts.pairs, |i, j| push(i, j));
+                .for_each_pair(rects, opts.margin_m, opts.pairs, |i, j| {
+                    if !skipped(i, j) {
+                        push(i, j)
+                    }
+                });
         } else {
             // The tracked pairs are those of the other snapshot.
             for p in tracked {
-                push(p.i as usize, p.j as usize);
+                if !skipped(p.i as usize, p.j as usize) {
+                    push(p.i as usize, p.j as usize);
+                }
             }
         }
         Ok(())
@@ -509,6 +524,12 @@ impl ContactSearch {
         }
         for p in &self.now.pairs {
             dt = dt.min((p.gap_m - level_m) / (k * p.rate));
+        }
+        // Land where a skipped pair rejoins the walk.
+        for s in &self.skips {
+            if s.until_s > self.now.time_s {
+                dt = dt.min(s.until_s - self.now.time_s);
+            }
         }
         dt.max(0.0)
     }
@@ -576,7 +597,13 @@ impl ContactSearch {
         let Some(benches) = (2..=n / 2).find(|&b| self.by_bench[b] >= GAIN * dt) else {
             return;
         };
-        let end_s = (self.now.time_s + cap.min(self.by_bench[benches])).min(t1_s);
+        let mut end_s = (self.now.time_s + cap.min(self.by_bench[benches])).min(t1_s);
+        for s in &self.skips {
+            if s.until_s > self.now.time_s {
+                // A skipped pair must rejoin at a full snapshot.
+                end_s = end_s.min(s.until_s);
+            }
+        }
         self.base.clone_from(&self.now);
         self.now.pairs.retain(|p| (p.j as usize) < benches);
         self.focus = Some(Focus {
@@ -584,7 +611,6 @@ impl ContactSearch {
             start_s: self.now.time_s,
             end_s,
             level_m,
-            samples_at_start: self.samples.len(),
         });
     }
 
@@ -604,50 +630,36 @@ impl ContactSearch {
     /// Undo a focused stretch whose assumptions failed and forbid one as long again.
     fn abandon_focus(&mut self, f: &Focus) {
         self.now.clone_from(&self.base);
-        self.samples.truncate(f.samples_at_start);
         self.focus = None;
         self.focus_limit_s = 0.5 * (f.end_s - f.start_s);
     }
 
-    /// Conservative advancement over `[t0, t1]` towards `goal`.
+    /// Conservative advancement over `[t0, t1]` until a pair's gap comes within `touch_m` of
+    /// `level_m` (or crosses it).
     fn walk(
         &mut self,
         motion: &Motion,
         t0_s: f64,
         t1_s: f64,
-        goal: Goal,
+        level: f64,
+        touch_m: f64,
         opts: &ContactOptions,
-    ) -> Result<(Stop, f64), ContactError> {
-        self.placements = 0;
+    ) -> Result<Stop, ContactError> {
         self.steps = 0;
         self.focus = None;
         self.focus_limit_s = f64::INFINITY;
-        self.samples.clear();
-        let mut best = f64::INFINITY;
-        let level_of = |best: f64| match goal {
-            Goal::First { level_m } => level_m,
-            Goal::Min { tol_m } => best.min(opts.margin_m) - tol_m,
-        };
-        self.snapshot(motion, t0_s, level_of(best), opts, true, false)?;
+        self.snapshot(motion, t0_s, level, opts, true, false)?;
         loop {
             let t = self.now.time_s;
             let limiting = self.now.limiting();
-            if let Some(p) = limiting {
-                best = best.min(p.gap_m);
-            }
-            if let Goal::Min { .. } = goal {
-                let (g, i, j) = limiting.map_or((f64::INFINITY, 0, 0), |p| (p.gap_m, p.i, p.j));
-                self.samples.push((t, g, i, j));
-            }
-            let level = level_of(best);
             let mut stop = None;
-            if let (Goal::First { .. }, Some(p)) = (goal, limiting)
-                && p.gap_m - level <= opts.touch_m
+            if let Some(p) = limiting
+                && p.gap_m - level <= touch_m
             {
                 stop = Some(Stop::Touch(p));
             }
             if stop.is_none() && t >= t1_s && self.focus.is_none() {
-                return Ok((Stop::End, best));
+                return Ok(Stop::End);
             }
             if let Some(s) = stop {
                 if let Some(f) = self.focus {
@@ -658,7 +670,7 @@ impl ContactSearch {
                         continue;
                     }
                 }
-                return Ok((s, best));
+                return Ok(s);
             }
             if self.steps >= opts.max_steps {
                 return Err(ContactError::StepLimit { time_s: t });
@@ -670,8 +682,8 @@ impl ContactSearch {
             }
             let dt = self.step(motion, level, dt, t1_s, opts)?;
             self.steps += 1;
-            if let (Goal::First { level_m }, Some(p)) = (goal, self.next.limiting())
-                && p.gap_m < level_m
+            if let Some(p) = self.next.limiting()
+                && p.gap_m < level
             {
                 // The bound was beaten (only by rounding): the crossing lies in this step.
                 let stop = Stop::Crossed(p, t, t + dt);
@@ -687,7 +699,7 @@ impl ContactSearch {
                         continue;
                     }
                 }
-                return Ok((stop, best));
+                return Ok(stop);
             }
             let landed_full = self.next.full;
             std::mem::swap(&mut self.now, &mut self.next);
@@ -734,7 +746,9 @@ impl ContactSearch {
         opts: &ContactOptions,
     ) -> Result<Option<Contact>, ContactError> {
         let level = opts.level_m;
-        let (stop, _) = self.walk(motion, t0_s, t1_s, Goal::First { level_m: level }, opts)?;
+        self.placements = 0;
+        self.skips.clear();
+        let stop = self.walk(motion, t0_s, t1_s, level, opts.touch_m, opts)?;
         let (p, lo, hi) = match stop {
             Stop::End => return Ok(None),
             Stop::Crossed(p, lo, hi) => (p, lo, hi),
@@ -820,12 +834,15 @@ impl ContactSearch {
 
     /// The smallest signed separation of any accepted pair over `[t0, t1]`.
     ///
-    /// The walk advances against a moving level, `tol_m` below the best separation seen so
-    /// far, so every moment of the interval is certified to stay above `best − tol_m`
-    /// ([`Extreme::lower_bound_m`]). Every local minimum of the walk's samples within `tol_m`
-    /// of the best is then refined by golden-section search on the exact signed distance of
-    /// the pairs that limited it, and the smallest result is returned. `None` if no accepted
-    /// pair ever came within the broad-phase margin.
+    /// Alternates two moves. A walk at the level `best − tol_m` stops where some pair comes
+    /// within [`VALLEY_TRIGGER_M`] of the best value found so far; golden-section search on that pair's exact signed
+    /// distance over the next [`VALLEY_SPAN_S`] then finds the bottom of its valley (or the
+    /// lowest point of the span, if it keeps falling), which becomes the new best. The walk
+    /// resumes from there with that pair left out for the span it was searched over. So every
+    /// moment is certified to stay above `best − tol_m` ([`Extreme::lower_bound_m`]), and the
+    /// reported minimum is the exact bottom of the deepest valley, to the time tolerance.
+    ///
+    /// `None` if no accepted pair ever came within the broad-phase margin.
     pub fn min_separation(
         &mut self,
         motion: &Motion,
@@ -835,60 +852,93 @@ impl ContactSearch {
         opts: &ContactOptions,
     ) -> Result<Option<Extreme>, ContactError> {
         let tol_m = tol_m.max(1e-12);
-        let (_, best) = self.walk(motion, t0_s, t1_s, Goal::Min { tol_m }, opts)?;
-        if !best.is_finite() {
-            return Ok(None);
-        }
-        let samples = std::mem::take(&mut self.samples);
-        let n = samples.len();
-        let mut result: Option<(f64, f64, (usize, usize))> = None;
-        for k in 0..n {
-            let g = samples[k].1;
-            let left = if k > 0 {
-                samples[k - 1].1
-            } else {
-                f64::INFINITY
-            };
-            let right = if k + 1 < n {
-                samples[k + 1].1
-            } else {
-                f64::INFINITY
-            };
-            if g > best + tol_m || g > left || g > right {
-                continue;
-            }
-            let lo = samples[k.saturating_sub(1)].0;
-            let hi = samples[(k + 1).min(n - 1)].0;
-            let mut pairs = [(samples[k].2 as usize, samples[k].3 as usize); 3];
-            if k > 0 {
-                pairs[1] = (samples[k - 1].2 as usize, samples[k - 1].3 as usize);
-            }
-            if k + 1 < n {
-                pairs[2] = (samples[k + 1].2 as usize, samples[k + 1].3 as usize);
-            }
-            for (n_seen, &pair) in pairs.iter().enumerate() {
-                if pairs[..n_seen].contains(&pair) {
-                    continue;
-                }
-                let (tau, value) = self.pair_minimum(motion, pair, lo, hi, opts.time_tol_s)?;
-                if result.is_none_or(|r| value < r.1) {
-                    result = Some((tau, value, pair));
-                }
-            }
-        }
-        self.samples = samples;
-        let Some((tau, _, (i, j))) = result else {
+        self.placements = 0;
+        self.skips.clear();
+        let mut steps = 0usize;
+        // Start from the closest pair at t0.
+        self.snapshot(motion, t0_s, opts.margin_m, opts, true, false)?;
+        let Some(first) = self.now.limiting() else {
             return Ok(None);
         };
-        let separation = self.pair_separation(motion, i, j, tau)?;
+        let mut best = self.valley(motion, first, t0_s, t1_s, opts.time_tol_s)?;
+        let mut from = t0_s;
+        loop {
+            let level = best.separation.distance_m - tol_m;
+            let stop = self.walk(motion, from, t1_s, level, tol_m + VALLEY_TRIGGER_M, opts)?;
+            steps += self.steps;
+            let (p, at) = match stop {
+                Stop::End => break,
+                Stop::Touch(p) => (p, self.now.time_s),
+                Stop::Crossed(p, lo, _) => (p, lo),
+            };
+            let v = self.valley(motion, p, at, t1_s, opts.time_tol_s)?;
+            if v.separation.distance_m < best.separation.distance_m {
+                best = v;
+            }
+            from = at;
+        }
+        self.skips.clear();
         Ok(Some(Extreme {
+            lower_bound_m: best.separation.distance_m - tol_m,
+            steps,
+            placements: self.placements,
+            ..best
+        }))
+    }
+
+    /// Search the valley of pair `p` over `[at, at + VALLEY_SPAN_S]` (clipped to `t1_s`) and
+    /// leave the pair out of the walk over that span.
+    fn valley(
+        &mut self,
+        motion: &Motion,
+        p: NearPair,
+        at: f64,
+        t1_s: f64,
+        tol_s: f64,
+    ) -> Result<Extreme, PlaceError> {
+        let (i, j) = (p.i as usize, p.j as usize);
+        let hi = (at + VALLEY_SPAN_S).min(t1_s);
+        let (tau, _) = self.pair_minimum(motion, (i, j), at, hi, tol_s)?;
+        let separation = self.pair_separation(motion, i, j, tau)?;
+        self.skips
+            .retain(|k| k.until_s > at && (k.i, k.j) != (p.i, p.j));
+        self.skips.push(Skip {
+            i: p.i,
+            j: p.j,
+            until_s: hi,
+        });
+        Ok(Extreme {
             time_s: tau,
             benches: (i, j),
             separation,
-            lower_bound_m: best - tol_m,
-            steps: self.steps,
+            lower_bound_m: f64::NEG_INFINITY,
+            steps: 0,
+            placements: 0,
+        })
+    }
+
+    /// The smallest separation of the pair `benches` (0-based, i < j) over `[lo, hi]`, by
+    /// golden-section search on its exact signed distance: the bottom of one valley, assuming
+    /// the pair's distance is unimodal on the window. Only the benches up to `j` are placed.
+    pub fn pair_valley(
+        &mut self,
+        motion: &Motion,
+        benches: (usize, usize),
+        lo_s: f64,
+        hi_s: f64,
+        tol_s: f64,
+    ) -> Result<Extreme, PlaceError> {
+        self.placements = 0;
+        let (tau, _) = self.pair_minimum(motion, benches, lo_s, hi_s, tol_s)?;
+        let separation = self.pair_separation(motion, benches.0, benches.1, tau)?;
+        Ok(Extreme {
+            time_s: tau,
+            benches,
+            separation,
+            lower_bound_m: f64::NEG_INFINITY,
+            steps: 0,
             placements: self.placements,
-        }))
+        })
     }
 
     /// Golden-section minimum of the exact signed distance of `pair` over `[lo, hi]`.

@@ -3,4 +3,5 @@
 pub mod coil;
 pub mod max_speed;
 pub mod terminate;
+pub mod min_pitch;
 pub mod turnaround;
