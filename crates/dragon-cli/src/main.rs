@@ -22,6 +22,10 @@ struct Cli {
 enum Command {
     /// Question 1: positions and speeds along the coil-in spiral (result1.xlsx).
     Coil(cmd::coil::CoilArgs),
+    /// Question 2: the termination time and the state at it (result2.xlsx).
+    Collide(cmd::collide::CollideArgs),
+    /// Question 3: the minimum pitch for the turnaround circle; --scan for a range.
+    MinPitch(cmd::min_pitch::MinPitchArgs),
     /// Question 4: the S-curve turnaround and its state table (result4.xlsx).
     Turn(cmd::turn::TurnArgs),
     /// Question 5: the largest head speed under the handle-speed limit.
@@ -34,6 +38,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
     let common = &cli.common;
     match &cli.command {
         Command::Coil(a) => cmd::coil::run(a, common.context(Section::Coil)?),
+        Command::Collide(a) => cmd::collide::run(a, common.context(Section::Coil)?),
+        Command::MinPitch(a) => cmd::min_pitch::run(a, common.context(Section::Coil)?),
         Command::Turn(a) => cmd::turn::run(a, common.context(Section::Turn)?),
         Command::MaxSpeed(a) => cmd::max_speed::run(a, common.context(Section::Turn)?),
         Command::Solve(a) => cmd::solve::run(a, common.context(Section::Coil)?),

@@ -1,6 +1,8 @@
 //! One module per subcommand.
 
 pub mod coil;
+pub mod collide;
 pub mod max_speed;
+pub mod min_pitch;
 pub mod solve;
 pub mod turn;

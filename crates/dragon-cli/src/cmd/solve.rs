@@ -16,7 +16,11 @@ type PartFn = fn(&Context) -> Result<Part, CliError>;
 
 /// The parts in order: one per implemented question.
 fn parts() -> Vec<(&'static str, PartFn)> {
-    vec![("coil", super::coil::part)]
+    vec![
+        ("coil", super::coil::part),
+        ("collide", super::collide::part),
+        ("min-pitch", super::min_pitch::part),
+    ]
 }
 
 /// Run `dragon solve`.

@@ -257,7 +257,7 @@ pub fn min_pitch_with(
 ) -> Result<MinPitch, InputError> {
     positive("min_pitch.step_m", opts.step_m)?;
     problem.validate(opts.from_m)?;
-    if !(opts.to_m >= opts.from_m) {
+    if opts.to_m.is_nan() || opts.to_m < opts.from_m {
         return Err(InputError::new(
             "min_pitch.to_m",
             format!("must be at least the lowest pitch {}", opts.from_m),
@@ -291,7 +291,7 @@ pub fn min_pitch_with(
             last_infeasible = Some(e.pitch_m);
         }
     }
-    let Some((mut lo, mut hi)) = bracket else {
+    let Some((lo, hi)) = bracket else {
         return Err(InputError::new(
             "min_pitch.to_m",
             format!("no pitch up to {} m is feasible", opts.to_m),

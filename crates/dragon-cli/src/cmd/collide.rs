@@ -1,0 +1,206 @@
+//! `dragon collide`: question 2, the termination time T (the first contact of two
+//! non-neighbouring benches on the coil-in) and every handle's state at T.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use clap::Args;
+use dragon_core::collide::PairFilter;
+use dragon_core::contact::{ContactOptions, separation_trace};
+use dragon_core::solve::terminate::{Outcome, Termination, termination};
+use dragon_core::{Dragon, StateTable, time_grid};
+use serde_json::{Value, json};
+
+use crate::common::{CliError, Context, Part, print_json, summary_table};
+
+/// Flags of `dragon collide`.
+#[derive(Args, Clone, Debug, Default)]
+pub struct CollideArgs {
+    /// Write the smallest separation against time, up to T, as CSV.
+    #[arg(long, value_name = "FILE")]
+    pub trace: Option<PathBuf>,
+    /// Time step of the trace in seconds.
+    #[arg(long, default_value_t = 0.05, value_name = "S")]
+    pub trace_step: f64,
+}
+
+/// What `dragon collide` computed.
+pub struct CollideResult {
+    /// The outcome of the coil.
+    pub outcome: Outcome,
+    /// The state table at T (one row), if the coil terminates.
+    pub table: Option<StateTable>,
+    /// Files written.
+    pub files: Vec<PathBuf>,
+}
+
+/// Name of bench `b` (0-based) for people: number (1-based) and official name.
+fn bench_label(dragon: &Dragon, b: usize) -> String {
+    format!("bench {} ({})", b + 1, dragon.bench_name(b))
+}
+
+/// How the contact looks: whose corner against whose side.
+fn feature_text(dragon: &Dragon, t: &Termination) -> String {
+    let (a, b) = t.contact.benches;
+    let f = t.contact.feature;
+    let (corner_of, side_of) = if f.side_of_first { (b, a) } else { (a, b) };
+    format!(
+        "the {} corner of {} against the {} side of {}",
+        f.corner.name(),
+        bench_label(dragon, corner_of),
+        f.side.name(),
+        bench_label(dragon, side_of)
+    )
+}
+
+/// Compute question 2 and write its files.
+pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<CollideResult, CliError> {
+    let setup = ctx.config.coil_in()?;
+    let dragon = setup.dragon;
+    let outcome = termination(&setup, &ContactOptions::default())?;
+    let mut files = Vec::new();
+    let mut table = None;
+    let end_s = match &outcome {
+        Outcome::Contact(t) => {
+            let motion = setup.motion();
+            let row = StateTable::compute(&motion, &[t.contact.time_s])
+                .map_err(|e| CliError::Failure(e.to_string()))?;
+            let bytes =
+                dragon_io::xlsx::snapshot_workbook(&dragon, &row.positions, &row.speeds_m_s)
+                    .map_err(|e| CliError::Failure(e.to_string()))?;
+            let path = ctx.out_path("result2.xlsx");
+            ctx.write(&path, &bytes)?;
+            files.push(path);
+            table = Some(row);
+            t.contact.time_s
+        }
+        Outcome::ReachesCentre { time_s } => *time_s,
+    };
+    if let Some(path) = &args.trace {
+        if !args.trace_step.is_finite() || args.trace_step <= 0.0 {
+            return Err(CliError::Input(format!(
+                "--trace-step: must be a finite positive time, got {}",
+                args.trace_step
+            )));
+        }
+        let times = time_grid(0.0, end_s, args.trace_step);
+        let trace = separation_trace(&setup.motion(), &times, PairFilter::All)
+            .map_err(|e| CliError::Failure(e.to_string()))?;
+        let mut csv = String::from("time_s,separation_m,bench_a,bench_b\n");
+        for p in &trace {
+            let _ = writeln!(
+                csv,
+                "{:.6},{:.9},{},{}",
+                p.time_s,
+                p.separation_m,
+                p.benches.0 + 1,
+                p.benches.1 + 1
+            );
+        }
+        ctx.write(path, csv.as_bytes())?;
+        files.push(path.clone());
+    }
+    Ok(CollideResult {
+        outcome,
+        table,
+        files,
+    })
+}
+
+/// The JSON document of `dragon collide`.
+fn to_json(dragon: &Dragon, r: &CollideResult) -> Value {
+    match &r.outcome {
+        Outcome::Contact(t) => {
+            let h = t.formation.handles()[0].position;
+            let (a, b) = t.contact.benches;
+            let f = t.contact.feature;
+            let (corner_of, side_of) = if f.side_of_first { (b, a) } else { (a, b) };
+            json!({
+                "question": 2,
+                "terminates": true,
+                "time_s": t.contact.time_s,
+                "benches": [a + 1, b + 1],
+                "names": [dragon.bench_name(a), dragon.bench_name(b)],
+                "corner": { "bench": corner_of + 1, "corner": f.corner.name() },
+                "side": { "bench": side_of + 1, "side": f.side.name() },
+                "separation_m": t.contact.separation_m,
+                "steps": t.contact.steps,
+                "head": { "x_m": h.x, "y_m": h.y, "theta_rad": t.head_theta_rad, "r_m": t.head_radius_m },
+                "files": r.files,
+            })
+        }
+        Outcome::ReachesCentre { time_s } => json!({
+            "question": 2,
+            "terminates": false,
+            "time_s": Value::Null,
+            "benches": Value::Null,
+            "reaches_centre_s": time_s,
+            "files": r.files,
+        }),
+    }
+}
+
+/// The human-readable report.
+fn report(dragon: &Dragon, r: &CollideResult, markdown: bool) -> String {
+    let mut out = String::new();
+    match &r.outcome {
+        Outcome::Contact(t) => {
+            let (a, b) = t.contact.benches;
+            let h = t.formation.handles()[0].position;
+            let _ = writeln!(out, "Termination time T = {:.6} s", t.contact.time_s);
+            let _ = writeln!(
+                out,
+                "First contact: {} and {}: {}.",
+                bench_label(dragon, a),
+                bench_label(dragon, b),
+                feature_text(dragon, t)
+            );
+            let _ = writeln!(
+                out,
+                "Head at ({:.6}, {:.6}) m, θ = {:.6} rad, r = {:.6} m ({} conservative-advancement steps).\n",
+                h.x, h.y, t.head_theta_rad, t.head_radius_m, t.contact.steps
+            );
+            if let Some(table) = &r.table {
+                out.push_str(&summary_table(
+                    table,
+                    dragon,
+                    &[0],
+                    &dragon.summary_handles(),
+                    markdown,
+                ));
+            }
+        }
+        Outcome::ReachesCentre { time_s } => {
+            let _ = writeln!(
+                out,
+                "No contact: the head reaches the spiral centre at t = {time_s:.6} s with no two non-neighbouring benches touching."
+            );
+        }
+    }
+    out
+}
+
+/// Run `dragon collide`.
+pub fn run(args: &CollideArgs, ctx: Context) -> Result<(), CliError> {
+    let result = compute(args, &ctx)?;
+    let dragon = ctx.dragon()?;
+    if ctx.json {
+        return print_json(&to_json(&dragon, &result));
+    }
+    print!("{}", report(&dragon, &result, false));
+    for f in &result.files {
+        println!("\nwrote {}", f.display());
+    }
+    Ok(())
+}
+
+/// Question 2's part of `dragon solve`.
+pub fn part(ctx: &Context) -> Result<Part, CliError> {
+    let result = compute(&CollideArgs::default(), ctx)?;
+    let dragon = ctx.dragon()?;
+    Ok(Part {
+        title: "Question 2: termination".into(),
+        markdown: report(&dragon, &result, true),
+        files: result.files,
+    })
+}

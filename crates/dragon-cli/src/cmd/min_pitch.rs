@@ -1,0 +1,295 @@
+//! `dragon min-pitch`: question 3, the smallest pitch for which the head coils in to the
+//! turnaround circle with no contact, with the evidence that it is exact; and `--scan`, the
+//! feasibility of a whole range of pitches, evaluated in parallel.
+
+use std::fmt::Write as _;
+
+use clap::Args;
+use dragon_core::InputError;
+use dragon_core::contact::ContactOptions;
+use dragon_core::solve::min_pitch::{
+    MinPitch, PitchEval, PitchProblem, SearchOptions, evaluate_pitch, feasible_intervals,
+    min_pitch_with, pitch_grid,
+};
+use indicatif::{ParallelProgressIterator, ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+use serde_json::{Value, json};
+
+use crate::common::{CliError, Context, Part, print_json};
+
+/// Certification tolerance of the smallest separation in scans, in metres.
+const SCAN_MIN_TOL_M: f64 = 1e-6;
+
+/// Flags of `dragon min-pitch`.
+#[derive(Args, Clone, Debug, Default)]
+pub struct MinPitchArgs {
+    /// Evaluate every pitch FROM, FROM+STEP, … TO (metres) in parallel, print the feasible
+    /// intervals and write them with every point to <out>/min_pitch_scan.csv.
+    #[arg(long, value_name = "FROM:TO:STEP")]
+    pub scan: Option<String>,
+    /// With --scan, also find each pitch's smallest separation on the way in (slower).
+    #[arg(long)]
+    pub separations: bool,
+}
+
+/// The problem from the configuration: dragon, start turn, head speed, turnaround radius.
+fn problem(ctx: &Context) -> Result<PitchProblem, CliError> {
+    Ok(PitchProblem {
+        coil: ctx.config.coil_in()?,
+        radius_m: ctx.config.turn.radius_m,
+    })
+}
+
+/// Parse FROM:TO:STEP.
+fn parse_scan(text: &str) -> Result<(f64, f64, f64), CliError> {
+    let bad = |why: &str| CliError::Input(format!("--scan: {why}, got {text:?}"));
+    let parts: Vec<&str> = text.split(':').collect();
+    if parts.len() != 3 {
+        return Err(bad("expected FROM:TO:STEP"));
+    }
+    let mut v = [0.0_f64; 3];
+    for (slot, p) in v.iter_mut().zip(&parts) {
+        *slot = p.trim().parse().map_err(|_| bad("not a number"))?;
+        if !slot.is_finite() {
+            return Err(bad("not finite"));
+        }
+    }
+    let [from, to, step] = v;
+    if step.is_nan() || step <= 0.0 || to < from || from <= 0.0 {
+        return Err(bad("needs 0 < FROM ≤ TO and STEP > 0"));
+    }
+    if (to - from) / step > 1e6 {
+        return Err(bad("more than a million pitches"));
+    }
+    Ok((from, to, step))
+}
+
+fn progress(len: usize) -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(Some(len as u64), ProgressDrawTarget::stderr());
+    if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} pitches {elapsed}") {
+        bar.set_style(style);
+    }
+    bar
+}
+
+/// Evaluate `pitches` in parallel.
+fn evaluate_all(
+    problem: &PitchProblem,
+    pitches: &[f64],
+    with_min: Option<f64>,
+    bar: Option<&ProgressBar>,
+) -> Vec<Result<PitchEval, InputError>> {
+    let opts = ContactOptions::default();
+    let eval = |&p: &f64| evaluate_pitch(problem, p, with_min, &opts);
+    match bar {
+        Some(b) => pitches
+            .par_iter()
+            .progress_with(b.clone())
+            .map(eval)
+            .collect(),
+        None => pitches.par_iter().map(eval).collect(),
+    }
+}
+
+/// The minimum pitch, its batches evaluated in parallel.
+pub fn solve(ctx: &Context) -> Result<(PitchProblem, MinPitch), CliError> {
+    let problem = problem(ctx)?;
+    let mut opts = SearchOptions::default_for(&problem);
+    opts.batch = 2 * rayon::current_num_threads().max(1);
+    let r = min_pitch_with(&problem, &opts, |ps| evaluate_all(&problem, ps, None, None))?;
+    Ok((problem, r))
+}
+
+fn answer_json(problem: &PitchProblem, r: &MinPitch) -> Value {
+    let (a, b) = r.limiting.benches;
+    let d = problem.coil.dragon;
+    json!({
+        "question": 3,
+        "radius_m": problem.radius_m,
+        "pitch_m": r.pitch_m,
+        "head_r_m": r.head_radius_m,
+        "benches": [a + 1, b + 1],
+        "names": [d.bench_name(a), d.bench_name(b)],
+        "time_s": r.limiting.time_s,
+        "separation_m": r.limiting.separation.distance_m,
+        "worst_overlap_m": r.worst_overlap_m,
+        "below_pitch_m": r.below_pitch_m,
+        "overlap_below_m": r.overlap_below_m,
+        "bracket_m": [r.bracket_m.0, r.bracket_m.1],
+        "evaluations": r.evaluations,
+    })
+}
+
+fn answer_text(problem: &PitchProblem, r: &MinPitch) -> String {
+    let (a, b) = r.limiting.benches;
+    let d = problem.coil.dragon;
+    let f = r.limiting.separation.feature;
+    let (corner_of, side_of) = if f.side_of_first { (b, a) } else { (a, b) };
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "Minimum pitch for the turnaround circle r = {} m: {:.10} m",
+        problem.radius_m, r.pitch_m
+    );
+    let _ = writeln!(
+        out,
+        "Limiting contact: bench {} ({}) and bench {} ({}), the {} corner of bench {} grazing the {} side of bench {},",
+        a + 1,
+        d.bench_name(a),
+        b + 1,
+        d.bench_name(b),
+        f.corner.name(),
+        corner_of + 1,
+        f.side.name(),
+        side_of + 1
+    );
+    let _ = writeln!(
+        out,
+        "  at t = {:.6} s with the head at r = {:.6} m ({:.1} cm outside the circle).",
+        r.limiting.time_s,
+        r.head_radius_m,
+        (r.head_radius_m - problem.radius_m) * 100.0
+    );
+    let _ = writeln!(out, "Evidence that it is exact:");
+    let _ = writeln!(
+        out,
+        "  closest approach on the way at {:.10} m: {:+.3e} m",
+        r.pitch_m, r.limiting.separation.distance_m
+    );
+    let _ = writeln!(
+        out,
+        "  worst overlap on the way at {:.10} m: {:.3e} m (≤ 1e-9 m)",
+        r.pitch_m, r.worst_overlap_m
+    );
+    let _ = writeln!(
+        out,
+        "  overlap at {:.10} m (1e-7 m below): {:.3e} m",
+        r.below_pitch_m, r.overlap_below_m
+    );
+    let _ = writeln!(
+        out,
+        "  scan bracket [{:.6}, {:.6}] m, {} pitches decided by full walks",
+        r.bracket_m.0, r.bracket_m.1, r.evaluations
+    );
+    out
+}
+
+fn run_scan(spec: &str, args: &MinPitchArgs, ctx: &Context) -> Result<(), CliError> {
+    let problem = problem(ctx)?;
+    let (from, to, step) = parse_scan(spec)?;
+    let grid = pitch_grid(from, to, step);
+    let bar = progress(grid.len());
+    let with_min = args.separations.then_some(SCAN_MIN_TOL_M);
+    let evals = evaluate_all(&problem, &grid, with_min, Some(&bar));
+    bar.finish_and_clear();
+    let evals = evals.into_iter().collect::<Result<Vec<_>, _>>()?;
+    let intervals = feasible_intervals(&evals);
+    let mut csv = String::from(
+        "pitch_m,feasible,contact_time_s,bench_a,bench_b,min_separation_m,min_time_s\n",
+    );
+    for e in &evals {
+        let (ct, a, b) = e
+            .contact
+            .map_or((String::new(), String::new(), String::new()), |c| {
+                (
+                    format!("{:.9}", c.time_s),
+                    (c.benches.0 + 1).to_string(),
+                    (c.benches.1 + 1).to_string(),
+                )
+            });
+        let (ms, mt) = e
+            .min_separation
+            .map_or((String::new(), String::new()), |m| {
+                (
+                    format!("{:.12}", m.separation.distance_m),
+                    format!("{:.9}", m.time_s),
+                )
+            });
+        let _ = writeln!(
+            csv,
+            "{:.9},{},{ct},{a},{b},{ms},{mt}",
+            e.pitch_m,
+            e.feasible()
+        );
+    }
+    csv.push_str("\n# feasible intervals (first,last feasible pitch of each run)\n");
+    for (a, b) in &intervals {
+        let _ = writeln!(csv, "# {a:.9},{b:.9}");
+    }
+    let path = ctx.out_path("min_pitch_scan.csv");
+    ctx.write(&path, csv.as_bytes())?;
+    if ctx.json {
+        let points: Vec<_> = evals
+            .iter()
+            .map(|e| {
+                json!({
+                    "pitch_m": e.pitch_m,
+                    "feasible": e.feasible(),
+                    "contact_time_s": e.contact.map(|c| c.time_s),
+                    "benches": e.contact.map(|c| [c.benches.0 + 1, c.benches.1 + 1]),
+                    "min_separation_m": e.min_separation.map(|m| m.separation.distance_m),
+                })
+            })
+            .collect();
+        let iv: Vec<_> = intervals.iter().map(|(a, b)| json!([a, b])).collect();
+        return print_json(&json!({
+            "question": 3,
+            "radius_m": problem.radius_m,
+            "intervals_m": iv,
+            "points": points,
+            "files": [path],
+        }));
+    }
+    println!(
+        "Scanned {} pitches from {from} to {to} m (step {step} m), circle r = {} m.",
+        evals.len(),
+        problem.radius_m
+    );
+    if intervals.is_empty() {
+        println!("No scanned pitch is feasible.");
+    } else {
+        println!("Feasible intervals (first and last feasible grid pitch):");
+        for (a, b) in &intervals {
+            println!("  {a:.6} … {b:.6} m");
+        }
+    }
+    println!("\nwrote {}", path.display());
+    Ok(())
+}
+
+/// Run `dragon min-pitch`.
+pub fn run(args: &MinPitchArgs, ctx: Context) -> Result<(), CliError> {
+    if let Some(spec) = &args.scan {
+        return run_scan(spec, args, &ctx);
+    }
+    let (problem, r) = solve(&ctx)?;
+    if ctx.json {
+        return print_json(&answer_json(&problem, &r));
+    }
+    print!("{}", answer_text(&problem, &r));
+    Ok(())
+}
+
+/// Question 3's part of `dragon solve`.
+pub fn part(ctx: &Context) -> Result<Part, CliError> {
+    let (problem, r) = solve(ctx)?;
+    Ok(Part {
+        title: "Question 3: minimum pitch".into(),
+        markdown: answer_text(&problem, &r).replace('\n', "\n\n"),
+        files: Vec::new(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scan_spec_is_parsed_and_checked() {
+        assert_eq!(parse_scan("0.4:0.5:0.01").unwrap(), (0.4, 0.5, 0.01));
+        assert!(parse_scan("0.4:0.5").is_err());
+        assert!(parse_scan("0.5:0.4:0.01").is_err());
+        assert!(parse_scan("0.4:0.5:0").is_err());
+        assert!(parse_scan("a:0.5:0.1").is_err());
+    }
+}
