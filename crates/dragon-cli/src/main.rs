@@ -32,6 +32,10 @@ enum Command {
     MaxSpeed(cmd::max_speed::MaxSpeedArgs),
     /// Every question, with one summary.md.
     Solve(cmd::solve::SolveArgs),
+    /// The paper's figures, SVG and PNG, in <out>/figures/.
+    Plot(cmd::plot::PlotArgs),
+    /// The whole performance as an animated GIF and a self-contained HTML page.
+    Animate(cmd::animate::AnimateArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -43,6 +47,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Turn(a) => cmd::turn::run(a, common.context(Section::Turn)?),
         Command::MaxSpeed(a) => cmd::max_speed::run(a, common.context(Section::Turn)?),
         Command::Solve(a) => cmd::solve::run(a, common.context(Section::Coil)?),
+        Command::Plot(a) => cmd::plot::run(a, common.context(Section::Coil)?),
+        Command::Animate(a) => cmd::animate::run(a, common.context(Section::Turn)?),
     }
 }
 

@@ -5,7 +5,6 @@ mod common;
 
 use common::{Image, coil_motion, out_dir, svg_to_png, turn_motion};
 use dragon_core::collide::{Collider, PairFilter};
-use dragon_core::solve::turnaround::Turnaround;
 use dragon_core::{CoilIn, Dragon, Formation, StateTable, TurnGeometry, coil_table, time_grid};
 use dragon_plot::colour;
 use dragon_plot::figures::contact::{MAIN_PANEL, ZOOM_PANEL};
@@ -156,6 +155,7 @@ fn write_all(lang: Lang, dir: &std::path::Path) -> Vec<Written> {
             dragon: &dragon,
             handles: &handles,
             shade: None,
+            stacked: false,
         }),
         Box::new(SpeedFigure {
             stem: "q4-speed".into(),
@@ -172,6 +172,7 @@ fn write_all(lang: Lang, dir: &std::path::Path) -> Vec<Written> {
                 "head on the turn".into(),
                 "龙头在调头曲线上".into(),
             )),
+            stacked: true,
         }),
         Box::new(ContactFigure {
             stem: "q2-contact".into(),
@@ -350,15 +351,16 @@ fn bad_input_is_an_error_not_a_panic() {
         err.to_string().contains("2 abscissae but 1 values"),
         "{err}"
     );
-    let setup = Turnaround::CONTEST;
-    let table = StateTable::compute(&setup.motion().unwrap(), &[0.0, 1.0]).unwrap();
+    let motion = turn_motion();
+    let table = StateTable::compute(&motion, &[0.0, 1.0]).unwrap();
     let fig = SpeedFigure {
         stem: "bad".into(),
         title: (String::new(), String::new()),
         table: &table,
-        dragon: &setup.dragon,
+        dragon: &motion.dragon,
         handles: &[999],
         shade: None,
+        stacked: false,
     };
     assert!(dragon_plot::render(&fig, &theme, 1.0).is_err());
 }

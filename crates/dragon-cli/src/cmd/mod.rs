@@ -1,8 +1,10 @@
 //! One module per subcommand.
 
+pub mod animate;
 pub mod coil;
 pub mod collide;
 pub mod max_speed;
 pub mod min_pitch;
+pub mod plot;
 pub mod solve;
 pub mod turn;

@@ -20,6 +20,7 @@ fn parts() -> Vec<(&'static str, PartFn)> {
         ("coil", super::coil::part),
         ("collide", super::collide::part),
         ("min-pitch", super::min_pitch::part),
+        ("plot", super::plot::part),
     ]
 }
 

@@ -48,6 +48,44 @@ fn delay_cs(k: usize, fps: f64) -> u16 {
     (at(k + 1) - at(k)).clamp(1.0, 65535.0) as u16
 }
 
+/// The frames of a GIF, drawn one at a time: for encoding, checks and timing.
+pub struct GifFrames<'a> {
+    renderer: FrameRenderer<'a>,
+    palette: Palette,
+}
+
+impl<'a> GifFrames<'a> {
+    /// Lay out the frames of `perf` (draws the common background, builds the palette).
+    pub fn new(perf: &'a Performance, options: &GifOptions) -> Result<Self> {
+        let font = Font::for_lang(options.lang)?.glyphs()?;
+        Ok(Self {
+            renderer: FrameRenderer::new(
+                perf,
+                options.width_px,
+                options.height_px,
+                font,
+                options.lang,
+            )?,
+            palette: Palette::new(&colour::speed_levels()),
+        })
+    }
+
+    /// Frame `k` as RGBA bytes, before the palette.
+    pub fn rgba(&self, k: usize) -> Vec<u8> {
+        self.renderer.render(k).take()
+    }
+
+    /// Frame `k` as palette indices.
+    pub fn indexed(&self, k: usize) -> Vec<u8> {
+        self.palette.map(&self.renderer.render(k))
+    }
+
+    /// The pixel position of world point `p` in every frame.
+    pub fn pixel(&self, p: glam::DVec2) -> glam::DVec2 {
+        self.renderer.view.to_px(p)
+    }
+}
+
 /// Encode the whole animation as GIF bytes.
 pub fn gif_bytes(
     perf: &Performance,
@@ -60,15 +98,8 @@ pub fn gif_bytes(
             options.fps
         )));
     }
-    let font = Font::for_lang(options.lang)?.glyphs()?;
-    let renderer = FrameRenderer::new(
-        perf,
-        options.width_px,
-        options.height_px,
-        font,
-        options.lang,
-    )?;
-    let palette = Palette::new(&colour::speed_levels());
+    let frames = GifFrames::new(perf, options)?;
+    let (renderer, palette) = (&frames.renderer, &frames.palette);
     let (w, h) = (options.width_px as u16, options.height_px as u16);
     let mut out = Vec::new();
     {
@@ -115,15 +146,7 @@ pub fn write_gif(
 
 /// The pixel position of world point `p` in the GIF's frames, for checks.
 pub fn gif_pixel(perf: &Performance, options: &GifOptions, p: glam::DVec2) -> Result<glam::DVec2> {
-    let font = Font::for_lang(options.lang)?.glyphs()?;
-    let r = FrameRenderer::new(
-        perf,
-        options.width_px,
-        options.height_px,
-        font,
-        options.lang,
-    )?;
-    Ok(r.view.to_px(p))
+    Ok(GifFrames::new(perf, options)?.pixel(p))
 }
 
 #[cfg(test)]

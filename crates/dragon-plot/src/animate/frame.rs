@@ -37,11 +37,12 @@ impl Palette {
         let keys: Vec<Rgb> = [colour::BACKGROUND, colour::INK, colour::PATH, colour::MARK]
             .into_iter()
             .chain(levels.iter().copied())
+            .chain(levels.iter().map(|&c| c.mix(colour::INK, 0.5)))
+            .chain(std::iter::once(colour::MARK.mix(colour::INK, 0.5)))
             .collect();
         let mut colours = keys.clone();
         colours.extend((1..16).map(|k| colour::INK.mix(colour::BACKGROUND, k as f64 / 16.0)));
         colours.extend(levels.iter().map(|&c| c.mix(colour::BACKGROUND, 0.5)));
-        colours.extend(levels.iter().map(|&c| c.mix(colour::INK, 0.5)));
         colours.push(colour::MARK.mix(colour::BACKGROUND, 0.5));
         for r in 0..5u8 {
             for g in 0..5u8 {
@@ -284,9 +285,8 @@ impl<'a> FrameRenderer<'a> {
         Ok(pm)
     }
 
-    fn rect_path(&self, frame: usize, bench: usize) -> Option<resvg::tiny_skia::Path> {
+    fn add_rect(&self, pb: &mut PathBuilder, frame: usize, bench: usize) {
         let corners = self.perf.outline(frame, bench).corners();
-        let mut pb = PathBuilder::new();
         for (i, c) in corners.iter().enumerate() {
             let q = self.view.to_px(*c);
             if i == 0 {
@@ -296,6 +296,11 @@ impl<'a> FrameRenderer<'a> {
             }
         }
         pb.close();
+    }
+
+    fn rect_path(&self, frame: usize, bench: usize) -> Option<resvg::tiny_skia::Path> {
+        let mut pb = PathBuilder::new();
+        self.add_rect(&mut pb, frame, bench);
         pb.finish()
     }
 
@@ -315,10 +320,31 @@ impl<'a> FrameRenderer<'a> {
         let contacts = &self.perf.contacts[frame];
         let in_contact = |b: usize| contacts.iter().any(|&(x, y)| x == b || y == b);
         let id = Transform::identity();
-        for bench in (0..self.perf.dragon.benches()).rev() {
-            if let Some(path) = self.rect_path(frame, bench) {
-                let c = self.bench_colour(frame, bench, in_contact(bench));
+        // Each bench filled, then edged in a darker shade of its fill, so that neighbours
+        // stay apart. Both shades are exact palette colours.
+        // Benches of one colour go into one path, filled and edged in one call each: far
+        // cheaper than one call per bench, and the overlapping ends of neighbours show both
+        // outlines, as stacked boards do.
+        let edge = Stroke {
+            width: 0.8,
+            ..Stroke::default()
+        };
+        let mut groups: Vec<(Rgb, PathBuilder)> = Vec::new();
+        for bench in 0..self.perf.dragon.benches() {
+            let c = self.bench_colour(frame, bench, in_contact(bench));
+            let k = match groups.iter().position(|(g, _)| *g == c) {
+                Some(k) => k,
+                None => {
+                    groups.push((c, PathBuilder::new()));
+                    groups.len() - 1
+                }
+            };
+            self.add_rect(&mut groups[k].1, frame, bench);
+        }
+        for (c, pb) in groups {
+            if let Some(path) = pb.finish() {
                 pm.fill_path(&path, &paint(c), FillRule::Winding, id, None);
+                pm.stroke_path(&path, &paint(c.mix(colour::INK, 0.5)), &edge, id, None);
             }
         }
         let outline = Stroke {
@@ -368,6 +394,7 @@ mod tests {
         for c in [colour::BACKGROUND, colour::INK, colour::PATH, colour::MARK]
             .into_iter()
             .chain(levels)
+            .chain(levels.map(|c| c.mix(colour::INK, 0.5)))
         {
             assert_eq!(p.colour(p.index(c.0, c.1, c.2)), c);
         }

@@ -154,6 +154,10 @@ fn data_json(perf: &Performance, options: &HtmlOptions) -> String {
         .iter()
         .map(|c| json_str(&c.hex()))
         .collect();
+    let edge_colours: Vec<String> = colour::speed_levels()
+        .iter()
+        .map(|c| json_str(&c.mix(colour::INK, 0.5).hex()))
+        .collect();
     let labels = [
         ("play", lang.pick("Play", "播放")),
         ("pause", lang.pick("Pause", "暂停")),
@@ -171,7 +175,7 @@ fn data_json(perf: &Performance, options: &HtmlOptions) -> String {
         "{{\"fps\":{},\"frames\":{frames},\"handles\":{},\"benches\":{benches},\
          \"board\":[{},{}],\"spacing\":[{},{}],\"width\":{},\
          \"view\":{{\"ox\":{},\"oy\":{},\"s\":{}}},\"canvas\":[{},{}],\
-         \"levels\":[{}],\"speedRange\":[{},{}],\"mark\":{},\"ink\":{},\"pathColour\":{},\
+         \"levels\":[{}],\"edges\":[{}],\"markEdge\":{},\"speedRange\":[{},{}],\"mark\":{},\"ink\":{},\"pathColour\":{},\
          \"circle\":{},\"labels\":{{{}}},\"times\":[{}],\"vmax\":[{}],\"contacts\":[{}],\
          \"path\":\"{}\",\"pos\":\"{}\",\"level\":\"{}\"}}",
         num(options.fps),
@@ -187,6 +191,8 @@ fn data_json(perf: &Performance, options: &HtmlOptions) -> String {
         options.width_px,
         options.height_px,
         level_colours.join(","),
+        edge_colours.join(","),
+        json_str(&colour::MARK.mix(colour::INK, 0.5).hex()),
         num(lo),
         num(hi),
         json_str(&colour::MARK.hex()),
@@ -272,10 +278,14 @@ const SCRIPT: &str = r##"
     const cs = contacts.get(f) || [];
     const hit = new Set();
     for (const c of cs) { hit.add(c[1]); hit.add(c[2]); }
+    ctx.lineWidth = 0.8;
     for (let b = B - 1; b >= 0; b--) {
       bench(f, b);
-      ctx.fillStyle = hit.has(b) ? D.mark : D.levels[level[f * B + b]];
+      const k = level[f * B + b];
+      ctx.fillStyle = hit.has(b) ? D.mark : D.levels[k];
       ctx.fill();
+      ctx.strokeStyle = hit.has(b) ? D.markEdge : D.edges[k];
+      ctx.stroke();
     }
     ctx.lineWidth = 2;
     ctx.strokeStyle = D.ink;

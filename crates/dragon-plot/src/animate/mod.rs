@@ -17,7 +17,7 @@ use crate::error::{PlotError, Result};
 use crate::geometry::{Bounds, route_polyline};
 use crate::lang::Lang;
 
-pub use self::animated_gif::{GifOptions, gif_bytes, gif_pixel, write_gif};
+pub use self::animated_gif::{GifFrames, GifOptions, gif_bytes, gif_pixel, write_gif};
 pub use self::html::{HtmlOptions, html_page, write_html};
 pub use self::view::View;
 

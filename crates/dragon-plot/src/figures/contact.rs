@@ -208,6 +208,12 @@ impl Figure for ContactFigure<'_> {
                 Swatch::Fill(colour::CONTEXT_FILL, colour::BODY_EDGE),
                 theme.pick("other benches", "其他板凳").to_string(),
             ),
+            (
+                Swatch::Dot(colour::INK),
+                theme
+                    .pick("handles (to scale)", "把手（按实际尺寸）")
+                    .to_string(),
+            ),
         ];
         legend(&legend_area, theme, &entries)?;
         Ok(Layout {

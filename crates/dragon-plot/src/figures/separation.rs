@@ -32,38 +32,36 @@ pub struct SeparationFigure<'a> {
     pub trace: &'a SeparationTrace,
 }
 
-impl Figure for SeparationFigure<'_> {
-    fn stem(&self) -> String {
-        self.stem.clone()
-    }
-
-    fn size(&self) -> (u32, u32) {
-        (1200, 680)
-    }
-
-    fn draw(&self, root: &Area<'_>, theme: &Theme) -> Result<Layout> {
+impl SeparationFigure<'_> {
+    /// The trace over `[t0, t1]`, scaled to the samples in it.
+    fn panel(
+        &self,
+        area: &Area<'_>,
+        theme: &Theme,
+        t0: f64,
+        t1: f64,
+        caption: Option<&str>,
+    ) -> Result<()> {
         let tr = self.trace;
-        check_series("separation trace", &tr.times_s, &tr.min_sep_m)?;
-        let title = theme.pick(
-            "Smallest gap between non-neighbouring benches",
-            "不相邻板凳之间的最小间距",
-        );
-        let (body, legend_area) = frame(root, theme, title, 50)?;
-        let (lo, hi) = padded_range(
-            tr.min_sep_m.iter().copied().chain(std::iter::once(0.0)),
-            0.06,
-            1e-3,
-        );
-        let t0 = tr.times_s[0];
-        let t1 = tr.times_s[tr.times_s.len() - 1].max(tr.contact_time_s);
-        let t1 = t1 + 0.02 * (t1 - t0);
+        let area = match caption {
+            Some(c) => area.titled(c, theme.caption()).map_err(draw_err)?,
+            None => area.clone(),
+        };
+        let inside = || {
+            tr.times_s
+                .iter()
+                .zip(&tr.min_sep_m)
+                .filter(move |(t, _)| **t >= t0 && **t <= t1)
+                .map(|(_, s)| *s)
+        };
+        let (lo, hi) = padded_range(inside().chain(std::iter::once(0.0)), 0.06, 1e-3);
         let y_dec = decimals(hi - lo);
         let margins = Margins {
-            outer: 16,
-            x_labels: 56,
+            outer: 12,
+            x_labels: 52,
             y_labels: 40 + 11 * (y_dec as u32 + 2),
         };
-        let mut chart = value_chart(&body, t0..t1, lo..hi, margins)?;
+        let mut chart = value_chart(&area, t0..t1, lo..hi, margins)?;
         for &(a, b) in &tr.contact_windows_s {
             band(&mut chart, a, b, colour::CONTACT_SHADE)?;
         }
@@ -71,7 +69,7 @@ impl Figure for SeparationFigure<'_> {
             &mut chart,
             theme,
             theme.pick("time t (s)", "时间 t (s)"),
-            theme.pick("minimum separation (m)", "最小间距 (m)"),
+            theme.pick("min. separation (m)", "最小间距 (m)"),
             decimals(t1 - t0),
             y_dec,
         )?;
@@ -83,7 +81,11 @@ impl Figure for SeparationFigure<'_> {
             .map_err(draw_err)?;
         chart
             .draw_series(LineSeries::new(
-                tr.times_s.iter().copied().zip(tr.min_sep_m.iter().copied()),
+                tr.times_s
+                    .iter()
+                    .copied()
+                    .zip(tr.min_sep_m.iter().copied())
+                    .filter(|(t, _)| *t >= t0 && *t <= t1),
                 colour::series(0).plotters().stroke_width(2),
             ))
             .map_err(draw_err)?;
@@ -102,20 +104,62 @@ impl Figure for SeparationFigure<'_> {
             (-8, 10),
             (HPos::Right, VPos::Top),
         )?;
-        let entries = [
+        Ok(())
+    }
+}
+
+impl Figure for SeparationFigure<'_> {
+    fn stem(&self) -> String {
+        self.stem.clone()
+    }
+
+    fn size(&self) -> (u32, u32) {
+        (1200, 900)
+    }
+
+    fn draw(&self, root: &Area<'_>, theme: &Theme) -> Result<Layout> {
+        let tr = self.trace;
+        check_series("separation trace", &tr.times_s, &tr.min_sep_m)?;
+        if !tr.contact_time_s.is_finite() {
+            return Err(crate::PlotError::BadInput(
+                "the termination time is not finite".into(),
+            ));
+        }
+        let title = theme.pick(
+            "Smallest gap between non-neighbouring benches",
+            "不相邻板凳之间的最小间距",
+        );
+        let (body, legend_area) = frame(root, theme, title, 50)?;
+        let (_, h) = body.dim_in_pixel();
+        let (top, bottom) = body.split_vertically(h * 56 / 100);
+        let t_first = tr.times_s[0];
+        let t_end = tr.times_s[tr.times_s.len() - 1].max(tr.contact_time_s);
+        let span = t_end - t_first;
+        self.panel(&top, theme, t_first, t_end + 0.02 * span, None)?;
+        // The approach to T, where the near misses are.
+        let w = (0.06 * span).max(2.0).min(span.max(1e-3));
+        let (a, b) = (tr.contact_time_s - w, tr.contact_time_s + 0.05 * w);
+        let caption = match theme.lang {
+            crate::Lang::En => format!("close-up of the last {w:.1} s before T"),
+            crate::Lang::Zh => format!("T 之前最后 {w:.1} s 的放大"),
+        };
+        self.panel(&bottom, theme, a.max(t_first), b, Some(&caption))?;
+        let mut entries = vec![
             (
                 Swatch::Line(colour::series(0), 3, false),
                 theme.pick("minimum separation", "最小间距").to_string(),
-            ),
-            (
-                Swatch::Fill(colour::CONTACT_SHADE, colour::CONTACT_SHADE),
-                theme.pick("benches overlap", "板凳重叠").to_string(),
             ),
             (
                 Swatch::Line(colour::MARK, 3, false),
                 theme.pick("termination T", "终止时刻 T").to_string(),
             ),
         ];
+        if !tr.contact_windows_s.is_empty() {
+            entries.push((
+                Swatch::Fill(colour::CONTACT_SHADE, colour::CONTACT_SHADE),
+                theme.pick("benches overlap", "板凳重叠").to_string(),
+            ));
+        }
         legend(&legend_area, theme, &entries)?;
         Ok(Layout::default())
     }

@@ -190,8 +190,6 @@ impl Figure for TurnFigure {
             if k + 1 < arcs.len() {
                 let j = arc.point(arc.length_m());
                 dot(&mut chart, j, 5, colour::BACKGROUND, &shown)?;
-                let text = theme.pick("J (arcs meet)", "J（两圆弧相切）");
-                label_away(&mut chart, theme, text, j, arc.centre)?;
             }
         }
         dot(&mut chart, entry, 6, c_in, &shown)?;
@@ -234,6 +232,14 @@ impl Figure for TurnFigure {
                     crate::Lang::En => format!("arc {}", k + 1),
                     crate::Lang::Zh => format!("第{}段圆弧", k + 1),
                 },
+            ));
+        }
+        if arcs.len() > 1 {
+            entries.push((
+                Swatch::Dot(colour::BACKGROUND),
+                theme
+                    .pick("where the arcs meet", "两圆弧的切点")
+                    .to_string(),
             ));
         }
         if let Some(s) = &self.shortest {

@@ -2,8 +2,7 @@
 #![allow(dead_code)]
 
 use dragon_core::collide::{Collider, PairFilter};
-use dragon_core::solve::turnaround::Turnaround;
-use dragon_core::{CoilIn, Formation, Motion};
+use dragon_core::{CoilIn, Dragon, Formation, Motion, TurnGeometry};
 use dragon_plot::colour::Rgb;
 use glam::DVec2;
 
@@ -14,7 +13,12 @@ pub fn coil_motion() -> Motion {
 
 /// The question-4 motion (coil in, turn, coil out).
 pub fn turn_motion() -> Motion {
-    Turnaround::CONTEST.motion().expect("contest turn")
+    Motion {
+        route: TurnGeometry::contest().route(),
+        dragon: Dragon::CONTEST,
+        head_sigma_at_zero_m: 0.0,
+        head_speed_m_s: 1.0,
+    }
 }
 
 /// Pairs of benches whose outlines overlap or touch, from the core's collision engine.

@@ -1,0 +1,189 @@
+//! The animation: the GIF decodes frame by frame with the head where the chain solver put
+//! it and contacts in red; the HTML page is self-contained and carries every frame.
+
+mod common;
+
+use common::{close, coil_motion, contacts_of, out_dir, turn_motion};
+use dragon_core::time_grid;
+use dragon_plot::animate::{GifOptions, HtmlOptions, Performance, gif_pixel, html_page};
+use dragon_plot::colour::{self, Rgb};
+use dragon_plot::{Lang, write_gif};
+use glam::DVec2;
+
+struct Frames {
+    width: u16,
+    height: u16,
+    delays: Vec<u16>,
+    rgb: Vec<Vec<Rgb>>,
+}
+
+fn decode_gif(bytes: &[u8]) -> Frames {
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let mut d = options.read_info(bytes).expect("GIF header");
+    let (width, height) = (d.width(), d.height());
+    let mut delays = Vec::new();
+    let mut rgb = Vec::new();
+    while let Some(frame) = d.read_next_frame().expect("GIF frame") {
+        assert_eq!((frame.width, frame.height), (width, height));
+        delays.push(frame.delay);
+        rgb.push(
+            frame
+                .buffer
+                .chunks_exact(4)
+                .map(|p| Rgb(p[0], p[1], p[2]))
+                .collect(),
+        );
+    }
+    Frames {
+        width,
+        height,
+        delays,
+        rgb,
+    }
+}
+
+impl Frames {
+    fn has_near(&self, frame: usize, p: DVec2, r: i64, c: Rgb, tol: i32) -> bool {
+        let (cx, cy) = (p.x.round() as i64, p.y.round() as i64);
+        (-r..=r).any(|dy| {
+            (-r..=r).any(|dx| {
+                let (x, y) = (cx + dx, cy + dy);
+                x >= 0
+                    && y >= 0
+                    && x < self.width as i64
+                    && y < self.height as i64
+                    && close(
+                        self.rgb[frame][(y * self.width as i64 + x) as usize],
+                        c,
+                        tol,
+                    )
+            })
+        })
+    }
+}
+
+#[test]
+fn gif_decodes_with_the_head_where_the_solver_puts_it() {
+    let m = coil_motion();
+    let times = time_grid(0.0, 300.0, 10.0);
+    let perf = Performance::sample(&m, &times, contacts_of(&m)).unwrap();
+    let options = GifOptions {
+        width_px: 400,
+        height_px: 420,
+        fps: 30.0,
+        lang: Lang::En,
+    };
+    let (dir, _keep) = out_dir("gif");
+    let path = dir.join("coil.gif");
+    let calls = std::sync::atomic::AtomicUsize::new(0);
+    let progress = |done: usize, total: usize| {
+        assert!(done <= total);
+        calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    };
+    write_gif(&perf, &options, &path, &progress).unwrap();
+    assert_eq!(calls.into_inner(), times.len());
+    let frames = decode_gif(&std::fs::read(&path).unwrap());
+    assert_eq!((frames.width, frames.height), (400, 420));
+    assert_eq!(frames.rgb.len(), times.len());
+    // 30 frames per second in whole centiseconds: 3 or 4 each, 100 per 30 frames.
+    assert_eq!(
+        frames.delays[..30].iter().map(|&d| d as u32).sum::<u32>(),
+        100
+    );
+    for (k, &t) in times.iter().enumerate() {
+        let f = m.formation_at(t).unwrap();
+        // The head's front handle carries a black dot.
+        let head = gif_pixel(&perf, &options, f.handles()[0].position).unwrap();
+        assert!(
+            frames.has_near(k, head, 1, colour::INK, 40),
+            "no head dot at t = {t}"
+        );
+        // A body bench centre shows a speed colour, not the background.
+        let c = f.outline(&m.dragon, 150).centre;
+        let p = gif_pixel(&perf, &options, c).unwrap();
+        assert!(
+            !frames.has_near(k, p, 0, colour::BACKGROUND, 30),
+            "bench 151 missing at t = {t}"
+        );
+    }
+    // Something changes from frame to frame: the dragon moves.
+    assert_ne!(frames.rgb[0], frames.rgb[1]);
+}
+
+#[test]
+fn contacts_are_red_in_the_gif() {
+    let m = coil_motion();
+    // Just past the termination moment two benches overlap.
+    let times = vec![380.0, 413.0];
+    let perf = Performance::sample(&m, &times, contacts_of(&m)).unwrap();
+    assert!(perf.contacts[0].is_empty());
+    let &(a, b) = perf.contacts[1].first().expect("overlap past T");
+    let options = GifOptions {
+        width_px: 500,
+        height_px: 500,
+        ..GifOptions::default()
+    };
+    let frames = decode_gif(&dragon_plot::animate::gif_bytes(&perf, &options, &|_, _| {}).unwrap());
+    let f = m.formation_at(413.0).unwrap();
+    for bench in [a, b] {
+        let c = gif_pixel(&perf, &options, f.outline(&m.dragon, bench).centre).unwrap();
+        assert!(
+            frames.has_near(1, c, 1, colour::MARK, 20),
+            "bench {bench} not red"
+        );
+    }
+    let other = f.outline(&m.dragon, 100).centre;
+    let p = gif_pixel(&perf, &options, other).unwrap();
+    assert!(!frames.has_near(1, p, 0, colour::MARK, 20));
+}
+
+#[test]
+fn html_is_self_contained_and_carries_every_frame() {
+    let m = turn_motion();
+    let times = time_grid(-20.0, 20.0, 0.5);
+    let mut perf = Performance::sample(&m, &times, contacts_of(&m)).unwrap();
+    perf.circle_radius_m = Some(4.5);
+    let options = HtmlOptions::default();
+    let page = html_page(&perf, &options).unwrap();
+    for needle in ["<canvas", "id=\"slider\"", "id=\"play\"", "type=\"range\""] {
+        assert!(page.contains(needle), "{needle}");
+    }
+    // No network: nothing is fetched from anywhere.
+    for forbidden in ["http://", "https://", "<link", " src="] {
+        assert!(!page.contains(forbidden), "{forbidden}");
+    }
+    let start = page
+        .find("<script id=\"data\" type=\"application/json\">")
+        .unwrap();
+    let json = &page[start..];
+    let json = &json[json.find('>').unwrap() + 1..json.find("</script>").unwrap()];
+    let data: serde_json::Value = serde_json::from_str(json).expect("embedded JSON");
+    assert_eq!(data["frames"], times.len());
+    assert_eq!(data["handles"], 224);
+    let pos = data["pos"].as_str().unwrap();
+    // 4 bytes per coordinate, 2 per handle, base64 takes 4 characters per 3 bytes.
+    assert_eq!(pos.len(), (times.len() * 224 * 8).div_ceil(3) * 4);
+    let view = options.canvas_view(&perf);
+    assert!((data["view"]["s"].as_f64().unwrap() - view.scale).abs() < 1e-5);
+    let (dir, _keep) = out_dir("html");
+    dragon_plot::write_html(&perf, &options, &dir.join("turn.html")).unwrap();
+}
+
+#[test]
+fn chinese_gif_needs_its_font() {
+    if !dragon_plot::Font::default_path(Lang::Zh).exists() {
+        eprintln!("SKIPPED: fonts-wqy-microhei is not installed");
+        return;
+    }
+    let m = coil_motion();
+    let perf = Performance::sample(&m, &[0.0, 1.0], contacts_of(&m)).unwrap();
+    let options = GifOptions {
+        lang: Lang::Zh,
+        width_px: 300,
+        height_px: 300,
+        ..GifOptions::default()
+    };
+    let frames = decode_gif(&dragon_plot::animate::gif_bytes(&perf, &options, &|_, _| {}).unwrap());
+    assert_eq!(frames.rgb.len(), 2);
+}
