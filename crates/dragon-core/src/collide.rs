@@ -124,18 +124,25 @@ fn projected_radius(r: &Rect, u: DVec2) -> f64 {
 /// overlapping, and exactly minus the penetration depth.
 #[inline]
 pub fn sat_gap_m(a: &Rect, b: &Rect) -> f64 {
+    let [g1, g2, g3, g4] = sat_axis_gaps_m(a, b);
+    g1.max(g2).max(g3.max(g4))
+}
+
+/// The gap between the projections of `a` and `b` on each of the four axes, in the order
+/// `a.axis`, `a.axis⊥`, `b.axis`, `b.axis⊥`. Their largest is [`sat_gap_m`].
+#[inline]
+pub fn sat_axis_gaps_m(a: &Rect, b: &Rect) -> [f64; 4] {
     let d = b.centre - a.centre;
     let (an, bn) = (a.axis.perp(), b.axis.perp());
     // Projections of the other rectangle's axes on each axis, shared between the tests.
     let (aa_ba, aa_bn) = (a.axis.dot(b.axis).abs(), a.axis.dot(bn).abs());
     let (an_ba, an_bn) = (an.dot(b.axis).abs(), an.dot(bn).abs());
-    let g1 =
-        d.dot(a.axis).abs() - a.half_length_m - b.half_length_m * aa_ba - b.half_width_m * aa_bn;
-    let g2 = d.dot(an).abs() - a.half_width_m - b.half_length_m * an_ba - b.half_width_m * an_bn;
-    let g3 =
-        d.dot(b.axis).abs() - b.half_length_m - a.half_length_m * aa_ba - a.half_width_m * an_ba;
-    let g4 = d.dot(bn).abs() - b.half_width_m - a.half_length_m * aa_bn - a.half_width_m * an_bn;
-    g1.max(g2).max(g3.max(g4))
+    [
+        d.dot(a.axis).abs() - a.half_length_m - b.half_length_m * aa_ba - b.half_width_m * aa_bn,
+        d.dot(an).abs() - a.half_width_m - b.half_length_m * an_ba - b.half_width_m * an_bn,
+        d.dot(b.axis).abs() - b.half_length_m - a.half_length_m * aa_ba - a.half_width_m * an_ba,
+        d.dot(bn).abs() - b.half_width_m - a.half_length_m * aa_bn - a.half_width_m * an_bn,
+    ]
 }
 
 /// Distance from point `p` to the (filled) rectangle `r`; zero inside.
@@ -268,6 +275,8 @@ pub struct BroadPhase {
     order: Vec<u32>,
     lo: Vec<DVec2>,
     hi: Vec<DVec2>,
+    /// The bounds in sweep order, laid out flat for the inner loop: [lo x, hi x, lo y, hi y].
+    sorted: Vec<[f64; 4]>,
 }
 
 impl BroadPhase {
@@ -313,17 +322,22 @@ impl BroadPhase {
             }
             self.order[m] = item;
         }
+        self.sorted.clear();
+        self.sorted.extend(self.order.iter().map(|&i| {
+            let (l, h) = (self.lo[i as usize], self.hi[i as usize]);
+            [l.x, h.x, l.y, h.y]
+        }));
         for k in 0..n {
+            let bi = self.sorted[k];
             let i = self.order[k] as usize;
-            let (hi_i, lo_i) = (self.hi[i], self.lo[i]);
-            for &j in &self.order[k + 1..] {
-                let j = j as usize;
-                if self.lo[j].x > hi_i.x {
+            for (m, bj) in self.sorted[k + 1..].iter().enumerate() {
+                if bj[0] > bi[1] {
                     break;
                 }
-                if self.lo[j].y > hi_i.y || self.hi[j].y < lo_i.y {
+                if bj[2] > bi[3] || bj[3] < bi[2] {
                     continue;
                 }
+                let j = self.order[k + 1 + m] as usize;
                 let (a, b) = if i < j { (i, j) } else { (j, i) };
                 if filter.accepts(a, b) {
                     f(a, b);

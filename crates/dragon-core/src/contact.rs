@@ -25,6 +25,14 @@
 //! neighbouring turns of a spiral turn at almost the same rate, so the rotation nearly
 //! cancels and the bound is far tighter than the sum of the two benches' speeds.
 //!
+//! A sharper bound per separating axis: the SAT gap is the largest of four gaps, one per face
+//! normal. For a normal n of A, fixed in A's frame, the gap |Δc·n| − r_A(n) − r_B(n) falls no
+//! faster than ρ_n = |V·n| + |Δω| R_B, where V = Δu − ω_A Δc⊥ is B's centre velocity in A's
+//! frame (B's half-extent along n changes by at most |Δω| R_B as it turns, by Cauchy–Schwarz).
+//! Likewise for B's normals in B's frame. While any one axis gap stays above the level, so does
+//! the SAT gap, so a pair may use the longest of its budgets (g_n − L)/ρ_n and the distance
+//! budget. Benches on neighbouring turns slide along each other; their normal gaps barely move.
+//!
 //! Pairs further apart than the broad-phase margin m (see [`crate::collide::BroadPhase`]) get
 //! one global bound instead: the sum of the two largest point-speed bounds |u_k| + |ω_k| R_k
 //! over all benches, in the world frame.
@@ -65,7 +73,7 @@
 use glam::DVec2;
 
 use crate::chain::{Formation, Handle, Motion, PlaceError};
-use crate::collide::{BroadPhase, Feature, PairFilter, Separation, sat_gap_m, separation};
+use crate::collide::{BroadPhase, Feature, PairFilter, Separation, sat_axis_gaps_m, separation};
 use crate::dragon::Dragon;
 use crate::rect::Rect;
 use crate::roots::{brent_root, golden_max};
@@ -243,12 +251,50 @@ pub fn closing_rate_bound(a: &BenchMotion, b: &BenchMotion) -> f64 {
     in_a.min(in_b)
 }
 
+/// Bounds on how fast each separating-axis gap of a pair can fall, in the order of
+/// [`sat_axis_gaps_m`]: A's axes measured in A's frame, B's axes in B's frame (see the
+/// module doc). Sliding past each other along their length costs nothing here.
+#[inline]
+fn axis_rate_bounds(a: &BenchMotion, ra: &Rect, b: &BenchMotion, rb: &Rect) -> [f64; 4] {
+    let dc = b.centre - a.centre;
+    let du = b.velocity - a.velocity;
+    let dw = (b.omega_rad_s - a.omega_rad_s).abs();
+    // B's centre velocity in A's frame, and (up to sign) A's in B's frame.
+    let va = du - a.omega_rad_s * dc.perp();
+    let vb = du - b.omega_rad_s * dc.perp();
+    [
+        va.dot(ra.axis).abs() + dw * b.reach_m,
+        va.dot(ra.axis.perp()).abs() + dw * b.reach_m,
+        vb.dot(rb.axis).abs() + dw * a.reach_m,
+        vb.dot(rb.axis.perp()).abs() + dw * a.reach_m,
+    ]
+}
+
+/// Which bound a pair's budget rests on: one of the four SAT axes, or the distance bound.
+const BY_DISTANCE: u8 = 4;
+
+/// The rate bound `bound` (an axis index or [`BY_DISTANCE`]) of benches `i`, `j` in `snap`.
+#[inline]
+fn rate_bound(snap: &Snapshot, i: usize, j: usize, bound: u8) -> f64 {
+    let (a, b) = (&snap.motions[i], &snap.motions[j]);
+    if bound == BY_DISTANCE {
+        closing_rate_bound(a, b)
+    } else {
+        axis_rate_bounds(a, &snap.rects[i], b, &snap.rects[j])[bound as usize]
+    }
+}
+
 #[derive(Clone, Copy, Debug)]
 struct NearPair {
     i: u32,
     j: u32,
+    /// The separating-axis gap.
+    sat_m: f64,
+    /// The gap the budget rests on: that of axis `bound`, or `sat_m` for the distance bound.
     gap_m: f64,
+    /// How fast `gap_m` can fall.
     rate: f64,
+    bound: u8,
 }
 
 /// Everything known about one moment of the walk.
@@ -272,7 +318,7 @@ impl Snapshot {
         self.pairs
             .iter()
             .copied()
-            .min_by(|a, b| a.gap_m.total_cmp(&b.gap_m))
+            .min_by(|a, b| a.sat_m.total_cmp(&b.sat_m))
     }
 }
 
@@ -476,18 +522,31 @@ impl ContactSearch {
         let horizon =
             ((opts.margin_m - level_m) / snap.far_rate).min(opts.safety * opts.max_step_s);
         let mut push = |i: usize, j: usize| {
-            let gap_m = sat_gap_m(&rects[i], &rects[j]);
+            let (ra, rb) = (&rects[i], &rects[j]);
+            let gaps = sat_axis_gaps_m(ra, rb);
+            let sat_m = gaps[0].max(gaps[1]).max(gaps[2].max(gaps[3]));
             let crude = bounds[i] + bounds[j];
-            let rate = if gap_m - level_m >= crude * horizon {
-                crude
-            } else {
-                closing_rate_bound(&motions[i], &motions[j]).min(crude)
-            };
+            let (mut gap_m, mut rate, mut bound) = (sat_m, crude, BY_DISTANCE);
+            if sat_m - level_m < crude * horizon {
+                // Could limit the step: take the bound that gives the longest budget.
+                let d = closing_rate_bound(&motions[i], &motions[j]);
+                if d < rate {
+                    rate = d;
+                }
+                let axes = axis_rate_bounds(&motions[i], ra, &motions[j], rb);
+                for k in 0..4 {
+                    if (gaps[k] - level_m) * rate > (gap_m - level_m) * axes[k] {
+                        (gap_m, rate, bound) = (gaps[k], axes[k], k as u8);
+                    }
+                }
+            }
             pairs.push(NearPair {
                 i: i as u32,
                 j: j as u32,
+                sat_m,
                 gap_m,
                 rate: rate.max(1e-12),
+                bound,
             });
         };
         let skips = &self.skips;
@@ -654,7 +713,7 @@ impl ContactSearch {
             let limiting = self.now.limiting();
             let mut stop = None;
             if let Some(p) = limiting
-                && p.gap_m - level <= touch_m
+                && p.sat_m - level <= touch_m
             {
                 stop = Some(Stop::Touch(p));
             }
@@ -683,7 +742,7 @@ impl ContactSearch {
             let dt = self.step(motion, level, dt, t1_s, opts)?;
             self.steps += 1;
             if let Some(p) = self.next.limiting()
-                && p.gap_m < level
+                && p.sat_m < level
             {
                 // The bound was beaten (only by rounding): the crossing lies in this step.
                 let stop = Stop::Crossed(p, t, t + dt);
@@ -754,7 +813,7 @@ impl ContactSearch {
             Stop::Crossed(p, lo, hi) => (p, lo, hi),
             Stop::Touch(p) => {
                 let t = self.now.time_s;
-                if p.gap_m <= level {
+                if p.sat_m <= level {
                     // Already at or past the level where the walk stands (e.g. at t0).
                     return Ok(Some(self.contact_at(motion, p, t)?));
                 }
@@ -982,11 +1041,12 @@ fn pairs_hold(
     dt: f64,
     select: impl Fn(&NearPair) -> bool,
 ) -> bool {
-    let (m, crude) = (&check.motions, &check.speed_bounds);
+    let crude = &check.speed_bounds;
     pairs.iter().filter(|p| select(p)).all(|p| {
         let (i, j) = (p.i as usize, p.j as usize);
         let allowed = (p.gap_m - level_m) / dt;
-        crude[i] + crude[j] <= allowed || closing_rate_bound(&m[i], &m[j]) <= allowed
+        (p.bound == BY_DISTANCE && crude[i] + crude[j] <= allowed)
+            || rate_bound(check, i, j, p.bound) <= allowed
     })
 }
 
@@ -1073,6 +1133,37 @@ mod tests {
                 let s0 = crate::collide::signed_distance_m(&ra, &rb);
                 let s1 = crate::collide::signed_distance_m(&b.outline(d, i), &b.outline(d, j));
                 assert!((s1 - s0).abs() / h <= closing_rate_bound(&ma, &mb) * 1.001 + 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn axis_rate_bounds_hold_along_the_coil() {
+        // Each separating-axis gap changes no faster than its own bound.
+        let m = CoilIn::CONTEST.motion();
+        let d = &m.dragon;
+        for t in [100.0, 380.0, 410.0] {
+            let h = 1e-5;
+            let (a, b) = (m.formation_at(t).unwrap(), m.formation_at(t + h).unwrap());
+            for i in 0..30 {
+                for j in i + 2..d.benches() {
+                    let (ra, rb) = (a.outline(d, i), a.outline(d, j));
+                    if crate::collide::signed_distance_m(&ra, &rb) > 1.0 {
+                        continue;
+                    }
+                    let ma = BenchMotion::of(&a.handles()[i], &a.handles()[i + 1], &ra, 1.0);
+                    let mb = BenchMotion::of(&a.handles()[j], &a.handles()[j + 1], &rb, 1.0);
+                    let bounds = axis_rate_bounds(&ma, &ra, &mb, &rb);
+                    let g0 = sat_axis_gaps_m(&ra, &rb);
+                    let g1 = sat_axis_gaps_m(&b.outline(d, i), &b.outline(d, j));
+                    for k in 0..4 {
+                        let rate = (g0[k] - g1[k]) / h;
+                        assert!(
+                            rate <= bounds[k] * 1.001 + 1e-7,
+                            "t {t} pair {i} {j} axis {k}"
+                        );
+                    }
+                }
             }
         }
     }
