@@ -1169,6 +1169,39 @@ mod tests {
     }
 
     #[test]
+    fn first_contact_works_on_a_turnaround_route() {
+        // Any motion will do: here the question-4 route with a tight turn (tangent points on
+        // r = 2.5 m), where the tighter S-curve makes benches meet.
+        let geometry = crate::TurnGeometry::new(1.7, 2.5, 2.0).unwrap();
+        let m = Motion {
+            route: geometry.route(),
+            dragon: crate::Dragon::CONTEST,
+            head_sigma_at_zero_m: 0.0,
+            head_speed_m_s: 1.0,
+        };
+        let found = first_contact(&m, -20.0, 60.0, &ContactOptions::default()).unwrap();
+        let times: Vec<f64> = (0..=8000).map(|k| -20.0 + k as f64 * 0.01).collect();
+        let trace = separation_trace(&m, &times, PairFilter::All).unwrap();
+        match found {
+            Some(c) => {
+                assert!(
+                    trace
+                        .iter()
+                        .filter(|p| p.time_s < c.time_s)
+                        .all(|p| p.separation_m >= 0.0)
+                );
+                let f = m.formation_at(c.time_s + 1e-4).unwrap();
+                let d = &m.dragon;
+                let (i, j) = c.benches;
+                assert!(
+                    crate::collide::signed_distance_m(&f.outline(d, i), &f.outline(d, j)) < 0.0
+                );
+            }
+            None => assert!(trace.iter().all(|p| p.separation_m >= 0.0)),
+        }
+    }
+
+    #[test]
     fn prefix_placement_matches_the_formation() {
         let m = CoilIn::CONTEST.motion();
         let f = m.formation_at(333.3).unwrap();
