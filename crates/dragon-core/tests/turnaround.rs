@@ -306,28 +306,69 @@ mod shortest_and_max_speed {
             .first_contact(&motion, from, to, &ContactOptions::default())
             .unwrap();
         assert!(contact.is_none(), "{contact:?}");
-        // Slightly below: the head bench's rear handle leaps, seen in full formations.
-        let below = setup.with_radius(s.radius_m - 1e-6);
+        // Slightly below: the head bench's rear handle leaps, seen in full formations; at R′
+        // it moves on smoothly over the same stretch.
         assert!(matches!(s.obstacle, Obstacle::Jump(_)));
-        let motion = below.motion().unwrap();
-        let mut f = Formation::new(&setup.dragon);
-        let (mut prev, mut worst): (Option<f64>, f64) = (None, 0.0);
         let Obstacle::Jump(j) = s.obstacle else {
             unreachable!()
         };
-        for i in 0..20000 {
-            let head = j.front_sigma_m - 0.5 + 5e-5 * i as f64;
-            f.place(&motion.route, &motion.dragon, head).unwrap();
-            let rear = motion.route.sigma_m(f.handles()[1].at);
-            if let Some(p) = prev {
-                worst = worst.max((rear - p).abs());
+        // (largest step of the head bench's rear handle, where) over a stretch of head
+        // positions, sampled every `step_m`.
+        let largest_rear_step = |radius_m: f64, from_m: f64, to_m: f64, step_m: f64| {
+            let motion = setup.with_radius(radius_m).motion().unwrap();
+            let mut f = Formation::new(&setup.dragon);
+            let (mut prev, mut worst): (Option<f64>, (f64, f64)) = (None, (0.0, from_m));
+            let n = ((to_m - from_m) / step_m) as usize;
+            for i in 0..=n {
+                let head = from_m + step_m * i as f64;
+                f.place(&motion.route, &motion.dragon, head).unwrap();
+                let rear = motion.route.sigma_m(f.handles()[1].at);
+                if let Some(p) = prev
+                    && (rear - p).abs() > worst.0
+                {
+                    worst = ((rear - p).abs(), head);
+                }
+                prev = Some(rear);
             }
-            prev = Some(rear);
-        }
-        assert!(worst > 1e-3, "no leap below R′: {worst}");
+            worst
+        };
+        // A leap stays a leap however finely the head moves; continuous motion, however
+        // fast, shrinks with the step. Zoom in twice on the largest step of the rear handle.
+        let zoom = |radius_m: f64| {
+            let (_, at) =
+                largest_rear_step(radius_m, j.front_sigma_m - 0.5, j.front_sigma_m + 0.5, 5e-5);
+            let (d1, at1) = largest_rear_step(radius_m, at - 1e-4, at + 1e-4, 1e-8);
+            let (d2, _) = largest_rear_step(radius_m, at1 - 2e-8, at1 + 1e-8, 1e-11);
+            (d1, d2)
+        };
+        let (b1, b2) = zoom(s.radius_m - 1e-5);
+        assert!(
+            b1 > 1e-5 && b2 > 0.5 * b1,
+            "no leap below R′: {b1} then {b2}"
+        );
+        let (a1, a2) = zoom(s.radius_m);
+        assert!(a2 < 0.2 * a1, "a leap at R′: {a1} then {a2}");
         // The tighter turn has faster handles.
         let q5 = max_head_speed(&setup, 2.0).unwrap();
         let tight = max_head_speed(&at, 2.0).unwrap();
         assert!(tight.head_speed_m_s < q5.head_speed_m_s);
     }
+}
+
+#[test]
+fn equal_arcs_allow_the_tightest_turn() {
+    // The head bench is stopped by the tighter arc; for a given sum of radii k = 1 makes the
+    // tighter arc as wide as it can be, so equal arcs let the tangent points move in furthest.
+    use dragon_core::solve::turnaround::{ShortestOptions, shortest_turn};
+    let c = Turnaround::CONTEST;
+    let r = |k: f64| {
+        shortest_turn(&c.with_ratio(k), &ShortestOptions::default())
+            .unwrap()
+            .radius_m
+    };
+    let (r09, r10, r11, r20) = (r(0.9), r(1.0), r(1.1), r(2.0));
+    assert!(
+        r10 < r09 && r10 < r11 && r11 < r20,
+        "{r09} {r10} {r11} {r20}"
+    );
 }

@@ -58,6 +58,9 @@ pub struct TurnResult {
     pub study: RatioStudy,
     /// The shortest passable turn, if asked for.
     pub shortest: Option<ShortestTurn>,
+    /// The shortest passable turn with equal arcs (k = 1), if asked for and k ≠ 1: the head
+    /// bench is stopped by the tighter arc, whose radius k = 1 makes as large as it can be.
+    pub shortest_equal_arcs: Option<ShortestTurn>,
     /// Files written.
     pub files: Vec<std::path::PathBuf>,
 }
@@ -88,6 +91,14 @@ pub fn compute(args: &TurnArgs, ctx: &mut Context) -> Result<TurnResult, CliErro
     } else {
         None
     };
+    let shortest_equal_arcs = if args.shortest && setup.ratio != 1.0 {
+        Some(dragon_core::solve::turnaround::shortest_turn(
+            &setup.with_ratio(1.0),
+            &ShortestOptions::default(),
+        )?)
+    } else {
+        None
+    };
     let bytes = dragon_io::xlsx::state_table_workbook(&table, &setup.dragon)
         .map_err(|e| CliError::Failure(e.to_string()))?;
     let path = ctx.out_path("result4.xlsx");
@@ -100,6 +111,7 @@ pub fn compute(args: &TurnArgs, ctx: &mut Context) -> Result<TurnResult, CliErro
         columns,
         study,
         shortest,
+        shortest_equal_arcs,
         files: vec![path],
     })
 }
@@ -125,7 +137,7 @@ fn obstacle_json(o: &Obstacle) -> Value {
             "bench": j.bench + 1,
             "spacing_m": j.spacing_m,
             "front_sigma_m": j.front_sigma_m,
-            "leap_m": j.leap_m,
+            "margin_m": j.margin_m,
             "grip": j.grip,
             "description": o.to_string(),
         }),
@@ -191,9 +203,10 @@ fn ratio_rows(study: &RatioStudy) -> Vec<Vec<String>> {
 
 fn shortest_text(s: &ShortestTurn, base: &TurnGeometry) -> String {
     format!(
-        "Shortest passable turn (same tangencies, same ratio): tangent points on r = {:.7} m\n  \
+        "Shortest passable turn (same tangencies, ratio {}): tangent points on r = {:.7} m\n  \
          length {:.6} m, {:.6} m ({:.2}%) shorter than the {:.6} m turn; radii {:.6} / {:.6} m\n  \
          at r = {:.7} m: {}\n",
+        s.geometry.ratio,
         s.radius_m,
         s.geometry.length_m(),
         s.saving_m,
@@ -256,6 +269,7 @@ pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), CliError> {
             "length_independent_of_ratio": r.study.length_is_independent_of_ratio(),
             "conclusion": r.study.conclusion(),
             "shortest": r.shortest.as_ref().map(shortest_json),
+            "shortest_equal_arcs": r.shortest_equal_arcs.as_ref().map(shortest_json),
             "summary": summary,
             "files": r.files,
         }));
@@ -270,6 +284,9 @@ pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), CliError> {
     println!("{}\n", r.study.conclusion());
     if let Some(s) = &r.shortest {
         println!("{}", shortest_text(s, g));
+    }
+    if let Some(s) = &r.shortest_equal_arcs {
+        println!("With equal arcs (k = 1) instead:\n{}", shortest_text(s, g));
     }
     print!(
         "{}",
@@ -296,6 +313,11 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
     markdown.push_str(&render_rows(&ratio_rows(&r.study), true));
     markdown.push_str(&format!("\n{}\n\n", r.study.conclusion()));
     if let Some(s) = &r.shortest {
+        markdown.push_str(&shortest_text(s, &r.geometry));
+        markdown.push('\n');
+    }
+    if let Some(s) = &r.shortest_equal_arcs {
+        markdown.push_str("With equal arcs (k = 1) instead:\n");
         markdown.push_str(&shortest_text(s, &r.geometry));
         markdown.push('\n');
     }

@@ -7,13 +7,25 @@
 //!
 //! Besides the state table this module answers "can the arcs be changed to shorten the turn?"
 //! with a table of lengths over the radius ratio k (they are all equal, see [`crate::turn`]).
+//!
+//! # The shortest passable turn
+//!
+//! Moving the tangent points in to a circle R′ < R shortens the turn but tightens both arcs.
+//! What stops it first, for the contest dragon, is not a contact but the chain itself: the head
+//! bench (2.86 m between its handles) cannot follow an arc much narrower than that across
+//! ([`first_jump`]: its rear handle's chord root folds, its speed grows without bound, and
+//! beyond that it would have to leap). Contacts are still searched along the whole passage
+//! ([`passage_obstacle`]) and would stop the search if they came first, as they do for wider
+//! benches or other dragons. With k = 2 the tighter arc is r₂ = (R′/cos ψ)/3; equal arcs
+//! (k = 1) make the tighter arc as wide as the sum of radii allows and let the tangent
+//! points move much further in.
 
 use crate::chain::{Formation, Motion};
 use crate::contact::{Contact, ContactOptions, ContactSearch};
 use crate::dragon::Dragon;
 use crate::error::{InputError, positive};
 use crate::roots::{brent_root, golden_max};
-use crate::route::Route;
+use crate::route::{Route, Segment};
 use crate::table::{StateTable, time_grid};
 use crate::turn::TurnGeometry;
 
@@ -211,14 +223,24 @@ impl RatioStudy {
 }
 
 /// A place where the chain model stops being continuous: the first point behind a bench's
-/// front handle at the bench's spacing leaps to another part of the route, or is about to.
+/// front handle at the bench's spacing L leaps to another part of the route.
 ///
-/// The rear handle's *grip* is τ_rear·e, the cosine between the route at the rear handle and
-/// the bench (e from rear to front). It is positive while the rear handle is a simple root of
-/// the chord equation, and its speed is (τ_front·e / grip) times the front's. Where the grip
-/// falls to zero the rear root folds: its speed is unbounded and beyond that moment it leaps.
-/// This happens when an arc is too tight for a bench (spacing above the arc's diameter). No
-/// dragon can follow such a route, so a turn with a jump is not passable.
+/// Walk back along the route from the front handle A: the distance d(s) to A grows from 0
+/// and first reaches L at the rear handle. Two things end that continuously:
+///
+/// - **A nearer root appears.** Some interior local maximum of d on the stretch between the
+///   handles rises to L; from then on the first root is there, a finite leap ahead. On a
+///   circular arc the farthest point from A is the far end of the diameter through A, at
+///   distance |A − C| + r, so the *margin* L − max(|A − C| + r), over the arcs whose far point
+///   lies between the two handles, is ≥ 0 while no such root exists. (The spiral stretches
+///   have radii of curvature above L/2 in every turn this crate builds, so d has no interior
+///   maximum on them.) The margin is 1-Lipschitz in the front handle's route position.
+/// - **The rear root folds.** The rear handle's *grip* τ_rear·e (e from rear to front) is
+///   positive at a simple root, and the rear handle's speed is τ_front·e / grip times the
+///   front's. Where the grip reaches zero the root merges with another and vanishes.
+///
+/// Either way no dragon can follow: a turn with a jump is not passable. This happens when an
+/// arc is too tight for a bench, roughly when its diameter falls below the bench's spacing.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Jump {
     /// Route σ of the bench's front handle where the jump happens.
@@ -227,102 +249,145 @@ pub struct Jump {
     pub spacing_m: f64,
     /// The first bench (0-based) with that spacing.
     pub bench: usize,
-    /// How far the rear handle leaps along the route (negative: backwards); 0 where the grip
-    /// reaches zero without a visible leap yet.
-    pub leap_m: f64,
-    /// The smallest grip found (≤ 0 for a fold).
+    /// The margin there (at most [`JUMP_MARGIN_M`] when a nearer root appears).
+    pub margin_m: f64,
+    /// The grip there (at most [`JUMP_GRIP`] when the rear root folds).
     pub grip: f64,
 }
 
 /// Step of the front-handle scan in [`first_jump`], in metres of route.
-pub const JUMP_SCAN_STEP_M: f64 = 1e-3;
+pub const JUMP_SCAN_STEP_M: f64 = 2e-3;
 
-/// A rear handle moving further along the route, in one scan step, than this many times the
-/// distance its speed ratio at either end of the step allows counts as having leapt.
-pub const JUMP_LEAP_FACTOR: f64 = 4.0;
+/// Samples with a grip below this are refined by golden-section search.
+const GRIP_REFINE_BELOW: f64 = 0.1;
 
-/// The rear handle of a bench whose front handle is at route σ `front_sigma_m`:
-/// (rear σ, grip, rear-to-front speed ratio).
-fn rear_state(route: &Route, spacing_m: f64, front_sigma_m: f64) -> Option<(f64, f64, f64)> {
+/// A margin this small counts as a jump. The first root jumps exactly when the margin would
+/// reach 0, so the margin is never seen at 0 itself: the search finds it tending to 0 at the
+/// front position of the jump (to the golden-section tolerance, 1e-13 m).
+pub const JUMP_MARGIN_M: f64 = 1e-9;
+
+/// A grip this small counts as a fold: the rear handle would move a million times faster than
+/// the front, and just beyond it the root vanishes (the grip there tends to 0 like the square
+/// root of the distance to the fold).
+pub const JUMP_GRIP: f64 = 1e-6;
+
+/// The rear handle of a bench with spacing `spacing_m` whose front handle is at route σ
+/// `front_sigma_m`: (margin, grip), see [`Jump`].
+fn rear_margin_grip(route: &Route, spacing_m: f64, front_sigma_m: f64) -> Option<(f64, f64)> {
     let at = route.locate(front_sigma_m)?;
     let front = route.point(at);
     let back = route.chord_behind(at, front, spacing_m, None)?;
+    let rear_sigma = route.sigma_m(back);
     let e = (front - route.point(back)) / spacing_m;
     let grip = route.tangent(back).dot(e);
-    Some((route.sigma_m(back), grip, route.tangent(at).dot(e) / grip))
+    let mut margin = f64::INFINITY;
+    for placed in route.segments() {
+        let Segment::Arc(piece) = placed.segment else {
+            continue;
+        };
+        let arc = piece.arc;
+        let away = arc.centre - front;
+        let dist = away.length();
+        if dist == 0.0 {
+            continue;
+        }
+        let far = arc.centre + arc.radius_m * away / dist;
+        let turn = arc.sweep_rad.signum();
+        let angle = (far - arc.centre).to_angle();
+        let s =
+            (turn * (angle - arc.start_angle_rad)).rem_euclid(std::f64::consts::TAU) * arc.radius_m;
+        if s > arc.length_m() {
+            continue;
+        }
+        let sigma = placed.sigma_start_m + s;
+        if sigma > rear_sigma && sigma < front_sigma_m {
+            margin = margin.min(spacing_m - (dist + arc.radius_m));
+        }
+    }
+    Some((margin, grip))
 }
 
 /// The first jump of the chain on `setup`'s route, if any.
 ///
 /// Where a bench's rear handle sits depends only on where its front handle is and on the
 /// bench's spacing, so it is enough to move one front handle through the turn for each
-/// distinct spacing of the dragon, every [`JUMP_SCAN_STEP_M`], from the entry until the rear
-/// handle has left the turn. A leap unexplained by the speed ratio is a jump; so is a grip
-/// that reaches zero, found by golden-section search around the smallest sampled grip.
+/// distinct spacing of the dragon, from the entry until the rear handle has left the turn.
+/// It is sampled every [`JUMP_SCAN_STEP_M`]; because the margin is 1-Lipschitz, a sample
+/// with margin above half a step certifies its neighbourhood, and every other sample, and
+/// every sample with a small grip, is refined by golden-section search for a zero
+/// (see [`JUMP_MARGIN_M`] and [`JUMP_GRIP`] for what counts as one).
 pub fn first_jump(setup: &Turnaround) -> Result<Option<Jump>, InputError> {
     let geometry = setup.geometry()?;
     let route = geometry.route();
     let length = geometry.length_m();
+    let h = JUMP_SCAN_STEP_M;
     let mut first: Option<Jump> = None;
     let mut seen: Vec<f64> = Vec::new();
-    let h = JUMP_SCAN_STEP_M;
     for bench in 0..setup.dragon.benches() {
         let spacing = setup.dragon.spacing_m(bench);
         if seen.contains(&spacing) {
             continue;
         }
         seen.push(spacing);
-        let mut found: Option<Jump> = None;
-        let mut front = 0.0;
-        let mut last = rear_state(&route, spacing, front);
-        let mut min_grip = (f64::INFINITY, 0.0);
+        let state = |s: f64| rear_margin_grip(&route, spacing, s);
+        let jump_at = |s: f64, (margin_m, grip): (f64, f64)| Jump {
+            front_sigma_m: s,
+            spacing_m: spacing,
+            bench,
+            margin_m,
+            grip,
+        };
         // The rear handle trails by less than half of the tightest circle plus a chord; four
         // spacings past the end of the turn is ample for it to have left.
-        let stop = length + 4.0 * spacing;
-        while front < stop {
-            let next = front + h;
-            let now = rear_state(&route, spacing, next);
-            if let (Some(a), Some(b)) = (last, now) {
-                if b.1 < min_grip.0 {
-                    min_grip = (b.1, next);
+        let steps = ((length + 4.0 * spacing) / h).ceil() as usize;
+        let mut found: Option<Jump> = None;
+        for k in 0..=steps {
+            let s = k as f64 * h;
+            if found.is_some_and(|j| j.front_sigma_m < s - h) {
+                break;
+            }
+            let Some(st) = state(s) else { continue };
+            if st.0 <= JUMP_MARGIN_M || st.1 <= JUMP_GRIP {
+                found = Some(found.map_or(jump_at(s, st), |j| j));
+                break;
+            }
+            // Golden-section search for the smallest margin or grip around this sample.
+            let refine = |pick: fn((f64, f64)) -> f64| {
+                let (x, neg) = golden_max(
+                    |x| state(x).map_or(f64::NEG_INFINITY, |v| -pick(v)),
+                    (s - h).max(0.0),
+                    s + h,
+                    1e-13,
+                );
+                (x, -neg)
+            };
+            // The margin is 1-Lipschitz, so a jump within a step of this sample leaves it
+            // below one step here.
+            for (needs, pick, threshold) in [
+                (
+                    st.0 < h,
+                    (|v: (f64, f64)| v.0) as fn((f64, f64)) -> f64,
+                    JUMP_MARGIN_M,
+                ),
+                (st.1 < GRIP_REFINE_BELOW, |v: (f64, f64)| v.1, JUMP_GRIP),
+            ] {
+                if !needs {
+                    continue;
                 }
-                let leap = b.0 - a.0;
-                let allowed = JUMP_LEAP_FACTOR * h * a.2.abs().max(b.2.abs()) + 1e-9;
-                if leap.abs() > allowed || b.1 <= 0.0 {
-                    found = Some(Jump {
-                        front_sigma_m: next,
-                        spacing_m: spacing,
-                        bench,
-                        leap_m: leap,
-                        grip: b.1.min(a.1),
-                    });
-                    break;
-                }
-                if a.0 > length {
-                    break;
+                let (x, low) = refine(pick);
+                if low <= threshold
+                    && found.is_none_or(|j| x < j.front_sigma_m)
+                    && let Some(v) = state(x)
+                {
+                    found = Some(jump_at(x, v));
                 }
             }
-            front = next;
-            last = now;
-        }
-        // A fold between samples: refine the smallest grip seen before any leap.
-        let end = found.map_or(stop, |j| j.front_sigma_m - h);
-        if min_grip.0.is_finite() && min_grip.1 < end {
-            let (lo, hi) = (min_grip.1 - h, (min_grip.1 + h).min(end));
-            let (x, neg) = golden_max(
-                |s| rear_state(&route, spacing, s).map_or(f64::NEG_INFINITY, |r| -r.1),
-                lo.max(0.0),
-                hi,
-                1e-12,
-            );
-            if -neg <= 0.0 && found.is_none_or(|j| x < j.front_sigma_m) {
-                found = Some(Jump {
-                    front_sigma_m: x,
-                    spacing_m: spacing,
-                    bench,
-                    leap_m: 0.0,
-                    grip: -neg,
-                });
+            if let Some(back) = route
+                .locate(s)
+                .and_then(|at| route.chord_behind(at, route.point(at), spacing, None))
+                && route.sigma_m(back) > length
+            {
+                break;
             }
         }
         if let Some(j) = found
@@ -360,12 +425,15 @@ impl std::fmt::Display for Obstacle {
             ),
             Self::Jump(j) => write!(
                 f,
-                "the rear handle of bench {} (spacing {:.3} m) cannot follow: it would leap {:.3} m \
-                 along the route (grip {:.2e}) with its front handle at route position {:.6} m",
+                "the rear handle of bench {} (spacing {:.3} m) cannot follow the route: {} with \
+                 its front handle at route position {:.6} m",
                 j.bench + 1,
                 j.spacing_m,
-                j.leap_m,
-                j.grip,
+                if j.margin_m <= JUMP_MARGIN_M {
+                    "a nearer point of the route comes within reach, so it would leap"
+                } else {
+                    "its chord root folds (grip 0), so its speed is unbounded"
+                },
                 j.front_sigma_m
             ),
         }
@@ -425,7 +493,9 @@ pub struct ShortestTurn {
     pub geometry: TurnGeometry,
     /// How much shorter it is than the configured turn.
     pub saving_m: f64,
-    /// A radius just below R′ (by at most the tolerance) that is not passable.
+    /// A radius just below R′ (by at most the tolerance) that is not passable. Where the
+    /// obstacle is a fold, "not passable" means a grip at most [`JUMP_GRIP`]; the true fold
+    /// (grip 0, where the rear handle starts to leap) lies within about 1e-5 m below.
     pub blocked_radius_m: f64,
     /// What blocks the turn at `blocked_radius_m`.
     pub obstacle: Obstacle,
