@@ -6,6 +6,7 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use dragon_core::collide::{Collider, PairFilter};
 use dragon_core::contact::{ContactOptions, ContactSearch};
+use dragon_core::solve::min_pitch::{PitchProblem, SearchOptions, min_pitch};
 use dragon_core::{CoilIn, Formation};
 
 fn broad_and_narrow(c: &mut Criterion) {
@@ -33,6 +34,7 @@ fn first_contact(c: &mut Criterion) {
         .first_contact(&motion, 0.0, t_centre, &opts)
         .expect("walk");
     eprintln!("first contact: {found:?}");
+    assert!(found.is_some());
     let mut g = c.benchmark_group("question 2");
     g.sample_size(20);
     g.bench_function("first_contact, contest coil", |b| {
@@ -41,5 +43,16 @@ fn first_contact(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, broad_and_narrow, first_contact);
+fn min_pitch_search(c: &mut Criterion) {
+    let problem = PitchProblem::CONTEST;
+    let opts = SearchOptions::default_for(&problem);
+    let mut g = c.benchmark_group("question 3");
+    g.sample_size(10);
+    g.bench_function("min_pitch, contest search (one core)", |b| {
+        b.iter(|| black_box(min_pitch(&problem, &opts)))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, broad_and_narrow, first_contact, min_pitch_search);
 criterion_main!(benches);
