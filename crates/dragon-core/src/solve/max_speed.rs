@@ -36,8 +36,6 @@
 //! fine sample, to 1e-10 m in σ. The maximum is thereby found to ~1e-10 relative, well within
 //! the 1e-8 required of v_max.
 
-use glam::DVec2;
-
 use crate::dragon::Dragon;
 use crate::error::{InputError, positive};
 use crate::roots::golden_max;
@@ -100,8 +98,7 @@ impl RatioEvaluator<'_> {
         self.evaluations += 1;
         let route = self.route;
         let mut at: RoutePoint = route.locate(head_sigma_m)?;
-        let mut pos: DVec2 = route.point(at);
-        let mut tan: DVec2 = route.tangent(at);
+        let mut frame = route.frame(at);
         let mut ratio = 1.0_f64;
         let mut best = RatioPeak {
             head_sigma_m,
@@ -110,10 +107,9 @@ impl RatioEvaluator<'_> {
         };
         for bench in 0..self.dragon.benches() {
             let spacing = self.dragon.spacing_m(bench);
-            let next = route.chord_behind(at, pos, spacing, None)?;
-            let (p, t) = (route.point(next), route.tangent(next));
-            let e = (pos - p) / spacing;
-            ratio *= tan.dot(e) / t.dot(e);
+            let (next, framed) = route.chord_behind_framed(at, &frame, spacing, None)?;
+            let e = (frame.position - framed.position) / spacing;
+            ratio *= frame.tangent.dot(e) / framed.tangent.dot(e);
             // Handles on one arc share a ratio (equal chords of a circle): report the
             // frontmost of them, and so ignore gains at the rounding level.
             if ratio.abs() > best.ratio * (1.0 + 1e-12) {
@@ -125,7 +121,7 @@ impl RatioEvaluator<'_> {
             if next.segment == 0 && at.segment == 0 {
                 break;
             }
-            (at, pos, tan) = (next, p, t);
+            (at, frame) = (next, framed);
         }
         Some(best)
     }

@@ -256,7 +256,7 @@ pub struct Jump {
 }
 
 /// Step of the front-handle scan in [`first_jump`], in metres of route.
-pub const JUMP_SCAN_STEP_M: f64 = 2e-3;
+pub const JUMP_SCAN_STEP_M: f64 = 5e-3;
 
 /// Samples with a grip below this are refined by golden-section search.
 const GRIP_REFINE_BELOW: f64 = 0.1;
