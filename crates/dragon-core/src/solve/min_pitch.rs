@@ -20,9 +20,9 @@
 //! 1. **Bracket by a scan.** Pitches `from, from + step, …, to` are evaluated in batches (the
 //!    caller may evaluate a batch in parallel) until one is feasible. The bracket is that
 //!    lowest feasible grid pitch and the infeasible grid pitch before it.
-//! 2. **Follow the limiting overlap as a continuous function.** At the infeasible end of the
-//!    bracket, [`ContactSearch::min_separation`] finds the deepest overlap (its time and
-//!    pair). Its depth as a function of the pitch, g(p) = the smallest signed distance of that
+//! 2. **Follow the limiting overlap as a continuous function.** The first contact at the
+//!    infeasible end of the bracket names an overlap (its time and pair). Its depth as a
+//!    function of the pitch, g(p) = the smallest signed distance of that
 //!    pair within ±[`VALLEY_WINDOW_S`] of that time (clipped to the interval), is continuous
 //!    and cheap (a golden-section search on two benches). g < 0 at the infeasible end, and
 //!    g > 0 at the feasible end, where nothing touches.
@@ -31,9 +31,10 @@
 //!    see, and [`brent_root`] pins it to 1e-13 m. Every pitch left of that cell has this
 //!    overlap (g < 0 at every grid point, and g is a smooth function of the pitch), so none is
 //!    feasible.
-//! 4. **Verify.** A certified walk at p̂ must find no other pair or time below −1e-9 m; if it
-//!    does, that overlap becomes the limiting one and steps 2–3 repeat above p̂. The walk at
-//!    p̂ − 1e-7 m shows the overlap that exists just below.
+//! 4. **Verify.** A certified walk at p̂ ([`ContactSearch::min_separation`]) must find no
+//!    other pair or time below −1e-9 m; if it does, that overlap becomes the limiting one and
+//!    steps 2–3 repeat above p̂. At p̂ − 1e-7 m the limiting pair's own valley is the witness
+//!    of the overlap that exists just below.
 //!
 //! The argument's limit is the first scan: a feasible island narrower than its step, lying
 //! below the reported bracket, would not be seen. `--scan` in the CLI
@@ -230,7 +231,7 @@ pub struct MinPitch {
     pub worst_overlap_m: f64,
     /// The pitch probed just below the answer (`pitch_m − 1e-7`).
     pub below_pitch_m: f64,
-    /// The deepest overlap on the way at `below_pitch_m` (positive: it exists).
+    /// The limiting pair's overlap at `below_pitch_m` (positive: an overlap exists there).
     pub overlap_below_m: f64,
     /// The final bracket from the scans: (infeasible, feasible).
     pub bracket_m: (f64, f64),
@@ -267,7 +268,7 @@ pub fn min_pitch_with(
     // 1. Bracket by a scan, batch by batch, stopping at the first feasible pitch.
     let grid = pitch_grid(opts.from_m, opts.to_m, opts.step_m);
     let mut bracket = None;
-    let mut last_infeasible: Option<f64> = None;
+    let mut last_infeasible: Option<PitchEval> = None;
     'scan: for chunk in grid.chunks(opts.batch.max(1)) {
         let evals = evaluate(chunk);
         evaluations += evals.len();
@@ -288,21 +289,39 @@ pub fn min_pitch_with(
                 }
                 break 'scan;
             }
-            last_infeasible = Some(e.pitch_m);
+            last_infeasible = Some(e);
         }
     }
-    let Some((lo, hi)) = bracket else {
+    let Some((lo_eval, hi)) = bracket else {
         return Err(InputError::new(
             "min_pitch.to_m",
             format!("no pitch up to {} m is feasible", opts.to_m),
         ));
     };
-    let bracket_m = (lo, hi);
     // 3 and 4. Pin the zero of the limiting overlap; verify; repeat if another overlap shows.
     let copts = &opts.contact;
-    let mut valley = deepest(problem, lo, 1e-7, copts)?.ok_or_else(|| {
-        InputError::new("coil.pitch_m", format!("no overlap found at pitch {lo} m"))
-    })?;
+    let lo = lo_eval.pitch_m;
+    let bracket_m = (lo, hi);
+    // The first contact at the infeasible end seeds the limiting overlap; if another overlap
+    // turns out deeper, the verification below finds it and the search moves on to it.
+    let Some(first) = lo_eval.contact else {
+        return Err(InputError::new(
+            "coil.pitch_m",
+            format!("no contact found at pitch {lo} m"),
+        ));
+    };
+    let mut valley = Extreme {
+        time_s: first.time_s,
+        benches: first.benches,
+        separation: crate::collide::Separation {
+            distance_m: first.separation_m,
+            sat_gap_m: first.separation_m,
+            feature: first.feature,
+        },
+        lower_bound_m: f64::NEG_INFINITY,
+        steps: first.steps,
+        placements: first.placements,
+    };
     let mut lo_p = lo;
     for _ in 0..8 {
         let g = |p: f64| valley_depth(problem, p, &valley, copts).unwrap_or(f64::NAN);
@@ -356,8 +375,8 @@ pub fn min_pitch_with(
                     .length();
                 let worst_overlap_m = check.map_or(0.0, |e| (-e.separation.distance_m).max(0.0));
                 let below_pitch_m = pitch - 1e-7;
-                let overlap_below_m = deepest(problem, below_pitch_m, 1e-10, copts)?
-                    .map_or(0.0, |e| -e.separation.distance_m);
+                // One witness suffices: the limiting pair overlaps just below.
+                let overlap_below_m = -valley_depth(problem, below_pitch_m, &valley, copts)?;
                 return Ok(MinPitch {
                     pitch_m: pitch,
                     limiting,
