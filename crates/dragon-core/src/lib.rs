@@ -24,6 +24,8 @@ pub(crate) mod testutil;
 pub use arc::Arc;
 pub use glam::DVec2;
 pub use chain::{Formation, Handle, Motion, PlaceError};
+pub use collide::{Collider, PairFilter, Separation};
+pub use contact::{Contact, ContactOptions, ContactSearch, first_contact};
 pub use dragon::{Dragon, DragonError};
 pub use error::InputError;
 pub use rect::Rect;
