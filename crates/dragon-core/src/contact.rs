@@ -45,7 +45,7 @@
 //! times over the near pairs, (m − L)/ρ_far for the rest, and a cap.
 //!
 //! The rates are those at the step's start, so they are inflated by a safety factor κ
-//! ([`ContactOptions::safety`], 1.25) and checked again at the step's end: if any near pair's
+//! ([`ContactOptions::safety`], 1.1) and checked again at the step's end: if any near pair's
 //! rate, or the global rate, has grown past κ times its value at the start, the step is halved
 //! and retried. The rates are continuous along any route (handle tangents and speed ratios are
 //! continuous, also across segment joins), and the cap ([`ContactOptions::max_step_s`]) keeps
@@ -113,8 +113,8 @@ impl Default for ContactOptions {
             level_m: 0.0,
             time_tol_s: 1e-9,
             touch_m: 1e-11,
-            margin_m: 0.8,
-            safety: 1.25,
+            margin_m: 1.0,
+            safety: 1.1,
             max_step_s: 2.0,
             pairs: PairFilter::All,
             max_steps: 5_000_000,
