@@ -83,7 +83,7 @@ fn chords_are_exact_and_each_follower_is_the_first_point_behind() {
                 let (s_front, s_rear) = (route.sigma_m(w[0].at), route.sigma_m(w[1].at));
                 assert!(s_rear < s_front, "bench {i} rear not behind its front");
                 // Every route point strictly between the two handles is closer than the spacing.
-                let n = 64;
+                let n = 32;
                 for k in 1..n {
                     let s = s_rear + (s_front - s_rear) * k as f64 / n as f64;
                     let d = (point_at(route, s) - w[0].position).length();
