@@ -278,9 +278,24 @@ const BY_DISTANCE: u8 = 4;
 fn rate_bound(snap: &Snapshot, i: usize, j: usize, bound: u8) -> f64 {
     let (a, b) = (&snap.motions[i], &snap.motions[j]);
     if bound == BY_DISTANCE {
-        closing_rate_bound(a, b)
-    } else {
-        axis_rate_bounds(a, &snap.rects[i], b, &snap.rects[j])[bound as usize]
+        return closing_rate_bound(a, b);
+    }
+    // One entry of `axis_rate_bounds`, without the other three.
+    let (ra, rb) = (&snap.rects[i], &snap.rects[j]);
+    let dc = b.centre - a.centre;
+    let du = b.velocity - a.velocity;
+    let dw = (b.omega_rad_s - a.omega_rad_s).abs();
+    match bound {
+        0 | 1 => {
+            let va = du - a.omega_rad_s * dc.perp();
+            let n = if bound == 0 { ra.axis } else { ra.axis.perp() };
+            va.dot(n).abs() + dw * b.reach_m
+        }
+        _ => {
+            let vb = du - b.omega_rad_s * dc.perp();
+            let n = if bound == 2 { rb.axis } else { rb.axis.perp() };
+            vb.dot(n).abs() + dw * a.reach_m
+        }
     }
 }
 
@@ -310,15 +325,16 @@ struct Snapshot {
     pairs: Vec<NearPair>,
     /// Sum of the two largest speed bounds: the rate bound for pairs beyond the margin.
     far_rate: f64,
+    /// The pair with the smallest separating-axis gap.
+    limiting: Option<NearPair>,
+    /// The smallest budget of any pair, at the level the snapshot was taken for.
+    min_budget_s: f64,
 }
 
 impl Snapshot {
     /// The near pair with the smallest gap.
     fn limiting(&self) -> Option<NearPair> {
-        self.pairs
-            .iter()
-            .copied()
-            .min_by(|a, b| a.sat_m.total_cmp(&b.sat_m))
+        self.limiting
     }
 }
 
@@ -521,6 +537,9 @@ impl ContactSearch {
         // P_i + P_j cannot limit the step: skip its exact rate.
         let horizon =
             ((opts.margin_m - level_m) / snap.far_rate).min(opts.safety * opts.max_step_s);
+        let mut limiting: Option<NearPair> = None;
+        let mut min_budget_s = f64::INFINITY;
+        let inv_k = 1.0 / opts.safety;
         let mut push = |i: usize, j: usize| {
             let (ra, rb) = (&rects[i], &rects[j]);
             let gaps = sat_axis_gaps_m(ra, rb);
@@ -540,14 +559,19 @@ impl ContactSearch {
                     }
                 }
             }
-            pairs.push(NearPair {
+            let p = NearPair {
                 i: i as u32,
                 j: j as u32,
                 sat_m,
                 gap_m,
                 rate: rate.max(1e-12),
                 bound,
-            });
+            };
+            min_budget_s = min_budget_s.min((gap_m - level_m) * inv_k / p.rate);
+            if limiting.is_none_or(|q| sat_m < q.sat_m) {
+                limiting = Some(p);
+            }
+            pairs.push(p);
         };
         let skips = &self.skips;
         let skipped = |i: usize, j: usize| {
@@ -570,6 +594,8 @@ impl ContactSearch {
                 }
             }
         }
+        snap.limiting = limiting;
+        snap.min_budget_s = min_budget_s;
         Ok(())
     }
 
@@ -581,9 +607,7 @@ impl ContactSearch {
             Some(f) => dt = dt.min(f.end_s - self.now.time_s),
             None => dt = dt.min((opts.margin_m - level_m) / (k * self.now.far_rate)),
         }
-        for p in &self.now.pairs {
-            dt = dt.min((p.gap_m - level_m) / (k * p.rate));
-        }
+        dt = dt.min(self.now.min_budget_s);
         // Land where a skipped pair rejoins the walk.
         for s in &self.skips {
             if s.until_s > self.now.time_s {
@@ -665,6 +689,17 @@ impl ContactSearch {
         }
         self.base.clone_from(&self.now);
         self.now.pairs.retain(|p| (p.j as usize) < benches);
+        let now = &mut self.now;
+        now.limiting = now
+            .pairs
+            .iter()
+            .copied()
+            .min_by(|a, b| a.sat_m.total_cmp(&b.sat_m));
+        now.min_budget_s = now
+            .pairs
+            .iter()
+            .map(|p| (p.gap_m - level_m) / (k * p.rate))
+            .fold(f64::INFINITY, f64::min);
         self.focus = Some(Focus {
             benches,
             start_s: self.now.time_s,
@@ -1134,6 +1169,33 @@ mod tests {
                 let s1 = crate::collide::signed_distance_m(&b.outline(d, i), &b.outline(d, j));
                 assert!((s1 - s0).abs() / h <= closing_rate_bound(&ma, &mb) * 1.001 + 1e-9);
             }
+        }
+    }
+
+    #[test]
+    fn single_axis_rate_bound_matches_the_four() {
+        let m = CoilIn::CONTEST.motion();
+        let f = m.formation_at(250.0).unwrap();
+        let d = &m.dragon;
+        let mut snap = Snapshot::default();
+        for b in 0..d.benches() {
+            let r = f.outline(d, b);
+            snap.rects.push(r);
+            snap.motions.push(BenchMotion::of(
+                &f.handles()[b],
+                &f.handles()[b + 1],
+                &r,
+                1.0,
+            ));
+        }
+        let all = axis_rate_bounds(
+            &snap.motions[3],
+            &snap.rects[3],
+            &snap.motions[40],
+            &snap.rects[40],
+        );
+        for k in 0..4u8 {
+            assert_close(rate_bound(&snap, 3, 40, k), all[k as usize], 1e-15);
         }
     }
 
