@@ -23,7 +23,9 @@
 //! 2. **Follow the limiting overlap as a continuous function.** The first contact at the
 //!    infeasible end of the bracket names an overlap (its time and pair). Its depth as a
 //!    function of the pitch, g(p) = the smallest signed distance of that
-//!    pair within ±[`VALLEY_WINDOW_S`] of that time (clipped to the interval), is continuous
+//!    pair from [`VALLEY_BEFORE_S`] before to [`VALLEY_AFTER_S`] after that time (clipped to
+//!    the interval; a first contact is a crossing on the way down, so the bottom of its valley
+//!    lies after it, and moves later as the pitch grows), is continuous
 //!    and cheap (a golden-section search on two benches). g < 0 at the infeasible end, and
 //!    g > 0 at the feasible end, where nothing touches.
 //! 3. **Take the leftmost zero.** g is sampled on a grid of [`VALLEY_GRID`] cells across the
@@ -45,8 +47,11 @@ use crate::error::{InputError, positive};
 use crate::roots::brent_root;
 use crate::solve::coil::CoilIn;
 
-/// Half-width of the time window in which the limiting overlap is followed across pitches.
-pub const VALLEY_WINDOW_S: f64 = 0.4;
+/// How far before its seed time the limiting overlap's valley is searched, across pitches.
+pub const VALLEY_BEFORE_S: f64 = 0.5;
+
+/// How far after its seed time the limiting overlap's valley is searched.
+pub const VALLEY_AFTER_S: f64 = 2.0;
 
 /// Cells of the grid on which the limiting overlap's depth is sampled inside the bracket.
 pub const VALLEY_GRID: usize = 32;
@@ -414,8 +419,8 @@ fn deepest(
 fn window(problem: &PitchProblem, pitch_m: f64, valley: &Extreme) -> (f64, f64) {
     let t_end = problem.arrival_time_s(pitch_m);
     (
-        (valley.time_s - VALLEY_WINDOW_S).max(0.0),
-        (valley.time_s + VALLEY_WINDOW_S).min(t_end),
+        (valley.time_s - VALLEY_BEFORE_S).max(0.0),
+        (valley.time_s + VALLEY_AFTER_S).min(t_end),
     )
 }
 
