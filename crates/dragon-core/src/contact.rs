@@ -34,20 +34,23 @@
 //! budget. Benches on neighbouring turns slide along each other; their normal gaps barely move.
 //!
 //! Pairs further apart than the broad-phase margin m (see [`crate::collide::BroadPhase`]) get
-//! one global bound instead: the sum of the two largest point-speed bounds |u_k| + |ω_k| R_k
-//! over all benches, in the world frame.
+//! one global bound instead: the sum of the two largest point-speed bounds over all benches,
+//! taken in one common rigid frame fitted by least squares to the benches' motion (any rigid
+//! frame preserves distances; this one follows the dragon's swirl, so the bounds are several
+//! times smaller than world-frame speeds).
 //!
 //! # The step and why it is safe
 //!
-//! At time t each near pair has a separating-axis gap g_AB ≥ 0 above the level L that counts as
-//! contact (L = 0 for touching). The SAT gap is a lower bound of the Euclidean distance, so
-//! the distance cannot fall to L before t + (g_AB − L)/ρ_AB. The step is the smallest of these
-//! times over the near pairs, (m − L)/ρ_far for the rest, and a cap.
+//! At time t each near pair has a separating-axis gap g_AB above the level L that counts as
+//! contact (L = 0 for touching). The SAT gap is a lower bound of the Euclidean distance, and
+//! equals the signed distance at and below zero, so the pair cannot reach L before
+//! t + (g_AB − L)/ρ_AB. The step is the smallest of these times over the near pairs,
+//! (m − L)/ρ_far for the rest, and a cap.
 //!
 //! The rates are those at the step's start, so they are inflated by a safety factor κ
 //! ([`ContactOptions::safety`], 1.1) and checked again at the step's end: if any near pair's
-//! rate, or the global rate, has grown past κ times its value at the start, the step is halved
-//! and retried. The rates are continuous along any route (handle tangents and speed ratios are
+//! rate, or the global rate, has grown past the rate that would close its gap within the
+//! step, the step is halved and retried. The rates are continuous along any route (handle tangents and speed ratios are
 //! continuous, also across segment joins), and the cap ([`ContactOptions::max_step_s`]) keeps
 //! steps short against their rate of change, so checking both ends of a step suffices in
 //! practice. A contact window can therefore never be jumped over, however short it is:
