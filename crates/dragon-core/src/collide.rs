@@ -292,6 +292,29 @@ impl BroadPhase {
         rects: &[Rect],
         margin_m: f64,
         filter: PairFilter,
+        f: impl FnMut(usize, usize),
+    ) {
+        self.sweep(rects, |_| 0.5 * margin_m, filter, f);
+    }
+
+    /// Call `f(i, j)` (i < j) for every accepted pair whose bounds overlap once the bounds of
+    /// rectangle k are grown by `grow_m[k]` on every side. Any pair (i, j) left out is more
+    /// than `grow_m[i] + grow_m[j]` apart.
+    pub fn for_each_pair_grown(
+        &mut self,
+        rects: &[Rect],
+        grow_m: &[f64],
+        filter: PairFilter,
+        f: impl FnMut(usize, usize),
+    ) {
+        self.sweep(rects, |k| grow_m[k], filter, f);
+    }
+
+    fn sweep(
+        &mut self,
+        rects: &[Rect],
+        grow: impl Fn(usize) -> f64,
+        filter: PairFilter,
         mut f: impl FnMut(usize, usize),
     ) {
         let n = rects.len();
@@ -300,13 +323,12 @@ impl BroadPhase {
         }
         self.lo.resize(n, DVec2::ZERO);
         self.hi.resize(n, DVec2::ZERO);
-        let grow = 0.5 * margin_m;
         for (k, r) in rects.iter().enumerate() {
             let (ax, ay) = (r.axis.x.abs(), r.axis.y.abs());
             let ext = DVec2::new(
                 r.half_length_m * ax + r.half_width_m * ay,
                 r.half_length_m * ay + r.half_width_m * ax,
-            ) + grow;
+            ) + grow(k);
             self.lo[k] = r.centre - ext;
             self.hi[k] = r.centre + ext;
         }

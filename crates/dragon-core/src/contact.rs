@@ -33,24 +33,28 @@
 //! the SAT gap, so a pair may use the longest of its budgets (g_n − L)/ρ_n and the distance
 //! budget. Benches on neighbouring turns slide along each other; their normal gaps barely move.
 //!
-//! Pairs further apart than the broad-phase margin m (see [`crate::collide::BroadPhase`]) get
-//! one global bound instead: the sum of the two largest point-speed bounds over all benches,
-//! taken in one common rigid frame fitted by least squares to the benches' motion (any rigid
-//! frame preserves distances; this one follows the dragon's swirl, so the bounds are several
-//! times smaller than world-frame speeds).
+//! Pairs the broad phase leaves out share one bound instead. Let P_k bound the speed of every
+//! point of bench k in one common rigid frame, fitted by least squares to the benches' motion
+//! (any rigid frame preserves distances; this one follows the dragon's swirl, so the bounds are
+//! several times smaller than world-frame speeds). With P_ref the 80th percentile of the P_k
+//! and the far horizon H = m / (2κ P_ref), bench k's bounds are grown by κ H max(P_k, P_ref)
+//! (plus half the level when it is positive). A pair left out is further apart than the two
+//! growths, m + κH(P_i + P_j − 2P_ref)⁺ ≥ κ H (P_i + P_j), so it cannot reach the level
+//! within H. The few fast benches (the head deep in the coil) get wide bounds rather than
+//! shortening every step.
 //!
 //! # The step and why it is safe
 //!
 //! At time t each near pair has a separating-axis gap g_AB above the level L that counts as
 //! contact (L = 0 for touching). The SAT gap is a lower bound of the Euclidean distance, and
 //! equals the signed distance at and below zero, so the pair cannot reach L before
-//! t + (g_AB − L)/ρ_AB. The step is the smallest of these times over the near pairs,
-//! (m − L)/ρ_far for the rest, and a cap.
+//! t + (g_AB − L)/ρ_AB. The step is the smallest of these times over the near pairs, the far
+//! horizon H for the rest, and a cap.
 //!
 //! The rates are those at the step's start, so they are inflated by a safety factor κ
 //! ([`ContactOptions::safety`], 1.1) and checked again at the step's end: if any near pair's
-//! rate, or the global rate, has grown past the rate that would close its gap within the
-//! step, the step is halved and retried. The rates are continuous along any route (handle tangents and speed ratios are
+//! rate has grown past the rate that would close its gap within the step, or any bench's
+//! speed bound past what its growth covers, the step is halved and retried. The rates are continuous along any route (handle tangents and speed ratios are
 //! continuous, also across segment joins), and the cap ([`ContactOptions::max_step_s`]) keeps
 //! steps short against their rate of change, so checking both ends of a step suffices in
 //! practice. A contact window can therefore never be jumped over, however short it is:
@@ -98,7 +102,8 @@ pub struct ContactOptions {
     pub time_tol_s: f64,
     /// A gap this close to the level ends the walk and starts the refinement.
     pub touch_m: f64,
-    /// Broad-phase margin: pairs further apart share one global rate bound.
+    /// Broad-phase margin m: the growth of the slower benches' bounds is m/2; it sets the far
+    /// horizon (see the module doc).
     pub margin_m: f64,
     /// Factor by which rates may grow within one step before it is shortened.
     pub safety: f64,
@@ -116,7 +121,7 @@ impl Default for ContactOptions {
             level_m: 0.0,
             time_tol_s: 1e-9,
             touch_m: 1e-11,
-            margin_m: 1.0,
+            margin_m: 0.6,
             safety: 1.1,
             max_step_s: 2.0,
             pairs: PairFilter::All,
@@ -326,8 +331,14 @@ struct Snapshot {
     /// Point-speed bounds in the fitted common frame (see [`common_frame_bounds`]).
     speed_bounds: Vec<f64>,
     pairs: Vec<NearPair>,
-    /// Sum of the two largest speed bounds: the rate bound for pairs beyond the margin.
-    far_rate: f64,
+    /// The reference speed bound: benches slower than this get half the margin of growth in
+    /// the broad phase, faster ones proportionally more.
+    p_ref: f64,
+    /// No pair the broad phase left out can reach the level sooner than this (at rates up to
+    /// the safety factor times the speed bounds).
+    far_s: f64,
+    /// Broad-phase growth of each bench's bounds.
+    grow_m: Vec<f64>,
     /// The pair with the smallest separating-axis gap.
     limiting: Option<NearPair>,
     /// The smallest budget of any pair, at the level the snapshot was taken for.
@@ -465,6 +476,7 @@ pub struct ContactSearch {
     focus_limit_s: f64,
     by_bench: Vec<f64>,
     skips: Vec<Skip>,
+    scratch: Vec<f64>,
     placements: usize,
     steps: usize,
 }
@@ -483,6 +495,7 @@ impl ContactSearch {
             focus_limit_s: f64::INFINITY,
             by_bench: Vec::new(),
             skips: Vec::new(),
+            scratch: Vec::new(),
             placements: 0,
             steps: 0,
         }
@@ -532,14 +545,34 @@ impl ContactSearch {
                 motion.head_speed_m_s,
             ));
         }
-        snap.far_rate = common_frame_bounds(&snap.motions, &mut snap.speed_bounds);
+        common_frame_bounds(&snap.motions, &mut snap.speed_bounds);
+        // The 80th percentile of the speed bounds sets the far-pair horizon; the few faster
+        // benches get a wider broad-phase growth instead of shortening every step.
+        self.scratch.clear();
+        self.scratch.extend_from_slice(&snap.speed_bounds);
+        let nth = (self.scratch.len() * 4 / 5).min(self.scratch.len().saturating_sub(1));
+        let p_ref = if self.scratch.is_empty() {
+            1e-12
+        } else {
+            *self.scratch.select_nth_unstable_by(nth, f64::total_cmp).1
+        }
+        .max(1e-12);
+        let k = opts.safety;
+        snap.p_ref = p_ref;
+        snap.far_s = opts.margin_m / (2.0 * k * p_ref);
+        snap.grow_m.clear();
+        let (far_s, lift) = (snap.far_s, 0.5 * level_m.max(0.0));
+        snap.grow_m.extend(
+            snap.speed_bounds
+                .iter()
+                .map(|&p| k * far_s * p.max(p_ref) + lift),
+        );
         let (rects, motions, bounds) = (&snap.rects, &snap.motions, &snap.speed_bounds);
         let pairs = &mut snap.pairs;
         pairs.clear();
-        // A pair whose gap lasts longer than the far-pair step even at the crude rate
+        // A pair whose gap lasts longer than the longest possible step even at the crude rate
         // P_i + P_j cannot limit the step: skip its exact rate.
-        let horizon =
-            ((opts.margin_m - level_m) / snap.far_rate).min(opts.safety * opts.max_step_s);
+        let horizon = k * far_s.min(opts.max_step_s);
         let mut limiting: Option<NearPair> = None;
         let mut min_budget_s = f64::INFINITY;
         let inv_k = 1.0 / opts.safety;
@@ -584,7 +617,7 @@ impl ContactSearch {
         };
         if full {
             self.broad
-                .for_each_pair(rects, opts.margin_m, opts.pairs, |i, j| {
+                .for_each_pair_grown(rects, &snap.grow_m, opts.pairs, |i, j| {
                     if !skipped(i, j) {
                         push(i, j)
                     }
@@ -603,12 +636,11 @@ impl ContactSearch {
     }
 
     /// The longest safe step from `now` for separations to stay above `level_m`.
-    fn budget(&self, level_m: f64, opts: &ContactOptions) -> f64 {
-        let k = opts.safety;
+    fn budget(&self, opts: &ContactOptions) -> f64 {
         let mut dt = opts.max_step_s;
         match self.focus {
             Some(f) => dt = dt.min(f.end_s - self.now.time_s),
-            None => dt = dt.min((opts.margin_m - level_m) / (k * self.now.far_rate)),
+            None => dt = dt.min(self.now.far_s),
         }
         dt = dt.min(self.now.min_budget_s);
         // Land where a skipped pair rejoins the walk.
@@ -623,7 +655,7 @@ impl ContactSearch {
     /// Whether the step from `now` to `next`, of length `dt`, was safe at the rates found at
     /// its end: no pair's rate may exceed the one that would close its gap within `dt`.
     fn rates_hold(&self, level_m: f64, dt: f64, opts: &ContactOptions) -> bool {
-        if self.focus.is_none() && self.next.far_rate * dt > opts.margin_m - level_m {
+        if self.focus.is_none() && !benches_hold(&self.now, &self.next, dt, opts) {
             return false;
         }
         pairs_hold(&self.now.pairs, &self.next, level_m, dt, |_| true)
@@ -664,7 +696,7 @@ impl ContactSearch {
         const GAIN: f64 = 3.0;
         let n = self.now.rects.len();
         let k = opts.safety;
-        let far = (opts.margin_m - level_m) / (k * self.now.far_rate);
+        let far = self.now.far_s;
         let cap = far.min(self.focus_limit_s).min(opts.max_step_s * 64.0);
         if cap < GAIN * dt || n < 8 {
             return;
@@ -718,7 +750,7 @@ impl ContactSearch {
         if dt <= 0.0 {
             return true;
         }
-        check.far_rate * dt <= opts.margin_m - f.level_m
+        benches_hold(&self.base, check, dt, opts)
             && pairs_hold(&self.base.pairs, check, f.level_m, dt, |p| {
                 (p.j as usize) >= f.benches
             })
@@ -772,10 +804,10 @@ impl ContactSearch {
             if self.steps >= opts.max_steps {
                 return Err(ContactError::StepLimit { time_s: t });
             }
-            let mut dt = self.budget(level, opts).min(t1_s - t);
+            let mut dt = self.budget(opts).min(t1_s - t);
             if self.focus.is_none() && dt < t1_s - t {
                 self.try_focus(level, dt, t1_s, opts);
-                dt = self.budget(level, opts).min(t1_s - t);
+                dt = self.budget(opts).min(t1_s - t);
             }
             let dt = self.step(motion, level, dt, t1_s, opts)?;
             self.steps += 1;
@@ -890,7 +922,7 @@ impl ContactSearch {
         let k = opts.safety;
         let mut other = match self.focus {
             Some(f) => f.end_s - t,
-            None => (opts.margin_m - level) / (k * self.now.far_rate),
+            None => self.now.far_s,
         };
         for q in &self.now.pairs {
             if (q.i, q.j) != (p.i, p.j) {
@@ -1068,6 +1100,17 @@ impl ContactSearch {
             None => Ok((tau, -neg)),
         }
     }
+}
+
+/// Whether, `dt` after the full snapshot `from`, every pair its broad phase left out is still
+/// safe: bench k may cover at most κ·far·max(P_k, P_ref), the share of the growth that keeps
+/// each left-out pair's gap above the level (see the module doc).
+fn benches_hold(from: &Snapshot, check: &Snapshot, dt: f64, opts: &ContactOptions) -> bool {
+    let reach = opts.safety * from.far_s;
+    from.speed_bounds
+        .iter()
+        .zip(&check.speed_bounds)
+        .all(|(&p, &q)| q * dt <= reach * p.max(from.p_ref))
 }
 
 /// Whether every pair of `pairs` accepted by `select`, with the gap it had `dt` earlier,
