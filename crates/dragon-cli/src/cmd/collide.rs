@@ -180,6 +180,13 @@ fn report(dragon: &Dragon, r: &CollideResult, markdown: bool) -> String {
     out
 }
 
+/// Write `text` to stdout; a reader that went away (a closed pipe) is not an error.
+pub fn emit(text: &str) {
+    use std::io::Write as _;
+    let mut out = std::io::stdout().lock();
+    let _ = out.write_all(text.as_bytes()).and_then(|()| out.flush());
+}
+
 /// Run `dragon collide`.
 pub fn run(args: &CollideArgs, ctx: Context) -> Result<(), CliError> {
     let result = compute(args, &ctx)?;
@@ -187,10 +194,11 @@ pub fn run(args: &CollideArgs, ctx: Context) -> Result<(), CliError> {
     if ctx.json {
         return print_json(&to_json(&dragon, &result));
     }
-    print!("{}", report(&dragon, &result, false));
+    let mut text = report(&dragon, &result, false);
     for f in &result.files {
-        println!("\nwrote {}", f.display());
+        let _ = write!(text, "\nwrote {}\n", f.display());
     }
+    emit(&text);
     Ok(())
 }
 

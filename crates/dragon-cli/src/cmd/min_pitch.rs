@@ -15,6 +15,7 @@ use indicatif::{ParallelProgressIterator, ProgressBar, ProgressDrawTarget, Progr
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
+use crate::cmd::collide::emit;
 use crate::common::{CliError, Context, Part, print_json};
 
 /// Certification tolerance of the smallest separation in scans, in metres.
@@ -240,20 +241,21 @@ fn run_scan(spec: &str, args: &MinPitchArgs, ctx: &Context) -> Result<(), CliErr
             "files": [path],
         }));
     }
-    println!(
-        "Scanned {} pitches from {from} to {to} m (step {step} m), circle r = {} m.",
+    let mut text = format!(
+        "Scanned {} pitches from {from} to {to} m (step {step} m), circle r = {} m.\n",
         evals.len(),
         problem.radius_m
     );
     if intervals.is_empty() {
-        println!("No scanned pitch is feasible.");
+        text.push_str("No scanned pitch is feasible.\n");
     } else {
-        println!("Feasible intervals (first and last feasible grid pitch):");
+        text.push_str("Feasible intervals (first and last feasible grid pitch):\n");
         for (a, b) in &intervals {
-            println!("  {a:.6} … {b:.6} m");
+            let _ = writeln!(text, "  {a:.6} … {b:.6} m");
         }
     }
-    println!("\nwrote {}", path.display());
+    let _ = write!(text, "\nwrote {}\n", path.display());
+    emit(&text);
     Ok(())
 }
 
@@ -266,7 +268,7 @@ pub fn run(args: &MinPitchArgs, ctx: Context) -> Result<(), CliError> {
     if ctx.json {
         return print_json(&answer_json(&problem, &r));
     }
-    print!("{}", answer_text(&problem, &r));
+    emit(&answer_text(&problem, &r));
     Ok(())
 }
 
