@@ -693,7 +693,7 @@ impl ContactSearch {
     /// From a full snapshot `now` whose smallest budget is `dt`: start a focused stretch if the
     /// pairs among the first few benches limit the step far more than everything else.
     fn try_focus(&mut self, level_m: f64, dt: f64, t1_s: f64, opts: &ContactOptions) {
-        const GAIN: f64 = 3.0;
+        const GAIN: f64 = 2.0;
         let n = self.now.rects.len();
         let k = opts.safety;
         let far = self.now.far_s;
