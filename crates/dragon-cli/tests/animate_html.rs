@@ -113,8 +113,10 @@ fn plot_writes_every_figure_as_valid_svg_and_png() {
         "q1-speed",
         "q2-contact",
         "q2-separation",
+        "q3-pitch-scan",
         "q4-turn",
         "q4-speed",
+        "q5-ratio",
     ] {
         for ext in ["svg", "png"] {
             let path = dir.path().join(format!("results/figures/{stem}.{ext}"));

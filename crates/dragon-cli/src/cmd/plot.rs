@@ -7,12 +7,16 @@ use std::time::Instant;
 use clap::Args;
 use dragon_core::collide::PairFilter;
 use dragon_core::contact::{ContactOptions, separation_trace};
+use dragon_core::solve::max_speed::{max_head_speed, ratio_profile};
+use dragon_core::solve::min_pitch::{PitchProblem, SearchOptions, min_pitch, pitch_grid};
 use dragon_core::solve::terminate::{Outcome, termination};
+use dragon_core::solve::turnaround::{ShortestOptions, shortest_turn};
 use dragon_core::{Motion, StateTable, TurnGeometry, coil_table, time_grid};
 use dragon_plot::figures::turn::TurnShape;
 use dragon_plot::{
-    ContactFigure, DEFAULT_PNG_SCALE, Figure, FormationFigure, Lang, PlotError, SeparationFigure,
-    SeparationTrace, SpeedFigure, Theme, TurnFigure, snapshots, write_figure,
+    ContactFigure, DEFAULT_PNG_SCALE, Figure, FormationFigure, Lang, PitchScan, PitchScanFigure,
+    PlotError, RatioFigure, RatioProfile, SeparationFigure, SeparationTrace, SpeedFigure, Theme,
+    TurnFigure, snapshots, write_figure,
 };
 use rayon::prelude::*;
 use serde_json::json;
@@ -89,6 +93,71 @@ fn trace(motion: &Motion, t_end_s: f64) -> Result<SeparationTrace, CliError> {
     })
 }
 
+/// The question-3 scan reaches this far on each side of the minimum pitch.
+const SCAN_HALF_WIDTH_M: f64 = 0.1;
+/// Spacing of the scanned pitches.
+const CURVE_STEP_M: f64 = 0.0025;
+/// Samples of the separation along one pitch's way in to the circle, each a full
+/// closest-pair query.
+const SCAN_SAMPLES: usize = 300;
+
+/// The question-3 scan around the minimum pitch, for the figure: at each pitch the smallest
+/// separation on the way in, sampled in time (an upper bound of the true minimum; an exact
+/// verdict costs up to a second a pitch), shaded where no sample overlaps. The minimum pitch
+/// itself is the core solver's exact answer, and the shaded run above it starts there.
+fn pitch_scan(ctx: &Context) -> Result<PitchScan, CliError> {
+    let problem = PitchProblem {
+        coil: ctx.config.coil_in()?,
+        radius_m: ctx.config.turn.radius_m,
+    };
+    let opts = SearchOptions::default_for(&problem);
+    let found = min_pitch(&problem, &opts)?;
+    let from = (found.pitch_m - SCAN_HALF_WIDTH_M).max(opts.from_m);
+    let to = found.pitch_m + SCAN_HALF_WIDTH_M;
+    let pitches = pitch_grid(from, to, CURVE_STEP_M);
+    let curve: Vec<f64> = pitches
+        .par_iter()
+        .map(|&p| {
+            let t_end = problem.arrival_time_s(p);
+            let times = time_grid(0.0, t_end, t_end / SCAN_SAMPLES as f64);
+            Ok::<_, CliError>(
+                separation_trace(&problem.at(p).motion(), &times, PairFilter::All)
+                    .map_err(|e| CliError::Input(format!("coil.pitch_m: {e}")))?
+                    .iter()
+                    .map(|q| q.separation_m)
+                    .fold(f64::INFINITY, f64::min),
+            )
+        })
+        .collect::<Result<_, _>>()?;
+    let mut feasible: Vec<(f64, f64)> = Vec::new();
+    let mut run: Option<(f64, f64)> = None;
+    for (&p, &sep) in pitches.iter().zip(&curve) {
+        // Below the exact minimum nothing is feasible, whatever the samples say.
+        let free = sep > 0.0 && p >= found.pitch_m;
+        run = match (free, run) {
+            (true, None) => Some((p, p)),
+            (true, Some((a, _))) => Some((a, p)),
+            (false, Some(r)) => {
+                feasible.push(r);
+                None
+            }
+            (false, None) => None,
+        };
+    }
+    feasible.extend(run);
+    if let Some(first) = feasible.first_mut()
+        && first.0 - found.pitch_m < CURVE_STEP_M
+    {
+        first.0 = found.pitch_m;
+    }
+    Ok(PitchScan {
+        pitches_m: pitches,
+        limiting_sep_m: curve,
+        feasible_m: feasible,
+        min_pitch_m: found.pitch_m,
+    })
+}
+
 /// Write every figure the configuration allows into `<out>/figures/`.
 pub fn compute(args: &PlotArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliError> {
     let theme = Theme::new(args.lang)?;
@@ -124,6 +193,28 @@ pub fn compute(args: &PlotArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliError>
     let q4_table = StateTable::compute(&q4, &time_grid(tc.from_s, tc.to_s, SPEED_STEP_S))
         .map_err(|e| CliError::Input(format!("turn.from_s: {e}")))?;
     let turn_time_s = geometry.length_m() / tc.head_speed_m_s;
+    let setup = crate::cmd::turn::setup(ctx)?;
+    // The slow solvers side by side: the pitch scan, and the shortest passable turn.
+    let (scan, shortest) = rayon::join(
+        || pitch_scan(ctx),
+        || shortest_turn(&setup, &ShortestOptions::default()),
+    );
+    let scan = scan?;
+    let shortest = shortest
+        .map_err(|e| eprintln!("dragon: no shortest turn in the turn figure: {e}"))
+        .ok();
+    // Question 5, on the 1 m/s clock where time equals the head's route position.
+    let fastest = max_head_speed(&setup, tc.max_handle_speed_m_s)?;
+    let profile = ratio_profile(&setup, SPEED_STEP_S)?;
+    let ratio = RatioProfile {
+        times_s: profile.iter().map(|p| p.time_s).collect(),
+        max_ratio: profile.iter().map(|p| p.ratio).collect(),
+        peak_time_s: fastest.time_s,
+        peak_ratio: fastest.max_ratio,
+        peak_handle: fastest.handle,
+        turn_s: Some((0.0, geometry.length_m())),
+        limit: Some((tc.max_handle_speed_m_s, fastest.head_speed_m_s)),
+    };
 
     let mut figures: Vec<Box<dyn Figure + Sync>> = vec![
         Box::new(FormationFigure {
@@ -169,7 +260,19 @@ pub fn compute(args: &PlotArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliError>
                 arcs: geometry.arcs().to_vec(),
                 circle_radius_m: tc.radius_m,
             },
-            shortest: None,
+            shortest: shortest.as_ref().map(|s| TurnShape {
+                arcs: s.geometry.arcs().to_vec(),
+                circle_radius_m: s.radius_m,
+            }),
+        }),
+        Box::new(PitchScanFigure {
+            stem: "q3-pitch-scan".into(),
+            scan: &scan,
+        }),
+        Box::new(RatioFigure {
+            stem: "q5-ratio".into(),
+            dragon: &dragon,
+            profile: &ratio,
         }),
     ];
     if let (Some(t), Some(trace)) = (&ended, &separation) {

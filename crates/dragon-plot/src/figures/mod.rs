@@ -117,6 +117,16 @@ pub fn decimals(span: f64) -> usize {
     (-step.log10().floor()).clamp(0.0, 8.0) as usize
 }
 
+/// A tick label with `decimals` places, never "-0.00".
+pub fn tick(v: f64, decimals: usize) -> String {
+    let text = format!("{v:.decimals$}");
+    if text.starts_with('-') && text[1..].chars().all(|c| c == '0' || c == '.') {
+        text[1..].to_string()
+    } else {
+        text
+    }
+}
+
 /// Draw the axes with light grid lines, tick labels and unit-carrying descriptions.
 pub fn axes(
     chart: &mut Chart<'_, '_>,
@@ -126,8 +136,8 @@ pub fn axes(
     x_decimals: usize,
     y_decimals: usize,
 ) -> Result<()> {
-    let fx = move |v: &f64| format!("{:.*}", x_decimals, v);
-    let fy = move |v: &f64| format!("{:.*}", y_decimals, v);
+    let fx = move |v: &f64| tick(*v, x_decimals);
+    let fy = move |v: &f64| tick(*v, y_decimals);
     chart
         .configure_mesh()
         .x_desc(x_desc)
@@ -449,6 +459,13 @@ mod tests {
         assert_eq!(decimals(300.0), 0);
         assert_eq!(decimals(0.004), 4);
         assert_eq!(decimals(1.0), 1);
+    }
+
+    #[test]
+    fn ticks_have_no_negative_zero() {
+        assert_eq!(tick(-0.0001, 2), "0.00");
+        assert_eq!(tick(-0.01, 2), "-0.01");
+        assert_eq!(tick(3.0, 0), "3");
     }
 
     #[test]

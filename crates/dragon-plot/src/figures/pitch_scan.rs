@@ -17,9 +17,11 @@ use crate::render::{Area, Figure, Layout, Theme};
 pub struct PitchScan {
     /// Pitches scanned, increasing, in metres.
     pub pitches_m: Vec<f64>,
-    /// The limiting separation at each pitch (negative: the benches overlap), in metres.
+    /// The limiting (smallest) separation on the way in at each pitch, in metres (negative:
+    /// the benches overlap). It may come from samples in time; the shading and the minimum
+    /// pitch should be exact.
     pub limiting_sep_m: Vec<f64>,
-    /// Intervals of pitch that are collision-free all the way to the circle.
+    /// Intervals of pitch with no overlap found all the way to the circle.
     pub feasible_m: Vec<(f64, f64)>,
     /// The minimum feasible pitch.
     pub min_pitch_m: f64,
@@ -121,7 +123,7 @@ impl Figure for PitchScanFigure<'_> {
             (
                 Swatch::Fill(colour::FEASIBLE_SHADE, colour::FEASIBLE_SHADE),
                 theme
-                    .pick("collision-free pitches", "无碰撞的螺距")
+                    .pick("pitches with no overlap found", "未发现重叠的螺距")
                     .to_string(),
             ),
             (

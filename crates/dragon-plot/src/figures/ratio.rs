@@ -88,8 +88,8 @@ impl Figure for RatioFigure<'_> {
             theme,
             theme.pick("head time t at 1 m/s (s)", "龙头速度 1 m/s 时的时间 t (s)"),
             theme.pick(
-                "max handle speed / head speed (1)",
-                "最大把手速度 / 龙头速度 (1)",
+                "max handle speed / head speed (–)",
+                "最大把手速度 / 龙头速度 (–)",
             ),
             decimals(t1 - t0),
             y_dec,

@@ -105,11 +105,11 @@ impl SpeedFigure<'_> {
             if let Some((a, b, _, _)) = &self.shade {
                 band(&mut chart, *a, *b, colour::TURN_SHADE)?;
             }
-            let fy = move |v: &f64| format!("{:.*}", y_dec, v);
+            let fy = move |v: &f64| super::tick(*v, y_dec);
             // Every strip keeps the vertical grid; only the bottom one labels it.
             let fx = move |v: &f64| {
                 if last {
-                    format!("{:.*}", decimals(t1 - t0), v)
+                    super::tick(*v, decimals(t1 - t0))
                 } else {
                     String::new()
                 }

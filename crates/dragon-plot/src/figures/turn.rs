@@ -1,5 +1,5 @@
 //! Figure: the turnaround geometry. Both spirals, the turnaround circle, the arcs of the
-//! S-curve with their centres and tangent points, and the shortest collision-free turn.
+//! S-curve with their centres and tangent points, and the shortest passable turn.
 
 use dragon_core::Arc;
 use glam::DVec2;
@@ -48,7 +48,7 @@ pub struct TurnFigure {
     pub pitch_m: f64,
     /// The turn of question 4.
     pub turn: TurnShape,
-    /// The shortest collision-free turn, if known.
+    /// The shortest passable turn (no contact, no jump of the chain), if known.
     pub shortest: Option<TurnShape>,
 }
 
@@ -247,12 +247,12 @@ impl Figure for TurnFigure {
                 Swatch::Line(colour::MARK, 3, true),
                 match theme.lang {
                     crate::Lang::En => format!(
-                        "shortest collision-free turn: {:.6} m, circle r = {:.4} m",
+                        "shortest passable turn: {:.6} m, circle r = {:.4} m",
                         s.length_m(),
                         s.circle_radius_m
                     ),
                     crate::Lang::Zh => format!(
-                        "最短无碰撞调头：{:.6} m，圆 r = {:.4} m",
+                        "最短可通过调头：{:.6} m，圆 r = {:.4} m",
                         s.length_m(),
                         s.circle_radius_m
                     ),
