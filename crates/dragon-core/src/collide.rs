@@ -383,6 +383,9 @@ pub struct PairSeparation {
 pub struct Collider {
     rects: Vec<Rect>,
     broad: BroadPhase,
+    /// Broad-phase margin to start the next query with: a little over the last answer, since
+    /// successive formations are usually close to each other.
+    margin_hint_m: f64,
 }
 
 impl Collider {
@@ -406,8 +409,9 @@ impl Collider {
     /// The pair of accepted, non-neighbouring benches with the smallest signed distance, or
     /// `None` when no pair is accepted.
     ///
-    /// The broad phase starts with a margin of one board width and doubles it until the best
-    /// pair found is closer than the margin, so that no pair left out can be closer.
+    /// The broad phase starts with a margin a little over the last answer (one board width at
+    /// first) and widens it until the best pair found is closer than the margin, so that no
+    /// pair left out can be closer.
     pub fn closest_pair(
         &mut self,
         dragon: &Dragon,
@@ -415,7 +419,16 @@ impl Collider {
         filter: PairFilter,
     ) -> Option<PairSeparation> {
         self.load(dragon, formation);
-        self.closest_loaded(dragon.width_m(), filter)
+        let start = if self.margin_hint_m > 0.0 {
+            self.margin_hint_m
+        } else {
+            dragon.width_m()
+        };
+        let found = self.closest_loaded(start, filter);
+        if let Some(p) = &found {
+            self.margin_hint_m = 2.0 * p.separation.distance_m.max(0.0) + 0.01;
+        }
+        found
     }
 
     /// [`Collider::closest_pair`] on the outlines already loaded.
