@@ -557,6 +557,32 @@ mod tests {
     }
 
     #[test]
+    fn closest_pair_is_the_same_with_a_warm_collider() {
+        // A collider last used on a near-contact formation must still find a distant answer.
+        let m = crate::CoilIn::CONTEST.motion();
+        let d = m.dragon;
+        let mut warm = Collider::new();
+        let tight = m.formation_at(412.4).unwrap();
+        let loose = m.formation_at(0.0).unwrap();
+        warm.closest_pair(&d, &tight, PairFilter::All).unwrap();
+        let a = warm.closest_pair(&d, &loose, PairFilter::All).unwrap();
+        let b = Collider::new()
+            .closest_pair(&d, &loose, PairFilter::All)
+            .unwrap();
+        assert_eq!(a.benches, b.benches);
+        assert_close(a.separation.distance_m, b.separation.distance_m, 1e-15);
+        // And against all pairs directly.
+        let rects: Vec<Rect> = (0..d.benches()).map(|k| loose.outline(&d, k)).collect();
+        let mut best = f64::INFINITY;
+        for i in 0..rects.len() {
+            for j in i + 2..rects.len() {
+                best = best.min(signed_distance_m(&rects[i], &rects[j]));
+            }
+        }
+        assert_close(a.separation.distance_m, best, 1e-15);
+    }
+
+    #[test]
     fn broad_phase_finds_every_close_pair() {
         // A row of small squares with irregular gaps; compare with all pairs.
         let rects: Vec<Rect> = (0..40)
