@@ -169,10 +169,18 @@ impl Context {
     }
 }
 
+/// Write `text` to stdout; a reader that went away (a closed pipe) is not an error.
+pub fn emit(text: &str) {
+    use std::io::Write as _;
+    let mut out = std::io::stdout().lock();
+    let _ = out.write_all(text.as_bytes()).and_then(|()| out.flush());
+}
+
 /// Print a JSON document on stdout.
 pub fn print_json(value: &serde_json::Value) -> Result<(), CliError> {
     let text = serde_json::to_string_pretty(value).map_err(|e| CliError::Failure(e.to_string()))?;
-    println!("{text}");
+    emit(&text);
+    emit("\n");
     Ok(())
 }
 

@@ -222,7 +222,7 @@ impl StepHistory {
 
     fn record(&mut self, front: RoutePoint, rear: RoutePoint, spacing_m: f64) {
         let dtheta = (rear.param - front.param).abs();
-        if rear.segment != front.segment || !(dtheta > 0.0) {
+        if rear.segment != front.segment || dtheta.is_nan() || dtheta <= 0.0 {
             self.count = 0;
             return;
         }

@@ -98,10 +98,10 @@ impl SpiralPiece {
         });
         if guess.is_finite() && guess > 0.0 && guess < limit {
             // The anchor on this very spiral: solve in polar form, with sines of small angles only.
-            if let Some(sc) = anchor_sin_cos {
-                if let Some(root) = self.polar_root(theta_from, sc, chord_m, guess, limit) {
-                    return Some(root);
-                }
+            if let Some(root) =
+                anchor_sin_cos.and_then(|sc| self.polar_root(theta_from, sc, chord_m, guess, limit))
+            {
+                return Some(root);
             }
             if let Some(root) = self.newton_root(anchor, chord_m, theta_from, 0.0, guess, limit) {
                 // Tangent angle on r = bθ is θ + atan θ, so the turning is at most 2·Δθ.
@@ -183,7 +183,7 @@ impl SpiralPiece {
             let (sh, ch) = (0.5 * delta).sin_cos();
             let f = delta * delta + 4.0 * t1 * t2 * sh * sh - target;
             let df = 2.0 * delta + 4.0 * t1 * dir * sh * sh + 4.0 * t1 * t2 * sh * ch;
-            if !(df > 0.0) {
+            if df.is_nan() || df <= 0.0 {
                 return None;
             }
             let step = f / df;

@@ -73,7 +73,7 @@ impl Spiral {
     ///
     /// Returns `None` for a negative or non-finite length.
     pub fn theta_at_arc_length(&self, arc_m: f64) -> Option<f64> {
-        if !(arc_m >= 0.0) || !arc_m.is_finite() {
+        if !arc_m.is_finite() || arc_m < 0.0 {
             return None;
         }
         if arc_m == 0.0 {

@@ -4,7 +4,7 @@ use clap::Args;
 use dragon_core::{StateTable, coil_table};
 use serde_json::json;
 
-use crate::common::{CliError, Context, Part, print_json, spread_columns, summary_table};
+use crate::common::{CliError, Context, Part, emit, print_json, spread_columns, summary_table};
 
 /// Flags of `dragon coil`.
 #[derive(Args, Clone, Debug, Default)]
@@ -99,20 +99,24 @@ pub fn run(args: &CoilArgs, mut ctx: Context) -> Result<(), CliError> {
             "files": result.files,
         }));
     }
-    println!(
-        "Question 1: {} handles at {} times, pitch {} m, head speed {} m/s\n",
+    let mut text = format!(
+        "Question 1: {} handles at {} times, pitch {} m, head speed {} m/s\n\n",
         dragon.handles(),
         result.table.times_s.len(),
         ctx.config.coil.pitch_m,
         ctx.config.coil.head_speed_m_s
     );
-    print!(
-        "{}",
-        summary_table(&result.table, &dragon, &result.columns, &handles, false)
-    );
+    text.push_str(&summary_table(
+        &result.table,
+        &dragon,
+        &result.columns,
+        &handles,
+        false,
+    ));
     for f in &result.files {
-        println!("\nwrote {}", f.display());
+        text.push_str(&format!("\nwrote {}\n", f.display()));
     }
+    emit(&text);
     Ok(())
 }
 

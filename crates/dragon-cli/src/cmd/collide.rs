@@ -11,7 +11,7 @@ use dragon_core::solve::terminate::{Outcome, Termination, termination};
 use dragon_core::{Dragon, StateTable, time_grid};
 use serde_json::{Value, json};
 
-use crate::common::{CliError, Context, Part, print_json, summary_table};
+use crate::common::{CliError, Context, Part, emit, print_json, summary_table};
 
 /// Flags of `dragon collide`.
 #[derive(Args, Clone, Debug, Default)]
@@ -178,13 +178,6 @@ fn report(dragon: &Dragon, r: &CollideResult, markdown: bool) -> String {
         }
     }
     out
-}
-
-/// Write `text` to stdout; a reader that went away (a closed pipe) is not an error.
-pub fn emit(text: &str) {
-    use std::io::Write as _;
-    let mut out = std::io::stdout().lock();
-    let _ = out.write_all(text.as_bytes()).and_then(|()| out.flush());
 }
 
 /// Run `dragon collide`.

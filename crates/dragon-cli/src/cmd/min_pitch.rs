@@ -15,8 +15,7 @@ use indicatif::{ParallelProgressIterator, ProgressBar, ProgressDrawTarget, Progr
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
-use crate::cmd::collide::emit;
-use crate::common::{CliError, Context, Part, print_json};
+use crate::common::{CliError, Context, Part, emit, print_json};
 
 /// Certification tolerance of the smallest separation in scans, in metres.
 const SCAN_MIN_TOL_M: f64 = 1e-6;

@@ -6,7 +6,7 @@ use std::time::Instant;
 use clap::Args;
 use serde_json::json;
 
-use crate::common::{CliError, Context, Part, print_json};
+use crate::common::{CliError, Context, Part, emit, print_json};
 
 /// Flags of `dragon solve`.
 #[derive(Args, Clone, Debug, Default)]
@@ -67,7 +67,7 @@ pub fn run(_args: &SolveArgs, ctx: Context) -> Result<(), CliError> {
             &json!({ "parts": parts, "summary": summary, "time_ms": total.as_secs_f64() * 1e3 }),
         );
     }
-    print!("{md}");
-    println!("wrote {}", summary.display());
+    emit(&md);
+    emit(&format!("wrote {}\n", summary.display()));
     Ok(())
 }
