@@ -41,7 +41,9 @@
 //! (plus half the level when it is positive). A pair left out is further apart than the two
 //! growths, m + κH(P_i + P_j − 2P_ref)⁺ ≥ κ H (P_i + P_j), so it cannot reach the level
 //! within H. The few fast benches (the head deep in the coil) get wide bounds rather than
-//! shortening every step.
+//! shortening every step. A pair whose boxes overlap but whose separating-axis gap (a lower
+//! bound of its distance) already exceeds the two growths is just as safe, so it joins the far
+//! pairs; a single cross-axis gap, tried first, usually shows this at a third of the cost.
 //!
 //! # The step and why it is safe
 //!
@@ -276,6 +278,17 @@ fn axis_rate_bounds(a: &BenchMotion, ra: &Rect, b: &BenchMotion, rb: &Rect) -> [
         vb.dot(rb.axis).abs() + dw * a.reach_m,
         vb.dot(rb.axis.perp()).abs() + dw * a.reach_m,
     ]
+}
+
+/// The gap between the projections of `a` and `b` on `a`'s cross axis: one of the four
+/// separating-axis gaps, so a lower bound of their distance.
+#[inline]
+fn normal_gap_m(a: &Rect, b: &Rect) -> f64 {
+    let n = a.axis.perp();
+    (b.centre - a.centre).dot(n).abs()
+        - a.half_width_m
+        - b.half_length_m * b.axis.dot(n).abs()
+        - b.half_width_m * b.axis.dot(a.axis).abs()
 }
 
 /// Which bound a pair's budget rests on: one of the four SAT axes, or the distance bound.
@@ -576,10 +589,25 @@ impl ContactSearch {
         let mut limiting: Option<NearPair> = None;
         let mut min_budget_s = f64::INFINITY;
         let inv_k = 1.0 / opts.safety;
-        let mut push = |i: usize, j: usize| {
+        let grow = &snap.grow_m;
+        let mut push = |i: usize, j: usize, drop_far: bool| {
             let (ra, rb) = (&rects[i], &rects[j]);
+            // A pair whose gap already exceeds the two growths is as safe as one the broad
+            // phase left out (the far bound covers it); one cross-axis gap, far cheaper than
+            // the full test, usually shows it for benches on the next turn but one.
+            let far_m = if drop_far {
+                grow[i] + grow[j]
+            } else {
+                f64::INFINITY
+            };
+            if normal_gap_m(ra, rb) > far_m || normal_gap_m(rb, ra) > far_m {
+                return;
+            }
             let gaps = sat_axis_gaps_m(ra, rb);
             let sat_m = gaps[0].max(gaps[1]).max(gaps[2].max(gaps[3]));
+            if sat_m > far_m {
+                return;
+            }
             let crude = bounds[i] + bounds[j];
             let (mut gap_m, mut rate, mut bound) = (sat_m, crude, BY_DISTANCE);
             if sat_m - level_m < crude * horizon {
@@ -617,16 +645,16 @@ impl ContactSearch {
         };
         if full {
             self.broad
-                .for_each_pair_grown(rects, &snap.grow_m, opts.pairs, |i, j| {
+                .for_each_pair_grown(rects, grow, opts.pairs, |i, j| {
                     if !skipped(i, j) {
-                        push(i, j)
+                        push(i, j, true)
                     }
                 });
         } else {
             // The tracked pairs are those of the other snapshot.
             for p in tracked {
                 if !skipped(p.i as usize, p.j as usize) {
-                    push(p.i as usize, p.j as usize);
+                    push(p.i as usize, p.j as usize, false);
                 }
             }
         }
