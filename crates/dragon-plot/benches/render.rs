@@ -92,7 +92,7 @@ fn gif(c: &mut Criterion) {
     let options = GifOptions::default();
     let mut group = c.benchmark_group("animation");
     group.sample_size(10);
-    group.bench_function("600-frame GIF 720x720", |b| {
+    group.bench_function("600-frame GIF 640x640", |b| {
         b.iter(|| gif_bytes(&perf, &options, &|_, _| {}).unwrap())
     });
     let frames = GifFrames::new(&perf, &options).unwrap();
@@ -106,7 +106,7 @@ fn gif(c: &mut Criterion) {
     let pixels = frames.indexed(300);
     group.bench_function("LZW of one frame", |b| {
         b.iter(|| {
-            let mut f = gif::Frame::from_indexed_pixels(720, 720, pixels.clone(), None);
+            let mut f = gif::Frame::from_indexed_pixels(640, 640, pixels.clone(), None);
             f.make_lzw_pre_encoded();
             f.buffer.len()
         })

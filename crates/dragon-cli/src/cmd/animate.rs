@@ -27,10 +27,10 @@ pub struct AnimateArgs {
     #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
     pub speedup: f64,
     /// Frame width in pixels (GIF frames and the HTML canvas).
-    #[arg(long, default_value_t = 720, value_name = "PX")]
+    #[arg(long, default_value_t = 640, value_name = "PX")]
     pub frame_width: u32,
     /// Frame height in pixels.
-    #[arg(long, default_value_t = 720, value_name = "PX")]
+    #[arg(long, default_value_t = 640, value_name = "PX")]
     pub frame_height: u32,
     /// First moment shown, on the question-4 clock (default turn.from_s).
     #[arg(long, allow_negative_numbers = true, value_name = "S")]

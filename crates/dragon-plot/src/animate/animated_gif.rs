@@ -30,8 +30,8 @@ pub struct GifOptions {
 impl Default for GifOptions {
     fn default() -> Self {
         Self {
-            width_px: 720,
-            height_px: 720,
+            width_px: 640,
+            height_px: 640,
             fps: 20.0,
             lang: Lang::En,
         }

@@ -186,7 +186,9 @@ impl Figure for TurnFigure {
         for (k, arc) in arcs.iter().enumerate() {
             dot(&mut chart, arc.centre, 5, colour::INK, &shown)?;
             let name = format!("C{}  (r = {:.3} m)", k + 1, arc.radius_m);
-            label_away(&mut chart, theme, &name, arc.centre, DVec2::ZERO)?;
+            // Away from the middle of its own arc, where the arc leaves room.
+            let middle = arc.point(0.5 * arc.length_m());
+            label_away(&mut chart, theme, &name, arc.centre, middle)?;
             if k + 1 < arcs.len() {
                 let j = arc.point(arc.length_m());
                 dot(&mut chart, j, 5, colour::BACKGROUND, &shown)?;
