@@ -98,6 +98,37 @@ impl Default for TurnConfig {
     }
 }
 
+/// The `[animate]` table: how `dragon animate` samples and draws the performance.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct AnimateConfig {
+    /// Frames per second of playback.
+    pub fps: f64,
+    /// Seconds of performance shown per second of playback.
+    pub speedup: f64,
+    /// Frame width in pixels (GIF frames and the HTML canvas).
+    pub width_px: i64,
+    /// Frame height in pixels.
+    pub height_px: i64,
+    /// First moment shown, on the question-4 clock; `turn.from_s` when absent.
+    pub from_s: Option<f64>,
+    /// Last moment shown; `turn.to_s` when absent.
+    pub to_s: Option<f64>,
+}
+
+impl Default for AnimateConfig {
+    fn default() -> Self {
+        Self {
+            fps: 20.0,
+            speedup: 10.0,
+            width_px: 640,
+            height_px: 640,
+            from_s: None,
+            to_s: None,
+        }
+    }
+}
+
 /// The whole configuration file.
 #[derive(Clone, Debug, Default, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, default)]
@@ -108,6 +139,8 @@ pub struct Config {
     pub coil: CoilConfig,
     /// Questions 3–5.
     pub turn: TurnConfig,
+    /// The animation.
+    pub animate: AnimateConfig,
 }
 
 /// Why a configuration could not be used.
@@ -199,6 +232,40 @@ impl Config {
         }
         positive("turn.step_s", t.step_s)?;
         positive("turn.max_handle_speed_m_s", t.max_handle_speed_m_s)?;
+        let a = &self.animate;
+        if !(a.fps.is_finite() && a.fps > 0.0 && a.fps <= 100.0) {
+            return Err(InputError::new(
+                "animate.fps",
+                format!("must be in (0, 100], got {}", a.fps),
+            ));
+        }
+        positive("animate.speedup", a.speedup)?;
+        for (key, px) in [
+            ("animate.width_px", a.width_px),
+            ("animate.height_px", a.height_px),
+        ] {
+            if !(64..=4096).contains(&px) {
+                return Err(InputError::new(
+                    key,
+                    format!("must be between 64 and 4096 pixels, got {px}"),
+                ));
+            }
+        }
+        let (from, to) = self.animation_range_s();
+        finite("animate.from_s", from)?;
+        finite("animate.to_s", to)?;
+        if to <= from {
+            return Err(InputError::new(
+                "animate.to_s",
+                format!("must be after animate.from_s ({to} ≤ {from})"),
+            ));
+        }
+        if (to - from) * a.fps / a.speedup > 20_000.0 {
+            return Err(InputError::new(
+                "animate.fps",
+                "gives more than 20000 frames: lower animate.fps or raise animate.speedup",
+            ));
+        }
         let rows = |from: f64, to: f64, step: f64| (to - from) / step;
         if rows(0.0, c.duration_s, c.step_s) > 1e6 {
             return Err(InputError::new(
@@ -213,6 +280,14 @@ impl Config {
             ));
         }
         Ok(())
+    }
+
+    /// The animated time range: `[animate]` from_s/to_s, else the question-4 table's.
+    pub fn animation_range_s(&self) -> (f64, f64) {
+        (
+            self.animate.from_s.unwrap_or(self.turn.from_s),
+            self.animate.to_s.unwrap_or(self.turn.to_s),
+        )
     }
 
     /// The dragon described by `[dragon]`.
@@ -311,6 +386,9 @@ mod tests {
             ("[dragon]\nhole_offset_m = 2.0", "dragon.hole_offset_m"),
             ("[turn]\nratio = 0.0", "turn.ratio"),
             ("[turn]\nfrom_s = 10.0\nto_s = 0.0", "turn.to_s"),
+            ("[animate]\nfps = 0.0", "animate.fps"),
+            ("[animate]\nwidth_px = 10", "animate.width_px"),
+            ("[animate]\nfrom_s = 5.0\nto_s = 1.0", "animate.to_s"),
         ] {
             let e = Config::from_toml(text, "test").unwrap_err().to_string();
             assert!(e.starts_with(key), "{text}: {e}");

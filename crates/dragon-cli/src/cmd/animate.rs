@@ -12,7 +12,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
 
 use crate::cmd::plot::parse_lang;
-use crate::common::{CliError, Context, print_json};
+use crate::common::{CliError, Context, emit, print_json};
 
 /// Flags of `dragon animate`.
 #[derive(Args, Clone, Debug)]
@@ -20,22 +20,22 @@ pub struct AnimateArgs {
     /// Label language: `en` (default) or `zh` (needs the fonts-wqy-microhei package).
     #[arg(long, value_name = "LANG", default_value = "en", value_parser = parse_lang)]
     pub lang: Lang,
-    /// Frames per second of playback.
-    #[arg(long, default_value_t = 20.0, allow_negative_numbers = true)]
-    pub fps: f64,
-    /// Seconds of performance shown per second of playback.
-    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
-    pub speedup: f64,
-    /// Frame width in pixels (GIF frames and the HTML canvas).
-    #[arg(long, default_value_t = 640, value_name = "PX")]
-    pub frame_width: u32,
-    /// Frame height in pixels.
-    #[arg(long, default_value_t = 640, value_name = "PX")]
-    pub frame_height: u32,
-    /// First moment shown, on the question-4 clock (default turn.from_s).
+    /// Frames per second of playback (animate.fps).
+    #[arg(long, allow_negative_numbers = true)]
+    pub fps: Option<f64>,
+    /// Seconds of performance shown per second of playback (animate.speedup).
+    #[arg(long, allow_negative_numbers = true)]
+    pub speedup: Option<f64>,
+    /// Frame width in pixels, GIF frames and the HTML canvas (animate.width_px).
+    #[arg(long, value_name = "PX", allow_negative_numbers = true)]
+    pub frame_width: Option<i64>,
+    /// Frame height in pixels (animate.height_px).
+    #[arg(long, value_name = "PX", allow_negative_numbers = true)]
+    pub frame_height: Option<i64>,
+    /// First moment shown, on the question-4 clock (animate.from_s, else turn.from_s).
     #[arg(long, allow_negative_numbers = true, value_name = "S")]
     pub from: Option<f64>,
-    /// Last moment shown (default turn.to_s).
+    /// Last moment shown (animate.to_s, else turn.to_s).
     #[arg(long, allow_negative_numbers = true, value_name = "S")]
     pub to: Option<f64>,
 }
@@ -46,37 +46,21 @@ fn input(key: &str, reason: String) -> CliError {
 
 /// Sample the performance and write `performance.gif` and `performance.html`.
 pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliError> {
-    let t = &ctx.config.turn;
-    let from = args.from.unwrap_or(t.from_s);
-    let to = args.to.unwrap_or(t.to_s);
-    if !(from.is_finite() && to.is_finite() && to > from) {
-        return Err(input(
-            "--to",
-            format!("must be after --from ({to} ≤ {from})"),
-        ));
-    }
-    if !(args.fps.is_finite() && args.fps > 0.0 && args.fps <= 100.0) {
-        return Err(input(
-            "--fps",
-            format!("must be in (0, 100], got {}", args.fps),
-        ));
-    }
-    if !(args.speedup.is_finite() && args.speedup > 0.0) {
-        return Err(input(
-            "--speedup",
-            format!("must be positive, got {}", args.speedup),
-        ));
-    }
-    let times = time_grid(from, to, args.speedup / args.fps);
-    if times.len() > 20_000 {
-        return Err(input(
-            "--fps",
-            format!(
-                "{} frames are too many: lower --fps or raise --speedup",
-                times.len()
-            ),
-        ));
-    }
+    // Flags override the [animate] table; the configuration then validates the result.
+    let mut config = ctx.config.clone();
+    let a = &mut config.animate;
+    a.fps = args.fps.unwrap_or(a.fps);
+    a.speedup = args.speedup.unwrap_or(a.speedup);
+    a.width_px = args.frame_width.unwrap_or(a.width_px);
+    a.height_px = args.frame_height.unwrap_or(a.height_px);
+    a.from_s = args.from.or(a.from_s);
+    a.to_s = args.to.or(a.to_s);
+    config.validate()?;
+    let (from, to) = config.animation_range_s();
+    let a = &config.animate;
+    let (fps, width_px, height_px) = (a.fps, a.width_px as u32, a.height_px as u32);
+    let t = &config.turn;
+    let times = time_grid(from, to, a.speedup / fps);
     let geometry = TurnGeometry::new(t.pitch_m, t.radius_m, t.ratio)?;
     let motion = Motion {
         route: geometry.route(),
@@ -105,17 +89,17 @@ pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliErr
     bar.set_message("GIF");
     let progress = |done: usize, _total: usize| bar.set_position(done as u64);
     let gif = GifOptions {
-        width_px: args.frame_width,
-        height_px: args.frame_height,
-        fps: args.fps,
+        width_px,
+        height_px,
+        fps,
         lang: args.lang,
     };
     write_gif(&perf, &gif, &gif_path, &progress)?;
     bar.finish_and_clear();
     let html = HtmlOptions {
-        width_px: args.frame_width,
-        height_px: args.frame_height,
-        fps: args.fps,
+        width_px,
+        height_px,
+        fps,
         lang: args.lang,
     };
     write_html(&perf, &html, &html_path)?;
@@ -126,10 +110,13 @@ pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliErr
 pub fn run(args: &AnimateArgs, ctx: Context) -> Result<(), CliError> {
     let files = compute(args, &ctx)?;
     if ctx.json {
-        return print_json(&json!({ "files": files, "fps": args.fps, "speedup": args.speedup }));
+        let a = &ctx.config.animate;
+        let fps = args.fps.unwrap_or(a.fps);
+        let speedup = args.speedup.unwrap_or(a.speedup);
+        return print_json(&json!({ "files": files, "fps": fps, "speedup": speedup }));
     }
     for f in &files {
-        println!("wrote {}", f.display());
+        emit(&format!("wrote {}\n", f.display()));
     }
     Ok(())
 }
