@@ -188,7 +188,6 @@ pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), CliError> {
 }
 
 /// Question 5's part of `dragon solve`.
-#[allow(dead_code)] // for `dragon solve`, wired in by its owner
 pub fn part(ctx: &Context) -> Result<Part, CliError> {
     let mut ctx = ctx.clone();
     let r = compute(&MaxSpeedArgs::default(), &mut ctx)?;

@@ -20,6 +20,8 @@ fn parts() -> Vec<(&'static str, PartFn)> {
         ("coil", super::coil::part),
         ("collide", super::collide::part),
         ("min-pitch", super::min_pitch::part),
+        ("turn", super::turn::part),
+        ("max-speed", super::max_speed::part),
         ("plot", super::plot::part),
     ]
 }

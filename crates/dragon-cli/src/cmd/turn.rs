@@ -299,7 +299,6 @@ pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), CliError> {
 }
 
 /// Question 4's part of `dragon solve` (with the shortest turn).
-#[allow(dead_code)] // for `dragon solve`, wired in by its owner
 pub fn part(ctx: &Context) -> Result<Part, CliError> {
     let mut ctx = ctx.clone();
     let args = TurnArgs {
