@@ -145,6 +145,17 @@ pub fn sat_axis_gaps_m(a: &Rect, b: &Rect) -> [f64; 4] {
     ]
 }
 
+/// The gap between the projections of `a` and `b` on `a`'s cross axis: one of the four
+/// separating-axis gaps, so a lower bound of their distance, at a third of the cost of all four.
+#[inline]
+pub(crate) fn cross_axis_gap_m(a: &Rect, b: &Rect) -> f64 {
+    let n = a.axis.perp();
+    (b.centre - a.centre).dot(n).abs()
+        - a.half_width_m
+        - b.half_length_m * b.axis.dot(n).abs()
+        - b.half_width_m * b.axis.dot(a.axis).abs()
+}
+
 /// Distance from point `p` to the (filled) rectangle `r`; zero inside.
 #[inline]
 fn point_distance_m(r: &Rect, p: DVec2) -> f64 {
@@ -443,8 +454,15 @@ impl Collider {
             let rects = &self.rects;
             self.broad.for_each_pair(rects, margin, filter, |i, j| {
                 let (a, b) = (&rects[i], &rects[j]);
-                let bound = best.map_or(f64::INFINITY, |b| b.0);
-                // The SAT gap is a lower bound: skip the exact distance when it cannot win.
+                // A pair at or beyond the margin cannot be the answer of this round (if the
+                // best is beyond it too, the next round widens the margin), nor one at or
+                // beyond the best so far. Any axis gap is a lower bound of the distance: one
+                // cross-axis gap (benches on neighbouring turns lie side by side) often
+                // settles it before the full test and the exact distance.
+                let bound = best.map_or(margin, |b| b.0.min(margin));
+                if cross_axis_gap_m(a, b) >= bound || cross_axis_gap_m(b, a) >= bound {
+                    return;
+                }
                 let sat = sat_gap_m(a, b);
                 if sat < bound {
                     let d = if sat <= 0.0 {

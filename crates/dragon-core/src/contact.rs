@@ -82,7 +82,9 @@
 use glam::DVec2;
 
 use crate::chain::{Formation, Handle, Motion, PlaceError};
-use crate::collide::{BroadPhase, Feature, PairFilter, Separation, sat_axis_gaps_m, separation};
+use crate::collide::{
+    BroadPhase, Feature, PairFilter, Separation, cross_axis_gap_m, sat_axis_gaps_m, separation,
+};
 use crate::dragon::Dragon;
 use crate::rect::Rect;
 use crate::roots::{brent_root, golden_max};
@@ -278,17 +280,6 @@ fn axis_rate_bounds(a: &BenchMotion, ra: &Rect, b: &BenchMotion, rb: &Rect) -> [
         vb.dot(rb.axis).abs() + dw * a.reach_m,
         vb.dot(rb.axis.perp()).abs() + dw * a.reach_m,
     ]
-}
-
-/// The gap between the projections of `a` and `b` on `a`'s cross axis: one of the four
-/// separating-axis gaps, so a lower bound of their distance.
-#[inline]
-fn normal_gap_m(a: &Rect, b: &Rect) -> f64 {
-    let n = a.axis.perp();
-    (b.centre - a.centre).dot(n).abs()
-        - a.half_width_m
-        - b.half_length_m * b.axis.dot(n).abs()
-        - b.half_width_m * b.axis.dot(a.axis).abs()
 }
 
 /// Which bound a pair's budget rests on: one of the four SAT axes, or the distance bound.
@@ -600,7 +591,7 @@ impl ContactSearch {
             } else {
                 f64::INFINITY
             };
-            if normal_gap_m(ra, rb) > far_m || normal_gap_m(rb, ra) > far_m {
+            if cross_axis_gap_m(ra, rb) > far_m || cross_axis_gap_m(rb, ra) > far_m {
                 return;
             }
             let gaps = sat_axis_gaps_m(ra, rb);
