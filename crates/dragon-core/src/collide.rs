@@ -601,6 +601,24 @@ mod tests {
     }
 
     #[test]
+    fn cross_axis_gap_is_one_of_the_sat_gaps() {
+        // It is the second SAT gap, so never above the separation it helps to rule out.
+        for k in 0..50 {
+            let a = rect(0.0, 0.0, k as f64 * 0.37, 1.1, 0.15);
+            let b = rect(
+                ((k * 7) % 11) as f64 * 0.3 - 1.5,
+                ((k * 5) % 13) as f64 * 0.2 - 1.2,
+                k as f64 * 1.3,
+                1.7,
+                0.15,
+            );
+            assert_close(cross_axis_gap_m(&a, &b), sat_axis_gaps_m(&a, &b)[1], 1e-14);
+            assert_close(cross_axis_gap_m(&b, &a), sat_axis_gaps_m(&a, &b)[3], 1e-14);
+            assert!(cross_axis_gap_m(&a, &b) <= signed_distance_m(&a, &b) + 1e-14);
+        }
+    }
+
+    #[test]
     fn broad_phase_finds_every_close_pair() {
         // A row of small squares with irregular gaps; compare with all pairs.
         let rects: Vec<Rect> = (0..40)
