@@ -22,12 +22,12 @@ pub mod turn;
 pub(crate) mod testutil;
 
 pub use arc::Arc;
-pub use glam::DVec2;
 pub use chain::{Formation, Handle, Motion, PlaceError};
 pub use collide::{Collider, PairFilter, Separation};
 pub use contact::{Contact, ContactOptions, ContactSearch, first_contact};
 pub use dragon::{Dragon, DragonError};
 pub use error::InputError;
+pub use glam::DVec2;
 pub use rect::Rect;
 pub use route::{Route, RoutePoint, Segment};
 pub use solve::coil::{CoilIn, coil_table};

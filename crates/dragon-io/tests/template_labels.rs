@@ -10,7 +10,9 @@ use dragon_io::labels::round6;
 use dragon_io::xlsx::{snapshot_workbook, state_table_workbook};
 
 fn template(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/templates").join(name)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/templates")
+        .join(name)
 }
 
 type Sheets = Vec<(String, calamine::Range<Data>)>;
@@ -18,13 +20,19 @@ type Sheets = Vec<(String, calamine::Range<Data>)>;
 fn sheets_of_template(name: &str) -> Sheets {
     let mut wb: Xlsx<_> = open_workbook(template(name)).expect("template opens");
     let names = wb.sheet_names().to_vec();
-    names.into_iter().map(|n| (n.clone(), wb.worksheet_range(&n).expect("sheet reads"))).collect()
+    names
+        .into_iter()
+        .map(|n| (n.clone(), wb.worksheet_range(&n).expect("sheet reads")))
+        .collect()
 }
 
 fn sheets_of_bytes(bytes: Vec<u8>) -> Sheets {
     let mut wb = Xlsx::new(Cursor::new(bytes)).expect("produced workbook opens");
     let names = wb.sheet_names().to_vec();
-    names.into_iter().map(|n| (n.clone(), wb.worksheet_range(&n).expect("sheet reads"))).collect()
+    names
+        .into_iter()
+        .map(|n| (n.clone(), wb.worksheet_range(&n).expect("sheet reads")))
+        .collect()
 }
 
 /// Every string cell of the template is in the produced sheet at the same place, and the
@@ -48,7 +56,10 @@ fn assert_same_labels(template: &Sheets, produced: &Sheets) {
         for (a, b) in ts.iter().zip(&ps) {
             assert_eq!(a, b, "{name}: label at (row, col) {:?}", a.0);
         }
-        assert!(matches!(p.get_value((0, 0)), None | Some(Data::Empty)), "{name}: A1 must be empty");
+        assert!(
+            matches!(p.get_value((0, 0)), None | Some(Data::Empty)),
+            "{name}: A1 must be empty"
+        );
     }
 }
 
@@ -72,7 +83,10 @@ fn result1_matches_the_template_and_the_library() {
             let p = table.position(t, h);
             assert_eq!(number(pos, 1 + 2 * h as u32, 1 + t as u32), round6(p.x));
             assert_eq!(number(pos, 2 + 2 * h as u32, 1 + t as u32), round6(p.y));
-            assert_eq!(number(speed, 1 + h as u32, 1 + t as u32), round6(table.speed_m_s(t, h)));
+            assert_eq!(
+                number(speed, 1 + h as u32, 1 + t as u32),
+                round6(table.speed_m_s(t, h))
+            );
         }
     }
 }
@@ -106,5 +120,14 @@ fn result2_layout_matches_the_template() {
 fn labels_follow_the_pattern_for_a_small_dragon() {
     let dragon = Dragon::new(4, 3.41, 2.2, 0.3, 0.275).unwrap();
     let labels = dragon_io::labels::speed_labels(&dragon);
-    assert_eq!(labels, ["龙头 (m/s)", "第1节龙身  (m/s)", "第2节龙身  (m/s)", "龙尾  (m/s)", "龙尾（后） (m/s)"]);
+    assert_eq!(
+        labels,
+        [
+            "龙头 (m/s)",
+            "第1节龙身  (m/s)",
+            "第2节龙身  (m/s)",
+            "龙尾  (m/s)",
+            "龙尾（后） (m/s)"
+        ]
+    );
 }
