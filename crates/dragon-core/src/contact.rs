@@ -607,7 +607,13 @@ impl ContactSearch {
                 if d < rate {
                     rate = d;
                 }
-                let axes = axis_rate_bounds(&motions[i], ra, &motions[j], rb);
+                // The axis bounds only lengthen budgets, so they are not needed when the
+                // distance bound already gives more than the longest possible step.
+                let axes = if sat_m - level_m < rate * horizon {
+                    axis_rate_bounds(&motions[i], ra, &motions[j], rb)
+                } else {
+                    [f64::INFINITY; 4]
+                };
                 for k in 0..4 {
                     if (gaps[k] - level_m) * rate > (gap_m - level_m) * axes[k] {
                         (gap_m, rate, bound) = (gaps[k], axes[k], k as u8);
