@@ -2,6 +2,6 @@
 
 pub mod coil;
 pub mod max_speed;
-pub mod terminate;
 pub mod min_pitch;
+pub mod terminate;
 pub mod turnaround;
