@@ -180,7 +180,7 @@ impl SpiralPiece {
                 return None;
             }
             let t2 = t1 + dir * delta;
-            let (sh, ch) = (0.5 * delta).sin_cos();
+            let (sh, ch) = small_sin_cos(0.5 * delta);
             let f = delta * delta + 4.0 * t1 * t2 * sh * sh - target;
             let df = 2.0 * delta + 4.0 * t1 * dir * sh * sh + 4.0 * t1 * t2 * sh * ch;
             if df.is_nan() || df <= 0.0 {
@@ -189,7 +189,7 @@ impl SpiralPiece {
             let step = f / df;
             // Newton converges quadratically: a last step under 1e-7 m of arc leaves an error
             // under 1e-14 m (see `newton_root`), so take it without another evaluation.
-            if (step * b).abs() * (1.0 + t2 * t2).sqrt() < 1e-7 {
+            if (step * b) * (step * b) * (1.0 + t2 * t2) < 1e-14 {
                 let final_delta = delta - step;
                 if !(final_delta > 0.0 && 2.0 * final_delta < FRAC_PI_2) {
                     return None;
@@ -306,6 +306,40 @@ impl SpiralPiece {
         }
         Some(self.framed_near(self.sample(theta_from, delta), 0.0))
     }
+}
+
+/// sin x and cos x for |x| ≤ π/8, the half-angles the polar chord solver meets, by their
+/// Taylor series to x¹⁷ and x¹⁶: the first omitted terms are below 1e-21, so the result is as
+/// exact as the library's, without its argument reduction.
+#[inline]
+fn small_sin_cos(x: f64) -> (f64, f64) {
+    debug_assert!(x.abs() <= std::f64::consts::FRAC_PI_8 + 1e-12);
+    let x2 = x * x;
+    // Horner in x², coefficients (−1)ᵏ/(2k+1)! and (−1)ᵏ/(2k)!.
+    let sin_series = [
+        1.0,
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+        -1.0 / 1_307_674_368_000.0,
+        1.0 / 355_687_428_096_000.0,
+    ];
+    let cos_series = [
+        1.0,
+        -1.0 / 2.0,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40_320.0,
+        -1.0 / 3_628_800.0,
+        1.0 / 479_001_600.0,
+        -1.0 / 87_178_291_200.0,
+        1.0 / 20_922_789_888_000.0,
+    ];
+    let horner = |c: &[f64; 9]| c.iter().rev().fold(0.0, |acc, &k| acc * x2 + k);
+    (x * horner(&sin_series), horner(&cos_series))
 }
 
 /// θ with its sine and cosine.
@@ -618,6 +652,16 @@ impl Route {
 mod tests {
     use super::*;
     use crate::testutil::assert_close;
+
+    #[test]
+    fn small_sin_cos_matches_the_library() {
+        for k in -400..=400 {
+            let x = std::f64::consts::FRAC_PI_8 * f64::from(k) / 400.0;
+            let (s, c) = small_sin_cos(x);
+            assert_close(s, x.sin(), 2e-16);
+            assert_close(c, x.cos(), 2e-16);
+        }
+    }
 
     #[test]
     fn locate_and_sigma_round_trip_on_the_coil_in_spiral() {
