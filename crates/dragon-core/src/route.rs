@@ -315,7 +315,7 @@ impl SpiralPiece {
 fn small_sin_cos(x: f64) -> (f64, f64) {
     debug_assert!(x.abs() <= std::f64::consts::FRAC_PI_8 + 1e-12);
     let x2 = x * x;
-    // Horner in x², coefficients (−1)ᵏ/(2k+1)! and (−1)ᵏ/(2k)!.
+    // In x², coefficients (−1)ᵏ/(2k+1)! and (−1)ᵏ/(2k)!.
     let sin_series = [
         1.0,
         -1.0 / 6.0,
@@ -338,8 +338,18 @@ fn small_sin_cos(x: f64) -> (f64, f64) {
         -1.0 / 87_178_291_200.0,
         1.0 / 20_922_789_888_000.0,
     ];
-    let horner = |c: &[f64; 9]| c.iter().rev().fold(0.0, |acc, &k| acc * x2 + k);
-    (x * horner(&sin_series), horner(&cos_series))
+    // Estrin's scheme: a shallower chain of dependent multiply-adds than Horner's, which
+    // matters because every handle's solve waits on its predecessor's.
+    let (x4, x8) = (x2 * x2, x2 * x2 * x2 * x2);
+    let x16 = x8 * x8;
+    let estrin = |c: &[f64; 9]| {
+        let p01 = c[0] + c[1] * x2;
+        let p23 = c[2] + c[3] * x2;
+        let p45 = c[4] + c[5] * x2;
+        let p67 = c[6] + c[7] * x2;
+        (p01 + p23 * x4) + (p45 + p67 * x4) * x8 + c[8] * x16
+    };
+    (x * estrin(&sin_series), estrin(&cos_series))
 }
 
 /// θ with its sine and cosine.
