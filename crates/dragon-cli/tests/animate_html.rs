@@ -1,19 +1,13 @@
 //! The real `dragon` binary writes the figures and the animation; the HTML page opens in
 //! headless Chromium and shows the dragon where the chain solver puts it.
 
-use std::path::Path;
-use std::process::{Command, Output, Stdio};
+mod common;
+use common::dragon;
+
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use dragon_core::{Dragon, Motion, TurnGeometry};
-
-fn dragon(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dragon"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("dragon runs")
-}
 
 struct Png {
     width: u32,

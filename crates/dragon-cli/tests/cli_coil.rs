@@ -1,16 +1,10 @@
 //! The real `dragon` binary in a temporary directory: question 1 output, JSON on stdout,
 //! and bad input refused with exit code 2, one line naming the key, and no file left behind.
 
-use std::path::Path;
-use std::process::{Command, Output};
+mod common;
+use common::dragon;
 
-fn dragon(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dragon"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("dragon runs")
-}
+use std::path::Path;
 
 fn files_in(dir: &Path) -> Vec<String> {
     let mut v: Vec<String> = walk(dir)

@@ -2,18 +2,13 @@
 //! time, result2.xlsx against the official template, the trace, the minimum pitch with its
 //! evidence, the scan, and bad input refused with exit code 2 and no file left behind.
 
+mod common;
+use common::dragon;
+
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Output;
 
 use calamine::{Data, Reader, Xlsx, open_workbook};
-
-fn dragon(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dragon"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("dragon runs")
-}
 
 fn json_of(out: &Output) -> serde_json::Value {
     assert!(

@@ -1,19 +1,13 @@
 //! The real `dragon` binary on questions 4 and 5: result4.xlsx against the template and the
 //! library, the JSON fields of interface.md, the profile CSV, and bad input refused.
 
+mod common;
+use common::dragon;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use calamine::{Data, Reader, Xlsx, open_workbook};
 use dragon_core::solve::turnaround::{Turnaround, turn_table};
-
-fn dragon(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dragon"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("dragon runs")
-}
 
 fn round6(v: f64) -> f64 {
     (v * 1e6).round() / 1e6

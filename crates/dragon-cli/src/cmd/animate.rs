@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use dragon_core::collide::{Collider, PairFilter};
-use dragon_core::{Formation, Motion, TurnGeometry, time_grid};
+use dragon_core::{Formation, time_grid};
 use dragon_plot::animate::{GifOptions, HtmlOptions, Performance};
 use dragon_plot::{Lang, write_gif, write_html};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -61,13 +61,7 @@ pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliErr
     let (fps, width_px, height_px) = (a.fps, a.width_px as u32, a.height_px as u32);
     let t = &config.turn;
     let times = time_grid(from, to, a.speedup / fps);
-    let geometry = TurnGeometry::new(t.pitch_m, t.radius_m, t.ratio)?;
-    let motion = Motion {
-        route: geometry.route(),
-        dragon: ctx.dragon()?,
-        head_sigma_at_zero_m: 0.0,
-        head_speed_m_s: t.head_speed_m_s,
-    };
+    let motion = crate::cmd::turn::setup(ctx)?.motion()?;
     let mut collider = Collider::new();
     let contacts = |f: &Formation| match collider.closest_pair(&motion.dragon, f, PairFilter::All) {
         Some(p) if p.separation.distance_m <= 0.0 => vec![p.benches],

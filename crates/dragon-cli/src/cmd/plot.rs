@@ -53,15 +53,8 @@ const TRACE_SAMPLES: usize = 4000;
 
 /// The question-4 motion on its clock: the head enters the turn at t = 0.
 fn turn_motion(ctx: &Context) -> Result<(Motion, TurnGeometry), CliError> {
-    let t = &ctx.config.turn;
-    let geometry = TurnGeometry::new(t.pitch_m, t.radius_m, t.ratio)?;
-    let motion = Motion {
-        route: geometry.route(),
-        dragon: ctx.dragon()?,
-        head_sigma_at_zero_m: 0.0,
-        head_speed_m_s: t.head_speed_m_s,
-    };
-    Ok((motion, geometry))
+    let setup = crate::cmd::turn::setup(ctx)?;
+    Ok((setup.motion()?, setup.geometry()?))
 }
 
 /// The separation trace up to `t_end_s`, with the windows where the sampled separation is
