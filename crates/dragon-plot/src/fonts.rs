@@ -12,6 +12,14 @@ use resvg::usvg::fontdb;
 use crate::error::{PlotError, Result};
 use crate::lang::Lang;
 
+/// Fonts loaded so far, by path, so each is read and registered once per process.
+static LOADED: Mutex<Vec<(PathBuf, &'static Font)>> = Mutex::new(Vec::new());
+
+/// DejaVu Sans (Bitstream Vera licence, see fonts/DejaVuSans-LICENSE.txt), for English labels on
+/// machines without fonts-dejavu-core.
+static BUNDLED_SANS: &[u8] = include_bytes!("../fonts/DejaVuSans.ttf");
+const BUNDLED_SANS_NAME: &str = "<bundled DejaVuSans.ttf>";
+
 /// A label font, loaded and registered.
 #[derive(Debug)]
 pub struct Font {
@@ -40,17 +48,22 @@ impl Font {
         }
     }
 
-    /// The font for `lang` from its default place.
+    /// The font for `lang` from its default place. English labels fall back to the DejaVu Sans
+    /// shipped inside the binary (fonts/DejaVuSans.ttf, with its licence beside it), so figures
+    /// need no system font; Chinese labels need the system's WenQuanYi Micro Hei.
     pub fn for_lang(lang: Lang) -> Result<&'static Font> {
-        Self::load(lang, Self::default_path(lang))
+        let path = Self::default_path(lang);
+        if lang == Lang::En && !path.exists() {
+            return Self::register(Path::new(BUNDLED_SANS_NAME), BUNDLED_SANS.to_vec());
+        }
+        Self::load(lang, path)
     }
 
     /// The font at `path`, for labels in `lang`; a missing file is [`PlotError::FontMissing`].
     ///
     /// Each file is read once per process; later calls return the same font.
     pub fn load(lang: Lang, path: &Path) -> Result<&'static Font> {
-        static LOADED: Mutex<Vec<(PathBuf, &'static Font)>> = Mutex::new(Vec::new());
-        let mut loaded = LOADED.lock().unwrap_or_else(|e| e.into_inner());
+        let loaded = LOADED.lock().unwrap_or_else(|e| e.into_inner());
         if let Some((_, font)) = loaded.iter().find(|(p, _)| p == path) {
             return Ok(font);
         }
@@ -59,6 +72,16 @@ impl Font {
             path: path.to_path_buf(),
             package: Self::package(lang),
         })?;
+        drop(loaded);
+        Self::register(path, bytes)
+    }
+
+    /// Register font bytes under `path` (its name in the cache), once per process.
+    fn register(path: &Path, bytes: Vec<u8>) -> Result<&'static Font> {
+        let mut loaded = LOADED.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((_, font)) = loaded.iter().find(|(p, _)| p == path) {
+            return Ok(font);
+        }
         let invalid = || PlotError::FontInvalid {
             path: path.to_path_buf(),
         };
@@ -100,6 +123,12 @@ mod tests {
         let msg = err.to_string();
         assert!(msg.contains("fonts-wqy-microhei"), "{msg}");
         assert!(msg.contains("/nonexistent/wqy.ttc"), "{msg}");
+    }
+
+    #[test]
+    fn bundled_font_registers() {
+        let f = Font::register(Path::new(BUNDLED_SANS_NAME), BUNDLED_SANS.to_vec()).unwrap();
+        assert_eq!(f.family, "DejaVu Sans");
     }
 
     #[test]
