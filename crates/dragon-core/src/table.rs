@@ -37,7 +37,8 @@ impl StateTable {
             motion.place(&mut formation, t)?;
             for h in formation.handles() {
                 positions.push(h.position);
-                speeds_m_s.push(h.speed_ratio * motion.head_speed_m_s);
+                // Speed is the magnitude: a handle pushed backwards along the route still moves.
+                speeds_m_s.push((h.speed_ratio * motion.head_speed_m_s).abs());
             }
         }
         Ok(Self {

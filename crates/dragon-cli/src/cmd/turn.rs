@@ -61,6 +61,9 @@ pub struct TurnResult {
     /// The shortest passable turn with equal arcs (k = 1), if asked for and k ≠ 1: the head
     /// bench is stopped by the tighter arc, whose radius k = 1 makes as large as it can be.
     pub shortest_equal_arcs: Option<ShortestTurn>,
+    /// Where the chain first fails to follow the turn continuously (a handle would leap or
+    /// fold), if it does; speeds in the table are unbounded around that moment.
+    pub jump: Option<String>,
     /// Files written.
     pub files: Vec<std::path::PathBuf>,
 }
@@ -104,6 +107,13 @@ pub fn compute(args: &TurnArgs, ctx: &mut Context) -> Result<TurnResult, CliErro
     let path = ctx.out_path("result4.xlsx");
     ctx.write(&path, &bytes)?;
     let columns = spread_columns(table.times_s.len(), 5);
+    let jump = dragon_core::solve::turnaround::first_jump(&setup)?
+        .map(|j| dragon_core::solve::turnaround::Obstacle::Jump(j).to_string());
+    if let Some(j) = &jump {
+        eprintln!(
+            "dragon: warning: the chain cannot follow this turn continuously, so speeds in the table are unbounded near that moment: {j}"
+        );
+    }
     Ok(TurnResult {
         setup,
         geometry,
@@ -112,6 +122,7 @@ pub fn compute(args: &TurnArgs, ctx: &mut Context) -> Result<TurnResult, CliErro
         study,
         shortest,
         shortest_equal_arcs,
+        jump,
         files: vec![path],
     })
 }
@@ -269,6 +280,7 @@ pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), CliError> {
             "length_independent_of_ratio": r.study.length_is_independent_of_ratio(),
             "conclusion": r.study.conclusion(),
             "shortest": r.shortest.as_ref().map(shortest_json),
+            "chain_jump": r.jump,
             "shortest_equal_arcs": r.shortest_equal_arcs.as_ref().map(shortest_json),
             "summary": summary,
             "files": r.files,

@@ -47,6 +47,17 @@ pub fn termination(setup: &CoilIn, opts: &ContactOptions) -> Result<Outcome, Inp
     let Some(contact) = found else {
         return Ok(Outcome::ReachesCentre { time_s: t_centre });
     };
+    // Benches that touch from the start leave nothing to terminate: the input is unusable.
+    if contact.time_s <= 0.0 {
+        return Err(InputError::new(
+            "coil.pitch_m",
+            format!(
+                "benches {} and {} already touch at t = 0: the pitch is too tight for this dragon",
+                contact.benches.0 + 1,
+                contact.benches.1 + 1,
+            ),
+        ));
+    }
     let formation = motion
         .formation_at(contact.time_s)
         .map_err(|e| InputError::new("coil.start_turn", e.to_string()))?;
@@ -64,6 +75,17 @@ mod tests {
     use super::*;
     use crate::collide::{Collider, PairFilter};
     use crate::testutil::assert_close;
+
+    #[test]
+    fn benches_touching_from_the_start_are_bad_input() {
+        let setup = CoilIn {
+            pitch_m: 0.2,
+            ..CoilIn::CONTEST
+        };
+        let err = termination(&setup, &ContactOptions::default()).unwrap_err();
+        assert_eq!(err.key, "coil.pitch_m");
+        assert!(err.reason.contains("already touch at t = 0"), "{err}");
+    }
 
     fn contest() -> Termination {
         match termination(&CoilIn::CONTEST, &ContactOptions::default()).unwrap() {
