@@ -43,24 +43,7 @@ fn separation_trace() -> SeparationTrace {
     let mut times = time_grid(0.0, 412.0, 0.5);
     times.push(T_CONTACT_S);
     let trace = dragon_core::contact::separation_trace(&m, &times, PairFilter::All).unwrap();
-    let mut windows = Vec::new();
-    let mut open: Option<f64> = None;
-    for p in &trace {
-        match (p.separation_m <= 0.0, open) {
-            (true, None) => open = Some(p.time_s),
-            (false, Some(a)) => {
-                windows.push((a, p.time_s));
-                open = None;
-            }
-            _ => {}
-        }
-    }
-    SeparationTrace {
-        times_s: trace.iter().map(|p| p.time_s).collect(),
-        min_sep_m: trace.iter().map(|p| p.separation_m).collect(),
-        contact_windows_s: windows,
-        contact_time_s: T_CONTACT_S,
-    }
+    SeparationTrace::from_points(&trace, T_CONTACT_S)
 }
 
 fn ratio_profile() -> RatioProfile {

@@ -66,24 +66,7 @@ fn trace(motion: &Motion, t_end_s: f64) -> Result<SeparationTrace, CliError> {
     }
     let points = separation_trace(motion, &times, PairFilter::All)
         .map_err(|e| CliError::Input(format!("coil.start_turn: {e}")))?;
-    let mut windows = Vec::new();
-    let mut open: Option<f64> = None;
-    for p in &points {
-        match (p.separation_m <= 0.0, open) {
-            (true, None) => open = Some(p.time_s),
-            (false, Some(a)) => {
-                windows.push((a, p.time_s));
-                open = None;
-            }
-            _ => {}
-        }
-    }
-    Ok(SeparationTrace {
-        times_s: points.iter().map(|p| p.time_s).collect(),
-        min_sep_m: points.iter().map(|p| p.separation_m).collect(),
-        contact_windows_s: windows,
-        contact_time_s: t_end_s,
-    })
+    Ok(SeparationTrace::from_points(&points, t_end_s))
 }
 
 /// The question-3 scan reaches this far on each side of the minimum pitch.

@@ -23,6 +23,32 @@ pub struct SeparationTrace {
     pub contact_time_s: f64,
 }
 
+impl SeparationTrace {
+    /// A trace from samples of the closest pair's signed distance, ending at the termination
+    /// moment `contact_time_s`. Each run of samples with no positive separation becomes a
+    /// contact window, from its first such sample to the next positive one.
+    pub fn from_points(points: &[dragon_core::contact::TracePoint], contact_time_s: f64) -> Self {
+        let mut windows = Vec::new();
+        let mut open: Option<f64> = None;
+        for p in points {
+            match (p.separation_m <= 0.0, open) {
+                (true, None) => open = Some(p.time_s),
+                (false, Some(a)) => {
+                    windows.push((a, p.time_s));
+                    open = None;
+                }
+                _ => {}
+            }
+        }
+        Self {
+            times_s: points.iter().map(|p| p.time_s).collect(),
+            min_sep_m: points.iter().map(|p| p.separation_m).collect(),
+            contact_windows_s: windows,
+            contact_time_s,
+        }
+    }
+}
+
 /// The separation figure.
 #[derive(Clone, Debug)]
 pub struct SeparationFigure<'a> {
