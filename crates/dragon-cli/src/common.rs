@@ -184,21 +184,7 @@ pub fn print_json(value: &serde_json::Value) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Indices of `count` evenly spread columns of a table of `n` columns, ends included.
-pub fn spread_columns(n: usize, count: usize) -> Vec<usize> {
-    if n == 0 {
-        return Vec::new();
-    }
-    let count = count.min(n).max(1);
-    if count == 1 {
-        return vec![0];
-    }
-    let mut v: Vec<usize> = (0..count)
-        .map(|k| (k * (n - 1) + (count - 1) / 2) / (count - 1))
-        .collect();
-    v.dedup();
-    v
-}
+pub use dragon_io::document::spread_columns;
 
 /// The paper's summary table: for each chosen handle, x, y and speed at the chosen columns.
 /// `markdown` selects a Markdown table; otherwise aligned plain text.
@@ -306,17 +292,4 @@ pub struct Part {
     pub markdown: String,
     /// Files written.
     pub files: Vec<PathBuf>,
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn spread_columns_hit_the_paper_times() {
-        assert_eq!(spread_columns(301, 6), vec![0, 60, 120, 180, 240, 300]);
-        assert_eq!(spread_columns(201, 5), vec![0, 50, 100, 150, 200]);
-        assert_eq!(spread_columns(3, 6), vec![0, 1, 2]);
-        assert_eq!(spread_columns(1, 6), vec![0]);
-    }
 }

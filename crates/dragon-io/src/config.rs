@@ -1,6 +1,7 @@
 //! The TOML configuration of interface.md: every key optional, contest values by default,
 //! unknown keys rejected, every value validated with the key named in the error.
 
+use dragon_core::solve::turnaround::Turnaround;
 use dragon_core::{CoilIn, Dragon, InputError};
 use serde::Deserialize;
 
@@ -344,6 +345,41 @@ impl Config {
         setup.validate()?;
         Ok(setup)
     }
+
+    /// The turnaround setting of questions 4–5.
+    pub fn turnaround(&self) -> Result<Turnaround, InputError> {
+        let t = &self.turn;
+        let setup = Turnaround {
+            dragon: self.dragon()?,
+            pitch_m: t.pitch_m,
+            radius_m: t.radius_m,
+            ratio: t.ratio,
+            head_speed_m_s: t.head_speed_m_s,
+        };
+        setup.validate()?;
+        Ok(setup)
+    }
+
+    /// A configuration from a JSON object with the TOML file's tables and keys (the explorer's
+    /// requests, the Python package's dicts). It is read through the TOML loader, so it is
+    /// checked by the same code and fails with the same messages.
+    pub fn from_json(value: &serde_json::Value) -> Result<Self, ConfigError> {
+        if value.is_null() {
+            return Ok(Self::default());
+        }
+        if !value.is_object() {
+            return Err(ConfigError::Parse(
+                "config: must be an object of tables (dragon, coil, turn, ...)".into(),
+            ));
+        }
+        let text = toml::to_string(value).map_err(|e| {
+            ConfigError::Parse(format!(
+                "config: {}",
+                e.to_string().trim().replace('\n', " ")
+            ))
+        })?;
+        Self::from_toml(&text, "config")
+    }
 }
 
 /// toml's messages span several lines with a source excerpt; keep one line with the key.
@@ -367,6 +403,24 @@ mod tests {
         let c = Config::from_toml("", "test").unwrap();
         assert_eq!(c, Config::default());
         assert_eq!(c.dragon().unwrap(), Dragon::CONTEST);
+    }
+
+    #[test]
+    fn json_config_is_checked_like_toml() {
+        let c = Config::from_json(&serde_json::json!({ "coil": { "pitch_m": 0.6 } })).unwrap();
+        assert_eq!(c.coil.pitch_m, 0.6);
+        assert_eq!(
+            Config::from_json(&serde_json::Value::Null).unwrap(),
+            Config::default()
+        );
+        let e = Config::from_json(&serde_json::json!({ "coil": { "pitch_m": -1.0 } }))
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("coil.pitch_m"), "{e}");
+        let e = Config::from_json(&serde_json::json!({ "coil": { "pitch": 1.0 } }))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("unknown field `pitch`"), "{e}");
     }
 
     #[test]

@@ -1,9 +1,10 @@
 //! Input and output of bench-dragon: the TOML configuration, the official xlsx result files,
-//! their CSV twins, and atomic file writes. The numbers all come from `dragon-core`.
+//! their CSV twins, the JSON answer documents, and atomic file writes. The numbers all come from `dragon-core`.
 
 pub mod atomic;
 pub mod config;
 pub mod csv;
+pub mod document;
 pub mod labels;
 pub mod xlsx;
 

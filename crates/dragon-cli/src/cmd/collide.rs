@@ -107,37 +107,11 @@ pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<CollideResult, CliEr
     })
 }
 
-/// The JSON document of `dragon collide`.
+/// The JSON document of `dragon collide`: the shared document and the files written.
 fn to_json(dragon: &Dragon, r: &CollideResult) -> Value {
-    match &r.outcome {
-        Outcome::Contact(t) => {
-            let h = t.formation.handles()[0].position;
-            let (a, b) = t.contact.benches;
-            let f = t.contact.feature;
-            let (corner_of, side_of) = if f.side_of_first { (b, a) } else { (a, b) };
-            json!({
-                "question": 2,
-                "terminates": true,
-                "time_s": t.contact.time_s,
-                "benches": [a + 1, b + 1],
-                "names": [dragon.bench_name(a), dragon.bench_name(b)],
-                "corner": { "bench": corner_of + 1, "corner": f.corner.name() },
-                "side": { "bench": side_of + 1, "side": f.side.name() },
-                "separation_m": t.contact.separation_m,
-                "steps": t.contact.steps,
-                "head": { "x_m": h.x, "y_m": h.y, "theta_rad": t.head_theta_rad, "r_m": t.head_radius_m },
-                "files": r.files,
-            })
-        }
-        Outcome::ReachesCentre { time_s } => json!({
-            "question": 2,
-            "terminates": false,
-            "time_s": Value::Null,
-            "benches": Value::Null,
-            "reaches_centre_s": time_s,
-            "files": r.files,
-        }),
-    }
+    let mut doc = dragon_io::document::collide_json(dragon, &r.outcome);
+    doc["files"] = json!(r.files);
+    doc
 }
 
 /// The human-readable report.

@@ -8,11 +8,8 @@ use dragon_core::solve::max_speed::{MaxSpeed, max_head_speed, ratio_profile};
 use dragon_core::solve::turnaround::{ShortestOptions, Turnaround, shortest_turn};
 use serde_json::{Value, json};
 
-use crate::cmd::turn::{setup, shortest_json};
+use crate::cmd::turn::setup;
 use crate::common::{CliError, Context, Part, print_json, render_rows};
-
-/// Radius ratios of the table of how the limit moves with k.
-pub const RATIOS: [f64; 3] = [1.0, 2.0, 3.0];
 
 /// Step of the `--profile` CSV, in seconds at 1 m/s.
 pub const PROFILE_STEP_S: f64 = 0.05;
@@ -32,7 +29,7 @@ pub struct MaxSpeedArgs {
 }
 
 /// One row of the table over k: the answer, or why there is none.
-pub type RatioRow = (f64, Result<MaxSpeed, String>);
+pub type RatioRow = dragon_io::document::SpeedRatioRow;
 
 /// Everything `dragon max-speed` computes.
 pub struct MaxSpeedResult {
@@ -59,21 +56,11 @@ pub fn compute(args: &MaxSpeedArgs, ctx: &mut Context) -> Result<MaxSpeedResult,
     let mut shortest = None;
     if args.shortest {
         let s = shortest_turn(&setup, &ShortestOptions::default())?;
-        shortest = Some(shortest_json(&s));
+        shortest = Some(dragon_io::document::shortest_json(&s));
         setup = setup.with_radius(s.radius_m);
     }
     let answer = max_head_speed(&setup, limit)?;
-    let ratios = RATIOS
-        .iter()
-        .map(|&k| {
-            let r = if k == setup.ratio {
-                Ok(answer)
-            } else {
-                max_head_speed(&setup.with_ratio(k), limit).map_err(|e| e.reason)
-            };
-            (k, r)
-        })
-        .collect();
+    let ratios = dragon_io::document::speed_ratio_rows(&setup, &answer, limit);
     let mut files = Vec::new();
     if let Some(path) = &args.profile {
         let mut csv = String::from("time_s,max_ratio,handle\n");
@@ -147,31 +134,10 @@ pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), CliError> {
     let r = compute(args, &mut ctx)?;
     let m = &r.answer;
     if ctx.json {
-        let table: Vec<Value> = r
-            .ratios
-            .iter()
-            .map(|(k, res)| match res {
-                Ok(a) => json!({ "ratio": k, "head_speed_m_s": a.head_speed_m_s,
-                                 "max_ratio": a.max_ratio, "time_s": a.time_s, "handle": a.handle }),
-                Err(why) => json!({ "ratio": k, "head_speed_m_s": null, "reason": why }),
-            })
-            .collect();
-        return print_json(&json!({
-            "question": 5,
-            "head_speed_m_s": m.head_speed_m_s,
-            "max_ratio": m.max_ratio,
-            "time_s": m.time_s,
-            "handle": m.handle,
-            "handle_name": r.setup.dragon.handle_name(m.handle),
-            "limit_m_s": m.limit_m_s,
-            "radius_m": r.setup.radius_m,
-            "ratio": r.setup.ratio,
-            "range_sigma_m": [m.range_sigma_m.0, m.range_sigma_m.1],
-            "evaluations": m.evaluations,
-            "ratio_table": table,
-            "shortest": r.shortest,
-            "files": r.files,
-        }));
+        let mut doc =
+            dragon_io::document::max_speed_json(&r.setup, m, &r.ratios, r.shortest.clone());
+        doc["files"] = json!(r.files);
+        return print_json(&doc);
     }
     println!(
         "Question 5: turn on r = {} m, pitch {} m, ratio {}\n",

@@ -8,8 +8,7 @@ use clap::Args;
 use dragon_core::InputError;
 use dragon_core::contact::ContactOptions;
 use dragon_core::solve::min_pitch::{
-    MinPitch, PitchEval, PitchProblem, SearchOptions, evaluate_pitch, feasible_intervals,
-    min_pitch_with, pitch_grid,
+    MinPitch, PitchEval, PitchProblem, evaluate_pitch, feasible_intervals, pitch_grid,
 };
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
@@ -34,10 +33,7 @@ pub struct MinPitchArgs {
 
 /// The problem from the configuration: dragon, start turn, head speed, turnaround radius.
 fn problem(ctx: &Context) -> Result<PitchProblem, CliError> {
-    Ok(PitchProblem {
-        coil: ctx.config.coil_in()?,
-        radius_m: ctx.config.turn.radius_m,
-    })
+    Ok(dragon_io::document::pitch_problem(&ctx.config)?)
 }
 
 /// Parse FROM:TO:STEP.
@@ -94,30 +90,12 @@ fn evaluate_all(
 /// The minimum pitch, its batches evaluated in parallel.
 pub fn solve(ctx: &Context) -> Result<(PitchProblem, MinPitch), CliError> {
     let problem = problem(ctx)?;
-    let mut opts = SearchOptions::default_for(&problem);
-    opts.batch = 2 * rayon::current_num_threads().max(1);
-    let r = min_pitch_with(&problem, &opts, |ps| evaluate_all(&problem, ps, None, None))?;
+    let r = dragon_io::document::solve_min_pitch(&problem)?;
     Ok((problem, r))
 }
 
 fn answer_json(problem: &PitchProblem, r: &MinPitch) -> Value {
-    let (a, b) = r.limiting.benches;
-    let d = problem.coil.dragon;
-    json!({
-        "question": 3,
-        "radius_m": problem.radius_m,
-        "pitch_m": r.pitch_m,
-        "head_r_m": r.head_radius_m,
-        "benches": [a + 1, b + 1],
-        "names": [d.bench_name(a), d.bench_name(b)],
-        "time_s": r.limiting.time_s,
-        "separation_m": r.limiting.separation.distance_m,
-        "worst_overlap_m": r.worst_overlap_m,
-        "below_pitch_m": r.below_pitch_m,
-        "overlap_below_m": r.overlap_below_m,
-        "bracket_m": [r.bracket_m.0, r.bracket_m.1],
-        "evaluations": r.evaluations,
-    })
+    dragon_io::document::min_pitch_json(problem, r)
 }
 
 fn answer_text(problem: &PitchProblem, r: &MinPitch) -> String {

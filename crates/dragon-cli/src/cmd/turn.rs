@@ -4,10 +4,11 @@
 
 use clap::Args;
 use dragon_core::solve::turnaround::{
-    Obstacle, RATIO_TABLE, RatioStudy, ShortestOptions, ShortestTurn, Turnaround, turn_table,
+    RATIO_TABLE, RatioStudy, ShortestOptions, ShortestTurn, Turnaround, turn_table,
 };
 use dragon_core::{StateTable, TurnGeometry};
-use serde_json::{Value, json};
+use dragon_io::document::TurnAnswer;
+use serde_json::json;
 
 use crate::common::{
     CliError, Context, Part, print_json, render_rows, spread_columns, summary_table,
@@ -32,16 +33,7 @@ pub struct TurnArgs {
 
 /// The turnaround setting of the configuration.
 pub fn setup(ctx: &Context) -> Result<Turnaround, CliError> {
-    let t = &ctx.config.turn;
-    let setup = Turnaround {
-        dragon: ctx.dragon()?,
-        pitch_m: t.pitch_m,
-        radius_m: t.radius_m,
-        ratio: t.ratio,
-        head_speed_m_s: t.head_speed_m_s,
-    };
-    setup.validate()?;
-    Ok(setup)
+    Ok(ctx.config.turnaround()?)
 }
 
 /// Everything `dragon turn` computes.
@@ -127,47 +119,6 @@ pub fn compute(args: &TurnArgs, ctx: &mut Context) -> Result<TurnResult, CliErro
     })
 }
 
-fn point(p: dragon_core::DVec2) -> Value {
-    json!({ "x_m": p.x, "y_m": p.y })
-}
-
-fn obstacle_json(o: &Obstacle) -> Value {
-    match o {
-        Obstacle::Contact {
-            contact,
-            head_sigma_m,
-        } => json!({
-            "kind": "contact",
-            "time_s": contact.time_s,
-            "head_sigma_m": head_sigma_m,
-            "benches": [contact.benches.0 + 1, contact.benches.1 + 1],
-            "description": o.to_string(),
-        }),
-        Obstacle::Jump(j) => json!({
-            "kind": "jump",
-            "bench": j.bench + 1,
-            "spacing_m": j.spacing_m,
-            "front_sigma_m": j.front_sigma_m,
-            "margin_m": j.margin_m,
-            "grip": j.grip,
-            "description": o.to_string(),
-        }),
-    }
-}
-
-/// The `shortest` JSON object.
-pub fn shortest_json(s: &ShortestTurn) -> Value {
-    json!({
-        "radius_m": s.radius_m,
-        "length_m": s.geometry.length_m(),
-        "saving_m": s.saving_m,
-        "radii_m": s.geometry.radii_m,
-        "blocked_radius_m": s.blocked_radius_m,
-        "obstacle": obstacle_json(&s.obstacle),
-        "contact_checks": s.contact_checks,
-    })
-}
-
 fn geometry_rows(g: &TurnGeometry) -> Vec<Vec<String>> {
     let f = |v: f64| format!("{v:.6}");
     let p = |v: dragon_core::DVec2| format!("({:.6}, {:.6})", v.x, v.y);
@@ -237,54 +188,18 @@ pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), CliError> {
     let handles = dragon.summary_handles();
     let g = &r.geometry;
     if ctx.json {
-        let ratio_table: Vec<Value> = r
-            .study
-            .rows
-            .iter()
-            .map(|row| {
-                json!({
-                    "ratio": row.ratio,
-                    "radii_m": row.geometry.radii_m,
-                    "angle_rad": row.geometry.angles_rad[0],
-                    "length_m": row.geometry.length_m(),
-                })
-            })
-            .collect();
-        let summary: Vec<Value> = handles
-            .iter()
-            .map(|&h| {
-                let states: Vec<Value> = r
-                    .columns
-                    .iter()
-                    .map(|&c| {
-                        let p = r.table.position(c, h);
-                        json!({ "time_s": r.table.times_s[c], "x_m": p.x, "y_m": p.y,
-                                "speed_m_s": r.table.speed_m_s(c, h) })
-                    })
-                    .collect();
-                json!({ "handle": h, "name": dragon.handle_name(h), "states": states })
-            })
-            .collect();
-        return print_json(&json!({
-            "question": 4,
-            "length_m": g.length_m(),
-            "radii_m": g.radii_m,
-            "angle_rad": g.angles_rad[0],
-            "angles_rad": g.angles_rad,
-            "entry": point(g.entry),
-            "exit": point(g.exit),
-            "centres": [point(g.centres[0]), point(g.centres[1])],
-            "junction": point(g.junction),
-            "theta_entry_rad": g.theta_entry_rad,
-            "ratio_table": ratio_table,
-            "length_independent_of_ratio": r.study.length_is_independent_of_ratio(),
-            "conclusion": r.study.conclusion(),
-            "shortest": r.shortest.as_ref().map(shortest_json),
-            "chain_jump": r.jump,
-            "shortest_equal_arcs": r.shortest_equal_arcs.as_ref().map(shortest_json),
-            "summary": summary,
-            "files": r.files,
-        }));
+        let mut doc = dragon_io::document::turn_json(&TurnAnswer {
+            setup: &r.setup,
+            geometry: &r.geometry,
+            table: &r.table,
+            columns: &r.columns,
+            study: &r.study,
+            shortest: r.shortest.as_ref(),
+            shortest_equal_arcs: r.shortest_equal_arcs.as_ref(),
+            jump: r.jump.as_deref(),
+        });
+        doc["files"] = json!(r.files);
+        return print_json(&doc);
     }
     println!(
         "Question 4: turnaround on r = {} m, pitch {} m, ratio {}, head speed {} m/s (t = 0 at the start of the turn)\n",
