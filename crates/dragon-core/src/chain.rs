@@ -7,13 +7,15 @@
 //! the bench, so u₍ᵢ₊₁₎ (τ₍ᵢ₊₁₎·e) = uᵢ (τᵢ·e). They are kept as ratios to the head's speed,
 //! because the kinematics do not depend on how fast the head goes.
 //!
-//! [`Formation::place`] reuses its storage: placing a formation allocates nothing.
+//! [`Formation::place_until`] is the one chain step: the full formation, the contact search's
+//! prefixes and the speed-ratio scans all place handles through it, so a new segment kind
+//! needs no change here. It reuses its storage: placing a formation allocates nothing.
 
 use glam::DVec2;
 
 use crate::dragon::Dragon;
 use crate::rect::Rect;
-use crate::route::{Route, RoutePoint, Segment};
+use crate::route::{Route, RoutePoint};
 
 /// One handle's state at one moment.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -95,12 +97,42 @@ impl Formation {
     /// Place every handle with the head's front handle at route arc length `head_sigma_m`.
     ///
     /// Resizes only if the dragon has changed size since the last call.
+    #[inline]
     pub fn place(
         &mut self,
         route: &Route,
         dragon: &Dragon,
         head_sigma_m: f64,
     ) -> Result<(), PlaceError> {
+        self.place_until(route, dragon, head_sigma_m, |_, _, _| false)
+            .map(|_| ())
+    }
+
+    /// Place the head and the first `benches` benches (handles `0..=benches`); the handles
+    /// behind keep whatever they held. For searches that need only the front of the dragon.
+    pub fn place_prefix(
+        &mut self,
+        route: &Route,
+        dragon: &Dragon,
+        head_sigma_m: f64,
+        benches: usize,
+    ) -> Result<(), PlaceError> {
+        let benches = benches.min(dragon.benches());
+        self.place_until(route, dragon, head_sigma_m, |bench, _, _| bench + 1 >= benches)
+            .map(|_| ())
+    }
+
+    /// The chain step, the one place where handles are placed: the head at `head_sigma_m`,
+    /// then each follower by the chord query and its speed by the rigid-bench identity, until
+    /// `stop(bench, front, rear)` says so after placing bench `bench`'s rear handle (or the
+    /// dragon ends). Returns the number of handles placed.
+    pub fn place_until(
+        &mut self,
+        route: &Route,
+        dragon: &Dragon,
+        head_sigma_m: f64,
+        mut stop: impl FnMut(usize, &Handle, &Handle) -> bool,
+    ) -> Result<usize, PlaceError> {
         let head = route.locate(head_sigma_m).ok_or(PlaceError::HeadOffRoute {
             sigma_m: head_sigma_m,
         })?;
@@ -119,11 +151,7 @@ impl Formation {
         let mut history = StepHistory::default();
         for bench in 0..dragon.benches() {
             let spacing = dragon.spacing_m(bench);
-            let on_spiral = matches!(
-                route.segments()[prev.at.segment].segment,
-                Segment::Spiral(_)
-            );
-            let hint = if on_spiral {
+            let hint = if route.segments()[prev.at.segment].is_spiral() {
                 history.hint(prev.at, spacing)
             } else {
                 None
@@ -136,15 +164,19 @@ impl Formation {
             let e = (prev.position - position) / spacing;
             let speed_ratio = prev.speed_ratio * prev.tangent.dot(e) / tangent.dot(e);
             history.record(prev.at, at, spacing);
-            prev = Handle {
+            let rear = Handle {
                 at,
                 position,
                 tangent,
                 speed_ratio,
             };
-            self.handles[bench + 1] = prev;
+            self.handles[bench + 1] = rear;
+            if stop(bench, &prev, &rear) {
+                return Ok(bench + 2);
+            }
+            prev = rear;
         }
-        Ok(())
+        Ok(dragon.handles())
     }
 
     /// Every handle, head first.

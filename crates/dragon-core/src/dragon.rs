@@ -134,6 +134,14 @@ impl Dragon {
         }
     }
 
+    /// The longest handle spacing of any bench.
+    pub fn max_spacing_m(&self) -> f64 {
+        (0..self.benches().min(2))
+            .map(|b| self.spacing_m(b))
+            .fold(0.0, f64::max)
+            .max(self.spacing_m(self.benches() - 1))
+    }
+
     /// Distance between the two handle centres of bench `bench` (0-based).
     #[inline]
     pub fn spacing_m(&self, bench: usize) -> f64 {

@@ -205,7 +205,7 @@ fn sweep_angle(from: DVec2, to: DVec2, sign: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::route::Segment;
+    use crate::segment::SegmentCurve;
     use crate::testutil::assert_close;
 
     #[test]
@@ -265,28 +265,15 @@ mod tests {
             let segs = route.segments();
             assert_eq!(segs.len(), 4);
             for i in 0..segs.len() - 1 {
-                let (a, b) = (&segs[i], &segs[i + 1]);
-                assert_close(a.sigma_end_m, b.sigma_start_m, 0.0);
-                let end = match a.segment {
-                    Segment::Spiral(s) => crate::route::RoutePoint {
-                        segment: i,
-                        param: s.theta_join_rad,
-                    },
-                    Segment::Arc(arc) => crate::route::RoutePoint {
-                        segment: i,
-                        param: arc.arc.length_m(),
-                    },
+                let end = crate::route::RoutePoint {
+                    segment: i,
+                    param: segs[i].end_param(),
                 };
-                let start = match b.segment {
-                    Segment::Spiral(s) => crate::route::RoutePoint {
-                        segment: i + 1,
-                        param: s.theta_join_rad,
-                    },
-                    Segment::Arc(_) => crate::route::RoutePoint {
-                        segment: i + 1,
-                        param: 0.0,
-                    },
+                let start = crate::route::RoutePoint {
+                    segment: i + 1,
+                    param: segs[i + 1].start_param(),
                 };
+                assert_close(route.sigma_m(end), route.sigma_m(start), 1e-12);
                 let dp = (route.point(end) - route.point(start)).length();
                 let dt = (route.tangent(end) - route.tangent(start)).length();
                 assert!(dp <= 1e-12, "position jump {dp} at join {i}");

@@ -39,7 +39,8 @@
 use crate::dragon::Dragon;
 use crate::error::{InputError, positive};
 use crate::roots::golden_max;
-use crate::route::{Route, RoutePoint};
+use crate::chain::Formation;
+use crate::route::Route;
 use crate::solve::turnaround::{Obstacle, Turnaround, first_jump};
 
 /// Default scan step of the head's route position, in metres.
@@ -88,40 +89,49 @@ pub struct MaxSpeed {
 struct RatioEvaluator<'a> {
     route: &'a Route,
     dragon: &'a Dragon,
+    formation: Formation,
+    /// Stop placing once a handle and its predecessor both ride segment 0 (the coil-in
+    /// spiral of the turnaround, where every follower is slower than the one before).
+    cut_on_first_segment: bool,
     evaluations: usize,
 }
 
-impl RatioEvaluator<'_> {
-    /// The largest |ratio| of the formation whose head is at `head_sigma_m`, placing handles
-    /// only until one and its predecessor both ride the coil-in spiral (segment 0).
+impl<'a> RatioEvaluator<'a> {
+    fn new(route: &'a Route, dragon: &'a Dragon, cut_on_first_segment: bool) -> Self {
+        Self {
+            route,
+            dragon,
+            formation: Formation::new(dragon),
+            cut_on_first_segment,
+            evaluations: 0,
+        }
+    }
+
+    /// The largest |ratio| of the formation whose head is at `head_sigma_m`.
     fn peak(&mut self, head_sigma_m: f64) -> Option<RatioPeak> {
         self.evaluations += 1;
-        let route = self.route;
-        let mut at: RoutePoint = route.locate(head_sigma_m)?;
-        let mut frame = route.frame(at);
-        let mut ratio = 1.0_f64;
+        let cut = self.cut_on_first_segment;
+        let placed = self
+            .formation
+            .place_until(self.route, self.dragon, head_sigma_m, |_, front, rear| {
+                cut && front.at.segment == 0 && rear.at.segment == 0
+            })
+            .ok()?;
         let mut best = RatioPeak {
             head_sigma_m,
             ratio: 1.0,
             handle: 0,
         };
-        for bench in 0..self.dragon.benches() {
-            let spacing = self.dragon.spacing_m(bench);
-            let (next, framed) = route.chord_behind_framed(at, &frame, spacing, None)?;
-            let e = (frame.position - framed.position) / spacing;
-            ratio *= frame.tangent.dot(e) / framed.tangent.dot(e);
+        for (i, h) in self.formation.handles()[..placed].iter().enumerate().skip(1) {
+            let ratio = h.speed_ratio.abs();
             // Handles on one arc share a ratio (equal chords of a circle): report the
             // frontmost of them, and so ignore gains at the rounding level.
-            if ratio.abs() > best.ratio * (1.0 + 1e-12) {
-                best.ratio = ratio.abs();
-                best.handle = bench + 1;
-            } else if ratio.abs() > best.ratio {
-                best.ratio = ratio.abs();
+            if ratio > best.ratio * (1.0 + 1e-12) {
+                best.ratio = ratio;
+                best.handle = i;
+            } else if ratio > best.ratio {
+                best.ratio = ratio;
             }
-            if next.segment == 0 && at.segment == 0 {
-                break;
-            }
-            (at, frame) = (next, framed);
         }
         Some(best)
     }
@@ -159,11 +169,7 @@ pub fn max_head_speed_with_step(
     }
     let route = setup.geometry()?.route();
     let (from, to) = setup.passage_sigma_m()?;
-    let mut eval = RatioEvaluator {
-        route: &route,
-        dragon: &setup.dragon,
-        evaluations: 0,
-    };
+    let mut eval = RatioEvaluator::new(&route, &setup.dragon, true);
     let n = ((to - from) / scan_step_m).ceil().max(1.0) as usize;
     let h = (to - from) / n as f64;
     let sigma_at = |k: usize| from + h * k as f64;
@@ -257,11 +263,7 @@ pub fn ratio_profile(setup: &Turnaround, step_s: f64) -> Result<Vec<ProfilePoint
     setup.validate()?;
     let route = setup.geometry()?.route();
     let (from, to) = setup.passage_sigma_m()?;
-    let mut eval = RatioEvaluator {
-        route: &route,
-        dragon: &setup.dragon,
-        evaluations: 0,
-    };
+    let mut eval = RatioEvaluator::new(&route, &setup.dragon, true);
     let n = ((to - from) / step_s).floor() as usize;
     (0..=n)
         .map(|k| {
@@ -313,11 +315,7 @@ mod tests {
     fn cut_short_evaluation_matches_the_full_formation() {
         let setup = Turnaround::CONTEST;
         let route = setup.geometry().unwrap().route();
-        let mut eval = RatioEvaluator {
-            route: &route,
-            dragon: &setup.dragon,
-            evaluations: 0,
-        };
+        let mut eval = RatioEvaluator::new(&route, &setup.dragon, true);
         for s in [-3.0, 0.0, 5.0, 9.3, 13.0, 14.48, 30.0, 150.0, 370.0, 383.0] {
             let a = eval.peak(s).unwrap();
             let b = full_formation_peak(&setup, s).unwrap();

@@ -1,0 +1,233 @@
+//! Where the chain cannot follow its route continuously: a bench's rear handle would have to
+//! leap to another part of the route, or its chord root folds and its speed is unbounded.
+//!
+//! Only tight curvature does this. On a stretch whose radius of curvature is at least half
+//! the bench's spacing everywhere, the distance from the front handle grows monotonically
+//! along the way back until it first reaches the spacing, so the first root moves
+//! continuously. So the scan covers only front positions within reach of a tight segment
+//! (an arc, or the inner part of a spiral, with radius of curvature below the spacing), for
+//! every distinct spacing of the dragon.
+
+use crate::dragon::Dragon;
+use crate::roots::golden_max;
+use crate::route::Route;
+use crate::segment::Segment;
+
+/// A place where the chain model stops being continuous: the first point behind a bench's
+/// front handle at the bench's spacing L leaps to another part of the route.
+///
+/// Walk back along the route from the front handle A: the distance d(s) to A grows from 0
+/// and first reaches L at the rear handle. Two things end that continuously:
+///
+/// - **A nearer root appears.** Some interior local maximum of d on the stretch between the
+///   handles rises to L; from then on the first root is there, a finite leap ahead. On a
+///   circular arc the farthest point from A is the far end of the diameter through A, at
+///   distance |A − C| + r, so the *margin* L − max(|A − C| + r), over the arcs whose far point
+///   lies between the two handles, is ≥ 0 while no such root exists. (The spiral stretches
+///   have radii of curvature above L/2 in every turn this crate builds, so d has no interior
+///   maximum on them.) The margin is 1-Lipschitz in the front handle's route position.
+/// - **The rear root folds.** The rear handle's *grip* τ_rear·e (e from rear to front) is
+///   positive at a simple root, and the rear handle's speed is τ_front·e / grip times the
+///   front's. Where the grip reaches zero the root merges with another and vanishes.
+///
+/// Either way no dragon can follow: a turn with a jump is not passable. This happens when an
+/// arc is too tight for a bench, roughly when its diameter falls below the bench's spacing.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Jump {
+    /// Route σ of the bench's front handle where the jump happens.
+    pub front_sigma_m: f64,
+    /// The spacing of the benches that jump (every bench with this spacing does, in turn).
+    pub spacing_m: f64,
+    /// The first bench (0-based) with that spacing.
+    pub bench: usize,
+    /// The margin there (at most [`JUMP_MARGIN_M`] when a nearer root appears).
+    pub margin_m: f64,
+    /// The grip there (at most [`JUMP_GRIP`] when the rear root folds).
+    pub grip: f64,
+}
+
+/// Step of the front-handle scan in [`first_jump_on`], in metres of route.
+pub const JUMP_SCAN_STEP_M: f64 = 5e-3;
+
+/// Samples with a grip below this are refined by golden-section search.
+const GRIP_REFINE_BELOW: f64 = 0.1;
+
+/// A margin this small counts as a jump. The first root jumps exactly when the margin would
+/// reach 0, so the margin is never seen at 0 itself: the search finds it tending to 0 at the
+/// front position of the jump (to the golden-section tolerance, 1e-13 m).
+pub const JUMP_MARGIN_M: f64 = 1e-9;
+
+/// A grip this small counts as a fold: the rear handle would move a million times faster than
+/// the front, and just beyond it the root vanishes (the grip there tends to 0 like the square
+/// root of the distance to the fold).
+pub const JUMP_GRIP: f64 = 1e-6;
+
+/// The rear handle of a bench with spacing `spacing_m` whose front handle is at route σ
+/// `front_sigma_m`: (margin, grip), see [`Jump`].
+fn rear_margin_grip(route: &Route, spacing_m: f64, front_sigma_m: f64) -> Option<(f64, f64)> {
+    let at = route.locate(front_sigma_m)?;
+    let front = route.point(at);
+    let back = route.chord_behind(at, front, spacing_m, None)?;
+    let rear_sigma = route.sigma_m(back);
+    let e = (front - route.point(back)) / spacing_m;
+    let grip = route.tangent(back).dot(e);
+    let mut margin = f64::INFINITY;
+    for (index, segment) in route.segments().iter().enumerate() {
+        let Segment::Arc(piece) = segment else {
+            continue;
+        };
+        let arc = piece.arc;
+        let away = arc.centre - front;
+        let dist = away.length();
+        if dist == 0.0 {
+            continue;
+        }
+        let far = arc.centre + arc.radius_m * away / dist;
+        let turn = arc.sweep_rad.signum();
+        let angle = (far - arc.centre).to_angle();
+        let circle = std::f64::consts::TAU * arc.radius_m;
+        let s0 = (turn * (angle - arc.start_angle_rad)).rem_euclid(std::f64::consts::TAU)
+            * arc.radius_m;
+        // The far point recurs every lap; the lead-in and lead-out keep the circle.
+        let last = route.segments().len() - 1;
+        let lo = route.segment_start_m(index);
+        let from_lo = if index == 0 { f64::NEG_INFINITY } else { lo };
+        let to_hi = if index == last {
+            f64::INFINITY
+        } else {
+            route.segment_end_m(index)
+        };
+        let base = if lo.is_finite() { lo } else { route.segment_end_m(index) - arc.length_m() };
+        let k0 = ((rear_sigma - base - s0) / circle).floor() as i64;
+        let k1 = ((front_sigma_m - base - s0) / circle).ceil() as i64;
+        for k in k0..=k1 {
+            let sigma = base + s0 + k as f64 * circle;
+            if sigma >= from_lo && sigma <= to_hi && sigma > rear_sigma && sigma < front_sigma_m {
+                margin = margin.min(spacing_m - (dist + arc.radius_m));
+            }
+        }
+    }
+    Some((margin, grip))
+}
+
+/// Stretches of front-handle σ within reach of a segment tighter than `spacing_m`.
+fn tight_windows(route: &Route, spacing_m: f64, from_m: f64, to_m: f64) -> Vec<(f64, f64)> {
+    let n = route.segments().len();
+    let mut windows: Vec<(f64, f64)> = Vec::new();
+    for (index, segment) in route.segments().iter().enumerate() {
+        let tight = match segment {
+            Segment::Arc(a) => a.arc.radius_m < spacing_m,
+            Segment::Line(_) => false,
+            Segment::Spiral(s) => {
+                // The radius of curvature of r = bθ, b(1+θ²)^{3/2}/(2+θ²), grows with θ.
+                let theta = s.theta_start_rad.min(s.theta_end_rad).max(0.0);
+                let b = s.spiral.b();
+                b * (1.0 + theta * theta).powf(1.5) / (2.0 + theta * theta) < spacing_m
+            }
+        };
+        if !tight {
+            continue;
+        }
+        let lo = if index == 0 {
+            from_m
+        } else {
+            route.segment_start_m(index)
+        };
+        let hi = if index + 1 == n {
+            to_m
+        } else {
+            route.segment_end_m(index) + 4.0 * spacing_m
+        };
+        let (lo, hi) = (lo.max(from_m), hi.min(to_m));
+        if lo < hi {
+            match windows.last_mut() {
+                Some(w) if w.1 >= lo => w.1 = w.1.max(hi),
+                _ => windows.push((lo, hi)),
+            }
+        }
+    }
+    windows
+}
+
+/// The first jump of the chain on `route` with the dragon's front handles between route σ
+/// `from_m` and `to_m`, if any.
+///
+/// Where a bench's rear handle sits depends only on where its front handle is and on the
+/// bench's spacing, so it is enough to move one front handle through each tight stretch for
+/// each distinct spacing of the dragon. It is sampled every [`JUMP_SCAN_STEP_M`]; because the
+/// margin is 1-Lipschitz, a sample with margin above half a step certifies its
+/// neighbourhood, and every other sample, and every sample with a small grip, is refined by
+/// golden-section search for a zero (see [`JUMP_MARGIN_M`] and [`JUMP_GRIP`] for what counts
+/// as one).
+pub fn first_jump_on(route: &Route, dragon: &Dragon, from_m: f64, to_m: f64) -> Option<Jump> {
+    let h = JUMP_SCAN_STEP_M;
+    let mut first: Option<Jump> = None;
+    let mut seen: Vec<f64> = Vec::new();
+    for bench in 0..dragon.benches() {
+        let spacing = dragon.spacing_m(bench);
+        if seen.contains(&spacing) {
+            continue;
+        }
+        seen.push(spacing);
+        let state = |s: f64| rear_margin_grip(route, spacing, s);
+        let jump_at = |s: f64, (margin_m, grip): (f64, f64)| Jump {
+            front_sigma_m: s,
+            spacing_m: spacing,
+            bench,
+            margin_m,
+            grip,
+        };
+        let mut found: Option<Jump> = None;
+        'windows: for (lo, hi) in tight_windows(route, spacing, from_m, to_m) {
+            let steps = ((hi - lo) / h).ceil() as usize;
+            for k in 0..=steps {
+                let s = (lo + k as f64 * h).min(hi);
+                if found.is_some_and(|j| j.front_sigma_m < s - h) {
+                    break 'windows;
+                }
+                let Some(st) = state(s) else { continue };
+                if st.0 <= JUMP_MARGIN_M || st.1 <= JUMP_GRIP {
+                    found = Some(found.map_or(jump_at(s, st), |j| j));
+                    break 'windows;
+                }
+                // Golden-section search for the smallest margin or grip around this sample.
+                let refine = |pick: fn((f64, f64)) -> f64| {
+                    let (x, neg) = golden_max(
+                        |x| state(x).map_or(f64::NEG_INFINITY, |v| -pick(v)),
+                        (s - h).max(lo),
+                        s + h,
+                        1e-13,
+                    );
+                    (x, -neg)
+                };
+                // The margin is 1-Lipschitz, so a jump within a step of this sample leaves it
+                // below one step here.
+                for (needs, pick, threshold) in [
+                    (
+                        st.0 < h,
+                        (|v: (f64, f64)| v.0) as fn((f64, f64)) -> f64,
+                        JUMP_MARGIN_M,
+                    ),
+                    (st.1 < GRIP_REFINE_BELOW, |v: (f64, f64)| v.1, JUMP_GRIP),
+                ] {
+                    if !needs {
+                        continue;
+                    }
+                    let (x, low) = refine(pick);
+                    if low <= threshold
+                        && found.is_none_or(|j| x < j.front_sigma_m)
+                        && let Some(v) = state(x)
+                    {
+                        found = Some(jump_at(x, v));
+                    }
+                }
+            }
+        }
+        if let Some(j) = found
+            && first.is_none_or(|f| j.front_sigma_m < f.front_sigma_m)
+        {
+            first = Some(j);
+        }
+    }
+    first
+}
