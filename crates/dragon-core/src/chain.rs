@@ -118,8 +118,10 @@ impl Formation {
         benches: usize,
     ) -> Result<(), PlaceError> {
         let benches = benches.min(dragon.benches());
-        self.place_until(route, dragon, head_sigma_m, |bench, _, _| bench + 1 >= benches)
-            .map(|_| ())
+        self.place_until(route, dragon, head_sigma_m, |bench, _, _| {
+            bench + 1 >= benches
+        })
+        .map(|_| ())
     }
 
     /// The chain step, the one place where handles are placed: the head at `head_sigma_m`,

@@ -86,8 +86,8 @@ fn rear_margin_grip(route: &Route, spacing_m: f64, front_sigma_m: f64) -> Option
         let turn = arc.sweep_rad.signum();
         let angle = (far - arc.centre).to_angle();
         let circle = std::f64::consts::TAU * arc.radius_m;
-        let s0 = (turn * (angle - arc.start_angle_rad)).rem_euclid(std::f64::consts::TAU)
-            * arc.radius_m;
+        let s0 =
+            (turn * (angle - arc.start_angle_rad)).rem_euclid(std::f64::consts::TAU) * arc.radius_m;
         // The far point recurs every lap; the lead-in and lead-out keep the circle.
         let last = route.segments().len() - 1;
         let lo = route.segment_start_m(index);
@@ -97,7 +97,11 @@ fn rear_margin_grip(route: &Route, spacing_m: f64, front_sigma_m: f64) -> Option
         } else {
             route.segment_end_m(index)
         };
-        let base = if lo.is_finite() { lo } else { route.segment_end_m(index) - arc.length_m() };
+        let base = if lo.is_finite() {
+            lo
+        } else {
+            route.segment_end_m(index) - arc.length_m()
+        };
         let k0 = ((rear_sigma - base - s0) / circle).floor() as i64;
         let k1 = ((front_sigma_m - base - s0) / circle).ceil() as i64;
         for k in k0..=k1 {

@@ -14,6 +14,7 @@ pub mod jump;
 pub mod rect;
 pub mod roots;
 pub mod route;
+pub mod route_description;
 pub mod segment;
 pub mod solve;
 pub mod spiral;

@@ -94,7 +94,11 @@ impl SegmentChord for ArcSegment {
             }
         }
         let s = best?.min(from);
-        let s = if reach == Reach::ToStart { s.max(0.0) } else { s };
+        let s = if reach == Reach::ToStart {
+            s.max(0.0)
+        } else {
+            s
+        };
         Some(self.frame(s))
     }
 }
@@ -148,7 +152,14 @@ mod tests {
             },
         };
         let anchor = seg.point(2.0);
-        let found = seg.chord_behind(anchor, Anchor::OnSegment(None), 2.5, 2.0, None, Reach::LeadIn);
+        let found = seg.chord_behind(
+            anchor,
+            Anchor::OnSegment(None),
+            2.5,
+            2.0,
+            None,
+            Reach::LeadIn,
+        );
         assert!(found.is_none());
     }
 }

@@ -80,7 +80,11 @@ impl SegmentChord for LineSegment {
         if s > from + tol || (reach == Reach::ToStart && s < -tol) {
             return None;
         }
-        let s = if reach == Reach::ToStart { s.max(0.0) } else { s };
+        let s = if reach == Reach::ToStart {
+            s.max(0.0)
+        } else {
+            s
+        };
         Some(self.frame(s.min(from)))
     }
 }

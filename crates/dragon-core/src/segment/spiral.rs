@@ -150,8 +150,7 @@ impl SpiralSegment {
                 {
                     return Some(root);
                 }
-                if let Some(root) =
-                    self.newton_root(anchor, chord_m, theta_from, 0.0, guess, limit)
+                if let Some(root) = self.newton_root(anchor, chord_m, theta_from, 0.0, guess, limit)
                 {
                     // Tangent angle on r = bθ is θ + atan θ, so the turning is at most 2·Δθ.
                     if 2.0 * (root.param - theta_from).abs() < FRAC_PI_2 {
@@ -358,7 +357,6 @@ impl SpiralSegment {
     }
 }
 
-
 impl SegmentCurve for SpiralSegment {
     #[inline]
     fn start_param(&self) -> f64 {
@@ -465,7 +463,6 @@ fn small_sin_cos(x: f64) -> (f64, f64) {
     (x * estrin(&sin_series), estrin(&cos_series))
 }
 
-
 /// θ with its sine and cosine.
 #[derive(Clone, Copy, Debug)]
 struct Sample {
@@ -473,7 +470,6 @@ struct Sample {
     sin: f64,
     cos: f64,
 }
-
 
 #[cfg(test)]
 mod tests {
@@ -492,7 +488,13 @@ mod tests {
         }
     }
 
-    fn segment(pitch_m: f64, inward: bool, placement: Placement, from_r: f64, to_r: f64) -> Segment {
+    fn segment(
+        pitch_m: f64,
+        inward: bool,
+        placement: Placement,
+        from_r: f64,
+        to_r: f64,
+    ) -> Segment {
         let spiral = Spiral::new(pitch_m);
         Segment::Spiral(SpiralSegment {
             spiral,
@@ -512,9 +514,11 @@ mod tests {
             Placement::new(-2.1, false, DVec2::new(-1.0, 5.0)),
         ];
         for placement in placements {
-            for (pitch, inward, from_r, to_r) in
-                [(0.55, true, 9.0, 2.0), (1.7, false, 4.5, 12.0), (0.3, true, 3.0, 0.5)]
-            {
+            for (pitch, inward, from_r, to_r) in [
+                (0.55, true, 9.0, 2.0),
+                (1.7, false, 4.5, 12.0),
+                (0.3, true, 3.0, 0.5),
+            ] {
                 let seg = segment(pitch, inward, placement, from_r, to_r);
                 for f in [0.1, 0.4, 0.7, 1.0] {
                     let from = seg.start_param() + f * (seg.end_param() - seg.start_param());
@@ -529,7 +533,13 @@ mod tests {
 
     #[test]
     fn tangent_and_curvature_match_finite_differences() {
-        let seg = segment(1.3, false, Placement::new(1.0, true, DVec2::new(2.0, 1.0)), 2.0, 8.0);
+        let seg = segment(
+            1.3,
+            false,
+            Placement::new(1.0, true, DVec2::new(2.0, 1.0)),
+            2.0,
+            8.0,
+        );
         let u = seg.param_after(seg.start_param(), 7.0).unwrap();
         let h = 1e-5;
         let a = seg.param_after(u, -h).unwrap();

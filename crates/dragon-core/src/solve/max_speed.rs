@@ -36,10 +36,10 @@
 //! fine sample, to 1e-10 m in σ. The maximum is thereby found to ~1e-10 relative, well within
 //! the 1e-8 required of v_max.
 
+use crate::chain::Formation;
 use crate::dragon::Dragon;
 use crate::error::{InputError, positive};
 use crate::roots::golden_max;
-use crate::chain::Formation;
 use crate::route::Route;
 use crate::solve::turnaround::{Obstacle, Turnaround, first_jump};
 
@@ -122,7 +122,11 @@ impl<'a> RatioEvaluator<'a> {
             ratio: 1.0,
             handle: 0,
         };
-        for (i, h) in self.formation.handles()[..placed].iter().enumerate().skip(1) {
+        for (i, h) in self.formation.handles()[..placed]
+            .iter()
+            .enumerate()
+            .skip(1)
+        {
             let ratio = h.speed_ratio.abs();
             // Handles on one arc share a ratio (equal chords of a circle): report the
             // frontmost of them, and so ignore gains at the rounding level.

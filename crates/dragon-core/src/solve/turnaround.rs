@@ -24,8 +24,8 @@ use crate::chain::{Formation, Motion};
 use crate::contact::{Contact, ContactOptions, ContactSearch};
 use crate::dragon::Dragon;
 use crate::error::{InputError, positive};
-use crate::roots::brent_root;
 pub use crate::jump::{JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on};
+use crate::roots::brent_root;
 use crate::table::{StateTable, time_grid};
 use crate::turn::TurnGeometry;
 
