@@ -88,6 +88,10 @@ pub struct CommonArgs {
     /// First arc radius over second (turn.ratio).
     #[arg(long, global = true, allow_negative_numbers = true, value_name = "K")]
     pub ratio: Option<f64>,
+    /// A TOML file whose [route] table replaces the configuration's (perform, animate,
+    /// max-speed); without one, the contest route of question 4.
+    #[arg(long, global = true, value_name = "FILE")]
+    pub route: Option<PathBuf>,
 }
 
 /// The configuration and output settings of one run.
@@ -142,12 +146,24 @@ impl CommonArgs {
         if let Some(v) = self.ratio {
             config.turn.ratio = v;
         }
+        if let Some(path) = &self.route {
+            config.route = Some(Config::load_route(path)?);
+        }
         config.validate()?;
         Ok(Context {
             config,
             json: self.json,
             out_dir: self.out.clone(),
         })
+    }
+}
+
+impl From<dragon_io::document::DocumentError> for CliError {
+    fn from(e: dragon_io::document::DocumentError) -> Self {
+        match e {
+            dragon_io::document::DocumentError::Input(m) => Self::Input(m),
+            dragon_io::document::DocumentError::Failure(m) => Self::Failure(m),
+        }
     }
 }
 

@@ -36,6 +36,8 @@ enum Command {
     Plot(cmd::plot::PlotArgs),
     /// The whole performance as an animated GIF and a self-contained HTML page.
     Animate(cmd::animate::AnimateArgs),
+    /// The whole performance on any route (--route FILE): contacts, chain jumps, speeds, footprint.
+    Perform(cmd::perform::PerformArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -49,6 +51,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Solve(a) => cmd::solve::run(a, common.context(Section::Coil)?),
         Command::Plot(a) => cmd::plot::run(a, common.context(Section::Coil)?),
         Command::Animate(a) => cmd::animate::run(a, common.context(Section::Turn)?),
+        Command::Perform(a) => cmd::perform::run(a, common.context(Section::Turn)?),
     }
 }
 

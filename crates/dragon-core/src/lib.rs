@@ -8,6 +8,7 @@ pub mod arc;
 pub mod chain;
 pub mod collide;
 pub mod contact;
+pub mod contact_windows;
 pub mod dragon;
 pub mod error;
 pub mod jump;

@@ -190,6 +190,12 @@ impl RouteDescription {
 
     /// Build the route, σ = 0 at its start.
     pub fn build(&self) -> Result<Route, RouteError> {
+        self.build_indexed().map(|(route, _)| route)
+    }
+
+    /// Build the route, and give for each described segment the index of the first route
+    /// segment it became (an S-turn becomes two arcs).
+    pub fn build_indexed(&self) -> Result<(Route, Vec<usize>), RouteError> {
         if self.segments.is_empty() {
             return Err(RouteError {
                 segment: None,
@@ -218,7 +224,9 @@ impl RouteDescription {
             last_spiral_in: None,
             turned_spiral: None,
         };
+        let mut firsts = Vec::with_capacity(self.segments.len());
         for (k, shape) in self.segments.iter().enumerate() {
+            firsts.push(b.segments.len());
             let turned = b.turned_spiral.take();
             let before_spiral_in = b.last_spiral_in.take();
             match *shape {
@@ -327,11 +335,12 @@ impl RouteDescription {
                 }
             }
         }
-        Route::from_segments(b.segments, 0.0).ok_or(RouteError {
+        let route = Route::from_segments(b.segments, 0.0).ok_or(RouteError {
             segment: None,
             field: "segment",
             reason: "a route needs at least one segment".into(),
-        })
+        })?;
+        Ok((route, firsts))
     }
 }
 

@@ -142,6 +142,8 @@ pub struct Config {
     pub turn: TurnConfig,
     /// The animation.
     pub animate: AnimateConfig,
+    /// The route of `dragon perform` and friends; the contest route of question 4 if absent.
+    pub route: Option<crate::route::RouteConfig>,
 }
 
 /// Why a configuration could not be used.
@@ -153,6 +155,13 @@ pub enum ConfigError {
     Parse(String),
     /// A value is out of range.
     Invalid(InputError),
+    /// A value of the `[route]` table is unusable.
+    Route {
+        /// The key, e.g. `route.segment[2].radius_m`.
+        key: String,
+        /// Why.
+        reason: String,
+    },
 }
 
 impl std::fmt::Display for ConfigError {
@@ -161,6 +170,7 @@ impl std::fmt::Display for ConfigError {
             Self::Read(path, e) => write!(f, "cannot read configuration {path}: {e}"),
             Self::Parse(msg) => write!(f, "{msg}"),
             Self::Invalid(e) => write!(f, "{e}"),
+            Self::Route { key, reason } => write!(f, "{key}: {reason}"),
         }
     }
 }
@@ -194,6 +204,9 @@ impl Config {
         let config: Config = toml::from_str(text)
             .map_err(|e| ConfigError::Parse(one_line_toml_error(origin, text, &e)))?;
         config.validate()?;
+        if config.route.is_some() {
+            config.performance()?;
+        }
         Ok(config)
     }
 

@@ -11,11 +11,12 @@ use dragon_core::solve::max_speed::{MaxSpeed, max_head_speed};
 use dragon_core::solve::min_pitch::{
     MinPitch, PitchEval, PitchProblem, SearchOptions, evaluate_pitch, min_pitch_with,
 };
+use dragon_core::solve::perform::{PerformError, PerformReport, Performance};
 use dragon_core::solve::terminate::{Outcome, termination};
 use dragon_core::solve::turnaround::{
     Obstacle, RATIO_TABLE, RatioStudy, ShortestTurn, Turnaround, first_jump,
 };
-use dragon_core::{DVec2, Dragon, InputError, StateTable, TurnGeometry};
+use dragon_core::{DVec2, Dragon, InputError, SegmentCurve, StateTable, TurnGeometry};
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
@@ -365,6 +366,81 @@ pub fn max_speed(config: &Config) -> Result<Value, DocumentError> {
     let answer = max_head_speed(&setup, limit)?;
     let ratios = speed_ratio_rows(&setup, &answer, limit);
     Ok(max_speed_json(&setup, &answer, &ratios, None))
+}
+
+/// `dragon perform`'s document.
+pub fn perform_json(p: &Performance, r: &PerformReport) -> Value {
+    let route = &p.route;
+    let segments: Vec<Value> = route
+        .segments()
+        .iter()
+        .enumerate()
+        .map(|(k, seg)| {
+            let start = seg.point(seg.start_param());
+            let end = seg.point(seg.end_param());
+            json!({
+                "kind": seg.kind_name(),
+                "length_m": seg.length_m(),
+                "start": point_json(start),
+                "end": point_json(end),
+                "start_sigma_m": route.segment_start_m(k),
+                "centre": seg.centre().map(point_json),
+            })
+        })
+        .collect();
+    let contacts: Vec<Value> = r
+        .windows
+        .iter()
+        .map(|w| {
+            json!({
+                "from_s": w.contact.time_s,
+                "to_s": w.to_s,
+                "benches": [w.contact.benches.0 + 1, w.contact.benches.1 + 1],
+                "open_at_end": w.open_at_end,
+            })
+        })
+        .collect();
+    let f = r.footprint;
+    json!({
+        "length_m": route.length_m(),
+        "segments": segments,
+        "time_s": [r.span_s.0, r.span_s.1],
+        "head_speed_m_s": p.head_speed_m_s,
+        "benches": p.dragon.benches(),
+        "first_contact": r.first_contact().map(|c| json!({
+            "time_s": c.time_s,
+            "benches": [c.benches.0 + 1, c.benches.1 + 1],
+        })),
+        "contacts": contacts,
+        "chain_jump": r.chain_jump.map(|j| json!({ "time_s": j.time_s, "handle": j.handle })),
+        "max_ratio": r.speed_peak.map(|s| s.ratio),
+        "max_ratio_time_s": r.speed_peak.map(|s| s.time_s),
+        "max_ratio_handle": r.speed_peak.map(|s| s.handle),
+        "max_handle_speed_m_s": p.max_handle_speed_m_s,
+        "head_speed_limit_m_s": r.head_speed_limit_m_s,
+        "footprint": {
+            "min_x_m": f.min_x_m, "max_x_m": f.max_x_m,
+            "min_y_m": f.min_y_m, "max_y_m": f.max_y_m,
+        },
+    })
+}
+
+/// Map a performance failure: a span or placement problem is bad input naming the route.
+pub fn perform_error(e: PerformError) -> DocumentError {
+    match e {
+        PerformError::Span(why) => DocumentError::Input(format!("route.to_s: {why}")),
+        PerformError::Place(p) => {
+            DocumentError::Input(format!("route: the dragon cannot stand on this route: {p}"))
+        }
+        PerformError::Contact(c) => DocumentError::Failure(c.to_string()),
+    }
+}
+
+/// The whole performance on the route in force.
+pub fn perform(config: &Config) -> Result<Value, DocumentError> {
+    let p = config.performance()?;
+    let r = dragon_core::solve::perform::perform(&p, &mut |_, _| {}).map_err(perform_error)?;
+    Ok(perform_json(&p, &r))
 }
 
 #[cfg(test)]

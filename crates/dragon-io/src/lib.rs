@@ -6,6 +6,7 @@ pub mod config;
 pub mod csv;
 pub mod document;
 pub mod labels;
+pub mod route;
 pub mod xlsx;
 
 pub use atomic::write_atomic;

@@ -5,6 +5,7 @@ pub mod coil;
 pub mod collide;
 pub mod max_speed;
 pub mod min_pitch;
+pub mod perform;
 pub mod plot;
 pub mod solve;
 pub mod turn;

@@ -86,18 +86,18 @@ pub struct MaxSpeed {
 }
 
 /// Places formation prefixes and reports their largest speed ratio.
-struct RatioEvaluator<'a> {
+pub(crate) struct RatioEvaluator<'a> {
     route: &'a Route,
     dragon: &'a Dragon,
     formation: Formation,
     /// Stop placing once a handle and its predecessor both ride segment 0 (the coil-in
     /// spiral of the turnaround, where every follower is slower than the one before).
     cut_on_first_segment: bool,
-    evaluations: usize,
+    pub(crate) evaluations: usize,
 }
 
 impl<'a> RatioEvaluator<'a> {
-    fn new(route: &'a Route, dragon: &'a Dragon, cut_on_first_segment: bool) -> Self {
+    pub(crate) fn new(route: &'a Route, dragon: &'a Dragon, cut_on_first_segment: bool) -> Self {
         Self {
             route,
             dragon,
@@ -108,7 +108,7 @@ impl<'a> RatioEvaluator<'a> {
     }
 
     /// The largest |ratio| of the formation whose head is at `head_sigma_m`.
-    fn peak(&mut self, head_sigma_m: f64) -> Option<RatioPeak> {
+    pub(crate) fn peak(&mut self, head_sigma_m: f64) -> Option<RatioPeak> {
         self.evaluations += 1;
         let cut = self.cut_on_first_segment;
         let placed = self
@@ -174,6 +174,30 @@ pub fn max_head_speed_with_step(
     let route = setup.geometry()?.route();
     let (from, to) = setup.passage_sigma_m()?;
     let mut eval = RatioEvaluator::new(&route, &setup.dragon, true);
+    let (best, h, lipschitz) = certified_peak(&mut eval, from, to, scan_step_m)?;
+    Ok(MaxSpeed {
+        limit_m_s,
+        head_speed_m_s: limit_m_s / best.ratio,
+        max_ratio: best.ratio,
+        head_sigma_m: best.head_sigma_m,
+        time_s: best.head_sigma_m,
+        handle: best.handle,
+        range_sigma_m: (from, to),
+        scan_step_m: h,
+        lipschitz_per_m: lipschitz,
+        evaluations: eval.evaluations,
+    })
+}
+
+/// The largest ratio of `eval`'s formations with the head anywhere in `[from, to]` (route σ),
+/// by the certified scan and refinement of the module doc. Returns the peak, the scan step
+/// and the Lipschitz constant used.
+pub(crate) fn certified_peak(
+    eval: &mut RatioEvaluator<'_>,
+    from: f64,
+    to: f64,
+    scan_step_m: f64,
+) -> Result<(RatioPeak, f64, f64), InputError> {
     let n = ((to - from) / scan_step_m).ceil().max(1.0) as usize;
     let h = (to - from) / n as f64;
     let sigma_at = |k: usize| from + h * k as f64;
@@ -236,18 +260,7 @@ pub fn max_head_speed_with_step(
             best = p;
         }
     }
-    Ok(MaxSpeed {
-        limit_m_s,
-        head_speed_m_s: limit_m_s / best.ratio,
-        max_ratio: best.ratio,
-        head_sigma_m: best.head_sigma_m,
-        time_s: best.head_sigma_m,
-        handle: best.handle,
-        range_sigma_m: (from, to),
-        scan_step_m: h,
-        lipschitz_per_m: lipschitz,
-        evaluations: eval.evaluations,
-    })
+    Ok((best, h, lipschitz))
 }
 
 /// One point of the ratio profile.

@@ -1,0 +1,212 @@
+//! `dragon perform`: the whole performance on any route (`--route FILE`, or the contest route
+//! of question 4): the segment table, every contact window, where the chain cannot follow,
+//! the largest handle speed ratio and the head speed it allows, and the footprint.
+
+use std::fmt::Write as _;
+
+use clap::Args;
+use dragon_core::solve::perform::{PerformReport, Performance, Stage, perform};
+use dragon_core::{SegmentCurve, StateTable, time_grid};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use serde_json::json;
+
+use crate::common::{CliError, Context, emit, print_json, render_rows};
+
+/// Most table cells (times × handles × 3) `--table` writes.
+const MAX_TABLE_CELLS: f64 = 5e7;
+
+/// Flags of `dragon perform`.
+#[derive(Args, Clone, Debug, Default)]
+pub struct PerformArgs {
+    /// Write perform.xlsx: every handle every route.step_s over the span (result1 layout).
+    #[arg(long)]
+    pub table: bool,
+    /// Also write the table as CSV (perform_positions.csv, perform_speeds.csv).
+    #[arg(long)]
+    pub csv: bool,
+}
+
+/// The analysis, with a progress line on stderr for the stages.
+pub fn analyse(p: &Performance) -> Result<PerformReport, CliError> {
+    let bar = ProgressBar::with_draw_target(Some(4), ProgressDrawTarget::stderr());
+    if let Ok(style) = ProgressStyle::with_template("{msg} {bar:20} {pos}/{len} {elapsed}") {
+        bar.set_style(style);
+    }
+    bar.set_message("chain jumps");
+    let mut tick = |stage: Stage, _f: f64| {
+        bar.inc(1);
+        bar.set_message(match stage {
+            Stage::ChainJumps => "contact windows",
+            Stage::Contacts => "speed ratios",
+            Stage::Speeds => "footprint",
+            Stage::Footprint => "done",
+        });
+    };
+    let r =
+        perform(p, &mut tick).map_err(|e| CliError::from(dragon_io::document::perform_error(e)));
+    bar.finish_and_clear();
+    r
+}
+
+fn report(ctx: &Context, p: &Performance, r: &PerformReport) -> String {
+    let mut out = String::new();
+    let name = ctx
+        .config
+        .route_config()
+        .name
+        .unwrap_or_else(|| "route".into());
+    let _ = writeln!(
+        out,
+        "Performance on {name}: {} benches, head speed {} m/s, route length {:.6} m\n",
+        p.dragon.benches(),
+        p.head_speed_m_s,
+        p.route.length_m()
+    );
+    let mut rows = vec![vec![
+        "segment".to_string(),
+        "kind".into(),
+        "length (m)".into(),
+        "start (m)".into(),
+        "end (m)".into(),
+    ]];
+    for (k, seg) in p.route.segments().iter().enumerate() {
+        let (a, b) = (seg.point(seg.start_param()), seg.point(seg.end_param()));
+        rows.push(vec![
+            format!("{}", k + 1),
+            seg.kind_name().into(),
+            format!("{:.6}", seg.length_m()),
+            format!("({:.6}, {:.6})", a.x, a.y),
+            format!("({:.6}, {:.6})", b.x, b.y),
+        ]);
+    }
+    out.push_str(&render_rows(&rows, false));
+    let d = &p.dragon;
+    let _ = writeln!(
+        out,
+        "\nSpan: t = {:.6} s to {:.6} s (head at the route's start until the tail's rear handle reaches its end, unless route.from_s/to_s say otherwise)",
+        r.span_s.0, r.span_s.1
+    );
+    match &r.chain_jump {
+        Some(j) => {
+            let _ = writeln!(
+                out,
+                "Chain jump at t = {:.6} s: handle {} ({}) cannot follow the route continuously; contacts and speeds are analysed up to then.",
+                j.time_s,
+                j.handle,
+                d.handle_name(j.handle)
+            );
+        }
+        None => {
+            let _ = writeln!(
+                out,
+                "The chain follows the route continuously over the whole span."
+            );
+        }
+    }
+    if r.windows.is_empty() {
+        let _ = writeln!(out, "No contact: no two non-neighbouring benches touch.");
+    } else {
+        let _ = writeln!(out, "Contact windows ({}):", r.windows.len());
+        for w in &r.windows {
+            let (a, b) = w.contact.benches;
+            let _ = writeln!(
+                out,
+                "  {:.9} s to {:.9} s{}: bench {} ({}) and bench {} ({})",
+                w.contact.time_s,
+                w.to_s,
+                if w.open_at_end {
+                    " (still open at the span's end)"
+                } else {
+                    ""
+                },
+                a + 1,
+                d.bench_name(a),
+                b + 1,
+                d.bench_name(b)
+            );
+        }
+    }
+    if let (Some(s), Some(v)) = (r.speed_peak, r.head_speed_limit_m_s) {
+        let _ = writeln!(
+            out,
+            "Largest speed ratio {:.9} (handle {}, {}) at t = {:.6} s: head speed limit {:.9} m/s for handles at {} m/s",
+            s.ratio,
+            s.handle,
+            d.handle_name(s.handle),
+            s.time_s,
+            v,
+            p.max_handle_speed_m_s
+        );
+    }
+    let f = r.footprint;
+    let (w, h) = f.size_m();
+    let _ = writeln!(
+        out,
+        "Footprint: x {:.3} to {:.3} m, y {:.3} to {:.3} m ({w:.3} m × {h:.3} m)",
+        f.min_x_m, f.max_x_m, f.min_y_m, f.max_y_m
+    );
+    out
+}
+
+/// Run `dragon perform`.
+pub fn run(args: &PerformArgs, ctx: Context) -> Result<(), CliError> {
+    let p = ctx.config.performance()?;
+    let step = ctx.config.route_config().step_s;
+    // Refuse a table that cannot be written before any long work.
+    let table_times = if args.table || args.csv {
+        let (from, to) = p
+            .span_s()
+            .map_err(|e| CliError::from(dragon_io::document::perform_error(e)))?;
+        let cells = ((to - from) / step + 1.0) * p.dragon.handles() as f64 * 3.0;
+        if cells > MAX_TABLE_CELLS || (to - from) / step + 2.0 > 16_384.0 {
+            return Err(CliError::Input(format!(
+                "route.step_s: the table would have {:.0} columns of {} handles; raise route.step_s",
+                (to - from) / step + 1.0,
+                p.dragon.handles()
+            )));
+        }
+        Some(time_grid(from, to, step))
+    } else {
+        None
+    };
+    let r = analyse(&p)?;
+    let mut files = Vec::new();
+    if let Some(times) = table_times {
+        let table = StateTable::compute(&p.motion(), &times)
+            .map_err(|e| CliError::Input(format!("route: {e}")))?;
+        if args.table {
+            let bytes = dragon_io::xlsx::state_table_workbook(&table, &p.dragon)
+                .map_err(|e| CliError::Failure(e.to_string()))?;
+            let path = ctx.out_path("perform.xlsx");
+            ctx.write(&path, &bytes)?;
+            files.push(path);
+        }
+        if args.csv {
+            for (name, text) in [
+                (
+                    "perform_positions.csv",
+                    dragon_io::csv::positions_csv(&table, &p.dragon),
+                ),
+                (
+                    "perform_speeds.csv",
+                    dragon_io::csv::speeds_csv(&table, &p.dragon),
+                ),
+            ] {
+                let path = ctx.out_path(name);
+                ctx.write(&path, text.as_bytes())?;
+                files.push(path);
+            }
+        }
+    }
+    if ctx.json {
+        let mut doc = dragon_io::document::perform_json(&p, &r);
+        doc["files"] = json!(files);
+        return print_json(&doc);
+    }
+    let mut text = report(&ctx, &p, &r);
+    for f in &files {
+        let _ = write!(text, "\nwrote {}\n", f.display());
+    }
+    emit(&text);
+    Ok(())
+}

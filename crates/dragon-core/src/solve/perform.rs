@@ -1,0 +1,332 @@
+//! The whole performance on any route: every contact window, where the chain cannot follow,
+//! the largest handle speed ratio and the head speed it allows, and the plaza the dragon
+//! needs.
+//!
+//! Each part is the question-2, -4 or -5 method extended to a general route: contacts by
+//! conservative advancement ([`contact_windows`]), chain jumps by the margin-and-grip scan
+//! ([`first_jump_on`]) over the tight stretches, the speed ratio by the certified scan and
+//! refinement of question 5 over the whole span (every handle placed, since on a general
+//! route no stretch is known to be slower). The footprint is the box of every bench corner at
+//! samples [`FOOTPRINT_STEP_M`] of head travel apart, widened by how far any corner can move
+//! in half a sample, so every outline stays inside it at every moment.
+
+use crate::chain::{Formation, Motion, PlaceError};
+use crate::contact::{BenchMotion, Contact, ContactError, ContactOptions};
+use crate::contact_windows::{ContactWindow, contact_windows};
+use crate::dragon::Dragon;
+use crate::jump::{Jump, first_jump_on};
+use crate::roots::brent_root;
+use crate::route::Route;
+use crate::solve::max_speed::{RatioEvaluator, SCAN_STEP_M, certified_peak};
+
+/// Head travel between the samples of the footprint, in metres.
+pub const FOOTPRINT_STEP_M: f64 = 0.1;
+
+/// A dragon performing a route.
+#[derive(Clone, Debug)]
+pub struct Performance {
+    /// The route.
+    pub route: Route,
+    /// The dragon.
+    pub dragon: Dragon,
+    /// Constant speed of the head's front handle.
+    pub head_speed_m_s: f64,
+    /// t = 0 when the head reaches the start of this segment (0-based).
+    pub clock_segment: usize,
+    /// The limit on every handle's speed, for the head speed limit.
+    pub max_handle_speed_m_s: f64,
+    /// The span analysed; by default from the head at the route's start until the tail's
+    /// rear handle reaches its end.
+    pub span_s: Option<(f64, f64)>,
+}
+
+/// Why a performance cannot be analysed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PerformError {
+    /// The span is unusable (bad input), with the reason.
+    Span(String),
+    /// The dragon cannot be placed on the route at some moment (bad input: impossible
+    /// geometry).
+    Place(PlaceError),
+    /// The contact search gave up.
+    Contact(ContactError),
+}
+
+impl std::fmt::Display for PerformError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Span(why) => f.write_str(why),
+            Self::Place(e) => e.fmt(f),
+            Self::Contact(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for PerformError {}
+
+impl From<PlaceError> for PerformError {
+    fn from(e: PlaceError) -> Self {
+        Self::Place(e)
+    }
+}
+
+impl From<ContactError> for PerformError {
+    fn from(e: ContactError) -> Self {
+        match e {
+            ContactError::Place(p) => Self::Place(p),
+            other => Self::Contact(other),
+        }
+    }
+}
+
+/// Where the chain first cannot follow the route.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ChainJump {
+    /// When.
+    pub time_s: f64,
+    /// The handle (0-based) that would have to leap: the rear handle of the bench.
+    pub handle: usize,
+    /// The scan's finding.
+    pub jump: Jump,
+}
+
+/// The largest handle speed ratio over the span.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpeedPeak {
+    /// |handle speed| / head speed.
+    pub ratio: f64,
+    /// When.
+    pub time_s: f64,
+    /// Which handle (0-based).
+    pub handle: usize,
+}
+
+/// The box every bench outline stays inside, in metres.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Footprint {
+    /// Smallest x.
+    pub min_x_m: f64,
+    /// Largest x.
+    pub max_x_m: f64,
+    /// Smallest y.
+    pub min_y_m: f64,
+    /// Largest y.
+    pub max_y_m: f64,
+}
+
+impl Footprint {
+    /// Width (x extent) and height (y extent).
+    pub fn size_m(&self) -> (f64, f64) {
+        (self.max_x_m - self.min_x_m, self.max_y_m - self.min_y_m)
+    }
+}
+
+/// Everything [`perform`] finds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PerformReport {
+    /// The span analysed.
+    pub span_s: (f64, f64),
+    /// Every contact window, in time order.
+    pub windows: Vec<ContactWindow>,
+    /// Where the chain cannot follow the route, if it cannot; contacts and speeds are then
+    /// analysed up to that moment only.
+    pub chain_jump: Option<ChainJump>,
+    /// The largest speed ratio, unless the chain jumps (then speeds are unbounded).
+    pub speed_peak: Option<SpeedPeak>,
+    /// The largest head speed under the handle limit, unless the chain jumps.
+    pub head_speed_limit_m_s: Option<f64>,
+    /// The plaza needed.
+    pub footprint: Footprint,
+}
+
+impl PerformReport {
+    /// The first contact, if any.
+    pub fn first_contact(&self) -> Option<&Contact> {
+        self.windows.first().map(|w| &w.contact)
+    }
+}
+
+/// The stages [`perform`] reports progress for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    /// Finding where the chain cannot follow.
+    ChainJumps,
+    /// Finding every contact window.
+    Contacts,
+    /// The speed-ratio scan.
+    Speeds,
+    /// The footprint.
+    Footprint,
+}
+
+impl Performance {
+    /// The motion: head at route σ = σ(clock segment start) + v·t.
+    pub fn motion(&self) -> Motion {
+        Motion {
+            route: self.route.clone(),
+            dragon: self.dragon,
+            head_sigma_at_zero_m: self.route.segment_start_m(self.clock_segment),
+            head_speed_m_s: self.head_speed_m_s,
+        }
+    }
+
+    /// The span analysed: the configured one, or from the head at the route's start until
+    /// the tail's rear handle reaches its end.
+    pub fn span_s(&self) -> Result<(f64, f64), PerformError> {
+        if let Some(span) = self.span_s {
+            return Ok(span);
+        }
+        let motion = self.motion();
+        let start = self.route.sigma_start_m();
+        let end = self.route.sigma_end_m();
+        let tail = self.dragon.handles() - 1;
+        let head_end =
+            head_sigma_with_handle_at(&self.route, &self.dragon, tail, end).ok_or_else(|| {
+                PerformError::Span(
+                    "the tail's rear handle cannot be placed at the route's end".into(),
+                )
+            })?;
+        Ok((
+            motion.time_at_sigma_s(start),
+            motion.time_at_sigma_s(head_end),
+        ))
+    }
+}
+
+/// The head's route σ at which handle `handle` is at route σ `target_m`, or `None`.
+///
+/// A handle trails the head by at least the sum of the spacings in front of it (arc length
+/// is at least the chord), so the search starts there and widens until it is past.
+pub fn head_sigma_with_handle_at(
+    route: &Route,
+    dragon: &Dragon,
+    handle: usize,
+    target_m: f64,
+) -> Option<f64> {
+    if handle == 0 {
+        return Some(target_m);
+    }
+    let mut formation = Formation::new(dragon);
+    let mut lag = |head: f64| -> f64 {
+        match formation.place_prefix(route, dragon, head, handle) {
+            Ok(()) => route.sigma_m(formation.handles()[handle].at) - target_m,
+            Err(_) => f64::NAN,
+        }
+    };
+    let ahead: f64 = (0..handle).map(|b| dragon.spacing_m(b)).sum();
+    let lo = target_m + ahead;
+    let mut hi = lo + 0.25 * ahead + 1.0;
+    for _ in 0..200 {
+        if lag(hi) > 0.0 {
+            return brent_root(&mut lag, lo, hi, 1e-12);
+        }
+        hi += 0.5 * ahead + 1.0;
+    }
+    None
+}
+
+/// Analyse the performance. `progress(stage, fraction)` is told as each stage ends.
+pub fn perform(
+    p: &Performance,
+    progress: &mut dyn FnMut(Stage, f64),
+) -> Result<PerformReport, PerformError> {
+    let (t0, t1) = p.span_s()?;
+    if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
+        return Err(PerformError::Span(format!(
+            "the span must be two finite times, the second later, got {t0} and {t1}"
+        )));
+    }
+    let motion = p.motion();
+    let v = p.head_speed_m_s;
+    let (s0, s1) = (motion.head_sigma_m(t0), motion.head_sigma_m(t1));
+    // Check the whole dragon can stand at both ends before the long work.
+    motion.formation_at(t0)?;
+    motion.formation_at(t1)?;
+    // The first handle of every spacing passes every place of the route the dragon covers.
+    let rear_start = {
+        let f = motion.formation_at(t0)?;
+        motion.route.sigma_m(f.handles()[p.dragon.handles() - 1].at)
+    };
+    let chain_jump = first_jump_on(&motion.route, &p.dragon, rear_start, s1).and_then(|jump| {
+        let head =
+            head_sigma_with_handle_at(&motion.route, &p.dragon, jump.bench, jump.front_sigma_m)?;
+        let time_s = motion.time_at_sigma_s(head);
+        (time_s <= t1).then_some(ChainJump {
+            time_s: time_s.max(t0),
+            handle: jump.bench + 1,
+            jump,
+        })
+    });
+    progress(Stage::ChainJumps, 1.0);
+    let end_s = chain_jump.map_or(t1, |j| j.time_s);
+    let windows = if end_s > t0 {
+        contact_windows(&motion, t0, end_s, &ContactOptions::default())?
+    } else {
+        Vec::new()
+    };
+    progress(Stage::Contacts, 1.0);
+    let (speed_peak, head_speed_limit_m_s) = if chain_jump.is_none() {
+        let mut eval = RatioEvaluator::new(&motion.route, &p.dragon, false);
+        let (best, _, _) = certified_peak(&mut eval, s0, s1, SCAN_STEP_M)
+            .map_err(|e| PerformError::Span(e.reason))?;
+        let peak = SpeedPeak {
+            ratio: best.ratio,
+            time_s: motion.time_at_sigma_s(best.head_sigma_m),
+            handle: best.handle,
+        };
+        (Some(peak), Some(p.max_handle_speed_m_s / best.ratio))
+    } else {
+        (None, None)
+    };
+    progress(Stage::Speeds, 1.0);
+    let footprint = footprint(&motion, s0, s1)?;
+    progress(Stage::Footprint, 1.0);
+    let _ = v;
+    Ok(PerformReport {
+        span_s: (t0, t1),
+        windows,
+        chain_jump,
+        speed_peak,
+        head_speed_limit_m_s,
+        footprint,
+    })
+}
+
+/// The box of every bench outline with the head between route σ `s0` and `s1`.
+fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<Footprint, PlaceError> {
+    let dragon = &motion.dragon;
+    let n = ((s1 - s0) / FOOTPRINT_STEP_M).ceil().max(1.0) as usize;
+    let step = (s1 - s0) / n as f64;
+    let mut f = Formation::new(dragon);
+    let mut b = Footprint {
+        min_x_m: f64::INFINITY,
+        max_x_m: f64::NEG_INFINITY,
+        min_y_m: f64::INFINITY,
+        max_y_m: f64::NEG_INFINITY,
+    };
+    // Fastest corner, per metre of head travel.
+    let mut corner_rate = 0.0_f64;
+    for k in 0..=n {
+        f.place(&motion.route, dragon, s0 + step * k as f64)?;
+        let h = f.handles();
+        for bench in 0..dragon.benches() {
+            let outline = f.outline(dragon, bench);
+            for c in outline.corners() {
+                b.min_x_m = b.min_x_m.min(c.x);
+                b.max_x_m = b.max_x_m.max(c.x);
+                b.min_y_m = b.min_y_m.min(c.y);
+                b.max_y_m = b.max_y_m.max(c.y);
+            }
+            let m = BenchMotion::of(&h[bench], &h[bench + 1], &outline, 1.0);
+            corner_rate = corner_rate.max(m.point_speed_bound());
+        }
+    }
+    // Between samples a corner moves at most this far from the nearer sample (with the
+    // contact search's safety factor on the rate).
+    let pad = ContactOptions::default().safety * corner_rate * 0.5 * step;
+    b.min_x_m -= pad;
+    b.min_y_m -= pad;
+    b.max_x_m += pad;
+    b.max_y_m += pad;
+    Ok(b)
+}
