@@ -22,6 +22,9 @@ use crate::roots::brent_root;
 /// Overlaps shallower than this are closed by root finding rather than by stepping.
 const CLOSE_BY_ROOT_M: f64 = 1e-6;
 
+/// Windows that close and reopen within this time are reported as one.
+pub const MERGE_GAP_S: f64 = 1e-6;
+
 /// Most windows reported; a motion that opens more is reported up to here.
 pub const MAX_WINDOWS: usize = 10_000;
 
@@ -45,18 +48,25 @@ pub fn contact_windows(
 ) -> Result<Vec<ContactWindow>, ContactError> {
     let mut search = ContactSearch::new(&motion.dragon);
     let mut closer = Closer::new(motion);
-    let mut windows = Vec::new();
+    let mut windows: Vec<ContactWindow> = Vec::new();
     let mut from = t0_s;
     while from < t1_s && windows.len() < MAX_WINDOWS {
         let Some(contact) = search.first_contact(motion, from, t1_s, opts)? else {
             break;
         };
         let (to_s, open_at_end) = closer.close(contact.time_s, t1_s, opts)?;
-        windows.push(ContactWindow {
-            contact,
-            to_s,
-            open_at_end,
-        });
+        match windows.last_mut() {
+            // Reopened within the probe after the last closing: one window.
+            Some(last) if contact.time_s <= last.to_s + MERGE_GAP_S => {
+                last.to_s = to_s;
+                last.open_at_end = open_at_end;
+            }
+            _ => windows.push(ContactWindow {
+                contact,
+                to_s,
+                open_at_end,
+            }),
+        }
         if open_at_end {
             break;
         }
@@ -115,7 +125,8 @@ impl<'a> Closer<'a> {
         t1_s: f64,
         opts: &ContactOptions,
     ) -> Result<(f64, bool), ContactError> {
-        let mut t = open_s;
+        // Just inside the window: at the contact itself the pair only touches.
+        let mut t = open_s + opts.time_tol_s;
         let mut steps = 0usize;
         loop {
             if t >= t1_s {

@@ -171,7 +171,9 @@ impl Performance {
     }
 
     /// The span analysed: the configured one, or from the head at the route's start until
-    /// the tail's rear handle reaches its end.
+    /// the tail's rear handle reaches its end. Where the route's lead-out cannot hold the
+    /// dragon that far (a last coil-in spiral reaches its centre first), the span ends with
+    /// the head at the route's end.
     pub fn span_s(&self) -> Result<(f64, f64), PerformError> {
         if let Some(span) = self.span_s {
             return Ok(span);
@@ -181,11 +183,7 @@ impl Performance {
         let end = self.route.sigma_end_m();
         let tail = self.dragon.handles() - 1;
         let head_end =
-            head_sigma_with_handle_at(&self.route, &self.dragon, tail, end).ok_or_else(|| {
-                PerformError::Span(
-                    "the tail's rear handle cannot be placed at the route's end".into(),
-                )
-            })?;
+            head_sigma_with_handle_at(&self.route, &self.dragon, tail, end).unwrap_or(end);
         Ok((
             motion.time_at_sigma_s(start),
             motion.time_at_sigma_s(head_end),
@@ -214,7 +212,9 @@ pub fn head_sigma_with_handle_at(
         }
     };
     let ahead: f64 = (0..handle).map(|b| dragon.spacing_m(b)).sum();
-    let lo = target_m + ahead;
+    // On a straight stretch the lag is exactly zero there; step back a hair so that the
+    // bracket's low end is certainly behind.
+    let lo = target_m + ahead - 1e-9 * (1.0 + ahead + target_m.abs());
     let mut hi = lo + 0.25 * ahead + 1.0;
     for _ in 0..200 {
         if lag(hi) > 0.0 {
@@ -237,7 +237,6 @@ pub fn perform(
         )));
     }
     let motion = p.motion();
-    let v = p.head_speed_m_s;
     let (s0, s1) = (motion.head_sigma_m(t0), motion.head_sigma_m(t1));
     // Check the whole dragon can stand at both ends before the long work.
     motion.formation_at(t0)?;
@@ -281,7 +280,6 @@ pub fn perform(
     progress(Stage::Speeds, 1.0);
     let footprint = footprint(&motion, s0, s1)?;
     progress(Stage::Footprint, 1.0);
-    let _ = v;
     Ok(PerformReport {
         span_s: (t0, t1),
         windows,
