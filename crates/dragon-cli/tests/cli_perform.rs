@@ -1,0 +1,134 @@
+//! `dragon perform` and `--route`: the example routes, the JSON contract, and bad route
+//! descriptions refused with the key named and no file written.
+
+mod common;
+
+use common::dragon;
+
+fn routes_dir() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../routes")
+}
+
+#[test]
+fn perform_json_carries_every_contract_field() {
+    let dir = tempfile::tempdir().unwrap();
+    let route = routes_dir().join("contest.toml");
+    let out = dragon(
+        dir.path(),
+        &["perform", "--json", "--route", route.to_str().unwrap()],
+    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in [
+        "length_m",
+        "segments",
+        "time_s",
+        "first_contact",
+        "contacts",
+        "chain_jump",
+        "max_ratio",
+        "max_ratio_time_s",
+        "max_ratio_handle",
+        "head_speed_limit_m_s",
+        "footprint",
+    ] {
+        assert!(doc.get(key).is_some(), "missing {key}");
+    }
+    let v = doc["head_speed_limit_m_s"].as_f64().unwrap();
+    assert_eq!(format!("{v:.6}"), "1.246266");
+    assert_eq!(doc["segments"].as_array().unwrap().len(), 4);
+    assert!(doc["first_contact"].is_null());
+    for key in ["min_x_m", "max_x_m", "min_y_m", "max_y_m"] {
+        assert!(doc["footprint"][key].is_f64());
+    }
+}
+
+#[test]
+fn every_example_route_performs() {
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["contest", "figure-eight", "parade", "double-spiral"] {
+        let route = routes_dir().join(format!("{name}.toml"));
+        let out = dragon(
+            dir.path(),
+            &["perform", "--json", "--config", route.to_str().unwrap()],
+        );
+        assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
+        let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert!(doc["contacts"].as_array().unwrap().is_empty(), "{name} collides");
+    }
+}
+
+#[test]
+fn the_contest_dragon_collides_on_the_parade() {
+    let dir = tempfile::tempdir().unwrap();
+    let route = routes_dir().join("parade.toml");
+    let out = dragon(
+        dir.path(),
+        &["perform", "--json", "--config", route.to_str().unwrap(), "--benches", "223"],
+    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(doc["first_contact"]["benches"][0], 1);
+}
+
+#[test]
+fn perform_table_writes_the_result1_layout() {
+    let dir = tempfile::tempdir().unwrap();
+    let route = dir.path().join("short.toml");
+    std::fs::write(
+        &route,
+        "[route]\nstart = [0.0, 0.0]\nfrom_s = 0.0\nto_s = 5.0\n[[route.segment]]\nkind = \"line\"\nlength_m = 30.0\n",
+    )
+    .unwrap();
+    let out = dragon(
+        dir.path(),
+        &["perform", "--table", "--route", route.to_str().unwrap(), "--out", "res"],
+    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(dir.path().join("res/perform.xlsx").exists());
+}
+
+#[test]
+fn bad_route_descriptions_name_the_key_and_write_nothing() {
+    for (body, key) in [
+        ("[[route.segment]]\nkind = \"zigzag\"\n", "route.segment[1].kind"),
+        ("[[route.segment]]\nkind = \"s_turn\"\n", "route.segment[1].kind"),
+        (
+            "[[route.segment]]\nkind = \"line\"\nlength_m = 3.0\n[[route.segment]]\nkind = \"line\"\nlength_m = 0.0\n",
+            "route.segment[2].length_m",
+        ),
+        (
+            "[[route.segment]]\nkind = \"line\"\nlength_m = -1.0\n",
+            "route.segment[1].length_m",
+        ),
+        (
+            "[[route.segment]]\nkind = \"spiral_in\"\npitch_m = 1.0\nfrom_r_m = 3.0\nto_r_m = 5.0\n",
+            "route.segment[1].to_r_m",
+        ),
+        (
+            "[[route.segment]]\nkind = \"arc\"\nradius_m = nan\nangle_deg = 90.0\n",
+            "route.segment[1].radius_m",
+        ),
+        (
+            "[[route.segment]]\nkind = \"line\"\nlength_m = 3.0\nradius_m = 2.0\n",
+            "route.segment[1].radius_m",
+        ),
+        (
+            "[[route.segment]]\nkind = \"line\"\nlength_m = 3.0\n[[route.segment]]\nkind = \"spiral_out\"\nto_r_m = 3.0\n",
+            "route.segment[2].kind",
+        ),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("route.toml");
+        std::fs::write(&path, format!("[route]\n{body}")).unwrap();
+        let out = dragon(
+            dir.path(),
+            &["perform", "--table", "--route", path.to_str().unwrap(), "--out", "res"],
+        );
+        assert_eq!(out.status.code(), Some(2), "{body}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(key), "{body}: {err}");
+        assert!(!dir.path().join("res").exists(), "a file was written for {body}");
+    }
+}
