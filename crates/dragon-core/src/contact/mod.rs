@@ -1,0 +1,382 @@
+//! First contact along a motion, and the smallest separation over a time interval, by
+//! conservative advancement: a walk in time whose every step is provably too short for any
+//! pair of benches to close the gap it had at the step's start.
+//!
+//! The search is split by idea:
+//!
+//! - `bounds`: how fast a bench's points, a pair's distance and each of its separating-axis
+//!   gaps can change (the bound the safety rests on, derived in that module's doc);
+//! - `snapshot`: one moment of the walk, with the benches placed, the near pairs and their
+//!   budgets;
+//! - `walk`: the conservative-advancement walk, its focused stretches and skipped pairs;
+//! - `refine`: from a stop of the walk to the contact time, or to the bottom of a valley.
+//!
+//! # The step and why it is safe
+//!
+//! At time t each near pair has a separating-axis gap g_AB above the level L that counts as
+//! contact (L = 0 for touching). The SAT gap is a lower bound of the Euclidean distance, and
+//! equals the signed distance at and below zero, so the pair cannot reach L before
+//! t + (g_AB − L)/ρ_AB. The step is the smallest of these times over the near pairs, the far
+//! horizon H for the rest, and a cap.
+//!
+//! Here ρ_AB is the pair's closing-rate bound ([`closing_rate_bound`], or the bound of the one
+//! separating axis whose gap gives the longest budget), and H the horizon within which no
+//! pair the broad phase left out can reach the level; both are derived in `bounds`.
+//!
+//! The rates are those at the step's start, so they are inflated by a safety factor κ
+//! ([`ContactOptions::safety`], 1.1) and checked again at the step's end: if any near pair's
+//! rate has grown past the rate that would close its gap within the step, or any bench's
+//! speed bound past what its growth covers, the step is halved and retried. The rates are
+//! continuous along any route (handle tangents and speed ratios are continuous, also across
+//! segment joins), and the cap ([`ContactOptions::max_step_s`]) keeps steps short against
+//! their rate of change, so checking both ends of a step suffices in practice. A contact window can therefore never be jumped over, however short it is:
+//! unlike a fixed-step scan, the walk slows down wherever any pair comes close.
+
+mod bounds;
+mod refine;
+mod snapshot;
+mod walk;
+
+pub use bounds::{BenchMotion, closing_rate_bound};
+pub use refine::{VALLEY_SPAN_S, VALLEY_TRIGGER_M};
+
+use crate::chain::{Formation, Motion, PlaceError};
+use crate::collide::{Feature, PairFilter, Separation};
+use crate::dragon::Dragon;
+
+use snapshot::{Coverage, Sampler};
+use walk::{Slot, Stop, Walk};
+
+/// How a contact search walks and what counts as a contact.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactOptions {
+    /// Signed separation that counts as contact: 0 for touching; −d to look for overlaps
+    /// deeper than d.
+    pub level_m: f64,
+    /// Accuracy of the reported contact time.
+    pub time_tol_s: f64,
+    /// A gap this close to the level ends the walk and starts the refinement.
+    pub touch_m: f64,
+    /// Broad-phase margin m: the growth of the slower benches' bounds is m/2; it sets the far
+    /// horizon (see the module doc).
+    pub margin_m: f64,
+    /// Factor by which rates may grow within one step before it is shortened.
+    pub safety: f64,
+    /// Longest step.
+    pub max_step_s: f64,
+    /// Which pairs count.
+    pub pairs: PairFilter,
+    /// Give up after this many steps (a guard against endless grazes).
+    pub max_steps: usize,
+}
+
+impl Default for ContactOptions {
+    fn default() -> Self {
+        Self {
+            level_m: 0.0,
+            time_tol_s: 1e-9,
+            touch_m: 1e-11,
+            margin_m: 0.6,
+            safety: 1.1,
+            max_step_s: 2.0,
+            pairs: PairFilter::All,
+            max_steps: 5_000_000,
+        }
+    }
+}
+
+/// Why a contact search stopped without an answer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ContactError {
+    /// The motion cannot be placed at this time.
+    Place(PlaceError),
+    /// The step limit was reached at this time.
+    StepLimit {
+        /// Where the walk was.
+        time_s: f64,
+    },
+}
+
+impl From<PlaceError> for ContactError {
+    fn from(e: PlaceError) -> Self {
+        Self::Place(e)
+    }
+}
+
+impl std::fmt::Display for ContactError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Place(e) => e.fmt(f),
+            Self::StepLimit { time_s } => {
+                write!(
+                    f,
+                    "the contact search reached its step limit at t = {time_s} s"
+                )
+            }
+        }
+    }
+}
+
+impl std::error::Error for ContactError {}
+
+/// The first contact found along a motion.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Contact {
+    /// When the separation of the pair first reaches the level.
+    pub time_s: f64,
+    /// The two benches, 0-based, `benches.0 < benches.1`.
+    pub benches: (usize, usize),
+    /// The touching corner and side; `feature.side_of_first` refers to `benches.0`.
+    pub feature: Feature,
+    /// The pair's signed distance at `time_s` (the level, to within the time tolerance).
+    pub separation_m: f64,
+    /// Conservative-advancement steps taken.
+    pub steps: usize,
+    /// Formations placed in all: steps, retried steps and refinement.
+    pub placements: usize,
+}
+
+/// The smallest separation over an interval.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Extreme {
+    /// When it occurs.
+    pub time_s: f64,
+    /// The pair, 0-based, `benches.0 < benches.1`.
+    pub benches: (usize, usize),
+    /// Their separation there (`distance_m` is the exact signed distance).
+    pub separation: Separation,
+    /// A certified lower bound: no accepted pair comes closer than this anywhere in the
+    /// interval (the walk's tolerance below the best value it saw).
+    pub lower_bound_m: f64,
+    /// Steps taken.
+    pub steps: usize,
+    /// Formations placed in all: steps, retried steps and refinement.
+    pub placements: usize,
+}
+
+/// One sample of a formation's smallest separation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TracePoint {
+    /// Time.
+    pub time_s: f64,
+    /// The closest pair's signed distance.
+    pub separation_m: f64,
+    /// The closest pair, 0-based.
+    pub benches: (usize, usize),
+}
+
+/// Reusable storage for contact searches: a formation, snapshots and the broad phase.
+/// After the first search on a dragon of a given size, searches allocate nothing per step.
+#[derive(Clone, Debug)]
+pub struct ContactSearch {
+    /// Places benches and takes snapshots.
+    sampler: Sampler,
+    /// The walk's snapshots, focused stretch and skipped pairs.
+    walk: Walk,
+}
+
+impl ContactSearch {
+    /// Storage for motions of `dragon`.
+    pub fn new(dragon: &Dragon) -> Self {
+        Self {
+            sampler: Sampler::new(dragon),
+            walk: Walk::new(),
+        }
+    }
+
+    /// The first time in `[t0, t1]` at which an accepted pair's separation reaches
+    /// `opts.level_m`, or `None` if none does.
+    pub fn first_contact(
+        &mut self,
+        motion: &Motion,
+        t0_s: f64,
+        t1_s: f64,
+        opts: &ContactOptions,
+    ) -> Result<Option<Contact>, ContactError> {
+        let level = opts.level_m;
+        self.sampler.placements = 0;
+        self.walk.clear_skips();
+        let stop = self.advance(motion, t0_s, t1_s, level, opts.touch_m, opts)?;
+        let (p, lo, hi) = match stop {
+            Stop::End => return Ok(None),
+            Stop::Crossed(p, lo, hi) => (p, lo, hi),
+            Stop::Touch(p) => {
+                let t = self.walk.now().time_s;
+                if p.sat_m <= level {
+                    // Already at or past the level where the walk stands (e.g. at t0).
+                    return Ok(Some(self.contact_at(motion, p, t)?));
+                }
+                match self.probe_crossing(motion, p, opts)? {
+                    Some((lo, hi)) => (p, lo, hi),
+                    // A graze within touch_m that does not cross: a touch at t.
+                    None => return Ok(Some(self.contact_at(motion, p, t)?)),
+                }
+            }
+        };
+        let root = self.crossing_time(motion, p, lo, hi, opts);
+        Ok(Some(self.contact_at(motion, p, root)?))
+    }
+
+    /// The smallest signed separation of any accepted pair over `[t0, t1]`.
+    ///
+    /// Alternates two moves. A walk at the level `best − tol_m` stops where some pair comes
+    /// within [`VALLEY_TRIGGER_M`] of the best value found so far; golden-section search on that pair's exact signed
+    /// distance over the next [`VALLEY_SPAN_S`] then finds the bottom of its valley (or the
+    /// lowest point of the span, if it keeps falling), which becomes the new best. The walk
+    /// resumes from there with that pair left out for the span it was searched over. So every
+    /// moment is certified to stay above `best − tol_m` ([`Extreme::lower_bound_m`]), and the
+    /// reported minimum is the exact bottom of the deepest valley, to the time tolerance.
+    ///
+    /// `None` if no accepted pair ever came within the broad-phase margin.
+    pub fn min_separation(
+        &mut self,
+        motion: &Motion,
+        t0_s: f64,
+        t1_s: f64,
+        tol_m: f64,
+        opts: &ContactOptions,
+    ) -> Result<Option<Extreme>, ContactError> {
+        let tol_m = tol_m.max(1e-12);
+        self.sampler.placements = 0;
+        self.walk.clear_skips();
+        let mut steps = 0usize;
+        // Start from the closest pair at t0.
+        self.snapshot(motion, t0_s, opts.margin_m, opts, Coverage::Full, Slot::Now)?;
+        let Some(first) = self.walk.now().limiting() else {
+            return Ok(None);
+        };
+        let mut best = self.valley(motion, first, t0_s, t1_s, opts.time_tol_s)?;
+        let mut from = t0_s;
+        loop {
+            let level = best.separation.distance_m - tol_m;
+            let stop = self.advance(motion, from, t1_s, level, tol_m + VALLEY_TRIGGER_M, opts)?;
+            steps += self.walk.steps();
+            let (p, at) = match stop {
+                Stop::End => break,
+                Stop::Touch(p) => (p, self.walk.now().time_s),
+                Stop::Crossed(p, lo, _) => (p, lo),
+            };
+            let v = self.valley(motion, p, at, t1_s, opts.time_tol_s)?;
+            if v.separation.distance_m < best.separation.distance_m {
+                best = v;
+            }
+            from = at;
+        }
+        self.walk.clear_skips();
+        Ok(Some(Extreme {
+            lower_bound_m: best.separation.distance_m - tol_m,
+            steps,
+            placements: self.sampler.placements,
+            ..best
+        }))
+    }
+}
+
+/// The first contact of `motion` in `[t0_s, t1_s]` (see the module doc), or `None`.
+pub fn first_contact(
+    motion: &Motion,
+    t0_s: f64,
+    t1_s: f64,
+    opts: &ContactOptions,
+) -> Result<Option<Contact>, ContactError> {
+    ContactSearch::new(&motion.dragon).first_contact(motion, t0_s, t1_s, opts)
+}
+
+/// The smallest separation of `motion` over `[t0_s, t1_s]`, certified to within `tol_m`
+/// and refined at its minima (see [`ContactSearch::min_separation`]).
+pub fn min_separation(
+    motion: &Motion,
+    t0_s: f64,
+    t1_s: f64,
+    tol_m: f64,
+    opts: &ContactOptions,
+) -> Result<Option<Extreme>, ContactError> {
+    ContactSearch::new(&motion.dragon).min_separation(motion, t0_s, t1_s, tol_m, opts)
+}
+
+/// The closest pair's signed distance at each of `times_s`, for plotting contact windows.
+pub fn separation_trace(
+    motion: &Motion,
+    times_s: &[f64],
+    pairs: PairFilter,
+) -> Result<Vec<TracePoint>, PlaceError> {
+    let mut formation = Formation::new(&motion.dragon);
+    let mut collider = crate::collide::Collider::new();
+    let mut out = Vec::with_capacity(times_s.len());
+    for &t in times_s {
+        motion.place(&mut formation, t)?;
+        if let Some(p) = collider.closest_pair(&motion.dragon, &formation, pairs) {
+            out.push(TracePoint {
+                time_s: t,
+                separation_m: p.separation.distance_m,
+                benches: p.benches,
+            });
+        }
+    }
+    Ok(out)
+}
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solve::coil::CoilIn;
+
+    #[test]
+    fn first_contact_works_on_a_turnaround_route() {
+        // Any motion will do: here the question-4 route with a tight turn (tangent points on
+        // r = 2.5 m), where the tighter S-curve makes benches meet.
+        let geometry = crate::TurnGeometry::new(1.7, 2.5, 2.0).unwrap();
+        let m = Motion {
+            route: geometry.route(),
+            dragon: crate::Dragon::CONTEST,
+            head_sigma_at_zero_m: 0.0,
+            head_speed_m_s: 1.0,
+        };
+        let found = first_contact(&m, -20.0, 60.0, &ContactOptions::default()).unwrap();
+        let times: Vec<f64> = (0..=8000).map(|k| -20.0 + k as f64 * 0.01).collect();
+        let trace = separation_trace(&m, &times, PairFilter::All).unwrap();
+        match found {
+            Some(c) => {
+                assert!(
+                    trace
+                        .iter()
+                        .filter(|p| p.time_s < c.time_s)
+                        .all(|p| p.separation_m >= 0.0)
+                );
+                let f = m.formation_at(c.time_s + 1e-4).unwrap();
+                let d = &m.dragon;
+                let (i, j) = c.benches;
+                assert!(
+                    crate::collide::signed_distance_m(&f.outline(d, i), &f.outline(d, j)) < 0.0
+                );
+            }
+            None => assert!(trace.iter().all(|p| p.separation_m >= 0.0)),
+        }
+    }
+
+    #[test]
+    fn min_separation_agrees_with_dense_sampling() {
+        // Over a stretch with near-contact valleys, the refined minimum is no larger than any
+        // directly sampled separation and lies above the certified bound.
+        let m = CoilIn::CONTEST.motion();
+        let opts = ContactOptions::default();
+        let e = min_separation(&m, 395.0, 405.0, 1e-4, &opts)
+            .unwrap()
+            .unwrap();
+        let times: Vec<f64> = (0..=2000).map(|k| 395.0 + k as f64 * 0.005).collect();
+        let trace = separation_trace(&m, &times, PairFilter::All).unwrap();
+        let sampled = trace
+            .iter()
+            .map(|p| p.separation_m)
+            .fold(f64::INFINITY, f64::min);
+        assert!(e.separation.distance_m <= sampled + 1e-12);
+        assert!(e.separation.distance_m >= e.lower_bound_m);
+        assert!(sampled - e.separation.distance_m < 1e-4);
+    }
+
+    #[test]
+    fn no_contact_early_on_the_contest_coil() {
+        let m = CoilIn::CONTEST.motion();
+        let c = first_contact(&m, 0.0, 100.0, &ContactOptions::default()).unwrap();
+        assert!(c.is_none());
+    }
+}

@@ -1,0 +1,402 @@
+//! The conservative-advancement walk: from one snapshot, the longest step no pair's budget
+//! forbids, validated at the rates found at its end (halved and retried if they grew too much),
+//! until a pair comes within a tolerance of the level, crosses it, or the interval ends. The
+//! walk keeps two snapshots, the present (`now`) and the step being tried (`next`).
+//!
+//! # Focused stretches
+//!
+//! Late in a coil the step is limited by a few pairs near the head while every other pair has
+//! seconds of budget. The walk then places only the first K benches (those the limiting pairs
+//! need) until the untracked pairs' budgets from the last full snapshot run out. At the end of
+//! such a stretch, or at a contact found inside it, a full snapshot checks that the untracked
+//! pairs and the far pairs kept within those budgets; if not, the stretch is undone and tried
+//! again half as long.
+//!
+//! # Skipped pairs
+//!
+//! [`ContactSearch::min_separation`] searches a pair's valley directly and then leaves that
+//! pair out of the walk over the span it searched ([`Skip`]). Steps land where a skipped pair
+//! rejoins, and a focused stretch ends there, so that it rejoins at a full snapshot.
+
+use crate::chain::{Motion, PlaceError};
+
+use super::bounds::RateBound;
+use super::snapshot::{Coverage, NearPair, Snapshot};
+use super::{ContactError, ContactOptions, ContactSearch};
+
+/// A focused stretch of the walk: until `end_s`, no pair outside the first `benches` benches
+/// can reach `level_m` (their budgets at `start_s` say so), so only those benches are placed.
+#[derive(Clone, Copy, Debug)]
+struct Focus {
+    benches: usize,
+    start_s: f64,
+    end_s: f64,
+    level_m: f64,
+}
+
+/// A pair left out of the walk until `until_s`, because its valley there was searched
+/// directly (see [`ContactSearch::min_separation`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Skip {
+    pub(super) i: u32,
+    pub(super) j: u32,
+    pub(super) until_s: f64,
+}
+
+/// How a walk ended.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Stop {
+    /// The pair stands within `touch_m` of the level at the walk's time.
+    Touch(NearPair),
+    /// The pair's separation went below the level between the two times.
+    Crossed(NearPair, f64, f64),
+    /// The end of the interval was reached.
+    End,
+}
+
+/// Which of the walk's two snapshots a new one goes into. A focused snapshot tracks the pairs
+/// of the other one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Slot {
+    /// The walk's present: the start of a walk, or a full check that replaces it.
+    Now,
+    /// The end of the step being tried.
+    Next,
+}
+
+/// The state of a walk: its two snapshots, the last full snapshot before a focused stretch,
+/// the stretch itself, the skipped pairs and the steps taken.
+#[derive(Clone, Debug)]
+pub(super) struct Walk {
+    now: Snapshot,
+    next: Snapshot,
+    /// The full snapshot a focused stretch started from, to check it against or to go back to.
+    base: Snapshot,
+    focus: Option<Focus>,
+    /// No focused stretch may be longer than this (halved each time one is undone).
+    focus_limit_s: f64,
+    /// Scratch for [`Walk::try_focus`]: the smallest budget by larger bench.
+    by_bench: Vec<f64>,
+    skips: Vec<Skip>,
+    steps: usize,
+}
+
+impl Walk {
+    /// An empty walk.
+    pub(super) fn new() -> Self {
+        Self {
+            now: Snapshot::default(),
+            next: Snapshot::default(),
+            base: Snapshot::default(),
+            focus: None,
+            focus_limit_s: f64::INFINITY,
+            by_bench: Vec::new(),
+            skips: Vec::new(),
+            steps: 0,
+        }
+    }
+
+    /// The walk's present.
+    pub(super) fn now(&self) -> &Snapshot {
+        &self.now
+    }
+
+    /// Steps taken by the last walk.
+    pub(super) fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// The snapshot `slot` names, to be filled, with the pairs of the other one (those a
+    /// focused snapshot tracks) and the skipped pairs.
+    pub(super) fn slot(&mut self, slot: Slot) -> (&mut Snapshot, &[NearPair], &[Skip]) {
+        match slot {
+            Slot::Now => (&mut self.now, &self.next.pairs, &self.skips),
+            Slot::Next => (&mut self.next, &self.now.pairs, &self.skips),
+        }
+    }
+
+    /// Let every pair back into the walk.
+    pub(super) fn clear_skips(&mut self) {
+        self.skips.clear();
+    }
+
+    /// Leave pair `p` out of the walk from `from_s` until `until_s`, forgetting skips that
+    /// ended by `from_s`.
+    pub(super) fn skip(&mut self, p: &NearPair, from_s: f64, until_s: f64) {
+        self.skips
+            .retain(|k| k.until_s > from_s && (k.i, k.j) != (p.i, p.j));
+        self.skips.push(Skip {
+            i: p.i,
+            j: p.j,
+            until_s,
+        });
+    }
+
+    /// How long after `now` no pair but `p` can reach `level_m`: the end of the focused
+    /// stretch (or the far horizon) and every other near pair's budget.
+    pub(super) fn others_safe_s(&self, p: &NearPair, level_m: f64, safety: f64) -> f64 {
+        let t = self.now.time_s;
+        let mut other = match self.focus {
+            Some(f) => f.end_s - t,
+            None => self.now.far_s,
+        };
+        for q in &self.now.pairs {
+            if (q.i, q.j) != (p.i, p.j) {
+                other = other.min((q.gap_m - level_m) / (safety * q.rate));
+            }
+        }
+        other
+    }
+
+    /// The longest safe step from `now` for separations to stay above `level_m`.
+    fn budget(&self, opts: &ContactOptions) -> f64 {
+        let mut dt = opts.max_step_s;
+        match self.focus {
+            Some(f) => dt = dt.min(f.end_s - self.now.time_s),
+            None => dt = dt.min(self.now.far_s),
+        }
+        dt = dt.min(self.now.min_budget_s);
+        // Land where a skipped pair rejoins the walk.
+        for s in &self.skips {
+            if s.until_s > self.now.time_s {
+                dt = dt.min(s.until_s - self.now.time_s);
+            }
+        }
+        dt.max(0.0)
+    }
+
+    /// Whether the step from `now` to `next`, of length `dt`, was safe at the rates found at
+    /// its end: no pair's rate may exceed the one that would close its gap within `dt`.
+    fn rates_hold(&self, level_m: f64, dt: f64, opts: &ContactOptions) -> bool {
+        if self.focus.is_none() && !benches_hold(&self.now, &self.next, dt, opts) {
+            return false;
+        }
+        pairs_hold(&self.now.pairs, &self.next, level_m, dt, |_| true)
+    }
+
+    /// From a full snapshot `now` whose smallest budget is `dt`: start a focused stretch if the
+    /// pairs among the first few benches limit the step far more than everything else.
+    fn try_focus(&mut self, level_m: f64, dt: f64, t1_s: f64, opts: &ContactOptions) {
+        const GAIN: f64 = 2.0;
+        let n = self.now.rects.len();
+        let k = opts.safety;
+        let far = self.now.far_s;
+        let cap = far.min(self.focus_limit_s).min(opts.max_step_s * 64.0);
+        if cap < GAIN * dt || n < 8 {
+            return;
+        }
+        self.by_bench.clear();
+        self.by_bench.resize(n + 1, f64::INFINITY);
+        for p in &self.now.pairs {
+            let b = (p.gap_m - level_m) / (k * p.rate);
+            let slot = &mut self.by_bench[p.j as usize];
+            *slot = slot.min(b);
+        }
+        // Suffix minima: by_bench[j] = smallest budget of any pair whose larger bench is ≥ j.
+        for j in (0..n).rev() {
+            self.by_bench[j] = self.by_bench[j].min(self.by_bench[j + 1]);
+        }
+        let Some(benches) = (2..=n / 2).find(|&b| self.by_bench[b] >= GAIN * dt) else {
+            return;
+        };
+        let mut end_s = (self.now.time_s + cap.min(self.by_bench[benches])).min(t1_s);
+        for s in &self.skips {
+            if s.until_s > self.now.time_s {
+                // A skipped pair must rejoin at a full snapshot.
+                end_s = end_s.min(s.until_s);
+            }
+        }
+        self.base.clone_from(&self.now);
+        self.now.pairs.retain(|p| (p.j as usize) < benches);
+        let now = &mut self.now;
+        now.limiting = now
+            .pairs
+            .iter()
+            .copied()
+            .min_by(|a, b| a.sat_m.total_cmp(&b.sat_m));
+        now.min_budget_s = now
+            .pairs
+            .iter()
+            .map(|p| (p.gap_m - level_m) / (k * p.rate))
+            .fold(f64::INFINITY, f64::min);
+        self.focus = Some(Focus {
+            benches,
+            start_s: self.now.time_s,
+            end_s,
+            level_m,
+        });
+    }
+
+    /// At the end of a focused stretch (or at a contact inside it), with a full snapshot in
+    /// `check`: did the untracked pairs and the far pairs keep to their budgets?
+    fn focus_held(&self, f: &Focus, check: &Snapshot, opts: &ContactOptions) -> bool {
+        let dt = check.time_s - f.start_s;
+        if dt <= 0.0 {
+            return true;
+        }
+        benches_hold(&self.base, check, dt, opts)
+            && pairs_hold(&self.base.pairs, check, f.level_m, dt, |p| {
+                (p.j as usize) >= f.benches
+            })
+    }
+
+    /// Undo a focused stretch whose assumptions failed and forbid one as long again.
+    fn abandon_focus(&mut self, f: &Focus) {
+        self.now.clone_from(&self.base);
+        self.focus = None;
+        self.focus_limit_s = 0.5 * (f.end_s - f.start_s);
+    }
+
+    /// Make the step's end the walk's present; if it ends a focused stretch, keep the stretch
+    /// or undo it.
+    fn land(&mut self, opts: &ContactOptions) {
+        let landed_full = self.next.is_full();
+        std::mem::swap(&mut self.now, &mut self.next);
+        if let Some(f) = self.focus
+            && landed_full
+        {
+            if self.focus_held(&f, &self.now, opts) {
+                self.focus = None;
+                self.focus_limit_s = f64::INFINITY;
+            } else {
+                self.abandon_focus(&f);
+            }
+        }
+    }
+}
+
+/// Whether, `dt` after the full snapshot `from`, every pair its broad phase left out is still
+/// safe: bench k may cover at most κ·far·max(P_k, P_ref), the share of the growth that keeps
+/// each left-out pair's gap above the level (see the `bounds` module doc).
+fn benches_hold(from: &Snapshot, check: &Snapshot, dt: f64, opts: &ContactOptions) -> bool {
+    let reach = opts.safety * from.far_s;
+    from.speed_bounds
+        .iter()
+        .zip(&check.speed_bounds)
+        .all(|(&p, &q)| q * dt <= reach * p.max(from.p_ref))
+}
+
+/// Whether every pair of `pairs` accepted by `select`, with the gap it had `dt` earlier,
+/// still moves no faster than the rate that would close that gap within `dt`, at `check`.
+fn pairs_hold(
+    pairs: &[NearPair],
+    check: &Snapshot,
+    level_m: f64,
+    dt: f64,
+    select: impl Fn(&NearPair) -> bool,
+) -> bool {
+    let crude = &check.speed_bounds;
+    pairs.iter().filter(|p| select(p)).all(|p| {
+        let (i, j) = (p.i as usize, p.j as usize);
+        let allowed = (p.gap_m - level_m) / dt;
+        (p.bound == RateBound::Distance && crude[i] + crude[j] <= allowed)
+            || check.rate_bound(i, j, p.bound) <= allowed
+    })
+}
+
+impl ContactSearch {
+    /// Take one validated step of at most `dt` from `now` into `next`, landing exactly on
+    /// `t1_s` when it reaches it; returns its length. A step that reaches the end of a focused
+    /// stretch lands on it with a full snapshot.
+    fn step(
+        &mut self,
+        motion: &Motion,
+        level_m: f64,
+        mut dt: f64,
+        t1_s: f64,
+        opts: &ContactOptions,
+    ) -> Result<f64, PlaceError> {
+        let t = self.walk.now.time_s;
+        loop {
+            let mut target = if t + dt >= t1_s { t1_s } else { t + dt };
+            let coverage = match self.walk.focus {
+                Some(f) if target >= f.end_s => {
+                    target = f.end_s;
+                    Coverage::Full
+                }
+                Some(f) => Coverage::Focused { benches: f.benches },
+                None => Coverage::Full,
+            };
+            self.snapshot(motion, target, level_m, opts, coverage, Slot::Next)?;
+            let taken = target - t;
+            if self.walk.rates_hold(level_m, taken, opts) || taken <= 1e-15 * t.abs().max(1.0) {
+                return Ok(taken);
+            }
+            dt = 0.5 * taken;
+        }
+    }
+
+    /// Conservative advancement over `[t0, t1]` until a pair's gap comes within `touch_m` of
+    /// `level` (or crosses it).
+    pub(super) fn advance(
+        &mut self,
+        motion: &Motion,
+        t0_s: f64,
+        t1_s: f64,
+        level: f64,
+        touch_m: f64,
+        opts: &ContactOptions,
+    ) -> Result<Stop, ContactError> {
+        self.walk.steps = 0;
+        self.walk.focus = None;
+        self.walk.focus_limit_s = f64::INFINITY;
+        self.snapshot(motion, t0_s, level, opts, Coverage::Full, Slot::Now)?;
+        loop {
+            let t = self.walk.now.time_s;
+            let limiting = self.walk.now.limiting();
+            let mut stop = None;
+            if let Some(p) = limiting
+                && p.sat_m - level <= touch_m
+            {
+                stop = Some(Stop::Touch(p));
+            }
+            if stop.is_none() && t >= t1_s && self.walk.focus.is_none() {
+                return Ok(Stop::End);
+            }
+            if let Some(s) = stop {
+                if let Some(f) = self.walk.focus {
+                    // Check the untracked pairs at this moment before trusting the contact.
+                    self.snapshot(motion, t, f.level_m, opts, Coverage::Full, Slot::Next)?;
+                    if !self.walk.focus_held(&f, &self.walk.next, opts) {
+                        self.walk.abandon_focus(&f);
+                        continue;
+                    }
+                }
+                return Ok(s);
+            }
+            if self.walk.steps >= opts.max_steps {
+                return Err(ContactError::StepLimit { time_s: t });
+            }
+            let mut dt = self.walk.budget(opts).min(t1_s - t);
+            if self.walk.focus.is_none() && dt < t1_s - t {
+                self.walk.try_focus(level, dt, t1_s, opts);
+                dt = self.walk.budget(opts).min(t1_s - t);
+            }
+            let dt = self.step(motion, level, dt, t1_s, opts)?;
+            self.walk.steps += 1;
+            if let Some(p) = self.walk.next.limiting()
+                && p.sat_m < level
+            {
+                // The bound was beaten (only by rounding): the crossing lies in this step.
+                let stop = Stop::Crossed(p, t, t + dt);
+                if let Some(f) = self.walk.focus {
+                    let held = if self.walk.next.is_full() {
+                        self.walk.focus_held(&f, &self.walk.next, opts)
+                    } else {
+                        self.snapshot(motion, t + dt, f.level_m, opts, Coverage::Full, Slot::Now)?;
+                        self.walk.focus_held(&f, &self.walk.now, opts)
+                    };
+                    if !held {
+                        self.walk.abandon_focus(&f);
+                        continue;
+                    }
+                }
+                return Ok(stop);
+            }
+            self.walk.land(opts);
+            if dt == 0.0 {
+                return Err(ContactError::StepLimit { time_s: t });
+            }
+        }
+    }
+}
