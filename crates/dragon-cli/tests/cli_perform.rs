@@ -17,7 +17,11 @@ fn perform_json_carries_every_contract_field() {
         dir.path(),
         &["perform", "--json", "--route", route.to_str().unwrap()],
     );
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for key in [
         "length_m",
@@ -52,9 +56,16 @@ fn every_example_route_performs() {
             dir.path(),
             &["perform", "--json", "--config", route.to_str().unwrap()],
         );
-        assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        assert!(doc["contacts"].as_array().unwrap().is_empty(), "{name} collides");
+        assert!(
+            doc["contacts"].as_array().unwrap().is_empty(),
+            "{name} collides"
+        );
     }
 }
 
@@ -64,9 +75,20 @@ fn the_contest_dragon_collides_on_the_parade() {
     let route = routes_dir().join("parade.toml");
     let out = dragon(
         dir.path(),
-        &["perform", "--json", "--config", route.to_str().unwrap(), "--benches", "223"],
+        &[
+            "perform",
+            "--json",
+            "--config",
+            route.to_str().unwrap(),
+            "--benches",
+            "223",
+        ],
     );
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(doc["first_contact"]["benches"][0], 1);
 }
@@ -82,17 +104,34 @@ fn perform_table_writes_the_result1_layout() {
     .unwrap();
     let out = dragon(
         dir.path(),
-        &["perform", "--table", "--route", route.to_str().unwrap(), "--out", "res"],
+        &[
+            "perform",
+            "--table",
+            "--route",
+            route.to_str().unwrap(),
+            "--out",
+            "res",
+        ],
     );
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(dir.path().join("res/perform.xlsx").exists());
 }
 
 #[test]
 fn bad_route_descriptions_name_the_key_and_write_nothing() {
     for (body, key) in [
-        ("[[route.segment]]\nkind = \"zigzag\"\n", "route.segment[1].kind"),
-        ("[[route.segment]]\nkind = \"s_turn\"\n", "route.segment[1].kind"),
+        (
+            "[[route.segment]]\nkind = \"zigzag\"\n",
+            "route.segment[1].kind",
+        ),
+        (
+            "[[route.segment]]\nkind = \"s_turn\"\n",
+            "route.segment[1].kind",
+        ),
         (
             "[[route.segment]]\nkind = \"line\"\nlength_m = 3.0\n[[route.segment]]\nkind = \"line\"\nlength_m = 0.0\n",
             "route.segment[2].length_m",
@@ -123,12 +162,22 @@ fn bad_route_descriptions_name_the_key_and_write_nothing() {
         std::fs::write(&path, format!("[route]\n{body}")).unwrap();
         let out = dragon(
             dir.path(),
-            &["perform", "--table", "--route", path.to_str().unwrap(), "--out", "res"],
+            &[
+                "perform",
+                "--table",
+                "--route",
+                path.to_str().unwrap(),
+                "--out",
+                "res",
+            ],
         );
         assert_eq!(out.status.code(), Some(2), "{body}");
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(err.lines().count(), 1, "{err}");
         assert!(err.contains(key), "{body}: {err}");
-        assert!(!dir.path().join("res").exists(), "a file was written for {body}");
+        assert!(
+            !dir.path().join("res").exists(),
+            "a file was written for {body}"
+        );
     }
 }

@@ -29,7 +29,11 @@ fn motion(route: Route, dragon: Dragon) -> Motion {
 #[test]
 fn on_a_line_every_handle_is_on_the_line_at_the_head_speed() {
     let dragon = Dragon::new(40, 3.41, 2.2, 0.3, 0.275).unwrap();
-    let r = route(DVec2::new(1.0, -2.0), 37.0, vec![SegmentShape::Line { length_m: 50.0 }]);
+    let r = route(
+        DVec2::new(1.0, -2.0),
+        37.0,
+        vec![SegmentShape::Line { length_m: 50.0 }],
+    );
     let m = motion(r, dragon);
     let dir = DVec2::from_angle(37f64.to_radians());
     let f = m.formation_at(20.0).unwrap();
@@ -39,7 +43,10 @@ fn on_a_line_every_handle_is_on_the_line_at_the_head_speed() {
         assert!(off.abs() < 1e-12, "handle {i} is {off} m off the line");
         assert!((h.speed_ratio - 1.0).abs() < 1e-12);
         let s = (h.position - DVec2::new(1.0, -2.0)).dot(dir);
-        assert!((s - along).abs() < 1e-9, "handle {i} at {s}, expected {along}");
+        assert!(
+            (s - along).abs() < 1e-9,
+            "handle {i} at {s}, expected {along}"
+        );
         if i < dragon.benches() {
             along -= dragon.spacing_m(i);
         }
@@ -67,9 +74,14 @@ fn on_a_full_circle_the_handles_form_a_regular_polygon_at_the_head_speed() {
         let chord = (w[0].position - w[1].position).length();
         assert!((chord - dragon.spacing_m(i)).abs() < 1e-12);
         // Equal chords subtend equal angles: 2R sin(φ/2) = L.
-        let phi = (w[0].position - centre).angle_to(w[1].position - centre).abs();
+        let phi = (w[0].position - centre)
+            .angle_to(w[1].position - centre)
+            .abs();
         let expected = 2.0 * (dragon.spacing_m(i) / (2.0 * radius)).asin();
-        assert!((phi - expected).abs() < 1e-12, "bench {i}: {phi} vs {expected}");
+        assert!(
+            (phi - expected).abs() < 1e-12,
+            "bench {i}: {phi} vs {expected}"
+        );
         assert!((w[1].speed_ratio - 1.0).abs() < 1e-12);
     }
 }
@@ -159,7 +171,10 @@ fn figure_eight_contact_windows_have_the_right_signs() {
     let m = p.motion();
     let (t0, t1) = p.span_s().unwrap();
     let windows = contact_windows(&m, t0, t1, &ContactOptions::default()).unwrap();
-    assert!(!windows.is_empty(), "the dragon must meet itself at the crossing");
+    assert!(
+        !windows.is_empty(),
+        "the dragon must meet itself at the crossing"
+    );
     let mut collider = Collider::new();
     let mut sep = |t: f64| {
         let f = m.formation_at(t).unwrap();
@@ -183,7 +198,11 @@ fn figure_eight_contact_windows_have_the_right_signs() {
             t += 0.05;
         }
         if !w.open_at_end {
-            assert!(sep(w.to_s - 1e-6) < 0.0, "overlapping just before {}", w.to_s);
+            assert!(
+                sep(w.to_s - 1e-6) < 0.0,
+                "overlapping just before {}",
+                w.to_s
+            );
             assert!(sep(w.to_s + 1e-6) >= 0.0, "apart just after {}", w.to_s);
             let mut t = open + 0.05;
             while t < w.to_s - 0.05 {
@@ -239,7 +258,9 @@ fn a_circle_too_tight_for_the_head_bench_is_a_chain_jump() {
         span_s: None,
     };
     let report = perform(&p, &mut |_, _| {}).unwrap();
-    let jump = report.chain_jump.expect("a 2.86 m bench cannot follow a 2.4 m circle");
+    let jump = report
+        .chain_jump
+        .expect("a 2.86 m bench cannot follow a 2.4 m circle");
     assert_eq!(jump.handle, 1);
     assert!(report.head_speed_limit_m_s.is_none());
 }

@@ -310,7 +310,7 @@ impl<'a> Sieve<'a> {
 #[derive(Clone, Debug)]
 pub(super) struct Sampler {
     formation: Formation,
-    prefix: Vec<Handle>,
+    prefix: Formation,
     broad: BroadPhase,
     scratch: Vec<f64>,
     /// Formations placed since the count was last reset: snapshots, retried steps and the
@@ -323,7 +323,7 @@ impl Sampler {
     pub(super) fn new(dragon: &Dragon) -> Self {
         Self {
             formation: Formation::new(dragon),
-            prefix: Vec::new(),
+            prefix: Formation::new(dragon),
             broad: BroadPhase::new(),
             scratch: Vec::new(),
             placements: 0,
@@ -343,8 +343,7 @@ impl Sampler {
             motion.place(&mut self.formation, time_s)?;
             Ok(self.formation.handles())
         } else {
-            place_prefix(motion, time_s, benches, &mut self.prefix)?;
-            Ok(&self.prefix)
+            place_prefix(motion, time_s, benches, &mut self.prefix)
         }
     }
 
@@ -357,8 +356,8 @@ impl Sampler {
         time_s: f64,
     ) -> Result<Separation, PlaceError> {
         self.placements += 1;
-        place_prefix(motion, time_s, j + 1, &mut self.prefix)?;
-        let (h, d) = (&self.prefix, &motion.dragon);
+        let h = place_prefix(motion, time_s, j + 1, &mut self.prefix)?;
+        let d = &motion.dragon;
         Ok(separation(
             &d.outline(i, h[i].position, h[i + 1].position),
             &d.outline(j, h[j].position, h[j + 1].position),
@@ -393,46 +392,22 @@ impl ContactSearch {
     }
 }
 
-/// Place handles `0..=benches` of `motion` at `time_s` into `out`, exactly as
-/// [`Formation::place`] does (same chord query, same rigid-bench speed identity), for the
-/// focused stretches of the walk that only need the first few benches.
-fn place_prefix(
+/// Place handles `0..=benches` of `motion` at `time_s` into `formation`, by the one chain
+/// step ([`Formation::place_prefix`]), for the focused stretches of the walk and the
+/// single-pair separations that only need the first few benches.
+fn place_prefix<'f>(
     motion: &Motion,
     time_s: f64,
     benches: usize,
-    out: &mut Vec<Handle>,
-) -> Result<(), PlaceError> {
-    let route = &motion.route;
-    let sigma_m = motion.head_sigma_m(time_s);
-    let head = route
-        .locate(sigma_m)
-        .ok_or(PlaceError::HeadOffRoute { sigma_m })?;
-    out.clear();
-    let mut prev = Handle {
-        at: head,
-        position: route.point(head),
-        tangent: route.tangent(head),
-        speed_ratio: 1.0,
-    };
-    out.push(prev);
-    for bench in 0..benches {
-        let spacing = motion.dragon.spacing_m(bench);
-        let at = route
-            .chord_behind(prev.at, prev.position, spacing, None)
-            .ok_or(PlaceError::NoRoomBehind { handle: bench + 1 })?;
-        let position = route.point(at);
-        let tangent = route.tangent(at);
-        let e = (prev.position - position) / spacing;
-        let speed_ratio = prev.speed_ratio * prev.tangent.dot(e) / tangent.dot(e);
-        prev = Handle {
-            at,
-            position,
-            tangent,
-            speed_ratio,
-        };
-        out.push(prev);
-    }
-    Ok(())
+    formation: &'f mut Formation,
+) -> Result<&'f [Handle], PlaceError> {
+    formation.place_prefix(
+        &motion.route,
+        &motion.dragon,
+        motion.head_sigma_m(time_s),
+        benches,
+    )?;
+    Ok(&formation.handles()[..=benches])
 }
 
 #[cfg(test)]
@@ -445,8 +420,8 @@ mod tests {
     fn prefix_placement_matches_the_formation() {
         let m = CoilIn::CONTEST.motion();
         let f = m.formation_at(333.3).unwrap();
-        let mut prefix = Vec::new();
-        place_prefix(&m, 333.3, 30, &mut prefix).unwrap();
+        let mut storage = Formation::new(&m.dragon);
+        let prefix = place_prefix(&m, 333.3, 30, &mut storage).unwrap();
         assert_eq!(prefix.len(), 31);
         for (a, b) in prefix.iter().zip(f.handles()) {
             assert_close(a.position.x, b.position.x, 1e-12);
