@@ -7,6 +7,7 @@ pub mod csv;
 pub mod document;
 pub mod labels;
 pub mod route;
+pub mod sweep;
 pub mod xlsx;
 
 pub use atomic::write_atomic;
