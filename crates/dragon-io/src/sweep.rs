@@ -87,7 +87,10 @@ fn slot<'a>(config: &'a mut Config, key: &str) -> Result<Slot<'a>, SweepError> {
         ("animate", "from_s") => Slot::Optional(&mut config.animate.from_s),
         ("animate", "to_s") => Slot::Optional(&mut config.animate.to_s),
         ("route", _) => {
-            let route = config.route.as_mut().expect("the route was filled in above");
+            let route = config
+                .route
+                .as_mut()
+                .expect("the route was filled in above");
             match field {
                 "head_speed_m_s" => Slot::Real(&mut route.head_speed_m_s),
                 "heading_deg" => Slot::Real(&mut route.heading_deg),
@@ -434,7 +437,9 @@ impl Axis {
         }
         let [from, to, step] = v;
         if step <= 0.0 {
-            return Err(bad(format!("{key}: empty range, STEP must be > 0, got {step}")));
+            return Err(bad(format!(
+                "{key}: empty range, STEP must be > 0, got {step}"
+            )));
         }
         if to < from {
             return Err(bad(format!(
@@ -580,10 +585,9 @@ impl MapSpec {
 
     /// The map described by a CSV's first line.
     pub fn from_spec_line(line: &str) -> Result<Self, SweepError> {
-        let rest = line
-            .trim()
-            .strip_prefix("# dragon map ")
-            .ok_or_else(|| SweepError("not a map CSV of dragon map (no \"# dragon map\" line)".into()))?;
+        let rest = line.trim().strip_prefix("# dragon map ").ok_or_else(|| {
+            SweepError("not a map CSV of dragon map (no \"# dragon map\" line)".into())
+        })?;
         let (mut x, mut y, mut z) = (None, None, None);
         for word in rest.split_whitespace() {
             match word.split_once('=') {
@@ -660,9 +664,16 @@ impl MapSpec {
             if fields.len() != axes + 3 {
                 return Err(bad(n, &format!("expected {} fields", axes + 3)));
             }
-            let num = |s: &str| s.parse::<f64>().map_err(|_| bad(n, &format!("{s:?} is not a number")));
+            let num = |s: &str| {
+                s.parse::<f64>()
+                    .map_err(|_| bad(n, &format!("{s:?} is not a number")))
+            };
             let x = num(&fields[0])?;
-            let y = if axes == 2 { Some(num(&fields[1])?) } else { None };
+            let y = if axes == 2 {
+                Some(num(&fields[1])?)
+            } else {
+                None
+            };
             let index = *index_of
                 .get(&(x.to_bits(), y.map(f64::to_bits)))
                 .ok_or_else(|| bad(n, "this point is not on the map's grid"))?;
@@ -742,7 +753,9 @@ mod tests {
         assert!(e.contains("not a numeric"), "{e}");
         let e = set_key(&mut c, "dragon.benches", 2.5).unwrap_err().0;
         assert!(e.contains("whole number"), "{e}");
-        let e = set_key(&mut c, "route.segment[9].ratio", 1.0).unwrap_err().0;
+        let e = set_key(&mut c, "route.segment[9].ratio", 1.0)
+            .unwrap_err()
+            .0;
         assert!(e.contains("3 segments"), "{e}");
     }
 

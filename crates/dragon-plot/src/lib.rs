@@ -22,6 +22,7 @@ pub use animate::{GifOptions, HtmlOptions, Performance, write_gif, write_html};
 pub use error::PlotError;
 pub use figures::contact::ContactFigure;
 pub use figures::formation::{FormationFigure, Snapshot, snapshots};
+pub use figures::map::{MapData, MapFigure};
 pub use figures::pitch_scan::{PitchScan, PitchScanFigure};
 pub use figures::ratio::{RatioFigure, RatioProfile};
 pub use figures::separation::{SeparationFigure, SeparationTrace};

@@ -3,6 +3,7 @@
 
 pub mod contact;
 pub mod formation;
+pub mod map;
 pub mod pitch_scan;
 pub mod ratio;
 pub mod separation;
