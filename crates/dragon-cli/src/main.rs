@@ -38,6 +38,8 @@ enum Command {
     Animate(cmd::animate::AnimateArgs),
     /// The whole performance on any route (--route FILE): contacts, chain jumps, speeds, footprint.
     Perform(cmd::perform::PerformArgs),
+    /// Any answer over one or two configuration keys, in parallel: map.csv, map.svg, map.png.
+    Map(cmd::map::MapArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -52,6 +54,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Plot(a) => cmd::plot::run(a, common.context(Section::Coil)?),
         Command::Animate(a) => cmd::animate::run(a, common.context(Section::Turn)?),
         Command::Perform(a) => cmd::perform::run(a, common.context(Section::Turn)?),
+        Command::Map(a) => cmd::map::run(a, common),
     }
 }
 

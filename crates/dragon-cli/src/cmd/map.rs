@@ -1,0 +1,443 @@
+//! `dragon map`: one answer of the solvers over a grid of one or two configuration keys, in
+//! parallel, into `map.csv`, `map.svg` and `map.png`.
+//!
+//! The grid, the keys, the answers and the CSV live in `dragon_io::sweep`; the figure in
+//! `dragon_plot::figures::map`. This module runs the points with rayon behind a progress bar,
+//! stops cleanly on Ctrl-C (the finished points are written, `--resume` continues), splits a
+//! map into interleaved shards (`--shard K/N`) and joins them again (`--merge`).
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+use clap::Args;
+use dragon_io::Config;
+use dragon_io::sweep::{Answer, Axis, MapRow, MapSpec, PointOutcome, Status, SweepError, get_key};
+use dragon_plot::{DEFAULT_PNG_SCALE, Lang, MapData, MapFigure, Theme, write_figure};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+use serde_json::{Value, json};
+
+use crate::common::{CliError, CommonArgs, Context, Section, emit, print_json};
+
+/// Set by Ctrl-C: no new point is started, the finished ones are written.
+static STOP: AtomicBool = AtomicBool::new(false);
+
+/// Flags of `dragon map`.
+#[derive(Args, Clone, Debug, Default)]
+pub struct MapArgs {
+    /// First axis: any numeric configuration key and its values, e.g. turn.ratio=1:3:0.25.
+    #[arg(long, value_name = "KEY=FROM:TO:STEP", allow_hyphen_values = true)]
+    pub x: Option<String>,
+    /// Second axis, for a heatmap.
+    #[arg(long, value_name = "KEY=FROM:TO:STEP", allow_hyphen_values = true)]
+    pub y: Option<String>,
+    /// The answer: collide.time_s, min-pitch.pitch_m, turn.length_m, turn.shortest_radius_m,
+    /// max-speed.head_speed_m_s, perform.head_speed_limit_m_s or perform.first_contact_s.
+    #[arg(long, value_name = "ANSWER")]
+    pub z: Option<String>,
+    /// Compute only the K-th of N interleaved parts (1 ≤ K ≤ N) into <out>/map-K-of-N.csv.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+    /// Join the CSVs of shards (or of any parts of one map) into map.csv and its figures.
+    #[arg(long, value_name = "FILE", num_args = 1.., conflicts_with_all = ["x", "y", "z", "shard", "resume"])]
+    pub merge: Vec<PathBuf>,
+    /// Keep the points already in this map CSV (written by an earlier, perhaps interrupted,
+    /// run of the same map) and compute only the others.
+    #[arg(long, value_name = "FILE")]
+    pub resume: Option<PathBuf>,
+}
+
+impl From<SweepError> for CliError {
+    fn from(e: SweepError) -> Self {
+        Self::Input(e.0)
+    }
+}
+
+/// Parse `K/N`.
+fn parse_shard(text: &str) -> Result<(usize, usize), CliError> {
+    let bad = || CliError::Input(format!("--shard: expected K/N with 1 ≤ K ≤ N, got {text:?}"));
+    let (k, n) = text.split_once('/').ok_or_else(bad)?;
+    let (k, n): (usize, usize) = (
+        k.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if k == 0 || k > n {
+        return Err(bad());
+    }
+    Ok((k, n))
+}
+
+fn read_map(path: &PathBuf) -> Result<(MapSpec, Vec<MapRow>), CliError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError::Input(format!("cannot read {}: {e}", path.display())))?;
+    Ok(MapSpec::read_csv(&text, &path.display().to_string())?)
+}
+
+fn progress(len: usize) -> ProgressBar {
+    let bar = ProgressBar::with_draw_target(Some(len as u64), ProgressDrawTarget::stderr());
+    if let Ok(style) =
+        ProgressStyle::with_template("{bar:40} {pos}/{len} points, {elapsed} elapsed, ETA {eta}")
+    {
+        bar.set_style(style);
+    }
+    bar
+}
+
+/// Evaluate one point; a panic in a solver is a failed point, not a crash.
+fn evaluate(spec: &MapSpec, base: &Config, index: usize) -> MapRow {
+    let run = std::panic::AssertUnwindSafe(|| spec.evaluate(base, index));
+    std::panic::catch_unwind(run).unwrap_or_else(|_| {
+        let (x, y) = spec.point(index);
+        MapRow {
+            index,
+            x,
+            y,
+            outcome: PointOutcome::none(Status::Failed, "the solver panicked"),
+        }
+    })
+}
+
+/// The figure's data from a complete set of rows.
+fn figure_data(spec: &MapSpec, rows: &[MapRow]) -> MapData {
+    let mut values = vec![None; spec.len()];
+    for r in rows {
+        values[r.index] = r.outcome.value;
+    }
+    let contest_of = |axis: &Axis| get_key(&Config::default(), &axis.key).ok().flatten();
+    let contest = match (&spec.y, contest_of(&spec.x)) {
+        (None, Some(x)) => Some(dragon_core::DVec2::new(x, 0.0)),
+        (Some(ya), Some(x)) => contest_of(ya).map(|y| dragon_core::DVec2::new(x, y)),
+        _ => None,
+    };
+    let title = match &spec.y {
+        Some(y) => format!(
+            "{} over {} × {}",
+            spec.answer.name(),
+            spec.x.key,
+            y.key
+        ),
+        None => format!("{} over {}", spec.answer.name(), spec.x.key),
+    };
+    MapData {
+        title,
+        x_label: spec.x.key.clone(),
+        y_label: spec.y.as_ref().map(|y| y.key.clone()),
+        z_label: spec.answer.label().to_string(),
+        xs: spec.x.values.clone(),
+        ys: spec.y.as_ref().map_or_else(Vec::new, |y| y.values.clone()),
+        values,
+        contest,
+    }
+}
+
+/// What a run produced, for the summary and the JSON.
+struct Report {
+    spec: MapSpec,
+    rows: Vec<MapRow>,
+    computed: usize,
+    resumed: usize,
+    elapsed_s: f64,
+    shard: Option<(usize, usize)>,
+    files: Vec<PathBuf>,
+    figure: Option<Value>,
+}
+
+fn axis_json(a: &Axis) -> Value {
+    json!({ "key": a.key, "from": a.from, "to": a.to, "step": a.step, "values": a.values })
+}
+
+fn counts(rows: &[MapRow]) -> BTreeMap<&'static str, usize> {
+    let mut c: BTreeMap<&'static str, usize> =
+        Status::ALL.iter().map(|s| (s.name(), 0)).collect();
+    for r in rows {
+        *c.entry(r.outcome.status.name()).or_default() += 1;
+    }
+    c
+}
+
+fn report_json(r: &Report) -> Value {
+    let points: Vec<Value> = r
+        .rows
+        .iter()
+        .map(|p| {
+            json!({ "x": p.x, "y": p.y, "value": p.outcome.value,
+                    "status": p.outcome.status.name(), "reason": p.outcome.reason })
+        })
+        .collect();
+    json!({
+        "answer": r.spec.answer.name(),
+        "x": axis_json(&r.spec.x),
+        "y": r.spec.y.as_ref().map(axis_json),
+        "points": points,
+        "counts": counts(&r.rows),
+        "computed": r.computed,
+        "resumed": r.resumed,
+        "elapsed_s": r.elapsed_s,
+        "points_per_s": r.computed as f64 / r.elapsed_s.max(1e-9),
+        "threads": rayon::current_num_threads(),
+        "shard": r.shard.map(|(k, n)| json!([k, n])),
+        "files": r.files,
+        "figure": r.figure,
+    })
+}
+
+fn report_text(r: &Report) -> String {
+    let s = &r.spec;
+    let mut out = match &s.y {
+        Some(y) => format!(
+            "Map of {} over {} ({} values) × {} ({} values)",
+            s.answer.name(),
+            s.x.key,
+            s.nx(),
+            y.key,
+            s.ny()
+        ),
+        None => format!(
+            "Map of {} over {} ({} values)",
+            s.answer.name(),
+            s.x.key,
+            s.nx()
+        ),
+    };
+    if let Some((k, n)) = r.shard {
+        out.push_str(&format!(", shard {k} of {n}"));
+    }
+    out.push_str(&format!(": {} points\n", r.rows.len()));
+    let c = counts(&r.rows);
+    let parts: Vec<String> = c
+        .iter()
+        .filter(|(_, n)| **n > 0)
+        .map(|(s, n)| format!("{s} {n}"))
+        .collect();
+    out.push_str(&format!("  {}\n", parts.join(", ")));
+    let values: Vec<f64> = r.rows.iter().filter_map(|p| p.outcome.value).collect();
+    if let (Some(lo), Some(hi)) = (
+        values.iter().copied().reduce(f64::min),
+        values.iter().copied().reduce(f64::max),
+    ) {
+        out.push_str(&format!("  {} from {lo:.6} to {hi:.6}\n", s.answer.label()));
+    }
+    if let Some(p) = r.rows.iter().find(|p| p.outcome.status != Status::Ok) {
+        let at = match p.y {
+            Some(y) => format!("{} = {}, {} = {y}", s.x.key, p.x, s.y.as_ref().map_or("", |a| &a.key)),
+            None => format!("{} = {}", s.x.key, p.x),
+        };
+        out.push_str(&format!("  first without an answer, {at}: {}\n", p.outcome.reason));
+    }
+    out.push_str(&format!(
+        "Computed {} points in {:.2} s ({:.2} points/s on {} threads), {} kept from --resume\n",
+        r.computed,
+        r.elapsed_s,
+        r.computed as f64 / r.elapsed_s.max(1e-9),
+        rayon::current_num_threads(),
+        r.resumed
+    ));
+    for f in &r.files {
+        out.push_str(&format!("wrote {}\n", f.display()));
+    }
+    out
+}
+
+/// Write map.csv and, for a whole map, map.svg and map.png.
+fn write_outputs(ctx: &Context, r: &mut Report) -> Result<(), CliError> {
+    let name = match r.shard {
+        Some((k, n)) => format!("map-{k}-of-{n}.csv"),
+        None => "map.csv".into(),
+    };
+    let path = ctx.out_path(&name);
+    ctx.write(&path, r.spec.csv(&r.rows).as_bytes())?;
+    r.files.push(path);
+    if r.shard.is_none() && r.rows.len() == r.spec.len() {
+        let data = figure_data(&r.spec, &r.rows);
+        let theme = Theme::new(Lang::En)?;
+        let figure = MapFigure {
+            stem: "map".into(),
+            map: &data,
+        };
+        let w = write_figure(&figure, &theme, &ctx.out_dir, DEFAULT_PNG_SCALE)?;
+        let panels: Vec<Value> = w
+            .layout
+            .panels
+            .iter()
+            .map(|p| {
+                json!({ "name": p.name, "origin": [p.origin.x, p.origin.y],
+                        "scale": [p.scale.x, p.scale.y] })
+            })
+            .collect();
+        r.figure = Some(json!({ "png_scale": w.png_scale, "panels": panels }));
+        r.files.push(w.svg);
+        r.files.push(w.png);
+    }
+    Ok(())
+}
+
+fn finish(ctx: &Context, mut r: Report) -> Result<(), CliError> {
+    write_outputs(ctx, &mut r)?;
+    if ctx.json {
+        print_json(&report_json(&r))
+    } else {
+        emit(&report_text(&r));
+        Ok(())
+    }
+}
+
+fn merge(files: &[PathBuf], ctx: &Context) -> Result<(), CliError> {
+    let start = Instant::now();
+    let mut spec: Option<MapSpec> = None;
+    let mut by_index: BTreeMap<usize, MapRow> = BTreeMap::new();
+    for f in files {
+        let (s, rows) = read_map(f)?;
+        if let Some(first) = &spec {
+            if *first != s {
+                return Err(CliError::Input(format!(
+                    "--merge: {} is another map ({}), not {}",
+                    f.display(),
+                    s.spec_line().trim_start_matches("# dragon map "),
+                    first.spec_line().trim_start_matches("# dragon map ")
+                )));
+            }
+        }
+        spec = Some(s);
+        for r in rows {
+            by_index.entry(r.index).or_insert(r);
+        }
+    }
+    let spec = spec.ok_or_else(|| CliError::Input("--merge: no files".into()))?;
+    if by_index.len() < spec.len() {
+        let first = (0..spec.len()).find(|i| !by_index.contains_key(i)).unwrap_or(0);
+        let (x, y) = spec.point(first);
+        let at = match y {
+            Some(y) => format!("{} = {x}, {} = {y}", spec.x.key, spec.y.as_ref().map_or("", |a| &a.key)),
+            None => format!("{} = {x}", spec.x.key),
+        };
+        return Err(CliError::Input(format!(
+            "--merge: {} of {} points are missing (the first at {at}); is a shard left out?",
+            spec.len() - by_index.len(),
+            spec.len()
+        )));
+    }
+    let rows: Vec<MapRow> = by_index.into_values().collect();
+    let resumed = rows.len();
+    finish(
+        ctx,
+        Report {
+            spec,
+            rows,
+            computed: 0,
+            resumed,
+            elapsed_s: start.elapsed().as_secs_f64(),
+            shard: None,
+            files: Vec::new(),
+            figure: None,
+        },
+    )
+}
+
+/// Run `dragon map`.
+pub fn run(args: &MapArgs, common: &CommonArgs) -> Result<(), CliError> {
+    if !args.merge.is_empty() {
+        return merge(&args.merge, &common.context(Section::Turn)?);
+    }
+    let x = args
+        .x
+        .as_deref()
+        .ok_or_else(|| CliError::Input("--x: required (KEY=FROM:TO:STEP), or --merge FILE...".into()))?;
+    let z = args
+        .z
+        .as_deref()
+        .ok_or_else(|| CliError::Input("--z: required, the answer to map".into()))?;
+    let answer = Answer::parse(z)?;
+    let x = Axis::parse("--x", x)?;
+    let y = args.y.as_deref().map(|y| Axis::parse("--y", y)).transpose()?;
+    let spec = MapSpec::new(x, y, answer)?;
+    let shard = args.shard.as_deref().map(parse_shard).transpose()?;
+    // `--pitch` and `--head-speed` mean the coil's for questions 2-3, the turn's otherwise.
+    let section = match answer {
+        Answer::CollideTime | Answer::MinPitch => Section::Coil,
+        _ => Section::Turn,
+    };
+    let ctx = common.context(section)?;
+    let mut done: BTreeMap<usize, MapRow> = BTreeMap::new();
+    if let Some(path) = &args.resume {
+        let (s, rows) = read_map(path)?;
+        if s != spec {
+            return Err(CliError::Input(format!(
+                "--resume: {} is another map ({})",
+                path.display(),
+                s.spec_line().trim_start_matches("# dragon map ")
+            )));
+        }
+        for r in rows {
+            if r.outcome.status != Status::Failed {
+                done.insert(r.index, r);
+            }
+        }
+    }
+    let mine = |i: &usize| shard.is_none_or(|(k, n)| i % n == k - 1);
+    done.retain(|i, _| mine(i));
+    let resumed = done.len();
+    let todo: Vec<usize> = (0..spec.len())
+        .filter(|i| mine(i) && !done.contains_key(i))
+        .collect();
+    // A second handler cannot be installed in the same process; the first one still works.
+    let _ = ctrlc::set_handler(|| STOP.store(true, Ordering::SeqCst));
+    let bar = progress(todo.len());
+    let start = Instant::now();
+    let base = &ctx.config;
+    let new: Vec<MapRow> = todo
+        .par_iter()
+        .filter_map(|&i| {
+            if STOP.load(Ordering::SeqCst) {
+                return None;
+            }
+            let row = evaluate(&spec, base, i);
+            bar.inc(1);
+            Some(row)
+        })
+        .collect();
+    bar.finish_and_clear();
+    let elapsed_s = start.elapsed().as_secs_f64();
+    let computed = new.len();
+    let interrupted = computed < todo.len();
+    for r in new {
+        done.insert(r.index, r);
+    }
+    let rows: Vec<MapRow> = done.into_values().collect();
+    let mut report = Report {
+        spec,
+        rows,
+        computed,
+        resumed,
+        elapsed_s,
+        shard,
+        files: Vec::new(),
+        figure: None,
+    };
+    if interrupted {
+        write_outputs(&ctx, &mut report)?;
+        let file = report.files.first().cloned().unwrap_or_default();
+        return Err(CliError::Failure(format!(
+            "interrupted: {} of {} points written to {}; add --resume {} to continue",
+            report.rows.len(),
+            todo.len() + resumed,
+            file.display(),
+            file.display()
+        )));
+    }
+    finish(&ctx, report)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shard_needs_k_within_n() {
+        assert_eq!(parse_shard("2/3").unwrap(), (2, 3));
+        assert!(parse_shard("0/3").is_err());
+        assert!(parse_shard("4/3").is_err());
+        assert!(parse_shard("x").is_err());
+    }
+}
