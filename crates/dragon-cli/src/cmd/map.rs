@@ -57,7 +57,11 @@ impl From<SweepError> for CliError {
 
 /// Parse `K/N`.
 fn parse_shard(text: &str) -> Result<(usize, usize), CliError> {
-    let bad = || CliError::Input(format!("--shard: expected K/N with 1 ≤ K ≤ N, got {text:?}"));
+    let bad = || {
+        CliError::Input(format!(
+            "--shard: expected K/N with 1 ≤ K ≤ N, got {text:?}"
+        ))
+    };
     let (k, n) = text.split_once('/').ok_or_else(bad)?;
     let (k, n): (usize, usize) = (
         k.trim().parse().map_err(|_| bad())?,
@@ -112,12 +116,7 @@ fn figure_data(spec: &MapSpec, rows: &[MapRow]) -> MapData {
         _ => None,
     };
     let title = match &spec.y {
-        Some(y) => format!(
-            "{} over {} × {}",
-            spec.answer.name(),
-            spec.x.key,
-            y.key
-        ),
+        Some(y) => format!("{} over {} × {}", spec.answer.name(), spec.x.key, y.key),
         None => format!("{} over {}", spec.answer.name(), spec.x.key),
     };
     MapData {
@@ -149,8 +148,7 @@ fn axis_json(a: &Axis) -> Value {
 }
 
 fn counts(rows: &[MapRow]) -> BTreeMap<&'static str, usize> {
-    let mut c: BTreeMap<&'static str, usize> =
-        Status::ALL.iter().map(|s| (s.name(), 0)).collect();
+    let mut c: BTreeMap<&'static str, usize> = Status::ALL.iter().map(|s| (s.name(), 0)).collect();
     for r in rows {
         *c.entry(r.outcome.status.name()).or_default() += 1;
     }
@@ -221,10 +219,18 @@ fn report_text(r: &Report) -> String {
     }
     if let Some(p) = r.rows.iter().find(|p| p.outcome.status != Status::Ok) {
         let at = match p.y {
-            Some(y) => format!("{} = {}, {} = {y}", s.x.key, p.x, s.y.as_ref().map_or("", |a| &a.key)),
+            Some(y) => format!(
+                "{} = {}, {} = {y}",
+                s.x.key,
+                p.x,
+                s.y.as_ref().map_or("", |a| &a.key)
+            ),
             None => format!("{} = {}", s.x.key, p.x),
         };
-        out.push_str(&format!("  first without an answer, {at}: {}\n", p.outcome.reason));
+        out.push_str(&format!(
+            "  first without an answer, {at}: {}\n",
+            p.outcome.reason
+        ));
     }
     out.push_str(&format!(
         "Computed {} points in {:.2} s ({:.2} points/s on {} threads), {} kept from --resume\n",
@@ -306,10 +312,16 @@ fn merge(files: &[PathBuf], ctx: &Context) -> Result<(), CliError> {
     }
     let spec = spec.ok_or_else(|| CliError::Input("--merge: no files".into()))?;
     if by_index.len() < spec.len() {
-        let first = (0..spec.len()).find(|i| !by_index.contains_key(i)).unwrap_or(0);
+        let first = (0..spec.len())
+            .find(|i| !by_index.contains_key(i))
+            .unwrap_or(0);
         let (x, y) = spec.point(first);
         let at = match y {
-            Some(y) => format!("{} = {x}, {} = {y}", spec.x.key, spec.y.as_ref().map_or("", |a| &a.key)),
+            Some(y) => format!(
+                "{} = {x}, {} = {y}",
+                spec.x.key,
+                spec.y.as_ref().map_or("", |a| &a.key)
+            ),
             None => format!("{} = {x}", spec.x.key),
         };
         return Err(CliError::Input(format!(
@@ -340,17 +352,20 @@ pub fn run(args: &MapArgs, common: &CommonArgs) -> Result<(), CliError> {
     if !args.merge.is_empty() {
         return merge(&args.merge, &common.context(Section::Turn)?);
     }
-    let x = args
-        .x
-        .as_deref()
-        .ok_or_else(|| CliError::Input("--x: required (KEY=FROM:TO:STEP), or --merge FILE...".into()))?;
+    let x = args.x.as_deref().ok_or_else(|| {
+        CliError::Input("--x: required (KEY=FROM:TO:STEP), or --merge FILE...".into())
+    })?;
     let z = args
         .z
         .as_deref()
         .ok_or_else(|| CliError::Input("--z: required, the answer to map".into()))?;
     let answer = Answer::parse(z)?;
     let x = Axis::parse("--x", x)?;
-    let y = args.y.as_deref().map(|y| Axis::parse("--y", y)).transpose()?;
+    let y = args
+        .y
+        .as_deref()
+        .map(|y| Axis::parse("--y", y))
+        .transpose()?;
     let spec = MapSpec::new(x, y, answer)?;
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
     // `--pitch` and `--head-speed` mean the coil's for questions 2-3, the turn's otherwise.

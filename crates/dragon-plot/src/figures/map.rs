@@ -235,25 +235,35 @@ impl MapFigure<'_> {
                 9.0 * (y1 - y0) / ph.max(1) as f64,
             )
         };
-        for (k, v) in m.values.iter().enumerate() {
-            let (ix, iy) = (k % nx, k / nx);
-            let cell = Bounds {
-                min: DVec2::new(xe[ix], ye[iy]),
-                max: DVec2::new(xe[ix + 1], ye[iy + 1]),
-            };
-            let fill = v.map_or(NO_ANSWER_FILL, |v| self.colour(v, lo, hi));
+        let view = Bounds {
+            min: DVec2::new(x0, y0),
+            max: DVec2::new(x1, y1),
+        };
+        // The hatched background shows through wherever a point has no answer, in one piece.
+        let answered = m.values.iter().flatten().count();
+        if answered < m.values.len() {
             chart
                 .draw_series(std::iter::once(Rectangle::new(
-                    [(cell.min.x, cell.min.y), (cell.max.x, cell.max.y)],
-                    fill.plotters().filled(),
+                    [(x0, y0), (x1, y1)],
+                    NO_ANSWER_FILL.plotters().filled(),
                 )))
                 .map_err(draw_err)?;
-            if v.is_none() {
-                hatch(&mut chart, &cell, spacing)?;
-            }
+            hatch(&mut chart, &view, spacing)?;
+        }
+        for (k, v) in m.values.iter().enumerate() {
+            let (ix, iy) = (k % nx, k / nx);
+            let Some(v) = v else { continue };
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(xe[ix], ye[iy]), (xe[ix + 1], ye[iy + 1])],
+                    self.colour(*v, lo, hi).plotters().filled(),
+                )))
+                .map_err(draw_err)?;
         }
         let ticks = nice_ticks(lo, hi, 6);
-        if m.xs.len() >= 3 && m.ys.len() >= 3 {
+        // Contours read well on a mostly answered grid; on a ragged one they are fragments.
+        let contours = m.xs.len() >= 3 && m.ys.len() >= 3 && 4 * answered >= 3 * m.values.len();
+        if contours {
             for &level in &ticks {
                 for [a, b] in contour_segments(m, level) {
                     chart
@@ -265,10 +275,6 @@ impl MapFigure<'_> {
                 }
             }
         }
-        let view = Bounds {
-            min: DVec2::new(x0, y0),
-            max: DVec2::new(x1, y1),
-        };
         let mut layout = Layout::default();
         layout.panels.push(panel_map(&chart, "map", view));
         if let Some(c) = m.contest.filter(|c| view.contains(*c)) {
@@ -294,19 +300,22 @@ impl MapFigure<'_> {
         layout
             .panels
             .push(self.colour_bar(&bar_area, theme, lo, hi, &ticks, margins)?);
-        let mut entries = vec![(
-            Swatch::Fill(NO_ANSWER_FILL, HATCH),
-            theme
-                .pick("no answer (hatched)", "无解（斜线）")
-                .to_string(),
-        )];
+        let mut entries = Vec::new();
+        if answered < m.values.len() {
+            entries.push((
+                Swatch::Fill(NO_ANSWER_FILL, HATCH),
+                theme
+                    .pick("no answer (hatched)", "无解（斜线）")
+                    .to_string(),
+            ));
+        }
         if m.contest.is_some() {
             entries.push((
                 Swatch::Dot(colour::BACKGROUND),
                 theme.pick("contest configuration", "赛题参数").to_string(),
             ));
         }
-        if m.xs.len() >= 3 && m.ys.len() >= 3 {
+        if contours {
             entries.push((
                 Swatch::Line(Rgb(150, 150, 150), 2, false),
                 theme
