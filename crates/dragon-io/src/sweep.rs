@@ -56,10 +56,8 @@ fn slot<'a>(config: &'a mut Config, key: &str) -> Result<Slot<'a>, SweepError> {
     let not_numeric = || err(format!("{key}: is not a numeric configuration key"));
     let unknown = || err(format!("{key}: unknown configuration key"));
     let (table, field) = key.split_once('.').unwrap_or((key, ""));
-    if table == "route" {
-        if config.route.is_none() {
-            config.route = Some(config.route_config());
-        }
+    if table == "route" && config.route.is_none() {
+        config.route = Some(config.route_config());
     }
     Ok(match (table, field) {
         ("dragon", "benches") => Slot::Whole(&mut config.dragon.benches),

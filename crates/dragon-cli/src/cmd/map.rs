@@ -295,15 +295,13 @@ fn merge(files: &[PathBuf], ctx: &Context) -> Result<(), CliError> {
     let mut by_index: BTreeMap<usize, MapRow> = BTreeMap::new();
     for f in files {
         let (s, rows) = read_map(f)?;
-        if let Some(first) = &spec {
-            if *first != s {
-                return Err(CliError::Input(format!(
-                    "--merge: {} is another map ({}), not {}",
-                    f.display(),
-                    s.spec_line().trim_start_matches("# dragon map "),
-                    first.spec_line().trim_start_matches("# dragon map ")
-                )));
-            }
+        if let Some(first) = spec.as_ref().filter(|first| **first != s) {
+            return Err(CliError::Input(format!(
+                "--merge: {} is another map ({}), not {}",
+                f.display(),
+                s.spec_line().trim_start_matches("# dragon map "),
+                first.spec_line().trim_start_matches("# dragon map ")
+            )));
         }
         spec = Some(s);
         for r in rows {
