@@ -12,12 +12,13 @@ use std::fmt::Write as _;
 
 use dragon_core::contact::ContactOptions;
 use dragon_core::solve::max_speed::max_head_speed;
+use dragon_core::solve::min_pitch::{SearchOptions, evaluate_pitch, min_pitch_with};
 use dragon_core::solve::perform::PerformError;
 use dragon_core::solve::terminate::{Outcome as Termination, termination};
 use dragon_core::solve::turnaround::{ShortestOptions, shortest_turn};
 
 use crate::config::Config;
-use crate::document::{pitch_problem, solve_min_pitch};
+use crate::document::pitch_problem;
 
 /// Why a key, an axis or a map file is unusable: one line naming what and why.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -333,7 +334,17 @@ impl Answer {
                     Ok(p) => p,
                     Err(e) => return invalid(&e),
                 };
-                match solve_min_pitch(&problem) {
+                // One pitch at a time: the map runs its points in parallel already, and the
+                // search walks fewer pitches with batches of one.
+                let opts = SearchOptions::default_for(&problem);
+                let contact = ContactOptions::default();
+                let found = min_pitch_with(&problem, &opts, |pitches| {
+                    pitches
+                        .iter()
+                        .map(|&p| evaluate_pitch(&problem, p, None, &contact))
+                        .collect()
+                });
+                match found {
                     Ok(r) => P::ok(r.pitch_m),
                     Err(e) => none(&e),
                 }
