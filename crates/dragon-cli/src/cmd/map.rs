@@ -9,7 +9,7 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use clap::Args;
 use dragon_io::Config;
@@ -47,6 +47,10 @@ pub struct MapArgs {
     /// run of the same map) and compute only the others.
     #[arg(long, value_name = "FILE")]
     pub resume: Option<PathBuf>,
+    /// Give up on a point after this many seconds and record it as failed. The solvers cannot
+    /// be interrupted, so the abandoned point keeps a core busy until the map ends.
+    #[arg(long, value_name = "S")]
+    pub point_timeout: Option<f64>,
 }
 
 impl From<SweepError> for CliError {
@@ -101,6 +105,31 @@ fn evaluate(spec: &MapSpec, base: &Config, index: usize) -> MapRow {
             outcome: PointOutcome::none(Status::Failed, "the solver panicked"),
         }
     })
+}
+
+/// Evaluate one point on a thread of its own, waiting at most `budget`.
+fn evaluate_within(spec: &MapSpec, base: &Config, index: usize, budget: Duration) -> MapRow {
+    let (tx, rx) = std::sync::mpsc::channel();
+    let (spec_owned, base_owned) = (spec.clone(), base.clone());
+    let spawned = std::thread::Builder::new().spawn(move || {
+        let _ = tx.send(evaluate(&spec_owned, &base_owned, index));
+    });
+    let (x, y) = spec.point(index);
+    let failed = |reason: String| MapRow {
+        index,
+        x,
+        y,
+        outcome: PointOutcome::none(Status::Failed, reason),
+    };
+    match spawned {
+        Ok(_) => rx.recv_timeout(budget).unwrap_or_else(|_| {
+            failed(format!(
+                "no answer within --point-timeout {} s",
+                budget.as_secs_f64()
+            ))
+        }),
+        Err(e) => failed(format!("cannot start a thread: {e}")),
+    }
 }
 
 /// The figure's data from a complete set of rows.
@@ -366,6 +395,15 @@ pub fn run(args: &MapArgs, common: &CommonArgs) -> Result<(), CliError> {
         .transpose()?;
     let spec = MapSpec::new(x, y, answer)?;
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
+    let budget = match args.point_timeout {
+        Some(s) if s.is_finite() && s > 0.0 => Some(Duration::from_secs_f64(s)),
+        Some(s) => {
+            return Err(CliError::Input(format!(
+                "--point-timeout: must be a positive number of seconds, got {s}"
+            )));
+        }
+        None => None,
+    };
     // `--pitch` and `--head-speed` mean the coil's for questions 2-3, the turn's otherwise.
     let section = match answer {
         Answer::CollideTime | Answer::MinPitch => Section::Coil,
@@ -405,7 +443,10 @@ pub fn run(args: &MapArgs, common: &CommonArgs) -> Result<(), CliError> {
             if STOP.load(Ordering::SeqCst) {
                 return None;
             }
-            let row = evaluate(&spec, base, i);
+            let row = match budget {
+                Some(b) => evaluate_within(&spec, base, i, b),
+                None => evaluate(&spec, base, i),
+            };
             bar.inc(1);
             Some(row)
         })

@@ -305,7 +305,7 @@ impl MapFigure<'_> {
             entries.push((
                 Swatch::Fill(NO_ANSWER_FILL, HATCH),
                 theme
-                    .pick("no answer (hatched)", "无解（斜线）")
+                    .pick("no answer or failed (hatched)", "无解或失败（斜线）")
                     .to_string(),
             ));
         }
@@ -475,7 +475,7 @@ impl MapFigure<'_> {
             entries.push((
                 Swatch::Fill(NO_ANSWER_FILL, HATCH),
                 theme
-                    .pick("no answer (hatched)", "无解（斜线）")
+                    .pick("no answer or failed (hatched)", "无解或失败（斜线）")
                     .to_string(),
             ));
         }
