@@ -196,6 +196,44 @@ fn contour_segments(m: &MapData, level: f64) -> Vec<[DVec2; 2]> {
     out
 }
 
+/// A value chart over `view` with its axes drawn, its margins, and the spacing of hatch lines
+/// in axis units (about 9 SVG units apart, at 45° on screen).
+fn axis_chart<'a, 'b>(
+    area: &'a Area<'b>,
+    theme: &Theme,
+    view: &Bounds,
+    x_label: &str,
+    y_label: &str,
+) -> Result<(Chart<'a, 'b>, Margins, DVec2)> {
+    let size = view.size();
+    let y_dec = decimals(size.y) + 1;
+    let margins = Margins {
+        outer: 16,
+        x_labels: 56,
+        y_labels: 44 + 11 * (y_dec as u32 + 2),
+    };
+    let mut chart = value_chart(
+        area,
+        view.min.x..view.max.x,
+        view.min.y..view.max.y,
+        margins,
+    )?;
+    axes(
+        &mut chart,
+        theme,
+        x_label,
+        y_label,
+        decimals(size.x) + 1,
+        y_dec,
+    )?;
+    let (pw, ph) = chart.plotting_area().dim_in_pixel();
+    let spacing = DVec2::new(
+        9.0 * size.x / pw.max(1) as f64,
+        9.0 * size.y / ph.max(1) as f64,
+    );
+    Ok((chart, margins, spacing))
+}
+
 impl MapFigure<'_> {
     fn colour(&self, v: f64, lo: f64, hi: f64) -> Rgb {
         colour::viridis((v - lo) / (hi - lo))
@@ -210,35 +248,14 @@ impl MapFigure<'_> {
         let ye = cell_edges(&m.ys);
         let (x0, x1) = (xe[0], xe[xe.len() - 1]);
         let (y0, y1) = (ye[0], ye[ye.len() - 1]);
-        let y_dec = decimals(y1 - y0) + 1;
-        let margins = Margins {
-            outer: 16,
-            x_labels: 56,
-            y_labels: 44 + 11 * (y_dec as u32 + 2),
-        };
-        let mut chart = value_chart(&main, x0..x1, y0..y1, margins)?;
-        axes(
-            &mut chart,
-            theme,
-            &m.x_label,
-            m.y_label.as_deref().unwrap_or(""),
-            decimals(x1 - x0) + 1,
-            y_dec,
-        )?;
-        let (lo, hi) = m.value_range();
-        let nx = m.xs.len();
-        let spacing = {
-            let (pw, ph) = chart.plotting_area().dim_in_pixel();
-            // About 9 SVG units between hatch lines, at 45° on screen.
-            DVec2::new(
-                9.0 * (x1 - x0) / pw.max(1) as f64,
-                9.0 * (y1 - y0) / ph.max(1) as f64,
-            )
-        };
         let view = Bounds {
             min: DVec2::new(x0, y0),
             max: DVec2::new(x1, y1),
         };
+        let y_label = m.y_label.as_deref().unwrap_or("");
+        let (mut chart, margins, spacing) = axis_chart(&main, theme, &view, &m.x_label, y_label)?;
+        let (lo, hi) = m.value_range();
+        let nx = m.xs.len();
         // The hatched background shows through wherever a point has no answer, in one piece.
         let answered = m.values.iter().flatten().count();
         if answered < m.values.len() {
@@ -389,32 +406,11 @@ impl MapFigure<'_> {
         };
         let (vlo, vhi) = m.value_range();
         let (lo, hi) = padded_range([vlo, vhi].into_iter(), 0.08, 1e-9);
-        let y_dec = decimals(hi - lo) + 1;
-        let margins = Margins {
-            outer: 16,
-            x_labels: 56,
-            y_labels: 44 + 11 * (y_dec as u32 + 2),
-        };
-        let mut chart = value_chart(&body, x0..x1, lo..hi, margins)?;
-        axes(
-            &mut chart,
-            theme,
-            &m.x_label,
-            &m.z_label,
-            decimals(x1 - x0) + 1,
-            y_dec,
-        )?;
-        let spacing = {
-            let (pw, ph) = chart.plotting_area().dim_in_pixel();
-            DVec2::new(
-                9.0 * (x1 - x0) / pw.max(1) as f64,
-                9.0 * (hi - lo) / ph.max(1) as f64,
-            )
-        };
         let view = Bounds {
             min: DVec2::new(x0, lo),
             max: DVec2::new(x1, hi),
         };
+        let (mut chart, _, spacing) = axis_chart(&body, theme, &view, &m.x_label, &m.z_label)?;
         let mut any_none = false;
         for (ix, v) in m.values.iter().enumerate() {
             if v.is_none() {
