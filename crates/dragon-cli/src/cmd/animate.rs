@@ -56,12 +56,40 @@ pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliErr
     a.from_s = args.from.or(a.from_s);
     a.to_s = args.to.or(a.to_s);
     config.validate()?;
-    let (from, to) = config.animation_range_s();
+    // On a [route] the default range is the route's span; otherwise the question-4 table's.
+    let route = match &config.route {
+        Some(_) => Some(config.performance()?),
+        None => None,
+    };
+    let (from, to) = match &route {
+        Some(p) if config.animate.from_s.is_none() || config.animate.to_s.is_none() => {
+            let span = p
+                .span_s()
+                .map_err(|e| CliError::from(dragon_io::document::perform_error(e)))?;
+            (
+                config.animate.from_s.unwrap_or(span.0),
+                config.animate.to_s.unwrap_or(span.1),
+            )
+        }
+        _ => config.animation_range_s(),
+    };
+    if (to - from) * config.animate.fps / config.animate.speedup > 20_000.0 {
+        return Err(input(
+            "animate.speedup",
+            format!(
+                "the route's {:.0} s would take more than 20000 frames: raise animate.speedup or set animate.from_s/to_s",
+                to - from
+            ),
+        ));
+    }
     let a = &config.animate;
     let (fps, width_px, height_px) = (a.fps, a.width_px as u32, a.height_px as u32);
     let t = &config.turn;
     let times = time_grid(from, to, a.speedup / fps);
-    let motion = crate::cmd::turn::setup(ctx)?.motion()?;
+    let motion = match &route {
+        Some(p) => p.motion(),
+        None => crate::cmd::turn::setup(ctx)?.motion()?,
+    };
     let mut collider = Collider::new();
     let contacts = |f: &Formation| match collider.closest_pair(&motion.dragon, f, PairFilter::All) {
         Some(p) if p.separation.distance_m <= 0.0 => vec![p.benches],
@@ -69,11 +97,16 @@ pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliErr
     };
     let mut perf = Performance::sample(&motion, &times, contacts)
         .map_err(|e| input("turn.from_s", e.to_string()))?;
-    perf.circle_radius_m = Some(t.radius_m);
-    perf.title = (
-        "Bench dragon: coil in, turn around, coil out".into(),
-        "板凳龙：盘入、调头、盘出".into(),
-    );
+    if route.is_none() {
+        perf.circle_radius_m = Some(t.radius_m);
+        perf.title = (
+            "Bench dragon: coil in, turn around, coil out".into(),
+            "板凳龙：盘入、调头、盘出".into(),
+        );
+    } else {
+        let name = config.route_config().name.unwrap_or_else(|| "route".into());
+        perf.title = (format!("Bench dragon: {name}"), format!("板凳龙：{name}"));
+    }
     let gif_path = ctx.out_path("performance.gif");
     let html_path = ctx.out_path("performance.html");
     let bar = ProgressBar::new(times.len() as u64).with_style(

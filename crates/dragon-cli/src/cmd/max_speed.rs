@@ -5,11 +5,12 @@ use std::path::PathBuf;
 
 use clap::Args;
 use dragon_core::solve::max_speed::{MaxSpeed, max_head_speed, ratio_profile};
+use dragon_core::solve::perform::SpeedLimit;
 use dragon_core::solve::turnaround::{ShortestOptions, Turnaround, shortest_turn};
 use serde_json::{Value, json};
 
 use crate::cmd::turn::setup;
-use crate::common::{CliError, Context, Part, print_json, render_rows};
+use crate::common::{CliError, Context, Part, emit, print_json, render_rows};
 
 /// Step of the `--profile` CSV, in seconds at 1 m/s.
 pub const PROFILE_STEP_S: f64 = 0.05;
@@ -129,8 +130,61 @@ fn answer_text(r: &MaxSpeedResult) -> String {
     )
 }
 
+/// `dragon max-speed` on the `[route]` in force (a `--route FILE` or a `[route]` table).
+fn run_on_route(args: &MaxSpeedArgs, ctx: &Context) -> Result<(), CliError> {
+    let mut p = ctx.config.performance()?;
+    if let Some(v) = args.limit {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(CliError::Input(format!(
+                "--limit: must be a finite positive speed, got {v}"
+            )));
+        }
+        p.max_handle_speed_m_s = v;
+    }
+    let answer = dragon_core::solve::perform::speed_limit(&p)
+        .map_err(|e| CliError::from(dragon_io::document::perform_error(e)))?;
+    let d = &p.dragon;
+    match answer {
+        SpeedLimit::Bounded {
+            peak,
+            head_speed_m_s,
+        } => {
+            if ctx.json {
+                return print_json(&json!({
+                    "head_speed_m_s": head_speed_m_s,
+                    "max_ratio": peak.ratio,
+                    "time_s": peak.time_s,
+                    "handle": peak.handle,
+                    "handle_name": d.handle_name(peak.handle),
+                    "limit_m_s": p.max_handle_speed_m_s,
+                    "route": true,
+                    "chain_jump": null,
+                }));
+            }
+            emit(&format!(
+                "v_max = {head_speed_m_s:.9} m/s (limit {} m/s) on the route: the largest speed ratio is {:.9}, reached by handle {} ({}, {}) at t = {:.6} s on the route's clock at {} m/s\n",
+                p.max_handle_speed_m_s,
+                peak.ratio,
+                peak.handle,
+                d.handle_name_en(peak.handle),
+                d.handle_name(peak.handle),
+                peak.time_s * p.head_speed_m_s,
+                1.0
+            ));
+            Ok(())
+        }
+        SpeedLimit::Unbounded(j) => Err(CliError::Input(format!(
+            "route: the chain cannot follow this route continuously (handle {} at t = {:.6} s), so handle speeds are unbounded and no head speed keeps them under the limit",
+            j.handle, j.time_s
+        ))),
+    }
+}
+
 /// Run `dragon max-speed`.
 pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), CliError> {
+    if ctx.config.route.is_some() {
+        return run_on_route(args, &ctx);
+    }
     let r = compute(args, &mut ctx)?;
     let m = &r.answer;
     if ctx.json {

@@ -241,21 +241,7 @@ pub fn perform(
     // Check the whole dragon can stand at both ends before the long work.
     motion.formation_at(t0)?;
     motion.formation_at(t1)?;
-    // The first handle of every spacing passes every place of the route the dragon covers.
-    let rear_start = {
-        let f = motion.formation_at(t0)?;
-        motion.route.sigma_m(f.handles()[p.dragon.handles() - 1].at)
-    };
-    let chain_jump = first_jump_on(&motion.route, &p.dragon, rear_start, s1).and_then(|jump| {
-        let head =
-            head_sigma_with_handle_at(&motion.route, &p.dragon, jump.bench, jump.front_sigma_m)?;
-        let time_s = motion.time_at_sigma_s(head);
-        (time_s <= t1).then_some(ChainJump {
-            time_s: time_s.max(t0),
-            handle: jump.bench + 1,
-            jump,
-        })
-    });
+    let chain_jump = chain_jump(p, &motion, t0, t1)?;
     progress(Stage::ChainJumps, 1.0);
     let end_s = chain_jump.map_or(t1, |j| j.time_s);
     let windows = if end_s > t0 {
@@ -264,19 +250,11 @@ pub fn perform(
         Vec::new()
     };
     progress(Stage::Contacts, 1.0);
-    let (speed_peak, head_speed_limit_m_s) = if chain_jump.is_none() {
-        let mut eval = RatioEvaluator::new(&motion.route, &p.dragon, false);
-        let (best, _, _) = certified_peak(&mut eval, s0, s1, SCAN_STEP_M)
-            .map_err(|e| PerformError::Span(e.reason))?;
-        let peak = SpeedPeak {
-            ratio: best.ratio,
-            time_s: motion.time_at_sigma_s(best.head_sigma_m),
-            handle: best.handle,
-        };
-        (Some(peak), Some(p.max_handle_speed_m_s / best.ratio))
-    } else {
-        (None, None)
+    let speed_peak = match chain_jump {
+        None => Some(speed_peak_over(&motion, s0, s1)?),
+        Some(_) => None,
     };
+    let head_speed_limit_m_s = speed_peak.map(|s| p.max_handle_speed_m_s / s.ratio);
     progress(Stage::Speeds, 1.0);
     let footprint = footprint(&motion, s0, s1)?;
     progress(Stage::Footprint, 1.0);
@@ -288,6 +266,80 @@ pub fn perform(
         head_speed_limit_m_s,
         footprint,
     })
+}
+
+/// The largest speed ratio with the head between route σ `s0` and `s1`, by the certified
+/// scan of question 5 with every handle placed.
+fn speed_peak_over(motion: &Motion, s0: f64, s1: f64) -> Result<SpeedPeak, PerformError> {
+    let mut eval = RatioEvaluator::new(&motion.route, &motion.dragon, false);
+    let (best, _, _) =
+        certified_peak(&mut eval, s0, s1, SCAN_STEP_M).map_err(|e| PerformError::Span(e.reason))?;
+    Ok(SpeedPeak {
+        ratio: best.ratio,
+        time_s: motion.time_at_sigma_s(best.head_sigma_m),
+        handle: best.handle,
+    })
+}
+
+/// What limits the head's speed on a route: the largest speed ratio and the head speed limit,
+/// or the chain jump that makes speeds unbounded.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SpeedLimit {
+    /// The chain follows the route: the peak, and limit / peak.
+    Bounded {
+        /// The largest ratio.
+        peak: SpeedPeak,
+        /// The largest head speed under the handle limit.
+        head_speed_m_s: f64,
+    },
+    /// The chain cannot follow: speeds grow without bound near this moment.
+    Unbounded(ChainJump),
+}
+
+/// The head speed limit over the span (question 5 on any route), without the contact search.
+pub fn speed_limit(p: &Performance) -> Result<SpeedLimit, PerformError> {
+    let (t0, t1) = p.span_s()?;
+    let motion = p.motion();
+    let (s0, s1) = (motion.head_sigma_m(t0), motion.head_sigma_m(t1));
+    if let Some(j) = chain_jump(p, &motion, t0, t1)? {
+        return Ok(SpeedLimit::Unbounded(j));
+    }
+    let peak = speed_peak_over(&motion, s0, s1)?;
+    Ok(SpeedLimit::Bounded {
+        peak,
+        head_speed_m_s: p.max_handle_speed_m_s / peak.ratio,
+    })
+}
+
+/// The first chain jump with the head in the span, if any.
+fn chain_jump(
+    p: &Performance,
+    motion: &Motion,
+    t0: f64,
+    t1: f64,
+) -> Result<Option<ChainJump>, PerformError> {
+    let s1 = motion.head_sigma_m(t1);
+    // The first handle of every spacing passes every place of the route the dragon covers.
+    let rear_start = {
+        let f = motion.formation_at(t0)?;
+        motion.route.sigma_m(f.handles()[p.dragon.handles() - 1].at)
+    };
+    Ok(
+        first_jump_on(&motion.route, &p.dragon, rear_start, s1).and_then(|jump| {
+            let head = head_sigma_with_handle_at(
+                &motion.route,
+                &p.dragon,
+                jump.bench,
+                jump.front_sigma_m,
+            )?;
+            let time_s = motion.time_at_sigma_s(head);
+            (time_s <= t1).then_some(ChainJump {
+                time_s: time_s.max(t0),
+                handle: jump.bench + 1,
+                jump,
+            })
+        }),
+    )
 }
 
 /// The box of every bench outline with the head between route σ `s0` and `s1`.
