@@ -26,11 +26,26 @@
 //! The rates are those at the step's start, so they are inflated by a safety factor κ
 //! ([`ContactOptions::safety`], 1.1) and checked again at the step's end: if any near pair's
 //! rate has grown past the rate that would close its gap within the step, or any bench's
-//! speed bound past what its growth covers, the step is halved and retried. The rates are
-//! continuous along any route (handle tangents and speed ratios are continuous, also across
-//! segment joins), and the cap ([`ContactOptions::max_step_s`]) keeps steps short against
-//! their rate of change, so checking both ends of a step suffices in practice. A contact window can therefore never be jumped over, however short it is:
-//! unlike a fixed-step scan, the walk slows down wherever any pair comes close.
+//! speed bound past what its growth covers, the step is halved and retried. The cap
+//! ([`ContactOptions::max_step_s`]) keeps steps short against the rates' change, so checking
+//! both ends of a step suffices in practice. A contact window can therefore never be jumped
+//! over, however short it is: unlike a fixed-step scan, the walk slows down wherever any
+//! pair comes close.
+//!
+//! # On any route
+//!
+//! Nothing above depends on the route's shape, only on two facts about the motion: every
+//! bench is rigid (so its outline moves by the velocity field u + ω (x − c)⊥ of its two
+//! handles), and the handle positions and velocities are continuous in time (so the rates
+//! at a step's ends bound them within it, with the safety factor and the cap). Both hold on
+//! spirals, arcs and lines alike. At a join of two segments the route is continuous in
+//! position and tangent (the route description builds it so), and a handle's speed ratio
+//! follows from its tangent and its neighbour's by the rigid-bench identity, so positions and
+//! velocities stay continuous as a handle crosses a join; only the curvature jumps, which
+//! changes the rates' derivative, not the rates. What breaks continuity is a chain jump: a
+//! rear handle that leaps to another part of the route, or whose speed is unbounded, where a
+//! bench is too long for a tight curve ([`crate::jump`]). Route analyses therefore find the
+//! first jump first and search contacts only up to it (`solve::perform`).
 
 mod bounds;
 mod refine;
