@@ -32,7 +32,11 @@ fn parade_1km() -> Performance {
         segments.push(SegmentShape::Arc {
             radius_m: 8.0,
             angle_deg: 90.0,
-            turn: if k % 2 == 0 { TurnSense::Left } else { TurnSense::Right },
+            turn: if k % 2 == 0 {
+                TurnSense::Left
+            } else {
+                TurnSense::Right
+            },
         });
     }
     segments.push(SegmentShape::Arc {
@@ -59,7 +63,8 @@ fn parade_1km() -> Performance {
 
 fn routes(c: &mut Criterion) {
     let mut slow = c.benchmark_group("perform");
-    slow.sample_size(10).measurement_time(Duration::from_secs(15));
+    slow.sample_size(10)
+        .measurement_time(Duration::from_secs(15));
     let p = contest();
     slow.bench_function("contest_route_whole_passage", |b| {
         b.iter(|| perform(black_box(&p), &mut |_, _| {}).unwrap())

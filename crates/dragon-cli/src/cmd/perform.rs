@@ -48,6 +48,12 @@ pub fn analyse(p: &Performance) -> Result<PerformReport, CliError> {
     r
 }
 
+/// A point to 6 decimals, with no negative zero.
+fn point_text(p: dragon_core::DVec2) -> String {
+    let c = |v: f64| if v.abs() < 5e-7 { 0.0 } else { v };
+    format!("({:.6}, {:.6})", c(p.x), c(p.y))
+}
+
 fn report(ctx: &Context, p: &Performance, r: &PerformReport) -> String {
     let mut out = String::new();
     let name = ctx
@@ -75,15 +81,23 @@ fn report(ctx: &Context, p: &Performance, r: &PerformReport) -> String {
             format!("{}", k + 1),
             seg.kind_name().into(),
             format!("{:.6}", seg.length_m()),
-            format!("({:.6}, {:.6})", a.x, a.y),
-            format!("({:.6}, {:.6})", b.x, b.y),
+            point_text(a),
+            point_text(b),
         ]);
     }
     out.push_str(&render_rows(&rows, false));
     let d = &p.dragon;
+    let motion = p.motion();
+    let rule = if p.span_s.is_some() {
+        "route.from_s to route.to_s"
+    } else if (motion.head_sigma_m(r.span_s.1) - p.route.sigma_end_m()).abs() < 1e-9 {
+        "head at the route's start until it reaches the end: the lead-out cannot hold the whole dragon beyond it"
+    } else {
+        "head at the route's start until the tail's rear handle reaches the end"
+    };
     let _ = writeln!(
         out,
-        "\nSpan: t = {:.6} s to {:.6} s (head at the route's start until the tail's rear handle reaches its end, unless route.from_s/to_s say otherwise)",
+        "\nSpan: t = {:.6} s to {:.6} s ({rule})",
         r.span_s.0, r.span_s.1
     );
     match &r.chain_jump {
