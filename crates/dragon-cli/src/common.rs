@@ -36,7 +36,7 @@ impl std::fmt::Display for CliError {
 
 impl From<InputError> for CliError {
     fn from(e: InputError) -> Self {
-        Self::Input(e.to_string())
+        Self::Input(dragon_io::keys::input_message(&e))
     }
 }
 

@@ -30,7 +30,7 @@ pub use chain::{Formation, Handle, Motion, PlaceError};
 pub use collide::{Collider, PairFilter, Separation};
 pub use contact::{Contact, ContactOptions, ContactSearch, first_contact};
 pub use dragon::{Dragon, DragonError};
-pub use error::InputError;
+pub use error::{InputError, Quantity};
 pub use glam::DVec2;
 pub use rect::Rect;
 pub use route::{Route, RoutePoint};

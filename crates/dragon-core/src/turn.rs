@@ -32,7 +32,7 @@
 use glam::DVec2;
 
 use crate::arc::Arc;
-use crate::error::{InputError, positive};
+use crate::error::{InputError, Quantity, positive};
 use crate::route::Route;
 use crate::spiral::Spiral;
 
@@ -71,14 +71,14 @@ impl TurnGeometry {
     ///
     /// Errors name the configuration keys `turn.pitch_m`, `turn.radius_m` and `turn.ratio`.
     pub fn new(pitch_m: f64, radius_m: f64, ratio: f64) -> Result<Self, InputError> {
-        positive("turn.pitch_m", pitch_m)?;
-        positive("turn.radius_m", radius_m)?;
-        positive("turn.ratio", ratio)?;
+        positive(Quantity::TurnPitch, pitch_m)?;
+        positive(Quantity::TurnRadius, radius_m)?;
+        positive(Quantity::TurnRatio, ratio)?;
         let spiral = Spiral::new(pitch_m);
         let theta = spiral.theta_at_radius(radius_m);
         if !theta.is_finite() {
             return Err(InputError::new(
-                "turn.radius_m",
+                Quantity::TurnRadius,
                 format!("the circle of radius {radius_m} m is out of reach of a {pitch_m} m pitch"),
             ));
         }
@@ -97,7 +97,7 @@ impl TurnGeometry {
         // θ > 0; guard the ratio anyway so tiny circles give an error, not infinities.
         if dn.is_nan() || dn >= -1e-12 * d.length_squared() {
             return Err(InputError::new(
-                "turn.radius_m",
+                Quantity::TurnRadius,
                 format!("no S-curve joins the tangent points on the circle of radius {radius_m} m"),
             ));
         }
@@ -106,7 +106,7 @@ impl TurnGeometry {
         let r2 = sum / (1.0 + ratio);
         if !(r1.is_finite() && r2.is_finite() && r1 > 0.0 && r2 > 0.0) {
             return Err(InputError::new(
-                "turn.ratio",
+                Quantity::TurnRatio,
                 format!("the ratio {ratio} leaves an arc of zero or infinite radius"),
             ));
         }
@@ -314,28 +314,30 @@ mod tests {
     #[test]
     fn impossible_inputs_name_their_key() {
         assert_eq!(
-            TurnGeometry::new(0.0, 4.5, 2.0).unwrap_err().key,
-            "turn.pitch_m"
+            TurnGeometry::new(0.0, 4.5, 2.0).unwrap_err().quantity,
+            Quantity::TurnPitch
         );
         assert_eq!(
-            TurnGeometry::new(1.7, -1.0, 2.0).unwrap_err().key,
-            "turn.radius_m"
+            TurnGeometry::new(1.7, -1.0, 2.0).unwrap_err().quantity,
+            Quantity::TurnRadius
         );
         assert_eq!(
-            TurnGeometry::new(1.7, f64::NAN, 2.0).unwrap_err().key,
-            "turn.radius_m"
+            TurnGeometry::new(1.7, f64::NAN, 2.0).unwrap_err().quantity,
+            Quantity::TurnRadius
         );
         assert_eq!(
-            TurnGeometry::new(1.7, 4.5, 0.0).unwrap_err().key,
-            "turn.ratio"
+            TurnGeometry::new(1.7, 4.5, 0.0).unwrap_err().quantity,
+            Quantity::TurnRatio
         );
         assert_eq!(
-            TurnGeometry::new(1.7, 4.5, f64::INFINITY).unwrap_err().key,
-            "turn.ratio"
+            TurnGeometry::new(1.7, 4.5, f64::INFINITY)
+                .unwrap_err()
+                .quantity,
+            Quantity::TurnRatio
         );
         assert_eq!(
-            TurnGeometry::new(1.7, 1e-300, 2.0).unwrap_err().key,
-            "turn.radius_m"
+            TurnGeometry::new(1.7, 1e-300, 2.0).unwrap_err().quantity,
+            Quantity::TurnRadius
         );
     }
 }

@@ -155,9 +155,9 @@ pub enum ConfigError {
     Parse(String),
     /// A value is out of range.
     Invalid(InputError),
-    /// A value of the `[route]` table is unusable.
-    Route {
-        /// The key, e.g. `route.segment[2].radius_m`.
+    /// A value is unusable, with its key (e.g. `coil.pitch_m`, `route.segment[2].radius_m`).
+    Value {
+        /// The key.
         key: String,
         /// Why.
         reason: String,
@@ -169,8 +169,8 @@ impl std::fmt::Display for ConfigError {
         match self {
             Self::Read(path, e) => write!(f, "cannot read configuration {path}: {e}"),
             Self::Parse(msg) => write!(f, "{msg}"),
-            Self::Invalid(e) => write!(f, "{e}"),
-            Self::Route { key, reason } => write!(f, "{key}: {reason}"),
+            Self::Invalid(e) => write!(f, "{}", crate::keys::input_message(e)),
+            Self::Value { key, reason } => write!(f, "{key}: {reason}"),
         }
     }
 }
@@ -183,19 +183,31 @@ impl From<InputError> for ConfigError {
     }
 }
 
-fn finite(key: &'static str, v: f64) -> Result<f64, InputError> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(InputError::new(
-            key,
-            format!("must be a finite number, got {v}"),
-        ))
+/// A bad value of configuration key `key`.
+fn bad(key: &str, reason: impl Into<String>) -> ConfigError {
+    ConfigError::Value {
+        key: key.into(),
+        reason: reason.into(),
     }
 }
 
-fn positive(key: &'static str, v: f64) -> Result<f64, InputError> {
-    dragon_core::error::positive(key, v)
+fn finite(key: &'static str, v: f64) -> Result<f64, ConfigError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(bad(key, format!("must be a finite number, got {v}")))
+    }
+}
+
+fn positive(key: &'static str, v: f64) -> Result<f64, ConfigError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(bad(
+            key,
+            format!("must be a finite positive number, got {v}"),
+        ))
+    }
 }
 
 impl Config {
@@ -218,14 +230,14 @@ impl Config {
     }
 
     /// Check every value, naming the key at fault.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub fn validate(&self) -> Result<(), ConfigError> {
         self.dragon()?;
         let c = &self.coil;
         positive("coil.pitch_m", c.pitch_m)?;
         positive("coil.start_turn", c.start_turn)?;
         positive("coil.head_speed_m_s", c.head_speed_m_s)?;
         if !(c.duration_s.is_finite() && c.duration_s >= 0.0) {
-            return Err(InputError::new(
+            return Err(bad(
                 "coil.duration_s",
                 format!("must be a finite non-negative time, got {}", c.duration_s),
             ));
@@ -239,7 +251,7 @@ impl Config {
         finite("turn.from_s", t.from_s)?;
         finite("turn.to_s", t.to_s)?;
         if t.to_s < t.from_s {
-            return Err(InputError::new(
+            return Err(bad(
                 "turn.to_s",
                 format!("must not be before turn.from_s ({} < {})", t.to_s, t.from_s),
             ));
@@ -248,7 +260,7 @@ impl Config {
         positive("turn.max_handle_speed_m_s", t.max_handle_speed_m_s)?;
         let a = &self.animate;
         if !(a.fps.is_finite() && a.fps > 0.0 && a.fps <= 100.0) {
-            return Err(InputError::new(
+            return Err(bad(
                 "animate.fps",
                 format!("must be in (0, 100], got {}", a.fps),
             ));
@@ -259,7 +271,7 @@ impl Config {
             ("animate.height_px", a.height_px),
         ] {
             if !(64..=4096).contains(&px) {
-                return Err(InputError::new(
+                return Err(bad(
                     key,
                     format!("must be between 64 and 4096 pixels, got {px}"),
                 ));
@@ -269,26 +281,26 @@ impl Config {
         finite("animate.from_s", from)?;
         finite("animate.to_s", to)?;
         if to <= from {
-            return Err(InputError::new(
+            return Err(bad(
                 "animate.to_s",
                 format!("must be after animate.from_s ({to} ≤ {from})"),
             ));
         }
         if (to - from) * a.fps / a.speedup > 20_000.0 {
-            return Err(InputError::new(
+            return Err(bad(
                 "animate.fps",
                 "gives more than 20000 frames: lower animate.fps or raise animate.speedup",
             ));
         }
         let rows = |from: f64, to: f64, step: f64| (to - from) / step;
         if rows(0.0, c.duration_s, c.step_s) > 1e6 {
-            return Err(InputError::new(
+            return Err(bad(
                 "coil.step_s",
                 "gives more than a million table columns",
             ));
         }
         if rows(t.from_s, t.to_s, t.step_s) > 1e6 {
-            return Err(InputError::new(
+            return Err(bad(
                 "turn.step_s",
                 "gives more than a million table columns",
             ));
@@ -305,16 +317,16 @@ impl Config {
     }
 
     /// The dragon described by `[dragon]`.
-    pub fn dragon(&self) -> Result<Dragon, InputError> {
+    pub fn dragon(&self) -> Result<Dragon, ConfigError> {
         let d = &self.dragon;
         if d.benches < 2 {
-            return Err(InputError::new(
+            return Err(bad(
                 "dragon.benches",
                 format!("a dragon needs at least 2 benches, got {}", d.benches),
             ));
         }
         if d.benches > 100_000 {
-            return Err(InputError::new(
+            return Err(bad(
                 "dragon.benches",
                 format!("at most 100000 benches are supported, got {}", d.benches),
             ));
@@ -328,7 +340,7 @@ impl Config {
             positive(key, v)?;
         }
         if 2.0 * d.hole_offset_m >= d.head_length_m.min(d.body_length_m) {
-            return Err(InputError::new(
+            return Err(bad(
                 "dragon.hole_offset_m",
                 format!(
                     "must be under half of the shortest board ({} m), got {}",
@@ -344,11 +356,11 @@ impl Config {
             d.width_m,
             d.hole_offset_m,
         )
-        .map_err(|e| InputError::new("dragon", e.to_string()))
+        .map_err(|e| bad("dragon", e.to_string()))
     }
 
     /// The coil-in setting of questions 1–3.
-    pub fn coil_in(&self) -> Result<CoilIn, InputError> {
+    pub fn coil_in(&self) -> Result<CoilIn, ConfigError> {
         let setup = CoilIn {
             dragon: self.dragon()?,
             pitch_m: self.coil.pitch_m,
@@ -360,7 +372,7 @@ impl Config {
     }
 
     /// The turnaround setting of questions 4–5.
-    pub fn turnaround(&self) -> Result<Turnaround, InputError> {
+    pub fn turnaround(&self) -> Result<Turnaround, ConfigError> {
         let t = &self.turn;
         let setup = Turnaround {
             dragon: self.dragon()?,

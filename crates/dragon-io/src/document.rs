@@ -46,7 +46,7 @@ impl std::error::Error for DocumentError {}
 
 impl From<InputError> for DocumentError {
     fn from(e: InputError) -> Self {
-        Self::Input(e.to_string())
+        Self::Input(crate::keys::input_message(&e))
     }
 }
 
@@ -101,7 +101,7 @@ pub fn collide(config: &Config) -> Result<Value, DocumentError> {
 
 /// The question-3 problem of a configuration: its dragon, start and head speed, and the
 /// turnaround circle `turn.radius_m`.
-pub fn pitch_problem(config: &Config) -> Result<PitchProblem, InputError> {
+pub fn pitch_problem(config: &Config) -> Result<PitchProblem, ConfigError> {
     Ok(PitchProblem {
         coil: config.coil_in()?,
         radius_m: config.turn.radius_m,

@@ -5,6 +5,7 @@ pub mod atomic;
 pub mod config;
 pub mod csv;
 pub mod document;
+pub mod keys;
 pub mod labels;
 pub mod route;
 pub mod xlsx;

@@ -82,7 +82,7 @@ pub struct SegmentConfig {
 }
 
 fn key_error(n: usize, field: &str, reason: impl Into<String>) -> ConfigError {
-    ConfigError::Route {
+    ConfigError::Value {
         key: format!("route.segment[{n}].{field}"),
         reason: reason.into(),
     }
@@ -91,7 +91,7 @@ fn key_error(n: usize, field: &str, reason: impl Into<String>) -> ConfigError {
 fn route_error(e: RouteError) -> ConfigError {
     match e.segment {
         Some(k) => key_error(k + 1, e.field, e.reason),
-        None => ConfigError::Route {
+        None => ConfigError::Value {
             key: format!("route.{}", e.field),
             reason: e.reason,
         },
@@ -226,7 +226,7 @@ impl Config {
     /// The `[route]` table of the TOML file at `path` (the `--route FILE` of the command line).
     pub fn load_route(path: &std::path::Path) -> Result<RouteConfig, ConfigError> {
         let config = Config::load(path)?;
-        config.route.ok_or_else(|| ConfigError::Route {
+        config.route.ok_or_else(|| ConfigError::Value {
             key: "route".into(),
             reason: format!("{} has no [route] table", path.display()),
         })
@@ -275,7 +275,7 @@ impl Config {
     pub fn performance(&self) -> Result<Performance, ConfigError> {
         let r = self.route_config();
         let dragon = self.dragon()?;
-        let bad = |key: &str, reason: String| ConfigError::Route {
+        let bad = |key: &str, reason: String| ConfigError::Value {
             key: format!("route.{key}"),
             reason,
         };

@@ -3,7 +3,7 @@
 
 use crate::chain::Motion;
 use crate::dragon::Dragon;
-use crate::error::{InputError, positive};
+use crate::error::{InputError, Quantity, positive};
 use crate::route::Route;
 use crate::spiral::Spiral;
 use crate::table::{StateTable, time_grid};
@@ -32,9 +32,9 @@ impl CoilIn {
 
     /// Check the numbers, naming the configuration key at fault.
     pub fn validate(&self) -> Result<(), InputError> {
-        positive("coil.pitch_m", self.pitch_m)?;
-        positive("coil.start_turn", self.start_turn)?;
-        positive("coil.head_speed_m_s", self.head_speed_m_s)?;
+        positive(Quantity::CoilPitch, self.pitch_m)?;
+        positive(Quantity::StartTurn, self.start_turn)?;
+        positive(Quantity::CoilHeadSpeed, self.head_speed_m_s)?;
         Ok(())
     }
 
@@ -70,15 +70,15 @@ pub fn coil_table(setup: &CoilIn, duration_s: f64, step_s: f64) -> Result<StateT
     setup.validate()?;
     if !(duration_s.is_finite() && duration_s >= 0.0) {
         return Err(InputError::new(
-            "coil.duration_s",
+            Quantity::CoilDuration,
             format!("must be a finite non-negative time, got {duration_s}"),
         ));
     }
-    positive("coil.step_s", step_s)?;
+    positive(Quantity::CoilStep, step_s)?;
     let centre = setup.time_to_centre_s();
     if duration_s >= centre {
         return Err(InputError::new(
-            "coil.duration_s",
+            Quantity::CoilDuration,
             format!(
                 "the head reaches the spiral centre after {centre:.3} s, before the {duration_s} s asked for"
             ),
@@ -86,7 +86,7 @@ pub fn coil_table(setup: &CoilIn, duration_s: f64, step_s: f64) -> Result<StateT
     }
     let times = time_grid(0.0, duration_s, step_s);
     StateTable::compute(&setup.motion(), &times)
-        .map_err(|e| InputError::new("coil.start_turn", e.to_string()))
+        .map_err(|e| InputError::new(Quantity::StartTurn, e.to_string()))
 }
 
 #[cfg(test)]
@@ -132,6 +132,6 @@ mod tests {
     #[test]
     fn duration_past_the_centre_is_refused() {
         let err = coil_table(&CoilIn::CONTEST, 1e6, 1.0).unwrap_err();
-        assert_eq!(err.key, "coil.duration_s");
+        assert_eq!(err.quantity, Quantity::CoilDuration);
     }
 }

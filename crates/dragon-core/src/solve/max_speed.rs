@@ -38,7 +38,7 @@
 
 use crate::chain::Formation;
 use crate::dragon::Dragon;
-use crate::error::{InputError, positive};
+use crate::error::{InputError, Quantity, positive};
 use crate::roots::golden_max;
 use crate::route::Route;
 use crate::solve::turnaround::{Obstacle, Turnaround, first_jump};
@@ -143,7 +143,7 @@ impl<'a> RatioEvaluator<'a> {
 
 fn place_error(sigma: f64) -> InputError {
     InputError::new(
-        "turn.radius_m",
+        Quantity::TurnRadius,
         format!("the dragon cannot be placed with its head at route position {sigma} m"),
     )
 }
@@ -159,12 +159,12 @@ pub fn max_head_speed_with_step(
     limit_m_s: f64,
     scan_step_m: f64,
 ) -> Result<MaxSpeed, InputError> {
-    positive("turn.max_handle_speed_m_s", limit_m_s)?;
-    positive("max_speed.scan_step_m", scan_step_m)?;
+    positive(Quantity::HandleSpeedLimit, limit_m_s)?;
+    positive(Quantity::SpeedScanStep, scan_step_m)?;
     setup.validate()?;
     if let Some(j) = first_jump(setup)? {
         return Err(InputError::new(
-            "turn.ratio",
+            Quantity::TurnRatio,
             format!(
                 "the chain cannot follow this turn continuously, so handle speeds are unbounded: {}",
                 Obstacle::Jump(j)
@@ -276,7 +276,7 @@ pub struct ProfilePoint {
 
 /// The largest ratio against time over the passage, every `step_s` (at 1 m/s).
 pub fn ratio_profile(setup: &Turnaround, step_s: f64) -> Result<Vec<ProfilePoint>, InputError> {
-    positive("max_speed.profile_step_s", step_s)?;
+    positive(Quantity::SpeedProfileStep, step_s)?;
     setup.validate()?;
     let route = setup.geometry()?.route();
     let (from, to) = setup.passage_sigma_m()?;
@@ -301,7 +301,7 @@ pub fn full_formation_peak(setup: &Turnaround, head_sigma_m: f64) -> Result<Rati
     let motion = setup.motion()?;
     let f = motion
         .formation_at(head_sigma_m / setup.head_speed_m_s)
-        .map_err(|e| InputError::new("turn.radius_m", e.to_string()))?;
+        .map_err(|e| InputError::new(Quantity::TurnRadius, e.to_string()))?;
     let (ratio, handle) = f
         .handles()
         .iter()
@@ -368,6 +368,6 @@ mod tests {
     #[test]
     fn bad_limit_names_its_key() {
         let e = max_head_speed(&Turnaround::CONTEST, 0.0).unwrap_err();
-        assert_eq!(e.key, "turn.max_handle_speed_m_s");
+        assert_eq!(e.quantity, Quantity::HandleSpeedLimit);
     }
 }

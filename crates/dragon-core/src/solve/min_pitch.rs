@@ -43,7 +43,7 @@
 //! probes any range as finely as wanted.
 
 use crate::contact::{Contact, ContactError, ContactOptions, ContactSearch, Extreme};
-use crate::error::{InputError, positive};
+use crate::error::{InputError, Quantity, positive};
 use crate::roots::brent_root;
 use crate::solve::coil::CoilIn;
 
@@ -87,11 +87,11 @@ impl PitchProblem {
 
     /// Check the setting and that `pitch_m` starts the head outside the circle.
     pub fn validate(&self, pitch_m: f64) -> Result<(), InputError> {
-        positive("turn.radius_m", self.radius_m)?;
+        positive(Quantity::TurnRadius, self.radius_m)?;
         self.at(pitch_m).validate()?;
         if pitch_m * self.coil.start_turn <= self.radius_m {
             return Err(InputError::new(
-                "coil.start_turn",
+                Quantity::StartTurn,
                 format!(
                     "at pitch {pitch_m} m the head starts at r = {:.4} m, inside the turnaround circle of radius {} m",
                     pitch_m * self.coil.start_turn,
@@ -133,7 +133,7 @@ impl PitchEval {
 }
 
 fn contact_error(e: ContactError) -> InputError {
-    InputError::new("coil.pitch_m", e.to_string())
+    InputError::new(Quantity::CoilPitch, e.to_string())
 }
 
 /// Evaluate one pitch: its first contact on the way in, and, if `with_min`, the smallest
@@ -261,11 +261,11 @@ pub fn min_pitch_with(
     opts: &SearchOptions,
     mut evaluate: impl FnMut(&[f64]) -> Vec<Result<PitchEval, InputError>>,
 ) -> Result<MinPitch, InputError> {
-    positive("min_pitch.step_m", opts.step_m)?;
+    positive(Quantity::PitchSearchStep, opts.step_m)?;
     problem.validate(opts.from_m)?;
     if opts.to_m.is_nan() || opts.to_m < opts.from_m {
         return Err(InputError::new(
-            "min_pitch.to_m",
+            Quantity::PitchSearchTo,
             format!("must be at least the lowest pitch {}", opts.from_m),
         ));
     }
@@ -284,7 +284,7 @@ pub fn min_pitch_with(
                     Some(lo) => bracket = Some((lo, e.pitch_m)),
                     None => {
                         return Err(InputError::new(
-                            "min_pitch.from_m",
+                            Quantity::PitchSearchFrom,
                             format!(
                                 "the lowest pitch scanned, {} m, is already feasible; scan lower",
                                 e.pitch_m
@@ -299,7 +299,7 @@ pub fn min_pitch_with(
     }
     let Some((lo_eval, hi)) = bracket else {
         return Err(InputError::new(
-            "min_pitch.to_m",
+            Quantity::PitchSearchTo,
             format!("no pitch up to {} m is feasible", opts.to_m),
         ));
     };
@@ -311,7 +311,7 @@ pub fn min_pitch_with(
     // turns out deeper, the verification below finds it and the search moves on to it.
     let Some(first) = lo_eval.contact else {
         return Err(InputError::new(
-            "coil.pitch_m",
+            Quantity::CoilPitch,
             format!("no contact found at pitch {lo} m"),
         ));
     };
@@ -349,13 +349,13 @@ pub fn min_pitch_with(
         }
         let (a, b) = cell.ok_or_else(|| {
             InputError::new(
-                "coil.pitch_m",
+                Quantity::CoilPitch,
                 format!("the limiting overlap does not close between {lo_p} and {hi} m"),
             )
         })?;
         let root = brent_root(g, a, b, 1e-13).ok_or_else(|| {
             InputError::new(
-                "coil.pitch_m",
+                Quantity::CoilPitch,
                 format!("the limiting overlap does not close between {a} and {b} m"),
             )
         })?;
@@ -374,7 +374,7 @@ pub fn min_pitch_with(
                     .at(pitch)
                     .motion()
                     .formation_at(limiting.time_s)
-                    .map_err(|e| InputError::new("coil.pitch_m", e.to_string()))?
+                    .map_err(|e| InputError::new(Quantity::CoilPitch, e.to_string()))?
                     .handles()[0]
                     .position
                     .length();
@@ -396,7 +396,7 @@ pub fn min_pitch_with(
         }
     }
     Err(InputError::new(
-        "coil.pitch_m",
+        Quantity::CoilPitch,
         "the limiting overlap kept changing; no minimum pitch could be pinned down",
     ))
 }
@@ -447,7 +447,7 @@ fn refine_valley(
     let (lo, hi) = window(problem, pitch_m, valley);
     ContactSearch::new(&motion.dragon)
         .pair_valley(&motion, valley.benches, lo, hi, opts.time_tol_s)
-        .map_err(|e| InputError::new("coil.pitch_m", e.to_string()))
+        .map_err(|e| InputError::new(Quantity::CoilPitch, e.to_string()))
 }
 
 #[cfg(test)]
@@ -492,6 +492,6 @@ mod tests {
             &ContactOptions::default(),
         )
         .unwrap_err();
-        assert_eq!(err.key, "coil.start_turn");
+        assert_eq!(err.quantity, Quantity::StartTurn);
     }
 }

@@ -4,7 +4,7 @@
 
 use crate::chain::Formation;
 use crate::contact::{Contact, ContactError, ContactOptions, ContactSearch};
-use crate::error::InputError;
+use crate::error::{InputError, Quantity};
 use crate::solve::coil::CoilIn;
 
 /// The state at the termination time.
@@ -41,8 +41,8 @@ pub fn termination(setup: &CoilIn, opts: &ContactOptions) -> Result<Outcome, Inp
     let found = search
         .first_contact(&motion, 0.0, t_centre, opts)
         .map_err(|e| match e {
-            ContactError::Place(p) => InputError::new("coil.start_turn", p.to_string()),
-            ContactError::StepLimit { .. } => InputError::new("coil.pitch_m", e.to_string()),
+            ContactError::Place(p) => InputError::new(Quantity::StartTurn, p.to_string()),
+            ContactError::StepLimit { .. } => InputError::new(Quantity::CoilPitch, e.to_string()),
         })?;
     let Some(contact) = found else {
         return Ok(Outcome::ReachesCentre { time_s: t_centre });
@@ -50,7 +50,7 @@ pub fn termination(setup: &CoilIn, opts: &ContactOptions) -> Result<Outcome, Inp
     // Benches that touch from the start leave nothing to terminate: the input is unusable.
     if contact.time_s <= 0.0 {
         return Err(InputError::new(
-            "coil.pitch_m",
+            Quantity::CoilPitch,
             format!(
                 "benches {} and {} already touch at t = 0: the pitch is too tight for this dragon",
                 contact.benches.0 + 1,
@@ -60,7 +60,7 @@ pub fn termination(setup: &CoilIn, opts: &ContactOptions) -> Result<Outcome, Inp
     }
     let formation = motion
         .formation_at(contact.time_s)
-        .map_err(|e| InputError::new("coil.start_turn", e.to_string()))?;
+        .map_err(|e| InputError::new(Quantity::StartTurn, e.to_string()))?;
     let head = formation.handles()[0];
     Ok(Outcome::Contact(Box::new(Termination {
         contact,
@@ -83,7 +83,7 @@ mod tests {
             ..CoilIn::CONTEST
         };
         let err = termination(&setup, &ContactOptions::default()).unwrap_err();
-        assert_eq!(err.key, "coil.pitch_m");
+        assert_eq!(err.quantity, Quantity::CoilPitch);
         assert!(err.reason.contains("already touch at t = 0"), "{err}");
     }
 

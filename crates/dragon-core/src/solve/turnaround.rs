@@ -23,7 +23,7 @@
 use crate::chain::{Formation, Motion};
 use crate::contact::{Contact, ContactOptions, ContactSearch};
 use crate::dragon::Dragon;
-use crate::error::{InputError, positive};
+use crate::error::{InputError, Quantity, positive};
 pub use crate::jump::{JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on};
 use crate::roots::brent_root;
 use crate::table::{StateTable, time_grid};
@@ -57,7 +57,7 @@ impl Turnaround {
     /// Check the numbers, naming the configuration key at fault.
     pub fn validate(&self) -> Result<(), InputError> {
         self.geometry()?;
-        positive("turn.head_speed_m_s", self.head_speed_m_s)?;
+        positive(Quantity::TurnHeadSpeed, self.head_speed_m_s)?;
         Ok(())
     }
 
@@ -114,14 +114,14 @@ impl Turnaround {
             tries += 1;
             if tries > 60 {
                 return Err(InputError::new(
-                    "turn.radius_m",
+                    Quantity::TurnRadius,
                     "the tail's rear handle never leaves the turn",
                 ));
             }
         }
         let end = brent_root(&mut lag, lo.min(hi), hi, 1e-12).ok_or_else(|| {
             InputError::new(
-                "turn.radius_m",
+                Quantity::TurnRadius,
                 "could not find when the tail leaves the turn",
             )
         })?;
@@ -139,19 +139,20 @@ pub fn turn_table(
     let motion = setup.motion()?;
     if !from_s.is_finite() {
         return Err(InputError::new(
-            "turn.from_s",
+            Quantity::TurnTableFrom,
             format!("must be a finite time, got {from_s}"),
         ));
     }
     if !(to_s.is_finite() && to_s >= from_s) {
         return Err(InputError::new(
-            "turn.to_s",
+            Quantity::TurnTableTo,
             format!("must be a finite time no earlier than turn.from_s ({from_s}), got {to_s}"),
         ));
     }
-    positive("turn.step_s", step_s)?;
+    positive(Quantity::TurnTableStep, step_s)?;
     let times = time_grid(from_s, to_s, step_s);
-    StateTable::compute(&motion, &times).map_err(|e| InputError::new("turn.from_s", e.to_string()))
+    StateTable::compute(&motion, &times)
+        .map_err(|e| InputError::new(Quantity::TurnTableFrom, e.to_string()))
 }
 
 /// The radius ratios of the question-4 "can the turn be shortened?" table.
@@ -293,7 +294,7 @@ pub fn passage_obstacle(
     let v = setup.head_speed_m_s;
     let found = search
         .first_contact(&motion, from / v, to / v, &ContactOptions::default())
-        .map_err(|e| InputError::new("turn.radius_m", e.to_string()))?;
+        .map_err(|e| InputError::new(Quantity::TurnRadius, e.to_string()))?;
     Ok(found.map(|contact| Obstacle::Contact {
         contact,
         head_sigma_m: motion.head_sigma_m(contact.time_s),
@@ -367,9 +368,9 @@ pub fn shortest_turn(
     options: &ShortestOptions,
 ) -> Result<ShortestTurn, InputError> {
     setup.validate()?;
-    positive("turn.shortest.scan_step_m", options.scan_step_m)?;
-    positive("turn.shortest.tol_m", options.tol_m)?;
-    positive("turn.shortest.lowest_fraction", options.lowest_fraction)?;
+    positive(Quantity::ShortestScanStep, options.scan_step_m)?;
+    positive(Quantity::ShortestTolerance, options.tol_m)?;
+    positive(Quantity::ShortestLowestFraction, options.lowest_fraction)?;
     let base = setup.geometry()?;
     let mut search = ContactSearch::new(&setup.dragon);
     let mut contact_checks = 0usize;
@@ -389,7 +390,7 @@ pub fn shortest_turn(
     if !scan[0].1 {
         let j = jump_at(setup.radius_m)?.map(Obstacle::Jump);
         return Err(InputError::new(
-            "turn.radius_m",
+            Quantity::TurnRadius,
             format!(
                 "the configured turn itself is not passable: {}",
                 j.map_or_else(String::new, |o| o.to_string())
@@ -413,7 +414,7 @@ pub fn shortest_turn(
     for &(top, bottom) in &runs {
         if bottom + 1 >= scan.len() {
             return Err(InputError::new(
-                "turn.radius_m",
+                Quantity::TurnRadius,
                 format!(
                     "turns stay free of jumps down to {:.3} m, the end of the search range",
                     scan[bottom].0
@@ -473,7 +474,7 @@ pub fn shortest_turn(
         };
         let Some(obstacle) = obstacle else {
             return Err(InputError::new(
-                "turn.radius_m",
+                Quantity::TurnRadius,
                 "the search lost its blocking obstacle",
             ));
         };
@@ -489,7 +490,7 @@ pub fn shortest_turn(
         });
     }
     Err(InputError::new(
-        "turn.radius_m",
+        Quantity::TurnRadius,
         "no passable turn found at or below the configured radius",
     ))
 }
@@ -547,28 +548,31 @@ mod tests {
     #[test]
     fn bad_table_ranges_name_their_key() {
         let s = Turnaround::CONTEST;
-        assert_eq!(turn_table(&s, 10.0, 0.0, 1.0).unwrap_err().key, "turn.to_s");
         assert_eq!(
-            turn_table(&s, f64::NAN, 0.0, 1.0).unwrap_err().key,
-            "turn.from_s"
+            turn_table(&s, 10.0, 0.0, 1.0).unwrap_err().quantity,
+            Quantity::TurnTableTo
         );
         assert_eq!(
-            turn_table(&s, 0.0, 1.0, 0.0).unwrap_err().key,
-            "turn.step_s"
+            turn_table(&s, f64::NAN, 0.0, 1.0).unwrap_err().quantity,
+            Quantity::TurnTableFrom
+        );
+        assert_eq!(
+            turn_table(&s, 0.0, 1.0, 0.0).unwrap_err().quantity,
+            Quantity::TurnTableStep
         );
         let slow = Turnaround {
             head_speed_m_s: -1.0,
             ..s
         };
         assert_eq!(
-            turn_table(&slow, 0.0, 1.0, 1.0).unwrap_err().key,
-            "turn.head_speed_m_s"
+            turn_table(&slow, 0.0, 1.0, 1.0).unwrap_err().quantity,
+            Quantity::TurnHeadSpeed
         );
         assert_eq!(
             turn_table(&s.with_radius(0.0), 0.0, 1.0, 1.0)
                 .unwrap_err()
-                .key,
-            "turn.radius_m"
+                .quantity,
+            Quantity::TurnRadius
         );
     }
 }
