@@ -1,0 +1,55 @@
+"""Type stub of the native module ``bench_dragon._native`` (see ``bench_dragon``)."""
+
+from typing import Any, Literal, Mapping, Optional, Tuple, TypedDict
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+Config = Optional[Mapping[str, Mapping[str, Any]]]
+"""A dict of TOML tables (``dragon``, ``coil``, ``turn``, ...) or ``None`` for the contest."""
+
+FloatArray = npt.NDArray[np.float64]
+
+class Closest(TypedDict):
+    benches: Tuple[int, int]
+    """The pair of non-neighbouring benches, 1-based (1 = head), a < b."""
+    separation_m: float
+    """Their signed separation: the gap, negative when they overlap."""
+
+class Formation(TypedDict):
+    time_s: float
+    head_sigma_m: float
+    """The head's arc length along the route."""
+    positions_m: FloatArray
+    """``(H, 2)``: x, y of every handle."""
+    velocities_m_s: FloatArray
+    """``(H, 2)``: velocity of every handle."""
+    speeds_m_s: FloatArray
+    """``(H,)``: speed magnitude of every handle."""
+    outlines_m: FloatArray
+    """``(B, 4, 2)``: each bench's corners, counterclockwise from front-left."""
+    closest: Optional[Closest]
+
+def coil_table(config: Config = None) -> Tuple[FloatArray, FloatArray, FloatArray]:
+    """Question 1: ``(times_s, positions, speeds)`` along the coil-in spiral.
+
+    Times 0, ``coil.step_s``, ... ``coil.duration_s``; shapes ``(T,)``, ``(T, H, 2)``,
+    ``(T, H)``.
+    """
+
+def turn_table(config: Config = None) -> Tuple[FloatArray, FloatArray, FloatArray]:
+    """Question 4: ``(times_s, positions, speeds)`` through the S-curve turnaround.
+
+    t = 0 when the head starts the turn; times ``turn.from_s`` ... ``turn.to_s`` every
+    ``turn.step_s``.
+    """
+
+def formation(
+    t_s: float, config: Config = None, motion: Literal["coil", "route"] = "coil"
+) -> Formation:
+    """The whole dragon at time ``t_s`` of the coil-in motion or of question 4's route."""
+
+def _panic_inside_guard() -> None:
+    """Test hook: raises ``RuntimeError`` from a caught Rust panic."""

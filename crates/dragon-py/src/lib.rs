@@ -1,0 +1,123 @@
+//! `bench_dragon`: the exact bench-dragon engine as a Python extension module.
+//!
+//! Each function takes `config`, a dict with the TOML file's tables and keys (or `None` for the
+//! contest values), validates it with the CLI's own code, releases the GIL while the engine
+//! runs, and returns numpy arrays (tables, formations) or the CLI's `--json` documents as
+//! dicts. Bad input raises `ValueError` with the CLI's one-line message; any other failure,
+//! a Rust panic included, raises `RuntimeError`. The Python side (`python/bench_dragon`)
+//! re-exports these functions and carries the type stub.
+
+mod config;
+mod error;
+mod moment;
+mod tables;
+
+use numpy::{IntoPyArray, PyArray1};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::error::{Error, guarded};
+use crate::moment::MotionKind;
+use crate::tables::TableArrays;
+
+/// Positions and speeds of every handle along the coil-in spiral (question 1).
+///
+/// The times are 0, ``coil.step_s``, … ``coil.duration_s`` (300 s every 1 s by default).
+/// Returns ``(times_s, positions, speeds)``: float64 arrays of shapes ``(T,)``, ``(T, H, 2)``
+/// (x, y in metres) and ``(T, H)`` (speed magnitudes in m/s), H the number of handles
+/// (handle 0 is the head's front handle, H-1 the tail's rear handle).
+#[pyfunction]
+#[pyo3(signature = (config=None))]
+fn coil_table<'py>(
+    py: Python<'py>,
+    config: Option<&Bound<'py, PyAny>>,
+) -> PyResult<TableArrays<'py>> {
+    let config = config::from_py(config)?;
+    let table = py.detach(|| guarded(|| tables::coil(&config)))?;
+    Ok(tables::to_numpy(py, table)?)
+}
+
+/// Positions and speeds of every handle through the S-curve turnaround (question 4).
+///
+/// The clock has t = 0 when the head starts the turn; the times are ``turn.from_s``, …
+/// ``turn.to_s`` every ``turn.step_s`` (-100 s to 100 s every 1 s by default). Returns
+/// ``(times_s, positions, speeds)`` shaped as in :func:`coil_table`.
+#[pyfunction]
+#[pyo3(signature = (config=None))]
+fn turn_table<'py>(
+    py: Python<'py>,
+    config: Option<&Bound<'py, PyAny>>,
+) -> PyResult<TableArrays<'py>> {
+    let config = config::from_py(config)?;
+    let table = py.detach(|| guarded(|| tables::turn(&config)))?;
+    Ok(tables::to_numpy(py, table)?)
+}
+
+/// The whole dragon at one moment ``t_s`` (seconds) of a motion.
+///
+/// ``motion`` is ``"coil"`` (questions 1-2: coiling in, t = 0 at the start) or ``"route"``
+/// (question 4's route, t = 0 when the head starts the turn). Returns a dict with
+/// ``time_s``, ``head_sigma_m`` (the head's arc length along the route), ``positions_m``
+/// ``(H, 2)``, ``velocities_m_s`` ``(H, 2)``, ``speeds_m_s`` ``(H,)``, ``outlines_m``
+/// ``(B, 4, 2)`` (each bench's corners, counterclockwise from its front-left one) and
+/// ``closest``: ``{"benches": (a, b), "separation_m": d}`` for the closest pair of
+/// non-neighbouring benches (1-based; ``d < 0`` when they overlap), or ``None``.
+#[pyfunction]
+#[pyo3(signature = (t_s, config=None, motion="coil"))]
+fn formation<'py>(
+    py: Python<'py>,
+    t_s: f64,
+    config: Option<&Bound<'py, PyAny>>,
+    motion: &str,
+) -> PyResult<Bound<'py, PyDict>> {
+    let kind = MotionKind::parse(motion)?;
+    let config = config::from_py(config)?;
+    let f = py.detach(|| {
+        guarded(|| {
+            let motion = match kind {
+                MotionKind::Coil => config.coil_in()?.motion(),
+                MotionKind::Route => tables::turn_motion(&config)?,
+            };
+            moment::at(&motion, t_s)
+        })
+    })?;
+    let d = PyDict::new(py);
+    d.set_item("time_s", f.time_s)?;
+    d.set_item("head_sigma_m", f.head_sigma_m)?;
+    d.set_item("positions_m", f.positions_m.into_pyarray(py))?;
+    d.set_item("velocities_m_s", f.velocities_m_s.into_pyarray(py))?;
+    d.set_item("speeds_m_s", PyArray1::from_vec(py, f.speeds_m_s))?;
+    d.set_item("outlines_m", f.outlines_m.into_pyarray(py))?;
+    match f.closest {
+        Some((benches, separation_m)) => {
+            let c = PyDict::new(py);
+            c.set_item("benches", benches)?;
+            c.set_item("separation_m", separation_m)?;
+            d.set_item("closest", c)?;
+        }
+        None => d.set_item("closest", py.None())?,
+    }
+    Ok(d)
+}
+
+/// Test hook: panics inside the engine's guard, which must raise ``RuntimeError`` rather than
+/// abort the interpreter.
+#[pyfunction]
+fn _panic_inside_guard(py: Python<'_>) -> PyResult<()> {
+    py.detach(|| {
+        guarded(|| -> Result<(), Error> { panic!("deliberate panic from _panic_inside_guard") })
+    })?;
+    Ok(())
+}
+
+/// The native module `bench_dragon._native`.
+#[pymodule]
+#[pyo3(name = "_native")]
+fn bench_dragon(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(coil_table, m)?)?;
+    m.add_function(wrap_pyfunction!(turn_table, m)?)?;
+    m.add_function(wrap_pyfunction!(formation, m)?)?;
+    m.add_function(wrap_pyfunction!(_panic_inside_guard, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

@@ -1,0 +1,86 @@
+//! One moment of a motion for a notebook: every handle's position, velocity and speed, every
+//! bench's outline as its four corners, and the closest pair of non-neighbouring benches.
+
+use dragon_core::{Collider, Dragon, Formation, Motion, PairFilter};
+use numpy::ndarray::{Array2, Array3};
+
+use crate::error::Error;
+
+/// Which motion a formation is taken from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MotionKind {
+    /// Questions 1–2: coiling in along the `[coil]` spiral, t = 0 at the start.
+    Coil,
+    /// Question 4's route (`[turn]`): t = 0 when the head starts the turn.
+    Route,
+}
+
+impl MotionKind {
+    /// Parse the `motion` argument.
+    pub fn parse(name: &str) -> Result<Self, Error> {
+        match name {
+            "coil" => Ok(Self::Coil),
+            "route" => Ok(Self::Route),
+            other => Err(Error::Input(format!(
+                "motion: must be \"coil\" or \"route\", got {other:?}"
+            ))),
+        }
+    }
+}
+
+/// A placed formation, in arrays.
+pub struct FormationArrays {
+    /// The moment.
+    pub time_s: f64,
+    /// The head's arc length along the route (m).
+    pub head_sigma_m: f64,
+    /// `(H, 2)` handle positions.
+    pub positions_m: Array2<f64>,
+    /// `(H, 2)` handle velocities.
+    pub velocities_m_s: Array2<f64>,
+    /// `(H,)` handle speeds.
+    pub speeds_m_s: Vec<f64>,
+    /// `(B, 4, 2)` bench outline corners, counterclockwise from front-left.
+    pub outlines_m: Array3<f64>,
+    /// The closest non-neighbouring pair, 1-based, and its signed separation (negative when
+    /// they overlap).
+    pub closest: Option<((usize, usize), f64)>,
+}
+
+/// Place the dragon of `motion` at `time_s`.
+pub fn at(motion: &Motion, time_s: f64) -> Result<FormationArrays, Error> {
+    if !time_s.is_finite() {
+        return Err(Error::Input(format!(
+            "t_s: must be a finite time, got {time_s}"
+        )));
+    }
+    let dragon: &Dragon = &motion.dragon;
+    let mut formation = Formation::new(dragon);
+    motion
+        .place(&mut formation, time_s)
+        .map_err(|e| Error::Input(format!("t_s: no formation at {time_s} s: {e}")))?;
+    let handles = formation.handles();
+    let h = handles.len();
+    let b = dragon.benches();
+    let v = motion.head_speed_m_s;
+    let positions_m = Array2::from_shape_fn((h, 2), |(i, k)| handles[i].position.to_array()[k]);
+    let velocities_m_s =
+        Array2::from_shape_fn((h, 2), |(i, k)| handles[i].velocity(v).to_array()[k]);
+    let speeds_m_s = handles.iter().map(|x| (x.speed_ratio * v).abs()).collect();
+    let corners: Vec<_> = (0..b)
+        .map(|bench| formation.outline(dragon, bench).corners())
+        .collect();
+    let outlines_m = Array3::from_shape_fn((b, 4, 2), |(i, c, k)| corners[i][c].to_array()[k]);
+    let closest = Collider::new()
+        .closest_pair(dragon, &formation, PairFilter::All)
+        .map(|p| ((p.benches.0 + 1, p.benches.1 + 1), p.separation.distance_m));
+    Ok(FormationArrays {
+        time_s,
+        head_sigma_m: formation.head_sigma_m(),
+        positions_m,
+        velocities_m_s,
+        speeds_m_s,
+        outlines_m,
+        closest,
+    })
+}

@@ -1,0 +1,75 @@
+//! The state tables of questions 1 and 4 as numpy arrays: the core's flat, time-major
+//! [`StateTable`] is reshaped into `(T,)`, `(T, H, 2)` and `(T, H)` float64 arrays that own
+//! the Rust buffers, with no Python object per element.
+
+use dragon_core::solve::turnaround::{Turnaround, turn_table};
+use dragon_core::{Motion, StateTable, coil_table};
+use dragon_io::Config;
+use numpy::ndarray::{Array2, Array3};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3};
+use pyo3::prelude::*;
+
+use crate::error::Error;
+
+/// `(times_s, positions, speeds)` as numpy arrays.
+pub type TableArrays<'py> = (
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray3<f64>>,
+    Bound<'py, PyArray2<f64>>,
+);
+
+/// The question-1 table of `config`: t = 0, `coil.step_s`, … `coil.duration_s`.
+pub fn coil(config: &Config) -> Result<StateTable, Error> {
+    let setup = config.coil_in()?;
+    Ok(coil_table(
+        &setup,
+        config.coil.duration_s,
+        config.coil.step_s,
+    )?)
+}
+
+/// The turnaround setting of questions 4 and 5 from `config` (`[dragon]` and `[turn]`).
+pub fn turnaround(config: &Config) -> Result<Turnaround, Error> {
+    let t = &config.turn;
+    let setup = Turnaround {
+        dragon: config.dragon()?,
+        pitch_m: t.pitch_m,
+        radius_m: t.radius_m,
+        ratio: t.ratio,
+        head_speed_m_s: t.head_speed_m_s,
+    };
+    setup.validate()?;
+    Ok(setup)
+}
+
+/// The motion of question 4 on its clock (t = 0 when the head starts the turn).
+pub fn turn_motion(config: &Config) -> Result<Motion, Error> {
+    Ok(turnaround(config)?.motion()?)
+}
+
+/// The question-4 table of `config`: t = `turn.from_s`, … `turn.to_s` every `turn.step_s`.
+pub fn turn(config: &Config) -> Result<StateTable, Error> {
+    let t = &config.turn;
+    Ok(turn_table(
+        &turnaround(config)?,
+        t.from_s,
+        t.to_s,
+        t.step_s,
+    )?)
+}
+
+/// Move a table into numpy arrays.
+pub fn to_numpy<'py>(py: Python<'py>, table: StateTable) -> Result<TableArrays<'py>, Error> {
+    let times = table.times_s.len();
+    let handles = table.handles;
+    let flat: Vec<f64> = table.positions.iter().flat_map(|p| [p.x, p.y]).collect();
+    let positions = Array3::from_shape_vec((times, handles, 2), flat)
+        .map_err(|e| Error::Failure(format!("position table has the wrong shape: {e}")))?;
+    let speeds = Array2::from_shape_vec((times, handles), table.speeds_m_s)
+        .map_err(|e| Error::Failure(format!("speed table has the wrong shape: {e}")))?;
+    Ok((
+        table.times_s.into_pyarray(py),
+        positions.into_pyarray(py),
+        speeds.into_pyarray(py),
+    ))
+}
