@@ -24,8 +24,32 @@ pub fn from_py(config: Option<&Bound<'_, PyAny>>) -> Result<Config, Error> {
 
 /// Parse and validate a JSON-shaped configuration.
 fn from_json(value: &serde_json::Value) -> Result<Config, Error> {
-    let config: Config =
-        serde_json::from_value(value.clone()).map_err(|e| Error::Input(format!("config: {e}")))?;
+    let config: Config = serde_json::from_value(value.clone())
+        .map_err(|e| Error::Input(format!("{}: {e}", culprit(value))))?;
     config.validate()?;
     Ok(config)
+}
+
+/// The `table.key` whose value alone fails to deserialize, or `config` when none does alone
+/// (serde's message names the value's type but not where it sits).
+fn culprit(value: &serde_json::Value) -> String {
+    let Some(tables) = value.as_object() else {
+        return "config".into();
+    };
+    for (table, keys) in tables {
+        let empty = serde_json::json!({ table.as_str(): {} });
+        let Some(keys) = keys.as_object() else {
+            return table.clone();
+        };
+        if serde_json::from_value::<Config>(empty).is_err() {
+            return table.clone();
+        }
+        for (key, v) in keys {
+            let single = serde_json::json!({ table.as_str(): { key.as_str(): v } });
+            if serde_json::from_value::<Config>(single).is_err() {
+                return format!("{table}.{key}");
+            }
+        }
+    }
+    "config".into()
 }

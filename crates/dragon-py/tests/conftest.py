@@ -1,0 +1,66 @@
+"""Shared fixtures: the `dragon` binary to compare documents with, and a TOML writer."""
+
+import json
+import os
+import pathlib
+import subprocess
+
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[3]
+
+
+def _find_dragon():
+    explicit = os.environ.get("DRAGON_BIN")
+    if explicit:
+        return pathlib.Path(explicit)
+    for profile in ("release", "debug"):
+        candidate = REPO / "target" / profile / "dragon"
+        if candidate.exists():
+            return candidate
+    return None
+
+
+@pytest.fixture(scope="session")
+def dragon_bin():
+    """Path of the `dragon` binary (DRAGON_BIN, else target/release or target/debug)."""
+    path = _find_dragon()
+    if path is None or not path.exists():
+        if os.environ.get("CI"):
+            pytest.fail("the dragon binary is needed: build it or set DRAGON_BIN")
+        pytest.skip("no dragon binary: build it (cargo build --release -p dragon-cli) or set DRAGON_BIN")
+    return path
+
+
+def toml_text(config):
+    """The TOML file of a config dict of tables of scalars (enough for these tests)."""
+    lines = []
+    for table, keys in (config or {}).items():
+        lines.append(f"[{table}]")
+        for key, value in keys.items():
+            if isinstance(value, bool):
+                value = "true" if value else "false"
+            elif isinstance(value, str):
+                value = json.dumps(value)
+            elif isinstance(value, float) and value != value:
+                value = "nan"
+            lines.append(f"{key} = {value}")
+    return "\n".join(lines) + "\n"
+
+
+@pytest.fixture
+def run_cli(dragon_bin, tmp_path):
+    """Run `dragon SUBCOMMAND --json` on a config dict: (exit code, parsed stdout or None, stderr)."""
+
+    def run(subcommand, config=None, *flags):
+        config_path = tmp_path / "config.toml"
+        config_path.write_text(toml_text(config), encoding="utf-8")
+        done = subprocess.run(
+            [str(dragon_bin), subcommand, "--json", "--config", str(config_path),
+             "--out", str(tmp_path / "out"), *flags],
+            capture_output=True, text=True, timeout=600,
+        )
+        document = json.loads(done.stdout) if done.returncode == 0 else None
+        return done.returncode, document, done.stderr.strip()
+
+    return run

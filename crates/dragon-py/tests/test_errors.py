@@ -1,0 +1,75 @@
+"""Bad input raises ValueError with the CLI's one-line message; a panic becomes RuntimeError."""
+
+import pytest
+
+import bench_dragon as bd
+
+# (config, function, the key the message starts with)
+BAD = [
+    ({"coil": {"pitch_m": -1.0}}, bd.coil_table, "coil.pitch_m"),
+    ({"coil": {"step_s": 0.0}}, bd.coil_table, "coil.step_s"),
+    ({"coil": {"duration_s": 1e4}}, bd.coil_table, "coil.duration_s"),
+    ({"dragon": {"benches": 1}}, bd.coil_table, "dragon.benches"),
+    ({"dragon": {"hole_offset_m": 2.0}}, bd.coil_table, "dragon.hole_offset_m"),
+    ({"turn": {"ratio": 0.0}}, bd.turn_table, "turn.ratio"),
+    ({"turn": {"from_s": 10.0, "to_s": 0.0}}, bd.turn_table, "turn.to_s"),
+]
+
+
+@pytest.mark.parametrize("config,function,key", BAD)
+def test_bad_values_raise_value_error_naming_the_key(config, function, key):
+    with pytest.raises(ValueError) as caught:
+        function(config)
+    assert str(caught.value).startswith(key + ":"), str(caught.value)
+    assert "\n" not in str(caught.value)
+
+
+@pytest.mark.parametrize("config,function,key", BAD)
+def test_messages_are_the_cli_messages(run_cli, config, function, key):
+    subcommand = "coil" if function is bd.coil_table else "turn"
+    code, _, stderr = run_cli(subcommand, config)
+    assert code == 2
+    with pytest.raises(ValueError) as caught:
+        function(config)
+    assert stderr == "dragon: " + str(caught.value)
+
+
+@pytest.mark.parametrize(
+    "config,word",
+    [
+        ({"coil": {"pitch": 0.5}}, "pitch"),
+        ({"coils": {}}, "coils"),
+        ({"coil": {"pitch_m": "wide"}}, "pitch_m"),
+    ],
+)
+def test_unknown_keys_and_wrong_types_raise_value_error(config, word):
+    with pytest.raises(ValueError, match=word):
+        bd.coil_table(config)
+
+
+@pytest.mark.parametrize("config", [[1, 2], "coil", 3.0, {"coil": 5}])
+def test_a_config_that_is_not_a_dict_of_tables_raises_value_error(config):
+    with pytest.raises(ValueError, match="config|coil"):
+        bd.coil_table(config)
+
+
+def test_none_is_the_contest():
+    a = bd.coil_table(None)
+    b = bd.coil_table({})
+    assert (a[1] == b[1]).all()
+
+
+def test_bad_formation_arguments_raise_value_error():
+    with pytest.raises(ValueError, match="motion"):
+        bd.formation(0.0, motion="walk")
+    with pytest.raises(ValueError, match="t_s"):
+        bd.formation(float("nan"))
+    with pytest.raises(ValueError, match="t_s"):
+        bd.formation(1e6)
+
+
+def test_a_panic_raises_runtime_error_and_the_interpreter_goes_on():
+    with pytest.raises(RuntimeError, match="internal error"):
+        bd._native._panic_inside_guard()
+    # Still alive, and still computing.
+    assert bd.coil_table()[1].shape == (301, 224, 2)
