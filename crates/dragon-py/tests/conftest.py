@@ -14,16 +14,15 @@ def _find_dragon():
     explicit = os.environ.get("DRAGON_BIN")
     if explicit:
         return pathlib.Path(explicit)
-    for profile in ("release", "debug"):
-        candidate = REPO / "target" / profile / "dragon"
-        if candidate.exists():
-            return candidate
-    return None
+    built = [REPO / "target" / profile / "dragon" for profile in ("release", "debug")]
+    built = [p for p in built if p.exists()]
+    # The most recently built one: an older binary may predate the sources.
+    return max(built, key=lambda p: p.stat().st_mtime) if built else None
 
 
 @pytest.fixture(scope="session")
 def dragon_bin():
-    """Path of the `dragon` binary (DRAGON_BIN, else target/release or target/debug)."""
+    """Path of the `dragon` binary (DRAGON_BIN, else the newer of target/release and target/debug)."""
     path = _find_dragon()
     if path is None or not path.exists():
         if os.environ.get("CI"):
