@@ -22,11 +22,13 @@ def question_1(out):
     print(f"question 1: {positions.shape[1]} handles at {times_s.size} times")
     names = {0: "head", 1: "body 1", 51: "body 51", 101: "body 101", 201: "body 201", 223: "tail rear"}
     columns = np.flatnonzero(times_s % 60 == 0)
-    print("handle      " + "".join(f"{t:>24.0f} s" for t in times_s[columns]))
+    # Rounded to the 6 decimals of the result files; + 0.0 turns -0.0 into 0.0.
+    shown = np.round(positions[columns], 6) + 0.0
+    print(f"{'handle':<10}" + "".join(f"{f'{t:.0f} s':>34}" for t in times_s[columns]))
     for handle, name in names.items():
         cells = "".join(
-            f"  ({x:9.6f},{y:10.6f}) {v:.6f}"
-            for (x, y), v in zip(positions[columns, handle], speeds[columns, handle])
+            f"  ({x:10.6f},{y:10.6f}) {v:.6f}"
+            for (x, y), v in zip(shown[:, handle], speeds[columns, handle])
         )
         print(f"{name:<10}{cells}")
     t, h = np.unravel_index(np.argmin(speeds), speeds.shape)
@@ -34,6 +36,7 @@ def question_1(out):
 
     # The whole table in one CSV: one row per time, x and y of every handle, then the speeds.
     flat = np.column_stack([times_s, positions.reshape(times_s.size, -1), speeds])
+    flat = np.round(flat, 6) + 0.0  # the result files' 6 decimals, and no -0.000000
     header = ",".join(
         ["time_s"]
         + [f"{axis}{k}_m" for k in range(positions.shape[1]) for axis in "xy"]
@@ -70,8 +73,8 @@ def question_2(out):
     x, y = f["positions_m"].T
     ax.plot(x, y, ".", ms=2, color="black")
     ax.set_aspect("equal")
-    ax.set_xlim(-12, 12)
-    ax.set_ylim(-12, 12)
+    ax.set_xlim(-9.5, 9.5)
+    ax.set_ylim(-9.5, 9.5)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_title(f"The dragon at T = {t_s:.6f} s: benches {a} and {b} touch")

@@ -2,7 +2,7 @@
 //! contest values), turned into the same [`Config`] the CLI loads and validated by the same
 //! code, so a bad value raises the CLI's message naming the key.
 
-use dragon_io::Config;
+use dragon_io::{Config, ConfigError};
 use pyo3::prelude::*;
 
 use crate::error::Error;
@@ -22,12 +22,20 @@ pub fn from_py(config: Option<&Bound<'_, PyAny>>) -> Result<Config, Error> {
     from_json(&value)
 }
 
-/// Parse and validate a JSON-shaped configuration.
+/// Parse and validate a JSON-shaped configuration with [`Config::from_json`], the explorer's
+/// code path. Range errors keep its message, which is the CLI's; a value of the wrong type or
+/// an unknown key is named as `table.key` in place of the line of the TOML it was read as.
 fn from_json(value: &serde_json::Value) -> Result<Config, Error> {
-    let config: Config = serde_json::from_value(value.clone())
-        .map_err(|e| Error::Input(format!("{}: {e}", culprit(value))))?;
-    config.validate()?;
-    Ok(config)
+    Config::from_json(value).map_err(|e| match e {
+        ConfigError::Parse(message) => {
+            let reason = message
+                .split_once(": ")
+                .filter(|(origin, _)| origin.starts_with("config"))
+                .map_or(message.as_str(), |(_, reason)| reason);
+            Error::Input(format!("{}: {reason}", culprit(value)))
+        }
+        other => Error::from(other),
+    })
 }
 
 /// The `table.key` whose value alone fails to deserialize, or `config` when none does alone

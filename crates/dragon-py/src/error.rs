@@ -28,6 +28,16 @@ impl From<dragon_io::ConfigError> for Error {
     }
 }
 
+impl From<dragon_io::document::DocumentError> for Error {
+    fn from(e: dragon_io::document::DocumentError) -> Self {
+        use dragon_io::document::DocumentError;
+        match e {
+            DocumentError::Input(m) => Self::Input(m),
+            DocumentError::Failure(m) => Self::Failure(m),
+        }
+    }
+}
+
 impl From<Error> for PyErr {
     fn from(e: Error) -> Self {
         match e {

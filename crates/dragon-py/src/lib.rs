@@ -12,6 +12,8 @@ mod error;
 mod moment;
 mod tables;
 
+use dragon_io::Config;
+use dragon_io::document::DocumentError;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -100,6 +102,76 @@ fn formation<'py>(
     Ok(d)
 }
 
+/// Solve a question's document from `config` with the GIL released, as a dict.
+fn document<'py>(
+    py: Python<'py>,
+    config: Option<&Bound<'py, PyAny>>,
+    solve: fn(&Config) -> Result<serde_json::Value, DocumentError>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let config = config::from_py(config)?;
+    let value = py.detach(|| guarded(|| Ok(solve(&config)?)))?;
+    pythonize::pythonize(py, &value)
+        .map_err(|e| Error::Failure(format!("cannot convert the document: {e}")).into())
+}
+
+/// Question 2: the termination time T, the first moment two non-neighbouring benches touch.
+///
+/// Returns the document of ``dragon collide --json`` (without ``files``): ``time_s``,
+/// ``benches`` ``[a, b]`` (1-based, 1 = head), ``names``, ``head`` (``x_m``, ``y_m``,
+/// ``theta_rad``, ``r_m``), the touching ``corner`` and ``side``, ``separation_m`` and
+/// ``steps``; ``terminates`` is ``False`` (and ``time_s`` ``None``) if the head reaches the
+/// spiral centre first.
+#[pyfunction]
+#[pyo3(signature = (config=None))]
+fn collide<'py>(
+    py: Python<'py>,
+    config: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    document(py, config, dragon_io::document::collide)
+}
+
+/// Question 3: the smallest pitch (m) for which the head coils in to the turnaround circle of
+/// radius ``turn.radius_m`` with no contact on the way, to 1e-8 m.
+///
+/// Returns the document of ``dragon min-pitch --json``: ``pitch_m``, ``head_r_m`` (the head's
+/// radius at the limiting contact), ``benches`` ``[a, b]``, ``time_s``, ``bracket_m`` and the
+/// evidence that the answer is exact (``below_pitch_m``, ``overlap_below_m``).
+#[pyfunction]
+#[pyo3(signature = (config=None))]
+fn min_pitch<'py>(
+    py: Python<'py>,
+    config: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    document(py, config, dragon_io::document::min_pitch)
+}
+
+/// Question 4: the S-curve turnaround of ``[turn]``.
+///
+/// Returns the document of ``dragon turn --json`` (without ``files``): ``length_m``,
+/// ``radii_m`` ``[first, second]``, ``angle_rad``, ``entry`` and ``exit`` (``x_m``, ``y_m``),
+/// the arc ``centres``, the ``ratio_table`` that answers whether changing the ratio shortens
+/// the turn, ``chain_jump`` and a ``summary`` of the table (use :func:`turn_table` for all of it).
+#[pyfunction]
+#[pyo3(signature = (config=None))]
+fn turn<'py>(py: Python<'py>, config: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyAny>> {
+    document(py, config, dragon_io::document::turn)
+}
+
+/// Question 5: the largest head speed (m/s) on the question-4 route for which no handle moves
+/// faster than ``turn.max_handle_speed_m_s``.
+///
+/// Returns the document of ``dragon max-speed --json``: ``head_speed_m_s``, ``max_ratio``
+/// (the largest handle-to-head speed ratio), ``time_s`` (when, at 1 m/s on the question-4
+/// clock), ``handle`` (0-based) and the answer for other radius ratios.
+#[pyfunction]
+#[pyo3(signature = (config=None))]
+fn max_speed<'py>(
+    py: Python<'py>,
+    config: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    document(py, config, dragon_io::document::max_speed)
+}
+
 /// Test hook: panics inside the engine's guard, which must raise ``RuntimeError`` rather than
 /// abort the interpreter.
 #[pyfunction]
@@ -117,6 +189,10 @@ fn bench_dragon(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(coil_table, m)?)?;
     m.add_function(wrap_pyfunction!(turn_table, m)?)?;
     m.add_function(wrap_pyfunction!(formation, m)?)?;
+    m.add_function(wrap_pyfunction!(collide, m)?)?;
+    m.add_function(wrap_pyfunction!(min_pitch, m)?)?;
+    m.add_function(wrap_pyfunction!(turn, m)?)?;
+    m.add_function(wrap_pyfunction!(max_speed, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_inside_guard, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

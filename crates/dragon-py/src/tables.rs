@@ -2,7 +2,7 @@
 //! [`StateTable`] is reshaped into `(T,)`, `(T, H, 2)` and `(T, H)` float64 arrays that own
 //! the Rust buffers, with no Python object per element.
 
-use dragon_core::solve::turnaround::{Turnaround, turn_table};
+use dragon_core::solve::turnaround::turn_table;
 use dragon_core::{Motion, StateTable, coil_table};
 use dragon_io::Config;
 use numpy::ndarray::{Array2, Array3};
@@ -28,30 +28,16 @@ pub fn coil(config: &Config) -> Result<StateTable, Error> {
     )?)
 }
 
-/// The turnaround setting of questions 4 and 5 from `config` (`[dragon]` and `[turn]`).
-pub fn turnaround(config: &Config) -> Result<Turnaround, Error> {
-    let t = &config.turn;
-    let setup = Turnaround {
-        dragon: config.dragon()?,
-        pitch_m: t.pitch_m,
-        radius_m: t.radius_m,
-        ratio: t.ratio,
-        head_speed_m_s: t.head_speed_m_s,
-    };
-    setup.validate()?;
-    Ok(setup)
-}
-
 /// The motion of question 4 on its clock (t = 0 when the head starts the turn).
 pub fn turn_motion(config: &Config) -> Result<Motion, Error> {
-    Ok(turnaround(config)?.motion()?)
+    Ok(config.turnaround()?.motion()?)
 }
 
 /// The question-4 table of `config`: t = `turn.from_s`, … `turn.to_s` every `turn.step_s`.
 pub fn turn(config: &Config) -> Result<StateTable, Error> {
     let t = &config.turn;
     Ok(turn_table(
-        &turnaround(config)?,
+        &config.turnaround()?,
         t.from_s,
         t.to_s,
         t.step_s,

@@ -8,13 +8,29 @@ while the engine runs.
 Tables come back as numpy float64 arrays: ``times_s`` ``(T,)``, ``positions`` ``(T, H, 2)``
 in metres and ``speeds`` ``(T, H)`` in m/s, H the number of handles (224 for the contest
 dragon; handle 0 is the head's front handle).
+
+The answers of questions 2 to 5 (``collide``, ``min_pitch``, ``turn``, ``max_speed``) come
+back as dicts: the same documents as ``dragon SUBCOMMAND --json``, without its ``files``.
 """
 
-from ._native import __version__, coil_table, formation, turn_table
+from ._native import (
+    __version__,
+    coil_table,
+    collide,
+    formation,
+    max_speed,
+    min_pitch,
+    turn,
+    turn_table,
+)
 
 __all__ = [
     "__version__",
     "coil_table",
+    "collide",
     "formation",
+    "max_speed",
+    "min_pitch",
+    "turn",
     "turn_table",
 ]

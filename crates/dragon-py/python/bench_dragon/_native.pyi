@@ -1,6 +1,6 @@
 """Type stub of the native module ``bench_dragon._native`` (see ``bench_dragon``)."""
 
-from typing import Any, Literal, Mapping, Optional, Tuple, TypedDict
+from typing import Any, Dict, Literal, Mapping, Optional, Tuple, TypedDict
 
 import numpy as np
 import numpy.typing as npt
@@ -50,6 +50,18 @@ def formation(
     t_s: float, config: Config = None, motion: Literal["coil", "route"] = "coil"
 ) -> Formation:
     """The whole dragon at time ``t_s`` of the coil-in motion or of question 4's route."""
+
+def collide(config: Config = None) -> Dict[str, Any]:
+    """Question 2: the document of ``dragon collide --json`` (``time_s``, ``benches``, ``head``, ...)."""
+
+def min_pitch(config: Config = None) -> Dict[str, Any]:
+    """Question 3: the document of ``dragon min-pitch --json`` (``pitch_m``, ``head_r_m``, ``benches``, ...)."""
+
+def turn(config: Config = None) -> Dict[str, Any]:
+    """Question 4: the document of ``dragon turn --json`` (``length_m``, ``radii_m``, ``angle_rad``, ``entry``, ...)."""
+
+def max_speed(config: Config = None) -> Dict[str, Any]:
+    """Question 5: the document of ``dragon max-speed --json`` (``head_speed_m_s``, ``max_ratio``, ``time_s``, ``handle``, ...)."""
 
 def _panic_inside_guard() -> None:
     """Test hook: raises ``RuntimeError`` from a caught Rust panic."""
