@@ -103,6 +103,11 @@ def test_question_2_one_millisecond_before_t_nothing_overlaps():
 
 
 def test_the_gil_is_released_during_a_computation():
+    """A Python thread keeps counting while the engine computes a long table.
+
+    Holding the GIL, the engine would let the counter run for at most a switch interval or
+    two (5 ms each) of the call; released, the counter runs for most of it.
+    """
     counter = [0]
     stop = threading.Event()
 
@@ -113,16 +118,17 @@ def test_the_gil_is_released_during_a_computation():
     worker = threading.Thread(target=count)
     worker.start()
     try:
-        time.sleep(0.01)
-        config = {"coil": {"duration_s": 400, "step_s": 0.05}}
-        started = time.perf_counter()
         before = counter[0]
+        time.sleep(0.05)
+        rate_per_s = (counter[0] - before) / 0.05
+        config = {"coil": {"duration_s": 400, "step_s": 0.04}}
+        before = counter[0]
+        started = time.perf_counter()
         bd.coil_table(config)
+        elapsed_s = time.perf_counter() - started
         during = counter[0] - before
-        elapsed = time.perf_counter() - started
     finally:
         stop.set()
         worker.join()
-    assert elapsed > 0.02, "the call was too short to tell"
-    # A held GIL would leave the counting thread at most a switch interval or two.
-    assert during > 1000, (during, elapsed)
+    assert elapsed_s > 0.05, "the call was too short to tell"
+    assert during > 0.3 * rate_per_s * elapsed_s, (during, rate_per_s, elapsed_s)
