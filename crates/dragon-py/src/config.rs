@@ -7,6 +7,15 @@ use pyo3::prelude::*;
 
 use crate::error::Error;
 
+/// A TOML configuration, checked by the CLI's loader, as the table it holds (only the keys
+/// written in it; missing keys keep their contest values when it is passed back as `config`).
+/// `origin` names the source in messages, as the CLI does with the file's path.
+pub fn toml_table(text: &str, origin: &str) -> Result<toml::Table, Error> {
+    Config::from_toml(text, origin)?;
+    text.parse::<toml::Table>()
+        .map_err(|e| Error::Input(format!("{origin}: {}", e.message().trim())))
+}
+
 /// The configuration of a `config` argument.
 pub fn from_py(config: Option<&Bound<'_, PyAny>>) -> Result<Config, Error> {
     let Some(obj) = config.filter(|c| !c.is_none()) else {

@@ -172,6 +172,34 @@ fn max_speed<'py>(
     document(py, config, dragon_io::document::max_speed)
 }
 
+/// Read a TOML configuration file into the dict that ``config`` arguments take.
+///
+/// The file is checked as ``dragon --config FILE`` checks it: a bad value raises
+/// ``ValueError`` with the CLI's message (``FILE line N: ...`` or ``key: reason``), an unreadable
+/// file ``OSError``. The dict holds the keys written in the file; missing keys keep their
+/// contest values.
+#[pyfunction]
+fn load_config<'py>(py: Python<'py>, path: std::path::PathBuf) -> PyResult<Bound<'py, PyAny>> {
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        pyo3::exceptions::PyOSError::new_err(format!(
+            "cannot read configuration {}: {e}",
+            path.display()
+        ))
+    })?;
+    let table = config::toml_table(&text, &path.display().to_string())?;
+    Ok(pythonize::pythonize(py, &table)
+        .map_err(|e| Error::Failure(format!("cannot convert the configuration: {e}")))?)
+}
+
+/// Parse TOML text (the configuration file's format) into the dict that ``config`` arguments
+/// take, checked as :func:`load_config` checks a file; messages name the source ``config``.
+#[pyfunction]
+fn parse_config<'py>(py: Python<'py>, toml_text: &str) -> PyResult<Bound<'py, PyAny>> {
+    let table = config::toml_table(toml_text, "config")?;
+    Ok(pythonize::pythonize(py, &table)
+        .map_err(|e| Error::Failure(format!("cannot convert the configuration: {e}")))?)
+}
+
 /// Test hook: panics inside the engine's guard, which must raise ``RuntimeError`` rather than
 /// abort the interpreter.
 #[pyfunction]
@@ -193,6 +221,8 @@ fn bench_dragon(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(min_pitch, m)?)?;
     m.add_function(wrap_pyfunction!(turn, m)?)?;
     m.add_function(wrap_pyfunction!(max_speed, m)?)?;
+    m.add_function(wrap_pyfunction!(load_config, m)?)?;
+    m.add_function(wrap_pyfunction!(parse_config, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_inside_guard, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -73,3 +73,29 @@ def test_a_panic_raises_runtime_error_and_the_interpreter_goes_on():
         bd._native._panic_inside_guard()
     # Still alive, and still computing.
     assert bd.coil_table()[1].shape == (301, 224, 2)
+
+
+def test_load_config_reads_a_file_into_a_config_dict(tmp_path, run_cli):
+    path = tmp_path / "dragon.toml"
+    path.write_text("[coil]\npitch_m = 0.6\n\n[dragon]\nbenches = 50\n", encoding="utf-8")
+    config = bd.load_config(path)
+    assert config == {"coil": {"pitch_m": 0.6}, "dragon": {"benches": 50}}
+    assert bd.load_config(str(path)) == config
+    assert bd.parse_config(path.read_text(encoding="utf-8")) == config
+    assert bd.coil_table(config)[1].shape == (301, 51, 2)
+
+
+def test_load_config_raises_the_cli_message(tmp_path, dragon_bin):
+    import subprocess
+
+    for text in ("[coil]\npitch_m = -1\n", "[coil]\npitch = 1\n", "[coil\n"):
+        path = tmp_path / "bad.toml"
+        path.write_text(text, encoding="utf-8")
+        with pytest.raises(ValueError) as caught:
+            bd.load_config(path)
+        done = subprocess.run([str(dragon_bin), "coil", "--config", str(path), "--out",
+                               str(tmp_path / "out")], capture_output=True, text=True)
+        assert done.returncode == 2
+        assert done.stderr.strip() == "dragon: " + str(caught.value)
+    with pytest.raises(OSError):
+        bd.load_config(tmp_path / "missing.toml")

@@ -11,6 +11,8 @@ dragon; handle 0 is the head's front handle).
 
 The answers of questions 2 to 5 (``collide``, ``min_pitch``, ``turn``, ``max_speed``) come
 back as dicts: the same documents as ``dragon SUBCOMMAND --json``, without its ``files``.
+``load_config(path)`` and ``parse_config(toml_text)`` turn a TOML configuration into such a
+dict, checked as the command line checks it.
 """
 
 from ._native import (
@@ -18,8 +20,10 @@ from ._native import (
     coil_table,
     collide,
     formation,
+    load_config,
     max_speed,
     min_pitch,
+    parse_config,
     turn,
     turn_table,
 )
@@ -29,8 +33,10 @@ __all__ = [
     "coil_table",
     "collide",
     "formation",
+    "load_config",
     "max_speed",
     "min_pitch",
+    "parse_config",
     "turn",
     "turn_table",
 ]

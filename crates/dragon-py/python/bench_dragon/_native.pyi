@@ -1,6 +1,7 @@
 """Type stub of the native module ``bench_dragon._native`` (see ``bench_dragon``)."""
 
-from typing import Any, Dict, Literal, Mapping, Optional, Tuple, TypedDict
+import os
+from typing import Any, Dict, Literal, Mapping, Optional, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -62,6 +63,12 @@ def turn(config: Config = None) -> Dict[str, Any]:
 
 def max_speed(config: Config = None) -> Dict[str, Any]:
     """Question 5: the document of ``dragon max-speed --json`` (``head_speed_m_s``, ``max_ratio``, ``time_s``, ``handle``, ...)."""
+
+def load_config(path: Union[str, "os.PathLike[str]"]) -> Dict[str, Dict[str, Any]]:
+    """Read a TOML configuration file into a ``config`` dict, checked as the CLI checks it."""
+
+def parse_config(toml_text: str) -> Dict[str, Dict[str, Any]]:
+    """Parse TOML configuration text into a ``config`` dict, checked as the CLI checks it."""
 
 def _panic_inside_guard() -> None:
     """Test hook: raises ``RuntimeError`` from a caught Rust panic."""
