@@ -55,10 +55,31 @@ fn turn_table<'py>(
     Ok(tables::to_numpy(py, table)?)
 }
 
+/// Positions and speeds of every handle over a whole performance on the route in force.
+///
+/// The route is ``config["route"]`` (the TOML ``[route]`` table with its ``[[route.segment]]``
+/// list), or without one the contest route of question 4 built from ``[turn]``. The times run
+/// over the span ``dragon perform`` analyses (``route.from_s`` … ``route.to_s``; by default from
+/// the head at the route's start until the tail's rear handle reaches its end) every
+/// ``route.step_s``, on the route's clock (t = 0 when the head reaches the start of segment
+/// ``route.clock_segment``). Returns ``(times_s, positions, speeds)`` shaped as in
+/// :func:`coil_table`: the table of ``dragon perform --table``.
+#[pyfunction]
+#[pyo3(signature = (config=None))]
+fn route_table<'py>(
+    py: Python<'py>,
+    config: Option<&Bound<'py, PyAny>>,
+) -> PyResult<TableArrays<'py>> {
+    let config = config::from_py(config)?;
+    let table = py.detach(|| guarded(|| tables::route(&config)))?;
+    Ok(tables::to_numpy(py, table)?)
+}
+
 /// The whole dragon at one moment ``t_s`` (seconds) of a motion.
 ///
 /// ``motion`` is ``"coil"`` (questions 1-2: coiling in, t = 0 at the start) or ``"route"``
-/// (question 4's route, t = 0 when the head starts the turn). Returns a dict with
+/// (the route in force, as in :func:`route_table`: ``config["route"]`` or question 4's route,
+/// on which t = 0 when the head starts the turn). Returns a dict with
 /// ``time_s``, ``head_sigma_m`` (the head's arc length along the route), ``positions_m``
 /// ``(H, 2)``, ``velocities_m_s`` ``(H, 2)``, ``speeds_m_s`` ``(H,)``, ``outlines_m``
 /// ``(B, 4, 2)`` (each bench's corners, counterclockwise from its front-left one) and
@@ -78,7 +99,7 @@ fn formation<'py>(
         guarded(|| {
             let motion = match kind {
                 MotionKind::Coil => config.coil_in()?.motion(),
-                MotionKind::Route => tables::turn_motion(&config)?,
+                MotionKind::Route => tables::route_motion(&config)?,
             };
             moment::at(&motion, t_s)
         })
@@ -172,6 +193,23 @@ fn max_speed<'py>(
     document(py, config, dragon_io::document::max_speed)
 }
 
+/// The whole performance on the route in force (``config["route"]``, or the contest route of
+/// question 4 built from ``[turn]``).
+///
+/// Returns the document of ``dragon perform --json`` (without ``files``): ``length_m``,
+/// ``segments`` (``kind``, ``length_m``, ``start``, ``end``), ``time_s`` ``[from, to]``,
+/// ``first_contact`` (``None`` or ``{"time_s", "benches"}``), every contact window in
+/// ``contacts``, ``chain_jump``, ``max_ratio``, ``max_ratio_time_s``, ``max_ratio_handle``,
+/// ``head_speed_limit_m_s`` and the ``footprint`` of every bench outline over the span.
+#[pyfunction]
+#[pyo3(signature = (config=None))]
+fn perform<'py>(
+    py: Python<'py>,
+    config: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    document(py, config, dragon_io::document::perform)
+}
+
 /// Read a TOML configuration file into the dict that ``config`` arguments take.
 ///
 /// The file is checked as ``dragon --config FILE`` checks it: a bad value raises
@@ -221,6 +259,8 @@ fn bench_dragon(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(min_pitch, m)?)?;
     m.add_function(wrap_pyfunction!(turn, m)?)?;
     m.add_function(wrap_pyfunction!(max_speed, m)?)?;
+    m.add_function(wrap_pyfunction!(perform, m)?)?;
+    m.add_function(wrap_pyfunction!(route_table, m)?)?;
     m.add_function(wrap_pyfunction!(load_config, m)?)?;
     m.add_function(wrap_pyfunction!(parse_config, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_inside_guard, m)?)?;

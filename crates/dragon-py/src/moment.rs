@@ -11,7 +11,8 @@ use crate::error::Error;
 pub enum MotionKind {
     /// Questions 1–2: coiling in along the `[coil]` spiral, t = 0 at the start.
     Coil,
-    /// Question 4's route (`[turn]`): t = 0 when the head starts the turn.
+    /// The route in force: `[route]`, or question 4's route from `[turn]` (t = 0 when the
+    /// head starts the turn).
     Route,
 }
 

@@ -3,7 +3,7 @@
 //! the Rust buffers, with no Python object per element.
 
 use dragon_core::solve::turnaround::turn_table;
-use dragon_core::{Motion, StateTable, coil_table};
+use dragon_core::{Motion, StateTable, coil_table, time_grid};
 use dragon_io::Config;
 use numpy::ndarray::{Array2, Array3};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3};
@@ -28,9 +28,31 @@ pub fn coil(config: &Config) -> Result<StateTable, Error> {
     )?)
 }
 
-/// The motion of question 4 on its clock (t = 0 when the head starts the turn).
-pub fn turn_motion(config: &Config) -> Result<Motion, Error> {
-    Ok(config.turnaround()?.motion()?)
+/// The motion on the route in force: `[route]`, or the contest route of question 4 built from
+/// `[turn]` (t = 0 when the head starts the turn).
+pub fn route_motion(config: &Config) -> Result<Motion, Error> {
+    Ok(config.performance()?.motion())
+}
+
+/// Most rows a route table may have, as for the configured tables.
+const MAX_ROUTE_ROWS: f64 = 1e6;
+
+/// The table of `dragon perform --table`: every handle over the span analysed (`route.from_s`
+/// … `route.to_s`, by default from the head at the route's start until the tail's rear handle
+/// reaches its end), every `route.step_s`.
+pub fn route(config: &Config) -> Result<StateTable, Error> {
+    let p = config.performance()?;
+    let step_s = config.route_config().step_s;
+    let (from_s, to_s) = p
+        .span_s()
+        .map_err(|e| Error::from(dragon_io::document::perform_error(e)))?;
+    if (to_s - from_s) / step_s > MAX_ROUTE_ROWS {
+        return Err(Error::Input(format!(
+            "route.step_s: the table would have more than a million rows ({from_s} s to {to_s} s every {step_s} s)"
+        )));
+    }
+    StateTable::compute(&p.motion(), &time_grid(from_s, to_s, step_s))
+        .map_err(|e| Error::Input(format!("route: {e}")))
 }
 
 /// The question-4 table of `config`: t = `turn.from_s`, … `turn.to_s` every `turn.step_s`.

@@ -52,8 +52,10 @@ def run_cli(dragon_bin, tmp_path):
     """Run `dragon SUBCOMMAND --json` on a config dict: (exit code, parsed stdout or None, stderr)."""
 
     def run(subcommand, config=None, *flags):
+        """`config` is a dict of tables of scalars, or TOML text."""
         config_path = tmp_path / "config.toml"
-        config_path.write_text(toml_text(config), encoding="utf-8")
+        text = config if isinstance(config, str) else toml_text(config)
+        config_path.write_text(text, encoding="utf-8")
         done = subprocess.run(
             [str(dragon_bin), subcommand, "--json", "--config", str(config_path),
              "--out", str(tmp_path / "out"), *flags],

@@ -9,8 +9,10 @@ Tables come back as numpy float64 arrays: ``times_s`` ``(T,)``, ``positions`` ``
 in metres and ``speeds`` ``(T, H)`` in m/s, H the number of handles (224 for the contest
 dragon; handle 0 is the head's front handle).
 
-The answers of questions 2 to 5 (``collide``, ``min_pitch``, ``turn``, ``max_speed``) come
-back as dicts: the same documents as ``dragon SUBCOMMAND --json``, without its ``files``.
+The answers of questions 2 to 5 and of a whole performance (``collide``, ``min_pitch``,
+``turn``, ``max_speed``, ``perform``) come back as dicts: the same documents as
+``dragon SUBCOMMAND --json``, without its ``files``. ``route_table`` tabulates the route in
+force (``config["route"]``, or the contest route of question 4).
 ``load_config(path)`` and ``parse_config(toml_text)`` turn a TOML configuration into such a
 dict, checked as the command line checks it.
 """
@@ -24,6 +26,8 @@ from ._native import (
     max_speed,
     min_pitch,
     parse_config,
+    perform,
+    route_table,
     turn,
     turn_table,
 )
@@ -37,6 +41,8 @@ __all__ = [
     "max_speed",
     "min_pitch",
     "parse_config",
+    "perform",
+    "route_table",
     "turn",
     "turn_table",
 ]

@@ -8,8 +8,8 @@ import numpy.typing as npt
 
 __version__: str
 
-Config = Optional[Mapping[str, Mapping[str, Any]]]
-"""A dict of TOML tables (``dragon``, ``coil``, ``turn``, ...) or ``None`` for the contest."""
+Config = Optional[Mapping[str, Any]]
+"""A dict of TOML tables (``dragon``, ``coil``, ``turn``, ``route``, ...) or ``None`` for the contest."""
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -50,7 +50,7 @@ def turn_table(config: Config = None) -> Tuple[FloatArray, FloatArray, FloatArra
 def formation(
     t_s: float, config: Config = None, motion: Literal["coil", "route"] = "coil"
 ) -> Formation:
-    """The whole dragon at time ``t_s`` of the coil-in motion or of question 4's route."""
+    """The whole dragon at time ``t_s`` of the coil-in motion or of the route in force."""
 
 def collide(config: Config = None) -> Dict[str, Any]:
     """Question 2: the document of ``dragon collide --json`` (``time_s``, ``benches``, ``head``, ...)."""
@@ -64,10 +64,16 @@ def turn(config: Config = None) -> Dict[str, Any]:
 def max_speed(config: Config = None) -> Dict[str, Any]:
     """Question 5: the document of ``dragon max-speed --json`` (``head_speed_m_s``, ``max_ratio``, ``time_s``, ``handle``, ...)."""
 
-def load_config(path: Union[str, "os.PathLike[str]"]) -> Dict[str, Dict[str, Any]]:
+def perform(config: Config = None) -> Dict[str, Any]:
+    """The document of ``dragon perform --json`` for the route in force (``length_m``, ``segments``, ``contacts``, ...)."""
+
+def route_table(config: Config = None) -> Tuple[FloatArray, FloatArray, FloatArray]:
+    """``(times_s, positions, speeds)`` over the span ``perform`` analyses, every ``route.step_s``."""
+
+def load_config(path: Union[str, "os.PathLike[str]"]) -> Dict[str, Any]:
     """Read a TOML configuration file into a ``config`` dict, checked as the CLI checks it."""
 
-def parse_config(toml_text: str) -> Dict[str, Dict[str, Any]]:
+def parse_config(toml_text: str) -> Dict[str, Any]:
     """Parse TOML configuration text into a ``config`` dict, checked as the CLI checks it."""
 
 def _panic_inside_guard() -> None:
