@@ -21,14 +21,78 @@ pub fn from_py(config: Option<&Bound<'_, PyAny>>) -> Result<Config, Error> {
     let Some(obj) = config.filter(|c| !c.is_none()) else {
         return Ok(Config::default());
     };
-    let value: serde_json::Value = pythonize::depythonize(obj)
-        .map_err(|e| Error::Input(format!("config: cannot be read as a table: {e}")))?;
+    let value = to_json(obj, "config")?;
     if !value.is_object() {
         return Err(Error::Input(
             "config: must be a dict of tables such as {\"coil\": {\"pitch_m\": 0.5}}".into(),
         ));
     }
     from_json(&value)
+}
+
+/// A Python value as JSON: dicts with string keys, lists and tuples, strings, booleans, and
+/// numbers, numpy scalars included (anything with `__index__` or `__float__`). `path` is the
+/// dotted key, for messages; `None` and non-finite numbers are refused there, since TOML has
+/// no null and the CLI's checks would name the key anyway.
+fn to_json(obj: &Bound<'_, PyAny>, path: &str) -> Result<serde_json::Value, Error> {
+    use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
+    use serde_json::Value;
+    let bad = |why: String| Error::Input(format!("{path}: {why}"));
+    if obj.is_none() {
+        return Err(bad(
+            "None is not a value: leave the key out for its default".into(),
+        ));
+    }
+    if let Ok(b) = obj.cast::<PyBool>() {
+        return Ok(Value::Bool(b.is_true()));
+    }
+    if let Ok(s) = obj.cast::<PyString>() {
+        return Ok(Value::String(s.to_string()));
+    }
+    if let Ok(d) = obj.cast::<PyDict>() {
+        let mut map = serde_json::Map::new();
+        for (k, v) in d.iter() {
+            let key: String = k
+                .extract()
+                .map_err(|_| bad(format!("keys must be strings, got {k}")))?;
+            let inner = format!("{path}.{key}");
+            let inner = inner.strip_prefix("config.").unwrap_or(&inner);
+            map.insert(key, to_json(&v, inner)?);
+        }
+        return Ok(Value::Object(map));
+    }
+    if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
+        let mut items = Vec::new();
+        for (k, v) in obj.try_iter().map_err(|e| bad(e.to_string()))?.enumerate() {
+            let v = v.map_err(|e| bad(e.to_string()))?;
+            items.push(to_json(&v, &format!("{path}[{}]", k + 1))?);
+        }
+        return Ok(Value::Array(items));
+    }
+    let is_int = obj.is_instance_of::<PyInt>() || obj.hasattr("__index__").unwrap_or(false);
+    if is_int && !obj.is_instance_of::<PyFloat>() {
+        let n: i64 = obj
+            .call_method0("__index__")
+            .and_then(|i| i.extract())
+            .map_err(|_| bad(format!("the integer {obj} is out of range")))?;
+        return Ok(Value::from(n));
+    }
+    if obj.hasattr("__float__").unwrap_or(false) {
+        let x: f64 = obj
+            .call_method0("__float__")
+            .and_then(|f| f.extract())
+            .map_err(|e| bad(e.to_string()))?;
+        return serde_json::Number::from_f64(x)
+            .map(Value::Number)
+            .ok_or_else(|| bad(format!("must be a finite number, got {x}")));
+    }
+    let type_name = obj
+        .get_type()
+        .name()
+        .map_or_else(|_| "?".to_string(), |n| n.to_string());
+    Err(bad(format!(
+        "type {type_name} is not a configuration value (numbers, strings, booleans, lists, dicts)"
+    )))
 }
 
 /// Parse and validate a JSON-shaped configuration with [`Config::from_json`], the explorer's

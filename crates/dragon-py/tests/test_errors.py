@@ -99,3 +99,23 @@ def test_load_config_raises_the_cli_message(tmp_path, dragon_bin):
         assert done.stderr.strip() == "dragon: " + str(caught.value)
     with pytest.raises(OSError):
         bd.load_config(tmp_path / "missing.toml")
+
+
+def test_numpy_scalars_are_values():
+    import numpy as np
+
+    config = {"dragon": {"benches": np.int64(20)}, "coil": {"pitch_m": np.float32(0.625)}}
+    _, positions, _ = bd.coil_table(config)
+    assert positions.shape == (301, 21, 2)
+    assert positions[0, 0, 0] == pytest.approx(16 * 0.625)
+
+
+@pytest.mark.parametrize(
+    "value,reason",
+    [(None, "None"), (float("nan"), "finite"), (object(), "not a configuration value")],
+)
+def test_values_that_toml_cannot_hold_name_their_key(value, reason):
+    with pytest.raises(ValueError) as caught:
+        bd.coil_table({"coil": {"pitch_m": value}})
+    assert str(caught.value).startswith("coil.pitch_m:")
+    assert reason in str(caught.value)
