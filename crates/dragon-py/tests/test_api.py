@@ -33,3 +33,18 @@ def test_the_stub_declares_every_function_and_ships_with_py_typed():
     assert public <= declared, public - declared
     native = {name for name in dir(bd._native) if not name.startswith("__")}
     assert declared == native, declared ^ native
+
+
+def test_the_stub_matches_the_module():
+    """mypy's stubtest: every name and signature of the stub against the compiled module."""
+    import subprocess
+    import sys
+
+    import pytest
+
+    pytest.importorskip("mypy.stubtest")
+    done = subprocess.run(
+        [sys.executable, "-m", "mypy.stubtest", "bench_dragon._native"],
+        capture_output=True, text=True, timeout=300,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr

@@ -7,40 +7,55 @@ import numpy as np
 import numpy.typing as npt
 
 __version__: str
+__all__ = [
+    "__version__",
+    "_panic_inside_guard",
+    "coil_table",
+    "collide",
+    "formation",
+    "load_config",
+    "max_speed",
+    "min_pitch",
+    "parse_config",
+    "perform",
+    "route_table",
+    "turn",
+    "turn_table",
+]
 
-Config = Optional[Mapping[str, Any]]
+_Config = Optional[Mapping[str, Any]]
 """A dict of TOML tables (``dragon``, ``coil``, ``turn``, ``route``, ...) or ``None`` for the contest."""
 
-FloatArray = npt.NDArray[np.float64]
+_FloatArray = npt.NDArray[np.float64]
 
-class Closest(TypedDict):
+class _Closest(TypedDict):
     benches: Tuple[int, int]
     """The pair of non-neighbouring benches, 1-based (1 = head), a < b."""
     separation_m: float
     """Their signed separation: the gap, negative when they overlap."""
 
-class Formation(TypedDict):
+class _Formation(TypedDict):
     time_s: float
     head_sigma_m: float
     """The head's arc length along the route."""
-    positions_m: FloatArray
+    positions_m: _FloatArray
     """``(H, 2)``: x, y of every handle."""
-    velocities_m_s: FloatArray
+    velocities_m_s: _FloatArray
     """``(H, 2)``: velocity of every handle."""
-    speeds_m_s: FloatArray
+    speeds_m_s: _FloatArray
     """``(H,)``: speed magnitude of every handle."""
-    outlines_m: FloatArray
+    outlines_m: _FloatArray
     """``(B, 4, 2)``: each bench's corners, counterclockwise from front-left."""
-    closest: Optional[Closest]
+    closest: Optional[_Closest]
 
-def coil_table(config: Config = None) -> Tuple[FloatArray, FloatArray, FloatArray]:
+def coil_table(config: _Config = None) -> Tuple[_FloatArray, _FloatArray, _FloatArray]:
     """Question 1: ``(times_s, positions, speeds)`` along the coil-in spiral.
 
     Times 0, ``coil.step_s``, ... ``coil.duration_s``; shapes ``(T,)``, ``(T, H, 2)``,
     ``(T, H)``.
     """
 
-def turn_table(config: Config = None) -> Tuple[FloatArray, FloatArray, FloatArray]:
+def turn_table(config: _Config = None) -> Tuple[_FloatArray, _FloatArray, _FloatArray]:
     """Question 4: ``(times_s, positions, speeds)`` through the S-curve turnaround.
 
     t = 0 when the head starts the turn; times ``turn.from_s`` ... ``turn.to_s`` every
@@ -48,26 +63,26 @@ def turn_table(config: Config = None) -> Tuple[FloatArray, FloatArray, FloatArra
     """
 
 def formation(
-    t_s: float, config: Config = None, motion: Literal["coil", "route"] = "coil"
-) -> Formation:
+    t_s: float, config: _Config = None, motion: Literal["coil", "route"] = "coil"
+) -> _Formation:
     """The whole dragon at time ``t_s`` of the coil-in motion or of the route in force."""
 
-def collide(config: Config = None) -> Dict[str, Any]:
+def collide(config: _Config = None) -> Dict[str, Any]:
     """Question 2: the document of ``dragon collide --json`` (``time_s``, ``benches``, ``head``, ...)."""
 
-def min_pitch(config: Config = None) -> Dict[str, Any]:
+def min_pitch(config: _Config = None) -> Dict[str, Any]:
     """Question 3: the document of ``dragon min-pitch --json`` (``pitch_m``, ``head_r_m``, ``benches``, ...)."""
 
-def turn(config: Config = None) -> Dict[str, Any]:
+def turn(config: _Config = None) -> Dict[str, Any]:
     """Question 4: the document of ``dragon turn --json`` (``length_m``, ``radii_m``, ``angle_rad``, ``entry``, ...)."""
 
-def max_speed(config: Config = None) -> Dict[str, Any]:
+def max_speed(config: _Config = None) -> Dict[str, Any]:
     """Question 5: the document of ``dragon max-speed --json`` (``head_speed_m_s``, ``max_ratio``, ``time_s``, ``handle``, ...)."""
 
-def perform(config: Config = None) -> Dict[str, Any]:
+def perform(config: _Config = None) -> Dict[str, Any]:
     """The document of ``dragon perform --json`` for the route in force (``length_m``, ``segments``, ``contacts``, ...)."""
 
-def route_table(config: Config = None) -> Tuple[FloatArray, FloatArray, FloatArray]:
+def route_table(config: _Config = None) -> Tuple[_FloatArray, _FloatArray, _FloatArray]:
     """``(times_s, positions, speeds)`` over the span ``perform`` analyses, every ``route.step_s``."""
 
 def load_config(path: Union[str, "os.PathLike[str]"]) -> Dict[str, Any]:
