@@ -2,6 +2,7 @@
 given as TOML, against `dragon perform --json` and its CSV table."""
 
 import csv
+import pathlib
 
 import numpy as np
 import pytest
@@ -121,3 +122,21 @@ def test_a_bad_segment_names_it(run_cli, route_config):
     code, _, stderr = run_cli("perform", ROUTE_TOML.replace("length_m = 10.0", "length_m = 0.0"))
     assert code == 2
     assert stderr == "dragon: " + str(caught.value)
+
+
+ROUTES = sorted((pathlib.Path(__file__).resolve().parents[3] / "routes").glob("*.toml"))
+
+
+@pytest.mark.parametrize("path", ROUTES, ids=[p.stem for p in ROUTES])
+def test_the_shipped_routes_perform_as_on_the_cli(dragon_bin, tmp_path, path):
+    import json
+    import subprocess
+
+    done = subprocess.run(
+        [str(dragon_bin), "perform", "--json", "--config", str(path), "--out", str(tmp_path)],
+        capture_output=True, text=True, timeout=600,
+    )
+    assert done.returncode == 0, done.stderr
+    expected = json.loads(done.stdout)
+    expected.pop("files", None)
+    assert bd.perform(bd.load_config(path)) == expected
