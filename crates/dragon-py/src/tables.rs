@@ -1,0 +1,83 @@
+//! The state tables of questions 1 and 4 as numpy arrays: the core's flat, time-major
+//! [`StateTable`] is reshaped into `(T,)`, `(T, H, 2)` and `(T, H)` float64 arrays that own
+//! the Rust buffers, with no Python object per element.
+
+use dragon_core::solve::turnaround::turn_table;
+use dragon_core::{Motion, StateTable, coil_table, time_grid};
+use dragon_io::Config;
+use numpy::ndarray::{Array2, Array3};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3};
+use pyo3::prelude::*;
+
+use crate::error::Error;
+
+/// `(times_s, positions, speeds)` as numpy arrays.
+pub type TableArrays<'py> = (
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray3<f64>>,
+    Bound<'py, PyArray2<f64>>,
+);
+
+/// The question-1 table of `config`: t = 0, `coil.step_s`, … `coil.duration_s`.
+pub fn coil(config: &Config) -> Result<StateTable, Error> {
+    let setup = config.coil_in()?;
+    Ok(coil_table(
+        &setup,
+        config.coil.duration_s,
+        config.coil.step_s,
+    )?)
+}
+
+/// The motion on the route in force: `[route]`, or the contest route of question 4 built from
+/// `[turn]` (t = 0 when the head starts the turn).
+pub fn route_motion(config: &Config) -> Result<Motion, Error> {
+    Ok(config.performance()?.motion())
+}
+
+/// Most rows a route table may have, as for the configured tables.
+const MAX_ROUTE_ROWS: f64 = 1e6;
+
+/// The table of `dragon perform --table`: every handle over the span analysed (`route.from_s`
+/// … `route.to_s`, by default from the head at the route's start until the tail's rear handle
+/// reaches its end), every `route.step_s`.
+pub fn route(config: &Config) -> Result<StateTable, Error> {
+    let p = config.performance()?;
+    let step_s = config.route_config().step_s;
+    let (from_s, to_s) = p
+        .span_s()
+        .map_err(|e| Error::from(dragon_io::document::perform_error(e)))?;
+    if (to_s - from_s) / step_s > MAX_ROUTE_ROWS {
+        return Err(Error::Input(format!(
+            "route.step_s: the table would have more than a million rows ({from_s} s to {to_s} s every {step_s} s)"
+        )));
+    }
+    StateTable::compute(&p.motion(), &time_grid(from_s, to_s, step_s))
+        .map_err(|e| Error::Input(format!("route: {e}")))
+}
+
+/// The question-4 table of `config`: t = `turn.from_s`, … `turn.to_s` every `turn.step_s`.
+pub fn turn(config: &Config) -> Result<StateTable, Error> {
+    let t = &config.turn;
+    Ok(turn_table(
+        &config.turnaround()?,
+        t.from_s,
+        t.to_s,
+        t.step_s,
+    )?)
+}
+
+/// Move a table into numpy arrays.
+pub fn to_numpy<'py>(py: Python<'py>, table: StateTable) -> Result<TableArrays<'py>, Error> {
+    let times = table.times_s.len();
+    let handles = table.handles;
+    let flat: Vec<f64> = table.positions.iter().flat_map(|p| [p.x, p.y]).collect();
+    let positions = Array3::from_shape_vec((times, handles, 2), flat)
+        .map_err(|e| Error::Failure(format!("position table has the wrong shape: {e}")))?;
+    let speeds = Array2::from_shape_vec((times, handles), table.speeds_m_s)
+        .map_err(|e| Error::Failure(format!("speed table has the wrong shape: {e}")))?;
+    Ok((
+        table.times_s.into_pyarray(py),
+        positions.into_pyarray(py),
+        speeds.into_pyarray(py),
+    ))
+}
