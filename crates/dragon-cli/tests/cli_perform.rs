@@ -40,7 +40,9 @@ fn perform_json_carries_every_contract_field() {
     }
     let v = doc["head_speed_limit_m_s"].as_f64().unwrap();
     assert_eq!(format!("{v:.6}"), "1.246266");
-    assert_eq!(doc["segments"].as_array().unwrap().len(), 4);
+    assert_eq!(doc["segments"].as_array().unwrap().len(), 3);
+    assert_eq!(doc["segments"][1]["kind"], "s_turn");
+    assert_eq!(doc["segments"][1]["parts"].as_array().unwrap().len(), 2);
     assert!(doc["first_contact"].is_null());
     for key in ["min_x_m", "max_x_m", "min_y_m", "max_y_m"] {
         assert!(doc["footprint"][key].is_f64());

@@ -102,6 +102,17 @@ pub struct RouteDescription {
     pub segments: Vec<SegmentShape>,
 }
 
+/// A segment of a description and the route segments it became.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DescribedSegment {
+    /// Its kind in the description.
+    pub kind: &'static str,
+    /// The first route segment it became.
+    pub first: usize,
+    /// How many (two for an S-turn, one otherwise).
+    pub count: usize,
+}
+
 /// Why a route description cannot be built.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RouteError {
@@ -196,6 +207,12 @@ impl RouteDescription {
     /// Build the route, and give for each described segment the index of the first route
     /// segment it became (an S-turn becomes two arcs).
     pub fn build_indexed(&self) -> Result<(Route, Vec<usize>), RouteError> {
+        self.build_described()
+            .map(|(route, d)| (route, d.iter().map(|s| s.first).collect()))
+    }
+
+    /// Build the route, and say which route segments each described segment became.
+    pub fn build_described(&self) -> Result<(Route, Vec<DescribedSegment>), RouteError> {
         if self.segments.is_empty() {
             return Err(RouteError {
                 segment: None,
@@ -335,12 +352,24 @@ impl RouteDescription {
                 }
             }
         }
+        let total = b.segments.len();
         let route = Route::from_segments(b.segments, 0.0).ok_or(RouteError {
             segment: None,
             field: "segment",
             reason: "a route needs at least one segment".into(),
         })?;
-        Ok((route, firsts))
+        let described = self
+            .segments
+            .iter()
+            .zip(&firsts)
+            .enumerate()
+            .map(|(k, (shape, &first))| DescribedSegment {
+                kind: shape.kind_name(),
+                first,
+                count: firsts.get(k + 1).copied().unwrap_or(total) - first,
+            })
+            .collect();
+        Ok((route, described))
     }
 }
 

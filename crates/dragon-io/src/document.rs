@@ -7,6 +7,7 @@
 //! [`Config`] and returns the document.
 
 use dragon_core::contact::ContactOptions;
+use dragon_core::route_description::DescribedSegment;
 use dragon_core::solve::max_speed::{MaxSpeed, max_head_speed};
 use dragon_core::solve::min_pitch::{
     MinPitch, PitchEval, PitchProblem, SearchOptions, evaluate_pitch, min_pitch_with,
@@ -368,26 +369,43 @@ pub fn max_speed(config: &Config) -> Result<Value, DocumentError> {
     Ok(max_speed_json(&setup, &answer, &ratios, None))
 }
 
-/// `dragon perform`'s document.
-pub fn perform_json(p: &Performance, r: &PerformReport) -> Value {
+/// `dragon perform`'s document. `described` groups the route's segments as the description
+/// has them (an S-turn is one segment of two arcs); without it every route segment is listed.
+pub fn perform_json(p: &Performance, r: &PerformReport, described: &[DescribedSegment]) -> Value {
     let route = &p.route;
-    let segments: Vec<Value> = route
-        .segments()
-        .iter()
-        .enumerate()
-        .map(|(k, seg)| {
-            let start = seg.point(seg.start_param());
-            let end = seg.point(seg.end_param());
-            json!({
-                "kind": seg.kind_name(),
-                "length_m": seg.length_m(),
-                "start": point_json(start),
-                "end": point_json(end),
-                "start_sigma_m": route.segment_start_m(k),
-                "centre": seg.centre().map(point_json),
-            })
+    let part = |k: usize| {
+        let seg = &route.segments()[k];
+        json!({
+            "kind": seg.kind_name(),
+            "length_m": seg.length_m(),
+            "start": point_json(seg.point(seg.start_param())),
+            "end": point_json(seg.point(seg.end_param())),
+            "start_sigma_m": route.segment_start_m(k),
+            "centre": seg.centre().map(point_json),
         })
-        .collect();
+    };
+    let segments: Vec<Value> = if described.is_empty() {
+        (0..route.segments().len()).map(part).collect()
+    } else {
+        described
+            .iter()
+            .map(|d| {
+                let mut doc = part(d.first);
+                if d.count > 1 {
+                    let last = route.segments()[d.first + d.count - 1];
+                    let length: f64 = (d.first..d.first + d.count)
+                        .map(|k| route.segments()[k].length_m())
+                        .sum();
+                    doc["kind"] = json!(d.kind);
+                    doc["length_m"] = json!(length);
+                    doc["end"] = point_json(last.point(last.end_param()));
+                    doc["centre"] = Value::Null;
+                    doc["parts"] = (d.first..d.first + d.count).map(part).collect();
+                }
+                doc
+            })
+            .collect()
+    };
     let contacts: Vec<Value> = r
         .windows
         .iter()
@@ -439,8 +457,9 @@ pub fn perform_error(e: PerformError) -> DocumentError {
 /// The whole performance on the route in force.
 pub fn perform(config: &Config) -> Result<Value, DocumentError> {
     let p = config.performance()?;
+    let described = config.described_segments()?;
     let r = dragon_core::solve::perform::perform(&p, &mut |_, _| {}).map_err(perform_error)?;
-    Ok(perform_json(&p, &r))
+    Ok(perform_json(&p, &r, &described))
 }
 
 #[cfg(test)]

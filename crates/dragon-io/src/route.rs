@@ -271,6 +271,18 @@ impl Config {
         }
     }
 
+    /// The segments of the route in force as described, with the route segments each became.
+    pub fn described_segments(
+        &self,
+    ) -> Result<Vec<dragon_core::route_description::DescribedSegment>, ConfigError> {
+        let (_, described) = self
+            .route_config()
+            .description()?
+            .build_described()
+            .map_err(route_error)?;
+        Ok(described)
+    }
+
     /// The dragon performing the route in force, every key checked.
     pub fn performance(&self) -> Result<Performance, ConfigError> {
         let r = self.route_config();

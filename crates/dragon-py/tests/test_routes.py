@@ -59,11 +59,12 @@ def test_perform_on_the_contest_route_equals_the_cli(run_cli):
     expected.pop("files", None)
     document = bd.perform()
     assert document == expected
-    # The S-turn is listed as its two arcs.
+    # One entry per described segment; the S-turn carries its two arcs as parts.
     kinds = [s["kind"] for s in document["segments"]]
-    assert kinds == ["spiral_in", "arc", "arc", "spiral_out"]
-    turn_m = document["segments"][1]["length_m"] + document["segments"][2]["length_m"]
-    assert round(turn_m, 6) == 13.621245
+    assert kinds == ["spiral_in", "s_turn", "spiral_out"]
+    turn = document["segments"][1]
+    assert [a["kind"] for a in turn["parts"]] == ["arc", "arc"]
+    assert round(turn["length_m"], 6) == 13.621245
     assert round(document["head_speed_limit_m_s"], 6) == 1.246266
 
 
@@ -73,7 +74,7 @@ def test_perform_on_a_toml_route_equals_the_cli(run_cli, route_config):
     expected.pop("files", None)
     document = bd.perform(route_config)
     assert document == expected
-    assert len(document["segments"]) == 6  # five segments, the S-turn listed as its two arcs
+    assert len(document["segments"]) == 5  # one per [[route.segment]]
     assert set(document) >= {"length_m", "segments", "time_s", "first_contact", "contacts",
                              "chain_jump", "max_ratio", "max_ratio_time_s", "max_ratio_handle",
                              "head_speed_limit_m_s", "footprint"}

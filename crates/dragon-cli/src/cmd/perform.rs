@@ -213,7 +213,8 @@ pub fn run(args: &PerformArgs, ctx: Context) -> Result<(), CliError> {
         }
     }
     if ctx.json {
-        let mut doc = dragon_io::document::perform_json(&p, &r);
+        let described = ctx.config.described_segments()?;
+        let mut doc = dragon_io::document::perform_json(&p, &r, &described);
         doc["files"] = json!(files);
         return print_json(&doc);
     }
