@@ -407,16 +407,56 @@ impl Config {
     }
 }
 
-/// toml's messages span several lines with a source excerpt; keep one line with the key.
+/// toml's messages span several lines with a source excerpt; keep one line, and name the
+/// key at fault when the error points at one (`coil.pitch_m`, `route.segment[2].radius_m`).
 fn one_line_toml_error(origin: &str, text: &str, e: &toml::de::Error) -> String {
     let message = e.message().trim().replace('\n', " ");
     match e.span() {
         Some(span) => {
-            let line = 1 + text[..span.start.min(text.len())].matches('\n').count();
-            format!("{origin} line {line}: {message}")
+            let at = span.start.min(text.len());
+            let line = 1 + text[..at].matches('\n').count();
+            match key_at(text, at) {
+                Some(key) if !message.contains(&key) => {
+                    format!("{key}: {message} ({origin} line {line})")
+                }
+                _ => format!("{origin} line {line}: {message}"),
+            }
         }
         None => format!("{origin}: {message}"),
     }
+}
+
+/// The dotted key whose line holds byte `at` of a TOML text: the table header above it (an
+/// array of tables counted from 1) and the key on that line.
+fn key_at(text: &str, at: usize) -> Option<String> {
+    let mut table = String::new();
+    let mut counts: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
+    let mut offset = 0;
+    for raw in text.split_inclusive('\n') {
+        let end = offset + raw.len();
+        let line = raw.trim();
+        if let Some(name) = line.strip_prefix("[[").and_then(|l| l.split("]]").next()) {
+            let name = name.trim().to_string();
+            let n = counts.entry(name.clone()).or_insert(0);
+            *n += 1;
+            table = format!("{name}[{n}]");
+        } else if let Some(name) = line.strip_prefix('[').and_then(|l| l.split(']').next()) {
+            table = name.trim().to_string();
+        }
+        if at < end || end == text.len() {
+            let key = line.split('=').next()?.trim();
+            if line.starts_with('[') || !line.contains('=') || key.is_empty() {
+                return (!table.is_empty()).then_some(table);
+            }
+            return Some(if table.is_empty() {
+                key.to_string()
+            } else {
+                format!("{table}.{key}")
+            });
+        }
+        offset = end;
+    }
+    None
 }
 
 #[cfg(test)]
@@ -446,6 +486,21 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("unknown field `pitch`"), "{e}");
+    }
+
+    #[test]
+    fn type_errors_name_their_key() {
+        let e = Config::from_toml("[coil]\npitch_m = \"0.55\"\n", "test")
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("coil.pitch_m: "), "{e}");
+        let text = "[route]\n[[route.segment]]\nkind = \"line\"\nlength_m = 1.0\n[[route.segment]]\nkind = \"arc\"\nradius_m = \"big\"\n";
+        let e = Config::from_toml(text, "test").unwrap_err().to_string();
+        assert!(e.starts_with("route.segment[2].radius_m: "), "{e}");
+        let e = Config::from_json(&serde_json::json!({ "turn": { "ratio": "two" } }))
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("turn.ratio: "), "{e}");
     }
 
     #[test]
