@@ -150,6 +150,12 @@ impl CommonArgs {
             config.route = Some(Config::load_route(path)?);
         }
         config.validate()?;
+        if self.out.exists() && !self.out.is_dir() {
+            return Err(CliError::Input(format!(
+                "--out: {} is a file, not a directory",
+                self.out.display()
+            )));
+        }
         Ok(Context {
             config,
             json: self.json,
@@ -185,11 +191,85 @@ impl Context {
     }
 }
 
+/// Progress of a long loop on stderr: a bar with an ETA on a terminal, and a plain line every
+/// tenth of the way otherwise (a log, a pipe), so a long run is never silent.
+pub struct Progress {
+    bar: Option<indicatif::ProgressBar>,
+    what: &'static str,
+    len: u64,
+    done: std::sync::atomic::AtomicU64,
+    started: std::time::Instant,
+}
+
+impl Progress {
+    /// Progress over `len` items called `what`.
+    pub fn new(len: u64, what: &'static str) -> Self {
+        use std::io::IsTerminal as _;
+        let bar = std::io::stderr().is_terminal().then(|| {
+            let bar = indicatif::ProgressBar::new(len);
+            if let Ok(style) = indicatif::ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} {msg} {elapsed}, about {eta} left",
+            ) {
+                bar.set_style(style);
+            }
+            bar.set_message(what);
+            bar
+        });
+        Self {
+            bar,
+            what,
+            len,
+            done: std::sync::atomic::AtomicU64::new(0),
+            started: std::time::Instant::now(),
+        }
+    }
+
+    /// One more item done (from any thread).
+    pub fn inc(&self) {
+        let done = self.done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        if let Some(bar) = &self.bar {
+            bar.inc(1);
+            return;
+        }
+        let tenth = (self.len / 10).max(1);
+        if done % tenth == 0 && done < self.len {
+            let elapsed = self.started.elapsed().as_secs_f64();
+            let left = elapsed * (self.len - done) as f64 / done as f64;
+            emit_err(&format!(
+                "dragon: {done}/{} {} in {elapsed:.1} s, about {left:.0} s left",
+                self.len, self.what
+            ));
+        }
+    }
+
+    /// Done: clear the bar.
+    pub fn finish(&self) {
+        if let Some(bar) = &self.bar {
+            bar.finish_and_clear();
+        }
+    }
+}
+
 /// Write `text` to stdout; a reader that went away (a closed pipe) is not an error.
 pub fn emit(text: &str) {
     use std::io::Write as _;
     let mut out = std::io::stdout().lock();
-    let _ = out.write_all(text.as_bytes()).and_then(|()| out.flush());
+    if let Err(e) = out.write_all(text.as_bytes()).and_then(|()| out.flush())
+        && e.kind() != std::io::ErrorKind::BrokenPipe
+    {
+        let _ = STDOUT_FAILURE.set(e.to_string());
+    }
+}
+
+/// The first failure to write stdout (other than a reader going away), reported by `main`
+/// as exit code 1 once the command is done.
+pub static STDOUT_FAILURE: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+
+/// Write a line to stderr; if stderr itself cannot be written there is nobody to tell.
+pub fn emit_err(text: &str) {
+    use std::io::Write as _;
+    let mut err = std::io::stderr().lock();
+    let _ = writeln!(err, "{text}");
 }
 
 /// Print a JSON document on stdout.

@@ -66,7 +66,16 @@ fn main() {
                     std::process::exit(0);
                 }
                 ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
-                    let _ = e.print();
+                    use clap::CommandFactory as _;
+                    let names: Vec<String> = Cli::command()
+                        .get_subcommands()
+                        .map(|c| c.get_name().to_string())
+                        .filter(|n| n != "help")
+                        .collect();
+                    crate::common::emit_err(&format!(
+                        "dragon: no subcommand given; one of {} (dragon --help tells more)",
+                        names.join(", ")
+                    ));
                     std::process::exit(2);
                 }
                 _ => {}
@@ -74,12 +83,16 @@ fn main() {
             // One line, like every other bad input: clap's first line names the flag and why.
             let text = e.render().to_string();
             let first = text.lines().next().unwrap_or("invalid arguments");
-            eprintln!("dragon: {}", first.trim_start_matches("error: "));
+            crate::common::emit_err(&format!("dragon: {}", first.trim_start_matches("error: ")));
             std::process::exit(2);
         }
     };
     if let Err(e) = run(cli) {
-        eprintln!("dragon: {e}");
+        crate::common::emit_err(&format!("dragon: {e}"));
         std::process::exit(e.exit_code());
+    }
+    if let Some(why) = common::STDOUT_FAILURE.get() {
+        crate::common::emit_err(&format!("dragon: cannot write to standard output: {why}"));
+        std::process::exit(1);
     }
 }

@@ -3,6 +3,11 @@
 
 use dragon_core::solve::turnaround::Turnaround;
 use dragon_core::{CoilIn, Dragon, InputError};
+
+use crate::limits::{
+    HEAD_SPEED_RANGE_M_S, MAX_BENCHES, MAX_CONFIG_BYTES, MAX_FRAMES, MAX_LENGTH_M, MAX_START_TURN,
+    MAX_TABLE_CELLS, RATIO_RANGE, XLSX_MAX_COLUMNS, short,
+};
 use serde::Deserialize;
 
 /// The `[dragon]` table.
@@ -195,7 +200,10 @@ fn finite(key: &'static str, v: f64) -> Result<f64, ConfigError> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(bad(key, format!("must be a finite number, got {v}")))
+        Err(bad(
+            key,
+            format!("must be a finite number, got {}", short(v)),
+        ))
     }
 }
 
@@ -205,9 +213,67 @@ fn positive(key: &'static str, v: f64) -> Result<f64, ConfigError> {
     } else {
         Err(bad(
             key,
-            format!("must be a finite positive number, got {v}"),
+            format!("must be a finite positive number, got {}", short(v)),
         ))
     }
+}
+
+/// A finite value in `[lo, hi]`.
+fn within(key: &'static str, v: f64, (lo, hi): (f64, f64), unit: &str) -> Result<f64, ConfigError> {
+    if v.is_finite() && v >= lo && v <= hi {
+        Ok(v)
+    } else {
+        Err(bad(
+            key,
+            format!(
+                "must be between {} and {} {unit}, got {}",
+                short(lo),
+                short(hi),
+                short(v)
+            ),
+        ))
+    }
+}
+
+/// A positive length up to [`MAX_LENGTH_M`].
+fn length(key: &'static str, v: f64) -> Result<f64, ConfigError> {
+    positive(key, v)?;
+    within(key, v, (0.0, MAX_LENGTH_M), "m")
+}
+
+/// The columns of a table from `from` to `to` every `step`, refused past what a result
+/// workbook can hold: Excel's columns, and [`MAX_TABLE_CELLS`] cells for `handles` handles.
+fn table_columns(
+    key: &'static str,
+    from: f64,
+    to: f64,
+    step: f64,
+    handles: f64,
+) -> Result<f64, ConfigError> {
+    let columns = ((to - from) / step).floor() + 1.0;
+    if columns + 1.0 > XLSX_MAX_COLUMNS {
+        return Err(bad(
+            key,
+            format!(
+                "gives {} table columns; a result sheet holds at most {} (raise the step or shorten the range)",
+                short(columns),
+                XLSX_MAX_COLUMNS - 1.0
+            ),
+        ));
+    }
+    let cells = columns * handles * 3.0;
+    if cells > MAX_TABLE_CELLS {
+        return Err(bad(
+            key,
+            format!(
+                "gives {} cells for {} handles; at most {} are written (raise the step)",
+                short(cells),
+                handles,
+                short(MAX_TABLE_CELLS)
+            ),
+        ));
+    }
+    Ok(columns)
 }
 
 impl Config {
@@ -222,50 +288,91 @@ impl Config {
         Ok(config)
     }
 
-    /// Read and parse a TOML file.
+    /// Read and parse a TOML file of at most [`MAX_CONFIG_BYTES`] (a device such as
+    /// `/dev/zero` is refused after that many bytes, not read forever).
     pub fn load(path: &std::path::Path) -> Result<Self, ConfigError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| ConfigError::Read(path.display().to_string(), e))?;
-        Self::from_toml(&text, &path.display().to_string())
+        use std::io::Read as _;
+        let origin = path.display().to_string();
+        let file = std::fs::File::open(path).map_err(|e| ConfigError::Read(origin.clone(), e))?;
+        let mut bytes = Vec::new();
+        file.take(MAX_CONFIG_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(|e| ConfigError::Read(origin.clone(), e))?;
+        if bytes.len() as u64 > MAX_CONFIG_BYTES {
+            return Err(ConfigError::Parse(format!(
+                "{origin}: larger than {} KiB; a configuration is a short TOML file",
+                MAX_CONFIG_BYTES / 1024
+            )));
+        }
+        let text = String::from_utf8(bytes).map_err(|_| {
+            ConfigError::Parse(format!("{origin}: not UTF-8 text, so not a TOML file"))
+        })?;
+        Self::from_toml(&text, &origin)
     }
 
-    /// Check every value, naming the key at fault.
+    /// Check every value, naming the key at fault, before any work starts.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        self.dragon()?;
+        let dragon = self.dragon()?;
+        let handles = dragon.handles() as f64;
         let c = &self.coil;
-        positive("coil.pitch_m", c.pitch_m)?;
+        length("coil.pitch_m", c.pitch_m)?;
         positive("coil.start_turn", c.start_turn)?;
-        positive("coil.head_speed_m_s", c.head_speed_m_s)?;
+        within(
+            "coil.start_turn",
+            c.start_turn,
+            (0.0, MAX_START_TURN),
+            "turns",
+        )?;
+        within(
+            "coil.head_speed_m_s",
+            c.head_speed_m_s,
+            HEAD_SPEED_RANGE_M_S,
+            "m/s",
+        )?;
         if !(c.duration_s.is_finite() && c.duration_s >= 0.0) {
             return Err(bad(
                 "coil.duration_s",
-                format!("must be a finite non-negative time, got {}", c.duration_s),
+                format!(
+                    "must be a finite non-negative time, got {}",
+                    short(c.duration_s)
+                ),
             ));
         }
         positive("coil.step_s", c.step_s)?;
+        table_columns("coil.step_s", 0.0, c.duration_s, c.step_s, handles)?;
         let t = &self.turn;
-        positive("turn.radius_m", t.radius_m)?;
-        positive("turn.pitch_m", t.pitch_m)?;
-        positive("turn.ratio", t.ratio)?;
-        positive("turn.head_speed_m_s", t.head_speed_m_s)?;
+        length("turn.radius_m", t.radius_m)?;
+        length("turn.pitch_m", t.pitch_m)?;
+        within("turn.ratio", t.ratio, RATIO_RANGE, "")?;
+        within(
+            "turn.head_speed_m_s",
+            t.head_speed_m_s,
+            HEAD_SPEED_RANGE_M_S,
+            "m/s",
+        )?;
         finite("turn.from_s", t.from_s)?;
         finite("turn.to_s", t.to_s)?;
         if t.to_s < t.from_s {
             return Err(bad(
                 "turn.to_s",
-                format!("must not be before turn.from_s ({} < {})", t.to_s, t.from_s),
+                format!(
+                    "must not be before turn.from_s ({} < {})",
+                    short(t.to_s),
+                    short(t.from_s)
+                ),
             ));
         }
         positive("turn.step_s", t.step_s)?;
-        positive("turn.max_handle_speed_m_s", t.max_handle_speed_m_s)?;
+        table_columns("turn.step_s", t.from_s, t.to_s, t.step_s, handles)?;
+        within(
+            "turn.max_handle_speed_m_s",
+            t.max_handle_speed_m_s,
+            HEAD_SPEED_RANGE_M_S,
+            "m/s",
+        )?;
         let a = &self.animate;
-        if !(a.fps.is_finite() && a.fps > 0.0 && a.fps <= 100.0) {
-            return Err(bad(
-                "animate.fps",
-                format!("must be in (0, 100], got {}", a.fps),
-            ));
-        }
-        positive("animate.speedup", a.speedup)?;
+        within("animate.fps", a.fps, (0.1, 100.0), "frames per second")?;
+        within("animate.speedup", a.speedup, (1e-3, 1e4), "")?;
         for (key, px) in [
             ("animate.width_px", a.width_px),
             ("animate.height_px", a.height_px),
@@ -277,35 +384,44 @@ impl Config {
                 ));
             }
         }
-        let (from, to) = self.animation_range_s();
-        finite("animate.from_s", from)?;
-        finite("animate.to_s", to)?;
-        if to <= from {
-            return Err(bad(
-                "animate.to_s",
-                format!("must be after animate.from_s ({to} ≤ {from})"),
-            ));
-        }
-        if (to - from) * a.fps / a.speedup > 20_000.0 {
-            return Err(bad(
-                "animate.fps",
-                "gives more than 20000 frames: lower animate.fps or raise animate.speedup",
-            ));
-        }
-        let rows = |from: f64, to: f64, step: f64| (to - from) / step;
-        if rows(0.0, c.duration_s, c.step_s) > 1e6 {
-            return Err(bad(
-                "coil.step_s",
-                "gives more than a million table columns",
-            ));
-        }
-        if rows(t.from_s, t.to_s, t.step_s) > 1e6 {
-            return Err(bad(
-                "turn.step_s",
-                "gives more than a million table columns",
-            ));
+        for (key, v) in [("animate.from_s", a.from_s), ("animate.to_s", a.to_s)] {
+            if let Some(v) = v {
+                finite(key, v)?;
+            }
         }
         Ok(())
+    }
+
+    /// Check the animation's range and frame count (only `dragon animate` needs them).
+    pub fn check_animation(&self, from_s: f64, to_s: f64) -> Result<usize, ConfigError> {
+        let a = &self.animate;
+        finite("animate.from_s", from_s)?;
+        finite("animate.to_s", to_s)?;
+        if to_s <= from_s {
+            return Err(bad(
+                "animate.to_s",
+                format!(
+                    "must be after animate.from_s ({} ≤ {})",
+                    short(to_s),
+                    short(from_s)
+                ),
+            ));
+        }
+        let frames = (to_s - from_s) * a.fps / a.speedup;
+        if frames > MAX_FRAMES {
+            return Err(bad(
+                "animate.speedup",
+                format!(
+                    "{} s at {} frames per second and speedup {} gives {} frames; at most {} are drawn (raise animate.speedup or lower animate.fps)",
+                    short(to_s - from_s),
+                    short(a.fps),
+                    short(a.speedup),
+                    short(frames.ceil()),
+                    MAX_FRAMES
+                ),
+            ));
+        }
+        Ok(frames.ceil() as usize + 1)
     }
 
     /// The animated time range: `[animate]` from_s/to_s, else the question-4 table's.
@@ -325,10 +441,13 @@ impl Config {
                 format!("a dragon needs at least 2 benches, got {}", d.benches),
             ));
         }
-        if d.benches > 100_000 {
+        if d.benches > MAX_BENCHES {
             return Err(bad(
                 "dragon.benches",
-                format!("at most 100000 benches are supported, got {}", d.benches),
+                format!(
+                    "at most {MAX_BENCHES} benches are supported, got {}",
+                    d.benches
+                ),
             ));
         }
         for (key, v) in [
@@ -337,7 +456,7 @@ impl Config {
             ("dragon.width_m", d.width_m),
             ("dragon.hole_offset_m", d.hole_offset_m),
         ] {
-            positive(key, v)?;
+            length(key, v)?;
         }
         if 2.0 * d.hole_offset_m >= d.head_length_m.min(d.body_length_m) {
             return Err(bad(

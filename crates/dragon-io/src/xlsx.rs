@@ -12,8 +12,26 @@ fn number_format() -> Format {
     Format::new().set_num_format("0.000000")
 }
 
+/// Refuse a table with a value that is not a finite number: it would be written as text
+/// ("NAN") where a number belongs.
+fn all_finite(values: impl IntoIterator<Item = f64>) -> Result<(), XlsxError> {
+    match values.into_iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(k) => Err(XlsxError::ParameterError(format!(
+            "value {k} of the table is not a finite number; the input is outside what can be computed"
+        ))),
+    }
+}
+
 /// The result1 / result4 workbook for a state table, as bytes.
 pub fn state_table_workbook(table: &StateTable, dragon: &Dragon) -> Result<Vec<u8>, XlsxError> {
+    all_finite(
+        table
+            .positions
+            .iter()
+            .flat_map(|p| [p.x, p.y])
+            .chain(table.speeds_m_s.iter().copied()),
+    )?;
     let mut workbook = Workbook::new();
     let fmt = number_format();
     let headers: Vec<String> = table.times_s.iter().map(|&t| time_header(t)).collect();
@@ -63,6 +81,12 @@ pub fn snapshot_workbook(
     positions: &[DVec2],
     speeds_m_s: &[f64],
 ) -> Result<Vec<u8>, XlsxError> {
+    all_finite(
+        positions
+            .iter()
+            .flat_map(|p| [p.x, p.y])
+            .chain(speeds_m_s.iter().copied()),
+    )?;
     let mut workbook = Workbook::new();
     let fmt = number_format();
     let sheet = workbook.add_worksheet().set_name("Sheet1")?;

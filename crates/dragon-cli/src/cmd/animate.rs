@@ -73,15 +73,7 @@ pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliErr
         }
         _ => config.animation_range_s(),
     };
-    if (to - from) * config.animate.fps / config.animate.speedup > 20_000.0 {
-        return Err(input(
-            "animate.speedup",
-            format!(
-                "the route's {:.0} s would take more than 20000 frames: raise animate.speedup or set animate.from_s/to_s",
-                to - from
-            ),
-        ));
-    }
+    config.check_animation(from, to)?;
     let a = &config.animate;
     let (fps, width_px, height_px) = (a.fps, a.width_px as u32, a.height_px as u32);
     let t = &config.turn;

@@ -57,6 +57,24 @@ fn feature_text(dragon: &Dragon, t: &Termination) -> String {
 pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<CollideResult, CliError> {
     let setup = ctx.config.coil_in()?;
     let dragon = setup.dragon;
+    // The trace's size is known before any work: at most the time to the centre over the step.
+    if args.trace.is_some() {
+        let step = args.trace_step;
+        if !(step.is_finite() && step > 0.0) {
+            return Err(CliError::Input(format!(
+                "--trace-step: must be a finite positive time, got {}",
+                dragon_io::limits::short(step)
+            )));
+        }
+        let points = setup.time_to_centre_s() / step;
+        if points > dragon_io::limits::MAX_SAMPLES {
+            return Err(CliError::Input(format!(
+                "--trace-step: up to {} trace points to the centre; at most {} are written (raise the step)",
+                dragon_io::limits::short(points.ceil()),
+                dragon_io::limits::short(dragon_io::limits::MAX_SAMPLES)
+            )));
+        }
+    }
     let outcome = termination(&setup, &ContactOptions::default())?;
     let mut files = Vec::new();
     let mut table = None;
@@ -77,12 +95,6 @@ pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<CollideResult, CliEr
         Outcome::ReachesCentre { time_s } => *time_s,
     };
     if let Some(path) = &args.trace {
-        if !args.trace_step.is_finite() || args.trace_step <= 0.0 {
-            return Err(CliError::Input(format!(
-                "--trace-step: must be a finite positive time, got {}",
-                args.trace_step
-            )));
-        }
         let times = time_grid(0.0, end_s, args.trace_step);
         let trace = separation_trace(&setup.motion(), &times, PairFilter::All)
             .map_err(|e| CliError::Failure(e.to_string()))?;

@@ -193,16 +193,18 @@ pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), CliError> {
         doc["files"] = json!(r.files);
         return print_json(&doc);
     }
-    println!(
-        "Question 5: turn on r = {} m, pitch {} m, ratio {}\n",
-        r.setup.radius_m, r.setup.pitch_m, r.setup.ratio
+    crate::common::emit(
+        &(format!(
+            "Question 5: turn on r = {} m, pitch {} m, ratio {}\n",
+            r.setup.radius_m, r.setup.pitch_m, r.setup.ratio
+        ) + "\n"),
     );
-    print!("{}", answer_text(&r));
-    println!("\nHow the limit moves with the arc-radius ratio:\n");
-    print!("{}", render_rows(&ratio_table(&r.ratios), false));
-    print!("{}", ratio_notes(&r.ratios));
+    crate::common::emit(&format!("{}", answer_text(&r)));
+    crate::common::emit(&(format!("\nHow the limit moves with the arc-radius ratio:\n") + "\n"));
+    crate::common::emit(&format!("{}", render_rows(&ratio_table(&r.ratios), false)));
+    crate::common::emit(&format!("{}", ratio_notes(&r.ratios)));
     for f in &r.files {
-        println!("\nwrote {}", f.display());
+        crate::common::emit(&(format!("\nwrote {}", f.display()) + "\n"));
     }
     Ok(())
 }

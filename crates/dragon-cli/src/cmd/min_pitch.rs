@@ -10,11 +10,13 @@ use dragon_core::contact::ContactOptions;
 use dragon_core::solve::min_pitch::{
     MinPitch, PitchEval, PitchProblem, evaluate_pitch, feasible_intervals, pitch_grid,
 };
-use indicatif::{ParallelProgressIterator, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
-use crate::common::{CliError, Context, Part, emit, print_json};
+use crate::common::{CliError, Context, Part, Progress, emit, print_json};
+
+/// Most pitches one scan evaluates: about ten minutes on two cores.
+pub const MAX_SCAN_PITCHES: f64 = 1e5;
 
 /// Certification tolerance of the smallest separation in scans, in metres.
 const SCAN_MIN_TOL_M: f64 = 1e-6;
@@ -54,37 +56,32 @@ fn parse_scan(text: &str) -> Result<(f64, f64, f64), CliError> {
     if step.is_nan() || step <= 0.0 || to < from || from <= 0.0 {
         return Err(bad("needs 0 < FROM ≤ TO and STEP > 0"));
     }
-    if (to - from) / step > 1e6 {
-        return Err(bad("more than a million pitches"));
+    if (to - from) / step > MAX_SCAN_PITCHES {
+        return Err(bad(&format!(
+            "{} pitches; at most {} are scanned (about 6 ms each)",
+            dragon_io::limits::short(((to - from) / step).floor() + 1.0),
+            MAX_SCAN_PITCHES
+        )));
     }
     Ok((from, to, step))
 }
 
-fn progress(len: usize) -> ProgressBar {
-    let bar = ProgressBar::with_draw_target(Some(len as u64), ProgressDrawTarget::stderr());
-    if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} pitches {elapsed}") {
-        bar.set_style(style);
-    }
-    bar
-}
-
-/// Evaluate `pitches` in parallel.
+/// Evaluate `pitches` in parallel, counting them off on `progress`.
 fn evaluate_all(
     problem: &PitchProblem,
     pitches: &[f64],
     with_min: Option<f64>,
-    bar: Option<&ProgressBar>,
+    progress: &Progress,
 ) -> Vec<Result<PitchEval, InputError>> {
     let opts = ContactOptions::default();
-    let eval = |&p: &f64| evaluate_pitch(problem, p, with_min, &opts);
-    match bar {
-        Some(b) => pitches
-            .par_iter()
-            .progress_with(b.clone())
-            .map(eval)
-            .collect(),
-        None => pitches.par_iter().map(eval).collect(),
-    }
+    pitches
+        .par_iter()
+        .map(|&p| {
+            let r = evaluate_pitch(problem, p, with_min, &opts);
+            progress.inc();
+            r
+        })
+        .collect()
 }
 
 /// The minimum pitch, its batches evaluated in parallel.
@@ -156,10 +153,10 @@ fn run_scan(spec: &str, args: &MinPitchArgs, ctx: &Context) -> Result<(), CliErr
     let problem = problem(ctx)?;
     let (from, to, step) = parse_scan(spec)?;
     let grid = pitch_grid(from, to, step);
-    let bar = progress(grid.len());
+    let bar = Progress::new(grid.len() as u64, "pitches");
     let with_min = args.separations.then_some(SCAN_MIN_TOL_M);
-    let evals = evaluate_all(&problem, &grid, with_min, Some(&bar));
-    bar.finish_and_clear();
+    let evals = evaluate_all(&problem, &grid, with_min, &bar);
+    bar.finish();
     let evals = evals.into_iter().collect::<Result<Vec<_>, _>>()?;
     let intervals = feasible_intervals(&evals);
     let mut csv = String::from(

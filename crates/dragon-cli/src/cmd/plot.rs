@@ -152,10 +152,10 @@ pub fn compute(args: &PlotArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliError>
     let ended = match termination(&coil, &ContactOptions::default())? {
         Outcome::Contact(t) => Some(t),
         Outcome::ReachesCentre { time_s } => {
-            eprintln!(
+            crate::common::emit_err(&format!(
                 "dragon: no contact before the head reaches the centre at {time_s:.3} s: \
                  no contact figures"
-            );
+            ));
             None
         }
     };
@@ -177,7 +177,9 @@ pub fn compute(args: &PlotArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliError>
     );
     let scan = scan?;
     let shortest = shortest
-        .map_err(|e| eprintln!("dragon: no shortest turn in the turn figure: {e}"))
+        .map_err(|e| {
+            crate::common::emit_err(&format!("dragon: no shortest turn in the turn figure: {e}"))
+        })
         .ok();
     // Question 5, on the 1 m/s clock where time equals the head's route position.
     let fastest = max_head_speed(&setup, tc.max_handle_speed_m_s)?;
@@ -282,9 +284,9 @@ pub fn run(args: &PlotArgs, ctx: Context) -> Result<(), CliError> {
         return print_json(&json!({ "lang": args.lang.code(), "files": files, "time_ms": ms }));
     }
     for f in &files {
-        println!("wrote {}", f.display());
+        crate::common::emit(&(format!("wrote {}", f.display()) + "\n"));
     }
-    println!("{} figures in {ms:.0} ms", files.len() / 2);
+    crate::common::emit(&(format!("{} figures in {ms:.0} ms", files.len() / 2) + "\n"));
     Ok(())
 }
 

@@ -31,7 +31,7 @@ pub fn run(_args: &SolveArgs, ctx: Context) -> Result<(), CliError> {
     let started = Instant::now();
     let mut done = Vec::new();
     for (name, part) in parts() {
-        eprintln!("solving {name} …");
+        crate::common::emit_err(&format!("solving {name} …"));
         let t = Instant::now();
         let p = part(&ctx)?;
         done.push((name, p, t.elapsed()));

@@ -102,9 +102,9 @@ pub fn compute(args: &TurnArgs, ctx: &mut Context) -> Result<TurnResult, CliErro
     let jump = dragon_core::solve::turnaround::first_jump(&setup)?
         .map(|j| dragon_core::solve::turnaround::Obstacle::Jump(j).to_string());
     if let Some(j) = &jump {
-        eprintln!(
+        crate::common::emit_err(&format!(
             "dragon: warning: the chain cannot follow this turn continuously, so speeds in the table are unbounded near that moment: {j}"
-        );
+        ));
     }
     Ok(TurnResult {
         setup,
@@ -201,26 +201,30 @@ pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), CliError> {
         doc["files"] = json!(r.files);
         return print_json(&doc);
     }
-    println!(
-        "Question 4: turnaround on r = {} m, pitch {} m, ratio {}, head speed {} m/s (t = 0 at the start of the turn)\n",
-        g.radius_m, g.spiral.pitch_m, g.ratio, r.setup.head_speed_m_s
+    crate::common::emit(
+        &(format!(
+            "Question 4: turnaround on r = {} m, pitch {} m, ratio {}, head speed {} m/s (t = 0 at the start of the turn)\n",
+            g.radius_m, g.spiral.pitch_m, g.ratio, r.setup.head_speed_m_s
+        ) + "\n"),
     );
-    print!("{}", render_rows(&geometry_rows(g), false));
-    println!("\nCan the arcs be changed to shorten the turn?\n");
-    print!("{}", render_rows(&ratio_rows(&r.study), false));
-    println!("{}\n", r.study.conclusion());
+    crate::common::emit(&format!("{}", render_rows(&geometry_rows(g), false)));
+    crate::common::emit(&(format!("\nCan the arcs be changed to shorten the turn?\n") + "\n"));
+    crate::common::emit(&format!("{}", render_rows(&ratio_rows(&r.study), false)));
+    crate::common::emit(&(format!("{}\n", r.study.conclusion()) + "\n"));
     if let Some(s) = &r.shortest {
-        println!("{}", shortest_text(s, g));
+        crate::common::emit(&(format!("{}", shortest_text(s, g)) + "\n"));
     }
     if let Some(s) = &r.shortest_equal_arcs {
-        println!("With equal arcs (k = 1) instead:\n{}", shortest_text(s, g));
+        crate::common::emit(
+            &(format!("With equal arcs (k = 1) instead:\n{}", shortest_text(s, g)) + "\n"),
+        );
     }
-    print!(
+    crate::common::emit(&format!(
         "{}",
         summary_table(&r.table, &dragon, &r.columns, &handles, false)
-    );
+    ));
     for f in &r.files {
-        println!("\nwrote {}", f.display());
+        crate::common::emit(&(format!("\nwrote {}", f.display()) + "\n"));
     }
     Ok(())
 }
