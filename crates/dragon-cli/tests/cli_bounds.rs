@@ -1,0 +1,190 @@
+//! Every input bounded: each case below once hung, ate memory, crashed, wrote a file on bad
+//! input, printed NaN or named the wrong key. Each run has a time limit, so a hang fails the
+//! test instead of stalling the suite.
+
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// Run `dragon` in `dir` with a time limit; (exit code, stdout, stderr).
+fn run_limited(dir: &Path, args: &[&str], limit: Duration) -> (Option<i32>, String, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_dragon"))
+        .current_dir(dir)
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("dragon runs");
+    let start = Instant::now();
+    loop {
+        if let Some(_status) = child.try_wait().unwrap() {
+            let out = child.wait_with_output().unwrap();
+            return (
+                out.status.code(),
+                String::from_utf8_lossy(&out.stdout).into_owned(),
+                String::from_utf8_lossy(&out.stderr).into_owned(),
+            );
+        }
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            panic!("dragon {args:?} ran past {limit:?}");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// The run is refused: exit 2, one line on stderr naming `key`, and nothing in `res/`.
+fn refused(args: &[&str], key: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let mut all = args.to_vec();
+    all.extend(["--out", "res"]);
+    let (code, _, err) = run_limited(dir.path(), &all, Duration::from_secs(20));
+    assert_eq!(code, Some(2), "{args:?}: {err}");
+    assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+    assert!(err.contains(key), "{args:?} should name {key}: {err}");
+    assert!(err.len() < 300, "{args:?}: message too long: {err}");
+    assert!(!dir.path().join("res").exists(), "{args:?} wrote files");
+}
+
+#[test]
+fn a_device_as_configuration_is_refused_not_read_forever() {
+    refused(&["coil", "--config", "/dev/zero"], "/dev/zero");
+    refused(&["coil", "--config", "/dev/urandom"], "/dev/urandom");
+}
+
+#[test]
+fn huge_dragons_are_refused_before_any_work() {
+    refused(&["coil", "--benches", "100000"], "dragon.benches");
+    refused(&["collide", "--benches", "100000"], "dragon.benches");
+}
+
+#[test]
+fn a_huge_turnaround_radius_is_refused() {
+    refused(&["turn", "--radius", "1e6"], "turn.radius_m");
+    refused(&["max-speed", "--radius", "1e6"], "turn.radius_m");
+}
+
+#[test]
+fn trace_steps_are_checked_before_anything_is_written() {
+    refused(
+        &["collide", "--trace", "t.csv", "--trace-step", "1e-9"],
+        "--trace-step",
+    );
+    refused(
+        &["collide", "--trace", "t.csv", "--trace-step", "0"],
+        "--trace-step",
+    );
+    refused(
+        &["collide", "--trace", "t.csv", "--trace-step", "nan"],
+        "--trace-step",
+    );
+}
+
+#[test]
+fn tables_beyond_excel_are_refused_before_computing() {
+    refused(&["coil", "--step", "0.01"], "coil.step_s");
+    refused(
+        &["turn", "--from=-1e5", "--to", "1e5", "--step", "0.5"],
+        "turn.step_s",
+    );
+}
+
+#[test]
+fn scans_and_animations_that_would_take_hours_are_refused() {
+    refused(&["min-pitch", "--scan", "0.3:0.6:1e-7"], "--scan");
+    refused(
+        &["animate", "--from", "0", "--to", "1e5", "--speedup", "1"],
+        "animate.speedup",
+    );
+}
+
+#[test]
+fn absurd_values_are_refused_not_computed_into_nan() {
+    refused(&["coil", "--pitch", "1e300"], "coil.pitch_m");
+    refused(&["turn", "--head-speed", "1e300"], "turn.head_speed_m_s");
+    refused(&["turn", "--ratio", "1e300"], "turn.ratio");
+    refused(&["collide", "--head-speed", "1e-9"], "coil.head_speed_m_s");
+    refused(&["collide", "--head-speed", "1e9"], "coil.head_speed_m_s");
+}
+
+#[test]
+fn messages_name_the_right_key_and_stay_short() {
+    let dir = tempfile::tempdir().unwrap();
+    for (body, key) in [
+        ("[animate]\nfps = 1e-310\n", "animate.fps"),
+        ("[dragon]\nhead_length_m = 1e300\n", "dragon.head_length_m"),
+        ("[coil]\npitch_m = \"0.55\"\n", "coil.pitch_m"),
+        ("[[coil]]\npitch_m = 0.5\n", "coil"),
+    ] {
+        let path = dir.path().join("c.toml");
+        std::fs::write(&path, body).unwrap();
+        refused(&["animate", "--config", path.to_str().unwrap()], key);
+    }
+    refused(&["turn", "--radius", "1e300"], "turn.radius_m");
+}
+
+#[test]
+fn an_output_path_that_is_a_file_is_named() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("afile"), b"x").unwrap();
+    let (code, _, err) = run_limited(
+        dir.path(),
+        &["coil", "--out", "afile"],
+        Duration::from_secs(20),
+    );
+    assert_eq!(code, Some(2));
+    assert!(err.contains("--out: afile is a file"), "{err}");
+}
+
+#[test]
+fn a_full_device_is_a_clean_failure_not_a_panic() {
+    let dir = tempfile::tempdir().unwrap();
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_dragon"))
+        .current_dir(dir.path())
+        .args(["coil", "--json", "--out", "res"])
+        .stdout(full)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("standard output"));
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_dragon"))
+        .current_dir(dir.path())
+        .args(["coil", "--pitch", "-1"])
+        .stderr(full)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2), "no panic when stderr is full");
+}
+
+#[test]
+fn no_subcommand_is_a_short_usage_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let (code, _, err) = run_limited(dir.path(), &[], Duration::from_secs(10));
+    assert_eq!(code, Some(2));
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("coil") && err.contains("perform"), "{err}");
+}
+
+#[test]
+fn leftovers_of_a_killed_run_are_cleaned_by_the_next() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("res")).unwrap();
+    let stale = dir.path().join("res/.result1.xlsx.4294967.tmp");
+    std::fs::write(&stale, b"half a workbook").unwrap();
+    let (code, _, err) = run_limited(
+        dir.path(),
+        &["coil", "--out", "res"],
+        Duration::from_secs(30),
+    );
+    assert_eq!(code, Some(0), "{err}");
+    assert!(!stale.exists());
+    assert!(dir.path().join("res/result1.xlsx").exists());
+}
