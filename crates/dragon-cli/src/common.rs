@@ -232,7 +232,7 @@ impl Progress {
             return;
         }
         let tenth = (self.len / 10).max(1);
-        if done % tenth == 0 && done < self.len {
+        if done.is_multiple_of(tenth) && done < self.len {
             let elapsed = self.started.elapsed().as_secs_f64();
             let left = elapsed * (self.len - done) as f64 / done as f64;
             emit_err(&format!(

@@ -91,10 +91,10 @@ proptest! {
                 if let Ok(coil) = config.coil_in() {
                     let _ = coil.motion().formation_at(0.0);
                 }
-                if let Ok(turn) = config.turnaround() {
-                    if let Ok(motion) = turn.motion() {
-                        let _ = motion.formation_at(0.0);
-                    }
+                if let Ok(motion) = config.turnaround().and_then(|t| {
+                    t.motion().map_err(dragon_io::ConfigError::Invalid)
+                }) {
+                    let _ = motion.formation_at(0.0);
                 }
             }
         }

@@ -199,10 +199,10 @@ pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), CliError> {
             r.setup.radius_m, r.setup.pitch_m, r.setup.ratio
         ) + "\n"),
     );
-    crate::common::emit(&format!("{}", answer_text(&r)));
-    crate::common::emit(&(format!("\nHow the limit moves with the arc-radius ratio:\n") + "\n"));
-    crate::common::emit(&format!("{}", render_rows(&ratio_table(&r.ratios), false)));
-    crate::common::emit(&format!("{}", ratio_notes(&r.ratios)));
+    crate::common::emit(&answer_text(&r));
+    crate::common::emit("\nHow the limit moves with the arc-radius ratio:\n\n");
+    crate::common::emit(&render_rows(&ratio_table(&r.ratios), false));
+    crate::common::emit(&ratio_notes(&r.ratios));
     for f in &r.files {
         crate::common::emit(&(format!("\nwrote {}", f.display()) + "\n"));
     }

@@ -207,21 +207,20 @@ pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), CliError> {
             g.radius_m, g.spiral.pitch_m, g.ratio, r.setup.head_speed_m_s
         ) + "\n"),
     );
-    crate::common::emit(&format!("{}", render_rows(&geometry_rows(g), false)));
-    crate::common::emit(&(format!("\nCan the arcs be changed to shorten the turn?\n") + "\n"));
-    crate::common::emit(&format!("{}", render_rows(&ratio_rows(&r.study), false)));
+    crate::common::emit(&render_rows(&geometry_rows(g), false));
+    crate::common::emit("\nCan the arcs be changed to shorten the turn?\n\n");
+    crate::common::emit(&render_rows(&ratio_rows(&r.study), false));
     crate::common::emit(&(format!("{}\n", r.study.conclusion()) + "\n"));
     if let Some(s) = &r.shortest {
-        crate::common::emit(&(format!("{}", shortest_text(s, g)) + "\n"));
+        crate::common::emit(&(shortest_text(s, g) + "\n"));
     }
     if let Some(s) = &r.shortest_equal_arcs {
         crate::common::emit(
             &(format!("With equal arcs (k = 1) instead:\n{}", shortest_text(s, g)) + "\n"),
         );
     }
-    crate::common::emit(&format!(
-        "{}",
-        summary_table(&r.table, &dragon, &r.columns, &handles, false)
+    crate::common::emit(&summary_table(
+        &r.table, &dragon, &r.columns, &handles, false,
     ));
     for f in &r.files {
         crate::common::emit(&(format!("\nwrote {}", f.display()) + "\n"));
