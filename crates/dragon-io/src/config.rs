@@ -389,6 +389,18 @@ impl Config {
                 finite(key, v)?;
             }
         }
+        if let (Some(from), Some(to)) = (a.from_s, a.to_s)
+            && to <= from
+        {
+            return Err(bad(
+                "animate.to_s",
+                format!(
+                    "must be after animate.from_s ({} ≤ {})",
+                    short(to),
+                    short(from)
+                ),
+            ));
+        }
         Ok(())
     }
 
