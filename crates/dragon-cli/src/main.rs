@@ -36,6 +36,8 @@ enum Command {
     Plot(cmd::plot::PlotArgs),
     /// The whole performance as an animated GIF and a self-contained HTML page.
     Animate(cmd::animate::AnimateArgs),
+    /// The live explorer: a page and a JSON API on http://127.0.0.1:8080/.
+    Serve(cmd::serve::ServeArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -49,6 +51,9 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Solve(a) => cmd::solve::run(a, common.context(Section::Coil)?),
         Command::Plot(a) => cmd::plot::run(a, common.context(Section::Coil)?),
         Command::Animate(a) => cmd::animate::run(a, common.context(Section::Turn)?),
+        Command::Serve(a) => {
+            cmd::serve::run(a, common.context(Section::Coil)?, common.config.as_deref())
+        }
     }
 }
 

@@ -6,5 +6,6 @@ pub mod collide;
 pub mod max_speed;
 pub mod min_pitch;
 pub mod plot;
+pub mod serve;
 pub mod solve;
 pub mod turn;

@@ -1,0 +1,89 @@
+//! `dragon serve`: the live explorer. Binds 127.0.0.1 unless `--host` says otherwise, prints
+//! the URL, serves the embedded page and its JSON API until Ctrl-C.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use clap::Args;
+use dragon_serve::Server;
+
+use crate::common::{CliError, Context};
+
+/// Flags of `dragon serve`.
+#[derive(Args, Clone, Debug)]
+pub struct ServeArgs {
+    /// Address to listen on. Anything but a loopback address exposes the explorer to the
+    /// network (a warning is printed).
+    #[arg(long, default_value = "127.0.0.1")]
+    pub host: String,
+    /// Port to listen on (0 picks a free one).
+    #[arg(long, default_value_t = 8080)]
+    pub port: u16,
+    /// Open the page in the default browser.
+    #[arg(long)]
+    pub open: bool,
+}
+
+/// Run `dragon serve`; `config_path` is `--config`, whose tables the page starts from.
+pub fn run(
+    args: &ServeArgs,
+    _ctx: Context,
+    config_path: Option<&std::path::Path>,
+) -> Result<(), CliError> {
+    let initial = match config_path {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                CliError::Input(format!("cannot read configuration {}: {e}", path.display()))
+            })?;
+            dragon_serve::api::toml_to_json(&text, &path.display().to_string())
+                .map_err(|e| CliError::Input(e.message))?
+        }
+        None => serde_json::json!({}),
+    };
+    let host = args.host.trim_start_matches('[').trim_end_matches(']');
+    let address = if host.contains(':') {
+        format!("[{host}]:{}", args.port)
+    } else {
+        format!("{host}:{}", args.port)
+    };
+    let server = Server::bind(&address)
+        .map_err(|e| CliError::Input(e.to_string()))?
+        .with_initial_config(initial);
+    if !server.local_addr().ip().is_loopback() {
+        eprintln!(
+            "dragon: warning: listening on {}, reachable from other machines; the explorer has no authentication",
+            server.local_addr()
+        );
+    }
+    let url = server.url();
+    println!("dragon serve: the explorer is at {url} (Ctrl-C stops it)");
+    if args.open {
+        open_browser(&url);
+    }
+    let stop = Arc::new(AtomicBool::new(false));
+    let flag = Arc::clone(&stop);
+    ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed))
+        .map_err(|e| CliError::Failure(format!("cannot handle Ctrl-C: {e}")))?;
+    server.run(&stop);
+    eprintln!("dragon serve: stopped");
+    Ok(())
+}
+
+/// Best effort: the platform's opener; a failure is only a warning.
+fn open_browser(url: &str) {
+    let opener = if cfg!(target_os = "macos") {
+        "open"
+    } else if cfg!(windows) {
+        "explorer"
+    } else {
+        "xdg-open"
+    };
+    if let Err(e) = std::process::Command::new(opener)
+        .arg(url)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+    {
+        eprintln!("dragon: warning: --open: cannot start {opener}: {e}; open {url} by hand");
+    }
+}

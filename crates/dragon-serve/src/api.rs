@@ -1,0 +1,402 @@
+//! The JSON API: routing, request limits, configuration parsing, and the answers.
+//!
+//! Every `POST /api/...` body is a JSON object whose `config` holds the TOML file's tables
+//! and keys (every key optional). Bad input is answered with status 400 and
+//! `{ "error": "<key>: <reason>" }`, the line the CLI prints; work that is unreasonable for
+//! one request (too many benches or frames, a body over the size limit) with another 4xx
+//! that says which limit. Nothing here panics on input, and nothing touches the file system:
+//! the only paths served are the embedded assets.
+
+use std::collections::VecDeque;
+use std::io::{Cursor, Read};
+use std::sync::{Condvar, Mutex};
+
+use dragon_io::Config;
+use serde_json::{Value, json};
+use tiny_http::{Header, Method, Request, Response};
+
+use crate::{assets, formation};
+
+/// Limits on what one request may ask for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    /// Largest request body accepted, in bytes.
+    pub max_body_bytes: usize,
+    /// Most benches one request may compute with.
+    pub max_benches: usize,
+    /// Most frames one formation request may ask for.
+    pub max_frames: usize,
+    /// Most handle states (frames × handles) one formation request may ask for.
+    pub max_handle_states: usize,
+    /// Answers computed at the same time by the slow endpoints (the questions, workbooks);
+    /// further ones wait, so that formations always find a free worker.
+    pub slow_at_once: usize,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Self {
+            max_body_bytes: 4 << 20,
+            max_benches: 10_000,
+            max_frames: 100_000,
+            max_handle_states: 2_000_000,
+            slow_at_once: 2,
+        }
+    }
+}
+
+/// A request that cannot be answered: the status and the one-line reason.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ApiError {
+    /// HTTP status, 4xx for the client's fault, 500 otherwise.
+    pub status: u16,
+    /// One line: `<key>: <reason>`.
+    pub message: String,
+}
+
+impl ApiError {
+    /// Bad input (400).
+    pub fn input(message: impl Into<String>) -> Self {
+        Self {
+            status: 400,
+            message: message.into(),
+        }
+    }
+
+    /// Valid input that asks for more work than one request may (422).
+    pub fn too_much(message: impl Into<String>) -> Self {
+        Self {
+            status: 422,
+            message: message.into(),
+        }
+    }
+
+    /// A failure of the server's own (500).
+    pub fn failure(message: impl Into<String>) -> Self {
+        Self {
+            status: 500,
+            message: message.into(),
+        }
+    }
+}
+
+impl std::fmt::Display for ApiError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} {}", self.status, self.message)
+    }
+}
+
+impl std::error::Error for ApiError {}
+
+impl From<dragon_core::InputError> for ApiError {
+    fn from(e: dragon_core::InputError) -> Self {
+        Self::input(e.to_string())
+    }
+}
+
+/// A counting gate for the slow endpoints.
+struct Gate {
+    busy: Mutex<usize>,
+    freed: Condvar,
+    max: usize,
+}
+
+impl Gate {
+    fn enter(&self) -> GatePass<'_> {
+        let mut busy = self.busy.lock().unwrap_or_else(|e| e.into_inner());
+        while *busy >= self.max {
+            busy = self.freed.wait(busy).unwrap_or_else(|e| e.into_inner());
+        }
+        *busy += 1;
+        GatePass(self)
+    }
+}
+
+struct GatePass<'a>(&'a Gate);
+
+impl Drop for GatePass<'_> {
+    fn drop(&mut self) {
+        let mut busy = self.0.busy.lock().unwrap_or_else(|e| e.into_inner());
+        *busy -= 1;
+        self.0.freed.notify_one();
+    }
+}
+
+/// Answers of the slow endpoints, kept by (endpoint, body): a class that asks the same
+/// question gets it computed once.
+type Cache = Mutex<VecDeque<(String, Result<Vec<u8>, ApiError>)>>;
+const CACHE_ENTRIES: usize = 64;
+
+/// What a successful answer carries.
+pub struct Reply {
+    /// HTTP status.
+    pub status: u16,
+    /// The `Content-Type`.
+    pub content_type: &'static str,
+    /// The body.
+    pub body: Vec<u8>,
+}
+
+impl Reply {
+    fn json(value: &Value) -> Self {
+        Self {
+            status: 200,
+            content_type: "application/json",
+            body: value.to_string().into_bytes(),
+        }
+    }
+}
+
+/// The request handler shared by every worker.
+pub struct Api {
+    limits: Limits,
+    initial: Value,
+    gate: Gate,
+    cache: Cache,
+}
+
+/// The slow endpoints: the question documents and the workbooks.
+const DOCUMENTS: [&str; 5] = ["collide", "min-pitch", "turn", "max-speed", "perform"];
+
+impl Api {
+    /// A handler with these limits; the page starts from the configuration `initial` (the
+    /// JSON form of a TOML file, `{}` for the contest values).
+    pub fn new(limits: Limits, initial: Value) -> Self {
+        Self {
+            limits,
+            initial,
+            gate: Gate {
+                busy: Mutex::new(0),
+                freed: Condvar::new(),
+                max: limits.slow_at_once.max(1),
+            },
+            cache: Mutex::new(VecDeque::new()),
+        }
+    }
+
+    /// Answer one request (errors are answered too; a client gone away is ignored).
+    pub fn answer(&self, mut request: Request) {
+        let path = request.url().split('?').next().unwrap_or("").to_string();
+        let method = request.method().clone();
+        let reply = match (&method, path.as_str()) {
+            (Method::Get | Method::Head, p) if !p.starts_with("/api/") => match assets::find(p) {
+                Some(asset) => Ok(Reply {
+                    status: 200,
+                    content_type: asset.content_type,
+                    body: asset.body.as_bytes().to_vec(),
+                }),
+                None => Err(ApiError {
+                    status: 404,
+                    message: format!("{p}: no such page (the explorer serves / and its API)"),
+                }),
+            },
+            (Method::Post, p) if p.starts_with("/api/") => {
+                let endpoint = &p["/api/".len()..];
+                self.read_body(&mut request)
+                    .and_then(|body| self.post(endpoint, &body))
+            }
+            (_, p) if p.starts_with("/api/") => Err(ApiError {
+                status: 405,
+                message: format!("{p}: use POST with a JSON body"),
+            }),
+            (_, p) => Err(ApiError {
+                status: 405,
+                message: format!("{p}: only GET is served here"),
+            }),
+        };
+        let reply = reply.unwrap_or_else(|e| Reply {
+            status: e.status,
+            content_type: "application/json",
+            body: json!({ "error": e.message }).to_string().into_bytes(),
+        });
+        let mut response = Response::new(
+            reply.status.into(),
+            vec![
+                header("Content-Type", reply.content_type),
+                header("Cache-Control", "no-store"),
+                header("X-Content-Type-Options", "nosniff"),
+            ],
+            Cursor::new(reply.body),
+            None,
+            None,
+        );
+        if method == Method::Head {
+            response = response.with_data(Cursor::new(Vec::new()), Some(0));
+        }
+        let _ = request.respond(response);
+    }
+
+    fn read_body(&self, request: &mut Request) -> Result<Vec<u8>, ApiError> {
+        let max = self.limits.max_body_bytes;
+        let too_big = || ApiError {
+            status: 413,
+            message: format!("request body: larger than the limit of {max} bytes"),
+        };
+        if request.body_length().is_some_and(|n| n > max) {
+            return Err(too_big());
+        }
+        let mut body = Vec::new();
+        request
+            .as_reader()
+            .take(max as u64 + 1)
+            .read_to_end(&mut body)
+            .map_err(|e| ApiError::input(format!("request body: cannot be read: {e}")))?;
+        if body.len() > max {
+            return Err(too_big());
+        }
+        Ok(body)
+    }
+
+    /// Answer `POST /api/<endpoint>` with this body.
+    pub fn post(&self, endpoint: &str, body: &[u8]) -> Result<Reply, ApiError> {
+        let request: Value = serde_json::from_slice(body)
+            .map_err(|e| ApiError::input(format!("request body: not JSON: {e}")))?;
+        if !request.is_object() {
+            return Err(ApiError::input("request body: must be a JSON object"));
+        }
+        match endpoint {
+            "formation" => {
+                let config = self.config(&request)?;
+                let text = formation::frames(&config, &request, &self.limits)?;
+                Ok(Reply {
+                    status: 200,
+                    content_type: "application/json",
+                    body: text.into_bytes(),
+                })
+            }
+            "motion" => {
+                let config = self.config(&request)?;
+                Ok(Reply::json(&formation::motion_info(&config, &request)?))
+            }
+            "first-contact" => self.slow(endpoint, body, || {
+                let config = self.config(&request)?;
+                let value = formation::first_contact(&config, &request)?;
+                Ok(value.to_string().into_bytes())
+            }),
+            "parse-toml" => Ok(Reply::json(&parse_toml(&request)?)),
+            "initial-config" => Ok(Reply::json(&json!({ "config": self.initial }))),
+            "workbook" => {
+                let bytes = self.slow(endpoint, body, || {
+                    let config = self.config(&request)?;
+                    formation::workbook(&config, &request)
+                })?;
+                Ok(Reply {
+                    status: 200,
+                    content_type: "application/vnd.openxmlformats-officedocument.spreadsheetml.sheet",
+                    body: bytes.body,
+                })
+            }
+            e if DOCUMENTS.contains(&e) => self.slow(endpoint, body, || {
+                let config = self.config(&request)?;
+                Ok(document(e, &config)?.to_string().into_bytes())
+            }),
+            other => Err(ApiError {
+                status: 404,
+                message: format!(
+                    "/api/{other}: no such endpoint (formation, motion, first-contact, collide, min-pitch, turn, max-speed, perform, workbook, parse-toml, initial-config)"
+                ),
+            }),
+        }
+    }
+
+    /// A slow answer: from the cache, or computed behind the gate and cached.
+    fn slow(
+        &self,
+        endpoint: &str,
+        body: &[u8],
+        compute: impl FnOnce() -> Result<Vec<u8>, ApiError>,
+    ) -> Result<Reply, ApiError> {
+        let key = format!("{endpoint}\n{}", String::from_utf8_lossy(body));
+        let cached = {
+            let cache = self.cache.lock().unwrap_or_else(|e| e.into_inner());
+            cache
+                .iter()
+                .find(|(k, _)| *k == key)
+                .map(|(_, v)| v.clone())
+        };
+        let result = match cached {
+            Some(r) => r,
+            None => {
+                let result = {
+                    let _pass = self.gate.enter();
+                    compute()
+                };
+                let mut cache = self.cache.lock().unwrap_or_else(|e| e.into_inner());
+                if cache.len() >= CACHE_ENTRIES {
+                    cache.pop_front();
+                }
+                cache.push_back((key, result.clone()));
+                result
+            }
+        };
+        result.map(|body| Reply {
+            status: 200,
+            content_type: "application/json",
+            body,
+        })
+    }
+
+    /// The request's `config`, validated, within the work limits.
+    pub fn config(&self, request: &Value) -> Result<Config, ApiError> {
+        let config = config_from_request(request)?;
+        let benches = config.dragon.benches;
+        if benches > self.limits.max_benches as i64 {
+            return Err(ApiError::too_much(format!(
+                "dragon.benches: the explorer computes at most {} benches per request, got {benches}",
+                self.limits.max_benches
+            )));
+        }
+        Ok(config)
+    }
+}
+
+fn header(name: &str, value: &str) -> Header {
+    // Both are ASCII constants of this module, never input.
+    Header::from_bytes(name.as_bytes(), value.as_bytes()).expect("ASCII header")
+}
+
+/// The configuration a request carries in `config` (absent or null: the contest values).
+pub fn config_from_request(request: &Value) -> Result<Config, ApiError> {
+    match request.get("config") {
+        None | Some(Value::Null) => Ok(Config::default()),
+        Some(value) if value.is_object() => {
+            let config: Config = serde_json::from_value(value.clone())
+                .map_err(|e| ApiError::input(format!("config: {e}")))?;
+            config.validate()?;
+            Ok(config)
+        }
+        Some(_) => Err(ApiError::input(
+            "config: must be an object of tables (dragon, coil, turn, ...)",
+        )),
+    }
+}
+
+/// The document of `dragon <endpoint> --json` for `config`, without `files`.
+pub fn document(endpoint: &str, config: &Config) -> Result<Value, ApiError> {
+    match endpoint {
+        "collide" => formation::collide_document(config),
+        other => Err(ApiError {
+            status: 501,
+            message: format!("/api/{other}: not available in this build yet"),
+        }),
+    }
+}
+
+/// `POST /api/parse-toml` with `{ "toml": "..." }`: the configuration as JSON tables, after
+/// the same validation as `dragon --config`.
+pub fn parse_toml(request: &Value) -> Result<Value, ApiError> {
+    let text = request
+        .get("toml")
+        .and_then(Value::as_str)
+        .ok_or_else(|| ApiError::input("toml: must be a string holding a configuration file"))?;
+    Ok(json!({ "config": toml_to_json(text, "toml")? }))
+}
+
+/// A configuration file's text as the JSON `config` of a request, after the same
+/// validation as `dragon --config`; `origin` names the text in messages.
+pub fn toml_to_json(text: &str, origin: &str) -> Result<Value, ApiError> {
+    Config::from_toml(text, origin).map_err(|e| ApiError::input(e.to_string()))?;
+    let table: toml::Table =
+        toml::from_str(text).map_err(|e| ApiError::input(format!("{origin}: {}", e.message())))?;
+    serde_json::to_value(table).map_err(|e| ApiError::failure(e.to_string()))
+}

@@ -1,0 +1,376 @@
+//! The computations behind the explorer's live view: the motion a request names, its
+//! formations at the requested times with their closest pair and contacts, the route to draw
+//! and the span to play, the first contact to mark, and the result workbooks.
+//!
+//! `motion = "coil"` is the coil-in of questions 1–3 (`[coil]`, t = 0 with the head on the
+//! start turn); `motion = "route"` is the question-4 turnaround (`[turn]`, t = 0 when the head
+//! starts the turn).
+
+use std::fmt::Write as _;
+
+use dragon_core::collide::BroadPhase;
+use dragon_core::contact::ContactOptions;
+use dragon_core::solve::terminate::{Outcome, termination};
+use dragon_core::solve::turnaround::{Turnaround, turn_table};
+use dragon_core::{Collider, Formation, Motion, PairFilter, StateTable, coil_table};
+use dragon_io::Config;
+use serde_json::{Value, json};
+
+use crate::api::{ApiError, Limits};
+
+/// Which motion a request is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MotionKind {
+    /// The coil-in spiral of questions 1–3.
+    Coil,
+    /// The route of question 4.
+    Route,
+}
+
+impl MotionKind {
+    /// The request's `motion` (default `"coil"`).
+    pub fn of(request: &Value) -> Result<Self, ApiError> {
+        match request.get("motion") {
+            None | Some(Value::Null) => Ok(Self::Coil),
+            Some(Value::String(s)) if s == "coil" => Ok(Self::Coil),
+            Some(Value::String(s)) if s == "route" => Ok(Self::Route),
+            Some(other) => Err(ApiError::input(format!(
+                "motion: must be \"coil\" or \"route\", got {other}"
+            ))),
+        }
+    }
+
+    /// The name used in requests.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Coil => "coil",
+            Self::Route => "route",
+        }
+    }
+}
+
+/// The question-4 setting of a configuration.
+pub fn turnaround(config: &Config) -> Result<Turnaround, ApiError> {
+    let t = &config.turn;
+    let setup = Turnaround {
+        dragon: config.dragon()?,
+        pitch_m: t.pitch_m,
+        radius_m: t.radius_m,
+        ratio: t.ratio,
+        head_speed_m_s: t.head_speed_m_s,
+    };
+    setup.validate()?;
+    Ok(setup)
+}
+
+/// The motion of `kind` for `config`.
+pub fn motion(config: &Config, kind: MotionKind) -> Result<Motion, ApiError> {
+    match kind {
+        MotionKind::Coil => Ok(config.coil_in()?.motion()),
+        MotionKind::Route => Ok(turnaround(config)?.motion()?),
+    }
+}
+
+/// The span of time the page plays: the coil from t = 0 to the last moment the chain can be
+/// placed before the head reaches the centre; the route over `turn.from_s ..= turn.to_s`.
+pub fn span_s(config: &Config, kind: MotionKind, motion: &Motion) -> Result<(f64, f64), ApiError> {
+    match kind {
+        MotionKind::Route => Ok((config.turn.from_s, config.turn.to_s)),
+        MotionKind::Coil => {
+            let setup = config.coil_in()?;
+            let mut f = Formation::new(&motion.dragon);
+            if motion.place(&mut f, 0.0).is_err() {
+                return Err(ApiError::input(
+                    "coil.start_turn: the dragon does not fit on the spiral at t = 0",
+                ));
+            }
+            // Placement fails only close to the centre; bisect for the last placeable time.
+            let (mut lo, mut hi) = (0.0, setup.time_to_centre_s());
+            if motion.place(&mut f, hi).is_ok() {
+                return Ok((0.0, hi));
+            }
+            for _ in 0..40 {
+                let mid = 0.5 * (lo + hi);
+                if motion.place(&mut f, mid).is_ok() {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            Ok((0.0, (lo * 1e3).floor() / 1e3))
+        }
+    }
+}
+
+/// `POST /api/formation`: `{ "frames": [...] }`, one frame per entry of `times_s`, written
+/// straight into JSON text (a frame of 224 handles is about 12 kB).
+pub fn frames(config: &Config, request: &Value, limits: &Limits) -> Result<String, ApiError> {
+    let kind = MotionKind::of(request)?;
+    let times = request
+        .get("times_s")
+        .and_then(Value::as_array)
+        .ok_or_else(|| ApiError::input("times_s: must be an array of times in seconds"))?;
+    if times.len() > limits.max_frames {
+        return Err(ApiError::too_much(format!(
+            "times_s: at most {} frames per request, got {}",
+            limits.max_frames,
+            times.len()
+        )));
+    }
+    let motion = motion(config, kind)?;
+    let handles = motion.dragon.handles();
+    if times.len().saturating_mul(handles) > limits.max_handle_states {
+        return Err(ApiError::too_much(format!(
+            "times_s: {} frames of {handles} handles is more than the {} handle states one request may ask for; ask for fewer frames at a time",
+            times.len(),
+            limits.max_handle_states
+        )));
+    }
+    let mut times_s = Vec::with_capacity(times.len());
+    for (i, t) in times.iter().enumerate() {
+        match t.as_f64() {
+            Some(t) if t.is_finite() => times_s.push(t),
+            _ => {
+                return Err(ApiError::input(format!(
+                    "times_s[{i}]: must be a finite number of seconds, got {t}"
+                )));
+            }
+        }
+    }
+    let mut out = String::with_capacity(64 + times_s.len() * handles * 60);
+    let _ = write!(
+        out,
+        "{{\"motion\":\"{}\",\"handles\":{handles},\"head_speed_m_s\":{},\"frames\":[",
+        kind.name(),
+        num(motion.head_speed_m_s)
+    );
+    let mut formation = Formation::new(&motion.dragon);
+    let mut collider = Collider::new();
+    let mut broad = BroadPhase::new();
+    let mut contacts = Vec::new();
+    for (i, &t) in times_s.iter().enumerate() {
+        motion.place(&mut formation, t).map_err(|e| {
+            ApiError::input(format!(
+                "times_s[{i}]: the dragon cannot be placed at t = {t} s: {e}"
+            ))
+        })?;
+        let closest = collider.closest_pair(&motion.dragon, &formation, PairFilter::All);
+        contacts.clear();
+        let rects = collider.rects();
+        broad.for_each_pair(rects, 0.0, PairFilter::All, |a, b| {
+            let d = dragon_core::collide::sat_gap_m(&rects[a], &rects[b]);
+            if d < 0.0 {
+                contacts.push((a, b, d));
+            }
+        });
+        contacts.sort_by(|p, q| p.2.total_cmp(&q.2));
+        if i > 0 {
+            out.push(',');
+        }
+        let _ = write!(out, "{{\"time_s\":{},\"x_m\":[", num(t));
+        list(&mut out, formation.handles().iter().map(|h| h.position.x));
+        out.push_str("],\"y_m\":[");
+        list(&mut out, formation.handles().iter().map(|h| h.position.y));
+        out.push_str("],\"speed_m_s\":[");
+        list(
+            &mut out,
+            formation
+                .handles()
+                .iter()
+                .map(|h| (h.speed_ratio * motion.head_speed_m_s).abs()),
+        );
+        out.push_str("],\"closest\":");
+        match closest {
+            Some(p) => {
+                let _ = write!(
+                    out,
+                    "{{\"benches\":[{},{}],\"separation_m\":{}}}",
+                    p.benches.0 + 1,
+                    p.benches.1 + 1,
+                    num(p.separation.distance_m)
+                );
+            }
+            None => out.push_str("null"),
+        }
+        out.push_str(",\"contacts\":[");
+        for (k, (a, b, _)) in contacts.iter().enumerate() {
+            if k > 0 {
+                out.push(',');
+            }
+            let separation = dragon_core::collide::signed_distance_m(&rects[*a], &rects[*b]);
+            let _ = write!(
+                out,
+                "{{\"benches\":[{},{}],\"separation_m\":{}}}",
+                a + 1,
+                b + 1,
+                num(separation)
+            );
+        }
+        out.push_str("]}");
+    }
+    out.push_str("]}");
+    Ok(out)
+}
+
+/// A JSON number (null if not finite), in the shortest form that reads back exactly.
+fn num(v: f64) -> String {
+    if v.is_finite() {
+        serde_json::Number::from_f64(v).map_or_else(|| "null".into(), |n| n.to_string())
+    } else {
+        "null".into()
+    }
+}
+
+fn list(out: &mut String, values: impl Iterator<Item = f64>) {
+    for (i, v) in values.enumerate() {
+        if i > 0 {
+            out.push(',');
+        }
+        out.push_str(&num(v));
+    }
+}
+
+/// `POST /api/motion`: what the page needs to draw and play a motion: the span of time,
+/// the route as a polyline from the tail's start to the head's end, the dragon's dimensions
+/// and the benches' names.
+pub fn motion_info(config: &Config, request: &Value) -> Result<Value, ApiError> {
+    let kind = MotionKind::of(request)?;
+    let motion = motion(config, kind)?;
+    let (from_s, to_s) = span_s(config, kind, &motion)?;
+    let dragon = motion.dragon;
+    let mut f = Formation::new(&dragon);
+    motion.place(&mut f, from_s).map_err(|e| {
+        ApiError::input(format!(
+            "the dragon cannot be placed at t = {from_s} s: {e}"
+        ))
+    })?;
+    let tail = dragon.benches();
+    let sigma_from = motion.route.sigma_m(f.handles()[tail].at) - 2.0;
+    let sigma_to = motion.head_sigma_m(to_s).min(motion.route.sigma_end_m());
+    let length = (sigma_to - sigma_from).max(0.0);
+    let n = ((length / 0.05) as usize).clamp(2, 8000);
+    let (mut xs, mut ys) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    for k in 0..n {
+        let sigma = sigma_from + length * k as f64 / (n - 1) as f64;
+        if let Some(at) = motion.route.locate(sigma) {
+            let p = motion.route.point(at);
+            xs.push((p.x * 1e4).round() / 1e4);
+            ys.push((p.y * 1e4).round() / 1e4);
+        }
+    }
+    let d = &config.dragon;
+    let names: Vec<String> = (0..dragon.benches())
+        .map(|b| dragon.bench_name(b))
+        .collect();
+    let handle_names: Vec<String> = (0..dragon.handles())
+        .map(|h| dragon.handle_name(h))
+        .collect();
+    Ok(json!({
+        "motion": kind.name(),
+        "span_s": [from_s, to_s],
+        "head_speed_m_s": motion.head_speed_m_s,
+        "benches": dragon.benches(),
+        "handles": dragon.handles(),
+        "dragon": {
+            "head_length_m": d.head_length_m,
+            "body_length_m": d.body_length_m,
+            "width_m": d.width_m,
+            "hole_offset_m": d.hole_offset_m,
+        },
+        "names": names,
+        "handle_names": handle_names,
+        "turn_radius_m": config.turn.radius_m,
+        "route": { "x_m": xs, "y_m": ys },
+    }))
+}
+
+/// `POST /api/first-contact`: the first contact in the span played, or `null`.
+pub fn first_contact(config: &Config, request: &Value) -> Result<Value, ApiError> {
+    let kind = MotionKind::of(request)?;
+    let motion = motion(config, kind)?;
+    let (from_s, to_s) = span_s(config, kind, &motion)?;
+    let found = dragon_core::first_contact(&motion, from_s, to_s, &ContactOptions::default())
+        .map_err(|e| ApiError::input(format!("the contact search failed: {e}")))?;
+    Ok(json!({
+        "motion": kind.name(),
+        "span_s": [from_s, to_s],
+        "first_contact": found.map(|c| json!({
+            "time_s": c.time_s,
+            "benches": [c.benches.0 + 1, c.benches.1 + 1],
+        })),
+    }))
+}
+
+/// `POST /api/workbook` with `name` = `result1`, `result2` or `result4`: the official
+/// workbook for the configuration, built in memory.
+pub fn workbook(config: &Config, request: &Value) -> Result<Vec<u8>, ApiError> {
+    let name = request.get("name").and_then(Value::as_str).unwrap_or("");
+    match name {
+        "result1" => {
+            let setup = config.coil_in()?;
+            let table = coil_table(&setup, config.coil.duration_s, config.coil.step_s)?;
+            dragon_io::xlsx::state_table_workbook(&table, &setup.dragon).map_err(failed)
+        }
+        "result2" => {
+            let setup = config.coil_in()?;
+            match termination(&setup, &ContactOptions::default())? {
+                Outcome::Contact(t) => {
+                    let row = StateTable::compute(&setup.motion(), &[t.contact.time_s])
+                        .map_err(|e| ApiError::failure(e.to_string()))?;
+                    dragon_io::xlsx::snapshot_workbook(
+                        &setup.dragon,
+                        &row.positions,
+                        &row.speeds_m_s,
+                    )
+                    .map_err(failed)
+                }
+                Outcome::ReachesCentre { .. } => Err(ApiError::input(
+                    "coil.pitch_m: the head reaches the centre with no contact, so there is no result2",
+                )),
+            }
+        }
+        "result4" => {
+            let setup = turnaround(config)?;
+            let t = &config.turn;
+            let table = turn_table(&setup, t.from_s, t.to_s, t.step_s)?;
+            dragon_io::xlsx::state_table_workbook(&table, &setup.dragon).map_err(failed)
+        }
+        other => Err(ApiError::input(format!(
+            "name: must be \"result1\", \"result2\" or \"result4\", got \"{other}\""
+        ))),
+    }
+}
+
+/// The question-2 document (the fields of `dragon collide --json`), until the shared
+/// document module is available.
+pub fn collide_document(config: &Config) -> Result<Value, ApiError> {
+    let setup = config.coil_in()?;
+    let dragon = setup.dragon;
+    Ok(match termination(&setup, &ContactOptions::default())? {
+        Outcome::Contact(t) => {
+            let h = t.formation.handles()[0].position;
+            let (a, b) = t.contact.benches;
+            json!({
+                "question": 2,
+                "terminates": true,
+                "time_s": t.contact.time_s,
+                "benches": [a + 1, b + 1],
+                "names": [dragon.bench_name(a), dragon.bench_name(b)],
+                "separation_m": t.contact.separation_m,
+                "steps": t.contact.steps,
+                "head": { "x_m": h.x, "y_m": h.y, "theta_rad": t.head_theta_rad, "r_m": t.head_radius_m },
+            })
+        }
+        Outcome::ReachesCentre { time_s } => json!({
+            "question": 2,
+            "terminates": false,
+            "time_s": Value::Null,
+            "benches": Value::Null,
+            "reaches_centre_s": time_s,
+        }),
+    })
+}
+
+fn failed(e: impl std::fmt::Display) -> ApiError {
+    ApiError::failure(e.to_string())
+}

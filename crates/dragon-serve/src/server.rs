@@ -1,0 +1,196 @@
+//! The HTTP server: a listener, a pool of worker threads that each take the next request
+//! from tiny_http's queue, and a stop flag that ends them all within a tenth of a second.
+//!
+//! tiny_http reads requests on its own small thread pool and queues them; the workers here
+//! do the computing, so one slow answer (a minimum-pitch search) does not hold up the
+//! formations other clients ask for while there are free workers.
+
+use std::net::{SocketAddr, TcpListener, ToSocketAddrs};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
+
+use crate::api::{Api, Limits};
+
+/// How long a worker waits for a request before it looks at the stop flag again.
+const POLL: Duration = Duration::from_millis(100);
+
+/// Why the server could not start.
+#[derive(Debug)]
+pub enum ServeError {
+    /// The address could not be bound (in use, not permitted, not an address of this host).
+    Bind {
+        /// What was asked for, as written.
+        address: String,
+        /// The system's reason.
+        source: std::io::Error,
+    },
+    /// The host and port do not name an address.
+    Address(String),
+}
+
+impl std::fmt::Display for ServeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Bind { address, source } => {
+                if source.kind() == std::io::ErrorKind::AddrInUse {
+                    write!(
+                        f,
+                        "--port: {address} is already in use (another server is listening there; choose another port)"
+                    )
+                } else {
+                    write!(f, "--host: cannot listen on {address}: {source}")
+                }
+            }
+            Self::Address(a) => write!(f, "--host: {a} is not an address to listen on"),
+        }
+    }
+}
+
+impl std::error::Error for ServeError {}
+
+/// A bound server, ready to run.
+pub struct Server {
+    http: Arc<tiny_http::Server>,
+    address: SocketAddr,
+    api: Arc<Api>,
+    limits: Limits,
+    workers: usize,
+}
+
+impl Server {
+    /// Bind `address` (port 0 picks a free port) with the default limits and worker count.
+    pub fn bind(address: &str) -> Result<Self, ServeError> {
+        Self::bind_with(address, Limits::default(), default_workers())
+    }
+
+    /// Bind `address` with the given limits and number of worker threads.
+    pub fn bind_with(address: &str, limits: Limits, workers: usize) -> Result<Self, ServeError> {
+        let addrs: Vec<SocketAddr> = address
+            .to_socket_addrs()
+            .map_err(|_| ServeError::Address(address.to_string()))?
+            .collect();
+        if addrs.is_empty() {
+            return Err(ServeError::Address(address.to_string()));
+        }
+        let listener = TcpListener::bind(&addrs[..]).map_err(|source| ServeError::Bind {
+            address: address.to_string(),
+            source,
+        })?;
+        let bound = listener.local_addr().map_err(|source| ServeError::Bind {
+            address: address.to_string(),
+            source,
+        })?;
+        let http =
+            tiny_http::Server::from_listener(listener, None).map_err(|e| ServeError::Bind {
+                address: address.to_string(),
+                source: std::io::Error::other(e.to_string()),
+            })?;
+        Ok(Self {
+            http: Arc::new(http),
+            address: bound,
+            api: Arc::new(Api::new(limits, serde_json::json!({}))),
+            limits,
+            workers: workers.max(1),
+        })
+    }
+
+    /// Start the page from this configuration (the JSON form of a TOML file) instead of the
+    /// contest values.
+    pub fn with_initial_config(mut self, config: serde_json::Value) -> Self {
+        self.api = Arc::new(Api::new(self.limits, config));
+        self
+    }
+
+    /// The address actually bound.
+    pub fn local_addr(&self) -> SocketAddr {
+        self.address
+    }
+
+    /// The page's URL.
+    pub fn url(&self) -> String {
+        match self.address {
+            SocketAddr::V6(a) => format!("http://[{}]:{}/", a.ip(), a.port()),
+            SocketAddr::V4(a) => format!("http://{}:{}/", a.ip(), a.port()),
+        }
+    }
+
+    /// Serve until `stop` becomes true; requests being answered then are finished first.
+    pub fn run(self, stop: &AtomicBool) {
+        std::thread::scope(|scope| {
+            for _ in 0..self.workers {
+                let http = &self.http;
+                let api = &self.api;
+                scope.spawn(move || {
+                    while !stop.load(Ordering::Relaxed) {
+                        match http.recv_timeout(POLL) {
+                            Ok(Some(request)) => api.answer(request),
+                            Ok(None) => {}
+                            Err(_) => std::thread::sleep(POLL),
+                        }
+                    }
+                });
+            }
+        });
+    }
+
+    /// Serve on a background thread until [`Running::stop`] (for tests and measurements).
+    pub fn spawn(self) -> Running {
+        let stop = Arc::new(AtomicBool::new(false));
+        let address = self.address;
+        let url = self.url();
+        let flag = Arc::clone(&stop);
+        let thread = std::thread::spawn(move || self.run(&flag));
+        Running {
+            stop,
+            thread: Some(thread),
+            address,
+            url,
+        }
+    }
+}
+
+/// A server serving on a background thread. Dropping it stops it.
+pub struct Running {
+    stop: Arc<AtomicBool>,
+    thread: Option<std::thread::JoinHandle<()>>,
+    address: SocketAddr,
+    url: String,
+}
+
+impl Running {
+    /// The address bound.
+    pub fn local_addr(&self) -> SocketAddr {
+        self.address
+    }
+
+    /// The page's URL.
+    pub fn url(&self) -> &str {
+        &self.url
+    }
+
+    /// Stop serving and wait for the workers to finish.
+    pub fn stop(mut self) {
+        self.shutdown();
+    }
+
+    fn shutdown(&mut self) {
+        self.stop.store(true, Ordering::Relaxed);
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+impl Drop for Running {
+    fn drop(&mut self) {
+        self.shutdown();
+    }
+}
+
+/// Worker threads: enough for a class of clients asking for formations while a few slow
+/// answers are computed.
+pub fn default_workers() -> usize {
+    let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
+    (2 * cores).clamp(4, 16)
+}
