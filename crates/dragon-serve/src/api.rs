@@ -209,6 +209,7 @@ impl Api {
             content_type: "application/json",
             body: json!({ "error": e.message }).to_string().into_bytes(),
         });
+        let length = reply.body.len();
         let mut response = Response::new(
             reply.status.into(),
             vec![
@@ -217,7 +218,7 @@ impl Api {
                 header("X-Content-Type-Options", "nosniff"),
             ],
             Cursor::new(reply.body),
-            None,
+            Some(length),
             None,
         );
         if method == Method::Head {

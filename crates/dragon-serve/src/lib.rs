@@ -10,6 +10,7 @@
 
 pub mod api;
 pub mod assets;
+pub mod client;
 pub mod formation;
 pub mod server;
 
