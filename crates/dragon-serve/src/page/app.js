@@ -54,6 +54,7 @@
     pinned: null,
     ready: false,
     rafCount: 0,
+    drawn: 0,            // frames actually redrawn (something had changed)
   };
 
   // ---- building the form --------------------------------------------------------------------
@@ -267,14 +268,19 @@
   }
 
   // ---- view ---------------------------------------------------------------------------------
+  // The canvas size in CSS pixels, measured once per drawn frame (reading the layout for
+  // every point would cost more than the drawing).
+  let measured = null;
   function size() {
+    if (measured) return measured;
     const dpr = window.devicePixelRatio || 1;
     const w = canvas.clientWidth, h = canvas.clientHeight;
     if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
       canvas.width = Math.round(w * dpr);
       canvas.height = Math.round(h * dpr);
     }
-    return { w, h, dpr };
+    measured = { w, h, dpr };
+    return measured;
   }
 
   function worldToScreen(x, y) {
@@ -384,31 +390,49 @@
     ctx.closePath();
   }
 
-  function draw() {
-    const { w, h, dpr } = size();
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.fillStyle = "#ffffff";
-    ctx.fillRect(0, 0, w, h);
-    if (!state.info) return;
-    // The turnaround circle.
+  // The route and the turnaround circle change only with the view: drawn once into a layer.
+  const layer = document.createElement("canvas");
+  let layerKey = "";
+  function background(w, h, dpr) {
+    const v = state.view;
+    const key = `${w}x${h}@${dpr} ${v.cx} ${v.cy} ${v.scale} ${state.generation}`;
+    if (key === layerKey) return layer;
+    layerKey = key;
+    layer.width = canvas.width;
+    layer.height = canvas.height;
+    const g = layer.getContext("2d");
+    g.setTransform(dpr, 0, 0, dpr, 0, 0);
+    g.fillStyle = "#ffffff";
+    g.fillRect(0, 0, w, h);
     const [ox, oy] = worldToScreen(0, 0);
-    ctx.strokeStyle = "#b8c0cc";
-    ctx.setLineDash([6, 5]);
-    ctx.lineWidth = 1;
-    ctx.beginPath();
-    ctx.arc(ox, oy, state.info.turn_radius_m * state.view.scale, 0, 2 * Math.PI);
-    ctx.stroke();
-    ctx.setLineDash([]);
-    // The route.
+    g.strokeStyle = "#b8c0cc";
+    g.setLineDash([6, 5]);
+    g.lineWidth = 1;
+    g.beginPath();
+    g.arc(ox, oy, state.info.turn_radius_m * v.scale, 0, 2 * Math.PI);
+    g.stroke();
+    g.setLineDash([]);
     const { x_m, y_m } = state.info.route;
-    ctx.strokeStyle = "#9aa3b2";
-    ctx.lineWidth = 1;
-    ctx.beginPath();
+    g.strokeStyle = "#9aa3b2";
+    g.beginPath();
     for (let i = 0; i < x_m.length; i++) {
       const [px, py] = worldToScreen(x_m[i], y_m[i]);
-      if (i === 0) ctx.moveTo(px, py); else ctx.lineTo(px, py);
+      if (i === 0) g.moveTo(px, py); else g.lineTo(px, py);
     }
-    ctx.stroke();
+    g.stroke();
+    return layer;
+  }
+
+  function draw() {
+    const { w, h, dpr } = size();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    if (!state.info) {
+      ctx.fillStyle = "#ffffff";
+      ctx.fillRect(0, 0, canvas.width, canvas.height);
+      return;
+    }
+    ctx.drawImage(background(w, h, dpr), 0, 0);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const f = state.frame;
     if (!f) return;
     const head = state.info.head_speed_m_s;
@@ -676,6 +700,8 @@
 
   // ---- the loop -----------------------------------------------------------------------------
   let last = null;
+  let drawnKey = "";
+  let drawnFrame = null;
   function tick(now) {
     state.rafCount += 1;
     if (last !== null && state.playing && state.info) {
@@ -687,7 +713,14 @@
       if (state.time_s >= end) setPlaying(false);
     }
     last = now;
-    draw();
+    measured = null;
+    const key = `${state.generation} ${state.frame ? state.frame.time_s : ""} ${state.view.cx} ${state.view.cy} ${state.view.scale} ${state.hover} ${state.pinned} ${canvas.clientWidth}x${canvas.clientHeight}`;
+    if (key !== drawnKey || state.frame !== drawnFrame) {
+      draw();
+      drawnKey = key;
+      drawnFrame = state.frame;
+      state.drawn += 1;
+    }
     requestAnimationFrame(tick);
   }
 
@@ -696,14 +729,16 @@
     return new Promise((resolve) => {
       const start = performance.now();
       const count0 = state.rafCount;
-      const frame0 = { frames: 0 };
-      let lastFrame = null;
+      const drawn0 = state.drawn;
       const poll = () => {
-        if (state.frame !== lastFrame) { lastFrame = state.frame; frame0.frames += 1; }
         if (performance.now() - start < ms) requestAnimationFrame(poll);
         else {
           const seconds = (performance.now() - start) / 1000;
-          resolve({ seconds, fps: (state.rafCount - count0) / seconds, formations_per_s: frame0.frames / seconds });
+          resolve({
+            seconds,
+            fps: (state.rafCount - count0) / seconds,
+            new_formations_drawn_per_s: (state.drawn - drawn0) / seconds,
+          });
         }
       };
       requestAnimationFrame(poll);

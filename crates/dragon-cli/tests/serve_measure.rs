@@ -1,0 +1,92 @@
+//! Measurements of the explorer in headless chromium, not run by default (`--ignored`):
+//! the README's screenshot and the page's frame rate while it plays the contest dragon.
+//!
+//! ```sh
+//! cargo test --release -p dragon-cli --test serve_measure -- --ignored --nocapture
+//! ```
+
+mod serve_support;
+
+use std::time::Duration;
+
+use serde_json::json;
+use serve_support::Served;
+use serve_support::webdriver::{Browser, find_browser};
+
+fn open(width: u32, height: u32) -> Option<(Served, Browser)> {
+    let Some((chromium, driver)) = find_browser() else {
+        eprintln!("SKIPPED: chromium or chromedriver is not installed");
+        return None;
+    };
+    let served = Served::start(&[]);
+    let mut b = Browser::start(&chromium, &driver, width, height);
+    b.goto(&served.url);
+    b.wait_for(
+        "return window.explorer && explorer.state.frame",
+        Duration::from_secs(30),
+    );
+    Some((served, b))
+}
+
+#[test]
+#[ignore = "writes docs/explorer.png; run by hand"]
+fn explorer_screenshot() {
+    let Some((_served, mut b)) = open(1440, 900) else {
+        return;
+    };
+    b.wait_for(
+        "return document.getElementById('ans-collide').textContent.includes('T =') && explorer.state.firstContact;",
+        Duration::from_secs(120),
+    );
+    b.execute(
+        "explorer.setTime(412.4738); const v = explorer.state.view; v.scale *= 2.2; v.cx = 0.5; v.cy = 0.5;",
+        json!([]),
+    );
+    b.wait_for(
+        "return Math.abs(explorer.state.frame.time_s - 412.4738) < 1e-9;",
+        Duration::from_secs(10),
+    );
+    let canvas = b.find("#view");
+    let (_, _, w, h) = b.rect(&canvas);
+    // Hover over the head so the tooltip shows.
+    let head = b.execute(
+        "const f = explorer.state.frame; return explorer.worldToScreen((f.x_m[0] + f.x_m[1]) / 2, (f.y_m[0] + f.y_m[1]) / 2);",
+        json!([]),
+    );
+    let (hx, hy) = (head[0].as_f64().unwrap(), head[1].as_f64().unwrap());
+    let origin = json!({ "element-6066-11e4-a52e-4f735466cecf": canvas });
+    b.command(
+        "POST",
+        "/actions",
+        Some(json!({ "actions": [{
+            "type": "pointer", "id": "mouse", "parameters": { "pointerType": "mouse" },
+            "actions": [{ "type": "pointerMove", "duration": 0, "origin": origin,
+                          "x": (hx - w / 2.0) as i64, "y": (hy - h / 2.0) as i64 }],
+        }]})),
+    );
+    std::thread::sleep(Duration::from_millis(300));
+    let png = b.screenshot();
+    let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/explorer.png");
+    std::fs::create_dir_all(out.parent().unwrap()).unwrap();
+    std::fs::write(&out, png).unwrap();
+    eprintln!("wrote {}", out.display());
+}
+
+#[test]
+#[ignore = "a measurement; run by hand"]
+fn explorer_fps_while_playing() {
+    let Some((_served, mut b)) = open(1280, 800) else {
+        return;
+    };
+    b.script_timeout(30_000);
+    b.execute(
+        "document.getElementById('auto-answers').checked = false; explorer.setPlaying(true);",
+        json!([]),
+    );
+    let r = b.execute_async(
+        "const done = arguments[0]; explorer.measureFps(5000).then(done);",
+        json!([]),
+    );
+    eprintln!("page while playing the contest coil at 10x for 5 s: {r}");
+    assert!(r["fps"].as_f64().unwrap() > 0.0);
+}
