@@ -356,31 +356,32 @@ fn header(name: &str, value: &str) -> Header {
     Header::from_bytes(name.as_bytes(), value.as_bytes()).expect("ASCII header")
 }
 
-/// The configuration a request carries in `config` (absent or null: the contest values).
+/// The configuration a request carries in `config` (absent or null: the contest values),
+/// read and checked by the same code as the TOML file.
 pub fn config_from_request(request: &Value) -> Result<Config, ApiError> {
-    match request.get("config") {
-        None | Some(Value::Null) => Ok(Config::default()),
-        Some(value) if value.is_object() => {
-            let config: Config = serde_json::from_value(value.clone())
-                .map_err(|e| ApiError::input(format!("config: {e}")))?;
-            config.validate()?;
-            Ok(config)
-        }
-        Some(_) => Err(ApiError::input(
-            "config: must be an object of tables (dragon, coil, turn, ...)",
-        )),
-    }
+    let value = request.get("config").unwrap_or(&Value::Null);
+    Config::from_json(value).map_err(|e| ApiError::input(e.to_string()))
 }
 
-/// The document of `dragon <endpoint> --json` for `config`, without `files`.
+/// The document of `dragon <endpoint> --json` for `config`, without its `files`.
 pub fn document(endpoint: &str, config: &Config) -> Result<Value, ApiError> {
-    match endpoint {
-        "collide" => formation::collide_document(config),
-        other => Err(ApiError {
-            status: 501,
-            message: format!("/api/{other}: not available in this build yet"),
-        }),
-    }
+    use dragon_io::document;
+    let result = match endpoint {
+        "collide" => document::collide(config),
+        "min-pitch" => document::min_pitch(config),
+        "turn" => document::turn(config),
+        "max-speed" => document::max_speed(config),
+        other => {
+            return Err(ApiError {
+                status: 501,
+                message: format!("/api/{other}: not available in this build yet"),
+            });
+        }
+    };
+    result.map_err(|e| match e {
+        document::DocumentError::Input(m) => ApiError::input(m),
+        document::DocumentError::Failure(m) => ApiError::failure(m),
+    })
 }
 
 /// `POST /api/parse-toml` with `{ "toml": "..." }`: the configuration as JSON tables, after

@@ -51,16 +51,7 @@ impl MotionKind {
 
 /// The question-4 setting of a configuration.
 pub fn turnaround(config: &Config) -> Result<Turnaround, ApiError> {
-    let t = &config.turn;
-    let setup = Turnaround {
-        dragon: config.dragon()?,
-        pitch_m: t.pitch_m,
-        radius_m: t.radius_m,
-        ratio: t.ratio,
-        head_speed_m_s: t.head_speed_m_s,
-    };
-    setup.validate()?;
-    Ok(setup)
+    Ok(config.turnaround()?)
 }
 
 /// The motion of `kind` for `config`.
@@ -339,36 +330,6 @@ pub fn workbook(config: &Config, request: &Value) -> Result<Vec<u8>, ApiError> {
             "name: must be \"result1\", \"result2\" or \"result4\", got \"{other}\""
         ))),
     }
-}
-
-/// The question-2 document (the fields of `dragon collide --json`), until the shared
-/// document module is available.
-pub fn collide_document(config: &Config) -> Result<Value, ApiError> {
-    let setup = config.coil_in()?;
-    let dragon = setup.dragon;
-    Ok(match termination(&setup, &ContactOptions::default())? {
-        Outcome::Contact(t) => {
-            let h = t.formation.handles()[0].position;
-            let (a, b) = t.contact.benches;
-            json!({
-                "question": 2,
-                "terminates": true,
-                "time_s": t.contact.time_s,
-                "benches": [a + 1, b + 1],
-                "names": [dragon.bench_name(a), dragon.bench_name(b)],
-                "separation_m": t.contact.separation_m,
-                "steps": t.contact.steps,
-                "head": { "x_m": h.x, "y_m": h.y, "theta_rad": t.head_theta_rad, "r_m": t.head_radius_m },
-            })
-        }
-        Outcome::ReachesCentre { time_s } => json!({
-            "question": 2,
-            "terminates": false,
-            "time_s": Value::Null,
-            "benches": Value::Null,
-            "reaches_centre_s": time_s,
-        }),
-    })
 }
 
 fn failed(e: impl std::fmt::Display) -> ApiError {

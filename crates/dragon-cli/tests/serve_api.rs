@@ -1,0 +1,350 @@
+//! The explorer's JSON API against the real `dragon serve` on a free port: every endpoint,
+//! the question documents equal to the CLI's `--json` (without `files`) for the contest
+//! configuration and a changed one, bad input with the CLI's one-line message, requests over
+//! the limits, many clients at once, the port already in use, and Ctrl-C.
+
+mod serve_support;
+
+use std::process::Command;
+
+use dragon_serve::client::Client;
+use serde_json::{Value, json};
+use serve_support::Served;
+
+/// `dragon <args> --json` in a temporary directory, with `files` removed.
+fn cli_json(args: &[&str], config_toml: &str) -> Value {
+    let dir = tempfile::tempdir().unwrap();
+    let config = dir.path().join("config.toml");
+    std::fs::write(&config, config_toml).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_dragon"))
+        .args(args)
+        .arg("--json")
+        .arg("--config")
+        .arg(&config)
+        .arg("--out")
+        .arg(dir.path().join("out"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    v.as_object_mut().unwrap().remove("files");
+    v
+}
+
+fn close(a: f64, b: f64, tol: f64) -> bool {
+    (a - b).abs() <= tol
+}
+
+#[test]
+fn documents_equal_the_cli_json_for_the_contest_and_a_changed_configuration() {
+    let served = Served::start(&[]);
+    let mut api = Client::new(served.address);
+    let changed_toml =
+        "[dragon]\nbenches = 120\n[coil]\npitch_m = 0.6\n[turn]\nratio = 1.5\nradius_m = 4.2\n";
+    let changed = json!({ "dragon": { "benches": 120 }, "coil": { "pitch_m": 0.6 },
+                          "turn": { "ratio": 1.5, "radius_m": 4.2 } });
+    for (toml, config) in [("", Value::Null), (changed_toml, changed)] {
+        for endpoint in ["collide", "min-pitch", "turn", "max-speed"] {
+            let want = cli_json(&[endpoint], toml);
+            let r = api
+                .post_json(&format!("/api/{endpoint}"), &json!({ "config": config }))
+                .unwrap();
+            assert_eq!(
+                r.status,
+                200,
+                "{endpoint}: {}",
+                String::from_utf8_lossy(&r.body)
+            );
+            assert_eq!(r.json(), want, "/api/{endpoint} with {config}");
+        }
+    }
+    let t = api.post_json("/api/collide", &json!({})).unwrap().json();
+    assert!(close(t["time_s"].as_f64().unwrap(), 412.473838, 5e-7));
+    assert_eq!(t["benches"], json!([1, 9]));
+}
+
+#[test]
+fn formation_frames_hold_every_handle_the_closest_pair_and_contacts() {
+    let served = Served::start(&[]);
+    let mut api = Client::new(served.address);
+    let r = api
+        .post_json(
+            "/api/formation",
+            &json!({ "motion": "coil", "times_s": [0.0, 60.0, 300.0, 420.0] }),
+        )
+        .unwrap();
+    assert_eq!(r.status, 200);
+    assert_eq!(r.header("content-type"), Some("application/json"));
+    let v = r.json();
+    let frames = v["frames"].as_array().unwrap();
+    assert_eq!(frames.len(), 4);
+    for f in frames {
+        for key in ["x_m", "y_m", "speed_m_s"] {
+            assert_eq!(f[key].as_array().unwrap().len(), 224, "{key}");
+        }
+        let [a, b] = [&f["closest"]["benches"][0], &f["closest"]["benches"][1]];
+        let (a, b) = (a.as_u64().unwrap(), b.as_u64().unwrap());
+        assert!(a >= 1 && a + 1 < b && b <= 223);
+        assert!(f["closest"]["separation_m"].is_f64());
+    }
+    let at = |f: &Value, h: usize| {
+        (
+            f["x_m"][h].as_f64().unwrap(),
+            f["y_m"][h].as_f64().unwrap(),
+            f["speed_m_s"][h].as_f64().unwrap(),
+        )
+    };
+    // Published values of question 1.
+    let (x, y, v0) = at(&frames[0], 0);
+    assert!(close(x, 8.8, 5e-7) && close(y, 0.0, 5e-7) && close(v0, 1.0, 1e-12));
+    let (x, y, v) = at(&frames[1], 1);
+    assert!(close(x, 7.456758, 5e-7) && close(y, -3.440399, 5e-7) && close(v, 0.999961, 5e-7));
+    let (x, y, v) = at(&frames[2], 223);
+    assert!(close(x, 1.785033, 5e-7) && close(y, 9.301164, 5e-7) && close(v, 0.996478, 5e-7));
+    // Before T nothing touches; after it benches overlap, and the closest pair is one of them.
+    assert_eq!(frames[2]["contacts"], json!([]));
+    assert!(frames[2]["closest"]["separation_m"].as_f64().unwrap() > 0.0);
+    let contacts = frames[3]["contacts"].as_array().unwrap();
+    assert!(!contacts.is_empty());
+    assert!(
+        contacts
+            .iter()
+            .all(|c| c["separation_m"].as_f64().unwrap() < 0.0)
+    );
+    assert!(frames[3]["closest"]["separation_m"].as_f64().unwrap() < 0.0);
+
+    // The route of question 4: the head at the turn's entry at t = 0.
+    let r = api
+        .post_json(
+            "/api/formation",
+            &json!({ "motion": "route", "times_s": [0.0, -100.0] }),
+        )
+        .unwrap()
+        .json();
+    let (x, y, _) = at(&r["frames"][0], 0);
+    assert!(close(x, -2.711856, 5e-7) && close(y, -3.591078, 5e-7));
+    let (x, y, v) = at(&r["frames"][1], 1);
+    assert!(close(x, 6.209273, 5e-7) && close(y, 6.108521, 5e-7) && close(v, 0.999904, 5e-7));
+}
+
+#[test]
+fn motion_first_contact_workbook_toml_and_the_page() {
+    let served = Served::start(&[]);
+    let mut api = Client::new(served.address);
+    let m = api
+        .post_json("/api/motion", &json!({ "motion": "route" }))
+        .unwrap()
+        .json();
+    assert_eq!(m["span_s"], json!([-100.0, 100.0]));
+    assert_eq!(m["names"][0], json!("龙头"));
+    assert_eq!(m["names"][8], json!("第8节龙身"));
+    assert_eq!(m["handle_names"][223], json!("龙尾（后）"));
+    assert!(m["route"]["x_m"].as_array().unwrap().len() > 100);
+    let c = api
+        .post_json("/api/first-contact", &json!({ "motion": "coil" }))
+        .unwrap()
+        .json();
+    assert!(close(
+        c["first_contact"]["time_s"].as_f64().unwrap(),
+        412.473838,
+        5e-7
+    ));
+    assert_eq!(c["first_contact"]["benches"], json!([1, 9]));
+    let none = api
+        .post_json("/api/first-contact", &json!({ "motion": "route" }))
+        .unwrap()
+        .json();
+    assert_eq!(none["first_contact"], Value::Null);
+
+    for name in ["result1", "result2", "result4"] {
+        let r = api
+            .post_json("/api/workbook", &json!({ "name": name }))
+            .unwrap();
+        assert_eq!(r.status, 200, "{name}");
+        assert!(r.body.starts_with(b"PK"), "{name} is an xlsx (zip) file");
+    }
+
+    let t = api
+        .post_json(
+            "/api/parse-toml",
+            &json!({ "toml": "[coil]\npitch_m = 0.6\n" }),
+        )
+        .unwrap();
+    assert_eq!(
+        t.json(),
+        json!({ "config": { "coil": { "pitch_m": 0.6 } } })
+    );
+    let t = api
+        .post_json(
+            "/api/parse-toml",
+            &json!({ "toml": "[coil]\npitch = 0.6\n" }),
+        )
+        .unwrap();
+    assert_eq!(t.status, 400);
+    assert!(
+        t.json()["error"]
+            .as_str()
+            .unwrap()
+            .contains("unknown field `pitch`")
+    );
+
+    let page = api.request("GET", "/", None).unwrap();
+    assert_eq!(page.status, 200);
+    assert!(
+        page.header("content-type")
+            .unwrap()
+            .starts_with("text/html")
+    );
+    for asset in ["/", "/app.js", "/app.css"] {
+        let text = String::from_utf8(api.request("GET", asset, None).unwrap().body).unwrap();
+        for external in ["src=\"http", "href=\"http", "url(http", "//cdn", "https://"] {
+            assert!(
+                !text.contains(external),
+                "{asset} refers outside: {external}"
+            );
+        }
+    }
+    assert_eq!(
+        api.request("GET", "/../Cargo.toml", None).unwrap().status,
+        404
+    );
+    assert_eq!(api.request("GET", "/etc/passwd", None).unwrap().status, 404);
+}
+
+#[test]
+fn bad_input_and_unreasonable_requests_get_clear_4xx() {
+    let served = Served::start(&[]);
+    let mut api = Client::new(served.address);
+    let post = |api: &mut Client, path: &str, body: &Value| {
+        let r = api.post_json(path, body).unwrap();
+        (
+            r.status,
+            r.json()["error"].as_str().unwrap_or("").to_string(),
+        )
+    };
+    // The same line as the CLI prints for the same configuration.
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("bad.toml");
+    std::fs::write(&file, "[coil]\npitch_m = -1.0\n").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_dragon"))
+        .args(["collide", "--config"])
+        .arg(&file)
+        .arg("--out")
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let cli_line = String::from_utf8_lossy(&out.stderr).trim().to_string();
+    let (status, error) = post(
+        &mut api,
+        "/api/collide",
+        &json!({ "config": { "coil": { "pitch_m": -1.0 } } }),
+    );
+    assert_eq!(status, 400);
+    assert_eq!(format!("dragon: {error}"), cli_line);
+    let (status, error) = post(
+        &mut api,
+        "/api/formation",
+        &json!({ "config": { "coil": { "pitch_m": -1.0 } }, "times_s": [0] }),
+    );
+    assert_eq!(
+        (status, error.as_str()),
+        (
+            400,
+            "coil.pitch_m: must be a finite positive number, got -1"
+        )
+    );
+
+    for (body, status, start) in [
+        (
+            json!({ "config": { "coil": { "pitch": 1 } }, "times_s": [0] }),
+            400,
+            "config",
+        ),
+        (
+            json!({ "motion": "spiral", "times_s": [0] }),
+            400,
+            "motion:",
+        ),
+        (json!({ "times_s": 3 }), 400, "times_s:"),
+        (json!({ "times_s": [0, "x"] }), 400, "times_s[1]:"),
+        (json!({ "times_s": [1e9] }), 400, "times_s[0]:"),
+        (
+            json!({ "config": { "dragon": { "benches": 20000 } }, "times_s": [0] }),
+            422,
+            "dragon.benches:",
+        ),
+        (json!({ "times_s": vec![0.0; 100_001] }), 422, "times_s:"),
+        (json!({ "times_s": vec![0.0; 20_000] }), 422, "times_s:"),
+    ] {
+        let (s, e) = post(&mut api, "/api/formation", &body);
+        assert_eq!(s, status, "{e}");
+        assert!(e.starts_with(start), "{e:?} should start with {start:?}");
+    }
+    let huge = vec![b' '; 5 << 20];
+    let r = api.request("POST", "/api/formation", Some(&huge)).unwrap();
+    assert_eq!(r.status, 413);
+    let r = api
+        .request("POST", "/api/formation", Some(b"{not json"))
+        .unwrap();
+    assert_eq!(r.status, 400);
+    assert!(
+        r.json()["error"]
+            .as_str()
+            .unwrap()
+            .starts_with("request body:")
+    );
+    assert_eq!(
+        api.request("POST", "/api/nothing", Some(b"{}"))
+            .unwrap()
+            .status,
+        404
+    );
+    assert_eq!(
+        api.request("GET", "/api/formation", None).unwrap().status,
+        405
+    );
+    // Still serving after all that.
+    let r = api
+        .post_json("/api/formation", &json!({ "times_s": [1.0] }))
+        .unwrap();
+    assert_eq!(r.status, 200);
+}
+
+#[test]
+fn many_clients_at_once_port_in_use_and_ctrl_c() {
+    let served = Served::start(&[]);
+    let address = served.address;
+    let threads: Vec<_> = (0..8)
+        .map(|k| {
+            std::thread::spawn(move || {
+                let mut api = Client::new(address);
+                for i in 0..25 {
+                    let t = (k * 25 + i) as f64;
+                    let r = api
+                        .post_json("/api/formation", &json!({ "times_s": [t] }))
+                        .unwrap();
+                    assert_eq!(r.status, 200);
+                    assert_eq!(r.json()["frames"][0]["time_s"], json!(t));
+                }
+            })
+        })
+        .collect();
+    for t in threads {
+        t.join().unwrap();
+    }
+    let out = Command::new(env!("CARGO_BIN_EXE_dragon"))
+        .args(["serve", "--port", &address.port().to_string()])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(stderr.contains("already in use"), "{stderr}");
+    let status = served.interrupt();
+    assert!(status.success(), "{status}");
+}
