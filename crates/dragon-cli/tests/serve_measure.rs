@@ -61,6 +61,8 @@ fn explorer_screenshot() {
         Some(json!({ "actions": [{
             "type": "pointer", "id": "mouse", "parameters": { "pointerType": "mouse" },
             "actions": [{ "type": "pointerMove", "duration": 0, "origin": origin,
+                          "x": (hx - w / 2.0) as i64 - 20, "y": (hy - h / 2.0) as i64 },
+                        { "type": "pointerMove", "duration": 200, "origin": origin,
                           "x": (hx - w / 2.0) as i64, "y": (hy - h / 2.0) as i64 }],
         }]})),
     );

@@ -211,6 +211,7 @@
       const r = await post("formation", { config: state.config, motion: state.motion, times_s: [time_s] });
       if (generation === state.generation) {
         state.frame = r.frames[0];
+        updateScale(state.frame);
         state.ready = true;
         updateStatus();
       }
@@ -321,46 +322,74 @@
     v.cy += wy - ny;
   }
 
-  // ---- speed colours: a symmetric log scale of the deviation from the head's speed ----------
-  // 0.01 % → 100 % map to the two halves, so the 1e-3 differences of the coil are visible.
-  const DEV_FLOOR = 1e-4;
-  const DEV_MAX = 1.0;
-  const SLOW = [[247, 247, 247], [209, 229, 240], [146, 197, 222], [67, 147, 195], [33, 102, 172], [5, 48, 97]];
-  const FAST = [[247, 247, 247], [231, 212, 232], [194, 165, 207], [153, 112, 171], [118, 42, 131], [64, 0, 75]];
+  // ---- speed colours ------------------------------------------------------------------------
+  // Linear on each side of the head's speed, out to the slowest and fastest handle of the
+  // formation shown (rounded outwards to two figures, changed only when the speeds leave the
+  // scale or shrink to under 40 % of it), so that the 0.1 % spread along a coiling chain is
+  // as clear as the 60 % of a tight turn. Slower than the head: yellow → green → blue;
+  // faster: purples.
+  const SLOW = [[250, 250, 240], [237, 248, 177], [199, 233, 180], [127, 205, 187], [65, 182, 196], [29, 145, 192], [34, 94, 168], [12, 44, 132]];
+  const FAST = [[250, 250, 240], [239, 237, 245], [218, 218, 235], [188, 189, 220], [158, 154, 200], [128, 125, 186], [106, 81, 163], [74, 20, 134]];
+  const scale = { lo: 0.999, head: 1, hi: 1 };
 
-  function devPosition(d) {
-    const s = Math.log10(1 + Math.abs(d) / DEV_FLOOR) / Math.log10(1 + DEV_MAX / DEV_FLOOR);
-    return Math.sign(d) * Math.min(s, 1);
+  function niceUp(x) {
+    if (!(x > 0)) return 0;
+    const decade = Math.pow(10, Math.floor(Math.log10(x)));
+    const m = [1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10].find((k) => k * decade >= x * (1 - 1e-12));
+    return m * decade;
+  }
+
+  function updateScale(frame) {
+    const v = state.info.head_speed_m_s;
+    let lo = v, hi = v;
+    for (const s of frame.speed_m_s) if (Number.isFinite(s)) { lo = Math.min(lo, s); hi = Math.max(hi, s); }
+    const below = v - lo, above = hi - v;
+    const needed = Math.max(below, above);
+    const current = Math.max(scale.head - scale.lo, scale.hi - scale.head);
+    const outside = scale.head !== v || lo < scale.lo || hi > scale.hi;
+    if (!outside && needed >= 0.4 * current) return;
+    const floor = 1e-6 * v;
+    scale.head = v;
+    scale.lo = below > floor ? v - niceUp(below) : v;
+    scale.hi = above > floor ? v + niceUp(above) : v;
+    if (scale.lo === v && scale.hi === v) scale.lo = v - floor;
+    drawLegend();
   }
 
   function ramp(stops, f) {
-    const x = f * (stops.length - 1);
+    const x = Math.min(Math.max(f, 0), 1) * (stops.length - 1);
     const i = Math.min(Math.floor(x), stops.length - 2);
     const t = x - i;
     const a = stops[i], b = stops[i + 1];
     return `rgb(${Math.round(a[0] + (b[0] - a[0]) * t)},${Math.round(a[1] + (b[1] - a[1]) * t)},${Math.round(a[2] + (b[2] - a[2]) * t)})`;
   }
 
-  function speedColour(speed, head) {
-    const p = devPosition(speed / head - 1);
-    return p < 0 ? ramp(SLOW, -p) : ramp(FAST, p);
+  function speedColour(speed) {
+    const v = scale.head;
+    if (speed < v) return ramp(SLOW, (v - speed) / (v - scale.lo || 1));
+    return ramp(FAST, (speed - v) / (scale.hi - v || 1));
   }
 
   function drawLegend() {
     const bar = $("legend-bar");
     const g = bar.getContext("2d");
-    const head = state.info ? state.info.head_speed_m_s : 1;
+    const { lo, head, hi } = scale;
     for (let x = 0; x < bar.width; x++) {
-      const p = (x / (bar.width - 1)) * 2 - 1;
-      g.fillStyle = p < 0 ? ramp(SLOW, -p) : ramp(FAST, p);
+      g.fillStyle = speedColour(lo + ((hi - lo) * (x + 0.5)) / bar.width);
       g.fillRect(x, 0, 1, bar.height);
     }
     const ticks = $("legend-ticks");
     ticks.innerHTML = "";
-    for (const d of [-0.5, -0.01, -0.001, 0, 0.001, 0.01, 0.5]) {
+    const decimals = Math.min(8, Math.max(2, Math.ceil(-Math.log10((hi - lo) / 20))));
+    const values = [lo, head, hi];
+    if (head - lo > 0) values.push((lo + head) / 2);
+    if (hi - head > 0) values.push((head + hi) / 2);
+    for (const value of [...new Set(values)]) {
       const span = document.createElement("span");
-      span.style.left = `${((devPosition(d) + 1) / 2) * 100}%`;
-      span.textContent = String(+(head * (1 + d)).toPrecision(4));
+      const at = (value - lo) / (hi - lo);
+      span.style.left = `${at * 100}%`;
+      span.style.transform = at <= 0 ? "none" : at >= 1 ? "translateX(-100%)" : "translateX(-50%)";
+      span.textContent = value.toFixed(decimals);
       ticks.appendChild(span);
     }
   }
@@ -435,14 +464,13 @@
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const f = state.frame;
     if (!f) return;
-    const head = state.info.head_speed_m_s;
     const benches = f.x_m.length - 1;
     const lineW = Math.max(0.5, Math.min(1.5, state.view.scale * 0.02));
     // Tail first, so the head is drawn on top.
     for (let b = benches - 1; b >= 0; b--) {
       const corners = benchCorners(f, b);
       pathCorners(corners);
-      ctx.fillStyle = b === 0 ? "#00c040" : speedColour(0.5 * (f.speed_m_s[b] + f.speed_m_s[b + 1]), head);
+      ctx.fillStyle = b === 0 ? "#00c040" : speedColour(0.5 * (f.speed_m_s[b] + f.speed_m_s[b + 1]));
       ctx.fill();
       ctx.strokeStyle = b === 0 ? "#006020" : "#3c4454";
       ctx.lineWidth = lineW;
@@ -496,7 +524,7 @@
       let inside = true;
       for (let i = 0; i < 4 && inside; i++) {
         const [x0, y0] = c[i], [x1, y1] = c[(i + 1) % 4];
-        inside = (x1 - x0) * (y - y0) - (y1 - y0) * (x - x0) <= 0;
+        inside = (x1 - x0) * (y - y0) - (y1 - y0) * (x - x0) >= 0; // counterclockwise corners
       }
       if (inside) return b;
     }
