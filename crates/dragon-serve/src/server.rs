@@ -77,6 +77,15 @@ impl Server {
             address: address.to_string(),
             source,
         })?;
+        // tiny_http writes a reply's headers and a body over 1 kB in two writes; with
+        // Nagle's algorithm the second waits for the client's delayed ACK (40 ms). Accepted
+        // connections inherit TCP_NODELAY from the listener on Linux.
+        socket2::SockRef::from(&listener)
+            .set_tcp_nodelay(true)
+            .map_err(|source| ServeError::Bind {
+                address: address.to_string(),
+                source,
+            })?;
         let bound = listener.local_addr().map_err(|source| ServeError::Bind {
             address: address.to_string(),
             source,
