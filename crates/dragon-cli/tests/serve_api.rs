@@ -337,6 +337,34 @@ fn many_clients_at_once_port_in_use_and_ctrl_c() {
     for t in threads {
         t.join().unwrap();
     }
+    // Slow answers do not hold up formations: six minimum-pitch searches (distinct, so not
+    // cached) keep the slow threads busy while a formation is answered.
+    let slow: Vec<_> = (0..6)
+        .map(|k| {
+            std::thread::spawn(move || {
+                let mut api = Client::new(address);
+                let config = json!({ "dragon": { "benches": 100 + k } });
+                let r = api
+                    .post_json("/api/min-pitch", &json!({ "config": config }))
+                    .unwrap();
+                assert_eq!(r.status, 200);
+                std::time::Instant::now()
+            })
+        })
+        .collect();
+    std::thread::sleep(std::time::Duration::from_millis(100));
+    let mut api = Client::new(address);
+    let r = api
+        .post_json("/api/formation", &json!({ "times_s": [5.0] }))
+        .unwrap();
+    assert_eq!(r.status, 200);
+    let formation_done = std::time::Instant::now();
+    let last_slow = slow.into_iter().map(|t| t.join().unwrap()).max().unwrap();
+    assert!(
+        formation_done < last_slow,
+        "the formation waited for the slow answers"
+    );
+
     let out = Command::new(env!("CARGO_BIN_EXE_dragon"))
         .args(["serve", "--port", &address.port().to_string()])
         .output()

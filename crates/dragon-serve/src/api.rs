@@ -9,7 +9,7 @@
 
 use std::collections::VecDeque;
 use std::io::{Cursor, Read};
-use std::sync::{Condvar, Mutex};
+use std::sync::Mutex;
 
 use dragon_io::Config;
 use serde_json::{Value, json};
@@ -28,9 +28,11 @@ pub struct Limits {
     pub max_frames: usize,
     /// Most handle states (frames × handles) one formation request may ask for.
     pub max_handle_states: usize,
-    /// Answers computed at the same time by the slow endpoints (the questions, workbooks);
-    /// further ones wait, so that formations always find a free worker.
+    /// Threads for the slow endpoints (the questions, first contact, workbooks): they are
+    /// computed apart from the workers, so that formations always find a free one.
     pub slow_at_once: usize,
+    /// Slow requests that may wait for those threads; more are refused with 503.
+    pub slow_queue: usize,
 }
 
 impl Default for Limits {
@@ -41,6 +43,7 @@ impl Default for Limits {
             max_frames: 100_000,
             max_handle_states: 2_000_000,
             slow_at_once: 2,
+            slow_queue: 64,
         }
     }
 }
@@ -94,34 +97,6 @@ impl From<dragon_core::InputError> for ApiError {
     }
 }
 
-/// A counting gate for the slow endpoints.
-struct Gate {
-    busy: Mutex<usize>,
-    freed: Condvar,
-    max: usize,
-}
-
-impl Gate {
-    fn enter(&self) -> GatePass<'_> {
-        let mut busy = self.busy.lock().unwrap_or_else(|e| e.into_inner());
-        while *busy >= self.max {
-            busy = self.freed.wait(busy).unwrap_or_else(|e| e.into_inner());
-        }
-        *busy += 1;
-        GatePass(self)
-    }
-}
-
-struct GatePass<'a>(&'a Gate);
-
-impl Drop for GatePass<'_> {
-    fn drop(&mut self) {
-        let mut busy = self.0.busy.lock().unwrap_or_else(|e| e.into_inner());
-        *busy -= 1;
-        self.0.freed.notify_one();
-    }
-}
-
 /// Answers of the slow endpoints, kept by (endpoint, body): a class that asks the same
 /// question gets it computed once.
 type Cache = Mutex<VecDeque<(String, Result<Vec<u8>, ApiError>)>>;
@@ -151,8 +126,14 @@ impl Reply {
 pub struct Api {
     limits: Limits,
     initial: Value,
-    gate: Gate,
     cache: Cache,
+}
+
+/// A slow request with its body read, waiting for a slow thread.
+pub struct SlowJob {
+    request: Request,
+    endpoint: String,
+    body: Vec<u8>,
 }
 
 /// The slow endpoints: the question documents and the workbooks.
@@ -165,17 +146,19 @@ impl Api {
         Self {
             limits,
             initial,
-            gate: Gate {
-                busy: Mutex::new(0),
-                freed: Condvar::new(),
-                max: limits.slow_at_once.max(1),
-            },
             cache: Mutex::new(VecDeque::new()),
         }
     }
 
-    /// Answer one request (errors are answered too; a client gone away is ignored).
-    pub fn answer(&self, mut request: Request) {
+    /// The limits in force.
+    pub fn limits(&self) -> &Limits {
+        &self.limits
+    }
+
+    /// Answer one request (errors are answered too; a client gone away is ignored), or,
+    /// for a slow endpoint, read its body and hand it back to be answered by
+    /// [`Api::answer_slow`] on another thread.
+    pub fn answer(&self, mut request: Request) -> Option<SlowJob> {
         let path = request.url().split('?').next().unwrap_or("").to_string();
         let method = request.method().clone();
         let reply = match (&method, path.as_str()) {
@@ -192,8 +175,17 @@ impl Api {
             },
             (Method::Post, p) if p.starts_with("/api/") => {
                 let endpoint = &p["/api/".len()..];
-                self.read_body(&mut request)
-                    .and_then(|body| self.post(endpoint, &body))
+                match self.read_body(&mut request) {
+                    Ok(body) if is_slow(endpoint) => {
+                        return Some(SlowJob {
+                            request,
+                            endpoint: endpoint.to_string(),
+                            body,
+                        });
+                    }
+                    Ok(body) => self.post(endpoint, &body),
+                    Err(e) => Err(e),
+                }
             }
             (_, p) if p.starts_with("/api/") => Err(ApiError {
                 status: 405,
@@ -204,27 +196,28 @@ impl Api {
                 message: format!("{p}: only GET is served here"),
             }),
         };
-        let reply = reply.unwrap_or_else(|e| Reply {
-            status: e.status,
-            content_type: "application/json",
-            body: json!({ "error": e.message }).to_string().into_bytes(),
-        });
-        let length = reply.body.len();
-        let mut response = Response::new(
-            reply.status.into(),
-            vec![
-                header("Content-Type", reply.content_type),
-                header("Cache-Control", "no-store"),
-                header("X-Content-Type-Options", "nosniff"),
-            ],
-            Cursor::new(reply.body),
-            Some(length),
-            None,
+        respond(request, reply);
+        None
+    }
+
+    /// Compute and send the answer of a slow request.
+    pub fn answer_slow(&self, job: SlowJob) {
+        let reply = self.post(&job.endpoint, &job.body);
+        respond(job.request, reply);
+    }
+
+    /// Refuse a slow request because too many are waiting.
+    pub fn refuse_busy(&self, job: SlowJob) {
+        respond(
+            job.request,
+            Err(ApiError {
+                status: 503,
+                message: format!(
+                    "/api/{}: the server is busy with {} answers; try again shortly",
+                    job.endpoint, self.limits.slow_queue
+                ),
+            }),
         );
-        if method == Method::Head {
-            response = response.with_data(Cursor::new(Vec::new()), Some(0));
-        }
-        let _ = request.respond(response);
     }
 
     fn read_body(&self, request: &mut Request) -> Result<Vec<u8>, ApiError> {
@@ -318,10 +311,7 @@ impl Api {
         let result = match cached {
             Some(r) => r,
             None => {
-                let result = {
-                    let _pass = self.gate.enter();
-                    compute()
-                };
+                let result = compute();
                 let mut cache = self.cache.lock().unwrap_or_else(|e| e.into_inner());
                 if cache.len() >= CACHE_ENTRIES {
                     cache.pop_front();
@@ -401,4 +391,82 @@ pub fn toml_to_json(text: &str, origin: &str) -> Result<Value, ApiError> {
     let table: toml::Table =
         toml::from_str(text).map_err(|e| ApiError::input(format!("{origin}: {}", e.message())))?;
     serde_json::to_value(table).map_err(|e| ApiError::failure(e.to_string()))
+}
+
+/// Send `reply` (an error as `{ "error": ... }`); a client gone away is ignored.
+fn respond(request: Request, reply: Result<Reply, ApiError>) {
+    let reply = reply.unwrap_or_else(|e| Reply {
+        status: e.status,
+        content_type: "application/json",
+        body: json!({ "error": e.message }).to_string().into_bytes(),
+    });
+    let head = *request.method() == Method::Head;
+    let length = reply.body.len();
+    let mut response = Response::new(
+        reply.status.into(),
+        vec![
+            header("Content-Type", reply.content_type),
+            header("Cache-Control", "no-store"),
+            header("X-Content-Type-Options", "nosniff"),
+        ],
+        Cursor::new(reply.body),
+        Some(length),
+        None,
+    );
+    if head {
+        response = response.with_data(Cursor::new(Vec::new()), Some(0));
+    }
+    let _ = request.respond(response);
+}
+
+/// The endpoints answered by the slow threads.
+fn is_slow(endpoint: &str) -> bool {
+    DOCUMENTS.contains(&endpoint) || endpoint == "first-contact" || endpoint == "workbook"
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn api() -> Api {
+        Api::new(Limits::default(), json!({}))
+    }
+
+    #[test]
+    fn absent_config_is_the_contest_and_bad_values_name_their_key() {
+        assert_eq!(config_from_request(&json!({})).unwrap(), Config::default());
+        let e = config_from_request(&json!({ "config": { "turn": { "ratio": 0 } } })).unwrap_err();
+        assert_eq!(e.status, 400);
+        assert!(e.message.starts_with("turn.ratio:"), "{}", e.message);
+    }
+
+    #[test]
+    fn work_limits_are_4xx_not_work() {
+        let e = api()
+            .config(&json!({ "config": { "dragon": { "benches": 10_001 } } }))
+            .unwrap_err();
+        assert_eq!(e.status, 422);
+        let body = json!({ "times_s": vec![0.0; 9_000] }).to_string();
+        let e = api().post("formation", body.as_bytes()).err().unwrap();
+        assert_eq!(e.status, 422);
+        assert!(e.message.starts_with("times_s:"), "{}", e.message);
+    }
+
+    #[test]
+    fn parsed_toml_comes_back_as_json_tables() {
+        let v = parse_toml(&json!({ "toml": "[dragon]\nbenches = 50\n" })).unwrap();
+        assert_eq!(v, json!({ "config": { "dragon": { "benches": 50 } } }));
+        let e = parse_toml(&json!({ "toml": "[dragon]\nbenches = 1\n" })).unwrap_err();
+        assert!(e.message.starts_with("dragon.benches:"), "{}", e.message);
+    }
+
+    #[test]
+    fn slow_answers_are_cached_by_body() {
+        let a = api();
+        let body = br#"{"config":{"coil":{"pitch_m":0.7}}}"#;
+        let first = a.post("collide", body).ok().unwrap().body;
+        assert_eq!(a.cache.lock().unwrap().len(), 1);
+        assert_eq!(a.post("collide", body).ok().unwrap().body, first);
+        assert_eq!(a.cache.lock().unwrap().len(), 1);
+    }
 }

@@ -2,15 +2,17 @@
 //! from tiny_http's queue, and a stop flag that ends them all within a tenth of a second.
 //!
 //! tiny_http reads requests on its own small thread pool and queues them; the workers here
-//! do the computing, so one slow answer (a minimum-pitch search) does not hold up the
-//! formations other clients ask for while there are free workers.
+//! answer the fast ones (formations, the page) and pass the slow ones (the questions, first
+//! contacts, workbooks) to a few threads of their own through a bounded queue, so a
+//! minimum-pitch search never holds up the formations other clients ask for.
 
 use std::net::{SocketAddr, TcpListener, ToSocketAddrs};
-use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc;
+use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
-use crate::api::{Api, Limits};
+use crate::api::{Api, Limits, SlowJob};
 
 /// How long a worker waits for a request before it looks at the stop flag again.
 const POLL: Duration = Duration::from_millis(100);
@@ -126,20 +128,47 @@ impl Server {
 
     /// Serve until `stop` becomes true; requests being answered then are finished first.
     pub fn run(self, stop: &AtomicBool) {
+        let slow_threads = self.limits.slow_at_once.max(1);
+        let (slow_tx, slow_rx) = mpsc::sync_channel::<SlowJob>(self.limits.slow_queue.max(1));
+        let slow_rx = Mutex::new(slow_rx);
         std::thread::scope(|scope| {
             for _ in 0..self.workers {
-                let http = &self.http;
-                let api = &self.api;
+                let (http, api, slow_tx) = (&self.http, &self.api, slow_tx.clone());
                 scope.spawn(move || {
                     while !stop.load(Ordering::Relaxed) {
                         match http.recv_timeout(POLL) {
-                            Ok(Some(request)) => api.answer(request),
+                            Ok(Some(request)) => {
+                                if let Some(job) = api.answer(request) {
+                                    match slow_tx.try_send(job) {
+                                        Ok(()) => {}
+                                        Err(
+                                            mpsc::TrySendError::Full(job)
+                                            | mpsc::TrySendError::Disconnected(job),
+                                        ) => api.refuse_busy(job),
+                                    }
+                                }
+                            }
                             Ok(None) => {}
                             Err(_) => std::thread::sleep(POLL),
                         }
                     }
                 });
             }
+            for _ in 0..slow_threads {
+                let (api, slow_rx) = (&self.api, &slow_rx);
+                scope.spawn(move || {
+                    while !stop.load(Ordering::Relaxed) {
+                        let job = {
+                            let rx = slow_rx.lock().unwrap_or_else(|e| e.into_inner());
+                            rx.recv_timeout(POLL)
+                        };
+                        if let Ok(job) = job {
+                            api.answer_slow(job);
+                        }
+                    }
+                });
+            }
+            drop(slow_tx);
         });
     }
 

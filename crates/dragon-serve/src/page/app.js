@@ -137,6 +137,7 @@
 
   // ---- applying a configuration -------------------------------------------------------------
   let debounce = null;
+  let answersTimer = null;
   function scheduleApply() {
     clearTimeout(debounce);
     debounce = setTimeout(() => applyConfig(formConfig()), 120);
@@ -171,7 +172,11 @@
     drawLegend();
     requestFrame(state.time_s);
     findFirstContact();
-    if ($("auto-answers").checked) computeAnswers();
+    if ($("auto-answers").checked) {
+      // Answers take up to a few seconds: wait until the typing stops.
+      clearTimeout(answersTimer);
+      answersTimer = setTimeout(computeAnswers, first ? 0 : 400);
+    }
     return true;
   }
 
