@@ -48,7 +48,7 @@ fn documents_equal_the_cli_json_for_the_contest_and_a_changed_configuration() {
     let changed = json!({ "dragon": { "benches": 120 }, "coil": { "pitch_m": 0.6 },
                           "turn": { "ratio": 1.5, "radius_m": 4.2 } });
     for (toml, config) in [("", Value::Null), (changed_toml, changed)] {
-        for endpoint in ["collide", "min-pitch", "turn", "max-speed"] {
+        for endpoint in ["collide", "min-pitch", "turn", "max-speed", "perform"] {
             let want = cli_json(&[endpoint], toml);
             let r = api
                 .post_json(&format!("/api/{endpoint}"), &json!({ "config": config }))
@@ -62,6 +62,21 @@ fn documents_equal_the_cli_json_for_the_contest_and_a_changed_configuration() {
             assert_eq!(r.json(), want, "/api/{endpoint} with {config}");
         }
     }
+    // A route from the project's examples, as the page sends it (the tables as JSON).
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../routes/figure-eight.toml"
+    ))
+    .unwrap();
+    let tables = api
+        .post_json("/api/parse-toml", &json!({ "toml": text }))
+        .unwrap()
+        .json()["config"]
+        .clone();
+    let r = api
+        .post_json("/api/perform", &json!({ "config": tables }))
+        .unwrap();
+    assert_eq!(r.json(), cli_json(&["perform"], &text));
     let t = api.post_json("/api/collide", &json!({})).unwrap().json();
     assert!(close(t["time_s"].as_f64().unwrap(), 412.473838, 5e-7));
     assert_eq!(t["benches"], json!([1, 9]));
@@ -139,7 +154,11 @@ fn motion_first_contact_workbook_toml_and_the_page() {
         .post_json("/api/motion", &json!({ "motion": "route" }))
         .unwrap()
         .json();
-    assert_eq!(m["span_s"], json!([-100.0, 100.0]));
+    let span = (
+        m["span_s"][0].as_f64().unwrap(),
+        m["span_s"][1].as_f64().unwrap(),
+    );
+    assert!(span.0 < -100.0 && span.1 > 100.0, "{span:?}");
     assert_eq!(m["names"][0], json!("龙头"));
     assert_eq!(m["names"][8], json!("第8节龙身"));
     assert_eq!(m["handle_names"][223], json!("龙尾（后）"));

@@ -269,6 +269,7 @@ impl Api {
             }),
             "parse-toml" => Ok(Reply::json(&parse_toml(&request)?)),
             "initial-config" => Ok(Reply::json(&json!({ "config": self.initial }))),
+            "examples" => Ok(Reply::json(&formation::examples())),
             "workbook" => {
                 let bytes = self.slow(endpoint, body, || {
                     let config = self.config(&request)?;
@@ -287,7 +288,7 @@ impl Api {
             other => Err(ApiError {
                 status: 404,
                 message: format!(
-                    "/api/{other}: no such endpoint (formation, motion, first-contact, collide, min-pitch, turn, max-speed, perform, workbook, parse-toml, initial-config)"
+                    "/api/{other}: no such endpoint (formation, motion, first-contact, collide, min-pitch, turn, max-speed, perform, workbook, parse-toml, initial-config, examples)"
                 ),
             }),
         }
@@ -361,10 +362,11 @@ pub fn document(endpoint: &str, config: &Config) -> Result<Value, ApiError> {
         "min-pitch" => document::min_pitch(config),
         "turn" => document::turn(config),
         "max-speed" => document::max_speed(config),
+        "perform" => document::perform(config),
         other => {
             return Err(ApiError {
-                status: 501,
-                message: format!("/api/{other}: not available in this build yet"),
+                status: 404,
+                message: format!("/api/{other}: no such document"),
             });
         }
     };

@@ -3,13 +3,15 @@
 //! and the span to play, the first contact to mark, and the result workbooks.
 //!
 //! `motion = "coil"` is the coil-in of questions 1–3 (`[coil]`, t = 0 with the head on the
-//! start turn); `motion = "route"` is the question-4 turnaround (`[turn]`, t = 0 when the head
-//! starts the turn).
+//! start turn); `motion = "route"` is the route in force, as `dragon perform` runs it: the
+//! `[route]` table, or without one the question-4 turnaround (t = 0 when the head starts the
+//! turn).
 
 use std::fmt::Write as _;
 
 use dragon_core::collide::BroadPhase;
 use dragon_core::contact::ContactOptions;
+use dragon_core::solve::perform::Performance;
 use dragon_core::solve::terminate::{Outcome, termination};
 use dragon_core::solve::turnaround::{Turnaround, turn_table};
 use dragon_core::{Collider, Formation, Motion, PairFilter, StateTable, coil_table};
@@ -54,19 +56,31 @@ pub fn turnaround(config: &Config) -> Result<Turnaround, ApiError> {
     Ok(config.turnaround()?)
 }
 
+/// The performance on the route in force: the `[route]` table, or the contest route of
+/// question 4 built from `[turn]`.
+pub fn performance(config: &Config) -> Result<Performance, ApiError> {
+    config
+        .performance()
+        .map_err(|e| ApiError::input(e.to_string()))
+}
+
 /// The motion of `kind` for `config`.
 pub fn motion(config: &Config, kind: MotionKind) -> Result<Motion, ApiError> {
     match kind {
         MotionKind::Coil => Ok(config.coil_in()?.motion()),
-        MotionKind::Route => Ok(turnaround(config)?.motion()?),
+        MotionKind::Route => Ok(performance(config)?.motion()),
     }
 }
 
 /// The span of time the page plays: the coil from t = 0 to the last moment the chain can be
-/// placed before the head reaches the centre; the route over `turn.from_s ..= turn.to_s`.
+/// placed before the head reaches the centre; the route over the span `dragon perform`
+/// analyses (`route.from_s`/`to_s`, by default from the head at the route's start until the
+/// tail's rear handle reaches its end).
 pub fn span_s(config: &Config, kind: MotionKind, motion: &Motion) -> Result<(f64, f64), ApiError> {
     match kind {
-        MotionKind::Route => Ok((config.turn.from_s, config.turn.to_s)),
+        MotionKind::Route => performance(config)?
+            .span_s()
+            .map_err(|e| ApiError::input(format!("route: {e}"))),
         MotionKind::Coil => {
             let setup = config.coil_in()?;
             let mut f = Formation::new(&motion.dragon);
@@ -334,4 +348,39 @@ pub fn workbook(config: &Config, request: &Value) -> Result<Vec<u8>, ApiError> {
 
 fn failed(e: impl std::fmt::Display) -> ApiError {
     ApiError::failure(e.to_string())
+}
+
+/// The project's example routes (`routes/*.toml`), compiled in.
+pub const EXAMPLE_ROUTES: [(&str, &str); 4] = [
+    ("contest.toml", include_str!("../../../routes/contest.toml")),
+    (
+        "figure-eight.toml",
+        include_str!("../../../routes/figure-eight.toml"),
+    ),
+    ("parade.toml", include_str!("../../../routes/parade.toml")),
+    (
+        "double-spiral.toml",
+        include_str!("../../../routes/double-spiral.toml"),
+    ),
+];
+
+/// `POST /api/examples`: the example routes, each with its file name, its title (the `name`
+/// of its `[route]`) and its text.
+pub fn examples() -> Value {
+    let list: Vec<Value> = EXAMPLE_ROUTES
+        .iter()
+        .map(|(file, text)| {
+            let title = toml::from_str::<toml::Table>(text)
+                .ok()
+                .and_then(|t| {
+                    t.get("route")?
+                        .get("name")
+                        .and_then(|n| n.as_str())
+                        .map(str::to_string)
+                })
+                .unwrap_or_else(|| file.to_string());
+            json!({ "file": file, "title": title, "toml": text })
+        })
+        .collect();
+    json!({ "examples": list })
 }

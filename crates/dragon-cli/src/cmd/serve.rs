@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use clap::Args;
 use dragon_serve::Server;
 
-use crate::common::{CliError, Context};
+use crate::common::{CliError, CommonArgs, Context};
 
 /// Flags of `dragon serve`.
 #[derive(Args, Clone, Debug)]
@@ -24,22 +24,27 @@ pub struct ServeArgs {
     pub open: bool,
 }
 
-/// Run `dragon serve`; `config_path` is `--config`, whose tables the page starts from.
-pub fn run(
-    args: &ServeArgs,
-    _ctx: Context,
-    config_path: Option<&std::path::Path>,
-) -> Result<(), CliError> {
-    let initial = match config_path {
-        Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                CliError::Input(format!("cannot read configuration {}: {e}", path.display()))
-            })?;
-            dragon_serve::api::toml_to_json(&text, &path.display().to_string())
-                .map_err(|e| CliError::Input(e.message))?
-        }
+/// A TOML file as the JSON tables of a request's `config`, validated.
+fn tables_of(path: &std::path::Path) -> Result<serde_json::Value, CliError> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        CliError::Input(format!("cannot read configuration {}: {e}", path.display()))
+    })?;
+    dragon_serve::api::toml_to_json(&text, &path.display().to_string())
+        .map_err(|e| CliError::Input(e.message))
+}
+
+/// Run `dragon serve`. The page starts from the tables of `--config` and the `[route]` of
+/// `--route` (`ctx` has checked both).
+pub fn run(args: &ServeArgs, _ctx: Context, common: &CommonArgs) -> Result<(), CliError> {
+    let mut initial = match &common.config {
+        Some(path) => tables_of(path)?,
         None => serde_json::json!({}),
     };
+    if let Some(path) = &common.route
+        && let Some(route) = tables_of(path)?.get("route")
+    {
+        initial["route"] = route.clone();
+    }
     let host = args.host.trim_start_matches('[').trim_end_matches(']');
     let address = if host.contains(':') {
         format!("[{host}]:{}", args.port)

@@ -696,18 +696,23 @@
         state.extra[k] = v;
       }
       setForm(r.config);
-      $("route-choice").value = "pasted";
+      if (!examples[$("route-choice").value]) $("route-choice").value = "pasted";
       if (state.extra.route) { state.motion = "route"; $("motion").value = "route"; }
       applyConfig(formConfig());
     } catch (e) {
       document.querySelector('[data-msg="route"]').textContent = e.message;
     }
   });
+  const examples = {};
   $("route-choice").addEventListener("change", () => {
-    if ($("route-choice").value === "contest") {
+    const choice = $("route-choice").value;
+    if (choice === "contest") {
       delete state.extra.route;
+      state.motion = "route";
+      $("motion").value = "route";
       applyConfig(formConfig());
     } else {
+      if (examples[choice]) $("route-toml").value = examples[choice];
       $("route-apply").click();
     }
   });
@@ -789,6 +794,17 @@
   };
 
   (async function start() {
+    try {
+      const list = (await post("examples", {})).examples;
+      const select = $("route-choice");
+      for (const e of list) {
+        const option = document.createElement("option");
+        option.value = `example:${e.file}`;
+        option.textContent = `example: ${e.title} (routes/${e.file})`;
+        select.insertBefore(option, select.lastElementChild);
+        examples[option.value] = e.toml;
+      }
+    } catch (e) { /* no examples */ }
     let initial = {};
     try { initial = (await post("initial-config", {})).config || {}; } catch (e) { /* contest values */ }
     setForm(initial);
