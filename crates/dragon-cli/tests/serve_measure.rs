@@ -35,7 +35,7 @@ fn explorer_screenshot() {
         return;
     };
     b.wait_for(
-        "return document.getElementById('ans-collide').textContent.includes('T =') && explorer.state.firstContact;",
+        "return document.getElementById('ans-collide').textContent.includes('T =') && document.getElementById('ans-max-speed').textContent.includes('v =') && document.getElementById('ans-turn').textContent.includes('L =') && explorer.state.firstContact;",
         Duration::from_secs(120),
     );
     b.execute(
@@ -91,4 +91,29 @@ fn explorer_fps_while_playing() {
     );
     eprintln!("page while playing the contest coil at 10x for 5 s: {r}");
     assert!(r["fps"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+#[ignore = "writes target/explorer-route.png; run by hand"]
+fn explorer_route_screenshot() {
+    let Some((_served, mut b)) = open(1280, 800) else {
+        return;
+    };
+    b.execute(
+        "const s = document.getElementById('route-choice'); s.value = 'example:figure-eight.toml'; s.dispatchEvent(new Event('change'));",
+        json!([]),
+    );
+    b.wait_for(
+        "return explorer.state.info && explorer.state.info.benches === 50 && explorer.state.frame && explorer.state.frame.x_m.length === 51;",
+        Duration::from_secs(30),
+    );
+    b.execute("explorer.setTime(60);", json!([]));
+    b.wait_for(
+        "return explorer.state.frame.time_s === 60 && document.getElementById('ans-max-speed').textContent.includes('v =');",
+        Duration::from_secs(60),
+    );
+    let out =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/explorer-route.png");
+    std::fs::write(&out, b.screenshot()).unwrap();
+    eprintln!("wrote {}", out.display());
 }

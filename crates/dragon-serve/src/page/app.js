@@ -115,12 +115,20 @@
   }
 
   // ---- the API ------------------------------------------------------------------------------
-  async function post(endpoint, body) {
-    const response = await fetch(`/api/${endpoint}`, {
-      method: "POST",
-      headers: { "Content-Type": "application/json" },
-      body: JSON.stringify(body),
-    });
+  async function post(endpoint, body, timeoutMs) {
+    const abort = new AbortController();
+    const timer = timeoutMs ? setTimeout(() => abort.abort(), timeoutMs) : null;
+    let response;
+    try {
+      response = await fetch(`/api/${endpoint}`, {
+        method: "POST",
+        headers: { "Content-Type": "application/json" },
+        body: JSON.stringify(body),
+        signal: abort.signal,
+      });
+    } finally {
+      if (timer) clearTimeout(timer);
+    }
     const type = response.headers.get("Content-Type") || "";
     if (!type.startsWith("application/json")) {
       if (!response.ok) throw new Error(`${endpoint}: HTTP ${response.status}`);
@@ -595,25 +603,31 @@
     "max-speed": (d) => `v = ${d.head_speed_m_s.toFixed(6)} m/s (ratio ${d.max_ratio.toFixed(6)} at handle ${d.handle}, t = ${d.time_s.toFixed(3)} s)`,
   };
 
-  function computeAnswers() {
+  // One answer at a time (the server computes two at once anyway), each with a time limit,
+  // so the page never holds more than three connections and no row stays busy for ever.
+  async function computeAnswers() {
     const generation = state.generation;
     const config = state.config;
-    for (const [endpoint, show] of Object.entries(ANSWERS)) {
+    const rows = Object.keys(ANSWERS).map((endpoint) => {
       const row = document.querySelector(`.answer[data-answer="${endpoint}"]`);
-      const value = $(`ans-${endpoint}`);
       row.classList.add("busy");
       row.classList.remove("error");
-      value.textContent = "computing…";
-      post(endpoint, { config }).then((d) => {
+      $(`ans-${endpoint}`).textContent = "computing…";
+      return [endpoint, row];
+    });
+    for (const [endpoint, row] of rows) {
+      if (generation !== state.generation) return;
+      const value = $(`ans-${endpoint}`);
+      try {
+        const d = await post(endpoint, { config }, 60000);
         if (generation !== state.generation) return;
-        row.classList.remove("busy");
-        value.textContent = show(d);
-      }).catch((e) => {
+        value.textContent = ANSWERS[endpoint](d);
+      } catch (e) {
         if (generation !== state.generation) return;
-        row.classList.remove("busy");
         row.classList.add("error");
-        value.textContent = e.message;
-      });
+        value.textContent = e.name === "AbortError" ? `${endpoint}: no answer within 60 s` : e.message;
+      }
+      row.classList.remove("busy");
     }
   }
 
