@@ -282,7 +282,7 @@ fn bad_input_and_unreasonable_requests_get_clear_4xx() {
         (
             json!({ "config": { "coil": { "pitch": 1 } }, "times_s": [0] }),
             400,
-            "config",
+            "coil.pitch:",
         ),
         (
             json!({ "motion": "spiral", "times_s": [0] }),
@@ -294,7 +294,7 @@ fn bad_input_and_unreasonable_requests_get_clear_4xx() {
         (json!({ "times_s": [1e9] }), 400, "times_s[0]:"),
         (
             json!({ "config": { "dragon": { "benches": 20000 } }, "times_s": [0] }),
-            422,
+            400, // the configuration's own limit, the CLI's message
             "dragon.benches:",
         ),
         (json!({ "times_s": vec![0.0; 100_001] }), 422, "times_s:"),

@@ -3,6 +3,11 @@
 
 use dragon_core::solve::turnaround::Turnaround;
 use dragon_core::{CoilIn, Dragon, InputError};
+
+use crate::limits::{
+    HEAD_SPEED_RANGE_M_S, MAX_BENCHES, MAX_CONFIG_BYTES, MAX_FRAMES, MAX_LENGTH_M, MAX_START_TURN,
+    MAX_TABLE_CELLS, RATIO_RANGE, XLSX_MAX_COLUMNS, short,
+};
 use serde::Deserialize;
 
 /// The `[dragon]` table.
@@ -155,9 +160,9 @@ pub enum ConfigError {
     Parse(String),
     /// A value is out of range.
     Invalid(InputError),
-    /// A value of the `[route]` table is unusable.
-    Route {
-        /// The key, e.g. `route.segment[2].radius_m`.
+    /// A value is unusable, with its key (e.g. `coil.pitch_m`, `route.segment[2].radius_m`).
+    Value {
+        /// The key.
         key: String,
         /// Why.
         reason: String,
@@ -169,8 +174,8 @@ impl std::fmt::Display for ConfigError {
         match self {
             Self::Read(path, e) => write!(f, "cannot read configuration {path}: {e}"),
             Self::Parse(msg) => write!(f, "{msg}"),
-            Self::Invalid(e) => write!(f, "{e}"),
-            Self::Route { key, reason } => write!(f, "{key}: {reason}"),
+            Self::Invalid(e) => write!(f, "{}", crate::keys::input_message(e)),
+            Self::Value { key, reason } => write!(f, "{key}: {reason}"),
         }
     }
 }
@@ -183,19 +188,92 @@ impl From<InputError> for ConfigError {
     }
 }
 
-fn finite(key: &'static str, v: f64) -> Result<f64, InputError> {
+/// A bad value of configuration key `key`.
+fn bad(key: &str, reason: impl Into<String>) -> ConfigError {
+    ConfigError::Value {
+        key: key.into(),
+        reason: reason.into(),
+    }
+}
+
+fn finite(key: &'static str, v: f64) -> Result<f64, ConfigError> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(InputError::new(
+        Err(bad(
             key,
-            format!("must be a finite number, got {v}"),
+            format!("must be a finite number, got {}", short(v)),
         ))
     }
 }
 
-fn positive(key: &'static str, v: f64) -> Result<f64, InputError> {
-    dragon_core::error::positive(key, v)
+fn positive(key: &'static str, v: f64) -> Result<f64, ConfigError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(bad(
+            key,
+            format!("must be a finite positive number, got {}", short(v)),
+        ))
+    }
+}
+
+/// A finite value in `[lo, hi]`.
+fn within(key: &'static str, v: f64, (lo, hi): (f64, f64), unit: &str) -> Result<f64, ConfigError> {
+    if v.is_finite() && v >= lo && v <= hi {
+        Ok(v)
+    } else {
+        Err(bad(
+            key,
+            format!(
+                "must be between {} and {} {unit}, got {}",
+                short(lo),
+                short(hi),
+                short(v)
+            ),
+        ))
+    }
+}
+
+/// A positive length up to [`MAX_LENGTH_M`].
+fn length(key: &'static str, v: f64) -> Result<f64, ConfigError> {
+    positive(key, v)?;
+    within(key, v, (0.0, MAX_LENGTH_M), "m")
+}
+
+/// The columns of a table from `from` to `to` every `step`, refused past what a result
+/// workbook can hold: Excel's columns, and [`MAX_TABLE_CELLS`] cells for `handles` handles.
+fn table_columns(
+    key: &'static str,
+    from: f64,
+    to: f64,
+    step: f64,
+    handles: f64,
+) -> Result<f64, ConfigError> {
+    let columns = ((to - from) / step).floor() + 1.0;
+    if columns + 1.0 > XLSX_MAX_COLUMNS {
+        return Err(bad(
+            key,
+            format!(
+                "gives {} table columns; a result sheet holds at most {} (raise the step or shorten the range)",
+                short(columns),
+                XLSX_MAX_COLUMNS - 1.0
+            ),
+        ));
+    }
+    let cells = columns * handles * 3.0;
+    if cells > MAX_TABLE_CELLS {
+        return Err(bad(
+            key,
+            format!(
+                "gives {} cells for {} handles; at most {} are written (raise the step)",
+                short(cells),
+                handles,
+                short(MAX_TABLE_CELLS)
+            ),
+        ));
+    }
+    Ok(columns)
 }
 
 impl Config {
@@ -210,90 +288,140 @@ impl Config {
         Ok(config)
     }
 
-    /// Read and parse a TOML file.
+    /// Read and parse a TOML file of at most [`MAX_CONFIG_BYTES`] (a device such as
+    /// `/dev/zero` is refused after that many bytes, not read forever).
     pub fn load(path: &std::path::Path) -> Result<Self, ConfigError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| ConfigError::Read(path.display().to_string(), e))?;
-        Self::from_toml(&text, &path.display().to_string())
+        use std::io::Read as _;
+        let origin = path.display().to_string();
+        let file = std::fs::File::open(path).map_err(|e| ConfigError::Read(origin.clone(), e))?;
+        let mut bytes = Vec::new();
+        file.take(MAX_CONFIG_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(|e| ConfigError::Read(origin.clone(), e))?;
+        if bytes.len() as u64 > MAX_CONFIG_BYTES {
+            return Err(ConfigError::Parse(format!(
+                "{origin}: larger than {} KiB; a configuration is a short TOML file",
+                MAX_CONFIG_BYTES / 1024
+            )));
+        }
+        let text = String::from_utf8(bytes).map_err(|_| {
+            ConfigError::Parse(format!("{origin}: not UTF-8 text, so not a TOML file"))
+        })?;
+        Self::from_toml(&text, &origin)
     }
 
-    /// Check every value, naming the key at fault.
-    pub fn validate(&self) -> Result<(), InputError> {
-        self.dragon()?;
+    /// Check every value, naming the key at fault, before any work starts.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let dragon = self.dragon()?;
+        let handles = dragon.handles() as f64;
         let c = &self.coil;
-        positive("coil.pitch_m", c.pitch_m)?;
+        length("coil.pitch_m", c.pitch_m)?;
         positive("coil.start_turn", c.start_turn)?;
-        positive("coil.head_speed_m_s", c.head_speed_m_s)?;
+        within(
+            "coil.start_turn",
+            c.start_turn,
+            (0.0, MAX_START_TURN),
+            "turns",
+        )?;
+        within(
+            "coil.head_speed_m_s",
+            c.head_speed_m_s,
+            HEAD_SPEED_RANGE_M_S,
+            "m/s",
+        )?;
         if !(c.duration_s.is_finite() && c.duration_s >= 0.0) {
-            return Err(InputError::new(
+            return Err(bad(
                 "coil.duration_s",
-                format!("must be a finite non-negative time, got {}", c.duration_s),
+                format!(
+                    "must be a finite non-negative time, got {}",
+                    short(c.duration_s)
+                ),
             ));
         }
         positive("coil.step_s", c.step_s)?;
+        table_columns("coil.step_s", 0.0, c.duration_s, c.step_s, handles)?;
         let t = &self.turn;
-        positive("turn.radius_m", t.radius_m)?;
-        positive("turn.pitch_m", t.pitch_m)?;
-        positive("turn.ratio", t.ratio)?;
-        positive("turn.head_speed_m_s", t.head_speed_m_s)?;
+        length("turn.radius_m", t.radius_m)?;
+        length("turn.pitch_m", t.pitch_m)?;
+        within("turn.ratio", t.ratio, RATIO_RANGE, "")?;
+        within(
+            "turn.head_speed_m_s",
+            t.head_speed_m_s,
+            HEAD_SPEED_RANGE_M_S,
+            "m/s",
+        )?;
         finite("turn.from_s", t.from_s)?;
         finite("turn.to_s", t.to_s)?;
         if t.to_s < t.from_s {
-            return Err(InputError::new(
+            return Err(bad(
                 "turn.to_s",
-                format!("must not be before turn.from_s ({} < {})", t.to_s, t.from_s),
+                format!(
+                    "must not be before turn.from_s ({} < {})",
+                    short(t.to_s),
+                    short(t.from_s)
+                ),
             ));
         }
         positive("turn.step_s", t.step_s)?;
-        positive("turn.max_handle_speed_m_s", t.max_handle_speed_m_s)?;
+        table_columns("turn.step_s", t.from_s, t.to_s, t.step_s, handles)?;
+        within(
+            "turn.max_handle_speed_m_s",
+            t.max_handle_speed_m_s,
+            HEAD_SPEED_RANGE_M_S,
+            "m/s",
+        )?;
         let a = &self.animate;
-        if !(a.fps.is_finite() && a.fps > 0.0 && a.fps <= 100.0) {
-            return Err(InputError::new(
-                "animate.fps",
-                format!("must be in (0, 100], got {}", a.fps),
-            ));
-        }
-        positive("animate.speedup", a.speedup)?;
+        within("animate.fps", a.fps, (0.1, 100.0), "frames per second")?;
+        within("animate.speedup", a.speedup, (1e-3, 1e4), "")?;
         for (key, px) in [
             ("animate.width_px", a.width_px),
             ("animate.height_px", a.height_px),
         ] {
             if !(64..=4096).contains(&px) {
-                return Err(InputError::new(
+                return Err(bad(
                     key,
                     format!("must be between 64 and 4096 pixels, got {px}"),
                 ));
             }
         }
-        let (from, to) = self.animation_range_s();
-        finite("animate.from_s", from)?;
-        finite("animate.to_s", to)?;
-        if to <= from {
-            return Err(InputError::new(
-                "animate.to_s",
-                format!("must be after animate.from_s ({to} ≤ {from})"),
-            ));
-        }
-        if (to - from) * a.fps / a.speedup > 20_000.0 {
-            return Err(InputError::new(
-                "animate.fps",
-                "gives more than 20000 frames: lower animate.fps or raise animate.speedup",
-            ));
-        }
-        let rows = |from: f64, to: f64, step: f64| (to - from) / step;
-        if rows(0.0, c.duration_s, c.step_s) > 1e6 {
-            return Err(InputError::new(
-                "coil.step_s",
-                "gives more than a million table columns",
-            ));
-        }
-        if rows(t.from_s, t.to_s, t.step_s) > 1e6 {
-            return Err(InputError::new(
-                "turn.step_s",
-                "gives more than a million table columns",
-            ));
+        for (key, v) in [("animate.from_s", a.from_s), ("animate.to_s", a.to_s)] {
+            if let Some(v) = v {
+                finite(key, v)?;
+            }
         }
         Ok(())
+    }
+
+    /// Check the animation's range and frame count (only `dragon animate` needs them).
+    pub fn check_animation(&self, from_s: f64, to_s: f64) -> Result<usize, ConfigError> {
+        let a = &self.animate;
+        finite("animate.from_s", from_s)?;
+        finite("animate.to_s", to_s)?;
+        if to_s <= from_s {
+            return Err(bad(
+                "animate.to_s",
+                format!(
+                    "must be after animate.from_s ({} ≤ {})",
+                    short(to_s),
+                    short(from_s)
+                ),
+            ));
+        }
+        let frames = (to_s - from_s) * a.fps / a.speedup;
+        if frames > MAX_FRAMES {
+            return Err(bad(
+                "animate.speedup",
+                format!(
+                    "{} s at {} frames per second and speedup {} gives {} frames; at most {} are drawn (raise animate.speedup or lower animate.fps)",
+                    short(to_s - from_s),
+                    short(a.fps),
+                    short(a.speedup),
+                    short(frames.ceil()),
+                    MAX_FRAMES
+                ),
+            ));
+        }
+        Ok(frames.ceil() as usize + 1)
     }
 
     /// The animated time range: `[animate]` from_s/to_s, else the question-4 table's.
@@ -305,18 +433,21 @@ impl Config {
     }
 
     /// The dragon described by `[dragon]`.
-    pub fn dragon(&self) -> Result<Dragon, InputError> {
+    pub fn dragon(&self) -> Result<Dragon, ConfigError> {
         let d = &self.dragon;
         if d.benches < 2 {
-            return Err(InputError::new(
+            return Err(bad(
                 "dragon.benches",
                 format!("a dragon needs at least 2 benches, got {}", d.benches),
             ));
         }
-        if d.benches > 100_000 {
-            return Err(InputError::new(
+        if d.benches > MAX_BENCHES {
+            return Err(bad(
                 "dragon.benches",
-                format!("at most 100000 benches are supported, got {}", d.benches),
+                format!(
+                    "at most {MAX_BENCHES} benches are supported, got {}",
+                    d.benches
+                ),
             ));
         }
         for (key, v) in [
@@ -325,10 +456,10 @@ impl Config {
             ("dragon.width_m", d.width_m),
             ("dragon.hole_offset_m", d.hole_offset_m),
         ] {
-            positive(key, v)?;
+            length(key, v)?;
         }
         if 2.0 * d.hole_offset_m >= d.head_length_m.min(d.body_length_m) {
-            return Err(InputError::new(
+            return Err(bad(
                 "dragon.hole_offset_m",
                 format!(
                     "must be under half of the shortest board ({} m), got {}",
@@ -344,11 +475,11 @@ impl Config {
             d.width_m,
             d.hole_offset_m,
         )
-        .map_err(|e| InputError::new("dragon", e.to_string()))
+        .map_err(|e| bad("dragon", e.to_string()))
     }
 
     /// The coil-in setting of questions 1–3.
-    pub fn coil_in(&self) -> Result<CoilIn, InputError> {
+    pub fn coil_in(&self) -> Result<CoilIn, ConfigError> {
         let setup = CoilIn {
             dragon: self.dragon()?,
             pitch_m: self.coil.pitch_m,
@@ -360,7 +491,7 @@ impl Config {
     }
 
     /// The turnaround setting of questions 4–5.
-    pub fn turnaround(&self) -> Result<Turnaround, InputError> {
+    pub fn turnaround(&self) -> Result<Turnaround, ConfigError> {
         let t = &self.turn;
         let setup = Turnaround {
             dragon: self.dragon()?,
@@ -395,16 +526,56 @@ impl Config {
     }
 }
 
-/// toml's messages span several lines with a source excerpt; keep one line with the key.
+/// toml's messages span several lines with a source excerpt; keep one line, and name the
+/// key at fault when the error points at one (`coil.pitch_m`, `route.segment[2].radius_m`).
 fn one_line_toml_error(origin: &str, text: &str, e: &toml::de::Error) -> String {
     let message = e.message().trim().replace('\n', " ");
     match e.span() {
         Some(span) => {
-            let line = 1 + text[..span.start.min(text.len())].matches('\n').count();
-            format!("{origin} line {line}: {message}")
+            let at = span.start.min(text.len());
+            let line = 1 + text[..at].matches('\n').count();
+            match key_at(text, at) {
+                Some(key) if !message.contains(&key) => {
+                    format!("{key}: {message} ({origin} line {line})")
+                }
+                _ => format!("{origin} line {line}: {message}"),
+            }
         }
         None => format!("{origin}: {message}"),
     }
+}
+
+/// The dotted key whose line holds byte `at` of a TOML text: the table header above it (an
+/// array of tables counted from 1) and the key on that line.
+fn key_at(text: &str, at: usize) -> Option<String> {
+    let mut table = String::new();
+    let mut counts: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
+    let mut offset = 0;
+    for raw in text.split_inclusive('\n') {
+        let end = offset + raw.len();
+        let line = raw.trim();
+        if let Some(name) = line.strip_prefix("[[").and_then(|l| l.split("]]").next()) {
+            let name = name.trim().to_string();
+            let n = counts.entry(name.clone()).or_insert(0);
+            *n += 1;
+            table = format!("{name}[{n}]");
+        } else if let Some(name) = line.strip_prefix('[').and_then(|l| l.split(']').next()) {
+            table = name.trim().to_string();
+        }
+        if at < end || end == text.len() {
+            let key = line.split('=').next()?.trim();
+            if line.starts_with('[') || !line.contains('=') || key.is_empty() {
+                return (!table.is_empty()).then_some(table);
+            }
+            return Some(if table.is_empty() {
+                key.to_string()
+            } else {
+                format!("{table}.{key}")
+            });
+        }
+        offset = end;
+    }
+    None
 }
 
 #[cfg(test)]
@@ -434,6 +605,21 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("unknown field `pitch`"), "{e}");
+    }
+
+    #[test]
+    fn type_errors_name_their_key() {
+        let e = Config::from_toml("[coil]\npitch_m = \"0.55\"\n", "test")
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("coil.pitch_m: "), "{e}");
+        let text = "[route]\n[[route.segment]]\nkind = \"line\"\nlength_m = 1.0\n[[route.segment]]\nkind = \"arc\"\nradius_m = \"big\"\n";
+        let e = Config::from_toml(text, "test").unwrap_err().to_string();
+        assert!(e.starts_with("route.segment[2].radius_m: "), "{e}");
+        let e = Config::from_json(&serde_json::json!({ "turn": { "ratio": "two" } }))
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("turn.ratio: "), "{e}");
     }
 
     #[test]

@@ -91,9 +91,15 @@ impl std::fmt::Display for ApiError {
 
 impl std::error::Error for ApiError {}
 
+impl From<dragon_io::ConfigError> for ApiError {
+    fn from(e: dragon_io::ConfigError) -> Self {
+        Self::input(e.to_string())
+    }
+}
+
 impl From<dragon_core::InputError> for ApiError {
     fn from(e: dragon_core::InputError) -> Self {
-        Self::input(e.to_string())
+        Self::input(dragon_io::keys::input_message(&e))
     }
 }
 
@@ -444,10 +450,18 @@ mod tests {
 
     #[test]
     fn work_limits_are_4xx_not_work() {
-        let e = api()
-            .config(&json!({ "config": { "dragon": { "benches": 10_001 } } }))
+        let tight = Api::new(
+            Limits {
+                max_benches: 100,
+                ..Limits::default()
+            },
+            json!({}),
+        );
+        let e = tight
+            .config(&json!({ "config": { "dragon": { "benches": 101 } } }))
             .unwrap_err();
         assert_eq!(e.status, 422);
+        assert!(e.message.starts_with("dragon.benches:"), "{}", e.message);
         let body = json!({ "times_s": vec![0.0; 9_000] }).to_string();
         let e = api().post("formation", body.as_bytes()).err().unwrap();
         assert_eq!(e.status, 422);
