@@ -327,6 +327,16 @@ fn bad_input_and_unreasonable_requests_get_clear_4xx() {
         api.request("GET", "/api/formation", None).unwrap().status,
         405
     );
+    // A page elsewhere whose name resolves to 127.0.0.1 (DNS rebinding) is refused.
+    {
+        use std::io::{Read, Write};
+        let mut raw = std::net::TcpStream::connect(served.address).unwrap();
+        raw.write_all(b"GET / HTTP/1.1\r\nHost: rebind.example:8080\r\nConnection: close\r\n\r\n")
+            .unwrap();
+        let mut text = String::new();
+        raw.read_to_string(&mut text).unwrap();
+        assert!(text.starts_with("HTTP/1.1 403"), "{text}");
+    }
     // Still serving after all that.
     let r = api
         .post_json("/api/formation", &json!({ "times_s": [1.0] }))

@@ -133,6 +133,9 @@ pub struct Api {
     limits: Limits,
     initial: Value,
     cache: Cache,
+    /// Answer only requests addressed to a loopback name (against DNS rebinding: a web page
+    /// elsewhere whose name resolves to 127.0.0.1 cannot read the API).
+    loopback_hosts_only: bool,
 }
 
 /// A slow request with its body read, waiting for a slow thread.
@@ -153,7 +156,15 @@ impl Api {
             limits,
             initial,
             cache: Mutex::new(VecDeque::new()),
+            loopback_hosts_only: false,
         }
+    }
+
+    /// Refuse (403) requests whose `Host` is not a loopback name: for a server bound to a
+    /// loopback address.
+    pub fn with_loopback_hosts_only(mut self, on: bool) -> Self {
+        self.loopback_hosts_only = on;
+        self
     }
 
     /// The limits in force.
@@ -167,6 +178,25 @@ impl Api {
     pub fn answer(&self, mut request: Request) -> Option<SlowJob> {
         let path = request.url().split('?').next().unwrap_or("").to_string();
         let method = request.method().clone();
+        if self.loopback_hosts_only
+            && let Some(host) = request
+                .headers()
+                .iter()
+                .find(|h| h.field.equiv("Host"))
+                .map(|h| h.value.as_str().to_string())
+            && !is_loopback_host(&host)
+        {
+            respond(
+                request,
+                Err(ApiError {
+                    status: 403,
+                    message: format!(
+                        "Host: {host} is not a name of this machine's loopback; open http://127.0.0.1 or http://localhost"
+                    ),
+                }),
+            );
+            return None;
+        }
         let reply = match (&method, path.as_str()) {
             (Method::Get | Method::Head, p) if !p.starts_with("/api/") => match assets::find(p) {
                 Some(asset) => Ok(Reply {
@@ -427,6 +457,19 @@ fn respond(request: Request, reply: Result<Reply, ApiError>) {
     let _ = request.respond(response);
 }
 
+/// Whether a `Host` header names the loopback: localhost, 127.x.y.z or [::1], any port.
+pub fn is_loopback_host(host: &str) -> bool {
+    let name = if let Some(rest) = host.strip_prefix('[') {
+        rest.split(']').next().unwrap_or("")
+    } else {
+        host.split(':').next().unwrap_or("")
+    };
+    name.eq_ignore_ascii_case("localhost")
+        || name
+            .parse::<std::net::IpAddr>()
+            .is_ok_and(|ip| ip.is_loopback())
+}
+
 /// The endpoints answered by the slow threads.
 fn is_slow(endpoint: &str) -> bool {
     DOCUMENTS.contains(&endpoint) || endpoint == "first-contact" || endpoint == "workbook"
@@ -466,6 +509,27 @@ mod tests {
         let e = api().post("formation", body.as_bytes()).err().unwrap();
         assert_eq!(e.status, 422);
         assert!(e.message.starts_with("times_s:"), "{}", e.message);
+    }
+
+    #[test]
+    fn loopback_hosts() {
+        for h in [
+            "localhost",
+            "localhost:8080",
+            "127.0.0.1:9",
+            "127.1.2.3",
+            "[::1]:8080",
+        ] {
+            assert!(is_loopback_host(h), "{h}");
+        }
+        for h in [
+            "evil.example:8080",
+            "10.0.0.1",
+            "[2001:db8::1]",
+            "localhost.evil",
+        ] {
+            assert!(!is_loopback_host(h), "{h}");
+        }
     }
 
     #[test]

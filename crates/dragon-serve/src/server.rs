@@ -100,7 +100,10 @@ impl Server {
         Ok(Self {
             http: Arc::new(http),
             address: bound,
-            api: Arc::new(Api::new(limits, serde_json::json!({}))),
+            api: Arc::new(
+                Api::new(limits, serde_json::json!({}))
+                    .with_loopback_hosts_only(bound.ip().is_loopback()),
+            ),
             limits,
             workers: workers.max(1),
         })
@@ -109,7 +112,9 @@ impl Server {
     /// Start the page from this configuration (the JSON form of a TOML file) instead of the
     /// contest values.
     pub fn with_initial_config(mut self, config: serde_json::Value) -> Self {
-        self.api = Arc::new(Api::new(self.limits, config));
+        self.api = Arc::new(
+            Api::new(self.limits, config).with_loopback_hosts_only(self.address.ip().is_loopback()),
+        );
         self
     }
 
