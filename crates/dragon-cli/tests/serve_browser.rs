@@ -158,14 +158,61 @@ fn explorer_page_draws_follows_and_answers_in_chromium() {
         Duration::from_secs(10),
     );
 
-    // 4. The configuration downloads as TOML that `dragon --config` accepts unchanged.
+    // 4. Hover names the bench under the pointer; dragging pans, the wheel zooms.
+    let head = b.execute(
+        "const f = explorer.state.frame; return explorer.worldToScreen((f.x_m[0] + f.x_m[1]) / 2, (f.y_m[0] + f.y_m[1]) / 2);",
+        json!([]),
+    );
+    let (cw, ch) = (g("w"), g("h"));
+    let (hx, hy) = (
+        head[0].as_f64().unwrap() - cw / 2.0,
+        head[1].as_f64().unwrap() - ch / 2.0,
+    );
+    let origin = json!({ "element-6066-11e4-a52e-4f735466cecf": canvas });
+    b.command(
+        "POST",
+        "/actions",
+        Some(json!({ "actions": [{
+            "type": "pointer", "id": "mouse", "parameters": { "pointerType": "mouse" },
+            "actions": [
+                { "type": "pointerMove", "duration": 0, "origin": origin, "x": hx as i64 - 10, "y": hy as i64 },
+                { "type": "pointerMove", "duration": 100, "origin": origin, "x": hx as i64, "y": hy as i64 },
+            ],
+        }]})),
+    );
+    let tip = b.wait_for(
+        "const t = document.getElementById('tooltip'); return !t.hidden && t.textContent;",
+        Duration::from_secs(10),
+    );
+    assert!(tip.as_str().unwrap().starts_with("bench 1: 龙头"), "{tip}");
+    let before = b.execute("return explorer.view();", json!([]));
+    b.drag(&canvas, (-200, 100), (-100, 100));
+    let after = b.execute("return explorer.view();", json!([]));
+    let moved_m = before["cx"].as_f64().unwrap() - after["cx"].as_f64().unwrap();
+    let expected_m = 100.0 / before["scale"].as_f64().unwrap();
+    assert!(
+        (moved_m - expected_m).abs() < 0.05 * expected_m,
+        "panned {moved_m} m, expected {expected_m} m"
+    );
+    b.command(
+        "POST",
+        "/actions",
+        Some(json!({ "actions": [{
+            "type": "wheel", "id": "wheel",
+            "actions": [{ "type": "scroll", "origin": origin, "x": 0, "y": 0, "deltaX": 0, "deltaY": -300 }],
+        }]})),
+    );
+    let zoomed = b.execute("return explorer.view();", json!([]));
+    assert!(zoomed["scale"].as_f64().unwrap() > 1.2 * after["scale"].as_f64().unwrap());
+
+    // 5. The configuration downloads as TOML that `dragon --config` accepts unchanged.
     let toml = b.execute("return explorer.configToml();", json!([]));
     let config = dragon_io::Config::from_toml(toml.as_str().unwrap(), "download")
         .unwrap_or_else(|e| panic!("{e}\n{toml}"));
     assert_eq!(config.coil.pitch_m, 0.6);
     assert_eq!(config.dragon.benches, 223);
 
-    // 5. A bad value: the server's message next to the field, the drawing unchanged.
+    // 6. A bad value: the server's message next to the field, the drawing unchanged.
     b.clear(&pitch);
     b.send_keys(&pitch, "-1");
     let msg = b.wait_for(

@@ -557,13 +557,31 @@
     tip.style.top = `${Math.min(py + 14, wrap.height - tip.offsetHeight - 4)}px`;
   }
 
+  // One pointer pans (and a tap without moving picks a bench); two pinch to zoom.
   let drag = null;
+  const pointers = new Map();
+  let pinch = null;
+  function pinchState() {
+    const [a, b] = [...pointers.values()];
+    return { d: Math.hypot(a.x - b.x, a.y - b.y) || 1, x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 };
+  }
   canvas.addEventListener("pointerdown", (e) => {
-    drag = { x: e.offsetX, y: e.offsetY, moved: false };
+    pointers.set(e.pointerId, { x: e.offsetX, y: e.offsetY });
     canvas.setPointerCapture(e.pointerId);
+    if (pointers.size === 2) { pinch = pinchState(); drag = null; return; }
+    drag = { x: e.offsetX, y: e.offsetY, moved: false };
     canvas.classList.add("dragging");
   });
   canvas.addEventListener("pointermove", (e) => {
+    if (pointers.has(e.pointerId)) pointers.set(e.pointerId, { x: e.offsetX, y: e.offsetY });
+    if (pinch && pointers.size === 2) {
+      const now = pinchState();
+      zoomAt(now.x, now.y, now.d / pinch.d);
+      state.view.cx -= (now.x - pinch.x) / state.view.scale;
+      state.view.cy += (now.y - pinch.y) / state.view.scale;
+      pinch = now;
+      return;
+    }
     if (drag) {
       const dx = e.offsetX - drag.x, dy = e.offsetY - drag.y;
       if (Math.abs(dx) + Math.abs(dy) > 2) drag.moved = true;
@@ -575,7 +593,10 @@
     state.hover = benchAt(e.offsetX, e.offsetY);
     if (state.pinned === null) showTooltip(state.hover, e.offsetX, e.offsetY);
   });
+  canvas.addEventListener("pointercancel", (e) => { pointers.delete(e.pointerId); pinch = null; drag = null; });
   canvas.addEventListener("pointerup", (e) => {
+    pointers.delete(e.pointerId);
+    if (pinch) { pinch = null; drag = null; return; }
     canvas.classList.remove("dragging");
     if (drag && !drag.moved) {
       const b = benchAt(e.offsetX, e.offsetY);
