@@ -117,3 +117,16 @@ fn explorer_route_screenshot() {
     std::fs::write(&out, b.screenshot()).unwrap();
     eprintln!("wrote {}", out.display());
 }
+
+#[test]
+#[ignore = "writes target/explorer-phone.png; run by hand"]
+fn explorer_phone_screenshot() {
+    let Some((_served, mut b)) = open(390, 800) else {
+        return;
+    };
+    std::thread::sleep(Duration::from_millis(500));
+    let out =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/explorer-phone.png");
+    std::fs::write(&out, b.screenshot()).unwrap();
+    eprintln!("wrote {}", out.display());
+}
