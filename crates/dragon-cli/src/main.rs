@@ -38,6 +38,8 @@ enum Command {
     Animate(cmd::animate::AnimateArgs),
     /// The whole performance on any route (--route FILE): contacts, chain jumps, speeds, footprint.
     Perform(cmd::perform::PerformArgs),
+    /// The live explorer: a page and a JSON API on http://127.0.0.1:8080/.
+    Serve(cmd::serve::ServeArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -52,6 +54,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Plot(a) => cmd::plot::run(a, common.context(Section::Coil)?),
         Command::Animate(a) => cmd::animate::run(a, common.context(Section::Turn)?),
         Command::Perform(a) => cmd::perform::run(a, common.context(Section::Turn)?),
+        Command::Serve(a) => cmd::serve::run(a, common.context(Section::Coil)?, common),
     }
 }
 
