@@ -44,13 +44,18 @@ pub fn state_table_workbook(table: &StateTable, dragon: &Dragon) -> Result<Vec<u
     for (i, label) in position_labels(dragon).iter().enumerate() {
         sheet.write_string(1 + i as u32, 0, label)?;
     }
+    // One column format instead of a format per cell: the cells adopt it, and no format is
+    // hashed for each of the 135,000 numbers.
+    for t in 0..table.times_s.len() {
+        sheet.set_column_format(1 + t as u16, &fmt)?;
+    }
     for t in 0..table.times_s.len() {
         let col = 1 + t as u16;
         for h in 0..table.handles {
             let p = table.position(t, h);
             let row = 1 + 2 * h as u32;
-            sheet.write_number_with_format(row, col, round6(p.x), &fmt)?;
-            sheet.write_number_with_format(row + 1, col, round6(p.y), &fmt)?;
+            sheet.write_number(row, col, round6(p.x))?;
+            sheet.write_number(row + 1, col, round6(p.y))?;
         }
     }
 
@@ -63,13 +68,11 @@ pub fn state_table_workbook(table: &StateTable, dragon: &Dragon) -> Result<Vec<u
         sheet.write_string(1 + i as u32, 0, label)?;
     }
     for t in 0..table.times_s.len() {
+        sheet.set_column_format(1 + t as u16, &fmt)?;
+    }
+    for t in 0..table.times_s.len() {
         for h in 0..table.handles {
-            sheet.write_number_with_format(
-                1 + h as u32,
-                1 + t as u16,
-                round6(table.speed_m_s(t, h)),
-                &fmt,
-            )?;
+            sheet.write_number(1 + h as u32, 1 + t as u16, round6(table.speed_m_s(t, h)))?;
         }
     }
     workbook.save_to_buffer()
