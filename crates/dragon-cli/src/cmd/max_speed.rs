@@ -24,9 +24,13 @@ pub struct MaxSpeedArgs {
     /// Write the largest speed ratio against time (at 1 m/s) as CSV.
     #[arg(long, value_name = "FILE")]
     pub profile: Option<PathBuf>,
-    /// Use the shortest passable turn instead of the configured one.
+    /// Use the shortest passable turn instead of the configured one (it sits where the chain
+    /// folds, so its v_max tends to 0; see --min-head-speed).
     #[arg(long)]
     pub shortest: bool,
+    /// Find the shortest turn (tangent points moved in) whose v_max is at least this speed.
+    #[arg(long, value_name = "M/S", allow_negative_numbers = true)]
+    pub min_head_speed: Option<f64>,
 }
 
 /// One row of the table over k: the answer, or why there is none.
@@ -55,10 +59,30 @@ pub fn compute(args: &MaxSpeedArgs, ctx: &mut Context) -> Result<MaxSpeedResult,
     let limit = ctx.config.turn.max_handle_speed_m_s;
     let mut setup = setup(ctx)?;
     let mut shortest = None;
-    if args.shortest {
+    if args.shortest || args.min_head_speed.is_some() {
         let s = shortest_turn(&setup, &ShortestOptions::default())?;
         shortest = Some(dragon_io::document::shortest_json(&s));
-        setup = setup.with_radius(s.radius_m);
+        match args.min_head_speed {
+            None => setup = setup.with_radius(s.radius_m),
+            Some(v) => {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(CliError::Input(format!(
+                        "--min-head-speed: must be a finite positive speed, got {v}"
+                    )));
+                }
+                match dragon_core::solve::max_speed::shortest_turn_for_speed(
+                    &setup, limit, v, s.radius_m,
+                )? {
+                    Some((radius, _)) => setup = setup.with_radius(radius),
+                    None => {
+                        return Err(CliError::Input(format!(
+                            "--min-head-speed: even the configured turn (r = {} m) allows less than {v} m/s",
+                            setup.radius_m
+                        )));
+                    }
+                }
+            }
+        }
     }
     let answer = max_head_speed(&setup, limit)?;
     let ratios = dragon_io::document::speed_ratio_rows(&setup, &answer, limit);
@@ -110,7 +134,18 @@ fn ratio_notes(rows: &[RatioRow]) -> String {
 fn answer_text(r: &MaxSpeedResult) -> String {
     let m = &r.answer;
     let d = &r.setup.dragon;
-    format!(
+    let note = match &r.shortest {
+        Some(s) if (s["radius_m"].as_f64() == Some(r.setup.radius_m)) => format!(
+            "Note: this is the shortest passable turn (tangent points on r = {:.7} m). It sits at the fold, where the rear handle of a bench loses its grip on the tighter arc, so the speed ratio there grows without bound and v_max tends to 0. Ask instead for the shortest turn that still allows a useful speed: --min-head-speed V.\n\n",
+            r.setup.radius_m
+        ),
+        Some(_) => format!(
+            "The shortest turn that allows this head speed: tangent points on r = {:.7} m.\n\n",
+            r.setup.radius_m
+        ),
+        None => String::new(),
+    };
+    note + &format!(
         "v_max = {:.9} m/s (limit {} m/s): the largest speed ratio is {:.9}, reached by handle {} \
          ({}, {}) at t = {:.6} s on the question-4 clock at 1 m/s\n\
          searched head positions {:.3}..{:.3} m of route (the dragon's passage through the turn), \

@@ -263,6 +263,53 @@ pub(crate) fn certified_peak(
     Ok((best, h, lipschitz))
 }
 
+/// Radii scanned between the shortest passable turn and the configured one by
+/// [`shortest_turn_for_speed`] before its crossing is refined.
+pub const FOR_SPEED_SCAN: usize = 24;
+
+/// The shortest turn (tangent points on the smallest circle, between `from_radius_m` and the
+/// setting's radius) whose maximum head speed under `limit_m_s` is at least
+/// `min_head_speed_m_s`, with that maximum.
+///
+/// The shortest passable turn sits where the chain starts to fold, so its v_max tends to 0;
+/// v_max grows as the circle widens. Radii are scanned from `from_radius_m` up in
+/// [`FOR_SPEED_SCAN`] steps; the first that reaches the speed is refined by bisection with
+/// its predecessor to 1e-7 m. `None` if even the setting's own radius is too slow.
+pub fn shortest_turn_for_speed(
+    setup: &Turnaround,
+    limit_m_s: f64,
+    min_head_speed_m_s: f64,
+    from_radius_m: f64,
+) -> Result<Option<(f64, MaxSpeed)>, InputError> {
+    positive(Quantity::TurnHeadSpeed, min_head_speed_m_s)?;
+    let fast_enough = |radius_m: f64| -> Option<MaxSpeed> {
+        max_head_speed(&setup.with_radius(radius_m), limit_m_s)
+            .ok()
+            .filter(|m| m.head_speed_m_s >= min_head_speed_m_s)
+    };
+    let (lo, hi) = (from_radius_m, setup.radius_m);
+    let mut below = lo;
+    for k in 0..=FOR_SPEED_SCAN {
+        let r = lo + (hi - lo) * k as f64 / FOR_SPEED_SCAN as f64;
+        if let Some(mut best) = fast_enough(r) {
+            let (mut a, mut b) = (below, r);
+            while b - a > 1e-7 {
+                let mid = 0.5 * (a + b);
+                match fast_enough(mid) {
+                    Some(m) => {
+                        b = mid;
+                        best = m;
+                    }
+                    None => a = mid,
+                }
+            }
+            return Ok(Some((b, best)));
+        }
+        below = r;
+    }
+    Ok(None)
+}
+
 /// One point of the ratio profile.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ProfilePoint {
