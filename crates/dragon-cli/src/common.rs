@@ -70,8 +70,15 @@ pub struct CommonArgs {
     /// Number of benches, head + body + tail (dragon.benches).
     #[arg(long, global = true, allow_negative_numbers = true)]
     pub benches: Option<i64>,
-    /// Board width in metres (dragon.width_m).
-    #[arg(long, global = true, allow_negative_numbers = true, value_name = "M")]
+    /// Board width in metres (dragon.width_m); also --board-width, beside the animation's
+    /// --frame-width in pixels.
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "M",
+        visible_alias = "board-width"
+    )]
     pub width: Option<f64>,
     /// Spiral pitch in metres (coil.pitch_m; turn.pitch_m for `turn` and `max-speed`).
     #[arg(long, global = true, allow_negative_numbers = true, value_name = "M")]
@@ -388,4 +395,6 @@ pub struct Part {
     pub markdown: String,
     /// Files written.
     pub files: Vec<PathBuf>,
+    /// The answer in one line, for the compact summary.
+    pub headline: String,
 }

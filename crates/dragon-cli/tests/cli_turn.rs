@@ -159,11 +159,21 @@ fn bad_turn_input_exits_2_with_one_line_and_no_file() {
 #[test]
 fn min_head_speed_finds_a_turn_at_least_that_fast_and_shorter_than_the_configured_one() {
     let dir = tempfile::tempdir().unwrap();
-    let out = common::dragon(dir.path(), &["max-speed", "--json", "--min-head-speed", "1.0"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = common::dragon(
+        dir.path(),
+        &["max-speed", "--json", "--min-head-speed", "1.0"],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let v = doc["head_speed_m_s"].as_f64().unwrap();
     let r = doc["radius_m"].as_f64().unwrap();
     assert!(v >= 1.0, "{v}");
-    assert!(r < 4.5 && r > doc["shortest"]["radius_m"].as_f64().unwrap(), "{r}");
+    assert!(
+        r < 4.5 && r > doc["shortest"]["radius_m"].as_f64().unwrap(),
+        "{r}"
+    );
 }

@@ -135,6 +135,11 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
     Ok(Part {
         title: "Question 1: coiling in".into(),
         markdown,
+        headline: format!(
+            "{} handles at {} times",
+            dragon.handles(),
+            result.table.times_s.len()
+        ),
         files: result.files,
     })
 }

@@ -188,6 +188,17 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
     Ok(Part {
         title: "Question 2: termination".into(),
         markdown: report(&dragon, &result, true),
+        headline: match &result.outcome {
+            Outcome::Contact(t) => format!(
+                "T = {:.6} s, benches {} and {}",
+                t.contact.time_s,
+                t.contact.benches.0 + 1,
+                t.contact.benches.1 + 1
+            ),
+            Outcome::ReachesCentre { time_s } => {
+                format!("no contact; the head reaches the centre at {time_s:.6} s")
+            }
+        },
         files: result.files,
     })
 }

@@ -255,6 +255,10 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
     Ok(Part {
         title: "Question 5: maximum head speed".into(),
         markdown,
+        headline: format!(
+            "v_max = {:.9} m/s (handle {})",
+            r.answer.head_speed_m_s, r.answer.handle
+        ),
         files: r.files,
     })
 }

@@ -252,6 +252,12 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
     Ok(Part {
         title: "Question 3: minimum pitch".into(),
         markdown: answer_text(&problem, &r).replace('\n', "\n\n"),
+        headline: format!(
+            "p = {:.10} m (benches {} and {})",
+            r.pitch_m,
+            r.limiting.benches.0 + 1,
+            r.limiting.benches.1 + 1
+        ),
         files: Vec::new(),
     })
 }

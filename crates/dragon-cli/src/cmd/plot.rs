@@ -307,6 +307,7 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
     Ok(Part {
         title: "Figures".into(),
         markdown,
+        headline: format!("{} files", files.len()),
         files,
     })
 }

@@ -10,7 +10,11 @@ use crate::common::{CliError, Context, Part, emit, print_json};
 
 /// Flags of `dragon solve`.
 #[derive(Args, Clone, Debug, Default)]
-pub struct SolveArgs {}
+pub struct SolveArgs {
+    /// Print the whole summary.md, not only the answers.
+    #[arg(long)]
+    pub verbose: bool,
+}
 
 type PartFn = fn(&Context) -> Result<Part, CliError>;
 
@@ -27,7 +31,7 @@ fn parts() -> Vec<(&'static str, PartFn)> {
 }
 
 /// Run `dragon solve`.
-pub fn run(_args: &SolveArgs, ctx: Context) -> Result<(), CliError> {
+pub fn run(args: &SolveArgs, ctx: Context) -> Result<(), CliError> {
     let started = Instant::now();
     let mut done = Vec::new();
     for (name, part) in parts() {
@@ -69,7 +73,27 @@ pub fn run(_args: &SolveArgs, ctx: Context) -> Result<(), CliError> {
             &json!({ "parts": parts, "summary": summary, "time_ms": total.as_secs_f64() * 1e3 }),
         );
     }
-    emit(&md);
+    if args.verbose {
+        emit(&md);
+    } else {
+        let mut text = String::new();
+        for (_, p, dt) in &done {
+            text.push_str(&format!(
+                "{}: {} ({:.0} ms)\n",
+                p.title,
+                p.headline,
+                dt.as_secs_f64() * 1e3
+            ));
+        }
+        text.push_str(&format!(
+            "\nAll files are in {} ({:.1} s in all); {} has every table; --verbose prints it.\n",
+            ctx.out_dir.display(),
+            total.as_secs_f64(),
+            summary.display()
+        ));
+        emit(&text);
+        return Ok(());
+    }
     emit(&format!("wrote {}\n", summary.display()));
     Ok(())
 }

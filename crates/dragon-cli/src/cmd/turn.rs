@@ -260,6 +260,16 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
     Ok(Part {
         title: "Question 4: turnaround".into(),
         markdown,
+        headline: format!(
+            "turn length {:.6} m, radii {:.6} / {:.6} m{}",
+            r.geometry.length_m(),
+            r.geometry.radii_m[0],
+            r.geometry.radii_m[1],
+            r.shortest.as_ref().map_or(String::new(), |s| format!(
+                "; shortest passable r = {:.7} m",
+                s.radius_m
+            ))
+        ),
         files: r.files,
     })
 }
