@@ -183,6 +183,11 @@ fn animation_html_shows_the_dragon_in_headless_chromium() {
     assert!(!page.contains("http://") && !page.contains("https://"));
 
     let Some(chromium) = find_chromium() else {
+        // A skip must not pass for a run of the test where the tools should be there.
+        assert!(
+            std::env::var("CI").as_deref() != Ok("true"),
+            "chromium is required under CI (apt-get install chromium)"
+        );
         eprintln!(
             "SKIPPED: chromium is not installed (apt-get install chromium); the HTML was not opened"
         );
