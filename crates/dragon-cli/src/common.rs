@@ -59,16 +59,28 @@ pub enum Section {
 #[derive(Args, Clone, Debug, Default)]
 pub struct CommonArgs {
     /// TOML configuration file (every key optional; contest values by default).
-    #[arg(long, global = true, value_name = "FILE")]
+    #[arg(long, global = true, value_name = "FILE", help_heading = "Input")]
     pub config: Option<PathBuf>,
     /// Print exactly one JSON document on stdout instead of tables.
-    #[arg(long, global = true)]
+    #[arg(long, global = true, help_heading = "Output")]
     pub json: bool,
     /// Directory for result files.
-    #[arg(long, global = true, value_name = "DIR", default_value = "results")]
+    #[arg(
+        long,
+        global = true,
+        value_name = "DIR",
+        default_value = "results",
+        help_heading = "Output"
+    )]
     pub out: PathBuf,
     /// Number of benches, head + body + tail (dragon.benches).
-    #[arg(long, global = true, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "N",
+        help_heading = "Dragon"
+    )]
     pub benches: Option<i64>,
     /// Board width in metres (dragon.width_m); also --board-width, beside the animation's
     /// --frame-width in pixels.
@@ -77,27 +89,58 @@ pub struct CommonArgs {
         global = true,
         allow_negative_numbers = true,
         value_name = "M",
-        visible_alias = "board-width"
+        visible_alias = "board-width",
+        help_heading = "Dragon"
     )]
     pub width: Option<f64>,
     /// Spiral pitch in metres (coil.pitch_m; turn.pitch_m for `turn` and `max-speed`).
-    #[arg(long, global = true, allow_negative_numbers = true, value_name = "M")]
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "M",
+        help_heading = "Coil and turn"
+    )]
     pub pitch: Option<f64>,
     /// Head speed in m/s (coil.head_speed_m_s; turn.head_speed_m_s for `turn` and `max-speed`).
-    #[arg(long, global = true, allow_negative_numbers = true, value_name = "M_S")]
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "M/S",
+        help_heading = "Coil and turn"
+    )]
     pub head_speed: Option<f64>,
     /// Turns at the head's start, θ₀ = 2π·N (coil.start_turn).
-    #[arg(long, global = true, allow_negative_numbers = true, value_name = "N")]
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "N",
+        help_heading = "Coil and turn"
+    )]
     pub start_turn: Option<f64>,
     /// Turnaround circle radius in metres (turn.radius_m).
-    #[arg(long, global = true, allow_negative_numbers = true, value_name = "M")]
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "M",
+        help_heading = "Coil and turn"
+    )]
     pub radius: Option<f64>,
     /// First arc radius over second (turn.ratio).
-    #[arg(long, global = true, allow_negative_numbers = true, value_name = "K")]
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "K",
+        help_heading = "Coil and turn"
+    )]
     pub ratio: Option<f64>,
     /// A TOML file whose [route] table replaces the configuration's (perform, animate,
     /// max-speed); without one, the contest route of question 4.
-    #[arg(long, global = true, value_name = "FILE")]
+    #[arg(long, global = true, value_name = "FILE", help_heading = "Input")]
     pub route: Option<PathBuf>,
 }
 

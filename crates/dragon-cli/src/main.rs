@@ -21,23 +21,42 @@ struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Question 1: positions and speeds along the coil-in spiral (result1.xlsx).
+    #[command(after_help = "Example:\n  dragon coil --csv --out results")]
     Coil(cmd::coil::CoilArgs),
     /// Question 2: the termination time and the state at it (result2.xlsx).
+    #[command(after_help = "Example:\n  dragon collide --trace results/separation.csv")]
     Collide(cmd::collide::CollideArgs),
     /// Question 3: the minimum pitch for the turnaround circle; --scan for a range.
+    #[command(after_help = "Example:\n  dragon min-pitch --scan 0.44:0.46:0.001")]
     MinPitch(cmd::min_pitch::MinPitchArgs),
     /// Question 4: the S-curve turnaround and its state table (result4.xlsx).
+    #[command(after_help = "Example:\n  dragon turn --shortest --ratio 1")]
     Turn(cmd::turn::TurnArgs),
     /// Question 5: the largest head speed under the handle-speed limit.
+    #[command(after_help = "Example:\n  dragon max-speed --min-head-speed 1.0")]
     MaxSpeed(cmd::max_speed::MaxSpeedArgs),
     /// Every question, with one summary.md.
+    #[command(after_help = "Example:\n  dragon solve --out results")]
     Solve(cmd::solve::SolveArgs),
     /// The paper's figures, SVG and PNG, in <out>/figures/.
+    #[command(after_help = "Example:\n  dragon plot --lang zh")]
     Plot(cmd::plot::PlotArgs),
     /// The whole performance as an animated GIF and a self-contained HTML page.
+    #[command(after_help = "Example:\n  dragon animate --route routes/parade.toml --speedup 20")]
     Animate(cmd::animate::AnimateArgs),
     /// The whole performance on any route (--route FILE): contacts, chain jumps, speeds, footprint.
+    #[command(after_help = "Example:\n  dragon perform --config routes/figure-eight.toml --table")]
     Perform(cmd::perform::PerformArgs),
+    /// Shell completions for dragon, on stdout.
+    #[command(after_help = "Example:\n  dragon completions bash > /etc/bash_completion.d/dragon")]
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// The manual page (roff), on stdout.
+    #[command(after_help = "Example:\n  dragon man > dragon.1 && man ./dragon.1")]
+    Man,
     /// The live explorer: a page and a JSON API on http://127.0.0.1:8080/.
     Serve(cmd::serve::ServeArgs),
 }
@@ -54,6 +73,22 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Plot(a) => cmd::plot::run(a, common.context(Section::Coil)?),
         Command::Animate(a) => cmd::animate::run(a, common.context(Section::Turn)?),
         Command::Perform(a) => cmd::perform::run(a, common.context(Section::Turn)?),
+        Command::Completions { shell } => {
+            use clap::CommandFactory as _;
+            let mut out = Vec::new();
+            clap_complete::generate(*shell, &mut Cli::command(), "dragon", &mut out);
+            common::emit(&String::from_utf8_lossy(&out));
+            Ok(())
+        }
+        Command::Man => {
+            use clap::CommandFactory as _;
+            let mut out = Vec::new();
+            clap_mangen::Man::new(Cli::command())
+                .render(&mut out)
+                .map_err(|e| CliError::Failure(e.to_string()))?;
+            common::emit(&String::from_utf8_lossy(&out));
+            Ok(())
+        }
         Command::Serve(a) => cmd::serve::run(a, common.context(Section::Coil)?, common),
     }
 }
@@ -86,7 +121,15 @@ fn main() {
             // One line, like every other bad input: clap's first line names the flag and why.
             let text = e.render().to_string();
             let first = text.lines().next().unwrap_or("invalid arguments");
-            crate::common::emit_err(&format!("dragon: {}", first.trim_start_matches("error: ")));
+            // clap's suggestion ("tip: a similar argument exists: ...") on the same line.
+            let tip = text
+                .lines()
+                .find_map(|l| l.trim().strip_prefix("tip: "))
+                .map_or(String::new(), |t| format!("; {t}"));
+            crate::common::emit_err(&format!(
+                "dragon: {}{tip} (dragon --help lists the flags)",
+                first.trim_start_matches("error: ")
+            ));
             std::process::exit(2);
         }
     };

@@ -163,3 +163,27 @@ fn solve_writes_the_summary() {
     let md = std::fs::read_to_string(dir.path().join("results/summary.md")).unwrap();
     assert!(md.contains("Question 1") && md.contains("5.799209"));
 }
+
+#[test]
+fn an_unknown_flag_gets_a_suggestion_on_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dragon(dir.path(), &["coil", "--pich", "0.5"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("'--pitch'"), "{err}");
+}
+
+#[test]
+fn completions_and_the_manual_page_are_generated() {
+    let dir = tempfile::tempdir().unwrap();
+    for (args, needle) in [
+        (&["completions", "bash"][..], "perform"),
+        (&["completions", "zsh"][..], "min-pitch"),
+        (&["man"][..], ".TH"),
+    ] {
+        let out = dragon(dir.path(), args);
+        assert!(out.status.success(), "{args:?}");
+        assert!(String::from_utf8_lossy(&out.stdout).contains(needle), "{args:?}");
+    }
+}

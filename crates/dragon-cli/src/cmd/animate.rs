@@ -18,7 +18,7 @@ use crate::common::{CliError, Context, emit, print_json};
 #[derive(Args, Clone, Debug)]
 pub struct AnimateArgs {
     /// Label language: `en` (default) or `zh` (needs the fonts-wqy-microhei package).
-    #[arg(long, value_name = "LANG", default_value = "en", value_parser = parse_lang)]
+    #[arg(long, value_name = "en|zh", default_value = "en", value_parser = parse_lang)]
     pub lang: Lang,
     /// Frames per second of playback (animate.fps).
     #[arg(long, allow_negative_numbers = true)]

@@ -19,7 +19,7 @@ pub const PROFILE_STEP_S: f64 = 0.05;
 #[derive(Args, Clone, Debug, Default)]
 pub struct MaxSpeedArgs {
     /// Handle-speed limit in m/s (turn.max_handle_speed_m_s).
-    #[arg(long, allow_negative_numbers = true, value_name = "M_S")]
+    #[arg(long, allow_negative_numbers = true, value_name = "M/S")]
     pub limit: Option<f64>,
     /// Write the largest speed ratio against time (at 1 m/s) as CSV.
     #[arg(long, value_name = "FILE")]

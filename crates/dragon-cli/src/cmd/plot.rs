@@ -27,7 +27,7 @@ use crate::common::{CliError, Context, Part, print_json};
 #[derive(Args, Clone, Debug, Default)]
 pub struct PlotArgs {
     /// Label language: `en` (default) or `zh` (needs the fonts-wqy-microhei package).
-    #[arg(long, value_name = "LANG", default_value = "en", value_parser = parse_lang)]
+    #[arg(long, value_name = "en|zh", default_value = "en", value_parser = parse_lang)]
     pub lang: Lang,
 }
 
