@@ -36,7 +36,7 @@ impl std::fmt::Display for CliError {
 
 impl From<InputError> for CliError {
     fn from(e: InputError) -> Self {
-        Self::Input(e.to_string())
+        Self::Input(dragon_io::keys::input_message(&e))
     }
 }
 
@@ -59,38 +59,88 @@ pub enum Section {
 #[derive(Args, Clone, Debug, Default)]
 pub struct CommonArgs {
     /// TOML configuration file (every key optional; contest values by default).
-    #[arg(long, global = true, value_name = "FILE")]
+    #[arg(long, global = true, value_name = "FILE", help_heading = "Input")]
     pub config: Option<PathBuf>,
     /// Print exactly one JSON document on stdout instead of tables.
-    #[arg(long, global = true)]
+    #[arg(long, global = true, help_heading = "Output")]
     pub json: bool,
     /// Directory for result files.
-    #[arg(long, global = true, value_name = "DIR", default_value = "results")]
+    #[arg(
+        long,
+        global = true,
+        value_name = "DIR",
+        default_value = "results",
+        help_heading = "Output"
+    )]
     pub out: PathBuf,
     /// Number of benches, head + body + tail (dragon.benches).
-    #[arg(long, global = true, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "N",
+        help_heading = "Dragon"
+    )]
     pub benches: Option<i64>,
-    /// Board width in metres (dragon.width_m).
-    #[arg(long, global = true, allow_negative_numbers = true, value_name = "M")]
+    /// Board width in metres (dragon.width_m); also --board-width, beside the animation's
+    /// --frame-width in pixels.
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "M",
+        visible_alias = "board-width",
+        help_heading = "Dragon"
+    )]
     pub width: Option<f64>,
     /// Spiral pitch in metres (coil.pitch_m; turn.pitch_m for `turn` and `max-speed`).
-    #[arg(long, global = true, allow_negative_numbers = true, value_name = "M")]
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "M",
+        help_heading = "Coil and turn"
+    )]
     pub pitch: Option<f64>,
     /// Head speed in m/s (coil.head_speed_m_s; turn.head_speed_m_s for `turn` and `max-speed`).
-    #[arg(long, global = true, allow_negative_numbers = true, value_name = "M_S")]
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "M/S",
+        help_heading = "Coil and turn"
+    )]
     pub head_speed: Option<f64>,
     /// Turns at the head's start, θ₀ = 2π·N (coil.start_turn).
-    #[arg(long, global = true, allow_negative_numbers = true, value_name = "N")]
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "N",
+        help_heading = "Coil and turn"
+    )]
     pub start_turn: Option<f64>,
     /// Turnaround circle radius in metres (turn.radius_m).
-    #[arg(long, global = true, allow_negative_numbers = true, value_name = "M")]
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "M",
+        help_heading = "Coil and turn"
+    )]
     pub radius: Option<f64>,
     /// First arc radius over second (turn.ratio).
-    #[arg(long, global = true, allow_negative_numbers = true, value_name = "K")]
+    #[arg(
+        long,
+        global = true,
+        allow_negative_numbers = true,
+        value_name = "K",
+        help_heading = "Coil and turn"
+    )]
     pub ratio: Option<f64>,
     /// A TOML file whose [route] table replaces the configuration's (perform, animate,
     /// max-speed); without one, the contest route of question 4.
-    #[arg(long, global = true, value_name = "FILE")]
+    #[arg(long, global = true, value_name = "FILE", help_heading = "Input")]
     pub route: Option<PathBuf>,
 }
 
@@ -150,6 +200,12 @@ impl CommonArgs {
             config.route = Some(Config::load_route(path)?);
         }
         config.validate()?;
+        if self.out.exists() && !self.out.is_dir() {
+            return Err(CliError::Input(format!(
+                "--out: {} is a file, not a directory",
+                self.out.display()
+            )));
+        }
         Ok(Context {
             config,
             json: self.json,
@@ -185,11 +241,85 @@ impl Context {
     }
 }
 
+/// Progress of a long loop on stderr: a bar with an ETA on a terminal, and a plain line every
+/// tenth of the way otherwise (a log, a pipe), so a long run is never silent.
+pub struct Progress {
+    bar: Option<indicatif::ProgressBar>,
+    what: &'static str,
+    len: u64,
+    done: std::sync::atomic::AtomicU64,
+    started: std::time::Instant,
+}
+
+impl Progress {
+    /// Progress over `len` items called `what`.
+    pub fn new(len: u64, what: &'static str) -> Self {
+        use std::io::IsTerminal as _;
+        let bar = std::io::stderr().is_terminal().then(|| {
+            let bar = indicatif::ProgressBar::new(len);
+            if let Ok(style) = indicatif::ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} {msg} {elapsed}, about {eta} left",
+            ) {
+                bar.set_style(style);
+            }
+            bar.set_message(what);
+            bar
+        });
+        Self {
+            bar,
+            what,
+            len,
+            done: std::sync::atomic::AtomicU64::new(0),
+            started: std::time::Instant::now(),
+        }
+    }
+
+    /// One more item done (from any thread).
+    pub fn inc(&self) {
+        let done = self.done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        if let Some(bar) = &self.bar {
+            bar.inc(1);
+            return;
+        }
+        let tenth = (self.len / 10).max(1);
+        if done.is_multiple_of(tenth) && done < self.len {
+            let elapsed = self.started.elapsed().as_secs_f64();
+            let left = elapsed * (self.len - done) as f64 / done as f64;
+            emit_err(&format!(
+                "dragon: {done}/{} {} in {elapsed:.1} s, about {left:.0} s left",
+                self.len, self.what
+            ));
+        }
+    }
+
+    /// Done: clear the bar.
+    pub fn finish(&self) {
+        if let Some(bar) = &self.bar {
+            bar.finish_and_clear();
+        }
+    }
+}
+
 /// Write `text` to stdout; a reader that went away (a closed pipe) is not an error.
 pub fn emit(text: &str) {
     use std::io::Write as _;
     let mut out = std::io::stdout().lock();
-    let _ = out.write_all(text.as_bytes()).and_then(|()| out.flush());
+    if let Err(e) = out.write_all(text.as_bytes()).and_then(|()| out.flush())
+        && e.kind() != std::io::ErrorKind::BrokenPipe
+    {
+        let _ = STDOUT_FAILURE.set(e.to_string());
+    }
+}
+
+/// The first failure to write stdout (other than a reader going away), reported by `main`
+/// as exit code 1 once the command is done.
+pub static STDOUT_FAILURE: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+
+/// Write a line to stderr; if stderr itself cannot be written there is nobody to tell.
+pub fn emit_err(text: &str) {
+    use std::io::Write as _;
+    let mut err = std::io::stderr().lock();
+    let _ = writeln!(err, "{text}");
 }
 
 /// Print a JSON document on stdout.
@@ -308,4 +438,6 @@ pub struct Part {
     pub markdown: String,
     /// Files written.
     pub files: Vec<PathBuf>,
+    /// The answer in one line, for the compact summary.
+    pub headline: String,
 }

@@ -19,6 +19,7 @@ use dragon_core::solve::turnaround::{ShortestOptions, shortest_turn};
 
 use crate::config::Config;
 use crate::document::pitch_problem;
+use crate::keys::input_message;
 
 /// Why a key, an axis or a map file is unusable: one line naming what and why.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -326,7 +327,7 @@ impl Answer {
                     Ok(Termination::ReachesCentre { time_s }) => none(&format_args!(
                         "the head reaches the centre at t = {time_s:.3} s before any contact"
                     )),
-                    Err(e) => invalid(&e),
+                    Err(e) => invalid(&input_message(&e)),
                 }
             }
             Self::MinPitch => {
@@ -346,7 +347,7 @@ impl Answer {
                 });
                 match found {
                     Ok(r) => P::ok(r.pitch_m),
-                    Err(e) => none(&e),
+                    Err(e) => none(&input_message(&e)),
                 }
             }
             Self::TurnLength | Self::ShortestRadius | Self::MaxSpeed => {
@@ -364,7 +365,7 @@ impl Answer {
                 };
                 match answer {
                     Ok(v) => P::ok(v),
-                    Err(e) => none(&e),
+                    Err(e) => none(&input_message(&e)),
                 }
             }
             Self::PerformSpeedLimit | Self::PerformFirstContact => {

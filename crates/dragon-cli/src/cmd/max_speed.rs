@@ -5,11 +5,12 @@ use std::path::PathBuf;
 
 use clap::Args;
 use dragon_core::solve::max_speed::{MaxSpeed, max_head_speed, ratio_profile};
+use dragon_core::solve::perform::SpeedLimit;
 use dragon_core::solve::turnaround::{ShortestOptions, Turnaround, shortest_turn};
 use serde_json::{Value, json};
 
 use crate::cmd::turn::setup;
-use crate::common::{CliError, Context, Part, print_json, render_rows};
+use crate::common::{CliError, Context, Part, emit, print_json, render_rows};
 
 /// Step of the `--profile` CSV, in seconds at 1 m/s.
 pub const PROFILE_STEP_S: f64 = 0.05;
@@ -18,14 +19,18 @@ pub const PROFILE_STEP_S: f64 = 0.05;
 #[derive(Args, Clone, Debug, Default)]
 pub struct MaxSpeedArgs {
     /// Handle-speed limit in m/s (turn.max_handle_speed_m_s).
-    #[arg(long, allow_negative_numbers = true, value_name = "M_S")]
+    #[arg(long, allow_negative_numbers = true, value_name = "M/S")]
     pub limit: Option<f64>,
     /// Write the largest speed ratio against time (at 1 m/s) as CSV.
     #[arg(long, value_name = "FILE")]
     pub profile: Option<PathBuf>,
-    /// Use the shortest passable turn instead of the configured one.
+    /// Use the shortest passable turn instead of the configured one (it sits where the chain
+    /// folds, so its v_max tends to 0; see --min-head-speed).
     #[arg(long)]
     pub shortest: bool,
+    /// Find the shortest turn (tangent points moved in) whose v_max is at least this speed.
+    #[arg(long, value_name = "M/S", allow_negative_numbers = true)]
+    pub min_head_speed: Option<f64>,
 }
 
 /// One row of the table over k: the answer, or why there is none.
@@ -54,10 +59,30 @@ pub fn compute(args: &MaxSpeedArgs, ctx: &mut Context) -> Result<MaxSpeedResult,
     let limit = ctx.config.turn.max_handle_speed_m_s;
     let mut setup = setup(ctx)?;
     let mut shortest = None;
-    if args.shortest {
+    if args.shortest || args.min_head_speed.is_some() {
         let s = shortest_turn(&setup, &ShortestOptions::default())?;
         shortest = Some(dragon_io::document::shortest_json(&s));
-        setup = setup.with_radius(s.radius_m);
+        match args.min_head_speed {
+            None => setup = setup.with_radius(s.radius_m),
+            Some(v) => {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(CliError::Input(format!(
+                        "--min-head-speed: must be a finite positive speed, got {v}"
+                    )));
+                }
+                match dragon_core::solve::max_speed::shortest_turn_for_speed(
+                    &setup, limit, v, s.radius_m,
+                )? {
+                    Some((radius, _)) => setup = setup.with_radius(radius),
+                    None => {
+                        return Err(CliError::Input(format!(
+                            "--min-head-speed: even the configured turn (r = {} m) allows less than {v} m/s",
+                            setup.radius_m
+                        )));
+                    }
+                }
+            }
+        }
     }
     let answer = max_head_speed(&setup, limit)?;
     let ratios = dragon_io::document::speed_ratio_rows(&setup, &answer, limit);
@@ -109,7 +134,18 @@ fn ratio_notes(rows: &[RatioRow]) -> String {
 fn answer_text(r: &MaxSpeedResult) -> String {
     let m = &r.answer;
     let d = &r.setup.dragon;
-    format!(
+    let note = match &r.shortest {
+        Some(s) if (s["radius_m"].as_f64() == Some(r.setup.radius_m)) => format!(
+            "Note: this is the shortest passable turn (tangent points on r = {:.7} m). It sits at the fold, where the rear handle of a bench loses its grip on the tighter arc, so the speed ratio there grows without bound and v_max tends to 0. Ask instead for the shortest turn that still allows a useful speed: --min-head-speed V.\n\n",
+            r.setup.radius_m
+        ),
+        Some(_) => format!(
+            "The shortest turn that allows this head speed: tangent points on r = {:.7} m.\n\n",
+            r.setup.radius_m
+        ),
+        None => String::new(),
+    };
+    note + &format!(
         "v_max = {:.9} m/s (limit {} m/s): the largest speed ratio is {:.9}, reached by handle {} \
          ({}, {}) at t = {:.6} s on the question-4 clock at 1 m/s\n\
          searched head positions {:.3}..{:.3} m of route (the dragon's passage through the turn), \
@@ -129,8 +165,61 @@ fn answer_text(r: &MaxSpeedResult) -> String {
     )
 }
 
+/// `dragon max-speed` on the `[route]` in force (a `--route FILE` or a `[route]` table).
+fn run_on_route(args: &MaxSpeedArgs, ctx: &Context) -> Result<(), CliError> {
+    let mut p = ctx.config.performance()?;
+    if let Some(v) = args.limit {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(CliError::Input(format!(
+                "--limit: must be a finite positive speed, got {v}"
+            )));
+        }
+        p.max_handle_speed_m_s = v;
+    }
+    let answer = dragon_core::solve::perform::speed_limit(&p)
+        .map_err(|e| CliError::from(dragon_io::document::perform_error(e)))?;
+    let d = &p.dragon;
+    match answer {
+        SpeedLimit::Bounded {
+            peak,
+            head_speed_m_s,
+        } => {
+            if ctx.json {
+                return print_json(&json!({
+                    "head_speed_m_s": head_speed_m_s,
+                    "max_ratio": peak.ratio,
+                    "time_s": peak.time_s,
+                    "handle": peak.handle,
+                    "handle_name": d.handle_name(peak.handle),
+                    "limit_m_s": p.max_handle_speed_m_s,
+                    "route": true,
+                    "chain_jump": null,
+                }));
+            }
+            emit(&format!(
+                "v_max = {head_speed_m_s:.9} m/s (limit {} m/s) on the route: the largest speed ratio is {:.9}, reached by handle {} ({}, {}) at t = {:.6} s on the route's clock at {} m/s\n",
+                p.max_handle_speed_m_s,
+                peak.ratio,
+                peak.handle,
+                d.handle_name_en(peak.handle),
+                d.handle_name(peak.handle),
+                peak.time_s * p.head_speed_m_s,
+                1.0
+            ));
+            Ok(())
+        }
+        SpeedLimit::Unbounded(j) => Err(CliError::Input(format!(
+            "route: the chain cannot follow this route continuously (handle {} at t = {:.6} s), so handle speeds are unbounded and no head speed keeps them under the limit",
+            j.handle, j.time_s
+        ))),
+    }
+}
+
 /// Run `dragon max-speed`.
 pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), CliError> {
+    if ctx.config.route.is_some() {
+        return run_on_route(args, &ctx);
+    }
     let r = compute(args, &mut ctx)?;
     let m = &r.answer;
     if ctx.json {
@@ -139,16 +228,18 @@ pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), CliError> {
         doc["files"] = json!(r.files);
         return print_json(&doc);
     }
-    println!(
-        "Question 5: turn on r = {} m, pitch {} m, ratio {}\n",
-        r.setup.radius_m, r.setup.pitch_m, r.setup.ratio
+    crate::common::emit(
+        &(format!(
+            "Question 5: turn on r = {} m, pitch {} m, ratio {}\n",
+            r.setup.radius_m, r.setup.pitch_m, r.setup.ratio
+        ) + "\n"),
     );
-    print!("{}", answer_text(&r));
-    println!("\nHow the limit moves with the arc-radius ratio:\n");
-    print!("{}", render_rows(&ratio_table(&r.ratios), false));
-    print!("{}", ratio_notes(&r.ratios));
+    crate::common::emit(&answer_text(&r));
+    crate::common::emit("\nHow the limit moves with the arc-radius ratio:\n\n");
+    crate::common::emit(&render_rows(&ratio_table(&r.ratios), false));
+    crate::common::emit(&ratio_notes(&r.ratios));
     for f in &r.files {
-        println!("\nwrote {}", f.display());
+        crate::common::emit(&(format!("\nwrote {}", f.display()) + "\n"));
     }
     Ok(())
 }
@@ -164,6 +255,10 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
     Ok(Part {
         title: "Question 5: maximum head speed".into(),
         markdown,
+        headline: format!(
+            "v_max = {:.9} m/s (handle {})",
+            r.answer.head_speed_m_s, r.answer.handle
+        ),
         files: r.files,
     })
 }

@@ -102,9 +102,9 @@ pub fn compute(args: &TurnArgs, ctx: &mut Context) -> Result<TurnResult, CliErro
     let jump = dragon_core::solve::turnaround::first_jump(&setup)?
         .map(|j| dragon_core::solve::turnaround::Obstacle::Jump(j).to_string());
     if let Some(j) = &jump {
-        eprintln!(
+        crate::common::emit_err(&format!(
             "dragon: warning: the chain cannot follow this turn continuously, so speeds in the table are unbounded near that moment: {j}"
-        );
+        ));
     }
     Ok(TurnResult {
         setup,
@@ -201,26 +201,29 @@ pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), CliError> {
         doc["files"] = json!(r.files);
         return print_json(&doc);
     }
-    println!(
-        "Question 4: turnaround on r = {} m, pitch {} m, ratio {}, head speed {} m/s (t = 0 at the start of the turn)\n",
-        g.radius_m, g.spiral.pitch_m, g.ratio, r.setup.head_speed_m_s
+    crate::common::emit(
+        &(format!(
+            "Question 4: turnaround on r = {} m, pitch {} m, ratio {}, head speed {} m/s (t = 0 at the start of the turn)\n",
+            g.radius_m, g.spiral.pitch_m, g.ratio, r.setup.head_speed_m_s
+        ) + "\n"),
     );
-    print!("{}", render_rows(&geometry_rows(g), false));
-    println!("\nCan the arcs be changed to shorten the turn?\n");
-    print!("{}", render_rows(&ratio_rows(&r.study), false));
-    println!("{}\n", r.study.conclusion());
+    crate::common::emit(&render_rows(&geometry_rows(g), false));
+    crate::common::emit("\nCan the arcs be changed to shorten the turn?\n\n");
+    crate::common::emit(&render_rows(&ratio_rows(&r.study), false));
+    crate::common::emit(&(format!("{}\n", r.study.conclusion()) + "\n"));
     if let Some(s) = &r.shortest {
-        println!("{}", shortest_text(s, g));
+        crate::common::emit(&(shortest_text(s, g) + "\n"));
     }
     if let Some(s) = &r.shortest_equal_arcs {
-        println!("With equal arcs (k = 1) instead:\n{}", shortest_text(s, g));
+        crate::common::emit(
+            &(format!("With equal arcs (k = 1) instead:\n{}", shortest_text(s, g)) + "\n"),
+        );
     }
-    print!(
-        "{}",
-        summary_table(&r.table, &dragon, &r.columns, &handles, false)
-    );
+    crate::common::emit(&summary_table(
+        &r.table, &dragon, &r.columns, &handles, false,
+    ));
     for f in &r.files {
-        println!("\nwrote {}", f.display());
+        crate::common::emit(&(format!("\nwrote {}", f.display()) + "\n"));
     }
     Ok(())
 }
@@ -257,6 +260,16 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
     Ok(Part {
         title: "Question 4: turnaround".into(),
         markdown,
+        headline: format!(
+            "turn length {:.6} m, radii {:.6} / {:.6} m{}",
+            r.geometry.length_m(),
+            r.geometry.radii_m[0],
+            r.geometry.radii_m[1],
+            r.shortest.as_ref().map_or(String::new(), |s| format!(
+                "; shortest passable r = {:.7} m",
+                s.radius_m
+            ))
+        ),
         files: r.files,
     })
 }

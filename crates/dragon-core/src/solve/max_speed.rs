@@ -38,7 +38,7 @@
 
 use crate::chain::Formation;
 use crate::dragon::Dragon;
-use crate::error::{InputError, positive};
+use crate::error::{InputError, Quantity, positive};
 use crate::roots::golden_max;
 use crate::route::Route;
 use crate::solve::turnaround::{Obstacle, Turnaround, first_jump};
@@ -143,7 +143,7 @@ impl<'a> RatioEvaluator<'a> {
 
 fn place_error(sigma: f64) -> InputError {
     InputError::new(
-        "turn.radius_m",
+        Quantity::TurnRadius,
         format!("the dragon cannot be placed with its head at route position {sigma} m"),
     )
 }
@@ -159,12 +159,12 @@ pub fn max_head_speed_with_step(
     limit_m_s: f64,
     scan_step_m: f64,
 ) -> Result<MaxSpeed, InputError> {
-    positive("turn.max_handle_speed_m_s", limit_m_s)?;
-    positive("max_speed.scan_step_m", scan_step_m)?;
+    positive(Quantity::HandleSpeedLimit, limit_m_s)?;
+    positive(Quantity::SpeedScanStep, scan_step_m)?;
     setup.validate()?;
     if let Some(j) = first_jump(setup)? {
         return Err(InputError::new(
-            "turn.ratio",
+            Quantity::TurnRatio,
             format!(
                 "the chain cannot follow this turn continuously, so handle speeds are unbounded: {}",
                 Obstacle::Jump(j)
@@ -263,6 +263,53 @@ pub(crate) fn certified_peak(
     Ok((best, h, lipschitz))
 }
 
+/// Radii scanned between the shortest passable turn and the configured one by
+/// [`shortest_turn_for_speed`] before its crossing is refined.
+pub const FOR_SPEED_SCAN: usize = 24;
+
+/// The shortest turn (tangent points on the smallest circle, between `from_radius_m` and the
+/// setting's radius) whose maximum head speed under `limit_m_s` is at least
+/// `min_head_speed_m_s`, with that maximum.
+///
+/// The shortest passable turn sits where the chain starts to fold, so its v_max tends to 0;
+/// v_max grows as the circle widens. Radii are scanned from `from_radius_m` up in
+/// [`FOR_SPEED_SCAN`] steps; the first that reaches the speed is refined by bisection with
+/// its predecessor to 1e-7 m. `None` if even the setting's own radius is too slow.
+pub fn shortest_turn_for_speed(
+    setup: &Turnaround,
+    limit_m_s: f64,
+    min_head_speed_m_s: f64,
+    from_radius_m: f64,
+) -> Result<Option<(f64, MaxSpeed)>, InputError> {
+    positive(Quantity::TurnHeadSpeed, min_head_speed_m_s)?;
+    let fast_enough = |radius_m: f64| -> Option<MaxSpeed> {
+        max_head_speed(&setup.with_radius(radius_m), limit_m_s)
+            .ok()
+            .filter(|m| m.head_speed_m_s >= min_head_speed_m_s)
+    };
+    let (lo, hi) = (from_radius_m, setup.radius_m);
+    let mut below = lo;
+    for k in 0..=FOR_SPEED_SCAN {
+        let r = lo + (hi - lo) * k as f64 / FOR_SPEED_SCAN as f64;
+        if let Some(mut best) = fast_enough(r) {
+            let (mut a, mut b) = (below, r);
+            while b - a > 1e-7 {
+                let mid = 0.5 * (a + b);
+                match fast_enough(mid) {
+                    Some(m) => {
+                        b = mid;
+                        best = m;
+                    }
+                    None => a = mid,
+                }
+            }
+            return Ok(Some((b, best)));
+        }
+        below = r;
+    }
+    Ok(None)
+}
+
 /// One point of the ratio profile.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ProfilePoint {
@@ -276,7 +323,7 @@ pub struct ProfilePoint {
 
 /// The largest ratio against time over the passage, every `step_s` (at 1 m/s).
 pub fn ratio_profile(setup: &Turnaround, step_s: f64) -> Result<Vec<ProfilePoint>, InputError> {
-    positive("max_speed.profile_step_s", step_s)?;
+    positive(Quantity::SpeedProfileStep, step_s)?;
     setup.validate()?;
     let route = setup.geometry()?.route();
     let (from, to) = setup.passage_sigma_m()?;
@@ -301,7 +348,7 @@ pub fn full_formation_peak(setup: &Turnaround, head_sigma_m: f64) -> Result<Rati
     let motion = setup.motion()?;
     let f = motion
         .formation_at(head_sigma_m / setup.head_speed_m_s)
-        .map_err(|e| InputError::new("turn.radius_m", e.to_string()))?;
+        .map_err(|e| InputError::new(Quantity::TurnRadius, e.to_string()))?;
     let (ratio, handle) = f
         .handles()
         .iter()
@@ -368,6 +415,6 @@ mod tests {
     #[test]
     fn bad_limit_names_its_key() {
         let e = max_head_speed(&Turnaround::CONTEST, 0.0).unwrap_err();
-        assert_eq!(e.key, "turn.max_handle_speed_m_s");
+        assert_eq!(e.quantity, Quantity::HandleSpeedLimit);
     }
 }
