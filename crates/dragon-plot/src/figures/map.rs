@@ -196,6 +196,12 @@ fn contour_segments(m: &MapData, level: f64) -> Vec<[DVec2; 2]> {
     out
 }
 
+/// The legend entry of the hatched points.
+fn no_answer_entry(theme: &Theme) -> (Swatch, String) {
+    let text = theme.pick("no answer or failed (hatched)", "无解或失败（斜线）");
+    (Swatch::Fill(NO_ANSWER_FILL, HATCH), text.to_string())
+}
+
 /// A value chart over `view` with its axes drawn, its margins, and the spacing of hatch lines
 /// in axis units (about 9 SVG units apart, at 45° on screen).
 fn axis_chart<'a, 'b>(
@@ -319,12 +325,7 @@ impl MapFigure<'_> {
             .push(self.colour_bar(&bar_area, theme, lo, hi, &ticks, margins)?);
         let mut entries = Vec::new();
         if answered < m.values.len() {
-            entries.push((
-                Swatch::Fill(NO_ANSWER_FILL, HATCH),
-                theme
-                    .pick("no answer or failed (hatched)", "无解或失败（斜线）")
-                    .to_string(),
-            ));
+            entries.push(no_answer_entry(theme));
         }
         if m.contest.is_some() {
             entries.push((
@@ -468,12 +469,7 @@ impl MapFigure<'_> {
         }
         let mut entries = vec![(Swatch::Line(line, 3, false), m.z_label.clone())];
         if any_none {
-            entries.push((
-                Swatch::Fill(NO_ANSWER_FILL, HATCH),
-                theme
-                    .pick("no answer or failed (hatched)", "无解或失败（斜线）")
-                    .to_string(),
-            ));
+            entries.push(no_answer_entry(theme));
         }
         if m.contest.is_some() {
             entries.push((
