@@ -38,6 +38,8 @@ enum Command {
     Animate(cmd::animate::AnimateArgs),
     /// The whole performance on any route (--route FILE): contacts, chain jumps, speeds, footprint.
     Perform(cmd::perform::PerformArgs),
+    /// The route marked out on the ground: floor-plan.svg/.pdf, stakes.csv, cues.csv.
+    FloorPlan(cmd::floor_plan::FloorPlanArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -52,6 +54,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Plot(a) => cmd::plot::run(a, common.context(Section::Coil)?),
         Command::Animate(a) => cmd::animate::run(a, common.context(Section::Turn)?),
         Command::Perform(a) => cmd::perform::run(a, common.context(Section::Turn)?),
+        Command::FloorPlan(a) => cmd::floor_plan::run(a, common.context(Section::Turn)?),
     }
 }
 

@@ -19,6 +19,7 @@ pub mod route_description;
 pub mod segment;
 pub mod solve;
 pub mod spiral;
+pub mod stations;
 pub mod table;
 pub mod turn;
 

@@ -3,6 +3,7 @@
 pub mod animate;
 pub mod coil;
 pub mod collide;
+pub mod floor_plan;
 pub mod max_speed;
 pub mod min_pitch;
 pub mod perform;

@@ -1,0 +1,163 @@
+//! `dragon floor-plan`: the route in force marked out on the ground for a team: the sheet
+//! (`floor-plan.svg`, `floor-plan.pdf`), the stake list (`stakes.csv`) and the cue sheet
+//! (`cues.csv`, also printed). Everything is computed and drawn before the first file is
+//! written, so bad input leaves no file.
+
+use clap::Args;
+use dragon_floor::{FloorPlan, Paper, PlanOptions};
+use dragon_plot::{Lang, Theme};
+use serde_json::json;
+
+use crate::cmd::perform::analyse;
+use crate::cmd::plot::parse_lang;
+use crate::common::{CliError, Context, emit, print_json};
+
+/// Flags of `dragon floor-plan`.
+#[derive(Args, Clone, Debug)]
+pub struct FloorPlanArgs {
+    /// A stake every this many metres along the route.
+    #[arg(
+        long,
+        default_value_t = 1.0,
+        allow_negative_numbers = true,
+        value_name = "M"
+    )]
+    pub station_m: f64,
+    /// Label every this many stations.
+    #[arg(long, default_value_t = 5, value_name = "N")]
+    pub label_every: usize,
+    /// Margin around the footprint, in metres.
+    #[arg(
+        long,
+        default_value_t = 1.0,
+        allow_negative_numbers = true,
+        value_name = "M"
+    )]
+    pub clearance_m: f64,
+    /// Sheet: a4, a3, a2 or a1, landscape.
+    #[arg(long, default_value = "a3", value_parser = parse_paper)]
+    pub paper: Paper,
+    /// Label language: `en` (default) or `zh` (needs the fonts-wqy-microhei package).
+    #[arg(long, value_name = "LANG", default_value = "en", value_parser = parse_lang)]
+    pub lang: Lang,
+    /// Also write floor-plan.png, the sheet rasterised at this many pixels per millimetre.
+    #[arg(long, value_name = "PX_PER_MM")]
+    pub png: Option<f32>,
+}
+
+/// Parse `--paper`.
+fn parse_paper(s: &str) -> Result<Paper, String> {
+    Paper::parse(s).ok_or_else(|| format!("unknown paper `{s}`; use a4, a3, a2 or a1"))
+}
+
+/// Run `dragon floor-plan`.
+pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), CliError> {
+    if !(args.station_m.is_finite() && args.station_m > 0.0) {
+        return Err(CliError::Input(format!(
+            "--station-m: must be a finite positive number, got {}",
+            args.station_m
+        )));
+    }
+    let p = ctx.config.performance()?;
+    let theme = Theme::new(args.lang)?;
+    let options = PlanOptions {
+        station_m: args.station_m,
+        label_every: args.label_every,
+        clearance_m: args.clearance_m,
+        paper: args.paper,
+        route_name: ctx
+            .config
+            .route_config()
+            .name
+            .unwrap_or_else(|| "route".into()),
+        generated: dragon_floor::today_utc(),
+    };
+    // Check the cheap choices before the analysis.
+    if !(options.clearance_m.is_finite() && options.clearance_m >= 0.0) {
+        return Err(CliError::Input(format!(
+            "--clearance-m: must be a finite number ≥ 0, got {}",
+            options.clearance_m
+        )));
+    }
+    let report = analyse(&p)?;
+    let plan = FloorPlan::new(&p, &report, options)?;
+    let svg = dragon_floor::sheet_svg(&plan, args.lang, &theme.font.family);
+    let pdf = dragon_floor::svg_to_pdf(&svg, &theme.font.family, theme.font.data)
+        .map_err(|e| CliError::Failure(e.to_string()))?;
+    let stakes = dragon_floor::stakes_csv(&plan);
+    let cues = dragon_floor::cues_csv(&plan);
+    let png = match args.png {
+        Some(px_per_mm) if px_per_mm.is_finite() && px_per_mm > 0.0 && px_per_mm <= 40.0 => {
+            // usvg sees the sheet in CSS pixels, 96 to the inch.
+            Some(dragon_plot::render::rasterise(
+                &svg,
+                &theme,
+                px_per_mm * 25.4 / 96.0,
+            )?)
+        }
+        Some(v) => {
+            return Err(CliError::Input(format!(
+                "--png: must be between 0 and 40 pixels per millimetre, got {v}"
+            )));
+        }
+        None => None,
+    };
+    let mut files = Vec::new();
+    let mut outputs: Vec<(&str, &[u8])> = vec![
+        ("floor-plan.svg", svg.as_bytes()),
+        ("floor-plan.pdf", pdf.as_slice()),
+        ("stakes.csv", stakes.as_bytes()),
+        ("cues.csv", cues.as_bytes()),
+    ];
+    if let Some(png) = &png {
+        outputs.push(("floor-plan.png", png.as_slice()));
+    }
+    for (name, bytes) in outputs {
+        let path = ctx.out_path(name);
+        ctx.write(&path, bytes)?;
+        files.push(path);
+    }
+    let f = plan.footprint;
+    let c = plan.cleared();
+    let (w_mm, h_mm) = plan.options.paper.size_mm();
+    if ctx.json {
+        return print_json(&json!({
+            "scale": plan.scale_text(),
+            "scale_denominator": plan.map.scale,
+            "paper": { "name": plan.options.paper.name(), "width_mm": w_mm, "height_mm": h_mm, "orientation": "landscape" },
+            "footprint": {
+                "min_x_m": f.min_x_m, "max_x_m": f.max_x_m, "min_y_m": f.min_y_m, "max_y_m": f.max_y_m,
+                "width_m": f.size_m().0, "height_m": f.size_m().1,
+                "clearance_m": plan.options.clearance_m,
+                "cleared_width_m": c.size_m().0, "cleared_height_m": c.size_m().1,
+            },
+            "stakes": plan.stakes.len(),
+            "station_m": plan.options.station_m,
+            "length_m": plan.route.length_m(),
+            "duration_s": plan.duration_s(),
+            "time_s": [plan.span_s.0, plan.span_s.1],
+            "cues": plan.cues.len(),
+            "files": files,
+        }));
+    }
+    let (fw, fh) = f.size_m();
+    let mut text = format!(
+        "Floor plan of {}: scale {} on {} landscape, footprint {:.2} m × {:.2} m ({:.2} m × {:.2} m with {} m clearance), {} stakes, duration {:.3} s\n\n",
+        plan.options.route_name,
+        plan.scale_text(),
+        plan.options.paper.name(),
+        fw,
+        fh,
+        c.size_m().0,
+        c.size_m().1,
+        plan.options.clearance_m,
+        plan.stakes.len(),
+        plan.duration_s()
+    );
+    text.push_str(&dragon_floor::cue_table(&plan));
+    for f in &files {
+        text.push_str(&format!("wrote {}\n", f.display()));
+    }
+    emit(&text);
+    Ok(())
+}

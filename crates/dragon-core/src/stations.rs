@@ -1,0 +1,414 @@
+//! Setting a route out on the ground: stakes at regular stations and at every join, and the
+//! cues a leader calls during the performance.
+//!
+//! A *station* is a distance along the route, measured from its start (σ − σ_start), where a
+//! stake goes: every `station_m` metres, plus one at every join (the route's start, each
+//! segment's end). Each stake carries what a team needs to set it with a tape: its
+//! coordinates, the heading of the route there, and, on arcs and spirals, its distance and
+//! bearing from the segment's centre. Stations are placed by the route's own arc-length
+//! inverse, so consecutive ones are exactly `station_m` apart along the route.
+//!
+//! *Cues* are moments of the performance. The head's front handle moves at constant speed,
+//! so the head reaches station s at t = (σ_start + s − σ_clock) / v exactly. The tail bench
+//! reaches a join when its front handle does and has left it when its rear handle does; both
+//! moments come from [`head_sigma_with_handle_at`]. The fastest handles are found on the
+//! speed-ratio profile F(σ) (the largest |handle speed| / head speed of the formation with its
+//! head at σ): sampled every [`SCAN_STEP_M`], each local maximum refined by golden section.
+
+use glam::DVec2;
+
+use crate::chain::{Formation, Motion, PlaceError};
+use crate::error::{InputError, positive};
+use crate::roots::golden_max;
+use crate::route::{Route, RoutePoint};
+use crate::segment::{Segment, SegmentCurve};
+use crate::solve::max_speed::SCAN_STEP_M;
+use crate::solve::perform::head_sigma_with_handle_at;
+
+/// Most stations a plan may have.
+pub const MAX_STATIONS: f64 = 1e6;
+
+/// What a stake marks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StakeKind {
+    /// A regular station, every `station_m` metres from the route's start.
+    Station,
+    /// A join: the route's start (join 1), the end of segment k (join k + 1).
+    Join(usize),
+}
+
+/// Where a stake lies from the centre of its arc or spiral.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FromCentre {
+    /// The centre.
+    pub centre_m: DVec2,
+    /// Distance from the centre.
+    pub distance_m: f64,
+    /// Bearing from the centre, degrees counterclockwise from +x, in [0, 360).
+    pub bearing_deg: f64,
+}
+
+/// One stake on the ground.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stake {
+    /// Distance along the route from its start.
+    pub station_m: f64,
+    /// What it marks.
+    pub kind: StakeKind,
+    /// The route position (segment and natural parameter).
+    pub at: RoutePoint,
+    /// Coordinates.
+    pub position_m: DVec2,
+    /// Direction of travel, degrees counterclockwise from +x, in [0, 360).
+    pub heading_deg: f64,
+    /// Distance and bearing from the segment's centre (arcs and spirals).
+    pub from_centre: Option<FromCentre>,
+}
+
+/// Angle of `v` in degrees, in [0, 360).
+pub fn bearing_deg(v: DVec2) -> f64 {
+    let d = v.y.atan2(v.x).to_degrees();
+    if d < 0.0 { d + 360.0 } else { d }
+}
+
+fn stake(route: &Route, station_m: f64, kind: StakeKind, at: RoutePoint) -> Stake {
+    let frame = route.frame(at);
+    let segment: &Segment = &route.segments()[at.segment];
+    let from_centre = segment.centre().map(|c| FromCentre {
+        centre_m: c,
+        distance_m: (frame.position - c).length(),
+        bearing_deg: bearing_deg(frame.position - c),
+    });
+    Stake {
+        station_m,
+        kind,
+        at,
+        position_m: frame.position,
+        heading_deg: bearing_deg(frame.tangent),
+        from_centre,
+    }
+}
+
+/// Every stake of `route`: stations every `station_m` metres from its start to its end, and
+/// every join, in order along the route (a join that falls on a station comes after it).
+///
+/// Fails, naming `--station-m`, unless `station_m` is finite and positive and gives at most
+/// [`MAX_STATIONS`] stations.
+pub fn stakes(route: &Route, station_m: f64) -> Result<Vec<Stake>, InputError> {
+    const KEY: &str = "--station-m";
+    positive(KEY, station_m)?;
+    let (start, length) = (route.sigma_start_m(), route.length_m());
+    if !(start.is_finite() && length.is_finite()) {
+        return Err(InputError::new(
+            "route",
+            "a floor plan needs a route with a finite start and end",
+        ));
+    }
+    let count = (length / station_m * (1.0 + 1e-12)).floor();
+    if count > MAX_STATIONS {
+        return Err(InputError::new(
+            KEY,
+            format!(
+                "{station_m} m gives {count} stations on a {length:.3} m route; at most {MAX_STATIONS}"
+            ),
+        ));
+    }
+    let segments = route.segments();
+    let mut out = Vec::with_capacity(count as usize + segments.len() + 2);
+    let mut join = 0;
+    let join_at = |k: usize| -> (f64, RoutePoint) {
+        if k < segments.len() {
+            let at = RoutePoint {
+                segment: k,
+                param: segments[k].start_param(),
+            };
+            (route.segment_start_m(k) - start, at)
+        } else {
+            let last = segments.len() - 1;
+            let at = RoutePoint {
+                segment: last,
+                param: segments[last].end_param(),
+            };
+            (length, at)
+        }
+    };
+    for i in 0..=count as usize {
+        let s = (i as f64 * station_m).min(length);
+        while join <= segments.len() && join_at(join).0 < s {
+            let (sj, at) = join_at(join);
+            out.push(stake(route, sj, StakeKind::Join(join + 1), at));
+            join += 1;
+        }
+        let at = route.locate(start + s).ok_or_else(|| {
+            InputError::new("route", format!("station {s} m is not on the route"))
+        })?;
+        out.push(stake(route, s, StakeKind::Station, at));
+    }
+    while join <= segments.len() {
+        let (sj, at) = join_at(join);
+        out.push(stake(route, sj, StakeKind::Join(join + 1), at));
+        join += 1;
+    }
+    Ok(out)
+}
+
+/// What happens at a cue.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CueEvent {
+    /// The head's front handle reaches a join (1-based, as in [`StakeKind::Join`]).
+    HeadReachesJoin(usize),
+    /// The head's front handle reaches a labelled station.
+    HeadReachesStation,
+    /// The tail's front handle reaches a join: the tail bench starts across it.
+    TailReachesJoin(usize),
+    /// The tail's rear handle reaches a join: the whole dragon has passed it.
+    TailLeavesJoin(usize),
+}
+
+/// One cue of the performance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cue {
+    /// When, on the performance's clock.
+    pub time_s: f64,
+    /// What happens.
+    pub event: CueEvent,
+    /// The handle (0-based) that arrives.
+    pub handle: usize,
+    /// Where: distance along the route from its start.
+    pub station_m: f64,
+    /// Where: coordinates.
+    pub position_m: DVec2,
+    /// The head's route σ at that moment.
+    pub head_sigma_m: f64,
+}
+
+/// The cues of `motion` for `stakes`: the head at every join and at every station whose
+/// number is a multiple of `label_every`, the tail reaching and leaving every join; in time
+/// order. A tail cue the route cannot hold (past a coil-in's centre) is left out.
+pub fn cues(motion: &Motion, stakes: &[Stake], station_m: f64, label_every: usize) -> Vec<Cue> {
+    let route = &motion.route;
+    let start = route.sigma_start_m();
+    let rear = motion.dragon.handles() - 1;
+    let mut out = Vec::new();
+    let every = label_every.max(1) as f64 * station_m;
+    for s in stakes {
+        let sigma = start + s.station_m;
+        let head_cue = |event| Cue {
+            time_s: motion.time_at_sigma_s(sigma),
+            event,
+            handle: 0,
+            station_m: s.station_m,
+            position_m: s.position_m,
+            head_sigma_m: sigma,
+        };
+        match s.kind {
+            StakeKind::Station => {
+                let k = s.station_m / every;
+                if (k - k.round()).abs() < 1e-9 {
+                    out.push(head_cue(CueEvent::HeadReachesStation));
+                }
+            }
+            StakeKind::Join(j) => {
+                out.push(head_cue(CueEvent::HeadReachesJoin(j)));
+                for (handle, event) in [
+                    (rear - 1, CueEvent::TailReachesJoin(j)),
+                    (rear, CueEvent::TailLeavesJoin(j)),
+                ] {
+                    if let Some(head) =
+                        head_sigma_with_handle_at(route, &motion.dragon, handle, sigma)
+                    {
+                        out.push(Cue {
+                            time_s: motion.time_at_sigma_s(head),
+                            event,
+                            handle,
+                            station_m: s.station_m,
+                            position_m: s.position_m,
+                            head_sigma_m: head,
+                        });
+                    }
+                }
+            }
+        }
+    }
+    out.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
+    out
+}
+
+/// A moment when some handle moves fastest, a local maximum of the speed-ratio profile.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpeedCue {
+    /// When.
+    pub time_s: f64,
+    /// The head's route σ then.
+    pub head_sigma_m: f64,
+    /// The fastest handle (0-based; the frontmost of several that share the speed).
+    pub handle: usize,
+    /// Its speed over the head's.
+    pub ratio: f64,
+    /// Its speed.
+    pub speed_m_s: f64,
+    /// Where it is.
+    pub position_m: DVec2,
+    /// Its distance along the route from the route's start.
+    pub station_m: f64,
+}
+
+/// The largest |speed ratio| of a placed formation and its frontmost handle.
+fn fastest_of(formation: &Formation) -> (f64, usize) {
+    let mut best = (1.0, 0);
+    for (i, h) in formation.handles().iter().enumerate().skip(1) {
+        let r = h.speed_ratio.abs();
+        if r > best.0 * (1.0 + 1e-12) {
+            best = (r, i);
+        }
+    }
+    best
+}
+
+/// The `count` highest peaks of the speed-ratio profile with the head between route σ
+/// `from_m` and `to_m`, fastest first; peaks closer than one scan step are one peak, and a
+/// profile that never rises above the head's own speed has none.
+pub fn fastest_handles(
+    motion: &Motion,
+    from_m: f64,
+    to_m: f64,
+    count: usize,
+) -> Result<Vec<SpeedCue>, PlaceError> {
+    let (route, dragon) = (&motion.route, &motion.dragon);
+    let n = ((to_m - from_m) / SCAN_STEP_M).ceil().max(1.0) as usize;
+    let step = (to_m - from_m) / n as f64;
+    let mut f = Formation::new(dragon);
+    let mut samples = Vec::with_capacity(n + 1);
+    for k in 0..=n {
+        f.place(route, dragon, from_m + step * k as f64)?;
+        samples.push(fastest_of(&f).0);
+    }
+    // Local maxima of the samples above the head's own speed, highest first.
+    let mut candidates: Vec<usize> = (0..=n)
+        .filter(|&k| {
+            let left = if k > 0 {
+                samples[k - 1]
+            } else {
+                f64::NEG_INFINITY
+            };
+            let right = if k < n {
+                samples[k + 1]
+            } else {
+                f64::NEG_INFINITY
+            };
+            samples[k] > 1.0 + 1e-9 && samples[k] >= left && samples[k] > right
+        })
+        .collect();
+    candidates.sort_by(|&a, &b| samples[b].total_cmp(&samples[a]));
+    candidates.truncate(4 * count + 4);
+    let mut peaks: Vec<SpeedCue> = Vec::new();
+    for k in candidates {
+        let lo = from_m + step * k.saturating_sub(1) as f64;
+        let hi = (from_m + step * (k + 1) as f64).min(to_m);
+        let mut ratio_at = |s: f64| {
+            if f.place(route, dragon, s).is_ok() {
+                fastest_of(&f).0
+            } else {
+                f64::NEG_INFINITY
+            }
+        };
+        let (s, _) = golden_max(&mut ratio_at, lo, hi, 1e-10);
+        f.place(route, dragon, s)?;
+        let (ratio, handle) = fastest_of(&f);
+        let h = &f.handles()[handle];
+        if peaks
+            .iter()
+            .any(|p| (p.head_sigma_m - s).abs() < step && p.handle == handle)
+        {
+            continue;
+        }
+        peaks.push(SpeedCue {
+            time_s: motion.time_at_sigma_s(s),
+            head_sigma_m: s,
+            handle,
+            ratio,
+            speed_m_s: ratio * motion.head_speed_m_s,
+            position_m: h.position,
+            station_m: route.sigma_m(h.at) - route.sigma_start_m(),
+        });
+    }
+    peaks.sort_by(|a, b| b.ratio.total_cmp(&a.ratio));
+    peaks.truncate(count);
+    Ok(peaks)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dragon::Dragon;
+    use crate::route_description::RouteDescription;
+
+    /// The contest route of question 4 on its clock (t = 0 as the head starts the turn).
+    fn contest() -> Motion {
+        let route = RouteDescription::contest().build().unwrap();
+        Motion {
+            head_sigma_at_zero_m: route.segment_start_m(1),
+            route,
+            dragon: Dragon::CONTEST,
+            head_speed_m_s: 1.0,
+        }
+    }
+
+    #[test]
+    fn stations_are_station_m_apart_along_the_route() {
+        let m = contest();
+        let stakes = stakes(&m.route, 0.7).unwrap();
+        let st: Vec<_> = stakes
+            .iter()
+            .filter(|s| s.kind == StakeKind::Station)
+            .collect();
+        for w in st.windows(2) {
+            let a = m.route.sigma_m(w[0].at);
+            let b = m.route.sigma_m(w[1].at);
+            assert!((b - a - 0.7).abs() < 1e-9, "{a} {b}");
+        }
+        let joins = stakes
+            .iter()
+            .filter(|s| matches!(s.kind, StakeKind::Join(_)))
+            .count();
+        assert_eq!(joins, m.route.segments().len() + 1);
+    }
+
+    #[test]
+    fn zero_station_spacing_is_refused_by_name() {
+        let e = stakes(&contest().route, 0.0).unwrap_err();
+        assert_eq!(e.key, "--station-m");
+    }
+
+    #[test]
+    fn head_cues_are_arc_length_over_speed() {
+        let m = contest();
+        let s = stakes(&m.route, 1.0).unwrap();
+        for c in cues(&m, &s, 1.0, 5) {
+            if c.handle == 0 {
+                let t = (m.route.sigma_start_m() + c.station_m - m.head_sigma_at_zero_m)
+                    / m.head_speed_m_s;
+                assert!((c.time_s - t).abs() < 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn the_fastest_peak_is_question_fives() {
+        let m = contest();
+        let peaks = fastest_handles(
+            &m,
+            m.head_sigma_at_zero_m - 10.0,
+            m.head_sigma_at_zero_m + 40.0,
+            5,
+        )
+        .unwrap();
+        assert!(!peaks.is_empty());
+        assert!(
+            (peaks[0].ratio - 1.604793379).abs() < 1e-8,
+            "{}",
+            peaks[0].ratio
+        );
+        assert_eq!(peaks[0].handle, 3);
+    }
+}

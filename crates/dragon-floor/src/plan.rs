@@ -1,0 +1,238 @@
+//! The floor plan as plain data: everything the sheet, the stake list and the cue sheet show,
+//! computed once from a performance and its analysis, and the map from the ground to the
+//! sheet.
+
+use dragon_core::solve::perform::{Footprint, PerformReport, Performance};
+use dragon_core::stations::{Cue, SpeedCue, Stake, cues, fastest_handles, stakes};
+use dragon_core::{DVec2, Formation, InputError, Route};
+
+use crate::paper::{Paper, largest_scale};
+
+/// How many of the fastest moments the cue sheet lists.
+pub const FASTEST_COUNT: usize = 5;
+
+/// Sheet margin, in millimetres.
+pub const MARGIN_MM: f64 = 10.0;
+
+/// Room for the axis labels left of and below the grid, in millimetres.
+pub const AXIS_ROOM_MM: f64 = 9.0;
+
+/// The choices a plan is made with.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanOptions {
+    /// Stations every this many metres along the route.
+    pub station_m: f64,
+    /// Every this many stations is labelled.
+    pub label_every: usize,
+    /// The margin around the footprint.
+    pub clearance_m: f64,
+    /// The sheet.
+    pub paper: Paper,
+    /// Name of the route, for the title.
+    pub route_name: String,
+    /// Date of generation, as printed (e.g. `2026-12-15`).
+    pub generated: String,
+}
+
+impl Default for PlanOptions {
+    fn default() -> Self {
+        Self {
+            station_m: 1.0,
+            label_every: 5,
+            clearance_m: 1.0,
+            paper: Paper::A3,
+            route_name: "route".into(),
+            generated: String::new(),
+        }
+    }
+}
+
+/// Where the drawing sits on the sheet: ground metres to sheet millimetres, y up on the
+/// ground and down on the sheet.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SheetMap {
+    /// The scale's N in 1:N.
+    pub scale: u32,
+    /// Millimetres of paper per metre of ground (1000 / N).
+    pub mm_per_m: f64,
+    /// The ground point drawn at the grid's top-left corner (smallest x, largest y).
+    pub top_left_m: DVec2,
+    /// Where that point is on the sheet.
+    pub top_left_mm: DVec2,
+    /// The grid's extent on the ground: smallest x, smallest y, largest x, largest y (whole
+    /// metres).
+    pub grid_m: [f64; 4],
+}
+
+impl SheetMap {
+    /// Sheet position (mm from the top-left corner of the page) of ground point `p`.
+    pub fn to_sheet_mm(&self, p: DVec2) -> DVec2 {
+        DVec2::new(
+            self.top_left_mm.x + (p.x - self.top_left_m.x) * self.mm_per_m,
+            self.top_left_mm.y + (self.top_left_m.y - p.y) * self.mm_per_m,
+        )
+    }
+
+    /// A ground direction as a sheet direction (y flipped).
+    pub fn dir(&self, v: DVec2) -> DVec2 {
+        DVec2::new(v.x, -v.y)
+    }
+}
+
+/// Everything the floor plan shows.
+#[derive(Clone, Debug)]
+pub struct FloorPlan {
+    /// The choices it was made with.
+    pub options: PlanOptions,
+    /// The route.
+    pub route: Route,
+    /// The dragon.
+    pub dragon: dragon_core::Dragon,
+    /// Head speed.
+    pub head_speed_m_s: f64,
+    /// The span of the performance.
+    pub span_s: (f64, f64),
+    /// Every bench outline's box over the span.
+    pub footprint: Footprint,
+    /// Every stake, in order along the route.
+    pub stakes: Vec<Stake>,
+    /// The cues, in time order.
+    pub cues: Vec<Cue>,
+    /// The fastest moments, fastest first.
+    pub fastest: Vec<SpeedCue>,
+    /// The dragon at the start of the span.
+    pub start: Formation,
+    /// The route behind its start that the dragon stands on at the start (σ from, to).
+    pub lead_in_m: (f64, f64),
+    /// Ground to sheet.
+    pub map: SheetMap,
+}
+
+impl FloorPlan {
+    /// Compute the plan of `p`, whose analysis is `report`.
+    ///
+    /// Fails, naming the flag, on a station spacing or clearance that cannot be used, or a
+    /// route without finite ends.
+    pub fn new(
+        p: &Performance,
+        report: &PerformReport,
+        options: PlanOptions,
+    ) -> Result<Self, InputError> {
+        if !(options.clearance_m.is_finite() && options.clearance_m >= 0.0) {
+            return Err(InputError::new(
+                "--clearance-m",
+                format!("must be a finite number ≥ 0, got {}", options.clearance_m),
+            ));
+        }
+        if options.label_every == 0 {
+            return Err(InputError::new("--label-every", "must be at least 1"));
+        }
+        let stakes = stakes(&p.route, options.station_m)?;
+        let motion = p.motion();
+        let cues = cues(&motion, &stakes, options.station_m, options.label_every);
+        let (t0, t1) = report.span_s;
+        let (s0, s1) = (motion.head_sigma_m(t0), motion.head_sigma_m(t1));
+        let place = |e: dragon_core::PlaceError| InputError::new("route", e.to_string());
+        let end_s = report
+            .chain_jump
+            .map_or(s1, |j| motion.head_sigma_m(j.time_s));
+        let fastest = fastest_handles(&motion, s0, end_s, FASTEST_COUNT).map_err(place)?;
+        let start = motion.formation_at(t0).map_err(place)?;
+        let rear = start.handles()[p.dragon.handles() - 1].at;
+        let lead_in_m = (p.route.sigma_m(rear), p.route.sigma_start_m());
+        let map = layout(&p.route, &report.footprint, &stakes, &options);
+        Ok(Self {
+            options,
+            route: p.route.clone(),
+            dragon: p.dragon,
+            head_speed_m_s: p.head_speed_m_s,
+            span_s: report.span_s,
+            footprint: report.footprint,
+            stakes,
+            cues,
+            fastest,
+            start,
+            lead_in_m,
+            map,
+        })
+    }
+
+    /// The footprint widened by the clearance on every side.
+    pub fn cleared(&self) -> Footprint {
+        let c = self.options.clearance_m;
+        let f = self.footprint;
+        Footprint {
+            min_x_m: f.min_x_m - c,
+            max_x_m: f.max_x_m + c,
+            min_y_m: f.min_y_m - c,
+            max_y_m: f.max_y_m + c,
+        }
+    }
+
+    /// How long the performance lasts.
+    pub fn duration_s(&self) -> f64 {
+        self.span_s.1 - self.span_s.0
+    }
+
+    /// The scale as printed, `1:200`.
+    pub fn scale_text(&self) -> String {
+        format!("1:{}", self.map.scale)
+    }
+}
+
+/// Width of the side panel (title block, legend, cue sheet) on `paper`, in millimetres.
+pub fn panel_width_mm(paper: Paper) -> f64 {
+    match paper {
+        Paper::A4 => 92.0,
+        _ => 110.0,
+    }
+}
+
+/// The drawing area left of the panel: left, top, right, bottom in sheet millimetres.
+pub fn drawing_area_mm(paper: Paper) -> [f64; 4] {
+    let (w, h) = paper.size_mm();
+    [
+        MARGIN_MM + AXIS_ROOM_MM,
+        MARGIN_MM + 2.0,
+        w - MARGIN_MM - panel_width_mm(paper) - 4.0,
+        h - MARGIN_MM - AXIS_ROOM_MM,
+    ]
+}
+
+/// Choose the scale and place the grid: the grid covers the cleared footprint, every stake
+/// and every centre, rounded out to whole metres, and is centred in the drawing area.
+fn layout(
+    route: &Route,
+    footprint: &Footprint,
+    stakes: &[Stake],
+    options: &PlanOptions,
+) -> SheetMap {
+    let c = options.clearance_m;
+    let mut lo = DVec2::new(footprint.min_x_m - c, footprint.min_y_m - c);
+    let mut hi = DVec2::new(footprint.max_x_m + c, footprint.max_y_m + c);
+    let extra = stakes
+        .iter()
+        .map(|s| s.position_m)
+        .chain(route.segments().iter().filter_map(|s| s.centre()));
+    for p in extra {
+        lo = lo.min(p);
+        hi = hi.max(p);
+    }
+    let (lo, hi) = (lo.floor(), hi.ceil());
+    let size = hi - lo;
+    let area = drawing_area_mm(options.paper);
+    let (aw, ah) = (area[2] - area[0], area[3] - area[1]);
+    let scale = largest_scale(size.x, size.y, aw, ah);
+    let mm_per_m = 1000.0 / scale as f64;
+    let top_left_mm = DVec2::new(
+        area[0] + 0.5 * (aw - size.x * mm_per_m),
+        area[1] + 0.5 * (ah - size.y * mm_per_m),
+    );
+    SheetMap {
+        scale,
+        mm_per_m,
+        top_left_m: DVec2::new(lo.x, hi.y),
+        top_left_mm,
+        grid_m: [lo.x, lo.y, hi.x, hi.y],
+    }
+}

@@ -1,0 +1,173 @@
+//! The stake list and the cue sheet as CSV (numbers in full precision, so a stake read back
+//! lies on the route to rounding) and the cue sheet as an aligned text table for the terminal.
+
+use std::fmt::Write as _;
+
+use dragon_core::stations::{CueEvent, StakeKind};
+
+use crate::plan::FloorPlan;
+
+/// `stakes.csv`: one row per stake, in order along the route.
+pub fn stakes_csv(plan: &FloorPlan) -> String {
+    let mut out = String::from(
+        "station_m,stake,x_m,y_m,segment,kind,heading_deg,centre_x_m,centre_y_m,centre_distance_m,centre_bearing_deg\n",
+    );
+    for s in &plan.stakes {
+        let stake = match s.kind {
+            StakeKind::Station => "station".to_string(),
+            StakeKind::Join(j) => format!("join J{j}"),
+        };
+        let kind = plan.route.segments()[s.at.segment].kind_name();
+        let _ = write!(
+            out,
+            "{},{stake},{},{},{},{kind},{}",
+            s.station_m,
+            s.position_m.x,
+            s.position_m.y,
+            s.at.segment + 1,
+            s.heading_deg
+        );
+        match s.from_centre {
+            Some(c) => {
+                let _ = writeln!(
+                    out,
+                    ",{},{},{},{}",
+                    c.centre_m.x, c.centre_m.y, c.distance_m, c.bearing_deg
+                );
+            }
+            None => out.push_str(",,,,\n"),
+        }
+    }
+    out
+}
+
+/// One row of the cue sheet.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CueRow {
+    /// When.
+    pub time_s: f64,
+    /// What happens, in words.
+    pub event: String,
+    /// The handle (0-based), if one.
+    pub handle: Option<usize>,
+    /// Its name, English and official.
+    pub handle_name: String,
+    /// Where along the route, from its start.
+    pub station_m: Option<f64>,
+    /// Where: x.
+    pub x_m: Option<f64>,
+    /// Where: y.
+    pub y_m: Option<f64>,
+    /// The handle's speed, for the fastest moments.
+    pub speed_m_s: Option<f64>,
+}
+
+/// Every cue, the fastest moments and the end, in time order.
+pub fn cue_rows(plan: &FloorPlan) -> Vec<CueRow> {
+    let d = &plan.dragon;
+    let name = |h: usize| format!("{} ({})", d.handle_name_en(h), d.handle_name(h));
+    let mut rows = Vec::new();
+    for c in &plan.cues {
+        let event = match c.event {
+            CueEvent::HeadReachesJoin(j) => format!("head reaches join J{j}"),
+            CueEvent::HeadReachesStation => format!("head reaches station {} m", c.station_m),
+            CueEvent::TailReachesJoin(j) => format!("tail reaches join J{j}"),
+            CueEvent::TailLeavesJoin(j) => format!("tail leaves join J{j}"),
+        };
+        rows.push(CueRow {
+            time_s: c.time_s,
+            event,
+            handle: Some(c.handle),
+            handle_name: name(c.handle),
+            station_m: Some(c.station_m),
+            x_m: Some(c.position_m.x),
+            y_m: Some(c.position_m.y),
+            speed_m_s: None,
+        });
+    }
+    for (i, p) in plan.fastest.iter().enumerate() {
+        rows.push(CueRow {
+            time_s: p.time_s,
+            event: format!("fastest handle speed, rank {}", i + 1),
+            handle: Some(p.handle),
+            handle_name: name(p.handle),
+            station_m: Some(p.station_m),
+            x_m: Some(p.position_m.x),
+            y_m: Some(p.position_m.y),
+            speed_m_s: Some(p.speed_m_s),
+        });
+    }
+    rows.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
+    rows.push(CueRow {
+        time_s: plan.span_s.1,
+        event: format!(
+            "end of the performance, duration {:.6} s",
+            plan.duration_s()
+        ),
+        handle: None,
+        handle_name: String::new(),
+        station_m: None,
+        x_m: None,
+        y_m: None,
+        speed_m_s: None,
+    });
+    rows
+}
+
+fn opt(v: Option<f64>) -> String {
+    v.map(|v| v.to_string()).unwrap_or_default()
+}
+
+/// `cues.csv`.
+pub fn cues_csv(plan: &FloorPlan) -> String {
+    let mut out = String::from("time_s,event,handle,handle_name,station_m,x_m,y_m,speed_m_s\n");
+    for r in cue_rows(plan) {
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{},{},{},{}",
+            r.time_s,
+            r.event,
+            r.handle.map(|h| h.to_string()).unwrap_or_default(),
+            r.handle_name,
+            opt(r.station_m),
+            opt(r.x_m),
+            opt(r.y_m),
+            opt(r.speed_m_s)
+        );
+    }
+    out
+}
+
+/// The cue sheet for the terminal: the joins, the fastest moments and the end (the labelled
+/// stations are in `cues.csv`).
+pub fn cue_table(plan: &FloorPlan) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{:>12}  {:<44}  {:<24}  {:>20}  {:>9}",
+        "t (s)", "cue", "handle", "at (m)", "speed"
+    );
+    for r in cue_rows(plan) {
+        if r.event.starts_with("head reaches station") {
+            continue;
+        }
+        let at = match (r.x_m, r.y_m) {
+            (Some(x), Some(y)) => format!("({x:.3}, {y:.3})"),
+            _ => String::new(),
+        };
+        let speed = r
+            .speed_m_s
+            .map(|v| format!("{v:.3} m/s"))
+            .unwrap_or_default();
+        let handle = match r.handle {
+            Some(h) => format!("{h} {}", plan.dragon.handle_name_en(h)),
+            None => String::new(),
+        };
+        let _ = writeln!(
+            out,
+            "{:>12.3}  {:<44}  {:<24}  {:>20}  {:>9}",
+            r.time_s, r.event, handle, at, speed
+        );
+    }
+    out
+}
