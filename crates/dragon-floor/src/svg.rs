@@ -405,7 +405,7 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
             }
         }
     }
-    for (c, ks) in &centres {
+    for (i, (c, _)) in centres.iter().enumerate() {
         let p = to(*c);
         s.line(
             p - DVec2::new(2.0, 0.0),
@@ -422,24 +422,12 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
             "",
         );
         s.disc(p, MARKER_RADIUS_MM, CENTRE_COLOUR);
-        let which: Vec<String> = ks.iter().map(|k| k.to_string()).collect();
-        let kinds: Vec<&str> = ks
-            .iter()
-            .map(|&k| route.segments()[k - 1].kind_name())
-            .collect();
         s.text(
-            p + DVec2::new(1.8, -1.6),
-            2.1,
-            "start",
-            &format!(
-                "{} {} ({}) ({}, {})",
-                pick("centre of", "圆心，段"),
-                which.join(", "),
-                kinds.join(", "),
-                num(c.x, 3),
-                num(c.y, 3)
-            ),
-            r##"fill="#005a90""##,
+            p + DVec2::new(-1.4, -1.4),
+            2.3,
+            "end",
+            &format!("C{}", i + 1),
+            r##"fill="#005a90" font-weight="bold""##,
         );
     }
     for st in &plan.stakes {
@@ -460,13 +448,13 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
         }
     }
 
-    panel(&mut s, plan, lang);
+    panel(&mut s, plan, lang, &centres);
     s.out.push_str("</svg>\n");
     s.out
 }
 
 /// The side panel: title block, scale bar, legend and cue sheet.
-fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang) {
+fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usize>)]) {
     let pick = |en: &'static str, zh: &'static str| lang.pick(en, zh);
     let (w_mm, h_mm) = plan.options.paper.size_mm();
     let pw = panel_width_mm(plan.options.paper);
@@ -625,6 +613,29 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang) {
     for (colour, what) in legend {
         s.disc(DVec2::new(x0 + 3.0, y - 0.8), MARKER_RADIUS_MM, colour);
         s.text(DVec2::new(x0 + 8.0, y), 2.4, "start", what, "");
+        y += row * 0.85;
+    }
+    for (i, (c, ks)) in centres.iter().enumerate() {
+        let which: Vec<String> = ks.iter().map(|k| k.to_string()).collect();
+        let kinds: Vec<&str> = ks
+            .iter()
+            .map(|&k| plan.route.segments()[k - 1].kind_name())
+            .collect();
+        s.text(
+            DVec2::new(x0 + 8.0, y),
+            2.4,
+            "start",
+            &format!(
+                "C{}: {} {} ({}) at ({}, {})",
+                i + 1,
+                pick("centre of segment", "圆心，段"),
+                which.join(", "),
+                kinds.join(", "),
+                num(c.x, 3),
+                num(c.y, 3)
+            ),
+            "",
+        );
         y += row * 0.85;
     }
     s.polygon(
