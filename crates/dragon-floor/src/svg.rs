@@ -343,10 +343,9 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
 
     // Station ticks, labels every `label_every`.
     let every = plan.options.label_every;
-    let mut index = 0usize;
-    for st in plan.stakes.iter().filter(|s| s.kind == StakeKind::Station) {
-        let labelled = index % every == 0;
-        index += 1;
+    let stations = plan.stakes.iter().filter(|s| s.kind == StakeKind::Station);
+    for (index, st) in stations.enumerate() {
+        let labelled = index.is_multiple_of(every);
         let p = to(st.position_m);
         let h = st.heading_deg.to_radians();
         let n = map.dir(DVec2::new(-h.sin(), h.cos()));
@@ -459,7 +458,6 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usi
     let (w_mm, h_mm) = plan.options.paper.size_mm();
     let pw = panel_width_mm(plan.options.paper);
     let x0 = w_mm - MARGIN_MM - pw;
-    let x1 = w_mm - MARGIN_MM;
     let mut y = MARGIN_MM + 4.0;
     let d = &plan.dragon;
     let map = &plan.map;
@@ -740,7 +738,6 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usi
         s.text(DVec2::new(x0 + 18.0, y), 2.3, "start", &what, "");
         y += row * 0.8;
     }
-    let _ = x1;
 }
 
 #[cfg(test)]
