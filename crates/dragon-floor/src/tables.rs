@@ -114,6 +114,11 @@ pub fn cue_rows(plan: &FloorPlan) -> Vec<CueRow> {
     rows
 }
 
+/// `v`, with values that print as zero at three decimals made +0 (no "−0.000").
+fn unsigned_zero(v: f64) -> f64 {
+    if v.abs() < 5e-4 { 0.0 } else { v }
+}
+
 fn opt(v: Option<f64>) -> String {
     v.map(|v| v.to_string()).unwrap_or_default()
 }
@@ -152,7 +157,7 @@ pub fn cue_table(plan: &FloorPlan) -> String {
             continue;
         }
         let at = match (r.x_m, r.y_m) {
-            (Some(x), Some(y)) => format!("({x:.3}, {y:.3})"),
+            (Some(x), Some(y)) => format!("({:.3}, {:.3})", unsigned_zero(x), unsigned_zero(y)),
             _ => String::new(),
         };
         let speed = r
