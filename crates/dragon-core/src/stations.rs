@@ -18,7 +18,6 @@
 use glam::DVec2;
 
 use crate::chain::{Formation, Motion, PlaceError};
-use crate::error::{InputError, positive};
 use crate::roots::golden_max;
 use crate::route::{Route, RoutePoint};
 use crate::segment::{Segment, SegmentCurve};
@@ -27,6 +26,45 @@ use crate::solve::perform::head_sigma_with_handle_at;
 
 /// Most stations a plan may have.
 pub const MAX_STATIONS: f64 = 1e6;
+
+/// Why a route's stakes cannot be set out.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StakeError {
+    /// The station spacing is not a finite positive number.
+    Spacing(f64),
+    /// The spacing gives more than [`MAX_STATIONS`] stations.
+    TooMany {
+        /// The spacing.
+        station_m: f64,
+        /// The stations it would give.
+        count: f64,
+    },
+    /// The route has no finite start or end.
+    Unbounded,
+    /// A station the route does not reach.
+    OffRoute(f64),
+}
+
+impl std::fmt::Display for StakeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Spacing(v) => write!(
+                f,
+                "the station spacing must be a finite positive number, got {v}"
+            ),
+            Self::TooMany { station_m, count } => write!(
+                f,
+                "a station every {station_m} m gives {count} stations; at most {MAX_STATIONS}"
+            ),
+            Self::Unbounded => {
+                f.write_str("a floor plan needs a route with a finite start and end")
+            }
+            Self::OffRoute(s) => write!(f, "station {s} m is not on the route"),
+        }
+    }
+}
+
+impl std::error::Error for StakeError {}
 
 /// What a stake marks.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -92,26 +130,19 @@ fn stake(route: &Route, station_m: f64, kind: StakeKind, at: RoutePoint) -> Stak
 /// Every stake of `route`: stations every `station_m` metres from its start to its end, and
 /// every join, in order along the route (a join that falls on a station comes after it).
 ///
-/// Fails, naming `--station-m`, unless `station_m` is finite and positive and gives at most
-/// [`MAX_STATIONS`] stations.
-pub fn stakes(route: &Route, station_m: f64) -> Result<Vec<Stake>, InputError> {
-    const KEY: &str = "--station-m";
-    positive(KEY, station_m)?;
+/// Fails unless `station_m` is finite and positive and gives at most [`MAX_STATIONS`]
+/// stations on a route with finite ends.
+pub fn stakes(route: &Route, station_m: f64) -> Result<Vec<Stake>, StakeError> {
+    if !(station_m.is_finite() && station_m > 0.0) {
+        return Err(StakeError::Spacing(station_m));
+    }
     let (start, length) = (route.sigma_start_m(), route.length_m());
     if !(start.is_finite() && length.is_finite()) {
-        return Err(InputError::new(
-            "route",
-            "a floor plan needs a route with a finite start and end",
-        ));
+        return Err(StakeError::Unbounded);
     }
     let count = (length / station_m * (1.0 + 1e-12)).floor();
     if count > MAX_STATIONS {
-        return Err(InputError::new(
-            KEY,
-            format!(
-                "{station_m} m gives {count} stations on a {length:.3} m route; at most {MAX_STATIONS}"
-            ),
-        ));
+        return Err(StakeError::TooMany { station_m, count });
     }
     let segments = route.segments();
     let mut out = Vec::with_capacity(count as usize + segments.len() + 2);
@@ -139,9 +170,7 @@ pub fn stakes(route: &Route, station_m: f64) -> Result<Vec<Stake>, InputError> {
             out.push(stake(route, sj, StakeKind::Join(join + 1), at));
             join += 1;
         }
-        let at = route.locate(start + s).ok_or_else(|| {
-            InputError::new("route", format!("station {s} m is not on the route"))
-        })?;
+        let at = route.locate(start + s).ok_or(StakeError::OffRoute(s))?;
         out.push(stake(route, s, StakeKind::Station, at));
     }
     while join <= segments.len() {
@@ -375,9 +404,9 @@ mod tests {
     }
 
     #[test]
-    fn zero_station_spacing_is_refused_by_name() {
+    fn zero_station_spacing_is_refused() {
         let e = stakes(&contest().route, 0.0).unwrap_err();
-        assert_eq!(e.key, "--station-m");
+        assert_eq!(e, StakeError::Spacing(0.0));
     }
 
     #[test]

@@ -20,7 +20,7 @@ pub mod tables;
 
 pub use paper::{Paper, STANDARD_SCALES, largest_scale};
 pub use pdf::{PdfError, svg_to_pdf};
-pub use plan::{FloorPlan, PlanOptions, SheetMap};
+pub use plan::{FloorPlan, PlanError, PlanOptions, SheetMap};
 pub use svg::sheet_svg;
 pub use tables::{cue_rows, cue_table, cues_csv, stakes_csv};
 

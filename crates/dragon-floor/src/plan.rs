@@ -3,8 +3,8 @@
 //! sheet.
 
 use dragon_core::solve::perform::{Footprint, PerformReport, Performance};
-use dragon_core::stations::{Cue, SpeedCue, Stake, cues, fastest_handles, stakes};
-use dragon_core::{DVec2, Formation, InputError, Route};
+use dragon_core::stations::{Cue, SpeedCue, Stake, StakeError, cues, fastest_handles, stakes};
+use dragon_core::{DVec2, Formation, PlaceError, Route};
 
 use crate::paper::{Paper, largest_scale};
 
@@ -79,6 +79,51 @@ impl SheetMap {
     }
 }
 
+/// A plan that cannot be made, with the flag or key at fault.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanError {
+    /// The flag (`--station-m`) or configuration key (`route`).
+    pub key: &'static str,
+    /// Why.
+    pub reason: String,
+}
+
+impl PlanError {
+    fn new(key: &'static str, reason: impl Into<String>) -> Self {
+        Self {
+            key,
+            reason: reason.into(),
+        }
+    }
+}
+
+impl std::fmt::Display for PlanError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.key, self.reason)
+    }
+}
+
+impl std::error::Error for PlanError {}
+
+impl From<StakeError> for PlanError {
+    fn from(e: StakeError) -> Self {
+        let key = match e {
+            StakeError::Spacing(_) | StakeError::TooMany { .. } => "--station-m",
+            StakeError::Unbounded | StakeError::OffRoute(_) => "route",
+        };
+        Self::new(key, e.to_string())
+    }
+}
+
+impl From<PlaceError> for PlanError {
+    fn from(e: PlaceError) -> Self {
+        Self::new(
+            "route",
+            format!("the dragon cannot stand on this route: {e}"),
+        )
+    }
+}
+
 /// Everything the floor plan shows.
 #[derive(Clone, Debug)]
 pub struct FloorPlan {
@@ -117,27 +162,26 @@ impl FloorPlan {
         p: &Performance,
         report: &PerformReport,
         options: PlanOptions,
-    ) -> Result<Self, InputError> {
+    ) -> Result<Self, PlanError> {
         if !(options.clearance_m.is_finite() && options.clearance_m >= 0.0) {
-            return Err(InputError::new(
+            return Err(PlanError::new(
                 "--clearance-m",
                 format!("must be a finite number ≥ 0, got {}", options.clearance_m),
             ));
         }
         if options.label_every == 0 {
-            return Err(InputError::new("--label-every", "must be at least 1"));
+            return Err(PlanError::new("--label-every", "must be at least 1"));
         }
         let stakes = stakes(&p.route, options.station_m)?;
         let motion = p.motion();
         let cues = cues(&motion, &stakes, options.station_m, options.label_every);
         let (t0, t1) = report.span_s;
         let (s0, s1) = (motion.head_sigma_m(t0), motion.head_sigma_m(t1));
-        let place = |e: dragon_core::PlaceError| InputError::new("route", e.to_string());
         let end_s = report
             .chain_jump
             .map_or(s1, |j| motion.head_sigma_m(j.time_s));
-        let fastest = fastest_handles(&motion, s0, end_s, FASTEST_COUNT).map_err(place)?;
-        let start = motion.formation_at(t0).map_err(place)?;
+        let fastest = fastest_handles(&motion, s0, end_s, FASTEST_COUNT)?;
+        let start = motion.formation_at(t0)?;
         let rear = start.handles()[p.dragon.handles() - 1].at;
         let lead_in_m = (p.route.sigma_m(rear), p.route.sigma_start_m());
         let map = layout(&p.route, &report.footprint, &stakes, &options);

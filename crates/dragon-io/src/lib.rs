@@ -5,7 +5,9 @@ pub mod atomic;
 pub mod config;
 pub mod csv;
 pub mod document;
+pub mod keys;
 pub mod labels;
+pub mod limits;
 pub mod route;
 pub mod xlsx;
 

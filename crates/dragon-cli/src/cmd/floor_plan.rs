@@ -80,7 +80,7 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), CliError> {
         )));
     }
     let report = analyse(&p)?;
-    let plan = FloorPlan::new(&p, &report, options)?;
+    let plan = FloorPlan::new(&p, &report, options).map_err(|e| CliError::Input(e.to_string()))?;
     let svg = dragon_floor::sheet_svg(&plan, args.lang, &theme.font.family);
     let pdf = dragon_floor::svg_to_pdf(&svg, &theme.font.family, theme.font.data)
         .map_err(|e| CliError::Failure(e.to_string()))?;

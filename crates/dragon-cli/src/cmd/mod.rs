@@ -8,5 +8,6 @@ pub mod max_speed;
 pub mod min_pitch;
 pub mod perform;
 pub mod plot;
+pub mod serve;
 pub mod solve;
 pub mod turn;
