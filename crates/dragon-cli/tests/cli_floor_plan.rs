@@ -9,17 +9,18 @@ fn routes_dir() -> std::path::PathBuf {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../routes")
 }
 
+/// The JSON document of a successful run.
+fn json_of(out: &std::process::Output) -> serde_json::Value {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
 #[test]
 fn floor_plan_writes_its_four_files_and_the_json_contract() {
     let dir = tempfile::tempdir().unwrap();
     let out = dragon(dir.path(), &["floor-plan", "--json", "--out", "res"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let doc = json_of(&out);
     assert_eq!(doc["scale"], "1:200");
     assert_eq!(doc["paper"]["name"], "A3");
     assert!(doc["stakes"].as_u64().unwrap() > 1000);
@@ -47,13 +48,7 @@ fn floor_plan_draws_an_example_route_on_a4() {
             "res",
         ],
     );
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let doc = json_of(&out);
     assert_eq!(doc["paper"]["name"], "A4");
 }
 

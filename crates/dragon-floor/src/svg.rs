@@ -475,60 +475,41 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usi
         r#"font-weight="bold""#,
     );
     y += 6.5;
+    let benches = d.benches();
+    let (head, body, width) = (
+        num(d.head_length_m(), 2),
+        num(d.body_length_m(), 2),
+        num(d.width_m(), 2),
+    );
+    let (speed, length, duration) = (
+        num(plan.head_speed_m_s, 3),
+        num(plan.route.length_m(), 3),
+        num(plan.duration_s(), 1),
+    );
+    let (scale, paper, mm) = (
+        plan.scale_text(),
+        plan.options.paper.name(),
+        num(map.mm_per_m, 2),
+    );
+    let (station, every, date) = (
+        num(plan.options.station_m, 2),
+        plan.options.label_every,
+        &plan.options.generated,
+    );
     let lines = match lang {
-        Lang::Zh => vec![
-            format!(
-                "板凳龙：{} 节（龙头 {} 米，龙身与龙尾 {} 米，宽 {} 米）",
-                d.benches(),
-                num(d.head_length_m(), 2),
-                num(d.body_length_m(), 2),
-                num(d.width_m(), 2)
-            ),
-            format!(
-                "龙头速度 {} 米/秒；路线全长 {} 米；历时 {} 秒",
-                num(plan.head_speed_m_s, 3),
-                num(plan.route.length_m(), 3),
-                num(plan.duration_s(), 1)
-            ),
-            format!(
-                "比例 {}（{} 纸横向，1 米 = {} 毫米）；网格 1 米",
-                plan.scale_text(),
-                plan.options.paper.name(),
-                num(map.mm_per_m, 2)
-            ),
-            format!(
-                "桩点每 {} 米，每 {} 个标注；生成于 {}",
-                num(plan.options.station_m, 2),
-                plan.options.label_every,
-                plan.options.generated
-            ),
+        Lang::Zh => [
+            format!("板凳龙：{benches} 节（龙头 {head} 米，龙身与龙尾 {body} 米，宽 {width} 米）"),
+            format!("龙头速度 {speed} 米/秒；路线全长 {length} 米；历时 {duration} 秒"),
+            format!("比例 {scale}（{paper} 纸横向，1 米 = {mm} 毫米）；网格 1 米"),
+            format!("桩点每 {station} 米，每 {every} 个标注；生成于 {date}"),
         ],
-        Lang::En => vec![
+        Lang::En => [
             format!(
-                "Dragon: {} benches (head {} m, body and tail {} m, width {} m)",
-                d.benches(),
-                num(d.head_length_m(), 2),
-                num(d.body_length_m(), 2),
-                num(d.width_m(), 2)
+                "Dragon: {benches} benches (head {head} m, body and tail {body} m, width {width} m)"
             ),
-            format!(
-                "Head speed {} m/s; route length {} m; duration {} s",
-                num(plan.head_speed_m_s, 3),
-                num(plan.route.length_m(), 3),
-                num(plan.duration_s(), 1)
-            ),
-            format!(
-                "Scale {} on {} landscape (1 m = {} mm); grid 1 m",
-                plan.scale_text(),
-                plan.options.paper.name(),
-                num(map.mm_per_m, 2)
-            ),
-            format!(
-                "Stakes every {} m, labelled every {}; generated {}",
-                num(plan.options.station_m, 2),
-                plan.options.label_every,
-                plan.options.generated
-            ),
+            format!("Head speed {speed} m/s; route length {length} m; duration {duration} s"),
+            format!("Scale {scale} on {paper} landscape (1 m = {mm} mm); grid 1 m"),
+            format!("Stakes every {station} m, labelled every {every}; generated {date}"),
         ],
     };
     for l in &lines {
@@ -687,25 +668,21 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usi
         rows.push((c.time_s, what));
     }
     for (i, p) in plan.fastest.iter().enumerate() {
+        let (rank, h) = (i + 1, p.handle);
+        let (speed, x, y) = (
+            num(p.speed_m_s, 3),
+            num(p.position_m.x, 2),
+            num(p.position_m.y, 2),
+        );
         let what = match lang {
-            Lang::En => format!(
-                "fastest {}: handle {} ({}) {} m/s at ({}, {})",
-                i + 1,
-                p.handle,
-                d.handle_name_en(p.handle),
-                num(p.speed_m_s, 3),
-                num(p.position_m.x, 2),
-                num(p.position_m.y, 2)
-            ),
-            Lang::Zh => format!(
-                "最快 {}：把手 {}（{}）{} 米/秒，位于 ({}, {})",
-                i + 1,
-                p.handle,
-                d.handle_name(p.handle),
-                num(p.speed_m_s, 3),
-                num(p.position_m.x, 2),
-                num(p.position_m.y, 2)
-            ),
+            Lang::En => {
+                let name = d.handle_name_en(h);
+                format!("fastest {rank}: handle {h} ({name}) {speed} m/s at ({x}, {y})")
+            }
+            Lang::Zh => {
+                let name = d.handle_name(h);
+                format!("最快 {rank}：把手 {h}（{name}）{speed} 米/秒，位于 ({x}, {y})")
+            }
         };
         rows.push((p.time_s, what));
     }
