@@ -198,3 +198,27 @@ fn cue_times_are_arc_length_over_head_speed() {
         }
     }
 }
+
+#[test]
+fn a_chinese_sheet_embeds_its_font_and_prints_its_labels() {
+    let Ok(theme) = Theme::new(Lang::Zh) else {
+        eprintln!("skipped: fonts-wqy-microhei is not installed");
+        return;
+    };
+    let plan = plan(Paper::A3, 1.0);
+    let svg = sheet_svg(&plan, Lang::Zh, &theme.font.family);
+    let pdf = dragon_floor::svg_to_pdf(&svg, &theme.font.family, theme.font.data).unwrap();
+    let doc = lopdf::Document::load_mem(&pdf).unwrap();
+    let (&number, _) = doc.get_pages().iter().next().unwrap();
+    let text: String = doc
+        .extract_text(&[number])
+        .unwrap()
+        .chars()
+        .filter(|&c| c != '\n')
+        .collect();
+    assert!(
+        text.contains("比例 1:200"),
+        "{}",
+        &text[..text.len().min(400)]
+    );
+}
