@@ -184,6 +184,9 @@ fn completions_and_the_manual_page_are_generated() {
     ] {
         let out = dragon(dir.path(), args);
         assert!(out.status.success(), "{args:?}");
-        assert!(String::from_utf8_lossy(&out.stdout).contains(needle), "{args:?}");
+        assert!(
+            String::from_utf8_lossy(&out.stdout).contains(needle),
+            "{args:?}"
+        );
     }
 }

@@ -1,8 +1,8 @@
 //! A circular arc, traversed at unit speed from its start, turning left (counterclockwise)
 //! or right (clockwise).
 //!
-//! The chord query is closed-form: the points of the arc at distance L from an anchor are
-//! the intersections of two circles.
+//! The points of its circle at distance L from an anchor are the intersections of two
+//! circles, in closed form; the route segment (`segment::arc`) picks the first one behind.
 
 use glam::DVec2;
 
@@ -68,9 +68,9 @@ impl Arc {
         self.turn_sign() / self.radius_m
     }
 
-    /// The largest arc position s in `[0, s_max_m]` whose point lies at distance `chord_m`
-    /// from `anchor`, i.e. the first such point met when walking backwards from `s_max_m`.
-    pub fn chord_behind(&self, anchor: DVec2, chord_m: f64, s_max_m: f64) -> Option<f64> {
+    /// The two points of the arc's circle at distance `chord_m` from `anchor` (the
+    /// intersections of two circles), or `None` if the circles do not meet.
+    pub fn circle_points_at(&self, anchor: DVec2, chord_m: f64) -> Option<[DVec2; 2]> {
         let to_anchor = anchor - self.centre;
         let d = to_anchor.length();
         let r = self.radius_m;
@@ -82,26 +82,11 @@ impl Arc {
         let h = (r * r - a * a).max(0.0).sqrt();
         let base = self.centre + a * u;
         let perp = u.perp();
-        let s_max = s_max_m.min(self.length_m());
-        // Allow a rounding hair at either end so a root sitting on a join is not lost.
-        let tol = 1e-12 * (1.0 + self.length_m());
-        let mut best: Option<f64> = None;
-        for q in [base + h * perp, base - h * perp] {
-            let s = self.position_of(q);
-            let s = if s > self.length_m() + tol && s > std::f64::consts::TAU * r - tol {
-                0.0 // just before the start, wrapped around
-            } else {
-                s
-            };
-            if s <= s_max + tol && best.is_none_or(|b| s > b) {
-                best = Some(s.min(s_max));
-            }
-        }
-        best
+        Some([base + h * perp, base - h * perp])
     }
 
     /// Arc position (in `[0, 2πR)`) of the point of the circle in the direction of `q`.
-    fn position_of(&self, q: DVec2) -> f64 {
+    pub fn position_of(&self, q: DVec2) -> f64 {
         let v = q - self.centre;
         let angle = v.y.atan2(v.x);
         let delta =
@@ -136,22 +121,13 @@ mod tests {
     }
 
     #[test]
-    fn chord_behind_finds_the_nearest_point_back() {
-        for sweep in [2.5, -2.5] {
-            let a = quarter(sweep);
-            let s_anchor = 6.0;
-            let anchor = a.point(s_anchor);
-            let s = a.chord_behind(anchor, 2.0, s_anchor).unwrap();
-            assert!(s < s_anchor);
-            assert_close((a.point(s) - anchor).length(), 2.0, 1e-13);
-            // The nearest root behind is at arc distance 2R asin(L/2R).
-            assert_close(s_anchor - s, 2.0 * 3.0 * (1.0f64 / 3.0).asin(), 1e-12);
+    fn circle_points_lie_on_the_circle_at_the_chord() {
+        let a = quarter(2.5);
+        let anchor = a.point(6.0);
+        for q in a.circle_points_at(anchor, 2.0).unwrap() {
+            assert_close((q - a.centre).length(), 3.0, 1e-13);
+            assert_close((q - anchor).length(), 2.0, 1e-13);
         }
-    }
-
-    #[test]
-    fn chord_longer_than_the_arc_reach_has_no_point() {
-        let a = quarter(0.2);
-        assert!(a.chord_behind(a.point(0.6), 2.0, 0.6).is_none());
+        assert!(a.circle_points_at(anchor, 7.0).is_none());
     }
 }

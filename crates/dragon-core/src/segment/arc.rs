@@ -65,24 +65,14 @@ impl SegmentChord for ArcSegment {
         reach: Reach,
     ) -> Option<Framed> {
         let arc = &self.arc;
-        let to_anchor = anchor_m - arc.centre;
-        let d = to_anchor.length();
-        let r = arc.radius_m;
-        if d == 0.0 || d > r + chord_m || d < (r - chord_m).abs() {
-            return None;
-        }
-        let u = to_anchor / d;
-        let a = (d * d + r * r - chord_m * chord_m) / (2.0 * d);
-        let h = (r * r - a * a).max(0.0).sqrt();
-        let base = arc.centre + a * u;
-        let perp = u.perp();
-        let circle = TAU * r;
+        let points = arc.circle_points_at(anchor_m, chord_m)?;
+        let circle = TAU * arc.radius_m;
         // Allow a rounding hair at either end so a root sitting on a join is not lost.
         let tol = 1e-12 * (1.0 + from.abs().max(arc.length_m()));
         let mut best: Option<f64> = None;
-        for q in [base + h * perp, base - h * perp] {
+        for q in points {
             // The copy of this circle point that lies at or just behind `from`.
-            let on_circle = position_on_circle(arc, q);
+            let on_circle = arc.position_of(q);
             let laps = ((from + tol - on_circle) / circle).floor();
             let s = on_circle + laps * circle;
             let allowed = match reach {
@@ -101,15 +91,6 @@ impl SegmentChord for ArcSegment {
         };
         Some(self.frame(s))
     }
-}
-
-/// Arc position, in `[0, 2πR)`, of the point of the circle in the direction of `q`.
-fn position_on_circle(arc: &Arc, q: DVec2) -> f64 {
-    let v = q - arc.centre;
-    let angle = v.y.atan2(v.x);
-    let turn = if arc.sweep_rad >= 0.0 { 1.0 } else { -1.0 };
-    let delta = (turn * (angle - arc.start_angle_rad)).rem_euclid(TAU);
-    delta * arc.radius_m
 }
 
 #[cfg(test)]
