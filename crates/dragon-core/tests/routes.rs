@@ -264,3 +264,87 @@ fn a_circle_too_tight_for_the_head_bench_is_a_chain_jump() {
     assert_eq!(jump.handle, 1);
     assert!(report.head_speed_limit_m_s.is_none());
 }
+
+mod random_routes {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn shape() -> impl Strategy<Value = Vec<SegmentShape>> {
+        let line = (2.0f64..20.0).prop_map(|length_m| vec![SegmentShape::Line { length_m }]);
+        let arc = (2.0f64..15.0, 20.0f64..400.0, any::<bool>()).prop_map(|(r, a, left)| {
+            vec![SegmentShape::Arc {
+                radius_m: r,
+                angle_deg: a,
+                turn: if left {
+                    TurnSense::Left
+                } else {
+                    TurnSense::Right
+                },
+            }]
+        });
+        let coil = (
+            0.6f64..2.0,
+            7.0f64..12.0,
+            3.0f64..5.0,
+            0.5f64..3.0,
+            any::<bool>(),
+        )
+            .prop_map(|(pitch_m, from_r_m, to_r_m, ratio, left)| {
+                vec![
+                    SegmentShape::SpiralIn {
+                        pitch_m,
+                        from_r_m,
+                        to_r_m,
+                        turn: if left {
+                            TurnSense::Left
+                        } else {
+                            TurnSense::Right
+                        },
+                        centre_m: None,
+                        start_deg: None,
+                    },
+                    SegmentShape::STurn { ratio },
+                    SegmentShape::SpiralOut { to_r_m: from_r_m },
+                ]
+            });
+        prop::collection::vec(prop_oneof![line, arc, coil], 1..4)
+            .prop_map(|parts| parts.into_iter().flatten().collect())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+        /// Every follower on a random route is at its spacing to 1e-12 m and is the first
+        /// point behind: a dense walk back along the route from each handle stays closer than
+        /// the spacing until the follower.
+        #[test]
+        fn followers_are_exact_and_first_on_random_routes(
+            segments in shape(),
+            heading in 0.0f64..360.0,
+            at in 0.0f64..1.0,
+        ) {
+            let r = route(DVec2::new(1.0, -1.0), heading, segments);
+            let dragon = Dragon::new(12, 3.41, 2.2, 0.3, 0.275).unwrap();
+            let m = motion(r, dragon);
+            let head = at * m.route.length_m();
+            let f = m.formation_at(head).unwrap();
+            for (i, w) in f.handles().windows(2).enumerate() {
+                let spacing = dragon.spacing_m(i);
+                let chord = (w[0].position - w[1].position).length();
+                prop_assert!((chord - spacing).abs() <= 1e-12, "bench {i}: chord {chord}");
+                let (front, rear) = (m.route.sigma_m(w[0].at), m.route.sigma_m(w[1].at));
+                prop_assert!(rear < front);
+                let n = 400;
+                for k in 1..n {
+                    let s = front - (front - rear) * k as f64 / n as f64;
+                    let p = m.route.point(m.route.locate(s).unwrap());
+                    prop_assert!(
+                        (p - w[0].position).length() < spacing + 1e-12,
+                        "bench {i}: a point at σ = {s} is already {} m away",
+                        (p - w[0].position).length()
+                    );
+                }
+            }
+        }
+    }
+}
