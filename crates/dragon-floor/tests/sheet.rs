@@ -34,6 +34,16 @@ fn plan(paper: Paper, station_m: f64) -> FloorPlan {
     FloorPlan::new(&p, &report, options).unwrap()
 }
 
+/// The text of page `number`. svg2pdf places every glyph on its own, so the extracted text
+/// has a line break after each; they are joined back.
+fn page_text(doc: &lopdf::Document, number: u32) -> String {
+    doc.extract_text(&[number])
+        .unwrap()
+        .chars()
+        .filter(|&c| c != '\n')
+        .collect()
+}
+
 #[test]
 fn the_pdf_is_one_page_of_the_paper_with_the_scale_in_its_text() {
     for paper in [Paper::A3, Paper::A4] {
@@ -63,14 +73,7 @@ fn the_pdf_is_one_page_of_the_paper_with_the_scale_in_its_text() {
         let pt = 72.0 / 25.4;
         assert!((media[2] - media[0] - w_mm * pt).abs() < 0.5, "{media:?}");
         assert!((media[3] - media[1] - h_mm * pt).abs() < 0.5, "{media:?}");
-        // svg2pdf places every glyph on its own, so the extracted text has a line break
-        // after each; join them back.
-        let text: String = doc
-            .extract_text(&[number])
-            .unwrap()
-            .chars()
-            .filter(|&c| c != '\n')
-            .collect();
+        let text = page_text(&doc, number);
         assert!(
             text.contains(&plan.scale_text()),
             "{} not in the PDF's text: {:?}",
@@ -210,12 +213,7 @@ fn a_chinese_sheet_embeds_its_font_and_prints_its_labels() {
     let pdf = dragon_floor::svg_to_pdf(&svg, &theme.font.family, theme.font.data).unwrap();
     let doc = lopdf::Document::load_mem(&pdf).unwrap();
     let (&number, _) = doc.get_pages().iter().next().unwrap();
-    let text: String = doc
-        .extract_text(&[number])
-        .unwrap()
-        .chars()
-        .filter(|&c| c != '\n')
-        .collect();
+    let text = page_text(&doc, number);
     assert!(
         text.contains("比例 1:200"),
         "{}",
