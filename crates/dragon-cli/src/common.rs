@@ -242,7 +242,8 @@ impl Context {
 }
 
 /// Progress of a long loop on stderr: a bar with an ETA on a terminal, and a plain line every
-/// tenth of the way otherwise (a log, a pipe), so a long run is never silent.
+/// tenth of the way otherwise (a log, a pipe) once a second has passed, so a long run is
+/// never silent.
 pub struct Progress {
     bar: Option<indicatif::ProgressBar>,
     what: &'static str,
@@ -282,8 +283,9 @@ impl Progress {
             return;
         }
         let tenth = (self.len / 10).max(1);
-        if done.is_multiple_of(tenth) && done < self.len {
-            let elapsed = self.started.elapsed().as_secs_f64();
+        let elapsed = self.started.elapsed().as_secs_f64();
+        // Quick runs stay quiet; anything past a second says how far it is.
+        if done.is_multiple_of(tenth) && done < self.len && elapsed >= 1.0 {
             let left = elapsed * (self.len - done) as f64 / done as f64;
             emit_err(&format!(
                 "dragon: {done}/{} {} in {elapsed:.1} s, about {left:.0} s left",

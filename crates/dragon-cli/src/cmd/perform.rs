@@ -7,10 +7,9 @@ use std::fmt::Write as _;
 use clap::Args;
 use dragon_core::solve::perform::{PerformReport, Performance, Stage, perform};
 use dragon_core::{SegmentCurve, StateTable, time_grid};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::json;
 
-use crate::common::{CliError, Context, emit, print_json, render_rows};
+use crate::common::{CliError, Context, Progress, emit, print_json, render_rows};
 
 /// Most table cells (times × handles × 3) `--table` writes.
 const MAX_TABLE_CELLS: f64 = 5e7;
@@ -26,25 +25,12 @@ pub struct PerformArgs {
     pub csv: bool,
 }
 
-/// The analysis, with a progress line on stderr for the stages.
+/// The analysis, with its stages counted off on stderr.
 pub fn analyse(p: &Performance) -> Result<PerformReport, CliError> {
-    let bar = ProgressBar::with_draw_target(Some(4), ProgressDrawTarget::stderr());
-    if let Ok(style) = ProgressStyle::with_template("{msg} {bar:20} {pos}/{len} {elapsed}") {
-        bar.set_style(style);
-    }
-    bar.set_message("chain jumps");
-    let mut tick = |stage: Stage, _f: f64| {
-        bar.inc(1);
-        bar.set_message(match stage {
-            Stage::ChainJumps => "contact windows",
-            Stage::Contacts => "speed ratios",
-            Stage::Speeds => "footprint",
-            Stage::Footprint => "done",
-        });
-    };
-    let r =
-        perform(p, &mut tick).map_err(|e| CliError::from(dragon_io::document::perform_error(e)));
-    bar.finish_and_clear();
+    let progress = Progress::new(4, "stages (chain jumps, contacts, speeds, footprint)");
+    let r = perform(p, &mut |_: Stage, _| progress.inc())
+        .map_err(|e| CliError::from(dragon_io::document::perform_error(e)));
+    progress.finish();
     r
 }
 
