@@ -49,6 +49,8 @@ enum Command {
     Perform(cmd::perform::PerformArgs),
     /// Any answer over one or two configuration keys, in parallel: map.csv, map.svg, map.png.
     Map(cmd::map::MapArgs),
+    /// The route marked out on the ground: floor-plan.svg/.pdf, stakes.csv, cues.csv.
+    FloorPlan(cmd::floor_plan::FloorPlanArgs),
     /// Shell completions for dragon, on stdout.
     #[command(after_help = "Example:\n  dragon completions bash > /etc/bash_completion.d/dragon")]
     Completions {
@@ -76,6 +78,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Animate(a) => cmd::animate::run(a, common.context(Section::Turn)?),
         Command::Perform(a) => cmd::perform::run(a, common.context(Section::Turn)?),
         Command::Map(a) => cmd::map::run(a, common),
+        Command::FloorPlan(a) => cmd::floor_plan::run(a, common.context(Section::Turn)?),
         Command::Completions { shell } => {
             use clap::CommandFactory as _;
             let mut out = Vec::new();
