@@ -139,7 +139,7 @@ pub struct CommonArgs {
     )]
     pub ratio: Option<f64>,
     /// A TOML file whose [route] table replaces the configuration's (perform, animate,
-    /// max-speed); without one, the contest route of question 4.
+    /// max-speed, floor-plan, serve); without one, the contest route of question 4.
     #[arg(long, global = true, value_name = "FILE", help_heading = "Input")]
     pub route: Option<PathBuf>,
 }
