@@ -183,3 +183,24 @@ fn bad_route_descriptions_name_the_key_and_write_nothing() {
         );
     }
 }
+
+#[test]
+fn perform_on_a_tighter_contest_turn_agrees_with_max_speed_and_finishes() {
+    // Once, golden-section searches far from σ = 0 never ended (their 1e-13 m tolerance is
+    // finer than the arguments' last place there); this turn sits 497 m along the route.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dragon(dir.path(), &["perform", "--json", "--radius", "4.3"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let out = dragon(dir.path(), &["max-speed", "--json", "--radius", "4.3"]);
+    let q5: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let (a, b) = (
+        doc["head_speed_limit_m_s"].as_f64().unwrap(),
+        q5["head_speed_m_s"].as_f64().unwrap(),
+    );
+    assert!((a - b).abs() < 1e-8 * b, "{a} vs {b}");
+}

@@ -82,15 +82,21 @@ pub fn brent_root(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64, tol: f64) -> 
     Some(b)
 }
 
-/// Golden-section search for a maximum of `f` on `[lo, hi]`, to within `tol` in the argument.
+/// Golden-section search for a maximum of `f` on `[lo, hi]`, to within `tol` in the argument
+/// (or a few units in the last place of the arguments, where `tol` is finer than they can
+/// resolve: far from zero the bracket stops shrinking before a tiny absolute `tol`).
 /// Returns `(argmax, max)`, never worse than the better end point.
 pub fn golden_max(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64, tol: f64) -> (f64, f64) {
     const INV_PHI: f64 = 0.618_033_988_749_894_8;
+    let tol = tol.max(8.0 * f64::EPSILON * lo.abs().max(hi.abs()));
     let (mut a, mut b) = (lo, hi);
     let mut x1 = b - INV_PHI * (b - a);
     let mut x2 = a + INV_PHI * (b - a);
     let (mut f1, mut f2) = (f(x1), f(x2));
-    while (b - a).abs() > tol {
+    // Each step shrinks the bracket by 1/φ; 200 steps take any finite bracket below any tol.
+    let mut steps = 0;
+    while (b - a).abs() > tol && steps < 200 {
+        steps += 1;
         if f1 < f2 {
             a = x1;
             x1 = x2;
@@ -118,6 +124,13 @@ pub fn golden_max(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64, tol: f64) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn golden_search_far_from_zero_ends_with_a_tolerance_finer_than_the_arguments() {
+        // At 500 one unit in the last place is 1.1e-13, so a 1e-13 bracket cannot be reached.
+        let (x, _) = golden_max(|x| -(x - 500.3).powi(2), 500.0, 501.0, 1e-13);
+        assert!((x - 500.3).abs() < 1e-6);
+    }
     use crate::testutil::assert_close;
 
     #[test]

@@ -17,6 +17,12 @@ use glam::{DMat2, DVec2};
 use super::{Anchor, Framed, Reach, SegmentChord, SegmentCurvature, SegmentCurve};
 use crate::spiral::Spiral;
 
+/// Conservative march steps before [`MARCH_MIN_STEP`] applies.
+const MARCH_FREE_STEPS: usize = 64;
+
+/// Smallest march step after [`MARCH_FREE_STEPS`], as a fraction of the chord, in arc.
+const MARCH_MIN_STEP: f64 = 1e-4;
+
 /// Residual target for chord solves on spirals, as |distance² − L²| relative to L².
 const CHORD_REL_TOL: f64 = 1e-15;
 
@@ -137,30 +143,42 @@ impl SpiralSegment {
         hint: Option<f64>,
         limit: f64,
     ) -> Option<Framed> {
-        if let Some(anchor_sin_cos) = on_segment {
-            // Any guess will do for the fast path, since its root is verified; the arc-length
-            // estimate L / |dP/dθ| serves when the caller has none.
-            let guess = hint.unwrap_or_else(|| {
-                chord_m / (self.spiral.b() * (1.0 + theta_from * theta_from).sqrt())
-            });
-            if guess.is_finite() && guess > 0.0 && guess < limit {
-                // Polar form, with sines of small angles only.
-                if let Some(root) = anchor_sin_cos
-                    .and_then(|sc| self.polar_root(theta_from, sc, chord_m, guess, limit))
-                {
+        // Any guess will do for the fast path, since its root is verified; the arc-length
+        // estimate L / |dP/dθ| serves when the caller has none.
+        let guess = hint.unwrap_or_else(|| {
+            chord_m / (self.spiral.b() * (1.0 + theta_from * theta_from).sqrt())
+        });
+        if guess.is_finite() && guess > 0.0 && guess < limit {
+            // Polar form, with sines of small angles only, for an anchor on this spiral.
+            if let Some(root) = on_segment
+                .flatten()
+                .and_then(|sc| self.polar_root(theta_from, sc, chord_m, guess, limit))
+            {
+                return Some(root);
+            }
+            if let Some(root) = self.newton_root(
+                anchor,
+                chord_m,
+                theta_from,
+                (0.0, f64::INFINITY),
+                guess,
+                limit,
+            ) {
+                // Tangent angle on r = bθ is θ + atan θ, so the turning is at most 2·Δθ.
+                if 2.0 * (root.param - theta_from).abs() < FRAC_PI_2 {
                     return Some(root);
-                }
-                if let Some(root) = self.newton_root(anchor, chord_m, theta_from, 0.0, guess, limit)
-                {
-                    // Tangent angle on r = bθ is θ + atan θ, so the turning is at most 2·Δθ.
-                    if 2.0 * (root.param - theta_from).abs() < FRAC_PI_2 {
-                        return Some(root);
-                    }
                 }
             }
         }
-        let lo = self.march(anchor, chord_m, theta_from, limit)?;
-        self.newton_root(anchor, chord_m, theta_from, lo, lo, limit)
+        let (lo, hi) = self.march(anchor, chord_m, theta_from, limit)?;
+        self.newton_root(
+            anchor,
+            chord_m,
+            theta_from,
+            (lo, hi.unwrap_or(f64::INFINITY)),
+            lo,
+            limit,
+        )
     }
 
     #[inline]
@@ -262,18 +280,36 @@ impl SpiralSegment {
         None
     }
 
-    /// Conservative march from δ = 0 to just short of the first root (within 1e-9·L of chord),
-    /// or `None` if the piece ends first. Each step covers at most L − c of arc.
-    fn march(&self, anchor: DVec2, chord_m: f64, theta_from: f64, limit: f64) -> Option<f64> {
+    /// March from δ = 0 towards the first root: `(lo, hi)` with the chord below L at `lo`
+    /// (within 1e-9·L of it) and, if the march stepped over the root, at or above L at `hi`;
+    /// `None` if the segment ends first.
+    ///
+    /// Each step covers at most L − c of arc, which no root can hide in (the chord changes no
+    /// faster than the arc). Where the chord grows slowly (it meets the tangent at nearly a
+    /// right angle, near a fold) such steps shrink geometrically, so after [`MARCH_FREE_STEPS`]
+    /// a step is at least [`MARCH_MIN_STEP`]·L of arc: a root is then bracketed rather than
+    /// approached, and only two roots closer together than that step (a graze of the chord
+    /// circle) could be passed.
+    fn march(
+        &self,
+        anchor: DVec2,
+        chord_m: f64,
+        theta_from: f64,
+        limit: f64,
+    ) -> Option<(f64, Option<f64>)> {
         let dir = self.dir();
         let b = self.spiral.b();
         let mut delta = 0.0;
-        for _ in 0..100_000 {
+        let mut before = 0.0;
+        for step in 0..100_000 {
             let theta = theta_from + dir * delta;
             let c = (self.frame(theta).position - anchor).length();
             let gap = chord_m - c;
+            if gap < 0.0 {
+                return Some((before, Some(delta)));
+            }
             if gap <= 1e-9 * chord_m {
-                return Some(delta);
+                return Some((delta, None));
             }
             // The spiral's speed |dP/dθ| = b√(1+θ²) is largest at the outer end of the step.
             let speed_max = if self.inward {
@@ -282,23 +318,32 @@ impl SpiralSegment {
             } else {
                 b * (1.0 + theta * theta).sqrt()
             };
-            delta += gap / speed_max;
+            let arc = if step < MARCH_FREE_STEPS {
+                gap
+            } else {
+                gap.max(MARCH_MIN_STEP * chord_m)
+            };
+            before = delta;
+            delta += arc / speed_max;
             if delta >= limit {
-                return None;
+                // The segment's end may still lie past the root.
+                let end = theta_from + dir * limit;
+                let c = (self.frame(end).position - anchor).length();
+                return (c >= chord_m).then_some((before, Some(limit)));
             }
         }
         None
     }
 
     /// Newton on the residual D² − L² in the offset δ behind `theta_from`, from `start`,
-    /// safeguarded by the bracket [`lo`, hi] where the residual is negative at `lo`; `hi` is
-    /// found by capped steps if not known.
+    /// safeguarded by the bracket [`lo`, `hi`] where the residual is negative at `lo`; an
+    /// infinite `hi` is found by capped steps.
     fn newton_root(
         &self,
         anchor: DVec2,
         chord_m: f64,
         theta_from: f64,
-        lo: f64,
+        (lo, hi): (f64, f64),
         start: f64,
         limit: f64,
     ) -> Option<Framed> {
@@ -310,7 +355,7 @@ impl SpiralSegment {
             let d = p - anchor;
             (d.length_squared() - l2, 2.0 * dir * d.dot(dp), dp.length())
         };
-        let (mut lo, mut hi) = (lo, f64::INFINITY);
+        let (mut lo, mut hi) = (lo, hi);
         let mut delta = start;
         for _ in 0..200 {
             if delta >= limit {
