@@ -18,7 +18,7 @@ pub enum Error {
 
 impl From<dragon_core::InputError> for Error {
     fn from(e: dragon_core::InputError) -> Self {
-        Self::Input(e.to_string())
+        Self::Input(dragon_io::keys::input_message(&e))
     }
 }
 
