@@ -188,3 +188,17 @@ fn leftovers_of_a_killed_run_are_cleaned_by_the_next() {
     assert!(!stale.exists());
     assert!(dir.path().join("res/result1.xlsx").exists());
 }
+
+#[test]
+fn solve_with_a_dragon_that_never_touches_itself_reports_the_question_without_an_answer() {
+    let dir = tempfile::tempdir().unwrap();
+    let (code, out, err) = run_limited(
+        dir.path(),
+        &["solve", "--benches", "2", "--out", "res"],
+        Duration::from_secs(120),
+    );
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("no answer"), "{out}");
+    assert!(!err.contains("min_pitch.from_m"), "{err}");
+    assert!(dir.path().join("res/summary.md").exists());
+}

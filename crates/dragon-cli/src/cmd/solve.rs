@@ -37,7 +37,19 @@ pub fn run(args: &SolveArgs, ctx: Context) -> Result<(), CliError> {
     for (name, part) in parts() {
         crate::common::emit_err(&format!("solving {name} …"));
         let t = Instant::now();
-        let p = part(&ctx)?;
+        // The configuration was checked before any part ran, so a part refusing its input
+        // means its question has no answer for this dragon (a 2-bench dragon never touches
+        // itself, so it has no minimum pitch): say so and go on with the others.
+        let p = match part(&ctx) {
+            Ok(p) => p,
+            Err(CliError::Input(why)) => Part {
+                title: format!("{name}: no answer"),
+                markdown: format!("No answer: {why}\n"),
+                headline: format!("no answer ({why})"),
+                files: Vec::new(),
+            },
+            Err(e) => return Err(e),
+        };
         done.push((name, p, t.elapsed()));
     }
     let total = started.elapsed();
