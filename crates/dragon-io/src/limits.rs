@@ -21,8 +21,8 @@ pub const MAX_TABLE_CELLS: f64 = 2e7;
 /// Most points of a separation trace or a pitch scan.
 pub const MAX_SAMPLES: f64 = 1e6;
 
-/// Most frames of an animation.
-pub const MAX_FRAMES: f64 = 20_000.0;
+/// Most frames of an animation (about half a minute of drawing on two cores).
+pub const MAX_FRAMES: f64 = 5_000.0;
 
 /// Largest pitch, turnaround radius and board length, in metres: beyond a stadium, where
 /// the solvers' work grows with the size.
