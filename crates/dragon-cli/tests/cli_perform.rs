@@ -204,3 +204,45 @@ fn perform_on_a_tighter_contest_turn_agrees_with_max_speed_and_finishes() {
     );
     assert!((a - b).abs() < 1e-8 * b, "{a} vs {b}");
 }
+
+#[test]
+fn a_perform_table_too_wide_for_a_sheet_is_refused_with_the_step_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let route = routes_dir().join("contest.toml");
+    let out = dragon(
+        dir.path(),
+        &[
+            "perform",
+            "--table",
+            "--route",
+            route.to_str().unwrap(),
+            "--out",
+            "res",
+        ],
+    );
+    // The contest route's 1377 s span at the 1 s step fits; at 0.01 s it would not.
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let fine = dir.path().join("fine.toml");
+    let text = std::fs::read_to_string(&route)
+        .unwrap()
+        .replace("[route]\n", "[route]\nstep_s = 0.01\n");
+    std::fs::write(&fine, text).unwrap();
+    let out = dragon(
+        dir.path(),
+        &[
+            "perform",
+            "--table",
+            "--route",
+            fine.to_str().unwrap(),
+            "--out",
+            "res2",
+        ],
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("route.step_s"));
+    assert!(!dir.path().join("res2").exists());
+}

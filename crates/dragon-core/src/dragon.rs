@@ -136,10 +136,8 @@ impl Dragon {
 
     /// The longest handle spacing of any bench.
     pub fn max_spacing_m(&self) -> f64 {
-        (0..self.benches().min(2))
-            .map(|b| self.spacing_m(b))
-            .fold(0.0, f64::max)
-            .max(self.spacing_m(self.benches() - 1))
+        // The head has one spacing, every other bench the same other one.
+        self.spacing_m(0).max(self.spacing_m(self.benches() - 1))
     }
 
     /// Distance between the two handle centres of bench `bench` (0-based).

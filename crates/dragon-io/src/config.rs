@@ -243,7 +243,7 @@ fn length(key: &'static str, v: f64) -> Result<f64, ConfigError> {
 
 /// The columns of a table from `from` to `to` every `step`, refused past what a result
 /// workbook can hold: Excel's columns, and [`MAX_TABLE_CELLS`] cells for `handles` handles.
-fn table_columns(
+pub fn table_columns(
     key: &'static str,
     from: f64,
     to: f64,

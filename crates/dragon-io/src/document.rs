@@ -215,6 +215,26 @@ pub struct TurnAnswer<'a> {
     pub jump: Option<&'a str>,
 }
 
+/// The paper's summary handles at the chosen columns of a table: for each, its states
+/// (`time_s`, `x_m`, `y_m`, `speed_m_s`).
+pub fn summary_json(table: &StateTable, dragon: &Dragon, columns: &[usize]) -> Value {
+    dragon
+        .summary_handles()
+        .iter()
+        .map(|&h| {
+            let states: Vec<Value> = columns
+                .iter()
+                .map(|&c| {
+                    let p = table.position(c, h);
+                    json!({ "time_s": table.times_s[c], "x_m": p.x, "y_m": p.y,
+                            "speed_m_s": table.speed_m_s(c, h) })
+                })
+                .collect();
+            json!({ "handle": h, "name": dragon.handle_name(h), "states": states })
+        })
+        .collect()
+}
+
 /// Question 4's document.
 pub fn turn_json(r: &TurnAnswer<'_>) -> Value {
     let g = r.geometry;
@@ -232,22 +252,7 @@ pub fn turn_json(r: &TurnAnswer<'_>) -> Value {
             })
         })
         .collect();
-    let summary: Vec<Value> = dragon
-        .summary_handles()
-        .iter()
-        .map(|&h| {
-            let states: Vec<Value> = r
-                .columns
-                .iter()
-                .map(|&c| {
-                    let p = r.table.position(c, h);
-                    json!({ "time_s": r.table.times_s[c], "x_m": p.x, "y_m": p.y,
-                            "speed_m_s": r.table.speed_m_s(c, h) })
-                })
-                .collect();
-            json!({ "handle": h, "name": dragon.handle_name(h), "states": states })
-        })
-        .collect();
+    let summary = summary_json(r.table, &dragon, r.columns);
     json!({
         "question": 4,
         "length_m": g.length_m(),

@@ -76,21 +76,7 @@ pub fn run(args: &CoilArgs, mut ctx: Context) -> Result<(), CliError> {
     let dragon = ctx.dragon()?;
     let handles = dragon.summary_handles();
     if ctx.json {
-        let rows: Vec<_> = handles
-            .iter()
-            .map(|&h| {
-                let states: Vec<_> = result
-                    .columns
-                    .iter()
-                    .map(|&c| {
-                        let p = result.table.position(c, h);
-                        json!({ "time_s": result.table.times_s[c], "x_m": p.x, "y_m": p.y,
-                                "speed_m_s": result.table.speed_m_s(c, h) })
-                    })
-                    .collect();
-                json!({ "handle": h, "name": dragon.handle_name(h), "states": states })
-            })
-            .collect();
+        let rows = dragon_io::document::summary_json(&result.table, &dragon, &result.columns);
         return print_json(&json!({
             "question": 1,
             "times": result.table.times_s.len(),

@@ -11,9 +11,6 @@ use serde_json::json;
 
 use crate::common::{CliError, Context, Progress, emit, print_json, render_rows};
 
-/// Most table cells (times × handles × 3) `--table` writes.
-const MAX_TABLE_CELLS: f64 = 5e7;
-
 /// Flags of `dragon perform`.
 #[derive(Args, Clone, Debug, Default)]
 pub struct PerformArgs {
@@ -157,14 +154,13 @@ pub fn run(args: &PerformArgs, ctx: Context) -> Result<(), CliError> {
         let (from, to) = p
             .span_s()
             .map_err(|e| CliError::from(dragon_io::document::perform_error(e)))?;
-        let cells = ((to - from) / step + 1.0) * p.dragon.handles() as f64 * 3.0;
-        if cells > MAX_TABLE_CELLS || (to - from) / step + 2.0 > 16_384.0 {
-            return Err(CliError::Input(format!(
-                "route.step_s: the table would have {:.0} columns of {} handles; raise route.step_s",
-                (to - from) / step + 1.0,
-                p.dragon.handles()
-            )));
-        }
+        dragon_io::config::table_columns(
+            "route.step_s",
+            from,
+            to,
+            step,
+            p.dragon.handles() as f64,
+        )?;
         Some(time_grid(from, to, step))
     } else {
         None
