@@ -2,7 +2,7 @@
 //! and result2 (Sheet1, one row per handle). Values are rounded to 6 decimals before writing.
 
 use dragon_core::{DVec2, Dragon, StateTable};
-use rust_xlsxwriter::{Format, Workbook, XlsxError};
+use rust_xlsxwriter::{Format, Workbook, Worksheet, XlsxError};
 
 use crate::labels::{
     SNAPSHOT_HEADERS, position_labels, round6, snapshot_labels, speed_labels, time_header,
@@ -23,6 +23,37 @@ fn all_finite(values: impl IntoIterator<Item = f64>) -> Result<(), XlsxError> {
     }
 }
 
+/// One sheet of a state table: a header row of times, a label column, and `rows` rows of
+/// numbers, `value(row, time)`, each rounded to 6 decimals.
+fn table_sheet(
+    name: &str,
+    headers: &[String],
+    labels: &[String],
+    value: impl Fn(usize, usize) -> f64,
+) -> Result<Worksheet, XlsxError> {
+    let mut sheet = Worksheet::new();
+    sheet.set_name(name)?;
+    sheet.set_column_width(0, 16)?;
+    for (j, h) in headers.iter().enumerate() {
+        sheet.write_string(0, 1 + j as u16, h)?;
+    }
+    // One column format instead of a format per cell: the cells adopt it, and no format is
+    // hashed for each of the 135,000 numbers.
+    let fmt = number_format();
+    for t in 0..headers.len() {
+        sheet.set_column_format(1 + t as u16, &fmt)?;
+    }
+    // Row by row, so each cell is appended at the end of its row.
+    for (i, label) in labels.iter().enumerate() {
+        let row = 1 + i as u32;
+        sheet.write_string(row, 0, label)?;
+        for t in 0..headers.len() {
+            sheet.write_number(row, 1 + t as u16, round6(value(i, t)))?;
+        }
+    }
+    Ok(sheet)
+}
+
 /// The result1 / result4 workbook for a state table, as bytes.
 pub fn state_table_workbook(table: &StateTable, dragon: &Dragon) -> Result<Vec<u8>, XlsxError> {
     all_finite(
@@ -32,49 +63,27 @@ pub fn state_table_workbook(table: &StateTable, dragon: &Dragon) -> Result<Vec<u
             .flat_map(|p| [p.x, p.y])
             .chain(table.speeds_m_s.iter().copied()),
     )?;
-    let mut workbook = Workbook::new();
-    let fmt = number_format();
     let headers: Vec<String> = table.times_s.iter().map(|&t| time_header(t)).collect();
-
-    let sheet = workbook.add_worksheet().set_name("位置")?;
-    sheet.set_column_width(0, 16)?;
-    for (j, h) in headers.iter().enumerate() {
-        sheet.write_string(0, 1 + j as u16, h)?;
-    }
-    for (i, label) in position_labels(dragon).iter().enumerate() {
-        sheet.write_string(1 + i as u32, 0, label)?;
-    }
-    // One column format instead of a format per cell: the cells adopt it, and no format is
-    // hashed for each of the 135,000 numbers.
-    for t in 0..table.times_s.len() {
-        sheet.set_column_format(1 + t as u16, &fmt)?;
-    }
-    for t in 0..table.times_s.len() {
-        let col = 1 + t as u16;
-        for h in 0..table.handles {
-            let p = table.position(t, h);
-            let row = 1 + 2 * h as u32;
-            sheet.write_number(row, col, round6(p.x))?;
-            sheet.write_number(row + 1, col, round6(p.y))?;
-        }
-    }
-
-    let sheet = workbook.add_worksheet().set_name("速度")?;
-    sheet.set_column_width(0, 16)?;
-    for (j, h) in headers.iter().enumerate() {
-        sheet.write_string(0, 1 + j as u16, h)?;
-    }
-    for (i, label) in speed_labels(dragon).iter().enumerate() {
-        sheet.write_string(1 + i as u32, 0, label)?;
-    }
-    for t in 0..table.times_s.len() {
-        sheet.set_column_format(1 + t as u16, &fmt)?;
-    }
-    for t in 0..table.times_s.len() {
-        for h in 0..table.handles {
-            sheet.write_number(1 + h as u32, 1 + t as u16, round6(table.speed_m_s(t, h)))?;
-        }
-    }
+    // The two sheets are independent, so they are filled side by side.
+    let (positions, speeds) = rayon::join(
+        || {
+            table_sheet("位置", &headers, &position_labels(dragon), |row, t| {
+                let p = table.position(t, row / 2);
+                if row % 2 == 0 { p.x } else { p.y }
+            })
+        },
+        || {
+            table_sheet("速度", &headers, &speed_labels(dragon), |row, t| {
+                table.speed_m_s(t, row)
+            })
+        },
+    );
+    let mut workbook = Workbook::new();
+    // Level 1 takes half the time of the default level 6 (0.08 s against 0.13 s for the whole
+    // `dragon coil`) for a file 1.5 times as large (2.1 MB against 1.4 MB).
+    workbook.set_zip_compression_level(1);
+    workbook.push_worksheet(positions?);
+    workbook.push_worksheet(speeds?);
     workbook.save_to_buffer()
 }
 
