@@ -166,7 +166,28 @@ pub fn rasterise(svg: &str, theme: &Theme, scale: f32) -> Result<Vec<u8>> {
         tiny_skia::Transform::from_scale(scale, scale),
         &mut pixmap.as_mut(),
     );
-    pixmap.encode_png().map_err(draw_err)
+    encode_opaque_png(&pixmap)
+}
+
+/// Encode a pixmap as an RGB PNG with png's fast compression. The pixmap was filled white
+/// before drawing, so every pixel is opaque (premultiplied equals straight colour) and the
+/// alpha channel carries nothing; flat colours on white compress well at the fast level, in
+/// a fraction of the default level's time.
+fn encode_opaque_png(pixmap: &tiny_skia::Pixmap) -> Result<Vec<u8>> {
+    let rgb: Vec<u8> = pixmap
+        .data()
+        .chunks_exact(4)
+        .flat_map(|p| [p[0], p[1], p[2]])
+        .collect();
+    let mut out = Vec::new();
+    let mut encoder = png::Encoder::new(&mut out, pixmap.width(), pixmap.height());
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(png::Compression::Fast);
+    let mut writer = encoder.write_header().map_err(draw_err)?;
+    writer.write_image_data(&rgb).map_err(draw_err)?;
+    writer.finish().map_err(draw_err)?;
+    Ok(out)
 }
 
 /// The files written for one figure.

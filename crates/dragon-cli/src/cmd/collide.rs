@@ -182,10 +182,10 @@ pub fn run(args: &CollideArgs, ctx: Context) -> Result<(), CliError> {
 }
 
 /// Question 2's part of `dragon solve`.
-pub fn part(ctx: &Context) -> Result<Part, CliError> {
+pub fn part(ctx: &Context) -> Result<(Part, Outcome), CliError> {
     let result = compute(&CollideArgs::default(), ctx)?;
     let dragon = ctx.dragon()?;
-    Ok(Part {
+    let part = Part {
         title: "Question 2: termination".into(),
         markdown: report(&dragon, &result, true),
         headline: match &result.outcome {
@@ -200,5 +200,6 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
             }
         },
         files: result.files,
-    })
+    };
+    Ok((part, result.outcome))
 }

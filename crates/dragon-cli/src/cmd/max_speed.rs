@@ -245,14 +245,14 @@ pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), CliError> {
 }
 
 /// Question 5's part of `dragon solve`.
-pub fn part(ctx: &Context) -> Result<Part, CliError> {
+pub fn part(ctx: &Context) -> Result<(Part, MaxSpeed), CliError> {
     let mut ctx = ctx.clone();
     let r = compute(&MaxSpeedArgs::default(), &mut ctx)?;
     let mut markdown = answer_text(&r);
     markdown.push('\n');
     markdown.push_str(&render_rows(&ratio_table(&r.ratios), true));
     markdown.push_str(&ratio_notes(&r.ratios));
-    Ok(Part {
+    let part = Part {
         title: "Question 5: maximum head speed".into(),
         markdown,
         headline: format!(
@@ -260,5 +260,6 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
             r.answer.head_speed_m_s, r.answer.handle
         ),
         files: r.files,
-    })
+    };
+    Ok((part, r.answer))
 }

@@ -247,9 +247,9 @@ pub fn run(args: &MinPitchArgs, ctx: Context) -> Result<(), CliError> {
 }
 
 /// Question 3's part of `dragon solve`.
-pub fn part(ctx: &Context) -> Result<Part, CliError> {
+pub fn part(ctx: &Context) -> Result<(Part, MinPitch), CliError> {
     let (problem, r) = solve(ctx)?;
-    Ok(Part {
+    let part = Part {
         title: "Question 3: minimum pitch".into(),
         markdown: answer_text(&problem, &r).replace('\n', "\n\n"),
         headline: format!(
@@ -259,7 +259,8 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
             r.limiting.benches.1 + 1
         ),
         files: Vec::new(),
-    })
+    };
+    Ok((part, r))
 }
 
 #[cfg(test)]

@@ -7,10 +7,10 @@ use std::time::Instant;
 use clap::Args;
 use dragon_core::collide::PairFilter;
 use dragon_core::contact::{ContactOptions, separation_trace};
-use dragon_core::solve::max_speed::{max_head_speed, ratio_profile};
-use dragon_core::solve::min_pitch::{PitchProblem, SearchOptions, min_pitch, pitch_grid};
-use dragon_core::solve::terminate::{Outcome, termination};
-use dragon_core::solve::turnaround::{ShortestOptions, shortest_turn};
+use dragon_core::solve::max_speed::{MaxSpeed, ProfilePoint, max_head_speed, ratio_profile};
+use dragon_core::solve::min_pitch::{PitchProblem, SearchOptions, pitch_grid};
+use dragon_core::solve::terminate::{Outcome, Termination, termination};
+use dragon_core::solve::turnaround::{ShortestOptions, ShortestTurn, shortest_turn};
 use dragon_core::{Motion, StateTable, TurnGeometry, coil_table, time_grid};
 use dragon_plot::figures::turn::TurnShape;
 use dragon_plot::{
@@ -64,32 +64,37 @@ fn trace(motion: &Motion, t_end_s: f64) -> Result<SeparationTrace, CliError> {
     if times.last().is_none_or(|&t| t < t_end_s) {
         times.push(t_end_s);
     }
-    let points = separation_trace(motion, &times, PairFilter::All)
+    // In chunks side by side; each chunk carries its own formation and broad phase.
+    let chunks: Vec<Vec<_>> = times
+        .par_chunks(TRACE_SAMPLES / 8)
+        .map(|chunk| separation_trace(motion, chunk, PairFilter::All))
+        .collect::<Result<_, _>>()
         .map_err(|e| CliError::Input(format!("coil.start_turn: {e}")))?;
+    let points: Vec<_> = chunks.into_iter().flatten().collect();
     Ok(SeparationTrace::from_points(&points, t_end_s))
 }
 
 /// The question-3 scan reaches this far on each side of the minimum pitch.
 const SCAN_HALF_WIDTH_M: f64 = 0.1;
 /// Spacing of the scanned pitches.
-const CURVE_STEP_M: f64 = 0.0025;
+const CURVE_STEP_M: f64 = 0.004;
 /// Samples of the separation along one pitch's way in to the circle, each a full
 /// closest-pair query.
-const SCAN_SAMPLES: usize = 300;
+const SCAN_SAMPLES: usize = 200;
 
-/// The question-3 scan around the minimum pitch, for the figure: at each pitch the smallest
-/// separation on the way in, sampled in time (an upper bound of the true minimum; an exact
-/// verdict costs up to a second a pitch), shaded where no sample overlaps. The minimum pitch
-/// itself is the core solver's exact answer, and the shaded run above it starts there.
-fn pitch_scan(ctx: &Context) -> Result<PitchScan, CliError> {
+/// The question-3 scan around the exact minimum pitch `min_pitch_m`, for the figure: at each
+/// pitch the smallest separation on the way in, sampled in time (an upper bound of the true
+/// minimum; an exact verdict costs up to a second a pitch), shaded where no sample overlaps.
+/// The minimum pitch itself is the core solver's exact answer, and the shaded run above it
+/// starts there.
+fn pitch_scan(ctx: &Context, min_pitch_m: f64) -> Result<PitchScan, CliError> {
     let problem = PitchProblem {
         coil: ctx.config.coil_in()?,
         radius_m: ctx.config.turn.radius_m,
     };
     let opts = SearchOptions::default_for(&problem);
-    let found = min_pitch(&problem, &opts)?;
-    let from = (found.pitch_m - SCAN_HALF_WIDTH_M).max(opts.from_m);
-    let to = found.pitch_m + SCAN_HALF_WIDTH_M;
+    let from = (min_pitch_m - SCAN_HALF_WIDTH_M).max(opts.from_m);
+    let to = min_pitch_m + SCAN_HALF_WIDTH_M;
     let pitches = pitch_grid(from, to, CURVE_STEP_M);
     let curve: Vec<f64> = pitches
         .par_iter()
@@ -109,7 +114,7 @@ fn pitch_scan(ctx: &Context) -> Result<PitchScan, CliError> {
     let mut run: Option<(f64, f64)> = None;
     for (&p, &sep) in pitches.iter().zip(&curve) {
         // Below the exact minimum nothing is feasible, whatever the samples say.
-        let free = sep > 0.0 && p >= found.pitch_m;
+        let free = sep > 0.0 && p >= min_pitch_m;
         run = match (free, run) {
             (true, None) => Some((p, p)),
             (true, Some((a, _))) => Some((a, p)),
@@ -122,79 +127,75 @@ fn pitch_scan(ctx: &Context) -> Result<PitchScan, CliError> {
     }
     feasible.extend(run);
     if let Some(first) = feasible.first_mut()
-        && first.0 - found.pitch_m < CURVE_STEP_M
+        && first.0 - min_pitch_m < CURVE_STEP_M
     {
-        first.0 = found.pitch_m;
+        first.0 = min_pitch_m;
     }
     Ok(PitchScan {
         pitches_m: pitches,
         limiting_sep_m: curve,
         feasible_m: feasible,
-        min_pitch_m: found.pitch_m,
+        min_pitch_m,
     })
 }
 
-/// Write every figure the configuration allows into `<out>/figures/`.
-pub fn compute(args: &PlotArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliError> {
+/// The answers the figures draw. `dragon solve` hands on what its questions found, so that
+/// no solver runs twice; whatever is left `None` is found by [`compute`].
+#[derive(Clone, Debug, Default)]
+pub struct Solved {
+    /// Question 2: the termination (or the head reaching the centre).
+    pub termination: Option<Outcome>,
+    /// Question 3: the exact minimum pitch, in metres.
+    pub min_pitch_m: Option<f64>,
+    /// Question 4: the shortest passable turn.
+    pub shortest: Option<ShortestTurn>,
+    /// Question 5: the maximum head speed.
+    pub fastest: Option<MaxSpeed>,
+}
+
+/// The slot of one result computed inside a `rayon::scope`.
+type Slot<T> = Option<Result<T, CliError>>;
+
+/// Take a slot's result; every slot is filled when its scope ends.
+fn take<T>(slot: Slot<T>) -> Result<T, CliError> {
+    slot.unwrap_or_else(|| Err(CliError::Failure("a figure's data was not computed".into())))
+}
+
+/// Draw `figures` side by side into `<out>/figures/`: each one's SVG and PNG.
+fn draw(
+    figures: &[Box<dyn Figure + Sync + '_>],
+    args: &PlotArgs,
+    ctx: &Context,
+) -> Result<Vec<PathBuf>, CliError> {
     let theme = Theme::new(args.lang)?;
     let dir = ctx.out_path("figures");
+    let written: Vec<_> = figures
+        .par_iter()
+        .map(|f| write_figure(f.as_ref(), &theme, &dir, DEFAULT_PNG_SCALE))
+        .collect::<Result<_, _>>()?;
+    Ok(written.into_iter().flat_map(|w| [w.svg, w.png]).collect())
+}
+
+/// The figures of the motion itself, which need no question answered: the coil's formations
+/// and the handles' speeds while coiling in and through the turn.
+pub fn motion_figures(args: &PlotArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliError> {
     let dragon = ctx.dragon()?;
     let handles = dragon.summary_handles();
-    // Question 1.
     let coil = ctx.config.coil_in()?;
     let q1 = coil.motion();
     let duration = ctx.config.coil.duration_s;
+    let tc = &ctx.config.turn;
+    let (q4, geometry) = turn_motion(ctx)?;
     let snap_times = time_grid(0.0, duration, (duration / 5.0).max(1e-9));
     let snaps = snapshots(&q1, &snap_times)
         .map_err(|e| CliError::Input(format!("coil.duration_s: {e}")))?;
-    let q1_table = coil_table(&coil, duration, ctx.config.coil.step_s.min(1.0))?;
-    // Question 2.
-    let ended = match termination(&coil, &ContactOptions::default())? {
-        Outcome::Contact(t) => Some(t),
-        Outcome::ReachesCentre { time_s } => {
-            crate::common::emit_err(&format!(
-                "dragon: no contact before the head reaches the centre at {time_s:.3} s: \
-                 no contact figures"
-            ));
-            None
-        }
-    };
-    let separation = ended
-        .as_ref()
-        .map(|t| trace(&q1, t.contact.time_s))
-        .transpose()?;
-    // Question 4.
-    let (q4, geometry) = turn_motion(ctx)?;
-    let tc = &ctx.config.turn;
-    let q4_table = StateTable::compute(&q4, &time_grid(tc.from_s, tc.to_s, SPEED_STEP_S))
-        .map_err(|e| CliError::Input(format!("turn.from_s: {e}")))?;
-    let turn_time_s = geometry.length_m() / tc.head_speed_m_s;
-    let setup = crate::cmd::turn::setup(ctx)?;
-    // The slow solvers side by side: the pitch scan, and the shortest passable turn.
-    let (scan, shortest) = rayon::join(
-        || pitch_scan(ctx),
-        || shortest_turn(&setup, &ShortestOptions::default()),
+    let (q1_table, q4_table) = rayon::join(
+        || coil_table(&coil, duration, ctx.config.coil.step_s.min(1.0)),
+        || StateTable::compute(&q4, &time_grid(tc.from_s, tc.to_s, SPEED_STEP_S)),
     );
-    let scan = scan?;
-    let shortest = shortest
-        .map_err(|e| {
-            crate::common::emit_err(&format!("dragon: no shortest turn in the turn figure: {e}"))
-        })
-        .ok();
-    // Question 5, on the 1 m/s clock where time equals the head's route position.
-    let fastest = max_head_speed(&setup, tc.max_handle_speed_m_s)?;
-    let profile = ratio_profile(&setup, SPEED_STEP_S)?;
-    let ratio = RatioProfile {
-        times_s: profile.iter().map(|p| p.time_s).collect(),
-        max_ratio: profile.iter().map(|p| p.ratio).collect(),
-        peak_time_s: fastest.time_s,
-        peak_ratio: fastest.max_ratio,
-        peak_handle: fastest.handle,
-        turn_s: Some((0.0, geometry.length_m())),
-        limit: Some((tc.max_handle_speed_m_s, fastest.head_speed_m_s)),
-    };
-
-    let mut figures: Vec<Box<dyn Figure + Sync>> = vec![
+    let q1_table = q1_table?;
+    let q4_table = q4_table.map_err(|e| CliError::Input(format!("turn.from_s: {e}")))?;
+    let figures: Vec<Box<dyn Figure + Sync>> = vec![
         Box::new(FormationFigure {
             stem: "q1-formation".into(),
             route: &q1.route,
@@ -225,12 +226,102 @@ pub fn compute(args: &PlotArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliError>
             handles: &handles,
             shade: Some((
                 0.0,
-                turn_time_s,
+                geometry.length_m() / tc.head_speed_m_s,
                 "head on the S-curve".into(),
                 "龙头在 S 形曲线上".into(),
             )),
             stacked: true,
         }),
+    ];
+    draw(&figures, args, ctx)
+}
+
+/// The figures of the answers: the first contact and the separation up to it, the pitch
+/// scan, the turn with the shortest passable one, and the speed ratio through the turn.
+/// Each answer missing from `solved` is found here, all side by side.
+pub fn answer_figures(
+    args: &PlotArgs,
+    ctx: &Context,
+    solved: &Solved,
+) -> Result<Vec<PathBuf>, CliError> {
+    let dragon = ctx.dragon()?;
+    let coil = ctx.config.coil_in()?;
+    let q1 = coil.motion();
+    let tc = &ctx.config.turn;
+    let (_, geometry) = turn_motion(ctx)?;
+    let setup = crate::cmd::turn::setup(ctx)?;
+    // Each chain below needs only its own answer.
+    let mut q2_data: Slot<(Option<Box<Termination>>, Option<SeparationTrace>)> = None;
+    let mut q3_scan: Slot<PitchScan> = None;
+    let mut q4_shortest: Option<ShortestTurn> = None;
+    let mut q5_data: Slot<(MaxSpeed, Vec<ProfilePoint>)> = None;
+    rayon::scope(|s| {
+        s.spawn(|_| {
+            q2_data = Some((|| {
+                let outcome = match &solved.termination {
+                    Some(o) => o.clone(),
+                    None => termination(&coil, &ContactOptions::default())?,
+                };
+                match outcome {
+                    Outcome::Contact(t) => {
+                        let trace = trace(&q1, t.contact.time_s)?;
+                        Ok((Some(t), Some(trace)))
+                    }
+                    Outcome::ReachesCentre { time_s } => {
+                        crate::common::emit_err(&format!(
+                            "dragon: no contact before the head reaches the centre at \
+                             {time_s:.3} s: no contact figures"
+                        ));
+                        Ok((None, None))
+                    }
+                }
+            })());
+        });
+        s.spawn(|_| {
+            q3_scan = Some((|| {
+                let min_pitch_m = match solved.min_pitch_m {
+                    Some(p) => p,
+                    None => crate::cmd::min_pitch::solve(ctx)?.1.pitch_m,
+                };
+                pitch_scan(ctx, min_pitch_m)
+            })());
+        });
+        s.spawn(|_| {
+            q4_shortest = match &solved.shortest {
+                Some(s) => Some(s.clone()),
+                None => shortest_turn(&setup, &ShortestOptions::default())
+                    .map_err(|e| {
+                        crate::common::emit_err(&format!(
+                            "dragon: no shortest turn in the turn figure: {e}"
+                        ))
+                    })
+                    .ok(),
+            };
+        });
+        s.spawn(|_| {
+            // Question 5, on the 1 m/s clock where time equals the head's route position.
+            q5_data = Some((|| {
+                let fastest = match solved.fastest {
+                    Some(f) => f,
+                    None => max_head_speed(&setup, tc.max_handle_speed_m_s)?,
+                };
+                Ok((fastest, ratio_profile(&setup, SPEED_STEP_S)?))
+            })());
+        });
+    });
+    let (ended, separation) = take(q2_data)?;
+    let scan = take(q3_scan)?;
+    let (fastest, profile) = take(q5_data)?;
+    let ratio = RatioProfile {
+        times_s: profile.iter().map(|p| p.time_s).collect(),
+        max_ratio: profile.iter().map(|p| p.ratio).collect(),
+        peak_time_s: fastest.time_s,
+        peak_ratio: fastest.max_ratio,
+        peak_handle: fastest.handle,
+        turn_s: Some((0.0, geometry.length_m())),
+        limit: Some((tc.max_handle_speed_m_s, fastest.head_speed_m_s)),
+    };
+    let mut figures: Vec<Box<dyn Figure + Sync>> = vec![
         Box::new(TurnFigure {
             stem: "q4-turn".into(),
             pitch_m: tc.pitch_m,
@@ -238,7 +329,7 @@ pub fn compute(args: &PlotArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliError>
                 arcs: geometry.arcs().to_vec(),
                 circle_radius_m: tc.radius_m,
             },
-            shortest: shortest.as_ref().map(|s| TurnShape {
+            shortest: q4_shortest.as_ref().map(|s| TurnShape {
                 arcs: s.geometry.arcs().to_vec(),
                 circle_radius_m: s.radius_m,
             }),
@@ -268,17 +359,23 @@ pub fn compute(args: &PlotArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliError>
             trace,
         }));
     }
-    let written: Vec<_> = figures
-        .par_iter()
-        .map(|f| write_figure(f.as_ref(), &theme, &dir, DEFAULT_PNG_SCALE))
-        .collect::<Result<_, _>>()?;
-    Ok(written.into_iter().flat_map(|w| [w.svg, w.png]).collect())
+    draw(&figures, args, ctx)
+}
+
+/// Write every figure the configuration allows into `<out>/figures/`, both kinds side by
+/// side, reusing `solved`.
+pub fn compute(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result<Vec<PathBuf>, CliError> {
+    let (motion, answers) = rayon::join(
+        || motion_figures(args, ctx),
+        || answer_figures(args, ctx, solved),
+    );
+    Ok(motion?.into_iter().chain(answers?).collect())
 }
 
 /// Run `dragon plot`.
 pub fn run(args: &PlotArgs, ctx: Context) -> Result<(), CliError> {
     let started = Instant::now();
-    let files = compute(args, &ctx)?;
+    let files = compute(args, &ctx, &Solved::default())?;
     let ms = started.elapsed().as_secs_f64() * 1e3;
     if ctx.json {
         return print_json(&json!({ "lang": args.lang.code(), "files": files, "time_ms": ms }));
@@ -290,9 +387,13 @@ pub fn run(args: &PlotArgs, ctx: Context) -> Result<(), CliError> {
     Ok(())
 }
 
-/// The figures' part of `dragon solve`.
-pub fn part(ctx: &Context) -> Result<Part, CliError> {
-    let files = compute(&PlotArgs::default(), ctx)?;
+/// The figures' part of `dragon solve`: `files` already drawn (the motion's figures, drawn
+/// beside the questions), then the answers' figures from what the questions found.
+pub fn part(ctx: &Context, files: Vec<PathBuf>, solved: &Solved) -> Result<Part, CliError> {
+    let files: Vec<PathBuf> = files
+        .into_iter()
+        .chain(answer_figures(&PlotArgs::default(), ctx, solved)?)
+        .collect();
     let mut markdown = String::new();
     for f in files
         .iter()

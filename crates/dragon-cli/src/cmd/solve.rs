@@ -1,11 +1,12 @@
 //! `dragon solve`: every question with the configuration's values, their files, and one
 //! `summary.md` with the paper tables and how long each part took.
 
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use clap::Args;
 use serde_json::json;
 
+use super::plot::{PlotArgs, Solved};
 use crate::common::{CliError, Context, Part, emit, print_json};
 
 /// Flags of `dragon solve`.
@@ -16,44 +17,84 @@ pub struct SolveArgs {
     pub verbose: bool,
 }
 
-type PartFn = fn(&Context) -> Result<Part, CliError>;
+/// One finished part: its name, its section and how long it took.
+type Done = (&'static str, Part, Duration);
 
-/// The parts in order: one per implemented question.
-fn parts() -> Vec<(&'static str, PartFn)> {
-    vec![
-        ("coil", super::coil::part),
-        ("collide", super::collide::part),
-        ("min-pitch", super::min_pitch::part),
-        ("turn", super::turn::part),
-        ("max-speed", super::max_speed::part),
-        ("plot", super::plot::part),
-    ]
-}
-
-/// Run `dragon solve`.
-pub fn run(args: &SolveArgs, ctx: Context) -> Result<(), CliError> {
+/// Run one question's part, timed. A part refusing its input means its question has no
+/// answer for this dragon (a 2-bench dragon never touches itself, so it has no minimum
+/// pitch): that is reported in its section and the others still run. The configuration was
+/// checked before any part ran.
+fn settle<T>(
+    name: &'static str,
+    part: impl FnOnce() -> Result<(Part, T), CliError>,
+) -> Result<(Done, Option<T>), CliError> {
     let started = Instant::now();
-    let mut done = Vec::new();
-    for (name, part) in parts() {
-        crate::common::emit_err(&format!("solving {name} …"));
-        let t = Instant::now();
-        // The configuration was checked before any part ran, so a part refusing its input
-        // means its question has no answer for this dragon (a 2-bench dragon never touches
-        // itself, so it has no minimum pitch): say so and go on with the others.
-        let p = match part(&ctx) {
-            Ok(p) => p,
-            Err(CliError::Input(why)) => Part {
+    let (part, found) = match part() {
+        Ok((p, found)) => (p, Some(found)),
+        Err(CliError::Input(why)) => (
+            Part {
                 title: format!("{name}: no answer"),
                 markdown: format!("No answer: {why}\n"),
                 headline: format!("no answer ({why})"),
                 files: Vec::new(),
             },
-            Err(e) => return Err(e),
-        };
-        done.push((name, p, t.elapsed()));
-    }
+            None,
+        ),
+        Err(e) => return Err(e),
+    };
+    Ok(((name, part, started.elapsed()), found))
+}
+
+/// Every question side by side, then the figures from their answers.
+fn solve_all(ctx: &Context) -> Result<Vec<Done>, CliError> {
+    let mut q1 = None;
+    let mut q2 = None;
+    let mut q3 = None;
+    let mut q4 = None;
+    let mut q5 = None;
+    let mut motion_figures = None;
+    let figures_started = Instant::now();
+    rayon::scope(|s| {
+        s.spawn(|_| {
+            motion_figures = Some(super::plot::motion_figures(&PlotArgs::default(), ctx));
+        });
+        s.spawn(|_| q1 = Some(settle("coil", || Ok((super::coil::part(ctx)?, ())))));
+        s.spawn(|_| q2 = Some(settle("collide", || super::collide::part(ctx))));
+        s.spawn(|_| q3 = Some(settle("min-pitch", || super::min_pitch::part(ctx))));
+        s.spawn(|_| q4 = Some(settle("turn", || super::turn::part(ctx))));
+        s.spawn(|_| q5 = Some(settle("max-speed", || super::max_speed::part(ctx))));
+    });
+    let missing = || CliError::Failure("a question was not run".into());
+    let (d1, _) = q1.ok_or_else(missing)??;
+    let (d2, termination) = q2.ok_or_else(missing)??;
+    let (d3, min_pitch) = q3.ok_or_else(missing)??;
+    let (d4, shortest) = q4.ok_or_else(missing)??;
+    let (d5, fastest) = q5.ok_or_else(missing)??;
+    let solved = Solved {
+        termination,
+        min_pitch_m: min_pitch.map(|m| m.pitch_m),
+        shortest: shortest.flatten(),
+        fastest,
+    };
+    crate::common::emit_err("drawing the figures of the answers …");
+    // The figures' time counts from the start: the motion's figures were drawn beside the
+    // questions.
+    let (mut figures, _) = settle("plot", || {
+        let drawn = motion_figures.ok_or_else(missing)??;
+        Ok((super::plot::part(ctx, drawn, &solved)?, ()))
+    })?;
+    figures.2 = figures_started.elapsed();
+    Ok(vec![d1, d2, d3, d4, d5, figures])
+}
+
+/// Run `dragon solve`.
+pub fn run(args: &SolveArgs, ctx: Context) -> Result<(), CliError> {
+    let started = Instant::now();
+    crate::common::emit_err("solving the five questions …");
+    let done = solve_all(&ctx)?;
     let total = started.elapsed();
     let mut md = String::from("# bench-dragon: results\n\n");
+    md.push_str("The questions run side by side, so their times overlap; the figures follow.\n\n");
     md.push_str("| part | time (ms) | files |\n|---|---|---|\n");
     for (name, p, dt) in &done {
         let files: Vec<String> = p

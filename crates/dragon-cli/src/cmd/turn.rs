@@ -4,7 +4,7 @@
 
 use clap::Args;
 use dragon_core::solve::turnaround::{
-    RATIO_TABLE, RatioStudy, ShortestOptions, ShortestTurn, Turnaround, turn_table,
+    RATIO_TABLE, RatioStudy, ShortestOptions, ShortestTurn, Turnaround, shortest_turn, turn_table,
 };
 use dragon_core::{StateTable, TurnGeometry};
 use dragon_io::document::TurnAnswer;
@@ -78,22 +78,17 @@ pub fn compute(args: &TurnArgs, ctx: &mut Context) -> Result<TurnResult, CliErro
     let t = &ctx.config.turn;
     let table = turn_table(&setup, t.from_s, t.to_s, t.step_s)?;
     let study = RatioStudy::compute(&setup, &RATIO_TABLE)?;
-    let shortest = if args.shortest {
-        Some(dragon_core::solve::turnaround::shortest_turn(
-            &setup,
-            &ShortestOptions::default(),
-        )?)
-    } else {
-        None
-    };
-    let shortest_equal_arcs = if args.shortest && setup.ratio != 1.0 {
-        Some(dragon_core::solve::turnaround::shortest_turn(
-            &setup.with_ratio(1.0),
-            &ShortestOptions::default(),
-        )?)
-    } else {
-        None
-    };
+    // The two searches are independent, so they run side by side.
+    let search = |s: &Turnaround| shortest_turn(s, &ShortestOptions::default());
+    let (shortest, shortest_equal_arcs) = rayon::join(
+        || args.shortest.then(|| search(&setup)).transpose(),
+        || {
+            (args.shortest && setup.ratio != 1.0)
+                .then(|| search(&setup.with_ratio(1.0)))
+                .transpose()
+        },
+    );
+    let (shortest, shortest_equal_arcs) = (shortest?, shortest_equal_arcs?);
     let bytes = dragon_io::xlsx::state_table_workbook(&table, &setup.dragon)
         .map_err(|e| CliError::Failure(e.to_string()))?;
     let path = ctx.out_path("result4.xlsx");
@@ -229,7 +224,7 @@ pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), CliError> {
 }
 
 /// Question 4's part of `dragon solve` (with the shortest turn).
-pub fn part(ctx: &Context) -> Result<Part, CliError> {
+pub fn part(ctx: &Context) -> Result<(Part, Option<ShortestTurn>), CliError> {
     let mut ctx = ctx.clone();
     let args = TurnArgs {
         shortest: true,
@@ -257,7 +252,7 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
         &dragon.summary_handles(),
         true,
     ));
-    Ok(Part {
+    let part = Part {
         title: "Question 4: turnaround".into(),
         markdown,
         headline: format!(
@@ -271,5 +266,6 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
             ))
         ),
         files: r.files,
-    })
+    };
+    Ok((part, r.shortest))
 }
