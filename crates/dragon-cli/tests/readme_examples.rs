@@ -1,0 +1,353 @@
+//! The README's examples are what `dragon` prints. Every fenced block of README.md whose first
+//! line is `$ dragon …` is run with the test binary in a fresh temporary directory (with a copy
+//! of `routes/` when the command names a file there), and its stdout is compared with the rest
+//! of the block, line by line:
+//!
+//! - a line that is exactly `...` stands for any number of output lines, none included;
+//! - `[..]` inside a line stands for any text within that line;
+//! - trailing whitespace on a line, and blank lines at the end, do not matter.
+//!
+//! The command must exit 0 within [`TIME_LIMIT`]. A block too slow to run here is skipped only
+//! when its info string carries [`SKIP_MARKER`] (```` ```text skip-test ````), so a skip is
+//! visible in the README itself. The same rules are written in the README's "Development".
+
+use std::path::Path;
+use std::time::Duration;
+
+mod common;
+
+/// Longer than any example takes in the test profile (about a second each), short enough
+/// that a hang fails the suite instead of stalling it.
+const TIME_LIMIT: Duration = Duration::from_secs(120);
+
+/// The info-string word that marks an example as not run by this test.
+const SKIP_MARKER: &str = "skip-test";
+
+/// One documented example: the command and the output the README shows for it.
+#[derive(Debug)]
+struct Example {
+    /// 1-based README line of the `$ dragon …` line.
+    line: usize,
+    /// The command's arguments after `dragon`.
+    args: Vec<String>,
+    /// The block's lines after the command.
+    expected: Vec<String>,
+    skip: bool,
+}
+
+/// Every `$ dragon` block of `readme`, or what is wrong with one.
+fn examples(readme: &str) -> Result<Vec<Example>, String> {
+    let mut found = Vec::new();
+    let mut lines = readme.lines().enumerate();
+    while let Some((at, line)) = lines.next() {
+        let Some(info) = line.trim_start().strip_prefix("```") else {
+            continue;
+        };
+        let body: Vec<&str> = lines
+            .by_ref()
+            .map(|(_, l)| l)
+            .take_while(|l| l.trim() != "```")
+            .collect();
+        let Some(command) = body.first().and_then(|l| l.strip_prefix("$ dragon")) else {
+            continue;
+        };
+        let line = at + 2;
+        // Unknown words after the language are refused, so a misspelt marker cannot
+        // silently turn a skipped example into a run one or the other way round.
+        let mut skip = false;
+        for word in info.split([' ', ',']).filter(|w| !w.is_empty()).skip(1) {
+            if word == SKIP_MARKER {
+                skip = true;
+            } else {
+                return Err(format!(
+                    "README line {}: unknown word `{word}` in the info string (only `{SKIP_MARKER}` is understood)",
+                    at + 1
+                ));
+            }
+        }
+        // The command is split on spaces, not run by a shell: refuse what a shell would
+        // have read differently rather than run something else than the README shows.
+        if let Some(c) = command.chars().find(|c| "'\"\\|&;<>$*?`(){}~".contains(*c)) {
+            return Err(format!(
+                "README line {line}: `{c}` in the command; the harness runs commands without a shell"
+            ));
+        }
+        if !command.is_empty() && !command.starts_with(' ') {
+            return Err(format!(
+                "README line {line}: the command must be `dragon …`"
+            ));
+        }
+        if let Some(k) = body[1..].iter().position(|l| l.starts_with("$ ")) {
+            return Err(format!(
+                "README line {}: a second command in one block; give it a block of its own",
+                line + 1 + k
+            ));
+        }
+        found.push(Example {
+            line,
+            args: command.split_whitespace().map(str::to_owned).collect(),
+            expected: body[1..].iter().map(|l| (*l).to_owned()).collect(),
+            skip,
+        });
+    }
+    Ok(found)
+}
+
+/// Whether `actual` matches the expected line `pattern`, where `[..]` is any text.
+fn line_matches(pattern: &str, actual: &str) -> bool {
+    let (pattern, actual) = (pattern.trim_end(), actual.trim_end());
+    let pieces: Vec<&str> = pattern.split("[..]").collect();
+    let [first, middle @ .., last] = pieces.as_slice() else {
+        return pattern == actual;
+    };
+    // Anchor both ends, then find the middle pieces in order in what lies between: leftmost
+    // matches are enough when the only wildcard is "any text".
+    if actual.len() < first.len() + last.len()
+        || !actual.starts_with(first)
+        || !actual.ends_with(last)
+    {
+        return false;
+    }
+    let mut rest = &actual[first.len()..actual.len() - last.len()];
+    for piece in middle {
+        match rest.find(piece) {
+            Some(k) => rest = &rest[k + piece.len()..],
+            None => return false,
+        }
+    }
+    true
+}
+
+/// Where the output first departs from the block.
+#[derive(Debug, PartialEq)]
+enum Mismatch {
+    /// Expected line `expected` (index into the block) matched nothing; `actual` is the
+    /// index of the output line it was compared with first (the output's length at its end).
+    Line { expected: usize, actual: usize },
+    /// The block ended but the output goes on from this line (an index).
+    Extra { actual: usize },
+}
+
+/// Compare the output's lines with the block's, `...` and `[..]` as wildcards.
+fn compare(expected: &[String], actual: &[&str]) -> Result<(), Mismatch> {
+    let trim = |n: usize, blank: &dyn Fn(usize) -> bool| {
+        (0..n).rev().find(|&k| !blank(k)).map_or(0, |k| k + 1)
+    };
+    let n = trim(expected.len(), &|k| expected[k].trim().is_empty());
+    let m = trim(actual.len(), &|k| actual[k].trim().is_empty());
+    // reach[i][j]: the first i block lines match the first j output lines.
+    let mut reach = vec![vec![false; m + 1]; n + 1];
+    reach[0][0] = true;
+    for i in 0..n {
+        let any = expected[i].trim_end() == "...";
+        for j in 0..=m {
+            if !reach[i][j] {
+                continue;
+            }
+            if any {
+                reach[i + 1][j] = true;
+                if j < m {
+                    reach[i][j + 1] = true;
+                }
+            } else if j < m && line_matches(&expected[i], actual[j]) {
+                reach[i + 1][j + 1] = true;
+            }
+        }
+    }
+    if reach[n][m] {
+        return Ok(());
+    }
+    // Report the furthest block line that was reached, against the first output line it met.
+    let i = (0..=n)
+        .rev()
+        .find(|&i| reach[i].iter().any(|&r| r))
+        .unwrap_or(0);
+    if i == n {
+        let j = (0..=m).rev().find(|&j| reach[n][j]).unwrap_or(0);
+        return Err(Mismatch::Extra { actual: j });
+    }
+    let j = reach[i].iter().position(|&r| r).unwrap_or(0);
+    Err(Mismatch::Line {
+        expected: i,
+        actual: j,
+    })
+}
+
+/// Run `dragon args` in `dir` within [`TIME_LIMIT`]; its stdout, or why it failed.
+fn run(dir: &Path, args: &[String]) -> Result<String, String> {
+    let out = common::dragon_limited(dir, args, TIME_LIMIT).map_err(|why| {
+        format!("{why} (mark the block `{SKIP_MARKER}` if it is meant to be this slow)")
+    })?;
+    if !out.status.success() {
+        return Err(format!(
+            "exited with {}; stderr:\n{}",
+            out.status,
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// Copy the repository's `routes/` into `dir`.
+fn copy_routes(repo: &Path, dir: &Path) {
+    let to = dir.join("routes");
+    std::fs::create_dir(&to).unwrap();
+    for entry in std::fs::read_dir(repo.join("routes")).unwrap() {
+        let entry = entry.unwrap();
+        std::fs::copy(entry.path(), to.join(entry.file_name())).unwrap();
+    }
+}
+
+/// Run one example; `None` when it matches, else the report naming the README lines.
+fn check(repo: &Path, example: &Example) -> Option<String> {
+    let dir = tempfile::tempdir().unwrap();
+    if example.args.iter().any(|a| a.starts_with("routes/")) {
+        copy_routes(repo, dir.path());
+    }
+    let title = format!(
+        "README line {}: `dragon {}`",
+        example.line,
+        example.args.join(" ")
+    );
+    let output = match run(dir.path(), &example.args) {
+        Ok(output) => output,
+        Err(why) => return Some(format!("{title}: {why}")),
+    };
+    let actual: Vec<&str> = output.lines().collect();
+    let shown = |j: usize| {
+        actual
+            .get(j)
+            .map_or("the end of the output".to_owned(), |l| {
+                format!("output line {}: `{l}`", j + 1)
+            })
+    };
+    let Err(mismatch) = compare(&example.expected, &actual) else {
+        return None;
+    };
+    let why = match mismatch {
+        // After `...` every later output line was tried, so name where the search began.
+        Mismatch::Line {
+            expected,
+            actual: j,
+        } if expected > 0 && example.expected[expected - 1].trim_end() == "..." => {
+            format!(
+                "README line {} `{}` matches no output line from line {} on",
+                example.line + 1 + expected,
+                example.expected[expected],
+                j + 1
+            )
+        }
+        Mismatch::Line {
+            expected,
+            actual: j,
+        } => format!(
+            "README line {} `{}` does not match {}",
+            example.line + 1 + expected,
+            example.expected[expected],
+            shown(j)
+        ),
+        Mismatch::Extra { actual: j } => format!(
+            "the block ends (README line {}) but the output goes on; {} (end the block with `...` to elide the rest)",
+            example.line + example.expected.len(),
+            shown(j)
+        ),
+    };
+    Some(format!("{title}:\n  {why}\n  the whole output:\n{output}"))
+}
+
+#[test]
+fn every_readme_example_prints_what_the_readme_shows() {
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let readme = std::fs::read_to_string(repo.join("README.md")).unwrap();
+    let examples = examples(&readme).unwrap_or_else(|e| panic!("{e}"));
+    let run: Vec<&Example> = examples.iter().filter(|e| !e.skip).collect();
+    assert!(
+        !run.is_empty(),
+        "no `$ dragon` block to run in README.md ({} skipped): the harness found nothing to check",
+        examples.len()
+    );
+    for skipped in examples.iter().filter(|e| e.skip) {
+        eprintln!("skipped (`{SKIP_MARKER}`): README line {}", skipped.line);
+    }
+    let failures: Vec<String> = run.iter().filter_map(|e| check(&repo, e)).collect();
+    assert!(
+        failures.is_empty(),
+        "{} of {} README examples differ from what dragon prints:\n\n{}",
+        failures.len(),
+        run.len(),
+        failures.join("\n\n")
+    );
+}
+
+fn lines(text: &str) -> Vec<String> {
+    text.lines().map(str::to_owned).collect()
+}
+
+#[test]
+fn wildcards_in_a_line_stand_for_any_text_and_nothing_else() {
+    assert!(line_matches("T = [..] s", "T = 412.47 s"));
+    assert!(line_matches("T = [..] s", "T =  s"));
+    assert!(line_matches("[..]", "anything"));
+    assert!(line_matches("a[..]b[..]c", "a-b-b-c"));
+    assert!(line_matches("same  ", "same"));
+    assert!(!line_matches("T = [..] s", "T = 412.47 ms!"));
+    assert!(
+        !line_matches("ab[..]ba", "aba"),
+        "the two ends must not overlap"
+    );
+    assert!(!line_matches("a[..]x[..]c", "a-c"));
+    assert!(!line_matches("exact", "exactly"));
+}
+
+#[test]
+fn an_ellipsis_line_stands_for_any_number_of_lines() {
+    let out = ["head", "one", "two", "tail", ""];
+    assert_eq!(compare(&lines("head\n...\ntail"), &out), Ok(()));
+    assert_eq!(
+        compare(&lines("head\none\n...\ntwo\ntail\n\n"), &out),
+        Ok(())
+    );
+    assert_eq!(compare(&lines("..."), &out), Ok(()));
+    assert_eq!(compare(&lines("head\n..."), &out), Ok(()));
+    assert_eq!(
+        compare(&lines("head\n...\nmissing"), &out),
+        Err(Mismatch::Line {
+            expected: 2,
+            actual: 1
+        })
+    );
+    assert_eq!(
+        compare(&lines("head\none\nthree\ntail"), &out),
+        Err(Mismatch::Line {
+            expected: 2,
+            actual: 2
+        })
+    );
+    assert_eq!(
+        compare(&lines("head\none"), &out),
+        Err(Mismatch::Extra { actual: 2 })
+    );
+    assert_eq!(
+        compare(&lines("head\none\ntwo\ntail\nmore"), &out),
+        Err(Mismatch::Line {
+            expected: 4,
+            actual: 4
+        })
+    );
+}
+
+#[test]
+fn blocks_are_found_by_their_command_and_markers_are_checked() {
+    let readme = "text\n```sh\ncargo test\n```\n```text\n$ dragon coil --pitch 0.6\nQuestion 1\n...\n```\n\
+                  ```text skip-test\n$ dragon map\nslow\n```\n";
+    let found = examples(readme).unwrap();
+    assert_eq!(found.len(), 2);
+    assert_eq!(found[0].line, 6);
+    assert_eq!(found[0].args, ["coil", "--pitch", "0.6"]);
+    assert_eq!(found[0].expected, ["Question 1", "..."]);
+    assert!(!found[0].skip && found[1].skip);
+    assert!(examples("```text skip\n$ dragon coil\n```\n").is_err());
+    assert!(examples("```text\n$ dragon coil | head\n```\n").is_err());
+    assert!(examples("```text\n$ dragon coil\n$ dragon turn\n```\n").is_err());
+    assert!(examples("```text\n$ dragonfly\n```\n").is_err());
+}
