@@ -375,6 +375,45 @@ pub fn summary_table(
     render_rows(&rows, markdown)
 }
 
+/// Printed prose as Markdown, for `summary.md`. Markdown would join consecutive lines into one
+/// paragraph, so each line becomes its own paragraph; a line indented by two spaces continues
+/// the one before (a hard line break), or, after a line ending in `:`, is an item of a list.
+/// A leading `*`, `-`, `+`, `#` or `>` is escaped so that a footnote stays text.
+pub fn prose_markdown(text: &str) -> String {
+    let escape = |line: &str| {
+        if line.starts_with(['*', '-', '+', '#', '>']) {
+            format!("\\{line}")
+        } else {
+            line.to_owned()
+        }
+    };
+    let mut out = String::new();
+    let mut lines = text.lines().peekable();
+    while let Some(line) = lines.next() {
+        if line.trim().is_empty() {
+            continue;
+        }
+        let mut more = Vec::new();
+        while let Some(next) = lines.next_if(|l| l.starts_with("  ") && !l.trim().is_empty()) {
+            more.push(escape(next.trim()));
+        }
+        out.push_str(&escape(line.trim()));
+        if line.trim_end().ends_with(':') && !more.is_empty() {
+            out.push_str("\n\n");
+            for item in &more {
+                out.push_str(&format!("- {item}\n"));
+            }
+        } else {
+            for cont in &more {
+                out.push_str(&format!("\\\n{cont}"));
+            }
+            out.push('\n');
+        }
+        out.push('\n');
+    }
+    out
+}
+
 /// Render rows (the first is the header) as Markdown or aligned text.
 pub fn render_rows(rows: &[Vec<String>], markdown: bool) -> String {
     let mut out = String::new();
@@ -442,4 +481,18 @@ pub struct Part {
     pub files: Vec<PathBuf>,
     /// The answer in one line, for the compact summary.
     pub headline: String,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn prose_lines_become_paragraphs_breaks_and_lists() {
+        let text = "First line,\n  continued.\nEvidence:\n  one\n  two\n\n* a footnote\n";
+        assert_eq!(
+            prose_markdown(text),
+            "First line,\\\ncontinued.\n\nEvidence:\n\n- one\n- two\n\n\\* a footnote\n\n"
+        );
+    }
 }

@@ -133,10 +133,12 @@ fn report(dragon: &Dragon, r: &CollideResult, markdown: bool) -> String {
         Outcome::Contact(t) => {
             let (a, b) = t.contact.benches;
             let h = t.formation.handles()[0].position;
-            let _ = writeln!(out, "Termination time T = {:.6} s", t.contact.time_s);
-            let _ = writeln!(
+            // Markdown joins consecutive lines into one paragraph: keep the sentences apart.
+            let end = if markdown { "\n\n" } else { "\n" };
+            let _ = write!(out, "Termination time T = {:.6} s{end}", t.contact.time_s);
+            let _ = write!(
                 out,
-                "First contact: {} and {}: {}.",
+                "First contact: {} and {}: {}.{end}",
                 bench_label(dragon, a),
                 bench_label(dragon, b),
                 feature_text(dragon, t)

@@ -10,7 +10,7 @@ use dragon_core::solve::turnaround::{ShortestOptions, Turnaround, shortest_turn}
 use serde_json::{Value, json};
 
 use crate::cmd::turn::setup;
-use crate::common::{CliError, Context, Part, emit, print_json, render_rows};
+use crate::common::{CliError, Context, Part, emit, print_json, prose_markdown, render_rows};
 
 /// Step of the `--profile` CSV, in seconds at 1 m/s.
 pub const PROFILE_STEP_S: f64 = 0.05;
@@ -248,10 +248,11 @@ pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), CliError> {
 pub fn part(ctx: &Context) -> Result<Part, CliError> {
     let mut ctx = ctx.clone();
     let r = compute(&MaxSpeedArgs::default(), &mut ctx)?;
-    let mut markdown = answer_text(&r);
-    markdown.push('\n');
+    let mut markdown = prose_markdown(&answer_text(&r));
     markdown.push_str(&render_rows(&ratio_table(&r.ratios), true));
-    markdown.push_str(&ratio_notes(&r.ratios));
+    // A blank line ends the table, which would otherwise take the notes in as rows.
+    markdown.push('\n');
+    markdown.push_str(&prose_markdown(&ratio_notes(&r.ratios)));
     Ok(Part {
         title: "Question 5: maximum head speed".into(),
         markdown,

@@ -13,7 +13,7 @@ use dragon_core::solve::min_pitch::{
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
-use crate::common::{CliError, Context, Part, Progress, emit, print_json};
+use crate::common::{CliError, Context, Part, Progress, emit, print_json, prose_markdown};
 
 /// Most pitches one scan evaluates: about ten minutes on two cores.
 pub const MAX_SCAN_PITCHES: f64 = 1e5;
@@ -251,7 +251,7 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
     let (problem, r) = solve(ctx)?;
     Ok(Part {
         title: "Question 3: minimum pitch".into(),
-        markdown: answer_text(&problem, &r).replace('\n', "\n\n"),
+        markdown: prose_markdown(&answer_text(&problem, &r)),
         headline: format!(
             "p = {:.10} m (benches {} and {})",
             r.pitch_m,

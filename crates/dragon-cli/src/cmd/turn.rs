@@ -11,7 +11,7 @@ use dragon_io::document::TurnAnswer;
 use serde_json::json;
 
 use crate::common::{
-    CliError, Context, Part, print_json, render_rows, spread_columns, summary_table,
+    CliError, Context, Part, print_json, prose_markdown, render_rows, spread_columns, summary_table,
 };
 
 /// Flags of `dragon turn`.
@@ -242,12 +242,12 @@ pub fn part(ctx: &Context) -> Result<Part, CliError> {
     markdown.push_str(&render_rows(&ratio_rows(&r.study), true));
     markdown.push_str(&format!("\n{}\n\n", r.study.conclusion()));
     if let Some(s) = &r.shortest {
-        markdown.push_str(&shortest_text(s, &r.geometry));
+        markdown.push_str(&prose_markdown(&shortest_text(s, &r.geometry)));
         markdown.push('\n');
     }
     if let Some(s) = &r.shortest_equal_arcs {
-        markdown.push_str("With equal arcs (k = 1) instead:\n");
-        markdown.push_str(&shortest_text(s, &r.geometry));
+        markdown.push_str("With equal arcs (k = 1) instead:\n\n");
+        markdown.push_str(&prose_markdown(&shortest_text(s, &r.geometry)));
         markdown.push('\n');
     }
     markdown.push_str(&summary_table(
