@@ -217,8 +217,14 @@ fn the_summary_renders_as_headings_tables_and_paragraphs() {
         "{:?}",
         all[0]
     );
-    let Block::Table { head, rows } = &all[1] else {
-        panic!("the timing table should follow the title: {:?}", all[1]);
+    // The questions run side by side, so the table is introduced by a note on its times.
+    assert!(
+        matches!(&all[1], Block::Paragraph { text, .. } if text.starts_with("The questions run side by side")),
+        "{:?}",
+        all[1]
+    );
+    let Block::Table { head, rows } = &all[2] else {
+        panic!("the timing table should follow the note: {:?}", all[2]);
     };
     assert_eq!(head, &["part", "time (ms)", "files"]);
     let names: Vec<&str> = rows.iter().map(|r| r[0].as_str()).collect();
