@@ -3,7 +3,6 @@
 
 use std::path::{Path, PathBuf};
 
-use clap::Args;
 use dragon_core::{Dragon, InputError, StateTable};
 use dragon_io::{Config, ConfigError};
 
@@ -55,92 +54,31 @@ pub enum Section {
     Turn,
 }
 
-/// Flags every subcommand takes.
-#[derive(Args, Clone, Debug, Default)]
+/// The settings the flags give (see `flags.rs` for the flags themselves): `None` leaves the
+/// configuration's value.
+#[derive(Clone, Debug, Default)]
 pub struct CommonArgs {
-    /// TOML configuration file (every key optional; contest values by default).
-    #[arg(long, global = true, value_name = "FILE", help_heading = "Input")]
+    /// TOML configuration file.
     pub config: Option<PathBuf>,
     /// Print exactly one JSON document on stdout instead of tables.
-    #[arg(long, global = true, help_heading = "Output")]
     pub json: bool,
     /// Directory for result files.
-    #[arg(
-        long,
-        global = true,
-        value_name = "DIR",
-        default_value = "results",
-        help_heading = "Output"
-    )]
     pub out: PathBuf,
-    /// Number of benches, head + body + tail (dragon.benches).
-    #[arg(
-        long,
-        global = true,
-        allow_negative_numbers = true,
-        value_name = "N",
-        help_heading = "Dragon"
-    )]
+    /// dragon.benches.
     pub benches: Option<i64>,
-    /// Board width in metres (dragon.width_m); also --board-width, beside the animation's
-    /// --frame-width in pixels.
-    #[arg(
-        long,
-        global = true,
-        allow_negative_numbers = true,
-        value_name = "M",
-        visible_alias = "board-width",
-        help_heading = "Dragon"
-    )]
+    /// dragon.width_m.
     pub width: Option<f64>,
-    /// Spiral pitch in metres (coil.pitch_m; turn.pitch_m for `turn` and `max-speed`).
-    #[arg(
-        long,
-        global = true,
-        allow_negative_numbers = true,
-        value_name = "M",
-        help_heading = "Coil and turn"
-    )]
+    /// coil.pitch_m or turn.pitch_m, by [`Section`].
     pub pitch: Option<f64>,
-    /// Head speed in m/s (coil.head_speed_m_s; turn.head_speed_m_s for `turn` and `max-speed`).
-    #[arg(
-        long,
-        global = true,
-        allow_negative_numbers = true,
-        value_name = "M/S",
-        help_heading = "Coil and turn"
-    )]
+    /// coil.head_speed_m_s or turn.head_speed_m_s, by [`Section`].
     pub head_speed: Option<f64>,
-    /// Turns at the head's start, θ₀ = 2π·N (coil.start_turn).
-    #[arg(
-        long,
-        global = true,
-        allow_negative_numbers = true,
-        value_name = "N",
-        help_heading = "Coil and turn"
-    )]
+    /// coil.start_turn.
     pub start_turn: Option<f64>,
-    /// Turnaround circle radius in metres (turn.radius_m).
-    #[arg(
-        long,
-        global = true,
-        allow_negative_numbers = true,
-        value_name = "M",
-        help_heading = "Coil and turn"
-    )]
+    /// turn.radius_m.
     pub radius: Option<f64>,
-    /// First arc radius over second (turn.ratio).
-    #[arg(
-        long,
-        global = true,
-        allow_negative_numbers = true,
-        value_name = "K",
-        help_heading = "Coil and turn"
-    )]
+    /// turn.ratio.
     pub ratio: Option<f64>,
-    /// A TOML file whose [route] table replaces the configuration's (perform, animate,
-    /// max-speed, floor-plan, serve); without one, the contest route of question 4.
-    #[arg(long, global = true, value_name = "FILE", help_heading = "Input")]
+    /// A TOML file whose [route] table replaces the configuration's.
     pub route: Option<PathBuf>,
 }
 

@@ -3,17 +3,17 @@
 
 mod cmd;
 mod common;
+mod flags;
 
 use clap::{Parser, Subcommand};
 
-use common::{CliError, CommonArgs, Section};
+use common::{CliError, Section};
+use flags::{AllQuestionsSet, CoilSet, EverySet, PitchSet, RouteSet, TurnSet};
 
 /// Exact motion of a bench dragon (板凳龙): positions, speeds, collisions, turnaround.
 #[derive(Parser, Debug)]
 #[command(name = "dragon", version, about, propagate_version = true)]
 struct Cli {
-    #[command(flatten)]
-    common: CommonArgs,
     #[command(subcommand)]
     command: Command,
 }
@@ -22,35 +22,90 @@ struct Cli {
 enum Command {
     /// Question 1: positions and speeds along the coil-in spiral (result1.xlsx).
     #[command(after_help = "Example:\n  dragon coil --csv --out results")]
-    Coil(cmd::coil::CoilArgs),
+    Coil {
+        #[command(flatten)]
+        args: cmd::coil::CoilArgs,
+        #[command(flatten)]
+        flags: CoilSet,
+    },
     /// Question 2: the termination time and the state at it (result2.xlsx).
     #[command(after_help = "Example:\n  dragon collide --trace results/separation.csv")]
-    Collide(cmd::collide::CollideArgs),
+    Collide {
+        #[command(flatten)]
+        args: cmd::collide::CollideArgs,
+        #[command(flatten)]
+        flags: CoilSet,
+    },
     /// Question 3: the minimum pitch for the turnaround circle; --scan for a range.
     #[command(after_help = "Example:\n  dragon min-pitch --scan 0.44:0.46:0.001")]
-    MinPitch(cmd::min_pitch::MinPitchArgs),
+    MinPitch {
+        #[command(flatten)]
+        args: cmd::min_pitch::MinPitchArgs,
+        #[command(flatten)]
+        flags: PitchSet,
+    },
     /// Question 4: the S-curve turnaround and its state table (result4.xlsx).
     #[command(after_help = "Example:\n  dragon turn --shortest --ratio 1")]
-    Turn(cmd::turn::TurnArgs),
+    Turn {
+        #[command(flatten)]
+        args: cmd::turn::TurnArgs,
+        #[command(flatten)]
+        flags: TurnSet,
+    },
     /// Question 5: the largest head speed under the handle-speed limit.
     #[command(after_help = "Example:\n  dragon max-speed --min-head-speed 1.0")]
-    MaxSpeed(cmd::max_speed::MaxSpeedArgs),
+    MaxSpeed {
+        #[command(flatten)]
+        args: cmd::max_speed::MaxSpeedArgs,
+        #[command(flatten)]
+        flags: RouteSet,
+    },
     /// Every question, with one summary.md.
     #[command(after_help = "Example:\n  dragon solve --out results")]
-    Solve(cmd::solve::SolveArgs),
+    Solve {
+        #[command(flatten)]
+        args: cmd::solve::SolveArgs,
+        #[command(flatten)]
+        flags: AllQuestionsSet,
+    },
     /// The paper's figures, SVG and PNG, in <out>/figures/.
     #[command(after_help = "Example:\n  dragon plot --lang zh")]
-    Plot(cmd::plot::PlotArgs),
+    Plot {
+        #[command(flatten)]
+        args: cmd::plot::PlotArgs,
+        #[command(flatten)]
+        flags: AllQuestionsSet,
+    },
     /// The whole performance as an animated GIF and a self-contained HTML page.
     #[command(after_help = "Example:\n  dragon animate --route routes/parade.toml --speedup 20")]
-    Animate(cmd::animate::AnimateArgs),
+    Animate {
+        #[command(flatten)]
+        args: cmd::animate::AnimateArgs,
+        #[command(flatten)]
+        flags: RouteSet,
+    },
     /// The whole performance on any route (--route FILE): contacts, chain jumps, speeds, footprint.
     #[command(after_help = "Example:\n  dragon perform --config routes/figure-eight.toml --table")]
-    Perform(cmd::perform::PerformArgs),
+    Perform {
+        #[command(flatten)]
+        args: cmd::perform::PerformArgs,
+        #[command(flatten)]
+        flags: RouteSet,
+    },
     /// Any answer over one or two configuration keys, in parallel: map.csv, map.svg, map.png.
-    Map(cmd::map::MapArgs),
+    Map {
+        #[command(flatten)]
+        args: cmd::map::MapArgs,
+        #[command(flatten)]
+        flags: EverySet,
+    },
     /// The route marked out on the ground: floor-plan.svg/.pdf, stakes.csv, cues.csv.
-    FloorPlan(cmd::floor_plan::FloorPlanArgs),
+    FloorPlan {
+        #[command(flatten)]
+        args: cmd::floor_plan::FloorPlanArgs,
+        #[command(flatten)]
+        flags: RouteSet,
+    },
     /// Shell completions for dragon, on stdout.
     #[command(after_help = "Example:\n  dragon completions bash > /etc/bash_completion.d/dragon")]
     Completions {
@@ -62,23 +117,47 @@ enum Command {
     #[command(after_help = "Example:\n  dragon man > dragon.1 && man ./dragon.1")]
     Man,
     /// The live explorer: a page and a JSON API on http://127.0.0.1:8080/.
-    Serve(cmd::serve::ServeArgs),
+    Serve {
+        #[command(flatten)]
+        args: cmd::serve::ServeArgs,
+        #[command(flatten)]
+        flags: EverySet,
+    },
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
-    let common = &cli.common;
     match &cli.command {
-        Command::Coil(a) => cmd::coil::run(a, common.context(Section::Coil)?),
-        Command::Collide(a) => cmd::collide::run(a, common.context(Section::Coil)?),
-        Command::MinPitch(a) => cmd::min_pitch::run(a, common.context(Section::Coil)?),
-        Command::Turn(a) => cmd::turn::run(a, common.context(Section::Turn)?),
-        Command::MaxSpeed(a) => cmd::max_speed::run(a, common.context(Section::Turn)?),
-        Command::Solve(a) => cmd::solve::run(a, common.context(Section::Coil)?),
-        Command::Plot(a) => cmd::plot::run(a, common.context(Section::Coil)?),
-        Command::Animate(a) => cmd::animate::run(a, common.context(Section::Turn)?),
-        Command::Perform(a) => cmd::perform::run(a, common.context(Section::Turn)?),
-        Command::Map(a) => cmd::map::run(a, common),
-        Command::FloorPlan(a) => cmd::floor_plan::run(a, common.context(Section::Turn)?),
+        Command::Coil { args, flags } => {
+            cmd::coil::run(args, flags.common().context(Section::Coil)?)
+        }
+        Command::Collide { args, flags } => {
+            cmd::collide::run(args, flags.common().context(Section::Coil)?)
+        }
+        Command::MinPitch { args, flags } => {
+            cmd::min_pitch::run(args, flags.common().context(Section::Coil)?)
+        }
+        Command::Turn { args, flags } => {
+            cmd::turn::run(args, flags.common().context(Section::Turn)?)
+        }
+        Command::MaxSpeed { args, flags } => {
+            cmd::max_speed::run(args, flags.common().context(Section::Turn)?)
+        }
+        Command::Solve { args, flags } => {
+            cmd::solve::run(args, flags.common().context(Section::Coil)?)
+        }
+        Command::Plot { args, flags } => {
+            cmd::plot::run(args, flags.common().context(Section::Coil)?)
+        }
+        Command::Animate { args, flags } => {
+            cmd::animate::run(args, flags.common().context(Section::Turn)?)
+        }
+        Command::Perform { args, flags } => {
+            cmd::perform::run(args, flags.common().context(Section::Turn)?)
+        }
+        Command::Map { args, flags } => cmd::map::run(args, &flags.common()),
+        Command::FloorPlan { args, flags } => {
+            cmd::floor_plan::run(args, flags.common().context(Section::Turn)?)
+        }
         Command::Completions { shell } => {
             use clap::CommandFactory as _;
             let mut out = Vec::new();
@@ -95,7 +174,10 @@ fn run(cli: Cli) -> Result<(), CliError> {
             common::emit(&String::from_utf8_lossy(&out));
             Ok(())
         }
-        Command::Serve(a) => cmd::serve::run(a, common.context(Section::Coil)?, common),
+        Command::Serve { args, flags } => {
+            let common = flags.common();
+            cmd::serve::run(args, common.context(Section::Coil)?, &common)
+        }
     }
 }
 
@@ -132,8 +214,14 @@ fn main() {
                 .lines()
                 .find_map(|l| l.trim().strip_prefix("tip: "))
                 .map_or(String::new(), |t| format!("; {t}"));
+            // The subcommand's own help lists only its flags, so point there when it is known.
+            use clap::CommandFactory as _;
+            let sub = std::env::args()
+                .nth(1)
+                .filter(|a| Cli::command().find_subcommand(a).is_some())
+                .map_or(String::new(), |a| format!(" {a}"));
             crate::common::emit_err(&format!(
-                "dragon: {}{tip} (dragon --help lists the flags)",
+                "dragon: {}{tip} (dragon{sub} --help lists the flags)",
                 first.trim_start_matches("error: ")
             ));
             std::process::exit(2);
