@@ -171,6 +171,87 @@ fn html_is_self_contained_and_carries_every_frame() {
 }
 
 #[test]
+fn html_legend_states_the_speed_scale_and_the_page_fills_the_window() {
+    let m = turn_motion();
+    let times = time_grid(-30.0, 30.0, 0.5);
+    let perf = Performance::sample(&m, &times, contacts_of(&m)).unwrap();
+    let scale = perf.speed_scale();
+    // The head rides at 1 m/s; the turn makes some benches much faster than the head and the
+    // coil leaves others a little slower.
+    assert!((scale.head_speed_m_s - 1.0).abs() < 1e-9);
+    assert!(scale.slowest_m_s < 1.0 && scale.fastest_m_s > 1.2);
+    let page = html_page(&perf, &HtmlOptions::default()).unwrap();
+    for number in [
+        format!("{:.4} m/s", scale.head_speed_m_s),
+        format!("{:.4} m/s", scale.slowest_m_s),
+        format!("{:.4} m/s", scale.fastest_m_s),
+        dragon_plot::animate::percent(scale.rel(scale.fastest_m_s)),
+    ] {
+        assert!(page.contains(&number), "legend lacks {number}");
+    }
+    // Ticks at the head speed and at decades of difference, each where the scale puts it.
+    for tick in scale.ticks(0.09) {
+        assert!(
+            page.contains(&format!("left:{:.2}%", 100.0 * tick.at)),
+            "no tick at {}",
+            tick.rel
+        );
+    }
+    assert!(page.contains(">head</span>"));
+    // The benches' colour levels come from the same scale.
+    let data = embedded_json(&page);
+    assert!((data["headSpeed"].as_f64().unwrap() - scale.head_speed_m_s).abs() < 1e-6);
+    let levels = base64_decode(data["level"].as_str().unwrap());
+    let benches = perf.dragon.benches();
+    for (f, b) in [(0, 0), (30, 5), (60, 200), (100, 222)] {
+        let want = scale.level(perf.bench_speed_m_s(f, b));
+        assert_eq!(levels[f * benches + b] as usize, want, "frame {f} bench {b}");
+    }
+    // The title comes before the controls, and the controls before the canvas.
+    let at = |needle: &str| page.find(needle).unwrap_or_else(|| panic!("{needle}"));
+    assert!(at("<h1>") < at("id=\"play\""));
+    assert!(at("id=\"play\"") < at("<canvas"));
+    // The canvas takes the window's width: no fixed pixel width in the style, a resize
+    // handler, and the world box for the script to refit.
+    assert!(page.contains("#canvas { display: block; width: 100%;"));
+    assert!(!page.contains("width: 800px"));
+    assert!(page.contains("addEventListener(\"resize\""));
+    let world = perf.bounds();
+    let w = data["world"].as_array().unwrap();
+    assert!((w[0].as_f64().unwrap() - world.min.x).abs() < 1e-5);
+    assert!((w[3].as_f64().unwrap() - world.max.y).abs() < 1e-5);
+}
+
+fn embedded_json(page: &str) -> serde_json::Value {
+    let start = page
+        .find("<script id=\"data\" type=\"application/json\">")
+        .unwrap();
+    let json = &page[start..];
+    let json = &json[json.find('>').unwrap() + 1..json.find("</script>").unwrap()];
+    serde_json::from_str(json).expect("embedded JSON")
+}
+
+fn base64_decode(text: &str) -> Vec<u8> {
+    let value = |c: u8| match c {
+        b'A'..=b'Z' => c - b'A',
+        b'a'..=b'z' => c - b'a' + 26,
+        b'0'..=b'9' => c - b'0' + 52,
+        b'+' => 62,
+        _ => 63,
+    };
+    let mut out = Vec::new();
+    for chunk in text.as_bytes().chunks(4) {
+        let n = chunk
+            .iter()
+            .take_while(|&&c| c != b'=')
+            .fold((0u32, 0), |(n, k), &c| (n | (value(c) as u32) << (18 - 6 * k), k + 1));
+        let bytes = [(n.0 >> 16) as u8, (n.0 >> 8) as u8, n.0 as u8];
+        out.extend_from_slice(&bytes[..n.1.saturating_sub(1)]);
+    }
+    out
+}
+
+#[test]
 fn chinese_gif_needs_its_font() {
     if !dragon_plot::Font::default_path(Lang::Zh).exists() {
         eprintln!("SKIPPED: fonts-wqy-microhei is not installed");

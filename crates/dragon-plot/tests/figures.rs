@@ -209,6 +209,58 @@ fn every_figure_is_written_and_valid() {
 }
 
 #[test]
+fn pitch_scan_explains_its_axis_its_band_and_its_answer() {
+    let scan = pitch_scan();
+    let fig = PitchScanFigure {
+        stem: "q3".into(),
+        scan: &scan,
+    };
+    let langs: &[Lang] = if dragon_plot::Font::default_path(Lang::Zh).exists() {
+        &[Lang::En, Lang::Zh]
+    } else {
+        eprintln!("SKIPPED the Chinese half: fonts-wqy-microhei is not installed");
+        &[Lang::En]
+    };
+    for &lang in langs {
+        let theme = Theme::new(lang).unwrap();
+        let svg = dragon_plot::render(&fig, &theme, 1.0).unwrap().svg;
+        // Plotters escapes text for XML; read it back as the SVG's text.
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let text: String = doc
+            .descendants()
+            .filter_map(|n| n.text())
+            .collect::<Vec<_>>()
+            .join(" ");
+        let needles: &[&str] = match lang {
+            Lang::En => &[
+                "smallest sampled separation on the way in (m)",
+                "non-neighbouring benches",
+                "upper bound",
+                "The answer is the exact",
+                "p* = 0.4503000 m",
+                "exact minimum pitch p* = 0.4503000 m: the answer",
+                "no sampled overlap",
+            ],
+            Lang::Zh => &[
+                "盘入过程中采样所得最小间距 (m)",
+                "不相邻",
+                "上界",
+                "答案",
+                "p* = 0.4503000 m",
+            ],
+        };
+        for needle in needles {
+            assert!(text.contains(needle), "{lang}: no \"{needle}\" in {text}");
+        }
+        // The sampled crossing of this scan lies below the exact minimum, and the zoom says
+        // how far.
+        let q = scan.sampled_threshold_m().unwrap();
+        assert!(q < scan.min_pitch_m);
+        assert!(text.contains(&format!("{q:.4} m")), "{lang}: no crossing");
+    }
+}
+
+#[test]
 fn chinese_labels_use_the_chinese_font() {
     if !dragon_plot::Font::default_path(Lang::Zh).exists() {
         eprintln!("SKIPPED: fonts-wqy-microhei is not installed");

@@ -15,6 +15,7 @@ use resvg::tiny_skia::{
 
 use super::Performance;
 use super::caption::{Anchor, Caption};
+use super::speed_scale::SpeedScale;
 use super::view::View;
 use crate::colour::{self, Rgb, SPEED_LEVELS};
 use crate::error::{PlotError, Result};
@@ -126,8 +127,7 @@ pub(crate) struct FrameRenderer<'a> {
     background: Pixmap,
     pub(crate) view: View,
     levels: [Rgb; SPEED_LEVELS],
-    speed_lo: f64,
-    speed_hi: f64,
+    scale: SpeedScale,
     text_px: f32,
     top_px: f32,
 }
@@ -156,7 +156,6 @@ impl<'a> FrameRenderer<'a> {
             DVec2::new(margin, top_px as f64),
             DVec2::new(width as f64 - margin, height as f64 - bottom_px as f64),
         );
-        let (speed_lo, speed_hi) = perf.speed_range_m_s();
         let mut r = Self {
             perf,
             font,
@@ -165,8 +164,7 @@ impl<'a> FrameRenderer<'a> {
                 .ok_or_else(|| PlotError::BadInput("cannot allocate a frame".into()))?,
             view,
             levels: colour::speed_levels(),
-            speed_lo,
-            speed_hi,
+            scale: perf.speed_scale(),
             text_px,
             top_px,
         };
@@ -237,15 +235,16 @@ impl<'a> FrameRenderer<'a> {
             self.top_px * 0.68,
             Anchor::Left,
         );
-        // Colour bar: "speed (m/s)  lo [bar] hi    ■ contact".
+        // Colour bar: "speed (m/s)  lo [bar] hi    ■ contact", with the head speed ticked on
+        // the bar (the ramp is logarithmic about it; the HTML page's legend explains it).
         let y_mid = height as f32 - bottom_px * 0.5;
         let small = Caption {
             size_px: t * 0.85,
             ..big
         };
         let label = self.lang.pick("speed (m/s)", "速度 (m/s)");
-        let lo = format!("{:.3}", self.speed_lo);
-        let hi = format!("{:.3}", self.speed_hi);
+        let lo = format!("{:.4}", self.scale.slowest_m_s);
+        let hi = format!("{:.4}", self.scale.fastest_m_s);
         let contact = self.lang.pick("contact", "碰撞");
         let baseline = y_mid + small.size_px * 0.35;
         let mut x = 8.0;
@@ -271,6 +270,17 @@ impl<'a> FrameRenderer<'a> {
                 p.anti_alias = false;
                 pm.fill_rect(rect, &p, Transform::identity(), None);
             }
+        }
+        let head_x = x + bar_w * self.scale.position(self.scale.head_speed_m_s) as f32;
+        if let Some(rect) = SkRect::from_xywh(
+            head_x.round() - 1.0,
+            y_mid - 0.5 * bar_h - 3.0,
+            2.0,
+            bar_h + 6.0,
+        ) {
+            let mut p = paint(colour::INK);
+            p.anti_alias = false;
+            pm.fill_rect(rect, &p, Transform::identity(), None);
         }
         x += bar_w + 6.0;
         small.draw(&mut pm, &hi, x, baseline, Anchor::Left);
@@ -310,7 +320,7 @@ impl<'a> FrameRenderer<'a> {
             colour::MARK
         } else {
             let v = self.perf.bench_speed_m_s(frame, bench);
-            self.levels[colour::speed_level(v, self.speed_lo, self.speed_hi)]
+            self.levels[self.scale.level(v)]
         }
     }
 

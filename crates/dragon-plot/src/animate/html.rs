@@ -2,6 +2,12 @@
 //! (positions as base64 float32, speed levels as bytes), play/pause, a time slider, benches
 //! coloured by speed and contacts highlighted. It needs no network and no other file.
 //!
+//! The title comes first, then the controls, the colour legend and the canvas. The canvas
+//! takes the window's width (and no more height than the window has below the controls),
+//! and the script refits the dragon to it whenever the window is resized; the options' size
+//! only sets the shape it prefers. The colour legend states the [`SpeedScale`]'s numbers: the
+//! head speed, the slowest and fastest bench, and ticks in percent of the head speed.
+//!
 //! The page opens playing. A URL fragment `#paused` opens it paused, `#frame=K` at frame K.
 
 use std::fmt::Write as _;
@@ -10,6 +16,7 @@ use std::path::Path;
 use glam::DVec2;
 
 use super::Performance;
+use super::speed_scale::{SpeedScale, percent};
 use super::view::View;
 use crate::colour::{self, SPEED_LEVELS};
 use crate::error::{PlotError, Result};
@@ -19,9 +26,10 @@ use crate::render::write_atomic;
 /// How the page looks and plays.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HtmlOptions {
-    /// Canvas width in CSS pixels.
+    /// Canvas width in CSS pixels before the page stretches it to the window's width; with
+    /// the height it sets the canvas's preferred shape.
     pub width_px: u32,
-    /// Canvas height in CSS pixels.
+    /// Canvas height in CSS pixels at `width_px`.
     pub height_px: u32,
     /// Frames per second of playback.
     pub fps: f64,
@@ -119,14 +127,13 @@ fn num(v: f64) -> String {
 fn data_json(perf: &Performance, options: &HtmlOptions) -> String {
     let lang = options.lang;
     let view = options.canvas_view(perf);
-    let (lo, hi) = perf.speed_range_m_s();
+    let world = perf.bounds();
+    let scale = perf.speed_scale();
     let d = &perf.dragon;
     let frames = perf.frames();
     let benches = d.benches();
     let levels: Vec<u8> = (0..frames)
-        .flat_map(|f| {
-            (0..benches).map(move |b| colour::speed_level(perf.bench_speed_m_s(f, b), lo, hi) as u8)
-        })
+        .flat_map(|f| (0..benches).map(move |b| scale.level(perf.bench_speed_m_s(f, b)) as u8))
         .collect();
     let vmax: Vec<String> = (0..frames)
         .map(|f| {
@@ -174,8 +181,9 @@ fn data_json(perf: &Performance, options: &HtmlOptions) -> String {
         s,
         "{{\"fps\":{},\"frames\":{frames},\"handles\":{},\"benches\":{benches},\
          \"board\":[{},{}],\"spacing\":[{},{}],\"width\":{},\
-         \"view\":{{\"ox\":{},\"oy\":{},\"s\":{}}},\"canvas\":[{},{}],\
-         \"levels\":[{}],\"edges\":[{}],\"markEdge\":{},\"speedRange\":[{},{}],\"mark\":{},\"ink\":{},\"pathColour\":{},\
+         \"view\":{{\"ox\":{},\"oy\":{},\"s\":{}}},\"canvas\":[{},{}],\"world\":[{},{},{},{}],\
+         \"levels\":[{}],\"edges\":[{}],\"markEdge\":{},\"speedRange\":[{},{}],\"headSpeed\":{},\
+         \"mark\":{},\"ink\":{},\"pathColour\":{},\
          \"circle\":{},\"labels\":{{{}}},\"times\":[{}],\"vmax\":[{}],\"contacts\":[{}],\
          \"path\":\"{}\",\"pos\":\"{}\",\"level\":\"{}\"}}",
         num(options.fps),
@@ -190,11 +198,16 @@ fn data_json(perf: &Performance, options: &HtmlOptions) -> String {
         num(view.scale),
         options.width_px,
         options.height_px,
+        num(world.min.x),
+        num(world.min.y),
+        num(world.max.x),
+        num(world.max.y),
         level_colours.join(","),
         edge_colours.join(","),
         json_str(&colour::MARK.mix(colour::INK, 0.5).hex()),
-        num(lo),
-        num(hi),
+        num(scale.slowest_m_s),
+        num(scale.fastest_m_s),
+        num(scale.head_speed_m_s),
         json_str(&colour::MARK.hex()),
         json_str(&colour::INK.hex()),
         json_str(&colour::PATH.hex()),
@@ -232,12 +245,28 @@ const SCRIPT: &str = r##"
     contacts.get(c[0]).push(c);
   }
   const cv = document.getElementById("canvas");
-  const dpr = window.devicePixelRatio || 1;
-  cv.width = Math.round(D.canvas[0] * dpr);
-  cv.height = Math.round(D.canvas[1] * dpr);
   const ctx = cv.getContext("2d");
-  ctx.scale(dpr, dpr);
-  const X = (x) => D.view.ox + D.view.s * x, Y = (y) => D.view.oy - D.view.s * y;
+  // The canvas spans the window's width, at the preferred shape but no taller than the
+  // window below the controls; the world box is refitted to it, centred, as View::fit does.
+  let V = D.view, W = D.canvas[0], HT = D.canvas[1];
+  const X = (x) => V.ox + V.s * x, Y = (y) => V.oy - V.s * y;
+  function layout() {
+    const w = Math.max(200, document.documentElement.clientWidth);
+    const room = window.innerHeight - cv.getBoundingClientRect().top - 4;
+    const h = Math.max(200, Math.min(w * D.canvas[1] / D.canvas[0], room));
+    const dpr = window.devicePixelRatio || 1;
+    cv.style.width = w + "px";
+    cv.style.height = h + "px";
+    cv.width = Math.round(w * dpr);
+    cv.height = Math.round(h * dpr);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const m = 8, wx = Math.max(D.world[2] - D.world[0], 1e-9), wy = Math.max(D.world[3] - D.world[1], 1e-9);
+    const s = Math.min((w - 2 * m) / wx, (h - 2 * m) / wy);
+    const cx = (D.world[0] + D.world[2]) / 2, cy = (D.world[1] + D.world[3]) / 2;
+    V = { ox: w / 2 - s * cx, oy: h / 2 + s * cy, s: s };
+    W = w;
+    HT = h;
+  }
   function bench(f, b) {
     const i = 2 * (f * H + b);
     const fx = pos[i], fy = pos[i + 1], rx = pos[i + 2], ry = pos[i + 3];
@@ -258,7 +287,7 @@ const SCRIPT: &str = r##"
   slider.max = String(N - 1);
   function draw(f) {
     ctx.fillStyle = "#ffffff";
-    ctx.fillRect(0, 0, D.canvas[0], D.canvas[1]);
+    ctx.fillRect(0, 0, W, HT);
     ctx.lineWidth = 1.2;
     ctx.strokeStyle = D.pathColour;
     ctx.beginPath();
@@ -271,7 +300,7 @@ const SCRIPT: &str = r##"
       ctx.setLineDash([6, 5]);
       ctx.strokeStyle = D.ink;
       ctx.beginPath();
-      ctx.arc(X(0), Y(0), D.circle * D.view.s, 0, 2 * Math.PI);
+      ctx.arc(X(0), Y(0), D.circle * V.s, 0, 2 * Math.PI);
       ctx.stroke();
       ctx.setLineDash([]);
     }
@@ -334,7 +363,9 @@ const SCRIPT: &str = r##"
     }
     requestAnimationFrame(tick);
   }
+  window.addEventListener("resize", () => { layout(); draw(frame); });
   label();
+  layout();
   draw(frame);
   requestAnimationFrame(tick);
 })();
@@ -357,7 +388,6 @@ pub fn html_page(perf: &Performance, options: &HtmlOptions) -> Result<String> {
     }
     let lang = options.lang;
     let title = html_text(perf.title(lang));
-    let (lo, hi) = perf.speed_range_m_s();
     let stops: Vec<String> = colour::speed_levels()
         .iter()
         .enumerate()
@@ -369,7 +399,6 @@ pub fn html_page(perf: &Performance, options: &HtmlOptions) -> Result<String> {
             )
         })
         .collect();
-    let w = options.width_px;
     let mut page = String::new();
     let _ = write!(
         page,
@@ -380,37 +409,94 @@ pub fn html_page(perf: &Performance, options: &HtmlOptions) -> Result<String> {
 <meta name="viewport" content="width=device-width, initial-scale=1">
 <title>{title}</title>
 <style>
-body {{ margin: 0; background: #ffffff; color: #000000; font-family: "DejaVu Sans", "WenQuanYi Micro Hei", sans-serif; }}
-#canvas {{ display: block; width: {w}px; height: {h}px; }}
-.bar {{ display: flex; align-items: center; gap: 12px; width: {w}px; box-sizing: border-box; padding: 6px 10px; font-size: 14px; }}
-#slider {{ flex: 1; }}
-#ramp {{ width: 200px; height: 12px; background: linear-gradient(to right, {stops}); }}
+html, body {{ margin: 0; background: #ffffff; color: #000000; font-family: "DejaVu Sans", "WenQuanYi Micro Hei", sans-serif; }}
+h1 {{ font-size: 18px; font-weight: bold; margin: 0; padding: 8px 10px 2px; }}
+.bar {{ display: flex; flex-wrap: wrap; align-items: center; gap: 6px 12px; box-sizing: border-box; width: 100%; padding: 4px 10px; font-size: 14px; }}
+#slider {{ flex: 1 1 200px; min-width: 120px; }}
+#time {{ min-width: 7em; font-variant-numeric: tabular-nums; }}
+#scale {{ position: relative; flex: 1 1 260px; min-width: 200px; max-width: 640px; height: 32px; }}
+#ramp {{ height: 12px; background: linear-gradient(to right, {stops}); }}
+.tick {{ position: absolute; top: 16px; transform: translateX(-50%); font-size: 12px; white-space: nowrap; }}
+.tick::before {{ content: ""; position: absolute; left: 50%; top: -7px; height: 7px; border-left: 1px solid #000000; }}
+.head {{ font-weight: bold; }}
 .swatch {{ display: inline-block; width: 12px; height: 12px; background: {mark}; }}
-h1 {{ font-size: 16px; font-weight: normal; margin: 0; padding: 6px 10px; }}
+.note {{ color: #333333; font-size: 13px; }}
+#canvas {{ display: block; width: 100%; height: auto; aspect-ratio: {w} / {h}; }}
 </style>
 </head>
 <body>
-<canvas id="canvas" width="{w}" height="{h}"></canvas>
-<div class="bar"><button id="play" type="button">{pause}</button><input id="slider" type="range" min="0" max="0" value="0" step="1" aria-label="{time_label}"><span id="time"></span></div>
-<div class="bar"><span>{speed}</span><span>{lo:.3}</span><span id="ramp"></span><span>{hi:.3}</span><span class="swatch"></span><span>{contact}</span></div>
-<div class="bar"><span id="info"></span></div>
 <h1>{title}</h1>
+<div class="bar"><button id="play" type="button">{pause}</button><input id="slider" type="range" min="0" max="0" value="0" step="1" aria-label="{time_label}"><span id="time"></span><span id="info"></span></div>
+{legend}
+<canvas id="canvas" width="{w}" height="{h}"></canvas>
 <script id="data" type="application/json">{data}</script>
 <script>{SCRIPT}</script>
 </body>
 </html>
 "##,
         code = lang.code(),
+        w = options.width_px,
         h = options.height_px,
         stops = stops.join(", "),
         mark = colour::MARK.hex(),
         pause = lang.pick("Pause", "暂停"),
         time_label = lang.pick("time", "时间"),
-        speed = lang.pick("speed (m/s)", "速度 (m/s)"),
-        contact = lang.pick("contact", "碰撞"),
+        legend = legend_html(&perf.speed_scale(), lang),
         data = data_json(perf, options),
     );
     Ok(page)
+}
+
+/// Smallest gap between two labelled ticks, as a share of the ramp.
+const TICK_GAP: f64 = 0.09;
+
+/// The colour legend: the ramp between the slowest and fastest speed, ticked in percent of
+/// the head speed, and a line that says what the scale is with its numbers.
+fn legend_html(scale: &SpeedScale, lang: Lang) -> String {
+    let ticks: String = scale
+        .ticks(TICK_GAP)
+        .iter()
+        .map(|t| {
+            let (class, text) = if t.rel == 0.0 {
+                (" head", lang.pick("head", "龙头").to_string())
+            } else {
+                ("", percent(t.rel))
+            };
+            format!(
+                r#"<span class="tick{class}" style="left:{:.2}%">{}</span>"#,
+                100.0 * t.at,
+                html_text(&text)
+            )
+        })
+        .collect();
+    let (v, lo, hi) = (
+        scale.head_speed_m_s,
+        scale.slowest_m_s,
+        scale.fastest_m_s,
+    );
+    let (rel_lo, rel_hi) = (percent(scale.rel(lo)), percent(scale.rel(hi)));
+    let knee = percent(scale.knee_rel);
+    let knee = knee.trim_start_matches('+');
+    let note = match lang {
+        Lang::En => format!(
+            "Colour: bench speed against the head's {v:.4} m/s, on a scale logarithmic in the \
+             difference (linear within ±{knee}), so the coil's fractions of a percent and the \
+             turn's tens of percent both show; ticks in % of the head speed. Slowest bench \
+             {lo:.4} m/s ({rel_lo}), fastest {hi:.4} m/s ({rel_hi})."
+        ),
+        Lang::Zh => format!(
+            "颜色：板凳速度相对龙头速度 {v:.4} m/s 的差，按对数刻度（±{knee} 以内为线性），\
+             盘龙时千分之几与调头时百分之几十的差别都能看出；刻度为龙头速度的百分比。\
+             最慢板凳 {lo:.4} m/s（{rel_lo}），最快 {hi:.4} m/s（{rel_hi}）。"
+        ),
+    };
+    format!(
+        r#"<div class="bar"><span>{speed}</span><span>{lo:.4}</span><div id="scale"><div id="ramp"></div>{ticks}</div><span>{hi:.4}</span><span class="swatch"></span><span>{contact}</span></div>
+<div class="bar note">{note}</div>"#,
+        speed = lang.pick("speed (m/s)", "速度 (m/s)"),
+        contact = lang.pick("contact", "碰撞"),
+        note = html_text(&note),
+    )
 }
 
 /// Write the page to `path` (atomically).

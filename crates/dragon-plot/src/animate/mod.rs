@@ -2,12 +2,14 @@
 //! animated GIF ([`write_gif`]) and as one self-contained HTML page ([`write_html`]).
 //!
 //! Benches are coloured by speed: a bench's speed is the mean of its two handles' speeds
-//! (they differ by well under a percent on a bench). Benches in contact are drawn red.
+//! (they differ by well under a percent on a bench), on the [`SpeedScale`] about the head
+//! speed. Benches in contact are drawn red.
 
 mod animated_gif;
 mod caption;
 mod frame;
 mod html;
+mod speed_scale;
 mod view;
 
 use dragon_core::{Dragon, Formation, Motion, PlaceError, StateTable};
@@ -19,6 +21,7 @@ use crate::lang::Lang;
 
 pub use self::animated_gif::{GifFrames, GifOptions, gif_bytes, gif_pixel, write_gif};
 pub use self::html::{HtmlOptions, html_page, write_html};
+pub use self::speed_scale::{KNEE_REL, SpeedScale, Tick, percent};
 pub use self::view::View;
 
 /// A progress callback: `(frames done, frames in all)`. Called from worker threads.
@@ -167,6 +170,37 @@ impl Performance {
         } else {
             (lo, hi)
         }
+    }
+
+    /// The head's speed in m/s: the median over the frames of the front handle's speed (it
+    /// is constant in every performance the core produces).
+    pub fn head_speed_m_s(&self) -> f64 {
+        let h = self.dragon.handles();
+        let mut v: Vec<f64> = (0..self.frames())
+            .map(|f| self.table.speeds_m_s[f * h])
+            .collect();
+        if v.is_empty() {
+            return f64::NAN;
+        }
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    }
+
+    /// The colour scale of the bench speeds over the whole performance, about the head speed.
+    /// A performance whose head stands still falls back to a scale about the mean speed.
+    pub fn speed_scale(&self) -> SpeedScale {
+        let speeds = (0..self.frames())
+            .flat_map(|f| (0..self.dragon.benches()).map(move |b| self.bench_speed_m_s(f, b)));
+        let head = self.head_speed_m_s();
+        SpeedScale::new(head, speeds).unwrap_or_else(|| {
+            let (lo, hi) = self.speed_range_m_s();
+            SpeedScale {
+                head_speed_m_s: 0.5 * (lo + hi),
+                slowest_m_s: lo,
+                fastest_m_s: hi,
+                knee_rel: KNEE_REL,
+            }
+        })
     }
 
     /// What every frame must show: all benches at all frames, and the circle.

@@ -404,6 +404,85 @@ pub fn legend(area: &Area<'_>, theme: &Theme, entries: &[(Swatch, String)]) -> R
     Ok(())
 }
 
+/// Words of `text` for line breaking, each with whether a space comes before it. A run of
+/// Latin letters, digits and signs is one word; every CJK character is a word of its own
+/// (Chinese breaks between any two characters).
+fn words(text: &str) -> Vec<(String, bool)> {
+    let is_cjk = |c: char| ('\u{2e80}'..='\u{9fff}').contains(&c) || ('\u{ff00}'..='\u{ffef}').contains(&c);
+    // Closing punctuation stays with the character before it.
+    let is_closing = |c: char| matches!(c, '，' | '。' | '、' | '；' | '：' | '）' | '！' | '？');
+    let mut out: Vec<(String, bool)> = Vec::new();
+    // Whether the last word may still grow, whether it ends in a CJK character, and whether
+    // whitespace came since it.
+    let (mut open, mut last_cjk, mut space) = (false, false, false);
+    for c in text.chars() {
+        if c.is_whitespace() {
+            open = false;
+            space = true;
+            continue;
+        }
+        let cjk = is_cjk(c);
+        let joins = open && (is_closing(c) || (!cjk && !last_cjk));
+        match out.last_mut() {
+            Some((word, _)) if joins => word.push(c),
+            _ => {
+                out.push((c.to_string(), space));
+                space = false;
+            }
+        }
+        open = true;
+        last_cjk = cjk;
+    }
+    out
+}
+
+/// `text` broken into lines no wider than `width` in `style`, as the area measures them.
+pub fn wrap(area: &Area<'_>, style: &TextStyle<'_>, text: &str, width: u32) -> Result<Vec<String>> {
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for (word, space) in words(text) {
+        let candidate = if line.is_empty() {
+            word.clone()
+        } else if space {
+            format!("{line} {word}")
+        } else {
+            format!("{line}{word}")
+        };
+        let (w, _) = area
+            .estimate_text_size(&candidate, style)
+            .map_err(draw_err)?;
+        if w > width && !line.is_empty() {
+            lines.push(std::mem::replace(&mut line, word));
+        } else {
+            line = candidate;
+        }
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    Ok(lines)
+}
+
+/// A caption paragraph: `text` wrapped to the width of `area` less `margin` on each side,
+/// drawn from its top-left corner in the caption style at `size` SVG units.
+pub fn paragraph(area: &Area<'_>, theme: &Theme, text: &str, size: f64, margin: u32) -> Result<()> {
+    let style = theme.text(size);
+    let (w, _) = area.dim_in_pixel();
+    let line_h = (size * 1.35).round() as i32;
+    for (k, line) in wrap(area, &style, text, w.saturating_sub(2 * margin))?
+        .into_iter()
+        .enumerate()
+    {
+        area.draw(&Text::new(
+            line,
+            (margin as i32, k as i32 * line_h),
+            style.pos(Pos::new(HPos::Left, VPos::Top)),
+        ))
+        .map_err(draw_err)?;
+    }
+    Ok(())
+}
+
 /// Split off a title strip and a legend strip of `legend_h` from `root`, draw the title, and
 /// return (body, legend area).
 pub fn frame<'b>(
@@ -467,6 +546,15 @@ mod tests {
         assert_eq!(tick(-0.0001, 2), "0.00");
         assert_eq!(tick(-0.01, 2), "-0.01");
         assert_eq!(tick(3.0, 0), "3");
+    }
+
+    #[test]
+    fn words_break_latin_at_spaces_and_chinese_between_characters() {
+        let w = |t: &str| -> Vec<String> { words(t).into_iter().map(|(w, _)| w).collect() };
+        assert_eq!(w("p* = 0.45 m, the answer"), ["p*", "=", "0.45", "m,", "the", "answer"]);
+        assert_eq!(w("最小螺距，p* = 0.45 m"), ["最", "小", "螺", "距，", "p*", "=", "0.45", "m"]);
+        let spaced: Vec<bool> = words("纵轴 p*").into_iter().map(|(_, s)| s).collect();
+        assert_eq!(spaced, [false, false, true]);
     }
 
     #[test]

@@ -1,18 +1,28 @@
 //! Figure: the turnaround geometry. Both spirals, the turnaround circle, the arcs of the
 //! S-curve with their centres and tangent points, and the shortest passable turn.
+//!
+//! Every curve is sampled by [`route_polyline_within`] at the panel's own scale, so chords
+//! stray from the true curve by at most [`TOLERANCE_PX`] SVG units and turn by at most a few
+//! degrees: the spirals stay smooth from the tight centre to the wide outer coils.
 
-use dragon_core::Arc;
+use dragon_core::segment::ArcSegment;
+use dragon_core::{Arc, Route, Segment, Spiral};
 use glam::DVec2;
 use plotters::style::text_anchor::{HPos, VPos};
 
 use super::{Chart, Margins, Swatch, axes, dot, frame, label, legend, plan_chart, polyline};
 use crate::colour::{self, Rgb};
 use crate::error::{PlotError, Result};
-use crate::geometry::Bounds;
+use crate::geometry::{Bounds, Flatness, route_polyline_within};
 use crate::render::{Area, Figure, Layout, Theme};
 
 /// Name of the plan panel in the figure's [`Layout`].
 pub const PANEL: &str = "turn";
+
+/// Largest distance of a drawn curve from the true one, in SVG units (a PNG pixel at the
+/// default scale is half a unit). Plotters rounds every vertex to a whole unit anyway, so a
+/// finer bound would only add vertices that the rounding makes jagged.
+pub const TOLERANCE_PX: f64 = 0.25;
 
 /// A turn: its arcs, in route order, and the circle its tangent points lie on.
 #[derive(Clone, Debug, PartialEq)]
@@ -29,13 +39,16 @@ impl TurnShape {
         self.arcs.iter().map(Arc::length_m).sum()
     }
 
-    fn points(&self) -> Vec<DVec2> {
-        let mut v = Vec::new();
-        for a in &self.arcs {
-            let n = ((a.sweep_rad.abs() / 0.02).ceil() as usize).max(8);
-            v.extend((0..=n).map(|k| a.point(a.length_m() * k as f64 / n as f64)));
-        }
-        v
+    /// The arcs as one polyline within `flatness`.
+    fn polyline(&self, flatness: &Flatness) -> Vec<DVec2> {
+        let segments = self
+            .arcs
+            .iter()
+            .map(|&arc| Segment::Arc(ArcSegment { arc }))
+            .collect();
+        Route::from_segments(segments, 0.0)
+            .map(|route| route_polyline_within(&route, 0.0, route.sigma_end_m(), flatness))
+            .unwrap_or_default()
     }
 }
 
@@ -52,23 +65,43 @@ pub struct TurnFigure {
     pub shortest: Option<TurnShape>,
 }
 
-fn spiral_points(b: f64, theta0: f64, theta1: f64, sign: f64) -> Vec<DVec2> {
-    let n = (((theta1 - theta0) / 0.02).ceil() as usize).max(2);
-    (0..=n)
-        .map(|k| {
-            let t = theta0 + (theta1 - theta0) * k as f64 / n as f64;
-            sign * b * t * DVec2::new(t.cos(), t.sin())
-        })
-        .collect()
+/// The coil-in spiral of pitch `pitch_m` between polar angles `theta0_rad` < `theta1_rad`,
+/// or its point reflection (the coil-out spiral) when `mirrored`.
+fn spiral_polyline(
+    pitch_m: f64,
+    theta0_rad: f64,
+    theta1_rad: f64,
+    mirrored: bool,
+    flatness: &Flatness,
+) -> Vec<DVec2> {
+    let spiral = Spiral::new(pitch_m);
+    // On the coil-in route σ = −s(θ): zero at the centre, negative outside.
+    let route = Route::coil_in(spiral);
+    let points = route_polyline_within(
+        &route,
+        -spiral.arc_length_m(theta1_rad),
+        -spiral.arc_length_m(theta0_rad),
+        flatness,
+    );
+    if mirrored {
+        points.into_iter().map(|p| -p).collect()
+    } else {
+        points
+    }
 }
 
-fn circle_points(r: f64) -> Vec<DVec2> {
-    (0..=360)
-        .map(|k| {
-            let a = k as f64 * std::f64::consts::TAU / 360.0;
-            r * DVec2::new(a.cos(), a.sin())
-        })
-        .collect()
+/// The circle of `radius_m` about the spiral centre.
+fn circle_polyline(radius_m: f64, flatness: &Flatness) -> Vec<DVec2> {
+    TurnShape {
+        arcs: vec![Arc {
+            centre: DVec2::ZERO,
+            radius_m,
+            start_angle_rad: 0.0,
+            sweep_rad: std::f64::consts::TAU,
+        }],
+        circle_radius_m: radius_m,
+    }
+    .polyline(flatness)
 }
 
 /// A label beside `p`, pushed away from `away` so it does not sit on the drawing.
@@ -115,13 +148,14 @@ impl Figure for TurnFigure {
         let view = Bounds::around(DVec2::ZERO, DVec2::splat(reach));
         let (mut chart, map, shown) = plan_chart(&body, view, Margins::PLAN, PANEL)?;
         axes(&mut chart, theme, "x (m)", "y (m)", 0, 0)?;
+        let flatness = Flatness::for_scale(map.scale.x, TOLERANCE_PX);
         let theta_in = r / b;
         let theta_out = (reach * 1.5) / b;
         let (c_in, c_out) = (colour::series(0), colour::series(2));
         // The spirals inside the circle are not ridden: draw them faint and dashed.
         polyline(
             &mut chart,
-            &spiral_points(b, 0.0, theta_in, 1.0),
+            &spiral_polyline(self.pitch_m, 0.0, theta_in, false, &flatness),
             Rgb(170, 195, 225),
             1,
             true,
@@ -129,7 +163,7 @@ impl Figure for TurnFigure {
         )?;
         polyline(
             &mut chart,
-            &spiral_points(b, 0.0, theta_in, -1.0),
+            &spiral_polyline(self.pitch_m, 0.0, theta_in, true, &flatness),
             Rgb(175, 220, 175),
             1,
             true,
@@ -137,7 +171,7 @@ impl Figure for TurnFigure {
         )?;
         polyline(
             &mut chart,
-            &spiral_points(b, theta_in, theta_out, 1.0),
+            &spiral_polyline(self.pitch_m, theta_in, theta_out, false, &flatness),
             c_in,
             2,
             false,
@@ -145,24 +179,31 @@ impl Figure for TurnFigure {
         )?;
         polyline(
             &mut chart,
-            &spiral_points(b, theta_in, theta_out, -1.0),
+            &spiral_polyline(self.pitch_m, theta_in, theta_out, true, &flatness),
             c_out,
             2,
             false,
             &shown,
         )?;
-        polyline(&mut chart, &circle_points(r), colour::INK, 1, true, &shown)?;
+        polyline(&mut chart, &circle_polyline(r, &flatness), colour::INK, 1, true, &shown)?;
         let arc_colours = [colour::series(1), colour::series(4), colour::series(5)];
         if let Some(s) = &self.shortest {
             polyline(
                 &mut chart,
-                &circle_points(s.circle_radius_m),
+                &circle_polyline(s.circle_radius_m, &flatness),
                 colour::MARK,
                 1,
                 true,
                 &shown,
             )?;
-            polyline(&mut chart, &s.points(), colour::MARK, 3, true, &shown)?;
+            polyline(
+                &mut chart,
+                &s.polyline(&flatness),
+                colour::MARK,
+                3,
+                true,
+                &shown,
+            )?;
         }
         for (k, arc) in self.turn.arcs.iter().enumerate() {
             let c = arc_colours[k % arc_colours.len()];
@@ -170,7 +211,7 @@ impl Figure for TurnFigure {
                 arcs: vec![*arc],
                 circle_radius_m: r,
             }
-            .points();
+            .polyline(&flatness);
             polyline(&mut chart, &pts, c, 4, false, &shown)?;
             // Radii to both ends.
             for end in [arc.point(0.0), arc.point(arc.length_m())] {
