@@ -121,6 +121,11 @@ pub struct Flatness {
     /// Longest chord, in metres, so that even straight stretches are clipped and dashed
     /// from several points.
     pub max_step_m: f64,
+    /// Shortest chord the turn bound may ask for, in metres: below it the deviation bound
+    /// alone decides. On a drawing whose vertices are rounded to whole device units, chords
+    /// of a few units turn that rounding into visible corners, so fewer, longer chords within
+    /// the deviation bound look smoother.
+    pub min_turn_step_m: f64,
 }
 
 impl Flatness {
@@ -130,18 +135,20 @@ impl Flatness {
         max_turn_rad: 3.0 * std::f64::consts::PI / 180.0,
         max_deviation_m: 1e-3,
         max_step_m: 1.0,
+        min_turn_step_m: 0.0,
     };
 
-    /// The default flatness, with the deviation bound set to `tolerance_px` device units on a
-    /// drawing of `px_per_m` device units per metre.
-    pub fn for_scale(px_per_m: f64, tolerance_px: f64) -> Flatness {
-        let deviation_m = tolerance_px / px_per_m.abs();
+    /// The default flatness on a drawing of `px_per_m` device units per metre, with chords
+    /// deviating at most `tolerance_px` device units from the curve and the turn bound
+    /// relaxed for chords shorter than `min_chord_px` units.
+    pub fn for_scale(px_per_m: f64, tolerance_px: f64, min_chord_px: f64) -> Flatness {
+        let scale = px_per_m.abs();
+        if !(scale.is_finite() && scale > 0.0 && tolerance_px > 0.0) {
+            return Self::DEFAULT;
+        }
         Flatness {
-            max_deviation_m: if deviation_m.is_finite() && deviation_m > 0.0 {
-                deviation_m
-            } else {
-                Self::DEFAULT.max_deviation_m
-            },
+            max_deviation_m: tolerance_px / scale,
+            min_turn_step_m: (min_chord_px / scale).max(0.0),
             ..Self::DEFAULT
         }
     }
@@ -152,8 +159,10 @@ impl Flatness {
         if k < 1e-12 {
             return self.max_step_m;
         }
-        (self.max_turn_rad / k)
-            .min((8.0 * self.max_deviation_m / k).sqrt())
+        let turn = (self.max_turn_rad / k).max(self.min_turn_step_m);
+        (8.0 * self.max_deviation_m / k)
+            .sqrt()
+            .min(turn)
             .min(self.max_step_m)
             .max(MIN_STEP_M)
     }
@@ -475,7 +484,8 @@ mod tests {
                 "chord {s0}..{s1} m strays {worst_m} m from the route"
             );
             assert!(
-                turn_rad <= flatness.max_turn_rad * (1.0 + 1e-6),
+                turn_rad <= flatness.max_turn_rad * (1.0 + 1e-6)
+                    || s1 - s0 <= flatness.min_turn_step_m * (1.0 + 1e-9),
                 "chord {s0}..{s1} m turns {turn_rad} rad"
             );
         }
@@ -487,9 +497,11 @@ mod tests {
         // The contest coil near its centre, where the curvature grows to 2/b = 23 per metre.
         let route = Route::coil_in(Spiral::new(0.55));
         check_flatness(&route, -60.0, 0.0, &Flatness::DEFAULT);
-        // A coarse tolerance in device units: 0.25 px at 40 px/m is 6.25 mm.
-        let coarse = Flatness::for_scale(40.0, 0.25);
+        // A coarse tolerance in device units: 0.25 px at 40 px/m is 6.25 mm, and the turn
+        // bound gives way below chords of 10 px.
+        let coarse = Flatness::for_scale(40.0, 0.25, 10.0);
         assert!((coarse.max_deviation_m - 0.00625).abs() < 1e-15);
+        assert!((coarse.min_turn_step_m - 0.25).abs() < 1e-15);
         let chords = check_flatness(&route, -60.0, 0.0, &coarse);
         // And the coarse bound really is used: fewer chords than the fine one needs.
         assert!(chords < check_flatness(&route, -60.0, 0.0, &Flatness::DEFAULT));
@@ -499,7 +511,7 @@ mod tests {
     fn sagitta_stays_under_the_tolerance_across_the_turn() {
         let g = dragon_core::TurnGeometry::contest();
         let route = g.route();
-        let flatness = Flatness::for_scale(55.0, 0.1);
+        let flatness = Flatness::for_scale(55.0, 0.1, 0.0);
         check_flatness(&route, -40.0, g.length_m() + 40.0, &flatness);
         // Both joins of the arcs are samples.
         let sigmas: Vec<f64> = route_samples(&route, -40.0, g.length_m() + 40.0, &flatness)

@@ -136,6 +136,7 @@ pub fn render(figure: &dyn Figure, theme: &Theme, png_scale: f32) -> Result<Rend
         root.present().map_err(draw_err)?;
         layout
     };
+    let svg = expand_fine_paths(&svg);
     let png = rasterise(&svg, theme, png_scale)?;
     Ok(Rendered {
         svg,
@@ -143,6 +144,46 @@ pub fn render(figure: &dyn Figure, theme: &Theme, png_scale: f32) -> Result<Rend
         png_scale,
         layout,
     })
+}
+
+/// Opens and separates the fields of a placeholder text of
+/// [`crate::figures::fine_polyline`] (a private-use character, never in a label).
+const FINE_PATH_MARK: char = '\u{e000}';
+
+/// The text that stands in for a path with sub-unit vertices until [`expand_fine_paths`]:
+/// stroke colour, width, dash pattern (empty: solid) and path data, in SVG units.
+pub(crate) fn fine_path_placeholder(stroke: &str, width: u32, dash: &str, d: &str) -> String {
+    let m = FINE_PATH_MARK;
+    format!("{m}{stroke}{m}{width}{m}{dash}{m}{d}")
+}
+
+/// Replace every placeholder text of a fine path in `svg` by its `<path>` element.
+fn expand_fine_paths(svg: &str) -> String {
+    let mut out = String::with_capacity(svg.len());
+    let mut rest = svg;
+    while let Some(at) = rest.find(FINE_PATH_MARK) {
+        let (Some(start), Some(len)) = (rest[..at].rfind("<text"), rest[at..].find("</text>"))
+        else {
+            break;
+        };
+        // Plotters puts the text on a line of its own: trim the line breaks.
+        let body = rest[at + FINE_PATH_MARK.len_utf8()..at + len].trim_end();
+        out.push_str(&rest[..start]);
+        if let [stroke, width, dash, d] = body.split(FINE_PATH_MARK).collect::<Vec<_>>()[..] {
+            let dash = if dash.is_empty() {
+                String::new()
+            } else {
+                format!(" stroke-dasharray=\"{dash}\"")
+            };
+            out.push_str(&format!(
+                "<path fill=\"none\" stroke=\"{stroke}\" stroke-width=\"{width}\" \
+                 stroke-linejoin=\"round\"{dash} d=\"{d}\"/>"
+            ));
+        }
+        rest = &rest[at + len + "</text>".len()..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// Rasterise an SVG document with the theme's font into PNG bytes.
@@ -224,4 +265,27 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         let _ = std::fs::remove_file(&tmp);
         io(e)
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fine_path_placeholders_become_paths_in_place() {
+        let text = fine_path_placeholder("#1f77b4", 2, "12 9", "M1.25 2.50L3.75 4.00");
+        let svg = format!(
+            "<svg>\n<circle/>\n<text x=\"1\" y=\"2\">\n{text}\n</text>\n<rect/>\n</svg>"
+        );
+        let out = expand_fine_paths(&svg);
+        assert_eq!(
+            out,
+            "<svg>\n<circle/>\n<path fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"2\" \
+             stroke-linejoin=\"round\" stroke-dasharray=\"12 9\" d=\"M1.25 2.50L3.75 4.00\"/>\n\
+             <rect/>\n</svg>"
+        );
+        // Ordinary text is left alone.
+        let plain = "<svg><text x=\"1\">p* = 0.45 m</text></svg>";
+        assert_eq!(expand_fine_paths(plain), plain);
+    }
 }

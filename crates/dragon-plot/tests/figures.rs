@@ -256,7 +256,7 @@ fn pitch_scan_explains_its_axis_its_band_and_its_answer() {
         // how far.
         let q = scan.sampled_threshold_m().unwrap();
         assert!(q < scan.min_pitch_m);
-        assert!(text.contains(&format!("{q:.4} m")), "{lang}: no crossing");
+        assert!(text.contains(&format!("{q:.6} m")), "{lang}: no crossing");
     }
 }
 

@@ -230,6 +230,45 @@ pub fn polyline(
     Ok(())
 }
 
+/// Stroke a polyline clipped to `view` with sub-unit precision, solid or dashed, at the
+/// point of the drawing order where it is called.
+///
+/// Plotters rounds every vertex to a whole SVG unit, which turns a finely sampled curve
+/// into visible corners. So the curve goes into the SVG as a placeholder text carrying
+/// its exact path (SVG units through `map`), which [`crate::render::render`] replaces by a
+/// `<path>`; the placeholder keeps the curve's place among the other elements.
+#[allow(clippy::too_many_arguments)]
+pub fn fine_polyline(
+    chart: &mut Chart<'_, '_>,
+    theme: &Theme,
+    map: &PanelMap,
+    points: &[DVec2],
+    colour: Rgb,
+    width: u32,
+    dashed: bool,
+    view: &Bounds,
+) -> Result<()> {
+    use std::fmt::Write as _;
+    for run in clip_polyline(points, view) {
+        let mut d = String::new();
+        for (k, p) in run.iter().enumerate() {
+            let q = map.to_svg(*p);
+            let _ = write!(d, "{}{:.2} {:.2}", if k == 0 { "M" } else { "L" }, q.x, q.y);
+        }
+        let dash = if dashed {
+            format!("{} {}", 4 * width + 4, 3 * width + 3)
+        } else {
+            String::new()
+        };
+        let text = crate::render::fine_path_placeholder(&colour.hex(), width, &dash, &d);
+        let at = (view.min.x, view.min.y);
+        chart
+            .draw_series(std::iter::once(Text::new(text, at, theme.tick())))
+            .map_err(draw_err)?;
+    }
+    Ok(())
+}
+
 /// A filled dot of `radius` SVG units at `p`, if inside `view`.
 pub fn dot(
     chart: &mut Chart<'_, '_>,

@@ -151,7 +151,7 @@ impl PitchScanFigure<'_> {
             .collect();
         chart
             .draw_series(LineSeries::new(
-                curve.iter().copied(),
+                clip_x(&curve, x),
                 colour::series(0).plotters().stroke_width(2),
             ))
             .map_err(draw_err)?;
@@ -172,12 +172,33 @@ impl PitchScanFigure<'_> {
                 colour::MARK.plotters().stroke_width(2),
             )))
             .map_err(draw_err)?;
-        if let Some(q) = s.sampled_threshold_m() {
-            dot_value(&mut chart, DVec2::new(q, 0.0), 5, SAMPLED)?;
-        }
         dot_value(&mut chart, DVec2::new(p, 0.0), 6, colour::MARK)?;
+        // On top and smaller, so it shows even where it falls on the exact minimum.
+        if let Some(q) = s.sampled_threshold_m() {
+            dot_value(&mut chart, DVec2::new(q, 0.0), 3, SAMPLED)?;
+        }
         Ok(chart)
     }
+}
+
+/// The part of the polyline `curve` over `x`, cut where it leaves (plotters does not clip
+/// a line series to its chart).
+fn clip_x(curve: &[(f64, f64)], x: (f64, f64)) -> Vec<(f64, f64)> {
+    let at = |a: (f64, f64), b: (f64, f64), xc: f64| (xc, a.1 + (b.1 - a.1) * (xc - a.0) / (b.0 - a.0));
+    let mut out = Vec::new();
+    for w in curve.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if b.0 < x.0 || a.0 > x.1 || b.0 <= a.0 {
+            continue;
+        }
+        let start = if a.0 < x.0 { at(a, b, x.0) } else { a };
+        let end = if b.0 > x.1 { at(a, b, x.1) } else { b };
+        if out.last() != Some(&start) {
+            out.push(start);
+        }
+        out.push(end);
+    }
+    out
 }
 
 impl Figure for PitchScanFigure<'_> {
@@ -239,10 +260,12 @@ impl Figure for PitchScanFigure<'_> {
             .map_err(draw_err)?;
         let mut zoom = self.panel(&zoom_area, theme, zoom_x, true)?;
         if let Some(q) = s.sampled_threshold_m() {
-            let gap_mm = 1e3 * (p - q);
+            let below_mm = 1e3 * (p - q);
             let text = match theme.lang {
-                crate::Lang::En => format!("samples: 0 at ≈ {q:.4} m ({gap_mm:+.1} mm to p*)"),
-                crate::Lang::Zh => format!("采样过零 ≈ {q:.4} m（距 p* {gap_mm:+.1} mm）"),
+                crate::Lang::En => {
+                    format!("samples cross 0 at ≈ {q:.6} m, {below_mm:.3} mm below p*")
+                }
+                crate::Lang::Zh => format!("采样曲线过零 ≈ {q:.6} m，比 p* 低 {below_mm:.3} mm"),
             };
             let y = zoom.y_range();
             label(
@@ -316,5 +339,15 @@ mod tests {
         assert!((q - 0.44875).abs() < 1e-12, "{q}");
         assert_eq!(scan(&[-0.01, -0.02]).sampled_threshold_m(), None);
         assert!((scan(&[0.1, 0.2, 0.3]).step_m() - 0.0025).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_zoomed_curve_ends_on_the_panel_edges() {
+        let curve = [(0.0, 0.0), (1.0, 1.0), (2.0, 0.0), (3.0, 3.0)];
+        assert_eq!(
+            clip_x(&curve, (0.5, 2.5)),
+            [(0.5, 0.5), (1.0, 1.0), (2.0, 0.0), (2.5, 1.5)]
+        );
+        assert!(clip_x(&curve, (4.0, 5.0)).is_empty());
     }
 }

@@ -2,15 +2,16 @@
 //! S-curve with their centres and tangent points, and the shortest passable turn.
 //!
 //! Every curve is sampled by [`route_polyline_within`] at the panel's own scale, so chords
-//! stray from the true curve by at most [`TOLERANCE_PX`] SVG units and turn by at most a few
-//! degrees: the spirals stay smooth from the tight centre to the wide outer coils.
+//! stray from the true curve by at most [`TOLERANCE_PX`] SVG units and turn by at most 3°
+//! (or are at most [`MIN_CHORD_PX`] long), and is written with sub-unit vertices: the
+//! spirals stay smooth from the tight centre to the wide outer coils.
 
 use dragon_core::segment::ArcSegment;
 use dragon_core::{Arc, Route, Segment, Spiral};
 use glam::DVec2;
 use plotters::style::text_anchor::{HPos, VPos};
 
-use super::{Chart, Margins, Swatch, axes, dot, frame, label, legend, plan_chart, polyline};
+use super::{Chart, Margins, Swatch, axes, dot, fine_polyline, frame, label, legend, plan_chart};
 use crate::colour::{self, Rgb};
 use crate::error::{PlotError, Result};
 use crate::geometry::{Bounds, Flatness, route_polyline_within};
@@ -20,9 +21,12 @@ use crate::render::{Area, Figure, Layout, Theme};
 pub const PANEL: &str = "turn";
 
 /// Largest distance of a drawn curve from the true one, in SVG units (a PNG pixel at the
-/// default scale is half a unit). Plotters rounds every vertex to a whole unit anyway, so a
-/// finer bound would only add vertices that the rounding makes jagged.
-pub const TOLERANCE_PX: f64 = 0.25;
+/// default scale is half a unit). The curves are written with sub-unit vertices
+/// ([`fine_polyline`]), so the bound is what the reader sees.
+pub const TOLERANCE_PX: f64 = 0.1;
+/// Chords shorter than this many SVG units are not asked for by the turn bound alone: at the
+/// spiral centre they would be far below what a reader can see.
+pub const MIN_CHORD_PX: f64 = 2.0;
 
 /// A turn: its arcs, in route order, and the circle its tangent points lie on.
 #[derive(Clone, Debug, PartialEq)]
@@ -148,56 +152,77 @@ impl Figure for TurnFigure {
         let view = Bounds::around(DVec2::ZERO, DVec2::splat(reach));
         let (mut chart, map, shown) = plan_chart(&body, view, Margins::PLAN, PANEL)?;
         axes(&mut chart, theme, "x (m)", "y (m)", 0, 0)?;
-        let flatness = Flatness::for_scale(map.scale.x, TOLERANCE_PX);
+        let flatness = Flatness::for_scale(map.scale.x, TOLERANCE_PX, MIN_CHORD_PX);
         let theta_in = r / b;
         let theta_out = (reach * 1.5) / b;
         let (c_in, c_out) = (colour::series(0), colour::series(2));
         // The spirals inside the circle are not ridden: draw them faint and dashed.
-        polyline(
+        fine_polyline(
             &mut chart,
+            theme,
+            &map,
             &spiral_polyline(self.pitch_m, 0.0, theta_in, false, &flatness),
             Rgb(170, 195, 225),
             1,
             true,
             &shown,
         )?;
-        polyline(
+        fine_polyline(
             &mut chart,
+            theme,
+            &map,
             &spiral_polyline(self.pitch_m, 0.0, theta_in, true, &flatness),
             Rgb(175, 220, 175),
             1,
             true,
             &shown,
         )?;
-        polyline(
+        fine_polyline(
             &mut chart,
+            theme,
+            &map,
             &spiral_polyline(self.pitch_m, theta_in, theta_out, false, &flatness),
             c_in,
             2,
             false,
             &shown,
         )?;
-        polyline(
+        fine_polyline(
             &mut chart,
+            theme,
+            &map,
             &spiral_polyline(self.pitch_m, theta_in, theta_out, true, &flatness),
             c_out,
             2,
             false,
             &shown,
         )?;
-        polyline(&mut chart, &circle_polyline(r, &flatness), colour::INK, 1, true, &shown)?;
+        fine_polyline(
+            &mut chart,
+            theme,
+            &map,
+            &circle_polyline(r, &flatness),
+            colour::INK,
+            1,
+            true,
+            &shown,
+        )?;
         let arc_colours = [colour::series(1), colour::series(4), colour::series(5)];
         if let Some(s) = &self.shortest {
-            polyline(
+            fine_polyline(
                 &mut chart,
+                theme,
+                &map,
                 &circle_polyline(s.circle_radius_m, &flatness),
                 colour::MARK,
                 1,
                 true,
                 &shown,
             )?;
-            polyline(
+            fine_polyline(
                 &mut chart,
+                theme,
+                &map,
                 &s.polyline(&flatness),
                 colour::MARK,
                 3,
@@ -212,10 +237,10 @@ impl Figure for TurnFigure {
                 circle_radius_m: r,
             }
             .polyline(&flatness);
-            polyline(&mut chart, &pts, c, 4, false, &shown)?;
+            fine_polyline(&mut chart, theme, &map, &pts, c, 4, false, &shown)?;
             // Radii to both ends.
             for end in [arc.point(0.0), arc.point(arc.length_m())] {
-                polyline(&mut chart, &[arc.centre, end], c, 1, true, &shown)?;
+                fine_polyline(&mut chart, theme, &map, &[arc.centre, end], c, 1, true, &shown)?;
             }
         }
         // Points and their labels.
