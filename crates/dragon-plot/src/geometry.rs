@@ -212,7 +212,7 @@ fn route_samples(
     if route.locate(to).is_none() {
         to = to.min(route.sigma_end_m());
     }
-    if !(to > from) {
+    if to.partial_cmp(&from) != Some(std::cmp::Ordering::Greater) {
         return samples;
     }
     // Curvature jumps at the joins, so each segment is sampled on its own, join to join.
@@ -530,7 +530,10 @@ mod tests {
         let samples = route_samples(&route, -300.0, 0.0, &Flatness::DEFAULT);
         let chords: Vec<f64> = samples.windows(2).map(|w| w[1].0 - w[0].0).collect();
         let outer = chords[..10].iter().copied().fold(0.0, f64::max);
-        let inner = chords[chords.len() - 10..].iter().copied().fold(0.0, f64::max);
+        let inner = chords[chords.len() - 10..]
+            .iter()
+            .copied()
+            .fold(0.0, f64::max);
         // Far out (r ≈ 9 m) chords are tens of centimetres; at the centre a few centimetres.
         assert!(outer > 0.2 && outer > 5.0 * inner, "{outer} m vs {inner} m");
     }

@@ -274,9 +274,8 @@ mod tests {
     #[test]
     fn fine_path_placeholders_become_paths_in_place() {
         let text = fine_path_placeholder("#1f77b4", 2, "12 9", "M1.25 2.50L3.75 4.00");
-        let svg = format!(
-            "<svg>\n<circle/>\n<text x=\"1\" y=\"2\">\n{text}\n</text>\n<rect/>\n</svg>"
-        );
+        let svg =
+            format!("<svg>\n<circle/>\n<text x=\"1\" y=\"2\">\n{text}\n</text>\n<rect/>\n</svg>");
         let out = expand_fine_paths(&svg);
         assert_eq!(
             out,

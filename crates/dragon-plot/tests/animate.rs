@@ -205,7 +205,11 @@ fn html_legend_states_the_speed_scale_and_the_page_fills_the_window() {
     let benches = perf.dragon.benches();
     for (f, b) in [(0, 0), (30, 5), (60, 200), (100, 222)] {
         let want = scale.level(perf.bench_speed_m_s(f, b));
-        assert_eq!(levels[f * benches + b] as usize, want, "frame {f} bench {b}");
+        assert_eq!(
+            levels[f * benches + b] as usize,
+            want,
+            "frame {f} bench {b}"
+        );
     }
     // The title comes before the controls, and the controls before the canvas.
     let at = |needle: &str| page.find(needle).unwrap_or_else(|| panic!("{needle}"));
@@ -244,7 +248,9 @@ fn base64_decode(text: &str) -> Vec<u8> {
         let n = chunk
             .iter()
             .take_while(|&&c| c != b'=')
-            .fold((0u32, 0), |(n, k), &c| (n | (value(c) as u32) << (18 - 6 * k), k + 1));
+            .fold((0u32, 0usize), |(n, k), &c| {
+                (n | (value(c) as u32) << (18 - 6 * k), k + 1)
+            });
         let bytes = [(n.0 >> 16) as u8, (n.0 >> 8) as u8, n.0 as u8];
         out.extend_from_slice(&bytes[..n.1.saturating_sub(1)]);
     }

@@ -252,10 +252,9 @@ fn pitch_scan_explains_its_axis_its_band_and_its_answer() {
         for needle in needles {
             assert!(text.contains(needle), "{lang}: no \"{needle}\" in {text}");
         }
-        // The sampled crossing of this scan lies below the exact minimum, and the zoom says
-        // how far.
+        // The zoom says where the samples cross zero (here within a scan step of p*).
         let q = scan.sampled_threshold_m().unwrap();
-        assert!(q < scan.min_pitch_m);
+        assert!((q - scan.min_pitch_m).abs() < 5e-4, "{q}");
         assert!(text.contains(&format!("{q:.6} m")), "{lang}: no crossing");
     }
 }

@@ -469,11 +469,7 @@ fn legend_html(scale: &SpeedScale, lang: Lang) -> String {
             )
         })
         .collect();
-    let (v, lo, hi) = (
-        scale.head_speed_m_s,
-        scale.slowest_m_s,
-        scale.fastest_m_s,
-    );
+    let (v, lo, hi) = (scale.head_speed_m_s, scale.slowest_m_s, scale.fastest_m_s);
     let (rel_lo, rel_hi) = (percent(scale.rel(lo)), percent(scale.rel(hi)));
     let knee = percent(scale.knee_rel);
     let knee = knee.trim_start_matches('+');

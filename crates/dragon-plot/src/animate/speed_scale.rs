@@ -75,11 +75,15 @@ impl SpeedScale {
             self.g(self.rel(self.slowest_m_s)),
             self.g(self.rel(self.fastest_m_s)),
         );
-        if !(b > a) {
+        if b.partial_cmp(&a) != Some(std::cmp::Ordering::Greater) {
             return 1.0;
         }
         let t = (self.g(self.rel(speed_m_s)) - a) / (b - a);
-        if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 }
+        if t.is_finite() {
+            t.clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
     }
 
     /// Which of the [`SPEED_LEVELS`] colours `speed_m_s` gets.

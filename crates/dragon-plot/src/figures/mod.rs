@@ -447,7 +447,8 @@ pub fn legend(area: &Area<'_>, theme: &Theme, entries: &[(Swatch, String)]) -> R
 /// Latin letters, digits and signs is one word; every CJK character is a word of its own
 /// (Chinese breaks between any two characters).
 fn words(text: &str) -> Vec<(String, bool)> {
-    let is_cjk = |c: char| ('\u{2e80}'..='\u{9fff}').contains(&c) || ('\u{ff00}'..='\u{ffef}').contains(&c);
+    let is_cjk =
+        |c: char| ('\u{2e80}'..='\u{9fff}').contains(&c) || ('\u{ff00}'..='\u{ffef}').contains(&c);
     // Closing punctuation stays with the character before it.
     let is_closing = |c: char| matches!(c, '，' | '。' | '、' | '；' | '：' | '）' | '！' | '？');
     let mut out: Vec<(String, bool)> = Vec::new();
@@ -590,8 +591,14 @@ mod tests {
     #[test]
     fn words_break_latin_at_spaces_and_chinese_between_characters() {
         let w = |t: &str| -> Vec<String> { words(t).into_iter().map(|(w, _)| w).collect() };
-        assert_eq!(w("p* = 0.45 m, the answer"), ["p*", "=", "0.45", "m,", "the", "answer"]);
-        assert_eq!(w("最小螺距，p* = 0.45 m"), ["最", "小", "螺", "距，", "p*", "=", "0.45", "m"]);
+        assert_eq!(
+            w("p* = 0.45 m, the answer"),
+            ["p*", "=", "0.45", "m,", "the", "answer"]
+        );
+        assert_eq!(
+            w("最小螺距，p* = 0.45 m"),
+            ["最", "小", "螺", "距，", "p*", "=", "0.45", "m"]
+        );
         let spaced: Vec<bool> = words("纵轴 p*").into_iter().map(|(_, s)| s).collect();
         assert_eq!(spaced, [false, false, true]);
     }

@@ -158,10 +158,9 @@ impl PitchScanFigure<'_> {
         if dots {
             chart
                 .draw_series(
-                    curve
-                        .iter()
-                        .filter(|(p, _)| inside(*p))
-                        .map(|&(p, v)| Circle::new((p, v), 3, colour::series(0).plotters().filled())),
+                    curve.iter().filter(|(p, _)| inside(*p)).map(|&(p, v)| {
+                        Circle::new((p, v), 3, colour::series(0).plotters().filled())
+                    }),
                 )
                 .map_err(draw_err)?;
         }
@@ -184,7 +183,8 @@ impl PitchScanFigure<'_> {
 /// The part of the polyline `curve` over `x`, cut where it leaves (plotters does not clip
 /// a line series to its chart).
 fn clip_x(curve: &[(f64, f64)], x: (f64, f64)) -> Vec<(f64, f64)> {
-    let at = |a: (f64, f64), b: (f64, f64), xc: f64| (xc, a.1 + (b.1 - a.1) * (xc - a.0) / (b.0 - a.0));
+    let at =
+        |a: (f64, f64), b: (f64, f64), xc: f64| (xc, a.1 + (b.1 - a.1) * (xc - a.0) / (b.0 - a.0));
     let mut out = Vec::new();
     for w in curve.windows(2) {
         let (a, b) = (w[0], w[1]);
@@ -238,10 +238,7 @@ impl Figure for PitchScanFigure<'_> {
             &format!("p* = {p:.7} m"),
             DVec2::new(p, y_top),
             (if on_right { 10 } else { -10 }, 10),
-            (
-                if on_right { HPos::Left } else { HPos::Right },
-                VPos::Top,
-            ),
+            (if on_right { HPos::Left } else { HPos::Right }, VPos::Top),
         )?;
         // The zoom: a few scan steps either side of the minimum, every scanned pitch a dot,
         // so the gap between the sampled crossing and the exact minimum can be read.
@@ -290,10 +287,7 @@ impl Figure for PitchScanFigure<'_> {
             (
                 Swatch::Fill(colour::FEASIBLE_SHADE, colour::FEASIBLE_SHADE),
                 theme
-                    .pick(
-                        "p ≥ p* and no sampled overlap",
-                        "p ≥ p* 且采样无重叠",
-                    )
+                    .pick("p ≥ p* and no sampled overlap", "p ≥ p* 且采样无重叠")
                     .to_string(),
             ),
             (

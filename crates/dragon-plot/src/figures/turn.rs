@@ -240,7 +240,16 @@ impl Figure for TurnFigure {
             fine_polyline(&mut chart, theme, &map, &pts, c, 4, false, &shown)?;
             // Radii to both ends.
             for end in [arc.point(0.0), arc.point(arc.length_m())] {
-                fine_polyline(&mut chart, theme, &map, &[arc.centre, end], c, 1, true, &shown)?;
+                fine_polyline(
+                    &mut chart,
+                    theme,
+                    &map,
+                    &[arc.centre, end],
+                    c,
+                    1,
+                    true,
+                    &shown,
+                )?;
             }
         }
         // Points and their labels.
