@@ -139,11 +139,16 @@ pub fn axes(
 ) -> Result<()> {
     let fx = move |v: &f64| tick(*v, x_decimals);
     let fy = move |v: &f64| tick(*v, y_decimals);
+    // As many x ticks as fit side by side (a label is its digits, the sign and point, and a
+    // gap), at most 8, so a narrow panel's labels never run into each other.
+    let width_px = chart.plotting_area().dim_in_pixel().0 as f64;
+    let label_px = (x_decimals + 3) as f64 * 9.0 + 24.0;
+    let x_ticks = ((width_px / label_px).floor() as usize).clamp(2, 8);
     chart
         .configure_mesh()
         .x_desc(x_desc)
         .y_desc(y_desc)
-        .x_labels(8)
+        .x_labels(x_ticks)
         .y_labels(8)
         .x_label_formatter(&fx)
         .y_label_formatter(&fy)
