@@ -93,6 +93,9 @@ enum Command {
         flags: RouteSet,
     },
     /// Any answer over one or two configuration keys, in parallel: map.csv, map.svg, map.png.
+    #[command(
+        after_help = "Example:\n  dragon map --x turn.radius_m=2.8:4.5:0.05 --y turn.ratio=1:3:0.1 --z max-speed.head_speed_m_s"
+    )]
     Map {
         #[command(flatten)]
         args: cmd::map::MapArgs,
@@ -100,6 +103,7 @@ enum Command {
         flags: EverySet,
     },
     /// The route marked out on the ground: floor-plan.svg/.pdf, stakes.csv, cues.csv.
+    #[command(after_help = "Example:\n  dragon floor-plan --route routes/parade.toml --paper a3")]
     FloorPlan {
         #[command(flatten)]
         args: cmd::floor_plan::FloorPlanArgs,
@@ -117,6 +121,7 @@ enum Command {
     #[command(after_help = "Example:\n  dragon man > dragon.1 && man ./dragon.1")]
     Man,
     /// The live explorer: a page and a JSON API on http://127.0.0.1:8080/.
+    #[command(after_help = "Example:\n  dragon serve --port 8080 --open")]
     Serve {
         #[command(flatten)]
         args: cmd::serve::ServeArgs,
@@ -234,5 +239,68 @@ fn main() {
     if let Some(why) = common::STDOUT_FAILURE.get() {
         crate::common::emit_err(&format!("dragon: cannot write to standard output: {why}"));
         std::process::exit(1);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory as _;
+
+    fn long_flags(sub: &str) -> Vec<String> {
+        let cli = Cli::command();
+        let cmd = cli.find_subcommand(sub).expect("subcommand");
+        cmd.get_arguments()
+            .filter_map(|a| a.get_long().map(str::to_owned))
+            .collect()
+    }
+
+    #[test]
+    fn every_subcommand_shows_an_example() {
+        for sub in Cli::command().get_subcommands() {
+            let help = sub
+                .get_after_help()
+                .map(|h| h.to_string())
+                .unwrap_or_default();
+            assert!(
+                help.starts_with("Example:\n  dragon "),
+                "{} has no example: {help:?}",
+                sub.get_name()
+            );
+        }
+    }
+
+    #[test]
+    fn each_subcommand_takes_only_the_flags_that_apply() {
+        let coil = long_flags("coil");
+        for f in [
+            "config",
+            "json",
+            "out",
+            "benches",
+            "width",
+            "pitch",
+            "start-turn",
+        ] {
+            assert!(coil.iter().any(|g| g == f), "coil lacks --{f}");
+        }
+        for f in ["route", "ratio", "radius"] {
+            assert!(!coil.iter().any(|g| g == f), "coil lists --{f}");
+        }
+        let turn = long_flags("turn");
+        assert!(turn.iter().any(|g| g == "ratio"));
+        assert!(!turn.iter().any(|g| g == "start-turn" || g == "route"));
+        for sub in ["perform", "animate", "max-speed", "floor-plan", "serve"] {
+            assert!(
+                long_flags(sub).iter().any(|g| g == "route"),
+                "{sub} lacks --route"
+            );
+        }
+        assert!(
+            long_flags("completions")
+                .iter()
+                .all(|g| g == "help" || g == "version")
+        );
+        Cli::command().debug_assert();
     }
 }

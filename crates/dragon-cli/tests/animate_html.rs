@@ -4,40 +4,30 @@
 mod common;
 use common::dragon;
 
-use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use dragon_core::{Dragon, Motion, TurnGeometry};
 
-struct Png {
+// The explorer's WebDriver client, shared with its browser test.
+#[allow(dead_code)]
+#[path = "serve_support/webdriver.rs"]
+mod webdriver;
+use webdriver::{Browser, decode_png, find_browser};
+
+/// An RGBA screenshot.
+struct Shot {
     width: u32,
     height: u32,
-    channels: usize,
-    data: Vec<u8>,
+    rgba: Vec<u8>,
 }
 
-fn decode_png(bytes: &[u8]) -> Png {
-    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
-    decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
-    let mut reader = decoder.read_info().expect("PNG header");
-    let mut data = vec![0; reader.output_buffer_size().expect("size")];
-    let info = reader.next_frame(&mut data).expect("PNG data");
-    data.truncate(info.buffer_size());
-    Png {
-        width: info.width,
-        height: info.height,
-        channels: info.color_type.samples(),
-        data,
-    }
-}
-
-impl Png {
+impl Shot {
     fn rgb(&self, x: i64, y: i64) -> Option<[u8; 3]> {
         if x < 0 || y < 0 || x >= self.width as i64 || y >= self.height as i64 {
             return None;
         }
-        let i = (y as usize * self.width as usize + x as usize) * self.channels;
-        Some([self.data[i], self.data[i + 1], self.data[i + 2]])
+        let i = (y as usize * self.width as usize + x as usize) * 4;
+        Some([self.rgba[i], self.rgba[i + 1], self.rgba[i + 2]])
     }
 
     /// Whether a pixel within `r` of (x, y) is clearly not the white background.
@@ -49,40 +39,6 @@ impl Png {
                     .is_some_and(|c| c.iter().any(|&v| v < 200))
             })
         })
-    }
-}
-
-fn find_chromium() -> Option<&'static str> {
-    ["chromium", "chromium-browser", "google-chrome"]
-        .into_iter()
-        .find(|name| {
-            Command::new(name)
-                .arg("--version")
-                .stdout(Stdio::null())
-                .stderr(Stdio::null())
-                .status()
-                .is_ok_and(|s| s.success())
-        })
-}
-
-/// Run a command, killing it if it takes longer than `limit`.
-fn run_with_timeout(mut cmd: Command, limit: Duration) -> bool {
-    let mut child = cmd
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("spawn");
-    let start = Instant::now();
-    loop {
-        if let Some(status) = child.try_wait().expect("wait") {
-            return status.success();
-        }
-        if start.elapsed() > limit {
-            let _ = child.kill();
-            let _ = child.wait();
-            return false;
-        }
-        std::thread::sleep(Duration::from_millis(100));
     }
 }
 
@@ -117,10 +73,10 @@ fn plot_writes_every_figure_as_valid_svg_and_png() {
             assert!(path.exists(), "{}", path.display());
             assert!(files.iter().any(|f| f.ends_with(&format!("{stem}.{ext}"))));
         }
-        let png = decode_png(
+        let (width, height, _) = decode_png(
             &std::fs::read(dir.path().join(format!("results/figures/{stem}.png"))).unwrap(),
         );
-        assert!(png.width > 500 && png.height > 500);
+        assert!(width > 500 && height > 500);
         let svg = std::fs::read_to_string(dir.path().join(format!("results/figures/{stem}.svg")))
             .unwrap();
         assert!(
@@ -182,53 +138,50 @@ fn animation_html_shows_the_dragon_in_headless_chromium() {
     let page = std::fs::read_to_string(&html_path).unwrap();
     assert!(!page.contains("http://") && !page.contains("https://"));
 
-    let Some(chromium) = find_chromium() else {
+    let Some((chromium, driver)) = find_browser() else {
         // A skip must not pass for a run of the test where the tools should be there.
         assert!(
             std::env::var("CI").as_deref() != Ok("true"),
-            "chromium is required under CI (apt-get install chromium)"
+            "chromium and chromedriver are required under CI (apt-get install chromium chromium-driver)"
         );
         eprintln!(
-            "SKIPPED: chromium is not installed (apt-get install chromium); the HTML was not opened"
+            "SKIPPED: chromium or chromedriver is not installed (apt-get install chromium chromium-driver); the HTML was not opened"
         );
         return;
     };
-    let profile = tempfile::tempdir().unwrap();
-    let shot = dir.path().join("shot.png");
-    let mut cmd = Command::new(chromium);
-    cmd.args([
-        "--headless",
-        "--no-sandbox",
-        "--disable-gpu",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--no-first-run",
-        "--hide-scrollbars",
-        "--force-device-scale-factor=1",
-    ])
-    .arg(format!("--user-data-dir={}", profile.path().display()))
-    .arg(format!("--screenshot={}", shot.display()))
-    .arg(format!("--window-size={w},{}", h + 200))
-    .arg(format!("file://{}#paused", html_path.display()));
-    assert!(
-        run_with_timeout(cmd, Duration::from_secs(90)),
-        "chromium failed"
+    let mut b = Browser::start(&chromium, &driver, w, h + 400);
+    b.goto(&format!("file://{}#paused", html_path.display()));
+    // The page records where its script laid the canvas out and fitted the world into it.
+    let view = b.wait_for(
+        "const c = document.getElementById('canvas'); \
+         return c && c.dataset.view ? JSON.parse(c.dataset.view) : null;",
+        Duration::from_secs(30),
     );
-    let img = decode_png(&std::fs::read(&shot).expect("screenshot written"));
-    assert!(img.width >= w && img.height >= h);
+    let num = |k: &str| view[k].as_f64().unwrap_or_else(|| panic!("{k} in {view}"));
+    let (cw, ch, ox, oy, s) = (num("w"), num("h"), num("ox"), num("oy"), num("s"));
+    let page_width = b.execute(
+        "return document.documentElement.clientWidth;",
+        serde_json::json!([]),
+    );
+    assert_eq!(
+        Some(cw),
+        page_width.as_f64(),
+        "the canvas spans the page: {view}"
+    );
+    let canvas = b.find("#canvas");
+    let (width, height, rgba) = decode_png(&b.element_screenshot(&canvas));
+    assert_eq!(
+        (width as f64, height as f64),
+        (cw.round(), ch.round()),
+        "{view}"
+    );
+    let img = Shot {
+        width,
+        height,
+        rgba,
+    };
 
-    // Where the page says it draws: its embedded view, checked against the core's positions.
-    let start = page
-        .find("<script id=\"data\" type=\"application/json\">")
-        .unwrap();
-    let rest = &page[start..];
-    let json = &rest[rest.find('>').unwrap() + 1..rest.find("</script>").unwrap()];
-    let data: serde_json::Value = serde_json::from_str(json).unwrap();
-    let (ox, oy, s) = (
-        data["view"]["ox"].as_f64().unwrap(),
-        data["view"]["oy"].as_f64().unwrap(),
-        data["view"]["s"].as_f64().unwrap(),
-    );
+    // Where the page says it draws, checked against the core's positions.
     let motion = Motion {
         route: TurnGeometry::contest().route(),
         dragon: Dragon::CONTEST,
@@ -246,12 +199,8 @@ fn animation_html_shows_the_dragon_in_headless_chromium() {
     }
     assert_eq!(inked, benches.len(), "benches missing from the screenshot");
     // And the page is not simply dark everywhere: the corners of the canvas are background.
-    for (x, y) in [
-        (2, 2),
-        (w as i64 - 3, 2),
-        (2, h as i64 - 3),
-        (w as i64 - 3, h as i64 - 3),
-    ] {
+    let (r, b) = (width as i64, height as i64);
+    for (x, y) in [(2, 2), (r - 3, 2), (2, b - 3), (r - 3, b - 3)] {
         assert_eq!(img.rgb(x, y), Some([255, 255, 255]), "corner ({x}, {y})");
     }
     let _ = to;

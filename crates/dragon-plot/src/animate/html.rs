@@ -266,6 +266,9 @@ const SCRIPT: &str = r##"
     V = { ox: w / 2 - s * cx, oy: h / 2 + s * cy, s: s };
     W = w;
     HT = h;
+    // Where the canvas and the world landed on the page, for tools that check a screenshot.
+    const r = cv.getBoundingClientRect();
+    cv.dataset.view = JSON.stringify({ left: r.left + window.scrollX, top: r.top + window.scrollY, w: w, h: h, ox: V.ox, oy: V.oy, s: V.s });
   }
   function bench(f, b) {
     const i = 2 * (f * H + b);
