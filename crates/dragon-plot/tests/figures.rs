@@ -86,6 +86,8 @@ fn pitch_scan() -> PitchScan {
         limiting_sep_m: sep,
         feasible_m: vec![(p_min, 0.4655), (0.4745, 0.55)],
         min_pitch_m: p_min,
+        samples_per_pitch: 300,
+        circle_radius_m: 4.5,
     }
 }
 
@@ -235,6 +237,8 @@ fn pitch_scan_explains_its_axis_its_band_and_its_answer() {
             Lang::En => &[
                 "smallest sampled separation on the way in (m)",
                 "non-neighbouring benches",
+                "over 300 moments",
+                "(r = 4.5 m)",
                 "upper bound",
                 "The answer is the exact",
                 "p* = 0.4503000 m",
@@ -244,6 +248,7 @@ fn pitch_scan_explains_its_axis_its_band_and_its_answer() {
             Lang::Zh => &[
                 "盘入过程中采样所得最小间距 (m)",
                 "不相邻",
+                "r = 4.5 m",
                 "上界",
                 "答案",
                 "p* = 0.4503000 m",

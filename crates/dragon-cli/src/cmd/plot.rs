@@ -136,6 +136,9 @@ fn pitch_scan(ctx: &Context, min_pitch_m: f64) -> Result<PitchScan, CliError> {
         limiting_sep_m: curve,
         feasible_m: feasible,
         min_pitch_m,
+        // The grid runs from the start to the arrival, both included.
+        samples_per_pitch: SCAN_SAMPLES + 1,
+        circle_radius_m: problem.radius_m,
     })
 }
 

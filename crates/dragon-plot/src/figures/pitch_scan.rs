@@ -31,6 +31,10 @@ pub struct PitchScan {
     pub feasible_m: Vec<(f64, f64)>,
     /// The minimum feasible pitch.
     pub min_pitch_m: f64,
+    /// How many moments of each pitch's way in were sampled for its curve value.
+    pub samples_per_pitch: usize,
+    /// The radius of the turnaround circle the head coils in to, in metres.
+    pub circle_radius_m: f64,
 }
 
 impl PitchScan {
@@ -77,11 +81,13 @@ impl PitchScanFigure<'_> {
     /// can differ, and which one is the answer.
     pub fn caption(&self, theme: &Theme) -> String {
         let p = self.scan.min_pitch_m;
+        let (n, r) = (self.scan.samples_per_pitch, self.scan.circle_radius_m);
         match theme.lang {
             crate::Lang::En => format!(
                 "y axis: at each scanned pitch, the smallest separation between two \
-                 non-neighbouring benches (m; negative = overlap depth) over the moments \
-                 sampled while the head coils in to the turnaround circle. Samples can miss a \
+                 non-neighbouring benches (m; negative = overlap depth) over {n} moments \
+                 sampled evenly in time while the head coils in to the turnaround circle \
+                 (r = {r} m). Samples can miss a \
                  brief overlap, so the curve is an upper bound of the true smallest separation \
                  and may rise through 0 below the true threshold. The answer is the exact \
                  minimum pitch p* = {p:.7} m (red line), found by the core solver's \
@@ -89,7 +95,7 @@ impl PitchScanFigure<'_> {
                  p ≥ p* at which no sample overlaps."
             ),
             crate::Lang::Zh => format!(
-                "纵轴：对每个扫描的螺距，龙头盘入至调头空间边界的过程中，在各采样时刻上两条不相邻\
+                "纵轴：对每个扫描的螺距，龙头盘入至调头空间边界（r = {r} m）的过程中，在按时间均匀选取的 {n} 个采样时刻上两条不相邻\
                  板凳之间的最小间距（m，负值为重叠深度）。采样可能漏掉短暂的重叠，所以曲线是真实\
                  最小间距的上界，它穿过 0 的位置可能低于真实的阈值。答案是核心求解器以精确的首次\
                  碰撞搜索得到的最小螺距 p* = {p:.7} m（红线），而不是这些采样；绿色区域为 \
@@ -322,6 +328,8 @@ mod tests {
             limiting_sep_m: seps.to_vec(),
             feasible_m: vec![(0.4503, 0.46)],
             min_pitch_m: 0.4503,
+            samples_per_pitch: 200,
+            circle_radius_m: 4.5,
         }
     }
 
