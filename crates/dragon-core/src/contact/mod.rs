@@ -262,6 +262,8 @@ impl ContactSearch {
         };
         let mut best = self.valley(motion, first, t0_s, t1_s, opts.time_tol_s)?;
         let mut from = t0_s;
+        // Each valley costs placements like a step, so it counts against the step limit.
+        let mut valleys = 0usize;
         loop {
             let level = best.separation.distance_m - tol_m;
             let stop = self.advance(motion, from, t1_s, level, tol_m + VALLEY_TRIGGER_M, opts)?;
@@ -274,6 +276,16 @@ impl ContactSearch {
             let v = self.valley(motion, p, at, t1_s, opts.time_tol_s)?;
             if v.separation.distance_m < best.separation.distance_m {
                 best = v;
+            }
+            // A stop at the end has an empty valley span, so its skip never takes effect
+            // (skips hold while t < until): resuming would stop on the same pair again
+            // forever. The end itself is the valley's bottom, so the interval is done.
+            if at >= t1_s {
+                break;
+            }
+            valleys += 1;
+            if steps + valleys >= opts.max_steps {
+                return Err(ContactError::StepLimit { time_s: at });
             }
             from = at;
         }
@@ -386,6 +398,26 @@ mod tests {
         assert!(e.separation.distance_m <= sampled + 1e-12);
         assert!(e.separation.distance_m >= e.lower_bound_m);
         assert!(sampled - e.separation.distance_m < 1e-4);
+    }
+
+    #[test]
+    fn min_separation_ending_at_a_valley_bottom_finishes() {
+        // The interval ends where a pair is at its closest, so the walk stops on that pair at
+        // the very end. That once searched an empty valley there and stopped on it again,
+        // forever; the low step limit turns such a regression into an error, not a hang.
+        let m = CoilIn::CONTEST.motion();
+        let opts = ContactOptions {
+            max_steps: 100_000,
+            ..ContactOptions::default()
+        };
+        let whole = min_separation(&m, 395.0, 405.0, 1e-4, &opts)
+            .unwrap()
+            .unwrap();
+        let to_bottom = min_separation(&m, 395.0, whole.time_s, 1e-4, &opts)
+            .unwrap()
+            .unwrap();
+        assert!(to_bottom.separation.distance_m >= whole.separation.distance_m - 1e-12);
+        assert!(to_bottom.separation.distance_m - whole.separation.distance_m < 1e-4);
     }
 
     #[test]
