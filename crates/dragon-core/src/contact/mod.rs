@@ -268,11 +268,18 @@ impl ContactSearch {
             let level = best.separation.distance_m - tol_m;
             let stop = self.advance(motion, from, t1_s, level, tol_m + VALLEY_TRIGGER_M, opts)?;
             steps += self.walk.steps();
-            let (p, at) = match stop {
+            let (p, stop_s) = match stop {
                 Stop::End => break,
                 Stop::Touch(p) => (p, self.walk.now().time_s),
                 Stop::Crossed(p, lo, _) => (p, lo),
             };
+            // A pair that rejoins at the end of its skip and is found below the level there
+            // is reported from the start of that step, inside the span its last valley
+            // already covered: starting again there would search the same span and stop on
+            // the same pair forever. (The SAT gap the walk compares can sit below a positive
+            // level while the exact distance does not, so such a stop need not be a real
+            // valley.)
+            let at = self.walk.skipped_until(&p).map_or(stop_s, |s| s.max(stop_s));
             let v = self.valley(motion, p, at, t1_s, opts.time_tol_s)?;
             if v.separation.distance_m < best.separation.distance_m {
                 best = v;

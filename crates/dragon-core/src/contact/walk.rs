@@ -115,6 +115,14 @@ impl Walk {
         }
     }
 
+    /// Until when pair `p` was last left out of the walk, if it was.
+    pub(super) fn skipped_until(&self, p: &NearPair) -> Option<f64> {
+        self.skips
+            .iter()
+            .find(|k| (k.i, k.j) == (p.i, p.j))
+            .map(|k| k.until_s)
+    }
+
     /// Let every pair back into the walk.
     pub(super) fn clear_skips(&mut self) {
         self.skips.clear();
