@@ -202,3 +202,32 @@ fn solve_with_a_dragon_that_never_touches_itself_reports_the_question_without_an
     assert!(!err.contains("min_pitch.from_m"), "{err}");
     assert!(dir.path().join("res/summary.md").exists());
 }
+
+#[test]
+fn min_pitch_for_other_circles_widths_and_short_dragons_returns_with_its_evidence() {
+    // Each once looped forever in the walk for the smallest separation: the first two on a
+    // pair standing near its best at the very end of the way in, the short dragon on a pair
+    // rejoining the walk where its skip ended.
+    let dir = tempfile::tempdir().unwrap();
+    for case in [
+        &["--radius", "4", "--width", "0.35"][..],
+        &["--radius", "3.5", "--width", "0.3"][..],
+        &["--benches", "20"][..],
+    ] {
+        let mut args = vec!["min-pitch", "--json"];
+        args.extend(case);
+        let (code, out, err) = run_limited(dir.path(), &args, Duration::from_secs(60));
+        assert_eq!(code, Some(0), "{case:?}: {err}");
+        let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON document");
+        let num = |key: &str| v[key].as_f64().unwrap_or_else(|| panic!("{case:?}: {key}"));
+        let (lo_m, hi_m) = (v["bracket_m"][0].as_f64(), v["bracket_m"][1].as_f64());
+        let pitch_m = num("pitch_m");
+        assert!(
+            lo_m < Some(pitch_m) && Some(pitch_m) <= hi_m,
+            "{case:?}: {pitch_m} outside the bracket"
+        );
+        assert!(num("separation_m") >= 0.0, "{case:?}: {out}");
+        assert!(num("worst_overlap_m") <= 1e-9, "{case:?}: {out}");
+        assert!(num("overlap_below_m") > 0.0, "{case:?}: {out}");
+    }
+}

@@ -279,7 +279,10 @@ impl ContactSearch {
             // the same pair forever. (The SAT gap the walk compares can sit below a positive
             // level while the exact distance does not, so such a stop need not be a real
             // valley.)
-            let at = self.walk.skipped_until(&p).map_or(stop_s, |s| s.max(stop_s));
+            let at = self
+                .walk
+                .skipped_until(&p)
+                .map_or(stop_s, |s| s.max(stop_s));
             let v = self.valley(motion, p, at, t1_s, opts.time_tol_s)?;
             if v.separation.distance_m < best.separation.distance_m {
                 best = v;
@@ -425,6 +428,32 @@ mod tests {
             .unwrap();
         assert!(to_bottom.separation.distance_m >= whole.separation.distance_m - 1e-12);
         assert!(to_bottom.separation.distance_m - whole.separation.distance_m < 1e-4);
+    }
+
+    #[test]
+    fn min_separation_of_a_short_dragon_with_nothing_near_finishes() {
+        // Twenty benches span less than a turn at the start, so the closest pairs are benches
+        // two apart, about a metre away, corner to corner, where the SAT gap the walk compares
+        // sits below the exact distance the level comes from. Such a pair, rejoining the walk
+        // at the end of its skip, was once searched again from the start of that step, forever.
+        let coil = CoilIn {
+            dragon: Dragon::new(20, 3.41, 2.20, 0.30, 0.275).unwrap(),
+            ..CoilIn::CONTEST
+        };
+        let m = coil.motion();
+        let opts = ContactOptions {
+            max_steps: 100_000,
+            ..ContactOptions::default()
+        };
+        let e = min_separation(&m, 0.0, 10.0, 1e-4, &opts).unwrap().unwrap();
+        let times: Vec<f64> = (0..=1000).map(|k| k as f64 * 0.01).collect();
+        let trace = separation_trace(&m, &times, PairFilter::All).unwrap();
+        let sampled = trace
+            .iter()
+            .map(|p| p.separation_m)
+            .fold(f64::INFINITY, f64::min);
+        assert!(e.separation.distance_m <= sampled + 1e-12);
+        assert!(sampled - e.separation.distance_m < 1e-4);
     }
 
     #[test]
