@@ -262,18 +262,40 @@ impl ContactSearch {
         };
         let mut best = self.valley(motion, first, t0_s, t1_s, opts.time_tol_s)?;
         let mut from = t0_s;
+        // Each valley costs placements like a step, so it counts against the step limit.
+        let mut valleys = 0usize;
         loop {
             let level = best.separation.distance_m - tol_m;
             let stop = self.advance(motion, from, t1_s, level, tol_m + VALLEY_TRIGGER_M, opts)?;
             steps += self.walk.steps();
-            let (p, at) = match stop {
+            let (p, stop_s) = match stop {
                 Stop::End => break,
                 Stop::Touch(p) => (p, self.walk.now().time_s),
                 Stop::Crossed(p, lo, _) => (p, lo),
             };
+            // A pair that rejoins at the end of its skip and is found below the level there
+            // is reported from the start of that step, inside the span its last valley
+            // already covered: starting again there would search the same span and stop on
+            // the same pair forever. (The SAT gap the walk compares can sit below a positive
+            // level while the exact distance does not, so such a stop need not be a real
+            // valley.)
+            let at = self
+                .walk
+                .skipped_until(&p)
+                .map_or(stop_s, |s| s.max(stop_s));
             let v = self.valley(motion, p, at, t1_s, opts.time_tol_s)?;
             if v.separation.distance_m < best.separation.distance_m {
                 best = v;
+            }
+            // A stop at the end has an empty valley span, so its skip never takes effect
+            // (skips hold while t < until): resuming would stop on the same pair again
+            // forever. The end itself is the valley's bottom, so the interval is done.
+            if at >= t1_s {
+                break;
+            }
+            valleys += 1;
+            if steps + valleys >= opts.max_steps {
+                return Err(ContactError::StepLimit { time_s: at });
             }
             from = at;
         }
@@ -385,6 +407,52 @@ mod tests {
             .fold(f64::INFINITY, f64::min);
         assert!(e.separation.distance_m <= sampled + 1e-12);
         assert!(e.separation.distance_m >= e.lower_bound_m);
+        assert!(sampled - e.separation.distance_m < 1e-4);
+    }
+
+    #[test]
+    fn min_separation_ending_at_a_valley_bottom_finishes() {
+        // The interval ends where a pair is at its closest, so the walk stops on that pair at
+        // the very end. That once searched an empty valley there and stopped on it again,
+        // forever; the low step limit turns such a regression into an error, not a hang.
+        let m = CoilIn::CONTEST.motion();
+        let opts = ContactOptions {
+            max_steps: 100_000,
+            ..ContactOptions::default()
+        };
+        let whole = min_separation(&m, 395.0, 405.0, 1e-4, &opts)
+            .unwrap()
+            .unwrap();
+        let to_bottom = min_separation(&m, 395.0, whole.time_s, 1e-4, &opts)
+            .unwrap()
+            .unwrap();
+        assert!(to_bottom.separation.distance_m >= whole.separation.distance_m - 1e-12);
+        assert!(to_bottom.separation.distance_m - whole.separation.distance_m < 1e-4);
+    }
+
+    #[test]
+    fn min_separation_of_a_short_dragon_with_nothing_near_finishes() {
+        // Twenty benches span less than a turn at the start, so the closest pairs are benches
+        // two apart, about a metre away, corner to corner, where the SAT gap the walk compares
+        // sits below the exact distance the level comes from. Such a pair, rejoining the walk
+        // at the end of its skip, was once searched again from the start of that step, forever.
+        let coil = CoilIn {
+            dragon: Dragon::new(20, 3.41, 2.20, 0.30, 0.275).unwrap(),
+            ..CoilIn::CONTEST
+        };
+        let m = coil.motion();
+        let opts = ContactOptions {
+            max_steps: 100_000,
+            ..ContactOptions::default()
+        };
+        let e = min_separation(&m, 0.0, 10.0, 1e-4, &opts).unwrap().unwrap();
+        let times: Vec<f64> = (0..=1000).map(|k| k as f64 * 0.01).collect();
+        let trace = separation_trace(&m, &times, PairFilter::All).unwrap();
+        let sampled = trace
+            .iter()
+            .map(|p| p.separation_m)
+            .fold(f64::INFINITY, f64::min);
+        assert!(e.separation.distance_m <= sampled + 1e-12);
         assert!(sampled - e.separation.distance_m < 1e-4);
     }
 
