@@ -201,6 +201,14 @@ fn solve_with_a_dragon_that_never_touches_itself_reports_the_question_without_an
     assert!(out.contains("no answer"), "{out}");
     assert!(!err.contains("min_pitch.from_m"), "{err}");
     assert!(dir.path().join("res/summary.md").exists());
+    // The figures of the answers it has are still drawn; the pitch scan is not.
+    assert!(dir.path().join("res/figures/q4-turn.png").exists(), "{err}");
+    assert!(
+        dir.path().join("res/figures/q5-ratio.png").exists(),
+        "{err}"
+    );
+    assert!(!dir.path().join("res/figures/q3-pitch-scan.png").exists());
+    assert!(err.contains("no pitch-scan figure"), "{err}");
 }
 
 #[test]

@@ -87,7 +87,7 @@ const SCAN_SAMPLES: usize = 200;
 /// minimum; an exact verdict costs up to a second a pitch), shaded where no sample overlaps.
 /// The minimum pitch itself is the core solver's exact answer, and the shaded run above it
 /// starts there.
-fn pitch_scan(ctx: &Context, min_pitch_m: f64) -> Result<PitchScan, CliError> {
+pub fn pitch_scan(ctx: &Context, min_pitch_m: f64) -> Result<PitchScan, CliError> {
     let problem = PitchProblem {
         coil: ctx.config.coil_in()?,
         radius_m: ctx.config.turn.radius_m,
@@ -142,18 +142,50 @@ fn pitch_scan(ctx: &Context, min_pitch_m: f64) -> Result<PitchScan, CliError> {
     })
 }
 
-/// The answers the figures draw. `dragon solve` hands on what its questions found, so that
-/// no solver runs twice; whatever is left `None` is found by [`compute`].
+/// Question 2 as the figures draw it: the termination with the separation trace up to it,
+/// or `None` when the head reaches the centre first.
+pub type ContactData = Option<(Box<Termination>, SeparationTrace)>;
+
+/// The figures' data for question 2's `outcome`.
+pub fn contact_data(ctx: &Context, outcome: Outcome) -> Result<ContactData, CliError> {
+    match outcome {
+        Outcome::Contact(t) => {
+            let trace = trace(&ctx.config.coil_in()?.motion(), t.contact.time_s)?;
+            Ok(Some((t, trace)))
+        }
+        Outcome::ReachesCentre { time_s } => {
+            crate::common::emit_err(&format!(
+                "dragon: no contact before the head reaches the centre at {time_s:.3} s: \
+                 no contact figures"
+            ));
+            Ok(None)
+        }
+    }
+}
+
+/// Question 5 as the figures draw it: the answer and the speed ratio along the turn, on the
+/// 1 m/s clock where time equals the head's route position.
+pub type RatioData = (MaxSpeed, Vec<ProfilePoint>);
+
+/// The figures' data for question 5's answer `fastest`.
+pub fn ratio_data(ctx: &Context, fastest: MaxSpeed) -> Result<RatioData, CliError> {
+    let setup = crate::cmd::turn::setup(ctx)?;
+    Ok((fastest, ratio_profile(&setup, SPEED_STEP_S)?))
+}
+
+/// What the answers' figures draw. `dragon solve` fills it from its questions as each one
+/// finishes, so that no solver runs twice; whatever is left `None` is found by
+/// [`answer_figures`].
 #[derive(Clone, Debug, Default)]
 pub struct Solved {
-    /// Question 2: the termination (or the head reaching the centre).
-    pub termination: Option<Outcome>,
-    /// Question 3: the exact minimum pitch, in metres.
-    pub min_pitch_m: Option<f64>,
+    /// Question 2.
+    pub contact: Option<ContactData>,
+    /// Question 3: the scan around the exact minimum pitch.
+    pub scan: Option<PitchScan>,
     /// Question 4: the shortest passable turn.
     pub shortest: Option<ShortestTurn>,
-    /// Question 5: the maximum head speed.
-    pub fastest: Option<MaxSpeed>,
+    /// Question 5.
+    pub ratio: Option<RatioData>,
 }
 
 /// The slot of one result computed inside a `rayon::scope`.
@@ -254,40 +286,33 @@ pub fn answer_figures(
     let (_, geometry) = turn_motion(ctx)?;
     let setup = crate::cmd::turn::setup(ctx)?;
     // Each chain below needs only its own answer.
-    let mut q2_data: Slot<(Option<Box<Termination>>, Option<SeparationTrace>)> = None;
-    let mut q3_scan: Slot<PitchScan> = None;
+    let mut q2_data: Slot<ContactData> = None;
+    let mut q3_scan: Slot<Option<PitchScan>> = None;
     let mut q4_shortest: Option<ShortestTurn> = None;
-    let mut q5_data: Slot<(MaxSpeed, Vec<ProfilePoint>)> = None;
+    let mut q5_data: Slot<RatioData> = None;
     rayon::scope(|s| {
         s.spawn(|_| {
-            q2_data = Some((|| {
-                let outcome = match &solved.termination {
-                    Some(o) => o.clone(),
-                    None => termination(&coil, &ContactOptions::default())?,
-                };
-                match outcome {
-                    Outcome::Contact(t) => {
-                        let trace = trace(&q1, t.contact.time_s)?;
-                        Ok((Some(t), Some(trace)))
-                    }
-                    Outcome::ReachesCentre { time_s } => {
-                        crate::common::emit_err(&format!(
-                            "dragon: no contact before the head reaches the centre at \
-                             {time_s:.3} s: no contact figures"
-                        ));
-                        Ok((None, None))
-                    }
-                }
-            })());
+            q2_data = Some(match &solved.contact {
+                Some(c) => Ok(c.clone()),
+                None => termination(&coil, &ContactOptions::default())
+                    .map_err(CliError::from)
+                    .and_then(|o| contact_data(ctx, o)),
+            });
         });
         s.spawn(|_| {
-            q3_scan = Some((|| {
-                let min_pitch_m = match solved.min_pitch_m {
-                    Some(p) => p,
-                    None => crate::cmd::min_pitch::solve(ctx)?.1.pitch_m,
-                };
-                pitch_scan(ctx, min_pitch_m)
-            })());
+            q3_scan = Some(match &solved.scan {
+                Some(scan) => Ok(Some(scan.clone())),
+                // A dragon with no minimum pitch (too short to touch itself) has no scan
+                // figure; the other figures are still drawn.
+                None => match crate::cmd::min_pitch::solve(ctx) {
+                    Ok((_, found)) => pitch_scan(ctx, found.pitch_m).map(Some),
+                    Err(CliError::Input(why)) => {
+                        crate::common::emit_err(&format!("dragon: no pitch-scan figure: {why}"));
+                        Ok(None)
+                    }
+                    Err(e) => Err(e),
+                },
+            });
         });
         s.spawn(|_| {
             q4_shortest = match &solved.shortest {
@@ -302,17 +327,15 @@ pub fn answer_figures(
             };
         });
         s.spawn(|_| {
-            // Question 5, on the 1 m/s clock where time equals the head's route position.
-            q5_data = Some((|| {
-                let fastest = match solved.fastest {
-                    Some(f) => f,
-                    None => max_head_speed(&setup, tc.max_handle_speed_m_s)?,
-                };
-                Ok((fastest, ratio_profile(&setup, SPEED_STEP_S)?))
-            })());
+            q5_data = Some(match &solved.ratio {
+                Some(r) => Ok(r.clone()),
+                None => max_head_speed(&setup, tc.max_handle_speed_m_s)
+                    .map_err(CliError::from)
+                    .and_then(|f| ratio_data(ctx, f)),
+            });
         });
     });
-    let (ended, separation) = take(q2_data)?;
+    let contact = take(q2_data)?;
     let scan = take(q3_scan)?;
     let (fastest, profile) = take(q5_data)?;
     let ratio = RatioProfile {
@@ -337,17 +360,19 @@ pub fn answer_figures(
                 circle_radius_m: s.radius_m,
             }),
         }),
-        Box::new(PitchScanFigure {
-            stem: "q3-pitch-scan".into(),
-            scan: &scan,
-        }),
         Box::new(RatioFigure {
             stem: "q5-ratio".into(),
             dragon: &dragon,
             profile: &ratio,
         }),
     ];
-    if let (Some(t), Some(trace)) = (&ended, &separation) {
+    if let Some(scan) = &scan {
+        figures.push(Box::new(PitchScanFigure {
+            stem: "q3-pitch-scan".into(),
+            scan,
+        }));
+    }
+    if let Some((t, trace)) = &contact {
         figures.push(Box::new(ContactFigure {
             stem: "q2-contact".into(),
             route: &q1.route,

@@ -35,7 +35,7 @@ fn settle<T>(
             Part {
                 title: format!("{name}: no answer"),
                 markdown: format!("No answer: {why}\n"),
-                headline: format!("no answer ({why})"),
+                headline: why.clone(),
                 files: Vec::new(),
             },
             None,
@@ -47,41 +47,66 @@ fn settle<T>(
 
 /// Every question side by side, then the figures from their answers.
 fn solve_all(ctx: &Context) -> Result<Vec<Done>, CliError> {
-    let mut q1 = None;
-    let mut q2 = None;
-    let mut q3 = None;
-    let mut q4 = None;
-    let mut q5 = None;
+    use super::plot;
+    let (mut q1, mut q2, mut q3, mut q4, mut q5) = (None, None, None, None, None);
     let mut motion_figures = None;
+    // The figures' data that follows from each answer is computed as soon as that answer is
+    // found, beside the questions still running; a question with no answer leaves its figure
+    // data to fail again, and be reported, with the figures.
+    let mut solved = plot::Solved::default();
     let figures_started = Instant::now();
     rayon::scope(|s| {
         s.spawn(|_| {
-            motion_figures = Some(super::plot::motion_figures(&PlotArgs::default(), ctx));
+            motion_figures = Some(plot::motion_figures(&PlotArgs::default(), ctx));
         });
         s.spawn(|_| q1 = Some(settle("coil", || Ok((super::coil::part(ctx)?, ())))));
-        s.spawn(|_| q2 = Some(settle("collide", || super::collide::part(ctx))));
-        s.spawn(|_| q3 = Some(settle("min-pitch", || super::min_pitch::part(ctx))));
-        s.spawn(|_| q4 = Some(settle("turn", || super::turn::part(ctx))));
-        s.spawn(|_| q5 = Some(settle("max-speed", || super::max_speed::part(ctx))));
+        let Solved {
+            contact,
+            scan,
+            shortest,
+            ratio,
+        } = &mut solved;
+        s.spawn(|_| {
+            let done = settle("collide", || super::collide::part(ctx));
+            if let Ok((_, Some(outcome))) = &done {
+                *contact = plot::contact_data(ctx, outcome.clone()).ok();
+            }
+            q2 = Some(done);
+        });
+        s.spawn(|_| {
+            let done = settle("min-pitch", || super::min_pitch::part(ctx));
+            if let Ok((_, Some(found))) = &done {
+                *scan = plot::pitch_scan(ctx, found.pitch_m).ok();
+            }
+            q3 = Some(done);
+        });
+        s.spawn(|_| {
+            let done = settle("turn", || super::turn::part(ctx));
+            if let Ok((_, Some(found))) = &done {
+                shortest.clone_from(found);
+            }
+            q4 = Some(done);
+        });
+        s.spawn(|_| {
+            let done = settle("max-speed", || super::max_speed::part(ctx));
+            if let Ok((_, Some(fastest))) = &done {
+                *ratio = plot::ratio_data(ctx, *fastest).ok();
+            }
+            q5 = Some(done);
+        });
     });
     let missing = || CliError::Failure("a question was not run".into());
     let (d1, _) = q1.ok_or_else(missing)??;
-    let (d2, termination) = q2.ok_or_else(missing)??;
-    let (d3, min_pitch) = q3.ok_or_else(missing)??;
-    let (d4, shortest) = q4.ok_or_else(missing)??;
-    let (d5, fastest) = q5.ok_or_else(missing)??;
-    let solved = Solved {
-        termination,
-        min_pitch_m: min_pitch.map(|m| m.pitch_m),
-        shortest: shortest.flatten(),
-        fastest,
-    };
+    let (d2, _) = q2.ok_or_else(missing)??;
+    let (d3, _) = q3.ok_or_else(missing)??;
+    let (d4, _) = q4.ok_or_else(missing)??;
+    let (d5, _) = q5.ok_or_else(missing)??;
     crate::common::emit_err("drawing the figures of the answers …");
     // The figures' time counts from the start: the motion's figures were drawn beside the
     // questions.
     let (mut figures, _) = settle("plot", || {
         let drawn = motion_figures.ok_or_else(missing)??;
-        Ok((super::plot::part(ctx, drawn, &solved)?, ()))
+        Ok((plot::part(ctx, drawn, &solved)?, ()))
     })?;
     figures.2 = figures_started.elapsed();
     Ok(vec![d1, d2, d3, d4, d5, figures])
