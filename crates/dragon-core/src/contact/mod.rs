@@ -457,6 +457,31 @@ mod tests {
     }
 
     #[test]
+    fn question_four_passage_minimum_is_positive_and_under_every_sample() {
+        // The whole question-4 passage (once a search that never finished): the contest turn
+        // is passable, so its smallest separation is positive, no sampled moment is closer,
+        // and a dense sample comes close to it.
+        let setup = crate::solve::turnaround::Turnaround::CONTEST;
+        let m = setup.motion().unwrap();
+        let (from, to) = setup.passage_sigma_m().unwrap();
+        let e = min_separation(&m, from, to, 1e-6, &ContactOptions::default())
+            .unwrap()
+            .unwrap();
+        assert!(e.separation.distance_m > 0.0, "{e:?}");
+        let times = crate::time_grid(from, to, 0.05);
+        let sampled = separation_trace(&m, &times, PairFilter::All)
+            .unwrap()
+            .iter()
+            .map(|p| p.separation_m)
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            e.separation.distance_m <= sampled + 1e-12,
+            "{e:?} {sampled}"
+        );
+        assert!(sampled - e.separation.distance_m < 5e-3, "{e:?} {sampled}");
+    }
+
+    #[test]
     fn no_contact_early_on_the_contest_coil() {
         let m = CoilIn::CONTEST.motion();
         let c = first_contact(&m, 0.0, 100.0, &ContactOptions::default()).unwrap();
