@@ -156,47 +156,26 @@ impl Figure for TurnFigure {
         let theta_in = r / b;
         let theta_out = (reach * 1.5) / b;
         let (c_in, c_out) = (colour::series(0), colour::series(2));
-        // The spirals inside the circle are not ridden: draw them faint and dashed.
-        fine_polyline(
-            &mut chart,
-            theme,
-            &map,
-            &spiral_polyline(self.pitch_m, 0.0, theta_in, false, &flatness),
-            Rgb(170, 195, 225),
-            1,
-            true,
-            &shown,
-        )?;
-        fine_polyline(
-            &mut chart,
-            theme,
-            &map,
-            &spiral_polyline(self.pitch_m, 0.0, theta_in, true, &flatness),
-            Rgb(175, 220, 175),
-            1,
-            true,
-            &shown,
-        )?;
-        fine_polyline(
-            &mut chart,
-            theme,
-            &map,
-            &spiral_polyline(self.pitch_m, theta_in, theta_out, false, &flatness),
-            c_in,
-            2,
-            false,
-            &shown,
-        )?;
-        fine_polyline(
-            &mut chart,
-            theme,
-            &map,
-            &spiral_polyline(self.pitch_m, theta_in, theta_out, true, &flatness),
-            c_out,
-            2,
-            false,
-            &shown,
-        )?;
+        // The spirals inside the circle are not ridden: draw them faint and dashed. Each row:
+        // the angles, coil-out (mirrored) or not, colour, width, dashed.
+        let spirals = [
+            (0.0, theta_in, false, Rgb(170, 195, 225), 1, true),
+            (0.0, theta_in, true, Rgb(175, 220, 175), 1, true),
+            (theta_in, theta_out, false, c_in, 2, false),
+            (theta_in, theta_out, true, c_out, 2, false),
+        ];
+        for (from, to, out, ink, width, dashed) in spirals {
+            fine_polyline(
+                &mut chart,
+                theme,
+                &map,
+                &spiral_polyline(self.pitch_m, from, to, out, &flatness),
+                ink,
+                width,
+                dashed,
+                &shown,
+            )?;
+        }
         fine_polyline(
             &mut chart,
             theme,
