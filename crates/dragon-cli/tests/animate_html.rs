@@ -149,14 +149,17 @@ fn animation_html_shows_the_dragon_in_headless_chromium() {
         );
         return;
     };
-    let mut b = Browser::start(&chromium, &driver, w, h + 400);
+    // A window barely taller than the canvas wants: the canvas must still fit below the
+    // controls once their texts have filled in.
+    let mut b = Browser::start(&chromium, &driver, w, h + 200);
     b.goto(&format!("file://{}#paused", html_path.display()));
-    // The page records where its script laid the canvas out and fitted the world into it.
-    let view = b.wait_for(
-        "const c = document.getElementById('canvas'); \
-         return c && c.dataset.view ? JSON.parse(c.dataset.view) : null;",
-        Duration::from_secs(30),
-    );
+    // The page records where its script laid the canvas out and fitted the world into it;
+    // read it once the texts above the canvas have filled in and the page refitted.
+    let layout = "const c = document.getElementById('canvas'); \
+                  return c && c.dataset.view ? JSON.parse(c.dataset.view) : null;";
+    b.wait_for(layout, Duration::from_secs(30));
+    std::thread::sleep(Duration::from_millis(500));
+    let view = b.execute(layout, serde_json::json!([]));
     let num = |k: &str| view[k].as_f64().unwrap_or_else(|| panic!("{k} in {view}"));
     let (cw, ch, ox, oy, s) = (num("w"), num("h"), num("ox"), num("oy"), num("s"));
     let page_width = b.execute(
@@ -167,6 +170,14 @@ fn animation_html_shows_the_dragon_in_headless_chromium() {
         Some(cw),
         page_width.as_f64(),
         "the canvas spans the page: {view}"
+    );
+    let inner = b
+        .execute("return window.innerHeight;", serde_json::json!([]))
+        .as_f64()
+        .unwrap();
+    assert!(
+        num("top") + ch <= inner + 0.5,
+        "the canvas fits in the window: {view}, window height {inner}"
     );
     let canvas = b.find("#canvas");
     let (width, height, rgba) = decode_png(&b.element_screenshot(&canvas));

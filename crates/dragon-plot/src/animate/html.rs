@@ -367,6 +367,16 @@ const SCRIPT: &str = r##"
     requestAnimationFrame(tick);
   }
   window.addEventListener("resize", () => { layout(); draw(frame); });
+  // The title, the controls and the legend can change height after the first layout (the
+  // time and info texts fill in, and wrap on a narrow window), which would push the canvas
+  // past the window's bottom: refit it whenever anything above it changes size.
+  if (window.ResizeObserver) {
+    const above = new ResizeObserver(() => { layout(); draw(frame); });
+    for (const el of document.body.children) {
+      if (el === cv) break;
+      above.observe(el);
+    }
+  }
   label();
   layout();
   draw(frame);
