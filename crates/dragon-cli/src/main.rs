@@ -271,6 +271,44 @@ mod tests {
     }
 
     #[test]
+    fn value_names_say_units_or_forms_from_one_vocabulary() {
+        let known = [
+            "M",
+            "S",
+            "N",
+            "M/S",
+            "PX",
+            "K",
+            "1/S",
+            "PX/MM",
+            "FILE",
+            "DIR",
+            "HOST",
+            "PORT",
+            "ANSWER",
+            "K/N",
+            "KEY=FROM:TO:STEP",
+            "FROM:TO:STEP",
+            "en|zh",
+            "a4|a3|a2|a1",
+        ];
+        for sub in Cli::command().get_subcommands() {
+            let takes_value =
+                |a: &&clap::Arg| a.get_long().is_some() && a.get_action().takes_values();
+            for arg in sub.get_arguments().filter(takes_value) {
+                for name in arg.get_value_names().unwrap_or_default() {
+                    assert!(
+                        known.contains(&name.as_str()),
+                        "dragon {} --{} <{name}>",
+                        sub.get_name(),
+                        arg.get_long().unwrap_or_default()
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
     fn each_subcommand_takes_only_the_flags_that_apply() {
         let coil = long_flags("coil");
         for f in [

@@ -21,10 +21,10 @@ pub struct AnimateArgs {
     #[arg(long, value_name = "en|zh", default_value = "en", value_parser = parse_lang)]
     pub lang: Lang,
     /// Frames per second of playback (animate.fps).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, value_name = "1/S", allow_negative_numbers = true)]
     pub fps: Option<f64>,
     /// Seconds of performance shown per second of playback (animate.speedup).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub speedup: Option<f64>,
     /// Frame width in pixels, GIF frames and the HTML canvas (animate.width_px).
     #[arg(long, value_name = "PX", allow_negative_numbers = true)]

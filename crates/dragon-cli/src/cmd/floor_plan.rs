@@ -35,13 +35,13 @@ pub struct FloorPlanArgs {
     )]
     pub clearance_m: f64,
     /// Sheet: a4, a3, a2 or a1, landscape.
-    #[arg(long, default_value = "a3", value_parser = parse_paper)]
+    #[arg(long, value_name = "a4|a3|a2|a1", default_value = "a3", value_parser = parse_paper)]
     pub paper: Paper,
     /// Label language: `en` (default) or `zh` (needs the fonts-wqy-microhei package).
-    #[arg(long, value_name = "LANG", default_value = "en", value_parser = parse_lang)]
+    #[arg(long, value_name = "en|zh", default_value = "en", value_parser = parse_lang)]
     pub lang: Lang,
     /// Also write floor-plan.png, the sheet rasterised at this many pixels per millimetre.
-    #[arg(long, value_name = "PX_PER_MM")]
+    #[arg(long, value_name = "PX/MM")]
     pub png: Option<f32>,
 }
 
