@@ -208,7 +208,35 @@ fn solve_with_a_dragon_that_never_touches_itself_reports_the_question_without_an
         "{err}"
     );
     assert!(!dir.path().join("res/figures/q3-pitch-scan.png").exists());
-    assert!(err.contains("no pitch-scan figure"), "{err}");
+    assert!(err.contains("not drawn: q3-pitch-scan"), "{err}");
+}
+
+#[test]
+fn plot_leaves_out_only_the_figures_whose_question_has_no_answer() {
+    // At a 0.3 m pitch the dragon's benches already touch at the start and the head reaches
+    // the centre before 300 s: no coil or contact figures, but the turn and the pitch scan
+    // (which do not depend on that pitch) are still drawn.
+    let dir = tempfile::tempdir().unwrap();
+    let (code, _, err) = run_limited(
+        dir.path(),
+        &["plot", "--pitch", "0.3", "--out", "res"],
+        Duration::from_secs(120),
+    );
+    assert_eq!(code, Some(0), "{err}");
+    for missing in ["q1-formation", "q1-speed", "q2-contact"] {
+        assert!(err.contains(&format!("not drawn: {missing}")), "{err}");
+        assert!(
+            !dir.path()
+                .join(format!("res/figures/{missing}.png"))
+                .exists()
+        );
+    }
+    for drawn in ["q3-pitch-scan", "q4-turn", "q4-speed", "q5-ratio"] {
+        assert!(
+            dir.path().join(format!("res/figures/{drawn}.png")).exists(),
+            "{err}"
+        );
+    }
 }
 
 #[test]

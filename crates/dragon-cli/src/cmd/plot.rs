@@ -196,98 +196,147 @@ fn take<T>(slot: Slot<T>) -> Result<T, CliError> {
     slot.unwrap_or_else(|| Err(CliError::Failure("a figure's data was not computed".into())))
 }
 
+/// The figures drawn, and why the others could not be.
+#[derive(Debug, Default)]
+pub struct Drawn {
+    /// Each figure's SVG and PNG.
+    pub files: Vec<PathBuf>,
+    /// For each figure left out, which one and why.
+    pub skipped: Vec<String>,
+}
+
+/// A figure's data, or why this configuration has none: an input error (a question without
+/// an answer for this dragon) leaves the figure out, said in `skipped`, and the other figures
+/// are still drawn; any other failure stops.
+fn or_skip<T>(
+    figure: &str,
+    data: Result<T, CliError>,
+    skipped: &mut Vec<String>,
+) -> Result<Option<T>, CliError> {
+    match data {
+        Ok(v) => Ok(Some(v)),
+        Err(CliError::Input(why)) => {
+            skipped.push(format!("{figure}: {why}"));
+            Ok(None)
+        }
+        Err(e) => Err(e),
+    }
+}
+
 /// Draw `figures` side by side into `<out>/figures/`: each one's SVG and PNG.
 fn draw(
     figures: &[Box<dyn Figure + Sync + '_>],
     args: &PlotArgs,
     ctx: &Context,
-) -> Result<Vec<PathBuf>, CliError> {
+    skipped: Vec<String>,
+) -> Result<Drawn, CliError> {
     let theme = Theme::new(args.lang)?;
     let dir = ctx.out_path("figures");
     let written: Vec<_> = figures
         .par_iter()
         .map(|f| write_figure(f.as_ref(), &theme, &dir, DEFAULT_PNG_SCALE))
         .collect::<Result<_, _>>()?;
-    Ok(written.into_iter().flat_map(|w| [w.svg, w.png]).collect())
+    Ok(Drawn {
+        files: written.into_iter().flat_map(|w| [w.svg, w.png]).collect(),
+        skipped,
+    })
 }
 
 /// The figures of the motion itself, which need no question answered: the coil's formations
 /// and the handles' speeds while coiling in and through the turn.
-pub fn motion_figures(args: &PlotArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliError> {
+pub fn motion_figures(args: &PlotArgs, ctx: &Context) -> Result<Drawn, CliError> {
     let dragon = ctx.dragon()?;
     let handles = dragon.summary_handles();
     let coil = ctx.config.coil_in()?;
     let q1 = coil.motion();
     let duration = ctx.config.coil.duration_s;
     let tc = &ctx.config.turn;
-    let (q4, geometry) = turn_motion(ctx)?;
-    let snap_times = time_grid(0.0, duration, (duration / 5.0).max(1e-9));
-    let snaps = snapshots(&q1, &snap_times)
-        .map_err(|e| CliError::Input(format!("coil.duration_s: {e}")))?;
-    let (q1_table, q4_table) = rayon::join(
-        || coil_table(&coil, duration, ctx.config.coil.step_s.min(1.0)),
-        || StateTable::compute(&q4, &time_grid(tc.from_s, tc.to_s, SPEED_STEP_S)),
+    let (snaps, (q1_table, q4)) = rayon::join(
+        || {
+            let times = time_grid(0.0, duration, (duration / 5.0).max(1e-9));
+            snapshots(&q1, &times).map_err(|e| CliError::Input(format!("coil.duration_s: {e}")))
+        },
+        || {
+            rayon::join(
+                || {
+                    Ok(coil_table(
+                        &coil,
+                        duration,
+                        ctx.config.coil.step_s.min(1.0),
+                    )?)
+                },
+                || {
+                    let (q4, geometry) = turn_motion(ctx)?;
+                    let table =
+                        StateTable::compute(&q4, &time_grid(tc.from_s, tc.to_s, SPEED_STEP_S))
+                            .map_err(|e| CliError::Input(format!("turn.from_s: {e}")))?;
+                    Ok((table, geometry.length_m() / tc.head_speed_m_s))
+                },
+            )
+        },
     );
-    let q1_table = q1_table?;
-    let q4_table = q4_table.map_err(|e| CliError::Input(format!("turn.from_s: {e}")))?;
-    let figures: Vec<Box<dyn Figure + Sync>> = vec![
-        Box::new(FormationFigure {
+    let mut skipped = Vec::new();
+    let snaps = or_skip("q1-formation", snaps, &mut skipped)?;
+    let q1_table = or_skip("q1-speed", q1_table, &mut skipped)?;
+    let q4 = or_skip("q4-speed", q4, &mut skipped)?;
+    let mut figures: Vec<Box<dyn Figure + Sync>> = Vec::new();
+    if let Some(snaps) = &snaps {
+        figures.push(Box::new(FormationFigure {
             stem: "q1-formation".into(),
             route: &q1.route,
             dragon: &dragon,
-            snapshots: &snaps,
+            snapshots: snaps,
             columns: snaps.len().min(3),
-        }),
-        Box::new(SpeedFigure {
+        }));
+    }
+    if let Some(table) = &q1_table {
+        figures.push(Box::new(SpeedFigure {
             stem: "q1-speed".into(),
             title: (
                 "Question 1: handle speeds while coiling in".into(),
                 "问题 1：盘入过程中把手的速度".into(),
             ),
-            table: &q1_table,
+            table,
             dragon: &dragon,
             handles: &handles,
             shade: None,
             stacked: false,
-        }),
-        Box::new(SpeedFigure {
+        }));
+    }
+    if let Some((table, turn_time_s)) = &q4 {
+        figures.push(Box::new(SpeedFigure {
             stem: "q4-speed".into(),
             title: (
                 "Question 4: handle speeds through the turnaround".into(),
                 "问题 4：调头前后把手的速度".into(),
             ),
-            table: &q4_table,
+            table,
             dragon: &dragon,
             handles: &handles,
             shade: Some((
                 0.0,
-                geometry.length_m() / tc.head_speed_m_s,
+                *turn_time_s,
                 "head on the S-curve".into(),
                 "龙头在 S 形曲线上".into(),
             )),
             stacked: true,
-        }),
-    ];
-    draw(&figures, args, ctx)
+        }));
+    }
+    draw(&figures, args, ctx, skipped)
 }
 
 /// The figures of the answers: the first contact and the separation up to it, the pitch
 /// scan, the turn with the shortest passable one, and the speed ratio through the turn.
 /// Each answer missing from `solved` is found here, all side by side.
-pub fn answer_figures(
-    args: &PlotArgs,
-    ctx: &Context,
-    solved: &Solved,
-) -> Result<Vec<PathBuf>, CliError> {
+pub fn answer_figures(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result<Drawn, CliError> {
     let dragon = ctx.dragon()?;
     let coil = ctx.config.coil_in()?;
     let q1 = coil.motion();
     let tc = &ctx.config.turn;
-    let (_, geometry) = turn_motion(ctx)?;
     let setup = crate::cmd::turn::setup(ctx)?;
     // Each chain below needs only its own answer.
     let mut q2_data: Slot<ContactData> = None;
-    let mut q3_scan: Slot<Option<PitchScan>> = None;
+    let mut q3_scan: Slot<PitchScan> = None;
     let mut q4_shortest: Option<ShortestTurn> = None;
     let mut q5_data: Slot<RatioData> = None;
     rayon::scope(|s| {
@@ -301,17 +350,9 @@ pub fn answer_figures(
         });
         s.spawn(|_| {
             q3_scan = Some(match &solved.scan {
-                Some(scan) => Ok(Some(scan.clone())),
-                // A dragon with no minimum pitch (too short to touch itself) has no scan
-                // figure; the other figures are still drawn.
-                None => match crate::cmd::min_pitch::solve(ctx) {
-                    Ok((_, found)) => pitch_scan(ctx, found.pitch_m).map(Some),
-                    Err(CliError::Input(why)) => {
-                        crate::common::emit_err(&format!("dragon: no pitch-scan figure: {why}"));
-                        Ok(None)
-                    }
-                    Err(e) => Err(e),
-                },
+                Some(scan) => Ok(scan.clone()),
+                None => crate::cmd::min_pitch::solve(ctx)
+                    .and_then(|(_, found)| pitch_scan(ctx, found.pitch_m)),
             });
         });
         s.spawn(|_| {
@@ -335,37 +376,48 @@ pub fn answer_figures(
             });
         });
     });
-    let contact = take(q2_data)?;
-    let scan = take(q3_scan)?;
-    let (fastest, profile) = take(q5_data)?;
-    let ratio = RatioProfile {
-        times_s: profile.iter().map(|p| p.time_s).collect(),
-        max_ratio: profile.iter().map(|p| p.ratio).collect(),
-        peak_time_s: fastest.time_s,
-        peak_ratio: fastest.max_ratio,
-        peak_handle: fastest.handle,
-        turn_s: Some((0.0, geometry.length_m())),
-        limit: Some((tc.max_handle_speed_m_s, fastest.head_speed_m_s)),
-    };
-    let mut figures: Vec<Box<dyn Figure + Sync>> = vec![
-        Box::new(TurnFigure {
+    let mut skipped = Vec::new();
+    let contact = or_skip("q2-contact and q2-separation", take(q2_data), &mut skipped)?.flatten();
+    let scan = or_skip("q3-pitch-scan", take(q3_scan), &mut skipped)?;
+    let geometry = or_skip(
+        "q4-turn",
+        setup.geometry().map_err(CliError::from),
+        &mut skipped,
+    )?;
+    let ratio = or_skip("q5-ratio", take(q5_data), &mut skipped)?;
+    let ratio = ratio
+        .zip(geometry.as_ref())
+        .map(|((fastest, profile), g)| RatioProfile {
+            times_s: profile.iter().map(|p| p.time_s).collect(),
+            max_ratio: profile.iter().map(|p| p.ratio).collect(),
+            peak_time_s: fastest.time_s,
+            peak_ratio: fastest.max_ratio,
+            peak_handle: fastest.handle,
+            turn_s: Some((0.0, g.length_m())),
+            limit: Some((tc.max_handle_speed_m_s, fastest.head_speed_m_s)),
+        });
+    let mut figures: Vec<Box<dyn Figure + Sync>> = Vec::new();
+    if let Some(g) = &geometry {
+        figures.push(Box::new(TurnFigure {
             stem: "q4-turn".into(),
             pitch_m: tc.pitch_m,
             turn: TurnShape {
-                arcs: geometry.arcs().to_vec(),
+                arcs: g.arcs().to_vec(),
                 circle_radius_m: tc.radius_m,
             },
             shortest: q4_shortest.as_ref().map(|s| TurnShape {
                 arcs: s.geometry.arcs().to_vec(),
                 circle_radius_m: s.radius_m,
             }),
-        }),
-        Box::new(RatioFigure {
+        }));
+    }
+    if let Some(profile) = &ratio {
+        figures.push(Box::new(RatioFigure {
             stem: "q5-ratio".into(),
             dragon: &dragon,
-            profile: &ratio,
-        }),
-    ];
+            profile,
+        }));
+    }
     if let Some(scan) = &scan {
         figures.push(Box::new(PitchScanFigure {
             stem: "q3-pitch-scan".into(),
@@ -387,26 +439,41 @@ pub fn answer_figures(
             trace,
         }));
     }
-    draw(&figures, args, ctx)
+    draw(&figures, args, ctx, skipped)
 }
 
 /// Write every figure the configuration allows into `<out>/figures/`, both kinds side by
 /// side, reusing `solved`.
-pub fn compute(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result<Vec<PathBuf>, CliError> {
+pub fn compute(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result<Drawn, CliError> {
     let (motion, answers) = rayon::join(
         || motion_figures(args, ctx),
         || answer_figures(args, ctx, solved),
     );
-    Ok(motion?.into_iter().chain(answers?).collect())
+    let (mut drawn, answers) = (motion?, answers?);
+    drawn.files.extend(answers.files);
+    drawn.skipped.extend(answers.skipped);
+    Ok(drawn)
 }
 
-/// Run `dragon plot`.
+/// Run `dragon plot`. Figures whose question has no answer for this dragon are left out
+/// with a line each on stderr; if none can be drawn, the first reason is the error.
 pub fn run(args: &PlotArgs, ctx: Context) -> Result<(), CliError> {
     let started = Instant::now();
-    let files = compute(args, &ctx, &Solved::default())?;
+    let drawn = compute(args, &ctx, &Solved::default())?;
+    if drawn.files.is_empty()
+        && let Some(why) = drawn.skipped.first()
+    {
+        return Err(CliError::Input(format!("no figure can be drawn: {why}")));
+    }
+    for why in &drawn.skipped {
+        crate::common::emit_err(&format!("dragon: not drawn: {why}"));
+    }
+    let files = drawn.files;
     let ms = started.elapsed().as_secs_f64() * 1e3;
     if ctx.json {
-        return print_json(&json!({ "lang": args.lang.code(), "files": files, "time_ms": ms }));
+        return print_json(
+            &json!({ "lang": args.lang.code(), "files": files, "skipped": drawn.skipped, "time_ms": ms }),
+        );
     }
     for f in &files {
         crate::common::emit(&(format!("wrote {}", f.display()) + "\n"));
@@ -415,13 +482,15 @@ pub fn run(args: &PlotArgs, ctx: Context) -> Result<(), CliError> {
     Ok(())
 }
 
-/// The figures' part of `dragon solve`: `files` already drawn (the motion's figures, drawn
-/// beside the questions), then the answers' figures from what the questions found.
-pub fn part(ctx: &Context, files: Vec<PathBuf>, solved: &Solved) -> Result<Part, CliError> {
-    let files: Vec<PathBuf> = files
-        .into_iter()
-        .chain(answer_figures(&PlotArgs::default(), ctx, solved)?)
-        .collect();
+/// The figures' part of `dragon solve`: `motion` already drawn (beside the questions), then
+/// the answers' figures from what the questions found. Figures left out are listed.
+pub fn part(ctx: &Context, motion: Drawn, solved: &Solved) -> Result<Part, CliError> {
+    let answers = answer_figures(&PlotArgs::default(), ctx, solved)?;
+    let files: Vec<PathBuf> = motion.files.into_iter().chain(answers.files).collect();
+    let skipped: Vec<String> = motion.skipped.into_iter().chain(answers.skipped).collect();
+    for why in &skipped {
+        crate::common::emit_err(&format!("dragon: not drawn: {why}"));
+    }
     let mut markdown = String::new();
     for f in files
         .iter()
@@ -433,10 +502,17 @@ pub fn part(ctx: &Context, files: Vec<PathBuf>, solved: &Solved) -> Result<Part,
             .unwrap_or_default();
         markdown.push_str(&format!("![{name}](figures/{name})\n\n"));
     }
+    for why in &skipped {
+        markdown.push_str(&format!("Not drawn: {why}\n\n"));
+    }
+    let headline = match skipped.len() {
+        0 => format!("{} files", files.len()),
+        n => format!("{} files; {n} figure(s) not drawn (see above)", files.len()),
+    };
     Ok(Part {
         title: "Figures".into(),
         markdown,
-        headline: format!("{} files", files.len()),
+        headline,
         files,
     })
 }
