@@ -5,22 +5,23 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::Args;
-use dragon_core::collide::PairFilter;
-use dragon_core::contact::{ContactOptions, separation_trace};
-use dragon_core::solve::max_speed::{MaxSpeed, ProfilePoint, max_head_speed, ratio_profile};
-use dragon_core::solve::min_pitch::{PitchProblem, SearchOptions, pitch_grid};
-use dragon_core::solve::terminate::{Outcome, Termination, termination};
+use dragon_core::contact::ContactOptions;
+use dragon_core::solve::max_speed::max_head_speed;
+use dragon_core::solve::terminate::termination;
 use dragon_core::solve::turnaround::{ShortestOptions, ShortestTurn, shortest_turn};
-use dragon_core::{Motion, StateTable, TurnGeometry, coil_table, time_grid};
+use dragon_core::{StateTable, coil_table, time_grid};
 use dragon_plot::figures::turn::TurnShape;
 use dragon_plot::{
     ContactFigure, DEFAULT_PNG_SCALE, Figure, FormationFigure, Lang, PitchScan, PitchScanFigure,
-    PlotError, RatioFigure, RatioProfile, SeparationFigure, SeparationTrace, SpeedFigure, Theme,
-    TurnFigure, snapshots, write_figure,
+    PlotError, RatioFigure, RatioProfile, SeparationFigure, SpeedFigure, Theme, TurnFigure,
+    snapshots, write_figure,
 };
 use rayon::prelude::*;
 use serde_json::json;
 
+use super::figure_data::{
+    ContactData, RatioData, SPEED_STEP_S, Solved, contact_data, pitch_scan, ratio_data, turn_motion,
+};
 use crate::common::{CliError, Context, Part, print_json};
 
 /// Flags of `dragon plot`.
@@ -43,149 +44,6 @@ impl From<PlotError> for CliError {
             _ => Self::Failure(e.to_string()),
         }
     }
-}
-
-/// Sampling steps of the figures' curves, in seconds: fine enough that the speed jumps of the
-/// turn (a bench crossing a join, every 1.65 s) are resolved rather than aliased.
-const SPEED_STEP_S: f64 = 0.05;
-/// Number of samples of the separation trace up to T.
-const TRACE_SAMPLES: usize = 4000;
-
-/// The question-4 motion on its clock: the head enters the turn at t = 0.
-fn turn_motion(ctx: &Context) -> Result<(Motion, TurnGeometry), CliError> {
-    let setup = crate::cmd::turn::setup(ctx)?;
-    Ok((setup.motion()?, setup.geometry()?))
-}
-
-/// The separation trace up to `t_end_s`, with the windows where the sampled separation is
-/// not positive.
-fn trace(motion: &Motion, t_end_s: f64) -> Result<SeparationTrace, CliError> {
-    let mut times = time_grid(0.0, t_end_s, t_end_s / TRACE_SAMPLES as f64);
-    if times.last().is_none_or(|&t| t < t_end_s) {
-        times.push(t_end_s);
-    }
-    // In chunks side by side; each chunk carries its own formation and broad phase.
-    let chunks: Vec<Vec<_>> = times
-        .par_chunks(TRACE_SAMPLES / 8)
-        .map(|chunk| separation_trace(motion, chunk, PairFilter::All))
-        .collect::<Result<_, _>>()
-        .map_err(|e| CliError::Input(format!("coil.start_turn: {e}")))?;
-    let points: Vec<_> = chunks.into_iter().flatten().collect();
-    Ok(SeparationTrace::from_points(&points, t_end_s))
-}
-
-/// The question-3 scan reaches this far on each side of the minimum pitch.
-const SCAN_HALF_WIDTH_M: f64 = 0.1;
-/// Spacing of the scanned pitches.
-const CURVE_STEP_M: f64 = 0.004;
-/// Samples of the separation along one pitch's way in to the circle, each a full
-/// closest-pair query.
-const SCAN_SAMPLES: usize = 200;
-
-/// The question-3 scan around the exact minimum pitch `min_pitch_m`, for the figure: at each
-/// pitch the smallest separation on the way in, sampled in time (an upper bound of the true
-/// minimum; an exact verdict costs up to a second a pitch), shaded where no sample overlaps.
-/// The minimum pitch itself is the core solver's exact answer, and the shaded run above it
-/// starts there.
-pub fn pitch_scan(ctx: &Context, min_pitch_m: f64) -> Result<PitchScan, CliError> {
-    let problem = PitchProblem {
-        coil: ctx.config.coil_in()?,
-        radius_m: ctx.config.turn.radius_m,
-    };
-    let opts = SearchOptions::default_for(&problem);
-    let from = (min_pitch_m - SCAN_HALF_WIDTH_M).max(opts.from_m);
-    let to = min_pitch_m + SCAN_HALF_WIDTH_M;
-    let pitches = pitch_grid(from, to, CURVE_STEP_M);
-    let curve: Vec<f64> = pitches
-        .par_iter()
-        .map(|&p| {
-            let t_end = problem.arrival_time_s(p);
-            let times = time_grid(0.0, t_end, t_end / SCAN_SAMPLES as f64);
-            Ok::<_, CliError>(
-                separation_trace(&problem.at(p).motion(), &times, PairFilter::All)
-                    .map_err(|e| CliError::Input(format!("coil.pitch_m: {e}")))?
-                    .iter()
-                    .map(|q| q.separation_m)
-                    .fold(f64::INFINITY, f64::min),
-            )
-        })
-        .collect::<Result<_, _>>()?;
-    let mut feasible: Vec<(f64, f64)> = Vec::new();
-    let mut run: Option<(f64, f64)> = None;
-    for (&p, &sep) in pitches.iter().zip(&curve) {
-        // Below the exact minimum nothing is feasible, whatever the samples say.
-        let free = sep > 0.0 && p >= min_pitch_m;
-        run = match (free, run) {
-            (true, None) => Some((p, p)),
-            (true, Some((a, _))) => Some((a, p)),
-            (false, Some(r)) => {
-                feasible.push(r);
-                None
-            }
-            (false, None) => None,
-        };
-    }
-    feasible.extend(run);
-    if let Some(first) = feasible.first_mut()
-        && first.0 - min_pitch_m < CURVE_STEP_M
-    {
-        first.0 = min_pitch_m;
-    }
-    Ok(PitchScan {
-        pitches_m: pitches,
-        limiting_sep_m: curve,
-        feasible_m: feasible,
-        min_pitch_m,
-        // The grid runs from the start to the arrival, both included.
-        samples_per_pitch: SCAN_SAMPLES + 1,
-        circle_radius_m: problem.radius_m,
-    })
-}
-
-/// Question 2 as the figures draw it: the termination with the separation trace up to it,
-/// or `None` when the head reaches the centre first.
-pub type ContactData = Option<(Box<Termination>, SeparationTrace)>;
-
-/// The figures' data for question 2's `outcome`.
-pub fn contact_data(ctx: &Context, outcome: Outcome) -> Result<ContactData, CliError> {
-    match outcome {
-        Outcome::Contact(t) => {
-            let trace = trace(&ctx.config.coil_in()?.motion(), t.contact.time_s)?;
-            Ok(Some((t, trace)))
-        }
-        Outcome::ReachesCentre { time_s } => {
-            crate::common::emit_err(&format!(
-                "dragon: no contact before the head reaches the centre at {time_s:.3} s: \
-                 no contact figures"
-            ));
-            Ok(None)
-        }
-    }
-}
-
-/// Question 5 as the figures draw it: the answer and the speed ratio along the turn, on the
-/// 1 m/s clock where time equals the head's route position.
-pub type RatioData = (MaxSpeed, Vec<ProfilePoint>);
-
-/// The figures' data for question 5's answer `fastest`.
-pub fn ratio_data(ctx: &Context, fastest: MaxSpeed) -> Result<RatioData, CliError> {
-    let setup = crate::cmd::turn::setup(ctx)?;
-    Ok((fastest, ratio_profile(&setup, SPEED_STEP_S)?))
-}
-
-/// What the answers' figures draw. `dragon solve` fills it from its questions as each one
-/// finishes, so that no solver runs twice; whatever is left `None` is found by
-/// [`answer_figures`].
-#[derive(Clone, Debug, Default)]
-pub struct Solved {
-    /// Question 2.
-    pub contact: Option<ContactData>,
-    /// Question 3: the scan around the exact minimum pitch.
-    pub scan: Option<PitchScan>,
-    /// Question 4: the shortest passable turn.
-    pub shortest: Option<ShortestTurn>,
-    /// Question 5.
-    pub ratio: Option<RatioData>,
 }
 
 /// The slot of one result computed inside a `rayon::scope`.

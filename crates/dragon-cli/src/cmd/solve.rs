@@ -6,7 +6,8 @@ use std::time::{Duration, Instant};
 use clap::Args;
 use serde_json::json;
 
-use super::plot::{PlotArgs, Solved};
+use super::figure_data::{self, Solved};
+use super::plot::PlotArgs;
 use crate::common::{CliError, Context, Part, emit, print_json};
 
 /// Flags of `dragon solve`.
@@ -53,7 +54,7 @@ fn solve_all(ctx: &Context) -> Result<Vec<Done>, CliError> {
     // The figures' data that follows from each answer is computed as soon as that answer is
     // found, beside the questions still running; a question with no answer leaves its figure
     // data to fail again, and be reported, with the figures.
-    let mut solved = plot::Solved::default();
+    let mut solved = Solved::default();
     let figures_started = Instant::now();
     rayon::scope(|s| {
         s.spawn(|_| {
@@ -69,14 +70,14 @@ fn solve_all(ctx: &Context) -> Result<Vec<Done>, CliError> {
         s.spawn(|_| {
             let done = settle("collide", || super::collide::part(ctx));
             if let Ok((_, Some(outcome))) = &done {
-                *contact = plot::contact_data(ctx, outcome.clone()).ok();
+                *contact = figure_data::contact_data(ctx, outcome.clone()).ok();
             }
             q2 = Some(done);
         });
         s.spawn(|_| {
             let done = settle("min-pitch", || super::min_pitch::part(ctx));
             if let Ok((_, Some(found))) = &done {
-                *scan = plot::pitch_scan(ctx, found.pitch_m).ok();
+                *scan = figure_data::pitch_scan(ctx, found.pitch_m).ok();
             }
             q3 = Some(done);
         });
@@ -90,7 +91,7 @@ fn solve_all(ctx: &Context) -> Result<Vec<Done>, CliError> {
         s.spawn(|_| {
             let done = settle("max-speed", || super::max_speed::part(ctx));
             if let Ok((_, Some(fastest))) = &done {
-                *ratio = plot::ratio_data(ctx, *fastest).ok();
+                *ratio = figure_data::ratio_data(ctx, *fastest).ok();
             }
             q5 = Some(done);
         });
