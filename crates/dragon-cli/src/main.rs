@@ -12,7 +12,13 @@ use flags::{AllQuestionsSet, CoilSet, EverySet, PitchSet, RouteSet, TurnSet};
 
 /// Exact motion of a bench dragon (板凳龙): positions, speeds, collisions, turnaround.
 #[derive(Parser, Debug)]
-#[command(name = "dragon", version, about, propagate_version = true)]
+#[command(
+    name = "dragon",
+    version,
+    about,
+    propagate_version = true,
+    after_help = "Start with `dragon solve`: every question, its files and a summary in results/.\nFlags follow the command (`dragon coil --pitch 0.5`); `dragon <COMMAND> --help` lists them."
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
