@@ -123,3 +123,30 @@ fn scan_intervals_agree_with_direct_checks() {
         assert_eq!(m >= 0.0, e.feasible(), "pitch {} direct {m}", e.pitch_m);
     }
 }
+
+#[test]
+fn no_contact_limit_is_reported_with_what_bounds_the_pitch_instead() {
+    // On a wide circle the head must start far enough out: every pitch it can start at is
+    // already free of contact, so the start bounds the pitch, and the error says so.
+    let wide = PitchProblem {
+        radius_m: 7.0,
+        ..PitchProblem::CONTEST
+    };
+    let e = min_pitch(&wide, &SearchOptions::default_for(&wide)).unwrap_err();
+    assert_eq!(e.quantity, dragon_core::Quantity::StartTurn, "{e}");
+    assert!(
+        e.reason.contains("starts outside the turnaround circle"),
+        "{e}"
+    );
+    // A dragon of three benches never touches itself: the board width bounds the pitch.
+    let short = PitchProblem {
+        coil: dragon_core::CoilIn {
+            dragon: Dragon::new(3, 3.41, 2.2, 0.3, 0.275).unwrap(),
+            ..PitchProblem::CONTEST.coil
+        },
+        ..PitchProblem::CONTEST
+    };
+    let e = min_pitch(&short, &SearchOptions::default_for(&short)).unwrap_err();
+    assert_eq!(e.quantity, dragon_core::Quantity::PitchSearchFrom, "{e}");
+    assert!(e.reason.contains("board width"), "{e}");
+}

@@ -288,6 +288,26 @@ mod shortest_and_max_speed {
     }
 
     #[test]
+    fn shortest_turn_from_a_wide_circle_is_found_below_half_its_radius() {
+        // With equal arcs the turns from r = 7 m stay free of jumps below 3.5 m, half the
+        // radius, so the scan goes on below it until the chain jumps (once an error: "free of
+        // jumps down to the end of the search range"); the shortest passable turn is the same
+        // as from the contest's circle, whatever circle it starts from.
+        let equal_arcs = Turnaround::CONTEST.with_ratio(1.0);
+        let contest = shortest_turn(&equal_arcs, &ShortestOptions::default()).unwrap();
+        let wide = equal_arcs.with_radius(7.0);
+        let s = shortest_turn(&wide, &ShortestOptions::default()).unwrap();
+        assert!(s.radius_m < 0.5 * wide.radius_m, "{}", s.radius_m);
+        assert!(!s.scan.last().unwrap().1, "the scan ends on a jump");
+        assert!(
+            (s.radius_m - contest.radius_m).abs() <= 2e-7,
+            "{} {}",
+            s.radius_m,
+            contest.radius_m
+        );
+    }
+
+    #[test]
     fn shortest_turn_is_passable_and_just_below_it_is_not() {
         let setup = Turnaround::CONTEST;
         let s = shortest_turn(&setup, &ShortestOptions::default()).unwrap();

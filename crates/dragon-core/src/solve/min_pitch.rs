@@ -244,6 +244,40 @@ pub struct MinPitch {
     pub evaluations: usize,
 }
 
+/// Why there is no contact-limited minimum when the lowest pitch scanned, `lowest_m`, is
+/// already free of contact all the way in: the pitch is bounded by the start (below it the
+/// head would start inside the circle), by the board width (adjacent turns cannot be closer
+/// than a board is wide), or only by where the scan began.
+fn feasible_from_the_start(problem: &PitchProblem, lowest_m: f64) -> InputError {
+    let start_limit_m = problem.lowest_pitch_m();
+    let width_m = problem.coil.dragon.width_m();
+    if lowest_m <= start_limit_m * 1.000_01 {
+        InputError::new(
+            Quantity::StartTurn,
+            format!(
+                "no contact limits the pitch: already at {lowest_m:.6} m, the least pitch at which \
+                 the head starts outside the turnaround circle (r = {} m), it coils in to the \
+                 circle without contact; start further out to look for a smaller pitch",
+                problem.radius_m
+            ),
+        )
+    } else if lowest_m <= width_m * (1.0 + 1e-9) {
+        InputError::new(
+            Quantity::PitchSearchFrom,
+            format!(
+                "no contact limits the pitch: already at {lowest_m} m, the board width and the \
+                 closest adjacent turns can be, the dragon coils in to the circle without \
+                 touching itself"
+            ),
+        )
+    } else {
+        InputError::new(
+            Quantity::PitchSearchFrom,
+            format!("the lowest pitch scanned, {lowest_m} m, is already feasible; scan lower"),
+        )
+    }
+}
+
 /// The minimum pitch for `problem`, evaluating batches sequentially.
 pub fn min_pitch(problem: &PitchProblem, opts: &SearchOptions) -> Result<MinPitch, InputError> {
     min_pitch_with(problem, opts, |pitches| {
@@ -282,15 +316,7 @@ pub fn min_pitch_with(
             if e.feasible() {
                 match last_infeasible {
                     Some(lo) => bracket = Some((lo, e.pitch_m)),
-                    None => {
-                        return Err(InputError::new(
-                            Quantity::PitchSearchFrom,
-                            format!(
-                                "the lowest pitch scanned, {} m, is already feasible; scan lower",
-                                e.pitch_m
-                            ),
-                        ));
-                    }
+                    None => return Err(feasible_from_the_start(problem, e.pitch_m)),
                 }
                 break 'scan;
             }

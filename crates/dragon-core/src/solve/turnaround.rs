@@ -304,7 +304,8 @@ pub fn passage_obstacle(
 /// How [`shortest_turn`] searches the radius.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ShortestOptions {
-    /// Smallest radius scanned, as a fraction of the configured one.
+    /// The scan reaches at least this fraction of the configured radius, and goes on below
+    /// it while the turns there are still free of jumps.
     pub lowest_fraction: f64,
     /// Scan step in metres.
     pub scan_step_m: f64,
@@ -351,8 +352,9 @@ pub struct ShortestTurn {
 /// Passability need not be monotone in R′, so the search does not assume it:
 ///
 /// 1. The cheap jump test ([`first_jump`], milliseconds) is scanned over the whole range
-///    from R down to `lowest_fraction`·R every `scan_step_m`. This splits the range into
-///    runs of consecutive jump-free radii.
+///    from R down to `lowest_fraction`·R every `scan_step_m`, and on below it until a jump
+///    appears (on a wide circle the turns may still pass far below half its radius). This
+///    splits the range into runs of consecutive jump-free radii.
 /// 2. Starting with the lowest run, its lower end is refined by bisection on the jump test
 ///    inside the one-step bracket below it, to `tol_m`.
 /// 3. The contact search (conservative advancement over the passage, a fraction of a second)
@@ -381,10 +383,17 @@ pub fn shortest_turn(
     let mut k = 0usize;
     loop {
         let r = setup.radius_m - k as f64 * options.scan_step_m;
-        if r < lowest || r <= 0.0 {
+        let below_lowest = r < lowest;
+        if r <= 0.0 || (below_lowest && scan.last().is_some_and(|&(_, free)| !free)) {
             break;
         }
-        scan.push((r, jump_at(r)?.is_none()));
+        // Below the required range a radius the geometry cannot take ends the scan.
+        let free = match jump_at(r) {
+            Ok(j) => j.is_none(),
+            Err(_) if below_lowest => break,
+            Err(e) => return Err(e),
+        };
+        scan.push((r, free));
         k += 1;
     }
     if !scan[0].1 {
@@ -416,7 +425,7 @@ pub fn shortest_turn(
             return Err(InputError::new(
                 Quantity::TurnRadius,
                 format!(
-                    "turns stay free of jumps down to {:.3} m, the end of the search range",
+                    "turns stay free of jumps down to {:.3} m, as small as this turn geometry goes",
                     scan[bottom].0
                 ),
             ));
