@@ -255,9 +255,9 @@ fn feasible_from_the_start(problem: &PitchProblem, lowest_m: f64) -> InputError 
         InputError::new(
             Quantity::StartTurn,
             format!(
-                "no contact limits the pitch: already at {lowest_m:.6} m, the least pitch at which \
-                 the head starts outside the turnaround circle (r = {} m), it coils in to the \
-                 circle without contact; start further out to look for a smaller pitch",
+                "no contact limits the pitch: at {lowest_m:.6} m, the least pitch at which the \
+                 head starts outside the turnaround circle (r = {} m), it already coils in to \
+                 the circle without contact; start further out to look for a smaller pitch",
                 problem.radius_m
             ),
         )
@@ -265,9 +265,9 @@ fn feasible_from_the_start(problem: &PitchProblem, lowest_m: f64) -> InputError 
         InputError::new(
             Quantity::PitchSearchFrom,
             format!(
-                "no contact limits the pitch: already at {lowest_m} m, the board width and the \
-                 closest adjacent turns can be, the dragon coils in to the circle without \
-                 touching itself"
+                "no contact limits the pitch: at {lowest_m} m, the board width (adjacent turns \
+                 can be no closer), the dragon already coils in to the circle without touching \
+                 itself"
             ),
         )
     } else {
