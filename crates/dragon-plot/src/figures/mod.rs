@@ -205,6 +205,12 @@ pub fn polygon(
     Ok(())
 }
 
+/// The dashes and gaps of a dashed line `width` units wide, in SVG units: the same for
+/// [`polyline`] and [`fine_polyline`], so both kinds of curve look alike.
+fn dash_pattern(width: u32) -> (u32, u32) {
+    (4 * width + 4, 3 * width + 3)
+}
+
 /// Stroke a polyline clipped to `view`, solid or dashed.
 pub fn polyline(
     chart: &mut Chart<'_, '_>,
@@ -218,12 +224,10 @@ pub fn polyline(
         let pts: Vec<(f64, f64)> = run.iter().map(|p| (p.x, p.y)).collect();
         let style = colour.plotters().stroke_width(width);
         if dashed {
+            let (on, off) = dash_pattern(width);
             chart
                 .draw_series(std::iter::once(plotters::element::DashedPathElement::new(
-                    pts,
-                    (4 * width + 4) as i32,
-                    (3 * width + 3) as i32,
-                    style,
+                    pts, on as i32, off as i32, style,
                 )))
                 .map_err(draw_err)?;
         } else {
@@ -261,7 +265,8 @@ pub fn fine_polyline(
             let _ = write!(d, "{}{:.2} {:.2}", if k == 0 { "M" } else { "L" }, q.x, q.y);
         }
         let dash = if dashed {
-            format!("{} {}", 4 * width + 4, 3 * width + 3)
+            let (on, off) = dash_pattern(width);
+            format!("{on} {off}")
         } else {
             String::new()
         };
