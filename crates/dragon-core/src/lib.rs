@@ -12,6 +12,7 @@ pub mod contact_windows;
 pub mod dragon;
 pub mod error;
 pub mod jump;
+pub mod ratio_slope;
 pub mod rect;
 pub mod roots;
 pub mod route;

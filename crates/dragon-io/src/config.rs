@@ -149,6 +149,8 @@ pub struct Config {
     pub animate: AnimateConfig,
     /// The route of `dragon perform` and friends; the contest route of question 4 if absent.
     pub route: Option<crate::route::RouteConfig>,
+    /// The tempo plan's limits (`dragon tempo`).
+    pub tempo: crate::tempo::TempoConfig,
 }
 
 /// Why a configuration could not be used.

@@ -10,6 +10,7 @@ pub mod labels;
 pub mod limits;
 pub mod route;
 pub mod sweep;
+pub mod tempo;
 pub mod xlsx;
 
 pub use atomic::write_atomic;

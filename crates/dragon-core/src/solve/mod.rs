@@ -4,5 +4,6 @@ pub mod coil;
 pub mod max_speed;
 pub mod min_pitch;
 pub mod perform;
+pub mod tempo;
 pub mod terminate;
 pub mod turnaround;

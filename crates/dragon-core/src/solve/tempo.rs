@@ -1,0 +1,1203 @@
+//! The tempo plan: the fastest head-speed schedule along a route that keeps every handle's
+//! speed at most V and every handle's rate of change of speed within ±A.
+//!
+//! # The model
+//!
+//! With the head at station σ moving at v, handle i moves at rᵢ(σ)·v and its speed changes at
+//! aᵢ = r′ᵢ(σ)·x + rᵢ(σ)·α, where x = v² and α = dv/dt = x′/2 is the head's acceleration.
+//! Both limits, rᵢ²x ≤ V² and −A ≤ aᵢ ≤ A, are linear in (x, α). The ratios are the exact
+//! rigid-bench ratios of question 5 and their slopes r′ᵢ come from [`ratio_slopes`], exactly.
+//!
+//! # Method: reachability over a station grid
+//!
+//! This is time-optimal path parameterisation, solved by reachability analysis in the manner
+//! of TOPP-RA (Pham & Pham, 2018), chosen over numerical integration of the extremal
+//! accelerations because it needs no switch-point search: with 224 handles the maximum-speed
+//! curve has hundreds of kinks (a handle crossing a join makes every r′ behind it jump), and
+//! each would be a singular switch point for integration, while a backward pass of small
+//! linear programmes handles them like any other station.
+//!
+//! - The span is cut into intervals of at most `station_step_m`, and split again at every
+//!   station where some handle crosses a join (found by Brent's method), so that inside an
+//!   interval every rᵢ is smooth. At such a kink station r′ has a value on each side; each
+//!   interval uses the one on its own side.
+//! - On each interval the head's acceleration α is constant, so x is linear in σ and the time
+//!   has a closed form. Both limits are imposed at both ends of every interval ("first-order
+//!   interpolation" in TOPP-RA's terms): 4 half-planes per handle in the (x, α) plane. They
+//!   are pruned to their lower and upper envelopes over the reachable x.
+//! - A backward pass gives each station the largest x from which the end is still reachable
+//!   (a 2-D linear programme: the largest root of a concave piecewise-linear function, found
+//!   by Newton's method from the right, which is exact after a few steps). A forward pass then
+//!   takes the largest admissible α at every station, which TOPP-RA shows is time-optimal for
+//!   the discretised problem.
+//!
+//! # Between stations
+//!
+//! The speed limit must also hold inside each interval, where x is linear and rᵢ is not. Each
+//! interval keeps the handles whose ratio is within 1e-3 of the largest; their rᵢ is modelled
+//! by the cubic Hermite interpolant of the exact values and slopes at its ends (error
+//! Δ⁴·max|r⁗|/384, about 1e-12 at the default step), and the largest rᵢ²x/V² inside is found
+//! by sampling and golden-section search. Where it exceeds 1, that interval's speed caps are
+//! scaled down by the excess and the passes are run again, until no interval exceeds the
+//! limit by more than 1e-12. The acceleration limit is imposed at both ends of each interval;
+//! inside, it can be exceeded only by the curvature of aᵢ over one interval, O(Δ²), which the
+//! tests measure densely.
+//!
+//! With A = ∞ the plan is the envelope V / max rᵢ; held constant, it is question 5's speed,
+//! which [`plan_tempo`] reports beside the plan from [`speed_limit`].
+
+use crate::chain::{Formation, PlaceError};
+use crate::ratio_slope::{CurvatureOverride, ratio_slopes};
+use crate::roots::{brent_root, golden_max};
+use crate::route::Route;
+use crate::segment::{SegmentCurvature, SegmentCurve};
+use crate::solve::perform::{ChainJump, PerformError, Performance, SpeedLimit, speed_limit};
+
+/// Default largest distance between the plan's stations, in metres of head travel.
+pub const STATION_STEP_M: f64 = 0.02;
+
+/// The most stations a plan may have.
+pub const MAX_STATIONS: f64 = 5e6;
+
+/// The limits a plan must keep.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TempoLimits {
+    /// The largest speed of any handle, m/s.
+    pub max_handle_speed_m_s: f64,
+    /// The largest rate of change of any handle's speed, m/s² (may be infinite).
+    pub max_handle_accel_m_s2: f64,
+    /// An optional cap on the head's own speed, m/s.
+    pub max_head_speed_m_s: Option<f64>,
+    /// Whether the head starts and ends the span at rest.
+    pub from_rest: bool,
+}
+
+impl Default for TempoLimits {
+    fn default() -> Self {
+        Self {
+            max_handle_speed_m_s: 2.0,
+            max_handle_accel_m_s2: 0.5,
+            max_head_speed_m_s: None,
+            from_rest: true,
+        }
+    }
+}
+
+/// Which limit holds the plan at a station.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Binding {
+    /// A handle is at the speed limit.
+    HandleSpeed {
+        /// The handle (0-based).
+        handle: usize,
+    },
+    /// A handle's speed changes at the acceleration limit (speeding up or slowing down).
+    HandleAccel {
+        /// The handle (0-based).
+        handle: usize,
+    },
+    /// The head is at its own cap.
+    HeadSpeed,
+    /// The head is at rest (start or end of a plan from rest).
+    Rest,
+}
+
+impl Binding {
+    /// The limit's name: `handle_speed`, `handle_accel`, `head_speed` or `rest`.
+    pub fn limit_name(&self) -> &'static str {
+        match self {
+            Self::HandleSpeed { .. } => "handle_speed",
+            Self::HandleAccel { .. } => "handle_accel",
+            Self::HeadSpeed => "head_speed",
+            Self::Rest => "rest",
+        }
+    }
+
+    /// The handle concerned; the head (0) for the head's own limits.
+    pub fn handle(&self) -> usize {
+        match self {
+            Self::HandleSpeed { handle } | Self::HandleAccel { handle } => *handle,
+            Self::HeadSpeed | Self::Rest => 0,
+        }
+    }
+}
+
+/// One station of the plan.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TempoStation {
+    /// The head's station (route σ), m.
+    pub station_m: f64,
+    /// When the head is there, s from the span's start.
+    pub time_s: f64,
+    /// The head's speed there, m/s.
+    pub head_speed_m_s: f64,
+    /// What holds the plan there.
+    pub binding: Binding,
+}
+
+/// The tempo plan over a performance's span.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TempoPlan {
+    /// The stations, in route order.
+    pub stations: Vec<TempoStation>,
+    /// The head's acceleration (m/s²) at the start and the end of each interval between
+    /// stations; in between it is linear in the station, so v² is quadratic.
+    pub head_accel_m_s2: Vec<[f64; 2]>,
+    /// The planned duration, s.
+    pub time_s: f64,
+    /// The duration with unlimited acceleration (head speed min(V / max rᵢ, head cap)), s.
+    pub envelope_time_s: f64,
+    /// The best constant head speed over the span (question 5 on this route), m/s.
+    pub constant_head_speed_m_s: f64,
+    /// The duration at that constant speed, s.
+    pub constant_time_s: f64,
+    /// The span, as head stations (route σ), m.
+    pub span_m: (f64, f64),
+    /// Passes of the between-stations speed check that tightened some interval.
+    pub refinements: usize,
+    /// Stations placed where a handle crosses a join.
+    pub kink_stations: usize,
+}
+
+impl TempoPlan {
+    /// 1 − time / constant time: the share of the constant-speed duration the plan saves.
+    pub fn saving(&self) -> f64 {
+        1.0 - self.time_s / self.constant_time_s
+    }
+
+    /// The head's station, speed and acceleration at `time_s` after the span's start
+    /// (clamped to the plan).
+    pub fn at_time(&self, time_s: f64) -> (f64, f64, f64) {
+        let s = &self.stations;
+        let k = s
+            .partition_point(|p| p.time_s <= time_s)
+            .clamp(1, s.len() - 1)
+            - 1;
+        let (a, b) = (&s[k], &s[k + 1]);
+        let [aa, ab] = self.head_accel_m_s2[k];
+        let d = b.station_m - a.station_m;
+        let xa = a.head_speed_m_s * a.head_speed_m_s;
+        let tau = (time_s - a.time_s).clamp(0.0, b.time_s - a.time_s);
+        // The time to reach u is increasing in u: bisect for the u reached at τ.
+        let (mut lo, mut hi) = (0.0, d);
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if crossing_time_s(xa, aa, ab, d, mid) <= tau {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+            if hi - lo <= 1e-15 * (1.0 + a.station_m.abs()) {
+                break;
+            }
+        }
+        let u = 0.5 * (lo + hi);
+        let v = x_within(xa, aa, ab, d, u / d).sqrt();
+        (a.station_m + u, v, aa + (ab - aa) * u / d)
+    }
+}
+
+/// Why a plan cannot be made.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TempoError {
+    /// A limit is unusable (bad input): the `[tempo]` key and the reason.
+    Limit {
+        /// The configuration key.
+        key: &'static str,
+        /// Why.
+        reason: String,
+    },
+    /// The performance itself cannot be analysed.
+    Perform(PerformError),
+    /// The chain cannot follow the route: some handle's speed grows without bound.
+    ChainJump(ChainJump),
+}
+
+impl std::fmt::Display for TempoError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Limit { key, reason } => write!(f, "{key}: {reason}"),
+            Self::Perform(e) => e.fmt(f),
+            Self::ChainJump(j) => write!(
+                f,
+                "the chain cannot follow the route at t = {:.3} s (handle {}), so no tempo keeps the handles' speeds bounded",
+                j.time_s, j.handle
+            ),
+        }
+    }
+}
+
+impl std::error::Error for TempoError {}
+
+impl From<PlaceError> for TempoError {
+    fn from(e: PlaceError) -> Self {
+        Self::Perform(PerformError::Place(e))
+    }
+}
+
+fn check_limits(limits: &TempoLimits, station_step_m: f64) -> Result<(), TempoError> {
+    let bad = |key, reason: String| Err(TempoError::Limit { key, reason });
+    let v = limits.max_handle_speed_m_s;
+    if !(v.is_finite() && v > 0.0) {
+        return bad(
+            "tempo.max_handle_speed_m_s",
+            format!("must be a positive number of m/s, got {v}"),
+        );
+    }
+    let a = limits.max_handle_accel_m_s2;
+    if a.is_nan() || a <= 0.0 {
+        return bad(
+            "tempo.max_handle_accel_m_s2",
+            format!("must be a positive number of m/s² (inf for no limit), got {a}"),
+        );
+    }
+    if let Some(h) = limits.max_head_speed_m_s {
+        if !(h.is_finite() && h > 0.0) {
+            return bad(
+                "tempo.max_head_speed_m_s",
+                format!("must be a positive number of m/s, got {h}"),
+            );
+        }
+        if h > v {
+            return bad(
+                "tempo.max_head_speed_m_s",
+                format!(
+                    "{h} m/s is above the handle limit tempo.max_handle_speed_m_s = {v} m/s, and the head is a handle"
+                ),
+            );
+        }
+    }
+    if !(station_step_m.is_finite() && station_step_m > 0.0) {
+        return bad(
+            "tempo.station_step_m",
+            format!("must be a positive number of metres, got {station_step_m}"),
+        );
+    }
+    Ok(())
+}
+
+/// Plan the fastest tempo for performance `p` under `limits`, with stations at most
+/// `station_step_m` apart ([`STATION_STEP_M`] by default). The span is `p`'s.
+pub fn plan_tempo(
+    p: &Performance,
+    limits: &TempoLimits,
+    station_step_m: f64,
+) -> Result<TempoPlan, TempoError> {
+    check_limits(limits, station_step_m)?;
+    let (t0, t1) = p.span_s().map_err(TempoError::Perform)?;
+    let motion = p.motion();
+    let (s0, s1) = (motion.head_sigma_m(t0), motion.head_sigma_m(t1));
+    if !(s0.is_finite() && s1.is_finite() && s1 > s0) {
+        return Err(TempoError::Perform(PerformError::Span(format!(
+            "the span must run forwards along the route, got stations {s0} m to {s1} m"
+        ))));
+    }
+    let count = ((s1 - s0) / station_step_m).ceil();
+    if count > MAX_STATIONS {
+        return Err(TempoError::Limit {
+            key: "tempo.station_step_m",
+            reason: format!(
+                "{station_step_m} m over a {:.0} m span needs {count:.0} stations, more than {MAX_STATIONS:.0}",
+                s1 - s0
+            ),
+        });
+    }
+    let mut held = p.clone();
+    held.max_handle_speed_m_s = limits.max_handle_speed_m_s;
+    let constant = match speed_limit(&held).map_err(TempoError::Perform)? {
+        SpeedLimit::Bounded { head_speed_m_s, .. } => head_speed_m_s,
+        SpeedLimit::Unbounded(j) => return Err(TempoError::ChainJump(j)),
+    };
+    let constant = limits
+        .max_head_speed_m_s
+        .map_or(constant, |h| h.min(constant));
+
+    let count = count.max(1.0) as usize;
+    let grid: Vec<f64> = (0..=count)
+        .map(|k| s0 + (s1 - s0) * k as f64 / count as f64)
+        .collect();
+    let mut intervals = build_intervals(&p.route, &p.dragon, &grid, limits)?;
+    let kink_stations = intervals.len() - count;
+    let envelope_time_s = intervals.iter().map(Interval::envelope_time_s).sum();
+
+    let mut refinements = 0;
+    let plan = loop {
+        let plan = passes(&intervals, limits);
+        if refinements >= 12 || std::env::var("NOREFINE").is_ok() {
+            break plan;
+        }
+        let speeds = tighten_speeds(&mut intervals, &plan, limits);
+        let accels = tighten_accels(&p.route, &p.dragon, &mut intervals, &plan, limits)?;
+        if std::env::var("TEMPO_DEBUG").is_ok() {
+            eprintln!("refine {refinements}: speeds {speeds} accels {accels}");
+        }
+        if !(speeds || accels) {
+            break plan;
+        }
+        refinements += 1;
+    };
+
+    let mut stations = Vec::with_capacity(intervals.len() + 1);
+    let mut head_accel_m_s2 = Vec::with_capacity(intervals.len());
+    let mut time_s = 0.0;
+    for (k, iv) in intervals.iter().enumerate() {
+        stations.push(TempoStation {
+            station_m: iv.sigma_a,
+            time_s,
+            head_speed_m_s: plan.x[k].sqrt(),
+            binding: plan.binding[k],
+        });
+        let (aa, ab, d) = (plan.alpha_a[k], plan.alpha_b[k], iv.delta());
+        head_accel_m_s2.push([aa, ab]);
+        time_s += crossing_time_s(plan.x[k], aa, ab, d, d);
+    }
+    let last = intervals.len();
+    stations.push(TempoStation {
+        station_m: s1,
+        time_s,
+        head_speed_m_s: plan.x[last].sqrt(),
+        binding: plan.binding[last],
+    });
+    if !time_s.is_finite() {
+        return Err(TempoError::Perform(PerformError::Span(
+            "the head cannot move on the span under these limits".into(),
+        )));
+    }
+    Ok(TempoPlan {
+        stations,
+        head_accel_m_s2,
+        time_s,
+        envelope_time_s,
+        constant_head_speed_m_s: constant,
+        constant_time_s: (s1 - s0) / constant,
+        span_m: (s0, s1),
+        refinements,
+        kink_stations,
+    })
+}
+
+/// A constraint line in the (x, α) plane: α ≤ `alpha` + `beta`·x on an upper envelope,
+/// α ≥ … on a lower one, set by `handle`. `alpha` scales with the acceleration limit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Line {
+    alpha: f64,
+    beta: f64,
+    handle: u32,
+}
+
+impl Line {
+    #[inline]
+    fn at(&self, x: f64) -> f64 {
+        self.alpha + self.beta * x
+    }
+}
+
+/// The acceleration limits at one end of an interval: the admissible head accelerations at x
+/// lie between the largest lower line and the smallest upper line.
+#[derive(Clone, Debug, Default)]
+struct EndLimits {
+    upper: Vec<Line>,
+    lower: Vec<Line>,
+    /// The largest x at which the lines leave any admissible α (at `scale` = 1).
+    feasible_x: f64,
+}
+
+impl EndLimits {
+    #[inline]
+    fn upper_at(&self, x: f64, scale: f64) -> (f64, u32) {
+        let mut best = (f64::INFINITY, u32::MAX);
+        for l in &self.upper {
+            let v = scale * l.alpha + l.beta * x;
+            if v < best.0 {
+                best = (v, l.handle);
+            }
+        }
+        best
+    }
+
+    #[inline]
+    fn lower_at(&self, x: f64, scale: f64) -> (f64, u32) {
+        let mut best = (f64::NEG_INFINITY, u32::MAX);
+        for l in &self.lower {
+            let v = scale * l.alpha + l.beta * x;
+            if v > best.0 {
+                best = (v, l.handle);
+            }
+        }
+        best
+    }
+}
+
+/// One interval between stations, with its constraints.
+#[derive(Clone, Debug)]
+struct Interval {
+    sigma_a: f64,
+    sigma_b: f64,
+    /// Speed caps on x at each end, and what sets them.
+    cap_a: f64,
+    cap_b: f64,
+    cap_a_by: Binding,
+    cap_b_by: Binding,
+    /// d/dσ of 1/√cap at each end (inward one-sided), for the envelope integral.
+    slope_inv_a: f64,
+    slope_inv_b: f64,
+    /// Acceleration limits at each end.
+    end_a: EndLimits,
+    end_b: EndLimits,
+    /// Hermite data (r_a, Δ·r′_a, r_b, Δ·r′_b) of the fastest handles.
+    top: Vec<[f64; 4]>,
+    /// Scale on both speed caps from the between-stations speed check.
+    shrink: f64,
+    /// Scale on the acceleration limit from the between-stations acceleration check.
+    accel_scale: f64,
+}
+
+impl Interval {
+    fn delta(&self) -> f64 {
+        self.sigma_b - self.sigma_a
+    }
+
+    /// ∫ max(r/V, 1/V_head) dσ by the trapezoid with its end correction (exact to O(Δ⁴) on a
+    /// smooth envelope).
+    fn envelope_time_s(&self) -> f64 {
+        let d = self.delta();
+        let (fa, fb) = (1.0 / self.cap_a.sqrt(), 1.0 / self.cap_b.sqrt());
+        d * (fa + fb) / 2.0 - d * d * (self.slope_inv_b - self.slope_inv_a) / 12.0
+    }
+}
+
+/// What is known of the formation at one station.
+#[derive(Clone, Debug, Default)]
+struct StationState {
+    sigma: f64,
+    ratios: Vec<f64>,
+    /// dr/dσ on the side before and after the station (equal but at kinks).
+    slopes_before: Vec<f64>,
+    slopes_after: Vec<f64>,
+    segments: Vec<usize>,
+}
+
+struct Evaluator<'a> {
+    route: &'a Route,
+    dragon: &'a crate::dragon::Dragon,
+    formation: Formation,
+}
+
+impl Evaluator<'_> {
+    /// The state at `sigma`; `kink` names a handle exactly on the join into segment `.1`.
+    fn state(
+        &mut self,
+        sigma: f64,
+        kink: Option<(usize, usize)>,
+    ) -> Result<StationState, PlaceError> {
+        self.formation.place(self.route, self.dragon, sigma)?;
+        let h = self.formation.handles();
+        let n = h.len();
+        let mut s = StationState {
+            sigma,
+            ratios: h.iter().map(|h| h.speed_ratio).collect(),
+            slopes_before: vec![0.0; n],
+            slopes_after: vec![0.0; n],
+            segments: h.iter().map(|h| h.at.segment).collect(),
+        };
+        match kink {
+            None => {
+                ratio_slopes(self.route, h, None, &mut s.slopes_after);
+                s.slopes_before.clone_from(&s.slopes_after);
+            }
+            Some((handle, segment)) => {
+                let segs = self.route.segments();
+                let before = &segs[segment - 1];
+                let after = &segs[segment];
+                let side = |curvature_per_m| {
+                    Some(CurvatureOverride {
+                        handle,
+                        curvature_per_m,
+                    })
+                };
+                ratio_slopes(
+                    self.route,
+                    h,
+                    side(before.curvature_per_m(before.end_param())),
+                    &mut s.slopes_before,
+                );
+                ratio_slopes(
+                    self.route,
+                    h,
+                    side(after.curvature_per_m(after.start_param())),
+                    &mut s.slopes_after,
+                );
+            }
+        }
+        Ok(s)
+    }
+
+    /// Head stations inside (a, b) at which some handle crosses a join, with the handle and
+    /// the segment it enters, in route order.
+    fn kinks(&mut self, a: &StationState, b: &StationState) -> Vec<(f64, usize, usize)> {
+        let mut found = Vec::new();
+        for handle in 0..a.segments.len() {
+            for segment in a.segments[handle] + 1..=b.segments[handle] {
+                let join = self.route.segment_start_m(segment);
+                let (route, dragon) = (self.route, self.dragon);
+                let f = &mut self.formation;
+                let lag = |head: f64| match f.place_prefix(route, dragon, head, handle) {
+                    Ok(()) => route.sigma_m(f.handles()[handle].at) - join,
+                    Err(_) => f64::NAN,
+                };
+                if let Some(at) = brent_root(lag, a.sigma, b.sigma, 1e-13) {
+                    // A kink within a hair of a station changes nothing measurable.
+                    if at - a.sigma > 1e-7 && b.sigma - at > 1e-7 {
+                        found.push((at, handle, segment));
+                    }
+                }
+            }
+        }
+        found.sort_by(|x, y| x.0.total_cmp(&y.0));
+        found.dedup_by(|x, y| x.0 - y.0 < 1e-7);
+        found
+    }
+
+    /// Every handle's rate of change of speed relative to `accel` with the head at `sigma`,
+    /// moving with squared speed `x` and acceleration `alpha`: the largest |aᵢ|.
+    fn largest_rate(&mut self, sigma: f64, x: f64, alpha: f64, slopes: &mut Vec<f64>) -> f64 {
+        if self
+            .formation
+            .place(self.route, self.dragon, sigma)
+            .is_err()
+        {
+            return 0.0;
+        }
+        let h = self.formation.handles();
+        slopes.resize(h.len(), 0.0);
+        ratio_slopes(self.route, h, None, slopes);
+        h.iter()
+            .zip(slopes.iter())
+            .map(|(h, s)| (s * x + h.speed_ratio * alpha).abs())
+            .fold(0.0, f64::max)
+    }
+}
+
+/// Run `work` over `0..count` split into contiguous chunks, one per thread, each with its
+/// own evaluator, and concatenate the results in order.
+fn in_parallel<T: Send>(
+    route: &Route,
+    dragon: &crate::dragon::Dragon,
+    count: usize,
+    work: impl Fn(&mut Evaluator, std::ops::Range<usize>) -> Result<Vec<T>, PlaceError> + Sync,
+) -> Result<Vec<T>, PlaceError> {
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(count.div_ceil(64))
+        .max(1);
+    let chunk = count.div_ceil(threads);
+    let work = &work;
+    let results: Vec<Result<Vec<T>, PlaceError>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let range = (t * chunk).min(count)..((t + 1) * chunk).min(count);
+                scope.spawn(move || {
+                    let mut eval = Evaluator {
+                        route,
+                        dragon,
+                        formation: Formation::new(dragon),
+                    };
+                    work(&mut eval, range)
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("a tempo worker panicked"))
+            .collect()
+    });
+    let mut all = Vec::with_capacity(count + count / 16);
+    for r in results {
+        all.extend(r?);
+    }
+    Ok(all)
+}
+
+/// Evaluate every station of `grid` (in parallel), split at kinks, and build the intervals.
+fn build_intervals(
+    route: &Route,
+    dragon: &crate::dragon::Dragon,
+    grid: &[f64],
+    limits: &TempoLimits,
+) -> Result<Vec<Interval>, PlaceError> {
+    in_parallel(route, dragon, grid.len() - 1, |eval, range| {
+        let mut out = Vec::with_capacity(range.len() + 8);
+        if range.is_empty() {
+            return Ok(out);
+        }
+        let mut prev = eval.state(grid[range.start], None)?;
+        for k in range {
+            let next = eval.state(grid[k + 1], None)?;
+            let mut left = prev;
+            for (at, handle, segment) in eval.kinks(&left, &next) {
+                let mid = eval.state(at, Some((handle, segment)))?;
+                out.push(interval(&left, &mid, limits));
+                left = mid;
+            }
+            out.push(interval(&left, &next, limits));
+            prev = next;
+        }
+        Ok(out)
+    })
+}
+
+/// The speed cap on x at one end: min(V²/max r², V_head²), what sets it, and the slope of
+/// 1/√cap there.
+fn cap(ratios: &[f64], slopes: &[f64], limits: &TempoLimits) -> (f64, Binding, f64) {
+    let v = limits.max_handle_speed_m_s;
+    let (mut best, mut handle) = (0.0_f64, 0);
+    for (i, r) in ratios.iter().enumerate() {
+        if r.abs() > best * (1.0 + 1e-12) {
+            best = r.abs();
+            handle = i;
+        }
+    }
+    let by_handles = (v / best).powi(2);
+    match limits.max_head_speed_m_s {
+        Some(h) if h * h <= by_handles => (h * h, Binding::HeadSpeed, 0.0),
+        _ => (
+            by_handles,
+            Binding::HandleSpeed { handle },
+            ratios[handle].signum() * slopes[handle] / v,
+        ),
+    }
+}
+
+/// The acceleration limits −A ≤ r′ᵢx + rᵢα ≤ A of every handle at one end, as envelope lines
+/// over x ∈ [0, reach].
+fn end_limits(ratios: &[f64], slopes: &[f64], accel: f64, reach: f64) -> EndLimits {
+    if !accel.is_finite() {
+        return EndLimits {
+            feasible_x: f64::INFINITY,
+            ..EndLimits::default()
+        };
+    }
+    let mut upper = Vec::with_capacity(ratios.len());
+    let mut lower = Vec::with_capacity(ratios.len());
+    for (i, (&r, &s)) in ratios.iter().zip(slopes).enumerate() {
+        if r == 0.0 {
+            continue;
+        }
+        // −A ≤ s·x + r·α ≤ A, divided by r (flipping for a handle pushed backwards).
+        let (hi, lo) = (
+            Line {
+                alpha: accel / r.abs(),
+                beta: -s / r,
+                handle: i as u32,
+            },
+            Line {
+                alpha: -accel / r.abs(),
+                beta: -s / r,
+                handle: i as u32,
+            },
+        );
+        upper.push(hi);
+        lower.push(lo);
+    }
+    let upper = envelope(upper, reach, false);
+    let lower = envelope(lower, reach, true);
+    let mut end = EndLimits {
+        upper,
+        lower,
+        feasible_x: reach,
+    };
+    let gap = |x: f64| end.upper_at(x, 1.0).0 - end.lower_at(x, 1.0).0;
+    if gap(reach) < 0.0 {
+        // The gap is concave with gap(0) = 2A/r > 0: one root in (0, reach).
+        let (mut lo, mut hi) = (0.0, reach);
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if gap(mid) >= 0.0 {
+                lo = mid
+            } else {
+                hi = mid
+            }
+            if hi - lo <= 1e-15 * hi {
+                break;
+            }
+        }
+        end.feasible_x = lo;
+    }
+    end
+}
+
+fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interval {
+    let delta = b.sigma - a.sigma;
+    let (ra, sa) = (&a.ratios, &a.slopes_after);
+    let (rb, sb) = (&b.ratios, &b.slopes_before);
+    let (cap_a, cap_a_by, slope_inv_a) = cap(ra, sa, limits);
+    let (cap_b, cap_b_by, slope_inv_b) = cap(rb, sb, limits);
+    let accel = limits.max_handle_accel_m_s2;
+    let end_a = end_limits(ra, sa, accel, cap_a);
+    let end_b = end_limits(rb, sb, accel, cap_b);
+
+    // The handles that could be fastest inside the interval.
+    let fastest = ra
+        .iter()
+        .zip(rb)
+        .map(|(x, y)| x.abs().max(y.abs()))
+        .fold(0.0_f64, f64::max);
+    let mut top: Vec<[f64; 4]> = (0..ra.len())
+        .filter(|&i| ra[i].abs().max(rb[i].abs()) >= fastest * (1.0 - 1e-3))
+        .map(|i| {
+            [
+                ra[i].abs(),
+                ra[i].signum() * delta * sa[i],
+                rb[i].abs(),
+                rb[i].signum() * delta * sb[i],
+            ]
+        })
+        .collect();
+    top.sort_by(|x, y| y[0].max(y[2]).total_cmp(&x[0].max(x[2])));
+    top.truncate(6);
+    Interval {
+        sigma_a: a.sigma,
+        sigma_b: b.sigma,
+        cap_a,
+        cap_b,
+        cap_a_by,
+        cap_b_by,
+        slope_inv_a,
+        slope_inv_b,
+        end_a,
+        end_b,
+        top,
+        shrink: 1.0,
+        accel_scale: 1.0,
+    }
+}
+
+/// Keep only the lines on the lower envelope (`max = false`: α ≤ min of lines) or upper
+/// envelope (`max = true`: α ≥ max of lines) over x ∈ [0, reach].
+fn envelope(mut lines: Vec<Line>, reach: f64, max: bool) -> Vec<Line> {
+    if lines.len() <= 1 {
+        return lines;
+    }
+    let reach = if reach.is_finite() { reach } else { 1e12 };
+    // Work on a min-envelope; negate for a max.
+    let sign = if max { -1.0 } else { 1.0 };
+    for l in &mut lines {
+        l.alpha *= sign;
+        l.beta *= sign;
+    }
+    // A line on the envelope touches it at some x* and so is, at one end at least, no higher
+    // than the envelope's largest value, which no line's larger end value can exceed.
+    let ceiling = lines
+        .iter()
+        .map(|l| l.alpha.max(l.at(reach)))
+        .fold(f64::INFINITY, f64::min);
+    lines.retain(|l| l.alpha.min(l.at(reach)) <= ceiling);
+    // Over increasing x the minimal line's slope falls: sort by slope, steepest first.
+    lines.sort_by(|a, b| b.beta.total_cmp(&a.beta).then(a.alpha.total_cmp(&b.alpha)));
+    lines.dedup_by(|next, kept| next.beta == kept.beta);
+    let cross = |a: &Line, b: &Line| (b.alpha - a.alpha) / (a.beta - b.beta);
+    let mut hull: Vec<Line> = Vec::with_capacity(lines.len());
+    for l in lines {
+        while let Some(last) = hull.last() {
+            // The newcomer (smaller slope) is below `last` from x = cross onwards.
+            let x = cross(last, &l);
+            if x <= 0.0 {
+                hull.pop();
+                continue;
+            }
+            if hull.len() >= 2 && x <= cross(&hull[hull.len() - 2], last) {
+                hull.pop();
+                continue;
+            }
+            break;
+        }
+        if hull.is_empty() || cross(hull.last().expect("non-empty"), &l) < reach {
+            hull.push(l);
+        }
+    }
+    for l in &mut hull {
+        l.alpha *= sign;
+        l.beta *= sign;
+    }
+    hull
+}
+
+/// The largest x in [0, hi] with `ok(x)`, for a predicate true on an interval from 0.
+fn largest_where(hi: f64, ok: impl Fn(f64) -> bool) -> f64 {
+    if ok(hi) {
+        return hi;
+    }
+    let (mut lo, mut hi) = (0.0, hi);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if ok(mid) {
+            lo = mid
+        } else {
+            hi = mid
+        }
+        if hi - lo <= 4.0 * f64::EPSILON * hi {
+            break;
+        }
+    }
+    lo
+}
+
+/// The head's squared speed x and acceleration α at each end of every interval: between its
+/// ends α is linear in σ, so x is quadratic and x_b = x_a + Δ(α_a + α_b).
+#[derive(Clone, Debug)]
+struct Passes {
+    x: Vec<f64>,
+    alpha_a: Vec<f64>,
+    alpha_b: Vec<f64>,
+    binding: Vec<Binding>,
+}
+
+/// The backward pass (the largest x at every station from which the end is reachable) and the
+/// forward pass (from each station the largest reachable x at the next), both exact up to
+/// bisection on monotone piecewise-linear functions.
+///
+/// With the head's acceleration αₐ at the start of an interval and α_b at its end,
+/// w = xₐ + Δαₐ = x_b − Δα_b. For Δ·|r′/r| < 1, which every interval keeps, xₐ ↦ xₐ + Δαₐ and
+/// x_b ↦ x_b − Δα_b are increasing over each end's admissible accelerations, so each
+/// reachability question is one root of an increasing function.
+fn passes(intervals: &[Interval], limits: &TempoLimits) -> Passes {
+    let n = intervals.len();
+    let mut reachable = vec![0.0; n + 1];
+    reachable[n] = if limits.from_rest {
+        0.0
+    } else {
+        let last = &intervals[n - 1];
+        (last.cap_b * last.shrink).min(last.end_b.feasible_x)
+    };
+    for k in (0..n).rev() {
+        let iv = &intervals[k];
+        let (d, sc) = (iv.delta(), iv.accel_scale);
+        let hi_b = reachable[k + 1]
+            .min(iv.cap_b * iv.shrink)
+            .min(iv.end_b.feasible_x);
+        // The largest w any admissible end state reaches: x_b − Δ·(lowest α_b) at x_b = hi_b.
+        let w_hi = hi_b - d * iv.end_b.lower_at(hi_b, sc).0;
+        let top = (iv.cap_a * iv.shrink).min(iv.end_a.feasible_x);
+        reachable[k] = largest_where(top, |x| {
+            let (lo, _) = iv.end_a.lower_at(x, sc);
+            let (up, _) = iv.end_a.upper_at(x, sc);
+            lo <= up && x + d * lo <= w_hi
+        });
+    }
+    let mut x = vec![0.0; n + 1];
+    let mut alpha_a = vec![0.0; n];
+    let mut alpha_b = vec![0.0; n];
+    let mut binding = vec![Binding::Rest; n + 1];
+    x[0] = if limits.from_rest { 0.0 } else { reachable[0] };
+    for k in 0..n {
+        let iv = &intervals[k];
+        let (d, sc) = (iv.delta(), iv.accel_scale);
+        let xa = x[k];
+        let (up_a, up_handle) = iv.end_a.upper_at(xa, sc);
+        let (lo_a, lo_handle) = iv.end_a.lower_at(xa, sc);
+        let w_max = xa + d * up_a;
+        let hi_b = reachable[k + 1]
+            .min(iv.cap_b * iv.shrink)
+            .min(iv.end_b.feasible_x);
+        let xb = largest_where(hi_b, |y| y - d * iv.end_b.upper_at(y, sc).0 <= w_max);
+        // Any w in this range reaches x_b. Take the chord (equal accelerations at both ends)
+        // where it is admissible: it keeps x inside the interval between its end values
+        // instead of bulging above them.
+        let w_hi = w_max.min(xb - d * iv.end_b.lower_at(xb, sc).0);
+        let w_lo = (xa + d * lo_a).max(xb - d * iv.end_b.upper_at(xb, sc).0);
+        let w = (0.5 * (xa + xb)).min(w_hi).max(w_lo.min(w_hi));
+        let (aa, ab) = if d > 0.0 {
+            ((w - xa) / d, (xb - w) / d)
+        } else {
+            (0.0, 0.0)
+        };
+        x[k + 1] = xb;
+        alpha_a[k] = if aa.is_finite() { aa } else { 0.0 };
+        alpha_b[k] = if ab.is_finite() { ab } else { 0.0 };
+        let tol = 1e-9 * (1.0 + up_a.abs().min(1e6));
+        binding[k] = if k == 0 && limits.from_rest {
+            Binding::Rest
+        } else if xa >= iv.cap_a * iv.shrink * (1.0 - 1e-9) {
+            iv.cap_a_by
+        } else if up_handle != u32::MAX && aa >= up_a - tol {
+            Binding::HandleAccel {
+                handle: up_handle as usize,
+            }
+        } else if lo_handle != u32::MAX && aa <= lo_a + tol {
+            Binding::HandleAccel {
+                handle: lo_handle as usize,
+            }
+        } else {
+            iv.cap_b_by
+        };
+    }
+    binding[n] = if limits.from_rest {
+        Binding::Rest
+    } else {
+        intervals[n - 1].cap_b_by
+    };
+    Passes {
+        x,
+        alpha_a,
+        alpha_b,
+        binding,
+    }
+}
+
+/// x at fraction λ of an interval of length `d`, from its start state.
+#[inline]
+fn x_within(xa: f64, aa: f64, ab: f64, d: f64, lambda: f64) -> f64 {
+    let u = lambda * d;
+    (xa + 2.0 * aa * u + (ab - aa) * u * u / d.max(f64::MIN_POSITIVE)).max(0.0)
+}
+
+/// The between-stations speed check: scale down the caps of every interval where a fast
+/// handle's Hermite-modelled ratio exceeds the limit inside. Returns whether any changed.
+fn tighten_speeds(intervals: &mut [Interval], plan: &Passes, limits: &TempoLimits) -> bool {
+    let v2 = limits.max_handle_speed_m_s.powi(2);
+    let mut changed = false;
+    for (k, iv) in intervals.iter_mut().enumerate() {
+        let (xa, xb) = (plan.x[k], plan.x[k + 1]);
+        if xa < 0.999 * iv.cap_a * iv.shrink && xb < 0.999 * iv.cap_b * iv.shrink {
+            continue;
+        }
+        let (aa, ab, d) = (plan.alpha_a[k], plan.alpha_b[k], iv.delta());
+        let mut worst = 0.0_f64;
+        for h in &iv.top {
+            let excess = |lambda: f64| {
+                let r = hermite(h, lambda);
+                x_within(xa, aa, ab, d, lambda) * r * r / v2
+            };
+            let samples = 16;
+            let (mut best_l, mut best) = (0.0, excess(0.0));
+            for j in 1..=samples {
+                let l = j as f64 / samples as f64;
+                let e = excess(l);
+                if e > best {
+                    (best_l, best) = (l, e);
+                }
+            }
+            let lo = (best_l - 1.0 / samples as f64).max(0.0);
+            let hi = (best_l + 1.0 / samples as f64).min(1.0);
+            let (_, refined) = golden_max(excess, lo, hi, 1e-9);
+            worst = worst.max(best.max(refined));
+        }
+        if worst > 1.0 + 1e-12 {
+            iv.shrink /= worst * (1.0 + 1e-12);
+            changed = true;
+        }
+    }
+    changed
+}
+
+/// The between-stations acceleration check: at the middle of every interval where the plan
+/// rides an acceleration limit, every handle's rate of change of speed from the formation
+/// there; where the parabola through the ends and the middle peaks above the limit, that
+/// interval's limit is scaled down by the excess. Returns whether any changed.
+fn tighten_accels(
+    route: &Route,
+    dragon: &crate::dragon::Dragon,
+    intervals: &mut [Interval],
+    plan: &Passes,
+    limits: &TempoLimits,
+) -> Result<bool, PlaceError> {
+    let accel = limits.max_handle_accel_m_s2;
+    if !accel.is_finite() {
+        return Ok(false);
+    }
+    let candidates: Vec<usize> = (0..intervals.len())
+        .filter(|&k| {
+            matches!(plan.binding[k], Binding::HandleAccel { .. })
+                || matches!(plan.binding[k + 1], Binding::HandleAccel { .. })
+        })
+        .collect();
+    let ivs = &*intervals;
+    let excess: Vec<(usize, f64)> = in_parallel(route, dragon, candidates.len(), |eval, range| {
+        let mut slopes = Vec::new();
+        let mut out = Vec::new();
+        for &k in &candidates[range] {
+            let iv = &ivs[k];
+            let xa = plan.x[k];
+            let (aa, ab, d) = (plan.alpha_a[k], plan.alpha_b[k], iv.delta());
+            let mid = eval.largest_rate(
+                iv.sigma_a + 0.5 * d,
+                x_within(xa, aa, ab, d, 0.5),
+                0.5 * (aa + ab),
+                &mut slopes,
+            );
+            // The ends hold at most the (scaled) limit: a middle value above it means a peak
+            // inside, whose height the parabola through the three estimates.
+            let end = accel * iv.accel_scale;
+            if mid > end {
+                let peak = mid + (mid - end) / 8.0;
+                if peak > accel * (1.0 + 1e-9) {
+                    out.push((k, peak / accel));
+                }
+            }
+        }
+        Ok(out)
+    })?;
+    if std::env::var("TEMPO_DEBUG").is_ok() {
+        eprintln!(
+            "accel excess at {} intervals, worst {:e}",
+            excess.len(),
+            excess.iter().map(|e| e.1).fold(0.0, f64::max) - 1.0
+        );
+    }
+    for &(k, ratio) in &excess {
+        intervals[k].accel_scale /= ratio * (1.0 + 1e-9);
+        intervals[k].accel_scale = intervals[k].accel_scale.min(1.0);
+    }
+    Ok(!excess.is_empty())
+}
+
+/// The time to cross an interval: ∫ dσ/√x with x quadratic, by Gauss–Legendre on each half
+/// after u = s² from the nearer end, which removes the 1/√u of a start or stop at rest.
+fn crossing_time_s(xa: f64, aa: f64, ab: f64, d: f64, upto: f64) -> f64 {
+    const NODES: [(f64, f64); 4] = [
+        (0.339_981_043_584_856, 0.652_145_154_862_546),
+        (-0.339_981_043_584_856, 0.652_145_154_862_546),
+        (0.861_136_311_594_053, 0.347_854_845_137_454),
+        (-0.861_136_311_594_053, 0.347_854_845_137_454),
+    ];
+    let x = |u: f64| x_within(xa, aa, ab, d, u / d);
+    let upto = upto.clamp(0.0, d);
+    // From the start: u = h s², s ∈ [0, 1], du = 2 h s ds.
+    let half = (0.5 * d).min(upto);
+    let mut t = 0.0;
+    for (z, w) in NODES {
+        let s = 0.5 * (z + 1.0);
+        let xv = x(half * s * s);
+        if xv > 0.0 {
+            t += 0.5 * w * 2.0 * half * s / xv.sqrt();
+        }
+    }
+    if upto > 0.5 * d {
+        // From the end backwards over [d/2, upto]: u = d − g s², s ∈ [s₀, 1].
+        let g = 0.5 * d;
+        let s0 = ((d - upto) / g).sqrt();
+        for (z, w) in NODES {
+            let s = s0 + (1.0 - s0) * 0.5 * (z + 1.0);
+            let xv = x(d - g * s * s);
+            if xv > 0.0 {
+                t += (1.0 - s0) * 0.5 * w * 2.0 * g * s / xv.sqrt();
+            }
+        }
+    }
+    t
+}
+
+/// The cubic Hermite interpolant of (r_a, Δr′_a, r_b, Δr′_b) at λ ∈ [0, 1].
+#[inline]
+fn hermite(h: &[f64; 4], l: f64) -> f64 {
+    let (l2, l3) = (l * l, l * l * l);
+    (2.0 * l3 - 3.0 * l2 + 1.0) * h[0]
+        + (l3 - 2.0 * l2 + l) * h[1]
+        + (-2.0 * l3 + 3.0 * l2) * h[2]
+        + (l3 - l2) * h[3]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn envelope_keeps_only_the_lines_that_bind() {
+        let lines = vec![
+            Line {
+                alpha: 1.0,
+                beta: 0.0,
+                handle: 0,
+            },
+            Line {
+                alpha: 3.0,
+                beta: -1.0,
+                handle: 1,
+            },
+            // Above the others everywhere on [0, 10].
+            Line {
+                alpha: 5.0,
+                beta: 0.1,
+                handle: 2,
+            },
+            Line {
+                alpha: 10.0,
+                beta: -2.0,
+                handle: 3,
+            },
+        ];
+        let kept = envelope(lines.clone(), 10.0, false);
+        let names: Vec<u32> = kept.iter().map(|l| l.handle).collect();
+        assert_eq!(names, vec![0, 1, 3]);
+        for x in [0.0, 1.0, 2.5, 4.0, 7.0, 10.0] {
+            let full = lines.iter().map(|l| l.at(x)).fold(f64::INFINITY, f64::min);
+            let end = EndLimits {
+                upper: kept.clone(),
+                ..EndLimits::default()
+            };
+            assert_eq!(end.upper_at(x, 1.0).0, full, "at x = {x}");
+        }
+        let kept = envelope(lines.clone(), 10.0, true);
+        for x in [0.0, 1.0, 2.5, 4.0, 7.0, 10.0] {
+            let full = lines
+                .iter()
+                .map(|l| l.at(x))
+                .fold(f64::NEG_INFINITY, f64::max);
+            let end = EndLimits {
+                lower: kept.clone(),
+                ..EndLimits::default()
+            };
+            assert_eq!(end.lower_at(x, 1.0).0, full, "at x = {x}");
+        }
+    }
+
+    #[test]
+    fn hermite_reproduces_a_cubic() {
+        let f = |t: f64| 1.0 + 0.3 * t - 0.2 * t * t + 0.05 * t * t * t;
+        let df = |t: f64| 0.3 - 0.4 * t + 0.15 * t * t;
+        let h = [f(0.0), df(0.0), f(1.0), df(1.0)];
+        for l in [0.0, 0.2, 0.5, 0.9, 1.0] {
+            assert!((hermite(&h, l) - f(l)).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn bad_limits_name_their_key() {
+        let cases = [
+            (
+                TempoLimits {
+                    max_handle_accel_m_s2: 0.0,
+                    ..Default::default()
+                },
+                "tempo.max_handle_accel_m_s2",
+            ),
+            (
+                TempoLimits {
+                    max_handle_accel_m_s2: f64::NAN,
+                    ..Default::default()
+                },
+                "tempo.max_handle_accel_m_s2",
+            ),
+            (
+                TempoLimits {
+                    max_handle_speed_m_s: f64::NAN,
+                    ..Default::default()
+                },
+                "tempo.max_handle_speed_m_s",
+            ),
+            (
+                TempoLimits {
+                    max_head_speed_m_s: Some(2.5),
+                    ..Default::default()
+                },
+                "tempo.max_head_speed_m_s",
+            ),
+        ];
+        for (limits, key) in cases {
+            match check_limits(&limits, STATION_STEP_M) {
+                Err(TempoError::Limit { key: k, .. }) => assert_eq!(k, key),
+                other => panic!("{limits:?}: {other:?}"),
+            }
+        }
+    }
+}

@@ -1,0 +1,164 @@
+//! The tempo plan against its invariants: question 5 when held constant, the envelope
+//! integral with unlimited acceleration, a dense check of both limits over the written plan,
+//! the trapezoidal profile on a straight line, and convergence under grid refinement.
+
+use dragon_core::Formation;
+use dragon_core::ratio_slope::ratio_slopes;
+use dragon_core::solve::perform::Performance;
+use dragon_core::solve::tempo::{TempoLimits, TempoPlan, plan_tempo};
+use dragon_io::config::Config;
+
+fn contest() -> Performance {
+    Config::default().performance().unwrap()
+}
+
+fn plan(p: &Performance, limits: TempoLimits, step_m: f64) -> TempoPlan {
+    plan_tempo(p, &limits, step_m).unwrap()
+}
+
+/// ∫ max_i r_i(σ)/V dσ over the span by composite Simpson on a 2 mm grid: an independent
+/// evaluation of the envelope time.
+fn envelope_integral(p: &Performance, span: (f64, f64), v: f64) -> f64 {
+    let n = (((span.1 - span.0) / 0.002).ceil() as usize).next_multiple_of(2);
+    let h = (span.1 - span.0) / n as f64;
+    let mut f = Formation::new(&p.dragon);
+    let mut sum = 0.0;
+    for k in 0..=n {
+        f.place(&p.route, &p.dragon, span.0 + h * k as f64).unwrap();
+        let r = f
+            .handles()
+            .iter()
+            .map(|h| h.speed_ratio.abs())
+            .fold(0.0, f64::max);
+        let w = if k == 0 || k == n {
+            1.0
+        } else if k % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        sum += w * r / v;
+    }
+    sum * h / 3.0
+}
+
+#[test]
+fn constant_plan_is_question_five_on_the_contest_route() {
+    let p = contest();
+    let t = plan(&p, TempoLimits::default(), 0.05);
+    assert!(
+        (t.constant_head_speed_m_s - 1.246266358).abs() < 1e-9,
+        "{}",
+        t.constant_head_speed_m_s
+    );
+    let length = t.span_m.1 - t.span_m.0;
+    assert!((t.constant_time_s - length / t.constant_head_speed_m_s).abs() < 1e-9);
+    assert!(t.time_s < t.constant_time_s, "{} s", t.time_s);
+    assert!(t.envelope_time_s < t.time_s);
+}
+
+#[test]
+fn unlimited_acceleration_follows_the_envelope() {
+    let p = contest();
+    let limits = TempoLimits {
+        max_handle_accel_m_s2: 1e6,
+        ..TempoLimits::default()
+    };
+    let t = plan(&p, limits, dragon_core::solve::tempo::STATION_STEP_M);
+    let exact = envelope_integral(&p, t.span_m, 2.0);
+    let rel = (t.time_s - exact).abs() / exact;
+    assert!(
+        rel < 1e-6,
+        "plan {} s, envelope {exact} s: {rel:e}",
+        t.time_s
+    );
+    let rel = (t.envelope_time_s - exact).abs() / exact;
+    assert!(
+        rel < 1e-6,
+        "reported envelope {} s: {rel:e}",
+        t.envelope_time_s
+    );
+}
+
+/// Every handle's speed and rate of change of speed along the plan, 0.01 s apart (with the
+/// exact ratio slopes), over the part of the span where the S-turn makes them change.
+#[test]
+fn dense_check_keeps_both_limits() {
+    let p = contest();
+    let limits = TempoLimits::default();
+    let t = plan(&p, limits, dragon_core::solve::tempo::STATION_STEP_M);
+    let (v_max, a_max) = (limits.max_handle_speed_m_s, limits.max_handle_accel_m_s2);
+    let mut f = Formation::new(&p.dragon);
+    let mut slopes = vec![0.0; p.dragon.handles()];
+    let (mut worst_speed, mut worst_accel) = (0.0_f64, 0.0_f64);
+    let count = (t.time_s / 0.01) as usize;
+    for k in 0..=count {
+        let (station, v, accel) = t.at_time(k as f64 * 0.01);
+        // The coils far from the turn change slowly: check every 10th sample there.
+        let near_turn = (station - t.span_m.0) > 280.0 && (station - t.span_m.0) < 800.0;
+        if !near_turn && k % 10 != 0 {
+            continue;
+        }
+        f.place(&p.route, &p.dragon, station).unwrap();
+        ratio_slopes(&p.route, f.handles(), None, &mut slopes);
+        for (h, s) in f.handles().iter().zip(&slopes) {
+            let speed = h.speed_ratio.abs() * v;
+            let rate = (s * v * v + h.speed_ratio * accel).abs();
+            worst_speed = worst_speed.max(speed / v_max);
+            worst_accel = worst_accel.max(rate / a_max);
+        }
+    }
+    assert!(worst_speed <= 1.0 + 1e-9, "speed / V = {worst_speed}");
+    assert!(worst_accel <= 1.0 + 1e-6, "accel / A = {worst_accel}");
+}
+
+#[test]
+fn straight_line_gives_the_trapezoidal_profile() {
+    let config: Config = Config::from_toml(
+        r#"
+        [dragon]
+        benches = 20
+        [route]
+        [[route.segment]]
+        kind = "line"
+        length_m = 200.0
+        "#,
+        "test",
+    )
+    .unwrap();
+    let p = config.performance().unwrap();
+    for (v, a) in [(2.0, 0.5), (1.5, 0.1), (2.0, 0.004)] {
+        let limits = TempoLimits {
+            max_handle_speed_m_s: v,
+            max_handle_accel_m_s2: a,
+            ..TempoLimits::default()
+        };
+        let t = plan(&p, limits, 0.05);
+        let length = t.span_m.1 - t.span_m.0;
+        // Accelerate at a, cruise at v, brake at a; or, if too short, a triangle.
+        let expected = if length >= v * v / a {
+            length / v + v / a
+        } else {
+            2.0 * (length / a).sqrt()
+        };
+        assert!(
+            (t.time_s - expected).abs() < 1e-9 * expected,
+            "v {v}, a {a}: {} s against {expected} s",
+            t.time_s
+        );
+    }
+}
+
+#[test]
+fn planned_time_converges_as_the_grid_is_refined() {
+    let p = contest();
+    let coarse = plan(&p, TempoLimits::default(), 0.04).time_s;
+    let default = plan(&p, TempoLimits::default(), 0.02).time_s;
+    let fine = plan(&p, TempoLimits::default(), 0.01).time_s;
+    let rel = (default - fine).abs() / fine;
+    eprintln!("planned time: {coarse} s (0.04 m), {default} s (0.02 m), {fine} s (0.01 m)");
+    assert!(
+        rel < 1e-6,
+        "default {default} s against fine {fine} s: {rel:e}"
+    );
+}
