@@ -98,6 +98,17 @@ enum Command {
         #[command(flatten)]
         flags: RouteSet,
     },
+    /// The fastest head-speed schedule along the route under handle speed and acceleration
+    /// limits: tempo.csv, tempo.xlsx, tempo.svg, tempo.png.
+    #[command(
+        after_help = "Example:\n  dragon tempo --max-accel 0.5\n  dragon tempo --route routes/parade.toml --max-accel inf"
+    )]
+    Tempo {
+        #[command(flatten)]
+        args: cmd::tempo::TempoArgs,
+        #[command(flatten)]
+        flags: RouteSet,
+    },
     /// Any answer over one or two configuration keys, in parallel: map.csv, map.svg, map.png.
     #[command(
         after_help = "Example:\n  dragon map --x turn.radius_m=2.8:4.5:0.05 --y turn.ratio=1:3:0.1 --z max-speed.head_speed_m_s"
@@ -164,6 +175,9 @@ fn run(cli: Cli) -> Result<(), CliError> {
         }
         Command::Perform { args, flags } => {
             cmd::perform::run(args, flags.common().context(Section::Turn)?)
+        }
+        Command::Tempo { args, flags } => {
+            cmd::tempo::run(args, flags.common().context(Section::Turn)?)
         }
         Command::Map { args, flags } => cmd::map::run(args, &flags.common()),
         Command::FloorPlan { args, flags } => {
@@ -334,7 +348,14 @@ mod tests {
         let turn = long_flags("turn");
         assert!(turn.iter().any(|g| g == "ratio"));
         assert!(!turn.iter().any(|g| g == "start-turn" || g == "route"));
-        for sub in ["perform", "animate", "max-speed", "floor-plan", "serve"] {
+        for sub in [
+            "perform",
+            "animate",
+            "max-speed",
+            "floor-plan",
+            "serve",
+            "tempo",
+        ] {
             assert!(
                 long_flags(sub).iter().any(|g| g == "route"),
                 "{sub} lacks --route"

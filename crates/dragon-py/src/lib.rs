@@ -210,6 +210,18 @@ fn perform<'py>(
     document(py, config, dragon_io::document::perform)
 }
 
+/// The tempo plan: the fastest head-speed schedule along the route in force under
+/// ``[tempo]``'s handle speed and acceleration limits.
+///
+/// Returns the document of ``dragon tempo --json`` (without ``files``): ``time_s``,
+/// ``constant`` (``head_speed_m_s``, ``time_s``), ``envelope_time_s``, ``saving`` and the
+/// ``profile`` (``station_m``, ``time_s``, ``head_speed_m_s``, ``binding``) at every station.
+#[pyfunction]
+#[pyo3(signature = (config=None))]
+fn tempo<'py>(py: Python<'py>, config: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyAny>> {
+    document(py, config, dragon_io::tempo::tempo)
+}
+
 /// Read a TOML configuration file into the dict that ``config`` arguments take.
 ///
 /// The file is checked as ``dragon --config FILE`` checks it: a bad value raises
@@ -260,6 +272,7 @@ fn bench_dragon(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(turn, m)?)?;
     m.add_function(wrap_pyfunction!(max_speed, m)?)?;
     m.add_function(wrap_pyfunction!(perform, m)?)?;
+    m.add_function(wrap_pyfunction!(tempo, m)?)?;
     m.add_function(wrap_pyfunction!(route_table, m)?)?;
     m.add_function(wrap_pyfunction!(load_config, m)?)?;
     m.add_function(wrap_pyfunction!(parse_config, m)?)?;

@@ -146,7 +146,14 @@ pub struct SlowJob {
 }
 
 /// The slow endpoints: the question documents and the workbooks.
-const DOCUMENTS: [&str; 5] = ["collide", "min-pitch", "turn", "max-speed", "perform"];
+const DOCUMENTS: [&str; 6] = [
+    "collide",
+    "min-pitch",
+    "turn",
+    "max-speed",
+    "perform",
+    "tempo",
+];
 
 impl Api {
     /// A handler with these limits; the page starts from the configuration `initial` (the
@@ -324,7 +331,7 @@ impl Api {
             other => Err(ApiError {
                 status: 404,
                 message: format!(
-                    "/api/{other}: no such endpoint (formation, motion, first-contact, collide, min-pitch, turn, max-speed, perform, workbook, parse-toml, initial-config, examples)"
+                    "/api/{other}: no such endpoint (formation, motion, first-contact, collide, min-pitch, turn, max-speed, perform, tempo, workbook, parse-toml, initial-config, examples)"
                 ),
             }),
         }
@@ -399,6 +406,7 @@ pub fn document(endpoint: &str, config: &Config) -> Result<Value, ApiError> {
         "turn" => document::turn(config),
         "max-speed" => document::max_speed(config),
         "perform" => document::perform(config),
+        "tempo" => dragon_io::tempo::tempo(config),
         other => {
             return Err(ApiError {
                 status: 404,

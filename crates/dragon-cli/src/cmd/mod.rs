@@ -12,4 +12,5 @@ pub mod perform;
 pub mod plot;
 pub mod serve;
 pub mod solve;
+pub mod tempo;
 pub mod turn;

@@ -131,6 +131,8 @@ pub struct TempoStation {
     pub time_s: f64,
     /// The head's speed there, m/s.
     pub head_speed_m_s: f64,
+    /// The speed envelope there: min(V / max rᵢ, head cap), m/s.
+    pub envelope_m_s: f64,
     /// What holds the plan there.
     pub binding: Binding,
 }
@@ -312,25 +314,78 @@ pub fn plan_tempo(
         .max_head_speed_m_s
         .map_or(constant, |h| h.min(constant));
 
-    let count = count.max(1.0) as usize;
-    let grid: Vec<f64> = (0..=count)
-        .map(|k| s0 + (s1 - s0) * k as f64 / count as f64)
+    let coarse = ((count / COARSE_FACTOR as f64).ceil() as usize).max(1);
+    let grid: Vec<f64> = (0..=coarse)
+        .map(|k| s0 + (s1 - s0) * k as f64 / coarse as f64)
         .collect();
     let mut intervals = build_intervals(&p.route, &p.dragon, &grid, limits)?;
-    let kink_stations = intervals.len() - count;
-    let envelope_time_s = intervals.iter().map(Interval::envelope_time_s).sum();
+    let kink_stations = intervals.iter().filter(|iv| iv.ends_at_kink).count();
 
+    // Where the plan changes what binds it inside a plain coarse interval (setting off,
+    // braking, reaching the envelope), cut that interval to the fine step; at a start or a
+    // stop at rest, also grade the cuts geometrically towards the resting end, so that a
+    // short burst of acceleration is resolved however short it is.
+    {
+        let first = passes(&intervals, limits);
+        let n = intervals.len();
+        let fine: Vec<f64> = (1..COARSE_FACTOR)
+            .map(|j| j as f64 / COARSE_FACTOR as f64)
+            .collect();
+        let graded = |towards_start: bool| -> Vec<f64> {
+            let mut cuts: Vec<f64> = (1..48).map(|j| 0.5f64.powi(j)).collect();
+            cuts.extend(fine.iter().copied());
+            if !towards_start {
+                cuts = cuts.iter().map(|c| 1.0 - c).collect();
+            }
+            cuts.sort_by(f64::total_cmp);
+            cuts.dedup();
+            cuts.retain(|&c| c > 0.0 && c < 1.0);
+            cuts
+        };
+        let which: Vec<(usize, Vec<f64>)> = (0..n)
+            .filter(|&k| intervals[k].refinable)
+            .filter_map(|k| {
+                let name = |b: Binding| b.limit_name();
+                if limits.from_rest && k == 0 {
+                    Some((k, graded(true)))
+                } else if limits.from_rest && k == n - 1 {
+                    Some((k, graded(false)))
+                } else if name(first.binding[k]) != name(first.binding[k + 1]) {
+                    Some((k, fine.clone()))
+                } else {
+                    None
+                }
+            })
+            .collect();
+        if !which.is_empty() {
+            intervals = split_intervals(&p.route, &p.dragon, intervals, &which, limits)?;
+        }
+    }
+    let envelope_time_s = intervals.iter().map(Interval::envelope_time_s).sum();
     let mut refinements = 0;
+    let mut focus: Option<Vec<usize>> = None;
     let plan = loop {
         let plan = passes(&intervals, limits);
-        if refinements >= 12 || std::env::var("NOREFINE").is_ok() {
+        if refinements >= 12 {
             break plan;
         }
         let speeds = tighten_speeds(&mut intervals, &plan, limits);
-        let accels = tighten_accels(&p.route, &p.dragon, &mut intervals, &plan, limits)?;
-        if std::env::var("TEMPO_DEBUG").is_ok() {
-            eprintln!("refine {refinements}: speeds {speeds} accels {accels}");
-        }
+        let flagged = tighten_accels(
+            &p.route,
+            &p.dragon,
+            &mut intervals,
+            &plan,
+            limits,
+            focus.as_deref(),
+        )?;
+        let accels = !flagged.is_empty();
+        // Scaling one interval moves the plan only near it: check there again next time.
+        let mut next: Vec<usize> = flagged
+            .iter()
+            .flat_map(|&k| k.saturating_sub(2)..(k + 3).min(intervals.len()))
+            .collect();
+        next.dedup();
+        focus = if speeds { None } else { Some(next) };
         if !(speeds || accels) {
             break plan;
         }
@@ -345,6 +400,7 @@ pub fn plan_tempo(
             station_m: iv.sigma_a,
             time_s,
             head_speed_m_s: plan.x[k].sqrt(),
+            envelope_m_s: iv.cap_a.sqrt(),
             binding: plan.binding[k],
         });
         let (aa, ab, d) = (plan.alpha_a[k], plan.alpha_b[k], iv.delta());
@@ -356,6 +412,7 @@ pub fn plan_tempo(
         station_m: s1,
         time_s,
         head_speed_m_s: plan.x[last].sqrt(),
+        envelope_m_s: intervals[last - 1].cap_b.sqrt(),
         binding: plan.binding[last],
     });
     if !time_s.is_finite() {
@@ -450,6 +507,11 @@ struct Interval {
     shrink: f64,
     /// Scale on the acceleration limit from the between-stations acceleration check.
     accel_scale: f64,
+    /// Whether the interval ends at a station where a handle crosses a join.
+    ends_at_kink: bool,
+    /// Whether it is a whole coarse interval between two plain stations, which may be cut
+    /// finer where the plan changes its binding inside.
+    refinable: bool,
 }
 
 impl Interval {
@@ -618,7 +680,23 @@ fn in_parallel<T: Send>(
     Ok(all)
 }
 
-/// Evaluate every station of `grid` (in parallel), split at kinks, and build the intervals.
+/// Coarse intervals are this many default steps long; where the ratios move they are cut
+/// into that many.
+const COARSE_FACTOR: usize = 16;
+
+/// A coarse interval is cut into fine ones where some ratio changes faster than this, per
+/// metre of head travel: elsewhere (the whole dragon on one open coil or a straight) the
+/// limits are nearly constant and one interval's quadratic follows them.
+const ACTIVE_SLOPE_PER_M: f64 = 1e-3;
+
+fn active(a: &StationState, b: &StationState) -> bool {
+    let moving = |s: &[f64]| s.iter().any(|v| v.abs() > ACTIVE_SLOPE_PER_M);
+    moving(&a.slopes_after) || moving(&b.slopes_before)
+}
+
+/// Evaluate the stations of the coarse `grid` (in parallel), cut each coarse interval where
+/// the ratios move into `COARSE_FACTOR` pieces, split every piece at its kinks, and build the
+/// intervals.
 fn build_intervals(
     route: &Route,
     dragon: &crate::dragon::Dragon,
@@ -626,20 +704,40 @@ fn build_intervals(
     limits: &TempoLimits,
 ) -> Result<Vec<Interval>, PlaceError> {
     in_parallel(route, dragon, grid.len() - 1, |eval, range| {
-        let mut out = Vec::with_capacity(range.len() + 8);
+        let mut out = Vec::with_capacity(range.len() * 4 + 8);
         if range.is_empty() {
             return Ok(out);
         }
         let mut prev = eval.state(grid[range.start], None)?;
         for k in range {
             let next = eval.state(grid[k + 1], None)?;
+            let pieces = if active(&prev, &next) {
+                COARSE_FACTOR
+            } else {
+                1
+            };
             let mut left = prev;
-            for (at, handle, segment) in eval.kinks(&left, &next) {
-                let mid = eval.state(at, Some((handle, segment)))?;
-                out.push(interval(&left, &mid, limits));
-                left = mid;
+            for j in 1..=pieces {
+                let right = if j == pieces {
+                    next.clone()
+                } else {
+                    let t = j as f64 / pieces as f64;
+                    eval.state(grid[k] + (grid[k + 1] - grid[k]) * t, None)?
+                };
+                let kinks = eval.kinks(&left, &right);
+                let plain = kinks.is_empty() && pieces == 1;
+                for (at, handle, segment) in kinks {
+                    let mid = eval.state(at, Some((handle, segment)))?;
+                    let mut iv = interval(&left, &mid, limits);
+                    iv.ends_at_kink = true;
+                    out.push(iv);
+                    left = mid;
+                }
+                let mut iv = interval(&left, &right, limits);
+                iv.refinable = plain;
+                out.push(iv);
+                left = right;
             }
-            out.push(interval(&left, &next, limits));
             prev = next;
         }
         Ok(out)
@@ -769,6 +867,8 @@ fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interva
         top,
         shrink: 1.0,
         accel_scale: 1.0,
+        ends_at_kink: false,
+        refinable: false,
     }
 }
 
@@ -905,7 +1005,19 @@ fn passes(intervals: &[Interval], limits: &TempoLimits) -> Passes {
         // instead of bulging above them.
         let w_hi = w_max.min(xb - d * iv.end_b.lower_at(xb, sc).0);
         let w_lo = (xa + d * lo_a).max(xb - d * iv.end_b.upper_at(xb, sc).0);
-        let w = (0.5 * (xa + xb)).min(w_hi).max(w_lo.min(w_hi));
+        // On the speed envelope at both ends, follow its tangents instead, so that x hugs
+        // the envelope to third order and the between-stations check seldom bites.
+        let near_cap = |x: f64, cap: f64| x >= cap * iv.shrink * (1.0 - 1e-3);
+        let pref = if near_cap(xa, iv.cap_a) && near_cap(xb, iv.cap_b) {
+            // The envelope's slope, scaled to where the plan runs beneath it.
+            let slope = |x: f64, cap: f64, slope_inv: f64| -2.0 * x * cap.sqrt() * slope_inv;
+            let from_a = xa + 0.5 * d * slope(xa, iv.cap_a, iv.slope_inv_a);
+            let from_b = xb - 0.5 * d * slope(xb, iv.cap_b, iv.slope_inv_b);
+            0.5 * (from_a + from_b)
+        } else {
+            0.5 * (xa + xb)
+        };
+        let w = pref.min(w_hi).max(w_lo.min(w_hi));
         let (aa, ab) = if d > 0.0 {
             ((w - xa) / d, (xb - w) / d)
         } else {
@@ -982,8 +1094,10 @@ fn tighten_speeds(intervals: &mut [Interval], plan: &Passes, limits: &TempoLimit
             let (_, refined) = golden_max(excess, lo, hi, 1e-9);
             worst = worst.max(best.max(refined));
         }
-        if worst > 1.0 + 1e-12 {
-            iv.shrink /= worst * (1.0 + 1e-12);
+        if worst > 1.0 + 1e-10 {
+            // Scale from where the plan is, which may sit just below the caps.
+            let level = (xa / iv.cap_a).max(xb / iv.cap_b).min(iv.shrink);
+            iv.shrink = level / (worst * (1.0 + 1e-12));
             changed = true;
         }
     }
@@ -993,22 +1107,40 @@ fn tighten_speeds(intervals: &mut [Interval], plan: &Passes, limits: &TempoLimit
 /// The between-stations acceleration check: at the middle of every interval where the plan
 /// rides an acceleration limit, every handle's rate of change of speed from the formation
 /// there; where the parabola through the ends and the middle peaks above the limit, that
-/// interval's limit is scaled down by the excess. Returns whether any changed.
+/// interval's limit is scaled down by the excess. Only the intervals of `focus` are looked
+/// at, when given. Returns the intervals scaled.
 fn tighten_accels(
     route: &Route,
     dragon: &crate::dragon::Dragon,
     intervals: &mut [Interval],
     plan: &Passes,
     limits: &TempoLimits,
-) -> Result<bool, PlaceError> {
+    focus: Option<&[usize]>,
+) -> Result<Vec<usize>, PlaceError> {
     let accel = limits.max_handle_accel_m_s2;
     if !accel.is_finite() {
-        return Ok(false);
+        return Ok(Vec::new());
     }
-    let candidates: Vec<usize> = (0..intervals.len())
+    // Every interval with a handle within 2 % of the limit at either end.
+    let near = |end: &EndLimits, x: f64, alpha: f64, scale: f64| {
+        let slack = 0.02 * accel;
+        end.upper_at(x, scale).0 - alpha <= slack || alpha - end.lower_at(x, scale).0 <= slack
+    };
+    let all: Vec<usize>;
+    let pool = match focus {
+        Some(f) => f,
+        None => {
+            all = (0..intervals.len()).collect();
+            &all
+        }
+    };
+    let candidates: Vec<usize> = pool
+        .iter()
+        .copied()
         .filter(|&k| {
-            matches!(plan.binding[k], Binding::HandleAccel { .. })
-                || matches!(plan.binding[k + 1], Binding::HandleAccel { .. })
+            let iv = &intervals[k];
+            near(&iv.end_a, plan.x[k], plan.alpha_a[k], iv.accel_scale)
+                || near(&iv.end_b, plan.x[k + 1], plan.alpha_b[k], iv.accel_scale)
         })
         .collect();
     let ivs = &*intervals;
@@ -1019,49 +1151,103 @@ fn tighten_accels(
             let iv = &ivs[k];
             let xa = plan.x[k];
             let (aa, ab, d) = (plan.alpha_a[k], plan.alpha_b[k], iv.delta());
-            let mid = eval.largest_rate(
-                iv.sigma_a + 0.5 * d,
-                x_within(xa, aa, ab, d, 0.5),
-                0.5 * (aa + ab),
-                &mut slopes,
-            );
-            // The ends hold at most the (scaled) limit: a middle value above it means a peak
-            // inside, whose height the parabola through the three estimates.
-            let end = accel * iv.accel_scale;
-            if mid > end {
-                let peak = mid + (mid - end) / 8.0;
-                if peak > accel * (1.0 + 1e-9) {
-                    out.push((k, peak / accel));
-                }
+            let rate = |eval: &mut Evaluator, slopes: &mut Vec<f64>, l: f64| {
+                eval.largest_rate(
+                    iv.sigma_a + l * d,
+                    x_within(xa, aa, ab, d, l),
+                    aa + (ab - aa) * l,
+                    slopes,
+                )
+            };
+            let peak = [0.25, 0.5, 0.75]
+                .into_iter()
+                .map(|l| rate(eval, &mut slopes, l))
+                .fold(0.0, f64::max);
+            // A margin for the peak between the samples, which the next pass checks again.
+            if peak > accel * (1.0 + 1e-9) {
+                out.push((k, peak / accel * (1.0 + 1e-7)));
             }
         }
         Ok(out)
     })?;
-    if std::env::var("TEMPO_DEBUG").is_ok() {
-        eprintln!(
-            "accel excess at {} intervals, worst {:e}",
-            excess.len(),
-            excess.iter().map(|e| e.1).fold(0.0, f64::max) - 1.0
-        );
-    }
     for &(k, ratio) in &excess {
         intervals[k].accel_scale /= ratio * (1.0 + 1e-9);
         intervals[k].accel_scale = intervals[k].accel_scale.min(1.0);
     }
-    Ok(!excess.is_empty())
+    Ok(excess.into_iter().map(|(k, _)| k).collect())
+}
+
+/// Cut the plain coarse intervals listed in `which` at `cuts(interval)` (fractions in (0, 1),
+/// increasing), re-evaluating their end stations, which carry no kink.
+fn split_intervals(
+    route: &Route,
+    dragon: &crate::dragon::Dragon,
+    intervals: Vec<Interval>,
+    which: &[(usize, Vec<f64>)],
+    limits: &TempoLimits,
+) -> Result<Vec<Interval>, PlaceError> {
+    let ivs = &intervals;
+    let pieces: Vec<Vec<Interval>> = in_parallel(route, dragon, which.len(), |eval, range| {
+        let mut out = Vec::new();
+        for (k, cuts) in &which[range] {
+            let iv = &ivs[*k];
+            let d = iv.delta();
+            let mut left = eval.state(iv.sigma_a, None)?;
+            let mut parts = Vec::with_capacity(cuts.len() + 1);
+            for t in cuts.iter().copied().chain(std::iter::once(1.0)) {
+                let right = eval.state(
+                    if t >= 1.0 {
+                        iv.sigma_b
+                    } else {
+                        iv.sigma_a + d * t
+                    },
+                    None,
+                )?;
+                parts.push(interval(&left, &right, limits));
+                left = right;
+            }
+            out.push(parts);
+        }
+        Ok(out)
+    })?;
+    let mut out = Vec::with_capacity(intervals.len() + pieces.iter().map(Vec::len).sum::<usize>());
+    let mut next = which.iter().map(|(k, _)| *k).zip(pieces).peekable();
+    for (k, iv) in intervals.into_iter().enumerate() {
+        match next.peek() {
+            Some((j, _)) if *j == k => {
+                let (_, parts) = next.next().expect("peeked");
+                out.extend(parts);
+            }
+            _ => out.push(iv),
+        }
+    }
+    Ok(out)
 }
 
 /// The time to cross an interval: ∫ dσ/√x with x quadratic, by Gauss–Legendre on each half
 /// after u = s² from the nearer end, which removes the 1/√u of a start or stop at rest.
 fn crossing_time_s(xa: f64, aa: f64, ab: f64, d: f64, upto: f64) -> f64 {
-    const NODES: [(f64, f64); 4] = [
-        (0.339_981_043_584_856, 0.652_145_154_862_546),
-        (-0.339_981_043_584_856, 0.652_145_154_862_546),
-        (0.861_136_311_594_053, 0.347_854_845_137_454),
-        (-0.861_136_311_594_053, 0.347_854_845_137_454),
+    const NODES: [(f64, f64); 8] = [
+        (0.183_434_642_495_650, 0.362_683_783_378_362),
+        (-0.183_434_642_495_650, 0.362_683_783_378_362),
+        (0.525_532_409_916_329, 0.313_706_645_877_887),
+        (-0.525_532_409_916_329, 0.313_706_645_877_887),
+        (0.796_666_477_413_627, 0.222_381_034_453_374),
+        (-0.796_666_477_413_627, 0.222_381_034_453_374),
+        (0.960_289_856_497_536, 0.101_228_536_290_376),
+        (-0.960_289_856_497_536, 0.101_228_536_290_376),
     ];
-    let x = |u: f64| x_within(xa, aa, ab, d, u / d);
     let upto = upto.clamp(0.0, d);
+    if upto <= 0.0 {
+        return 0.0;
+    }
+    if (ab - aa).abs() <= 1e-14 * (aa.abs() + ab.abs()) {
+        // Constant acceleration: x is linear and the time is closed-form.
+        let xb = x_within(xa, aa, ab, d, upto / d);
+        let sum = xa.sqrt() + xb.sqrt();
+        return if sum > 0.0 { 2.0 * upto / sum } else { 0.0 };
+    }
+    let x = |u: f64| x_within(xa, aa, ab, d, u / d);
     // From the start: u = h s², s ∈ [0, 1], du = 2 h s ds.
     let half = (0.5 * d).min(upto);
     let mut t = 0.0;

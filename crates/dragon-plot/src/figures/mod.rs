@@ -8,6 +8,7 @@ pub mod pitch_scan;
 pub mod ratio;
 pub mod separation;
 pub mod speed;
+pub mod tempo;
 pub mod turn;
 
 use dragon_core::Rect;

@@ -15,7 +15,13 @@ The answers of questions 2 to 5 and of a whole performance (``collide``, ``min_p
 force (``config["route"]``, or the contest route of question 4).
 ``load_config(path)`` and ``parse_config(toml_text)`` turn a TOML configuration into such a
 dict, checked as the command line checks it.
+
+``tempo`` plans the fastest head-speed schedule under handle speed and acceleration limits
+(``[tempo]``): its dict is ``dragon tempo --json``'s, plus ``arrays``, the profile as numpy
+arrays ``station_m``, ``time_s`` and ``head_speed_m_s``.
 """
+
+import numpy as _np
 
 from ._native import (
     __version__,
@@ -31,6 +37,7 @@ from ._native import (
     turn,
     turn_table,
 )
+from ._native import tempo as _tempo
 
 __all__ = [
     "__version__",
@@ -43,6 +50,20 @@ __all__ = [
     "parse_config",
     "perform",
     "route_table",
+    "tempo",
     "turn",
     "turn_table",
 ]
+
+
+def tempo(config=None):
+    """The tempo plan for ``config``: ``dragon tempo --json``'s document as a dict, with the
+    profile also as numpy float64 arrays under ``arrays`` (``station_m``, ``time_s``,
+    ``head_speed_m_s``, one entry per station)."""
+    doc = _tempo(config)
+    profile = doc["profile"]
+    doc["arrays"] = {
+        key: _np.fromiter((p[key] for p in profile), dtype=_np.float64, count=len(profile))
+        for key in ("station_m", "time_s", "head_speed_m_s")
+    }
+    return doc

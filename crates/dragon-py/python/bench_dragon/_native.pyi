@@ -19,6 +19,7 @@ __all__ = [
     "parse_config",
     "perform",
     "route_table",
+    "tempo",
     "turn",
     "turn_table",
 ]
@@ -81,6 +82,9 @@ def max_speed(config: _Config = None) -> Dict[str, Any]:
 
 def perform(config: _Config = None) -> Dict[str, Any]:
     """The document of ``dragon perform --json`` for the route in force (``length_m``, ``segments``, ``contacts``, ...)."""
+
+def tempo(config: _Config = None) -> Dict[str, Any]:
+    """The document of ``dragon tempo --json`` for the route in force (``time_s``, ``constant``, ``envelope_time_s``, ``saving``, ``profile``)."""
 
 def route_table(config: _Config = None) -> Tuple[_FloatArray, _FloatArray, _FloatArray]:
     """``(times_s, positions, speeds)`` over the span ``perform`` analyses, every ``route.step_s``."""

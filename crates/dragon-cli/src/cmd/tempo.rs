@@ -1,0 +1,185 @@
+//! `dragon tempo`: the fastest head-speed schedule along the route in force that keeps every
+//! handle's speed and rate of change of speed within the `[tempo]` limits, against the best
+//! constant speed of question 5.
+
+use std::fmt::Write as _;
+
+use clap::Args;
+use dragon_core::solve::perform::Performance;
+use dragon_core::solve::tempo::TempoPlan;
+use dragon_plot::{DEFAULT_PNG_SCALE, Lang, TempoFigure, TempoProfile, Theme};
+use serde_json::json;
+
+use crate::common::{CliError, Context, emit, print_json};
+
+/// Flags of `dragon tempo`.
+#[derive(Args, Clone, Debug, Default)]
+pub struct TempoArgs {
+    /// Largest rate of change of any handle's speed, m/s² (tempo.max_handle_accel_m_s2;
+    /// `inf` for no limit).
+    #[arg(long, value_name = "M/S2", allow_negative_numbers = true)]
+    pub max_accel: Option<f64>,
+    /// Largest speed of any handle, m/s (tempo.max_handle_speed_m_s).
+    #[arg(long, value_name = "M/S", allow_negative_numbers = true)]
+    pub max_handle_speed: Option<f64>,
+    /// Cap on the head's own speed, m/s (tempo.max_head_speed_m_s).
+    #[arg(long, value_name = "M/S", allow_negative_numbers = true)]
+    pub max_head_speed: Option<f64>,
+    /// Start and end at full speed instead of at rest (tempo.from_rest = false).
+    #[arg(long)]
+    pub flying: bool,
+    /// Largest distance between the plan's stations, m (tempo.station_step_m).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub station_step: Option<f64>,
+    /// Skip tempo.xlsx (the whole-second table), which takes most of the writing time.
+    #[arg(long)]
+    pub no_table: bool,
+}
+
+/// Apply the flags to `[tempo]`.
+pub fn apply(args: &TempoArgs, ctx: &mut Context) {
+    let t = &mut ctx.config.tempo;
+    if let Some(a) = args.max_accel {
+        t.max_handle_accel_m_s2 = a;
+    }
+    if let Some(v) = args.max_handle_speed {
+        t.max_handle_speed_m_s = Some(v);
+    }
+    if let Some(v) = args.max_head_speed {
+        t.max_head_speed_m_s = Some(v);
+    }
+    if args.flying {
+        t.from_rest = false;
+    }
+    if let Some(s) = args.station_step {
+        t.station_step_m = s;
+    }
+}
+
+/// The figure's data: the plan thinned to about 4,000 points, keeping each one's largest
+/// envelope dip.
+pub fn figure_profile(p: &Performance, plan: &TempoPlan, accel: f64) -> TempoProfile {
+    let s0 = plan.span_m.0;
+    let every = (plan.stations.len() / 4000).max(1);
+    let mut profile = TempoProfile {
+        station_m: Vec::new(),
+        head_speed_m_s: Vec::new(),
+        envelope_m_s: Vec::new(),
+        time_s: Vec::new(),
+        constant_m_s: plan.constant_head_speed_m_s,
+        joins_m: (1..p.route.segments().len())
+            .map(|k| p.route.segment_start_m(k) - s0)
+            .filter(|&j| j > 0.0 && j < plan.span_m.1 - s0)
+            .collect(),
+        times: (plan.time_s, plan.constant_time_s, plan.envelope_time_s),
+        max_handle_accel_m_s2: accel,
+    };
+    for chunk in plan.stations.chunks(every) {
+        let low = chunk
+            .iter()
+            .min_by(|a, b| a.envelope_m_s.total_cmp(&b.envelope_m_s))
+            .expect("chunks are not empty");
+        let first = &chunk[0];
+        profile.station_m.push(first.station_m - s0);
+        profile.head_speed_m_s.push(first.head_speed_m_s);
+        profile.envelope_m_s.push(low.envelope_m_s);
+        profile.time_s.push(first.time_s);
+    }
+    let last = plan.stations.last().expect("a plan has stations");
+    profile.station_m.push(last.station_m - s0);
+    profile.head_speed_m_s.push(last.head_speed_m_s);
+    profile.envelope_m_s.push(last.envelope_m_s);
+    profile.time_s.push(last.time_s);
+    profile
+}
+
+/// Run `dragon tempo`.
+pub fn run(args: &TempoArgs, mut ctx: Context) -> Result<(), CliError> {
+    apply(args, &mut ctx);
+    let started = std::time::Instant::now();
+    let (p, plan) = dragon_io::tempo::plan(&ctx.config)?;
+    let limits = ctx.config.tempo_limits();
+    let mut files = Vec::new();
+    let csv = ctx.out_path("tempo.csv");
+    ctx.write(&csv, dragon_io::tempo::tempo_csv(&plan).as_bytes())?;
+    files.push(csv);
+    if !args.no_table {
+        let table = dragon_io::tempo::tempo_table(&p, &plan).map_err(CliError::Failure)?;
+        let bytes = dragon_io::xlsx::state_table_workbook(&table, &p.dragon)
+            .map_err(|e| CliError::Failure(e.to_string()))?;
+        let path = ctx.out_path("tempo.xlsx");
+        ctx.write(&path, &bytes)?;
+        files.push(path);
+    }
+    let theme = Theme::new(Lang::En).map_err(|e| CliError::Failure(e.to_string()))?;
+    let profile = figure_profile(&p, &plan, limits.max_handle_accel_m_s2);
+    let figure = TempoFigure {
+        stem: "tempo".into(),
+        profile: &profile,
+    };
+    let written = dragon_plot::write_figure(&figure, &theme, &ctx.out_dir, DEFAULT_PNG_SCALE)
+        .map_err(|e| CliError::Failure(e.to_string()))?;
+    files.push(written.svg);
+    files.push(written.png);
+    if ctx.json {
+        let mut doc = dragon_io::tempo::tempo_json(&plan, &limits);
+        doc["files"] = json!(files);
+        return print_json(&doc);
+    }
+    let mut text = String::new();
+    let accel = if limits.max_handle_accel_m_s2.is_finite() {
+        format!("{} m/s²", limits.max_handle_accel_m_s2)
+    } else {
+        "unlimited".into()
+    };
+    let _ = writeln!(
+        text,
+        "Tempo plan: {} benches, handles at most {} m/s, handle acceleration {accel}{}{}",
+        p.dragon.benches(),
+        limits.max_handle_speed_m_s,
+        limits
+            .max_head_speed_m_s
+            .map_or(String::new(), |h| format!(", head at most {h} m/s")),
+        if limits.from_rest {
+            ", from rest to rest"
+        } else {
+            ""
+        }
+    );
+    let _ = writeln!(
+        text,
+        "\nSpan: head stations {:.3} m to {:.3} m ({:.3} m)",
+        plan.span_m.0,
+        plan.span_m.1,
+        plan.span_m.1 - plan.span_m.0
+    );
+    let _ = writeln!(text, "Planned time:        {:.6} s", plan.time_s);
+    let _ = writeln!(
+        text,
+        "Constant speed:      {:.6} s at {:.9} m/s",
+        plan.constant_time_s, plan.constant_head_speed_m_s
+    );
+    let _ = writeln!(
+        text,
+        "Unlimited accel.:    {:.6} s (the speed envelope)",
+        plan.envelope_time_s
+    );
+    let _ = writeln!(
+        text,
+        "Saving:              {:.3} % of the constant-speed time",
+        100.0 * plan.saving()
+    );
+    let _ = writeln!(
+        text,
+        "Stations: {} ({} where a handle crosses a join), planned in {:.2} s",
+        plan.stations.len(),
+        plan.kink_stations,
+        started.elapsed().as_secs_f64()
+    );
+    for f in &files {
+        let _ = write!(text, "\nwrote {}", f.display());
+    }
+    text.push('\n');
+    emit(&text);
+    Ok(())
+}

@@ -1,0 +1,58 @@
+"""tempo: the document of ``dragon tempo --json`` (files removed), plus its profile as numpy
+arrays."""
+
+import numpy as np
+
+import bench_dragon as bd
+
+# A short figure keeps the plan quick: 12 benches on a line, a half circle and a line back.
+FIGURE = {
+    "dragon": {"benches": 12},
+    "route": {
+        "segment": [
+            {"kind": "line", "length_m": 20.0},
+            {"kind": "arc", "radius_m": 6.0, "angle_deg": 180.0, "turn": "left"},
+            {"kind": "line", "length_m": 20.0},
+        ]
+    },
+    "tempo": {"max_handle_accel_m_s2": 0.3},
+}
+FIGURE_TOML = """
+[dragon]
+benches = 12
+[tempo]
+max_handle_accel_m_s2 = 0.3
+[route]
+[[route.segment]]
+kind = "line"
+length_m = 20.0
+[[route.segment]]
+kind = "arc"
+radius_m = 6.0
+angle_deg = 180.0
+turn = "left"
+[[route.segment]]
+kind = "line"
+length_m = 20.0
+"""
+
+
+def test_tempo_equals_the_cli_json(run_cli):
+    code, expected, stderr = run_cli("tempo", FIGURE_TOML)
+    assert code == 0, stderr
+    expected.pop("files", None)
+    got = bd.tempo(FIGURE)
+    arrays = got.pop("arrays")
+    assert got == expected
+    n = len(expected["profile"])
+    for key in ("station_m", "time_s", "head_speed_m_s"):
+        assert arrays[key].dtype == np.float64 and arrays[key].shape == (n,)
+    assert np.all(np.diff(arrays["time_s"]) > 0)
+    assert arrays["time_s"][-1] == expected["time_s"]
+
+
+def test_tempo_is_faster_than_one_constant_speed():
+    d = bd.tempo(FIGURE)
+    assert d["envelope_time_s"] <= d["time_s"] < d["constant"]["time_s"]
+    assert 0.0 < d["saving"] < 1.0
+    assert d["profile"][0]["binding"]["limit"] == "rest"
