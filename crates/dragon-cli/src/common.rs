@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use dragon_core::{Dragon, InputError, StateTable};
+use dragon_io::layers::Layers;
 use dragon_io::{Config, ConfigError};
 
 /// A failure, with the exit code it maps to.
@@ -78,7 +79,8 @@ pub struct CommonArgs {
     pub radius: Option<f64>,
     /// turn.ratio.
     pub ratio: Option<f64>,
-    /// A TOML file whose [route] table replaces the configuration's.
+    /// A TOML file laid over the configuration: its `[route]` replaces the configuration's,
+    /// its other tables merge key by key.
     pub route: Option<PathBuf>,
 }
 
@@ -96,10 +98,8 @@ pub struct Context {
 impl CommonArgs {
     /// Load the configuration, apply the flags for `section`, and validate.
     pub fn context(&self, section: Section) -> Result<Context, CliError> {
-        let mut config = match &self.config {
-            Some(path) => Config::load(path)?,
-            None => Config::default(),
-        };
+        let layers = self.layers()?;
+        let mut config = layers.config()?;
         let d = &mut config.dragon;
         if let Some(v) = self.benches {
             d.benches = v;
@@ -134,9 +134,6 @@ impl CommonArgs {
         if let Some(v) = self.ratio {
             config.turn.ratio = v;
         }
-        if let Some(path) = &self.route {
-            config.route = Some(Config::load_route(path)?);
-        }
         config.validate()?;
         if self.out.exists() && !self.out.is_dir() {
             return Err(CliError::Input(format!(
@@ -144,11 +141,63 @@ impl CommonArgs {
                 self.out.display()
             )));
         }
+        if let Some(line) = self.taken_line(&layers, section) {
+            emit_err(&line);
+        }
         Ok(Context {
             config,
             json: self.json,
             out_dir: self.out.clone(),
         })
+    }
+}
+
+impl CommonArgs {
+    /// The tables of `--config` with every table of `--route` laid over them.
+    pub fn layers(&self) -> Result<Layers, CliError> {
+        Ok(Layers::load(self.config.as_deref(), self.route.as_deref())?)
+    }
+
+    /// The configuration keys the flags set, each with its flag, for `section`.
+    fn flag_keys(&self, section: Section) -> Vec<(&'static str, &'static str)> {
+        let (pitch, speed) = match section {
+            Section::Coil => ("coil.pitch_m", "coil.head_speed_m_s"),
+            Section::Turn => ("turn.pitch_m", "turn.head_speed_m_s"),
+        };
+        [
+            (self.benches.is_some(), "dragon.benches", "--benches"),
+            (self.width.is_some(), "dragon.width_m", "--width"),
+            (self.pitch.is_some(), pitch, "--pitch"),
+            (self.head_speed.is_some(), speed, "--head-speed"),
+            (self.start_turn.is_some(), "coil.start_turn", "--start-turn"),
+            (self.radius.is_some(), "turn.radius_m", "--radius"),
+            (self.ratio.is_some(), "turn.ratio", "--ratio"),
+        ]
+        .into_iter()
+        .filter(|(given, _, _)| *given)
+        .map(|(_, key, flag)| (key, flag))
+        .collect()
+    }
+
+    /// The stderr line naming what `--route FILE` gave (`dragon: from routes/parade.toml:
+    /// dragon.benches = 50, [route] (5 segments)`), a key a flag overrides marked so; `None`
+    /// without `--route`.
+    fn taken_line(&self, layers: &Layers, section: Section) -> Option<String> {
+        let path = self.route.as_ref()?;
+        let flags = self.flag_keys(section);
+        let named: Vec<String> = layers
+            .taken
+            .iter()
+            .map(|t| match flags.iter().find(|(key, _)| *key == t.key) {
+                Some((_, flag)) => format!("{t} (overridden by {flag})"),
+                None => t.to_string(),
+            })
+            .collect();
+        Some(format!(
+            "dragon: from {}: {}",
+            path.display(),
+            named.join(", ")
+        ))
     }
 }
 

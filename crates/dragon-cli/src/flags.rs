@@ -161,8 +161,9 @@ impl FlagGroup for RatioFlag {
 /// A route of any shape.
 #[derive(Args, Clone, Debug, Default)]
 pub struct RouteFlag {
-    /// A TOML file whose [route] table replaces the configuration's; without one, the
-    /// contest route of question 4.
+    /// A route file laid over the configuration: its [route] replaces the configuration's,
+    /// its other tables ([dragon], ...) merge key by key, and stderr names what it gave;
+    /// without one, the contest route of question 4.
     #[arg(long, value_name = "FILE", help_heading = "Input")]
     pub route: Option<PathBuf>,
 }

@@ -1,7 +1,7 @@
-//! The README's examples are what `dragon` prints. Every fenced block of README.md whose first
-//! line is `$ dragon …` is run with the test binary in a fresh temporary directory (with a copy
-//! of `routes/` when the command names a file there), and its stdout is compared with the rest
-//! of the block, line by line:
+//! The documented examples are what `dragon` prints. Every fenced block of README.md and of
+//! each `docs/*.md` whose first line is `$ dragon …` is run with the test binary in a fresh
+//! temporary directory (with a copy of `routes/` when the command names a file there), and its
+//! stdout is compared with the rest of the block, line by line:
 //!
 //! - a line that is exactly `...` stands for any number of output lines, none included;
 //! - `[..]` inside a line stands for any text within that line;
@@ -23,10 +23,12 @@ const TIME_LIMIT: Duration = Duration::from_secs(120);
 /// The info-string word that marks an example as not run by this test.
 const SKIP_MARKER: &str = "skip-test";
 
-/// One documented example: the command and the output the README shows for it.
+/// One documented example: the command and the output its page shows for it.
 #[derive(Debug)]
 struct Example {
-    /// 1-based README line of the `$ dragon …` line.
+    /// The page it is on, as cited in messages (`README`, `docs/interface.md`).
+    page: String,
+    /// 1-based line of the `$ dragon …` line on its page.
     line: usize,
     /// The command's arguments after `dragon`.
     args: Vec<String>,
@@ -35,8 +37,8 @@ struct Example {
     skip: bool,
 }
 
-/// Every `$ dragon` block of `readme`, or what is wrong with one.
-fn examples(readme: &str) -> Result<Vec<Example>, String> {
+/// Every `$ dragon` block of `readme`, the text of page `page`, or what is wrong with one.
+fn examples(page: &str, readme: &str) -> Result<Vec<Example>, String> {
     let mut found = Vec::new();
     let mut lines = readme.lines().enumerate();
     while let Some((at, line)) = lines.next() {
@@ -60,7 +62,7 @@ fn examples(readme: &str) -> Result<Vec<Example>, String> {
                 skip = true;
             } else {
                 return Err(format!(
-                    "README line {}: unknown word `{word}` in the info string (only `{SKIP_MARKER}` is understood)",
+                    "{page} line {}: unknown word `{word}` in the info string (only `{SKIP_MARKER}` is understood)",
                     at + 1
                 ));
             }
@@ -69,21 +71,22 @@ fn examples(readme: &str) -> Result<Vec<Example>, String> {
         // have read differently rather than run something else than the README shows.
         if let Some(c) = command.chars().find(|c| "'\"\\|&;<>$*?`(){}~".contains(*c)) {
             return Err(format!(
-                "README line {line}: `{c}` in the command; the harness runs commands without a shell"
+                "{page} line {line}: `{c}` in the command; the harness runs commands without a shell"
             ));
         }
         if !command.is_empty() && !command.starts_with(' ') {
             return Err(format!(
-                "README line {line}: the command must be `dragon …`"
+                "{page} line {line}: the command must be `dragon …`"
             ));
         }
         if let Some(k) = body[1..].iter().position(|l| l.starts_with("$ ")) {
             return Err(format!(
-                "README line {}: a second command in one block; give it a block of its own",
+                "{page} line {}: a second command in one block; give it a block of its own",
                 line + 1 + k
             ));
         }
         found.push(Example {
+            page: page.to_owned(),
             line,
             args: command.split_whitespace().map(str::to_owned).collect(),
             expected: body[1..].iter().map(|l| (*l).to_owned()).collect(),
@@ -205,7 +208,8 @@ fn check(repo: &Path, example: &Example) -> Option<String> {
         copy_routes(repo, dir.path());
     }
     let title = format!(
-        "README line {}: `dragon {}`",
+        "{} line {}: `dragon {}`",
+        example.page,
         example.line,
         example.args.join(" ")
     );
@@ -231,7 +235,8 @@ fn check(repo: &Path, example: &Example) -> Option<String> {
             actual: j,
         } if expected > 0 && example.expected[expected - 1].trim_end() == "..." => {
             format!(
-                "README line {} `{}` matches no output line from line {} on",
+                "{} line {} `{}` matches no output line from line {} on",
+                example.page,
                 example.line + 1 + expected,
                 example.expected[expected],
                 j + 1
@@ -241,13 +246,15 @@ fn check(repo: &Path, example: &Example) -> Option<String> {
             expected,
             actual: j,
         } => format!(
-            "README line {} `{}` does not match {}",
+            "{} line {} `{}` does not match {}",
+            example.page,
             example.line + 1 + expected,
             example.expected[expected],
             shown(j)
         ),
         Mismatch::Extra { actual: j } => format!(
-            "the block ends (README line {}) but the output goes on; {} (end the block with `...` to elide the rest)",
+            "the block ends ({} line {}) but the output goes on; {} (end the block with `...` to elide the rest)",
+            example.page,
             example.line + example.expected.len(),
             shown(j)
         ),
@@ -255,28 +262,62 @@ fn check(repo: &Path, example: &Example) -> Option<String> {
     Some(format!("{title}:\n  {why}\n  the whole output:\n{output}"))
 }
 
+/// The pages whose examples are checked: README.md, then each `docs/*.md` by name.
+fn pages(repo: &Path) -> Vec<(String, String)> {
+    let mut docs: Vec<_> = std::fs::read_dir(repo.join("docs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "md"))
+        .collect();
+    docs.sort();
+    let mut pages = vec![(
+        "README".to_owned(),
+        std::fs::read_to_string(repo.join("README.md")).unwrap(),
+    )];
+    for path in docs {
+        let name = format!("docs/{}", path.file_name().unwrap().to_string_lossy());
+        pages.push((name, std::fs::read_to_string(&path).unwrap()));
+    }
+    pages
+}
+
 #[test]
-fn every_readme_example_prints_what_the_readme_shows() {
+fn every_documented_example_prints_what_its_page_shows() {
     let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let readme = std::fs::read_to_string(repo.join("README.md")).unwrap();
-    let examples = examples(&readme).unwrap_or_else(|e| panic!("{e}"));
-    let run: Vec<&Example> = examples.iter().filter(|e| !e.skip).collect();
+    let pages = pages(&repo);
     assert!(
-        !run.is_empty(),
-        "no `$ dragon` block to run in README.md ({} skipped): the harness found nothing to check",
-        examples.len()
+        pages.iter().any(|(name, _)| name == "docs/interface.md"),
+        "docs/interface.md, the contract, is missing"
     );
+    let mut examples = Vec::new();
+    for (name, text) in &pages {
+        let found = examples_of(name, text);
+        assert!(
+            name != "README" || found.iter().any(|e| !e.skip),
+            "no `$ dragon` block to run in README.md: the harness found nothing to check"
+        );
+        examples.extend(found);
+    }
+    let run: Vec<&Example> = examples.iter().filter(|e| !e.skip).collect();
     for skipped in examples.iter().filter(|e| e.skip) {
-        eprintln!("skipped (`{SKIP_MARKER}`): README line {}", skipped.line);
+        eprintln!(
+            "skipped (`{SKIP_MARKER}`): {} line {}",
+            skipped.page, skipped.line
+        );
     }
     let failures: Vec<String> = run.iter().filter_map(|e| check(&repo, e)).collect();
     assert!(
         failures.is_empty(),
-        "{} of {} README examples differ from what dragon prints:\n\n{}",
+        "{} of {} documented examples differ from what dragon prints:\n\n{}",
         failures.len(),
         run.len(),
         failures.join("\n\n")
     );
+}
+
+/// The examples of one page; a malformed block fails the test.
+fn examples_of(page: &str, text: &str) -> Vec<Example> {
+    examples(page, text).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn lines(text: &str) -> Vec<String> {
@@ -340,14 +381,14 @@ fn an_ellipsis_line_stands_for_any_number_of_lines() {
 fn blocks_are_found_by_their_command_and_markers_are_checked() {
     let readme = "text\n```sh\ncargo test\n```\n```text\n$ dragon coil --pitch 0.6\nQuestion 1\n...\n```\n\
                   ```text skip-test\n$ dragon map\nslow\n```\n";
-    let found = examples(readme).unwrap();
+    let found = examples("README", readme).unwrap();
     assert_eq!(found.len(), 2);
     assert_eq!(found[0].line, 6);
     assert_eq!(found[0].args, ["coil", "--pitch", "0.6"]);
     assert_eq!(found[0].expected, ["Question 1", "..."]);
     assert!(!found[0].skip && found[1].skip);
-    assert!(examples("```text skip\n$ dragon coil\n```\n").is_err());
-    assert!(examples("```text\n$ dragon coil | head\n```\n").is_err());
-    assert!(examples("```text\n$ dragon coil\n$ dragon turn\n```\n").is_err());
-    assert!(examples("```text\n$ dragonfly\n```\n").is_err());
+    assert!(examples("README", "```text skip\n$ dragon coil\n```\n").is_err());
+    assert!(examples("README", "```text\n$ dragon coil | head\n```\n").is_err());
+    assert!(examples("README", "```text\n$ dragon coil\n$ dragon turn\n```\n").is_err());
+    assert!(examples("README", "```text\n$ dragonfly\n```\n").is_err());
 }

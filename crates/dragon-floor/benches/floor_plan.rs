@@ -29,7 +29,7 @@ fn floor_plan(c: &mut Criterion) {
         b.iter(|| {
             let report = perform(&p, &mut |_, _| {}).expect("analysis");
             let plan = FloorPlan::new(&p, &report, PlanOptions::default()).expect("plan");
-            let svg = sheet_svg(&plan, Lang::En, &family);
+            let svg = sheet_svg(&plan, Lang::En, theme.font);
             let pdf = svg_to_pdf(&svg, &family, theme.font.data).expect("pdf");
             (
                 svg.len(),
@@ -48,9 +48,9 @@ fn floor_plan(c: &mut Criterion) {
     });
     let plan = FloorPlan::new(&p, &report, PlanOptions::default()).expect("plan");
     group.bench_function("SVG sheet", |b| {
-        b.iter(|| sheet_svg(&plan, Lang::En, &family))
+        b.iter(|| sheet_svg(&plan, Lang::En, theme.font))
     });
-    let svg = sheet_svg(&plan, Lang::En, &family);
+    let svg = sheet_svg(&plan, Lang::En, theme.font);
     group.bench_function("PDF from the SVG", |b| {
         b.iter(|| svg_to_pdf(&svg, &family, theme.font.data).expect("pdf"))
     });

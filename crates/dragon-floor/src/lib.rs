@@ -3,8 +3,9 @@
 //!
 //! [`FloorPlan::new`] gathers what the plan shows from a performance and its analysis: the
 //! stakes (every station and join, [`dragon_core::stations`]), the cues, the fastest
-//! handles, the footprint and the dragon at its start, and it picks the largest standard
-//! scale at which the plaza fits the sheet ([`paper`]). [`sheet_svg`] draws the sheet in
+//! handles, the footprint the plan counts ([`footprint`]), every contact window and chain
+//! jump placed on the route ([`hazards`]) and the dragon at its start, and it picks the
+//! largest standard scale at which the plaza fits the sheet ([`paper`]). [`sheet_svg`] draws the sheet in
 //! millimetres; [`svg_to_pdf`] turns the same drawing into a one-page PDF with its fonts
 //! embedded; [`stakes_csv`] and [`cues_csv`] are the lists a team takes to the field.
 //!
@@ -12,12 +13,17 @@
 //! release of svg2pdf or krilla-svg uses the usvg 0.50 of dragon-plot's pinned resvg, so the
 //! PDF brings a second usvg, and keeping it here keeps it out of every other figure's build.
 
+pub mod footprint;
+pub mod hazards;
+pub mod labels;
 pub mod paper;
 pub mod pdf;
 pub mod plan;
 pub mod svg;
 pub mod tables;
 
+pub use footprint::on_route_footprint;
+pub use hazards::{ContactMark, JumpMark};
 pub use paper::{Paper, STANDARD_SCALES, largest_scale};
 pub use pdf::{PdfError, svg_to_pdf};
 pub use plan::{FloorPlan, PlanError, PlanOptions, SheetMap};

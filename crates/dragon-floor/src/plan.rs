@@ -1,11 +1,14 @@
 //! The floor plan as plain data: everything the sheet, the stake list and the cue sheet show,
 //! computed once from a performance and its analysis, and the map from the ground to the
-//! sheet.
+//! sheet. The grid covers what the plan counts ([`crate::footprint`]): the marked route with
+//! the benches on it, not the run-up and run-out.
 
 use dragon_core::solve::perform::{Footprint, PerformReport, Performance};
 use dragon_core::stations::{Cue, SpeedCue, Stake, StakeError, cues, fastest_handles, stakes};
 use dragon_core::{DVec2, Formation, PlaceError, Route};
 
+use crate::footprint::on_route_footprint;
+use crate::hazards::{ContactMark, JumpMark, hazards};
 use crate::paper::{Paper, largest_scale};
 
 /// How many of the fastest moments the cue sheet lists.
@@ -137,8 +140,16 @@ pub struct FloorPlan {
     pub head_speed_m_s: f64,
     /// The span of the performance.
     pub span_s: (f64, f64),
-    /// Every bench outline's box over the span.
+    /// What the plan counts and draws as the plaza: every bench outline while both its
+    /// handles are on the route between its start and end, over the span
+    /// ([`crate::footprint`]).
     pub footprint: Footprint,
+    /// The performance's own footprint over the span, run-up and run-out included.
+    pub span_footprint: Footprint,
+    /// Every contact window, placed on the route.
+    pub contacts: Vec<ContactMark>,
+    /// Where the chain cannot follow the route, if it cannot.
+    pub jumps: Vec<JumpMark>,
     /// Every stake, in order along the route.
     pub stakes: Vec<Stake>,
     /// The cues, in time order.
@@ -147,8 +158,12 @@ pub struct FloorPlan {
     pub fastest: Vec<SpeedCue>,
     /// The dragon at the start of the span.
     pub start: Formation,
-    /// The route behind its start that the dragon stands on at the start (σ from, to).
+    /// The run-up: the route behind its start that the dragon stands on at the start (σ
+    /// from, to).
     pub lead_in_m: (f64, f64),
+    /// The run-out: the route past its end that the head walks until the span ends (σ from,
+    /// to; empty when the span ends with the head at the end).
+    pub lead_out_m: (f64, f64),
     /// Ground to sheet.
     pub map: SheetMap,
 }
@@ -184,19 +199,27 @@ impl FloorPlan {
         let start = motion.formation_at(t0)?;
         let rear = start.handles()[p.dragon.handles() - 1].at;
         let lead_in_m = (p.route.sigma_m(rear), p.route.sigma_start_m());
-        let map = layout(&p.route, &report.footprint, &stakes, &options);
+        let lead_out_m = (p.route.sigma_end_m(), s1.max(p.route.sigma_end_m()));
+        // A route shorter than a bench has no bench wholly on it; the span's box stands in.
+        let footprint = on_route_footprint(&motion, s0, s1)?.unwrap_or(report.footprint);
+        let (contacts, jumps) = hazards(&motion, report)?;
+        let map = layout(&p.route, &footprint, &stakes, &options);
         Ok(Self {
             options,
             route: p.route.clone(),
             dragon: p.dragon,
             head_speed_m_s: p.head_speed_m_s,
             span_s: report.span_s,
-            footprint: report.footprint,
+            footprint,
+            span_footprint: report.footprint,
+            contacts,
+            jumps,
             stakes,
             cues,
             fastest,
             start,
             lead_in_m,
+            lead_out_m,
             map,
         })
     }
@@ -216,6 +239,20 @@ impl FloorPlan {
     /// How long the performance lasts.
     pub fn duration_s(&self) -> f64 {
         self.span_s.1 - self.span_s.0
+    }
+
+    /// Whether the plan shows a contact window or a chain jump: the figure cannot be
+    /// performed as drawn.
+    pub fn has_hazards(&self) -> bool {
+        !(self.contacts.is_empty() && self.jumps.is_empty())
+    }
+
+    /// Length of the run-up and of the run-out along the route, in metres.
+    pub fn lead_lengths_m(&self) -> (f64, f64) {
+        (
+            self.lead_in_m.1 - self.lead_in_m.0,
+            self.lead_out_m.1 - self.lead_out_m.0,
+        )
     }
 
     /// The scale as printed, `1:200`.

@@ -9,8 +9,9 @@ use std::fmt::Write as _;
 
 use dragon_core::stations::{CueEvent, StakeKind};
 use dragon_core::{DVec2, SegmentCurve};
-use dragon_plot::Lang;
+use dragon_plot::{Font, Lang};
 
+use crate::labels::{Anchor, Metrics, Placer, TextBox};
 use crate::plan::{FloorPlan, MARGIN_MM, panel_width_mm};
 
 /// Colour of the join markers (a test looks for it in the rendering).
@@ -19,6 +20,13 @@ pub const JOIN_COLOUR: &str = "#ff00ff";
 pub const CENTRE_COLOUR: &str = "#00a0ff";
 /// Radius of join and centre markers, in sheet millimetres.
 pub const MARKER_RADIUS_MM: f64 = 0.9;
+/// Colour of what warns: the banner, and the rings at the stakes of a contact or a jump.
+pub const WARNING_COLOUR: &str = "#d00000";
+/// The narrowest the dragon at its start is drawn, in sheet millimetres: a 0.3 m board at
+/// 1:500 is 0.6 mm; narrower than that it would print as a hairline.
+pub const MIN_DRAGON_MM: f64 = 0.6;
+/// Colour of the run-up and the run-out.
+const LEAD_COLOUR: &str = "#909090";
 
 /// One colour per segment, cycled.
 const SEGMENT_COLOURS: [&str; 6] = [
@@ -35,10 +43,12 @@ fn esc(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-/// The SVG writer: a string and the font family.
+/// The SVG writer: a string, the font family, its metrics, and the labels placed so far.
 struct Sheet {
     out: String,
     family: String,
+    metrics: Metrics,
+    placer: Placer,
 }
 
 impl Sheet {
@@ -50,15 +60,62 @@ impl Sheet {
         );
     }
 
-    fn text(&mut self, at: DVec2, size_mm: f64, anchor: &str, text: &str, extra: &str) {
+    /// Write `text` at `at` and take its box, wherever it falls.
+    fn put(&mut self, at: DVec2, size_mm: f64, anchor: Anchor, text: &str, extra: &str) {
+        let b = self.metrics.text_box(at, size_mm, anchor, text);
+        self.placer.take(b);
         let _ = writeln!(
             self.out,
-            r#"<text x="{:.3}" y="{:.3}" font-family="{}" font-size="{size_mm}" text-anchor="{anchor}" {extra}>{}</text>"#,
+            r#"<text x="{:.3}" y="{:.3}" font-family="{}" font-size="{size_mm:.3}" text-anchor="{}" {extra}>{}</text>"#,
             at.x,
             at.y,
             self.family,
+            anchor.svg(),
             esc(text)
         );
+    }
+
+    /// Write `text` at the first of `candidates` where it lies inside `region` and clear of
+    /// every label placed; `false` (and nothing written) when none is.
+    fn place(
+        &mut self,
+        region: &TextBox,
+        candidates: &[(DVec2, Anchor)],
+        size_mm: f64,
+        text: &str,
+        extra: &str,
+    ) -> bool {
+        for &(at, anchor) in candidates {
+            let b = self.metrics.text_box(at, size_mm, anchor, text);
+            if self.placer.fits(region, &b) {
+                self.put(at, size_mm, anchor, text, extra);
+                return true;
+            }
+        }
+        false
+    }
+
+    /// Write `text` from `at` so that it ends before `right_mm`: at `size_mm` if it fits,
+    /// else smaller down to 70 %, else cut with an ellipsis.
+    fn fit(&mut self, at: DVec2, size_mm: f64, right_mm: f64, text: &str, extra: &str) {
+        let room = right_mm - at.x;
+        let w = self.metrics.width_mm(text, size_mm);
+        if w <= room {
+            return self.put(at, size_mm, Anchor::Start, text, extra);
+        }
+        let smaller = size_mm * room / w;
+        if smaller >= 0.7 * size_mm {
+            return self.put(at, smaller, Anchor::Start, text, extra);
+        }
+        let size = 0.7 * size_mm;
+        let mut cut: Vec<char> = text.chars().collect();
+        while !cut.is_empty() {
+            cut.pop();
+            let shown: String = cut.iter().collect::<String>() + "…";
+            if self.metrics.width_mm(&shown, size) <= room {
+                return self.put(at, size, Anchor::Start, &shown, extra);
+            }
+        }
     }
 
     fn polyline(&mut self, pts: &[DVec2], stroke: &str, width_mm: f64, extra: &str) {
@@ -102,6 +159,14 @@ impl Sheet {
         );
     }
 
+    fn ring(&mut self, c: DVec2, r: f64, stroke: &str, width_mm: f64) {
+        let _ = writeln!(
+            self.out,
+            r#"<circle cx="{:.3}" cy="{:.3}" r="{r}" fill="none" stroke="{stroke}" stroke-width="{width_mm}"/>"#,
+            c.x, c.y
+        );
+    }
+
     fn arrow(&mut self, from: DVec2, to: DVec2, colour: &str, width_mm: f64, head_mm: f64) {
         self.line(from, to, colour, width_mm, "");
         let d = (to - from).normalize_or_zero();
@@ -114,6 +179,26 @@ impl Sheet {
             0.05,
         );
     }
+}
+
+/// Positions around a point `p` at `r_mm`, right first, for a label that may go to any side.
+fn around(p: DVec2, r_mm: f64, size_mm: f64) -> Vec<(DVec2, Anchor)> {
+    let up = 0.3 * size_mm;
+    let mut out = Vec::new();
+    for k in [1.0, 2.0, 3.5] {
+        let r = r_mm * k;
+        out.extend([
+            (p + DVec2::new(r, 0.8 * r + up), Anchor::Start),
+            (p + DVec2::new(r, -0.5 * r), Anchor::Start),
+            (p + DVec2::new(-r, 0.8 * r + up), Anchor::End),
+            (p + DVec2::new(-r, -0.5 * r), Anchor::End),
+            (p + DVec2::new(0.0, r + size_mm), Anchor::Middle),
+            (p + DVec2::new(0.0, -r), Anchor::Middle),
+            (p + DVec2::new(r, up), Anchor::Start),
+            (p + DVec2::new(-r, up), Anchor::End),
+        ]);
+    }
+    out
 }
 
 /// A grid label step (1, 2, 5, 10, … m) whose labels are at least `min_mm` apart.
@@ -139,14 +224,16 @@ fn num(v: f64, decimals: usize) -> String {
     format!("{v:.decimals$}").replace('-', "−")
 }
 
-/// The whole sheet as an SVG document, labelled in `lang` with font `family`.
-pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
+/// The whole sheet as an SVG document, labelled in `lang` with `font`.
+pub fn sheet_svg(plan: &FloorPlan, lang: Lang, font: &Font) -> String {
     let pick = |en: &'static str, zh: &'static str| lang.pick(en, zh);
     let (w_mm, h_mm) = plan.options.paper.size_mm();
     let map = &plan.map;
     let mut s = Sheet {
         out: String::with_capacity(1 << 20),
-        family: esc(family),
+        family: esc(&font.family),
+        metrics: Metrics::new(font.data),
+        placer: Placer::default(),
     };
     let _ = writeln!(
         s.out,
@@ -167,6 +254,16 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
         "#000000",
         0.35,
         "",
+    );
+    let regions = Regions::of(plan);
+    let drawing = regions.drawing;
+    let _ = writeln!(
+        s.out,
+        r#"<clipPath id="drawing"><rect x="{:.3}" y="{:.3}" width="{:.3}" height="{:.3}"/></clipPath>"#,
+        drawing.lo.x,
+        drawing.lo.y,
+        drawing.hi.x - drawing.lo.x,
+        drawing.hi.y - drawing.lo.y
     );
     let to = |p: DVec2| map.to_sheet_mm(p);
 
@@ -198,28 +295,34 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
     while x <= gx1 + 1e-9 {
         let p = to(DVec2::new(x, gy0));
         s.line(p, p + DVec2::new(0.0, 1.2), "#000000", 0.15, "");
-        s.text(p + DVec2::new(0.0, 4.0), 2.4, "middle", &num(x, 0), "");
+        s.put(
+            p + DVec2::new(0.0, 4.0),
+            2.4,
+            Anchor::Middle,
+            &num(x, 0),
+            "",
+        );
         x += step;
     }
     let mut y = (gy0 / step).ceil() * step;
     while y <= gy1 + 1e-9 {
         let p = to(DVec2::new(gx0, y));
         s.line(p, p - DVec2::new(1.2, 0.0), "#000000", 0.15, "");
-        s.text(p + DVec2::new(-1.8, 0.85), 2.4, "end", &num(y, 0), "");
+        s.put(p + DVec2::new(-1.8, 0.85), 2.4, Anchor::End, &num(y, 0), "");
         y += step;
     }
     let grid_right = to(DVec2::new(gx1, gy0)).x;
-    s.text(
+    s.put(
         DVec2::new(grid_right, bottom + 7.5),
         2.6,
-        "end",
+        Anchor::End,
         pick("x (m) →", "x（米）→"),
         "",
     );
-    s.text(
-        DVec2::new(left - 1.5, to(DVec2::new(gx0, gy1)).y - 2.0),
+    s.put(
+        DVec2::new(left - 1.5, to(DVec2::new(gx0, gy1)).y - 2.8),
         2.6,
-        "end",
+        Anchor::End,
         pick("y (m) ↑", "y（米）↑"),
         "",
     );
@@ -247,24 +350,24 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
             0.25,
             2.5,
         );
-        s.text(
+        s.put(
             to(DVec2::new(gx1, 0.0)) + DVec2::new(-1.0, -1.6),
             3.0,
-            "end",
+            Anchor::End,
             "x",
             "font-style=\"italic\"",
         );
-        s.text(
+        s.put(
             to(DVec2::new(0.0, gy1)) + DVec2::new(1.6, 3.0),
             3.0,
-            "start",
+            Anchor::Start,
             "y",
             "font-style=\"italic\"",
         );
-        s.text(o + DVec2::new(-1.0, 3.2), 2.6, "end", "O", "");
+        s.put(o + DVec2::new(-1.0, 3.2), 2.6, Anchor::End, "O", "");
     }
 
-    // The footprint, and the plaza with the clearance.
+    // The footprint the plan counts, and the plaza with the clearance.
     let f = plan.footprint;
     let c = plan.cleared();
     s.rect(
@@ -283,35 +386,9 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
         0.25,
         r#"fill-opacity="0.06" stroke-dasharray="1.5 1""#,
     );
-    let (fw, fh) = f.size_m();
-    let (cw, ch) = c.size_m();
-    let top = to(DVec2::new(c.min_x_m, c.max_y_m)) + DVec2::new(1.5, 3.5);
-    s.text(
-        top,
-        2.6,
-        "start",
-        &match lang {
-            Lang::Zh => format!(
-                "占地 {} × {} 米；含 {} 米余量 {} × {} 米",
-                num(fw, 2),
-                num(fh, 2),
-                num(plan.options.clearance_m, 2),
-                num(cw, 2),
-                num(ch, 2)
-            ),
-            Lang::En => format!(
-                "footprint {} m × {} m; with {} m clearance {} m × {} m",
-                num(fw, 2),
-                num(fh, 2),
-                num(plan.options.clearance_m, 2),
-                num(cw, 2),
-                num(ch, 2)
-            ),
-        },
-        r##"fill="#c0392b""##,
-    );
 
-    // The lead-in the dragon stands on at the start.
+    // The run-up the dragon lines up on and the run-out it walks off on, clipped to the
+    // drawing: neither is staked nor counted.
     let route = &plan.route;
     let sample = |a: f64, b: f64| -> Vec<DVec2> {
         let n = ((b - a) / ROUTE_STEP_M).ceil().max(1.0) as usize;
@@ -320,15 +397,18 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
             .map(|at| to(route.point(at)))
             .collect()
     };
-    let (la, lb) = plan.lead_in_m;
-    if lb > la {
-        s.polyline(
-            &sample(la, lb),
-            "#909090",
-            0.3,
-            r#"stroke-dasharray="1 0.8""#,
-        );
+    s.out.push_str("<g clip-path=\"url(#drawing)\">\n");
+    for (la, lb) in [plan.lead_in_m, plan.lead_out_m] {
+        if lb > la {
+            s.polyline(
+                &sample(la, lb),
+                LEAD_COLOUR,
+                0.3,
+                r#"stroke-dasharray="1 0.8""#,
+            );
+        }
     }
+    s.out.push_str("</g>\n");
 
     // The route, each segment in its colour.
     for k in 0..route.segments().len() {
@@ -341,8 +421,9 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
         );
     }
 
-    // Station ticks, labels every `label_every`.
+    // Station ticks; their labels come last, where they fit.
     let every = plan.options.label_every;
+    let mut station_labels = Vec::new();
     let stations = plan.stakes.iter().filter(|s| s.kind == StakeKind::Station);
     for (index, st) in stations.enumerate() {
         let labelled = index.is_multiple_of(every);
@@ -353,46 +434,71 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
         let colour = SEGMENT_COLOURS[st.at.segment % SEGMENT_COLOURS.len()];
         s.line(p - n * half, p + n * half, colour, 0.2, "");
         if labelled {
-            s.text(
-                p + n * 2.6 + DVec2::new(0.0, 0.7),
-                1.9,
-                "middle",
-                &num(
-                    st.station_m,
-                    if plan.options.station_m.fract() == 0.0 {
-                        0
-                    } else {
-                        1
-                    },
-                ),
-                "",
-            );
+            station_labels.push((p, n, st.station_m));
         }
     }
 
-    // The dragon at the start: every bench to scale, the head in red, and the way it goes.
+    // The dragon at the start: every bench to scale, or, where that would be a hairline,
+    // the chain of its handles at a visible width; the head in red, and the way it goes.
     let d = &plan.dragon;
-    for bench in (0..d.benches()).rev() {
-        let outline = plan.start.outline(d, bench);
-        let corners: Vec<DVec2> = outline.corners().iter().map(|&c| to(c)).collect();
-        if bench == 0 {
-            s.polygon(&corners, "#e02020", "#7a0000", 0.12);
-        } else {
-            s.polygon(&corners, "#f2d9a0", "#8a6a2a", 0.08);
+    let drawn = dragon_drawing(plan);
+    s.out.push_str("<g clip-path=\"url(#drawing)\">\n");
+    match drawn {
+        DragonDrawing::ToScale => {
+            for bench in (0..d.benches()).rev() {
+                let outline = plan.start.outline(d, bench);
+                let corners: Vec<DVec2> = outline.corners().iter().map(|&c| to(c)).collect();
+                if bench == 0 {
+                    s.polygon(&corners, "#e02020", "#7a0000", 0.12);
+                } else {
+                    s.polygon(&corners, "#f2d9a0", "#8a6a2a", 0.08);
+                }
+            }
+        }
+        DragonDrawing::Widened { width_mm, .. } => {
+            let handles: Vec<DVec2> = plan
+                .start
+                .handles()
+                .iter()
+                .map(|h| to(h.position))
+                .collect();
+            let round = r#"stroke-linecap="round""#;
+            s.polyline(&handles[1..], "#b08a3a", width_mm, round);
+            s.polyline(&handles[..2], "#e02020", width_mm, round);
         }
     }
+    s.out.push_str("</g>\n");
     let head = &plan.start.handles()[0];
     let a = to(head.position);
     let dir = map.dir(head.tangent);
     let len = (3.0 * map.mm_per_m).max(8.0);
     s.arrow(a, a + dir * len, "#e02020", 0.45, 2.4);
-    s.text(
-        a + dir * len + dir.perp() * -3.0,
-        2.4,
-        "middle",
-        pick("head, direction of travel", "龙头，前进方向"),
-        r##"fill="#e02020""##,
-    );
+
+    // Where the dragon touches itself or its chain cannot follow: the stakes ringed.
+    let ring_at = |station_m: f64| -> DVec2 {
+        let near = plan.stakes.iter().min_by(|a, b| {
+            (a.station_m - station_m)
+                .abs()
+                .total_cmp(&(b.station_m - station_m).abs())
+        });
+        near.map_or(DVec2::ZERO, |st| to(st.position_m))
+    };
+    let mut hazard_labels = Vec::new();
+    for (k, m) in plan.contacts.iter().enumerate() {
+        let (pa, pb) = (ring_at(m.stations_m.0), ring_at(m.stations_m.1));
+        s.line(pa, pb, WARNING_COLOUR, 0.3, r#"stroke-dasharray="0.8 0.5""#);
+        for p in [pa, pb] {
+            s.ring(p, 1.8, WARNING_COLOUR, 0.45);
+        }
+        hazard_labels.push((pa, format!("X{}", k + 1)));
+        hazard_labels.push((pb, format!("X{}", k + 1)));
+    }
+    for m in &plan.jumps {
+        let p = ring_at(m.station_m);
+        s.ring(p, 1.8, WARNING_COLOUR, 0.45);
+        s.ring(p, 2.6, WARNING_COLOUR, 0.3);
+        hazard_labels.push((p, pick("jump", "跳跃").to_string()));
+    }
 
     // Centres (one marker per distinct centre) and joins, on top.
     let mut centres: Vec<(DVec2, Vec<usize>)> = Vec::new();
@@ -404,7 +510,7 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
             }
         }
     }
-    for (i, (c, _)) in centres.iter().enumerate() {
+    for (c, _) in &centres {
         let p = to(*c);
         s.line(
             p - DVec2::new(2.0, 0.0),
@@ -421,52 +527,263 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, family: &str) -> String {
             "",
         );
         s.disc(p, MARKER_RADIUS_MM, CENTRE_COLOUR);
-        s.text(
-            p + DVec2::new(-1.4, -1.4),
+    }
+    let joins: Vec<(DVec2, usize)> = plan
+        .stakes
+        .iter()
+        .filter_map(|st| match st.kind {
+            StakeKind::Join(j) => Some((st.position_m, j)),
+            StakeKind::Station => None,
+        })
+        .collect();
+    for &(p, _) in &joins {
+        s.disc(to(p), MARKER_RADIUS_MM, JOIN_COLOUR);
+    }
+
+    // Labels, most important first, each where it fits.
+    for &(p, j) in &joins {
+        let text = format!("J{j} ({}, {})", num(p.x, 3), num(p.y, 3));
+        s.place(
+            &drawing,
+            &around(to(p), 1.6, 2.1),
+            2.1,
+            &text,
+            r##"fill="#900090""##,
+        );
+    }
+    for (i, (c, _)) in centres.iter().enumerate() {
+        s.place(
+            &drawing,
+            &around(to(*c), 1.4, 2.3),
             2.3,
-            "end",
             &format!("C{}", i + 1),
             r##"fill="#005a90" font-weight="bold""##,
         );
     }
-    for st in &plan.stakes {
-        if let StakeKind::Join(j) = st.kind {
-            let p = to(st.position_m);
-            s.disc(p, MARKER_RADIUS_MM, JOIN_COLOUR);
-            s.text(
-                p + DVec2::new(1.6, 3.2),
-                2.1,
-                "start",
-                &format!(
-                    "J{j} ({}, {})",
-                    num(st.position_m.x, 3),
-                    num(st.position_m.y, 3)
-                ),
-                r##"fill="#900090""##,
-            );
-        }
+    for (p, text) in &hazard_labels {
+        s.place(
+            &drawing,
+            &around(*p, 2.2, 2.6),
+            2.6,
+            text,
+            &format!(r#"fill="{WARNING_COLOUR}" font-weight="bold""#),
+        );
+    }
+    let tip = a + dir * len;
+    let mut head_spots = vec![(tip + dir.perp() * -3.0, Anchor::Middle)];
+    head_spots.extend(around(tip, 2.0, 2.4));
+    s.place(
+        &drawing,
+        &head_spots,
+        2.4,
+        pick("head, direction of travel", "龙头，前进方向"),
+        r##"fill="#e02020""##,
+    );
+    let (fw, fh) = f.size_m();
+    let (cw, ch) = c.size_m();
+    let corner = |x: f64, y: f64| to(DVec2::new(x, y));
+    let spots = [
+        (
+            corner(c.min_x_m, c.max_y_m) + DVec2::new(1.5, 3.5),
+            Anchor::Start,
+        ),
+        (
+            corner(c.max_x_m, c.max_y_m) + DVec2::new(-1.5, 3.5),
+            Anchor::End,
+        ),
+        (
+            corner(c.min_x_m, c.min_y_m) + DVec2::new(1.5, -1.5),
+            Anchor::Start,
+        ),
+        (
+            corner(c.max_x_m, c.min_y_m) + DVec2::new(-1.5, -1.5),
+            Anchor::End,
+        ),
+        (
+            corner(c.min_x_m, c.max_y_m) + DVec2::new(0.0, -1.2),
+            Anchor::Start,
+        ),
+    ];
+    let long = match lang {
+        Lang::Zh => format!(
+            "路线占地 {} × {} 米；含 {} 米余量 {} × {} 米",
+            num(fw, 2),
+            num(fh, 2),
+            num(plan.options.clearance_m, 2),
+            num(cw, 2),
+            num(ch, 2)
+        ),
+        Lang::En => format!(
+            "footprint on the route {} m × {} m; with {} m clearance {} m × {} m",
+            num(fw, 2),
+            num(fh, 2),
+            num(plan.options.clearance_m, 2),
+            num(cw, 2),
+            num(ch, 2)
+        ),
+    };
+    let short = match lang {
+        Lang::Zh => format!("占地 {} × {} 米", num(fw, 2), num(fh, 2)),
+        Lang::En => format!("footprint {} m × {} m", num(fw, 2), num(fh, 2)),
+    };
+    let footprint_colour = r##"fill="#c0392b""##;
+    if !s.place(&drawing, &spots, 2.6, &long, footprint_colour) {
+        s.place(&drawing, &spots, 2.2, &short, footprint_colour);
+    }
+    let decimals = if plan.options.station_m.fract() == 0.0 {
+        0
+    } else {
+        1
+    };
+    for (p, n, station_m) in station_labels {
+        let text = num(station_m, decimals);
+        let spots: Vec<(DVec2, Anchor)> = [2.6, -2.6, 3.8, -3.8]
+            .iter()
+            .map(|&k| (p + n * k + DVec2::new(0.0, 0.7), Anchor::Middle))
+            .collect();
+        s.place(&drawing, &spots, 1.9, &text, "");
     }
 
-    panel(&mut s, plan, lang, &centres);
+    panel(&mut s, plan, lang, &centres, &regions, drawn);
     s.out.push_str("</svg>\n");
     s.out
 }
 
-/// The side panel: title block, scale bar, legend and cue sheet.
-fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usize>)]) {
+/// The parts of the sheet labels go in, inside the border.
+struct Regions {
+    /// Left of the panel: the drawing, its axes and its labels.
+    drawing: TextBox,
+    /// The side panel.
+    panel: TextBox,
+}
+
+impl Regions {
+    fn of(plan: &FloorPlan) -> Self {
+        let (w_mm, h_mm) = plan.options.paper.size_mm();
+        let inset = MARGIN_MM * 0.5 + 0.8;
+        let x0 = w_mm - MARGIN_MM - panel_width_mm(plan.options.paper);
+        Self {
+            drawing: TextBox {
+                lo: DVec2::splat(inset),
+                hi: DVec2::new(x0 - 2.0, h_mm - inset),
+            },
+            panel: TextBox {
+                lo: DVec2::new(x0, inset),
+                hi: DVec2::new(w_mm - inset, h_mm - inset),
+            },
+        }
+    }
+}
+
+/// How the dragon at its start is drawn.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum DragonDrawing {
+    /// Every bench's outline, to scale.
+    ToScale,
+    /// Its handles joined by a line `width_mm` wide, wider than the boards to scale
+    /// (`to_scale_mm`).
+    Widened { width_mm: f64, to_scale_mm: f64 },
+}
+
+/// To scale where the boards are at least [`MIN_DRAGON_MM`] wide on the sheet.
+fn dragon_drawing(plan: &FloorPlan) -> DragonDrawing {
+    let to_scale_mm = plan.dragon.width_m() * plan.map.mm_per_m;
+    if to_scale_mm >= MIN_DRAGON_MM {
+        DragonDrawing::ToScale
+    } else {
+        DragonDrawing::Widened {
+            width_mm: MIN_DRAGON_MM,
+            to_scale_mm,
+        }
+    }
+}
+
+/// The banner's lines: what cannot be performed as drawn, each window and jump.
+fn banner_lines(plan: &FloorPlan, lang: Lang) -> Vec<String> {
+    let d = &plan.dragon;
+    let mut lines = vec![match lang {
+        Lang::En => "NOT PERFORMABLE AS DRAWN: fix the route or the dragon first".to_string(),
+        Lang::Zh => "按此图无法表演：请先修改路线或龙".to_string(),
+    }];
+    const SHOWN: usize = 6;
+    for (k, m) in plan.contacts.iter().take(SHOWN).enumerate() {
+        let (a, b) = m.benches;
+        let (from, to) = (num(m.from_s, 1), num(m.to_s, 1));
+        let (sa, sb) = (num(m.stations_m.0, 1), num(m.stations_m.1, 1));
+        let open = if m.open_at_end {
+            lang.pick(" (still open at the end)", "（至结束仍接触）")
+        } else {
+            ""
+        };
+        lines.push(match lang {
+            Lang::En => format!(
+                "X{}: t = {from} s to {to} s{open}: bench {} ({}) touches bench {} ({}), at stations {sa} m and {sb} m",
+                k + 1,
+                a + 1,
+                d.bench_name_en(a),
+                b + 1,
+                d.bench_name_en(b)
+            ),
+            Lang::Zh => format!(
+                "X{}：t = {from} 秒至 {to} 秒{open}：第 {} 节（{}）碰到第 {} 节（{}），桩号 {sa} 米与 {sb} 米",
+                k + 1,
+                a + 1,
+                d.bench_name(a),
+                b + 1,
+                d.bench_name(b)
+            ),
+        });
+    }
+    if plan.contacts.len() > SHOWN {
+        let more = plan.contacts.len() - SHOWN;
+        lines.push(match lang {
+            Lang::En => format!(
+                "… and {more} more contact windows (dragon floor-plan --json lists every one)"
+            ),
+            Lang::Zh => format!("……另有 {more} 个接触时段（dragon floor-plan --json 全部列出）"),
+        });
+    }
+    for m in &plan.jumps {
+        let (t, st) = (num(m.time_s, 1), num(m.station_m, 1));
+        lines.push(match lang {
+            Lang::En => format!(
+                "jump: t = {t} s: handle {} ({}) cannot follow the route, at station {st} m",
+                m.handle,
+                d.handle_name_en(m.handle)
+            ),
+            Lang::Zh => format!(
+                "跳跃：t = {t} 秒：把手 {}（{}）无法沿路线连续前进，桩号 {st} 米",
+                m.handle,
+                d.handle_name(m.handle)
+            ),
+        });
+    }
+    lines
+}
+
+/// The side panel: title block, the warning banner, scale bar, legend, notes and cue sheet,
+/// each line fitted to the panel's width and none below its foot.
+fn panel(
+    s: &mut Sheet,
+    plan: &FloorPlan,
+    lang: Lang,
+    centres: &[(DVec2, Vec<usize>)],
+    regions: &Regions,
+    drawn: DragonDrawing,
+) {
     let pick = |en: &'static str, zh: &'static str| lang.pick(en, zh);
-    let (w_mm, h_mm) = plan.options.paper.size_mm();
-    let pw = panel_width_mm(plan.options.paper);
-    let x0 = w_mm - MARGIN_MM - pw;
+    let x0 = regions.panel.lo.x;
+    let right = regions.panel.hi.x;
+    let bottom = regions.panel.hi.y - 1.0;
     let mut y = MARGIN_MM + 4.0;
     let d = &plan.dragon;
     let map = &plan.map;
     let row = 4.0;
 
-    s.text(
+    s.fit(
         DVec2::new(x0, y),
         4.2,
-        "start",
+        right,
         &format!(
             "{}{}",
             pick("Floor plan: ", "场地图："),
@@ -513,8 +830,37 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usi
         ],
     };
     for l in &lines {
-        s.text(DVec2::new(x0, y), 2.6, "start", l, "");
+        s.fit(DVec2::new(x0, y), 2.6, right, l, "");
         y += row;
+    }
+
+    // The banner: a contact or a chain jump is never left out of the sheet.
+    if plan.has_hazards() {
+        let lines = banner_lines(plan, lang);
+        let (size, step) = (2.4, 3.3);
+        let top = y - 1.0;
+        let height = 1.4 + step * lines.len() as f64;
+        s.rect(
+            DVec2::new(x0 - 1.0, top),
+            DVec2::new(right, top + height),
+            WARNING_COLOUR,
+            "none",
+            0.0,
+            "",
+        );
+        y = top + 1.0 + 0.8 * size;
+        for (i, l) in lines.iter().enumerate() {
+            let weight = if i == 0 { r#" font-weight="bold""# } else { "" };
+            s.fit(
+                DVec2::new(x0, y),
+                size,
+                right - 1.0,
+                l,
+                &format!(r##"fill="#ffffff"{weight}"##),
+            );
+            y += step;
+        }
+        y = top + height + 4.0;
     }
 
     // Scale bar: whole metres, alternately filled, as long as fits in 70 mm.
@@ -528,33 +874,42 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usi
         s.rect(a, b, fill, "#000000", 0.15, "");
     }
     for i in [0, count] {
-        s.text(
+        s.put(
             DVec2::new(x0 + i as f64 * unit * map.mm_per_m, y + 5.5),
             2.4,
-            "middle",
+            if i == 0 {
+                Anchor::Start
+            } else {
+                Anchor::Middle
+            },
             &format!("{} m", num(i as f64 * unit, 0)),
             "",
         );
     }
-    s.text(
+    s.put(
         DVec2::new(x0 + count as f64 * unit * map.mm_per_m + 6.0, y + 2.0),
         3.4,
-        "start",
+        Anchor::Start,
         &plan.scale_text(),
         r#"font-weight="bold""#,
     );
     y += 10.0;
 
     // Legend: segments.
-    s.text(
+    let legend_row = row * 0.85;
+    s.fit(
         DVec2::new(x0, y),
         2.8,
-        "start",
+        right,
         pick("Route segments", "路线分段"),
         r#"font-weight="bold""#,
     );
     y += row;
-    for (k, seg) in plan.route.segments().iter().enumerate() {
+    let segments = plan.route.segments();
+    for (k, seg) in segments.iter().enumerate() {
+        if y > bottom {
+            break;
+        }
         let colour = SEGMENT_COLOURS[k % SEGMENT_COLOURS.len()];
         s.line(
             DVec2::new(x0, y - 0.8),
@@ -564,10 +919,10 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usi
             "",
         );
         let a = seg.point(seg.start_param());
-        s.text(
+        s.fit(
             DVec2::new(x0 + 8.0, y),
             2.4,
-            "start",
+            right,
             &format!(
                 "{} {}: {} m, J{} ({}, {}) → J{}",
                 k + 1,
@@ -580,30 +935,30 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usi
             ),
             "",
         );
-        y += row * 0.85;
+        y += legend_row;
     }
     let legend = [
-        ("#ff00ff", pick("J: join (stake)", "J：分段点（立桩）")),
+        (JOIN_COLOUR, pick("J: join (stake)", "J：分段点（立桩）")),
         (
-            "#00a0ff",
+            CENTRE_COLOUR,
             pick("centre of an arc or spiral", "圆弧或螺线的圆心"),
         ),
     ];
     for (colour, what) in legend {
         s.disc(DVec2::new(x0 + 3.0, y - 0.8), MARKER_RADIUS_MM, colour);
-        s.text(DVec2::new(x0 + 8.0, y), 2.4, "start", what, "");
-        y += row * 0.85;
+        s.fit(DVec2::new(x0 + 8.0, y), 2.4, right, what, "");
+        y += legend_row;
     }
     for (i, (c, ks)) in centres.iter().enumerate() {
+        if y > bottom {
+            break;
+        }
         let which: Vec<String> = ks.iter().map(|k| k.to_string()).collect();
-        let kinds: Vec<&str> = ks
-            .iter()
-            .map(|&k| plan.route.segments()[k - 1].kind_name())
-            .collect();
-        s.text(
+        let kinds: Vec<&str> = ks.iter().map(|&k| segments[k - 1].kind_name()).collect();
+        s.fit(
             DVec2::new(x0 + 8.0, y),
             2.4,
-            "start",
+            right,
             &format!(
                 "C{}: {} {} ({}) at ({}, {})",
                 i + 1,
@@ -615,7 +970,7 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usi
             ),
             "",
         );
-        y += row * 0.85;
+        y += legend_row;
     }
     s.polygon(
         &[
@@ -628,24 +983,71 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usi
         "#7a0000",
         0.12,
     );
-    s.text(
-        DVec2::new(x0 + 8.0, y),
-        2.4,
-        "start",
-        pick(
-            "the dragon at the start, to scale (head red)",
-            "起始位置的整条龙，按比例（龙头红色）",
+    let dragon_note = match (drawn, lang) {
+        (DragonDrawing::ToScale, Lang::En) => {
+            "the dragon at the start, to scale (head red)".to_string()
+        }
+        (DragonDrawing::ToScale, Lang::Zh) => "起始位置的整条龙，按比例（龙头红色）".to_string(),
+        (
+            DragonDrawing::Widened {
+                width_mm,
+                to_scale_mm,
+            },
+            Lang::En,
+        ) => format!(
+            "the dragon at the start, its handles joined, drawn {} mm wide (to scale {} mm)",
+            num(width_mm, 1),
+            num(to_scale_mm, 2)
         ),
-        "",
+        (
+            DragonDrawing::Widened {
+                width_mm,
+                to_scale_mm,
+            },
+            Lang::Zh,
+        ) => format!(
+            "起始位置的整条龙，把手连线，画宽 {} 毫米（按比例应为 {} 毫米）",
+            num(width_mm, 1),
+            num(to_scale_mm, 2)
+        ),
+    };
+    s.fit(DVec2::new(x0 + 8.0, y), 2.4, right, &dragon_note, "");
+    y += legend_row;
+    s.line(
+        DVec2::new(x0, y - 0.8),
+        DVec2::new(x0 + 6.0, y - 0.8),
+        LEAD_COLOUR,
+        0.3,
+        r#"stroke-dasharray="1 0.8""#,
     );
-    y += row;
+    let (run_up, run_out) = plan.lead_lengths_m();
+    let (run_up, run_out) = (num(run_up, 1), num(run_out, 1));
+    let last = segments.len() + 1;
+    let notes = match lang {
+        Lang::En => [
+            format!("run-up: the dragon lines up {run_up} m behind J1;"),
+            format!("run-out: the head walks {run_out} m past J{last}; neither is staked"),
+            "The footprint counts each bench while it is on the marked route".to_string(),
+        ],
+        Lang::Zh => [
+            format!("起步段：龙在 J1 之后排开 {run_up} 米；"),
+            format!("收尾段：龙头走过 J{last} 之后 {run_out} 米；两段均不立桩"),
+            "占地只计算每节板凳位于所标路线上的时刻".to_string(),
+        ],
+    };
+    for (i, note) in notes.iter().enumerate() {
+        let at = if i == 2 { x0 } else { x0 + 8.0 };
+        s.fit(DVec2::new(at, y), 2.4, right, note, "");
+        y += legend_row;
+    }
+    y += row - legend_row;
 
     // Cue sheet.
     y += 2.0;
-    s.text(
+    s.fit(
         DVec2::new(x0, y),
         2.8,
-        "start",
+        right,
         pick(
             "Cue sheet (t = 0: clock segment starts)",
             "口令表（t = 0：计时段开始）",
@@ -653,7 +1055,6 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usi
         r#"font-weight="bold""#,
     );
     y += row;
-    let bottom = h_mm - MARGIN_MM - 2.0;
     let mut rows: Vec<(f64, String)> = Vec::new();
     for c in &plan.cues {
         let what = match (c.event, lang) {
@@ -686,6 +1087,16 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usi
         };
         rows.push((p.time_s, what));
     }
+    for (k, m) in plan.contacts.iter().enumerate() {
+        let (a, b) = (m.benches.0 + 1, m.benches.1 + 1);
+        rows.push((
+            m.from_s,
+            match lang {
+                Lang::En => format!("X{}: bench {a} touches bench {b}", k + 1),
+                Lang::Zh => format!("X{}：第 {a} 节碰到第 {b} 节", k + 1),
+            },
+        ));
+    }
     rows.sort_by(|a, b| a.0.total_cmp(&b.0));
     rows.push((
         plan.span_s.1,
@@ -694,26 +1105,29 @@ fn panel(s: &mut Sheet, plan: &FloorPlan, lang: Lang, centres: &[(DVec2, Vec<usi
             Lang::Zh => format!("结束；历时 {} 秒", num(plan.duration_s(), 1)),
         },
     ));
-    for (t, what) in rows {
-        if y > bottom {
-            s.text(
+    let cue_row = row * 0.8;
+    let count = rows.len();
+    for (i, (t, what)) in rows.into_iter().enumerate() {
+        // The last line that fits says where the rest is, unless it is the last row.
+        if y + cue_row > bottom && i + 1 < count {
+            s.fit(
                 DVec2::new(x0, y),
                 2.3,
-                "start",
+                right,
                 pick("… (all in cues.csv)", "……（全部见 cues.csv）"),
                 "",
             );
             break;
         }
-        s.text(
+        s.put(
             DVec2::new(x0 + 16.0, y),
             2.3,
-            "end",
+            Anchor::End,
             &format!("{} s", num(t, 1)),
             "",
         );
-        s.text(DVec2::new(x0 + 18.0, y), 2.3, "start", &what, "");
-        y += row * 0.8;
+        s.fit(DVec2::new(x0 + 18.0, y), 2.3, right, &what, "");
+        y += cue_row;
     }
 }
 

@@ -62,7 +62,8 @@ pub struct CueRow {
     pub speed_m_s: Option<f64>,
 }
 
-/// Every cue, the fastest moments and the end, in time order.
+/// Every cue, the fastest moments, every contact window's opening and closing, the chain
+/// jump, and the end, in time order.
 pub fn cue_rows(plan: &FloorPlan) -> Vec<CueRow> {
     let d = &plan.dragon;
     let name = |h: usize| format!("{} ({})", d.handle_name_en(h), d.handle_name(h));
@@ -95,6 +96,37 @@ pub fn cue_rows(plan: &FloorPlan) -> Vec<CueRow> {
             x_m: Some(p.position_m.x),
             y_m: Some(p.position_m.y),
             speed_m_s: Some(p.speed_m_s),
+        });
+    }
+    // A contact or a jump is a cue too: the moment the figure fails.
+    for (k, m) in plan.contacts.iter().enumerate() {
+        let (a, b) = (m.benches.0 + 1, m.benches.1 + 1);
+        for (time_s, what) in [(m.from_s, "opens"), (m.to_s, "closes")] {
+            if what == "closes" && m.open_at_end {
+                continue;
+            }
+            rows.push(CueRow {
+                time_s,
+                event: format!("contact X{} {what}: bench {a} touches bench {b}", k + 1),
+                handle: None,
+                handle_name: String::new(),
+                station_m: Some(m.stations_m.0),
+                x_m: Some(m.position_m.x),
+                y_m: Some(m.position_m.y),
+                speed_m_s: None,
+            });
+        }
+    }
+    for m in &plan.jumps {
+        rows.push(CueRow {
+            time_s: m.time_s,
+            event: "chain jump: a handle cannot follow the route".into(),
+            handle: Some(m.handle),
+            handle_name: name(m.handle),
+            station_m: Some(m.station_m),
+            x_m: Some(m.position_m.x),
+            y_m: Some(m.position_m.y),
+            speed_m_s: None,
         });
     }
     rows.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));

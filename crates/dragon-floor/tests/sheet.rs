@@ -49,7 +49,7 @@ fn the_pdf_is_one_page_of_the_paper_with_the_scale_in_its_text() {
     for paper in [Paper::A3, Paper::A4] {
         let plan = plan(paper, 1.0);
         let theme = Theme::new(Lang::En).unwrap();
-        let svg = sheet_svg(&plan, Lang::En, &theme.font.family);
+        let svg = sheet_svg(&plan, Lang::En, theme.font);
         let pdf = dragon_floor::svg_to_pdf(&svg, &theme.font.family, theme.font.data).unwrap();
         let doc = lopdf::Document::load_mem(&pdf).unwrap();
         let pages = doc.get_pages();
@@ -120,7 +120,7 @@ fn centroid(png: &[u8], colour: &str, near: DVec2, radius_px: f64) -> Option<DVe
 fn the_start_a_join_and_the_spiral_centre_are_where_the_scale_puts_them() {
     let plan = plan(Paper::A3, 1.0);
     let theme = Theme::new(Lang::En).unwrap();
-    let svg = sheet_svg(&plan, Lang::En, &theme.font.family);
+    let svg = sheet_svg(&plan, Lang::En, theme.font);
     let px_per_mm = 4.0;
     let png =
         dragon_plot::render::rasterise(&svg, &theme, (px_per_mm * 25.4 / 96.0) as f32).unwrap();
@@ -209,7 +209,7 @@ fn a_chinese_sheet_embeds_its_font_and_prints_its_labels() {
         return;
     };
     let plan = plan(Paper::A3, 1.0);
-    let svg = sheet_svg(&plan, Lang::Zh, &theme.font.family);
+    let svg = sheet_svg(&plan, Lang::Zh, theme.font);
     let pdf = dragon_floor::svg_to_pdf(&svg, &theme.font.family, theme.font.data).unwrap();
     let doc = lopdf::Document::load_mem(&pdf).unwrap();
     let (&number, _) = doc.get_pages().iter().next().unwrap();

@@ -291,6 +291,13 @@ impl Config {
     /// Read and parse a TOML file of at most [`MAX_CONFIG_BYTES`] (a device such as
     /// `/dev/zero` is refused after that many bytes, not read forever).
     pub fn load(path: &std::path::Path) -> Result<Self, ConfigError> {
+        let (text, origin) = Self::read_text(path)?;
+        Self::from_toml(&text, &origin)
+    }
+
+    /// The text of a configuration file of at most [`MAX_CONFIG_BYTES`], and the name it is
+    /// cited by in messages (its path as given).
+    pub fn read_text(path: &std::path::Path) -> Result<(String, String), ConfigError> {
         use std::io::Read as _;
         let origin = path.display().to_string();
         let file = std::fs::File::open(path).map_err(|e| ConfigError::Read(origin.clone(), e))?;
@@ -307,7 +314,7 @@ impl Config {
         let text = String::from_utf8(bytes).map_err(|_| {
             ConfigError::Parse(format!("{origin}: not UTF-8 text, so not a TOML file"))
         })?;
-        Self::from_toml(&text, &origin)
+        Ok((text, origin))
     }
 
     /// Check every value, naming the key at fault, before any work starts.

@@ -7,6 +7,7 @@ pub mod csv;
 pub mod document;
 pub mod keys;
 pub mod labels;
+pub mod layers;
 pub mod limits;
 pub mod route;
 pub mod sweep;

@@ -223,15 +223,6 @@ impl RouteConfig {
 }
 
 impl Config {
-    /// The `[route]` table of the TOML file at `path` (the `--route FILE` of the command line).
-    pub fn load_route(path: &std::path::Path) -> Result<RouteConfig, ConfigError> {
-        let config = Config::load(path)?;
-        config.route.ok_or_else(|| ConfigError::Value {
-            key: "route".into(),
-            reason: format!("{} has no [route] table", path.display()),
-        })
-    }
-
     /// The route table in force: the configured `[route]`, or the contest route of question 4
     /// built from `[turn]` (its pitch, radius, ratio, head speed and limit; 10 turns out).
     pub fn route_config(&self) -> RouteConfig {

@@ -132,7 +132,10 @@ pub fn run(args: &AnimateArgs, ctx: Context) -> Result<(), CliError> {
         let a = &ctx.config.animate;
         let fps = args.fps.unwrap_or(a.fps);
         let speedup = args.speedup.unwrap_or(a.speedup);
-        return print_json(&json!({ "files": files, "fps": fps, "speedup": speedup }));
+        let benches = ctx.config.dragon.benches;
+        return print_json(
+            &json!({ "files": files, "fps": fps, "speedup": speedup, "benches": benches }),
+        );
     }
     for f in &files {
         emit(&format!("wrote {}\n", f.display()));

@@ -10,7 +10,7 @@ use serde_json::json;
 
 use crate::cmd::perform::analyse;
 use crate::cmd::plot::parse_lang;
-use crate::common::{CliError, Context, emit, print_json};
+use crate::common::{CliError, Context, emit, emit_err, print_json};
 
 /// Flags of `dragon floor-plan`.
 #[derive(Args, Clone, Debug)]
@@ -26,7 +26,7 @@ pub struct FloorPlanArgs {
     /// Label every this many stations.
     #[arg(long, default_value_t = 5, value_name = "N")]
     pub label_every: usize,
-    /// Margin around the footprint, in metres.
+    /// Margin around the footprint (every bench while it is on the marked route), in metres.
     #[arg(
         long,
         default_value_t = 1.0,
@@ -43,6 +43,10 @@ pub struct FloorPlanArgs {
     /// Also write floor-plan.png, the sheet rasterised at this many pixels per millimetre.
     #[arg(long, value_name = "PX/MM")]
     pub png: Option<f32>,
+    /// Exit with code 1 (after writing the plan) when the dragon touches itself or its chain
+    /// cannot follow the route; without it such a plan is written, marked, and exits 0.
+    #[arg(long)]
+    pub strict: bool,
 }
 
 /// Parse `--paper`.
@@ -81,7 +85,7 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), CliError> {
     }
     let report = analyse(&p)?;
     let plan = FloorPlan::new(&p, &report, options).map_err(|e| CliError::Input(e.to_string()))?;
-    let svg = dragon_floor::sheet_svg(&plan, args.lang, &theme.font.family);
+    let svg = dragon_floor::sheet_svg(&plan, args.lang, theme.font);
     let pdf = dragon_floor::svg_to_pdf(&svg, &theme.font.family, theme.font.data)
         .map_err(|e| CliError::Failure(e.to_string()))?;
     let stakes = dragon_floor::stakes_csv(&plan);
@@ -119,9 +123,40 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), CliError> {
     }
     let f = plan.footprint;
     let c = plan.cleared();
+    let whole = plan.span_footprint;
+    let (run_up, run_out) = plan.lead_lengths_m();
     let (w_mm, h_mm) = plan.options.paper.size_mm();
+    if let Some(line) = hazard_line(&plan) {
+        emit_err(&line);
+    }
+    let contacts: Vec<serde_json::Value> = plan
+        .contacts
+        .iter()
+        .map(|m| {
+            json!({
+                "from_s": m.from_s,
+                "to_s": m.to_s,
+                "benches": [m.benches.0 + 1, m.benches.1 + 1],
+                "open_at_end": m.open_at_end,
+                "stations_m": [m.stations_m.0, m.stations_m.1],
+                "position": { "x_m": m.position_m.x, "y_m": m.position_m.y },
+            })
+        })
+        .collect();
+    let jumps: Vec<serde_json::Value> = plan
+        .jumps
+        .iter()
+        .map(|m| {
+            json!({
+                "time_s": m.time_s,
+                "handle": m.handle,
+                "station_m": m.station_m,
+                "position": { "x_m": m.position_m.x, "y_m": m.position_m.y },
+            })
+        })
+        .collect();
     if ctx.json {
-        return print_json(&json!({
+        print_json(&json!({
             "scale": plan.scale_text(),
             "scale_denominator": plan.map.scale,
             "paper": { "name": plan.options.paper.name(), "width_mm": w_mm, "height_mm": h_mm, "orientation": "landscape" },
@@ -130,7 +165,17 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), CliError> {
                 "width_m": f.size_m().0, "height_m": f.size_m().1,
                 "clearance_m": plan.options.clearance_m,
                 "cleared_width_m": c.size_m().0, "cleared_height_m": c.size_m().1,
+                "counts": "every bench while both its handles are on the route between its start and end",
             },
+            "span_footprint": {
+                "min_x_m": whole.min_x_m, "max_x_m": whole.max_x_m,
+                "min_y_m": whole.min_y_m, "max_y_m": whole.max_y_m,
+            },
+            "run_up_m": run_up,
+            "run_out_m": run_out,
+            "benches": plan.dragon.benches(),
+            "contacts": contacts,
+            "jumps": jumps,
             "stakes": plan.stakes.len(),
             "station_m": plan.options.station_m,
             "length_m": plan.route.length_m(),
@@ -138,12 +183,14 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), CliError> {
             "time_s": [plan.span_s.0, plan.span_s.1],
             "cues": plan.cues.len(),
             "files": files,
-        }));
+        }))?;
+        return strict(args, &plan);
     }
     let (fw, fh) = f.size_m();
     let mut text = format!(
-        "Floor plan of {}: scale {} on {} landscape, footprint {:.2} m × {:.2} m ({:.2} m × {:.2} m with {} m clearance), {} stakes, duration {:.3} s\n\n",
+        "Floor plan of {} for {} benches: scale {} on {} landscape, footprint on the route {:.2} m × {:.2} m ({:.2} m × {:.2} m with {} m clearance), {} stakes, duration {:.3} s\n\n",
         plan.options.route_name,
+        plan.dragon.benches(),
         plan.scale_text(),
         plan.options.paper.name(),
         fw,
@@ -154,10 +201,62 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), CliError> {
         plan.stakes.len(),
         plan.duration_s()
     );
+    if plan.has_hazards() {
+        text.push_str(&format!(
+            "NOT PERFORMABLE AS PLANNED: {} contact window{} and {} chain jump{}, marked in red on the sheet (dragon floor-plan --json lists them)\n\n",
+            plan.contacts.len(),
+            if plan.contacts.len() == 1 { "" } else { "s" },
+            plan.jumps.len(),
+            if plan.jumps.len() == 1 { "" } else { "s" }
+        ));
+    }
     text.push_str(&dragon_floor::cue_table(&plan));
     for f in &files {
         text.push_str(&format!("wrote {}\n", f.display()));
     }
     emit(&text);
+    strict(args, &plan)
+}
+
+/// The stderr warning of a plan with contact windows or a chain jump, or `None`.
+fn hazard_line(plan: &FloorPlan) -> Option<String> {
+    if !plan.has_hazards() {
+        return None;
+    }
+    let mut parts = Vec::new();
+    for m in &plan.contacts {
+        parts.push(format!(
+            "benches {} and {} touch from t = {:.3} s to {:.3} s at stations {:.1} m and {:.1} m",
+            m.benches.0 + 1,
+            m.benches.1 + 1,
+            m.from_s,
+            m.to_s,
+            m.stations_m.0,
+            m.stations_m.1
+        ));
+    }
+    for m in &plan.jumps {
+        parts.push(format!(
+            "handle {} cannot follow the route from t = {:.3} s at station {:.1} m",
+            m.handle, m.time_s, m.station_m
+        ));
+    }
+    Some(format!(
+        "dragon: warning: this figure cannot be performed as planned: {}; the sheet marks it in red",
+        parts.join("; ")
+    ))
+}
+
+/// With `--strict`, a plan with contacts or a jump fails (exit code 1) once it is written.
+fn strict(args: &FloorPlanArgs, plan: &FloorPlan) -> Result<(), CliError> {
+    if args.strict && plan.has_hazards() {
+        return Err(CliError::Failure(format!(
+            "--strict: {} contact window{} and {} chain jump{} on this route",
+            plan.contacts.len(),
+            if plan.contacts.len() == 1 { "" } else { "s" },
+            plan.jumps.len(),
+            if plan.jumps.len() == 1 { "" } else { "s" }
+        )));
+    }
     Ok(())
 }

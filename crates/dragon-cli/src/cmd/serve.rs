@@ -24,27 +24,10 @@ pub struct ServeArgs {
     pub open: bool,
 }
 
-/// A TOML file as the JSON tables of a request's `config`, validated.
-fn tables_of(path: &std::path::Path) -> Result<serde_json::Value, CliError> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        CliError::Input(format!("cannot read configuration {}: {e}", path.display()))
-    })?;
-    dragon_serve::api::toml_to_json(&text, &path.display().to_string())
-        .map_err(|e| CliError::Input(e.message))
-}
-
-/// Run `dragon serve`. The page starts from the tables of `--config` and the `[route]` of
-/// `--route` (`ctx` has checked both).
+/// Run `dragon serve`. The page starts from the tables of `--config` with every table of
+/// `--route` laid over them, as every subcommand reads them (`ctx` has checked them).
 pub fn run(args: &ServeArgs, _ctx: Context, common: &CommonArgs) -> Result<(), CliError> {
-    let mut initial = match &common.config {
-        Some(path) => tables_of(path)?,
-        None => serde_json::json!({}),
-    };
-    if let Some(path) = &common.route
-        && let Some(route) = tables_of(path)?.get("route")
-    {
-        initial["route"] = route.clone();
-    }
+    let initial = common.layers()?.json()?;
     let host = args.host.trim_start_matches('[').trim_end_matches(']');
     let address = if host.contains(':') {
         format!("[{host}]:{}", args.port)
