@@ -24,7 +24,10 @@ fn floor_plan_writes_its_four_files_and_the_json_contract() {
     assert_eq!(doc["scale"], "1:200");
     assert_eq!(doc["paper"]["name"], "A3");
     assert!(doc["stakes"].as_u64().unwrap() > 1000);
-    assert!(doc["footprint"]["width_m"].as_f64().unwrap() > 40.0);
+    // The route reaches 17 m from the centre on both sides; the run-up coiling on beyond
+    // 17 m is not counted (with it the box was 44.80 m wide).
+    let width = doc["footprint"]["width_m"].as_f64().unwrap();
+    assert!(width > 34.0 && width < 40.0, "{width}");
     for name in ["floor-plan.svg", "floor-plan.pdf", "stakes.csv", "cues.csv"] {
         assert!(dir.path().join("res").join(name).exists(), "{name}");
     }
@@ -88,17 +91,10 @@ fn a_plan_whose_dragon_touches_itself_says_so_everywhere_and_strict_fails() {
     let route = routes_dir().join("parade.toml");
     let route = route.to_str().unwrap();
     // The parade's streets are too tight for the 223-bench contest dragon.
-    let args = [
-        "floor-plan",
-        "--json",
-        "--route",
-        route,
-        "--benches",
-        "223",
-        "--out",
-        "res",
-    ];
-    let out = dragon(dir.path(), &args);
+    let args = ["floor-plan", "--json", "--route", route, "--benches", "223"];
+    let mut first_run = args.to_vec();
+    first_run.extend(["--out", "res"]);
+    let out = dragon(dir.path(), &first_run);
     let err = String::from_utf8_lossy(&out.stderr);
     let doc = json_of(&out);
     let contacts = doc["contacts"].as_array().unwrap();

@@ -10,7 +10,8 @@
 //!
 //! The box is sampled every [`FOOTPRINT_STEP_M`] of head travel and widened by how far a
 //! corner can move in a whole sample (not half): a bench is counted from the first sample
-//! with both handles on the route, which may be up to one sample after it got there.
+//! with both handles on the route, which may be up to one sample after it got there. The plan
+//! then takes the overlap of this box and the performance's: each holds every counted outline.
 //!
 //! [`PerformReport::footprint`]: dragon_core::solve::perform::PerformReport::footprint
 

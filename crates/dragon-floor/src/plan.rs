@@ -200,8 +200,16 @@ impl FloorPlan {
         let rear = start.handles()[p.dragon.handles() - 1].at;
         let lead_in_m = (p.route.sigma_m(rear), p.route.sigma_start_m());
         let lead_out_m = (p.route.sigma_end_m(), s1.max(p.route.sigma_end_m()));
-        // A route shorter than a bench has no bench wholly on it; the span's box stands in.
-        let footprint = on_route_footprint(&motion, s0, s1)?.unwrap_or(report.footprint);
+        // Both boxes hold every counted outline, so their overlap does too, and is the
+        // tighter. A route shorter than a bench has no bench wholly on it; the span's box
+        // stands in.
+        let whole = report.footprint;
+        let footprint = on_route_footprint(&motion, s0, s1)?.map_or(whole, |f| Footprint {
+            min_x_m: f.min_x_m.max(whole.min_x_m),
+            max_x_m: f.max_x_m.min(whole.max_x_m),
+            min_y_m: f.min_y_m.max(whole.min_y_m),
+            max_y_m: f.max_y_m.min(whole.max_y_m),
+        });
         let (contacts, jumps) = hazards(&motion, report)?;
         let map = layout(&p.route, &footprint, &stakes, &options);
         Ok(Self {

@@ -58,6 +58,11 @@ fn layout_faults(plan: &FloorPlan, lang: Lang) -> Vec<String> {
     let (w, h) = plan.options.paper.size_mm();
     let boxes = text_boxes(&svg, &theme, w);
     assert!(boxes.len() > 20, "only {} texts found", boxes.len());
+    faults_of(&boxes, w, h)
+}
+
+/// The faults among `boxes` on a `w` × `h` mm sheet.
+fn faults_of(boxes: &[Found], w: f64, h: f64) -> Vec<String> {
     let border = MARGIN_MM * 0.5;
     let mut faults = Vec::new();
     for (b, text) in &boxes {
@@ -103,6 +108,26 @@ fn routes() -> Vec<(String, Config)> {
             (name, Config::load(&p).unwrap())
         })
         .collect()
+}
+
+#[test]
+fn the_check_finds_a_text_across_another_and_one_across_the_border() {
+    let theme = Theme::new(Lang::En).unwrap();
+    let f = &theme.font.family;
+    let svg = format!(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="50mm" viewBox="0 0 100 50">
+<text x="20" y="20" font-family="{f}" font-size="3">first label</text>
+<text x="30" y="21" font-family="{f}" font-size="3">second</text>
+<text x="60" y="40" font-family="{f}" font-size="3">apart</text>
+<text x="90" y="30" font-family="{f}" font-size="3">past the border</text>
+</svg>"#
+    );
+    let boxes = text_boxes(&svg, &theme, 100.0);
+    assert_eq!(boxes.len(), 4);
+    let faults = faults_of(&boxes, 100.0, 50.0);
+    assert_eq!(faults.len(), 2, "{faults:?}");
+    assert!(faults[0].starts_with("`past the border`"), "{faults:?}");
+    assert!(faults[1].contains("`first label`") && faults[1].contains("`second`"));
 }
 
 #[test]
