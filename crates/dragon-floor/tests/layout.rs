@@ -65,7 +65,7 @@ fn layout_faults(plan: &FloorPlan, lang: Lang) -> Vec<String> {
 fn faults_of(boxes: &[Found], w: f64, h: f64) -> Vec<String> {
     let border = MARGIN_MM * 0.5;
     let mut faults = Vec::new();
-    for (b, text) in &boxes {
+    for (b, text) in boxes {
         if b[0] < border || b[1] < border || b[2] > w - border || b[3] > h - border {
             faults.push(format!("`{text}` {b:?} crosses the border"));
         }
