@@ -1,5 +1,6 @@
 """bench_dragon in a numpy notebook workflow, as a script.
 
+    pip install "./crates/dragon-py[examples]"    # bench_dragon and matplotlib
     python crates/dragon-py/examples/quickstart.py [--out DIR]
 
 1. The question-1 table as numpy arrays: a summary of six handles every 60 s, the slowest
@@ -48,7 +49,14 @@ def question_1(out):
 
 
 def question_2(out):
-    import matplotlib
+    try:
+        import matplotlib
+    except ImportError:
+        raise SystemExit(
+            "quickstart.py: question 2 draws with matplotlib, which is not installed; install it "
+            "with the example's extra, pip install \"./crates/dragon-py[examples]\" (from the "
+            "repository's root), or with pip install matplotlib"
+        ) from None
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

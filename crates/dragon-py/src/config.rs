@@ -2,6 +2,8 @@
 //! contest values), turned into the same [`Config`] the CLI loads and validated by the same
 //! code, so a bad value raises the CLI's message naming the key.
 
+use std::collections::HashMap;
+
 use dragon_io::{Config, ConfigError};
 use pyo3::prelude::*;
 
@@ -21,23 +23,47 @@ pub fn from_py(config: Option<&Bound<'_, PyAny>>) -> Result<Config, Error> {
     let Some(obj) = config.filter(|c| !c.is_none()) else {
         return Ok(Config::default());
     };
-    let value = to_json(obj, "config")?;
+    let mut written = Written::new();
+    let value = to_json(obj, "config", &mut written)?;
     if !value.is_object() {
-        return Err(Error::Input(
-            "config: must be a dict of tables such as {\"coil\": {\"pitch_m\": 0.5}}".into(),
-        ));
+        return Err(Error::Input(format!(
+            "config: must be a dict of tables such as {{\"coil\": {{\"pitch_m\": 0.5}}}}, got {}",
+            python_repr(obj)
+        )));
     }
-    from_json(&value)
+    from_json(&value, &written)
+}
+
+/// What Python wrote for each value, by dotted key (`coil.pitch_m`, `route.segment[2]`), so
+/// that a message can quote the value as the user typed it rather than as TOML would.
+type Written = HashMap<String, String>;
+
+/// `repr()` of a Python value, or its type's name if even that fails.
+fn python_repr(obj: &Bound<'_, PyAny>) -> String {
+    obj.repr()
+        .map_or_else(|_| format!("a {}", type_name(obj)), |r| r.to_string())
+}
+
+fn type_name(obj: &Bound<'_, PyAny>) -> String {
+    obj.get_type()
+        .name()
+        .map_or_else(|_| "?".to_string(), |n| n.to_string())
 }
 
 /// A Python value as JSON: dicts with string keys, lists and tuples, strings, booleans, and
 /// numbers, numpy scalars included (anything with `__index__` or `__float__`). `path` is the
 /// dotted key, for messages; `None` and non-finite numbers are refused there, since TOML has
-/// no null and the CLI's checks would name the key anyway.
-fn to_json(obj: &Bound<'_, PyAny>, path: &str) -> Result<serde_json::Value, Error> {
+/// no null and the CLI's checks would name the key anyway. Each value's `repr()` goes into
+/// `written` under its path.
+fn to_json(
+    obj: &Bound<'_, PyAny>,
+    path: &str,
+    written: &mut Written,
+) -> Result<serde_json::Value, Error> {
     use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
     use serde_json::Value;
     let bad = |why: String| Error::Input(format!("{path}: {why}"));
+    written.insert(path.to_string(), python_repr(obj));
     if obj.is_none() {
         return Err(bad(
             "None is not a value: leave the key out for its default".into(),
@@ -54,10 +80,10 @@ fn to_json(obj: &Bound<'_, PyAny>, path: &str) -> Result<serde_json::Value, Erro
         for (k, v) in d.iter() {
             let key: String = k
                 .extract()
-                .map_err(|_| bad(format!("keys must be strings, got {k}")))?;
+                .map_err(|_| bad(format!("keys must be strings, got {}", python_repr(&k))))?;
             let inner = format!("{path}.{key}");
             let inner = inner.strip_prefix("config.").unwrap_or(&inner);
-            map.insert(key, to_json(&v, inner)?);
+            map.insert(key, to_json(&v, inner, written)?);
         }
         return Ok(Value::Object(map));
     }
@@ -65,7 +91,7 @@ fn to_json(obj: &Bound<'_, PyAny>, path: &str) -> Result<serde_json::Value, Erro
         let mut items = Vec::new();
         for (k, v) in obj.try_iter().map_err(|e| bad(e.to_string()))?.enumerate() {
             let v = v.map_err(|e| bad(e.to_string()))?;
-            items.push(to_json(&v, &format!("{path}[{}]", k + 1))?);
+            items.push(to_json(&v, &format!("{path}[{}]", k + 1), written)?);
         }
         return Ok(Value::Array(items));
     }
@@ -74,7 +100,7 @@ fn to_json(obj: &Bound<'_, PyAny>, path: &str) -> Result<serde_json::Value, Erro
         let n: i64 = obj
             .call_method0("__index__")
             .and_then(|i| i.extract())
-            .map_err(|_| bad(format!("the integer {obj} is out of range")))?;
+            .map_err(|_| bad(format!("the whole number {obj} is out of range")))?;
         return Ok(Value::from(n));
     }
     if obj.hasattr("__float__").unwrap_or(false) {
@@ -84,35 +110,84 @@ fn to_json(obj: &Bound<'_, PyAny>, path: &str) -> Result<serde_json::Value, Erro
             .map_err(|e| bad(e.to_string()))?;
         return serde_json::Number::from_f64(x)
             .map(Value::Number)
-            .ok_or_else(|| bad(format!("must be a finite number, got {x}")));
+            .ok_or_else(|| bad(format!("must be a finite number, got {}", python_repr(obj))));
     }
-    let type_name = obj
-        .get_type()
-        .name()
-        .map_or_else(|_| "?".to_string(), |n| n.to_string());
     Err(bad(format!(
-        "type {type_name} is not a configuration value (numbers, strings, booleans, lists, dicts)"
+        "a {} is not a configuration value (a number, a string, true or false, a list or a table), got {}",
+        type_name(obj),
+        python_repr(obj)
     )))
 }
 
 /// Parse and validate a JSON-shaped configuration with [`Config::from_json`], the explorer's
 /// code path. Range errors keep its message, which is the CLI's; a value of the wrong type or
-/// an unknown key is named as `table.key` in place of the line of the TOML it was read as.
-fn from_json(value: &serde_json::Value) -> Result<Config, Error> {
+/// an unknown key gets a message in Python's terms (see [`plain_parse_message`]).
+fn from_json(value: &serde_json::Value, written: &Written) -> Result<Config, Error> {
     Config::from_json(value).map_err(|e| match e {
-        ConfigError::Parse(message) => {
-            let reason = message
-                .split_once(": ")
-                .filter(|(origin, _)| origin.starts_with("config"))
-                .map_or(message.as_str(), |(_, reason)| reason);
-            Error::Input(format!("{}: {reason}", culprit(value)))
-        }
+        ConfigError::Parse(message) => Error::Input(plain_parse_message(&message, value, written)),
         other => Error::from(other),
     })
 }
 
-/// The `table.key` whose value alone fails to deserialize, or `config` when none does alone
-/// (serde's message names the value's type but not where it sits).
+/// The loader's message for a type error or an unknown key, rewritten for someone who wrote a
+/// dict: the dotted key once, the kind of value wanted in words ("a number", "a whole number",
+/// "a table") and the value as Python wrote it, with no line of the TOML text the dict was
+/// turned into (the user never saw it) and no Rust type names.
+fn plain_parse_message(message: &str, value: &serde_json::Value, written: &Written) -> String {
+    let message = strip_line_reference(message);
+    let (key, reason) = match message.split_once(": ") {
+        Some((origin, reason)) if origin == "config" || origin.starts_with("config line") => {
+            (culprit(value), reason)
+        }
+        Some((key, reason)) => (key.to_string(), reason),
+        None => (culprit(value), message),
+    };
+    let reason = reason.strip_prefix(&format!("{key}: ")).unwrap_or(reason);
+    let wrong = ["invalid type: ", "invalid value: "]
+        .iter()
+        .find_map(|p| reason.strip_prefix(p));
+    if let Some((what, expected)) = wrong.and_then(|w| w.rsplit_once(", expected ")) {
+        let got = written
+            .get(&key)
+            .cloned()
+            .unwrap_or_else(|| what.to_string());
+        return format!("{key}: must be {}, got {got}", kind_in_words(expected));
+    }
+    let reason = reason
+        .replace("unknown field", "unknown key")
+        .replace("missing field", "missing key")
+        .replace("unknown variant", "unknown value");
+    format!("{key}: {reason}")
+}
+
+/// `message` without the loader's trailing ` (config line N)`.
+fn strip_line_reference(message: &str) -> &str {
+    match message.rfind(" (config line ") {
+        Some(at) if message.ends_with(')') => &message[..at],
+        _ => message,
+    }
+}
+
+/// serde's name for an expected value, in the words of the Python guide.
+fn kind_in_words(expected: &str) -> String {
+    let expected = expected.trim();
+    let words = match expected {
+        "f64" | "f32" => "a number",
+        "i8" | "i16" | "i32" | "i64" | "isize" => "a whole number",
+        "u8" | "u16" | "u32" | "u64" | "usize" => "a whole number, 0 or more",
+        "a boolean" | "bool" => "true or false",
+        "a string" | "a borrowed string" => "a string",
+        "a sequence" => "a list",
+        _ if expected.starts_with("struct ") || expected.ends_with("map") => "a table",
+        _ if expected.starts_with("an array of length ") => {
+            return expected.replacen("an array of length ", "a list of ", 1) + " numbers";
+        }
+        _ => expected,
+    };
+    words.to_string()
+}
+
+/// The `table.key` whose value alone fails to deserialize, or `config` when none does alone.
 fn culprit(value: &serde_json::Value) -> String {
     let Some(tables) = value.as_object() else {
         return "config".into();

@@ -89,10 +89,11 @@ fn route_table<'py>(
 #[pyo3(signature = (t_s, config=None, motion="coil"))]
 fn formation<'py>(
     py: Python<'py>,
-    t_s: f64,
+    t_s: &Bound<'py, PyAny>,
     config: Option<&Bound<'py, PyAny>>,
     motion: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let t_s = moment::time_argument(t_s)?;
     let kind = MotionKind::parse(motion)?;
     let config = config::from_py(config)?;
     let f = py.detach(|| {

@@ -3,6 +3,9 @@
 
 use dragon_core::{Collider, Dragon, Formation, Motion, PairFilter};
 use numpy::ndarray::{Array2, Array3};
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::PyString;
 
 use crate::error::Error;
 
@@ -27,6 +30,23 @@ impl MotionKind {
             ))),
         }
     }
+}
+
+/// The `t_s` argument in seconds. pyo3's own conversion would raise a `TypeError` that says
+/// "must be real number, not str" without naming the argument; this one names it and quotes
+/// the value.
+pub fn time_argument(t_s: &Bound<'_, PyAny>) -> PyResult<f64> {
+    if t_s.is_instance_of::<PyString>() {
+        return Err(not_a_time(t_s));
+    }
+    t_s.extract::<f64>().map_err(|_| not_a_time(t_s))
+}
+
+fn not_a_time(t_s: &Bound<'_, PyAny>) -> PyErr {
+    let written = t_s
+        .repr()
+        .map_or_else(|_| "?".to_string(), |r| r.to_string());
+    PyTypeError::new_err(format!("t_s: must be a number of seconds, got {written}"))
 }
 
 /// A placed formation, in arrays.

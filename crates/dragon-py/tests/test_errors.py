@@ -119,3 +119,52 @@ def test_values_that_toml_cannot_hold_name_their_key(value, reason):
         bd.coil_table({"coil": {"pitch_m": value}})
     assert str(caught.value).startswith("coil.pitch_m:")
     assert reason in str(caught.value)
+
+
+# A value of the wrong type: the dotted key once, what it takes in words, the value as Python
+# wrote it; no line of the TOML the dict becomes, no Rust type.
+WRONG_TYPES = [
+    ({"coil": {"pitch_m": "0.55"}}, "coil.pitch_m: must be a number, got '0.55'"),
+    ({"coil": 0.5}, "coil: must be a table, got 0.5"),
+    ({"dragon": {"benches": 50.0}}, "dragon.benches: must be a whole number, got 50.0"),
+    ({"turn": {"radius_m": [4.5]}}, "turn.radius_m: must be a number, got [4.5]"),
+    ({"dragon": {"width_m": True}}, "dragon.width_m: must be a number, got True"),
+    (
+        {"route": {"segment": [{"kind": "line", "length_m": 1.0}, {"kind": "line", "length_m": "long"}]}},
+        "route.segment[2].length_m: must be a number, got 'long'",
+    ),
+]
+
+
+@pytest.mark.parametrize("config,message", WRONG_TYPES)
+def test_a_wrong_type_names_the_key_once_in_words(config, message):
+    function = bd.route_table if "route" in config else bd.coil_table
+    with pytest.raises(ValueError) as caught:
+        function(config)
+    assert str(caught.value) == message
+    for leak in ("config line", "f64", "i64", "struct", "invalid type"):
+        assert leak not in str(caught.value)
+
+
+def test_an_unknown_key_is_named_once_with_the_keys_of_its_table():
+    with pytest.raises(ValueError) as caught:
+        bd.coil_table({"coil": {"pitch": 0.5}})
+    message = str(caught.value)
+    assert message.startswith("coil.pitch: unknown key `pitch`, expected one of"), message
+    assert "pitch_m" in message
+    assert "config line" not in message
+    assert message.count("coil.pitch") == 1
+
+
+def test_a_config_that_is_not_a_dict_quotes_it():
+    with pytest.raises(ValueError) as caught:
+        bd.coil_table([1, 2])
+    assert str(caught.value).startswith("config: must be a dict of tables")
+    assert str(caught.value).endswith("got [1, 2]")
+
+
+@pytest.mark.parametrize("t_s", ["10", b"10", None, [1.0]])
+def test_formation_names_its_time_argument(t_s):
+    with pytest.raises(TypeError) as caught:
+        bd.formation(t_s)
+    assert str(caught.value) == f"t_s: must be a number of seconds, got {t_s!r}"

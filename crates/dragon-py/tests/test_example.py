@@ -21,3 +21,21 @@ def test_quickstart_runs(tmp_path):
     rows = (tmp_path / "question1.csv").read_text().splitlines()
     assert len(rows) == 302
     assert rows[1].startswith("0.000000,8.800000,0.000000,")
+
+
+def test_quickstart_says_what_to_install_without_matplotlib(tmp_path):
+    # A package named matplotlib that fails to import stands in for a missing one.
+    hidden = tmp_path / "hide"
+    (hidden / "matplotlib").mkdir(parents=True)
+    (hidden / "matplotlib" / "__init__.py").write_text(
+        "raise ImportError('No module named matplotlib')\n", encoding="utf-8"
+    )
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(hidden), os.environ.get("PYTHONPATH", "")]))
+    done = subprocess.run(
+        [sys.executable, str(EXAMPLE), "--out", str(tmp_path / "out")],
+        capture_output=True, text=True, timeout=300, env=env,
+    )
+    assert done.returncode == 1
+    assert "matplotlib" in done.stderr
+    assert 'pip install "./crates/dragon-py[examples]"' in done.stderr
+    assert "Traceback" not in done.stderr
