@@ -12,7 +12,7 @@ use dragon_core::{Dragon, Motion, TurnGeometry};
 #[allow(dead_code)]
 #[path = "serve_support/webdriver.rs"]
 mod webdriver;
-use webdriver::{Browser, decode_png, find_browser};
+use webdriver::{Browser, browser_or_skip, decode_png};
 
 /// An RGBA screenshot.
 struct Shot {
@@ -138,15 +138,9 @@ fn animation_html_shows_the_dragon_in_headless_chromium() {
     let page = std::fs::read_to_string(&html_path).unwrap();
     assert!(!page.contains("http://") && !page.contains("https://"));
 
-    let Some((chromium, driver)) = find_browser() else {
-        // A skip must not pass for a run of the test where the tools should be there.
-        assert!(
-            std::env::var("CI").as_deref() != Ok("true"),
-            "chromium and chromedriver are required under CI (apt-get install chromium chromium-driver)"
-        );
-        eprintln!(
-            "SKIPPED: chromium or chromedriver is not installed (apt-get install chromium chromium-driver); the HTML was not opened"
-        );
+    let Some((chromium, driver)) =
+        browser_or_skip("animation_html_shows_the_dragon_in_headless_chromium")
+    else {
         return;
     };
     // A window barely taller than the canvas wants: the canvas must still fit below the

@@ -1,8 +1,10 @@
 //! The explorer in a real browser: Debian's chromium driven through chromedriver. The page
 //! must draw the head where the API puts it, show the new termination time when the pitch
 //! field changes, follow the scrubber, show the server's message next to a bad field, and
-//! download a configuration that `dragon --config` accepts. Under `CI=true` a missing
-//! chromium or chromedriver fails the test instead of skipping it.
+//! download a configuration that `dragon --config` accepts, and write the closest pair's
+//! separation beside the benches, never on them. On a phone's width with no CJK system font
+//! the page must still fit, keep that label inside the canvas and load its embedded CJK font.
+//! Under `CI=true` a missing chromium or chromedriver fails the tests instead of skipping them.
 
 mod serve_support;
 
@@ -11,23 +13,7 @@ use std::time::Duration;
 use dragon_serve::client::Client;
 use serde_json::{Value, json};
 use serve_support::Served;
-use serve_support::webdriver::{Browser, decode_png, find_browser};
-
-fn browser_or_skip() -> Option<(String, String)> {
-    match find_browser() {
-        Some(found) => Some(found),
-        None => {
-            assert!(
-                std::env::var("CI").as_deref() != Ok("true"),
-                "chromium and chromedriver are required under CI (apt-get install chromium chromium-driver)"
-            );
-            eprintln!(
-                "SKIPPED: chromium or chromedriver is not installed (apt-get install chromium chromium-driver)"
-            );
-            None
-        }
-    }
-}
+use serve_support::webdriver::{Browser, browser_or_skip, decode_png};
 
 fn is_head_green(px: &[u8]) -> bool {
     px[1] > 150 && px[0] < 70 && px[2] < 110
@@ -35,7 +21,9 @@ fn is_head_green(px: &[u8]) -> bool {
 
 #[test]
 fn explorer_page_draws_follows_and_answers_in_chromium() {
-    let Some((chromium, driver)) = browser_or_skip() else {
+    let Some((chromium, driver)) =
+        browser_or_skip("explorer_page_draws_follows_and_answers_in_chromium")
+    else {
         return;
     };
     let served = Served::start(&[]);
@@ -98,6 +86,9 @@ fn explorer_page_draws_follows_and_answers_in_chromium() {
         (cx - px).hypot(cy - py) < 3.0,
         "head drawn at ({cx:.1}, {cy:.1}), the API puts it at ({px:.1}, {py:.1})"
     );
+
+    // The separation's label is off the benches and inside the canvas.
+    assert_closest_label_clear(&mut b);
 
     // 2. A new pitch gives a new termination time in the answers panel.
     let expected = api
@@ -222,6 +213,131 @@ fn explorer_page_draws_follows_and_answers_in_chromium() {
     assert_eq!(
         msg,
         Value::from("coil.pitch_m: must be a finite positive number, got -1")
+    );
+    drop(b);
+    let status = served.interrupt();
+    assert!(status.success(), "dragon serve exited with {status}");
+}
+
+/// The closest pair's label box, as the page last drew it, lies inside the canvas and meets
+/// no bench outline. Checked here on a 1 px grid of the box's points against each bench's
+/// screen outline, independently of the page's own separating-axis test.
+fn assert_closest_label_clear(b: &mut Browser) {
+    let found = b.execute(
+        r#"
+        const box = explorer.closestLabel();
+        if (!box) return { error: "no label drawn" };
+        const f = explorer.state.frame, d = explorer.state.info.dragon;
+        const { w, h } = explorer.view();
+        const quads = [];
+        for (let k = 0; k + 1 < f.x_m.length; k++) {
+          let ax = f.x_m[k] - f.x_m[k + 1], ay = f.y_m[k] - f.y_m[k + 1];
+          const len = Math.hypot(ax, ay); ax /= len; ay /= len;
+          const o = d.hole_offset_m, hw = d.width_m / 2, nx = -ay, ny = ax;
+          const F = [f.x_m[k] + ax * o, f.y_m[k] + ay * o], R = [f.x_m[k + 1] - ax * o, f.y_m[k + 1] - ay * o];
+          quads.push([[F[0] + nx * hw, F[1] + ny * hw], [R[0] + nx * hw, R[1] + ny * hw],
+                      [R[0] - nx * hw, R[1] - ny * hw], [F[0] - nx * hw, F[1] - ny * hw]]
+                     .map(([x, y]) => explorer.worldToScreen(x, y)));
+        }
+        const inside = (q, x, y) => {
+          let sign = 0;
+          for (let i = 0; i < 4; i++) {
+            const [x0, y0] = q[i], [x1, y1] = q[(i + 1) % 4];
+            const c = Math.sign((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0));
+            if (c !== 0 && sign !== 0 && c !== sign) return false;
+            if (c !== 0) sign = c;
+          }
+          return true;
+        };
+        let hits = 0;
+        for (let y = box.y; y <= box.y + box.h; y += 1)
+          for (let x = box.x; x <= box.x + box.w; x += 1)
+            for (const q of quads) if (inside(q, x, y)) { hits++; break; }
+        return { box, w, h, hits };
+        "#,
+        json!([]),
+    );
+    assert!(found.get("error").is_none(), "{found}");
+    let g = |k: &str| found["box"][k].as_f64().unwrap();
+    let (w, h) = (found["w"].as_f64().unwrap(), found["h"].as_f64().unwrap());
+    assert!(
+        g("x") >= 0.0 && g("y") >= 0.0 && g("x") + g("w") <= w && g("y") + g("h") <= h,
+        "label {} outside the {w} × {h} canvas",
+        found["box"]
+    );
+    assert_eq!(
+        found["hits"].as_u64(),
+        Some(0),
+        "label {} lies on benches",
+        found["box"]
+    );
+}
+
+#[test]
+fn explorer_on_a_phone_without_a_cjk_font_fits_and_draws_its_own_cjk_glyphs() {
+    let Some((chromium, driver)) =
+        browser_or_skip("explorer_on_a_phone_without_a_cjk_font_fits_and_draws_its_own_cjk_glyphs")
+    else {
+        return;
+    };
+    let fonts = tempfile::tempdir().expect("a fontconfig directory");
+    let conf = serve_support::latin_only_fontconfig(fonts.path());
+    let served = Served::start(&[]);
+    let mut b = Browser::start_with_env(
+        &chromium,
+        &driver,
+        390,
+        844,
+        &[("FONTCONFIG_FILE", conf.to_str().unwrap())],
+    );
+    b.goto(&served.url);
+    b.wait_for(
+        "return window.explorer && explorer.state.frame && explorer.state.frame.time_s === 0",
+        Duration::from_secs(30),
+    );
+    b.execute_async(
+        "const done = arguments[0]; requestAnimationFrame(() => requestAnimationFrame(() => done(true)));",
+        json!([]),
+    );
+
+    // Nothing wider than the phone: no sideways scrolling, every control within the width.
+    let widths = b.execute(
+        r#"const wide = [...document.querySelectorAll('#toolbar > *, #panel, #canvas-wrap, #legend, #status-line')]
+             .filter((e) => e.getBoundingClientRect().right > window.innerWidth + 0.5).map((e) => e.id || e.tagName);
+           return { scroll: document.documentElement.scrollWidth, inner: window.innerWidth, wide };"#,
+        json!([]),
+    );
+    assert!(
+        widths["scroll"].as_f64() <= widths["inner"].as_f64(),
+        "{widths}"
+    );
+    assert_eq!(widths["wide"], json!([]), "{widths}");
+    assert_closest_label_clear(&mut b);
+
+    // The title's and bench names' characters come from the embedded subset, which loads.
+    let faces = b.execute_async(
+        r#"const done = arguments[0];
+           document.fonts.load('18px "WenQuanYi Micro Hei subset"', '板凳龙 龙头 第1节龙身 龙尾（后）')
+             .then((fs) => done(fs.map((f) => [f.family, f.status])), (e) => done(String(e)));"#,
+        json!([]),
+    );
+    assert_eq!(
+        faces,
+        json!([["WenQuanYi Micro Hei subset", "loaded"]]),
+        "{faces}"
+    );
+    // Its glyphs are full-width ideographs: three of them span about three ems, where a
+    // missing glyph's box would be about half as wide.
+    let em_widths = b.execute(
+        r#"const c = document.createElement('canvas').getContext('2d');
+           c.font = '100px "WenQuanYi Micro Hei subset"';
+           return c.measureText('板凳龙').width;"#,
+        json!([]),
+    );
+    let width = em_widths.as_f64().unwrap();
+    assert!(
+        (280.0..=320.0).contains(&width),
+        "板凳龙 is {width} px wide at 100 px"
     );
     drop(b);
     let status = served.interrupt();

@@ -1,5 +1,5 @@
 //! Measurements of the explorer in headless chromium, not run by default (`--ignored`):
-//! the README's screenshot and the page's frame rate while it plays the contest dragon.
+//! the README's screenshots and the page's frame rate while it plays the contest dragon.
 //!
 //! ```sh
 //! cargo test --release -p dragon-cli --test serve_measure -- --ignored --nocapture
@@ -127,6 +127,55 @@ fn explorer_phone_screenshot() {
     std::thread::sleep(Duration::from_millis(500));
     let out =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/explorer-phone.png");
+    std::fs::write(&out, b.screenshot()).unwrap();
+    eprintln!("wrote {}", out.display());
+}
+
+#[test]
+#[ignore = "writes docs/explorer-no-cjk-font.png; run by hand"]
+fn explorer_without_a_cjk_font_screenshot() {
+    let Some((chromium, driver)) = find_browser() else {
+        eprintln!("SKIPPED: chromium or chromedriver is not installed");
+        return;
+    };
+    let fonts = tempfile::tempdir().unwrap();
+    let conf = serve_support::latin_only_fontconfig(fonts.path());
+    let served = Served::start(&[]);
+    let mut b = Browser::start_with_env(
+        &chromium,
+        &driver,
+        1280,
+        800,
+        &[("FONTCONFIG_FILE", conf.to_str().unwrap())],
+    );
+    b.goto(&served.url);
+    b.wait_for(
+        "return window.explorer && explorer.state.frame && document.getElementById('ans-collide').textContent.includes('T =');",
+        Duration::from_secs(120),
+    );
+    // The pointer on the head, so that the tooltip shows its name, 龙头.
+    let canvas = b.find("#view");
+    let (_, _, w, h) = b.rect(&canvas);
+    let head = b.execute(
+        "const f = explorer.state.frame; return explorer.worldToScreen((f.x_m[0] + f.x_m[1]) / 2, (f.y_m[0] + f.y_m[1]) / 2);",
+        json!([]),
+    );
+    let (hx, hy) = (head[0].as_f64().unwrap(), head[1].as_f64().unwrap());
+    let origin = json!({ "element-6066-11e4-a52e-4f735466cecf": canvas });
+    b.command(
+        "POST",
+        "/actions",
+        Some(json!({ "actions": [{
+            "type": "pointer", "id": "mouse", "parameters": { "pointerType": "mouse" },
+            "actions": [{ "type": "pointerMove", "duration": 0, "origin": origin,
+                          "x": (hx - w / 2.0) as i64 - 20, "y": (hy - h / 2.0) as i64 },
+                        { "type": "pointerMove", "duration": 200, "origin": origin,
+                          "x": (hx - w / 2.0) as i64, "y": (hy - h / 2.0) as i64 }],
+        }]})),
+    );
+    std::thread::sleep(Duration::from_millis(300));
+    let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../docs/explorer-no-cjk-font.png");
     std::fs::write(&out, b.screenshot()).unwrap();
     eprintln!("wrote {}", out.display());
 }

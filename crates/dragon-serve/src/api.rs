@@ -202,7 +202,7 @@ impl Api {
                 Some(asset) => Ok(Reply {
                     status: 200,
                     content_type: asset.content_type,
-                    body: asset.body.as_bytes().to_vec(),
+                    body: asset.body.to_vec(),
                 }),
                 None => Err(ApiError {
                     status: 404,

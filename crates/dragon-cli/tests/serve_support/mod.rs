@@ -78,3 +78,23 @@ impl Drop for Served {
         }
     }
 }
+
+/// A fontconfig file that lets chromium see DejaVu only: no CJK system font at all.
+pub fn latin_only_fontconfig(dir: &std::path::Path) -> std::path::PathBuf {
+    let path = dir.join("fonts.conf");
+    std::fs::write(
+        &path,
+        format!(
+            r#"<?xml version="1.0"?>
+<!DOCTYPE fontconfig SYSTEM "fonts.dtd">
+<fontconfig>
+  <dir>/usr/share/fonts/truetype/dejavu</dir>
+  <cachedir>{}</cachedir>
+</fontconfig>
+"#,
+            dir.join("cache").display()
+        ),
+    )
+    .expect("fonts.conf written");
+    path
+}

@@ -29,6 +29,26 @@ pub fn find_browser() -> Option<(String, String)> {
     Some((chromium, driver))
 }
 
+/// chromedriver and chromium for the test `test`, or `None` once the skip is said on the
+/// terminal. The line is written to the process's stderr itself, which libtest does not
+/// capture (it captures only `print!` and `eprint!`), so a plain `cargo test` shows it beside
+/// the test's "ok". Under `CI=true` a missing browser fails the test instead.
+pub fn browser_or_skip(test: &str) -> Option<(String, String)> {
+    use std::io::Write;
+    let found = find_browser();
+    if found.is_none() {
+        assert!(
+            std::env::var("CI").as_deref() != Ok("true"),
+            "{test}: chromium and chromedriver are required under CI (apt-get install chromium chromium-driver)"
+        );
+        let _ = writeln!(
+            std::io::stderr().lock(),
+            "SKIPPED {test}: chromium or chromedriver is not installed (apt-get install chromium chromium-driver)"
+        );
+    }
+    found
+}
+
 /// A chromedriver process and one browser session; both end on drop.
 pub struct Browser {
     driver: Child,
@@ -47,8 +67,21 @@ fn free_port() -> u16 {
 impl Browser {
     /// Start chromedriver and a headless chromium window of `width` × `height` CSS pixels.
     pub fn start(chromium: &str, chromedriver: &str, width: u32, height: u32) -> Browser {
+        Browser::start_with_env(chromium, chromedriver, width, height, &[])
+    }
+
+    /// As [`Browser::start`], with `env` set for chromedriver and the chromium it starts
+    /// (`FONTCONFIG_FILE`, say, to hide fonts).
+    pub fn start_with_env(
+        chromium: &str,
+        chromedriver: &str,
+        width: u32,
+        height: u32,
+        env: &[(&str, &str)],
+    ) -> Browser {
         let port = free_port();
         let driver = Command::new(chromedriver)
+            .envs(env.iter().copied())
             .arg(format!("--port={port}"))
             .stdout(Stdio::null())
             .stderr(Stdio::null())

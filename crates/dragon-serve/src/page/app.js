@@ -277,7 +277,7 @@
 
   function setPlaying(on) {
     state.playing = on;
-    $("play").textContent = on ? "⏸" : "▶";
+    $("play").textContent = on ? "pause" : "play";
     if (on && state.info && state.time_s >= state.info.span_s[1]) setTime(state.info.span_s[0]);
   }
 
@@ -513,9 +513,10 @@
       const [pa, pb] = [worldToScreen(...best[1]), worldToScreen(...best[2])];
       ctx.lineWidth = 2;
       ctx.beginPath(); ctx.moveTo(...pa); ctx.lineTo(...pb); ctx.stroke();
-      ctx.fillStyle = colour;
-      ctx.font = "bold 13px DejaVu Sans, sans-serif";
-      ctx.fillText(`${(f.closest.separation_m * 100).toFixed(1)} cm`, (pa[0] + pb[0]) / 2 + 8, (pa[1] + pb[1]) / 2 - 8);
+      drawClosestLabel(f, `${(f.closest.separation_m * 100).toFixed(1)} cm`, colour,
+        [(pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2]);
+    } else {
+      closestLabel = null;
     }
     // The bench under the pointer.
     const sel = state.pinned !== null ? state.pinned : state.hover;
@@ -525,6 +526,92 @@
       ctx.lineWidth = 2.5;
       ctx.stroke();
     }
+  }
+
+  // ---- the closest pair's label -------------------------------------------------------------
+  // The separation is written in a box beside the dragon, never on it: spots on rings around
+  // the pair, nearest first, are tried until a box touches no bench, lies inside the canvas
+  // (a phone's too) and clears the legend and the status line; a leader line joins it to the
+  // pair. The spot is kept while the frame and the view stay the same.
+  let closestLabel = null;
+  let closestKey = "";
+  const LABEL_H = 20, LABEL_GAP = 3;
+
+  function overlayBoxes() {
+    const c = canvas.getBoundingClientRect();
+    return ["legend", "status-line"].map((id) => {
+      const r = $(id).getBoundingClientRect();
+      return { x: r.left - c.left, y: r.top - c.top, w: r.width, h: r.height };
+    });
+  }
+
+  function boxesMeet(a, b) {
+    return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+  }
+
+  // A convex quadrilateral (screen corners) against an axis-aligned box: separating axes are
+  // the box's two and the quadrilateral's edge normals.
+  function quadMeetsBox(q, box) {
+    const xs = q.map((p) => p[0]), ys = q.map((p) => p[1]);
+    if (Math.max(...xs) < box.x || Math.min(...xs) > box.x + box.w) return false;
+    if (Math.max(...ys) < box.y || Math.min(...ys) > box.y + box.h) return false;
+    const corners = [[box.x, box.y], [box.x + box.w, box.y], [box.x + box.w, box.y + box.h], [box.x, box.y + box.h]];
+    for (let i = 0; i < 2; i++) {
+      const nx = q[i + 1][1] - q[i][1], ny = q[i][0] - q[i + 1][0];
+      const proj = (p) => p[0] * nx + p[1] * ny;
+      const qa = q.map(proj), ba = corners.map(proj);
+      if (Math.max(...qa) < Math.min(...ba) || Math.max(...ba) < Math.min(...qa)) return false;
+    }
+    return true;
+  }
+
+  function placeClosestLabel(f, boxW, anchor) {
+    const { w, h } = size();
+    const quads = [];
+    for (let b = 0; b < f.x_m.length - 1; b++) {
+      quads.push(benchCorners(f, b).map(([x, y]) => worldToScreen(x, y)));
+    }
+    const overlays = overlayBoxes();
+    const fits = (box) => {
+      if (box.x < 4 || box.y < 4 || box.x + box.w > w - 4 || box.y + box.h > h - 4) return false;
+      const grown = { x: box.x - LABEL_GAP, y: box.y - LABEL_GAP, w: box.w + 2 * LABEL_GAP, h: box.h + 2 * LABEL_GAP };
+      return !overlays.some((o) => boxesMeet(o, grown)) && !quads.some((q) => quadMeetsBox(q, grown));
+    };
+    const reach = Math.hypot(w, h);
+    for (let r = 28, ring = 0; r < reach; r += 14, ring++) {
+      const n = 16;
+      for (let k = 0; k < n; k++) {
+        const a = (2 * Math.PI * (k + (ring % 2) / 2)) / n - Math.PI / 4;
+        const box = { x: anchor[0] + r * Math.cos(a) - boxW / 2, y: anchor[1] - r * Math.sin(a) - LABEL_H / 2, w: boxW, h: LABEL_H };
+        if (fits(box)) return box;
+      }
+    }
+    // Nowhere free (the dragon fills the view): the top right corner, over the drawing.
+    return { x: w - boxW - 8, y: 8, w: boxW, h: LABEL_H };
+  }
+
+  function drawClosestLabel(f, text, colour, anchor) {
+    ctx.font = "bold 13px DejaVu Sans, sans-serif";
+    const boxW = Math.ceil(ctx.measureText(text).width) + 12;
+    const v = state.view;
+    const key = `${f.time_s} ${v.cx} ${v.cy} ${v.scale} ${state.generation} ${size().w}x${size().h} ${text}`;
+    if (key !== closestKey || !closestLabel) {
+      closestKey = key;
+      closestLabel = placeClosestLabel(f, boxW, anchor);
+    }
+    const box = closestLabel;
+    const bx = Math.min(Math.max(anchor[0], box.x), box.x + box.w);
+    const by = Math.min(Math.max(anchor[1], box.y), box.y + box.h);
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = 1.5;
+    ctx.beginPath(); ctx.moveTo(anchor[0], anchor[1]); ctx.lineTo(bx, by); ctx.stroke();
+    ctx.fillStyle = "rgba(255, 255, 255, 0.95)";
+    ctx.fillRect(box.x, box.y, box.w, box.h);
+    ctx.strokeRect(box.x, box.y, box.w, box.h);
+    ctx.fillStyle = colour;
+    ctx.textBaseline = "middle";
+    ctx.fillText(text, box.x + 6, box.y + box.h / 2 + 1);
+    ctx.textBaseline = "alphabetic";
   }
 
   // ---- hover / tap --------------------------------------------------------------------------
@@ -822,6 +909,7 @@
     state,
     worldToScreen,
     view: () => ({ ...state.view, ...size() }),
+    closestLabel: () => closestLabel && { ...closestLabel },
     measureFps,
     configToml,
     setTime,
