@@ -123,9 +123,18 @@ enum Command {
         #[arg(value_enum)]
         shell: clap_complete::Shell,
     },
-    /// The manual page (roff), on stdout.
-    #[command(after_help = "Example:\n  dragon man > dragon.1 && man ./dragon.1")]
-    Man,
+    /// Manual pages (roff): dragon(1), or one subcommand's, on stdout; or all of them into a directory.
+    #[command(
+        after_help = "Examples:\n  dragon man > dragon.1 && man ./dragon.1\n  dragon man coil | man -l -\n  dragon man --dir man1"
+    )]
+    Man {
+        /// The subcommand whose page to print (dragon-coil(1) for `coil`); dragon(1) without one.
+        #[arg(value_name = "COMMAND")]
+        command: Option<String>,
+        /// Write every page (dragon.1, dragon-coil.1, …) into DIR instead, and list them.
+        #[arg(long, value_name = "DIR", conflicts_with = "command")]
+        dir: Option<std::path::PathBuf>,
+    },
     /// The live explorer: a page and a JSON API on http://127.0.0.1:8080/.
     #[command(after_help = "Example:\n  dragon serve --port 8080 --open")]
     Serve {
@@ -176,20 +185,54 @@ fn run(cli: Cli) -> Result<(), CliError> {
             common::emit(&String::from_utf8_lossy(&out));
             Ok(())
         }
-        Command::Man => {
-            use clap::CommandFactory as _;
-            let mut out = Vec::new();
-            clap_mangen::Man::new(Cli::command())
-                .render(&mut out)
-                .map_err(|e| CliError::Failure(e.to_string()))?;
-            common::emit(&String::from_utf8_lossy(&out));
-            Ok(())
-        }
+        Command::Man { command, dir } => man_pages(command.as_deref(), dir.as_deref()),
         Command::Serve { args, flags } => {
             let common = flags.common();
             cmd::serve::run(args, common.context(Section::Coil)?, &common)
         }
     }
+}
+
+/// `dragon man`: dragon(1) or one subcommand's page on stdout, or every page into `dir`. The
+/// pages name each other (dragon(1) lists dragon-coil(1) and the rest), so all are made.
+fn man_pages(command: Option<&str>, dir: Option<&std::path::Path>) -> Result<(), CliError> {
+    use clap::CommandFactory as _;
+    let failure = |e: std::io::Error| CliError::Failure(e.to_string());
+    // Built, so that subcommands carry their display names (dragon-coil) into their pages.
+    let mut cli = Cli::command().disable_help_subcommand(true);
+    cli.build();
+    if let Some(dir) = dir {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", dir.display())))?;
+        clap_mangen::generate_to(cli.clone(), dir).map_err(failure)?;
+        let mut pages: Vec<String> = std::iter::once(cli.clone())
+            .chain(cli.get_subcommands().cloned())
+            .map(|c| {
+                dir.join(clap_mangen::Man::new(c).get_filename())
+                    .display()
+                    .to_string()
+            })
+            .collect();
+        pages.sort();
+        common::emit(&format!("{}\n", pages.join("\n")));
+        return Ok(());
+    }
+    let page = match command {
+        None => cli,
+        Some(name) => cli.find_subcommand(name).cloned().ok_or_else(|| {
+            let names: Vec<&str> = cli.get_subcommands().map(|c| c.get_name()).collect();
+            CliError::Input(format!(
+                "man: no subcommand {name:?}; one of {}",
+                names.join(", ")
+            ))
+        })?,
+    };
+    let mut out = Vec::new();
+    clap_mangen::Man::new(page)
+        .render(&mut out)
+        .map_err(failure)?;
+    common::emit(&String::from_utf8_lossy(&out));
+    Ok(())
 }
 
 fn main() {
@@ -219,7 +262,25 @@ fn main() {
             }
             // One line, like every other bad input: clap's first line names the flag and why.
             let text = e.render().to_string();
-            let first = text.lines().next().unwrap_or("invalid arguments");
+            let mut first = text
+                .lines()
+                .next()
+                .unwrap_or("invalid arguments")
+                .to_string();
+            // A missing argument is named on clap's next lines ("  <SHELL>"): keep it, with
+            // the values it takes.
+            if e.kind() == ErrorKind::MissingRequiredArgument {
+                let missing: Vec<&str> = text
+                    .lines()
+                    .skip(1)
+                    .map(str::trim)
+                    .take_while(|l| !l.is_empty())
+                    .collect();
+                first = format!("{} {}", first.trim_end(), missing.join(", "));
+                if let Some(values) = possible_values(&missing) {
+                    first.push_str(&format!(" (one of {values})"));
+                }
+            }
             // clap's suggestion ("tip: a similar argument exists: ...") on the same line.
             let tip = text
                 .lines()
@@ -246,6 +307,26 @@ fn main() {
         crate::common::emit_err(&format!("dragon: cannot write to standard output: {why}"));
         std::process::exit(1);
     }
+}
+
+/// The values a missing positional argument such as `<SHELL>` takes, for the message: looked
+/// up by its value name in the subcommand that was given.
+fn possible_values(missing: &[&str]) -> Option<String> {
+    use clap::CommandFactory as _;
+    let [name] = missing else { return None };
+    let name = name.strip_prefix('<')?.strip_suffix('>')?;
+    let sub = std::env::args().nth(1)?;
+    let cli = Cli::command();
+    let arg = cli.find_subcommand(&sub)?.get_positionals().find(|a| {
+        a.get_value_names()
+            .is_some_and(|v| v.iter().any(|v| v == name))
+    })?;
+    let values: Vec<String> = arg
+        .get_possible_values()
+        .iter()
+        .map(|v| v.get_name().to_string())
+        .collect();
+    (!values.is_empty()).then(|| values.join(", "))
 }
 
 #[cfg(test)]

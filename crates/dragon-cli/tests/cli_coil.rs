@@ -175,6 +175,63 @@ fn an_unknown_flag_gets_a_suggestion_on_one_line() {
 }
 
 #[test]
+fn completions_without_a_shell_name_the_argument_and_its_values() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dragon(dir.path(), &["completions"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("<SHELL>"), "{err}");
+    assert!(err.contains("bash") && err.contains("zsh"), "{err}");
+}
+
+#[test]
+fn every_manual_page_that_dragon_1_names_exists() {
+    let dir = tempfile::tempdir().unwrap();
+    let pages = dir.path().join("man1");
+    let out = dragon(dir.path(), &["man", "--dir", pages.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let top = std::fs::read_to_string(pages.join("dragon.1")).unwrap();
+    // dragon(1) lists its subcommands as "dragon-coil(1)" and so on.
+    let named: Vec<&str> = top
+        .split("dragon\\-")
+        .skip(1)
+        .filter_map(|rest| rest.split_once("(1)").map(|(name, _)| name))
+        .filter(|name| {
+            name.chars()
+                .all(|c| c.is_ascii_lowercase() || c == '\\' || c == '-')
+        })
+        .collect();
+    assert!(named.len() >= 10, "{named:?}");
+    for name in named {
+        let name = name.replace("\\-", "-");
+        let page = pages.join(format!("dragon-{name}.1"));
+        let text = std::fs::read_to_string(&page)
+            .unwrap_or_else(|_| panic!("dragon(1) names dragon-{name}(1), which is not written"));
+        assert!(
+            text.starts_with(".ie") || text.contains(".TH"),
+            "{}",
+            page.display()
+        );
+    }
+    let listed = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        listed.lines().any(|l| l.ends_with("dragon-coil.1")),
+        "{listed}"
+    );
+    // One page on stdout.
+    let coil = dragon(dir.path(), &["man", "coil"]);
+    assert!(coil.status.success());
+    assert!(String::from_utf8_lossy(&coil.stdout).contains(".TH dragon-coil 1"));
+    let bad = dragon(dir.path(), &["man", "coils"]);
+    assert_eq!(bad.status.code(), Some(2));
+}
+
+#[test]
 fn completions_and_the_manual_page_are_generated() {
     let dir = tempfile::tempdir().unwrap();
     for (args, needle) in [
