@@ -58,8 +58,10 @@ fn one_axis_map_along_the_ratio_matches_max_speed_at_each_value() {
                 );
             }
             "no-answer" => {
-                // The single question refuses the same point with the same reason.
+                // The single question refuses the same point with the same reason, which the
+                // map gives without the key ("turn.ratio: ..." would read as a bad value).
                 assert_eq!(out.status.code(), Some(2), "k = {k}");
+                assert!(!p["reason"].as_str().unwrap().starts_with("turn."), "{p}");
                 let err = String::from_utf8_lossy(&out.stderr);
                 assert!(
                     err.contains(p["reason"].as_str().unwrap()),

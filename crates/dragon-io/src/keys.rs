@@ -30,6 +30,33 @@ pub fn config_key(q: Quantity) -> &'static str {
     }
 }
 
+/// A configuration key in words with its unit, for the axis of a figure
+/// (`turn.radius_m` → "turnaround radius (m)"); an unknown key is returned as it is.
+pub fn axis_label(key: &str) -> String {
+    let words = match key {
+        "dragon.benches" => "number of benches",
+        "dragon.head_length_m" => "head bench length (m)",
+        "dragon.body_length_m" => "body bench length (m)",
+        "dragon.width_m" => "bench width (m)",
+        "dragon.hole_offset_m" => "handle hole to board end (m)",
+        "coil.pitch_m" => "spiral pitch (m)",
+        "coil.start_turn" => "starting turn of the head",
+        "coil.head_speed_m_s" => "head speed (m/s)",
+        "coil.duration_s" => "table duration (s)",
+        "coil.step_s" => "table step (s)",
+        "turn.radius_m" => "turnaround radius (m)",
+        "turn.pitch_m" => "spiral pitch of the turn route (m)",
+        "turn.ratio" => "arc radius ratio r₁/r₂",
+        "turn.head_speed_m_s" => "head speed (m/s)",
+        "turn.from_s" => "table start (s)",
+        "turn.to_s" => "table end (s)",
+        "turn.step_s" => "table step (s)",
+        "turn.max_handle_speed_m_s" => "handle speed limit (m/s)",
+        _ => return key.to_string(),
+    };
+    words.to_string()
+}
+
 /// The one-line message for a core input error: the key, then why.
 pub fn input_message(e: &InputError) -> String {
     format!("{}: {}", config_key(e.quantity), e.reason)
@@ -38,6 +65,16 @@ pub fn input_message(e: &InputError) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn axis_labels_are_words_with_units() {
+        assert_eq!(axis_label("turn.radius_m"), "turnaround radius (m)");
+        assert_eq!(axis_label("dragon.width_m"), "bench width (m)");
+        assert_eq!(
+            axis_label("route.segment[1].length_m"),
+            "route.segment[1].length_m"
+        );
+    }
 
     #[test]
     fn core_errors_read_with_their_configuration_key() {

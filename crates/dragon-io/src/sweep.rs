@@ -308,7 +308,8 @@ impl Answer {
 
     /// Solve this answer's question for `config`. The configuration is validated first
     /// ([`Status::Invalid`] on failure); an input error of the solver after that means the
-    /// question has no answer there ([`Status::NoAnswer`]).
+    /// question has no answer there ([`Status::NoAnswer`]), given by its reason alone: the
+    /// key the solver names (`turn.ratio: ...`) would read as if the point's value were bad.
     pub fn evaluate(self, config: &Config) -> PointOutcome {
         use PointOutcome as P;
         let invalid = |e: &dyn std::fmt::Display| P::none(Status::Invalid, e);
@@ -347,7 +348,7 @@ impl Answer {
                 });
                 match found {
                     Ok(r) => P::ok(r.pitch_m),
-                    Err(e) => none(&input_message(&e)),
+                    Err(e) => none(&e.reason),
                 }
             }
             Self::TurnLength | Self::ShortestRadius | Self::MaxSpeed => {
@@ -365,7 +366,7 @@ impl Answer {
                 };
                 match answer {
                     Ok(v) => P::ok(v),
-                    Err(e) => none(&input_message(&e)),
+                    Err(e) => none(&e.reason),
                 }
             }
             Self::PerformSpeedLimit | Self::PerformFirstContact => {

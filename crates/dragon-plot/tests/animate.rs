@@ -5,7 +5,7 @@ mod common;
 
 use common::{close, coil_motion, contacts_of, out_dir, turn_motion};
 use dragon_core::time_grid;
-use dragon_plot::animate::{GifOptions, HtmlOptions, Performance, gif_pixel, html_page};
+use dragon_plot::animate::{GifFrames, GifOptions, HtmlOptions, Performance, gif_pixel, html_page};
 use dragon_plot::colour::{self, Rgb};
 use dragon_plot::{Lang, write_gif};
 use glam::DVec2;
@@ -23,17 +23,25 @@ fn decode_gif(bytes: &[u8]) -> Frames {
     let mut d = options.read_info(bytes).expect("GIF header");
     let (width, height) = (d.width(), d.height());
     let mut delays = Vec::new();
-    let mut rgb = Vec::new();
+    let mut rgb: Vec<Vec<Rgb>> = Vec::new();
+    // Frames after the first are patches drawn over the frame before, as a viewer shows them.
+    let mut shown = vec![Rgb(0, 0, 0); width as usize * height as usize];
     while let Some(frame) = d.read_next_frame().expect("GIF frame") {
-        assert_eq!((frame.width, frame.height), (width, height));
+        if rgb.is_empty() {
+            assert_eq!((frame.width, frame.height), (width, height));
+        } else {
+            assert_eq!(frame.dispose, gif::DisposalMethod::Keep);
+        }
+        assert!(frame.left + frame.width <= width && frame.top + frame.height <= height);
+        for (i, p) in frame.buffer.chunks_exact(4).enumerate() {
+            if p[3] != 0 {
+                let (x, y) = (i % frame.width as usize, i / frame.width as usize);
+                let at = (frame.top as usize + y) * width as usize + frame.left as usize + x;
+                shown[at] = Rgb(p[0], p[1], p[2]);
+            }
+        }
         delays.push(frame.delay);
-        rgb.push(
-            frame
-                .buffer
-                .chunks_exact(4)
-                .map(|p| Rgb(p[0], p[1], p[2]))
-                .collect(),
-        );
+        rgb.push(shown.clone());
     }
     Frames {
         width,
@@ -109,6 +117,46 @@ fn gif_decodes_with_the_head_where_the_solver_puts_it() {
     }
     // Something changes from frame to frame: the dragon moves.
     assert_ne!(frames.rgb[0], frames.rgb[1]);
+}
+
+#[test]
+fn gif_frames_stored_as_differences_show_every_rendered_frame_exactly() {
+    let m = turn_motion();
+    // Batches of 48 are diffed separately, so cross a batch boundary.
+    let times = time_grid(-30.0, 30.0, 1.0);
+    let perf = Performance::sample(&m, &times, contacts_of(&m)).unwrap();
+    let options = GifOptions {
+        width_px: 240,
+        height_px: 260,
+        ..GifOptions::default()
+    };
+    let bytes = dragon_plot::animate::gif_bytes(&perf, &options, &|_, _| {}).unwrap();
+    let frames = GifFrames::new(&perf, &options).unwrap();
+    let mut decoder = gif::DecodeOptions::new();
+    decoder.set_color_output(gif::ColorOutput::Indexed);
+    let mut d = decoder.read_info(&bytes[..]).unwrap();
+    let (w, h) = (d.width() as usize, d.height() as usize);
+    let mut shown = vec![0u8; w * h];
+    let (mut k, mut patched_px) = (0, 0);
+    while let Some(frame) = d.read_next_frame().unwrap() {
+        for (i, &p) in frame.buffer.iter().enumerate() {
+            if Some(p) != frame.transparent {
+                let (x, y) = (i % frame.width as usize, i / frame.width as usize);
+                shown[(frame.top as usize + y) * w + frame.left as usize + x] = p;
+            }
+        }
+        if k > 0 {
+            patched_px += frame.width as usize * frame.height as usize;
+        }
+        assert!(
+            shown == frames.indexed(k),
+            "frame {k} differs from its rendering"
+        );
+        k += 1;
+    }
+    assert_eq!(k, times.len());
+    // The patches are smaller than whole frames.
+    assert!(patched_px < (k - 1) * w * h, "{patched_px} px in patches");
 }
 
 #[test]

@@ -150,8 +150,8 @@ fn figure_data(spec: &MapSpec, rows: &[MapRow]) -> MapData {
     };
     MapData {
         title,
-        x_label: spec.x.key.clone(),
-        y_label: spec.y.as_ref().map(|y| y.key.clone()),
+        x_label: dragon_io::keys::axis_label(&spec.x.key),
+        y_label: spec.y.as_ref().map(|y| dragon_io::keys::axis_label(&y.key)),
         z_label: spec.answer.label().to_string(),
         xs: spec.x.values.clone(),
         ys: spec.y.as_ref().map_or_else(Vec::new, |y| y.values.clone()),

@@ -270,7 +270,8 @@ impl std::fmt::Display for Obstacle {
                 if j.margin_m <= JUMP_MARGIN_M {
                     "a nearer point of the route comes within reach, so it would leap"
                 } else {
-                    "its chord root folds (grip 0), so its speed is unbounded"
+                    "the bench is too long for the curve there, so the rear handle would have to move \
+                     infinitely fast"
                 },
                 j.front_sigma_m
             ),

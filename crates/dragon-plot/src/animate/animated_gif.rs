@@ -1,5 +1,7 @@
 //! The animated GIF: frames rendered and LZW-compressed in parallel, in bounded batches,
-//! then written in order with one global palette.
+//! then written in order with one global palette. Every frame after the first is stored as
+//! its difference from the one before ([`frame_diff`](super::frame_diff)), which makes the
+//! file several times smaller than whole frames.
 
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -7,6 +9,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use rayon::prelude::*;
 
 use super::frame::{FrameRenderer, Palette};
+use super::frame_diff::patch;
 use super::{Performance, Progress};
 use crate::colour;
 use crate::error::{PlotError, Result, draw_err};
@@ -109,13 +112,40 @@ pub fn gif_bytes(
             .map_err(draw_err)?;
         let total = perf.frames();
         let done = AtomicUsize::new(0);
+        let transparent = palette.spare();
+        // The frame before each batch's first, which that frame is a difference from.
+        let mut before: Option<Vec<u8>> = None;
         for start in (0..total).step_by(BATCH) {
             let end = (start + BATCH).min(total);
-            let frames: Vec<gif::Frame<'static>> = (start..end)
+            let indexed: Vec<Vec<u8>> = (start..end)
                 .into_par_iter()
-                .map(|k| {
-                    let pixels = palette.map(&renderer.render(k));
-                    let mut frame = gif::Frame::from_indexed_pixels(w, h, pixels, None);
+                .map(|k| palette.map(&renderer.render(k)))
+                .collect();
+            let frames: Vec<gif::Frame<'static>> = (0..indexed.len())
+                .into_par_iter()
+                .map(|i| {
+                    let k = start + i;
+                    let prev = if i == 0 {
+                        before.as_ref()
+                    } else {
+                        Some(&indexed[i - 1])
+                    };
+                    let mut frame = match prev {
+                        None => gif::Frame::from_indexed_pixels(w, h, indexed[i].clone(), None),
+                        Some(prev) => {
+                            let p = patch(prev, &indexed[i], w, h, transparent);
+                            let mut f = gif::Frame::from_indexed_pixels(
+                                p.width,
+                                p.height,
+                                p.pixels,
+                                transparent,
+                            );
+                            (f.left, f.top) = (p.left, p.top);
+                            f
+                        }
+                    };
+                    // Each frame is drawn over the last, so unchanged pixels can stay.
+                    frame.dispose = gif::DisposalMethod::Keep;
                     frame.delay = delay_cs(k, options.fps);
                     frame.make_lzw_pre_encoded();
                     progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
@@ -127,6 +157,7 @@ pub fn gif_bytes(
                     .write_lzw_pre_encoded_frame(frame)
                     .map_err(draw_err)?;
             }
+            before = indexed.into_iter().last();
         }
         encoder.into_inner().map_err(draw_err)?;
     }

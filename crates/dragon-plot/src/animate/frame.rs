@@ -82,12 +82,19 @@ impl Palette {
         Self { colours, lut }
     }
 
-    /// The palette as `r, g, b, …` bytes, padded to a power of two for the GIF.
+    /// The palette as `r, g, b, …` bytes, padded to a power of two for the GIF, with room
+    /// for the [`spare`](Self::spare) index.
     pub(crate) fn bytes(&self) -> Vec<u8> {
-        let n = self.colours.len().next_power_of_two().max(2);
+        let n = (self.colours.len() + 1).min(256).next_power_of_two().max(2);
         let mut v: Vec<u8> = self.colours.iter().flat_map(|c| [c.0, c.1, c.2]).collect();
         v.resize(3 * n, 0);
         v
+    }
+
+    /// An index that no drawn colour maps to, for the GIF's transparent pixels; `None` when
+    /// the palette is full.
+    pub(crate) fn spare(&self) -> Option<u8> {
+        u8::try_from(self.colours.len()).ok()
     }
 
     /// Palette index of an opaque pixel.

@@ -8,6 +8,7 @@
 mod animated_gif;
 mod caption;
 mod frame;
+mod frame_diff;
 mod html;
 mod speed_scale;
 mod view;

@@ -227,6 +227,9 @@ impl Figure for PitchScanFigure<'_> {
         let (legend_area, caption_area) = bottom.split_vertically(72);
         let (w, _) = body.dim_in_pixel();
         let (left, right) = body.split_horizontally(w * 62 / 100);
+        // Room on the right for half of the zoom's last tick label, which is centred on the
+        // panel's edge.
+        let right = right.margin(0, 0, 0, 28);
         let (p0, p1) = (s.pitches_m[0], s.pitches_m[s.pitches_m.len() - 1]);
         let (p0, p1) = if p1 > p0 {
             (p0, p1)

@@ -17,6 +17,11 @@ use crate::error::{PlotError, Result};
 use crate::geometry::{Bounds, Flatness, route_polyline_within};
 use crate::render::{Area, Figure, Layout, Theme};
 
+/// The coil-in and coil-out spirals inside the circle, which the dragon does not ride: faint
+/// versions of their series colours, drawn dashed.
+const FAINT_IN: Rgb = Rgb(170, 195, 225);
+const FAINT_OUT: Rgb = Rgb(175, 220, 175);
+
 /// Name of the plan panel in the figure's [`Layout`].
 pub const PANEL: &str = "turn";
 
@@ -159,8 +164,8 @@ impl Figure for TurnFigure {
         // The spirals inside the circle are not ridden: draw them faint and dashed. Each row:
         // the angles, coil-out (mirrored) or not, colour, width, dashed.
         let spirals = [
-            (0.0, theta_in, false, Rgb(170, 195, 225), 1, true),
-            (0.0, theta_in, true, Rgb(175, 220, 175), 1, true),
+            (0.0, theta_in, false, FAINT_IN, 1, true),
+            (0.0, theta_in, true, FAINT_OUT, 1, true),
             (theta_in, theta_out, false, c_in, 2, false),
             (theta_in, theta_out, true, c_out, 2, false),
         ];
@@ -272,6 +277,24 @@ impl Figure for TurnFigure {
             (
                 Swatch::Line(c_out, 3, false),
                 theme.pick("coil-out spiral", "盘出螺线").to_string(),
+            ),
+            (
+                Swatch::Line(FAINT_IN, 2, true),
+                theme
+                    .pick(
+                        "coil-in spiral inside the circle, not ridden",
+                        "调头空间内未经过的盘入螺线",
+                    )
+                    .to_string(),
+            ),
+            (
+                Swatch::Line(FAINT_OUT, 2, true),
+                theme
+                    .pick(
+                        "coil-out spiral inside the circle, not ridden",
+                        "调头空间内未经过的盘出螺线",
+                    )
+                    .to_string(),
             ),
             (
                 Swatch::Line(colour::INK, 2, true),
