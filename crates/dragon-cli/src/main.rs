@@ -124,9 +124,7 @@ enum Command {
         shell: clap_complete::Shell,
     },
     /// Manual pages (roff): dragon(1), or one subcommand's, on stdout; or all of them into a directory.
-    #[command(
-        after_help = "Examples:\n  dragon man > dragon.1 && man ./dragon.1\n  dragon man coil | man -l -\n  dragon man --dir man1"
-    )]
+    #[command(after_help = "Example:\n  dragon man --dir man1 && man ./man1/dragon-coil.1")]
     Man {
         /// The subcommand whose page to print (dragon-coil(1) for `coil`); dragon(1) without one.
         #[arg(value_name = "COMMAND")]

@@ -1,7 +1,7 @@
 //! The animated GIF: frames rendered and LZW-compressed in parallel, in bounded batches,
 //! then written in order with one global palette. Every frame after the first is stored as
-//! its difference from the one before ([`frame_diff`](super::frame_diff)), which makes the
-//! file several times smaller than whole frames.
+//! its difference from the one before ([`frame_diff`](super::frame_diff)), so what did not
+//! change (the route, the circle, the still parts of the dragon) is not stored again.
 
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
