@@ -94,7 +94,7 @@ fi
 load_after=$(loadavg)
 
 mkdir -p "$(dirname "$out")"
-python3 - "$rows" "$started" "$load_before" "$load_after" "$runs" $with_tests >"$out" <<'PY'
+MEASURE_OUT="$out" python3 - "$rows" "$started" "$load_before" "$load_after" "$runs" $with_tests >"$out" <<'PY'
 import os, platform, subprocess, sys
 
 rows_path, started, before, after, runs, with_tests = sys.argv[1:]
@@ -114,7 +114,8 @@ print("# Timings\n")
 print("Written by `scripts/measure.sh`; do not edit by hand, run the script again.\n")
 print(f"- date: {started}")
 print(f"- machine: {sh('nproc')} cores ({cpu}), {mem_gib:.0f} GiB of memory, {platform.system()} {platform.release()}")
-dirty = " with uncommitted changes" if sh("git status --porcelain --untracked-files=no") else ""
+# The table being written is itself a tracked file, so it does not count as a change.
+dirty = " with uncommitted changes" if sh(f"git status --porcelain --untracked-files=no -- . ':(exclude){os.environ['MEASURE_OUT']}'") else ""
 print(f"- toolchain: {sh('rustc --version')}; commit {sh('git rev-parse --short HEAD') or '?'}{dirty}")
 print(f"- load average (1, 5, 15 min): {before} before, {after} after")
 ncores = int(sh("nproc") or "1")
