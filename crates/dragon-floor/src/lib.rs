@@ -21,6 +21,7 @@ pub mod pdf;
 pub mod plan;
 pub mod svg;
 pub mod tables;
+pub mod tempo_cues;
 
 pub use footprint::on_route_footprint;
 pub use hazards::{ContactMark, JumpMark};
@@ -28,7 +29,8 @@ pub use paper::{Paper, STANDARD_SCALES, largest_scale};
 pub use pdf::{PdfError, svg_to_pdf};
 pub use plan::{FloorPlan, PlanError, PlanOptions, SheetMap};
 pub use svg::sheet_svg;
-pub use tables::{cue_rows, cue_table, cues_csv, stakes_csv};
+pub use tables::{cue_rows, cue_table, cue_table_of, cues_csv, cues_csv_of, stakes_csv};
+pub use tempo_cues::on_tempo;
 
 /// Today's date (UTC) as `YYYY-MM-DD`, for the title block.
 pub fn today_utc() -> String {

@@ -157,8 +157,13 @@ fn opt(v: Option<f64>) -> String {
 
 /// `cues.csv`.
 pub fn cues_csv(plan: &FloorPlan) -> String {
+    cues_csv_of(&cue_rows(plan))
+}
+
+/// `cues.csv` of these rows.
+pub fn cues_csv_of(rows: &[CueRow]) -> String {
     let mut out = String::from("time_s,event,handle,handle_name,station_m,x_m,y_m,speed_m_s\n");
-    for r in cue_rows(plan) {
+    for r in rows {
         let _ = writeln!(
             out,
             "{},{},{},{},{},{},{},{}",
@@ -178,13 +183,18 @@ pub fn cues_csv(plan: &FloorPlan) -> String {
 /// The cue sheet for the terminal: the joins, the fastest moments and the end (the labelled
 /// stations are in `cues.csv`).
 pub fn cue_table(plan: &FloorPlan) -> String {
+    cue_table_of(plan, &cue_rows(plan))
+}
+
+/// The cue sheet of these rows for the terminal.
+pub fn cue_table_of(plan: &FloorPlan, rows: &[CueRow]) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
         "{:>12}  {:<44}  {:<24}  {:>20}  {:>9}",
         "t (s)", "cue", "handle", "at (m)", "speed"
     );
-    for r in cue_rows(plan) {
+    for r in rows {
         if r.event.starts_with("head reaches station") {
             continue;
         }

@@ -47,6 +47,10 @@ pub struct FloorPlanArgs {
     /// cannot follow the route; without it such a plan is written, marked, and exits 0.
     #[arg(long)]
     pub strict: bool,
+    /// Time the cue sheet (cues.csv and the printed cues) by the tempo plan of `[tempo]`
+    /// instead of the constant head speed, with a cue at each change of tempo.
+    #[arg(long)]
+    pub tempo: bool,
 }
 
 /// Parse `--paper`.
@@ -89,7 +93,17 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), CliError> {
     let pdf = dragon_floor::svg_to_pdf(&svg, &theme.font.family, theme.font.data)
         .map_err(|e| CliError::Failure(e.to_string()))?;
     let stakes = dragon_floor::stakes_csv(&plan);
-    let cues = dragon_floor::cues_csv(&plan);
+    // With --tempo every cue is moved onto the plan's clock (t = 0 at the span's start).
+    let tempo = if args.tempo {
+        Some(dragon_io::tempo::plan(&ctx.config)?.1)
+    } else {
+        None
+    };
+    let cue_rows = match &tempo {
+        Some(t) => dragon_floor::on_tempo(dragon_floor::cue_rows(&plan), &p.motion(), t),
+        None => dragon_floor::cue_rows(&plan),
+    };
+    let cues = dragon_floor::cues_csv_of(&cue_rows);
     let png = match args.png {
         Some(px_per_mm) if px_per_mm.is_finite() && px_per_mm > 0.0 && px_per_mm <= 40.0 => {
             // usvg sees the sheet in CSS pixels, 96 to the inch.
@@ -182,6 +196,11 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), CliError> {
             "duration_s": plan.duration_s(),
             "time_s": [plan.span_s.0, plan.span_s.1],
             "cues": plan.cues.len(),
+            "tempo": tempo.as_ref().map(|t| json!({
+                "time_s": t.time_s,
+                "constant": { "head_speed_m_s": t.constant_head_speed_m_s, "time_s": t.constant_time_s },
+                "cue_rows": cue_rows.len(),
+            })),
             "files": files,
         }))?;
         return strict(args, &plan);
@@ -210,7 +229,13 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), CliError> {
             if plan.jumps.len() == 1 { "" } else { "s" }
         ));
     }
-    text.push_str(&dragon_floor::cue_table(&plan));
+    if let Some(t) = &tempo {
+        text.push_str(&format!(
+            "Cues at the planned tempo: {:.3} s from rest to rest (one constant speed takes {:.3} s)\n",
+            t.time_s, t.constant_time_s
+        ));
+    }
+    text.push_str(&dragon_floor::cue_table_of(&plan, &cue_rows));
     for f in &files {
         text.push_str(&format!("wrote {}\n", f.display()));
     }

@@ -167,6 +167,25 @@ impl TempoPlan {
         1.0 - self.time_s / self.constant_time_s
     }
 
+    /// When the head passes `station_m` (clamped to the span), s after the span's start, and
+    /// its speed there.
+    pub fn at_station(&self, station_m: f64) -> (f64, f64) {
+        let s = &self.stations;
+        let k = s
+            .partition_point(|p| p.station_m <= station_m)
+            .clamp(1, s.len() - 1)
+            - 1;
+        let (a, b) = (&s[k], &s[k + 1]);
+        let [aa, ab] = self.head_accel_m_s2[k];
+        let d = b.station_m - a.station_m;
+        let xa = a.head_speed_m_s * a.head_speed_m_s;
+        let u = (station_m - a.station_m).clamp(0.0, d);
+        (
+            a.time_s + crossing_time_s(xa, aa, ab, d, u),
+            x_within(xa, aa, ab, d, u / d).sqrt(),
+        )
+    }
+
     /// The head's station, speed and acceleration at `time_s` after the span's start
     /// (clamped to the plan).
     pub fn at_time(&self, time_s: f64) -> (f64, f64, f64) {
