@@ -8,6 +8,7 @@
 
 use dragon_core::contact::ContactOptions;
 use dragon_core::route_description::DescribedSegment;
+use dragon_core::solve::footprint::Side;
 use dragon_core::solve::max_speed::{MaxSpeed, max_head_speed};
 use dragon_core::solve::min_pitch::{
     MinPitch, PitchEval, PitchProblem, SearchOptions, evaluate_pitch, min_pitch_with,
@@ -445,7 +446,32 @@ pub fn perform_json(p: &Performance, r: &PerformReport, described: &[DescribedSe
             "min_x_m": f.min_x_m, "max_x_m": f.max_x_m,
             "min_y_m": f.min_y_m, "max_y_m": f.max_y_m,
         },
+        "footprint_sides": footprint_sides(p, r),
     })
+}
+
+/// Each side of the footprint with the corner and the moment that attain it.
+fn footprint_sides(p: &Performance, r: &PerformReport) -> Vec<Value> {
+    let motion = p.motion();
+    r.footprint_sides
+        .iter()
+        .map(|s| {
+            let side = match s.side {
+                Side::MinX => "min_x",
+                Side::MaxX => "max_x",
+                Side::MinY => "min_y",
+                Side::MaxY => "max_y",
+            };
+            json!({
+                "side": side,
+                "value_m": s.value_m,
+                "time_s": motion.time_at_sigma_s(s.head_sigma_m),
+                "bench": s.bench + 1,
+                "corner": s.corner,
+                "within_m": s.overshoot_m,
+            })
+        })
+        .collect()
 }
 
 /// Map a performance failure: a span or placement problem is bad input naming the route.

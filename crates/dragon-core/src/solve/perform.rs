@@ -6,21 +6,20 @@
 //! conservative advancement ([`contact_windows`]), chain jumps by the margin-and-grip scan
 //! ([`first_jump_on`]) over the tight stretches, the speed ratio by the certified scan and
 //! refinement of question 5 over the whole span (every handle placed, since on a general
-//! route no stretch is known to be slower). The footprint is the box of every bench corner at
-//! samples [`FOOTPRINT_STEP_M`] of head travel apart, widened by how far any corner can move
-//! in half a sample, so every outline stays inside it at every moment.
+//! route no stretch is known to be slower). The footprint is the box of every bench outline
+//! over the span, each side found to 1e-6 m with the corner and moment that attain it
+//! ([`crate::solve::footprint`]).
 
 use crate::chain::{Formation, Motion, PlaceError};
-use crate::contact::{BenchMotion, Contact, ContactError, ContactOptions};
+use crate::contact::{Contact, ContactError, ContactOptions};
 use crate::contact_windows::{ContactWindow, contact_windows};
 use crate::dragon::Dragon;
 use crate::jump::{Jump, first_jump_on};
 use crate::roots::brent_root;
 use crate::route::Route;
+use crate::solve::footprint::footprint;
+pub use crate::solve::footprint::{FOOTPRINT_STEP_M, Footprint, FootprintSide};
 use crate::solve::max_speed::{RatioEvaluator, SCAN_STEP_M, certified_peak};
-
-/// Head travel between the samples of the footprint, in metres.
-pub const FOOTPRINT_STEP_M: f64 = 0.1;
 
 /// A dragon performing a route.
 #[derive(Clone, Debug)]
@@ -101,26 +100,6 @@ pub struct SpeedPeak {
     pub handle: usize,
 }
 
-/// The box every bench outline stays inside, in metres.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Footprint {
-    /// Smallest x.
-    pub min_x_m: f64,
-    /// Largest x.
-    pub max_x_m: f64,
-    /// Smallest y.
-    pub min_y_m: f64,
-    /// Largest y.
-    pub max_y_m: f64,
-}
-
-impl Footprint {
-    /// Width (x extent) and height (y extent).
-    pub fn size_m(&self) -> (f64, f64) {
-        (self.max_x_m - self.min_x_m, self.max_y_m - self.min_y_m)
-    }
-}
-
 /// Everything [`perform`] finds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PerformReport {
@@ -137,6 +116,9 @@ pub struct PerformReport {
     pub head_speed_limit_m_s: Option<f64>,
     /// The plaza needed.
     pub footprint: Footprint,
+    /// Its sides: min x, max x, min y, max y, each with the corner and head position that
+    /// attain it.
+    pub footprint_sides: [FootprintSide; 4],
 }
 
 impl PerformReport {
@@ -256,7 +238,7 @@ pub fn perform(
     };
     let head_speed_limit_m_s = speed_peak.map(|s| p.max_handle_speed_m_s / s.ratio);
     progress(Stage::Speeds, 1.0);
-    let footprint = footprint(&motion, s0, s1)?;
+    let found = footprint(&motion, s0, s1)?;
     progress(Stage::Footprint, 1.0);
     Ok(PerformReport {
         span_s: (t0, t1),
@@ -264,7 +246,8 @@ pub fn perform(
         chain_jump,
         speed_peak,
         head_speed_limit_m_s,
-        footprint,
+        footprint: found.footprint,
+        footprint_sides: found.sides,
     })
 }
 
@@ -340,43 +323,4 @@ fn chain_jump(
             })
         }),
     )
-}
-
-/// The box of every bench outline with the head between route σ `s0` and `s1`.
-fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<Footprint, PlaceError> {
-    let dragon = &motion.dragon;
-    let n = ((s1 - s0) / FOOTPRINT_STEP_M).ceil().max(1.0) as usize;
-    let step = (s1 - s0) / n as f64;
-    let mut f = Formation::new(dragon);
-    let mut b = Footprint {
-        min_x_m: f64::INFINITY,
-        max_x_m: f64::NEG_INFINITY,
-        min_y_m: f64::INFINITY,
-        max_y_m: f64::NEG_INFINITY,
-    };
-    // Fastest corner, per metre of head travel.
-    let mut corner_rate = 0.0_f64;
-    for k in 0..=n {
-        f.place(&motion.route, dragon, s0 + step * k as f64)?;
-        let h = f.handles();
-        for bench in 0..dragon.benches() {
-            let outline = f.outline(dragon, bench);
-            for c in outline.corners() {
-                b.min_x_m = b.min_x_m.min(c.x);
-                b.max_x_m = b.max_x_m.max(c.x);
-                b.min_y_m = b.min_y_m.min(c.y);
-                b.max_y_m = b.max_y_m.max(c.y);
-            }
-            let m = BenchMotion::of(&h[bench], &h[bench + 1], &outline, 1.0);
-            corner_rate = corner_rate.max(m.point_speed_bound());
-        }
-    }
-    // Between samples a corner moves at most this far from the nearer sample (with the
-    // contact search's safety factor on the rate).
-    let pad = ContactOptions::default().safety * corner_rate * 0.5 * step;
-    b.min_x_m -= pad;
-    b.min_y_m -= pad;
-    b.max_x_m += pad;
-    b.max_y_m += pad;
-    Ok(b)
 }

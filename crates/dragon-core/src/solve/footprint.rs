@@ -1,0 +1,337 @@
+//! The footprint of a performance: the box every bench outline stays inside over a span, each
+//! side found to [`FOOTPRINT_TOL_M`] together with the corner and the moment that attain it.
+//!
+//! A side of the box is the largest value of one coordinate (x, −x, y or −y; call it v) over
+//! every corner of every bench and every head position σ in the span. With the handles'
+//! exact velocities (the rigid-bench identity) every point of bench k moves, per metre of head
+//! travel, at u_k + ω_k (x − c_k)⊥, so its coordinate v changes no faster than the directional
+//! rate r_k = |d·u_k| + |ω_k| R_k (d the side's direction, R_k the outline's circumradius). On
+//! an interval [a, b] of width w in which the rate stays below L, a corner's v is below both
+//! v(a) + L (σ − a) and v(b) + L (b − σ), so below (v(a) + v(b) + L w) / 2. As in the contact
+//! search, L is the larger of the rates at the two ends times the safety factor κ
+//! ([`ContactOptions::safety`]): rates are continuous in σ (only curvature jumps at joins), and
+//! the coarse intervals are short ([`FOOTPRINT_STEP_M`] of head travel) against the route's
+//! segments.
+//!
+//! The search is branch and bound. Formations every [`FOOTPRINT_STEP_M`] give a first best
+//! value B and, per interval, a bound from the largest corner value and rate at its ends.
+//! Intervals whose bound is within [`FOOTPRINT_TOL_M`] of B are done; the others are split at
+//! their midpoints, bench by bench, deepest on the side of the larger value first, and every
+//! new formation may raise B. When none is left, B is a value some corner attains and no corner
+//! goes more than the tolerance beyond it: the side is exact to 1e-6 m. Directional rates make
+//! straight stretches cheap: a bench moving along a street does not move across it, so its
+//! rate across is zero and its intervals close at once. Near a chain jump the rates grow
+//! without bound; intervals narrower than [`MIN_WIDTH_M`], and all that remain after
+//! [`MAX_FORMATIONS`] formations, are closed with their bound added to the box instead, and
+//! [`FootprintSide::overshoot_m`] says by how much the side may exceed the attained value.
+
+use glam::DVec2;
+
+use crate::chain::{Formation, Motion, PlaceError};
+use crate::contact::{BenchMotion, ContactOptions};
+
+/// Head travel between the first formations of the footprint search, in metres.
+pub const FOOTPRINT_STEP_M: f64 = 0.1;
+
+/// How far beyond the attained extreme a side may lie when the search ends, in metres.
+pub const FOOTPRINT_TOL_M: f64 = 1e-6;
+
+/// Intervals of head travel narrower than this are not split again (near a chain jump).
+pub const MIN_WIDTH_M: f64 = 1e-9;
+
+/// Formations one side's search may place beyond the first ones.
+pub const MAX_FORMATIONS: usize = 200_000;
+
+/// The box every bench outline stays inside, in metres.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Footprint {
+    /// Smallest x.
+    pub min_x_m: f64,
+    /// Largest x.
+    pub max_x_m: f64,
+    /// Smallest y.
+    pub min_y_m: f64,
+    /// Largest y.
+    pub max_y_m: f64,
+}
+
+impl Footprint {
+    /// Width (x extent) and height (y extent).
+    pub fn size_m(&self) -> (f64, f64) {
+        (self.max_x_m - self.min_x_m, self.max_y_m - self.min_y_m)
+    }
+}
+
+/// Which side of the box.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Side {
+    /// Smallest x.
+    MinX,
+    /// Largest x.
+    MaxX,
+    /// Smallest y.
+    MinY,
+    /// Largest y.
+    MaxY,
+}
+
+impl Side {
+    /// The four sides, in the order of [`Footprint`]'s fields.
+    pub const ALL: [Side; 4] = [Self::MinX, Self::MaxX, Self::MinY, Self::MaxY];
+
+    /// The outward direction: the side is the largest value of `direction · corner`.
+    pub fn direction(self) -> DVec2 {
+        match self {
+            Self::MinX => DVec2::NEG_X,
+            Self::MaxX => DVec2::X,
+            Self::MinY => DVec2::NEG_Y,
+            Self::MaxY => DVec2::Y,
+        }
+    }
+}
+
+/// One side of the footprint and what attains it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FootprintSide {
+    /// Which side.
+    pub side: Side,
+    /// The coordinate of the side (x or y, not negated), metres.
+    pub value_m: f64,
+    /// The head's route position when a corner reaches it.
+    pub head_sigma_m: f64,
+    /// The bench (0-based, 0 = head) whose corner reaches it.
+    pub bench: usize,
+    /// Which corner of that bench's outline ([`crate::rect::Rect::corners`]'s order).
+    pub corner: usize,
+    /// How much farther out the side may lie: at most [`FOOTPRINT_TOL_M`] when the search
+    /// closed every interval, more where it had to stop (near a chain jump). The box returned
+    /// by [`footprint`] includes it.
+    pub overshoot_m: f64,
+    /// Formations placed for this side after the first ones.
+    pub formations: usize,
+}
+
+/// The footprint and its four sides.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FootprintFound {
+    /// The box, each side widened by its overshoot.
+    pub footprint: Footprint,
+    /// The sides, in [`Side::ALL`]'s order.
+    pub sides: [FootprintSide; 4],
+}
+
+/// Per bench at one head position, for one side: the largest corner value, which corner, and
+/// the bench's directional rate.
+#[derive(Clone, Copy, Debug)]
+struct BenchSide {
+    value_m: f64,
+    corner: usize,
+    rate: f64,
+}
+
+/// One formation seen along one side.
+#[derive(Clone, Debug)]
+struct Probe {
+    sigma_m: f64,
+    benches: Vec<BenchSide>,
+}
+
+impl Probe {
+    fn best(&self) -> (f64, usize, usize) {
+        self.benches
+            .iter()
+            .enumerate()
+            .map(|(k, b)| (b.value_m, k, b.corner))
+            .fold(
+                (f64::NEG_INFINITY, 0, 0),
+                |a, b| if b.0 > a.0 { b } else { a },
+            )
+    }
+}
+
+/// Per-side summaries of one formation: the largest corner value and the largest rate.
+fn summarise(f: &Formation, motion: &Motion, out: &mut [(f64, f64); 4]) {
+    let dragon = &motion.dragon;
+    let h = f.handles();
+    *out = [(f64::NEG_INFINITY, 0.0); 4];
+    for bench in 0..dragon.benches() {
+        let outline = f.outline(dragon, bench);
+        let m = BenchMotion::of(&h[bench], &h[bench + 1], &outline, 1.0);
+        let corners = outline.corners();
+        for (slot, side) in out.iter_mut().zip(Side::ALL) {
+            let d = side.direction();
+            let v = corners
+                .iter()
+                .map(|c| d.dot(*c))
+                .fold(f64::NEG_INFINITY, f64::max);
+            let rate = d.dot(m.velocity).abs() + m.omega_rad_s.abs() * m.reach_m;
+            slot.0 = slot.0.max(v);
+            slot.1 = slot.1.max(rate);
+        }
+    }
+}
+
+fn probe(
+    f: &mut Formation,
+    motion: &Motion,
+    side: Side,
+    sigma_m: f64,
+) -> Result<Probe, PlaceError> {
+    let dragon = &motion.dragon;
+    f.place(&motion.route, dragon, sigma_m)?;
+    let h = f.handles();
+    let d = side.direction();
+    let benches = (0..dragon.benches())
+        .map(|bench| {
+            let outline = f.outline(dragon, bench);
+            let m = BenchMotion::of(&h[bench], &h[bench + 1], &outline, 1.0);
+            let (corner, value_m) = outline
+                .corners()
+                .iter()
+                .map(|c| d.dot(*c))
+                .enumerate()
+                .fold((0, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
+            BenchSide {
+                value_m,
+                corner,
+                rate: d.dot(m.velocity).abs() + m.omega_rad_s.abs() * m.reach_m,
+            }
+        })
+        .collect();
+    Ok(Probe { sigma_m, benches })
+}
+
+/// The bound of [`footprint`]'s module doc on an interval: no corner's value exceeds it.
+fn interval_bound(a: &Probe, b: &Probe, safety: f64) -> f64 {
+    let w = b.sigma_m - a.sigma_m;
+    a.benches
+        .iter()
+        .zip(&b.benches)
+        .map(|(p, q)| 0.5 * (p.value_m + q.value_m + safety * p.rate.max(q.rate) * w))
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// The best attained so far on one side.
+#[derive(Clone, Copy, Debug)]
+struct Best {
+    value_m: f64,
+    sigma_m: f64,
+    bench: usize,
+    corner: usize,
+}
+
+impl Best {
+    fn offer(&mut self, p: &Probe) {
+        let (v, bench, corner) = p.best();
+        if v > self.value_m {
+            *self = Best {
+                value_m: v,
+                sigma_m: p.sigma_m,
+                bench,
+                corner,
+            };
+        }
+    }
+}
+
+/// The box of every bench outline with the head between route σ `s0` and `s1`, each side
+/// exact to [`FOOTPRINT_TOL_M`] (see the module doc).
+pub fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<FootprintFound, PlaceError> {
+    let safety = ContactOptions::default().safety;
+    let n = ((s1 - s0) / FOOTPRINT_STEP_M).ceil().max(1.0) as usize;
+    let step = (s1 - s0) / n as f64;
+    let sigma = |k: usize| if k == n { s1 } else { s0 + step * k as f64 };
+    // First pass: per formation and side, the largest corner value and the largest rate.
+    let mut f = Formation::new(&motion.dragon);
+    let mut coarse = Vec::with_capacity(n + 1);
+    for k in 0..=n {
+        f.place(&motion.route, &motion.dragon, sigma(k))?;
+        let mut s = [(0.0, 0.0); 4];
+        summarise(&f, motion, &mut s);
+        coarse.push(s);
+    }
+    let mut sides = [None; 4];
+    for (i, side) in Side::ALL.into_iter().enumerate() {
+        let value = |k: usize| coarse[k][i].0;
+        let first = (0..=n)
+            .max_by(|&a, &b| value(a).total_cmp(&value(b)))
+            .unwrap_or(0);
+        let mut best = {
+            let p = probe(&mut f, motion, side, sigma(first))?;
+            let (value_m, bench, corner) = p.best();
+            Best {
+                value_m,
+                sigma_m: p.sigma_m,
+                bench,
+                corner,
+            }
+        };
+        // The coarse intervals a summary cannot close, nearest the best formation first, so
+        // that the best value rises early and closes the others.
+        let mut open: Vec<usize> = (0..n)
+            .filter(|&k| {
+                let w = sigma(k + 1) - sigma(k);
+                let rate = coarse[k][i].1.max(coarse[k + 1][i].1);
+                0.5 * (value(k) + value(k + 1) + safety * rate * w) > best.value_m + FOOTPRINT_TOL_M
+            })
+            .collect();
+        open.sort_by_key(|&k| k.abs_diff(first));
+        let mut formations = 0;
+        let mut capped_m = 0.0_f64;
+        for k in open {
+            let a = probe(&mut f, motion, side, sigma(k))?;
+            let b = probe(&mut f, motion, side, sigma(k + 1))?;
+            best.offer(&a);
+            best.offer(&b);
+            let mut stack = vec![(a, b)];
+            while let Some((a, b)) = stack.pop() {
+                let bound = interval_bound(&a, &b, safety);
+                if bound <= best.value_m + FOOTPRINT_TOL_M {
+                    continue;
+                }
+                if b.sigma_m - a.sigma_m < MIN_WIDTH_M || formations >= MAX_FORMATIONS {
+                    capped_m = capped_m.max(bound - best.value_m);
+                    continue;
+                }
+                let m = probe(&mut f, motion, side, 0.5 * (a.sigma_m + b.sigma_m))?;
+                formations += 1;
+                best.offer(&m);
+                // The half with the larger end value is searched first (pushed last).
+                let left_first = a.best().0 > b.best().0;
+                let (left, right) = ((a, m.clone()), (m, b));
+                if left_first {
+                    stack.push(right);
+                    stack.push(left);
+                } else {
+                    stack.push(left);
+                    stack.push(right);
+                }
+            }
+        }
+        // Intervals closed without a cap are within the tolerance of the best at the time,
+        // and the best only rose since; the capped ones add their own bound.
+        let sign = side.direction().x + side.direction().y;
+        sides[i] = Some((
+            FootprintSide {
+                side,
+                value_m: sign * best.value_m,
+                head_sigma_m: best.sigma_m,
+                bench: best.bench,
+                corner: best.corner,
+                overshoot_m: FOOTPRINT_TOL_M.max(capped_m),
+                formations,
+            },
+            sign * (best.value_m + capped_m),
+        ));
+    }
+    let sides = sides.map(|s| s.expect("every side searched"));
+    Ok(FootprintFound {
+        footprint: Footprint {
+            min_x_m: sides[0].1,
+            max_x_m: sides[1].1,
+            min_y_m: sides[2].1,
+            max_y_m: sides[3].1,
+        },
+        sides: sides.map(|s| s.0),
+    })
+}
