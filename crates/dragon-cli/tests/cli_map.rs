@@ -289,7 +289,7 @@ fn ctrl_c_keeps_the_finished_points_and_resume_completes_the_map() {
     let csv = dir.path().join("results/map.csv");
     if out.status.success() {
         // The map finished before the signal: nothing to resume, but a whole map.
-        assert_eq!(sorted_lines(&csv).len(), 17 + 2);
+        assert_eq!(sorted_lines(&csv).len(), 17 + 1);
         return;
     }
     assert_eq!(out.status.code(), Some(1), "{err}");
@@ -297,7 +297,7 @@ fn ctrl_c_keeps_the_finished_points_and_resume_completes_the_map() {
         err.contains("interrupted") && err.contains("--resume"),
         "{err}"
     );
-    let kept = sorted_lines(&csv).len() - 2;
+    let kept = sorted_lines(&csv).len() - 1;
     assert!(kept < 17, "{kept} points kept");
     let doc = json_of(&dragon(
         dir.path(),

@@ -8,10 +8,10 @@ use crate::limits::{
     HEAD_SPEED_RANGE_M_S, MAX_BENCHES, MAX_CONFIG_BYTES, MAX_FRAMES, MAX_LENGTH_M, MAX_START_TURN,
     MAX_TABLE_CELLS, RATIO_RANGE, XLSX_MAX_COLUMNS, short,
 };
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 /// The `[dragon]` table.
-#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct DragonConfig {
     /// Head + body sections + tail.
@@ -40,7 +40,7 @@ impl Default for DragonConfig {
 }
 
 /// The `[coil]` table (questions 1–3).
-#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct CoilConfig {
     /// Spiral pitch.
@@ -68,7 +68,7 @@ impl Default for CoilConfig {
 }
 
 /// The `[turn]` table (questions 3–5).
-#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TurnConfig {
     /// Radius of the turnaround circle.
@@ -105,7 +105,7 @@ impl Default for TurnConfig {
 }
 
 /// The `[animate]` table: how `dragon animate` samples and draws the performance.
-#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct AnimateConfig {
     /// Frames per second of playback.
@@ -136,7 +136,7 @@ impl Default for AnimateConfig {
 }
 
 /// The whole configuration file.
-#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Default, Deserialize, PartialEq, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Config {
     /// The dragon.

@@ -8,6 +8,7 @@ pub mod document;
 pub mod keys;
 pub mod labels;
 pub mod limits;
+pub mod map_file;
 pub mod route;
 pub mod sweep;
 pub mod xlsx;

@@ -6,12 +6,12 @@
 use dragon_core::DVec2;
 use dragon_core::route_description::{RouteDescription, RouteError, SegmentShape, TurnSense};
 use dragon_core::solve::perform::Performance;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use crate::config::{Config, ConfigError};
 
 /// The `[route]` table.
-#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RouteConfig {
     /// A name for people (titles of plans and figures).
@@ -54,7 +54,7 @@ impl Default for RouteConfig {
 }
 
 /// One `[[route.segment]]`: `kind` and the keys of that kind.
-#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Default, Deserialize, PartialEq, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct SegmentConfig {
     /// `spiral_in`, `s_turn`, `spiral_out`, `line` or `arc`.

@@ -3,12 +3,9 @@
 //! This module holds everything of `dragon map` that is not the command line: numeric
 //! configuration keys addressed by their dotted names (`turn.radius_m`,
 //! `route.segment[2].radius_m`), the answer kinds (`max-speed.head_speed_m_s`, …) and how one
-//! point is evaluated, the axes `KEY=FROM:TO:STEP` and the grid they span, and the map's CSV
-//! (written by a run or a shard, read back to resume or merge). A point never stops a map: an
-//! invalid configuration, a question without an answer and a solver failure are each a
-//! [`Status`] with its reason.
-
-use std::fmt::Write as _;
+//! point is evaluated, and the axes `KEY=FROM:TO:STEP` and the grid they span. The map's files
+//! are in [`crate::map_file`]. A point never stops a map: an invalid configuration, a question
+//! without an answer and a solver failure are each a [`Status`] with its reason.
 
 use dragon_core::contact::ContactOptions;
 use dragon_core::solve::max_speed::max_head_speed;
@@ -582,160 +579,6 @@ impl MapSpec {
             outcome,
         }
     }
-
-    /// The first line of the CSV: what the map is, so that shards and resumed maps can be
-    /// checked to belong together.
-    pub fn spec_line(&self) -> String {
-        let mut s = format!("# dragon map z={} x={}", self.answer.name(), self.x.spec());
-        if let Some(y) = &self.y {
-            let _ = write!(s, " y={}", y.spec());
-        }
-        s
-    }
-
-    /// The map described by a CSV's first line.
-    pub fn from_spec_line(line: &str) -> Result<Self, SweepError> {
-        let rest = line.trim().strip_prefix("# dragon map ").ok_or_else(|| {
-            SweepError("not a map CSV of dragon map (no \"# dragon map\" line)".into())
-        })?;
-        let (mut x, mut y, mut z) = (None, None, None);
-        for word in rest.split_whitespace() {
-            match word.split_once('=') {
-                Some(("z", v)) => z = Some(Answer::parse(v)?),
-                Some(("x", v)) => x = Some(Axis::parse("--x", v)?),
-                Some(("y", v)) => y = Some(Axis::parse("--y", v)?),
-                _ => return err(format!("unreadable map description {word:?}")),
-            }
-        }
-        match (x, z) {
-            (Some(x), Some(z)) => Self::new(x, y, z),
-            _ => err("the map description lacks x= or z="),
-        }
-    }
-
-    /// The CSV header row.
-    pub fn header(&self) -> String {
-        let mut s = self.x.key.clone();
-        if let Some(y) = &self.y {
-            s.push(',');
-            s.push_str(&y.key);
-        }
-        let _ = write!(s, ",{},status,reason", self.answer.name());
-        s
-    }
-
-    /// The CSV of `rows` (in index order), spec line and header first.
-    pub fn csv(&self, rows: &[MapRow]) -> String {
-        let mut s = self.spec_line();
-        s.push('\n');
-        s.push_str(&self.header());
-        s.push('\n');
-        for r in rows {
-            let _ = write!(s, "{}", r.x);
-            if let Some(y) = r.y {
-                let _ = write!(s, ",{y}");
-            }
-            s.push(',');
-            if let Some(v) = r.outcome.value {
-                let _ = write!(s, "{v}");
-            }
-            let _ = writeln!(
-                s,
-                ",{},{}",
-                r.outcome.status.name(),
-                quote(&r.outcome.reason)
-            );
-        }
-        s
-    }
-
-    /// Read a map CSV: its spec and its rows, each matched to its grid point.
-    pub fn read_csv(text: &str, origin: &str) -> Result<(Self, Vec<MapRow>), SweepError> {
-        let bad = |line: usize, why: &str| SweepError(format!("{origin} line {line}: {why}"));
-        let mut lines = text.lines();
-        let spec = Self::from_spec_line(lines.next().unwrap_or(""))
-            .map_err(|e| SweepError(format!("{origin}: {e}")))?;
-        if lines.next().map(str::trim) != Some(spec.header().as_str()) {
-            return Err(bad(2, &format!("expected the header {:?}", spec.header())));
-        }
-        let mut index_of = std::collections::HashMap::new();
-        for i in 0..spec.len() {
-            let (x, y) = spec.point(i);
-            index_of.insert((x.to_bits(), y.map(f64::to_bits)), i);
-        }
-        let axes = 1 + usize::from(spec.y.is_some());
-        let mut rows = Vec::new();
-        for (n, line) in lines.enumerate() {
-            let n = n + 3;
-            if line.trim().is_empty() {
-                continue;
-            }
-            let fields = split_csv(line).ok_or_else(|| bad(n, "unbalanced quotes"))?;
-            if fields.len() != axes + 3 {
-                return Err(bad(n, &format!("expected {} fields", axes + 3)));
-            }
-            let num = |s: &str| {
-                s.parse::<f64>()
-                    .map_err(|_| bad(n, &format!("{s:?} is not a number")))
-            };
-            let x = num(&fields[0])?;
-            let y = if axes == 2 {
-                Some(num(&fields[1])?)
-            } else {
-                None
-            };
-            let index = *index_of
-                .get(&(x.to_bits(), y.map(f64::to_bits)))
-                .ok_or_else(|| bad(n, "this point is not on the map's grid"))?;
-            let value = match fields[axes].as_str() {
-                "" => None,
-                s => Some(num(s)?),
-            };
-            let status = Status::parse(&fields[axes + 1])
-                .ok_or_else(|| bad(n, &format!("unknown status {:?}", fields[axes + 1])))?;
-            rows.push(MapRow {
-                index,
-                x,
-                y,
-                outcome: PointOutcome {
-                    value,
-                    status,
-                    reason: fields[axes + 2].clone(),
-                },
-            });
-        }
-        Ok((spec, rows))
-    }
-}
-
-/// A CSV field, quoted when it needs to be.
-fn quote(s: &str) -> String {
-    if s.contains([',', '"', '\n']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
-/// Split one CSV line into fields, undoing [`quote`]; `None` on unbalanced quotes.
-fn split_csv(line: &str) -> Option<Vec<String>> {
-    let mut fields = vec![String::new()];
-    let mut chars = line.chars().peekable();
-    let mut quoted = false;
-    while let Some(c) = chars.next() {
-        let field = fields.last_mut()?;
-        match (c, quoted) {
-            ('"', false) if field.is_empty() => quoted = true,
-            ('"', true) if chars.peek() == Some(&'"') => {
-                chars.next();
-                field.push('"');
-            }
-            ('"', true) => quoted = false,
-            (',', false) => fields.push(String::new()),
-            (c, _) => field.push(c),
-        }
-    }
-    (!quoted).then_some(fields)
 }
 
 #[cfg(test)]
@@ -778,23 +621,5 @@ mod tests {
         assert!(Axis::parse("--x", "turn.ratio=2:1:0.1").is_err());
         assert!(Axis::parse("--x", "turn.ratio=1:2:0").is_err());
         assert!(Axis::parse("--x", "dragon.benches=10:20:0.5").is_err());
-    }
-
-    #[test]
-    fn csv_round_trips() {
-        let spec = MapSpec::new(
-            Axis::parse("--x", "turn.ratio=1:2:0.5").unwrap(),
-            Some(Axis::parse("--y", "turn.radius_m=4:4.5:0.5").unwrap()),
-            Answer::TurnLength,
-        )
-        .unwrap();
-        let mut rows: Vec<MapRow> = (0..spec.len())
-            .map(|i| spec.evaluate(&Config::default(), i))
-            .collect();
-        rows[1].outcome = PointOutcome::none(Status::NoAnswer, "a, \"quoted\" reason");
-        let text = spec.csv(&rows);
-        let (back, read) = MapSpec::read_csv(&text, "test").unwrap();
-        assert_eq!(back, spec);
-        assert_eq!(read, rows);
     }
 }

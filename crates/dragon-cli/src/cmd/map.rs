@@ -1,10 +1,11 @@
 //! `dragon map`: one answer of the solvers over a grid of one or two configuration keys, in
-//! parallel, into `map.csv`, `map.svg` and `map.png`.
+//! parallel, into `map.csv` (with its `map.json` sidecar), `map.svg` and `map.png`.
 //!
-//! The grid, the keys, the answers and the CSV live in `dragon_io::sweep`; the figure in
-//! `dragon_plot::figures::map`. This module runs the points with rayon behind a progress bar,
-//! stops cleanly on Ctrl-C (the finished points are written, `--resume` continues), splits a
-//! map into interleaved shards (`--shard K/N`) and joins them again (`--merge`).
+//! The grid, the keys and the answers live in `dragon_io::sweep`, the two files in
+//! `dragon_io::map_file`, the figure in `dragon_plot::figures::map`. This module runs the
+//! points with rayon behind a progress bar, stops cleanly on Ctrl-C or SIGTERM (the finished
+//! points are written, `--resume` continues), splits a map into interleaved shards
+//! (`--shard K/N`) and joins them again (`--merge`).
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -13,6 +14,7 @@ use std::time::{Duration, Instant};
 
 use clap::Args;
 use dragon_io::Config;
+use dragon_io::map_file::{self, MapFile, MapRun, first_difference, sidecar_path};
 use dragon_io::sweep::{Answer, Axis, MapRow, MapSpec, PointOutcome, Status, SweepError, get_key};
 use dragon_plot::{DEFAULT_PNG_SCALE, Lang, MapData, MapFigure, Theme, write_figure};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -21,7 +23,7 @@ use serde_json::{Value, json};
 
 use crate::common::{CliError, CommonArgs, Context, Section, emit, print_json};
 
-/// Set by Ctrl-C: no new point is started, the finished ones are written.
+/// Set by Ctrl-C or SIGTERM: no new point is started, the finished ones are written.
 static STOP: AtomicBool = AtomicBool::new(false);
 
 /// Flags of `dragon map`.
@@ -77,10 +79,49 @@ fn parse_shard(text: &str) -> Result<(usize, usize), CliError> {
     Ok((k, n))
 }
 
-fn read_map(path: &PathBuf) -> Result<(MapSpec, Vec<MapRow>), CliError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::Input(format!("cannot read {}: {e}", path.display())))?;
-    Ok(MapSpec::read_csv(&text, &path.display().to_string())?)
+fn read_map(path: &std::path::Path) -> Result<MapFile, CliError> {
+    Ok(map_file::read_map(path)?)
+}
+
+/// CPU time of this process so far (every thread, user and system), seconds; 0 where the
+/// system cannot say.
+fn cpu_time_s() -> f64 {
+    use nix::sys::resource::{UsageWho, getrusage};
+    getrusage(UsageWho::RUSAGE_SELF).map_or(0.0, |u| {
+        let s = |t: nix::sys::time::TimeVal| t.tv_sec() as f64 + t.tv_usec() as f64 * 1e-6;
+        s(u.user_time()) + s(u.system_time())
+    })
+}
+
+/// The configuration as the sidecar records it.
+fn configuration_json(config: &Config) -> Value {
+    serde_json::to_value(config).unwrap_or(Value::Null)
+}
+
+/// Refuse a part whose sidecar records another configuration than `want`.
+fn same_configuration(
+    flag: &str,
+    file: &MapFile,
+    path: &std::path::Path,
+    want: &Value,
+) -> Result<(), CliError> {
+    let Some(side) = &file.sidecar else {
+        return Ok(());
+    };
+    match first_difference(&side.configuration, want) {
+        None => Ok(()),
+        Some(key) => Err(CliError::Input(format!(
+            "{flag}: {} was computed with another configuration (first difference: {key})",
+            path.display()
+        ))),
+    }
+}
+
+/// CPU time recorded for the rows of a file read back.
+fn recorded_cpu_s(file: &MapFile) -> f64 {
+    file.sidecar
+        .as_ref()
+        .map_or(0.0, |s| s.run.total_cpu_time_s)
 }
 
 fn progress(len: usize) -> ProgressBar {
@@ -167,6 +208,10 @@ struct Report {
     computed: usize,
     resumed: usize,
     elapsed_s: f64,
+    /// The configuration the points start from.
+    configuration: Value,
+    /// CPU time recorded by the files whose rows this run took over.
+    prior_cpu_s: f64,
     shard: Option<(usize, usize)>,
     files: Vec<PathBuf>,
     figure: Option<Value>,
@@ -174,14 +219,6 @@ struct Report {
 
 fn axis_json(a: &Axis) -> Value {
     json!({ "key": a.key, "from": a.from, "to": a.to, "step": a.step, "values": a.values })
-}
-
-fn counts(rows: &[MapRow]) -> BTreeMap<&'static str, usize> {
-    let mut c: BTreeMap<&'static str, usize> = Status::ALL.iter().map(|s| (s.name(), 0)).collect();
-    for r in rows {
-        *c.entry(r.outcome.status.name()).or_default() += 1;
-    }
-    c
 }
 
 fn report_json(r: &Report) -> Value {
@@ -198,7 +235,7 @@ fn report_json(r: &Report) -> Value {
         "x": axis_json(&r.spec.x),
         "y": r.spec.y.as_ref().map(axis_json),
         "points": points,
-        "counts": counts(&r.rows),
+        "counts": map_file::counts(&r.rows),
         "computed": r.computed,
         "resumed": r.resumed,
         "elapsed_s": r.elapsed_s,
@@ -232,7 +269,7 @@ fn report_text(r: &Report) -> String {
         out.push_str(&format!(", shard {k} of {n}"));
     }
     out.push_str(&format!(": {} points\n", r.rows.len()));
-    let c = counts(&r.rows);
+    let c = map_file::counts(&r.rows);
     let parts: Vec<String> = c
         .iter()
         .filter(|(_, n)| **n > 0)
@@ -275,15 +312,40 @@ fn report_text(r: &Report) -> String {
     out
 }
 
-/// Write map.csv and, for a whole map, map.svg and map.png.
+/// Write map.csv and its map.json and, for a whole map, map.svg and map.png.
 fn write_outputs(ctx: &Context, r: &mut Report) -> Result<(), CliError> {
     let name = match r.shard {
         Some((k, n)) => format!("map-{k}-of-{n}.csv"),
         None => "map.csv".into(),
     };
     let path = ctx.out_path(&name);
+    let cpu_s = cpu_time_s();
+    let run = MapRun {
+        command: std::env::args().collect(),
+        version: env!("CARGO_PKG_VERSION").to_string(),
+        computed: r.computed,
+        resumed: r.resumed,
+        elapsed_s: r.elapsed_s,
+        cpu_time_s: cpu_s,
+        total_cpu_time_s: cpu_s + r.prior_cpu_s,
+    };
+    let sidecar = r
+        .spec
+        .sidecar(&name, &r.rows, r.shard, r.configuration.clone(), run);
+    let sidecar_json = serde_json::to_string_pretty(&sidecar)
+        .map_err(|e| CliError::Failure(format!("cannot write the map's sidecar: {e}")))?;
     ctx.write(&path, r.spec.csv(&r.rows).as_bytes())?;
+    let json_path = sidecar_path(&path);
+    ctx.write(
+        &json_path,
+        format!(
+            "{sidecar_json}
+"
+        )
+        .as_bytes(),
+    )?;
     r.files.push(path);
+    r.files.push(json_path);
     if r.shard.is_none() && r.rows.len() == r.spec.len() {
         let data = figure_data(&r.spec, &r.rows);
         let theme = Theme::new(Lang::En)?;
@@ -321,19 +383,26 @@ fn finish(ctx: &Context, mut r: Report) -> Result<(), CliError> {
 fn merge(files: &[PathBuf], ctx: &Context) -> Result<(), CliError> {
     let start = Instant::now();
     let mut spec: Option<MapSpec> = None;
+    let mut configuration: Option<Value> = None;
+    let mut prior_cpu_s = 0.0;
     let mut by_index: BTreeMap<usize, MapRow> = BTreeMap::new();
     for f in files {
-        let (s, rows) = read_map(f)?;
-        if let Some(first) = spec.as_ref().filter(|first| **first != s) {
+        let file = read_map(f)?;
+        if let Some(first) = spec.as_ref().filter(|first| **first != file.spec) {
             return Err(CliError::Input(format!(
                 "--merge: {} is another map ({}), not {}",
                 f.display(),
-                s.spec_line().trim_start_matches("# dragon map "),
-                first.spec_line().trim_start_matches("# dragon map ")
+                file.spec.description(),
+                first.description()
             )));
         }
-        spec = Some(s);
-        for r in rows {
+        match &configuration {
+            Some(want) => same_configuration("--merge", &file, f, want)?,
+            None => configuration = file.sidecar.as_ref().map(|s| s.configuration.clone()),
+        }
+        prior_cpu_s += recorded_cpu_s(&file);
+        spec = Some(file.spec);
+        for r in file.rows {
             by_index.entry(r.index).or_insert(r);
         }
     }
@@ -367,6 +436,9 @@ fn merge(files: &[PathBuf], ctx: &Context) -> Result<(), CliError> {
             computed: 0,
             resumed,
             elapsed_s: start.elapsed().as_secs_f64(),
+            // Parts of the earlier layout carry no configuration: the merge's own stands in.
+            configuration: configuration.unwrap_or_else(|| configuration_json(&ctx.config)),
+            prior_cpu_s,
             shard: None,
             files: Vec::new(),
             figure: None,
@@ -410,17 +482,21 @@ pub fn run(args: &MapArgs, common: &CommonArgs) -> Result<(), CliError> {
         _ => Section::Turn,
     };
     let ctx = common.context(section)?;
+    let configuration = configuration_json(&ctx.config);
     let mut done: BTreeMap<usize, MapRow> = BTreeMap::new();
+    let mut prior_cpu_s = 0.0;
     if let Some(path) = &args.resume {
-        let (s, rows) = read_map(path)?;
-        if s != spec {
+        let file = read_map(path)?;
+        if file.spec != spec {
             return Err(CliError::Input(format!(
                 "--resume: {} is another map ({})",
                 path.display(),
-                s.spec_line().trim_start_matches("# dragon map ")
+                file.spec.description()
             )));
         }
-        for r in rows {
+        same_configuration("--resume", &file, path, &configuration)?;
+        prior_cpu_s = recorded_cpu_s(&file);
+        for r in file.rows {
             if r.outcome.status != Status::Failed {
                 done.insert(r.index, r);
             }
@@ -465,6 +541,8 @@ pub fn run(args: &MapArgs, common: &CommonArgs) -> Result<(), CliError> {
         computed,
         resumed,
         elapsed_s,
+        configuration,
+        prior_cpu_s,
         shard,
         files: Vec::new(),
         figure: None,
