@@ -306,3 +306,48 @@ fn ctrl_c_keeps_the_finished_points_and_resume_completes_the_map() {
     assert_eq!(doc["resumed"], kept);
     assert_eq!(doc["points"].as_array().unwrap().len(), 17);
 }
+
+#[test]
+fn parts_of_another_configuration_are_refused_by_merge_and_resume() {
+    let dir = tempfile::tempdir().unwrap();
+    let axes = ["map", "--x", "turn.ratio=1:2:0.5", "--z", "turn.length_m"];
+    let run = |extra: &[&str]| dragon(dir.path(), &[&axes[..], extra].concat());
+    assert!(run(&["--shard", "1/2", "--out", "a"]).status.success());
+    assert!(
+        run(&["--shard", "2/2", "--width", "0.31", "--out", "b"])
+            .status
+            .success()
+    );
+    let side: Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("b/map-2-of-2.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(side["configuration"]["dragon"]["width_m"], 0.31);
+    assert_eq!(side["shard"], serde_json::json!([2, 2]));
+    let out = dragon(
+        dir.path(),
+        &[
+            "map",
+            "--merge",
+            "a/map-1-of-2.csv",
+            "b/map-2-of-2.csv",
+            "--out",
+            "m",
+        ],
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("another configuration (first difference: dragon.width_m)")
+            && err.lines().count() == 1,
+        "{err}"
+    );
+    assert!(!dir.path().join("m").exists());
+    let out = run(&["--resume", "b/map-2-of-2.csv", "--out", "r"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--resume: b/map-2-of-2.csv was computed with another configuration"),
+        "{err}"
+    );
+}

@@ -11,6 +11,15 @@ fn result_one(c: &mut Criterion) {
     c.bench_function("result1_workbook", |b| {
         b.iter(|| dragon_io::xlsx::state_table_workbook(black_box(&table), &setup.dragon).unwrap())
     });
+    // The deflate level is the largest lever on this workbook's time; 1 is the one in use.
+    for level in [3, 6] {
+        c.bench_function(&format!("result1_workbook_level{level}"), |b| {
+            b.iter(|| {
+                dragon_io::xlsx::state_table_workbook_at(black_box(&table), &setup.dragon, level)
+                    .unwrap()
+            })
+        });
+    }
 }
 
 criterion_group! {

@@ -54,8 +54,20 @@ fn table_sheet(
     Ok(sheet)
 }
 
+/// The deflate level of the result1 / result4 workbooks (1 fastest … 9 smallest).
+pub const STATE_TABLE_ZIP_LEVEL: u8 = 1;
+
 /// The result1 / result4 workbook for a state table, as bytes.
 pub fn state_table_workbook(table: &StateTable, dragon: &Dragon) -> Result<Vec<u8>, XlsxError> {
+    state_table_workbook_at(table, dragon, STATE_TABLE_ZIP_LEVEL)
+}
+
+/// [`state_table_workbook`] with another deflate level (1 to 9), for measuring the trade.
+pub fn state_table_workbook_at(
+    table: &StateTable,
+    dragon: &Dragon,
+    zip_level: u8,
+) -> Result<Vec<u8>, XlsxError> {
     all_finite(
         table
             .positions
@@ -79,9 +91,9 @@ pub fn state_table_workbook(table: &StateTable, dragon: &Dragon) -> Result<Vec<u
         },
     );
     let mut workbook = Workbook::new();
-    // Level 1 takes half the time of the default level 6 (0.08 s against 0.13 s for the whole
-    // `dragon coil`) for a file 1.5 times as large (2.1 MB against 1.4 MB).
-    workbook.set_zip_compression_level(1);
+    // Level 1 takes half the time of the default level 6 for a file 1.5 times as large
+    // (docs/performance.md has the measurements).
+    workbook.set_zip_compression_level(zip_level);
     workbook.push_worksheet(positions?);
     workbook.push_worksheet(speeds?);
     workbook.save_to_buffer()

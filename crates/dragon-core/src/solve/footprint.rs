@@ -103,9 +103,9 @@ pub struct FootprintSide {
     pub bench: usize,
     /// Which corner of that bench's outline ([`crate::rect::Rect::corners`]'s order).
     pub corner: usize,
-    /// How much farther out the side may lie: at most [`FOOTPRINT_TOL_M`] when the search
-    /// closed every interval, more where it had to stop (near a chain jump). The box returned
-    /// by [`footprint`] includes it.
+    /// How much farther out than `value_m` the side may lie: [`FOOTPRINT_TOL_M`] when the
+    /// search closed every interval, more where it had to stop (near a chain jump); the box
+    /// of [`footprint`] is then widened by that bound.
     pub overshoot_m: f64,
     /// Formations placed for this side after the first ones.
     pub formations: usize,
@@ -114,7 +114,7 @@ pub struct FootprintSide {
 /// The footprint and its four sides.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FootprintFound {
-    /// The box, each side widened by its overshoot.
+    /// The box: each side's value, widened only where the search had to stop.
     pub footprint: Footprint,
     /// The sides, in [`Side::ALL`]'s order.
     pub sides: [FootprintSide; 4],
