@@ -291,7 +291,7 @@ fn ctrl_c_keeps_the_finished_points_and_resume_completes_the_map() {
     let csv = dir.path().join("results/map.csv");
     if out.status.success() {
         // The map finished before the signal: nothing to resume, but a whole map.
-        assert_eq!(sorted_lines(&csv).len(), 17 + 2);
+        assert_eq!(sorted_lines(&csv).len(), 17 + 1);
         return;
     }
     assert_eq!(out.status.code(), Some(1), "{err}");
@@ -299,7 +299,7 @@ fn ctrl_c_keeps_the_finished_points_and_resume_completes_the_map() {
         err.contains("interrupted") && err.contains("--resume"),
         "{err}"
     );
-    let kept = sorted_lines(&csv).len() - 2;
+    let kept = sorted_lines(&csv).len() - 1;
     assert!(kept < 17, "{kept} points kept");
     let doc = json_of(&dragon(
         dir.path(),
@@ -307,4 +307,49 @@ fn ctrl_c_keeps_the_finished_points_and_resume_completes_the_map() {
     ));
     assert_eq!(doc["resumed"], kept);
     assert_eq!(doc["points"].as_array().unwrap().len(), 17);
+}
+
+#[test]
+fn parts_of_another_configuration_are_refused_by_merge_and_resume() {
+    let dir = tempfile::tempdir().unwrap();
+    let axes = ["map", "--x", "turn.ratio=1:2:0.5", "--z", "turn.length_m"];
+    let run = |extra: &[&str]| dragon(dir.path(), &[&axes[..], extra].concat());
+    assert!(run(&["--shard", "1/2", "--out", "a"]).status.success());
+    assert!(
+        run(&["--shard", "2/2", "--width", "0.31", "--out", "b"])
+            .status
+            .success()
+    );
+    let side: Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("b/map-2-of-2.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(side["configuration"]["dragon"]["width_m"], 0.31);
+    assert_eq!(side["shard"], serde_json::json!([2, 2]));
+    let out = dragon(
+        dir.path(),
+        &[
+            "map",
+            "--merge",
+            "a/map-1-of-2.csv",
+            "b/map-2-of-2.csv",
+            "--out",
+            "m",
+        ],
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("another configuration (first difference: dragon.width_m)")
+            && err.lines().count() == 1,
+        "{err}"
+    );
+    assert!(!dir.path().join("m").exists());
+    let out = run(&["--resume", "b/map-2-of-2.csv", "--out", "r"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--resume: b/map-2-of-2.csv was computed with another configuration"),
+        "{err}"
+    );
 }

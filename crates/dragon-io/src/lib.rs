@@ -9,6 +9,7 @@ pub mod keys;
 pub mod labels;
 pub mod layers;
 pub mod limits;
+pub mod map_file;
 pub mod route;
 pub mod sweep;
 pub mod tempo;

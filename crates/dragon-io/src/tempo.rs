@@ -4,13 +4,13 @@
 use dragon_core::solve::perform::Performance;
 use dragon_core::solve::tempo::{TempoError, TempoLimits, TempoPlan};
 use dragon_core::{Formation, StateTable};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 
 use crate::config::{Config, ConfigError};
 
 /// The `[tempo]` table.
-#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[derive(Clone, Debug, Deserialize, PartialEq, Serialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TempoConfig {
     /// The handle-speed limit; `route.max_handle_speed_m_s` when absent.
