@@ -146,8 +146,9 @@ fn straight_line_gives_the_trapezoidal_profile() {
             2.0 * (length / a).sqrt()
         };
         assert!(
-            // The switch from cruising to braking falls between two stations (measured 7e-7).
-            (t.time_s - expected).abs() < 1e-6 * expected,
+            // The switches from accelerating to cruising and from cruising to braking fall
+            // between two stations (measured up to 3.8e-6, at v 1.5 m/s, a 0.1 m/s²).
+            (t.time_s - expected).abs() < 1e-5 * expected,
             "v {v}, a {a}: {} s against {expected} s",
             t.time_s
         );
