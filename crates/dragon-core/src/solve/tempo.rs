@@ -167,21 +167,37 @@ impl TempoPlan {
         1.0 - self.time_s / self.constant_time_s
     }
 
+    /// The interval that holds `key` (a station or a time, by `of`): its start station, its
+    /// start x, accelerations, length and start and end times.
+    fn interval_at(&self, key: f64, of: impl Fn(&TempoStation) -> f64) -> Span {
+        let s = &self.stations;
+        let k = s.partition_point(|p| of(p) <= key).clamp(1, s.len() - 1) - 1;
+        let (a, b) = (&s[k], &s[k + 1]);
+        let [aa, ab] = self.head_accel_m_s2[k];
+        Span {
+            station_m: a.station_m,
+            xa: a.head_speed_m_s * a.head_speed_m_s,
+            aa,
+            ab,
+            d: b.station_m - a.station_m,
+            times_s: (a.time_s, b.time_s),
+        }
+    }
+
     /// When the head passes `station_m` (clamped to the span), s after the span's start, and
     /// its speed there.
     pub fn at_station(&self, station_m: f64) -> (f64, f64) {
-        let s = &self.stations;
-        let k = s
-            .partition_point(|p| p.station_m <= station_m)
-            .clamp(1, s.len() - 1)
-            - 1;
-        let (a, b) = (&s[k], &s[k + 1]);
-        let [aa, ab] = self.head_accel_m_s2[k];
-        let d = b.station_m - a.station_m;
-        let xa = a.head_speed_m_s * a.head_speed_m_s;
-        let u = (station_m - a.station_m).clamp(0.0, d);
+        let Span {
+            station_m: from,
+            xa,
+            aa,
+            ab,
+            d,
+            times_s,
+        } = self.interval_at(station_m, |p| p.station_m);
+        let u = (station_m - from).clamp(0.0, d);
         (
-            a.time_s + crossing_time_s(xa, aa, ab, d, u),
+            times_s.0 + crossing_time_s(xa, aa, ab, d, u),
             x_within(xa, aa, ab, d, u / d).sqrt(),
         )
     }
@@ -189,16 +205,15 @@ impl TempoPlan {
     /// The head's station, speed and acceleration at `time_s` after the span's start
     /// (clamped to the plan).
     pub fn at_time(&self, time_s: f64) -> (f64, f64, f64) {
-        let s = &self.stations;
-        let k = s
-            .partition_point(|p| p.time_s <= time_s)
-            .clamp(1, s.len() - 1)
-            - 1;
-        let (a, b) = (&s[k], &s[k + 1]);
-        let [aa, ab] = self.head_accel_m_s2[k];
-        let d = b.station_m - a.station_m;
-        let xa = a.head_speed_m_s * a.head_speed_m_s;
-        let tau = (time_s - a.time_s).clamp(0.0, b.time_s - a.time_s);
+        let Span {
+            station_m: from,
+            xa,
+            aa,
+            ab,
+            d,
+            times_s,
+        } = self.interval_at(time_s, |p| p.time_s);
+        let tau = (time_s - times_s.0).clamp(0.0, times_s.1 - times_s.0);
         // The time to reach u is increasing in u: bisect for the u reached at τ.
         let (mut lo, mut hi) = (0.0, d);
         for _ in 0..100 {
@@ -208,14 +223,24 @@ impl TempoPlan {
             } else {
                 hi = mid;
             }
-            if hi - lo <= 1e-15 * (1.0 + a.station_m.abs()) {
+            if hi - lo <= 1e-15 * (1.0 + from.abs()) {
                 break;
             }
         }
         let u = 0.5 * (lo + hi);
         let v = x_within(xa, aa, ab, d, u / d).sqrt();
-        (a.station_m + u, v, aa + (ab - aa) * u / d)
+        (from + u, v, aa + (ab - aa) * u / d)
     }
+}
+
+/// One interval of a plan, as [`TempoPlan::interval_at`] finds it.
+struct Span {
+    station_m: f64,
+    xa: f64,
+    aa: f64,
+    ab: f64,
+    d: f64,
+    times_s: (f64, f64),
 }
 
 /// Why a plan cannot be made.
@@ -351,7 +376,7 @@ pub fn plan_tempo(
             .map(|j| j as f64 / COARSE_FACTOR as f64)
             .collect();
         let graded = |towards_start: bool| -> Vec<f64> {
-            let mut cuts: Vec<f64> = (1..48).map(|j| 0.5f64.powi(j)).collect();
+            let mut cuts: Vec<f64> = (1..40).map(|j| 0.5f64.powi(j)).collect();
             cuts.extend(fine.iter().copied());
             if !towards_start {
                 cuts = cuts.iter().map(|c| 1.0 - c).collect();
