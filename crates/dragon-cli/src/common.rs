@@ -3,46 +3,19 @@
 
 use std::path::{Path, PathBuf};
 
-use dragon_core::{Dragon, InputError, StateTable};
+use dragon_core::{Dragon, StateTable};
+use dragon_io::Config;
 use dragon_io::layers::Layers;
-use dragon_io::{Config, ConfigError};
 
-/// A failure, with the exit code it maps to.
-#[derive(Debug)]
-pub enum CliError {
-    /// Bad input: unreadable or invalid configuration, impossible geometry (exit code 2).
-    Input(String),
-    /// Anything else (exit code 1).
-    Failure(String),
-}
+pub use dragon_answers::Problem;
+use dragon_answers::ProblemKind;
 
-impl CliError {
-    /// The process exit code.
-    pub fn exit_code(&self) -> i32 {
-        match self {
-            Self::Input(_) => 2,
-            Self::Failure(_) => 1,
-        }
-    }
-}
-
-impl std::fmt::Display for CliError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Self::Input(m) | Self::Failure(m) => f.write_str(m),
-        }
-    }
-}
-
-impl From<InputError> for CliError {
-    fn from(e: InputError) -> Self {
-        Self::Input(dragon_io::keys::input_message(&e))
-    }
-}
-
-impl From<ConfigError> for CliError {
-    fn from(e: ConfigError) -> Self {
-        Self::Input(e.to_string())
+/// The process exit code of a problem: 2 for bad input and for a question with no answer
+/// (the input asked for something that does not exist), 1 for anything else.
+pub fn exit_code(problem: &Problem) -> i32 {
+    match problem.kind {
+        ProblemKind::BadInput | ProblemKind::NoAnswer => 2,
+        ProblemKind::Failure => 1,
     }
 }
 
@@ -97,7 +70,7 @@ pub struct Context {
 
 impl CommonArgs {
     /// Load the configuration, apply the flags for `section`, and validate.
-    pub fn context(&self, section: Section) -> Result<Context, CliError> {
+    pub fn context(&self, section: Section) -> Result<Context, Problem> {
         let layers = self.layers()?;
         let mut config = layers.config()?;
         let d = &mut config.dragon;
@@ -136,10 +109,10 @@ impl CommonArgs {
         }
         config.validate()?;
         if self.out.exists() && !self.out.is_dir() {
-            return Err(CliError::Input(format!(
-                "--out: {} is a file, not a directory",
-                self.out.display()
-            )));
+            return Err(Problem::bad_input(
+                "--out",
+                format!("{} is a file, not a directory", self.out.display()),
+            ));
         }
         if let Some(line) = self.taken_line(&layers, section) {
             emit_err(&line);
@@ -154,7 +127,7 @@ impl CommonArgs {
 
 impl CommonArgs {
     /// The tables of `--config` with every table of `--route` laid over them.
-    pub fn layers(&self) -> Result<Layers, CliError> {
+    pub fn layers(&self) -> Result<Layers, Problem> {
         Ok(Layers::load(self.config.as_deref(), self.route.as_deref())?)
     }
 
@@ -201,18 +174,9 @@ impl CommonArgs {
     }
 }
 
-impl From<dragon_io::document::DocumentError> for CliError {
-    fn from(e: dragon_io::document::DocumentError) -> Self {
-        match e {
-            dragon_io::document::DocumentError::Input(m) => Self::Input(m),
-            dragon_io::document::DocumentError::Failure(m) => Self::Failure(m),
-        }
-    }
-}
-
 impl Context {
     /// The dragon of the configuration.
-    pub fn dragon(&self) -> Result<Dragon, CliError> {
+    pub fn dragon(&self) -> Result<Dragon, Problem> {
         Ok(self.config.dragon()?)
     }
 
@@ -222,9 +186,9 @@ impl Context {
     }
 
     /// Write a result file atomically.
-    pub fn write(&self, path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    pub fn write(&self, path: &Path, bytes: &[u8]) -> Result<(), Problem> {
         dragon_io::write_atomic(path, bytes)
-            .map_err(|e| CliError::Failure(format!("cannot write {}: {e}", path.display())))
+            .map_err(|e| Problem::failure(format!("cannot write {}: {e}", path.display())))
     }
 }
 
@@ -237,6 +201,12 @@ pub struct Progress {
     len: u64,
     done: std::sync::atomic::AtomicU64,
     started: std::time::Instant,
+}
+
+impl dragon_answers::Progress for Progress {
+    fn step(&self) {
+        self.inc();
+    }
 }
 
 impl Progress {
@@ -312,14 +282,14 @@ pub fn emit_err(text: &str) {
 }
 
 /// Print a JSON document on stdout.
-pub fn print_json(value: &serde_json::Value) -> Result<(), CliError> {
-    let text = serde_json::to_string_pretty(value).map_err(|e| CliError::Failure(e.to_string()))?;
+pub fn print_json(value: &serde_json::Value) -> Result<(), Problem> {
+    let text = serde_json::to_string_pretty(value).map_err(|e| Problem::failure(e.to_string()))?;
     emit(&text);
     emit("\n");
     Ok(())
 }
 
-pub use dragon_io::document::spread_columns;
+pub use dragon_answers::turn::spread_columns;
 
 /// The paper's summary table: for each chosen handle, x, y and speed at the chosen columns.
 /// `markdown` selects a Markdown table; otherwise aligned plain text.

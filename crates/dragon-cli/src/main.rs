@@ -7,7 +7,7 @@ mod flags;
 
 use clap::{Parser, Subcommand};
 
-use common::{CliError, Section};
+use common::{Problem, Section};
 use flags::{AllQuestionsSet, CoilSet, EverySet, PitchSet, RouteSet, TurnSet};
 
 /// Exact motion of a bench dragon (板凳龙): positions, speeds, collisions, turnaround.
@@ -154,7 +154,7 @@ enum Command {
     },
 }
 
-fn run(cli: Cli) -> Result<(), CliError> {
+fn run(cli: Cli) -> Result<(), Problem> {
     match &cli.command {
         Command::Coil { args, flags } => {
             cmd::coil::run(args, flags.common().context(Section::Coil)?)
@@ -207,15 +207,15 @@ fn run(cli: Cli) -> Result<(), CliError> {
 
 /// `dragon man`: dragon(1) or one subcommand's page on stdout, or every page into `dir`. The
 /// pages name each other (dragon(1) lists dragon-coil(1) and the rest), so all are made.
-fn man_pages(command: Option<&str>, dir: Option<&std::path::Path>) -> Result<(), CliError> {
+fn man_pages(command: Option<&str>, dir: Option<&std::path::Path>) -> Result<(), Problem> {
     use clap::CommandFactory as _;
-    let failure = |e: std::io::Error| CliError::Failure(e.to_string());
+    let failure = |e: std::io::Error| Problem::failure(e.to_string());
     // Built, so that subcommands carry their display names (dragon-coil) into their pages.
     let mut cli = Cli::command().disable_help_subcommand(true);
     cli.build();
     if let Some(dir) = dir {
         std::fs::create_dir_all(dir)
-            .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", dir.display())))?;
+            .map_err(|e| Problem::failure(format!("cannot create {}: {e}", dir.display())))?;
         clap_mangen::generate_to(cli.clone(), dir).map_err(failure)?;
         let mut pages: Vec<String> = std::iter::once(cli.clone())
             .chain(cli.get_subcommands().cloned())
@@ -233,10 +233,10 @@ fn man_pages(command: Option<&str>, dir: Option<&std::path::Path>) -> Result<(),
         None => cli,
         Some(name) => cli.find_subcommand(name).cloned().ok_or_else(|| {
             let names: Vec<&str> = cli.get_subcommands().map(|c| c.get_name()).collect();
-            CliError::Input(format!(
-                "man: no subcommand {name:?}; one of {}",
-                names.join(", ")
-            ))
+            Problem::bad_input(
+                "man",
+                format!("no subcommand {name:?}; one of {}", names.join(", ")),
+            )
         })?,
     };
     let mut out = Vec::new();
@@ -313,7 +313,7 @@ fn main() {
     };
     if let Err(e) = run(cli) {
         crate::common::emit_err(&format!("dragon: {e}"));
-        std::process::exit(e.exit_code());
+        std::process::exit(common::exit_code(&e));
     }
     if let Some(why) = common::STDOUT_FAILURE.get() {
         crate::common::emit_err(&format!("dragon: cannot write to standard output: {why}"));

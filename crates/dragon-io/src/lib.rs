@@ -1,17 +1,14 @@
 //! Input and output of bench-dragon: the TOML configuration, the official xlsx result files,
-//! their CSV twins, the JSON answer documents, and atomic file writes. The numbers all come from `dragon-core`.
+//! their CSV twins, and atomic file writes. The numbers all come from `dragon-core`.
 
 pub mod atomic;
 pub mod config;
 pub mod csv;
-pub mod document;
 pub mod keys;
 pub mod labels;
 pub mod layers;
 pub mod limits;
-pub mod map_file;
 pub mod route;
-pub mod sweep;
 pub mod tempo;
 pub mod xlsx;
 

@@ -1,13 +1,12 @@
-//! The `[tempo]` table and the tempo plan's files: the limits `dragon tempo` plans under, and
-//! its JSON document, `tempo.csv` and the whole-second table of the planned performance.
+//! The `[tempo]` table and the tempo plan's files: the limits `dragon tempo` plans under,
+//! `tempo.csv`, and the whole-second table of the planned performance.
 
 use dragon_core::solve::perform::Performance;
-use dragon_core::solve::tempo::{TempoError, TempoLimits, TempoPlan};
+use dragon_core::solve::tempo::{TempoLimits, TempoPlan};
 use dragon_core::{Formation, StateTable};
 use serde::{Deserialize, Serialize};
-use serde_json::{Value, json};
 
-use crate::config::{Config, ConfigError};
+use crate::config::Config;
 
 /// The `[tempo]` table.
 #[derive(Clone, Debug, Deserialize, PartialEq, Serialize)]
@@ -50,81 +49,6 @@ impl Config {
             from_rest: t.from_rest,
         }
     }
-}
-
-/// A planning failure as a configuration error where the input is to blame. The chain
-/// failing to follow names the route.
-pub fn tempo_error(e: TempoError) -> crate::document::DocumentError {
-    match e {
-        TempoError::Limit { key, reason } => ConfigError::Value {
-            key: key.to_string(),
-            reason,
-        }
-        .into(),
-        TempoError::ChainJump(_) => ConfigError::Value {
-            key: "route".into(),
-            reason: e.to_string(),
-        }
-        .into(),
-        TempoError::Perform(p) => crate::document::perform_error(p),
-    }
-}
-
-/// Plan the tempo on the route in force.
-pub fn plan(config: &Config) -> Result<(Performance, TempoPlan), crate::document::DocumentError> {
-    let p = config.performance()?;
-    let plan = dragon_core::solve::tempo::plan_tempo(
-        &p,
-        &config.tempo_limits(),
-        config.tempo.station_step_m,
-    )
-    .map_err(tempo_error)?;
-    Ok((p, plan))
-}
-
-/// `dragon tempo`'s document (without `files`).
-pub fn tempo_json(plan: &TempoPlan, limits: &TempoLimits) -> Value {
-    let profile: Vec<Value> = plan
-        .stations
-        .iter()
-        .map(|s| {
-            json!({
-                "station_m": s.station_m,
-                "time_s": s.time_s,
-                "head_speed_m_s": s.head_speed_m_s,
-                "binding": { "limit": s.binding.limit_name(), "handle": s.binding.handle() },
-            })
-        })
-        .collect();
-    json!({
-        "time_s": plan.time_s,
-        "constant": {
-            "head_speed_m_s": plan.constant_head_speed_m_s,
-            "time_s": plan.constant_time_s,
-        },
-        "envelope_time_s": plan.envelope_time_s,
-        "saving": plan.saving(),
-        "span_m": [plan.span_m.0, plan.span_m.1],
-        "limits": {
-            "max_handle_speed_m_s": limits.max_handle_speed_m_s,
-            "max_handle_accel_m_s2": if limits.max_handle_accel_m_s2.is_finite() {
-                json!(limits.max_handle_accel_m_s2)
-            } else {
-                Value::Null
-            },
-            "max_head_speed_m_s": limits.max_head_speed_m_s,
-            "from_rest": limits.from_rest,
-        },
-        "stations": plan.stations.len(),
-        "kink_stations": plan.kink_stations,
-        "profile": profile,
-    })
-}
-
-/// Plan the tempo on the route in force and give its document.
-pub fn tempo(config: &Config) -> Result<Value, crate::document::DocumentError> {
-    let (_, plan) = plan(config)?;
-    Ok(tempo_json(&plan, &config.tempo_limits()))
 }
 
 /// `tempo.csv`: one row per station.

@@ -15,7 +15,7 @@ use crate::error::Error;
 pub fn toml_table(text: &str, origin: &str) -> Result<toml::Table, Error> {
     Config::from_toml(text, origin)?;
     text.parse::<toml::Table>()
-        .map_err(|e| Error::Input(format!("{origin}: {}", e.message().trim())))
+        .map_err(|e| Error::input(format!("{origin}: {}", e.message().trim())))
 }
 
 /// The configuration of a `config` argument.
@@ -26,7 +26,7 @@ pub fn from_py(config: Option<&Bound<'_, PyAny>>) -> Result<Config, Error> {
     let mut written = Written::new();
     let value = to_json(obj, "config", &mut written)?;
     if !value.is_object() {
-        return Err(Error::Input(format!(
+        return Err(Error::input(format!(
             "config: must be a dict of tables such as {{\"coil\": {{\"pitch_m\": 0.5}}}}, got {}",
             python_repr(obj)
         )));
@@ -62,7 +62,7 @@ fn to_json(
 ) -> Result<serde_json::Value, Error> {
     use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
     use serde_json::Value;
-    let bad = |why: String| Error::Input(format!("{path}: {why}"));
+    let bad = |why: String| Error::input(format!("{path}: {why}"));
     written.insert(path.to_string(), python_repr(obj));
     if obj.is_none() {
         return Err(bad(
@@ -124,7 +124,7 @@ fn to_json(
 /// an unknown key gets a message in Python's terms (see [`plain_parse_message`]).
 fn from_json(value: &serde_json::Value, written: &Written) -> Result<Config, Error> {
     Config::from_json(value).map_err(|e| match e {
-        ConfigError::Parse(message) => Error::Input(plain_parse_message(&message, value, written)),
+        ConfigError::Parse(message) => Error::input(plain_parse_message(&message, value, written)),
         other => Error::from(other),
     })
 }

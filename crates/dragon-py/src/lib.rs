@@ -12,8 +12,7 @@ mod error;
 mod moment;
 mod tables;
 
-use dragon_io::Config;
-use dragon_io::document::DocumentError;
+use dragon_answers::Asked;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -128,12 +127,12 @@ fn formation<'py>(
 fn document<'py>(
     py: Python<'py>,
     config: Option<&Bound<'py, PyAny>>,
-    solve: fn(&Config) -> Result<serde_json::Value, DocumentError>,
+    asked: Asked,
 ) -> PyResult<Bound<'py, PyAny>> {
     let config = config::from_py(config)?;
-    let value = py.detach(|| guarded(|| Ok(solve(&config)?)))?;
+    let value = py.detach(|| guarded(|| Ok(asked.document(&config)?)))?;
     pythonize::pythonize(py, &value)
-        .map_err(|e| Error::Failure(format!("cannot convert the document: {e}")).into())
+        .map_err(|e| Error::failure(format!("cannot convert the document: {e}")).into())
 }
 
 /// Question 2: the termination time T, the first moment two non-neighbouring benches touch.
@@ -149,7 +148,7 @@ fn collide<'py>(
     py: Python<'py>,
     config: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    document(py, config, dragon_io::document::collide)
+    document(py, config, Asked::Collide)
 }
 
 /// Question 3: the smallest pitch (m) for which the head coils in to the turnaround circle of
@@ -164,7 +163,7 @@ fn min_pitch<'py>(
     py: Python<'py>,
     config: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    document(py, config, dragon_io::document::min_pitch)
+    document(py, config, Asked::MinPitch)
 }
 
 /// Question 4: the S-curve turnaround of ``[turn]``.
@@ -176,7 +175,7 @@ fn min_pitch<'py>(
 #[pyfunction]
 #[pyo3(signature = (config=None))]
 fn turn<'py>(py: Python<'py>, config: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyAny>> {
-    document(py, config, dragon_io::document::turn)
+    document(py, config, Asked::Turn)
 }
 
 /// Question 5: the largest head speed (m/s) on the question-4 route for which no handle moves
@@ -191,7 +190,7 @@ fn max_speed<'py>(
     py: Python<'py>,
     config: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    document(py, config, dragon_io::document::max_speed)
+    document(py, config, Asked::MaxSpeed)
 }
 
 /// The whole performance on the route in force (``config["route"]``, or the contest route of
@@ -208,7 +207,7 @@ fn perform<'py>(
     py: Python<'py>,
     config: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    document(py, config, dragon_io::document::perform)
+    document(py, config, Asked::Perform)
 }
 
 /// The tempo plan: the fastest head-speed schedule along the route in force under
@@ -220,7 +219,31 @@ fn perform<'py>(
 #[pyfunction]
 #[pyo3(signature = (config=None))]
 fn tempo<'py>(py: Python<'py>, config: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyAny>> {
-    document(py, config, dragon_io::tempo::tempo)
+    document(py, config, Asked::Tempo)
+}
+
+/// A question's document as JSON text, byte for byte what ``dragon serve`` answers at
+/// ``/api/<question>`` and what ``dragon <question> --json`` prints without ``files``:
+/// all three come from one function of the answers layer.
+///
+/// ``question`` is one of ``collide``, ``min-pitch``, ``turn``, ``max-speed``, ``perform``,
+/// ``tempo``.
+#[pyfunction]
+#[pyo3(signature = (question, config=None))]
+fn document_json<'py>(
+    py: Python<'py>,
+    question: &str,
+    config: Option<&Bound<'py, PyAny>>,
+) -> PyResult<String> {
+    let asked = Asked::from_name(question).ok_or_else(|| {
+        let names: Vec<&str> = Asked::ALL.iter().map(|q| q.name()).collect();
+        Error::input(format!(
+            "question: {question:?} is not a question with a document; one of {}",
+            names.join(", ")
+        ))
+    })?;
+    let config = config::from_py(config)?;
+    Ok(py.detach(|| guarded(|| Ok(asked.document(&config)?.to_string())))?)
 }
 
 /// Read a TOML configuration file into the dict that ``config`` arguments take.
@@ -239,7 +262,7 @@ fn load_config<'py>(py: Python<'py>, path: std::path::PathBuf) -> PyResult<Bound
     })?;
     let table = config::toml_table(&text, &path.display().to_string())?;
     Ok(pythonize::pythonize(py, &table)
-        .map_err(|e| Error::Failure(format!("cannot convert the configuration: {e}")))?)
+        .map_err(|e| Error::failure(format!("cannot convert the configuration: {e}")))?)
 }
 
 /// Parse TOML text (the configuration file's format) into the dict that ``config`` arguments
@@ -248,7 +271,7 @@ fn load_config<'py>(py: Python<'py>, path: std::path::PathBuf) -> PyResult<Bound
 fn parse_config<'py>(py: Python<'py>, toml_text: &str) -> PyResult<Bound<'py, PyAny>> {
     let table = config::toml_table(toml_text, "config")?;
     Ok(pythonize::pythonize(py, &table)
-        .map_err(|e| Error::Failure(format!("cannot convert the configuration: {e}")))?)
+        .map_err(|e| Error::failure(format!("cannot convert the configuration: {e}")))?)
 }
 
 /// Test hook: panics inside the engine's guard, which must raise ``RuntimeError`` rather than
@@ -274,6 +297,7 @@ fn bench_dragon(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(max_speed, m)?)?;
     m.add_function(wrap_pyfunction!(perform, m)?)?;
     m.add_function(wrap_pyfunction!(tempo, m)?)?;
+    m.add_function(wrap_pyfunction!(document_json, m)?)?;
     m.add_function(wrap_pyfunction!(route_table, m)?)?;
     m.add_function(wrap_pyfunction!(load_config, m)?)?;
     m.add_function(wrap_pyfunction!(parse_config, m)?)?;

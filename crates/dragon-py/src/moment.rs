@@ -25,7 +25,7 @@ impl MotionKind {
         match name {
             "coil" => Ok(Self::Coil),
             "route" => Ok(Self::Route),
-            other => Err(Error::Input(format!(
+            other => Err(Error::input(format!(
                 "motion: must be \"coil\" or \"route\", got {other:?}"
             ))),
         }
@@ -71,7 +71,7 @@ pub struct FormationArrays {
 /// Place the dragon of `motion` at `time_s`.
 pub fn at(motion: &Motion, time_s: f64) -> Result<FormationArrays, Error> {
     if !time_s.is_finite() {
-        return Err(Error::Input(format!(
+        return Err(Error::input(format!(
             "t_s: must be a finite time, got {time_s}"
         )));
     }
@@ -79,7 +79,7 @@ pub fn at(motion: &Motion, time_s: f64) -> Result<FormationArrays, Error> {
     let mut formation = Formation::new(dragon);
     motion
         .place(&mut formation, time_s)
-        .map_err(|e| Error::Input(format!("t_s: no formation at {time_s} s: {e}")))?;
+        .map_err(|e| Error::input(format!("t_s: no formation at {time_s} s: {e}")))?;
     let handles = formation.handles();
     let h = handles.len();
     let b = dragon.benches();

@@ -45,14 +45,14 @@ pub fn route(config: &Config) -> Result<StateTable, Error> {
     let step_s = config.route_config().step_s;
     let (from_s, to_s) = p
         .span_s()
-        .map_err(|e| Error::from(dragon_io::document::perform_error(e)))?;
+        .map_err(|e| Error::from(dragon_answers::perform::perform_problem(e)))?;
     if (to_s - from_s) / step_s > MAX_ROUTE_ROWS {
-        return Err(Error::Input(format!(
+        return Err(Error::input(format!(
             "route.step_s: the table would have more than a million rows ({from_s} s to {to_s} s every {step_s} s)"
         )));
     }
     StateTable::compute(&p.motion(), &time_grid(from_s, to_s, step_s))
-        .map_err(|e| Error::Input(format!("route: {e}")))
+        .map_err(|e| Error::input(format!("route: {e}")))
 }
 
 /// The question-4 table of `config`: t = `turn.from_s`, … `turn.to_s` every `turn.step_s`.
@@ -72,9 +72,9 @@ pub fn to_numpy<'py>(py: Python<'py>, table: StateTable) -> Result<TableArrays<'
     let handles = table.handles;
     let flat: Vec<f64> = table.positions.iter().flat_map(|p| [p.x, p.y]).collect();
     let positions = Array3::from_shape_vec((times, handles, 2), flat)
-        .map_err(|e| Error::Failure(format!("position table has the wrong shape: {e}")))?;
+        .map_err(|e| Error::failure(format!("position table has the wrong shape: {e}")))?;
     let speeds = Array2::from_shape_vec((times, handles), table.speeds_m_s)
-        .map_err(|e| Error::Failure(format!("speed table has the wrong shape: {e}")))?;
+        .map_err(|e| Error::failure(format!("speed table has the wrong shape: {e}")))?;
     Ok((
         table.times_s.into_pyarray(py),
         positions.into_pyarray(py),

@@ -399,25 +399,21 @@ pub fn config_from_request(request: &Value) -> Result<Config, ApiError> {
 
 /// The document of `dragon <endpoint> --json` for `config`, without its `files`.
 pub fn document(endpoint: &str, config: &Config) -> Result<Value, ApiError> {
-    use dragon_io::document;
-    let result = match endpoint {
-        "collide" => document::collide(config),
-        "min-pitch" => document::min_pitch(config),
-        "turn" => document::turn(config),
-        "max-speed" => document::max_speed(config),
-        "perform" => document::perform(config),
-        "tempo" => dragon_io::tempo::tempo(config),
-        other => {
-            return Err(ApiError {
-                status: 404,
-                message: format!("/api/{other}: no such document"),
-            });
+    let asked = dragon_answers::Asked::from_name(endpoint).ok_or_else(|| ApiError {
+        status: 404,
+        message: format!("/api/{endpoint}: no such document"),
+    })?;
+    asked.document(config).map_err(ApiError::from)
+}
+
+impl From<dragon_answers::Problem> for ApiError {
+    fn from(p: dragon_answers::Problem) -> Self {
+        use dragon_answers::ProblemKind;
+        match p.kind {
+            ProblemKind::BadInput | ProblemKind::NoAnswer => Self::input(p.to_string()),
+            ProblemKind::Failure => Self::failure(p.to_string()),
         }
-    };
-    result.map_err(|e| match e {
-        document::DocumentError::Input(m) => ApiError::input(m),
-        document::DocumentError::Failure(m) => ApiError::failure(m),
-    })
+    }
 }
 
 /// `POST /api/parse-toml` with `{ "toml": "..." }`: the configuration as JSON tables, after

@@ -12,7 +12,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
 
 use crate::cmd::plot::parse_lang;
-use crate::common::{CliError, Context, emit, print_json};
+use crate::cmd::plot::plot_problem;
+use crate::common::{Context, Problem, emit, print_json};
 
 /// Flags of `dragon animate`.
 #[derive(Args, Clone, Debug)]
@@ -40,12 +41,12 @@ pub struct AnimateArgs {
     pub to: Option<f64>,
 }
 
-fn input(key: &str, reason: String) -> CliError {
-    CliError::Input(format!("{key}: {reason}"))
+fn input(key: &str, reason: String) -> Problem {
+    Problem::bad_input_unkeyed(format!("{key}: {reason}"))
 }
 
 /// Sample the performance and write `performance.gif` and `performance.html`.
-pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliError> {
+pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, Problem> {
     // Flags override the [animate] table; the configuration then validates the result.
     let mut config = ctx.config.clone();
     let a = &mut config.animate;
@@ -65,7 +66,7 @@ pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliErr
         Some(p) if config.animate.from_s.is_none() || config.animate.to_s.is_none() => {
             let span = p
                 .span_s()
-                .map_err(|e| CliError::from(dragon_io::document::perform_error(e)))?;
+                .map_err(dragon_answers::perform::perform_problem)?;
             (
                 config.animate.from_s.unwrap_or(span.0),
                 config.animate.to_s.unwrap_or(span.1),
@@ -113,7 +114,7 @@ pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliErr
         fps,
         lang: args.lang,
     };
-    write_gif(&perf, &gif, &gif_path, &progress)?;
+    write_gif(&perf, &gif, &gif_path, &progress).map_err(plot_problem)?;
     bar.finish_and_clear();
     let html = HtmlOptions {
         width_px,
@@ -121,12 +122,12 @@ pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliErr
         fps,
         lang: args.lang,
     };
-    write_html(&perf, &html, &html_path)?;
+    write_html(&perf, &html, &html_path).map_err(plot_problem)?;
     Ok(vec![gif_path, html_path])
 }
 
 /// Run `dragon animate`.
-pub fn run(args: &AnimateArgs, ctx: Context) -> Result<(), CliError> {
+pub fn run(args: &AnimateArgs, ctx: Context) -> Result<(), Problem> {
     let files = compute(args, &ctx)?;
     if ctx.json {
         let a = &ctx.config.animate;

@@ -4,7 +4,7 @@ use clap::Args;
 use dragon_core::{StateTable, coil_table};
 use serde_json::json;
 
-use crate::common::{CliError, Context, Part, emit, print_json, spread_columns, summary_table};
+use crate::common::{Context, Part, Problem, emit, print_json, spread_columns, summary_table};
 
 /// Flags of `dragon coil`.
 #[derive(Args, Clone, Debug, Default)]
@@ -31,7 +31,7 @@ pub struct CoilResult {
 }
 
 /// Compute question 1 and write its files.
-pub fn compute(args: &CoilArgs, ctx: &mut Context) -> Result<CoilResult, CliError> {
+pub fn compute(args: &CoilArgs, ctx: &mut Context) -> Result<CoilResult, Problem> {
     if let Some(d) = args.duration {
         ctx.config.coil.duration_s = d;
     }
@@ -43,7 +43,7 @@ pub fn compute(args: &CoilArgs, ctx: &mut Context) -> Result<CoilResult, CliErro
     let table = coil_table(&setup, ctx.config.coil.duration_s, ctx.config.coil.step_s)?;
     let dragon = setup.dragon;
     let bytes = dragon_io::xlsx::state_table_workbook(&table, &dragon)
-        .map_err(|e| CliError::Failure(e.to_string()))?;
+        .map_err(|e| Problem::failure(e.to_string()))?;
     let mut files = vec![ctx.out_path("result1.xlsx")];
     ctx.write(&files[0], &bytes)?;
     if args.csv {
@@ -71,12 +71,12 @@ pub fn compute(args: &CoilArgs, ctx: &mut Context) -> Result<CoilResult, CliErro
 }
 
 /// Run `dragon coil`.
-pub fn run(args: &CoilArgs, mut ctx: Context) -> Result<(), CliError> {
+pub fn run(args: &CoilArgs, mut ctx: Context) -> Result<(), Problem> {
     let result = compute(args, &mut ctx)?;
     let dragon = ctx.dragon()?;
     let handles = dragon.summary_handles();
     if ctx.json {
-        let rows = dragon_io::document::summary_json(&result.table, &dragon, &result.columns);
+        let rows = dragon_answers::turn::summary(&result.table, &dragon, &result.columns);
         return print_json(&json!({
             "question": 1,
             "times": result.table.times_s.len(),
@@ -107,7 +107,7 @@ pub fn run(args: &CoilArgs, mut ctx: Context) -> Result<(), CliError> {
 }
 
 /// Question 1's part of `dragon solve`.
-pub fn part(ctx: &Context) -> Result<Part, CliError> {
+pub fn part(ctx: &Context) -> Result<Part, Problem> {
     let mut ctx = ctx.clone();
     let result = compute(&CoilArgs::default(), &mut ctx)?;
     let dragon = ctx.dragon()?;

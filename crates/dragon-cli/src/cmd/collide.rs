@@ -5,13 +5,14 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
+use dragon_answers::{Collide, Collision, Question, Quiet, document};
 use dragon_core::collide::PairFilter;
-use dragon_core::contact::{ContactOptions, separation_trace};
-use dragon_core::solve::terminate::{Outcome, Termination, termination};
+use dragon_core::contact::separation_trace;
+use dragon_core::solve::terminate::{Outcome, Termination};
 use dragon_core::{Dragon, StateTable, time_grid};
 use serde_json::{Value, json};
 
-use crate::common::{CliError, Context, Part, emit, print_json, summary_table};
+use crate::common::{Context, Part, Problem, emit, print_json, summary_table};
 
 /// Flags of `dragon collide`.
 #[derive(Args, Clone, Debug, Default)]
@@ -26,8 +27,8 @@ pub struct CollideArgs {
 
 /// What `dragon collide` computed.
 pub struct CollideResult {
-    /// The outcome of the coil.
-    pub outcome: Outcome,
+    /// Question 2's answer.
+    pub answer: Collision,
     /// The state table at T (one row), if the coil terminates.
     pub table: Option<StateTable>,
     /// Files written.
@@ -54,38 +55,45 @@ fn feature_text(dragon: &Dragon, t: &Termination) -> String {
 }
 
 /// Compute question 2 and write its files.
-pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<CollideResult, CliError> {
+pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<CollideResult, Problem> {
     let setup = ctx.config.coil_in()?;
     let dragon = setup.dragon;
     // The trace's size is known before any work: at most the time to the centre over the step.
     if args.trace.is_some() {
         let step = args.trace_step;
         if !(step.is_finite() && step > 0.0) {
-            return Err(CliError::Input(format!(
-                "--trace-step: must be a finite positive time, got {}",
-                dragon_io::limits::short(step)
-            )));
+            return Err(Problem::bad_input(
+                "--trace-step",
+                format!(
+                    "must be a finite positive time, got {}",
+                    dragon_io::limits::short(step)
+                ),
+            ));
         }
         let points = setup.time_to_centre_s() / step;
         if points > dragon_io::limits::MAX_SAMPLES {
-            return Err(CliError::Input(format!(
-                "--trace-step: up to {} trace points to the centre; at most {} are written (raise the step)",
-                dragon_io::limits::short(points.ceil()),
-                dragon_io::limits::short(dragon_io::limits::MAX_SAMPLES)
-            )));
+            return Err(Problem::bad_input(
+                "--trace-step",
+                format!(
+                    "up to {} trace points to the centre; at most {} are written (raise the step)",
+                    dragon_io::limits::short(points.ceil()),
+                    dragon_io::limits::short(dragon_io::limits::MAX_SAMPLES)
+                ),
+            ));
         }
     }
-    let outcome = termination(&setup, &ContactOptions::default())?;
+    let answer = Collide.solve(&ctx.config, &Quiet)?;
+    let outcome = &answer.outcome;
     let mut files = Vec::new();
     let mut table = None;
-    let end_s = match &outcome {
+    let end_s = match outcome {
         Outcome::Contact(t) => {
             let motion = setup.motion();
             let row = StateTable::compute(&motion, &[t.contact.time_s])
-                .map_err(|e| CliError::Failure(e.to_string()))?;
+                .map_err(|e| Problem::failure(e.to_string()))?;
             let bytes =
                 dragon_io::xlsx::snapshot_workbook(&dragon, &row.positions, &row.speeds_m_s)
-                    .map_err(|e| CliError::Failure(e.to_string()))?;
+                    .map_err(|e| Problem::failure(e.to_string()))?;
             let path = ctx.out_path("result2.xlsx");
             ctx.write(&path, &bytes)?;
             files.push(path);
@@ -97,7 +105,7 @@ pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<CollideResult, CliEr
     if let Some(path) = &args.trace {
         let times = time_grid(0.0, end_s, args.trace_step);
         let trace = separation_trace(&setup.motion(), &times, PairFilter::All)
-            .map_err(|e| CliError::Failure(e.to_string()))?;
+            .map_err(|e| Problem::failure(e.to_string()))?;
         let mut csv = String::from("time_s,separation_m,bench_a,bench_b\n");
         for p in &trace {
             let _ = writeln!(
@@ -113,23 +121,23 @@ pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<CollideResult, CliEr
         files.push(path.clone());
     }
     Ok(CollideResult {
-        outcome,
+        answer,
         table,
         files,
     })
 }
 
 /// The JSON document of `dragon collide`: the shared document and the files written.
-fn to_json(dragon: &Dragon, r: &CollideResult) -> Value {
-    let mut doc = dragon_io::document::collide_json(dragon, &r.outcome);
+fn to_json(r: &CollideResult) -> Result<Value, Problem> {
+    let mut doc = document(&r.answer)?;
     doc["files"] = json!(r.files);
-    doc
+    Ok(doc)
 }
 
 /// The human-readable report.
 fn report(dragon: &Dragon, r: &CollideResult, markdown: bool) -> String {
     let mut out = String::new();
-    match &r.outcome {
+    match &r.answer.outcome {
         Outcome::Contact(t) => {
             let (a, b) = t.contact.benches;
             let h = t.formation.handles()[0].position;
@@ -169,11 +177,11 @@ fn report(dragon: &Dragon, r: &CollideResult, markdown: bool) -> String {
 }
 
 /// Run `dragon collide`.
-pub fn run(args: &CollideArgs, ctx: Context) -> Result<(), CliError> {
+pub fn run(args: &CollideArgs, ctx: Context) -> Result<(), Problem> {
     let result = compute(args, &ctx)?;
     let dragon = ctx.dragon()?;
     if ctx.json {
-        return print_json(&to_json(&dragon, &result));
+        return print_json(&to_json(&result)?);
     }
     let mut text = report(&dragon, &result, false);
     for f in &result.files {
@@ -184,13 +192,13 @@ pub fn run(args: &CollideArgs, ctx: Context) -> Result<(), CliError> {
 }
 
 /// Question 2's part of `dragon solve`.
-pub fn part(ctx: &Context) -> Result<(Part, Outcome), CliError> {
+pub fn part(ctx: &Context) -> Result<(Part, Outcome), Problem> {
     let result = compute(&CollideArgs::default(), ctx)?;
     let dragon = ctx.dragon()?;
     let part = Part {
         title: "Question 2: termination".into(),
         markdown: report(&dragon, &result, true),
-        headline: match &result.outcome {
+        headline: match &result.answer.outcome {
             Outcome::Contact(t) => format!(
                 "T = {:.6} s, benches {} and {}",
                 t.contact.time_s,
@@ -203,5 +211,5 @@ pub fn part(ctx: &Context) -> Result<(Part, Outcome), CliError> {
         },
         files: result.files,
     };
-    Ok((part, result.outcome))
+    Ok((part, result.answer.outcome))
 }

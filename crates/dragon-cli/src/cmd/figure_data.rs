@@ -13,7 +13,7 @@ use dragon_core::{Motion, TurnGeometry, time_grid};
 use dragon_plot::{PitchScan, SeparationTrace};
 use rayon::prelude::*;
 
-use crate::common::{CliError, Context};
+use crate::common::{Context, Problem};
 
 /// Sampling steps of the figures' curves, in seconds: fine enough that the speed jumps of the
 /// turn (a bench crossing a join, every 1.65 s) are resolved rather than aliased.
@@ -22,14 +22,14 @@ pub const SPEED_STEP_S: f64 = 0.05;
 const TRACE_SAMPLES: usize = 4000;
 
 /// The question-4 motion on its clock: the head enters the turn at t = 0.
-pub fn turn_motion(ctx: &Context) -> Result<(Motion, TurnGeometry), CliError> {
+pub fn turn_motion(ctx: &Context) -> Result<(Motion, TurnGeometry), Problem> {
     let setup = crate::cmd::turn::setup(ctx)?;
     Ok((setup.motion()?, setup.geometry()?))
 }
 
 /// The separation trace up to `t_end_s`, with the windows where the sampled separation is
 /// not positive.
-fn trace(motion: &Motion, t_end_s: f64) -> Result<SeparationTrace, CliError> {
+fn trace(motion: &Motion, t_end_s: f64) -> Result<SeparationTrace, Problem> {
     let mut times = time_grid(0.0, t_end_s, t_end_s / TRACE_SAMPLES as f64);
     if times.last().is_none_or(|&t| t < t_end_s) {
         times.push(t_end_s);
@@ -39,7 +39,7 @@ fn trace(motion: &Motion, t_end_s: f64) -> Result<SeparationTrace, CliError> {
         .par_chunks(TRACE_SAMPLES / 8)
         .map(|chunk| separation_trace(motion, chunk, PairFilter::All))
         .collect::<Result<_, _>>()
-        .map_err(|e| CliError::Input(format!("coil.start_turn: {e}")))?;
+        .map_err(|e| Problem::bad_input("coil.start_turn", format!("{e}")))?;
     let points: Vec<_> = chunks.into_iter().flatten().collect();
     Ok(SeparationTrace::from_points(&points, t_end_s))
 }
@@ -57,7 +57,7 @@ const SCAN_SAMPLES: usize = 200;
 /// minimum; an exact verdict costs up to a second a pitch), shaded where no sample overlaps.
 /// The minimum pitch itself is the core solver's exact answer, and the shaded run above it
 /// starts there.
-pub fn pitch_scan(ctx: &Context, min_pitch_m: f64) -> Result<PitchScan, CliError> {
+pub fn pitch_scan(ctx: &Context, min_pitch_m: f64) -> Result<PitchScan, Problem> {
     let problem = PitchProblem {
         coil: ctx.config.coil_in()?,
         radius_m: ctx.config.turn.radius_m,
@@ -71,9 +71,9 @@ pub fn pitch_scan(ctx: &Context, min_pitch_m: f64) -> Result<PitchScan, CliError
         .map(|&p| {
             let t_end = problem.arrival_time_s(p);
             let times = time_grid(0.0, t_end, t_end / SCAN_SAMPLES as f64);
-            Ok::<_, CliError>(
+            Ok::<_, Problem>(
                 separation_trace(&problem.at(p).motion(), &times, PairFilter::All)
-                    .map_err(|e| CliError::Input(format!("coil.pitch_m: {e}")))?
+                    .map_err(|e| Problem::bad_input("coil.pitch_m", format!("{e}")))?
                     .iter()
                     .map(|q| q.separation_m)
                     .fold(f64::INFINITY, f64::min),
@@ -117,7 +117,7 @@ pub fn pitch_scan(ctx: &Context, min_pitch_m: f64) -> Result<PitchScan, CliError
 pub type ContactData = Option<(Box<Termination>, SeparationTrace)>;
 
 /// The figures' data for question 2's `outcome`.
-pub fn contact_data(ctx: &Context, outcome: Outcome) -> Result<ContactData, CliError> {
+pub fn contact_data(ctx: &Context, outcome: Outcome) -> Result<ContactData, Problem> {
     match outcome {
         Outcome::Contact(t) => {
             let trace = trace(&ctx.config.coil_in()?.motion(), t.contact.time_s)?;
@@ -138,7 +138,7 @@ pub fn contact_data(ctx: &Context, outcome: Outcome) -> Result<ContactData, CliE
 pub type RatioData = (MaxSpeed, Vec<ProfilePoint>);
 
 /// The figures' data for question 5's answer `fastest`.
-pub fn ratio_data(ctx: &Context, fastest: MaxSpeed) -> Result<RatioData, CliError> {
+pub fn ratio_data(ctx: &Context, fastest: MaxSpeed) -> Result<RatioData, Problem> {
     let setup = crate::cmd::turn::setup(ctx)?;
     Ok((fastest, ratio_profile(&setup, SPEED_STEP_S)?))
 }

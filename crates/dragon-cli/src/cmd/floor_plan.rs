@@ -4,13 +4,15 @@
 //! written, so bad input leaves no file.
 
 use clap::Args;
+use dragon_answers::{Question, Quiet, TempoQuestion};
 use dragon_floor::{FloorPlan, Paper, PlanOptions};
 use dragon_plot::{Lang, Theme};
 use serde_json::json;
 
 use crate::cmd::perform::analyse;
 use crate::cmd::plot::parse_lang;
-use crate::common::{CliError, Context, emit, emit_err, print_json};
+use crate::cmd::plot::plot_problem;
+use crate::common::{Context, Problem, emit, emit_err, print_json};
 
 /// Flags of `dragon floor-plan`.
 #[derive(Args, Clone, Debug)]
@@ -59,15 +61,15 @@ fn parse_paper(s: &str) -> Result<Paper, String> {
 }
 
 /// Run `dragon floor-plan`.
-pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), CliError> {
+pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), Problem> {
     if !(args.station_m.is_finite() && args.station_m > 0.0) {
-        return Err(CliError::Input(format!(
-            "--station-m: must be a finite positive number, got {}",
-            args.station_m
-        )));
+        return Err(Problem::bad_input(
+            "--station-m",
+            format!("must be a finite positive number, got {}", args.station_m),
+        ));
     }
     let p = ctx.config.performance()?;
-    let theme = Theme::new(args.lang)?;
+    let theme = Theme::new(args.lang).map_err(plot_problem)?;
     let options = PlanOptions {
         station_m: args.station_m,
         label_every: args.label_every,
@@ -82,20 +84,21 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), CliError> {
     };
     // Check the cheap choices before the analysis.
     if !(options.clearance_m.is_finite() && options.clearance_m >= 0.0) {
-        return Err(CliError::Input(format!(
-            "--clearance-m: must be a finite number ≥ 0, got {}",
-            options.clearance_m
-        )));
+        return Err(Problem::bad_input(
+            "--clearance-m",
+            format!("must be a finite number ≥ 0, got {}", options.clearance_m),
+        ));
     }
-    let report = analyse(&p)?;
-    let plan = FloorPlan::new(&p, &report, options).map_err(|e| CliError::Input(e.to_string()))?;
+    let report = analyse(&ctx)?.report;
+    let plan = FloorPlan::new(&p, &report, options)
+        .map_err(|e| Problem::bad_input_unkeyed(e.to_string()))?;
     let svg = dragon_floor::sheet_svg(&plan, args.lang, theme.font);
     let pdf = dragon_floor::svg_to_pdf(&svg, &theme.font.family, theme.font.data)
-        .map_err(|e| CliError::Failure(e.to_string()))?;
+        .map_err(|e| Problem::failure(e.to_string()))?;
     let stakes = dragon_floor::stakes_csv(&plan);
     // With --tempo every cue is moved onto the plan's clock (t = 0 at the span's start).
     let tempo = if args.tempo {
-        Some(dragon_io::tempo::plan(&ctx.config)?.1)
+        Some(TempoQuestion.solve(&ctx.config, &Quiet)?.plan)
     } else {
         None
     };
@@ -107,16 +110,16 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), CliError> {
     let png = match args.png {
         Some(px_per_mm) if px_per_mm.is_finite() && px_per_mm > 0.0 && px_per_mm <= 40.0 => {
             // usvg sees the sheet in CSS pixels, 96 to the inch.
-            Some(dragon_plot::render::rasterise(
-                &svg,
-                &theme,
-                px_per_mm * 25.4 / 96.0,
-            )?)
+            Some(
+                dragon_plot::render::rasterise(&svg, &theme, px_per_mm * 25.4 / 96.0)
+                    .map_err(plot_problem)?,
+            )
         }
         Some(v) => {
-            return Err(CliError::Input(format!(
-                "--png: must be between 0 and 40 pixels per millimetre, got {v}"
-            )));
+            return Err(Problem::bad_input(
+                "--png",
+                format!("must be between 0 and 40 pixels per millimetre, got {v}"),
+            ));
         }
         None => None,
     };
@@ -273,9 +276,9 @@ fn hazard_line(plan: &FloorPlan) -> Option<String> {
 }
 
 /// With `--strict`, a plan with contacts or a jump fails (exit code 1) once it is written.
-fn strict(args: &FloorPlanArgs, plan: &FloorPlan) -> Result<(), CliError> {
+fn strict(args: &FloorPlanArgs, plan: &FloorPlan) -> Result<(), Problem> {
     if args.strict && plan.has_hazards() {
-        return Err(CliError::Failure(format!(
+        return Err(Problem::failure(format!(
             "--strict: {} contact window{} and {} chain jump{} on this route",
             plan.contacts.len(),
             if plan.contacts.len() == 1 { "" } else { "s" },

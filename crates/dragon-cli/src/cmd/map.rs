@@ -1,8 +1,8 @@
 //! `dragon map`: one answer of the solvers over a grid of one or two configuration keys, in
 //! parallel, into `map.csv` (with its `map.json` sidecar), `map.svg` and `map.png`.
 //!
-//! The grid, the keys and the answers live in `dragon_io::sweep`, the two files in
-//! `dragon_io::map_file`, the figure in `dragon_plot::figures::map`. This module runs the
+//! The grid, the keys and the answers live in `dragon_answers::sweep`, the two files in
+//! `dragon_answers::map_file`, the figure in `dragon_plot::figures::map`. This module runs the
 //! points with rayon behind a progress bar, stops cleanly on Ctrl-C or SIGTERM (the finished
 //! points are written, `--resume` continues), splits a map into interleaved shards
 //! (`--shard K/N`) and joins them again (`--merge`).
@@ -13,15 +13,16 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use clap::Args;
+use dragon_answers::map_file::{self, MapFile, MapRun, first_difference, sidecar_path};
+use dragon_answers::sweep::{Answer, Axis, MapRow, MapSpec, PointOutcome, Status, get_key};
 use dragon_io::Config;
-use dragon_io::map_file::{self, MapFile, MapRun, first_difference, sidecar_path};
-use dragon_io::sweep::{Answer, Axis, MapRow, MapSpec, PointOutcome, Status, SweepError, get_key};
 use dragon_plot::{DEFAULT_PNG_SCALE, Lang, MapData, MapFigure, Theme, write_figure};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
-use crate::common::{CliError, CommonArgs, Context, Section, emit, print_json};
+use crate::cmd::plot::plot_problem;
+use crate::common::{CommonArgs, Context, Problem, Section, emit, print_json};
 
 /// Set by Ctrl-C or SIGTERM: no new point is started, the finished ones are written.
 static STOP: AtomicBool = AtomicBool::new(false);
@@ -55,18 +56,13 @@ pub struct MapArgs {
     pub point_timeout: Option<f64>,
 }
 
-impl From<SweepError> for CliError {
-    fn from(e: SweepError) -> Self {
-        Self::Input(e.0)
-    }
-}
-
 /// Parse `K/N`.
-fn parse_shard(text: &str) -> Result<(usize, usize), CliError> {
+fn parse_shard(text: &str) -> Result<(usize, usize), Problem> {
     let bad = || {
-        CliError::Input(format!(
-            "--shard: expected K/N with 1 ≤ K ≤ N, got {text:?}"
-        ))
+        Problem::bad_input(
+            "--shard",
+            format!("expected K/N with 1 ≤ K ≤ N, got {text:?}"),
+        )
     };
     let (k, n) = text.split_once('/').ok_or_else(bad)?;
     let (k, n): (usize, usize) = (
@@ -79,7 +75,7 @@ fn parse_shard(text: &str) -> Result<(usize, usize), CliError> {
     Ok((k, n))
 }
 
-fn read_map(path: &std::path::Path) -> Result<MapFile, CliError> {
+fn read_map(path: &std::path::Path) -> Result<MapFile, Problem> {
     Ok(map_file::read_map(path)?)
 }
 
@@ -104,13 +100,13 @@ fn same_configuration(
     file: &MapFile,
     path: &std::path::Path,
     want: &Value,
-) -> Result<(), CliError> {
+) -> Result<(), Problem> {
     let Some(side) = &file.sidecar else {
         return Ok(());
     };
     match first_difference(&side.configuration, want) {
         None => Ok(()),
-        Some(key) => Err(CliError::Input(format!(
+        Some(key) => Err(Problem::bad_input_unkeyed(format!(
             "{flag}: {} was computed with another configuration (first difference: {key})",
             path.display()
         ))),
@@ -313,7 +309,7 @@ fn report_text(r: &Report) -> String {
 }
 
 /// Write map.csv and its map.json and, for a whole map, map.svg and map.png.
-fn write_outputs(ctx: &Context, r: &mut Report) -> Result<(), CliError> {
+fn write_outputs(ctx: &Context, r: &mut Report) -> Result<(), Problem> {
     let name = match r.shard {
         Some((k, n)) => format!("map-{k}-of-{n}.csv"),
         None => "map.csv".into(),
@@ -333,7 +329,7 @@ fn write_outputs(ctx: &Context, r: &mut Report) -> Result<(), CliError> {
         .spec
         .sidecar(&name, &r.rows, r.shard, r.configuration.clone(), run);
     let sidecar_json = serde_json::to_string_pretty(&sidecar)
-        .map_err(|e| CliError::Failure(format!("cannot write the map's sidecar: {e}")))?;
+        .map_err(|e| Problem::failure(format!("cannot write the map's sidecar: {e}")))?;
     ctx.write(&path, r.spec.csv(&r.rows).as_bytes())?;
     let json_path = sidecar_path(&path);
     ctx.write(
@@ -348,12 +344,13 @@ fn write_outputs(ctx: &Context, r: &mut Report) -> Result<(), CliError> {
     r.files.push(json_path);
     if r.shard.is_none() && r.rows.len() == r.spec.len() {
         let data = figure_data(&r.spec, &r.rows);
-        let theme = Theme::new(Lang::En)?;
+        let theme = Theme::new(Lang::En).map_err(plot_problem)?;
         let figure = MapFigure {
             stem: "map".into(),
             map: &data,
         };
-        let w = write_figure(&figure, &theme, &ctx.out_dir, DEFAULT_PNG_SCALE)?;
+        let w =
+            write_figure(&figure, &theme, &ctx.out_dir, DEFAULT_PNG_SCALE).map_err(plot_problem)?;
         let panels: Vec<Value> = w
             .layout
             .panels
@@ -370,7 +367,7 @@ fn write_outputs(ctx: &Context, r: &mut Report) -> Result<(), CliError> {
     Ok(())
 }
 
-fn finish(ctx: &Context, mut r: Report) -> Result<(), CliError> {
+fn finish(ctx: &Context, mut r: Report) -> Result<(), Problem> {
     write_outputs(ctx, &mut r)?;
     if ctx.json {
         print_json(&report_json(&r))
@@ -380,7 +377,7 @@ fn finish(ctx: &Context, mut r: Report) -> Result<(), CliError> {
     }
 }
 
-fn merge(files: &[PathBuf], ctx: &Context) -> Result<(), CliError> {
+fn merge(files: &[PathBuf], ctx: &Context) -> Result<(), Problem> {
     let start = Instant::now();
     let mut spec: Option<MapSpec> = None;
     let mut configuration: Option<Value> = None;
@@ -389,12 +386,15 @@ fn merge(files: &[PathBuf], ctx: &Context) -> Result<(), CliError> {
     for f in files {
         let file = read_map(f)?;
         if let Some(first) = spec.as_ref().filter(|first| **first != file.spec) {
-            return Err(CliError::Input(format!(
-                "--merge: {} is another map ({}), not {}",
-                f.display(),
-                file.spec.description(),
-                first.description()
-            )));
+            return Err(Problem::bad_input(
+                "--merge",
+                format!(
+                    "{} is another map ({}), not {}",
+                    f.display(),
+                    file.spec.description(),
+                    first.description()
+                ),
+            ));
         }
         match &configuration {
             Some(want) => same_configuration("--merge", &file, f, want)?,
@@ -406,7 +406,7 @@ fn merge(files: &[PathBuf], ctx: &Context) -> Result<(), CliError> {
             by_index.entry(r.index).or_insert(r);
         }
     }
-    let spec = spec.ok_or_else(|| CliError::Input("--merge: no files".into()))?;
+    let spec = spec.ok_or_else(|| Problem::bad_input("--merge", "no files"))?;
     if by_index.len() < spec.len() {
         let first = (0..spec.len())
             .find(|i| !by_index.contains_key(i))
@@ -420,11 +420,14 @@ fn merge(files: &[PathBuf], ctx: &Context) -> Result<(), CliError> {
             ),
             None => format!("{} = {x}", spec.x.key),
         };
-        return Err(CliError::Input(format!(
-            "--merge: {} of {} points are missing (the first at {at}); is a shard left out?",
-            spec.len() - by_index.len(),
-            spec.len()
-        )));
+        return Err(Problem::bad_input(
+            "--merge",
+            format!(
+                "{} of {} points are missing (the first at {at}); is a shard left out?",
+                spec.len() - by_index.len(),
+                spec.len()
+            ),
+        ));
     }
     let rows: Vec<MapRow> = by_index.into_values().collect();
     let resumed = rows.len();
@@ -447,17 +450,17 @@ fn merge(files: &[PathBuf], ctx: &Context) -> Result<(), CliError> {
 }
 
 /// Run `dragon map`.
-pub fn run(args: &MapArgs, common: &CommonArgs) -> Result<(), CliError> {
+pub fn run(args: &MapArgs, common: &CommonArgs) -> Result<(), Problem> {
     if !args.merge.is_empty() {
         return merge(&args.merge, &common.context(Section::Turn)?);
     }
     let x = args.x.as_deref().ok_or_else(|| {
-        CliError::Input("--x: required (KEY=FROM:TO:STEP), or --merge FILE...".into())
+        Problem::bad_input("--x", "required (KEY=FROM:TO:STEP), or --merge FILE...")
     })?;
     let z = args
         .z
         .as_deref()
-        .ok_or_else(|| CliError::Input("--z: required, the answer to map".into()))?;
+        .ok_or_else(|| Problem::bad_input("--z", "required, the answer to map"))?;
     let answer = Answer::parse(z)?;
     let x = Axis::parse("--x", x)?;
     let y = args
@@ -470,9 +473,10 @@ pub fn run(args: &MapArgs, common: &CommonArgs) -> Result<(), CliError> {
     let budget = match args.point_timeout {
         Some(s) if s.is_finite() && s > 0.0 => Some(Duration::from_secs_f64(s)),
         Some(s) => {
-            return Err(CliError::Input(format!(
-                "--point-timeout: must be a positive number of seconds, got {s}"
-            )));
+            return Err(Problem::bad_input(
+                "--point-timeout",
+                format!("must be a positive number of seconds, got {s}"),
+            ));
         }
         None => None,
     };
@@ -488,11 +492,14 @@ pub fn run(args: &MapArgs, common: &CommonArgs) -> Result<(), CliError> {
     if let Some(path) = &args.resume {
         let file = read_map(path)?;
         if file.spec != spec {
-            return Err(CliError::Input(format!(
-                "--resume: {} is another map ({})",
-                path.display(),
-                file.spec.description()
-            )));
+            return Err(Problem::bad_input(
+                "--resume",
+                format!(
+                    "{} is another map ({})",
+                    path.display(),
+                    file.spec.description()
+                ),
+            ));
         }
         same_configuration("--resume", &file, path, &configuration)?;
         prior_cpu_s = recorded_cpu_s(&file);
@@ -550,7 +557,7 @@ pub fn run(args: &MapArgs, common: &CommonArgs) -> Result<(), CliError> {
     if interrupted {
         write_outputs(&ctx, &mut report)?;
         let file = report.files.first().cloned().unwrap_or_default();
-        return Err(CliError::Failure(format!(
+        return Err(Problem::failure(format!(
             "interrupted: {} of {} points written to {}; add --resume {} to continue",
             report.rows.len(),
             todo.len() + resumed,

@@ -4,13 +4,13 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use dragon_core::solve::max_speed::{MaxSpeed, max_head_speed, ratio_profile};
+use dragon_answers::perform::perform_problem;
+use dragon_answers::{MaxSpeedAnswer, MaxSpeedQuestion, Question, Quiet, TurnChoice, document};
+use dragon_core::solve::max_speed::{MaxSpeed, ratio_profile};
 use dragon_core::solve::perform::SpeedLimit;
-use dragon_core::solve::turnaround::{ShortestOptions, Turnaround, shortest_turn};
-use serde_json::{Value, json};
+use serde_json::json;
 
-use crate::cmd::turn::setup;
-use crate::common::{CliError, Context, Part, emit, print_json, prose_markdown, render_rows};
+use crate::common::{Context, Part, Problem, emit, print_json, prose_markdown, render_rows};
 
 /// Step of the `--profile` CSV, in seconds at 1 m/s.
 pub const PROFILE_STEP_S: f64 = 0.05;
@@ -34,74 +34,36 @@ pub struct MaxSpeedArgs {
 }
 
 /// One row of the table over k: the answer, or why there is none.
-pub type RatioRow = dragon_io::document::SpeedRatioRow;
+pub type RatioRow = dragon_answers::max_speed::SpeedRatioRow;
 
-/// Everything `dragon max-speed` computes.
-pub struct MaxSpeedResult {
-    /// The setting searched (the shortest turn's radius with `--shortest`).
-    pub setup: Turnaround,
-    /// The answer.
-    pub answer: MaxSpeed,
-    /// The answers over k at the same radius.
-    pub ratios: Vec<RatioRow>,
-    /// The JSON of the shortest turn, with `--shortest`.
-    pub shortest: Option<Value>,
-    /// Files written.
-    pub files: Vec<PathBuf>,
-}
-
-/// Compute question 5.
-pub fn compute(args: &MaxSpeedArgs, ctx: &mut Context) -> Result<MaxSpeedResult, CliError> {
+/// Compute question 5 and write the `--profile` CSV; the answer and the files written.
+pub fn compute(
+    args: &MaxSpeedArgs,
+    ctx: &mut Context,
+) -> Result<(MaxSpeedAnswer, Vec<PathBuf>), Problem> {
     if let Some(v) = args.limit {
         ctx.config.turn.max_handle_speed_m_s = v;
     }
-    ctx.config.validate()?;
-    let limit = ctx.config.turn.max_handle_speed_m_s;
-    let mut setup = setup(ctx)?;
-    let mut shortest = None;
-    if args.shortest || args.min_head_speed.is_some() {
-        let s = shortest_turn(&setup, &ShortestOptions::default())?;
-        shortest = Some(dragon_io::document::shortest_json(&s));
-        match args.min_head_speed {
-            None => setup = setup.with_radius(s.radius_m),
-            Some(v) => {
-                if !(v.is_finite() && v > 0.0) {
-                    return Err(CliError::Input(format!(
-                        "--min-head-speed: must be a finite positive speed, got {v}"
-                    )));
-                }
-                match dragon_core::solve::max_speed::shortest_turn_for_speed(
-                    &setup, limit, v, s.radius_m,
-                )? {
-                    Some((radius, _)) => setup = setup.with_radius(radius),
-                    None => {
-                        return Err(CliError::Input(format!(
-                            "--min-head-speed: even the configured turn (r = {} m) allows less than {v} m/s",
-                            setup.radius_m
-                        )));
-                    }
-                }
-            }
-        }
-    }
-    let answer = max_head_speed(&setup, limit)?;
-    let ratios = dragon_io::document::speed_ratio_rows(&setup, &answer, limit);
+    let turn = match (args.min_head_speed, args.shortest) {
+        (Some(v), _) => TurnChoice::ShortestAllowing(v),
+        (None, true) => TurnChoice::Shortest,
+        (None, false) => TurnChoice::Configured,
+    };
+    let question = MaxSpeedQuestion {
+        turn,
+        ..MaxSpeedQuestion::default()
+    };
+    let answer = question.solve(&ctx.config, &Quiet)?;
     let mut files = Vec::new();
     if let Some(path) = &args.profile {
         let mut csv = String::from("time_s,max_ratio,handle\n");
-        for p in ratio_profile(&setup, PROFILE_STEP_S)? {
+        for p in ratio_profile(&answer.setup, PROFILE_STEP_S)? {
             csv.push_str(&format!("{:.6},{:.12},{}\n", p.time_s, p.ratio, p.handle));
         }
         ctx.write(path, csv.as_bytes())?;
         files.push(path.clone());
     }
-    Ok(MaxSpeedResult {
-        setup,
-        answer,
-        ratios,
-        shortest,
-        files,
-    })
+    Ok((answer, files))
 }
 
 fn ratio_table(rows: &[RatioRow]) -> Vec<Vec<String>> {
@@ -131,11 +93,11 @@ fn ratio_notes(rows: &[RatioRow]) -> String {
         .collect()
 }
 
-fn answer_text(r: &MaxSpeedResult) -> String {
+fn answer_text(r: &MaxSpeedAnswer) -> String {
     let m = &r.answer;
     let d = &r.setup.dragon;
     let note = match &r.shortest {
-        Some(s) if (s["radius_m"].as_f64() == Some(r.setup.radius_m)) => format!(
+        Some(s) if s.radius_m == r.setup.radius_m => format!(
             "Note: this is the shortest passable turn (tangent points on r = {:.7} m). It sits at the fold, where the rear handle of a bench loses its grip on the tighter arc, so the speed ratio there grows without bound and v_max tends to 0. Ask instead for the shortest turn that still allows a useful speed: --min-head-speed V.\n\n",
             r.setup.radius_m
         ),
@@ -166,18 +128,18 @@ fn answer_text(r: &MaxSpeedResult) -> String {
 }
 
 /// `dragon max-speed` on the `[route]` in force (a `--route FILE` or a `[route]` table).
-fn run_on_route(args: &MaxSpeedArgs, ctx: &Context) -> Result<(), CliError> {
+fn run_on_route(args: &MaxSpeedArgs, ctx: &Context) -> Result<(), Problem> {
     let mut p = ctx.config.performance()?;
     if let Some(v) = args.limit {
         if !(v.is_finite() && v > 0.0) {
-            return Err(CliError::Input(format!(
-                "--limit: must be a finite positive speed, got {v}"
-            )));
+            return Err(Problem::bad_input(
+                "--limit",
+                format!("must be a finite positive speed, got {v}"),
+            ));
         }
         p.max_handle_speed_m_s = v;
     }
-    let answer = dragon_core::solve::perform::speed_limit(&p)
-        .map_err(|e| CliError::from(dragon_io::document::perform_error(e)))?;
+    let answer = dragon_core::solve::perform::speed_limit(&p).map_err(perform_problem)?;
     let d = &p.dragon;
     match answer {
         SpeedLimit::Bounded {
@@ -208,24 +170,25 @@ fn run_on_route(args: &MaxSpeedArgs, ctx: &Context) -> Result<(), CliError> {
             ));
             Ok(())
         }
-        SpeedLimit::Unbounded(j) => Err(CliError::Input(format!(
-            "route: the chain cannot follow this route continuously (handle {} at t = {:.6} s), so handle speeds are unbounded and no head speed keeps them under the limit",
-            j.handle, j.time_s
-        ))),
+        SpeedLimit::Unbounded(j) => Err(Problem::bad_input(
+            "route",
+            format!(
+                "the chain cannot follow this route continuously (handle {} at t = {:.6} s), so handle speeds are unbounded and no head speed keeps them under the limit",
+                j.handle, j.time_s
+            ),
+        )),
     }
 }
 
 /// Run `dragon max-speed`.
-pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), CliError> {
+pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), Problem> {
     if ctx.config.route.is_some() {
         return run_on_route(args, &ctx);
     }
-    let r = compute(args, &mut ctx)?;
-    let m = &r.answer;
+    let (r, files) = compute(args, &mut ctx)?;
     if ctx.json {
-        let mut doc =
-            dragon_io::document::max_speed_json(&r.setup, m, &r.ratios, r.shortest.clone());
-        doc["files"] = json!(r.files);
+        let mut doc = document(&r)?;
+        doc["files"] = json!(files);
         return print_json(&doc);
     }
     crate::common::emit(
@@ -238,16 +201,16 @@ pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), CliError> {
     crate::common::emit("\nHow the limit moves with the arc-radius ratio:\n\n");
     crate::common::emit(&render_rows(&ratio_table(&r.ratios), false));
     crate::common::emit(&ratio_notes(&r.ratios));
-    for f in &r.files {
+    for f in &files {
         crate::common::emit(&(format!("\nwrote {}", f.display()) + "\n"));
     }
     Ok(())
 }
 
 /// Question 5's part of `dragon solve`.
-pub fn part(ctx: &Context) -> Result<(Part, MaxSpeed), CliError> {
+pub fn part(ctx: &Context) -> Result<(Part, MaxSpeed), Problem> {
     let mut ctx = ctx.clone();
-    let r = compute(&MaxSpeedArgs::default(), &mut ctx)?;
+    let (r, files) = compute(&MaxSpeedArgs::default(), &mut ctx)?;
     let mut markdown = prose_markdown(&answer_text(&r));
     markdown.push_str(&render_rows(&ratio_table(&r.ratios), true));
     // A blank line ends the table, which would otherwise take the notes in as rows.
@@ -260,7 +223,7 @@ pub fn part(ctx: &Context) -> Result<(Part, MaxSpeed), CliError> {
             "v_max = {:.9} m/s (handle {})",
             r.answer.head_speed_m_s, r.answer.handle
         ),
-        files: r.files,
+        files,
     };
     Ok((part, r.answer))
 }

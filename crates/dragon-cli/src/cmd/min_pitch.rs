@@ -5,15 +5,12 @@
 use std::fmt::Write as _;
 
 use clap::Args;
-use dragon_core::InputError;
-use dragon_core::contact::ContactOptions;
-use dragon_core::solve::min_pitch::{
-    MinPitch, PitchEval, PitchProblem, evaluate_pitch, feasible_intervals, pitch_grid,
-};
-use rayon::prelude::*;
-use serde_json::{Value, json};
+use dragon_answers::min_pitch::{evaluate_pitches, pitch_problem};
+use dragon_answers::{MinPitchQuestion, MinimumPitch, Question, Quiet, document};
+use dragon_core::solve::min_pitch::{MinPitch, PitchProblem, feasible_intervals, pitch_grid};
+use serde_json::json;
 
-use crate::common::{CliError, Context, Part, Progress, emit, print_json, prose_markdown};
+use crate::common::{Context, Part, Problem, Progress, emit, print_json, prose_markdown};
 
 /// Most pitches one scan evaluates: about ten minutes on two cores.
 pub const MAX_SCAN_PITCHES: f64 = 1e5;
@@ -34,13 +31,13 @@ pub struct MinPitchArgs {
 }
 
 /// The problem from the configuration: dragon, start turn, head speed, turnaround radius.
-fn problem(ctx: &Context) -> Result<PitchProblem, CliError> {
-    Ok(dragon_io::document::pitch_problem(&ctx.config)?)
+fn problem(ctx: &Context) -> Result<PitchProblem, Problem> {
+    pitch_problem(&ctx.config)
 }
 
 /// Parse FROM:TO:STEP.
-fn parse_scan(text: &str) -> Result<(f64, f64, f64), CliError> {
-    let bad = |why: &str| CliError::Input(format!("--scan: {why}, got {text:?}"));
+fn parse_scan(text: &str) -> Result<(f64, f64, f64), Problem> {
+    let bad = |why: &str| Problem::bad_input("--scan", format!("{why}, got {text:?}"));
     let parts: Vec<&str> = text.split(':').collect();
     if parts.len() != 3 {
         return Err(bad("expected FROM:TO:STEP"));
@@ -66,33 +63,9 @@ fn parse_scan(text: &str) -> Result<(f64, f64, f64), CliError> {
     Ok((from, to, step))
 }
 
-/// Evaluate `pitches` in parallel, counting them off on `progress`.
-fn evaluate_all(
-    problem: &PitchProblem,
-    pitches: &[f64],
-    with_min: Option<f64>,
-    progress: &Progress,
-) -> Vec<Result<PitchEval, InputError>> {
-    let opts = ContactOptions::default();
-    pitches
-        .par_iter()
-        .map(|&p| {
-            let r = evaluate_pitch(problem, p, with_min, &opts);
-            progress.inc();
-            r
-        })
-        .collect()
-}
-
 /// The minimum pitch, its batches evaluated in parallel.
-pub fn solve(ctx: &Context) -> Result<(PitchProblem, MinPitch), CliError> {
-    let problem = problem(ctx)?;
-    let r = dragon_io::document::solve_min_pitch(&problem)?;
-    Ok((problem, r))
-}
-
-fn answer_json(problem: &PitchProblem, r: &MinPitch) -> Value {
-    dragon_io::document::min_pitch_json(problem, r)
+pub fn solve(ctx: &Context) -> Result<MinimumPitch, Problem> {
+    MinPitchQuestion::default().solve(&ctx.config, &Quiet)
 }
 
 fn answer_text(problem: &PitchProblem, r: &MinPitch) -> String {
@@ -149,13 +122,13 @@ fn answer_text(problem: &PitchProblem, r: &MinPitch) -> String {
     out
 }
 
-fn run_scan(spec: &str, args: &MinPitchArgs, ctx: &Context) -> Result<(), CliError> {
+fn run_scan(spec: &str, args: &MinPitchArgs, ctx: &Context) -> Result<(), Problem> {
     let problem = problem(ctx)?;
     let (from, to, step) = parse_scan(spec)?;
     let grid = pitch_grid(from, to, step);
     let bar = Progress::new(grid.len() as u64, "pitches");
     let with_min = args.separations.then_some(SCAN_MIN_TOL_M);
-    let evals = evaluate_all(&problem, &grid, with_min, &bar);
+    let evals = evaluate_pitches(&problem, &grid, with_min, &bar);
     bar.finish();
     let evals = evals.into_iter().collect::<Result<Vec<_>, _>>()?;
     let intervals = feasible_intervals(&evals);
@@ -234,21 +207,21 @@ fn run_scan(spec: &str, args: &MinPitchArgs, ctx: &Context) -> Result<(), CliErr
 }
 
 /// Run `dragon min-pitch`.
-pub fn run(args: &MinPitchArgs, ctx: Context) -> Result<(), CliError> {
+pub fn run(args: &MinPitchArgs, ctx: Context) -> Result<(), Problem> {
     if let Some(spec) = &args.scan {
         return run_scan(spec, args, &ctx);
     }
-    let (problem, r) = solve(&ctx)?;
+    let answer = solve(&ctx)?;
     if ctx.json {
-        return print_json(&answer_json(&problem, &r));
+        return print_json(&document(&answer)?);
     }
-    emit(&answer_text(&problem, &r));
+    emit(&answer_text(&answer.problem, &answer.result));
     Ok(())
 }
 
 /// Question 3's part of `dragon solve`.
-pub fn part(ctx: &Context) -> Result<(Part, MinPitch), CliError> {
-    let (problem, r) = solve(ctx)?;
+pub fn part(ctx: &Context) -> Result<(Part, MinPitch), Problem> {
+    let MinimumPitch { problem, result: r } = solve(ctx)?;
     let part = Part {
         title: "Question 3: minimum pitch".into(),
         markdown: prose_markdown(&answer_text(&problem, &r)),

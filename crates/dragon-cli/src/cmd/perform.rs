@@ -5,11 +5,13 @@
 use std::fmt::Write as _;
 
 use clap::Args;
-use dragon_core::solve::perform::{PerformReport, Performance, Stage, perform};
+use dragon_answers::perform::perform_problem;
+use dragon_answers::{PerformAnswer, PerformQuestion, Question, document};
+use dragon_core::solve::perform::{PerformReport, Performance};
 use dragon_core::{SegmentCurve, StateTable, time_grid};
 use serde_json::json;
 
-use crate::common::{CliError, Context, Progress, emit, print_json, render_rows};
+use crate::common::{Context, Problem, Progress, emit, print_json, render_rows};
 
 /// Flags of `dragon perform`.
 #[derive(Args, Clone, Debug, Default)]
@@ -22,13 +24,14 @@ pub struct PerformArgs {
     pub csv: bool,
 }
 
-/// The analysis, with its stages counted off on stderr.
-pub fn analyse(p: &Performance) -> Result<PerformReport, CliError> {
-    let progress = Progress::new(4, "stages (chain jumps, contacts, speeds, footprint)");
-    let r = perform(p, &mut |_: Stage, _| progress.inc())
-        .map_err(|e| CliError::from(dragon_io::document::perform_error(e)));
+/// The performance on the route in force, its stages counted off on stderr.
+pub fn analyse(ctx: &Context) -> Result<PerformAnswer, Problem> {
+    let question = PerformQuestion;
+    let (len, what) = question.steps().unwrap_or((0, "stages"));
+    let progress = Progress::new(len, what);
+    let answer = question.solve(&ctx.config, &progress);
     progress.finish();
-    r
+    answer
 }
 
 /// A point to 6 decimals, with no negative zero.
@@ -146,14 +149,12 @@ fn report(ctx: &Context, p: &Performance, r: &PerformReport) -> String {
 }
 
 /// Run `dragon perform`.
-pub fn run(args: &PerformArgs, ctx: Context) -> Result<(), CliError> {
+pub fn run(args: &PerformArgs, ctx: Context) -> Result<(), Problem> {
     let p = ctx.config.performance()?;
     let step = ctx.config.route_config().step_s;
     // Refuse a table that cannot be written before any long work.
     let table_times = if args.table || args.csv {
-        let (from, to) = p
-            .span_s()
-            .map_err(|e| CliError::from(dragon_io::document::perform_error(e)))?;
+        let (from, to) = p.span_s().map_err(perform_problem)?;
         dragon_io::config::table_columns(
             "route.step_s",
             from,
@@ -165,14 +166,15 @@ pub fn run(args: &PerformArgs, ctx: Context) -> Result<(), CliError> {
     } else {
         None
     };
-    let r = analyse(&p)?;
+    let answer = analyse(&ctx)?;
+    let r = &answer.report;
     let mut files = Vec::new();
     if let Some(times) = table_times {
         let table = StateTable::compute(&p.motion(), &times)
-            .map_err(|e| CliError::Input(format!("route: {e}")))?;
+            .map_err(|e| Problem::bad_input("route", format!("{e}")))?;
         if args.table {
             let bytes = dragon_io::xlsx::state_table_workbook(&table, &p.dragon)
-                .map_err(|e| CliError::Failure(e.to_string()))?;
+                .map_err(|e| Problem::failure(e.to_string()))?;
             let path = ctx.out_path("perform.xlsx");
             ctx.write(&path, &bytes)?;
             files.push(path);
@@ -195,12 +197,11 @@ pub fn run(args: &PerformArgs, ctx: Context) -> Result<(), CliError> {
         }
     }
     if ctx.json {
-        let described = ctx.config.described_segments()?;
-        let mut doc = dragon_io::document::perform_json(&p, &r, &described);
+        let mut doc = document(&answer)?;
         doc["files"] = json!(files);
         return print_json(&doc);
     }
-    let mut text = report(&ctx, &p, &r);
+    let mut text = report(&ctx, &p, r);
     for f in &files {
         let _ = write!(text, "\nwrote {}\n", f.display());
     }

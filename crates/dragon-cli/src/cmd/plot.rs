@@ -22,7 +22,8 @@ use serde_json::json;
 use super::figure_data::{
     ContactData, RatioData, SPEED_STEP_S, Solved, contact_data, pitch_scan, ratio_data, turn_motion,
 };
-use crate::common::{CliError, Context, Part, print_json};
+use crate::common::{Context, Part, Problem, print_json};
+use dragon_answers::ProblemKind;
 
 /// Flags of `dragon plot`.
 #[derive(Args, Clone, Debug, Default)]
@@ -37,21 +38,20 @@ pub fn parse_lang(s: &str) -> Result<Lang, String> {
     s.parse()
 }
 
-impl From<PlotError> for CliError {
-    fn from(e: PlotError) -> Self {
-        match e {
-            PlotError::BadInput(_) => Self::Input(e.to_string()),
-            _ => Self::Failure(e.to_string()),
-        }
+/// A drawing failure: bad input where the figure's own settings are to blame.
+pub fn plot_problem(e: PlotError) -> Problem {
+    match e {
+        PlotError::BadInput(_) => Problem::bad_input_unkeyed(e.to_string()),
+        _ => Problem::failure(e.to_string()),
     }
 }
 
 /// The slot of one result computed inside a `rayon::scope`.
-type Slot<T> = Option<Result<T, CliError>>;
+type Slot<T> = Option<Result<T, Problem>>;
 
 /// Take a slot's result; every slot is filled when its scope ends.
-fn take<T>(slot: Slot<T>) -> Result<T, CliError> {
-    slot.unwrap_or_else(|| Err(CliError::Failure("a figure's data was not computed".into())))
+fn take<T>(slot: Slot<T>) -> Result<T, Problem> {
+    slot.unwrap_or_else(|| Err(Problem::failure("a figure's data was not computed")))
 }
 
 /// The figures drawn, and why the others could not be.
@@ -68,13 +68,13 @@ pub struct Drawn {
 /// are still drawn; any other failure stops.
 fn or_skip<T>(
     figure: &str,
-    data: Result<T, CliError>,
+    data: Result<T, Problem>,
     skipped: &mut Vec<String>,
-) -> Result<Option<T>, CliError> {
+) -> Result<Option<T>, Problem> {
     match data {
         Ok(v) => Ok(Some(v)),
-        Err(CliError::Input(why)) => {
-            skipped.push(format!("{figure}: {why}"));
+        Err(p) if p.kind != ProblemKind::Failure => {
+            skipped.push(format!("{figure}: {p}"));
             Ok(None)
         }
         Err(e) => Err(e),
@@ -87,13 +87,14 @@ fn draw(
     args: &PlotArgs,
     ctx: &Context,
     skipped: Vec<String>,
-) -> Result<Drawn, CliError> {
-    let theme = Theme::new(args.lang)?;
+) -> Result<Drawn, Problem> {
+    let theme = Theme::new(args.lang).map_err(plot_problem)?;
     let dir = ctx.out_path("figures");
     let written: Vec<_> = figures
         .par_iter()
         .map(|f| write_figure(f.as_ref(), &theme, &dir, DEFAULT_PNG_SCALE))
-        .collect::<Result<_, _>>()?;
+        .collect::<Result<_, _>>()
+        .map_err(plot_problem)?;
     Ok(Drawn {
         files: written.into_iter().flat_map(|w| [w.svg, w.png]).collect(),
         skipped,
@@ -102,7 +103,7 @@ fn draw(
 
 /// The figures of the motion itself, which need no question answered: the coil's formations
 /// and the handles' speeds while coiling in and through the turn.
-pub fn motion_figures(args: &PlotArgs, ctx: &Context) -> Result<Drawn, CliError> {
+pub fn motion_figures(args: &PlotArgs, ctx: &Context) -> Result<Drawn, Problem> {
     let dragon = ctx.dragon()?;
     let handles = dragon.summary_handles();
     let coil = ctx.config.coil_in()?;
@@ -112,7 +113,8 @@ pub fn motion_figures(args: &PlotArgs, ctx: &Context) -> Result<Drawn, CliError>
     let (snaps, (q1_table, q4)) = rayon::join(
         || {
             let times = time_grid(0.0, duration, (duration / 5.0).max(1e-9));
-            snapshots(&q1, &times).map_err(|e| CliError::Input(format!("coil.duration_s: {e}")))
+            snapshots(&q1, &times)
+                .map_err(|e| Problem::bad_input("coil.duration_s", format!("{e}")))
         },
         || {
             rayon::join(
@@ -127,7 +129,7 @@ pub fn motion_figures(args: &PlotArgs, ctx: &Context) -> Result<Drawn, CliError>
                     let (q4, geometry) = turn_motion(ctx)?;
                     let table =
                         StateTable::compute(&q4, &time_grid(tc.from_s, tc.to_s, SPEED_STEP_S))
-                            .map_err(|e| CliError::Input(format!("turn.from_s: {e}")))?;
+                            .map_err(|e| Problem::bad_input("turn.from_s", format!("{e}")))?;
                     Ok((table, geometry.length_m() / tc.head_speed_m_s))
                 },
             )
@@ -186,7 +188,7 @@ pub fn motion_figures(args: &PlotArgs, ctx: &Context) -> Result<Drawn, CliError>
 /// The figures of the answers: the first contact and the separation up to it, the pitch
 /// scan, the turn with the shortest passable one, and the speed ratio through the turn.
 /// Each answer missing from `solved` is found here, all side by side.
-pub fn answer_figures(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result<Drawn, CliError> {
+pub fn answer_figures(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result<Drawn, Problem> {
     let dragon = ctx.dragon()?;
     let coil = ctx.config.coil_in()?;
     let q1 = coil.motion();
@@ -202,7 +204,7 @@ pub fn answer_figures(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result
             q2_data = Some(match &solved.contact {
                 Some(c) => Ok(c.clone()),
                 None => termination(&coil, &ContactOptions::default())
-                    .map_err(CliError::from)
+                    .map_err(Problem::from)
                     .and_then(|o| contact_data(ctx, o)),
             });
         });
@@ -210,7 +212,7 @@ pub fn answer_figures(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result
             q3_scan = Some(match &solved.scan {
                 Some(scan) => Ok(scan.clone()),
                 None => crate::cmd::min_pitch::solve(ctx)
-                    .and_then(|(_, found)| pitch_scan(ctx, found.pitch_m)),
+                    .and_then(|found| pitch_scan(ctx, found.result.pitch_m)),
             });
         });
         s.spawn(|_| {
@@ -229,7 +231,7 @@ pub fn answer_figures(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result
             q5_data = Some(match &solved.ratio {
                 Some(r) => Ok(r.clone()),
                 None => max_head_speed(&setup, tc.max_handle_speed_m_s)
-                    .map_err(CliError::from)
+                    .map_err(Problem::from)
                     .and_then(|f| ratio_data(ctx, f)),
             });
         });
@@ -239,7 +241,7 @@ pub fn answer_figures(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result
     let scan = or_skip("q3-pitch-scan", take(q3_scan), &mut skipped)?;
     let geometry = or_skip(
         "q4-turn",
-        setup.geometry().map_err(CliError::from),
+        setup.geometry().map_err(Problem::from),
         &mut skipped,
     )?;
     let ratio = or_skip("q5-ratio", take(q5_data), &mut skipped)?;
@@ -302,7 +304,7 @@ pub fn answer_figures(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result
 
 /// Write every figure the configuration allows into `<out>/figures/`, both kinds side by
 /// side, reusing `solved`.
-pub fn compute(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result<Drawn, CliError> {
+pub fn compute(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result<Drawn, Problem> {
     let (motion, answers) = rayon::join(
         || motion_figures(args, ctx),
         || answer_figures(args, ctx, solved),
@@ -315,13 +317,15 @@ pub fn compute(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result<Drawn,
 
 /// Run `dragon plot`. Figures whose question has no answer for this dragon are left out
 /// with a line each on stderr; if none can be drawn, the first reason is the error.
-pub fn run(args: &PlotArgs, ctx: Context) -> Result<(), CliError> {
+pub fn run(args: &PlotArgs, ctx: Context) -> Result<(), Problem> {
     let started = Instant::now();
     let drawn = compute(args, &ctx, &Solved::default())?;
     if drawn.files.is_empty()
         && let Some(why) = drawn.skipped.first()
     {
-        return Err(CliError::Input(format!("no figure can be drawn: {why}")));
+        return Err(Problem::bad_input_unkeyed(format!(
+            "no figure can be drawn: {why}"
+        )));
     }
     for why in &drawn.skipped {
         crate::common::emit_err(&format!("dragon: not drawn: {why}"));
@@ -342,7 +346,7 @@ pub fn run(args: &PlotArgs, ctx: Context) -> Result<(), CliError> {
 
 /// The figures' part of `dragon solve`: `motion` already drawn (beside the questions), then
 /// the answers' figures from what the questions found. Figures left out are listed.
-pub fn part(ctx: &Context, motion: Drawn, solved: &Solved) -> Result<Part, CliError> {
+pub fn part(ctx: &Context, motion: Drawn, solved: &Solved) -> Result<Part, Problem> {
     let answers = answer_figures(&PlotArgs::default(), ctx, solved)?;
     let files: Vec<PathBuf> = motion.files.into_iter().chain(answers.files).collect();
     let skipped: Vec<String> = motion.skipped.into_iter().chain(answers.skipped).collect();

@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use clap::Args;
 use dragon_serve::Server;
 
-use crate::common::{CliError, CommonArgs, Context};
+use crate::common::{CommonArgs, Context, Problem};
 
 /// Flags of `dragon serve`.
 #[derive(Args, Clone, Debug)]
@@ -26,7 +26,7 @@ pub struct ServeArgs {
 
 /// Run `dragon serve`. The page starts from the tables of `--config` with every table of
 /// `--route` laid over them, as every subcommand reads them (`ctx` has checked them).
-pub fn run(args: &ServeArgs, _ctx: Context, common: &CommonArgs) -> Result<(), CliError> {
+pub fn run(args: &ServeArgs, _ctx: Context, common: &CommonArgs) -> Result<(), Problem> {
     let initial = common.layers()?.json()?;
     let host = args.host.trim_start_matches('[').trim_end_matches(']');
     let address = if host.contains(':') {
@@ -35,7 +35,7 @@ pub fn run(args: &ServeArgs, _ctx: Context, common: &CommonArgs) -> Result<(), C
         format!("{host}:{}", args.port)
     };
     let server = Server::bind(&address)
-        .map_err(|e| CliError::Input(e.to_string()))?
+        .map_err(|e| Problem::bad_input_unkeyed(e.to_string()))?
         .with_initial_config(initial);
     if !server.local_addr().ip().is_loopback() {
         eprintln!(
@@ -51,7 +51,7 @@ pub fn run(args: &ServeArgs, _ctx: Context, common: &CommonArgs) -> Result<(), C
     let stop = Arc::new(AtomicBool::new(false));
     let flag = Arc::clone(&stop);
     ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed))
-        .map_err(|e| CliError::Failure(format!("cannot handle Ctrl-C: {e}")))?;
+        .map_err(|e| Problem::failure(format!("cannot handle Ctrl-C: {e}")))?;
     server.run(&stop);
     eprintln!("dragon serve: stopped");
     Ok(())

@@ -8,7 +8,8 @@ use serde_json::json;
 
 use super::figure_data::{self, Solved};
 use super::plot::PlotArgs;
-use crate::common::{CliError, Context, Part, emit, print_json};
+use crate::common::{Context, Part, Problem, emit, print_json};
+use dragon_answers::ProblemKind;
 
 /// Flags of `dragon solve`.
 #[derive(Args, Clone, Debug, Default)]
@@ -27,27 +28,30 @@ type Done = (&'static str, Part, Duration);
 /// checked before any part ran.
 fn settle<T>(
     name: &'static str,
-    part: impl FnOnce() -> Result<(Part, T), CliError>,
-) -> Result<(Done, Option<T>), CliError> {
+    part: impl FnOnce() -> Result<(Part, T), Problem>,
+) -> Result<(Done, Option<T>), Problem> {
     let started = Instant::now();
     let (part, found) = match part() {
         Ok((p, found)) => (p, Some(found)),
-        Err(CliError::Input(why)) => (
-            Part {
-                title: format!("{name}: no answer"),
-                markdown: format!("No answer: {why}\n"),
-                headline: why.clone(),
-                files: Vec::new(),
-            },
-            None,
-        ),
+        Err(p) if p.kind != ProblemKind::Failure => {
+            let why = p.to_string();
+            (
+                Part {
+                    title: format!("{name}: no answer"),
+                    markdown: format!("No answer: {why}\n"),
+                    headline: why.clone(),
+                    files: Vec::new(),
+                },
+                None,
+            )
+        }
         Err(e) => return Err(e),
     };
     Ok(((name, part, started.elapsed()), found))
 }
 
 /// Every question side by side, then the figures from their answers.
-fn solve_all(ctx: &Context) -> Result<Vec<Done>, CliError> {
+fn solve_all(ctx: &Context) -> Result<Vec<Done>, Problem> {
     use super::plot;
     let (mut q1, mut q2, mut q3, mut q4, mut q5) = (None, None, None, None, None);
     let mut motion_figures = None;
@@ -96,7 +100,7 @@ fn solve_all(ctx: &Context) -> Result<Vec<Done>, CliError> {
             q5 = Some(done);
         });
     });
-    let missing = || CliError::Failure("a question was not run".into());
+    let missing = || Problem::failure("a question was not run");
     let (d1, _) = q1.ok_or_else(missing)??;
     let (d2, _) = q2.ok_or_else(missing)??;
     let (d3, _) = q3.ok_or_else(missing)??;
@@ -114,7 +118,7 @@ fn solve_all(ctx: &Context) -> Result<Vec<Done>, CliError> {
 }
 
 /// Run `dragon solve`.
-pub fn run(args: &SolveArgs, ctx: Context) -> Result<(), CliError> {
+pub fn run(args: &SolveArgs, ctx: Context) -> Result<(), Problem> {
     let started = Instant::now();
     crate::common::emit_err("solving the five questions …");
     let done = solve_all(&ctx)?;

@@ -2,6 +2,7 @@
 //! handle's speed and rate of change of speed within the `[tempo]` limits, against the best
 //! constant speed of question 5.
 
+use dragon_answers::{Question, Quiet, TempoQuestion, document};
 use std::fmt::Write as _;
 
 use clap::Args;
@@ -10,7 +11,7 @@ use dragon_core::solve::tempo::TempoPlan;
 use dragon_plot::{DEFAULT_PNG_SCALE, Lang, TempoFigure, TempoProfile, Theme};
 use serde_json::json;
 
-use crate::common::{CliError, Context, emit, print_json};
+use crate::common::{Context, Problem, emit, print_json};
 
 /// Flags of `dragon tempo`.
 #[derive(Args, Clone, Debug, Default)]
@@ -94,35 +95,35 @@ pub fn figure_profile(p: &Performance, plan: &TempoPlan, accel: f64) -> TempoPro
 }
 
 /// Run `dragon tempo`.
-pub fn run(args: &TempoArgs, mut ctx: Context) -> Result<(), CliError> {
+pub fn run(args: &TempoArgs, mut ctx: Context) -> Result<(), Problem> {
     apply(args, &mut ctx);
     let started = std::time::Instant::now();
-    let (p, plan) = dragon_io::tempo::plan(&ctx.config)?;
-    let limits = ctx.config.tempo_limits();
+    let answer = TempoQuestion.solve(&ctx.config, &Quiet)?;
+    let (p, plan, limits) = (&answer.performance, &answer.plan, &answer.limits);
     let mut files = Vec::new();
     let csv = ctx.out_path("tempo.csv");
-    ctx.write(&csv, dragon_io::tempo::tempo_csv(&plan).as_bytes())?;
+    ctx.write(&csv, dragon_io::tempo::tempo_csv(plan).as_bytes())?;
     files.push(csv);
     if !args.no_table {
-        let table = dragon_io::tempo::tempo_table(&p, &plan).map_err(CliError::Failure)?;
+        let table = dragon_io::tempo::tempo_table(p, plan).map_err(Problem::failure)?;
         let bytes = dragon_io::xlsx::state_table_workbook(&table, &p.dragon)
-            .map_err(|e| CliError::Failure(e.to_string()))?;
+            .map_err(|e| Problem::failure(e.to_string()))?;
         let path = ctx.out_path("tempo.xlsx");
         ctx.write(&path, &bytes)?;
         files.push(path);
     }
-    let theme = Theme::new(Lang::En).map_err(|e| CliError::Failure(e.to_string()))?;
-    let profile = figure_profile(&p, &plan, limits.max_handle_accel_m_s2);
+    let theme = Theme::new(Lang::En).map_err(|e| Problem::failure(e.to_string()))?;
+    let profile = figure_profile(p, plan, limits.max_handle_accel_m_s2);
     let figure = TempoFigure {
         stem: "tempo".into(),
         profile: &profile,
     };
     let written = dragon_plot::write_figure(&figure, &theme, &ctx.out_dir, DEFAULT_PNG_SCALE)
-        .map_err(|e| CliError::Failure(e.to_string()))?;
+        .map_err(|e| Problem::failure(e.to_string()))?;
     files.push(written.svg);
     files.push(written.png);
     if ctx.json {
-        let mut doc = dragon_io::tempo::tempo_json(&plan, &limits);
+        let mut doc = document(&answer)?;
         doc["files"] = json!(files);
         return print_json(&doc);
     }

@@ -3,15 +3,13 @@
 //! and with `--shortest` the shortest passable turn.
 
 use clap::Args;
-use dragon_core::solve::turnaround::{
-    RATIO_TABLE, RatioStudy, ShortestOptions, ShortestTurn, Turnaround, shortest_turn, turn_table,
-};
-use dragon_core::{StateTable, TurnGeometry};
-use dragon_io::document::TurnAnswer;
+use dragon_answers::{Question, Quiet, TurnAnswer, TurnQuestion, document};
+use dragon_core::TurnGeometry;
+use dragon_core::solve::turnaround::{RatioStudy, ShortestTurn, Turnaround};
 use serde_json::json;
 
 use crate::common::{
-    CliError, Context, Part, print_json, prose_markdown, render_rows, spread_columns, summary_table,
+    Context, Part, Problem, print_json, prose_markdown, render_rows, summary_table,
 };
 
 /// Flags of `dragon turn`.
@@ -32,36 +30,15 @@ pub struct TurnArgs {
 }
 
 /// The turnaround setting of the configuration.
-pub fn setup(ctx: &Context) -> Result<Turnaround, CliError> {
+pub fn setup(ctx: &Context) -> Result<Turnaround, Problem> {
     Ok(ctx.config.turnaround()?)
 }
 
-/// Everything `dragon turn` computes.
-pub struct TurnResult {
-    /// The setting.
-    pub setup: Turnaround,
-    /// The turn.
-    pub geometry: TurnGeometry,
-    /// The state table.
-    pub table: StateTable,
-    /// Columns of the printed summary.
-    pub columns: Vec<usize>,
-    /// Lengths over the radius ratio.
-    pub study: RatioStudy,
-    /// The shortest passable turn, if asked for.
-    pub shortest: Option<ShortestTurn>,
-    /// The shortest passable turn with equal arcs (k = 1), if asked for and k ≠ 1: the head
-    /// bench is stopped by the tighter arc, whose radius k = 1 makes as large as it can be.
-    pub shortest_equal_arcs: Option<ShortestTurn>,
-    /// Where the chain first fails to follow the turn continuously (a handle would leap or
-    /// fold), if it does; speeds in the table are unbounded around that moment.
-    pub jump: Option<String>,
-    /// Files written.
-    pub files: Vec<std::path::PathBuf>,
-}
-
-/// Compute question 4 and write result4.xlsx.
-pub fn compute(args: &TurnArgs, ctx: &mut Context) -> Result<TurnResult, CliError> {
+/// Compute question 4 and write result4.xlsx; the answer and the files written.
+pub fn compute(
+    args: &TurnArgs,
+    ctx: &mut Context,
+) -> Result<(TurnAnswer, Vec<std::path::PathBuf>), Problem> {
     let t = &mut ctx.config.turn;
     if let Some(v) = args.from {
         t.from_s = v;
@@ -72,46 +49,20 @@ pub fn compute(args: &TurnArgs, ctx: &mut Context) -> Result<TurnResult, CliErro
     if let Some(v) = args.step {
         t.step_s = v;
     }
-    ctx.config.validate()?;
-    let setup = setup(ctx)?;
-    let geometry = setup.geometry()?;
-    let t = &ctx.config.turn;
-    let table = turn_table(&setup, t.from_s, t.to_s, t.step_s)?;
-    let study = RatioStudy::compute(&setup, &RATIO_TABLE)?;
-    // The two searches are independent, so they run side by side.
-    let search = |s: &Turnaround| shortest_turn(s, &ShortestOptions::default());
-    let (shortest, shortest_equal_arcs) = rayon::join(
-        || args.shortest.then(|| search(&setup)).transpose(),
-        || {
-            (args.shortest && setup.ratio != 1.0)
-                .then(|| search(&setup.with_ratio(1.0)))
-                .transpose()
-        },
-    );
-    let (shortest, shortest_equal_arcs) = (shortest?, shortest_equal_arcs?);
-    let bytes = dragon_io::xlsx::state_table_workbook(&table, &setup.dragon)
-        .map_err(|e| CliError::Failure(e.to_string()))?;
+    let question = TurnQuestion {
+        shortest: args.shortest,
+    };
+    let answer = question.solve(&ctx.config, &Quiet)?;
+    let bytes = dragon_io::xlsx::state_table_workbook(&answer.table, &answer.setup.dragon)
+        .map_err(|e| Problem::failure(e.to_string()))?;
     let path = ctx.out_path("result4.xlsx");
     ctx.write(&path, &bytes)?;
-    let columns = spread_columns(table.times_s.len(), 5);
-    let jump = dragon_core::solve::turnaround::first_jump(&setup)?
-        .map(|j| dragon_core::solve::turnaround::Obstacle::Jump(j).to_string());
-    if let Some(j) = &jump {
+    if let Some(j) = &answer.jump {
         crate::common::emit_err(&format!(
             "dragon: warning: the chain cannot follow this turn continuously, so speeds in the table are unbounded near that moment: {j}"
         ));
     }
-    Ok(TurnResult {
-        setup,
-        geometry,
-        table,
-        columns,
-        study,
-        shortest,
-        shortest_equal_arcs,
-        jump,
-        files: vec![path],
-    })
+    Ok((answer, vec![path]))
 }
 
 fn geometry_rows(g: &TurnGeometry) -> Vec<Vec<String>> {
@@ -177,23 +128,14 @@ fn shortest_text(s: &ShortestTurn, base: &TurnGeometry) -> String {
 }
 
 /// Run `dragon turn`.
-pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), CliError> {
-    let r = compute(args, &mut ctx)?;
+pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), Problem> {
+    let (r, files) = compute(args, &mut ctx)?;
     let dragon = r.setup.dragon;
     let handles = dragon.summary_handles();
     let g = &r.geometry;
     if ctx.json {
-        let mut doc = dragon_io::document::turn_json(&TurnAnswer {
-            setup: &r.setup,
-            geometry: &r.geometry,
-            table: &r.table,
-            columns: &r.columns,
-            study: &r.study,
-            shortest: r.shortest.as_ref(),
-            shortest_equal_arcs: r.shortest_equal_arcs.as_ref(),
-            jump: r.jump.as_deref(),
-        });
-        doc["files"] = json!(r.files);
+        let mut doc = document(&r)?;
+        doc["files"] = json!(files);
         return print_json(&doc);
     }
     crate::common::emit(
@@ -217,20 +159,20 @@ pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), CliError> {
     crate::common::emit(&summary_table(
         &r.table, &dragon, &r.columns, &handles, false,
     ));
-    for f in &r.files {
+    for f in &files {
         crate::common::emit(&(format!("\nwrote {}", f.display()) + "\n"));
     }
     Ok(())
 }
 
 /// Question 4's part of `dragon solve` (with the shortest turn).
-pub fn part(ctx: &Context) -> Result<(Part, Option<ShortestTurn>), CliError> {
+pub fn part(ctx: &Context) -> Result<(Part, Option<ShortestTurn>), Problem> {
     let mut ctx = ctx.clone();
     let args = TurnArgs {
         shortest: true,
         ..TurnArgs::default()
     };
-    let r = compute(&args, &mut ctx)?;
+    let (r, files) = compute(&args, &mut ctx)?;
     let dragon = r.setup.dragon;
     let mut markdown = render_rows(&geometry_rows(&r.geometry), true);
     markdown.push('\n');
@@ -265,7 +207,7 @@ pub fn part(ctx: &Context) -> Result<(Part, Option<ShortestTurn>), CliError> {
                 s.radius_m
             ))
         ),
-        files: r.files,
+        files,
     };
     Ok((part, r.shortest))
 }

@@ -44,6 +44,7 @@ pub const MAX_FORMATIONS: usize = 200_000;
 
 /// The box every bench outline stays inside, in metres.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Footprint {
     /// Smallest x.
     pub min_x_m: f64,
@@ -64,6 +65,11 @@ impl Footprint {
 
 /// Which side of the box.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum Side {
     /// Smallest x.
     MinX,

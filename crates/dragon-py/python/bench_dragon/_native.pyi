@@ -12,6 +12,7 @@ __all__ = [
     "_panic_inside_guard",
     "coil_table",
     "collide",
+    "document_json",
     "formation",
     "load_config",
     "max_speed",
@@ -85,6 +86,9 @@ def perform(config: _Config = None) -> Dict[str, Any]:
 
 def tempo(config: _Config = None) -> Dict[str, Any]:
     """The document of ``dragon tempo --json`` for the route in force (``time_s``, ``constant``, ``envelope_time_s``, ``saving``, ``profile``)."""
+
+def document_json(question: str, config: _Config = None) -> str:
+    """A question's document as JSON text, byte for byte what ``dragon serve`` answers at ``/api/<question>``."""
 
 def route_table(config: _Config = None) -> Tuple[_FloatArray, _FloatArray, _FloatArray]:
     """``(times_s, positions, speeds)`` over the span ``perform`` analyses, every ``route.step_s``."""

@@ -7,16 +7,14 @@
 //! are in [`crate::map_file`]. A point never stops a map: an invalid configuration, a question
 //! without an answer and a solver failure are each a [`Status`] with its reason.
 
-use dragon_core::contact::ContactOptions;
-use dragon_core::solve::max_speed::max_head_speed;
-use dragon_core::solve::min_pitch::{SearchOptions, evaluate_pitch, min_pitch_with};
-use dragon_core::solve::perform::PerformError;
-use dragon_core::solve::terminate::{Outcome as Termination, termination};
-use dragon_core::solve::turnaround::{ShortestOptions, shortest_turn};
+use dragon_core::solve::terminate::Outcome as Termination;
+use dragon_io::Config;
 
-use crate::config::Config;
-use crate::document::pitch_problem;
-use crate::keys::input_message;
+use crate::max_speed::MaxSpeedQuestion;
+use crate::min_pitch::MinPitchQuestion;
+use crate::perform::PerformQuestion;
+use crate::turn::{shortest_turn_of, turn_geometry};
+use crate::{Collide, Problem, ProblemKind, Question, Quiet};
 
 /// Why a key, an axis or a map file is unusable: one line naming what and why.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -309,72 +307,63 @@ impl Answer {
     /// key the solver names (`turn.ratio: ...`) would read as if the point's value were bad.
     pub fn evaluate(self, config: &Config) -> PointOutcome {
         use PointOutcome as P;
-        let invalid = |e: &dyn std::fmt::Display| P::none(Status::Invalid, e);
-        let none = |e: &dyn std::fmt::Display| P::none(Status::NoAnswer, e);
         if let Err(e) = config.validate() {
-            return invalid(&e);
+            return P::none(Status::Invalid, e);
         }
+        // A problem of the solver after validation: bad input still marks the point invalid,
+        // no answer is given by its reason alone, a failure marks the point failed.
+        let problem = |p: Problem| match p.kind {
+            ProblemKind::BadInput => P::none(Status::Invalid, p),
+            ProblemKind::NoAnswer => P::none(Status::NoAnswer, p.reason),
+            ProblemKind::Failure => P::none(Status::Failed, p.reason),
+        };
+        let none = |why: &dyn std::fmt::Display| P::none(Status::NoAnswer, why);
+        // The turn's solvers find fault only with what validation let through: that is a
+        // point without an answer, not a bad value.
+        let turn_problem = |p: Problem| match p.kind {
+            ProblemKind::Failure => P::none(Status::Failed, p.reason),
+            _ => P::none(Status::NoAnswer, p.reason),
+        };
         match self {
-            Self::CollideTime => {
-                let setup = match config.coil_in() {
-                    Ok(s) => s,
-                    Err(e) => return invalid(&e),
-                };
-                match termination(&setup, &ContactOptions::default()) {
-                    Ok(Termination::Contact(t)) => P::ok(t.contact.time_s),
-                    Ok(Termination::ReachesCentre { time_s }) => none(&format_args!(
+            Self::CollideTime => match Collide.solve(config, &Quiet) {
+                Ok(c) => match c.outcome {
+                    Termination::Contact(t) => P::ok(t.contact.time_s),
+                    Termination::ReachesCentre { time_s } => none(&format_args!(
                         "the head reaches the centre at t = {time_s:.3} s before any contact"
                     )),
-                    Err(e) => invalid(&input_message(&e)),
-                }
-            }
+                },
+                Err(p) => problem(p),
+            },
             Self::MinPitch => {
-                let problem = match pitch_problem(config) {
-                    Ok(p) => p,
-                    Err(e) => return invalid(&e),
-                };
                 // One pitch at a time: the map runs its points in parallel already, and the
                 // search walks fewer pitches with batches of one.
-                let opts = SearchOptions::default_for(&problem);
-                let contact = ContactOptions::default();
-                let found = min_pitch_with(&problem, &opts, |pitches| {
-                    pitches
-                        .iter()
-                        .map(|&p| evaluate_pitch(&problem, p, None, &contact))
-                        .collect()
-                });
-                match found {
-                    Ok(r) => P::ok(r.pitch_m),
-                    Err(e) => none(&e.reason),
+                match (MinPitchQuestion { parallel: false }).solve(config, &Quiet) {
+                    Ok(m) => P::ok(m.result.pitch_m),
+                    Err(p) => problem(p),
                 }
             }
-            Self::TurnLength | Self::ShortestRadius | Self::MaxSpeed => {
-                let setup = match config.turnaround() {
-                    Ok(s) => s,
-                    Err(e) => return invalid(&e),
+            Self::TurnLength => match turn_geometry(config) {
+                Ok((_, g)) => P::ok(g.length_m()),
+                Err(p) => turn_problem(p),
+            },
+            Self::ShortestRadius => match shortest_turn_of(config) {
+                Ok(s) => P::ok(s.radius_m),
+                Err(p) => turn_problem(p),
+            },
+            Self::MaxSpeed => {
+                let q = MaxSpeedQuestion {
+                    ratio_table: false,
+                    ..MaxSpeedQuestion::default()
                 };
-                let answer = match self {
-                    Self::TurnLength => setup.geometry().map(|g| g.length_m()),
-                    Self::ShortestRadius => {
-                        shortest_turn(&setup, &ShortestOptions::default()).map(|s| s.radius_m)
-                    }
-                    _ => max_head_speed(&setup, config.turn.max_handle_speed_m_s)
-                        .map(|m| m.head_speed_m_s),
-                };
-                match answer {
-                    Ok(v) => P::ok(v),
-                    Err(e) => none(&e.reason),
+                match q.solve(config, &Quiet) {
+                    Ok(m) => P::ok(m.answer.head_speed_m_s),
+                    Err(p) => turn_problem(p),
                 }
             }
             Self::PerformSpeedLimit | Self::PerformFirstContact => {
-                let p = match config.performance() {
-                    Ok(p) => p,
-                    Err(e) => return invalid(&e),
-                };
-                let report = match dragon_core::solve::perform::perform(&p, &mut |_, _| {}) {
-                    Ok(r) => r,
-                    Err(PerformError::Contact(e)) => return P::none(Status::Failed, e),
-                    Err(e) => return invalid(&e),
+                let report = match PerformQuestion.solve(config, &Quiet) {
+                    Ok(a) => a.report,
+                    Err(p) => return problem(p),
                 };
                 if self == Self::PerformSpeedLimit {
                     match report.head_speed_limit_m_s {
@@ -622,5 +611,15 @@ mod tests {
         assert!(Axis::parse("--x", "turn.ratio=2:1:0.1").is_err());
         assert!(Axis::parse("--x", "turn.ratio=1:2:0").is_err());
         assert!(Axis::parse("--x", "dragon.benches=10:20:0.5").is_err());
+    }
+}
+
+impl From<SweepError> for Problem {
+    fn from(e: SweepError) -> Self {
+        // A sweep's messages lead with the flag or key they are about.
+        match e.0.split_once(": ") {
+            Some((key, reason)) if !key.contains(' ') => Problem::bad_input(key, reason),
+            _ => Problem::bad_input_unkeyed(e.0),
+        }
     }
 }

@@ -387,7 +387,7 @@ fn split_csv(line: &str) -> Option<Vec<String>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Config;
+    use dragon_io::Config;
 
     fn spec() -> MapSpec {
         MapSpec::new(

@@ -1,0 +1,76 @@
+//! The questions that have a JSON document, by name: how the server's `/api/<name>` and
+//! Python's functions find the one solver of each.
+
+use dragon_io::Config;
+use serde_json::Value;
+
+use crate::problem::Problem;
+use crate::question::{Question, answer_document};
+use crate::{
+    Collide, MaxSpeedQuestion, MinPitchQuestion, PerformQuestion, TempoQuestion, TurnQuestion,
+};
+
+/// A question with a document, as the API and Python name it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Asked {
+    /// Question 2.
+    Collide,
+    /// Question 3.
+    MinPitch,
+    /// Question 4.
+    Turn,
+    /// Question 5.
+    MaxSpeed,
+    /// The performance on the route in force.
+    Perform,
+    /// The tempo plan on the route in force.
+    Tempo,
+}
+
+impl Asked {
+    /// Every question with a document.
+    pub const ALL: [Self; 6] = [
+        Self::Collide,
+        Self::MinPitch,
+        Self::Turn,
+        Self::MaxSpeed,
+        Self::Perform,
+        Self::Tempo,
+    ];
+
+    /// Its name: the subcommand and the API endpoint.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Collide => Collide::NAME,
+            Self::MinPitch => MinPitchQuestion::NAME,
+            Self::Turn => TurnQuestion::NAME,
+            Self::MaxSpeed => MaxSpeedQuestion::NAME,
+            Self::Perform => PerformQuestion::NAME,
+            Self::Tempo => TempoQuestion::NAME,
+        }
+    }
+
+    /// The question of a name.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|q| q.name() == name)
+    }
+
+    /// Whether it can take long enough to be worth shedding under load (everything but the
+    /// closed-form turn).
+    pub fn is_slow(self) -> bool {
+        self != Self::Turn
+    }
+
+    /// Its document for `config` with the defaults of its options: what
+    /// `dragon <name> --json` prints, without `files`.
+    pub fn document(self, config: &Config) -> Result<Value, Problem> {
+        match self {
+            Self::Collide => answer_document(&Collide, config),
+            Self::MinPitch => answer_document(&MinPitchQuestion::default(), config),
+            Self::Turn => answer_document(&TurnQuestion::default(), config),
+            Self::MaxSpeed => answer_document(&MaxSpeedQuestion::default(), config),
+            Self::Perform => answer_document(&PerformQuestion, config),
+            Self::Tempo => answer_document(&TempoQuestion, config),
+        }
+    }
+}

@@ -1,0 +1,132 @@
+//! Question 3: the smallest coil pitch at which the head reaches the turnaround circle before
+//! any two benches touch.
+
+use dragon_core::InputError;
+use dragon_core::contact::ContactOptions;
+use dragon_core::solve::min_pitch::{
+    MinPitch, PitchEval, PitchProblem, SearchOptions, evaluate_pitch, min_pitch_with,
+};
+use dragon_io::Config;
+use rayon::prelude::*;
+use serde::{Serialize, Serializer};
+
+use crate::problem::{Problem, ProblemKind};
+use crate::question::{Progress, Question};
+
+/// Question 3. `parallel` evaluates each batch of the scan side by side; a map, which runs
+/// its points in parallel already, walks one pitch at a time.
+#[derive(Clone, Copy, Debug)]
+pub struct MinPitchQuestion {
+    /// Evaluate the scan's pitches in parallel batches.
+    pub parallel: bool,
+}
+
+impl Default for MinPitchQuestion {
+    fn default() -> Self {
+        Self { parallel: true }
+    }
+}
+
+/// The question-3 problem of a configuration: its coil-in and the turnaround circle
+/// `turn.radius_m`.
+pub fn pitch_problem(config: &Config) -> Result<PitchProblem, Problem> {
+    Ok(PitchProblem {
+        coil: config.coil_in()?,
+        radius_m: config.turn.radius_m,
+    })
+}
+
+/// Evaluate `pitches` in parallel, telling `progress` of each; `with_min` also finds each
+/// smallest separation to that tolerance.
+pub fn evaluate_pitches(
+    problem: &PitchProblem,
+    pitches: &[f64],
+    with_min: Option<f64>,
+    progress: &dyn Progress,
+) -> Vec<Result<PitchEval, InputError>> {
+    let opts = ContactOptions::default();
+    pitches
+        .par_iter()
+        .map(|&p| {
+            let r = evaluate_pitch(problem, p, with_min, &opts);
+            progress.step();
+            r
+        })
+        .collect()
+}
+
+/// Question 3's answer: the minimum pitch for the configuration's turnaround circle.
+#[derive(Clone, Debug)]
+pub struct MinimumPitch {
+    /// The problem solved.
+    pub problem: PitchProblem,
+    /// The search's result.
+    pub result: MinPitch,
+}
+
+impl Question for MinPitchQuestion {
+    type Answer = MinimumPitch;
+    const NAME: &'static str = "min-pitch";
+
+    fn solve(&self, config: &Config, _: &dyn Progress) -> Result<MinimumPitch, Problem> {
+        let problem = pitch_problem(config)?;
+        let mut opts = SearchOptions::default_for(&problem);
+        let found = if self.parallel {
+            opts.batch = 2 * rayon::current_num_threads().max(1);
+            min_pitch_with(&problem, &opts, |ps| {
+                evaluate_pitches(&problem, ps, None, &crate::question::Quiet)
+            })
+        } else {
+            let contact = ContactOptions::default();
+            min_pitch_with(&problem, &opts, |ps| {
+                ps.iter()
+                    .map(|&p| evaluate_pitch(&problem, p, None, &contact))
+                    .collect()
+            })
+        };
+        // The configuration was valid: a search that finds no pitch is no answer.
+        let result = found.map_err(|e| Problem::from(e).with_kind(ProblemKind::NoAnswer))?;
+        Ok(MinimumPitch { problem, result })
+    }
+}
+
+#[derive(Serialize)]
+struct MinPitchDocument {
+    question: u8,
+    radius_m: f64,
+    pitch_m: f64,
+    head_r_m: f64,
+    benches: [usize; 2],
+    names: [String; 2],
+    time_s: f64,
+    separation_m: f64,
+    worst_overlap_m: f64,
+    below_pitch_m: f64,
+    overlap_below_m: f64,
+    bracket_m: (f64, f64),
+    evaluations: usize,
+}
+
+impl Serialize for MinimumPitch {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let r = &self.result;
+        let (a, b) = r.limiting.benches;
+        let d = self.problem.coil.dragon;
+        MinPitchDocument {
+            question: 3,
+            radius_m: self.problem.radius_m,
+            pitch_m: r.pitch_m,
+            head_r_m: r.head_radius_m,
+            benches: [a + 1, b + 1],
+            names: [d.bench_name(a), d.bench_name(b)],
+            time_s: r.limiting.time_s,
+            separation_m: r.limiting.separation.distance_m,
+            worst_overlap_m: r.worst_overlap_m,
+            below_pitch_m: r.below_pitch_m,
+            overlap_below_m: r.overlap_below_m,
+            bracket_m: r.bracket_m,
+            evaluations: r.evaluations,
+        }
+        .serialize(s)
+    }
+}

@@ -1,0 +1,212 @@
+//! The whole performance on any route: every contact window, where the chain cannot follow,
+//! the largest handle-speed ratio and the head speed it allows, and the footprint.
+
+use dragon_core::route_description::DescribedSegment;
+use dragon_core::solve::footprint::{Footprint, Side};
+use dragon_core::solve::perform::{PerformError, PerformReport, Performance, perform};
+use dragon_core::{Route, SegmentCurve};
+use dragon_io::Config;
+use serde::{Serialize, Serializer};
+
+use crate::point::PointM;
+use crate::problem::Problem;
+use crate::question::{Progress, Question};
+
+/// The performance on the route in force.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PerformQuestion;
+
+/// The performance's answer: the setting, the analysis, and how the description grouped the
+/// route's segments (an S-turn is one described segment of two arcs).
+#[derive(Clone, Debug)]
+pub struct PerformAnswer {
+    /// The dragon on its route.
+    pub performance: Performance,
+    /// What the analysis found.
+    pub report: PerformReport,
+    /// The segments as the description has them; empty lists every route segment.
+    pub described: Vec<DescribedSegment>,
+}
+
+/// A performance failure: a span or placement problem is bad input naming the route.
+pub fn perform_problem(e: PerformError) -> Problem {
+    match e {
+        PerformError::Span(why) => Problem::bad_input("route.to_s", why),
+        PerformError::Place(p) => Problem::bad_input(
+            "route",
+            format!("the dragon cannot stand on this route: {p}"),
+        ),
+        PerformError::Contact(c) => Problem::failure(c.to_string()),
+    }
+}
+
+impl Question for PerformQuestion {
+    type Answer = PerformAnswer;
+    const NAME: &'static str = "perform";
+
+    fn steps(&self) -> Option<(u64, &'static str)> {
+        Some((4, "stages (chain jumps, contacts, speeds, footprint)"))
+    }
+
+    fn solve(&self, config: &Config, progress: &dyn Progress) -> Result<PerformAnswer, Problem> {
+        let performance = config.performance()?;
+        let described = config.described_segments()?;
+        let report = perform(&performance, &mut |_, _| progress.step()).map_err(perform_problem)?;
+        Ok(PerformAnswer {
+            performance,
+            report,
+            described,
+        })
+    }
+}
+
+#[derive(Serialize)]
+struct SegmentDocument {
+    kind: &'static str,
+    length_m: f64,
+    start: PointM,
+    end: PointM,
+    start_sigma_m: f64,
+    centre: Option<PointM>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    parts: Option<Vec<SegmentDocument>>,
+}
+
+fn segment_document(route: &Route, k: usize) -> SegmentDocument {
+    let seg = &route.segments()[k];
+    SegmentDocument {
+        kind: seg.kind_name(),
+        length_m: seg.length_m(),
+        start: seg.point(seg.start_param()).into(),
+        end: seg.point(seg.end_param()).into(),
+        start_sigma_m: route.segment_start_m(k),
+        centre: seg.centre().map(Into::into),
+        parts: None,
+    }
+}
+
+fn described_document(route: &Route, d: &DescribedSegment) -> SegmentDocument {
+    let mut doc = segment_document(route, d.first);
+    if d.count > 1 {
+        let parts = d.first..d.first + d.count;
+        let last = route.segments()[d.first + d.count - 1];
+        doc.kind = d.kind;
+        doc.length_m = parts.clone().map(|k| route.segments()[k].length_m()).sum();
+        doc.end = last.point(last.end_param()).into();
+        doc.centre = None;
+        doc.parts = Some(parts.map(|k| segment_document(route, k)).collect());
+    }
+    doc
+}
+
+#[derive(Serialize)]
+struct WindowDocument {
+    from_s: f64,
+    to_s: f64,
+    benches: [usize; 2],
+    open_at_end: bool,
+}
+
+#[derive(Serialize)]
+struct ContactDocument {
+    time_s: f64,
+    benches: [usize; 2],
+}
+
+#[derive(Serialize)]
+struct JumpDocument {
+    time_s: f64,
+    handle: usize,
+}
+
+#[derive(Serialize)]
+struct SideDocument {
+    side: Side,
+    value_m: f64,
+    time_s: f64,
+    bench: usize,
+    corner: usize,
+    within_m: f64,
+}
+
+#[derive(Serialize)]
+struct PerformDocument {
+    length_m: f64,
+    segments: Vec<SegmentDocument>,
+    time_s: (f64, f64),
+    head_speed_m_s: f64,
+    benches: usize,
+    first_contact: Option<ContactDocument>,
+    contacts: Vec<WindowDocument>,
+    chain_jump: Option<JumpDocument>,
+    max_ratio: Option<f64>,
+    max_ratio_time_s: Option<f64>,
+    max_ratio_handle: Option<usize>,
+    max_handle_speed_m_s: f64,
+    head_speed_limit_m_s: Option<f64>,
+    footprint: Footprint,
+    footprint_sides: Vec<SideDocument>,
+}
+
+impl Serialize for PerformAnswer {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let p = &self.performance;
+        let r = &self.report;
+        let route = &p.route;
+        let segments = if self.described.is_empty() {
+            (0..route.segments().len())
+                .map(|k| segment_document(route, k))
+                .collect()
+        } else {
+            self.described
+                .iter()
+                .map(|d| described_document(route, d))
+                .collect()
+        };
+        let motion = p.motion();
+        PerformDocument {
+            length_m: route.length_m(),
+            segments,
+            time_s: r.span_s,
+            head_speed_m_s: p.head_speed_m_s,
+            benches: p.dragon.benches(),
+            first_contact: r.first_contact().map(|c| ContactDocument {
+                time_s: c.time_s,
+                benches: [c.benches.0 + 1, c.benches.1 + 1],
+            }),
+            contacts: r
+                .windows
+                .iter()
+                .map(|w| WindowDocument {
+                    from_s: w.contact.time_s,
+                    to_s: w.to_s,
+                    benches: [w.contact.benches.0 + 1, w.contact.benches.1 + 1],
+                    open_at_end: w.open_at_end,
+                })
+                .collect(),
+            chain_jump: r.chain_jump.map(|j| JumpDocument {
+                time_s: j.time_s,
+                handle: j.handle,
+            }),
+            max_ratio: r.speed_peak.map(|s| s.ratio),
+            max_ratio_time_s: r.speed_peak.map(|s| s.time_s),
+            max_ratio_handle: r.speed_peak.map(|s| s.handle),
+            max_handle_speed_m_s: p.max_handle_speed_m_s,
+            head_speed_limit_m_s: r.head_speed_limit_m_s,
+            footprint: r.footprint,
+            footprint_sides: r
+                .footprint_sides
+                .iter()
+                .map(|side| SideDocument {
+                    side: side.side,
+                    value_m: side.value_m,
+                    time_s: motion.time_at_sigma_s(side.head_sigma_m),
+                    bench: side.bench + 1,
+                    corner: side.corner,
+                    within_m: side.overshoot_m,
+                })
+                .collect(),
+        }
+        .serialize(s)
+    }
+}

@@ -1,0 +1,310 @@
+//! Question 4: the S-shaped turnaround between the coil-in and the coil-out, its state table
+//! from `turn.from_s` to `turn.to_s`, the study of its length over the arcs' radius ratio,
+//! and on request the shortest turn the dragon can pass.
+
+use dragon_core::solve::turnaround::{
+    Obstacle, RATIO_TABLE, RatioStudy, ShortestOptions, ShortestTurn, Turnaround, first_jump,
+    shortest_turn, turn_table,
+};
+use dragon_core::{Dragon, StateTable, TurnGeometry};
+use dragon_io::Config;
+use serde::{Serialize, Serializer};
+
+use crate::point::PointM;
+use crate::problem::Problem;
+use crate::question::{Progress, Question};
+
+/// Question 4. With `shortest`, also the shortest passable turn, and the shortest with equal
+/// arcs when the configured arcs differ.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct TurnQuestion {
+    /// Also search the shortest passable turn.
+    pub shortest: bool,
+}
+
+/// Question 4's answer.
+#[derive(Clone, Debug)]
+pub struct TurnAnswer {
+    /// The setting.
+    pub setup: Turnaround,
+    /// The turn.
+    pub geometry: TurnGeometry,
+    /// Every handle from `turn.from_s` to `turn.to_s`.
+    pub table: StateTable,
+    /// Columns of the summary: five spread over the table, ends included.
+    pub columns: Vec<usize>,
+    /// Lengths over the radius ratio.
+    pub study: RatioStudy,
+    /// The shortest passable turn, if asked for.
+    pub shortest: Option<ShortestTurn>,
+    /// The shortest passable turn with equal arcs (k = 1), if asked for and k ≠ 1: the head
+    /// bench is stopped by the tighter arc, whose radius k = 1 makes as large as it can be.
+    pub shortest_equal_arcs: Option<ShortestTurn>,
+    /// Where the chain first fails to follow the turn continuously, described; speeds in the
+    /// table are unbounded around that moment.
+    pub jump: Option<String>,
+}
+
+impl Question for TurnQuestion {
+    type Answer = TurnAnswer;
+    const NAME: &'static str = "turn";
+
+    fn solve(&self, config: &Config, _: &dyn Progress) -> Result<TurnAnswer, Problem> {
+        config.validate()?;
+        let (setup, geometry) = turn_geometry(config)?;
+        let t = &config.turn;
+        let table = turn_table(&setup, t.from_s, t.to_s, t.step_s)?;
+        let study = RatioStudy::compute(&setup, &RATIO_TABLE)?;
+        // The two searches are independent, so they run side by side.
+        let search = |s: &Turnaround| shortest_turn(s, &ShortestOptions::default());
+        let (shortest, shortest_equal_arcs) = rayon::join(
+            || self.shortest.then(|| search(&setup)).transpose(),
+            || {
+                (self.shortest && setup.ratio != 1.0)
+                    .then(|| search(&setup.with_ratio(1.0)))
+                    .transpose()
+            },
+        );
+        let (shortest, shortest_equal_arcs) = (shortest?, shortest_equal_arcs?);
+        let columns = spread_columns(table.times_s.len(), 5);
+        let jump = first_jump(&setup)?.map(|j| Obstacle::Jump(j).to_string());
+        Ok(TurnAnswer {
+            setup,
+            geometry,
+            table,
+            columns,
+            study,
+            shortest,
+            shortest_equal_arcs,
+            jump,
+        })
+    }
+}
+
+/// The configured turnaround and its S-turn, without the table or the studies.
+pub fn turn_geometry(config: &Config) -> Result<(Turnaround, TurnGeometry), Problem> {
+    let setup = config.turnaround()?;
+    let geometry = setup.geometry()?;
+    Ok((setup, geometry))
+}
+
+/// The shortest passable turn of the configured turnaround.
+pub fn shortest_turn_of(config: &Config) -> Result<ShortestTurn, Problem> {
+    let setup = config.turnaround()?;
+    Ok(shortest_turn(&setup, &ShortestOptions::default())?)
+}
+
+/// Indices of `count` evenly spread columns of a table of `n` columns, ends included.
+pub fn spread_columns(n: usize, count: usize) -> Vec<usize> {
+    if n == 0 {
+        return Vec::new();
+    }
+    let count = count.min(n).max(1);
+    if count == 1 {
+        return vec![0];
+    }
+    let mut v: Vec<usize> = (0..count)
+        .map(|k| (k * (n - 1) + (count - 1) / 2) / (count - 1))
+        .collect();
+    v.dedup();
+    v
+}
+
+#[derive(Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+enum ObstacleDocument {
+    Contact {
+        time_s: f64,
+        head_sigma_m: f64,
+        benches: [usize; 2],
+        description: String,
+    },
+    Jump {
+        bench: usize,
+        spacing_m: f64,
+        front_sigma_m: f64,
+        margin_m: f64,
+        grip: f64,
+        description: String,
+    },
+}
+
+impl From<&Obstacle> for ObstacleDocument {
+    fn from(o: &Obstacle) -> Self {
+        match o {
+            Obstacle::Contact {
+                contact,
+                head_sigma_m,
+            } => Self::Contact {
+                time_s: contact.time_s,
+                head_sigma_m: *head_sigma_m,
+                benches: [contact.benches.0 + 1, contact.benches.1 + 1],
+                description: o.to_string(),
+            },
+            Obstacle::Jump(j) => Self::Jump {
+                bench: j.bench + 1,
+                spacing_m: j.spacing_m,
+                front_sigma_m: j.front_sigma_m,
+                margin_m: j.margin_m,
+                grip: j.grip,
+                description: o.to_string(),
+            },
+        }
+    }
+}
+
+/// The `shortest` object of the turn and max-speed documents.
+#[derive(Serialize)]
+pub struct ShortestDocument {
+    radius_m: f64,
+    length_m: f64,
+    saving_m: f64,
+    radii_m: [f64; 2],
+    blocked_radius_m: f64,
+    obstacle: ObstacleDocument,
+    contact_checks: usize,
+}
+
+impl From<&ShortestTurn> for ShortestDocument {
+    fn from(s: &ShortestTurn) -> Self {
+        Self {
+            radius_m: s.radius_m,
+            length_m: s.geometry.length_m(),
+            saving_m: s.saving_m,
+            radii_m: s.geometry.radii_m,
+            blocked_radius_m: s.blocked_radius_m,
+            obstacle: (&s.obstacle).into(),
+            contact_checks: s.contact_checks,
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct HandleState {
+    time_s: f64,
+    x_m: f64,
+    y_m: f64,
+    speed_m_s: f64,
+}
+
+/// One summary handle (head, body handles 1, 51, 101, 151, 201, the tail's rear) over the
+/// summary columns.
+#[derive(Serialize)]
+pub struct SummaryHandle {
+    handle: usize,
+    name: String,
+    states: Vec<HandleState>,
+}
+
+/// The paper's summary handles at the chosen columns of a table.
+pub fn summary(table: &StateTable, dragon: &Dragon, columns: &[usize]) -> Vec<SummaryHandle> {
+    dragon
+        .summary_handles()
+        .iter()
+        .map(|&h| SummaryHandle {
+            handle: h,
+            name: dragon.handle_name(h),
+            states: columns
+                .iter()
+                .map(|&c| {
+                    let p = table.position(c, h);
+                    HandleState {
+                        time_s: table.times_s[c],
+                        x_m: p.x,
+                        y_m: p.y,
+                        speed_m_s: table.speed_m_s(c, h),
+                    }
+                })
+                .collect(),
+        })
+        .collect()
+}
+
+#[derive(Serialize)]
+struct RatioRow {
+    ratio: f64,
+    radii_m: [f64; 2],
+    angle_rad: f64,
+    length_m: f64,
+}
+
+#[derive(Serialize)]
+struct TurnDocument<'a> {
+    question: u8,
+    length_m: f64,
+    radii_m: [f64; 2],
+    angle_rad: f64,
+    angles_rad: [f64; 2],
+    entry: PointM,
+    exit: PointM,
+    centres: [PointM; 2],
+    junction: PointM,
+    theta_entry_rad: f64,
+    ratio_table: Vec<RatioRow>,
+    length_independent_of_ratio: bool,
+    conclusion: String,
+    shortest: Option<ShortestDocument>,
+    chain_jump: Option<&'a str>,
+    shortest_equal_arcs: Option<ShortestDocument>,
+    summary: Vec<SummaryHandle>,
+}
+
+impl Serialize for TurnAnswer {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let g = &self.geometry;
+        TurnDocument {
+            question: 4,
+            length_m: g.length_m(),
+            radii_m: g.radii_m,
+            angle_rad: g.angles_rad[0],
+            angles_rad: g.angles_rad,
+            entry: g.entry.into(),
+            exit: g.exit.into(),
+            centres: [g.centres[0].into(), g.centres[1].into()],
+            junction: g.junction.into(),
+            theta_entry_rad: g.theta_entry_rad,
+            ratio_table: self
+                .study
+                .rows
+                .iter()
+                .map(|row| RatioRow {
+                    ratio: row.ratio,
+                    radii_m: row.geometry.radii_m,
+                    angle_rad: row.geometry.angles_rad[0],
+                    length_m: row.geometry.length_m(),
+                })
+                .collect(),
+            length_independent_of_ratio: self.study.length_is_independent_of_ratio(),
+            conclusion: self.study.conclusion().to_string(),
+            shortest: self.shortest.as_ref().map(Into::into),
+            chain_jump: self.jump.as_deref(),
+            shortest_equal_arcs: self.shortest_equal_arcs.as_ref().map(Into::into),
+            summary: summary(&self.table, &self.setup.dragon, &self.columns),
+        }
+        .serialize(s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spread_columns_hit_the_paper_times() {
+        assert_eq!(spread_columns(301, 6), vec![0, 60, 120, 180, 240, 300]);
+        assert_eq!(spread_columns(201, 5), vec![0, 50, 100, 150, 200]);
+        assert_eq!(spread_columns(3, 6), vec![0, 1, 2]);
+        assert_eq!(spread_columns(1, 6), vec![0]);
+    }
+
+    #[test]
+    fn bad_input_names_its_key() {
+        let mut c = Config::default();
+        c.turn.ratio = -1.0;
+        let e = TurnQuestion::default()
+            .solve(&c, &crate::question::Quiet)
+            .unwrap_err();
+        assert!(e.is_bad_input());
+        assert_eq!(e.key.as_deref(), Some("turn.ratio"), "{e}");
+    }
+}
