@@ -33,7 +33,8 @@ fn cli_text(question: &str, config_toml: &str) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     let mut doc: Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert!(doc.as_object_mut().unwrap().remove("files").is_some());
+    // Only the questions that write files list them.
+    doc.as_object_mut().unwrap().remove("files");
     // Parsing and writing again keeps every number's bits: the shortest text that reads back
     // as the same f64 is unique.
     doc.to_string()
@@ -56,8 +57,14 @@ fn api_text(address: SocketAddr, question: &str, config: &Value) -> String {
     stream.read_to_end(&mut reply).unwrap();
     let reply = String::from_utf8(reply).unwrap();
     let (head, body) = reply.split_once("\r\n\r\n").unwrap();
-    assert!(head.starts_with("HTTP/1.1 200"), "/api/{question}: {head}\n{body}");
-    if head.to_ascii_lowercase().contains("transfer-encoding: chunked") {
+    assert!(
+        head.starts_with("HTTP/1.1 200"),
+        "/api/{question}: {head}\n{body}"
+    );
+    if head
+        .to_ascii_lowercase()
+        .contains("transfer-encoding: chunked")
+    {
         dechunk(body)
     } else {
         body.to_string()
@@ -80,7 +87,8 @@ fn dechunk(mut body: &str) -> String {
 #[test]
 fn the_cli_the_api_and_the_answers_layer_give_the_same_bytes() {
     let served = Served::start(&[]);
-    let changed_toml = "[dragon]\nbenches = 120\n[coil]\npitch_m = 0.6\n[turn]\nratio = 1.5\nradius_m = 4.2\n";
+    let changed_toml =
+        "[dragon]\nbenches = 120\n[coil]\npitch_m = 0.6\n[turn]\nratio = 1.5\nradius_m = 4.2\n";
     let changed = json!({ "dragon": { "benches": 120 }, "coil": { "pitch_m": 0.6 },
                           "turn": { "ratio": 1.5, "radius_m": 4.2 } });
     for (toml, config) in [("", Value::Null), (changed_toml, changed)] {
@@ -88,7 +96,11 @@ fn the_cli_the_api_and_the_answers_layer_give_the_same_bytes() {
         for asked in Asked::ALL {
             let name = asked.name();
             let layer = asked.document(&in_process).unwrap().to_string();
-            assert_eq!(cli_text(name, toml), layer, "dragon {name} --json with {config}");
+            assert_eq!(
+                cli_text(name, toml),
+                layer,
+                "dragon {name} --json with {config}"
+            );
             assert_eq!(
                 api_text(served.address, name, &config),
                 layer,

@@ -23,6 +23,11 @@ use crate::turn::TurnGeometry;
 
 /// Which way a segment turns.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum TurnSense {
     /// Counterclockwise.
     Left,
@@ -30,8 +35,15 @@ pub enum TurnSense {
     Right,
 }
 
-/// The shape of one segment.
+/// The shape of one segment. With the `serde` feature it is read from a table whose `kind`
+/// names the variant (`spiral_in`, `s_turn`, `spiral_out`, `line`, `arc`), the other keys
+/// being the variant's fields; a key of another kind is refused.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)
+)]
 pub enum SegmentShape {
     /// An Archimedean spiral r = pitch·φ/2π about its centre, coiling inwards from radius
     /// `from_r_m` to `to_r_m`.
@@ -43,16 +55,26 @@ pub enum SegmentShape {
         /// Radius where it ends, 0 ≤ `to_r_m` < `from_r_m`.
         to_r_m: f64,
         /// Sense of travel around the centre.
+        #[cfg_attr(feature = "serde", serde(default = "TurnSense::right"))]
         turn: TurnSense,
         /// The centre (first segment only; later spirals take it from the heading).
+        #[cfg_attr(
+            feature = "serde",
+            serde(rename = "centre", default, skip_serializing_if = "Option::is_none")
+        )]
         centre_m: Option<DVec2>,
         /// Polar angle of the start point about the centre, in degrees (first segment only).
+        #[cfg_attr(
+            feature = "serde",
+            serde(default, skip_serializing_if = "Option::is_none")
+        )]
         start_deg: Option<f64>,
     },
     /// Two tangent arcs from the end of the coil-in spiral before it to the point reflection
     /// of that end through the spiral's centre.
     STurn {
         /// First arc's radius over the second's.
+        #[cfg_attr(feature = "serde", serde(default = "default_s_turn_ratio"))]
         ratio: f64,
     },
     /// The point reflection of the coil-in spiral before the S-turn before it, coiling out
@@ -73,8 +95,29 @@ pub enum SegmentShape {
         /// How far it turns, in degrees (> 0; 360 is a full circle).
         angle_deg: f64,
         /// Which way.
+        #[cfg_attr(feature = "serde", serde(default = "TurnSense::left"))]
         turn: TurnSense,
     },
+}
+
+impl TurnSense {
+    /// Counterclockwise, the default of an arc.
+    pub fn left() -> Self {
+        Self::Left
+    }
+
+    /// Clockwise, the default of a coil-in spiral.
+    pub fn right() -> Self {
+        Self::Right
+    }
+}
+
+/// The radius ratio of an S-turn that does not give one, the contest's.
+pub const DEFAULT_S_TURN_RATIO: f64 = 2.0;
+
+#[cfg(feature = "serde")]
+fn default_s_turn_ratio() -> f64 {
+    DEFAULT_S_TURN_RATIO
 }
 
 impl SegmentShape {
