@@ -32,137 +32,84 @@ fn err<T>(message: impl Into<String>) -> Result<T, SweepError> {
     Err(SweepError(message.into()))
 }
 
-/// A numeric value inside a [`Config`], found by its key.
-enum Slot<'a> {
-    Real(&'a mut f64),
-    Optional(&'a mut Option<f64>),
-    Whole(&'a mut i64),
-}
-
-/// Keys of a table that hold text or lists: named so the error says "not numeric".
-const TEXT_KEYS: [&str; 6] = [
-    "route.name",
-    "route.start",
-    "route.segment",
-    "kind",
-    "turn",
-    "centre",
-];
-
-fn slot<'a>(config: &'a mut Config, key: &str) -> Result<Slot<'a>, SweepError> {
-    let not_numeric = || err(format!("{key}: is not a numeric configuration key"));
-    let unknown = || err(format!("{key}: unknown configuration key"));
-    let (table, field) = key.split_once('.').unwrap_or((key, ""));
-    if table == "route" && config.route.is_none() {
-        config.route = Some(config.route_config());
+/// The configuration as a tree of JSON values, with the contest route written out when `key`
+/// is a `route.*` key and there is no `[route]` table, so the key has something to change.
+fn tree_for(config: &Config, key: &str) -> serde_json::Value {
+    let mut c = config.clone();
+    if key.split('.').next() == Some("route") && c.route.is_none() {
+        c.route = Some(c.route_config());
     }
-    Ok(match (table, field) {
-        ("dragon", "benches") => Slot::Whole(&mut config.dragon.benches),
-        ("dragon", "head_length_m") => Slot::Real(&mut config.dragon.head_length_m),
-        ("dragon", "body_length_m") => Slot::Real(&mut config.dragon.body_length_m),
-        ("dragon", "width_m") => Slot::Real(&mut config.dragon.width_m),
-        ("dragon", "hole_offset_m") => Slot::Real(&mut config.dragon.hole_offset_m),
-        ("coil", "pitch_m") => Slot::Real(&mut config.coil.pitch_m),
-        ("coil", "start_turn") => Slot::Real(&mut config.coil.start_turn),
-        ("coil", "head_speed_m_s") => Slot::Real(&mut config.coil.head_speed_m_s),
-        ("coil", "duration_s") => Slot::Real(&mut config.coil.duration_s),
-        ("coil", "step_s") => Slot::Real(&mut config.coil.step_s),
-        ("turn", "radius_m") => Slot::Real(&mut config.turn.radius_m),
-        ("turn", "pitch_m") => Slot::Real(&mut config.turn.pitch_m),
-        ("turn", "ratio") => Slot::Real(&mut config.turn.ratio),
-        ("turn", "head_speed_m_s") => Slot::Real(&mut config.turn.head_speed_m_s),
-        ("turn", "from_s") => Slot::Real(&mut config.turn.from_s),
-        ("turn", "to_s") => Slot::Real(&mut config.turn.to_s),
-        ("turn", "step_s") => Slot::Real(&mut config.turn.step_s),
-        ("turn", "max_handle_speed_m_s") => Slot::Real(&mut config.turn.max_handle_speed_m_s),
-        ("animate", "fps") => Slot::Real(&mut config.animate.fps),
-        ("animate", "speedup") => Slot::Real(&mut config.animate.speedup),
-        ("animate", "width_px") => Slot::Whole(&mut config.animate.width_px),
-        ("animate", "height_px") => Slot::Whole(&mut config.animate.height_px),
-        ("animate", "from_s") => Slot::Optional(&mut config.animate.from_s),
-        ("animate", "to_s") => Slot::Optional(&mut config.animate.to_s),
-        ("route", _) => {
-            let route = config
-                .route
-                .as_mut()
-                .expect("the route was filled in above");
-            match field {
-                "head_speed_m_s" => Slot::Real(&mut route.head_speed_m_s),
-                "heading_deg" => Slot::Real(&mut route.heading_deg),
-                "clock_segment" => Slot::Whole(&mut route.clock_segment),
-                "max_handle_speed_m_s" => Slot::Real(&mut route.max_handle_speed_m_s),
-                "from_s" => Slot::Optional(&mut route.from_s),
-                "to_s" => Slot::Optional(&mut route.to_s),
-                "step_s" => Slot::Real(&mut route.step_s),
-                _ if TEXT_KEYS.contains(&key) => return not_numeric(),
-                _ => {
-                    let Some((n, seg_field)) = segment_key(field) else {
-                        return unknown();
-                    };
-                    let count = route.segment.len();
-                    let Some(seg) = n.checked_sub(1).and_then(|i| route.segment.get_mut(i)) else {
-                        return err(format!(
-                            "{key}: the route has {count} segments, numbered from 1"
-                        ));
-                    };
-                    match seg_field {
-                        "pitch_m" => Slot::Optional(&mut seg.pitch_m),
-                        "from_r_m" => Slot::Optional(&mut seg.from_r_m),
-                        "to_r_m" => Slot::Optional(&mut seg.to_r_m),
-                        "start_deg" => Slot::Optional(&mut seg.start_deg),
-                        "ratio" => Slot::Optional(&mut seg.ratio),
-                        "length_m" => Slot::Optional(&mut seg.length_m),
-                        "radius_m" => Slot::Optional(&mut seg.radius_m),
-                        "angle_deg" => Slot::Optional(&mut seg.angle_deg),
-                        f if TEXT_KEYS.contains(&f) => return not_numeric(),
-                        _ => return unknown(),
-                    }
-                }
-            }
-        }
-        _ => return unknown(),
-    })
+    serde_json::to_value(&c).expect("a configuration is plain data")
 }
 
-/// `segment[N].field` → (N, field).
-fn segment_key(field: &str) -> Option<(usize, &str)> {
-    let rest = field.strip_prefix("segment[")?;
-    let (n, rest) = rest.split_once(']')?;
-    let f = rest.strip_prefix('.')?;
-    Some((n.parse().ok()?, f))
+/// The JSON pointer of a dotted key (`route.segment[2].radius_m` → `/route/segment/1/radius_m`),
+/// or why it names nothing.
+fn pointer_of(tree: &serde_json::Value, key: &str) -> Result<String, SweepError> {
+    let mut pointer = String::new();
+    let mut at = tree;
+    for part in key.split('.') {
+        let (name, index) = match part.split_once('[') {
+            Some((name, rest)) => {
+                let n = rest
+                    .strip_suffix(']')
+                    .and_then(|n| n.parse::<usize>().ok())
+                    .ok_or_else(|| SweepError(format!("{key}: unknown configuration key")))?;
+                (name, Some(n))
+            }
+            None => (part, None),
+        };
+        at = at
+            .get(name)
+            .ok_or_else(|| SweepError(format!("{key}: unknown configuration key")))?;
+        pointer.push('/');
+        pointer.push_str(name);
+        if let Some(n) = index {
+            let count = at.as_array().map_or(0, Vec::len);
+            at = n.checked_sub(1).and_then(|i| at.get(i)).ok_or_else(|| {
+                SweepError(format!("{key}: the route has {count} segments, numbered from 1"))
+            })?;
+            pointer.push_str(&format!("/{}", n - 1));
+        }
+    }
+    match at {
+        serde_json::Value::Number(_) | serde_json::Value::Null => Ok(pointer),
+        _ => err(format!("{key}: is not a numeric configuration key")),
+    }
 }
 
 /// Set the numeric configuration key `key` (dotted, as in the TOML file) to `value`.
 ///
-/// A `route.*` key on a configuration without a `[route]` table first writes out the contest
-/// route it stands for, so the key has something to change. Whole-number keys
-/// (`dragon.benches`) refuse fractions. The value is not range-checked here:
-/// [`Config::validate`] does that, naming the key.
+/// The key is found in the configuration's own serialised form, the same tree a TOML file
+/// is read into, so every numeric key of every table can be set and no table of keys is kept
+/// beside the configuration. A `route.*` key on a configuration without a `[route]` table
+/// first writes out the contest route it stands for. Whole-number keys (`dragon.benches`)
+/// refuse fractions. The value is not range-checked here: [`Config::validate`] does that,
+/// naming the key.
 pub fn set_key(config: &mut Config, key: &str, value: f64) -> Result<(), SweepError> {
     if !value.is_finite() {
         return err(format!("{key}: must be a finite number, got {value}"));
     }
-    match slot(config, key)? {
-        Slot::Real(v) => *v = value,
-        Slot::Optional(v) => *v = Some(value),
-        Slot::Whole(v) => {
-            if value.fract() != 0.0 || value.abs() > 1e15 {
-                return err(format!("{key}: must be a whole number, got {value}"));
-            }
-            *v = value as i64;
+    let mut tree = tree_for(config, key);
+    let pointer = pointer_of(&tree, key)?;
+    let slot = tree.pointer_mut(&pointer).expect("the pointer was just found");
+    *slot = if slot.is_i64() || slot.is_u64() {
+        if value.fract() != 0.0 || value.abs() > 1e15 {
+            return err(format!("{key}: must be a whole number, got {value}"));
         }
-    }
+        serde_json::Value::from(value as i64)
+    } else {
+        serde_json::Value::from(value)
+    };
+    *config = serde_json::from_value(tree)
+        .map_err(|_| SweepError(format!("{key}: is not a numeric configuration key")))?;
     Ok(())
 }
 
 /// The value of the numeric key `key`, `None` when an optional key is unset.
 pub fn get_key(config: &Config, key: &str) -> Result<Option<f64>, SweepError> {
-    let mut c = config.clone();
-    Ok(match slot(&mut c, key)? {
-        Slot::Real(v) => Some(*v),
-        Slot::Optional(v) => *v,
-        Slot::Whole(v) => Some(*v as f64),
-    })
+    let tree = tree_for(config, key);
+    let pointer = pointer_of(&tree, key)?;
+    Ok(tree.pointer(&pointer).and_then(serde_json::Value::as_f64))
 }
 
 /// What became of one point of a map.
