@@ -161,10 +161,17 @@ impl FlagGroup for RatioFlag {
 /// A route of any shape.
 #[derive(Args, Clone, Debug, Default)]
 pub struct RouteFlag {
-    /// A route file laid over the configuration: its [route] replaces the configuration's,
-    /// its other tables ([dragon], ...) merge key by key, and stderr names what it gave;
-    /// without one, the contest route of question 4.
-    #[arg(long, value_name = "FILE", help_heading = "Input")]
+    /// A route file laid over the configuration: its `[route]` replaces the configuration's,
+    /// its other tables merge key by key. (The `--help` text is given as `help`, where
+    /// clap shows `[route]` as written.)
+    #[arg(
+        long,
+        value_name = "FILE",
+        help_heading = "Input",
+        help = "A route file laid over the configuration: its [route] replaces the configuration's, \
+                its other tables ([dragon], ...) merge key by key, and stderr names what it gave; \
+                without one, the contest route of question 4"
+    )]
     pub route: Option<PathBuf>,
 }
 

@@ -1,5 +1,5 @@
 //! `dragon`: the command line of bench-dragon. A thin shell: it parses arguments, loads the
-//! configuration, calls the library and prints. See the README for every subcommand.
+//! configuration, calls the library and prints. docs/cli.md has every subcommand.
 
 mod cmd;
 mod common;
@@ -74,8 +74,11 @@ enum Command {
         #[command(flatten)]
         flags: AllQuestionsSet,
     },
-    /// The paper's figures, SVG and PNG, in <out>/figures/.
-    #[command(after_help = "Example:\n  dragon plot --lang zh")]
+    /// The paper's figures, SVG and PNG, in `<out>/figures/`.
+    #[command(
+        about = "The paper's figures, SVG and PNG, in <out>/figures/",
+        after_help = "Example:\n  dragon plot --lang zh"
+    )]
     Plot {
         #[command(flatten)]
         args: cmd::plot::PlotArgs,

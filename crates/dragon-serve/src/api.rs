@@ -465,7 +465,7 @@ fn respond(request: Request, reply: Result<Reply, ApiError>) {
     let _ = request.respond(response);
 }
 
-/// Whether a `Host` header names the loopback: localhost, 127.x.y.z or [::1], any port.
+/// Whether a `Host` header names the loopback: `localhost`, `127.x.y.z` or `[::1]`, any port.
 pub fn is_loopback_host(host: &str) -> bool {
     let name = if let Some(rest) = host.strip_prefix('[') {
         rest.split(']').next().unwrap_or("")

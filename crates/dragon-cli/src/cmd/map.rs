@@ -39,8 +39,12 @@ pub struct MapArgs {
     /// max-speed.head_speed_m_s, perform.head_speed_limit_m_s or perform.first_contact_s.
     #[arg(long, value_name = "ANSWER")]
     pub z: Option<String>,
-    /// Compute only the K-th of N interleaved parts (1 ≤ K ≤ N) into <out>/map-K-of-N.csv.
-    #[arg(long, value_name = "K/N")]
+    /// Compute only the K-th of N interleaved parts into `<out>/map-K-of-N.csv`.
+    #[arg(
+        long,
+        value_name = "K/N",
+        help = "Compute only the K-th of N interleaved parts (1 ≤ K ≤ N) into <out>/map-K-of-N.csv"
+    )]
     pub shard: Option<String>,
     /// Join the CSVs of shards (or of any parts of one map) into map.csv and its figures.
     #[arg(long, value_name = "FILE", num_args = 1.., conflicts_with_all = ["x", "y", "z", "shard", "resume"])]

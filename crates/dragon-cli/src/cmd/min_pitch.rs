@@ -24,9 +24,13 @@ const SCAN_MIN_TOL_M: f64 = 1e-6;
 /// Flags of `dragon min-pitch`.
 #[derive(Args, Clone, Debug, Default)]
 pub struct MinPitchArgs {
-    /// Evaluate every pitch FROM, FROM+STEP, … TO (metres) in parallel, print the feasible
-    /// intervals and write them with every point to <out>/min_pitch_scan.csv.
-    #[arg(long, value_name = "FROM:TO:STEP")]
+    /// Evaluate a range of pitches in parallel into `<out>/min_pitch_scan.csv`.
+    #[arg(
+        long,
+        value_name = "FROM:TO:STEP",
+        help = "Evaluate every pitch FROM, FROM+STEP, … TO (metres) in parallel, print the feasible \
+                intervals and write them with every point to <out>/min_pitch_scan.csv"
+    )]
     pub scan: Option<String>,
     /// With --scan, also find each pitch's smallest separation on the way in (slower).
     #[arg(long)]
