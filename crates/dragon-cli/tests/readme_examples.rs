@@ -9,7 +9,7 @@
 //!
 //! The command must exit 0 within [`TIME_LIMIT`]. A block too slow to run here is skipped only
 //! when its info string carries [`SKIP_MARKER`] (```` ```text skip-test ````), so a skip is
-//! visible in the README itself. The same rules are written in the README's "Development".
+//! visible in the README itself. The same rules are written in the README's "Working on it".
 
 use std::path::Path;
 use std::time::Duration;
@@ -391,4 +391,197 @@ fn blocks_are_found_by_their_command_and_markers_are_checked() {
     assert!(examples("README", "```text\n$ dragon coil | head\n```\n").is_err());
     assert!(examples("README", "```text\n$ dragon coil\n$ dragon turn\n```\n").is_err());
     assert!(examples("README", "```text\n$ dragonfly\n```\n").is_err());
+}
+
+/// The lines of `text` outside fenced code blocks, with their 1-based numbers.
+fn prose_lines(text: &str) -> Vec<(usize, &str)> {
+    let mut fenced = false;
+    let mut prose = Vec::new();
+    for (at, line) in text.lines().enumerate() {
+        if line.trim_start().starts_with("```") {
+            fenced = !fenced;
+        } else if !fenced {
+            prose.push((at + 1, line));
+        }
+    }
+    prose
+}
+
+/// The targets of the Markdown links and images on one line, outside inline code.
+fn link_targets(line: &str) -> Vec<&str> {
+    let mut targets = Vec::new();
+    for (k, piece) in line.split('`').enumerate() {
+        if k % 2 == 1 {
+            continue;
+        }
+        let mut rest = piece;
+        while let Some(at) = rest.find("](") {
+            let after = &rest[at + 2..];
+            let Some(end) = after.find(')') else { break };
+            targets.push(&after[..end]);
+            rest = &after[end..];
+        }
+    }
+    targets
+}
+
+/// The anchor GitHub gives a heading: lower case, only letters, digits, `-` and `_` kept,
+/// spaces turned into `-`.
+fn heading_anchor(heading: &str) -> String {
+    heading
+        .trim()
+        .to_lowercase()
+        .chars()
+        .filter(|c| c.is_alphanumeric() || matches!(c, '-' | '_' | ' '))
+        .map(|c| if c == ' ' { '-' } else { c })
+        .collect()
+}
+
+/// The anchors of every heading of a Markdown page (duplicates numbered as GitHub does).
+fn anchors(text: &str) -> Vec<String> {
+    let mut found: Vec<String> = Vec::new();
+    for (_, line) in prose_lines(text) {
+        let Some(heading) = line.strip_prefix('#') else {
+            continue;
+        };
+        let heading = heading.trim_start_matches('#');
+        if !heading.starts_with(' ') {
+            continue;
+        }
+        let base = heading_anchor(heading);
+        let n = found
+            .iter()
+            .filter(|a| {
+                **a == base
+                    || a.strip_prefix(&format!("{base}-"))
+                        .is_some_and(|k| k.parse::<usize>().is_ok())
+            })
+            .count();
+        found.push(if n == 0 { base } else { format!("{base}-{n}") });
+    }
+    found
+}
+
+#[test]
+fn every_relative_link_of_the_pages_points_at_a_file_and_heading_that_exist() {
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let mut broken = Vec::new();
+    let mut checked = 0;
+    for (name, text) in pages(&repo) {
+        let (file, dir) = if name == "README" {
+            ("README.md".to_owned(), repo.clone())
+        } else {
+            (name.clone(), repo.join("docs"))
+        };
+        for (line, prose) in prose_lines(&text) {
+            for target in link_targets(prose) {
+                if target.contains("://") || target.starts_with("mailto:") {
+                    continue;
+                }
+                checked += 1;
+                let (path, anchor) = target.split_once('#').unwrap_or((target, ""));
+                let linked = if path.is_empty() {
+                    repo.join(&file)
+                } else {
+                    dir.join(path)
+                };
+                if !linked.exists() {
+                    broken.push(format!("{file} line {line}: `{target}`: no file {path}"));
+                    continue;
+                }
+                if anchor.is_empty() {
+                    continue;
+                }
+                let page = std::fs::read_to_string(&linked).unwrap_or_default();
+                if !anchors(&page).iter().any(|a| a == anchor) {
+                    broken.push(format!(
+                        "{file} line {line}: `{target}`: no heading with the anchor #{anchor}"
+                    ));
+                }
+            }
+        }
+    }
+    assert!(
+        checked > 0,
+        "no relative link found: the link check checks nothing"
+    );
+    assert!(
+        broken.is_empty(),
+        "{} broken links:\n{}",
+        broken.len(),
+        broken.join("\n")
+    );
+}
+
+#[test]
+fn headings_get_the_anchors_github_gives_them() {
+    assert_eq!(
+        heading_anchor(" `dragon coil` — question 1"),
+        "dragon-coil--question-1"
+    );
+    assert_eq!(
+        heading_anchor(" The live explorer: `dragon serve`"),
+        "the-live-explorer-dragon-serve"
+    );
+    assert_eq!(
+        anchors("# A\n```toml\n# not a heading\n```\n## A\n#hashtag\n"),
+        ["a", "a-1"]
+    );
+    assert_eq!(
+        link_targets("see [x](a.md#b), ![y](p.png) and `[z](not.md)`"),
+        ["a.md#b", "p.png"]
+    );
+}
+
+#[test]
+fn every_crate_root_opens_with_a_paragraph_saying_what_the_crate_is() {
+    let crates = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut missing = Vec::new();
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&crates).unwrap() {
+        let dir = entry.unwrap().path();
+        let Some(root) = ["src/lib.rs", "src/main.rs"]
+            .iter()
+            .map(|f| dir.join(f))
+            .find(|p| p.exists())
+        else {
+            continue;
+        };
+        seen += 1;
+        let text = std::fs::read_to_string(&root).unwrap();
+        let first = text.lines().next().unwrap_or("");
+        let said = first.strip_prefix("//! ").map(str::trim).unwrap_or("");
+        if said.split_whitespace().count() < 3 {
+            missing.push(root.strip_prefix(&crates).unwrap().display().to_string());
+        }
+    }
+    assert!(
+        seen >= 7,
+        "found only {seen} crates under {}",
+        crates.display()
+    );
+    assert!(
+        missing.is_empty(),
+        "these crate roots do not open with a `//!` paragraph saying what the crate is: {}",
+        missing.join(", ")
+    );
+}
+
+#[test]
+fn the_ci_runs_the_readme_test_command() {
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let readme = std::fs::read_to_string(repo.join("README.md")).unwrap();
+    let after = &readme[readme
+        .find("Run the tests")
+        .expect("the README says `Run the tests` above its test command")..];
+    let start = after
+        .find("```sh\n")
+        .expect("a ```sh block after `Run the tests`")
+        + 6;
+    let command = after[start..].lines().next().unwrap().trim();
+    let ci = std::fs::read_to_string(repo.join(".ci/run")).unwrap();
+    assert!(
+        ci.lines().any(|l| l.trim() == command),
+        ".ci/run does not run the README's test command `{command}`"
+    );
 }

@@ -1,7 +1,7 @@
 //! `dragon map` as a Slurm job array, on a real one-node cluster.
 //!
 //! `scripts/slurm-local.sh` starts munged, slurmctld and slurmd for this host; the array
-//! script the README shows (`examples/slurm/map.sbatch`, the same file) runs as a 4-task array
+//! script docs/maps.md shows (`examples/slurm/map.sbatch`, the same file) runs as a 4-task array
 //! over a 40-point map. One task is cancelled with `scancel` while it runs, so it writes only
 //! the points it finished; `--merge` then refuses the incomplete set. The task is submitted
 //! again on its own, resumes from its partial file and computes only the missing points, and
@@ -50,14 +50,14 @@ fn sh_block_after<'a>(text: &'a str, marker: &str) -> Option<&'a str> {
 }
 
 #[test]
-fn the_readme_shows_the_array_script_that_the_cluster_test_runs() {
+fn the_maps_page_shows_the_array_script_that_the_cluster_test_runs() {
     let script = std::fs::read_to_string(repo().join("examples/slurm/map.sbatch")).unwrap();
-    let readme = std::fs::read_to_string(repo().join("README.md")).unwrap();
-    let shown = sh_block_after(&readme, "examples/slurm/map.sbatch")
-        .expect("the README shows examples/slurm/map.sbatch in a ```sh block after its name");
+    let page = std::fs::read_to_string(repo().join("docs/maps.md")).unwrap();
+    let shown = sh_block_after(&page, "examples/slurm/map.sbatch")
+        .expect("docs/maps.md shows examples/slurm/map.sbatch in a ```sh block after its name");
     assert_eq!(
         shown, script,
-        "the README's copy of examples/slurm/map.sbatch differs from the file"
+        "docs/maps.md's copy of examples/slurm/map.sbatch differs from the file"
     );
 }
 
