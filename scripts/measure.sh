@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Measure what the README promises about time, on this machine, and write the table the docs
+# Measure what the docs promise about time, on this machine, and write the table the docs
 # link (docs/timings.md by default): the release build from scratch, `dragon solve`, the
 # max-speed map, `dragon perform` on the figure-eight route and, with --tests, the first
 # `cargo test --workspace`. Each command's wall time and CPU time (user + system) come from

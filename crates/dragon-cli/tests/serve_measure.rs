@@ -1,5 +1,5 @@
 //! Measurements of the explorer in headless chromium, not run by default (`--ignored`):
-//! the README's screenshots and the page's frame rate while it plays the contest dragon.
+//! the screenshots of README.md and docs/cli.md and the page's frame rate while it plays the contest dragon.
 //!
 //! ```sh
 //! cargo test --release -p dragon-cli --test serve_measure -- --ignored --nocapture
