@@ -585,3 +585,31 @@ fn the_ci_runs_the_readme_test_command() {
         ".ci/run does not run the README's test command `{command}`"
     );
 }
+
+#[test]
+fn the_readme_table_lists_every_subcommand_of_dragon_help() {
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let readme = std::fs::read_to_string(repo.join("README.md")).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_dragon"))
+        .arg("--help")
+        .output()
+        .unwrap();
+    let help = String::from_utf8_lossy(&out.stdout);
+    let commands: Vec<&str> = help
+        .lines()
+        .skip_while(|l| !l.starts_with("Commands:"))
+        .skip(1)
+        .take_while(|l| l.starts_with("  "))
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|name| *name != "help")
+        .collect();
+    assert!(commands.len() > 10, "read no subcommands from:\n{help}");
+    let missing: Vec<&&str> = commands
+        .iter()
+        .filter(|name| !readme.contains(&format!("| `dragon {name}` |")))
+        .collect();
+    assert!(
+        missing.is_empty(),
+        "the README's subcommand table lacks {missing:?}"
+    );
+}
