@@ -65,7 +65,6 @@ impl Question for MaxSpeedQuestion {
     const NAME: &'static str = "max-speed";
 
     fn solve(&self, config: &Config, _: &dyn Progress) -> Result<MaxSpeedAnswer, Problem> {
-        config.validate()?;
         let limit = config.turn.max_handle_speed_m_s;
         let mut setup = config.turnaround()?;
         let mut shortest = None;

@@ -66,7 +66,9 @@ fn pointer_of(tree: &serde_json::Value, key: &str) -> Result<String, SweepError>
         if let Some(n) = index {
             let count = at.as_array().map_or(0, Vec::len);
             at = n.checked_sub(1).and_then(|i| at.get(i)).ok_or_else(|| {
-                SweepError(format!("{key}: the route has {count} segments, numbered from 1"))
+                SweepError(format!(
+                    "{key}: the route has {count} segments, numbered from 1"
+                ))
             })?;
             pointer.push_str(&format!("/{}", n - 1));
         }
@@ -91,7 +93,9 @@ pub fn set_key(config: &mut Config, key: &str, value: f64) -> Result<(), SweepEr
     }
     let mut tree = tree_for(config, key);
     let pointer = pointer_of(&tree, key)?;
-    let slot = tree.pointer_mut(&pointer).expect("the pointer was just found");
+    let slot = tree
+        .pointer_mut(&pointer)
+        .expect("the pointer was just found");
     *slot = if slot.is_i64() || slot.is_u64() {
         if value.fract() != 0.0 || value.abs() > 1e15 {
             return err(format!("{key}: must be a whole number, got {value}"));

@@ -50,7 +50,6 @@ impl Question for TurnQuestion {
     const NAME: &'static str = "turn";
 
     fn solve(&self, config: &Config, _: &dyn Progress) -> Result<TurnAnswer, Problem> {
-        config.validate()?;
         let (setup, geometry) = turn_geometry(config)?;
         let t = &config.turn;
         let table = turn_table(&setup, t.from_s, t.to_s, t.step_s)?;

@@ -1,11 +1,13 @@
-//! What every subcommand shares: the common flags, the loaded configuration, the error type
-//! with its exit code, atomic output, and the paper-style summary tables.
+//! What every subcommand shares: where the configuration comes from, the loaded configuration,
+//! the error type with its exit code, atomic output, and the paper-style summary tables.
 
 use std::path::{Path, PathBuf};
 
 use dragon_core::{Dragon, StateTable};
 use dragon_io::Config;
 use dragon_io::layers::Layers;
+
+use crate::flags::{MotionKeys, Settings};
 
 pub use dragon_answers::Problem;
 use dragon_answers::ProblemKind;
@@ -19,42 +21,25 @@ pub fn exit_code(problem: &Problem) -> i32 {
     }
 }
 
-/// Which configuration section the flags `--pitch` and `--head-speed` refer to.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Section {
-    /// `[coil]`: questions 1–3.
-    Coil,
-    /// `[turn]`: questions 4–5.
-    Turn,
-}
-
-/// The settings the flags give (see `flags.rs` for the flags themselves): `None` leaves the
-/// configuration's value.
+/// Where the configuration comes from and where results go: what the file flags give.
 #[derive(Clone, Debug, Default)]
-pub struct CommonArgs {
+pub struct Sources {
     /// TOML configuration file.
     pub config: Option<PathBuf>,
+    /// A TOML file laid over the configuration: its `[route]` replaces the configuration's,
+    /// its other tables merge key by key.
+    pub route: Option<PathBuf>,
     /// Print exactly one JSON document on stdout instead of tables.
     pub json: bool,
     /// Directory for result files.
     pub out: PathBuf,
-    /// dragon.benches.
-    pub benches: Option<i64>,
-    /// dragon.width_m.
-    pub width: Option<f64>,
-    /// coil.pitch_m or turn.pitch_m, by [`Section`].
-    pub pitch: Option<f64>,
-    /// coil.head_speed_m_s or turn.head_speed_m_s, by [`Section`].
-    pub head_speed: Option<f64>,
-    /// coil.start_turn.
-    pub start_turn: Option<f64>,
-    /// turn.radius_m.
-    pub radius: Option<f64>,
-    /// turn.ratio.
-    pub ratio: Option<f64>,
-    /// A TOML file laid over the configuration: its `[route]` replaces the configuration's,
-    /// its other tables merge key by key.
-    pub route: Option<PathBuf>,
+}
+
+impl Sources {
+    /// The tables of `--config` with every table of `--route` laid over them.
+    pub fn layers(&self) -> Result<Layers, Problem> {
+        Ok(Layers::load(self.config.as_deref(), self.route.as_deref())?)
+    }
 }
 
 /// The configuration and output settings of one run.
@@ -68,110 +53,61 @@ pub struct Context {
     pub out_dir: PathBuf,
 }
 
-impl CommonArgs {
-    /// Load the configuration, apply the flags for `section`, and validate.
-    pub fn context(&self, section: Section) -> Result<Context, Problem> {
-        let layers = self.layers()?;
-        let mut config = layers.config()?;
-        let d = &mut config.dragon;
-        if let Some(v) = self.benches {
-            d.benches = v;
-        }
-        if let Some(v) = self.width {
-            d.width_m = v;
-        }
-        match section {
-            Section::Coil => {
-                if let Some(v) = self.pitch {
-                    config.coil.pitch_m = v;
-                }
-                if let Some(v) = self.head_speed {
-                    config.coil.head_speed_m_s = v;
-                }
-            }
-            Section::Turn => {
-                if let Some(v) = self.pitch {
-                    config.turn.pitch_m = v;
-                }
-                if let Some(v) = self.head_speed {
-                    config.turn.head_speed_m_s = v;
-                }
-            }
-        }
-        if let Some(v) = self.start_turn {
-            config.coil.start_turn = v;
-        }
-        if let Some(v) = self.radius {
-            config.turn.radius_m = v;
-        }
-        if let Some(v) = self.ratio {
-            config.turn.ratio = v;
-        }
-        config.validate()?;
-        if self.out.exists() && !self.out.is_dir() {
+impl Context {
+    /// Read the configuration of `sources`, let `flags` write into it (`--pitch` and
+    /// `--head-speed` in the section `motion`), and validate it once.
+    pub fn build(
+        sources: &Sources,
+        motion: MotionKeys,
+        flags: impl FnOnce(&mut Settings),
+    ) -> Result<Self, Problem> {
+        let layers = sources.layers()?;
+        let mut settings = Settings {
+            config: layers.config()?,
+            motion,
+            written: Vec::new(),
+        };
+        flags(&mut settings);
+        settings.config.validate()?;
+        if sources.out.exists() && !sources.out.is_dir() {
             return Err(Problem::bad_input(
                 "--out",
-                format!("{} is a file, not a directory", self.out.display()),
+                format!("{} is a file, not a directory", sources.out.display()),
             ));
         }
-        if let Some(line) = self.taken_line(&layers, section) {
+        if let Some(line) = taken_line(sources, &layers, &settings.written) {
             emit_err(&line);
         }
-        Ok(Context {
-            config,
-            json: self.json,
-            out_dir: self.out.clone(),
+        Ok(Self {
+            config: settings.config,
+            json: sources.json,
+            out_dir: sources.out.clone(),
         })
     }
 }
 
-impl CommonArgs {
-    /// The tables of `--config` with every table of `--route` laid over them.
-    pub fn layers(&self) -> Result<Layers, Problem> {
-        Ok(Layers::load(self.config.as_deref(), self.route.as_deref())?)
-    }
-
-    /// The configuration keys the flags set, each with its flag, for `section`.
-    fn flag_keys(&self, section: Section) -> Vec<(&'static str, &'static str)> {
-        let (pitch, speed) = match section {
-            Section::Coil => ("coil.pitch_m", "coil.head_speed_m_s"),
-            Section::Turn => ("turn.pitch_m", "turn.head_speed_m_s"),
-        };
-        [
-            (self.benches.is_some(), "dragon.benches", "--benches"),
-            (self.width.is_some(), "dragon.width_m", "--width"),
-            (self.pitch.is_some(), pitch, "--pitch"),
-            (self.head_speed.is_some(), speed, "--head-speed"),
-            (self.start_turn.is_some(), "coil.start_turn", "--start-turn"),
-            (self.radius.is_some(), "turn.radius_m", "--radius"),
-            (self.ratio.is_some(), "turn.ratio", "--ratio"),
-        ]
-        .into_iter()
-        .filter(|(given, _, _)| *given)
-        .map(|(_, key, flag)| (key, flag))
-        .collect()
-    }
-
-    /// The stderr line naming what `--route FILE` gave (`dragon: from routes/parade.toml:
-    /// dragon.benches = 50, [route] (5 segments)`), a key a flag overrides marked so; `None`
-    /// without `--route`.
-    fn taken_line(&self, layers: &Layers, section: Section) -> Option<String> {
-        let path = self.route.as_ref()?;
-        let flags = self.flag_keys(section);
-        let named: Vec<String> = layers
-            .taken
-            .iter()
-            .map(|t| match flags.iter().find(|(key, _)| *key == t.key) {
-                Some((_, flag)) => format!("{t} (overridden by {flag})"),
-                None => t.to_string(),
-            })
-            .collect();
-        Some(format!(
-            "dragon: from {}: {}",
-            path.display(),
-            named.join(", ")
-        ))
-    }
+/// The stderr line naming what `--route FILE` gave (`dragon: from routes/parade.toml:
+/// dragon.benches = 50, [route] (5 segments)`), a key a flag overrides marked so; `None`
+/// without `--route`.
+fn taken_line(
+    sources: &Sources,
+    layers: &Layers,
+    written: &[(&'static str, &'static str)],
+) -> Option<String> {
+    let path = sources.route.as_ref()?;
+    let named: Vec<String> = layers
+        .taken
+        .iter()
+        .map(|t| match written.iter().find(|(key, _)| *key == t.key) {
+            Some((_, flag)) => format!("{t} (overridden by {flag})"),
+            None => t.to_string(),
+        })
+        .collect();
+    Some(format!(
+        "dragon: from {}: {}",
+        path.display(),
+        named.join(", ")
+    ))
 }
 
 impl Context {

@@ -1,17 +1,60 @@
 //! The configuration flags, in groups under their help headings. Each subcommand takes only
-//! the groups that apply to it, so its `--help` lists no flag it would ignore; the groups
-//! together fill one [`CommonArgs`].
+//! the groups that apply to it, so its `--help` lists no flag it would ignore. A group writes
+//! its own keys into the configuration ([`FlagGroup::apply`]); the set of groups a subcommand
+//! takes declares which section `--pitch` and `--head-speed` write ([`MotionKeys`]), and the
+//! configuration is validated once, after every flag is in.
 
 use std::path::PathBuf;
 
 use clap::Args;
+use dragon_io::Config;
 
-use crate::common::CommonArgs;
+use crate::common::{Context, Problem, Sources};
 
-/// One group of flags: it writes the values given into the common settings.
+/// Which section `--pitch` and `--head-speed` write: `[coil]` for questions 1–3, `[turn]` for
+/// questions 4–5 and the route commands.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MotionKeys {
+    /// `coil.pitch_m` and `coil.head_speed_m_s`.
+    Coil,
+    /// `turn.pitch_m` and `turn.head_speed_m_s`.
+    Turn,
+}
+
+/// The configuration the flags write into, and which key each flag given has set (for the
+/// line that names what a route file gave and which flag overrides it).
+pub struct Settings {
+    /// The configuration, flags applied as they come.
+    pub config: Config,
+    /// The section of `--pitch` and `--head-speed`.
+    pub motion: MotionKeys,
+    /// (key, flag) of every flag given.
+    pub written: Vec<(&'static str, &'static str)>,
+}
+
+impl Settings {
+    /// Write `value`, when the flag `flag` gave one, into the key `key` at `slot`.
+    pub fn put<T>(
+        &mut self,
+        value: Option<T>,
+        flag: &'static str,
+        key: &'static str,
+        slot: impl FnOnce(&mut Config) -> &mut T,
+    ) {
+        if let Some(v) = value {
+            *slot(&mut self.config) = v;
+            self.written.push((key, flag));
+        }
+    }
+}
+
+/// One group of flags.
 pub trait FlagGroup {
-    /// Copy the flags given into `common`.
-    fn apply(&self, common: &mut CommonArgs);
+    /// Where the configuration comes from and where results go, if the group says.
+    fn sources(&self, _: &mut Sources) {}
+
+    /// Write the keys this group's flags give.
+    fn apply(&self, _: &mut Settings) {}
 }
 
 /// The configuration file and where the results go.
@@ -34,10 +77,10 @@ pub struct FileFlags {
 }
 
 impl FlagGroup for FileFlags {
-    fn apply(&self, common: &mut CommonArgs) {
-        common.config.clone_from(&self.config);
-        common.json = self.json;
-        common.out.clone_from(&self.out);
+    fn sources(&self, to: &mut Sources) {
+        to.config.clone_from(&self.config);
+        to.json = self.json;
+        to.out.clone_from(&self.out);
     }
 }
 
@@ -65,9 +108,13 @@ pub struct DragonFlags {
 }
 
 impl FlagGroup for DragonFlags {
-    fn apply(&self, common: &mut CommonArgs) {
-        common.benches = self.benches;
-        common.width = self.width;
+    fn apply(&self, to: &mut Settings) {
+        to.put(self.benches, "--benches", "dragon.benches", |c| {
+            &mut c.dragon.benches
+        });
+        to.put(self.width, "--width", "dragon.width_m", |c| {
+            &mut c.dragon.width_m
+        });
     }
 }
 
@@ -95,9 +142,31 @@ pub struct MotionFlags {
 }
 
 impl FlagGroup for MotionFlags {
-    fn apply(&self, common: &mut CommonArgs) {
-        common.pitch = self.pitch;
-        common.head_speed = self.head_speed;
+    fn apply(&self, to: &mut Settings) {
+        match to.motion {
+            MotionKeys::Coil => {
+                to.put(self.pitch, "--pitch", "coil.pitch_m", |c| {
+                    &mut c.coil.pitch_m
+                });
+                to.put(
+                    self.head_speed,
+                    "--head-speed",
+                    "coil.head_speed_m_s",
+                    |c| &mut c.coil.head_speed_m_s,
+                );
+            }
+            MotionKeys::Turn => {
+                to.put(self.pitch, "--pitch", "turn.pitch_m", |c| {
+                    &mut c.turn.pitch_m
+                });
+                to.put(
+                    self.head_speed,
+                    "--head-speed",
+                    "turn.head_speed_m_s",
+                    |c| &mut c.turn.head_speed_m_s,
+                );
+            }
+        }
     }
 }
 
@@ -115,8 +184,10 @@ pub struct StartFlag {
 }
 
 impl FlagGroup for StartFlag {
-    fn apply(&self, common: &mut CommonArgs) {
-        common.start_turn = self.start_turn;
+    fn apply(&self, to: &mut Settings) {
+        to.put(self.start_turn, "--start-turn", "coil.start_turn", |c| {
+            &mut c.coil.start_turn
+        });
     }
 }
 
@@ -134,8 +205,10 @@ pub struct RadiusFlag {
 }
 
 impl FlagGroup for RadiusFlag {
-    fn apply(&self, common: &mut CommonArgs) {
-        common.radius = self.radius;
+    fn apply(&self, to: &mut Settings) {
+        to.put(self.radius, "--radius", "turn.radius_m", |c| {
+            &mut c.turn.radius_m
+        });
     }
 }
 
@@ -153,8 +226,8 @@ pub struct RatioFlag {
 }
 
 impl FlagGroup for RatioFlag {
-    fn apply(&self, common: &mut CommonArgs) {
-        common.ratio = self.ratio;
+    fn apply(&self, to: &mut Settings) {
+        to.put(self.ratio, "--ratio", "turn.ratio", |c| &mut c.turn.ratio);
     }
 }
 
@@ -176,14 +249,18 @@ pub struct RouteFlag {
 }
 
 impl FlagGroup for RouteFlag {
-    fn apply(&self, common: &mut CommonArgs) {
-        common.route.clone_from(&self.route);
+    fn sources(&self, to: &mut Sources) {
+        to.route.clone_from(&self.route);
     }
 }
 
-/// A set of groups, as one flattened struct that fills the common settings.
+/// No flags of a subcommand's own.
+impl FlagGroup for () {}
+
+/// A set of groups, as one flattened struct, and the section its `--pitch` and
+/// `--head-speed` write.
 macro_rules! flag_set {
-    ($(#[$doc:meta])* $name:ident { $($field:ident: $group:ty),* $(,)? }) => {
+    ($(#[$doc:meta])* $name:ident ($motion:ident) { $($field:ident: $group:ty),* $(,)? }) => {
         $(#[$doc])*
         #[derive(Args, Clone, Debug, Default)]
         pub struct $name {
@@ -195,11 +272,34 @@ macro_rules! flag_set {
         }
 
         impl $name {
-            /// The common settings these flags give.
-            pub fn common(&self) -> CommonArgs {
-                let mut common = CommonArgs::default();
-                $(self.$field.apply(&mut common);)*
-                common
+            /// Which section `--pitch` and `--head-speed` write.
+            pub const MOTION: MotionKeys = MotionKeys::$motion;
+
+            /// Where the configuration comes from and where results go.
+            pub fn sources(&self) -> Sources {
+                let mut sources = Sources::default();
+                $(self.$field.sources(&mut sources);)*
+                sources
+            }
+
+            /// The run's context: the configuration read, these flags and the subcommand's
+            /// own (`own`) written into it, then validated once.
+            pub fn context(&self, own: &dyn FlagGroup) -> Result<Context, Problem> {
+                self.context_for(Self::MOTION, own)
+            }
+
+            /// [`Self::context`] with `--pitch` and `--head-speed` in the section `motion`
+            /// (a map asks the question of its answer kind).
+            pub fn context_for(
+                &self,
+                motion: MotionKeys,
+                own: &dyn FlagGroup,
+            ) -> Result<Context, Problem> {
+                let sources = self.sources();
+                Context::build(&sources, motion, |settings| {
+                    $(self.$field.apply(settings);)*
+                    own.apply(settings);
+                })
             }
         }
     };
@@ -207,12 +307,12 @@ macro_rules! flag_set {
 
 flag_set! {
     /// Questions 1 and 2: the coil in.
-    CoilSet { files: FileFlags, dragon: DragonFlags, motion: MotionFlags, start: StartFlag }
+    CoilSet (Coil) { files: FileFlags, dragon: DragonFlags, motion: MotionFlags, start: StartFlag }
 }
 
 flag_set! {
     /// Question 3: the coil in to the turnaround circle.
-    PitchSet {
+    PitchSet (Coil) {
         files: FileFlags,
         dragon: DragonFlags,
         motion: MotionFlags,
@@ -223,12 +323,12 @@ flag_set! {
 
 flag_set! {
     /// Question 4: the turnaround.
-    TurnSet { files: FileFlags, dragon: DragonFlags, motion: MotionFlags, radius: RadiusFlag, ratio: RatioFlag }
+    TurnSet (Turn) { files: FileFlags, dragon: DragonFlags, motion: MotionFlags, radius: RadiusFlag, ratio: RatioFlag }
 }
 
 flag_set! {
     /// Question 5 and the commands that follow any route.
-    RouteSet {
+    RouteSet (Turn) {
         files: FileFlags,
         dragon: DragonFlags,
         motion: MotionFlags,
@@ -240,7 +340,7 @@ flag_set! {
 
 flag_set! {
     /// Every question at once.
-    AllQuestionsSet {
+    AllQuestionsSet (Coil) {
         files: FileFlags,
         dragon: DragonFlags,
         motion: MotionFlags,
@@ -252,7 +352,7 @@ flag_set! {
 
 flag_set! {
     /// Every setting: the maps and the explorer vary any of them.
-    EverySet {
+    EverySet (Turn) {
         files: FileFlags,
         dragon: DragonFlags,
         motion: MotionFlags,

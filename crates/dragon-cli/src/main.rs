@@ -7,7 +7,7 @@ mod flags;
 
 use clap::{Parser, Subcommand};
 
-use common::{Problem, Section};
+use common::Problem;
 use flags::{AllQuestionsSet, CoilSet, EverySet, PitchSet, RouteSet, TurnSet};
 
 /// Exact motion of a bench dragon (板凳龙): positions, speeds, collisions, turnaround.
@@ -159,40 +159,18 @@ enum Command {
 
 fn run(cli: Cli) -> Result<(), Problem> {
     match &cli.command {
-        Command::Coil { args, flags } => {
-            cmd::coil::run(args, flags.common().context(Section::Coil)?)
-        }
-        Command::Collide { args, flags } => {
-            cmd::collide::run(args, flags.common().context(Section::Coil)?)
-        }
-        Command::MinPitch { args, flags } => {
-            cmd::min_pitch::run(args, flags.common().context(Section::Coil)?)
-        }
-        Command::Turn { args, flags } => {
-            cmd::turn::run(args, flags.common().context(Section::Turn)?)
-        }
-        Command::MaxSpeed { args, flags } => {
-            cmd::max_speed::run(args, flags.common().context(Section::Turn)?)
-        }
-        Command::Solve { args, flags } => {
-            cmd::solve::run(args, flags.common().context(Section::Coil)?)
-        }
-        Command::Plot { args, flags } => {
-            cmd::plot::run(args, flags.common().context(Section::Coil)?)
-        }
-        Command::Animate { args, flags } => {
-            cmd::animate::run(args, flags.common().context(Section::Turn)?)
-        }
-        Command::Perform { args, flags } => {
-            cmd::perform::run(args, flags.common().context(Section::Turn)?)
-        }
-        Command::Tempo { args, flags } => {
-            cmd::tempo::run(args, flags.common().context(Section::Turn)?)
-        }
-        Command::Map { args, flags } => cmd::map::run(args, &flags.common()),
-        Command::FloorPlan { args, flags } => {
-            cmd::floor_plan::run(args, flags.common().context(Section::Turn)?)
-        }
+        Command::Coil { args, flags } => cmd::coil::run(args, flags.context(args)?),
+        Command::Collide { args, flags } => cmd::collide::run(args, flags.context(&())?),
+        Command::MinPitch { args, flags } => cmd::min_pitch::run(args, flags.context(&())?),
+        Command::Turn { args, flags } => cmd::turn::run(args, flags.context(args)?),
+        Command::MaxSpeed { args, flags } => cmd::max_speed::run(args, flags.context(args)?),
+        Command::Solve { args, flags } => cmd::solve::run(args, flags.context(&())?),
+        Command::Plot { args, flags } => cmd::plot::run(args, flags.context(&())?),
+        Command::Animate { args, flags } => cmd::animate::run(args, flags.context(args)?),
+        Command::Perform { args, flags } => cmd::perform::run(args, flags.context(&())?),
+        Command::Tempo { args, flags } => cmd::tempo::run(args, flags.context(args)?),
+        Command::Map { args, flags } => cmd::map::run(args, flags),
+        Command::FloorPlan { args, flags } => cmd::floor_plan::run(args, flags.context(&())?),
         Command::Completions { shell } => {
             use clap::CommandFactory as _;
             let mut out = Vec::new();
@@ -202,8 +180,8 @@ fn run(cli: Cli) -> Result<(), Problem> {
         }
         Command::Man { command, dir } => man_pages(command.as_deref(), dir.as_deref()),
         Command::Serve { args, flags } => {
-            let common = flags.common();
-            cmd::serve::run(args, common.context(Section::Coil)?, &common)
+            let ctx = flags.context_for(flags::MotionKeys::Coil, &())?;
+            cmd::serve::run(args, ctx, &flags.sources())
         }
     }
 }

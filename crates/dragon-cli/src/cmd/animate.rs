@@ -47,16 +47,7 @@ fn input(key: &str, reason: String) -> Problem {
 
 /// Sample the performance and write `performance.gif` and `performance.html`.
 pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, Problem> {
-    // Flags override the [animate] table; the configuration then validates the result.
-    let mut config = ctx.config.clone();
-    let a = &mut config.animate;
-    a.fps = args.fps.unwrap_or(a.fps);
-    a.speedup = args.speedup.unwrap_or(a.speedup);
-    a.width_px = args.frame_width.unwrap_or(a.width_px);
-    a.height_px = args.frame_height.unwrap_or(a.height_px);
-    a.from_s = args.from.or(a.from_s);
-    a.to_s = args.to.or(a.to_s);
-    config.validate()?;
+    let config = &ctx.config;
     // On a [route] the default range is the route's span; otherwise the question-4 table's.
     let route = match &config.route {
         Some(_) => Some(config.performance()?),
@@ -142,4 +133,28 @@ pub fn run(args: &AnimateArgs, ctx: Context) -> Result<(), Problem> {
         emit(&format!("wrote {}\n", f.display()));
     }
     Ok(())
+}
+
+impl crate::flags::FlagGroup for AnimateArgs {
+    fn apply(&self, to: &mut crate::flags::Settings) {
+        to.put(self.fps, "--fps", "animate.fps", |c| &mut c.animate.fps);
+        to.put(self.speedup, "--speedup", "animate.speedup", |c| {
+            &mut c.animate.speedup
+        });
+        to.put(self.frame_width, "--frame-width", "animate.width_px", |c| {
+            &mut c.animate.width_px
+        });
+        to.put(
+            self.frame_height,
+            "--frame-height",
+            "animate.height_px",
+            |c| &mut c.animate.height_px,
+        );
+        to.put(self.from.map(Some), "--from", "animate.from_s", |c| {
+            &mut c.animate.from_s
+        });
+        to.put(self.to.map(Some), "--to", "animate.to_s", |c| {
+            &mut c.animate.to_s
+        });
+    }
 }

@@ -31,14 +31,7 @@ pub struct CoilResult {
 }
 
 /// Compute question 1 and write its files.
-pub fn compute(args: &CoilArgs, ctx: &mut Context) -> Result<CoilResult, Problem> {
-    if let Some(d) = args.duration {
-        ctx.config.coil.duration_s = d;
-    }
-    if let Some(s) = args.step {
-        ctx.config.coil.step_s = s;
-    }
-    ctx.config.validate()?;
+pub fn compute(args: &CoilArgs, ctx: &Context) -> Result<CoilResult, Problem> {
     let setup = ctx.config.coil_in()?;
     let table = coil_table(&setup, ctx.config.coil.duration_s, ctx.config.coil.step_s)?;
     let dragon = setup.dragon;
@@ -71,8 +64,8 @@ pub fn compute(args: &CoilArgs, ctx: &mut Context) -> Result<CoilResult, Problem
 }
 
 /// Run `dragon coil`.
-pub fn run(args: &CoilArgs, mut ctx: Context) -> Result<(), Problem> {
-    let result = compute(args, &mut ctx)?;
+pub fn run(args: &CoilArgs, ctx: Context) -> Result<(), Problem> {
+    let result = compute(args, &ctx)?;
     let dragon = ctx.dragon()?;
     let handles = dragon.summary_handles();
     if ctx.json {
@@ -108,8 +101,7 @@ pub fn run(args: &CoilArgs, mut ctx: Context) -> Result<(), Problem> {
 
 /// Question 1's part of `dragon solve`.
 pub fn part(ctx: &Context) -> Result<Part, Problem> {
-    let mut ctx = ctx.clone();
-    let result = compute(&CoilArgs::default(), &mut ctx)?;
+    let result = compute(&CoilArgs::default(), ctx)?;
     let dragon = ctx.dragon()?;
     let markdown = summary_table(
         &result.table,
@@ -128,4 +120,13 @@ pub fn part(ctx: &Context) -> Result<Part, Problem> {
         ),
         files: result.files,
     })
+}
+
+impl crate::flags::FlagGroup for CoilArgs {
+    fn apply(&self, to: &mut crate::flags::Settings) {
+        to.put(self.duration, "--duration", "coil.duration_s", |c| {
+            &mut c.coil.duration_s
+        });
+        to.put(self.step, "--step", "coil.step_s", |c| &mut c.coil.step_s);
+    }
 }

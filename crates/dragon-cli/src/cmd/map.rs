@@ -22,7 +22,8 @@ use rayon::prelude::*;
 use serde_json::{Value, json};
 
 use crate::cmd::plot::plot_problem;
-use crate::common::{CommonArgs, Context, Problem, Section, emit, print_json};
+use crate::common::{Context, Problem, emit, print_json};
+use crate::flags::{EverySet, MotionKeys};
 
 /// Set by Ctrl-C or SIGTERM: no new point is started, the finished ones are written.
 static STOP: AtomicBool = AtomicBool::new(false);
@@ -454,9 +455,9 @@ fn merge(files: &[PathBuf], ctx: &Context) -> Result<(), Problem> {
 }
 
 /// Run `dragon map`.
-pub fn run(args: &MapArgs, common: &CommonArgs) -> Result<(), Problem> {
+pub fn run(args: &MapArgs, flags: &EverySet) -> Result<(), Problem> {
     if !args.merge.is_empty() {
-        return merge(&args.merge, &common.context(Section::Turn)?);
+        return merge(&args.merge, &flags.context(&())?);
     }
     let x = args.x.as_deref().ok_or_else(|| {
         Problem::bad_input("--x", "required (KEY=FROM:TO:STEP), or --merge FILE...")
@@ -485,11 +486,11 @@ pub fn run(args: &MapArgs, common: &CommonArgs) -> Result<(), Problem> {
         None => None,
     };
     // `--pitch` and `--head-speed` mean the coil's for questions 2-3, the turn's otherwise.
-    let section = match answer {
-        Answer::CollideTime | Answer::MinPitch => Section::Coil,
-        _ => Section::Turn,
+    let motion = match answer {
+        Answer::CollideTime | Answer::MinPitch => MotionKeys::Coil,
+        _ => MotionKeys::Turn,
     };
-    let ctx = common.context(section)?;
+    let ctx = flags.context_for(motion, &())?;
     let configuration = configuration_json(&ctx.config);
     let mut done: BTreeMap<usize, MapRow> = BTreeMap::new();
     let mut prior_cpu_s = 0.0;

@@ -39,11 +39,8 @@ pub type RatioRow = dragon_answers::max_speed::SpeedRatioRow;
 /// Compute question 5 and write the `--profile` CSV; the answer and the files written.
 pub fn compute(
     args: &MaxSpeedArgs,
-    ctx: &mut Context,
+    ctx: &Context,
 ) -> Result<(MaxSpeedAnswer, Vec<PathBuf>), Problem> {
-    if let Some(v) = args.limit {
-        ctx.config.turn.max_handle_speed_m_s = v;
-    }
     let turn = match (args.min_head_speed, args.shortest) {
         (Some(v), _) => TurnChoice::ShortestAllowing(v),
         (None, true) => TurnChoice::Shortest,
@@ -181,11 +178,11 @@ fn run_on_route(args: &MaxSpeedArgs, ctx: &Context) -> Result<(), Problem> {
 }
 
 /// Run `dragon max-speed`.
-pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), Problem> {
+pub fn run(args: &MaxSpeedArgs, ctx: Context) -> Result<(), Problem> {
     if ctx.config.route.is_some() {
         return run_on_route(args, &ctx);
     }
-    let (r, files) = compute(args, &mut ctx)?;
+    let (r, files) = compute(args, &ctx)?;
     if ctx.json {
         let mut doc = document(&r)?;
         doc["files"] = json!(files);
@@ -209,8 +206,7 @@ pub fn run(args: &MaxSpeedArgs, mut ctx: Context) -> Result<(), Problem> {
 
 /// Question 5's part of `dragon solve`.
 pub fn part(ctx: &Context) -> Result<(Part, MaxSpeed), Problem> {
-    let mut ctx = ctx.clone();
-    let (r, files) = compute(&MaxSpeedArgs::default(), &mut ctx)?;
+    let (r, files) = compute(&MaxSpeedArgs::default(), ctx)?;
     let mut markdown = prose_markdown(&answer_text(&r));
     markdown.push_str(&render_rows(&ratio_table(&r.ratios), true));
     // A blank line ends the table, which would otherwise take the notes in as rows.
@@ -226,4 +222,15 @@ pub fn part(ctx: &Context) -> Result<(Part, MaxSpeed), Problem> {
         files,
     };
     Ok((part, r.answer))
+}
+
+impl crate::flags::FlagGroup for MaxSpeedArgs {
+    fn apply(&self, to: &mut crate::flags::Settings) {
+        // On a [route] the limit is the route's, checked where it is used.
+        if to.config.route.is_none() {
+            to.put(self.limit, "--limit", "turn.max_handle_speed_m_s", |c| {
+                &mut c.turn.max_handle_speed_m_s
+            });
+        }
+    }
 }

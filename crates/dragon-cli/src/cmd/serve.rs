@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use clap::Args;
 use dragon_serve::Server;
 
-use crate::common::{CommonArgs, Context, Problem};
+use crate::common::{Context, Problem, Sources};
 
 /// Flags of `dragon serve`.
 #[derive(Args, Clone, Debug)]
@@ -26,8 +26,8 @@ pub struct ServeArgs {
 
 /// Run `dragon serve`. The page starts from the tables of `--config` with every table of
 /// `--route` laid over them, as every subcommand reads them (`ctx` has checked them).
-pub fn run(args: &ServeArgs, _ctx: Context, common: &CommonArgs) -> Result<(), Problem> {
-    let initial = common.layers()?.json()?;
+pub fn run(args: &ServeArgs, _ctx: Context, sources: &Sources) -> Result<(), Problem> {
+    let initial = sources.layers()?.json()?;
     let host = args.host.trim_start_matches('[').trim_end_matches(']');
     let address = if host.contains(':') {
         format!("[{host}]:{}", args.port)

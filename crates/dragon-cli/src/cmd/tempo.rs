@@ -37,23 +37,39 @@ pub struct TempoArgs {
     pub no_table: bool,
 }
 
-/// Apply the flags to `[tempo]`.
-pub fn apply(args: &TempoArgs, ctx: &mut Context) {
-    let t = &mut ctx.config.tempo;
-    if let Some(a) = args.max_accel {
-        t.max_handle_accel_m_s2 = a;
-    }
-    if let Some(v) = args.max_handle_speed {
-        t.max_handle_speed_m_s = Some(v);
-    }
-    if let Some(v) = args.max_head_speed {
-        t.max_head_speed_m_s = Some(v);
-    }
-    if args.flying {
-        t.from_rest = false;
-    }
-    if let Some(s) = args.station_step {
-        t.station_step_m = s;
+/// The flags write the keys of `[tempo]`.
+impl crate::flags::FlagGroup for TempoArgs {
+    fn apply(&self, to: &mut crate::flags::Settings) {
+        to.put(
+            self.max_accel,
+            "--max-accel",
+            "tempo.max_handle_accel_m_s2",
+            |c| &mut c.tempo.max_handle_accel_m_s2,
+        );
+        to.put(
+            self.max_handle_speed.map(Some),
+            "--max-handle-speed",
+            "tempo.max_handle_speed_m_s",
+            |c| &mut c.tempo.max_handle_speed_m_s,
+        );
+        to.put(
+            self.max_head_speed.map(Some),
+            "--max-head-speed",
+            "tempo.max_head_speed_m_s",
+            |c| &mut c.tempo.max_head_speed_m_s,
+        );
+        to.put(
+            self.flying.then_some(false),
+            "--flying",
+            "tempo.from_rest",
+            |c| &mut c.tempo.from_rest,
+        );
+        to.put(
+            self.station_step,
+            "--station-step",
+            "tempo.station_step_m",
+            |c| &mut c.tempo.station_step_m,
+        );
     }
 }
 
@@ -95,8 +111,7 @@ pub fn figure_profile(p: &Performance, plan: &TempoPlan, accel: f64) -> TempoPro
 }
 
 /// Run `dragon tempo`.
-pub fn run(args: &TempoArgs, mut ctx: Context) -> Result<(), Problem> {
-    apply(args, &mut ctx);
+pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
     let started = std::time::Instant::now();
     let answer = TempoQuestion.solve(&ctx.config, &Quiet)?;
     let (p, plan, limits) = (&answer.performance, &answer.plan, &answer.limits);

@@ -37,18 +37,8 @@ pub fn setup(ctx: &Context) -> Result<Turnaround, Problem> {
 /// Compute question 4 and write result4.xlsx; the answer and the files written.
 pub fn compute(
     args: &TurnArgs,
-    ctx: &mut Context,
+    ctx: &Context,
 ) -> Result<(TurnAnswer, Vec<std::path::PathBuf>), Problem> {
-    let t = &mut ctx.config.turn;
-    if let Some(v) = args.from {
-        t.from_s = v;
-    }
-    if let Some(v) = args.to {
-        t.to_s = v;
-    }
-    if let Some(v) = args.step {
-        t.step_s = v;
-    }
     let question = TurnQuestion {
         shortest: args.shortest,
     };
@@ -128,8 +118,8 @@ fn shortest_text(s: &ShortestTurn, base: &TurnGeometry) -> String {
 }
 
 /// Run `dragon turn`.
-pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), Problem> {
-    let (r, files) = compute(args, &mut ctx)?;
+pub fn run(args: &TurnArgs, ctx: Context) -> Result<(), Problem> {
+    let (r, files) = compute(args, &ctx)?;
     let dragon = r.setup.dragon;
     let handles = dragon.summary_handles();
     let g = &r.geometry;
@@ -167,12 +157,11 @@ pub fn run(args: &TurnArgs, mut ctx: Context) -> Result<(), Problem> {
 
 /// Question 4's part of `dragon solve` (with the shortest turn).
 pub fn part(ctx: &Context) -> Result<(Part, Option<ShortestTurn>), Problem> {
-    let mut ctx = ctx.clone();
     let args = TurnArgs {
         shortest: true,
         ..TurnArgs::default()
     };
-    let (r, files) = compute(&args, &mut ctx)?;
+    let (r, files) = compute(&args, ctx)?;
     let dragon = r.setup.dragon;
     let mut markdown = render_rows(&geometry_rows(&r.geometry), true);
     markdown.push('\n');
@@ -210,4 +199,12 @@ pub fn part(ctx: &Context) -> Result<(Part, Option<ShortestTurn>), Problem> {
         files,
     };
     Ok((part, r.shortest))
+}
+
+impl crate::flags::FlagGroup for TurnArgs {
+    fn apply(&self, to: &mut crate::flags::Settings) {
+        to.put(self.from, "--from", "turn.from_s", |c| &mut c.turn.from_s);
+        to.put(self.to, "--to", "turn.to_s", |c| &mut c.turn.to_s);
+        to.put(self.step, "--step", "turn.step_s", |c| &mut c.turn.step_s);
+    }
 }
