@@ -73,10 +73,9 @@ fn rear_margin_grip(route: &Route, spacing_m: f64, front_sigma_m: f64) -> Option
     let grip = route.tangent(back).dot(e);
     let mut margin = f64::INFINITY;
     for (index, segment) in route.segments().iter().enumerate() {
-        let Segment::Arc(piece) = segment else {
+        let Some(&arc) = segment.circle() else {
             continue;
         };
-        let arc = piece.arc;
         let away = arc.centre - front;
         let dist = away.length();
         if dist == 0.0 {

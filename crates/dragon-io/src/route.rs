@@ -33,7 +33,7 @@ pub struct RouteConfig {
     /// Table step.
     pub step_s: f64,
     /// The segments in travel order.
-    pub segment: Vec<SegmentConfig>,
+    pub segment: Vec<SegmentTable>,
 }
 
 impl Default for RouteConfig {
@@ -53,33 +53,11 @@ impl Default for RouteConfig {
     }
 }
 
-/// One `[[route.segment]]`: `kind` and the keys of that kind.
-#[derive(Clone, Debug, Default, Deserialize, PartialEq, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct SegmentConfig {
-    /// `spiral_in`, `s_turn`, `spiral_out`, `line` or `arc`.
-    pub kind: String,
-    /// Spiral pitch (`spiral_in`).
-    pub pitch_m: Option<f64>,
-    /// Start radius (`spiral_in`).
-    pub from_r_m: Option<f64>,
-    /// End radius (`spiral_in`, `spiral_out`).
-    pub to_r_m: Option<f64>,
-    /// `left` or `right` (`spiral_in`, `arc`).
-    pub turn: Option<String>,
-    /// Centre (`spiral_in`, first segment only).
-    pub centre: Option<[f64; 2]>,
-    /// Polar angle of the start about the centre (`spiral_in`, first segment only).
-    pub start_deg: Option<f64>,
-    /// First arc radius over second (`s_turn`).
-    pub ratio: Option<f64>,
-    /// Length (`line`).
-    pub length_m: Option<f64>,
-    /// Radius (`arc`).
-    pub radius_m: Option<f64>,
-    /// Angle turned, degrees (`arc`).
-    pub angle_deg: Option<f64>,
-}
+/// One `[[route.segment]]` as written: a table whose `kind` names a [`SegmentShape`] variant
+/// and whose other keys are that variant's fields. It is read into the shape when the route
+/// is described, so a fault is named `route.segment[N].field`; the kinds and their keys are
+/// declared once, by the shape's own deserialisation.
+pub type SegmentTable = serde_json::Map<String, serde_json::Value>;
 
 fn key_error(n: usize, field: &str, reason: impl Into<String>) -> ConfigError {
     ConfigError::Value {
@@ -98,110 +76,68 @@ fn route_error(e: RouteError) -> ConfigError {
     }
 }
 
-impl SegmentConfig {
-    /// The keys given, by name.
-    fn given(&self) -> [(&'static str, bool); 10] {
-        [
-            ("pitch_m", self.pitch_m.is_some()),
-            ("from_r_m", self.from_r_m.is_some()),
-            ("to_r_m", self.to_r_m.is_some()),
-            ("turn", self.turn.is_some()),
-            ("centre", self.centre.is_some()),
-            ("start_deg", self.start_deg.is_some()),
-            ("ratio", self.ratio.is_some()),
-            ("length_m", self.length_m.is_some()),
-            ("radius_m", self.radius_m.is_some()),
-            ("angle_deg", self.angle_deg.is_some()),
-        ]
-    }
+/// The segment kinds, as a description names them.
+const KINDS: &str = "spiral_in, s_turn, spiral_out, line or arc";
 
-    /// The shape, checking that the kind is known, its required keys are there and no key of
-    /// another kind is.
-    fn shape(&self, n: usize) -> Result<SegmentShape, ConfigError> {
-        let (allowed, required): (&[&str], &[&str]) = match self.kind.as_str() {
-            "spiral_in" => (
-                &[
-                    "pitch_m",
-                    "from_r_m",
-                    "to_r_m",
-                    "turn",
-                    "centre",
-                    "start_deg",
-                ],
-                &["pitch_m", "from_r_m", "to_r_m"],
-            ),
-            "s_turn" => (&["ratio"], &[]),
-            "spiral_out" => (&["to_r_m"], &["to_r_m"]),
-            "line" => (&["length_m"], &["length_m"]),
-            "arc" => (
-                &["radius_m", "angle_deg", "turn"],
-                &["radius_m", "angle_deg"],
-            ),
-            other => {
-                return Err(key_error(
-                    n,
-                    "kind",
-                    format!(
-                        "unknown kind {other:?}; expected spiral_in, s_turn, spiral_out, line or arc"
-                    ),
-                ));
-            }
-        };
-        for (key, present) in self.given() {
-            if present && !allowed.contains(&key) {
-                return Err(key_error(
-                    n,
-                    key,
-                    format!("is not a key of a {} segment", self.kind),
-                ));
-            }
+/// The shape of segment `n` (from 1), or the key at fault and why, in the route's words.
+fn shape_of(n: usize, table: &SegmentTable) -> Result<SegmentShape, ConfigError> {
+    let value = serde_json::Value::Object(table.clone());
+    let kind = table.get("kind").and_then(serde_json::Value::as_str);
+    serde_path_to_error::deserialize(&value).map_err(|e| {
+        let field = e.path().to_string();
+        let message = e.inner().to_string();
+        let quoted = |m: &str| m.split('`').nth(1).unwrap_or_default().to_string();
+        let kind_name = kind.unwrap_or("segment");
+        if message.starts_with("missing field `kind`") {
+            key_error(n, "kind", format!("a segment needs a kind: {KINDS}"))
+        } else if message.starts_with("unknown variant") && kind.is_some() && field == "." {
+            key_error(
+                n,
+                "kind",
+                format!("unknown kind {:?}; expected {KINDS}", quoted(&message)),
+            )
+        } else if message.starts_with("missing field") {
+            key_error(
+                n,
+                &quoted(&message),
+                format!("a {kind_name} segment needs it"),
+            )
+        } else if message.starts_with("unknown field") {
+            key_error(
+                n,
+                &quoted(&message),
+                format!("is not a key of a {kind_name} segment"),
+            )
+        } else if field == "turn" {
+            let got = table
+                .get("turn")
+                .map_or_else(String::new, |v| v.to_string());
+            key_error(
+                n,
+                "turn",
+                format!("must be \"left\" or \"right\", got {got}"),
+            )
+        } else if field == "kind" || field == "." {
+            key_error(n, "kind", format!("must be one of {KINDS}"))
+        } else {
+            let got = table
+                .get(&field)
+                .map_or_else(String::new, |v| v.to_string());
+            let wanted = if field == "centre" {
+                "a point [x, y] in metres"
+            } else {
+                "a number"
+            };
+            key_error(n, &field, format!("must be {wanted}, got {got}"))
         }
-        for key in required {
-            if !self.given().iter().any(|(k, p)| k == key && *p) {
-                return Err(key_error(
-                    n,
-                    key,
-                    format!("a {} segment needs it", self.kind),
-                ));
-            }
-        }
-        let turn = |default: TurnSense| -> Result<TurnSense, ConfigError> {
-            match self.turn.as_deref() {
-                None => Ok(default),
-                Some("left") => Ok(TurnSense::Left),
-                Some("right") => Ok(TurnSense::Right),
-                Some(other) => Err(key_error(
-                    n,
-                    "turn",
-                    format!("must be \"left\" or \"right\", got {other:?}"),
-                )),
-            }
-        };
-        let v = |x: Option<f64>| x.unwrap_or(f64::NAN);
-        Ok(match self.kind.as_str() {
-            "spiral_in" => SegmentShape::SpiralIn {
-                pitch_m: v(self.pitch_m),
-                from_r_m: v(self.from_r_m),
-                to_r_m: v(self.to_r_m),
-                turn: turn(TurnSense::Right)?,
-                centre_m: self.centre.map(DVec2::from),
-                start_deg: self.start_deg,
-            },
-            "s_turn" => SegmentShape::STurn {
-                ratio: self.ratio.unwrap_or(2.0),
-            },
-            "spiral_out" => SegmentShape::SpiralOut {
-                to_r_m: v(self.to_r_m),
-            },
-            "line" => SegmentShape::Line {
-                length_m: v(self.length_m),
-            },
-            _ => SegmentShape::Arc {
-                radius_m: v(self.radius_m),
-                angle_deg: v(self.angle_deg),
-                turn: turn(TurnSense::Left)?,
-            },
-        })
+    })
+}
+
+/// A segment shape as the table a description writes.
+fn table_of(shape: &SegmentShape) -> SegmentTable {
+    match serde_json::to_value(shape) {
+        Ok(serde_json::Value::Object(table)) => table,
+        _ => unreachable!("a segment shape serialises to a table"),
     }
 }
 
@@ -212,7 +148,7 @@ impl RouteConfig {
             .segment
             .iter()
             .enumerate()
-            .map(|(k, s)| s.shape(k + 1))
+            .map(|(k, s)| shape_of(k + 1, s))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(RouteDescription {
             start_m: DVec2::from(self.start),
@@ -231,33 +167,27 @@ impl Config {
         }
         let t = &self.turn;
         let far = 10.0 * t.pitch_m;
-        let seg = |kind: &str| SegmentConfig {
-            kind: kind.into(),
-            ..SegmentConfig::default()
-        };
         RouteConfig {
             name: Some("contest route of question 4".into()),
             head_speed_m_s: t.head_speed_m_s,
             clock_segment: 2,
             max_handle_speed_m_s: t.max_handle_speed_m_s,
             step_s: t.step_s,
-            segment: vec![
-                SegmentConfig {
-                    pitch_m: Some(t.pitch_m),
-                    from_r_m: Some(far),
-                    to_r_m: Some(t.radius_m),
-                    turn: Some("right".into()),
-                    ..seg("spiral_in")
+            segment: [
+                SegmentShape::SpiralIn {
+                    pitch_m: t.pitch_m,
+                    from_r_m: far,
+                    to_r_m: t.radius_m,
+                    turn: TurnSense::Right,
+                    centre_m: None,
+                    start_deg: None,
                 },
-                SegmentConfig {
-                    ratio: Some(t.ratio),
-                    ..seg("s_turn")
-                },
-                SegmentConfig {
-                    to_r_m: Some(far),
-                    ..seg("spiral_out")
-                },
-            ],
+                SegmentShape::STurn { ratio: t.ratio },
+                SegmentShape::SpiralOut { to_r_m: far },
+            ]
+            .iter()
+            .map(table_of)
+            .collect(),
             ..RouteConfig::default()
         }
     }

@@ -140,6 +140,16 @@ impl Segment {
         matches!(self, Self::Spiral(_))
     }
 
+    /// The circle of constant curvature the segment runs along, if it has one: where the
+    /// rear handle of a bench whose front is across the circle can be pulled over to the far
+    /// side (a chain jump). A spiral's curvature changes along it, so it has none.
+    pub fn circle(&self) -> Option<&crate::arc::Arc> {
+        match self {
+            Self::Arc(a) => Some(&a.arc),
+            Self::Spiral(_) | Self::Line(_) => None,
+        }
+    }
+
     /// The centre of an arc or spiral, for people setting it out on the ground.
     pub fn centre(&self) -> Option<DVec2> {
         match self {
