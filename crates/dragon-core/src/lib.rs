@@ -5,6 +5,7 @@
 //! the spiral centre at the origin.
 
 pub mod arc;
+pub mod cancel;
 pub mod chain;
 pub mod collide;
 pub mod contact;
@@ -28,6 +29,7 @@ pub mod turn;
 pub(crate) mod testutil;
 
 pub use arc::Arc;
+pub use cancel::{Cancel, Cancelled};
 pub use chain::{Formation, Handle, Motion, PlaceError};
 pub use collide::{Collider, PairFilter, Separation};
 pub use contact::{Contact, ContactOptions, ContactSearch, first_contact};

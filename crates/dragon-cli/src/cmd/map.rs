@@ -152,8 +152,11 @@ fn evaluate(spec: &MapSpec, base: &Config, index: usize) -> MapRow {
 fn evaluate_within(spec: &MapSpec, base: &Config, index: usize, budget: Duration) -> MapRow {
     let (tx, rx) = std::sync::mpsc::channel();
     let (spec_owned, base_owned) = (spec.clone(), base.clone());
+    // The same budget stops the solver's searches, so a point given up on does not go on
+    // computing on its thread.
+    let cancel = dragon_core::Cancel::after(budget);
     let spawned = std::thread::Builder::new().spawn(move || {
-        let _ = tx.send(evaluate(&spec_owned, &base_owned, index));
+        let _ = tx.send(cancel.run(|| evaluate(&spec_owned, &base_owned, index)));
     });
     let (x, y) = spec.point(index);
     let failed = |reason: String| MapRow {

@@ -55,6 +55,7 @@ mod walk;
 pub use bounds::{BenchMotion, closing_rate_bound};
 pub use refine::{VALLEY_SPAN_S, VALLEY_TRIGGER_M};
 
+use crate::cancel::{Cancel, Cancelled};
 use crate::chain::{Formation, Motion, PlaceError};
 use crate::collide::{Feature, PairFilter, Separation};
 use crate::dragon::Dragon;
@@ -83,6 +84,9 @@ pub struct ContactOptions {
     pub pairs: PairFilter,
     /// Give up after this many steps (a guard against endless grazes).
     pub max_steps: usize,
+    /// Stop when this says so (by default the token of [`Cancel::current`], which never
+    /// cancels unless a caller installed one).
+    pub cancel: Cancel,
 }
 
 impl Default for ContactOptions {
@@ -96,6 +100,7 @@ impl Default for ContactOptions {
             max_step_s: 2.0,
             pairs: PairFilter::All,
             max_steps: 5_000_000,
+            cancel: Cancel::current(),
         }
     }
 }
@@ -107,6 +112,11 @@ pub enum ContactError {
     Place(PlaceError),
     /// The step limit was reached at this time.
     StepLimit {
+        /// Where the walk was.
+        time_s: f64,
+    },
+    /// The search was stopped by its [`Cancel`] token at this time.
+    Cancelled {
         /// Where the walk was.
         time_s: f64,
     },
@@ -127,6 +137,9 @@ impl std::fmt::Display for ContactError {
                     f,
                     "the contact search reached its step limit at t = {time_s} s"
                 )
+            }
+            Self::Cancelled { time_s } => {
+                write!(f, "the contact search was stopped at t = {time_s} s: {Cancelled}")
             }
         }
     }
@@ -296,6 +309,9 @@ impl ContactSearch {
             valleys += 1;
             if steps + valleys >= opts.max_steps {
                 return Err(ContactError::StepLimit { time_s: at });
+            }
+            if opts.cancel.is_cancelled() {
+                return Err(ContactError::Cancelled { time_s: at });
             }
             from = at;
         }

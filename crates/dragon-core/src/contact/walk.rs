@@ -375,6 +375,9 @@ impl ContactSearch {
             if self.walk.steps >= opts.max_steps {
                 return Err(ContactError::StepLimit { time_s: t });
             }
+            if self.walk.steps % 64 == 63 && opts.cancel.is_cancelled() {
+                return Err(ContactError::Cancelled { time_s: t });
+            }
             let mut dt = self.walk.budget(opts).min(t1_s - t);
             if self.walk.focus.is_none() && dt < t1_s - t {
                 self.walk.try_focus(level, dt, t1_s, opts);

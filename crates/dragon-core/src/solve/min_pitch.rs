@@ -309,6 +309,10 @@ pub fn min_pitch_with(
     let mut bracket = None;
     let mut last_infeasible: Option<PitchEval> = None;
     'scan: for chunk in grid.chunks(opts.batch.max(1)) {
+        opts.contact
+            .cancel
+            .check()
+            .map_err(|e| InputError::new(Quantity::PitchSearchStep, e.to_string()))?;
         let evals = evaluate(chunk);
         evaluations += evals.len();
         for e in evals {

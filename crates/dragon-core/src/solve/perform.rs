@@ -223,7 +223,10 @@ pub fn perform(
     // Check the whole dragon can stand at both ends before the long work.
     motion.formation_at(t0)?;
     motion.formation_at(t1)?;
+    let cancel = crate::Cancel::current();
+    let stopped = |time_s| PerformError::Contact(ContactError::Cancelled { time_s });
     let chain_jump = chain_jump(p, &motion, t0, t1)?;
+    cancel.check().map_err(|_| stopped(t0))?;
     progress(Stage::ChainJumps, 1.0);
     let end_s = chain_jump.map_or(t1, |j| j.time_s);
     let windows = if end_s > t0 {
@@ -231,12 +234,14 @@ pub fn perform(
     } else {
         Vec::new()
     };
+    cancel.check().map_err(|_| stopped(t0))?;
     progress(Stage::Contacts, 1.0);
     let speed_peak = match chain_jump {
         None => Some(speed_peak_over(&motion, s0, s1)?),
         Some(_) => None,
     };
     let head_speed_limit_m_s = speed_peak.map(|s| p.max_handle_speed_m_s / s.ratio);
+    cancel.check().map_err(|_| stopped(t0))?;
     progress(Stage::Speeds, 1.0);
     let found = footprint(&motion, s0, s1)?;
     progress(Stage::Footprint, 1.0);

@@ -42,7 +42,9 @@ pub fn termination(setup: &CoilIn, opts: &ContactOptions) -> Result<Outcome, Inp
         .first_contact(&motion, 0.0, t_centre, opts)
         .map_err(|e| match e {
             ContactError::Place(p) => InputError::new(Quantity::StartTurn, p.to_string()),
-            ContactError::StepLimit { .. } => InputError::new(Quantity::CoilPitch, e.to_string()),
+            ContactError::StepLimit { .. } | ContactError::Cancelled { .. } => {
+                InputError::new(Quantity::CoilPitch, e.to_string())
+            }
         })?;
     let Some(contact) = found else {
         return Ok(Outcome::ReachesCentre { time_s: t_centre });

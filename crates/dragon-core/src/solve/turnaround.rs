@@ -396,6 +396,9 @@ pub fn shortest_turn(
         };
         scan.push((r, free));
         k += 1;
+        crate::Cancel::current()
+            .check()
+            .map_err(|e| InputError::new(Quantity::ShortestScanStep, e.to_string()))?;
     }
     if !scan[0].1 {
         let j = jump_at(setup.radius_m)?.map(Obstacle::Jump);
