@@ -9,8 +9,8 @@ mod serve_support;
 use std::path::{Path, PathBuf};
 
 use common::dragon;
-use dragon_serve::client::Client;
 use serde_json::json;
+use serve_support::client::Client;
 use serve_support::Served;
 
 fn repo() -> PathBuf {

@@ -7,8 +7,8 @@ mod serve_support;
 
 use std::process::Command;
 
-use dragon_serve::client::Client;
 use serde_json::{Value, json};
+use serve_support::client::Client;
 use serve_support::Served;
 
 /// `dragon <args> --json` in a temporary directory, with `files` removed.

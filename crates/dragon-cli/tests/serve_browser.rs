@@ -10,8 +10,8 @@ mod serve_support;
 
 use std::time::Duration;
 
-use dragon_serve::client::Client;
 use serde_json::{Value, json};
+use serve_support::client::Client;
 use serve_support::Served;
 use serve_support::webdriver::{Browser, browser_or_skip, decode_png};
 

@@ -11,7 +11,11 @@
 use std::time::Instant;
 
 use dragon_serve::Server;
-use dragon_serve::client::Client;
+#[allow(dead_code)]
+#[path = "../tests/support/client.rs"]
+mod client;
+
+use client::Client;
 use serde_json::json;
 
 fn main() {

@@ -1,21 +1,30 @@
-//! The HTTP server: a listener, a pool of worker threads that each take the next request
-//! from tiny_http's queue, and a stop flag that ends them all within a tenth of a second.
+//! The HTTP server: a listener, a tokio runtime, and hyper serving the [`crate::service`]
+//! on each connection, with a time limit on every request's head; a stop flag ends it.
 //!
-//! tiny_http reads requests on its own small thread pool and queues them; the workers here
-//! answer the fast ones (formations, the page) and pass the slow ones (the questions, first
-//! contacts, workbooks) to a few threads of their own through a bounded queue, so a
-//! minimum-pitch search never holds up the formations other clients ask for.
+//! Accepting never gives up: a failure to accept (the process out of open files, say) closes
+//! the oldest idle connection, waits a moment and tries again. The number of connections is
+//! bounded ([`crate::connections`]), and so is what each class of answers takes on
+//! ([`crate::shed`]).
 
 use std::net::{SocketAddr, TcpListener, ToSocketAddrs};
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc;
-use std::sync::{Arc, Mutex};
-use std::time::Duration;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
 
-use crate::api::{Api, Limits, SlowJob};
+use axum::body::Body;
+use hyper::server::conn::http1;
+use hyper_util::rt::{TokioIo, TokioTimer};
 
-/// How long a worker waits for a request before it looks at the stop flag again.
+use crate::api::Api;
+use crate::connections::{Connections, fitting_limit};
+use crate::host::HostPolicy;
+use crate::limits::Limits;
+use crate::service::{Shared, router};
+
+/// How often the stop flag is looked at.
 const POLL: Duration = Duration::from_millis(100);
+/// How long requests in progress at a stop may take to finish.
+const DRAIN: Duration = Duration::from_secs(5);
 
 /// Why the server could not start.
 #[derive(Debug)]
@@ -53,11 +62,13 @@ impl std::error::Error for ServeError {}
 
 /// A bound server, ready to run.
 pub struct Server {
-    http: Arc<tiny_http::Server>,
+    listener: TcpListener,
     address: SocketAddr,
-    api: Arc<Api>,
+    host: HostPolicy,
     limits: Limits,
+    initial: serde_json::Value,
     workers: usize,
+    computed: Arc<AtomicUsize>,
 }
 
 impl Server {
@@ -75,46 +86,32 @@ impl Server {
         if addrs.is_empty() {
             return Err(ServeError::Address(address.to_string()));
         }
-        let listener = TcpListener::bind(&addrs[..]).map_err(|source| ServeError::Bind {
+        let bind_error = |source| ServeError::Bind {
             address: address.to_string(),
             source,
-        })?;
-        // tiny_http writes a reply's headers and a body over 1 kB in two writes; with
-        // Nagle's algorithm the second waits for the client's delayed ACK (40 ms). Accepted
-        // connections inherit TCP_NODELAY from the listener on Linux.
-        socket2::SockRef::from(&listener)
-            .set_tcp_nodelay(true)
-            .map_err(|source| ServeError::Bind {
-                address: address.to_string(),
-                source,
-            })?;
-        let bound = listener.local_addr().map_err(|source| ServeError::Bind {
-            address: address.to_string(),
-            source,
-        })?;
-        let http =
-            tiny_http::Server::from_listener(listener, None).map_err(|e| ServeError::Bind {
-                address: address.to_string(),
-                source: std::io::Error::other(e.to_string()),
-            })?;
+        };
+        let listener = TcpListener::bind(&addrs[..]).map_err(bind_error)?;
+        listener.set_nonblocking(true).map_err(bind_error)?;
+        let bound = listener.local_addr().map_err(bind_error)?;
+        let name = address
+            .rsplit_once(':')
+            .map_or(address, |(host, _)| host)
+            .to_string();
         Ok(Self {
-            http: Arc::new(http),
+            listener,
             address: bound,
-            api: Arc::new(
-                Api::new(limits, serde_json::json!({}))
-                    .with_loopback_hosts_only(bound.ip().is_loopback()),
-            ),
+            host: HostPolicy::new(bound, &name),
             limits,
+            initial: serde_json::json!({}),
             workers: workers.max(1),
+            computed: Arc::new(AtomicUsize::new(0)),
         })
     }
 
     /// Start the page from this configuration (the JSON form of a TOML file) instead of the
     /// contest values.
     pub fn with_initial_config(mut self, config: serde_json::Value) -> Self {
-        self.api = Arc::new(
-            Api::new(self.limits, config).with_loopback_hosts_only(self.address.ip().is_loopback()),
-        );
+        self.initial = config;
         self
     }
 
@@ -131,50 +128,97 @@ impl Server {
         }
     }
 
-    /// Serve until `stop` becomes true; requests being answered then are finished first.
+    /// Serve until `stop` becomes true; requests being answered then are given a few
+    /// seconds to finish.
     pub fn run(self, stop: &AtomicBool) {
-        let slow_threads = self.limits.slow_at_once.max(1);
-        let (slow_tx, slow_rx) = mpsc::sync_channel::<SlowJob>(self.limits.slow_queue.max(1));
-        let slow_rx = Mutex::new(slow_rx);
-        std::thread::scope(|scope| {
-            for _ in 0..self.workers {
-                let (http, api, slow_tx) = (&self.http, &self.api, slow_tx.clone());
-                scope.spawn(move || {
-                    while !stop.load(Ordering::Relaxed) {
-                        match http.recv_timeout(POLL) {
-                            Ok(Some(request)) => {
-                                if let Some(job) = api.answer(request) {
-                                    match slow_tx.try_send(job) {
-                                        Ok(()) => {}
-                                        Err(
-                                            mpsc::TrySendError::Full(job)
-                                            | mpsc::TrySendError::Disconnected(job),
-                                        ) => api.refuse_busy(job),
-                                    }
-                                }
-                            }
-                            Ok(None) => {}
-                            Err(_) => std::thread::sleep(POLL),
-                        }
+        let runtime = match tokio::runtime::Builder::new_multi_thread()
+            .worker_threads(self.workers)
+            .thread_name("dragon-serve")
+            .enable_all()
+            .build()
+        {
+            Ok(r) => r,
+            Err(e) => {
+                eprintln!("dragon serve: cannot start the server's threads: {e}");
+                return;
+            }
+        };
+        runtime.block_on(self.serve(stop));
+        runtime.shutdown_timeout(Duration::from_millis(100));
+    }
+
+    async fn serve(self, stop: &AtomicBool) {
+        let listener = match tokio::net::TcpListener::from_std(self.listener) {
+            Ok(l) => l,
+            Err(e) => {
+                eprintln!("dragon serve: cannot listen: {e}");
+                return;
+            }
+        };
+        let api = Api::new(self.limits, self.initial);
+        let shared = Arc::new(Shared::new(api, self.host, self.computed));
+        let app = router(shared);
+        let connections = Arc::new(Connections::new(fitting_limit(self.limits.max_connections)));
+        let mut http = http1::Builder::new();
+        http.timer(TokioTimer::new())
+            .header_read_timeout(self.limits.header_timeout)
+            .keep_alive(true);
+        let mut last_complaint: Option<Instant> = None;
+        loop {
+            let accepted = tokio::select! {
+                a = listener.accept() => a,
+                () = tokio::time::sleep(POLL) => {
+                    if stop.load(Ordering::Relaxed) { break; }
+                    continue;
+                }
+            };
+            let stream = match accepted {
+                Ok((stream, _)) => stream,
+                Err(e) => {
+                    // Out of open files (or another passing failure): make room and retry.
+                    connections.evict_idle();
+                    if last_complaint.is_none_or(|t| t.elapsed() > Duration::from_secs(60)) {
+                        eprintln!("dragon serve: cannot accept a connection ({e}); retrying");
+                        last_complaint = Some(Instant::now());
+                    }
+                    tokio::time::sleep(Duration::from_millis(10)).await;
+                    continue;
+                }
+            };
+            let _ = stream.set_nodelay(true);
+            let registry = Arc::clone(&connections);
+            let (app, http) = (app.clone(), http.clone());
+            tokio::spawn(async move {
+                let Some(registered) = registry.register() else {
+                    return; // every connection busy: this one is closed at once
+                };
+                let conn = Arc::clone(&registered.conn);
+                let service = hyper::service::service_fn(move |request| {
+                    let busy = conn.busy();
+                    let mut app = app.clone();
+                    async move {
+                        let response = tower::Service::call(&mut app, request.map(Body::new)).await;
+                        drop(busy);
+                        response
                     }
                 });
-            }
-            for _ in 0..slow_threads {
-                let (api, slow_rx) = (&self.api, &slow_rx);
-                scope.spawn(move || {
-                    while !stop.load(Ordering::Relaxed) {
-                        let job = {
-                            let rx = slow_rx.lock().unwrap_or_else(|e| e.into_inner());
-                            rx.recv_timeout(POLL)
-                        };
-                        if let Ok(job) = job {
-                            api.answer_slow(job);
-                        }
+                let serving = http.serve_connection(TokioIo::new(stream), service);
+                tokio::pin!(serving);
+                tokio::select! {
+                    _ = serving.as_mut() => {}
+                    () = registered.conn.close.notified() => {
+                        serving.as_mut().graceful_shutdown();
+                        let _ = tokio::time::timeout(DRAIN, serving).await;
                     }
-                });
-            }
-            drop(slow_tx);
-        });
+                }
+            });
+        }
+        drop(listener);
+        connections.close_all();
+        let drained = Instant::now() + DRAIN;
+        while !connections.is_empty() && Instant::now() < drained {
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
     }
 
     /// Serve on a background thread until [`Running::stop`] (for tests and measurements).
@@ -182,6 +226,7 @@ impl Server {
         let stop = Arc::new(AtomicBool::new(false));
         let address = self.address;
         let url = self.url();
+        let computed = Arc::clone(&self.computed);
         let flag = Arc::clone(&stop);
         let thread = std::thread::spawn(move || self.run(&flag));
         Running {
@@ -189,6 +234,7 @@ impl Server {
             thread: Some(thread),
             address,
             url,
+            computed,
         }
     }
 }
@@ -199,6 +245,7 @@ pub struct Running {
     thread: Option<std::thread::JoinHandle<()>>,
     address: SocketAddr,
     url: String,
+    computed: Arc<AtomicUsize>,
 }
 
 impl Running {
@@ -210,6 +257,12 @@ impl Running {
     /// The page's URL.
     pub fn url(&self) -> &str {
         &self.url
+    }
+
+    /// Slow answers computed so far (requests answered from another's computation or from
+    /// the kept answers not counted).
+    pub fn slow_computations(&self) -> usize {
+        self.computed.load(Ordering::Relaxed)
     }
 
     /// Stop serving and wait for the workers to finish.
@@ -231,8 +284,8 @@ impl Drop for Running {
     }
 }
 
-/// Worker threads: enough for a class of clients asking for formations while a few slow
-/// answers are computed.
+/// Worker threads of the runtime: enough to read and write many connections while answers
+/// are computed on threads of their own.
 pub fn default_workers() -> usize {
     let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
     (2 * cores).clamp(4, 16)

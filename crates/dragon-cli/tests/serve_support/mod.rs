@@ -1,8 +1,11 @@
 //! What the explorer's tests share: the real `dragon serve` started on a free port, and a
-//! small WebDriver client for Debian's chromium + chromedriver.
+//! small WebDriver client for Debian's chromium + chromedriver, over the explorer's own test
+//! HTTP client (kept with the serve crate's tests, outside its public API).
 
 #![allow(dead_code)]
 
+#[path = "../../../dragon-serve/tests/support/client.rs"]
+pub mod client;
 pub mod webdriver;
 
 use std::io::{BufRead, BufReader};

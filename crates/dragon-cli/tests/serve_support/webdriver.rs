@@ -6,7 +6,7 @@ use std::net::{SocketAddr, TcpListener};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use dragon_serve::client::Client;
+use super::client::Client;
 use serde_json::{Value, json};
 
 /// The key WebDriver uses for element references.

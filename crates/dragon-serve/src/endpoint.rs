@@ -1,0 +1,133 @@
+//! The API's endpoints, one enum: their names under `/api/`, and the class each is answered
+//! in. Fast answers (a formation, the page's small helpers) take milliseconds; slow ones (the
+//! question documents, a first contact, the workbooks) may take seconds, and are computed
+//! apart, under a deadline, once for identical in-flight requests.
+
+/// One `POST /api/<name>` endpoint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Endpoint {
+    /// Formations at the requested times with their closest pair and contacts.
+    Formation,
+    /// The route to draw and the span to play.
+    Motion,
+    /// The first contact to mark.
+    FirstContact,
+    /// `dragon collide --json`.
+    Collide,
+    /// `dragon min-pitch --json`.
+    MinPitch,
+    /// `dragon turn --json`.
+    Turn,
+    /// `dragon max-speed --json`.
+    MaxSpeed,
+    /// `dragon perform --json`.
+    Perform,
+    /// `dragon tempo --json`.
+    Tempo,
+    /// The result workbooks.
+    Workbook,
+    /// A configuration file's text as JSON tables.
+    ParseToml,
+    /// The configuration the page starts from.
+    InitialConfig,
+    /// The example routes.
+    Examples,
+}
+
+/// How long an endpoint's answers take, which sets where they are computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Class {
+    /// Milliseconds: answered at once.
+    Fast,
+    /// Up to seconds: computed apart, under a deadline.
+    Slow,
+}
+
+impl Endpoint {
+    /// Every endpoint, in the order the "no such endpoint" message lists them.
+    pub const ALL: [Endpoint; 13] = [
+        Self::Formation,
+        Self::Motion,
+        Self::FirstContact,
+        Self::Collide,
+        Self::MinPitch,
+        Self::Turn,
+        Self::MaxSpeed,
+        Self::Perform,
+        Self::Tempo,
+        Self::Workbook,
+        Self::ParseToml,
+        Self::InitialConfig,
+        Self::Examples,
+    ];
+
+    /// Its name under `/api/`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Formation => "formation",
+            Self::Motion => "motion",
+            Self::FirstContact => "first-contact",
+            Self::Collide => "collide",
+            Self::MinPitch => "min-pitch",
+            Self::Turn => "turn",
+            Self::MaxSpeed => "max-speed",
+            Self::Perform => "perform",
+            Self::Tempo => "tempo",
+            Self::Workbook => "workbook",
+            Self::ParseToml => "parse-toml",
+            Self::InitialConfig => "initial-config",
+            Self::Examples => "examples",
+        }
+    }
+
+    /// The endpoint of this name.
+    pub fn parse(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|e| e.name() == name)
+    }
+
+    /// Whether it answers with the document of the CLI subcommand of its name.
+    pub fn is_document(self) -> bool {
+        matches!(
+            self,
+            Self::Collide
+                | Self::MinPitch
+                | Self::Turn
+                | Self::MaxSpeed
+                | Self::Perform
+                | Self::Tempo
+        )
+    }
+
+    /// Its class.
+    pub fn class(self) -> Class {
+        if self.is_document() || matches!(self, Self::FirstContact | Self::Workbook) {
+            Class::Slow
+        } else {
+            Class::Fast
+        }
+    }
+
+    /// The names of all, comma-separated, for messages.
+    pub fn list() -> String {
+        Self::ALL.map(Self::name).join(", ")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_parse_back_and_the_list_is_the_published_one() {
+        for e in Endpoint::ALL {
+            assert_eq!(Endpoint::parse(e.name()), Some(e));
+        }
+        assert_eq!(Endpoint::parse("nope"), None);
+        assert_eq!(
+            Endpoint::list(),
+            "formation, motion, first-contact, collide, min-pitch, turn, max-speed, perform, tempo, workbook, parse-toml, initial-config, examples"
+        );
+        assert_eq!(Endpoint::Formation.class(), Class::Fast);
+        assert_eq!(Endpoint::Workbook.class(), Class::Slow);
+    }
+}
