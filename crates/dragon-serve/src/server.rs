@@ -90,8 +90,7 @@ impl Server {
             address: address.to_string(),
             source,
         };
-        let listener = TcpListener::bind(&addrs[..]).map_err(bind_error)?;
-        listener.set_nonblocking(true).map_err(bind_error)?;
+        let listener = listen(&addrs).map_err(bind_error)?;
         let bound = listener.local_addr().map_err(bind_error)?;
         let name = address
             .rsplit_once(':')
@@ -238,6 +237,29 @@ impl Server {
         }
     }
 }
+
+/// A listener on the first of `addrs` that can be bound, non-blocking, with a backlog long
+/// enough for a burst of connections (the standard library's is 128).
+fn listen(addrs: &[SocketAddr]) -> std::io::Result<TcpListener> {
+    use socket2::{Domain, Socket, Type};
+    let mut last = None;
+    for addr in addrs {
+        let socket = Socket::new(Domain::for_address(*addr), Type::STREAM, None)?;
+        #[cfg(unix)]
+        socket.set_reuse_address(true)?;
+        if let Err(e) = socket.bind(&(*addr).into()) {
+            last = Some(e);
+            continue;
+        }
+        socket.listen(BACKLOG)?;
+        socket.set_nonblocking(true)?;
+        return Ok(socket.into());
+    }
+    Err(last.unwrap_or_else(|| std::io::Error::other("no address to bind")))
+}
+
+/// Connections the system may hold for the server before it accepts them.
+const BACKLOG: i32 = 4096;
 
 /// A server serving on a background thread. Dropping it stops it.
 pub struct Running {

@@ -135,7 +135,9 @@ fn thousands_of_idle_connections_then_a_request_is_answered() {
         ..Limits::default()
     });
     let a = running.local_addr();
+    let t0 = Instant::now();
     let idle: Vec<TcpStream> = (0..n).map(|_| TcpStream::connect(a).unwrap()).collect();
+    println!("connected in {:?}", t0.elapsed());
     std::thread::sleep(Duration::from_millis(300));
     let start = Instant::now();
     let r = Client::new(a)
