@@ -136,7 +136,7 @@ impl<'a> Closer<'a> {
             if steps > opts.max_steps {
                 return Err(ContactError::StepLimit { time_s: t });
             }
-            if steps % 64 == 0 && opts.cancel.is_cancelled() {
+            if steps.is_multiple_of(64) && opts.cancel.is_cancelled() {
                 return Err(ContactError::Cancelled { time_s: t });
             }
             let Some(p) = self.deepest(t)? else {
