@@ -152,7 +152,7 @@ fn main() {
     let refused = Arc::new(AtomicUsize::new(0));
     let refused_count = Arc::clone(&refused);
     under(
-        "slow class full (distinct min-pitch questions, 8 clients)",
+        "both slow slots busy (8 clients asking distinct min-pitch questions)",
         a,
         move |a, stop| {
             for c in 0..8 {

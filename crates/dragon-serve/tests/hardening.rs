@@ -219,6 +219,7 @@ fn an_answer_past_its_deadline_is_stopped_and_refused_while_others_are_answered(
         message.starts_with("/api/perform: took longer than 0.3 s; "),
         "{message}"
     );
+    println!("perform past a 0.3 s deadline answered 503 after {took:?}");
     assert!(took < 3 * SECOND, "{took:?}");
     // The computation was stopped: the one slow slot is free again for the next question.
     let started = Instant::now();
@@ -229,6 +230,11 @@ fn an_answer_past_its_deadline_is_stopped_and_refused_while_others_are_answered(
         )
         .unwrap();
     assert!(r.status == 200 || r.status == 503, "{}", r.status);
+    println!(
+        "the next question, on the one slow slot, answered {} after {:?}",
+        r.status,
+        started.elapsed()
+    );
     assert!(started.elapsed() < 3 * SECOND, "{:?}", started.elapsed());
     // A refusal for time is not kept: asking again computes again.
     let before = running.slow_computations();
