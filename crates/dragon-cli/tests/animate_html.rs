@@ -8,7 +8,11 @@ use std::time::Duration;
 
 use dragon_core::{Dragon, Motion, TurnGeometry};
 
-// The explorer's WebDriver client, shared with its browser test.
+// The explorer's WebDriver client, shared with its browser test, over the serve crate's test
+// HTTP client.
+#[allow(dead_code)]
+#[path = "../../dragon-serve/tests/support/client.rs"]
+mod client;
 #[allow(dead_code)]
 #[path = "serve_support/webdriver.rs"]
 mod webdriver;
