@@ -10,8 +10,8 @@ use std::path::{Path, PathBuf};
 
 use common::dragon;
 use serde_json::json;
-use serve_support::client::Client;
 use serve_support::Served;
+use serve_support::client::Client;
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")

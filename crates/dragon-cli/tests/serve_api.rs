@@ -8,8 +8,8 @@ mod serve_support;
 use std::process::Command;
 
 use serde_json::{Value, json};
-use serve_support::client::Client;
 use serve_support::Served;
+use serve_support::client::Client;
 
 /// `dragon <args> --json` in a temporary directory, with `files` removed.
 fn cli_json(args: &[&str], config_toml: &str) -> Value {

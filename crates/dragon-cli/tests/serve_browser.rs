@@ -11,8 +11,8 @@ mod serve_support;
 use std::time::Duration;
 
 use serde_json::{Value, json};
-use serve_support::client::Client;
 use serve_support::Served;
+use serve_support::client::Client;
 use serve_support::webdriver::{Browser, browser_or_skip, decode_png};
 
 fn is_head_green(px: &[u8]) -> bool {

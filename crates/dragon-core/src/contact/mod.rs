@@ -139,7 +139,10 @@ impl std::fmt::Display for ContactError {
                 )
             }
             Self::Cancelled { time_s } => {
-                write!(f, "the contact search was stopped at t = {time_s} s: {Cancelled}")
+                write!(
+                    f,
+                    "the contact search was stopped at t = {time_s} s: {Cancelled}"
+                )
             }
         }
     }
