@@ -63,3 +63,47 @@ impl Flights {
         self.len() == 0
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    use super::*;
+
+    #[test]
+    fn identical_keys_share_one_computation_and_a_refusal_is_not_kept() {
+        let runtime = tokio::runtime::Builder::new_current_thread()
+            .enable_time()
+            .build()
+            .unwrap();
+        let flights = Flights::default();
+        let computed = AtomicUsize::new(0);
+        let compute = |status: u16| {
+            let computed = &computed;
+            move || async move {
+                computed.fetch_add(1, Ordering::Relaxed);
+                tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+                if status == 200 {
+                    Ok(Reply::json_bytes(b"{}".to_vec()))
+                } else {
+                    Err(ApiError::new(status, "no"))
+                }
+            }
+        };
+        runtime.block_on(async {
+            let (a, b) = tokio::join!(
+                flights.answer("k".into(), compute(200)),
+                flights.answer("k".into(), compute(200))
+            );
+            assert_eq!(a, b);
+            assert_eq!(computed.load(Ordering::Relaxed), 1);
+            let _ = flights.answer("busy".into(), compute(503)).await;
+            let _ = flights.answer("busy".into(), compute(503)).await;
+            assert_eq!(computed.load(Ordering::Relaxed), 3);
+            let _ = flights.answer("bad".into(), compute(400)).await;
+            let _ = flights.answer("bad".into(), compute(400)).await;
+            assert_eq!(computed.load(Ordering::Relaxed), 4);
+        });
+        assert_eq!(flights.len(), 2);
+    }
+}
