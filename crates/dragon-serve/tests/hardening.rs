@@ -292,3 +292,40 @@ fn a_missing_malformed_or_foreign_host_is_refused() {
     assert_eq!(get(Some(&format!("localhost:{port}"))), 200);
     assert_eq!(get(Some(&format!("127.0.0.1:{port}"))), 200);
 }
+
+#[test]
+fn a_full_slow_class_refuses_more_questions_while_formations_are_answered() {
+    let running = serve(Limits {
+        slow_at_once: 1,
+        slow_queue: 0,
+        slow_deadline: Duration::from_secs(2),
+        ..Limits::default()
+    });
+    let a = running.local_addr();
+    let long = std::thread::spawn(move || {
+        Client::new(a)
+            .post_json(
+                "/api/perform",
+                &json!({ "config": { "dragon": { "benches": 3000 } } }),
+            )
+            .unwrap()
+            .status
+    });
+    std::thread::sleep(Duration::from_millis(300));
+    let r = Client::new(a)
+        .post_json(
+            "/api/collide",
+            &json!({ "config": { "dragon": { "benches": 60 } } }),
+        )
+        .unwrap();
+    assert_eq!(r.status, 503);
+    assert_eq!(
+        r.json()["error"],
+        json!("/api/collide: the server is busy with 0 answers; try again shortly")
+    );
+    let r = Client::new(a)
+        .post_json("/api/formation", &json!({ "times_s": [3.0] }))
+        .unwrap();
+    assert_eq!(r.status, 200);
+    assert_eq!(long.join().unwrap(), 503);
+}
