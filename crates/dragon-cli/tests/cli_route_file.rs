@@ -9,9 +9,9 @@ mod serve_support;
 use std::path::{Path, PathBuf};
 
 use common::dragon;
-use dragon_serve::client::Client;
 use serde_json::json;
 use serve_support::Served;
+use serve_support::client::Client;
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
