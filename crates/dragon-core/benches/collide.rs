@@ -5,9 +5,9 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use dragon_core::collide::{Collider, PairFilter};
-use dragon_core::contact::{ContactOptions, ContactSearch};
 use dragon_core::solve::min_pitch::{PitchProblem, SearchOptions, min_pitch};
 use dragon_core::{CoilIn, Formation};
+use dragon_core::{ContactOptions, ContactSearch};
 
 fn broad_and_narrow(c: &mut Criterion) {
     let setup = CoilIn::CONTEST;

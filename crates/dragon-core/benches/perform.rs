@@ -3,11 +3,11 @@
 //! question-4 passage.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use dragon_core::contact::{ContactOptions, min_separation};
-use dragon_core::route_description::{RouteDescription, SegmentShape, TurnSense};
 use dragon_core::solve::perform::{Performance, perform};
 use dragon_core::solve::turnaround::Turnaround;
+use dragon_core::{ContactOptions, min_separation};
 use dragon_core::{DVec2, Dragon};
+use dragon_core::{RouteDescription, SegmentShape, TurnSense};
 use std::hint::black_box;
 use std::time::Duration;
 

@@ -4,7 +4,7 @@
 
 use dragon_core::CoilIn;
 use dragon_core::collide::{Collider, PairFilter};
-use dragon_core::contact::{ContactOptions, ContactSearch};
+use dragon_core::{ContactOptions, ContactSearch};
 
 fn main() {
     let mut args = std::env::args().skip(1);

@@ -3,41 +3,93 @@
 //!
 //! The crate does no I/O. Positions are in metres, times in seconds, angles in radians, with
 //! the spiral centre at the origin.
+//!
+//! # Where things live
+//!
+//! | concept | module | main items (re-exported here) |
+//! |---|---|---|
+//! | plane curves and shapes | `geometry` | [`Spiral`], [`Arc`], [`Rect`] |
+//! | the path the handles ride | `route` | [`Route`], [`RoutePoint`], [`Segment`], [`RouteDescription`], [`TurnGeometry`] (the S-turn), [`Flatness`] |
+//! | the dragon as a chain of benches | `chain` | [`Dragon`], [`Formation`], [`Motion`], [`StateTable`], [`Jump`], [`RatioScan`] |
+//! | two outlines, or a formation, apart or touching | [`collide`] | [`Collider`], [`PairFilter`], [`Separation`], [`BroadPhase`] |
+//! | contact along a motion in time | `contact` | [`first_contact`], [`ContactSearch`], [`ContactOptions`], [`contact_windows`] |
+//! | the contest's questions and the route analyses | [`solve`] | one module per question |
+//! | one-dimensional root finding | [`roots`] | [`roots::brent_root`], [`roots::golden_max`] |
+//!
+//! Only [`collide`], [`solve`] and [`roots`] are public namespaces; everything else is
+//! reached from the crate root.
+//!
+//! # Examples
+//!
+//! Question 1: the contest dragon coiling in, its head's front handle at t = 300 s.
+//!
+//! ```
+//! use dragon_core::CoilIn;
+//!
+//! let motion = CoilIn::CONTEST.motion();
+//! let formation = motion.formation_at(300.0)?;
+//! let head = formation.handles()[0].position;
+//! println!("head at ({:.6}, {:.6}) m", head.x, head.y);
+//! assert!((head.x - 0.119_7).abs() < 1e-3 && (head.y + 8.128_4).abs() < 1e-3);
+//! # Ok::<(), dragon_core::PlaceError>(())
+//! ```
+//!
+//! Two benches that touch have a separation of zero; a gap is positive, an overlap negative.
+//!
+//! ```
+//! use dragon_core::{DVec2, Rect, collide::signed_distance_m};
+//!
+//! let bench = |x: f64| Rect {
+//!     centre: DVec2::new(x, 0.0),
+//!     axis: DVec2::X,
+//!     half_length_m: 1.1,
+//!     half_width_m: 0.15,
+//! };
+//! assert!((signed_distance_m(&bench(0.0), &bench(2.5)) - 0.3).abs() < 1e-12);
+//! assert!(signed_distance_m(&bench(0.0), &bench(2.0)) < 0.0);
+//! ```
+//!
+//! Question 3: the smallest pitch at which the dragon reaches the turnaround circle
+//! untouched (a coarse, quick search here; the published value is 0.450 m).
+//!
+//! ```no_run
+//! use dragon_core::solve::min_pitch::{PitchProblem, SearchOptions, min_pitch};
+//!
+//! let problem = PitchProblem::CONTEST;
+//! let found = min_pitch(&problem, &SearchOptions::default_for(&problem))?;
+//! println!("minimum pitch {:.6} m", found.pitch_m);
+//! # Ok::<(), dragon_core::InputError>(())
+//! ```
 
-pub mod arc;
-pub mod chain;
+mod chain;
 pub mod collide;
-pub mod contact;
-pub mod contact_windows;
-pub mod dragon;
-pub mod error;
-pub mod jump;
-pub mod ratio_slope;
-pub mod rect;
+mod contact;
+mod error;
+mod geometry;
 pub mod roots;
-pub mod route;
-pub mod route_description;
-pub mod segment;
+mod route;
 pub mod solve;
-pub mod spiral;
-pub mod stations;
-pub mod table;
-pub mod turn;
 
 #[cfg(test)]
 pub(crate) mod testutil;
 
-pub use arc::Arc;
-pub use chain::{Formation, Handle, Motion, PlaceError};
-pub use collide::{Collider, PairFilter, Separation};
-pub use contact::{Contact, ContactOptions, ContactSearch, first_contact};
-pub use dragon::{Dragon, DragonError};
+pub use chain::{
+    CurvatureOverride, Dragon, DragonError, Formation, Handle, JUMP_GRIP, JUMP_MARGIN_M,
+    JUMP_SCAN_STEP_M, Jump, Motion, PlaceError, RatioPeak, RatioScan, StateTable, first_jump_on,
+    ratio_slopes, time_grid,
+};
+pub use collide::{BroadPhase, Collider, PairFilter, Separation};
+pub use contact::{
+    BenchMotion, Contact, ContactError, ContactOptions, ContactSearch, ContactWindow, Extreme,
+    MAX_WINDOWS, MERGE_GAP_S, TracePoint, VALLEY_SPAN_S, VALLEY_TRIGGER_M, closing_rate_bound,
+    contact_windows, first_contact, min_separation, separation_trace,
+};
 pub use error::{InputError, Quantity};
+pub use geometry::{Arc, Rect, Spiral};
 pub use glam::DVec2;
-pub use rect::Rect;
-pub use route::{Route, RoutePoint};
-pub use segment::{Segment, SegmentChord, SegmentCurvature, SegmentCurve};
+pub use route::{
+    Anchor, ArcSegment, DescribedSegment, Flatness, Framed, LineSegment, Placement, Reach, Route,
+    RouteDescription, RouteError, RoutePoint, Segment, SegmentChord, SegmentCurvature,
+    SegmentCurve, SegmentShape, SpiralSegment, TurnGeometry, TurnSense,
+};
 pub use solve::coil::{CoilIn, coil_table};
-pub use spiral::Spiral;
-pub use table::{StateTable, time_grid};
-pub use turn::TurnGeometry;

@@ -1,8 +1,8 @@
 //! Question 3 end to end: the minimum pitch and its exactness, checked by recomputing
 //! separations directly rather than trusting the solver's bookkeeping.
 
+use dragon_core::ContactOptions;
 use dragon_core::collide::{Collider, PairFilter, signed_distance_m};
-use dragon_core::contact::ContactOptions;
 use dragon_core::roots::golden_max;
 use dragon_core::solve::min_pitch::{
     PitchProblem, SearchOptions, evaluate_pitch, feasible_intervals, min_pitch, pitch_grid,

@@ -1,11 +1,11 @@
 //! Routes of any shape: closed forms on lines and circles, speeds against finite differences
 //! across joins, and contact windows on a figure-eight whose dragon meets itself.
 
-use dragon_core::contact::ContactOptions;
-use dragon_core::contact_windows::contact_windows;
-use dragon_core::route_description::{RouteDescription, SegmentShape, TurnSense};
+use dragon_core::ContactOptions;
+use dragon_core::contact_windows;
 use dragon_core::solve::perform::{Performance, perform};
 use dragon_core::{Collider, DVec2, Dragon, Motion, PairFilter, Route};
+use dragon_core::{RouteDescription, SegmentShape, TurnSense};
 
 fn route(start: DVec2, heading_deg: f64, segments: Vec<SegmentShape>) -> Route {
     RouteDescription {

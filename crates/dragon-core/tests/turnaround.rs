@@ -213,11 +213,11 @@ fn first_jump_sets_in_where_the_second_arc_gets_too_tight() {
 
 mod shortest_and_max_speed {
     use dragon_core::Formation;
-    use dragon_core::contact::{ContactOptions, ContactSearch};
     use dragon_core::solve::max_speed::{max_head_speed, ratio_profile};
     use dragon_core::solve::turnaround::{
         Obstacle, ShortestOptions, Turnaround, first_jump, shortest_turn,
     };
+    use dragon_core::{ContactOptions, ContactSearch};
 
     /// The largest |speed| over every handle at head speed `v`, sampled every `step_m` of
     /// head route position over `[from, to]`, with full formations.

@@ -3,7 +3,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use dragon_core::Dragon;
-use dragon_core::route_description::RouteDescription;
+use dragon_core::RouteDescription;
 use dragon_core::solve::perform::{Performance, perform};
 use dragon_floor::{FloorPlan, PlanOptions, cues_csv, sheet_svg, stakes_csv, svg_to_pdf};
 use dragon_plot::{Lang, Theme};

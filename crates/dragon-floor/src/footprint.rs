@@ -15,7 +15,7 @@
 //!
 //! [`PerformReport::footprint`]: dragon_core::solve::perform::PerformReport::footprint
 
-use dragon_core::contact::BenchMotion;
+use dragon_core::BenchMotion;
 use dragon_core::solve::perform::{FOOTPRINT_STEP_M, Footprint};
 use dragon_core::{ContactOptions, Formation, Motion, PlaceError};
 
@@ -74,8 +74,8 @@ pub fn on_route_footprint(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use dragon_core::route_description::{RouteDescription, SegmentShape};
     use dragon_core::{DVec2, Dragon};
+    use dragon_core::{RouteDescription, SegmentShape};
 
     #[test]
     fn a_straight_route_counts_the_benches_on_it_and_not_the_run_up() {

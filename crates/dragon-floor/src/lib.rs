@@ -2,7 +2,7 @@
 //! that rehearses it.
 //!
 //! [`FloorPlan::new`] gathers what the plan shows from a performance and its analysis: the
-//! stakes (every station and join, [`dragon_core::stations`]), the cues, the fastest
+//! stakes (every station and join, [`stations`]), the cues, the fastest
 //! handles, the footprint the plan counts ([`footprint`]), every contact window and chain
 //! jump placed on the route ([`hazards`]) and the dragon at its start, and it picks the
 //! largest standard scale at which the plaza fits the sheet ([`paper`]). [`sheet_svg`] draws the sheet in
@@ -19,6 +19,7 @@ pub mod labels;
 pub mod paper;
 pub mod pdf;
 pub mod plan;
+pub mod stations;
 pub mod svg;
 pub mod tables;
 pub mod tempo_cues;

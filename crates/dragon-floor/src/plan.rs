@@ -3,8 +3,8 @@
 //! sheet. The grid covers what the plan counts ([`crate::footprint`]): the marked route with
 //! the benches on it, not the run-up and run-out.
 
+use crate::stations::{Cue, SpeedCue, Stake, StakeError, cues, fastest_handles, stakes};
 use dragon_core::solve::perform::{Footprint, PerformReport, Performance};
-use dragon_core::stations::{Cue, SpeedCue, Stake, StakeError, cues, fastest_handles, stakes};
 use dragon_core::{DVec2, Formation, PlaceError, Route};
 
 use crate::footprint::on_route_footprint;

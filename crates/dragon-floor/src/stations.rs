@@ -11,18 +11,13 @@
 //! *Cues* are moments of the performance. The head's front handle moves at constant speed,
 //! so the head reaches station s at t = (σ_start + s − σ_clock) / v exactly. The tail bench
 //! reaches a join when its front handle does and has left it when its rear handle does; both
-//! moments come from [`head_sigma_with_handle_at`]. The fastest handles are found on the
-//! speed-ratio profile F(σ) (the largest |handle speed| / head speed of the formation with its
-//! head at σ): sampled every [`SCAN_STEP_M`], each local maximum refined by golden section.
+//! moments come from [`head_sigma_with_handle_at`]. The fastest handles are the local peaks
+//! of the core's speed-ratio profile F(σ) (the largest |handle speed| / head speed of the
+//! formation with its head at σ, [`RatioScan::local_peaks`]), sampled every [`SCAN_STEP_M`].
 
-use glam::DVec2;
-
-use crate::chain::{Formation, Motion, PlaceError};
-use crate::roots::golden_max;
-use crate::route::{Route, RoutePoint};
-use crate::segment::{Segment, SegmentCurve};
-use crate::solve::max_speed::SCAN_STEP_M;
-use crate::solve::perform::head_sigma_with_handle_at;
+use dragon_core::solve::max_speed::SCAN_STEP_M;
+use dragon_core::solve::perform::head_sigma_with_handle_at;
+use dragon_core::{DVec2, Motion, PlaceError, RatioScan, Route, RoutePoint, Segment, SegmentCurve};
 
 /// Most stations a plan may have.
 pub const MAX_STATIONS: f64 = 1e6;
@@ -282,18 +277,6 @@ pub struct SpeedCue {
     pub station_m: f64,
 }
 
-/// The largest |speed ratio| of a placed formation and its frontmost handle.
-fn fastest_of(formation: &Formation) -> (f64, usize) {
-    let mut best = (1.0, 0);
-    for (i, h) in formation.handles().iter().enumerate().skip(1) {
-        let r = h.speed_ratio.abs();
-        if r > best.0 * (1.0 + 1e-12) {
-            best = (r, i);
-        }
-    }
-    best
-}
-
 /// The `count` highest peaks of the speed-ratio profile with the head between route σ
 /// `from_m` and `to_m`, fastest first; peaks closer than one scan step are one peak, and a
 /// profile that never rises above the head's own speed has none.
@@ -304,73 +287,30 @@ pub fn fastest_handles(
     count: usize,
 ) -> Result<Vec<SpeedCue>, PlaceError> {
     let (route, dragon) = (&motion.route, &motion.dragon);
-    let n = ((to_m - from_m) / SCAN_STEP_M).ceil().max(1.0) as usize;
-    let step = (to_m - from_m) / n as f64;
-    let mut f = Formation::new(dragon);
-    let mut samples = Vec::with_capacity(n + 1);
-    for k in 0..=n {
-        f.place(route, dragon, from_m + step * k as f64)?;
-        samples.push(fastest_of(&f).0);
-    }
-    // Local maxima of the samples above the head's own speed, highest first.
-    let mut candidates: Vec<usize> = (0..=n)
-        .filter(|&k| {
-            let left = if k > 0 {
-                samples[k - 1]
-            } else {
-                f64::NEG_INFINITY
-            };
-            let right = if k < n {
-                samples[k + 1]
-            } else {
-                f64::NEG_INFINITY
-            };
-            samples[k] > 1.0 + 1e-9 && samples[k] >= left && samples[k] > right
+    let mut scan = RatioScan::new(route, dragon);
+    let peaks = scan.local_peaks(from_m, to_m, SCAN_STEP_M, count)?;
+    peaks
+        .into_iter()
+        .map(|p| {
+            scan.try_peak(p.head_sigma_m)?;
+            let h = &scan.formation().handles()[p.handle];
+            Ok(SpeedCue {
+                time_s: motion.time_at_sigma_s(p.head_sigma_m),
+                head_sigma_m: p.head_sigma_m,
+                handle: p.handle,
+                ratio: p.ratio,
+                speed_m_s: p.ratio * motion.head_speed_m_s,
+                position_m: h.position,
+                station_m: route.sigma_m(h.at) - route.sigma_start_m(),
+            })
         })
-        .collect();
-    candidates.sort_by(|&a, &b| samples[b].total_cmp(&samples[a]));
-    candidates.truncate(4 * count + 4);
-    let mut peaks: Vec<SpeedCue> = Vec::new();
-    for k in candidates {
-        let lo = from_m + step * k.saturating_sub(1) as f64;
-        let hi = (from_m + step * (k + 1) as f64).min(to_m);
-        let mut ratio_at = |s: f64| {
-            if f.place(route, dragon, s).is_ok() {
-                fastest_of(&f).0
-            } else {
-                f64::NEG_INFINITY
-            }
-        };
-        let (s, _) = golden_max(&mut ratio_at, lo, hi, 1e-10);
-        f.place(route, dragon, s)?;
-        let (ratio, handle) = fastest_of(&f);
-        let h = &f.handles()[handle];
-        if peaks
-            .iter()
-            .any(|p| (p.head_sigma_m - s).abs() < step && p.handle == handle)
-        {
-            continue;
-        }
-        peaks.push(SpeedCue {
-            time_s: motion.time_at_sigma_s(s),
-            head_sigma_m: s,
-            handle,
-            ratio,
-            speed_m_s: ratio * motion.head_speed_m_s,
-            position_m: h.position,
-            station_m: route.sigma_m(h.at) - route.sigma_start_m(),
-        });
-    }
-    peaks.sort_by(|a, b| b.ratio.total_cmp(&a.ratio));
-    peaks.truncate(count);
-    Ok(peaks)
+        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dragon::Dragon;
-    use crate::route_description::RouteDescription;
+    use dragon_core::{Dragon, RouteDescription};
 
     /// The contest route of question 4 on its clock (t = 0 as the head starts the turn).
     fn contest() -> Motion {

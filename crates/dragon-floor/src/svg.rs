@@ -7,8 +7,8 @@
 
 use std::fmt::Write as _;
 
-use dragon_core::stations::{CueEvent, StakeKind};
-use dragon_core::{DVec2, SegmentCurve};
+use crate::stations::{CueEvent, StakeKind};
+use dragon_core::{DVec2, Flatness, SegmentCurve};
 use dragon_plot::{Font, Lang};
 
 use crate::labels::{Anchor, Metrics, Placer, TextBox};
@@ -33,8 +33,9 @@ const SEGMENT_COLOURS: [&str; 6] = [
     "#1f5fbf", "#2a9d3a", "#8e44ad", "#d35400", "#008080", "#8b5a2b",
 ];
 
-/// Route samples at most this far apart along the route, in metres.
-const ROUTE_STEP_M: f64 = 0.2;
+/// Largest distance of a drawn route line from the true route, in millimetres of sheet: below
+/// what a 600 dpi printer resolves (0.042 mm).
+const ROUTE_TOLERANCE_MM: f64 = 0.04;
 
 /// Escape text for XML.
 fn esc(s: &str) -> String {
@@ -390,11 +391,12 @@ pub fn sheet_svg(plan: &FloorPlan, lang: Lang, font: &Font) -> String {
     // The run-up the dragon lines up on and the run-out it walks off on, clipped to the
     // drawing: neither is staked nor counted.
     let route = &plan.route;
+    let flatness = Flatness::for_scale(map.mm_per_m, ROUTE_TOLERANCE_MM, 0.0);
     let sample = |a: f64, b: f64| -> Vec<DVec2> {
-        let n = ((b - a) / ROUTE_STEP_M).ceil().max(1.0) as usize;
-        (0..=n)
-            .filter_map(|k| route.locate(a + (b - a) * k as f64 / n as f64))
-            .map(|at| to(route.point(at)))
+        route
+            .polyline(a, b, &flatness)
+            .into_iter()
+            .map(to)
             .collect()
     };
     s.out.push_str("<g clip-path=\"url(#drawing)\">\n");

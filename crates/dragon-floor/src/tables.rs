@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use dragon_core::stations::{CueEvent, StakeKind};
+use crate::stations::{CueEvent, StakeKind};
 
 use crate::plan::FloorPlan;
 

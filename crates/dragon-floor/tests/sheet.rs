@@ -2,7 +2,7 @@
 //! text; the rendered sheet shows the route's start, a join and the spiral centre where the
 //! scale puts them; stakes lie on the route; cue times are arc length over head speed.
 
-use dragon_core::route_description::RouteDescription;
+use dragon_core::RouteDescription;
 use dragon_core::solve::perform::{Performance, perform};
 use dragon_core::{DVec2, Dragon};
 use dragon_floor::svg::{CENTRE_COLOUR, JOIN_COLOUR};

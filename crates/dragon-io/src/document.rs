@@ -6,8 +6,8 @@
 //! which adds the `files` it wrote) and a function that solves the question from a
 //! [`Config`] and returns the document.
 
-use dragon_core::contact::ContactOptions;
-use dragon_core::route_description::DescribedSegment;
+use dragon_core::ContactOptions;
+use dragon_core::DescribedSegment;
 use dragon_core::solve::footprint::Side;
 use dragon_core::solve::max_speed::{MaxSpeed, max_head_speed};
 use dragon_core::solve::min_pitch::{

@@ -4,8 +4,8 @@
 //! `clock_segment` counts).
 
 use dragon_core::DVec2;
-use dragon_core::route_description::{RouteDescription, RouteError, SegmentShape, TurnSense};
 use dragon_core::solve::perform::Performance;
+use dragon_core::{RouteDescription, RouteError, SegmentShape, TurnSense};
 use serde::{Deserialize, Serialize};
 
 use crate::config::{Config, ConfigError};
@@ -263,9 +263,7 @@ impl Config {
     }
 
     /// The segments of the route in force as described, with the route segments each became.
-    pub fn described_segments(
-        &self,
-    ) -> Result<Vec<dragon_core::route_description::DescribedSegment>, ConfigError> {
+    pub fn described_segments(&self) -> Result<Vec<dragon_core::DescribedSegment>, ConfigError> {
         let (_, described) = self
             .route_config()
             .description()?

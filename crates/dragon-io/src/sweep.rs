@@ -7,7 +7,7 @@
 //! are in [`crate::map_file`]. A point never stops a map: an invalid configuration, a question
 //! without an answer and a solver failure are each a [`Status`] with its reason.
 
-use dragon_core::contact::ContactOptions;
+use dragon_core::ContactOptions;
 use dragon_core::solve::max_speed::max_head_speed;
 use dragon_core::solve::min_pitch::{SearchOptions, evaluate_pitch, min_pitch_with};
 use dragon_core::solve::perform::PerformError;

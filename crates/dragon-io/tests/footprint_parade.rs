@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use dragon_core::chain::Formation;
+use dragon_core::Formation;
 use dragon_core::roots::golden_max;
 use dragon_core::solve::footprint::{Side, footprint};
 use dragon_io::Config;

@@ -3,7 +3,7 @@
 //! the trapezoidal profile on a straight line, and convergence under grid refinement.
 
 use dragon_core::Formation;
-use dragon_core::ratio_slope::ratio_slopes;
+use dragon_core::ratio_slopes;
 use dragon_core::solve::perform::Performance;
 use dragon_core::solve::tempo::{TempoLimits, TempoPlan, plan_tempo};
 use dragon_io::config::Config;

@@ -3,7 +3,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use dragon_core::{CoilIn, Dragon, Motion, StateTable, TurnGeometry, coil_table, time_grid};
-use dragon_plot::animate::{GifFrames, GifOptions, Performance, gif_bytes};
+use dragon_plot::animate::{Animation, GifFrames, GifOptions, gif_bytes};
 use dragon_plot::{
     ContactFigure, DEFAULT_PNG_SCALE, Figure, FormationFigure, Lang, SpeedFigure, Theme,
     TurnFigure, TurnShape, render, snapshots,
@@ -88,7 +88,7 @@ fn gif(c: &mut Criterion) {
     let m = turn_motion();
     let times = time_grid(-100.0, 100.0, 200.0 / 599.0);
     assert_eq!(times.len(), 600);
-    let perf = Performance::sample(&m, &times, |_| Vec::new()).unwrap();
+    let perf = Animation::sample(&m, &times, |_| Vec::new()).unwrap();
     let options = GifOptions::default();
     let mut group = c.benchmark_group("animation");
     group.sample_size(10);
@@ -112,7 +112,7 @@ fn gif(c: &mut Criterion) {
         })
     });
     group.bench_function("sample 600 frames", |b| {
-        b.iter(|| Performance::sample(&m, &times, |_| Vec::new()).unwrap())
+        b.iter(|| Animation::sample(&m, &times, |_| Vec::new()).unwrap())
     });
     group.finish();
 }

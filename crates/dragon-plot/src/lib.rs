@@ -6,7 +6,7 @@
 //! rectangles to scale. Labels are English by default, Chinese with [`Lang::Zh`] (which needs
 //! the WenQuanYi Micro Hei font; a missing font is a clear [`PlotError::FontMissing`]).
 //!
-//! The animation ([`animate`]) samples a performance once into a [`Performance`] and writes
+//! The animation ([`animate`]) samples a performance once into an [`Animation`] and writes
 //! it as a GIF (frames rendered in parallel) and as one self-contained HTML page.
 
 pub mod animate;
@@ -18,7 +18,7 @@ pub mod geometry;
 pub mod lang;
 pub mod render;
 
-pub use animate::{GifOptions, HtmlOptions, Performance, write_gif, write_html};
+pub use animate::{Animation, GifOptions, HtmlOptions, write_gif, write_html};
 pub use error::PlotError;
 pub use figures::contact::ContactFigure;
 pub use figures::formation::{FormationFigure, Snapshot, snapshots};

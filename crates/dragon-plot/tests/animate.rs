@@ -5,7 +5,7 @@ mod common;
 
 use common::{close, coil_motion, contacts_of, out_dir, turn_motion};
 use dragon_core::time_grid;
-use dragon_plot::animate::{GifFrames, GifOptions, HtmlOptions, Performance, gif_pixel, html_page};
+use dragon_plot::animate::{Animation, GifFrames, GifOptions, HtmlOptions, gif_pixel, html_page};
 use dragon_plot::colour::{self, Rgb};
 use dragon_plot::{Lang, write_gif};
 use glam::DVec2;
@@ -75,7 +75,7 @@ impl Frames {
 fn gif_decodes_with_the_head_where_the_solver_puts_it() {
     let m = coil_motion();
     let times = time_grid(0.0, 300.0, 10.0);
-    let perf = Performance::sample(&m, &times, contacts_of(&m)).unwrap();
+    let perf = Animation::sample(&m, &times, contacts_of(&m)).unwrap();
     let options = GifOptions {
         width_px: 400,
         height_px: 420,
@@ -124,7 +124,7 @@ fn gif_frames_stored_as_differences_show_every_rendered_frame_exactly() {
     let m = turn_motion();
     // Batches of 48 are diffed separately, so cross a batch boundary.
     let times = time_grid(-30.0, 30.0, 1.0);
-    let perf = Performance::sample(&m, &times, contacts_of(&m)).unwrap();
+    let perf = Animation::sample(&m, &times, contacts_of(&m)).unwrap();
     let options = GifOptions {
         width_px: 240,
         height_px: 260,
@@ -164,7 +164,7 @@ fn contacts_are_red_in_the_gif() {
     let m = coil_motion();
     // Just past the termination moment two benches overlap.
     let times = vec![380.0, 413.0];
-    let perf = Performance::sample(&m, &times, contacts_of(&m)).unwrap();
+    let perf = Animation::sample(&m, &times, contacts_of(&m)).unwrap();
     assert!(perf.contacts[0].is_empty());
     let &(a, b) = perf.contacts[1].first().expect("overlap past T");
     let options = GifOptions {
@@ -190,7 +190,7 @@ fn contacts_are_red_in_the_gif() {
 fn html_is_self_contained_and_carries_every_frame() {
     let m = turn_motion();
     let times = time_grid(-20.0, 20.0, 0.5);
-    let mut perf = Performance::sample(&m, &times, contacts_of(&m)).unwrap();
+    let mut perf = Animation::sample(&m, &times, contacts_of(&m)).unwrap();
     perf.circle_radius_m = Some(4.5);
     let options = HtmlOptions::default();
     let page = html_page(&perf, &options).unwrap();
@@ -222,7 +222,7 @@ fn html_is_self_contained_and_carries_every_frame() {
 fn html_legend_states_the_speed_scale_and_the_page_fills_the_window() {
     let m = turn_motion();
     let times = time_grid(-30.0, 30.0, 0.5);
-    let perf = Performance::sample(&m, &times, contacts_of(&m)).unwrap();
+    let perf = Animation::sample(&m, &times, contacts_of(&m)).unwrap();
     let scale = perf.speed_scale();
     // The head rides at 1 m/s; the turn makes some benches much faster than the head and the
     // coil leaves others a little slower.
@@ -312,7 +312,7 @@ fn chinese_gif_needs_its_font() {
         return;
     }
     let m = coil_motion();
-    let perf = Performance::sample(&m, &[0.0, 1.0], contacts_of(&m)).unwrap();
+    let perf = Animation::sample(&m, &[0.0, 1.0], contacts_of(&m)).unwrap();
     let options = GifOptions {
         lang: Lang::Zh,
         width_px: 300,

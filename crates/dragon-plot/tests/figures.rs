@@ -42,7 +42,7 @@ fn separation_trace() -> SeparationTrace {
     let m = coil_motion();
     let mut times = time_grid(0.0, 412.0, 0.5);
     times.push(T_CONTACT_S);
-    let trace = dragon_core::contact::separation_trace(&m, &times, PairFilter::All).unwrap();
+    let trace = dragon_core::separation_trace(&m, &times, PairFilter::All).unwrap();
     SeparationTrace::from_points(&trace, T_CONTACT_S)
 }
 

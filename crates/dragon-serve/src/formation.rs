@@ -9,12 +9,12 @@
 
 use std::fmt::Write as _;
 
+use dragon_core::ContactOptions;
 use dragon_core::collide::BroadPhase;
-use dragon_core::contact::ContactOptions;
 use dragon_core::solve::perform::Performance;
 use dragon_core::solve::terminate::{Outcome, termination};
 use dragon_core::solve::turnaround::{Turnaround, turn_table};
-use dragon_core::{Collider, Formation, Motion, PairFilter, StateTable, coil_table};
+use dragon_core::{Collider, Flatness, Formation, Motion, PairFilter, StateTable, coil_table};
 use dragon_io::Config;
 use serde_json::{Value, json};
 
@@ -252,16 +252,16 @@ pub fn motion_info(config: &Config, request: &Value) -> Result<Value, ApiError> 
     let tail = dragon.benches();
     let sigma_from = motion.route.sigma_m(f.handles()[tail].at) - 2.0;
     let sigma_to = motion.head_sigma_m(to_s).min(motion.route.sigma_end_m());
-    let length = (sigma_to - sigma_from).max(0.0);
-    let n = ((length / 0.05) as usize).clamp(2, 8000);
-    let (mut xs, mut ys) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    for k in 0..n {
-        let sigma = sigma_from + length * k as f64 / (n - 1) as f64;
-        if let Some(at) = motion.route.locate(sigma) {
-            let p = motion.route.point(at);
-            xs.push((p.x * 1e4).round() / 1e4);
-            ys.push((p.y * 1e4).round() / 1e4);
-        }
+    let path = motion
+        .route
+        .polyline(sigma_from, sigma_to, &Flatness::DEFAULT);
+    let (mut xs, mut ys) = (
+        Vec::with_capacity(path.len()),
+        Vec::with_capacity(path.len()),
+    );
+    for p in path {
+        xs.push((p.x * 1e4).round() / 1e4);
+        ys.push((p.y * 1e4).round() / 1e4);
     }
     let d = &config.dragon;
     let names: Vec<String> = (0..dragon.benches())

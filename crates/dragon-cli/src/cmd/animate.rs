@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::Args;
 use dragon_core::collide::{Collider, PairFilter};
 use dragon_core::{Formation, time_grid};
-use dragon_plot::animate::{GifOptions, HtmlOptions, Performance};
+use dragon_plot::animate::{Animation, GifOptions, HtmlOptions};
 use dragon_plot::{Lang, write_gif, write_html};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
@@ -87,7 +87,7 @@ pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, CliErr
         Some(p) if p.separation.distance_m <= 0.0 => vec![p.benches],
         _ => Vec::new(),
     };
-    let mut perf = Performance::sample(&motion, &times, contacts)
+    let mut perf = Animation::sample(&motion, &times, contacts)
         .map_err(|e| input("turn.from_s", e.to_string()))?;
     if route.is_none() {
         perf.circle_radius_m = Some(t.radius_m);

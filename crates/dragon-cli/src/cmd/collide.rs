@@ -6,8 +6,8 @@ use std::path::PathBuf;
 
 use clap::Args;
 use dragon_core::collide::PairFilter;
-use dragon_core::contact::{ContactOptions, separation_trace};
 use dragon_core::solve::terminate::{Outcome, Termination, termination};
+use dragon_core::{ContactOptions, separation_trace};
 use dragon_core::{Dragon, StateTable, time_grid};
 use serde_json::{Value, json};
 

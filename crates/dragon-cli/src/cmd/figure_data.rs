@@ -4,7 +4,7 @@
 //! `dragon plot` computes the answers first.
 
 use dragon_core::collide::PairFilter;
-use dragon_core::contact::separation_trace;
+use dragon_core::separation_trace;
 use dragon_core::solve::max_speed::{MaxSpeed, ProfilePoint, ratio_profile};
 use dragon_core::solve::min_pitch::{PitchProblem, SearchOptions, pitch_grid};
 use dragon_core::solve::terminate::{Outcome, Termination};

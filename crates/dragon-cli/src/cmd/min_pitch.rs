@@ -5,8 +5,8 @@
 use std::fmt::Write as _;
 
 use clap::Args;
+use dragon_core::ContactOptions;
 use dragon_core::InputError;
-use dragon_core::contact::ContactOptions;
 use dragon_core::solve::min_pitch::{
     MinPitch, PitchEval, PitchProblem, evaluate_pitch, feasible_intervals, pitch_grid,
 };

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::Args;
-use dragon_core::contact::ContactOptions;
+use dragon_core::ContactOptions;
 use dragon_core::solve::max_speed::max_head_speed;
 use dragon_core::solve::terminate::termination;
 use dragon_core::solve::turnaround::{ShortestOptions, ShortestTurn, shortest_turn};

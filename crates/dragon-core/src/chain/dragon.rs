@@ -6,7 +6,7 @@
 
 use glam::DVec2;
 
-use crate::rect::Rect;
+use crate::geometry::Rect;
 
 /// Why a dragon description cannot be built.
 #[derive(Clone, Debug, PartialEq)]

@@ -8,10 +8,9 @@
 //! (an arc, or the inner part of a spiral, with radius of curvature below the spacing), for
 //! every distinct spacing of the dragon.
 
-use crate::dragon::Dragon;
+use crate::chain::Dragon;
 use crate::roots::golden_max;
-use crate::route::Route;
-use crate::segment::Segment;
+use crate::route::{Route, Segment};
 
 /// A place where the chain model stops being continuous: the first point behind a bench's
 /// front handle at the bench's spacing L leaps to another part of the route.

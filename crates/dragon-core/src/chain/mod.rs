@@ -13,9 +13,20 @@
 
 use glam::DVec2;
 
-use crate::dragon::Dragon;
-use crate::rect::Rect;
+use crate::geometry::Rect;
 use crate::route::{Route, RoutePoint};
+
+mod dragon;
+mod jump;
+mod ratio_peak;
+mod ratio_slope;
+mod table;
+
+pub use dragon::{Dragon, DragonError};
+pub use jump::{JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on};
+pub use ratio_peak::{RatioPeak, RatioScan};
+pub use ratio_slope::{CurvatureOverride, ratio_slopes};
+pub use table::{StateTable, time_grid};
 
 /// One handle's state at one moment.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -313,7 +324,7 @@ impl Motion {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spiral::Spiral;
+    use crate::geometry::Spiral;
     use crate::testutil::assert_close;
 
     fn contest_motion() -> Motion {

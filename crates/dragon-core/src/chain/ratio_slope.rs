@@ -67,9 +67,9 @@ pub fn ratio_slopes(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::chain::Dragon;
     use crate::chain::Formation;
-    use crate::dragon::Dragon;
-    use crate::turn::TurnGeometry;
+    use crate::route::TurnGeometry;
 
     /// Central differences of the ratios agree with the exact slopes on the contest route,
     /// in the S-turn where the ratios change fastest.

@@ -50,7 +50,7 @@
 use glam::DVec2;
 
 use crate::chain::Handle;
-use crate::rect::Rect;
+use crate::geometry::Rect;
 
 /// The rigid motion of one bench at one moment.
 #[derive(Clone, Copy, Debug, PartialEq)]

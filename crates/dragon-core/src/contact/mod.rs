@@ -51,13 +51,14 @@ mod bounds;
 mod refine;
 mod snapshot;
 mod walk;
+mod windows;
 
 pub use bounds::{BenchMotion, closing_rate_bound};
 pub use refine::{VALLEY_SPAN_S, VALLEY_TRIGGER_M};
+pub use windows::{ContactWindow, MAX_WINDOWS, MERGE_GAP_S, contact_windows};
 
-use crate::chain::{Formation, Motion, PlaceError};
+use crate::chain::{Dragon, Formation, Motion, PlaceError};
 use crate::collide::{Feature, PairFilter, Separation};
-use crate::dragon::Dragon;
 
 use snapshot::{Coverage, Sampler};
 use walk::{Slot, Stop, Walk};

@@ -8,10 +8,9 @@
 //! their broad-phase bounds ([`Snapshot::grow_bounds`]), and keep the near pairs among the
 //! candidates ([`Snapshot::sift_pairs`]).
 
-use crate::chain::{Formation, Handle, Motion, PlaceError};
+use crate::chain::{Dragon, Formation, Handle, Motion, PlaceError};
 use crate::collide::{BroadPhase, Separation, cross_axis_gap_m, sat_axis_gaps_m, separation};
-use crate::dragon::Dragon;
-use crate::rect::Rect;
+use crate::geometry::Rect;
 
 use super::ContactOptions;
 use super::ContactSearch;

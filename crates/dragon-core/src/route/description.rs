@@ -14,12 +14,10 @@ use std::f64::consts::TAU;
 
 use glam::DVec2;
 
-use crate::arc::Arc;
-use crate::route::Route;
-use crate::segment::spiral::Placement;
-use crate::segment::{ArcSegment, LineSegment, Segment, SegmentCurve, SpiralSegment};
-use crate::spiral::Spiral;
-use crate::turn::TurnGeometry;
+use crate::geometry::{Arc, Spiral};
+use crate::route::{
+    ArcSegment, LineSegment, Placement, Route, Segment, SegmentCurve, SpiralSegment, TurnGeometry,
+};
 
 /// Which way a segment turns.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

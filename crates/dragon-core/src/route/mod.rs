@@ -14,13 +14,20 @@
 
 use glam::DVec2;
 
-use crate::arc::Arc;
-use crate::segment::spiral::Placement;
-use crate::segment::{
-    Anchor, ArcSegment, Framed, Reach, Segment, SegmentChord, SegmentCurvature, SegmentCurve,
-    SpiralSegment,
+use crate::geometry::{Arc, Spiral};
+
+mod description;
+mod polyline;
+mod s_turn;
+pub(crate) mod segment;
+
+pub use description::{DescribedSegment, RouteDescription, RouteError, SegmentShape, TurnSense};
+pub use polyline::Flatness;
+pub use s_turn::TurnGeometry;
+pub use segment::{
+    Anchor, ArcSegment, Framed, LineSegment, Placement, Reach, Segment, SegmentChord,
+    SegmentCurvature, SegmentCurve, SpiralSegment,
 };
-use crate::spiral::Spiral;
 
 /// A place on a route: a segment index and that segment's natural parameter
 /// (θ in radians on a spiral, arc length in metres from the start on arcs and lines).

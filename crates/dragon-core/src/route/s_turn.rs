@@ -31,10 +31,9 @@
 
 use glam::DVec2;
 
-use crate::arc::Arc;
 use crate::error::{InputError, Quantity, positive};
+use crate::geometry::{Arc, Spiral};
 use crate::route::Route;
-use crate::spiral::Spiral;
 
 /// The S-curve turnaround between a coil-in spiral and its point reflection.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -205,7 +204,7 @@ fn sweep_angle(from: DVec2, to: DVec2, sign: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::segment::SegmentCurve;
+    use crate::route::SegmentCurve;
     use crate::testutil::assert_close;
 
     #[test]

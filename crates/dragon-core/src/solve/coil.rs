@@ -1,12 +1,12 @@
 //! Question 1: the dragon coiling in along the Archimedean spiral, its head starting on the
 //! positive x axis at θ = 2π·start_turn and moving inwards at constant speed.
 
+use crate::chain::Dragon;
 use crate::chain::Motion;
-use crate::dragon::Dragon;
+use crate::chain::{StateTable, time_grid};
 use crate::error::{InputError, Quantity, positive};
+use crate::geometry::Spiral;
 use crate::route::Route;
-use crate::spiral::Spiral;
-use crate::table::{StateTable, time_grid};
 
 /// The coil-in setting of questions 1–3.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -101,7 +101,7 @@ pub struct FootprintSide {
     pub head_sigma_m: f64,
     /// The bench (0-based, 0 = head) whose corner reaches it.
     pub bench: usize,
-    /// Which corner of that bench's outline ([`crate::rect::Rect::corners`]'s order).
+    /// Which corner of that bench's outline ([`crate::geometry::Rect::corners`]'s order).
     pub corner: usize,
     /// How much farther out than `value_m` the side may lie: [`FOOTPRINT_TOL_M`] when the
     /// search closed every interval, more where it had to stop (near a chain jump); the box

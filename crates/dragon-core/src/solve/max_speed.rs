@@ -36,11 +36,10 @@
 //! fine sample, to 1e-10 m in σ. The maximum is thereby found to ~1e-10 relative, well within
 //! the 1e-8 required of v_max.
 
-use crate::chain::Formation;
-use crate::dragon::Dragon;
+pub use crate::chain::RatioPeak;
+use crate::chain::RatioScan;
 use crate::error::{InputError, Quantity, positive};
 use crate::roots::golden_max;
-use crate::route::Route;
 use crate::solve::turnaround::{Obstacle, Turnaround, first_jump};
 
 /// Default scan step of the head's route position, in metres.
@@ -48,17 +47,6 @@ pub const SCAN_STEP_M: f64 = 0.25;
 
 /// Argument tolerance of the golden-section refinement, in metres of route.
 pub const REFINE_TOL_M: f64 = 1e-10;
-
-/// The largest handle-speed ratio of one formation.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RatioPeak {
-    /// Head route σ.
-    pub head_sigma_m: f64,
-    /// The largest |handle speed| / head speed.
-    pub ratio: f64,
-    /// The handle (0-based) that has it; the frontmost of several that share it to 1e-12.
-    pub handle: usize,
-}
 
 /// The answer to question 5.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -83,62 +71,6 @@ pub struct MaxSpeed {
     pub lipschitz_per_m: f64,
     /// Formations (prefixes) placed in all.
     pub evaluations: usize,
-}
-
-/// Places formation prefixes and reports their largest speed ratio.
-pub(crate) struct RatioEvaluator<'a> {
-    route: &'a Route,
-    dragon: &'a Dragon,
-    formation: Formation,
-    /// Stop placing once a handle and its predecessor both ride segment 0 (the coil-in
-    /// spiral of the turnaround, where every follower is slower than the one before).
-    cut_on_first_segment: bool,
-    pub(crate) evaluations: usize,
-}
-
-impl<'a> RatioEvaluator<'a> {
-    pub(crate) fn new(route: &'a Route, dragon: &'a Dragon, cut_on_first_segment: bool) -> Self {
-        Self {
-            route,
-            dragon,
-            formation: Formation::new(dragon),
-            cut_on_first_segment,
-            evaluations: 0,
-        }
-    }
-
-    /// The largest |ratio| of the formation whose head is at `head_sigma_m`.
-    pub(crate) fn peak(&mut self, head_sigma_m: f64) -> Option<RatioPeak> {
-        self.evaluations += 1;
-        let cut = self.cut_on_first_segment;
-        let placed = self
-            .formation
-            .place_until(self.route, self.dragon, head_sigma_m, |_, front, rear| {
-                cut && front.at.segment == 0 && rear.at.segment == 0
-            })
-            .ok()?;
-        let mut best = RatioPeak {
-            head_sigma_m,
-            ratio: 1.0,
-            handle: 0,
-        };
-        for (i, h) in self.formation.handles()[..placed]
-            .iter()
-            .enumerate()
-            .skip(1)
-        {
-            let ratio = h.speed_ratio.abs();
-            // Handles on one arc share a ratio (equal chords of a circle): report the
-            // frontmost of them, and so ignore gains at the rounding level.
-            if ratio > best.ratio * (1.0 + 1e-12) {
-                best.ratio = ratio;
-                best.handle = i;
-            } else if ratio > best.ratio {
-                best.ratio = ratio;
-            }
-        }
-        Some(best)
-    }
 }
 
 fn place_error(sigma: f64) -> InputError {
@@ -173,7 +105,7 @@ pub fn max_head_speed_with_step(
     }
     let route = setup.geometry()?.route();
     let (from, to) = setup.passage_sigma_m()?;
-    let mut eval = RatioEvaluator::new(&route, &setup.dragon, true);
+    let mut eval = RatioScan::with_cut(&route, &setup.dragon, true);
     let (best, h, lipschitz) = certified_peak(&mut eval, from, to, scan_step_m)?;
     Ok(MaxSpeed {
         limit_m_s,
@@ -185,7 +117,7 @@ pub fn max_head_speed_with_step(
         range_sigma_m: (from, to),
         scan_step_m: h,
         lipschitz_per_m: lipschitz,
-        evaluations: eval.evaluations,
+        evaluations: eval.evaluations(),
     })
 }
 
@@ -193,7 +125,7 @@ pub fn max_head_speed_with_step(
 /// by the certified scan and refinement of the module doc. Returns the peak, the scan step
 /// and the Lipschitz constant used.
 pub(crate) fn certified_peak(
-    eval: &mut RatioEvaluator<'_>,
+    eval: &mut RatioScan<'_>,
     from: f64,
     to: f64,
     scan_step_m: f64,
@@ -327,7 +259,7 @@ pub fn ratio_profile(setup: &Turnaround, step_s: f64) -> Result<Vec<ProfilePoint
     setup.validate()?;
     let route = setup.geometry()?.route();
     let (from, to) = setup.passage_sigma_m()?;
-    let mut eval = RatioEvaluator::new(&route, &setup.dragon, true);
+    let mut eval = RatioScan::with_cut(&route, &setup.dragon, true);
     let n = ((to - from) / step_s).floor() as usize;
     (0..=n)
         .map(|k| {
@@ -379,7 +311,7 @@ mod tests {
     fn cut_short_evaluation_matches_the_full_formation() {
         let setup = Turnaround::CONTEST;
         let route = setup.geometry().unwrap().route();
-        let mut eval = RatioEvaluator::new(&route, &setup.dragon, true);
+        let mut eval = RatioScan::with_cut(&route, &setup.dragon, true);
         for s in [-3.0, 0.0, 5.0, 9.3, 13.0, 14.48, 30.0, 150.0, 370.0, 383.0] {
             let a = eval.peak(s).unwrap();
             let b = full_formation_peak(&setup, s).unwrap();

@@ -10,16 +10,17 @@
 //! over the span, each side found to 1e-6 m with the corner and moment that attain it
 //! ([`crate::solve::footprint`]).
 
+use crate::chain::Dragon;
+use crate::chain::RatioScan;
 use crate::chain::{Formation, Motion, PlaceError};
+use crate::chain::{Jump, first_jump_on};
 use crate::contact::{Contact, ContactError, ContactOptions};
-use crate::contact_windows::{ContactWindow, contact_windows};
-use crate::dragon::Dragon;
-use crate::jump::{Jump, first_jump_on};
+use crate::contact::{ContactWindow, contact_windows};
 use crate::roots::brent_root;
 use crate::route::Route;
 use crate::solve::footprint::footprint;
 pub use crate::solve::footprint::{FOOTPRINT_STEP_M, Footprint, FootprintSide};
-use crate::solve::max_speed::{RatioEvaluator, SCAN_STEP_M, certified_peak};
+use crate::solve::max_speed::{SCAN_STEP_M, certified_peak};
 
 /// A dragon performing a route.
 #[derive(Clone, Debug)]
@@ -254,7 +255,7 @@ pub fn perform(
 /// The largest speed ratio with the head between route σ `s0` and `s1`, by the certified
 /// scan of question 5 with every handle placed.
 fn speed_peak_over(motion: &Motion, s0: f64, s1: f64) -> Result<SpeedPeak, PerformError> {
-    let mut eval = RatioEvaluator::new(&motion.route, &motion.dragon, false);
+    let mut eval = RatioScan::new(&motion.route, &motion.dragon);
     let (best, _, _) =
         certified_peak(&mut eval, s0, s1, SCAN_STEP_M).map_err(|e| PerformError::Span(e.reason))?;
     Ok(SpeedPeak {

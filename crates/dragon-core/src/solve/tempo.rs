@@ -46,11 +46,11 @@
 //! With A = ∞ the plan is the envelope V / max rᵢ; held constant, it is question 5's speed,
 //! which [`plan_tempo`] reports beside the plan from [`speed_limit`].
 
+use crate::chain::{CurvatureOverride, ratio_slopes};
 use crate::chain::{Formation, PlaceError};
-use crate::ratio_slope::{CurvatureOverride, ratio_slopes};
 use crate::roots::{brent_root, golden_max};
 use crate::route::Route;
-use crate::segment::{SegmentCurvature, SegmentCurve};
+use crate::route::{SegmentCurvature, SegmentCurve};
 use crate::solve::perform::{ChainJump, PerformError, Performance, SpeedLimit, speed_limit};
 
 /// Default largest distance between the plan's stations, in metres of head travel.
@@ -585,7 +585,7 @@ struct StationState {
 
 struct Evaluator<'a> {
     route: &'a Route,
-    dragon: &'a crate::dragon::Dragon,
+    dragon: &'a crate::chain::Dragon,
     formation: Formation,
 }
 
@@ -688,7 +688,7 @@ impl Evaluator<'_> {
 /// own evaluator, and concatenate the results in order.
 fn in_parallel<T: Send>(
     route: &Route,
-    dragon: &crate::dragon::Dragon,
+    dragon: &crate::chain::Dragon,
     count: usize,
     work: impl Fn(&mut Evaluator, std::ops::Range<usize>) -> Result<Vec<T>, PlaceError> + Sync,
 ) -> Result<Vec<T>, PlaceError> {
@@ -743,7 +743,7 @@ fn active(a: &StationState, b: &StationState) -> bool {
 /// intervals.
 fn build_intervals(
     route: &Route,
-    dragon: &crate::dragon::Dragon,
+    dragon: &crate::chain::Dragon,
     grid: &[f64],
     limits: &TempoLimits,
 ) -> Result<Vec<Interval>, PlaceError> {
@@ -1155,7 +1155,7 @@ fn tighten_speeds(intervals: &mut [Interval], plan: &Passes, limits: &TempoLimit
 /// at, when given. Returns the intervals scaled.
 fn tighten_accels(
     route: &Route,
-    dragon: &crate::dragon::Dragon,
+    dragon: &crate::chain::Dragon,
     intervals: &mut [Interval],
     plan: &Passes,
     limits: &TempoLimits,
@@ -1225,7 +1225,7 @@ fn tighten_accels(
 /// increasing), re-evaluating their end stations, which carry no kink.
 fn split_intervals(
     route: &Route,
-    dragon: &crate::dragon::Dragon,
+    dragon: &crate::chain::Dragon,
     intervals: Vec<Interval>,
     which: &[(usize, Vec<f64>)],
     limits: &TempoLimits,

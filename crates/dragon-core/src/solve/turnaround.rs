@@ -20,14 +20,14 @@
 //! (k = 1) make the tighter arc as wide as the sum of radii allows and let the tangent
 //! points move much further in.
 
+use crate::chain::Dragon;
 use crate::chain::{Formation, Motion};
+pub use crate::chain::{JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on};
+use crate::chain::{StateTable, time_grid};
 use crate::contact::{Contact, ContactOptions, ContactSearch};
-use crate::dragon::Dragon;
 use crate::error::{InputError, Quantity, positive};
-pub use crate::jump::{JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on};
 use crate::roots::brent_root;
-use crate::table::{StateTable, time_grid};
-use crate::turn::TurnGeometry;
+use crate::route::TurnGeometry;
 
 /// The turnaround setting of questions 4 and 5.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -10,7 +10,7 @@ use rayon::prelude::*;
 
 use super::frame::{FrameRenderer, Palette};
 use super::frame_diff::patch;
-use super::{Performance, Progress};
+use super::{Animation, Progress};
 use crate::colour;
 use crate::error::{PlotError, Result, draw_err};
 use crate::fonts::Font;
@@ -59,7 +59,7 @@ pub struct GifFrames<'a> {
 
 impl<'a> GifFrames<'a> {
     /// Lay out the frames of `perf` (draws the common background, builds the palette).
-    pub fn new(perf: &'a Performance, options: &GifOptions) -> Result<Self> {
+    pub fn new(perf: &'a Animation, options: &GifOptions) -> Result<Self> {
         let font = Font::for_lang(options.lang)?.glyphs()?;
         Ok(Self {
             renderer: FrameRenderer::new(
@@ -91,7 +91,7 @@ impl<'a> GifFrames<'a> {
 
 /// Encode the whole animation as GIF bytes.
 pub fn gif_bytes(
-    perf: &Performance,
+    perf: &Animation,
     options: &GifOptions,
     progress: Progress<'_>,
 ) -> Result<Vec<u8>> {
@@ -166,7 +166,7 @@ pub fn gif_bytes(
 
 /// Write the animation to `path` as a GIF (atomically).
 pub fn write_gif(
-    perf: &Performance,
+    perf: &Animation,
     options: &GifOptions,
     path: &Path,
     progress: Progress<'_>,
@@ -176,7 +176,7 @@ pub fn write_gif(
 }
 
 /// The pixel position of world point `p` in the GIF's frames, for checks.
-pub fn gif_pixel(perf: &Performance, options: &GifOptions, p: glam::DVec2) -> Result<glam::DVec2> {
+pub fn gif_pixel(perf: &Animation, options: &GifOptions, p: glam::DVec2) -> Result<glam::DVec2> {
     Ok(GifFrames::new(perf, options)?.pixel(p))
 }
 

@@ -13,7 +13,7 @@ use resvg::tiny_skia::{
     Color, FillRule, Paint, PathBuilder, Pixmap, Rect as SkRect, Stroke, StrokeDash, Transform,
 };
 
-use super::Performance;
+use super::Animation;
 use super::caption::{Anchor, Caption};
 use super::speed_scale::SpeedScale;
 use super::view::View;
@@ -128,7 +128,7 @@ fn paint(c: Rgb) -> Paint<'static> {
 
 /// Renders the frames of one performance at one size.
 pub(crate) struct FrameRenderer<'a> {
-    perf: &'a Performance,
+    perf: &'a Animation,
     font: FontRef<'static>,
     lang: Lang,
     background: Pixmap,
@@ -142,7 +142,7 @@ pub(crate) struct FrameRenderer<'a> {
 impl<'a> FrameRenderer<'a> {
     /// Lay out frames of `width × height` pixels and draw their common background.
     pub(crate) fn new(
-        perf: &'a Performance,
+        perf: &'a Animation,
         width: u32,
         height: u32,
         font: FontRef<'static>,

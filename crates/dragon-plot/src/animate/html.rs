@@ -15,7 +15,7 @@ use std::path::Path;
 
 use glam::DVec2;
 
-use super::Performance;
+use super::Animation;
 use super::speed_scale::{SpeedScale, percent};
 use super::view::View;
 use crate::colour::{self, SPEED_LEVELS};
@@ -50,7 +50,7 @@ impl Default for HtmlOptions {
 
 impl HtmlOptions {
     /// Where world point `p` appears on the canvas (CSS pixels from its top-left corner).
-    pub fn canvas_view(&self, perf: &Performance) -> View {
+    pub fn canvas_view(&self, perf: &Animation) -> View {
         let m = 8.0;
         View::fit(
             &perf.bounds(),
@@ -124,7 +124,7 @@ fn num(v: f64) -> String {
 }
 
 /// The embedded data as one JSON document.
-fn data_json(perf: &Performance, options: &HtmlOptions) -> String {
+fn data_json(perf: &Animation, options: &HtmlOptions) -> String {
     let lang = options.lang;
     let view = options.canvas_view(perf);
     let world = perf.bounds();
@@ -385,7 +385,7 @@ const SCRIPT: &str = r##"
 "##;
 
 /// The page as one HTML document.
-pub fn html_page(perf: &Performance, options: &HtmlOptions) -> Result<String> {
+pub fn html_page(perf: &Animation, options: &HtmlOptions) -> Result<String> {
     perf.validate()?;
     if !(options.fps.is_finite() && options.fps > 0.0) {
         return Err(PlotError::BadInput(format!(
@@ -509,7 +509,7 @@ fn legend_html(scale: &SpeedScale, lang: Lang) -> String {
 }
 
 /// Write the page to `path` (atomically).
-pub fn write_html(perf: &Performance, options: &HtmlOptions, path: &Path) -> Result<()> {
+pub fn write_html(perf: &Animation, options: &HtmlOptions, path: &Path) -> Result<()> {
     let page = html_page(perf, options)?;
     write_atomic(path, page.as_bytes())
 }

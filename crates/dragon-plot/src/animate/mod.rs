@@ -13,11 +13,11 @@ mod html;
 mod speed_scale;
 mod view;
 
-use dragon_core::{Dragon, Formation, Motion, PlaceError, StateTable};
+use dragon_core::{Dragon, Flatness, Formation, Motion, PlaceError, StateTable};
 use glam::DVec2;
 
 use crate::error::{PlotError, Result};
-use crate::geometry::{Bounds, route_polyline};
+use crate::geometry::Bounds;
 use crate::lang::Lang;
 
 pub use self::animated_gif::{GifFrames, GifOptions, gif_bytes, gif_pixel, write_gif};
@@ -31,9 +31,9 @@ pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
 /// A progress callback that does nothing.
 pub fn no_progress(_done: usize, _total: usize) {}
 
-/// A performance sampled at every frame time.
+/// The frames of an animation: a performance sampled at every frame time.
 #[derive(Clone, Debug)]
-pub struct Performance {
+pub struct Animation {
     /// The dragon.
     pub dragon: Dragon,
     /// Every handle at every frame time; speeds in m/s.
@@ -48,7 +48,7 @@ pub struct Performance {
     pub title: (String, String),
 }
 
-impl Performance {
+impl Animation {
     /// Sample `motion` at `times_s`. `contacts` says, for a formation, which pairs of benches
     /// are in contact (the core's collision engine).
     pub fn sample(
@@ -67,7 +67,9 @@ impl Performance {
             rear = rear.min(motion.route.sigma_m(tail));
             front = front.max(formation.head_sigma_m());
         }
-        let path = route_polyline(&motion.route, rear - 5.0, front + 5.0);
+        let path = motion
+            .route
+            .polyline(rear - 5.0, front + 5.0, &Flatness::DEFAULT);
         Ok(Self {
             dragon: motion.dragon,
             table,

@@ -1,14 +1,14 @@
 //! Figure: the termination moment. The whole dragon with the two touching benches
 //! highlighted, beside a zoom on the contact.
 
-use dragon_core::{Dragon, Formation, Route};
+use dragon_core::{Dragon, Flatness, Formation, Route};
 use glam::DVec2;
 use plotters::prelude::*;
 
 use super::{Margins, Swatch, axes, bench, dot, frame, legend, plan_chart, polygon, polyline};
 use crate::colour::{self, Rgb};
 use crate::error::{PlotError, Result, draw_err};
-use crate::geometry::{Bounds, contact_point, route_polyline};
+use crate::geometry::{Bounds, contact_point};
 use crate::render::{Area, Figure, Layout, Theme};
 
 /// Name of the whole-dragon panel in the figure's [`Layout`].
@@ -194,7 +194,9 @@ impl Figure for ContactFigure<'_> {
         } else {
             self.formation.head_sigma_m() + 60.0
         };
-        let path = route_polyline(self.route, sigma_tail - 20.0, end);
+        let path = self
+            .route
+            .polyline(sigma_tail - 20.0, end, &Flatness::DEFAULT);
         let main = self.draw_panel(&left, theme, whole, MAIN_PANEL, &path, Some(zoom))?;
         let zoomed = self.draw_panel(&right, theme, zoom, ZOOM_PANEL, &path, None)?;
         let entries = [

@@ -1,13 +1,13 @@
 //! Figure: the formation on its route at several moments, as small multiples on one scale.
 //! Every bench is its true rectangle; the head is red with its front handle marked.
 
-use dragon_core::{Dragon, Formation, Motion, PlaceError, Route};
+use dragon_core::{Dragon, Flatness, Formation, Motion, PlaceError, Route};
 use glam::DVec2;
 
 use super::{Margins, Swatch, axes, bench, dot, frame, legend, plan_chart, polyline};
 use crate::colour;
 use crate::error::{PlotError, Result, draw_err};
-use crate::geometry::{Bounds, route_polyline};
+use crate::geometry::Bounds;
 use crate::render::{Area, Figure, Layout, Theme};
 
 /// A formation at one moment.
@@ -94,7 +94,7 @@ impl FormationFigure<'_> {
         } else {
             head + 60.0
         };
-        route_polyline(self.route, tail - 20.0, end)
+        self.route.polyline(tail - 20.0, end, &Flatness::DEFAULT)
     }
 }
 

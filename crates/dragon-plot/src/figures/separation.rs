@@ -27,7 +27,7 @@ impl SeparationTrace {
     /// A trace from samples of the closest pair's signed distance, ending at the termination
     /// moment `contact_time_s`. Each run of samples with no positive separation becomes a
     /// contact window, from its first such sample to the next positive one.
-    pub fn from_points(points: &[dragon_core::contact::TracePoint], contact_time_s: f64) -> Self {
+    pub fn from_points(points: &[dragon_core::TracePoint], contact_time_s: f64) -> Self {
         let mut windows = Vec::new();
         let mut open: Option<f64> = None;
         for p in points {

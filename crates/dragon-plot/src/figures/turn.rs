@@ -1,20 +1,19 @@
 //! Figure: the turnaround geometry. Both spirals, the turnaround circle, the arcs of the
 //! S-curve with their centres and tangent points, and the shortest passable turn.
 //!
-//! Every curve is sampled by [`route_polyline_within`] at the panel's own scale, so chords
+//! Every curve is sampled by [`Route::polyline`] at the panel's own scale, so chords
 //! stray from the true curve by at most [`TOLERANCE_PX`] SVG units and turn by at most 3°
 //! (or are at most [`MIN_CHORD_PX`] long), and is written with sub-unit vertices: the
 //! spirals stay smooth from the tight centre to the wide outer coils.
 
-use dragon_core::segment::ArcSegment;
-use dragon_core::{Arc, Route, Segment, Spiral};
+use dragon_core::{Arc, ArcSegment, Flatness, Route, Segment, Spiral};
 use glam::DVec2;
 use plotters::style::text_anchor::{HPos, VPos};
 
 use super::{Chart, Margins, Swatch, axes, dot, fine_polyline, frame, label, legend, plan_chart};
 use crate::colour::{self, Rgb};
 use crate::error::{PlotError, Result};
-use crate::geometry::{Bounds, Flatness, route_polyline_within};
+use crate::geometry::Bounds;
 use crate::render::{Area, Figure, Layout, Theme};
 
 /// The coil-in and coil-out spirals inside the circle, which the dragon does not ride: faint
@@ -56,7 +55,7 @@ impl TurnShape {
             .map(|&arc| Segment::Arc(ArcSegment { arc }))
             .collect();
         Route::from_segments(segments, 0.0)
-            .map(|route| route_polyline_within(&route, 0.0, route.sigma_end_m(), flatness))
+            .map(|route| route.polyline(0.0, route.sigma_end_m(), flatness))
             .unwrap_or_default()
     }
 }
@@ -86,8 +85,7 @@ fn spiral_polyline(
     let spiral = Spiral::new(pitch_m);
     // On the coil-in route σ = −s(θ): zero at the centre, negative outside.
     let route = Route::coil_in(spiral);
-    let points = route_polyline_within(
-        &route,
+    let points = route.polyline(
         -spiral.arc_length_m(theta1_rad),
         -spiral.arc_length_m(theta0_rad),
         flatness,

@@ -10,7 +10,7 @@ use std::f64::consts::TAU;
 use glam::DVec2;
 
 use super::{Anchor, Framed, Reach, SegmentChord, SegmentCurvature, SegmentCurve};
-use crate::arc::Arc;
+use crate::geometry::Arc;
 
 /// A circular arc of a route.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -96,8 +96,8 @@ impl SegmentChord for ArcSegment {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::segment::Segment;
-    use crate::segment::checks::check_first_behind;
+    use crate::route::Segment;
+    use crate::route::segment::checks::check_first_behind;
 
     #[test]
     fn chord_root_is_the_first_behind_on_arcs() {

@@ -92,8 +92,8 @@ impl SegmentChord for LineSegment {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::segment::Segment;
-    use crate::segment::checks::check_first_behind;
+    use crate::route::Segment;
+    use crate::route::segment::checks::check_first_behind;
 
     #[test]
     fn chord_root_is_the_first_behind_on_lines() {

@@ -13,13 +13,13 @@
 
 use glam::DVec2;
 
-pub mod arc;
-pub mod line;
-pub mod spiral;
+mod arc;
+mod line;
+mod spiral;
 
 pub use arc::ArcSegment;
 pub use line::LineSegment;
-pub use spiral::SpiralSegment;
+pub use spiral::{Placement, SpiralSegment};
 
 /// A place found on a segment, with its position and unit tangent (direction of travel).
 #[derive(Clone, Copy, Debug, PartialEq)]

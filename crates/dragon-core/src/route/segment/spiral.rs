@@ -15,7 +15,7 @@ use std::f64::consts::FRAC_PI_2;
 use glam::{DMat2, DVec2};
 
 use super::{Anchor, Framed, Reach, SegmentChord, SegmentCurvature, SegmentCurve};
-use crate::spiral::Spiral;
+use crate::geometry::Spiral;
 
 /// Conservative march steps before [`MARCH_MIN_STEP`] applies.
 const MARCH_FREE_STEPS: usize = 64;
@@ -519,8 +519,8 @@ struct Sample {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::segment::Segment;
-    use crate::segment::checks::check_first_behind;
+    use crate::route::Segment;
+    use crate::route::segment::checks::check_first_behind;
     use crate::testutil::assert_close;
 
     #[test]

@@ -1,0 +1,196 @@
+//! The broad phase: which pairs of benches count ([`PairFilter`]; neighbours, which share a
+//! handle, never do), and sweep-and-prune over their axis-aligned bounds ([`BroadPhase`]),
+//! which leaves out every pair too far apart to matter before the narrow phase runs.
+
+use glam::DVec2;
+
+use crate::geometry::Rect;
+
+/// Which pairs of benches count, beyond the rule that neighbours never do.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum PairFilter {
+    /// Every pair of non-neighbouring benches.
+    #[default]
+    All,
+    /// Only pairs with at least one bench (0-based) in `from..to`.
+    Involving {
+        /// First bench of the range.
+        from: usize,
+        /// One past the last bench of the range.
+        to: usize,
+    },
+    /// Only pairs with both benches (0-based) in `from..to`.
+    Within {
+        /// First bench of the range.
+        from: usize,
+        /// One past the last bench of the range.
+        to: usize,
+    },
+}
+
+impl PairFilter {
+    /// Whether benches `i < j` (0-based) count.
+    #[inline]
+    pub fn accepts(&self, i: usize, j: usize) -> bool {
+        if j <= i + 1 {
+            return false;
+        }
+        match *self {
+            PairFilter::All => true,
+            PairFilter::Involving { from, to } => {
+                (from..to).contains(&i) || (from..to).contains(&j)
+            }
+            PairFilter::Within { from, to } => (from..to).contains(&i) && (from..to).contains(&j),
+        }
+    }
+}
+
+/// Sweep-and-prune over axis-aligned bounds, with reusable storage.
+///
+/// The sort order is kept between calls: a formation changes little from one call to the
+/// next, so the insertion sort that restores it is close to linear.
+#[derive(Clone, Debug, Default)]
+pub struct BroadPhase {
+    order: Vec<u32>,
+    lo: Vec<DVec2>,
+    hi: Vec<DVec2>,
+    /// The bounds in sweep order, laid out flat for the inner loop: [lo x, hi x, lo y, hi y].
+    sorted: Vec<[f64; 4]>,
+}
+
+impl BroadPhase {
+    /// An empty broad phase; storage grows on first use.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Call `f(i, j)` (i < j) for every accepted pair whose bounds, each grown by
+    /// `margin_m / 2`, overlap. Any pair left out is more than `margin_m` apart.
+    pub fn for_each_pair(
+        &mut self,
+        rects: &[Rect],
+        margin_m: f64,
+        filter: PairFilter,
+        f: impl FnMut(usize, usize),
+    ) {
+        self.sweep(rects, |_| 0.5 * margin_m, filter, f);
+    }
+
+    /// Call `f(i, j)` (i < j) for every accepted pair whose bounds overlap once the bounds of
+    /// rectangle k are grown by `grow_m[k]` on every side. Any pair (i, j) left out is more
+    /// than `grow_m[i] + grow_m[j]` apart.
+    pub fn for_each_pair_grown(
+        &mut self,
+        rects: &[Rect],
+        grow_m: &[f64],
+        filter: PairFilter,
+        f: impl FnMut(usize, usize),
+    ) {
+        self.sweep(rects, |k| grow_m[k], filter, f);
+    }
+
+    fn sweep(
+        &mut self,
+        rects: &[Rect],
+        grow: impl Fn(usize) -> f64,
+        filter: PairFilter,
+        mut f: impl FnMut(usize, usize),
+    ) {
+        let n = rects.len();
+        if self.order.len() != n {
+            self.order = (0..n as u32).collect();
+        }
+        self.lo.resize(n, DVec2::ZERO);
+        self.hi.resize(n, DVec2::ZERO);
+        for (k, r) in rects.iter().enumerate() {
+            let (ax, ay) = (r.axis.x.abs(), r.axis.y.abs());
+            let ext = DVec2::new(
+                r.half_length_m * ax + r.half_width_m * ay,
+                r.half_length_m * ay + r.half_width_m * ax,
+            ) + grow(k);
+            self.lo[k] = r.centre - ext;
+            self.hi[k] = r.centre + ext;
+        }
+        // Insertion sort of the persistent order by lower x bound.
+        let lo = &self.lo;
+        for k in 1..n {
+            let item = self.order[k];
+            let key = lo[item as usize].x;
+            let mut m = k;
+            while m > 0 && lo[self.order[m - 1] as usize].x > key {
+                self.order[m] = self.order[m - 1];
+                m -= 1;
+            }
+            self.order[m] = item;
+        }
+        self.sorted.clear();
+        self.sorted.extend(self.order.iter().map(|&i| {
+            let (l, h) = (self.lo[i as usize], self.hi[i as usize]);
+            [l.x, h.x, l.y, h.y]
+        }));
+        for k in 0..n {
+            let bi = self.sorted[k];
+            let i = self.order[k] as usize;
+            for (m, bj) in self.sorted[k + 1..].iter().enumerate() {
+                if bj[0] > bi[1] {
+                    break;
+                }
+                if bj[2] > bi[3] || bj[3] < bi[2] {
+                    continue;
+                }
+                let j = self.order[k + 1 + m] as usize;
+                let (a, b) = if i < j { (i, j) } else { (j, i) };
+                if filter.accepts(a, b) {
+                    f(a, b);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collide::signed_distance_m;
+
+    fn rect(cx: f64, cy: f64, angle: f64, hl: f64, hw: f64) -> Rect {
+        let (s, c) = f64::sin_cos(angle);
+        Rect {
+            centre: DVec2::new(cx, cy),
+            axis: DVec2::new(c, s),
+            half_length_m: hl,
+            half_width_m: hw,
+        }
+    }
+
+    #[test]
+    fn filter_excludes_neighbours_and_applies_ranges() {
+        assert!(!PairFilter::All.accepts(3, 4));
+        assert!(PairFilter::All.accepts(3, 5));
+        let f = PairFilter::Involving { from: 0, to: 1 };
+        assert!(f.accepts(0, 9) && !f.accepts(2, 9));
+        let w = PairFilter::Within { from: 2, to: 10 };
+        assert!(w.accepts(2, 9) && !w.accepts(2, 10));
+    }
+    #[test]
+    fn broad_phase_finds_every_close_pair() {
+        // A row of small squares with irregular gaps; compare with all pairs.
+        let rects: Vec<Rect> = (0..40)
+            .map(|k| {
+                let x = k as f64 * 0.37 + ((k * 7919) % 13) as f64 * 0.05;
+                let y = ((k * 104_729) % 17) as f64 * 0.11;
+                rect(x, y, k as f64 * 0.7, 0.3, 0.1)
+            })
+            .collect();
+        let margin = 0.2;
+        let mut found = Vec::new();
+        BroadPhase::new().for_each_pair(&rects, margin, PairFilter::All, |i, j| found.push((i, j)));
+        for i in 0..rects.len() {
+            for j in i + 2..rects.len() {
+                if signed_distance_m(&rects[i], &rects[j]) <= margin {
+                    assert!(found.contains(&(i, j)), "missed {i} {j}");
+                }
+            }
+        }
+    }
+}
