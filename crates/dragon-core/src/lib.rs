@@ -21,7 +21,7 @@
 //!
 //! # Examples
 //!
-//! Question 1: the contest dragon coiling in, its head's front handle at t = 300 s.
+//! Question 1: the contest dragon coiling in, and its head's front handle at t = 300 s.
 //!
 //! ```
 //! use dragon_core::CoilIn;
@@ -29,8 +29,8 @@
 //! let motion = CoilIn::CONTEST.motion();
 //! let formation = motion.formation_at(300.0)?;
 //! let head = formation.handles()[0].position;
-//! println!("head at ({:.6}, {:.6}) m", head.x, head.y);
-//! assert!((head.x - 0.119_7).abs() < 1e-3 && (head.y + 8.128_4).abs() < 1e-3);
+//! println!("head at ({:.6}, {:.6}) m", head.x, head.y); // (4.420274, 2.320429), as published
+//! assert!((head.x - 4.420274).abs() < 5e-7 && (head.y - 2.320429).abs() < 5e-7);
 //! # Ok::<(), dragon_core::PlaceError>(())
 //! ```
 //!

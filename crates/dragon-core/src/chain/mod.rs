@@ -1,3 +1,8 @@
+//! The dragon as a chain of rigid benches: its dimensions ([`Dragon`]), the chain solver
+//! that places it on a route ([`Formation`], [`Motion`]), the state tables of a motion
+//! ([`StateTable`]), where the chain cannot follow its route ([`Jump`]), and its speed ratios
+//! as the head moves on ([`RatioScan`], [`ratio_slopes`]).
+//!
 //! The chain solver: given the head's place on a route, place every following handle and
 //! give every handle's speed.
 //!

@@ -44,7 +44,7 @@
 //! velocities stay continuous as a handle crosses a join; only the curvature jumps, which
 //! changes the rates' derivative, not the rates. What breaks continuity is a chain jump: a
 //! rear handle that leaps to another part of the route, or whose speed is unbounded, where a
-//! bench is too long for a tight curve ([`crate::jump`]). Route analyses therefore find the
+//! bench is too long for a tight curve ([`Jump`](crate::Jump)). Route analyses therefore find the
 //! first jump first and search contacts only up to it (`solve::perform`).
 
 mod bounds;

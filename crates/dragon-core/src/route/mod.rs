@@ -1,5 +1,8 @@
 //! A route: the planar path the handles ride, as an ordered list of [`Segment`]s on one arc
-//! length σ (metres) that grows in the direction of travel.
+//! length σ (metres) that grows in the direction of travel. Here too: the kinds of segment
+//! (`segment/`), a route described as a list of shapes and built ([`RouteDescription`]), the
+//! S-turn of question 4 ([`TurnGeometry`]), and the route sampled as a polyline
+//! ([`Route::polyline`]).
 //!
 //! Each segment keeps its own natural parameter (θ on a spiral, arc length on arcs and lines),
 //! so handle placement never has to invert the spiral's arc length except for the head. A

@@ -1,5 +1,8 @@
-//! The turnaround S-curve of question 4: two tangent circular arcs that lead from the coil-in
-//! spiral to its point reflection, the coil-out spiral.
+//! The S-turn: the geometry of question 4's turnaround S-curve, two tangent circular arcs
+//! that lead from the coil-in spiral to its point reflection, the coil-out spiral
+//! ([`TurnGeometry`]). The question asked of it (its state table, the shortest passable turn)
+//! is [`solve::turnaround`](crate::solve::turnaround); the `[turn]` section of the
+//! configuration sets both.
 //!
 //! # Construction
 //!

@@ -1,4 +1,8 @@
-//! The drivers of the five questions, each built from the core's parts.
+//! The drivers of the contest's questions and of the route analyses, one module each, built
+//! from the core's parts: [`coil`] (question 1), [`terminate`] (2), [`min_pitch`] (3),
+//! [`turnaround`] (4: the question asked of the S-turn geometry [`TurnGeometry`](crate::TurnGeometry)),
+//! [`max_speed`] (5), and on any route [`perform`] (contacts, jumps, speeds), [`footprint`]
+//! (the plaza it needs) and [`tempo`] (the fastest head-speed schedule).
 
 pub mod coil;
 pub mod footprint;

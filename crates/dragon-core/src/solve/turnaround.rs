@@ -6,7 +6,7 @@
 //! σ ∈ [0, L]). Followers lie behind it on the coil-in spiral or on the arcs.
 //!
 //! Besides the state table this module answers "can the arcs be changed to shorten the turn?"
-//! with a table of lengths over the radius ratio k (they are all equal, see [`crate::turn`]).
+//! with a table of lengths over the radius ratio k (they are all equal, see [`TurnGeometry`]).
 //!
 //! # The shortest passable turn
 //!
@@ -223,7 +223,7 @@ impl RatioStudy {
     }
 }
 
-/// The first jump of the chain on `setup`'s route, if any (see [`crate::jump`]): over the
+/// The first jump of the chain on `setup`'s route, if any (see [`Jump`]): over the
 /// passage of one bench of each spacing through the turn.
 pub fn first_jump(setup: &Turnaround) -> Result<Option<Jump>, InputError> {
     let geometry = setup.geometry()?;
