@@ -9,3 +9,14 @@ pub fn assert_close(a: f64, b: f64, tol: f64) {
         (a - b).abs()
     );
 }
+
+/// A `2·hl` × `2·hw` rectangle centred on (cx, cy), its axis at `angle` radians.
+pub fn rect(cx: f64, cy: f64, angle: f64, hl: f64, hw: f64) -> crate::Rect {
+    let (s, c) = f64::sin_cos(angle);
+    crate::Rect {
+        centre: crate::DVec2::new(cx, cy),
+        axis: crate::DVec2::new(c, s),
+        half_length_m: hl,
+        half_width_m: hw,
+    }
+}

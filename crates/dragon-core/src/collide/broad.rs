@@ -152,16 +152,7 @@ impl BroadPhase {
 mod tests {
     use super::*;
     use crate::collide::signed_distance_m;
-
-    fn rect(cx: f64, cy: f64, angle: f64, hl: f64, hw: f64) -> Rect {
-        let (s, c) = f64::sin_cos(angle);
-        Rect {
-            centre: DVec2::new(cx, cy),
-            axis: DVec2::new(c, s),
-            half_length_m: hl,
-            half_width_m: hw,
-        }
-    }
+    use crate::testutil::rect;
 
     #[test]
     fn filter_excludes_neighbours_and_applies_ranges() {

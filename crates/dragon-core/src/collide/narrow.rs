@@ -236,17 +236,7 @@ pub fn separation(a: &Rect, b: &Rect) -> Separation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::testutil::assert_close;
-
-    fn rect(cx: f64, cy: f64, angle: f64, hl: f64, hw: f64) -> Rect {
-        let (s, c) = f64::sin_cos(angle);
-        Rect {
-            centre: DVec2::new(cx, cy),
-            axis: DVec2::new(c, s),
-            half_length_m: hl,
-            half_width_m: hw,
-        }
-    }
+    use crate::testutil::{assert_close, rect};
 
     #[test]
     fn aligned_gap_and_penetration_are_exact() {

@@ -78,6 +78,15 @@ impl Route {
     /// whose chords each turn and deviate from the route no more than `flatness` allows.
     ///
     /// Parts of the interval off the route (past a spiral's centre) are left out.
+    ///
+    /// ```
+    /// use dragon_core::{Flatness, Route, Spiral};
+    ///
+    /// // The last 50 m of the contest coil, to its centre: every chord within 1 mm.
+    /// let route = Route::coil_in(Spiral::new(0.55));
+    /// let path = route.polyline(-50.0, 0.0, &Flatness::DEFAULT);
+    /// assert!(path.len() > 50 && path.last().unwrap().length() < 1e-9);
+    /// ```
     pub fn polyline(&self, from_sigma_m: f64, to_sigma_m: f64, flatness: &Flatness) -> Vec<DVec2> {
         self.polyline_samples(from_sigma_m, to_sigma_m, flatness)
             .into_iter()
