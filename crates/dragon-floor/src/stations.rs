@@ -17,7 +17,9 @@
 
 use dragon_core::solve::max_speed::SCAN_STEP_M;
 use dragon_core::solve::perform::head_sigma_with_handle_at;
-use dragon_core::{DVec2, Motion, PlaceError, RatioScan, Route, RoutePoint, Segment, SegmentCurve};
+use dragon_core::{
+    DVec2, Formation, Motion, PlaceError, RatioScan, Route, RoutePoint, Segment, SegmentCurve,
+};
 
 /// Most stations a plan may have.
 pub const MAX_STATIONS: f64 = 1e6;
@@ -287,13 +289,13 @@ pub fn fastest_handles(
     count: usize,
 ) -> Result<Vec<SpeedCue>, PlaceError> {
     let (route, dragon) = (&motion.route, &motion.dragon);
-    let mut scan = RatioScan::new(route, dragon);
-    let peaks = scan.local_peaks(from_m, to_m, SCAN_STEP_M, count)?;
+    let peaks = RatioScan::new(route, dragon).local_peaks(from_m, to_m, SCAN_STEP_M, count)?;
+    let mut formation = Formation::new(dragon);
     peaks
         .into_iter()
         .map(|p| {
-            scan.try_peak(p.head_sigma_m)?;
-            let h = &scan.formation().handles()[p.handle];
+            formation.place(route, dragon, p.head_sigma_m)?;
+            let h = &formation.handles()[p.handle];
             Ok(SpeedCue {
                 time_s: motion.time_at_sigma_s(p.head_sigma_m),
                 head_sigma_m: p.head_sigma_m,

@@ -63,11 +63,6 @@ impl<'a> RatioScan<'a> {
         self.evaluations
     }
 
-    /// The formation of the last evaluation (with the cut, only its front is placed).
-    pub fn formation(&self) -> &Formation {
-        &self.formation
-    }
-
     /// The largest |ratio| of the formation whose head is at `head_sigma_m`, or why it cannot
     /// be placed.
     pub fn try_peak(&mut self, head_sigma_m: f64) -> Result<RatioPeak, PlaceError> {
@@ -112,6 +107,10 @@ impl<'a> RatioScan<'a> {
     /// divide the span evenly), each sample above the head's own ratio 1 that is not below
     /// its neighbours is refined by golden section to 1e-10 m between them, and peaks of one
     /// handle closer than one sample step are one peak.
+    ///
+    /// Here F is the ratio of the frontmost fastest handle itself (see [`frontmost_fastest`]),
+    /// which differs from [`RatioScan::peak`]'s largest ratio only where handles tie to 1e-12:
+    /// a cue names a handle, and reports that handle's speed.
     pub fn local_peaks(
         &mut self,
         from_m: f64,
@@ -123,7 +122,7 @@ impl<'a> RatioScan<'a> {
         let step = (to_m - from_m) / n as f64;
         let mut samples = Vec::with_capacity(n + 1);
         for k in 0..=n {
-            samples.push(self.try_peak(from_m + step * k as f64)?.ratio);
+            samples.push(self.fastest(from_m + step * k as f64)?.ratio);
         }
         // Local maxima of the samples above the head's own speed, highest first.
         let mut candidates: Vec<usize> = (0..=n)
@@ -148,12 +147,12 @@ impl<'a> RatioScan<'a> {
             let lo = from_m + step * k.saturating_sub(1) as f64;
             let hi = (from_m + step * (k + 1) as f64).min(to_m);
             let (s, _) = golden_max(
-                |s| self.peak(s).map_or(f64::NEG_INFINITY, |p| p.ratio),
+                |s| self.fastest(s).map_or(f64::NEG_INFINITY, |p| p.ratio),
                 lo,
                 hi,
                 1e-10,
             );
-            let p = self.try_peak(s)?;
+            let p = self.fastest(s)?;
             if peaks
                 .iter()
                 .any(|q| (q.head_sigma_m - s).abs() < step && q.handle == p.handle)
@@ -166,4 +165,31 @@ impl<'a> RatioScan<'a> {
         peaks.truncate(count);
         Ok(peaks)
     }
+
+    /// Place every handle with the head at `head_sigma_m` and report [`frontmost_fastest`].
+    fn fastest(&mut self, head_sigma_m: f64) -> Result<RatioPeak, PlaceError> {
+        self.evaluations += 1;
+        self.formation
+            .place(self.route, self.dragon, head_sigma_m)?;
+        let (ratio, handle) = frontmost_fastest(&self.formation);
+        Ok(RatioPeak {
+            head_sigma_m,
+            ratio,
+            handle,
+        })
+    }
+}
+
+/// The frontmost of the fastest handles of a placed formation and its own |speed ratio|: a
+/// handle behind counts only if it is faster by more than 1e-12 relative, so handles on one
+/// arc (which share their ratio) report the first of them.
+fn frontmost_fastest(formation: &Formation) -> (f64, usize) {
+    let mut best = (1.0, 0);
+    for (i, h) in formation.handles().iter().enumerate().skip(1) {
+        let r = h.speed_ratio.abs();
+        if r > best.0 * (1.0 + 1e-12) {
+            best = (r, i);
+        }
+    }
+    best
 }
