@@ -108,9 +108,10 @@ impl<'a> RatioScan<'a> {
     /// its neighbours is refined by golden section to 1e-10 m between them, and peaks of one
     /// handle closer than one sample step are one peak.
     ///
-    /// Here F is the ratio of the frontmost fastest handle itself (see [`frontmost_fastest`]),
-    /// which differs from [`RatioScan::peak`]'s largest ratio only where handles tie to 1e-12:
-    /// a cue names a handle, and reports that handle's speed.
+    /// Here F is the ratio of the frontmost fastest handle itself (a handle behind counts only
+    /// if it is faster by more than 1e-12 relative), which differs from [`RatioScan::peak`]'s
+    /// largest ratio only where handles tie to 1e-12: a cue names a handle, and reports that
+    /// handle's speed.
     pub fn local_peaks(
         &mut self,
         from_m: f64,
