@@ -1,7 +1,7 @@
 //! Question 2: keep coiling in and find the termination time, the first moment two
 //! non-neighbouring benches touch, or the moment the head reaches the centre untouched.
 
-use dragon_core::contact::ContactOptions;
+use dragon_core::ContactOptions;
 use dragon_core::solve::terminate::{Outcome, termination};
 use dragon_core::{CoilIn, Dragon};
 use dragon_io::Config;

@@ -1,8 +1,8 @@
 //! Question 3: the smallest coil pitch at which the head reaches the turnaround circle before
 //! any two benches touch.
 
+use dragon_core::ContactOptions;
 use dragon_core::InputError;
-use dragon_core::contact::ContactOptions;
 use dragon_core::solve::min_pitch::{
     MinPitch, PitchEval, PitchProblem, SearchOptions, evaluate_pitch, min_pitch_with,
 };

@@ -1,7 +1,7 @@
 //! The whole performance on any route: every contact window, where the chain cannot follow,
 //! the largest handle-speed ratio and the head speed it allows, and the footprint.
 
-use dragon_core::route_description::DescribedSegment;
+use dragon_core::DescribedSegment;
 use dragon_core::solve::footprint::{Footprint, Side};
 use dragon_core::solve::perform::{PerformError, PerformReport, Performance, perform};
 use dragon_core::{Route, SegmentCurve};

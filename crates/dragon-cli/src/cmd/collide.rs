@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use clap::Args;
 use dragon_answers::{Collide, Collision, Question, Quiet, document};
 use dragon_core::collide::PairFilter;
-use dragon_core::contact::separation_trace;
+use dragon_core::separation_trace;
 use dragon_core::solve::terminate::{Outcome, Termination};
 use dragon_core::{Dragon, StateTable, time_grid};
 use serde_json::{Value, json};

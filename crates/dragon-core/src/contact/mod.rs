@@ -44,21 +44,22 @@
 //! velocities stay continuous as a handle crosses a join; only the curvature jumps, which
 //! changes the rates' derivative, not the rates. What breaks continuity is a chain jump: a
 //! rear handle that leaps to another part of the route, or whose speed is unbounded, where a
-//! bench is too long for a tight curve ([`crate::jump`]). Route analyses therefore find the
+//! bench is too long for a tight curve ([`Jump`](crate::Jump)). Route analyses therefore find the
 //! first jump first and search contacts only up to it (`solve::perform`).
 
 mod bounds;
 mod refine;
 mod snapshot;
 mod walk;
+mod windows;
 
 pub use bounds::{BenchMotion, closing_rate_bound};
 pub use refine::{VALLEY_SPAN_S, VALLEY_TRIGGER_M};
+pub use windows::{ContactWindow, MAX_WINDOWS, MERGE_GAP_S, contact_windows};
 
 use crate::cancel::{Cancel, Cancelled};
-use crate::chain::{Formation, Motion, PlaceError};
+use crate::chain::{Dragon, Formation, Motion, PlaceError};
 use crate::collide::{Feature, PairFilter, Separation};
-use crate::dragon::Dragon;
 
 use snapshot::{Coverage, Sampler};
 use walk::{Slot, Stop, Walk};

@@ -6,7 +6,7 @@
 //! σ ∈ [0, L]). Followers lie behind it on the coil-in spiral or on the arcs.
 //!
 //! Besides the state table this module answers "can the arcs be changed to shorten the turn?"
-//! with a table of lengths over the radius ratio k (they are all equal, see [`crate::turn`]).
+//! with a table of lengths over the radius ratio k (they are all equal, see [`TurnGeometry`]).
 //!
 //! # The shortest passable turn
 //!
@@ -20,14 +20,14 @@
 //! (k = 1) make the tighter arc as wide as the sum of radii allows and let the tangent
 //! points move much further in.
 
+use crate::chain::Dragon;
 use crate::chain::{Formation, Motion};
+pub use crate::chain::{JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on};
+use crate::chain::{StateTable, time_grid};
 use crate::contact::{Contact, ContactOptions, ContactSearch};
-use crate::dragon::Dragon;
 use crate::error::{InputError, Quantity, positive};
-pub use crate::jump::{JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on};
 use crate::roots::brent_root;
-use crate::table::{StateTable, time_grid};
-use crate::turn::TurnGeometry;
+use crate::route::TurnGeometry;
 
 /// The turnaround setting of questions 4 and 5.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -223,7 +223,7 @@ impl RatioStudy {
     }
 }
 
-/// The first jump of the chain on `setup`'s route, if any (see [`crate::jump`]): over the
+/// The first jump of the chain on `setup`'s route, if any (see [`Jump`]): over the
 /// passage of one bench of each spacing through the turn.
 pub fn first_jump(setup: &Turnaround) -> Result<Option<Jump>, InputError> {
     let geometry = setup.geometry()?;

@@ -1,5 +1,8 @@
-//! The turnaround S-curve of question 4: two tangent circular arcs that lead from the coil-in
-//! spiral to its point reflection, the coil-out spiral.
+//! The S-turn: the geometry of question 4's turnaround S-curve, two tangent circular arcs
+//! that lead from the coil-in spiral to its point reflection, the coil-out spiral
+//! ([`TurnGeometry`]). The question asked of it (its state table, the shortest passable turn)
+//! is [`solve::turnaround`](crate::solve::turnaround); the `[turn]` section of the
+//! configuration sets both.
 //!
 //! # Construction
 //!
@@ -31,10 +34,9 @@
 
 use glam::DVec2;
 
-use crate::arc::Arc;
 use crate::error::{InputError, Quantity, positive};
+use crate::geometry::{Arc, Spiral};
 use crate::route::Route;
-use crate::spiral::Spiral;
 
 /// The S-curve turnaround between a coil-in spiral and its point reflection.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -205,7 +207,7 @@ fn sweep_angle(from: DVec2, to: DVec2, sign: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::segment::SegmentCurve;
+    use crate::route::SegmentCurve;
     use crate::testutil::assert_close;
 
     #[test]

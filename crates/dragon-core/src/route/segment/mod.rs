@@ -13,13 +13,13 @@
 
 use glam::DVec2;
 
-pub mod arc;
-pub mod line;
-pub mod spiral;
+mod arc;
+mod line;
+mod spiral;
 
 pub use arc::ArcSegment;
 pub use line::LineSegment;
-pub use spiral::SpiralSegment;
+pub use spiral::{Placement, SpiralSegment};
 
 /// A place found on a segment, with its position and unit tangent (direction of travel).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -143,7 +143,7 @@ impl Segment {
     /// The circle of constant curvature the segment runs along, if it has one: where the
     /// rear handle of a bench whose front is across the circle can be pulled over to the far
     /// side (a chain jump). A spiral's curvature changes along it, so it has none.
-    pub fn circle(&self) -> Option<&crate::arc::Arc> {
+    pub fn circle(&self) -> Option<&crate::Arc> {
         match self {
             Self::Arc(a) => Some(&a.arc),
             Self::Spiral(_) | Self::Line(_) => None,

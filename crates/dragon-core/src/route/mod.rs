@@ -1,5 +1,8 @@
 //! A route: the planar path the handles ride, as an ordered list of [`Segment`]s on one arc
-//! length σ (metres) that grows in the direction of travel.
+//! length σ (metres) that grows in the direction of travel. Here too: the kinds of segment
+//! (`segment/`), a route described as a list of shapes and built ([`RouteDescription`]), the
+//! S-turn of question 4 ([`TurnGeometry`]), and the route sampled as a polyline
+//! ([`Route::polyline`]).
 //!
 //! Each segment keeps its own natural parameter (θ on a spiral, arc length on arcs and lines),
 //! so handle placement never has to invert the spiral's arc length except for the head. A
@@ -14,13 +17,20 @@
 
 use glam::DVec2;
 
-use crate::arc::Arc;
-use crate::segment::spiral::Placement;
-use crate::segment::{
-    Anchor, ArcSegment, Framed, Reach, Segment, SegmentChord, SegmentCurvature, SegmentCurve,
-    SpiralSegment,
+use crate::geometry::{Arc, Spiral};
+
+mod description;
+mod polyline;
+mod s_turn;
+pub(crate) mod segment;
+
+pub use description::{DescribedSegment, RouteDescription, RouteError, SegmentShape, TurnSense};
+pub use polyline::Flatness;
+pub use s_turn::TurnGeometry;
+pub use segment::{
+    Anchor, ArcSegment, Framed, LineSegment, Placement, Reach, Segment, SegmentChord,
+    SegmentCurvature, SegmentCurve, SpiralSegment,
 };
-use crate::spiral::Spiral;
 
 /// A place on a route: a segment index and that segment's natural parameter
 /// (θ in radians on a spiral, arc length in metres from the start on arcs and lines).

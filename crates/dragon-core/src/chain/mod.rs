@@ -1,3 +1,8 @@
+//! The dragon as a chain of rigid benches: its dimensions ([`Dragon`]), the chain solver
+//! that places it on a route ([`Formation`], [`Motion`]), the state tables of a motion
+//! ([`StateTable`]), where the chain cannot follow its route ([`Jump`]), and its speed ratios
+//! as the head moves on ([`RatioScan`], [`ratio_slopes`]).
+//!
 //! The chain solver: given the head's place on a route, place every following handle and
 //! give every handle's speed.
 //!
@@ -13,9 +18,20 @@
 
 use glam::DVec2;
 
-use crate::dragon::Dragon;
-use crate::rect::Rect;
+use crate::geometry::Rect;
 use crate::route::{Route, RoutePoint};
+
+mod dragon;
+mod jump;
+mod ratio_peak;
+mod ratio_slope;
+mod table;
+
+pub use dragon::{Dragon, DragonError};
+pub use jump::{JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on};
+pub use ratio_peak::{RatioPeak, RatioScan};
+pub use ratio_slope::{CurvatureOverride, ratio_slopes};
+pub use table::{StateTable, time_grid};
 
 /// One handle's state at one moment.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -313,7 +329,7 @@ impl Motion {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spiral::Spiral;
+    use crate::geometry::Spiral;
     use crate::testutil::assert_close;
 
     fn contest_motion() -> Motion {
