@@ -125,6 +125,18 @@ fn to_json(
 fn from_json(value: &serde_json::Value, written: &Written) -> Result<Config, Error> {
     Config::from_json(value).map_err(|e| match e {
         ConfigError::Parse(message) => Error::input(plain_parse_message(&message, value, written)),
+        // A route segment's value of the wrong type, named by the route: shown as Python
+        // wrote it.
+        ConfigError::Value { key, reason } if reason.starts_with("must be a number, got ") => {
+            let got = written
+                .get(&key)
+                .cloned()
+                .unwrap_or_else(|| reason["must be a number, got ".len()..].to_string());
+            Error::from(ConfigError::Value {
+                key,
+                reason: format!("must be a number, got {got}"),
+            })
+        }
         other => Error::from(other),
     })
 }

@@ -105,8 +105,9 @@
     $("global-msg").textContent = "";
   }
 
-  function showError(message) {
-    const key = message.split(":")[0].trim().replace(/\[\d+\]/g, "");
+  // `key` is the API's own "key" field: the configuration key at fault, when one is.
+  function showError(message, apiKey) {
+    const key = (apiKey || "").replace(/^config\./, "").replace(/\[\d+\]/g, "");
     let target = document.querySelector(`[data-msg="${key}"]`);
     const input = document.querySelector(`input[data-key="${key}"]`);
     if (input) input.classList.add("invalid");
@@ -138,6 +139,7 @@
     if (!response.ok) {
       const e = new Error(value.error || `HTTP ${response.status}`);
       e.status = response.status;
+      e.key = value.key;
       throw e;
     }
     return value;
@@ -157,7 +159,7 @@
       info = await post("motion", { config, motion: state.motion });
     } catch (e) {
       clearMessages();
-      showError(e.message);
+      showError(e.message, e.key);
       return false;
     }
     clearMessages();
