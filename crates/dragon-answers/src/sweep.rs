@@ -535,7 +535,10 @@ mod tests {
         assert_eq!(c.dragon.benches, 50);
         assert_eq!(get_key(&c, "dragon.width_m").unwrap(), Some(0.3));
         set_key(&mut c, "route.segment[2].ratio", 3.0).unwrap();
-        assert_eq!(c.route.as_ref().unwrap().segment[1]["ratio"], 3.0);
+        assert_eq!(
+            c.route.as_ref().unwrap().segment[1]["ratio"].as_float(),
+            Some(3.0)
+        );
     }
 
     #[test]

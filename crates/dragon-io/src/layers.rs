@@ -146,7 +146,7 @@ mod tests {
         assert_eq!(config.dragon.width_m, 0.4, "a key the file lacks stays");
         let route = config.route.unwrap();
         assert_eq!(route.segment.len(), 2);
-        assert_eq!(route.segment[0]["kind"], "arc");
+        assert_eq!(route.segment[0]["kind"].as_str(), Some("arc"));
         assert_eq!(
             route.head_speed_m_s, 1.0,
             "the route is replaced whole, not merged"

@@ -57,7 +57,7 @@ impl Default for RouteConfig {
 /// and whose other keys are that variant's fields. It is read into the shape when the route
 /// is described, so a fault is named `route.segment[N].field`; the kinds and their keys are
 /// declared once, by the shape's own deserialisation.
-pub type SegmentTable = serde_json::Map<String, serde_json::Value>;
+pub type SegmentTable = toml::Table;
 
 fn key_error(n: usize, field: &str, reason: impl Into<String>) -> ConfigError {
     ConfigError::Value {
@@ -79,18 +79,38 @@ fn route_error(e: RouteError) -> ConfigError {
 /// The segment kinds, as a description names them.
 const KINDS: &str = "spiral_in, s_turn, spiral_out, line or arc";
 
+/// The key of a segment table whose value cannot be what its kind takes: a number where a
+/// number is wanted, `left`/`right` for `turn`, a point `[x, y]` for `centre`.
+fn misfit_key(table: &SegmentTable) -> Option<String> {
+    use toml::Value as V;
+    table
+        .iter()
+        .find(|(key, value)| match key.as_str() {
+            "kind" | "turn" => !matches!(value, V::String(_)),
+            "centre" => !matches!(value, V::Array(a) if a.len() == 2
+                && a.iter().all(|x| matches!(x, V::Float(_) | V::Integer(_)))),
+            _ => !matches!(value, V::Float(_) | V::Integer(_)),
+        })
+        .map(|(key, _)| key.clone())
+}
+
 /// The shape of segment `n` (from 1), or the key at fault and why, in the route's words.
 fn shape_of(n: usize, table: &SegmentTable) -> Result<SegmentShape, ConfigError> {
-    let value = serde_json::Value::Object(table.clone());
-    let kind = table.get("kind").and_then(serde_json::Value::as_str);
-    serde_path_to_error::deserialize(&value).map_err(|e| {
-        let field = e.path().to_string();
+    let kind = table.get("kind").and_then(toml::Value::as_str);
+    serde_path_to_error::deserialize(toml::Value::Table(table.clone())).map_err(|e| {
         let message = e.inner().to_string();
         let quoted = |m: &str| m.split('`').nth(1).unwrap_or_default().to_string();
         let kind_name = kind.unwrap_or("segment");
+        // The tag's variant reads its fields from a buffer, so a path names the field only
+        // sometimes; otherwise the misfit value does.
+        let field = match e.path().to_string() {
+            path if path != "." => path,
+            _ => misfit_key(table).unwrap_or_else(|| "kind".into()),
+        };
+        let shown = |key: &str| table.get(key).map_or_else(String::new, ToString::to_string);
         if message.starts_with("missing field `kind`") {
             key_error(n, "kind", format!("a segment needs a kind: {KINDS}"))
-        } else if message.starts_with("unknown variant") && kind.is_some() && field == "." {
+        } else if message.starts_with("unknown variant") && kind == Some(&*quoted(&message)) {
             key_error(
                 n,
                 "kind",
@@ -108,35 +128,38 @@ fn shape_of(n: usize, table: &SegmentTable) -> Result<SegmentShape, ConfigError>
                 &quoted(&message),
                 format!("is not a key of a {kind_name} segment"),
             )
-        } else if field == "turn" {
-            let got = table
-                .get("turn")
-                .map_or_else(String::new, |v| v.to_string());
+        } else if field == "turn" || message.starts_with("unknown variant") {
             key_error(
                 n,
                 "turn",
-                format!("must be \"left\" or \"right\", got {got}"),
+                format!("must be \"left\" or \"right\", got {}", shown("turn")),
             )
-        } else if field == "kind" || field == "." {
-            key_error(n, "kind", format!("must be one of {KINDS}"))
+        } else if field == "kind" {
+            key_error(
+                n,
+                "kind",
+                format!("must be one of {KINDS}, got {}", shown("kind")),
+            )
+        } else if field == "centre" {
+            key_error(
+                n,
+                "centre",
+                format!("must be a point [x, y] in metres, got {}", shown("centre")),
+            )
         } else {
-            let got = table
-                .get(&field)
-                .map_or_else(String::new, |v| v.to_string());
-            let wanted = if field == "centre" {
-                "a point [x, y] in metres"
-            } else {
-                "a number"
-            };
-            key_error(n, &field, format!("must be {wanted}, got {got}"))
+            key_error(
+                n,
+                &field,
+                format!("must be a number, got {}", shown(&field)),
+            )
         }
     })
 }
 
 /// A segment shape as the table a description writes.
 fn table_of(shape: &SegmentShape) -> SegmentTable {
-    match serde_json::to_value(shape) {
-        Ok(serde_json::Value::Object(table)) => table,
+    match toml::Value::try_from(shape) {
+        Ok(toml::Value::Table(table)) => table,
         _ => unreachable!("a segment shape serialises to a table"),
     }
 }
@@ -266,5 +289,88 @@ impl Config {
             p.span_s = Some(span);
         }
         Ok(p)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One shape of every kind the description declares.
+    fn every_kind() -> Vec<SegmentShape> {
+        vec![
+            SegmentShape::SpiralIn {
+                pitch_m: 1.7,
+                from_r_m: 9.0,
+                to_r_m: 4.5,
+                turn: TurnSense::Left,
+                centre_m: Some(DVec2::new(1.0, -2.0)),
+                start_deg: Some(30.0),
+            },
+            SegmentShape::STurn { ratio: 1.5 },
+            SegmentShape::SpiralOut { to_r_m: 8.0 },
+            SegmentShape::Line { length_m: 3.0 },
+            SegmentShape::Arc {
+                radius_m: 2.0,
+                angle_deg: 90.0,
+                turn: TurnSense::Right,
+            },
+        ]
+    }
+
+    #[test]
+    fn every_kind_reads_back_from_the_table_it_writes() {
+        for (k, shape) in every_kind().iter().enumerate() {
+            let table = table_of(shape);
+            assert_eq!(table["kind"].as_str(), Some(shape.kind_name()));
+            assert_eq!(shape_of(k + 1, &table).unwrap(), *shape);
+        }
+    }
+
+    #[test]
+    fn faults_name_the_segment_and_its_key() {
+        let cases = [
+            (
+                "kind = \"zigzag\"",
+                "route.segment[3].kind",
+                "unknown kind \"zigzag\"",
+            ),
+            ("length_m = 1.0", "route.segment[3].kind", "needs a kind"),
+            (
+                "kind = \"line\"",
+                "route.segment[3].length_m",
+                "a line segment needs it",
+            ),
+            (
+                "kind = \"line\"\nlength_m = 1.0\nradius_m = 2.0",
+                "route.segment[3].radius_m",
+                "is not a key of a line segment",
+            ),
+            (
+                "kind = \"arc\"\nradius_m = \"big\"\nangle_deg = 90.0",
+                "route.segment[3].radius_m",
+                "must be a number, got \"big\"",
+            ),
+            (
+                "kind = \"arc\"\nradius_m = 2.0\nangle_deg = 90.0\nturn = \"up\"",
+                "route.segment[3].turn",
+                "must be \"left\" or \"right\", got \"up\"",
+            ),
+            (
+                "kind = \"spiral_in\"\npitch_m = 1.0\nfrom_r_m = 5.0\nto_r_m = 3.0\ncentre = [1.0, 2.0, 3.0]",
+                "route.segment[3].centre",
+                "must be a point [x, y]",
+            ),
+        ];
+        for (text, key, why) in cases {
+            let table: SegmentTable = toml::from_str(text).unwrap();
+            match shape_of(3, &table) {
+                Err(ConfigError::Value { key: k, reason }) => {
+                    assert_eq!(k, key, "{text}: {reason}");
+                    assert!(reason.contains(why), "{text}: {reason}");
+                }
+                other => panic!("{text}: {other:?}"),
+            }
+        }
     }
 }

@@ -97,9 +97,9 @@ impl Api {
                     body: formation::workbook(&config, request)?,
                 })
             }
-            e => {
+            Endpoint::Document(asked) => {
                 let config = self.config(request)?;
-                Ok(Reply::json(&document(e.name(), &config)?))
+                Ok(Reply::json(&asked.document(&config)?))
             }
         }
     }
@@ -140,13 +140,6 @@ pub fn no_such_endpoint(name: &str) -> ApiError {
 pub fn config_from_request(request: &Value) -> Result<Config, ApiError> {
     let value = request.get("config").unwrap_or(&Value::Null);
     Config::from_json(value).map_err(ApiError::from)
-}
-
-/// The document of `dragon <endpoint> --json` for `config`, without its `files`.
-pub fn document(endpoint: &str, config: &Config) -> Result<Value, ApiError> {
-    let asked = dragon_answers::Asked::from_name(endpoint)
-        .ok_or_else(|| ApiError::new(404, format!("/api/{endpoint}: no such document")))?;
-    asked.document(config).map_err(ApiError::from)
 }
 
 /// `POST /api/parse-toml` with `{ "toml": "..." }`: the configuration as JSON tables, after

@@ -3,6 +3,8 @@
 //! question documents, a first contact, the workbooks) may take seconds, and are computed
 //! apart, under a deadline, once for identical in-flight requests.
 
+use dragon_answers::Asked;
+
 /// One `POST /api/<name>` endpoint.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Endpoint {
@@ -12,18 +14,9 @@ pub enum Endpoint {
     Motion,
     /// The first contact to mark.
     FirstContact,
-    /// `dragon collide --json`.
-    Collide,
-    /// `dragon min-pitch --json`.
-    MinPitch,
-    /// `dragon turn --json`.
-    Turn,
-    /// `dragon max-speed --json`.
-    MaxSpeed,
-    /// `dragon perform --json`.
-    Perform,
-    /// `dragon tempo --json`.
-    Tempo,
+    /// A question's document, `dragon <name> --json` without `files`: every question the
+    /// answers layer has a document for, under its own name.
+    Document(Asked),
     /// The result workbooks.
     Workbook,
     /// A configuration file's text as JSON tables.
@@ -49,12 +42,12 @@ impl Endpoint {
         Self::Formation,
         Self::Motion,
         Self::FirstContact,
-        Self::Collide,
-        Self::MinPitch,
-        Self::Turn,
-        Self::MaxSpeed,
-        Self::Perform,
-        Self::Tempo,
+        Self::Document(Asked::ALL[0]),
+        Self::Document(Asked::ALL[1]),
+        Self::Document(Asked::ALL[2]),
+        Self::Document(Asked::ALL[3]),
+        Self::Document(Asked::ALL[4]),
+        Self::Document(Asked::ALL[5]),
         Self::Workbook,
         Self::ParseToml,
         Self::InitialConfig,
@@ -67,12 +60,7 @@ impl Endpoint {
             Self::Formation => "formation",
             Self::Motion => "motion",
             Self::FirstContact => "first-contact",
-            Self::Collide => "collide",
-            Self::MinPitch => "min-pitch",
-            Self::Turn => "turn",
-            Self::MaxSpeed => "max-speed",
-            Self::Perform => "perform",
-            Self::Tempo => "tempo",
+            Self::Document(asked) => asked.name(),
             Self::Workbook => "workbook",
             Self::ParseToml => "parse-toml",
             Self::InitialConfig => "initial-config",
@@ -87,15 +75,7 @@ impl Endpoint {
 
     /// Whether it answers with the document of the CLI subcommand of its name.
     pub fn is_document(self) -> bool {
-        matches!(
-            self,
-            Self::Collide
-                | Self::MinPitch
-                | Self::Turn
-                | Self::MaxSpeed
-                | Self::Perform
-                | Self::Tempo
-        )
+        matches!(self, Self::Document(_))
     }
 
     /// Its class.
