@@ -170,64 +170,56 @@ impl FlagGroup for MotionFlags {
     }
 }
 
-/// Where the head starts coiling in.
-#[derive(Args, Clone, Debug, Default)]
-pub struct StartFlag {
-    /// Turns at the head's start, θ₀ = 2π·N (coil.start_turn).
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        value_name = "N",
-        help_heading = "Coil and turn"
-    )]
-    pub start_turn: Option<f64>,
+/// A group of one numeric flag under "Coil and turn" that writes one key.
+macro_rules! number_flag {
+    (
+        $(#[$doc:meta])* $name:ident {
+            $(#[$flag_doc:meta])* $field:ident, $value_name:literal,
+            $flag:literal => $key:literal, $($path:ident).+
+        }
+    ) => {
+        $(#[$doc])*
+        #[derive(Args, Clone, Debug, Default)]
+        pub struct $name {
+            $(#[$flag_doc])*
+            #[arg(
+                long,
+                allow_negative_numbers = true,
+                value_name = $value_name,
+                help_heading = "Coil and turn"
+            )]
+            pub $field: Option<f64>,
+        }
+
+        impl FlagGroup for $name {
+            fn apply(&self, to: &mut Settings) {
+                to.put(self.$field, $flag, $key, |c| &mut c.$($path).+);
+            }
+        }
+    };
 }
 
-impl FlagGroup for StartFlag {
-    fn apply(&self, to: &mut Settings) {
-        to.put(self.start_turn, "--start-turn", "coil.start_turn", |c| {
-            &mut c.coil.start_turn
-        });
+number_flag! {
+    /// Where the head starts coiling in.
+    StartFlag {
+        /// Turns at the head's start, θ₀ = 2π·N (coil.start_turn).
+        start_turn, "N", "--start-turn" => "coil.start_turn", coil.start_turn
     }
 }
 
-/// The turnaround circle.
-#[derive(Args, Clone, Debug, Default)]
-pub struct RadiusFlag {
-    /// Turnaround circle radius in metres (turn.radius_m).
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        value_name = "M",
-        help_heading = "Coil and turn"
-    )]
-    pub radius: Option<f64>,
-}
-
-impl FlagGroup for RadiusFlag {
-    fn apply(&self, to: &mut Settings) {
-        to.put(self.radius, "--radius", "turn.radius_m", |c| {
-            &mut c.turn.radius_m
-        });
+number_flag! {
+    /// The turnaround circle.
+    RadiusFlag {
+        /// Turnaround circle radius in metres (turn.radius_m).
+        radius, "M", "--radius" => "turn.radius_m", turn.radius_m
     }
 }
 
-/// The S-curve's two arcs.
-#[derive(Args, Clone, Debug, Default)]
-pub struct RatioFlag {
-    /// First arc radius over second (turn.ratio).
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        value_name = "K",
-        help_heading = "Coil and turn"
-    )]
-    pub ratio: Option<f64>,
-}
-
-impl FlagGroup for RatioFlag {
-    fn apply(&self, to: &mut Settings) {
-        to.put(self.ratio, "--ratio", "turn.ratio", |c| &mut c.turn.ratio);
+number_flag! {
+    /// The S-curve's two arcs.
+    RatioFlag {
+        /// First arc radius over second (turn.ratio).
+        ratio, "K", "--ratio" => "turn.ratio", turn.ratio
     }
 }
 

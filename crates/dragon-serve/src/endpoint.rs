@@ -37,22 +37,19 @@ pub enum Class {
 }
 
 impl Endpoint {
-    /// Every endpoint, in the order the "no such endpoint" message lists them.
-    pub const ALL: [Endpoint; 13] = [
-        Self::Formation,
-        Self::Motion,
-        Self::FirstContact,
-        Self::Document(Asked::ALL[0]),
-        Self::Document(Asked::ALL[1]),
-        Self::Document(Asked::ALL[2]),
-        Self::Document(Asked::ALL[3]),
-        Self::Document(Asked::ALL[4]),
-        Self::Document(Asked::ALL[5]),
-        Self::Workbook,
-        Self::ParseToml,
-        Self::InitialConfig,
-        Self::Examples,
-    ];
+    /// Every endpoint, in the order the "no such endpoint" message lists them: the page's
+    /// three, every question document of the answers layer, then the helpers.
+    pub fn all() -> Vec<Endpoint> {
+        let mut all = vec![Self::Formation, Self::Motion, Self::FirstContact];
+        all.extend(Asked::ALL.map(Self::Document));
+        all.extend([
+            Self::Workbook,
+            Self::ParseToml,
+            Self::InitialConfig,
+            Self::Examples,
+        ]);
+        all
+    }
 
     /// Its name under `/api/`.
     pub fn name(self) -> &'static str {
@@ -70,7 +67,7 @@ impl Endpoint {
 
     /// The endpoint of this name.
     pub fn parse(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|e| e.name() == name)
+        Self::all().into_iter().find(|e| e.name() == name)
     }
 
     /// Whether it answers with the document of the CLI subcommand of its name.
@@ -89,7 +86,11 @@ impl Endpoint {
 
     /// The names of all, comma-separated, for messages.
     pub fn list() -> String {
-        Self::ALL.map(Self::name).join(", ")
+        Self::all()
+            .into_iter()
+            .map(Self::name)
+            .collect::<Vec<_>>()
+            .join(", ")
     }
 }
 
@@ -99,7 +100,7 @@ mod tests {
 
     #[test]
     fn names_parse_back_and_the_list_is_the_published_one() {
-        for e in Endpoint::ALL {
+        for e in Endpoint::all() {
             assert_eq!(Endpoint::parse(e.name()), Some(e));
         }
         assert_eq!(Endpoint::parse("nope"), None);
