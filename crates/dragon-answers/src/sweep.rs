@@ -522,6 +522,16 @@ impl MapSpec {
     }
 }
 
+impl From<SweepError> for Problem {
+    fn from(e: SweepError) -> Self {
+        // A sweep's messages lead with the flag or key they are about.
+        match e.0.split_once(": ") {
+            Some((key, reason)) if !key.contains(' ') => Problem::bad_input(key, reason),
+            _ => Problem::bad_input_unkeyed(e.0),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -565,15 +575,5 @@ mod tests {
         assert!(Axis::parse("--x", "turn.ratio=2:1:0.1").is_err());
         assert!(Axis::parse("--x", "turn.ratio=1:2:0").is_err());
         assert!(Axis::parse("--x", "dragon.benches=10:20:0.5").is_err());
-    }
-}
-
-impl From<SweepError> for Problem {
-    fn from(e: SweepError) -> Self {
-        // A sweep's messages lead with the flag or key they are about.
-        match e.0.split_once(": ") {
-            Some((key, reason)) if !key.contains(' ') => Problem::bad_input(key, reason),
-            _ => Problem::bad_input_unkeyed(e.0),
-        }
     }
 }

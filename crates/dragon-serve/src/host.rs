@@ -148,7 +148,7 @@ impl HostPolicy {
     }
 }
 
-/// Whether a `Host` header names the loopback: localhost, 127.x.y.z or [::1], any port.
+/// Whether a `Host` header names the loopback: `localhost`, `127.x.y.z` or `[::1]`, any port.
 pub fn is_loopback_host(host: &str) -> bool {
     parse_host(host).is_some_and(|h| h.name.is_loopback())
 }
