@@ -55,12 +55,6 @@ impl Asked {
         Self::ALL.into_iter().find(|q| q.name() == name)
     }
 
-    /// Whether it can take long enough to be worth shedding under load (everything but the
-    /// closed-form turn).
-    pub fn is_slow(self) -> bool {
-        self != Self::Turn
-    }
-
     /// Its document for `config` with the defaults of its options: what
     /// `dragon <name> --json` prints, without `files`.
     pub fn document(self, config: &Config) -> Result<Value, Problem> {

@@ -522,13 +522,11 @@ impl MapSpec {
     }
 }
 
+/// A map's own fault (an axis, a key, a file to merge): bad input, shown whole. Its message
+/// already leads with the flag or key it is about; no configuration key is set apart.
 impl From<SweepError> for Problem {
     fn from(e: SweepError) -> Self {
-        // A sweep's messages lead with the flag or key they are about.
-        match e.0.split_once(": ") {
-            Some((key, reason)) if !key.contains(' ') => Problem::bad_input(key, reason),
-            _ => Problem::bad_input_unkeyed(e.0),
-        }
+        Problem::bad_input_unkeyed(e.0)
     }
 }
 
