@@ -7,12 +7,15 @@ use serde_json::Value;
 use crate::problem::Problem;
 use crate::question::{Question, answer_document};
 use crate::{
-    Collide, MaxSpeedQuestion, MinPitchQuestion, PerformQuestion, TempoQuestion, TurnQuestion,
+    CoilQuestion, Collide, MaxSpeedQuestion, MinPitchQuestion, PerformQuestion,
+    RouteMaxSpeedQuestion, TempoQuestion, TurnQuestion,
 };
 
 /// A question with a document, as the API and Python name it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Asked {
+    /// Question 1.
+    Coil,
     /// Question 2.
     Collide,
     /// Question 3.
@@ -29,7 +32,8 @@ pub enum Asked {
 
 impl Asked {
     /// Every question with a document.
-    pub const ALL: [Self; 6] = [
+    pub const ALL: [Self; 7] = [
+        Self::Coil,
         Self::Collide,
         Self::MinPitch,
         Self::Turn,
@@ -41,6 +45,7 @@ impl Asked {
     /// Its name: the subcommand and the API endpoint.
     pub fn name(self) -> &'static str {
         match self {
+            Self::Coil => CoilQuestion::NAME,
             Self::Collide => Collide::NAME,
             Self::MinPitch => MinPitchQuestion::NAME,
             Self::Turn => TurnQuestion::NAME,
@@ -59,9 +64,14 @@ impl Asked {
     /// `dragon <name> --json` prints, without `files`.
     pub fn document(self, config: &Config) -> Result<Value, Problem> {
         match self {
+            Self::Coil => answer_document(&CoilQuestion, config),
             Self::Collide => answer_document(&Collide, config),
             Self::MinPitch => answer_document(&MinPitchQuestion::default(), config),
             Self::Turn => answer_document(&TurnQuestion::default(), config),
+            // On a `[route]` question 5 is asked of the route, as `dragon max-speed` asks it.
+            Self::MaxSpeed if config.route.is_some() => {
+                answer_document(&RouteMaxSpeedQuestion::default(), config)
+            }
             Self::MaxSpeed => answer_document(&MaxSpeedQuestion::default(), config),
             Self::Perform => answer_document(&PerformQuestion, config),
             Self::Tempo => answer_document(&TempoQuestion, config),

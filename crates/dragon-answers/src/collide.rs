@@ -3,13 +3,18 @@
 
 use dragon_core::ContactOptions;
 use dragon_core::solve::terminate::{Outcome, termination};
-use dragon_core::{CoilIn, Dragon};
+use std::fmt::Write as _;
+
+use dragon_core::solve::terminate::Termination;
+use dragon_core::{CoilIn, Dragon, StateTable};
 use dragon_io::Config;
 use serde::{Serialize, Serializer};
 
 use crate::point::PointM;
 use crate::problem::Problem;
 use crate::question::{Progress, Question};
+use crate::report::{Form, Report};
+use crate::summary::summary_table;
 
 /// Question 2.
 #[derive(Clone, Copy, Debug, Default)]
@@ -22,6 +27,8 @@ pub struct Collision {
     pub setup: CoilIn,
     /// The first contact, or the time the head reaches the centre.
     pub outcome: Outcome,
+    /// Every handle at the termination time (one row), if the coil terminates.
+    pub at_contact: Option<StateTable>,
 }
 
 impl Question for Collide {
@@ -31,7 +38,18 @@ impl Question for Collide {
     fn solve(&self, config: &Config, _: &dyn Progress) -> Result<Collision, Problem> {
         let setup = config.coil_in()?;
         let outcome = termination(&setup, &ContactOptions::default())?;
-        Ok(Collision { setup, outcome })
+        let at_contact = match &outcome {
+            Outcome::Contact(t) => Some(
+                StateTable::compute(&setup.motion(), &[t.contact.time_s])
+                    .map_err(|e| Problem::failure(e.to_string()))?,
+            ),
+            Outcome::ReachesCentre { .. } => None,
+        };
+        Ok(Collision {
+            setup,
+            outcome,
+            at_contact,
+        })
     }
 }
 
@@ -135,6 +153,87 @@ impl Serialize for Collision {
             },
         };
         doc.serialize(s)
+    }
+}
+
+/// Name of bench `b` (0-based) for people: number (1-based) and official name.
+fn bench_label(dragon: &Dragon, b: usize) -> String {
+    format!("bench {} ({})", b + 1, dragon.bench_name(b))
+}
+
+/// How the contact looks: whose corner against whose side.
+fn feature_text(dragon: &Dragon, t: &Termination) -> String {
+    let (a, b) = t.contact.benches;
+    let f = t.contact.feature;
+    let (corner_of, side_of) = if f.side_of_first { (b, a) } else { (a, b) };
+    format!(
+        "the {} corner of {} against the {} side of {}",
+        f.corner.name(),
+        bench_label(dragon, corner_of),
+        f.side.name(),
+        bench_label(dragon, side_of)
+    )
+}
+
+impl Report for Collision {
+    fn title(&self) -> String {
+        "Question 2: termination".into()
+    }
+
+    fn headline(&self) -> String {
+        match &self.outcome {
+            Outcome::Contact(t) => format!(
+                "T = {:.6} s, benches {} and {}",
+                t.contact.time_s,
+                t.contact.benches.0 + 1,
+                t.contact.benches.1 + 1
+            ),
+            Outcome::ReachesCentre { time_s } => {
+                format!("no contact; the head reaches the centre at {time_s:.6} s")
+            }
+        }
+    }
+
+    fn report(&self, form: Form) -> String {
+        let dragon = self.dragon();
+        let mut out = String::new();
+        match &self.outcome {
+            Outcome::Contact(t) => {
+                let (a, b) = t.contact.benches;
+                let h = t.formation.handles()[0].position;
+                // Markdown joins consecutive lines into one paragraph: keep the sentences apart.
+                let end = if form == Form::Markdown { "\n\n" } else { "\n" };
+                let _ = write!(out, "Termination time T = {:.6} s{end}", t.contact.time_s);
+                let _ = write!(
+                    out,
+                    "First contact: {} and {}: {}.{end}",
+                    bench_label(dragon, a),
+                    bench_label(dragon, b),
+                    feature_text(dragon, t)
+                );
+                let _ = writeln!(
+                    out,
+                    "Head at ({:.6}, {:.6}) m, θ = {:.6} rad, r = {:.6} m ({} conservative-advancement steps).\n",
+                    h.x, h.y, t.head_theta_rad, t.head_radius_m, t.contact.steps
+                );
+                if let Some(table) = &self.at_contact {
+                    out.push_str(&summary_table(
+                        table,
+                        dragon,
+                        &[0],
+                        &dragon.summary_handles(),
+                        form,
+                    ));
+                }
+            }
+            Outcome::ReachesCentre { time_s } => {
+                let _ = writeln!(
+                    out,
+                    "No contact: the head reaches the spiral centre at t = {time_s:.6} s with no two non-neighbouring benches touching."
+                );
+            }
+        }
+        out
     }
 }
 

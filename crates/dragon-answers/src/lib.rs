@@ -17,7 +17,9 @@
 //! ```
 
 mod catalogue;
+pub mod coil;
 pub mod collide;
+pub mod formation;
 pub mod map_file;
 pub mod max_speed;
 pub mod min_pitch;
@@ -25,17 +27,24 @@ pub mod perform;
 mod point;
 mod problem;
 mod question;
+pub mod report;
+pub mod summary;
 pub mod sweep;
+pub mod tables;
 pub mod tempo;
 pub mod turn;
 
 pub use catalogue::Asked;
+pub use coil::{CoilAnswer, CoilQuestion};
 pub use collide::{Collide, Collision};
-pub use max_speed::{MaxSpeedAnswer, MaxSpeedQuestion, TurnChoice};
+pub use max_speed::{
+    MaxSpeedAnswer, MaxSpeedQuestion, RouteMaxSpeed, RouteMaxSpeedQuestion, TurnChoice,
+};
 pub use min_pitch::{MinPitchQuestion, MinimumPitch};
 pub use perform::{PerformAnswer, PerformQuestion};
 pub use point::PointM;
 pub use problem::{Problem, ProblemKind};
 pub use question::{Progress, Question, Quiet, answer_document, document};
+pub use report::{Form, Report};
 pub use tempo::{TempoAnswer, TempoQuestion};
 pub use turn::{TurnAnswer, TurnQuestion};

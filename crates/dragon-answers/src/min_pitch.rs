@@ -1,6 +1,8 @@
 //! Question 3: the smallest coil pitch at which the head reaches the turnaround circle before
 //! any two benches touch.
 
+use std::fmt::Write as _;
+
 use dragon_core::ContactOptions;
 use dragon_core::InputError;
 use dragon_core::solve::min_pitch::{
@@ -12,6 +14,8 @@ use serde::{Serialize, Serializer};
 
 use crate::problem::{Problem, ProblemKind};
 use crate::question::{Progress, Question};
+use crate::report::{Form, Report};
+use crate::tables::prose_markdown;
 
 /// Question 3. `parallel` evaluates each batch of the scan side by side; a map, which runs
 /// its points in parallel already, walks one pitch at a time.
@@ -128,5 +132,82 @@ impl Serialize for MinimumPitch {
             evaluations: r.evaluations,
         }
         .serialize(s)
+    }
+}
+fn answer_text(problem: &PitchProblem, r: &MinPitch) -> String {
+    let (a, b) = r.limiting.benches;
+    let d = problem.coil.dragon;
+    let f = r.limiting.separation.feature;
+    let (corner_of, side_of) = if f.side_of_first { (b, a) } else { (a, b) };
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "Minimum pitch for the turnaround circle r = {} m: {:.10} m",
+        problem.radius_m, r.pitch_m
+    );
+    let _ = writeln!(
+        out,
+        "Limiting contact: bench {} ({}) and bench {} ({}), the {} corner of bench {} grazing the {} side of bench {},",
+        a + 1,
+        d.bench_name(a),
+        b + 1,
+        d.bench_name(b),
+        f.corner.name(),
+        corner_of + 1,
+        f.side.name(),
+        side_of + 1
+    );
+    let _ = writeln!(
+        out,
+        "  at t = {:.6} s with the head at r = {:.6} m ({:.1} cm outside the circle).",
+        r.limiting.time_s,
+        r.head_radius_m,
+        (r.head_radius_m - problem.radius_m) * 100.0
+    );
+    let _ = writeln!(out, "Evidence that it is exact:");
+    let _ = writeln!(
+        out,
+        "  closest approach on the way at {:.10} m: {:+.3e} m",
+        r.pitch_m, r.limiting.separation.distance_m
+    );
+    let _ = writeln!(
+        out,
+        "  worst overlap on the way at {:.10} m: {:.3e} m (≤ 1e-9 m)",
+        r.pitch_m, r.worst_overlap_m
+    );
+    let _ = writeln!(
+        out,
+        "  overlap at {:.10} m (1e-7 m below): {:.3e} m",
+        r.below_pitch_m, r.overlap_below_m
+    );
+    let _ = writeln!(
+        out,
+        "  scan bracket [{:.6}, {:.6}] m, {} pitches decided by full walks",
+        r.bracket_m.0, r.bracket_m.1, r.evaluations
+    );
+    out
+}
+
+impl Report for MinimumPitch {
+    fn title(&self) -> String {
+        "Question 3: minimum pitch".into()
+    }
+
+    fn headline(&self) -> String {
+        let r = &self.result;
+        format!(
+            "p = {:.10} m (benches {} and {})",
+            r.pitch_m,
+            r.limiting.benches.0 + 1,
+            r.limiting.benches.1 + 1
+        )
+    }
+
+    fn report(&self, form: Form) -> String {
+        let text = answer_text(&self.problem, &self.result);
+        match form {
+            Form::Text => text,
+            Form::Markdown => prose_markdown(&text),
+        }
     }
 }

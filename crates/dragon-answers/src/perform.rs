@@ -1,6 +1,8 @@
 //! The whole performance on any route: every contact window, where the chain cannot follow,
 //! the largest handle-speed ratio and the head speed it allows, and the footprint.
 
+use std::fmt::Write as _;
+
 use dragon_core::DescribedSegment;
 use dragon_core::solve::footprint::{Footprint, Side};
 use dragon_core::solve::perform::{PerformError, PerformReport, Performance, perform};
@@ -11,6 +13,8 @@ use serde::{Serialize, Serializer};
 use crate::point::PointM;
 use crate::problem::Problem;
 use crate::question::{Progress, Question};
+use crate::report::{Form, Report};
+use crate::tables::render_rows;
 
 /// The performance on the route in force.
 #[derive(Clone, Copy, Debug, Default)]
@@ -26,6 +30,8 @@ pub struct PerformAnswer {
     pub report: PerformReport,
     /// The segments as the description has them; empty lists every route segment.
     pub described: Vec<DescribedSegment>,
+    /// The route's `name`, or "route".
+    pub name: String,
 }
 
 /// A performance failure: a span or placement problem is bad input naming the route.
@@ -56,6 +62,7 @@ impl Question for PerformQuestion {
             performance,
             report,
             described,
+            name: config.route_config().name.unwrap_or_else(|| "route".into()),
         })
     }
 }
@@ -208,5 +215,135 @@ impl Serialize for PerformAnswer {
                 .collect(),
         }
         .serialize(s)
+    }
+}
+/// A point to 6 decimals, with no negative zero.
+fn point_text(p: dragon_core::DVec2) -> String {
+    let c = |v: f64| if v.abs() < 5e-7 { 0.0 } else { v };
+    format!("({:.6}, {:.6})", c(p.x), c(p.y))
+}
+
+fn report(name: &str, p: &Performance, r: &PerformReport) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "Performance on {name}: {} benches, head speed {} m/s, route length {:.6} m\n",
+        p.dragon.benches(),
+        p.head_speed_m_s,
+        p.route.length_m()
+    );
+    let mut rows = vec![vec![
+        "segment".to_string(),
+        "kind".into(),
+        "length (m)".into(),
+        "start (m)".into(),
+        "end (m)".into(),
+    ]];
+    for (k, seg) in p.route.segments().iter().enumerate() {
+        let (a, b) = (seg.point(seg.start_param()), seg.point(seg.end_param()));
+        rows.push(vec![
+            format!("{}", k + 1),
+            seg.kind_name().into(),
+            format!("{:.6}", seg.length_m()),
+            point_text(a),
+            point_text(b),
+        ]);
+    }
+    out.push_str(&render_rows(&rows, Form::Text));
+    let d = &p.dragon;
+    let motion = p.motion();
+    let rule = if p.span_s.is_some() {
+        "route.from_s to route.to_s"
+    } else if (motion.head_sigma_m(r.span_s.1) - p.route.sigma_end_m()).abs() < 1e-9 {
+        "head at the route's start until it reaches the end: the lead-out cannot hold the whole dragon beyond it"
+    } else {
+        "head at the route's start until the tail's rear handle reaches the end"
+    };
+    let _ = writeln!(
+        out,
+        "\nSpan: t = {:.6} s to {:.6} s ({rule})",
+        r.span_s.0, r.span_s.1
+    );
+    match &r.chain_jump {
+        Some(j) => {
+            let _ = writeln!(
+                out,
+                "Chain jump at t = {:.6} s: handle {} ({}) cannot follow the route continuously; contacts and speeds are analysed up to then.",
+                j.time_s,
+                j.handle,
+                d.handle_name(j.handle)
+            );
+        }
+        None => {
+            let _ = writeln!(
+                out,
+                "The chain follows the route continuously over the whole span."
+            );
+        }
+    }
+    if r.windows.is_empty() {
+        let _ = writeln!(out, "No contact: no two non-neighbouring benches touch.");
+    } else {
+        let _ = writeln!(out, "Contact windows ({}):", r.windows.len());
+        for w in &r.windows {
+            let (a, b) = w.contact.benches;
+            let _ = writeln!(
+                out,
+                "  {:.9} s to {:.9} s{}: bench {} ({}) and bench {} ({})",
+                w.contact.time_s,
+                w.to_s,
+                if w.open_at_end {
+                    " (still open at the span's end)"
+                } else {
+                    ""
+                },
+                a + 1,
+                d.bench_name(a),
+                b + 1,
+                d.bench_name(b)
+            );
+        }
+    }
+    if let (Some(s), Some(v)) = (r.speed_peak, r.head_speed_limit_m_s) {
+        let _ = writeln!(
+            out,
+            "Largest speed ratio {:.9} (handle {}, {}) at t = {:.6} s: head speed limit {:.9} m/s for handles at {} m/s",
+            s.ratio,
+            s.handle,
+            d.handle_name(s.handle),
+            s.time_s,
+            v,
+            p.max_handle_speed_m_s
+        );
+    }
+    let f = r.footprint;
+    let (w, h) = f.size_m();
+    let _ = writeln!(
+        out,
+        "Footprint: x {:.3} to {:.3} m, y {:.3} to {:.3} m ({w:.3} m × {h:.3} m)",
+        f.min_x_m, f.max_x_m, f.min_y_m, f.max_y_m
+    );
+    out
+}
+
+impl Report for PerformAnswer {
+    fn title(&self) -> String {
+        format!("Performance on {}", self.name)
+    }
+
+    fn headline(&self) -> String {
+        let r = &self.report;
+        format!(
+            "{} contact windows, {}",
+            r.windows.len(),
+            r.head_speed_limit_m_s.map_or_else(
+                || "no head speed limit".to_string(),
+                |v| format!("head speed limit {v:.9} m/s")
+            )
+        )
+    }
+
+    fn report(&self, _: Form) -> String {
+        report(&self.name, &self.performance, &self.report)
     }
 }

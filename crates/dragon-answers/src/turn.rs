@@ -6,13 +6,16 @@ use dragon_core::solve::turnaround::{
     Obstacle, RATIO_TABLE, RatioStudy, ShortestOptions, ShortestTurn, Turnaround, first_jump,
     shortest_turn, turn_table,
 };
-use dragon_core::{Dragon, StateTable, TurnGeometry};
+use dragon_core::{StateTable, TurnGeometry};
 use dragon_io::Config;
 use serde::{Serialize, Serializer};
 
 use crate::point::PointM;
 use crate::problem::Problem;
 use crate::question::{Progress, Question};
+use crate::report::{Form, Report};
+use crate::summary::{SummaryHandle, spread_columns, summary, summary_table};
+use crate::tables::{prose_markdown, render_rows};
 
 /// Question 4. With `shortest`, also the shortest passable turn, and the shortest with equal
 /// arcs when the configured arcs differ.
@@ -93,22 +96,6 @@ pub fn shortest_turn_of(config: &Config) -> Result<ShortestTurn, Problem> {
     Ok(shortest_turn(&setup, &ShortestOptions::default())?)
 }
 
-/// Indices of `count` evenly spread columns of a table of `n` columns, ends included.
-pub fn spread_columns(n: usize, count: usize) -> Vec<usize> {
-    if n == 0 {
-        return Vec::new();
-    }
-    let count = count.min(n).max(1);
-    if count == 1 {
-        return vec![0];
-    }
-    let mut v: Vec<usize> = (0..count)
-        .map(|k| (k * (n - 1) + (count - 1) / 2) / (count - 1))
-        .collect();
-    v.dedup();
-    v
-}
-
 #[derive(Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 enum ObstacleDocument {
@@ -179,47 +166,6 @@ impl From<&ShortestTurn> for ShortestDocument {
 }
 
 #[derive(Serialize)]
-struct HandleState {
-    time_s: f64,
-    x_m: f64,
-    y_m: f64,
-    speed_m_s: f64,
-}
-
-/// One summary handle (head, body handles 1, 51, 101, 151, 201, the tail's rear) over the
-/// summary columns.
-#[derive(Serialize)]
-pub struct SummaryHandle {
-    handle: usize,
-    name: String,
-    states: Vec<HandleState>,
-}
-
-/// The paper's summary handles at the chosen columns of a table.
-pub fn summary(table: &StateTable, dragon: &Dragon, columns: &[usize]) -> Vec<SummaryHandle> {
-    dragon
-        .summary_handles()
-        .iter()
-        .map(|&h| SummaryHandle {
-            handle: h,
-            name: dragon.handle_name(h),
-            states: columns
-                .iter()
-                .map(|&c| {
-                    let p = table.position(c, h);
-                    HandleState {
-                        time_s: table.times_s[c],
-                        x_m: p.x,
-                        y_m: p.y,
-                        speed_m_s: table.speed_m_s(c, h),
-                    }
-                })
-                .collect(),
-        })
-        .collect()
-}
-
-#[derive(Serialize)]
 struct RatioRow {
     ratio: f64,
     radii_m: [f64; 2],
@@ -284,17 +230,142 @@ impl Serialize for TurnAnswer {
     }
 }
 
+fn geometry_rows(g: &TurnGeometry) -> Vec<Vec<String>> {
+    let f = |v: f64| format!("{v:.6}");
+    let p = |v: dragon_core::DVec2| format!("({:.6}, {:.6})", v.x, v.y);
+    vec![
+        vec!["quantity".into(), "value".into()],
+        vec!["tangent-point circle radius (m)".into(), f(g.radius_m)],
+        vec!["entry point (m)".into(), p(g.entry)],
+        vec!["exit point (m)".into(), p(g.exit)],
+        vec!["arc 1 centre (m)".into(), p(g.centres[0])],
+        vec!["arc 2 centre (m)".into(), p(g.centres[1])],
+        vec![
+            "arc radii (m)".into(),
+            format!("{} / {}", f(g.radii_m[0]), f(g.radii_m[1])),
+        ],
+        vec![
+            "turning angle of each arc (rad)".into(),
+            format!("{} / {}", f(g.angles_rad[0]), f(g.angles_rad[1])),
+        ],
+        vec!["junction (m)".into(), p(g.junction)],
+        vec!["length of the turn (m)".into(), f(g.length_m())],
+    ]
+}
+
+fn ratio_rows(study: &RatioStudy) -> Vec<Vec<String>> {
+    let mut rows = vec![vec![
+        "k = r1/r2".to_string(),
+        "r1 (m)".into(),
+        "r2 (m)".into(),
+        "angle (rad)".into(),
+        "length (m)".into(),
+    ]];
+    for r in &study.rows {
+        let g = &r.geometry;
+        rows.push(vec![
+            format!("{}", r.ratio),
+            format!("{:.6}", g.radii_m[0]),
+            format!("{:.6}", g.radii_m[1]),
+            format!("{:.6}", g.angles_rad[0]),
+            format!("{:.6}", g.length_m()),
+        ]);
+    }
+    rows
+}
+
+fn shortest_text(s: &ShortestTurn, base: &TurnGeometry) -> String {
+    format!(
+        "Shortest passable turn (same tangencies, ratio {}): tangent points on r = {:.7} m\n  \
+         length {:.6} m, {:.6} m ({:.2}%) shorter than the {:.6} m turn; radii {:.6} / {:.6} m\n  \
+         at r = {:.7} m: {}\n",
+        s.geometry.ratio,
+        s.radius_m,
+        s.geometry.length_m(),
+        s.saving_m,
+        100.0 * s.saving_m / base.length_m(),
+        base.length_m(),
+        s.geometry.radii_m[0],
+        s.geometry.radii_m[1],
+        s.blocked_radius_m,
+        s.obstacle
+    )
+}
+
+impl Report for TurnAnswer {
+    fn title(&self) -> String {
+        "Question 4: turnaround".into()
+    }
+
+    fn headline(&self) -> String {
+        let g = &self.geometry;
+        format!(
+            "turn length {:.6} m, radii {:.6} / {:.6} m{}",
+            g.length_m(),
+            g.radii_m[0],
+            g.radii_m[1],
+            self.shortest.as_ref().map_or(String::new(), |s| format!(
+                "; shortest passable r = {:.7} m",
+                s.radius_m
+            ))
+        )
+    }
+
+    fn report(&self, form: Form) -> String {
+        let g = &self.geometry;
+        let dragon = &self.setup.dragon;
+        let summary = summary_table(
+            &self.table,
+            dragon,
+            &self.columns,
+            &dragon.summary_handles(),
+            form,
+        );
+        let mut out = String::new();
+        match form {
+            Form::Text => {
+                out.push_str(&format!(
+                    "Question 4: turnaround on r = {} m, pitch {} m, ratio {}, head speed {} m/s (t = 0 at the start of the turn)\n\n",
+                    g.radius_m, g.spiral.pitch_m, g.ratio, self.setup.head_speed_m_s
+                ));
+                out.push_str(&render_rows(&geometry_rows(g), form));
+                out.push_str("\nCan the arcs be changed to shorten the turn?\n\n");
+                out.push_str(&render_rows(&ratio_rows(&self.study), form));
+                out.push_str(&format!("{}\n\n", self.study.conclusion()));
+                if let Some(s) = &self.shortest {
+                    out.push_str(&(shortest_text(s, g) + "\n"));
+                }
+                if let Some(s) = &self.shortest_equal_arcs {
+                    out.push_str(&format!(
+                        "With equal arcs (k = 1) instead:\n{}\n",
+                        shortest_text(s, g)
+                    ));
+                }
+            }
+            Form::Markdown => {
+                out.push_str(&render_rows(&geometry_rows(g), form));
+                out.push('\n');
+                out.push_str(&render_rows(&ratio_rows(&self.study), form));
+                out.push_str(&format!("\n{}\n\n", self.study.conclusion()));
+                if let Some(s) = &self.shortest {
+                    out.push_str(&prose_markdown(&shortest_text(s, g)));
+                    out.push('\n');
+                }
+                if let Some(s) = &self.shortest_equal_arcs {
+                    out.push_str("With equal arcs (k = 1) instead:\n\n");
+                    out.push_str(&prose_markdown(&shortest_text(s, g)));
+                    out.push('\n');
+                }
+            }
+        }
+        out.push_str(&summary);
+        out
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn spread_columns_hit_the_paper_times() {
-        assert_eq!(spread_columns(301, 6), vec![0, 60, 120, 180, 240, 300]);
-        assert_eq!(spread_columns(201, 5), vec![0, 50, 100, 150, 200]);
-        assert_eq!(spread_columns(3, 6), vec![0, 1, 2]);
-        assert_eq!(spread_columns(1, 6), vec![0]);
-    }
 
     #[test]
     fn bad_input_names_its_key() {

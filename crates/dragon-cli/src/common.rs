@@ -3,14 +3,14 @@
 
 use std::path::{Path, PathBuf};
 
-use dragon_core::{Dragon, StateTable};
+use dragon_core::Dragon;
 use dragon_io::Config;
 use dragon_io::layers::Layers;
 
 use crate::flags::{MotionKeys, Settings};
 
 pub use dragon_answers::Problem;
-use dragon_answers::ProblemKind;
+use dragon_answers::{Form, ProblemKind, Report};
 
 /// The process exit code of a problem: 2 for bad input and for a question with no answer
 /// (the input asked for something that does not exist), 1 for anything else.
@@ -225,142 +225,12 @@ pub fn print_json(value: &serde_json::Value) -> Result<(), Problem> {
     Ok(())
 }
 
-pub use dragon_answers::turn::spread_columns;
-
-/// The paper's summary table: for each chosen handle, x, y and speed at the chosen columns.
-/// `markdown` selects a Markdown table; otherwise aligned plain text.
-pub fn summary_table(
-    table: &StateTable,
-    dragon: &Dragon,
-    columns: &[usize],
-    handles: &[usize],
-    markdown: bool,
-) -> String {
-    let mut head = vec!["handle".to_string(), String::new()];
-    head.extend(
-        columns
-            .iter()
-            .map(|&c| dragon_io::labels::time_header(table.times_s[c])),
-    );
-    let mut rows = vec![head];
-    for &h in handles {
-        let name = format!("{} ({})", dragon.handle_name_en(h), dragon.handle_name(h));
-        for (what, unit) in [("x", "m"), ("y", "m"), ("speed", "m/s")] {
-            let mut row = vec![
-                if what == "x" {
-                    name.clone()
-                } else {
-                    String::new()
-                },
-                format!("{what} ({unit})"),
-            ];
-            for &c in columns {
-                let v = match what {
-                    "x" => table.position(c, h).x,
-                    "y" => table.position(c, h).y,
-                    _ => table.speed_m_s(c, h),
-                };
-                row.push(format!("{:.6}", dragon_io::labels::round6(v)));
-            }
-            rows.push(row);
-        }
+/// A report followed by the files it wrote, one "wrote" line each.
+pub fn with_files(mut text: String, files: &[PathBuf]) -> String {
+    for f in files {
+        text.push_str(&format!("\nwrote {}\n", f.display()));
     }
-    render_rows(&rows, markdown)
-}
-
-/// Printed prose as Markdown, for `summary.md`. Markdown would join consecutive lines into one
-/// paragraph, so each line becomes its own paragraph; a line indented by two spaces continues
-/// the one before (a hard line break), or, after a line ending in `:`, is an item of a list.
-/// A leading `*`, `-`, `+`, `#` or `>` is escaped so that a footnote stays text.
-pub fn prose_markdown(text: &str) -> String {
-    let escape = |line: &str| {
-        if line.starts_with(['*', '-', '+', '#', '>']) {
-            format!("\\{line}")
-        } else {
-            line.to_owned()
-        }
-    };
-    let mut out = String::new();
-    let mut lines = text.lines().peekable();
-    while let Some(line) = lines.next() {
-        if line.trim().is_empty() {
-            continue;
-        }
-        let mut more = Vec::new();
-        while let Some(next) = lines.next_if(|l| l.starts_with("  ") && !l.trim().is_empty()) {
-            more.push(escape(next.trim()));
-        }
-        out.push_str(&escape(line.trim()));
-        if line.trim_end().ends_with(':') && !more.is_empty() {
-            out.push_str("\n\n");
-            for item in &more {
-                out.push_str(&format!("- {item}\n"));
-            }
-        } else {
-            for cont in &more {
-                out.push_str(&format!("\\\n{cont}"));
-            }
-            out.push('\n');
-        }
-        out.push('\n');
-    }
-    out
-}
-
-/// Render rows (the first is the header) as Markdown or aligned text.
-pub fn render_rows(rows: &[Vec<String>], markdown: bool) -> String {
-    let mut out = String::new();
-    if markdown {
-        for (i, row) in rows.iter().enumerate() {
-            out.push_str("| ");
-            out.push_str(&row.join(" | "));
-            out.push_str(" |\n");
-            if i == 0 {
-                out.push_str(&"|---".repeat(row.len()));
-                out.push_str("|\n");
-            }
-        }
-        return out;
-    }
-    let cols = rows.iter().map(Vec::len).max().unwrap_or(0);
-    let width = |c: usize| {
-        rows.iter()
-            .filter_map(|r| r.get(c))
-            .map(|s| display_width(s))
-            .max()
-            .unwrap_or(0)
-    };
-    let widths: Vec<usize> = (0..cols).map(width).collect();
-    for row in rows {
-        let mut line = String::new();
-        for (c, cell) in row.iter().enumerate() {
-            let pad = widths[c].saturating_sub(display_width(cell));
-            if c < 2 {
-                line.push_str(cell);
-                line.push_str(&" ".repeat(pad + 2));
-            } else {
-                line.push_str(&" ".repeat(pad));
-                line.push_str(cell);
-                line.push_str("  ");
-            }
-        }
-        out.push_str(line.trim_end());
-        out.push('\n');
-    }
-    out
-}
-
-/// Terminal columns taken by `s`: CJK ideographs and full-width forms take two.
-fn display_width(s: &str) -> usize {
-    s.chars()
-        .map(|c| {
-            if ('\u{2E80}'..='\u{FFEF}').contains(&c) {
-                2
-            } else {
-                1
-            }
-        })
-        .sum()
+    text
 }
 
 /// One question's share of `dragon solve`: its Markdown section and the files it wrote.
@@ -376,16 +246,14 @@ pub struct Part {
     pub headline: String,
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn prose_lines_become_paragraphs_breaks_and_lists() {
-        let text = "First line,\n  continued.\nEvidence:\n  one\n  two\n\n* a footnote\n";
-        assert_eq!(
-            prose_markdown(text),
-            "First line,\\\ncontinued.\n\nEvidence:\n\n- one\n- two\n\n\\* a footnote\n\n"
-        );
+impl Part {
+    /// The part of an answer: its title, headline and Markdown report.
+    pub fn of(answer: &impl Report, files: Vec<PathBuf>) -> Self {
+        Self {
+            title: answer.title(),
+            markdown: answer.report(Form::Markdown),
+            headline: answer.headline(),
+            files,
+        }
     }
 }

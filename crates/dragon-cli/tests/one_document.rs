@@ -91,7 +91,21 @@ fn the_cli_the_api_and_the_answers_layer_give_the_same_bytes() {
         "[dragon]\nbenches = 120\n[coil]\npitch_m = 0.6\n[turn]\nratio = 1.5\nradius_m = 4.2\n";
     let changed = json!({ "dragon": { "benches": 120 }, "coil": { "pitch_m": 0.6 },
                           "turn": { "ratio": 1.5, "radius_m": 4.2 } });
-    for (toml, config) in [("", Value::Null), (changed_toml, changed)] {
+    // With a `[route]`, the route questions (and question 5) are asked of that route.
+    let route_toml = "[dragon]\nbenches = 120\n[route]\nhead_speed_m_s = 1.0\n\
+        [[route.segment]]\nkind = \"line\"\nlength_m = 20.0\n\
+        [[route.segment]]\nkind = \"arc\"\nradius_m = 9.0\nangle_deg = 270.0\nturn = \"left\"\n\
+        [[route.segment]]\nkind = \"line\"\nlength_m = 20.0\n";
+    let route = json!({ "dragon": { "benches": 120 }, "route": { "head_speed_m_s": 1.0, "segment": [
+        { "kind": "line", "length_m": 20.0 },
+        { "kind": "arc", "radius_m": 9.0, "angle_deg": 270.0, "turn": "left" },
+        { "kind": "line", "length_m": 20.0 },
+    ] } });
+    for (toml, config) in [
+        ("", Value::Null),
+        (changed_toml, changed),
+        (route_toml, route),
+    ] {
         let in_process = Config::from_json(&config).unwrap();
         for asked in Asked::ALL {
             let name = asked.name();

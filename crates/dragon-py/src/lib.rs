@@ -18,8 +18,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::error::{Error, guarded};
-use crate::moment::MotionKind;
 use crate::tables::TableArrays;
+use dragon_answers::formation::MotionKind;
 
 /// Positions and speeds of every handle along the coil-in spiral (question 1).
 ///
@@ -93,14 +93,11 @@ fn formation<'py>(
     motion: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     let t_s = moment::time_argument(t_s)?;
-    let kind = MotionKind::parse(motion)?;
+    let kind = MotionKind::from_name(motion).map_err(Error::from)?;
     let config = config::from_py(config)?;
     let f = py.detach(|| {
         guarded(|| {
-            let motion = match kind {
-                MotionKind::Coil => config.coil_in()?.motion(),
-                MotionKind::Route => tables::route_motion(&config)?,
-            };
+            let motion = kind.motion(&config).map_err(Error::from)?;
             moment::at(&motion, t_s)
         })
     })?;

@@ -1,36 +1,14 @@
 //! One moment of a motion for a notebook: every handle's position, velocity and speed, every
 //! bench's outline as its four corners, and the closest pair of non-neighbouring benches.
 
-use dragon_core::{Collider, Dragon, Formation, Motion, PairFilter};
+use dragon_answers::formation::MomentPlacer;
+use dragon_core::{Dragon, Motion};
 use numpy::ndarray::{Array2, Array3};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::PyString;
 
 use crate::error::Error;
-
-/// Which motion a formation is taken from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum MotionKind {
-    /// Questions 1–2: coiling in along the `[coil]` spiral, t = 0 at the start.
-    Coil,
-    /// The route in force: `[route]`, or question 4's route from `[turn]` (t = 0 when the
-    /// head starts the turn).
-    Route,
-}
-
-impl MotionKind {
-    /// Parse the `motion` argument.
-    pub fn parse(name: &str) -> Result<Self, Error> {
-        match name {
-            "coil" => Ok(Self::Coil),
-            "route" => Ok(Self::Route),
-            other => Err(Error::input(format!(
-                "motion: must be \"coil\" or \"route\", got {other:?}"
-            ))),
-        }
-    }
-}
 
 /// The `t_s` argument in seconds. pyo3's own conversion would raise a `TypeError` that says
 /// "must be real number, not str" without naming the argument; this one names it and quotes
@@ -76,10 +54,10 @@ pub fn at(motion: &Motion, time_s: f64) -> Result<FormationArrays, Error> {
         )));
     }
     let dragon: &Dragon = &motion.dragon;
-    let mut formation = Formation::new(dragon);
-    motion
-        .place(&mut formation, time_s)
+    let moment = MomentPlacer::default()
+        .place(motion, time_s)
         .map_err(|e| Error::input(format!("t_s: no formation at {time_s} s: {e}")))?;
+    let formation = &moment.formation;
     let handles = formation.handles();
     let h = handles.len();
     let b = dragon.benches();
@@ -92,8 +70,8 @@ pub fn at(motion: &Motion, time_s: f64) -> Result<FormationArrays, Error> {
         .map(|bench| formation.outline(dragon, bench).corners())
         .collect();
     let outlines_m = Array3::from_shape_fn((b, 4, 2), |(i, c, k)| corners[i][c].to_array()[k]);
-    let closest = Collider::new()
-        .closest_pair(dragon, &formation, PairFilter::All)
+    let closest = moment
+        .closest
         .map(|p| ((p.benches.0 + 1, p.benches.1 + 1), p.separation.distance_m));
     Ok(FormationArrays {
         time_s,

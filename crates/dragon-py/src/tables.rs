@@ -2,8 +2,9 @@
 //! [`StateTable`] is reshaped into `(T,)`, `(T, H, 2)` and `(T, H)` float64 arrays that own
 //! the Rust buffers, with no Python object per element.
 
+use dragon_answers::{CoilQuestion, Question, Quiet};
 use dragon_core::solve::turnaround::turn_table;
-use dragon_core::{Motion, StateTable, coil_table, time_grid};
+use dragon_core::{StateTable, time_grid};
 use dragon_io::Config;
 use numpy::ndarray::{Array2, Array3};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3};
@@ -20,18 +21,7 @@ pub type TableArrays<'py> = (
 
 /// The question-1 table of `config`: t = 0, `coil.step_s`, … `coil.duration_s`.
 pub fn coil(config: &Config) -> Result<StateTable, Error> {
-    let setup = config.coil_in()?;
-    Ok(coil_table(
-        &setup,
-        config.coil.duration_s,
-        config.coil.step_s,
-    )?)
-}
-
-/// The motion on the route in force: `[route]`, or the contest route of question 4 built from
-/// `[turn]` (t = 0 when the head starts the turn).
-pub fn route_motion(config: &Config) -> Result<Motion, Error> {
-    Ok(config.performance()?.motion())
+    Ok(CoilQuestion.solve(config, &Quiet)?.table)
 }
 
 /// Most rows a route table may have, as for the configured tables.

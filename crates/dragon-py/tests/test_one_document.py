@@ -10,7 +10,7 @@ import pytest
 
 import bench_dragon as bd
 
-QUESTIONS = ["collide", "min-pitch", "turn", "max-speed", "perform", "tempo"]
+QUESTIONS = ["coil", "collide", "min-pitch", "turn", "max-speed", "perform", "tempo"]
 CHANGED = {"dragon": {"benches": 120}, "coil": {"pitch_m": 0.6},
            "turn": {"ratio": 1.5, "radius_m": 4.2}}
 
@@ -54,5 +54,5 @@ def test_document_json_parses_to_the_question_function_dict():
 
 
 def test_an_unknown_question_names_the_choices():
-    with pytest.raises(ValueError, match="question: .*one of collide, min-pitch"):
-        bd.document_json("coil")
+    with pytest.raises(ValueError, match="question: .*one of coil, collide, min-pitch"):
+        bd.document_json("solve")

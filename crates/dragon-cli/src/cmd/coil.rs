@@ -1,10 +1,12 @@
 //! `dragon coil`: question 1, every handle's position and speed along the coil-in spiral.
 
+use std::path::PathBuf;
+
 use clap::Args;
-use dragon_core::{StateTable, coil_table};
+use dragon_answers::{CoilAnswer, CoilQuestion, Form, Question, Quiet, Report, document};
 use serde_json::json;
 
-use crate::common::{Context, Part, Problem, emit, print_json, spread_columns, summary_table};
+use crate::common::{Context, Part, Problem, emit, print_json, with_files};
 
 /// Flags of `dragon coil`.
 #[derive(Args, Clone, Debug, Default)]
@@ -20,22 +22,11 @@ pub struct CoilArgs {
     pub step: Option<f64>,
 }
 
-/// The computed question-1 table and the files it went to.
-pub struct CoilResult {
-    /// The table.
-    pub table: StateTable,
-    /// Columns of the summary.
-    pub columns: Vec<usize>,
-    /// Files written.
-    pub files: Vec<std::path::PathBuf>,
-}
-
-/// Compute question 1 and write its files.
-pub fn compute(args: &CoilArgs, ctx: &Context) -> Result<CoilResult, Problem> {
-    let setup = ctx.config.coil_in()?;
-    let table = coil_table(&setup, ctx.config.coil.duration_s, ctx.config.coil.step_s)?;
-    let dragon = setup.dragon;
-    let bytes = dragon_io::xlsx::state_table_workbook(&table, &dragon)
+/// Solve question 1 and write its files; the answer and the files written.
+pub fn compute(args: &CoilArgs, ctx: &Context) -> Result<(CoilAnswer, Vec<PathBuf>), Problem> {
+    let answer = CoilQuestion.solve(&ctx.config, &Quiet)?;
+    let (table, dragon) = (&answer.table, answer.dragon());
+    let bytes = dragon_io::xlsx::state_table_workbook(table, dragon)
         .map_err(|e| Problem::failure(e.to_string()))?;
     let mut files = vec![ctx.out_path("result1.xlsx")];
     ctx.write(&files[0], &bytes)?;
@@ -43,11 +34,11 @@ pub fn compute(args: &CoilArgs, ctx: &Context) -> Result<CoilResult, Problem> {
         for (name, text) in [
             (
                 "result1_positions.csv",
-                dragon_io::csv::positions_csv(&table, &dragon),
+                dragon_io::csv::positions_csv(table, dragon),
             ),
             (
                 "result1_speeds.csv",
-                dragon_io::csv::speeds_csv(&table, &dragon),
+                dragon_io::csv::speeds_csv(table, dragon),
             ),
         ] {
             let path = ctx.out_path(name);
@@ -55,71 +46,25 @@ pub fn compute(args: &CoilArgs, ctx: &Context) -> Result<CoilResult, Problem> {
             files.push(path);
         }
     }
-    let columns = spread_columns(table.times_s.len(), 6);
-    Ok(CoilResult {
-        table,
-        columns,
-        files,
-    })
+    Ok((answer, files))
 }
 
 /// Run `dragon coil`.
 pub fn run(args: &CoilArgs, ctx: Context) -> Result<(), Problem> {
-    let result = compute(args, &ctx)?;
-    let dragon = ctx.dragon()?;
-    let handles = dragon.summary_handles();
+    let (answer, files) = compute(args, &ctx)?;
     if ctx.json {
-        let rows = dragon_answers::turn::summary(&result.table, &dragon, &result.columns);
-        return print_json(&json!({
-            "question": 1,
-            "times": result.table.times_s.len(),
-            "handles": dragon.handles(),
-            "summary": rows,
-            "files": result.files,
-        }));
+        let mut doc = document(&answer)?;
+        doc["files"] = json!(files);
+        return print_json(&doc);
     }
-    let mut text = format!(
-        "Question 1: {} handles at {} times, pitch {} m, head speed {} m/s\n\n",
-        dragon.handles(),
-        result.table.times_s.len(),
-        ctx.config.coil.pitch_m,
-        ctx.config.coil.head_speed_m_s
-    );
-    text.push_str(&summary_table(
-        &result.table,
-        &dragon,
-        &result.columns,
-        &handles,
-        false,
-    ));
-    for f in &result.files {
-        text.push_str(&format!("\nwrote {}\n", f.display()));
-    }
-    emit(&text);
+    emit(&with_files(answer.report(Form::Text), &files));
     Ok(())
 }
 
 /// Question 1's part of `dragon solve`.
 pub fn part(ctx: &Context) -> Result<Part, Problem> {
-    let result = compute(&CoilArgs::default(), ctx)?;
-    let dragon = ctx.dragon()?;
-    let markdown = summary_table(
-        &result.table,
-        &dragon,
-        &result.columns,
-        &dragon.summary_handles(),
-        true,
-    );
-    Ok(Part {
-        title: "Question 1: coiling in".into(),
-        markdown,
-        headline: format!(
-            "{} handles at {} times",
-            dragon.handles(),
-            result.table.times_s.len()
-        ),
-        files: result.files,
-    })
+    let (answer, files) = compute(&CoilArgs::default(), ctx)?;
+    Ok(Part::of(&answer, files))
 }
 
 impl crate::flags::FlagGroup for CoilArgs {

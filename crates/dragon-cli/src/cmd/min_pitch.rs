@@ -6,11 +6,11 @@ use std::fmt::Write as _;
 
 use clap::Args;
 use dragon_answers::min_pitch::{evaluate_pitches, pitch_problem};
-use dragon_answers::{MinPitchQuestion, MinimumPitch, Question, Quiet, document};
+use dragon_answers::{Form, MinPitchQuestion, MinimumPitch, Question, Quiet, Report, document};
 use dragon_core::solve::min_pitch::{MinPitch, PitchProblem, feasible_intervals, pitch_grid};
 use serde_json::json;
 
-use crate::common::{Context, Part, Problem, Progress, emit, print_json, prose_markdown};
+use crate::common::{Context, Part, Problem, Progress, emit, print_json};
 
 /// Most pitches one scan evaluates: about ten minutes on two cores.
 pub const MAX_SCAN_PITCHES: f64 = 1e5;
@@ -70,60 +70,6 @@ fn parse_scan(text: &str) -> Result<(f64, f64, f64), Problem> {
 /// The minimum pitch, its batches evaluated in parallel.
 pub fn solve(ctx: &Context) -> Result<MinimumPitch, Problem> {
     MinPitchQuestion::default().solve(&ctx.config, &Quiet)
-}
-
-fn answer_text(problem: &PitchProblem, r: &MinPitch) -> String {
-    let (a, b) = r.limiting.benches;
-    let d = problem.coil.dragon;
-    let f = r.limiting.separation.feature;
-    let (corner_of, side_of) = if f.side_of_first { (b, a) } else { (a, b) };
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "Minimum pitch for the turnaround circle r = {} m: {:.10} m",
-        problem.radius_m, r.pitch_m
-    );
-    let _ = writeln!(
-        out,
-        "Limiting contact: bench {} ({}) and bench {} ({}), the {} corner of bench {} grazing the {} side of bench {},",
-        a + 1,
-        d.bench_name(a),
-        b + 1,
-        d.bench_name(b),
-        f.corner.name(),
-        corner_of + 1,
-        f.side.name(),
-        side_of + 1
-    );
-    let _ = writeln!(
-        out,
-        "  at t = {:.6} s with the head at r = {:.6} m ({:.1} cm outside the circle).",
-        r.limiting.time_s,
-        r.head_radius_m,
-        (r.head_radius_m - problem.radius_m) * 100.0
-    );
-    let _ = writeln!(out, "Evidence that it is exact:");
-    let _ = writeln!(
-        out,
-        "  closest approach on the way at {:.10} m: {:+.3e} m",
-        r.pitch_m, r.limiting.separation.distance_m
-    );
-    let _ = writeln!(
-        out,
-        "  worst overlap on the way at {:.10} m: {:.3e} m (≤ 1e-9 m)",
-        r.pitch_m, r.worst_overlap_m
-    );
-    let _ = writeln!(
-        out,
-        "  overlap at {:.10} m (1e-7 m below): {:.3e} m",
-        r.below_pitch_m, r.overlap_below_m
-    );
-    let _ = writeln!(
-        out,
-        "  scan bracket [{:.6}, {:.6}] m, {} pitches decided by full walks",
-        r.bracket_m.0, r.bracket_m.1, r.evaluations
-    );
-    out
 }
 
 fn run_scan(spec: &str, args: &MinPitchArgs, ctx: &Context) -> Result<(), Problem> {
@@ -219,25 +165,14 @@ pub fn run(args: &MinPitchArgs, ctx: Context) -> Result<(), Problem> {
     if ctx.json {
         return print_json(&document(&answer)?);
     }
-    emit(&answer_text(&answer.problem, &answer.result));
+    emit(&answer.report(Form::Text));
     Ok(())
 }
 
 /// Question 3's part of `dragon solve`.
 pub fn part(ctx: &Context) -> Result<(Part, MinPitch), Problem> {
-    let MinimumPitch { problem, result: r } = solve(ctx)?;
-    let part = Part {
-        title: "Question 3: minimum pitch".into(),
-        markdown: prose_markdown(&answer_text(&problem, &r)),
-        headline: format!(
-            "p = {:.10} m (benches {} and {})",
-            r.pitch_m,
-            r.limiting.benches.0 + 1,
-            r.limiting.benches.1 + 1
-        ),
-        files: Vec::new(),
-    };
-    Ok((part, r))
+    let answer = solve(ctx)?;
+    Ok((Part::of(&answer, Vec::new()), answer.result))
 }
 
 #[cfg(test)]
