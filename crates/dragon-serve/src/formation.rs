@@ -7,47 +7,27 @@
 //! `[route]` table, or without one the question-4 turnaround (t = 0 when the head starts the
 //! turn).
 
-use std::fmt::Write as _;
-
+use dragon_answers::formation::{FormationQuestion, MotionKind};
+use dragon_answers::{Question, Quiet};
 use dragon_core::ContactOptions;
-use dragon_core::collide::BroadPhase;
 use dragon_core::solve::perform::Performance;
 use dragon_core::solve::terminate::{Outcome, termination};
 use dragon_core::solve::turnaround::{Turnaround, turn_table};
-use dragon_core::{Collider, Flatness, Formation, Motion, PairFilter, StateTable, coil_table};
+use dragon_core::{Flatness, Formation, Motion, StateTable, coil_table};
 use dragon_io::Config;
 use serde_json::{Value, json};
 
 use crate::api::{ApiError, Limits};
 
-/// Which motion a request is about.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum MotionKind {
-    /// The coil-in spiral of questions 1–3.
-    Coil,
-    /// The route of question 4.
-    Route,
-}
-
-impl MotionKind {
-    /// The request's `motion` (default `"coil"`).
-    pub fn of(request: &Value) -> Result<Self, ApiError> {
-        match request.get("motion") {
-            None | Some(Value::Null) => Ok(Self::Coil),
-            Some(Value::String(s)) if s == "coil" => Ok(Self::Coil),
-            Some(Value::String(s)) if s == "route" => Ok(Self::Route),
-            Some(other) => Err(ApiError::input(format!(
-                "motion: must be \"coil\" or \"route\", got {other}"
-            ))),
-        }
-    }
-
-    /// The name used in requests.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Coil => "coil",
-            Self::Route => "route",
-        }
+/// The request's `motion` (default `"coil"`).
+pub fn motion_kind(request: &Value) -> Result<MotionKind, ApiError> {
+    match request.get("motion") {
+        None | Some(Value::Null) => Ok(MotionKind::Coil),
+        Some(Value::String(s)) => Ok(MotionKind::from_name(s)?),
+        Some(other) => Err(ApiError::input(format!(
+            "motion: must be \"coil\" or \"route\", got {other}"
+        ))
+        .with_key("motion")),
     }
 }
 
@@ -62,14 +42,6 @@ pub fn performance(config: &Config) -> Result<Performance, ApiError> {
     config
         .performance()
         .map_err(|e| ApiError::input(e.to_string()))
-}
-
-/// The motion of `kind` for `config`.
-pub fn motion(config: &Config, kind: MotionKind) -> Result<Motion, ApiError> {
-    match kind {
-        MotionKind::Coil => Ok(config.coil_in()?.motion()),
-        MotionKind::Route => Ok(performance(config)?.motion()),
-    }
 }
 
 /// The span of time the page plays: the coil from t = 0 to the last moment the chain can be
@@ -107,10 +79,11 @@ pub fn span_s(config: &Config, kind: MotionKind, motion: &Motion) -> Result<(f64
     }
 }
 
-/// `POST /api/formation`: `{ "frames": [...] }`, one frame per entry of `times_s`, written
-/// straight into JSON text (a frame of 224 handles is about 12 kB).
+/// `POST /api/formation`: `{ "frames": [...] }`, one frame per entry of `times_s`, the
+/// answers layer's moments written straight into JSON text (a frame of 224 handles is about
+/// 12 kB).
 pub fn frames(config: &Config, request: &Value, limits: &Limits) -> Result<String, ApiError> {
-    let kind = MotionKind::of(request)?;
+    let kind = motion_kind(request)?;
     let times = request
         .get("times_s")
         .and_then(Value::as_array)
@@ -122,8 +95,7 @@ pub fn frames(config: &Config, request: &Value, limits: &Limits) -> Result<Strin
             times.len()
         )));
     }
-    let motion = motion(config, kind)?;
-    let handles = motion.dragon.handles();
+    let handles = kind.motion(config)?.dragon.handles();
     if times.len().saturating_mul(handles) > limits.max_handle_states {
         return Err(ApiError::too_much(format!(
             "times_s: {} frames of {handles} handles is more than the {} handle states one request may ask for; ask for fewer frames at a time",
@@ -138,109 +110,25 @@ pub fn frames(config: &Config, request: &Value, limits: &Limits) -> Result<Strin
             _ => {
                 return Err(ApiError::input(format!(
                     "times_s[{i}]: must be a finite number of seconds, got {t}"
-                )));
+                ))
+                .with_key(format!("times_s[{i}]")));
             }
         }
     }
-    let mut out = String::with_capacity(64 + times_s.len() * handles * 60);
-    let _ = write!(
-        out,
-        "{{\"motion\":\"{}\",\"handles\":{handles},\"head_speed_m_s\":{},\"frames\":[",
-        kind.name(),
-        num(motion.head_speed_m_s)
-    );
-    let mut formation = Formation::new(&motion.dragon);
-    let mut collider = Collider::new();
-    let mut broad = BroadPhase::new();
-    let mut contacts = Vec::new();
-    for (i, &t) in times_s.iter().enumerate() {
-        motion.place(&mut formation, t).map_err(|e| {
-            ApiError::input(format!(
-                "times_s[{i}]: the dragon cannot be placed at t = {t} s: {e}"
-            ))
-        })?;
-        let closest = collider.closest_pair(&motion.dragon, &formation, PairFilter::All);
-        contacts.clear();
-        let rects = collider.rects();
-        broad.for_each_pair(rects, 0.0, PairFilter::All, |a, b| {
-            let d = dragon_core::collide::sat_gap_m(&rects[a], &rects[b]);
-            if d < 0.0 {
-                contacts.push((a, b, d));
-            }
-        });
-        contacts.sort_by(|p, q| p.2.total_cmp(&q.2));
-        if i > 0 {
-            out.push(',');
-        }
-        let _ = write!(out, "{{\"time_s\":{},\"x_m\":[", num(t));
-        list(&mut out, formation.handles().iter().map(|h| h.position.x));
-        out.push_str("],\"y_m\":[");
-        list(&mut out, formation.handles().iter().map(|h| h.position.y));
-        out.push_str("],\"speed_m_s\":[");
-        list(
-            &mut out,
-            formation
-                .handles()
-                .iter()
-                .map(|h| (h.speed_ratio * motion.head_speed_m_s).abs()),
-        );
-        out.push_str("],\"closest\":");
-        match closest {
-            Some(p) => {
-                let _ = write!(
-                    out,
-                    "{{\"benches\":[{},{}],\"separation_m\":{}}}",
-                    p.benches.0 + 1,
-                    p.benches.1 + 1,
-                    num(p.separation.distance_m)
-                );
-            }
-            None => out.push_str("null"),
-        }
-        out.push_str(",\"contacts\":[");
-        for (k, (a, b, _)) in contacts.iter().enumerate() {
-            if k > 0 {
-                out.push(',');
-            }
-            let separation = dragon_core::collide::signed_distance_m(&rects[*a], &rects[*b]);
-            let _ = write!(
-                out,
-                "{{\"benches\":[{},{}],\"separation_m\":{}}}",
-                a + 1,
-                b + 1,
-                num(separation)
-            );
-        }
-        out.push_str("]}");
-    }
-    out.push_str("]}");
-    Ok(out)
-}
-
-/// A JSON number (null if not finite), in the shortest form that reads back exactly.
-fn num(v: f64) -> String {
-    if v.is_finite() {
-        serde_json::Number::from_f64(v).map_or_else(|| "null".into(), |n| n.to_string())
-    } else {
-        "null".into()
-    }
-}
-
-fn list(out: &mut String, values: impl Iterator<Item = f64>) {
-    for (i, v) in values.enumerate() {
-        if i > 0 {
-            out.push(',');
-        }
-        out.push_str(&num(v));
-    }
+    let question = FormationQuestion {
+        motion: kind,
+        times_s,
+    };
+    let frames = question.solve(config, &Quiet)?;
+    serde_json::to_string(&frames).map_err(|e| ApiError::failure(e.to_string()))
 }
 
 /// `POST /api/motion`: what the page needs to draw and play a motion: the span of time,
 /// the route as a polyline from the tail's start to the head's end, the dragon's dimensions
 /// and the benches' names.
 pub fn motion_info(config: &Config, request: &Value) -> Result<Value, ApiError> {
-    let kind = MotionKind::of(request)?;
-    let motion = motion(config, kind)?;
+    let kind = motion_kind(request)?;
+    let motion = kind.motion(config)?;
     let (from_s, to_s) = span_s(config, kind, &motion)?;
     let dragon = motion.dragon;
     let mut f = Formation::new(&dragon);
@@ -291,8 +179,8 @@ pub fn motion_info(config: &Config, request: &Value) -> Result<Value, ApiError> 
 
 /// `POST /api/first-contact`: the first contact in the span played, or `null`.
 pub fn first_contact(config: &Config, request: &Value) -> Result<Value, ApiError> {
-    let kind = MotionKind::of(request)?;
-    let motion = motion(config, kind)?;
+    let kind = motion_kind(request)?;
+    let motion = kind.motion(config)?;
     let (from_s, to_s) = span_s(config, kind, &motion)?;
     let found = dragon_core::first_contact(&motion, from_s, to_s, &ContactOptions::default())
         .map_err(|e| ApiError::input(format!("the contact search failed: {e}")))?;
