@@ -8,6 +8,7 @@ pub mod keys;
 pub mod labels;
 pub mod layers;
 pub mod limits;
+pub mod package;
 pub mod route;
 pub mod tempo;
 pub mod xlsx;

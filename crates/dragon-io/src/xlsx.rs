@@ -1,8 +1,13 @@
 //! The official result workbooks: result1/result4 (sheets 位置 and 速度, one column per time)
 //! and result2 (Sheet1, one row per handle). Values are rounded to 6 decimals before writing.
+//! The large state tables go through this crate's own package writer ([`crate::package`]),
+//! which deflates their sheets in pieces side by side; the small result2 through
+//! rust_xlsxwriter.
 
 use dragon_core::{DVec2, Dragon, StateTable};
-use rust_xlsxwriter::{Format, Workbook, Worksheet, XlsxError};
+use rust_xlsxwriter::{Format, Workbook, XlsxError};
+
+use crate::package::{TableSheet, table_workbook};
 
 use crate::labels::{
     SNAPSHOT_HEADERS, position_labels, round6, snapshot_labels, speed_labels, time_header,
@@ -21,37 +26,6 @@ fn all_finite(values: impl IntoIterator<Item = f64>) -> Result<(), XlsxError> {
             "value {k} of the table is not a finite number; the input is outside what can be computed"
         ))),
     }
-}
-
-/// One sheet of a state table: a header row of times, a label column, and `rows` rows of
-/// numbers, `value(row, time)`, each rounded to 6 decimals.
-fn table_sheet(
-    name: &str,
-    headers: &[String],
-    labels: &[String],
-    value: impl Fn(usize, usize) -> f64,
-) -> Result<Worksheet, XlsxError> {
-    let mut sheet = Worksheet::new();
-    sheet.set_name(name)?;
-    sheet.set_column_width(0, 16)?;
-    for (j, h) in headers.iter().enumerate() {
-        sheet.write_string(0, 1 + j as u16, h)?;
-    }
-    // One column format instead of a format per cell: the cells adopt it, and no format is
-    // hashed for each of the 135,000 numbers.
-    let fmt = number_format();
-    for t in 0..headers.len() {
-        sheet.set_column_format(1 + t as u16, &fmt)?;
-    }
-    // Row by row, so each cell is appended at the end of its row.
-    for (i, label) in labels.iter().enumerate() {
-        let row = 1 + i as u32;
-        sheet.write_string(row, 0, label)?;
-        for t in 0..headers.len() {
-            sheet.write_number(row, 1 + t as u16, round6(value(i, t)))?;
-        }
-    }
-    Ok(sheet)
 }
 
 /// The deflate level of the result1 / result4 workbooks (1 fastest … 9 smallest).
@@ -76,27 +50,34 @@ pub fn state_table_workbook_at(
             .chain(table.speeds_m_s.iter().copied()),
     )?;
     let headers: Vec<String> = table.times_s.iter().map(|&t| time_header(t)).collect();
-    // The two sheets are independent, so they are filled side by side.
-    let (positions, speeds) = rayon::join(
-        || {
-            table_sheet("位置", &headers, &position_labels(dragon), |row, t| {
-                let p = table.position(t, row / 2);
-                if row % 2 == 0 { p.x } else { p.y }
-            })
-        },
-        || {
-            table_sheet("速度", &headers, &speed_labels(dragon), |row, t| {
-                table.speed_m_s(t, row)
-            })
-        },
-    );
-    let mut workbook = Workbook::new();
+    let (position_rows, speed_rows) = (position_labels(dragon), speed_labels(dragon));
+    let position = |row: usize, t: usize| {
+        let p = table.position(t, row / 2);
+        if row % 2 == 0 { p.x } else { p.y }
+    };
+    let speed = |row: usize, t: usize| table.speed_m_s(t, row);
     // Level 1 takes half the time of the default level 6 for a file 1.5 times as large
-    // (docs/performance.md has the measurements).
-    workbook.set_zip_compression_level(zip_level);
-    workbook.push_worksheet(positions?);
-    workbook.push_worksheet(speeds?);
-    workbook.save_to_buffer()
+    // (docs/performance.md has the measurements); the package writer deflates the sheets'
+    // pieces side by side.
+    table_workbook(
+        &[
+            TableSheet {
+                name: "位置",
+                label_width_chars: 16.0,
+                headers: &headers,
+                labels: &position_rows,
+                value: &position,
+            },
+            TableSheet {
+                name: "速度",
+                label_width_chars: 16.0,
+                headers: &headers,
+                labels: &speed_rows,
+                value: &speed,
+            },
+        ],
+        zip_level,
+    )
 }
 
 /// The result2 workbook: every handle's position and speed at one moment, as bytes.

@@ -162,74 +162,107 @@ fn tight_windows(route: &Route, spacing_m: f64, from_m: f64, to_m: f64) -> Vec<(
 /// golden-section search for a zero (see [`JUMP_MARGIN_M`] and [`JUMP_GRIP`] for what counts
 /// as one).
 pub fn first_jump_on(route: &Route, dragon: &Dragon, from_m: f64, to_m: f64) -> Option<Jump> {
-    let h = JUMP_SCAN_STEP_M;
     let mut first: Option<Jump> = None;
-    let mut seen: Vec<f64> = Vec::new();
-    for bench in 0..dragon.benches() {
-        let spacing = dragon.spacing_m(bench);
-        if seen.contains(&spacing) {
-            continue;
-        }
-        seen.push(spacing);
-        let state = |s: f64| rear_margin_grip(route, spacing, s);
-        let jump_at = |s: f64, (margin_m, grip): (f64, f64)| Jump {
-            front_sigma_m: s,
-            spacing_m: spacing,
-            bench,
-            margin_m,
-            grip,
-        };
-        let mut found: Option<Jump> = None;
-        'windows: for (lo, hi) in tight_windows(route, spacing, from_m, to_m) {
-            let steps = ((hi - lo) / h).ceil() as usize;
-            for k in 0..=steps {
-                let s = (lo + k as f64 * h).min(hi);
-                if found.is_some_and(|j| j.front_sigma_m < s - h) {
-                    break 'windows;
-                }
-                let Some(st) = state(s) else { continue };
-                if st.0 <= JUMP_MARGIN_M || st.1 <= JUMP_GRIP {
-                    found = Some(found.map_or(jump_at(s, st), |j| j));
-                    break 'windows;
-                }
-                // Golden-section search for the smallest margin or grip around this sample.
-                let refine = |pick: fn((f64, f64)) -> f64| {
-                    let (x, neg) = golden_max(
-                        |x| state(x).map_or(f64::NEG_INFINITY, |v| -pick(v)),
-                        (s - h).max(lo),
-                        s + h,
-                        1e-13,
-                    );
-                    (x, -neg)
-                };
-                // The margin is 1-Lipschitz, so a jump within a step of this sample leaves it
-                // below one step here.
-                for (needs, pick, threshold) in [
-                    (
-                        st.0 < h,
-                        (|v: (f64, f64)| v.0) as fn((f64, f64)) -> f64,
-                        JUMP_MARGIN_M,
-                    ),
-                    (st.1 < GRIP_REFINE_BELOW, |v: (f64, f64)| v.1, JUMP_GRIP),
-                ] {
-                    if !needs {
-                        continue;
-                    }
-                    let (x, low) = refine(pick);
-                    if low <= threshold
-                        && found.is_none_or(|j| x < j.front_sigma_m)
-                        && let Some(v) = state(x)
-                    {
-                        found = Some(jump_at(x, v));
-                    }
-                }
-            }
-        }
-        if let Some(j) = found
+    for (bench, spacing) in distinct_spacings(dragon) {
+        if let Some(j) = scan_spacing(route, spacing, bench, from_m, to_m, false)
             && first.is_none_or(|f| j.front_sigma_m < f.front_sigma_m)
         {
             first = Some(j);
         }
     }
     first
+}
+
+/// Whether the chain jumps anywhere on `route` with the dragon's front handles between route
+/// σ `from_m` and `to_m`: exactly when [`first_jump_on`] finds a jump, but without looking for
+/// the first one. The scan stops at the first sample that shows a jump, and the longest
+/// spacing, which needs the widest curve, is scanned first; a search that only asks whether a
+/// turn is passable saves the rest.
+pub fn jumps_on(route: &Route, dragon: &Dragon, from_m: f64, to_m: f64) -> bool {
+    let mut spacings = distinct_spacings(dragon);
+    spacings.sort_by(|a, b| b.1.total_cmp(&a.1));
+    spacings
+        .into_iter()
+        .any(|(bench, spacing)| scan_spacing(route, spacing, bench, from_m, to_m, true).is_some())
+}
+
+/// Each distinct spacing of the dragon with the first bench (0-based) that has it.
+fn distinct_spacings(dragon: &Dragon) -> Vec<(usize, f64)> {
+    let mut seen: Vec<(usize, f64)> = Vec::new();
+    for bench in 0..dragon.benches() {
+        let spacing = dragon.spacing_m(bench);
+        if !seen.iter().any(|&(_, s)| s == spacing) {
+            seen.push((bench, spacing));
+        }
+    }
+    seen
+}
+
+/// The scan of [`first_jump_on`] for one spacing: the first jump of a bench with `spacing`,
+/// or with `any`, the first sample's jump that the scan meets (a jump exists exactly when the
+/// full scan finds one, since a found jump is only ever replaced by an earlier one).
+fn scan_spacing(
+    route: &Route,
+    spacing: f64,
+    bench: usize,
+    from_m: f64,
+    to_m: f64,
+    any: bool,
+) -> Option<Jump> {
+    let h = JUMP_SCAN_STEP_M;
+    let state = |s: f64| rear_margin_grip(route, spacing, s);
+    let jump_at = |s: f64, (margin_m, grip): (f64, f64)| Jump {
+        front_sigma_m: s,
+        spacing_m: spacing,
+        bench,
+        margin_m,
+        grip,
+    };
+    let mut found: Option<Jump> = None;
+    'windows: for (lo, hi) in tight_windows(route, spacing, from_m, to_m) {
+        let steps = ((hi - lo) / h).ceil() as usize;
+        for k in 0..=steps {
+            let s = (lo + k as f64 * h).min(hi);
+            if found.is_some_and(|j| any || j.front_sigma_m < s - h) {
+                break 'windows;
+            }
+            let Some(st) = state(s) else { continue };
+            if st.0 <= JUMP_MARGIN_M || st.1 <= JUMP_GRIP {
+                found = Some(found.map_or(jump_at(s, st), |j| j));
+                break 'windows;
+            }
+            // Golden-section search for the smallest margin or grip around this sample.
+            let refine = |pick: fn((f64, f64)) -> f64| {
+                let (x, neg) = golden_max(
+                    |x| state(x).map_or(f64::NEG_INFINITY, |v| -pick(v)),
+                    (s - h).max(lo),
+                    s + h,
+                    1e-13,
+                );
+                (x, -neg)
+            };
+            // The margin is 1-Lipschitz, so a jump within a step of this sample leaves it
+            // below one step here.
+            for (needs, pick, threshold) in [
+                (
+                    st.0 < h,
+                    (|v: (f64, f64)| v.0) as fn((f64, f64)) -> f64,
+                    JUMP_MARGIN_M,
+                ),
+                (st.1 < GRIP_REFINE_BELOW, |v: (f64, f64)| v.1, JUMP_GRIP),
+            ] {
+                if !needs || (any && found.is_some()) {
+                    continue;
+                }
+                let (x, low) = refine(pick);
+                if low <= threshold
+                    && found.is_none_or(|j| x < j.front_sigma_m)
+                    && let Some(v) = state(x)
+                {
+                    found = Some(jump_at(x, v));
+                }
+            }
+        }
+    }
+    found
 }

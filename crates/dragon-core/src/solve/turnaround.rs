@@ -22,7 +22,7 @@
 
 use crate::chain::Dragon;
 use crate::chain::{Formation, Motion};
-pub use crate::chain::{JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on};
+pub use crate::chain::{JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on, jumps_on};
 use crate::chain::{StateTable, time_grid};
 use crate::contact::{Contact, ContactOptions, ContactSearch};
 use crate::error::{InputError, Quantity, positive};
@@ -237,6 +237,20 @@ pub fn first_jump(setup: &Turnaround) -> Result<Option<Jump>, InputError> {
     ))
 }
 
+/// Whether the chain jumps on `setup`'s route: exactly when [`first_jump`] finds a jump, at a
+/// fraction of its cost where it does ([`jumps_on`]).
+pub fn jumps(setup: &Turnaround) -> Result<bool, InputError> {
+    let geometry = setup.geometry()?;
+    let route = geometry.route();
+    let reach = 4.0 * setup.dragon.max_spacing_m();
+    Ok(jumps_on(
+        &route,
+        &setup.dragon,
+        0.0,
+        geometry.length_m() + reach,
+    ))
+}
+
 /// What stops a turn from being passable.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Obstacle {
@@ -378,6 +392,9 @@ pub fn shortest_turn(
     let mut search = ContactSearch::new(&setup.dragon);
     let mut contact_checks = 0usize;
     let jump_at = |r: f64| first_jump(&setup.with_radius(r));
+    // The scan and the bisections ask only whether a turn jumps; the jump itself is described
+    // once, at the radius that ends up blocking.
+    let jumps_at = |r: f64| jumps(&setup.with_radius(r));
     // 1. The jump scan.
     let lowest = options.lowest_fraction * setup.radius_m;
     let mut scan: Vec<(f64, bool)> = Vec::new();
@@ -389,8 +406,8 @@ pub fn shortest_turn(
             break;
         }
         // Below the required range a radius the geometry cannot take ends the scan.
-        let free = match jump_at(r) {
-            Ok(j) => j.is_none(),
+        let free = match jumps_at(r) {
+            Ok(jumped) => !jumped,
             Err(_) if below_lowest => break,
             Err(e) => return Err(e),
         };
@@ -436,17 +453,15 @@ pub fn shortest_turn(
         }
         // 2. Refine the lower end of the run on the jump test.
         let (mut lo, mut hi) = (scan[bottom + 1].0, scan[bottom].0);
-        let mut obstacle = jump_at(lo)?.map(Obstacle::Jump);
         while hi - lo > options.tol_m {
             let mid = 0.5 * (lo + hi);
-            match jump_at(mid)? {
-                None => hi = mid,
-                Some(j) => {
-                    lo = mid;
-                    obstacle = Some(Obstacle::Jump(j));
-                }
+            if jumps_at(mid)? {
+                lo = mid;
+            } else {
+                hi = mid;
             }
         }
+        let obstacle = jump_at(lo)?.map(Obstacle::Jump);
         // 3. Contact at the candidate, then upwards through the run if needed.
         contact_checks += 1;
         let at_candidate = passage_obstacle(&setup.with_radius(hi), &mut search)?;
