@@ -44,7 +44,11 @@ fn through_rust_xlsxwriter(table: &StateTable, dragon: &Dragon) -> Vec<u8> {
                 if row % 2 == 0 { p.x } else { p.y }
             })
         },
-        || sheet("速度", &speed_labels(dragon), &|row, t| table.speed_m_s(t, row)),
+        || {
+            sheet("速度", &speed_labels(dragon), &|row, t| {
+                table.speed_m_s(t, row)
+            })
+        },
     );
     let mut workbook = Workbook::new();
     workbook.set_zip_compression_level(1);

@@ -270,11 +270,11 @@ fn column_letters(column: usize) -> String {
 /// n / 1e6, which is correctly rounded from exact operands ([`crate::labels::round6`]).
 fn six_decimals(value: f64, buf: &mut [u8; 40]) -> &[u8] {
     let scaled = (value * 1e6).round();
-    // Beyond 2⁵³ the integer is no longer exact; such values are written as Rust prints them
-    // (the shortest text that reads back as the same double).
+    // Beyond 2⁵³ the integer is no longer exact; such values are written in exponent form as
+    // Rust prints them (the shortest text that reads back as the same double; at most 24 bytes).
     if !(scaled.abs() < 9_007_199_254_740_992.0) {
         let mut s = String::new();
-        let _ = write!(s, "{}", crate::labels::round6(value));
+        let _ = write!(s, "{:e}", crate::labels::round6(value));
         let n = s.len().min(buf.len());
         buf[..n].copy_from_slice(&s.as_bytes()[..n]);
         return &buf[..n];
@@ -535,7 +535,8 @@ impl ZipWriter {
         self.out.extend_from_slice(&common);
         self.out.extend_from_slice(name);
         self.out.extend_from_slice(&data.bytes);
-        self.central.extend_from_slice(&0x0201_4b50u32.to_le_bytes());
+        self.central
+            .extend_from_slice(&0x0201_4b50u32.to_le_bytes());
         self.central.extend_from_slice(&20u16.to_le_bytes());
         self.central.extend_from_slice(&common);
         // Comment length, disk, internal and external attributes, local header offset.
@@ -597,13 +598,19 @@ mod tests {
         assert_eq!(text(-0.5), "-0.5");
         assert_eq!(text(123456.0), "123456.0");
         assert_eq!(text(-3.0), "-3.0");
-        assert_eq!(text(1e12), "1000000000000.0");
+        assert_eq!(text(1e9), "1000000000.0");
+        assert_eq!(text(1e12), "1e12");
+        assert_eq!(text(-1.5e15), "-1.5e15");
         assert_eq!(text(1e300).parse::<f64>().unwrap(), 1e300);
         // Every value, parsed back, is the rounded double to the last bit.
         let mut x = -20.0;
         while x < 20.0 {
             let r = crate::labels::round6(x);
-            assert_eq!(text(x).parse::<f64>().unwrap().to_bits(), r.to_bits(), "{x}");
+            assert_eq!(
+                text(x).parse::<f64>().unwrap().to_bits(),
+                r.to_bits(),
+                "{x}"
+            );
             x += 0.000_123_456_7;
         }
     }
