@@ -392,3 +392,40 @@ fn equal_arcs_allow_the_tightest_turn() {
         "{r09} {r10} {r11} {r20}"
     );
 }
+
+#[test]
+fn the_jump_test_of_the_search_agrees_with_the_first_jump_everywhere() {
+    // The shortest-turn search asks only whether a turn jumps (`jumps`, which stops at the
+    // first sample that shows one); it must say so exactly when `first_jump` finds a jump,
+    // on both sides of each ratio's fold and far from it.
+    use dragon_core::solve::turnaround::{first_jump, jumps};
+    let c = Turnaround::CONTEST;
+    let (mut free, mut jumped) = (0, 0);
+    for k in [1.0, 2.0, 3.0] {
+        for i in 0..=23 {
+            let setup = c.with_ratio(k).with_radius(2.3 + 0.1 * i as f64);
+            let full = first_jump(&setup).unwrap();
+            assert_eq!(
+                jumps(&setup).unwrap(),
+                full.is_some(),
+                "k {k}, r {}",
+                setup.radius_m
+            );
+            if full.is_some() {
+                jumped += 1
+            } else {
+                free += 1
+            }
+        }
+    }
+    // Just either side of the k = 2 fold (4.2699976 m to the tolerance of the search).
+    for r in [4.2699970, 4.2699975, 4.2699977, 4.2699985] {
+        let setup = c.with_radius(r);
+        assert_eq!(
+            jumps(&setup).unwrap(),
+            first_jump(&setup).unwrap().is_some(),
+            "r {r}"
+        );
+    }
+    assert!(free > 10 && jumped > 10, "{free} free, {jumped} jumped");
+}
