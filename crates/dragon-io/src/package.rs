@@ -272,7 +272,7 @@ fn six_decimals(value: f64, buf: &mut [u8; 40]) -> &[u8] {
     let scaled = (value * 1e6).round();
     // Beyond 2⁵³ the integer is no longer exact; such values are written in exponent form as
     // Rust prints them (the shortest text that reads back as the same double; at most 24 bytes).
-    if !(scaled.abs() < 9_007_199_254_740_992.0) {
+    if scaled.is_nan() || scaled.abs() >= 9_007_199_254_740_992.0 {
         let mut s = String::new();
         let _ = write!(s, "{:e}", crate::labels::round6(value));
         let n = s.len().min(buf.len());
@@ -288,7 +288,7 @@ fn six_decimals(value: f64, buf: &mut [u8; 40]) -> &[u8] {
     magnitude /= 1_000_000;
     if fraction != 0 {
         let mut digits = 6;
-        while fraction % 10 == 0 {
+        while fraction.is_multiple_of(10) {
             fraction /= 10;
             digits -= 1;
         }

@@ -53,7 +53,7 @@ pub fn state_table_workbook_at(
     let (position_rows, speed_rows) = (position_labels(dragon), speed_labels(dragon));
     let position = |row: usize, t: usize| {
         let p = table.position(t, row / 2);
-        if row % 2 == 0 { p.x } else { p.y }
+        if row.is_multiple_of(2) { p.x } else { p.y }
     };
     let speed = |row: usize, t: usize| table.speed_m_s(t, row);
     // Level 1 takes half the time of the default level 6 for a file 1.5 times as large
