@@ -30,6 +30,7 @@ impl Question for Collide {
 
     fn solve(&self, config: &Config, _: &dyn Progress) -> Result<Collision, Problem> {
         let setup = config.coil_in()?;
+        config.check_search_work(&[setup.pitch_m], "coil.pitch_m")?;
         let outcome = termination(&setup, &ContactOptions::default())?;
         Ok(Collision { setup, outcome })
     }

@@ -250,9 +250,13 @@ impl MapSpec {
             if fields.len() != axes + 3 {
                 return Err(bad(n, &format!("expected {} fields", axes + 3)));
             }
+            // A map's values and axes are finite: NaN or inf in a row was not written by a
+            // map, and would come back as `null` with status ok.
             let num = |s: &str| {
                 s.parse::<f64>()
-                    .map_err(|_| bad(n, &format!("{s:?} is not a number")))
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| bad(n, &format!("{s:?} is not a finite number")))
             };
             let x = num(&fields[0])?;
             let y = if axes == 2 {
@@ -287,10 +291,12 @@ impl MapSpec {
 /// Read a map CSV and its sidecar (or, without one, an earlier-layout CSV's comment line).
 pub fn read_map(csv: &Path) -> Result<MapFile, SweepError> {
     let origin = csv.display().to_string();
-    let text = std::fs::read_to_string(csv)
+    use dragon_io::limits::{MAX_MAP_CSV_BYTES, MAX_MAP_SIDECAR_BYTES};
+    use dragon_io::{ReadError, read_text_capped};
+    let text = read_text_capped(csv, MAX_MAP_CSV_BYTES)
         .map_err(|e| SweepError(format!("cannot read {origin}: {e}")))?;
     let json_path = sidecar_path(csv);
-    let (spec, sidecar) = match std::fs::read_to_string(&json_path) {
+    let (spec, sidecar) = match read_text_capped(&json_path, MAX_MAP_SIDECAR_BYTES) {
         Ok(json) => {
             let at = json_path.display();
             let sidecar: MapSidecar = serde_json::from_str(&json)
@@ -299,7 +305,7 @@ pub fn read_map(csv: &Path) -> Result<MapFile, SweepError> {
                 .map_err(|e| SweepError(format!("{at}: {e}")))?;
             (spec, Some(sidecar))
         }
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+        Err(ReadError::Io(e)) if e.kind() == std::io::ErrorKind::NotFound => {
             let spec = MapSpec::from_comment_line(text.lines().next().unwrap_or(""))
                 .map_err(|e| SweepError(format!("{origin}: {e}")))?;
             (spec, None)

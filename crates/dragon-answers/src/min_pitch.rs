@@ -71,6 +71,12 @@ impl Question for MinPitchQuestion {
     fn solve(&self, config: &Config, _: &dyn Progress) -> Result<MinimumPitch, Problem> {
         let problem = pitch_problem(config)?;
         let mut opts = SearchOptions::default_for(&problem);
+        // The scan stops at the first feasible pitch; its whole grid bounds the work.
+        let grid: Vec<f64> = (0..)
+            .map(|i| opts.from_m + i as f64 * opts.step_m)
+            .take_while(|&p| p <= opts.to_m)
+            .collect();
+        config.check_search_work(&grid, "dragon.width_m")?;
         let found = if self.parallel {
             opts.batch = 2 * rayon::current_num_threads().max(1);
             min_pitch_with(&problem, &opts, |ps| {

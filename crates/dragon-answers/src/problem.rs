@@ -73,9 +73,11 @@ impl Problem {
 
 impl std::fmt::Display for Problem {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        // Whichever layer wrote a number into the reason, no 300-digit echo reaches a line.
+        let reason = dragon_io::limits::readable_numbers(&self.reason);
         match &self.key {
-            Some(key) => write!(f, "{key}: {}", self.reason),
-            None => f.write_str(&self.reason),
+            Some(key) => write!(f, "{key}: {reason}"),
+            None => f.write_str(&reason),
         }
     }
 }

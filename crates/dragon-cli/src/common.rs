@@ -128,6 +128,28 @@ impl Context {
     }
 }
 
+/// Refuse an output file flag whose path names anything but a regular file or nothing yet:
+/// the file is replaced by a rename, which would put a CSV in place of a device, a directory
+/// or the link `/dev/stdout`.
+pub fn check_output_file(flag: &str, path: &Path) -> Result<(), Problem> {
+    match std::fs::symlink_metadata(path) {
+        Ok(meta) if meta.file_type().is_file() => Ok(()),
+        Ok(meta) => Err(Problem::bad_input(
+            flag,
+            format!(
+                "{} is {}, not a regular file; name a new file or a regular one to replace",
+                path.display(),
+                dragon_io::atomic::kind_of(&meta.file_type())
+            ),
+        )),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+        Err(e) => Err(Problem::bad_input(
+            flag,
+            format!("cannot use {}: {e}", path.display()),
+        )),
+    }
+}
+
 /// Progress of a long loop on stderr: a bar with an ETA on a terminal, and a plain line every
 /// tenth of the way otherwise (a log, a pipe) once a second has passed, so a long run is
 /// never silent.
@@ -193,6 +215,42 @@ impl Progress {
             bar.finish_and_clear();
         }
     }
+}
+
+/// Set by an interrupt in a command that stops by itself ([`stop_gracefully`]).
+static STOP_ASKED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Whether the running command stops by itself on an interrupt.
+static GRACEFUL: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Handle Ctrl-C and SIGTERM for the whole process: a command that asked to stop by itself
+/// ([`stop_gracefully`]) is told so; any other run removes its temporaries and the files it
+/// finished (an interrupted run leaves no partial set of results) and exits with 130.
+pub fn catch_interrupts() {
+    use std::sync::atomic::Ordering;
+    let installed = ctrlc::set_handler(|| {
+        if GRACEFUL.load(Ordering::SeqCst) {
+            STOP_ASKED.store(true, Ordering::SeqCst);
+            return;
+        }
+        let removed = dragon_io::atomic::remove_this_run();
+        emit_err(&format!(
+            "dragon: interrupted; no temporary left, {removed} finished file{} of this run removed",
+            if removed == 1 { "" } else { "s" }
+        ));
+        std::process::exit(130);
+    });
+    if let Err(e) = installed {
+        emit_err(&format!("dragon: warning: cannot handle interrupts: {e}"));
+    }
+}
+
+/// This command stops by itself on an interrupt (a map writes what it has, the server
+/// closes): the flag it polls, set by Ctrl-C or SIGTERM.
+pub fn stop_gracefully() -> &'static std::sync::atomic::AtomicBool {
+    GRACEFUL.store(true, std::sync::atomic::Ordering::SeqCst);
+    dragon_io::atomic::keep_finished();
+    &STOP_ASKED
 }
 
 /// Write `text` to stdout; a reader that went away (a closed pipe) is not an error.

@@ -235,7 +235,15 @@ fn main() {
             use clap::error::ErrorKind;
             match e.kind() {
                 ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
-                    let _ = e.print();
+                    // Through the one stdout writer, so that a full disk or /dev/full is a
+                    // failure, not a silent exit 0.
+                    common::emit(&e.render().to_string());
+                    if let Some(why) = common::STDOUT_FAILURE.get() {
+                        common::emit_err(&format!(
+                            "dragon: cannot write to standard output: {why}"
+                        ));
+                        std::process::exit(1);
+                    }
                     std::process::exit(0);
                 }
                 ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
@@ -292,6 +300,7 @@ fn main() {
             std::process::exit(2);
         }
     };
+    common::catch_interrupts();
     if let Err(e) = run(cli) {
         crate::common::emit_err(&format!("dragon: {e}"));
         std::process::exit(common::exit_code(&e));

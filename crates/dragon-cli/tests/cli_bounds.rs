@@ -267,3 +267,315 @@ fn min_pitch_for_other_circles_widths_and_short_dragons_returns_with_its_evidenc
         assert!(num("overlap_below_m") > 0.0, "{case:?}: {out}");
     }
 }
+
+/// A route file in `dir` with these segments (TOML `[[route.segment]]` bodies) and route
+/// keys; its path.
+fn route_file(dir: &Path, route_keys: &str, segments: &[&str]) -> String {
+    let mut text = format!("[route]\n{route_keys}\n");
+    for s in segments {
+        text.push_str(&format!("[[route.segment]]\n{s}\n"));
+    }
+    static COUNT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = COUNT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let path = dir.join(format!("route-{n}.toml"));
+    std::fs::write(&path, text).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+const LINE_10: &str = "kind = \"line\"\nlength_m = 10.0";
+
+#[test]
+fn an_arc_far_smaller_than_a_bench_is_a_route_the_chain_cannot_follow() {
+    let dir = tempfile::tempdir().unwrap();
+    let tiny = "kind = \"arc\"\nradius_m = 1e-12\nangle_deg = 180.0";
+    let route = route_file(dir.path(), "", &[LINE_10, tiny, LINE_10]);
+    for cmd in ["perform", "floor-plan", "max-speed", "tempo", "animate"] {
+        refused(&[cmd, "--route", &route], "route.segment[2].radius_m");
+    }
+}
+
+#[test]
+fn routes_too_long_to_analyse_are_refused_naming_the_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let cases: Vec<(String, &str)> = vec![
+        (
+            route_file(d, "", &["kind = \"line\"\nlength_m = 1e6"]),
+            "route.segment[1].length_m",
+        ),
+        (
+            route_file(d, "", &["kind = \"line\"\nlength_m = 1e12"]),
+            "route.segment[1].length_m",
+        ),
+        (
+            route_file(d, "", &[LINE_10, "kind = \"arc\"\nradius_m = 1e6\nangle_deg = 90.0"]),
+            "route.segment[2].radius_m",
+        ),
+        (
+            route_file(
+                d,
+                "",
+                &["kind = \"spiral_in\"\npitch_m = 1.7\nfrom_r_m = 1e6\nto_r_m = 4.5"],
+            ),
+            "route.segment[1].from_r_m",
+        ),
+        (
+            route_file(
+                d,
+                "",
+                &[
+                    "kind = \"spiral_in\"\npitch_m = 1.7\nfrom_r_m = 17.0\nto_r_m = 4.5",
+                    "kind = \"s_turn\"",
+                    "kind = \"spiral_out\"\nto_r_m = 1e6",
+                ],
+            ),
+            "route.segment[3].to_r_m",
+        ),
+        (
+            route_file(d, "to_s = 1e5", &[LINE_10, LINE_10, LINE_10]),
+            "route.to_s",
+        ),
+        (
+            route_file(d, "from_s = -1e308", &[LINE_10, LINE_10, LINE_10, LINE_10]),
+            "route.from_s",
+        ),
+        (
+            route_file(d, "head_speed_m_s = 1e-300", &[LINE_10]),
+            "route.head_speed_m_s",
+        ),
+        (
+            route_file(
+                d,
+                "",
+                &[&"kind = \"arc\"\nradius_m = 5.0\nangle_deg = 10.0"; 1001],
+            ),
+            "route.segment",
+        ),
+    ];
+    for (route, key) in &cases {
+        refused(&["perform", "--route", route], key);
+    }
+    let (route, key) = &cases[0];
+    refused(&["max-speed", "--route", route], key);
+    refused(&["floor-plan", "--route", route], key);
+}
+
+#[test]
+fn route_values_beyond_the_documented_limits_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let spiral = "kind = \"spiral_in\"\npitch_m = 1.7\nfrom_r_m = 17.0\nto_r_m = 4.5";
+    for ratio in ["1e-9", "1e6"] {
+        let route = route_file(
+            d,
+            "",
+            &[spiral, &format!("kind = \"s_turn\"\nratio = {ratio}")],
+        );
+        refused(&["perform", "--route", &route], "route.segment[2].ratio");
+    }
+    let far = format!("{spiral}\ncentre = [1e300, -1e300]");
+    refused(
+        &["perform", "--route", &route_file(d, "", &[&far])],
+        "route.segment[1].centre",
+    );
+    let three = format!("{spiral}\ncentre = [1, 2, 3]");
+    refused(
+        &["perform", "--route", &route_file(d, "", &[&three, LINE_10])],
+        "route.segment[1].centre",
+    );
+    refused(
+        &[
+            "perform",
+            "--route",
+            &route_file(d, "start = [1e15, 1e15]", &[LINE_10, LINE_10]),
+        ],
+        "route.start",
+    );
+    refused(
+        &[
+            "perform",
+            "--route",
+            &route_file(d, "head_speed_m_s = 1e-308", &[LINE_10, LINE_10, LINE_10]),
+        ],
+        "route.head_speed_m_s",
+    );
+}
+
+#[test]
+fn solvers_estimate_their_work_and_refuse_what_would_take_hours() {
+    refused(&["perform", "--benches", "10000"], "dragon.benches");
+    refused(&["min-pitch", "--benches", "10000"], "dragon.benches");
+    refused(&["min-pitch", "--scan", "0.44:1000:0.01"], "--scan");
+    refused(&["collide", "--start-turn", "1000"], "coil.start_turn");
+}
+
+#[test]
+fn a_huge_table_is_refused_by_the_memory_it_needs() {
+    refused(
+        &["coil", "--benches", "10000", "--step", "0.46"],
+        "coil.step_s",
+    );
+}
+
+#[test]
+fn floor_plan_clearances_beyond_a_stadium_are_refused() {
+    for c in ["1e6", "1e9", "1e20"] {
+        refused(&["floor-plan", "--clearance-m", c], "--clearance-m");
+    }
+}
+
+#[test]
+fn map_flags_out_of_range_are_refused_not_a_panic() {
+    refused(
+        &[
+            "map",
+            "--x",
+            "turn.radius_m=4:4.5:0.5",
+            "--z",
+            "turn.length_m",
+            "--point-timeout",
+            "1e300",
+        ],
+        "--point-timeout",
+    );
+}
+
+#[test]
+fn map_files_are_read_with_a_size_cap_and_finite_values_only() {
+    refused(&["map", "--merge", "/dev/zero"], "/dev/zero");
+    refused(
+        &[
+            "map",
+            "--x",
+            "turn.radius_m=4:4.5:0.5",
+            "--z",
+            "turn.length_m",
+            "--resume",
+            "/dev/zero",
+        ],
+        "/dev/zero",
+    );
+    // A map's own file, one value edited to NaN.
+    let dir = tempfile::tempdir().unwrap();
+    let args = [
+        "map",
+        "--x",
+        "turn.radius_m=4:4.5:0.5",
+        "--z",
+        "turn.length_m",
+        "--out",
+        "res",
+    ];
+    let (code, _, err) = run_limited(dir.path(), &args, Duration::from_secs(60));
+    assert_eq!(code, Some(0), "{err}");
+    let csv = dir.path().join("res/map.csv");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let row = lines.iter().position(|l| l.ends_with(",ok,")).expect("an ok row");
+    let mut fields: Vec<String> = lines[row].split(',').map(str::to_string).collect();
+    fields[1] = "NaN".into();
+    lines[row] = fields.join(",");
+    std::fs::write(&csv, lines.join("\n") + "\n").unwrap();
+    let csv = csv.to_str().unwrap().to_string();
+    for extra in [
+        vec!["--merge", csv.as_str()],
+        vec![
+            "--x",
+            "turn.radius_m=4:4.5:0.5",
+            "--z",
+            "turn.length_m",
+            "--resume",
+            csv.as_str(),
+        ],
+    ] {
+        let mut all = vec!["map"];
+        all.extend(extra);
+        all.extend(["--out", "again"]);
+        let (code, _, err) = run_limited(dir.path(), &all, Duration::from_secs(60));
+        assert_eq!(code, Some(2), "{all:?}: {err}");
+        assert!(err.contains("not a finite number"), "{err}");
+    }
+}
+
+#[test]
+fn output_files_must_be_regular_files_or_new() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("adir")).unwrap();
+    #[cfg(unix)]
+    std::os::unix::fs::symlink("/dev/null", dir.path().join("alink")).unwrap();
+    for target in ["/dev/full", "/dev/null", "adir", "alink"] {
+        refused(&["collide", "--trace", target], "--trace");
+        refused(&["max-speed", "--profile", target], "--profile");
+    }
+    assert!(std::fs::symlink_metadata(dir.path().join("alink")).unwrap().file_type().is_symlink());
+}
+
+#[test]
+fn help_on_a_full_device_is_a_failure() {
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_dragon"))
+        .arg("--help")
+        .stdout(full)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("standard output"));
+}
+
+#[test]
+fn configuration_types_are_named_in_toml_words() {
+    let dir = tempfile::tempdir().unwrap();
+    for (body, key, word, not) in [
+        ("[coil]\npitch_m = 1979-05-27\n", "coil.pitch_m", "date-time", "map"),
+        ("[[dragon]]\nbenches = 3\n", "dragon", "array of tables", "i64"),
+        ("coil = []\n", "coil", "an array", "sequence"),
+    ] {
+        let path = dir.path().join("c.toml");
+        std::fs::write(&path, body).unwrap();
+        let (code, _, err) = run_limited(
+            dir.path(),
+            &["coil", "--config", path.to_str().unwrap()],
+            Duration::from_secs(20),
+        );
+        assert_eq!(code, Some(2), "{body}: {err}");
+        assert!(err.contains(key) && err.contains(word), "{body}: {err}");
+        assert!(!err.contains(not), "{body}: {err}");
+    }
+}
+
+#[test]
+fn animation_frames_too_small_to_draw_name_their_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("c.toml");
+    std::fs::write(&path, "[animate]\nwidth_px = 100\n").unwrap();
+    refused(
+        &["animate", "--config", path.to_str().unwrap()],
+        "animate.width_px",
+    );
+}
+
+#[test]
+fn numbers_in_messages_stay_readable() {
+    let dir = tempfile::tempdir().unwrap();
+    let route = route_file(
+        dir.path(),
+        "",
+        &["kind = \"line\"\nlength_m = 1e300", LINE_10],
+    );
+    let (code, _, err) = run_limited(
+        dir.path(),
+        &["perform", "--route", &route],
+        Duration::from_secs(20),
+    );
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("1e300"), "{err}");
+    let digits = err
+        .split(|c: char| !c.is_ascii_digit())
+        .map(str::len)
+        .max()
+        .unwrap_or(0);
+    assert!(digits <= 17, "{err}");
+}

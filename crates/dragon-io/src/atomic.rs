@@ -1,11 +1,70 @@
 //! Atomic file output: write beside the target, then rename, so no reader ever sees half a
 //! file and a failed run leaves nothing behind.
+//!
+//! The temporaries being written are known to the process, so that an interrupt (Ctrl-C,
+//! SIGTERM) can remove them, and with them the files this run finished, before it exits: an
+//! interrupted run leaves neither a temporary nor a partial set of results. Temporaries of a
+//! writer killed without warning (`kill -9`) are swept by the next write to the same
+//! directory.
 
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
-/// Write `bytes` to `path` atomically, creating the parent directory if needed.
+/// Files of this process: the temporaries being written, and the results finished.
+struct Files {
+    pending: Vec<PathBuf>,
+    finished: Vec<PathBuf>,
+}
+
+static FILES: Mutex<Files> = Mutex::new(Files {
+    pending: Vec::new(),
+    finished: Vec::new(),
+});
+
+fn files() -> std::sync::MutexGuard<'static, Files> {
+    // A writer that panicked leaves the lists as they were: still the right lists.
+    FILES.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+/// The kind of a file that is not a regular one, in words (`a directory`, `a device`).
+pub fn kind_of(kind: &std::fs::FileType) -> &'static str {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt as _;
+        if kind.is_char_device() || kind.is_block_device() {
+            return "a device";
+        }
+        if kind.is_fifo() {
+            return "a pipe";
+        }
+        if kind.is_socket() {
+            return "a socket";
+        }
+    }
+    if kind.is_dir() {
+        "a directory"
+    } else if kind.is_symlink() {
+        "a symbolic link"
+    } else if kind.is_file() {
+        "a regular file"
+    } else {
+        "not a regular file"
+    }
+}
+
+/// Write `bytes` to `path` atomically, creating the parent directory if needed. A path that
+/// names anything but a regular file (a device, a directory, a symbolic link such as
+/// `/dev/stdout`) is refused, since the rename would replace it.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    if let Ok(meta) = std::fs::symlink_metadata(path)
+        && !meta.file_type().is_file()
+    {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            format!("{} is {}, not a regular file", path.display(), kind_of(&meta.file_type())),
+        ));
+    }
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
@@ -17,6 +76,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         .unwrap_or_default();
     remove_stale_temporaries(dir, &name);
     let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    files().pending.push(tmp.clone());
     let result = (|| {
         let mut file = std::fs::File::create(&tmp)?;
         file.write_all(bytes)?;
@@ -26,11 +86,38 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
+    let mut files = files();
+    files.pending.retain(|p| *p != tmp);
+    if result.is_ok() {
+        files.finished.push(path.to_path_buf());
+    }
     result
 }
 
-/// Remove `.NAME.PID.tmp` files left by writers that were killed before they could clean up
-/// (a process that no longer exists). Best effort: a file that cannot be removed stays.
+/// On an interrupt: remove every temporary being written and every file this run finished;
+/// the number of finished files removed. Later writes of this process are not stopped, so
+/// the caller exits right after.
+pub fn remove_this_run() -> usize {
+    let mut files = files();
+    for tmp in files.pending.drain(..) {
+        let _ = std::fs::remove_file(tmp);
+    }
+    files
+        .finished
+        .drain(..)
+        .filter(|p| std::fs::remove_file(p).is_ok())
+        .count()
+}
+
+/// Forget the files this run finished (they are kept even if an interrupt comes later): for
+/// a run whose results are each whole on their own, such as a map's checkpoints.
+pub fn keep_finished() {
+    files().finished.clear();
+}
+
+/// Remove `.NAME.PID.tmp` (and the older `.NAME.tmp-PID`) files left by writers that were
+/// killed before they could clean up (a process that no longer exists). Best effort: a file
+/// that cannot be removed stays.
 fn remove_stale_temporaries(dir: &Path, name: &str) {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return;
@@ -38,14 +125,14 @@ fn remove_stale_temporaries(dir: &Path, name: &str) {
     let prefix = format!(".{name}.");
     for entry in entries.flatten() {
         let file = entry.file_name();
-        let Some(rest) = file
-            .to_str()
-            .and_then(|f| f.strip_prefix(&prefix))
-            .and_then(|f| f.strip_suffix(".tmp"))
-        else {
+        let Some(rest) = file.to_str().and_then(|f| f.strip_prefix(&prefix)) else {
             continue;
         };
-        let Ok(pid) = rest.parse::<u32>() else {
+        let Some(pid) = rest
+            .strip_suffix(".tmp")
+            .or_else(|| rest.strip_prefix("tmp-"))
+            .and_then(|p| p.parse::<u32>().ok())
+        else {
             continue;
         };
         if pid != std::process::id() && !process_exists(pid) {
@@ -82,9 +169,27 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         // No process has pid 4294967; a killed writer's file looks like this.
         let stale = dir.path().join(".r.xlsx.4294967.tmp");
+        let older = dir.path().join(".r.xlsx.tmp-4294967");
         std::fs::write(&stale, b"half").unwrap();
+        std::fs::write(&older, b"half").unwrap();
         write_atomic(&dir.path().join("r.xlsx"), b"whole").unwrap();
-        assert!(!stale.exists());
+        assert!(!stale.exists() && !older.exists());
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn anything_but_a_regular_file_is_not_replaced() {
+        let dir = tempfile::tempdir().unwrap();
+        let e = write_atomic(dir.path(), b"x").unwrap_err();
+        assert!(e.to_string().contains("a directory"), "{e}");
+        #[cfg(unix)]
+        {
+            let e = write_atomic(Path::new("/dev/null"), b"x").unwrap_err();
+            assert!(e.to_string().contains("a device"), "{e}");
+            let link = dir.path().join("link");
+            std::os::unix::fs::symlink("/dev/null", &link).unwrap();
+            let e = write_atomic(&link, b"x").unwrap_err();
+            assert!(e.to_string().contains("a symbolic link"), "{e}");
+        }
     }
 }

@@ -5,8 +5,10 @@ use dragon_core::solve::turnaround::Turnaround;
 use dragon_core::{CoilIn, Dragon, InputError};
 
 use crate::limits::{
-    HEAD_SPEED_RANGE_M_S, MAX_BENCHES, MAX_CONFIG_BYTES, MAX_FRAMES, MAX_LENGTH_M, MAX_START_TURN,
-    MAX_TABLE_CELLS, RATIO_RANGE, XLSX_MAX_COLUMNS, short,
+    HEAD_SPEED_RANGE_M_S, MAX_BENCHES, MAX_CONFIG_BYTES, MAX_FRAMES, MAX_LENGTH_M,
+    MAX_FRAME_PX, MAX_SEARCH_HANDLE_M, MAX_START_TURN, MAX_TABLE_BYTES, MAX_TABLE_CELLS,
+    MIN_FRAME_PX, RATIO_RANGE, SEARCH_PITCHES, TABLE_BYTES_PER_CELL, XLSX_MAX_COLUMNS, short,
+    short_count,
 };
 use serde::{Deserialize, Serialize};
 
@@ -275,14 +277,33 @@ pub fn table_columns(
             ),
         ));
     }
+    let bytes = cells * TABLE_BYTES_PER_CELL;
+    if bytes > MAX_TABLE_BYTES {
+        return Err(bad(
+            key,
+            format!(
+                "gives {} cells for {} handles, about {} MiB of memory to build the workbook; at most {} MiB (raise the step)",
+                short(cells),
+                handles,
+                (bytes / MIB).ceil(),
+                MAX_TABLE_BYTES / MIB
+            ),
+        ));
+    }
     Ok(columns)
 }
+
+/// Bytes in a mebibyte, for messages.
+const MIB: f64 = 1024.0 * 1024.0;
 
 impl Config {
     /// Parse TOML text. `origin` names the source in messages.
     pub fn from_toml(text: &str, origin: &str) -> Result<Self, ConfigError> {
+        let tables: toml::Table = toml::from_str(text)
+            .map_err(|e| ConfigError::Parse(one_line_toml_error(origin, text, None, &e)))?;
+        crate::shape::check_tables(&tables)?;
         let config: Config = toml::from_str(text)
-            .map_err(|e| ConfigError::Parse(one_line_toml_error(origin, text, &e)))?;
+            .map_err(|e| ConfigError::Parse(one_line_toml_error(origin, text, Some(&tables), &e)))?;
         config.validate()?;
         if config.route.is_some() {
             config.performance()?;
@@ -300,21 +321,16 @@ impl Config {
     /// The text of a configuration file of at most [`MAX_CONFIG_BYTES`], and the name it is
     /// cited by in messages (its path as given).
     pub fn read_text(path: &std::path::Path) -> Result<(String, String), ConfigError> {
-        use std::io::Read as _;
+        use crate::read::ReadError;
         let origin = path.display().to_string();
-        let file = std::fs::File::open(path).map_err(|e| ConfigError::Read(origin.clone(), e))?;
-        let mut bytes = Vec::new();
-        file.take(MAX_CONFIG_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(|e| ConfigError::Read(origin.clone(), e))?;
-        if bytes.len() as u64 > MAX_CONFIG_BYTES {
-            return Err(ConfigError::Parse(format!(
-                "{origin}: larger than {} KiB; a configuration is a short TOML file",
-                MAX_CONFIG_BYTES / 1024
-            )));
-        }
-        let text = String::from_utf8(bytes).map_err(|_| {
-            ConfigError::Parse(format!("{origin}: not UTF-8 text, so not a TOML file"))
+        let text = crate::read::read_text_capped(path, MAX_CONFIG_BYTES).map_err(|e| match e {
+            ReadError::Io(e) => ConfigError::Read(origin.clone(), e),
+            ReadError::TooLarge(_) => ConfigError::Parse(format!(
+                "{origin}: {e}; a configuration is a short TOML file"
+            )),
+            ReadError::NotText => {
+                ConfigError::Parse(format!("{origin}: not UTF-8 text, so not a TOML file"))
+            }
         })?;
         Ok((text, origin))
     }
@@ -386,10 +402,12 @@ impl Config {
             ("animate.width_px", a.width_px),
             ("animate.height_px", a.height_px),
         ] {
-            if !(64..=4096).contains(&px) {
+            // The frame needs room for its title, clock and scale bar: the drawing's own
+            // range, checked here so the key is named.
+            if !(MIN_FRAME_PX..=MAX_FRAME_PX).contains(&px) {
                 return Err(bad(
                     key,
-                    format!("must be between 64 and 4096 pixels, got {px}"),
+                    format!("must be between {MIN_FRAME_PX} and {MAX_FRAME_PX} pixels, got {px}"),
                 ));
             }
         }
@@ -511,6 +529,55 @@ impl Config {
         Ok(setup)
     }
 
+    /// Refuse contact searches along the coil-in at each of `pitches` (one for question 2,
+    /// a pitch search's grid or a scan for question 3) whose estimated work passes
+    /// [`MAX_SEARCH_HANDLE_M`], naming the key that makes it large: the dragon, the way in
+    /// (start turn or pitch), or `pitches_key`, the flag or key that chose the pitches.
+    pub fn check_search_work(&self, pitches: &[f64], pitches_key: &str) -> Result<(), ConfigError> {
+        let coil = self.coil_in()?;
+        let works: Vec<_> = pitches
+            .iter()
+            .map(|&pitch_m| CoilIn { pitch_m, ..coil }.work_estimate())
+            .collect();
+        let total: f64 = works.iter().map(|w| w.handle_m()).sum();
+        if total <= MAX_SEARCH_HANDLE_M {
+            return Ok(());
+        }
+        let contest = CoilIn::CONTEST.work_estimate();
+        let travel_m = works.iter().map(|w| w.head_travel_m).sum::<f64>() / works.len() as f64;
+        let factors = [
+            (
+                coil.dragon.handles() as f64 / contest.handles as f64,
+                "dragon.benches",
+            ),
+            (
+                (coil.start_turn / CoilIn::CONTEST.start_turn).powi(2),
+                "coil.start_turn",
+            ),
+            (
+                travel_m / contest.head_travel_m / (coil.start_turn / 16.0).powi(2),
+                if pitches.len() == 1 { "coil.pitch_m" } else { pitches_key },
+            ),
+            (pitches.len() as f64 / SEARCH_PITCHES, pitches_key),
+        ];
+        let key = factors
+            .iter()
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+            .map_or(pitches_key, |f| f.1);
+        Err(bad(
+            key,
+            format!(
+                "the contact search needs about {} handle-metres ({} pitch{} × {} m of head travel × {} handles); at most {} are computed",
+                short_count(total),
+                pitches.len(),
+                if pitches.len() == 1 { "" } else { "es" },
+                short_count(travel_m),
+                coil.dragon.handles(),
+                short_count(MAX_SEARCH_HANDLE_M)
+            ),
+        ))
+    }
+
     /// The turnaround setting of questions 4–5.
     pub fn turnaround(&self) -> Result<Turnaround, ConfigError> {
         let t = &self.turn;
@@ -549,7 +616,13 @@ impl Config {
 
 /// toml's messages span several lines with a source excerpt; keep one line, and name the
 /// key at fault when the error points at one (`coil.pitch_m`, `route.segment[2].radius_m`).
-fn one_line_toml_error(origin: &str, text: &str, e: &toml::de::Error) -> String {
+/// A type fault is named in TOML's words when the parsed `tables` hold the value.
+fn one_line_toml_error(
+    origin: &str,
+    text: &str,
+    tables: Option<&toml::Table>,
+    e: &toml::de::Error,
+) -> String {
     let message = e.message().trim().replace('\n', " ");
     match e.span() {
         Some(span) => {
@@ -557,6 +630,7 @@ fn one_line_toml_error(origin: &str, text: &str, e: &toml::de::Error) -> String 
             let line = 1 + text[..at].matches('\n').count();
             match key_at(text, at) {
                 Some(key) if !message.contains(&key) => {
+                    let message = crate::shape::in_toml_words(&message, tables, &key);
                     format!("{key}: {message} ({origin} line {line})")
                 }
                 _ => format!("{origin} line {line}: {message}"),

@@ -8,9 +8,12 @@ pub mod keys;
 pub mod labels;
 pub mod layers;
 pub mod limits;
+pub mod read;
 pub mod route;
+pub mod shape;
 pub mod tempo;
 pub mod xlsx;
 
 pub use atomic::write_atomic;
 pub use config::{Config, ConfigError};
+pub use read::{ReadError, read_text_capped};

@@ -6,6 +6,14 @@
 /// Largest configuration file read, in bytes.
 pub const MAX_CONFIG_BYTES: u64 = 1 << 20;
 
+/// Largest map CSV read back by `--resume` and `--merge`, in bytes: a million points (the
+/// most a map has) at 256 bytes a row.
+pub const MAX_MAP_CSV_BYTES: u64 = 256 << 20;
+
+/// Largest map sidecar (`map.json`) read back, in bytes: the map's description, its
+/// configuration and its runs.
+pub const MAX_MAP_SIDECAR_BYTES: u64 = 16 << 20;
+
 /// Most benches in a dragon.
 pub const MAX_BENCHES: i64 = 10_000;
 
@@ -18,15 +26,44 @@ pub const XLSX_MAX_ROWS: f64 = 1_048_576.0;
 /// Most cells (positions and speeds) one result workbook may hold.
 pub const MAX_TABLE_CELLS: f64 = 2e7;
 
+/// Memory a result table needs per cell while it is computed and written (the state table,
+/// the workbook's cell store, the CSV twin), in bytes; measured as peak resident memory over
+/// cells of `dragon coil` tables.
+pub const TABLE_BYTES_PER_CELL: f64 = 170.0;
+
+/// Most memory a result table may need, in bytes.
+pub const MAX_TABLE_BYTES: f64 = 1024.0 * 1024.0 * 1024.0;
+
 /// Most points of a separation trace or a pitch scan.
 pub const MAX_SAMPLES: f64 = 1e6;
 
 /// Most frames of an animation (about half a minute of drawing on two cores).
 pub const MAX_FRAMES: f64 = 5_000.0;
 
+/// Smallest and largest side of an animation frame, in pixels: the frame's title, clock and
+/// scale bar need 160.
+pub const MIN_FRAME_PX: i64 = 160;
+
+/// Largest side of an animation frame, in pixels.
+pub const MAX_FRAME_PX: i64 = 4096;
+
 /// Largest pitch, turnaround radius and board length, in metres: beyond a stadium, where
 /// the solvers' work grows with the size.
 pub const MAX_LENGTH_M: f64 = 1_000.0;
+
+/// Most segments of a route (a route is a plan people walk, not a trace).
+pub const MAX_SEGMENTS: usize = 1_000;
+
+/// Farthest a route's start or spiral centre may lie from the origin, in metres. Positions
+/// are f64: at 10 km one unit in the last place is 2e-12 m, the size of the solvers' own
+/// tolerances (1e-12 m on a handle's place); farther out, contacts and speed ratios that do
+/// not exist at the origin appear. A route far away is described relative to a nearby origin.
+pub const MAX_COORDINATE_M: f64 = 1e4;
+
+/// The smallest arc a dragon can follow, as a fraction of its shortest handle spacing: a
+/// bench spans a far smaller arc as a chord across a point, so the route is refused as one
+/// the chain cannot follow.
+pub const MIN_ARC_FRACTION_OF_BENCH: f64 = 0.01;
 
 /// Slowest and fastest head speed, m/s.
 pub const HEAD_SPEED_RANGE_M_S: (f64, f64) = (1e-3, 1e3);
@@ -37,6 +74,36 @@ pub const MAX_START_TURN: f64 = 1e4;
 /// Smallest and largest arc radius ratio.
 pub const RATIO_RANGE: (f64, f64) = (1e-3, 1e3);
 
+/// Shortest and longest `--point-timeout` of a map, in seconds (a millisecond to a week):
+/// beyond a week no clock deadline can be kept, and a deadline past the clock's range would
+/// not be a deadline at all.
+pub const POINT_TIMEOUT_RANGE_S: (f64, f64) = (1e-3, 604_800.0);
+
+/// Most work (head travel × handles, [`dragon_core::solve::work`]) of one analysis of a
+/// route: perform, floor plan, speed limit on a route, tempo, animation.
+pub const MAX_PERFORM_HANDLE_M: f64 = 2e7;
+
+/// Most work of the contact searches of questions 2 and 3 (one collide, or every pitch of a
+/// pitch search or scan, each walked from the start to the centre).
+pub const MAX_SEARCH_HANDLE_M: f64 = 2e9;
+
+/// Pitches of the default question-3 search's grid (from one board width to four, in
+/// thirtieths of it), for telling whether a scan's size is what makes it large.
+pub const SEARCH_PITCHES: f64 = 90.0;
+
+/// The head's travel over the contest route's default span, for telling which factor makes
+/// an analysis too large: the way or the dragon.
+pub const CONTEST_TRAVEL_M: f64 = 600.0;
+
+/// A count for a message, two significant figures past ten million (`2.3e10`).
+pub fn short_count(v: f64) -> String {
+    if v.is_finite() && v.abs() >= 1e7 {
+        format!("{v:.1e}")
+    } else {
+        format!("{v:.0}")
+    }
+}
+
 /// A number for a message: short, whatever its size (no 300-digit echoes).
 pub fn short(v: f64) -> String {
     if v != 0.0 && v.is_finite() && !(1e-4..1e7).contains(&v.abs()) {
@@ -46,9 +113,46 @@ pub fn short(v: f64) -> String {
     }
 }
 
+/// `text` with every number longer than 17 characters (`1000…000` as Rust writes 1e300,
+/// `0.000…0001`) written short, as [`short`] does: the last guard of a one-line message,
+/// whichever layer wrote the number.
+pub fn readable_numbers(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
+        let (before, from) = rest.split_at(start);
+        out.push_str(before);
+        let len = from
+            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .unwrap_or(from.len());
+        let token = from[..len].trim_end_matches('.');
+        match token.parse::<f64>() {
+            Ok(v) if token.len() > 17 => out.push_str(&short(v)),
+            _ => out.push_str(token),
+        }
+        rest = &from[token.len()..];
+    }
+    out.push_str(rest);
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn long_numbers_in_messages_are_written_short() {
+        let huge = format!("{}", 1e300);
+        assert!(huge.len() > 300);
+        assert_eq!(
+            readable_numbers(&format!("turn.to_s: got {huge} and -{huge}.")),
+            "turn.to_s: got 1e300 and -1e300."
+        );
+        let tiny = format!("{}", 1e-300);
+        assert_eq!(readable_numbers(&format!("x = {tiny} m")), "x = 1e-300 m");
+        let kept = "segment[2] at 0.55 m, 16 turns, 2026-12-21, 3.141592653589793";
+        assert_eq!(readable_numbers(kept), kept);
+    }
 
     #[test]
     fn huge_and_tiny_numbers_stay_short() {

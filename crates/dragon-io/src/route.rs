@@ -9,6 +9,10 @@ use dragon_core::{RouteDescription, RouteError, SegmentShape, TurnSense};
 use serde::{Deserialize, Serialize};
 
 use crate::config::{Config, ConfigError};
+use crate::limits::{
+    CONTEST_TRAVEL_M, HEAD_SPEED_RANGE_M_S, MAX_COORDINATE_M, MAX_LENGTH_M, MAX_PERFORM_HANDLE_M,
+    MAX_SEGMENTS, MIN_ARC_FRACTION_OF_BENCH, RATIO_RANGE, short, short_count,
+};
 
 /// The `[route]` table.
 #[derive(Clone, Debug, Deserialize, PartialEq, Serialize)]
@@ -164,15 +168,98 @@ fn table_of(shape: &SegmentShape) -> SegmentTable {
     }
 }
 
+/// A size past what the solvers finish in reasonable time: a length of more than
+/// [`MAX_LENGTH_M`], a ratio outside [`RATIO_RANGE`], a centre farther than
+/// [`MAX_COORDINATE_M`]. The core checks signs and finiteness with its own words.
+fn limit_shape(n: usize, shape: &SegmentShape) -> Result<(), ConfigError> {
+    let at_most = |field: &str, v: f64| {
+        if v > MAX_LENGTH_M {
+            Err(key_error(
+                n,
+                field,
+                format!("must be at most {} m, got {}", short(MAX_LENGTH_M), short(v)),
+            ))
+        } else {
+            Ok(())
+        }
+    };
+    match *shape {
+        SegmentShape::SpiralIn {
+            pitch_m,
+            from_r_m,
+            to_r_m,
+            centre_m,
+            ..
+        } => {
+            at_most("pitch_m", pitch_m)?;
+            at_most("from_r_m", from_r_m)?;
+            at_most("to_r_m", to_r_m)?;
+            if let Some(c) = centre_m {
+                near_origin(&format!("route.segment[{n}].centre"), c)?;
+            }
+        }
+        SegmentShape::STurn { ratio } => {
+            let (lo, hi) = RATIO_RANGE;
+            if !(lo..=hi).contains(&ratio) && !ratio.is_nan() && ratio > 0.0 {
+                return Err(key_error(
+                    n,
+                    "ratio",
+                    format!(
+                        "must be between {} and {}, as turn.ratio, got {}",
+                        short(lo),
+                        short(hi),
+                        short(ratio)
+                    ),
+                ));
+            }
+        }
+        SegmentShape::SpiralOut { to_r_m } => at_most("to_r_m", to_r_m)?,
+        SegmentShape::Line { length_m } => at_most("length_m", length_m)?,
+        SegmentShape::Arc { radius_m, .. } => at_most("radius_m", radius_m)?,
+    }
+    Ok(())
+}
+
+/// A point of the route within [`MAX_COORDINATE_M`] of the origin, where f64 positions hold
+/// the precision the answers need.
+fn near_origin(key: &str, p: DVec2) -> Result<(), ConfigError> {
+    if p.is_finite() && p.abs().max_element() > MAX_COORDINATE_M {
+        return Err(ConfigError::Value {
+            key: key.into(),
+            reason: format!(
+                "[{}, {}] is farther than {} m from the origin, past the precision of the answers; place the route near the origin",
+                short(p.x),
+                short(p.y),
+                short(MAX_COORDINATE_M)
+            ),
+        });
+    }
+    Ok(())
+}
+
 impl RouteConfig {
-    /// The route description.
+    /// The route description, every segment within the documented limits.
     pub fn description(&self) -> Result<RouteDescription, ConfigError> {
+        if self.segment.len() > MAX_SEGMENTS {
+            return Err(ConfigError::Value {
+                key: "route.segment".into(),
+                reason: format!(
+                    "{} segments; a route has at most {MAX_SEGMENTS}",
+                    self.segment.len()
+                ),
+            });
+        }
+        near_origin("route.start", DVec2::from(self.start))?;
         let segments = self
             .segment
             .iter()
             .enumerate()
-            .map(|(k, s)| shape_of(k + 1, s))
-            .collect::<Result<Vec<_>, _>>()?;
+            .map(|(k, s)| {
+                let shape = shape_of(k + 1, s)?;
+                limit_shape(k + 1, &shape)?;
+                Ok(shape)
+            })
+            .collect::<Result<Vec<_>, ConfigError>>()?;
         Ok(RouteDescription {
             start_m: DVec2::from(self.start),
             heading_deg: self.heading_deg,
@@ -242,14 +329,25 @@ impl Config {
         for (key, v) in [
             ("head_speed_m_s", r.head_speed_m_s),
             ("max_handle_speed_m_s", r.max_handle_speed_m_s),
-            ("step_s", r.step_s),
         ] {
-            if !(v.is_finite() && v > 0.0) {
+            let (lo, hi) = HEAD_SPEED_RANGE_M_S;
+            if !(v.is_finite() && (lo..=hi).contains(&v)) {
                 return Err(bad(
                     key,
-                    format!("must be a finite positive number, got {v}"),
+                    format!(
+                        "must be between {} and {} m/s, got {}",
+                        short(lo),
+                        short(hi),
+                        short(v)
+                    ),
                 ));
             }
+        }
+        if !(r.step_s.is_finite() && r.step_s > 0.0) {
+            return Err(bad(
+                "step_s",
+                format!("must be a finite positive number, got {}", short(r.step_s)),
+            ));
         }
         if !(1..=r.segment.len() as i64).contains(&r.clock_segment) {
             return Err(bad(
@@ -265,10 +363,15 @@ impl Config {
             if let Some(v) = v
                 && !v.is_finite()
             {
-                return Err(bad(key, format!("must be a finite time, got {v}")));
+                return Err(bad(key, format!("must be a finite time, got {}", short(v))));
             }
         }
-        let (route, firsts) = r.description()?.build_indexed().map_err(route_error)?;
+        let (route, described) = r
+            .description()?
+            .build_described()
+            .map_err(route_error)?;
+        self.followable(&route, &described, &dragon)?;
+        let firsts: Vec<usize> = described.iter().map(|d| d.first).collect();
         let mut p = Performance {
             route,
             dragon,
@@ -283,12 +386,124 @@ impl Config {
             if span.1 <= span.0 {
                 return Err(bad(
                     "to_s",
-                    format!("must be after route.from_s ({}), got {}", span.0, span.1),
+                    format!(
+                        "must be after route.from_s ({}), got {}",
+                        short(span.0),
+                        short(span.1)
+                    ),
                 ));
             }
             p.span_s = Some(span);
         }
+        self.performance_work(&p, &described)?;
         Ok(p)
+    }
+
+    /// The key of described segment `n` (from 1) and field: the route's own, or, on the
+    /// contest route built from `[turn]`, the turn key it came from.
+    fn segment_key(&self, n: usize, field: &str) -> String {
+        match (&self.route, n, field) {
+            (None, 1, "pitch_m") => "turn.pitch_m".into(),
+            (None, 1, "to_r_m") => "turn.radius_m".into(),
+            (None, 2, "ratio") => "turn.ratio".into(),
+            _ => format!("route.segment[{n}].{field}"),
+        }
+    }
+
+    /// Refuse a route with an arc far smaller than a bench ([`MIN_ARC_FRACTION_OF_BENCH`] of
+    /// the shortest handle spacing): the chain cannot follow it, and the searches for where
+    /// it jumps would shrink their steps without end.
+    fn followable(
+        &self,
+        route: &dragon_core::Route,
+        described: &[dragon_core::DescribedSegment],
+        dragon: &dragon_core::Dragon,
+    ) -> Result<(), ConfigError> {
+        let spacing_m = dragon.spacing_m(0).min(dragon.spacing_m(1));
+        let smallest_m = MIN_ARC_FRACTION_OF_BENCH * spacing_m;
+        for (k, d) in described.iter().enumerate() {
+            let arcs = route.segments()[d.first..d.first + d.count]
+                .iter()
+                .filter_map(|s| match s {
+                    dragon_core::Segment::Arc(a) => Some(a.arc.radius_m),
+                    _ => None,
+                });
+            if let Some(radius_m) = arcs.reduce(f64::min)
+                && radius_m < smallest_m
+            {
+                let field = if d.kind == "s_turn" { "ratio" } else { "radius_m" };
+                return Err(ConfigError::Value {
+                    key: self.segment_key(k + 1, field),
+                    reason: format!(
+                        "gives an arc of radius {} m, far smaller than a bench ({} m between handles): the chain cannot follow it; an arc needs a radius of at least {} m",
+                        short(radius_m),
+                        short(spacing_m),
+                        short(smallest_m)
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Refuse a performance whose analysis is estimated past [`MAX_PERFORM_HANDLE_M`], naming the
+    /// key that makes it so large: the dragon's size, or the longest segment, or the span.
+    fn performance_work(
+        &self,
+        p: &Performance,
+        described: &[dragon_core::DescribedSegment],
+    ) -> Result<(), ConfigError> {
+        let work = p.work_estimate().map_err(|e| ConfigError::Value {
+            key: "route".into(),
+            reason: e.to_string(),
+        })?;
+        if work.handle_m() <= MAX_PERFORM_HANDLE_M {
+            return Ok(());
+        }
+        let r = self.route_config();
+        let handles = p.dragon.handles() as f64;
+        // Which factor is past its share: the dragon (against the contest's 224 handles) or
+        // the way the head travels (against the contest route's length).
+        let contest_handles = dragon_core::Dragon::CONTEST.handles() as f64;
+        let key = if handles / contest_handles > work.head_travel_m / CONTEST_TRAVEL_M {
+            "dragon.benches".to_string()
+        } else if r.from_s.is_some() || r.to_s.is_some() {
+            if r.to_s.is_some() { "route.to_s" } else { "route.from_s" }.to_string()
+        } else {
+            let longest = described
+                .iter()
+                .enumerate()
+                .map(|(k, d)| {
+                    let len: f64 = (d.first..d.first + d.count)
+                        .map(|i| p.route.segment_end_m(i) - p.route.segment_start_m(i))
+                        .sum();
+                    (k, d.kind, len)
+                })
+                .max_by(|a, b| a.2.total_cmp(&b.2));
+            match longest {
+                Some((k, kind, _)) => self.segment_key(
+                    k + 1,
+                    match kind {
+                        "line" => "length_m",
+                        "arc" => "radius_m",
+                        "s_turn" => "ratio",
+                        "spiral_out" => "to_r_m",
+                        _ => "from_r_m",
+                    },
+                ),
+                None => "route".to_string(),
+            }
+        };
+        Err(ConfigError::Value {
+            key,
+            reason: format!(
+                "the analysis needs about {} handle-metres ({} m of head travel × {} handles); at most {} are computed",
+                short_count(work.handle_m()),
+                short_count(work.head_travel_m),
+                handles,
+                short_count(MAX_PERFORM_HANDLE_M)
+            ),
+        })
     }
 }
 

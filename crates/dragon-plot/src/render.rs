@@ -266,25 +266,12 @@ pub fn write_figure(
 }
 
 /// Write `bytes` to `path` through a temporary file in the same directory and a rename, so
-/// that no half-written file is ever left at `path`.
+/// that no half-written file is ever left at `path`: the program's one atomic writer, whose
+/// temporaries an interrupt removes and a later run sweeps.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let io = |source| PlotError::Io {
+    dragon_io::write_atomic(path, bytes).map_err(|source| PlotError::Io {
         path: path.to_path_buf(),
         source,
-    };
-    let dir = path.parent().filter(|d| !d.as_os_str().is_empty());
-    if let Some(dir) = dir {
-        std::fs::create_dir_all(dir).map_err(io)?;
-    }
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
-    std::fs::write(&tmp, bytes).map_err(io)?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        io(e)
     })
 }
 

@@ -24,7 +24,7 @@ pub fn from_py(config: Option<&Bound<'_, PyAny>>) -> Result<Config, Error> {
         return Ok(Config::default());
     };
     let mut written = Written::new();
-    let value = to_json(obj, "config", &mut written)?;
+    let value = to_json(obj, "config", 0, &mut written)?;
     if !value.is_object() {
         return Err(Error::input(format!(
             "config: must be a dict of tables such as {{\"coil\": {{\"pitch_m\": 0.5}}}}, got {}",
@@ -33,6 +33,11 @@ pub fn from_py(config: Option<&Bound<'_, PyAny>>) -> Result<Config, Error> {
     }
     from_json(&value, &written)
 }
+
+/// Most tables and lists around a value: a configuration nests four (`route`, `segment`, a
+/// segment's table, `centre`), so this leaves room and still stops a dict that contains
+/// itself long before the stack ends.
+const MAX_DEPTH: usize = 32;
 
 /// What Python wrote for each value, by dotted key (`coil.pitch_m`, `route.segment[2]`), so
 /// that a message can quote the value as the user typed it rather than as TOML would.
@@ -83,7 +88,7 @@ fn to_json(
                 .map_err(|_| bad(format!("keys must be strings, got {}", python_repr(&k))))?;
             let inner = format!("{path}.{key}");
             let inner = inner.strip_prefix("config.").unwrap_or(&inner);
-            map.insert(key, to_json(&v, inner, written)?);
+            map.insert(key, to_json(&v, inner, depth + 1, written)?);
         }
         return Ok(Value::Object(map));
     }
@@ -91,7 +96,12 @@ fn to_json(
         let mut items = Vec::new();
         for (k, v) in obj.try_iter().map_err(|e| bad(e.to_string()))?.enumerate() {
             let v = v.map_err(|e| bad(e.to_string()))?;
-            items.push(to_json(&v, &format!("{path}[{}]", k + 1), written)?);
+            items.push(to_json(
+                &v,
+                &format!("{path}[{}]", k + 1),
+                depth + 1,
+                written,
+            )?);
         }
         return Ok(Value::Array(items));
     }
@@ -100,7 +110,12 @@ fn to_json(
         let n: i64 = obj
             .call_method0("__index__")
             .and_then(|i| i.extract())
-            .map_err(|_| bad(format!("the whole number {obj} is out of range")))?;
+            .map_err(|_| {
+                bad(format!(
+                    "must be a whole number within ±9.2e18, got {}",
+                    python_repr(obj)
+                ))
+            })?;
         return Ok(Value::from(n));
     }
     if obj.hasattr("__float__").unwrap_or(false) {

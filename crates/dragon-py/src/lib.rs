@@ -254,11 +254,11 @@ fn document_json<'py>(
 /// contest values.
 #[pyfunction]
 fn load_config<'py>(py: Python<'py>, path: std::path::PathBuf) -> PyResult<Bound<'py, PyAny>> {
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        pyo3::exceptions::PyOSError::new_err(format!(
-            "cannot read configuration {}: {e}",
-            path.display()
-        ))
+    // The CLI's reader, capped at the CLI's size: a device or a huge file is refused, not
+    // read until memory runs out.
+    let (text, _) = dragon_io::Config::read_text(&path).map_err(|e| match e {
+        dragon_io::ConfigError::Read(..) => pyo3::exceptions::PyOSError::new_err(e.to_string()),
+        other => PyErr::from(Error::from(other)),
     })?;
     let table = config::toml_table(&text, &path.display().to_string())?;
     Ok(pythonize::pythonize(py, &table)

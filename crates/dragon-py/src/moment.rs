@@ -36,7 +36,9 @@ impl MotionKind {
 /// "must be real number, not str" without naming the argument; this one names it and quotes
 /// the value.
 pub fn time_argument(t_s: &Bound<'_, PyAny>) -> PyResult<f64> {
-    if t_s.is_instance_of::<PyString>() {
+    // A bool is an int in Python, but `True` is not a moment; the configuration refuses it
+    // for numbers too.
+    if t_s.is_instance_of::<PyString>() || t_s.is_instance_of::<pyo3::types::PyBool>() {
         return Err(not_a_time(t_s));
     }
     t_s.extract::<f64>().map_err(|_| not_a_time(t_s))

@@ -8,6 +8,7 @@ use dragon_answers::{Question, Quiet, TempoQuestion};
 use dragon_floor::{FloorPlan, Paper, PlanOptions};
 use dragon_plot::{Lang, Theme};
 use serde_json::json;
+use dragon_io::limits::{MAX_LENGTH_M, short};
 
 use crate::cmd::perform::analyse;
 use crate::cmd::plot::parse_lang;
@@ -83,10 +84,16 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), Problem> {
         generated: dragon_floor::today_utc(),
     };
     // Check the cheap choices before the analysis.
-    if !(options.clearance_m.is_finite() && options.clearance_m >= 0.0) {
+    // The plan draws a 1 m grid over the cleared plaza, so the clearance is bounded like any
+    // other length of the problem.
+    if !(options.clearance_m.is_finite() && (0.0..=MAX_LENGTH_M).contains(&options.clearance_m)) {
         return Err(Problem::bad_input(
             "--clearance-m",
-            format!("must be a finite number ≥ 0, got {}", options.clearance_m),
+            format!(
+                "must be between 0 and {} m, got {}",
+                short(MAX_LENGTH_M),
+                short(options.clearance_m)
+            ),
         ));
     }
     let report = analyse(&ctx)?.report;

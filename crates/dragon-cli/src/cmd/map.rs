@@ -9,13 +9,14 @@
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
 use clap::Args;
 use dragon_answers::map_file::{self, MapFile, MapRun, first_difference, sidecar_path};
 use dragon_answers::sweep::{Answer, Axis, MapRow, MapSpec, PointOutcome, Status, get_key};
 use dragon_io::Config;
+use dragon_io::limits::{POINT_TIMEOUT_RANGE_S, short};
 use dragon_plot::{DEFAULT_PNG_SCALE, Lang, MapData, MapFigure, Theme, write_figure};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
@@ -24,9 +25,6 @@ use serde_json::{Value, json};
 use crate::cmd::plot::plot_problem;
 use crate::common::{Context, Problem, emit, print_json};
 use crate::flags::{EverySet, MotionKeys};
-
-/// Set by Ctrl-C or SIGTERM: no new point is started, the finished ones are written.
-static STOP: AtomicBool = AtomicBool::new(false);
 
 /// Flags of `dragon map`.
 #[derive(Args, Clone, Debug, Default)]
@@ -479,11 +477,19 @@ pub fn run(args: &MapArgs, flags: &EverySet) -> Result<(), Problem> {
     let spec = MapSpec::new(x, y, answer)?;
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
     let budget = match args.point_timeout {
-        Some(s) if s.is_finite() && s > 0.0 => Some(Duration::from_secs_f64(s)),
+        Some(s) if (POINT_TIMEOUT_RANGE_S.0..=POINT_TIMEOUT_RANGE_S.1).contains(&s) => {
+            Some(Duration::from_secs_f64(s))
+        }
         Some(s) => {
+            let (lo, hi) = POINT_TIMEOUT_RANGE_S;
             return Err(Problem::bad_input(
                 "--point-timeout",
-                format!("must be a positive number of seconds, got {s}"),
+                format!(
+                    "must be between {} and {} seconds, got {}",
+                    short(lo),
+                    short(hi),
+                    short(s)
+                ),
             ));
         }
         None => None,
@@ -523,15 +529,15 @@ pub fn run(args: &MapArgs, flags: &EverySet) -> Result<(), Problem> {
     let todo: Vec<usize> = (0..spec.len())
         .filter(|i| mine(i) && !done.contains_key(i))
         .collect();
-    // A second handler cannot be installed in the same process; the first one still works.
-    let _ = ctrlc::set_handler(|| STOP.store(true, Ordering::SeqCst));
+    // An interrupt stops the map after the points in flight; what is done is written.
+    let stop = crate::common::stop_gracefully();
     let bar = progress(todo.len());
     let start = Instant::now();
     let base = &ctx.config;
     let new: Vec<MapRow> = todo
         .par_iter()
         .filter_map(|&i| {
-            if STOP.load(Ordering::SeqCst) {
+            if stop.load(Ordering::SeqCst) {
                 return None;
             }
             let row = match budget {

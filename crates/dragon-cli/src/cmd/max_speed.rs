@@ -46,6 +46,9 @@ pub fn compute(
         (None, true) => TurnChoice::Shortest,
         (None, false) => TurnChoice::Configured,
     };
+    if let Some(path) = &args.profile {
+        crate::common::check_output_file("--profile", path)?;
+    }
     let question = MaxSpeedQuestion {
         turn,
         ..MaxSpeedQuestion::default()

@@ -130,6 +130,7 @@ fn run_scan(spec: &str, args: &MinPitchArgs, ctx: &Context) -> Result<(), Proble
     let problem = problem(ctx)?;
     let (from, to, step) = parse_scan(spec)?;
     let grid = pitch_grid(from, to, step);
+    ctx.config.check_search_work(&grid, "--scan")?;
     let bar = Progress::new(grid.len() as u64, "pitches");
     let with_min = args.separations.then_some(SCAN_MIN_TOL_M);
     let evals = evaluate_pitches(&problem, &grid, with_min, &bar);

@@ -1,8 +1,6 @@
 //! `dragon serve`: the live explorer. Binds 127.0.0.1 unless `--host` says otherwise, prints
 //! the URL, serves the embedded page and its JSON API until Ctrl-C.
 
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::Args;
 use dragon_serve::Server;
@@ -48,11 +46,8 @@ pub fn run(args: &ServeArgs, _ctx: Context, sources: &Sources) -> Result<(), Pro
     if args.open {
         open_browser(&url);
     }
-    let stop = Arc::new(AtomicBool::new(false));
-    let flag = Arc::clone(&stop);
-    ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed))
-        .map_err(|e| Problem::failure(format!("cannot handle Ctrl-C: {e}")))?;
-    server.run(&stop);
+    let stop = crate::common::stop_gracefully();
+    server.run(stop);
     eprintln!("dragon serve: stopped");
     Ok(())
 }

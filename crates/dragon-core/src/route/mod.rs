@@ -151,9 +151,9 @@ impl Route {
             return None;
         }
         let last = self.segments.len() - 1;
-        let index = (0..last)
-            .find(|&k| sigma_m <= self.segment_end_m(k))
-            .unwrap_or(last);
+        // The first segment whose end is not before σ (the joins increase): a binary search,
+        // so a route of many segments costs no more per place than a short one.
+        let index = self.joins_m[1..=last].partition_point(|&end| end < sigma_m);
         let segment = &self.segments[index];
         // Measure from the segment's finite end: the first segment's lead-in may be unbounded.
         let param = if index == 0 {

@@ -1,0 +1,434 @@
+openapi: 3.0.3
+info:
+  title: bench-dragon explorer API
+  version: 0.1.0
+  description: |
+    The JSON API of `dragon serve`. Every `POST /api/<name>` body is a JSON object; its
+    `config` holds the configuration file's tables and keys (every key optional, the contest
+    values by default) and is checked by the same code as `dragon --config`. Bad input is
+    answered 400 with `{"error": "<key>: <reason>"}`, the line the CLI prints; work past a
+    limit of one request 413 or 422; a server too busy, or an answer past its deadline, 503.
+    A duplicate key in a body is refused, and the `Host` header must name the bound address.
+servers:
+  - url: http://127.0.0.1:8080
+paths:
+  /:
+    get:
+      operationId: page
+      summary: The explorer's page.
+      responses:
+        "200":
+          description: The self-contained HTML page.
+          content:
+            text/html:
+              schema:
+                type: string
+  /api/formation:
+    post:
+      operationId: formation
+      summary: Formations at the requested times, with their closest pair and contacts.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [times_s]
+              properties:
+                config:
+                  $ref: "#/components/schemas/Config"
+                motion:
+                  $ref: "#/components/schemas/Motion"
+                times_s:
+                  type: array
+                  maxItems: 200
+                  items:
+                    type: number
+                    minimum: -1000
+                    maximum: 1000
+      responses:
+        "200":
+          description: One frame per time.
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [frames]
+                properties:
+                  frames:
+                    type: array
+                    items:
+                      type: object
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/motion:
+    post:
+      operationId: motion
+      summary: The route to draw and the span of time to play.
+      requestBody:
+        $ref: "#/components/requestBodies/WithMotion"
+      responses:
+        "200":
+          $ref: "#/components/responses/Object"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/first-contact:
+    post:
+      operationId: firstContact
+      summary: The first contact of the motion, to mark on the page.
+      requestBody:
+        $ref: "#/components/requestBodies/WithMotion"
+      responses:
+        "200":
+          $ref: "#/components/responses/Object"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/collide:
+    post:
+      operationId: collide
+      summary: Question 2, the document of `dragon collide --json`.
+      requestBody:
+        $ref: "#/components/requestBodies/WithConfig"
+      responses:
+        "200":
+          $ref: "#/components/responses/Object"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/min-pitch:
+    post:
+      operationId: minPitch
+      summary: Question 3, the document of `dragon min-pitch --json`.
+      requestBody:
+        $ref: "#/components/requestBodies/WithConfig"
+      responses:
+        "200":
+          $ref: "#/components/responses/Object"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/turn:
+    post:
+      operationId: turn
+      summary: Question 4, the document of `dragon turn --json`.
+      requestBody:
+        $ref: "#/components/requestBodies/WithConfig"
+      responses:
+        "200":
+          $ref: "#/components/responses/Object"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/max-speed:
+    post:
+      operationId: maxSpeed
+      summary: Question 5, the document of `dragon max-speed --json`.
+      requestBody:
+        $ref: "#/components/requestBodies/WithConfig"
+      responses:
+        "200":
+          $ref: "#/components/responses/Object"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/perform:
+    post:
+      operationId: perform
+      summary: The whole performance on the route in force, the document of `dragon perform --json`.
+      requestBody:
+        $ref: "#/components/requestBodies/WithConfig"
+      responses:
+        "200":
+          $ref: "#/components/responses/Object"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/tempo:
+    post:
+      operationId: tempo
+      summary: The fastest head-speed schedule, the document of `dragon tempo --json`.
+      requestBody:
+        $ref: "#/components/requestBodies/WithConfig"
+      responses:
+        "200":
+          $ref: "#/components/responses/Object"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/workbook:
+    post:
+      operationId: workbook
+      summary: A result workbook (result1, result2 or result4).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [name]
+              properties:
+                config:
+                  $ref: "#/components/schemas/Config"
+                name:
+                  type: string
+                  enum: [result1, result2, result4]
+      responses:
+        "200":
+          description: The workbook.
+          content:
+            application/vnd.openxmlformats-officedocument.spreadsheetml.sheet:
+              schema:
+                type: string
+                format: binary
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/parse-toml:
+    post:
+      operationId: parseToml
+      summary: A configuration file's text as the JSON tables of a `config`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              required: [toml]
+              properties:
+                toml:
+                  type: string
+                  maxLength: 4096
+      responses:
+        "200":
+          $ref: "#/components/responses/WithConfigReply"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/initial-config:
+    post:
+      operationId: initialConfig
+      summary: The configuration the page starts from.
+      requestBody:
+        $ref: "#/components/requestBodies/Empty"
+      responses:
+        "200":
+          $ref: "#/components/responses/WithConfigReply"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/examples:
+    post:
+      operationId: examples
+      summary: The example routes.
+      requestBody:
+        $ref: "#/components/requestBodies/Empty"
+      responses:
+        "200":
+          $ref: "#/components/responses/Object"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+components:
+  requestBodies:
+    WithConfig:
+      required: true
+      content:
+        application/json:
+          schema:
+            type: object
+            properties:
+              config:
+                $ref: "#/components/schemas/Config"
+    WithMotion:
+      required: true
+      content:
+        application/json:
+          schema:
+            type: object
+            properties:
+              config:
+                $ref: "#/components/schemas/Config"
+              motion:
+                $ref: "#/components/schemas/Motion"
+    Empty:
+      required: true
+      content:
+        application/json:
+          schema:
+            type: object
+  responses:
+    Object:
+      description: The answer.
+      content:
+        application/json:
+          schema:
+            type: object
+    WithConfigReply:
+      description: The configuration as JSON tables.
+      content:
+        application/json:
+          schema:
+            type: object
+            required: [config]
+            properties:
+              config:
+                type: object
+    BadInput:
+      description: Bad input; the message names the key at fault.
+      content:
+        application/json:
+          schema:
+            $ref: "#/components/schemas/Error"
+    TooLarge:
+      description: The body is larger than the server reads.
+      content:
+        application/json:
+          schema:
+            $ref: "#/components/schemas/Error"
+    TooMuch:
+      description: Valid input asking for more work than one request may.
+      content:
+        application/json:
+          schema:
+            $ref: "#/components/schemas/Error"
+    Unavailable:
+      description: The server is too busy, or the answer passed its deadline; try again later.
+      content:
+        application/json:
+          schema:
+            $ref: "#/components/schemas/Error"
+  schemas:
+    Error:
+      type: object
+      required: [error]
+      properties:
+        error:
+          type: string
+        key:
+          type: string
+    Motion:
+      type: string
+      enum: [coil, route]
+    Config:
+      description: The configuration file's tables (docs/interface.md); every key optional.
+      type: object
+      additionalProperties: false
+      properties:
+        dragon:
+          type: object
+          additionalProperties: false
+          properties:
+            benches: {type: integer, minimum: 2, maximum: 400}
+            head_length_m: {type: number, minimum: 0.5, maximum: 5}
+            body_length_m: {type: number, minimum: 0.5, maximum: 5}
+            width_m: {type: number, minimum: 0.05, maximum: 1}
+            hole_offset_m: {type: number, minimum: 0.05, maximum: 0.24}
+        coil:
+          type: object
+          additionalProperties: false
+          properties:
+            pitch_m: {type: number, minimum: 0.01, maximum: 1000}
+            start_turn: {type: number, minimum: 0.01, maximum: 10000}
+            head_speed_m_s: {type: number, minimum: 0.001, maximum: 1000}
+            duration_s: {type: number, minimum: 0, maximum: 1000}
+            step_s: {type: number, minimum: 0.1, maximum: 100}
+        turn:
+          type: object
+          additionalProperties: false
+          properties:
+            radius_m: {type: number, minimum: 0.01, maximum: 1000}
+            pitch_m: {type: number, minimum: 0.01, maximum: 1000}
+            ratio: {type: number, minimum: 0.001, maximum: 1000}
+            head_speed_m_s: {type: number, minimum: 0.001, maximum: 1000}
+            from_s: {type: number, minimum: -1000, maximum: 1000}
+            to_s: {type: number, minimum: -1000, maximum: 1000}
+            step_s: {type: number, minimum: 0.1, maximum: 100}
+            max_handle_speed_m_s: {type: number, minimum: 0.001, maximum: 1000}
+        route:
+          type: object
+          properties:
+            head_speed_m_s: {type: number, minimum: 0.001, maximum: 1000}
+            start:
+              type: array
+              minItems: 2
+              maxItems: 2
+              items: {type: number, minimum: -10000, maximum: 10000}
+            heading_deg: {type: number, minimum: -360, maximum: 360}
+            segment:
+              type: array
+              maxItems: 8
+              items:
+                type: object
+                required: [kind]
+                properties:
+                  kind:
+                    type: string
+                    enum: [spiral_in, s_turn, spiral_out, line, arc]
+                  length_m: {type: number, minimum: 0, maximum: 1000}
+                  radius_m: {type: number, minimum: 0, maximum: 1000}
+                  angle_deg: {type: number, minimum: 0, maximum: 3600}
+                  pitch_m: {type: number, minimum: 0, maximum: 1000}
+                  from_r_m: {type: number, minimum: 0, maximum: 1000}
+                  to_r_m: {type: number, minimum: 0, maximum: 1000}
+                  ratio: {type: number, minimum: 0.001, maximum: 1000}
+                  turn:
+                    type: string
+                    enum: [left, right]
