@@ -347,7 +347,7 @@ fn routes_too_long_to_analyse_are_refused_naming_the_key() {
             route_file(
                 d,
                 "",
-                &[&"kind = \"arc\"\nradius_m = 5.0\nangle_deg = 10.0"; 1001],
+                &["kind = \"arc\"\nradius_m = 5.0\nangle_deg = 10.0"; 1001],
             ),
             "route.segment",
         ),
@@ -503,7 +503,14 @@ fn output_files_must_be_regular_files_or_new() {
     std::fs::create_dir(dir.path().join("adir")).unwrap();
     #[cfg(unix)]
     std::os::unix::fs::symlink("/dev/null", dir.path().join("alink")).unwrap();
-    for target in ["/dev/full", "/dev/null", "adir", "alink"] {
+    let adir = dir.path().join("adir");
+    let alink = dir.path().join("alink");
+    for target in [
+        "/dev/full",
+        "/dev/null",
+        adir.to_str().unwrap(),
+        alink.to_str().unwrap(),
+    ] {
         refused(&["collide", "--trace", target], "--trace");
         refused(&["max-speed", "--profile", target], "--profile");
     }

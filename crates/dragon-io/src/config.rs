@@ -6,7 +6,7 @@ use dragon_core::{CoilIn, Dragon, InputError};
 
 use crate::limits::{
     HEAD_SPEED_RANGE_M_S, MAX_BENCHES, MAX_CONFIG_BYTES, MAX_FRAMES, MAX_LENGTH_M,
-    MAX_FRAME_PX, MAX_SEARCH_HANDLE_M, MAX_START_TURN, MAX_TABLE_BYTES, MAX_TABLE_CELLS,
+    MAX_FRAME_PX, MAX_PASSAGE_HANDLE_M, MAX_SEARCH_HANDLE_M, MAX_SEARCH_TRAVEL_M, MAX_START_TURN, MAX_TABLE_BYTES, MAX_TABLE_CELLS,
     MIN_FRAME_PX, RATIO_RANGE, SEARCH_PITCHES, TABLE_BYTES_PER_CELL, XLSX_MAX_COLUMNS, short,
     short_count,
 };
@@ -277,19 +277,6 @@ pub fn table_columns(
             ),
         ));
     }
-    let bytes = cells * TABLE_BYTES_PER_CELL;
-    if bytes > MAX_TABLE_BYTES {
-        return Err(bad(
-            key,
-            format!(
-                "gives {} cells for {} handles, about {} MiB of memory to build the workbook; at most {} MiB (raise the step)",
-                short(cells),
-                handles,
-                (bytes / MIB).ceil(),
-                MAX_TABLE_BYTES / MIB
-            ),
-        ));
-    }
     Ok(columns)
 }
 
@@ -431,6 +418,33 @@ impl Config {
         Ok(())
     }
 
+    /// Refuse a result table whose workbook would need more than [`MAX_TABLE_BYTES`] of
+    /// memory to build: the question-1 table for `coil.step_s`, the question-4 table for
+    /// `turn.step_s`. Checked by the commands that write one; the others never build it.
+    pub fn check_table_memory(&self, key: &'static str) -> Result<(), ConfigError> {
+        let handles = self.dragon()?.handles() as f64;
+        let (from, to, step) = if key == "coil.step_s" {
+            (0.0, self.coil.duration_s, self.coil.step_s)
+        } else {
+            (self.turn.from_s, self.turn.to_s, self.turn.step_s)
+        };
+        let cells = (((to - from) / step).floor() + 1.0) * handles * 3.0;
+        let bytes = cells * TABLE_BYTES_PER_CELL;
+        if bytes > MAX_TABLE_BYTES {
+            return Err(bad(
+                key,
+                format!(
+                    "gives {} cells for {} handles, about {} MiB of memory to build the workbook; at most {} MiB (raise the step)",
+                    short(cells),
+                    handles,
+                    (bytes / MIB).ceil(),
+                    MAX_TABLE_BYTES / MIB
+                ),
+            ));
+        }
+        Ok(())
+    }
+
     /// Check the animation's range and frame count (only `dragon animate` needs them).
     pub fn check_animation(&self, from_s: f64, to_s: f64) -> Result<usize, ConfigError> {
         let a = &self.animate;
@@ -539,11 +553,33 @@ impl Config {
             .iter()
             .map(|&pitch_m| CoilIn { pitch_m, ..coil }.work_estimate())
             .collect();
+        let contest = CoilIn::CONTEST.work_estimate();
+        if let Some(w) = works
+            .iter()
+            .find(|w| w.head_travel_m > MAX_SEARCH_TRAVEL_M)
+        {
+            // The way is π·pitch·N²: name the factor that is further from the contest's.
+            let turns = (coil.start_turn / CoilIn::CONTEST.start_turn).powi(2);
+            let key = if turns * contest.head_travel_m >= w.head_travel_m / turns {
+                "coil.start_turn"
+            } else if pitches.len() == 1 {
+                "coil.pitch_m"
+            } else {
+                pitches_key
+            };
+            return Err(bad(
+                key,
+                format!(
+                    "the head's way in is {} m, longer than the {} m a contact search walks",
+                    short_count(w.head_travel_m),
+                    short_count(MAX_SEARCH_TRAVEL_M)
+                ),
+            ));
+        }
         let total: f64 = works.iter().map(|w| w.handle_m()).sum();
         if total <= MAX_SEARCH_HANDLE_M {
             return Ok(());
         }
-        let contest = CoilIn::CONTEST.work_estimate();
         let travel_m = works.iter().map(|w| w.head_travel_m).sum::<f64>() / works.len() as f64;
         let factors = [
             (
@@ -574,6 +610,29 @@ impl Config {
                 short_count(travel_m),
                 coil.dragon.handles(),
                 short_count(MAX_SEARCH_HANDLE_M)
+            ),
+        ))
+    }
+
+    /// Refuse a shortest-turn search whose passages are estimated past
+    /// [`MAX_PASSAGE_HANDLE_M`]: the passage grows with the dragon, so the key is
+    /// `dragon.benches`.
+    pub fn check_shortest_work(&self) -> Result<(), ConfigError> {
+        let work = self
+            .turnaround()?
+            .passage_work_estimate()
+            .map_err(ConfigError::Invalid)?;
+        if work.handle_m() <= MAX_PASSAGE_HANDLE_M {
+            return Ok(());
+        }
+        Err(bad(
+            "dragon.benches",
+            format!(
+                "the shortest-turn search needs about {} handle-metres a passage ({} m of head travel × {} handles); at most {} are computed",
+                short_count(work.handle_m()),
+                short_count(work.head_travel_m),
+                work.handles,
+                short_count(MAX_PASSAGE_HANDLE_M)
             ),
         ))
     }

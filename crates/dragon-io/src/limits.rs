@@ -27,9 +27,10 @@ pub const XLSX_MAX_ROWS: f64 = 1_048_576.0;
 pub const MAX_TABLE_CELLS: f64 = 2e7;
 
 /// Memory a result table needs per cell while it is computed and written (the state table,
-/// the workbook's cell store, the CSV twin), in bytes; measured as peak resident memory over
-/// cells of `dragon coil` tables.
-pub const TABLE_BYTES_PER_CELL: f64 = 170.0;
+/// the workbook's cell store, the CSV twin), in bytes. Measured as peak resident memory over
+/// cells of `dragon coil --step 0.46` (2026-12-21): 171 with 3,000 benches (1.0 GB for
+/// 5.9e6 cells), 178 with 1,000.
+pub const TABLE_BYTES_PER_CELL: f64 = 175.0;
 
 /// Most memory a result table may need, in bytes.
 pub const MAX_TABLE_BYTES: f64 = 1024.0 * 1024.0 * 1024.0;
@@ -80,12 +81,29 @@ pub const RATIO_RANGE: (f64, f64) = (1e-3, 1e3);
 pub const POINT_TIMEOUT_RANGE_S: (f64, f64) = (1e-3, 604_800.0);
 
 /// Most work (head travel × handles, [`dragon_core::solve::work`]) of one analysis of a
-/// route: perform, floor plan, speed limit on a route, tempo, animation.
-pub const MAX_PERFORM_HANDLE_M: f64 = 2e7;
+/// route: perform, floor plan, speed limit on a route, tempo, animation. Measured on this
+/// code (2026-12-21, load average 10 on two cores, `dragon perform`): the contest route,
+/// about 3.1e5 handle-metres, 2.3 s of CPU; with 1,000 benches, 2.7e6, 18 s: about 1.4e5
+/// handle-metres a CPU second, so this is about two minutes.
+pub const MAX_PERFORM_HANDLE_M: f64 = 1.5e7;
 
 /// Most work of the contact searches of questions 2 and 3 (one collide, or every pitch of a
-/// pitch search or scan, each walked from the start to the centre).
-pub const MAX_SEARCH_HANDLE_M: f64 = 2e9;
+/// pitch search or scan, each walked from the start to the centre). Measured on this code
+/// (2026-12-21, load average 10 on two cores): a scan of 11 feasible pitches of the contest
+/// dragon, 1e6 handle-metres, took 0.32 s of CPU; with 1,001 handles, 4.5e6, 3.5 s. At the
+/// densest, about 1e6 handle-metres a CPU second: this is two minutes on two cores.
+pub const MAX_SEARCH_HANDLE_M: f64 = 2e8;
+
+/// Longest way in of one contact search, in metres of head travel: the walk takes about three
+/// steps a metre on a dense coil (measured: 5 million steps, its step limit, at 1.7e6 m on
+/// the 1,000-turn spiral), so this stays well inside the step limit.
+pub const MAX_SEARCH_TRAVEL_M: f64 = 5e5;
+
+/// Most work of one passage of the shortest-turn search (`turn --shortest`, `max-speed
+/// --shortest`), which runs a few dozen. Measured (2026-12-21, load average 10):
+/// `turn --shortest` with 500 benches, 4.1e5 handle-metres a passage, took 3.6 s of CPU; this
+/// is about two minutes.
+pub const MAX_PASSAGE_HANDLE_M: f64 = 1.4e7;
 
 /// Pitches of the default question-3 search's grid (from one board width to four, in
 /// thirtieths of it), for telling whether a scan's size is what makes it large.

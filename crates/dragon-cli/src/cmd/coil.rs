@@ -33,6 +33,7 @@ pub struct CoilResult {
 /// Compute question 1 and write its files.
 pub fn compute(args: &CoilArgs, ctx: &Context) -> Result<CoilResult, Problem> {
     let setup = ctx.config.coil_in()?;
+    ctx.config.check_table_memory("coil.step_s")?;
     let table = coil_table(&setup, ctx.config.coil.duration_s, ctx.config.coil.step_s)?;
     let dragon = setup.dragon;
     let bytes = dragon_io::xlsx::state_table_workbook(&table, &dragon)

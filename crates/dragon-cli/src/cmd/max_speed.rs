@@ -49,6 +49,9 @@ pub fn compute(
     if let Some(path) = &args.profile {
         crate::common::check_output_file("--profile", path)?;
     }
+    if turn != TurnChoice::Configured {
+        ctx.config.check_shortest_work()?;
+    }
     let question = MaxSpeedQuestion {
         turn,
         ..MaxSpeedQuestion::default()

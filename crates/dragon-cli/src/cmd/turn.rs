@@ -39,6 +39,10 @@ pub fn compute(
     args: &TurnArgs,
     ctx: &Context,
 ) -> Result<(TurnAnswer, Vec<std::path::PathBuf>), Problem> {
+    ctx.config.check_table_memory("turn.step_s")?;
+    if args.shortest {
+        ctx.config.check_shortest_work()?;
+    }
     let question = TurnQuestion {
         shortest: args.shortest,
     };

@@ -7,7 +7,9 @@
 //! shows its progress.
 
 use crate::solve::coil::CoilIn;
+use crate::error::InputError;
 use crate::solve::perform::{PerformError, Performance};
+use crate::solve::turnaround::Turnaround;
 
 /// A solver's estimated work.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -47,6 +49,21 @@ impl CoilIn {
     }
 }
 
+impl Turnaround {
+    /// The work of one contact search over the passage through the turn: the head travels
+    /// the S-turn and the dragon's length after it, until the tail's rear handle has left.
+    /// The shortest-turn search runs a few dozen such passages.
+    pub fn passage_work_estimate(&self) -> Result<Work, InputError> {
+        let dragon_m: f64 = (0..self.dragon.benches())
+            .map(|b| self.dragon.spacing_m(b))
+            .sum();
+        Ok(Work {
+            head_travel_m: self.geometry()?.length_m() + dragon_m,
+            handles: self.dragon.handles(),
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -63,5 +80,8 @@ mod tests {
         }
         .work_estimate();
         assert!((longer.handle_m() / contest.handle_m() - 4.0).abs() < 0.01);
+        // The contest passage: the 12.9 m S-turn and the 371.9 m of the dragon.
+        let passage = Turnaround::CONTEST.passage_work_estimate().unwrap();
+        assert!((passage.head_travel_m - 384.8).abs() < 1.0, "{passage:?}");
     }
 }
