@@ -586,3 +586,50 @@ fn numbers_in_messages_stay_readable() {
         .unwrap_or(0);
     assert!(digits <= 17, "{err}");
 }
+
+/// Every file under `dir`, recursively.
+fn files_under(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut found = Vec::new();
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                found.extend(files_under(&p));
+            } else {
+                found.push(p);
+            }
+        }
+    }
+    found
+}
+
+#[test]
+fn an_interrupted_solve_leaves_no_temporary_and_no_partial_set_of_results() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_dragon"))
+        .current_dir(dir.path())
+        .args(["solve", "--out", "res"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until the run has finished a file of its own, then stop it as a service manager
+    // would.
+    let start = Instant::now();
+    while files_under(&dir.path().join("res")).is_empty() {
+        assert!(child.try_wait().unwrap().is_none(), "solve ended before a file");
+        assert!(start.elapsed() < Duration::from_secs(120), "no file written");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let status = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{err}");
+    assert!(err.contains("interrupted"), "{err}");
+    let left = files_under(&dir.path().join("res"));
+    assert!(left.is_empty(), "left behind: {left:?}");
+}
