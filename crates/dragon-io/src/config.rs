@@ -175,12 +175,15 @@ pub enum ConfigError {
 
 impl std::fmt::Display for ConfigError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Self::Read(path, e) => write!(f, "cannot read configuration {path}: {e}"),
-            Self::Parse(msg) => write!(f, "{msg}"),
-            Self::Invalid(e) => write!(f, "{}", crate::keys::input_message(e)),
-            Self::Value { key, reason } => write!(f, "{key}: {reason}"),
-        }
+        // Whatever wrote a number into the message (TOML's echo of a value, a core reason),
+        // no 300-digit number reaches the line.
+        let line = match self {
+            Self::Read(path, e) => format!("cannot read configuration {path}: {e}"),
+            Self::Parse(msg) => msg.clone(),
+            Self::Invalid(e) => crate::keys::input_message(e),
+            Self::Value { key, reason } => format!("{key}: {reason}"),
+        };
+        f.write_str(&crate::limits::readable_numbers(&line))
     }
 }
 

@@ -57,8 +57,9 @@ pub const MAX_SEGMENTS: usize = 1_000;
 
 /// Farthest a route's start or spiral centre may lie from the origin, in metres. Positions
 /// are f64: at 10 km one unit in the last place is 2e-12 m, the size of the solvers' own
-/// tolerances (1e-12 m on a handle's place); farther out, contacts and speed ratios that do
-/// not exist at the origin appear. A route far away is described relative to a nearby origin.
+/// tolerances (1e-12 m on a handle's place), and far beyond it answers drift. Measured at the
+/// limit (2026-12-21): the parade route started at [1e4, 1e4] gives the head-speed limit of
+/// the origin's to 2e-13 relative. A route far away is described relative to a nearby origin.
 pub const MAX_COORDINATE_M: f64 = 1e4;
 
 /// The smallest arc a dragon can follow, as a fraction of its shortest handle spacing: a
