@@ -50,11 +50,11 @@ fn check_message(text: &str, e: &ConfigError) {
 }
 
 fn check_accepted(config: &Config) {
-    config.validate().expect("an accepted configuration validates again");
+    config
+        .validate()
+        .expect("an accepted configuration validates again");
     if config.route.is_some() {
-        let p = config
-            .performance()
-            .expect("an accepted route performs");
+        let p = config.performance().expect("an accepted route performs");
         let work = p.work_estimate().expect("its span is known");
         assert!(work.handle_m() <= MAX_PERFORM_HANDLE_M, "{work:?}");
         config

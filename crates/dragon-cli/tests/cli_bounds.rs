@@ -308,7 +308,11 @@ fn routes_too_long_to_analyse_are_refused_naming_the_key() {
             "route.segment[1].length_m",
         ),
         (
-            route_file(d, "", &[LINE_10, "kind = \"arc\"\nradius_m = 1e6\nangle_deg = 90.0"]),
+            route_file(
+                d,
+                "",
+                &[LINE_10, "kind = \"arc\"\nradius_m = 1e6\nangle_deg = 90.0"],
+            ),
             "route.segment[2].radius_m",
         ),
         (
@@ -471,7 +475,10 @@ fn map_files_are_read_with_a_size_cap_and_finite_values_only() {
     let csv = dir.path().join("res/map.csv");
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
-    let row = lines.iter().position(|l| l.ends_with(",ok,")).expect("an ok row");
+    let row = lines
+        .iter()
+        .position(|l| l.ends_with(",ok,"))
+        .expect("an ok row");
     let mut fields: Vec<String> = lines[row].split(',').map(str::to_string).collect();
     fields[1] = "NaN".into();
     lines[row] = fields.join(",");
@@ -514,7 +521,12 @@ fn output_files_must_be_regular_files_or_new() {
         refused(&["collide", "--trace", target], "--trace");
         refused(&["max-speed", "--profile", target], "--profile");
     }
-    assert!(std::fs::symlink_metadata(dir.path().join("alink")).unwrap().file_type().is_symlink());
+    assert!(
+        std::fs::symlink_metadata(dir.path().join("alink"))
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
 }
 
 #[test]
@@ -536,8 +548,18 @@ fn help_on_a_full_device_is_a_failure() {
 fn configuration_types_are_named_in_toml_words() {
     let dir = tempfile::tempdir().unwrap();
     for (body, key, word, not) in [
-        ("[coil]\npitch_m = 1979-05-27\n", "coil.pitch_m", "date-time", "map"),
-        ("[[dragon]]\nbenches = 3\n", "dragon", "array of tables", "i64"),
+        (
+            "[coil]\npitch_m = 1979-05-27\n",
+            "coil.pitch_m",
+            "date-time",
+            "map",
+        ),
+        (
+            "[[dragon]]\nbenches = 3\n",
+            "dragon",
+            "array of tables",
+            "i64",
+        ),
         ("coil = []\n", "coil", "an array", "sequence"),
     ] {
         let path = dir.path().join("c.toml");
@@ -617,8 +639,14 @@ fn an_interrupted_solve_leaves_no_temporary_and_no_partial_set_of_results() {
     // would.
     let start = Instant::now();
     while files_under(&dir.path().join("res")).is_empty() {
-        assert!(child.try_wait().unwrap().is_none(), "solve ended before a file");
-        assert!(start.elapsed() < Duration::from_secs(120), "no file written");
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "solve ended before a file"
+        );
+        assert!(
+            start.elapsed() < Duration::from_secs(120),
+            "no file written"
+        );
         std::thread::sleep(Duration::from_millis(5));
     }
     let status = Command::new("kill")

@@ -24,7 +24,9 @@ static FILES: Mutex<Files> = Mutex::new(Files {
 
 fn files() -> std::sync::MutexGuard<'static, Files> {
     // A writer that panicked leaves the lists as they were: still the right lists.
-    FILES.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+    FILES
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
 }
 
 /// The kind of a file that is not a regular one, in words (`a directory`, `a device`).
@@ -62,7 +64,11 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     {
         return Err(std::io::Error::new(
             std::io::ErrorKind::InvalidInput,
-            format!("{} is {}, not a regular file", path.display(), kind_of(&meta.file_type())),
+            format!(
+                "{} is {}, not a regular file",
+                path.display(),
+                kind_of(&meta.file_type())
+            ),
         ));
     }
     let dir = match path.parent() {

@@ -5,10 +5,10 @@ use dragon_core::solve::turnaround::Turnaround;
 use dragon_core::{CoilIn, Dragon, InputError};
 
 use crate::limits::{
-    HEAD_SPEED_RANGE_M_S, MAX_BENCHES, MAX_CONFIG_BYTES, MAX_FRAMES, MAX_LENGTH_M,
-    MAX_FRAME_PX, MAX_PASSAGE_HANDLE_M, MAX_SEARCH_HANDLE_M, MAX_SEARCH_TRAVEL_M, MAX_START_TURN, MAX_TABLE_BYTES, MAX_TABLE_CELLS,
-    MIN_FRAME_PX, RATIO_RANGE, SEARCH_PITCHES, TABLE_BYTES_PER_CELL, XLSX_MAX_COLUMNS, short,
-    short_count,
+    HEAD_SPEED_RANGE_M_S, MAX_BENCHES, MAX_CONFIG_BYTES, MAX_FRAME_PX, MAX_FRAMES, MAX_LENGTH_M,
+    MAX_PASSAGE_HANDLE_M, MAX_SEARCH_HANDLE_M, MAX_SEARCH_TRAVEL_M, MAX_START_TURN,
+    MAX_TABLE_BYTES, MAX_TABLE_CELLS, MIN_FRAME_PX, RATIO_RANGE, SEARCH_PITCHES,
+    TABLE_BYTES_PER_CELL, XLSX_MAX_COLUMNS, short, short_count,
 };
 use serde::{Deserialize, Serialize};
 
@@ -292,8 +292,9 @@ impl Config {
         let tables: toml::Table = toml::from_str(text)
             .map_err(|e| ConfigError::Parse(one_line_toml_error(origin, text, None, &e)))?;
         crate::shape::check_tables(&tables)?;
-        let config: Config = toml::from_str(text)
-            .map_err(|e| ConfigError::Parse(one_line_toml_error(origin, text, Some(&tables), &e)))?;
+        let config: Config = toml::from_str(text).map_err(|e| {
+            ConfigError::Parse(one_line_toml_error(origin, text, Some(&tables), &e))
+        })?;
         config.validate()?;
         if config.route.is_some() {
             config.performance()?;
@@ -557,10 +558,7 @@ impl Config {
             .map(|&pitch_m| CoilIn { pitch_m, ..coil }.work_estimate())
             .collect();
         let contest = CoilIn::CONTEST.work_estimate();
-        if let Some(w) = works
-            .iter()
-            .find(|w| w.head_travel_m > MAX_SEARCH_TRAVEL_M)
-        {
+        if let Some(w) = works.iter().find(|w| w.head_travel_m > MAX_SEARCH_TRAVEL_M) {
             // The way is π·pitch·N²: name the factor that is further from the contest's.
             let turns = (coil.start_turn / CoilIn::CONTEST.start_turn).powi(2);
             let key = if turns * contest.head_travel_m >= w.head_travel_m / turns {
@@ -595,7 +593,11 @@ impl Config {
             ),
             (
                 travel_m / contest.head_travel_m / (coil.start_turn / 16.0).powi(2),
-                if pitches.len() == 1 { "coil.pitch_m" } else { pitches_key },
+                if pitches.len() == 1 {
+                    "coil.pitch_m"
+                } else {
+                    pitches_key
+                },
             ),
             (pitches.len() as f64 / SEARCH_PITCHES, pitches_key),
         ];
@@ -651,6 +653,33 @@ impl Config {
             head_speed_m_s: t.head_speed_m_s,
         };
         setup.validate()?;
+        // As on any route: an arc of the turn far smaller than a bench is a turn the chain
+        // cannot follow, refused before the searches shrink their steps without end.
+        let dragon = setup.dragon;
+        let spacing_m = dragon.spacing_m(0).min(dragon.spacing_m(1));
+        let smallest_m = crate::limits::MIN_ARC_FRACTION_OF_BENCH * spacing_m;
+        let geometry = setup.geometry()?;
+        let radius_m = geometry
+            .arcs()
+            .iter()
+            .map(|a| a.radius_m)
+            .fold(f64::INFINITY, f64::min);
+        if radius_m < smallest_m {
+            let key = if t.radius_m < spacing_m {
+                "turn.radius_m"
+            } else {
+                "turn.ratio"
+            };
+            return Err(bad(
+                key,
+                format!(
+                    "gives an arc of radius {} m, far smaller than a bench ({} m between handles): the chain cannot follow it; an arc needs a radius of at least {} m",
+                    short(radius_m),
+                    short(spacing_m),
+                    short(smallest_m)
+                ),
+            ));
+        }
         Ok(setup)
     }
 

@@ -177,7 +177,11 @@ fn limit_shape(n: usize, shape: &SegmentShape) -> Result<(), ConfigError> {
             Err(key_error(
                 n,
                 field,
-                format!("must be at most {} m, got {}", short(MAX_LENGTH_M), short(v)),
+                format!(
+                    "must be at most {} m, got {}",
+                    short(MAX_LENGTH_M),
+                    short(v)
+                ),
             ))
         } else {
             Ok(())
@@ -366,10 +370,7 @@ impl Config {
                 return Err(bad(key, format!("must be a finite time, got {}", short(v))));
             }
         }
-        let (route, described) = r
-            .description()?
-            .build_described()
-            .map_err(route_error)?;
+        let (route, described) = r.description()?.build_described().map_err(route_error)?;
         self.followable(&route, &described, &dragon)?;
         let firsts: Vec<usize> = described.iter().map(|d| d.first).collect();
         let mut p = Performance {
@@ -431,7 +432,11 @@ impl Config {
             if let Some(radius_m) = arcs.reduce(f64::min)
                 && radius_m < smallest_m
             {
-                let field = if d.kind == "s_turn" { "ratio" } else { "radius_m" };
+                let field = if d.kind == "s_turn" {
+                    "ratio"
+                } else {
+                    "radius_m"
+                };
                 return Err(ConfigError::Value {
                     key: self.segment_key(k + 1, field),
                     reason: format!(
@@ -468,7 +473,12 @@ impl Config {
         let key = if handles / contest_handles > work.head_travel_m / CONTEST_TRAVEL_M {
             "dragon.benches".to_string()
         } else if r.from_s.is_some() || r.to_s.is_some() {
-            if r.to_s.is_some() { "route.to_s" } else { "route.from_s" }.to_string()
+            if r.to_s.is_some() {
+                "route.to_s"
+            } else {
+                "route.from_s"
+            }
+            .to_string()
         } else {
             let longest = described
                 .iter()

@@ -17,9 +17,7 @@ pub fn toml_kind(value: &toml::Value) -> &'static str {
         V::Float(_) => "a float",
         V::Boolean(_) => "a boolean",
         V::Datetime(_) => "a date-time",
-        V::Array(a) if !a.is_empty() && a.iter().all(toml::Value::is_table) => {
-            "an array of tables"
-        }
+        V::Array(a) if !a.is_empty() && a.iter().all(toml::Value::is_table) => "an array of tables",
         V::Array(_) => "an array",
         V::Table(_) => "a table",
     }
@@ -135,7 +133,10 @@ mod tests {
         let t = tables(
             "[coil]\npitch_m = 1979-05-27\n[route]\n[[route.segment]]\nkind = \"line\"\n[[route.segment]]\nradius_m = \"x\"\n",
         );
-        assert_eq!(toml_kind(value_at(&t, "coil.pitch_m").unwrap()), "a date-time");
+        assert_eq!(
+            toml_kind(value_at(&t, "coil.pitch_m").unwrap()),
+            "a date-time"
+        );
         assert_eq!(
             value_at(&t, "route.segment[2].radius_m").and_then(|v| v.as_str()),
             Some("x")

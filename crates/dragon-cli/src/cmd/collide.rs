@@ -57,7 +57,8 @@ fn feature_text(dragon: &Dragon, t: &Termination) -> String {
 /// Compute question 2 and write its files.
 pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<CollideResult, Problem> {
     let setup = ctx.config.coil_in()?;
-    ctx.config.check_search_work(&[setup.pitch_m], "coil.pitch_m")?;
+    ctx.config
+        .check_search_work(&[setup.pitch_m], "coil.pitch_m")?;
     let dragon = setup.dragon;
     if let Some(path) = &args.trace {
         crate::common::check_output_file("--trace", path)?;

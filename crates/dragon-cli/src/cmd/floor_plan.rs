@@ -6,9 +6,9 @@
 use clap::Args;
 use dragon_answers::{Question, Quiet, TempoQuestion};
 use dragon_floor::{FloorPlan, Paper, PlanOptions};
+use dragon_io::limits::{MAX_LENGTH_M, short};
 use dragon_plot::{Lang, Theme};
 use serde_json::json;
-use dragon_io::limits::{MAX_LENGTH_M, short};
 
 use crate::cmd::perform::analyse;
 use crate::cmd::plot::parse_lang;

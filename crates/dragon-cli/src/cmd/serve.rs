@@ -1,7 +1,6 @@
 //! `dragon serve`: the live explorer. Binds 127.0.0.1 unless `--host` says otherwise, prints
 //! the URL, serves the embedded page and its JSON API until Ctrl-C.
 
-
 use clap::Args;
 use dragon_serve::Server;
 

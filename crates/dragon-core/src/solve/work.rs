@@ -6,8 +6,8 @@
 //! limit and refuses, naming the key, instead of running for hours; below the limit the run
 //! shows its progress.
 
-use crate::solve::coil::CoilIn;
 use crate::error::InputError;
+use crate::solve::coil::CoilIn;
 use crate::solve::perform::{PerformError, Performance};
 use crate::solve::turnaround::Turnaround;
 
