@@ -59,15 +59,39 @@ fn type_name(obj: &Bound<'_, PyAny>) -> String {
 /// numbers, numpy scalars included (anything with `__index__` or `__float__`). `path` is the
 /// dotted key, for messages; `None` and non-finite numbers are refused there, since TOML has
 /// no null and the CLI's checks would name the key anyway. Each value's `repr()` goes into
-/// `written` under its path.
+/// `written` under its path. `depth` counts the tables and lists around `obj`: past
+/// [`MAX_DEPTH`] the value is refused, so a dict that contains itself or one nested a hundred
+/// thousand deep is a `ValueError`, not a stack overflow. An array-like value (a numpy array
+/// or scalar, anything with `tolist()`) is read as the Python value it lists.
 fn to_json(
     obj: &Bound<'_, PyAny>,
     path: &str,
+    depth: usize,
     written: &mut Written,
 ) -> Result<serde_json::Value, Error> {
     use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
     use serde_json::Value;
     let bad = |why: String| Error::input(format!("{path}: {why}"));
+    if depth > MAX_DEPTH {
+        return Err(bad(format!(
+            "nested more than {MAX_DEPTH} tables and lists deep (does it contain itself?); a configuration nests at most 4"
+        )));
+    }
+    let plain = [
+        obj.is_instance_of::<PyBool>(),
+        obj.is_instance_of::<PyString>(),
+        obj.is_instance_of::<PyDict>(),
+        obj.is_instance_of::<PyList>(),
+        obj.is_instance_of::<PyTuple>(),
+        obj.is_instance_of::<PyInt>(),
+        obj.is_instance_of::<PyFloat>(),
+    ];
+    if !plain.contains(&true) && obj.hasattr("tolist").unwrap_or(false) {
+        let listed = obj.call_method0("tolist").map_err(|e| bad(e.to_string()))?;
+        if !listed.is(obj) {
+            return to_json(&listed, path, depth + 1, written);
+        }
+    }
     written.insert(path.to_string(), python_repr(obj));
     if obj.is_none() {
         return Err(bad(
