@@ -37,6 +37,7 @@ impl Question for Collide {
 
     fn solve(&self, config: &Config, _: &dyn Progress) -> Result<Collision, Problem> {
         let setup = config.coil_in()?;
+        config.check_search_work(&[setup.pitch_m], "coil.pitch_m")?;
         let outcome = termination(&setup, &ContactOptions::default())?;
         let at_contact = match &outcome {
             Outcome::Contact(t) => Some(

@@ -73,6 +73,7 @@ impl Question for MaxSpeedQuestion {
         let mut setup = config.turnaround()?;
         let mut shortest = None;
         if self.turn != TurnChoice::Configured {
+            config.check_shortest_work()?;
             let s = shortest_turn(&setup, &ShortestOptions::default())?;
             match self.turn {
                 TurnChoice::ShortestAllowing(v) => {

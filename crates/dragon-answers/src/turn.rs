@@ -54,6 +54,10 @@ impl Question for TurnQuestion {
 
     fn solve(&self, config: &Config, _: &dyn Progress) -> Result<TurnAnswer, Problem> {
         let (setup, geometry) = turn_geometry(config)?;
+        config.check_table_memory("turn.step_s")?;
+        if self.shortest {
+            config.check_shortest_work()?;
+        }
         let t = &config.turn;
         let table = turn_table(&setup, t.from_s, t.to_s, t.step_s)?;
         let study = RatioStudy::compute(&setup, &RATIO_TABLE)?;

@@ -29,6 +29,9 @@ pub struct CollideArgs {
 pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<(Collision, Vec<PathBuf>), Problem> {
     let setup = ctx.config.coil_in()?;
     let dragon = setup.dragon;
+    if let Some(path) = &args.trace {
+        crate::common::check_output_file("--trace", path)?;
+    }
     // The trace's size is known before any work: at most the time to the centre over the step.
     if args.trace.is_some() {
         let step = args.trace_step;
