@@ -343,3 +343,305 @@ fn explorer_on_a_phone_without_a_cjk_font_fits_and_draws_its_own_cjk_glyphs() {
     let status = served.interrupt();
     assert!(status.success(), "dragon serve exited with {status}");
 }
+
+// ---- the route designer ---------------------------------------------------------------------
+
+/// The figure-eight the designer tests build: a line of 16 m at 45°, a 270° loop of 8 m to the
+/// left, a line of 16 m, a 270° loop of 8 m to the right, which ends where it began.
+const FIGURE_EIGHT_TOML: &str = r#"[route]
+heading_deg = 45
+
+[[route.segment]]
+kind = "line"
+length_m = 16
+
+[[route.segment]]
+kind = "arc"
+radius_m = 8
+angle_deg = 270
+turn = "left"
+
+[[route.segment]]
+kind = "line"
+length_m = 16
+
+[[route.segment]]
+kind = "arc"
+radius_m = 8
+angle_deg = 270
+turn = "right"
+"#;
+
+/// `dragon perform --route FILE --json` on this route file's text, without its `files`.
+fn perform_cli(route_toml: &str) -> Value {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("route.toml");
+    std::fs::write(&path, route_toml).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_dragon"))
+        .args(["perform", "--json", "--route", path.to_str().unwrap()])
+        .current_dir(dir.path())
+        .output()
+        .expect("dragon perform runs");
+    assert!(
+        out.status.success(),
+        "dragon perform --route: {}\n{route_toml}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut doc: Value = serde_json::from_slice(&out.stdout).unwrap();
+    doc.as_object_mut().unwrap().remove("files");
+    doc
+}
+
+/// Open the page and wait until its first formation is drawn.
+fn open_page(b: &mut Browser, url: &str) {
+    b.goto(url);
+    b.wait_for(
+        "return window.explorer && explorer.state.frame && explorer.state.info",
+        Duration::from_secs(30),
+    );
+}
+
+/// Replace an input's text by typing: select all, then the new text.
+fn retype(b: &mut Browser, css: &str, text: &str) {
+    let el = b.find(css);
+    b.click(&el);
+    b.send_keys(&el, &format!("\u{E009}a\u{E009}{text}"));
+}
+
+/// Wait until the page shows the performance of the route the designer holds now.
+fn wait_for_current_perform(b: &mut Browser) -> Value {
+    b.wait_for(
+        "const s = explorer.state; const p = document.getElementById('perform-summary');
+         return s.perform && p.dataset.route === JSON.stringify(explorer.designer.table())
+           && s.perform.route === JSON.stringify(s.config.route) && s.perform.value;",
+        Duration::from_secs(120),
+    )
+}
+
+#[test]
+fn designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform() {
+    let Some((chromium, driver)) =
+        browser_or_skip("designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform")
+    else {
+        return;
+    };
+    let served = Served::start(&[]);
+    let mut b = Browser::start(&chromium, &driver, 1400, 1000);
+    open_page(&mut b, &served.url);
+
+    // Clear the starting route's cards, then build the figure by hand.
+    while b.execute("return document.querySelectorAll('.seg-card').length;", json!([])) != json!(0) {
+        let remove = b.find(r#".seg-card[data-index="0"] button[data-act="remove"]"#);
+        b.click(&remove);
+    }
+    retype(&mut b, "#route-heading_deg", "45");
+    retype(&mut b, "#route-clock_segment", "1");
+    for (k, kind, values) in [
+        (1, "line", vec![("length_m", "16")]),
+        (2, "arc", vec![("radius_m", "8"), ("angle_deg", "270")]),
+        (3, "line", vec![("length_m", "16")]),
+        (4, "arc", vec![("radius_m", "8"), ("angle_deg", "270")]),
+    ] {
+        let add = b.find(&format!(r#"button[data-add="{kind}"]"#));
+        b.click(&add);
+        for (field, text) in values {
+            retype(&mut b, &format!("#seg-{k}-{field}"), text);
+        }
+    }
+    let right = b.find(r##"#seg-4-turn option[value="right"]"##);
+    b.click(&right);
+    let table = b.execute("return explorer.designer.table();", json!([]));
+    assert_eq!(table["segment"].as_array().unwrap().len(), 4, "{table}");
+    assert_eq!(table["segment"][3]["turn"], json!("right"), "{table}");
+
+    let expected = perform_cli(FIGURE_EIGHT_TOML);
+    let shown = wait_for_current_perform(&mut b);
+
+    // The length label is perform's length_m.
+    let label_el = b.find("#route-length");
+    let label = b.text(&label_el);
+    let length: f64 = label
+        .trim_start_matches("length ")
+        .split(" m")
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap_or_else(|_| panic!("length label {label:?}"));
+    let want = expected["length_m"].as_f64().unwrap();
+    assert!((length - want).abs() <= 1e-9, "label {label:?}, perform {want}");
+    assert_eq!(shown["length_m"], expected["length_m"]);
+    assert_eq!(shown["contacts"], expected["contacts"]);
+
+    // The contact windows on the scrubber start and end at perform's times, to the pixel.
+    let windows = expected["contacts"].as_array().unwrap();
+    assert!(!windows.is_empty(), "the 223-bench dragon meets itself on this figure");
+    let span = b.execute("return explorer.state.info.span_s;", json!([]));
+    for k in 0..2 {
+        assert!((span[k].as_f64().unwrap() - expected["time_s"][k].as_f64().unwrap()).abs() < 1e-9);
+    }
+    let (from, to) = (expected["time_s"][0].as_f64().unwrap(), expected["time_s"][1].as_f64().unwrap());
+    let scrubber = b.find("#scrubber");
+    let (sx, _, sw, _) = b.rect(&scrubber);
+    let at = |t: f64| sx + 8.0 + (t - from) / (to - from) * (sw - 16.0);
+    let drawn = b.execute(
+        "return [...document.querySelectorAll('.contact-span')].map((e) => { const r = e.getBoundingClientRect(); return [r.left, r.right]; });",
+        json!([]),
+    );
+    let drawn = drawn.as_array().unwrap();
+    assert_eq!(drawn.len(), windows.len());
+    for (w, d) in windows.iter().zip(drawn) {
+        let (a, z) = (at(w["from_s"].as_f64().unwrap()), at(w["to_s"].as_f64().unwrap()).max(at(w["from_s"].as_f64().unwrap()) + 1.0));
+        let (left, right) = (d[0].as_f64().unwrap(), d[1].as_f64().unwrap());
+        assert!((left - a).abs() <= 1.0 && (right - z).abs() <= 1.0, "window {w}: drawn {left}..{right}, expected {a}..{z}");
+    }
+
+    // The downloaded route.toml gives the same perform document through the CLI.
+    let button = b.find("#dl-route");
+    b.click(&button);
+    let file = b.wait_for(
+        "const d = explorer.downloads.filter((d) => d.name === 'route.toml'); return d.length && d[d.length - 1].text;",
+        Duration::from_secs(10),
+    );
+    let downloaded = perform_cli(file.as_str().unwrap());
+    assert_eq!(downloaded, expected, "route.toml:\n{}", file.as_str().unwrap());
+    let mut page = shown.clone();
+    page.as_object_mut().unwrap().remove("files");
+    assert_eq!(page, expected);
+    drop(b);
+    assert!(served.interrupt().success());
+}
+
+#[test]
+fn designer_marks_a_bad_value_on_its_card_and_keeps_the_last_valid_path() {
+    let Some((chromium, driver)) =
+        browser_or_skip("designer_marks_a_bad_value_on_its_card_and_keeps_the_last_valid_path")
+    else {
+        return;
+    };
+    let served = Served::start(&[]);
+    let mut api = Client::new(served.address);
+    let mut b = Browser::start(&chromium, &driver, 1400, 1000);
+    open_page(&mut b, &served.url);
+    b.execute("explorer.loadExample('built-in:figure-eight');", json!([]));
+    let valid = b.wait_for(
+        "const s = explorer.state; return s.drawnPreview && s.drawnPreview.segments.length === 4 && s.drawnPreview;",
+        Duration::from_secs(30),
+    );
+    retype(&mut b, "#seg-2-radius_m", "-3");
+    let msg = b.wait_for(
+        r#"const m = document.querySelector('.seg-card[data-index="1"] [data-msg="route.segment[2]"]'); return m && m.textContent;"#,
+        Duration::from_secs(10),
+    );
+    let route = b.execute("return explorer.designer.table();", json!([]));
+    let refused = api.post_json("/api/route", &json!({ "route": route })).unwrap();
+    assert_eq!(refused.status, 400);
+    let refused = refused.json();
+    assert_eq!(msg, refused["error"]);
+    assert_eq!(refused["key"], json!("route.segment[2].radius_m"));
+    let marks = b.execute(
+        r#"return [...document.querySelectorAll('.seg-card.invalid')].map((c) => c.dataset.index)
+             .concat([...document.querySelectorAll('.seg-card input.invalid')].map((i) => i.id));"#,
+        json!([]),
+    );
+    assert_eq!(marks, json!(["1", "seg-2-radius_m"]));
+    // Let a few frames draw: the path drawn is still the last valid one.
+    b.execute_async(
+        "const done = arguments[0]; requestAnimationFrame(() => requestAnimationFrame(() => done(true)));",
+        json!([]),
+    );
+    let drawn = b.execute("return explorer.state.drawnPreview;", json!([]));
+    assert_eq!(drawn, valid);
+    // Fixing the value clears the mark and draws the new route.
+    retype(&mut b, "#seg-2-radius_m", "6");
+    b.wait_for(
+        "return !document.querySelector('.seg-card.invalid') && explorer.state.drawnPreview.segments[1].length_m === 6 * 1.5 * Math.PI;",
+        Duration::from_secs(10),
+    );
+    drop(b);
+    assert!(served.interrupt().success());
+}
+
+#[test]
+fn designer_reload_with_the_url_fragment_restores_the_route_and_the_time() {
+    let Some((chromium, driver)) =
+        browser_or_skip("designer_reload_with_the_url_fragment_restores_the_route_and_the_time")
+    else {
+        return;
+    };
+    let served = Served::start(&[]);
+    let mut b = Browser::start(&chromium, &driver, 1400, 1000);
+    open_page(&mut b, &served.url);
+    b.execute("explorer.loadExample('built-in:circle-parade');", json!([]));
+    wait_for_current_perform(&mut b);
+    retype(&mut b, "#seg-2-radius_m", "18.5");
+    wait_for_current_perform(&mut b);
+    b.execute("explorer.setTime(42.5);", json!([]));
+    let url = b.wait_for(
+        "return explorer.state.frame.time_s === 42.5 && location.hash.length > 10 && location.href;",
+        Duration::from_secs(10),
+    );
+    // The fragment follows within a fraction of a second.
+    std::thread::sleep(Duration::from_millis(800));
+    let url = b.execute("return location.href;", json!([])).as_str().map(String::from).unwrap_or_else(|| url.to_string());
+    let before = b.execute("return explorer.designer.table();", json!([]));
+    b.goto("about:blank");
+    open_page(&mut b, &url);
+    let after = b.wait_for(
+        "const s = explorer.state; return s.frame.time_s === 42.5 && s.motion === 'route' && explorer.designer.table();",
+        Duration::from_secs(30),
+    );
+    assert_eq!(after, before);
+    assert_eq!(after["segment"][1]["radius_m"], json!(18.5));
+    let time_label = b.find("#time-label");
+    assert_eq!(b.text(&time_label), "t = 42.50 s");
+    drop(b);
+    assert!(served.interrupt().success());
+}
+
+#[test]
+fn designer_typing_fast_ends_showing_the_last_route_s_answer() {
+    let Some((chromium, driver)) =
+        browser_or_skip("designer_typing_fast_ends_showing_the_last_route_s_answer")
+    else {
+        return;
+    };
+    let served = Served::start(&[]);
+    let mut api = Client::new(served.address);
+    let mut b = Browser::start(&chromium, &driver, 1400, 1000);
+    open_page(&mut b, &served.url);
+    b.execute("explorer.loadExample('built-in:figure-eight');", json!([]));
+    wait_for_current_perform(&mut b);
+    // 20 changes in about a second: each keystroke below is one input event.
+    let field = b.find("#seg-1-length_m");
+    b.click(&field);
+    b.send_keys(&field, "\u{E009}a\u{E009}2");
+    let start = std::time::Instant::now();
+    for k in 0..10 {
+        b.send_keys(&field, &format!("{}", k % 9 + 1));
+        b.send_keys(&field, "\u{E003}");
+        std::thread::sleep(Duration::from_millis(30));
+    }
+    b.send_keys(&field, "5");
+    let typed_in = start.elapsed();
+    eprintln!("21 changes typed in {typed_in:?}");
+    let last = b.execute("return explorer.designer.table();", json!([]));
+    assert_eq!(last["segment"][0]["length_m"], json!(25));
+    let shown = wait_for_current_perform(&mut b);
+    let expected = api
+        .post_json("/api/perform", &json!({ "config": { "route": last } }))
+        .unwrap()
+        .json();
+    assert_eq!(shown["length_m"], expected["length_m"]);
+    assert_eq!(shown["contacts"], expected["contacts"]);
+    // Nothing older arrives afterwards.
+    std::thread::sleep(Duration::from_secs(2));
+    let still = b.execute(
+        "return [document.getElementById('perform-summary').dataset.route === JSON.stringify(explorer.designer.table()), explorer.state.perform.value.length_m, explorer.state.preview.length_m];",
+        json!([]),
+    );
+    assert_eq!(still[0], json!(true));
+    assert_eq!(still[1], expected["length_m"]);
+    assert_eq!(still[2], expected["length_m"]);
+    drop(b);
+    assert!(served.interrupt().success());
+}

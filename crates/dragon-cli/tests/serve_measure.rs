@@ -179,3 +179,141 @@ fn explorer_without_a_cjk_font_screenshot() {
     std::fs::write(&out, b.screenshot()).unwrap();
     eprintln!("wrote {}", out.display());
 }
+
+/// The figure-eight of the designer tests, loaded from the page's examples.
+fn designer_with_figure_eight(b: &mut Browser) {
+    b.execute("explorer.loadExample('built-in:figure-eight');", json!([]));
+    b.wait_for(
+        "const s = explorer.state; return s.perform && s.perform.route === JSON.stringify(s.config.route) && s.frame;",
+        Duration::from_secs(120),
+    );
+}
+
+#[test]
+#[ignore = "writes docs/designer.png; run by hand"]
+fn designer_screenshot() {
+    let Some((_served, mut b)) = open(1440, 1000) else {
+        return;
+    };
+    designer_with_figure_eight(&mut b);
+    b.execute(
+        "const w = document.getElementById('venue-width'), d = document.getElementById('venue-depth');
+         w.value = '60'; d.value = '45'; w.dispatchEvent(new Event('input')); d.dispatchEvent(new Event('input'));
+         const p = explorer.state.perform.value; explorer.setTime(p.contacts.length ? p.contacts[0].from_s + 0.5 : p.time_s[0] + 60);
+         document.getElementById('fit').click();",
+        json!([]),
+    );
+    b.wait_for(
+        "const s = explorer.state; return s.frame && Math.abs(s.frame.time_s - s.time_s) < 1e-9;",
+        Duration::from_secs(10),
+    );
+    std::thread::sleep(Duration::from_millis(500));
+    let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/designer.png");
+    std::fs::write(&out, b.screenshot()).unwrap();
+    eprintln!("wrote {}", out.display());
+}
+
+/// A 400-bench dragon on a 1 km route: out 400 m, a U-turn of 20 m radius, back 400 m, a
+/// quarter turn and 137.2 m on (1,000.0 m in all, to 0.1 m).
+const KILOMETRE_ROUTE: &str = r#"[dragon]
+benches = 400
+
+[route]
+head_speed_m_s = 1.0
+
+[[route.segment]]
+kind = "line"
+length_m = 400
+
+[[route.segment]]
+kind = "arc"
+radius_m = 20
+angle_deg = 180
+turn = "left"
+
+[[route.segment]]
+kind = "line"
+length_m = 400
+
+[[route.segment]]
+kind = "arc"
+radius_m = 20
+angle_deg = 90
+turn = "right"
+
+[[route.segment]]
+kind = "line"
+length_m = 105.8
+"#;
+
+#[test]
+#[ignore = "a measurement; run by hand"]
+fn designer_fps_playing_400_benches_on_a_kilometre() {
+    let Some((_served, mut b)) = open(1280, 800) else {
+        return;
+    };
+    b.script_timeout(60_000);
+    b.execute(
+        "document.getElementById('auto-answers').checked = false;
+         document.getElementById('route-toml').value = arguments[0];
+         document.getElementById('route-apply').click();",
+        json!([KILOMETRE_ROUTE]),
+    );
+    let length = b.wait_for(
+        "const s = explorer.state; return s.info && s.info.benches === 400 && s.frame && s.frame.x_m.length === 401 && s.preview && s.preview.length_m;",
+        Duration::from_secs(120),
+    );
+    eprintln!("route length {length} m");
+    b.execute("explorer.setPlaying(true);", json!([]));
+    let r = b.execute_async(
+        "const done = arguments[0]; explorer.measureFps(5000).then(done);",
+        json!([]),
+    );
+    eprintln!("page while playing 400 benches on a 1 km route at 10x for 5 s: {r}");
+    let fps = r["fps"].as_f64().unwrap();
+    assert!(fps >= 50.0, "{fps} frames per second");
+}
+
+#[test]
+#[ignore = "a measurement; run by hand"]
+fn designer_keystroke_to_redraw_and_to_perform() {
+    let Some((_served, mut b)) = open(1440, 1000) else {
+        return;
+    };
+    b.script_timeout(120_000);
+    b.execute(
+        "document.getElementById('auto-answers').checked = false; explorer.loadExample('built-in:contest');",
+        json!([]),
+    );
+    b.wait_for(
+        "const s = explorer.state; return s.perform && s.perform.route === JSON.stringify(s.config.route);",
+        Duration::from_secs(120),
+    );
+    // Each round types one keystroke into the S-turn's ratio and waits for both answers.
+    let r = b.execute_async(
+        r#"const done = arguments[0];
+           const input = document.getElementById('seg-2-ratio');
+           const values = ['2.1', '1.9', '2.2', '1.8', '2.0', '2.3', '1.7', '2.05', '1.95', '2.15'];
+           const redraw = [], perform = [];
+           let k = 0;
+           function round() {
+             if (k === values.length) { done({ redraw, perform }); return; }
+             const s = explorer.state;
+             const v0 = s.previewVersion, p0 = s.performVersion;
+             input.value = values[k++];
+             const t0 = performance.now();
+             input.dispatchEvent(new Event('input', { bubbles: true }));
+             (function wait() {
+               if (s.previewVersion > v0 && s.timings.previewShownAt > t0 && !redraw[k - 1]) redraw[k - 1] = s.timings.previewShownAt - t0;
+               if (s.performVersion > p0 && s.perform.route === JSON.stringify(s.config.route) && s.config.route.segment[1].ratio === Number(values[k - 1])) {
+                 perform[k - 1] = s.timings.performShownAt - t0;
+                 setTimeout(round, 200);
+               } else requestAnimationFrame(wait);
+             })();
+           }
+           round();"#,
+        json!([]),
+    );
+    eprintln!("contest route, keystroke to redraw (ms): {}", r["redraw"]);
+    eprintln!("contest route, keystroke to perform shown (ms): {}", r["perform"]);
+}

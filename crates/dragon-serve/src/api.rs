@@ -7,12 +7,13 @@
 //! one request (too many benches or frames) with another 4xx that says which limit. Nothing
 //! here panics on input, and nothing touches the file system.
 
+use dragon_answers::{Question, Quiet, RoutePreviewQuestion};
 use dragon_io::Config;
 use serde_json::{Value, json};
 
 use crate::endpoint::Endpoint;
 pub use crate::error::ApiError;
-use crate::formation;
+use crate::{floor_plan, formation};
 pub use crate::limits::Limits;
 
 /// What a successful answer carries.
@@ -97,6 +98,20 @@ impl Api {
                     body: formation::workbook(&config, request)?,
                 })
             }
+            Endpoint::Route => {
+                let config = self.config(&with_route(request)?)?;
+                let preview = RoutePreviewQuestion::default().solve(&config, &Quiet)?;
+                let body = serde_json::to_vec(&preview).map_err(|e| ApiError::failure(e.to_string()))?;
+                Ok(Reply::json_bytes(body))
+            }
+            Endpoint::FloorPlan => {
+                let config = self.config(request)?;
+                Ok(Reply {
+                    status: 200,
+                    content_type: floor_plan::PDF,
+                    body: floor_plan::floor_plan_pdf(&config, request)?,
+                })
+            }
             Endpoint::Document(asked) => {
                 let config = self.config(request)?;
                 Ok(Reply::json(&asked.document(&config)?))
@@ -140,6 +155,33 @@ pub fn no_such_endpoint(name: &str) -> ApiError {
 pub fn config_from_request(request: &Value) -> Result<Config, ApiError> {
     let value = request.get("config").unwrap_or(&Value::Null);
     Config::from_json(value).map_err(ApiError::from)
+}
+
+/// The request with its `route` (a `[route]` table as JSON, if given) laid over its
+/// `config`'s, as `dragon --route` lays a route file over `--config`: the route is replaced
+/// whole, the other tables kept.
+pub fn with_route(request: &Value) -> Result<Value, ApiError> {
+    let Some(route) = request.get("route").filter(|r| !r.is_null()) else {
+        return Ok(request.clone());
+    };
+    if !route.is_object() {
+        return Err(ApiError::input(format!(
+            "route: must be a [route] table (a JSON object), got {route}"
+        ))
+        .with_key("route"));
+    }
+    let mut config = match request.get("config") {
+        None | Some(Value::Null) => json!({}),
+        Some(c) if c.is_object() => c.clone(),
+        Some(other) => {
+            return Err(ApiError::input(format!(
+                "config: must be an object of configuration tables, got {other}"
+            ))
+            .with_key("config"));
+        }
+    };
+    config["route"] = route.clone();
+    Ok(json!({ "config": config }))
 }
 
 /// `POST /api/parse-toml` with `{ "toml": "..." }`: the configuration as JSON tables, after

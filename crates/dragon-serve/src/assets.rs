@@ -19,8 +19,20 @@ pub struct Asset {
 pub const INDEX_HTML: &str = include_str!("page/index.html");
 /// Its style sheet.
 pub const APP_CSS: &str = include_str!("page/app.css");
-/// Its script.
+/// Its main script, an ES module that imports the others.
 pub const APP_JS: &str = include_str!("page/app.js");
+/// The page's ES modules by their path, the main one first: the drawing module is the one
+/// `dragon animate`'s page inlines, so the drawing code exists once.
+pub const MODULES: [(&str, &str); 8] = [
+    ("/app.js", APP_JS),
+    ("/api.js", include_str!("page/api.js")),
+    ("/draw.js", dragon_plot::animate::DRAW_JS),
+    ("/colours.js", include_str!("page/colours.js")),
+    ("/label.js", include_str!("page/label.js")),
+    ("/designer.js", include_str!("page/designer.js")),
+    ("/examples.js", include_str!("page/examples.js")),
+    ("/toml.js", include_str!("page/toml.js")),
+];
 /// The CJK subset font, WOFF2.
 pub const CJK_FONT_WOFF2: &[u8] = include_bytes!("page/fonts/wqy-microhei-subset.woff2");
 /// The characters the font holds, one a line, as `scripts/subset-font.sh` gathered them.
@@ -31,7 +43,10 @@ pub fn find(path: &str) -> Option<Asset> {
     let (content_type, body) = match path {
         "/" | "/index.html" => ("text/html; charset=utf-8", INDEX_HTML.as_bytes()),
         "/app.css" => ("text/css; charset=utf-8", APP_CSS.as_bytes()),
-        "/app.js" => ("text/javascript; charset=utf-8", APP_JS.as_bytes()),
+        path if path.ends_with(".js") => {
+            let (_, text) = MODULES.iter().find(|(p, _)| *p == path)?;
+            ("text/javascript; charset=utf-8", text.as_bytes())
+        }
         "/cjk.woff2" => ("font/woff2", CJK_FONT_WOFF2),
         "/favicon.ico" => ("image/svg+xml", FAVICON.as_bytes()),
         _ => return None,
@@ -60,7 +75,9 @@ mod tests {
         let mut shown = String::new();
         shown.push_str(INDEX_HTML);
         shown.push_str(APP_CSS);
-        shown.push_str(APP_JS);
+        for (_, text) in MODULES {
+            shown.push_str(text);
+        }
         // Every naming case: the head, body benches, the tail and the tail's rear handle.
         let dragon = dragon_io::Config::default()
             .dragon()
@@ -84,6 +101,18 @@ mod tests {
             unused.is_empty(),
             "run scripts/subset-font.sh: the embedded font holds {unused:?}, which nothing shows"
         );
+    }
+
+    #[test]
+    fn every_module_the_page_imports_is_served() {
+        for (path, text) in MODULES {
+            for line in text.lines().filter(|l| l.starts_with("import ")) {
+                let from = line.split('"').nth(1).expect("a quoted module path");
+                let served = find(from.trim_start_matches('.')).unwrap_or_else(|| panic!("{path} imports {from}, not served"));
+                assert_eq!(served.content_type, "text/javascript; charset=utf-8");
+            }
+        }
+        assert!(INDEX_HTML.contains(r#"<script type="module" src="/app.js">"#));
     }
 
     #[test]

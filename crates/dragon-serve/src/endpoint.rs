@@ -14,11 +14,15 @@ pub enum Endpoint {
     Motion,
     /// The first contact to mark.
     FirstContact,
+    /// The route itself, for the designer's live preview.
+    Route,
     /// A question's document, `dragon <name> --json` without `files`: every question the
     /// answers layer has a document for, under its own name.
     Document(Asked),
     /// The result workbooks.
     Workbook,
+    /// The floor plan's PDF.
+    FloorPlan,
     /// A configuration file's text as JSON tables.
     ParseToml,
     /// The configuration the page starts from.
@@ -38,12 +42,13 @@ pub enum Class {
 
 impl Endpoint {
     /// Every endpoint, in the order the "no such endpoint" message lists them: the page's
-    /// three, every question document of the answers layer, then the helpers.
+    /// four, every question document of the answers layer, then the helpers.
     pub fn all() -> Vec<Endpoint> {
-        let mut all = vec![Self::Formation, Self::Motion, Self::FirstContact];
+        let mut all = vec![Self::Formation, Self::Motion, Self::FirstContact, Self::Route];
         all.extend(Asked::ALL.map(Self::Document));
         all.extend([
             Self::Workbook,
+            Self::FloorPlan,
             Self::ParseToml,
             Self::InitialConfig,
             Self::Examples,
@@ -57,8 +62,10 @@ impl Endpoint {
             Self::Formation => "formation",
             Self::Motion => "motion",
             Self::FirstContact => "first-contact",
+            Self::Route => "route",
             Self::Document(asked) => asked.name(),
             Self::Workbook => "workbook",
+            Self::FloorPlan => "floor-plan",
             Self::ParseToml => "parse-toml",
             Self::InitialConfig => "initial-config",
             Self::Examples => "examples",
@@ -77,7 +84,7 @@ impl Endpoint {
 
     /// Its class.
     pub fn class(self) -> Class {
-        if self.is_document() || matches!(self, Self::FirstContact | Self::Workbook) {
+        if self.is_document() || matches!(self, Self::FirstContact | Self::Workbook | Self::FloorPlan) {
             Class::Slow
         } else {
             Class::Fast
@@ -106,9 +113,11 @@ mod tests {
         assert_eq!(Endpoint::parse("nope"), None);
         assert_eq!(
             Endpoint::list(),
-            "formation, motion, first-contact, collide, min-pitch, turn, max-speed, perform, tempo, workbook, parse-toml, initial-config, examples"
+            "formation, motion, first-contact, route, collide, min-pitch, turn, max-speed, perform, tempo, workbook, floor-plan, parse-toml, initial-config, examples"
         );
         assert_eq!(Endpoint::Formation.class(), Class::Fast);
         assert_eq!(Endpoint::Workbook.class(), Class::Slow);
+        assert_eq!(Endpoint::Route.class(), Class::Fast);
+        assert_eq!(Endpoint::FloorPlan.class(), Class::Slow);
     }
 }

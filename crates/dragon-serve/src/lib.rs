@@ -17,6 +17,7 @@ pub mod connections;
 pub mod endpoint;
 pub mod error;
 pub mod flight;
+pub mod floor_plan;
 pub mod formation;
 pub mod host;
 pub mod json;

@@ -1,6 +1,8 @@
 //! The self-contained HTML page: one file with a canvas, the sampled performance embedded
 //! (positions as base64 float32, speed levels as bytes), play/pause, a time slider, benches
-//! coloured by speed and contacts highlighted. It needs no network and no other file.
+//! coloured by speed and contacts highlighted. It needs no network and no other file. The
+//! drawing itself is [`DRAW_JS`], the module the explorer of `dragon serve` draws with too,
+//! inlined here.
 //!
 //! The title comes first, then the controls, the colour legend and the canvas. The canvas
 //! takes the window's width (and no more height than the window has below the controls),
@@ -223,6 +225,12 @@ fn data_json(perf: &Animation, options: &HtmlOptions) -> String {
     s
 }
 
+/// The drawing module the page shares with the explorer of `dragon serve`: bench outlines,
+/// the route, marks and boxes on a canvas. The page inlines it ahead of [`SCRIPT`] in one
+/// module script, so the file still needs no other.
+pub const DRAW_JS: &str = include_str!("draw.js");
+
+/// The page's own script: the embedded frames decoded, laid out and played.
 const SCRIPT: &str = r##"
 (function () {
   "use strict";
@@ -249,8 +257,7 @@ const SCRIPT: &str = r##"
   // The canvas spans the window's width, at the preferred shape but no taller than the
   // window below the controls; the world box is refitted to it, centred, as View::fit does.
   let V = D.view, W = D.canvas[0], HT = D.canvas[1];
-  const X = (x) => V.ox + V.s * x, Y = (y) => V.oy - V.s * y;
-  function layout() {
+    function layout() {
     const w = Math.max(200, document.documentElement.clientWidth);
     const room = window.innerHeight - cv.getBoundingClientRect().top - 4;
     const h = Math.max(200, Math.min(w * D.canvas[1] / D.canvas[0], room));
@@ -270,18 +277,12 @@ const SCRIPT: &str = r##"
     const r = cv.getBoundingClientRect();
     cv.dataset.view = JSON.stringify({ left: r.left + window.scrollX, top: r.top + window.scrollY, w: w, h: h, ox: V.ox, oy: V.oy, s: V.s });
   }
-  function bench(f, b) {
-    const i = 2 * (f * H + b);
-    const fx = pos[i], fy = pos[i + 1], rx = pos[i + 2], ry = pos[i + 3];
-    const k = b === 0 ? 0 : 1, L = D.spacing[k], hl = D.board[k] / 2, hw = D.width / 2;
-    const ux = (fx - rx) / L, uy = (fy - ry) / L, nx = -uy, ny = ux;
-    const cx = (fx + rx) / 2, cy = (fy + ry) / 2;
-    ctx.beginPath();
-    ctx.moveTo(X(cx + ux * hl + nx * hw), Y(cy + uy * hl + ny * hw));
-    ctx.lineTo(X(cx - ux * hl + nx * hw), Y(cy - uy * hl + ny * hw));
-    ctx.lineTo(X(cx - ux * hl - nx * hw), Y(cy - uy * hl - ny * hw));
-    ctx.lineTo(X(cx + ux * hl - nx * hw), Y(cy + uy * hl - ny * hw));
-    ctx.closePath();
+  // Bench b's board at the frame being drawn, for the shared drawing module.
+  const overhang = [(D.board[0] - D.spacing[0]) / 2, (D.board[1] - D.spacing[1]) / 2];
+  let shown = 0;
+  function outline(b) {
+    const i = 2 * (shown * H + b);
+    return benchOutline(pos[i], pos[i + 1], pos[i + 2], pos[i + 3], overhang[b === 0 ? 0 : 1], D.width / 2);
   }
   const slider = document.getElementById("slider");
   const button = document.getElementById("play");
@@ -291,50 +292,20 @@ const SCRIPT: &str = r##"
   function draw(f) {
     ctx.fillStyle = "#ffffff";
     ctx.fillRect(0, 0, W, HT);
-    ctx.lineWidth = 1.2;
-    ctx.strokeStyle = D.pathColour;
-    ctx.beginPath();
-    for (let i = 0; i < path.length; i += 2) {
-      if (i === 0) ctx.moveTo(X(path[i]), Y(path[i + 1]));
-      else ctx.lineTo(X(path[i]), Y(path[i + 1]));
-    }
-    ctx.stroke();
-    if (D.circle !== null) {
-      ctx.setLineDash([6, 5]);
-      ctx.strokeStyle = D.ink;
-      ctx.beginPath();
-      ctx.arc(X(0), Y(0), D.circle * V.s, 0, 2 * Math.PI);
-      ctx.stroke();
-      ctx.setLineDash([]);
-    }
+    strokePolyline(ctx, V, path, D.pathColour, 1.2);
+    if (D.circle !== null) strokeCircle(ctx, V, 0, 0, D.circle, D.ink, 1.2, [6, 5]);
     const cs = contacts.get(f) || [];
     const hit = new Set();
     for (const c of cs) { hit.add(c[1]); hit.add(c[2]); }
-    ctx.lineWidth = 0.8;
-    for (let b = B - 1; b >= 0; b--) {
-      bench(f, b);
-      const k = level[f * B + b];
-      ctx.fillStyle = hit.has(b) ? D.mark : D.levels[k];
-      ctx.fill();
-      ctx.strokeStyle = hit.has(b) ? D.markEdge : D.edges[k];
-      ctx.stroke();
-    }
-    ctx.lineWidth = 2;
-    ctx.strokeStyle = D.ink;
-    bench(f, 0);
-    ctx.stroke();
-    ctx.fillStyle = D.ink;
-    ctx.beginPath();
-    ctx.arc(X(pos[2 * f * H]), Y(pos[2 * f * H + 1]), 3.5, 0, 2 * Math.PI);
-    ctx.fill();
+    shown = f;
+    drawBenches(ctx, V, B, outline,
+      (b) => (hit.has(b) ? D.mark : D.levels[level[f * B + b]]),
+      (b) => (hit.has(b) ? D.markEdge : D.edges[level[f * B + b]]), 0.8);
+    outlineBenches(ctx, V, [0], outline, D.ink, 2);
+    markPoint(ctx, V, pos[2 * f * H], pos[2 * f * H + 1], 3.5, D.ink);
     for (const c of cs) {
-      ctx.strokeStyle = D.ink;
-      bench(f, c[1]); ctx.stroke();
-      bench(f, c[2]); ctx.stroke();
-      ctx.strokeStyle = D.mark;
-      ctx.beginPath();
-      ctx.arc(X(c[3]), Y(c[4]), 9, 0, 2 * Math.PI);
-      ctx.stroke();
+      outlineBenches(ctx, V, [c[1], c[2]], outline, D.ink, 2);
+      markPoint(ctx, V, c[3], c[4], 9, null, D.mark);
     }
     timeEl.textContent = "t = " + D.times[f].toFixed(1) + " s";
     let info = D.labels.fastest + ": " + D.vmax[f].toFixed(3) + " m/s";
@@ -443,7 +414,8 @@ h1 {{ font-size: 18px; font-weight: bold; margin: 0; padding: 8px 10px 2px; }}
 {legend}
 <canvas id="canvas" width="{w}" height="{h}"></canvas>
 <script id="data" type="application/json">{data}</script>
-<script>{SCRIPT}</script>
+<script type="module">{DRAW_JS}
+{SCRIPT}</script>
 </body>
 </html>
 "##,

@@ -21,7 +21,7 @@ use crate::geometry::Bounds;
 use crate::lang::Lang;
 
 pub use self::animated_gif::{GifFrames, GifOptions, gif_bytes, gif_pixel, write_gif};
-pub use self::html::{HtmlOptions, html_page, write_html};
+pub use self::html::{DRAW_JS, HtmlOptions, html_page, write_html};
 pub use self::speed_scale::{KNEE_REL, SpeedScale, Tick, percent};
 pub use self::view::View;
 

@@ -1,0 +1,78 @@
+//! `POST /api/floor-plan`: the floor plan of the route in force as the one-page PDF that
+//! `dragon floor-plan` writes (`floor-plan.pdf`), built in memory from the same performance,
+//! analysis and sheet, with the sheet's defaults (a stake every metre, 1 m of clearance, A3,
+//! English labels). The request may choose `paper` and `clearance_m`.
+
+use dragon_answers::{PerformQuestion, Question, Quiet};
+use dragon_floor::{FloorPlan, Paper, PlanOptions};
+use dragon_io::Config;
+use dragon_plot::{Lang, Theme};
+use serde_json::Value;
+
+use crate::error::ApiError;
+
+/// The `Content-Type` of a PDF.
+pub const PDF: &str = "application/pdf";
+
+/// The plan's options from the request: `paper` (`a4` … `a1`, default `a3`) and `clearance_m`
+/// (default 1), checked before any work.
+fn options(config: &Config, request: &Value) -> Result<PlanOptions, ApiError> {
+    let paper = match request.get("paper") {
+        None | Some(Value::Null) => Paper::parse("a3").expect("a3 is a paper"),
+        Some(Value::String(name)) => Paper::parse(name).ok_or_else(|| {
+            ApiError::input(format!(
+                "paper: must be \"a4\", \"a3\", \"a2\" or \"a1\", got \"{name}\""
+            ))
+            .with_key("paper")
+        })?,
+        Some(other) => {
+            return Err(ApiError::input(format!(
+                "paper: must be \"a4\", \"a3\", \"a2\" or \"a1\", got {other}"
+            ))
+            .with_key("paper"));
+        }
+    };
+    let clearance_m = match request.get("clearance_m") {
+        None | Some(Value::Null) => 1.0,
+        Some(v) => match v.as_f64() {
+            Some(c) if c.is_finite() && c >= 0.0 => c,
+            _ => {
+                return Err(ApiError::input(format!(
+                    "clearance_m: must be a finite number ≥ 0, got {v}"
+                ))
+                .with_key("clearance_m"));
+            }
+        },
+    };
+    if let Some(format) = request.get("format")
+        && format != "pdf"
+    {
+        return Err(ApiError::input(format!(
+            "format: the floor plan is answered as \"pdf\", got {format}"
+        ))
+        .with_key("format"));
+    }
+    Ok(PlanOptions {
+        station_m: 1.0,
+        label_every: 5,
+        clearance_m,
+        paper,
+        route_name: config
+            .route_config()
+            .name
+            .unwrap_or_else(|| "route".into()),
+        generated: dragon_floor::today_utc(),
+    })
+}
+
+/// The floor plan's PDF for `config`.
+pub fn floor_plan_pdf(config: &Config, request: &Value) -> Result<Vec<u8>, ApiError> {
+    let options = options(config, request)?;
+    let answer = PerformQuestion.solve(config, &Quiet)?;
+    let theme = Theme::new(Lang::En).map_err(|e| ApiError::failure(e.to_string()))?;
+    let plan = FloorPlan::new(&answer.performance, &answer.report, options)
+        .map_err(|e| ApiError::input(e.to_string()))?;
+    let svg = dragon_floor::sheet_svg(&plan, Lang::En, theme.font);
+    dragon_floor::svg_to_pdf(&svg, &theme.font.family, theme.font.data)
+        .map_err(|e| ApiError::failure(e.to_string()))
+}

@@ -1,0 +1,75 @@
+// Handle speeds as colours, and the legend that states the scale.
+//
+// Linear on each side of the head's speed, out to the slowest and fastest handle of the
+// formation shown (rounded outwards to two figures, changed only when the speeds leave the
+// scale or shrink to under 40 % of it), so that the 0.1 % spread along a coiling chain is
+// as clear as the 60 % of a tight turn. Slower than the head: yellow → green → blue;
+// faster: purples.
+
+const SLOW = [[250, 250, 240], [237, 248, 177], [199, 233, 180], [127, 205, 187], [65, 182, 196], [29, 145, 192], [34, 94, 168], [12, 44, 132]];
+const FAST = [[250, 250, 240], [239, 237, 245], [218, 218, 235], [188, 189, 220], [158, 154, 200], [128, 125, 186], [106, 81, 163], [74, 20, 134]];
+const scale = { lo: 0.999, head: 1, hi: 1 };
+
+function niceUp(x) {
+  if (!(x > 0)) return 0;
+  const decade = Math.pow(10, Math.floor(Math.log10(x)));
+  const m = [1, 1.2, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10].find((k) => k * decade >= x * (1 - 1e-12));
+  return m * decade;
+}
+
+/** Refit the scale to a frame's speeds about the head speed `v`, redrawing the legend. */
+export function updateScale(v, speeds) {
+  let lo = v, hi = v;
+  for (const s of speeds) if (Number.isFinite(s)) { lo = Math.min(lo, s); hi = Math.max(hi, s); }
+  const below = v - lo, above = hi - v;
+  const needed = Math.max(below, above);
+  const current = Math.max(scale.head - scale.lo, scale.hi - scale.head);
+  const outside = scale.head !== v || lo < scale.lo || hi > scale.hi;
+  if (!outside && needed >= 0.4 * current) return;
+  const floor = 1e-6 * v;
+  scale.head = v;
+  scale.lo = below > floor ? v - niceUp(below) : v;
+  scale.hi = above > floor ? v + niceUp(above) : v;
+  if (scale.lo === v && scale.hi === v) scale.lo = v - floor;
+  drawLegend();
+}
+
+function ramp(stops, f) {
+  const x = Math.min(Math.max(f, 0), 1) * (stops.length - 1);
+  const i = Math.min(Math.floor(x), stops.length - 2);
+  const t = x - i;
+  const a = stops[i], b = stops[i + 1];
+  return `rgb(${Math.round(a[0] + (b[0] - a[0]) * t)},${Math.round(a[1] + (b[1] - a[1]) * t)},${Math.round(a[2] + (b[2] - a[2]) * t)})`;
+}
+
+/** The colour of a speed on the current scale. */
+export function speedColour(speed) {
+  const v = scale.head;
+  if (speed < v) return ramp(SLOW, (v - speed) / (v - scale.lo || 1));
+  return ramp(FAST, (speed - v) / (scale.hi - v || 1));
+}
+
+/** Draw the legend's colour bar and its ticks. */
+export function drawLegend() {
+  const bar = document.getElementById("legend-bar");
+  const g = bar.getContext("2d");
+  const { lo, head, hi } = scale;
+  for (let x = 0; x < bar.width; x++) {
+    g.fillStyle = speedColour(lo + ((hi - lo) * (x + 0.5)) / bar.width);
+    g.fillRect(x, 0, 1, bar.height);
+  }
+  const ticks = document.getElementById("legend-ticks");
+  ticks.innerHTML = "";
+  const decimals = Math.min(8, Math.max(2, Math.ceil(-Math.log10((hi - lo) / 20))));
+  const values = [lo, head, hi];
+  if (head - lo > 0) values.push((lo + head) / 2);
+  if (hi - head > 0) values.push((head + hi) / 2);
+  for (const value of [...new Set(values)]) {
+    const span = document.createElement("span");
+    const at = (value - lo) / (hi - lo);
+    span.style.left = `${at * 100}%`;
+    span.style.transform = at <= 0 ? "none" : at >= 1 ? "translateX(-100%)" : "translateX(-50%)";
+    span.textContent = value.toFixed(decimals);
+    ticks.appendChild(span);
+  }
+}
