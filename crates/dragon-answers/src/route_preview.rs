@@ -119,13 +119,22 @@ pub fn preview(route: &Route, described: &[DescribedSegment], flatness: &Flatnes
             .map(|k| (k, 1, route.segments()[k].kind_name()))
             .collect()
     } else {
-        described.iter().map(|d| (d.first, d.count, d.kind)).collect()
+        described
+            .iter()
+            .map(|d| (d.first, d.count, d.kind))
+            .collect()
     };
     let segments: Vec<SegmentPreview> = groups
         .iter()
         .map(|&(first, count, kind)| {
-            let (a, b) = (&route.segments()[first], &route.segments()[first + count - 1]);
-            let (from, to) = (route.segment_start_m(first), route.segment_end_m(first + count - 1));
+            let (a, b) = (
+                &route.segments()[first],
+                &route.segments()[first + count - 1],
+            );
+            let (from, to) = (
+                route.segment_start_m(first),
+                route.segment_end_m(first + count - 1),
+            );
             SegmentPreview {
                 kind,
                 length_m: to - from,
@@ -207,11 +216,17 @@ turn = "right"
     #[test]
     fn the_preview_has_perform_s_length_and_segments_and_its_path_ends_at_the_route_s_ends() {
         let config = figure_eight();
-        let p = RoutePreviewQuestion::default().solve(&config, &Quiet).unwrap();
+        let p = RoutePreviewQuestion::default()
+            .solve(&config, &Quiet)
+            .unwrap();
         let perform = document(&PerformQuestion.solve(&config, &Quiet).unwrap()).unwrap();
         assert_eq!(p.length_m, perform["length_m"].as_f64().unwrap());
         assert_eq!(p.segments.len(), 4);
-        for (s, d) in p.segments.iter().zip(perform["segments"].as_array().unwrap()) {
+        for (s, d) in p
+            .segments
+            .iter()
+            .zip(perform["segments"].as_array().unwrap())
+        {
             assert_eq!(s.kind, d["kind"]);
             assert_eq!(s.length_m, d["length_m"].as_f64().unwrap());
             assert_eq!(s.start.x_m, d["start"]["x_m"].as_f64().unwrap());

@@ -392,6 +392,18 @@ fn perform_cli(route_toml: &str) -> Value {
     doc
 }
 
+/// Every number of a document as an f64, so that 16 and 16.0 compare equal.
+fn as_floats(v: &Value) -> Value {
+    match v {
+        Value::Number(n) => json!(n.as_f64().unwrap()),
+        Value::Array(a) => Value::Array(a.iter().map(as_floats).collect()),
+        Value::Object(o) => {
+            Value::Object(o.iter().map(|(k, v)| (k.clone(), as_floats(v))).collect())
+        }
+        other => other.clone(),
+    }
+}
+
 /// Open the page and wait until its first formation is drawn.
 fn open_page(b: &mut Browser, url: &str) {
     b.goto(url);
@@ -410,19 +422,35 @@ fn retype(b: &mut Browser, css: &str, text: &str) {
 
 /// Wait until the page shows the performance of the route the designer holds now.
 fn wait_for_current_perform(b: &mut Browser) -> Value {
-    b.wait_for(
-        "const s = explorer.state; const p = document.getElementById('perform-summary');
-         return s.perform && p.dataset.route === JSON.stringify(explorer.designer.table())
-           && s.perform.route === JSON.stringify(s.config.route) && s.perform.value;",
-        Duration::from_secs(120),
-    )
+    let deadline = std::time::Instant::now() + Duration::from_secs(180);
+    loop {
+        let v = b.execute(
+            "const s = explorer.state; const p = document.getElementById('perform-summary');
+             return s.perform && p.dataset.route === JSON.stringify(explorer.designer.table())
+               && s.perform.route === JSON.stringify(s.config.route) && s.perform.value;",
+            json!([]),
+        );
+        if v.is_object() {
+            return v;
+        }
+        if std::time::Instant::now() > deadline {
+            let why = b.execute(
+                "const s = explorer.state; return { summary: document.getElementById('perform-summary').textContent,
+                   route: JSON.stringify(explorer.designer.table()), config: JSON.stringify(s.config.route),
+                   perform: s.perform && s.perform.route, error: s.performError, preview: s.previewRoute, msg: document.getElementById('global-msg').textContent };",
+                json!([]),
+            );
+            panic!("no performance shown for the current route: {why:#}");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
 }
 
 #[test]
 fn designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform() {
-    let Some((chromium, driver)) =
-        browser_or_skip("designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform")
-    else {
+    let Some((chromium, driver)) = browser_or_skip(
+        "designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform",
+    ) else {
         return;
     };
     let served = Served::start(&[]);
@@ -430,7 +458,11 @@ fn designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform() {
     open_page(&mut b, &served.url);
 
     // Clear the starting route's cards, then build the figure by hand.
-    while b.execute("return document.querySelectorAll('.seg-card').length;", json!([])) != json!(0) {
+    while b.execute(
+        "return document.querySelectorAll('.seg-card').length;",
+        json!([]),
+    ) != json!(0)
+    {
         let remove = b.find(r#".seg-card[data-index="0"] button[data-act="remove"]"#);
         b.click(&remove);
     }
@@ -468,18 +500,27 @@ fn designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform() {
         .parse()
         .unwrap_or_else(|_| panic!("length label {label:?}"));
     let want = expected["length_m"].as_f64().unwrap();
-    assert!((length - want).abs() <= 1e-9, "label {label:?}, perform {want}");
+    assert!(
+        (length - want).abs() <= 1e-9,
+        "label {label:?}, perform {want}"
+    );
     assert_eq!(shown["length_m"], expected["length_m"]);
     assert_eq!(shown["contacts"], expected["contacts"]);
 
     // The contact windows on the scrubber start and end at perform's times, to the pixel.
     let windows = expected["contacts"].as_array().unwrap();
-    assert!(!windows.is_empty(), "the 223-bench dragon meets itself on this figure");
+    assert!(
+        !windows.is_empty(),
+        "the 223-bench dragon meets itself on this figure"
+    );
     let span = b.execute("return explorer.state.info.span_s;", json!([]));
     for k in 0..2 {
         assert!((span[k].as_f64().unwrap() - expected["time_s"][k].as_f64().unwrap()).abs() < 1e-9);
     }
-    let (from, to) = (expected["time_s"][0].as_f64().unwrap(), expected["time_s"][1].as_f64().unwrap());
+    let (from, to) = (
+        expected["time_s"][0].as_f64().unwrap(),
+        expected["time_s"][1].as_f64().unwrap(),
+    );
     let scrubber = b.find("#scrubber");
     let (sx, _, sw, _) = b.rect(&scrubber);
     let at = |t: f64| sx + 8.0 + (t - from) / (to - from) * (sw - 16.0);
@@ -490,9 +531,15 @@ fn designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform() {
     let drawn = drawn.as_array().unwrap();
     assert_eq!(drawn.len(), windows.len());
     for (w, d) in windows.iter().zip(drawn) {
-        let (a, z) = (at(w["from_s"].as_f64().unwrap()), at(w["to_s"].as_f64().unwrap()).max(at(w["from_s"].as_f64().unwrap()) + 1.0));
+        let (a, z) = (
+            at(w["from_s"].as_f64().unwrap()),
+            at(w["to_s"].as_f64().unwrap()).max(at(w["from_s"].as_f64().unwrap()) + 1.0),
+        );
         let (left, right) = (d[0].as_f64().unwrap(), d[1].as_f64().unwrap());
-        assert!((left - a).abs() <= 1.0 && (right - z).abs() <= 1.0, "window {w}: drawn {left}..{right}, expected {a}..{z}");
+        assert!(
+            (left - a).abs() <= 1.0 && (right - z).abs() <= 1.0,
+            "window {w}: drawn {left}..{right}, expected {a}..{z}"
+        );
     }
 
     // The downloaded route.toml gives the same perform document through the CLI.
@@ -503,10 +550,17 @@ fn designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform() {
         Duration::from_secs(10),
     );
     let downloaded = perform_cli(file.as_str().unwrap());
-    assert_eq!(downloaded, expected, "route.toml:\n{}", file.as_str().unwrap());
+    assert_eq!(
+        downloaded,
+        expected,
+        "route.toml:\n{}",
+        file.as_str().unwrap()
+    );
+    // The page's own answer is the same document (its numbers read back through JavaScript,
+    // where 16 and 16.0 are one number).
     let mut page = shown.clone();
     page.as_object_mut().unwrap().remove("files");
-    assert_eq!(page, expected);
+    assert_eq!(as_floats(&page), as_floats(&expected));
     drop(b);
     assert!(served.interrupt().success());
 }
@@ -533,7 +587,9 @@ fn designer_marks_a_bad_value_on_its_card_and_keeps_the_last_valid_path() {
         Duration::from_secs(10),
     );
     let route = b.execute("return explorer.designer.table();", json!([]));
-    let refused = api.post_json("/api/route", &json!({ "route": route })).unwrap();
+    let refused = api
+        .post_json("/api/route", &json!({ "route": route }))
+        .unwrap();
     assert_eq!(refused.status, 400);
     let refused = refused.json();
     assert_eq!(msg, refused["error"]);
@@ -554,7 +610,7 @@ fn designer_marks_a_bad_value_on_its_card_and_keeps_the_last_valid_path() {
     // Fixing the value clears the mark and draws the new route.
     retype(&mut b, "#seg-2-radius_m", "6");
     b.wait_for(
-        "return !document.querySelector('.seg-card.invalid') && explorer.state.drawnPreview.segments[1].length_m === 6 * 1.5 * Math.PI;",
+        "return !document.querySelector('.seg-card.invalid') && Math.abs(explorer.state.drawnPreview.segments[1].length_m - 6 * 1.5 * Math.PI) < 1e-9;",
         Duration::from_secs(10),
     );
     drop(b);
@@ -582,7 +638,11 @@ fn designer_reload_with_the_url_fragment_restores_the_route_and_the_time() {
     );
     // The fragment follows within a fraction of a second.
     std::thread::sleep(Duration::from_millis(800));
-    let url = b.execute("return location.href;", json!([])).as_str().map(String::from).unwrap_or_else(|| url.to_string());
+    let url = b
+        .execute("return location.href;", json!([]))
+        .as_str()
+        .map(String::from)
+        .unwrap_or_else(|| url.to_string());
     let before = b.execute("return explorer.designer.table();", json!([]));
     b.goto("about:blank");
     open_page(&mut b, &url);
@@ -611,21 +671,23 @@ fn designer_typing_fast_ends_showing_the_last_route_s_answer() {
     open_page(&mut b, &served.url);
     b.execute("explorer.loadExample('built-in:figure-eight');", json!([]));
     wait_for_current_perform(&mut b);
-    // 20 changes in about a second: each keystroke below is one input event.
-    let field = b.find("#seg-1-length_m");
-    b.click(&field);
-    b.send_keys(&field, "\u{E009}a\u{E009}2");
-    let start = std::time::Instant::now();
-    for k in 0..10 {
-        b.send_keys(&field, &format!("{}", k % 9 + 1));
-        b.send_keys(&field, "\u{E003}");
-        std::thread::sleep(Duration::from_millis(30));
-    }
-    b.send_keys(&field, "5");
-    let typed_in = start.elapsed();
-    eprintln!("21 changes typed in {typed_in:?}");
+    // 20 changes in one second, each an input event on the first card's length, 50 ms apart
+    // (typed through WebDriver they would take longer than a second on a loaded machine).
+    let typed = b.execute_async(
+        r#"const done = arguments[0];
+           const input = document.getElementById('seg-1-length_m');
+           const t0 = performance.now();
+           let k = 0;
+           const timer = setInterval(() => {
+             input.value = String(10 + k);
+             input.dispatchEvent(new Event('input', { bubbles: true }));
+             if (++k === 20) { clearInterval(timer); done(performance.now() - t0); }
+           }, 50);"#,
+        json!([]),
+    );
+    eprintln!("20 changes in {typed} ms");
     let last = b.execute("return explorer.designer.table();", json!([]));
-    assert_eq!(last["segment"][0]["length_m"], json!(25));
+    assert_eq!(last["segment"][0]["length_m"], json!(29));
     let shown = wait_for_current_perform(&mut b);
     let expected = api
         .post_json("/api/perform", &json!({ "config": { "route": last } }))

@@ -99,10 +99,7 @@ fn explorer_route_screenshot() {
     let Some((_served, mut b)) = open(1280, 800) else {
         return;
     };
-    b.execute(
-        "const s = document.getElementById('route-choice'); s.value = 'example:figure-eight.toml'; s.dispatchEvent(new Event('change'));",
-        json!([]),
-    );
+    b.execute("explorer.loadExample('file:figure-eight.toml');", json!([]));
     b.wait_for(
         "return explorer.state.info && explorer.state.info.benches === 50 && explorer.state.frame && explorer.state.frame.x_m.length === 51;",
         Duration::from_secs(30),
@@ -315,5 +312,8 @@ fn designer_keystroke_to_redraw_and_to_perform() {
         json!([]),
     );
     eprintln!("contest route, keystroke to redraw (ms): {}", r["redraw"]);
-    eprintln!("contest route, keystroke to perform shown (ms): {}", r["perform"]);
+    eprintln!(
+        "contest route, keystroke to perform shown (ms): {}",
+        r["perform"]
+    );
 }

@@ -13,8 +13,8 @@ use serde_json::{Value, json};
 
 use crate::endpoint::Endpoint;
 pub use crate::error::ApiError;
-use crate::{floor_plan, formation};
 pub use crate::limits::Limits;
+use crate::{floor_plan, formation};
 
 /// What a successful answer carries.
 #[derive(Clone, Debug, PartialEq)]
@@ -101,7 +101,8 @@ impl Api {
             Endpoint::Route => {
                 let config = self.config(&with_route(request)?)?;
                 let preview = RoutePreviewQuestion::default().solve(&config, &Quiet)?;
-                let body = serde_json::to_vec(&preview).map_err(|e| ApiError::failure(e.to_string()))?;
+                let body =
+                    serde_json::to_vec(&preview).map_err(|e| ApiError::failure(e.to_string()))?;
                 Ok(Reply::json_bytes(body))
             }
             Endpoint::FloorPlan => {

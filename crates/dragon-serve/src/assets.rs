@@ -108,7 +108,8 @@ mod tests {
         for (path, text) in MODULES {
             for line in text.lines().filter(|l| l.starts_with("import ")) {
                 let from = line.split('"').nth(1).expect("a quoted module path");
-                let served = find(from.trim_start_matches('.')).unwrap_or_else(|| panic!("{path} imports {from}, not served"));
+                let served = find(from.trim_start_matches('.'))
+                    .unwrap_or_else(|| panic!("{path} imports {from}, not served"));
                 assert_eq!(served.content_type, "text/javascript; charset=utf-8");
             }
         }

@@ -44,7 +44,12 @@ impl Endpoint {
     /// Every endpoint, in the order the "no such endpoint" message lists them: the page's
     /// four, every question document of the answers layer, then the helpers.
     pub fn all() -> Vec<Endpoint> {
-        let mut all = vec![Self::Formation, Self::Motion, Self::FirstContact, Self::Route];
+        let mut all = vec![
+            Self::Formation,
+            Self::Motion,
+            Self::FirstContact,
+            Self::Route,
+        ];
         all.extend(Asked::ALL.map(Self::Document));
         all.extend([
             Self::Workbook,
@@ -84,7 +89,9 @@ impl Endpoint {
 
     /// Its class.
     pub fn class(self) -> Class {
-        if self.is_document() || matches!(self, Self::FirstContact | Self::Workbook | Self::FloorPlan) {
+        if self.is_document()
+            || matches!(self, Self::FirstContact | Self::Workbook | Self::FloorPlan)
+        {
             Class::Slow
         } else {
             Class::Fast

@@ -57,10 +57,7 @@ fn options(config: &Config, request: &Value) -> Result<PlanOptions, ApiError> {
         label_every: 5,
         clearance_m,
         paper,
-        route_name: config
-            .route_config()
-            .name
-            .unwrap_or_else(|| "route".into()),
+        route_name: config.route_config().name.unwrap_or_else(|| "route".into()),
         generated: dragon_floor::today_utc(),
     })
 }

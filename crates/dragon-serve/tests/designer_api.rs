@@ -28,7 +28,10 @@ fn the_route_is_answered_with_perform_s_length_segments_and_a_path_through_its_j
     let running = serve(Limits::default());
     let mut c = Client::new(running.local_addr());
     let r = c
-        .post_json("/api/route", &json!({ "config": { "dragon": { "benches": 30 } }, "route": figure_eight() }))
+        .post_json(
+            "/api/route",
+            &json!({ "config": { "dragon": { "benches": 30 } }, "route": figure_eight() }),
+        )
         .unwrap();
     assert_eq!(r.status, 200);
     assert_eq!(r.header("content-type"), Some("application/json"));
@@ -51,12 +54,24 @@ fn the_route_is_answered_with_perform_s_length_segments_and_a_path_through_its_j
         }
     }
     // The figure closes where it began, and each join is a sample of the path.
-    let (xs, ys) = (route["path"]["x_m"].as_array().unwrap(), route["path"]["y_m"].as_array().unwrap());
+    let (xs, ys) = (
+        route["path"]["x_m"].as_array().unwrap(),
+        route["path"]["y_m"].as_array().unwrap(),
+    );
     assert_eq!(xs.len(), ys.len());
     let end = &segments[3]["end"];
-    assert!(end["x_m"].as_f64().unwrap().hypot(end["y_m"].as_f64().unwrap()) < 1e-9);
+    assert!(
+        end["x_m"]
+            .as_f64()
+            .unwrap()
+            .hypot(end["y_m"].as_f64().unwrap())
+            < 1e-9
+    );
     for j in route["joins"].as_array().unwrap() {
-        let (x, y) = (j["position"]["x_m"].as_f64().unwrap(), j["position"]["y_m"].as_f64().unwrap());
+        let (x, y) = (
+            j["position"]["x_m"].as_f64().unwrap(),
+            j["position"]["y_m"].as_f64().unwrap(),
+        );
         let nearest = xs
             .iter()
             .zip(ys)
@@ -65,14 +80,22 @@ fn the_route_is_answered_with_perform_s_length_segments_and_a_path_through_its_j
         assert!(nearest < 1e-9, "join {j} is {nearest} m from the path");
     }
     let b = &route["box"];
-    let (min_x, max_x) = (b["min_x_m"].as_f64().unwrap(), b["max_x_m"].as_f64().unwrap());
+    let (min_x, max_x) = (
+        b["min_x_m"].as_f64().unwrap(),
+        b["max_x_m"].as_f64().unwrap(),
+    );
     for x in xs {
         let x = x.as_f64().unwrap();
         assert!(min_x <= x && x <= max_x);
     }
     // Without a `route` the route in force is the configuration's, here the contest's.
     let contest = c.post_json("/api/route", &json!({})).unwrap().json();
-    let kinds: Vec<&str> = contest["segments"].as_array().unwrap().iter().map(|s| s["kind"].as_str().unwrap()).collect();
+    let kinds: Vec<&str> = contest["segments"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["kind"].as_str().unwrap())
+        .collect();
     assert_eq!(kinds, ["spiral_in", "s_turn", "spiral_out"]);
 }
 
@@ -82,20 +105,29 @@ fn a_bad_route_is_400_naming_the_segment_s_field() {
     let mut c = Client::new(running.local_addr());
     let mut route = figure_eight();
     route["segment"][1]["radius_m"] = json!(-8.0);
-    let r = c.post_json("/api/route", &json!({ "route": route })).unwrap();
+    let r = c
+        .post_json("/api/route", &json!({ "route": route }))
+        .unwrap();
     assert_eq!(r.status, 400);
     let body = r.json();
     assert_eq!(body["key"], json!("route.segment[2].radius_m"));
     assert!(
-        body["error"].as_str().unwrap().starts_with("route.segment[2].radius_m: "),
+        body["error"]
+            .as_str()
+            .unwrap()
+            .starts_with("route.segment[2].radius_m: "),
         "{body}"
     );
     let mut route = figure_eight();
     route["segment"][0]["length_m"] = json!("ten");
-    let r = c.post_json("/api/route", &json!({ "route": route })).unwrap();
+    let r = c
+        .post_json("/api/route", &json!({ "route": route }))
+        .unwrap();
     assert_eq!(r.status, 400);
     assert_eq!(r.json()["key"], json!("route.segment[1].length_m"));
-    let r = c.post_json("/api/route", &json!({ "route": [1, 2] })).unwrap();
+    let r = c
+        .post_json("/api/route", &json!({ "route": [1, 2] }))
+        .unwrap();
     assert_eq!(r.status, 400);
     assert_eq!(r.json()["key"], json!("route"));
     let r = c
@@ -110,19 +142,30 @@ fn the_floor_plan_is_a_pdf_and_bad_input_is_400_naming_its_key() {
     let running = serve(Limits::default());
     let mut c = Client::new(running.local_addr());
     let config = json!({ "dragon": { "benches": 20 }, "route": figure_eight() });
-    let r = c.post_json("/api/floor-plan", &json!({ "config": config })).unwrap();
+    let r = c
+        .post_json("/api/floor-plan", &json!({ "config": config }))
+        .unwrap();
     assert_eq!(r.status, 200, "{}", String::from_utf8_lossy(&r.body));
     assert_eq!(r.header("content-type"), Some("application/pdf"));
-    assert!(r.body.starts_with(b"%PDF-"), "{:?}", &r.body[..16.min(r.body.len())]);
+    assert!(
+        r.body.starts_with(b"%PDF-"),
+        "{:?}",
+        &r.body[..16.min(r.body.len())]
+    );
     assert!(r.body.len() > 10_000, "{} bytes", r.body.len());
     let r = c
-        .post_json("/api/floor-plan", &json!({ "config": config, "paper": "a0" }))
+        .post_json(
+            "/api/floor-plan",
+            &json!({ "config": config, "paper": "a0" }),
+        )
         .unwrap();
     assert_eq!(r.status, 400);
     assert_eq!(r.json()["key"], json!("paper"));
     let mut bad = config.clone();
     bad["route"]["segment"][2]["length_m"] = json!(0);
-    let r = c.post_json("/api/floor-plan", &json!({ "config": bad })).unwrap();
+    let r = c
+        .post_json("/api/floor-plan", &json!({ "config": bad }))
+        .unwrap();
     assert_eq!(r.status, 400);
     assert_eq!(r.json()["key"], json!("route.segment[3].length_m"));
 }

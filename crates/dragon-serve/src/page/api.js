@@ -62,8 +62,16 @@ export class Latest {
       const value = await post(endpoint, body, { ...options, signal: abort.signal });
       return seq === this.seq ? { seq, value } : null;
     } catch (error) {
-      return seq === this.seq && error.name !== "AbortError" ? { seq, error } : null;
+      // Aborted by a newer request: dropped; aborted by its own time limit: an error.
+      if (seq !== this.seq) return null;
+      if (error.name === "AbortError") error.message = `${endpoint}: no answer within ${(options.timeoutMs || 0) / 1000} s`;
+      return { seq, error };
     }
+  }
+
+  /** Whether `seq` is still the latest request. */
+  current(seq) {
+    return seq === this.seq;
   }
 
   /** Drop whatever is in flight. */

@@ -196,7 +196,9 @@ async function applyConfig(config, keepTime, restore) {
   else if (first || !sameMotion) fit();
   drawLegend();
   requestFrame(state.time_s);
-  findFirstContact();
+  // On a route the performance check finds the first contact too.
+  if (state.motion === "route") $("contact-mark").hidden = true;
+  else findFirstContact();
   placeTimeline();
   if (state.motion === "route") checkPerformance(config);
   if ($("auto-answers").checked && answersChanged) {
@@ -281,7 +283,15 @@ async function designChanged() {
 async function checkPerformance(config) {
   const route = JSON.stringify(config.route || null);
   $("perform-summary").classList.add("busy");
-  const r = await performs.run("perform", { config }, { timeoutMs: 60000 });
+  let r = null;
+  // A busy server (503) is asked again a moment later, as long as the route is still this one.
+  for (let attempt = 0; attempt < 6; attempt++) {
+    r = await performs.run("perform", { config }, { timeoutMs: 90000 });
+    if (!r || !r.error || r.error.status !== 503 || attempt === 5) break;
+    const seq = r.seq;
+    await new Promise((resolve) => setTimeout(resolve, 500 * (attempt + 1)));
+    if (!performs.current(seq)) return;
+  }
   if (!r) return;
   $("perform-summary").classList.remove("busy");
   if (r.error) {
@@ -291,6 +301,9 @@ async function checkPerformance(config) {
     state.perform = { route, value: r.value };
     state.performError = null;
     state.performVersion += 1;
+    // The perform document has the first contact: no second search for the mark.
+    state.firstContact = r.value.first_contact;
+    placeContactMark();
     findJumpPoint();
   }
   showPerformance();
