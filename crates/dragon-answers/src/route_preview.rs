@@ -20,12 +20,15 @@ pub struct RoutePreviewQuestion {
 }
 
 impl Default for RoutePreviewQuestion {
-    /// A drawing's flatness: chords within 5 mm of the route and turning at most 3°, which
-    /// is under a pixel on any screen that shows a whole route of a few metres or more.
+    /// A screen's flatness: chords within 5 mm of the route, under a pixel on any screen
+    /// that shows a whole route of a few metres or more, and turning at most 6°, so that the
+    /// deviation rather than the turn sets the step on tight spirals (it halves the samples,
+    /// and the time, of the contest route's).
     fn default() -> Self {
         Self {
             flatness: Flatness {
                 max_deviation_m: 5e-3,
+                max_turn_rad: 6f64.to_radians(),
                 ..Flatness::DEFAULT
             },
         }
@@ -92,6 +95,7 @@ pub struct RoutePreview {
     /// The joins between them, one fewer than the segments.
     pub joins: Vec<Join>,
     /// The route from its start to its end, sampled by curvature; every join is a sample.
+    /// Coordinates are rounded to the micrometre.
     pub path: PathPreview,
     /// The box of the path (the route's own box to the flatness asked for).
     #[serde(rename = "box")]
@@ -165,7 +169,10 @@ pub fn preview(route: &Route, described: &[DescribedSegment], flatness: &Flatnes
         min_y_m: f64::INFINITY,
         max_y_m: f64::NEG_INFINITY,
     };
+    // To the micrometre, far below any screen's pixel: the text of a sample is half as long.
+    let micrometre = |v: f64| (v * 1e6).round() / 1e6;
     for p in route.polyline(route.sigma_start_m(), route.sigma_end_m(), flatness) {
+        let p = dragon_core::DVec2::new(micrometre(p.x), micrometre(p.y));
         path.x_m.push(p.x);
         path.y_m.push(p.y);
         bounds.min_x_m = bounds.min_x_m.min(p.x);
@@ -241,9 +248,12 @@ turn = "right"
         let end = p.segments[3].end;
         assert!((p.path.x_m[n - 1] - end.x_m).abs() < 1e-9);
         assert!((p.path.y_m[n - 1] - end.y_m).abs() < 1e-9);
-        // The circle of the first arc reaches y = 10 m, the second's y = -10 m.
-        assert!((p.bounds.max_y_m - 10.0).abs() < 1e-2, "{:?}", p.bounds);
-        assert!((p.bounds.min_y_m + 10.0).abs() < 1e-2, "{:?}", p.bounds);
+        // The first arc's circle (centre (10, 5)) reaches y = 10 m; the second's, after the
+        // 20 m line down from (5, 5), centre (0, -15), reaches y = -20 m and x = -5 m. The
+        // path's chords stay within 5 mm of the circles.
+        assert!((p.bounds.max_y_m - 10.0).abs() < 5e-3, "{:?}", p.bounds);
+        assert!((p.bounds.min_y_m + 20.0).abs() < 5e-3, "{:?}", p.bounds);
+        assert!((p.bounds.min_x_m + 5.0).abs() < 5e-3, "{:?}", p.bounds);
     }
 
     #[test]

@@ -4,6 +4,11 @@
 //! download a configuration that `dragon --config` accepts, and write the closest pair's
 //! separation beside the benches, never on them. On a phone's width with no CJK system font
 //! the page must still fit, keep that label inside the canvas and load its embedded CJK font.
+//! The route designer: a figure-eight built by clicking and typing must show `dragon
+//! perform`'s length and contact windows (on the scrubber, to the pixel) and download a
+//! `route.toml` that performs the same; a bad value marks its own card and leaves the last
+//! valid path drawn; a reload with the URL fragment restores the route and the time; and 20
+//! changes in a second end showing the last route's answer.
 //! Under `CI=true` a missing chromium or chromedriver fails the tests instead of skipping them.
 
 mod serve_support;

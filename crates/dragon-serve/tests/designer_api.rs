@@ -53,7 +53,8 @@ fn the_route_is_answered_with_perform_s_length_segments_and_a_path_through_its_j
             assert_eq!(s[key], p[key], "{key}");
         }
     }
-    // The figure closes where it began, and each join is a sample of the path.
+    // The figure closes where it began, and each join is a sample of the path (to the
+    // micrometre the path is written to).
     let (xs, ys) = (
         route["path"]["x_m"].as_array().unwrap(),
         route["path"]["y_m"].as_array().unwrap(),
@@ -77,7 +78,7 @@ fn the_route_is_answered_with_perform_s_length_segments_and_a_path_through_its_j
             .zip(ys)
             .map(|(a, b)| (a.as_f64().unwrap() - x).hypot(b.as_f64().unwrap() - y))
             .fold(f64::INFINITY, f64::min);
-        assert!(nearest < 1e-9, "join {j} is {nearest} m from the path");
+        assert!(nearest < 1e-6, "join {j} is {nearest} m from the path");
     }
     let b = &route["box"];
     let (min_x, max_x) = (
