@@ -409,12 +409,18 @@ fn as_floats(v: &Value) -> Value {
     }
 }
 
-/// Open the page and wait until its first formation is drawn.
+/// Open the page and wait until its first formation is drawn; the answers of questions 2-5
+/// are not asked again, so that their searches do not hold the server's slow slots while
+/// the performance checks wait.
 fn open_page(b: &mut Browser, url: &str) {
     b.goto(url);
     b.wait_for(
         "return window.explorer && explorer.state.frame && explorer.state.info",
         Duration::from_secs(30),
+    );
+    b.execute(
+        "document.getElementById('auto-answers').checked = false;",
+        json!([]),
     );
 }
 

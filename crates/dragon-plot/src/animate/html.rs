@@ -226,7 +226,7 @@ fn data_json(perf: &Animation, options: &HtmlOptions) -> String {
 }
 
 /// The drawing module the page shares with the explorer of `dragon serve`: bench outlines,
-/// the route, marks and boxes on a canvas. The page inlines it ahead of [`SCRIPT`] in one
+/// the route, marks and boxes on a canvas. The page inlines it ahead of its own script in one
 /// module script, so the file still needs no other.
 pub const DRAW_JS: &str = include_str!("draw.js");
 
