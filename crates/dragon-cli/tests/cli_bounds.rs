@@ -411,6 +411,22 @@ fn solvers_estimate_their_work_and_refuse_what_would_take_hours() {
     refused(&["min-pitch", "--benches", "10000"], "dragon.benches");
     refused(&["min-pitch", "--scan", "0.44:1000:0.01"], "--scan");
     refused(&["collide", "--start-turn", "1000"], "coil.start_turn");
+    refused(&["turn", "--shortest", "--benches", "10000"], "dragon.benches");
+    // A turn far smaller than a bench: once answered 503 by the explorer after 60 s.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("c.toml");
+    std::fs::write(
+        &path,
+        "[turn]
+pitch_m = 0.01
+radius_m = 0.01
+ratio = 0.001
+from_s = 0.0
+to_s = 0.0
+",
+    )
+    .unwrap();
+    refused(&["turn", "--config", path.to_str().unwrap()], "turn.radius_m");
 }
 
 #[test]
