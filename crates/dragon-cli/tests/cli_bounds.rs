@@ -411,7 +411,10 @@ fn solvers_estimate_their_work_and_refuse_what_would_take_hours() {
     refused(&["min-pitch", "--benches", "10000"], "dragon.benches");
     refused(&["min-pitch", "--scan", "0.44:1000:0.01"], "--scan");
     refused(&["collide", "--start-turn", "1000"], "coil.start_turn");
-    refused(&["turn", "--shortest", "--benches", "10000"], "dragon.benches");
+    refused(
+        &["turn", "--shortest", "--benches", "10000"],
+        "dragon.benches",
+    );
     // A turn far smaller than a bench: once answered 503 by the explorer after 60 s.
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("c.toml");
@@ -426,7 +429,10 @@ to_s = 0.0
 ",
     )
     .unwrap();
-    refused(&["turn", "--config", path.to_str().unwrap()], "turn.radius_m");
+    refused(
+        &["turn", "--config", path.to_str().unwrap()],
+        "turn.radius_m",
+    );
 }
 
 #[test]

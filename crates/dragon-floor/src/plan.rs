@@ -82,6 +82,10 @@ impl SheetMap {
     }
 }
 
+/// The largest clearance around the footprint: the sheet draws a 1 m grid over the cleared
+/// area, so a clearance without bound would draw without bound.
+pub const MAX_CLEARANCE_M: f64 = 1000.0;
+
 /// A plan that cannot be made, with the flag or key at fault.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlanError {
@@ -178,10 +182,15 @@ impl FloorPlan {
         report: &PerformReport,
         options: PlanOptions,
     ) -> Result<Self, PlanError> {
-        if !(options.clearance_m.is_finite() && options.clearance_m >= 0.0) {
+        if !(options.clearance_m.is_finite()
+            && (0.0..=MAX_CLEARANCE_M).contains(&options.clearance_m))
+        {
             return Err(PlanError::new(
                 "--clearance-m",
-                format!("must be a finite number ≥ 0, got {}", options.clearance_m),
+                format!(
+                    "must be a finite number from 0 to {MAX_CLEARANCE_M} m, got {:.6e}",
+                    options.clearance_m
+                ),
             ));
         }
         if options.label_every == 0 {

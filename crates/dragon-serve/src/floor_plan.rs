@@ -35,10 +35,11 @@ fn options(config: &Config, request: &Value) -> Result<PlanOptions, ApiError> {
     let clearance_m = match request.get("clearance_m") {
         None | Some(Value::Null) => 1.0,
         Some(v) => match v.as_f64() {
-            Some(c) if c.is_finite() && c >= 0.0 => c,
+            Some(c) if c.is_finite() && (0.0..=dragon_floor::MAX_CLEARANCE_M).contains(&c) => c,
             _ => {
                 return Err(ApiError::input(format!(
-                    "clearance_m: must be a finite number ≥ 0, got {v}"
+                    "clearance_m: must be a finite number from 0 to {} m, got {v}",
+                    dragon_floor::MAX_CLEARANCE_M
                 ))
                 .with_key("clearance_m"));
             }
