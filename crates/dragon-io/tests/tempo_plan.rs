@@ -111,9 +111,14 @@ fn dense_check_keeps_both_limits() {
         }
     }
     assert!(worst_speed <= 1.0 + 1e-9, "speed / V = {worst_speed}");
-    // The acceleration limit is checked at three points inside each interval near it, and
-    // scaled where exceeded; what remains between those points was measured at 6e-6.
-    assert!(worst_accel <= 1.0 + 1e-5, "accel / A = {worst_accel}");
+    // The planner checks the acceleration limit densely inside every interval near it, on
+    // a quintic model of the exact ratios, and scales it where exceeded.
+    eprintln!(
+        "speed / V − 1 = {:e}, accel / A − 1 = {:e}",
+        worst_speed - 1.0,
+        worst_accel - 1.0
+    );
+    assert!(worst_accel <= 1.0 + 1e-6, "accel / A = {worst_accel}");
 }
 
 #[test]

@@ -516,6 +516,16 @@ impl EndLimits {
         best
     }
 
+    /// The largest x that leaves an admissible α with the limit scaled by `scale` ≤ 1: the
+    /// root of the concave gap between the envelopes, which shrinks with the scale.
+    fn feasible_at(&self, scale: f64) -> f64 {
+        if scale >= 1.0 || !self.feasible_x.is_finite() {
+            return self.feasible_x;
+        }
+        let gap = |x: f64| self.upper_at(x, scale).0 - self.lower_at(x, scale).0;
+        largest_where(self.feasible_x, |x| gap(x) >= 0.0)
+    }
+
     #[inline]
     fn lower_at(&self, x: f64, scale: f64) -> (f64, u32) {
         let mut best = (f64::NEG_INFINITY, u32::MAX);
@@ -549,10 +559,17 @@ struct Interval {
     top: Vec<[f64; 4]>,
     /// Scale on both speed caps from the between-stations speed check.
     shrink: f64,
-    /// Scale on the acceleration limit from the between-stations acceleration check.
+    /// Scale on the acceleration limit from the between-stations acceleration check, at
+    /// least [`MIN_ACCEL_SCALE`].
     accel_scale: f64,
+    /// The largest x leaving an admissible α at each end, under `accel_scale`.
+    feasible_a: f64,
+    feasible_b: f64,
     /// Whether the interval ends at a station where a handle crosses a join.
     ends_at_kink: bool,
+    /// At a kink station, the handle on the join and the segment it enters, at each end.
+    side_a: Option<(usize, usize)>,
+    side_b: Option<(usize, usize)>,
     /// Whether it is a whole coarse interval between two plain stations, which may be cut
     /// finer where the plan changes its binding inside.
     refinable: bool,
@@ -581,6 +598,8 @@ struct StationState {
     slopes_before: Vec<f64>,
     slopes_after: Vec<f64>,
     segments: Vec<usize>,
+    /// The handle exactly on a join here and the segment it enters, at a kink station.
+    kink: Option<(usize, usize)>,
 }
 
 struct Evaluator<'a> {
@@ -605,6 +624,7 @@ impl Evaluator<'_> {
             slopes_before: vec![0.0; n],
             slopes_after: vec![0.0; n],
             segments: h.iter().map(|h| h.at.segment).collect(),
+            kink,
         };
         match kink {
             None => {
@@ -647,11 +667,39 @@ impl Evaluator<'_> {
                 let join = self.route.segment_start_m(segment);
                 let (route, dragon) = (self.route, self.dragon);
                 let f = &mut self.formation;
-                let lag = |head: f64| match f.place_prefix(route, dragon, head, handle) {
-                    Ok(()) => route.sigma_m(f.handles()[handle].at) - join,
-                    Err(_) => f64::NAN,
+                // The handle's lag behind the join and its rate, dσᵢ/dσ = rᵢ.
+                let mut lag = |head: f64| match f.place_prefix(route, dragon, head, handle) {
+                    Ok(()) => {
+                        let h = &f.handles()[handle];
+                        (route.sigma_m(h.at) - join, h.speed_ratio)
+                    }
+                    Err(_) => (f64::NAN, f64::NAN),
                 };
-                if let Some(at) = brent_root(lag, a.sigma, b.sigma, 1e-13) {
+                // Newton's method from the middle converges in a few steps, since the lag
+                // is smooth inside (a, b); Brent's method is the fallback.
+                let newton = {
+                    let mut head = 0.5 * (a.sigma + b.sigma);
+                    let mut root = None;
+                    for _ in 0..8 {
+                        let (l, r) = lag(head);
+                        if !(l.is_finite() && r.is_finite() && r > 0.0) {
+                            break;
+                        }
+                        let next = head - l / r;
+                        if !(next > a.sigma && next < b.sigma) {
+                            break;
+                        }
+                        let done = (next - head).abs() <= 1e-13 * (1.0 + head.abs());
+                        head = next;
+                        if done {
+                            root = Some(head);
+                            break;
+                        }
+                    }
+                    root
+                };
+                let root = newton.or_else(|| brent_root(|h| lag(h).0, a.sigma, b.sigma, 1e-13));
+                if let Some(at) = root {
                     // A kink within a hair of a station changes nothing measurable.
                     if at - a.sigma > 1e-7 && b.sigma - at > 1e-7 {
                         found.push((at, handle, segment));
@@ -662,25 +710,6 @@ impl Evaluator<'_> {
         found.sort_by(|x, y| x.0.total_cmp(&y.0));
         found.dedup_by(|x, y| x.0 - y.0 < 1e-7);
         found
-    }
-
-    /// Every handle's rate of change of speed relative to `accel` with the head at `sigma`,
-    /// moving with squared speed `x` and acceleration `alpha`: the largest |aᵢ|.
-    fn largest_rate(&mut self, sigma: f64, x: f64, alpha: f64, slopes: &mut Vec<f64>) -> f64 {
-        if self
-            .formation
-            .place(self.route, self.dragon, sigma)
-            .is_err()
-        {
-            return 0.0;
-        }
-        let h = self.formation.handles();
-        slopes.resize(h.len(), 0.0);
-        ratio_slopes(self.route, h, None, slopes);
-        h.iter()
-            .zip(slopes.iter())
-            .map(|(h, s)| (s * x + h.speed_ratio * alpha).abs())
-            .fold(0.0, f64::max)
     }
 }
 
@@ -841,8 +870,10 @@ fn end_limits(ratios: &[f64], slopes: &[f64], accel: f64, reach: f64) -> EndLimi
         upper.push(hi);
         lower.push(lo);
     }
-    let upper = envelope(upper, reach, false);
-    let lower = envelope(lower, reach, true);
+    // Over twice the reach: with the limit scaled by s ≥ ½ the envelope over [0, reach] is
+    // the unscaled one's over [0, reach / s].
+    let upper = envelope(upper, 2.0 * reach, false);
+    let lower = envelope(lower, 2.0 * reach, true);
     let mut end = EndLimits {
         upper,
         lower,
@@ -897,6 +928,7 @@ fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interva
         .collect();
     top.sort_by(|x, y| y[0].max(y[2]).total_cmp(&x[0].max(x[2])));
     top.truncate(6);
+    let (feasible_a, feasible_b) = (end_a.feasible_x, end_b.feasible_x);
     Interval {
         sigma_a: a.sigma,
         sigma_b: b.sigma,
@@ -911,7 +943,11 @@ fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interva
         top,
         shrink: 1.0,
         accel_scale: 1.0,
+        feasible_a,
+        feasible_b,
         ends_at_kink: false,
+        side_a: a.kink,
+        side_b: b.kink,
         refinable: false,
     }
 }
@@ -1011,17 +1047,17 @@ fn passes(intervals: &[Interval], limits: &TempoLimits) -> Passes {
         0.0
     } else {
         let last = &intervals[n - 1];
-        (last.cap_b * last.shrink).min(last.end_b.feasible_x)
+        (last.cap_b * last.shrink).min(last.feasible_b)
     };
     for k in (0..n).rev() {
         let iv = &intervals[k];
         let (d, sc) = (iv.delta(), iv.accel_scale);
         let hi_b = reachable[k + 1]
             .min(iv.cap_b * iv.shrink)
-            .min(iv.end_b.feasible_x);
+            .min(iv.feasible_b);
         // The largest w any admissible end state reaches: x_b − Δ·(lowest α_b) at x_b = hi_b.
         let w_hi = hi_b - d * iv.end_b.lower_at(hi_b, sc).0;
-        let top = (iv.cap_a * iv.shrink).min(iv.end_a.feasible_x);
+        let top = (iv.cap_a * iv.shrink).min(iv.feasible_a);
         reachable[k] = largest_where(top, |x| {
             let (lo, _) = iv.end_a.lower_at(x, sc);
             let (up, _) = iv.end_a.upper_at(x, sc);
@@ -1042,7 +1078,7 @@ fn passes(intervals: &[Interval], limits: &TempoLimits) -> Passes {
         let w_max = xa + d * up_a;
         let hi_b = reachable[k + 1]
             .min(iv.cap_b * iv.shrink)
-            .min(iv.end_b.feasible_x);
+            .min(iv.feasible_b);
         let xb = largest_where(hi_b, |y| y - d * iv.end_b.upper_at(y, sc).0 <= w_max);
         // Any w in this range reaches x_b. Take the chord (equal accelerations at both ends)
         // where it is admissible: it keeps x inside the interval between its end values
@@ -1148,11 +1184,15 @@ fn tighten_speeds(intervals: &mut [Interval], plan: &Passes, limits: &TempoLimit
     changed
 }
 
-/// The between-stations acceleration check: at the middle of every interval where the plan
-/// rides an acceleration limit, every handle's rate of change of speed from the formation
-/// there; where the parabola through the ends and the middle peaks above the limit, that
-/// interval's limit is scaled down by the excess. Only the intervals of `focus` are looked
-/// at, when given. Returns the intervals scaled.
+/// The between-stations acceleration check, over every interval where some handle is within
+/// 2 % of the acceleration limit at either end (only those of `focus`, when given).
+///
+/// The formation is placed exactly at both ends and the middle of the interval; each handle
+/// that comes near the limit there is modelled by the quintic Hermite interpolant of its
+/// exact ratio and slope at the three points (error O(Δ⁶·r⁽⁶⁾), below 1e-12 of the ratio at
+/// the default step), and its rate of change of speed r′ᵢx + rᵢα under the plan is searched
+/// densely for its largest magnitude. Where that exceeds the limit, the interval's limit is
+/// scaled down by the excess and the passes run again. Returns the intervals scaled.
 fn tighten_accels(
     route: &Route,
     dragon: &crate::chain::Dragon,
@@ -1165,60 +1205,171 @@ fn tighten_accels(
     if !accel.is_finite() {
         return Ok(Vec::new());
     }
-    // Every interval with a handle within 2 % of the limit at either end.
-    let near = |end: &EndLimits, x: f64, alpha: f64, scale: f64| {
-        let slack = 0.02 * accel;
-        end.upper_at(x, scale).0 - alpha <= slack || alpha - end.lower_at(x, scale).0 <= slack
-    };
-    let all: Vec<usize>;
-    let pool = match focus {
-        Some(f) => f,
-        None => {
-            all = (0..intervals.len()).collect();
-            &all
-        }
-    };
-    let candidates: Vec<usize> = pool
-        .iter()
-        .copied()
-        .filter(|&k| {
-            let iv = &intervals[k];
-            near(&iv.end_a, plan.x[k], plan.alpha_a[k], iv.accel_scale)
-                || near(&iv.end_b, plan.x[k + 1], plan.alpha_b[k], iv.accel_scale)
-        })
-        .collect();
+    let candidates = accel_candidates(intervals, plan, accel, focus);
     let ivs = &*intervals;
     let excess: Vec<(usize, f64)> = in_parallel(route, dragon, candidates.len(), |eval, range| {
-        let mut slopes = Vec::new();
         let mut out = Vec::new();
+        // The state at the end of the last interval looked at, which starts the next one.
+        let mut carried: Option<StationState> = None;
         for &k in &candidates[range] {
             let iv = &ivs[k];
-            let xa = plan.x[k];
-            let (aa, ab, d) = (plan.alpha_a[k], plan.alpha_b[k], iv.delta());
-            let rate = |eval: &mut Evaluator, slopes: &mut Vec<f64>, l: f64| {
-                eval.largest_rate(
-                    iv.sigma_a + l * d,
-                    x_within(xa, aa, ab, d, l),
-                    aa + (ab - aa) * l,
-                    slopes,
-                )
+            let left = match carried.take() {
+                Some(st) if st.sigma == iv.sigma_a => st,
+                _ => eval.state(iv.sigma_a, iv.side_a)?,
             };
-            let peak = [0.25, 0.5, 0.75]
-                .into_iter()
-                .map(|l| rate(eval, &mut slopes, l))
-                .fold(0.0, f64::max);
-            // A margin for the peak between the samples, which the next pass checks again.
-            if peak > accel * (1.0 + 1e-9) {
-                out.push((k, peak / accel * (1.0 + 1e-7)));
+            let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
+            let right = eval.state(iv.sigma_b, iv.side_b)?;
+            let (peak, _) = largest_rate_inside(&left, &mid, &right, plan, k, accel);
+            carried = Some(right);
+            if peak > 1.0 + ACCEL_CHECK_TOLERANCE {
+                out.push((k, peak));
             }
         }
         Ok(out)
     })?;
     for &(k, ratio) in &excess {
-        intervals[k].accel_scale /= ratio * (1.0 + 1e-9);
-        intervals[k].accel_scale = intervals[k].accel_scale.min(1.0);
+        let iv = &mut intervals[k];
+        iv.accel_scale =
+            (iv.accel_scale / (ratio * (1.0 + ACCEL_CHECK_TOLERANCE))).clamp(MIN_ACCEL_SCALE, 1.0);
+        iv.feasible_a = iv.end_a.feasible_at(iv.accel_scale);
+        iv.feasible_b = iv.end_b.feasible_at(iv.accel_scale);
     }
     Ok(excess.into_iter().map(|(k, _)| k).collect())
+}
+
+/// The smallest scale the acceleration check puts on an interval's limit (the envelopes are
+/// kept over twice the reach for it).
+const MIN_ACCEL_SCALE: f64 = 0.5;
+
+/// How far above the acceleration limit the checked plan may come (relative): well inside
+/// the 1e-6 asked of the written plan.
+const ACCEL_CHECK_TOLERANCE: f64 = 1e-9;
+
+/// The intervals of `pool` (every one when `None`) with a handle within 2 % of the
+/// acceleration limit at either end.
+fn accel_candidates(
+    intervals: &[Interval],
+    plan: &Passes,
+    accel: f64,
+    focus: Option<&[usize]>,
+) -> Vec<usize> {
+    let near = |end: &EndLimits, x: f64, alpha: f64, scale: f64| {
+        let slack = 0.02 * accel;
+        end.upper_at(x, scale).0 - alpha <= slack || alpha - end.lower_at(x, scale).0 <= slack
+    };
+    let check = |k: usize| {
+        let iv = &intervals[k];
+        near(&iv.end_a, plan.x[k], plan.alpha_a[k], iv.accel_scale)
+            || near(&iv.end_b, plan.x[k + 1], plan.alpha_b[k], iv.accel_scale)
+    };
+    match focus {
+        Some(f) => f.iter().copied().filter(|&k| check(k)).collect(),
+        None => (0..intervals.len()).filter(|&k| check(k)).collect(),
+    }
+}
+
+/// The largest |r′ᵢx + rᵢα| / A inside interval `k` of `plan`, from the exact states at its
+/// start, middle and end.
+fn largest_rate_inside(
+    a: &StationState,
+    m: &StationState,
+    b: &StationState,
+    plan: &Passes,
+    k: usize,
+    accel: f64,
+) -> (f64, f64) {
+    let d = b.sigma - a.sigma;
+    let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
+    let xm = x_within(xa, aa, ab, d, 0.5);
+    let xb = plan.x[k + 1];
+    let am = 0.5 * (aa + ab);
+    let rate = |r: f64, s: f64, x: f64, alpha: f64| (s * x + r * alpha).abs() / accel;
+    let mut worst = 0.0_f64;
+    let mut worst_l = 0.0;
+    for i in 0..a.ratios.len() {
+        let (ra, rm, rb) = (a.ratios[i], m.ratios[i], b.ratios[i]);
+        let (sa, sm, sb) = (a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]);
+        let (ea, em, eb) = (
+            rate(ra, sa, xa, aa),
+            rate(rm, sm, xm, am),
+            rate(rb, sb, xb, ab),
+        );
+        let sampled = ea.max(em).max(eb);
+        if sampled > worst {
+            worst = sampled;
+            worst_l = if ea == sampled {
+                0.0
+            } else if em == sampled {
+                0.5
+            } else {
+                1.0
+            };
+        }
+        // A handle well inside the limit at all three points, with a second difference too
+        // small to lift it there in between, cannot reach the limit inside.
+        let lift = (ea - 2.0 * em + eb).abs();
+        if sampled + lift < 0.98 {
+            continue;
+        }
+        let q = quintic_newton([ra, rm, rb], [d * sa, d * sm, d * sb]);
+        let at = |l: f64| {
+            let (r, dr) = quintic_at(&q, l);
+            rate(r, dr / d, x_within(xa, aa, ab, d, l), aa + (ab - aa) * l)
+        };
+        const SAMPLES: usize = 32;
+        let (mut best_l, mut best) = (0.0, ea);
+        for j in 1..SAMPLES {
+            let l = j as f64 / SAMPLES as f64;
+            let e = at(l);
+            if e > best {
+                (best_l, best) = (l, e);
+            }
+        }
+        let lo = (best_l - 1.0 / SAMPLES as f64).max(0.0);
+        let hi = (best_l + 1.0 / SAMPLES as f64).min(1.0);
+        let (l_star, refined) = golden_max(at, lo, hi, 1e-10);
+        let (l, e) = if refined > best {
+            (l_star, refined)
+        } else {
+            (best_l, best)
+        };
+        if e > worst {
+            (worst, worst_l) = (e, l);
+        }
+    }
+    (worst, worst_l)
+}
+
+/// The nodes of the quintic Hermite interpolant on [0, 1]: each of 0, ½ and 1 twice.
+const QUINTIC_NODES: [f64; 6] = [0.0, 0.0, 0.5, 0.5, 1.0, 1.0];
+
+/// The Newton coefficients of the quintic through values `f` and derivatives `df` at 0, ½, 1
+/// (divided differences on the doubled nodes).
+fn quintic_newton(f: [f64; 3], df: [f64; 3]) -> [f64; 6] {
+    let z = QUINTIC_NODES;
+    let mut c = [f[0], f[0], f[1], f[1], f[2], f[2]];
+    for j in 1..6 {
+        for i in (j..6).rev() {
+            c[i] = if j == 1 && i % 2 == 1 {
+                df[i / 2]
+            } else {
+                (c[i] - c[i - 1]) / (z[i] - z[i - j])
+            };
+        }
+    }
+    c
+}
+
+/// The quintic of [`quintic_newton`] and its derivative at `l`.
+#[inline]
+fn quintic_at(c: &[f64; 6], l: f64) -> (f64, f64) {
+    let z = QUINTIC_NODES;
+    let (mut p, mut dp) = (c[5], 0.0);
+    for k in (0..5).rev() {
+        dp = dp * (l - z[k]) + p;
+        p = p * (l - z[k]) + c[k];
+    }
+    (p, dp)
 }
 
 /// Cut the plain coarse intervals listed in `which` at `cuts(interval)` (fractions in (0, 1),
