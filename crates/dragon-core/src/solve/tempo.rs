@@ -428,6 +428,7 @@ pub fn plan_tempo(
             .iter()
             .flat_map(|&k| k.saturating_sub(2)..(k + 3).min(intervals.len()))
             .collect();
+        next.sort_unstable();
         next.dedup();
         focus = if speeds { None } else { Some(next) };
         if !(speeds || accels) {
@@ -1219,7 +1220,7 @@ fn tighten_accels(
             };
             let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
             let right = eval.state(iv.sigma_b, iv.side_b)?;
-            let (peak, _) = largest_rate_inside(&left, &mid, &right, plan, k, accel);
+            let peak = largest_rate_inside(&left, &mid, &right, plan, k, accel);
             carried = Some(right);
             if peak > 1.0 + ACCEL_CHECK_TOLERANCE {
                 out.push((k, peak));
@@ -1277,7 +1278,7 @@ fn largest_rate_inside(
     plan: &Passes,
     k: usize,
     accel: f64,
-) -> (f64, f64) {
+) -> f64 {
     let d = b.sigma - a.sigma;
     let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
     let xm = x_within(xa, aa, ab, d, 0.5);
@@ -1285,7 +1286,6 @@ fn largest_rate_inside(
     let am = 0.5 * (aa + ab);
     let rate = |r: f64, s: f64, x: f64, alpha: f64| (s * x + r * alpha).abs() / accel;
     let mut worst = 0.0_f64;
-    let mut worst_l = 0.0;
     for i in 0..a.ratios.len() {
         let (ra, rm, rb) = (a.ratios[i], m.ratios[i], b.ratios[i]);
         let (sa, sm, sb) = (a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]);
@@ -1295,20 +1295,12 @@ fn largest_rate_inside(
             rate(rb, sb, xb, ab),
         );
         let sampled = ea.max(em).max(eb);
-        if sampled > worst {
-            worst = sampled;
-            worst_l = if ea == sampled {
-                0.0
-            } else if em == sampled {
-                0.5
-            } else {
-                1.0
-            };
-        }
-        // A handle well inside the limit at all three points, with a second difference too
-        // small to lift it there in between, cannot reach the limit inside.
+        worst = worst.max(sampled);
+        // A handle inside the limit at all three points, with a second difference too small
+        // to lift it there in between, cannot reach the limit inside: the parabola through
+        // the three points rises at most |Δ²|/8 above them, and this allows eight times that.
         let lift = (ea - 2.0 * em + eb).abs();
-        if sampled + lift < 0.98 {
+        if sampled + lift < 1.0 - 1e-4 {
             continue;
         }
         let q = quintic_newton([ra, rm, rb], [d * sa, d * sm, d * sb]);
@@ -1316,7 +1308,7 @@ fn largest_rate_inside(
             let (r, dr) = quintic_at(&q, l);
             rate(r, dr / d, x_within(xa, aa, ab, d, l), aa + (ab - aa) * l)
         };
-        const SAMPLES: usize = 32;
+        const SAMPLES: usize = 16;
         let (mut best_l, mut best) = (0.0, ea);
         for j in 1..SAMPLES {
             let l = j as f64 / SAMPLES as f64;
@@ -1327,17 +1319,11 @@ fn largest_rate_inside(
         }
         let lo = (best_l - 1.0 / SAMPLES as f64).max(0.0);
         let hi = (best_l + 1.0 / SAMPLES as f64).min(1.0);
-        let (l_star, refined) = golden_max(at, lo, hi, 1e-10);
-        let (l, e) = if refined > best {
-            (l_star, refined)
-        } else {
-            (best_l, best)
-        };
-        if e > worst {
-            (worst, worst_l) = (e, l);
-        }
+        // The rate is flat at its peak: 1e-7 in λ leaves its value exact to ~1e-14.
+        let (_, refined) = golden_max(at, lo, hi, 1e-7);
+        worst = worst.max(best.max(refined));
     }
-    (worst, worst_l)
+    worst
 }
 
 /// The nodes of the quintic Hermite interpolant on [0, 1]: each of 0, ½ and 1 twice.

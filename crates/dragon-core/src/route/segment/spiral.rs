@@ -437,7 +437,9 @@ impl SegmentCurve for SpiralSegment {
 impl SegmentCurvature for SpiralSegment {
     fn curvature_per_m(&self, param: f64) -> f64 {
         let t = param;
-        let k = (2.0 + t * t) / (self.spiral.b() * (1.0 + t * t).powf(1.5));
+        // u·√u is u^1.5 without the cost of a general power.
+        let u = 1.0 + t * t;
+        let k = (2.0 + t * t) / (self.spiral.b() * (u * u.sqrt()));
         // In its own frame a coil-in turns clockwise and a coil-out counterclockwise.
         let k = if self.inward { -k } else { k };
         if self.placement.reflects() { -k } else { k }
