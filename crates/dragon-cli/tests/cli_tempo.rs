@@ -98,10 +98,12 @@ fn bad_tempo_input_exits_2_naming_the_key_and_writes_nothing() {
         "jump.toml",
         &FIGURE.replace("radius_m = 6.0", "radius_m = 0.5"),
     );
-    let cases: [(&[&str], &str); 5] = [
+    let cases: [(&[&str], &str); 7] = [
         (&["--max-accel", "0"], "tempo.max_handle_accel_m_s2"),
         (&["--max-accel", "-1"], "tempo.max_handle_accel_m_s2"),
+        (&["--max-accel", "NaN"], "tempo.max_handle_accel_m_s2"),
         (&["--max-handle-speed", "NaN"], "tempo.max_handle_speed_m_s"),
+        (&["--max-head-speed", "NaN"], "tempo.max_head_speed_m_s"),
         (&["--max-head-speed", "2.5"], "tempo.max_head_speed_m_s"),
         (&["--station-step", "0"], "tempo.station_step_m"),
     ];

@@ -66,18 +66,20 @@ fn unlimited_acceleration_follows_the_envelope() {
     };
     let t = plan(&p, limits, dragon_core::solve::tempo::STATION_STEP_M);
     let exact = envelope_integral(&p, t.span_m, 2.0);
-    // Measured at the default step: 3.3e-6 (the plan) and 1.2e-6 (the reported envelope);
-    // the discretisation is second order (planned_time_converges_as_the_grid_is_refined).
+    // Measured at the default step: 1.6e-6 (the plan) and 9.6e-7 (the reported envelope),
+    // with a station wherever the fastest handle changes; the integral itself agrees with
+    // Simpson's rule at 1 mm and 4 mm to 1e-9.
     let rel = (t.time_s - exact).abs() / exact;
+    let rel_envelope = (t.envelope_time_s - exact).abs() / exact;
+    eprintln!("plan against the integral {rel:e}, reported envelope {rel_envelope:e}");
     assert!(
-        rel < 5e-6,
+        rel < 2e-6,
         "plan {} s, envelope {exact} s: {rel:e}",
         t.time_s
     );
-    let rel = (t.envelope_time_s - exact).abs() / exact;
     assert!(
-        rel < 2e-6,
-        "reported envelope {} s: {rel:e}",
+        rel_envelope < 1.5e-6,
+        "reported envelope {} s: {rel_envelope:e}",
         t.envelope_time_s
     );
 }
@@ -144,12 +146,18 @@ fn straight_line_gives_the_trapezoidal_profile() {
         };
         let t = plan(&p, limits, 0.05);
         let length = t.span_m.1 - t.span_m.0;
+
         // Accelerate at a, cruise at v, brake at a; or, if too short, a triangle.
         let expected = if length >= v * v / a {
             length / v + v / a
         } else {
             2.0 * (length / a).sqrt()
         };
+        eprintln!(
+            "v {v}, a {a}: {} s against {expected} s, {:e}",
+            t.time_s,
+            (t.time_s - expected).abs() / expected
+        );
         assert!(
             // The switches from accelerating to cruising and from cruising to braking fall
             // between two stations (measured up to 3.8e-6, at v 1.5 m/s, a 0.1 m/s²).

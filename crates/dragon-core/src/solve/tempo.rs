@@ -659,6 +659,64 @@ impl Evaluator<'_> {
         Ok(s)
     }
 
+    /// Where the fastest handle changes inside (a, b): the station where the fastest handle at
+    /// `a` and the one at `b` are equally fast, by Newton's method on the difference of their
+    /// exact ratios (kept inside the bracket by bisection). The speed envelope has a corner
+    /// there, which a station resolves exactly. `None` when the same handle is fastest at both
+    /// ends, or the corner is within a hair of one.
+    fn corner(
+        &mut self,
+        a: &StationState,
+        b: &StationState,
+    ) -> Result<Option<StationState>, PlaceError> {
+        let fastest = |st: &StationState| {
+            st.ratios
+                .iter()
+                .enumerate()
+                .fold((0, 0.0_f64), |best, (i, r)| {
+                    if r.abs() > best.1 { (i, r.abs()) } else { best }
+                })
+                .0
+        };
+        let (j, k) = (fastest(a), fastest(b));
+        if j == k {
+            return Ok(None);
+        }
+        let gap = |st: &StationState| st.ratios[j].abs() - st.ratios[k].abs();
+        let slope = |st: &StationState| {
+            st.ratios[j].signum() * st.slopes_after[j] - st.ratios[k].signum() * st.slopes_after[k]
+        };
+        let (mut lo, mut hi) = (a.sigma, b.sigma);
+        let (g_lo, g_hi) = (gap(a), gap(b));
+        if !(g_lo >= 0.0 && g_hi <= 0.0) || g_lo == g_hi {
+            return Ok(None);
+        }
+        let mut sigma = lo + (hi - lo) * g_lo / (g_lo - g_hi);
+        let mut st = self.state(sigma, None)?;
+        for _ in 0..8 {
+            let g = gap(&st);
+            if g >= 0.0 {
+                lo = sigma;
+            } else {
+                hi = sigma;
+            }
+            let newton = sigma - g / slope(&st);
+            let next = if newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
+            let done = (next - sigma).abs() <= 1e-12 * (1.0 + sigma.abs());
+            sigma = next;
+            st = self.state(sigma, None)?;
+            if done {
+                break;
+            }
+        }
+        let clear = sigma - a.sigma > 1e-7 && b.sigma - sigma > 1e-7;
+        Ok(clear.then_some(st))
+    }
+
     /// Head stations inside (a, b) at which some handle crosses a join, with the handle and
     /// the segment it enters, in route order.
     fn kinks(&mut self, a: &StationState, b: &StationState) -> Vec<(f64, usize, usize)> {
@@ -806,6 +864,10 @@ fn build_intervals(
                     iv.ends_at_kink = true;
                     out.push(iv);
                     left = mid;
+                }
+                if !plain && let Some(corner) = eval.corner(&left, &right)? {
+                    out.push(interval(&left, &corner, limits));
+                    left = corner;
                 }
                 let mut iv = interval(&left, &right, limits);
                 iv.refinable = plain;
