@@ -161,7 +161,7 @@ fn straight_line_gives_the_trapezoidal_profile() {
         assert!(
             // The switches from accelerating to cruising and from cruising to braking fall
             // between two stations (measured up to 3.8e-6, at v 1.5 m/s, a 0.1 m/s²).
-            (t.time_s - expected).abs() < 1e-5 * expected,
+            (t.time_s - expected).abs() < 5e-6 * expected,
             "v {v}, a {a}: {} s against {expected} s",
             t.time_s
         );

@@ -40,8 +40,10 @@
 //! by sampling and golden-section search. Where it exceeds 1, that interval's speed caps are
 //! scaled down by the excess and the passes are run again, until no interval exceeds the
 //! limit by more than 1e-12. The acceleration limit is imposed at both ends of each interval;
-//! inside, it can be exceeded only by the curvature of aᵢ over one interval, O(Δ²), which the
-//! tests measure densely.
+//! inside, every interval with a handle near it is checked densely on a quintic model of the
+//! exact ratios at its ends and middle, and scaled down where exceeded (see
+//! `tighten_accels`). The grid is also cut wherever the fastest handle changes, where the
+//! speed envelope has a corner that no station's quadratic could follow.
 //!
 //! With A = ∞ the plan is the envelope V / max rᵢ; held constant, it is question 5's speed,
 //! which [`plan_tempo`] reports beside the plan from [`speed_limit`].
