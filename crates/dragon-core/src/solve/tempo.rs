@@ -688,6 +688,11 @@ impl Evaluator<'_> {
         let slope = |st: &StationState| {
             st.ratios[j].signum() * st.slopes_after[j] - st.ratios[k].signum() * st.slopes_after[k]
         };
+        // Where the two ratios run alike (a straight, a coil far from the turn) the envelope
+        // has no corner worth a station, and rounding may swap the fastest handle at will.
+        if slope(a).abs().max(slope(b).abs()) <= ACTIVE_SLOPE_PER_M {
+            return Ok(None);
+        }
         let (mut lo, mut hi) = (a.sigma, b.sigma);
         let (g_lo, g_hi) = (gap(a), gap(b));
         if !(g_lo >= 0.0 && g_hi <= 0.0) || g_lo == g_hi {
