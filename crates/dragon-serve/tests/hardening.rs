@@ -202,7 +202,7 @@ fn an_answer_past_its_deadline_is_stopped_and_refused_while_others_are_answered(
         let r = Client::new(a)
             .post_json(
                 "/api/perform",
-                &json!({ "config": { "dragon": { "benches": 3000 } } }),
+                &json!({ "config": { "dragon": { "benches": 1000 } } }),
             )
             .unwrap();
         (r, started.elapsed())
@@ -241,7 +241,7 @@ fn an_answer_past_its_deadline_is_stopped_and_refused_while_others_are_answered(
     let _ = Client::new(a)
         .post_json(
             "/api/perform",
-            &json!({ "config": { "dragon": { "benches": 3000 } } }),
+            &json!({ "config": { "dragon": { "benches": 1000 } } }),
         )
         .unwrap();
     assert_eq!(running.slow_computations(), before + 1);
@@ -306,7 +306,7 @@ fn a_full_slow_class_refuses_more_questions_while_formations_are_answered() {
         Client::new(a)
             .post_json(
                 "/api/perform",
-                &json!({ "config": { "dragon": { "benches": 3000 } } }),
+                &json!({ "config": { "dragon": { "benches": 1000 } } }),
             )
             .unwrap()
             .status
