@@ -101,6 +101,23 @@ paths:
           $ref: "#/components/responses/TooMuch"
         "503":
           $ref: "#/components/responses/Unavailable"
+  /api/coil:
+    post:
+      operationId: coil
+      summary: Question 1, the document of `dragon coil --json` without `files`.
+      requestBody:
+        $ref: "#/components/requestBodies/WithConfig"
+      responses:
+        "200":
+          $ref: "#/components/responses/Object"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
   /api/collide:
     post:
       operationId: collide
@@ -225,6 +242,69 @@ paths:
           description: The workbook.
           content:
             application/vnd.openxmlformats-officedocument.spreadsheetml.sheet:
+              schema:
+                type: string
+                format: binary
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/route:
+    post:
+      operationId: route
+      summary: The route itself for a live preview (length, segments, joins, path, box); `route` replaces the configuration's `[route]`.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              properties:
+                config:
+                  $ref: "#/components/schemas/Config"
+                route:
+                  type: object
+      responses:
+        "200":
+          $ref: "#/components/responses/Object"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
+  /api/floor-plan:
+    post:
+      operationId: floorPlan
+      summary: The floor plan of the route in force as the PDF `dragon floor-plan` writes.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              properties:
+                config:
+                  $ref: "#/components/schemas/Config"
+                paper:
+                  type: string
+                  enum: [a4, a3, a2, a1]
+                clearance_m:
+                  type: number
+                format:
+                  type: string
+                  enum: [pdf]
+      responses:
+        "200":
+          description: The floor plan.
+          content:
+            application/pdf:
               schema:
                 type: string
                 format: binary

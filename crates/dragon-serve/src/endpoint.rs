@@ -120,7 +120,7 @@ mod tests {
         assert_eq!(Endpoint::parse("nope"), None);
         assert_eq!(
             Endpoint::list(),
-            "formation, motion, first-contact, route, collide, min-pitch, turn, max-speed, perform, tempo, workbook, floor-plan, parse-toml, initial-config, examples"
+            "formation, motion, first-contact, route, coil, collide, min-pitch, turn, max-speed, perform, tempo, workbook, floor-plan, parse-toml, initial-config, examples"
         );
         assert_eq!(Endpoint::Formation.class(), Class::Fast);
         assert_eq!(Endpoint::Workbook.class(), Class::Slow);

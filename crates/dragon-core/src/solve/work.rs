@@ -80,8 +80,12 @@ mod tests {
         }
         .work_estimate();
         assert!((longer.handle_m() / contest.handle_m() - 4.0).abs() < 0.01);
-        // The contest passage: the 12.9 m S-turn and the 371.9 m of the dragon.
+        // The contest passage: the 13.621 m S-turn and the dragon's 369.16 m between its
+        // first and last handles (2.86 m + 222 × 1.65 m).
         let passage = Turnaround::CONTEST.passage_work_estimate().unwrap();
-        assert!((passage.head_travel_m - 384.8).abs() < 1.0, "{passage:?}");
+        assert!(
+            (passage.head_travel_m - (13.621 + 369.16)).abs() < 0.01,
+            "{passage:?}"
+        );
     }
 }
