@@ -34,7 +34,6 @@ impl Question for CoilQuestion {
 
     fn solve(&self, config: &Config, _: &dyn Progress) -> Result<CoilAnswer, Problem> {
         let setup = config.coil_in()?;
-        config.check_table_memory("coil.step_s")?;
         let table = coil_table(&setup, config.coil.duration_s, config.coil.step_s)?;
         let columns = spread_columns(table.times_s.len(), SUMMARY_TIMES);
         Ok(CoilAnswer {

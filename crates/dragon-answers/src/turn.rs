@@ -54,7 +54,6 @@ impl Question for TurnQuestion {
 
     fn solve(&self, config: &Config, _: &dyn Progress) -> Result<TurnAnswer, Problem> {
         let (setup, geometry) = turn_geometry(config)?;
-        config.check_table_memory("turn.step_s")?;
         if self.shortest {
             config.check_shortest_work()?;
         }

@@ -204,6 +204,29 @@ fn plain_parse_message(message: &str, value: &serde_json::Value, written: &Writt
             .unwrap_or_else(|| what.to_string());
         return format!("{key}: must be {}, got {got}", kind_in_words(expected));
     }
+    // The loader's TOML words for a table or a value of the wrong type, in the guide's words
+    // and with the value as Python wrote it.
+    if let Some((kind, got)) = reason
+        .strip_prefix("must be ")
+        .and_then(|r| r.rsplit_once(", got "))
+    {
+        let kind = if kind.starts_with("a table [") {
+            Some("a table")
+        } else if kind.starts_with("an array of tables [[") {
+            Some("a list of dicts")
+        } else if kind == "an integer" {
+            Some("a whole number")
+        } else {
+            None
+        };
+        if let Some(kind) = kind {
+            let got = written
+                .get(&key)
+                .cloned()
+                .unwrap_or_else(|| got.to_string());
+            return format!("{key}: must be {kind}, got {got}");
+        }
+    }
     let reason = reason
         .replace("unknown field", "unknown key")
         .replace("missing field", "missing key")

@@ -36,6 +36,8 @@ pub fn compute(
     args: &TurnArgs,
     ctx: &Context,
 ) -> Result<(TurnAnswer, Vec<std::path::PathBuf>), Problem> {
+    // The workbook takes far more memory than the table itself.
+    ctx.config.check_table_memory("turn.step_s")?;
     let question = TurnQuestion {
         shortest: args.shortest,
     };
