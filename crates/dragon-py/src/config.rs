@@ -176,6 +176,10 @@ fn from_json(value: &serde_json::Value, written: &Written) -> Result<Config, Err
                 reason: format!("must be a number, got {got}"),
             })
         }
+        ConfigError::Value { key, reason } => match in_guide_words(&key, &reason, written) {
+            Some(words) => Error::input(words),
+            None => Error::from(ConfigError::Value { key, reason }),
+        },
         other => Error::from(other),
     })
 }
@@ -204,34 +208,32 @@ fn plain_parse_message(message: &str, value: &serde_json::Value, written: &Writt
             .unwrap_or_else(|| what.to_string());
         return format!("{key}: must be {}, got {got}", kind_in_words(expected));
     }
-    // The loader's TOML words for a table or a value of the wrong type, in the guide's words
-    // and with the value as Python wrote it.
-    if let Some((kind, got)) = reason
-        .strip_prefix("must be ")
-        .and_then(|r| r.rsplit_once(", got "))
-    {
-        let kind = if kind.starts_with("a table [") {
-            Some("a table")
-        } else if kind.starts_with("an array of tables [[") {
-            Some("a list of dicts")
-        } else if kind == "an integer" {
-            Some("a whole number")
-        } else {
-            None
-        };
-        if let Some(kind) = kind {
-            let got = written
-                .get(&key)
-                .cloned()
-                .unwrap_or_else(|| got.to_string());
-            return format!("{key}: must be {kind}, got {got}");
-        }
+    if let Some(words) = in_guide_words(&key, reason, written) {
+        return words;
     }
     let reason = reason
         .replace("unknown field", "unknown key")
         .replace("missing field", "missing key")
         .replace("unknown variant", "unknown value");
     format!("{key}: {reason}")
+}
+
+/// The loader's TOML words for a table or a value of the wrong type ("must be a table [coil],
+/// got a float", "must be an integer"), in the guide's words and with the value as Python
+/// wrote it; `None` for any other reason.
+fn in_guide_words(key: &str, reason: &str, written: &Written) -> Option<String> {
+    let (kind, got) = reason.strip_prefix("must be ")?.rsplit_once(", got ")?;
+    let kind = if kind.starts_with("a table [") {
+        "a table"
+    } else if kind.starts_with("an array of tables [[") {
+        "a list of dicts"
+    } else if kind == "an integer" {
+        "a whole number"
+    } else {
+        return None;
+    };
+    let got = written.get(key).cloned().unwrap_or_else(|| got.to_string());
+    Some(format!("{key}: must be {kind}, got {got}"))
 }
 
 /// `message` without the loader's trailing ` (config line N)`.
@@ -247,7 +249,8 @@ fn kind_in_words(expected: &str) -> String {
     let expected = expected.trim();
     let words = match expected {
         "f64" | "f32" => "a number",
-        "i8" | "i16" | "i32" | "i64" | "isize" => "a whole number",
+        // The loader's own words for a value of the wrong type ("expected an integer").
+        "i8" | "i16" | "i32" | "i64" | "isize" | "an integer" => "a whole number",
         "u8" | "u16" | "u32" | "u64" | "usize" => "a whole number, 0 or more",
         "a boolean" | "bool" => "true or false",
         "a string" | "a borrowed string" => "a string",

@@ -24,9 +24,10 @@ pub struct CoilArgs {
 
 /// Solve question 1 and write its files; the answer and the files written.
 pub fn compute(args: &CoilArgs, ctx: &Context) -> Result<(CoilAnswer, Vec<PathBuf>), Problem> {
-    // The workbook takes far more memory than the table itself.
-    ctx.config.check_table_memory("coil.step_s")?;
     let answer = CoilQuestion.solve(&ctx.config, &Quiet)?;
+    // The workbook takes far more memory than the table itself: checked once the table is
+    // known to exist, before the workbook is built.
+    ctx.config.check_table_memory("coil.step_s")?;
     let (table, dragon) = (&answer.table, answer.dragon());
     let bytes = dragon_io::xlsx::state_table_workbook(table, dragon)
         .map_err(|e| Problem::failure(e.to_string()))?;
