@@ -22,8 +22,8 @@ use std::time::{Duration, Instant};
 
 use serde_json::Value;
 
-/// The map: 20 turn radii × 2 widths of the minimum pitch, slow enough per point (a few
-/// tenths of a second) that a task is still running a second after it starts.
+/// The map: 20 turn radii × 2 widths of the minimum pitch, slow enough per point (about a
+/// fifth of a second on one core) that a task is still running half a second after it starts.
 const MAP: [&str; 6] = [
     "--x",
     "turn.radius_m=4.5:6.4:0.1",
@@ -242,13 +242,14 @@ fn a_slurm_array_of_the_docs_script_merges_into_the_unsharded_map_and_a_cancelle
         &[&["--parsable", &array, &chdir, script], &MAP[..]].concat(),
     );
 
-    // Cancel task 2 a second after it starts: it finishes the points it has begun and writes
-    // them (SIGTERM stops a map as Ctrl-C does).
+    // Cancel task 2 half a second after it starts: it finishes the points it has begun and
+    // writes them (SIGTERM stops a map as Ctrl-C does). Its 10 points take about 2 s when two
+    // tasks share the two cores, so half a second leaves most of them undone.
     let victim = format!("{job}_2");
     cluster.wait_for(&job, "running task 2", |t| {
         t.iter().any(|(id, s)| *id == victim && s == "RUNNING")
     });
-    std::thread::sleep(Duration::from_secs(1));
+    std::thread::sleep(Duration::from_millis(500));
     cluster.run("scancel", &[&victim]);
     cluster.wait_for(&job, "end of the array", <[_]>::is_empty);
     let array_s = start.elapsed().as_secs_f64();
