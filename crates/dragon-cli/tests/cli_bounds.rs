@@ -467,6 +467,30 @@ fn map_flags_out_of_range_are_refused_not_a_panic() {
 }
 
 #[test]
+fn a_map_of_a_hundred_thousand_points_draws_a_figure_of_bounded_size() {
+    // 90,000 of these dragons are refused (too many benches); each refusal was once a hatched
+    // cell of its own, and the figure ran out of memory.
+    let dir = tempfile::tempdir().unwrap();
+    let args = [
+        "map",
+        "--x",
+        "dragon.benches=2:100000:1",
+        "--z",
+        "turn.length_m",
+        "--out",
+        "res",
+    ];
+    let (code, _, err) = run_limited(dir.path(), &args, Duration::from_secs(240));
+    assert_eq!(code, Some(0), "{err}");
+    for figure in ["map.svg", "map.png"] {
+        let bytes = std::fs::metadata(dir.path().join("res").join(figure))
+            .unwrap_or_else(|e| panic!("{figure}: {e}"))
+            .len();
+        assert!(bytes < 4 << 20, "{figure} is {bytes} bytes");
+    }
+}
+
+#[test]
 fn map_files_are_read_with_a_size_cap_and_finite_values_only() {
     refused(&["map", "--merge", "/dev/zero"], "/dev/zero");
     refused(

@@ -5,7 +5,9 @@
 //! an answer (marching squares on the grid), points without an answer hatched grey, and the
 //! contest point ringed so that the pixel at its centre keeps its cell's colour. Over one key it
 //! is a line plot with the points marked, the points without an answer shaded and hatched, and
-//! the contest value marked by a vertical line. The layout's panels `map` (axis units) and
+//! the contest value marked by a vertical line. A map with more points than the figure has
+//! room for (a million-point sweep) is drawn in blocks of neighbouring points, so that its
+//! drawing stays a few thousand elements. The layout's panels `map` (axis units) and
 //! `colour bar` (x across the bar from 0 to 1, y the answer) let tests and callers find any value
 //! in the image.
 
@@ -30,6 +32,12 @@ const HATCH: Rgb = Rgb(150, 150, 150);
 const CONTOUR: Rgb = Rgb(255, 255, 255);
 /// Strips of the colour bar.
 const BAR_STRIPS: usize = 256;
+/// At most this many cells are drawn across; a finer map is drawn in blocks of its points.
+const MAX_CELLS_X: usize = 900;
+/// At most this many cells are drawn down.
+const MAX_CELLS_Y: usize = 650;
+/// Over one key, every point is marked with a dot only up to this many points.
+const MAX_DOTS: usize = 300;
 
 /// One answer over a grid of one or two keys.
 #[derive(Clone, Debug, PartialEq)]
@@ -68,6 +76,50 @@ impl MapData {
             )));
         }
         Ok(())
+    }
+
+    /// The map drawn in blocks of neighbouring points when it has more points across than
+    /// `max_x` or down than `max_y`: finer cells than pixels would only multiply the drawing's
+    /// elements. A block sits at the mean of its points' keys and shows the mean of their
+    /// answers; it has no answer only where none of its points has one. `None` when the map
+    /// is coarse enough as it is.
+    fn in_blocks(&self, max_x: usize, max_y: usize) -> Option<MapData> {
+        let (nx, ny) = (self.xs.len(), self.ny());
+        let (bx, by) = (nx.div_ceil(max_x.max(1)), ny.div_ceil(max_y.max(1)));
+        if bx <= 1 && by <= 1 {
+            return None;
+        }
+        let mean_of = |values: &[f64], width: usize| -> Vec<f64> {
+            values
+                .chunks(width)
+                .map(|c| c.iter().sum::<f64>() / c.len() as f64)
+                .collect()
+        };
+        let xs = mean_of(&self.xs, bx);
+        let ys = if self.ys.is_empty() {
+            Vec::new()
+        } else {
+            mean_of(&self.ys, by)
+        };
+        let (cx, cy) = (xs.len(), ys.len().max(1));
+        let mut sums = vec![(0.0_f64, 0_usize); cx * cy];
+        for (k, v) in self.values.iter().enumerate() {
+            if let Some(v) = v {
+                let (ix, iy) = (k % nx, k / nx);
+                let cell = &mut sums[(iy / by) * cx + ix / bx];
+                cell.0 += v;
+                cell.1 += 1;
+            }
+        }
+        Some(MapData {
+            xs,
+            ys,
+            values: sums
+                .into_iter()
+                .map(|(sum, n)| (n > 0).then(|| sum / n as f64))
+                .collect(),
+            ..self.clone()
+        })
     }
 
     /// The range of the answers, never empty.
@@ -413,12 +465,22 @@ impl MapFigure<'_> {
         };
         let (mut chart, _, spacing) = axis_chart(&body, theme, &view, &m.x_label, &m.z_label)?;
         let mut any_none = false;
-        for (ix, v) in m.values.iter().enumerate() {
-            if v.is_none() {
+        // Each run of points without an answer is one shaded, hatched stretch.
+        let mut ix = 0;
+        while ix < m.values.len() {
+            if m.values[ix].is_some() {
+                ix += 1;
+                continue;
+            }
+            let first = ix;
+            while ix < m.values.len() && m.values[ix].is_none() {
+                ix += 1;
+            }
+            {
                 any_none = true;
                 let cell = Bounds {
-                    min: DVec2::new(xe[ix].max(x0), lo),
-                    max: DVec2::new(xe[ix + 1].min(x1), hi),
+                    min: DVec2::new(xe[first].max(x0), lo),
+                    max: DVec2::new(xe[ix].min(x1), hi),
                 };
                 chart
                     .draw_series(std::iter::once(Rectangle::new(
@@ -442,13 +504,13 @@ impl MapFigure<'_> {
             }
         }
         polyline(&mut chart, &run, line, 2, false, &view)?;
-        chart
-            .draw_series(
-                m.values.iter().zip(&m.xs).filter_map(|(v, &x)| {
+        if m.values.len() <= MAX_DOTS {
+            chart
+                .draw_series(m.values.iter().zip(&m.xs).filter_map(|(v, &x)| {
                     v.map(|v| Circle::new((x, v), 3, line.plotters().filled()))
-                }),
-            )
-            .map_err(draw_err)?;
+                }))
+                .map_err(draw_err)?;
+        }
         if let Some(c) = m.contest.filter(|c| c.x >= x0 && c.x <= x1) {
             crate::figures::polyline(
                 &mut chart,
@@ -499,10 +561,15 @@ impl Figure for MapFigure<'_> {
 
     fn draw(&self, root: &Area<'_>, theme: &Theme) -> Result<Layout> {
         self.map.check()?;
-        if self.map.ys.is_empty() {
-            self.line_plot(root, theme)
+        let blocks = self.map.in_blocks(MAX_CELLS_X, MAX_CELLS_Y);
+        let figure = MapFigure {
+            stem: String::new(),
+            map: blocks.as_ref().unwrap_or(self.map),
+        };
+        if figure.map.ys.is_empty() {
+            figure.line_plot(root, theme)
         } else {
-            self.heatmap(root, theme)
+            figure.heatmap(root, theme)
         }
     }
 }
@@ -514,6 +581,44 @@ mod tests {
     #[test]
     fn cell_edges_are_midpoints() {
         assert_eq!(cell_edges(&[1.0, 2.0, 4.0]), vec![0.5, 1.5, 3.0, 5.0]);
+    }
+
+    fn grid(nx: usize, ny: usize, value: impl Fn(usize, usize) -> Option<f64>) -> MapData {
+        MapData {
+            title: String::new(),
+            x_label: String::new(),
+            y_label: (ny > 0).then(String::new),
+            z_label: String::new(),
+            xs: (0..nx).map(|i| i as f64).collect(),
+            ys: (0..ny).map(|i| i as f64).collect(),
+            values: (0..nx * ny.max(1)).map(|k| value(k % nx, k / nx)).collect(),
+            contest: None,
+        }
+    }
+
+    #[test]
+    fn a_map_finer_than_its_pixels_is_drawn_in_blocks_of_means() {
+        assert!(grid(900, 0, |_, _| Some(1.0)).in_blocks(900, 650).is_none());
+        // 1,000 points over one key: blocks of two, at the mean key, with the mean answer.
+        let line = grid(1000, 0, |i, _| (i < 990).then_some(i as f64));
+        let b = line.in_blocks(900, 650).unwrap();
+        assert_eq!(b.xs.len(), 500);
+        assert_eq!((b.xs[0], b.values[0]), (0.5, Some(0.5)));
+        assert_eq!(b.values[494], Some(988.5));
+        assert_eq!(
+            b.values[495], None,
+            "a block with no answered point has no answer"
+        );
+        // 2,000 × 700: blocks of 3 × 2 (the last column of blocks holds two points).
+        let heat = grid(2000, 700, |i, j| {
+            (j >= 2 || i % 2 == 0).then_some((i + j) as f64)
+        });
+        let b = heat.in_blocks(900, 650).unwrap();
+        assert_eq!((b.xs.len(), b.ys.len()), (667, 350));
+        assert_eq!(b.values.len(), 667 * 350);
+        // Block (0, 0): points (0..3, 0..2) with (1, 0) and (1, 1) unanswered.
+        assert_eq!(b.values[0], Some((0.0 + 2.0 + 1.0 + 3.0) / 4.0));
+        assert_eq!(b.xs[666], 1998.5);
     }
 
     #[test]
