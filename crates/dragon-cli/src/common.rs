@@ -10,7 +10,7 @@ use dragon_io::layers::Layers;
 use crate::flags::{MotionKeys, Settings};
 
 pub use dragon_answers::Problem;
-use dragon_answers::{Form, ProblemKind, Report};
+use dragon_answers::{Form, ProblemKind, Question, Report};
 
 /// The process exit code of a problem: 2 for bad input and for a question with no answer
 /// (the input asked for something that does not exist), 1 for anything else.
@@ -150,15 +150,61 @@ pub fn check_output_file(flag: &str, path: &Path) -> Result<(), Problem> {
     }
 }
 
-/// Progress of a long loop on stderr: a bar with an ETA on a terminal, and a plain line every
-/// tenth of the way otherwise (a log, a pipe) once a second has passed, so a long run is
-/// never silent.
+/// Progress of long work on stderr. On a terminal: a spinner with the steps done and the
+/// time so far. Otherwise (a log, a pipe): a line at each tenth of the steps once a second has
+/// passed, and a line every [`HEARTBEAT`] while nothing else was said, so that a long run is
+/// never silent. No time left is promised: the steps of a question (its stages, the pitches of
+/// a scan) differ in cost by orders of magnitude, so a count of them cannot foretell the rest.
 pub struct Progress {
     bar: Option<indicatif::ProgressBar>,
+    state: std::sync::Arc<ProgressState>,
+    ticker: Option<std::thread::JoinHandle<()>>,
+}
+
+/// A log hears from a long run at least this often, unless `DRAGON_PROGRESS_EVERY_S` says
+/// otherwise (a positive number of seconds).
+const HEARTBEAT: std::time::Duration = std::time::Duration::from_secs(10);
+
+fn heartbeat_period() -> std::time::Duration {
+    std::env::var("DRAGON_PROGRESS_EVERY_S")
+        .ok()
+        .and_then(|v| v.trim().parse::<f64>().ok())
+        .filter(|s| s.is_finite() && *s > 0.0)
+        .and_then(|s| std::time::Duration::try_from_secs_f64(s).ok())
+        .unwrap_or(HEARTBEAT)
+}
+
+struct ProgressState {
+    /// Who is working: the command (`perform`).
+    who: &'static str,
+    /// The steps' name (`pitches`); empty when the work is not counted in steps.
     what: &'static str,
     len: u64,
     done: std::sync::atomic::AtomicU64,
     started: std::time::Instant,
+    /// When a line was last written, in milliseconds from `started`.
+    said_ms: std::sync::atomic::AtomicU64,
+    /// Set when the work is over; the ticker waits on `wake`.
+    over: std::sync::Mutex<bool>,
+    wake: std::sync::Condvar,
+}
+
+impl ProgressState {
+    fn line(&self, done: u64) -> String {
+        let elapsed = self.started.elapsed().as_secs_f64();
+        let counted = if self.len == 0 {
+            "working".to_string()
+        } else {
+            format!("{done}/{} {} done", self.len, self.what)
+        };
+        format!("dragon: {}: {counted}, {elapsed:.0} s so far", self.who)
+    }
+
+    fn say(&self, done: u64) {
+        let ms = self.started.elapsed().as_millis() as u64;
+        self.said_ms.store(ms, std::sync::atomic::Ordering::Relaxed);
+        emit_err(&self.line(done));
+    }
 }
 
 impl dragon_answers::Progress for Progress {
@@ -168,53 +214,126 @@ impl dragon_answers::Progress for Progress {
 }
 
 impl Progress {
-    /// Progress over `len` items called `what`.
-    pub fn new(len: u64, what: &'static str) -> Self {
+    /// Progress of `who`'s work over `len` steps called `what`; `len` 0 for work that is not
+    /// counted in steps.
+    pub fn new(who: &'static str, len: u64, what: &'static str) -> Self {
         use std::io::IsTerminal as _;
-        let bar = std::io::stderr().is_terminal().then(|| {
-            let bar = indicatif::ProgressBar::new(len);
-            if let Ok(style) = indicatif::ProgressStyle::with_template(
-                "{bar:40} {pos}/{len} {msg} {elapsed}, about {eta} left",
-            ) {
-                bar.set_style(style);
-            }
-            bar.set_message(what);
-            bar
-        });
-        Self {
-            bar,
+        let state = std::sync::Arc::new(ProgressState {
+            who,
             what,
             len,
             done: std::sync::atomic::AtomicU64::new(0),
             started: std::time::Instant::now(),
+            said_ms: std::sync::atomic::AtomicU64::new(0),
+            over: std::sync::Mutex::new(false),
+            wake: std::sync::Condvar::new(),
+        });
+        if std::io::stderr().is_terminal() {
+            let bar = indicatif::ProgressBar::new(len);
+            let template = if len == 0 {
+                "{spinner} {prefix}: working, {elapsed}"
+            } else {
+                "{spinner} {prefix}: {pos}/{len} {msg} done, {elapsed}"
+            };
+            if let Ok(style) = indicatif::ProgressStyle::with_template(template) {
+                bar.set_style(style);
+            }
+            bar.set_prefix(who);
+            bar.set_message(what);
+            bar.enable_steady_tick(std::time::Duration::from_millis(200));
+            return Self {
+                bar: Some(bar),
+                state,
+                ticker: None,
+            };
+        }
+        let ticker = {
+            let state = std::sync::Arc::clone(&state);
+            std::thread::Builder::new()
+                .name("progress".into())
+                .spawn(move || heartbeat(&state))
+                .ok()
+        };
+        Self {
+            bar: None,
+            state,
+            ticker,
         }
     }
 
-    /// One more item done (from any thread).
+    /// One more step done (from any thread).
     pub fn inc(&self) {
-        let done = self.done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        let state = &self.state;
+        let done = state
+            .done
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+            + 1;
         if let Some(bar) = &self.bar {
             bar.inc(1);
             return;
         }
-        let tenth = (self.len / 10).max(1);
-        let elapsed = self.started.elapsed().as_secs_f64();
+        let tenth = (state.len / 10).max(1);
         // Quick runs stay quiet; anything past a second says how far it is.
-        if done.is_multiple_of(tenth) && done < self.len && elapsed >= 1.0 {
-            let left = elapsed * (self.len - done) as f64 / done as f64;
-            emit_err(&format!(
-                "dragon: {done}/{} {} in {elapsed:.1} s, about {left:.0} s left",
-                self.len, self.what
-            ));
+        if done.is_multiple_of(tenth) && done < state.len && state.started.elapsed().as_secs() >= 1
+        {
+            state.say(done);
         }
     }
 
-    /// Done: clear the bar.
-    pub fn finish(&self) {
+    /// Done: clear the bar, stop the heartbeat.
+    pub fn finish(mut self) {
+        self.stop();
+    }
+
+    fn stop(&mut self) {
         if let Some(bar) = &self.bar {
             bar.finish_and_clear();
         }
+        if let Ok(mut over) = self.state.over.lock() {
+            *over = true;
+        }
+        self.state.wake.notify_all();
+        if let Some(ticker) = self.ticker.take() {
+            let _ = ticker.join();
+        }
     }
+}
+
+impl Drop for Progress {
+    fn drop(&mut self) {
+        self.stop();
+    }
+}
+
+/// Say where the work is whenever the heartbeat's period has passed with nothing said.
+fn heartbeat(state: &ProgressState) {
+    let period = heartbeat_period();
+    let Ok(mut over) = state.over.lock() else {
+        return;
+    };
+    while !*over {
+        let since_ms = (state.started.elapsed().as_millis() as u64)
+            .saturating_sub(state.said_ms.load(std::sync::atomic::Ordering::Relaxed));
+        let wait = period.saturating_sub(std::time::Duration::from_millis(since_ms));
+        if wait.is_zero() {
+            state.say(state.done.load(std::sync::atomic::Ordering::Relaxed));
+            continue;
+        }
+        over = match state.wake.wait_timeout(over, wait) {
+            Ok((guard, _)) => guard,
+            Err(_) => return,
+        };
+    }
+}
+
+/// Ask `question` of `config` with its progress on stderr: its steps if it counts them,
+/// otherwise a heartbeat while it works.
+pub fn ask<Q: Question>(question: &Q, config: &dragon_io::Config) -> Result<Q::Answer, Problem> {
+    let (len, what) = question.steps().unwrap_or((0, ""));
+    let progress = Progress::new(Q::NAME, len, what);
+    let answer = question.solve(config, &progress);
+    progress.finish();
+    answer
 }
 
 /// Set by an interrupt in a command that stops by itself ([`stop_gracefully`]).

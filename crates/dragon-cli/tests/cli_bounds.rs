@@ -491,6 +491,35 @@ fn a_map_of_a_hundred_thousand_points_draws_a_figure_of_bounded_size() {
 }
 
 #[test]
+fn long_work_in_a_log_says_how_far_it_is_and_promises_no_time_left() {
+    // A log hears from a run every 10 s; here every 50 ms, so that a short run shows it.
+    let dir = tempfile::tempdir().unwrap();
+    let route = concat!(env!("CARGO_MANIFEST_DIR"), "/../../routes/parade.toml");
+    for args in [
+        &["perform", "--route", route, "--out", "res"][..],
+        &["collide", "--out", "res"][..],
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_dragon"))
+            .current_dir(dir.path())
+            .args(args)
+            .env("DRAGON_PROGRESS_EVERY_S", "0.05")
+            .stderr(Stdio::piped())
+            .stdout(Stdio::null())
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        let name = args[0];
+        assert!(
+            err.lines()
+                .any(|l| l.starts_with(&format!("dragon: {name}: ")) && l.ends_with("s so far")),
+            "{args:?}: {err}"
+        );
+        assert!(!err.contains("left"), "{args:?}: {err}");
+    }
+}
+
+#[test]
 fn map_files_are_read_with_a_size_cap_and_finite_values_only() {
     refused(&["map", "--merge", "/dev/zero"], "/dev/zero");
     refused(

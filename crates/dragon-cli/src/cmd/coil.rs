@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use dragon_answers::{CoilAnswer, CoilQuestion, Form, Question, Quiet, Report, document};
+use dragon_answers::{CoilAnswer, CoilQuestion, Form, Report, document};
 use serde_json::json;
 
 use crate::common::{Context, Part, Problem, emit, print_json, with_files};
@@ -24,7 +24,7 @@ pub struct CoilArgs {
 
 /// Solve question 1 and write its files; the answer and the files written.
 pub fn compute(args: &CoilArgs, ctx: &Context) -> Result<(CoilAnswer, Vec<PathBuf>), Problem> {
-    let answer = CoilQuestion.solve(&ctx.config, &Quiet)?;
+    let answer = crate::common::ask(&CoilQuestion, &ctx.config)?;
     // The workbook takes far more memory than the table itself: checked once the table is
     // known to exist, before the workbook is built.
     ctx.config.check_table_memory("coil.step_s")?;

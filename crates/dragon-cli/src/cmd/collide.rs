@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
-use dragon_answers::{Collide, Collision, Form, Question, Quiet, Report, document};
+use dragon_answers::{Collide, Collision, Form, Report, document};
 use dragon_core::collide::PairFilter;
 use dragon_core::separation_trace;
 use dragon_core::solve::terminate::Outcome;
@@ -56,7 +56,7 @@ pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<(Collision, Vec<Path
             ));
         }
     }
-    let answer = Collide.solve(&ctx.config, &Quiet)?;
+    let answer = crate::common::ask(&Collide, &ctx.config)?;
     let outcome = &answer.outcome;
     let mut files = Vec::new();
     if let Some(row) = &answer.at_contact {

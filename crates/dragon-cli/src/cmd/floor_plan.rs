@@ -4,7 +4,7 @@
 //! written, so bad input leaves no file.
 
 use clap::Args;
-use dragon_answers::{Question, Quiet, TempoQuestion};
+use dragon_answers::TempoQuestion;
 use dragon_floor::{FloorPlan, Paper, PlanOptions};
 use dragon_io::limits::{MAX_LENGTH_M, short};
 use dragon_plot::{Lang, Theme};
@@ -105,7 +105,7 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), Problem> {
     let stakes = dragon_floor::stakes_csv(&plan);
     // With --tempo every cue is moved onto the plan's clock (t = 0 at the span's start).
     let tempo = if args.tempo {
-        Some(TempoQuestion.solve(&ctx.config, &Quiet)?.plan)
+        Some(crate::common::ask(&TempoQuestion, &ctx.config)?.plan)
     } else {
         None
     };

@@ -5,8 +5,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use dragon_answers::{
-    Form, MaxSpeedAnswer, MaxSpeedQuestion, Question, Quiet, Report, RouteMaxSpeedQuestion,
-    TurnChoice, document,
+    Form, MaxSpeedAnswer, MaxSpeedQuestion, Report, RouteMaxSpeedQuestion, TurnChoice, document,
 };
 use dragon_core::solve::max_speed::{MaxSpeed, ratio_profile};
 use serde_json::json;
@@ -51,7 +50,7 @@ pub fn compute(
         turn,
         ..MaxSpeedQuestion::default()
     };
-    let answer = question.solve(&ctx.config, &Quiet)?;
+    let answer = crate::common::ask(&question, &ctx.config)?;
     let mut files = Vec::new();
     if let Some(path) = &args.profile {
         let mut csv = String::from("time_s,max_ratio,handle\n");
@@ -71,7 +70,7 @@ pub fn run(args: &MaxSpeedArgs, ctx: Context) -> Result<(), Problem> {
         let question = RouteMaxSpeedQuestion {
             limit_m_s: args.limit,
         };
-        let answer = question.solve(&ctx.config, &Quiet)?;
+        let answer = crate::common::ask(&question, &ctx.config)?;
         if ctx.json {
             return print_json(&document(&answer)?);
         }

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 
 use clap::Args;
 use dragon_answers::min_pitch::{evaluate_pitches, pitch_problem};
-use dragon_answers::{Form, MinPitchQuestion, MinimumPitch, Question, Quiet, Report, document};
+use dragon_answers::{Form, MinPitchQuestion, MinimumPitch, Report, document};
 use dragon_core::solve::min_pitch::{MinPitch, PitchProblem, feasible_intervals, pitch_grid};
 use serde_json::json;
 
@@ -69,7 +69,7 @@ fn parse_scan(text: &str) -> Result<(f64, f64, f64), Problem> {
 
 /// The minimum pitch, its batches evaluated in parallel.
 pub fn solve(ctx: &Context) -> Result<MinimumPitch, Problem> {
-    MinPitchQuestion::default().solve(&ctx.config, &Quiet)
+    crate::common::ask(&MinPitchQuestion::default(), &ctx.config)
 }
 
 fn run_scan(spec: &str, args: &MinPitchArgs, ctx: &Context) -> Result<(), Problem> {
@@ -77,7 +77,7 @@ fn run_scan(spec: &str, args: &MinPitchArgs, ctx: &Context) -> Result<(), Proble
     let (from, to, step) = parse_scan(spec)?;
     let grid = pitch_grid(from, to, step);
     ctx.config.check_search_work(&grid, "--scan")?;
-    let bar = Progress::new(grid.len() as u64, "pitches");
+    let bar = Progress::new("min-pitch", grid.len() as u64, "pitches");
     let with_min = args.separations.then_some(SCAN_MIN_TOL_M);
     let evals = evaluate_pitches(&problem, &grid, with_min, &bar);
     bar.finish();

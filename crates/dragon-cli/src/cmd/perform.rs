@@ -4,11 +4,11 @@
 
 use clap::Args;
 use dragon_answers::perform::perform_problem;
-use dragon_answers::{Form, PerformAnswer, PerformQuestion, Question, Report, document};
+use dragon_answers::{Form, PerformAnswer, PerformQuestion, Report, document};
 use dragon_core::{StateTable, time_grid};
 use serde_json::json;
 
-use crate::common::{Context, Problem, Progress, emit, print_json, with_files};
+use crate::common::{Context, Problem, emit, print_json, with_files};
 
 /// Flags of `dragon perform`.
 #[derive(Args, Clone, Debug, Default)]
@@ -23,12 +23,7 @@ pub struct PerformArgs {
 
 /// The performance on the route in force, its stages counted off on stderr.
 pub fn analyse(ctx: &Context) -> Result<PerformAnswer, Problem> {
-    let question = PerformQuestion;
-    let (len, what) = question.steps().unwrap_or((0, "stages"));
-    let progress = Progress::new(len, what);
-    let answer = question.solve(&ctx.config, &progress);
-    progress.finish();
-    answer
+    crate::common::ask(&PerformQuestion, &ctx.config)
 }
 
 /// Run `dragon perform`.

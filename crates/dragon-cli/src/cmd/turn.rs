@@ -3,7 +3,7 @@
 //! and with `--shortest` the shortest passable turn.
 
 use clap::Args;
-use dragon_answers::{Form, Question, Quiet, Report, TurnAnswer, TurnQuestion, document};
+use dragon_answers::{Form, Report, TurnAnswer, TurnQuestion, document};
 use dragon_core::solve::turnaround::{ShortestTurn, Turnaround};
 use serde_json::json;
 
@@ -41,7 +41,7 @@ pub fn compute(
     let question = TurnQuestion {
         shortest: args.shortest,
     };
-    let answer = question.solve(&ctx.config, &Quiet)?;
+    let answer = crate::common::ask(&question, &ctx.config)?;
     let bytes = dragon_io::xlsx::state_table_workbook(&answer.table, &answer.setup.dragon)
         .map_err(|e| Problem::failure(e.to_string()))?;
     let path = ctx.out_path("result4.xlsx");
