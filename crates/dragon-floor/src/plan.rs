@@ -37,6 +37,35 @@ pub struct PlanOptions {
     pub generated: String,
 }
 
+impl PlanOptions {
+    /// Check the choices that need no analysis: the clearance and the label spacing. The
+    /// station spacing is checked against the route by [`FloorPlan::new`].
+    pub fn check(&self) -> Result<(), PlanError> {
+        if !(self.clearance_m.is_finite() && (0.0..=MAX_CLEARANCE_M).contains(&self.clearance_m)) {
+            return Err(PlanError::new(
+                "--clearance-m",
+                format!(
+                    "must be between 0 and {MAX_CLEARANCE_M} m, got {}",
+                    dragon_io::limits::short(self.clearance_m)
+                ),
+            ));
+        }
+        if self.label_every == 0 {
+            return Err(PlanError::new("--label-every", "must be at least 1"));
+        }
+        if !(self.station_m.is_finite() && self.station_m > 0.0) {
+            return Err(PlanError::new(
+                "--station-m",
+                format!(
+                    "must be a finite positive number, got {}",
+                    dragon_io::limits::short(self.station_m)
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
 impl Default for PlanOptions {
     fn default() -> Self {
         Self {
@@ -182,20 +211,7 @@ impl FloorPlan {
         report: &PerformReport,
         options: PlanOptions,
     ) -> Result<Self, PlanError> {
-        if !(options.clearance_m.is_finite()
-            && (0.0..=MAX_CLEARANCE_M).contains(&options.clearance_m))
-        {
-            return Err(PlanError::new(
-                "--clearance-m",
-                format!(
-                    "must be a finite number from 0 to {MAX_CLEARANCE_M} m, got {:.6e}",
-                    options.clearance_m
-                ),
-            ));
-        }
-        if options.label_every == 0 {
-            return Err(PlanError::new("--label-every", "must be at least 1"));
-        }
+        options.check()?;
         let stakes = stakes(&p.route, options.station_m)?;
         let motion = p.motion();
         let cues = cues(&motion, &stakes, options.station_m, options.label_every);

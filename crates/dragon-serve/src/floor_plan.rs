@@ -3,10 +3,10 @@
 //! analysis and sheet, with the sheet's defaults (a stake every metre, 1 m of clearance, A3,
 //! English labels). The request may choose `paper` and `clearance_m`.
 
-use dragon_answers::{PerformQuestion, Question, Quiet};
-use dragon_floor::{FloorPlan, Paper, PlanOptions};
+use dragon_answers::{Question, Quiet};
+use dragon_floor::{FloorPlanQuestion, Paper};
 use dragon_io::Config;
-use dragon_plot::{Lang, Theme};
+use dragon_plot::Lang;
 use serde_json::Value;
 
 use crate::error::ApiError;
@@ -14,9 +14,9 @@ use crate::error::ApiError;
 /// The `Content-Type` of a PDF.
 pub const PDF: &str = "application/pdf";
 
-/// The plan's options from the request: `paper` (`a4` … `a1`, default `a3`) and `clearance_m`
+/// The plan asked by the request: `paper` (`a4` … `a1`, default `a3`) and `clearance_m`
 /// (default 1), checked before any work.
-fn options(config: &Config, request: &Value) -> Result<PlanOptions, ApiError> {
+fn question(request: &Value) -> Result<FloorPlanQuestion, ApiError> {
     let paper = match request.get("paper") {
         None | Some(Value::Null) => Paper::parse("a3").expect("a3 is a paper"),
         Some(Value::String(name)) => Paper::parse(name).ok_or_else(|| {
@@ -53,24 +53,15 @@ fn options(config: &Config, request: &Value) -> Result<PlanOptions, ApiError> {
         ))
         .with_key("format"));
     }
-    Ok(PlanOptions {
-        station_m: 1.0,
-        label_every: 5,
+    Ok(FloorPlanQuestion {
         clearance_m,
         paper,
-        route_name: config.route_config().name.unwrap_or_else(|| "route".into()),
-        generated: dragon_floor::today_utc(),
+        ..FloorPlanQuestion::default()
     })
 }
 
 /// The floor plan's PDF for `config`.
 pub fn floor_plan_pdf(config: &Config, request: &Value) -> Result<Vec<u8>, ApiError> {
-    let options = options(config, request)?;
-    let answer = PerformQuestion.solve(config, &Quiet)?;
-    let theme = Theme::new(Lang::En).map_err(|e| ApiError::failure(e.to_string()))?;
-    let plan = FloorPlan::new(&answer.performance, &answer.report, options)
-        .map_err(|e| ApiError::input(e.to_string()))?;
-    let svg = dragon_floor::sheet_svg(&plan, Lang::En, theme.font);
-    dragon_floor::svg_to_pdf(&svg, &theme.font.family, theme.font.data)
-        .map_err(|e| ApiError::failure(e.to_string()))
+    let answer = question(request)?.solve(config, &Quiet)?;
+    Ok(answer.sheet(Lang::En)?.pdf)
 }
