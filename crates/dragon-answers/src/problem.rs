@@ -103,11 +103,14 @@ impl From<ConfigError> for Problem {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use dragon_core::Quantity;
+    use dragon_core::{Quantity, Role, Subject};
 
     #[test]
     fn a_core_error_names_its_configuration_key_once() {
-        let p = Problem::from(InputError::new(Quantity::TurnRadius, "too small"));
+        let p = Problem::from(InputError::new(
+            Quantity::new(Subject::Turnaround, Role::Radius),
+            "too small",
+        ));
         assert_eq!(p.key.as_deref(), Some("turn.radius_m"));
         assert_eq!(p.to_string(), "turn.radius_m: too small");
         assert!(p.is_bad_input());

@@ -2,79 +2,96 @@
 //! fault and why. The core knows quantities, not files: each front end names them in its own
 //! terms (dragon-io maps them to configuration keys).
 
-/// A quantity of a problem that input can get wrong.
+/// What an input quantity belongs to: the problem, geometry or search that reads it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Quantity {
-    /// Pitch of the coil-in spiral of questions 1–3.
-    CoilPitch,
-    /// Turn of the spiral the head starts on (θ₀ = 2π·N).
+pub enum Subject {
+    /// The coil-in of questions 1–3 (its spiral, start and table).
+    CoilIn,
+    /// The turnaround route of questions 4–5 (its head speed, table and limits).
+    Turnaround,
+    /// The S-turn of two arcs inside a spiral's turnaround circle, in a turnaround or on a
+    /// route.
+    STurn,
+    /// The minimum-pitch search of question 3.
+    PitchSearch,
+    /// The speed-ratio scan of question 5.
+    SpeedScan,
+    /// The shortest-turn search of question 4.
+    ShortestTurn,
+}
+
+/// What an input quantity is to its [`Subject`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Role {
+    /// A spiral's pitch.
+    Pitch,
+    /// The turn of the spiral the head starts on (θ₀ = 2π·N).
     StartTurn,
-    /// Head speed on the coil.
-    CoilHeadSpeed,
-    /// Last time of the question-1 table.
-    CoilDuration,
-    /// Step of the question-1 table.
-    CoilStep,
-    /// Pitch of the question-4 spiral.
-    TurnPitch,
-    /// Radius of the turnaround circle.
-    TurnRadius,
-    /// First arc radius over the second.
-    TurnRatio,
-    /// Head speed on the turnaround route.
-    TurnHeadSpeed,
-    /// First time of the question-4 table.
-    TurnTableFrom,
-    /// Last time of the question-4 table.
-    TurnTableTo,
-    /// Step of the question-4 table.
-    TurnTableStep,
+    /// The head's speed.
+    HeadSpeed,
+    /// A table's or a range's first time or value.
+    From,
+    /// A table's or a range's last time or value.
+    To,
+    /// A table's time step, or a scan's step.
+    Step,
+    /// The turnaround circle's radius.
+    Radius,
+    /// The first arc's radius over the second's.
+    Ratio,
     /// The limit on every handle's speed.
     HandleSpeedLimit,
-    /// Lowest pitch of the question-3 search's scan.
-    PitchSearchFrom,
-    /// Highest pitch of the question-3 search's scan.
-    PitchSearchTo,
-    /// Step of the question-3 search's scan.
-    PitchSearchStep,
-    /// Scan step of the speed-ratio search.
-    SpeedScanStep,
-    /// Step of the speed-ratio profile.
-    SpeedProfileStep,
-    /// Scan step of the shortest-turn search.
-    ShortestScanStep,
-    /// Radius tolerance of the shortest-turn search.
-    ShortestTolerance,
-    /// Lowest radius fraction of the shortest-turn search.
-    ShortestLowestFraction,
+    /// The step of a speed-ratio profile.
+    ProfileStep,
+    /// A search's tolerance.
+    Tolerance,
+    /// The lowest radius a search tries, as a fraction of the configured one.
+    LowestFraction,
+}
+
+/// A quantity of a problem that input can get wrong: a role within a subject (the coil-in's
+/// pitch, the S-turn's ratio). The core names quantities by what they are to the problem; each
+/// front end maps them to its own words (dragon-io to configuration keys, a route to a
+/// segment's field).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Quantity {
+    /// What it belongs to.
+    pub subject: Subject,
+    /// What it is there.
+    pub role: Role,
 }
 
 impl Quantity {
-    /// What it is, in words.
-    pub fn describe(&self) -> &'static str {
-        match self {
-            Self::CoilPitch => "coil pitch",
-            Self::StartTurn => "start turn",
-            Self::CoilHeadSpeed => "coil head speed",
-            Self::CoilDuration => "coil table duration",
-            Self::CoilStep => "coil table step",
-            Self::TurnPitch => "turnaround pitch",
-            Self::TurnRadius => "turnaround radius",
-            Self::TurnRatio => "arc radius ratio",
-            Self::TurnHeadSpeed => "turnaround head speed",
-            Self::TurnTableFrom => "turn table start",
-            Self::TurnTableTo => "turn table end",
-            Self::TurnTableStep => "turn table step",
-            Self::HandleSpeedLimit => "handle speed limit",
-            Self::PitchSearchFrom => "minimum-pitch search",
-            Self::PitchSearchTo => "minimum-pitch search range",
-            Self::PitchSearchStep => "minimum-pitch search step",
-            Self::SpeedScanStep => "speed scan step",
-            Self::SpeedProfileStep => "speed profile step",
-            Self::ShortestScanStep => "shortest-turn scan step",
-            Self::ShortestTolerance => "shortest-turn tolerance",
-            Self::ShortestLowestFraction => "shortest-turn lowest radius",
-        }
+    /// The quantity playing `role` in `subject`.
+    pub const fn new(subject: Subject, role: Role) -> Self {
+        Self { subject, role }
+    }
+
+    /// What it is, in words ("coil-in pitch", "S-turn ratio").
+    pub fn describe(&self) -> String {
+        let subject = match self.subject {
+            Subject::CoilIn => "coil-in",
+            Subject::Turnaround => "turnaround",
+            Subject::STurn => "S-turn",
+            Subject::PitchSearch => "minimum-pitch search",
+            Subject::SpeedScan => "speed scan",
+            Subject::ShortestTurn => "shortest-turn search",
+        };
+        let role = match self.role {
+            Role::Pitch => "pitch",
+            Role::StartTurn => "start turn",
+            Role::HeadSpeed => "head speed",
+            Role::From => "start",
+            Role::To => "end",
+            Role::Step => "step",
+            Role::Radius => "radius",
+            Role::Ratio => "arc radius ratio",
+            Role::HandleSpeedLimit => "handle speed limit",
+            Role::ProfileStep => "profile step",
+            Role::Tolerance => "tolerance",
+            Role::LowestFraction => "lowest radius",
+        };
+        format!("{subject} {role}")
     }
 }
 

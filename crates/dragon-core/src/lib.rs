@@ -86,7 +86,7 @@ pub use contact::{
     MAX_WINDOWS, MERGE_GAP_S, TracePoint, VALLEY_SPAN_S, VALLEY_TRIGGER_M, closing_rate_bound,
     contact_windows, first_contact, min_separation, separation_trace,
 };
-pub use error::{InputError, Quantity};
+pub use error::{InputError, Quantity, Role, Subject};
 pub use geometry::{Arc, Rect, Spiral};
 pub use glam::DVec2;
 pub use route::{

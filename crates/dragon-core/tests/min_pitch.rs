@@ -133,7 +133,11 @@ fn no_contact_limit_is_reported_with_what_bounds_the_pitch_instead() {
         ..PitchProblem::CONTEST
     };
     let e = min_pitch(&wide, &SearchOptions::default_for(&wide)).unwrap_err();
-    assert_eq!(e.quantity, dragon_core::Quantity::StartTurn, "{e}");
+    assert_eq!(
+        e.quantity,
+        dragon_core::Quantity::new(dragon_core::Subject::CoilIn, dragon_core::Role::StartTurn),
+        "{e}"
+    );
     assert!(
         e.reason.contains("starts outside the turnaround circle"),
         "{e}"
@@ -147,6 +151,10 @@ fn no_contact_limit_is_reported_with_what_bounds_the_pitch_instead() {
         ..PitchProblem::CONTEST
     };
     let e = min_pitch(&short, &SearchOptions::default_for(&short)).unwrap_err();
-    assert_eq!(e.quantity, dragon_core::Quantity::PitchSearchFrom, "{e}");
+    assert_eq!(
+        e.quantity,
+        dragon_core::Quantity::new(dragon_core::Subject::PitchSearch, dragon_core::Role::From),
+        "{e}"
+    );
     assert!(e.reason.contains("board width"), "{e}");
 }

@@ -284,7 +284,10 @@ mod shortest_and_max_speed {
         }
         // k = 3: the second arc is too tight for the head bench; speeds are unbounded.
         let e = max_head_speed(&base.with_ratio(3.0), 2.0).unwrap_err();
-        assert_eq!(e.quantity, dragon_core::Quantity::TurnRatio);
+        assert_eq!(
+            e.quantity,
+            dragon_core::Quantity::new(dragon_core::Subject::Turnaround, dragon_core::Role::Ratio)
+        );
     }
 
     #[test]

@@ -422,21 +422,36 @@ impl Config {
         Ok(())
     }
 
-    /// Refuse a result table whose workbook would need more than [`MAX_TABLE_BYTES`] of
-    /// memory to build: the question-1 table for `coil.step_s`, the question-4 table for
-    /// `turn.step_s`. Checked by the commands that write one; the others never build it.
-    pub fn check_table_memory(&self, key: &'static str) -> Result<(), ConfigError> {
+    /// Refuse a question-1 table (`result1.xlsx`) whose workbook would need more than
+    /// [`MAX_TABLE_BYTES`] of memory to build, naming `coil.step_s`. Checked by the commands
+    /// that write one; the others never build it.
+    pub fn check_coil_table_memory(&self) -> Result<(), ConfigError> {
+        let c = &self.coil;
+        self.check_workbook_memory("coil.step_s", 0.0, c.duration_s, c.step_s)
+    }
+
+    /// Refuse a question-4 table (`result4.xlsx`) that would need more than
+    /// [`MAX_TABLE_BYTES`] to build, naming `turn.step_s`.
+    pub fn check_turn_table_memory(&self) -> Result<(), ConfigError> {
+        let t = &self.turn;
+        self.check_workbook_memory("turn.step_s", t.from_s, t.to_s, t.step_s)
+    }
+
+    /// The workbook of every handle from `from_s` to `to_s` every `step_s` (x, y and speed for
+    /// each), within the memory cap or refused naming `step_key`.
+    fn check_workbook_memory(
+        &self,
+        step_key: &'static str,
+        from_s: f64,
+        to_s: f64,
+        step_s: f64,
+    ) -> Result<(), ConfigError> {
         let handles = self.dragon()?.handles() as f64;
-        let (from, to, step) = if key == "coil.step_s" {
-            (0.0, self.coil.duration_s, self.coil.step_s)
-        } else {
-            (self.turn.from_s, self.turn.to_s, self.turn.step_s)
-        };
-        let cells = (((to - from) / step).floor() + 1.0) * handles * 3.0;
+        let cells = (((to_s - from_s) / step_s).floor() + 1.0) * handles * 3.0;
         let bytes = cells * TABLE_BYTES_PER_CELL;
         if bytes > MAX_TABLE_BYTES {
             return Err(bad(
-                key,
+                step_key,
                 format!(
                     "gives {} cells for {} handles, about {} MiB of memory to build the workbook; at most {} MiB (raise the step)",
                     short(cells),

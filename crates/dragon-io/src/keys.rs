@@ -1,32 +1,34 @@
 //! The configuration key of each quantity the core can find fault with: the one place where
 //! the core's [`Quantity`] meets the TOML file's names.
 
-use dragon_core::{InputError, Quantity};
+use dragon_core::{InputError, Quantity, Role, Subject};
 
 /// The configuration key that sets `q`, or for a quantity no key sets (an internal search
-/// option), the name of what the search was doing.
+/// option), the name of what the search was doing. The S-turn's quantities are the turnaround's
+/// keys here; on a route they are its segment's fields, which the route's reader names.
 pub fn config_key(q: Quantity) -> &'static str {
-    match q {
-        Quantity::CoilPitch => "coil.pitch_m",
-        Quantity::StartTurn => "coil.start_turn",
-        Quantity::CoilHeadSpeed => "coil.head_speed_m_s",
-        Quantity::CoilDuration => "coil.duration_s",
-        Quantity::CoilStep => "coil.step_s",
-        Quantity::TurnPitch => "turn.pitch_m",
-        Quantity::TurnRadius => "turn.radius_m",
-        Quantity::TurnRatio => "turn.ratio",
-        Quantity::TurnHeadSpeed => "turn.head_speed_m_s",
-        Quantity::TurnTableFrom => "turn.from_s",
-        Quantity::TurnTableTo => "turn.to_s",
-        Quantity::TurnTableStep => "turn.step_s",
-        Quantity::HandleSpeedLimit => "turn.max_handle_speed_m_s",
-        Quantity::PitchSearchFrom | Quantity::PitchSearchTo | Quantity::PitchSearchStep => {
-            "min-pitch search"
-        }
-        Quantity::SpeedScanStep | Quantity::SpeedProfileStep => "max-speed scan",
-        Quantity::ShortestScanStep
-        | Quantity::ShortestTolerance
-        | Quantity::ShortestLowestFraction => "shortest-turn search",
+    use Role as R;
+    use Subject as S;
+    match (q.subject, q.role) {
+        (S::CoilIn, R::Pitch) => "coil.pitch_m",
+        (S::CoilIn, R::StartTurn) => "coil.start_turn",
+        (S::CoilIn, R::HeadSpeed) => "coil.head_speed_m_s",
+        (S::CoilIn, R::To) => "coil.duration_s",
+        (S::CoilIn, R::Step) => "coil.step_s",
+        (S::Turnaround | S::STurn, R::Pitch) => "turn.pitch_m",
+        (S::Turnaround | S::STurn, R::Radius) => "turn.radius_m",
+        (S::Turnaround | S::STurn, R::Ratio) => "turn.ratio",
+        (S::Turnaround, R::HeadSpeed) => "turn.head_speed_m_s",
+        (S::Turnaround, R::From) => "turn.from_s",
+        (S::Turnaround, R::To) => "turn.to_s",
+        (S::Turnaround, R::Step) => "turn.step_s",
+        (S::Turnaround, R::HandleSpeedLimit) => "turn.max_handle_speed_m_s",
+        (S::PitchSearch, _) => "min-pitch search",
+        (S::SpeedScan, _) => "max-speed scan",
+        (S::ShortestTurn, _) => "shortest-turn search",
+        // A role the core never gives these subjects: the table that configures them.
+        (S::CoilIn, _) => "coil",
+        (S::Turnaround | S::STurn, _) => "turn",
     }
 }
 
@@ -77,8 +79,27 @@ mod tests {
     }
 
     #[test]
+    fn an_s_turn_s_quantities_are_the_turnaround_s_keys() {
+        for (role, key) in [
+            (Role::Pitch, "turn.pitch_m"),
+            (Role::Radius, "turn.radius_m"),
+            (Role::Ratio, "turn.ratio"),
+        ] {
+            assert_eq!(config_key(Quantity::new(Subject::STurn, role)), key);
+            assert_eq!(config_key(Quantity::new(Subject::Turnaround, role)), key);
+        }
+        assert_eq!(
+            config_key(Quantity::new(Subject::CoilIn, Role::To)),
+            "coil.duration_s"
+        );
+    }
+
+    #[test]
     fn core_errors_read_with_their_configuration_key() {
-        let e = InputError::new(Quantity::TurnRadius, "too small");
+        let e = InputError::new(
+            Quantity::new(Subject::Turnaround, Role::Radius),
+            "too small",
+        );
         assert_eq!(input_message(&e), "turn.radius_m: too small");
     }
 }

@@ -27,7 +27,7 @@ pub fn compute(args: &CoilArgs, ctx: &Context) -> Result<(CoilAnswer, Vec<PathBu
     let answer = crate::common::ask(&CoilQuestion, &ctx.config)?;
     // The workbook takes far more memory than the table itself: checked once the table is
     // known to exist, before the workbook is built.
-    ctx.config.check_table_memory("coil.step_s")?;
+    ctx.config.check_coil_table_memory()?;
     let (table, dragon) = (&answer.table, answer.dragon());
     let bytes = dragon_io::xlsx::state_table_workbook(table, dragon)
         .map_err(|e| Problem::failure(e.to_string()))?;

@@ -37,7 +37,7 @@ pub fn compute(
     ctx: &Context,
 ) -> Result<(TurnAnswer, Vec<std::path::PathBuf>), Problem> {
     // The workbook takes far more memory than the table itself.
-    ctx.config.check_table_memory("turn.step_s")?;
+    ctx.config.check_turn_table_memory()?;
     let question = TurnQuestion {
         shortest: args.shortest,
     };

@@ -14,6 +14,7 @@ use std::f64::consts::TAU;
 
 use glam::DVec2;
 
+use crate::error::Role;
 use crate::geometry::{Arc, Spiral};
 use crate::route::{
     ArcSegment, LineSegment, Placement, Route, Segment, SegmentCurve, SpiralSegment, TurnGeometry,
@@ -317,8 +318,21 @@ impl RouteDescription {
                             "the spiral_in before it must end at a radius above 0 (to_r_m)",
                         ));
                     }
-                    let g = TurnGeometry::new(spiral.spiral.pitch_m, radius, ratio)
-                        .map_err(|e| RouteError::at(k, "ratio", e.reason))?;
+                    // Only the ratio is this segment's own; a pitch or radius fault is the
+                    // spiral's before it.
+                    let g = TurnGeometry::new(spiral.spiral.pitch_m, radius, ratio).map_err(
+                        |e| match e.quantity.role {
+                            Role::Ratio => RouteError::at(k, "ratio", e.reason),
+                            _ => RouteError::at(
+                                k,
+                                "kind",
+                                format!(
+                                    "no S-turn fits the end of the spiral_in before it: {}",
+                                    e.reason
+                                ),
+                            ),
+                        },
+                    )?;
                     for arc in g.arcs() {
                         b.push(Segment::Arc(ArcSegment {
                             arc: place_arc(&arc, &spiral.placement),

@@ -34,7 +34,7 @@
 
 use glam::DVec2;
 
-use crate::error::{InputError, Quantity, positive};
+use crate::error::{InputError, Quantity, Role, Subject, positive};
 use crate::geometry::{Arc, Spiral};
 use crate::route::Route;
 
@@ -71,16 +71,17 @@ impl TurnGeometry {
     /// The turn for a spiral of pitch `pitch_m`, tangent points on the circle r = `radius_m`,
     /// and first-to-second arc radius ratio `ratio`.
     ///
-    /// Errors name the configuration keys `turn.pitch_m`, `turn.radius_m` and `turn.ratio`.
+    /// Errors name the S-turn's pitch, radius or ratio ([`Subject::STurn`]); the turnaround
+    /// and a route's `s_turn` segment each name them in their own terms.
     pub fn new(pitch_m: f64, radius_m: f64, ratio: f64) -> Result<Self, InputError> {
-        positive(Quantity::TurnPitch, pitch_m)?;
-        positive(Quantity::TurnRadius, radius_m)?;
-        positive(Quantity::TurnRatio, ratio)?;
+        positive(Quantity::new(Subject::STurn, Role::Pitch), pitch_m)?;
+        positive(Quantity::new(Subject::STurn, Role::Radius), radius_m)?;
+        positive(Quantity::new(Subject::STurn, Role::Ratio), ratio)?;
         let spiral = Spiral::new(pitch_m);
         let theta = spiral.theta_at_radius(radius_m);
         if !theta.is_finite() {
             return Err(InputError::new(
-                Quantity::TurnRadius,
+                Quantity::new(Subject::STurn, Role::Radius),
                 format!("the circle of radius {radius_m} m is out of reach of a {pitch_m} m pitch"),
             ));
         }
@@ -99,7 +100,7 @@ impl TurnGeometry {
         // θ > 0; guard the ratio anyway so tiny circles give an error, not infinities.
         if dn.is_nan() || dn >= -1e-12 * d.length_squared() {
             return Err(InputError::new(
-                Quantity::TurnRadius,
+                Quantity::new(Subject::STurn, Role::Radius),
                 format!("no S-curve joins the tangent points on the circle of radius {radius_m} m"),
             ));
         }
@@ -108,7 +109,7 @@ impl TurnGeometry {
         let r2 = sum / (1.0 + ratio);
         if !(r1.is_finite() && r2.is_finite() && r1 > 0.0 && r2 > 0.0) {
             return Err(InputError::new(
-                Quantity::TurnRatio,
+                Quantity::new(Subject::STurn, Role::Ratio),
                 format!("the ratio {ratio} leaves an arc of zero or infinite radius"),
             ));
         }
@@ -317,29 +318,29 @@ mod tests {
     fn impossible_inputs_name_their_key() {
         assert_eq!(
             TurnGeometry::new(0.0, 4.5, 2.0).unwrap_err().quantity,
-            Quantity::TurnPitch
+            Quantity::new(Subject::STurn, Role::Pitch)
         );
         assert_eq!(
             TurnGeometry::new(1.7, -1.0, 2.0).unwrap_err().quantity,
-            Quantity::TurnRadius
+            Quantity::new(Subject::STurn, Role::Radius)
         );
         assert_eq!(
             TurnGeometry::new(1.7, f64::NAN, 2.0).unwrap_err().quantity,
-            Quantity::TurnRadius
+            Quantity::new(Subject::STurn, Role::Radius)
         );
         assert_eq!(
             TurnGeometry::new(1.7, 4.5, 0.0).unwrap_err().quantity,
-            Quantity::TurnRatio
+            Quantity::new(Subject::STurn, Role::Ratio)
         );
         assert_eq!(
             TurnGeometry::new(1.7, 4.5, f64::INFINITY)
                 .unwrap_err()
                 .quantity,
-            Quantity::TurnRatio
+            Quantity::new(Subject::STurn, Role::Ratio)
         );
         assert_eq!(
             TurnGeometry::new(1.7, 1e-300, 2.0).unwrap_err().quantity,
-            Quantity::TurnRadius
+            Quantity::new(Subject::STurn, Role::Radius)
         );
     }
 }

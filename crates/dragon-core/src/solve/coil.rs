@@ -4,7 +4,7 @@
 use crate::chain::Dragon;
 use crate::chain::Motion;
 use crate::chain::{StateTable, time_grid};
-use crate::error::{InputError, Quantity, positive};
+use crate::error::{InputError, Quantity, Role, Subject, positive};
 use crate::geometry::Spiral;
 use crate::route::Route;
 
@@ -32,9 +32,15 @@ impl CoilIn {
 
     /// Check the numbers, naming the configuration key at fault.
     pub fn validate(&self) -> Result<(), InputError> {
-        positive(Quantity::CoilPitch, self.pitch_m)?;
-        positive(Quantity::StartTurn, self.start_turn)?;
-        positive(Quantity::CoilHeadSpeed, self.head_speed_m_s)?;
+        positive(Quantity::new(Subject::CoilIn, Role::Pitch), self.pitch_m)?;
+        positive(
+            Quantity::new(Subject::CoilIn, Role::StartTurn),
+            self.start_turn,
+        )?;
+        positive(
+            Quantity::new(Subject::CoilIn, Role::HeadSpeed),
+            self.head_speed_m_s,
+        )?;
         Ok(())
     }
 
@@ -70,23 +76,27 @@ pub fn coil_table(setup: &CoilIn, duration_s: f64, step_s: f64) -> Result<StateT
     setup.validate()?;
     if !(duration_s.is_finite() && duration_s >= 0.0) {
         return Err(InputError::new(
-            Quantity::CoilDuration,
+            Quantity::new(Subject::CoilIn, Role::To),
             format!("must be a finite non-negative time, got {duration_s}"),
         ));
     }
-    positive(Quantity::CoilStep, step_s)?;
+    positive(Quantity::new(Subject::CoilIn, Role::Step), step_s)?;
     let centre = setup.time_to_centre_s();
     if duration_s >= centre {
         return Err(InputError::new(
-            Quantity::CoilDuration,
+            Quantity::new(Subject::CoilIn, Role::To),
             format!(
                 "the head reaches the spiral centre after {centre:.3} s, before the {duration_s} s asked for"
             ),
         ));
     }
     let times = time_grid(0.0, duration_s, step_s);
-    StateTable::compute(&setup.motion(), &times)
-        .map_err(|e| InputError::new(Quantity::StartTurn, e.to_string()))
+    StateTable::compute(&setup.motion(), &times).map_err(|e| {
+        InputError::new(
+            Quantity::new(Subject::CoilIn, Role::StartTurn),
+            e.to_string(),
+        )
+    })
 }
 
 #[cfg(test)]
@@ -132,6 +142,6 @@ mod tests {
     #[test]
     fn duration_past_the_centre_is_refused() {
         let err = coil_table(&CoilIn::CONTEST, 1e6, 1.0).unwrap_err();
-        assert_eq!(err.quantity, Quantity::CoilDuration);
+        assert_eq!(err.quantity, Quantity::new(Subject::CoilIn, Role::To));
     }
 }

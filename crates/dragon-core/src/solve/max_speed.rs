@@ -38,7 +38,7 @@
 
 pub use crate::chain::RatioPeak;
 use crate::chain::RatioScan;
-use crate::error::{InputError, Quantity, positive};
+use crate::error::{InputError, Quantity, Role, Subject, positive};
 use crate::roots::golden_max;
 use crate::solve::turnaround::{Obstacle, Turnaround, first_jump};
 
@@ -75,7 +75,7 @@ pub struct MaxSpeed {
 
 fn place_error(sigma: f64) -> InputError {
     InputError::new(
-        Quantity::TurnRadius,
+        Quantity::new(Subject::Turnaround, Role::Radius),
         format!("the dragon cannot be placed with its head at route position {sigma} m"),
     )
 }
@@ -91,12 +91,15 @@ pub fn max_head_speed_with_step(
     limit_m_s: f64,
     scan_step_m: f64,
 ) -> Result<MaxSpeed, InputError> {
-    positive(Quantity::HandleSpeedLimit, limit_m_s)?;
-    positive(Quantity::SpeedScanStep, scan_step_m)?;
+    positive(
+        Quantity::new(Subject::Turnaround, Role::HandleSpeedLimit),
+        limit_m_s,
+    )?;
+    positive(Quantity::new(Subject::SpeedScan, Role::Step), scan_step_m)?;
     setup.validate()?;
     if let Some(j) = first_jump(setup)? {
         return Err(InputError::new(
-            Quantity::TurnRatio,
+            Quantity::new(Subject::Turnaround, Role::Ratio),
             format!(
                 "the chain cannot follow this turn continuously, so handle speeds are unbounded: {}",
                 Obstacle::Jump(j)
@@ -213,7 +216,10 @@ pub fn shortest_turn_for_speed(
     min_head_speed_m_s: f64,
     from_radius_m: f64,
 ) -> Result<Option<(f64, MaxSpeed)>, InputError> {
-    positive(Quantity::TurnHeadSpeed, min_head_speed_m_s)?;
+    positive(
+        Quantity::new(Subject::Turnaround, Role::HeadSpeed),
+        min_head_speed_m_s,
+    )?;
     let fast_enough = |radius_m: f64| -> Option<MaxSpeed> {
         max_head_speed(&setup.with_radius(radius_m), limit_m_s)
             .ok()
@@ -255,7 +261,7 @@ pub struct ProfilePoint {
 
 /// The largest ratio against time over the passage, every `step_s` (at 1 m/s).
 pub fn ratio_profile(setup: &Turnaround, step_s: f64) -> Result<Vec<ProfilePoint>, InputError> {
-    positive(Quantity::SpeedProfileStep, step_s)?;
+    positive(Quantity::new(Subject::SpeedScan, Role::ProfileStep), step_s)?;
     setup.validate()?;
     let route = setup.geometry()?.route();
     let (from, to) = setup.passage_sigma_m()?;
@@ -280,7 +286,12 @@ pub fn full_formation_peak(setup: &Turnaround, head_sigma_m: f64) -> Result<Rati
     let motion = setup.motion()?;
     let f = motion
         .formation_at(head_sigma_m / setup.head_speed_m_s)
-        .map_err(|e| InputError::new(Quantity::TurnRadius, e.to_string()))?;
+        .map_err(|e| {
+            InputError::new(
+                Quantity::new(Subject::Turnaround, Role::Radius),
+                e.to_string(),
+            )
+        })?;
     let (ratio, handle) = f
         .handles()
         .iter()
@@ -347,6 +358,9 @@ mod tests {
     #[test]
     fn bad_limit_names_its_key() {
         let e = max_head_speed(&Turnaround::CONTEST, 0.0).unwrap_err();
-        assert_eq!(e.quantity, Quantity::HandleSpeedLimit);
+        assert_eq!(
+            e.quantity,
+            Quantity::new(Subject::Turnaround, Role::HandleSpeedLimit)
+        );
     }
 }

@@ -43,7 +43,7 @@
 //! probes any range as finely as wanted.
 
 use crate::contact::{Contact, ContactError, ContactOptions, ContactSearch, Extreme};
-use crate::error::{InputError, Quantity, positive};
+use crate::error::{InputError, Quantity, Role, Subject, positive};
 use crate::roots::brent_root;
 use crate::solve::coil::CoilIn;
 
@@ -87,11 +87,14 @@ impl PitchProblem {
 
     /// Check the setting and that `pitch_m` starts the head outside the circle.
     pub fn validate(&self, pitch_m: f64) -> Result<(), InputError> {
-        positive(Quantity::TurnRadius, self.radius_m)?;
+        positive(
+            Quantity::new(Subject::Turnaround, Role::Radius),
+            self.radius_m,
+        )?;
         self.at(pitch_m).validate()?;
         if pitch_m * self.coil.start_turn <= self.radius_m {
             return Err(InputError::new(
-                Quantity::StartTurn,
+                Quantity::new(Subject::CoilIn, Role::StartTurn),
                 format!(
                     "at pitch {pitch_m} m the head starts at r = {:.4} m, inside the turnaround circle of radius {} m",
                     pitch_m * self.coil.start_turn,
@@ -133,7 +136,7 @@ impl PitchEval {
 }
 
 fn contact_error(e: ContactError) -> InputError {
-    InputError::new(Quantity::CoilPitch, e.to_string())
+    InputError::new(Quantity::new(Subject::CoilIn, Role::Pitch), e.to_string())
 }
 
 /// Evaluate one pitch: its first contact on the way in, and, if `with_min`, the smallest
@@ -253,7 +256,7 @@ fn feasible_from_the_start(problem: &PitchProblem, lowest_m: f64) -> InputError 
     let width_m = problem.coil.dragon.width_m();
     if lowest_m <= start_limit_m * 1.000_01 {
         InputError::new(
-            Quantity::StartTurn,
+            Quantity::new(Subject::CoilIn, Role::StartTurn),
             format!(
                 "no contact limits the pitch: at {lowest_m:.6} m, the least pitch at which the \
                  head starts outside the turnaround circle (r = {} m), it already coils in to \
@@ -263,7 +266,7 @@ fn feasible_from_the_start(problem: &PitchProblem, lowest_m: f64) -> InputError 
         )
     } else if lowest_m <= width_m * (1.0 + 1e-9) {
         InputError::new(
-            Quantity::PitchSearchFrom,
+            Quantity::new(Subject::PitchSearch, Role::From),
             format!(
                 "no contact limits the pitch: at {lowest_m} m, the board width (adjacent turns \
                  can be no closer), the dragon already coils in to the circle without touching \
@@ -272,7 +275,7 @@ fn feasible_from_the_start(problem: &PitchProblem, lowest_m: f64) -> InputError 
         )
     } else {
         InputError::new(
-            Quantity::PitchSearchFrom,
+            Quantity::new(Subject::PitchSearch, Role::From),
             format!("the lowest pitch scanned, {lowest_m} m, is already feasible; scan lower"),
         )
     }
@@ -295,11 +298,11 @@ pub fn min_pitch_with(
     opts: &SearchOptions,
     mut evaluate: impl FnMut(&[f64]) -> Vec<Result<PitchEval, InputError>>,
 ) -> Result<MinPitch, InputError> {
-    positive(Quantity::PitchSearchStep, opts.step_m)?;
+    positive(Quantity::new(Subject::PitchSearch, Role::Step), opts.step_m)?;
     problem.validate(opts.from_m)?;
     if opts.to_m.is_nan() || opts.to_m < opts.from_m {
         return Err(InputError::new(
-            Quantity::PitchSearchTo,
+            Quantity::new(Subject::PitchSearch, Role::To),
             format!("must be at least the lowest pitch {}", opts.from_m),
         ));
     }
@@ -309,10 +312,12 @@ pub fn min_pitch_with(
     let mut bracket = None;
     let mut last_infeasible: Option<PitchEval> = None;
     'scan: for chunk in grid.chunks(opts.batch.max(1)) {
-        opts.contact
-            .cancel
-            .check()
-            .map_err(|e| InputError::new(Quantity::PitchSearchStep, e.to_string()))?;
+        opts.contact.cancel.check().map_err(|e| {
+            InputError::new(
+                Quantity::new(Subject::PitchSearch, Role::Step),
+                e.to_string(),
+            )
+        })?;
         let evals = evaluate(chunk);
         evaluations += evals.len();
         for e in evals {
@@ -329,7 +334,7 @@ pub fn min_pitch_with(
     }
     let Some((lo_eval, hi)) = bracket else {
         return Err(InputError::new(
-            Quantity::PitchSearchTo,
+            Quantity::new(Subject::PitchSearch, Role::To),
             format!("no pitch up to {} m is feasible", opts.to_m),
         ));
     };
@@ -341,7 +346,7 @@ pub fn min_pitch_with(
     // turns out deeper, the verification below finds it and the search moves on to it.
     let Some(first) = lo_eval.contact else {
         return Err(InputError::new(
-            Quantity::CoilPitch,
+            Quantity::new(Subject::CoilIn, Role::Pitch),
             format!("no contact found at pitch {lo} m"),
         ));
     };
@@ -379,13 +384,13 @@ pub fn min_pitch_with(
         }
         let (a, b) = cell.ok_or_else(|| {
             InputError::new(
-                Quantity::CoilPitch,
+                Quantity::new(Subject::CoilIn, Role::Pitch),
                 format!("the limiting overlap does not close between {lo_p} and {hi} m"),
             )
         })?;
         let root = brent_root(g, a, b, 1e-13).ok_or_else(|| {
             InputError::new(
-                Quantity::CoilPitch,
+                Quantity::new(Subject::CoilIn, Role::Pitch),
                 format!("the limiting overlap does not close between {a} and {b} m"),
             )
         })?;
@@ -404,7 +409,9 @@ pub fn min_pitch_with(
                     .at(pitch)
                     .motion()
                     .formation_at(limiting.time_s)
-                    .map_err(|e| InputError::new(Quantity::CoilPitch, e.to_string()))?
+                    .map_err(|e| {
+                        InputError::new(Quantity::new(Subject::CoilIn, Role::Pitch), e.to_string())
+                    })?
                     .handles()[0]
                     .position
                     .length();
@@ -426,7 +433,7 @@ pub fn min_pitch_with(
         }
     }
     Err(InputError::new(
-        Quantity::CoilPitch,
+        Quantity::new(Subject::CoilIn, Role::Pitch),
         "the limiting overlap kept changing; no minimum pitch could be pinned down",
     ))
 }
@@ -477,7 +484,7 @@ fn refine_valley(
     let (lo, hi) = window(problem, pitch_m, valley);
     ContactSearch::new(&motion.dragon)
         .pair_valley(&motion, valley.benches, lo, hi, opts.time_tol_s)
-        .map_err(|e| InputError::new(Quantity::CoilPitch, e.to_string()))
+        .map_err(|e| InputError::new(Quantity::new(Subject::CoilIn, Role::Pitch), e.to_string()))
 }
 
 #[cfg(test)]
@@ -522,6 +529,9 @@ mod tests {
             &ContactOptions::default(),
         )
         .unwrap_err();
-        assert_eq!(err.quantity, Quantity::StartTurn);
+        assert_eq!(
+            err.quantity,
+            Quantity::new(Subject::CoilIn, Role::StartTurn)
+        );
     }
 }

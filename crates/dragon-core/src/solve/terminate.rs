@@ -4,7 +4,7 @@
 
 use crate::chain::Formation;
 use crate::contact::{Contact, ContactError, ContactOptions, ContactSearch};
-use crate::error::{InputError, Quantity};
+use crate::error::{InputError, Quantity, Role, Subject};
 use crate::solve::coil::CoilIn;
 
 /// The state at the termination time.
@@ -41,9 +41,12 @@ pub fn termination(setup: &CoilIn, opts: &ContactOptions) -> Result<Outcome, Inp
     let found = search
         .first_contact(&motion, 0.0, t_centre, opts)
         .map_err(|e| match e {
-            ContactError::Place(p) => InputError::new(Quantity::StartTurn, p.to_string()),
+            ContactError::Place(p) => InputError::new(
+                Quantity::new(Subject::CoilIn, Role::StartTurn),
+                p.to_string(),
+            ),
             ContactError::StepLimit { .. } | ContactError::Cancelled { .. } => {
-                InputError::new(Quantity::CoilPitch, e.to_string())
+                InputError::new(Quantity::new(Subject::CoilIn, Role::Pitch), e.to_string())
             }
         })?;
     let Some(contact) = found else {
@@ -52,7 +55,7 @@ pub fn termination(setup: &CoilIn, opts: &ContactOptions) -> Result<Outcome, Inp
     // Benches that touch from the start leave nothing to terminate: the input is unusable.
     if contact.time_s <= 0.0 {
         return Err(InputError::new(
-            Quantity::CoilPitch,
+            Quantity::new(Subject::CoilIn, Role::Pitch),
             format!(
                 "benches {} and {} already touch at t = 0: the pitch is too tight for this dragon",
                 contact.benches.0 + 1,
@@ -60,9 +63,12 @@ pub fn termination(setup: &CoilIn, opts: &ContactOptions) -> Result<Outcome, Inp
             ),
         ));
     }
-    let formation = motion
-        .formation_at(contact.time_s)
-        .map_err(|e| InputError::new(Quantity::StartTurn, e.to_string()))?;
+    let formation = motion.formation_at(contact.time_s).map_err(|e| {
+        InputError::new(
+            Quantity::new(Subject::CoilIn, Role::StartTurn),
+            e.to_string(),
+        )
+    })?;
     let head = formation.handles()[0];
     Ok(Outcome::Contact(Box::new(Termination {
         contact,
@@ -85,7 +91,7 @@ mod tests {
             ..CoilIn::CONTEST
         };
         let err = termination(&setup, &ContactOptions::default()).unwrap_err();
-        assert_eq!(err.quantity, Quantity::CoilPitch);
+        assert_eq!(err.quantity, Quantity::new(Subject::CoilIn, Role::Pitch));
         assert!(err.reason.contains("already touch at t = 0"), "{err}");
     }
 

@@ -25,7 +25,7 @@ use crate::chain::{Formation, Motion};
 pub use crate::chain::{JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on, jumps_on};
 use crate::chain::{StateTable, time_grid};
 use crate::contact::{Contact, ContactOptions, ContactSearch};
-use crate::error::{InputError, Quantity, positive};
+use crate::error::{InputError, Quantity, Role, Subject, positive};
 use crate::roots::brent_root;
 use crate::route::TurnGeometry;
 
@@ -57,7 +57,10 @@ impl Turnaround {
     /// Check the numbers, naming the configuration key at fault.
     pub fn validate(&self) -> Result<(), InputError> {
         self.geometry()?;
-        positive(Quantity::TurnHeadSpeed, self.head_speed_m_s)?;
+        positive(
+            Quantity::new(Subject::Turnaround, Role::HeadSpeed),
+            self.head_speed_m_s,
+        )?;
         Ok(())
     }
 
@@ -114,14 +117,14 @@ impl Turnaround {
             tries += 1;
             if tries > 60 {
                 return Err(InputError::new(
-                    Quantity::TurnRadius,
+                    Quantity::new(Subject::Turnaround, Role::Radius),
                     "the tail's rear handle never leaves the turn",
                 ));
             }
         }
         let end = brent_root(&mut lag, lo.min(hi), hi, 1e-12).ok_or_else(|| {
             InputError::new(
-                Quantity::TurnRadius,
+                Quantity::new(Subject::Turnaround, Role::Radius),
                 "could not find when the tail leaves the turn",
             )
         })?;
@@ -139,20 +142,24 @@ pub fn turn_table(
     let motion = setup.motion()?;
     if !from_s.is_finite() {
         return Err(InputError::new(
-            Quantity::TurnTableFrom,
+            Quantity::new(Subject::Turnaround, Role::From),
             format!("must be a finite time, got {from_s}"),
         ));
     }
     if !(to_s.is_finite() && to_s >= from_s) {
         return Err(InputError::new(
-            Quantity::TurnTableTo,
+            Quantity::new(Subject::Turnaround, Role::To),
             format!("must be a finite time no earlier than turn.from_s ({from_s}), got {to_s}"),
         ));
     }
-    positive(Quantity::TurnTableStep, step_s)?;
+    positive(Quantity::new(Subject::Turnaround, Role::Step), step_s)?;
     let times = time_grid(from_s, to_s, step_s);
-    StateTable::compute(&motion, &times)
-        .map_err(|e| InputError::new(Quantity::TurnTableFrom, e.to_string()))
+    StateTable::compute(&motion, &times).map_err(|e| {
+        InputError::new(
+            Quantity::new(Subject::Turnaround, Role::From),
+            e.to_string(),
+        )
+    })
 }
 
 /// The radius ratios of the question-4 "can the turn be shortened?" table.
@@ -309,7 +316,12 @@ pub fn passage_obstacle(
     let v = setup.head_speed_m_s;
     let found = search
         .first_contact(&motion, from / v, to / v, &ContactOptions::default())
-        .map_err(|e| InputError::new(Quantity::TurnRadius, e.to_string()))?;
+        .map_err(|e| {
+            InputError::new(
+                Quantity::new(Subject::Turnaround, Role::Radius),
+                e.to_string(),
+            )
+        })?;
     Ok(found.map(|contact| Obstacle::Contact {
         contact,
         head_sigma_m: motion.head_sigma_m(contact.time_s),
@@ -385,9 +397,18 @@ pub fn shortest_turn(
     options: &ShortestOptions,
 ) -> Result<ShortestTurn, InputError> {
     setup.validate()?;
-    positive(Quantity::ShortestScanStep, options.scan_step_m)?;
-    positive(Quantity::ShortestTolerance, options.tol_m)?;
-    positive(Quantity::ShortestLowestFraction, options.lowest_fraction)?;
+    positive(
+        Quantity::new(Subject::ShortestTurn, Role::Step),
+        options.scan_step_m,
+    )?;
+    positive(
+        Quantity::new(Subject::ShortestTurn, Role::Tolerance),
+        options.tol_m,
+    )?;
+    positive(
+        Quantity::new(Subject::ShortestTurn, Role::LowestFraction),
+        options.lowest_fraction,
+    )?;
     let base = setup.geometry()?;
     let mut search = ContactSearch::new(&setup.dragon);
     let mut contact_checks = 0usize;
@@ -413,14 +434,17 @@ pub fn shortest_turn(
         };
         scan.push((r, free));
         k += 1;
-        crate::Cancel::current()
-            .check()
-            .map_err(|e| InputError::new(Quantity::ShortestScanStep, e.to_string()))?;
+        crate::Cancel::current().check().map_err(|e| {
+            InputError::new(
+                Quantity::new(Subject::ShortestTurn, Role::Step),
+                e.to_string(),
+            )
+        })?;
     }
     if !scan[0].1 {
         let j = jump_at(setup.radius_m)?.map(Obstacle::Jump);
         return Err(InputError::new(
-            Quantity::TurnRadius,
+            Quantity::new(Subject::Turnaround, Role::Radius),
             format!(
                 "the configured turn itself is not passable: {}",
                 j.map_or_else(String::new, |o| o.to_string())
@@ -444,7 +468,7 @@ pub fn shortest_turn(
     for &(top, bottom) in &runs {
         if bottom + 1 >= scan.len() {
             return Err(InputError::new(
-                Quantity::TurnRadius,
+                Quantity::new(Subject::Turnaround, Role::Radius),
                 format!(
                     "turns stay free of jumps down to {:.3} m, as small as this turn geometry goes",
                     scan[bottom].0
@@ -502,7 +526,7 @@ pub fn shortest_turn(
         };
         let Some(obstacle) = obstacle else {
             return Err(InputError::new(
-                Quantity::TurnRadius,
+                Quantity::new(Subject::Turnaround, Role::Radius),
                 "the search lost its blocking obstacle",
             ));
         };
@@ -518,7 +542,7 @@ pub fn shortest_turn(
         });
     }
     Err(InputError::new(
-        Quantity::TurnRadius,
+        Quantity::new(Subject::Turnaround, Role::Radius),
         "no passable turn found at or below the configured radius",
     ))
 }
@@ -578,15 +602,15 @@ mod tests {
         let s = Turnaround::CONTEST;
         assert_eq!(
             turn_table(&s, 10.0, 0.0, 1.0).unwrap_err().quantity,
-            Quantity::TurnTableTo
+            Quantity::new(Subject::Turnaround, Role::To)
         );
         assert_eq!(
             turn_table(&s, f64::NAN, 0.0, 1.0).unwrap_err().quantity,
-            Quantity::TurnTableFrom
+            Quantity::new(Subject::Turnaround, Role::From)
         );
         assert_eq!(
             turn_table(&s, 0.0, 1.0, 0.0).unwrap_err().quantity,
-            Quantity::TurnTableStep
+            Quantity::new(Subject::Turnaround, Role::Step)
         );
         let slow = Turnaround {
             head_speed_m_s: -1.0,
@@ -594,13 +618,14 @@ mod tests {
         };
         assert_eq!(
             turn_table(&slow, 0.0, 1.0, 1.0).unwrap_err().quantity,
-            Quantity::TurnHeadSpeed
+            Quantity::new(Subject::Turnaround, Role::HeadSpeed)
         );
+        // The turnaround's S-turn refuses a circle of radius 0.
         assert_eq!(
             turn_table(&s.with_radius(0.0), 0.0, 1.0, 1.0)
                 .unwrap_err()
                 .quantity,
-            Quantity::TurnRadius
+            Quantity::new(Subject::STurn, Role::Radius)
         );
     }
 }
