@@ -402,6 +402,22 @@ pub fn print_json(value: &serde_json::Value) -> Result<(), Problem> {
     Ok(())
 }
 
+/// Tell an answer and the files written for it: its JSON document with `files` under
+/// `--json`, else its text report and a "wrote" line per file.
+pub fn tell<A: serde::Serialize + Report>(
+    ctx: &Context,
+    answer: &A,
+    files: &[PathBuf],
+) -> Result<(), Problem> {
+    if ctx.json {
+        let mut doc = dragon_answers::document(answer)?;
+        doc["files"] = serde_json::json!(files);
+        return print_json(&doc);
+    }
+    emit(&with_files(answer.report(Form::Text), files));
+    Ok(())
+}
+
 /// A report followed by the files it wrote, one "wrote" line each.
 pub fn with_files(mut text: String, files: &[PathBuf]) -> String {
     for f in files {

@@ -3,10 +3,9 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use dragon_answers::{CoilAnswer, CoilQuestion, Form, Report, document};
-use serde_json::json;
+use dragon_answers::{CoilAnswer, CoilQuestion};
 
-use crate::common::{Context, Part, Problem, emit, print_json, with_files};
+use crate::common::{Context, Part, Problem};
 
 /// Flags of `dragon coil`.
 #[derive(Args, Clone, Debug, Default)]
@@ -55,13 +54,7 @@ pub fn compute(args: &CoilArgs, ctx: &Context) -> Result<(CoilAnswer, Vec<PathBu
 /// Run `dragon coil`.
 pub fn run(args: &CoilArgs, ctx: Context) -> Result<(), Problem> {
     let (answer, files) = compute(args, &ctx)?;
-    if ctx.json {
-        let mut doc = document(&answer)?;
-        doc["files"] = json!(files);
-        return print_json(&doc);
-    }
-    emit(&with_files(answer.report(Form::Text), &files));
-    Ok(())
+    crate::common::tell(&ctx, &answer, &files)
 }
 
 /// Question 1's part of `dragon solve`.

@@ -5,14 +5,13 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
-use dragon_answers::{Collide, Collision, Form, Report, document};
+use dragon_answers::{Collide, Collision};
 use dragon_core::collide::PairFilter;
 use dragon_core::separation_trace;
 use dragon_core::solve::terminate::Outcome;
 use dragon_core::time_grid;
-use serde_json::json;
 
-use crate::common::{Context, Part, Problem, emit, print_json, with_files};
+use crate::common::{Context, Part, Problem};
 
 /// Flags of `dragon collide`.
 #[derive(Args, Clone, Debug, Default)]
@@ -94,13 +93,7 @@ pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<(Collision, Vec<Path
 /// Run `dragon collide`.
 pub fn run(args: &CollideArgs, ctx: Context) -> Result<(), Problem> {
     let (answer, files) = compute(args, &ctx)?;
-    if ctx.json {
-        let mut doc = document(&answer)?;
-        doc["files"] = json!(files);
-        return print_json(&doc);
-    }
-    emit(&with_files(answer.report(Form::Text), &files));
-    Ok(())
+    crate::common::tell(&ctx, &answer, &files)
 }
 
 /// Question 2's part of `dragon solve`.

@@ -8,9 +8,8 @@ use dragon_answers::{
     Form, MaxSpeedAnswer, MaxSpeedQuestion, Report, RouteMaxSpeedQuestion, TurnChoice, document,
 };
 use dragon_core::solve::max_speed::{MaxSpeed, ratio_profile};
-use serde_json::json;
 
-use crate::common::{Context, Part, Problem, emit, print_json, with_files};
+use crate::common::{Context, Part, Problem, emit, print_json};
 
 /// Step of the `--profile` CSV, in seconds at 1 m/s.
 pub const PROFILE_STEP_S: f64 = 0.05;
@@ -78,13 +77,7 @@ pub fn run(args: &MaxSpeedArgs, ctx: Context) -> Result<(), Problem> {
         return Ok(());
     }
     let (r, files) = compute(args, &ctx)?;
-    if ctx.json {
-        let mut doc = document(&r)?;
-        doc["files"] = json!(files);
-        return print_json(&doc);
-    }
-    emit(&with_files(r.report(Form::Text), &files));
-    Ok(())
+    crate::common::tell(&ctx, &r, &files)
 }
 
 /// Question 5's part of `dragon solve`.

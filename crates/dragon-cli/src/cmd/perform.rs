@@ -4,11 +4,10 @@
 
 use clap::Args;
 use dragon_answers::perform::perform_problem;
-use dragon_answers::{Form, PerformAnswer, PerformQuestion, Report, document};
+use dragon_answers::{PerformAnswer, PerformQuestion};
 use dragon_core::{StateTable, time_grid};
-use serde_json::json;
 
-use crate::common::{Context, Problem, emit, print_json, with_files};
+use crate::common::{Context, Problem};
 
 /// Flags of `dragon perform`.
 #[derive(Args, Clone, Debug, Default)]
@@ -73,11 +72,5 @@ pub fn run(args: &PerformArgs, ctx: Context) -> Result<(), Problem> {
             }
         }
     }
-    if ctx.json {
-        let mut doc = document(&answer)?;
-        doc["files"] = json!(files);
-        return print_json(&doc);
-    }
-    emit(&with_files(Report::report(&answer, Form::Text), &files));
-    Ok(())
+    crate::common::tell(&ctx, &answer, &files)
 }

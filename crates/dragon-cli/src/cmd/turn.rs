@@ -3,11 +3,10 @@
 //! and with `--shortest` the shortest passable turn.
 
 use clap::Args;
-use dragon_answers::{Form, Report, TurnAnswer, TurnQuestion, document};
+use dragon_answers::{TurnAnswer, TurnQuestion};
 use dragon_core::solve::turnaround::{ShortestTurn, Turnaround};
-use serde_json::json;
 
-use crate::common::{Context, Part, Problem, emit, print_json, with_files};
+use crate::common::{Context, Part, Problem};
 
 /// Flags of `dragon turn`.
 #[derive(Args, Clone, Debug, Default)]
@@ -57,13 +56,7 @@ pub fn compute(
 /// Run `dragon turn`.
 pub fn run(args: &TurnArgs, ctx: Context) -> Result<(), Problem> {
     let (r, files) = compute(args, &ctx)?;
-    if ctx.json {
-        let mut doc = document(&r)?;
-        doc["files"] = json!(files);
-        return print_json(&doc);
-    }
-    emit(&with_files(r.report(Form::Text), &files));
-    Ok(())
+    crate::common::tell(&ctx, &r, &files)
 }
 
 /// Question 4's part of `dragon solve` (with the shortest turn).
