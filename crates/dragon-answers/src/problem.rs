@@ -94,8 +94,10 @@ impl From<ConfigError> for Problem {
     fn from(e: ConfigError) -> Self {
         match e {
             ConfigError::Invalid(e) => e.into(),
-            ConfigError::Value { key, reason } => Self::bad_input(key, reason),
-            other => Self::bad_input_unkeyed(other.to_string()),
+            other => match other.keyed() {
+                Some((key, reason)) => Self::bad_input(key, reason),
+                None => Self::bad_input_unkeyed(other.to_string()),
+            },
         }
     }
 }

@@ -171,6 +171,82 @@ pub enum ConfigError {
         /// Why.
         reason: String,
     },
+    /// A value of the wrong type: what the key takes and what it holds, so that each front
+    /// end can word them itself (TOML's words here, Python's in the Python package).
+    WrongType {
+        /// The key (`coil.pitch_m`, `route.segment[2].length_m`, or a table's name).
+        key: String,
+        /// What the key takes.
+        wants: Wanted,
+        /// What it holds: a TOML kind ("a float", "a date-time"), or the value as written.
+        holds: String,
+        /// Where in the source, if known (`config.toml line 3`).
+        at: Option<String>,
+    },
+}
+
+/// What a key takes, for a [`ConfigError::WrongType`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Wanted {
+    /// A table, written `[key]`.
+    Table,
+    /// An array of tables, written `[[key]]`.
+    ArrayOfTables,
+    /// A number.
+    Number,
+    /// A whole number.
+    Integer,
+    /// A whole number, 0 or more.
+    Count,
+    /// `true` or `false`.
+    Boolean,
+    /// A string.
+    Text,
+    /// An array of this many numbers.
+    Numbers(usize),
+    /// An array.
+    Array,
+    /// Anything else, in the reader's own words.
+    Other(String),
+}
+
+impl Wanted {
+    /// What serde says it expected (`f64`, `i64`, `a sequence`, `struct CoilConfig`).
+    pub fn from_serde(expected: &str) -> Self {
+        let expected = expected.trim();
+        match expected {
+            "f64" | "f32" => Self::Number,
+            "i8" | "i16" | "i32" | "i64" | "isize" => Self::Integer,
+            "u8" | "u16" | "u32" | "u64" | "usize" => Self::Count,
+            "a boolean" | "bool" => Self::Boolean,
+            "a string" | "a borrowed string" => Self::Text,
+            "a sequence" => Self::Array,
+            _ if expected.starts_with("struct ") || expected.ends_with("map") => Self::Table,
+            _ => match expected
+                .strip_prefix("an array of length ")
+                .and_then(|n| n.parse().ok())
+            {
+                Some(n) => Self::Numbers(n),
+                None => Self::Other(expected.to_string()),
+            },
+        }
+    }
+
+    /// In TOML's words, for `key` ("a table [coil]", "an integer").
+    pub fn in_toml_words(&self, key: &str) -> String {
+        match self {
+            Self::Table => format!("a table [{key}]"),
+            Self::ArrayOfTables => format!("an array of tables [[{key}]]"),
+            Self::Number => "a number".into(),
+            Self::Integer => "an integer".into(),
+            Self::Count => "an integer, 0 or more".into(),
+            Self::Boolean => "a boolean".into(),
+            Self::Text => "a string".into(),
+            Self::Numbers(n) => format!("an array of {n} numbers"),
+            Self::Array => "an array".into(),
+            Self::Other(words) => words.clone(),
+        }
+    }
 }
 
 impl std::fmt::Display for ConfigError {
@@ -181,9 +257,32 @@ impl std::fmt::Display for ConfigError {
             Self::Read(path, e) => format!("cannot read configuration {path}: {e}"),
             Self::Parse(msg) => msg.clone(),
             Self::Invalid(e) => crate::keys::input_message(e),
-            Self::Value { key, reason } => format!("{key}: {reason}"),
+            Self::Value { .. } | Self::WrongType { .. } => {
+                let (key, reason) = self.keyed().unwrap_or_default();
+                format!("{key}: {reason}")
+            }
         };
         f.write_str(&crate::limits::readable_numbers(&line))
+    }
+}
+
+impl ConfigError {
+    /// The key at fault and why, for an error that names one.
+    pub fn keyed(&self) -> Option<(String, String)> {
+        match self {
+            Self::Value { key, reason } => Some((key.clone(), reason.clone())),
+            Self::WrongType {
+                key,
+                wants,
+                holds,
+                at,
+            } => {
+                let at = at.as_ref().map_or(String::new(), |a| format!(" ({a})"));
+                let reason = format!("must be {}, got {holds}{at}", wants.in_toml_words(key));
+                Some((key.clone(), reason))
+            }
+            Self::Read(..) | Self::Parse(_) | Self::Invalid(_) => None,
+        }
     }
 }
 
@@ -289,12 +388,11 @@ const MIB: f64 = 1024.0 * 1024.0;
 impl Config {
     /// Parse TOML text. `origin` names the source in messages.
     pub fn from_toml(text: &str, origin: &str) -> Result<Self, ConfigError> {
-        let tables: toml::Table = toml::from_str(text)
-            .map_err(|e| ConfigError::Parse(one_line_toml_error(origin, text, None, &e)))?;
+        let tables: toml::Table =
+            toml::from_str(text).map_err(|e| toml_error(origin, text, None, &e))?;
         crate::shape::check_tables(&tables)?;
-        let config: Config = toml::from_str(text).map_err(|e| {
-            ConfigError::Parse(one_line_toml_error(origin, text, Some(&tables), &e))
-        })?;
+        let config: Config =
+            toml::from_str(text).map_err(|e| toml_error(origin, text, Some(&tables), &e))?;
         config.validate()?;
         if config.route.is_some() {
             config.performance()?;
@@ -722,27 +820,35 @@ impl Config {
 
 /// toml's messages span several lines with a source excerpt; keep one line, and name the
 /// key at fault when the error points at one (`coil.pitch_m`, `route.segment[2].radius_m`).
-/// A type fault is named in TOML's words when the parsed `tables` hold the value.
-fn one_line_toml_error(
+/// A type fault at a key whose value the parsed `tables` hold is a
+/// [`ConfigError::WrongType`], with the value's kind in TOML's words.
+fn toml_error(
     origin: &str,
     text: &str,
     tables: Option<&toml::Table>,
     e: &toml::de::Error,
-) -> String {
+) -> ConfigError {
     let message = e.message().trim().replace('\n', " ");
-    match e.span() {
-        Some(span) => {
-            let at = span.start.min(text.len());
-            let line = 1 + text[..at].matches('\n').count();
-            match key_at(text, at) {
-                Some(key) if !message.contains(&key) => {
-                    let message = crate::shape::in_toml_words(&message, tables, &key);
-                    format!("{key}: {message} ({origin} line {line})")
-                }
-                _ => format!("{origin} line {line}: {message}"),
-            }
-        }
-        None => format!("{origin}: {message}"),
+    let Some(span) = e.span() else {
+        return ConfigError::Parse(format!("{origin}: {message}"));
+    };
+    let at = span.start.min(text.len());
+    let line = 1 + text[..at].matches('\n').count();
+    let Some(key) = key_at(text, at).filter(|key| !message.contains(key)) else {
+        return ConfigError::Parse(format!("{origin} line {line}: {message}"));
+    };
+    let value = tables.and_then(|t| crate::shape::value_at(t, &key));
+    let expected = message
+        .strip_prefix("invalid type: ")
+        .and_then(|rest| rest.split_once(", expected "));
+    match (value, expected) {
+        (Some(value), Some((_, expected))) => ConfigError::WrongType {
+            key,
+            wants: Wanted::from_serde(expected),
+            holds: crate::shape::toml_kind(value).to_string(),
+            at: Some(format!("{origin} line {line}")),
+        },
+        _ => ConfigError::Parse(format!("{key}: {message} ({origin} line {line})")),
     }
 }
 

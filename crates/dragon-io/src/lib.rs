@@ -16,5 +16,5 @@ pub mod tempo;
 pub mod xlsx;
 
 pub use atomic::write_atomic;
-pub use config::{Config, ConfigError};
+pub use config::{Config, ConfigError, Wanted};
 pub use read::{ReadError, read_text_capped};

@@ -151,11 +151,12 @@ fn shape_of(n: usize, table: &SegmentTable) -> Result<SegmentShape, ConfigError>
                 format!("must be a point [x, y] in metres, got {}", shown("centre")),
             )
         } else {
-            key_error(
-                n,
-                &field,
-                format!("must be a number, got {}", shown(&field)),
-            )
+            ConfigError::WrongType {
+                key: format!("route.segment[{n}].{field}"),
+                wants: crate::config::Wanted::Number,
+                holds: shown(&field),
+                at: None,
+            }
         }
     })
 }
@@ -590,9 +591,10 @@ mod tests {
         for (text, key, why) in cases {
             let table: SegmentTable = toml::from_str(text).unwrap();
             match shape_of(3, &table) {
-                Err(ConfigError::Value { key: k, reason }) => {
-                    assert_eq!(k, key, "{text}: {reason}");
-                    assert!(reason.contains(why), "{text}: {reason}");
+                Err(e @ (ConfigError::Value { .. } | ConfigError::WrongType { .. })) => {
+                    let line = e.to_string();
+                    assert!(line.starts_with(&format!("{key}: ")), "{text}: {line}");
+                    assert!(line.contains(why), "{text}: {line}");
                 }
                 other => panic!("{text}: {other:?}"),
             }

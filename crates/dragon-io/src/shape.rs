@@ -3,7 +3,7 @@
 //! TOML's words (`a date-time`, `an array of tables`) rather than in the words of the Rust
 //! type it was read into (`map`, `expected i64`).
 
-use crate::config::ConfigError;
+use crate::config::{ConfigError, Wanted};
 
 /// The configuration's tables: each must be written as one table.
 const TABLES: [&str; 6] = ["dragon", "coil", "turn", "animate", "route", "tempo"];
@@ -30,9 +30,11 @@ pub fn check_tables(tables: &toml::Table) -> Result<(), ConfigError> {
             continue;
         };
         if !value.is_table() {
-            return Err(ConfigError::Value {
+            return Err(ConfigError::WrongType {
                 key: name.to_string(),
-                reason: format!("must be a table [{name}], got {}", toml_kind(value)),
+                wants: Wanted::Table,
+                holds: toml_kind(value).to_string(),
+                at: None,
             });
         }
     }
@@ -41,12 +43,11 @@ pub fn check_tables(tables: &toml::Table) -> Result<(), ConfigError> {
         .and_then(|r| r.get("segment"))
         .filter(|s| !s.is_array())
     {
-        return Err(ConfigError::Value {
+        return Err(ConfigError::WrongType {
             key: "route.segment".into(),
-            reason: format!(
-                "must be an array of tables [[route.segment]], got {}",
-                toml_kind(segments)
-            ),
+            wants: Wanted::ArrayOfTables,
+            holds: toml_kind(segments).to_string(),
+            at: None,
         });
     }
     Ok(())
@@ -81,26 +82,6 @@ fn index(value: &toml::Value, at: Option<usize>) -> Option<&toml::Value> {
     }
 }
 
-/// serde's words for the type found (`invalid type: map, expected f64`) replaced by the TOML
-/// value's kind when the value at `key` is known.
-pub fn in_toml_words(message: &str, tables: Option<&toml::Table>, key: &str) -> String {
-    let Some(value) = tables.and_then(|t| value_at(t, key)) else {
-        return message.to_string();
-    };
-    let Some(rest) = message.strip_prefix("invalid type: ") else {
-        return message.to_string();
-    };
-    let Some((_, expected)) = rest.split_once(", expected ") else {
-        return message.to_string();
-    };
-    let expected = match expected.trim() {
-        "f64" | "f32" => "a number",
-        "i64" | "i32" | "u64" | "usize" => "an integer",
-        other => other,
-    };
-    format!("invalid type: {}, expected {expected}", toml_kind(value))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -118,9 +99,13 @@ mod tests {
             ("[route]\nsegment = 1", "route.segment", "an integer"),
         ] {
             match check_tables(&tables(text)) {
-                Err(ConfigError::Value { key: k, reason }) => {
+                Err(e @ ConfigError::WrongType { .. }) => {
+                    let ConfigError::WrongType { key: k, holds, .. } = &e else {
+                        unreachable!()
+                    };
                     assert_eq!(k, key, "{text}");
-                    assert!(reason.ends_with(kind), "{text}: {reason}");
+                    assert_eq!(holds, kind, "{text}");
+                    assert!(e.to_string().ends_with(kind), "{text}: {e}");
                 }
                 other => panic!("{text}: {other:?}"),
             }
@@ -142,9 +127,20 @@ mod tests {
             Some("x")
         );
         assert!(value_at(&t, "route.segment[3].radius_m").is_none());
+    }
+
+    #[test]
+    fn a_value_of_the_wrong_type_is_named_in_toml_words() {
+        let e = crate::Config::from_toml("[coil]\npitch_m = 1979-05-27\n", "c.toml").unwrap_err();
+        assert!(
+            matches!(&e, ConfigError::WrongType { key, wants: Wanted::Number, holds, at }
+                if key == "coil.pitch_m" && holds == "a date-time"
+                    && at.as_deref() == Some("c.toml line 2")),
+            "{e:?}"
+        );
         assert_eq!(
-            in_toml_words("invalid type: map, expected f64", Some(&t), "coil.pitch_m"),
-            "invalid type: a date-time, expected a number"
+            e.to_string(),
+            "coil.pitch_m: must be a number, got a date-time (c.toml line 2)"
         );
     }
 }

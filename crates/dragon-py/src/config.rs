@@ -4,7 +4,7 @@
 
 use std::collections::HashMap;
 
-use dragon_io::{Config, ConfigError};
+use dragon_io::{Config, ConfigError, Wanted};
 use pyo3::prelude::*;
 
 use crate::error::Error;
@@ -164,24 +164,35 @@ fn to_json(
 fn from_json(value: &serde_json::Value, written: &Written) -> Result<Config, Error> {
     Config::from_json(value).map_err(|e| match e {
         ConfigError::Parse(message) => Error::input(plain_parse_message(&message, value, written)),
-        // A route segment's value of the wrong type, named by the route: shown as Python
-        // wrote it.
-        ConfigError::Value { key, reason } if reason.starts_with("must be a number, got ") => {
-            let got = written
-                .get(&key)
-                .cloned()
-                .unwrap_or_else(|| reason["must be a number, got ".len()..].to_string());
-            Error::from(ConfigError::Value {
-                key,
-                reason: format!("must be a number, got {got}"),
-            })
+        // A value of the wrong type: the guide's words for what the key takes, and the value
+        // as Python wrote it.
+        ConfigError::WrongType {
+            key, wants, holds, ..
+        } => {
+            let got = written.get(&key).cloned().unwrap_or(holds);
+            Error::input(format!(
+                "{key}: must be {}, got {got}",
+                in_python_words(&wants)
+            ))
         }
-        ConfigError::Value { key, reason } => match in_guide_words(&key, &reason, written) {
-            Some(words) => Error::input(words),
-            None => Error::from(ConfigError::Value { key, reason }),
-        },
         other => Error::from(other),
     })
+}
+
+/// What a key takes, in the words of the Python guide.
+fn in_python_words(wants: &Wanted) -> String {
+    match wants {
+        Wanted::Table => "a table".into(),
+        Wanted::ArrayOfTables => "a list of dicts".into(),
+        Wanted::Number => "a number".into(),
+        Wanted::Integer => "a whole number".into(),
+        Wanted::Count => "a whole number, 0 or more".into(),
+        Wanted::Boolean => "true or false".into(),
+        Wanted::Text => "a string".into(),
+        Wanted::Numbers(n) => format!("a list of {n} numbers"),
+        Wanted::Array => "a list".into(),
+        Wanted::Other(words) => words.clone(),
+    }
 }
 
 /// The loader's message for a type error or an unknown key, rewritten for someone who wrote a
@@ -206,10 +217,8 @@ fn plain_parse_message(message: &str, value: &serde_json::Value, written: &Writt
             .get(&key)
             .cloned()
             .unwrap_or_else(|| what.to_string());
-        return format!("{key}: must be {}, got {got}", kind_in_words(expected));
-    }
-    if let Some(words) = in_guide_words(&key, reason, written) {
-        return words;
+        let wants = in_python_words(&Wanted::from_serde(expected));
+        return format!("{key}: must be {wants}, got {got}");
     }
     let reason = reason
         .replace("unknown field", "unknown key")
@@ -218,50 +227,12 @@ fn plain_parse_message(message: &str, value: &serde_json::Value, written: &Writt
     format!("{key}: {reason}")
 }
 
-/// The loader's TOML words for a table or a value of the wrong type ("must be a table [coil],
-/// got a float", "must be an integer"), in the guide's words and with the value as Python
-/// wrote it; `None` for any other reason.
-fn in_guide_words(key: &str, reason: &str, written: &Written) -> Option<String> {
-    let (kind, got) = reason.strip_prefix("must be ")?.rsplit_once(", got ")?;
-    let kind = if kind.starts_with("a table [") {
-        "a table"
-    } else if kind.starts_with("an array of tables [[") {
-        "a list of dicts"
-    } else if kind == "an integer" {
-        "a whole number"
-    } else {
-        return None;
-    };
-    let got = written.get(key).cloned().unwrap_or_else(|| got.to_string());
-    Some(format!("{key}: must be {kind}, got {got}"))
-}
-
 /// `message` without the loader's trailing ` (config line N)`.
 fn strip_line_reference(message: &str) -> &str {
     match message.rfind(" (config line ") {
         Some(at) if message.ends_with(')') => &message[..at],
         _ => message,
     }
-}
-
-/// serde's name for an expected value, in the words of the Python guide.
-fn kind_in_words(expected: &str) -> String {
-    let expected = expected.trim();
-    let words = match expected {
-        "f64" | "f32" => "a number",
-        // The loader's own words for a value of the wrong type ("expected an integer").
-        "i8" | "i16" | "i32" | "i64" | "isize" | "an integer" => "a whole number",
-        "u8" | "u16" | "u32" | "u64" | "usize" => "a whole number, 0 or more",
-        "a boolean" | "bool" => "true or false",
-        "a string" | "a borrowed string" => "a string",
-        "a sequence" => "a list",
-        _ if expected.starts_with("struct ") || expected.ends_with("map") => "a table",
-        _ if expected.starts_with("an array of length ") => {
-            return expected.replacen("an array of length ", "a list of ", 1) + " numbers";
-        }
-        _ => expected,
-    };
-    words.to_string()
 }
 
 /// The `table.key` whose value alone fails to deserialize, or `config` when none does alone.
