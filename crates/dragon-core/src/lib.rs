@@ -84,7 +84,7 @@ pub use collide::{BroadPhase, Collider, PairFilter, Separation};
 pub use contact::{
     BenchMotion, Contact, ContactError, ContactOptions, ContactSearch, ContactWindow, Extreme,
     MAX_WINDOWS, MERGE_GAP_S, TracePoint, VALLEY_SPAN_S, VALLEY_TRIGGER_M, closing_rate_bound,
-    contact_windows, first_contact, min_separation, separation_trace,
+    contact_windows, first_contact, min_sampled_separation, min_separation, separation_trace,
 };
 pub use error::{InputError, Quantity};
 pub use geometry::{Arc, Rect, Spiral};

@@ -4,12 +4,12 @@
 //! `dragon plot` computes the answers first.
 
 use dragon_core::collide::PairFilter;
-use dragon_core::separation_trace;
 use dragon_core::solve::max_speed::{MaxSpeed, ProfilePoint, ratio_profile};
 use dragon_core::solve::min_pitch::{PitchProblem, SearchOptions, pitch_grid};
 use dragon_core::solve::terminate::{Outcome, Termination};
 use dragon_core::solve::turnaround::ShortestTurn;
 use dragon_core::{Motion, TurnGeometry, time_grid};
+use dragon_core::{min_sampled_separation, separation_trace};
 use dragon_plot::{PitchScan, SeparationTrace};
 use rayon::prelude::*;
 
@@ -71,13 +71,8 @@ pub fn pitch_scan(ctx: &Context, min_pitch_m: f64) -> Result<PitchScan, Problem>
         .map(|&p| {
             let t_end = problem.arrival_time_s(p);
             let times = time_grid(0.0, t_end, t_end / SCAN_SAMPLES as f64);
-            Ok::<_, Problem>(
-                separation_trace(&problem.at(p).motion(), &times, PairFilter::All)
-                    .map_err(|e| Problem::bad_input("coil.pitch_m", format!("{e}")))?
-                    .iter()
-                    .map(|q| q.separation_m)
-                    .fold(f64::INFINITY, f64::min),
-            )
+            min_sampled_separation(&problem.at(p).motion(), &times, PairFilter::All)
+                .map_err(|e| Problem::bad_input("coil.pitch_m", format!("{e}")))
         })
         .collect::<Result<_, _>>()?;
     let mut feasible: Vec<(f64, f64)> = Vec::new();

@@ -70,6 +70,26 @@ impl Collider {
         found
     }
 
+    /// The closest accepted pair of `formation` if it is closer than `limit_m`, else `None`:
+    /// the same pair and separation as [`Collider::closest_pair`] gives when that one is
+    /// closer than `limit_m`, from one broad-phase round with `limit_m` as its margin. A
+    /// search for the smallest separation over many formations asks each one only this, with
+    /// the smallest separation so far as the limit, and most pairs never reach the narrow
+    /// phase.
+    pub fn closest_below(
+        &mut self,
+        dragon: &Dragon,
+        formation: &Formation,
+        limit_m: f64,
+        filter: PairFilter,
+    ) -> Option<PairSeparation> {
+        self.load(dragon, formation);
+        match self.best_within(limit_m, filter) {
+            Some((d, i, j)) if d < limit_m => Some(self.pair(i, j)),
+            _ => None,
+        }
+    }
+
     /// [`Collider::closest_pair`] on the outlines already loaded.
     pub fn closest_loaded(
         &mut self,
@@ -78,49 +98,56 @@ impl Collider {
     ) -> Option<PairSeparation> {
         let mut margin = start_margin_m.max(1e-3);
         loop {
-            let mut best: Option<(f64, usize, usize)> = None;
-            let rects = &self.rects;
-            self.broad.for_each_pair(rects, margin, filter, |i, j| {
-                let (a, b) = (&rects[i], &rects[j]);
-                // A pair at or beyond the margin cannot be the answer of this round (if the
-                // best is beyond it too, the next round widens the margin), nor one at or
-                // beyond the best so far. Any axis gap is a lower bound of the distance: one
-                // cross-axis gap (benches on neighbouring turns lie side by side) often
-                // settles it before the full test and the exact distance.
-                let bound = best.map_or(margin, |b| b.0.min(margin));
-                if cross_axis_gap_m(a, b) >= bound || cross_axis_gap_m(b, a) >= bound {
-                    return;
-                }
-                let sat = sat_gap_m(a, b);
-                if sat < bound {
-                    let d = if sat <= 0.0 {
-                        sat
-                    } else {
-                        euclidean_gap_m(a, b)
-                    };
-                    if d < bound {
-                        best = Some((d, i, j));
-                    }
-                }
-            });
+            let best = self.best_within(margin, filter);
             match best {
-                Some((d, i, j)) if d < margin => {
-                    return Some(PairSeparation {
-                        benches: (i, j),
-                        separation: separation(&self.rects[i], &self.rects[j]),
-                    });
-                }
+                Some((d, i, j)) if d < margin => return Some(self.pair(i, j)),
                 _ => {}
             }
             let span = self.span_m();
             if margin > 2.0 * span + 1.0 {
                 // Every pair was a candidate: `best` is the answer, or nothing is accepted.
-                return best.map(|(_, i, j)| PairSeparation {
-                    benches: (i, j),
-                    separation: separation(&self.rects[i], &self.rects[j]),
-                });
+                return best.map(|(_, i, j)| self.pair(i, j));
             }
             margin *= 4.0;
+        }
+    }
+
+    /// One broad-phase round with `margin`: the accepted pair with the smallest gap below
+    /// the margin, with that gap, or `None` when no pair is that close.
+    fn best_within(&mut self, margin: f64, filter: PairFilter) -> Option<(f64, usize, usize)> {
+        let mut best: Option<(f64, usize, usize)> = None;
+        let rects = &self.rects;
+        self.broad.for_each_pair(rects, margin, filter, |i, j| {
+            let (a, b) = (&rects[i], &rects[j]);
+            // A pair at or beyond the margin cannot be the answer of this round (if the
+            // best is beyond it too, the next round widens the margin), nor one at or
+            // beyond the best so far. Any axis gap is a lower bound of the distance: one
+            // cross-axis gap (benches on neighbouring turns lie side by side) often
+            // settles it before the full test and the exact distance.
+            let bound = best.map_or(margin, |b| b.0.min(margin));
+            if cross_axis_gap_m(a, b) >= bound || cross_axis_gap_m(b, a) >= bound {
+                return;
+            }
+            let sat = sat_gap_m(a, b);
+            if sat < bound {
+                let d = if sat <= 0.0 {
+                    sat
+                } else {
+                    euclidean_gap_m(a, b)
+                };
+                if d < bound {
+                    best = Some((d, i, j));
+                }
+            }
+        });
+        best
+    }
+
+    /// The separation of loaded outlines `i` and `j`.
+    fn pair(&self, i: usize, j: usize) -> PairSeparation {
+        PairSeparation {
+            benches: (i, j),
+            separation: separation(&self.rects[i], &self.rects[j]),
         }
     }
 

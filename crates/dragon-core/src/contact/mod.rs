@@ -372,6 +372,37 @@ pub fn separation_trace(
     }
     Ok(out)
 }
+
+/// The smallest of the closest-pair separations at `times_s`: the minimum of
+/// [`separation_trace`]'s values, to the bit (infinite when no pair is accepted), at a
+/// fraction of its cost. The latest time goes first, where a coiling dragon is tightest; every
+/// later formation is only asked for a pair closer than the smallest separation so far
+/// ([`Collider::closest_below`](crate::collide::Collider::closest_below)), which leaves most
+/// pairs out in the broad phase.
+pub fn min_sampled_separation(
+    motion: &Motion,
+    times_s: &[f64],
+    pairs: PairFilter,
+) -> Result<f64, PlaceError> {
+    let mut formation = Formation::new(&motion.dragon);
+    let mut collider = crate::collide::Collider::new();
+    let mut smallest = f64::INFINITY;
+    for &t in times_s.iter().rev() {
+        motion.place(&mut formation, t)?;
+        // The limit sits a nanometre above the smallest so far: the broad phase's gaps and
+        // the separation's distance are computed apart and may differ in the last bits.
+        let closer = if smallest.is_finite() {
+            collider.closest_below(&motion.dragon, &formation, smallest + 1e-9, pairs)
+        } else {
+            collider.closest_pair(&motion.dragon, &formation, pairs)
+        };
+        if let Some(p) = closer {
+            smallest = smallest.min(p.separation.distance_m);
+        }
+    }
+    Ok(smallest)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -428,6 +459,50 @@ mod tests {
         assert!(e.separation.distance_m <= sampled + 1e-12);
         assert!(e.separation.distance_m >= e.lower_bound_m);
         assert!(sampled - e.separation.distance_m < 1e-4);
+    }
+
+    #[test]
+    fn sampled_minimum_is_the_traces_minimum_to_the_bit() {
+        // Loose, touching and overlapping coils (pitches around the minimum pitch of a tight
+        // circle), a short dragon, and a filter: the pruned minimum is the trace's minimum.
+        let short = Dragon::new(20, 3.41, 2.20, 0.30, 0.275).unwrap();
+        for (dragon, pitch_m, to_s) in [
+            (Dragon::CONTEST, 0.55, 420.0),
+            (Dragon::CONTEST, 0.40, 300.0),
+            (Dragon::CONTEST, 0.36, 250.0),
+            (short, 0.30, 60.0),
+        ] {
+            let m = CoilIn {
+                dragon,
+                pitch_m,
+                ..CoilIn::CONTEST
+            }
+            .motion();
+            let times: Vec<f64> = (0..=300).map(|k| k as f64 * to_s / 300.0).collect();
+            for pairs in [PairFilter::All, PairFilter::Involving { from: 0, to: 3 }] {
+                let trace = separation_trace(&m, &times, pairs).unwrap();
+                let traced = trace
+                    .iter()
+                    .map(|p| p.separation_m)
+                    .fold(f64::INFINITY, f64::min);
+                let pruned = min_sampled_separation(&m, &times, pairs).unwrap();
+                assert_eq!(
+                    pruned.to_bits(),
+                    traced.to_bits(),
+                    "pitch {pitch_m} {pairs:?}"
+                );
+            }
+        }
+        // Two benches have no pair that counts.
+        let pair = CoilIn {
+            dragon: Dragon::new(2, 3.41, 2.20, 0.30, 0.275).unwrap(),
+            ..CoilIn::CONTEST
+        }
+        .motion();
+        assert_eq!(
+            min_sampled_separation(&pair, &[0.0, 1.0], PairFilter::All).unwrap(),
+            f64::INFINITY
+        );
     }
 
     #[test]
