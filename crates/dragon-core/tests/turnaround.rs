@@ -429,3 +429,51 @@ fn the_jump_test_of_the_search_agrees_with_the_first_jump_everywhere() {
     }
     assert!(free > 10 && jumped > 10, "{free} free, {jumped} jumped");
 }
+
+#[test]
+fn a_guess_of_where_a_turn_jumps_never_changes_whether_it_does() {
+    // `jump_seen_on` tries a guessed place first (the shortest-turn search passes where the
+    // last radius jumped); right, wrong, for another spacing or off the route, the answer is
+    // `first_jump`'s, and a jump it reports is one the full scan confirms at that radius.
+    use dragon_core::solve::turnaround::{first_jump, jump_seen_on};
+    let c = Turnaround::CONTEST;
+    let mut reported = 0;
+    for (k, radii) in [
+        (2.0, [4.1, 4.25, 4.2699970, 4.2699977, 4.3, 4.5]),
+        (1.0, [2.6, 2.8, 2.8342496, 2.8342498, 2.9, 3.5]),
+    ] {
+        for r in radii {
+            let setup = c.with_ratio(k).with_radius(r);
+            let geometry = setup.geometry().unwrap();
+            let route = geometry.route();
+            let (from, to) = (
+                0.0,
+                geometry.length_m() + 4.0 * setup.dragon.max_spacing_m(),
+            );
+            let full = first_jump(&setup).unwrap();
+            let end = geometry.length_m();
+            let (head, body) = (setup.dragon.spacing_m(0), setup.dragon.spacing_m(1));
+            for near in [
+                None,
+                full.map(|j| (j.spacing_m, j.front_sigma_m)),
+                Some((head, end + 0.18)),
+                Some((head, end + 0.27)),
+                Some((body, end)),
+                Some((head, -50.0)),
+                Some((0.5, end)),
+            ] {
+                let seen = jump_seen_on(&route, &setup.dragon, from, to, near);
+                assert_eq!(
+                    seen.is_some(),
+                    full.is_some(),
+                    "k {k}, r {r}, near {near:?}"
+                );
+                if let (Some((spacing, _)), Some(_)) = (seen, near) {
+                    assert!(spacing == head || spacing == body);
+                    reported += 1;
+                }
+            }
+        }
+    }
+    assert!(reported > 0);
+}

@@ -179,11 +179,48 @@ pub fn first_jump_on(route: &Route, dragon: &Dragon, from_m: f64, to_m: f64) -> 
 /// spacing, which needs the widest curve, is scanned first; a search that only asks whether a
 /// turn is passable saves the rest.
 pub fn jumps_on(route: &Route, dragon: &Dragon, from_m: f64, to_m: f64) -> bool {
+    jump_seen_on(route, dragon, from_m, to_m, None).is_some()
+}
+
+/// [`jumps_on`], saying where it saw a jump: the spacing and the front handle's route σ of
+/// one jump, or `None` exactly when [`jumps_on`] is false.
+///
+/// `near`, a (spacing, front σ) where a similar route jumped, such as the last one of a
+/// search over the radius, is tried first: the two scan samples on either side of it, each
+/// tested exactly as the scan tests it. Whether a turn jumps is the same whichever sample
+/// shows it, so the answer does not depend on `near`; a good guess only saves the scan up to
+/// the jump. In the bisection of a shortest-turn search, about half the guesses hit.
+pub fn jump_seen_on(
+    route: &Route,
+    dragon: &Dragon,
+    from_m: f64,
+    to_m: f64,
+    near: Option<(f64, f64)>,
+) -> Option<(f64, f64)> {
     let mut spacings = distinct_spacings(dragon);
     spacings.sort_by(|a, b| b.1.total_cmp(&a.1));
-    spacings
-        .into_iter()
-        .any(|(bench, spacing)| scan_spacing(route, spacing, bench, from_m, to_m, true).is_some())
+    if let Some((near_spacing_m, near_sigma_m)) = near
+        && let Some(&(bench, spacing)) = spacings.iter().find(|s| s.1 == near_spacing_m)
+    {
+        let h = JUMP_SCAN_STEP_M;
+        for (lo, hi) in tight_windows(route, spacing, from_m, to_m) {
+            if near_sigma_m < lo - h || near_sigma_m > hi + h {
+                continue;
+            }
+            let steps = ((hi - lo) / h).ceil() as usize;
+            let k0 = ((near_sigma_m - lo) / h).floor().max(0.0) as usize;
+            for k in [k0, k0 + 1] {
+                if k <= steps
+                    && let (Some(j), _) = sample_jump(route, spacing, bench, lo, hi, k, None, true)
+                {
+                    return Some((spacing, j.front_sigma_m));
+                }
+            }
+        }
+    }
+    spacings.into_iter().find_map(|(bench, spacing)| {
+        scan_spacing(route, spacing, bench, from_m, to_m, true).map(|j| (spacing, j.front_sigma_m))
+    })
 }
 
 /// Each distinct spacing of the dragon with the first bench (0-based) that has it.
@@ -210,6 +247,44 @@ fn scan_spacing(
     any: bool,
 ) -> Option<Jump> {
     let h = JUMP_SCAN_STEP_M;
+    let mut found: Option<Jump> = None;
+    for (lo, hi) in tight_windows(route, spacing, from_m, to_m) {
+        let steps = ((hi - lo) / h).ceil() as usize;
+        for k in 0..=steps {
+            let s = (lo + k as f64 * h).min(hi);
+            if found.is_some_and(|j| any || j.front_sigma_m < s - h) {
+                return found;
+            }
+            let (jump, at_sample) = sample_jump(route, spacing, bench, lo, hi, k, found, any);
+            if jump.is_some() {
+                found = jump;
+                // A jump at the sample itself ends the scan of this spacing.
+                if any || at_sample {
+                    return found;
+                }
+            }
+        }
+    }
+    found
+}
+
+/// The test of sample `k` of the window `lo..hi` of the scan, given `found`, the earliest
+/// jump so far: (the earliest jump now, if it changed, whether the sample itself showed it).
+/// A sample showing a jump keeps `found` if there is one. Otherwise a golden-section search
+/// for the smallest margin, then for the smallest grip, within a step of the sample may find
+/// an earlier one; with `any`, the second search is left out once the first found one.
+#[allow(clippy::too_many_arguments)]
+fn sample_jump(
+    route: &Route,
+    spacing: f64,
+    bench: usize,
+    lo: f64,
+    hi: f64,
+    k: usize,
+    found: Option<Jump>,
+    any: bool,
+) -> (Option<Jump>, bool) {
+    let h = JUMP_SCAN_STEP_M;
     let state = |s: f64| rear_margin_grip(route, spacing, s);
     let jump_at = |s: f64, (margin_m, grip): (f64, f64)| Jump {
         front_sigma_m: s,
@@ -218,51 +293,45 @@ fn scan_spacing(
         margin_m,
         grip,
     };
-    let mut found: Option<Jump> = None;
-    'windows: for (lo, hi) in tight_windows(route, spacing, from_m, to_m) {
-        let steps = ((hi - lo) / h).ceil() as usize;
-        for k in 0..=steps {
-            let s = (lo + k as f64 * h).min(hi);
-            if found.is_some_and(|j| any || j.front_sigma_m < s - h) {
-                break 'windows;
-            }
-            let Some(st) = state(s) else { continue };
-            if st.0 <= JUMP_MARGIN_M || st.1 <= JUMP_GRIP {
-                found = Some(found.map_or(jump_at(s, st), |j| j));
-                break 'windows;
-            }
-            // Golden-section search for the smallest margin or grip around this sample.
-            let refine = |pick: fn((f64, f64)) -> f64| {
-                let (x, neg) = golden_max(
-                    |x| state(x).map_or(f64::NEG_INFINITY, |v| -pick(v)),
-                    (s - h).max(lo),
-                    s + h,
-                    1e-13,
-                );
-                (x, -neg)
-            };
-            // The margin is 1-Lipschitz, so a jump within a step of this sample leaves it
-            // below one step here.
-            for (needs, pick, threshold) in [
-                (
-                    st.0 < h,
-                    (|v: (f64, f64)| v.0) as fn((f64, f64)) -> f64,
-                    JUMP_MARGIN_M,
-                ),
-                (st.1 < GRIP_REFINE_BELOW, |v: (f64, f64)| v.1, JUMP_GRIP),
-            ] {
-                if !needs || (any && found.is_some()) {
-                    continue;
-                }
-                let (x, low) = refine(pick);
-                if low <= threshold
-                    && found.is_none_or(|j| x < j.front_sigma_m)
-                    && let Some(v) = state(x)
-                {
-                    found = Some(jump_at(x, v));
-                }
-            }
+    let s = (lo + k as f64 * h).min(hi);
+    let Some(st) = state(s) else {
+        return (None, false);
+    };
+    if st.0 <= JUMP_MARGIN_M || st.1 <= JUMP_GRIP {
+        return (Some(found.unwrap_or(jump_at(s, st))), true);
+    }
+    // Golden-section search for the smallest margin or grip around this sample.
+    let refine = |pick: fn((f64, f64)) -> f64| {
+        let (x, neg) = golden_max(
+            |x| state(x).map_or(f64::NEG_INFINITY, |v| -pick(v)),
+            (s - h).max(lo),
+            s + h,
+            1e-13,
+        );
+        (x, -neg)
+    };
+    let mut earliest: Option<Jump> = None;
+    // The margin is 1-Lipschitz, so a jump within a step of this sample leaves it below one
+    // step here.
+    for (needs, pick, threshold) in [
+        (
+            st.0 < h,
+            (|v: (f64, f64)| v.0) as fn((f64, f64)) -> f64,
+            JUMP_MARGIN_M,
+        ),
+        (st.1 < GRIP_REFINE_BELOW, |v: (f64, f64)| v.1, JUMP_GRIP),
+    ] {
+        let before = earliest.or(found);
+        if !needs || (any && before.is_some()) {
+            continue;
+        }
+        let (x, low) = refine(pick);
+        if low <= threshold
+            && before.is_none_or(|j| x < j.front_sigma_m)
+            && let Some(v) = state(x)
+        {
+            earliest = Some(jump_at(x, v));
         }
     }
-    found
+    (earliest, false)
 }

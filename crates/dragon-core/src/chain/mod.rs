@@ -28,7 +28,9 @@ mod ratio_slope;
 mod table;
 
 pub use dragon::{Dragon, DragonError};
-pub use jump::{JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on, jumps_on};
+pub use jump::{
+    JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on, jump_seen_on, jumps_on,
+};
 pub use ratio_peak::{RatioPeak, RatioScan};
 pub use ratio_slope::{CurvatureOverride, ratio_slopes};
 pub use table::{StateTable, time_grid};

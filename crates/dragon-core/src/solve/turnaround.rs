@@ -22,7 +22,9 @@
 
 use crate::chain::Dragon;
 use crate::chain::{Formation, Motion};
-pub use crate::chain::{JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on, jumps_on};
+pub use crate::chain::{
+    JUMP_GRIP, JUMP_MARGIN_M, JUMP_SCAN_STEP_M, Jump, first_jump_on, jump_seen_on, jumps_on,
+};
 use crate::chain::{StateTable, time_grid};
 use crate::contact::{Contact, ContactOptions, ContactSearch};
 use crate::error::{InputError, Quantity, positive};
@@ -251,6 +253,27 @@ pub fn jumps(setup: &Turnaround) -> Result<bool, InputError> {
     ))
 }
 
+/// [`jumps`], with a guess of where: `near` is a (spacing, front σ past the turn's end) where
+/// a similar turn jumped, and the answer says the same of this turn when it jumps
+/// ([`jump_seen_on`]). The answer's yes or no is [`jumps`]' whatever the guess.
+fn jump_seen(
+    setup: &Turnaround,
+    near: Option<(f64, f64)>,
+) -> Result<Option<(f64, f64)>, InputError> {
+    let geometry = setup.geometry()?;
+    let route = geometry.route();
+    let reach = 4.0 * setup.dragon.max_spacing_m();
+    let end_m = geometry.length_m();
+    Ok(jump_seen_on(
+        &route,
+        &setup.dragon,
+        0.0,
+        end_m + reach,
+        near.map(|(spacing_m, past_end_m)| (spacing_m, end_m + past_end_m)),
+    )
+    .map(|(spacing_m, sigma_m)| (spacing_m, sigma_m - end_m)))
+}
+
 /// What stops a turn from being passable.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Obstacle {
@@ -393,8 +416,17 @@ pub fn shortest_turn(
     let mut contact_checks = 0usize;
     let jump_at = |r: f64| first_jump(&setup.with_radius(r));
     // The scan and the bisections ask only whether a turn jumps; the jump itself is described
-    // once, at the radius that ends up blocking.
-    let jumps_at = |r: f64| jumps(&setup.with_radius(r));
+    // once, at the radius that ends up blocking. Where the last turn jumped, measured from
+    // the turn's end, is tried first on the next: neighbouring radii jump at nearly the same
+    // place, and the answer is the same wherever the test looks first.
+    let last_jump = std::cell::Cell::new(None);
+    let jumps_at = |r: f64| {
+        let seen = jump_seen(&setup.with_radius(r), last_jump.get())?;
+        if seen.is_some() {
+            last_jump.set(seen);
+        }
+        Ok::<_, InputError>(seen.is_some())
+    };
     // 1. The jump scan.
     let lowest = options.lowest_fraction * setup.radius_m;
     let mut scan: Vec<(f64, bool)> = Vec::new();
