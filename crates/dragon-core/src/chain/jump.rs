@@ -112,22 +112,26 @@ fn rear_margin_grip(route: &Route, spacing_m: f64, front_sigma_m: f64) -> Option
     Some((margin, grip))
 }
 
+/// Whether `segment` has a radius of curvature below `spacing_m` anywhere.
+fn is_tight(segment: &Segment, spacing_m: f64) -> bool {
+    match segment {
+        Segment::Arc(a) => a.arc.radius_m < spacing_m,
+        Segment::Line(_) => false,
+        Segment::Spiral(s) => {
+            // The radius of curvature of r = bθ, b(1+θ²)^{3/2}/(2+θ²), grows with θ.
+            let theta = s.theta_start_rad.min(s.theta_end_rad).max(0.0);
+            let b = s.spiral.b();
+            b * (1.0 + theta * theta).powf(1.5) / (2.0 + theta * theta) < spacing_m
+        }
+    }
+}
+
 /// Stretches of front-handle σ within reach of a segment tighter than `spacing_m`.
 fn tight_windows(route: &Route, spacing_m: f64, from_m: f64, to_m: f64) -> Vec<(f64, f64)> {
     let n = route.segments().len();
     let mut windows: Vec<(f64, f64)> = Vec::new();
     for (index, segment) in route.segments().iter().enumerate() {
-        let tight = match segment {
-            Segment::Arc(a) => a.arc.radius_m < spacing_m,
-            Segment::Line(_) => false,
-            Segment::Spiral(s) => {
-                // The radius of curvature of r = bθ, b(1+θ²)^{3/2}/(2+θ²), grows with θ.
-                let theta = s.theta_start_rad.min(s.theta_end_rad).max(0.0);
-                let b = s.spiral.b();
-                b * (1.0 + theta * theta).powf(1.5) / (2.0 + theta * theta) < spacing_m
-            }
-        };
-        if !tight {
+        if !is_tight(segment, spacing_m) {
             continue;
         }
         let lo = if index == 0 {
@@ -149,6 +153,51 @@ fn tight_windows(route: &Route, spacing_m: f64, from_m: f64, to_m: f64) -> Vec<(
         }
     }
     windows
+}
+
+/// How far behind its front handle a bench's rear handle can be, in spacings, where the
+/// route between them is nowhere tighter than the spacing L: at most πL/3 ≈ 1.05 L.
+///
+/// With curvature at most 1/L, a stretch of route of length ℓ ≤ πL has a chord of at least
+/// 2L·sin(ℓ/2L) (Schur's comparison with the circle of radius L), which is 1.17 L at
+/// ℓ = 1.25 L. So the first point behind the front handle at distance L lies within 1.25 L
+/// of route behind it, and the bench's chord L bounds that stretch to ℓ ≤ πL/3. Every point
+/// between the handles is then nearer than L to the front handle, while the far point of an
+/// arc at least L wide is at least L away, so no margin is counted (it stays infinite); and
+/// every tangent between the handles is within ℓ/L ≤ π/3 of the rear one, so the chord is
+/// too and the grip is at least 1/2. Neither comes near a jump or a refinement.
+const NON_TIGHT_REACH: f64 = 1.25;
+
+/// The route σ of each segment tighter than `spacing_m` (see [`is_tight`]), the first and
+/// last open-ended, as the route continues them.
+fn tight_spans(route: &Route, spacing_m: f64) -> Vec<(f64, f64)> {
+    let n = route.segments().len();
+    (0..n)
+        .filter(|&i| is_tight(&route.segments()[i], spacing_m))
+        .map(|i| {
+            let lo = if i == 0 {
+                f64::NEG_INFINITY
+            } else {
+                route.segment_start_m(i)
+            };
+            let hi = if i + 1 == n {
+                f64::INFINITY
+            } else {
+                route.segment_end_m(i)
+            };
+            (lo, hi)
+        })
+        .collect()
+}
+
+/// Whether the scan's test at front σ `s` is certain to find nothing without computing it:
+/// no tight segment (`tight`, from [`tight_spans`]) lies within [`NON_TIGHT_REACH`] spacings
+/// behind any front position of the sample's refinement bracket, `s` ± one step, so the
+/// margin is infinite and the grip at least 1/2 all through it.
+fn certainly_free(tight: &[(f64, f64)], spacing_m: f64, s: f64) -> bool {
+    let h = JUMP_SCAN_STEP_M;
+    let behind = s - h - NON_TIGHT_REACH * spacing_m;
+    !tight.iter().any(|&(lo, hi)| lo <= s + h && hi >= behind)
 }
 
 /// The first jump of the chain on `route` with the dragon's front handles between route σ
@@ -247,6 +296,7 @@ fn scan_spacing(
     any: bool,
 ) -> Option<Jump> {
     let h = JUMP_SCAN_STEP_M;
+    let tight = tight_spans(route, spacing);
     let mut found: Option<Jump> = None;
     for (lo, hi) in tight_windows(route, spacing, from_m, to_m) {
         let steps = ((hi - lo) / h).ceil() as usize;
@@ -254,6 +304,11 @@ fn scan_spacing(
             let s = (lo + k as f64 * h).min(hi);
             if found.is_some_and(|j| any || j.front_sigma_m < s - h) {
                 return found;
+            }
+            // The window reaches four spacings past a tight segment; most of that is past
+            // the rear handle's reach, where the test is known to find nothing.
+            if certainly_free(&tight, spacing, s) {
+                continue;
             }
             let (jump, at_sample) = sample_jump(route, spacing, bench, lo, hi, k, found, any);
             if jump.is_some() {
@@ -334,4 +389,42 @@ fn sample_jump(
         }
     }
     (earliest, false)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::route::TurnGeometry;
+
+    #[test]
+    fn where_the_scan_skips_a_sample_its_test_would_find_nothing() {
+        // Every front position the scan leaves out as beyond the rear handle's reach of a
+        // tight segment: the margin is infinite and the grip at least 1/2, so neither a jump
+        // nor a refinement would have followed. Turns wide and tight, equal and unequal
+        // arcs, spacings from half a metre to wider than either arc.
+        let mut skipped = 0;
+        for (radius_m, ratio) in [(4.5, 2.0), (4.27, 2.0), (3.0, 1.0), (2.9, 1.0), (6.0, 3.0)] {
+            let geometry = TurnGeometry::new(1.7, radius_m, ratio).unwrap();
+            let route = geometry.route();
+            for spacing_m in [0.5, 1.65, 2.86, 3.5] {
+                let tight = tight_spans(&route, spacing_m);
+                let to = geometry.length_m() + 4.0 * spacing_m;
+                for (lo, hi) in tight_windows(&route, spacing_m, -2.0, to) {
+                    let steps = ((hi - lo) / 0.002).ceil() as usize;
+                    for k in 0..=steps {
+                        let s = (lo + k as f64 * 0.002).min(hi);
+                        if !certainly_free(&tight, spacing_m, s) {
+                            continue;
+                        }
+                        skipped += 1;
+                        if let Some((margin, grip)) = rear_margin_grip(&route, spacing_m, s) {
+                            assert_eq!(margin, f64::INFINITY, "r {radius_m} L {spacing_m} s {s}");
+                            assert!(grip >= 0.5, "r {radius_m} L {spacing_m} s {s}: {grip}");
+                        }
+                    }
+                }
+            }
+        }
+        assert!(skipped > 10_000, "{skipped}");
+    }
 }
