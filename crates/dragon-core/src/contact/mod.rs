@@ -377,7 +377,7 @@ pub fn separation_trace(
 /// [`separation_trace`]'s values, to the bit (infinite when no pair is accepted), at a
 /// fraction of its cost. The latest time goes first, where a coiling dragon is tightest; every
 /// later formation is only asked for a pair closer than the smallest separation so far
-/// ([`Collider::closest_below`](crate::collide::Collider::closest_below)), which leaves most
+/// ([`Collider::closest_below`](crate::Collider::closest_below)), which leaves most
 /// pairs out in the broad phase.
 pub fn min_sampled_separation(
     motion: &Motion,
