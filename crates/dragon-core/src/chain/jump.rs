@@ -285,8 +285,9 @@ fn distinct_spacings(dragon: &Dragon) -> Vec<(usize, f64)> {
 }
 
 /// The scan of [`first_jump_on`] for one spacing: the first jump of a bench with `spacing`,
-/// or with `any`, the first sample's jump that the scan meets (a jump exists exactly when the
-/// full scan finds one, since a found jump is only ever replaced by an earlier one).
+/// or with `any`, the first sample's jump that the scan meets, in an order of its own (a jump
+/// exists exactly when the full scan finds one, since a found jump is only ever replaced by an
+/// earlier one, and whichever sample shows one).
 fn scan_spacing(
     route: &Route,
     spacing: f64,
@@ -300,7 +301,20 @@ fn scan_spacing(
     let mut found: Option<Jump> = None;
     for (lo, hi) in tight_windows(route, spacing, from_m, to_m) {
         let steps = ((hi - lo) / h).ceil() as usize;
-        for k in 0..=steps {
+        // With `any` the order of the samples does not matter. A bench too long for a curve
+        // shows it first where its front handle has just left the curve, so that scan starts
+        // at the end of the window's last tight segment and wraps round to the window's start.
+        let last_end = tight
+            .iter()
+            .filter(|&&(a, b)| b.is_finite() && a <= hi && b >= lo && b <= hi)
+            .map(|&(_, b)| b)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let first = if any && last_end.is_finite() {
+            (((last_end - lo) / h).floor() as usize).min(steps)
+        } else {
+            0
+        };
+        for k in (first..=steps).chain(0..first) {
             let s = (lo + k as f64 * h).min(hi);
             if found.is_some_and(|j| any || j.front_sigma_m < s - h) {
                 return found;
