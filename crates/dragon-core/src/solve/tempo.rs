@@ -157,7 +157,8 @@ pub struct TempoPlan {
     pub constant_time_s: f64,
     /// The span, as head stations (route σ), m.
     pub span_m: (f64, f64),
-    /// Passes of the between-stations speed check that tightened some interval.
+    /// Passes of the between-stations checks (speed or acceleration) that tightened some
+    /// interval.
     pub refinements: usize,
     /// Stations placed where a handle crosses a join.
     pub kink_stations: usize,
@@ -409,31 +410,28 @@ pub fn plan_tempo(
     }
     let envelope_time_s = intervals.iter().map(Interval::envelope_time_s).sum();
     let mut refinements = 0;
-    let mut focus: Option<Vec<usize>> = None;
+    // What the acceleration check keeps of each interval it placed formations for.
+    let mut checks: Vec<Option<AccelCheck>> = vec![None; intervals.len()];
     let plan = loop {
         let plan = passes(&intervals, limits);
-        if refinements >= 12 {
+        if refinements >= MAX_REFINEMENTS {
             break plan;
         }
-        let speeds = tighten_speeds(&mut intervals, &plan, limits);
+        // The speed check needs no formation: settle it before checking accelerations, so
+        // that the expensive check sees a plan that only it will still move.
+        if tighten_speeds(&mut intervals, &plan, limits) {
+            refinements += 1;
+            continue;
+        }
         let flagged = tighten_accels(
             &p.route,
             &p.dragon,
             &mut intervals,
             &plan,
             limits,
-            focus.as_deref(),
+            &mut checks,
         )?;
-        let accels = !flagged.is_empty();
-        // Scaling one interval moves the plan only near it: check there again next time.
-        let mut next: Vec<usize> = flagged
-            .iter()
-            .flat_map(|&k| k.saturating_sub(2)..(k + 3).min(intervals.len()))
-            .collect();
-        next.sort_unstable();
-        next.dedup();
-        focus = if speeds { None } else { Some(next) };
-        if !(speeds || accels) {
+        if flagged == 0 {
             break plan;
         }
         refinements += 1;
@@ -1254,57 +1252,128 @@ fn tighten_speeds(intervals: &mut [Interval], plan: &Passes, limits: &TempoLimit
     changed
 }
 
+/// The most passes of the between-stations checks.
+const MAX_REFINEMENTS: usize = 24;
+
+/// What the acceleration check keeps of an interval it has placed formations for, so that
+/// it can check the interval again under a changed plan without placing them again.
+///
+/// It keeps the exact ratios and slopes, at the interval's ends and middle, of every handle
+/// whose rate came within [`NEAR_LIMIT`] of the limit under the plan it was built for, and
+/// for the others only the largest screen value (see [`largest_rate_inside`]). Each handle's
+/// rate r′ᵢx + rᵢα is linear in the plan's (xₐ, αₐ, α_b), so at the three points a change of
+/// plan moves it by at most the bound of [`AccelCheck::drift`]; while that cannot lift the
+/// others to the screen's threshold, the kept handles decide the check exactly as a fresh
+/// one would.
+#[derive(Clone, Debug)]
+struct AccelCheck {
+    /// The plan (xₐ, αₐ, α_b) it was built for.
+    built: [f64; 3],
+    /// (rₐ, r_m, r_b, r′ₐ, r′_m, r′_b) of the handles near the limit.
+    near: Vec<[f64; 6]>,
+    /// The largest screen value of the other handles.
+    rest_screen: f64,
+    /// The largest |r| and |r′| of any handle at the three points.
+    ratio_max: f64,
+    slope_max: f64,
+}
+
+/// A handle whose screen value (its largest sampled rate plus its second difference, as a
+/// share of the limit) reaches this is kept by [`AccelCheck`].
+const NEAR_LIMIT: f64 = 0.99;
+
+/// A handle whose screen value stays below this cannot reach the limit inside its interval.
+const SCREEN_CLEAR: f64 = 1.0 - 1e-4;
+
+impl AccelCheck {
+    /// The largest change, as a share of the limit `accel`, that the plan of interval `k`
+    /// makes to any handle's rate at the three points, against the plan it was built for.
+    fn drift(&self, plan: &Passes, k: usize, d: f64, accel: f64) -> f64 {
+        let dx = (plan.x[k] - self.built[0]).abs();
+        let (da, db) = (
+            (plan.alpha_a[k] - self.built[1]).abs(),
+            (plan.alpha_b[k] - self.built[2]).abs(),
+        );
+        // x moves by at most |Δxₐ| + Δ(|Δαₐ| + |Δα_b|) inside, α by max(|Δαₐ|, |Δα_b|).
+        (self.slope_max * (dx + d * (da + db)) + self.ratio_max * da.max(db)) / accel
+    }
+
+    /// Whether the kept handles decide the check of interval `k` under `plan`: the others'
+    /// screen values, moved by five times the drift (once for the sampled rate, four times
+    /// for its second difference), stay clear of the limit.
+    fn covers(&self, plan: &Passes, k: usize, d: f64, accel: f64) -> bool {
+        let drift = self.drift(plan, k, d, accel);
+        drift.is_finite() && self.rest_screen + 5.0 * drift < SCREEN_CLEAR
+    }
+}
+
 /// The between-stations acceleration check, over every interval where some handle is within
-/// 2 % of the acceleration limit at either end (only those of `focus`, when given).
+/// 2 % of the acceleration limit at either end.
 ///
 /// The formation is placed exactly at both ends and the middle of the interval; each handle
 /// that comes near the limit there is modelled by the quintic Hermite interpolant of its
 /// exact ratio and slope at the three points (error O(Δ⁶·r⁽⁶⁾), below 1e-12 of the ratio at
 /// the default step), and its rate of change of speed r′ᵢx + rᵢα under the plan is searched
 /// densely for its largest magnitude. Where that exceeds the limit, the interval's limit is
-/// scaled down by the excess and the passes run again. Returns the intervals scaled.
+/// scaled down by the excess and the passes run again. An interval checked before is checked
+/// again from what [`AccelCheck`] kept of it, without formations, when that decides it.
+/// Returns how many intervals it scaled.
 fn tighten_accels(
     route: &Route,
     dragon: &crate::chain::Dragon,
     intervals: &mut [Interval],
     plan: &Passes,
     limits: &TempoLimits,
-    focus: Option<&[usize]>,
-) -> Result<Vec<usize>, PlaceError> {
+    checks: &mut [Option<AccelCheck>],
+) -> Result<usize, PlaceError> {
     let accel = limits.max_handle_accel_m_s2;
     if !accel.is_finite() {
-        return Ok(Vec::new());
+        return Ok(0);
     }
-    let candidates = accel_candidates(intervals, plan, accel, focus);
-    let ivs = &*intervals;
-    let excess: Vec<(usize, f64)> = in_parallel(route, dragon, candidates.len(), |eval, range| {
-        let mut out = Vec::new();
-        // The state at the end of the last interval looked at, which starts the next one.
-        let mut carried: Option<StationState> = None;
-        for &k in &candidates[range] {
-            let iv = &ivs[k];
-            let left = match carried.take() {
-                Some(st) if st.sigma == iv.sigma_a => st,
-                _ => eval.state(iv.sigma_a, iv.side_a)?,
-            };
-            let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
-            let right = eval.state(iv.sigma_b, iv.side_b)?;
-            let peak = largest_rate_inside(&left, &mid, &right, plan, k, accel);
-            carried = Some(right);
-            if peak > 1.0 + ACCEL_CHECK_TOLERANCE {
-                out.push((k, peak));
+    let candidates = accel_candidates(intervals, plan, accel);
+    let (ivs, kept) = (&*intervals, &*checks);
+    let results: Vec<(usize, f64, Option<AccelCheck>)> =
+        in_parallel(route, dragon, candidates.len(), |eval, range| {
+            let mut out = Vec::with_capacity(range.len());
+            // The state at the end of the last interval placed, which starts the next one.
+            let mut carried: Option<StationState> = None;
+            for &k in &candidates[range] {
+                let iv = &ivs[k];
+                let d = iv.delta();
+                if let Some(check) = &kept[k]
+                    && check.covers(plan, k, d, accel)
+                {
+                    out.push((k, largest_rate_kept(&check.near, plan, k, d, accel), None));
+                    continue;
+                }
+                let left = match carried.take() {
+                    Some(st) if st.sigma == iv.sigma_a => st,
+                    _ => eval.state(iv.sigma_a, iv.side_a)?,
+                };
+                let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
+                let right = eval.state(iv.sigma_b, iv.side_b)?;
+                let (peak, check) = largest_rate_inside(&left, &mid, &right, plan, k, accel);
+                carried = Some(right);
+                out.push((k, peak, Some(check)));
             }
+            Ok(out)
+        })?;
+    let mut scaled = 0;
+    for (k, ratio, check) in results {
+        if check.is_some() {
+            checks[k] = check;
         }
-        Ok(out)
-    })?;
-    for &(k, ratio) in &excess {
+        if ratio <= 1.0 + ACCEL_CHECK_TOLERANCE {
+            continue;
+        }
+        scaled += 1;
         let iv = &mut intervals[k];
         iv.accel_scale =
             (iv.accel_scale / (ratio * (1.0 + ACCEL_CHECK_TOLERANCE))).clamp(MIN_ACCEL_SCALE, 1.0);
         iv.feasible_a = iv.end_a.feasible_at(iv.accel_scale);
         iv.feasible_b = iv.end_b.feasible_at(iv.accel_scale);
     }
-    Ok(excess.into_iter().map(|(k, _)| k).collect())
+    Ok(scaled)
 }
 
 /// The smallest scale the acceleration check puts on an interval's limit (the envelopes are
@@ -1315,31 +1384,23 @@ const MIN_ACCEL_SCALE: f64 = 0.5;
 /// the 1e-6 asked of the written plan.
 const ACCEL_CHECK_TOLERANCE: f64 = 1e-9;
 
-/// The intervals of `pool` (every one when `None`) with a handle within 2 % of the
-/// acceleration limit at either end.
-fn accel_candidates(
-    intervals: &[Interval],
-    plan: &Passes,
-    accel: f64,
-    focus: Option<&[usize]>,
-) -> Vec<usize> {
+/// The intervals with a handle within 2 % of the acceleration limit at either end.
+fn accel_candidates(intervals: &[Interval], plan: &Passes, accel: f64) -> Vec<usize> {
     let near = |end: &EndLimits, x: f64, alpha: f64, scale: f64| {
         let slack = 0.02 * accel;
         end.upper_at(x, scale).0 - alpha <= slack || alpha - end.lower_at(x, scale).0 <= slack
     };
-    let check = |k: usize| {
-        let iv = &intervals[k];
-        near(&iv.end_a, plan.x[k], plan.alpha_a[k], iv.accel_scale)
-            || near(&iv.end_b, plan.x[k + 1], plan.alpha_b[k], iv.accel_scale)
-    };
-    match focus {
-        Some(f) => f.iter().copied().filter(|&k| check(k)).collect(),
-        None => (0..intervals.len()).filter(|&k| check(k)).collect(),
-    }
+    (0..intervals.len())
+        .filter(|&k| {
+            let iv = &intervals[k];
+            near(&iv.end_a, plan.x[k], plan.alpha_a[k], iv.accel_scale)
+                || near(&iv.end_b, plan.x[k + 1], plan.alpha_b[k], iv.accel_scale)
+        })
+        .collect()
 }
 
 /// The largest |r′ᵢx + rᵢα| / A inside interval `k` of `plan`, from the exact states at its
-/// start, middle and end.
+/// start, middle and end, with what [`AccelCheck`] keeps of them.
 fn largest_rate_inside(
     a: &StationState,
     m: &StationState,
@@ -1347,52 +1408,92 @@ fn largest_rate_inside(
     plan: &Passes,
     k: usize,
     accel: f64,
-) -> f64 {
+) -> (f64, AccelCheck) {
     let d = b.sigma - a.sigma;
+    let mut check = AccelCheck {
+        built: [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]],
+        near: Vec::new(),
+        rest_screen: 0.0,
+        ratio_max: 0.0,
+        slope_max: 0.0,
+    };
+    let mut worst = 0.0_f64;
+    for i in 0..a.ratios.len() {
+        let h = [
+            a.ratios[i],
+            m.ratios[i],
+            b.ratios[i],
+            a.slopes_after[i],
+            m.slopes_after[i],
+            b.slopes_before[i],
+        ];
+        check.ratio_max = check
+            .ratio_max
+            .max(h[0].abs().max(h[1].abs()).max(h[2].abs()));
+        check.slope_max = check
+            .slope_max
+            .max(h[3].abs().max(h[4].abs()).max(h[5].abs()));
+        let (peak, screen) = handle_rate_inside(&h, plan, k, d, accel);
+        worst = worst.max(peak);
+        if screen >= NEAR_LIMIT {
+            check.near.push(h);
+        } else {
+            check.rest_screen = check.rest_screen.max(screen);
+        }
+    }
+    (worst, check)
+}
+
+/// [`largest_rate_inside`] over the handles an [`AccelCheck`] kept.
+fn largest_rate_kept(near: &[[f64; 6]], plan: &Passes, k: usize, d: f64, accel: f64) -> f64 {
+    near.iter()
+        .map(|h| handle_rate_inside(h, plan, k, d, accel).0)
+        .fold(0.0, f64::max)
+}
+
+/// One handle's largest |r′x + rα| / A inside interval `k` (of length `d`) of `plan`, from
+/// its exact ratio and slope `h` = (rₐ, r_m, r_b, r′ₐ, r′_m, r′_b) at the start, middle and
+/// end, and its screen value: the largest of the three sampled rates plus their second
+/// difference.
+fn handle_rate_inside(h: &[f64; 6], plan: &Passes, k: usize, d: f64, accel: f64) -> (f64, f64) {
     let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
     let xm = x_within(xa, aa, ab, d, 0.5);
     let xb = plan.x[k + 1];
     let am = 0.5 * (aa + ab);
     let rate = |r: f64, s: f64, x: f64, alpha: f64| (s * x + r * alpha).abs() / accel;
-    let mut worst = 0.0_f64;
-    for i in 0..a.ratios.len() {
-        let (ra, rm, rb) = (a.ratios[i], m.ratios[i], b.ratios[i]);
-        let (sa, sm, sb) = (a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]);
-        let (ea, em, eb) = (
-            rate(ra, sa, xa, aa),
-            rate(rm, sm, xm, am),
-            rate(rb, sb, xb, ab),
-        );
-        let sampled = ea.max(em).max(eb);
-        worst = worst.max(sampled);
-        // A handle inside the limit at all three points, with a second difference too small
-        // to lift it there in between, cannot reach the limit inside: the parabola through
-        // the three points rises at most |Δ²|/8 above them, and this allows eight times that.
-        let lift = (ea - 2.0 * em + eb).abs();
-        if sampled + lift < 1.0 - 1e-4 {
-            continue;
-        }
-        let q = quintic_newton([ra, rm, rb], [d * sa, d * sm, d * sb]);
-        let at = |l: f64| {
-            let (r, dr) = quintic_at(&q, l);
-            rate(r, dr / d, x_within(xa, aa, ab, d, l), aa + (ab - aa) * l)
-        };
-        const SAMPLES: usize = 16;
-        let (mut best_l, mut best) = (0.0, ea);
-        for j in 1..SAMPLES {
-            let l = j as f64 / SAMPLES as f64;
-            let e = at(l);
-            if e > best {
-                (best_l, best) = (l, e);
-            }
-        }
-        let lo = (best_l - 1.0 / SAMPLES as f64).max(0.0);
-        let hi = (best_l + 1.0 / SAMPLES as f64).min(1.0);
-        // The rate is flat at its peak: 1e-7 in λ leaves its value exact to ~1e-14.
-        let (_, refined) = golden_max(at, lo, hi, 1e-7);
-        worst = worst.max(best.max(refined));
+    let [ra, rm, rb, sa, sm, sb] = *h;
+    let (ea, em, eb) = (
+        rate(ra, sa, xa, aa),
+        rate(rm, sm, xm, am),
+        rate(rb, sb, xb, ab),
+    );
+    let sampled = ea.max(em).max(eb);
+    // A handle inside the limit at all three points, with a second difference too small to
+    // lift it there in between, cannot reach the limit inside: the parabola through the
+    // three points rises at most |Δ²|/8 above them, and this allows eight times that.
+    let screen = sampled + (ea - 2.0 * em + eb).abs();
+    if screen < SCREEN_CLEAR {
+        return (sampled, screen);
     }
-    worst
+    let q = quintic_newton([ra, rm, rb], [d * sa, d * sm, d * sb]);
+    let at = |l: f64| {
+        let (r, dr) = quintic_at(&q, l);
+        rate(r, dr / d, x_within(xa, aa, ab, d, l), aa + (ab - aa) * l)
+    };
+    const SAMPLES: usize = 16;
+    let (mut best_l, mut best) = (0.0, ea);
+    for j in 1..SAMPLES {
+        let l = j as f64 / SAMPLES as f64;
+        let e = at(l);
+        if e > best {
+            (best_l, best) = (l, e);
+        }
+    }
+    let lo = (best_l - 1.0 / SAMPLES as f64).max(0.0);
+    let hi = (best_l + 1.0 / SAMPLES as f64).min(1.0);
+    // The rate is flat at its peak: 1e-7 in λ leaves its value exact to ~1e-14.
+    let (_, refined) = golden_max(at, lo, hi, 1e-7);
+    (sampled.max(best).max(refined), screen)
 }
 
 /// The nodes of the quintic Hermite interpolant on [0, 1]: each of 0, ½ and 1 twice.

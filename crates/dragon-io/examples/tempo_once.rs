@@ -1,0 +1,61 @@
+//! Plans one tempo, for instruction counting under `valgrind --tool=callgrind` or
+//! `perf stat` (load-independent, unlike wall time) and for grid-convergence runs:
+//! `tempo_once [contest|parade] [A m/s² or inf] [station step m]`.
+
+use dragon_core::solve::tempo::{STATION_STEP_M, TempoLimits, plan_tempo};
+use dragon_io::config::Config;
+
+/// The 400-bench, 1 km parade of the tempo bench.
+const PARADE_400: &str = r#"
+[dragon]
+benches = 400
+[route]
+[[route.segment]]
+kind = "line"
+length_m = 300.0
+[[route.segment]]
+kind = "arc"
+radius_m = 12.0
+angle_deg = 90.0
+turn = "left"
+[[route.segment]]
+kind = "line"
+length_m = 350.0
+[[route.segment]]
+kind = "arc"
+radius_m = 12.0
+angle_deg = 90.0
+turn = "left"
+[[route.segment]]
+kind = "line"
+length_m = 300.0
+"#;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let route = args.get(1).map_or("contest", String::as_str);
+    let accel: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(0.5);
+    let step: f64 = args
+        .get(3)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(STATION_STEP_M);
+    let config = match route {
+        "parade" => Config::from_toml(PARADE_400, "parade").expect("the parade parses"),
+        _ => Config::default(),
+    };
+    let p = config.performance().expect("the route performs");
+    let limits = TempoLimits {
+        max_handle_accel_m_s2: accel,
+        ..TempoLimits::default()
+    };
+    let started = std::time::Instant::now();
+    let plan = plan_tempo(&p, &limits, step).expect("a plan");
+    println!(
+        "{route}, A = {accel}, step {step} m: time {:.9} s, envelope {:.9} s, {} stations, {} refinements, {:.3} s",
+        plan.time_s,
+        plan.envelope_time_s,
+        plan.stations.len(),
+        plan.refinements,
+        started.elapsed().as_secs_f64()
+    );
+}
