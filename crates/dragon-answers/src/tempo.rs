@@ -5,10 +5,12 @@ use dragon_core::solve::perform::Performance;
 use dragon_core::solve::tempo::{TempoError, TempoLimits, TempoPlan, plan_tempo};
 use dragon_io::Config;
 use serde::{Serialize, Serializer};
+use std::fmt::Write as _;
 
 use crate::perform::perform_problem;
 use crate::problem::Problem;
 use crate::question::{Progress, Question};
+use crate::report::{Form, Report};
 
 /// The tempo plan on the route in force.
 #[derive(Clone, Copy, Debug, Default)]
@@ -133,5 +135,139 @@ impl Serialize for TempoAnswer {
                 .collect(),
         }
         .serialize(s)
+    }
+}
+
+impl Report for TempoAnswer {
+    fn title(&self) -> String {
+        "The tempo plan".into()
+    }
+
+    fn headline(&self) -> String {
+        let plan = &self.plan;
+        format!(
+            "planned time {:.3} s against {:.3} s at the best constant speed ({:.1} % saved)",
+            plan.time_s,
+            plan.constant_time_s,
+            100.0 * plan.saving()
+        )
+    }
+
+    fn report(&self, form: Form) -> String {
+        let (plan, limits) = (&self.plan, &self.limits);
+        let accel = if limits.max_handle_accel_m_s2.is_finite() {
+            format!("{} m/s²", limits.max_handle_accel_m_s2)
+        } else {
+            "unlimited".into()
+        };
+        let setting = format!(
+            "{} benches, handles at most {} m/s, handle acceleration {accel}{}{}",
+            self.performance.dragon.benches(),
+            limits.max_handle_speed_m_s,
+            limits
+                .max_head_speed_m_s
+                .map_or(String::new(), |h| format!(", head at most {h} m/s")),
+            if limits.from_rest {
+                ", from rest to rest"
+            } else {
+                ""
+            }
+        );
+        let span = format!(
+            "head stations {:.3} m to {:.3} m ({:.3} m)",
+            plan.span_m.0,
+            plan.span_m.1,
+            plan.span_m.1 - plan.span_m.0
+        );
+        let rows = [
+            ("Planned time", format!("{:.6} s", plan.time_s)),
+            (
+                "Constant speed",
+                format!(
+                    "{:.6} s at {:.9} m/s",
+                    plan.constant_time_s, plan.constant_head_speed_m_s
+                ),
+            ),
+            (
+                "Unlimited accel.",
+                format!("{:.6} s (the speed envelope)", plan.envelope_time_s),
+            ),
+            (
+                "Saving",
+                format!("{:.3} % of the constant-speed time", 100.0 * plan.saving()),
+            ),
+        ];
+        let stations = format!(
+            "{} ({} where a handle crosses a join)",
+            plan.stations.len(),
+            plan.kink_stations
+        );
+        let mut out = String::new();
+        match form {
+            Form::Text => {
+                let _ = writeln!(out, "Tempo plan: {setting}\n");
+                let _ = writeln!(out, "Span: {span}");
+                for (name, value) in rows {
+                    let _ = writeln!(out, "{:<21}{value}", format!("{name}:"));
+                }
+                let _ = writeln!(out, "Stations: {stations}");
+            }
+            Form::Markdown => {
+                let _ = writeln!(out, "{setting}; span: {span}.\n");
+                let _ = writeln!(out, "| | |\n|---|---|");
+                for (name, value) in rows {
+                    let _ = writeln!(out, "| {name} | {value} |");
+                }
+                let _ = writeln!(out, "| Stations | {stations} |");
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::question::Quiet;
+
+    /// A short straight parade, quick to plan.
+    fn answer() -> TempoAnswer {
+        let config = Config::from_toml(
+            r#"
+            [dragon]
+            benches = 10
+            [route]
+            [[route.segment]]
+            kind = "line"
+            length_m = 60.0
+            "#,
+            "test",
+        )
+        .unwrap();
+        TempoQuestion.solve(&config, &Quiet).unwrap()
+    }
+
+    #[test]
+    fn the_report_gives_the_times_and_the_saving() {
+        let a = answer();
+        let text = a.report(Form::Text);
+        assert!(
+            text.starts_with("Tempo plan: 10 benches, handles at most 2 m/s, handle acceleration 0.5 m/s², from rest to rest\n\nSpan: head stations "),
+            "{text}"
+        );
+        let planned = format!("Planned time:        {:.6} s\n", a.plan.time_s);
+        assert!(text.contains(&planned), "{text}");
+        assert!(text.contains(&format!(
+            "Saving:              {:.3} % of the constant-speed time\n",
+            100.0 * a.plan.saving()
+        )));
+        assert!(text.ends_with(&format!(
+            "Stations: {} ({} where a handle crosses a join)\n",
+            a.plan.stations.len(),
+            a.plan.kink_stations
+        )));
+        let markdown = a.report(Form::Markdown);
+        assert!(markdown.contains(&format!("| Planned time | {:.6} s |", a.plan.time_s)));
+        assert!(a.headline().starts_with(&format!("planned time {:.3} s", a.plan.time_s)));
     }
 }

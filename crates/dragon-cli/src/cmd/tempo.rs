@@ -2,8 +2,7 @@
 //! handle's speed and rate of change of speed within the `[tempo]` limits, against the best
 //! constant speed of question 5.
 
-use dragon_answers::{Question, Quiet, TempoQuestion, document};
-use std::fmt::Write as _;
+use dragon_answers::{Form, Question, Quiet, Report, TempoQuestion, document};
 
 use clap::Args;
 use dragon_core::solve::perform::Performance;
@@ -11,7 +10,7 @@ use dragon_core::solve::tempo::TempoPlan;
 use dragon_plot::{DEFAULT_PNG_SCALE, Lang, TempoFigure, TempoProfile, Theme};
 use serde_json::json;
 
-use crate::common::{Context, Problem, emit, print_json};
+use crate::common::{Context, Problem, emit, print_json, with_files};
 
 /// Flags of `dragon tempo`.
 #[derive(Args, Clone, Debug, Default)]
@@ -112,7 +111,6 @@ pub fn figure_profile(p: &Performance, plan: &TempoPlan, accel: f64) -> TempoPro
 
 /// Run `dragon tempo`.
 pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
-    let started = std::time::Instant::now();
     let answer = TempoQuestion.solve(&ctx.config, &Quiet)?;
     let (p, plan, limits) = (&answer.performance, &answer.plan, &answer.limits);
     let mut files = Vec::new();
@@ -142,60 +140,6 @@ pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
         doc["files"] = json!(files);
         return print_json(&doc);
     }
-    let mut text = String::new();
-    let accel = if limits.max_handle_accel_m_s2.is_finite() {
-        format!("{} m/s²", limits.max_handle_accel_m_s2)
-    } else {
-        "unlimited".into()
-    };
-    let _ = writeln!(
-        text,
-        "Tempo plan: {} benches, handles at most {} m/s, handle acceleration {accel}{}{}",
-        p.dragon.benches(),
-        limits.max_handle_speed_m_s,
-        limits
-            .max_head_speed_m_s
-            .map_or(String::new(), |h| format!(", head at most {h} m/s")),
-        if limits.from_rest {
-            ", from rest to rest"
-        } else {
-            ""
-        }
-    );
-    let _ = writeln!(
-        text,
-        "\nSpan: head stations {:.3} m to {:.3} m ({:.3} m)",
-        plan.span_m.0,
-        plan.span_m.1,
-        plan.span_m.1 - plan.span_m.0
-    );
-    let _ = writeln!(text, "Planned time:        {:.6} s", plan.time_s);
-    let _ = writeln!(
-        text,
-        "Constant speed:      {:.6} s at {:.9} m/s",
-        plan.constant_time_s, plan.constant_head_speed_m_s
-    );
-    let _ = writeln!(
-        text,
-        "Unlimited accel.:    {:.6} s (the speed envelope)",
-        plan.envelope_time_s
-    );
-    let _ = writeln!(
-        text,
-        "Saving:              {:.3} % of the constant-speed time",
-        100.0 * plan.saving()
-    );
-    let _ = writeln!(
-        text,
-        "Stations: {} ({} where a handle crosses a join), planned in {:.2} s",
-        plan.stations.len(),
-        plan.kink_stations,
-        started.elapsed().as_secs_f64()
-    );
-    for f in &files {
-        let _ = write!(text, "\nwrote {}", f.display());
-    }
-    text.push('\n');
-    emit(&text);
+    emit(&with_files(answer.report(Form::Text), &files));
     Ok(())
 }

@@ -1269,13 +1269,62 @@ const MAX_REFINEMENTS: usize = 24;
 struct AccelCheck {
     /// The plan (xₐ, αₐ, α_b) it was built for.
     built: [f64; 3],
-    /// (rₐ, r_m, r_b, r′ₐ, r′_m, r′_b) of the handles near the limit.
+    /// The plan it last searched the kept handles under, and the largest rate it found.
+    searched: [f64; 3],
+    searched_peak: f64,
+    /// The interval's ratio model.
+    model: ModelSpan,
+    /// The quintic models (Newton coefficients on [`QUINTIC_NODES`]) of the handles near the
+    /// limit.
     near: Vec<[f64; 6]>,
     /// The largest screen value of the other handles.
     rest_screen: f64,
-    /// The largest |r| and |r′| of any handle at the three points.
+    /// The largest |r| and |r′| of any handle inside the interval (from five points, with a
+    /// quarter more for what lies between them).
     ratio_max: f64,
     slope_max: f64,
+}
+
+/// The quintic Hermite interpolant of a handle's exact ratio and slope at the start, middle
+/// and end of an interval `span_m` long, on λ ∈ [0, 1].
+#[derive(Clone, Copy, Debug)]
+struct ModelSpan {
+    span_m: f64,
+}
+
+/// The nodes of the quintic Hermite interpolant on [0, 1]: each of 0, ½ and 1 twice.
+const QUINTIC_NODES: [f64; 6] = [0.0, 0.0, 0.5, 0.5, 1.0, 1.0];
+
+impl ModelSpan {
+    /// The Newton coefficients of the quintic through ratios `r` and slopes `s` (per metre)
+    /// at the interval's start, middle and end (divided differences on the doubled nodes).
+    fn quintic(&self, r: [f64; 3], s: [f64; 3]) -> [f64; 6] {
+        let z = QUINTIC_NODES;
+        let df = s.map(|v| v * self.span_m);
+        let mut c = [r[0], r[0], r[1], r[1], r[2], r[2]];
+        for j in 1..6 {
+            for i in (j..6).rev() {
+                c[i] = if j == 1 && i % 2 == 1 {
+                    df[i / 2]
+                } else {
+                    (c[i] - c[i - 1]) / (z[i] - z[i - j])
+                };
+            }
+        }
+        c
+    }
+
+    /// The modelled ratio and its slope (per metre) at fraction `l` of the interval.
+    #[inline]
+    fn at(&self, c: &[f64; 6], l: f64) -> (f64, f64) {
+        let z = QUINTIC_NODES;
+        let (mut p, mut dp) = (c[5], 0.0);
+        for k in (0..5).rev() {
+            dp = dp * (l - z[k]) + p;
+            p = p * (l - z[k]) + c[k];
+        }
+        (p, dp / self.span_m)
+    }
 }
 
 /// A handle whose screen value (its largest sampled rate plus its second difference, as a
@@ -1288,11 +1337,11 @@ const SCREEN_CLEAR: f64 = 1.0 - 1e-4;
 impl AccelCheck {
     /// The largest change, as a share of the limit `accel`, that the plan of interval `k`
     /// makes to any handle's rate at the three points, against the plan it was built for.
-    fn drift(&self, plan: &Passes, k: usize, d: f64, accel: f64) -> f64 {
-        let dx = (plan.x[k] - self.built[0]).abs();
+    fn drift(&self, from: [f64; 3], plan: &Passes, k: usize, d: f64, accel: f64) -> f64 {
+        let dx = (plan.x[k] - from[0]).abs();
         let (da, db) = (
-            (plan.alpha_a[k] - self.built[1]).abs(),
-            (plan.alpha_b[k] - self.built[2]).abs(),
+            (plan.alpha_a[k] - from[1]).abs(),
+            (plan.alpha_b[k] - from[2]).abs(),
         );
         // x moves by at most |Δxₐ| + Δ(|Δαₐ| + |Δα_b|) inside, α by max(|Δαₐ|, |Δα_b|).
         (self.slope_max * (dx + d * (da + db)) + self.ratio_max * da.max(db)) / accel
@@ -1302,7 +1351,7 @@ impl AccelCheck {
     /// screen values, moved by five times the drift (once for the sampled rate, four times
     /// for its second difference), stay clear of the limit.
     fn covers(&self, plan: &Passes, k: usize, d: f64, accel: f64) -> bool {
-        let drift = self.drift(plan, k, d, accel);
+        let drift = self.drift(self.built, plan, k, d, accel);
         drift.is_finite() && self.rest_screen + 5.0 * drift < SCREEN_CLEAR
     }
 }
@@ -1332,18 +1381,35 @@ fn tighten_accels(
     }
     let candidates = accel_candidates(intervals, plan, accel);
     let (ivs, kept) = (&*intervals, &*checks);
-    let results: Vec<(usize, f64, Option<AccelCheck>)> =
+    let results: Vec<(usize, f64, Kept)> =
         in_parallel(route, dragon, candidates.len(), |eval, range| {
             let mut out = Vec::with_capacity(range.len());
+            let list = &candidates[range];
             // The state at the end of the last interval placed, which starts the next one.
             let mut carried: Option<StationState> = None;
-            for &k in &candidates[range] {
+            let mut j = 0;
+            while j < list.len() {
+                let k = list[j];
+                j += 1;
                 let iv = &ivs[k];
                 let d = iv.delta();
-                if let Some(check) = &kept[k]
-                    && check.covers(plan, k, d, accel)
-                {
-                    out.push((k, largest_rate_kept(&check.near, plan, k, d, accel), None));
+                let covered = |k: usize| {
+                    kept[k]
+                        .as_ref()
+                        .is_some_and(|c| c.covers(plan, k, ivs[k].delta(), accel))
+                };
+                if covered(k) {
+                    let check = kept[k].as_ref().expect("covered");
+                    let (peak, searched) = largest_rate_kept(check, plan, k, d, accel);
+                    out.push((
+                        k,
+                        peak,
+                        if searched {
+                            Kept::Searched(peak)
+                        } else {
+                            Kept::Same
+                        },
+                    ));
                     continue;
                 }
                 let left = match carried.take() {
@@ -1352,16 +1418,22 @@ fn tighten_accels(
                 };
                 let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
                 let right = eval.state(iv.sigma_b, iv.side_b)?;
-                let (peak, check) = largest_rate_inside(&left, &mid, &right, plan, k, accel);
+                let (peak, check) = largest_rate_inside([&left, &mid, &right], d, plan, k, accel);
                 carried = Some(right);
-                out.push((k, peak, Some(check)));
+                out.push((k, peak, Kept::New(check)));
             }
             Ok(out)
         })?;
     let mut scaled = 0;
-    for (k, ratio, check) in results {
-        if check.is_some() {
-            checks[k] = check;
+    for (k, ratio, kept) in results {
+        match kept {
+            Kept::Same => {}
+            Kept::Searched(peak) => {
+                let check = checks[k].as_mut().expect("a kept check");
+                check.searched = [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]];
+                check.searched_peak = peak;
+            }
+            Kept::New(check) => checks[k] = Some(check),
         }
         if ratio <= 1.0 + ACCEL_CHECK_TOLERANCE {
             continue;
@@ -1399,86 +1471,140 @@ fn accel_candidates(intervals: &[Interval], plan: &Passes, accel: f64) -> Vec<us
         .collect()
 }
 
-/// The largest |r′ᵢx + rᵢα| / A inside interval `k` of `plan`, from the exact states at its
-/// start, middle and end, with what [`AccelCheck`] keeps of them.
+/// The largest |r′ᵢx + rᵢα| / A inside interval `k` (of length `d`) of `plan`, from the
+/// exact states at its start, middle and end, with what [`AccelCheck`] keeps of them.
 fn largest_rate_inside(
-    a: &StationState,
-    m: &StationState,
-    b: &StationState,
+    states: [&StationState; 3],
+    d: f64,
     plan: &Passes,
     k: usize,
     accel: f64,
 ) -> (f64, AccelCheck) {
-    let d = b.sigma - a.sigma;
+    let [a, m, b] = states;
+    let model = ModelSpan { span_m: d };
     let mut check = AccelCheck {
         built: [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]],
+        searched: [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]],
+        searched_peak: 0.0,
+        model,
         near: Vec::new(),
         rest_screen: 0.0,
         ratio_max: 0.0,
         slope_max: 0.0,
     };
     let mut worst = 0.0_f64;
+    let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
+    let (xm, am, xb) = (x_within(xa, aa, ab, d, 0.5), 0.5 * (aa + ab), plan.x[k + 1]);
     for i in 0..a.ratios.len() {
-        let h = [
-            a.ratios[i],
-            m.ratios[i],
-            b.ratios[i],
-            a.slopes_after[i],
-            m.slopes_after[i],
-            b.slopes_before[i],
-        ];
-        check.ratio_max = check
-            .ratio_max
-            .max(h[0].abs().max(h[1].abs()).max(h[2].abs()));
-        check.slope_max = check
-            .slope_max
-            .max(h[3].abs().max(h[4].abs()).max(h[5].abs()));
-        let (peak, screen) = handle_rate_inside(&h, plan, k, d, accel);
-        worst = worst.max(peak);
-        if screen >= NEAR_LIMIT {
-            check.near.push(h);
-        } else {
-            check.rest_screen = check.rest_screen.max(screen);
+        let r = [a.ratios[i], m.ratios[i], b.ratios[i]];
+        let s = [a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]];
+        // Between the three points a ratio and its slope move by far less than a quarter.
+        for j in 0..3 {
+            check.ratio_max = check.ratio_max.max(1.25 * r[j].abs());
+            check.slope_max = check.slope_max.max(1.25 * s[j].abs());
         }
+        let rate = |j: usize, x: f64, alpha: f64| (s[j] * x + r[j] * alpha).abs() / accel;
+        let (ea, em, eb) = (rate(0, xa, aa), rate(1, xm, am), rate(2, xb, ab));
+        let (sampled, screen) = screen_of(ea, em, eb);
+        worst = worst.max(sampled);
+        if screen < NEAR_LIMIT {
+            check.rest_screen = check.rest_screen.max(screen);
+            continue;
+        }
+        let q = model.quintic(r, s);
+        if screen >= SCREEN_CLEAR {
+            worst = worst.max(search_rate(&q, model, plan, k, d, accel, ea));
+        }
+        check.near.push(q);
     }
+    check.searched_peak = worst;
     (worst, check)
 }
 
-/// [`largest_rate_inside`] over the handles an [`AccelCheck`] kept.
-fn largest_rate_kept(near: &[[f64; 6]], plan: &Passes, k: usize, d: f64, accel: f64) -> f64 {
-    near.iter()
-        .map(|h| handle_rate_inside(h, plan, k, d, accel).0)
-        .fold(0.0, f64::max)
+/// [`largest_rate_inside`] over the handles an [`AccelCheck`] kept, or, while the plan has
+/// moved so little since their last search that no rate can have come within the check's
+/// tolerance of the limit, a bound from that search. Returns the rate and whether it
+/// searched.
+fn largest_rate_kept(
+    check: &AccelCheck,
+    plan: &Passes,
+    k: usize,
+    d: f64,
+    accel: f64,
+) -> (f64, bool) {
+    let bound = check.searched_peak + check.drift(check.searched, plan, k, d, accel);
+    if bound <= 1.0 + ACCEL_CHECK_TOLERANCE {
+        return (bound, false);
+    }
+    let peak = check
+        .near
+        .iter()
+        .map(|q| handle_rate_inside(q, check.model, plan, k, d, accel).0)
+        .fold(0.0, f64::max);
+    (peak, true)
+}
+
+/// What one interval's acceleration check leaves for the next.
+enum Kept {
+    /// Nothing new.
+    Same,
+    /// A search of the kept handles under the plan, with its peak.
+    Searched(f64),
+    /// A new check from formations.
+    New(AccelCheck),
 }
 
 /// One handle's largest |r′x + rα| / A inside interval `k` (of length `d`) of `plan`, from
-/// its exact ratio and slope `h` = (rₐ, r_m, r_b, r′ₐ, r′_m, r′_b) at the start, middle and
-/// end, and its screen value: the largest of the three sampled rates plus their second
-/// difference.
-fn handle_rate_inside(h: &[f64; 6], plan: &Passes, k: usize, d: f64, accel: f64) -> (f64, f64) {
+/// its quintic ratio model `q` on `model`, and its screen value: the largest of its rates at
+/// the interval's ends and middle plus their second difference.
+fn handle_rate_inside(
+    q: &[f64; 6],
+    model: ModelSpan,
+    plan: &Passes,
+    k: usize,
+    d: f64,
+    accel: f64,
+) -> (f64, f64) {
     let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
-    let xm = x_within(xa, aa, ab, d, 0.5);
-    let xb = plan.x[k + 1];
-    let am = 0.5 * (aa + ab);
-    let rate = |r: f64, s: f64, x: f64, alpha: f64| (s * x + r * alpha).abs() / accel;
-    let [ra, rm, rb, sa, sm, sb] = *h;
-    let (ea, em, eb) = (
-        rate(ra, sa, xa, aa),
-        rate(rm, sm, xm, am),
-        rate(rb, sb, xb, ab),
-    );
-    let sampled = ea.max(em).max(eb);
-    // A handle inside the limit at all three points, with a second difference too small to
-    // lift it there in between, cannot reach the limit inside: the parabola through the
-    // three points rises at most |Δ²|/8 above them, and this allows eight times that.
-    let screen = sampled + (ea - 2.0 * em + eb).abs();
+    let at = |l: f64| {
+        let (r, s) = model.at(q, l);
+        (s * x_within(xa, aa, ab, d, l) + r * (aa + (ab - aa) * l)).abs() / accel
+    };
+    let (ea, em, eb) = (at(0.0), at(0.5), at(1.0));
+    let (sampled, screen) = screen_of(ea, em, eb);
     if screen < SCREEN_CLEAR {
         return (sampled, screen);
     }
-    let q = quintic_newton([ra, rm, rb], [d * sa, d * sm, d * sb]);
+    (
+        sampled.max(search_rate(q, model, plan, k, d, accel, ea)),
+        screen,
+    )
+}
+
+/// The largest of three sampled rates, and the screen value: that plus their second
+/// difference. A handle inside the limit at all three points, with a second difference too
+/// small to lift it there in between, cannot reach the limit inside: the parabola through
+/// the three points rises at most |Δ²|/8 above them, and this allows eight times that.
+fn screen_of(ea: f64, em: f64, eb: f64) -> (f64, f64) {
+    let sampled = ea.max(em).max(eb);
+    (sampled, sampled + (ea - 2.0 * em + eb).abs())
+}
+
+/// The largest rate |r′x + rα| / A inside interval `k` on the handle's quintic model `q`,
+/// searched densely from its value `ea` at the start.
+fn search_rate(
+    q: &[f64; 6],
+    model: ModelSpan,
+    plan: &Passes,
+    k: usize,
+    d: f64,
+    accel: f64,
+    ea: f64,
+) -> f64 {
+    let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
     let at = |l: f64| {
-        let (r, dr) = quintic_at(&q, l);
-        rate(r, dr / d, x_within(xa, aa, ab, d, l), aa + (ab - aa) * l)
+        let (r, s) = model.at(q, l);
+        (s * x_within(xa, aa, ab, d, l) + r * (aa + (ab - aa) * l)).abs() / accel
     };
     const SAMPLES: usize = 16;
     let (mut best_l, mut best) = (0.0, ea);
@@ -1493,39 +1619,7 @@ fn handle_rate_inside(h: &[f64; 6], plan: &Passes, k: usize, d: f64, accel: f64)
     let hi = (best_l + 1.0 / SAMPLES as f64).min(1.0);
     // The rate is flat at its peak: 1e-7 in λ leaves its value exact to ~1e-14.
     let (_, refined) = golden_max(at, lo, hi, 1e-7);
-    (sampled.max(best).max(refined), screen)
-}
-
-/// The nodes of the quintic Hermite interpolant on [0, 1]: each of 0, ½ and 1 twice.
-const QUINTIC_NODES: [f64; 6] = [0.0, 0.0, 0.5, 0.5, 1.0, 1.0];
-
-/// The Newton coefficients of the quintic through values `f` and derivatives `df` at 0, ½, 1
-/// (divided differences on the doubled nodes).
-fn quintic_newton(f: [f64; 3], df: [f64; 3]) -> [f64; 6] {
-    let z = QUINTIC_NODES;
-    let mut c = [f[0], f[0], f[1], f[1], f[2], f[2]];
-    for j in 1..6 {
-        for i in (j..6).rev() {
-            c[i] = if j == 1 && i % 2 == 1 {
-                df[i / 2]
-            } else {
-                (c[i] - c[i - 1]) / (z[i] - z[i - j])
-            };
-        }
-    }
-    c
-}
-
-/// The quintic of [`quintic_newton`] and its derivative at `l`.
-#[inline]
-fn quintic_at(c: &[f64; 6], l: f64) -> (f64, f64) {
-    let z = QUINTIC_NODES;
-    let (mut p, mut dp) = (c[5], 0.0);
-    for k in (0..5).rev() {
-        dp = dp * (l - z[k]) + p;
-        p = p * (l - z[k]) + c[k];
-    }
-    (p, dp)
+    best.max(refined)
 }
 
 /// Cut the plain coarse intervals listed in `which` at `cuts(interval)` (fractions in (0, 1),
