@@ -996,6 +996,7 @@ fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interva
         .collect();
     top.sort_by(|x, y| y[0].max(y[2]).total_cmp(&x[0].max(x[2])));
     top.truncate(6);
+    top.shrink_to_fit();
     let (feasible_a, feasible_b) = (end_a.feasible_x, end_b.feasible_x);
     Interval {
         sigma_a: a.sigma,
@@ -1067,6 +1068,8 @@ fn envelope(mut lines: Vec<Line>, reach: f64, max: bool) -> Vec<Line> {
         l.alpha *= sign;
         l.beta *= sign;
     }
+    // Every interval keeps its envelopes for the whole plan: hold only the lines.
+    hull.shrink_to_fit();
     hull
 }
 
