@@ -777,41 +777,60 @@ impl Evaluator<'_> {
     }
 }
 
-/// Run `work` over `0..count` split into contiguous chunks, one per thread, each with its
-/// own evaluator, and concatenate the results in order.
+/// Run `work` over `0..count` split into contiguous chunks, each thread with its own
+/// evaluator taking the next chunk as it finishes one (the work is uneven along a route: an
+/// active stretch costs many formations, an open coil few), and concatenate the results in
+/// order.
 fn in_parallel<T: Send>(
     route: &Route,
     dragon: &crate::chain::Dragon,
     count: usize,
     work: impl Fn(&mut Evaluator, std::ops::Range<usize>) -> Result<Vec<T>, PlaceError> + Sync,
 ) -> Result<Vec<T>, PlaceError> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
         .min(count.div_ceil(64))
         .max(1);
-    let chunk = count.div_ceil(threads);
-    let work = &work;
-    let results: Vec<Result<Vec<T>, PlaceError>> = std::thread::scope(|scope| {
+    // Eight chunks a thread balance the load; each chunk costs one extra formation at most.
+    let chunks = if threads > 1 {
+        (threads * 8).min(count.div_ceil(16))
+    } else {
+        1
+    };
+    let chunk = count.div_ceil(chunks.max(1)).max(1);
+    let chunks = count.div_ceil(chunk);
+    let next = AtomicUsize::new(0);
+    let (work, next) = (&work, &next);
+    let mut done: Vec<(usize, Result<Vec<T>, PlaceError>)> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..threads)
-            .map(|t| {
-                let range = (t * chunk).min(count)..((t + 1) * chunk).min(count);
+            .map(|_| {
                 scope.spawn(move || {
                     let mut eval = Evaluator {
                         route,
                         dragon,
                         formation: Formation::new(dragon),
                     };
-                    work(&mut eval, range)
+                    let mut out = Vec::new();
+                    loop {
+                        let c = next.fetch_add(1, Ordering::Relaxed);
+                        if c >= chunks {
+                            break out;
+                        }
+                        let range = c * chunk..((c + 1) * chunk).min(count);
+                        out.push((c, work(&mut eval, range)));
+                    }
                 })
             })
             .collect();
         handles
             .into_iter()
-            .map(|h| h.join().expect("a tempo worker panicked"))
+            .flat_map(|h| h.join().expect("a tempo worker panicked"))
             .collect()
     });
+    done.sort_by_key(|(c, _)| *c);
     let mut all = Vec::with_capacity(count + count / 16);
-    for r in results {
+    for (_, r) in done {
         all.extend(r?);
     }
     Ok(all)
