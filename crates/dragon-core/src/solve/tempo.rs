@@ -42,7 +42,9 @@
 //! limit by more than 1e-12. The acceleration limit is imposed at both ends of each interval;
 //! inside, every interval with a handle near it is checked densely on a quintic model of the
 //! exact ratios at its ends and middle, and scaled down where exceeded (see
-//! `tighten_accels`). The grid is also cut wherever the fastest handle changes, where the
+//! `tighten_accels`). A check keeps the models of the handles that came near the limit, so
+//! the later passes check again without placing formations while a bound on how far the
+//! plan moved shows that the other handles stay clear (see `AccelCheck`). The grid is also cut wherever the fastest handle changes, where the
 //! speed envelope has a corner that no station's quadratic could follow.
 //!
 //! With A = ∞ the plan is the envelope V / max rᵢ; held constant, it is question 5's speed,
