@@ -268,6 +268,9 @@ mod tests {
         )));
         let markdown = a.report(Form::Markdown);
         assert!(markdown.contains(&format!("| Planned time | {:.6} s |", a.plan.time_s)));
-        assert!(a.headline().starts_with(&format!("planned time {:.3} s", a.plan.time_s)));
+        assert!(
+            a.headline()
+                .starts_with(&format!("planned time {:.3} s", a.plan.time_s))
+        );
     }
 }
