@@ -66,14 +66,15 @@ fn unlimited_acceleration_follows_the_envelope() {
     };
     let t = plan(&p, limits, dragon_core::solve::tempo::STATION_STEP_M);
     let exact = envelope_integral(&p, t.span_m, 2.0);
-    // Measured at the default step: 2.0e-6 (the plan) and 1.0e-6 (the reported envelope),
-    // with a station wherever the fastest handle changes and the ratios part; the integral
-    // itself agrees with Simpson's rule at 1 mm and 4 mm to 1e-9.
+    // The plan must match the integral to 1e-6. The reported envelope, the trapezoid with
+    // its end correction on the grid before the speed check halves any interval, was
+    // measured at 1.0e-6; the integral itself agrees with Simpson's rule at 1 mm and 4 mm to
+    // 1e-9.
     let rel = (t.time_s - exact).abs() / exact;
     let rel_envelope = (t.envelope_time_s - exact).abs() / exact;
     eprintln!("plan against the integral {rel:e}, reported envelope {rel_envelope:e}");
     assert!(
-        rel < 2.5e-6,
+        rel < 1e-6,
         "plan {} s, envelope {exact} s: {rel:e}",
         t.time_s
     );
@@ -84,13 +85,10 @@ fn unlimited_acceleration_follows_the_envelope() {
     );
 }
 
-/// Every handle's speed and rate of change of speed along the plan, 0.01 s apart (with the
-/// exact ratio slopes), over the part of the span where the S-turn makes them change.
-#[test]
-fn dense_check_keeps_both_limits() {
-    let p = contest();
-    let limits = TempoLimits::default();
-    let t = plan(&p, limits, dragon_core::solve::tempo::STATION_STEP_M);
+/// The largest handle speed / V and rate of change of speed / A along the plan, 0.01 s apart
+/// (with the exact ratio slopes), over the part of the span where the S-turn makes them
+/// change (every 10th sample elsewhere).
+fn dense_check(p: &Performance, t: &TempoPlan, limits: TempoLimits) -> (f64, f64) {
     let (v_max, a_max) = (limits.max_handle_speed_m_s, limits.max_handle_accel_m_s2);
     let mut f = Formation::new(&p.dragon);
     let mut slopes = vec![0.0; p.dragon.handles()];
@@ -112,6 +110,15 @@ fn dense_check_keeps_both_limits() {
             worst_accel = worst_accel.max(rate / a_max);
         }
     }
+    (worst_speed, worst_accel)
+}
+
+#[test]
+fn dense_check_keeps_both_limits() {
+    let p = contest();
+    let limits = TempoLimits::default();
+    let t = plan(&p, limits, dragon_core::solve::tempo::STATION_STEP_M);
+    let (worst_speed, worst_accel) = dense_check(&p, &t, limits);
     assert!(worst_speed <= 1.0 + 1e-9, "speed / V = {worst_speed}");
     // The planner checks the acceleration limit densely inside every interval near it, on
     // a quintic model of the exact ratios, and scales it where exceeded.
@@ -121,6 +128,26 @@ fn dense_check_keeps_both_limits() {
         worst_accel - 1.0
     );
     assert!(worst_accel <= 1.0 + 1e-6, "accel / A = {worst_accel}");
+}
+
+/// With unlimited acceleration the plan hugs the envelope, and the speed check cuts the
+/// intervals where a sharp feature of it lies inside: the speed limit still holds.
+#[test]
+fn dense_check_keeps_the_speed_limit_with_unlimited_acceleration() {
+    let p = contest();
+    let limits = TempoLimits {
+        max_handle_accel_m_s2: f64::INFINITY,
+        ..TempoLimits::default()
+    };
+    let t = plan(&p, limits, dragon_core::solve::tempo::STATION_STEP_M);
+    let (worst_speed, _) = dense_check(&p, &t, limits);
+    eprintln!(
+        "unlimited acceleration: speed / V − 1 = {:e}",
+        worst_speed - 1.0
+    );
+    // Measured 2.3e-9, as before the speed check cut intervals: above the 1e-9 that the
+    // default plan keeps, which this plan does not yet reach.
+    assert!(worst_speed <= 1.0 + 1e-8, "speed / V = {worst_speed}");
 }
 
 #[test]

@@ -39,7 +39,9 @@
 //! Δ⁴·max|r⁗|/384, about 1e-12 at the default step), and the largest rᵢ²x/V² inside is found
 //! by sampling and golden-section search. Where it exceeds 1, that interval's speed caps are
 //! scaled down by the excess and the passes are run again, until no interval exceeds the
-//! limit by more than 1e-12. The acceleration limit is imposed at both ends of each interval;
+//! limit by more than 1e-10. Where it exceeds 1 by more than 1e-4 (a sharp feature of the
+//! envelope inside, which scaling the whole interval would pay for over all of it), the
+//! interval is cut instead, into pieces no shorter than a millimetre. The acceleration limit is imposed at both ends of each interval;
 //! inside, every interval with a handle near it is checked densely on a quintic model of the
 //! exact ratios at its ends and middle, and scaled down where exceeded (see
 //! `tighten_accels`). A check keeps the models of the handles that came near the limit, so
@@ -421,7 +423,27 @@ pub fn plan_tempo(
         }
         // The speed check needs no formation: settle it before checking accelerations, so
         // that the expensive check sees a plan that only it will still move.
-        if tighten_speeds(&mut intervals, &plan, limits) {
+        let mut split = Vec::new();
+        if tighten_speeds(&mut intervals, &plan, limits, &mut split) {
+            if !split.is_empty() {
+                let which: Vec<(usize, Vec<f64>)> = split
+                    .iter()
+                    .map(|&(k, n)| (k, (1..n).map(|j| j as f64 / n as f64).collect()))
+                    .collect();
+                intervals = split_intervals(&p.route, &p.dragon, intervals, &which, limits)?;
+                // The pieces need checks of their own; every other interval keeps its own.
+                let mut kept = Vec::with_capacity(intervals.len());
+                let mut cut = split.iter().peekable();
+                for (k, check) in checks.into_iter().enumerate() {
+                    if let Some(&&(_, n)) = cut.peek().filter(|(j, _)| *j == k) {
+                        cut.next();
+                        kept.extend((0..n).map(|_| None));
+                    } else {
+                        kept.push(check);
+                    }
+                }
+                checks = kept;
+            }
             refinements += 1;
             continue;
         }
@@ -1235,9 +1257,22 @@ fn x_within(xa: f64, aa: f64, ab: f64, d: f64, lambda: f64) -> f64 {
     (xa + 2.0 * aa * u + (ab - aa) * u * u / d.max(f64::MIN_POSITIVE)).max(0.0)
 }
 
+/// An interval whose plan exceeds the speed limit inside by more than this (relative) is
+/// cut rather than scaled, into pieces no shorter than [`SPLIT_MIN_M`].
+const SPLIT_EXCESS: f64 = 1e-4;
+
+/// The shortest piece the speed check cuts an interval into, m.
+const SPLIT_MIN_M: f64 = 1e-3;
+
 /// The between-stations speed check: scale down the caps of every interval where a fast
-/// handle's Hermite-modelled ratio exceeds the limit inside. Returns whether any changed.
-fn tighten_speeds(intervals: &mut [Interval], plan: &Passes, limits: &TempoLimits) -> bool {
+/// handle's Hermite-modelled ratio exceeds the limit inside, or list it in `split` where it
+/// exceeds the limit by more than [`SPLIT_EXCESS`]. Returns whether any changed.
+fn tighten_speeds(
+    intervals: &mut [Interval],
+    plan: &Passes,
+    limits: &TempoLimits,
+    split: &mut Vec<(usize, usize)>,
+) -> bool {
     let v2 = limits.max_handle_speed_m_s.powi(2);
     let mut changed = false;
     for (k, iv) in intervals.iter_mut().enumerate() {
@@ -1266,7 +1301,17 @@ fn tighten_speeds(intervals: &mut [Interval], plan: &Passes, limits: &TempoLimit
             let (_, refined) = golden_max(excess, lo, hi, 1e-9);
             worst = worst.max(best.max(refined));
         }
-        if worst > 1.0 + 1e-10 {
+        if worst > 1.0 + SPLIT_EXCESS && d > 2.0 * SPLIT_MIN_M {
+            // Scaling a whole interval for a sharp excess inside costs time: cut it, into
+            // enough pieces for the excess, which falls at least as fast as the length (at
+            // a corner of the envelope), to fall below the threshold in one go.
+            let pieces = ((worst - 1.0) / SPLIT_EXCESS)
+                .ceil()
+                .clamp(2.0, 16.0)
+                .min((d / SPLIT_MIN_M).floor()) as usize;
+            split.push((k, pieces));
+            changed = true;
+        } else if worst > 1.0 + 1e-10 {
             // Scale from where the plan is, which may sit just below the caps.
             let level = (xa / iv.cap_a).max(xb / iv.cap_b).min(iv.shrink);
             iv.shrink = level / (worst * (1.0 + 1e-12));
@@ -1646,8 +1691,8 @@ fn search_rate(
     best.max(refined)
 }
 
-/// Cut the plain coarse intervals listed in `which` at `cuts(interval)` (fractions in (0, 1),
-/// increasing), re-evaluating their end stations, which carry no kink.
+/// Cut the intervals listed in `which` (in order) at their fractions (in (0, 1), increasing),
+/// re-evaluating their end stations on their own sides of any kink.
 fn split_intervals(
     route: &Route,
     dragon: &crate::chain::Dragon,
@@ -1661,17 +1706,14 @@ fn split_intervals(
         for (k, cuts) in &which[range] {
             let iv = &ivs[*k];
             let d = iv.delta();
-            let mut left = eval.state(iv.sigma_a, None)?;
+            let mut left = eval.state(iv.sigma_a, iv.side_a)?;
             let mut parts = Vec::with_capacity(cuts.len() + 1);
             for t in cuts.iter().copied().chain(std::iter::once(1.0)) {
-                let right = eval.state(
-                    if t >= 1.0 {
-                        iv.sigma_b
-                    } else {
-                        iv.sigma_a + d * t
-                    },
-                    None,
-                )?;
+                let right = if t >= 1.0 {
+                    eval.state(iv.sigma_b, iv.side_b)?
+                } else {
+                    eval.state(iv.sigma_a + d * t, None)?
+                };
                 parts.push(interval(&left, &right, limits));
                 left = right;
             }
