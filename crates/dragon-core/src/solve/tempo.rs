@@ -39,10 +39,14 @@
 //! Δ⁴·max|r⁗|/384, about 1e-12 at the default step), and the largest rᵢ²x/V² inside is found
 //! by sampling and golden-section search. Where it exceeds 1, that interval's speed caps are
 //! scaled down by the excess and the passes are run again, until no interval exceeds the
-//! limit by more than 1e-12. The acceleration limit is imposed at both ends of each interval;
+//! limit by more than 1e-10. Where it exceeds 1 by more than 1e-4 (a sharp feature of the
+//! envelope inside, which scaling the whole interval would pay for over all of it), the
+//! interval is cut instead, into pieces no shorter than a millimetre. The acceleration limit is imposed at both ends of each interval;
 //! inside, every interval with a handle near it is checked densely on a quintic model of the
 //! exact ratios at its ends and middle, and scaled down where exceeded (see
-//! `tighten_accels`). The grid is also cut wherever the fastest handle changes, where the
+//! `tighten_accels`). A check keeps the models of the handles that came near the limit, so
+//! the later passes check again without placing formations while a bound on how far the
+//! plan moved shows that the other handles stay clear (see `AccelCheck`). The grid is also cut wherever the fastest handle changes, where the
 //! speed envelope has a corner that no station's quadratic could follow.
 //!
 //! With A = ∞ the plan is the envelope V / max rᵢ; held constant, it is question 5's speed,
@@ -157,7 +161,8 @@ pub struct TempoPlan {
     pub constant_time_s: f64,
     /// The span, as head stations (route σ), m.
     pub span_m: (f64, f64),
-    /// Passes of the between-stations speed check that tightened some interval.
+    /// Passes of the between-stations checks (speed or acceleration) that tightened some
+    /// interval.
     pub refinements: usize,
     /// Stations placed where a handle crosses a join.
     pub kink_stations: usize,
@@ -409,31 +414,48 @@ pub fn plan_tempo(
     }
     let envelope_time_s = intervals.iter().map(Interval::envelope_time_s).sum();
     let mut refinements = 0;
-    let mut focus: Option<Vec<usize>> = None;
+    // What the acceleration check keeps of each interval it placed formations for.
+    let mut checks: Vec<Option<AccelCheck>> = vec![None; intervals.len()];
     let plan = loop {
         let plan = passes(&intervals, limits);
-        if refinements >= 12 {
+        if refinements >= MAX_REFINEMENTS {
             break plan;
         }
-        let speeds = tighten_speeds(&mut intervals, &plan, limits);
+        // The speed check needs no formation: settle it before checking accelerations, so
+        // that the expensive check sees a plan that only it will still move.
+        let mut split = Vec::new();
+        if tighten_speeds(&mut intervals, &plan, limits, &mut split) {
+            if !split.is_empty() {
+                let which: Vec<(usize, Vec<f64>)> = split
+                    .iter()
+                    .map(|&(k, n)| (k, (1..n).map(|j| j as f64 / n as f64).collect()))
+                    .collect();
+                intervals = split_intervals(&p.route, &p.dragon, intervals, &which, limits)?;
+                // The pieces need checks of their own; every other interval keeps its own.
+                let mut kept = Vec::with_capacity(intervals.len());
+                let mut cut = split.iter().peekable();
+                for (k, check) in checks.into_iter().enumerate() {
+                    if let Some(&&(_, n)) = cut.peek().filter(|(j, _)| *j == k) {
+                        cut.next();
+                        kept.extend((0..n).map(|_| None));
+                    } else {
+                        kept.push(check);
+                    }
+                }
+                checks = kept;
+            }
+            refinements += 1;
+            continue;
+        }
         let flagged = tighten_accels(
             &p.route,
             &p.dragon,
             &mut intervals,
             &plan,
             limits,
-            focus.as_deref(),
+            &mut checks,
         )?;
-        let accels = !flagged.is_empty();
-        // Scaling one interval moves the plan only near it: check there again next time.
-        let mut next: Vec<usize> = flagged
-            .iter()
-            .flat_map(|&k| k.saturating_sub(2)..(k + 3).min(intervals.len()))
-            .collect();
-        next.sort_unstable();
-        next.dedup();
-        focus = if speeds { None } else { Some(next) };
-        if !(speeds || accels) {
+        if flagged == 0 {
             break plan;
         }
         refinements += 1;
@@ -779,41 +801,60 @@ impl Evaluator<'_> {
     }
 }
 
-/// Run `work` over `0..count` split into contiguous chunks, one per thread, each with its
-/// own evaluator, and concatenate the results in order.
+/// Run `work` over `0..count` split into contiguous chunks, each thread with its own
+/// evaluator taking the next chunk as it finishes one (the work is uneven along a route: an
+/// active stretch costs many formations, an open coil few), and concatenate the results in
+/// order.
 fn in_parallel<T: Send>(
     route: &Route,
     dragon: &crate::chain::Dragon,
     count: usize,
     work: impl Fn(&mut Evaluator, std::ops::Range<usize>) -> Result<Vec<T>, PlaceError> + Sync,
 ) -> Result<Vec<T>, PlaceError> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
         .min(count.div_ceil(64))
         .max(1);
-    let chunk = count.div_ceil(threads);
-    let work = &work;
-    let results: Vec<Result<Vec<T>, PlaceError>> = std::thread::scope(|scope| {
+    // Eight chunks a thread balance the load; each chunk costs one extra formation at most.
+    let chunks = if threads > 1 {
+        (threads * 8).min(count.div_ceil(16))
+    } else {
+        1
+    };
+    let chunk = count.div_ceil(chunks.max(1)).max(1);
+    let chunks = count.div_ceil(chunk);
+    let next = AtomicUsize::new(0);
+    let (work, next) = (&work, &next);
+    let mut done: Vec<(usize, Result<Vec<T>, PlaceError>)> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..threads)
-            .map(|t| {
-                let range = (t * chunk).min(count)..((t + 1) * chunk).min(count);
+            .map(|_| {
                 scope.spawn(move || {
                     let mut eval = Evaluator {
                         route,
                         dragon,
                         formation: Formation::new(dragon),
                     };
-                    work(&mut eval, range)
+                    let mut out = Vec::new();
+                    loop {
+                        let c = next.fetch_add(1, Ordering::Relaxed);
+                        if c >= chunks {
+                            break out;
+                        }
+                        let range = c * chunk..((c + 1) * chunk).min(count);
+                        out.push((c, work(&mut eval, range)));
+                    }
                 })
             })
             .collect();
         handles
             .into_iter()
-            .map(|h| h.join().expect("a tempo worker panicked"))
+            .flat_map(|h| h.join().expect("a tempo worker panicked"))
             .collect()
     });
+    done.sort_by_key(|(c, _)| *c);
     let mut all = Vec::with_capacity(count + count / 16);
-    for r in results {
+    for (_, r) in done {
         all.extend(r?);
     }
     Ok(all)
@@ -998,6 +1039,7 @@ fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interva
         .collect();
     top.sort_by(|x, y| y[0].max(y[2]).total_cmp(&x[0].max(x[2])));
     top.truncate(6);
+    top.shrink_to_fit();
     let (feasible_a, feasible_b) = (end_a.feasible_x, end_b.feasible_x);
     Interval {
         sigma_a: a.sigma,
@@ -1069,6 +1111,8 @@ fn envelope(mut lines: Vec<Line>, reach: f64, max: bool) -> Vec<Line> {
         l.alpha *= sign;
         l.beta *= sign;
     }
+    // Every interval keeps its envelopes for the whole plan: hold only the lines.
+    hull.shrink_to_fit();
     hull
 }
 
@@ -1213,9 +1257,22 @@ fn x_within(xa: f64, aa: f64, ab: f64, d: f64, lambda: f64) -> f64 {
     (xa + 2.0 * aa * u + (ab - aa) * u * u / d.max(f64::MIN_POSITIVE)).max(0.0)
 }
 
+/// An interval whose plan exceeds the speed limit inside by more than this (relative) is
+/// cut rather than scaled, into pieces no shorter than [`SPLIT_MIN_M`].
+const SPLIT_EXCESS: f64 = 1e-4;
+
+/// The shortest piece the speed check cuts an interval into, m.
+const SPLIT_MIN_M: f64 = 1e-3;
+
 /// The between-stations speed check: scale down the caps of every interval where a fast
-/// handle's Hermite-modelled ratio exceeds the limit inside. Returns whether any changed.
-fn tighten_speeds(intervals: &mut [Interval], plan: &Passes, limits: &TempoLimits) -> bool {
+/// handle's Hermite-modelled ratio exceeds the limit inside, or list it in `split` where it
+/// exceeds the limit by more than [`SPLIT_EXCESS`]. Returns whether any changed.
+fn tighten_speeds(
+    intervals: &mut [Interval],
+    plan: &Passes,
+    limits: &TempoLimits,
+    split: &mut Vec<(usize, usize)>,
+) -> bool {
     let v2 = limits.max_handle_speed_m_s.powi(2);
     let mut changed = false;
     for (k, iv) in intervals.iter_mut().enumerate() {
@@ -1244,7 +1301,17 @@ fn tighten_speeds(intervals: &mut [Interval], plan: &Passes, limits: &TempoLimit
             let (_, refined) = golden_max(excess, lo, hi, 1e-9);
             worst = worst.max(best.max(refined));
         }
-        if worst > 1.0 + 1e-10 {
+        if worst > 1.0 + SPLIT_EXCESS && d > 2.0 * SPLIT_MIN_M {
+            // Scaling a whole interval for a sharp excess inside costs time: cut it, into
+            // enough pieces for the excess, which falls at least as fast as the length (at
+            // a corner of the envelope), to fall below the threshold in one go.
+            let pieces = ((worst - 1.0) / SPLIT_EXCESS)
+                .ceil()
+                .clamp(2.0, 16.0)
+                .min((d / SPLIT_MIN_M).floor()) as usize;
+            split.push((k, pieces));
+            changed = true;
+        } else if worst > 1.0 + 1e-10 {
             // Scale from where the plan is, which may sit just below the caps.
             let level = (xa / iv.cap_a).max(xb / iv.cap_b).min(iv.shrink);
             iv.shrink = level / (worst * (1.0 + 1e-12));
@@ -1254,57 +1321,200 @@ fn tighten_speeds(intervals: &mut [Interval], plan: &Passes, limits: &TempoLimit
     changed
 }
 
+/// The most passes of the between-stations checks.
+const MAX_REFINEMENTS: usize = 24;
+
+/// What the acceleration check keeps of an interval it has placed formations for, so that
+/// it can check the interval again under a changed plan without placing them again.
+///
+/// It keeps the exact ratios and slopes, at the interval's ends and middle, of every handle
+/// whose rate came within [`NEAR_LIMIT`] of the limit under the plan it was built for, and
+/// for the others only the largest screen value (see [`largest_rate_inside`]). Each handle's
+/// rate r′ᵢx + rᵢα is linear in the plan's (xₐ, αₐ, α_b), so at the three points a change of
+/// plan moves it by at most the bound of [`AccelCheck::drift`]; while that cannot lift the
+/// others to the screen's threshold, the kept handles decide the check exactly as a fresh
+/// one would.
+#[derive(Clone, Debug)]
+struct AccelCheck {
+    /// The plan (xₐ, αₐ, α_b) it was built for.
+    built: [f64; 3],
+    /// The plan it last searched the kept handles under, and the largest rate it found.
+    searched: [f64; 3],
+    searched_peak: f64,
+    /// The interval's ratio model.
+    model: ModelSpan,
+    /// The quintic models (Newton coefficients on [`QUINTIC_NODES`]) of the handles near the
+    /// limit.
+    near: Vec<[f64; 6]>,
+    /// The largest screen value of the other handles.
+    rest_screen: f64,
+    /// The largest |r| and |r′| of any handle inside the interval (from five points, with a
+    /// quarter more for what lies between them).
+    ratio_max: f64,
+    slope_max: f64,
+}
+
+/// The quintic Hermite interpolant of a handle's exact ratio and slope at the start, middle
+/// and end of an interval `span_m` long, on λ ∈ [0, 1].
+#[derive(Clone, Copy, Debug)]
+struct ModelSpan {
+    span_m: f64,
+}
+
+/// The nodes of the quintic Hermite interpolant on [0, 1]: each of 0, ½ and 1 twice.
+const QUINTIC_NODES: [f64; 6] = [0.0, 0.0, 0.5, 0.5, 1.0, 1.0];
+
+impl ModelSpan {
+    /// The Newton coefficients of the quintic through ratios `r` and slopes `s` (per metre)
+    /// at the interval's start, middle and end (divided differences on the doubled nodes).
+    fn quintic(&self, r: [f64; 3], s: [f64; 3]) -> [f64; 6] {
+        let z = QUINTIC_NODES;
+        let df = s.map(|v| v * self.span_m);
+        let mut c = [r[0], r[0], r[1], r[1], r[2], r[2]];
+        for j in 1..6 {
+            for i in (j..6).rev() {
+                c[i] = if j == 1 && i % 2 == 1 {
+                    df[i / 2]
+                } else {
+                    (c[i] - c[i - 1]) / (z[i] - z[i - j])
+                };
+            }
+        }
+        c
+    }
+
+    /// The modelled ratio and its slope (per metre) at fraction `l` of the interval.
+    #[inline]
+    fn at(&self, c: &[f64; 6], l: f64) -> (f64, f64) {
+        let z = QUINTIC_NODES;
+        let (mut p, mut dp) = (c[5], 0.0);
+        for k in (0..5).rev() {
+            dp = dp * (l - z[k]) + p;
+            p = p * (l - z[k]) + c[k];
+        }
+        (p, dp / self.span_m)
+    }
+}
+
+/// A handle whose screen value (its largest sampled rate plus its second difference, as a
+/// share of the limit) reaches this is kept by [`AccelCheck`].
+const NEAR_LIMIT: f64 = 0.99;
+
+/// A handle whose screen value stays below this cannot reach the limit inside its interval.
+const SCREEN_CLEAR: f64 = 1.0 - 1e-4;
+
+impl AccelCheck {
+    /// The largest change, as a share of the limit `accel`, that the plan of interval `k`
+    /// makes to any handle's rate at the three points, against the plan it was built for.
+    fn drift(&self, from: [f64; 3], plan: &Passes, k: usize, d: f64, accel: f64) -> f64 {
+        let dx = (plan.x[k] - from[0]).abs();
+        let (da, db) = (
+            (plan.alpha_a[k] - from[1]).abs(),
+            (plan.alpha_b[k] - from[2]).abs(),
+        );
+        // x moves by at most |Δxₐ| + Δ(|Δαₐ| + |Δα_b|) inside, α by max(|Δαₐ|, |Δα_b|).
+        (self.slope_max * (dx + d * (da + db)) + self.ratio_max * da.max(db)) / accel
+    }
+
+    /// Whether the kept handles decide the check of interval `k` under `plan`: the others'
+    /// screen values, moved by five times the drift (once for the sampled rate, four times
+    /// for its second difference), stay clear of the limit.
+    fn covers(&self, plan: &Passes, k: usize, d: f64, accel: f64) -> bool {
+        let drift = self.drift(self.built, plan, k, d, accel);
+        drift.is_finite() && self.rest_screen + 5.0 * drift < SCREEN_CLEAR
+    }
+}
+
 /// The between-stations acceleration check, over every interval where some handle is within
-/// 2 % of the acceleration limit at either end (only those of `focus`, when given).
+/// 2 % of the acceleration limit at either end.
 ///
 /// The formation is placed exactly at both ends and the middle of the interval; each handle
 /// that comes near the limit there is modelled by the quintic Hermite interpolant of its
 /// exact ratio and slope at the three points (error O(Δ⁶·r⁽⁶⁾), below 1e-12 of the ratio at
 /// the default step), and its rate of change of speed r′ᵢx + rᵢα under the plan is searched
 /// densely for its largest magnitude. Where that exceeds the limit, the interval's limit is
-/// scaled down by the excess and the passes run again. Returns the intervals scaled.
+/// scaled down by the excess and the passes run again. An interval checked before is checked
+/// again from what [`AccelCheck`] kept of it, without formations, when that decides it.
+/// Returns how many intervals it scaled.
 fn tighten_accels(
     route: &Route,
     dragon: &crate::chain::Dragon,
     intervals: &mut [Interval],
     plan: &Passes,
     limits: &TempoLimits,
-    focus: Option<&[usize]>,
-) -> Result<Vec<usize>, PlaceError> {
+    checks: &mut [Option<AccelCheck>],
+) -> Result<usize, PlaceError> {
     let accel = limits.max_handle_accel_m_s2;
     if !accel.is_finite() {
-        return Ok(Vec::new());
+        return Ok(0);
     }
-    let candidates = accel_candidates(intervals, plan, accel, focus);
-    let ivs = &*intervals;
-    let excess: Vec<(usize, f64)> = in_parallel(route, dragon, candidates.len(), |eval, range| {
-        let mut out = Vec::new();
-        // The state at the end of the last interval looked at, which starts the next one.
-        let mut carried: Option<StationState> = None;
-        for &k in &candidates[range] {
-            let iv = &ivs[k];
-            let left = match carried.take() {
-                Some(st) if st.sigma == iv.sigma_a => st,
-                _ => eval.state(iv.sigma_a, iv.side_a)?,
-            };
-            let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
-            let right = eval.state(iv.sigma_b, iv.side_b)?;
-            let peak = largest_rate_inside(&left, &mid, &right, plan, k, accel);
-            carried = Some(right);
-            if peak > 1.0 + ACCEL_CHECK_TOLERANCE {
-                out.push((k, peak));
+    let candidates = accel_candidates(intervals, plan, accel);
+    let (ivs, kept) = (&*intervals, &*checks);
+    let results: Vec<(usize, f64, Kept)> =
+        in_parallel(route, dragon, candidates.len(), |eval, range| {
+            let mut out = Vec::with_capacity(range.len());
+            let list = &candidates[range];
+            // The state at the end of the last interval placed, which starts the next one.
+            let mut carried: Option<StationState> = None;
+            let mut j = 0;
+            while j < list.len() {
+                let k = list[j];
+                j += 1;
+                let iv = &ivs[k];
+                let d = iv.delta();
+                let covered = |k: usize| {
+                    kept[k]
+                        .as_ref()
+                        .is_some_and(|c| c.covers(plan, k, ivs[k].delta(), accel))
+                };
+                if covered(k) {
+                    let check = kept[k].as_ref().expect("covered");
+                    let (peak, searched) = largest_rate_kept(check, plan, k, d, accel);
+                    out.push((
+                        k,
+                        peak,
+                        if searched {
+                            Kept::Searched(peak)
+                        } else {
+                            Kept::Same
+                        },
+                    ));
+                    continue;
+                }
+                let left = match carried.take() {
+                    Some(st) if st.sigma == iv.sigma_a => st,
+                    _ => eval.state(iv.sigma_a, iv.side_a)?,
+                };
+                let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
+                let right = eval.state(iv.sigma_b, iv.side_b)?;
+                let (peak, check) = largest_rate_inside([&left, &mid, &right], d, plan, k, accel);
+                carried = Some(right);
+                out.push((k, peak, Kept::New(check)));
             }
+            Ok(out)
+        })?;
+    let mut scaled = 0;
+    for (k, ratio, kept) in results {
+        match kept {
+            Kept::Same => {}
+            Kept::Searched(peak) => {
+                let check = checks[k].as_mut().expect("a kept check");
+                check.searched = [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]];
+                check.searched_peak = peak;
+            }
+            Kept::New(check) => checks[k] = Some(check),
         }
-        Ok(out)
-    })?;
-    for &(k, ratio) in &excess {
+        if ratio <= 1.0 + ACCEL_CHECK_TOLERANCE {
+            continue;
+        }
+        scaled += 1;
         let iv = &mut intervals[k];
         iv.accel_scale =
             (iv.accel_scale / (ratio * (1.0 + ACCEL_CHECK_TOLERANCE))).clamp(MIN_ACCEL_SCALE, 1.0);
         iv.feasible_a = iv.end_a.feasible_at(iv.accel_scale);
         iv.feasible_b = iv.end_b.feasible_at(iv.accel_scale);
     }
-    Ok(excess.into_iter().map(|(k, _)| k).collect())
+    Ok(scaled)
 }
 
 /// The smallest scale the acceleration check puts on an interval's limit (the envelopes are
@@ -1315,120 +1525,174 @@ const MIN_ACCEL_SCALE: f64 = 0.5;
 /// the 1e-6 asked of the written plan.
 const ACCEL_CHECK_TOLERANCE: f64 = 1e-9;
 
-/// The intervals of `pool` (every one when `None`) with a handle within 2 % of the
-/// acceleration limit at either end.
-fn accel_candidates(
-    intervals: &[Interval],
-    plan: &Passes,
-    accel: f64,
-    focus: Option<&[usize]>,
-) -> Vec<usize> {
+/// The intervals with a handle within 2 % of the acceleration limit at either end.
+fn accel_candidates(intervals: &[Interval], plan: &Passes, accel: f64) -> Vec<usize> {
     let near = |end: &EndLimits, x: f64, alpha: f64, scale: f64| {
         let slack = 0.02 * accel;
         end.upper_at(x, scale).0 - alpha <= slack || alpha - end.lower_at(x, scale).0 <= slack
     };
-    let check = |k: usize| {
-        let iv = &intervals[k];
-        near(&iv.end_a, plan.x[k], plan.alpha_a[k], iv.accel_scale)
-            || near(&iv.end_b, plan.x[k + 1], plan.alpha_b[k], iv.accel_scale)
-    };
-    match focus {
-        Some(f) => f.iter().copied().filter(|&k| check(k)).collect(),
-        None => (0..intervals.len()).filter(|&k| check(k)).collect(),
-    }
+    (0..intervals.len())
+        .filter(|&k| {
+            let iv = &intervals[k];
+            near(&iv.end_a, plan.x[k], plan.alpha_a[k], iv.accel_scale)
+                || near(&iv.end_b, plan.x[k + 1], plan.alpha_b[k], iv.accel_scale)
+        })
+        .collect()
 }
 
-/// The largest |r′ᵢx + rᵢα| / A inside interval `k` of `plan`, from the exact states at its
-/// start, middle and end.
+/// The largest |r′ᵢx + rᵢα| / A inside interval `k` (of length `d`) of `plan`, from the
+/// exact states at its start, middle and end, with what [`AccelCheck`] keeps of them.
 fn largest_rate_inside(
-    a: &StationState,
-    m: &StationState,
-    b: &StationState,
+    states: [&StationState; 3],
+    d: f64,
     plan: &Passes,
     k: usize,
     accel: f64,
-) -> f64 {
-    let d = b.sigma - a.sigma;
-    let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
-    let xm = x_within(xa, aa, ab, d, 0.5);
-    let xb = plan.x[k + 1];
-    let am = 0.5 * (aa + ab);
-    let rate = |r: f64, s: f64, x: f64, alpha: f64| (s * x + r * alpha).abs() / accel;
+) -> (f64, AccelCheck) {
+    let [a, m, b] = states;
+    let model = ModelSpan { span_m: d };
+    let mut check = AccelCheck {
+        built: [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]],
+        searched: [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]],
+        searched_peak: 0.0,
+        model,
+        near: Vec::new(),
+        rest_screen: 0.0,
+        ratio_max: 0.0,
+        slope_max: 0.0,
+    };
     let mut worst = 0.0_f64;
+    let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
+    let (xm, am, xb) = (x_within(xa, aa, ab, d, 0.5), 0.5 * (aa + ab), plan.x[k + 1]);
     for i in 0..a.ratios.len() {
-        let (ra, rm, rb) = (a.ratios[i], m.ratios[i], b.ratios[i]);
-        let (sa, sm, sb) = (a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]);
-        let (ea, em, eb) = (
-            rate(ra, sa, xa, aa),
-            rate(rm, sm, xm, am),
-            rate(rb, sb, xb, ab),
-        );
-        let sampled = ea.max(em).max(eb);
+        let r = [a.ratios[i], m.ratios[i], b.ratios[i]];
+        let s = [a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]];
+        // Between the three points a ratio and its slope move by far less than a quarter.
+        for j in 0..3 {
+            check.ratio_max = check.ratio_max.max(1.25 * r[j].abs());
+            check.slope_max = check.slope_max.max(1.25 * s[j].abs());
+        }
+        let rate = |j: usize, x: f64, alpha: f64| (s[j] * x + r[j] * alpha).abs() / accel;
+        let (ea, em, eb) = (rate(0, xa, aa), rate(1, xm, am), rate(2, xb, ab));
+        let (sampled, screen) = screen_of(ea, em, eb);
         worst = worst.max(sampled);
-        // A handle inside the limit at all three points, with a second difference too small
-        // to lift it there in between, cannot reach the limit inside: the parabola through
-        // the three points rises at most |Δ²|/8 above them, and this allows eight times that.
-        let lift = (ea - 2.0 * em + eb).abs();
-        if sampled + lift < 1.0 - 1e-4 {
+        if screen < NEAR_LIMIT {
+            check.rest_screen = check.rest_screen.max(screen);
             continue;
         }
-        let q = quintic_newton([ra, rm, rb], [d * sa, d * sm, d * sb]);
-        let at = |l: f64| {
-            let (r, dr) = quintic_at(&q, l);
-            rate(r, dr / d, x_within(xa, aa, ab, d, l), aa + (ab - aa) * l)
-        };
-        const SAMPLES: usize = 16;
-        let (mut best_l, mut best) = (0.0, ea);
-        for j in 1..SAMPLES {
-            let l = j as f64 / SAMPLES as f64;
-            let e = at(l);
-            if e > best {
-                (best_l, best) = (l, e);
-            }
+        let q = model.quintic(r, s);
+        if screen >= SCREEN_CLEAR {
+            worst = worst.max(search_rate(&q, model, plan, k, d, accel, ea));
         }
-        let lo = (best_l - 1.0 / SAMPLES as f64).max(0.0);
-        let hi = (best_l + 1.0 / SAMPLES as f64).min(1.0);
-        // The rate is flat at its peak: 1e-7 in λ leaves its value exact to ~1e-14.
-        let (_, refined) = golden_max(at, lo, hi, 1e-7);
-        worst = worst.max(best.max(refined));
+        check.near.push(q);
     }
-    worst
+    check.searched_peak = worst;
+    (worst, check)
 }
 
-/// The nodes of the quintic Hermite interpolant on [0, 1]: each of 0, ½ and 1 twice.
-const QUINTIC_NODES: [f64; 6] = [0.0, 0.0, 0.5, 0.5, 1.0, 1.0];
+/// [`largest_rate_inside`] over the handles an [`AccelCheck`] kept, or, while the plan has
+/// moved so little since their last search that no rate can have come within the check's
+/// tolerance of the limit, a bound from that search. Returns the rate and whether it
+/// searched.
+fn largest_rate_kept(
+    check: &AccelCheck,
+    plan: &Passes,
+    k: usize,
+    d: f64,
+    accel: f64,
+) -> (f64, bool) {
+    let bound = check.searched_peak + check.drift(check.searched, plan, k, d, accel);
+    if bound <= 1.0 + ACCEL_CHECK_TOLERANCE {
+        return (bound, false);
+    }
+    let peak = check
+        .near
+        .iter()
+        .map(|q| handle_rate_inside(q, check.model, plan, k, d, accel).0)
+        .fold(0.0, f64::max);
+    (peak, true)
+}
 
-/// The Newton coefficients of the quintic through values `f` and derivatives `df` at 0, ½, 1
-/// (divided differences on the doubled nodes).
-fn quintic_newton(f: [f64; 3], df: [f64; 3]) -> [f64; 6] {
-    let z = QUINTIC_NODES;
-    let mut c = [f[0], f[0], f[1], f[1], f[2], f[2]];
-    for j in 1..6 {
-        for i in (j..6).rev() {
-            c[i] = if j == 1 && i % 2 == 1 {
-                df[i / 2]
-            } else {
-                (c[i] - c[i - 1]) / (z[i] - z[i - j])
-            };
+/// What one interval's acceleration check leaves for the next.
+enum Kept {
+    /// Nothing new.
+    Same,
+    /// A search of the kept handles under the plan, with its peak.
+    Searched(f64),
+    /// A new check from formations.
+    New(AccelCheck),
+}
+
+/// One handle's largest |r′x + rα| / A inside interval `k` (of length `d`) of `plan`, from
+/// its quintic ratio model `q` on `model`, and its screen value: the largest of its rates at
+/// the interval's ends and middle plus their second difference.
+fn handle_rate_inside(
+    q: &[f64; 6],
+    model: ModelSpan,
+    plan: &Passes,
+    k: usize,
+    d: f64,
+    accel: f64,
+) -> (f64, f64) {
+    let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
+    let at = |l: f64| {
+        let (r, s) = model.at(q, l);
+        (s * x_within(xa, aa, ab, d, l) + r * (aa + (ab - aa) * l)).abs() / accel
+    };
+    let (ea, em, eb) = (at(0.0), at(0.5), at(1.0));
+    let (sampled, screen) = screen_of(ea, em, eb);
+    if screen < SCREEN_CLEAR {
+        return (sampled, screen);
+    }
+    (
+        sampled.max(search_rate(q, model, plan, k, d, accel, ea)),
+        screen,
+    )
+}
+
+/// The largest of three sampled rates, and the screen value: that plus their second
+/// difference. A handle inside the limit at all three points, with a second difference too
+/// small to lift it there in between, cannot reach the limit inside: the parabola through
+/// the three points rises at most |Δ²|/8 above them, and this allows eight times that.
+fn screen_of(ea: f64, em: f64, eb: f64) -> (f64, f64) {
+    let sampled = ea.max(em).max(eb);
+    (sampled, sampled + (ea - 2.0 * em + eb).abs())
+}
+
+/// The largest rate |r′x + rα| / A inside interval `k` on the handle's quintic model `q`,
+/// searched densely from its value `ea` at the start.
+fn search_rate(
+    q: &[f64; 6],
+    model: ModelSpan,
+    plan: &Passes,
+    k: usize,
+    d: f64,
+    accel: f64,
+    ea: f64,
+) -> f64 {
+    let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
+    let at = |l: f64| {
+        let (r, s) = model.at(q, l);
+        (s * x_within(xa, aa, ab, d, l) + r * (aa + (ab - aa) * l)).abs() / accel
+    };
+    const SAMPLES: usize = 16;
+    let (mut best_l, mut best) = (0.0, ea);
+    for j in 1..SAMPLES {
+        let l = j as f64 / SAMPLES as f64;
+        let e = at(l);
+        if e > best {
+            (best_l, best) = (l, e);
         }
     }
-    c
+    let lo = (best_l - 1.0 / SAMPLES as f64).max(0.0);
+    let hi = (best_l + 1.0 / SAMPLES as f64).min(1.0);
+    // The rate is flat at its peak: 1e-7 in λ leaves its value exact to ~1e-14.
+    let (_, refined) = golden_max(at, lo, hi, 1e-7);
+    best.max(refined)
 }
 
-/// The quintic of [`quintic_newton`] and its derivative at `l`.
-#[inline]
-fn quintic_at(c: &[f64; 6], l: f64) -> (f64, f64) {
-    let z = QUINTIC_NODES;
-    let (mut p, mut dp) = (c[5], 0.0);
-    for k in (0..5).rev() {
-        dp = dp * (l - z[k]) + p;
-        p = p * (l - z[k]) + c[k];
-    }
-    (p, dp)
-}
-
-/// Cut the plain coarse intervals listed in `which` at `cuts(interval)` (fractions in (0, 1),
-/// increasing), re-evaluating their end stations, which carry no kink.
+/// Cut the intervals listed in `which` (in order) at their fractions (in (0, 1), increasing),
+/// re-evaluating their end stations on their own sides of any kink.
 fn split_intervals(
     route: &Route,
     dragon: &crate::chain::Dragon,
@@ -1442,17 +1706,14 @@ fn split_intervals(
         for (k, cuts) in &which[range] {
             let iv = &ivs[*k];
             let d = iv.delta();
-            let mut left = eval.state(iv.sigma_a, None)?;
+            let mut left = eval.state(iv.sigma_a, iv.side_a)?;
             let mut parts = Vec::with_capacity(cuts.len() + 1);
             for t in cuts.iter().copied().chain(std::iter::once(1.0)) {
-                let right = eval.state(
-                    if t >= 1.0 {
-                        iv.sigma_b
-                    } else {
-                        iv.sigma_a + d * t
-                    },
-                    None,
-                )?;
+                let right = if t >= 1.0 {
+                    eval.state(iv.sigma_b, iv.side_b)?
+                } else {
+                    eval.state(iv.sigma_a + d * t, None)?
+                };
                 parts.push(interval(&left, &right, limits));
                 left = right;
             }
