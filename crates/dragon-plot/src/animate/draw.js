@@ -76,26 +76,57 @@ export function markPoint(ctx, view, x, y, radiusPx, fill, edge) {
   if (edge) { ctx.strokeStyle = edge; ctx.stroke(); }
 }
 
+/** Add a closed world outline (a list of [x, y]) to the path being built (a context or a Path2D), as a subpath. */
+export function addOutline(path, view, corners) {
+  const x0 = view.ox + view.s * corners[0][0], y0 = view.oy - view.s * corners[0][1];
+  path.moveTo(x0, y0);
+  for (let i = 1; i < corners.length; i++) path.lineTo(view.ox + view.s * corners[i][0], view.oy - view.s * corners[i][1]);
+  path.lineTo(x0, y0);
+}
+
 /**
- * Every bench, tail first so that the head lies on top: `outline(b)` gives bench b's
- * corners, `fill(b)` and `edge(b)` its colours.
+ * Every bench: `outline(b)` gives bench b's corners, `fill(b)` and `edge(b)` its colours.
+ * The benches of one colour are traced into one path and filled (tail first) in a single
+ * call, and every edge of one colour is stroked in a single call after all the fills: a few
+ * dozen canvas calls for a dragon of hundreds of benches instead of two per bench, which is
+ * what keeps a long dragon at the display's frame rate. Two boards overlap only about their
+ * shared handle, where all edges are drawn over all fills.
  */
 export function drawBenches(ctx, view, benches, outline, fill, edge, widthPx) {
-  ctx.lineWidth = widthPx;
+  const fills = new Map(), edges = new Map();
+  const add = (map, colour, b) => {
+    const list = map.get(colour);
+    if (list) list.push(b); else map.set(colour, [b]);
+  };
+  const corners = new Array(benches);
   for (let b = benches - 1; b >= 0; b--) {
-    traceOutline(ctx, view, outline(b));
-    ctx.fillStyle = fill(b);
+    corners[b] = outline(b);
+    add(fills, fill(b), b);
+    add(edges, edge(b), b);
+  }
+  for (const [colour, list] of fills) {
+    ctx.beginPath();
+    for (const b of list) addOutline(ctx, view, corners[b]);
+    ctx.fillStyle = colour;
     ctx.fill();
-    ctx.strokeStyle = edge(b);
+  }
+  ctx.lineWidth = widthPx;
+  for (const [colour, list] of edges) {
+    ctx.beginPath();
+    for (const b of list) addOutline(ctx, view, corners[b]);
+    ctx.strokeStyle = colour;
     ctx.stroke();
   }
 }
 
-/** Outline the benches listed (0-based) in one colour: contacts, a picked bench. */
+/** Outline the benches listed (0-based) in one colour, in one stroke: contacts, a picked bench. */
 export function outlineBenches(ctx, view, list, outline, colour, widthPx) {
+  if (!list.length) return;
+  ctx.beginPath();
+  for (const b of list) addOutline(ctx, view, outline(b));
   ctx.strokeStyle = colour;
   ctx.lineWidth = widthPx;
-  for (const b of list) { traceOutline(ctx, view, outline(b)); ctx.stroke(); }
+  ctx.stroke();
 }
 
 /** An axis-aligned world box, stroked, with an optional dash. */

@@ -4,15 +4,17 @@
 // page's own server (no network beyond it). The modules: `api.js` (requests, the latest of
 // a stream), `draw.js` (the canvas drawing, shared with `dragon animate`'s page),
 // `colours.js` (speed colours), `label.js` (the closest pair's label), `designer.js` (the
-// segment cards), `examples.js` (built-in figures), `toml.js` (the downloads' TOML).
+// segment cards), `examples.js` (built-in figures), `toml.js` (the downloads' TOML),
+// `ahead.js` (the formations fetched ahead of the clock while playing).
 
 import { post, Latest, download } from "./api.js";
 import * as draw from "./draw.js";
 import { updateScale, speedColour, drawLegend } from "./colours.js";
-import { placeLabel } from "./label.js";
+import { placeLabel, labelFits } from "./label.js";
 import { Designer } from "./designer.js";
 import { BUILT_IN } from "./examples.js";
 import { toToml } from "./toml.js";
+import { FramesAhead, FRAMES_PER_S } from "./ahead.js";
 
 // ---- the configuration form: every key of [dragon], [coil], [turn] ------------------------
 const FIELDS = {
@@ -183,6 +185,7 @@ async function applyConfig(config, keepTime, restore) {
   state.generation += 1;
   state.firstContact = null;
   state.frame = null;
+  ahead.clear();
   const [from, to] = info.span_s;
   const scrub = $("scrubber");
   scrub.min = from;
@@ -419,12 +422,7 @@ async function requestFrame(time_s) {
   const generation = state.generation;
   try {
     const r = await post("formation", { config: state.config, motion: state.motion, times_s: [time_s] });
-    if (generation === state.generation) {
-      state.frame = r.frames[0];
-      updateScale(state.info.head_speed_m_s, state.frame.speed_m_s);
-      state.ready = true;
-      updateStatus();
-    }
+    if (generation === state.generation && !state.playing) showFrame(r.frames[0]);
   } catch (e) {
     if (generation === state.generation) $("global-msg").textContent = e.message;
   } finally {
@@ -435,6 +433,41 @@ async function requestFrame(time_s) {
       requestFrame(t);
     }
   }
+}
+
+// A formation becomes the one drawn: the speed scale and the status line follow it.
+function showFrame(frame) {
+  state.frame = frame;
+  updateScale(state.info.head_speed_m_s, frame.speed_m_s);
+  state.ready = true;
+  updateStatus();
+}
+
+// While playing, the formations come from blocks fetched ahead of the clock, one per
+// display frame at the playing rate (or along the tempo plan's clock).
+const ahead = new FramesAhead(async (times_s) => {
+  const generation = state.generation;
+  const r = await post("formation", { config: state.config, motion: state.motion, times_s });
+  if (generation !== state.generation) throw new Error("a newer configuration");
+  return r.frames;
+});
+
+function nextTimes(after_s, n) {
+  const end = state.info.span_s[1];
+  const times = [];
+  if (state.tempo && state.motion === "route") {
+    const tau0 = planTimeAt(after_s), step = state.rate / FRAMES_PER_S;
+    for (let k = 1; k <= n; k++) {
+      const t = Math.min(motionTimeAtPlan(Math.min(tau0 + k * step, state.tempo.duration_s)), end);
+      if (t > after_s && (!times.length || t > times[times.length - 1])) times.push(t);
+    }
+  } else {
+    for (let k = 1; k <= n; k++) {
+      const t = Math.min(after_s + (k * state.rate) / FRAMES_PER_S, end);
+      if (t > after_s && (!times.length || t > times[times.length - 1])) times.push(t);
+    }
+  }
+  return times;
 }
 
 function benchLabel(b) {
@@ -458,6 +491,7 @@ function setTime(t) {
   if (!state.info) return;
   const [from, to] = state.info.span_s;
   state.time_s = Math.min(Math.max(t, from), to);
+  ahead.clear();
   updateTimeUi();
   requestFrame(state.time_s);
 }
@@ -473,10 +507,14 @@ function tableStep() {
 }
 
 function setPlaying(on) {
+  const was = state.playing;
   state.playing = on;
   $("play").textContent = on ? "pause" : "play";
+  ahead.clear();
   if (on && state.info && state.time_s >= state.info.span_s[1]) setTime(state.info.span_s[0]);
   if (on && state.tempo) state.planTime_s = planTimeAt(state.time_s);
+  // Stopped: the formation at the very time the clock stopped at.
+  if (was && !on && state.info) requestFrame(state.time_s);
 }
 
 // ---- playing at the tempo plan's tempo ----------------------------------------------------
@@ -509,6 +547,7 @@ function planTimeAt(t) {
 async function setTempo(on) {
   const msg = $("tempo-msg");
   state.tempo = null;
+  ahead.clear();
   $("tempo-label").textContent = "";
   if (!on) { msg.textContent = ""; return; }
   msg.textContent = "planning the tempo…";
@@ -518,6 +557,7 @@ async function setTempo(on) {
     d.profile.forEach((row, i) => { station_m[i] = row.station_m; time_s[i] = row.time_s; speed[i] = row.head_speed_m_s; });
     state.tempo = { station_m, time_s, speed, span_m: d.span_m, duration_s: d.time_s, constant: d.constant };
     state.planTime_s = planTimeAt(state.time_s);
+    ahead.clear();
     msg.className = "msg note";
     msg.textContent = `tempo plan: ${d.time_s.toFixed(1)} s instead of ${d.constant.time_s.toFixed(1)} s at a constant ${d.constant.head_speed_m_s.toFixed(4)} m/s (${(100 * d.saving).toFixed(1)} % shorter)`;
   } catch (e) {
@@ -528,9 +568,12 @@ async function setTempo(on) {
 }
 
 // ---- view ---------------------------------------------------------------------------------
-// The canvas size in CSS pixels, measured once per drawn frame (reading the layout for
-// every point would cost more than the drawing).
+// The canvas size in CSS pixels, measured again only when the canvas is resized: reading
+// the layout in every animation frame would force a layout of the whole page each time.
 let measured = null;
+let overlays = null;
+const resized = new ResizeObserver(() => { measured = null; overlays = null; });
+for (const el of [canvas, $("legend"), $("status-line")]) resized.observe(el);
 function size() {
   if (measured) return measured;
   const dpr = window.devicePixelRatio || 1;
@@ -724,12 +767,16 @@ function render() {
 let closestLabel = null;
 let closestKey = "";
 
+// The boxes of the legend and the status line over the canvas, measured again only when
+// one of them is resized (measuring forces a layout).
 function overlayBoxes() {
+  if (overlays) return overlays;
   const c = canvas.getBoundingClientRect();
-  return ["legend", "status-line"].map((id) => {
+  overlays = ["legend", "status-line"].map((id) => {
     const r = $(id).getBoundingClientRect();
     return { x: r.left - c.left, y: r.top - c.top, w: r.width, h: r.height };
   });
+  return overlays;
 }
 
 function drawClosestLabel(f, text, colour, anchor) {
@@ -741,7 +788,14 @@ function drawClosestLabel(f, text, colour, anchor) {
     closestKey = key;
     const quads = [];
     for (let b = 0; b < f.x_m.length - 1; b++) quads.push(benchCorners(f, b).map(([x, y]) => worldToScreen(x, y)));
-    closestLabel = placeLabel(size().w, size().h, quads, overlayBoxes(), boxW, anchor);
+    // The label keeps its place beside the pair from frame to frame while that stays free,
+    // so that it does not jump about while playing (and no new place is searched for).
+    const { w, h } = size(), overlays = overlayBoxes();
+    const kept = closestLabel && closestLabel.anchor && closestLabel.w === boxW && {
+      x: closestLabel.x + anchor[0] - closestLabel.anchor[0], y: closestLabel.y + anchor[1] - closestLabel.anchor[1], w: boxW, h: closestLabel.h,
+    };
+    closestLabel = kept && labelFits(w, h, quads, overlays, kept) ? kept : placeLabel(w, h, quads, overlays, boxW, anchor);
+    closestLabel.anchor = anchor;
   }
   const box = closestLabel;
   const bx = Math.min(Math.max(anchor[0], box.x), box.x + box.w);
@@ -1018,7 +1072,7 @@ $("tempo-play").addEventListener("change", () => setTempo($("tempo-play").checke
 $("play").addEventListener("click", () => setPlaying(!state.playing));
 $("step-back").addEventListener("click", () => { setPlaying(false); setTime(state.time_s - tableStep()); });
 $("step-forward").addEventListener("click", () => { setPlaying(false); setTime(state.time_s + tableStep()); });
-$("rate").addEventListener("change", () => (state.rate = Number($("rate").value)));
+$("rate").addEventListener("change", () => { state.rate = Number($("rate").value); ahead.clear(); });
 $("scrubber").addEventListener("input", () => setTime(Number($("scrubber").value)));
 $("contact-mark").addEventListener("click", () => {
   if (state.firstContact) { setPlaying(false); setTime(state.firstContact.time_s); }
@@ -1056,11 +1110,12 @@ function tick(now) {
       state.time_s = Math.min(state.time_s + dt * state.rate, end);
     }
     updateTimeUi();
-    requestFrame(state.time_s);
+    const frame = ahead.frameAt(state.time_s, nextTimes);
+    if (frame && frame !== state.frame) showFrame(frame);
     if (state.time_s >= end) setPlaying(false);
   }
   last = now;
-  measured = null;
+  if (measured && measured.dpr !== (window.devicePixelRatio || 1)) measured = null;
   const key = sceneKey();
   if (key !== drawnKey || state.frame !== drawnFrame) {
     render();
@@ -1070,13 +1125,14 @@ function tick(now) {
     drawnPreviewVersion = state.previewVersion;
     state.drawn += 1;
   }
-  if (now - sharedAt > 300) { sharedAt = now; share(); }
+  // The link follows the state; while playing, only when playing stops.
+  if (!state.playing && now - sharedAt > 300) { sharedAt = now; share(); }
   requestAnimationFrame(tick);
 }
 
 // What the drawing depends on: when it is unchanged, nothing is redrawn.
 function sceneKey() {
-  return `${state.generation} ${state.frame ? state.frame.time_s : ""} ${state.view.cx} ${state.view.cy} ${state.view.scale} ${state.hover} ${state.pinned} ${canvas.clientWidth}x${canvas.clientHeight} ${state.previewVersion} ${state.performVersion} ${state.motion} ${JSON.stringify(venue())} ${state.jumpPoint}`;
+  return `${state.generation} ${state.frame ? state.frame.time_s : ""} ${state.view.cx} ${state.view.cy} ${state.view.scale} ${state.hover} ${state.pinned} ${size().w}x${size().h} ${state.previewVersion} ${state.performVersion} ${state.motion} ${JSON.stringify(venue())} ${state.jumpPoint}`;
 }
 
 // Frames per second over `ms` milliseconds, counted by requestAnimationFrame.

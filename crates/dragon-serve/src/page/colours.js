@@ -4,11 +4,13 @@
 // formation shown (rounded outwards to two figures, changed only when the speeds leave the
 // scale or shrink to under 40 % of it), so that the 0.1 % spread along a coiling chain is
 // as clear as the 60 % of a tight turn. Slower than the head: yellow → green → blue;
-// faster: purples.
+// faster: purples. Each side has 64 shades, the same for every bench of a shade, so that a
+// long dragon is drawn with a few fills and no colour string is built per bench.
 
 const SLOW = [[250, 250, 240], [237, 248, 177], [199, 233, 180], [127, 205, 187], [65, 182, 196], [29, 145, 192], [34, 94, 168], [12, 44, 132]];
 const FAST = [[250, 250, 240], [239, 237, 245], [218, 218, 235], [188, 189, 220], [158, 154, 200], [128, 125, 186], [106, 81, 163], [74, 20, 134]];
 const scale = { lo: 0.999, head: 1, hi: 1 };
+const SHADES = 64;
 
 function niceUp(x) {
   if (!(x > 0)) return 0;
@@ -42,11 +44,18 @@ function ramp(stops, f) {
   return `rgb(${Math.round(a[0] + (b[0] - a[0]) * t)},${Math.round(a[1] + (b[1] - a[1]) * t)},${Math.round(a[2] + (b[2] - a[2]) * t)})`;
 }
 
-/** The colour of a speed on the current scale. */
+const shades = (stops) => Array.from({ length: SHADES + 1 }, (_, k) => ramp(stops, k / SHADES));
+const SLOW_SHADES = shades(SLOW), FAST_SHADES = shades(FAST);
+
+function shade(list, f) {
+  return list[Math.round(Math.min(Math.max(f, 0), 1) * SHADES) || 0];
+}
+
+/** The colour of a speed on the current scale, one of 64 shades on each side of the head. */
 export function speedColour(speed) {
   const v = scale.head;
-  if (speed < v) return ramp(SLOW, (v - speed) / (v - scale.lo || 1));
-  return ramp(FAST, (speed - v) / (scale.hi - v || 1));
+  if (speed < v) return shade(SLOW_SHADES, (v - speed) / (v - scale.lo || 1));
+  return shade(FAST_SHADES, (speed - v) / (scale.hi - v || 1));
 }
 
 /** Draw the legend's colour bar and its ticks. */
