@@ -7,8 +7,11 @@
 //! The route designer: a figure-eight built by clicking and typing must show `dragon
 //! perform`'s length and contact windows (on the scrubber, to the pixel) and download a
 //! `route.toml` that performs the same; a bad value marks its own card and leaves the last
-//! valid path drawn; a reload with the URL fragment restores the route and the time; and 20
-//! changes in a second end showing the last route's answer.
+//! valid path drawn; a reload with the URL fragment restores the route and the time; 20
+//! changes in a second end showing the last route's answer; playing at the tempo plan's tempo
+//! follows the plan's clock; a chain jump is marked on the scrubber at its time and at the
+//! handle's place; the page says when the footprint with its clearance does not fit the hall;
+//! and `perform.json` and the floor-plan PDF downloaded are the API's answers.
 //! Under `CI=true` a missing chromium or chromedriver fails the tests instead of skipping them.
 
 mod serve_support;
@@ -18,6 +21,9 @@ use std::time::Duration;
 use serde_json::{Value, json};
 use serve_support::Served;
 use serve_support::client::Client;
+use serve_support::designer::{
+    DesignerPage, FIGURE_EIGHT_TOML, open_page, retype, wait_for_current_perform,
+};
 use serve_support::webdriver::{Browser, browser_or_skip, decode_png};
 
 fn is_head_green(px: &[u8]) -> bool {
@@ -351,32 +357,6 @@ fn explorer_on_a_phone_without_a_cjk_font_fits_and_draws_its_own_cjk_glyphs() {
 
 // ---- the route designer ---------------------------------------------------------------------
 
-/// The figure-eight the designer tests build: a line of 16 m at 45°, a 270° loop of 8 m to the
-/// left, a line of 16 m, a 270° loop of 8 m to the right, which ends where it began.
-const FIGURE_EIGHT_TOML: &str = r#"[route]
-heading_deg = 45
-
-[[route.segment]]
-kind = "line"
-length_m = 16
-
-[[route.segment]]
-kind = "arc"
-radius_m = 8
-angle_deg = 270
-turn = "left"
-
-[[route.segment]]
-kind = "line"
-length_m = 16
-
-[[route.segment]]
-kind = "arc"
-radius_m = 8
-angle_deg = 270
-turn = "right"
-"#;
-
 /// `dragon perform --route FILE --json` on this route file's text, without its `files`.
 fn perform_cli(route_toml: &str) -> Value {
     let dir = tempfile::tempdir().unwrap();
@@ -409,64 +389,14 @@ fn as_floats(v: &Value) -> Value {
     }
 }
 
-/// Open the page and wait until its first formation is drawn; the answers of questions 2-5
-/// are not asked again, so that their searches do not hold the server's slow slots while
-/// the performance checks wait.
-fn open_page(b: &mut Browser, url: &str) {
-    b.goto(url);
-    b.wait_for(
-        "return window.explorer && explorer.state.frame && explorer.state.info",
-        Duration::from_secs(30),
-    );
-    b.execute(
-        "document.getElementById('auto-answers').checked = false;",
-        json!([]),
-    );
-}
-
-/// Replace an input's text by typing: select all, then the new text.
-fn retype(b: &mut Browser, css: &str, text: &str) {
-    let el = b.find(css);
-    b.click(&el);
-    b.send_keys(&el, &format!("\u{E009}a\u{E009}{text}"));
-}
-
-/// Wait until the page shows the performance of the route the designer holds now.
-fn wait_for_current_perform(b: &mut Browser) -> Value {
-    let deadline = std::time::Instant::now() + Duration::from_secs(180);
-    loop {
-        let v = b.execute(
-            "const s = explorer.state; const p = document.getElementById('perform-summary');
-             return s.perform && p.dataset.route === JSON.stringify(explorer.designer.table())
-               && s.perform.route === JSON.stringify(s.config.route) && s.perform.value;",
-            json!([]),
-        );
-        if v.is_object() {
-            return v;
-        }
-        if std::time::Instant::now() > deadline {
-            let why = b.execute(
-                "const s = explorer.state; return { summary: document.getElementById('perform-summary').textContent,
-                   route: JSON.stringify(explorer.designer.table()), config: JSON.stringify(s.config.route),
-                   perform: s.perform && s.perform.route, error: s.performError, preview: s.previewRoute, msg: document.getElementById('global-msg').textContent };",
-                json!([]),
-            );
-            panic!("no performance shown for the current route: {why:#}");
-        }
-        std::thread::sleep(Duration::from_millis(100));
-    }
-}
-
 #[test]
 fn designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform() {
-    let Some((chromium, driver)) = browser_or_skip(
+    let Some(mut page) = DesignerPage::open(
         "designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform",
     ) else {
         return;
     };
-    let served = Served::start(&[]);
-    let mut b = Browser::start(&chromium, &driver, 1400, 1000);
-    open_page(&mut b, &served.url);
+    let b = &mut page.b;
 
     // Clear the starting route's cards, then build the figure by hand.
     while b.execute(
@@ -477,8 +407,8 @@ fn designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform() {
         let remove = b.find(r#".seg-card[data-index="0"] button[data-act="remove"]"#);
         b.click(&remove);
     }
-    retype(&mut b, "#route-heading_deg", "45");
-    retype(&mut b, "#route-clock_segment", "1");
+    retype(b, "#route-heading_deg", "45");
+    retype(b, "#route-clock_segment", "1");
     for (k, kind, values) in [
         (1, "line", vec![("length_m", "16")]),
         (2, "arc", vec![("radius_m", "8"), ("angle_deg", "270")]),
@@ -488,7 +418,7 @@ fn designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform() {
         let add = b.find(&format!(r#"button[data-add="{kind}"]"#));
         b.click(&add);
         for (field, text) in values {
-            retype(&mut b, &format!("#seg-{k}-{field}"), text);
+            retype(b, &format!("#seg-{k}-{field}"), text);
         }
     }
     let right = b.find(r##"#seg-4-turn option[value="right"]"##);
@@ -498,7 +428,7 @@ fn designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform() {
     assert_eq!(table["segment"][3]["turn"], json!("right"), "{table}");
 
     let expected = perform_cli(FIGURE_EIGHT_TOML);
-    let shown = wait_for_current_perform(&mut b);
+    let shown = wait_for_current_perform(b);
 
     // The length label is perform's length_m.
     let label_el = b.find("#route-length");
@@ -569,30 +499,26 @@ fn designer_builds_a_figure_eight_by_clicking_and_typing_and_matches_perform() {
     );
     // The page's own answer is the same document (its numbers read back through JavaScript,
     // where 16 and 16.0 are one number).
-    let mut page = shown.clone();
-    page.as_object_mut().unwrap().remove("files");
-    assert_eq!(as_floats(&page), as_floats(&expected));
-    drop(b);
-    assert!(served.interrupt().success());
+    let mut answer = shown.clone();
+    answer.as_object_mut().unwrap().remove("files");
+    assert_eq!(as_floats(&answer), as_floats(&expected));
+    page.close();
 }
 
 #[test]
 fn designer_marks_a_bad_value_on_its_card_and_keeps_the_last_valid_path() {
-    let Some((chromium, driver)) =
-        browser_or_skip("designer_marks_a_bad_value_on_its_card_and_keeps_the_last_valid_path")
+    let Some(mut page) =
+        DesignerPage::open("designer_marks_a_bad_value_on_its_card_and_keeps_the_last_valid_path")
     else {
         return;
     };
-    let served = Served::start(&[]);
-    let mut api = Client::new(served.address);
-    let mut b = Browser::start(&chromium, &driver, 1400, 1000);
-    open_page(&mut b, &served.url);
-    b.execute("explorer.loadExample('built-in:figure-eight');", json!([]));
+    page.load_figure_eight();
+    let (b, api) = (&mut page.b, &mut page.api);
     let valid = b.wait_for(
         "const s = explorer.state; return s.drawnPreview && s.drawnPreview.segments.length === 4 && s.drawnPreview;",
         Duration::from_secs(30),
     );
-    retype(&mut b, "#seg-2-radius_m", "-3");
+    retype(b, "#seg-2-radius_m", "-3");
     let msg = b.wait_for(
         r#"const m = document.querySelector('.seg-card[data-index="1"] [data-msg="route.segment[2]"]'); return m && m.textContent;"#,
         Duration::from_secs(10),
@@ -619,29 +545,26 @@ fn designer_marks_a_bad_value_on_its_card_and_keeps_the_last_valid_path() {
     let drawn = b.execute("return explorer.state.drawnPreview;", json!([]));
     assert_eq!(drawn, valid);
     // Fixing the value clears the mark and draws the new route.
-    retype(&mut b, "#seg-2-radius_m", "6");
+    retype(b, "#seg-2-radius_m", "6");
     b.wait_for(
         "return !document.querySelector('.seg-card.invalid') && Math.abs(explorer.state.drawnPreview.segments[1].length_m - 6 * 1.5 * Math.PI) < 1e-9;",
         Duration::from_secs(10),
     );
-    drop(b);
-    assert!(served.interrupt().success());
+    page.close();
 }
 
 #[test]
 fn designer_reload_with_the_url_fragment_restores_the_route_and_the_time() {
-    let Some((chromium, driver)) =
-        browser_or_skip("designer_reload_with_the_url_fragment_restores_the_route_and_the_time")
+    let Some(mut page) =
+        DesignerPage::open("designer_reload_with_the_url_fragment_restores_the_route_and_the_time")
     else {
         return;
     };
-    let served = Served::start(&[]);
-    let mut b = Browser::start(&chromium, &driver, 1400, 1000);
-    open_page(&mut b, &served.url);
+    let b = &mut page.b;
     b.execute("explorer.loadExample('built-in:circle-parade');", json!([]));
-    wait_for_current_perform(&mut b);
-    retype(&mut b, "#seg-2-radius_m", "18.5");
-    wait_for_current_perform(&mut b);
+    wait_for_current_perform(b);
+    retype(b, "#seg-2-radius_m", "18.5");
+    wait_for_current_perform(b);
     b.execute("explorer.setTime(42.5);", json!([]));
     let url = b.wait_for(
         "return explorer.state.frame.time_s === 42.5 && location.hash.length > 10 && location.href;",
@@ -656,7 +579,7 @@ fn designer_reload_with_the_url_fragment_restores_the_route_and_the_time() {
         .unwrap_or_else(|| url.to_string());
     let before = b.execute("return explorer.designer.table();", json!([]));
     b.goto("about:blank");
-    open_page(&mut b, &url);
+    open_page(b, &url);
     let after = b.wait_for(
         "const s = explorer.state; return s.frame.time_s === 42.5 && s.motion === 'route' && explorer.designer.table();",
         Duration::from_secs(30),
@@ -665,23 +588,18 @@ fn designer_reload_with_the_url_fragment_restores_the_route_and_the_time() {
     assert_eq!(after["segment"][1]["radius_m"], json!(18.5));
     let time_label = b.find("#time-label");
     assert_eq!(b.text(&time_label), "t = 42.50 s");
-    drop(b);
-    assert!(served.interrupt().success());
+    page.close();
 }
 
 #[test]
 fn designer_typing_fast_ends_showing_the_last_route_s_answer() {
-    let Some((chromium, driver)) =
-        browser_or_skip("designer_typing_fast_ends_showing_the_last_route_s_answer")
+    let Some(mut page) =
+        DesignerPage::open("designer_typing_fast_ends_showing_the_last_route_s_answer")
     else {
         return;
     };
-    let served = Served::start(&[]);
-    let mut api = Client::new(served.address);
-    let mut b = Browser::start(&chromium, &driver, 1400, 1000);
-    open_page(&mut b, &served.url);
-    b.execute("explorer.loadExample('built-in:figure-eight');", json!([]));
-    wait_for_current_perform(&mut b);
+    page.load_figure_eight();
+    let (b, api) = (&mut page.b, &mut page.api);
     // 20 changes in one second, each an input event on the first card's length, 50 ms apart
     // (typed through WebDriver they would take longer than a second on a loaded machine).
     let typed = b.execute_async(
@@ -699,7 +617,7 @@ fn designer_typing_fast_ends_showing_the_last_route_s_answer() {
     eprintln!("20 changes in {typed} ms");
     let last = b.execute("return explorer.designer.table();", json!([]));
     assert_eq!(last["segment"][0]["length_m"], json!(29));
-    let shown = wait_for_current_perform(&mut b);
+    let shown = wait_for_current_perform(b);
     let expected = api
         .post_json("/api/perform", &json!({ "config": { "route": last } }))
         .unwrap()
@@ -715,6 +633,289 @@ fn designer_typing_fast_ends_showing_the_last_route_s_answer() {
     assert_eq!(still[0], json!(true));
     assert_eq!(still[1], expected["length_m"]);
     assert_eq!(still[2], expected["length_m"]);
-    drop(b);
-    assert!(served.interrupt().success());
+    page.close();
+}
+
+/// The linear interpolation of `ys` over the increasing `xs` at `x`, clamped at the ends:
+/// how the page reads the tempo plan between its stations.
+fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    let n = xs.len();
+    if x <= xs[0] {
+        return ys[0];
+    }
+    if x >= xs[n - 1] {
+        return ys[n - 1];
+    }
+    let hi = xs.partition_point(|&v| v <= x);
+    let lo = hi - 1;
+    let f = (x - xs[lo]) / (xs[hi] - xs[lo]);
+    ys[lo] + f * (ys[hi] - ys[lo])
+}
+
+#[test]
+fn designer_plays_at_the_tempo_plan_s_tempo() {
+    let Some(mut page) = DesignerPage::open("designer_plays_at_the_tempo_plan_s_tempo") else {
+        return;
+    };
+    page.load_route_toml(&format!("[dragon]\nbenches = 40\n\n{FIGURE_EIGHT_TOML}"));
+    let (b, api) = (&mut page.b, &mut page.api);
+    let config = b.execute("return explorer.state.config;", json!([]));
+    let plan = api
+        .post_json("/api/tempo", &json!({ "config": config }))
+        .unwrap()
+        .json();
+    let tick = b.find("#tempo-play");
+    b.click(&tick);
+    let msg = b.wait_for(
+        "return explorer.state.tempo && document.getElementById('tempo-msg').textContent;",
+        Duration::from_secs(120),
+    );
+    let msg = msg.as_str().unwrap();
+    assert!(
+        msg.starts_with(&format!(
+            "tempo plan: {:.1} s instead of {:.1} s",
+            plan["time_s"].as_f64().unwrap(),
+            plan["constant"]["time_s"].as_f64().unwrap()
+        )),
+        "{msg}"
+    );
+    b.execute(
+        "explorer.setTime(explorer.state.info.span_s[0]); explorer.setPlaying(true);",
+        json!([]),
+    );
+    b.wait_for(
+        "return explorer.state.planTime_s > 2 && explorer.state.planTime_s;",
+        Duration::from_secs(60),
+    );
+    let r = b.execute(
+        "explorer.setPlaying(false); const s = explorer.state;
+         return { plan_s: s.planTime_s, time_s: s.time_s, from_s: s.info.span_s[0], v: s.info.head_speed_m_s,
+                  label: document.getElementById('tempo-label').textContent };",
+        json!([]),
+    );
+    // The clock played is the plan's: the head is where the plan has it at the plan's time,
+    // placed on the constant-speed clock the formations are computed on.
+    let profile = plan["profile"].as_array().unwrap();
+    let column = |key: &str| -> Vec<f64> {
+        profile
+            .iter()
+            .map(|row| row[key].as_f64().unwrap())
+            .collect()
+    };
+    let (times, stations, speeds) = (
+        column("time_s"),
+        column("station_m"),
+        column("head_speed_m_s"),
+    );
+    let plan_s = r["plan_s"].as_f64().unwrap();
+    let station = interpolate(&times, &stations, plan_s);
+    let want_s = r["from_s"].as_f64().unwrap()
+        + (station - plan["span_m"][0].as_f64().unwrap()) / r["v"].as_f64().unwrap();
+    let time_s = r["time_s"].as_f64().unwrap();
+    assert!(
+        (time_s - want_s).abs() <= 1e-9 * want_s.abs().max(1.0),
+        "played to t = {time_s} s at plan time {plan_s} s; the plan puts the head there at t = {want_s} s"
+    );
+    assert_eq!(
+        r["label"],
+        json!(format!(
+            "plan t = {plan_s:.2} s, head {:.3} m/s",
+            interpolate(&times, &speeds, plan_s)
+        ))
+    );
+    // Paused, the formation drawn is the one at the time the clock stopped at.
+    b.wait_for(
+        "const s = explorer.state; return s.frame && s.frame.time_s === s.time_s;",
+        Duration::from_secs(10),
+    );
+    page.close();
+}
+
+/// A hairpin the chain cannot follow: 40 m, a half turn of 0.2 m radius, 40 m back.
+const HAIRPIN_TOML: &str = r#"[dragon]
+benches = 20
+
+[route]
+
+[[route.segment]]
+kind = "line"
+length_m = 40
+
+[[route.segment]]
+kind = "arc"
+radius_m = 0.2
+angle_deg = 180
+turn = "left"
+
+[[route.segment]]
+kind = "line"
+length_m = 40
+"#;
+
+#[test]
+fn designer_marks_the_chain_jump_on_the_scrubber_and_the_handle_on_the_route() {
+    let Some(mut page) = DesignerPage::open(
+        "designer_marks_the_chain_jump_on_the_scrubber_and_the_handle_on_the_route",
+    ) else {
+        return;
+    };
+    let shown = page.load_route_toml(HAIRPIN_TOML);
+    let (b, api) = (&mut page.b, &mut page.api);
+    let config = b.execute("return explorer.state.config;", json!([]));
+    let expected = api
+        .post_json("/api/perform", &json!({ "config": config }))
+        .unwrap()
+        .json();
+    let jump = &expected["chain_jump"];
+    assert!(jump.is_object(), "{expected}");
+    assert_eq!(shown["chain_jump"], *jump);
+    let (jump_s, handle) = (
+        jump["time_s"].as_f64().unwrap(),
+        jump["handle"].as_u64().unwrap() as usize,
+    );
+    let summary = b.find("#perform-summary");
+    let text = b.text(&summary);
+    assert!(
+        text.contains(&format!(
+            "the chain cannot follow at t = {jump_s:.3} s (handle {handle})"
+        )),
+        "{text}"
+    );
+    // The mark stands on the scrubber at the jump's time, to the pixel.
+    let (from, to) = (
+        expected["time_s"][0].as_f64().unwrap(),
+        expected["time_s"][1].as_f64().unwrap(),
+    );
+    let scrubber = b.find("#scrubber");
+    let (sx, _, sw, _) = b.rect(&scrubber);
+    let mark = b.find(".jump-mark");
+    let (mx, _, mw, _) = b.rect(&mark);
+    let want = sx + 8.0 + (jump_s - from) / (to - from) * (sw - 16.0);
+    assert!(
+        (mx + mw / 2.0 - want).abs() <= 1.0,
+        "mark centred at {} px, the jump at {want} px",
+        mx + mw / 2.0
+    );
+    // Clicking it shows the dragon a moment before the jump, with the handle marked where
+    // the formation puts it then.
+    b.click(&mark);
+    let before_s = jump_s - 0.05;
+    let point = b.wait_for(
+        &format!(
+            "const s = explorer.state; return s.frame && s.frame.time_s === {before_s:?} && s.jumpPoint;"
+        ),
+        Duration::from_secs(20),
+    );
+    let formation = api
+        .post_json(
+            "/api/formation",
+            &json!({ "config": config, "motion": "route", "times_s": [before_s] }),
+        )
+        .unwrap()
+        .json();
+    let frame = &formation["frames"][0];
+    assert_eq!(
+        as_floats(&point),
+        as_floats(&json!([frame["x_m"][handle], frame["y_m"][handle]]))
+    );
+    page.close();
+}
+
+#[test]
+fn designer_says_when_the_footprint_with_its_clearance_does_not_fit_the_hall() {
+    let Some(mut page) = DesignerPage::open(
+        "designer_says_when_the_footprint_with_its_clearance_does_not_fit_the_hall",
+    ) else {
+        return;
+    };
+    let shown = page.load_figure_eight();
+    let b = &mut page.b;
+    let f = &shown["footprint"];
+    let width = f["max_x_m"].as_f64().unwrap() - f["min_x_m"].as_f64().unwrap();
+    let depth = f["max_y_m"].as_f64().unwrap() - f["min_y_m"].as_f64().unwrap();
+    // A hall half a metre wider and deeper than the footprint: it fits with no clearance,
+    // not with a metre's all round.
+    let (hall_w, hall_d) = ((width + 0.5).round(), (depth + 0.5).round());
+    let set = |b: &mut Browser, id: &str, value: f64| {
+        b.execute(
+            "const e = document.getElementById(arguments[0]); e.value = String(arguments[1]); e.dispatchEvent(new Event('input'));",
+            json!([id, value]),
+        );
+    };
+    set(b, "venue-width", hall_w);
+    set(b, "venue-depth", hall_d);
+    set(b, "venue-clearance", 1.0);
+    let msg = b.find("#venue-msg");
+    let text = b.text(&msg);
+    assert_eq!(
+        text,
+        format!(
+            "does not fit: the footprint with 1 m clearance is {:.2} × {:.2} m, the hall {hall_w} × {hall_d} m",
+            width + 2.0,
+            depth + 2.0
+        )
+    );
+    set(b, "venue-clearance", 0.0);
+    let text = b.text(&msg);
+    assert_eq!(
+        text,
+        format!(
+            "fits: the footprint with 0 m clearance is {width:.2} × {depth:.2} m in the {hall_w} × {hall_d} m hall"
+        )
+    );
+    page.close();
+}
+
+#[test]
+fn designer_downloads_perform_json_and_the_floor_plan_pdf_of_the_route_shown() {
+    let Some(mut page) = DesignerPage::open(
+        "designer_downloads_perform_json_and_the_floor_plan_pdf_of_the_route_shown",
+    ) else {
+        return;
+    };
+    let shown = page.load_figure_eight();
+    let (b, api) = (&mut page.b, &mut page.api);
+    let config = b.execute("return explorer.state.config;", json!([]));
+    // perform.json is the performance shown, which is the API's for the route.
+    let button = b.find("#dl-perform");
+    b.click(&button);
+    let text = b.wait_for(
+        "const d = explorer.downloads.filter((d) => d.name === 'perform.json'); return d.length && d[d.length - 1].text;",
+        Duration::from_secs(10),
+    );
+    let file: Value = serde_json::from_str(text.as_str().unwrap()).unwrap();
+    assert_eq!(file, shown);
+    let expected = api
+        .post_json("/api/perform", &json!({ "config": config }))
+        .unwrap()
+        .json();
+    assert_eq!(as_floats(&file), as_floats(&expected));
+    // The floor plan is the PDF the API draws for the same configuration, byte for byte.
+    let button = b.find("#dl-floor-plan");
+    b.click(&button);
+    b.script_timeout(90_000);
+    let base64 = b.execute_async(
+        "const done = arguments[0];
+         (function poll() {
+           const d = explorer.downloads.filter((d) => d.name === 'floor-plan.pdf');
+           if (!d.length) { setTimeout(poll, 100); return; }
+           const reader = new FileReader();
+           reader.onload = () => done(reader.result.split(',')[1]);
+           reader.readAsDataURL(d[d.length - 1].blob);
+         })();",
+        json!([]),
+    );
+    let pdf = serve_support::webdriver::base64_decode(base64.as_str().unwrap());
+    assert!(pdf.starts_with(b"%PDF-"), "{:?}", &pdf[..pdf.len().min(16)]);
+    let want = api
+        .post_json("/api/floor-plan", &json!({ "config": config }))
+        .unwrap();
+    assert_eq!(want.status, 200);
+    assert!(
+        pdf == want.body,
+        "the page's floor-plan.pdf ({} bytes) is not the API's ({} bytes)",
+        pdf.len(),
+        want.body.len()
+    );
+    page.close();
 }

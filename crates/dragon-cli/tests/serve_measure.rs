@@ -11,6 +11,7 @@ use std::time::Duration;
 
 use serde_json::json;
 use serve_support::Served;
+use serve_support::designer::wait_for_current_perform;
 use serve_support::webdriver::{Browser, find_browser};
 
 fn open(width: u32, height: u32) -> Option<(Served, Browser)> {
@@ -85,11 +86,20 @@ fn explorer_fps_while_playing() {
         "document.getElementById('auto-answers').checked = false; explorer.setPlaying(true);",
         json!([]),
     );
+    let cpu0 = b.cpu_seconds();
     let r = b.execute_async(
         "const done = arguments[0]; explorer.measureFps(5000).then(done);",
         json!([]),
     );
+    let cpu_s = b.cpu_seconds() - cpu0;
     eprintln!("page while playing the contest coil at 10x for 5 s: {r}");
+    eprintln!(
+        "chromium used {cpu_s:.2} s of CPU, {:.1} ms per animation frame; load average {}",
+        1e3 * cpu_s / (r["fps"].as_f64().unwrap() * r["seconds"].as_f64().unwrap()).max(1.0),
+        std::fs::read_to_string("/proc/loadavg")
+            .unwrap_or_default()
+            .trim()
+    );
     assert!(r["fps"].as_f64().unwrap() > 0.0);
 }
 
@@ -177,13 +187,10 @@ fn explorer_without_a_cjk_font_screenshot() {
     eprintln!("wrote {}", out.display());
 }
 
-/// The figure-eight of the designer tests, loaded from the page's examples.
+/// The page's built-in figure-eight, loaded from its examples menu.
 fn designer_with_figure_eight(b: &mut Browser) {
     b.execute("explorer.loadExample('built-in:figure-eight');", json!([]));
-    b.wait_for(
-        "const s = explorer.state; return s.perform && s.perform.route === JSON.stringify(s.config.route) && s.frame;",
-        Duration::from_secs(120),
-    );
+    wait_for_current_perform(b);
 }
 
 #[test]
@@ -264,12 +271,27 @@ fn designer_fps_playing_400_benches_on_a_kilometre() {
     );
     eprintln!("route length {length} m");
     b.execute("explorer.setPlaying(true);", json!([]));
+    let cpu0 = b.cpu_seconds();
     let r = b.execute_async(
         "const done = arguments[0]; explorer.measureFps(5000).then(done);",
         json!([]),
     );
+    let cpu_s = b.cpu_seconds() - cpu0;
     eprintln!("page while playing 400 benches on a 1 km route at 10x for 5 s: {r}");
     let fps = r["fps"].as_f64().unwrap();
+    let frames = fps * r["seconds"].as_f64().unwrap();
+    // The browser's CPU per frame says what the frame rate would be on a free machine.
+    eprintln!(
+        "chromium (all its processes) used {cpu_s:.2} s of CPU: {:.1} ms per animation frame, {:.0} % of one core",
+        1e3 * cpu_s / frames.max(1.0),
+        100.0 * cpu_s / r["seconds"].as_f64().unwrap()
+    );
+    eprintln!(
+        "load average {}",
+        std::fs::read_to_string("/proc/loadavg")
+            .unwrap_or_default()
+            .trim()
+    );
     eprintln!(
         "target: at least 50 frames per second; {}",
         if fps >= 50.0 { "met" } else { "missed" }

@@ -10,17 +10,11 @@ use serde_json::{Value, json};
 use support::client::Client;
 use support::serve;
 
+/// The designer tests' figure-eight (`support/figure-eight.toml`), its `[route]` table as JSON.
 fn figure_eight() -> Value {
-    json!({
-        "start": [0.0, 0.0],
-        "heading_deg": 45.0,
-        "segment": [
-            { "kind": "line", "length_m": 16.0 },
-            { "kind": "arc", "radius_m": 8.0, "angle_deg": 270.0, "turn": "left" },
-            { "kind": "line", "length_m": 16.0 },
-            { "kind": "arc", "radius_m": 8.0, "angle_deg": 270.0, "turn": "right" },
-        ],
-    })
+    let text = include_str!("support/figure-eight.toml");
+    let table: toml::Table = toml::from_str(text).expect("the figure-eight parses");
+    serde_json::to_value(&table["route"]).expect("a TOML table is JSON")
 }
 
 #[test]

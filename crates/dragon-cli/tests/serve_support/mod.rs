@@ -6,6 +6,7 @@
 
 #[path = "../../../dragon-serve/tests/support/client.rs"]
 pub mod client;
+pub mod designer;
 pub mod webdriver;
 
 use std::io::{BufRead, BufReader};

@@ -136,6 +136,44 @@ impl Browser {
         }
     }
 
+    /// CPU time (user + system, in seconds) spent so far by chromedriver and every process
+    /// below it (the browser, its renderers, its GPU process), read from Linux's /proc: a
+    /// measure of the page's work that the machine's load does not inflate. 0 without /proc.
+    pub fn cpu_seconds(&self) -> f64 {
+        let mut pending = vec![self.driver.id()];
+        let mut ticks = 0u64;
+        while let Some(pid) = pending.pop() {
+            if let Ok(stat) = std::fs::read_to_string(format!("/proc/{pid}/stat")) {
+                // The fields after the command name, which may itself hold spaces.
+                let fields: Vec<&str> = stat
+                    .rsplit_once(')')
+                    .map_or("", |(_, rest)| rest)
+                    .split_whitespace()
+                    .collect();
+                // utime and stime, the 14th and 15th fields of the line.
+                for k in [11, 12] {
+                    ticks += fields
+                        .get(k)
+                        .and_then(|f| f.parse::<u64>().ok())
+                        .unwrap_or(0);
+                }
+            }
+            if let Ok(tasks) = std::fs::read_dir(format!("/proc/{pid}/task")) {
+                for task in tasks.flatten() {
+                    let children =
+                        std::fs::read_to_string(task.path().join("children")).unwrap_or_default();
+                    pending.extend(
+                        children
+                            .split_whitespace()
+                            .filter_map(|c| c.parse::<u32>().ok()),
+                    );
+                }
+            }
+        }
+        // /proc counts in USER_HZ, 100 per second on Linux.
+        ticks as f64 / 100.0
+    }
+
     /// One WebDriver command; its `value`, or a panic with the driver's message.
     pub fn command(&mut self, method: &str, path: &str, body: Option<Value>) -> Value {
         let path = format!("/session/{}{path}", self.session);

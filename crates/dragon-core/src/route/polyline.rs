@@ -11,7 +11,7 @@
 
 use glam::DVec2;
 
-use crate::route::Route;
+use crate::route::{Route, Segment, SegmentCurvature, SegmentCurve};
 
 /// How closely a polyline follows the curve it samples.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -73,6 +73,10 @@ impl Flatness {
 /// Shortest chord the sampler takes, in metres: a floor against a curvature singularity.
 const MIN_STEP_M: f64 = 1e-6;
 
+/// How much shorter than allowed a step may be: the sampler takes the first step it finds
+/// between (1 − slack) and 1 times the longest chord the flatness allows.
+const STEP_SLACK: f64 = 0.02;
+
 impl Route {
     /// The route between route arc lengths `from_sigma_m` and `to_sigma_m` as a polyline
     /// whose chords each turn and deviate from the route no more than `flatness` allows.
@@ -133,8 +137,27 @@ impl Route {
     }
 }
 
+/// The natural parameter of segment `index` at route arc length σ (measured, as
+/// [`Route::locate`] does, from the segment's finite end), or `None` off the route.
+fn param_on(route: &Route, index: usize, sigma_m: f64) -> Option<f64> {
+    let segment = &route.segments()[index];
+    if index == 0 {
+        segment.param_after(segment.end_param(), sigma_m - route.segment_end_m(0))
+    } else {
+        segment.param_after(
+            segment.start_param(),
+            sigma_m - route.segment_start_m(index),
+        )
+    }
+}
+
 /// Append samples of one segment's stretch from σ = `a_m` to `b_m` (both ends included; `a_m`
 /// left out if it is already the last sample).
+///
+/// The steps are taken in the segment's own parameter and measured with its closed-form arc
+/// length, so that no sample needs the inverse of the arc length (on a spiral a Newton
+/// solve): each step's parameter comes from the metres per unit of parameter of the step
+/// before, corrected until the step's true arc length is at most the step allowed.
 fn sample_piece(
     route: &Route,
     a_m: f64,
@@ -142,49 +165,105 @@ fn sample_piece(
     flatness: &Flatness,
     out: &mut Vec<(f64, DVec2)>,
 ) {
-    let Some(mut at) = route.locate(a_m) else {
+    let Some(index) = route.locate(0.5 * (a_m + b_m)).map(|at| at.segment) else {
+        return;
+    };
+    let segment = &route.segments()[index];
+    let (Some(p_a), Some(p_b)) = (param_on(route, index, a_m), param_on(route, index, b_m)) else {
         return;
     };
     if out.last().is_none_or(|&(s, _)| s < a_m) {
-        out.push((a_m, route.point(at)));
+        out.push((a_m, segment.point(p_a)));
     }
-    let curvature = |sigma: f64| {
-        route
-            .locate(sigma)
-            .map(|p| (p, route.curvature_per_m(p).abs()))
-    };
-    let mut sigma = a_m;
+    if p_a == p_b {
+        out.push((b_m, segment.point(p_b)));
+        return;
+    }
+    let dir = (p_b - p_a).signum();
+    let curvature = |param: f64| segment.curvature_per_m(param).abs();
+    // Metres of route per unit of parameter, first on average over the stretch.
+    let mut rate = (b_m - a_m) / (p_b - p_a).abs();
+    let (mut sigma, mut p) = (a_m, p_a);
     while sigma < b_m {
         // The curvature bound must hold over the whole step, not only at its start: grow it
         // to the largest curvature seen at the step's middle and end and shorten the step
         // until it holds (on spirals, arcs and lines the curvature is monotone along a
         // segment, so the ends of a step bound it).
-        let mut k = route.curvature_per_m(at).abs();
-        let mut next = None;
+        let mut k = curvature(p);
+        let mut next = (b_m, p_b);
         for _ in 0..16 {
             let h = flatness.step_m(k);
-            // No sliver of a chord at the end: land on it when less than a step is left.
-            let s = if b_m - (sigma + h) < MIN_STEP_M {
-                b_m
-            } else {
-                sigma + h
-            };
-            let (Some((end, k_end)), Some((_, k_mid))) =
-                (curvature(s), curvature(0.5 * (sigma + s)))
-            else {
-                return;
-            };
-            next = Some((s, end));
-            let k_max = k_end.max(k_mid);
-            if k_max <= k * (1.0 + 1e-9) || h <= MIN_STEP_M {
+            next = step_of(segment, (sigma, p), (b_m, p_b), dir, h, &mut rate);
+            let (s, q) = next;
+            let k_max = curvature(q).max(curvature(0.5 * (p + q)));
+            if k_max <= k * (1.0 + 1e-9) || s - sigma <= MIN_STEP_M {
                 break;
             }
             k = k_max;
         }
-        let Some((s, p)) = next else { return };
-        out.push((s, route.point(p)));
+        let (s, q) = next;
+        if !(s > sigma) {
+            return;
+        }
+        out.push((s, segment.point(q)));
         sigma = s;
-        at = p;
+        p = q;
+    }
+}
+
+/// One step of at most `h_m` metres from (σ, parameter) `from` towards the stretch's end
+/// `to`: its σ and parameter. `rate_m` (metres per unit of parameter) is the guess it starts
+/// from and is left at the step's own.
+fn step_of(
+    segment: &Segment,
+    from: (f64, f64),
+    to: (f64, f64),
+    dir: f64,
+    h_m: f64,
+    rate_m: &mut f64,
+) -> (f64, f64) {
+    let ((sigma, p), (b_m, p_b)) = (from, to);
+    // No sliver of a chord at the end: land on it when less than a step is left.
+    if b_m - (sigma + h_m) < MIN_STEP_M {
+        return to;
+    }
+    let mut dq = h_m * (1.0 - 0.5 * STEP_SLACK) / *rate_m;
+    let mut best = None;
+    for attempt in 0..64 {
+        let q = p + dir * dq;
+        if dir * (q - p_b) >= 0.0 {
+            dq = (p_b - p).abs() * 0.5;
+            continue;
+        }
+        let len = segment.arclen_between_m(p, q);
+        if !(len > 0.0) {
+            break;
+        }
+        *rate_m = len / dq;
+        if len <= h_m {
+            best = Some((sigma + len, q));
+            // Within 2 % of the step allowed: long enough (a few more samples cost less
+            // than more arc lengths).
+            if len >= h_m * (1.0 - STEP_SLACK) {
+                break;
+            }
+        }
+        if best.is_some() && attempt >= 8 {
+            break;
+        }
+        // Aim at the middle of the slack so that the next try lands in it; should the
+        // guesses not settle, halve until one is short enough.
+        dq = if attempt < 8 {
+            h_m * (1.0 - 0.5 * STEP_SLACK) / *rate_m
+        } else {
+            0.5 * dq
+        };
+    }
+    match best {
+        Some((s, q)) if b_m - s >= MIN_STEP_M => (s, q),
+        Some(_) => to,
+        // The parameter does not advance (a degenerate segment): finish the stretch.
+        None => to,
     }
 }
 

@@ -951,9 +951,10 @@ function routeToml() {
   return toToml(tables, "bench-dragon route, from the route designer: dragon perform --route route.toml");
 }
 
+// What was offered, for a check of the files (a PDF or workbook as its Blob).
 const downloads = [];
 function offer(name, blob, text) {
-  downloads.push({ name, text, size: blob.size });
+  downloads.push({ name, text, size: blob.size, blob });
   download(name, blob);
 }
 
