@@ -9,6 +9,8 @@
 //! to whole device units is one more reason to prefer a few exact chords to many tiny ones:
 //! tiny chords turn that rounding into a jagged line.
 
+use std::cmp::Ordering;
+
 use glam::DVec2;
 
 use crate::route::{Route, Segment, SegmentCurvature, SegmentCurve};
@@ -118,7 +120,7 @@ impl Route {
         if route.locate(to).is_none() {
             to = to.min(route.sigma_end_m());
         }
-        if to.partial_cmp(&from) != Some(std::cmp::Ordering::Greater) {
+        if to.partial_cmp(&from) != Some(Ordering::Greater) {
             return samples;
         }
         // Curvature jumps at the joins, so each segment is sampled on its own, join to join.
@@ -202,7 +204,7 @@ fn sample_piece(
             k = k_max;
         }
         let (s, q) = next;
-        if !(s > sigma) {
+        if s.partial_cmp(&sigma) != Some(Ordering::Greater) {
             return;
         }
         out.push((s, segment.point(q)));
@@ -236,7 +238,7 @@ fn step_of(
             continue;
         }
         let len = segment.arclen_between_m(p, q);
-        if !(len > 0.0) {
+        if len.partial_cmp(&0.0) != Some(Ordering::Greater) {
             break;
         }
         *rate_m = len / dq;
