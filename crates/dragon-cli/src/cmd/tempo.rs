@@ -2,15 +2,14 @@
 //! handle's speed and rate of change of speed within the `[tempo]` limits, against the best
 //! constant speed of question 5.
 
-use dragon_answers::{Form, Question, Quiet, Report, TempoQuestion, document};
+use dragon_answers::TempoQuestion;
 
 use clap::Args;
 use dragon_core::solve::perform::Performance;
 use dragon_core::solve::tempo::TempoPlan;
 use dragon_plot::{DEFAULT_PNG_SCALE, Lang, TempoFigure, TempoProfile, Theme};
-use serde_json::json;
 
-use crate::common::{Context, Problem, emit, print_json, with_files};
+use crate::common::{Context, Problem};
 
 /// Flags of `dragon tempo`.
 #[derive(Args, Clone, Debug, Default)]
@@ -111,7 +110,7 @@ pub fn figure_profile(p: &Performance, plan: &TempoPlan, accel: f64) -> TempoPro
 
 /// Run `dragon tempo`.
 pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
-    let answer = TempoQuestion.solve(&ctx.config, &Quiet)?;
+    let answer = crate::common::ask(&TempoQuestion, &ctx.config)?;
     let (p, plan, limits) = (&answer.performance, &answer.plan, &answer.limits);
     let mut files = Vec::new();
     let csv = ctx.out_path("tempo.csv");
@@ -135,11 +134,5 @@ pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
         .map_err(|e| Problem::failure(e.to_string()))?;
     files.push(written.svg);
     files.push(written.png);
-    if ctx.json {
-        let mut doc = document(&answer)?;
-        doc["files"] = json!(files);
-        return print_json(&doc);
-    }
-    emit(&with_files(answer.report(Form::Text), &files));
-    Ok(())
+    crate::common::tell(&ctx, &answer, &files)
 }
