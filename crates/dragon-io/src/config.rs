@@ -232,7 +232,7 @@ impl Wanted {
         }
     }
 
-    /// In TOML's words, for `key` ("a table [coil]", "an integer").
+    /// In TOML's words, for `key` (`a table [coil]`, `an integer`).
     pub fn in_toml_words(&self, key: &str) -> String {
         match self {
             Self::Table => format!("a table [{key}]"),
