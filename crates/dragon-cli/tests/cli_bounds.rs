@@ -492,17 +492,18 @@ fn a_map_of_a_hundred_thousand_points_draws_a_figure_of_bounded_size() {
 
 #[test]
 fn long_work_in_a_log_says_how_far_it_is_and_promises_no_time_left() {
-    // A log hears from a run every 10 s; here every 50 ms, so that a short run shows it.
+    // A log hears from a run every 10 s; here every 10 ms, so that a run of a fifth of a
+    // second (these two, in the test build) shows it.
     let dir = tempfile::tempdir().unwrap();
     let route = concat!(env!("CARGO_MANIFEST_DIR"), "/../../routes/parade.toml");
     for args in [
         &["perform", "--route", route, "--out", "res"][..],
-        &["collide", "--out", "res"][..],
+        &["min-pitch", "--out", "res"][..],
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_dragon"))
             .current_dir(dir.path())
             .args(args)
-            .env("DRAGON_PROGRESS_EVERY_S", "0.05")
+            .env("DRAGON_PROGRESS_EVERY_S", "0.01")
             .stderr(Stdio::piped())
             .stdout(Stdio::null())
             .output()
