@@ -161,6 +161,15 @@ pub struct Progress {
     ticker: Option<std::thread::JoinHandle<()>>,
 }
 
+/// Set while questions run side by side (`dragon solve`): no spinner is drawn on a terminal.
+static SIDE_BY_SIDE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// The questions from now on run side by side, and the caller says what runs: no question
+/// draws its own spinner on a terminal (a log still hears each one's heartbeat).
+pub fn questions_side_by_side() {
+    SIDE_BY_SIDE.store(true, std::sync::atomic::Ordering::Relaxed);
+}
+
 /// A log hears from a long run at least this often, unless `DRAGON_PROGRESS_EVERY_S` says
 /// otherwise (a positive number of seconds).
 const HEARTBEAT: std::time::Duration = std::time::Duration::from_secs(10);
@@ -229,17 +238,25 @@ impl Progress {
             wake: std::sync::Condvar::new(),
         });
         if std::io::stderr().is_terminal() {
-            let bar = indicatif::ProgressBar::new(len);
+            // Several questions side by side would draw their spinners over one another.
+            if SIDE_BY_SIDE.load(std::sync::atomic::Ordering::Relaxed) {
+                return Self {
+                    bar: None,
+                    state,
+                    ticker: None,
+                };
+            }
             let template = if len == 0 {
                 "{spinner} {prefix}: working, {elapsed}"
             } else {
                 "{spinner} {prefix}: {pos}/{len} {msg} done, {elapsed}"
             };
+            let mut bar = indicatif::ProgressBar::new(len)
+                .with_prefix(who)
+                .with_message(what);
             if let Ok(style) = indicatif::ProgressStyle::with_template(template) {
-                bar.set_style(style);
+                bar = bar.with_style(style);
             }
-            bar.set_prefix(who);
-            bar.set_message(what);
             bar.enable_steady_tick(std::time::Duration::from_millis(200));
             return Self {
                 bar: Some(bar),

@@ -319,6 +319,7 @@ pub fn compute(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result<Drawn,
 /// with a line each on stderr; if none can be drawn, the first reason is the error.
 pub fn run(args: &PlotArgs, ctx: Context) -> Result<(), Problem> {
     let started = Instant::now();
+    crate::common::questions_side_by_side();
     let drawn = compute(args, &ctx, &Solved::default())?;
     if drawn.files.is_empty()
         && let Some(why) = drawn.skipped.first()

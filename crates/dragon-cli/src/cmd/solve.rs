@@ -121,6 +121,7 @@ fn solve_all(ctx: &Context) -> Result<Vec<Done>, Problem> {
 pub fn run(args: &SolveArgs, ctx: Context) -> Result<(), Problem> {
     let started = Instant::now();
     crate::common::emit_err("solving the five questions …");
+    crate::common::questions_side_by_side();
     let done = solve_all(&ctx)?;
     let total = started.elapsed();
     let mut md = String::from("# bench-dragon: results\n\n");
