@@ -38,8 +38,8 @@ pub struct PlanOptions {
 }
 
 impl PlanOptions {
-    /// Check the choices that need no analysis: the clearance and the label spacing. The
-    /// station spacing is checked against the route by [`FloorPlan::new`].
+    /// Check the choices that need no analysis: the clearance, the label spacing and a
+    /// positive station spacing. [`FloorPlan::new`] checks the spacing against the route.
     pub fn check(&self) -> Result<(), PlanError> {
         if !(self.clearance_m.is_finite() && (0.0..=MAX_CLEARANCE_M).contains(&self.clearance_m)) {
             return Err(PlanError::new(
