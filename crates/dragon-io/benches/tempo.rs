@@ -7,30 +7,7 @@ use dragon_io::config::Config;
 
 /// 400 benches along a kilometre of streets: 300 m, a 90° corner of 12 m, 350 m, another
 /// corner, 300 m.
-const PARADE_400: &str = r#"
-[dragon]
-benches = 400
-[route]
-[[route.segment]]
-kind = "line"
-length_m = 300.0
-[[route.segment]]
-kind = "arc"
-radius_m = 12.0
-angle_deg = 90.0
-turn = "left"
-[[route.segment]]
-kind = "line"
-length_m = 350.0
-[[route.segment]]
-kind = "arc"
-radius_m = 12.0
-angle_deg = 90.0
-turn = "left"
-[[route.segment]]
-kind = "line"
-length_m = 300.0
-"#;
+const PARADE_400: &str = include_str!("parade-400.toml");
 
 fn tempo(c: &mut Criterion) {
     let mut group = c.benchmark_group("tempo");

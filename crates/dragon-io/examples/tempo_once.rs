@@ -6,30 +6,7 @@ use dragon_core::solve::tempo::{STATION_STEP_M, TempoLimits, plan_tempo};
 use dragon_io::config::Config;
 
 /// The 400-bench, 1 km parade of the tempo bench.
-const PARADE_400: &str = r#"
-[dragon]
-benches = 400
-[route]
-[[route.segment]]
-kind = "line"
-length_m = 300.0
-[[route.segment]]
-kind = "arc"
-radius_m = 12.0
-angle_deg = 90.0
-turn = "left"
-[[route.segment]]
-kind = "line"
-length_m = 350.0
-[[route.segment]]
-kind = "arc"
-radius_m = 12.0
-angle_deg = 90.0
-turn = "left"
-[[route.segment]]
-kind = "line"
-length_m = 300.0
-"#;
+const PARADE_400: &str = include_str!("../benches/parade-400.toml");
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
