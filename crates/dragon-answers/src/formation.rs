@@ -50,6 +50,67 @@ impl MotionKind {
             Self::Route => config.performance()?.motion(),
         })
     }
+
+    /// The motion of this kind for `config`, built once, with the span of time it is played
+    /// over: the coil from t = 0 to the last moment the chain can be placed before the head
+    /// reaches the centre (to the millisecond below); the route over the span `dragon perform`
+    /// analyses (`route.from_s`/`to_s`, by default from the head at the route's start until
+    /// the tail's rear handle reaches its end).
+    pub fn played(self, config: &Config) -> Result<Played, Problem> {
+        match self {
+            Self::Route => {
+                let performance = config.performance()?;
+                let span_s = performance
+                    .span_s()
+                    .map_err(|e| Problem::bad_input("route", e.to_string()))?;
+                Ok(Played {
+                    motion: performance.motion(),
+                    span_s,
+                })
+            }
+            Self::Coil => {
+                let setup = config.coil_in()?;
+                let motion = setup.motion();
+                let span_s = placeable_span_s(&motion, setup.time_to_centre_s())?;
+                Ok(Played { motion, span_s })
+            }
+        }
+    }
+}
+
+/// A motion with the span of time it is played over.
+#[derive(Clone, Debug)]
+pub struct Played {
+    /// The motion, with its dragon and head speed.
+    pub motion: Motion,
+    /// From when to when, in seconds on the motion's clock.
+    pub span_s: (f64, f64),
+}
+
+/// From t = 0 to the last time before `centre_s` at which the coil can be placed, floored
+/// to the millisecond. Placement fails only close to the centre, so the last placeable time
+/// is found by bisection.
+fn placeable_span_s(motion: &Motion, centre_s: f64) -> Result<(f64, f64), Problem> {
+    let mut f = Formation::new(&motion.dragon);
+    if motion.place(&mut f, 0.0).is_err() {
+        return Err(Problem::bad_input(
+            "coil.start_turn",
+            "the dragon does not fit on the spiral at t = 0",
+        ));
+    }
+    let (mut lo, mut hi) = (0.0, centre_s);
+    if motion.place(&mut f, hi).is_ok() {
+        return Ok((0.0, hi));
+    }
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if motion.place(&mut f, mid).is_ok() {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok((0.0, (lo * 1e3).floor() / 1e3))
 }
 
 /// One moment: the formation, its closest pair and its overlapping pairs.
@@ -70,6 +131,8 @@ pub struct Moment {
 pub struct MomentPlacer {
     collider: Collider,
     broad: BroadPhase,
+    /// The overlapping pairs of the moment being placed, with their gap.
+    overlapping: Vec<(usize, usize, f64)>,
 }
 
 impl MomentPlacer {
@@ -81,7 +144,8 @@ impl MomentPlacer {
             .collider
             .closest_pair(&motion.dragon, &formation, PairFilter::All);
         let rects = self.collider.rects();
-        let mut overlapping = Vec::new();
+        let overlapping = &mut self.overlapping;
+        overlapping.clear();
         self.broad
             .for_each_pair(rects, 0.0, PairFilter::All, |a, b| {
                 let gap = sat_gap_m(&rects[a], &rects[b]);
@@ -91,8 +155,8 @@ impl MomentPlacer {
             });
         overlapping.sort_by(|p, q| p.2.total_cmp(&q.2));
         let contacts = overlapping
-            .into_iter()
-            .map(|(a, b, _)| ((a, b), signed_distance_m(&rects[a], &rects[b])))
+            .iter()
+            .map(|&(a, b, _)| ((a, b), signed_distance_m(&rects[a], &rects[b])))
             .collect();
         Ok(Moment {
             time_s,

@@ -7,13 +7,12 @@
 //! `[route]` table, or without one the question-4 turnaround (t = 0 when the head starts the
 //! turn).
 
-use dragon_answers::formation::{FormationQuestion, MotionKind};
+use dragon_answers::formation::{FormationQuestion, MotionKind, Played};
 use dragon_answers::{Question, Quiet};
 use dragon_core::ContactOptions;
-use dragon_core::solve::perform::Performance;
 use dragon_core::solve::terminate::{Outcome, termination};
-use dragon_core::solve::turnaround::{Turnaround, turn_table};
-use dragon_core::{Flatness, Formation, Motion, StateTable, coil_table};
+use dragon_core::solve::turnaround::turn_table;
+use dragon_core::{Flatness, Formation, StateTable, coil_table};
 use dragon_io::Config;
 use serde_json::{Value, json};
 
@@ -28,54 +27,6 @@ pub fn motion_kind(request: &Value) -> Result<MotionKind, ApiError> {
             "motion: must be \"coil\" or \"route\", got {other}"
         ))
         .with_key("motion")),
-    }
-}
-
-/// The question-4 setting of a configuration.
-pub fn turnaround(config: &Config) -> Result<Turnaround, ApiError> {
-    Ok(config.turnaround()?)
-}
-
-/// The performance on the route in force: the `[route]` table, or the contest route of
-/// question 4 built from `[turn]`.
-pub fn performance(config: &Config) -> Result<Performance, ApiError> {
-    config
-        .performance()
-        .map_err(|e| ApiError::input(e.to_string()))
-}
-
-/// The span of time the page plays: the coil from t = 0 to the last moment the chain can be
-/// placed before the head reaches the centre; the route over the span `dragon perform`
-/// analyses (`route.from_s`/`to_s`, by default from the head at the route's start until the
-/// tail's rear handle reaches its end).
-pub fn span_s(config: &Config, kind: MotionKind, motion: &Motion) -> Result<(f64, f64), ApiError> {
-    match kind {
-        MotionKind::Route => performance(config)?
-            .span_s()
-            .map_err(|e| ApiError::input(format!("route: {e}"))),
-        MotionKind::Coil => {
-            let setup = config.coil_in()?;
-            let mut f = Formation::new(&motion.dragon);
-            if motion.place(&mut f, 0.0).is_err() {
-                return Err(ApiError::input(
-                    "coil.start_turn: the dragon does not fit on the spiral at t = 0",
-                ));
-            }
-            // Placement fails only close to the centre; bisect for the last placeable time.
-            let (mut lo, mut hi) = (0.0, setup.time_to_centre_s());
-            if motion.place(&mut f, hi).is_ok() {
-                return Ok((0.0, hi));
-            }
-            for _ in 0..40 {
-                let mid = 0.5 * (lo + hi);
-                if motion.place(&mut f, mid).is_ok() {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            Ok((0.0, (lo * 1e3).floor() / 1e3))
-        }
     }
 }
 
@@ -95,7 +46,8 @@ pub fn frames(config: &Config, request: &Value, limits: &Limits) -> Result<Strin
             times.len()
         )));
     }
-    let handles = kind.motion(config)?.dragon.handles();
+    // Counted from the dragon alone: the question builds the motion once, after the limits.
+    let handles = config.dragon()?.handles();
     if times.len().saturating_mul(handles) > limits.max_handle_states {
         return Err(ApiError::too_much(format!(
             "times_s: {} frames of {handles} handles is more than the {} handle states one request may ask for; ask for fewer frames at a time",
@@ -128,8 +80,10 @@ pub fn frames(config: &Config, request: &Value, limits: &Limits) -> Result<Strin
 /// and the benches' names.
 pub fn motion_info(config: &Config, request: &Value) -> Result<Value, ApiError> {
     let kind = motion_kind(request)?;
-    let motion = kind.motion(config)?;
-    let (from_s, to_s) = span_s(config, kind, &motion)?;
+    let Played {
+        motion,
+        span_s: (from_s, to_s),
+    } = kind.played(config)?;
     let dragon = motion.dragon;
     let mut f = Formation::new(&dragon);
     motion.place(&mut f, from_s).map_err(|e| {
@@ -180,8 +134,10 @@ pub fn motion_info(config: &Config, request: &Value) -> Result<Value, ApiError> 
 /// `POST /api/first-contact`: the first contact in the span played, or `null`.
 pub fn first_contact(config: &Config, request: &Value) -> Result<Value, ApiError> {
     let kind = motion_kind(request)?;
-    let motion = kind.motion(config)?;
-    let (from_s, to_s) = span_s(config, kind, &motion)?;
+    let Played {
+        motion,
+        span_s: (from_s, to_s),
+    } = kind.played(config)?;
     let found = dragon_core::first_contact(&motion, from_s, to_s, &ContactOptions::default())
         .map_err(|e| ApiError::input(format!("the contact search failed: {e}")))?;
     Ok(json!({
@@ -223,7 +179,7 @@ pub fn workbook(config: &Config, request: &Value) -> Result<Vec<u8>, ApiError> {
             }
         }
         "result4" => {
-            let setup = turnaround(config)?;
+            let setup = config.turnaround()?;
             let t = &config.turn;
             let table = turn_table(&setup, t.from_s, t.to_s, t.step_s)?;
             dragon_io::xlsx::state_table_workbook(&table, &setup.dragon).map_err(failed)

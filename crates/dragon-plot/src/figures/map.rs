@@ -134,11 +134,15 @@ impl MapData {
         if !(lo.is_finite() && hi.is_finite()) {
             return (0.0, 1.0);
         }
-        if hi > lo {
+        // Tick labels carry at most nine decimals, so a spread below 1e-7 (an answer constant
+        // up to rounding) would be labelled with one number at every tick: such a range is
+        // drawn around its middle instead.
+        if hi - lo >= 1e-7 {
             (lo, hi)
         } else {
-            let pad = (lo.abs() * 0.01).max(1e-9);
-            (lo - pad, hi + pad)
+            let mid = 0.5 * (lo + hi);
+            let pad = (mid.abs() * 0.01).max(1e-6);
+            (mid - pad, mid + pad)
         }
     }
 }
@@ -619,6 +623,26 @@ mod tests {
         // Block (0, 0): points (0..3, 0..2) with (1, 0) and (1, 1) unanswered.
         assert_eq!(b.values[0], Some((0.0 + 2.0 + 1.0 + 3.0) / 4.0));
         assert_eq!(b.xs[666], 1998.5);
+    }
+
+    #[test]
+    fn an_answer_constant_up_to_rounding_gets_distinct_tick_labels() {
+        // A map whose answer is one number to 1e-12, as a min-pitch map over a key that
+        // does not matter is.
+        let m = grid(5, 0, |i, _| Some(13.621244907 + i as f64 * 3e-13));
+        let (lo, hi) = m.value_range();
+        assert!(lo < 13.621244907 && hi > 13.621244908, "{lo} {hi}");
+        let (lo, hi) = padded_range([lo, hi].into_iter(), 0.08, 1e-9);
+        let places = decimals(hi - lo) + 1;
+        let labels: Vec<String> = nice_ticks(lo, hi, 6)
+            .iter()
+            .map(|&v| tick(v, places))
+            .collect();
+        assert!(labels.len() >= 2, "{labels:?}");
+        assert!(labels.windows(2).all(|w| w[0] != w[1]), "{labels:?}");
+        // A real spread is kept as it is.
+        let spread = grid(3, 0, |i, _| Some(1.0 + i as f64 * 1e-6));
+        assert_eq!(spread.value_range(), (1.0, 1.0 + 2e-6));
     }
 
     #[test]
