@@ -146,13 +146,32 @@ pub fn readable_numbers(text: &str) -> String {
             .unwrap_or(from.len());
         let token = from[..len].trim_end_matches('.');
         match token.parse::<f64>() {
-            Ok(v) if token.len() > 17 => out.push_str(&short(v)),
+            Ok(v) if token.len() > 17 && v.is_finite() => out.push_str(&short(v)),
+            Ok(_) if token.len() > 17 => out.push_str(&beyond_floats(token)),
             _ => out.push_str(token),
         }
         rest = &from[token.len()..];
     }
     out.push_str(rest);
     out
+}
+
+/// A run of digits too large for any float, written short from its digits: `1e400`,
+/// `2.5e312`.
+fn beyond_floats(token: &str) -> String {
+    let whole = token
+        .split('.')
+        .next()
+        .unwrap_or(token)
+        .trim_start_matches('0');
+    let exponent = whole.len().saturating_sub(1);
+    let lead = whole.get(..1).unwrap_or("0");
+    let rest = whole.get(1..4).unwrap_or("").trim_end_matches('0');
+    if rest.is_empty() {
+        format!("{lead}e{exponent}")
+    } else {
+        format!("{lead}.{rest}e{exponent}")
+    }
 }
 
 #[cfg(test)]
@@ -169,6 +188,10 @@ mod tests {
         );
         let tiny = format!("{}", 1e-300);
         assert_eq!(readable_numbers(&format!("x = {tiny} m")), "x = 1e-300 m");
+        let beyond = format!("1{}", "0".repeat(400));
+        assert_eq!(readable_numbers(&format!("got {beyond}")), "got 1e400");
+        let beyond = format!("25{}", "0".repeat(311));
+        assert_eq!(readable_numbers(&format!("got {beyond}.")), "got 2.5e312.");
         let kept = "segment[2] at 0.55 m, 16 turns, 2026-12-21, 3.141592653589793";
         assert_eq!(readable_numbers(kept), kept);
     }

@@ -131,16 +131,26 @@ fn to_json(
     }
     let is_int = obj.is_instance_of::<PyInt>() || obj.hasattr("__index__").unwrap_or(false);
     if is_int && !obj.is_instance_of::<PyFloat>() {
-        let n: i64 = obj
+        let index = obj
             .call_method0("__index__")
-            .and_then(|i| i.extract())
+            .map_err(|e| bad(e.to_string()))?;
+        if let Ok(n) = index.extract::<i64>() {
+            return Ok(Value::from(n));
+        }
+        // Too large for a whole-number key; handed on as the float it rounds to, so a key
+        // that takes a number judges its range, and a key that takes a count says so.
+        let x: f64 = index
+            .call_method0("__float__")
+            .and_then(|f| f.extract())
             .map_err(|_| {
                 bad(format!(
-                    "must be a whole number within ±9.2e18, got {}",
+                    "is too large for any number, got {}",
                     python_repr(obj)
                 ))
             })?;
-        return Ok(Value::from(n));
+        return serde_json::Number::from_f64(x)
+            .map(Value::Number)
+            .ok_or_else(|| bad(format!("must be a finite number, got {}", python_repr(obj))));
     }
     if obj.hasattr("__float__").unwrap_or(false) {
         let x: f64 = obj

@@ -96,3 +96,26 @@ def test_an_arc_far_smaller_than_a_bench_is_refused():
     with pytest.raises(ValueError) as caught:
         bd.perform({"route": route})
     assert str(caught.value).startswith("route.segment[2].radius_m:"), str(caught.value)
+
+
+def test_a_huge_int_for_a_number_key_is_judged_as_that_number():
+    with pytest.raises(ValueError) as caught:
+        bd.coil_table({"coil": {"pitch_m": 10**30}})
+    message = str(caught.value)
+    assert message.startswith("coil.pitch_m: "), message
+    assert "whole number" not in message, message
+
+
+def test_a_huge_int_for_a_count_key_is_refused_as_a_count():
+    with pytest.raises(ValueError) as caught:
+        bd.coil_table({"dragon": {"benches": 10**30}})
+    message = str(caught.value)
+    assert message.startswith("dragon.benches: "), message
+    assert "9.2e18" not in message, message
+
+
+def test_an_int_beyond_any_float_is_refused():
+    with pytest.raises(ValueError) as caught:
+        bd.coil_table({"coil": {"pitch_m": 10**400}})
+    message = str(caught.value)
+    assert message == "coil.pitch_m: is too large for any number, got 1e400", message
