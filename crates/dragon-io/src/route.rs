@@ -188,39 +188,29 @@ fn limit_shape(n: usize, shape: &SegmentShape) -> Result<(), ConfigError> {
             Ok(())
         }
     };
-    match *shape {
-        SegmentShape::SpiralIn {
-            pitch_m,
-            from_r_m,
-            to_r_m,
-            centre_m,
-            ..
-        } => {
-            at_most("pitch_m", pitch_m)?;
-            at_most("from_r_m", from_r_m)?;
-            at_most("to_r_m", to_r_m)?;
-            if let Some(c) = centre_m {
-                near_origin(&format!("route.segment[{n}].centre"), c)?;
-            }
+    for (field, v) in shape.lengths_m() {
+        at_most(field, v)?;
+    }
+    if let SegmentShape::SpiralIn {
+        centre_m: Some(c), ..
+    } = *shape
+    {
+        near_origin(&format!("route.segment[{n}].centre"), c)?;
+    }
+    if let SegmentShape::STurn { ratio } = *shape {
+        let (lo, hi) = RATIO_RANGE;
+        if !(lo..=hi).contains(&ratio) && !ratio.is_nan() && ratio > 0.0 {
+            return Err(key_error(
+                n,
+                "ratio",
+                format!(
+                    "must be between {} and {}, as turn.ratio, got {}",
+                    short(lo),
+                    short(hi),
+                    short(ratio)
+                ),
+            ));
         }
-        SegmentShape::STurn { ratio } => {
-            let (lo, hi) = RATIO_RANGE;
-            if !(lo..=hi).contains(&ratio) && !ratio.is_nan() && ratio > 0.0 {
-                return Err(key_error(
-                    n,
-                    "ratio",
-                    format!(
-                        "must be between {} and {}, as turn.ratio, got {}",
-                        short(lo),
-                        short(hi),
-                        short(ratio)
-                    ),
-                ));
-            }
-        }
-        SegmentShape::SpiralOut { to_r_m } => at_most("to_r_m", to_r_m)?,
-        SegmentShape::Line { length_m } => at_most("length_m", length_m)?,
-        SegmentShape::Arc { radius_m, .. } => at_most("radius_m", radius_m)?,
     }
     Ok(())
 }

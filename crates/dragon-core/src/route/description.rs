@@ -97,6 +97,13 @@ pub enum SegmentShape {
         #[cfg_attr(feature = "serde", serde(default = "TurnSense::left"))]
         turn: TurnSense,
     },
+    /// A straight line under a name of its own, built only for the tests: it checks that a
+    /// new kind is read by the description's parser and needs only its arms in this file.
+    #[cfg(test)]
+    Probe {
+        /// Its length.
+        length_m: f64,
+    },
 }
 
 impl TurnSense {
@@ -128,6 +135,30 @@ impl SegmentShape {
             Self::SpiralOut { .. } => "spiral_out",
             Self::Line { .. } => "line",
             Self::Arc { .. } => "arc",
+            #[cfg(test)]
+            Self::Probe { .. } => "probe",
+        }
+    }
+
+    /// The kind's lengths, by field name, for a reader that bounds every length it is given.
+    pub fn lengths_m(&self) -> Vec<(&'static str, f64)> {
+        match *self {
+            Self::SpiralIn {
+                pitch_m,
+                from_r_m,
+                to_r_m,
+                ..
+            } => vec![
+                ("pitch_m", pitch_m),
+                ("from_r_m", from_r_m),
+                ("to_r_m", to_r_m),
+            ],
+            Self::STurn { .. } => Vec::new(),
+            Self::SpiralOut { to_r_m } => vec![("to_r_m", to_r_m)],
+            Self::Line { length_m } => vec![("length_m", length_m)],
+            Self::Arc { radius_m, .. } => vec![("radius_m", radius_m)],
+            #[cfg(test)]
+            Self::Probe { length_m } => vec![("length_m", length_m)],
         }
     }
 }
@@ -369,6 +400,15 @@ impl RouteDescription {
                         theta_end_rad: theta_to,
                     }));
                 }
+                #[cfg(test)]
+                SegmentShape::Probe { length_m } => {
+                    positive(k, "length_m", length_m)?;
+                    b.push(Segment::Line(LineSegment {
+                        start_m: b.end_m,
+                        direction: b.heading,
+                        length_m,
+                    }));
+                }
                 SegmentShape::Line { length_m } => {
                     positive(k, "length_m", length_m)?;
                     b.push(Segment::Line(LineSegment {
@@ -569,6 +609,35 @@ mod tests {
             assert!(dp <= 1e-9, "position jump {dp} at join {i}");
             assert!(dt <= 1e-9, "tangent jump {dt} at join {i}");
         }
+    }
+
+    /// The test-only `probe` kind is read by the description's parser (the serde derive that
+    /// the route table reads through) and built, with no arm for it outside this file: a
+    /// match over kinds anywhere else in the crate would not build.
+    #[cfg(feature = "serde")]
+    #[test]
+    fn a_new_kind_is_read_and_built_from_its_arms_alone() {
+        let read: Vec<SegmentShape> = serde_json::from_str(
+            r#"[{"kind": "line", "length_m": 2.0},
+                {"kind": "probe", "length_m": 3.5},
+                {"kind": "arc", "radius_m": 4.0, "angle_deg": 90.0}]"#,
+        )
+        .unwrap();
+        assert_eq!(read[1], SegmentShape::Probe { length_m: 3.5 });
+        assert_eq!(read[1].kind_name(), "probe");
+        assert_eq!(read[1].lengths_m(), vec![("length_m", 3.5)]);
+        let route = RouteDescription {
+            start_m: DVec2::ZERO,
+            heading_deg: 0.0,
+            segments: read,
+        }
+        .build()
+        .unwrap();
+        assert_eq!(route.segments().len(), 3);
+        assert!((route.segment_start_m(2) - route.segment_start_m(1) - 3.5).abs() < 1e-12);
+        assert_smooth(&route);
+        let e = serde_json::from_str::<SegmentShape>(r#"{"kind": "probe", "length_m": "far"}"#);
+        assert!(e.is_err());
     }
 
     #[test]
