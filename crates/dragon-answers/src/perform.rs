@@ -43,6 +43,7 @@ pub fn perform_problem(e: PerformError) -> Problem {
             format!("the dragon cannot stand on this route: {p}"),
         ),
         PerformError::Contact(c) => Problem::failure(c.to_string()),
+        stopped @ PerformError::Stopped(_) => Problem::failure(stopped.to_string()),
     }
 }
 

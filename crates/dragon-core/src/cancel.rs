@@ -3,20 +3,26 @@
 //! the shortest-turn scan, the stages of a performance) ask it whether to go on. A stopped
 //! search returns an error, never a partial answer.
 //!
-//! The token is `Copy` and costs one clock read per check. [`Cancel::default`] never
-//! cancels, so every existing caller behaves as before. A caller that cannot reach the
+//! A token may also carry a [`Stop`]: a flag its owner raises when nobody wants the answer
+//! any more (a server's client went away), or simply by dropping it.
+//!
+//! The token is `Copy` and costs one clock read (and one atomic load with a stop) per check.
+//! [`Cancel::default`] never cancels, so every existing caller behaves as before. A caller that cannot reach the
 //! options of a search deep inside another function (a server answering a question, a sweep
 //! giving each point a time budget) installs a token for the current thread with
 //! [`Cancel::run`]; [`ContactOptions::default`](crate::ContactOptions) and the scans pick it
 //! up from there with [`Cancel::current`].
 
 use std::cell::Cell;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
-/// Whether a search should stop: a deadline, or none.
+/// Whether a search should stop: a deadline, a [`Stop`] raised, or neither.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Cancel {
     deadline: Option<Instant>,
+    /// The stop's slot and the generation it was claimed at.
+    stop: Option<(usize, u64)>,
 }
 
 /// A search stopped by its [`Cancel`] token.
@@ -25,24 +31,76 @@ pub struct Cancelled;
 
 impl std::fmt::Display for Cancelled {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("the search was stopped at its deadline")
+        f.write_str("the search was stopped: its deadline passed or its answer is no longer wanted")
     }
 }
 
 impl std::error::Error for Cancelled {}
 
 thread_local! {
-    static CURRENT: Cell<Cancel> = const { Cell::new(Cancel { deadline: None }) };
+    static CURRENT: Cell<Cancel> = const { Cell::new(Cancel::NEVER) };
+}
+
+/// How many stops may be held at once; past that, [`Stop::new`] gives none and a token keeps
+/// its deadline only.
+pub const STOPS: usize = 256;
+
+/// Each slot's generation: a token of generation g in slot k is stopped once slot k's
+/// generation is no longer g. Raising a stop and dropping it both move the generation on, so
+/// a token outliving its stop stops too, and a slot claimed again never stops old tokens'
+/// searches by accident or lets them run on.
+static GENERATIONS: [AtomicU64; STOPS] = [const { AtomicU64::new(0) }; STOPS];
+static CLAIMED: [AtomicBool; STOPS] = [const { AtomicBool::new(false) }; STOPS];
+
+/// A flag that stops every search whose token carries it ([`Cancel::with_stop`]): raised by
+/// [`Stop::raise`], or when the stop is dropped. A server holds one for each answer it
+/// computes while a client waits, so an answer nobody waits for any more stops computing.
+#[derive(Debug)]
+pub struct Stop {
+    slot: usize,
+    generation: u64,
+}
+
+impl Stop {
+    /// A stop of its own, or `None` when [`STOPS`] are held already.
+    pub fn new() -> Option<Self> {
+        (0..STOPS).find_map(|slot| {
+            CLAIMED[slot]
+                .compare_exchange(false, true, Ordering::AcqRel, Ordering::Relaxed)
+                .ok()
+                .map(|_| Self {
+                    slot,
+                    generation: GENERATIONS[slot].load(Ordering::Acquire),
+                })
+        })
+    }
+
+    /// Stop the searches now.
+    pub fn raise(&self) {
+        GENERATIONS[self.slot].fetch_add(1, Ordering::AcqRel);
+    }
+}
+
+impl Drop for Stop {
+    fn drop(&mut self) {
+        // Move the generation on before the slot is free, so no new claim sees the old one.
+        GENERATIONS[self.slot].fetch_add(1, Ordering::AcqRel);
+        CLAIMED[self.slot].store(false, Ordering::Release);
+    }
 }
 
 impl Cancel {
     /// A token that never cancels (the same as `Default`).
-    pub const NEVER: Self = Self { deadline: None };
+    pub const NEVER: Self = Self {
+        deadline: None,
+        stop: None,
+    };
 
     /// A token that cancels from `deadline` on.
     pub fn at(deadline: Instant) -> Self {
         Self {
             deadline: Some(deadline),
+            stop: None,
         }
     }
 
@@ -51,6 +109,15 @@ impl Cancel {
     pub fn after(budget: Duration) -> Self {
         Self {
             deadline: Instant::now().checked_add(budget),
+            stop: None,
+        }
+    }
+
+    /// The same token, which also cancels once `stop` is raised or dropped.
+    pub fn with_stop(self, stop: &Stop) -> Self {
+        Self {
+            stop: Some((stop.slot, stop.generation)),
+            ..self
         }
     }
 
@@ -59,12 +126,18 @@ impl Cancel {
         self.deadline
     }
 
-    /// Whether the deadline has passed.
-    pub fn is_cancelled(&self) -> bool {
-        self.deadline.is_some_and(|d| Instant::now() >= d)
+    /// Whether the token's stop was raised or dropped.
+    pub fn is_stopped(&self) -> bool {
+        self.stop
+            .is_some_and(|(slot, g)| GENERATIONS[slot].load(Ordering::Acquire) != g)
     }
 
-    /// `Err(Cancelled)` once the deadline has passed.
+    /// Whether the deadline has passed or the stop was raised.
+    pub fn is_cancelled(&self) -> bool {
+        self.is_stopped() || self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+
+    /// `Err(Cancelled)` once the deadline has passed or the stop was raised.
     pub fn check(&self) -> Result<(), Cancelled> {
         if self.is_cancelled() {
             Err(Cancelled)
@@ -101,6 +174,29 @@ mod tests {
         assert!(!Cancel::default().is_cancelled());
         assert!(!Cancel::after(Duration::MAX).is_cancelled());
         assert_eq!(Cancel::at(Instant::now()).check(), Err(Cancelled));
+    }
+
+    #[test]
+    fn a_stop_cancels_its_tokens_when_raised_or_dropped_and_no_others() {
+        let stop = Stop::new().unwrap();
+        let token = Cancel::NEVER.with_stop(&stop);
+        let other = Stop::new().unwrap();
+        let bystander = Cancel::after(Duration::MAX).with_stop(&other);
+        assert!(!token.is_cancelled() && !bystander.is_cancelled());
+        stop.raise();
+        assert_eq!(token.check(), Err(Cancelled));
+        assert!(!bystander.is_cancelled());
+        let dropped = Cancel::NEVER.with_stop(&other);
+        drop(other);
+        assert!(dropped.is_cancelled() && bystander.is_cancelled());
+        // A slot claimed again does not revive the tokens of its last owner.
+        let again: Vec<Stop> = (0..4).filter_map(|_| Stop::new()).collect();
+        assert!(dropped.is_cancelled());
+        assert!(
+            again
+                .iter()
+                .all(|s| !Cancel::NEVER.with_stop(s).is_cancelled())
+        );
     }
 
     #[test]

@@ -74,7 +74,7 @@ pub mod solve;
 #[cfg(test)]
 pub(crate) mod testutil;
 
-pub use cancel::{Cancel, Cancelled};
+pub use cancel::{Cancel, Cancelled, Stop};
 pub use chain::{
     CurvatureOverride, Dragon, DragonError, Formation, Handle, JUMP_GRIP, JUMP_MARGIN_M,
     JUMP_SCAN_STEP_M, Jump, Motion, PlaceError, RatioPeak, RatioScan, StateTable, first_jump_on,

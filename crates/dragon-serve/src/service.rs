@@ -13,7 +13,7 @@ use axum::extract::{Request, State};
 use axum::http::{HeaderValue, Method, StatusCode, header};
 use axum::middleware::{self, Next};
 use axum::response::Response;
-use dragon_core::Cancel;
+use dragon_core::{Cancel, Stop};
 use tower_http::limit::RequestBodyLimitLayer;
 use tower_http::timeout::RequestBodyTimeoutLayer;
 
@@ -281,20 +281,29 @@ async fn slow(
         c = s.slow.start(&admitted) => c,
         () = until(deadline) => return Err(late()),
     };
-    let cancel = deadline.map_or(Cancel::NEVER, Cancel::at);
+    // The stop is dropped with this future: when the client goes away (the page asks again
+    // after an edit and aborts the request before), the computation stops at its next check
+    // and frees its slot, where it would have run to its deadline for nobody.
+    let stop = Stop::new();
+    let mut cancel = deadline.map_or(Cancel::NEVER, Cancel::at);
+    if let Some(stop) = &stop {
+        cancel = cancel.with_stop(stop);
+    }
     let shared = Arc::clone(s);
     let task = tokio::task::spawn_blocking(move || {
         let _slot = (admitted, computing);
         shared.computed.fetch_add(1, Ordering::Relaxed);
         cancel.run(|| shared.api.answer(endpoint, &request))
     });
-    tokio::select! {
+    let answer = tokio::select! {
         r = task => match r.map_err(|e| failed(endpoint, e))? {
             Err(_) if cancel.is_cancelled() => Err(late()),
             r => r,
         },
         () = until(deadline) => Err(late()),
-    }
+    };
+    drop(stop);
+    answer
 }
 
 /// The HTTP response of a reply or an error, with the headers every reply carries.

@@ -248,6 +248,47 @@ fn an_answer_past_its_deadline_is_stopped_and_refused_while_others_are_answered(
 }
 
 #[test]
+fn an_answer_whose_client_went_away_stops_and_frees_its_slot() {
+    // One slow slot and a deadline far away: only the client's leaving can free the slot
+    // before the performance of 1,000 benches is done (well over 10 s in the test build).
+    let running = serve(Limits {
+        slow_at_once: 1,
+        slow_queue: 4,
+        slow_deadline: Duration::from_secs(600),
+        ..Limits::default()
+    });
+    let a = running.local_addr();
+    let body = json!({ "config": { "dragon": { "benches": 1000 } } }).to_string();
+    let mut gone = TcpStream::connect(a).unwrap();
+    gone.write_all(&post_raw(&a.to_string(), "/api/perform", &body))
+        .unwrap();
+    let started = Instant::now();
+    while running.slow_computations() == 0 {
+        assert!(
+            started.elapsed() < 10 * SECOND,
+            "the performance never started"
+        );
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    std::thread::sleep(Duration::from_millis(300));
+    drop(gone);
+    let started = Instant::now();
+    let r = Client::new(a)
+        .post_json(
+            "/api/collide",
+            &json!({ "config": { "dragon": { "benches": 50 } } }),
+        )
+        .unwrap();
+    assert_eq!(r.status, 200, "{}", String::from_utf8_lossy(&r.body));
+    println!(
+        "the next question, on the one slow slot, answered after {:?}",
+        started.elapsed()
+    );
+    assert!(started.elapsed() < 5 * SECOND, "{:?}", started.elapsed());
+    assert_eq!(running.slow_computations(), 2);
+}
+
+#[test]
 fn duplicate_keys_are_refused_naming_the_key() {
     let running = serve(Limits::default());
     let a = running.local_addr();

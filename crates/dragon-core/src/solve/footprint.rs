@@ -27,8 +27,10 @@
 
 use glam::DVec2;
 
+use crate::cancel::Cancel;
 use crate::chain::{Formation, Motion, PlaceError};
 use crate::contact::{BenchMotion, ContactOptions};
+use crate::solve::perform::PerformError;
 
 /// Head travel between the first formations of the footprint search, in metres.
 pub const FOOTPRINT_STEP_M: f64 = 0.1;
@@ -41,6 +43,9 @@ pub const MIN_WIDTH_M: f64 = 1e-9;
 
 /// Formations one side's search may place beyond the first ones.
 pub const MAX_FORMATIONS: usize = 200_000;
+
+/// Formations placed between two questions to the thread's [`Cancel`] token.
+pub const CHECK_EVERY: usize = 64;
 
 /// The box every bench outline stays inside, in metres.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -242,8 +247,19 @@ impl Best {
 
 /// The box of every bench outline with the head between route σ `s0` and `s1`, each side
 /// exact to [`FOOTPRINT_TOL_M`] (see the module doc).
-pub fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<FootprintFound, PlaceError> {
+///
+/// The search asks the thread's [`Cancel`] token every [`CHECK_EVERY`] formations and stops
+/// with [`PerformError::Stopped`] once it says so.
+pub fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<FootprintFound, PerformError> {
     let safety = ContactOptions::default().safety;
+    let cancel = Cancel::current();
+    let ask = |placed: usize| {
+        if placed % CHECK_EVERY == 0 {
+            cancel.check().map_err(PerformError::Stopped)
+        } else {
+            Ok(())
+        }
+    };
     let n = ((s1 - s0) / FOOTPRINT_STEP_M).ceil().max(1.0) as usize;
     let step = (s1 - s0) / n as f64;
     let sigma = |k: usize| if k == n { s1 } else { s0 + step * k as f64 };
@@ -251,6 +267,7 @@ pub fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<FootprintFound, Pl
     let mut f = Formation::new(&motion.dragon);
     let mut coarse = Vec::with_capacity(n + 1);
     for k in 0..=n {
+        ask(k)?;
         f.place(&motion.route, &motion.dragon, sigma(k))?;
         let mut s = [(0.0, 0.0); 4];
         summarise(&f, motion, &mut s);
@@ -301,6 +318,7 @@ pub fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<FootprintFound, Pl
                 }
                 let m = probe(&mut f, motion, side, 0.5 * (a.sigma_m + b.sigma_m))?;
                 formations += 1;
+                ask(formations)?;
                 best.offer(&m);
                 // The half with the larger end value is searched first (pushed last).
                 let left_first = a.best().0 > b.best().0;

@@ -50,6 +50,8 @@ pub enum PerformError {
     Place(PlaceError),
     /// The contact search gave up.
     Contact(ContactError),
+    /// A later stage was stopped by its [`Cancel`](crate::Cancel) token.
+    Stopped(crate::Cancelled),
 }
 
 impl std::fmt::Display for PerformError {
@@ -58,6 +60,7 @@ impl std::fmt::Display for PerformError {
             Self::Span(why) => f.write_str(why),
             Self::Place(e) => e.fmt(f),
             Self::Contact(e) => e.fmt(f),
+            Self::Stopped(e) => write!(f, "the footprint search was stopped: {e}"),
         }
     }
 }
