@@ -254,7 +254,7 @@ pub fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<FootprintFound, Pe
     let safety = ContactOptions::default().safety;
     let cancel = Cancel::current();
     let ask = |placed: usize| {
-        if placed % CHECK_EVERY == 0 {
+        if placed.is_multiple_of(CHECK_EVERY) {
             cancel.check().map_err(PerformError::Stopped)
         } else {
             Ok(())
