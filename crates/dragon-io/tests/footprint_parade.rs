@@ -1,6 +1,7 @@
-//! The footprint of `routes/parade.toml` is the true box of every bench outline: each side
-//! agrees to 1e-6 m with a brute force over the span (every corner every 0.001 s, then the
-//! best of them refined by golden section), and the corner and moment it names attain it.
+//! The footprint of a performance is the true box of every bench outline: each side
+//! agrees to 1e-6 m with a brute force over the span (every corner every few milliseconds, then the
+//! highest of them refined by golden section), and the corner and moment it names attain it,
+//! on the parade, the figure-eight and the contest route.
 
 use std::path::Path;
 
@@ -9,11 +10,10 @@ use dragon_core::roots::golden_max;
 use dragon_core::solve::footprint::{Side, footprint};
 use dragon_io::Config;
 
-#[test]
-fn parade_footprint_agrees_with_a_dense_brute_force_to_a_micrometre() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../routes/parade.toml");
-    let config = Config::load(&path).expect("routes/parade.toml loads");
-    let p = config.performance().expect("the parade performs");
+/// The footprint of `config`'s performance against a brute force: every corner every `dt`
+/// seconds, then the eight highest local maxima of each side refined by golden section.
+fn agrees_with_a_dense_brute_force(config: &Config, dt: f64) {
+    let p = config.performance().expect("the route performs");
     let motion = p.motion();
     let (t0, t1) = p.span_s().unwrap();
     let (s0, s1) = (motion.head_sigma_m(t0), motion.head_sigma_m(t1));
@@ -37,23 +37,28 @@ fn parade_footprint_agrees_with_a_dense_brute_force_to_a_micrometre() {
         }
         best
     };
-    let dt = 0.001;
     let steps = ((t1 - t0) / dt).ceil() as usize;
-    let mut brute = [(f64::NEG_INFINITY, 0.0); 4];
-    for k in 0..=steps {
-        let t = (t0 + k as f64 * dt).min(t1);
-        for (slot, side) in brute.iter_mut().zip(Side::ALL) {
-            let v = extreme_at(side, t).0;
-            if v > slot.0 {
-                *slot = (v, t);
-            }
+    let times: Vec<f64> = (0..=steps).map(|k| (t0 + k as f64 * dt).min(t1)).collect();
+    let mut samples = [const { Vec::new() }; 4];
+    for &t in &times {
+        for (values, side) in samples.iter_mut().zip(Side::ALL) {
+            values.push(extreme_at(side, t).0);
         }
     }
     for (i, side) in Side::ALL.into_iter().enumerate() {
-        let (_, t) = brute[i];
-        let (lo, hi) = ((t - dt).max(t0), (t + dt).min(t1));
-        let (_, refined) = golden_max(|t| extreme_at(side, t).0, lo, hi, 1e-10);
-        let brute_value = refined.max(brute[i].0);
+        let v = &samples[i];
+        let mut peaks: Vec<usize> = (0..v.len())
+            .filter(|&k| (k == 0 || v[k] >= v[k - 1]) && (k + 1 == v.len() || v[k] >= v[k + 1]))
+            .collect();
+        peaks.sort_by(|&a, &b| v[b].total_cmp(&v[a]));
+        let (mut brute_value, mut t) = (f64::NEG_INFINITY, t0);
+        for &k in peaks.iter().take(8) {
+            let (lo, hi) = ((times[k] - dt).max(t0), (times[k] + dt).min(t1));
+            let (at, refined) = golden_max(|t| extreme_at(side, t).0, lo, hi, 1e-10);
+            if refined.max(v[k]) > brute_value {
+                (brute_value, t) = (refined.max(v[k]), at);
+            }
+        }
         let s = found.sides[i];
         let sign = side.direction().x + side.direction().y;
         let value = sign * s.value_m;
@@ -79,4 +84,26 @@ fn parade_footprint_agrees_with_a_dense_brute_force_to_a_micrometre() {
     for (i, s) in found.sides.iter().enumerate() {
         assert_eq!(box_sides[i], s.value_m, "{:?}", s.side);
     }
+}
+
+#[test]
+fn parade_footprint_agrees_with_a_dense_brute_force_to_a_micrometre() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../routes/parade.toml");
+    let config = Config::load(&path).expect("routes/parade.toml loads");
+    agrees_with_a_dense_brute_force(&config, 0.001);
+}
+
+/// Arcs joined to lines, each join a jump in every corner's curvature behind the handle
+/// crossing it.
+#[test]
+fn figure_eight_footprint_agrees_with_a_dense_brute_force_to_a_micrometre() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../routes/figure-eight.toml");
+    let config = Config::load(&path).expect("routes/figure-eight.toml loads");
+    agrees_with_a_dense_brute_force(&config, 0.002);
+}
+
+/// The contest route: spirals in and out, the S-turn's two arcs, 224 handles.
+#[test]
+fn contest_footprint_agrees_with_a_dense_brute_force_to_a_micrometre() {
+    agrees_with_a_dense_brute_force(&Config::default(), 0.01);
 }

@@ -119,11 +119,9 @@ impl TurnSense {
 }
 
 /// The radius ratio of an S-turn that does not give one, the contest's.
-pub const DEFAULT_S_TURN_RATIO: f64 = 2.0;
-
 #[cfg(feature = "serde")]
 fn default_s_turn_ratio() -> f64 {
-    DEFAULT_S_TURN_RATIO
+    2.0
 }
 
 impl SegmentShape {

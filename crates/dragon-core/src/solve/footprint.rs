@@ -13,6 +13,20 @@
 //! the coarse intervals are short ([`FOOTPRINT_STEP_M`] of head travel) against the route's
 //! segments.
 //!
+//! That bound exceeds the true largest value by about κLw/2 near a smooth extreme, so it
+//! alone would split intervals down to micrometres there. The refinement also takes a second
+//! order bound. Each corner c of bench k is P_f + α b + β b⊥, with b = P_f − P_r the bench's
+//! handle vector (of fixed length) and α, β fixed, so its first two derivatives per metre of
+//! head travel follow exactly from the handles': P′ = rτ and P″ = r′τ + r²κn, with the
+//! ratios' exact slopes r′ ([`ratio_slopes`]). With each corner's value v and slope v′ at
+//! both ends, and its curvature v″ within κ times the larger of the ends', v stays below both
+//! parabolas v(a) + v′(a)(σ − a) + M(σ − a)²/2 and v(b) + v′(b)(σ − b) + M(σ − b)²/2; they
+//! cross once, and the larger of the ends and the crossing bounds v. Its excess falls as w²,
+//! so an interval near the extreme closes at a few centimetres. A join crossed by any handle
+//! up to a bench's rear makes that bench's v″ jump, and the ends see at most the two pieces
+//! either side of one jump: the second order bound is used only where at most one join is
+//! crossed, and the first order one elsewhere.
+//!
 //! The search is branch and bound. Formations every [`FOOTPRINT_STEP_M`] give a first best
 //! value B and, per interval, a bound from the largest corner value and rate at its ends.
 //! Intervals whose bound is within [`FOOTPRINT_TOL_M`] of B are done; the others are split at
@@ -28,7 +42,8 @@
 use glam::DVec2;
 
 use crate::cancel::Cancel;
-use crate::chain::{Formation, Motion, PlaceError};
+
+use crate::chain::{Formation, Motion, PlaceError, ratio_slopes};
 use crate::contact::{BenchMotion, ContactOptions};
 use crate::solve::perform::PerformError;
 
@@ -131,13 +146,23 @@ pub struct FootprintFound {
     pub sides: [FootprintSide; 4],
 }
 
-/// Per bench at one head position, for one side: the largest corner value, which corner, and
-/// the bench's directional rate.
+/// Per bench at one head position, for one side: the largest corner value, which corner, the
+/// bench's directional rate, and every corner's value with its first two derivatives.
 #[derive(Clone, Copy, Debug)]
 struct BenchSide {
     value_m: f64,
     corner: usize,
     rate: f64,
+    corners: [Jet; 4],
+}
+
+/// A corner's coordinate along the side's direction and its first two derivatives per metre
+/// of head travel.
+#[derive(Clone, Copy, Debug, Default)]
+struct Jet {
+    value_m: f64,
+    slope: f64,
+    curvature_per_m: f64,
 }
 
 /// One formation seen along one side.
@@ -145,6 +170,8 @@ struct BenchSide {
 struct Probe {
     sigma_m: f64,
     benches: Vec<BenchSide>,
+    /// Each handle's route segment.
+    segments: Vec<usize>,
 }
 
 impl Probe {
@@ -182,44 +209,128 @@ fn summarise(f: &Formation, motion: &Motion, out: &mut [(f64, f64); 4]) {
     }
 }
 
+/// Reusable storage of [`probe`].
+#[derive(Default)]
+struct Scratch {
+    slopes: Vec<f64>,
+    accelerations: Vec<DVec2>,
+}
+
 fn probe(
     f: &mut Formation,
+    scratch: &mut Scratch,
     motion: &Motion,
     side: Side,
     sigma_m: f64,
 ) -> Result<Probe, PlaceError> {
     let dragon = &motion.dragon;
-    f.place(&motion.route, dragon, sigma_m)?;
+    let route = &motion.route;
+    f.place(route, dragon, sigma_m)?;
     let h = f.handles();
+    // Each handle's acceleration per metre of head travel squared: P″ = r′τ + r²κn, with
+    // the exact slopes r′ of the ratios.
+    scratch.slopes.resize(h.len(), 0.0);
+    ratio_slopes(route, h, None, &mut scratch.slopes);
+    scratch.accelerations.clear();
+    scratch
+        .accelerations
+        .extend(h.iter().zip(&scratch.slopes).map(|(handle, &slope)| {
+            let kappa = route.curvature_per_m(handle.at);
+            handle.tangent * slope
+                + handle.tangent.perp() * (handle.speed_ratio * handle.speed_ratio * kappa)
+        }));
     let d = side.direction();
     let benches = (0..dragon.benches())
         .map(|bench| {
+            let (front, rear) = (&h[bench], &h[bench + 1]);
             let outline = f.outline(dragon, bench);
-            let m = BenchMotion::of(&h[bench], &h[bench + 1], &outline, 1.0);
-            let (corner, value_m) = outline
-                .corners()
+            let m = BenchMotion::of(front, rear, &outline, 1.0);
+            // A corner is P_f + α·b + β·b⊥ with b = P_f − P_r of fixed length, α and β
+            // fixed: its derivatives follow from the handles' alone.
+            let b = front.position - rear.position;
+            let b1 = front.tangent * front.speed_ratio - rear.tangent * rear.speed_ratio;
+            let f2 = scratch.accelerations[bench];
+            let b2 = f2 - scratch.accelerations[bench + 1];
+            let f1 = front.tangent * front.speed_ratio;
+            let bb = b.length_squared();
+            let corners = outline.corners().map(|c| {
+                let rel = c - front.position;
+                let (alpha, beta) = (rel.dot(b) / bb, rel.dot(b.perp()) / bb);
+                Jet {
+                    value_m: d.dot(c),
+                    slope: d.dot(f1 + alpha * b1 + beta * b1.perp()),
+                    curvature_per_m: d.dot(f2 + alpha * b2 + beta * b2.perp()),
+                }
+            });
+            let (corner, value_m) = corners
                 .iter()
-                .map(|c| d.dot(*c))
+                .map(|j| j.value_m)
                 .enumerate()
                 .fold((0, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
             BenchSide {
                 value_m,
                 corner,
                 rate: d.dot(m.velocity).abs() + m.omega_rad_s.abs() * m.reach_m,
+                corners,
             }
         })
         .collect();
-    Ok(Probe { sigma_m, benches })
+    Ok(Probe {
+        sigma_m,
+        benches,
+        segments: h.iter().map(|handle| handle.at.segment).collect(),
+    })
 }
 
 /// The bound of [`footprint`]'s module doc on an interval: no corner's value exceeds it.
+///
+/// Per bench it is the smaller of two. The first order one holds wherever the rates are
+/// continuous. The second order one takes each corner's value and slope at both ends and a
+/// curvature no larger than κ times the larger of its ends'; it is used only where the
+/// handles up to the bench's rear cross at most one join between the ends, since every
+/// join a handle crosses makes the curvature of every corner behind it jump, and the two
+/// ends see no more than the pieces either side of one jump.
 fn interval_bound(a: &Probe, b: &Probe, safety: f64) -> f64 {
     let w = b.sigma_m - a.sigma_m;
-    a.benches
-        .iter()
-        .zip(&b.benches)
-        .map(|(p, q)| 0.5 * (p.value_m + q.value_m + safety * p.rate.max(q.rate) * w))
-        .fold(f64::NEG_INFINITY, f64::max)
+    let mut crossed = a.segments[0].abs_diff(b.segments[0]);
+    let mut bound = f64::NEG_INFINITY;
+    for (k, (p, q)) in a.benches.iter().zip(&b.benches).enumerate() {
+        crossed += a.segments[k + 1].abs_diff(b.segments[k + 1]);
+        let first = 0.5 * (p.value_m + q.value_m + safety * p.rate.max(q.rate) * w);
+        let bench = if crossed <= 1 && first > bound {
+            let second = p
+                .corners
+                .iter()
+                .zip(&q.corners)
+                .map(|(ja, jb)| second_order_bound(ja, jb, w, safety))
+                .fold(f64::NEG_INFINITY, f64::max);
+            first.min(second)
+        } else {
+            first
+        };
+        bound = bound.max(bench);
+    }
+    bound
+}
+
+/// The largest value of a coordinate on an interval of width `w` with these ends, if its
+/// curvature stays within `safety` times the larger of the ends': below both parabolas
+/// through the ends with their slopes, which cross once.
+fn second_order_bound(a: &Jet, b: &Jet, w: f64, safety: f64) -> f64 {
+    let m = safety * a.curvature_per_m.abs().max(b.curvature_per_m.abs());
+    let ends = a.value_m.max(b.value_m);
+    // q_a(t) − q_b(t) = c0 + c1·t, t from the start.
+    let c0 = a.value_m - b.value_m + b.slope * w - 0.5 * m * w * w;
+    let c1 = a.slope - b.slope + m * w;
+    if !(c1.is_finite() && c0.is_finite()) || c1 == 0.0 {
+        return if c0.is_finite() { ends } else { f64::INFINITY };
+    }
+    let t = -c0 / c1;
+    if t > 0.0 && t < w {
+        ends.max(a.value_m + a.slope * t + 0.5 * m * t * t)
+    } else {
+        ends
+    }
 }
 
 /// The best attained so far on one side.
@@ -273,6 +384,7 @@ pub fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<FootprintFound, Pe
         summarise(&f, motion, &mut s);
         coarse.push(s);
     }
+    let mut scratch = Scratch::default();
     let mut sides = [None; 4];
     for (i, side) in Side::ALL.into_iter().enumerate() {
         let value = |k: usize| coarse[k][i].0;
@@ -280,7 +392,7 @@ pub fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<FootprintFound, Pe
             .max_by(|&a, &b| value(a).total_cmp(&value(b)))
             .unwrap_or(0);
         let mut best = {
-            let p = probe(&mut f, motion, side, sigma(first))?;
+            let p = probe(&mut f, &mut scratch, motion, side, sigma(first))?;
             let (value_m, bench, corner) = p.best();
             Best {
                 value_m,
@@ -302,8 +414,8 @@ pub fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<FootprintFound, Pe
         let mut formations = 0;
         let mut capped_m = 0.0_f64;
         for k in open {
-            let a = probe(&mut f, motion, side, sigma(k))?;
-            let b = probe(&mut f, motion, side, sigma(k + 1))?;
+            let a = probe(&mut f, &mut scratch, motion, side, sigma(k))?;
+            let b = probe(&mut f, &mut scratch, motion, side, sigma(k + 1))?;
             best.offer(&a);
             best.offer(&b);
             let mut stack = vec![(a, b)];
@@ -316,7 +428,13 @@ pub fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<FootprintFound, Pe
                     capped_m = capped_m.max(bound - best.value_m);
                     continue;
                 }
-                let m = probe(&mut f, motion, side, 0.5 * (a.sigma_m + b.sigma_m))?;
+                let m = probe(
+                    &mut f,
+                    &mut scratch,
+                    motion,
+                    side,
+                    0.5 * (a.sigma_m + b.sigma_m),
+                )?;
                 formations += 1;
                 ask(formations)?;
                 best.offer(&m);
