@@ -5,7 +5,7 @@
 use dragon_core::Formation;
 use dragon_core::ratio_slopes;
 use dragon_core::solve::perform::Performance;
-use dragon_core::solve::tempo::{TempoLimits, TempoPlan, plan_tempo};
+use dragon_core::solve::tempo::{STATION_STEP_M, TempoLimits, TempoPlan, plan_tempo};
 use dragon_io::config::Config;
 
 fn contest() -> Performance {
@@ -201,15 +201,15 @@ fn straight_line_gives_the_trapezoidal_profile() {
 fn planned_time_converges_as_the_grid_is_refined() {
     let p = contest();
     let time = |step: f64| plan(&p, TempoLimits::default(), step).time_s;
-    let (t08, t04, t02) = (time(0.08), time(0.04), time(0.02));
-    let t01 = time(0.01);
+    let h = STATION_STEP_M;
+    let (t1, t2, t4) = (time(h), time(h / 2.0), time(h / 4.0));
+    let (d12, d24) = ((t1 - t2).abs() / t2, (t2 - t4).abs() / t4);
     eprintln!(
-        "planned time: {t08} s (0.08 m), {t04} s (0.04 m), {t02} s (0.02 m), {t01} s (0.01 m)"
+        "planned time: {t1} s ({h} m), {t2} s ({} m), {t4} s ({} m); relative changes {d12:e}, {d24:e}",
+        h / 2.0,
+        h / 4.0
     );
-    let (d1, d2, d3) = ((t08 - t04).abs(), (t04 - t02).abs(), (t02 - t01).abs());
-    assert!(
-        d2 < d1 / 2.5 && d3 < d2 / 2.5,
-        "changes {d1} s, {d2} s, {d3} s"
-    );
-    assert!(d3 / t01 < 2e-5, "default {t02} s against finer {t01} s");
+    // Stable to 1e-6 at the default grid, and still converging below it.
+    assert!(d12 < 1e-6, "default {t1} s against finer {t2} s: {d12:e}");
+    assert!(d24 < d12 / 2.5, "changes {d12:e}, then {d24:e}");
 }

@@ -372,46 +372,6 @@ pub fn plan_tempo(
     let mut intervals = build_intervals(&p.route, &p.dragon, &grid, limits)?;
     let kink_stations = intervals.iter().filter(|iv| iv.ends_at_kink).count();
 
-    // Where the plan changes what binds it inside a plain coarse interval (setting off,
-    // braking, reaching the envelope), cut that interval to the fine step; at a start or a
-    // stop at rest, also grade the cuts geometrically towards the resting end, so that a
-    // short burst of acceleration is resolved however short it is.
-    {
-        let first = passes(&intervals, limits);
-        let n = intervals.len();
-        let fine: Vec<f64> = (1..COARSE_FACTOR)
-            .map(|j| j as f64 / COARSE_FACTOR as f64)
-            .collect();
-        let graded = |towards_start: bool| -> Vec<f64> {
-            let mut cuts: Vec<f64> = (1..40).map(|j| 0.5f64.powi(j)).collect();
-            cuts.extend(fine.iter().copied());
-            if !towards_start {
-                cuts = cuts.iter().map(|c| 1.0 - c).collect();
-            }
-            cuts.sort_by(f64::total_cmp);
-            cuts.dedup();
-            cuts.retain(|&c| c > 0.0 && c < 1.0);
-            cuts
-        };
-        let which: Vec<(usize, Vec<f64>)> = (0..n)
-            .filter(|&k| intervals[k].refinable)
-            .filter_map(|k| {
-                let name = |b: Binding| b.limit_name();
-                if limits.from_rest && k == 0 {
-                    Some((k, graded(true)))
-                } else if limits.from_rest && k == n - 1 {
-                    Some((k, graded(false)))
-                } else if name(first.binding[k]) != name(first.binding[k + 1]) {
-                    Some((k, fine.clone()))
-                } else {
-                    None
-                }
-            })
-            .collect();
-        if !which.is_empty() {
-            intervals = split_intervals(&p.route, &p.dragon, intervals, &which, limits)?;
-        }
-    }
     let envelope_time_s = intervals.iter().map(Interval::envelope_time_s).sum();
     let mut refinements = 0;
     // What the acceleration check keeps of each interval it placed formations for.
@@ -420,6 +380,16 @@ pub fn plan_tempo(
         let plan = passes(&intervals, limits);
         if refinements >= MAX_REFINEMENTS {
             break plan;
+        }
+        // Where the plan changes what binds it inside a plain coarse interval (setting off,
+        // braking, reaching or leaving the envelope), cut that interval to the fine step; at
+        // a start or a stop at rest, also grade the cuts geometrically towards the resting
+        // end, so that a short burst of acceleration is resolved however short it is.
+        let which = transitions(&intervals, &plan, limits);
+        if !which.is_empty() {
+            intervals = split_intervals(&p.route, &p.dragon, intervals, &which, limits)?;
+            checks = checks_after_split(checks, &which);
+            continue;
         }
         // The speed check needs no formation: settle it before checking accelerations, so
         // that the expensive check sees a plan that only it will still move.
@@ -431,19 +401,36 @@ pub fn plan_tempo(
                     .map(|&(k, n)| (k, (1..n).map(|j| j as f64 / n as f64).collect()))
                     .collect();
                 intervals = split_intervals(&p.route, &p.dragon, intervals, &which, limits)?;
-                // The pieces need checks of their own; every other interval keeps its own.
-                let mut kept = Vec::with_capacity(intervals.len());
-                let mut cut = split.iter().peekable();
-                for (k, check) in checks.into_iter().enumerate() {
-                    if let Some(&&(_, n)) = cut.peek().filter(|(j, _)| *j == k) {
-                        cut.next();
-                        kept.extend((0..n).map(|_| None));
-                    } else {
-                        kept.push(check);
-                    }
-                }
-                checks = kept;
+                checks = checks_after_split(checks, &which);
             }
+            refinements += 1;
+            continue;
+        }
+        // Where the acceleration limit binds, the plan's quadratic x loses O(Δ²) against
+        // the curved exact schedule: cut those intervals, from the formations the check
+        // would place anyway, before checking them.
+        let accel = limits.max_handle_accel_m_s2;
+        let fresh: Vec<usize> = if accel.is_finite() {
+            let near = accel_candidates(&intervals, &plan, accel);
+            // With their neighbours: between a braking arc and an accelerating one the
+            // plan switches inside an interval that may be clear of the limit at both ends.
+            let last = intervals.len() - 1;
+            let mut near: Vec<usize> = near
+                .iter()
+                .flat_map(|&k| [k.saturating_sub(1), k, (k + 1).min(last)])
+                .collect();
+            near.sort_unstable();
+            near.dedup();
+            near.into_iter()
+                .filter(|&k| !intervals[k].piece && checks[k].is_none())
+                .collect()
+        } else {
+            Vec::new()
+        };
+        if !fresh.is_empty() {
+            (intervals, checks) = subdivide_accels(
+                &p.route, &p.dragon, intervals, checks, &fresh, &plan, limits,
+            )?;
             refinements += 1;
             continue;
         }
@@ -500,6 +487,71 @@ pub fn plan_tempo(
         refinements,
         kink_stations,
     })
+}
+
+/// The plain coarse intervals to cut to the fine step under `plan`, with their cuts: the
+/// first and last of a plan from rest (graded towards the resting end), and every one whose
+/// ends differ in what binds them or in whether the plan is on the speed cap.
+fn transitions(
+    intervals: &[Interval],
+    plan: &Passes,
+    limits: &TempoLimits,
+) -> Vec<(usize, Vec<f64>)> {
+    let n = intervals.len();
+    let fine: Vec<f64> = (1..COARSE_FACTOR)
+        .map(|j| j as f64 / COARSE_FACTOR as f64)
+        .collect();
+    let graded = |towards_start: bool| -> Vec<f64> {
+        let mut cuts: Vec<f64> = (1..40).map(|j| 0.5f64.powi(j)).collect();
+        cuts.extend(fine.iter().copied());
+        if !towards_start {
+            cuts = cuts.iter().map(|c| 1.0 - c).collect();
+        }
+        cuts.sort_by(f64::total_cmp);
+        cuts.dedup();
+        cuts.retain(|&c| c > 0.0 && c < 1.0);
+        cuts
+    };
+    let on_cap = |x: f64, cap: f64, shrink: f64| x >= cap * shrink * (1.0 - 1e-9);
+    (0..n)
+        .filter(|&k| intervals[k].refinable)
+        .filter_map(|k| {
+            let iv = &intervals[k];
+            let name = |b: Binding| b.limit_name();
+            if limits.from_rest && k == 0 {
+                Some((k, graded(true)))
+            } else if limits.from_rest && k == n - 1 {
+                Some((k, graded(false)))
+            } else if name(plan.binding[k]) != name(plan.binding[k + 1])
+                || on_cap(plan.x[k], iv.cap_a, iv.shrink)
+                    != on_cap(plan.x[k + 1], iv.cap_b, iv.shrink)
+            {
+                Some((k, fine.clone()))
+            } else {
+                None
+            }
+        })
+        .collect()
+}
+
+/// The acceleration checks after the intervals in `which` were cut: none for the pieces,
+/// which need checks of their own; every other interval keeps its own.
+fn checks_after_split(
+    checks: Vec<Option<AccelCheck>>,
+    which: &[(usize, Vec<f64>)],
+) -> Vec<Option<AccelCheck>> {
+    let mut kept =
+        Vec::with_capacity(checks.len() + which.iter().map(|(_, c)| c.len()).sum::<usize>());
+    let mut cut = which.iter().peekable();
+    for (k, check) in checks.into_iter().enumerate() {
+        if let Some((_, cuts)) = cut.peek().filter(|(j, _)| *j == k) {
+            kept.extend((0..=cuts.len()).map(|_| None));
+            cut.next();
+        } else {
+            kept.push(check);
+        }
+    }
+    kept
 }
 
 /// A constraint line in the (x, α) plane: α ≤ `alpha` + `beta`·x on an upper envelope,
@@ -598,6 +650,8 @@ struct Interval {
     /// Whether it is a whole coarse interval between two plain stations, which may be cut
     /// finer where the plan changes its binding inside.
     refinable: bool,
+    /// Whether it is a piece of an interval cut by [`subdivide_accels`] (or was cut so).
+    piece: bool,
 }
 
 impl Interval {
@@ -953,6 +1007,17 @@ fn cap(ratios: &[f64], slopes: &[f64], limits: &TempoLimits) -> (f64, Binding, f
 /// The acceleration limits −A ≤ r′ᵢx + rᵢα ≤ A of every handle at one end, as envelope lines
 /// over x ∈ [0, reach].
 fn end_limits(ratios: &[f64], slopes: &[f64], accel: f64, reach: f64) -> EndLimits {
+    end_limits_among(ratios, slopes, accel, reach, None)
+}
+
+/// [`end_limits`] over the handles `among` only (all when `None`).
+fn end_limits_among(
+    ratios: &[f64],
+    slopes: &[f64],
+    accel: f64,
+    reach: f64,
+    among: Option<&[u32]>,
+) -> EndLimits {
     if !accel.is_finite() {
         return EndLimits {
             feasible_x: f64::INFINITY,
@@ -961,7 +1026,16 @@ fn end_limits(ratios: &[f64], slopes: &[f64], accel: f64, reach: f64) -> EndLimi
     }
     let mut upper = Vec::with_capacity(ratios.len());
     let mut lower = Vec::with_capacity(ratios.len());
-    for (i, (&r, &s)) in ratios.iter().zip(slopes).enumerate() {
+    let all: Vec<u32>;
+    let among = match among {
+        Some(h) => h,
+        None => {
+            all = (0..ratios.len() as u32).collect();
+            &all
+        }
+    };
+    for &i in among {
+        let (r, s) = (ratios[i as usize], slopes[i as usize]);
         if r == 0.0 {
             continue;
         }
@@ -970,12 +1044,12 @@ fn end_limits(ratios: &[f64], slopes: &[f64], accel: f64, reach: f64) -> EndLimi
             Line {
                 alpha: accel / r.abs(),
                 beta: -s / r,
-                handle: i as u32,
+                handle: i,
             },
             Line {
                 alpha: -accel / r.abs(),
                 beta: -s / r,
-                handle: i as u32,
+                handle: i,
             },
         );
         upper.push(hi);
@@ -1011,14 +1085,24 @@ fn end_limits(ratios: &[f64], slopes: &[f64], accel: f64, reach: f64) -> EndLimi
 }
 
 fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interval {
+    interval_among(a, b, limits, None)
+}
+
+/// [`interval`] with acceleration limits from the handles `among` only (all when `None`).
+fn interval_among(
+    a: &StationState,
+    b: &StationState,
+    limits: &TempoLimits,
+    among: Option<&[u32]>,
+) -> Interval {
     let delta = b.sigma - a.sigma;
     let (ra, sa) = (&a.ratios, &a.slopes_after);
     let (rb, sb) = (&b.ratios, &b.slopes_before);
     let (cap_a, cap_a_by, slope_inv_a) = cap(ra, sa, limits);
     let (cap_b, cap_b_by, slope_inv_b) = cap(rb, sb, limits);
     let accel = limits.max_handle_accel_m_s2;
-    let end_a = end_limits(ra, sa, accel, cap_a);
-    let end_b = end_limits(rb, sb, accel, cap_b);
+    let end_a = end_limits_among(ra, sa, accel, cap_a, among);
+    let end_b = end_limits_among(rb, sb, accel, cap_b, among);
 
     // The handles that could be fastest inside the interval.
     let fastest = ra
@@ -1061,6 +1145,7 @@ fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interva
         side_a: a.kink,
         side_b: b.kink,
         refinable: false,
+        piece: false,
     }
 }
 
@@ -1689,6 +1774,151 @@ fn search_rate(
     // The rate is flat at its peak: 1e-7 in λ leaves its value exact to ~1e-14.
     let (_, refined) = golden_max(at, lo, hi, 1e-7);
     best.max(refined)
+}
+
+/// How many pieces [`subdivide_accels`] cuts each interval near the acceleration limit into.
+const ACCEL_PIECES: usize = 4;
+
+/// Cut each interval listed in `fresh` (in order; each near the acceleration limit under
+/// `plan`) into [`ACCEL_PIECES`] equal pieces, and check each piece's accelerations.
+///
+/// Where a handle's acceleration limit binds, the exact schedule solves
+/// r′ᵢx + rᵢx′/2 = A, whose x is curved to every order, while the plan's x is quadratic on
+/// each interval; whatever the plan does inside, it loses O(Δ²) of x against the exact one
+/// (it must stay under the limit everywhere, and it can meet it only at isolated points).
+/// Cutting those intervals into n pieces cuts that loss n²-fold. The pieces' stations need
+/// no formations of their own: the formation is placed at the interval's start, middle and
+/// end (where the acceleration check would place it anyway), and every handle's ratio and
+/// slope at the pieces' ends and middles come from the quintic Hermite model of its exact
+/// ratios and slopes there, the model the acceleration check searches. The quintic through
+/// a piece's own three modelled points is the same quintic, so each piece's check is the
+/// check the whole interval would have had.
+#[allow(clippy::too_many_arguments)]
+fn subdivide_accels(
+    route: &Route,
+    dragon: &crate::chain::Dragon,
+    intervals: Vec<Interval>,
+    checks: Vec<Option<AccelCheck>>,
+    fresh: &[usize],
+    plan: &Passes,
+    limits: &TempoLimits,
+) -> Result<(Vec<Interval>, Vec<Option<AccelCheck>>), PlaceError> {
+    let accel = limits.max_handle_accel_m_s2;
+    let ivs = &intervals;
+    let pieces: Vec<Vec<(Interval, AccelCheck)>> =
+        in_parallel(route, dragon, fresh.len(), |eval, range| {
+            let mut out = Vec::with_capacity(range.len());
+            let mut carried: Option<StationState> = None;
+            for &k in &fresh[range] {
+                let iv = &ivs[k];
+                let d = iv.delta();
+                let left = match carried.take() {
+                    Some(st) if st.sigma == iv.sigma_a => st,
+                    _ => eval.state(iv.sigma_a, iv.side_a)?,
+                };
+                let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
+                let right = eval.state(iv.sigma_b, iv.side_b)?;
+                let states = modelled_states(&left, &mid, &right, d, 2 * ACCEL_PIECES);
+                // The modelled stations' limits come from the handles on the exact ones'
+                // envelopes; the pieces' checks, over every handle, certify the rest.
+                let (cap_m, _, _) = cap(&mid.ratios, &mid.slopes_after, limits);
+                let at_mid = end_limits(&mid.ratios, &mid.slopes_after, accel, cap_m);
+                let mut among: Vec<u32> = [&iv.end_a, &iv.end_b, &at_mid]
+                    .iter()
+                    .flat_map(|e| e.upper.iter().chain(&e.lower).map(|l| l.handle))
+                    .collect();
+                among.sort_unstable();
+                among.dedup();
+                let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
+                let piece_d = d / ACCEL_PIECES as f64;
+                let mut parts = Vec::with_capacity(ACCEL_PIECES);
+                for j in 0..ACCEL_PIECES {
+                    let (a, m, b) = (&states[2 * j], &states[2 * j + 1], &states[2 * j + 2]);
+                    let mut piece = interval_among(a, b, limits, Some(&among));
+                    piece.piece = true;
+                    if j + 1 == ACCEL_PIECES {
+                        piece.ends_at_kink = iv.ends_at_kink;
+                    }
+                    // The interval's plan on the piece, which the check is built for.
+                    let (l0, l1) = (
+                        j as f64 / ACCEL_PIECES as f64,
+                        (j + 1) as f64 / ACCEL_PIECES as f64,
+                    );
+                    let on_piece = Passes {
+                        x: vec![x_within(xa, aa, ab, d, l0), x_within(xa, aa, ab, d, l1)],
+                        alpha_a: vec![aa + (ab - aa) * l0],
+                        alpha_b: vec![aa + (ab - aa) * l1],
+                        binding: vec![Binding::Rest; 2],
+                    };
+                    let (_, check) = largest_rate_inside([a, m, b], piece_d, &on_piece, 0, accel);
+                    parts.push((piece, check));
+                }
+                carried = Some(right);
+                out.push(parts);
+            }
+            Ok(out)
+        })?;
+    let added = pieces.len() * (ACCEL_PIECES - 1);
+    let mut out = Vec::with_capacity(intervals.len() + added);
+    let mut out_checks = Vec::with_capacity(intervals.len() + added);
+    let mut next = fresh.iter().copied().zip(pieces).peekable();
+    for (k, (iv, check)) in intervals.into_iter().zip(checks).enumerate() {
+        match next.peek() {
+            Some((j, _)) if *j == k => {
+                let (_, parts) = next.next().expect("peeked");
+                for (piece, check) in parts {
+                    out.push(piece);
+                    out_checks.push(Some(check));
+                }
+            }
+            _ => {
+                out.push(iv);
+                out_checks.push(check);
+            }
+        }
+    }
+    Ok((out, out_checks))
+}
+
+/// The states at fractions j / `count` (j = 0 ..= `count`) of an interval of length `d`:
+/// exact at its start `a`, middle `m` and end `b` (with `count` even), and between them every
+/// handle's ratio and slope from the quintic Hermite model of its exact ones at those three.
+fn modelled_states(
+    a: &StationState,
+    m: &StationState,
+    b: &StationState,
+    d: f64,
+    count: usize,
+) -> Vec<StationState> {
+    let n = a.ratios.len();
+    let model = ModelSpan { span_m: d };
+    let mut states: Vec<StationState> = (0..=count)
+        .map(|j| StationState {
+            sigma: a.sigma + d * j as f64 / count as f64,
+            ratios: vec![0.0; n],
+            slopes_before: vec![0.0; n],
+            slopes_after: vec![0.0; n],
+            segments: Vec::new(),
+            kink: None,
+        })
+        .collect();
+    for i in 0..n {
+        let q = model.quintic(
+            [a.ratios[i], m.ratios[i], b.ratios[i]],
+            [a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]],
+        );
+        for (j, st) in states.iter_mut().enumerate().take(count).skip(1) {
+            let (r, s) = model.at(&q, j as f64 / count as f64);
+            st.ratios[i] = r;
+            st.slopes_before[i] = s;
+            st.slopes_after[i] = s;
+        }
+    }
+    let half = count / 2;
+    states[0] = a.clone();
+    states[half] = m.clone();
+    states[count] = b.clone();
+    states
 }
 
 /// Cut the intervals listed in `which` (in order) at their fractions (in (0, 1), increasing),
