@@ -145,9 +145,10 @@ fn dense_check_keeps_the_speed_limit_with_unlimited_acceleration() {
         "unlimited acceleration: speed / V − 1 = {:e}",
         worst_speed - 1.0
     );
-    // Measured 2.3e-9, as before the speed check cut intervals: above the 1e-9 that the
-    // default plan keeps, which this plan does not yet reach.
-    assert!(worst_speed <= 1.0 + 1e-8, "speed / V = {worst_speed}");
+    // The cubic models of the ratios alone let the plan reach 1 + 2.3e-9 here; where they
+    // come near the limit, the speed check places the middle formation and decides on
+    // quintic ones.
+    assert!(worst_speed <= 1.0 + 1e-9, "speed / V = {worst_speed}");
 }
 
 #[test]

@@ -394,6 +394,7 @@ pub fn plan_tempo(
         // The speed check needs no formation: settle it before checking accelerations, so
         // that the expensive check sees a plan that only it will still move.
         let mut split = Vec::new();
+        model_close_speeds(&p.route, &p.dragon, &mut intervals, &plan, limits)?;
         if tighten_speeds(&mut intervals, &plan, limits, &mut split) {
             if !split.is_empty() {
                 let which: Vec<(usize, Vec<f64>)> = split
@@ -634,6 +635,12 @@ struct Interval {
     end_b: EndLimits,
     /// Hermite data (r_a, Δ·r′_a, r_b, Δ·r′_b) of the fastest handles.
     top: Vec<[f64; 4]>,
+    /// The handles of `top`, in its order.
+    top_handles: Vec<u32>,
+    /// Once the speed check has placed the formation at the middle (see
+    /// [`model_close_speeds`]): the quintic models of `top`'s |rᵢ| on [0, 1], which replace
+    /// the cubic ones.
+    top_quintic: Vec<[f64; 6]>,
     /// Scale on both speed caps from the between-stations speed check.
     shrink: f64,
     /// Scale on the acceleration limit from the between-stations acceleration check, at
@@ -1110,20 +1117,23 @@ fn interval_among(
         .zip(rb)
         .map(|(x, y)| x.abs().max(y.abs()))
         .fold(0.0_f64, f64::max);
-    let mut top: Vec<[f64; 4]> = (0..ra.len())
+    let mut ranked: Vec<(u32, [f64; 4])> = (0..ra.len())
         .filter(|&i| ra[i].abs().max(rb[i].abs()) >= fastest * (1.0 - 1e-3))
         .map(|i| {
-            [
-                ra[i].abs(),
-                ra[i].signum() * delta * sa[i],
-                rb[i].abs(),
-                rb[i].signum() * delta * sb[i],
-            ]
+            (
+                i as u32,
+                [
+                    ra[i].abs(),
+                    ra[i].signum() * delta * sa[i],
+                    rb[i].abs(),
+                    rb[i].signum() * delta * sb[i],
+                ],
+            )
         })
         .collect();
-    top.sort_by(|x, y| y[0].max(y[2]).total_cmp(&x[0].max(x[2])));
-    top.truncate(6);
-    top.shrink_to_fit();
+    ranked.sort_by(|(_, x), (_, y)| y[0].max(y[2]).total_cmp(&x[0].max(x[2])));
+    ranked.truncate(6);
+    let (top_handles, top): (Vec<u32>, Vec<[f64; 4]>) = ranked.into_iter().unzip();
     let (feasible_a, feasible_b) = (end_a.feasible_x, end_b.feasible_x);
     Interval {
         sigma_a: a.sigma,
@@ -1137,6 +1147,8 @@ fn interval_among(
         end_a,
         end_b,
         top,
+        top_handles,
+        top_quintic: Vec::new(),
         shrink: 1.0,
         accel_scale: 1.0,
         feasible_a,
@@ -1349,8 +1361,99 @@ const SPLIT_EXCESS: f64 = 1e-4;
 /// The shortest piece the speed check cuts an interval into, m.
 const SPLIT_MIN_M: f64 = 1e-3;
 
+/// The speed check's Hermite models are trusted only this far below the limit: where an
+/// interval's modelled peak comes closer, the formation is placed at its middle and the
+/// quintic models decide (the cubic's error, Δ⁴·max|r⁗|/384, was measured up to 2.3e-9 of
+/// the ratio in the S-turn at the default step; the quintic's is below 1e-12).
+const SPEED_MODEL_MARGIN: f64 = 1e-8;
+
+/// Whether interval `k`'s plan is near its speed caps at either end, where the speed check
+/// looks inside it.
+fn near_speed_caps(iv: &Interval, plan: &Passes, k: usize) -> bool {
+    plan.x[k] >= 0.999 * iv.cap_a * iv.shrink || plan.x[k + 1] >= 0.999 * iv.cap_b * iv.shrink
+}
+
+/// The largest rᵢ²x / V² inside interval `k` of `plan` over its fastest handles, on their
+/// quintic models where the middle was placed and their cubic Hermite models elsewhere.
+fn speed_peak_inside(iv: &Interval, plan: &Passes, k: usize, v2: f64) -> f64 {
+    let (xa, aa, ab, d) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k], iv.delta());
+    let x = |lambda: f64| x_within(xa, aa, ab, d, lambda) / v2;
+    let model = ModelSpan { span_m: d };
+    let mut worst = 0.0_f64;
+    for (j, h) in iv.top.iter().enumerate() {
+        let peak = match iv.top_quintic.get(j) {
+            Some(q) => {
+                let excess = |lambda: f64| x(lambda) * model.at(q, lambda).0.powi(2);
+                sampled_peak(excess, excess(0.0), SAMPLES, 1e-9)
+            }
+            None => {
+                let excess = |lambda: f64| x(lambda) * hermite(h, lambda).powi(2);
+                sampled_peak(excess, excess(0.0), SAMPLES, 1e-9)
+            }
+        };
+        worst = worst.max(peak);
+    }
+    worst
+}
+
+/// Place the formation at the middle of every interval whose speed peak on the cubic models
+/// comes within [`SPEED_MODEL_MARGIN`] of the limit (and is not to be cut), and give its
+/// fastest handles quintic models from their exact ratios and slopes at its ends and there.
+fn model_close_speeds(
+    route: &Route,
+    dragon: &crate::chain::Dragon,
+    intervals: &mut [Interval],
+    plan: &Passes,
+    limits: &TempoLimits,
+) -> Result<(), PlaceError> {
+    let v2 = limits.max_handle_speed_m_s.powi(2);
+    let close: Vec<usize> = (0..intervals.len())
+        .filter(|&k| {
+            let iv = &intervals[k];
+            if !iv.top_quintic.is_empty() || iv.top.is_empty() || !near_speed_caps(iv, plan, k) {
+                return false;
+            }
+            let peak = speed_peak_inside(iv, plan, k, v2);
+            peak > 1.0 - SPEED_MODEL_MARGIN && peak <= 1.0 + SPLIT_EXCESS
+        })
+        .collect();
+    let ivs = &*intervals;
+    let models: Vec<Vec<[f64; 6]>> = in_parallel(route, dragon, close.len(), |eval, range| {
+        let mut out = Vec::with_capacity(range.len());
+        for &k in &close[range] {
+            let iv = &ivs[k];
+            let d = iv.delta();
+            eval.formation
+                .place(eval.route, eval.dragon, 0.5 * (iv.sigma_a + iv.sigma_b))?;
+            let mut slopes = vec![0.0; eval.formation.handles().len()];
+            ratio_slopes(eval.route, eval.formation.handles(), None, &mut slopes);
+            let handles = eval.formation.handles();
+            let model = ModelSpan { span_m: d };
+            out.push(
+                iv.top
+                    .iter()
+                    .zip(&iv.top_handles)
+                    .map(|(h, &i)| {
+                        let r = handles[i as usize].speed_ratio;
+                        let dd = d.max(f64::MIN_POSITIVE);
+                        model.quintic(
+                            [h[0], r.abs(), h[2]],
+                            [h[1] / dd, r.signum() * slopes[i as usize], h[3] / dd],
+                        )
+                    })
+                    .collect(),
+            );
+        }
+        Ok(out)
+    })?;
+    for (k, q) in close.into_iter().zip(models) {
+        intervals[k].top_quintic = q;
+    }
+    Ok(())
+}
+
 /// The between-stations speed check: scale down the caps of every interval where a fast
-/// handle's Hermite-modelled ratio exceeds the limit inside, or list it in `split` where it
+/// handle's modelled ratio exceeds the limit inside, or list it in `split` where it
 /// exceeds the limit by more than [`SPLIT_EXCESS`]. Returns whether any changed.
 fn tighten_speeds(
     intervals: &mut [Interval],
@@ -1361,31 +1464,11 @@ fn tighten_speeds(
     let v2 = limits.max_handle_speed_m_s.powi(2);
     let mut changed = false;
     for (k, iv) in intervals.iter_mut().enumerate() {
-        let (xa, xb) = (plan.x[k], plan.x[k + 1]);
-        if xa < 0.999 * iv.cap_a * iv.shrink && xb < 0.999 * iv.cap_b * iv.shrink {
+        if !near_speed_caps(iv, plan, k) {
             continue;
         }
-        let (aa, ab, d) = (plan.alpha_a[k], plan.alpha_b[k], iv.delta());
-        let mut worst = 0.0_f64;
-        for h in &iv.top {
-            let excess = |lambda: f64| {
-                let r = hermite(h, lambda);
-                x_within(xa, aa, ab, d, lambda) * r * r / v2
-            };
-            let samples = 16;
-            let (mut best_l, mut best) = (0.0, excess(0.0));
-            for j in 1..=samples {
-                let l = j as f64 / samples as f64;
-                let e = excess(l);
-                if e > best {
-                    (best_l, best) = (l, e);
-                }
-            }
-            let lo = (best_l - 1.0 / samples as f64).max(0.0);
-            let hi = (best_l + 1.0 / samples as f64).min(1.0);
-            let (_, refined) = golden_max(excess, lo, hi, 1e-9);
-            worst = worst.max(best.max(refined));
-        }
+        let (xa, xb, d) = (plan.x[k], plan.x[k + 1], iv.delta());
+        let worst = speed_peak_inside(iv, plan, k, v2);
         if worst > 1.0 + SPLIT_EXCESS && d > 2.0 * SPLIT_MIN_M {
             // Scaling a whole interval for a sharp excess inside costs time: cut it, into
             // enough pieces for the excess, which falls at least as fast as the length (at
@@ -1404,6 +1487,27 @@ fn tighten_speeds(
         }
     }
     changed
+}
+
+/// How many equal steps the between-stations checks sample [0, 1] in before refining.
+const SAMPLES: usize = 16;
+
+/// The largest value of `f` on [0, 1], from `at_zero` (its value at 0), its samples at
+/// j / [`SAMPLES`] for j = 1 ..= `last`, and a golden-section search to `tol` around the
+/// largest of them.
+fn sampled_peak(f: impl Fn(f64) -> f64, at_zero: f64, last: usize, tol: f64) -> f64 {
+    let (mut best_l, mut best) = (0.0, at_zero);
+    for j in 1..=last {
+        let l = j as f64 / SAMPLES as f64;
+        let e = f(l);
+        if e > best {
+            (best_l, best) = (l, e);
+        }
+    }
+    let lo = (best_l - 1.0 / SAMPLES as f64).max(0.0);
+    let hi = (best_l + 1.0 / SAMPLES as f64).min(1.0);
+    let (_, refined) = golden_max(f, lo, hi, tol);
+    best.max(refined)
 }
 
 /// The most passes of the between-stations checks.
@@ -1760,20 +1864,9 @@ fn search_rate(
         let (r, s) = model.at(q, l);
         (s * x_within(xa, aa, ab, d, l) + r * (aa + (ab - aa) * l)).abs() / accel
     };
-    const SAMPLES: usize = 16;
-    let (mut best_l, mut best) = (0.0, ea);
-    for j in 1..SAMPLES {
-        let l = j as f64 / SAMPLES as f64;
-        let e = at(l);
-        if e > best {
-            (best_l, best) = (l, e);
-        }
-    }
-    let lo = (best_l - 1.0 / SAMPLES as f64).max(0.0);
-    let hi = (best_l + 1.0 / SAMPLES as f64).min(1.0);
-    // The rate is flat at its peak: 1e-7 in λ leaves its value exact to ~1e-14.
-    let (_, refined) = golden_max(at, lo, hi, 1e-7);
-    best.max(refined)
+    // Its value at the end is sampled by the caller. The rate is flat at its peak: 1e-7 in
+    // λ leaves its value exact to ~1e-14.
+    sampled_peak(at, ea, SAMPLES - 1, 1e-7)
 }
 
 /// How many pieces [`subdivide_accels`] cuts each interval near the acceleration limit into.
