@@ -950,6 +950,7 @@ fn build_intervals(
             return Ok(out);
         }
         let mut prev = eval.state(grid[range.start], None)?;
+        let mut chain = Chain::new(limits, None);
         for k in range {
             let next = eval.state(grid[k + 1], None)?;
             let pieces = if active(&prev, &next) {
@@ -969,16 +970,16 @@ fn build_intervals(
                 let plain = kinks.is_empty() && pieces == 1;
                 for (at, handle, segment) in kinks {
                     let mid = eval.state(at, Some((handle, segment)))?;
-                    let mut iv = interval(&left, &mid, limits);
+                    let mut iv = chain.interval(&left, &mid);
                     iv.ends_at_kink = true;
                     out.push(iv);
                     left = mid;
                 }
                 if !plain && let Some(corner) = eval.corner(&left, &right)? {
-                    out.push(interval(&left, &corner, limits));
+                    out.push(chain.interval(&left, &corner));
                     left = corner;
                 }
-                let mut iv = interval(&left, &right, limits);
+                let mut iv = chain.interval(&left, &right);
                 iv.refinable = plain;
                 out.push(iv);
                 left = right;
@@ -1091,25 +1092,77 @@ fn end_limits_among(
     end
 }
 
-fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interval {
-    interval_among(a, b, limits, None)
+/// The limits at one end of an interval: the speed cap, what sets it, the slope of 1/√cap,
+/// and the acceleration limits.
+#[derive(Clone, Debug)]
+struct End {
+    cap: f64,
+    by: Binding,
+    slope_inv: f64,
+    limits: EndLimits,
 }
 
-/// [`interval`] with acceleration limits from the handles `among` only (all when `None`).
-fn interval_among(
-    a: &StationState,
-    b: &StationState,
-    limits: &TempoLimits,
-    among: Option<&[u32]>,
-) -> Interval {
+impl End {
+    fn of(ratios: &[f64], slopes: &[f64], limits: &TempoLimits, among: Option<&[u32]>) -> Self {
+        let (cap, by, slope_inv) = cap(ratios, slopes, limits);
+        let accel = limits.max_handle_accel_m_s2;
+        Self {
+            cap,
+            by,
+            slope_inv,
+            limits: end_limits_among(ratios, slopes, accel, cap, among),
+        }
+    }
+}
+
+/// Builds intervals one after another, each starting where the last ended, so that a
+/// station that is not a kink (where both sides share their slopes) has its limits worked
+/// out once for both intervals that meet there. With `among`, the acceleration limits come
+/// from those handles only.
+struct Chain<'a> {
+    limits: &'a TempoLimits,
+    among: Option<&'a [u32]>,
+    carried: Option<(f64, End)>,
+}
+
+impl<'a> Chain<'a> {
+    fn new(limits: &'a TempoLimits, among: Option<&'a [u32]>) -> Self {
+        Self {
+            limits,
+            among,
+            carried: None,
+        }
+    }
+
+    fn interval(&mut self, a: &StationState, b: &StationState) -> Interval {
+        let end_a = match self.carried.take() {
+            Some((sigma, end)) if sigma == a.sigma && a.kink.is_none() => end,
+            _ => End::of(&a.ratios, &a.slopes_after, self.limits, self.among),
+        };
+        let end_b = End::of(&b.ratios, &b.slopes_before, self.limits, self.among);
+        if b.kink.is_none() {
+            self.carried = Some((b.sigma, end_b.clone()));
+        }
+        interval_between(a, b, end_a, end_b)
+    }
+}
+
+fn interval_between(a: &StationState, b: &StationState, end_a: End, end_b: End) -> Interval {
     let delta = b.sigma - a.sigma;
     let (ra, sa) = (&a.ratios, &a.slopes_after);
     let (rb, sb) = (&b.ratios, &b.slopes_before);
-    let (cap_a, cap_a_by, slope_inv_a) = cap(ra, sa, limits);
-    let (cap_b, cap_b_by, slope_inv_b) = cap(rb, sb, limits);
-    let accel = limits.max_handle_accel_m_s2;
-    let end_a = end_limits_among(ra, sa, accel, cap_a, among);
-    let end_b = end_limits_among(rb, sb, accel, cap_b, among);
+    let End {
+        cap: cap_a,
+        by: cap_a_by,
+        slope_inv: slope_inv_a,
+        limits: end_a,
+    } = end_a;
+    let End {
+        cap: cap_b,
+        by: cap_b_by,
+        slope_inv: slope_inv_b,
+        limits: end_b,
+    } = end_b;
 
     // The handles that could be fastest inside the interval.
     let fastest = ra
@@ -1925,9 +1978,10 @@ fn subdivide_accels(
                 let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
                 let piece_d = d / ACCEL_PIECES as f64;
                 let mut parts = Vec::with_capacity(ACCEL_PIECES);
+                let mut chain = Chain::new(limits, Some(&among));
                 for j in 0..ACCEL_PIECES {
                     let (a, m, b) = (&states[2 * j], &states[2 * j + 1], &states[2 * j + 2]);
-                    let mut piece = interval_among(a, b, limits, Some(&among));
+                    let mut piece = chain.interval(a, b);
                     piece.piece = true;
                     if j + 1 == ACCEL_PIECES {
                         piece.ends_at_kink = iv.ends_at_kink;
@@ -2031,13 +2085,14 @@ fn split_intervals(
             let d = iv.delta();
             let mut left = eval.state(iv.sigma_a, iv.side_a)?;
             let mut parts = Vec::with_capacity(cuts.len() + 1);
+            let mut chain = Chain::new(limits, None);
             for t in cuts.iter().copied().chain(std::iter::once(1.0)) {
                 let right = if t >= 1.0 {
                     eval.state(iv.sigma_b, iv.side_b)?
                 } else {
                     eval.state(iv.sigma_a + d * t, None)?
                 };
-                parts.push(interval(&left, &right, limits));
+                parts.push(chain.interval(&left, &right));
                 left = right;
             }
             out.push(parts);
