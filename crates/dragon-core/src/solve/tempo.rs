@@ -21,10 +21,17 @@
 //!   station where some handle crosses a join (found by Brent's method), so that inside an
 //!   interval every rᵢ is smooth. At such a kink station r′ has a value on each side; each
 //!   interval uses the one on its own side.
-//! - On each interval the head's acceleration α is constant, so x is linear in σ and the time
-//!   has a closed form. Both limits are imposed at both ends of every interval ("first-order
+//! - On each interval the head's acceleration α is linear in σ, so x is quadratic and the time
+//!   is a short Gauss–Legendre sum. Both limits are imposed at both ends of every interval ("first-order
 //!   interpolation" in TOPP-RA's terms): 4 half-planes per handle in the (x, α) plane. They
 //!   are pruned to their lower and upper envelopes over the reachable x.
+//! - Where the acceleration limit binds, the exact schedule (r′ᵢx + rᵢx′/2 = A) is curved to
+//!   every order and a quadratic x under it loses O(Δ²) whatever it does inside an interval.
+//!   Every interval near that limit (and its neighbours) is therefore cut into 4 pieces, whose
+//!   stations take every handle's ratio and slope from the quintic model of the exact ones at
+//!   the interval's start, middle and end (see `subdivide_accels`): the planned time is then
+//!   within 1e-6 of the next finer grid's, for the formations the acceleration check places
+//!   anyway.
 //! - A backward pass gives each station the largest x from which the end is still reachable
 //!   (a 2-D linear programme: the largest root of a concave piecewise-linear function, found
 //!   by Newton's method from the right, which is exact after a few steps). A forward pass then
@@ -33,11 +40,13 @@
 //!
 //! # Between stations
 //!
-//! The speed limit must also hold inside each interval, where x is linear and rᵢ is not. Each
+//! The speed limit must also hold inside each interval, where x is quadratic and rᵢ is not. Each
 //! interval keeps the handles whose ratio is within 1e-3 of the largest; their rᵢ is modelled
 //! by the cubic Hermite interpolant of the exact values and slopes at its ends (error
 //! Δ⁴·max|r⁗|/384, about 1e-12 at the default step), and the largest rᵢ²x/V² inside is found
-//! by sampling and golden-section search. Where it exceeds 1, that interval's speed caps are
+//! by sampling and golden-section search; where that comes within 1e-8 of 1, the formation is
+//! placed at the middle and quintic models decide instead (the cubic's error reached 2.3e-9
+//! in the S-turn). Where it exceeds 1, that interval's speed caps are
 //! scaled down by the excess and the passes are run again, until no interval exceeds the
 //! limit by more than 1e-10. Where it exceeds 1 by more than 1e-4 (a sharp feature of the
 //! envelope inside, which scaling the whole interval would pay for over all of it), the
@@ -1218,6 +1227,7 @@ fn interval_between(a: &StationState, b: &StationState, end_a: End, end_b: End) 
 /// envelope (`max = true`: α ≥ max of lines) over x ∈ [0, reach].
 fn envelope(mut lines: Vec<Line>, reach: f64, max: bool) -> Vec<Line> {
     if lines.len() <= 1 {
+        lines.shrink_to_fit();
         return lines;
     }
     let reach = if reach.is_finite() { reach } else { 1e12 };
@@ -1431,7 +1441,7 @@ fn near_speed_caps(iv: &Interval, plan: &Passes, k: usize) -> bool {
 fn speed_peak_inside(iv: &Interval, plan: &Passes, k: usize, v2: f64) -> f64 {
     let (xa, aa, ab, d) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k], iv.delta());
     let x = |lambda: f64| x_within(xa, aa, ab, d, lambda) / v2;
-    let model = ModelSpan { span_m: d };
+    let model = ModelSpan::whole(d);
     let mut worst = 0.0_f64;
     for (j, h) in iv.top.iter().enumerate() {
         let peak = match iv.top_quintic.get(j) {
@@ -1481,7 +1491,7 @@ fn model_close_speeds(
             let mut slopes = vec![0.0; eval.formation.handles().len()];
             ratio_slopes(eval.route, eval.formation.handles(), None, &mut slopes);
             let handles = eval.formation.handles();
-            let model = ModelSpan { span_m: d };
+            let model = ModelSpan::whole(d);
             out.push(
                 iv.top
                     .iter()
@@ -1586,8 +1596,8 @@ struct AccelCheck {
     /// The interval's ratio model.
     model: ModelSpan,
     /// The quintic models (Newton coefficients on [`QUINTIC_NODES`]) of the handles near the
-    /// limit.
-    near: Vec<[f64; 6]>,
+    /// limit; the pieces of one cut interval share theirs (see [`subdivide_accels`]).
+    near: std::sync::Arc<[[f64; 6]]>,
     /// The largest screen value of the other handles.
     rest_screen: f64,
     /// The largest |r| and |r′| of any handle inside the interval (from five points, with a
@@ -1597,16 +1607,28 @@ struct AccelCheck {
 }
 
 /// The quintic Hermite interpolant of a handle's exact ratio and slope at the start, middle
-/// and end of an interval `span_m` long, on λ ∈ [0, 1].
+/// and end of an interval `span_m` long, on t ∈ [0, 1], evaluated over the part of it from
+/// t = `from`, `width` long, as λ ∈ [0, 1].
 #[derive(Clone, Copy, Debug)]
 struct ModelSpan {
     span_m: f64,
+    from: f64,
+    width: f64,
 }
 
 /// The nodes of the quintic Hermite interpolant on [0, 1]: each of 0, ½ and 1 twice.
 const QUINTIC_NODES: [f64; 6] = [0.0, 0.0, 0.5, 0.5, 1.0, 1.0];
 
 impl ModelSpan {
+    /// The model of a whole interval `span_m` long.
+    fn whole(span_m: f64) -> Self {
+        Self {
+            span_m,
+            from: 0.0,
+            width: 1.0,
+        }
+    }
+
     /// The Newton coefficients of the quintic through ratios `r` and slopes `s` (per metre)
     /// at the interval's start, middle and end (divided differences on the doubled nodes).
     fn quintic(&self, r: [f64; 3], s: [f64; 3]) -> [f64; 6] {
@@ -1625,9 +1647,10 @@ impl ModelSpan {
         c
     }
 
-    /// The modelled ratio and its slope (per metre) at fraction `l` of the interval.
+    /// The modelled ratio and its slope (per metre) at fraction `l` of the part modelled.
     #[inline]
     fn at(&self, c: &[f64; 6], l: f64) -> (f64, f64) {
+        let l = self.from + self.width * l;
         let z = QUINTIC_NODES;
         let (mut p, mut dp) = (c[5], 0.0);
         for k in (0..5).rev() {
@@ -1729,7 +1752,8 @@ fn tighten_accels(
                 };
                 let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
                 let right = eval.state(iv.sigma_b, iv.side_b)?;
-                let (peak, check) = largest_rate_inside([&left, &mid, &right], d, plan, k, accel);
+                let (peak, check, _) =
+                    largest_rate_inside([&left, &mid, &right], d, plan, k, accel);
                 carried = Some(right);
                 out.push((k, peak, Kept::New(check)));
             }
@@ -1790,20 +1814,21 @@ fn largest_rate_inside(
     plan: &Passes,
     k: usize,
     accel: f64,
-) -> (f64, AccelCheck) {
+) -> (f64, AccelCheck, Vec<u32>) {
     let [a, m, b] = states;
-    let model = ModelSpan { span_m: d };
+    let model = ModelSpan::whole(d);
     let mut check = AccelCheck {
         built: [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]],
         searched: [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]],
         searched_peak: 0.0,
         model,
-        near: Vec::new(),
+        near: std::sync::Arc::new([]),
         rest_screen: 0.0,
         ratio_max: 0.0,
         slope_max: 0.0,
     };
     let mut worst = 0.0_f64;
+    let (mut near, mut near_handles) = (Vec::new(), Vec::new());
     let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
     let (xm, am, xb) = (x_within(xa, aa, ab, d, 0.5), 0.5 * (aa + ab), plan.x[k + 1]);
     for i in 0..a.ratios.len() {
@@ -1826,10 +1851,12 @@ fn largest_rate_inside(
         if screen >= SCREEN_CLEAR {
             worst = worst.max(search_rate(&q, model, plan, k, d, accel, ea));
         }
-        check.near.push(q);
+        near.push(q);
+        near_handles.push(i as u32);
     }
+    check.near = near.into();
     check.searched_peak = worst;
-    (worst, check)
+    (worst, check, near_handles)
 }
 
 /// [`largest_rate_inside`] over the handles an [`AccelCheck`] kept, or, while the plan has
@@ -1964,7 +1991,7 @@ fn subdivide_accels(
                 };
                 let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
                 let right = eval.state(iv.sigma_b, iv.side_b)?;
-                let states = modelled_states(&left, &mid, &right, d, 2 * ACCEL_PIECES);
+                let (states, models) = modelled_states(&left, &mid, &right, d, 2 * ACCEL_PIECES);
                 // The modelled stations' limits come from the handles on the exact ones'
                 // envelopes; the pieces' checks, over every handle, certify the rest.
                 let (cap_m, _, _) = cap(&mid.ratios, &mid.slopes_after, limits);
@@ -1979,6 +2006,7 @@ fn subdivide_accels(
                 let piece_d = d / ACCEL_PIECES as f64;
                 let mut parts = Vec::with_capacity(ACCEL_PIECES);
                 let mut chain = Chain::new(limits, Some(&among));
+                let mut kept: Vec<u32> = Vec::new();
                 for j in 0..ACCEL_PIECES {
                     let (a, m, b) = (&states[2 * j], &states[2 * j + 1], &states[2 * j + 2]);
                     let mut piece = chain.interval(a, b);
@@ -1997,8 +2025,24 @@ fn subdivide_accels(
                         alpha_b: vec![aa + (ab - aa) * l1],
                         binding: vec![Binding::Rest; 2],
                     };
-                    let (_, check) = largest_rate_inside([a, m, b], piece_d, &on_piece, 0, accel);
+                    let (_, check, near) =
+                        largest_rate_inside([a, m, b], piece_d, &on_piece, 0, accel);
                     parts.push((piece, check));
+                    kept.extend(near);
+                }
+                // The pieces keep the interval's models of the handles near the limit in any
+                // of them, once: each piece's own quintic is the same polynomial.
+                kept.sort_unstable();
+                kept.dedup();
+                let shared: std::sync::Arc<[[f64; 6]]> =
+                    kept.iter().map(|&i| models[i as usize]).collect();
+                for (j, (_, check)) in parts.iter_mut().enumerate() {
+                    check.near = shared.clone();
+                    check.model = ModelSpan {
+                        span_m: d,
+                        from: j as f64 / ACCEL_PIECES as f64,
+                        width: 1.0 / ACCEL_PIECES as f64,
+                    };
                 }
                 carried = Some(right);
                 out.push(parts);
@@ -2036,9 +2080,9 @@ fn modelled_states(
     b: &StationState,
     d: f64,
     count: usize,
-) -> Vec<StationState> {
+) -> (Vec<StationState>, Vec<[f64; 6]>) {
     let n = a.ratios.len();
-    let model = ModelSpan { span_m: d };
+    let model = ModelSpan::whole(d);
     let mut states: Vec<StationState> = (0..=count)
         .map(|j| StationState {
             sigma: a.sigma + d * j as f64 / count as f64,
@@ -2049,11 +2093,13 @@ fn modelled_states(
             kink: None,
         })
         .collect();
+    let mut models = Vec::with_capacity(n);
     for i in 0..n {
         let q = model.quintic(
             [a.ratios[i], m.ratios[i], b.ratios[i]],
             [a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]],
         );
+        models.push(q);
         for (j, st) in states.iter_mut().enumerate().take(count).skip(1) {
             let (r, s) = model.at(&q, j as f64 / count as f64);
             st.ratios[i] = r;
@@ -2065,7 +2111,7 @@ fn modelled_states(
     states[0] = a.clone();
     states[half] = m.clone();
     states[count] = b.clone();
-    states
+    (states, models)
 }
 
 /// Cut the intervals listed in `which` (in order) at their fractions (in (0, 1), increasing),
