@@ -2282,6 +2282,52 @@ mod tests {
         }
     }
 
+    /// The claim [`subdivide_accels`] rests on: a piece's quintic, rebuilt from the modelled
+    /// ratios and slopes at its own start, middle and end, is the interval's quintic over that
+    /// piece, so the shared model and a piece's own agree.
+    #[test]
+    fn a_piece_of_a_quintic_model_is_the_same_quintic() {
+        let d = 0.02;
+        let r = |s: f64| 1.2 + 3.0 * s - 40.0 * s * s + 900.0 * s.powi(3) - 2e4 * s.powi(5);
+        let dr = |s: f64| 3.0 - 80.0 * s + 2700.0 * s * s - 1e5 * s.powi(4);
+        let state = |s: f64| StationState {
+            sigma: s,
+            ratios: vec![r(s)],
+            slopes_before: vec![dr(s)],
+            slopes_after: vec![dr(s)],
+            ..StationState::default()
+        };
+        let (a, m, b) = (state(0.0), state(0.5 * d), state(d));
+        let count = 2 * ACCEL_PIECES;
+        let (states, models) = modelled_states(&a, &m, &b, d, count);
+        for (j, st) in states.iter().enumerate() {
+            let s = d * j as f64 / count as f64;
+            assert!((st.ratios[0] - r(s)).abs() < 1e-13, "ratio at {s}");
+            assert!((st.slopes_after[0] - dr(s)).abs() < 1e-10, "slope at {s}");
+        }
+        for j in 0..ACCEL_PIECES {
+            let [pa, pm, pb] = [&states[2 * j], &states[2 * j + 1], &states[2 * j + 2]];
+            let piece_d = d / ACCEL_PIECES as f64;
+            let own = ModelSpan::whole(piece_d).quintic(
+                [pa.ratios[0], pm.ratios[0], pb.ratios[0]],
+                [pa.slopes_after[0], pm.slopes_after[0], pb.slopes_before[0]],
+            );
+            let shared = ModelSpan {
+                span_m: d,
+                from: j as f64 / ACCEL_PIECES as f64,
+                width: 1.0 / ACCEL_PIECES as f64,
+            };
+            for l in [0.0, 0.13, 0.5, 0.77, 1.0] {
+                let (r1, s1) = ModelSpan::whole(piece_d).at(&own, l);
+                let (r2, s2) = shared.at(&models[0], l);
+                assert!(
+                    (r1 - r2).abs() < 1e-13 && (s1 - s2).abs() < 1e-9,
+                    "piece {j} at {l}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn bad_limits_name_their_key() {
         let cases = [
