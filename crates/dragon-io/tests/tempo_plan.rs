@@ -5,7 +5,7 @@
 use dragon_core::Formation;
 use dragon_core::ratio_slopes;
 use dragon_core::solve::perform::Performance;
-use dragon_core::solve::tempo::{TempoLimits, TempoPlan, plan_tempo};
+use dragon_core::solve::tempo::{STATION_STEP_M, TempoLimits, TempoPlan, plan_tempo};
 use dragon_io::config::Config;
 
 fn contest() -> Performance {
@@ -145,9 +145,10 @@ fn dense_check_keeps_the_speed_limit_with_unlimited_acceleration() {
         "unlimited acceleration: speed / V − 1 = {:e}",
         worst_speed - 1.0
     );
-    // Measured 2.3e-9, as before the speed check cut intervals: above the 1e-9 that the
-    // default plan keeps, which this plan does not yet reach.
-    assert!(worst_speed <= 1.0 + 1e-8, "speed / V = {worst_speed}");
+    // The cubic models of the ratios alone let the plan reach 1 + 2.3e-9 here; where they
+    // come near the limit, the speed check places the middle formation and decides on
+    // quintic ones.
+    assert!(worst_speed <= 1.0 + 1e-9, "speed / V = {worst_speed}");
 }
 
 #[test]
@@ -201,15 +202,15 @@ fn straight_line_gives_the_trapezoidal_profile() {
 fn planned_time_converges_as_the_grid_is_refined() {
     let p = contest();
     let time = |step: f64| plan(&p, TempoLimits::default(), step).time_s;
-    let (t08, t04, t02) = (time(0.08), time(0.04), time(0.02));
-    let t01 = time(0.01);
+    let h = STATION_STEP_M;
+    let (t1, t2, t4) = (time(h), time(h / 2.0), time(h / 4.0));
+    let (d12, d24) = ((t1 - t2).abs() / t2, (t2 - t4).abs() / t4);
     eprintln!(
-        "planned time: {t08} s (0.08 m), {t04} s (0.04 m), {t02} s (0.02 m), {t01} s (0.01 m)"
+        "planned time: {t1} s ({h} m), {t2} s ({} m), {t4} s ({} m); relative changes {d12:e}, {d24:e}",
+        h / 2.0,
+        h / 4.0
     );
-    let (d1, d2, d3) = ((t08 - t04).abs(), (t04 - t02).abs(), (t02 - t01).abs());
-    assert!(
-        d2 < d1 / 2.5 && d3 < d2 / 2.5,
-        "changes {d1} s, {d2} s, {d3} s"
-    );
-    assert!(d3 / t01 < 2e-5, "default {t02} s against finer {t01} s");
+    // Stable to 1e-6 at the default grid, and still converging below it.
+    assert!(d12 < 1e-6, "default {t1} s against finer {t2} s: {d12:e}");
+    assert!(d24 < d12 / 2.5, "changes {d12:e}, then {d24:e}");
 }

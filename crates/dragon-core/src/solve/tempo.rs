@@ -21,10 +21,17 @@
 //!   station where some handle crosses a join (found by Brent's method), so that inside an
 //!   interval every rᵢ is smooth. At such a kink station r′ has a value on each side; each
 //!   interval uses the one on its own side.
-//! - On each interval the head's acceleration α is constant, so x is linear in σ and the time
-//!   has a closed form. Both limits are imposed at both ends of every interval ("first-order
+//! - On each interval the head's acceleration α is linear in σ, so x is quadratic and the time
+//!   is a short Gauss–Legendre sum. Both limits are imposed at both ends of every interval ("first-order
 //!   interpolation" in TOPP-RA's terms): 4 half-planes per handle in the (x, α) plane. They
 //!   are pruned to their lower and upper envelopes over the reachable x.
+//! - Where the acceleration limit binds, the exact schedule (r′ᵢx + rᵢx′/2 = A) is curved to
+//!   every order and a quadratic x under it loses O(Δ²) whatever it does inside an interval.
+//!   Every interval near that limit (and its neighbours) is therefore cut into 4 pieces, whose
+//!   stations take every handle's ratio and slope from the quintic model of the exact ones at
+//!   the interval's start, middle and end (see `subdivide_accels`): the planned time is then
+//!   within 1e-6 of the next finer grid's, for the formations the acceleration check places
+//!   anyway.
 //! - A backward pass gives each station the largest x from which the end is still reachable
 //!   (a 2-D linear programme: the largest root of a concave piecewise-linear function, found
 //!   by Newton's method from the right, which is exact after a few steps). A forward pass then
@@ -33,11 +40,13 @@
 //!
 //! # Between stations
 //!
-//! The speed limit must also hold inside each interval, where x is linear and rᵢ is not. Each
+//! The speed limit must also hold inside each interval, where x is quadratic and rᵢ is not. Each
 //! interval keeps the handles whose ratio is within 1e-3 of the largest; their rᵢ is modelled
 //! by the cubic Hermite interpolant of the exact values and slopes at its ends (error
 //! Δ⁴·max|r⁗|/384, about 1e-12 at the default step), and the largest rᵢ²x/V² inside is found
-//! by sampling and golden-section search. Where it exceeds 1, that interval's speed caps are
+//! by sampling and golden-section search; where that comes within 1e-8 of 1, the formation is
+//! placed at the middle and quintic models decide instead (the cubic's error reached 2.3e-9
+//! in the S-turn). Where it exceeds 1, that interval's speed caps are
 //! scaled down by the excess and the passes are run again, until no interval exceeds the
 //! limit by more than 1e-10. Where it exceeds 1 by more than 1e-4 (a sharp feature of the
 //! envelope inside, which scaling the whole interval would pay for over all of it), the
@@ -372,46 +381,6 @@ pub fn plan_tempo(
     let mut intervals = build_intervals(&p.route, &p.dragon, &grid, limits)?;
     let kink_stations = intervals.iter().filter(|iv| iv.ends_at_kink).count();
 
-    // Where the plan changes what binds it inside a plain coarse interval (setting off,
-    // braking, reaching the envelope), cut that interval to the fine step; at a start or a
-    // stop at rest, also grade the cuts geometrically towards the resting end, so that a
-    // short burst of acceleration is resolved however short it is.
-    {
-        let first = passes(&intervals, limits);
-        let n = intervals.len();
-        let fine: Vec<f64> = (1..COARSE_FACTOR)
-            .map(|j| j as f64 / COARSE_FACTOR as f64)
-            .collect();
-        let graded = |towards_start: bool| -> Vec<f64> {
-            let mut cuts: Vec<f64> = (1..40).map(|j| 0.5f64.powi(j)).collect();
-            cuts.extend(fine.iter().copied());
-            if !towards_start {
-                cuts = cuts.iter().map(|c| 1.0 - c).collect();
-            }
-            cuts.sort_by(f64::total_cmp);
-            cuts.dedup();
-            cuts.retain(|&c| c > 0.0 && c < 1.0);
-            cuts
-        };
-        let which: Vec<(usize, Vec<f64>)> = (0..n)
-            .filter(|&k| intervals[k].refinable)
-            .filter_map(|k| {
-                let name = |b: Binding| b.limit_name();
-                if limits.from_rest && k == 0 {
-                    Some((k, graded(true)))
-                } else if limits.from_rest && k == n - 1 {
-                    Some((k, graded(false)))
-                } else if name(first.binding[k]) != name(first.binding[k + 1]) {
-                    Some((k, fine.clone()))
-                } else {
-                    None
-                }
-            })
-            .collect();
-        if !which.is_empty() {
-            intervals = split_intervals(&p.route, &p.dragon, intervals, &which, limits)?;
-        }
-    }
     let envelope_time_s = intervals.iter().map(Interval::envelope_time_s).sum();
     let mut refinements = 0;
     // What the acceleration check keeps of each interval it placed formations for.
@@ -421,9 +390,20 @@ pub fn plan_tempo(
         if refinements >= MAX_REFINEMENTS {
             break plan;
         }
+        // Where the plan changes what binds it inside a plain coarse interval (setting off,
+        // braking, reaching or leaving the envelope), cut that interval to the fine step; at
+        // a start or a stop at rest, also grade the cuts geometrically towards the resting
+        // end, so that a short burst of acceleration is resolved however short it is.
+        let which = transitions(&intervals, &plan, limits);
+        if !which.is_empty() {
+            intervals = split_intervals(&p.route, &p.dragon, intervals, &which, limits)?;
+            checks = checks_after_split(checks, &which);
+            continue;
+        }
         // The speed check needs no formation: settle it before checking accelerations, so
         // that the expensive check sees a plan that only it will still move.
         let mut split = Vec::new();
+        model_close_speeds(&p.route, &p.dragon, &mut intervals, &plan, limits)?;
         if tighten_speeds(&mut intervals, &plan, limits, &mut split) {
             if !split.is_empty() {
                 let which: Vec<(usize, Vec<f64>)> = split
@@ -431,19 +411,36 @@ pub fn plan_tempo(
                     .map(|&(k, n)| (k, (1..n).map(|j| j as f64 / n as f64).collect()))
                     .collect();
                 intervals = split_intervals(&p.route, &p.dragon, intervals, &which, limits)?;
-                // The pieces need checks of their own; every other interval keeps its own.
-                let mut kept = Vec::with_capacity(intervals.len());
-                let mut cut = split.iter().peekable();
-                for (k, check) in checks.into_iter().enumerate() {
-                    if let Some(&&(_, n)) = cut.peek().filter(|(j, _)| *j == k) {
-                        cut.next();
-                        kept.extend((0..n).map(|_| None));
-                    } else {
-                        kept.push(check);
-                    }
-                }
-                checks = kept;
+                checks = checks_after_split(checks, &which);
             }
+            refinements += 1;
+            continue;
+        }
+        // Where the acceleration limit binds, the plan's quadratic x loses O(Δ²) against
+        // the curved exact schedule: cut those intervals, from the formations the check
+        // would place anyway, before checking them.
+        let accel = limits.max_handle_accel_m_s2;
+        let fresh: Vec<usize> = if accel.is_finite() {
+            let near = accel_candidates(&intervals, &plan, accel);
+            // With their neighbours: between a braking arc and an accelerating one the
+            // plan switches inside an interval that may be clear of the limit at both ends.
+            let last = intervals.len() - 1;
+            let mut near: Vec<usize> = near
+                .iter()
+                .flat_map(|&k| [k.saturating_sub(1), k, (k + 1).min(last)])
+                .collect();
+            near.sort_unstable();
+            near.dedup();
+            near.into_iter()
+                .filter(|&k| !intervals[k].piece && checks[k].is_none())
+                .collect()
+        } else {
+            Vec::new()
+        };
+        if !fresh.is_empty() {
+            (intervals, checks) = subdivide_accels(
+                &p.route, &p.dragon, intervals, checks, &fresh, &plan, limits,
+            )?;
             refinements += 1;
             continue;
         }
@@ -500,6 +497,71 @@ pub fn plan_tempo(
         refinements,
         kink_stations,
     })
+}
+
+/// The plain coarse intervals to cut to the fine step under `plan`, with their cuts: the
+/// first and last of a plan from rest (graded towards the resting end), and every one whose
+/// ends differ in what binds them or in whether the plan is on the speed cap.
+fn transitions(
+    intervals: &[Interval],
+    plan: &Passes,
+    limits: &TempoLimits,
+) -> Vec<(usize, Vec<f64>)> {
+    let n = intervals.len();
+    let fine: Vec<f64> = (1..COARSE_FACTOR)
+        .map(|j| j as f64 / COARSE_FACTOR as f64)
+        .collect();
+    let graded = |towards_start: bool| -> Vec<f64> {
+        let mut cuts: Vec<f64> = (1..40).map(|j| 0.5f64.powi(j)).collect();
+        cuts.extend(fine.iter().copied());
+        if !towards_start {
+            cuts = cuts.iter().map(|c| 1.0 - c).collect();
+        }
+        cuts.sort_by(f64::total_cmp);
+        cuts.dedup();
+        cuts.retain(|&c| c > 0.0 && c < 1.0);
+        cuts
+    };
+    let on_cap = |x: f64, cap: f64, shrink: f64| x >= cap * shrink * (1.0 - 1e-9);
+    (0..n)
+        .filter(|&k| intervals[k].refinable)
+        .filter_map(|k| {
+            let iv = &intervals[k];
+            let name = |b: Binding| b.limit_name();
+            if limits.from_rest && k == 0 {
+                Some((k, graded(true)))
+            } else if limits.from_rest && k == n - 1 {
+                Some((k, graded(false)))
+            } else if name(plan.binding[k]) != name(plan.binding[k + 1])
+                || on_cap(plan.x[k], iv.cap_a, iv.shrink)
+                    != on_cap(plan.x[k + 1], iv.cap_b, iv.shrink)
+            {
+                Some((k, fine.clone()))
+            } else {
+                None
+            }
+        })
+        .collect()
+}
+
+/// The acceleration checks after the intervals in `which` were cut: none for the pieces,
+/// which need checks of their own; every other interval keeps its own.
+fn checks_after_split(
+    checks: Vec<Option<AccelCheck>>,
+    which: &[(usize, Vec<f64>)],
+) -> Vec<Option<AccelCheck>> {
+    let mut kept =
+        Vec::with_capacity(checks.len() + which.iter().map(|(_, c)| c.len()).sum::<usize>());
+    let mut cut = which.iter().peekable();
+    for (k, check) in checks.into_iter().enumerate() {
+        if let Some((_, cuts)) = cut.peek().filter(|(j, _)| *j == k) {
+            kept.extend((0..=cuts.len()).map(|_| None));
+            cut.next();
+        } else {
+            kept.push(check);
+        }
+    }
+    kept
 }
 
 /// A constraint line in the (x, α) plane: α ≤ `alpha` + `beta`·x on an upper envelope,
@@ -582,6 +644,12 @@ struct Interval {
     end_b: EndLimits,
     /// Hermite data (r_a, Δ·r′_a, r_b, Δ·r′_b) of the fastest handles.
     top: Vec<[f64; 4]>,
+    /// The handles of `top`, in its order.
+    top_handles: Vec<u32>,
+    /// Once the speed check has placed the formation at the middle (see
+    /// [`model_close_speeds`]): the quintic models of `top`'s |rᵢ| on [0, 1], which replace
+    /// the cubic ones.
+    top_quintic: Vec<[f64; 6]>,
     /// Scale on both speed caps from the between-stations speed check.
     shrink: f64,
     /// Scale on the acceleration limit from the between-stations acceleration check, at
@@ -598,6 +666,8 @@ struct Interval {
     /// Whether it is a whole coarse interval between two plain stations, which may be cut
     /// finer where the plan changes its binding inside.
     refinable: bool,
+    /// Whether it is a piece of an interval cut by [`subdivide_accels`] (or was cut so).
+    piece: bool,
 }
 
 impl Interval {
@@ -889,6 +959,7 @@ fn build_intervals(
             return Ok(out);
         }
         let mut prev = eval.state(grid[range.start], None)?;
+        let mut chain = Chain::new(limits, None);
         for k in range {
             let next = eval.state(grid[k + 1], None)?;
             let pieces = if active(&prev, &next) {
@@ -908,16 +979,16 @@ fn build_intervals(
                 let plain = kinks.is_empty() && pieces == 1;
                 for (at, handle, segment) in kinks {
                     let mid = eval.state(at, Some((handle, segment)))?;
-                    let mut iv = interval(&left, &mid, limits);
+                    let mut iv = chain.interval(&left, &mid);
                     iv.ends_at_kink = true;
                     out.push(iv);
                     left = mid;
                 }
                 if !plain && let Some(corner) = eval.corner(&left, &right)? {
-                    out.push(interval(&left, &corner, limits));
+                    out.push(chain.interval(&left, &corner));
                     left = corner;
                 }
-                let mut iv = interval(&left, &right, limits);
+                let mut iv = chain.interval(&left, &right);
                 iv.refinable = plain;
                 out.push(iv);
                 left = right;
@@ -953,6 +1024,17 @@ fn cap(ratios: &[f64], slopes: &[f64], limits: &TempoLimits) -> (f64, Binding, f
 /// The acceleration limits −A ≤ r′ᵢx + rᵢα ≤ A of every handle at one end, as envelope lines
 /// over x ∈ [0, reach].
 fn end_limits(ratios: &[f64], slopes: &[f64], accel: f64, reach: f64) -> EndLimits {
+    end_limits_among(ratios, slopes, accel, reach, None)
+}
+
+/// [`end_limits`] over the handles `among` only (all when `None`).
+fn end_limits_among(
+    ratios: &[f64],
+    slopes: &[f64],
+    accel: f64,
+    reach: f64,
+    among: Option<&[u32]>,
+) -> EndLimits {
     if !accel.is_finite() {
         return EndLimits {
             feasible_x: f64::INFINITY,
@@ -961,7 +1043,16 @@ fn end_limits(ratios: &[f64], slopes: &[f64], accel: f64, reach: f64) -> EndLimi
     }
     let mut upper = Vec::with_capacity(ratios.len());
     let mut lower = Vec::with_capacity(ratios.len());
-    for (i, (&r, &s)) in ratios.iter().zip(slopes).enumerate() {
+    let all: Vec<u32>;
+    let among = match among {
+        Some(h) => h,
+        None => {
+            all = (0..ratios.len() as u32).collect();
+            &all
+        }
+    };
+    for &i in among {
+        let (r, s) = (ratios[i as usize], slopes[i as usize]);
         if r == 0.0 {
             continue;
         }
@@ -970,12 +1061,12 @@ fn end_limits(ratios: &[f64], slopes: &[f64], accel: f64, reach: f64) -> EndLimi
             Line {
                 alpha: accel / r.abs(),
                 beta: -s / r,
-                handle: i as u32,
+                handle: i,
             },
             Line {
                 alpha: -accel / r.abs(),
                 beta: -s / r,
-                handle: i as u32,
+                handle: i,
             },
         );
         upper.push(hi);
@@ -1010,15 +1101,77 @@ fn end_limits(ratios: &[f64], slopes: &[f64], accel: f64, reach: f64) -> EndLimi
     end
 }
 
-fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interval {
+/// The limits at one end of an interval: the speed cap, what sets it, the slope of 1/√cap,
+/// and the acceleration limits.
+#[derive(Clone, Debug)]
+struct End {
+    cap: f64,
+    by: Binding,
+    slope_inv: f64,
+    limits: EndLimits,
+}
+
+impl End {
+    fn of(ratios: &[f64], slopes: &[f64], limits: &TempoLimits, among: Option<&[u32]>) -> Self {
+        let (cap, by, slope_inv) = cap(ratios, slopes, limits);
+        let accel = limits.max_handle_accel_m_s2;
+        Self {
+            cap,
+            by,
+            slope_inv,
+            limits: end_limits_among(ratios, slopes, accel, cap, among),
+        }
+    }
+}
+
+/// Builds intervals one after another, each starting where the last ended, so that a
+/// station that is not a kink (where both sides share their slopes) has its limits worked
+/// out once for both intervals that meet there. With `among`, the acceleration limits come
+/// from those handles only.
+struct Chain<'a> {
+    limits: &'a TempoLimits,
+    among: Option<&'a [u32]>,
+    carried: Option<(f64, End)>,
+}
+
+impl<'a> Chain<'a> {
+    fn new(limits: &'a TempoLimits, among: Option<&'a [u32]>) -> Self {
+        Self {
+            limits,
+            among,
+            carried: None,
+        }
+    }
+
+    fn interval(&mut self, a: &StationState, b: &StationState) -> Interval {
+        let end_a = match self.carried.take() {
+            Some((sigma, end)) if sigma == a.sigma && a.kink.is_none() => end,
+            _ => End::of(&a.ratios, &a.slopes_after, self.limits, self.among),
+        };
+        let end_b = End::of(&b.ratios, &b.slopes_before, self.limits, self.among);
+        if b.kink.is_none() {
+            self.carried = Some((b.sigma, end_b.clone()));
+        }
+        interval_between(a, b, end_a, end_b)
+    }
+}
+
+fn interval_between(a: &StationState, b: &StationState, end_a: End, end_b: End) -> Interval {
     let delta = b.sigma - a.sigma;
     let (ra, sa) = (&a.ratios, &a.slopes_after);
     let (rb, sb) = (&b.ratios, &b.slopes_before);
-    let (cap_a, cap_a_by, slope_inv_a) = cap(ra, sa, limits);
-    let (cap_b, cap_b_by, slope_inv_b) = cap(rb, sb, limits);
-    let accel = limits.max_handle_accel_m_s2;
-    let end_a = end_limits(ra, sa, accel, cap_a);
-    let end_b = end_limits(rb, sb, accel, cap_b);
+    let End {
+        cap: cap_a,
+        by: cap_a_by,
+        slope_inv: slope_inv_a,
+        limits: end_a,
+    } = end_a;
+    let End {
+        cap: cap_b,
+        by: cap_b_by,
+        slope_inv: slope_inv_b,
+        limits: end_b,
+    } = end_b;
 
     // The handles that could be fastest inside the interval.
     let fastest = ra
@@ -1026,20 +1179,23 @@ fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interva
         .zip(rb)
         .map(|(x, y)| x.abs().max(y.abs()))
         .fold(0.0_f64, f64::max);
-    let mut top: Vec<[f64; 4]> = (0..ra.len())
+    let mut ranked: Vec<(u32, [f64; 4])> = (0..ra.len())
         .filter(|&i| ra[i].abs().max(rb[i].abs()) >= fastest * (1.0 - 1e-3))
         .map(|i| {
-            [
-                ra[i].abs(),
-                ra[i].signum() * delta * sa[i],
-                rb[i].abs(),
-                rb[i].signum() * delta * sb[i],
-            ]
+            (
+                i as u32,
+                [
+                    ra[i].abs(),
+                    ra[i].signum() * delta * sa[i],
+                    rb[i].abs(),
+                    rb[i].signum() * delta * sb[i],
+                ],
+            )
         })
         .collect();
-    top.sort_by(|x, y| y[0].max(y[2]).total_cmp(&x[0].max(x[2])));
-    top.truncate(6);
-    top.shrink_to_fit();
+    ranked.sort_by(|(_, x), (_, y)| y[0].max(y[2]).total_cmp(&x[0].max(x[2])));
+    ranked.truncate(6);
+    let (top_handles, top): (Vec<u32>, Vec<[f64; 4]>) = ranked.into_iter().unzip();
     let (feasible_a, feasible_b) = (end_a.feasible_x, end_b.feasible_x);
     Interval {
         sigma_a: a.sigma,
@@ -1053,6 +1209,8 @@ fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interva
         end_a,
         end_b,
         top,
+        top_handles,
+        top_quintic: Vec::new(),
         shrink: 1.0,
         accel_scale: 1.0,
         feasible_a,
@@ -1061,6 +1219,7 @@ fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interva
         side_a: a.kink,
         side_b: b.kink,
         refinable: false,
+        piece: false,
     }
 }
 
@@ -1068,6 +1227,7 @@ fn interval(a: &StationState, b: &StationState, limits: &TempoLimits) -> Interva
 /// envelope (`max = true`: α ≥ max of lines) over x ∈ [0, reach].
 fn envelope(mut lines: Vec<Line>, reach: f64, max: bool) -> Vec<Line> {
     if lines.len() <= 1 {
+        lines.shrink_to_fit();
         return lines;
     }
     let reach = if reach.is_finite() { reach } else { 1e12 };
@@ -1264,8 +1424,99 @@ const SPLIT_EXCESS: f64 = 1e-4;
 /// The shortest piece the speed check cuts an interval into, m.
 const SPLIT_MIN_M: f64 = 1e-3;
 
+/// The speed check's Hermite models are trusted only this far below the limit: where an
+/// interval's modelled peak comes closer, the formation is placed at its middle and the
+/// quintic models decide (the cubic's error, Δ⁴·max|r⁗|/384, was measured up to 2.3e-9 of
+/// the ratio in the S-turn at the default step; the quintic's is below 1e-12).
+const SPEED_MODEL_MARGIN: f64 = 1e-8;
+
+/// Whether interval `k`'s plan is near its speed caps at either end, where the speed check
+/// looks inside it.
+fn near_speed_caps(iv: &Interval, plan: &Passes, k: usize) -> bool {
+    plan.x[k] >= 0.999 * iv.cap_a * iv.shrink || plan.x[k + 1] >= 0.999 * iv.cap_b * iv.shrink
+}
+
+/// The largest rᵢ²x / V² inside interval `k` of `plan` over its fastest handles, on their
+/// quintic models where the middle was placed and their cubic Hermite models elsewhere.
+fn speed_peak_inside(iv: &Interval, plan: &Passes, k: usize, v2: f64) -> f64 {
+    let (xa, aa, ab, d) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k], iv.delta());
+    let x = |lambda: f64| x_within(xa, aa, ab, d, lambda) / v2;
+    let model = ModelSpan::whole(d);
+    let mut worst = 0.0_f64;
+    for (j, h) in iv.top.iter().enumerate() {
+        let peak = match iv.top_quintic.get(j) {
+            Some(q) => {
+                let excess = |lambda: f64| x(lambda) * model.at(q, lambda).0.powi(2);
+                sampled_peak(excess, excess(0.0), SAMPLES, 1e-9)
+            }
+            None => {
+                let excess = |lambda: f64| x(lambda) * hermite(h, lambda).powi(2);
+                sampled_peak(excess, excess(0.0), SAMPLES, 1e-9)
+            }
+        };
+        worst = worst.max(peak);
+    }
+    worst
+}
+
+/// Place the formation at the middle of every interval whose speed peak on the cubic models
+/// comes within [`SPEED_MODEL_MARGIN`] of the limit (and is not to be cut), and give its
+/// fastest handles quintic models from their exact ratios and slopes at its ends and there.
+fn model_close_speeds(
+    route: &Route,
+    dragon: &crate::chain::Dragon,
+    intervals: &mut [Interval],
+    plan: &Passes,
+    limits: &TempoLimits,
+) -> Result<(), PlaceError> {
+    let v2 = limits.max_handle_speed_m_s.powi(2);
+    let close: Vec<usize> = (0..intervals.len())
+        .filter(|&k| {
+            let iv = &intervals[k];
+            if !iv.top_quintic.is_empty() || iv.top.is_empty() || !near_speed_caps(iv, plan, k) {
+                return false;
+            }
+            let peak = speed_peak_inside(iv, plan, k, v2);
+            peak > 1.0 - SPEED_MODEL_MARGIN && peak <= 1.0 + SPLIT_EXCESS
+        })
+        .collect();
+    let ivs = &*intervals;
+    let models: Vec<Vec<[f64; 6]>> = in_parallel(route, dragon, close.len(), |eval, range| {
+        let mut out = Vec::with_capacity(range.len());
+        for &k in &close[range] {
+            let iv = &ivs[k];
+            let d = iv.delta();
+            eval.formation
+                .place(eval.route, eval.dragon, 0.5 * (iv.sigma_a + iv.sigma_b))?;
+            let mut slopes = vec![0.0; eval.formation.handles().len()];
+            ratio_slopes(eval.route, eval.formation.handles(), None, &mut slopes);
+            let handles = eval.formation.handles();
+            let model = ModelSpan::whole(d);
+            out.push(
+                iv.top
+                    .iter()
+                    .zip(&iv.top_handles)
+                    .map(|(h, &i)| {
+                        let r = handles[i as usize].speed_ratio;
+                        let dd = d.max(f64::MIN_POSITIVE);
+                        model.quintic(
+                            [h[0], r.abs(), h[2]],
+                            [h[1] / dd, r.signum() * slopes[i as usize], h[3] / dd],
+                        )
+                    })
+                    .collect(),
+            );
+        }
+        Ok(out)
+    })?;
+    for (k, q) in close.into_iter().zip(models) {
+        intervals[k].top_quintic = q;
+    }
+    Ok(())
+}
+
 /// The between-stations speed check: scale down the caps of every interval where a fast
-/// handle's Hermite-modelled ratio exceeds the limit inside, or list it in `split` where it
+/// handle's modelled ratio exceeds the limit inside, or list it in `split` where it
 /// exceeds the limit by more than [`SPLIT_EXCESS`]. Returns whether any changed.
 fn tighten_speeds(
     intervals: &mut [Interval],
@@ -1276,31 +1527,11 @@ fn tighten_speeds(
     let v2 = limits.max_handle_speed_m_s.powi(2);
     let mut changed = false;
     for (k, iv) in intervals.iter_mut().enumerate() {
-        let (xa, xb) = (plan.x[k], plan.x[k + 1]);
-        if xa < 0.999 * iv.cap_a * iv.shrink && xb < 0.999 * iv.cap_b * iv.shrink {
+        if !near_speed_caps(iv, plan, k) {
             continue;
         }
-        let (aa, ab, d) = (plan.alpha_a[k], plan.alpha_b[k], iv.delta());
-        let mut worst = 0.0_f64;
-        for h in &iv.top {
-            let excess = |lambda: f64| {
-                let r = hermite(h, lambda);
-                x_within(xa, aa, ab, d, lambda) * r * r / v2
-            };
-            let samples = 16;
-            let (mut best_l, mut best) = (0.0, excess(0.0));
-            for j in 1..=samples {
-                let l = j as f64 / samples as f64;
-                let e = excess(l);
-                if e > best {
-                    (best_l, best) = (l, e);
-                }
-            }
-            let lo = (best_l - 1.0 / samples as f64).max(0.0);
-            let hi = (best_l + 1.0 / samples as f64).min(1.0);
-            let (_, refined) = golden_max(excess, lo, hi, 1e-9);
-            worst = worst.max(best.max(refined));
-        }
+        let (xa, xb, d) = (plan.x[k], plan.x[k + 1], iv.delta());
+        let worst = speed_peak_inside(iv, plan, k, v2);
         if worst > 1.0 + SPLIT_EXCESS && d > 2.0 * SPLIT_MIN_M {
             // Scaling a whole interval for a sharp excess inside costs time: cut it, into
             // enough pieces for the excess, which falls at least as fast as the length (at
@@ -1319,6 +1550,27 @@ fn tighten_speeds(
         }
     }
     changed
+}
+
+/// How many equal steps the between-stations checks sample [0, 1] in before refining.
+const SAMPLES: usize = 16;
+
+/// The largest value of `f` on [0, 1], from `at_zero` (its value at 0), its samples at
+/// j / [`SAMPLES`] for j = 1 ..= `last`, and a golden-section search to `tol` around the
+/// largest of them.
+fn sampled_peak(f: impl Fn(f64) -> f64, at_zero: f64, last: usize, tol: f64) -> f64 {
+    let (mut best_l, mut best) = (0.0, at_zero);
+    for j in 1..=last {
+        let l = j as f64 / SAMPLES as f64;
+        let e = f(l);
+        if e > best {
+            (best_l, best) = (l, e);
+        }
+    }
+    let lo = (best_l - 1.0 / SAMPLES as f64).max(0.0);
+    let hi = (best_l + 1.0 / SAMPLES as f64).min(1.0);
+    let (_, refined) = golden_max(f, lo, hi, tol);
+    best.max(refined)
 }
 
 /// The most passes of the between-stations checks.
@@ -1344,8 +1596,8 @@ struct AccelCheck {
     /// The interval's ratio model.
     model: ModelSpan,
     /// The quintic models (Newton coefficients on [`QUINTIC_NODES`]) of the handles near the
-    /// limit.
-    near: Vec<[f64; 6]>,
+    /// limit; the pieces of one cut interval share theirs (see [`subdivide_accels`]).
+    near: std::sync::Arc<[[f64; 6]]>,
     /// The largest screen value of the other handles.
     rest_screen: f64,
     /// The largest |r| and |r′| of any handle inside the interval (from five points, with a
@@ -1355,16 +1607,28 @@ struct AccelCheck {
 }
 
 /// The quintic Hermite interpolant of a handle's exact ratio and slope at the start, middle
-/// and end of an interval `span_m` long, on λ ∈ [0, 1].
+/// and end of an interval `span_m` long, on t ∈ [0, 1], evaluated over the part of it from
+/// t = `from`, `width` long, as λ ∈ [0, 1].
 #[derive(Clone, Copy, Debug)]
 struct ModelSpan {
     span_m: f64,
+    from: f64,
+    width: f64,
 }
 
 /// The nodes of the quintic Hermite interpolant on [0, 1]: each of 0, ½ and 1 twice.
 const QUINTIC_NODES: [f64; 6] = [0.0, 0.0, 0.5, 0.5, 1.0, 1.0];
 
 impl ModelSpan {
+    /// The model of a whole interval `span_m` long.
+    fn whole(span_m: f64) -> Self {
+        Self {
+            span_m,
+            from: 0.0,
+            width: 1.0,
+        }
+    }
+
     /// The Newton coefficients of the quintic through ratios `r` and slopes `s` (per metre)
     /// at the interval's start, middle and end (divided differences on the doubled nodes).
     fn quintic(&self, r: [f64; 3], s: [f64; 3]) -> [f64; 6] {
@@ -1383,9 +1647,10 @@ impl ModelSpan {
         c
     }
 
-    /// The modelled ratio and its slope (per metre) at fraction `l` of the interval.
+    /// The modelled ratio and its slope (per metre) at fraction `l` of the part modelled.
     #[inline]
     fn at(&self, c: &[f64; 6], l: f64) -> (f64, f64) {
+        let l = self.from + self.width * l;
         let z = QUINTIC_NODES;
         let (mut p, mut dp) = (c[5], 0.0);
         for k in (0..5).rev() {
@@ -1487,7 +1752,8 @@ fn tighten_accels(
                 };
                 let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
                 let right = eval.state(iv.sigma_b, iv.side_b)?;
-                let (peak, check) = largest_rate_inside([&left, &mid, &right], d, plan, k, accel);
+                let (peak, check, _) =
+                    largest_rate_inside([&left, &mid, &right], d, plan, k, accel);
                 carried = Some(right);
                 out.push((k, peak, Kept::New(check)));
             }
@@ -1548,20 +1814,21 @@ fn largest_rate_inside(
     plan: &Passes,
     k: usize,
     accel: f64,
-) -> (f64, AccelCheck) {
+) -> (f64, AccelCheck, Vec<u32>) {
     let [a, m, b] = states;
-    let model = ModelSpan { span_m: d };
+    let model = ModelSpan::whole(d);
     let mut check = AccelCheck {
         built: [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]],
         searched: [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]],
         searched_peak: 0.0,
         model,
-        near: Vec::new(),
+        near: std::sync::Arc::new([]),
         rest_screen: 0.0,
         ratio_max: 0.0,
         slope_max: 0.0,
     };
     let mut worst = 0.0_f64;
+    let (mut near, mut near_handles) = (Vec::new(), Vec::new());
     let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
     let (xm, am, xb) = (x_within(xa, aa, ab, d, 0.5), 0.5 * (aa + ab), plan.x[k + 1]);
     for i in 0..a.ratios.len() {
@@ -1584,10 +1851,12 @@ fn largest_rate_inside(
         if screen >= SCREEN_CLEAR {
             worst = worst.max(search_rate(&q, model, plan, k, d, accel, ea));
         }
-        check.near.push(q);
+        near.push(q);
+        near_handles.push(i as u32);
     }
+    check.near = near.into();
     check.searched_peak = worst;
-    (worst, check)
+    (worst, check, near_handles)
 }
 
 /// [`largest_rate_inside`] over the handles an [`AccelCheck`] kept, or, while the plan has
@@ -1675,20 +1944,174 @@ fn search_rate(
         let (r, s) = model.at(q, l);
         (s * x_within(xa, aa, ab, d, l) + r * (aa + (ab - aa) * l)).abs() / accel
     };
-    const SAMPLES: usize = 16;
-    let (mut best_l, mut best) = (0.0, ea);
-    for j in 1..SAMPLES {
-        let l = j as f64 / SAMPLES as f64;
-        let e = at(l);
-        if e > best {
-            (best_l, best) = (l, e);
+    // Its value at the end is sampled by the caller. The rate is flat at its peak: 1e-7 in
+    // λ leaves its value exact to ~1e-14.
+    sampled_peak(at, ea, SAMPLES - 1, 1e-7)
+}
+
+/// How many pieces [`subdivide_accels`] cuts each interval near the acceleration limit into.
+const ACCEL_PIECES: usize = 4;
+
+/// Cut each interval listed in `fresh` (in order; each near the acceleration limit under
+/// `plan`) into [`ACCEL_PIECES`] equal pieces, and check each piece's accelerations.
+///
+/// Where a handle's acceleration limit binds, the exact schedule solves
+/// r′ᵢx + rᵢx′/2 = A, whose x is curved to every order, while the plan's x is quadratic on
+/// each interval; whatever the plan does inside, it loses O(Δ²) of x against the exact one
+/// (it must stay under the limit everywhere, and it can meet it only at isolated points).
+/// Cutting those intervals into n pieces cuts that loss n²-fold. The pieces' stations need
+/// no formations of their own: the formation is placed at the interval's start, middle and
+/// end (where the acceleration check would place it anyway), and every handle's ratio and
+/// slope at the pieces' ends and middles come from the quintic Hermite model of its exact
+/// ratios and slopes there, the model the acceleration check searches. The quintic through
+/// a piece's own three modelled points is the same quintic, so each piece's check is the
+/// check the whole interval would have had.
+#[allow(clippy::too_many_arguments)]
+fn subdivide_accels(
+    route: &Route,
+    dragon: &crate::chain::Dragon,
+    intervals: Vec<Interval>,
+    checks: Vec<Option<AccelCheck>>,
+    fresh: &[usize],
+    plan: &Passes,
+    limits: &TempoLimits,
+) -> Result<(Vec<Interval>, Vec<Option<AccelCheck>>), PlaceError> {
+    let accel = limits.max_handle_accel_m_s2;
+    let ivs = &intervals;
+    let pieces: Vec<Vec<(Interval, AccelCheck)>> =
+        in_parallel(route, dragon, fresh.len(), |eval, range| {
+            let mut out = Vec::with_capacity(range.len());
+            let mut carried: Option<StationState> = None;
+            for &k in &fresh[range] {
+                let iv = &ivs[k];
+                let d = iv.delta();
+                let left = match carried.take() {
+                    Some(st) if st.sigma == iv.sigma_a => st,
+                    _ => eval.state(iv.sigma_a, iv.side_a)?,
+                };
+                let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
+                let right = eval.state(iv.sigma_b, iv.side_b)?;
+                let (states, models) = modelled_states(&left, &mid, &right, d, 2 * ACCEL_PIECES);
+                // The modelled stations' limits come from the handles on the exact ones'
+                // envelopes; the pieces' checks, over every handle, certify the rest.
+                let (cap_m, _, _) = cap(&mid.ratios, &mid.slopes_after, limits);
+                let at_mid = end_limits(&mid.ratios, &mid.slopes_after, accel, cap_m);
+                let mut among: Vec<u32> = [&iv.end_a, &iv.end_b, &at_mid]
+                    .iter()
+                    .flat_map(|e| e.upper.iter().chain(&e.lower).map(|l| l.handle))
+                    .collect();
+                among.sort_unstable();
+                among.dedup();
+                let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
+                let piece_d = d / ACCEL_PIECES as f64;
+                let mut parts = Vec::with_capacity(ACCEL_PIECES);
+                let mut chain = Chain::new(limits, Some(&among));
+                let mut kept: Vec<u32> = Vec::new();
+                for j in 0..ACCEL_PIECES {
+                    let (a, m, b) = (&states[2 * j], &states[2 * j + 1], &states[2 * j + 2]);
+                    let mut piece = chain.interval(a, b);
+                    piece.piece = true;
+                    if j + 1 == ACCEL_PIECES {
+                        piece.ends_at_kink = iv.ends_at_kink;
+                    }
+                    // The interval's plan on the piece, which the check is built for.
+                    let (l0, l1) = (
+                        j as f64 / ACCEL_PIECES as f64,
+                        (j + 1) as f64 / ACCEL_PIECES as f64,
+                    );
+                    let on_piece = Passes {
+                        x: vec![x_within(xa, aa, ab, d, l0), x_within(xa, aa, ab, d, l1)],
+                        alpha_a: vec![aa + (ab - aa) * l0],
+                        alpha_b: vec![aa + (ab - aa) * l1],
+                        binding: vec![Binding::Rest; 2],
+                    };
+                    let (_, check, near) =
+                        largest_rate_inside([a, m, b], piece_d, &on_piece, 0, accel);
+                    parts.push((piece, check));
+                    kept.extend(near);
+                }
+                // The pieces keep the interval's models of the handles near the limit in any
+                // of them, once: each piece's own quintic is the same polynomial.
+                kept.sort_unstable();
+                kept.dedup();
+                let shared: std::sync::Arc<[[f64; 6]]> =
+                    kept.iter().map(|&i| models[i as usize]).collect();
+                for (j, (_, check)) in parts.iter_mut().enumerate() {
+                    check.near = shared.clone();
+                    check.model = ModelSpan {
+                        span_m: d,
+                        from: j as f64 / ACCEL_PIECES as f64,
+                        width: 1.0 / ACCEL_PIECES as f64,
+                    };
+                }
+                carried = Some(right);
+                out.push(parts);
+            }
+            Ok(out)
+        })?;
+    let added = pieces.len() * (ACCEL_PIECES - 1);
+    let mut out = Vec::with_capacity(intervals.len() + added);
+    let mut out_checks = Vec::with_capacity(intervals.len() + added);
+    let mut next = fresh.iter().copied().zip(pieces).peekable();
+    for (k, (iv, check)) in intervals.into_iter().zip(checks).enumerate() {
+        match next.peek() {
+            Some((j, _)) if *j == k => {
+                let (_, parts) = next.next().expect("peeked");
+                for (piece, check) in parts {
+                    out.push(piece);
+                    out_checks.push(Some(check));
+                }
+            }
+            _ => {
+                out.push(iv);
+                out_checks.push(check);
+            }
         }
     }
-    let lo = (best_l - 1.0 / SAMPLES as f64).max(0.0);
-    let hi = (best_l + 1.0 / SAMPLES as f64).min(1.0);
-    // The rate is flat at its peak: 1e-7 in λ leaves its value exact to ~1e-14.
-    let (_, refined) = golden_max(at, lo, hi, 1e-7);
-    best.max(refined)
+    Ok((out, out_checks))
+}
+
+/// The states at fractions j / `count` (j = 0 ..= `count`) of an interval of length `d`:
+/// exact at its start `a`, middle `m` and end `b` (with `count` even), and between them every
+/// handle's ratio and slope from the quintic Hermite model of its exact ones at those three.
+fn modelled_states(
+    a: &StationState,
+    m: &StationState,
+    b: &StationState,
+    d: f64,
+    count: usize,
+) -> (Vec<StationState>, Vec<[f64; 6]>) {
+    let n = a.ratios.len();
+    let model = ModelSpan::whole(d);
+    let mut states: Vec<StationState> = (0..=count)
+        .map(|j| StationState {
+            sigma: a.sigma + d * j as f64 / count as f64,
+            ratios: vec![0.0; n],
+            slopes_before: vec![0.0; n],
+            slopes_after: vec![0.0; n],
+            segments: Vec::new(),
+            kink: None,
+        })
+        .collect();
+    let mut models = Vec::with_capacity(n);
+    for i in 0..n {
+        let q = model.quintic(
+            [a.ratios[i], m.ratios[i], b.ratios[i]],
+            [a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]],
+        );
+        models.push(q);
+        for (j, st) in states.iter_mut().enumerate().take(count).skip(1) {
+            let (r, s) = model.at(&q, j as f64 / count as f64);
+            st.ratios[i] = r;
+            st.slopes_before[i] = s;
+            st.slopes_after[i] = s;
+        }
+    }
+    let half = count / 2;
+    states[0] = a.clone();
+    states[half] = m.clone();
+    states[count] = b.clone();
+    (states, models)
 }
 
 /// Cut the intervals listed in `which` (in order) at their fractions (in (0, 1), increasing),
@@ -1708,13 +2131,14 @@ fn split_intervals(
             let d = iv.delta();
             let mut left = eval.state(iv.sigma_a, iv.side_a)?;
             let mut parts = Vec::with_capacity(cuts.len() + 1);
+            let mut chain = Chain::new(limits, None);
             for t in cuts.iter().copied().chain(std::iter::once(1.0)) {
                 let right = if t >= 1.0 {
                     eval.state(iv.sigma_b, iv.side_b)?
                 } else {
                     eval.state(iv.sigma_a + d * t, None)?
                 };
-                parts.push(interval(&left, &right, limits));
+                parts.push(chain.interval(&left, &right));
                 left = right;
             }
             out.push(parts);
@@ -1855,6 +2279,52 @@ mod tests {
         let h = [f(0.0), df(0.0), f(1.0), df(1.0)];
         for l in [0.0, 0.2, 0.5, 0.9, 1.0] {
             assert!((hermite(&h, l) - f(l)).abs() < 1e-15);
+        }
+    }
+
+    /// The claim [`subdivide_accels`] rests on: a piece's quintic, rebuilt from the modelled
+    /// ratios and slopes at its own start, middle and end, is the interval's quintic over that
+    /// piece, so the shared model and a piece's own agree.
+    #[test]
+    fn a_piece_of_a_quintic_model_is_the_same_quintic() {
+        let d = 0.02;
+        let r = |s: f64| 1.2 + 3.0 * s - 40.0 * s * s + 900.0 * s.powi(3) - 2e4 * s.powi(5);
+        let dr = |s: f64| 3.0 - 80.0 * s + 2700.0 * s * s - 1e5 * s.powi(4);
+        let state = |s: f64| StationState {
+            sigma: s,
+            ratios: vec![r(s)],
+            slopes_before: vec![dr(s)],
+            slopes_after: vec![dr(s)],
+            ..StationState::default()
+        };
+        let (a, m, b) = (state(0.0), state(0.5 * d), state(d));
+        let count = 2 * ACCEL_PIECES;
+        let (states, models) = modelled_states(&a, &m, &b, d, count);
+        for (j, st) in states.iter().enumerate() {
+            let s = d * j as f64 / count as f64;
+            assert!((st.ratios[0] - r(s)).abs() < 1e-13, "ratio at {s}");
+            assert!((st.slopes_after[0] - dr(s)).abs() < 1e-10, "slope at {s}");
+        }
+        for j in 0..ACCEL_PIECES {
+            let [pa, pm, pb] = [&states[2 * j], &states[2 * j + 1], &states[2 * j + 2]];
+            let piece_d = d / ACCEL_PIECES as f64;
+            let own = ModelSpan::whole(piece_d).quintic(
+                [pa.ratios[0], pm.ratios[0], pb.ratios[0]],
+                [pa.slopes_after[0], pm.slopes_after[0], pb.slopes_before[0]],
+            );
+            let shared = ModelSpan {
+                span_m: d,
+                from: j as f64 / ACCEL_PIECES as f64,
+                width: 1.0 / ACCEL_PIECES as f64,
+            };
+            for l in [0.0, 0.13, 0.5, 0.77, 1.0] {
+                let (r1, s1) = ModelSpan::whole(piece_d).at(&own, l);
+                let (r2, s2) = shared.at(&models[0], l);
+                assert!(
+                    (r1 - r2).abs() < 1e-13 && (s1 - s2).abs() < 1e-9,
+                    "piece {j} at {l}"
+                );
+            }
         }
     }
 
