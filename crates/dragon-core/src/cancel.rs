@@ -31,7 +31,7 @@ pub struct Cancelled;
 
 impl std::fmt::Display for Cancelled {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("the search was stopped: its deadline passed or its answer is no longer wanted")
+        f.write_str("its deadline passed or its answer is no longer wanted")
     }
 }
 
