@@ -48,14 +48,21 @@ impl PairFilter {
 /// Sweep-and-prune over axis-aligned bounds, with reusable storage.
 ///
 /// The sort order is kept between calls: a formation changes little from one call to the
-/// next, so the insertion sort that restores it is close to linear.
+/// next, so the insertion sort that restores it is close to linear. Pairs come in sweep order
+/// (by the first bench's place in the left-edge order, then the second's), which callers that
+/// keep the first of equally close pairs rely on.
 #[derive(Clone, Debug, Default)]
 pub struct BroadPhase {
     order: Vec<u32>,
     lo: Vec<DVec2>,
     hi: Vec<DVec2>,
-    /// The bounds in sweep order, laid out flat for the inner loop: [lo x, hi x, lo y, hi y].
-    sorted: Vec<[f64; 4]>,
+    /// The bounds in sweep order, one array per side, for the inner loop.
+    lo_x: Vec<f64>,
+    hi_x: Vec<f64>,
+    lo_y: Vec<f64>,
+    hi_y: Vec<f64>,
+    /// Sweep positions of the candidates of one bench, gathered before any is judged.
+    candidates: Vec<u32>,
 }
 
 impl BroadPhase {
@@ -123,22 +130,46 @@ impl BroadPhase {
             }
             self.order[m] = item;
         }
-        self.sorted.clear();
-        self.sorted.extend(self.order.iter().map(|&i| {
-            let (l, h) = (self.lo[i as usize], self.hi[i as usize]);
-            [l.x, h.x, l.y, h.y]
-        }));
+        let (lo, hi) = (&self.lo, &self.hi);
+        for side in [
+            &mut self.lo_x,
+            &mut self.hi_x,
+            &mut self.lo_y,
+            &mut self.hi_y,
+        ] {
+            side.clear();
+        }
+        for &i in &self.order {
+            let (l, h) = (lo[i as usize], hi[i as usize]);
+            self.lo_x.push(l.x);
+            self.hi_x.push(h.x);
+            self.lo_y.push(l.y);
+            self.hi_y.push(h.y);
+        }
+        self.candidates.resize(n, 0);
+        let (lo_x, hi_x, lo_y, hi_y) = (
+            &self.lo_x[..n],
+            &self.hi_x[..n],
+            &self.lo_y[..n],
+            &self.hi_y[..n],
+        );
+        let candidates = &mut self.candidates[..n];
         for k in 0..n {
-            let bi = self.sorted[k];
-            let i = self.order[k] as usize;
-            for (m, bj) in self.sorted[k + 1..].iter().enumerate() {
-                if bj[0] > bi[1] {
+            let (right, bottom, top) = (hi_x[k], lo_y[k], hi_y[k]);
+            // Every later bound that starts left of this one's right edge overlaps it in x (the
+            // order is by left edge); of those, the ones overlapping in y are gathered without
+            // a branch on each, since which they are is hard to predict.
+            let mut found = 0;
+            for m in k + 1..n {
+                if lo_x[m] > right {
                     break;
                 }
-                if bj[2] > bi[3] || bj[3] < bi[2] {
-                    continue;
-                }
-                let j = self.order[k + 1 + m] as usize;
+                candidates[found] = m as u32;
+                found += usize::from(!(lo_y[m] > top) & !(hi_y[m] < bottom));
+            }
+            let i = self.order[k] as usize;
+            for &m in &candidates[..found] {
+                let j = self.order[m as usize] as usize;
                 let (a, b) = if i < j { (i, j) } else { (j, i) };
                 if filter.accepts(a, b) {
                     f(a, b);
@@ -162,6 +193,55 @@ mod tests {
         assert!(f.accepts(0, 9) && !f.accepts(2, 9));
         let w = PairFilter::Within { from: 2, to: 10 };
         assert!(w.accepts(2, 9) && !w.accepts(2, 10));
+    }
+    #[test]
+    fn pairs_come_in_sweep_order_whatever_the_bounds() {
+        // Callers keep the first of equally close pairs, so the order is part of the result:
+        // by the first bench's place in the left-edge order, then the second's.
+        let mut broad = BroadPhase::new();
+        for shift in [0.0, 0.01, 0.03] {
+            let rects: Vec<Rect> = (0..60)
+                .map(|k| {
+                    // A coil of about four benches a turn, drawn out sideways.
+                    let a = k as f64 * 1.5;
+                    let r = 0.6 + 0.02 * k as f64;
+                    let x = r * a.cos() + shift * k as f64;
+                    rect(x, r * a.sin(), a + 1.3, 0.4, 0.06)
+                })
+                .collect();
+            let mut found = Vec::new();
+            broad.for_each_pair(&rects, 0.1, PairFilter::All, |i, j| found.push((i, j)));
+            // The reference: every pair of overlapping grown bounds, in that order.
+            let bounds: Vec<[f64; 4]> = rects
+                .iter()
+                .map(|r| {
+                    let (ax, ay) = (r.axis.x.abs(), r.axis.y.abs());
+                    let ex = r.half_length_m * ax + r.half_width_m * ay + 0.05;
+                    let ey = r.half_length_m * ay + r.half_width_m * ax + 0.05;
+                    [
+                        r.centre.x - ex,
+                        r.centre.x + ex,
+                        r.centre.y - ey,
+                        r.centre.y + ey,
+                    ]
+                })
+                .collect();
+            let mut by_left: Vec<usize> = (0..rects.len()).collect();
+            by_left.sort_by(|&a, &b| bounds[a][0].total_cmp(&bounds[b][0]));
+            let mut expected = Vec::new();
+            for (k, &i) in by_left.iter().enumerate() {
+                for &j in &by_left[k + 1..] {
+                    let (bi, bj) = (bounds[i], bounds[j]);
+                    let overlap = bj[0] <= bi[1] && bj[2] <= bi[3] && bj[3] >= bi[2];
+                    let (a, b) = (i.min(j), i.max(j));
+                    if overlap && PairFilter::All.accepts(a, b) {
+                        expected.push((a, b));
+                    }
+                }
+            }
+            assert!(expected.len() > 40, "{} pairs", expected.len());
+            assert_eq!(found, expected);
+        }
     }
     #[test]
     fn broad_phase_finds_every_close_pair() {
