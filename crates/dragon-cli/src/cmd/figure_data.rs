@@ -7,7 +7,6 @@ use dragon_core::collide::PairFilter;
 use dragon_core::solve::max_speed::{MaxSpeed, ProfilePoint, ratio_profile};
 use dragon_core::solve::min_pitch::{PitchProblem, SearchOptions, pitch_grid};
 use dragon_core::solve::terminate::{Outcome, Termination};
-use dragon_core::solve::turnaround::ShortestTurn;
 use dragon_core::{Motion, TurnGeometry, time_grid};
 use dragon_core::{min_sampled_separation, separation_trace};
 use dragon_plot::{PitchScan, SeparationTrace};
@@ -136,19 +135,4 @@ pub type RatioData = (MaxSpeed, Vec<ProfilePoint>);
 pub fn ratio_data(ctx: &Context, fastest: MaxSpeed) -> Result<RatioData, Problem> {
     let setup = crate::cmd::turn::setup(ctx)?;
     Ok((fastest, ratio_profile(&setup, SPEED_STEP_S)?))
-}
-
-/// What the answers' figures draw. `dragon solve` fills it from its questions as each one
-/// finishes, so that no solver runs twice; whatever is left `None` is found by
-/// [`super::plot::answer_figures`].
-#[derive(Clone, Debug, Default)]
-pub struct Solved {
-    /// Question 2.
-    pub contact: Option<ContactData>,
-    /// Question 3: the scan around the exact minimum pitch.
-    pub scan: Option<PitchScan>,
-    /// Question 4: the shortest passable turn.
-    pub shortest: Option<ShortestTurn>,
-    /// Question 5.
-    pub ratio: Option<RatioData>,
 }

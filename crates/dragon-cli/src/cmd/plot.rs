@@ -20,7 +20,7 @@ use rayon::prelude::*;
 use serde_json::json;
 
 use super::figure_data::{
-    ContactData, RatioData, SPEED_STEP_S, Solved, contact_data, pitch_scan, ratio_data, turn_motion,
+    ContactData, RatioData, SPEED_STEP_S, contact_data, pitch_scan, ratio_data, turn_motion,
 };
 use crate::common::{Context, Part, Problem, print_json};
 use dragon_answers::ProblemKind;
@@ -185,105 +185,50 @@ pub fn motion_figures(args: &PlotArgs, ctx: &Context) -> Result<Drawn, Problem> 
     draw(&figures, args, ctx, skipped)
 }
 
-/// The figures of the answers: the first contact and the separation up to it, the pitch
-/// scan, the turn with the shortest passable one, and the speed ratio through the turn.
-/// Each answer missing from `solved` is found here, all side by side.
-pub fn answer_figures(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result<Drawn, Problem> {
-    let dragon = ctx.dragon()?;
-    let coil = ctx.config.coil_in()?;
-    let q1 = coil.motion();
-    let tc = &ctx.config.turn;
+/// Question 2's data for its figures, found from the configuration.
+pub fn contact_of(ctx: &Context) -> Result<ContactData, Problem> {
+    termination(&ctx.config.coil_in()?, &ContactOptions::default())
+        .map_err(Problem::from)
+        .and_then(|o| contact_data(ctx, o))
+}
+
+/// Question 3's scan for its figure, around the minimum pitch found from the configuration.
+pub fn scan_of(ctx: &Context) -> Result<PitchScan, Problem> {
+    crate::cmd::min_pitch::solve(ctx).and_then(|found| pitch_scan(ctx, found.result.pitch_m))
+}
+
+/// Question 4's shortest passable turn for the turn figure, found from the configuration; the
+/// figure is still drawn without it, with a line on stderr saying why.
+pub fn shortest_of(ctx: &Context) -> Option<ShortestTurn> {
+    crate::cmd::turn::setup(ctx)
+        .and_then(|setup| {
+            shortest_turn(&setup, &ShortestOptions::default()).map_err(Problem::from)
+        })
+        .map_err(|e| {
+            crate::common::emit_err(&format!("dragon: no shortest turn in the turn figure: {e}"))
+        })
+        .ok()
+}
+
+/// Question 5's data for its figure, found from the configuration.
+pub fn ratio_of(ctx: &Context) -> Result<RatioData, Problem> {
     let setup = crate::cmd::turn::setup(ctx)?;
-    // Each chain below needs only its own answer.
-    let mut q2_data: Slot<ContactData> = None;
-    let mut q3_scan: Slot<PitchScan> = None;
-    let mut q4_shortest: Option<ShortestTurn> = None;
-    let mut q5_data: Slot<RatioData> = None;
-    rayon::scope(|s| {
-        s.spawn(|_| {
-            q2_data = Some(match &solved.contact {
-                Some(c) => Ok(c.clone()),
-                None => termination(&coil, &ContactOptions::default())
-                    .map_err(Problem::from)
-                    .and_then(|o| contact_data(ctx, o)),
-            });
-        });
-        s.spawn(|_| {
-            q3_scan = Some(match &solved.scan {
-                Some(scan) => Ok(scan.clone()),
-                None => crate::cmd::min_pitch::solve(ctx)
-                    .and_then(|found| pitch_scan(ctx, found.result.pitch_m)),
-            });
-        });
-        s.spawn(|_| {
-            q4_shortest = match &solved.shortest {
-                Some(s) => Some(s.clone()),
-                None => shortest_turn(&setup, &ShortestOptions::default())
-                    .map_err(|e| {
-                        crate::common::emit_err(&format!(
-                            "dragon: no shortest turn in the turn figure: {e}"
-                        ))
-                    })
-                    .ok(),
-            };
-        });
-        s.spawn(|_| {
-            q5_data = Some(match &solved.ratio {
-                Some(r) => Ok(r.clone()),
-                None => max_head_speed(&setup, tc.max_handle_speed_m_s)
-                    .map_err(Problem::from)
-                    .and_then(|f| ratio_data(ctx, f)),
-            });
-        });
-    });
+    max_head_speed(&setup, ctx.config.turn.max_handle_speed_m_s)
+        .map_err(Problem::from)
+        .and_then(|f| ratio_data(ctx, f))
+}
+
+/// Question 2's figures: the first contact, and the separation up to it.
+pub fn contact_figures(
+    args: &PlotArgs,
+    ctx: &Context,
+    data: Result<ContactData, Problem>,
+) -> Result<Drawn, Problem> {
     let mut skipped = Vec::new();
-    let contact = or_skip("q2-contact and q2-separation", take(q2_data), &mut skipped)?.flatten();
-    let scan = or_skip("q3-pitch-scan", take(q3_scan), &mut skipped)?;
-    let geometry = or_skip(
-        "q4-turn",
-        setup.geometry().map_err(Problem::from),
-        &mut skipped,
-    )?;
-    let ratio = or_skip("q5-ratio", take(q5_data), &mut skipped)?;
-    let ratio = ratio
-        .zip(geometry.as_ref())
-        .map(|((fastest, profile), g)| RatioProfile {
-            times_s: profile.iter().map(|p| p.time_s).collect(),
-            max_ratio: profile.iter().map(|p| p.ratio).collect(),
-            peak_time_s: fastest.time_s,
-            peak_ratio: fastest.max_ratio,
-            peak_handle: fastest.handle,
-            turn_s: Some((0.0, g.length_m())),
-            limit: Some((tc.max_handle_speed_m_s, fastest.head_speed_m_s)),
-        });
+    let contact = or_skip("q2-contact and q2-separation", data, &mut skipped)?.flatten();
+    let dragon = ctx.dragon()?;
+    let q1 = ctx.config.coil_in()?.motion();
     let mut figures: Vec<Box<dyn Figure + Sync>> = Vec::new();
-    if let Some(g) = &geometry {
-        figures.push(Box::new(TurnFigure {
-            stem: "q4-turn".into(),
-            pitch_m: tc.pitch_m,
-            turn: TurnShape {
-                arcs: g.arcs().to_vec(),
-                circle_radius_m: tc.radius_m,
-            },
-            shortest: q4_shortest.as_ref().map(|s| TurnShape {
-                arcs: s.geometry.arcs().to_vec(),
-                circle_radius_m: s.radius_m,
-            }),
-        }));
-    }
-    if let Some(profile) = &ratio {
-        figures.push(Box::new(RatioFigure {
-            stem: "q5-ratio".into(),
-            dragon: &dragon,
-            profile,
-        }));
-    }
-    if let Some(scan) = &scan {
-        figures.push(Box::new(PitchScanFigure {
-            stem: "q3-pitch-scan".into(),
-            scan,
-        }));
-    }
     if let Some((t, trace)) = &contact {
         figures.push(Box::new(ContactFigure {
             stem: "q2-contact".into(),
@@ -302,12 +247,147 @@ pub fn answer_figures(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result
     draw(&figures, args, ctx, skipped)
 }
 
+/// Question 3's figure: the pitch scan around the minimum pitch.
+pub fn scan_figure(
+    args: &PlotArgs,
+    ctx: &Context,
+    scan: Result<PitchScan, Problem>,
+) -> Result<Drawn, Problem> {
+    let mut skipped = Vec::new();
+    let scan = or_skip("q3-pitch-scan", scan, &mut skipped)?;
+    let mut figures: Vec<Box<dyn Figure + Sync>> = Vec::new();
+    if let Some(scan) = &scan {
+        figures.push(Box::new(PitchScanFigure {
+            stem: "q3-pitch-scan".into(),
+            scan,
+        }));
+    }
+    draw(&figures, args, ctx, skipped)
+}
+
+/// Question 4's figure: the configured turn, with the `shortest` passable one if known.
+pub fn turn_figure(
+    args: &PlotArgs,
+    ctx: &Context,
+    shortest: Option<&ShortestTurn>,
+) -> Result<Drawn, Problem> {
+    let tc = &ctx.config.turn;
+    let setup = crate::cmd::turn::setup(ctx)?;
+    let mut skipped = Vec::new();
+    let geometry = or_skip(
+        "q4-turn",
+        setup.geometry().map_err(Problem::from),
+        &mut skipped,
+    )?;
+    let mut figures: Vec<Box<dyn Figure + Sync>> = Vec::new();
+    if let Some(g) = &geometry {
+        figures.push(Box::new(TurnFigure {
+            stem: "q4-turn".into(),
+            pitch_m: tc.pitch_m,
+            turn: TurnShape {
+                arcs: g.arcs().to_vec(),
+                circle_radius_m: tc.radius_m,
+            },
+            shortest: shortest.map(|s| TurnShape {
+                arcs: s.geometry.arcs().to_vec(),
+                circle_radius_m: s.radius_m,
+            }),
+        }));
+    }
+    draw(&figures, args, ctx, skipped)
+}
+
+/// Question 5's figure: the speed ratio through the turn. A turn with no geometry has no
+/// figure here; the turn figure says why.
+pub fn ratio_figure(
+    args: &PlotArgs,
+    ctx: &Context,
+    data: Result<RatioData, Problem>,
+) -> Result<Drawn, Problem> {
+    let dragon = ctx.dragon()?;
+    let tc = &ctx.config.turn;
+    let geometry = crate::cmd::turn::setup(ctx)?.geometry().ok();
+    let mut skipped = Vec::new();
+    let ratio = or_skip("q5-ratio", data, &mut skipped)?;
+    let profile = ratio
+        .zip(geometry.as_ref())
+        .map(|((fastest, profile), g)| RatioProfile {
+            times_s: profile.iter().map(|p| p.time_s).collect(),
+            max_ratio: profile.iter().map(|p| p.ratio).collect(),
+            peak_time_s: fastest.time_s,
+            peak_ratio: fastest.max_ratio,
+            peak_handle: fastest.handle,
+            turn_s: Some((0.0, g.length_m())),
+            limit: Some((tc.max_handle_speed_m_s, fastest.head_speed_m_s)),
+        });
+    let mut figures: Vec<Box<dyn Figure + Sync>> = Vec::new();
+    if let Some(profile) = &profile {
+        figures.push(Box::new(RatioFigure {
+            stem: "q5-ratio".into(),
+            dragon: &dragon,
+            profile,
+        }));
+    }
+    draw(&figures, args, ctx, skipped)
+}
+
+/// The answers' figures, each drawn by itself: the files in the order turn, speed ratio,
+/// pitch scan, contact; the figures left out in question order.
+#[derive(Debug, Default)]
+pub struct AnswerFigures {
+    /// Question 2's.
+    pub contact: Option<Result<Drawn, Problem>>,
+    /// Question 3's.
+    pub scan: Option<Result<Drawn, Problem>>,
+    /// Question 4's.
+    pub turn: Option<Result<Drawn, Problem>>,
+    /// Question 5's.
+    pub ratio: Option<Result<Drawn, Problem>>,
+}
+
+impl AnswerFigures {
+    /// All of them in one list.
+    pub fn collect(self) -> Result<Drawn, Problem> {
+        let [contact, scan, turn, ratio] =
+            [self.contact, self.scan, self.turn, self.ratio].map(take);
+        let (contact, scan, turn, ratio) = (contact?, scan?, turn?, ratio?);
+        let mut drawn = Drawn::default();
+        for d in [&turn, &ratio, &scan, &contact] {
+            drawn.files.extend(d.files.iter().cloned());
+        }
+        for d in [contact, scan, turn, ratio] {
+            drawn.skipped.extend(d.skipped);
+        }
+        Ok(drawn)
+    }
+}
+
+/// The figures of the answers: the first contact and the separation up to it, the pitch
+/// scan, the turn with the shortest passable one, and the speed ratio through the turn. Each
+/// answer is found and drawn side by side with the others.
+pub fn answer_figures(args: &PlotArgs, ctx: &Context) -> Result<Drawn, Problem> {
+    let mut drawn = AnswerFigures::default();
+    let AnswerFigures {
+        contact,
+        scan,
+        turn,
+        ratio,
+    } = &mut drawn;
+    rayon::scope(|s| {
+        s.spawn(|_| *contact = Some(contact_figures(args, ctx, contact_of(ctx))));
+        s.spawn(|_| *scan = Some(scan_figure(args, ctx, scan_of(ctx))));
+        s.spawn(|_| *turn = Some(turn_figure(args, ctx, shortest_of(ctx).as_ref())));
+        s.spawn(|_| *ratio = Some(ratio_figure(args, ctx, ratio_of(ctx))));
+    });
+    drawn.collect()
+}
+
 /// Write every figure the configuration allows into `<out>/figures/`, both kinds side by
-/// side, reusing `solved`.
-pub fn compute(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result<Drawn, Problem> {
+/// side.
+pub fn compute(args: &PlotArgs, ctx: &Context) -> Result<Drawn, Problem> {
     let (motion, answers) = rayon::join(
         || motion_figures(args, ctx),
-        || answer_figures(args, ctx, solved),
+        || answer_figures(args, ctx),
     );
     let (mut drawn, answers) = (motion?, answers?);
     drawn.files.extend(answers.files);
@@ -320,7 +400,7 @@ pub fn compute(args: &PlotArgs, ctx: &Context, solved: &Solved) -> Result<Drawn,
 pub fn run(args: &PlotArgs, ctx: Context) -> Result<(), Problem> {
     let started = Instant::now();
     crate::common::questions_side_by_side();
-    let drawn = compute(args, &ctx, &Solved::default())?;
+    let drawn = compute(args, &ctx)?;
     if drawn.files.is_empty()
         && let Some(why) = drawn.skipped.first()
     {
@@ -345,10 +425,9 @@ pub fn run(args: &PlotArgs, ctx: Context) -> Result<(), Problem> {
     Ok(())
 }
 
-/// The figures' part of `dragon solve`: `motion` already drawn (beside the questions), then
-/// the answers' figures from what the questions found. Figures left out are listed.
-pub fn part(ctx: &Context, motion: Drawn, solved: &Solved) -> Result<Part, Problem> {
-    let answers = answer_figures(&PlotArgs::default(), ctx, solved)?;
+/// The figures' part of `dragon solve`: `motion` and `answers` already drawn (beside the
+/// questions). Figures left out are listed.
+pub fn part(motion: Drawn, answers: Drawn) -> Result<Part, Problem> {
     let files: Vec<PathBuf> = motion.files.into_iter().chain(answers.files).collect();
     let skipped: Vec<String> = motion.skipped.into_iter().chain(answers.skipped).collect();
     for why in &skipped {

@@ -6,7 +6,7 @@ use std::time::{Duration, Instant};
 use clap::Args;
 use serde_json::json;
 
-use super::figure_data::{self, Solved};
+use super::figure_data;
 use super::plot::PlotArgs;
 use crate::common::{Context, Part, Problem, emit, print_json};
 use dragon_answers::ProblemKind;
@@ -50,55 +50,66 @@ fn settle<T>(
     Ok(((name, part, started.elapsed()), found))
 }
 
-/// Every question side by side, then the figures from their answers.
+/// Every question side by side, each answer's figures drawn as soon as it is found.
 fn solve_all(ctx: &Context) -> Result<Vec<Done>, Problem> {
-    use super::plot;
+    use super::plot::{self, AnswerFigures};
     let (mut q1, mut q2, mut q3, mut q4, mut q5) = (None, None, None, None, None);
     let mut motion_figures = None;
-    // The figures' data that follows from each answer is computed as soon as that answer is
-    // found, beside the questions still running; a question with no answer leaves its figure
-    // data to fail again, and be reported, with the figures.
-    let mut solved = Solved::default();
+    let mut answer_figures = AnswerFigures::default();
+    let AnswerFigures {
+        contact,
+        scan,
+        turn,
+        ratio,
+    } = &mut answer_figures;
+    let args = PlotArgs::default();
     let figures_started = Instant::now();
-    rayon::scope(|s| {
-        s.spawn(|_| {
-            motion_figures = Some(plot::motion_figures(&PlotArgs::default(), ctx));
-        });
-        s.spawn(|_| q1 = Some(settle("coil", || Ok((super::coil::part(ctx)?, ())))));
-        let Solved {
-            contact,
-            scan,
-            shortest,
-            ratio,
-        } = &mut solved;
-        s.spawn(|_| {
-            let done = settle("collide", || super::collide::part(ctx));
-            if let Ok((_, Some(outcome))) = &done {
-                *contact = figure_data::contact_data(ctx, outcome.clone()).ok();
-            }
-            q2 = Some(done);
-        });
-        s.spawn(|_| {
+    // Each question's figures follow from its answer alone, so each is drawn right after it,
+    // beside the questions still running. A question with no answer leaves its figure data to
+    // fail again, and be reported, with its figures. The scope takes its tasks first in,
+    // first out, and the longest chains are spawned first: the minimum pitch with its scan,
+    // then the turn search.
+    rayon::scope_fifo(|s| {
+        s.spawn_fifo(|_| {
             let done = settle("min-pitch", || super::min_pitch::part(ctx));
-            if let Ok((_, Some(found))) = &done {
-                *scan = figure_data::pitch_scan(ctx, found.pitch_m).ok();
-            }
+            let data = match &done {
+                Ok((_, Some(found))) => figure_data::pitch_scan(ctx, found.pitch_m),
+                _ => plot::scan_of(ctx),
+            };
+            *scan = Some(plot::scan_figure(&args, ctx, data));
             q3 = Some(done);
         });
-        s.spawn(|_| {
+        s.spawn_fifo(|_| {
             let done = settle("turn", || super::turn::part(ctx));
-            if let Ok((_, Some(found))) = &done {
-                shortest.clone_from(found);
-            }
+            let shortest = match &done {
+                Ok((_, Some(Some(found)))) => Some(found.clone()),
+                _ => plot::shortest_of(ctx),
+            };
+            *turn = Some(plot::turn_figure(&args, ctx, shortest.as_ref()));
             q4 = Some(done);
         });
-        s.spawn(|_| {
+        s.spawn_fifo(|_| {
+            motion_figures = Some(plot::motion_figures(&args, ctx));
+        });
+        s.spawn_fifo(|_| {
+            let done = settle("collide", || super::collide::part(ctx));
+            let data = match &done {
+                Ok((_, Some(outcome))) => figure_data::contact_data(ctx, outcome.clone()),
+                _ => plot::contact_of(ctx),
+            };
+            *contact = Some(plot::contact_figures(&args, ctx, data));
+            q2 = Some(done);
+        });
+        s.spawn_fifo(|_| {
             let done = settle("max-speed", || super::max_speed::part(ctx));
-            if let Ok((_, Some(fastest))) = &done {
-                *ratio = figure_data::ratio_data(ctx, *fastest).ok();
-            }
+            let data = match &done {
+                Ok((_, Some(fastest))) => figure_data::ratio_data(ctx, *fastest),
+                _ => plot::ratio_of(ctx),
+            };
+            *ratio = Some(plot::ratio_figure(&args, ctx, data));
             q5 = Some(done);
         });
+        s.spawn_fifo(|_| q1 = Some(settle("coil", || Ok((super::coil::part(ctx)?, ())))));
     });
     let missing = || Problem::failure("a question was not run");
     let (d1, _) = q1.ok_or_else(missing)??;
@@ -106,12 +117,10 @@ fn solve_all(ctx: &Context) -> Result<Vec<Done>, Problem> {
     let (d3, _) = q3.ok_or_else(missing)??;
     let (d4, _) = q4.ok_or_else(missing)??;
     let (d5, _) = q5.ok_or_else(missing)??;
-    crate::common::emit_err("drawing the figures of the answers …");
-    // The figures' time counts from the start: the motion's figures were drawn beside the
-    // questions.
+    // The figures' time counts from the start: they were drawn beside the questions.
     let (mut figures, _) = settle("plot", || {
-        let drawn = motion_figures.ok_or_else(missing)??;
-        Ok((plot::part(ctx, drawn, &solved)?, ()))
+        let motion = motion_figures.ok_or_else(missing)??;
+        Ok((plot::part(motion, answer_figures.collect()?)?, ()))
     })?;
     figures.2 = figures_started.elapsed();
     Ok(vec![d1, d2, d3, d4, d5, figures])
