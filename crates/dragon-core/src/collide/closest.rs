@@ -125,7 +125,7 @@ impl Collider {
             // cross-axis gap (benches on neighbouring turns lie side by side) often
             // settles it before the full test and the exact distance.
             let bound = best.map_or(margin, |b| b.0.min(margin));
-            if cross_axis_gap_m(a, b) >= bound || cross_axis_gap_m(b, a) >= bound {
+            if cross_axis_gap_m(a, b).max(cross_axis_gap_m(b, a)) >= bound {
                 return;
             }
             let sat = sat_gap_m(a, b);

@@ -239,7 +239,8 @@ impl<'a> Sieve<'a> {
             Some(grow) => grow[i] + grow[j],
             None => f64::INFINITY,
         };
-        if cross_axis_gap_m(ra, rb) > far_m || cross_axis_gap_m(rb, ra) > far_m {
+        // Both gaps are computed and compared once: which pairs pass is hard to predict.
+        if cross_axis_gap_m(ra, rb).max(cross_axis_gap_m(rb, ra)) > far_m {
             return;
         }
         let gaps = sat_axis_gaps_m(ra, rb);
