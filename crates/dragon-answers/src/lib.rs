@@ -19,6 +19,7 @@
 mod catalogue;
 pub mod coil;
 pub mod collide;
+pub mod figure_data;
 pub mod formation;
 pub mod map_file;
 pub mod max_speed;

@@ -126,7 +126,7 @@ pub fn motion_figures(args: &PlotArgs, ctx: &Context) -> Result<Drawn, Problem> 
                     )?)
                 },
                 || {
-                    let (q4, geometry) = turn_motion(ctx)?;
+                    let (q4, geometry) = turn_motion(&ctx.config)?;
                     let table =
                         StateTable::compute(&q4, &time_grid(tc.from_s, tc.to_s, SPEED_STEP_S))
                             .map_err(|e| Problem::bad_input("turn.from_s", format!("{e}")))?;
@@ -201,9 +201,7 @@ pub fn scan_of(ctx: &Context) -> Result<PitchScan, Problem> {
 /// figure is still drawn without it, with a line on stderr saying why.
 pub fn shortest_of(ctx: &Context) -> Option<ShortestTurn> {
     crate::cmd::turn::setup(ctx)
-        .and_then(|setup| {
-            shortest_turn(&setup, &ShortestOptions::default()).map_err(Problem::from)
-        })
+        .and_then(|setup| shortest_turn(&setup, &ShortestOptions::default()).map_err(Problem::from))
         .map_err(|e| {
             crate::common::emit_err(&format!("dragon: no shortest turn in the turn figure: {e}"))
         })
@@ -385,10 +383,7 @@ pub fn answer_figures(args: &PlotArgs, ctx: &Context) -> Result<Drawn, Problem> 
 /// Write every figure the configuration allows into `<out>/figures/`, both kinds side by
 /// side.
 pub fn compute(args: &PlotArgs, ctx: &Context) -> Result<Drawn, Problem> {
-    let (motion, answers) = rayon::join(
-        || motion_figures(args, ctx),
-        || answer_figures(args, ctx),
-    );
+    let (motion, answers) = rayon::join(|| motion_figures(args, ctx), || answer_figures(args, ctx));
     let (mut drawn, answers) = (motion?, answers?);
     drawn.files.extend(answers.files);
     drawn.skipped.extend(answers.skipped);
