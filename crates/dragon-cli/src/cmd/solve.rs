@@ -66,19 +66,11 @@ fn solve_all(ctx: &Context) -> Result<Vec<Done>, Problem> {
     let figures_started = Instant::now();
     // Each question's figures follow from its answer alone, so each is drawn right after it,
     // beside the questions still running. A question with no answer leaves its figure data to
-    // fail again, and be reported, with its figures. The scope takes its tasks first in,
-    // first out, and the longest chains are spawned first: the minimum pitch with its scan,
-    // then the turn search.
+    // fail again, and be reported, with its figures. The scope starts its tasks first in,
+    // first out: the long chains that run on one thread go first (the turn search, then
+    // the minimum pitch with its scan, and the coil's formations figure), so that the end is
+    // left to work that splits across both cores (the separation trace and its figures).
     rayon::scope_fifo(|s| {
-        s.spawn_fifo(|_| {
-            let done = settle("min-pitch", || super::min_pitch::part(ctx));
-            let data = match &done {
-                Ok((_, Some(found))) => figure_data::pitch_scan(ctx, found.pitch_m),
-                _ => plot::scan_of(ctx),
-            };
-            *scan = Some(plot::scan_figure(&args, ctx, data));
-            q3 = Some(done);
-        });
         s.spawn_fifo(|_| {
             let done = settle("turn", || super::turn::part(ctx));
             let shortest = match &done {
@@ -89,16 +81,16 @@ fn solve_all(ctx: &Context) -> Result<Vec<Done>, Problem> {
             q4 = Some(done);
         });
         s.spawn_fifo(|_| {
-            motion_figures = Some(plot::motion_figures(&args, ctx));
+            let done = settle("min-pitch", || super::min_pitch::part(ctx));
+            let data = match &done {
+                Ok((_, Some(found))) => figure_data::pitch_scan(ctx, found.pitch_m),
+                _ => plot::scan_of(ctx),
+            };
+            *scan = Some(plot::scan_figure(&args, ctx, data));
+            q3 = Some(done);
         });
         s.spawn_fifo(|_| {
-            let done = settle("collide", || super::collide::part(ctx));
-            let data = match &done {
-                Ok((_, Some(outcome))) => figure_data::contact_data(ctx, outcome.clone()),
-                _ => plot::contact_of(ctx),
-            };
-            *contact = Some(plot::contact_figures(&args, ctx, data));
-            q2 = Some(done);
+            motion_figures = Some(plot::motion_figures(&args, ctx));
         });
         s.spawn_fifo(|_| {
             let done = settle("max-speed", || super::max_speed::part(ctx));
@@ -110,6 +102,15 @@ fn solve_all(ctx: &Context) -> Result<Vec<Done>, Problem> {
             q5 = Some(done);
         });
         s.spawn_fifo(|_| q1 = Some(settle("coil", || Ok((super::coil::part(ctx)?, ())))));
+        s.spawn_fifo(|_| {
+            let done = settle("collide", || super::collide::part(ctx));
+            let data = match &done {
+                Ok((_, Some(outcome))) => figure_data::contact_data(ctx, outcome.clone()),
+                _ => plot::contact_of(ctx),
+            };
+            *contact = Some(plot::contact_figures(&args, ctx, data));
+            q2 = Some(done);
+        });
     });
     let missing = || Problem::failure("a question was not run");
     let (d1, _) = q1.ok_or_else(missing)??;
