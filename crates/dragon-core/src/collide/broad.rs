@@ -165,7 +165,7 @@ impl BroadPhase {
                     break;
                 }
                 candidates[found] = m as u32;
-                found += usize::from(!(lo_y[m] > top) & !(hi_y[m] < bottom));
+                found += usize::from((lo_y[m] <= top) & (hi_y[m] >= bottom));
             }
             let i = self.order[k] as usize;
             for &m in &candidates[..found] {
