@@ -66,27 +66,31 @@ fn solve_all(ctx: &Context) -> Result<Vec<Done>, Problem> {
     let figures_started = Instant::now();
     // Each question's figures follow from its answer alone, so each is drawn right after it,
     // beside the questions still running. A question with no answer leaves its figure data to
-    // fail again, and be reported, with its figures. The scope starts its tasks first in,
+    // fail again, and be reported, with its figures; one that failed outright has none drawn. The scope starts its tasks first in,
     // first out: the long chains that run on one thread go first (the turn search, then
     // the minimum pitch with its scan, and the coil's formations figure), so that the end is
     // left to work that splits across both cores (the separation trace and its figures).
     rayon::scope_fifo(|s| {
         s.spawn_fifo(|_| {
             let done = settle("turn", || super::turn::part(ctx));
-            let shortest = match &done {
-                Ok((_, Some(Some(found)))) => Some(found.clone()),
-                _ => plot::shortest_of(ctx),
-            };
-            *turn = Some(plot::turn_figure(&args, ctx, shortest.as_ref()));
+            if let Ok((_, found)) = &done {
+                let shortest = match found {
+                    Some(Some(found)) => Some(found.clone()),
+                    _ => plot::shortest_of(ctx),
+                };
+                *turn = Some(plot::turn_figure(&args, ctx, shortest.as_ref()));
+            }
             q4 = Some(done);
         });
         s.spawn_fifo(|_| {
             let done = settle("min-pitch", || super::min_pitch::part(ctx));
-            let data = match &done {
-                Ok((_, Some(found))) => figure_data::pitch_scan(ctx, found.pitch_m),
-                _ => plot::scan_of(ctx),
-            };
-            *scan = Some(plot::scan_figure(&args, ctx, data));
+            if let Ok((_, found)) = &done {
+                let data = match found {
+                    Some(found) => figure_data::pitch_scan(ctx, found.pitch_m),
+                    None => plot::scan_of(ctx),
+                };
+                *scan = Some(plot::scan_figure(&args, ctx, data));
+            }
             q3 = Some(done);
         });
         s.spawn_fifo(|_| {
@@ -94,21 +98,25 @@ fn solve_all(ctx: &Context) -> Result<Vec<Done>, Problem> {
         });
         s.spawn_fifo(|_| {
             let done = settle("max-speed", || super::max_speed::part(ctx));
-            let data = match &done {
-                Ok((_, Some(fastest))) => figure_data::ratio_data(ctx, *fastest),
-                _ => plot::ratio_of(ctx),
-            };
-            *ratio = Some(plot::ratio_figure(&args, ctx, data));
+            if let Ok((_, found)) = &done {
+                let data = match found {
+                    Some(fastest) => figure_data::ratio_data(ctx, *fastest),
+                    None => plot::ratio_of(ctx),
+                };
+                *ratio = Some(plot::ratio_figure(&args, ctx, data));
+            }
             q5 = Some(done);
         });
         s.spawn_fifo(|_| q1 = Some(settle("coil", || Ok((super::coil::part(ctx)?, ())))));
         s.spawn_fifo(|_| {
             let done = settle("collide", || super::collide::part(ctx));
-            let data = match &done {
-                Ok((_, Some(outcome))) => figure_data::contact_data(ctx, outcome.clone()),
-                _ => plot::contact_of(ctx),
-            };
-            *contact = Some(plot::contact_figures(&args, ctx, data));
+            if let Ok((_, found)) = &done {
+                let data = match found {
+                    Some(outcome) => figure_data::contact_data(ctx, outcome.clone()),
+                    None => plot::contact_of(ctx),
+                };
+                *contact = Some(plot::contact_figures(&args, ctx, data));
+            }
             q2 = Some(done);
         });
     });
