@@ -6,7 +6,7 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use dragon_core::collide::{Collider, PairFilter};
 use dragon_core::solve::min_pitch::{PitchProblem, SearchOptions, min_pitch};
-use dragon_core::{CoilIn, Formation};
+use dragon_core::{CoilIn, Formation, separation_trace, time_grid};
 use dragon_core::{ContactOptions, ContactSearch};
 
 fn broad_and_narrow(c: &mut Criterion) {
@@ -22,6 +22,27 @@ fn broad_and_narrow(c: &mut Criterion) {
     c.bench_function("place one formation (224 handles)", |b| {
         b.iter(|| black_box(motion.place(&mut f, black_box(400.0))))
     });
+}
+
+fn closest_pairs_along_the_coil(c: &mut Criterion) {
+    // A formation that changes from one query to the next, as in a separation trace: the
+    // branch predictor cannot learn which bounds overlap, as it does for one formation asked
+    // again and again.
+    let setup = CoilIn::CONTEST;
+    let motion = setup.motion();
+    let times = time_grid(0.0, 412.0, 412.0 / 400.0);
+    let mut g = c.benchmark_group("question 2");
+    g.sample_size(20);
+    g.bench_function("closest pairs of 401 formations along the coil", |b| {
+        b.iter(|| {
+            black_box(separation_trace(
+                &motion,
+                black_box(&times),
+                PairFilter::All,
+            ))
+        })
+    });
+    g.finish();
 }
 
 fn first_contact(c: &mut Criterion) {
@@ -54,5 +75,11 @@ fn min_pitch_search(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, broad_and_narrow, first_contact, min_pitch_search);
+criterion_group!(
+    benches,
+    broad_and_narrow,
+    closest_pairs_along_the_coil,
+    first_contact,
+    min_pitch_search
+);
 criterion_main!(benches);
