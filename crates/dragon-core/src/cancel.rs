@@ -43,7 +43,7 @@ thread_local! {
 
 /// How many stops may be held at once; past that, [`Stop::new`] gives none and a token keeps
 /// its deadline only.
-pub const STOPS: usize = 256;
+const STOPS: usize = 256;
 
 /// Each slot's generation: a token of generation g in slot k is stopped once slot k's
 /// generation is no longer g. Raising a stop and dropping it both move the generation on, so
@@ -62,7 +62,7 @@ pub struct Stop {
 }
 
 impl Stop {
-    /// A stop of its own, or `None` when [`STOPS`] are held already.
+    /// A stop of its own, or `None` when 256 are held already.
     pub fn new() -> Option<Self> {
         (0..STOPS).find_map(|slot| {
             CLAIMED[slot]
