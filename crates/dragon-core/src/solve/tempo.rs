@@ -1296,6 +1296,34 @@ fn largest_where(hi: f64, ok: impl Fn(f64) -> bool) -> f64 {
     lo
 }
 
+/// The largest x in [0, `hi`] with x + c·(scale·αᵢ + βᵢx) ≤ `w` for every line i of `lines`,
+/// which `ok` tests: that is, with x + c·(highest lower line) or x − Δ·(lowest upper line)
+/// at most w. Each line bounds x by (w − c·scale·αᵢ) / (1 + c·βᵢ) while 1 + c·βᵢ > 0, which
+/// every interval keeps (Δ·|r′/r| < 1), so the root is the least of those bounds, found in
+/// one sweep; where a line breaks that, or rounding leaves the bound just outside `ok`, the
+/// bisection of [`largest_where`] decides instead.
+fn largest_on_lines(
+    lines: &[Line],
+    c: f64,
+    scale: f64,
+    w: f64,
+    hi: f64,
+    ok: impl Fn(f64) -> bool,
+) -> f64 {
+    let mut x = hi;
+    for l in lines {
+        let g = 1.0 + c * l.beta;
+        if !(g > 0.0) {
+            return largest_where(hi, ok);
+        }
+        x = x.min((w - c * scale * l.alpha) / g);
+    }
+    if !(x >= 0.0) {
+        x = 0.0;
+    }
+    if ok(x) { x } else { largest_where(x, ok) }
+}
+
 /// The head's squared speed x and acceleration α at each end of every interval: between its
 /// ends α is linear in σ, so x is quadratic and x_b = x_a + Δ(α_a + α_b).
 #[derive(Clone, Debug)]
@@ -1332,11 +1360,14 @@ fn passes(intervals: &[Interval], limits: &TempoLimits) -> Passes {
         // The largest w any admissible end state reaches: x_b − Δ·(lowest α_b) at x_b = hi_b.
         let w_hi = hi_b - d * iv.end_b.lower_at(hi_b, sc).0;
         let top = (iv.cap_a * iv.shrink).min(iv.feasible_a);
-        reachable[k] = largest_where(top, |x| {
+        let ok = |x: f64| {
             let (lo, _) = iv.end_a.lower_at(x, sc);
             let (up, _) = iv.end_a.upper_at(x, sc);
             lo <= up && x + d * lo <= w_hi
-        });
+        };
+        // Below `top` the lower line stays under the upper one, so the root is that of
+        // x + Δ·(lowest α), a maximum of lines.
+        reachable[k] = largest_on_lines(&iv.end_a.lower, d, sc, w_hi, top, ok);
     }
     let mut x = vec![0.0; n + 1];
     let mut alpha_a = vec![0.0; n];
@@ -1353,7 +1384,9 @@ fn passes(intervals: &[Interval], limits: &TempoLimits) -> Passes {
         let hi_b = reachable[k + 1]
             .min(iv.cap_b * iv.shrink)
             .min(iv.feasible_b);
-        let xb = largest_where(hi_b, |y| y - d * iv.end_b.upper_at(y, sc).0 <= w_max);
+        let xb = largest_on_lines(&iv.end_b.upper, -d, sc, w_max, hi_b, |y| {
+            y - d * iv.end_b.upper_at(y, sc).0 <= w_max
+        });
         // Any w in this range reaches x_b. Take the chord (equal accelerations at both ends)
         // where it is admissible: it keeps x inside the interval between its end values
         // instead of bulging above them.
