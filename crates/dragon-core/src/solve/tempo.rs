@@ -650,6 +650,9 @@ struct Interval {
     /// [`model_close_speeds`]): the quintic models of `top`'s |rᵢ| on [0, 1], which replace
     /// the cubic ones.
     top_quintic: Vec<[f64; 6]>,
+    /// The last speed check's peak (see [`speed_peak_inside`]) and the plan (xₐ, αₐ, α_b)
+    /// it was found under: the same plan on the same models has the same peak.
+    speed_peak: Option<([f64; 3], f64)>,
     /// Scale on both speed caps from the between-stations speed check.
     shrink: f64,
     /// Scale on the acceleration limit from the between-stations acceleration check, at
@@ -1211,6 +1214,7 @@ fn interval_between(a: &StationState, b: &StationState, end_a: End, end_b: End) 
         top,
         top_handles,
         top_quintic: Vec::new(),
+        speed_peak: None,
         shrink: 1.0,
         accel_scale: 1.0,
         feasible_a,
@@ -1503,13 +1507,14 @@ fn model_close_speeds(
     limits: &TempoLimits,
 ) -> Result<(), PlaceError> {
     let v2 = limits.max_handle_speed_m_s.powi(2);
+    refresh_speed_peaks(route, dragon, intervals, plan, v2)?;
     let close: Vec<usize> = (0..intervals.len())
         .filter(|&k| {
             let iv = &intervals[k];
             if !iv.top_quintic.is_empty() || iv.top.is_empty() || !near_speed_caps(iv, plan, k) {
                 return false;
             }
-            let peak = speed_peak_inside(iv, plan, k, v2);
+            let peak = speed_peak_of(iv, plan, k, v2);
             peak > 1.0 - SPEED_MODEL_MARGIN && peak <= 1.0 + SPLIT_EXCESS
         })
         .collect();
@@ -1544,6 +1549,47 @@ fn model_close_speeds(
     })?;
     for (k, q) in close.into_iter().zip(models) {
         intervals[k].top_quintic = q;
+        intervals[k].speed_peak = None;
+    }
+    refresh_speed_peaks(route, dragon, intervals, plan, v2)
+}
+
+/// The speed check's peak of interval `k` under `plan`: the kept one where it was found
+/// under the same plan, else worked out.
+fn speed_peak_of(iv: &Interval, plan: &Passes, k: usize, v2: f64) -> f64 {
+    let key = [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]];
+    match iv.speed_peak {
+        Some((at, peak)) if at == key => peak,
+        _ => speed_peak_inside(iv, plan, k, v2),
+    }
+}
+
+/// Work out (on every core) the speed peak of each interval near its caps whose plan moved
+/// since its last check, and keep it.
+fn refresh_speed_peaks(
+    route: &Route,
+    dragon: &crate::chain::Dragon,
+    intervals: &mut [Interval],
+    plan: &Passes,
+    v2: f64,
+) -> Result<(), PlaceError> {
+    let ivs = &*intervals;
+    let found: Vec<Option<([f64; 3], f64)>> =
+        in_parallel(route, dragon, ivs.len(), |_, range| {
+            Ok(range
+                .map(|k| {
+                    let iv = &ivs[k];
+                    let key = [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]];
+                    let kept = iv.speed_peak.is_some_and(|(at, _)| at == key);
+                    (!kept && !iv.top.is_empty() && near_speed_caps(iv, plan, k))
+                        .then(|| (key, speed_peak_inside(iv, plan, k, v2)))
+                })
+                .collect())
+        })?;
+    for (iv, peak) in intervals.iter_mut().zip(found) {
+        if peak.is_some() {
+            iv.speed_peak = peak;
+        }
     }
     Ok(())
 }
@@ -1564,7 +1610,7 @@ fn tighten_speeds(
             continue;
         }
         let (xa, xb, d) = (plan.x[k], plan.x[k + 1], iv.delta());
-        let worst = speed_peak_inside(iv, plan, k, v2);
+        let worst = speed_peak_of(iv, plan, k, v2);
         if worst > 1.0 + SPLIT_EXCESS && d > 2.0 * SPLIT_MIN_M {
             // Scaling a whole interval for a sharp excess inside costs time: cut it, into
             // enough pieces for the excess, which falls at least as fast as the length (at
