@@ -2160,36 +2160,36 @@ fn modelled_states(
     d: f64,
     count: usize,
 ) -> (Vec<StationState>, Vec<[f64; 6]>) {
-    let n = a.ratios.len();
     let model = ModelSpan::whole(d);
-    let mut states: Vec<StationState> = (0..=count)
-        .map(|j| StationState {
-            sigma: a.sigma + d * j as f64 / count as f64,
-            ratios: vec![0.0; n],
-            slopes_before: vec![0.0; n],
-            slopes_after: vec![0.0; n],
-            segments: Vec::new(),
-            kink: None,
+    let models: Vec<[f64; 6]> = (0..a.ratios.len())
+        .map(|i| {
+            model.quintic(
+                [a.ratios[i], m.ratios[i], b.ratios[i]],
+                [a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]],
+            )
         })
         .collect();
-    let mut models = Vec::with_capacity(n);
-    for i in 0..n {
-        let q = model.quintic(
-            [a.ratios[i], m.ratios[i], b.ratios[i]],
-            [a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]],
-        );
-        models.push(q);
-        for (j, st) in states.iter_mut().enumerate().take(count).skip(1) {
-            let (r, s) = model.at(&q, j as f64 / count as f64);
-            st.ratios[i] = r;
-            st.slopes_before[i] = s;
-            st.slopes_after[i] = s;
-        }
-    }
     let half = count / 2;
-    states[0] = a.clone();
-    states[half] = m.clone();
-    states[count] = b.clone();
+    let states: Vec<StationState> = (0..=count)
+        .map(|j| match j {
+            0 => a.clone(),
+            j if j == half => m.clone(),
+            j if j == count => b.clone(),
+            j => {
+                let l = j as f64 / count as f64;
+                let (ratios, slopes): (Vec<f64>, Vec<f64>) =
+                    models.iter().map(|q| model.at(q, l)).unzip();
+                StationState {
+                    sigma: a.sigma + d * l,
+                    ratios,
+                    slopes_before: slopes.clone(),
+                    slopes_after: slopes,
+                    segments: Vec::new(),
+                    kink: None,
+                }
+            }
+        })
+        .collect();
     (states, models)
 }
 
