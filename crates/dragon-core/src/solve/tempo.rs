@@ -1908,6 +1908,8 @@ fn largest_rate_inside(
     };
     let mut worst = 0.0_f64;
     let (mut near, mut near_handles) = (Vec::new(), Vec::new());
+    // The handles to search: their screen value, their rate at the start, and their model.
+    let mut to_search: Vec<(f64, f64, usize)> = Vec::new();
     let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
     let (xm, am, xb) = (x_within(xa, aa, ab, d, 0.5), 0.5 * (aa + ab), plan.x[k + 1]);
     for i in 0..a.ratios.len() {
@@ -1926,13 +1928,15 @@ fn largest_rate_inside(
             check.rest_screen = check.rest_screen.max(screen);
             continue;
         }
-        let q = model.quintic(r, s);
         if screen >= SCREEN_CLEAR {
-            worst = worst.max(search_rate(&q, model, plan, k, d, accel, ea));
+            to_search.push((screen, ea, near.len()));
         }
-        near.push(q);
+        near.push(model.quintic(r, s));
         near_handles.push(i as u32);
     }
+    worst = search_by_screen(worst, to_search, |ea, j| {
+        search_rate(&near[j], model, plan, k, d, accel, ea)
+    });
     check.near = near.into();
     check.searched_peak = worst;
     (worst, check, near_handles)
@@ -1953,12 +1957,40 @@ fn largest_rate_kept(
     if bound <= 1.0 + ACCEL_CHECK_TOLERANCE {
         return (bound, false);
     }
-    let peak = check
-        .near
-        .iter()
-        .map(|q| handle_rate_inside(q, check.model, plan, k, d, accel).0)
-        .fold(0.0, f64::max);
+    let mut peak = 0.0_f64;
+    let mut to_search = Vec::new();
+    for (j, q) in check.near.iter().enumerate() {
+        let (sampled, screen, ea) = handle_rate_sampled(q, check.model, plan, k, d, accel);
+        peak = peak.max(sampled);
+        if screen >= SCREEN_CLEAR {
+            to_search.push((screen, ea, j));
+        }
+    }
+    let peak = search_by_screen(peak, to_search, |ea, j| {
+        search_rate(&check.near[j], check.model, plan, k, d, accel, ea)
+    });
     (peak, true)
+}
+
+/// The largest of `worst` (at least every handle's sampled rate) and the searched rates of
+/// the handles in `to_search` (screen value, rate at the start, index for `search`), searched
+/// from the highest screen down: a handle whose screen value is no more than the largest rate
+/// found so far cannot raise it (its rate inside stays under its screen value; see
+/// [`screen_of`]), nor can any after it. Where many handles run at nearly the same rate (the
+/// whole dragon on one coil) that leaves one search instead of one a handle.
+fn search_by_screen(
+    mut worst: f64,
+    mut to_search: Vec<(f64, f64, usize)>,
+    search: impl Fn(f64, usize) -> f64,
+) -> f64 {
+    to_search.sort_unstable_by(|a, b| b.0.total_cmp(&a.0).then(a.2.cmp(&b.2)));
+    for (screen, ea, j) in to_search {
+        if screen <= worst {
+            break;
+        }
+        worst = worst.max(search(ea, j));
+    }
+    worst
 }
 
 /// What one interval's acceleration check leaves for the next.
@@ -1971,17 +2003,17 @@ enum Kept {
     New(AccelCheck),
 }
 
-/// One handle's largest |r′x + rα| / A inside interval `k` (of length `d`) of `plan`, from
-/// its quintic ratio model `q` on `model`, and its screen value: the largest of its rates at
-/// the interval's ends and middle plus their second difference.
-fn handle_rate_inside(
+/// One handle's sampled rate |r′x + rα| / A in interval `k` (of length `d`) of `plan`, from
+/// its quintic ratio model `q` on `model`: the largest of its rates at the interval's ends
+/// and middle, its screen value (that plus their second difference) and its rate at the start.
+fn handle_rate_sampled(
     q: &[f64; 6],
     model: ModelSpan,
     plan: &Passes,
     k: usize,
     d: f64,
     accel: f64,
-) -> (f64, f64) {
+) -> (f64, f64, f64) {
     let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
     let at = |l: f64| {
         let (r, s) = model.at(q, l);
@@ -1989,13 +2021,7 @@ fn handle_rate_inside(
     };
     let (ea, em, eb) = (at(0.0), at(0.5), at(1.0));
     let (sampled, screen) = screen_of(ea, em, eb);
-    if screen < SCREEN_CLEAR {
-        return (sampled, screen);
-    }
-    (
-        sampled.max(search_rate(q, model, plan, k, d, accel, ea)),
-        screen,
-    )
+    (sampled, screen, ea)
 }
 
 /// The largest of three sampled rates, and the screen value: that plus their second
