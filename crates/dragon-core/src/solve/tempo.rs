@@ -33,8 +33,8 @@
 //!   within 1e-6 of the next finer grid's, for the formations the acceleration check places
 //!   anyway.
 //! - A backward pass gives each station the largest x from which the end is still reachable
-//!   (a 2-D linear programme: the largest root of a concave piecewise-linear function, found
-//!   by Newton's method from the right, which is exact after a few steps). A forward pass then
+//!   (a 2-D linear programme: the largest x at which a convex piecewise-linear function stays
+//!   at most a level, which is the least of the bounds its few lines set). A forward pass then
 //!   takes the largest admissible α at every station, which TOPP-RA shows is time-optimal for
 //!   the discretised problem.
 //!
@@ -1317,12 +1317,12 @@ fn largest_on_lines(
     let mut x = hi;
     for l in lines {
         let g = 1.0 + c * l.beta;
-        if !(g > 0.0) {
+        if g.is_nan() || g <= 0.0 {
             return largest_where(hi, ok);
         }
         x = x.min((w - c * scale * l.alpha) / g);
     }
-    if !(x >= 0.0) {
+    if x.is_nan() || x < 0.0 {
         x = 0.0;
     }
     if ok(x) { x } else { largest_where(x, ok) }
@@ -1574,18 +1574,17 @@ fn refresh_speed_peaks(
     v2: f64,
 ) -> Result<(), PlaceError> {
     let ivs = &*intervals;
-    let found: Vec<Option<([f64; 3], f64)>> =
-        in_parallel(route, dragon, ivs.len(), |_, range| {
-            Ok(range
-                .map(|k| {
-                    let iv = &ivs[k];
-                    let key = [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]];
-                    let kept = iv.speed_peak.is_some_and(|(at, _)| at == key);
-                    (!kept && !iv.top.is_empty() && near_speed_caps(iv, plan, k))
-                        .then(|| (key, speed_peak_inside(iv, plan, k, v2)))
-                })
-                .collect())
-        })?;
+    let found: Vec<Option<([f64; 3], f64)>> = in_parallel(route, dragon, ivs.len(), |_, range| {
+        Ok(range
+            .map(|k| {
+                let iv = &ivs[k];
+                let key = [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]];
+                let kept = iv.speed_peak.is_some_and(|(at, _)| at == key);
+                (!kept && !iv.top.is_empty() && near_speed_caps(iv, plan, k))
+                    .then(|| (key, speed_peak_inside(iv, plan, k, v2)))
+            })
+            .collect())
+    })?;
     for (iv, peak) in intervals.iter_mut().zip(found) {
         if peak.is_some() {
             iv.speed_peak = peak;
