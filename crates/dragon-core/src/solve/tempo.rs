@@ -33,8 +33,8 @@
 //!   within 1e-6 of the next finer grid's, for the formations the acceleration check places
 //!   anyway.
 //! - A backward pass gives each station the largest x from which the end is still reachable
-//!   (a 2-D linear programme: the largest root of a concave piecewise-linear function, found
-//!   by Newton's method from the right, which is exact after a few steps). A forward pass then
+//!   (a 2-D linear programme: the largest x at which a convex piecewise-linear function stays
+//!   at most a level, which is the least of the bounds its few lines set). A forward pass then
 //!   takes the largest admissible α at every station, which TOPP-RA shows is time-optimal for
 //!   the discretised problem.
 //!
@@ -650,6 +650,9 @@ struct Interval {
     /// [`model_close_speeds`]): the quintic models of `top`'s |rᵢ| on [0, 1], which replace
     /// the cubic ones.
     top_quintic: Vec<[f64; 6]>,
+    /// The last speed check's peak (see [`speed_peak_inside`]) and the plan (xₐ, αₐ, α_b)
+    /// it was found under: the same plan on the same models has the same peak.
+    speed_peak: Option<([f64; 3], f64)>,
     /// Scale on both speed caps from the between-stations speed check.
     shrink: f64,
     /// Scale on the acceleration limit from the between-stations acceleration check, at
@@ -1211,6 +1214,7 @@ fn interval_between(a: &StationState, b: &StationState, end_a: End, end_b: End) 
         top,
         top_handles,
         top_quintic: Vec::new(),
+        speed_peak: None,
         shrink: 1.0,
         accel_scale: 1.0,
         feasible_a,
@@ -1296,6 +1300,34 @@ fn largest_where(hi: f64, ok: impl Fn(f64) -> bool) -> f64 {
     lo
 }
 
+/// The largest x in [0, `hi`] with x + c·(scale·αᵢ + βᵢx) ≤ `w` for every line i of `lines`,
+/// which `ok` tests: that is, with x + c·(highest lower line) or x − Δ·(lowest upper line)
+/// at most w. Each line bounds x by (w − c·scale·αᵢ) / (1 + c·βᵢ) while 1 + c·βᵢ > 0, which
+/// every interval keeps (Δ·|r′/r| < 1), so the root is the least of those bounds, found in
+/// one sweep; where a line breaks that, or rounding leaves the bound just outside `ok`, the
+/// bisection of [`largest_where`] decides instead.
+fn largest_on_lines(
+    lines: &[Line],
+    c: f64,
+    scale: f64,
+    w: f64,
+    hi: f64,
+    ok: impl Fn(f64) -> bool,
+) -> f64 {
+    let mut x = hi;
+    for l in lines {
+        let g = 1.0 + c * l.beta;
+        if g.is_nan() || g <= 0.0 {
+            return largest_where(hi, ok);
+        }
+        x = x.min((w - c * scale * l.alpha) / g);
+    }
+    if x.is_nan() || x < 0.0 {
+        x = 0.0;
+    }
+    if ok(x) { x } else { largest_where(x, ok) }
+}
+
 /// The head's squared speed x and acceleration α at each end of every interval: between its
 /// ends α is linear in σ, so x is quadratic and x_b = x_a + Δ(α_a + α_b).
 #[derive(Clone, Debug)]
@@ -1332,11 +1364,14 @@ fn passes(intervals: &[Interval], limits: &TempoLimits) -> Passes {
         // The largest w any admissible end state reaches: x_b − Δ·(lowest α_b) at x_b = hi_b.
         let w_hi = hi_b - d * iv.end_b.lower_at(hi_b, sc).0;
         let top = (iv.cap_a * iv.shrink).min(iv.feasible_a);
-        reachable[k] = largest_where(top, |x| {
+        let ok = |x: f64| {
             let (lo, _) = iv.end_a.lower_at(x, sc);
             let (up, _) = iv.end_a.upper_at(x, sc);
             lo <= up && x + d * lo <= w_hi
-        });
+        };
+        // Below `top` the lower line stays under the upper one, so the root is that of
+        // x + Δ·(lowest α), a maximum of lines.
+        reachable[k] = largest_on_lines(&iv.end_a.lower, d, sc, w_hi, top, ok);
     }
     let mut x = vec![0.0; n + 1];
     let mut alpha_a = vec![0.0; n];
@@ -1353,7 +1388,9 @@ fn passes(intervals: &[Interval], limits: &TempoLimits) -> Passes {
         let hi_b = reachable[k + 1]
             .min(iv.cap_b * iv.shrink)
             .min(iv.feasible_b);
-        let xb = largest_where(hi_b, |y| y - d * iv.end_b.upper_at(y, sc).0 <= w_max);
+        let xb = largest_on_lines(&iv.end_b.upper, -d, sc, w_max, hi_b, |y| {
+            y - d * iv.end_b.upper_at(y, sc).0 <= w_max
+        });
         // Any w in this range reaches x_b. Take the chord (equal accelerations at both ends)
         // where it is admissible: it keeps x inside the interval between its end values
         // instead of bulging above them.
@@ -1470,13 +1507,14 @@ fn model_close_speeds(
     limits: &TempoLimits,
 ) -> Result<(), PlaceError> {
     let v2 = limits.max_handle_speed_m_s.powi(2);
+    refresh_speed_peaks(route, dragon, intervals, plan, v2)?;
     let close: Vec<usize> = (0..intervals.len())
         .filter(|&k| {
             let iv = &intervals[k];
             if !iv.top_quintic.is_empty() || iv.top.is_empty() || !near_speed_caps(iv, plan, k) {
                 return false;
             }
-            let peak = speed_peak_inside(iv, plan, k, v2);
+            let peak = speed_peak_of(iv, plan, k, v2);
             peak > 1.0 - SPEED_MODEL_MARGIN && peak <= 1.0 + SPLIT_EXCESS
         })
         .collect();
@@ -1511,6 +1549,46 @@ fn model_close_speeds(
     })?;
     for (k, q) in close.into_iter().zip(models) {
         intervals[k].top_quintic = q;
+        intervals[k].speed_peak = None;
+    }
+    refresh_speed_peaks(route, dragon, intervals, plan, v2)
+}
+
+/// The speed check's peak of interval `k` under `plan`: the kept one where it was found
+/// under the same plan, else worked out.
+fn speed_peak_of(iv: &Interval, plan: &Passes, k: usize, v2: f64) -> f64 {
+    let key = [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]];
+    match iv.speed_peak {
+        Some((at, peak)) if at == key => peak,
+        _ => speed_peak_inside(iv, plan, k, v2),
+    }
+}
+
+/// Work out (on every core) the speed peak of each interval near its caps whose plan moved
+/// since its last check, and keep it.
+fn refresh_speed_peaks(
+    route: &Route,
+    dragon: &crate::chain::Dragon,
+    intervals: &mut [Interval],
+    plan: &Passes,
+    v2: f64,
+) -> Result<(), PlaceError> {
+    let ivs = &*intervals;
+    let found: Vec<Option<([f64; 3], f64)>> = in_parallel(route, dragon, ivs.len(), |_, range| {
+        Ok(range
+            .map(|k| {
+                let iv = &ivs[k];
+                let key = [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]];
+                let kept = iv.speed_peak.is_some_and(|(at, _)| at == key);
+                (!kept && !iv.top.is_empty() && near_speed_caps(iv, plan, k))
+                    .then(|| (key, speed_peak_inside(iv, plan, k, v2)))
+            })
+            .collect())
+    })?;
+    for (iv, peak) in intervals.iter_mut().zip(found) {
+        if peak.is_some() {
+            iv.speed_peak = peak;
+        }
     }
     Ok(())
 }
@@ -1531,7 +1609,7 @@ fn tighten_speeds(
             continue;
         }
         let (xa, xb, d) = (plan.x[k], plan.x[k + 1], iv.delta());
-        let worst = speed_peak_inside(iv, plan, k, v2);
+        let worst = speed_peak_of(iv, plan, k, v2);
         if worst > 1.0 + SPLIT_EXCESS && d > 2.0 * SPLIT_MIN_M {
             // Scaling a whole interval for a sharp excess inside costs time: cut it, into
             // enough pieces for the excess, which falls at least as fast as the length (at
@@ -1829,6 +1907,8 @@ fn largest_rate_inside(
     };
     let mut worst = 0.0_f64;
     let (mut near, mut near_handles) = (Vec::new(), Vec::new());
+    // The handles to search: their screen value, their rate at the start, and their model.
+    let mut to_search: Vec<(f64, f64, usize)> = Vec::new();
     let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
     let (xm, am, xb) = (x_within(xa, aa, ab, d, 0.5), 0.5 * (aa + ab), plan.x[k + 1]);
     for i in 0..a.ratios.len() {
@@ -1847,13 +1927,15 @@ fn largest_rate_inside(
             check.rest_screen = check.rest_screen.max(screen);
             continue;
         }
-        let q = model.quintic(r, s);
         if screen >= SCREEN_CLEAR {
-            worst = worst.max(search_rate(&q, model, plan, k, d, accel, ea));
+            to_search.push((screen, ea, near.len()));
         }
-        near.push(q);
+        near.push(model.quintic(r, s));
         near_handles.push(i as u32);
     }
+    worst = search_by_screen(worst, to_search, |ea, j| {
+        search_rate(&near[j], model, plan, k, d, accel, ea)
+    });
     check.near = near.into();
     check.searched_peak = worst;
     (worst, check, near_handles)
@@ -1874,12 +1956,40 @@ fn largest_rate_kept(
     if bound <= 1.0 + ACCEL_CHECK_TOLERANCE {
         return (bound, false);
     }
-    let peak = check
-        .near
-        .iter()
-        .map(|q| handle_rate_inside(q, check.model, plan, k, d, accel).0)
-        .fold(0.0, f64::max);
+    let mut peak = 0.0_f64;
+    let mut to_search = Vec::new();
+    for (j, q) in check.near.iter().enumerate() {
+        let (sampled, screen, ea) = handle_rate_sampled(q, check.model, plan, k, d, accel);
+        peak = peak.max(sampled);
+        if screen >= SCREEN_CLEAR {
+            to_search.push((screen, ea, j));
+        }
+    }
+    let peak = search_by_screen(peak, to_search, |ea, j| {
+        search_rate(&check.near[j], check.model, plan, k, d, accel, ea)
+    });
     (peak, true)
+}
+
+/// The largest of `worst` (at least every handle's sampled rate) and the searched rates of
+/// the handles in `to_search` (screen value, rate at the start, index for `search`), searched
+/// from the highest screen down: a handle whose screen value is no more than the largest rate
+/// found so far cannot raise it (its rate inside stays under its screen value; see
+/// [`screen_of`]), nor can any after it. Where many handles run at nearly the same rate (the
+/// whole dragon on one coil) that leaves one search instead of one a handle.
+fn search_by_screen(
+    mut worst: f64,
+    mut to_search: Vec<(f64, f64, usize)>,
+    search: impl Fn(f64, usize) -> f64,
+) -> f64 {
+    to_search.sort_unstable_by(|a, b| b.0.total_cmp(&a.0).then(a.2.cmp(&b.2)));
+    for (screen, ea, j) in to_search {
+        if screen <= worst {
+            break;
+        }
+        worst = worst.max(search(ea, j));
+    }
+    worst
 }
 
 /// What one interval's acceleration check leaves for the next.
@@ -1892,17 +2002,17 @@ enum Kept {
     New(AccelCheck),
 }
 
-/// One handle's largest |r′x + rα| / A inside interval `k` (of length `d`) of `plan`, from
-/// its quintic ratio model `q` on `model`, and its screen value: the largest of its rates at
-/// the interval's ends and middle plus their second difference.
-fn handle_rate_inside(
+/// One handle's sampled rate |r′x + rα| / A in interval `k` (of length `d`) of `plan`, from
+/// its quintic ratio model `q` on `model`: the largest of its rates at the interval's ends
+/// and middle, its screen value (that plus their second difference) and its rate at the start.
+fn handle_rate_sampled(
     q: &[f64; 6],
     model: ModelSpan,
     plan: &Passes,
     k: usize,
     d: f64,
     accel: f64,
-) -> (f64, f64) {
+) -> (f64, f64, f64) {
     let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
     let at = |l: f64| {
         let (r, s) = model.at(q, l);
@@ -1910,13 +2020,7 @@ fn handle_rate_inside(
     };
     let (ea, em, eb) = (at(0.0), at(0.5), at(1.0));
     let (sampled, screen) = screen_of(ea, em, eb);
-    if screen < SCREEN_CLEAR {
-        return (sampled, screen);
-    }
-    (
-        sampled.max(search_rate(q, model, plan, k, d, accel, ea)),
-        screen,
-    )
+    (sampled, screen, ea)
 }
 
 /// The largest of three sampled rates, and the screen value: that plus their second
@@ -2081,36 +2185,36 @@ fn modelled_states(
     d: f64,
     count: usize,
 ) -> (Vec<StationState>, Vec<[f64; 6]>) {
-    let n = a.ratios.len();
     let model = ModelSpan::whole(d);
-    let mut states: Vec<StationState> = (0..=count)
-        .map(|j| StationState {
-            sigma: a.sigma + d * j as f64 / count as f64,
-            ratios: vec![0.0; n],
-            slopes_before: vec![0.0; n],
-            slopes_after: vec![0.0; n],
-            segments: Vec::new(),
-            kink: None,
+    let models: Vec<[f64; 6]> = (0..a.ratios.len())
+        .map(|i| {
+            model.quintic(
+                [a.ratios[i], m.ratios[i], b.ratios[i]],
+                [a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]],
+            )
         })
         .collect();
-    let mut models = Vec::with_capacity(n);
-    for i in 0..n {
-        let q = model.quintic(
-            [a.ratios[i], m.ratios[i], b.ratios[i]],
-            [a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]],
-        );
-        models.push(q);
-        for (j, st) in states.iter_mut().enumerate().take(count).skip(1) {
-            let (r, s) = model.at(&q, j as f64 / count as f64);
-            st.ratios[i] = r;
-            st.slopes_before[i] = s;
-            st.slopes_after[i] = s;
-        }
-    }
     let half = count / 2;
-    states[0] = a.clone();
-    states[half] = m.clone();
-    states[count] = b.clone();
+    let states: Vec<StationState> = (0..=count)
+        .map(|j| match j {
+            0 => a.clone(),
+            j if j == half => m.clone(),
+            j if j == count => b.clone(),
+            j => {
+                let l = j as f64 / count as f64;
+                let (ratios, slopes): (Vec<f64>, Vec<f64>) =
+                    models.iter().map(|q| model.at(q, l)).unzip();
+                StationState {
+                    sigma: a.sigma + d * l,
+                    ratios,
+                    slopes_before: slopes.clone(),
+                    slopes_after: slopes,
+                    segments: Vec::new(),
+                    kink: None,
+                }
+            }
+        })
+        .collect();
     (states, models)
 }
 
