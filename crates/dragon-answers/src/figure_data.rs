@@ -69,6 +69,23 @@ pub struct PitchScan {
     pub circle_radius_m: f64,
 }
 
+impl PitchScan {
+    /// Where the sampled curve rises through zero nearest the minimum pitch, by linear
+    /// interpolation between scanned pitches: the threshold the samples alone would give.
+    /// `None` if the curve never rises through zero.
+    pub fn sampled_threshold_m(&self) -> Option<f64> {
+        let (p, s) = (&self.pitches_m, &self.limiting_sep_m);
+        (1..p.len().min(s.len()))
+            .filter(|&i| s[i - 1] <= 0.0 && s[i] > 0.0)
+            .map(|i| p[i - 1] + (p[i] - p[i - 1]) * (-s[i - 1] / (s[i] - s[i - 1])))
+            .min_by(|a, b| {
+                (a - self.min_pitch_m)
+                    .abs()
+                    .total_cmp(&(b - self.min_pitch_m).abs())
+            })
+    }
+}
+
 /// The question-3 scan around the exact minimum pitch `min_pitch_m`: at each pitch the
 /// smallest separation on the way in, sampled in time (an upper bound of the true minimum; an
 /// exact verdict costs up to a second a pitch), with the runs where no sample overlaps.

@@ -16,15 +16,7 @@ pub use dragon_answers::figure_data::{SPEED_STEP_S, turn_motion};
 /// [`data::pitch_scan`]. The minimum pitch itself is the core solver's exact answer, and the
 /// shaded run above it starts there.
 pub fn pitch_scan(ctx: &Context, min_pitch_m: f64) -> Result<PitchScan, Problem> {
-    let scan = data::pitch_scan(&ctx.config, min_pitch_m)?;
-    Ok(PitchScan {
-        pitches_m: scan.pitches_m,
-        limiting_sep_m: scan.limiting_sep_m,
-        feasible_m: scan.feasible_m,
-        min_pitch_m: scan.min_pitch_m,
-        samples_per_pitch: scan.samples_per_pitch,
-        circle_radius_m: scan.circle_radius_m,
-    })
+    data::pitch_scan(&ctx.config, min_pitch_m)
 }
 
 /// Question 2 as the figures draw it: the termination with the separation trace up to it,

@@ -18,50 +18,17 @@ use crate::colour::{self, Rgb};
 use crate::error::{Result, draw_err};
 use crate::render::{Area, Figure, Layout, Theme};
 
-/// The scan of question 3.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PitchScan {
-    /// Pitches scanned, increasing, in metres.
-    pub pitches_m: Vec<f64>,
-    /// The limiting (smallest) separation on the way in at each pitch, in metres (negative:
-    /// the benches overlap). It may come from samples in time; the shading and the minimum
-    /// pitch should be exact.
-    pub limiting_sep_m: Vec<f64>,
-    /// Intervals of pitch with no overlap found all the way to the circle.
-    pub feasible_m: Vec<(f64, f64)>,
-    /// The minimum feasible pitch.
-    pub min_pitch_m: f64,
-    /// How many moments of each pitch's way in were sampled for its curve value.
-    pub samples_per_pitch: usize,
-    /// The radius of the turnaround circle the head coils in to, in metres.
-    pub circle_radius_m: f64,
-}
+/// The scan of question 3, as the answers layer finds it.
+pub use dragon_answers::figure_data::PitchScan;
 
-impl PitchScan {
-    /// Where the sampled curve rises through zero nearest the minimum pitch, by linear
-    /// interpolation between scanned pitches: the threshold the samples alone would give.
-    /// `None` if the curve never rises through zero.
-    pub fn sampled_threshold_m(&self) -> Option<f64> {
-        let (p, s) = (&self.pitches_m, &self.limiting_sep_m);
-        (1..p.len().min(s.len()))
-            .filter(|&i| s[i - 1] <= 0.0 && s[i] > 0.0)
-            .map(|i| p[i - 1] + (p[i] - p[i - 1]) * (-s[i - 1] / (s[i] - s[i - 1])))
-            .min_by(|a, b| {
-                (a - self.min_pitch_m)
-                    .abs()
-                    .total_cmp(&(b - self.min_pitch_m).abs())
-            })
+/// The median spacing of the scanned pitches.
+fn step_m(scan: &PitchScan) -> f64 {
+    let mut d: Vec<f64> = scan.pitches_m.windows(2).map(|w| w[1] - w[0]).collect();
+    if d.is_empty() {
+        return 0.0;
     }
-
-    /// The median spacing of the scanned pitches.
-    fn step_m(&self) -> f64 {
-        let mut d: Vec<f64> = self.pitches_m.windows(2).map(|w| w[1] - w[0]).collect();
-        if d.is_empty() {
-            return 0.0;
-        }
-        d.sort_by(f64::total_cmp);
-        d[d.len() / 2]
-    }
+    d.sort_by(f64::total_cmp);
+    d[d.len() / 2]
 }
 
 /// The pitch-scan figure.
@@ -251,7 +218,7 @@ impl Figure for PitchScanFigure<'_> {
         )?;
         // The zoom: a few scan steps either side of the minimum, every scanned pitch a dot,
         // so the gap between the sampled crossing and the exact minimum can be read.
-        let half = (5.0 * s.step_m()).max(2e-3);
+        let half = (5.0 * step_m(s)).max(2e-3);
         let zoom_x = ((p - half).max(p0), (p + half).min(p1));
         let zoom_x = if zoom_x.1 > zoom_x.0 {
             zoom_x
@@ -343,7 +310,7 @@ mod tests {
         let q = s.sampled_threshold_m().unwrap();
         assert!((q - 0.44875).abs() < 1e-12, "{q}");
         assert_eq!(scan(&[-0.01, -0.02]).sampled_threshold_m(), None);
-        assert!((scan(&[0.1, 0.2, 0.3]).step_m() - 0.0025).abs() < 1e-12);
+        assert!((step_m(&scan(&[0.1, 0.2, 0.3])) - 0.0025).abs() < 1e-12);
     }
 
     #[test]
