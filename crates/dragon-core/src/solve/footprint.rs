@@ -317,13 +317,22 @@ fn interval_bound(a: &Probe, b: &Probe, safety: f64) -> f64 {
 /// curvature stays within `safety` times the larger of the ends': below both parabolas
 /// through the ends with their slopes, which cross once.
 fn second_order_bound(a: &Jet, b: &Jet, w: f64, safety: f64) -> f64 {
-    let m = safety * a.curvature_per_m.abs().max(b.curvature_per_m.abs());
+    let (ka, kb) = (a.curvature_per_m.abs(), b.curvature_per_m.abs());
+    if !(ka.is_finite() && kb.is_finite()) {
+        return f64::INFINITY;
+    }
+    let m = safety * ka.max(kb);
     let ends = a.value_m.max(b.value_m);
     // q_a(t) − q_b(t) = c0 + c1·t, t from the start.
     let c0 = a.value_m - b.value_m + b.slope * w - 0.5 * m * w * w;
     let c1 = a.slope - b.slope + m * w;
-    if !(c1.is_finite() && c0.is_finite()) || c1 == 0.0 {
-        return if c0.is_finite() { ends } else { f64::INFINITY };
+    if !(c0.is_finite() && c1.is_finite()) {
+        // A slope or curvature past all bounds (near a chain jump): no bound from them.
+        return f64::INFINITY;
+    }
+    if c1 == 0.0 {
+        // One parabola lies below the other throughout; convex, it peaks at an end.
+        return ends;
     }
     let t = -c0 / c1;
     if t > 0.0 && t < w {
@@ -476,4 +485,59 @@ pub fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<FootprintFound, Pe
         },
         sides: sides.map(|s| s.0),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn jet(v: impl Fn(f64) -> f64, dv: impl Fn(f64) -> f64, ddv: f64, t: f64) -> Jet {
+        Jet {
+            value_m: v(t),
+            slope: dv(t),
+            curvature_per_m: ddv,
+        }
+    }
+
+    #[test]
+    fn the_second_order_bound_holds_a_parabola_and_its_excess_falls_as_the_square() {
+        // v(t) = 1 − 2(t − c)², its top 1 inside each interval [0, w], off its middle.
+        for w in [1.0, 0.1, 0.01] {
+            let c = 0.3 * w;
+            let v = |t: f64| 1.0 - 2.0 * (t - c) * (t - c);
+            let dv = |t: f64| -4.0 * (t - c);
+            let (a, b) = (jet(v, dv, -4.0, 0.0), jet(v, dv, -4.0, w));
+            let bound = second_order_bound(&a, &b, w, 1.1);
+            assert!(bound >= 1.0, "{w}: {bound}");
+            // The excess is at most the curvature bound times w²: a hundredth for a tenth of w.
+            assert!(bound - 1.0 <= 1.1 * 4.0 * w * w, "{w}: {bound}");
+        }
+        // Rising all the way: the end is the top.
+        let up = |t: f64| t;
+        let one = |_: f64| 1.0;
+        let (a, b) = (jet(up, one, 0.0, 0.0), jet(up, one, 0.0, 1.0));
+        assert_eq!(second_order_bound(&a, &b, 1.0, 1.1), 1.0);
+    }
+
+    #[test]
+    fn a_non_finite_slope_or_curvature_gives_no_bound() {
+        let good = Jet {
+            value_m: 0.0,
+            slope: 0.0,
+            curvature_per_m: 1.0,
+        };
+        for bad in [
+            Jet {
+                slope: f64::INFINITY,
+                ..good
+            },
+            Jet {
+                curvature_per_m: f64::NAN,
+                ..good
+            },
+        ] {
+            assert_eq!(second_order_bound(&good, &bad, 0.1, 1.1), f64::INFINITY);
+            assert_eq!(second_order_bound(&bad, &good, 0.1, 1.1), f64::INFINITY);
+        }
+    }
 }
