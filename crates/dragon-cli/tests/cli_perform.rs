@@ -52,7 +52,13 @@ fn perform_json_carries_every_contract_field() {
 #[test]
 fn every_example_route_performs() {
     let dir = tempfile::tempdir().unwrap();
-    for name in ["contest", "figure-eight", "parade", "double-spiral"] {
+    for name in [
+        "contest",
+        "figure-eight",
+        "parade",
+        "double-spiral",
+        "u-turn",
+    ] {
         let route = routes_dir().join(format!("{name}.toml"));
         let out = dragon(
             dir.path(),

@@ -9,24 +9,7 @@ use std::path::Path;
 use common::dragon;
 
 /// A small figure that plans in well under a second: a street, a U-turn and back.
-const FIGURE: &str = r#"
-[dragon]
-benches = 12
-[tempo]
-max_handle_accel_m_s2 = 0.3
-[route]
-[[route.segment]]
-kind = "line"
-length_m = 20.0
-[[route.segment]]
-kind = "arc"
-radius_m = 6.0
-angle_deg = 180.0
-turn = "left"
-[[route.segment]]
-kind = "line"
-length_m = 20.0
-"#;
+const FIGURE: &str = include_str!("../../../routes/u-turn.toml");
 
 fn write(dir: &Path, name: &str, text: &str) -> String {
     let path = dir.join(name);

@@ -1,40 +1,18 @@
 """tempo: the document of ``dragon tempo --json`` (files removed), plus its profile as numpy
 arrays."""
 
+import pathlib
+import tomllib
+
 import numpy as np
 
 import bench_dragon as bd
 
 # A short figure keeps the plan quick: 12 benches on a line, a half circle and a line back.
-FIGURE = {
-    "dragon": {"benches": 12},
-    "route": {
-        "segment": [
-            {"kind": "line", "length_m": 20.0},
-            {"kind": "arc", "radius_m": 6.0, "angle_deg": 180.0, "turn": "left"},
-            {"kind": "line", "length_m": 20.0},
-        ]
-    },
-    "tempo": {"max_handle_accel_m_s2": 0.3},
-}
-FIGURE_TOML = """
-[dragon]
-benches = 12
-[tempo]
-max_handle_accel_m_s2 = 0.3
-[route]
-[[route.segment]]
-kind = "line"
-length_m = 20.0
-[[route.segment]]
-kind = "arc"
-radius_m = 6.0
-angle_deg = 180.0
-turn = "left"
-[[route.segment]]
-kind = "line"
-length_m = 20.0
-"""
+FIGURE_TOML = (pathlib.Path(__file__).resolve().parents[3] / "routes" / "u-turn.toml").read_text(
+    encoding="utf-8"
+)
+FIGURE = tomllib.loads(FIGURE_TOML)
 
 
 def test_tempo_equals_the_cli_json(run_cli):

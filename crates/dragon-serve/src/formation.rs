@@ -195,7 +195,7 @@ fn failed(e: impl std::fmt::Display) -> ApiError {
 }
 
 /// The project's example routes (`routes/*.toml`), compiled in.
-pub const EXAMPLE_ROUTES: [(&str, &str); 4] = [
+pub const EXAMPLE_ROUTES: [(&str, &str); 5] = [
     ("contest.toml", include_str!("../../../routes/contest.toml")),
     (
         "figure-eight.toml",
@@ -206,6 +206,7 @@ pub const EXAMPLE_ROUTES: [(&str, &str); 4] = [
         "double-spiral.toml",
         include_str!("../../../routes/double-spiral.toml"),
     ),
+    ("u-turn.toml", include_str!("../../../routes/u-turn.toml")),
 ];
 
 /// `POST /api/examples`: the example routes, each with its file name, its title (the `name`
@@ -227,4 +228,31 @@ pub fn examples() -> Value {
         })
         .collect();
     json!({ "examples": list })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::EXAMPLE_ROUTES;
+
+    /// The page offers every file in `routes/`, each with its text as it is on disk.
+    #[test]
+    fn the_examples_are_the_route_files() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../routes");
+        let mut on_disk: Vec<(String, String)> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+            .map(|p| {
+                let name = p.file_name().unwrap().to_string_lossy().into_owned();
+                (name, std::fs::read_to_string(&p).unwrap())
+            })
+            .collect();
+        on_disk.sort();
+        let mut compiled: Vec<(String, String)> = EXAMPLE_ROUTES
+            .iter()
+            .map(|(f, t)| (f.to_string(), t.to_string()))
+            .collect();
+        compiled.sort();
+        assert_eq!(compiled, on_disk);
+    }
 }
