@@ -37,10 +37,15 @@ trap 'rm -rf "$work"' EXIT
 rows="$work/rows.tsv"
 : >"$rows"
 loadavg() { cut -d' ' -f1-3 /proc/loadavg; }
+# CPU seconds the whole machine has spent busy (user, nice, system, irq, softirq, steal), in
+# clock ticks: against the script's own CPU time it tells whether anything else ran meanwhile.
+busy_ticks() { awk '/^cpu /{print $2 + $3 + $4 + $7 + $8 + $9}' /proc/stat; }
 load_before=$(loadavg)
+busy_before=$(busy_ticks)
+started_epoch=$(date +%s.%N)
 started=$(date -u '+%Y-%m-%d %H:%M UTC')
 
-# One row: label, command as shown, wall mean, wall min, wall max, CPU mean, runs.
+# One row: label, command as shown, wall median, wall min, wall max, CPU mean, runs.
 row() { printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$@" >>"$rows"; }
 
 # A command run once under GNU time: its wall and user + system seconds.
@@ -64,7 +69,7 @@ repeated() {
   python3 - "$work/h.json" "$label" "$shown" "$runs" >>"$rows" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))["results"][0]
-print("\t".join([sys.argv[2], sys.argv[3], f"{r['mean']:.3f}", f"{r['min']:.3f}",
+print("\t".join([sys.argv[2], sys.argv[3], f"{r['median']:.3f}", f"{r['min']:.3f}",
                  f"{r['max']:.3f}", f"{r['user'] + r['system']:.3f}", sys.argv[4]]))
 PY
 }
@@ -92,10 +97,18 @@ if $with_tests; then
     env CARGO_TARGET_DIR="$target" cargo test --workspace --locked
 fi
 load_after=$(loadavg)
+busy_after=$(busy_ticks)
+elapsed_s=$(python3 -c "import time; print(time.time() - $started_epoch)")
+# The user and system time of every command this script ran and waited for (in this shell:
+# a subshell's `times` starts from zero).
+times >"$work/times"
+own_cpu=$(tail -n 1 "$work/times")
 
 mkdir -p "$(dirname "$out")"
-MEASURE_OUT="$out" python3 - "$rows" "$started" "$load_before" "$load_after" "$runs" $with_tests >"$out" <<'PY'
-import os, platform, subprocess, sys
+MEASURE_OUT="$out" MEASURE_BUSY="$busy_before $busy_after" MEASURE_OWN="$own_cpu" \
+  MEASURE_ELAPSED="$elapsed_s" \
+  python3 - "$rows" "$started" "$load_before" "$load_after" "$runs" $with_tests >"$out" <<'PY'
+import os, platform, re, subprocess, sys
 
 rows_path, started, before, after, runs, with_tests = sys.argv[1:]
 def sh(cmd):
@@ -119,26 +132,34 @@ dirty = " with uncommitted changes" if sh(f"git status --porcelain --untracked-f
 print(f"- toolchain: {sh('rustc --version')}; commit {sh('git rev-parse --short HEAD') or '?'}{dirty}")
 print(f"- load average (1, 5, 15 min): {before} before, {after} after")
 ncores = int(sh("nproc") or "1")
-load1 = max(float(before.split()[0]), float(after.split()[0]))
-if load1 > 0.5 * ncores:
-    print(f"- **the machine was shared while this ran** (load up to {load1:.1f} on {ncores} cores):"
-          " other builds took CPU time, so the wall times are longer than on an idle machine;"
-          " the CPU times are less affected, but still inflated by contention for caches and memory")
+# The load average counts this script's own two-thread runs, so it cannot say whether the
+# machine was shared; the busy time of the whole machine less the script's own can.
+busy = [float(x) for x in os.environ["MEASURE_BUSY"].split()]
+machine_s = (busy[1] - busy[0]) / os.sysconf("SC_CLK_TCK")
+own_s = sum(int(m) * 60 + float(sec) for m, sec in re.findall(r"(\d+)m([\d.]+)s", os.environ["MEASURE_OWN"]))
+elapsed = float(os.environ["MEASURE_ELAPSED"])
+others_s = max(0.0, machine_s - own_s)
+print(f"- CPU time over the {elapsed:.0f} s of the run: {machine_s:.0f} s on the whole machine,"
+      f" {own_s:.0f} s of it this script's own commands, {others_s:.0f} s everything else")
+if others_s > 0.02 * ncores * elapsed:
+    print(f"- **the machine was shared while this ran** ({others_s:.0f} CPU-seconds of other work):"
+          " the wall times are longer than on an idle machine; the CPU times are less affected,"
+          " but still inflated by contention for caches and memory")
 else:
-    print("- the machine was otherwise idle")
+    print("- the machine was otherwise idle (other work under 2 % of its CPU time)")
 print()
 print("| what | command | wall time | CPU time (user + system) | runs |")
 print("|---|---|---|---|---|")
 for line in open(rows_path):
-    label, shown, mean, lo, hi, cpu_s, n = line.rstrip("\n").split("\t")
-    wall = seconds(mean) if n == "1" else f"{seconds(mean)} (mean; {seconds(lo)} – {seconds(hi)})"
+    label, shown, median, lo, hi, cpu_s, n = line.rstrip("\n").split("\t")
+    wall = seconds(median) if n == "1" else f"{seconds(median)} (median; {seconds(lo)} – {seconds(hi)})"
     print(f"| {label} | `{shown}` | {wall} | {seconds(cpu_s)} | {n} |")
 if with_tests != "true":
     print("| first `cargo test --workspace` | `cargo test --workspace` | not measured in this run (`--tests`) | | |")
 print()
 print("Builds run once, under GNU time, in a fresh target directory. Each `dragon` command runs"
       " in a temporary directory with a copy of `routes/`, once to warm up, then"
-      f" {runs} times under hyperfine; the wall time is the mean (and the range) of those runs"
+      f" {runs} times under hyperfine; the wall time is the median (and the range) of those runs"
       " and the CPU time the mean of user + system seconds, which exceeds the wall time when"
       " the command uses both cores.")
 PY
