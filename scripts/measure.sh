@@ -37,9 +37,10 @@ trap 'rm -rf "$work"' EXIT
 rows="$work/rows.tsv"
 : >"$rows"
 loadavg() { cut -d' ' -f1-3 /proc/loadavg; }
-# CPU seconds the whole machine has spent busy (user, nice, system, irq, softirq, steal), in
-# clock ticks: against the script's own CPU time it tells whether anything else ran meanwhile.
-busy_ticks() { awk '/^cpu /{print $2 + $3 + $4 + $7 + $8 + $9}' /proc/stat; }
+# The whole machine's busy time (user, nice, system, irq, softirq) and the time a virtual
+# machine's host gave to others (steal), in clock ticks: against the script's own CPU time
+# they tell whether anything else ran meanwhile.
+busy_ticks() { awk '/^cpu /{print $2 + $3 + $4 + $7 + $8, $9}' /proc/stat; }
 load_before=$(loadavg)
 busy_before=$(busy_ticks)
 started_epoch=$(date +%s.%N)
@@ -135,12 +136,14 @@ ncores = int(sh("nproc") or "1")
 # The load average counts this script's own two-thread runs, so it cannot say whether the
 # machine was shared; the busy time of the whole machine less the script's own can.
 busy = [float(x) for x in os.environ["MEASURE_BUSY"].split()]
-machine_s = (busy[1] - busy[0]) / os.sysconf("SC_CLK_TCK")
+tick = os.sysconf("SC_CLK_TCK")
+machine_s, steal_s = (busy[2] - busy[0]) / tick, (busy[3] - busy[1]) / tick
 own_s = sum(int(m) * 60 + float(sec) for m, sec in re.findall(r"(\d+)m([\d.]+)s", os.environ["MEASURE_OWN"]))
 elapsed = float(os.environ["MEASURE_ELAPSED"])
 others_s = max(0.0, machine_s - own_s)
 print(f"- CPU time over the {elapsed:.0f} s of the run: {machine_s:.0f} s on the whole machine,"
-      f" {own_s:.0f} s of it this script's own commands, {others_s:.0f} s everything else")
+      f" {own_s:.0f} s of it this script's own commands, {others_s:.0f} s everything else;"
+      f" the virtual machine's host took {steal_s:.0f} s from it (steal)")
 if others_s > 0.02 * ncores * elapsed:
     print(f"- **the machine was shared while this ran** ({others_s:.0f} CPU-seconds of other work):"
           " the wall times are longer than on an idle machine; the CPU times are less affected,"
