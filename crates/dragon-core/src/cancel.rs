@@ -7,11 +7,11 @@
 //! any more (a server's client went away), or simply by dropping it.
 //!
 //! The token is `Copy` and costs one clock read (and one atomic load with a stop) per check.
-//! [`Cancel::default`] never cancels, so every existing caller behaves as before. A caller that cannot reach the
-//! options of a search deep inside another function (a server answering a question, a sweep
-//! giving each point a time budget) installs a token for the current thread with
-//! [`Cancel::run`]; [`ContactOptions::default`](crate::ContactOptions) and the scans pick it
-//! up from there with [`Cancel::current`].
+//! [`Cancel::default`] never cancels, so every existing caller behaves as before. A caller
+//! that cannot reach the options of a search deep inside another function (a server
+//! answering a question, a sweep giving each point a time budget) installs a token for the
+//! current thread with [`Cancel::run`]; [`ContactOptions::default`](crate::ContactOptions)
+//! and the scans pick it up from there with [`Cancel::current`].
 
 use std::cell::Cell;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};

@@ -66,10 +66,11 @@ fn solve_all(ctx: &Context) -> Result<Vec<Done>, Problem> {
     let figures_started = Instant::now();
     // Each question's figures follow from its answer alone, so each is drawn right after it,
     // beside the questions still running. A question with no answer leaves its figure data to
-    // fail again, and be reported, with its figures; one that failed outright has none drawn. The scope starts its tasks first in,
-    // first out: the long chains that run on one thread go first (the turn search, then
-    // the minimum pitch with its scan, and the coil's formations figure), so that the end is
-    // left to work that splits across both cores (the separation trace and its figures).
+    // fail again, and be reported, with its figures; one that failed outright has none drawn.
+    // The scope starts its tasks first in, first out: the long chains that run on one thread
+    // go first (the turn search, then the minimum pitch with its scan, and the coil's
+    // formations figure), so that the end is left to work that splits across both cores (the
+    // separation trace and its figures).
     rayon::scope_fifo(|s| {
         s.spawn_fifo(|_| {
             let done = settle("turn", || super::turn::part(ctx));

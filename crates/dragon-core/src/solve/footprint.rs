@@ -42,7 +42,6 @@
 use glam::DVec2;
 
 use crate::cancel::Cancel;
-
 use crate::chain::{Formation, Motion, PlaceError, ratio_slopes};
 use crate::contact::{BenchMotion, ContactOptions};
 use crate::solve::perform::PerformError;
