@@ -63,7 +63,7 @@
 
 use crate::chain::{CurvatureOverride, ratio_slopes};
 use crate::chain::{Formation, PlaceError};
-use crate::roots::{brent_root, golden_max};
+use crate::roots::{brent_max, brent_root};
 use crate::route::Route;
 use crate::route::{SegmentCurvature, SegmentCurve};
 use crate::solve::perform::{ChainJump, PerformError, Performance, SpeedLimit, speed_limit};
@@ -366,19 +366,26 @@ pub fn plan_tempo(
     }
     let mut held = p.clone();
     held.max_handle_speed_m_s = limits.max_handle_speed_m_s;
-    let constant = match speed_limit(&held).map_err(TempoError::Perform)? {
+    let coarse = ((count / COARSE_FACTOR as f64).ceil() as usize).max(1);
+    let grid: Vec<f64> = (0..=coarse)
+        .map(|k| s0 + (s1 - s0) * k as f64 / coarse as f64)
+        .collect();
+    // Question 5's constant speed runs on one thread of its own beside the grid, which keeps
+    // every core busy; its errors come first, as if it had run first.
+    let (constant, intervals) = std::thread::scope(|scope| {
+        let constant = scope.spawn(|| speed_limit(&held));
+        let intervals = build_intervals(&p.route, &p.dragon, &grid, limits);
+        let constant = constant.join().expect("the constant-speed search panicked");
+        (constant, intervals)
+    });
+    let constant = match constant.map_err(TempoError::Perform)? {
         SpeedLimit::Bounded { head_speed_m_s, .. } => head_speed_m_s,
         SpeedLimit::Unbounded(j) => return Err(TempoError::ChainJump(j)),
     };
     let constant = limits
         .max_head_speed_m_s
         .map_or(constant, |h| h.min(constant));
-
-    let coarse = ((count / COARSE_FACTOR as f64).ceil() as usize).max(1);
-    let grid: Vec<f64> = (0..=coarse)
-        .map(|k| s0 + (s1 - s0) * k as f64 / coarse as f64)
-        .collect();
-    let mut intervals = build_intervals(&p.route, &p.dragon, &grid, limits)?;
+    let mut intervals = intervals?;
     let kink_stations = intervals.iter().filter(|iv| iv.ends_at_kink).count();
 
     let envelope_time_s = intervals.iter().map(Interval::envelope_time_s).sum();
@@ -1044,41 +1051,46 @@ fn end_limits_among(
             ..EndLimits::default()
         };
     }
-    let mut upper = Vec::with_capacity(ratios.len());
-    let mut lower = Vec::with_capacity(ratios.len());
-    let all: Vec<u32>;
-    let among = match among {
-        Some(h) => h,
-        None => {
-            all = (0..ratios.len() as u32).collect();
-            &all
-        }
-    };
-    for &i in among {
+    let count = among.map_or(ratios.len(), <[u32]>::len);
+    let handle = |j: usize| among.map_or(j as u32, |h| h[j]);
+    // −A ≤ s·x + r·α ≤ A, divided by r (flipping for a handle pushed backwards): the upper
+    // line α ≤ A/|r| − (s/r)·x and the lower one α ≥ −A/|r| − (s/r)·x.
+    let line = |j: usize| {
+        let i = handle(j);
         let (r, s) = (ratios[i as usize], slopes[i as usize]);
-        if r == 0.0 {
-            continue;
-        }
-        // −A ≤ s·x + r·α ≤ A, divided by r (flipping for a handle pushed backwards).
-        let (hi, lo) = (
-            Line {
-                alpha: accel / r.abs(),
-                beta: -s / r,
-                handle: i,
-            },
-            Line {
-                alpha: -accel / r.abs(),
-                beta: -s / r,
-                handle: i,
-            },
-        );
-        upper.push(hi);
-        lower.push(lo);
-    }
+        (r != 0.0).then(|| (accel / r.abs(), -s / r, i))
+    };
     // Over twice the reach: with the limit scaled by s ≥ ½ the envelope over [0, reach] is
     // the unscaled one's over [0, reach / s].
-    let upper = envelope(upper, 2.0 * reach, false);
-    let lower = envelope(lower, 2.0 * reach, true);
+    let over = 2.0 * reach;
+    let far = if over.is_finite() { over } else { 1e12 };
+    // Of hundreds of handles only a few are on either envelope; `candidates` picks them
+    // before any line is stored (the lower envelope is worked on negated, as a least one).
+    let (keep_upper, keep_lower) = (
+        candidates(count, far, |j| line(j).map(|(a, b, _)| (a, b))),
+        candidates(count, far, |j| line(j).map(|(a, b, _)| (a, -b))),
+    );
+    let (mut upper, mut lower) = (Vec::new(), Vec::new());
+    for j in 0..count {
+        if let Some((alpha, beta, handle)) = line(j) {
+            if keep_upper(alpha, beta) {
+                upper.push(Line {
+                    alpha,
+                    beta,
+                    handle,
+                });
+            }
+            if keep_lower(alpha, -beta) {
+                lower.push(Line {
+                    alpha: -alpha,
+                    beta,
+                    handle,
+                });
+            }
+        }
+    }
+    let upper = envelope(upper, over, false);
+    let lower = envelope(lower, over, true);
     let mut end = EndLimits {
         upper,
         lower,
@@ -1227,6 +1239,48 @@ fn interval_between(a: &StationState, b: &StationState, end_a: End, end_b: End) 
     }
 }
 
+/// A test that keeps every line `line(j)` = (α, β) (j < `count`; `None` for no line) that
+/// can be on the least of them, α + β·x, over x ∈ [0, `far`], and drops most others.
+///
+/// The least line at x = 0 and the least at `far` bound the envelope from above by their
+/// tent, min of the two, so a line on the envelope somewhere comes under the tent there. A
+/// line minus the tent is convex, with its least value at 0, at `far` or at the tent's
+/// peak: a line above the tent at all three, by more than rounding could undo, is above the
+/// envelope everywhere, and the exact envelope of the lines kept is that of them all.
+fn candidates(
+    count: usize,
+    far: f64,
+    line: impl Fn(usize) -> Option<(f64, f64)>,
+) -> impl Fn(f64, f64) -> bool {
+    let (mut at_zero, mut at_far) = ((f64::INFINITY, 0.0), (f64::INFINITY, 0.0));
+    let mut least_far = f64::INFINITY;
+    for j in 0..count {
+        if let Some((alpha, beta)) = line(j) {
+            if alpha < at_zero.0 {
+                at_zero = (alpha, beta);
+            }
+            let end = alpha + beta * far;
+            if end < least_far {
+                (least_far, at_far) = (end, (alpha, beta));
+            }
+        }
+    }
+    let value = |(alpha, beta): (f64, f64), x: f64| alpha + beta * x;
+    let peak_x = if at_zero.1 > at_far.1 {
+        ((at_far.0 - at_zero.0) / (at_zero.1 - at_far.1)).clamp(0.0, far)
+    } else {
+        0.0
+    };
+    let tent = [0.0, peak_x, far].map(|x| (x, value(at_zero, x).min(value(at_far, x))));
+    move |alpha, beta| {
+        // Anything not finite is left to the envelope itself.
+        !tent.iter().all(|&(x, t)| {
+            let v = alpha + beta * x;
+            v.is_finite() && t.is_finite() && v > t + 1e-9 * (t.abs() + v.abs())
+        })
+    }
+}
+
 /// Keep only the lines on the lower envelope (`max = false`: α ≤ min of lines) or upper
 /// envelope (`max = true`: α ≥ max of lines) over x ∈ [0, reach].
 fn envelope(mut lines: Vec<Line>, reach: f64, max: bool) -> Vec<Line> {
@@ -1336,6 +1390,48 @@ struct Passes {
     alpha_a: Vec<f64>,
     alpha_b: Vec<f64>,
     binding: Vec<Binding>,
+}
+
+impl Passes {
+    /// The plan on interval `k`.
+    #[inline]
+    fn on(&self, k: usize) -> IntervalPlan {
+        IntervalPlan {
+            x_a: self.x[k],
+            alpha_a: self.alpha_a[k],
+            alpha_b: self.alpha_b[k],
+            x_b: self.x[k + 1],
+        }
+    }
+}
+
+/// The plan on one interval: x and α at its start, α at its end and x there.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct IntervalPlan {
+    x_a: f64,
+    alpha_a: f64,
+    alpha_b: f64,
+    x_b: f64,
+}
+
+impl IntervalPlan {
+    /// (xₐ, αₐ, α_b), which fix the plan on an interval of known length.
+    #[inline]
+    fn key(&self) -> [f64; 3] {
+        [self.x_a, self.alpha_a, self.alpha_b]
+    }
+
+    /// x at fraction λ of the interval, `d` long.
+    #[inline]
+    fn x_at(&self, d: f64, lambda: f64) -> f64 {
+        x_within(self.x_a, self.alpha_a, self.alpha_b, d, lambda)
+    }
+
+    /// α at fraction λ.
+    #[inline]
+    fn alpha_at(&self, lambda: f64) -> f64 {
+        self.alpha_a + (self.alpha_b - self.alpha_a) * lambda
+    }
 }
 
 /// The backward pass (the largest x at every station from which the end is reachable) and the
@@ -1634,8 +1730,8 @@ fn tighten_speeds(
 const SAMPLES: usize = 16;
 
 /// The largest value of `f` on [0, 1], from `at_zero` (its value at 0), its samples at
-/// j / [`SAMPLES`] for j = 1 ..= `last`, and a golden-section search to `tol` around the
-/// largest of them.
+/// j / [`SAMPLES`] for j = 1 ..= `last`, and Brent's search to `tol` around the largest of
+/// them.
 fn sampled_peak(f: impl Fn(f64) -> f64, at_zero: f64, last: usize, tol: f64) -> f64 {
     let (mut best_l, mut best) = (0.0, at_zero);
     for j in 1..=last {
@@ -1647,7 +1743,7 @@ fn sampled_peak(f: impl Fn(f64) -> f64, at_zero: f64, last: usize, tol: f64) -> 
     }
     let lo = (best_l - 1.0 / SAMPLES as f64).max(0.0);
     let hi = (best_l + 1.0 / SAMPLES as f64).min(1.0);
-    let (_, refined) = golden_max(f, lo, hi, tol);
+    let (_, refined) = brent_max(f, lo, hi, tol);
     best.max(refined)
 }
 
@@ -1749,11 +1845,11 @@ const SCREEN_CLEAR: f64 = 1.0 - 1e-4;
 impl AccelCheck {
     /// The largest change, as a share of the limit `accel`, that the plan of interval `k`
     /// makes to any handle's rate at the three points, against the plan it was built for.
-    fn drift(&self, from: [f64; 3], plan: &Passes, k: usize, d: f64, accel: f64) -> f64 {
-        let dx = (plan.x[k] - from[0]).abs();
+    fn drift(&self, from: [f64; 3], plan: IntervalPlan, d: f64, accel: f64) -> f64 {
+        let dx = (plan.x_a - from[0]).abs();
         let (da, db) = (
-            (plan.alpha_a[k] - from[1]).abs(),
-            (plan.alpha_b[k] - from[2]).abs(),
+            (plan.alpha_a - from[1]).abs(),
+            (plan.alpha_b - from[2]).abs(),
         );
         // x moves by at most |Δxₐ| + Δ(|Δαₐ| + |Δα_b|) inside, α by max(|Δαₐ|, |Δα_b|).
         (self.slope_max * (dx + d * (da + db)) + self.ratio_max * da.max(db)) / accel
@@ -1762,8 +1858,8 @@ impl AccelCheck {
     /// Whether the kept handles decide the check of interval `k` under `plan`: the others'
     /// screen values, moved by five times the drift (once for the sampled rate, four times
     /// for its second difference), stay clear of the limit.
-    fn covers(&self, plan: &Passes, k: usize, d: f64, accel: f64) -> bool {
-        let drift = self.drift(self.built, plan, k, d, accel);
+    fn covers(&self, plan: IntervalPlan, d: f64, accel: f64) -> bool {
+        let drift = self.drift(self.built, plan, d, accel);
         drift.is_finite() && self.rest_screen + 5.0 * drift < SCREEN_CLEAR
     }
 }
@@ -1808,11 +1904,11 @@ fn tighten_accels(
                 let covered = |k: usize| {
                     kept[k]
                         .as_ref()
-                        .is_some_and(|c| c.covers(plan, k, ivs[k].delta(), accel))
+                        .is_some_and(|c| c.covers(plan.on(k), ivs[k].delta(), accel))
                 };
                 if covered(k) {
                     let check = kept[k].as_ref().expect("covered");
-                    let (peak, searched) = largest_rate_kept(check, plan, k, d, accel);
+                    let (peak, searched) = largest_rate_kept(check, plan.on(k), d, accel);
                     out.push((
                         k,
                         peak,
@@ -1830,8 +1926,8 @@ fn tighten_accels(
                 };
                 let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
                 let right = eval.state(iv.sigma_b, iv.side_b)?;
-                let (peak, check, _) =
-                    largest_rate_inside([&left, &mid, &right], d, plan, k, accel);
+                let (peak, check) =
+                    largest_rate_inside([&left, &mid, &right], d, plan.on(k), accel);
                 carried = Some(right);
                 out.push((k, peak, Kept::New(check)));
             }
@@ -1843,7 +1939,7 @@ fn tighten_accels(
             Kept::Same => {}
             Kept::Searched(peak) => {
                 let check = checks[k].as_mut().expect("a kept check");
-                check.searched = [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]];
+                check.searched = plan.on(k).key();
                 check.searched_peak = peak;
             }
             Kept::New(check) => checks[k] = Some(check),
@@ -1884,33 +1980,38 @@ fn accel_candidates(intervals: &[Interval], plan: &Passes, accel: f64) -> Vec<us
         .collect()
 }
 
-/// The largest |r′ᵢx + rᵢα| / A inside interval `k` (of length `d`) of `plan`, from the
-/// exact states at its start, middle and end, with what [`AccelCheck`] keeps of them.
-fn largest_rate_inside(
-    states: [&StationState; 3],
-    d: f64,
-    plan: &Passes,
-    k: usize,
-    accel: f64,
-) -> (f64, AccelCheck, Vec<u32>) {
+/// What a screen of every handle's rate at an interval's start, middle and end finds.
+struct Screened {
+    /// The check, with no models yet and no search.
+    check: AccelCheck,
+    /// The largest sampled rate.
+    sampled: f64,
+    /// The handles near the limit, in order.
+    near: Vec<u32>,
+    /// Those of them to search: screen value, rate at the start, and index in `near`.
+    to_search: Vec<(f64, f64, usize)>,
+}
+
+/// Screen every handle's rate |r′ᵢx + rᵢα| / A at the start, middle and end of an interval of
+/// length `d` under `plan`: the handles whose screen value reaches [`NEAR_LIMIT`] are near
+/// the limit and kept, and the others leave only their largest screen value.
+fn screen_rates(states: [&StationState; 3], d: f64, plan: IntervalPlan, accel: f64) -> Screened {
     let [a, m, b] = states;
-    let model = ModelSpan::whole(d);
     let mut check = AccelCheck {
-        built: [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]],
-        searched: [plan.x[k], plan.alpha_a[k], plan.alpha_b[k]],
-        searched_peak: 0.0,
-        model,
+        built: plan.key(),
+        searched: plan.key(),
+        searched_peak: f64::INFINITY,
+        model: ModelSpan::whole(d),
         near: std::sync::Arc::new([]),
         rest_screen: 0.0,
         ratio_max: 0.0,
         slope_max: 0.0,
     };
     let mut worst = 0.0_f64;
-    let (mut near, mut near_handles) = (Vec::new(), Vec::new());
-    // The handles to search: their screen value, their rate at the start, and their model.
+    let mut near = Vec::new();
     let mut to_search: Vec<(f64, f64, usize)> = Vec::new();
-    let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
-    let (xm, am, xb) = (x_within(xa, aa, ab, d, 0.5), 0.5 * (aa + ab), plan.x[k + 1]);
+    let (xa, aa, ab) = (plan.x_a, plan.alpha_a, plan.alpha_b);
+    let (xm, am, xb) = (plan.x_at(d, 0.5), 0.5 * (aa + ab), plan.x_b);
     for i in 0..a.ratios.len() {
         let r = [a.ratios[i], m.ratios[i], b.ratios[i]];
         let s = [a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]];
@@ -1930,43 +2031,72 @@ fn largest_rate_inside(
         if screen >= SCREEN_CLEAR {
             to_search.push((screen, ea, near.len()));
         }
-        near.push(model.quintic(r, s));
-        near_handles.push(i as u32);
+        near.push(i as u32);
     }
-    worst = search_by_screen(worst, to_search, |ea, j| {
-        search_rate(&near[j], model, plan, k, d, accel, ea)
+    Screened {
+        check,
+        sampled: worst,
+        near,
+        to_search,
+    }
+}
+
+/// The quintic model, on `model`, of handle `i`'s ratio from its exact ratios and slopes at
+/// an interval's start, middle and end.
+fn quintic_of(model: ModelSpan, [a, m, b]: [&StationState; 3], i: usize) -> [f64; 6] {
+    model.quintic(
+        [a.ratios[i], m.ratios[i], b.ratios[i]],
+        [a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]],
+    )
+}
+
+/// The largest |r′ᵢx + rᵢα| / A inside an interval of length `d` under `plan`, from the
+/// exact states at its start, middle and end, with what [`AccelCheck`] keeps of them.
+fn largest_rate_inside(
+    states: [&StationState; 3],
+    d: f64,
+    plan: IntervalPlan,
+    accel: f64,
+) -> (f64, AccelCheck) {
+    let Screened {
+        mut check,
+        sampled,
+        near,
+        to_search,
+    } = screen_rates(states, d, plan, accel);
+    let model = check.model;
+    let models: Vec<[f64; 6]> = near
+        .iter()
+        .map(|&i| quintic_of(model, states, i as usize))
+        .collect();
+    let worst = search_by_screen(sampled, to_search, |ea, j| {
+        search_rate(&models[j], model, plan, d, accel, ea)
     });
-    check.near = near.into();
+    check.near = models.into();
     check.searched_peak = worst;
-    (worst, check, near_handles)
+    (worst, check)
 }
 
 /// [`largest_rate_inside`] over the handles an [`AccelCheck`] kept, or, while the plan has
 /// moved so little since their last search that no rate can have come within the check's
 /// tolerance of the limit, a bound from that search. Returns the rate and whether it
 /// searched.
-fn largest_rate_kept(
-    check: &AccelCheck,
-    plan: &Passes,
-    k: usize,
-    d: f64,
-    accel: f64,
-) -> (f64, bool) {
-    let bound = check.searched_peak + check.drift(check.searched, plan, k, d, accel);
+fn largest_rate_kept(check: &AccelCheck, plan: IntervalPlan, d: f64, accel: f64) -> (f64, bool) {
+    let bound = check.searched_peak + check.drift(check.searched, plan, d, accel);
     if bound <= 1.0 + ACCEL_CHECK_TOLERANCE {
         return (bound, false);
     }
     let mut peak = 0.0_f64;
     let mut to_search = Vec::new();
     for (j, q) in check.near.iter().enumerate() {
-        let (sampled, screen, ea) = handle_rate_sampled(q, check.model, plan, k, d, accel);
+        let (sampled, screen, ea) = handle_rate_sampled(q, check.model, plan, d, accel);
         peak = peak.max(sampled);
         if screen >= SCREEN_CLEAR {
             to_search.push((screen, ea, j));
         }
     }
     let peak = search_by_screen(peak, to_search, |ea, j| {
-        search_rate(&check.near[j], check.model, plan, k, d, accel, ea)
+        search_rate(&check.near[j], check.model, plan, d, accel, ea)
     });
     (peak, true)
 }
@@ -2008,15 +2138,13 @@ enum Kept {
 fn handle_rate_sampled(
     q: &[f64; 6],
     model: ModelSpan,
-    plan: &Passes,
-    k: usize,
+    plan: IntervalPlan,
     d: f64,
     accel: f64,
 ) -> (f64, f64, f64) {
-    let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
     let at = |l: f64| {
         let (r, s) = model.at(q, l);
-        (s * x_within(xa, aa, ab, d, l) + r * (aa + (ab - aa) * l)).abs() / accel
+        (s * plan.x_at(d, l) + r * plan.alpha_at(l)).abs() / accel
     };
     let (ea, em, eb) = (at(0.0), at(0.5), at(1.0));
     let (sampled, screen) = screen_of(ea, em, eb);
@@ -2037,16 +2165,14 @@ fn screen_of(ea: f64, em: f64, eb: f64) -> (f64, f64) {
 fn search_rate(
     q: &[f64; 6],
     model: ModelSpan,
-    plan: &Passes,
-    k: usize,
+    plan: IntervalPlan,
     d: f64,
     accel: f64,
     ea: f64,
 ) -> f64 {
-    let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
     let at = |l: f64| {
         let (r, s) = model.at(q, l);
-        (s * x_within(xa, aa, ab, d, l) + r * (aa + (ab - aa) * l)).abs() / accel
+        (s * plan.x_at(d, l) + r * plan.alpha_at(l)).abs() / accel
     };
     // Its value at the end is sampled by the caller. The rate is flat at its peak: 1e-7 in
     // λ leaves its value exact to ~1e-14.
@@ -2057,7 +2183,8 @@ fn search_rate(
 const ACCEL_PIECES: usize = 4;
 
 /// Cut each interval listed in `fresh` (in order; each near the acceleration limit under
-/// `plan`) into [`ACCEL_PIECES`] equal pieces, and check each piece's accelerations.
+/// `plan`) into [`ACCEL_PIECES`] equal pieces, and give each piece the acceleration check it
+/// will be searched with.
 ///
 /// Where a handle's acceleration limit binds, the exact schedule solves
 /// r′ᵢx + rᵢx′/2 = A, whose x is curved to every order, while the plan's x is quadratic on
@@ -2069,7 +2196,11 @@ const ACCEL_PIECES: usize = 4;
 /// slope at the pieces' ends and middles come from the quintic Hermite model of its exact
 /// ratios and slopes there, the model the acceleration check searches. The quintic through
 /// a piece's own three modelled points is the same quintic, so each piece's check is the
-/// check the whole interval would have had.
+/// check the whole interval would have had: its handles near the limit are screened once,
+/// at the three exact states, and the pieces share their models. Only those handles, the
+/// ones on the exact stations' envelopes and the nearly fastest are modelled at the pieces'
+/// stations; no other can set a limit there. The pieces are searched when the check next
+/// asks, under the plan the cut leads to.
 #[allow(clippy::too_many_arguments)]
 fn subdivide_accels(
     route: &Route,
@@ -2095,7 +2226,10 @@ fn subdivide_accels(
                 };
                 let mid = eval.state(0.5 * (iv.sigma_a + iv.sigma_b), None)?;
                 let right = eval.state(iv.sigma_b, iv.side_b)?;
-                let (states, models) = modelled_states(&left, &mid, &right, d, 2 * ACCEL_PIECES);
+                let exact = [&left, &mid, &right];
+                // Which handles come near the limit is screened once for the whole interval;
+                // the pieces' checks share it (and search the near ones when next asked).
+                let screened = screen_rates(exact, d, plan.on(k), accel);
                 // The modelled stations' limits come from the handles on the exact ones'
                 // envelopes; the pieces' checks, over every handle, certify the rest.
                 let (cap_m, _, _) = cap(&mid.ratios, &mid.slopes_after, limits);
@@ -2106,14 +2240,34 @@ fn subdivide_accels(
                     .collect();
                 among.sort_unstable();
                 among.dedup();
-                let (xa, aa, ab) = (plan.x[k], plan.alpha_a[k], plan.alpha_b[k]);
-                let piece_d = d / ACCEL_PIECES as f64;
+                // The modelled stations need only the handles that can set a limit there:
+                // those on the envelopes, those near the acceleration limit, and those
+                // within a percent of the fastest (the speed caps and the speed check's).
+                let fastest = (0..left.ratios.len())
+                    .map(|i| peak_ratio(exact, i))
+                    .fold(0.0_f64, f64::max);
+                let mut modelled = vec![false; left.ratios.len()];
+                for &i in among.iter().chain(&screened.near) {
+                    modelled[i as usize] = true;
+                }
+                for (i, m) in modelled.iter_mut().enumerate() {
+                    *m |= peak_ratio(exact, i) >= fastest * (1.0 - FAST_BAND);
+                }
+                let (between, models) = modelled_states(exact, d, 2 * ACCEL_PIECES, &modelled);
+                let state = |j: usize| match j {
+                    0 => &left,
+                    ACCEL_PIECES => &mid,
+                    j if j == 2 * ACCEL_PIECES => &right,
+                    j if j < ACCEL_PIECES => &between[j - 1],
+                    j => &between[j - 2],
+                };
+                let on_interval = plan.on(k);
+                let shared: std::sync::Arc<[[f64; 6]]> =
+                    screened.near.iter().map(|&i| models[i as usize]).collect();
                 let mut parts = Vec::with_capacity(ACCEL_PIECES);
                 let mut chain = Chain::new(limits, Some(&among));
-                let mut kept: Vec<u32> = Vec::new();
                 for j in 0..ACCEL_PIECES {
-                    let (a, m, b) = (&states[2 * j], &states[2 * j + 1], &states[2 * j + 2]);
-                    let mut piece = chain.interval(a, b);
+                    let mut piece = chain.interval(state(2 * j), state(2 * j + 2));
                     piece.piece = true;
                     if j + 1 == ACCEL_PIECES {
                         piece.ends_at_kink = iv.ends_at_kink;
@@ -2123,30 +2277,24 @@ fn subdivide_accels(
                         j as f64 / ACCEL_PIECES as f64,
                         (j + 1) as f64 / ACCEL_PIECES as f64,
                     );
-                    let on_piece = Passes {
-                        x: vec![x_within(xa, aa, ab, d, l0), x_within(xa, aa, ab, d, l1)],
-                        alpha_a: vec![aa + (ab - aa) * l0],
-                        alpha_b: vec![aa + (ab - aa) * l1],
-                        binding: vec![Binding::Rest; 2],
+                    let on_piece = IntervalPlan {
+                        x_a: on_interval.x_at(d, l0),
+                        alpha_a: on_interval.alpha_at(l0),
+                        alpha_b: on_interval.alpha_at(l1),
+                        x_b: on_interval.x_at(d, l1),
                     };
-                    let (_, check, near) =
-                        largest_rate_inside([a, m, b], piece_d, &on_piece, 0, accel);
+                    let check = AccelCheck {
+                        built: on_piece.key(),
+                        searched: on_piece.key(),
+                        model: ModelSpan {
+                            span_m: d,
+                            from: l0,
+                            width: 1.0 / ACCEL_PIECES as f64,
+                        },
+                        near: shared.clone(),
+                        ..screened.check.clone()
+                    };
                     parts.push((piece, check));
-                    kept.extend(near);
-                }
-                // The pieces keep the interval's models of the handles near the limit in any
-                // of them, once: each piece's own quintic is the same polynomial.
-                kept.sort_unstable();
-                kept.dedup();
-                let shared: std::sync::Arc<[[f64; 6]]> =
-                    kept.iter().map(|&i| models[i as usize]).collect();
-                for (j, (_, check)) in parts.iter_mut().enumerate() {
-                    check.near = shared.clone();
-                    check.model = ModelSpan {
-                        span_m: d,
-                        from: j as f64 / ACCEL_PIECES as f64,
-                        width: 1.0 / ACCEL_PIECES as f64,
-                    };
                 }
                 carried = Some(right);
                 out.push(parts);
@@ -2175,43 +2323,54 @@ fn subdivide_accels(
     Ok((out, out_checks))
 }
 
-/// The states at fractions j / `count` (j = 0 ..= `count`) of an interval of length `d`:
-/// exact at its start `a`, middle `m` and end `b` (with `count` even), and between them every
-/// handle's ratio and slope from the quintic Hermite model of its exact ones at those three.
+/// A handle is modelled at the pieces' stations if its ratio comes within this share of the
+/// fastest handle's at the interval's start, middle or end.
+const FAST_BAND: f64 = 1e-2;
+
+/// The largest |rᵢ| of handle `i` at the three states.
+fn peak_ratio(states: [&StationState; 3], i: usize) -> f64 {
+    states.iter().map(|s| s.ratios[i].abs()).fold(0.0, f64::max)
+}
+
+/// The states at fractions j / `count` of an interval of length `d` (j = 1 ..= `count` − 1,
+/// but for its middle, with `count` even), with the ratio and slope of every handle marked in
+/// `modelled` from the quintic Hermite model of its exact ones at the interval's start,
+/// middle and end, and zero for the others; and the models (zero for the others).
 fn modelled_states(
-    a: &StationState,
-    m: &StationState,
-    b: &StationState,
+    exact: [&StationState; 3],
     d: f64,
     count: usize,
+    modelled: &[bool],
 ) -> (Vec<StationState>, Vec<[f64; 6]>) {
     let model = ModelSpan::whole(d);
-    let models: Vec<[f64; 6]> = (0..a.ratios.len())
-        .map(|i| {
-            model.quintic(
-                [a.ratios[i], m.ratios[i], b.ratios[i]],
-                [a.slopes_after[i], m.slopes_after[i], b.slopes_before[i]],
-            )
+    let models: Vec<[f64; 6]> = modelled
+        .iter()
+        .enumerate()
+        .map(|(i, &m)| {
+            if m {
+                quintic_of(model, exact, i)
+            } else {
+                [0.0; 6]
+            }
         })
         .collect();
     let half = count / 2;
-    let states: Vec<StationState> = (0..=count)
-        .map(|j| match j {
-            0 => a.clone(),
-            j if j == half => m.clone(),
-            j if j == count => b.clone(),
-            j => {
-                let l = j as f64 / count as f64;
-                let (ratios, slopes): (Vec<f64>, Vec<f64>) =
-                    models.iter().map(|q| model.at(q, l)).unzip();
-                StationState {
-                    sigma: a.sigma + d * l,
-                    ratios,
-                    slopes_before: slopes.clone(),
-                    slopes_after: slopes,
-                    segments: Vec::new(),
-                    kink: None,
-                }
+    let states: Vec<StationState> = (1..count)
+        .filter(|&j| j != half)
+        .map(|j| {
+            let l = j as f64 / count as f64;
+            let (ratios, slopes): (Vec<f64>, Vec<f64>) = models
+                .iter()
+                .zip(modelled)
+                .map(|(q, &m)| if m { model.at(q, l) } else { (0.0, 0.0) })
+                .unzip();
+            StationState {
+                sigma: exact[0].sigma + d * l,
+                ratios,
+                slopes_before: slopes.clone(),
+                slopes_after: slopes,
+                segments: Vec::new(),
+                kink: None,
             }
         })
         .collect();
@@ -2376,6 +2535,53 @@ mod tests {
         }
     }
 
+    /// The lines `candidates` keeps have the envelope of them all, and it drops most of a
+    /// crowd of nearly equal lines (the whole dragon on one coil).
+    #[test]
+    fn the_candidate_lines_have_the_envelope_of_them_all() {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut uniform = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for (trial, spread) in [(0, 1.0), (1, 1e-3), (2, 1e-7), (3, 0.0)]
+            .repeat(25)
+            .iter()
+            .enumerate()
+        {
+            let (_, spread) = spread;
+            let lines: Vec<Line> = (0..224)
+                .map(|i| Line {
+                    alpha: 0.5 * (1.0 + spread * uniform()),
+                    beta: spread * (uniform() - 0.5) * if trial % 2 == 0 { 1.0 } else { 40.0 },
+                    handle: i,
+                })
+                .collect();
+            let far = 8.0;
+            for max in [false, true] {
+                let sign = if max { -1.0 } else { 1.0 };
+                let keep = candidates(lines.len(), far, |j| {
+                    Some((sign * lines[j].alpha, sign * lines[j].beta))
+                });
+                let kept: Vec<Line> = lines
+                    .iter()
+                    .copied()
+                    .filter(|l| keep(sign * l.alpha, sign * l.beta))
+                    .collect();
+                assert_eq!(
+                    envelope(kept.clone(), far, max),
+                    envelope(lines.clone(), far, max),
+                    "trial {trial}, spread {spread}, max {max}"
+                );
+                if *spread == 1.0 {
+                    assert!(kept.len() < 40, "{} of 224 kept", kept.len());
+                }
+            }
+        }
+    }
+
     #[test]
     fn hermite_reproduces_a_cubic() {
         let f = |t: f64| 1.0 + 0.3 * t - 0.2 * t * t + 0.05 * t * t * t;
@@ -2394,23 +2600,33 @@ mod tests {
         let d = 0.02;
         let r = |s: f64| 1.2 + 3.0 * s - 40.0 * s * s + 900.0 * s.powi(3) - 2e4 * s.powi(5);
         let dr = |s: f64| 3.0 - 80.0 * s + 2700.0 * s * s - 1e5 * s.powi(4);
+        // A second handle, not modelled, is left at zero.
         let state = |s: f64| StationState {
             sigma: s,
-            ratios: vec![r(s)],
-            slopes_before: vec![dr(s)],
-            slopes_after: vec![dr(s)],
+            ratios: vec![r(s), 0.9],
+            slopes_before: vec![dr(s), 0.1],
+            slopes_after: vec![dr(s), 0.1],
             ..StationState::default()
         };
         let (a, m, b) = (state(0.0), state(0.5 * d), state(d));
         let count = 2 * ACCEL_PIECES;
-        let (states, models) = modelled_states(&a, &m, &b, d, count);
+        let (between, models) = modelled_states([&a, &m, &b], d, count, &[true, false]);
+        assert_eq!(between.len(), count - 2);
+        let mut states: Vec<&StationState> = between.iter().collect();
+        states.insert(count / 2 - 1, &m);
+        states.insert(0, &a);
+        states.push(&b);
         for (j, st) in states.iter().enumerate() {
             let s = d * j as f64 / count as f64;
+            assert!((st.sigma - s).abs() < 1e-15, "station {j}");
             assert!((st.ratios[0] - r(s)).abs() < 1e-13, "ratio at {s}");
             assert!((st.slopes_after[0] - dr(s)).abs() < 1e-10, "slope at {s}");
+            if ![0, count / 2, count].contains(&j) {
+                assert_eq!((st.ratios[1], st.slopes_after[1]), (0.0, 0.0));
+            }
         }
         for j in 0..ACCEL_PIECES {
-            let [pa, pm, pb] = [&states[2 * j], &states[2 * j + 1], &states[2 * j + 2]];
+            let [pa, pm, pb] = [states[2 * j], states[2 * j + 1], states[2 * j + 2]];
             let piece_d = d / ACCEL_PIECES as f64;
             let own = ModelSpan::whole(piece_d).quintic(
                 [pa.ratios[0], pm.ratios[0], pb.ratios[0]],
