@@ -4,8 +4,6 @@
 //! zero) and returns a point within `tol` of a sign change inside `[lo, hi]`.
 //! [`golden_max`] assumes `f` unimodal on `[lo, hi]` and returns the maximiser to `tol`;
 //! on a multimodal interval it still returns a local maximum that is no worse than the ends.
-//! [`brent_max`] has the same contract and takes far fewer evaluations on a smooth `f`, whose
-//! peak is nearly a parabola.
 
 /// Default absolute tolerance on the argument for time roots, in seconds.
 pub const TIME_TOL_S: f64 = 1e-10;
@@ -123,135 +121,8 @@ pub fn golden_max(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64, tol: f64) -> 
     best
 }
 
-/// Brent's method for a maximum of `f` on `[lo, hi]`: golden-section steps, replaced by the
-/// vertex of the parabola through the three best points wherever that falls well inside the
-/// bracket. On a smooth peak the parabola's steps converge superlinearly, so a bracket of a
-/// few samples' width shrinks to `tol` in about ten evaluations where golden section takes
-/// thirty. Returns `(argmax, max)`, never worse than the better end point.
-pub fn brent_max(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64, tol: f64) -> (f64, f64) {
-    // The golden section's smaller share, (3 − √5) / 2.
-    const GOLDEN: f64 = 0.381_966_011_250_105_1;
-    let (mut a, mut b) = (lo.min(hi), lo.max(hi));
-    // The best point so far, the second best and the one before it, as values of −f.
-    let mut x = a + GOLDEN * (b - a);
-    let mut fx = -f(x);
-    let (mut w, mut fw, mut v, mut fv) = (x, fx, x, fx);
-    // The step before last and the last step.
-    let (mut e, mut d) = (0.0_f64, 0.0_f64);
-    for _ in 0..200 {
-        let mid = 0.5 * (a + b);
-        let tol1 = tol.max(4.0 * f64::EPSILON * x.abs()) * 0.5;
-        let tol2 = 2.0 * tol1;
-        if (x - mid).abs() <= tol2 - 0.5 * (b - a) {
-            break;
-        }
-        let mut parabolic = false;
-        if e.abs() > tol1 {
-            // The vertex of the parabola through x, w and v, as the step p / q from x.
-            let r = (x - w) * (fx - fv);
-            let mut q = (x - v) * (fx - fw);
-            let mut p = (x - v) * q - (x - w) * r;
-            q = 2.0 * (q - r);
-            if q > 0.0 {
-                p = -p;
-            } else {
-                q = -q;
-            }
-            // Taken only if it is less than half the step before last and stays inside.
-            if p.abs() < (0.5 * q * e).abs() && p > q * (a - x) && p < q * (b - x) {
-                e = d;
-                d = p / q;
-                let u = x + d;
-                if u - a < tol2 || b - u < tol2 {
-                    d = tol1.copysign(mid - x);
-                }
-                parabolic = true;
-            }
-        }
-        if !parabolic {
-            e = if x < mid { b - x } else { a - x };
-            d = GOLDEN * e;
-        }
-        let u = if d.abs() >= tol1 {
-            x + d
-        } else {
-            x + tol1.copysign(d)
-        };
-        let fu = -f(u);
-        if fu <= fx {
-            if u < x {
-                b = x;
-            } else {
-                a = x;
-            }
-            (v, fv) = (w, fw);
-            (w, fw) = (x, fx);
-            (x, fx) = (u, fu);
-        } else {
-            if u < x {
-                a = u;
-            } else {
-                b = u;
-            }
-            if fu <= fw || w == x {
-                (v, fv) = (w, fw);
-                (w, fw) = (u, fu);
-            } else if fu <= fv || v == x || v == w {
-                (v, fv) = (u, fu);
-            }
-        }
-    }
-    let mut best = (x, -fx);
-    for end in [lo, hi] {
-        let fe = f(end);
-        if fe > best.1 {
-            best = (end, fe);
-        }
-    }
-    best
-}
-
 #[cfg(test)]
 mod tests {
-    #[test]
-    fn brent_finds_a_smooth_peak_in_far_fewer_evaluations_than_golden_section() {
-        let f = |x: f64| 1.0 - (x - 0.3).powi(2) + 0.1 * (x - 0.3).powi(3);
-        let (mut brent, mut golden) = (0, 0);
-        let (x, fx) = brent_max(
-            |x| {
-                brent += 1;
-                f(x)
-            },
-            0.2,
-            0.325,
-            1e-7,
-        );
-        golden_max(
-            |x| {
-                golden += 1;
-                f(x)
-            },
-            0.2,
-            0.325,
-            1e-7,
-        );
-        assert!((x - 0.3).abs() < 1e-7, "argmax {x}");
-        assert!((fx - 1.0).abs() < 1e-14, "max {fx}");
-        eprintln!("{brent} evaluations against {golden}");
-        assert!(2 * brent <= golden, "{brent} evaluations against {golden}");
-    }
-
-    #[test]
-    fn brent_agrees_with_golden_section_and_never_loses_to_an_end() {
-        let f = |x: f64| (3.0 * x).sin() + 0.2 * x;
-        for (lo, hi) in [(0.0, 1.0), (0.2, 0.9), (0.6, 2.0), (1.0, 1.5)] {
-            let (xb, fb) = brent_max(f, lo, hi, 1e-10);
-            let (_, fg) = golden_max(f, lo, hi, 1e-10);
-            assert!((fb - fg).abs() < 1e-14, "[{lo}, {hi}]: {fb} against {fg}");
-            assert!(fb >= f(lo) && fb >= f(hi) && (lo..=hi).contains(&xb));
-        }
-    }
-
     use super::*;
 
     #[test]

@@ -63,7 +63,7 @@
 
 use crate::chain::{CurvatureOverride, ratio_slopes};
 use crate::chain::{Formation, PlaceError};
-use crate::roots::{brent_max, brent_root};
+use crate::roots::{brent_root, golden_max};
 use crate::route::Route;
 use crate::route::{SegmentCurvature, SegmentCurve};
 use crate::solve::perform::{ChainJump, PerformError, Performance, SpeedLimit, speed_limit};
@@ -1051,46 +1051,41 @@ fn end_limits_among(
             ..EndLimits::default()
         };
     }
-    let count = among.map_or(ratios.len(), <[u32]>::len);
-    let handle = |j: usize| among.map_or(j as u32, |h| h[j]);
-    // −A ≤ s·x + r·α ≤ A, divided by r (flipping for a handle pushed backwards): the upper
-    // line α ≤ A/|r| − (s/r)·x and the lower one α ≥ −A/|r| − (s/r)·x.
-    let line = |j: usize| {
-        let i = handle(j);
-        let (r, s) = (ratios[i as usize], slopes[i as usize]);
-        (r != 0.0).then(|| (accel / r.abs(), -s / r, i))
+    let mut upper = Vec::with_capacity(ratios.len());
+    let mut lower = Vec::with_capacity(ratios.len());
+    let all: Vec<u32>;
+    let among = match among {
+        Some(h) => h,
+        None => {
+            all = (0..ratios.len() as u32).collect();
+            &all
+        }
     };
+    for &i in among {
+        let (r, s) = (ratios[i as usize], slopes[i as usize]);
+        if r == 0.0 {
+            continue;
+        }
+        // −A ≤ s·x + r·α ≤ A, divided by r (flipping for a handle pushed backwards).
+        let (hi, lo) = (
+            Line {
+                alpha: accel / r.abs(),
+                beta: -s / r,
+                handle: i,
+            },
+            Line {
+                alpha: -accel / r.abs(),
+                beta: -s / r,
+                handle: i,
+            },
+        );
+        upper.push(hi);
+        lower.push(lo);
+    }
     // Over twice the reach: with the limit scaled by s ≥ ½ the envelope over [0, reach] is
     // the unscaled one's over [0, reach / s].
-    let over = 2.0 * reach;
-    let far = if over.is_finite() { over } else { 1e12 };
-    // Of hundreds of handles only a few are on either envelope; `candidates` picks them
-    // before any line is stored (the lower envelope is worked on negated, as a least one).
-    let (keep_upper, keep_lower) = (
-        candidates(count, far, |j| line(j).map(|(a, b, _)| (a, b))),
-        candidates(count, far, |j| line(j).map(|(a, b, _)| (a, -b))),
-    );
-    let (mut upper, mut lower) = (Vec::new(), Vec::new());
-    for j in 0..count {
-        if let Some((alpha, beta, handle)) = line(j) {
-            if keep_upper(alpha, beta) {
-                upper.push(Line {
-                    alpha,
-                    beta,
-                    handle,
-                });
-            }
-            if keep_lower(alpha, -beta) {
-                lower.push(Line {
-                    alpha: -alpha,
-                    beta,
-                    handle,
-                });
-            }
-        }
-    }
-    let upper = envelope(upper, over, false);
-    let lower = envelope(lower, over, true);
+    let upper = envelope(upper, 2.0 * reach, false);
+    let lower = envelope(lower, 2.0 * reach, true);
     let mut end = EndLimits {
         upper,
         lower,
@@ -1236,48 +1231,6 @@ fn interval_between(a: &StationState, b: &StationState, end_a: End, end_b: End) 
         side_b: b.kink,
         refinable: false,
         piece: false,
-    }
-}
-
-/// A test that keeps every line `line(j)` = (α, β) (j < `count`; `None` for no line) that
-/// can be on the least of them, α + β·x, over x ∈ [0, `far`], and drops most others.
-///
-/// The least line at x = 0 and the least at `far` bound the envelope from above by their
-/// tent, min of the two, so a line on the envelope somewhere comes under the tent there. A
-/// line minus the tent is convex, with its least value at 0, at `far` or at the tent's
-/// peak: a line above the tent at all three, by more than rounding could undo, is above the
-/// envelope everywhere, and the exact envelope of the lines kept is that of them all.
-fn candidates(
-    count: usize,
-    far: f64,
-    line: impl Fn(usize) -> Option<(f64, f64)>,
-) -> impl Fn(f64, f64) -> bool {
-    let (mut at_zero, mut at_far) = ((f64::INFINITY, 0.0), (f64::INFINITY, 0.0));
-    let mut least_far = f64::INFINITY;
-    for j in 0..count {
-        if let Some((alpha, beta)) = line(j) {
-            if alpha < at_zero.0 {
-                at_zero = (alpha, beta);
-            }
-            let end = alpha + beta * far;
-            if end < least_far {
-                (least_far, at_far) = (end, (alpha, beta));
-            }
-        }
-    }
-    let value = |(alpha, beta): (f64, f64), x: f64| alpha + beta * x;
-    let peak_x = if at_zero.1 > at_far.1 {
-        ((at_far.0 - at_zero.0) / (at_zero.1 - at_far.1)).clamp(0.0, far)
-    } else {
-        0.0
-    };
-    let tent = [0.0, peak_x, far].map(|x| (x, value(at_zero, x).min(value(at_far, x))));
-    move |alpha, beta| {
-        // Anything not finite is left to the envelope itself.
-        !tent.iter().all(|&(x, t)| {
-            let v = alpha + beta * x;
-            v.is_finite() && t.is_finite() && v > t + 1e-9 * (t.abs() + v.abs())
-        })
     }
 }
 
@@ -1730,8 +1683,8 @@ fn tighten_speeds(
 const SAMPLES: usize = 16;
 
 /// The largest value of `f` on [0, 1], from `at_zero` (its value at 0), its samples at
-/// j / [`SAMPLES`] for j = 1 ..= `last`, and Brent's search to `tol` around the largest of
-/// them.
+/// j / [`SAMPLES`] for j = 1 ..= `last`, and a golden-section search to `tol` around the
+/// largest of them.
 fn sampled_peak(f: impl Fn(f64) -> f64, at_zero: f64, last: usize, tol: f64) -> f64 {
     let (mut best_l, mut best) = (0.0, at_zero);
     for j in 1..=last {
@@ -1743,7 +1696,7 @@ fn sampled_peak(f: impl Fn(f64) -> f64, at_zero: f64, last: usize, tol: f64) -> 
     }
     let lo = (best_l - 1.0 / SAMPLES as f64).max(0.0);
     let hi = (best_l + 1.0 / SAMPLES as f64).min(1.0);
-    let (_, refined) = brent_max(f, lo, hi, tol);
+    let (_, refined) = golden_max(f, lo, hi, tol);
     best.max(refined)
 }
 
@@ -2532,53 +2485,6 @@ mod tests {
                 ..EndLimits::default()
             };
             assert_eq!(end.lower_at(x, 1.0).0, full, "at x = {x}");
-        }
-    }
-
-    /// The lines `candidates` keeps have the envelope of them all, and it drops most of a
-    /// crowd of nearly equal lines (the whole dragon on one coil).
-    #[test]
-    fn the_candidate_lines_have_the_envelope_of_them_all() {
-        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
-        let mut uniform = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
-        for (trial, spread) in [(0, 1.0), (1, 1e-3), (2, 1e-7), (3, 0.0)]
-            .repeat(25)
-            .iter()
-            .enumerate()
-        {
-            let (_, spread) = spread;
-            let lines: Vec<Line> = (0..224)
-                .map(|i| Line {
-                    alpha: 0.5 * (1.0 + spread * uniform()),
-                    beta: spread * (uniform() - 0.5) * if trial % 2 == 0 { 1.0 } else { 40.0 },
-                    handle: i,
-                })
-                .collect();
-            let far = 8.0;
-            for max in [false, true] {
-                let sign = if max { -1.0 } else { 1.0 };
-                let keep = candidates(lines.len(), far, |j| {
-                    Some((sign * lines[j].alpha, sign * lines[j].beta))
-                });
-                let kept: Vec<Line> = lines
-                    .iter()
-                    .copied()
-                    .filter(|l| keep(sign * l.alpha, sign * l.beta))
-                    .collect();
-                assert_eq!(
-                    envelope(kept.clone(), far, max),
-                    envelope(lines.clone(), far, max),
-                    "trial {trial}, spread {spread}, max {max}"
-                );
-                if *spread == 1.0 {
-                    assert!(kept.len() < 40, "{} of 224 kept", kept.len());
-                }
-            }
         }
     }
 
