@@ -1,6 +1,8 @@
 //! Plans one tempo, for instruction counting under `valgrind --tool=callgrind` or
 //! `perf stat` (load-independent, unlike wall time) and for grid-convergence runs:
-//! `tempo_once [contest|parade] [A m/s² or inf] [station step m]`.
+//! `tempo_once [contest|parade] [A m/s² or inf] [station step m]`. It also prints a digest of
+//! every station of the plan (its place, time, speeds and binding, bit for bit), so that two
+//! builds can be shown to plan alike.
 
 use dragon_core::solve::tempo::{STATION_STEP_M, TempoLimits, plan_tempo};
 use dragon_io::config::Config;
@@ -34,5 +36,25 @@ fn main() {
         plan.stations.len(),
         plan.refinements,
         started.elapsed().as_secs_f64()
+    );
+    // FNV-1a over the stations' bits and bindings.
+    let mut digest = 0xcbf2_9ce4_8422_2325_u64;
+    let mut eat = |v: u64| {
+        for byte in v.to_le_bytes() {
+            digest = (digest ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
+        }
+    };
+    for st in &plan.stations {
+        for v in [st.station_m, st.time_s, st.head_speed_m_s, st.envelope_m_s] {
+            eat(v.to_bits());
+        }
+        for byte in st.binding.limit_name().bytes() {
+            eat(u64::from(byte));
+        }
+        eat(st.binding.handle() as u64);
+    }
+    println!(
+        "profile digest {digest:016x} over {} stations",
+        plan.stations.len()
     );
 }
