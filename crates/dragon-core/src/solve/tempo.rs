@@ -1247,27 +1247,29 @@ fn envelope(mut lines: Vec<Line>, reach: f64, max: bool) -> Vec<Line> {
         return lines;
     }
     let reach = if reach.is_finite() { reach } else { 1e12 };
-    // Work on a min-envelope: a max-envelope's lines are read negated.
+    // Work on a min-envelope; negate for a max.
     let sign = if max { -1.0 } else { 1.0 };
-    let (alpha, beta) = (|l: &Line| sign * l.alpha, |l: &Line| sign * l.beta);
-    let at = |l: &Line, x: f64| alpha(l) + beta(l) * x;
+    for l in &mut lines {
+        l.alpha *= sign;
+        l.beta *= sign;
+    }
+    let at = |l: &Line, x: f64| l.alpha + l.beta * x;
     // A line on the envelope touches it at some x* and so is, at one end at least, no higher
     // than the envelope's largest value, which no line's larger end value can exceed.
     let ceiling = lines
         .iter()
-        .map(|l| alpha(l).max(at(l, reach)))
+        .map(|l| l.alpha.max(at(l, reach)))
         .fold(f64::INFINITY, f64::min);
-    lines.retain(|l| alpha(l).min(at(l, reach)) <= ceiling);
+    lines.retain(|l| l.alpha.min(at(l, reach)) <= ceiling);
     // Of two lines through one point, the one of smaller slope is the lower after it; of two
     // equal ones, +0 before −0 and then the first, as a sort by slope would leave them.
     let lower_after = |l: &Line, than: &Line| {
-        let (b, c) = (beta(l), beta(than));
-        b < c || (b == c && b.total_cmp(&c).is_gt())
+        l.beta < than.beta || (l.beta == than.beta && l.beta.total_cmp(&than.beta).is_gt())
     };
     // The least line at x = 0.
     let first = (1..lines.len()).fold(0, |best, j| {
         let (l, b) = (&lines[j], &lines[best]);
-        if alpha(l) < alpha(b) || (alpha(l) == alpha(b) && lower_after(l, b)) {
+        if l.alpha < b.alpha || (l.alpha == b.alpha && lower_after(l, b)) {
             j
         } else {
             best
@@ -1276,18 +1278,16 @@ fn envelope(mut lines: Vec<Line>, reach: f64, max: bool) -> Vec<Line> {
     let mut hull = vec![lines[first]];
     let mut current = first;
     loop {
-        let c = &lines[current];
-        let (ca, cb) = (alpha(c), beta(c));
+        let c = lines[current];
         // The line of smaller slope that passes below `c` first, before the reach; of lines
         // passing there together, the one lower after it (the others meet the envelope at a
         // point only).
         let mut next: Option<(usize, f64)> = None;
         for (j, l) in lines.iter().enumerate() {
-            let lb = beta(l);
-            if lb >= cb {
+            if l.beta >= c.beta {
                 continue;
             }
-            let cross = (alpha(l) - ca) / (cb - lb);
+            let cross = (l.alpha - c.alpha) / (c.beta - l.beta);
             let better = match next {
                 None => cross < reach,
                 Some((n, at)) => cross < at || (cross == at && lower_after(l, &lines[n])),
@@ -1300,6 +1300,10 @@ fn envelope(mut lines: Vec<Line>, reach: f64, max: bool) -> Vec<Line> {
         let Some((j, _)) = next else { break };
         hull.push(lines[j]);
         current = j;
+    }
+    for l in &mut hull {
+        l.alpha *= sign;
+        l.beta *= sign;
     }
     // Every interval keeps its envelopes for the whole plan: hold only the lines.
     hull.shrink_to_fit();
@@ -1549,14 +1553,6 @@ fn speed_peak_inside(iv: &Interval, plan: &Passes, k: usize, v2: f64) -> f64 {
     let model = ModelSpan::whole(d);
     let mut worst = 0.0_f64;
     for (j, h) in iv.top.iter().enumerate() {
-        // Handles that run alike (a whole straight of them) have the same model and peak.
-        let repeat = match iv.top_quintic.get(j) {
-            Some(q) => iv.top_quintic[..j].contains(q),
-            None => iv.top[..j].contains(h),
-        };
-        if repeat {
-            continue;
-        }
         let peak = match iv.top_quintic.get(j) {
             Some(q) => {
                 let excess = |lambda: f64| x(lambda) * model.at(q, lambda).0.powi(2);
