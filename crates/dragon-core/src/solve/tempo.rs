@@ -1189,23 +1189,33 @@ fn interval_between(a: &StationState, b: &StationState, end_a: End, end_b: End) 
         .zip(rb)
         .map(|(x, y)| x.abs().max(y.abs()))
         .fold(0.0_f64, f64::max);
-    let mut ranked: Vec<(u32, [f64; 4])> = (0..ra.len())
-        .filter(|&i| ra[i].abs().max(rb[i].abs()) >= fastest * (1.0 - 1e-3))
-        .map(|i| {
-            (
-                i as u32,
-                [
-                    ra[i].abs(),
-                    ra[i].signum() * delta * sa[i],
-                    rb[i].abs(),
-                    rb[i].signum() * delta * sb[i],
-                ],
-            )
+    // The six fastest of them, fastest first and in handle order on a tie (on a straight
+    // every handle is among them: a full sort of hundreds would keep only these).
+    const TOP: usize = 6;
+    let mut ranked: Vec<(f64, u32)> = Vec::with_capacity(TOP + 1);
+    for i in 0..ra.len() {
+        let peak = ra[i].abs().max(rb[i].abs());
+        if peak >= fastest * (1.0 - 1e-3) {
+            let at = ranked.partition_point(|&(p, _)| p.total_cmp(&peak).is_ge());
+            if at < TOP {
+                ranked.insert(at, (peak, i as u32));
+                ranked.truncate(TOP);
+            }
+        }
+    }
+    let top_handles: Vec<u32> = ranked.iter().map(|&(_, i)| i).collect();
+    let top: Vec<[f64; 4]> = top_handles
+        .iter()
+        .map(|&i| {
+            let i = i as usize;
+            [
+                ra[i].abs(),
+                ra[i].signum() * delta * sa[i],
+                rb[i].abs(),
+                rb[i].signum() * delta * sb[i],
+            ]
         })
         .collect();
-    ranked.sort_by(|(_, x), (_, y)| y[0].max(y[2]).total_cmp(&x[0].max(x[2])));
-    ranked.truncate(6);
-    let (top_handles, top): (Vec<u32>, Vec<[f64; 4]>) = ranked.into_iter().unzip();
     let (feasible_a, feasible_b) = (end_a.feasible_x, end_b.feasible_x);
     Interval {
         sigma_a: a.sigma,
