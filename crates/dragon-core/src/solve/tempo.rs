@@ -1061,11 +1061,16 @@ fn end_limits_among(
             &all
         }
     };
+    // The last handle's ratio and slope, bit for bit: a handle that repeats them (every
+    // handle on a straight behind the same bench) has the same lines, and the envelopes keep
+    // the first of equal lines anyway.
+    let mut last = None;
     for &i in among {
         let (r, s) = (ratios[i as usize], slopes[i as usize]);
-        if r == 0.0 {
+        if r == 0.0 || last == Some((r.to_bits(), s.to_bits())) {
             continue;
         }
+        last = Some((r.to_bits(), s.to_bits()));
         // −A ≤ s·x + r·α ≤ A, divided by r (flipping for a handle pushed backwards).
         let (hi, lo) = (
             Line {
