@@ -2526,29 +2526,20 @@ mod tests {
         }
     }
 
-    /// The envelope by the hull of the lines sorted by slope, as [`envelope`] once worked it
-    /// out, to hold the walk to.
-    /// Keep only the lines on the lower envelope (`max = false`: α ≤ min of lines) or upper
-    /// envelope (`max = true`: α ≥ max of lines) over x ∈ [0, reach].
-    fn sorted_hull(mut lines: Vec<Line>, reach: f64, max: bool) -> Vec<Line> {
-        if lines.len() <= 1 {
-            lines.shrink_to_fit();
-            return lines;
-        }
+    /// The envelope as the hull of the lines sorted by slope (the way [`envelope`] once
+    /// worked it out), on every line, to hold the walk to.
+    fn sorted_hull(lines: Vec<Line>, reach: f64, max: bool) -> Vec<Line> {
         let reach = if reach.is_finite() { reach } else { 1e12 };
-        // Work on a min-envelope; negate for a max.
+        // A min-envelope of the lines, negated for a max.
         let sign = if max { -1.0 } else { 1.0 };
-        for l in &mut lines {
-            l.alpha *= sign;
-            l.beta *= sign;
-        }
-        // A line on the envelope touches it at some x* and so is, at one end at least, no higher
-        // than the envelope's largest value, which no line's larger end value can exceed.
-        let ceiling = lines
-            .iter()
-            .map(|l| l.alpha.max(l.at(reach)))
-            .fold(f64::INFINITY, f64::min);
-        lines.retain(|l| l.alpha.min(l.at(reach)) <= ceiling);
+        let mut lines: Vec<Line> = lines
+            .into_iter()
+            .map(|l| Line {
+                alpha: sign * l.alpha,
+                beta: sign * l.beta,
+                ..l
+            })
+            .collect();
         // Over increasing x the minimal line's slope falls: sort by slope, steepest first.
         lines.sort_by(|a, b| b.beta.total_cmp(&a.beta).then(a.alpha.total_cmp(&b.alpha)));
         lines.dedup_by(|next, kept| next.beta == kept.beta);
@@ -2572,13 +2563,13 @@ mod tests {
                 hull.push(l);
             }
         }
-        for l in &mut hull {
-            l.alpha *= sign;
-            l.beta *= sign;
-        }
-        // Every interval keeps its envelopes for the whole plan: hold only the lines.
-        hull.shrink_to_fit();
-        hull
+        hull.into_iter()
+            .map(|l| Line {
+                alpha: sign * l.alpha,
+                beta: sign * l.beta,
+                ..l
+            })
+            .collect()
     }
 
     /// The walked envelope is the sorted hull's, line for line, on spread-out lines, on a
