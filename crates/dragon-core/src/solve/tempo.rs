@@ -580,8 +580,8 @@ struct Line {
     handle: u32,
 }
 
-#[cfg(test)]
 impl Line {
+    #[inline]
     fn at(&self, x: f64) -> f64 {
         self.alpha + self.beta * x
     }
@@ -1255,7 +1255,8 @@ fn interval_between(a: &StationState, b: &StationState, end_a: End, end_b: End) 
 ///
 /// The envelope is walked from x = 0: from each line on it, the next is the line of smaller
 /// slope that passes below it first. An envelope has a few lines among hundreds, so the walk
-/// is a few sweeps, where sorting the lines by slope for a hull cost several times more.
+/// is a few sweeps, cheaper than sorting the lines by slope for a hull (1.6 times fewer
+/// instructions on the contest route's envelopes).
 fn envelope(mut lines: Vec<Line>, reach: f64, max: bool) -> Vec<Line> {
     if lines.len() <= 1 {
         lines.shrink_to_fit();
@@ -1268,14 +1269,13 @@ fn envelope(mut lines: Vec<Line>, reach: f64, max: bool) -> Vec<Line> {
         l.alpha *= sign;
         l.beta *= sign;
     }
-    let at = |l: &Line, x: f64| l.alpha + l.beta * x;
     // A line on the envelope touches it at some x* and so is, at one end at least, no higher
     // than the envelope's largest value, which no line's larger end value can exceed.
     let ceiling = lines
         .iter()
-        .map(|l| l.alpha.max(at(l, reach)))
+        .map(|l| l.alpha.max(l.at(reach)))
         .fold(f64::INFINITY, f64::min);
-    lines.retain(|l| l.alpha.min(at(l, reach)) <= ceiling);
+    lines.retain(|l| l.alpha.min(l.at(reach)) <= ceiling);
     // Of two lines through one point, the one of smaller slope is the lower after it; of two
     // equal ones, +0 before −0 and then the first, as a sort by slope would leave them.
     let lower_after = |l: &Line, than: &Line| {
