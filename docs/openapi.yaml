@@ -138,9 +138,18 @@ paths:
   /api/min-pitch:
     post:
       operationId: minPitch
-      summary: Question 3, the document of `dragon min-pitch --json`.
+      summary: Question 3, the document of `dragon min-pitch --json`; with `scan`, that of `dragon min-pitch --scan FROM:TO:STEP --json` (`radius_m`, `intervals_m`, `points`).
       requestBody:
-        $ref: "#/components/requestBodies/WithConfig"
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              properties:
+                config:
+                  $ref: "#/components/schemas/Config"
+                scan:
+                  $ref: "#/components/schemas/Scan"
       responses:
         "200":
           $ref: "#/components/responses/Object"
@@ -430,7 +439,16 @@ components:
           schema:
             $ref: "#/components/schemas/Error"
     Unavailable:
-      description: The server is too busy, or the answer passed its deadline; try again later.
+      description: >-
+        The server is too busy, or the answer passed its deadline; try again later. A busy
+        answer (the class of the request computing and queueing all it may) carries
+        Retry-After, in seconds: 1 for the fast answers, 5 for the slow ones.
+      headers:
+        Retry-After:
+          description: Seconds after which the request is worth sending again (busy answers only).
+          schema:
+            type: integer
+            minimum: 1
       content:
         application/json:
           schema:
@@ -447,6 +465,15 @@ components:
     Motion:
       type: string
       enum: [coil, route]
+    Scan:
+      description: The pitches of a scan, every from_m, from_m + step_m, … up to to_m (metres); at most 100,000 are scanned.
+      type: object
+      additionalProperties: false
+      required: [from_m, to_m, step_m]
+      properties:
+        from_m: {type: number, minimum: 0.4, maximum: 0.6}
+        to_m: {type: number, minimum: 0.4, maximum: 0.6}
+        step_m: {type: number, minimum: 0.02, maximum: 0.2}
     Config:
       description: The configuration file's tables (docs/interface.md); every key optional.
       type: object

@@ -35,6 +35,9 @@ impl Question for CoilQuestion {
     fn solve(&self, config: &Config, _: &dyn Progress) -> Result<CoilAnswer, Problem> {
         let setup = config.coil_in()?;
         let table = coil_table(&setup, config.coil.duration_s, config.coil.step_s)?;
+        // Its workbook takes far more memory than the table itself: refused as `dragon coil`
+        // refuses it, once the table is known to exist.
+        config.check_coil_table_memory()?;
         let columns = spread_columns(table.times_s.len(), SUMMARY_TIMES);
         Ok(CoilAnswer {
             setup,
@@ -48,6 +51,12 @@ impl CoilAnswer {
     /// The dragon that coils.
     pub fn dragon(&self) -> &Dragon {
         &self.setup.dragon
+    }
+
+    /// The official workbook `result1.xlsx`.
+    pub fn workbook(&self) -> Result<Vec<u8>, Problem> {
+        dragon_io::xlsx::state_table_workbook(&self.table, self.dragon())
+            .map_err(|e| Problem::failure(e.to_string()))
     }
 }
 

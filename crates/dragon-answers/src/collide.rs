@@ -60,6 +60,15 @@ impl Collision {
         &self.setup.dragon
     }
 
+    /// The official workbook `result2.xlsx`: every handle at the termination time, if the
+    /// coil terminates.
+    pub fn workbook(&self) -> Option<Result<Vec<u8>, Problem>> {
+        self.at_contact.as_ref().map(|row| {
+            dragon_io::xlsx::snapshot_workbook(self.dragon(), &row.positions, &row.speeds_m_s)
+                .map_err(|e| Problem::failure(e.to_string()))
+        })
+    }
+
     /// The termination time, if two benches touch.
     pub fn time_s(&self) -> Option<f64> {
         match &self.outcome {
@@ -145,7 +154,7 @@ impl Serialize for Collision {
                     },
                 }
             }
-            Outcome::ReachesCentre { time_s } => CollideDocument::Centre {
+            Outcome::ReachesCentre { time_s, .. } => CollideDocument::Centre {
                 question: 2,
                 terminates: false,
                 time_s: (),
@@ -189,7 +198,7 @@ impl Report for Collision {
                 t.contact.benches.0 + 1,
                 t.contact.benches.1 + 1
             ),
-            Outcome::ReachesCentre { time_s } => {
+            Outcome::ReachesCentre { time_s, .. } => {
                 format!("no contact; the head reaches the centre at {time_s:.6} s")
             }
         }
@@ -227,11 +236,21 @@ impl Report for Collision {
                     ));
                 }
             }
-            Outcome::ReachesCentre { time_s } => {
-                let _ = writeln!(
-                    out,
-                    "No contact: the head reaches the spiral centre at t = {time_s:.6} s with no two non-neighbouring benches touching."
-                );
+            Outcome::ReachesCentre {
+                time_s,
+                certified_to_s,
+            } => {
+                if certified_to_s < time_s {
+                    let _ = writeln!(
+                        out,
+                        "No contact up to t = {certified_to_s:.6} s; from there until the head reaches the spiral centre at t = {time_s:.6} s a bench spans a turn tighter than half its spacing, where the contact search cannot prove the motion."
+                    );
+                } else {
+                    let _ = writeln!(
+                        out,
+                        "No contact: the head reaches the spiral centre at t = {time_s:.6} s with no two non-neighbouring benches touching."
+                    );
+                }
             }
         }
         out

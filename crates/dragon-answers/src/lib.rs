@@ -19,6 +19,7 @@
 mod catalogue;
 pub mod coil;
 pub mod collide;
+pub mod explorer;
 pub mod figure_data;
 pub mod formation;
 pub mod map_file;
@@ -30,6 +31,7 @@ mod problem;
 mod question;
 pub mod report;
 pub mod route_preview;
+pub mod state_tables;
 pub mod summary;
 pub mod sweep;
 pub mod tables;
@@ -39,15 +41,19 @@ pub mod turn;
 pub use catalogue::Asked;
 pub use coil::{CoilAnswer, CoilQuestion};
 pub use collide::{Collide, Collision};
+pub use explorer::{FirstContact, FirstContactQuestion, MotionInfo, MotionInfoQuestion};
 pub use max_speed::{
     MaxSpeedAnswer, MaxSpeedQuestion, RouteMaxSpeed, RouteMaxSpeedQuestion, TurnChoice,
 };
-pub use min_pitch::{MinPitchQuestion, MinimumPitch};
+pub use min_pitch::{
+    MinPitchQuestion, MinimumPitch, PitchScanAnswer, PitchScanQuestion, ScanRange,
+};
 pub use perform::{PerformAnswer, PerformQuestion};
 pub use point::PointM;
 pub use problem::{Problem, ProblemKind};
 pub use question::{Progress, Question, Quiet, answer_document, document};
 pub use report::{Form, Report};
 pub use route_preview::{RoutePreview, RoutePreviewQuestion};
+pub use state_tables::{RouteTable, RouteTableQuestion};
 pub use tempo::{TempoAnswer, TempoQuestion};
 pub use turn::{TurnAnswer, TurnQuestion};

@@ -71,6 +71,108 @@ pub struct MapSidecar {
     pub run: MapRun,
 }
 
+/// The document of a map run (`dragon map --json`): the map, every point with its outcome,
+/// the counts, how the run went, the files written and the figure's layout.
+#[derive(Clone, Copy, Debug)]
+pub struct MapReport<'a> {
+    /// The map.
+    pub spec: &'a MapSpec,
+    /// Its points so far, with their outcomes.
+    pub rows: &'a [MapRow],
+    /// Points computed by this run.
+    pub computed: usize,
+    /// Points taken over from `--resume` or `--merge`.
+    pub resumed: usize,
+    /// Wall time of the run, seconds.
+    pub elapsed_s: f64,
+    /// Threads the points ran on.
+    pub threads: usize,
+    /// `(K, N)` for the K-th of N shards.
+    pub shard: Option<(usize, usize)>,
+    /// The files written.
+    pub files: &'a [PathBuf],
+    /// The figure's layout (`png_scale`, `panels`), when one was drawn.
+    pub figure: Option<&'a serde_json::Value>,
+}
+
+#[derive(Serialize)]
+struct AxisDocument<'a> {
+    key: &'a str,
+    from: f64,
+    to: f64,
+    step: f64,
+    values: &'a [f64],
+}
+
+impl<'a> From<&'a Axis> for AxisDocument<'a> {
+    fn from(a: &'a Axis) -> Self {
+        Self {
+            key: &a.key,
+            from: a.from,
+            to: a.to,
+            step: a.step,
+            values: &a.values,
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct PointDocument<'a> {
+    x: f64,
+    y: Option<f64>,
+    value: Option<f64>,
+    status: &'static str,
+    reason: &'a str,
+}
+
+#[derive(Serialize)]
+struct MapReportDocument<'a> {
+    answer: &'static str,
+    x: AxisDocument<'a>,
+    y: Option<AxisDocument<'a>>,
+    points: Vec<PointDocument<'a>>,
+    counts: BTreeMap<String, usize>,
+    computed: usize,
+    resumed: usize,
+    elapsed_s: f64,
+    points_per_s: f64,
+    threads: usize,
+    shard: Option<[usize; 2]>,
+    files: &'a [PathBuf],
+    figure: Option<&'a serde_json::Value>,
+}
+
+impl Serialize for MapReport<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        MapReportDocument {
+            answer: self.spec.answer.name(),
+            x: (&self.spec.x).into(),
+            y: self.spec.y.as_ref().map(Into::into),
+            points: self
+                .rows
+                .iter()
+                .map(|p| PointDocument {
+                    x: p.x,
+                    y: p.y,
+                    value: p.outcome.value,
+                    status: p.outcome.status.name(),
+                    reason: &p.outcome.reason,
+                })
+                .collect(),
+            counts: counts(self.rows),
+            computed: self.computed,
+            resumed: self.resumed,
+            elapsed_s: self.elapsed_s,
+            points_per_s: self.computed as f64 / self.elapsed_s.max(1e-9),
+            threads: self.threads,
+            shard: self.shard.map(|(k, n)| [k, n]),
+            files: self.files,
+            figure: self.figure,
+        }
+        .serialize(s)
+    }
+}
+
 /// A map file read back.
 #[derive(Clone, Debug)]
 pub struct MapFile {
@@ -175,14 +277,15 @@ impl MapSpec {
     pub fn csv(&self, rows: &[MapRow]) -> String {
         let mut s = self.header();
         s.push('\n');
+        use dragon_io::limits::round_trip;
         for r in rows {
-            let _ = write!(s, "{}", r.x);
+            s.push_str(&round_trip(r.x));
             if let Some(y) = r.y {
-                let _ = write!(s, ",{y}");
+                let _ = write!(s, ",{}", round_trip(y));
             }
             s.push(',');
             if let Some(v) = r.outcome.value {
-                let _ = write!(s, "{v}");
+                s.push_str(&round_trip(v));
             }
             let _ = writeln!(
                 s,

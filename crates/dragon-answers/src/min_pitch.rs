@@ -6,14 +6,15 @@ use std::fmt::Write as _;
 use dragon_core::ContactOptions;
 use dragon_core::InputError;
 use dragon_core::solve::min_pitch::{
-    MinPitch, PitchEval, PitchProblem, SearchOptions, evaluate_pitch, min_pitch_with,
+    MinPitch, PitchEval, PitchProblem, SearchOptions, evaluate_pitch, feasible_intervals,
+    min_pitch_with, pitch_grid,
 };
 use dragon_io::Config;
 use rayon::prelude::*;
-use serde::{Serialize, Serializer};
+use serde::{Deserialize, Serialize, Serializer};
 
 use crate::problem::{Problem, ProblemKind};
-use crate::question::{Progress, Question};
+use crate::question::{Progress, Question, Quiet};
 use crate::report::{Form, Report};
 use crate::tables::prose_markdown;
 
@@ -84,7 +85,7 @@ impl Question for MinPitchQuestion {
         let found = if self.parallel {
             opts.batch = 2 * rayon::current_num_threads().max(1);
             min_pitch_with(&problem, &opts, |ps| {
-                evaluate_pitches(&problem, ps, None, &crate::question::Quiet)
+                evaluate_pitches(&problem, ps, None, &Quiet)
             })
         } else {
             let contact = ContactOptions::default();
@@ -97,6 +98,252 @@ impl Question for MinPitchQuestion {
         // The configuration was valid: a search that finds no pitch is no answer.
         let result = found.map_err(|e| Problem::from(e).with_kind(ProblemKind::NoAnswer))?;
         Ok(MinimumPitch { problem, result })
+    }
+}
+
+/// Most pitches one scan evaluates: about ten minutes on two cores.
+pub const MAX_SCAN_PITCHES: f64 = 1e5;
+
+/// Certification tolerance of the smallest separation in scans, in metres.
+pub const SCAN_MIN_TOL_M: f64 = 1e-6;
+
+/// The pitches of a scan: every pitch `from_m`, `from_m + step_m`, … up to `to_m`, in
+/// metres. The API's `scan` object; `dragon min-pitch --scan FROM:TO:STEP` on the command
+/// line.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScanRange {
+    /// The first pitch.
+    pub from_m: f64,
+    /// The last pitch asked for (the last one scanned is at most this).
+    pub to_m: f64,
+    /// The step between pitches.
+    pub step_m: f64,
+}
+
+impl ScanRange {
+    /// The range of a JSON object `{ "from_m", "to_m", "step_m" }`; `key` names it in
+    /// messages (`scan`).
+    pub fn from_json(value: &serde_json::Value, key: &str) -> Result<Self, Problem> {
+        serde_json::from_value(value.clone()).map_err(|e| {
+            Problem::bad_input(
+                key,
+                format!("must be {{ \"from_m\", \"to_m\", \"step_m\" }} in metres: {e}"),
+            )
+        })
+    }
+
+    /// Why the range cannot be scanned, or `None`: it needs 0 < from ≤ to, a positive
+    /// step, and at most [`MAX_SCAN_PITCHES`] pitches.
+    pub fn fault(&self) -> Option<String> {
+        let Self {
+            from_m,
+            to_m,
+            step_m,
+        } = *self;
+        if ![from_m, to_m, step_m].iter().all(|v| v.is_finite()) {
+            return Some("not finite".into());
+        }
+        if step_m.is_nan() || step_m <= 0.0 || to_m < from_m || from_m <= 0.0 {
+            return Some("needs 0 < FROM ≤ TO and STEP > 0".into());
+        }
+        if (to_m - from_m) / step_m > MAX_SCAN_PITCHES {
+            return Some(format!(
+                "{} pitches; at most {} are scanned (about 6 ms each)",
+                dragon_io::limits::short(((to_m - from_m) / step_m).floor() + 1.0),
+                MAX_SCAN_PITCHES
+            ));
+        }
+        None
+    }
+
+    /// The pitches scanned.
+    pub fn pitches(&self) -> Vec<f64> {
+        pitch_grid(self.from_m, self.to_m, self.step_m)
+    }
+}
+
+/// Question 3 over a range of pitches: whether each one lets the head reach the turnaround
+/// circle with no contact, evaluated in parallel, and the runs of feasible pitches.
+#[derive(Clone, Debug)]
+pub struct PitchScanQuestion {
+    /// The pitches.
+    pub range: ScanRange,
+    /// Also find each pitch's smallest separation on the way in, to [`SCAN_MIN_TOL_M`].
+    pub separations: bool,
+    /// What names the range in messages: `--scan` on the command line, `scan` in the API.
+    pub key: String,
+}
+
+/// The scan's answer: every pitch evaluated and the feasible runs.
+#[derive(Clone, Debug)]
+pub struct PitchScanAnswer {
+    /// The problem scanned.
+    pub problem: PitchProblem,
+    /// The pitches.
+    pub range: ScanRange,
+    /// Each pitch's evaluation, in order.
+    pub evals: Vec<PitchEval>,
+    /// The maximal runs of feasible pitches, `(first, last)`.
+    pub intervals: Vec<(f64, f64)>,
+}
+
+impl Question for PitchScanQuestion {
+    type Answer = PitchScanAnswer;
+    const NAME: &'static str = "min-pitch";
+
+    fn steps(&self) -> Option<(u64, &'static str)> {
+        Some((self.range.pitches().len() as u64, "pitches"))
+    }
+
+    fn solve(&self, config: &Config, progress: &dyn Progress) -> Result<PitchScanAnswer, Problem> {
+        let problem = pitch_problem(config)?;
+        if let Some(why) = self.range.fault() {
+            let r = self.range;
+            return Err(Problem::bad_input(
+                self.key.clone(),
+                format!(
+                    "{why}, got from {} m to {} m every {} m",
+                    r.from_m, r.to_m, r.step_m
+                ),
+            ));
+        }
+        let grid = self.range.pitches();
+        config.check_search_work(&grid, &self.key)?;
+        let with_min = self.separations.then_some(SCAN_MIN_TOL_M);
+        let evals = evaluate_pitches(&problem, &grid, with_min, progress)
+            .into_iter()
+            .collect::<Result<Vec<_>, _>>()?;
+        let intervals = feasible_intervals(&evals);
+        Ok(PitchScanAnswer {
+            problem,
+            range: self.range,
+            evals,
+            intervals,
+        })
+    }
+}
+
+impl PitchScanAnswer {
+    /// `min_pitch_scan.csv`: one row per pitch, then the feasible intervals as comments.
+    pub fn csv(&self) -> String {
+        let mut csv = String::from(
+            "pitch_m,feasible,contact_time_s,bench_a,bench_b,min_separation_m,min_time_s\n",
+        );
+        for e in &self.evals {
+            let (ct, a, b) = e
+                .contact
+                .map_or((String::new(), String::new(), String::new()), |c| {
+                    (
+                        format!("{:.9}", c.time_s),
+                        (c.benches.0 + 1).to_string(),
+                        (c.benches.1 + 1).to_string(),
+                    )
+                });
+            let (ms, mt) = e
+                .min_separation
+                .map_or((String::new(), String::new()), |m| {
+                    (
+                        format!("{:.12}", m.separation.distance_m),
+                        format!("{:.9}", m.time_s),
+                    )
+                });
+            let _ = writeln!(
+                csv,
+                "{:.9},{},{ct},{a},{b},{ms},{mt}",
+                e.pitch_m,
+                e.feasible()
+            );
+        }
+        csv.push_str("\n# feasible intervals (first,last feasible pitch of each run)\n");
+        for (a, b) in &self.intervals {
+            let _ = writeln!(csv, "# {a:.9},{b:.9}");
+        }
+        csv
+    }
+
+    /// The scan for people: how many pitches, over what, and the feasible intervals.
+    fn text(&self) -> String {
+        let r = self.range;
+        let mut text = format!(
+            "Scanned {} pitches from {} to {} m (step {} m), circle r = {} m.\n",
+            self.evals.len(),
+            r.from_m,
+            r.to_m,
+            r.step_m,
+            self.problem.radius_m
+        );
+        if self.intervals.is_empty() {
+            text.push_str("No scanned pitch is feasible.\n");
+        } else {
+            text.push_str("Feasible intervals (first and last feasible grid pitch):\n");
+            for (a, b) in &self.intervals {
+                let _ = writeln!(text, "  {a:.6} … {b:.6} m");
+            }
+        }
+        text
+    }
+}
+
+impl Report for PitchScanAnswer {
+    fn title(&self) -> String {
+        "Question 3: pitch scan".into()
+    }
+
+    fn headline(&self) -> String {
+        format!(
+            "{} pitches scanned, {} feasible interval(s)",
+            self.evals.len(),
+            self.intervals.len()
+        )
+    }
+
+    fn report(&self, form: Form) -> String {
+        match form {
+            Form::Text => self.text(),
+            Form::Markdown => prose_markdown(&self.text()),
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct ScanPointDocument {
+    pitch_m: f64,
+    feasible: bool,
+    contact_time_s: Option<f64>,
+    benches: Option<[usize; 2]>,
+    min_separation_m: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct PitchScanDocument {
+    question: u8,
+    radius_m: f64,
+    intervals_m: Vec<(f64, f64)>,
+    points: Vec<ScanPointDocument>,
+}
+
+/// `{ "question": 3, "radius_m", "intervals_m": [[first, last]], "points": [{ "pitch_m",
+/// "feasible", "contact_time_s", "benches", "min_separation_m" }] }`.
+impl Serialize for PitchScanAnswer {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        PitchScanDocument {
+            question: 3,
+            radius_m: self.problem.radius_m,
+            intervals_m: self.intervals.clone(),
+            points: self
+                .evals
+                .iter()
+                .map(|e| ScanPointDocument {
+                    pitch_m: e.pitch_m,
+                    feasible: e.feasible(),
+                    contact_time_s: e.contact.map(|c| c.time_s),
+                    benches: e.contact.map(|c| [c.benches.0 + 1, c.benches.1 + 1]),
+                    min_separation_m: e.min_separation.map(|m| m.separation.distance_m),
+                })
+                .collect(),
+        }
+        .serialize(s)
     }
 }
 
@@ -215,5 +462,57 @@ impl Report for MinimumPitch {
             Form::Text => text,
             Form::Markdown => prose_markdown(&text),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::question::document;
+
+    fn scan(from_m: f64, to_m: f64, step_m: f64) -> PitchScanQuestion {
+        PitchScanQuestion {
+            range: ScanRange {
+                from_m,
+                to_m,
+                step_m,
+            },
+            separations: false,
+            key: "scan".into(),
+        }
+    }
+
+    #[test]
+    fn a_scan_brackets_the_contest_minimum_pitch() {
+        let answer = scan(0.4, 0.5, 0.05)
+            .solve(&Config::default(), &Quiet)
+            .unwrap();
+        let doc = document(&answer).unwrap();
+        let feasible: Vec<bool> = doc["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| p["feasible"].as_bool().unwrap())
+            .collect();
+        // The minimum pitch is 0.4503 m.
+        assert_eq!(feasible, [false, false, true]);
+        assert_eq!(doc["intervals_m"], serde_json::json!([[0.5, 0.5]]));
+        assert_eq!(doc["points"][0]["benches"].as_array().unwrap().len(), 2);
+        assert!(answer.csv().ends_with("# 0.500000000,0.500000000\n"));
+    }
+
+    #[test]
+    fn a_bad_range_names_its_key() {
+        for q in [
+            scan(0.5, 0.4, 0.01),
+            scan(0.4, 0.5, 0.0),
+            scan(0.1, 1e4, 1e-3),
+        ] {
+            let e = q.solve(&Config::default(), &Quiet).unwrap_err();
+            assert_eq!(e.key.as_deref(), Some("scan"), "{e}");
+            assert!(e.is_bad_input());
+        }
+        let e = ScanRange::from_json(&serde_json::json!({ "from_m": 0.4 }), "scan").unwrap_err();
+        assert_eq!(e.key.as_deref(), Some("scan"), "{e}");
     }
 }

@@ -5,8 +5,8 @@ use std::fmt::Write as _;
 
 use dragon_core::DescribedSegment;
 use dragon_core::solve::footprint::{Footprint, Side};
-use dragon_core::solve::perform::{PerformError, PerformReport, Performance, perform};
-use dragon_core::{Route, SegmentCurve};
+use dragon_core::solve::perform::{ChainJump, PerformError, PerformReport, Performance, perform};
+use dragon_core::{ContactWindow, Route, SegmentCurvature, SegmentCurve};
 use dragon_io::Config;
 use serde::{Serialize, Serializer};
 
@@ -107,12 +107,35 @@ fn described_document(route: &Route, d: &DescribedSegment) -> SegmentDocument {
     doc
 }
 
+/// A contact window: from when to when, the pair (1-based) that touches when it opens, and
+/// whether it is still open at the span's end.
 #[derive(Serialize)]
-struct WindowDocument {
+pub(crate) struct WindowDocument {
     from_s: f64,
     to_s: f64,
     benches: [usize; 2],
     open_at_end: bool,
+}
+
+impl From<&ContactWindow> for WindowDocument {
+    fn from(w: &ContactWindow) -> Self {
+        Self {
+            from_s: w.contact.time_s,
+            to_s: w.to_s,
+            benches: [w.contact.benches.0 + 1, w.contact.benches.1 + 1],
+            open_at_end: w.open_at_end,
+        }
+    }
+}
+
+/// The pairs of benches (0-based) in contact at `time_s`: those of the windows that hold it.
+/// A frame is in contact exactly when its time lies in a reported window.
+pub fn contacts_at(windows: &[ContactWindow], time_s: f64) -> Vec<(usize, usize)> {
+    windows
+        .iter()
+        .filter(|w| w.contact.time_s <= time_s && time_s <= w.to_s)
+        .map(|w| w.contact.benches)
+        .collect()
 }
 
 #[derive(Serialize)]
@@ -121,10 +144,67 @@ struct ContactDocument {
     benches: [usize; 2],
 }
 
+/// Where the chain cannot follow: when, the handle that would leap (0-based), the bench whose
+/// rear handle it is (1-based), and the segment to blame as `route.segment[N]` numbers it
+/// (1-based) with its radius when it is an arc.
 #[derive(Serialize)]
-struct JumpDocument {
+pub(crate) struct JumpDocument {
     time_s: f64,
     handle: usize,
+    bench: usize,
+    segment: usize,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    radius_m: Option<f64>,
+}
+
+impl JumpDocument {
+    pub(crate) fn new(route: &Route, described: &[DescribedSegment], j: &ChainJump) -> Self {
+        let k = jump_segment(route, j);
+        let segment = if described.is_empty() {
+            k + 1
+        } else {
+            described
+                .iter()
+                .position(|d| (d.first..d.first + d.count).contains(&k))
+                .map_or(k + 1, |i| i + 1)
+        };
+        Self {
+            time_s: j.time_s,
+            handle: j.handle,
+            bench: j.jump.bench + 1,
+            segment,
+            radius_m: route.segments()[k].circle().map(|a| a.radius_m),
+        }
+    }
+}
+
+/// The route segment (0-based) a chain jump comes from: a jump needs a segment tighter than
+/// the bench, within reach behind its front handle (the core's scan looks up to four spacings
+/// past a tight segment's end), so the tightest segment there; the front handle's own
+/// segment if none curves at all.
+fn jump_segment(route: &Route, j: &ChainJump) -> usize {
+    let (front, reach) = (j.jump.front_sigma_m, 4.0 * j.jump.spacing_m);
+    let radius = |k: usize| {
+        let seg = &route.segments()[k];
+        let curvature = seg
+            .curvature_per_m(seg.start_param())
+            .abs()
+            .max(seg.curvature_per_m(seg.end_param()).abs());
+        if curvature > 0.0 {
+            1.0 / curvature
+        } else {
+            f64::INFINITY
+        }
+    };
+    let tightest = (0..route.segments().len())
+        .filter(|&k| route.segment_start_m(k) <= front && route.segment_end_m(k) + reach >= front)
+        .map(|k| (k, radius(k)))
+        .filter(|&(_, r)| r.is_finite())
+        .min_by(|a, b| a.1.total_cmp(&b.1).then(b.0.cmp(&a.0)));
+    match tightest {
+        Some((k, _)) => k,
+        None => route.locate(front).map_or(0, |at| at.segment),
+    }
 }
 
 #[derive(Serialize)]
@@ -146,6 +226,7 @@ struct PerformDocument {
     benches: usize,
     first_contact: Option<ContactDocument>,
     contacts: Vec<WindowDocument>,
+    contacts_to_s: f64,
     chain_jump: Option<JumpDocument>,
     max_ratio: Option<f64>,
     max_ratio_time_s: Option<f64>,
@@ -182,20 +263,11 @@ impl Serialize for PerformAnswer {
                 time_s: c.time_s,
                 benches: [c.benches.0 + 1, c.benches.1 + 1],
             }),
-            contacts: r
-                .windows
-                .iter()
-                .map(|w| WindowDocument {
-                    from_s: w.contact.time_s,
-                    to_s: w.to_s,
-                    benches: [w.contact.benches.0 + 1, w.contact.benches.1 + 1],
-                    open_at_end: w.open_at_end,
-                })
-                .collect(),
-            chain_jump: r.chain_jump.map(|j| JumpDocument {
-                time_s: j.time_s,
-                handle: j.handle,
-            }),
+            contacts: r.windows.iter().map(Into::into).collect(),
+            contacts_to_s: r.contacts_to_s,
+            chain_jump: r
+                .chain_jump
+                .map(|j| JumpDocument::new(route, &self.described, &j)),
             max_ratio: r.speed_peak.map(|s| s.ratio),
             max_ratio_time_s: r.speed_peak.map(|s| s.time_s),
             max_ratio_handle: r.speed_peak.map(|s| s.handle),
@@ -283,7 +355,11 @@ fn report(name: &str, p: &Performance, r: &PerformReport) -> String {
         }
     }
     if r.windows.is_empty() {
-        let _ = writeln!(out, "No contact: no two non-neighbouring benches touch.");
+        let _ = writeln!(
+            out,
+            "No contact from t = {:.6} s to {:.6} s: no two non-neighbouring benches touch.",
+            r.span_s.0, r.contacts_to_s
+        );
     } else {
         let _ = writeln!(out, "Contact windows ({}):", r.windows.len());
         for w in &r.windows {
@@ -346,5 +422,41 @@ impl Report for PerformAnswer {
 
     fn report(&self, _: Form) -> String {
         report(&self.name, &self.performance, &self.report)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::question::{Quiet, document};
+
+    #[test]
+    fn a_chain_jump_names_its_segment_radius_and_bench() {
+        let config = Config::from_toml(
+            r#"
+            [dragon]
+            benches = 20
+            [route]
+            [[route.segment]]
+            kind = "line"
+            length_m = 40
+            [[route.segment]]
+            kind = "arc"
+            radius_m = 0.2
+            angle_deg = 180
+            turn = "left"
+            [[route.segment]]
+            kind = "line"
+            length_m = 40
+            "#,
+            "test",
+        )
+        .unwrap();
+        let doc = document(&PerformQuestion.solve(&config, &Quiet).unwrap()).unwrap();
+        let jump = &doc["chain_jump"];
+        assert_eq!(jump["segment"], 2, "{jump}");
+        assert_eq!(jump["radius_m"], 0.2, "{jump}");
+        let handle = jump["handle"].as_u64().unwrap();
+        assert_eq!(jump["bench"].as_u64().unwrap(), handle, "{jump}");
     }
 }

@@ -279,7 +279,7 @@ impl Answer {
             Self::CollideTime => match Collide.solve(config, &Quiet) {
                 Ok(c) => match c.outcome {
                     Termination::Contact(t) => P::ok(t.contact.time_s),
-                    Termination::ReachesCentre { time_s } => none(&format_args!(
+                    Termination::ReachesCentre { time_s, .. } => none(&format_args!(
                         "the head reaches the centre at t = {time_s:.3} s before any contact"
                     )),
                 },
@@ -332,6 +332,36 @@ impl Answer {
     }
 }
 
+impl Answer {
+    /// About how many CPU seconds this answer takes for `config`, from the solvers' work
+    /// estimates ([`dragon_core::solve::work`]) and the rates measured for the limits of
+    /// [`dragon_io::limits`]; `None` where the configuration does not give one (it is
+    /// invalid). A guide to within a few times, not a promise.
+    pub fn cpu_estimate_s(self, config: &Config) -> Option<f64> {
+        use dragon_io::limits::{
+            PERFORM_HANDLE_M_PER_CPU_S, SEARCH_HANDLE_M_PER_CPU_S, SEARCH_PITCHES,
+            SHORTEST_CPU_S_PER_PASSAGE_HANDLE_M,
+        };
+        let coil = || config.coil_in().ok().map(|c| c.work_estimate().handle_m());
+        let passage = || {
+            let t = config.turnaround().ok()?;
+            t.passage_work_estimate().ok().map(|w| w.handle_m())
+        };
+        match self {
+            Self::CollideTime => Some(coil()? / SEARCH_HANDLE_M_PER_CPU_S),
+            // A search over the pitch grid: a third of its pitches walked, as measured.
+            Self::MinPitch => Some(coil()? * SEARCH_PITCHES / 3.0 / SEARCH_HANDLE_M_PER_CPU_S),
+            Self::TurnLength => config.turnaround().ok().map(|_| 0.0),
+            Self::ShortestRadius => Some(passage()? * SHORTEST_CPU_S_PER_PASSAGE_HANDLE_M),
+            Self::MaxSpeed => Some(passage()? / PERFORM_HANDLE_M_PER_CPU_S),
+            Self::PerformSpeedLimit | Self::PerformFirstContact => {
+                let work = config.performance().ok()?.work_estimate().ok()?;
+                Some(work.handle_m() / PERFORM_HANDLE_M_PER_CPU_S)
+            }
+        }
+    }
+}
+
 /// One axis of a map: `KEY=FROM:TO:STEP`, every value FROM, FROM + STEP, … up to TO.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Axis {
@@ -346,6 +376,9 @@ pub struct Axis {
     /// The grid values, rounded to the decimals of FROM and STEP so that they print exactly.
     pub values: Vec<f64>,
 }
+
+/// Points of a map whose work is estimated one by one; a larger map is sampled.
+pub const ESTIMATE_SAMPLES: usize = 2_000;
 
 /// At most this many points in a map.
 pub const MAX_POINTS: usize = 1_000_000;
@@ -506,6 +539,28 @@ impl MapSpec {
         Ok(c)
     }
 
+    /// About how many CPU seconds the points `indices` take on `base` ([`Answer::cpu_estimate_s`]),
+    /// each at most `cap_s` (a point given up on after that long): at most
+    /// [`ESTIMATE_SAMPLES`] of them, evenly spread, are estimated and the sum scaled to all.
+    /// Points without an estimate (invalid ones) count as free.
+    pub fn cpu_estimate_s(&self, base: &Config, indices: &[usize], cap_s: Option<f64>) -> f64 {
+        if indices.is_empty() {
+            return 0.0;
+        }
+        let every = indices.len().div_ceil(ESTIMATE_SAMPLES);
+        let sampled: Vec<usize> = indices.iter().copied().step_by(every).collect();
+        let sum: f64 = sampled
+            .iter()
+            .filter_map(|&i| {
+                let c = self.config_at(base, i).ok()?;
+                c.validate().ok()?;
+                let s = self.answer.cpu_estimate_s(&c)?;
+                Some(cap_s.map_or(s, |cap| s.min(cap)))
+            })
+            .sum();
+        sum * indices.len() as f64 / sampled.len() as f64
+    }
+
     /// Evaluate point `index` on `base`.
     pub fn evaluate(&self, base: &Config, index: usize) -> MapRow {
         let (x, y) = self.point(index);
@@ -562,6 +617,36 @@ mod tests {
             .unwrap_err()
             .0;
         assert!(e.contains("3 segments"), "{e}");
+    }
+
+    #[test]
+    fn estimates_grow_with_the_dragon_and_sample_large_maps() {
+        let spec = MapSpec::new(
+            Axis::parse("--x", "dragon.benches=2:10000:1").unwrap(),
+            None,
+            Answer::CollideTime,
+        )
+        .unwrap();
+        let base = Config::default();
+        let all: Vec<usize> = (0..spec.len()).collect();
+        let whole = spec.cpu_estimate_s(&base, &all, None);
+        let first = spec.cpu_estimate_s(&base, &all[..100], None);
+        let last = spec.cpu_estimate_s(&base, &all[all.len() - 100..], None);
+        assert!(last > 100.0 * first, "{first} s against {last} s");
+        // Work grows with the handles, so the whole map is about half its largest points'.
+        let mean_of_last = last / 100.0;
+        let expected = mean_of_last * all.len() as f64 / 2.0;
+        assert!(
+            (whole / expected - 1.0).abs() < 0.05,
+            "{whole} s against {expected} s"
+        );
+        // One contest collide: about 442 m of way in for 224 handles.
+        let one = Answer::CollideTime.cpu_estimate_s(&base).unwrap();
+        assert!((0.01..1.0).contains(&one), "{one} s");
+        assert_eq!(Answer::TurnLength.cpu_estimate_s(&base), Some(0.0));
+        // A timeout caps each point.
+        let capped = spec.cpu_estimate_s(&base, &all, Some(1e-3));
+        assert!(capped <= all.len() as f64 * 1e-3 * 1.001, "{capped}");
     }
 
     #[test]

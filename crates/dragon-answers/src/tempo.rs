@@ -1,13 +1,14 @@
 //! The tempo plan: the fastest head-speed schedule along the route in force that keeps every
 //! handle's speed and rate of change of speed within the `[tempo]` limits.
 
-use dragon_core::solve::perform::Performance;
+use dragon_core::solve::perform::{PerformError, Performance};
 use dragon_core::solve::tempo::{TempoError, TempoLimits, TempoPlan, plan_tempo};
+use dragon_core::{ContactOptions, ContactWindow, contact_windows};
 use dragon_io::Config;
 use serde::{Serialize, Serializer};
 use std::fmt::Write as _;
 
-use crate::perform::perform_problem;
+use crate::perform::{JumpDocument, WindowDocument, perform_problem};
 use crate::problem::Problem;
 use crate::question::{Progress, Question};
 use crate::report::{Form, Report};
@@ -25,13 +26,42 @@ pub struct TempoAnswer {
     pub limits: TempoLimits,
     /// The plan.
     pub plan: TempoPlan,
+    /// Every contact window over the span, as `dragon perform` reports them: the plan times
+    /// the route whether or not benches touch on it.
+    pub windows: Vec<ContactWindow>,
+}
+
+impl TempoAnswer {
+    /// The one-line warning of a plan for a route on which benches touch, or `None`.
+    pub fn hazard_line(&self) -> Option<String> {
+        if self.windows.is_empty() {
+            return None;
+        }
+        let parts: Vec<String> = self
+            .windows
+            .iter()
+            .map(|w| {
+                format!(
+                    "benches {} and {} touch from t = {:.3} s to {:.3} s",
+                    w.contact.benches.0 + 1,
+                    w.contact.benches.1 + 1,
+                    w.contact.time_s,
+                    w.to_s
+                )
+            })
+            .collect();
+        Some(format!(
+            "this route cannot be performed as planned: {} (at the route's constant head speed); the plan times it all the same",
+            parts.join("; ")
+        ))
+    }
 }
 
 /// A planning failure, naming the key where the input is to blame; the chain failing to
 /// follow names the route.
 pub fn tempo_problem(e: TempoError) -> Problem {
     match e {
-        TempoError::Limit { key, reason } => Problem::bad_input(key, reason),
+        TempoError::Limit(e) => e.into(),
         TempoError::ChainJump(_) => Problem::bad_input("route", e.to_string()),
         TempoError::Perform(p) => perform_problem(p),
     }
@@ -46,10 +76,17 @@ impl Question for TempoQuestion {
         let limits = config.tempo_limits();
         let plan = plan_tempo(&performance, &limits, config.tempo.station_step_m)
             .map_err(tempo_problem)?;
+        // The plan exists only where the chain follows the whole span (a chain jump is
+        // refused above), so these are the windows `dragon perform` finds: the same search
+        // over the same span.
+        let (t0, t1) = performance.span_s().map_err(perform_problem)?;
+        let windows = contact_windows(&performance.motion(), t0, t1, &ContactOptions::default())
+            .map_err(|e| perform_problem(PerformError::Contact(e)))?;
         Ok(TempoAnswer {
             performance,
             limits,
             plan,
+            windows,
         })
     }
 }
@@ -94,6 +131,9 @@ struct TempoDocument {
     stations: usize,
     kink_stations: usize,
     profile: Vec<StationDocument>,
+    contacts: Vec<WindowDocument>,
+    /// Always null: a route the chain cannot follow has no plan.
+    chain_jump: Option<JumpDocument>,
 }
 
 impl Serialize for TempoAnswer {
@@ -133,6 +173,8 @@ impl Serialize for TempoAnswer {
                     },
                 })
                 .collect(),
+            contacts: self.windows.iter().map(Into::into).collect(),
+            chain_jump: None,
         }
         .serialize(s)
     }

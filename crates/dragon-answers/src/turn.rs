@@ -4,7 +4,7 @@
 
 use dragon_core::solve::turnaround::{
     Obstacle, RATIO_TABLE, RatioStudy, ShortestOptions, ShortestTurn, Turnaround, first_jump,
-    shortest_turn, turn_table,
+    shortest_turn,
 };
 use dragon_core::{StateTable, TurnGeometry};
 use dragon_io::Config;
@@ -14,6 +14,7 @@ use crate::point::PointM;
 use crate::problem::Problem;
 use crate::question::{Progress, Question};
 use crate::report::{Form, Report};
+use crate::state_tables::turn_state_table;
 use crate::summary::{SummaryHandle, spread_columns, summary, summary_table};
 use crate::tables::{prose_markdown, render_rows};
 
@@ -57,8 +58,7 @@ impl Question for TurnQuestion {
         if self.shortest {
             config.check_shortest_work()?;
         }
-        let t = &config.turn;
-        let table = turn_table(&setup, t.from_s, t.to_s, t.step_s)?;
+        let table = turn_state_table(config)?;
         let study = RatioStudy::compute(&setup, &RATIO_TABLE)?;
         // The two searches are independent, so they run side by side.
         let search = |s: &Turnaround| shortest_turn(s, &ShortestOptions::default());
@@ -83,6 +83,14 @@ impl Question for TurnQuestion {
             shortest_equal_arcs,
             jump,
         })
+    }
+}
+
+impl TurnAnswer {
+    /// The official workbook `result4.xlsx`.
+    pub fn workbook(&self) -> Result<Vec<u8>, Problem> {
+        dragon_io::xlsx::state_table_workbook(&self.table, &self.setup.dragon)
+            .map_err(|e| Problem::failure(e.to_string()))
     }
 }
 
@@ -116,6 +124,11 @@ enum ObstacleDocument {
         grip: f64,
         description: String,
     },
+    Uncertified {
+        time_s: f64,
+        bench: usize,
+        description: String,
+    },
 }
 
 impl From<&Obstacle> for ObstacleDocument {
@@ -136,6 +149,11 @@ impl From<&Obstacle> for ObstacleDocument {
                 front_sigma_m: j.front_sigma_m,
                 margin_m: j.margin_m,
                 grip: j.grip,
+                description: o.to_string(),
+            },
+            Obstacle::Uncertified { time_s, bench } => Self::Uncertified {
+                time_s: *time_s,
+                bench: bench + 1,
                 description: o.to_string(),
             },
         }

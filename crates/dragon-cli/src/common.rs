@@ -38,7 +38,30 @@ pub struct Sources {
 impl Sources {
     /// The tables of `--config` with every table of `--route` laid over them.
     pub fn layers(&self) -> Result<Layers, Problem> {
+        if let Some(path) = &self.config {
+            check_input_file("--config", path)?;
+        }
+        if let Some(path) = &self.route {
+            check_input_file("--route", path)?;
+        }
         Ok(Layers::load(self.config.as_deref(), self.route.as_deref())?)
+    }
+}
+
+/// Refuse an input file flag whose path names anything but a regular file (after symbolic
+/// links), before the file is opened: a pipe with no writer would block the open for ever, a
+/// device never ends. A path that names nothing is left to the reader, which says so.
+pub fn check_input_file(flag: &str, path: &Path) -> Result<(), Problem> {
+    match std::fs::metadata(path) {
+        Ok(meta) if !meta.is_file() => Err(Problem::bad_input(
+            flag,
+            format!(
+                "{} is {}, not a regular file; name a file to read",
+                path.display(),
+                dragon_io::atomic::kind_of(&meta.file_type())
+            ),
+        )),
+        _ => Ok(()),
     }
 }
 
@@ -69,20 +92,33 @@ impl Context {
         };
         flags(&mut settings);
         settings.config.validate()?;
-        if sources.out.exists() && !sources.out.is_dir() {
-            return Err(Problem::bad_input(
-                "--out",
-                format!("{} is a file, not a directory", sources.out.display()),
-            ));
-        }
+        check_output_dir("--out", &sources.out)?;
         if let Some(line) = taken_line(sources, &layers, &settings.written) {
-            emit_err(&line);
+            *route_note() = Some(line);
         }
         Ok(Self {
             config: settings.config,
             json: sources.json,
             out_dir: sources.out.clone(),
         })
+    }
+}
+
+/// The line naming what `--route FILE` gave, held until the input is accepted: a run refused
+/// later (a route the chain cannot follow, a table too large) says only why, on one line.
+static ROUTE_NOTE: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+fn route_note() -> std::sync::MutexGuard<'static, Option<String>> {
+    ROUTE_NOTE
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+/// The input is accepted (the run succeeded, or the server listens): say on stderr what
+/// `--route FILE` gave, once.
+pub fn tell_what_the_route_gave() {
+    if let Some(line) = route_note().take() {
+        emit_err(&line);
     }
 }
 
@@ -126,6 +162,54 @@ impl Context {
         dragon_io::write_atomic(path, bytes)
             .map_err(|e| Problem::failure(format!("cannot write {}: {e}", path.display())))
     }
+}
+
+/// Refuse an output directory flag whose path cannot become a directory: it names a file
+/// (or a pipe, a device), a symbolic link to nothing, or lies under a file. Checked before any
+/// work, so that such a path is bad input (exit 2) and not a failure to create it after the
+/// work is done. Anything the walk cannot tell (a directory it may not read) is left to the
+/// writer.
+pub fn check_output_dir(flag: &str, path: &Path) -> Result<(), Problem> {
+    const MUST: &str = "name a directory or a path where one can be made";
+    let shown = |p: &Path| {
+        if p.as_os_str().is_empty() {
+            ".".to_string()
+        } else {
+            p.display().to_string()
+        }
+    };
+    for at in path.ancestors() {
+        let probe = if at.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            at
+        };
+        let what = match std::fs::metadata(probe) {
+            Ok(meta) if meta.is_dir() => return Ok(()),
+            Ok(meta) if meta.is_file() => "a file",
+            Ok(meta) => dragon_io::atomic::kind_of(&meta.file_type()),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                if std::fs::symlink_metadata(probe).is_ok() {
+                    "a symbolic link to nothing"
+                } else {
+                    continue;
+                }
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::NotADirectory => continue,
+            Err(_) => return Ok(()),
+        };
+        let reason = if at == path {
+            format!("{} is {what}, not a directory; {MUST}", shown(path))
+        } else {
+            format!(
+                "{} lies under {}, which is {what}, not a directory; {MUST}",
+                shown(path),
+                shown(at)
+            )
+        };
+        return Err(Problem::bad_input(flag, reason));
+    }
+    Ok(())
 }
 
 /// Refuse an output file flag whose path names anything but a regular file or nothing yet:
@@ -435,10 +519,14 @@ pub fn tell<A: serde::Serialize + Report>(
     Ok(())
 }
 
-/// A report followed by the files it wrote, one "wrote" line each.
+/// A report followed by the files it wrote, one "wrote" line each: a blank line after the
+/// report, none between the files.
 pub fn with_files(mut text: String, files: &[PathBuf]) -> String {
+    if !files.is_empty() {
+        text.push('\n');
+    }
     for f in files {
-        text.push_str(&format!("\nwrote {}\n", f.display()));
+        text.push_str(&format!("wrote {}\n", f.display()));
     }
     text
 }

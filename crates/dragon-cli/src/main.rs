@@ -302,9 +302,18 @@ fn main() {
     };
     common::catch_interrupts();
     if let Err(e) = run(cli) {
-        crate::common::emit_err(&format!("dragon: {e}"));
+        // A run that fails keeps nothing it wrote, as an interrupted one: its files and the
+        // directories made for them go, and the same line says how many.
+        let removed = dragon_io::atomic::remove_this_run();
+        let removed = match removed {
+            0 => String::new(),
+            1 => "; the 1 file this run wrote is removed".to_string(),
+            n => format!("; the {n} files this run wrote are removed"),
+        };
+        crate::common::emit_err(&format!("dragon: {e}{removed}"));
         std::process::exit(common::exit_code(&e));
     }
+    common::tell_what_the_route_gave();
     if let Some(why) = common::STDOUT_FAILURE.get() {
         crate::common::emit_err(&format!("dragon: cannot write to standard output: {why}"));
         std::process::exit(1);

@@ -103,7 +103,11 @@ fn flags_and_config_select_another_dragon() {
 #[test]
 fn bad_input_exits_2_with_one_line_and_no_file() {
     let cases: &[(&str, &[&str], &str)] = &[
-        ("[coil]\npitch = 0.5\n", &[], "unknown field `pitch`"),
+        (
+            "[coil]\npitch = 0.5\n",
+            &[],
+            "coil.pitch: unknown key of [coil]; did you mean `pitch_m`?",
+        ),
         ("[coil]\npitch_m = -0.5\n", &[], "coil.pitch_m"),
         ("[coil]\npitch_m = nan\n", &[], "coil.pitch_m"),
         ("[coil]\nhead_speed_m_s = inf\n", &[], "coil.head_speed_m_s"),

@@ -353,3 +353,75 @@ fn parts_of_another_configuration_are_refused_by_merge_and_resume() {
         "{err}"
     );
 }
+
+#[test]
+fn numbers_in_map_csv_are_written_short_whatever_their_size() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let args = [
+        "map",
+        "--x",
+        "turn.radius_m=4:4.5:0.5",
+        "--z",
+        "turn.length_m",
+        "--out",
+        "part",
+    ];
+    let out = dragon(d, &args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = std::fs::read_to_string(d.join("part/map.csv")).unwrap();
+    let edited: String = csv
+        .lines()
+        .map(|l| match l.strip_prefix("4,") {
+            Some(rest) => format!("4,1e308,{}\n", rest.split_once(',').unwrap().1),
+            None => format!("{l}\n"),
+        })
+        .collect();
+    assert_ne!(edited, csv);
+    std::fs::write(d.join("part/map.csv"), edited).unwrap();
+    let out = dragon(d, &["map", "--merge", "part/map.csv", "--out", "joined"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let joined = std::fs::read_to_string(d.join("joined/map.csv")).unwrap();
+    assert!(joined.contains("\n4,1e308,ok,"), "{joined}");
+    let longest = joined.split([',', '\n']).map(str::len).max().unwrap();
+    assert!(longest <= 24, "a field of {longest} characters: {joined}");
+}
+
+#[test]
+fn a_long_map_says_how_long_it_will_take_before_it_starts() {
+    use std::io::{BufRead, BufReader};
+    let dir = tempfile::tempdir().unwrap();
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_dragon"))
+        .current_dir(dir.path())
+        .args([
+            "map",
+            "--x",
+            "dragon.benches=2:10000:1",
+            "--z",
+            "collide.time_s",
+        ])
+        .args(["--out", "res"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    BufReader::new(child.stderr.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    let _ = child.kill();
+    let _ = child.wait();
+    assert!(
+        first.starts_with("dragon map: 9999 points, about ") && first.contains(" h on "),
+        "{first}"
+    );
+    assert!(first.contains("--point-timeout"), "{first}");
+}

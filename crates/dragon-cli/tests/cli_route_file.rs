@@ -166,3 +166,88 @@ fn the_explorer_starts_from_every_table_of_its_route_file() {
     assert_eq!(config["dragon"]["benches"], 50, "{config}");
     assert_eq!(config["route"]["segment"].as_array().unwrap().len(), 5);
 }
+
+/// A route file `name` in `dir` with these `[[route.segment]]` bodies; its path.
+fn route_with(dir: &Path, name: &str, segments: &[&str]) -> String {
+    let mut text = String::from("[route]\n");
+    for s in segments {
+        text.push_str(&format!("[[route.segment]]\n{s}\n"));
+    }
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+const LINE: &str = "kind = \"line\"\nlength_m = 10.0";
+
+#[test]
+fn input_refused_after_the_route_file_was_read_is_one_line_without_the_note() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let tight = route_with(
+        d,
+        "tight.toml",
+        &[
+            LINE,
+            "kind = \"arc\"\nradius_m = 0.5\nangle_deg = 180.0",
+            LINE,
+        ],
+    );
+    // A table of 79,832 columns, past what a sheet holds.
+    std::fs::write(
+        d.join("table.toml"),
+        "[route]\nstep_s = 0.005\n[[route.segment]]\nkind = \"line\"\nlength_m = 30.0\n",
+    )
+    .unwrap();
+    for args in [
+        vec!["max-speed", "--route", &tight],
+        vec!["perform", "--route", "table.toml", "--table"],
+    ] {
+        let mut all = args.clone();
+        all.extend(["--out", "res"]);
+        let out = dragon(d, &all);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(!err.contains("dragon: from "), "{args:?}: {err}");
+    }
+    // Accepted input still hears what the file gave, once.
+    let one = route_with(d, "one.toml", &["kind = \"line\"\nlength_m = 30.0"]);
+    let out = dragon(d, &["perform", "--route", &one, "--out", "res"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    let notes = err
+        .lines()
+        .filter(|l| l.starts_with("dragon: from "))
+        .count();
+    assert_eq!(notes, 1, "{err}");
+}
+
+#[test]
+fn a_typo_in_a_route_or_a_configuration_names_file_line_and_the_key_meant() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let route = route_with(
+        d,
+        "typo.toml",
+        &[LINE, "kind = \"arc\"\nradius = 5.0\nangle_deg = 90.0"],
+    );
+    let out = dragon(d, &["perform", "--route", &route, "--out", "res"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert_eq!(
+        err.trim_end(),
+        format!(
+            "dragon: route.segment[2].radius: unknown key of an arc segment; did you mean `radius_m`? ({route} line 7)"
+        )
+    );
+    std::fs::write(d.join("c.toml"), "[coil]\npitch = 0.5\n").unwrap();
+    let out = dragon(d, &["coil", "--config", "c.toml", "--out", "res"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert_eq!(
+        err.trim_end(),
+        "dragon: coil.pitch: unknown key of [coil]; did you mean `pitch_m`? (c.toml line 2)"
+    );
+    assert!(!d.join("res").exists());
+}

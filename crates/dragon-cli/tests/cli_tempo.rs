@@ -70,6 +70,57 @@ fn tempo_json_has_the_contract_fields_and_writes_its_files() {
     let sheets = book.sheet_names();
     let first = book.worksheet_range(&sheets[0]).unwrap();
     assert_eq!(first.get_size().1, 1 + time.floor() as usize + 1);
+    // The route is free of contact: the windows perform reports, none, and no warning.
+    assert_eq!(doc["contacts"], perform["contacts"]);
+    assert_eq!(doc["contacts"], serde_json::json!([]));
+    assert!(doc["chain_jump"].is_null());
+}
+
+/// A route on which benches touch is planned all the same: its contact windows are perform's,
+/// and one warning line says so, with exit 0.
+#[test]
+fn tempo_on_a_colliding_route_lists_perform_s_contacts_and_warns() {
+    let dir = tempfile::tempdir().unwrap();
+    // The head runs a full circle and meets the body still coming in over the join.
+    let lasso = r#"
+[dragon]
+benches = 30
+[route]
+start = [0.0, -5.0]
+heading_deg = 90.0
+from_s = 20.0
+[[route.segment]]
+kind = "line"
+length_m = 5.0
+[[route.segment]]
+kind = "arc"
+radius_m = 5.0
+angle_deg = 360.0
+turn = "left"
+[[route.segment]]
+kind = "line"
+length_m = 40.0
+"#;
+    let config = write(dir.path(), "lasso.toml", lasso);
+    let args = ["--config", &config, "--json"];
+    let out = dragon(
+        dir.path(),
+        &[&["tempo", "--no-table", "--out", "out"][..], &args[..]].concat(),
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let perform = dragon(dir.path(), &[&["perform"][..], &args[..]].concat());
+    let perform: serde_json::Value = serde_json::from_slice(&perform.stdout).unwrap();
+    assert_eq!(doc["contacts"], perform["contacts"]);
+    let windows = doc["contacts"].as_array().unwrap();
+    assert!(!windows.is_empty(), "{}", doc["contacts"]);
+    let warnings: Vec<_> = stderr
+        .lines()
+        .filter(|l| l.starts_with("dragon: warning: "))
+        .collect();
+    assert_eq!(warnings.len(), 1, "{stderr}");
+    assert!(warnings[0].contains("touch"), "{}", warnings[0]);
 }
 
 #[test]
@@ -156,4 +207,32 @@ fn floor_plan_cues_follow_the_tempo_plan() {
         .map(|l| l.split(',').next().unwrap().parse().unwrap())
         .collect();
     assert!(times.windows(2).all(|w| w[0] <= w[1] + 1e-9), "{times:?}");
+}
+
+#[test]
+fn tempo_lists_its_files_one_a_line_without_blank_lines_between() {
+    let dir = tempfile::tempdir().unwrap();
+    let config = write(dir.path(), "figure.toml", FIGURE);
+    let out = dragon(
+        dir.path(),
+        &["tempo", "--config", &config, "--no-table", "--out", "out"],
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{text}");
+    let lines: Vec<&str> = text.lines().collect();
+    let first = lines
+        .iter()
+        .position(|l| l.starts_with("wrote "))
+        .unwrap_or_else(|| panic!("no file named: {text}"));
+    let wrote: Vec<&str> = lines[first..].to_vec();
+    assert_eq!(wrote.len(), 3, "tempo.csv, tempo.svg, tempo.png: {text}");
+    assert!(
+        wrote.iter().all(|l| l.starts_with("wrote ")),
+        "nothing between the files: {text:?}"
+    );
+    assert!(first > 1 && lines[first - 1].is_empty(), "{text:?}");
+    assert!(
+        !lines[first - 2].is_empty(),
+        "one blank line, not two: {text:?}"
+    );
 }

@@ -208,7 +208,7 @@ fn motion_first_contact_workbook_toml_and_the_page() {
         t.json()["error"]
             .as_str()
             .unwrap()
-            .contains("unknown field `pitch`")
+            .contains("coil.pitch: unknown key of [coil]; did you mean `pitch_m`?")
     );
 
     let page = api.request("GET", "/", None).unwrap();
@@ -404,4 +404,29 @@ fn many_clients_at_once_port_in_use_and_ctrl_c() {
     assert!(stderr.contains("already in use"), "{stderr}");
     let status = served.interrupt();
     assert!(status.success(), "{status}");
+}
+
+/// `scan` asks question 3 over a range of pitches, as `dragon min-pitch --scan` does; a bad
+/// range names `scan`.
+#[test]
+fn min_pitch_scans_a_range_of_pitches() {
+    let served = Served::start(&[]);
+    let mut api = Client::new(served.address);
+    let scan = json!({ "scan": { "from_m": 0.4, "to_m": 0.5, "step_m": 0.05 } });
+    let r = api.post_json("/api/min-pitch", &scan).unwrap();
+    assert_eq!(r.status, 200);
+    let v = r.json();
+    assert_eq!(v["question"], 3);
+    assert_eq!(v["intervals_m"], json!([[0.5, 0.5]]));
+    let feasible: Vec<_> = v["points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["feasible"].clone())
+        .collect();
+    assert_eq!(feasible, [json!(false), json!(false), json!(true)]);
+    let bad = json!({ "scan": { "from_m": 0.5, "to_m": 0.4, "step_m": 0.05 } });
+    let r = api.post_json("/api/min-pitch", &bad).unwrap();
+    assert_eq!(r.status, 400);
+    assert_eq!(r.json()["key"], "scan");
 }

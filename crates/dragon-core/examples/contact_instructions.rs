@@ -1,5 +1,6 @@
-//! Runs the question-2 first contact (`contact`) or N closest-pair queries on one formation
-//! (`pair N`) for the contest dragon, for instruction counting under
+//! Runs the question-2 first contact (`contact`), N closest-pair queries on one formation
+//! (`pair N`), or every contact window of the contest route's whole passage (`windows`) for
+//! the contest dragon, for instruction counting under
 //! `valgrind --tool=callgrind` (load-independent, unlike wall time).
 
 use dragon_core::CoilIn;
@@ -12,7 +13,23 @@ fn main() {
     let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(1);
     let setup = CoilIn::CONTEST;
     let motion = setup.motion();
-    if what == "pair" {
+    if what == "windows" {
+        let (route, firsts) = dragon_core::RouteDescription::contest()
+            .build_indexed()
+            .expect("the contest route");
+        let p = dragon_core::solve::perform::Performance {
+            route,
+            dragon: setup.dragon,
+            head_speed_m_s: 1.0,
+            clock_segment: firsts[1],
+            max_handle_speed_m_s: 2.0,
+            span_s: None,
+        };
+        let (t0, t1) = p.span_s().expect("a span");
+        let windows = dragon_core::contact_windows(&p.motion(), t0, t1, &ContactOptions::default())
+            .expect("walk");
+        println!("{} windows over [{t0}, {t1}]: {windows:?}", windows.len());
+    } else if what == "pair" {
         let formation = motion.formation_at(400.0).expect("placeable");
         let mut collider = Collider::new();
         let mut acc = 0.0;

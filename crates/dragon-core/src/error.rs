@@ -18,6 +18,8 @@ pub enum Subject {
     SpeedScan,
     /// The shortest-turn search of question 4.
     ShortestTurn,
+    /// The tempo plan (its limits and station grid).
+    Tempo,
 }
 
 /// What an input quantity is to its [`Subject`].
@@ -41,6 +43,12 @@ pub enum Role {
     Ratio,
     /// The limit on every handle's speed.
     HandleSpeedLimit,
+    /// The limit on every handle's rate of change of speed.
+    HandleAccelLimit,
+    /// The cap on the head's own speed.
+    HeadSpeedLimit,
+    /// The largest distance between a plan's stations.
+    StationStep,
     /// The step of a speed-ratio profile.
     ProfileStep,
     /// A search's tolerance.
@@ -76,6 +84,7 @@ impl Quantity {
             Subject::PitchSearch => "minimum-pitch search",
             Subject::SpeedScan => "speed scan",
             Subject::ShortestTurn => "shortest-turn search",
+            Subject::Tempo => "tempo plan",
         };
         let role = match self.role {
             Role::Pitch => "pitch",
@@ -87,6 +96,9 @@ impl Quantity {
             Role::Radius => "radius",
             Role::Ratio => "arc radius ratio",
             Role::HandleSpeedLimit => "handle speed limit",
+            Role::HandleAccelLimit => "handle acceleration limit",
+            Role::HeadSpeedLimit => "head speed limit",
+            Role::StationStep => "station step",
             Role::ProfileStep => "profile step",
             Role::Tolerance => "tolerance",
             Role::LowestFraction => "lowest radius",

@@ -90,8 +90,8 @@ pub use error::{InputError, Quantity, Role, Subject};
 pub use geometry::{Arc, Rect, Spiral};
 pub use glam::DVec2;
 pub use route::{
-    Anchor, ArcSegment, DescribedSegment, Flatness, Framed, LineSegment, Placement, Reach, Route,
-    RouteDescription, RouteError, RoutePoint, Segment, SegmentChord, SegmentCurvature,
+    Anchor, ArcSegment, Bend, DescribedSegment, Flatness, Framed, LineSegment, Placement, Reach,
+    Route, RouteDescription, RouteError, RoutePoint, Segment, SegmentChord, SegmentCurvature,
     SegmentCurve, SegmentShape, SpiralSegment, TurnGeometry, TurnSense,
 };
 pub use solve::coil::{CoilIn, coil_table};

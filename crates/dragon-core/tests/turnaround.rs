@@ -330,10 +330,17 @@ mod shortest_and_max_speed {
             .unwrap();
         assert!(contact.is_none(), "{contact:?}");
         // Slightly below: the head bench's rear handle leaps, seen in full formations; at R′
-        // it moves on smoothly over the same stretch.
-        assert!(matches!(s.obstacle, Obstacle::Jump(_)));
+        // it moves on smoothly over the same stretch. Where the contact search cannot certify
+        // the passage before the chain jumps (the head bench spans a stretch tighter than half
+        // its spacing), the shortest certified turn lies above the jump, and that stretch is
+        // the obstacle just below it.
         let Obstacle::Jump(j) = s.obstacle else {
-            unreachable!()
+            assert!(
+                matches!(s.obstacle, Obstacle::Uncertified { bench: 0, .. }),
+                "{:?}",
+                s.obstacle
+            );
+            return;
         };
         // (largest step of the head bench's rear handle, where) over a stretch of head
         // positions, sampled every `step_m`.

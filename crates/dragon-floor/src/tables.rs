@@ -1,7 +1,10 @@
-//! The stake list and the cue sheet as CSV (numbers in full precision, so a stake read back
-//! lies on the route to rounding) and the cue sheet as an aligned text table for the terminal.
+//! The stake list and the cue sheet as CSV (numbers in full precision, in their shortest exact
+//! form, so a stake read back lies on the route to rounding) and the cue sheet as an aligned
+//! text table for the terminal.
 
 use std::fmt::Write as _;
+
+use dragon_io::limits::round_trip;
 
 use crate::stations::{CueEvent, StakeKind};
 
@@ -21,18 +24,21 @@ pub fn stakes_csv(plan: &FloorPlan) -> String {
         let _ = write!(
             out,
             "{},{stake},{},{},{},{kind},{}",
-            s.station_m,
-            s.position_m.x,
-            s.position_m.y,
+            round_trip(s.station_m),
+            round_trip(s.position_m.x),
+            round_trip(s.position_m.y),
             s.at.segment + 1,
-            s.heading_deg
+            round_trip(s.heading_deg)
         );
         match s.from_centre {
             Some(c) => {
                 let _ = writeln!(
                     out,
                     ",{},{},{},{}",
-                    c.centre_m.x, c.centre_m.y, c.distance_m, c.bearing_deg
+                    round_trip(c.centre_m.x),
+                    round_trip(c.centre_m.y),
+                    round_trip(c.distance_m),
+                    round_trip(c.bearing_deg)
                 );
             }
             None => out.push_str(",,,,\n"),
@@ -152,7 +158,7 @@ fn unsigned_zero(v: f64) -> f64 {
 }
 
 fn opt(v: Option<f64>) -> String {
-    v.map(|v| v.to_string()).unwrap_or_default()
+    v.map(round_trip).unwrap_or_default()
 }
 
 /// `cues.csv`.
@@ -167,7 +173,7 @@ pub fn cues_csv_of(rows: &[CueRow]) -> String {
         let _ = writeln!(
             out,
             "{},{},{},{},{},{},{},{}",
-            r.time_s,
+            round_trip(r.time_s),
             r.event,
             r.handle.map(|h| h.to_string()).unwrap_or_default(),
             r.handle_name,

@@ -2,24 +2,30 @@
 //! file and a failed run leaves nothing behind.
 //!
 //! The temporaries being written are known to the process, so that an interrupt (Ctrl-C,
-//! SIGTERM) can remove them, and with them the files this run finished, before it exits: an
-//! interrupted run leaves neither a temporary nor a partial set of results. Temporaries of a
-//! writer killed without warning (`kill -9`) are swept by the next write to the same
-//! directory.
+//! SIGTERM) or a failure (a full disk) can remove them, and with them the files this run
+//! finished and the directories it made for them, before it exits: a run that does not finish
+//! leaves neither a temporary nor a partial set of results. Temporaries of a writer killed
+//! without warning (`kill -9`) are swept by the next write to the same directory.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-/// Files of this process: the temporaries being written, and the results finished.
+/// Files of this process: the temporaries being written, the results finished, and the
+/// directories made to hold them.
 struct Files {
     pending: Vec<PathBuf>,
     finished: Vec<PathBuf>,
+    made_dirs: Vec<PathBuf>,
+    /// Set by [`keep_finished`]: what is written from then on is kept too.
+    keep: bool,
 }
 
 static FILES: Mutex<Files> = Mutex::new(Files {
     pending: Vec::new(),
     finished: Vec::new(),
+    made_dirs: Vec::new(),
+    keep: false,
 });
 
 fn files() -> std::sync::MutexGuard<'static, Files> {
@@ -75,6 +81,22 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
+    let missing: Vec<PathBuf> = dir
+        .ancestors()
+        .take_while(|d| !d.as_os_str().is_empty() && std::fs::symlink_metadata(d).is_err())
+        .map(Path::to_path_buf)
+        .collect();
+    // Noted before they are made, so that any made by a creation that then fails go too.
+    {
+        let mut files = files();
+        if !files.keep {
+            for d in missing {
+                if !files.made_dirs.contains(&d) {
+                    files.made_dirs.push(d);
+                }
+            }
+        }
+    }
     std::fs::create_dir_all(dir)?;
     let name = path
         .file_name()
@@ -94,31 +116,43 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     }
     let mut files = files();
     files.pending.retain(|p| *p != tmp);
-    if result.is_ok() {
+    if result.is_ok() && !files.keep {
         files.finished.push(path.to_path_buf());
     }
     result
 }
 
-/// On an interrupt: remove every temporary being written and every file this run finished;
-/// the number of finished files removed. Later writes of this process are not stopped, so
-/// the caller exits right after.
+/// On an interrupt or a failure: remove every temporary being written, every file this run
+/// finished, and then the directories it made for them (each only if it is empty); the
+/// number of finished files removed. Later writes of this process are not stopped, so the
+/// caller exits right after.
 pub fn remove_this_run() -> usize {
     let mut files = files();
     for tmp in files.pending.drain(..) {
         let _ = std::fs::remove_file(tmp);
     }
-    files
+    let removed = files
         .finished
         .drain(..)
         .filter(|p| std::fs::remove_file(p).is_ok())
-        .count()
+        .count();
+    // The deepest first, so that a directory made inside another one made goes before it.
+    let mut dirs: Vec<PathBuf> = files.made_dirs.drain(..).collect();
+    dirs.sort_by_key(|d| std::cmp::Reverse(d.components().count()));
+    for d in dirs {
+        let _ = std::fs::remove_dir(d);
+    }
+    removed
 }
 
-/// Forget the files this run finished (they are kept even if an interrupt comes later): for
-/// a run whose results are each whole on their own, such as a map's checkpoints.
+/// Keep the files this run finished and will finish, and the directories made for them, even
+/// if an interrupt or a failure comes later: for a run whose results are each whole on their
+/// own, such as a map's checkpoints. Temporaries are still removed.
 pub fn keep_finished() {
-    files().finished.clear();
+    let mut files = files();
+    files.keep = true;
+    files.finished.clear();
+    files.made_dirs.clear();
 }
 
 /// Remove `.NAME.PID.tmp` (and the older `.NAME.tmp-PID`) files left by writers that were

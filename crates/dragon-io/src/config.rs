@@ -386,8 +386,19 @@ pub fn table_columns(
 const MIB: f64 = 1024.0 * 1024.0;
 
 impl Config {
-    /// Parse TOML text. `origin` names the source in messages.
+    /// Parse TOML text. `origin` names the source in messages; a fault of a route key
+    /// (`route.segment[2].radius`) is cited with its line of `text`.
     pub fn from_toml(text: &str, origin: &str) -> Result<Self, ConfigError> {
+        Self::parse(text, origin).map_err(|e| cite_route_line(e, text, origin))
+    }
+
+    /// Parse TOML text that no one wrote as such (laid-over tables, a JSON object): its
+    /// route keys are not cited by line, which would be of this text.
+    pub fn from_written_toml(text: &str, origin: &str) -> Result<Self, ConfigError> {
+        Self::parse(text, origin)
+    }
+
+    fn parse(text: &str, origin: &str) -> Result<Self, ConfigError> {
         let tables: toml::Table =
             toml::from_str(text).map_err(|e| toml_error(origin, text, None, &e))?;
         crate::shape::check_tables(&tables)?;
@@ -400,8 +411,8 @@ impl Config {
         Ok(config)
     }
 
-    /// Read and parse a TOML file of at most [`MAX_CONFIG_BYTES`] (a device such as
-    /// `/dev/zero` is refused after that many bytes, not read forever).
+    /// Read and parse a TOML file of at most [`MAX_CONFIG_BYTES`]. Anything but a regular file
+    /// (a pipe, a device such as `/dev/zero`) is refused unread.
     pub fn load(path: &std::path::Path) -> Result<Self, ConfigError> {
         let (text, origin) = Self::read_text(path)?;
         Self::from_toml(&text, &origin)
@@ -420,6 +431,9 @@ impl Config {
             ReadError::NotText => {
                 ConfigError::Parse(format!("{origin}: not UTF-8 text, so not a TOML file"))
             }
+            ReadError::NotRegular(kind) => ConfigError::Parse(format!(
+                "{origin} is {kind}, not a regular file; a configuration is a TOML file"
+            )),
         })?;
         Ok((text, origin))
     }
@@ -814,7 +828,7 @@ impl Config {
                 e.to_string().trim().replace('\n', " ")
             ))
         })?;
-        Self::from_toml(&text, "config")
+        Self::from_written_toml(&text, "config")
     }
 }
 
@@ -834,6 +848,24 @@ fn toml_error(
     };
     let at = span.start.min(text.len());
     let line = 1 + text[..at].matches('\n').count();
+    if let Some((typed, known)) = crate::suggest::from_serde_message(&message) {
+        // The key as written, with the table it is in: `coil.pitch`, or `coill` at the top.
+        // The error points at the key's line (`coil.pitch`) or at its table's header.
+        let table = match key_at(text, at) {
+            Some(k) if k == typed => None,
+            Some(k) => Some(match k.strip_suffix(&format!(".{typed}")) {
+                Some(t) => t.to_string(),
+                None => k,
+            }),
+            None => None,
+        };
+        let (key, of) = match table {
+            Some(t) => (format!("{t}.{typed}"), format!("[{t}]")),
+            None => (typed.to_string(), "the configuration".to_string()),
+        };
+        let reason = crate::suggest::unknown_key(typed, &known, &of);
+        return ConfigError::Parse(format!("{key}: {reason} ({origin} line {line})"));
+    }
     let Some(key) = key_at(text, at).filter(|key| !message.contains(key)) else {
         return ConfigError::Parse(format!("{origin} line {line}: {message}"));
     };
@@ -850,6 +882,80 @@ fn toml_error(
         },
         _ => ConfigError::Parse(format!("{key}: {message} ({origin} line {line})")),
     }
+}
+
+/// A fault of a key of `[route]` (a segment's, found after the tables were read) with the
+/// line of `text` that holds it: the key's own line, or for a key the segment lacks its
+/// `[[route.segment]]` line.
+fn cite_route_line(e: ConfigError, text: &str, origin: &str) -> ConfigError {
+    let line_of = |key: &str| {
+        let (table, _) = key.rsplit_once('.')?;
+        line_of_key(text, key).or_else(|| line_of_key(text, table))
+    };
+    match e {
+        ConfigError::Value { key, reason } if key.starts_with("route.") => {
+            let cited = reason.contains(&format!("{origin} line "));
+            match line_of(&key).filter(|_| !cited) {
+                Some(line) => ConfigError::Value {
+                    reason: format!("{reason} ({origin} line {line})"),
+                    key,
+                },
+                None => ConfigError::Value { key, reason },
+            }
+        }
+        ConfigError::WrongType {
+            key,
+            wants,
+            holds,
+            at: None,
+        } if key.starts_with("route.") => ConfigError::WrongType {
+            at: line_of(&key).map(|line| format!("{origin} line {line}")),
+            key,
+            wants,
+            holds,
+        },
+        other => other,
+    }
+}
+
+/// The line (from 1) of a TOML text where the dotted `key` (`route.segment[2].radius_m`) is
+/// written, or where the table `key` (`route.segment[2]`) opens; the inverse of [`key_at`].
+fn line_of_key(text: &str, key: &str) -> Option<usize> {
+    let mut table = String::new();
+    let mut counts: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
+    for (i, raw) in text.lines().enumerate() {
+        let line = raw.trim();
+        if let Some(name) = line.strip_prefix("[[").and_then(|l| l.split("]]").next()) {
+            let name = name.trim().to_string();
+            let n = counts.entry(name.clone()).or_insert(0);
+            *n += 1;
+            table = format!("{name}[{n}]");
+            if table == key {
+                return Some(i + 1);
+            }
+            continue;
+        }
+        if let Some(name) = line.strip_prefix('[').and_then(|l| l.split(']').next()) {
+            table = name.trim().to_string();
+            if table == key {
+                return Some(i + 1);
+            }
+            continue;
+        }
+        let Some((name, _)) = line.split_once('=') else {
+            continue;
+        };
+        let name = name.trim().trim_matches('"');
+        let dotted = if table.is_empty() {
+            name.to_string()
+        } else {
+            format!("{table}.{name}")
+        };
+        if dotted == key {
+            return Some(i + 1);
+        }
+    }
+    None
 }
 
 /// The dotted key whose line holds byte `at` of a TOML text: the table header above it (an
@@ -911,7 +1017,10 @@ mod tests {
         let e = Config::from_json(&serde_json::json!({ "coil": { "pitch": 1.0 } }))
             .unwrap_err()
             .to_string();
-        assert!(e.contains("unknown field `pitch`"), "{e}");
+        assert!(
+            e.starts_with("coil.pitch: unknown key of [coil]; did you mean `pitch_m`?"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -930,11 +1039,47 @@ mod tests {
     }
 
     #[test]
-    fn unknown_key_is_named() {
-        let e = Config::from_toml("[coil]\npitch = 0.5\n", "test")
+    fn unknown_key_is_named_with_the_key_meant_and_its_line() {
+        let e = Config::from_toml("[coil]\npitch = 0.5\n", "c.toml")
             .unwrap_err()
             .to_string();
-        assert!(e.contains("unknown field `pitch`"), "{e}");
+        assert_eq!(
+            e,
+            "coil.pitch: unknown key of [coil]; did you mean `pitch_m`? (c.toml line 2)"
+        );
+        let e = Config::from_toml(
+            "[dragon]\nbenches = 50\n\n[coill]\npitch_m = 0.5\n",
+            "c.toml",
+        )
+        .unwrap_err()
+        .to_string();
+        assert_eq!(
+            e,
+            "coill: unknown key of the configuration; did you mean `coil`? (c.toml line 4)"
+        );
+        let e = Config::from_toml("[turn]\ncolour = 1\n", "c.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("turn.colour: unknown key of [turn], which takes `radius_m`"),
+            "{e}"
+        );
+        // A route segment's typo the same way, with its file and line.
+        let text = "[route]\n[[route.segment]]\nkind = \"line\"\nlength_m = 1.0\n\n\
+                    [[route.segment]]\nkind = \"arc\"\nradius = 5.0\nangle_deg = 90.0\n";
+        let e = Config::from_toml(text, "r.toml").unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "route.segment[2].radius: unknown key of an arc segment; did you mean `radius_m`? \
+             (r.toml line 8)"
+        );
+        // A key the segment lacks is cited at the segment's header.
+        let text = "[route]\n[[route.segment]]\nkind = \"line\"\n";
+        let e = Config::from_toml(text, "r.toml").unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "route.segment[1].length_m: a line segment needs it (r.toml line 2)"
+        );
     }
 
     #[test]

@@ -26,9 +26,14 @@ pub fn config_key(q: Quantity) -> &'static str {
         (S::PitchSearch, _) => "min-pitch search",
         (S::SpeedScan, _) => "max-speed scan",
         (S::ShortestTurn, _) => "shortest-turn search",
+        (S::Tempo, R::HandleSpeedLimit) => "tempo.max_handle_speed_m_s",
+        (S::Tempo, R::HandleAccelLimit) => "tempo.max_handle_accel_m_s2",
+        (S::Tempo, R::HeadSpeedLimit) => "tempo.max_head_speed_m_s",
+        (S::Tempo, R::StationStep) => "tempo.station_step_m",
         // A role the core never gives these subjects: the table that configures them.
         (S::CoilIn, _) => "coil",
         (S::Turnaround | S::STurn, _) => "turn",
+        (S::Tempo, _) => "tempo",
     }
 }
 
@@ -92,6 +97,18 @@ mod tests {
             config_key(Quantity::new(Subject::CoilIn, Role::To)),
             "coil.duration_s"
         );
+    }
+
+    #[test]
+    fn the_tempo_plan_s_quantities_are_its_table_s_keys() {
+        for (role, key) in [
+            (Role::HandleSpeedLimit, "tempo.max_handle_speed_m_s"),
+            (Role::HandleAccelLimit, "tempo.max_handle_accel_m_s2"),
+            (Role::HeadSpeedLimit, "tempo.max_head_speed_m_s"),
+            (Role::StationStep, "tempo.station_step_m"),
+        ] {
+            assert_eq!(config_key(Quantity::new(Subject::Tempo, role)), key);
+        }
     }
 
     #[test]

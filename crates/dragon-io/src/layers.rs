@@ -110,7 +110,7 @@ impl Layers {
     pub fn config(&self) -> Result<Config, ConfigError> {
         let text = toml::to_string(&self.tables)
             .map_err(|e| ConfigError::Parse(format!("configuration: {e}")))?;
-        Config::from_toml(&text, "the configuration and the route file")
+        Config::from_written_toml(&text, "the configuration and the route file")
     }
 
     /// The layered tables as JSON, the `config` of an explorer request.

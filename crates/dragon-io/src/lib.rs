@@ -12,6 +12,7 @@ pub mod package;
 pub mod read;
 pub mod route;
 pub mod shape;
+pub mod suggest;
 pub mod tempo;
 pub mod xlsx;
 

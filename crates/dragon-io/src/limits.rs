@@ -106,6 +106,19 @@ pub const MAX_SEARCH_TRAVEL_M: f64 = 5e5;
 /// is about two minutes.
 pub const MAX_PASSAGE_HANDLE_M: f64 = 1.4e7;
 
+/// Handle-metres of a contact search (questions 2 and 3) a CPU second, for telling a long run
+/// how long it will take: the slower of the two measurements above (1,001 handles, 4.5e6 in
+/// 3.5 s).
+pub const SEARCH_HANDLE_M_PER_CPU_S: f64 = 1.3e6;
+
+/// Handle-metres of a route's analysis (perform, the speed scans) a CPU second, from the
+/// measurements of [`MAX_PERFORM_HANDLE_M`].
+pub const PERFORM_HANDLE_M_PER_CPU_S: f64 = 1.4e5;
+
+/// CPU seconds of a whole shortest-turn search per handle-metre of one passage, from the
+/// measurement of [`MAX_PASSAGE_HANDLE_M`] (3.6 s for 4.1e5).
+pub const SHORTEST_CPU_S_PER_PASSAGE_HANDLE_M: f64 = 3.6 / 4.1e5;
+
 /// Pitches of the default question-3 search's grid (from one board width to four, in
 /// thirtieths of it), for telling whether a scan's size is what makes it large.
 pub const SEARCH_PITCHES: f64 = 90.0;
@@ -123,13 +136,42 @@ pub fn short_count(v: f64) -> String {
     }
 }
 
-/// A number for a message: short, whatever its size (no 300-digit echoes).
+/// A number for a message: short, whatever its size (no 300-digit echoes), and rounded where
+/// it was computed. A value as written (`1000.0000001`, `0.55`) is given as it reads back;
+/// one whose shortest exact form needs more than 12 significant digits is a computed one
+/// (`1.6500000000000001`, `0.30000000000000004`), and the reader needs 6 of them.
 pub fn short(v: f64) -> String {
+    let v = if significant_digits(v) > 12 {
+        format!("{v:.5e}").parse().unwrap_or(v)
+    } else {
+        v
+    };
     if v != 0.0 && v.is_finite() && !(1e-4..1e7).contains(&v.abs()) {
         format!("{v:e}")
     } else {
         format!("{v}")
     }
+}
+
+/// A number as a file writes it (`map.csv`, `stakes.csv`): the shortest text that reads back
+/// as the same value, with an exponent from 1e16 up and under 1e-5 (`1e308`, `2.5e-7`, as
+/// JSON writes them), never a run of hundreds of digits.
+pub fn round_trip(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-5..1e16).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// How many significant digits the shortest exact form of `v` has (0 for 0 and non-finite).
+fn significant_digits(v: f64) -> usize {
+    if v == 0.0 || !v.is_finite() {
+        return 0;
+    }
+    let text = format!("{:e}", v.abs());
+    let mantissa = text.split('e').next().unwrap_or("");
+    mantissa.chars().filter(char::is_ascii_digit).count()
 }
 
 /// `text` with every number longer than 17 characters (`1000…000` as Rust writes 1e300,
@@ -202,5 +244,45 @@ mod tests {
         assert_eq!(short(0.55), "0.55");
         assert_eq!(short(-2.5e-9), "-2.5e-9");
         assert_eq!(short(f64::NAN), "NaN");
+    }
+
+    #[test]
+    fn computed_values_in_messages_are_rounded_and_typed_ones_kept() {
+        assert_eq!(short(1.65 + 1e-16), "1.65");
+        assert_eq!(short(0.1 + 0.2), "0.3");
+        assert_eq!(short(2.0 / 3.0), "0.666667");
+        assert_eq!(short(1e300 / 3.0), "3.33333e299");
+        assert_eq!(short(1000.0000001), "1000.0000001");
+        assert_eq!(short(0.123456789012), "0.123456789012");
+    }
+
+    #[test]
+    fn numbers_in_files_read_back_exactly_in_few_characters() {
+        for v in [
+            1e308,
+            -1e308,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            5e-324,
+            1.6500000000000001,
+            0.1,
+            2.5e-7,
+            123456789.125,
+            1e15,
+            0.0,
+            -0.0,
+        ] {
+            let text = round_trip(v);
+            assert_eq!(
+                text.parse::<f64>().unwrap().to_bits(),
+                v.to_bits(),
+                "{text}"
+            );
+            assert!(text.len() <= 24, "{text}");
+        }
+        assert_eq!(round_trip(1e308), "1e308");
+        assert_eq!(round_trip(4.25), "4.25");
+        assert_eq!(round_trip(3.0), "3");
+        assert_eq!(round_trip(1e-7), "1e-7");
     }
 }

@@ -1,6 +1,8 @@
-//! The one way input files are read: at most a given number of bytes, as UTF-8 text. A device
-//! such as `/dev/zero` or a file far larger than any input this program writes is refused
-//! once the cap is passed, instead of being read until memory runs out.
+//! The one way input files are read: a regular file only, at most a given number of bytes, as
+//! UTF-8 text. Anything else is refused before it is opened: a pipe with no writer would block
+//! `open` for ever, and a device such as `/dev/zero` never ends. A file far larger than any
+//! input this program writes is refused once the cap is passed, instead of being read until
+//! memory runs out.
 
 use std::io::Read as _;
 use std::path::Path;
@@ -14,6 +16,8 @@ pub enum ReadError {
     TooLarge(u64),
     /// It is not UTF-8 text.
     NotText,
+    /// It is not a regular file but this (`a pipe`, `a device`, `a directory`).
+    NotRegular(&'static str),
 }
 
 impl std::fmt::Display for ReadError {
@@ -22,6 +26,7 @@ impl std::fmt::Display for ReadError {
             Self::Io(e) => write!(f, "{e}"),
             Self::TooLarge(cap) => write!(f, "larger than {}", bytes_in_words(*cap)),
             Self::NotText => write!(f, "not UTF-8 text"),
+            Self::NotRegular(kind) => write!(f, "{kind}, not a regular file"),
         }
     }
 }
@@ -39,8 +44,13 @@ pub fn bytes_in_words(bytes: u64) -> String {
 }
 
 /// The text of `path`, read only up to `cap_bytes` (one byte more tells that it is larger).
+/// Anything but a regular file (after symbolic links) is refused unread.
 pub fn read_text_capped(path: &Path, cap_bytes: u64) -> Result<String, ReadError> {
-    let file = std::fs::File::open(path).map_err(ReadError::Io)?;
+    // Looked at before it is opened: opening a pipe that has no writer blocks.
+    regular(&std::fs::metadata(path).map_err(ReadError::Io)?)?;
+    let file = open_without_blocking(path).map_err(ReadError::Io)?;
+    // And again once open, in case the path was replaced in between.
+    regular(&file.metadata().map_err(ReadError::Io)?)?;
     let mut bytes = Vec::new();
     file.take(cap_bytes + 1)
         .read_to_end(&mut bytes)
@@ -51,15 +61,71 @@ pub fn read_text_capped(path: &Path, cap_bytes: u64) -> Result<String, ReadError
     String::from_utf8(bytes).map_err(|_| ReadError::NotText)
 }
 
+/// `Ok` for a regular file, else what it is.
+fn regular(meta: &std::fs::Metadata) -> Result<(), ReadError> {
+    if meta.is_file() {
+        Ok(())
+    } else {
+        Err(ReadError::NotRegular(crate::atomic::kind_of(
+            &meta.file_type(),
+        )))
+    }
+}
+
+/// Open for reading; on Unix without blocking, so that a pipe put in place of the file after
+/// it was looked at cannot hang the open (a regular file reads the same either way).
+fn open_without_blocking(path: &Path) -> std::io::Result<std::fs::File> {
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt as _;
+        options.custom_flags(libc::O_NONBLOCK);
+    }
+    options.open(path)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn an_endless_device_is_refused_at_the_cap() {
+    fn an_endless_device_is_refused_unread() {
         match read_text_capped(Path::new("/dev/zero"), 4096) {
-            Err(ReadError::TooLarge(4096)) => {}
+            Err(ReadError::NotRegular("a device")) => {}
             other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_directory_is_refused_unread() {
+        let dir = tempfile::tempdir().unwrap();
+        match read_text_capped(dir.path(), 4096) {
+            Err(e @ ReadError::NotRegular("a directory")) => {
+                assert_eq!(e.to_string(), "a directory, not a regular file");
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_pipe_without_a_writer_is_refused_at_once() {
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("fifo");
+        let made = std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .expect("mkfifo runs");
+        assert!(made.success());
+        // Through a symbolic link too: it is what the link names that counts.
+        let link = dir.path().join("link.toml");
+        std::os::unix::fs::symlink(&fifo, &link).unwrap();
+        for path in [&fifo, &link] {
+            match read_text_capped(path, 4096) {
+                Err(ReadError::NotRegular("a pipe")) => {}
+                other => panic!("{other:?}"),
+            }
         }
     }
 

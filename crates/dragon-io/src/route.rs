@@ -98,6 +98,16 @@ fn misfit_key(table: &SegmentTable) -> Option<String> {
         .map(|(key, _)| key.clone())
 }
 
+/// `an arc segment`, `a line segment`, `an s_turn segment`: the kind with its article.
+fn a_segment_of(kind: &str) -> String {
+    let article = if kind.starts_with(['a', 'e', 'i', 'o', 'u']) || kind.starts_with("s_") {
+        "an"
+    } else {
+        "a"
+    };
+    format!("{article} {kind} segment")
+}
+
 /// The shape of segment `n` (from 1), or the key at fault and why, in the route's words.
 fn shape_of(n: usize, table: &SegmentTable) -> Result<SegmentShape, ConfigError> {
     let kind = table.get("kind").and_then(toml::Value::as_str);
@@ -124,13 +134,13 @@ fn shape_of(n: usize, table: &SegmentTable) -> Result<SegmentShape, ConfigError>
             key_error(
                 n,
                 &quoted(&message),
-                format!("a {kind_name} segment needs it"),
+                format!("{} needs it", a_segment_of(kind_name)),
             )
-        } else if message.starts_with("unknown field") {
+        } else if let Some((typed, known)) = crate::suggest::from_serde_message(&message) {
             key_error(
                 n,
-                &quoted(&message),
-                format!("is not a key of a {kind_name} segment"),
+                typed,
+                crate::suggest::unknown_key(typed, &known, &a_segment_of(kind_name)),
             )
         } else if field == "turn" || message.starts_with("unknown variant") {
             key_error(
@@ -560,7 +570,17 @@ mod tests {
             (
                 "kind = \"line\"\nlength_m = 1.0\nradius_m = 2.0",
                 "route.segment[3].radius_m",
-                "is not a key of a line segment",
+                "unknown key of a line segment, which takes `length_m`",
+            ),
+            (
+                "kind = \"arc\"\nradius = 2.0\nangle_deg = 90.0",
+                "route.segment[3].radius",
+                "unknown key of an arc segment; did you mean `radius_m`?",
+            ),
+            (
+                "kind = \"s_turn\"\nratio_m = 2.0",
+                "route.segment[3].ratio_m",
+                "unknown key of an s_turn segment; did you mean `ratio`?",
             ),
             (
                 "kind = \"arc\"\nradius_m = \"big\"\nangle_deg = 90.0",

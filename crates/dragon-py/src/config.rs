@@ -245,13 +245,18 @@ fn strip_line_reference(message: &str) -> &str {
     }
 }
 
+/// `{ key: value }`.
+fn one_key(key: &str, value: serde_json::Value) -> serde_json::Value {
+    serde_json::Value::Object(serde_json::Map::from_iter([(key.to_string(), value)]))
+}
+
 /// The `table.key` whose value alone fails to deserialize, or `config` when none does alone.
 fn culprit(value: &serde_json::Value) -> String {
     let Some(tables) = value.as_object() else {
         return "config".into();
     };
     for (table, keys) in tables {
-        let empty = serde_json::json!({ table.as_str(): {} });
+        let empty = one_key(table, serde_json::Value::Object(serde_json::Map::new()));
         let Some(keys) = keys.as_object() else {
             return table.clone();
         };
@@ -259,7 +264,7 @@ fn culprit(value: &serde_json::Value) -> String {
             return table.clone();
         }
         for (key, v) in keys {
-            let single = serde_json::json!({ table.as_str(): { key.as_str(): v } });
+            let single = one_key(table, one_key(key, v.clone()));
             if serde_json::from_value::<Config>(single).is_err() {
                 return format!("{table}.{key}");
             }

@@ -12,7 +12,7 @@ mod error;
 mod moment;
 mod tables;
 
-use dragon_answers::Asked;
+use dragon_answers::{Asked, PitchScanQuestion, ScanRange, answer_document};
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -154,13 +154,36 @@ fn collide<'py>(
 /// Returns the document of ``dragon min-pitch --json``: ``pitch_m``, ``head_r_m`` (the head's
 /// radius at the limiting contact), ``benches`` ``[a, b]``, ``time_s``, ``bracket_m`` and the
 /// evidence that the answer is exact (``below_pitch_m``, ``overlap_below_m``).
+///
+/// With ``scan={"from_m": a, "to_m": b, "step_m": h}``, every pitch a, a + h, … b is decided
+/// instead, in parallel, and the document is that of ``dragon min-pitch --scan a:b:h --json``
+/// (without ``files``): ``radius_m``, ``intervals_m`` (the runs of feasible pitches, each
+/// ``[first, last]``) and ``points`` (``pitch_m``, ``feasible``, ``contact_time_s``,
+/// ``benches``, ``min_separation_m``).
 #[pyfunction]
-#[pyo3(signature = (config=None))]
+#[pyo3(signature = (config=None, scan=None))]
 fn min_pitch<'py>(
     py: Python<'py>,
     config: Option<&Bound<'py, PyAny>>,
+    scan: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    document(py, config, Asked::MinPitch)
+    let Some(scan) = scan.filter(|s| !s.is_none()) else {
+        return document(py, config, Asked::MinPitch);
+    };
+    let range: serde_json::Value = pythonize::depythonize(scan).map_err(|e| {
+        Error::input(format!(
+            "scan: must be a dict {{\"from_m\", \"to_m\", \"step_m\"}} of numbers: {e}"
+        ))
+    })?;
+    let question = PitchScanQuestion {
+        range: ScanRange::from_json(&range, "scan").map_err(Error::from)?,
+        separations: false,
+        key: "scan".into(),
+    };
+    let config = config::from_py(config)?;
+    let value = py.detach(|| guarded(|| Ok(answer_document(&question, &config)?)))?;
+    pythonize::pythonize(py, &value)
+        .map_err(|e| Error::failure(format!("cannot convert the document: {e}")).into())
 }
 
 /// Question 4: the S-curve turnaround of ``[turn]``.

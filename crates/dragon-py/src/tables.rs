@@ -2,9 +2,9 @@
 //! [`StateTable`] is reshaped into `(T,)`, `(T, H, 2)` and `(T, H)` float64 arrays that own
 //! the Rust buffers, with no Python object per element.
 
-use dragon_answers::{CoilQuestion, Question, Quiet};
-use dragon_core::solve::turnaround::turn_table;
-use dragon_core::{StateTable, time_grid};
+use dragon_answers::state_tables::turn_state_table;
+use dragon_answers::{CoilQuestion, Question, Quiet, RouteTableQuestion};
+use dragon_core::StateTable;
 use dragon_io::Config;
 use numpy::ndarray::{Array2, Array3};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3};
@@ -24,36 +24,17 @@ pub fn coil(config: &Config) -> Result<StateTable, Error> {
     Ok(CoilQuestion.solve(config, &Quiet)?.table)
 }
 
-/// Most rows a route table may have, as for the configured tables.
-const MAX_ROUTE_ROWS: f64 = 1e6;
-
 /// The table of `dragon perform --table`: every handle over the span analysed (`route.from_s`
 /// … `route.to_s`, by default from the head at the route's start until the tail's rear handle
-/// reaches its end), every `route.step_s`.
+/// reaches its end), every `route.step_s`, refused where `dragon perform --table` refuses it.
 pub fn route(config: &Config) -> Result<StateTable, Error> {
-    let p = config.performance()?;
-    let step_s = config.route_config().step_s;
-    let (from_s, to_s) = p
-        .span_s()
-        .map_err(|e| Error::from(dragon_answers::perform::perform_problem(e)))?;
-    if (to_s - from_s) / step_s > MAX_ROUTE_ROWS {
-        return Err(Error::input(format!(
-            "route.step_s: the table would have more than a million rows ({from_s} s to {to_s} s every {step_s} s)"
-        )));
-    }
-    StateTable::compute(&p.motion(), &time_grid(from_s, to_s, step_s))
-        .map_err(|e| Error::input(format!("route: {e}")))
+    Ok(RouteTableQuestion.solve(config, &Quiet)?.table)
 }
 
-/// The question-4 table of `config`: t = `turn.from_s`, … `turn.to_s` every `turn.step_s`.
+/// The question-4 table of `config`: t = `turn.from_s`, … `turn.to_s` every `turn.step_s`,
+/// refused where `dragon turn` refuses its workbook.
 pub fn turn(config: &Config) -> Result<StateTable, Error> {
-    let t = &config.turn;
-    Ok(turn_table(
-        &config.turnaround()?,
-        t.from_s,
-        t.to_s,
-        t.step_s,
-    )?)
+    Ok(turn_state_table(config)?)
 }
 
 /// Move a table into numpy arrays.

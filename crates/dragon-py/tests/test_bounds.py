@@ -1,6 +1,7 @@
 """Input that once crashed the interpreter, read without bound or was silently accepted: each is
 now a ValueError (or TypeError) naming what is wrong, within a time limit."""
 
+import os
 import signal
 import sys
 
@@ -28,7 +29,15 @@ def test_a_device_is_not_read_without_bound():
     with pytest.raises(ValueError) as caught:
         bd.load_config("/dev/zero")
     assert "/dev/zero" in str(caught.value)
-    assert "larger than 1 MiB" in str(caught.value)
+    assert "a device, not a regular file" in str(caught.value)
+
+
+def test_a_pipe_without_a_writer_is_refused_not_waited_on(tmp_path):
+    fifo = tmp_path / "config.toml"
+    os.mkfifo(fifo)
+    with pytest.raises(ValueError) as caught:
+        bd.load_config(str(fifo))
+    assert "a pipe, not a regular file" in str(caught.value)
 
 
 def test_a_dict_that_contains_itself_is_refused_not_a_crash():
@@ -119,3 +128,20 @@ def test_an_int_beyond_any_float_is_refused():
         bd.coil_table({"coil": {"pitch_m": 10**400}})
     message = str(caught.value)
     assert message == "coil.pitch_m: is too large for any number, got 1e400", message
+
+
+def test_tables_are_bounded_as_the_cli_bounds_them(run_cli):
+    # A turn table whose workbook would need more than 1 GiB: refused at once, as `dragon turn`
+    # refuses it, before any handle is placed.
+    config = {"turn": {"from_s": -500.0, "to_s": 500.0, "step_s": 0.1}}
+    with pytest.raises(ValueError) as caught:
+        bd.turn_table(config)
+    assert str(caught.value).startswith("turn.step_s:"), str(caught.value)
+    code, _, stderr = run_cli("turn", config)
+    assert code == 2
+    assert stderr.splitlines()[-1] == f"dragon: {caught.value}"
+    # The route table: the limit of `dragon perform --table`, not one of its own.
+    route = {"route": {"step_s": 0.001, "segment": [{"kind": "line", "length_m": 200.0}]}}
+    with pytest.raises(ValueError) as caught:
+        bd.route_table(route)
+    assert str(caught.value).startswith("route.step_s:"), str(caught.value)

@@ -82,3 +82,22 @@ def test_bad_input_raises_value_error_with_the_cli_message(run_cli, function, co
     code, _, stderr = run_cli(subcommand, config)
     assert code == 2
     assert stderr == "dragon: " + str(caught.value)
+
+
+def test_min_pitch_scan_is_the_cli_scan(run_cli):
+    code, expected, stderr = run_cli("min-pitch", None, "--scan", "0.40:0.50:0.05")
+    assert code == 0, stderr
+    expected.pop("files", None)
+    d = bd.min_pitch(scan={"from_m": 0.40, "to_m": 0.50, "step_m": 0.05})
+    assert d == expected
+    assert [p["feasible"] for p in d["points"]] == [False, False, True]
+    assert d["intervals_m"] == [[0.5, 0.5]]
+
+
+def test_min_pitch_scan_names_a_bad_range():
+    with pytest.raises(ValueError) as caught:
+        bd.min_pitch(scan={"from_m": 0.5, "to_m": 0.4, "step_m": 0.01})
+    assert str(caught.value).startswith("scan: needs 0 < FROM ≤ TO and STEP > 0"), str(caught.value)
+    with pytest.raises(ValueError) as caught:
+        bd.min_pitch(scan={"from_m": 0.4})
+    assert str(caught.value).startswith("scan:"), str(caught.value)

@@ -146,14 +146,17 @@ def test_a_wrong_type_names_the_key_once_in_words(config, message):
         assert leak not in str(caught.value)
 
 
-def test_an_unknown_key_is_named_once_with_the_keys_of_its_table():
+def test_an_unknown_key_is_named_once_with_the_key_meant_or_the_keys_of_its_table():
     with pytest.raises(ValueError) as caught:
         bd.coil_table({"coil": {"pitch": 0.5}})
     message = str(caught.value)
-    assert message.startswith("coil.pitch: unknown key `pitch`, expected one of"), message
-    assert "pitch_m" in message
+    assert message == "coil.pitch: unknown key of [coil]; did you mean `pitch_m`?", message
+    with pytest.raises(ValueError) as caught:
+        bd.coil_table({"coil": {"colour": 1}})
+    message = str(caught.value)
+    assert message.startswith("coil.colour: unknown key of [coil], which takes `pitch_m`"), message
     assert "config line" not in message
-    assert message.count("coil.pitch") == 1
+    assert message.count("coil.colour") == 1
 
 
 def test_a_config_that_is_not_a_dict_quotes_it():

@@ -7,9 +7,11 @@
 //! one request (too many benches or frames) with another 4xx that says which limit. Nothing
 //! here panics on input, and nothing touches the file system.
 
-use dragon_answers::{Question, Quiet, RoutePreviewQuestion};
+use dragon_answers::{
+    Asked, PitchScanQuestion, Question, Quiet, RoutePreviewQuestion, ScanRange, answer_document,
+};
 use dragon_io::Config;
-use serde_json::{Value, json};
+use serde_json::{Map, Value};
 
 use crate::endpoint::Endpoint;
 pub use crate::error::ApiError;
@@ -88,8 +90,8 @@ impl Api {
                 Ok(Reply::json(&formation::first_contact(&config, request)?))
             }
             Endpoint::ParseToml => Ok(Reply::json(&parse_toml(request)?)),
-            Endpoint::InitialConfig => Ok(Reply::json(&json!({ "config": self.initial }))),
-            Endpoint::Examples => Ok(Reply::json(&formation::examples())),
+            Endpoint::InitialConfig => Ok(Reply::json(&with_config(self.initial.clone()))),
+            Endpoint::Examples => Ok(Reply::json(&formation::examples()?)),
             Endpoint::Workbook => {
                 let config = self.config(request)?;
                 Ok(Reply {
@@ -112,6 +114,18 @@ impl Api {
                     content_type: floor_plan::PDF,
                     body: floor_plan::floor_plan_pdf(&config, request)?,
                 })
+            }
+            // `scan` asks question 3 over a range of pitches, as `dragon min-pitch --scan`.
+            Endpoint::Document(Asked::MinPitch)
+                if request.get("scan").is_some_and(|s| !s.is_null()) =>
+            {
+                let config = self.config(request)?;
+                let question = PitchScanQuestion {
+                    range: ScanRange::from_json(&request["scan"], "scan")?,
+                    separations: false,
+                    key: "scan".into(),
+                };
+                Ok(Reply::json(&answer_document(&question, &config)?))
             }
             Endpoint::Document(asked) => {
                 let config = self.config(request)?;
@@ -172,7 +186,7 @@ pub fn with_route(request: &Value) -> Result<Value, ApiError> {
         .with_key("route"));
     }
     let mut config = match request.get("config") {
-        None | Some(Value::Null) => json!({}),
+        None | Some(Value::Null) => Value::Object(Map::new()),
         Some(c) if c.is_object() => c.clone(),
         Some(other) => {
             return Err(ApiError::input(format!(
@@ -182,7 +196,12 @@ pub fn with_route(request: &Value) -> Result<Value, ApiError> {
         }
     };
     config["route"] = route.clone();
-    Ok(json!({ "config": config }))
+    Ok(with_config(config))
+}
+
+/// `{ "config": config }`: a request, or the reply that hands a configuration back.
+fn with_config(config: Value) -> Value {
+    Value::Object(Map::from_iter([("config".to_string(), config)]))
 }
 
 /// `POST /api/parse-toml` with `{ "toml": "..." }`: the configuration as JSON tables, after
@@ -192,7 +211,7 @@ pub fn parse_toml(request: &Value) -> Result<Value, ApiError> {
         .get("toml")
         .and_then(Value::as_str)
         .ok_or_else(|| ApiError::input("toml: must be a string holding a configuration file"))?;
-    Ok(json!({ "config": toml_to_json(text, "toml")? }))
+    Ok(with_config(toml_to_json(text, "toml")?))
 }
 
 /// A configuration file's text as the JSON `config` of a request, after the same
@@ -207,6 +226,7 @@ pub fn toml_to_json(text: &str, origin: &str) -> Result<Value, ApiError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use serde_json::json;
 
     fn api() -> Api {
         Api::new(Limits::default(), json!({}))

@@ -3,7 +3,8 @@
 //! Its JSON form is `{ "error": "<line>" }`, plus `"key"` when the key is known apart.
 
 use dragon_answers::{Problem, ProblemKind};
-use serde_json::{Value, json};
+use serde::Serialize;
+use serde_json::Value;
 
 /// A request that cannot be answered: the status and the one-line reason.
 #[derive(Clone, Debug, PartialEq)]
@@ -16,6 +17,9 @@ pub struct ApiError {
     /// The key at fault, where the message names one that is not a configuration key's
     /// (a duplicated key of the request body).
     pub key: Option<String>,
+    /// Seconds after which the same request is worth sending again, sent as `Retry-After`:
+    /// set on a 503 for a full class of answers, which empties as its answers finish.
+    pub retry_after_s: Option<u32>,
 }
 
 impl ApiError {
@@ -25,6 +29,7 @@ impl ApiError {
             status,
             message: message.into(),
             key: None,
+            retry_after_s: None,
         }
     }
 
@@ -48,6 +53,15 @@ impl ApiError {
         Self::new(503, message)
     }
 
+    /// The server is too busy now (503), and the request is worth sending again in
+    /// `seconds`.
+    pub fn busy(message: impl Into<String>, seconds: u32) -> Self {
+        Self {
+            retry_after_s: Some(seconds),
+            ..Self::unavailable(message)
+        }
+    }
+
     /// The same, naming the key at fault.
     pub fn with_key(mut self, key: impl Into<String>) -> Self {
         self.key = Some(key.into());
@@ -56,11 +70,21 @@ impl ApiError {
 
     /// The JSON body that carries it.
     pub fn to_json(&self) -> Value {
-        match &self.key {
-            Some(key) => json!({ "error": self.message, "key": key }),
-            None => json!({ "error": self.message }),
-        }
+        let body = ErrorBody {
+            error: &self.message,
+            key: self.key.as_deref(),
+        };
+        // A struct of two strings always has a JSON form.
+        serde_json::to_value(body).unwrap_or(Value::Null)
     }
+}
+
+/// `{ "error": "<line>" }`, with `"key"` when it is known.
+#[derive(Serialize)]
+struct ErrorBody<'a> {
+    error: &'a str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    key: Option<&'a str>,
 }
 
 impl std::fmt::Display for ApiError {

@@ -7,14 +7,14 @@
 //! `[route]` table, or without one the question-4 turnaround (t = 0 when the head starts the
 //! turn).
 
-use dragon_answers::formation::{FormationQuestion, MotionKind, Played};
-use dragon_answers::{Question, Quiet};
-use dragon_core::ContactOptions;
-use dragon_core::solve::terminate::{Outcome, termination};
-use dragon_core::solve::turnaround::turn_table;
-use dragon_core::{Flatness, Formation, StateTable, coil_table};
+use dragon_answers::formation::{FormationQuestion, MotionKind};
+use dragon_answers::{
+    CoilQuestion, Collide, FirstContactQuestion, MotionInfoQuestion, Question, Quiet, TurnQuestion,
+    answer_document,
+};
 use dragon_io::Config;
-use serde_json::{Value, json};
+use serde::Serialize;
+use serde_json::Value;
 
 use crate::api::{ApiError, Limits};
 
@@ -75,123 +75,39 @@ pub fn frames(config: &Config, request: &Value, limits: &Limits) -> Result<Strin
     serde_json::to_string(&frames).map_err(|e| ApiError::failure(e.to_string()))
 }
 
-/// `POST /api/motion`: what the page needs to draw and play a motion: the span of time,
-/// the route as a polyline from the tail's start to the head's end, the dragon's dimensions
-/// and the benches' names.
+/// `POST /api/motion`: what the page needs to draw and play a motion (the answers layer's
+/// [`MotionInfoQuestion`]): the span of time, the route as a polyline from the tail's start
+/// to the head's end, the dragon's dimensions and the benches' names.
 pub fn motion_info(config: &Config, request: &Value) -> Result<Value, ApiError> {
-    let kind = motion_kind(request)?;
-    let Played {
-        motion,
-        span_s: (from_s, to_s),
-    } = kind.played(config)?;
-    let dragon = motion.dragon;
-    let mut f = Formation::new(&dragon);
-    motion.place(&mut f, from_s).map_err(|e| {
-        ApiError::input(format!(
-            "the dragon cannot be placed at t = {from_s} s: {e}"
-        ))
-    })?;
-    let tail = dragon.benches();
-    let sigma_from = motion.route.sigma_m(f.handles()[tail].at) - 2.0;
-    let sigma_to = motion.head_sigma_m(to_s).min(motion.route.sigma_end_m());
-    let path = motion
-        .route
-        .polyline(sigma_from, sigma_to, &Flatness::DEFAULT);
-    let (mut xs, mut ys) = (
-        Vec::with_capacity(path.len()),
-        Vec::with_capacity(path.len()),
-    );
-    for p in path {
-        xs.push((p.x * 1e4).round() / 1e4);
-        ys.push((p.y * 1e4).round() / 1e4);
-    }
-    let d = &config.dragon;
-    let names: Vec<String> = (0..dragon.benches())
-        .map(|b| dragon.bench_name(b))
-        .collect();
-    let handle_names: Vec<String> = (0..dragon.handles())
-        .map(|h| dragon.handle_name(h))
-        .collect();
-    Ok(json!({
-        "motion": kind.name(),
-        "span_s": [from_s, to_s],
-        "head_speed_m_s": motion.head_speed_m_s,
-        "benches": dragon.benches(),
-        "handles": dragon.handles(),
-        "dragon": {
-            "head_length_m": d.head_length_m,
-            "body_length_m": d.body_length_m,
-            "width_m": d.width_m,
-            "hole_offset_m": d.hole_offset_m,
-        },
-        "names": names,
-        "handle_names": handle_names,
-        "turn_radius_m": config.turn.radius_m,
-        "route": { "x_m": xs, "y_m": ys },
-    }))
+    let motion = motion_kind(request)?;
+    Ok(answer_document(&MotionInfoQuestion { motion }, config)?)
 }
 
-/// `POST /api/first-contact`: the first contact in the span played, or `null`.
+/// `POST /api/first-contact`: the first contact in the span played, or `null`: question 2's
+/// on the coil, the performance's first contact window on the route ([`FirstContactQuestion`]).
 pub fn first_contact(config: &Config, request: &Value) -> Result<Value, ApiError> {
-    let kind = motion_kind(request)?;
-    let Played {
-        motion,
-        span_s: (from_s, to_s),
-    } = kind.played(config)?;
-    let found = dragon_core::first_contact(&motion, from_s, to_s, &ContactOptions::default())
-        .map_err(|e| ApiError::input(format!("the contact search failed: {e}")))?;
-    Ok(json!({
-        "motion": kind.name(),
-        "span_s": [from_s, to_s],
-        "first_contact": found.map(|c| json!({
-            "time_s": c.time_s,
-            "benches": [c.benches.0 + 1, c.benches.1 + 1],
-        })),
-    }))
+    let motion = motion_kind(request)?;
+    Ok(answer_document(&FirstContactQuestion { motion }, config)?)
 }
 
 /// `POST /api/workbook` with `name` = `result1`, `result2` or `result4`: the official
-/// workbook for the configuration, built in memory.
+/// workbook for the configuration, built in memory from the answer of its question, as
+/// `dragon coil`, `collide` and `turn` write it.
 pub fn workbook(config: &Config, request: &Value) -> Result<Vec<u8>, ApiError> {
     let name = request.get("name").and_then(Value::as_str).unwrap_or("");
     match name {
-        "result1" => {
-            let setup = config.coil_in()?;
-            let table = coil_table(&setup, config.coil.duration_s, config.coil.step_s)?;
-            dragon_io::xlsx::state_table_workbook(&table, &setup.dragon).map_err(failed)
-        }
-        "result2" => {
-            let setup = config.coil_in()?;
-            match termination(&setup, &ContactOptions::default())? {
-                Outcome::Contact(t) => {
-                    let row = StateTable::compute(&setup.motion(), &[t.contact.time_s])
-                        .map_err(|e| ApiError::failure(e.to_string()))?;
-                    dragon_io::xlsx::snapshot_workbook(
-                        &setup.dragon,
-                        &row.positions,
-                        &row.speeds_m_s,
-                    )
-                    .map_err(failed)
-                }
-                Outcome::ReachesCentre { .. } => Err(ApiError::input(
-                    "coil.pitch_m: the head reaches the centre with no contact, so there is no result2",
-                )),
-            }
-        }
-        "result4" => {
-            let setup = config.turnaround()?;
-            let t = &config.turn;
-            let table = turn_table(&setup, t.from_s, t.to_s, t.step_s)?;
-            dragon_io::xlsx::state_table_workbook(&table, &setup.dragon).map_err(failed)
-        }
+        "result1" => Ok(CoilQuestion.solve(config, &Quiet)?.workbook()?),
+        "result2" => match Collide.solve(config, &Quiet)?.workbook() {
+            Some(bytes) => Ok(bytes?),
+            None => Err(ApiError::input(
+                "coil.pitch_m: the head reaches the centre with no contact, so there is no result2",
+            )),
+        },
+        "result4" => Ok(TurnQuestion::default().solve(config, &Quiet)?.workbook()?),
         other => Err(ApiError::input(format!(
             "name: must be \"result1\", \"result2\" or \"result4\", got \"{other}\""
         ))),
     }
-}
-
-fn failed(e: impl std::fmt::Display) -> ApiError {
-    ApiError::failure(e.to_string())
 }
 
 /// The project's example routes (`routes/*.toml`), compiled in.
@@ -209,12 +125,24 @@ pub const EXAMPLE_ROUTES: [(&str, &str); 5] = [
     ("u-turn.toml", include_str!("../../../routes/u-turn.toml")),
 ];
 
+/// One example route: its file name, its title and its text.
+#[derive(Serialize)]
+struct Example {
+    file: &'static str,
+    title: String,
+    toml: &'static str,
+}
+
 /// `POST /api/examples`: the example routes, each with its file name, its title (the `name`
 /// of its `[route]`) and its text.
-pub fn examples() -> Value {
-    let list: Vec<Value> = EXAMPLE_ROUTES
+pub fn examples() -> Result<Value, ApiError> {
+    #[derive(Serialize)]
+    struct Examples {
+        examples: Vec<Example>,
+    }
+    let examples = EXAMPLE_ROUTES
         .iter()
-        .map(|(file, text)| {
+        .map(|&(file, text)| {
             let title = toml::from_str::<toml::Table>(text)
                 .ok()
                 .and_then(|t| {
@@ -224,10 +152,14 @@ pub fn examples() -> Value {
                         .map(str::to_string)
                 })
                 .unwrap_or_else(|| file.to_string());
-            json!({ "file": file, "title": title, "toml": text })
+            Example {
+                file,
+                title,
+                toml: text,
+            }
         })
         .collect();
-    json!({ "examples": list })
+    serde_json::to_value(Examples { examples }).map_err(|e| ApiError::failure(e.to_string()))
 }
 
 #[cfg(test)]

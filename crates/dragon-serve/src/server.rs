@@ -101,7 +101,7 @@ impl Server {
             address: bound,
             host: HostPolicy::new(bound, &name),
             limits,
-            initial: serde_json::json!({}),
+            initial: serde_json::Value::Object(serde_json::Map::new()),
             workers: workers.max(1),
             computed: Arc::new(AtomicUsize::new(0)),
         })

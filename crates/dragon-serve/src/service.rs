@@ -222,13 +222,25 @@ async fn post(
     }
 }
 
-fn busy(endpoint: Endpoint, gate: &Gate) -> ApiError {
-    ApiError::unavailable(format!(
-        "/api/{}: the server is busy with {} answers; try again shortly",
-        endpoint.name(),
-        gate.queue()
-    ))
+/// A class full: every slot computing and every place in its queue taken. Its answers take
+/// milliseconds (fast) to seconds (slow), so the request is worth sending again after
+/// [`RETRY_FAST_S`] or [`RETRY_SLOW_S`].
+fn busy(endpoint: Endpoint, gate: &Gate, retry_after_s: u32) -> ApiError {
+    ApiError::busy(
+        format!(
+            "/api/{}: the server is busy with {} answers; try again in {retry_after_s} s",
+            endpoint.name(),
+            gate.queue()
+        ),
+        retry_after_s,
+    )
 }
+
+/// `Retry-After` of a busy answer of the fast class (formations, the page's helpers).
+pub const RETRY_FAST_S: u32 = 1;
+
+/// `Retry-After` of a busy answer of the slow class (the questions, first contact).
+pub const RETRY_SLOW_S: u32 = 5;
 
 fn failed(endpoint: Endpoint, e: tokio::task::JoinError) -> ApiError {
     ApiError::failure(format!("/api/{}: the answer failed: {e}", endpoint.name()))
@@ -240,7 +252,10 @@ async fn fast(
     endpoint: Endpoint,
     request: serde_json::Value,
 ) -> Result<Reply, ApiError> {
-    let admitted = s.fast.admit().ok_or_else(|| busy(endpoint, &s.fast))?;
+    let admitted = s
+        .fast
+        .admit()
+        .ok_or_else(|| busy(endpoint, &s.fast, RETRY_FAST_S))?;
     let computing = s.fast.start(&admitted).await;
     let shared = Arc::clone(s);
     tokio::task::spawn_blocking(move || {
@@ -276,7 +291,10 @@ async fn slow(
             }
         }
     };
-    let admitted = s.slow.admit().ok_or_else(|| busy(endpoint, &s.slow))?;
+    let admitted = s
+        .slow
+        .admit()
+        .ok_or_else(|| busy(endpoint, &s.slow, RETRY_SLOW_S))?;
     let computing = tokio::select! {
         c = s.slow.start(&admitted) => c,
         () = until(deadline) => return Err(late()),
@@ -308,6 +326,7 @@ async fn slow(
 
 /// The HTTP response of a reply or an error, with the headers every reply carries.
 pub fn respond(reply: Result<Reply, ApiError>, head: bool) -> Response {
+    let retry_after_s = reply.as_ref().err().and_then(|e| e.retry_after_s);
     let reply = reply.unwrap_or_else(|e| Reply {
         status: e.status,
         content_type: "application/json",
@@ -327,5 +346,8 @@ pub fn respond(reply: Result<Reply, ApiError>, head: bool) -> Response {
         header::X_CONTENT_TYPE_OPTIONS,
         HeaderValue::from_static("nosniff"),
     );
+    if let Some(seconds) = retry_after_s {
+        headers.insert(header::RETRY_AFTER, HeaderValue::from(seconds));
+    }
     response
 }

@@ -362,11 +362,126 @@ fn a_full_slow_class_refuses_more_questions_while_formations_are_answered() {
     assert_eq!(r.status, 503);
     assert_eq!(
         r.json()["error"],
-        json!("/api/collide: the server is busy with 0 answers; try again shortly")
+        json!("/api/collide: the server is busy with 0 answers; try again in 5 s")
     );
     let r = Client::new(a)
         .post_json("/api/formation", &json!({ "times_s": [3.0] }))
         .unwrap();
     assert_eq!(r.status, 200);
     assert_eq!(long.join().unwrap(), 503);
+}
+
+/// `n` clients, each on a connection of its own, sending `body` to `path` at the same moment;
+/// every answer's status and `Retry-After`, and the error of each refused one.
+fn crowd(
+    address: std::net::SocketAddr,
+    n: usize,
+    path: &'static str,
+    body: &serde_json::Value,
+) -> Vec<(u16, Option<String>, String)> {
+    let barrier = std::sync::Arc::new(std::sync::Barrier::new(n));
+    let threads: Vec<_> = (0..n)
+        .map(|_| {
+            let (barrier, body) = (barrier.clone(), body.clone());
+            std::thread::spawn(move || {
+                let mut client = Client::new(address).with_timeout(Duration::from_secs(120));
+                barrier.wait();
+                let r = client.post_json(path, &body).unwrap();
+                let error = if r.status == 200 {
+                    String::new()
+                } else {
+                    r.json()["error"].as_str().unwrap_or_default().to_string()
+                };
+                (r.status, r.header("retry-after").map(str::to_string), error)
+            })
+        })
+        .collect();
+    threads.into_iter().map(|t| t.join().unwrap()).collect()
+}
+
+#[test]
+fn the_load_a_class_holds_is_never_shed_and_past_it_busy_says_when_to_retry() {
+    raise_open_files();
+    // 16 formations computing and 256 waiting: a crowd of that many is always answered,
+    // however slowly its first answers come.
+    let limits = Limits::default();
+    let held = limits.fast_at_once + limits.fast_queue;
+    assert_eq!(held, 272, "docs/cli.md gives this number");
+    let running = serve(limits);
+    let body = json!({ "config": { "dragon": { "benches": 500 } }, "times_s": [10.0, 20.0, 30.0] });
+    let started = Instant::now();
+    let answers = crowd(running.local_addr(), held, "/api/formation", &body);
+    let refused: Vec<_> = answers.iter().filter(|(s, ..)| *s != 200).collect();
+    assert!(
+        refused.is_empty(),
+        "{} refused: {:?}",
+        refused.len(),
+        refused[0]
+    );
+    println!(
+        "{held} formations of 501 handles at once: every one answered in {:?}",
+        started.elapsed()
+    );
+
+    // A class full: one computing, two waiting, and a crowd of long formations. The ones past
+    // the three are refused at once with 503, and told when to ask again.
+    let tight = serve(Limits {
+        fast_at_once: 1,
+        fast_queue: 2,
+        ..Limits::default()
+    });
+    let times: Vec<f64> = (0..200).map(f64::from).collect();
+    let long = json!({ "config": { "dragon": { "benches": 2000 } }, "times_s": times });
+    let answers = crowd(tight.local_addr(), 24, "/api/formation", &long);
+    let busy: Vec<_> = answers.iter().filter(|(s, ..)| *s == 503).collect();
+    assert!(
+        !busy.is_empty(),
+        "24 long formations at once fit in 3 places"
+    );
+    assert!(answers.iter().all(|(s, ..)| *s == 200 || *s == 503));
+    for (_, retry, error) in &busy {
+        assert_eq!(retry.as_deref(), Some("1"), "{error}");
+        assert!(
+            error.starts_with("/api/formation: the server is busy")
+                && error.ends_with("try again in 1 s"),
+            "{error}"
+        );
+    }
+    // An answer that is not a busy one carries no Retry-After.
+    assert!(
+        answers
+            .iter()
+            .filter(|(s, ..)| *s == 200)
+            .all(|(_, r, _)| r.is_none())
+    );
+    let r = Client::new(tight.local_addr())
+        .post_json("/api/formation", &json!({ "times_s": "soon" }))
+        .unwrap();
+    assert_eq!(r.status, 400);
+    assert_eq!(r.header("retry-after"), None);
+}
+
+/// How many of 2,000 formations sent at once are shed: it depends on how fast the first
+/// answers come (anything past 272 in the server at once is refused), so it is measured,
+/// not asserted. `cargo test -p dragon-serve --test hardening -- --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement for docs/cli.md; run by hand"]
+fn measure_how_many_of_two_thousand_formations_at_once_are_shed() {
+    let files = raise_open_files();
+    let n = 2000usize.min((files.saturating_sub(400) / 2) as usize);
+    let running = serve(Limits::default());
+    for run in 1..=3 {
+        let started = Instant::now();
+        let answers = crowd(
+            running.local_addr(),
+            n,
+            "/api/formation",
+            &json!({ "times_s": [10.0] }),
+        );
+        let busy = answers.iter().filter(|(s, ..)| *s == 503).count();
+        println!(
+            "run {run}: {n} formations at once, {busy} answered 503 busy, the rest 200, in {:?}",
+            started.elapsed()
+        );
+    }
 }

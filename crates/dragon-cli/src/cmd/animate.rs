@@ -1,10 +1,13 @@
 //! `dragon animate`: the whole performance (coil in, turn, coil out) as an animated GIF and
-//! as one self-contained HTML page.
+//! as one self-contained HTML page. Benches are drawn in contact exactly in the contact
+//! windows of the performance (the answer of `dragon perform`), so the GIF shows the contacts
+//! the performance reports.
 
 use std::path::PathBuf;
 
 use clap::Args;
-use dragon_core::collide::{Collider, PairFilter};
+use dragon_answers::PerformQuestion;
+use dragon_answers::perform::contacts_at;
 use dragon_core::{Formation, time_grid};
 use dragon_plot::animate::{Animation, GifOptions, HtmlOptions};
 use dragon_plot::{Lang, write_gif, write_html};
@@ -74,13 +77,15 @@ pub fn compute(args: &AnimateArgs, ctx: &Context) -> Result<Vec<PathBuf>, Proble
         Some(p) => p.motion(),
         None => crate::cmd::turn::setup(ctx)?.motion()?,
     };
-    let mut collider = Collider::new();
-    let contacts = |f: &Formation| match collider.closest_pair(&motion.dragon, f, PairFilter::All) {
-        Some(p) if p.separation.distance_m <= 0.0 => vec![p.benches],
-        _ => Vec::new(),
-    };
-    let mut perf = Animation::sample(&motion, &times, contacts)
+    // A frame's contacts are the performance's: the pairs of the contact windows that
+    // `dragon perform` reports around the frame's time, none outside them.
+    let performed = crate::common::ask(&PerformQuestion, config)?;
+    let mut perf = Animation::sample(&motion, &times, |_: &Formation| Vec::new())
         .map_err(|e| input("turn.from_s", e.to_string()))?;
+    perf.contacts = times
+        .iter()
+        .map(|&t| contacts_at(&performed.report.windows, t))
+        .collect();
     if route.is_none() {
         perf.circle_radius_m = Some(t.radius_m);
         perf.title = (

@@ -23,13 +23,10 @@ pub struct CoilArgs {
 
 /// Solve question 1 and write its files; the answer and the files written.
 pub fn compute(args: &CoilArgs, ctx: &Context) -> Result<(CoilAnswer, Vec<PathBuf>), Problem> {
+    // The question refuses a table whose workbook would not fit in memory.
     let answer = crate::common::ask(&CoilQuestion, &ctx.config)?;
-    // The workbook takes far more memory than the table itself: checked once the table is
-    // known to exist, before the workbook is built.
-    ctx.config.check_coil_table_memory()?;
     let (table, dragon) = (&answer.table, answer.dragon());
-    let bytes = dragon_io::xlsx::state_table_workbook(table, dragon)
-        .map_err(|e| Problem::failure(e.to_string()))?;
+    let bytes = answer.workbook()?;
     let mut files = vec![ctx.out_path("result1.xlsx")];
     ctx.write(&files[0], &bytes)?;
     if args.csv {

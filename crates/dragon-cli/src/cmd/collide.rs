@@ -27,7 +27,6 @@ pub struct CollideArgs {
 /// Compute question 2 and write its files.
 pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<(Collision, Vec<PathBuf>), Problem> {
     let setup = ctx.config.coil_in()?;
-    let dragon = setup.dragon;
     if let Some(path) = &args.trace {
         crate::common::check_output_file("--trace", path)?;
     }
@@ -58,16 +57,15 @@ pub fn compute(args: &CollideArgs, ctx: &Context) -> Result<(Collision, Vec<Path
     let answer = crate::common::ask(&Collide, &ctx.config)?;
     let outcome = &answer.outcome;
     let mut files = Vec::new();
-    if let Some(row) = &answer.at_contact {
-        let bytes = dragon_io::xlsx::snapshot_workbook(&dragon, &row.positions, &row.speeds_m_s)
-            .map_err(|e| Problem::failure(e.to_string()))?;
+    if let Some(bytes) = answer.workbook() {
+        let bytes = bytes?;
         let path = ctx.out_path("result2.xlsx");
         ctx.write(&path, &bytes)?;
         files.push(path);
     }
     let end_s = match outcome {
         Outcome::Contact(t) => t.contact.time_s,
-        Outcome::ReachesCentre { time_s } => *time_s,
+        Outcome::ReachesCentre { time_s, .. } => *time_s,
     };
     if let Some(path) = &args.trace {
         let times = time_grid(0.0, end_s, args.trace_step);

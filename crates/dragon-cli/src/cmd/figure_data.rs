@@ -31,7 +31,7 @@ pub fn contact_data(ctx: &Context, outcome: Outcome) -> Result<ContactData, Prob
             let points = data::contact_trace(&ctx.config, t_end_s)?;
             Ok(Some((t, SeparationTrace::from_points(&points, t_end_s))))
         }
-        Outcome::ReachesCentre { time_s } => {
+        Outcome::ReachesCentre { time_s, .. } => {
             crate::common::emit_err(&format!(
                 "dragon: no contact before the head reaches the centre at {time_s:.3} s: \
                  no contact figures"

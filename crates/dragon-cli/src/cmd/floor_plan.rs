@@ -122,6 +122,9 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), Problem> {
 /// With `--strict`, a plan with contacts or a jump fails (exit code 1) once it is written.
 fn strict(args: &FloorPlanArgs, answer: &FloorPlanAnswer) -> Result<(), Problem> {
     if args.strict && answer.plan.has_hazards() {
+        // The plan is whole and wanted: the failure is the route's, not the writing's, so
+        // the files are kept rather than removed as a failed run's are.
+        dragon_io::atomic::keep_finished();
         return Err(Problem::failure(format!(
             "--strict: {} on this route",
             answer.hazard_count()

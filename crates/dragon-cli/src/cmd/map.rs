@@ -78,7 +78,9 @@ fn parse_shard(text: &str) -> Result<(usize, usize), Problem> {
     Ok((k, n))
 }
 
-fn read_map(path: &std::path::Path) -> Result<MapFile, Problem> {
+/// Read a map file given by `flag` (`--merge`, `--resume`).
+fn read_map(flag: &str, path: &std::path::Path) -> Result<MapFile, Problem> {
+    crate::common::check_input_file(flag, path)?;
     Ok(map_file::read_map(path)?)
 }
 
@@ -131,6 +133,32 @@ fn progress(len: usize) -> ProgressBar {
         bar.set_style(style);
     }
     bar
+}
+
+/// Before a map that will take more than a few seconds starts, say on stderr about how long,
+/// from the solvers' work estimates on the threads there are, each point at most its
+/// `--point-timeout`.
+fn say_how_long(spec: &MapSpec, base: &Config, todo: &[usize], budget: Option<Duration>) {
+    let cap_s = budget.map(|b| b.as_secs_f64());
+    let threads = rayon::current_num_threads().max(1);
+    let wall_s = spec.cpu_estimate_s(base, todo, cap_s) / threads as f64;
+    if wall_s < 5.0 {
+        return;
+    }
+    let took = match wall_s {
+        s if s < 90.0 => format!("{s:.0} s"),
+        s if s < 5400.0 => format!("{:.0} min", s / 60.0),
+        s => format!("{:.1} h", s / 3600.0),
+    };
+    let hint = match cap_s {
+        Some(s) => format!("each point given up on after {} s", short(s)),
+        None => "--point-timeout S gives up on a point after S seconds".to_string(),
+    };
+    crate::common::emit_err(&format!(
+        "dragon map: {} points, about {took} on {threads} thread{} by the solvers' work estimates (a guide to within a few times); {hint}",
+        todo.len(),
+        if threads == 1 { "" } else { "s" }
+    ));
 }
 
 /// Evaluate one point; a panic in a solver is a failed point, not a crash.
@@ -219,34 +247,20 @@ struct Report {
     figure: Option<Value>,
 }
 
-fn axis_json(a: &Axis) -> Value {
-    json!({ "key": a.key, "from": a.from, "to": a.to, "step": a.step, "values": a.values })
-}
-
 fn report_json(r: &Report) -> Value {
-    let points: Vec<Value> = r
-        .rows
-        .iter()
-        .map(|p| {
-            json!({ "x": p.x, "y": p.y, "value": p.outcome.value,
-                    "status": p.outcome.status.name(), "reason": p.outcome.reason })
-        })
-        .collect();
-    json!({
-        "answer": r.spec.answer.name(),
-        "x": axis_json(&r.spec.x),
-        "y": r.spec.y.as_ref().map(axis_json),
-        "points": points,
-        "counts": map_file::counts(&r.rows),
-        "computed": r.computed,
-        "resumed": r.resumed,
-        "elapsed_s": r.elapsed_s,
-        "points_per_s": r.computed as f64 / r.elapsed_s.max(1e-9),
-        "threads": rayon::current_num_threads(),
-        "shard": r.shard.map(|(k, n)| json!([k, n])),
-        "files": r.files,
-        "figure": r.figure,
-    })
+    let report = map_file::MapReport {
+        spec: &r.spec,
+        rows: &r.rows,
+        computed: r.computed,
+        resumed: r.resumed,
+        elapsed_s: r.elapsed_s,
+        threads: rayon::current_num_threads(),
+        shard: r.shard,
+        files: &r.files,
+        figure: r.figure.as_ref(),
+    };
+    // Numbers, strings and lists: the document always has a JSON form.
+    serde_json::to_value(report).unwrap_or(Value::Null)
 }
 
 fn report_text(r: &Report) -> String {
@@ -390,7 +404,7 @@ fn merge(files: &[PathBuf], ctx: &Context) -> Result<(), Problem> {
     let mut prior_cpu_s = 0.0;
     let mut by_index: BTreeMap<usize, MapRow> = BTreeMap::new();
     for f in files {
-        let file = read_map(f)?;
+        let file = read_map("--merge", f)?;
         if let Some(first) = spec.as_ref().filter(|first| **first != file.spec) {
             return Err(Problem::bad_input(
                 "--merge",
@@ -504,7 +518,7 @@ pub fn run(args: &MapArgs, flags: &EverySet) -> Result<(), Problem> {
     let mut done: BTreeMap<usize, MapRow> = BTreeMap::new();
     let mut prior_cpu_s = 0.0;
     if let Some(path) = &args.resume {
-        let file = read_map(path)?;
+        let file = read_map("--resume", path)?;
         if file.spec != spec {
             return Err(Problem::bad_input(
                 "--resume",
@@ -529,6 +543,7 @@ pub fn run(args: &MapArgs, flags: &EverySet) -> Result<(), Problem> {
     let todo: Vec<usize> = (0..spec.len())
         .filter(|i| mine(i) && !done.contains_key(i))
         .collect();
+    say_how_long(&spec, &ctx.config, &todo, budget);
     // An interrupt stops the map after the points in flight; what is done is written.
     let stop = crate::common::stop_gracefully();
     let bar = progress(todo.len());

@@ -3,9 +3,8 @@
 //! the largest handle speed ratio and the head speed it allows, and the footprint.
 
 use clap::Args;
-use dragon_answers::perform::perform_problem;
+use dragon_answers::state_tables::{route_state_table, route_table_times};
 use dragon_answers::{PerformAnswer, PerformQuestion};
-use dragon_core::{StateTable, time_grid};
 
 use crate::common::{Context, Problem};
 
@@ -27,27 +26,16 @@ pub fn analyse(ctx: &Context) -> Result<PerformAnswer, Problem> {
 
 /// Run `dragon perform`.
 pub fn run(args: &PerformArgs, ctx: Context) -> Result<(), Problem> {
-    let p = ctx.config.performance()?;
-    let step = ctx.config.route_config().step_s;
     // Refuse a table that cannot be written before any long work.
     let table_times = if args.table || args.csv {
-        let (from, to) = p.span_s().map_err(perform_problem)?;
-        dragon_io::config::table_columns(
-            "route.step_s",
-            from,
-            to,
-            step,
-            p.dragon.handles() as f64,
-        )?;
-        Some(time_grid(from, to, step))
+        Some(route_table_times(&ctx.config)?)
     } else {
         None
     };
     let answer = analyse(&ctx)?;
     let mut files = Vec::new();
-    if let Some(times) = table_times {
-        let table = StateTable::compute(&p.motion(), &times)
-            .map_err(|e| Problem::bad_input("route", format!("{e}")))?;
+    if let Some((p, times)) = table_times {
+        let table = route_state_table(&p, &times)?;
         if args.table {
             let bytes = dragon_io::xlsx::state_table_workbook(&table, &p.dragon)
                 .map_err(|e| Problem::failure(e.to_string()))?;

@@ -5,10 +5,9 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::Args;
-use dragon_core::ContactOptions;
-use dragon_core::solve::max_speed::max_head_speed;
-use dragon_core::solve::terminate::termination;
-use dragon_core::solve::turnaround::{ShortestOptions, ShortestTurn, shortest_turn};
+use dragon_answers::turn::shortest_turn_of;
+use dragon_answers::{Collide, MaxSpeedQuestion, Question, Quiet, TurnChoice};
+use dragon_core::solve::turnaround::ShortestTurn;
 use dragon_core::{StateTable, coil_table, time_grid};
 use dragon_plot::figures::turn::TurnShape;
 use dragon_plot::{
@@ -185,11 +184,11 @@ pub fn motion_figures(args: &PlotArgs, ctx: &Context) -> Result<Drawn, Problem> 
     draw(&figures, args, ctx, skipped)
 }
 
-/// Question 2's data for its figures, found from the configuration.
+/// Question 2's data for its figures, from its answer.
 pub fn contact_of(ctx: &Context) -> Result<ContactData, Problem> {
-    termination(&ctx.config.coil_in()?, &ContactOptions::default())
-        .map_err(Problem::from)
-        .and_then(|o| contact_data(ctx, o))
+    Collide
+        .solve(&ctx.config, &Quiet)
+        .and_then(|answer| contact_data(ctx, answer.outcome))
 }
 
 /// Question 3's scan for its figure, around the minimum pitch found from the configuration.
@@ -197,23 +196,25 @@ pub fn scan_of(ctx: &Context) -> Result<PitchScan, Problem> {
     crate::cmd::min_pitch::solve(ctx).and_then(|found| pitch_scan(ctx, found.result.pitch_m))
 }
 
-/// Question 4's shortest passable turn for the turn figure, found from the configuration; the
+/// Question 4's shortest passable turn for the turn figure, from the answers layer; the
 /// figure is still drawn without it, with a line on stderr saying why.
 pub fn shortest_of(ctx: &Context) -> Option<ShortestTurn> {
-    crate::cmd::turn::setup(ctx)
-        .and_then(|setup| shortest_turn(&setup, &ShortestOptions::default()).map_err(Problem::from))
+    shortest_turn_of(&ctx.config)
         .map_err(|e| {
             crate::common::emit_err(&format!("dragon: no shortest turn in the turn figure: {e}"))
         })
         .ok()
 }
 
-/// Question 5's data for its figure, found from the configuration.
+/// Question 5's data for its figure, from its answer on the configured turn.
 pub fn ratio_of(ctx: &Context) -> Result<RatioData, Problem> {
-    let setup = crate::cmd::turn::setup(ctx)?;
-    max_head_speed(&setup, ctx.config.turn.max_handle_speed_m_s)
-        .map_err(Problem::from)
-        .and_then(|f| ratio_data(ctx, f))
+    let question = MaxSpeedQuestion {
+        turn: TurnChoice::Configured,
+        ratio_table: false,
+    };
+    question
+        .solve(&ctx.config, &Quiet)
+        .and_then(|answer| ratio_data(ctx, answer.answer))
 }
 
 /// Question 2's figures: the first contact, and the separation up to it.

@@ -40,6 +40,7 @@ pub fn run(args: &ServeArgs, _ctx: Context, sources: &Sources) -> Result<(), Pro
             server.local_addr()
         );
     }
+    crate::common::tell_what_the_route_gave();
     let url = server.url();
     println!("dragon serve: the explorer is at {url} (Ctrl-C stops it)");
     if args.open {

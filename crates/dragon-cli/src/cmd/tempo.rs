@@ -134,5 +134,8 @@ pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
         .map_err(|e| Problem::failure(e.to_string()))?;
     files.push(written.svg);
     files.push(written.png);
+    if let Some(line) = answer.hazard_line() {
+        crate::common::emit_err(&format!("dragon: warning: {line}"));
+    }
     crate::common::tell(&ctx, &answer, &files)
 }

@@ -41,8 +41,7 @@ pub fn compute(
         shortest: args.shortest,
     };
     let answer = crate::common::ask(&question, &ctx.config)?;
-    let bytes = dragon_io::xlsx::state_table_workbook(&answer.table, &answer.setup.dragon)
-        .map_err(|e| Problem::failure(e.to_string()))?;
+    let bytes = answer.workbook()?;
     let path = ctx.out_path("result4.xlsx");
     ctx.write(&path, &bytes)?;
     if let Some(j) = &answer.jump {

@@ -2,7 +2,8 @@
 //! ([`BenchMotion`]) bounds the speed of every point of its outline; from two of them come the
 //! bound on how fast their distance can shrink ([`closing_rate_bound`]), one bound per
 //! separating axis, and, for the pairs the broad phase leaves out, point-speed bounds in one
-//! common rigid frame. The walk's steps are safe because no gap can fall faster than these.
+//! common rigid frame. These are rates at one moment: the walk proposes its steps from them,
+//! and the `certify` module proves each step safe over its whole length before it is taken.
 //!
 //! # The bound
 //!
@@ -120,46 +121,6 @@ pub(super) fn axis_rate_bounds(a: &BenchMotion, ra: &Rect, b: &BenchMotion, rb: 
     ]
 }
 
-/// Which bound a pair's budget rests on.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(super) enum RateBound {
-    /// The gap of one separating axis, numbered as in [`axis_rate_bounds`].
-    Axis(u8),
-    /// The separating-axis gap as a whole, with [`closing_rate_bound`].
-    Distance,
-}
-
-/// The rate bound `bound` of the pair of benches with motions `a`, `b` and outlines `ra`, `rb`:
-/// one entry of [`axis_rate_bounds`] without the other three, or [`closing_rate_bound`].
-#[inline]
-pub(super) fn rate_bound(
-    a: &BenchMotion,
-    ra: &Rect,
-    b: &BenchMotion,
-    rb: &Rect,
-    bound: RateBound,
-) -> f64 {
-    let axis = match bound {
-        RateBound::Distance => return closing_rate_bound(a, b),
-        RateBound::Axis(axis) => axis,
-    };
-    let dc = b.centre - a.centre;
-    let du = b.velocity - a.velocity;
-    let dw = (b.omega_rad_s - a.omega_rad_s).abs();
-    match axis {
-        0 | 1 => {
-            let va = du - a.omega_rad_s * dc.perp();
-            let n = if axis == 0 { ra.axis } else { ra.axis.perp() };
-            va.dot(n).abs() + dw * b.reach_m
-        }
-        _ => {
-            let vb = du - b.omega_rad_s * dc.perp();
-            let n = if axis == 2 { rb.axis } else { rb.axis.perp() };
-            vb.dot(n).abs() + dw * a.reach_m
-        }
-    }
-}
-
 /// Point-speed bounds of every bench in one common rigid frame, fitted by least squares to the
 /// benches' motion, and the sum of the two largest.
 ///
@@ -271,28 +232,6 @@ mod tests {
             let s1 = signed_distance_m(&n.ra_later, &n.rb_later);
             assert!((s1 - s0).abs() / h <= closing_rate_bound(&n.ma, &n.mb) * 1.001 + 1e-9);
         }
-    }
-
-    #[test]
-    fn single_axis_rate_bound_matches_the_four() {
-        let m = CoilIn::CONTEST.motion();
-        let f = m.formation_at(250.0).unwrap();
-        let d = &m.dragon;
-        let bench = |b: usize| {
-            let r = f.outline(d, b);
-            (
-                BenchMotion::of(&f.handles()[b], &f.handles()[b + 1], &r, 1.0),
-                r,
-            )
-        };
-        let ((ma, ra), (mb, rb)) = (bench(3), bench(40));
-        let all = axis_rate_bounds(&ma, &ra, &mb, &rb);
-        for k in 0..4u8 {
-            let one = rate_bound(&ma, &ra, &mb, &rb, RateBound::Axis(k));
-            assert_close(one, all[k as usize], 1e-15);
-        }
-        let distance = rate_bound(&ma, &ra, &mb, &rb, RateBound::Distance);
-        assert_eq!(distance, closing_rate_bound(&ma, &mb));
     }
 
     #[test]

@@ -5,7 +5,9 @@
 //! The search is split by idea:
 //!
 //! - `bounds`: how fast a bench's points, a pair's distance and each of its separating-axis
-//!   gaps can change (the bound the safety rests on, derived in that module's doc);
+//!   gaps change at one moment: the rates the walk proposes its steps from;
+//! - `certify`: the proof that a step is safe, from the formations at its two ends (the
+//!   argument the search rests on, derived in that module's doc);
 //! - `snapshot`: one moment of the walk, with the benches placed, the near pairs and their
 //!   budgets;
 //! - `walk`: the conservative-advancement walk, its focused stretches and skipped pairs;
@@ -13,41 +15,35 @@
 //!
 //! # The step and why it is safe
 //!
-//! At time t each near pair has a separating-axis gap g_AB above the level L that counts as
-//! contact (L = 0 for touching). The SAT gap is a lower bound of the Euclidean distance, and
-//! equals the signed distance at and below zero, so the pair cannot reach L before
-//! t + (g_AB − L)/ρ_AB. The step is the smallest of these times over the near pairs, the far
-//! horizon H for the rest, and a cap.
+//! At time t each near pair has a separating-axis gap g above the level L that counts as
+//! contact (L = 0 for touching), and a rate ρ at which that gap is falling at t
+//! ([`closing_rate_bound`], or the bound of the one separating axis whose gap gives the
+//! longest budget). The walk *proposes* the step min (g − L)/(κρ) over the near pairs, with the
+//! far horizon for the others and a cap. Rates at one moment say nothing certain about the
+//! rest of the step (the head may enter a circle in the middle of it), so a proposal is only a
+//! guess. The step is taken only once the formation at its end has been placed and the
+//! certificate holds: every handle's route station moves forwards between the two ends (the
+//! route bends gently enough under every bench for that), which bounds how far every bench can
+//! move and turn anywhere inside the step, and with it every pair's separating-axis gaps from
+//! below. A step the certificate refuses is halved and tried again. So no window, however
+//! short, can be stepped over, on any route, and nothing rests on rates at the step's ends.
 //!
-//! Here ρ_AB is the pair's closing-rate bound ([`closing_rate_bound`], or the bound of the one
-//! separating axis whose gap gives the longest budget), and H the horizon within which no
-//! pair the broad phase left out can reach the level; both are derived in `bounds`.
-//!
-//! The rates are those at the step's start, so they are inflated by a safety factor κ
-//! ([`ContactOptions::safety`], 1.1) and checked again at the step's end: if any near pair's
-//! rate has grown past the rate that would close its gap within the step, or any bench's
-//! speed bound past what its growth covers, the step is halved and retried. The cap
-//! ([`ContactOptions::max_step_s`]) keeps steps short against the rates' change, so checking
-//! both ends of a step suffices in practice. A contact window can therefore never be jumped
-//! over, however short it is: unlike a fixed-step scan, the walk slows down wherever any
-//! pair comes close.
+//! A focused stretch places only the first few benches for a while: each of its steps is
+//! certified for the pairs among them, and the stretch as a whole, from its first formation to
+//! its last, for every other pair; if that fails it is undone and tried half as long.
 //!
 //! # On any route
 //!
-//! Nothing above depends on the route's shape, only on two facts about the motion: every
-//! bench is rigid (so its outline moves by the velocity field u + ω (x − c)⊥ of its two
-//! handles), and the handle positions and velocities are continuous in time (so the rates
-//! at a step's ends bound them within it, with the safety factor and the cap). Both hold on
-//! spirals, arcs and lines alike. At a join of two segments the route is continuous in
-//! position and tangent (the route description builds it so), and a handle's speed ratio
-//! follows from its tangent and its neighbour's by the rigid-bench identity, so positions and
-//! velocities stay continuous as a handle crosses a join; only the curvature jumps, which
-//! changes the rates' derivative, not the rates. What breaks continuity is a chain jump: a
-//! rear handle that leaps to another part of the route, or whose speed is unbounded, where a
-//! bench is too long for a tight curve ([`Jump`](crate::Jump)). Route analyses therefore find the
-//! first jump first and search contacts only up to it (`solve::perform`).
+//! The certificate needs only the route's largest curvature and total turning over each
+//! bench's stretch ([`Bend`](crate::Bend)), and the exact formations at the step's two ends.
+//! Where a bench spans a stretch tighter than half its spacing and turning by a right angle or
+//! more, it cannot show that the bench's handles move forwards, and the search stops with
+//! [`ContactError::Unfollowable`]; that happens only beside a chain jump
+//! ([`Jump`](crate::Jump)), a rear handle that leaps to another part of the route, which route
+//! analyses find first, searching contacts only up to it (`solve::perform`).
 
 mod bounds;
+mod certify;
 mod refine;
 mod snapshot;
 mod walk;
@@ -121,6 +117,15 @@ pub enum ContactError {
         /// Where the walk was.
         time_s: f64,
     },
+    /// From this time on a bench spans a stretch of route too tight (radius of curvature
+    /// below half its spacing, turning by a right angle or more) for the search to prove
+    /// that its handles keep moving forwards; this happens next to a chain jump.
+    Unfollowable {
+        /// Where the walk was.
+        time_s: f64,
+        /// The bench, 0-based.
+        bench: usize,
+    },
 }
 
 impl From<PlaceError> for ContactError {
@@ -145,6 +150,12 @@ impl std::fmt::Display for ContactError {
                     "the contact search was stopped at t = {time_s} s: {Cancelled}"
                 )
             }
+            Self::Unfollowable { time_s, bench } => write!(
+                f,
+                "from t = {time_s:.6} s bench {} spans a stretch of route tighter than half \
+                 its spacing, where the contact search cannot certify its motion",
+                bench + 1
+            ),
         }
     }
 }
@@ -419,8 +430,19 @@ mod tests {
             head_sigma_at_zero_m: 0.0,
             head_speed_m_s: 1.0,
         };
-        let found = first_contact(&m, -20.0, 60.0, &ContactOptions::default()).unwrap();
-        let times: Vec<f64> = (0..=8000).map(|k| -20.0 + k as f64 * 0.01).collect();
+        // On r = 2.5 m the second arc is tighter than half the head bench's spacing: the
+        // search certifies the motion up to where the head bench spans it, and says so.
+        let opts = ContactOptions::default();
+        let to = match first_contact(&m, -20.0, 60.0, &opts) {
+            Err(ContactError::Unfollowable { time_s, bench: 0 }) => time_s,
+            other => panic!("the head bench cannot be certified on the tight arc: {other:?}"),
+        };
+        assert!(to > 0.0, "the head enters the turn at t = 0");
+        let found = first_contact(&m, -20.0, to, &opts).unwrap();
+        let times: Vec<f64> = (0..)
+            .map(|k| -20.0 + k as f64 * 0.01)
+            .take_while(|&t| t <= to)
+            .collect();
         let trace = separation_trace(&m, &times, PairFilter::All).unwrap();
         match found {
             Some(c) => {

@@ -11,12 +11,13 @@
 use crate::chain::{Dragon, Formation, Handle, Motion, PlaceError};
 use crate::collide::{BroadPhase, Separation, cross_axis_gap_m, sat_axis_gaps_m, separation};
 use crate::geometry::Rect;
+use crate::route::Route;
+use glam::DVec2;
 
 use super::ContactOptions;
 use super::ContactSearch;
-use super::bounds::{
-    BenchMotion, RateBound, axis_rate_bounds, closing_rate_bound, common_frame_bounds, rate_bound,
-};
+use super::bounds::{BenchMotion, axis_rate_bounds, closing_rate_bound, common_frame_bounds};
+use super::certify::StepEnd;
 use super::walk::{Skip, Slot};
 
 /// A pair of benches close enough to limit the walk's step.
@@ -26,12 +27,11 @@ pub(super) struct NearPair {
     pub(super) j: u32,
     /// The separating-axis gap.
     pub(super) sat_m: f64,
-    /// The gap the budget rests on: that of the axis `bound` names, or `sat_m` for the
-    /// distance bound.
+    /// The gap the budget rests on: that of one separating axis, or `sat_m` for the distance
+    /// bound.
     pub(super) gap_m: f64,
     /// How fast `gap_m` can fall.
     pub(super) rate: f64,
-    pub(super) bound: RateBound,
 }
 
 /// Which benches a snapshot places and which pairs it looks at.
@@ -56,6 +56,10 @@ pub(super) struct Snapshot {
     pub(super) coverage: Coverage,
     pub(super) rects: Vec<Rect>,
     pub(super) motions: Vec<BenchMotion>,
+    /// Each placed handle's route station σ.
+    pub(super) stations_m: Vec<f64>,
+    /// Each placed handle's unit tangent.
+    pub(super) tangents: Vec<DVec2>,
     /// Point-speed bounds in the fitted common frame (see [`common_frame_bounds`]).
     pub(super) speed_bounds: Vec<f64>,
     pub(super) pairs: Vec<NearPair>,
@@ -84,23 +88,32 @@ impl Snapshot {
         self.coverage == Coverage::Full
     }
 
-    /// The rate bound `bound` of benches `i`, `j` at this moment.
-    #[inline]
-    pub(super) fn rate_bound(&self, i: usize, j: usize, bound: RateBound) -> f64 {
-        rate_bound(
-            &self.motions[i],
-            &self.rects[i],
-            &self.motions[j],
-            &self.rects[j],
-            bound,
-        )
+    /// This moment as the step certificate reads it, for the first `benches` benches.
+    pub(super) fn step_end(&self) -> StepEnd<'_> {
+        StepEnd {
+            stations_m: &self.stations_m,
+            tangents: &self.tangents,
+            rects: &self.rects,
+        }
     }
 
-    /// Step 2: the outline and rigid motion of each bench between consecutive `handles`
-    /// (at least one).
-    fn record_benches(&mut self, dragon: &Dragon, handles: &[Handle], head_speed_m_s: f64) {
+    /// Step 2: the route station and tangent of each of `handles`, and the outline and rigid
+    /// motion of each bench between consecutive ones (at least one).
+    fn record_benches(
+        &mut self,
+        route: &Route,
+        dragon: &Dragon,
+        handles: &[Handle],
+        head_speed_m_s: f64,
+    ) {
         self.rects.clear();
         self.motions.clear();
+        self.stations_m.clear();
+        self.tangents.clear();
+        for h in handles {
+            self.stations_m.push(route.sigma_m(h.at));
+            self.tangents.push(h.tangent);
+        }
         for bench in 0..handles.len() - 1 {
             let r = dragon.outline(bench, handles[bench].position, handles[bench + 1].position);
             self.rects.push(r);
@@ -248,7 +261,7 @@ impl<'a> Sieve<'a> {
         if sat_m > far_m {
             return;
         }
-        let (gap_m, rate, bound) = self.longest_budget(i, j, sat_m, &gaps);
+        let (gap_m, rate) = self.longest_budget(i, j, sat_m, &gaps);
         let level_m = self.level_m;
         let p = NearPair {
             i: i as u32,
@@ -256,7 +269,6 @@ impl<'a> Sieve<'a> {
             sat_m,
             gap_m,
             rate: rate.max(1e-12),
-            bound,
         };
         self.min_budget_s = self
             .min_budget_s
@@ -267,20 +279,14 @@ impl<'a> Sieve<'a> {
         self.pairs.push(p);
     }
 
-    /// The gap, rate and bound that give the pair `i`, `j` (with separating-axis gap `sat_m`
+    /// The gap and rate that give the pair `i`, `j` (with separating-axis gap `sat_m`
     /// and axis gaps `gaps`) its longest budget: the crude rate P_i + P_j when even that
     /// outlasts the longest step, else the best of the distance bound and the four axes.
     #[inline]
-    fn longest_budget(
-        &self,
-        i: usize,
-        j: usize,
-        sat_m: f64,
-        gaps: &[f64; 4],
-    ) -> (f64, f64, RateBound) {
+    fn longest_budget(&self, i: usize, j: usize, sat_m: f64, gaps: &[f64; 4]) -> (f64, f64) {
         let (level_m, horizon) = (self.level_m, self.horizon_s);
         let crude = self.speed_bounds[i] + self.speed_bounds[j];
-        let (mut gap_m, mut rate, mut bound) = (sat_m, crude, RateBound::Distance);
+        let (mut gap_m, mut rate) = (sat_m, crude);
         if sat_m - level_m < crude * horizon {
             // Could limit the step: take the bound that gives the longest budget.
             let (ma, mb) = (&self.motions[i], &self.motions[j]);
@@ -297,11 +303,11 @@ impl<'a> Sieve<'a> {
             };
             for k in 0..4 {
                 if (gaps[k] - level_m) * rate > (gap_m - level_m) * axes[k] {
-                    (gap_m, rate, bound) = (gaps[k], axes[k], RateBound::Axis(k as u8));
+                    (gap_m, rate) = (gaps[k], axes[k]);
                 }
             }
         }
-        (gap_m, rate, bound)
+        (gap_m, rate)
     }
 }
 
@@ -385,7 +391,12 @@ impl ContactSearch {
         let (snap, tracked, skips) = self.walk.slot(slot);
         snap.time_s = time_s;
         snap.coverage = coverage;
-        snap.record_benches(&motion.dragon, &handles[..=benches], motion.head_speed_m_s);
+        snap.record_benches(
+            &motion.route,
+            &motion.dragon,
+            &handles[..=benches],
+            motion.head_speed_m_s,
+        );
         snap.grow_bounds(level_m, opts, &mut self.sampler.scratch);
         snap.sift_pairs(tracked, skips, &mut self.sampler.broad, level_m, opts);
         Ok(())

@@ -18,9 +18,9 @@
 //! pair out of the walk over the span it searched ([`Skip`]). Steps land where a skipped pair
 //! rejoins, and a focused stretch ends there, so that it rejoins at a full snapshot.
 
-use crate::chain::{Motion, PlaceError};
+use crate::chain::Motion;
 
-use super::bounds::RateBound;
+use super::certify::{Certifier, Verdict};
 use super::snapshot::{Coverage, NearPair, Snapshot};
 use super::{ContactError, ContactOptions, ContactSearch};
 
@@ -79,6 +79,10 @@ pub(super) struct Walk {
     by_bench: Vec<f64>,
     skips: Vec<Skip>,
     steps: usize,
+    /// Certifies each step before it is taken.
+    certifier: Certifier,
+    /// The share of the proposed step tried first (see [`ContactSearch::step`]).
+    stride: f64,
 }
 
 impl Walk {
@@ -93,6 +97,8 @@ impl Walk {
             by_bench: Vec::new(),
             skips: Vec::new(),
             steps: 0,
+            certifier: Certifier::default(),
+            stride: 1.0,
         }
     }
 
@@ -173,13 +179,30 @@ impl Walk {
         dt.max(0.0)
     }
 
-    /// Whether the step from `now` to `next`, of length `dt`, was safe at the rates found at
-    /// its end: no pair's rate may exceed the one that would close its gap within `dt`.
-    fn rates_hold(&self, level_m: f64, dt: f64, opts: &ContactOptions) -> bool {
-        if self.focus.is_none() && !benches_hold(&self.now, &self.next, dt, opts) {
-            return false;
-        }
-        pairs_hold(&self.now.pairs, &self.next, level_m, dt, |_| true)
+    /// Whether the step from `now` to `next` is certified: no pair it covers can have reached
+    /// `level_m` inside it (see the `certify` module). A focused step covers the pairs among
+    /// its first benches; the rest are certified over the whole stretch when it ends.
+    fn certify_step(&mut self, motion: &Motion, level_m: f64, opts: &ContactOptions) -> Verdict {
+        let time_s = self.now.time_s;
+        let skips = &self.skips;
+        let skipped = move |i: usize, j: usize| {
+            skips
+                .iter()
+                .any(|k| time_s < k.until_s && (k.i as usize, k.j as usize) == (i, j))
+        };
+        let benches = match self.focus {
+            Some(f) => f.benches,
+            None => self.now.rects.len().min(self.next.rects.len()),
+        };
+        self.certifier.check(
+            motion,
+            self.now.step_end(),
+            self.next.step_end(),
+            benches,
+            level_m,
+            opts.pairs,
+            |i, j| !skipped(i, j),
+        )
     }
 
     /// From a full snapshot `now` whose smallest budget is `dt`: start a focused stretch if the
@@ -236,16 +259,39 @@ impl Walk {
     }
 
     /// At the end of a focused stretch (or at a contact inside it), with a full snapshot in
-    /// `check`: did the untracked pairs and the far pairs keep to their budgets?
-    fn focus_held(&self, f: &Focus, check: &Snapshot, opts: &ContactOptions) -> bool {
-        let dt = check.time_s - f.start_s;
-        if dt <= 0.0 {
+    /// the slot `check`: is the stretch certified for every pair it did not track, those
+    /// with a bench beyond its first ones?
+    fn focus_held(
+        &mut self,
+        motion: &Motion,
+        f: &Focus,
+        check: Slot,
+        opts: &ContactOptions,
+    ) -> bool {
+        let check = match check {
+            Slot::Now => &self.now,
+            Slot::Next => &self.next,
+        };
+        if check.time_s <= f.start_s {
             return true;
         }
-        benches_hold(&self.base, check, dt, opts)
-            && pairs_hold(&self.base.pairs, check, f.level_m, dt, |p| {
-                (p.j as usize) >= f.benches
-            })
+        let skips = &self.skips;
+        let start_s = f.start_s;
+        let verdict = self.certifier.check(
+            motion,
+            self.base.step_end(),
+            check.step_end(),
+            self.base.rects.len(),
+            f.level_m,
+            opts.pairs,
+            |i, j| {
+                j >= f.benches
+                    && !skips
+                        .iter()
+                        .any(|k| start_s < k.until_s && (k.i as usize, k.j as usize) == (i, j))
+            },
+        );
+        verdict == Verdict::Safe
     }
 
     /// Undo a focused stretch whose assumptions failed and forbid one as long again.
@@ -257,49 +303,22 @@ impl Walk {
 
     /// Make the step's end the walk's present; if it ends a focused stretch, keep the stretch
     /// or undo it.
-    fn land(&mut self, opts: &ContactOptions) {
+    fn land(&mut self, motion: &Motion, opts: &ContactOptions) {
         let landed_full = self.next.is_full();
         std::mem::swap(&mut self.now, &mut self.next);
         if let Some(f) = self.focus
             && landed_full
         {
-            if self.focus_held(&f, &self.now, opts) {
+            if self.focus_held(motion, &f, Slot::Now, opts) {
                 self.focus = None;
-                self.focus_limit_s = f64::INFINITY;
+                // Grow the stretches again gently: one too long is undone, at the cost of
+                // every step it took.
+                self.focus_limit_s = 2.0 * (f.end_s - f.start_s);
             } else {
                 self.abandon_focus(&f);
             }
         }
     }
-}
-
-/// Whether, `dt` after the full snapshot `from`, every pair its broad phase left out is still
-/// safe: bench k may cover at most κ·far·max(P_k, P_ref), the share of the growth that keeps
-/// each left-out pair's gap above the level (see the `bounds` module doc).
-fn benches_hold(from: &Snapshot, check: &Snapshot, dt: f64, opts: &ContactOptions) -> bool {
-    let reach = opts.safety * from.far_s;
-    from.speed_bounds
-        .iter()
-        .zip(&check.speed_bounds)
-        .all(|(&p, &q)| q * dt <= reach * p.max(from.p_ref))
-}
-
-/// Whether every pair of `pairs` accepted by `select`, with the gap it had `dt` earlier,
-/// still moves no faster than the rate that would close that gap within `dt`, at `check`.
-fn pairs_hold(
-    pairs: &[NearPair],
-    check: &Snapshot,
-    level_m: f64,
-    dt: f64,
-    select: impl Fn(&NearPair) -> bool,
-) -> bool {
-    let crude = &check.speed_bounds;
-    pairs.iter().filter(|p| select(p)).all(|p| {
-        let (i, j) = (p.i as usize, p.j as usize);
-        let allowed = (p.gap_m - level_m) / dt;
-        (p.bound == RateBound::Distance && crude[i] + crude[j] <= allowed)
-            || check.rate_bound(i, j, p.bound) <= allowed
-    })
 }
 
 impl ContactSearch {
@@ -313,8 +332,12 @@ impl ContactSearch {
         mut dt: f64,
         t1_s: f64,
         opts: &ContactOptions,
-    ) -> Result<f64, PlaceError> {
+    ) -> Result<f64, ContactError> {
         let t = self.walk.now.time_s;
+        // Proposals are cut to the share of them the certificate lately allowed, so that a
+        // refused step is rarely placed twice.
+        dt *= self.walk.stride;
+        let mut first = true;
         loop {
             let mut target = if t + dt >= t1_s { t1_s } else { t + dt };
             let coverage = match self.walk.focus {
@@ -327,10 +350,25 @@ impl ContactSearch {
             };
             self.snapshot(motion, target, level_m, opts, coverage, Slot::Next)?;
             let taken = target - t;
-            if self.walk.rates_hold(level_m, taken, opts) || taken <= 1e-15 * t.abs().max(1.0) {
-                return Ok(taken);
+            match self.walk.certify_step(motion, level_m, opts) {
+                Verdict::Safe => {
+                    if first {
+                        self.walk.stride = (1.25 * self.walk.stride).min(1.0);
+                    }
+                    return Ok(taken);
+                }
+                Verdict::Unfollowable { bench } => {
+                    return Err(ContactError::Unfollowable { time_s: t, bench });
+                }
+                Verdict::TooLong if taken <= 1e-15 * t.abs().max(1.0) => {
+                    return Err(ContactError::StepLimit { time_s: t });
+                }
+                Verdict::TooLong => {
+                    dt = 0.5 * taken;
+                    self.walk.stride = (0.5 * self.walk.stride).max(1e-6);
+                    first = false;
+                }
             }
-            dt = 0.5 * taken;
         }
     }
 
@@ -348,6 +386,7 @@ impl ContactSearch {
         self.walk.steps = 0;
         self.walk.focus = None;
         self.walk.focus_limit_s = f64::INFINITY;
+        self.walk.stride = 1.0;
         self.snapshot(motion, t0_s, level, opts, Coverage::Full, Slot::Now)?;
         loop {
             let t = self.walk.now.time_s;
@@ -365,7 +404,7 @@ impl ContactSearch {
                 if let Some(f) = self.walk.focus {
                     // Check the untracked pairs at this moment before trusting the contact.
                     self.snapshot(motion, t, f.level_m, opts, Coverage::Full, Slot::Next)?;
-                    if !self.walk.focus_held(&f, &self.walk.next, opts) {
+                    if !self.walk.focus_held(motion, &f, Slot::Next, opts) {
                         self.walk.abandon_focus(&f);
                         continue;
                     }
@@ -392,10 +431,10 @@ impl ContactSearch {
                 let stop = Stop::Crossed(p, t, t + dt);
                 if let Some(f) = self.walk.focus {
                     let held = if self.walk.next.is_full() {
-                        self.walk.focus_held(&f, &self.walk.next, opts)
+                        self.walk.focus_held(motion, &f, Slot::Next, opts)
                     } else {
                         self.snapshot(motion, t + dt, f.level_m, opts, Coverage::Full, Slot::Now)?;
-                        self.walk.focus_held(&f, &self.walk.now, opts)
+                        self.walk.focus_held(motion, &f, Slot::Now, opts)
                     };
                     if !held {
                         self.walk.abandon_focus(&f);
@@ -404,7 +443,7 @@ impl ContactSearch {
                 }
                 return Ok(stop);
             }
-            self.walk.land(opts);
+            self.walk.land(motion, opts);
             if dt == 0.0 {
                 return Err(ContactError::StepLimit { time_s: t });
             }

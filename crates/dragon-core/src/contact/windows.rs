@@ -3,24 +3,29 @@
 //!
 //! A window opens at a first contact, found by conservative advancement
 //! ([`ContactSearch::first_contact`]), so none is ever stepped over. It closes when every pair
-//! is apart again. While the deepest pair overlaps by d and its distance changes no faster
-//! than ρ ([`closing_rate_bound`], which bounds the rate of change of the signed distance in
-//! either direction), that pair cannot be apart before d/ρ has passed, so neither can all
-//! pairs: the walk steps by d/(κρ) (κ the safety factor, the rate checked again at the step's
-//! end) and cannot pass the closing. Once the deepest overlap is below a micrometre, its
-//! crossing is bracketed by probes at doubling offsets and pinned by Brent's method; the
-//! window closes there if no other pair overlaps, and the walk goes on otherwise. The next
+//! is apart again. While the deepest pair overlaps by d, the window cannot close in a step over
+//! which that pair's two benches together move by less than d (the displacement bounds of the
+//! `certify` module, from the formations at the step's two ends): so the closing walk takes
+//! only such certified steps, proposed from the pair's closing rate at the step's start and
+//! halved until certified, and cannot pass the closing. Once the deepest overlap is below
+//! 1e-10 m, its crossing is bracketed by probes at doubling offsets from a picosecond and
+//! pinned by Brent's method; the window closes there if no other pair overlaps, and the walk
+//! goes on otherwise. The next
 //! window is then searched from just after the closing.
+
+use glam::DVec2;
 
 use crate::chain::{Formation, Motion, PlaceError};
 use crate::collide::{Collider, PairFilter, PairSeparation, separation};
+use crate::contact::certify::{Certifier, StepEnd, Verdict};
 use crate::contact::{
     BenchMotion, Contact, ContactError, ContactOptions, ContactSearch, closing_rate_bound,
 };
+use crate::geometry::Rect;
 use crate::roots::brent_root;
 
 /// Overlaps shallower than this are closed by root finding rather than by stepping.
-const CLOSE_BY_ROOT_M: f64 = 1e-6;
+const CLOSE_BY_ROOT_M: f64 = 1e-10;
 
 /// Windows that close and reopen within this time are reported as one.
 pub const MERGE_GAP_S: f64 = 1e-6;
@@ -79,7 +84,14 @@ pub fn contact_windows(
 struct Closer<'a> {
     motion: &'a Motion,
     formation: Formation,
+    /// The benches placed at the far end of a proposed step.
+    ahead: Formation,
     collider: Collider,
+    certifier: Certifier,
+    /// The near end of a step, as the certificate reads it.
+    stations_m: [Vec<f64>; 2],
+    tangents: [Vec<DVec2>; 2],
+    rects: [Vec<Rect>; 2],
 }
 
 impl<'a> Closer<'a> {
@@ -87,7 +99,12 @@ impl<'a> Closer<'a> {
         Self {
             motion,
             formation: Formation::new(&motion.dragon),
+            ahead: Formation::new(&motion.dragon),
             collider: Collider::new(),
+            certifier: Certifier::default(),
+            stations_m: Default::default(),
+            tangents: Default::default(),
+            rects: Default::default(),
         }
     }
 
@@ -118,6 +135,63 @@ impl<'a> Closer<'a> {
         closing_rate_bound(&m(i), &m(j))
     }
 
+    /// Record the first `benches` benches of `formation` as end `slot` of a step.
+    fn record(&mut self, slot: usize, ahead: bool, benches: usize) {
+        let f = if ahead { &self.ahead } else { &self.formation };
+        let (d, route) = (&self.motion.dragon, &self.motion.route);
+        let h = &f.handles()[..=benches];
+        self.stations_m[slot].clear();
+        self.stations_m[slot].extend(h.iter().map(|h| route.sigma_m(h.at)));
+        self.tangents[slot].clear();
+        self.tangents[slot].extend(h.iter().map(|h| h.tangent));
+        self.rects[slot].clear();
+        self.rects[slot].extend((0..benches).map(|k| f.outline(d, k)));
+    }
+
+    /// Whether pair `pair`, overlapping by `depth_m` at `time_s` (where `formation` stands),
+    /// is certified to overlap throughout `[time_s, time_s + h]`: its signed distance cannot
+    /// rise by the pair's displacement bound over the step (see the `certify` module), measured
+    /// from either end.
+    fn overlaps_throughout(
+        &mut self,
+        pair: (usize, usize),
+        depth_m: f64,
+        time_s: f64,
+        h: f64,
+    ) -> Result<bool, ContactError> {
+        let benches = pair.1 + 1;
+        self.record(0, false, benches);
+        self.ahead.place_prefix(
+            &self.motion.route,
+            &self.motion.dragon,
+            self.motion.head_sigma_m(time_s + h),
+            benches,
+        )?;
+        self.record(1, true, benches);
+        let d = &self.motion.dragon;
+        let depth_then = -separation(
+            &self.ahead.outline(d, pair.0),
+            &self.ahead.outline(d, pair.1),
+        )
+        .distance_m;
+        let end = |k: usize| StepEnd {
+            stations_m: &self.stations_m[k],
+            tangents: &self.tangents[k],
+            rects: &self.rects[k],
+        };
+        let (start, finish) = (end(0), end(1));
+        match self
+            .certifier
+            .pair_displacement_m(self.motion, start, finish, pair)
+        {
+            Ok((from_start, from_end)) => Ok(from_start < depth_m || from_end < depth_then),
+            Err(Verdict::Unfollowable { bench }) => {
+                Err(ContactError::Unfollowable { time_s, bench })
+            }
+            Err(_) => Ok(false),
+        }
+    }
+
     /// The closing time of the window open at `open_s`, and whether it is still open at `t1_s`.
     fn close(
         &mut self,
@@ -146,15 +220,30 @@ impl<'a> Closer<'a> {
             if depth <= 0.0 {
                 return Ok((t, false));
             }
-            let rate = self.rate(p.benches).max(1e-12);
             if depth > CLOSE_BY_ROOT_M {
-                let dt = (depth / (opts.safety * rate)).min(opts.max_step_s);
-                t = (t + dt.max(opts.time_tol_s)).min(t1_s);
-                continue;
+                // A certified step: the deepest pair overlaps all through it, so the window
+                // cannot close inside. Proposed from the rate at its start, halved until the
+                // certificate holds.
+                let rate = self.rate(p.benches).max(1e-12);
+                let mut h = (depth / (opts.safety * rate))
+                    .min(opts.max_step_s)
+                    .min(t1_s - t);
+                let mut taken = false;
+                while h > opts.time_tol_s * 1e-3 {
+                    if self.overlaps_throughout(p.benches, depth, t, h)? {
+                        taken = true;
+                        break;
+                    }
+                    h *= 0.5;
+                }
+                if taken {
+                    t = (t + h).min(t1_s);
+                    continue;
+                }
             }
             // Bracket this pair's crossing by doubling probes, then pin it.
             let mut lo = t;
-            let mut h = opts.time_tol_s;
+            let mut h = 1e-3 * opts.time_tol_s;
             let mut hi = None;
             while lo < t1_s && h < 1.0 {
                 let tau = (t + h).min(t1_s);
@@ -187,7 +276,7 @@ impl<'a> Closer<'a> {
                 return Err(e.into());
             }
             // Just past the root this pair is apart; the window closes if every pair is.
-            let after = (root + opts.time_tol_s).min(hi);
+            let after = (root + opts.time_tol_s).min(hi.max(root));
             match self.deepest(after)? {
                 Some(q) if q.separation.distance_m < 0.0 => t = after,
                 _ => return Ok((root, false)),

@@ -19,11 +19,13 @@ use glam::DVec2;
 
 use crate::geometry::{Arc, Spiral};
 
+mod bend;
 mod description;
 mod polyline;
 mod s_turn;
 pub(crate) mod segment;
 
+pub use bend::Bend;
 pub use description::{DescribedSegment, RouteDescription, RouteError, SegmentShape, TurnSense};
 pub use polyline::Flatness;
 pub use s_turn::TurnGeometry;

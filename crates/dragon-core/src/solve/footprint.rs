@@ -41,10 +41,9 @@
 
 use glam::DVec2;
 
-use crate::cancel::Cancel;
+use crate::cancel::{Cancel, Cancelled};
 use crate::chain::{Formation, Motion, PlaceError, ratio_slopes};
 use crate::contact::{BenchMotion, ContactOptions};
-use crate::solve::perform::PerformError;
 
 /// Head travel between the first formations of the footprint search, in metres.
 pub const FOOTPRINT_STEP_M: f64 = 0.1;
@@ -134,6 +133,32 @@ pub struct FootprintSide {
     pub overshoot_m: f64,
     /// Formations placed for this side after the first ones.
     pub formations: usize,
+}
+
+/// Why the footprint search found no box.
+#[derive(Clone, Debug, PartialEq)]
+pub enum FootprintError {
+    /// The dragon cannot be placed on the route at some head position.
+    Place(PlaceError),
+    /// The search was stopped by its [`Cancel`] token.
+    Stopped(Cancelled),
+}
+
+impl std::fmt::Display for FootprintError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Place(e) => e.fmt(f),
+            Self::Stopped(e) => write!(f, "the footprint search was stopped: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for FootprintError {}
+
+impl From<PlaceError> for FootprintError {
+    fn from(e: PlaceError) -> Self {
+        Self::Place(e)
+    }
 }
 
 /// The footprint and its four sides.
@@ -368,13 +393,13 @@ impl Best {
 /// exact to [`FOOTPRINT_TOL_M`] (see the module doc).
 ///
 /// The search asks the thread's [`Cancel`] token every [`CHECK_EVERY`] formations and stops
-/// with [`PerformError::Stopped`] once it says so.
-pub fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<FootprintFound, PerformError> {
+/// with [`FootprintError::Stopped`] once it says so.
+pub fn footprint(motion: &Motion, s0: f64, s1: f64) -> Result<FootprintFound, FootprintError> {
     let safety = ContactOptions::default().safety;
     let cancel = Cancel::current();
     let ask = |placed: usize| {
         if placed.is_multiple_of(CHECK_EVERY) {
-            cancel.check().map_err(PerformError::Stopped)
+            cancel.check().map_err(FootprintError::Stopped)
         } else {
             Ok(())
         }

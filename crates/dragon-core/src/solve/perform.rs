@@ -19,7 +19,7 @@ use crate::contact::{ContactWindow, contact_windows};
 use crate::roots::brent_root;
 use crate::route::Route;
 use crate::solve::footprint::footprint;
-pub use crate::solve::footprint::{FOOTPRINT_STEP_M, Footprint, FootprintSide};
+pub use crate::solve::footprint::{FOOTPRINT_STEP_M, Footprint, FootprintError, FootprintSide};
 use crate::solve::max_speed::{SCAN_STEP_M, certified_peak};
 
 /// A dragon performing a route.
@@ -73,6 +73,15 @@ impl From<PlaceError> for PerformError {
     }
 }
 
+impl From<FootprintError> for PerformError {
+    fn from(e: FootprintError) -> Self {
+        match e {
+            FootprintError::Place(p) => Self::Place(p),
+            FootprintError::Stopped(c) => Self::Stopped(c),
+        }
+    }
+}
+
 impl From<ContactError> for PerformError {
     fn from(e: ContactError) -> Self {
         match e {
@@ -111,6 +120,10 @@ pub struct PerformReport {
     pub span_s: (f64, f64),
     /// Every contact window, in time order.
     pub windows: Vec<ContactWindow>,
+    /// The windows are every one from the span's start up to this time: the span's end,
+    /// the chain jump, or just before it, where a bench spans a stretch too tight for the
+    /// search to certify ([`ContactError::Unfollowable`]).
+    pub contacts_to_s: f64,
     /// Where the chain cannot follow the route, if it cannot; contacts and speeds are then
     /// analysed up to that moment only.
     pub chain_jump: Option<ChainJump>,
@@ -233,11 +246,7 @@ pub fn perform(
     cancel.check().map_err(|_| stopped(t0))?;
     progress(Stage::ChainJumps, 1.0);
     let end_s = chain_jump.map_or(t1, |j| j.time_s);
-    let windows = if end_s > t0 {
-        contact_windows(&motion, t0, end_s, &ContactOptions::default())?
-    } else {
-        Vec::new()
-    };
+    let (windows, contacts_to_s) = contacts_up_to(&motion, t0, end_s, chain_jump.is_some())?;
     cancel.check().map_err(|_| stopped(t0))?;
     progress(Stage::Contacts, 1.0);
     let speed_peak = match chain_jump {
@@ -252,12 +261,38 @@ pub fn perform(
     Ok(PerformReport {
         span_s: (t0, t1),
         windows,
+        contacts_to_s,
         chain_jump,
         speed_peak,
         head_speed_limit_m_s,
         footprint: found.footprint,
         footprint_sides: found.sides,
     })
+}
+
+/// Every contact window over `[t0, end_s]`, and the time up to which they are all of them.
+/// Beside a chain jump (`jumps`) the search may be unable to certify the last moments before
+/// it; the windows then run up to where it stopped.
+fn contacts_up_to(
+    motion: &Motion,
+    t0: f64,
+    end_s: f64,
+    jumps: bool,
+) -> Result<(Vec<ContactWindow>, f64), PerformError> {
+    if end_s <= t0 {
+        return Ok((Vec::new(), t0));
+    }
+    let opts = ContactOptions::default();
+    match contact_windows(motion, t0, end_s, &opts) {
+        Ok(w) => Ok((w, end_s)),
+        Err(ContactError::Unfollowable { time_s, .. }) if jumps => {
+            if time_s <= t0 {
+                return Ok((Vec::new(), t0));
+            }
+            Ok((contact_windows(motion, t0, time_s, &opts)?, time_s))
+        }
+        Err(e) => Err(e.into()),
+    }
 }
 
 /// The largest speed ratio with the head between route σ `s0` and `s1`, by the certified

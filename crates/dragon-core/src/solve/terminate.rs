@@ -29,6 +29,10 @@ pub enum Outcome {
     ReachesCentre {
         /// When the head would reach the centre.
         time_s: f64,
+        /// No contact is certified up to here: `time_s`, or earlier where a bench spans the
+        /// spiral's innermost turn, tighter than half its spacing, and the contact search can
+        /// no longer prove its motion ([`ContactError::Unfollowable`]).
+        certified_to_s: f64,
     },
 }
 
@@ -38,19 +42,31 @@ pub fn termination(setup: &CoilIn, opts: &ContactOptions) -> Result<Outcome, Inp
     let motion = setup.motion();
     let t_centre = setup.time_to_centre_s();
     let mut search = ContactSearch::new(&setup.dragon);
-    let found = search
-        .first_contact(&motion, 0.0, t_centre, opts)
-        .map_err(|e| match e {
-            ContactError::Place(p) => InputError::new(
-                Quantity::new(Subject::CoilIn, Role::StartTurn),
-                p.to_string(),
-            ),
-            ContactError::StepLimit { .. } | ContactError::Cancelled { .. } => {
-                InputError::new(Quantity::new(Subject::CoilIn, Role::Pitch), e.to_string())
-            }
-        })?;
+    let mut certified_to_s = t_centre;
+    let mut found = search.first_contact(&motion, 0.0, t_centre, opts);
+    if let Err(ContactError::Unfollowable { time_s, .. }) = found
+        && time_s > 0.0
+    {
+        // The innermost turn of the spiral: certified up to where the search stopped.
+        certified_to_s = time_s;
+        found = search.first_contact(&motion, 0.0, time_s, opts);
+    }
+    let found = found.map_err(|e| match e {
+        ContactError::Place(p) => InputError::new(
+            Quantity::new(Subject::CoilIn, Role::StartTurn),
+            p.to_string(),
+        ),
+        ContactError::StepLimit { .. }
+        | ContactError::Cancelled { .. }
+        | ContactError::Unfollowable { .. } => {
+            InputError::new(Quantity::new(Subject::CoilIn, Role::Pitch), e.to_string())
+        }
+    })?;
     let Some(contact) = found else {
-        return Ok(Outcome::ReachesCentre { time_s: t_centre });
+        return Ok(Outcome::ReachesCentre {
+            time_s: t_centre,
+            certified_to_s,
+        });
     };
     // Benches that touch from the start leave nothing to terminate: the input is unusable.
     if contact.time_s <= 0.0 {
@@ -156,14 +172,22 @@ mod tests {
     }
 
     #[test]
-    fn a_short_wide_pitched_dragon_reaches_the_centre() {
+    fn a_short_wide_pitched_dragon_is_certified_up_to_the_innermost_turn() {
         let mut s = CoilIn::CONTEST;
         s.dragon = crate::Dragon::new(3, 3.41, 2.2, 0.3, 0.275).unwrap();
         s.pitch_m = 1.7;
         s.start_turn = 3.0;
-        assert!(matches!(
-            termination(&s, &ContactOptions::default()).unwrap(),
-            Outcome::ReachesCentre { .. }
-        ));
+        // Certified free of contact until the head bench spans the spiral's innermost turn,
+        // tighter than half its spacing; there the search says it cannot go on.
+        match termination(&s, &ContactOptions::default()).unwrap() {
+            Outcome::ReachesCentre {
+                time_s,
+                certified_to_s,
+            } => {
+                assert!(certified_to_s < time_s, "{certified_to_s} {time_s}");
+                assert!(certified_to_s > 0.8 * time_s, "{certified_to_s} {time_s}");
+            }
+            Outcome::Contact(t) => panic!("no contact expected: {:?}", t.contact),
+        }
     }
 }

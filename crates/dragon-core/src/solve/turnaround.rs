@@ -293,6 +293,16 @@ pub enum Obstacle {
     },
     /// The chain cannot follow the route continuously.
     Jump(Jump),
+    /// From `time_s` on, bench `bench` (0-based) spans a stretch tighter than half its
+    /// spacing, where the contact search cannot prove the passage free of contact
+    /// ([`ContactError::Unfollowable`](crate::ContactError::Unfollowable)): not certified
+    /// passable.
+    Uncertified {
+        /// When the search stopped (question-4 clock).
+        time_s: f64,
+        /// The bench, 0-based.
+        bench: usize,
+    },
 }
 
 impl std::fmt::Display for Obstacle {
@@ -319,6 +329,12 @@ impl std::fmt::Display for Obstacle {
                 },
                 j.front_sigma_m
             ),
+            Self::Uncertified { time_s, bench } => write!(
+                f,
+                "from t = {time_s:.6} s bench {} spans a stretch tighter than half its spacing, \
+                 where the contact search cannot prove the passage free of contact",
+                bench + 1
+            ),
         }
     }
 }
@@ -337,14 +353,18 @@ pub fn passage_obstacle(
     let motion = setup.motion()?;
     let (from, to) = setup.passage_sigma_m()?;
     let v = setup.head_speed_m_s;
-    let found = search
-        .first_contact(&motion, from / v, to / v, &ContactOptions::default())
-        .map_err(|e| {
-            InputError::new(
-                Quantity::new(Subject::Turnaround, Role::Radius),
-                e.to_string(),
-            )
-        })?;
+    let found = match search.first_contact(&motion, from / v, to / v, &ContactOptions::default()) {
+        Err(crate::ContactError::Unfollowable { time_s, bench }) => {
+            return Ok(Some(Obstacle::Uncertified { time_s, bench }));
+        }
+        other => other,
+    };
+    let found = found.map_err(|e| {
+        InputError::new(
+            Quantity::new(Subject::Turnaround, Role::Radius),
+            e.to_string(),
+        )
+    })?;
     Ok(found.map(|contact| Obstacle::Contact {
         contact,
         head_sigma_m: motion.head_sigma_m(contact.time_s),

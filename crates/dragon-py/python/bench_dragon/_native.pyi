@@ -72,8 +72,11 @@ def formation(
 def collide(config: _Config = None) -> Dict[str, Any]:
     """Question 2: the document of ``dragon collide --json`` (``time_s``, ``benches``, ``head``, ...)."""
 
-def min_pitch(config: _Config = None) -> Dict[str, Any]:
-    """Question 3: the document of ``dragon min-pitch --json`` (``pitch_m``, ``head_r_m``, ``benches``, ...)."""
+def min_pitch(config: _Config = None, scan: Optional[Mapping[str, float]] = None) -> Dict[str, Any]:
+    """Question 3: the document of ``dragon min-pitch --json`` (``pitch_m``, ``head_r_m``, ``benches``, ...).
+
+    With ``scan={"from_m", "to_m", "step_m"}``, that of ``dragon min-pitch --scan FROM:TO:STEP --json``
+    (``radius_m``, ``intervals_m``, ``points``)."""
 
 def turn(config: _Config = None) -> Dict[str, Any]:
     """Question 4: the document of ``dragon turn --json`` (``length_m``, ``radii_m``, ``angle_rad``, ``entry``, ...)."""

@@ -475,14 +475,28 @@ function benchLabel(b) {
   return `${b} (${names[b - 1] || ""})`;
 }
 
+// The pairs in contact at frame `f`, from the one contact answer: on a route the contact
+// windows of the performance (`dragon perform`) that hold the frame's time, on the coil
+// question 2's first contact once it has happened (the coil ends there). Never a rule of the
+// page's own, so the page shows the contacts the answers report.
+function frameContacts(f) {
+  if (state.motion === "route") {
+    const p = currentPerformance();
+    return p ? p.contacts.filter((c) => c.from_s <= f.time_s && f.time_s <= c.to_s) : [];
+  }
+  const c = state.firstContact;
+  return c && f.time_s >= c.time_s ? [c] : [];
+}
+
 function updateStatus() {
   const f = state.frame;
   if (!f) return;
+  const contacts = frameContacts(f);
   $("closest-label").textContent = f.closest
     ? `closest pair: benches ${benchLabel(f.closest.benches[0])} and ${benchLabel(f.closest.benches[1])}, ${f.closest.separation_m >= 0 ? "gap" : "overlap"} ${Math.abs(f.closest.separation_m).toFixed(4)} m`
     : "closest pair: none";
-  $("contact-label").textContent = f.contacts.length
-    ? `CONTACT: ${f.contacts.slice(0, 3).map((c) => `${benchLabel(c.benches[0])} × ${benchLabel(c.benches[1])}`).join(", ")}${f.contacts.length > 3 ? ` and ${f.contacts.length - 3} more` : ""}`
+  $("contact-label").textContent = contacts.length
+    ? `CONTACT: ${contacts.slice(0, 3).map((c) => `${benchLabel(c.benches[0])} × ${benchLabel(c.benches[1])}`).join(", ")}${contacts.length > 3 ? ` and ${contacts.length - 3} more` : ""}`
     : "";
 }
 
@@ -736,7 +750,7 @@ function render() {
     (b) => (b === 0 ? "#006020" : "#3c4454"), lineW);
   // Contacts in red.
   const touching = [];
-  for (const c of f.contacts) for (const b of c.benches) touching.push(b - 1);
+  for (const c of frameContacts(f)) for (const b of c.benches) touching.push(b - 1);
   draw.outlineBenches(ctx, view, touching, outline, "#e00000", Math.max(2, lineW * 2));
   // The closest pair: both outlines in orange, a link between their nearest corners, and
   // the separation.
