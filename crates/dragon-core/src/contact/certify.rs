@@ -51,6 +51,8 @@ use crate::collide::{BroadPhase, PairFilter, cross_axis_gap_m, sat_axis_gaps_m};
 use crate::geometry::Rect;
 use crate::route::Route;
 
+use super::curvature_bound::{PairSide, StepRates, turning_frame_lower_bound_m};
+
 /// Rounding slack when a handle's station is compared at the two ends of a step: a station
 /// may come out a few ulps behind its earlier value where the handle barely moves.
 const STATION_SLACK_M: f64 = 1e-9;
@@ -73,6 +75,7 @@ pub(super) enum Verdict {
 /// tangent, per bench its outline.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct StepEnd<'a> {
+    pub(super) time_s: f64,
     pub(super) stations_m: &'a [f64],
     pub(super) tangents: &'a [DVec2],
     pub(super) rects: &'a [Rect],
@@ -123,6 +126,7 @@ pub(super) struct Certifier {
     from_end: Vec<Drift>,
     grow_m: Vec<f64>,
     broad: BroadPhase,
+    rates: StepRates,
 }
 
 impl Certifier {
@@ -147,6 +151,9 @@ impl Certifier {
         self.grow_m
             .extend(self.from_start.iter().map(|d| d.displacement_m + lift));
         let (from_start, from_end) = (&self.from_start, &self.from_end);
+        let rates = &mut self.rates;
+        rates.clear();
+        let h_s = end.time_s - start.time_s;
         let mut safe = true;
         self.broad
             .for_each_pair_grown(&start.rects[..benches], &self.grow_m, pairs, |i, j| {
@@ -165,6 +172,20 @@ impl Certifier {
                 let mut lower = pair_lower_bound(start, &from_start[..], i, j, 1.0);
                 if lower.is_nan() || lower <= level_m {
                     lower = lower.max(pair_lower_bound(end, &from_end[..], i, j, -1.0));
+                }
+                if (lower.is_nan() || lower <= level_m)
+                    && let (Some(a), Some(b)) = (
+                        rates.bench(motion, start, end, h_s, i),
+                        rates.bench(motion, start, end, h_s, j),
+                    )
+                {
+                    let side = |k: usize, rates| PairSide {
+                        start: &start.rects[k],
+                        end: &end.rects[k],
+                        rates,
+                        displacement_m: from_start[k].displacement_m,
+                    };
+                    lower = lower.max(turning_frame_lower_bound_m(side(i, a), side(j, b), h_s));
                 }
                 debug_assert!(!lower.is_nan(), "a pair's lower bound is NaN");
                 // A NaN bound certifies nothing.

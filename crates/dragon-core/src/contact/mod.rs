@@ -44,6 +44,7 @@
 
 mod bounds;
 mod certify;
+mod curvature_bound;
 mod refine;
 mod snapshot;
 mod walk;

@@ -91,6 +91,7 @@ impl Snapshot {
     /// This moment as the step certificate reads it, for the first `benches` benches.
     pub(super) fn step_end(&self) -> StepEnd<'_> {
         StepEnd {
+            time_s: self.time_s,
             stations_m: &self.stations_m,
             tangents: &self.tangents,
             rects: &self.rects,

@@ -175,6 +175,7 @@ impl<'a> Closer<'a> {
         )
         .distance_m;
         let end = |k: usize| StepEnd {
+            time_s: time_s + if k == 0 { 0.0 } else { h },
             stations_m: &self.stations_m[k],
             tangents: &self.tangents[k],
             rects: &self.rects[k],

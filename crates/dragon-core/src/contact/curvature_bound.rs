@@ -1,0 +1,546 @@
+//! The second-order certificate of a step: how sharply each handle and bench can accelerate
+//! inside it, and from that a bound on a pair's gap measured in a frame that turns with one of
+//! the two benches. The first-order certificate (the `certify` module) loses the whole travel
+//! of both benches across a fixed axis; two benches that swing round a coil together lose
+//! nothing in a frame that swings with them, only what the frame's own acceleration costs.
+//!
+//! # Speeds and accelerations over a step
+//!
+//! The route is tangent-continuous, so every handle's velocity v T is continuous and its
+//! acceleration ẍ = v̇ T + v² κ N is bounded. The head moves at the constant speed v₀, so
+//! |ẍ₀| ≤ v₀² κ̂ over its travel. For bench k, let κ̂ bound the curvature of the stretch
+//! S_k from its rear handle's station at the step's start to its front handle's at the end
+//! (every station is nondecreasing, which the first-order certificate has shown, so every
+//! stretch between the bench's handles inside the step lies in S_k). That stretch has arc
+//! length ℓ ≤ 2 asin(κ̂L/2)/κ̂ (Schur), so its tangent turns by at most κ̂ℓ, and the chord e
+//! lies in the cone of its tangents: the angles α between e and the front tangent and β
+//! between e and the rear tangent are at most ψ = κ̂ℓ. Inside the step they also move by at
+//! most the bench's spin Ω plus κ̂ times the handle's speed per second, so from their exact
+//! values at the two ends α lies in [(α₀ + α₁ − rh)/2, (α₀ + α₁ + rh)/2] (the same for β).
+//! Differentiating |x_k − x_{k+1}| = L once and twice gives
+//!
+//! - v_{k+1} = v_k cos α / cos β,
+//! - ω = (v_k sin α ± v_{k+1} sin β)/L, and ω̇ = e⊥·(ẍ_k − ẍ_{k+1})/L,
+//! - v̇_{k+1} cos β = e·ẍ_k + ω²L − v_{k+1}² κ (e·N_{k+1}),
+//!
+//! so bounds of the front handle's speed and acceleration give those of the rear handle, and
+//! of the bench's spin and its rate, one bench after the other from the head. Where β may reach
+//! a right angle (cos β ≤ [`MIN_COS`]) nothing is bounded and the certificate is not used.
+//!
+//! # A pair in a turning frame
+//!
+//! Take a unit axis u fixed to bench X (its length or its width direction), pointing at the
+//! start from X towards the other bench Y, and q = u·(c_Y − c_X), with c the handles'
+//! midpoint, the outline's centre. Then q̈ = ü·d + 2u̇·ḋ + u·d̈ with |u̇| = |ω_X| and
+//! |ü| ≤ |ω̇_X| + ω_X², so |q̈| ≤ M bounded from the above. A function with |q̈| ≤ M lies
+//! within M t(h − t)/2 of the chord through its two end values, so the smallest q over the
+//! step is at least the minimum of that convex quadratic, which has a closed form. X's
+//! half-extent along u is its half-length or half-width, constant; Y's depends only on the
+//! angle γ between e_Y and u, whose second derivative is at most |ω̇_X| + |ω̇_Y|, so γ stays
+//! within M_γ h²/8 of the interval between its end values, and Y's half-extent (Lipschitz in
+//! γ with constant ρ_Y, Y's circumradius) stays below the mean of its values at the interval's
+//! ends plus ρ_Y times half its width. The gap along u at any moment bounds the pair's signed
+//! distance from below; so q less both half-extents does too, throughout the step.
+//!
+//! Every bound is checked to be finite where it is formed; one that is not certifies nothing.
+
+use crate::chain::Motion;
+use crate::geometry::Rect;
+
+use super::certify::StepEnd;
+
+/// A rear angle whose cosine may fall below this leaves the bench's rates unbounded: the
+/// certificate is not used there.
+const MIN_COS: f64 = 0.05;
+
+/// Bounds over a step of one handle's motion.
+#[derive(Clone, Copy, Debug, Default)]
+struct HandleRates {
+    /// sup of the speed along the route.
+    speed_m_s: f64,
+    /// sup of |v̇|, the acceleration along the route.
+    tangential_m_s2: f64,
+}
+
+/// Bounds over a step of one bench's motion.
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct BenchRates {
+    /// sup |ω|.
+    spin_rad_s: f64,
+    /// sup |ω̇|.
+    spin_accel_rad_s2: f64,
+    /// sup |ċ| of the outline's centre.
+    centre_speed_m_s: f64,
+    /// sup |c̈| of the outline's centre.
+    centre_accel_m_s2: f64,
+}
+
+/// The rates of the first benches over one step, extended bench by bench as pairs need them.
+#[derive(Clone, Debug, Default)]
+pub(super) struct StepRates {
+    handles: Vec<HandleRates>,
+    benches: Vec<BenchRates>,
+    /// The first bench whose rates could not be bounded, if any: it and every bench behind it
+    /// stay unbounded over this step.
+    stuck: Option<usize>,
+}
+
+impl StepRates {
+    /// Forget the last step's rates.
+    pub(super) fn clear(&mut self) {
+        self.handles.clear();
+        self.benches.clear();
+        self.stuck = None;
+    }
+
+    /// The rates of bench `k` over the step from `start` to `end` (of `h_s` seconds), if
+    /// they can be bounded.
+    pub(super) fn bench(
+        &mut self,
+        motion: &Motion,
+        start: StepEnd<'_>,
+        end: StepEnd<'_>,
+        h_s: f64,
+        k: usize,
+    ) -> Option<BenchRates> {
+        while self.benches.len() <= k {
+            if self.stuck.is_some() {
+                return None;
+            }
+            let next = self.benches.len();
+            if !self.extend(motion, start, end, h_s) {
+                self.stuck = Some(next);
+                return None;
+            }
+        }
+        Some(self.benches[k])
+    }
+
+    /// Bound the next bench from its front handle's rates; false if it cannot be bounded.
+    fn extend(&mut self, motion: &Motion, start: StepEnd<'_>, end: StepEnd<'_>, h_s: f64) -> bool {
+        let k = self.benches.len();
+        let route = &motion.route;
+        if self.handles.is_empty() {
+            // The head keeps its speed.
+            self.handles.push(HandleRates {
+                speed_m_s: motion.head_speed_m_s.abs(),
+                tangential_m_s2: 0.0,
+            });
+        }
+        let front = self.handles[k];
+        let spacing = motion.dragon.spacing_m(k);
+        let kappa = route
+            .bend(start.stations_m[k + 1], end.stations_m[k])
+            .max_curvature_per_m;
+        let x = 0.5 * kappa * spacing;
+        if !(kappa.is_finite() && x < 1.0) {
+            return false;
+        }
+        // The cone of the stretch's tangents: ψ = κ̂ℓ with ℓ ≤ 2 asin(κ̂L/2)/κ̂.
+        let psi = 2.0 * x.asin();
+        if psi.cos() <= MIN_COS {
+            return false;
+        }
+        let angle_at = |at: &StepEnd<'_>, h: usize| at.rects[k].axis.angle_to(at.tangents[h]).abs();
+        let (a0, a1) = (angle_at(&start, k), angle_at(&end, k));
+        let (b0, b1) = (angle_at(&start, k + 1), angle_at(&end, k + 1));
+        // First with the cone alone, for the rates that move the angles; then from the ends.
+        let v_front = front.speed_m_s;
+        let crude_rear = v_front / psi.cos();
+        let crude_spin = (v_front + crude_rear) * psi.sin() / spacing;
+        let swing = |speed: f64| h_s * (crude_spin + kappa * speed);
+        let (a_lo, a_hi) = within(a0, a1, swing(v_front), psi);
+        let (_, b_hi) = within(b0, b1, swing(crude_rear), psi);
+        let (sin_a, sin_b, cos_b) = (a_hi.sin(), b_hi.sin(), b_hi.cos());
+        if cos_b <= MIN_COS {
+            return false;
+        }
+        let ratio = a_lo.cos() / cos_b;
+        // A first bound of the rear speed, from the ratio alone; then the tangential
+        // acceleration; then the tighter of the two bounds on the speed.
+        let v_rear_ratio = v_front * ratio;
+        let spin_ratio = (v_front * sin_a + v_rear_ratio * sin_b) / spacing;
+        // v̇_r cos β = v̇_f cos α + v_f² κ_f e·N_f + ω²L − v_r² κ_r e·N_r, |e·N| = sin of the angle.
+        let rear_tangential = front.tangential_m_s2 * ratio
+            + (v_front * v_front * kappa * sin_a
+                + spin_ratio * spin_ratio * spacing
+                + v_rear_ratio * v_rear_ratio * kappa * sin_b)
+                / cos_b;
+        // The speed differs from its mean over the step by at most sup |v̇| h/2.
+        let mean_rear = (end.stations_m[k + 1] - start.stations_m[k + 1]).max(0.0) / h_s;
+        let by_mean = mean_rear + 0.5 * h_s * rear_tangential;
+        let v_rear = if by_mean.is_finite() {
+            v_rear_ratio.min(by_mean)
+        } else {
+            v_rear_ratio
+        };
+        let spin = (v_front * sin_a + v_rear * sin_b) / spacing;
+        let accel = |speed: f64, tangential: f64| tangential + speed * speed * kappa;
+        let (accel_front, accel_rear) = (
+            accel(v_front, front.tangential_m_s2),
+            accel(v_rear, rear_tangential),
+        );
+        // ω̇ L = e⊥·(ẍ_f − ẍ_r), and e⊥·ẍ = v̇ e⊥·T + v²κ e⊥·N.
+        let across =
+            |speed: f64, tangential: f64, sin: f64| tangential * sin + speed * speed * kappa;
+        let bench = BenchRates {
+            spin_rad_s: spin,
+            spin_accel_rad_s2: (across(v_front, front.tangential_m_s2, sin_a)
+                + across(v_rear, rear_tangential, sin_b))
+                / spacing,
+            centre_speed_m_s: 0.5 * (v_front + v_rear),
+            centre_accel_m_s2: 0.5 * (accel_front + accel_rear),
+        };
+        let finite = [
+            v_rear,
+            rear_tangential,
+            bench.spin_rad_s,
+            bench.spin_accel_rad_s2,
+            bench.centre_accel_m_s2,
+        ]
+        .iter()
+        .all(|v| v.is_finite());
+        if !finite {
+            return false;
+        }
+        self.handles.push(HandleRates {
+            speed_m_s: v_rear,
+            tangential_m_s2: rear_tangential,
+        });
+        self.benches.push(bench);
+        true
+    }
+}
+
+/// Bounds of a nonnegative angle over a step from its end values and the most it can move in
+/// the step, capped at `cap`.
+#[inline]
+fn within(at_start: f64, at_end: f64, swing: f64, cap: f64) -> (f64, f64) {
+    let lo = (0.5 * (at_start + at_end - swing))
+        .max(0.0)
+        .min(at_start.min(at_end));
+    let hi = (0.5 * (at_start + at_end + swing))
+        .min(cap)
+        .max(at_start.max(at_end));
+    (lo, hi)
+}
+
+/// One bench of a pair as the turning-frame bound reads it: its outline at the two ends, its
+/// rates over the step and how far any of its points can move (the first-order bound).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct PairSide<'a> {
+    pub(super) start: &'a Rect,
+    pub(super) end: &'a Rect,
+    pub(super) rates: BenchRates,
+    pub(super) displacement_m: f64,
+}
+
+/// A lower bound of the signed distance of `x` and `y` throughout a step of `h_s` seconds,
+/// from the gaps along the four axes fixed to either bench (see the module doc).
+pub(super) fn turning_frame_lower_bound_m(x: PairSide<'_>, y: PairSide<'_>, h_s: f64) -> f64 {
+    // Below π/2 of turn each, the end directions unwrap to the true turns (their mean spins).
+    if (x.rates.spin_rad_s + y.rates.spin_rad_s) * h_s >= std::f64::consts::FRAC_PI_2 || h_s <= 0.0
+    {
+        return f64::NEG_INFINITY;
+    }
+    let spin_accel = x.rates.spin_accel_rad_s2 + y.rates.spin_accel_rad_s2;
+    let mut best = f64::NEG_INFINITY;
+    for (frame, other) in [(x, y), (y, x)] {
+        for across in [false, true] {
+            best = best.max(axis_bound(frame, other, across, spin_accel, h_s));
+        }
+    }
+    best
+}
+
+/// The bound along one axis fixed to `frame`: its width direction if `across`, else its
+/// length.
+fn axis_bound(
+    frame: PairSide<'_>,
+    other: PairSide<'_>,
+    across: bool,
+    spin_accel: f64,
+    h_s: f64,
+) -> f64 {
+    let axis = |r: &Rect| if across { r.axis.perp() } else { r.axis };
+    let (u0, u1) = (axis(frame.start), axis(frame.end));
+    let (d0, d1) = (
+        other.start.centre - frame.start.centre,
+        other.end.centre - frame.end.centre,
+    );
+    // The axis keeps, fixed to the bench, the orientation it had at the start.
+    let sign = if u0.dot(d0) >= 0.0 { 1.0 } else { -1.0 };
+    let (q0, q1) = (sign * u0.dot(d0), sign * u1.dot(d1));
+    let (f, o) = (frame.rates, other.rates);
+    let reach = d0.length() + frame.displacement_m + other.displacement_m;
+    // A rate differs from its mean over the step by at most its derivative's bound times h/2.
+    let rel_accel = f.centre_accel_m_s2 + o.centre_accel_m_s2;
+    let rel_speed = ((d1 - d0).length() / h_s + 0.5 * h_s * rel_accel)
+        .min(f.centre_speed_m_s + o.centre_speed_m_s);
+    let spin = (u0.angle_to(u1).abs() / h_s + 0.5 * h_s * f.spin_accel_rad_s2).min(f.spin_rad_s);
+    let m_q = (f.spin_accel_rad_s2 + spin * spin) * reach + 2.0 * spin * rel_speed + rel_accel;
+    let q_min = chord_less_parabola_min(q0, q1, 0.5 * m_q * h_s * h_s);
+    let own = if across {
+        frame.start.half_width_m
+    } else {
+        frame.start.half_length_m
+    };
+    // The other's direction measured from the axis, at the start and at the end. The pair's
+    // relative turn over the step is below π when their spins say so, and then the end value
+    // is the one within π of the start's.
+    let g0 = u0.angle_to(other.start.axis);
+    let turn = u1.angle_to(other.end.axis) - g0;
+    let g1 =
+        g0 + (turn + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+    let wobble = spin_accel * h_s * h_s / 8.0;
+    let (g_lo, g_hi) = (g0.min(g1) - wobble, g0.max(g1) + wobble);
+    let extent = |g: f64| {
+        let (s, c) = g.sin_cos();
+        other.start.half_length_m * c.abs() + other.start.half_width_m * s.abs()
+    };
+    let rho = other.start.circumradius_m();
+    let other_extent = 0.5 * (extent(g_lo) + extent(g_hi) + rho * (g_hi - g_lo));
+    let bound = q_min - own - other_extent;
+    if bound.is_finite() {
+        bound
+    } else {
+        f64::NEG_INFINITY
+    }
+}
+
+/// The smallest value over τ ∈ [0, 1] of the chord from `q0` to `q1` less `m` τ(1 − τ), with
+/// `m` = M h²/2 ≥ 0: the least a function with |q̈| ≤ M can reach between those end values.
+#[inline]
+fn chord_less_parabola_min(q0: f64, q1: f64, m: f64) -> f64 {
+    let rise = q1 - q0;
+    let at = |tau: f64| q0 + rise * tau - m * tau * (1.0 - tau);
+    let mut best = q0.min(q1);
+    if m > 0.0 {
+        let tau = ((m - rise) / (2.0 * m)).clamp(0.0, 1.0);
+        best = best.min(at(tau));
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chain::Formation;
+    use crate::collide::separation;
+    use crate::solve::perform::Performance;
+    use crate::{CoilIn, RouteDescription};
+    use glam::DVec2;
+
+    /// One moment of a motion, as the certificate reads it, with the handles' positions and
+    /// speeds the checks below compare against.
+    struct Moment {
+        stations_m: Vec<f64>,
+        tangents: Vec<DVec2>,
+        rects: Vec<Rect>,
+        speeds_m_s: Vec<f64>,
+        time_s: f64,
+    }
+
+    impl Moment {
+        fn at(motion: &Motion, time_s: f64) -> Self {
+            let mut f = Formation::new(&motion.dragon);
+            motion.place(&mut f, time_s).expect("placeable");
+            let hs = f.handles();
+            Self {
+                stations_m: hs.iter().map(|h| motion.route.sigma_m(h.at)).collect(),
+                tangents: hs.iter().map(|h| h.tangent).collect(),
+                rects: (0..motion.dragon.benches())
+                    .map(|b| f.outline(&motion.dragon, b))
+                    .collect(),
+                speeds_m_s: hs
+                    .iter()
+                    .map(|h| h.speed_ratio * motion.head_speed_m_s)
+                    .collect(),
+                time_s,
+            }
+        }
+
+        fn end(&self) -> StepEnd<'_> {
+            StepEnd {
+                time_s: self.time_s,
+                stations_m: &self.stations_m,
+                tangents: &self.tangents,
+                rects: &self.rects,
+            }
+        }
+    }
+
+    /// The contest coil, and the whole contest route with its S-turn, with moments to step
+    /// from on each.
+    fn motions() -> Vec<(Motion, Vec<f64>)> {
+        let (route, firsts) = RouteDescription::contest().build_indexed().expect("route");
+        let whole = Performance {
+            route,
+            dragon: CoilIn::CONTEST.dragon,
+            head_speed_m_s: 1.0,
+            clock_segment: firsts[1],
+            max_handle_speed_m_s: 2.0,
+            span_s: None,
+        };
+        let (t0, t1) = whole.span_s().expect("a span");
+        let along = |f: f64| t0 + f * (t1 - t0 - 2.0);
+        vec![
+            (CoilIn::CONTEST.motion(), vec![0.0, 150.0, 300.0, 405.0]),
+            (
+                whole.motion(),
+                vec![
+                    along(0.0),
+                    along(0.3),
+                    along(0.49),
+                    along(0.5),
+                    along(0.52),
+                    along(0.7),
+                ],
+            ),
+        ]
+    }
+
+    /// Over dense samples of steps on the contest coil and through its S-turn: every handle's
+    /// speed and acceleration, every bench's spin and centre acceleration stay within the
+    /// bounds, and the turning-frame bound of every near pair stays below its true distance.
+    #[test]
+    fn the_bounds_hold_inside_sampled_steps() {
+        let mut checked_pairs = 0usize;
+        let mut bounded = 0usize;
+        for (motion, times) in motions() {
+            for &t0 in &times {
+                for &h in &[0.01, 0.1, 0.4, 1.5] {
+                    let (start, end) = (Moment::at(&motion, t0), Moment::at(&motion, t0 + h));
+                    let mut rates = StepRates::default();
+                    let n = 40.min(motion.dragon.benches());
+                    let benches: Vec<Option<BenchRates>> = (0..n)
+                        .map(|k| rates.bench(&motion, start.end(), end.end(), h, k))
+                        .collect();
+                    let samples: Vec<Moment> = (0..=100)
+                        .map(|i| Moment::at(&motion, t0 + h * f64::from(i) / 100.0))
+                        .collect();
+                    let dt = 1e-4;
+                    for (k, b) in benches.iter().enumerate() {
+                        let Some(b) = b else { continue };
+                        bounded += 1;
+                        let handle = rates.handles[k + 1];
+                        for m in &samples {
+                            let (before, after) = (
+                                Moment::at(&motion, m.time_s - dt),
+                                Moment::at(&motion, m.time_s + dt),
+                            );
+                            let speed = m.speeds_m_s[k + 1];
+                            assert!(
+                                speed <= handle.speed_m_s * (1.0 + 1e-9) + 1e-12,
+                                "speed {speed} > {handle:?}"
+                            );
+                            let tangential = (after.speeds_m_s[k + 1] - before.speeds_m_s[k + 1])
+                                .abs()
+                                / (2.0 * dt);
+                            assert!(
+                                tangential <= handle.tangential_m_s2 * 1.01 + 1e-4,
+                                "handle {}: v̇ {tangential} > {handle:?}",
+                                k + 1
+                            );
+                            let centre = |x: &Moment| x.rects[k].centre;
+                            let c_acc = (centre(&after) - 2.0 * centre(m) + centre(&before))
+                                .length()
+                                / (dt * dt);
+                            assert!(
+                                c_acc <= b.centre_accel_m_s2 * 1.01 + 1e-3,
+                                "bench {k} at {}: centre acceleration {c_acc} > {b:?}",
+                                m.time_s
+                            );
+                            let spin = before.rects[k].axis.angle_to(after.rects[k].axis).abs()
+                                / (2.0 * dt);
+                            assert!(
+                                spin <= b.spin_rad_s * (1.0 + 1e-6) + 1e-9,
+                                "bench {k}: spin {spin} > {b:?}"
+                            );
+                            let spin_acc = (before.rects[k].axis.angle_to(m.rects[k].axis)
+                                - m.rects[k].axis.angle_to(after.rects[k].axis))
+                            .abs()
+                                / (dt * dt);
+                            assert!(
+                                spin_acc <= b.spin_accel_rad_s2 * 1.01 + 1e-3,
+                                "bench {k}: spin acceleration {spin_acc} > {b:?}"
+                            );
+                        }
+                    }
+                    for i in 0..n {
+                        for j in i + 2..n {
+                            let (Some(a), Some(b)) = (benches[i], benches[j]) else {
+                                continue;
+                            };
+                            let truth = samples
+                                .iter()
+                                .map(|m| separation(&m.rects[i], &m.rects[j]).distance_m)
+                                .fold(f64::INFINITY, f64::min);
+                            if truth > 1.0 {
+                                continue;
+                            }
+                            let moved = |k: usize| {
+                                samples
+                                    .iter()
+                                    .flat_map(|m| {
+                                        let (c0, c1) =
+                                            (start.rects[k].corners(), m.rects[k].corners());
+                                        (0..4).map(move |c| (c1[c] - c0[c]).length())
+                                    })
+                                    .fold(0.0, f64::max)
+                                    * 1.5
+                                    + 0.01
+                            };
+                            let side = |k: usize, rates| PairSide {
+                                start: &start.rects[k],
+                                end: &end.rects[k],
+                                rates,
+                                displacement_m: moved(k),
+                            };
+                            let bound = turning_frame_lower_bound_m(side(i, a), side(j, b), h);
+                            assert!(
+                                bound <= truth + 1e-9,
+                                "pair ({i}, {j}) from {t0} s over {h} s: bound {bound} > {truth}"
+                            );
+                            checked_pairs += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            bounded > 500 && checked_pairs > 200,
+            "{bounded} benches, {checked_pairs} pairs checked"
+        );
+    }
+
+    #[test]
+    fn the_parabola_minimum_is_the_least_of_dense_samples() {
+        for &(q0, q1, m) in &[
+            (1.0, 0.5, 0.3),
+            (0.2, 0.9, 2.0),
+            (0.0, 0.0, 1.0),
+            (1.0, 1.0, 0.0),
+        ] {
+            let exact = chord_less_parabola_min(q0, q1, m);
+            let dense = (0..=10_000)
+                .map(|i| {
+                    let t = f64::from(i) / 10_000.0;
+                    q0 + (q1 - q0) * t - m * t * (1.0 - t)
+                })
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                exact <= dense + 1e-12 && dense - exact < 1e-7,
+                "{exact} vs {dense}"
+            );
+        }
+    }
+
+    #[test]
+    fn angle_bounds_hold_the_end_values() {
+        let (lo, hi) = within(0.2, 0.3, 0.15, 1.0);
+        assert!(lo <= 0.2 && hi >= 0.3 && (lo - 0.175).abs() < 1e-12);
+        let (lo, hi) = within(0.2, 0.24, 0.1, 0.25);
+        assert!(lo <= 0.2 && hi == 0.25);
+    }
+}
