@@ -78,6 +78,8 @@ pub(super) struct StepEnd<'a> {
     pub(super) time_s: f64,
     pub(super) stations_m: &'a [f64],
     pub(super) tangents: &'a [DVec2],
+    /// Per handle, its speed along the route over the head's.
+    pub(super) speed_ratios: &'a [f64],
     pub(super) rects: &'a [Rect],
 }
 

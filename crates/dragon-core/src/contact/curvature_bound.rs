@@ -53,6 +53,9 @@ use super::certify::StepEnd;
 /// certificate is not used there.
 const MIN_COS: f64 = 0.05;
 
+/// How many times a bench's angles and rates are bounded from each other.
+const PASSES: usize = 3;
+
 /// Bounds over a step of one handle's motion.
 #[derive(Clone, Copy, Debug, Default)]
 struct HandleRates {
@@ -144,37 +147,52 @@ impl StepRates {
         let angle_at = |at: &StepEnd<'_>, h: usize| at.rects[k].axis.angle_to(at.tangents[h]).abs();
         let (a0, a1) = (angle_at(&start, k), angle_at(&end, k));
         let (b0, b1) = (angle_at(&start, k + 1), angle_at(&end, k + 1));
-        // First with the cone alone, for the rates that move the angles; then from the ends.
         let v_front = front.speed_m_s;
-        let crude_rear = v_front / psi.cos();
-        let crude_spin = (v_front + crude_rear) * psi.sin() / spacing;
-        let swing = |speed: f64| h_s * (crude_spin + kappa * speed);
-        let (a_lo, a_hi) = within(a0, a1, swing(v_front), psi);
-        let (_, b_hi) = within(b0, b1, swing(crude_rear), psi);
-        let (sin_a, sin_b, cos_b) = (a_hi.sin(), b_hi.sin(), b_hi.cos());
-        if cos_b <= MIN_COS {
-            return false;
+        let head = motion.head_speed_m_s.abs();
+        let rear_ends = (
+            head * start.speed_ratios[k + 1],
+            head * end.speed_ratios[k + 1],
+        );
+        let rear_mean = (end.stations_m[k + 1] - start.stations_m[k + 1]).max(0.0) / h_s;
+        // The rates that move the angles, first from the cone alone. Each pass bounds the
+        // angles from their end values and those rates, then the rates from the angles; every
+        // bound is valid, so each pass keeps the tighter of the old and the new.
+        let mut v_rear = v_front / psi.cos();
+        let mut spin = (v_front + v_rear) * psi.sin() / spacing;
+        let mut bound = None;
+        for _ in 0..PASSES {
+            let (a_lo, a_hi) = within(a0, a1, h_s * (spin + kappa * v_front), psi);
+            let (_, b_hi) = within(b0, b1, h_s * (spin + kappa * v_rear), psi);
+            let (sin_a, sin_b, cos_b) = (a_hi.sin(), b_hi.sin(), b_hi.cos());
+            if cos_b <= MIN_COS {
+                return false;
+            }
+            // v_r = v_f cos α / cos β.
+            let ratio = a_lo.cos() / cos_b;
+            let v_ratio = (v_front * ratio).min(v_rear);
+            let spin_ratio = ((v_front * sin_a + v_ratio * sin_b) / spacing).min(spin);
+            // v̇_r cos β = v̇_f cos α + v_f² κ_f e·N_f + ω²L − v_r² κ_r e·N_r, |e·N| = sin of
+            // the angle.
+            let tangential = front.tangential_m_s2 * ratio
+                + (v_front * v_front * kappa * sin_a
+                    + spin_ratio * spin_ratio * spacing
+                    + v_ratio * v_ratio * kappa * sin_b)
+                    / cos_b;
+            // A speed differs from its mean over the step, and from the mean of its end
+            // values, by at most sup |v̇| h/2.
+            let slack = 0.5 * h_s * tangential;
+            let by_ends = (0.5 * (rear_ends.0 + rear_ends.1) + slack).min(rear_mean + slack);
+            v_rear = if by_ends.is_finite() {
+                v_ratio.min(by_ends)
+            } else {
+                v_ratio
+            };
+            spin = ((v_front * sin_a + v_rear * sin_b) / spacing).min(spin);
+            bound = Some((sin_a, sin_b, tangential));
         }
-        let ratio = a_lo.cos() / cos_b;
-        // A first bound of the rear speed, from the ratio alone; then the tangential
-        // acceleration; then the tighter of the two bounds on the speed.
-        let v_rear_ratio = v_front * ratio;
-        let spin_ratio = (v_front * sin_a + v_rear_ratio * sin_b) / spacing;
-        // v̇_r cos β = v̇_f cos α + v_f² κ_f e·N_f + ω²L − v_r² κ_r e·N_r, |e·N| = sin of the angle.
-        let rear_tangential = front.tangential_m_s2 * ratio
-            + (v_front * v_front * kappa * sin_a
-                + spin_ratio * spin_ratio * spacing
-                + v_rear_ratio * v_rear_ratio * kappa * sin_b)
-                / cos_b;
-        // The speed differs from its mean over the step by at most sup |v̇| h/2.
-        let mean_rear = (end.stations_m[k + 1] - start.stations_m[k + 1]).max(0.0) / h_s;
-        let by_mean = mean_rear + 0.5 * h_s * rear_tangential;
-        let v_rear = if by_mean.is_finite() {
-            v_rear_ratio.min(by_mean)
-        } else {
-            v_rear_ratio
+        let Some((sin_a, sin_b, rear_tangential)) = bound else {
+            return false;
         };
-        let spin = (v_front * sin_a + v_rear * sin_b) / spacing;
         let accel = |speed: f64, tangential: f64| tangential + speed * speed * kappa;
         let (accel_front, accel_rear) = (
             accel(v_front, front.tangential_m_s2),
@@ -336,6 +354,7 @@ mod tests {
     struct Moment {
         stations_m: Vec<f64>,
         tangents: Vec<DVec2>,
+        speed_ratios: Vec<f64>,
         rects: Vec<Rect>,
         speeds_m_s: Vec<f64>,
         time_s: f64,
@@ -349,6 +368,7 @@ mod tests {
             Self {
                 stations_m: hs.iter().map(|h| motion.route.sigma_m(h.at)).collect(),
                 tangents: hs.iter().map(|h| h.tangent).collect(),
+                speed_ratios: hs.iter().map(|h| h.speed_ratio).collect(),
                 rects: (0..motion.dragon.benches())
                     .map(|b| f.outline(&motion.dragon, b))
                     .collect(),
@@ -365,6 +385,7 @@ mod tests {
                 time_s: self.time_s,
                 stations_m: &self.stations_m,
                 tangents: &self.tangents,
+                speed_ratios: &self.speed_ratios,
                 rects: &self.rects,
             }
         }

@@ -60,6 +60,8 @@ pub(super) struct Snapshot {
     pub(super) stations_m: Vec<f64>,
     /// Each placed handle's unit tangent.
     pub(super) tangents: Vec<DVec2>,
+    /// Each placed handle's speed over the head's.
+    pub(super) speed_ratios: Vec<f64>,
     /// Point-speed bounds in the fitted common frame (see [`common_frame_bounds`]).
     pub(super) speed_bounds: Vec<f64>,
     pub(super) pairs: Vec<NearPair>,
@@ -94,6 +96,7 @@ impl Snapshot {
             time_s: self.time_s,
             stations_m: &self.stations_m,
             tangents: &self.tangents,
+            speed_ratios: &self.speed_ratios,
             rects: &self.rects,
         }
     }
@@ -111,9 +114,11 @@ impl Snapshot {
         self.motions.clear();
         self.stations_m.clear();
         self.tangents.clear();
+        self.speed_ratios.clear();
         for h in handles {
             self.stations_m.push(route.sigma_m(h.at));
             self.tangents.push(h.tangent);
+            self.speed_ratios.push(h.speed_ratio);
         }
         for bench in 0..handles.len() - 1 {
             let r = dragon.outline(bench, handles[bench].position, handles[bench + 1].position);

@@ -91,6 +91,7 @@ struct Closer<'a> {
     /// The near end of a step, as the certificate reads it.
     stations_m: [Vec<f64>; 2],
     tangents: [Vec<DVec2>; 2],
+    speed_ratios: [Vec<f64>; 2],
     rects: [Vec<Rect>; 2],
 }
 
@@ -104,6 +105,7 @@ impl<'a> Closer<'a> {
             certifier: Certifier::default(),
             stations_m: Default::default(),
             tangents: Default::default(),
+            speed_ratios: Default::default(),
             rects: Default::default(),
         }
     }
@@ -144,6 +146,8 @@ impl<'a> Closer<'a> {
         self.stations_m[slot].extend(h.iter().map(|h| route.sigma_m(h.at)));
         self.tangents[slot].clear();
         self.tangents[slot].extend(h.iter().map(|h| h.tangent));
+        self.speed_ratios[slot].clear();
+        self.speed_ratios[slot].extend(h.iter().map(|h| h.speed_ratio));
         self.rects[slot].clear();
         self.rects[slot].extend((0..benches).map(|k| f.outline(d, k)));
     }
@@ -178,6 +182,7 @@ impl<'a> Closer<'a> {
             time_s: time_s + if k == 0 { 0.0 } else { h },
             stations_m: &self.stations_m[k],
             tangents: &self.tangents[k],
+            speed_ratios: &self.speed_ratios[k],
             rects: &self.rects[k],
         };
         let (start, finish) = (end(0), end(1));
