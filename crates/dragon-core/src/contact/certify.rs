@@ -52,6 +52,7 @@ use crate::geometry::Rect;
 use crate::route::Route;
 
 use super::curvature_bound::{PairSide, StepRates, turning_frame_lower_bound_m};
+use super::snapshot::NearPair;
 
 /// Rounding slack when a handle's station is compared at the two ends of a step: a station
 /// may come out a few ulps behind its earlier value where the handle barely moves.
@@ -80,7 +81,20 @@ pub(super) struct StepEnd<'a> {
     pub(super) tangents: &'a [DVec2],
     /// Per handle, its speed along the route over the head's.
     pub(super) speed_ratios: &'a [f64],
+    /// For a full snapshot, its near pairs (see [`NearList`]).
+    pub(super) near: Option<NearList<'a>>,
     pub(super) rects: &'a [Rect],
+}
+
+/// A full snapshot's near pairs and the broad-phase growth of each bench they were found
+/// with: every pair the filter accepts that is not among them had a gap above the two
+/// benches' growths. A step whose displacement bounds (plus half the level) stay within
+/// those growths leaves every such pair certified by the first-order bound, so only the
+/// listed ones need a look.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct NearList<'a> {
+    pub(super) pairs: &'a [NearPair],
+    pub(super) grow_m: &'a [f64],
 }
 
 /// How one handle moves over a step.
@@ -157,44 +171,61 @@ impl Certifier {
         rates.clear();
         let h_s = end.time_s - start.time_s;
         let mut safe = true;
-        self.broad
-            .for_each_pair_grown(&start.rects[..benches], &self.grow_m, pairs, |i, j| {
-                if !safe || !select(i, j) {
-                    return;
+        let mut judge = |i: usize, j: usize| {
+            if !safe || !select(i, j) {
+                return;
+            }
+            let (ra, rb) = (&start.rects[i], &start.rects[j]);
+            // One cross-axis gap less the two displacement bounds settles most pairs at a
+            // third of the cost; then the start's four axes, then the end's, then the
+            // turning frame's.
+            let crude = cross_axis_gap_m(ra, rb).max(cross_axis_gap_m(rb, ra))
+                - from_start[i].displacement_m
+                - from_start[j].displacement_m;
+            if crude > level_m {
+                return;
+            }
+            let mut lower = pair_lower_bound(start, &from_start[..], i, j, 1.0);
+            if lower.is_nan() || lower <= level_m {
+                lower = lower.max(pair_lower_bound(end, &from_end[..], i, j, -1.0));
+            }
+            if (lower.is_nan() || lower <= level_m)
+                && let (Some(a), Some(b)) = (
+                    rates.bench(motion, start, end, h_s, i),
+                    rates.bench(motion, start, end, h_s, j),
+                )
+            {
+                let side = |k: usize, rates| PairSide {
+                    start: &start.rects[k],
+                    end: &end.rects[k],
+                    rates,
+                    displacement_m: from_start[k].displacement_m,
+                };
+                lower = lower.max(turning_frame_lower_bound_m(side(i, a), side(j, b), h_s));
+            }
+            debug_assert!(!lower.is_nan(), "a pair's lower bound is NaN");
+            // A NaN bound certifies nothing.
+            if lower.is_nan() || lower <= level_m {
+                safe = false;
+            }
+        };
+        let grow_m = &self.grow_m;
+        let listed = start.near.filter(|n| {
+            n.grow_m.len() >= benches && (0..benches).all(|k| grow_m[k] <= n.grow_m[k])
+        });
+        match listed {
+            Some(n) => {
+                for p in n.pairs {
+                    let (i, j) = (p.i as usize, p.j as usize);
+                    if j < benches && pairs.accepts(i, j) {
+                        judge(i, j);
+                    }
                 }
-                let (ra, rb) = (&start.rects[i], &start.rects[j]);
-                // One cross-axis gap less the two displacement bounds settles most pairs at a
-                // third of the cost; then the start's four axes, then the end's.
-                let crude = cross_axis_gap_m(ra, rb).max(cross_axis_gap_m(rb, ra))
-                    - from_start[i].displacement_m
-                    - from_start[j].displacement_m;
-                if crude > level_m {
-                    return;
-                }
-                let mut lower = pair_lower_bound(start, &from_start[..], i, j, 1.0);
-                if lower.is_nan() || lower <= level_m {
-                    lower = lower.max(pair_lower_bound(end, &from_end[..], i, j, -1.0));
-                }
-                if (lower.is_nan() || lower <= level_m)
-                    && let (Some(a), Some(b)) = (
-                        rates.bench(motion, start, end, h_s, i),
-                        rates.bench(motion, start, end, h_s, j),
-                    )
-                {
-                    let side = |k: usize, rates| PairSide {
-                        start: &start.rects[k],
-                        end: &end.rects[k],
-                        rates,
-                        displacement_m: from_start[k].displacement_m,
-                    };
-                    lower = lower.max(turning_frame_lower_bound_m(side(i, a), side(j, b), h_s));
-                }
-                debug_assert!(!lower.is_nan(), "a pair's lower bound is NaN");
-                // A NaN bound certifies nothing.
-                if lower.is_nan() || lower <= level_m {
-                    safe = false;
-                }
-            });
+            }
+            None => self
+                .broad
+                .for_each_pair_grown(&start.rects[..benches], grow_m, pairs, judge),
+        }
         if safe {
             Verdict::Safe
         } else {

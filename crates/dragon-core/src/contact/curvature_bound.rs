@@ -386,6 +386,7 @@ mod tests {
                 stations_m: &self.stations_m,
                 tangents: &self.tangents,
                 speed_ratios: &self.speed_ratios,
+                near: None,
                 rects: &self.rects,
             }
         }

@@ -17,7 +17,7 @@ use glam::DVec2;
 use super::ContactOptions;
 use super::ContactSearch;
 use super::bounds::{BenchMotion, axis_rate_bounds, closing_rate_bound, common_frame_bounds};
-use super::certify::StepEnd;
+use super::certify::{NearList, StepEnd};
 use super::walk::{Skip, Slot};
 
 /// A pair of benches close enough to limit the walk's step.
@@ -97,6 +97,10 @@ impl Snapshot {
             stations_m: &self.stations_m,
             tangents: &self.tangents,
             speed_ratios: &self.speed_ratios,
+            near: self.is_full().then_some(NearList {
+                pairs: &self.pairs,
+                grow_m: &self.grow_m,
+            }),
             rects: &self.rects,
         }
     }

@@ -183,6 +183,7 @@ impl<'a> Closer<'a> {
             stations_m: &self.stations_m[k],
             tangents: &self.tangents[k],
             speed_ratios: &self.speed_ratios[k],
+            near: None,
             rects: &self.rects[k],
         };
         let (start, finish) = (end(0), end(1));
