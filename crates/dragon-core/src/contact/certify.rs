@@ -41,6 +41,15 @@
 //! above the level. Pairs whose bounding boxes, grown by each bench's displacement bound, do not
 //! meet at the start are safe without a look.
 //!
+//! A pair none of the eight bounds clears is tried once more in a frame turning with one of
+//! its benches, to second order (the `curvature_bound` module): two benches that swing round
+//! a coil together lose their whole travel across a fixed axis, but almost nothing in a frame
+//! that swings with them.
+//!
+//! From a full snapshot whose broad-phase growths cover every bench's displacement bound (plus
+//! half the level), only the snapshot's near pairs are judged: every other pair the filter
+//! accepts had a gap above the two growths, so its crude bound already clears the level.
+//!
 //! Every bound is checked to be finite where it is formed; a bound that is not finite
 //! certifies nothing.
 
