@@ -49,6 +49,12 @@ pub enum Role {
     HeadSpeedLimit,
     /// The largest distance between a plan's stations.
     StationStep,
+    /// The most constant head speeds a sectioned plan may have.
+    Sections,
+    /// The head carrier's step, which turns a head speed into beats per minute.
+    Stride,
+    /// The beats in one bar of the drum.
+    BeatsPerBar,
     /// The step of a speed-ratio profile.
     ProfileStep,
     /// A search's tolerance.
@@ -99,6 +105,9 @@ impl Quantity {
             Role::HandleAccelLimit => "handle acceleration limit",
             Role::HeadSpeedLimit => "head speed limit",
             Role::StationStep => "station step",
+            Role::Sections => "sections",
+            Role::Stride => "stride",
+            Role::BeatsPerBar => "beats per bar",
             Role::ProfileStep => "profile step",
             Role::Tolerance => "tolerance",
             Role::LowestFraction => "lowest radius",

@@ -30,6 +30,9 @@ pub fn config_key(q: Quantity) -> &'static str {
         (S::Tempo, R::HandleAccelLimit) => "tempo.max_handle_accel_m_s2",
         (S::Tempo, R::HeadSpeedLimit) => "tempo.max_head_speed_m_s",
         (S::Tempo, R::StationStep) => "tempo.station_step_m",
+        (S::Tempo, R::Sections) => "tempo.sections",
+        (S::Tempo, R::Stride) => "tempo.stride_m",
+        (S::Tempo, R::BeatsPerBar) => "tempo.beats_per_bar",
         // A role the core never gives these subjects: the table that configures them.
         (S::CoilIn, _) => "coil",
         (S::Turnaround | S::STurn, _) => "turn",
@@ -106,6 +109,9 @@ mod tests {
             (Role::HandleAccelLimit, "tempo.max_handle_accel_m_s2"),
             (Role::HeadSpeedLimit, "tempo.max_head_speed_m_s"),
             (Role::StationStep, "tempo.station_step_m"),
+            (Role::Sections, "tempo.sections"),
+            (Role::Stride, "tempo.stride_m"),
+            (Role::BeatsPerBar, "tempo.beats_per_bar"),
         ] {
             assert_eq!(config_key(Quantity::new(Subject::Tempo, role)), key);
         }

@@ -214,3 +214,100 @@ fn planned_time_converges_as_the_grid_is_refined() {
     assert!(d12 < 1e-6, "default {t1} s against finer {t2} s: {d12:e}");
     assert!(d24 < d12 / 2.5, "changes {d12:e}, then {d24:e}");
 }
+
+/// The least constant-speed ceiling min(V / rᵢ, √(A / |r′ᵢ|)) over every handle by a direct
+/// search: a 1 cm grid over the span, then ever finer grids around its least station.
+fn direct_ceiling(p: &Performance, span: (f64, f64), v: f64, a: f64) -> f64 {
+    let mut f = Formation::new(&p.dragon);
+    let mut slopes = vec![0.0; p.dragon.handles()];
+    let mut at = |station: f64| {
+        f.place(&p.route, &p.dragon, station).unwrap();
+        ratio_slopes(&p.route, f.handles(), None, &mut slopes);
+        f.handles()
+            .iter()
+            .zip(&slopes)
+            .map(|(h, s)| (v / h.speed_ratio.abs()).min((a / s.abs()).sqrt()))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let grid = |from: f64, to: f64, step: f64, at: &mut dyn FnMut(f64) -> f64| {
+        let n = ((to - from) / step).ceil() as usize;
+        (0..=n)
+            .map(|k| {
+                let s = from + (to - from) * k as f64 / n as f64;
+                (at(s), s)
+            })
+            .fold((f64::INFINITY, from), |b, x| if x.0 < b.0 { x } else { b })
+    };
+    // Each level searches ±2 steps of the last around its least station, 500 times finer:
+    // at a join where r′ jumps the grid closes in on the join from its steeper side.
+    let (mut least, mut around) = grid(span.0, span.1, 0.01, &mut at);
+    let mut step = 0.01;
+    for _ in 0..3 {
+        let (w, s) = grid(
+            (around - 2.0 * step).max(span.0),
+            (around + 2.0 * step).min(span.1),
+            step / 500.0,
+            &mut at,
+        );
+        if w < least {
+            (least, around) = (w, s);
+        }
+        step /= 500.0;
+    }
+    least
+}
+
+/// The sectioned plans of the contest route: one section is the best constant speed under
+/// both limits, more sections are never slower and never faster than the exact plan, and
+/// the written plan keeps both limits between its stations.
+#[test]
+fn sectioned_plans_on_the_contest_route() {
+    use dragon_core::solve::tempo::{SectionCount, plan_sections};
+    let p = contest();
+    let limits = TempoLimits::default();
+    let mut last = f64::INFINITY;
+    for count in [
+        SectionCount::AtMost(1),
+        SectionCount::AtMost(2),
+        SectionCount::AtMost(3),
+        SectionCount::AtMost(5),
+        SectionCount::Auto,
+    ] {
+        let (exact, s) = plan_sections(&p, &limits, STATION_STEP_M, count).unwrap();
+        eprintln!(
+            "{count:?}: {} sections, {} s (model {} s, bound {} s); exact {} s, constant {} s",
+            s.sections.len(),
+            s.time_s(),
+            s.model_time_s,
+            s.lower_bound_s,
+            exact.time_s,
+            exact.constant_time_s
+        );
+        for sec in &s.sections {
+            eprintln!("  {sec:?}");
+        }
+        assert!(s.time_s() >= exact.time_s);
+        assert!(s.lower_bound_s <= s.time_s());
+        if count == SectionCount::AtMost(1) {
+            let direct = direct_ceiling(&p, exact.span_m, 2.0, 0.5);
+            let v = s.sections[0].head_speed_m_s;
+            assert!((v - direct).abs() <= 1e-6 * direct, "{v} against {direct}");
+        }
+        if count == SectionCount::Auto {
+            assert!(s.time_s() <= exact.time_s * 1.02 || s.sections.len() == 12);
+        } else {
+            assert!(s.time_s() <= last * (1.0 + 1e-12), "{count:?}: {} s", s.time_s());
+            last = s.time_s();
+        }
+        if count == SectionCount::AtMost(3) || count == SectionCount::Auto {
+            let (worst_speed, worst_accel) = dense_check(&p, &s.plan, limits);
+            eprintln!(
+                "  speed / V − 1 = {:e}, accel / A − 1 = {:e}",
+                worst_speed - 1.0,
+                worst_accel - 1.0
+            );
+            assert!(worst_speed <= 1.0 + 1e-9, "speed / V = {worst_speed}");
+            assert!(worst_accel <= 1.0 + 1e-6, "accel / A = {worst_accel}");
+        }
+    }
+}

@@ -150,7 +150,15 @@ impl EndLimits {
 
 /// The speed cap on x at one end: min(V²/max r², V_head²), what sets it, and the slope of
 /// 1/√cap there.
-pub(super) fn cap(ratios: &[f64], slopes: &[f64], limits: &TempoLimits) -> (f64, Binding, f64) {
+///
+/// `head_cap_m_s` is a stepped cap on the head's speed there (infinite for none), which
+/// binds like the head's own cap.
+pub(super) fn cap(
+    ratios: &[f64],
+    slopes: &[f64],
+    limits: &TempoLimits,
+    head_cap_m_s: f64,
+) -> (f64, Binding, f64) {
     let v = limits.max_handle_speed_m_s;
     let (mut best, mut handle) = (0.0_f64, 0);
     for (i, r) in ratios.iter().enumerate() {
@@ -160,8 +168,11 @@ pub(super) fn cap(ratios: &[f64], slopes: &[f64], limits: &TempoLimits) -> (f64,
         }
     }
     let by_handles = (v / best).powi(2);
-    match limits.max_head_speed_m_s {
-        Some(h) if h * h <= by_handles => (h * h, Binding::HeadSpeed, 0.0),
+    let head = limits
+        .max_head_speed_m_s
+        .map_or(head_cap_m_s, |h| h.min(head_cap_m_s));
+    match head {
+        h if h.is_finite() && h * h <= by_handles => (h * h, Binding::HeadSpeed, 0.0),
         _ => (
             by_handles,
             Binding::HandleSpeed { handle },
@@ -189,10 +200,21 @@ pub(super) struct End {
 }
 
 impl End {
-    /// The limits at station `st`, with the slopes on the interval's side of it, from the
-    /// handles `among` (all when `None`).
-    fn of(st: &StationState, slopes: &[f64], limits: &TempoLimits, among: Option<&[u32]>) -> Self {
-        let (cap, cap_by, slope_inv) = cap(&st.ratios, slopes, limits);
+    /// The limits at station `st`, with the slopes and the head's stepped cap on the
+    /// interval's side of it (`after`: the interval starts there), from the handles `among`
+    /// (all when `None`).
+    fn of(
+        st: &StationState,
+        after: bool,
+        limits: &TempoLimits,
+        among: Option<&[u32]>,
+    ) -> Self {
+        let (slopes, head_cap) = if after {
+            (&st.slopes_after, st.head_cap[1])
+        } else {
+            (&st.slopes_before, st.head_cap[0])
+        };
+        let (cap, cap_by, slope_inv) = cap(&st.ratios, slopes, limits, head_cap);
         let accel = EndLimits::of(&st.ratios, slopes, limits.max_handle_accel_m_s2, cap, among);
         Self {
             sigma: st.sigma,
@@ -288,11 +310,14 @@ impl<'a> IntervalChain<'a> {
     /// The interval from `a` to `b`.
     pub(super) fn interval(&mut self, a: &StationState, b: &StationState) -> Interval {
         let start = match self.carried.take() {
-            Some(end) if end.sigma == a.sigma && a.kink.is_none() => end,
-            _ => End::of(a, &a.slopes_after, self.limits, self.among),
+            Some(end) if end.sigma == a.sigma && a.kink.is_none() && a.head_cap[0] == a.head_cap[1] => {
+                end
+            }
+            _ => End::of(a, true, self.limits, self.among),
         };
-        let end = End::of(b, &b.slopes_before, self.limits, self.among);
-        if b.kink.is_none() {
+        let end = End::of(b, false, self.limits, self.among);
+        // A station that is a kink or a step's bound has two sides.
+        if b.kink.is_none() && b.head_cap[0] == b.head_cap[1] {
             self.carried = Some(end.clone());
         }
         Interval {

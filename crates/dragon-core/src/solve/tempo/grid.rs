@@ -10,6 +10,7 @@
 //! station; [`Planner::in_parallel`] runs one on every core.
 
 use super::Planner;
+use super::head_steps::HeadSteps;
 use super::constraints::{Interval, IntervalChain};
 use crate::chain::{CurvatureOverride, Formation, PlaceError, ratio_slopes};
 use crate::roots::brent_root;
@@ -26,7 +27,7 @@ pub(super) const COARSE_FACTOR: usize = 16;
 const ACTIVE_SLOPE_PER_M: f64 = 1e-3;
 
 /// What is known of the formation at one station.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub(super) struct StationState {
     pub(super) sigma: f64,
     pub(super) ratios: Vec<f64>,
@@ -36,6 +37,23 @@ pub(super) struct StationState {
     pub(super) segments: Vec<usize>,
     /// The handle exactly on a join here and the segment it enters, at a kink station.
     pub(super) kink: Option<(usize, usize)>,
+    /// The cap on the head's speed from a [`HeadSteps`] just before and just after the
+    /// station, m/s (infinite without one).
+    pub(super) head_cap: [f64; 2],
+}
+
+impl Default for StationState {
+    fn default() -> Self {
+        Self {
+            sigma: 0.0,
+            ratios: Vec::new(),
+            slopes_before: Vec::new(),
+            slopes_after: Vec::new(),
+            segments: Vec::new(),
+            kink: None,
+            head_cap: [f64::INFINITY; 2],
+        }
+    }
 }
 
 /// Places the formation at stations, one station after another.
@@ -43,6 +61,8 @@ pub(super) struct Evaluator<'a> {
     pub(super) route: &'a Route,
     pub(super) dragon: &'a crate::chain::Dragon,
     pub(super) formation: Formation,
+    /// The stepped cap on the head's speed, if the plan has one.
+    pub(super) steps: Option<&'a HeadSteps>,
 }
 
 impl Evaluator<'_> {
@@ -62,6 +82,9 @@ impl Evaluator<'_> {
             slopes_after: vec![0.0; n],
             segments: h.iter().map(|h| h.at.segment).collect(),
             kink,
+            head_cap: self
+                .steps
+                .map_or([f64::INFINITY; 2], |steps| steps.around(sigma)),
         };
         match kink {
             None => {
@@ -248,7 +271,7 @@ impl Planner<'_> {
         work: impl Fn(&mut Evaluator, std::ops::Range<usize>) -> Result<Vec<T>, PlaceError> + Sync,
     ) -> Result<Vec<T>, PlaceError> {
         use std::sync::atomic::{AtomicUsize, Ordering};
-        let (route, dragon) = (self.route, self.dragon);
+        let (route, dragon, steps) = (self.route, self.dragon, self.steps);
         let threads = std::thread::available_parallelism()
             .map_or(1, |n| n.get())
             .min(count.div_ceil(64))
@@ -272,6 +295,7 @@ impl Planner<'_> {
                             route,
                             dragon,
                             formation: Formation::new(dragon),
+                            steps,
                         };
                         let mut out = Vec::new();
                         loop {

@@ -41,18 +41,33 @@
 //! - `speed_check`: the speed limit inside each interval;
 //! - `accel_check`: the acceleration limit inside each interval;
 //! - `subdivision`: where and how intervals are cut finer.
+//!
+//! And the sectioned plan, a few constant speeds a team can hold, built on the same planner:
+//!
+//! - `sections`: the family of sectioned schedules, the choice of bounds and speeds, and how
+//!   far from optimal it is, with its driver [`plan_sections`];
+//! - `ceiling`: the constant-speed ceiling along the span, from the exact plan's intervals;
+//! - `head_steps`: the stepped cap on the head's speed the planner runs under.
 
 mod accel_check;
+mod ceiling;
 mod constraints;
 mod envelope;
 mod grid;
+mod head_steps;
 mod hermite;
 mod passes;
 mod profile;
+mod sections;
 mod speed_check;
 mod subdivision;
 #[cfg(test)]
 mod tests;
+
+pub use sections::{
+    AUTO_WITHIN, BOUND_STEP_M, MAX_SECTIONS, Section, SectionCount, SectionedPlan,
+    beats_per_minute, check_beats, plan_sections,
+};
 
 use crate::chain::{Dragon, PlaceError};
 use crate::error::{InputError, Quantity, Role, Subject};
@@ -60,6 +75,7 @@ use crate::route::Route;
 use crate::solve::perform::{ChainJump, PerformError, Performance, SpeedLimit, speed_limit};
 
 use accel_check::AccelCheck;
+use head_steps::HeadSteps;
 use constraints::Interval;
 use grid::COARSE_FACTOR;
 use passes::{Passes, passes};
@@ -260,6 +276,8 @@ struct Planner<'a> {
     route: &'a Route,
     dragon: &'a Dragon,
     limits: &'a TempoLimits,
+    /// The stepped cap on the head's speed of a sectioned plan.
+    steps: Option<&'a HeadSteps>,
 }
 
 /// Plan the fastest tempo for performance `p` under `limits`, with stations at most
@@ -269,6 +287,16 @@ pub fn plan_tempo(
     limits: &TempoLimits,
     station_step_m: f64,
 ) -> Result<TempoPlan, TempoError> {
+    plan_stepped(p, limits, station_step_m, None).map(|(plan, _)| plan)
+}
+
+/// The span of `p` as head stations, and the number of stations `station_step_m` apart over
+/// it, after checking `limits`.
+fn span_and_count(
+    p: &Performance,
+    limits: &TempoLimits,
+    station_step_m: f64,
+) -> Result<((f64, f64), f64), TempoError> {
     check_limits(limits, station_step_m)?;
     let (t0, t1) = p.span_s().map_err(TempoError::Perform)?;
     let motion = p.motion();
@@ -288,29 +316,62 @@ pub fn plan_tempo(
             ),
         ));
     }
+    Ok(((s0, s1), count))
+}
+
+/// What [`plan_stepped`] is given besides the limits: the head's stepped cap and the best
+/// constant speed already found (the exact plan's), or neither.
+struct Stepped<'a> {
+    steps: &'a HeadSteps,
+    constant_head_speed_m_s: f64,
+}
+
+/// The plan of [`plan_tempo`], under the stepped head cap of `stepped` when given, and its
+/// final intervals. With a stepped cap the grid also has a station at every inner bound, and
+/// the best constant speed is the one given instead of a search of its own.
+fn plan_stepped(
+    p: &Performance,
+    limits: &TempoLimits,
+    station_step_m: f64,
+    stepped: Option<Stepped>,
+) -> Result<(TempoPlan, Vec<Interval>), TempoError> {
+    let ((s0, s1), count) = span_and_count(p, limits, station_step_m)?;
     let mut held = p.clone();
     held.max_handle_speed_m_s = limits.max_handle_speed_m_s;
     let coarse = ((count / COARSE_FACTOR as f64).ceil() as usize).max(1);
-    let grid: Vec<f64> = (0..=coarse)
+    let mut grid: Vec<f64> = (0..=coarse)
         .map(|k| s0 + (s1 - s0) * k as f64 / coarse as f64)
         .collect();
+    if let Some(st) = &stepped {
+        grid.extend(st.steps.inner_bounds().iter().filter(|&&b| b > s0 && b < s1));
+        grid.sort_by(f64::total_cmp);
+        grid.dedup();
+    }
     let planner = Planner {
         route: &p.route,
         dragon: &p.dragon,
         limits,
+        steps: stepped.as_ref().map(|st| st.steps),
     };
     // Question 5's constant speed runs on one thread of its own beside the grid, which keeps
     // every core busy; its errors come first, as if it had run first.
     let (constant, intervals) = std::thread::scope(|scope| {
-        let constant = scope.spawn(|| speed_limit(&held));
+        let given = stepped.as_ref().map(|st| st.constant_head_speed_m_s);
+        let held = &held;
+        let constant = scope.spawn(move || match given {
+            Some(v) => Ok(Ok(v)),
+            None => speed_limit(held).map(|s| match s {
+                SpeedLimit::Bounded { head_speed_m_s, .. } => Ok(head_speed_m_s),
+                SpeedLimit::Unbounded(j) => Err(j),
+            }),
+        });
         let intervals = planner.build_intervals(&grid);
         let constant = constant.join().expect("the constant-speed search panicked");
         (constant, intervals)
     });
-    let constant = match constant.map_err(TempoError::Perform)? {
-        SpeedLimit::Bounded { head_speed_m_s, .. } => head_speed_m_s,
-        SpeedLimit::Unbounded(j) => return Err(TempoError::ChainJump(j)),
-    };
+    let constant = constant
+        .map_err(TempoError::Perform)?
+        .map_err(TempoError::ChainJump)?;
     let constant = limits
         .max_head_speed_m_s
         .map_or(constant, |h| h.min(constant));
@@ -325,7 +386,7 @@ pub fn plan_tempo(
             "the head cannot move on the span under these limits".into(),
         )));
     }
-    Ok(TempoPlan {
+    let plan = TempoPlan {
         stations: profile.stations,
         head_accel_m_s2: profile.head_accel_m_s2,
         time_s: profile.time_s,
@@ -335,7 +396,8 @@ pub fn plan_tempo(
         span_m: (s0, s1),
         refinements,
         kink_stations,
-    })
+    };
+    Ok((plan, intervals))
 }
 
 impl Planner<'_> {

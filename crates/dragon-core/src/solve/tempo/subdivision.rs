@@ -212,7 +212,7 @@ fn pieces_near_accel(
     let screened = screen_rates(exact, d, on_interval, accel);
     // The modelled stations' limits come from the handles on the exact ones' envelopes; the
     // pieces' checks, over every handle, certify the rest.
-    let (cap_m, _, _) = cap(&mid.ratios, &mid.slopes_after, limits);
+    let (cap_m, _, _) = cap(&mid.ratios, &mid.slopes_after, limits, mid.head_cap[1]);
     let at_mid = EndLimits::of(&mid.ratios, &mid.slopes_after, accel, cap_m, None);
     let mut among: Vec<u32> = [&iv.ends[0].accel, &iv.ends[1].accel, &at_mid]
         .iter()
@@ -316,6 +316,8 @@ fn modelled_states(
                 slopes_after: slopes,
                 segments: Vec::new(),
                 kink: None,
+                // Inside an interval, which no step's bound cuts: the middle's cap.
+                head_cap: [exact[1].head_cap[1]; 2],
             }
         })
         .collect();

@@ -8,7 +8,7 @@ use crate::route::{RouteDescription, SegmentShape, TurnSense};
 use glam::DVec2;
 
 /// A dragon of `benches` contest benches performing the route of `segments`.
-fn performance(benches: usize, segments: Vec<SegmentShape>) -> Performance {
+pub(super) fn performance(benches: usize, segments: Vec<SegmentShape>) -> Performance {
     let route = RouteDescription {
         start_m: DVec2::ZERO,
         heading_deg: 0.0,
@@ -26,11 +26,11 @@ fn performance(benches: usize, segments: Vec<SegmentShape>) -> Performance {
     }
 }
 
-fn straight() -> Performance {
+pub(super) fn straight() -> Performance {
     performance(12, vec![SegmentShape::Line { length_m: 120.0 }])
 }
 
-fn bend() -> Performance {
+pub(super) fn bend() -> Performance {
     performance(
         12,
         vec![
@@ -45,7 +45,7 @@ fn bend() -> Performance {
     )
 }
 
-fn limits(v: f64, a: f64) -> TempoLimits {
+pub(super) fn limits(v: f64, a: f64) -> TempoLimits {
     TempoLimits {
         max_handle_speed_m_s: v,
         max_handle_accel_m_s2: a,
