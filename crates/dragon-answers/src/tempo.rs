@@ -1,8 +1,12 @@
 //! The tempo plan: the fastest head-speed schedule along the route in force that keeps every
-//! handle's speed and rate of change of speed within the `[tempo]` limits.
+//! handle's speed and rate of change of speed within the `[tempo]` limits; with
+//! `tempo.sections`, the fastest of a few constant speeds, told in beats.
 
 use dragon_core::solve::perform::{PerformError, Performance};
-use dragon_core::solve::tempo::{TempoError, TempoLimits, TempoPlan, plan_tempo};
+use dragon_core::solve::tempo::{
+    Section, TempoError, TempoLimits, TempoPlan, check_beats, plan_sections, plan_tempo,
+};
+use dragon_io::beats::Drum;
 use dragon_core::{ContactOptions, ContactWindow, contact_windows};
 use dragon_io::Config;
 use serde::{Serialize, Serializer};
@@ -24,14 +28,37 @@ pub struct TempoAnswer {
     pub performance: Performance,
     /// The limits planned under.
     pub limits: TempoLimits,
-    /// The plan.
+    /// The plan to perform: the sectioned plan when sections are asked, the exact one
+    /// otherwise.
     pub plan: TempoPlan,
+    /// The sections, when asked, and the exact plan beside them.
+    pub sectioned: Option<Sectioning>,
+    /// The drum: the carrier's step and the beats in a bar.
+    pub drum: Drum,
     /// Every contact window over the span, as `dragon perform` reports them: the plan times
     /// the route whether or not benches touch on it.
     pub windows: Vec<ContactWindow>,
 }
 
+/// The sections of a sectioned plan and what they are measured against.
+#[derive(Clone, Debug)]
+pub struct Sectioning {
+    /// The sections, in route order.
+    pub sections: Vec<Section>,
+    /// The exact plan (today's `dragon tempo`).
+    pub exact: TempoPlan,
+    /// No schedule of at most this many sections of the planner's family is faster, s.
+    pub lower_bound_s: f64,
+}
+
 impl TempoAnswer {
+    /// The exact plan's duration, s, whether or not sections are asked.
+    pub fn exact_time_s(&self) -> f64 {
+        self.sectioned
+            .as_ref()
+            .map_or(self.plan.time_s, |s| s.exact.time_s)
+    }
+
     /// The one-line warning of a plan for a route on which benches touch, or `None`.
     pub fn hazard_line(&self) -> Option<String> {
         if self.windows.is_empty() {
@@ -74,8 +101,29 @@ impl Question for TempoQuestion {
     fn solve(&self, config: &Config, _: &dyn Progress) -> Result<TempoAnswer, Problem> {
         let performance = config.performance()?;
         let limits = config.tempo_limits();
-        let plan = plan_tempo(&performance, &limits, config.tempo.station_step_m)
-            .map_err(tempo_problem)?;
+        let t = &config.tempo;
+        check_beats(t.stride_m, t.beats_per_bar).map_err(tempo_problem)?;
+        let drum = Drum {
+            stride_m: t.stride_m,
+            beats_per_bar: t.beats_per_bar,
+        };
+        let (plan, sectioned) = match t.sections {
+            None => (
+                plan_tempo(&performance, &limits, t.station_step_m).map_err(tempo_problem)?,
+                None,
+            ),
+            Some(count) => {
+                let (exact, s) =
+                    plan_sections(&performance, &limits, t.station_step_m, count.count())
+                        .map_err(tempo_problem)?;
+                let sectioning = Sectioning {
+                    sections: s.sections,
+                    exact,
+                    lower_bound_s: s.lower_bound_s,
+                };
+                (s.plan, Some(sectioning))
+            }
+        };
         // The plan exists only where the chain follows the whole span (a chain jump is
         // refused above), so these are the windows `dragon perform` finds: the same search
         // over the same span.
@@ -86,6 +134,8 @@ impl Question for TempoQuestion {
             performance,
             limits,
             plan,
+            sectioned,
+            drum,
             windows,
         })
     }
@@ -113,6 +163,27 @@ struct BindingDocument {
 }
 
 #[derive(Serialize)]
+struct DrumDocument {
+    stride_m: f64,
+    beats_per_bar: u32,
+}
+
+#[derive(Serialize)]
+struct SectionDocument {
+    from_station_m: f64,
+    to_station_m: f64,
+    from_s: f64,
+    to_s: f64,
+    /// When the head holds the speed; null for a section too short to reach it.
+    steady_from_s: Option<f64>,
+    steady_to_s: Option<f64>,
+    head_speed_m_s: f64,
+    beats_per_minute: f64,
+    binding: BindingDocument,
+    binding_station_m: f64,
+}
+
+#[derive(Serialize)]
 struct StationDocument {
     station_m: f64,
     time_s: f64,
@@ -123,6 +194,11 @@ struct StationDocument {
 #[derive(Serialize)]
 struct TempoDocument {
     time_s: f64,
+    exact_time_s: f64,
+    /// Null unless sections are asked.
+    sections: Option<Vec<SectionDocument>>,
+    sections_lower_bound_s: Option<f64>,
+    drum: DrumDocument,
     constant: ConstantDocument,
     envelope_time_s: f64,
     saving: f64,
@@ -140,8 +216,35 @@ impl Serialize for TempoAnswer {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let plan = &self.plan;
         let l = &self.limits;
+        let drum = self.drum;
         TempoDocument {
             time_s: plan.time_s,
+            exact_time_s: self.exact_time_s(),
+            sections: self.sectioned.as_ref().map(|s| {
+                s.sections
+                    .iter()
+                    .map(|c| SectionDocument {
+                        from_station_m: c.from_station_m,
+                        to_station_m: c.to_station_m,
+                        from_s: c.from_s,
+                        to_s: c.to_s,
+                        steady_from_s: c.steady_s.map(|s| s.0),
+                        steady_to_s: c.steady_s.map(|s| s.1),
+                        head_speed_m_s: c.head_speed_m_s,
+                        beats_per_minute: drum.bpm(c.head_speed_m_s),
+                        binding: BindingDocument {
+                            limit: c.binding.limit_name(),
+                            handle: c.binding.handle(),
+                        },
+                        binding_station_m: c.binding_station_m,
+                    })
+                    .collect()
+            }),
+            sections_lower_bound_s: self.sectioned.as_ref().map(|s| s.lower_bound_s),
+            drum: DrumDocument {
+                stride_m: drum.stride_m,
+                beats_per_bar: drum.beats_per_bar,
+            },
             constant: ConstantDocument {
                 head_speed_m_s: plan.constant_head_speed_m_s,
                 time_s: plan.constant_time_s,
@@ -221,7 +324,7 @@ impl Report for TempoAnswer {
             plan.span_m.1,
             plan.span_m.1 - plan.span_m.0
         );
-        let rows = [
+        let mut rows = vec![
             ("Planned time", format!("{:.6} s", plan.time_s)),
             (
                 "Constant speed",
@@ -239,6 +342,41 @@ impl Report for TempoAnswer {
                 format!("{:.3} % of the constant-speed time", 100.0 * plan.saving()),
             ),
         ];
+        if let Some(s) = &self.sectioned {
+            rows.insert(
+                1,
+                (
+                    "Exact plan",
+                    format!(
+                        "{:.6} s ({} sections take {:.3} % longer; none takes less than {:.3} s)",
+                        s.exact.time_s,
+                        s.sections.len(),
+                        100.0 * (plan.time_s / s.exact.time_s - 1.0),
+                        s.lower_bound_s
+                    ),
+                ),
+            );
+        }
+        let sections: Vec<String> = self
+            .sectioned
+            .iter()
+            .flat_map(|s| s.sections.iter())
+            .enumerate()
+            .map(|(k, c)| {
+                format!(
+                    "{}. stations {:.2}–{:.2} m, t = {:.2}–{:.2} s: {:.4} m/s, {:.1} BPM ({} of handle {})",
+                    k + 1,
+                    c.from_station_m,
+                    c.to_station_m,
+                    c.from_s,
+                    c.to_s,
+                    c.head_speed_m_s,
+                    self.drum.bpm(c.head_speed_m_s),
+                    c.binding.limit_name(),
+                    c.binding.handle()
+                )
+            })
+            .collect();
         let stations = format!(
             "{} ({} where a handle crosses a join)",
             plan.stations.len(),
@@ -253,6 +391,16 @@ impl Report for TempoAnswer {
                     let _ = writeln!(out, "{:<21}{value}", format!("{name}:"));
                 }
                 let _ = writeln!(out, "Stations: {stations}");
+                if !sections.is_empty() {
+                    let _ = writeln!(
+                        out,
+                        "\nSections (t from the head's first step; {} m a step):",
+                        self.drum.stride_m
+                    );
+                    for line in &sections {
+                        let _ = writeln!(out, "  {line}");
+                    }
+                }
             }
             Form::Markdown => {
                 let _ = writeln!(out, "{setting}; span: {span}.\n");
@@ -261,6 +409,16 @@ impl Report for TempoAnswer {
                     let _ = writeln!(out, "| {name} | {value} |");
                 }
                 let _ = writeln!(out, "| Stations | {stations} |");
+                if !sections.is_empty() {
+                    let _ = writeln!(
+                        out,
+                        "\nSections (t from the head's first step; {} m a step):\n",
+                        self.drum.stride_m
+                    );
+                    for line in &sections {
+                        let _ = writeln!(out, "- {line}");
+                    }
+                }
             }
         }
         out

@@ -102,9 +102,10 @@ enum Command {
         flags: RouteSet,
     },
     /// The fastest head-speed schedule along the route under handle speed and acceleration
-    /// limits: tempo.csv, tempo.xlsx, tempo.svg, tempo.png.
+    /// limits: tempo.csv, tempo.xlsx, tempo.svg, tempo.png; with --sections, the fastest of
+    /// a few constant speeds, and tempo.mid and tempo.wav.
     #[command(
-        after_help = "Example:\n  dragon tempo --max-accel 0.5\n  dragon tempo --route routes/parade.toml --max-accel inf"
+        after_help = "Example:\n  dragon tempo --max-accel 0.5\n  dragon tempo --route routes/parade.toml --max-accel inf\n  dragon tempo --sections 5"
     )]
     Tempo {
         #[command(flatten)]

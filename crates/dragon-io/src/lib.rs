@@ -2,6 +2,7 @@
 //! their CSV twins, and atomic file writes. The numbers all come from `dragon-core`.
 
 pub mod atomic;
+pub mod beats;
 pub mod config;
 pub mod csv;
 pub mod keys;

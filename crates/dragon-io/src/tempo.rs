@@ -1,10 +1,10 @@
-//! The `[tempo]` table and the tempo plan's files: the limits `dragon tempo` plans under,
-//! `tempo.csv`, and the whole-second table of the planned performance.
+//! The `[tempo]` table and the tempo plan's files: the limits `dragon tempo` plans under, the
+//! sections and the drum, `tempo.csv`, and the whole-second table of the planned performance.
 
 use dragon_core::solve::perform::Performance;
-use dragon_core::solve::tempo::{TempoLimits, TempoPlan};
+use dragon_core::solve::tempo::{SectionCount, TempoLimits, TempoPlan};
 use dragon_core::{Formation, StateTable};
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::config::Config;
 
@@ -22,6 +22,90 @@ pub struct TempoConfig {
     pub from_rest: bool,
     /// The largest distance between the plan's stations, in metres of head travel.
     pub station_step_m: f64,
+    /// How many constant head speeds the plan to perform may have; absent: the exact plan.
+    pub sections: Option<Sections>,
+    /// The head carrier's step, m: a head speed v is 60·v / stride beats per minute.
+    pub stride_m: f64,
+    /// The beats in one bar of the drum.
+    pub beats_per_bar: u32,
+}
+
+/// `tempo.sections`: a whole number of sections, or `"auto"`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sections {
+    /// At most this many.
+    AtMost(u64),
+    /// The fewest within 2 % of the exact plan's time (at most 12).
+    Auto,
+}
+
+impl Sections {
+    /// The core's count; a count too large for the machine is kept too large.
+    pub fn count(self) -> SectionCount {
+        match self {
+            Self::AtMost(k) => SectionCount::AtMost(usize::try_from(k).unwrap_or(usize::MAX)),
+            Self::Auto => SectionCount::Auto,
+        }
+    }
+}
+
+impl std::str::FromStr for Sections {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        if s == "auto" {
+            return Ok(Self::Auto);
+        }
+        s.parse::<u64>()
+            .map(Self::AtMost)
+            .map_err(|_| format!("expected a whole number of sections or \"auto\", got \"{s}\""))
+    }
+}
+
+impl std::fmt::Display for Sections {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::AtMost(k) => write!(f, "{k}"),
+            Self::Auto => f.write_str("auto"),
+        }
+    }
+}
+
+impl Serialize for Sections {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            Self::AtMost(k) => s.serialize_u64(*k),
+            Self::Auto => s.serialize_str("auto"),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for Sections {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visitor;
+        impl serde::de::Visitor<'_> for Visitor {
+            type Value = Sections;
+
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a whole number of sections or \"auto\"")
+            }
+
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<Sections, E> {
+                Ok(Sections::AtMost(v))
+            }
+
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<Sections, E> {
+                u64::try_from(v)
+                    .map(Sections::AtMost)
+                    .map_err(|_| E::custom(format!("expected at least 1 section, got {v}")))
+            }
+
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Sections, E> {
+                v.parse().map_err(E::custom)
+            }
+        }
+        d.deserialize_any(Visitor)
+    }
 }
 
 impl Default for TempoConfig {
@@ -32,6 +116,9 @@ impl Default for TempoConfig {
             max_head_speed_m_s: None,
             from_rest: true,
             station_step_m: dragon_core::solve::tempo::STATION_STEP_M,
+            sections: None,
+            stride_m: 0.7,
+            beats_per_bar: 4,
         }
     }
 }
@@ -51,15 +138,21 @@ impl Config {
     }
 }
 
-/// `tempo.csv`: one row per station.
+/// `tempo.csv`: one row per station, every number the shortest decimal that reads back as
+/// the same f64, and no station twice (the cuts graded towards a rest end can meet one).
 pub fn tempo_csv(plan: &TempoPlan) -> String {
-    let mut out = String::with_capacity(plan.stations.len() * 64);
+    let mut out = String::with_capacity(plan.stations.len() * 80);
     out.push_str("station_m,time_s,head_speed_m_s,binding,handle\n");
+    let mut last = None;
     for s in &plan.stations {
         use std::fmt::Write as _;
+        if last == Some(s.station_m) {
+            continue;
+        }
+        last = Some(s.station_m);
         let _ = writeln!(
             out,
-            "{:.6},{:.6},{:.9},{},{}",
+            "{},{},{},{},{}",
             s.station_m,
             s.time_s,
             s.head_speed_m_s,

@@ -30,6 +30,11 @@ pub struct TempoArgs {
     /// Largest distance between the plan's stations, m (tempo.station_step_m).
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub station_step: Option<f64>,
+    /// Plan the fastest schedule of at most K constant head speeds instead, or with `auto`
+    /// the fewest within 2 % of the exact plan (tempo.sections); also writes tempo.mid and
+    /// tempo.wav.
+    #[arg(long, value_name = "K|auto")]
+    pub sections: Option<dragon_io::tempo::Sections>,
     /// Skip tempo.xlsx (the whole-second table), which takes most of the writing time.
     #[arg(long)]
     pub no_table: bool,
@@ -61,6 +66,12 @@ impl crate::flags::FlagGroup for TempoArgs {
             "--flying",
             "tempo.from_rest",
             |c| &mut c.tempo.from_rest,
+        );
+        to.put(
+            self.sections.map(Some),
+            "--sections",
+            "tempo.sections",
+            |c| &mut c.tempo.sections,
         );
         to.put(
             self.station_step,
@@ -112,6 +123,15 @@ pub fn figure_profile(p: &Performance, plan: &TempoPlan, accel: f64) -> TempoPro
 pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
     let answer = crate::common::ask(&TempoQuestion, &ctx.config)?;
     let (p, plan, limits) = (&answer.performance, &answer.plan, &answer.limits);
+    // The drum's files are made before any file is written, so that neither can fail
+    // half-way through the outputs.
+    let drum = match answer.sectioned {
+        Some(_) => Some((
+            dragon_io::beats::tempo_midi(plan, answer.drum).map_err(Problem::failure)?,
+            dragon_io::beats::click_wav(plan, answer.drum).map_err(Problem::failure)?,
+        )),
+        None => None,
+    };
     let mut files = Vec::new();
     let csv = ctx.out_path("tempo.csv");
     ctx.write(&csv, dragon_io::tempo::tempo_csv(plan).as_bytes())?;
@@ -134,6 +154,13 @@ pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
         .map_err(|e| Problem::failure(e.to_string()))?;
     files.push(written.svg);
     files.push(written.png);
+    if let Some((midi, wav)) = &drum {
+        for (name, bytes) in [("tempo.mid", midi), ("tempo.wav", wav)] {
+            let path = ctx.out_path(name);
+            ctx.write(&path, bytes)?;
+            files.push(path);
+        }
+    }
     if let Some(line) = answer.hazard_line() {
         crate::common::emit_err(&format!("dragon: warning: {line}"));
     }

@@ -318,7 +318,7 @@ fn sectioned(
         .map(|w| ceiling.least(w[0], w[1]))
         .collect();
     let steps = HeadSteps::new(bounds_m.clone(), least.iter().map(|l| l.0).collect());
-    let (plan, _) = plan_stepped(
+    let (mut plan, _) = plan_stepped(
         p,
         limits,
         station_step_m,
@@ -327,6 +327,8 @@ fn sectioned(
             constant_head_speed_m_s: exact.constant_head_speed_m_s,
         }),
     )?;
+    // Its own intervals' envelope has the steps in it: the route's is the exact plan's.
+    plan.envelope_time_s = exact.envelope_time_s;
     let sections = bounds_m
         .windows(2)
         .zip(&least)
