@@ -3,10 +3,11 @@
 //!
 //! The head carrier steps once a beat, `stride_m` a step, so beat n falls when the head has
 //! come n strides from the span's start, and the tempo is 60·v / stride beats per minute. The
-//! tempo map is piecewise constant in beats: it changes where the plan's tempo has moved by
-//! [`BPM_STEP`] since the last change (so a ramp becomes steps of at most 1 BPM, and a steady
-//! section one tempo), and each piece takes the mean tempo that makes it last exactly as long
-//! as the plan takes over it. The MIDI clock therefore meets the plan's at every change, up to
+//! tempo map is piecewise constant in beats: it changes where the plan's tempo has moved by a
+//! quarter of [`BPM_STEP`] since the last change (so a ramp becomes steps well under 1 BPM
+//! even where ticks round them, and a steady section one tempo), and each piece takes the
+//! mean tempo that makes it last exactly as long as the plan takes over it. A piece slower
+//! than the file can say (the first tick from rest) is merged with its neighbour. The MIDI clock therefore meets the plan's at every change, up to
 //! the rounding of a change to a tick and of a tempo to a microsecond.
 
 use dragon_core::solve::tempo::{TempoPlan, beats_per_minute};
@@ -77,18 +78,30 @@ pub fn tempo_map(plan: &TempoPlan, stride_m: f64) -> (Vec<TempoStep>, u32) {
     let end = tick_of(plan, stride_m, plan.span_m.1).max(1);
     // Where the tempo has moved by a step since the last change.
     let mut ticks = vec![0_u32];
-    let mut last_bpm = f64::NAN;
-    for st in &plan.stations {
-        let bpm = beats_per_minute(st.head_speed_m_s, stride_m);
-        if last_bpm.is_nan() {
-            last_bpm = bpm;
-            continue;
-        }
-        if (bpm - last_bpm).abs() >= BPM_STEP {
-            let tick = tick_of(plan, stride_m, st.station_m);
-            if tick > *ticks.last().expect("a tick") && tick < end {
-                ticks.push(tick);
-                last_bpm = bpm;
+    let mut last_bpm = beats_per_minute(plan.stations[0].head_speed_m_s, stride_m);
+    for pair in plan.stations.windows(2) {
+        let (a, b) = (&pair[0], &pair[1]);
+        // Between two stations far apart in tempo, look at the plan in between as well.
+        let (bpm_a, bpm_b) = (
+            beats_per_minute(a.head_speed_m_s, stride_m),
+            beats_per_minute(b.head_speed_m_s, stride_m),
+        );
+        let pieces = ((bpm_b - bpm_a).abs() / (0.125 * BPM_STEP)).ceil().max(1.0) as usize;
+        for j in 1..=pieces {
+            let (station, bpm) = if j == pieces {
+                (b.station_m, bpm_b)
+            } else {
+                let at = a.station_m + (b.station_m - a.station_m) * j as f64 / pieces as f64;
+                (at, beats_per_minute(plan.at_station(at).1, stride_m))
+            };
+            // A quarter step from the last change, so that the mean tempi of two pieces
+            // differ by well under a step even where ticks round them.
+            if (bpm - last_bpm).abs() >= 0.25 * BPM_STEP {
+                let tick = tick_of(plan, stride_m, station);
+                if tick > *ticks.last().expect("a tick") && tick < end {
+                    ticks.push(tick);
+                    last_bpm = bpm;
+                }
             }
         }
     }
@@ -97,15 +110,33 @@ pub fn tempo_map(plan: &TempoPlan, stride_m: f64) -> (Vec<TempoStep>, u32) {
         .iter()
         .map(|&t| time_at_tick(plan, stride_m, t))
         .collect();
-    let steps = ticks
+    // The file's tempo is 24 bits, at most 16.8 s a beat (3.6 BPM): a piece slower than that,
+    // as the first tick from rest can be, is merged with the next one (the last with the one
+    // before), so that every piece keeps its exact duration.
+    let slowest = f64::from((1_u32 << 24) - 1) * 1e-6;
+    let too_slow = |a: usize, b: usize| {
+        let beats = f64::from(ticks[b] - ticks[a]) / f64::from(TICKS_PER_BEAT);
+        times[b] - times[a] > slowest * beats
+    };
+    let mut kept = vec![0_usize];
+    let mut from = 0;
+    for k in 1..ticks.len() {
+        if !too_slow(from, k) || k == ticks.len() - 1 {
+            kept.push(k);
+            from = k;
+        }
+    }
+    while kept.len() > 2 && too_slow(kept[kept.len() - 2], kept[kept.len() - 1]) {
+        kept.remove(kept.len() - 2);
+    }
+    let steps = kept
         .windows(2)
-        .zip(times.windows(2))
-        .map(|(k, t)| {
-            let beats = f64::from(k[1] - k[0]) / f64::from(TICKS_PER_BEAT);
-            let micros = ((t[1] - t[0]) * 1e6 / beats).round();
+        .map(|w| {
+            let (a, b) = (w[0], w[1]);
+            let beats = f64::from(ticks[b] - ticks[a]) / f64::from(TICKS_PER_BEAT);
+            let micros = ((times[b] - times[a]) * 1e6 / beats).round();
             TempoStep {
-                tick: k[0],
-                // The file's tempo is 24 bits: at most 16.8 s a beat (3.6 BPM).
+                tick: ticks[a],
                 micros_per_beat: micros.clamp(1.0, f64::from((1_u32 << 24) - 1)) as u32,
             }
         })
