@@ -215,9 +215,22 @@ paths:
   /api/tempo:
     post:
       operationId: tempo
-      summary: The fastest head-speed schedule, the document of `dragon tempo --json`.
+      summary: The fastest head-speed schedule, the document of `dragon tempo --json`; with `sections`, that of `dragon tempo --sections K --json` (the fastest of at most K constant head speeds, its `sections` and `exact_time_s`).
       requestBody:
-        $ref: "#/components/requestBodies/WithConfig"
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              properties:
+                config:
+                  $ref: "#/components/schemas/Config"
+                sections:
+                  description: At most this many constant head speeds, or `auto` (the fewest within 2 % of the exact plan, at most 12); null for the exact plan.
+                  oneOf:
+                    - {type: integer, minimum: 1, maximum: 12}
+                    - {type: string, enum: [auto]}
+                    - {type: "null"}
       responses:
         "200":
           $ref: "#/components/responses/Object"

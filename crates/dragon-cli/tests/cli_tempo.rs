@@ -236,3 +236,103 @@ fn tempo_lists_its_files_one_a_line_without_blank_lines_between() {
         "one blank line, not two: {text:?}"
     );
 }
+
+/// Sections, the stride and the bar, set wrong in the file or on the command line: exit 2,
+/// one line naming the key, no file.
+#[test]
+fn bad_sections_and_drum_exit_2_naming_the_key_and_write_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let with = |name: &str, table: &str| {
+        write(
+            dir.path(),
+            name,
+            &FIGURE.replace("[tempo]\n", &format!("[tempo]\n{table}\n")),
+        )
+    };
+    let cases = [
+        (with("zero.toml", "sections = 0"), "tempo.sections"),
+        (with("many.toml", "sections = 13"), "tempo.sections"),
+        (with("word.toml", "sections = \"many\""), "tempo.sections"),
+        (with("negative.toml", "sections = -2"), "tempo.sections"),
+        (with("stride.toml", "sections = 2\nstride_m = 0.0"), "tempo.stride_m"),
+        (with("back.toml", "stride_m = -0.7"), "tempo.stride_m"),
+        (with("nan.toml", "sections = 2\nstride_m = nan"), "tempo.stride_m"),
+        (with("bar.toml", "sections = 2\nbeats_per_bar = 0"), "tempo.beats_per_bar"),
+    ];
+    for (config, key) in &cases {
+        let out = dragon(dir.path(), &["tempo", "--config", config, "--out", "bad"]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{config}: {err}");
+        assert!(err.contains(key), "{config}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(!dir.path().join("bad").exists(), "{config} wrote files");
+    }
+    let config = write(dir.path(), "figure.toml", FIGURE);
+    for flag in ["0", "auto2", "-1"] {
+        let out = dragon(
+            dir.path(),
+            &["tempo", "--config", &config, "--out", "bad", "--sections", flag],
+        );
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "--sections {flag}: {err}");
+        assert!(err.contains("sections"), "--sections {flag}: {err}");
+        assert!(!dir.path().join("bad").exists());
+    }
+}
+
+/// `--sections` gives the sections in the JSON beside the exact plan, and writes the drum's
+/// files; the CSV follows the sectioned plan.
+#[test]
+fn sections_are_in_the_json_and_the_drum_files_are_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let config = write(dir.path(), "figure.toml", FIGURE);
+    let out = dragon(
+        dir.path(),
+        &[
+            "tempo", "--config", &config, "--json", "--out", "out", "--sections", "3",
+            "--no-table",
+        ],
+    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let time = doc["time_s"].as_f64().unwrap();
+    let exact = doc["exact_time_s"].as_f64().unwrap();
+    assert!(exact <= time, "{exact} s against {time} s");
+    assert!(doc["sections_lower_bound_s"].as_f64().unwrap() <= time);
+    assert_eq!(doc["drum"]["stride_m"].as_f64(), Some(0.7));
+    let sections = doc["sections"].as_array().unwrap();
+    assert!(!sections.is_empty() && sections.len() <= 3);
+    for s in sections {
+        for key in [
+            "from_station_m",
+            "to_station_m",
+            "from_s",
+            "to_s",
+            "head_speed_m_s",
+            "beats_per_minute",
+        ] {
+            assert!(s[key].is_number(), "{key}: {s}");
+        }
+        let bpm = 60.0 * s["head_speed_m_s"].as_f64().unwrap() / 0.7;
+        assert!((s["beats_per_minute"].as_f64().unwrap() - bpm).abs() < 1e-9);
+        assert!(s["binding"]["limit"].is_string() && s["binding"]["handle"].is_u64());
+    }
+    assert_eq!(sections.last().unwrap()["to_s"].as_f64().unwrap(), time);
+    for name in ["tempo.csv", "tempo.svg", "tempo.png", "tempo.mid", "tempo.wav"] {
+        assert!(dir.path().join("out").join(name).is_file(), "{name}");
+    }
+    // The CSV is the sectioned plan at full precision: its last row is the plan's end.
+    let csv = std::fs::read_to_string(dir.path().join("out/tempo.csv")).unwrap();
+    let last = csv.lines().last().unwrap();
+    let t: f64 = last.split(',').nth(1).unwrap().parse().unwrap();
+    assert_eq!(t, time);
+    // Without sections there are none, and the exact plan is the plan.
+    let out = dragon(
+        dir.path(),
+        &["tempo", "--config", &config, "--json", "--out", "plain", "--no-table"],
+    );
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(doc["sections"].is_null());
+    assert_eq!(doc["exact_time_s"], doc["time_s"]);
+    assert!(!dir.path().join("plain/tempo.mid").exists());
+}

@@ -234,12 +234,34 @@ fn perform<'py>(
 /// ``[tempo]``'s handle speed and acceleration limits.
 ///
 /// Returns the document of ``dragon tempo --json`` (without ``files``): ``time_s``,
-/// ``constant`` (``head_speed_m_s``, ``time_s``), ``envelope_time_s``, ``saving`` and the
-/// ``profile`` (``station_m``, ``time_s``, ``head_speed_m_s``, ``binding``) at every station.
+/// ``exact_time_s``, ``constant`` (``head_speed_m_s``, ``time_s``), ``envelope_time_s``,
+/// ``saving`` and the ``profile`` (``station_m``, ``time_s``, ``head_speed_m_s``,
+/// ``binding``) at every station.
+///
+/// With ``sections=K`` (a whole number from 1 to 12, or ``"auto"``; ``tempo.sections``
+/// otherwise) the plan is the fastest of at most K constant head speeds, the document that of
+/// ``dragon tempo --sections K --json``: ``time_s`` and the profile are the sectioned plan's,
+/// ``exact_time_s`` the exact plan's, and ``sections`` lists each section's stations, times,
+/// ``head_speed_m_s``, ``beats_per_minute`` and ``binding``.
 #[pyfunction]
-#[pyo3(signature = (config=None))]
-fn tempo<'py>(py: Python<'py>, config: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyAny>> {
-    document(py, config, Asked::Tempo)
+#[pyo3(signature = (config=None, sections=None))]
+fn tempo<'py>(
+    py: Python<'py>,
+    config: Option<&Bound<'py, PyAny>>,
+    sections: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let Some(sections) = sections.filter(|s| !s.is_none()) else {
+        return document(py, config, Asked::Tempo);
+    };
+    let value: serde_json::Value = pythonize::depythonize(sections)
+        .map_err(|e| Error::input(format!("sections: must be a whole number or \"auto\": {e}")))?;
+    let sections: dragon_io::tempo::Sections = serde_json::from_value(value)
+        .map_err(|e| Error::input(format!("sections: {e}")))?;
+    let mut config = config::from_py(config)?;
+    config.tempo.sections = Some(sections);
+    let value = py.detach(|| guarded(|| Ok(Asked::Tempo.document(&config)?)))?;
+    pythonize::pythonize(py, &value)
+        .map_err(|e| Error::failure(format!("cannot convert the document: {e}")).into())
 }
 
 /// A question's document as JSON text, byte for byte what ``dragon serve`` answers at

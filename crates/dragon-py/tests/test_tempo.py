@@ -41,3 +41,28 @@ def test_tempo_saving_and_envelope():
     f = bd.tempo(flying)
     assert f["time_s"] <= f["constant"]["time_s"] * (1 + 1e-9)
     assert abs(f["time_s"] - f["envelope_time_s"]) < 1e-3 * f["time_s"]
+
+
+def test_tempo_with_sections_equals_the_cli_json(run_cli):
+    toml = FIGURE_TOML.replace("[tempo]\n", "[tempo]\nsections = 2\n")
+    code, expected, stderr = run_cli("tempo", toml)
+    assert code == 0, stderr
+    expected.pop("files", None)
+    got = bd.tempo(FIGURE, sections=2)
+    got.pop("arrays")
+    assert got == expected
+    assert 1 <= len(got["sections"]) <= 2
+    assert got["exact_time_s"] <= got["time_s"]
+    for s in got["sections"]:
+        assert abs(s["beats_per_minute"] - 60 * s["head_speed_m_s"] / 0.7) < 1e-9
+    assert bd.tempo(FIGURE)["sections"] is None
+
+
+def test_bad_sections_raise_value_error_naming_the_key():
+    import pytest
+
+    for bad, key in ((0, "tempo.sections"), (13, "tempo.sections"), ("many", "sections")):
+        with pytest.raises(ValueError, match=key):
+            bd.tempo(FIGURE, sections=bad)
+    with pytest.raises(ValueError, match="tempo.stride_m"):
+        bd.tempo({**FIGURE, "tempo": {"stride_m": float("nan")}}, sections=2)

@@ -11,6 +11,7 @@ use dragon_answers::{
     Asked, PitchScanQuestion, Question, Quiet, RoutePreviewQuestion, ScanRange, answer_document,
 };
 use dragon_io::Config;
+use dragon_io::tempo::Sections;
 use serde_json::{Map, Value};
 
 use crate::endpoint::Endpoint;
@@ -126,6 +127,16 @@ impl Api {
                     key: "scan".into(),
                 };
                 Ok(Reply::json(&answer_document(&question, &config)?))
+            }
+            // `sections` asks for the sectioned plan, as `dragon tempo --sections`.
+            Endpoint::Document(Asked::Tempo)
+                if request.get("sections").is_some_and(|s| !s.is_null()) =>
+            {
+                let mut config = self.config(request)?;
+                let sections: Sections = serde_json::from_value(request["sections"].clone())
+                    .map_err(|e| ApiError::input(format!("sections: {e}")))?;
+                config.tempo.sections = Some(sections);
+                Ok(Reply::json(&Asked::Tempo.document(&config)?))
             }
             Endpoint::Document(asked) => {
                 let config = self.config(request)?;

@@ -33,7 +33,7 @@ pub struct TempoArgs {
     /// Plan the fastest schedule of at most K constant head speeds instead, or with `auto`
     /// the fewest within 2 % of the exact plan (tempo.sections); also writes tempo.mid and
     /// tempo.wav.
-    #[arg(long, value_name = "K|auto")]
+    #[arg(long, value_name = "K|auto", allow_negative_numbers = true)]
     pub sections: Option<dragon_io::tempo::Sections>,
     /// Skip tempo.xlsx (the whole-second table), which takes most of the writing time.
     #[arg(long)]

@@ -58,11 +58,16 @@ __all__ = [
 ]
 
 
-def tempo(config=None):
+def tempo(config=None, sections=None):
     """The tempo plan for ``config``: ``dragon tempo --json``'s document as a dict, with the
     profile also as numpy float64 arrays under ``arrays`` (``station_m``, ``time_s``,
-    ``head_speed_m_s``, one entry per station)."""
-    doc = _tempo(config)
+    ``head_speed_m_s``, one entry per station).
+
+    With ``sections=K`` (1 to 12, or ``"auto"``) the plan is the fastest of at most K
+    constant head speeds, as ``dragon tempo --sections K --json``: ``sections`` lists them
+    (stations, times, ``head_speed_m_s``, ``beats_per_minute``, ``binding``) and
+    ``exact_time_s`` is the exact plan's time beside the sectioned ``time_s``."""
+    doc = _tempo(config, sections)
     profile = doc["profile"]
     doc["arrays"] = {
         key: _np.fromiter((p[key] for p in profile), dtype=_np.float64, count=len(profile))

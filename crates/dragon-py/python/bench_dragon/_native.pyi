@@ -87,8 +87,11 @@ def max_speed(config: _Config = None) -> Dict[str, Any]:
 def perform(config: _Config = None) -> Dict[str, Any]:
     """The document of ``dragon perform --json`` for the route in force (``length_m``, ``segments``, ``contacts``, ...)."""
 
-def tempo(config: _Config = None) -> Dict[str, Any]:
-    """The document of ``dragon tempo --json`` for the route in force (``time_s``, ``constant``, ``envelope_time_s``, ``saving``, ``profile``)."""
+def tempo(config: _Config = None, sections: Union[int, Literal["auto"], None] = None) -> Dict[str, Any]:
+    """The document of ``dragon tempo --json`` for the route in force (``time_s``, ``exact_time_s``, ``constant``, ``envelope_time_s``, ``saving``, ``profile``).
+
+    With ``sections=K`` (1 to 12, or ``"auto"``), that of ``dragon tempo --sections K --json``
+    (the fastest of at most K constant head speeds, listed in ``sections``)."""
 
 def document_json(question: str, config: _Config = None) -> str:
     """A question's document as JSON text, byte for byte what ``dragon serve`` answers at ``/api/<question>``."""
