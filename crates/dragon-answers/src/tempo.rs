@@ -6,9 +6,9 @@ use dragon_core::solve::perform::{PerformError, Performance};
 use dragon_core::solve::tempo::{
     Section, TempoError, TempoLimits, TempoPlan, check_beats, plan_sections, plan_tempo,
 };
-use dragon_io::beats::Drum;
 use dragon_core::{ContactOptions, ContactWindow, contact_windows};
 use dragon_io::Config;
+use dragon_io::beats::Drum;
 use serde::{Serialize, Serializer};
 use std::fmt::Write as _;
 

@@ -254,10 +254,19 @@ fn bad_sections_and_drum_exit_2_naming_the_key_and_write_nothing() {
         (with("many.toml", "sections = 13"), "tempo.sections"),
         (with("word.toml", "sections = \"many\""), "tempo.sections"),
         (with("negative.toml", "sections = -2"), "tempo.sections"),
-        (with("stride.toml", "sections = 2\nstride_m = 0.0"), "tempo.stride_m"),
+        (
+            with("stride.toml", "sections = 2\nstride_m = 0.0"),
+            "tempo.stride_m",
+        ),
         (with("back.toml", "stride_m = -0.7"), "tempo.stride_m"),
-        (with("nan.toml", "sections = 2\nstride_m = nan"), "tempo.stride_m"),
-        (with("bar.toml", "sections = 2\nbeats_per_bar = 0"), "tempo.beats_per_bar"),
+        (
+            with("nan.toml", "sections = 2\nstride_m = nan"),
+            "tempo.stride_m",
+        ),
+        (
+            with("bar.toml", "sections = 2\nbeats_per_bar = 0"),
+            "tempo.beats_per_bar",
+        ),
     ];
     for (config, key) in &cases {
         let out = dragon(dir.path(), &["tempo", "--config", config, "--out", "bad"]);
@@ -271,7 +280,15 @@ fn bad_sections_and_drum_exit_2_naming_the_key_and_write_nothing() {
     for flag in ["0", "auto2", "-1"] {
         let out = dragon(
             dir.path(),
-            &["tempo", "--config", &config, "--out", "bad", "--sections", flag],
+            &[
+                "tempo",
+                "--config",
+                &config,
+                "--out",
+                "bad",
+                "--sections",
+                flag,
+            ],
         );
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "--sections {flag}: {err}");
@@ -289,11 +306,22 @@ fn sections_are_in_the_json_and_the_drum_files_are_written() {
     let out = dragon(
         dir.path(),
         &[
-            "tempo", "--config", &config, "--json", "--out", "out", "--sections", "3",
+            "tempo",
+            "--config",
+            &config,
+            "--json",
+            "--out",
+            "out",
+            "--sections",
+            "3",
             "--no-table",
         ],
     );
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let time = doc["time_s"].as_f64().unwrap();
     let exact = doc["exact_time_s"].as_f64().unwrap();
@@ -318,7 +346,13 @@ fn sections_are_in_the_json_and_the_drum_files_are_written() {
         assert!(s["binding"]["limit"].is_string() && s["binding"]["handle"].is_u64());
     }
     assert_eq!(sections.last().unwrap()["to_s"].as_f64().unwrap(), time);
-    for name in ["tempo.csv", "tempo.svg", "tempo.png", "tempo.mid", "tempo.wav"] {
+    for name in [
+        "tempo.csv",
+        "tempo.svg",
+        "tempo.png",
+        "tempo.mid",
+        "tempo.wav",
+    ] {
         assert!(dir.path().join("out").join(name).is_file(), "{name}");
     }
     // The CSV is the sectioned plan at full precision: its last row is the plan's end.
@@ -329,7 +363,15 @@ fn sections_are_in_the_json_and_the_drum_files_are_written() {
     // Without sections there are none, and the exact plan is the plan.
     let out = dragon(
         dir.path(),
-        &["tempo", "--config", &config, "--json", "--out", "plain", "--no-table"],
+        &[
+            "tempo",
+            "--config",
+            &config,
+            "--json",
+            "--out",
+            "plain",
+            "--no-table",
+        ],
     );
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(doc["sections"].is_null());

@@ -2,7 +2,7 @@
 //! click falls on every beat with the accent on each bar's first, and the WAV lasts as long
 //! as the plan.
 
-use dragon_core::solve::tempo::{SectionCount, STATION_STEP_M, TempoPlan, plan_sections};
+use dragon_core::solve::tempo::{STATION_STEP_M, SectionCount, TempoPlan, plan_sections};
 use dragon_io::beats::{Drum, SAMPLE_RATE_HZ, TICKS_PER_BEAT, click_wav, tempo_midi};
 use dragon_io::config::Config;
 use midly::{MetaMessage, MidiMessage, Smf, Timing, TrackEventKind};
@@ -71,7 +71,10 @@ fn the_midi_tempo_map_gives_the_planned_time() {
         );
         assert!((end - plan.time_s).abs() < 0.1, "{end} s");
         let beats = ((plan.span_m.1 - plan.span_m.0) / DRUM.stride_m).floor() as usize;
-        assert!(clicks == beats + 1 || clicks == beats, "{clicks} clicks, {beats} beats");
+        assert!(
+            clicks == beats + 1 || clicks == beats,
+            "{clicks} clicks, {beats} beats"
+        );
         assert_eq!(accents, clicks.div_ceil(4));
         // Past the first and before the last beat, where the head is at rest, the tempo
         // moves by at most a step of 1 BPM (and rounding) at a time.

@@ -296,7 +296,11 @@ fn sectioned_plans_on_the_contest_route() {
         if count == SectionCount::Auto {
             assert!(s.time_s() <= exact.time_s * 1.02 || s.sections.len() == 12);
         } else {
-            assert!(s.time_s() <= last * (1.0 + 1e-12), "{count:?}: {} s", s.time_s());
+            assert!(
+                s.time_s() <= last * (1.0 + 1e-12),
+                "{count:?}: {} s",
+                s.time_s()
+            );
             last = s.time_s();
         }
         if count == SectionCount::AtMost(3) || count == SectionCount::Auto {

@@ -27,7 +27,7 @@ pub use figures::pitch_scan::{PitchScan, PitchScanFigure};
 pub use figures::ratio::{RatioFigure, RatioProfile};
 pub use figures::separation::{SeparationFigure, SeparationTrace};
 pub use figures::speed::SpeedFigure;
-pub use figures::tempo::{TempoFigure, TempoProfile};
+pub use figures::tempo::{ExactProfile, TempoFigure, TempoProfile};
 pub use figures::turn::{TurnFigure, TurnShape};
 pub use fonts::Font;
 pub use geometry::Bounds;

@@ -255,8 +255,8 @@ fn tempo<'py>(
     };
     let value: serde_json::Value = pythonize::depythonize(sections)
         .map_err(|e| Error::input(format!("sections: must be a whole number or \"auto\": {e}")))?;
-    let sections: dragon_io::tempo::Sections = serde_json::from_value(value)
-        .map_err(|e| Error::input(format!("sections: {e}")))?;
+    let sections: dragon_io::tempo::Sections =
+        serde_json::from_value(value).map_err(|e| Error::input(format!("sections: {e}")))?;
     let mut config = config::from_py(config)?;
     config.tempo.sections = Some(sections);
     let value = py.detach(|| guarded(|| Ok(Asked::Tempo.document(&config)?)))?;

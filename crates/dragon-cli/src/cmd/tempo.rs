@@ -99,6 +99,7 @@ pub fn figure_profile(p: &Performance, plan: &TempoPlan, accel: f64) -> TempoPro
             .collect(),
         times: (plan.time_s, plan.constant_time_s, plan.envelope_time_s),
         max_handle_accel_m_s2: accel,
+        exact: None,
     };
     for chunk in plan.stations.chunks(every) {
         let low = chunk
@@ -117,6 +118,37 @@ pub fn figure_profile(p: &Performance, plan: &TempoPlan, accel: f64) -> TempoPro
     profile.envelope_m_s.push(last.envelope_m_s);
     profile.time_s.push(last.time_s);
     profile
+}
+
+/// The exact plan beside a sectioned one: the least and the largest head speed of each run of
+/// about 1/2,000 of its stations, in station order, so that its ripples draw as a band.
+fn exact_profile(exact: &TempoPlan, sections: usize) -> dragon_plot::ExactProfile {
+    let s0 = exact.span_m.0;
+    let every = (exact.stations.len() / 2000).max(1);
+    let mut out = dragon_plot::ExactProfile {
+        station_m: Vec::new(),
+        head_speed_m_s: Vec::new(),
+        time_s: exact.time_s,
+        sections,
+    };
+    for chunk in exact.stations.chunks(every) {
+        let by_speed = |a: &&dragon_core::solve::tempo::TempoStation,
+                        b: &&dragon_core::solve::tempo::TempoStation| {
+            a.head_speed_m_s.total_cmp(&b.head_speed_m_s)
+        };
+        let lo = chunk.iter().min_by(by_speed).expect("chunks are not empty");
+        let hi = chunk.iter().max_by(by_speed).expect("chunks are not empty");
+        let (a, b) = if lo.station_m <= hi.station_m {
+            (lo, hi)
+        } else {
+            (hi, lo)
+        };
+        for st in [a, b] {
+            out.station_m.push(st.station_m - s0);
+            out.head_speed_m_s.push(st.head_speed_m_s);
+        }
+    }
+    out
 }
 
 /// Run `dragon tempo`.
@@ -145,7 +177,11 @@ pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
         files.push(path);
     }
     let theme = Theme::new(Lang::En).map_err(|e| Problem::failure(e.to_string()))?;
-    let profile = figure_profile(p, plan, limits.max_handle_accel_m_s2);
+    let mut profile = figure_profile(p, plan, limits.max_handle_accel_m_s2);
+    profile.exact = answer
+        .sectioned
+        .as_ref()
+        .map(|s| exact_profile(&s.exact, s.sections.len()));
     let figure = TempoFigure {
         stem: "tempo".into(),
         profile: &profile,

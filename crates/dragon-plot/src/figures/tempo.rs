@@ -30,6 +30,21 @@ pub struct TempoProfile {
     pub times: (f64, f64, f64),
     /// The acceleration limit, m/s² (infinite for none).
     pub max_handle_accel_m_s2: f64,
+    /// With a sectioned plan, the exact plan drawn beside it.
+    pub exact: Option<ExactProfile>,
+}
+
+/// The exact plan, drawn beside a sectioned one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExactProfile {
+    /// Head stations, increasing, in metres from the span's start.
+    pub station_m: Vec<f64>,
+    /// The exact plan's head speed at each station, m/s.
+    pub head_speed_m_s: Vec<f64>,
+    /// Its duration, s.
+    pub time_s: f64,
+    /// How many sections the sectioned plan has.
+    pub sections: usize,
 }
 
 /// The tempo figure.
@@ -60,11 +75,19 @@ impl Figure for TempoFigure<'_> {
         } else {
             theme.pick("unlimited", "不限").to_string()
         };
-        let title = match theme.lang {
-            crate::Lang::En => format!(
+        let title = match (theme.lang, &p.exact) {
+            (crate::Lang::En, Some(e)) => format!(
+                "Tempo in {} sections: {planned:.1} s against {:.1} s exact and {constant:.1} s at one speed (handle acceleration {accel})",
+                e.sections, e.time_s
+            ),
+            (crate::Lang::Zh, Some(e)) => format!(
+                "分 {} 段的变速方案：{planned:.1} s，精确方案 {:.1} s，匀速 {constant:.1} s（把手加速度 {accel}）",
+                e.sections, e.time_s
+            ),
+            (crate::Lang::En, None) => format!(
                 "Tempo plan: {planned:.1} s against {constant:.1} s at one speed (handle acceleration {accel}; envelope {envelope:.1} s)"
             ),
-            crate::Lang::Zh => format!(
+            (crate::Lang::Zh, None) => format!(
                 "变速方案：{planned:.1} s，匀速 {constant:.1} s（把手加速度 {accel}；速度上限包络 {envelope:.1} s）"
             ),
         };
@@ -119,6 +142,18 @@ impl Figure for TempoFigure<'_> {
                 colour::series(1).plotters().stroke_width(2),
             ))
             .map_err(draw_err)?;
+        if let Some(e) = &p.exact {
+            check_series("exact tempo plan", &e.station_m, &e.head_speed_m_s)?;
+            chart
+                .draw_series(LineSeries::new(
+                    e.station_m
+                        .iter()
+                        .copied()
+                        .zip(e.head_speed_m_s.iter().copied()),
+                    colour::series(3).plotters().stroke_width(1),
+                ))
+                .map_err(draw_err)?;
+        }
         chart
             .draw_series(LineSeries::new(
                 p.station_m
@@ -150,12 +185,14 @@ impl Figure for TempoFigure<'_> {
             )?;
             t += step;
         }
-        let entries = vec![
+        let mut entries = vec![
             (
                 Swatch::Line(colour::series(0), 3, false),
-                theme
-                    .pick("planned head speed", "方案的龙头速度")
-                    .to_string(),
+                match &p.exact {
+                    Some(_) => theme.pick("sectioned plan's head speed", "分段方案的龙头速度"),
+                    None => theme.pick("planned head speed", "方案的龙头速度"),
+                }
+                .to_string(),
             ),
             (
                 Swatch::Line(colour::series(2), 2, false),
@@ -177,6 +214,17 @@ impl Figure for TempoFigure<'_> {
                 theme.pick("segment joins", "路线分段处").to_string(),
             ),
         ];
+        if p.exact.is_some() {
+            entries.insert(
+                1,
+                (
+                    Swatch::Line(colour::series(3), 2, false),
+                    theme
+                        .pick("exact plan's head speed", "精确方案的龙头速度")
+                        .to_string(),
+                ),
+            );
+        }
         legend(&legend_area, theme, &entries)?;
         Ok(Layout::default())
     }

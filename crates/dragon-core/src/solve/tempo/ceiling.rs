@@ -68,7 +68,8 @@ impl Ceiling {
         bounds_m.push(s1);
         let mut speed_m_s = vec![f64::INFINITY; cells];
         let mut binding = vec![(Binding::HeadSpeed, s0); cells];
-        let cell_of = |sigma: f64| (((sigma - s0) / cell_m).floor().max(0.0) as usize).min(cells - 1);
+        let cell_of =
+            |sigma: f64| (((sigma - s0) / cell_m).floor().max(0.0) as usize).min(cells - 1);
         for iv in intervals {
             let [a, b] = &iv.ends;
             let (wa, ba) = at_end(a);

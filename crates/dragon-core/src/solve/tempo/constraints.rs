@@ -203,12 +203,7 @@ impl End {
     /// The limits at station `st`, with the slopes and the head's stepped cap on the
     /// interval's side of it (`after`: the interval starts there), from the handles `among`
     /// (all when `None`).
-    fn of(
-        st: &StationState,
-        after: bool,
-        limits: &TempoLimits,
-        among: Option<&[u32]>,
-    ) -> Self {
+    fn of(st: &StationState, after: bool, limits: &TempoLimits, among: Option<&[u32]>) -> Self {
         let (slopes, head_cap) = if after {
             (&st.slopes_after, st.head_cap[1])
         } else {
@@ -310,7 +305,9 @@ impl<'a> IntervalChain<'a> {
     /// The interval from `a` to `b`.
     pub(super) fn interval(&mut self, a: &StationState, b: &StationState) -> Interval {
         let start = match self.carried.take() {
-            Some(end) if end.sigma == a.sigma && a.kink.is_none() && a.head_cap[0] == a.head_cap[1] => {
+            Some(end)
+                if end.sigma == a.sigma && a.kink.is_none() && a.head_cap[0] == a.head_cap[1] =>
+            {
                 end
             }
             _ => End::of(a, true, self.limits, self.among),

@@ -10,8 +10,8 @@
 //! station; [`Planner::in_parallel`] runs one on every core.
 
 use super::Planner;
-use super::head_steps::HeadSteps;
 use super::constraints::{Interval, IntervalChain};
+use super::head_steps::HeadSteps;
 use crate::chain::{CurvatureOverride, Formation, PlaceError, ratio_slopes};
 use crate::roots::brent_root;
 use crate::route::Route;

@@ -75,9 +75,9 @@ use crate::route::Route;
 use crate::solve::perform::{ChainJump, PerformError, Performance, SpeedLimit, speed_limit};
 
 use accel_check::AccelCheck;
-use head_steps::HeadSteps;
 use constraints::Interval;
 use grid::COARSE_FACTOR;
+use head_steps::HeadSteps;
 use passes::{Passes, passes};
 
 /// Default largest distance between the plan's stations, in metres of head travel.
@@ -343,7 +343,12 @@ fn plan_stepped(
         .map(|k| s0 + (s1 - s0) * k as f64 / coarse as f64)
         .collect();
     if let Some(st) = &stepped {
-        grid.extend(st.steps.inner_bounds().iter().filter(|&&b| b > s0 && b < s1));
+        grid.extend(
+            st.steps
+                .inner_bounds()
+                .iter()
+                .filter(|&&b| b > s0 && b < s1),
+        );
         grid.sort_by(f64::total_cmp);
         grid.dedup();
     }

@@ -51,9 +51,7 @@
 
 use super::ceiling::Ceiling;
 use super::head_steps::HeadSteps;
-use super::{
-    Binding, Stepped, TempoError, TempoLimits, TempoPlan, bad_limit, plan_stepped,
-};
+use super::{Binding, Stepped, TempoError, TempoLimits, TempoPlan, bad_limit, plan_stepped};
 use crate::error::Role;
 use crate::solve::perform::Performance;
 
@@ -258,7 +256,9 @@ pub fn plan_sections(
     let (w_min, w_max) = ceiling
         .speed_m_s
         .iter()
-        .fold((f64::INFINITY, 0.0_f64), |(lo, hi), &w| (lo.min(w), hi.max(w)));
+        .fold((f64::INFINITY, 0.0_f64), |(lo, hi), &w| {
+            (lo.min(w), hi.max(w))
+        });
     let lattice = 1.0 / w_min - 1.0 / w_max;
     // The least model time with at most k stretches, and the k that reaches it.
     let at_most = |k: usize| {
@@ -270,7 +270,16 @@ pub fn plan_sections(
         let (model, exactly) = at_most(k);
         let cells = choices.bounds(exactly, ceiling.cells());
         let lower = model - (k - 1) as f64 * BOUND_STEP_M * lattice;
-        sectioned(p, limits, station_step_m, &exact, &ceiling, &cells, model, lower)
+        sectioned(
+            p,
+            limits,
+            station_step_m,
+            &exact,
+            &ceiling,
+            &cells,
+            model,
+            lower,
+        )
     };
     let chosen = match count {
         SectionCount::AtMost(k) => planned(k)?,
@@ -438,12 +447,19 @@ mod tests {
             );
             assert!(s.sections.len() <= k);
             assert!(s.time_s() >= exact.time_s * (1.0 - 1e-9));
-            assert!(s.time_s() <= last * (1.0 + 1e-9), "{k}: {} s after {last} s", s.time_s());
+            assert!(
+                s.time_s() <= last * (1.0 + 1e-9),
+                "{k}: {} s after {last} s",
+                s.time_s()
+            );
             assert!(s.lower_bound_s <= s.time_s() * (1.0 + 1e-9));
             last = s.time_s();
             // The sections tile the span and the plan holds each one's speed somewhere.
             assert_eq!(s.sections[0].from_station_m, exact.span_m.0);
-            assert_eq!(s.sections.last().expect("a section").to_station_m, exact.span_m.1);
+            assert_eq!(
+                s.sections.last().expect("a section").to_station_m,
+                exact.span_m.1
+            );
             for w in s.sections.windows(2) {
                 assert_eq!(w[0].to_station_m, w[1].from_station_m);
             }
@@ -454,8 +470,8 @@ mod tests {
     #[test]
     fn a_straight_needs_one_section() {
         let p = straight();
-        let (_, s) = plan_sections(&p, &limits(2.0, 0.5), 0.05, SectionCount::Auto)
-            .expect("a plan");
+        let (_, s) =
+            plan_sections(&p, &limits(2.0, 0.5), 0.05, SectionCount::Auto).expect("a plan");
         assert_eq!(s.sections.len(), 1);
         assert!((s.sections[0].head_speed_m_s - 2.0).abs() < 1e-12);
         assert_eq!(s.sections[0].binding.limit_name(), "handle_speed");
@@ -475,14 +491,25 @@ mod tests {
             other => panic!("{other:?}"),
         };
         for k in [0, MAX_SECTIONS + 1] {
-            let e = plan_sections(&straight(), &limits(2.0, 0.5), 0.05, SectionCount::AtMost(k))
-                .expect_err("refused");
+            let e = plan_sections(
+                &straight(),
+                &limits(2.0, 0.5),
+                0.05,
+                SectionCount::AtMost(k),
+            )
+            .expect_err("refused");
             assert_eq!(role(e), Role::Sections);
         }
         for stride in [0.0, -0.7, f64::NAN, f64::INFINITY] {
-            assert_eq!(role(check_beats(stride, 4).expect_err("refused")), Role::Stride);
+            assert_eq!(
+                role(check_beats(stride, 4).expect_err("refused")),
+                Role::Stride
+            );
         }
-        assert_eq!(role(check_beats(0.7, 0).expect_err("refused")), Role::BeatsPerBar);
+        assert_eq!(
+            role(check_beats(0.7, 0).expect_err("refused")),
+            Role::BeatsPerBar
+        );
         assert!(check_beats(0.7, 4).is_ok());
     }
 
