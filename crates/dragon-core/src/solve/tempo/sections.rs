@@ -18,8 +18,8 @@
 //! # Choosing the bounds and speeds
 //!
 //! The bounds are chosen among the stations of a lattice [`BOUND_STEP_M`] apart, and each
-//! stretch's speed is its ceiling, the least w over it (a stretch at least as long as its ramps
-//! gains nothing from a lower speed). A dynamic programme over the lattice finds, for every
+//! stretch's speed is its ceiling, the least w over it (the model time below only falls as a
+//! speed rises). A dynamic programme over the lattice finds, for every
 //! K ≤ [`MAX_SECTIONS`] at once, the bounds minimising the model time
 //!
 //!   Σₖ ∫ over stretch k of dσ / min(vₖ, √(2A·(σ − s₀)), √(2A·(s₁ − σ))),
@@ -40,9 +40,11 @@
 //!
 //!   M − (K − 1)·`BOUND_STEP_M`·(1/w_min − 1/w_max) ≤ T* ≤ T,
 //!
-//! the left side being [`SectionedPlan::lower_bound_s`]. The gap T − lower bound, which the
-//! plan reports, is the ramps between stretches plus the lattice; on the contest route it is
-//! a fraction of a second (see docs/tempo.md). Two limits of the claim: w is sampled at the
+//! the left side being [`SectionedPlan::lower_bound_s`]: the rounded bounds are among the
+//! programme's choices, and their model time, with each speed raised to its stretch's ceiling,
+//! is at most T*'s model time plus the rounding's cost. The gap T − lower bound, which the plan
+//! reports, is the ramps between stretches plus the lattice; on the contest route it is under
+//! 1 % of T (see docs/tempo.md). Two limits of the claim: w is sampled at the
 //! exact plan's stations (cut at every kink and corner, 2 cm apart or finer where a limit
 //! binds), so a stretch's speed may exceed the true least ceiling between two stations by the
 //! sampling error, in which case the planner, which checks both limits between its stations,
