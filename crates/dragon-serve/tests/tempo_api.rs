@@ -29,7 +29,10 @@ fn sections_give_the_sectioned_plan_and_bad_counts_are_400() {
     assert!(!sections.is_empty() && sections.len() <= 2);
     assert!(doc["exact_time_s"].as_f64().unwrap() <= doc["time_s"].as_f64().unwrap());
     // Without sections (or with null) the exact plan, as before.
-    for body in [json!({ "config": config }), json!({ "config": config, "sections": null })] {
+    for body in [
+        json!({ "config": config }),
+        json!({ "config": config, "sections": null }),
+    ] {
         let r = c.post_json("/api/tempo", &body).unwrap();
         assert_eq!(r.status, 200);
         let doc = r.json();
