@@ -30,6 +30,11 @@ pub struct TempoArgs {
     /// Largest distance between the plan's stations, m (tempo.station_step_m).
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub station_step: Option<f64>,
+    /// Plan the fastest schedule of at most K constant head speeds instead, or with `auto`
+    /// the fewest within 2 % of the exact plan (tempo.sections); also writes tempo.mid and
+    /// tempo.wav.
+    #[arg(long, value_name = "K|auto", allow_negative_numbers = true)]
+    pub sections: Option<dragon_io::tempo::Sections>,
     /// Skip tempo.xlsx (the whole-second table), which takes most of the writing time.
     #[arg(long)]
     pub no_table: bool,
@@ -63,6 +68,12 @@ impl crate::flags::FlagGroup for TempoArgs {
             |c| &mut c.tempo.from_rest,
         );
         to.put(
+            self.sections.map(Some),
+            "--sections",
+            "tempo.sections",
+            |c| &mut c.tempo.sections,
+        );
+        to.put(
             self.station_step,
             "--station-step",
             "tempo.station_step_m",
@@ -88,6 +99,7 @@ pub fn figure_profile(p: &Performance, plan: &TempoPlan, accel: f64) -> TempoPro
             .collect(),
         times: (plan.time_s, plan.constant_time_s, plan.envelope_time_s),
         max_handle_accel_m_s2: accel,
+        exact: None,
     };
     for chunk in plan.stations.chunks(every) {
         let low = chunk
@@ -108,10 +120,50 @@ pub fn figure_profile(p: &Performance, plan: &TempoPlan, accel: f64) -> TempoPro
     profile
 }
 
+/// The exact plan beside a sectioned one: the least and the largest head speed of each run of
+/// about 1/2,000 of its stations, in station order, so that its ripples draw as a band.
+fn exact_profile(exact: &TempoPlan, sections: usize) -> dragon_plot::ExactProfile {
+    let s0 = exact.span_m.0;
+    let every = (exact.stations.len() / 2000).max(1);
+    let mut out = dragon_plot::ExactProfile {
+        station_m: Vec::new(),
+        head_speed_m_s: Vec::new(),
+        time_s: exact.time_s,
+        sections,
+    };
+    for chunk in exact.stations.chunks(every) {
+        let by_speed = |a: &&dragon_core::solve::tempo::TempoStation,
+                        b: &&dragon_core::solve::tempo::TempoStation| {
+            a.head_speed_m_s.total_cmp(&b.head_speed_m_s)
+        };
+        let lo = chunk.iter().min_by(by_speed).expect("chunks are not empty");
+        let hi = chunk.iter().max_by(by_speed).expect("chunks are not empty");
+        let (a, b) = if lo.station_m <= hi.station_m {
+            (lo, hi)
+        } else {
+            (hi, lo)
+        };
+        for st in [a, b] {
+            out.station_m.push(st.station_m - s0);
+            out.head_speed_m_s.push(st.head_speed_m_s);
+        }
+    }
+    out
+}
+
 /// Run `dragon tempo`.
 pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
     let answer = crate::common::ask(&TempoQuestion, &ctx.config)?;
     let (p, plan, limits) = (&answer.performance, &answer.plan, &answer.limits);
+    // The drum's files are made before any file is written, so that neither can fail
+    // half-way through the outputs.
+    let drum = match answer.sectioned {
+        Some(_) => Some((
+            dragon_io::beats::tempo_midi(plan, answer.drum).map_err(Problem::failure)?,
+            dragon_io::beats::click_wav(plan, answer.drum).map_err(Problem::failure)?,
+        )),
+        None => None,
+    };
     let mut files = Vec::new();
     let csv = ctx.out_path("tempo.csv");
     ctx.write(&csv, dragon_io::tempo::tempo_csv(plan).as_bytes())?;
@@ -125,7 +177,11 @@ pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
         files.push(path);
     }
     let theme = Theme::new(Lang::En).map_err(|e| Problem::failure(e.to_string()))?;
-    let profile = figure_profile(p, plan, limits.max_handle_accel_m_s2);
+    let mut profile = figure_profile(p, plan, limits.max_handle_accel_m_s2);
+    profile.exact = answer
+        .sectioned
+        .as_ref()
+        .map(|s| exact_profile(&s.exact, s.sections.len()));
     let figure = TempoFigure {
         stem: "tempo".into(),
         profile: &profile,
@@ -134,6 +190,13 @@ pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
         .map_err(|e| Problem::failure(e.to_string()))?;
     files.push(written.svg);
     files.push(written.png);
+    if let Some((midi, wav)) = &drum {
+        for (name, bytes) in [("tempo.mid", midi), ("tempo.wav", wav)] {
+            let path = ctx.out_path(name);
+            ctx.write(&path, bytes)?;
+            files.push(path);
+        }
+    }
     if let Some(line) = answer.hazard_line() {
         crate::common::emit_err(&format!("dragon: warning: {line}"));
     }
