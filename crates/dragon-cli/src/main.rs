@@ -391,6 +391,7 @@ mod tests {
             "FROM:TO:STEP",
             "en|zh",
             "a4|a3|a2|a1",
+            "K|auto",
         ];
         for sub in Cli::command().get_subcommands() {
             let takes_value =
