@@ -90,6 +90,8 @@ pub(super) struct StepEnd<'a> {
     pub(super) tangents: &'a [DVec2],
     /// Per handle, its speed along the route over the head's.
     pub(super) speed_ratios: &'a [f64],
+    /// Per handle, the route's signed curvature there, 1/m.
+    pub(super) curvatures_per_m: &'a [f64],
     /// For a full snapshot, its near pairs (see [`NearList`]).
     pub(super) near: Option<NearList<'a>>,
     pub(super) rects: &'a [Rect],

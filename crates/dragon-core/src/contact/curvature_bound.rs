@@ -27,6 +27,12 @@
 //! of the bench's spin and its rate, one bench after the other from the head. Where β may reach
 //! a right angle (cos β ≤ [`MIN_COS`]) nothing is bounded and the certificate is not used.
 //!
+//! Bounded term by term, the sum X = v_f²κ_f e·N_f + ω²L − v_r²κ_r e·N_r in the third line
+//! grows bench after bench, although on a steady coil it vanishes. Where the bench's stretch
+//! lies on one segment, its curvature is continuous (with |dκ/ds| bounded, see
+//! [`crate::route::Bend`]), so X is Lipschitz: it stays within half the step times its rate
+//! bound of the mean of its exact end values, which the formations at the two ends give.
+//!
 //! # A pair in a turning frame
 //!
 //! Take a unit axis u fixed to bench X (its length or its width direction), pointing at the
@@ -132,9 +138,8 @@ impl StepRates {
         }
         let front = self.handles[k];
         let spacing = motion.dragon.spacing_m(k);
-        let kappa = route
-            .bend(start.stations_m[k + 1], end.stations_m[k])
-            .max_curvature_per_m;
+        let bend = route.bend(start.stations_m[k + 1], end.stations_m[k]);
+        let kappa = bend.max_curvature_per_m;
         let x = 0.5 * kappa * spacing;
         if !(kappa.is_finite() && x < 1.0) {
             return false;
@@ -188,24 +193,60 @@ impl StepRates {
                 v_ratio
             };
             spin = ((v_front * sin_a + v_rear * sin_b) / spacing).min(spin);
-            bound = Some((sin_a, sin_b, tangential));
+            bound = Some((sin_a, sin_b, tangential, ratio, cos_b));
         }
-        let Some((sin_a, sin_b, rear_tangential)) = bound else {
+        let Some((sin_a, sin_b, mut rear_tangential, ratio, cos_b)) = bound else {
             return false;
         };
+        // ω̇ L = e⊥·(ẍ_f − ẍ_r), and e⊥·ẍ = v̇ e⊥·T + v²κ e⊥·N.
+        let across =
+            |speed: f64, tangential: f64, sin: f64| tangential * sin + speed * speed * kappa;
+        let spin_accel = |rear_tangential: f64, v_rear: f64| {
+            (across(v_front, front.tangential_m_s2, sin_a) + across(v_rear, rear_tangential, sin_b))
+                / spacing
+        };
+        if bend.one_segment {
+            // The sum X = v_f²κ_f e·N_f + ω²L − v_r²κ_r e·N_r nearly cancels on a steady coil:
+            // bound it by its exact end values and its rate, not term by term. Within one
+            // segment the curvature is continuous, so X is Lipschitz.
+            let sum_at = |at: &StepEnd<'_>| {
+                let e = at.rects[k].axis;
+                let (tf, tr) = (at.tangents[k], at.tangents[k + 1]);
+                let (vf, vr) = (head * at.speed_ratios[k], head * at.speed_ratios[k + 1]);
+                let (kf, kr) = (at.curvatures_per_m[k], at.curvatures_per_m[k + 1]);
+                let omega = e.perp().dot(tf * vf - tr * vr) / spacing;
+                vf * vf * kf * e.dot(tf.perp()) + omega * omega * spacing
+                    - vr * vr * kr * e.dot(tr.perp())
+            };
+            // d(v²κ e·N)/dt = 2v v̇ κ e·N + v³ κ' e·N + v²κ (ω e⊥·N − κ v e·T).
+            let rate = |v: f64, tangential: f64, sin: f64| {
+                2.0 * v * tangential * kappa * sin
+                    + v * v * v * bend.max_curvature_rate_per_m2 * sin
+                    + v * v * kappa * (spin + kappa * v)
+            };
+            let lip = rate(v_front, front.tangential_m_s2, sin_a)
+                + rate(v_rear, rear_tangential, sin_b)
+                + 2.0 * spin * spin_accel(rear_tangential, v_rear) * spacing;
+            let sum = 0.5 * (sum_at(&start).abs() + sum_at(&end).abs() + lip * h_s);
+            let signed = front.tangential_m_s2 * ratio + sum / cos_b;
+            if signed.is_finite() && signed < rear_tangential {
+                rear_tangential = signed;
+                let slack = 0.5 * h_s * rear_tangential;
+                let by_ends = (0.5 * (rear_ends.0 + rear_ends.1) + slack).min(rear_mean + slack);
+                if by_ends.is_finite() {
+                    v_rear = v_rear.min(by_ends);
+                }
+                spin = spin.min((v_front * sin_a + v_rear * sin_b) / spacing);
+            }
+        }
         let accel = |speed: f64, tangential: f64| tangential + speed * speed * kappa;
         let (accel_front, accel_rear) = (
             accel(v_front, front.tangential_m_s2),
             accel(v_rear, rear_tangential),
         );
-        // ω̇ L = e⊥·(ẍ_f − ẍ_r), and e⊥·ẍ = v̇ e⊥·T + v²κ e⊥·N.
-        let across =
-            |speed: f64, tangential: f64, sin: f64| tangential * sin + speed * speed * kappa;
         let bench = BenchRates {
             spin_rad_s: spin,
-            spin_accel_rad_s2: (across(v_front, front.tangential_m_s2, sin_a)
-                + across(v_rear, rear_tangential, sin_b))
-                / spacing,
+            spin_accel_rad_s2: spin_accel(rear_tangential, v_rear),
             centre_speed_m_s: 0.5 * (v_front + v_rear),
             centre_accel_m_s2: 0.5 * (accel_front + accel_rear),
         };
@@ -355,6 +396,7 @@ mod tests {
         stations_m: Vec<f64>,
         tangents: Vec<DVec2>,
         speed_ratios: Vec<f64>,
+        curvatures_per_m: Vec<f64>,
         rects: Vec<Rect>,
         speeds_m_s: Vec<f64>,
         time_s: f64,
@@ -369,6 +411,10 @@ mod tests {
                 stations_m: hs.iter().map(|h| motion.route.sigma_m(h.at)).collect(),
                 tangents: hs.iter().map(|h| h.tangent).collect(),
                 speed_ratios: hs.iter().map(|h| h.speed_ratio).collect(),
+                curvatures_per_m: hs
+                    .iter()
+                    .map(|h| motion.route.curvature_per_m(h.at))
+                    .collect(),
                 rects: (0..motion.dragon.benches())
                     .map(|b| f.outline(&motion.dragon, b))
                     .collect(),
@@ -386,6 +432,7 @@ mod tests {
                 stations_m: &self.stations_m,
                 tangents: &self.tangents,
                 speed_ratios: &self.speed_ratios,
+                curvatures_per_m: &self.curvatures_per_m,
                 near: None,
                 rects: &self.rects,
             }

@@ -62,6 +62,8 @@ pub(super) struct Snapshot {
     pub(super) tangents: Vec<DVec2>,
     /// Each placed handle's speed over the head's.
     pub(super) speed_ratios: Vec<f64>,
+    /// The route's signed curvature at each placed handle.
+    pub(super) curvatures_per_m: Vec<f64>,
     /// Point-speed bounds in the fitted common frame (see [`common_frame_bounds`]).
     pub(super) speed_bounds: Vec<f64>,
     pub(super) pairs: Vec<NearPair>,
@@ -97,6 +99,7 @@ impl Snapshot {
             stations_m: &self.stations_m,
             tangents: &self.tangents,
             speed_ratios: &self.speed_ratios,
+            curvatures_per_m: &self.curvatures_per_m,
             near: self.is_full().then_some(NearList {
                 pairs: &self.pairs,
                 grow_m: &self.grow_m,
@@ -119,7 +122,9 @@ impl Snapshot {
         self.stations_m.clear();
         self.tangents.clear();
         self.speed_ratios.clear();
+        self.curvatures_per_m.clear();
         for h in handles {
+            self.curvatures_per_m.push(route.curvature_per_m(h.at));
             self.stations_m.push(route.sigma_m(h.at));
             self.tangents.push(h.tangent);
             self.speed_ratios.push(h.speed_ratio);

@@ -92,6 +92,7 @@ struct Closer<'a> {
     stations_m: [Vec<f64>; 2],
     tangents: [Vec<DVec2>; 2],
     speed_ratios: [Vec<f64>; 2],
+    curvatures_per_m: [Vec<f64>; 2],
     rects: [Vec<Rect>; 2],
 }
 
@@ -106,6 +107,7 @@ impl<'a> Closer<'a> {
             stations_m: Default::default(),
             tangents: Default::default(),
             speed_ratios: Default::default(),
+            curvatures_per_m: Default::default(),
             rects: Default::default(),
         }
     }
@@ -148,6 +150,8 @@ impl<'a> Closer<'a> {
         self.tangents[slot].extend(h.iter().map(|h| h.tangent));
         self.speed_ratios[slot].clear();
         self.speed_ratios[slot].extend(h.iter().map(|h| h.speed_ratio));
+        self.curvatures_per_m[slot].clear();
+        self.curvatures_per_m[slot].extend(h.iter().map(|h| route.curvature_per_m(h.at)));
         self.rects[slot].clear();
         self.rects[slot].extend((0..benches).map(|k| f.outline(d, k)));
     }
@@ -183,6 +187,7 @@ impl<'a> Closer<'a> {
             stations_m: &self.stations_m[k],
             tangents: &self.tangents[k],
             speed_ratios: &self.speed_ratios[k],
+            curvatures_per_m: &self.curvatures_per_m[k],
             near: None,
             rects: &self.rects[k],
         };

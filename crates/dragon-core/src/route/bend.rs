@@ -12,6 +12,11 @@ pub struct Bend {
     pub max_curvature_per_m: f64,
     /// The total turning of the tangent along the stretch, ∫|κ| ds, in radians.
     pub turning_rad: f64,
+    /// The largest |dκ/ds| inside any one segment of the stretch, 1/m².
+    pub max_curvature_rate_per_m2: f64,
+    /// Whether the stretch lies on one segment (or its continuation), so that its
+    /// curvature is continuous, without the jumps of a join.
+    pub one_segment: bool,
 }
 
 impl Bend {
@@ -19,18 +24,26 @@ impl Bend {
     pub const STRAIGHT: Self = Self {
         max_curvature_per_m: 0.0,
         turning_rad: 0.0,
+        max_curvature_rate_per_m2: 0.0,
+        one_segment: true,
     };
 
     /// What nothing is known of (a stretch the route does not reach).
     pub const UNKNOWN: Self = Self {
         max_curvature_per_m: f64::INFINITY,
         turning_rad: f64::INFINITY,
+        max_curvature_rate_per_m2: f64::INFINITY,
+        one_segment: false,
     };
 
     fn and(self, other: Self) -> Self {
         Self {
             max_curvature_per_m: self.max_curvature_per_m.max(other.max_curvature_per_m),
             turning_rad: self.turning_rad + other.turning_rad,
+            max_curvature_rate_per_m2: self
+                .max_curvature_rate_per_m2
+                .max(other.max_curvature_rate_per_m2),
+            one_segment: false,
         }
     }
 }
@@ -47,6 +60,8 @@ impl Segment {
                 Bend {
                     max_curvature_per_m: k,
                     turning_rad: k * (hi - lo),
+                    max_curvature_rate_per_m2: 0.0,
+                    one_segment: true,
                 }
             }
             Segment::Spiral(s) => {
@@ -54,10 +69,20 @@ impl Segment {
                 // the smaller θ; the tangent's direction is θ + atan θ plus a constant.
                 let (lo, hi) = (lo.max(0.0), hi.max(0.0));
                 let u = 1.0 + lo * lo;
-                let k = (2.0 + lo * lo) / (s.spiral.b() * u * u.sqrt());
+                let b = s.spiral.b();
+                let k = (2.0 + lo * lo) / (b * u * u.sqrt());
+                // |dκ/ds| = θ(4 + θ²) / (b²(1 + θ²)³): below 1.1/b² for every θ ≥ 0, and
+                // falling for θ ≥ 1.
+                let rate = if lo >= 1.0 {
+                    lo * (4.0 + lo * lo) / (b * b * u * u * u)
+                } else {
+                    1.1 / (b * b)
+                };
                 Bend {
                     max_curvature_per_m: k,
                     turning_rad: (hi - lo) + (hi.atan() - lo.atan()),
+                    max_curvature_rate_per_m2: rate,
+                    one_segment: true,
                 }
             }
         }
@@ -119,7 +144,13 @@ mod tests {
     fn sampled(route: &Route, from: f64, to: f64) -> Bend {
         let n = 20_000;
         let mut bend = Bend::STRAIGHT;
-        let mut last = route.tangent(route.locate(from).unwrap());
+        let first = route.locate(from).unwrap();
+        let mut last = route.tangent(first);
+        let mut last_k = (
+            first.segment,
+            route.segments()[first.segment].curvature_per_m(first.param),
+        );
+        let step_m = (to - from) / n as f64;
         for k in 0..=n {
             let at = route
                 .locate(from + (to - from) * k as f64 / n as f64)
@@ -130,6 +161,15 @@ mod tests {
                 .max(route.segments()[at.segment].curvature_per_m(at.param).abs());
             bend.turning_rad += last.perp_dot(t).atan2(last.dot(t)).abs();
             last = t;
+            let kappa = route.segments()[at.segment].curvature_per_m(at.param);
+            if k > 0 && at.segment == last_k.0 {
+                bend.max_curvature_rate_per_m2 = bend
+                    .max_curvature_rate_per_m2
+                    .max((kappa - last_k.1).abs() / step_m.abs());
+            } else if k > 0 {
+                bend.one_segment = false;
+            }
+            last_k = (at.segment, kappa);
         }
         bend
     }
@@ -164,6 +204,12 @@ mod tests {
             assert!(exact.max_curvature_per_m >= seen.max_curvature_per_m - 1e-12);
             assert!(exact.max_curvature_per_m <= seen.max_curvature_per_m * 1.01 + 1e-12);
             assert!((exact.turning_rad - seen.turning_rad).abs() < 1e-6 * (1.0 + seen.turning_rad));
+            assert!(
+                exact.max_curvature_rate_per_m2
+                    >= seen.max_curvature_rate_per_m2 * (1.0 - 1e-6) - 1e-12,
+                "{from}..{to}: {exact:?} against {seen:?}"
+            );
+            assert!(!exact.one_segment || seen.one_segment, "{from}..{to}");
             assert_eq!(route.bend(to, from), exact);
         }
     }
