@@ -410,18 +410,29 @@ fn answer_text(problem: &PitchProblem, r: &MinPitch) -> String {
         f.side.name(),
         side_of + 1
     );
+    // A graze is a minimum of the distance, flat to second order: its time is fixed only to
+    // about 1e-7 s by the distance's own resolution, so five decimals.
     let _ = writeln!(
         out,
-        "  at t = {:.6} s with the head at r = {:.6} m ({:.1} cm outside the circle).",
+        "  at t = {:.5} s with the head at r = {:.6} m ({:.1} cm outside the circle).",
         r.limiting.time_s,
         r.head_radius_m,
         (r.head_radius_m - problem.radius_m) * 100.0
     );
     let _ = writeln!(out, "Evidence that it is exact:");
+    // The closest approach at the threshold is certified to 1e-10 m (and the pitch pinned to
+    // 1e-13 m), so one below that is zero to the answer's resolution; its digits would differ
+    // from build to build.
+    let closest_m = r.limiting.separation.distance_m;
+    let closest = if closest_m.abs() < 1e-10 {
+        "0 to within 1e-10 m".to_string()
+    } else {
+        format!("{closest_m:+.3e} m")
+    };
     let _ = writeln!(
         out,
-        "  closest approach on the way at {:.10} m: {:+.3e} m",
-        r.pitch_m, r.limiting.separation.distance_m
+        "  closest approach on the way at {:.10} m: {closest}",
+        r.pitch_m
     );
     let _ = writeln!(
         out,

@@ -347,7 +347,7 @@ fn the_summary_renders_as_headings_tables_and_paragraphs() {
     // The question-3 continuation line stays in its sentence's paragraph.
     let q3 = sections[2].1;
     assert!(
-        matches!(&q3[1], Block::Paragraph { text, .. } if text.contains("\nat t = 216.338213 s")),
+        matches!(&q3[1], Block::Paragraph { text, .. } if text.contains("\nat t = 216.33821 s")),
         "{:?}",
         q3[1]
     );
