@@ -153,6 +153,8 @@ pub struct Config {
     pub route: Option<crate::route::RouteConfig>,
     /// The tempo plan's limits (`dragon tempo`).
     pub tempo: crate::tempo::TempoConfig,
+    /// The hall the dragon performs in, if given.
+    pub venue: Option<crate::venue::VenueConfig>,
 }
 
 /// Why a configuration could not be used.
@@ -405,6 +407,7 @@ impl Config {
         let config: Config =
             toml::from_str(text).map_err(|e| toml_error(origin, text, Some(&tables), &e))?;
         config.validate()?;
+        config.venue()?;
         if config.route.is_some() {
             config.performance()?;
         }

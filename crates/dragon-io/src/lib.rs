@@ -14,6 +14,7 @@ pub mod route;
 pub mod shape;
 pub mod suggest;
 pub mod tempo;
+pub mod venue;
 pub mod xlsx;
 
 pub use atomic::write_atomic;

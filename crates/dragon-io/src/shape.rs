@@ -6,7 +6,9 @@
 use crate::config::{ConfigError, Wanted};
 
 /// The configuration's tables: each must be written as one table.
-const TABLES: [&str; 6] = ["dragon", "coil", "turn", "animate", "route", "tempo"];
+const TABLES: [&str; 7] = [
+    "dragon", "coil", "turn", "animate", "route", "tempo", "venue",
+];
 
 /// A TOML value's kind, in the words of the TOML format.
 pub fn toml_kind(value: &toml::Value) -> &'static str {

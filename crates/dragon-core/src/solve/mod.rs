@@ -13,4 +13,5 @@ pub mod perform;
 pub mod tempo;
 pub mod terminate;
 pub mod turnaround;
+pub mod venue;
 pub mod work;
