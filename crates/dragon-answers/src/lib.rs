@@ -37,6 +37,7 @@ pub mod sweep;
 pub mod tables;
 pub mod tempo;
 pub mod turn;
+pub mod venue;
 
 pub use catalogue::Asked;
 pub use coil::{CoilAnswer, CoilQuestion};
@@ -57,3 +58,4 @@ pub use route_preview::{RoutePreview, RoutePreviewQuestion};
 pub use state_tables::{RouteTable, RouteTableQuestion};
 pub use tempo::{TempoAnswer, TempoQuestion};
 pub use turn::{TurnAnswer, TurnQuestion};
+pub use venue::{VenueAnswer, VenueQuestion};

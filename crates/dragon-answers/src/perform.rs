@@ -32,6 +32,8 @@ pub struct PerformAnswer {
     pub described: Vec<DescribedSegment>,
     /// The route's `name`, or "route".
     pub name: String,
+    /// The check against the configuration's `[venue]`, when it has one.
+    pub venue: Option<crate::venue::VenueAnswer>,
 }
 
 /// A performance failure: a span or placement problem is bad input naming the route.
@@ -59,11 +61,16 @@ impl Question for PerformQuestion {
         let performance = config.performance()?;
         let described = config.described_segments()?;
         let report = perform(&performance, &mut |_, _| progress.step()).map_err(perform_problem)?;
+        let venue = config
+            .venue()?
+            .map(|v| crate::venue::VenueAnswer::new(&performance, &report, v))
+            .transpose()?;
         Ok(PerformAnswer {
             performance,
             report,
             described,
             name: config.route_config().name.unwrap_or_else(|| "route".into()),
+            venue,
         })
     }
 }
@@ -218,7 +225,7 @@ struct SideDocument {
 }
 
 #[derive(Serialize)]
-struct PerformDocument {
+struct PerformDocument<'a> {
     length_m: f64,
     segments: Vec<SegmentDocument>,
     time_s: (f64, f64),
@@ -235,6 +242,8 @@ struct PerformDocument {
     head_speed_limit_m_s: Option<f64>,
     footprint: Footprint,
     footprint_sides: Vec<SideDocument>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    venue: Option<&'a crate::venue::VenueAnswer>,
 }
 
 impl Serialize for PerformAnswer {
@@ -286,6 +295,7 @@ impl Serialize for PerformAnswer {
                     within_m: side.overshoot_m,
                 })
                 .collect(),
+            venue: self.venue.as_ref(),
         }
         .serialize(s)
     }
@@ -296,7 +306,12 @@ fn point_text(p: dragon_core::DVec2) -> String {
     format!("({:.6}, {:.6})", c(p.x), c(p.y))
 }
 
-fn report(name: &str, p: &Performance, r: &PerformReport) -> String {
+fn report(
+    name: &str,
+    p: &Performance,
+    r: &PerformReport,
+    venue: Option<&crate::venue::VenueAnswer>,
+) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -400,6 +415,9 @@ fn report(name: &str, p: &Performance, r: &PerformReport) -> String {
         "Footprint: x {:.3} to {:.3} m, y {:.3} to {:.3} m ({w:.3} m × {h:.3} m)",
         f.min_x_m, f.max_x_m, f.min_y_m, f.max_y_m
     );
+    if let Some(v) = venue {
+        out.push_str(&v.lines());
+    }
     out
 }
 
@@ -421,7 +439,12 @@ impl Report for PerformAnswer {
     }
 
     fn report(&self, _: Form) -> String {
-        report(&self.name, &self.performance, &self.report)
+        report(
+            &self.name,
+            &self.performance,
+            &self.report,
+            self.venue.as_ref(),
+        )
     }
 }
 

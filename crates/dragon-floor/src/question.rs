@@ -52,6 +52,8 @@ pub struct FloorPlanAnswer {
     pub tempo: Option<TempoPlan>,
     /// The cue sheet's rows, in time order.
     pub cue_rows: Vec<CueRow>,
+    /// The performance checked against the configuration's `[venue]`, when it has one.
+    pub venue: Option<dragon_answers::VenueAnswer>,
 }
 
 /// The sheet drawn: its SVG, its PDF, and the theme it was drawn with (for a raster).
@@ -112,6 +114,7 @@ impl Question for FloorPlanQuestion {
             plan,
             tempo,
             cue_rows,
+            venue: performed.venue,
         })
     }
 }
@@ -213,6 +216,10 @@ impl Report for FloorPlanAnswer {
                 self.hazard_count()
             ));
         }
+        if let Some(v) = &self.venue {
+            text.push_str(&v.lines());
+            text.push('\n');
+        }
         if let Some(t) = &self.tempo {
             text.push_str(&format!(
                 "Cues at the planned tempo: {:.3} s from rest to rest (one constant speed takes {:.3} s)\n",
@@ -299,7 +306,7 @@ struct TempoDocument {
 
 /// The JSON document of `dragon floor-plan --json` (the front end adds `files`).
 #[derive(Serialize)]
-struct FloorPlanDocument {
+struct FloorPlanDocument<'a> {
     scale: String,
     scale_denominator: u32,
     paper: PaperDocument,
@@ -317,6 +324,8 @@ struct FloorPlanDocument {
     time_s: [f64; 2],
     cues: usize,
     tempo: Option<TempoDocument>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    venue: Option<&'a dragon_answers::VenueAnswer>,
 }
 
 impl Serialize for FloorPlanAnswer {
@@ -391,6 +400,7 @@ impl Serialize for FloorPlanAnswer {
                 },
                 cue_rows: self.cue_rows.len(),
             }),
+            venue: self.venue.as_ref(),
         }
         .serialize(serializer)
     }

@@ -154,6 +154,7 @@ pub struct Config {
     /// The tempo plan's limits (`dragon tempo`).
     pub tempo: crate::tempo::TempoConfig,
     /// The hall the dragon performs in, if given.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub venue: Option<crate::venue::VenueConfig>,
 }
 

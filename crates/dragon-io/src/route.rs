@@ -4,7 +4,7 @@
 //! `clock_segment` counts).
 
 use dragon_core::DVec2;
-use dragon_core::solve::perform::Performance;
+use dragon_core::solve::perform::{Performance, head_sigma_with_handle_at};
 use dragon_core::{RouteDescription, RouteError, SegmentShape, TurnSense};
 use serde::{Deserialize, Serialize};
 
@@ -36,8 +36,35 @@ pub struct RouteConfig {
     pub to_s: Option<f64>,
     /// Table step.
     pub step_s: f64,
+    /// Where the dragon stands when the span starts.
+    #[serde(skip_serializing_if = "Placement::is_line_up")]
+    pub start_at: Placement,
+    /// Where it stands when the span ends.
+    #[serde(skip_serializing_if = "Placement::is_line_up")]
+    pub end_at: Placement,
     /// The segments in travel order.
     pub segment: Vec<SegmentTable>,
+}
+
+/// Where the dragon stands at one end of the span.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Placement {
+    /// Lined up on the straight behind the route's start (at the start) or beyond its end
+    /// (at the end): the span runs from the head at the start until the tail's rear handle
+    /// reaches the end.
+    #[default]
+    LineUp,
+    /// Wholly on the route: the span starts with the tail's rear handle at the route's start
+    /// and ends with the head at its end.
+    OnRoute,
+}
+
+impl Placement {
+    /// Whether it is the default, [`Placement::LineUp`].
+    pub fn is_line_up(&self) -> bool {
+        *self == Self::LineUp
+    }
 }
 
 impl Default for RouteConfig {
@@ -52,6 +79,8 @@ impl Default for RouteConfig {
             from_s: None,
             to_s: None,
             step_s: 1.0,
+            start_at: Placement::LineUp,
+            end_at: Placement::LineUp,
             segment: Vec::new(),
         }
     }
@@ -382,8 +411,39 @@ impl Config {
             max_handle_speed_m_s: r.max_handle_speed_m_s,
             span_s: None,
         };
-        if r.from_s.is_some() || r.to_s.is_some() {
-            let (from, to) = p.span_s().map_err(|e| bad("to_s", e.to_string()))?;
+        let on_route = r.start_at == Placement::OnRoute || r.end_at == Placement::OnRoute;
+        if r.from_s.is_some() || r.to_s.is_some() || on_route {
+            let (mut from, mut to) = p.span_s().map_err(|e| bad("to_s", e.to_string()))?;
+            let motion = p.motion();
+            if r.start_at == Placement::OnRoute {
+                let tail = p.dragon.handles() - 1;
+                let head = head_sigma_with_handle_at(
+                    &p.route,
+                    &p.dragon,
+                    tail,
+                    p.route.sigma_start_m(),
+                )
+                .ok_or_else(|| {
+                    bad(
+                        "start_at",
+                        "the whole dragon cannot stand on this route: it is shorter than the dragon".into(),
+                    )
+                })?;
+                from = motion.time_at_sigma_s(head);
+            }
+            if r.end_at == Placement::OnRoute {
+                to = motion.time_at_sigma_s(p.route.sigma_end_m());
+            }
+            if on_route && r.from_s.is_none() && r.to_s.is_none() && to <= from {
+                return Err(bad(
+                    "start_at",
+                    format!(
+                        "\"on-route\" needs a route longer than the dragon: the tail reaches the route's start at t = {}, the head its end at t = {}",
+                        short(from),
+                        short(to)
+                    ),
+                ));
+            }
             let span = (r.from_s.unwrap_or(from), r.to_s.unwrap_or(to));
             if span.1 <= span.0 {
                 return Err(bad(

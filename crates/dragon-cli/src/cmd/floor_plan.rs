@@ -105,6 +105,9 @@ pub fn run(args: &FloorPlanArgs, ctx: Context) -> Result<(), Problem> {
     if let Some(line) = answer.hazard_line() {
         emit_err(&format!("dragon: warning: {line}"));
     }
+    if let Some(line) = answer.venue.as_ref().and_then(|v| v.warning()) {
+        emit_err(&format!("dragon: warning: {line}"));
+    }
     if ctx.json {
         let mut doc = document(&answer)?;
         doc["files"] = serde_json::json!(files);

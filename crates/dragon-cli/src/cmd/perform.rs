@@ -60,5 +60,8 @@ pub fn run(args: &PerformArgs, ctx: Context) -> Result<(), Problem> {
             }
         }
     }
+    if let Some(line) = answer.venue.as_ref().and_then(|v| v.warning()) {
+        crate::common::emit_err(&format!("dragon: warning: {line}"));
+    }
     crate::common::tell(&ctx, &answer, &files)
 }
