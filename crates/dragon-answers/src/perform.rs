@@ -8,6 +8,7 @@ use dragon_core::solve::footprint::{Footprint, Side};
 use dragon_core::solve::perform::{ChainJump, PerformError, PerformReport, Performance, perform};
 use dragon_core::{ContactWindow, Route, SegmentCurvature, SegmentCurve};
 use dragon_io::Config;
+use dragon_io::route::Placement;
 use serde::{Serialize, Serializer};
 
 use crate::point::PointM;
@@ -34,6 +35,9 @@ pub struct PerformAnswer {
     pub name: String,
     /// The check against the configuration's `[venue]`, when it has one.
     pub venue: Option<crate::venue::VenueAnswer>,
+    /// How the span was chosen when `route.start_at` or `route.end_at` chose it, for the
+    /// report; `None` for the default or `route.from_s`/`route.to_s`.
+    pub span_rule: Option<&'static str>,
 }
 
 /// A performance failure: a span or placement problem is bad input naming the route.
@@ -65,12 +69,26 @@ impl Question for PerformQuestion {
             .venue()?
             .map(|v| crate::venue::VenueAnswer::new(&performance, &report, v))
             .transpose()?;
+        let r = config.route_config();
+        let span_rule = match (r.from_s.or(r.to_s), r.start_at, r.end_at) {
+            (Some(_), _, _) | (None, Placement::LineUp, Placement::LineUp) => None,
+            (None, Placement::OnRoute, Placement::OnRoute) => Some(
+                "whole dragon on the route: tail's rear handle at its start until the head reaches its end",
+            ),
+            (None, Placement::OnRoute, Placement::LineUp) => Some(
+                "whole dragon on the route at the start, until the tail's rear handle reaches the end",
+            ),
+            (None, Placement::LineUp, Placement::OnRoute) => {
+                Some("head at the route's start until it reaches the end")
+            }
+        };
         Ok(PerformAnswer {
             performance,
             report,
             described,
-            name: config.route_config().name.unwrap_or_else(|| "route".into()),
+            name: r.name.unwrap_or_else(|| "route".into()),
             venue,
+            span_rule,
         })
     }
 }
@@ -311,6 +329,7 @@ fn report(
     p: &Performance,
     r: &PerformReport,
     venue: Option<&crate::venue::VenueAnswer>,
+    span_rule: Option<&'static str>,
 ) -> String {
     let mut out = String::new();
     let _ = writeln!(
@@ -340,7 +359,9 @@ fn report(
     out.push_str(&render_rows(&rows, Form::Text));
     let d = &p.dragon;
     let motion = p.motion();
-    let rule = if p.span_s.is_some() {
+    let rule = if let Some(rule) = span_rule {
+        rule
+    } else if p.span_s.is_some() {
         "route.from_s to route.to_s"
     } else if (motion.head_sigma_m(r.span_s.1) - p.route.sigma_end_m()).abs() < 1e-9 {
         "head at the route's start until it reaches the end: the lead-out cannot hold the whole dragon beyond it"
@@ -444,6 +465,7 @@ impl Report for PerformAnswer {
             &self.performance,
             &self.report,
             self.venue.as_ref(),
+            self.span_rule,
         )
     }
 }

@@ -1,0 +1,118 @@
+//! `[venue]` as a user meets it: `perform` and `floor-plan` carry the same `venue` document,
+//! a dragon that leaves the hall is warned of, `start_at`/`end_at = "on-route"` keep it inside,
+//! and each bad venue exits 2 with one line naming its key and writes nothing.
+
+mod common;
+
+use std::path::Path;
+
+use common::dragon;
+
+const HALL: &str = include_str!("../../../routes/hall.toml");
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.display().to_string()
+}
+
+fn json(dir: &Path, args: &[&str]) -> (serde_json::Value, String) {
+    let out = dragon(dir, args);
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(0), "{args:?}: {err}");
+    (serde_json::from_slice(&out.stdout).unwrap(), err)
+}
+
+#[test]
+fn the_hall_fits_on_route_and_perform_and_floor_plan_agree() {
+    let dir = tempfile::tempdir().unwrap();
+    let hall = write(dir.path(), "hall.toml", HALL);
+    let (perform, err) = json(dir.path(), &["perform", "--json", "--config", &hall]);
+    let venue = &perform["venue"];
+    assert_eq!(venue["fits"], true, "{venue}");
+    assert!(!err.contains("does not fit"), "{err}");
+    let margin = venue["margin_m"].as_f64().unwrap();
+    assert!(margin > 0.0, "{venue}");
+    assert_eq!(perform["contacts"], serde_json::json!([]));
+    let (plan, _) = json(
+        dir.path(),
+        &["floor-plan", "--json", "--config", &hall, "--out", "plan"],
+    );
+    assert_eq!(plan["venue"], *venue);
+}
+
+#[test]
+fn lined_up_behind_the_start_the_dragon_leaves_the_hall_and_is_warned_of() {
+    let dir = tempfile::tempdir().unwrap();
+    let lined_up = HALL
+        .replace("start_at = \"on-route\"", "")
+        .replace("end_at = \"on-route\"", "");
+    let hall = write(dir.path(), "hall.toml", &lined_up);
+    let (doc, err) = json(dir.path(), &["perform", "--json", "--config", &hall]);
+    let venue = &doc["venue"];
+    assert_eq!(venue["fits"], false, "{venue}");
+    assert_eq!(venue["worst"]["against"], "wall:west", "{venue}");
+    // The lined-up dragon reaches some 60 m past the west wall.
+    assert!(venue["margin_m"].as_f64().unwrap() < -50.0, "{venue}");
+    assert!(
+        err.contains("dragon: warning: the dragon does not fit the 24 m × 18 m hall"),
+        "{err}"
+    );
+    let touches = venue["touches"].as_array().unwrap();
+    assert!(
+        touches.iter().any(|t| t["against"] == "wall:west"),
+        "{venue}"
+    );
+}
+
+#[test]
+fn each_bad_venue_exits_2_naming_its_key_and_writes_nothing() {
+    let cases = [
+        (
+            "width_m = 24.0",
+            "width_m = 3.0",
+            "venue.width_m: the hall is smaller than a bench",
+        ),
+        (
+            "{ x_m = 12.0, y_m = 4.5, radius_m = 0.3 }",
+            "{ x_m = 30.0, y_m = 4.5, radius_m = 0.3 }",
+            "venue.obstacles[1]: lies outside the 24 m × 18 m hall",
+        ),
+        (
+            "entrance = { x_m = 12.0, y_m = 0.0, width_m = 3.0 }",
+            "entrance = { x_m = 12.0, y_m = 5.0, width_m = 3.0 }",
+            "venue.entrance: must lie on a wall",
+        ),
+        (
+            "depth_m = 18.0",
+            "depth_m = nan",
+            "venue.depth_m: must be a positive length",
+        ),
+        (
+            "radius_m = 0.3",
+            "radius_m = inf",
+            "venue.obstacles[1].radius_m: must be a positive length",
+        ),
+        (
+            "clearance_m = 1.0",
+            "clearance_m = -1.0",
+            "venue.clearance_m: must be a finite length",
+        ),
+    ];
+    for (from, to, message) in cases {
+        let dir = tempfile::tempdir().unwrap();
+        assert!(HALL.contains(from), "{from}");
+        let hall = write(dir.path(), "hall.toml", &HALL.replacen(from, to, 1));
+        for cmd in ["perform", "floor-plan"] {
+            let out = dragon(dir.path(), &[cmd, "--config", &hall, "--out", "out"]);
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(2), "{cmd} {to}: {err}");
+            assert_eq!(err.lines().count(), 1, "{cmd} {to}: {err}");
+            assert!(
+                err.starts_with(&format!("dragon: {message}")),
+                "{cmd} {to}: {err}"
+            );
+            assert!(!dir.path().join("out").exists(), "{cmd} {to}: wrote out/");
+        }
+    }
+}
