@@ -24,6 +24,12 @@
 //! [`crate::solve::footprint::MIN_WIDTH_M`] (near a chain jump) and all that remain after
 //! [`crate::solve::footprint::MAX_FORMATIONS`] are closed with their bound, and
 //! [`VenueGap::undershoot_m`] says by how much the distance may be below the attained one.
+//! The bound is first order only, and its rate is not directional: a bench running parallel
+//! to an obstacle at a constant distance moves fast but does not approach it, and the
+//! intervals along such a stretch close only at micrometres. There the search ends at its
+//! cap and says so in `undershoot_m` (a pillar beside two straight lanes of routes/hall.toml:
+//! 0.066 m). A second-order bound like the footprint's, on the obstacle's position in the
+//! bench's frame, would close them; it is not written yet.
 //!
 //! Touches are found by conservative advancement on the same rate: from a formation whose
 //! distance is g above (or below) the clearance, no bench crosses it within g/(κL) of head
