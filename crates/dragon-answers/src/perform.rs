@@ -8,6 +8,7 @@ use dragon_core::solve::footprint::{Footprint, Side};
 use dragon_core::solve::perform::{ChainJump, PerformError, PerformReport, Performance, perform};
 use dragon_core::{ContactWindow, Route, SegmentCurvature, SegmentCurve};
 use dragon_io::Config;
+use dragon_io::route::Placement;
 use serde::{Serialize, Serializer};
 
 use crate::point::PointM;
@@ -32,6 +33,11 @@ pub struct PerformAnswer {
     pub described: Vec<DescribedSegment>,
     /// The route's `name`, or "route".
     pub name: String,
+    /// The check against the configuration's `[venue]`, when it has one.
+    pub venue: Option<crate::venue::VenueAnswer>,
+    /// How the span was chosen when `route.start_at` or `route.end_at` chose it, for the
+    /// report; `None` for the default or `route.from_s`/`route.to_s`.
+    pub span_rule: Option<&'static str>,
 }
 
 /// A performance failure: a span or placement problem is bad input naming the route.
@@ -59,11 +65,30 @@ impl Question for PerformQuestion {
         let performance = config.performance()?;
         let described = config.described_segments()?;
         let report = perform(&performance, &mut |_, _| progress.step()).map_err(perform_problem)?;
+        let venue = config
+            .venue()?
+            .map(|v| crate::venue::VenueAnswer::new(&performance, &report, v))
+            .transpose()?;
+        let r = config.route_config();
+        let span_rule = match (r.from_s.or(r.to_s), r.start_at, r.end_at) {
+            (Some(_), _, _) | (None, Placement::LineUp, Placement::LineUp) => None,
+            (None, Placement::OnRoute, Placement::OnRoute) => Some(
+                "whole dragon on the route: tail's rear handle at its start until the head reaches its end",
+            ),
+            (None, Placement::OnRoute, Placement::LineUp) => Some(
+                "whole dragon on the route at the start, until the tail's rear handle reaches the end",
+            ),
+            (None, Placement::LineUp, Placement::OnRoute) => {
+                Some("head at the route's start until it reaches the end")
+            }
+        };
         Ok(PerformAnswer {
             performance,
             report,
             described,
-            name: config.route_config().name.unwrap_or_else(|| "route".into()),
+            name: r.name.unwrap_or_else(|| "route".into()),
+            venue,
+            span_rule,
         })
     }
 }
@@ -218,7 +243,7 @@ struct SideDocument {
 }
 
 #[derive(Serialize)]
-struct PerformDocument {
+struct PerformDocument<'a> {
     length_m: f64,
     segments: Vec<SegmentDocument>,
     time_s: (f64, f64),
@@ -235,6 +260,8 @@ struct PerformDocument {
     head_speed_limit_m_s: Option<f64>,
     footprint: Footprint,
     footprint_sides: Vec<SideDocument>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    venue: Option<&'a crate::venue::VenueAnswer>,
 }
 
 impl Serialize for PerformAnswer {
@@ -286,6 +313,7 @@ impl Serialize for PerformAnswer {
                     within_m: side.overshoot_m,
                 })
                 .collect(),
+            venue: self.venue.as_ref(),
         }
         .serialize(s)
     }
@@ -296,7 +324,13 @@ fn point_text(p: dragon_core::DVec2) -> String {
     format!("({:.6}, {:.6})", c(p.x), c(p.y))
 }
 
-fn report(name: &str, p: &Performance, r: &PerformReport) -> String {
+fn report(
+    name: &str,
+    p: &Performance,
+    r: &PerformReport,
+    venue: Option<&crate::venue::VenueAnswer>,
+    span_rule: Option<&'static str>,
+) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -325,7 +359,9 @@ fn report(name: &str, p: &Performance, r: &PerformReport) -> String {
     out.push_str(&render_rows(&rows, Form::Text));
     let d = &p.dragon;
     let motion = p.motion();
-    let rule = if p.span_s.is_some() {
+    let rule = if let Some(rule) = span_rule {
+        rule
+    } else if p.span_s.is_some() {
         "route.from_s to route.to_s"
     } else if (motion.head_sigma_m(r.span_s.1) - p.route.sigma_end_m()).abs() < 1e-9 {
         "head at the route's start until it reaches the end: the lead-out cannot hold the whole dragon beyond it"
@@ -400,6 +436,9 @@ fn report(name: &str, p: &Performance, r: &PerformReport) -> String {
         "Footprint: x {:.3} to {:.3} m, y {:.3} to {:.3} m ({w:.3} m × {h:.3} m)",
         f.min_x_m, f.max_x_m, f.min_y_m, f.max_y_m
     );
+    if let Some(v) = venue {
+        out.push_str(&v.lines());
+    }
     out
 }
 
@@ -421,7 +460,13 @@ impl Report for PerformAnswer {
     }
 
     fn report(&self, _: Form) -> String {
-        report(&self.name, &self.performance, &self.report)
+        report(
+            &self.name,
+            &self.performance,
+            &self.report,
+            self.venue.as_ref(),
+            self.span_rule,
+        )
     }
 }
 

@@ -15,6 +15,7 @@ pub mod route;
 pub mod shape;
 pub mod suggest;
 pub mod tempo;
+pub mod venue;
 pub mod xlsx;
 
 pub use atomic::write_atomic;
