@@ -121,7 +121,7 @@ def test_the_gil_is_released_during_a_computation():
         before = counter[0]
         time.sleep(0.05)
         rate_per_s = (counter[0] - before) / 0.05
-        config = {"coil": {"duration_s": 400, "step_s": 0.04}}
+        config = {"coil": {"duration_s": 400, "step_s": 0.05}}
         before = counter[0]
         started = time.perf_counter()
         bd.coil_table(config)
