@@ -3,6 +3,7 @@ given as TOML, against `dragon perform --json` and its CSV table."""
 
 import csv
 import pathlib
+import re
 
 import numpy as np
 import pytest
@@ -122,7 +123,10 @@ def test_a_bad_segment_names_it(run_cli, route_config):
     assert str(caught.value).startswith("route.segment[4].length_m"), str(caught.value)
     code, _, stderr = run_cli("perform", ROUTE_TOML.replace("length_m = 10.0", "length_m = 0.0"))
     assert code == 2
-    assert stderr == "dragon: " + str(caught.value)
+    # The command line reads a file, so it adds where in it: "(FILE line N)".
+    prefix = "dragon: " + str(caught.value)
+    assert stderr.startswith(prefix), stderr
+    assert re.fullmatch(r"( \(.+ line \d+\))?\s*", stderr[len(prefix):]), stderr
 
 
 ROUTES = sorted((pathlib.Path(__file__).resolve().parents[3] / "routes").glob("*.toml"))

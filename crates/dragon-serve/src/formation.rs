@@ -111,7 +111,7 @@ pub fn workbook(config: &Config, request: &Value) -> Result<Vec<u8>, ApiError> {
 }
 
 /// The project's example routes (`routes/*.toml`), compiled in.
-pub const EXAMPLE_ROUTES: [(&str, &str); 5] = [
+pub const EXAMPLE_ROUTES: [(&str, &str); 6] = [
     ("contest.toml", include_str!("../../../routes/contest.toml")),
     (
         "figure-eight.toml",
@@ -123,6 +123,7 @@ pub const EXAMPLE_ROUTES: [(&str, &str); 5] = [
         include_str!("../../../routes/double-spiral.toml"),
     ),
     ("u-turn.toml", include_str!("../../../routes/u-turn.toml")),
+    ("hall.toml", include_str!("../../../routes/hall.toml")),
 ];
 
 /// One example route: its file name, its title and its text.
