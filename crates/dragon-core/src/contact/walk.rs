@@ -1,16 +1,18 @@
-//! The conservative-advancement walk: from one snapshot, the longest step no pair's budget
-//! forbids, validated at the rates found at its end (halved and retried if they grew too much),
-//! until a pair comes within a tolerance of the level, crosses it, or the interval ends. The
-//! walk keeps two snapshots, the present (`now`) and the step being tried (`next`).
+//! The conservative-advancement walk: from one snapshot, a step proposed from the pairs'
+//! budgets, taken only when the certificate of its two ends (the `certify` module) proves
+//! that no pair reached the level inside it (halved and tried again if not), until a pair
+//! comes within a tolerance of the level, crosses it, or the interval ends. The rates only
+//! propose; the certificate decides. The walk keeps two snapshots, the present (`now`) and
+//! the step being tried (`next`).
 //!
 //! # Focused stretches
 //!
 //! Late in a coil the step is limited by a few pairs near the head while every other pair has
 //! seconds of budget. The walk then places only the first K benches (those the limiting pairs
 //! need) until the untracked pairs' budgets from the last full snapshot run out. At the end of
-//! such a stretch, or at a contact found inside it, a full snapshot checks that the untracked
-//! pairs and the far pairs kept within those budgets; if not, the stretch is undone and tried
-//! again half as long.
+//! such a stretch, or at a contact found inside it, a full snapshot and the certificate from
+//! the stretch's start to its end check the untracked pairs; if they fail, the stretch is
+//! undone and tried again half as long.
 //!
 //! # Skipped pairs
 //!
