@@ -55,7 +55,7 @@
 
 use glam::DVec2;
 
-use crate::chain::{Dragon, Motion};
+use crate::chain::{Dragon, Handle, Motion};
 use crate::collide::{BroadPhase, PairFilter, cross_axis_gap_m, sat_axis_gaps_m};
 use crate::geometry::Rect;
 use crate::route::Route;
@@ -95,6 +95,51 @@ pub(super) struct StepEnd<'a> {
     /// For a full snapshot, its near pairs (see [`NearList`]).
     pub(super) near: Option<NearList<'a>>,
     pub(super) rects: &'a [Rect],
+}
+
+/// Per handle, what the certificate reads of one end of a step: its route station, unit
+/// tangent, speed over the head's and the route's signed curvature there. Kept by the walk's
+/// snapshots and by the window closer alike.
+#[derive(Clone, Debug, Default)]
+pub(super) struct HandleStates {
+    stations_m: Vec<f64>,
+    tangents: Vec<DVec2>,
+    speed_ratios: Vec<f64>,
+    curvatures_per_m: Vec<f64>,
+}
+
+impl HandleStates {
+    /// Record `handles`, reusing the storage.
+    pub(super) fn record(&mut self, route: &Route, handles: &[Handle]) {
+        self.stations_m.clear();
+        self.tangents.clear();
+        self.speed_ratios.clear();
+        self.curvatures_per_m.clear();
+        for h in handles {
+            self.stations_m.push(route.sigma_m(h.at));
+            self.tangents.push(h.tangent);
+            self.speed_ratios.push(h.speed_ratio);
+            self.curvatures_per_m.push(route.curvature_per_m(h.at));
+        }
+    }
+
+    /// The end of a step at `time_s` with these handles and the outlines `rects`.
+    pub(super) fn step_end<'a>(
+        &'a self,
+        time_s: f64,
+        rects: &'a [Rect],
+        near: Option<NearList<'a>>,
+    ) -> StepEnd<'a> {
+        StepEnd {
+            time_s,
+            stations_m: &self.stations_m,
+            tangents: &self.tangents,
+            speed_ratios: &self.speed_ratios,
+            curvatures_per_m: &self.curvatures_per_m,
+            near,
+            rects,
+        }
+    }
 }
 
 /// A full snapshot's near pairs and the broad-phase growth of each bench they were found

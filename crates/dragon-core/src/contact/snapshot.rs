@@ -12,12 +12,11 @@ use crate::chain::{Dragon, Formation, Handle, Motion, PlaceError};
 use crate::collide::{BroadPhase, Separation, cross_axis_gap_m, sat_axis_gaps_m, separation};
 use crate::geometry::Rect;
 use crate::route::Route;
-use glam::DVec2;
 
 use super::ContactOptions;
 use super::ContactSearch;
 use super::bounds::{BenchMotion, axis_rate_bounds, closing_rate_bound, common_frame_bounds};
-use super::certify::{NearList, StepEnd};
+use super::certify::{HandleStates, NearList, StepEnd};
 use super::walk::{Skip, Slot};
 
 /// A pair of benches close enough to limit the walk's step.
@@ -56,14 +55,8 @@ pub(super) struct Snapshot {
     pub(super) coverage: Coverage,
     pub(super) rects: Vec<Rect>,
     pub(super) motions: Vec<BenchMotion>,
-    /// Each placed handle's route station σ.
-    pub(super) stations_m: Vec<f64>,
-    /// Each placed handle's unit tangent.
-    pub(super) tangents: Vec<DVec2>,
-    /// Each placed handle's speed over the head's.
-    pub(super) speed_ratios: Vec<f64>,
-    /// The route's signed curvature at each placed handle.
-    pub(super) curvatures_per_m: Vec<f64>,
+    /// Each placed handle as the step certificate reads it.
+    pub(super) handles: HandleStates,
     /// Point-speed bounds in the fitted common frame (see [`common_frame_bounds`]).
     pub(super) speed_bounds: Vec<f64>,
     pub(super) pairs: Vec<NearPair>,
@@ -94,18 +87,14 @@ impl Snapshot {
 
     /// This moment as the step certificate reads it, for the first `benches` benches.
     pub(super) fn step_end(&self) -> StepEnd<'_> {
-        StepEnd {
-            time_s: self.time_s,
-            stations_m: &self.stations_m,
-            tangents: &self.tangents,
-            speed_ratios: &self.speed_ratios,
-            curvatures_per_m: &self.curvatures_per_m,
-            near: self.is_full().then_some(NearList {
+        self.handles.step_end(
+            self.time_s,
+            &self.rects,
+            self.is_full().then_some(NearList {
                 pairs: &self.pairs,
                 grow_m: &self.grow_m,
             }),
-            rects: &self.rects,
-        }
+        )
     }
 
     /// Step 2: the route station and tangent of each of `handles`, and the outline and rigid
@@ -119,16 +108,7 @@ impl Snapshot {
     ) {
         self.rects.clear();
         self.motions.clear();
-        self.stations_m.clear();
-        self.tangents.clear();
-        self.speed_ratios.clear();
-        self.curvatures_per_m.clear();
-        for h in handles {
-            self.curvatures_per_m.push(route.curvature_per_m(h.at));
-            self.stations_m.push(route.sigma_m(h.at));
-            self.tangents.push(h.tangent);
-            self.speed_ratios.push(h.speed_ratio);
-        }
+        self.handles.record(route, handles);
         for bench in 0..handles.len() - 1 {
             let r = dragon.outline(bench, handles[bench].position, handles[bench + 1].position);
             self.rects.push(r);

@@ -13,11 +13,9 @@
 //! goes on otherwise. The next
 //! window is then searched from just after the closing.
 
-use glam::DVec2;
-
 use crate::chain::{Formation, Motion, PlaceError};
 use crate::collide::{Collider, PairFilter, PairSeparation, separation};
-use crate::contact::certify::{Certifier, StepEnd, Verdict};
+use crate::contact::certify::{Certifier, HandleStates, Verdict};
 use crate::contact::{
     BenchMotion, Contact, ContactError, ContactOptions, ContactSearch, closing_rate_bound,
 };
@@ -89,10 +87,7 @@ struct Closer<'a> {
     collider: Collider,
     certifier: Certifier,
     /// The near end of a step, as the certificate reads it.
-    stations_m: [Vec<f64>; 2],
-    tangents: [Vec<DVec2>; 2],
-    speed_ratios: [Vec<f64>; 2],
-    curvatures_per_m: [Vec<f64>; 2],
+    handles: [HandleStates; 2],
     rects: [Vec<Rect>; 2],
 }
 
@@ -104,10 +99,7 @@ impl<'a> Closer<'a> {
             ahead: Formation::new(&motion.dragon),
             collider: Collider::new(),
             certifier: Certifier::default(),
-            stations_m: Default::default(),
-            tangents: Default::default(),
-            speed_ratios: Default::default(),
-            curvatures_per_m: Default::default(),
+            handles: Default::default(),
             rects: Default::default(),
         }
     }
@@ -144,14 +136,7 @@ impl<'a> Closer<'a> {
         let f = if ahead { &self.ahead } else { &self.formation };
         let (d, route) = (&self.motion.dragon, &self.motion.route);
         let h = &f.handles()[..=benches];
-        self.stations_m[slot].clear();
-        self.stations_m[slot].extend(h.iter().map(|h| route.sigma_m(h.at)));
-        self.tangents[slot].clear();
-        self.tangents[slot].extend(h.iter().map(|h| h.tangent));
-        self.speed_ratios[slot].clear();
-        self.speed_ratios[slot].extend(h.iter().map(|h| h.speed_ratio));
-        self.curvatures_per_m[slot].clear();
-        self.curvatures_per_m[slot].extend(h.iter().map(|h| route.curvature_per_m(h.at)));
+        self.handles[slot].record(route, h);
         self.rects[slot].clear();
         self.rects[slot].extend((0..benches).map(|k| f.outline(d, k)));
     }
@@ -182,14 +167,8 @@ impl<'a> Closer<'a> {
             &self.ahead.outline(d, pair.1),
         )
         .distance_m;
-        let end = |k: usize| StepEnd {
-            time_s: time_s + if k == 0 { 0.0 } else { h },
-            stations_m: &self.stations_m[k],
-            tangents: &self.tangents[k],
-            speed_ratios: &self.speed_ratios[k],
-            curvatures_per_m: &self.curvatures_per_m[k],
-            near: None,
-            rects: &self.rects[k],
+        let end = |k: usize| {
+            self.handles[k].step_end(time_s + if k == 0 { 0.0 } else { h }, &self.rects[k], None)
         };
         let (start, finish) = (end(0), end(1));
         match self
