@@ -22,7 +22,8 @@ use serde_json::{Value, json};
 use serve_support::Served;
 use serve_support::client::Client;
 use serve_support::designer::{
-    DesignerPage, FIGURE_EIGHT_TOML, open_page, retype, wait_for_current_perform,
+    DesignerPage, FIGURE_EIGHT_TOML, Rect, SIZES, api_log, first_overlap, log_api_requests,
+    next_frames, open_page, rects, retype, wait_for_current_perform,
 };
 use serve_support::webdriver::{Browser, browser_or_skip, decode_png};
 
@@ -918,4 +919,487 @@ fn designer_downloads_perform_json_and_the_floor_plan_pdf_of_the_route_shown() {
         want.body.len()
     );
     page.close();
+}
+
+// ---- the designer at a desk's size and at a phone's -----------------------------------------
+
+/// Legend scales to force, as (head speed, the formation's speeds): the one a user saw
+/// ("0.99850.9992": a small spread below the head, a large one above), the mirror of it, a
+/// scale all on one side of the head, a spread of 1e-6 with eight-decimal labels, and more
+/// (each spread above the 1e-6 of the head speed under which the page draws no scale).
+const LEGEND_SCALES: [(f64, &[f64]); 7] = [
+    (1.0, &[0.9985, 1.015]),
+    (1.2, &[1.1985, 1.2001]),
+    (0.8, &[0.79999, 1.3]),
+    (1.5, &[0.6, 1.5]),
+    (0.3, &[0.2999996, 0.3000005]),
+    (0.5, &[0.05, 0.5001]),
+    (2.0, &[1.9999, 2.0, 2.0002]),
+];
+
+#[test]
+fn designer_legend_ticks_never_overlap_at_a_desk_or_on_a_phone() {
+    for (w, h) in SIZES {
+        let Some(mut page) = DesignerPage::open_sized(
+            "designer_legend_ticks_never_overlap_at_a_desk_or_on_a_phone",
+            w,
+            h,
+        ) else {
+            return;
+        };
+        let b = &mut page.b;
+        next_frames(b);
+        let ticks = rects(b, "#legend-ticks span");
+        assert!(ticks.len() >= 2, "{w}×{h}: ticks {ticks:?}");
+        assert_eq!(first_overlap(&ticks), None, "{w}×{h}: the page's own scale");
+        // The same module instance as the page's (one per URL), so its scale is the page's.
+        for (v, speeds) in LEGEND_SCALES {
+            b.execute_async(
+                "const done = arguments[arguments.length - 1];
+                 import('/colours.js').then((m) => { m.updateScale(arguments[0], arguments[1]); done(true); });",
+                json!([v, speeds]),
+            );
+            let mut ticks = rects(b, "#legend-ticks span");
+            let what = format!("{w}×{h}, head {v} m/s, speeds {speeds:?}");
+            assert!(ticks.len() >= 2, "{what}: ticks {ticks:?}");
+            assert_eq!(first_overlap(&ticks), None, "{what}: ticks overlap");
+            // The ticks stay inside the legend's box, and the outer two state the scale's
+            // ends: at or beyond the slowest and the fastest speed.
+            let legend = rects(b, "#legend")[0].1;
+            for (text, r) in &ticks {
+                assert!(
+                    r.left >= legend.left - 0.5 && r.right <= legend.right + 0.5,
+                    "{what}: tick {text:?} {r:?} outside the legend {legend:?}"
+                );
+            }
+            ticks.sort_by(|a, b| a.1.left.total_cmp(&b.1.left));
+            let value = |t: &str| -> f64 {
+                t.parse()
+                    .unwrap_or_else(|_| panic!("{what}: tick {t:?} is not a number"))
+            };
+            let (lo, hi) = (value(&ticks[0].0), value(&ticks[ticks.len() - 1].0));
+            let (slow, fast) = (
+                speeds.iter().copied().fold(v, f64::min),
+                speeds.iter().copied().fold(v, f64::max),
+            );
+            assert!(
+                lo <= slow + 1e-12 && hi >= fast - 1e-12,
+                "{what}: ticks {ticks:?}"
+            );
+            let values: Vec<f64> = ticks.iter().map(|(t, _)| value(t)).collect();
+            assert!(
+                values.windows(2).all(|p| p[0] < p[1]),
+                "{what}: ticks not increasing left to right: {values:?}"
+            );
+        }
+        page.close();
+    }
+}
+
+/// The time in the middle of the first contact window of the performance shown.
+fn in_first_contact(shown: &Value) -> f64 {
+    let c = &shown["contacts"][0];
+    0.5 * (c["from_s"].as_f64().unwrap() + c["to_s"].as_f64().unwrap())
+}
+
+#[test]
+fn designer_contact_text_stays_off_the_canvas_and_zoom_buttons_share_a_row_at_a_desk_or_on_a_phone()
+{
+    for (w, h) in SIZES {
+        let Some(mut page) = DesignerPage::open_sized(
+            "designer_contact_text_stays_off_the_canvas_and_zoom_buttons_share_a_row_at_a_desk_or_on_a_phone",
+            w,
+            h,
+        ) else {
+            return;
+        };
+        let shown = page.load_figure_eight();
+        let b = &mut page.b;
+        b.execute(
+            "explorer.setTime(arguments[0]);",
+            json!([in_first_contact(&shown)]),
+        );
+        b.wait_for(
+            "return document.getElementById('contact-label').textContent.startsWith('CONTACT');",
+            Duration::from_secs(20),
+        );
+        next_frames(b);
+        let check = |b: &mut Browser, what: &str| {
+            let inner = b
+                .execute("return window.innerWidth;", json!([]))
+                .as_f64()
+                .unwrap();
+            // + and - on one row, whatever the toolbar's wrapping.
+            let tops = b.execute(
+                "return ['zoom-in', 'zoom-out'].map((id) => { const e = document.getElementById(id);
+                   return [e.offsetTop, e.getBoundingClientRect().top]; });",
+                json!([]),
+            );
+            assert_eq!(
+                tops[0], tops[1],
+                "{w}×{h} {what}: + and - on different rows"
+            );
+            let canvas = rects(b, "#view")[0].1;
+            assert!(
+                canvas.height() >= 200.0 && canvas.width() >= inner - 400.0,
+                "{w}×{h} {what}: the canvas is only {canvas:?}"
+            );
+            for css in ["#status-line", "#contact-label", "#closest-label"] {
+                let (text, r) = rects(b, css)[0].clone();
+                assert!(r.height() > 0.0, "{w}×{h} {what}: {css} not shown");
+                assert!(
+                    !r.meets(&canvas),
+                    "{w}×{h} {what}: {css} {r:?} covers the canvas {canvas:?}: {text:?}"
+                );
+                assert!(
+                    r.left >= 0.0 && r.right <= inner + 0.5,
+                    "{w}×{h} {what}: {css} {r:?} outside the {inner} px window"
+                );
+            }
+        };
+        check(b, "with the contact of the figure-eight");
+        // The longest the contact text gets: three pairs named and a count of the rest.
+        b.execute(
+            "document.getElementById('contact-label').textContent =
+               'CONTACT: 1 (龙头) × 132 (第131节龙身), 2 (第1节龙身) × 133 (第132节龙身), 3 (第2节龙身) × 134 (第133节龙身) and 9 more';",
+            json!([]),
+        );
+        next_frames(b);
+        check(b, "with three pairs in contact and more");
+        page.close();
+    }
+}
+
+/// The figure-eight with its second line cut to 0.3 m: the starts of segments 3 and 4 lie
+/// a few pixels apart on the screen, next to the crossing of the two lines.
+const SHORT_SEGMENT_TOML: &str = r#"[route]
+heading_deg = 45
+
+[[route.segment]]
+kind = "line"
+length_m = 16
+
+[[route.segment]]
+kind = "arc"
+radius_m = 8
+angle_deg = 270
+turn = "left"
+
+[[route.segment]]
+kind = "line"
+length_m = 0.3
+
+[[route.segment]]
+kind = "arc"
+radius_m = 8
+angle_deg = 270
+turn = "right"
+"#;
+
+/// The segment numbers' boxes as the page last drew them on the canvas (page pixels).
+fn segment_labels(b: &mut Browser) -> Vec<(String, Rect)> {
+    let v = b.execute("return explorer.segmentLabels();", json!([]));
+    let c = rects(b, "#view")[0].1;
+    v.as_array()
+        .unwrap_or_else(|| panic!("no segment labels: {v}"))
+        .iter()
+        .map(|l| {
+            let r = Rect::of(l);
+            (
+                l["text"].as_str().unwrap().to_string(),
+                Rect {
+                    left: r.left + c.left,
+                    top: r.top + c.top,
+                    right: r.right + c.left,
+                    bottom: r.bottom + c.top,
+                },
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn designer_segment_numbers_never_overlap_at_a_desk_or_on_a_phone() {
+    for (w, h) in SIZES {
+        let Some(mut page) = DesignerPage::open_sized(
+            "designer_segment_numbers_never_overlap_at_a_desk_or_on_a_phone",
+            w,
+            h,
+        ) else {
+            return;
+        };
+        for (name, toml) in [
+            ("figure-eight", FIGURE_EIGHT_TOML),
+            ("short segment", SHORT_SEGMENT_TOML),
+        ] {
+            page.load_route_toml(toml);
+            let b = &mut page.b;
+            let fitted = b.execute("return explorer.state.view.scale;", json!([]));
+            let fitted = fitted.as_f64().unwrap();
+            // Fitted, then zoomed out until the whole figure is a few dozen pixels across.
+            for scale in [fitted, fitted / 4.0, 1.5, 0.6] {
+                b.execute("explorer.state.view.scale = arguments[0];", json!([scale]));
+                next_frames(b);
+                let labels = segment_labels(b);
+                let what = format!("{w}×{h}, {name} at {scale:.2} px/m");
+                let texts: Vec<&str> = labels.iter().map(|(t, _)| t.as_str()).collect();
+                assert_eq!(texts, ["1", "2", "3", "4"], "{what}: {labels:?}");
+                assert_eq!(
+                    first_overlap(&labels),
+                    None,
+                    "{what}: segment numbers overlap"
+                );
+                let canvas = rects(b, "#view")[0].1;
+                for (t, r) in &labels {
+                    assert!(
+                        r.left >= canvas.left
+                            && r.right <= canvas.right
+                            && r.top >= canvas.top
+                            && r.bottom <= canvas.bottom,
+                        "{what}: segment {t} at {r:?} outside the canvas {canvas:?}"
+                    );
+                }
+            }
+            b.execute("document.getElementById('fit').click();", json!([]));
+        }
+        page.close();
+    }
+}
+
+#[test]
+fn designer_status_lines_separate_their_parts_at_a_desk_or_on_a_phone() {
+    for (w, h) in SIZES {
+        let Some(mut page) = DesignerPage::open_sized(
+            "designer_status_lines_separate_their_parts_at_a_desk_or_on_a_phone",
+            w,
+            h,
+        ) else {
+            return;
+        };
+        let shown = page.load_figure_eight();
+        let b = &mut page.b;
+        // The route's line: its length and segments, then the head-speed limit.
+        let state = b.find(".route-state");
+        let text = b.text(&state);
+        let want = format!(
+            "length {:.9} m, 4 segments · head-speed limit {:.4} m/s",
+            shown["length_m"].as_f64().unwrap(),
+            shown["head_speed_limit_m_s"].as_f64().unwrap()
+        );
+        assert_eq!(text, want, "{w}×{h}");
+        // Under the canvas: the closest pair, then the contact.
+        b.execute(
+            "explorer.setTime(arguments[0]);",
+            json!([in_first_contact(&shown)]),
+        );
+        b.wait_for(
+            "return document.getElementById('contact-label').textContent.startsWith('CONTACT');",
+            Duration::from_secs(20),
+        );
+        let status = b.find("#status-line");
+        let text = b.text(&status).replace('\n', " ");
+        let (closest, contact) = text
+            .split_once(" · ")
+            .unwrap_or_else(|| panic!("{w}×{h}: no separator in the status line {text:?}"));
+        assert!(
+            closest.starts_with("closest pair: benches ") && closest.ends_with(" m"),
+            "{w}×{h}: {text:?}"
+        );
+        assert!(
+            contact.starts_with("CONTACT: 1 (龙头) × "),
+            "{w}×{h}: {text:?}"
+        );
+        // Out of contact, no separator dangles at the end.
+        b.execute("explorer.setTime(0);", json!([]));
+        b.wait_for(
+            "return explorer.state.frame.time_s === 0 && document.getElementById('contact-label').textContent === '';",
+            Duration::from_secs(20),
+        );
+        let text = b.text(&status);
+        assert!(
+            text.starts_with("closest pair: ") && text.ends_with(" m"),
+            "{w}×{h}: {text:?}"
+        );
+        page.close();
+    }
+}
+
+/// The hairpin of the tempo checks: long straights, where the plan runs faster than the
+/// constant speed the tight half turn allows, so the plan is shorter.
+const STRAIGHTS_TOML: &str = r#"[dragon]
+benches = 12
+
+[route]
+
+[[route.segment]]
+kind = "line"
+length_m = 120
+
+[[route.segment]]
+kind = "arc"
+radius_m = 3
+angle_deg = 180
+turn = "left"
+
+[[route.segment]]
+kind = "line"
+length_m = 120
+"#;
+
+#[test]
+fn designer_tempo_line_says_longer_or_shorter_at_a_desk_or_on_a_phone() {
+    for (w, h) in SIZES {
+        let Some(mut page) = DesignerPage::open_sized(
+            "designer_tempo_line_says_longer_or_shorter_at_a_desk_or_on_a_phone",
+            w,
+            h,
+        ) else {
+            return;
+        };
+        let mut seen = Vec::new();
+        // A 40-bench dragon on the figure-eight: starting and stopping at rest costs more
+        // than the plan gains, so the plan is longer; the straights make it shorter.
+        for toml in [
+            format!("[dragon]\nbenches = 40\n\n{FIGURE_EIGHT_TOML}"),
+            STRAIGHTS_TOML.to_string(),
+        ] {
+            page.load_route_toml(&toml);
+            let (b, api) = (&mut page.b, &mut page.api);
+            let config = b.execute("return explorer.state.config;", json!([]));
+            let plan = api
+                .post_json("/api/tempo", &json!({ "config": config }))
+                .unwrap()
+                .json();
+            let saving = plan["saving"].as_f64().unwrap();
+            let tick = b.find("#tempo-play");
+            b.click(&tick);
+            let msg = b.wait_for(
+                "return explorer.state.tempo && document.getElementById('tempo-msg').textContent;",
+                Duration::from_secs(120),
+            );
+            let msg = msg.as_str().unwrap().to_string();
+            let percent = format!("{:.1}", (100.0 * saving).abs());
+            let want = if saving < 0.0 {
+                format!("({percent} % longer)")
+            } else {
+                format!("({percent} % shorter)")
+            };
+            assert!(
+                msg.ends_with(&want),
+                "{w}×{h}: saving {saving}, said {msg:?}"
+            );
+            assert!(!msg.contains("-"), "{w}×{h}: {msg:?}");
+            seen.push(saving < 0.0);
+            // Off again, for the next route.
+            b.click(&tick);
+            b.wait_for(
+                "return !explorer.state.tempo && document.getElementById('tempo-msg').textContent === '';",
+                Duration::from_secs(10),
+            );
+        }
+        assert_eq!(seen, [true, false], "one longer plan, one shorter");
+        page.close();
+    }
+}
+
+#[test]
+fn designer_an_emptied_card_asks_the_server_nothing_and_keeps_the_path_at_a_desk_or_on_a_phone() {
+    for (w, h) in SIZES {
+        let Some(mut page) = DesignerPage::open_sized(
+            "designer_an_emptied_card_asks_the_server_nothing_and_keeps_the_path_at_a_desk_or_on_a_phone",
+            w,
+            h,
+        ) else {
+            return;
+        };
+        page.load_figure_eight();
+        let b = &mut page.b;
+        let valid = b.wait_for(
+            "const s = explorer.state; return s.drawnPreview && s.drawnPreview.segments.length === 4 && s.drawnPreview;",
+            Duration::from_secs(30),
+        );
+        log_api_requests(b);
+        // Emptied to retype it, then half-typed values: none is sent.
+        let field = b.find("#seg-1-length_m");
+        for (keys, why) in [
+            ("\u{E009}a\u{E009}\u{E003}", "empty"),
+            ("-", "not a number yet"),
+            ("2", "negative"),
+            ("\u{E009}a\u{E009}0", "zero"),
+            ("", "over the limit, pasted"),
+            ("\u{E009}a\u{E009}\u{E003}", "empty again"),
+        ] {
+            if keys.is_empty() {
+                // Typed, 5000 would pass through 5, 50 and 500, which are fine: pasted whole.
+                b.execute(
+                    "const e = document.getElementById('seg-1-length_m'); e.value = '5000';
+                     e.dispatchEvent(new Event('input', { bubbles: true }));",
+                    json!([]),
+                );
+            } else {
+                b.click(&field);
+                b.send_keys(&field, keys);
+            }
+            // Longer than the page waits before it asks for the formation (250 ms).
+            std::thread::sleep(Duration::from_millis(600));
+            next_frames(b);
+            let what = format!(
+                "{w}×{h}, {why} ({:?})",
+                b.execute(
+                    "return document.getElementById('seg-1-length_m').value;",
+                    json!([])
+                )
+            );
+            let log = api_log(b);
+            assert!(log.is_empty(), "{what}: the page asked {log:?}");
+            let card = b.execute(
+                r#"const c = document.querySelector('.seg-card[data-index="0"]');
+                   const m = c.querySelector('[data-msg="route.segment[1]"]'), r = m.getBoundingClientRect();
+                   return { invalid: c.classList.contains('invalid'),
+                            input: document.getElementById('seg-1-length_m').classList.contains('invalid'),
+                            msg: m.textContent, shown: r.width > 0 && r.height > 0 };"#,
+                json!([]),
+            );
+            assert_eq!(card["invalid"], json!(true), "{what}: {card}");
+            assert_eq!(card["input"], json!(true), "{what}: {card}");
+            assert_eq!(card["shown"], json!(true), "{what}: {card}");
+            let msg = card["msg"].as_str().unwrap();
+            assert!(
+                msg.starts_with("route.segment[1].length_m: "),
+                "{what}: {msg:?}"
+            );
+            let drawn = b.execute("return explorer.state.drawnPreview;", json!([]));
+            assert_eq!(
+                drawn, valid,
+                "{what}: the path drawn is no longer the last valid one"
+            );
+            let length = b.find("#route-length");
+            let label = b.text(&length);
+            assert!(label.ends_with("(last valid route)"), "{what}: {label:?}");
+        }
+        // The other cards' fields while this one is empty: still nothing sent.
+        retype(b, "#seg-2-radius_m", "7");
+        std::thread::sleep(Duration::from_millis(600));
+        assert_eq!(
+            api_log(b),
+            [],
+            "{w}×{h}: an edit elsewhere while a card is empty"
+        );
+        // A valid value again: the route is asked for, the mark goes and the new path is drawn.
+        retype(b, "#seg-1-length_m", "12");
+        b.wait_for(
+            "const s = explorer.state; return !document.querySelector('.seg-card.invalid')
+               && s.drawnPreview && Math.abs(s.drawnPreview.segments[0].length_m - 12) < 1e-9
+               && Math.abs(s.drawnPreview.segments[1].length_m - 7 * 1.5 * Math.PI) < 1e-9;",
+            Duration::from_secs(20),
+        );
+        wait_for_current_perform(b);
+        let log = api_log(b);
+        assert!(log.iter().any(|(e, _)| e == "route"), "{w}×{h}: {log:?}");
+        assert!(
+            log.iter().all(|(_, s)| s.is_none_or(|s| s < 400)),
+            "{w}×{h}: refused requests {log:?}"
+        );
+        page.close();
+    }
 }

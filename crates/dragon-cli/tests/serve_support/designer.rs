@@ -30,7 +30,8 @@ impl DesignerPage {
         Self::open_sized(test, 1400, 1000)
     }
 
-    /// The page at `width` × `height`, its first formation drawn; the answers of questions
+    /// The page at `width` × `height` (below 500 px wide, as a phone's viewport: see
+    /// [`Browser::phone_viewport`]), its first formation drawn; the answers of questions
     /// 2-5 are not asked again, so that their searches do not hold the server's slow slots
     /// while the performance checks wait.
     pub fn open_sized(test: &str, width: u32, height: u32) -> Option<DesignerPage> {
@@ -38,6 +39,9 @@ impl DesignerPage {
         let served = Served::start(&[]);
         let api = Client::new(served.address);
         let mut b = Browser::start(&chromium, &driver, width, height);
+        if width < 500 {
+            b.phone_viewport(width, height);
+        }
         open_page(&mut b, &served.url);
         Some(DesignerPage { b, api, served })
     }
@@ -120,4 +124,124 @@ pub fn wait_for_current_perform(b: &mut Browser) -> Value {
         }
         std::thread::sleep(Duration::from_millis(100));
     }
+}
+
+/// The window sizes every layout check of the designer runs at: a desk's screen and a phone's.
+pub const SIZES: [(u32, u32); 2] = [(1400, 900), (390, 844)];
+
+/// An element's box on the page, in CSS pixels (its `getBoundingClientRect()`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rect {
+    pub left: f64,
+    pub top: f64,
+    pub right: f64,
+    pub bottom: f64,
+}
+
+impl Rect {
+    /// A box from the JSON object `{ left, top, right, bottom }` (or `{ x, y, w, h }`).
+    pub fn of(v: &Value) -> Rect {
+        let g = |k: &str| v[k].as_f64().unwrap_or_else(|| panic!("no {k} in {v}"));
+        if v.get("left").is_some() {
+            Rect {
+                left: g("left"),
+                top: g("top"),
+                right: g("right"),
+                bottom: g("bottom"),
+            }
+        } else {
+            Rect {
+                left: g("x"),
+                top: g("y"),
+                right: g("x") + g("w"),
+                bottom: g("y") + g("h"),
+            }
+        }
+    }
+
+    /// Whether the two boxes share any area (touching edges do not count).
+    pub fn meets(&self, other: &Rect) -> bool {
+        const EPS: f64 = 0.01;
+        self.left < other.right - EPS
+            && other.left < self.right - EPS
+            && self.top < other.bottom - EPS
+            && other.top < self.bottom - EPS
+    }
+
+    pub fn width(&self) -> f64 {
+        self.right - self.left
+    }
+
+    pub fn height(&self) -> f64 {
+        self.bottom - self.top
+    }
+}
+
+/// The boxes of every element matching `css`, with their text, in document order.
+pub fn rects(b: &mut Browser, css: &str) -> Vec<(String, Rect)> {
+    let v = b.execute(
+        "return [...document.querySelectorAll(arguments[0])].map((e) => {
+           const r = e.getBoundingClientRect();
+           return { text: e.textContent, left: r.left, top: r.top, right: r.right, bottom: r.bottom };
+         });",
+        json!([css]),
+    );
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|r| (r["text"].as_str().unwrap_or("").to_string(), Rect::of(r)))
+        .collect()
+}
+
+/// The first pair of boxes that meet, if any.
+pub fn first_overlap(boxes: &[(String, Rect)]) -> Option<(String, String)> {
+    for (i, (ta, a)) in boxes.iter().enumerate() {
+        for (tb, bb) in &boxes[i + 1..] {
+            if a.meets(bb) {
+                return Some((format!("{ta:?} {a:?}"), format!("{tb:?} {bb:?}")));
+            }
+        }
+    }
+    None
+}
+
+/// Let two animation frames pass, so that what changed is drawn.
+pub fn next_frames(b: &mut Browser) {
+    b.execute_async(
+        "const done = arguments[0]; requestAnimationFrame(() => requestAnimationFrame(() => done(true)));",
+        json!([]),
+    );
+}
+
+/// Count the page's requests from now on: every `fetch` of `/api/...` is recorded in
+/// `window.apiLog` as `{ endpoint, status }` (status `null` until its answer is in).
+pub fn log_api_requests(b: &mut Browser) {
+    b.execute(
+        "window.apiLog = [];
+         if (!window.fetch.logged) {
+           const plain = window.fetch;
+           window.fetch = function (url, options) {
+             const entry = { endpoint: String(url).replace(/^.*\\/api\\//, ''), status: null };
+             if (String(url).includes('/api/')) window.apiLog.push(entry);
+             return plain.call(this, url, options).then((r) => { entry.status = r.status; return r; });
+           };
+           window.fetch.logged = true;
+         }",
+        json!([]),
+    );
+}
+
+/// The requests logged since [`log_api_requests`].
+pub fn api_log(b: &mut Browser) -> Vec<(String, Option<u64>)> {
+    let v = b.execute("return window.apiLog;", json!([]));
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|e| {
+            (
+                e["endpoint"].as_str().unwrap_or("").to_string(),
+                e["status"].as_u64(),
+            )
+        })
+        .collect()
 }

@@ -192,6 +192,22 @@ impl Browser {
         v["value"].clone()
     }
 
+    /// Lay pages out in a viewport of exactly `width` × `height` CSS pixels at one device
+    /// pixel per CSS pixel, as a phone's screen (overlay scrollbars, the viewport meta tag
+    /// obeyed): headless chromium keeps its windows at least 500 px wide, so a narrower
+    /// `--window-size` alone does not give a phone's width. Chromium's DevTools command
+    /// `Emulation.setDeviceMetricsOverride`, through chromedriver; it lasts for the session.
+    pub fn phone_viewport(&mut self, width: u32, height: u32) {
+        self.command(
+            "POST",
+            "/goog/cdp/execute",
+            Some(json!({
+                "cmd": "Emulation.setDeviceMetricsOverride",
+                "params": { "width": width, "height": height, "deviceScaleFactor": 1, "mobile": true },
+            })),
+        );
+    }
+
     /// Load a page.
     pub fn goto(&mut self, url: &str) {
         self.command("POST", "/url", Some(json!({ "url": url })));

@@ -10,7 +10,7 @@
 import { post, Latest, download } from "./api.js";
 import * as draw from "./draw.js";
 import { updateScale, speedColour, drawLegend } from "./colours.js";
-import { placeLabel, labelFits } from "./label.js";
+import { placeLabel, labelFits, placeSegmentLabels } from "./label.js";
 import { Designer } from "./designer.js";
 import { BUILT_IN } from "./examples.js";
 import { toToml } from "./toml.js";
@@ -115,10 +115,13 @@ function baseConfig() {
   return config;
 }
 
-// The whole configuration: with the designer's route once it is in force.
+// The whole configuration: with the designer's route once it is in force (while a card
+// holds a field the page refuses, the last route the server accepted).
 function formConfig() {
   const config = baseConfig();
-  if (state.designed) config.route = designer.table();
+  if (state.designed) {
+    config.route = designer.problems().length && state.previewRoute ? JSON.parse(state.previewRoute) : designer.table();
+  }
   return config;
 }
 
@@ -244,7 +247,7 @@ function placeContactMark() {
 }
 
 // ---- the route designer: live preview, then the performance checked -----------------------
-const designer = new Designer($("designer"), designChanged);
+const designer = new Designer($("designer"), designChanged, designRefused);
 const previews = new Latest();
 const performs = new Latest();
 
@@ -281,6 +284,15 @@ async function designChanged() {
   showPerformance();
   placeTimeline();
   scheduleApply(250);
+}
+
+// An edit the designer refuses (an emptied card, half-typed text): nothing is asked of the
+// server, a preview still on its way is dropped, and the last valid path stays drawn.
+function designRefused(problems) {
+  useRoute();
+  previews.cancel();
+  state.previewError = { route: JSON.stringify(designer.table()), message: problems[0].message, key: problems[0].key };
+  $("route-length").textContent = state.preview ? `${$("route-length").dataset.valid} (last valid route)` : "";
 }
 
 async function checkPerformance(config) {
@@ -558,6 +570,13 @@ function planTimeAt(t) {
   return interpolate(p.station_m, p.time_s, station);
 }
 
+// The plan's time against the constant speed's, from its saving (1 − plan / constant):
+// "4.3 % shorter", or "3.6 % longer" when starting and stopping at rest cost more than the
+// plan gains.
+function tempoChange(saving) {
+  return `${Math.abs(100 * saving).toFixed(1)} % ${saving < 0 ? "longer" : "shorter"}`;
+}
+
 async function setTempo(on) {
   const msg = $("tempo-msg");
   state.tempo = null;
@@ -573,7 +592,7 @@ async function setTempo(on) {
     state.planTime_s = planTimeAt(state.time_s);
     ahead.clear();
     msg.className = "msg note";
-    msg.textContent = `tempo plan: ${d.time_s.toFixed(1)} s instead of ${d.constant.time_s.toFixed(1)} s at a constant ${d.constant.head_speed_m_s.toFixed(4)} m/s (${(100 * d.saving).toFixed(1)} % shorter)`;
+    msg.textContent = `tempo plan: ${d.time_s.toFixed(1)} s instead of ${d.constant.time_s.toFixed(1)} s at a constant ${d.constant.head_speed_m_s.toFixed(4)} m/s (${tempoChange(d.saving)})`;
   } catch (e) {
     msg.className = "msg";
     msg.textContent = e.message;
@@ -587,7 +606,7 @@ async function setTempo(on) {
 let measured = null;
 let overlays = null;
 const resized = new ResizeObserver(() => { measured = null; overlays = null; });
-for (const el of [canvas, $("legend"), $("status-line")]) resized.observe(el);
+for (const el of [canvas, $("legend")]) resized.observe(el);
 function size() {
   if (measured) return measured;
   const dpr = window.devicePixelRatio || 1;
@@ -659,6 +678,11 @@ function interleaved(path) {
 // answers: drawn once into a layer.
 const layer = document.createElement("canvas");
 let layerKey = "";
+// The segment numbers' boxes as last drawn, { text, x, y, w, h } in the canvas's CSS pixels
+// (one per number drawn; a segment off the canvas has none): what the browser tests read,
+// through explorer.segmentLabels(), to see that no two overlap.
+let segmentLabels = [];
+const SEGMENT_LABEL_H = 13;
 let routeXy = null, routeXyOf = null, previewXy = null, previewXyOf = null;
 function background(w, h, dpr) {
   const v = state.view;
@@ -684,12 +708,24 @@ function background(w, h, dpr) {
     if (pv.segments.length) draw.markPoint(g, view, pv.segments[0].start.x_m, pv.segments[0].start.y_m, 5, "#00c040", "#006020");
     for (const j of pv.joins) draw.markPoint(g, view, j.position.x_m, j.position.y_m, 3, "#ffffff", "#4a5568");
     if (pv.segments.length) { const e = pv.segments[pv.segments.length - 1].end; draw.markPoint(g, view, e.x_m, e.y_m, 4, "#4a5568"); }
+    // Each segment's number beside it, none over another (see label.js).
     g.fillStyle = "#4a5568";
     g.font = "11px DejaVu Sans, sans-serif";
-    pv.segments.forEach((s, k) => {
-      const [x, y] = worldToScreen(s.start.x_m, s.start.y_m);
-      g.fillText(String(k + 1), x + 6, y - 6);
+    g.textBaseline = "middle";
+    g.textAlign = "center";
+    const texts = pv.segments.map((s, k) => String(k + 1));
+    const boxes = placeSegmentLabels(w, h, pv.path, pv.segments, texts.map((t) => g.measureText(t).width),
+      SEGMENT_LABEL_H, worldToScreen, overlayBoxes());
+    segmentLabels = [];
+    boxes.forEach((box, k) => {
+      if (!box) return;
+      g.fillText(texts[k], box.x + box.w / 2, box.y + box.h / 2 + 0.5);
+      segmentLabels.push({ text: texts[k], x: box.x, y: box.y, w: box.w, h: box.h });
     });
+    g.textBaseline = "alphabetic";
+    g.textAlign = "start";
+  } else {
+    segmentLabels = [];
   }
   if (p) {
     const f = p.footprint;
@@ -781,12 +817,12 @@ function render() {
 let closestLabel = null;
 let closestKey = "";
 
-// The boxes of the legend and the status line over the canvas, measured again only when
-// one of them is resized (measuring forces a layout).
+// The box of the legend over the canvas (the status line is under it), measured again only
+// when it or the canvas is resized (measuring forces a layout).
 function overlayBoxes() {
   if (overlays) return overlays;
   const c = canvas.getBoundingClientRect();
-  overlays = ["legend", "status-line"].map((id) => {
+  overlays = ["legend"].map((id) => {
     const r = $(id).getBoundingClientRect();
     return { x: r.left - c.left, y: r.top - c.top, w: r.width, h: r.height };
   });
@@ -1177,6 +1213,7 @@ window.explorer = {
   worldToScreen,
   view: () => ({ ...state.view, ...size() }),
   closestLabel: () => closestLabel && { ...closestLabel },
+  segmentLabels: () => segmentLabels.map((b) => ({ ...b })),
   measureFps,
   configToml,
   routeToml,

@@ -58,7 +58,16 @@ export function speedColour(speed) {
   return shade(FAST_SHADES, (speed - v) / (scale.hi - v || 1));
 }
 
-/** Draw the legend's colour bar and its ticks. */
+// The least room between two tick labels, in CSS pixels.
+const TICK_GAP = 6;
+
+/**
+ * Draw the legend's colour bar and its ticks. The labels give the scale to a twentieth of
+ * its span (2 to 8 decimals); the two ends are always written, rounded outwards so that they
+ * bound the scale, then the head's speed and the midpoints on each side, each only where its
+ * label, as measured on the page, leaves room from those already placed. Each tick stands at
+ * the value its label states, and no label leaves the bar's width.
+ */
 export function drawLegend() {
   const bar = document.getElementById("legend-bar");
   const g = bar.getContext("2d");
@@ -70,15 +79,34 @@ export function drawLegend() {
   const ticks = document.getElementById("legend-ticks");
   ticks.innerHTML = "";
   const decimals = Math.min(8, Math.max(2, Math.ceil(-Math.log10((hi - lo) / 20))));
-  const values = [lo, head, hi];
-  if (head - lo > 0) values.push((lo + head) / 2);
-  if (hi - head > 0) values.push((head + hi) / 2);
-  for (const value of [...new Set(values)]) {
+  const p = Math.pow(10, decimals);
+  const down = (x) => (Math.floor(x * p + 1e-6) / p).toFixed(decimals);
+  const up = (x) => (Math.ceil(x * p - 1e-6) / p).toFixed(decimals);
+  const near = (x) => x.toFixed(decimals);
+  const wanted = [down(lo), up(hi), near(head)];
+  if (head - lo > 0) wanted.push(near((lo + head) / 2));
+  if (hi - head > 0) wanted.push(near((head + hi) / 2));
+  const texts = [...new Set(wanted)];
+  const spans = texts.map((text) => {
     const span = document.createElement("span");
-    const at = (value - lo) / (hi - lo);
-    span.style.left = `${at * 100}%`;
-    span.style.transform = at <= 0 ? "none" : at >= 1 ? "translateX(-100%)" : "translateX(-50%)";
-    span.textContent = value.toFixed(decimals);
+    span.textContent = text;
     ticks.appendChild(span);
-  }
+    return span;
+  });
+  // Widths as laid out, in the ticks box's own pixels (the legend may be scaled down).
+  const width = ticks.clientWidth || bar.width;
+  const shown = ticks.getBoundingClientRect().width;
+  const k = shown > 0 ? shown / width : 1;
+  const placed = [];
+  texts.forEach((text, i) => {
+    const w = spans[i].getBoundingClientRect().width / k;
+    const at = Math.min(Math.max((Number(text) - lo) / (hi - lo), 0), 1);
+    const left = Math.min(Math.max(at * width - w / 2, 0), width - w);
+    if (placed.every((q) => left + w + TICK_GAP <= q.left || q.left + q.w + TICK_GAP <= left)) {
+      placed.push({ left, w });
+      spans[i].style.left = `${left}px`;
+    } else {
+      spans[i].remove();
+    }
+  });
 }

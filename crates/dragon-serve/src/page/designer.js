@@ -4,7 +4,9 @@
 // point, heading, clock segment, handle-speed limit). Cards are added, removed, duplicated
 // and moved with buttons, all reachable from the keyboard (Alt+↑/↓ moves the card holding
 // the focus). The designer holds the route as the `[route]` table's JSON and tells its
-// owner of every change; it never talks to the server itself.
+// owner of every change; it never talks to the server itself. An empty field, text that is
+// no number or a value out of its field's range is refused on the page: marked on its card
+// with the server's words, and the owner told that nothing is to be asked for.
 
 // Each kind's numeric fields: key, label, unit, slider range and step, the value a new card
 // starts with. `turn` is a left/right choice where the kind has one.
@@ -47,6 +49,42 @@ function parsed(text) {
   return Number.isFinite(v) ? v : t;
 }
 
+// What the page refuses itself, before asking the server, in the server's own words: an
+// empty field (but a spiral's optional centre and start angle), text that is no number, and
+// a value outside its field's range. Each field's rule: "positive" (finite, above 0),
+// "radius" (finite, 0 or more) or "finite", and its upper limit with the server's message.
+// What depends on two fields or on the segments around (a spiral's end radius below its
+// start, an S-turn after a spiral) is left to the server.
+const MAX_LENGTH_M = 1000;
+const RATIO_RANGE = [1e-3, 1e3];
+const RULES = {
+  line: { length_m: "positive" },
+  arc: { radius_m: "positive", angle_deg: "positive" },
+  spiral_in: { pitch_m: "positive", from_r_m: "positive", to_r_m: "radius", centre_x: "finite", centre_y: "finite", start_deg: "finite" },
+  s_turn: { ratio: "positive" },
+  spiral_out: { to_r_m: "positive" },
+};
+// The lengths the server holds to MAX_LENGTH_M.
+const LENGTHS = { line: ["length_m"], arc: ["radius_m"], spiral_in: ["pitch_m", "from_r_m", "to_r_m"], spiral_out: ["to_r_m"] };
+
+/** Why the text of field `key` of a `kind` segment is refused, or null when it is not. */
+function fieldProblem(kind, key, text, input, optional) {
+  if (input && input.validity && input.validity.badInput) return "must be a number";
+  const t = String(text ?? "").trim();
+  if (t === "") return optional ? null : "empty; type a number";
+  const v = Number(t);
+  if (!Number.isFinite(v)) return `must be a number, got ${JSON.stringify(t)}`;
+  if ((LENGTHS[kind] || []).includes(key) && v > MAX_LENGTH_M) return `must be at most ${MAX_LENGTH_M} m, got ${v}`;
+  const rule = (RULES[kind] || {})[key];
+  if (rule === "positive" && !(v > 0)) return `must be a finite positive number, got ${v}`;
+  if (rule === "radius" && !(v >= 0)) return `must be a finite radius ≥ 0, got ${v}`;
+  if (kind === "arc" && key === "angle_deg" && v > 3600) return `at most 3600 (ten full circles), got ${v}`;
+  if (kind === "s_turn" && key === "ratio" && (v < RATIO_RANGE[0] || v > RATIO_RANGE[1])) {
+    return `must be between ${RATIO_RANGE[0]} and ${RATIO_RANGE[1]}, as turn.ratio, got ${v}`;
+  }
+  return null;
+}
+
 function fieldHtml(id, key, label, unit, lo, hi, step, value) {
   const shown = value === undefined ? "" : String(value);
   const u = unit ? ` (${unit})` : "";
@@ -56,10 +94,16 @@ function fieldHtml(id, key, label, unit, lo, hi, step, value) {
 }
 
 export class Designer {
-  /** The designer in `root`, calling `onChange()` after every edit. */
-  constructor(root, onChange) {
+  /**
+   * The designer in `root`, calling `onChange()` after every edit that leaves each field
+   * readable, and `onRefused(problems)` instead after one that does not: then the fields at
+   * fault are marked on their cards, and nothing is for the server to check.
+   */
+  constructor(root, onChange, onRefused = () => {}) {
     this.root = root;
     this.onChange = onChange;
+    this.onRefused = onRefused;
+    this.refused = false;  // the cards show the page's own marks
     this.route = { segment: [] };
     this.texts = [];      // per segment, the text of each field as typed
     this.routeTexts = {};
@@ -121,6 +165,7 @@ export class Designer {
   /** Fill the cards from a `[route]` table. */
   load(route) {
     this.route = { ...(route || {}) };
+    this.refused = false;
     const t = {};
     for (const key of ["head_speed_m_s", "heading_deg", "clock_segment", "max_handle_speed_m_s"]) {
       if (this.route[key] !== undefined) t[key] = String(this.route[key]);
@@ -176,6 +221,43 @@ export class Designer {
     }
   }
 
+  /**
+   * The fields the page refuses itself (see `fieldProblem`): `{ key, message }` for the
+   * first one of each card, `key` as the server names it (`route.segment[N].field`).
+   */
+  problems() {
+    const found = [];
+    this.texts.forEach((texts, k) => {
+      const d = KINDS[texts.kind];
+      const fields = d.fields.map(([key]) => [key, false]).concat(d.first && k === 0 ? d.first.map(([key]) => [key, true]) : []);
+      for (const [key, optional] of fields) {
+        const input = this.root.querySelector(`#seg-${k + 1}-${key}`);
+        const reason = fieldProblem(texts.kind, key, texts[key], input, optional);
+        if (reason) {
+          const name = `route.segment[${k + 1}].${key.startsWith("centre_") ? "centre" : key}`;
+          found.push({ key: `route.segment[${k + 1}].${key}`, message: `${name}: ${reason}` });
+          break;
+        }
+      }
+    });
+    return found;
+  }
+
+  // After every edit: the owner is told, or, while a field is refused, the fields are marked
+  // and the owner told that instead (no request is worth sending).
+  changed() {
+    const found = this.problems();
+    if (found.length) {
+      this.clearErrors();
+      for (const p of found) this.markError(p.key, p.message);
+      this.refused = true;
+      this.onRefused(found);
+      return;
+    }
+    if (this.refused) { this.clearErrors(); this.refused = false; }
+    this.onChange();
+  }
+
   syncSlider(input) {
     const slider = input.parentElement.querySelector(`input[data-slider="${input.dataset.field}"]`);
     if (!slider) return;
@@ -196,7 +278,7 @@ export class Designer {
       this.routeTexts[el.dataset.field] = el.value;
       this.syncSlider(el);
     } else return;
-    this.onChange();
+    this.changed();
   }
 
   segmentInput(e) {
@@ -222,7 +304,7 @@ export class Designer {
       texts[el.dataset.field] = el.value;
       this.syncSlider(el);
     } else return;
-    this.onChange();
+    this.changed();
   }
 
   segmentButton(e) {
@@ -235,12 +317,12 @@ export class Designer {
     else if (act === "duplicate") {
       this.texts.splice(k + 1, 0, { ...this.texts[k] });
       this.render(`.seg-card[data-index="${k + 1}"] button[data-act="duplicate"]`);
-      this.onChange();
+      this.changed();
     } else if (act === "remove") {
       this.texts.splice(k, 1);
       const next = Math.min(k, this.texts.length - 1);
       this.render(next >= 0 ? `.seg-card[data-index="${next}"] button[data-act="remove"]` : "#seg-add button");
-      this.onChange();
+      this.changed();
     }
   }
 
@@ -250,7 +332,7 @@ export class Designer {
     [this.texts[k], this.texts[j]] = [this.texts[j], this.texts[k]];
     const act = by < 0 ? "up" : "down";
     this.render(keepFocus ? `.seg-card[data-index="${j}"] .seg-kind` : `.seg-card[data-index="${j}"] button[data-act="${act}"]:not([disabled])`);
-    this.onChange();
+    this.changed();
   }
 
   /** Append a card of `kind` with its starting values, and focus its first field. */
@@ -258,7 +340,7 @@ export class Designer {
     this.texts.push({ kind });
     const k = this.texts.length - 1;
     this.render(`#seg-${k + 1}-${KINDS[kind].fields[0][0]}`);
-    this.onChange();
+    this.changed();
   }
 
   /** Clear every mark of a bad field. */
