@@ -12,6 +12,13 @@
 //! follows the plan's clock; a chain jump is marked on the scrubber at its time and at the
 //! handle's place; the page says when the footprint with its clearance does not fit the hall;
 //! and `perform.json` and the floor-plan PDF downloaded are the API's answers.
+//! At a desk's window (1400 × 900) and a phone's viewport (390 × 844) alike: the legend's
+//! tick labels never overlap, whatever the scale; the status line and its contact text lie
+//! off the canvas and + and - share a row; the segment numbers never overlap, fitted or
+//! zoomed out; the status lines separate their parts; the tempo line says "longer" for a
+//! plan longer than the constant speed's and "shorter" for a shorter one; and a card emptied
+//! or holding a half-typed or out-of-range value asks the server nothing, is marked, and
+//! leaves the last valid path drawn.
 //! Under `CI=true` a missing chromium or chromedriver fails the tests instead of skipping them.
 
 mod serve_support;
@@ -302,6 +309,7 @@ fn explorer_on_a_phone_without_a_cjk_font_fits_and_draws_its_own_cjk_glyphs() {
         844,
         &[("FONTCONFIG_FILE", conf.to_str().unwrap())],
     );
+    b.phone_viewport(390, 844);
     b.goto(&served.url);
     b.wait_for(
         "return window.explorer && explorer.state.frame && explorer.state.frame.time_s === 0",
@@ -319,6 +327,7 @@ fn explorer_on_a_phone_without_a_cjk_font_fits_and_draws_its_own_cjk_glyphs() {
            return { scroll: document.documentElement.scrollWidth, inner: window.innerWidth, wide };"#,
         json!([]),
     );
+    assert_eq!(widths["inner"], json!(390), "{widths}");
     assert!(
         widths["scroll"].as_f64() <= widths["inner"].as_f64(),
         "{widths}"

@@ -43,6 +43,8 @@ impl DesignerPage {
             b.phone_viewport(width, height);
         }
         open_page(&mut b, &served.url);
+        let inner = b.execute("return [window.innerWidth, window.innerHeight];", json!([]));
+        assert_eq!(inner, json!([width, height]), "the page's viewport");
         Some(DesignerPage { b, api, served })
     }
 
