@@ -1151,6 +1151,29 @@ fn designer_segment_numbers_never_overlap_at_a_desk_or_on_a_phone() {
                 next_frames(b);
                 let labels = segment_labels(b);
                 let what = format!("{w}×{h}, {name} at {scale:.2} px/m");
+                // The case is a real one: numbers written just off each segment's start, as
+                // the page once drew them, would overlap here.
+                let at_starts = b.execute(
+                    "const g = document.createElement('canvas').getContext('2d');
+                     g.font = '11px DejaVu Sans, sans-serif';
+                     return explorer.state.preview.segments.map((s, k) => {
+                       const [x, y] = explorer.worldToScreen(s.start.x_m, s.start.y_m);
+                       return { text: String(k + 1), x: x + 6, y: y - 15, w: g.measureText(String(k + 1)).width, h: 13 };
+                     });",
+                    json!([]),
+                );
+                let at_starts: Vec<(String, Rect)> = at_starts
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|l| (l["text"].as_str().unwrap().to_string(), Rect::of(l)))
+                    .collect();
+                if name == "short segment" {
+                    assert!(
+                        first_overlap(&at_starts).is_some(),
+                        "{what}: numbers at the starts would not overlap: {at_starts:?}"
+                    );
+                }
                 let texts: Vec<&str> = labels.iter().map(|(t, _)| t.as_str()).collect();
                 assert_eq!(texts, ["1", "2", "3", "4"], "{what}: {labels:?}");
                 assert_eq!(
@@ -1409,6 +1432,17 @@ fn designer_an_emptied_card_asks_the_server_nothing_and_keeps_the_path_at_a_desk
             log.iter().all(|(_, s)| s.is_none_or(|s| s < 400)),
             "{w}×{h}: refused requests {log:?}"
         );
+        // A route-level field half typed ("-" on the way to -45) is refused too, rather than
+        // read as empty (the default heading).
+        log_api_requests(b);
+        retype(b, "#route-heading_deg", "-");
+        std::thread::sleep(Duration::from_millis(600));
+        assert_eq!(api_log(b), [], "{w}×{h}: a half-typed heading");
+        let msg = b.execute(
+            r#"return document.querySelector('[data-msg="route.level"]').textContent;"#,
+            json!([]),
+        );
+        assert_eq!(msg, json!("route.heading_deg: must be a number"), "{w}×{h}");
         page.close();
     }
 }

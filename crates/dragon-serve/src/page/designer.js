@@ -222,11 +222,21 @@ export class Designer {
   }
 
   /**
-   * The fields the page refuses itself (see `fieldProblem`): `{ key, message }` for the
-   * first one of each card, `key` as the server names it (`route.segment[N].field`).
+   * The fields the page refuses itself (see `fieldProblem`): `{ key, message }` for each
+   * unreadable route-level field and the first one of each card, `key` as the server names
+   * it (`route.segment[N].field`, `route.heading_deg`).
    */
   problems() {
     const found = [];
+    // A route-level field left empty takes its default; one holding half-typed text ("-"
+    // on the way to -45) is refused rather than read as empty.
+    for (const [key] of ROUTE_FIELDS) {
+      const input = this.root.querySelector(`#route-${key}`);
+      if (input && input.validity && input.validity.badInput) {
+        const name = key.startsWith("start_") ? "route.start" : `route.${key}`;
+        found.push({ key: `route.${key}`, message: `${name}: must be a number` });
+      }
+    }
     this.texts.forEach((texts, k) => {
       const d = KINDS[texts.kind];
       const fields = d.fields.map(([key]) => [key, false]).concat(d.first && k === 0 ? d.first.map(([key]) => [key, true]) : []);
