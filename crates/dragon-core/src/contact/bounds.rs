@@ -121,6 +121,34 @@ pub(super) fn axis_rate_bounds(a: &BenchMotion, ra: &Rect, b: &BenchMotion, rb: 
     ]
 }
 
+/// The exact rates of change of the four separating-axis gaps of a pair at this moment, in
+/// the order of [`sat_axis_gaps_m`](crate::collide::sat_axis_gaps_m). For a normal n fixed to
+/// A, ṅ = ω_A n⊥, so d(Δc·n)/dt = V·n with V as in [`axis_rate_bounds`], and B's half-extent
+/// ℓ|n·e_B| + w|n·e_B⊥| changes at Δω(ℓ σ₁ n·e_B⊥ − w σ₂ n·e_B), σ the signs of the two
+/// projections. These predict how soon a gap closes; they bound nothing, so only step
+/// proposals use them.
+#[inline]
+pub(super) fn axis_gap_rates(a: &BenchMotion, ra: &Rect, b: &BenchMotion, rb: &Rect) -> [f64; 4] {
+    let dc = b.centre - a.centre;
+    let du = b.velocity - a.velocity;
+    // One rectangle's axis n, fixed to it, against the other's outline `o` turning at `dw`
+    // relative to it; `v` is the other's centre velocity in the frame, `d` its offset.
+    let rate = |n: DVec2, d: DVec2, v: DVec2, o: &Rect, dw: f64| {
+        let (pa, pn) = (n.dot(o.axis), n.dot(o.axis.perp()));
+        d.dot(n).signum() * v.dot(n)
+            - dw * (o.half_length_m * pa.signum() * pn - o.half_width_m * pn.signum() * pa)
+    };
+    let dw = b.omega_rad_s - a.omega_rad_s;
+    let va = du - a.omega_rad_s * dc.perp();
+    let vb = -(du - b.omega_rad_s * dc.perp());
+    [
+        rate(ra.axis, dc, va, rb, dw),
+        rate(ra.axis.perp(), dc, va, rb, dw),
+        rate(rb.axis, -dc, vb, ra, -dw),
+        rate(rb.axis.perp(), -dc, vb, ra, -dw),
+    ]
+}
+
 /// Point-speed bounds of every bench in one common rigid frame, fitted by least squares to the
 /// benches' motion, and the sum of the two largest.
 ///
@@ -231,6 +259,26 @@ mod tests {
             let s0 = signed_distance_m(&n.ra, &n.rb);
             let s1 = signed_distance_m(&n.ra_later, &n.rb_later);
             assert!((s1 - s0).abs() / h <= closing_rate_bound(&n.ma, &n.mb) * 1.001 + 1e-9);
+        }
+    }
+
+    #[test]
+    fn axis_gap_rates_match_finite_differences() {
+        let h = 1e-6;
+        for t in [100.0, 380.0, 410.0] {
+            for (i, j, n) in near_benches(t, h, 30) {
+                let rates = axis_gap_rates(&n.ma, &n.ra, &n.mb, &n.rb);
+                let g0 = sat_axis_gaps_m(&n.ra, &n.rb);
+                let g1 = sat_axis_gaps_m(&n.ra_later, &n.rb_later);
+                for k in 0..4 {
+                    let fd = (g1[k] - g0[k]) / h;
+                    assert!(
+                        (fd - rates[k]).abs() < 1e-4,
+                        "t {t} pair {i} {j} axis {k}: {fd} vs {}",
+                        rates[k]
+                    );
+                }
+            }
         }
     }
 

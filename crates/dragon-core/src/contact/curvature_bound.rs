@@ -33,6 +33,20 @@
 //! [`crate::route::Bend`]), so X is Lipschitz: it stays within half the step times its rate
 //! bound of the mean of its exact end values, which the formations at the two ends give.
 //!
+//! Within one segment three more quantities that nearly cancel on a coil are bounded the same
+//! way, from exact end values rather than term by term:
+//!
+//! - the angles' rates α̇ = κ_f v_f − ω and β̇ = κ_r v_r − ω (a bench turns with the route's
+//!   tangent), which enter the rate of X as v²κ α̇ cos α;
+//! - the angles themselves, to second order: |α̈| ≤ |ω̇| + |dκ/ds| v_f² + κ |v̇_f|, so α stays
+//!   within sup|α̈| h²/8 of the chord through its end values (the same for β), which keeps
+//!   the speed ratio cos α / cos β from compounding a first-order swing along the chain;
+//! - the curvature part of the spin's rate, ω̇L = v̇_f e⊥·T_f − v̇_r e⊥·T_r + Y with
+//!   Y = v_f²κ_f cos α − v_r²κ_r cos β, whose rate is 2vv̇κ cos α + v³κ' cos α − v²κ sin α α̇
+//!   at each handle.
+//!
+//! Each pass uses the previous pass's bounds, all valid, so none of this is circular.
+//!
 //! # A pair in a turning frame
 //!
 //! Take a unit axis u fixed to bench X (its length or its width direction), pointing at the
@@ -47,6 +61,14 @@
 //! γ with constant ρ_Y, Y's circumradius) stays below the mean of its values at the interval's
 //! ends plus ρ_Y times half its width. The gap along u at any moment bounds the pair's signed
 //! distance from below; so q less both half-extents does too, throughout the step.
+//!
+//! That bound loses the first-order change of Y's extent as the pair turns, which matters
+//! when the gap closes by turning (a corner swinging onto a side). So the gap G = q − X's
+//! half-extent − Y's is also bounded as one function: Y's extent ℓ|cos γ| + w|sin γ| has only
+//! convex kinks, which bend G up, and on its smooth pieces its second derivative is at least
+//! −ρ_Y(γ̇² + |γ̈|), with |γ̇| at most its mean over the step plus |γ̈| h/2. So G̈ ≤ M + ρ_Y(γ̇² +
+//! |γ̈|) wherever G is smooth, and G stays above the chord through its exact end values less
+//! that parabola. The better of the two bounds is used.
 //!
 //! Every bound is checked to be finite where it is formed; one that is not certifies nothing.
 
@@ -149,9 +171,13 @@ impl StepRates {
         if psi.cos() <= MIN_COS {
             return false;
         }
-        let angle_at = |at: &StepEnd<'_>, h: usize| at.rects[k].axis.angle_to(at.tangents[h]).abs();
-        let (a0, a1) = (angle_at(&start, k), angle_at(&end, k));
-        let (b0, b1) = (angle_at(&start, k + 1), angle_at(&end, k + 1));
+        let signed_at = |at: &StepEnd<'_>, h: usize| at.rects[k].axis.angle_to(at.tangents[h]);
+        let (a0s, a1s) = (signed_at(&start, k), signed_at(&end, k));
+        let (b0s, b1s) = (signed_at(&start, k + 1), signed_at(&end, k + 1));
+        let (a0, a1, b0, b1) = (a0s.abs(), a1s.abs(), b0s.abs(), b1s.abs());
+        // Second derivatives of the two signed angles, once a pass has bounded them: within
+        // one segment α̇ = κ_f v_f − ω, so |α̈| ≤ |ω̇| + |κ'| v_f² + κ |v̇_f| (the same for β).
+        let mut angle_accels: Option<(f64, f64)> = None;
         let v_front = front.speed_m_s;
         let head = motion.head_speed_m_s.abs();
         let rear_ends = (
@@ -165,9 +191,96 @@ impl StepRates {
         let mut v_rear = v_front / psi.cos();
         let mut spin = (v_front + v_rear) * psi.sin() / spacing;
         let mut bound = None;
+        // The sum X = v_f²κ_f e·N_f + ω²L − v_r²κ_r e·N_r nearly cancels on a steady coil:
+        // within one segment, where the curvature is continuous and X Lipschitz, it is
+        // bounded by its exact end values and its rate, not term by term.
+        let sum_at = |at: &StepEnd<'_>| {
+            let e = at.rects[k].axis;
+            let (tf, tr) = (at.tangents[k], at.tangents[k + 1]);
+            let (vf, vr) = (head * at.speed_ratios[k], head * at.speed_ratios[k + 1]);
+            let (kf, kr) = (at.curvatures_per_m[k], at.curvatures_per_m[k + 1]);
+            let omega = e.perp().dot(tf * vf - tr * vr) / spacing;
+            vf * vf * kf * e.dot(tf.perp()) + omega * omega * spacing
+                - vr * vr * kr * e.dot(tr.perp())
+        };
+        let sum_ends = bend
+            .one_segment
+            .then(|| sum_at(&start).abs() + sum_at(&end).abs());
+        let y_at = |at: &StepEnd<'_>| {
+            let e = at.rects[k].axis;
+            let (tf, tr) = (at.tangents[k], at.tangents[k + 1]);
+            let (vf, vr) = (head * at.speed_ratios[k], head * at.speed_ratios[k + 1]);
+            let (kf, kr) = (at.curvatures_per_m[k], at.curvatures_per_m[k + 1]);
+            vf * vf * kf * e.dot(tf) - vr * vr * kr * e.dot(tr)
+        };
+        let y_ends = bend
+            .one_segment
+            .then(|| y_at(&start).abs() + y_at(&end).abs());
+        // The angles' exact rates at the two ends, α̇ = κ_f v_f − ω (β̇ likewise).
+        let turn_at = |at: &StepEnd<'_>, h: usize| {
+            let e = at.rects[k].axis;
+            let (tf, tr) = (at.tangents[k], at.tangents[k + 1]);
+            let (vf, vr) = (head * at.speed_ratios[k], head * at.speed_ratios[k + 1]);
+            let omega = e.perp().dot(tf * vf - tr * vr) / spacing;
+            at.curvatures_per_m[h] * head * at.speed_ratios[h] - omega
+        };
+        let turn_ends = [
+            turn_at(&start, k).abs() + turn_at(&end, k).abs(),
+            turn_at(&start, k + 1).abs() + turn_at(&end, k + 1).abs(),
+        ];
+        // Bounds of |α̇| and |β̇|: |ω| + κv, or within one segment, from their exact end
+        // values and |α̈|, |β̈| once a pass has bounded those.
+        let turn_bounds = |spin: f64, v_rear: f64, accels: Option<(f64, f64)>| {
+            let crude = (spin + kappa * v_front, spin + kappa * v_rear);
+            match accels {
+                Some((a, b)) => (
+                    crude.0.min(0.5 * (turn_ends[0] + a * h_s)),
+                    crude.1.min(0.5 * (turn_ends[1] + b * h_s)),
+                ),
+                None => crude,
+            }
+        };
+        // d(v²κ e·N)/dt, term by term, with the angle's rate bound `turn`.
+        let rate = |v: f64, tangential: f64, sin: f64, turn: f64| {
+            2.0 * v * tangential * kappa * sin
+                + v * v * v * bend.max_curvature_rate_per_m2 * sin
+                + v * v * kappa * turn
+        };
+        // ω̇ L = e⊥·(ẍ_f − ẍ_r) = v̇_f e⊥·T_f − v̇_r e⊥·T_r + Y, Y = v_f²κ_f cos α −
+        // v_r²κ_r cos β, which nearly cancels on a coil: within one segment Y is bounded
+        // by its exact end values and its rate (d(v²κ cos α)/dt = 2vv̇κ cos α + v³κ' cos α −
+        // v²κ sin α α̇), else term by term.
+        let spin_accel_l =
+            |tangential: f64, v_rear: f64, sin_a: f64, sin_b: f64, turns: (f64, f64)| {
+                let crude = v_front * v_front * kappa + v_rear * v_rear * kappa;
+                let y = match y_ends {
+                    Some(ends) => {
+                        let rate = |v: f64, t: f64, sin: f64, turn: f64| {
+                            2.0 * v * t * kappa
+                                + v * v * v * bend.max_curvature_rate_per_m2
+                                + v * v * kappa * sin * turn
+                        };
+                        let lip = rate(v_front, front.tangential_m_s2, sin_a, turns.0)
+                            + rate(v_rear, tangential, sin_b, turns.1);
+                        let refined = 0.5 * (ends + lip * h_s);
+                        if refined.is_finite() {
+                            crude.min(refined)
+                        } else {
+                            crude
+                        }
+                    }
+                    None => crude,
+                };
+                front.tangential_m_s2 * sin_a + tangential * sin_b + y
+            };
         for _ in 0..PASSES {
-            let (a_lo, a_hi) = within(a0, a1, h_s * (spin + kappa * v_front), psi);
-            let (_, b_hi) = within(b0, b1, h_s * (spin + kappa * v_rear), psi);
+            let (mut a_lo, mut a_hi) = within(a0, a1, h_s * (spin + kappa * v_front), psi);
+            let (_, mut b_hi) = within(b0, b1, h_s * (spin + kappa * v_rear), psi);
+            if let Some((accel_a, accel_b)) = angle_accels {
+                let (lo, hi) = curved_within(a0s, a1s, accel_a * h_s * h_s / 8.0);
+                (a_lo, a_hi) = (a_lo.max(lo), a_hi.min(hi));
+                b_hi = b_hi.min(curved_within(b0s, b1s, accel_b * h_s * h_s / 8.0).1);
+            }
             let (sin_a, sin_b, cos_b) = (a_hi.sin(), b_hi.sin(), b_hi.cos());
             if cos_b <= MIN_COS {
                 return false;
@@ -178,11 +291,24 @@ impl StepRates {
             let spin_ratio = ((v_front * sin_a + v_ratio * sin_b) / spacing).min(spin);
             // v̇_r cos β = v̇_f cos α + v_f² κ_f e·N_f + ω²L − v_r² κ_r e·N_r, |e·N| = sin of
             // the angle.
-            let tangential = front.tangential_m_s2 * ratio
+            let mut tangential = front.tangential_m_s2 * ratio
                 + (v_front * v_front * kappa * sin_a
                     + spin_ratio * spin_ratio * spacing
                     + v_ratio * v_ratio * kappa * sin_b)
                     / cos_b;
+            let turns = turn_bounds(spin_ratio, v_ratio, angle_accels);
+            let pass_spin_accel_l = spin_accel_l(tangential, v_ratio, sin_a, sin_b, turns);
+            if let Some(sum_ends) = sum_ends {
+                // d(v²κ e·N)/dt = 2v v̇ κ e·N + v³ κ' e·N + v²κ (ω e⊥·N − κ v e·T), and
+                // ω e⊥·N − κ v e·T = −α̇ cos α; d(ω²L)/dt = 2ωω̇L.
+                let lip = rate(v_front, front.tangential_m_s2, sin_a, turns.0)
+                    + rate(v_ratio, tangential, sin_b, turns.1)
+                    + 2.0 * spin_ratio * pass_spin_accel_l;
+                let signed = front.tangential_m_s2 * ratio + 0.5 * (sum_ends + lip * h_s) / cos_b;
+                if signed.is_finite() {
+                    tangential = tangential.min(signed);
+                }
+            }
             // A speed differs from its mean over the step, and from the mean of its end
             // values, by at most sup |v̇| h/2.
             let slack = 0.5 * h_s * tangential;
@@ -193,52 +319,21 @@ impl StepRates {
                 v_ratio
             };
             spin = ((v_front * sin_a + v_rear * sin_b) / spacing).min(spin);
-            bound = Some((sin_a, sin_b, tangential, ratio, cos_b));
-        }
-        let Some((sin_a, sin_b, mut rear_tangential, ratio, cos_b)) = bound else {
-            return false;
-        };
-        // ω̇ L = e⊥·(ẍ_f − ẍ_r), and e⊥·ẍ = v̇ e⊥·T + v²κ e⊥·N.
-        let across =
-            |speed: f64, tangential: f64, sin: f64| tangential * sin + speed * speed * kappa;
-        let spin_accel = |rear_tangential: f64, v_rear: f64| {
-            (across(v_front, front.tangential_m_s2, sin_a) + across(v_rear, rear_tangential, sin_b))
-                / spacing
-        };
-        if bend.one_segment {
-            // The sum X = v_f²κ_f e·N_f + ω²L − v_r²κ_r e·N_r nearly cancels on a steady coil:
-            // bound it by its exact end values and its rate, not term by term. Within one
-            // segment the curvature is continuous, so X is Lipschitz.
-            let sum_at = |at: &StepEnd<'_>| {
-                let e = at.rects[k].axis;
-                let (tf, tr) = (at.tangents[k], at.tangents[k + 1]);
-                let (vf, vr) = (head * at.speed_ratios[k], head * at.speed_ratios[k + 1]);
-                let (kf, kr) = (at.curvatures_per_m[k], at.curvatures_per_m[k + 1]);
-                let omega = e.perp().dot(tf * vf - tr * vr) / spacing;
-                vf * vf * kf * e.dot(tf.perp()) + omega * omega * spacing
-                    - vr * vr * kr * e.dot(tr.perp())
-            };
-            // d(v²κ e·N)/dt = 2v v̇ κ e·N + v³ κ' e·N + v²κ (ω e⊥·N − κ v e·T).
-            let rate = |v: f64, tangential: f64, sin: f64| {
-                2.0 * v * tangential * kappa * sin
-                    + v * v * v * bend.max_curvature_rate_per_m2 * sin
-                    + v * v * kappa * (spin + kappa * v)
-            };
-            let lip = rate(v_front, front.tangential_m_s2, sin_a)
-                + rate(v_rear, rear_tangential, sin_b)
-                + 2.0 * spin * spin_accel(rear_tangential, v_rear) * spacing;
-            let sum = 0.5 * (sum_at(&start).abs() + sum_at(&end).abs() + lip * h_s);
-            let signed = front.tangential_m_s2 * ratio + sum / cos_b;
-            if signed.is_finite() && signed < rear_tangential {
-                rear_tangential = signed;
-                let slack = 0.5 * h_s * rear_tangential;
-                let by_ends = (0.5 * (rear_ends.0 + rear_ends.1) + slack).min(rear_mean + slack);
-                if by_ends.is_finite() {
-                    v_rear = v_rear.min(by_ends);
+            let turns = turn_bounds(spin, v_rear, angle_accels);
+            let spin_accel = spin_accel_l(tangential, v_rear, sin_a, sin_b, turns) / spacing;
+            bound = Some((tangential, spin_accel));
+            if bend.one_segment {
+                let rate = bend.max_curvature_rate_per_m2;
+                let accel_a = spin_accel + rate * v_front * v_front + kappa * front.tangential_m_s2;
+                let accel_b = spin_accel + rate * v_rear * v_rear + kappa * tangential;
+                if accel_a.is_finite() && accel_b.is_finite() {
+                    angle_accels = Some((accel_a, accel_b));
                 }
-                spin = spin.min((v_front * sin_a + v_rear * sin_b) / spacing);
             }
         }
+        let Some((rear_tangential, spin_accel)) = bound else {
+            return false;
+        };
         let accel = |speed: f64, tangential: f64| tangential + speed * speed * kappa;
         let (accel_front, accel_rear) = (
             accel(v_front, front.tangential_m_s2),
@@ -246,7 +341,7 @@ impl StepRates {
         );
         let bench = BenchRates {
             spin_rad_s: spin,
-            spin_accel_rad_s2: spin_accel(rear_tangential, v_rear),
+            spin_accel_rad_s2: spin_accel,
             centre_speed_m_s: 0.5 * (v_front + v_rear),
             centre_accel_m_s2: 0.5 * (accel_front + accel_rear),
         };
@@ -282,6 +377,19 @@ fn within(at_start: f64, at_end: f64, swing: f64, cap: f64) -> (f64, f64) {
         .min(cap)
         .max(at_start.max(at_end));
     (lo, hi)
+}
+
+/// Bounds of |θ| over a step, from the exact signed values `at_start` and `at_end` of θ and
+/// `sag` = sup|θ̈| h²/8: θ stays within `sag` of the chord between them.
+#[inline]
+fn curved_within(at_start: f64, at_end: f64, sag: f64) -> (f64, f64) {
+    let (lo, hi) = (at_start.min(at_end) - sag, at_start.max(at_end) + sag);
+    let abs_lo = if lo <= 0.0 && hi >= 0.0 {
+        0.0
+    } else {
+        lo.abs().min(hi.abs())
+    };
+    (abs_lo, lo.abs().max(hi.abs()))
 }
 
 /// One bench of a pair as the turning-frame bound reads it: its outline at the two ends, its
@@ -359,7 +467,17 @@ fn axis_bound(
     };
     let rho = other.start.circumradius_m();
     let other_extent = 0.5 * (extent(g_lo) + extent(g_hi) + rho * (g_hi - g_lo));
-    let bound = q_min - own - other_extent;
+    // The same gap as one function (see the module doc): it keeps a gap that closes as the
+    // benches turn from losing the turn's first-order change of the extent.
+    let turn_rate = ((g1 - g0).abs() / h_s + 0.5 * h_s * spin_accel)
+        .min(frame.rates.spin_rad_s + other.rates.spin_rad_s);
+    let m_gap = m_q + rho * (turn_rate * turn_rate + spin_accel);
+    let whole = chord_less_parabola_min(
+        q0 - own - extent(g0),
+        q1 - own - extent(g1),
+        0.5 * m_gap * h_s * h_s,
+    );
+    let bound = (q_min - own - other_extent).max(whole);
     if bound.is_finite() {
         bound
     } else {
@@ -507,16 +625,19 @@ mod tests {
                                 .abs()
                                 / (2.0 * dt);
                             assert!(
-                                tangential <= handle.tangential_m_s2 * 1.01 + 1e-4,
+                                tangential <= handle.tangential_m_s2 * 1.01 + 1e-6,
                                 "handle {}: v̇ {tangential} > {handle:?}",
                                 k + 1
                             );
-                            let centre = |x: &Moment| x.rects[k].centre;
-                            let c_acc = (centre(&after) - 2.0 * centre(m) + centre(&before))
-                                .length()
-                                / (dt * dt);
+                            // Accelerations from the exact velocities a moment either side:
+                            // second differences of positions drown in the placement's
+                            // rounding once the bounds are tight.
+                            let velocity = |x: &Moment, h: usize| x.tangents[h] * x.speeds_m_s[h];
+                            let centre_v = |x: &Moment| 0.5 * (velocity(x, k) + velocity(x, k + 1));
+                            let c_acc =
+                                (centre_v(&after) - centre_v(&before)).length() / (2.0 * dt);
                             assert!(
-                                c_acc <= b.centre_accel_m_s2 * 1.01 + 1e-3,
+                                c_acc <= b.centre_accel_m_s2 * 1.01 + 1e-6,
                                 "bench {k} at {}: centre acceleration {c_acc} > {b:?}",
                                 m.time_s
                             );
@@ -526,12 +647,16 @@ mod tests {
                                 spin <= b.spin_rad_s * (1.0 + 1e-6) + 1e-9,
                                 "bench {k}: spin {spin} > {b:?}"
                             );
-                            let spin_acc = (before.rects[k].axis.angle_to(m.rects[k].axis)
-                                - m.rects[k].axis.angle_to(after.rects[k].axis))
-                            .abs()
-                                / (dt * dt);
+                            let omega = |x: &Moment| {
+                                x.rects[k]
+                                    .axis
+                                    .perp()
+                                    .dot(velocity(x, k) - velocity(x, k + 1))
+                                    / motion.dragon.spacing_m(k)
+                            };
+                            let spin_acc = (omega(&after) - omega(&before)).abs() / (2.0 * dt);
                             assert!(
-                                spin_acc <= b.spin_accel_rad_s2 * 1.01 + 1e-3,
+                                spin_acc <= b.spin_accel_rad_s2 * 1.01 + 1e-6,
                                 "bench {k}: spin acceleration {spin_acc} > {b:?}"
                             );
                         }

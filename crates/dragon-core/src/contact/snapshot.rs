@@ -13,9 +13,15 @@ use crate::collide::{BroadPhase, Separation, cross_axis_gap_m, sat_axis_gaps_m, 
 use crate::geometry::Rect;
 use crate::route::Route;
 
+/// The least share of a gap's rate bound its predicted rate may fall to (see
+/// [`NearPair::predicted_s`]).
+const PREDICTED_SHARE: f64 = 0.1;
+
 use super::ContactOptions;
 use super::ContactSearch;
-use super::bounds::{BenchMotion, axis_rate_bounds, closing_rate_bound, common_frame_bounds};
+use super::bounds::{
+    BenchMotion, axis_gap_rates, axis_rate_bounds, closing_rate_bound, common_frame_bounds,
+};
 use super::certify::{HandleStates, NearList, StepEnd};
 use super::walk::{Skip, Slot};
 
@@ -31,6 +37,10 @@ pub(super) struct NearPair {
     pub(super) gap_m: f64,
     /// How fast `gap_m` can fall.
     pub(super) rate: f64,
+    /// How long the pair's gaps are predicted to stay above the level, from their exact
+    /// rates of change (at least the budget the bound `rate` gives): what steps are
+    /// proposed from, never what certifies them.
+    pub(super) predicted_s: f64,
 }
 
 /// Which benches a snapshot places and which pairs it looks at.
@@ -256,18 +266,33 @@ impl<'a> Sieve<'a> {
         if sat_m > far_m {
             return;
         }
-        let (gap_m, rate) = self.longest_budget(i, j, sat_m, &gaps);
+        let (gap_m, rate, axes) = self.longest_budget(i, j, sat_m, &gaps);
         let level_m = self.level_m;
+        let rate = rate.max(1e-12);
+        let mut predicted_s = (gap_m - level_m) * self.inv_k / rate;
+        if let Some(axes) = axes {
+            let exact = axis_gap_rates(
+                &self.motions[i],
+                &self.rects[i],
+                &self.motions[j],
+                &self.rects[j],
+            );
+            for k in 0..4 {
+                // A gap closing far slower than its bound is predicted from its own rate,
+                // though never from less than a share of the bound: it may yet speed up.
+                let r = (-exact[k]).max(PREDICTED_SHARE * axes[k]).max(1e-12);
+                predicted_s = predicted_s.max((gaps[k] - level_m) * self.inv_k / r);
+            }
+        }
         let p = NearPair {
             i: i as u32,
             j: j as u32,
             sat_m,
             gap_m,
-            rate: rate.max(1e-12),
+            rate,
+            predicted_s,
         };
-        self.min_budget_s = self
-            .min_budget_s
-            .min((gap_m - level_m) * self.inv_k / p.rate);
+        self.min_budget_s = self.min_budget_s.min(predicted_s);
         if self.limiting.is_none_or(|q| sat_m < q.sat_m) {
             self.limiting = Some(p);
         }
@@ -278,7 +303,13 @@ impl<'a> Sieve<'a> {
     /// and axis gaps `gaps`) its longest budget: the crude rate P_i + P_j when even that
     /// outlasts the longest step, else the best of the distance bound and the four axes.
     #[inline]
-    fn longest_budget(&self, i: usize, j: usize, sat_m: f64, gaps: &[f64; 4]) -> (f64, f64) {
+    fn longest_budget(
+        &self,
+        i: usize,
+        j: usize,
+        sat_m: f64,
+        gaps: &[f64; 4],
+    ) -> (f64, f64, Option<[f64; 4]>) {
         let (level_m, horizon) = (self.level_m, self.horizon_s);
         let crude = self.speed_bounds[i] + self.speed_bounds[j];
         let (mut gap_m, mut rate) = (sat_m, crude);
@@ -301,8 +332,11 @@ impl<'a> Sieve<'a> {
                     (gap_m, rate) = (gaps[k], axes[k]);
                 }
             }
+            if axes[0].is_finite() {
+                return (gap_m, rate, Some(axes));
+            }
         }
-        (gap_m, rate)
+        (gap_m, rate, None)
     }
 }
 

@@ -5,6 +5,16 @@
 //! propose; the certificate decides. The walk keeps two snapshots, the present (`now`) and
 //! the step being tried (`next`).
 //!
+//! # Proposals
+//!
+//! A pair's budget from its rate bound is safe but pessimistic: near a contact the head
+//! closes on the other bench at a tenth of the bound, so steps sized by the bound shave a
+//! tenth off the gap each time. Steps are proposed instead from each gap's exact rate of
+//! change at `now` ([`NearPair::predicted_s`]), never below a tenth of its bound, times a
+//! stride that learns how much of the proposal the certificate lately allowed (halved on a
+//! refusal, grown by a quarter on a first-time success, up to twice the prediction). Near a
+//! contact each step then takes nine tenths of the remaining gap.
+//!
 //! # Focused stretches
 //!
 //! Late in a coil the step is limited by a few pairs near the head while every other pair has
@@ -25,6 +35,10 @@ use crate::chain::Motion;
 use super::certify::{Certifier, Verdict};
 use super::snapshot::{Coverage, NearPair, Snapshot};
 use super::{ContactError, ContactOptions, ContactSearch};
+
+/// The most a proposal may exceed the pairs' predicted budgets ([`Walk::budget`]): where the
+/// certificate keeps allowing every step, the proposals grow up to this share.
+const STRIDE_MAX: f64 = 2.0;
 
 /// A focused stretch of the walk: until `end_s`, no pair outside the first `benches` benches
 /// can reach `level_m` (their budgets at `start_s` say so), so only those benches are placed.
@@ -164,14 +178,19 @@ impl Walk {
         other
     }
 
-    /// The longest safe step from `now` for separations to stay above `level_m`.
+    /// The step to propose from `now`: the pairs' predicted budgets and the far horizon, cut
+    /// (or stretched) to the share of them the certificate lately allowed, so that a refused
+    /// step is rarely placed twice; never past the end of a focused stretch or a skipped
+    /// pair's return.
     fn budget(&self, opts: &ContactOptions) -> f64 {
-        let mut dt = opts.max_step_s;
-        match self.focus {
-            Some(f) => dt = dt.min(f.end_s - self.now.time_s),
-            None => dt = dt.min(self.now.far_s),
+        let mut dt = opts.max_step_s.min(self.now.min_budget_s);
+        if self.focus.is_none() {
+            dt = dt.min(self.now.far_s);
         }
-        dt = dt.min(self.now.min_budget_s);
+        dt *= self.stride;
+        if let Some(f) = self.focus {
+            dt = dt.min(f.end_s - self.now.time_s);
+        }
         // Land where a skipped pair rejoins the walk.
         for s in &self.skips {
             if s.until_s > self.now.time_s {
@@ -250,7 +269,7 @@ impl Walk {
         now.min_budget_s = now
             .pairs
             .iter()
-            .map(|p| (p.gap_m - level_m) / (k * p.rate))
+            .map(|p| p.predicted_s)
             .fold(f64::INFINITY, f64::min);
         self.focus = Some(Focus {
             benches,
@@ -336,9 +355,6 @@ impl ContactSearch {
         opts: &ContactOptions,
     ) -> Result<f64, ContactError> {
         let t = self.walk.now.time_s;
-        // Proposals are cut to the share of them the certificate lately allowed, so that a
-        // refused step is rarely placed twice.
-        dt *= self.walk.stride;
         let mut first = true;
         loop {
             let mut target = if t + dt >= t1_s { t1_s } else { t + dt };
@@ -355,7 +371,7 @@ impl ContactSearch {
             match self.walk.certify_step(motion, level_m, opts) {
                 Verdict::Safe => {
                     if first {
-                        self.walk.stride = (1.25 * self.walk.stride).min(1.0);
+                        self.walk.stride = (1.25 * self.walk.stride).min(STRIDE_MAX);
                     }
                     return Ok(taken);
                 }
