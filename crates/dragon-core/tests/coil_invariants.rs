@@ -76,7 +76,17 @@ proptest! {
                 let q = motion.route.point(motion.route.locate(sigma).unwrap());
                 prop_assert!((q - hs[bench].position).length() < dragon.spacing_m(bench));
             }
-            prop_assert!(hs[bench + 1].speed_ratio > 0.0);
+            // The rear handle moves the way its front does wherever the bench follows its
+            // stretch (κL < 2, or a turn below a right angle: the contact certificate's
+            // condition). Near the centre a long bench may span a tighter stretch, where its
+            // rear handle stops or backs up: the chain jumps there, and every handle behind
+            // it moves the other way.
+            let bend = motion.route.bend(s1, s0);
+            if bend.max_curvature_per_m * dragon.spacing_m(bench) < 2.0
+                || bend.turning_rad < std::f64::consts::FRAC_PI_2
+            {
+                prop_assert!(hs[bench + 1].speed_ratio * hs[bench].speed_ratio > 0.0);
+            }
         }
     }
 }

@@ -73,7 +73,7 @@
 //! Every bound is checked to be finite where it is formed; one that is not certifies nothing.
 
 use crate::chain::Motion;
-use crate::geometry::Rect;
+use crate::geometry::{Rect, signed_angle_rad};
 
 use super::certify::StepEnd;
 
@@ -171,7 +171,8 @@ impl StepRates {
         if psi.cos() <= MIN_COS {
             return false;
         }
-        let signed_at = |at: &StepEnd<'_>, h: usize| at.rects[k].axis.angle_to(at.tangents[h]);
+        let signed_at =
+            |at: &StepEnd<'_>, h: usize| signed_angle_rad(at.rects[k].axis, at.tangents[h]);
         let (a0s, a1s) = (signed_at(&start, k), signed_at(&end, k));
         let (b0s, b1s) = (signed_at(&start, k + 1), signed_at(&end, k + 1));
         let (a0, a1, b0, b1) = (a0s.abs(), a1s.abs(), b0s.abs(), b1s.abs());
@@ -444,7 +445,8 @@ fn axis_bound(
     let rel_accel = f.centre_accel_m_s2 + o.centre_accel_m_s2;
     let rel_speed = ((d1 - d0).length() / h_s + 0.5 * h_s * rel_accel)
         .min(f.centre_speed_m_s + o.centre_speed_m_s);
-    let spin = (u0.angle_to(u1).abs() / h_s + 0.5 * h_s * f.spin_accel_rad_s2).min(f.spin_rad_s);
+    let spin =
+        (signed_angle_rad(u0, u1).abs() / h_s + 0.5 * h_s * f.spin_accel_rad_s2).min(f.spin_rad_s);
     let m_q = (f.spin_accel_rad_s2 + spin * spin) * reach + 2.0 * spin * rel_speed + rel_accel;
     let q_min = chord_less_parabola_min(q0, q1, 0.5 * m_q * h_s * h_s);
     let own = if across {
@@ -455,8 +457,8 @@ fn axis_bound(
     // The other's direction measured from the axis, at the start and at the end. The pair's
     // relative turn over the step is below π when their spins say so, and then the end value
     // is the one within π of the start's.
-    let g0 = u0.angle_to(other.start.axis);
-    let turn = u1.angle_to(other.end.axis) - g0;
+    let g0 = signed_angle_rad(u0, other.start.axis);
+    let turn = signed_angle_rad(u1, other.end.axis) - g0;
     let g1 =
         g0 + (turn + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
     let wobble = spin_accel * h_s * h_s / 8.0;
@@ -641,7 +643,8 @@ mod tests {
                                 "bench {k} at {}: centre acceleration {c_acc} > {b:?}",
                                 m.time_s
                             );
-                            let spin = before.rects[k].axis.angle_to(after.rects[k].axis).abs()
+                            let spin = signed_angle_rad(before.rects[k].axis, after.rects[k].axis)
+                                .abs()
                                 / (2.0 * dt);
                             assert!(
                                 spin <= b.spin_rad_s * (1.0 + 1e-6) + 1e-9,

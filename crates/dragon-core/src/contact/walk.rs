@@ -11,8 +11,9 @@
 //! closes on the other bench at a tenth of the bound, so steps sized by the bound shave a
 //! tenth off the gap each time. Steps are proposed instead from each gap's exact rate of
 //! change at `now` ([`NearPair::predicted_s`]), never below a tenth of its bound, times a
-//! stride that learns how much of the proposal the certificate lately allowed (halved on a
-//! refusal, grown by a quarter on a first-time success, up to twice the prediction). Near a
+//! stride that learns how much of the proposal the certificate lately allowed: cut to four
+//! fifths by a step's first refusal and halved by each later one, grown by a twentieth on a
+//! first-time success, up to twice the prediction. Near a
 //! contact each step then takes nine tenths of the remaining gap.
 //!
 //! # Focused stretches
@@ -371,7 +372,7 @@ impl ContactSearch {
             match self.walk.certify_step(motion, level_m, opts) {
                 Verdict::Safe => {
                     if first {
-                        self.walk.stride = (1.25 * self.walk.stride).min(STRIDE_MAX);
+                        self.walk.stride = (1.05 * self.walk.stride).min(STRIDE_MAX);
                     }
                     return Ok(taken);
                 }
@@ -382,8 +383,11 @@ impl ContactSearch {
                     return Err(ContactError::StepLimit { time_s: t });
                 }
                 Verdict::TooLong => {
-                    dt = 0.5 * taken;
-                    self.walk.stride = (0.5 * self.walk.stride).max(1e-6);
+                    // The first refusal of a step trims it (the certificate's limit is
+                    // usually near); later ones halve it, to reach a far smaller limit fast.
+                    let cut = if first { 0.8 } else { 0.5 };
+                    dt = cut * taken;
+                    self.walk.stride = (cut * self.walk.stride).max(1e-6);
                     first = false;
                 }
             }

@@ -320,7 +320,8 @@ mod tests {
             for k in 1..64 {
                 let at = route.locate(s0 + (s1 - s0) * k as f64 / 64.0).unwrap();
                 worst_m = worst_m.max(distance_to_chord(route.point(at), a, b));
-                turn_rad = turn_rad.max(t0.angle_to(route.tangent(at)).abs());
+                turn_rad =
+                    turn_rad.max(crate::geometry::signed_angle_rad(t0, route.tangent(at)).abs());
             }
             assert!(
                 worst_m <= flatness.max_deviation_m * (1.0 + 1e-6),
