@@ -2,14 +2,21 @@
 //! unknown keys rejected, every value validated with the key named in the error.
 
 use dragon_core::solve::turnaround::Turnaround;
-use dragon_core::{CoilIn, Dragon, InputError};
+use dragon_core::{CoilIn, Dragon};
 
+use dragon_core::solve::perform::Performance;
+use dragon_core::solve::tempo::TempoLimits;
+use dragon_core::solve::venue::Venue;
+use dragon_core::{SegmentShape, TurnSense};
+
+use crate::error::{self, bad, finite, positive, within};
+pub use crate::error::{ConfigError, Wanted};
+pub use crate::limits::table_columns;
 use crate::limits::{
-    HEAD_SPEED_RANGE_M_S, MAX_BENCHES, MAX_CONFIG_BYTES, MAX_FRAME_PX, MAX_FRAMES, MAX_LENGTH_M,
-    MAX_PASSAGE_HANDLE_M, MAX_SEARCH_HANDLE_M, MAX_SEARCH_TRAVEL_M, MAX_START_TURN,
-    MAX_TABLE_BYTES, MAX_TABLE_CELLS, MIN_FRAME_PX, RATIO_RANGE, SEARCH_PITCHES,
-    TABLE_BYTES_PER_CELL, XLSX_MAX_COLUMNS, short, short_count,
+    self, HEAD_SPEED_RANGE_M_S, MAX_BENCHES, MAX_CONFIG_BYTES, MAX_FRAME_PX, MAX_LENGTH_M,
+    MAX_START_TURN, MIN_ARC_FRACTION_OF_BENCH, MIN_FRAME_PX, RATIO_RANGE, short,
 };
+use crate::route::{RouteConfig, table_of};
 use serde::{Deserialize, Serialize};
 
 /// The `[dragon]` table.
@@ -150,198 +157,12 @@ pub struct Config {
     /// The animation.
     pub animate: AnimateConfig,
     /// The route of `dragon perform` and friends; the contest route of question 4 if absent.
-    pub route: Option<crate::route::RouteConfig>,
+    pub route: Option<RouteConfig>,
     /// The tempo plan's limits (`dragon tempo`).
     pub tempo: crate::tempo::TempoConfig,
     /// The hall the dragon performs in, if given.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub venue: Option<crate::venue::VenueConfig>,
-}
-
-/// Why a configuration could not be used.
-#[derive(Debug)]
-pub enum ConfigError {
-    /// The file could not be read.
-    Read(String, std::io::Error),
-    /// The TOML is malformed or has unknown keys or wrong types.
-    Parse(String),
-    /// A value is out of range.
-    Invalid(InputError),
-    /// A value is unusable, with its key (e.g. `coil.pitch_m`, `route.segment[2].radius_m`).
-    Value {
-        /// The key.
-        key: String,
-        /// Why.
-        reason: String,
-    },
-    /// A value of the wrong type: what the key takes and what it holds, so that each front
-    /// end can word them itself (TOML's words here, Python's in the Python package).
-    WrongType {
-        /// The key (`coil.pitch_m`, `route.segment[2].length_m`, or a table's name).
-        key: String,
-        /// What the key takes.
-        wants: Wanted,
-        /// What it holds: a TOML kind ("a float", "a date-time"), or the value as written.
-        holds: String,
-        /// Where in the source, if known (`config.toml line 3`).
-        at: Option<String>,
-    },
-}
-
-/// What a key takes, for a [`ConfigError::WrongType`].
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Wanted {
-    /// A table, written `[key]`.
-    Table,
-    /// An array of tables, written `[[key]]`.
-    ArrayOfTables,
-    /// A number.
-    Number,
-    /// A whole number.
-    Integer,
-    /// A whole number, 0 or more.
-    Count,
-    /// `true` or `false`.
-    Boolean,
-    /// A string.
-    Text,
-    /// An array of this many numbers.
-    Numbers(usize),
-    /// An array.
-    Array,
-    /// Anything else, in the reader's own words.
-    Other(String),
-}
-
-impl Wanted {
-    /// What serde says it expected (`f64`, `i64`, `a sequence`, `struct CoilConfig`).
-    pub fn from_serde(expected: &str) -> Self {
-        let expected = expected.trim();
-        match expected {
-            "f64" | "f32" => Self::Number,
-            "i8" | "i16" | "i32" | "i64" | "isize" => Self::Integer,
-            "u8" | "u16" | "u32" | "u64" | "usize" => Self::Count,
-            "a boolean" | "bool" => Self::Boolean,
-            "a string" | "a borrowed string" => Self::Text,
-            "a sequence" => Self::Array,
-            _ if expected.starts_with("struct ") || expected.ends_with("map") => Self::Table,
-            _ => match expected
-                .strip_prefix("an array of length ")
-                .and_then(|n| n.parse().ok())
-            {
-                Some(n) => Self::Numbers(n),
-                None => Self::Other(expected.to_string()),
-            },
-        }
-    }
-
-    /// In TOML's words, for `key` (`a table [coil]`, `an integer`).
-    pub fn in_toml_words(&self, key: &str) -> String {
-        match self {
-            Self::Table => format!("a table [{key}]"),
-            Self::ArrayOfTables => format!("an array of tables [[{key}]]"),
-            Self::Number => "a number".into(),
-            Self::Integer => "an integer".into(),
-            Self::Count => "an integer, 0 or more".into(),
-            Self::Boolean => "a boolean".into(),
-            Self::Text => "a string".into(),
-            Self::Numbers(n) => format!("an array of {n} numbers"),
-            Self::Array => "an array".into(),
-            Self::Other(words) => words.clone(),
-        }
-    }
-}
-
-impl std::fmt::Display for ConfigError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        // Whatever wrote a number into the message (TOML's echo of a value, a core reason),
-        // no 300-digit number reaches the line.
-        let line = match self {
-            Self::Read(path, e) => format!("cannot read configuration {path}: {e}"),
-            Self::Parse(msg) => msg.clone(),
-            Self::Invalid(e) => crate::keys::input_message(e),
-            Self::Value { .. } | Self::WrongType { .. } => {
-                let (key, reason) = self.keyed().unwrap_or_default();
-                format!("{key}: {reason}")
-            }
-        };
-        f.write_str(&crate::limits::readable_numbers(&line))
-    }
-}
-
-impl ConfigError {
-    /// The key at fault and why, for an error that names one.
-    pub fn keyed(&self) -> Option<(String, String)> {
-        match self {
-            Self::Value { key, reason } => Some((key.clone(), reason.clone())),
-            Self::WrongType {
-                key,
-                wants,
-                holds,
-                at,
-            } => {
-                let at = at.as_ref().map_or(String::new(), |a| format!(" ({a})"));
-                let reason = format!("must be {}, got {holds}{at}", wants.in_toml_words(key));
-                Some((key.clone(), reason))
-            }
-            Self::Read(..) | Self::Parse(_) | Self::Invalid(_) => None,
-        }
-    }
-}
-
-impl std::error::Error for ConfigError {}
-
-impl From<InputError> for ConfigError {
-    fn from(e: InputError) -> Self {
-        Self::Invalid(e)
-    }
-}
-
-/// A bad value of configuration key `key`.
-fn bad(key: &str, reason: impl Into<String>) -> ConfigError {
-    ConfigError::Value {
-        key: key.into(),
-        reason: reason.into(),
-    }
-}
-
-fn finite(key: &'static str, v: f64) -> Result<f64, ConfigError> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(bad(
-            key,
-            format!("must be a finite number, got {}", short(v)),
-        ))
-    }
-}
-
-fn positive(key: &'static str, v: f64) -> Result<f64, ConfigError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(bad(
-            key,
-            format!("must be a finite positive number, got {}", short(v)),
-        ))
-    }
-}
-
-/// A finite value in `[lo, hi]`.
-fn within(key: &'static str, v: f64, (lo, hi): (f64, f64), unit: &str) -> Result<f64, ConfigError> {
-    if v.is_finite() && v >= lo && v <= hi {
-        Ok(v)
-    } else {
-        Err(bad(
-            key,
-            format!(
-                "must be between {} and {} {unit}, got {}",
-                short(lo),
-                short(hi),
-                short(v)
-            ),
-        ))
-    }
 }
 
 /// A positive length up to [`MAX_LENGTH_M`].
@@ -350,49 +171,11 @@ fn length(key: &'static str, v: f64) -> Result<f64, ConfigError> {
     within(key, v, (0.0, MAX_LENGTH_M), "m")
 }
 
-/// The columns of a table from `from` to `to` every `step`, refused past what a result
-/// workbook can hold: Excel's columns, and [`MAX_TABLE_CELLS`] cells for `handles` handles.
-pub fn table_columns(
-    key: &'static str,
-    from: f64,
-    to: f64,
-    step: f64,
-    handles: f64,
-) -> Result<f64, ConfigError> {
-    let columns = ((to - from) / step).floor() + 1.0;
-    if columns + 1.0 > XLSX_MAX_COLUMNS {
-        return Err(bad(
-            key,
-            format!(
-                "gives {} table columns; a result sheet holds at most {} (raise the step or shorten the range)",
-                short(columns),
-                XLSX_MAX_COLUMNS - 1.0
-            ),
-        ));
-    }
-    let cells = columns * handles * 3.0;
-    if cells > MAX_TABLE_CELLS {
-        return Err(bad(
-            key,
-            format!(
-                "gives {} cells for {} handles; at most {} are written (raise the step)",
-                short(cells),
-                handles,
-                short(MAX_TABLE_CELLS)
-            ),
-        ));
-    }
-    Ok(columns)
-}
-
-/// Bytes in a mebibyte, for messages.
-const MIB: f64 = 1024.0 * 1024.0;
-
 impl Config {
     /// Parse TOML text. `origin` names the source in messages; a fault of a route key
     /// (`route.segment[2].radius`) is cited with its line of `text`.
     pub fn from_toml(text: &str, origin: &str) -> Result<Self, ConfigError> {
-        Self::parse(text, origin).map_err(|e| cite_route_line(e, text, origin))
+        Self::parse(text, origin).map_err(|e| error::cite_route_line(e, text, origin))
     }
 
     /// Parse TOML text that no one wrote as such (laid-over tables, a JSON object): its
@@ -553,8 +336,8 @@ impl Config {
         self.check_workbook_memory("turn.step_s", t.from_s, t.to_s, t.step_s)
     }
 
-    /// The workbook of every handle from `from_s` to `to_s` every `step_s` (x, y and speed for
-    /// each), within the memory cap or refused naming `step_key`.
+    /// The workbook of every handle from `from_s` to `to_s` every `step_s`, within the memory
+    /// cap or refused naming `step_key`.
     fn check_workbook_memory(
         &self,
         step_key: &'static str,
@@ -563,53 +346,12 @@ impl Config {
         step_s: f64,
     ) -> Result<(), ConfigError> {
         let handles = self.dragon()?.handles() as f64;
-        let cells = (((to_s - from_s) / step_s).floor() + 1.0) * handles * 3.0;
-        let bytes = cells * TABLE_BYTES_PER_CELL;
-        if bytes > MAX_TABLE_BYTES {
-            return Err(bad(
-                step_key,
-                format!(
-                    "gives {} cells for {} handles, about {} MiB of memory to build the workbook; at most {} MiB (raise the step)",
-                    short(cells),
-                    handles,
-                    (bytes / MIB).ceil(),
-                    MAX_TABLE_BYTES / MIB
-                ),
-            ));
-        }
-        Ok(())
+        limits::check_workbook_memory(step_key, from_s, to_s, step_s, handles)
     }
 
     /// Check the animation's range and frame count (only `dragon animate` needs them).
     pub fn check_animation(&self, from_s: f64, to_s: f64) -> Result<usize, ConfigError> {
-        let a = &self.animate;
-        finite("animate.from_s", from_s)?;
-        finite("animate.to_s", to_s)?;
-        if to_s <= from_s {
-            return Err(bad(
-                "animate.to_s",
-                format!(
-                    "must be after animate.from_s ({} ≤ {})",
-                    short(to_s),
-                    short(from_s)
-                ),
-            ));
-        }
-        let frames = (to_s - from_s) * a.fps / a.speedup;
-        if frames > MAX_FRAMES {
-            return Err(bad(
-                "animate.speedup",
-                format!(
-                    "{} s at {} frames per second and speedup {} gives {} frames; at most {} are drawn (raise animate.speedup or lower animate.fps)",
-                    short(to_s - from_s),
-                    short(a.fps),
-                    short(a.speedup),
-                    short(frames.ceil()),
-                    MAX_FRAMES
-                ),
-            ));
-        }
-        Ok(frames.ceil() as usize + 1)
+        limits::check_animation(self.animate.fps, self.animate.speedup, from_s, to_s)
     }
 
     /// The animated time range: `[animate]` from_s/to_s, else the question-4 table's.
@@ -678,99 +420,17 @@ impl Config {
         Ok(setup)
     }
 
-    /// Refuse contact searches along the coil-in at each of `pitches` (one for question 2,
-    /// a pitch search's grid or a scan for question 3) whose estimated work passes
-    /// [`MAX_SEARCH_HANDLE_M`], naming the key that makes it large: the dragon, the way in
-    /// (start turn or pitch), or `pitches_key`, the flag or key that chose the pitches.
+    /// Refuse contact searches along the coil-in at each of `pitches` whose estimated work
+    /// passes [`MAX_SEARCH_HANDLE_M`](limits::MAX_SEARCH_HANDLE_M), naming the key that makes
+    /// it large ([`limits::check_search_work`]).
     pub fn check_search_work(&self, pitches: &[f64], pitches_key: &str) -> Result<(), ConfigError> {
-        let coil = self.coil_in()?;
-        let works: Vec<_> = pitches
-            .iter()
-            .map(|&pitch_m| CoilIn { pitch_m, ..coil }.work_estimate())
-            .collect();
-        let contest = CoilIn::CONTEST.work_estimate();
-        if let Some(w) = works.iter().find(|w| w.head_travel_m > MAX_SEARCH_TRAVEL_M) {
-            // The way is π·pitch·N²: name the factor that is further from the contest's.
-            let turns = (coil.start_turn / CoilIn::CONTEST.start_turn).powi(2);
-            let key = if turns * contest.head_travel_m >= w.head_travel_m / turns {
-                "coil.start_turn"
-            } else if pitches.len() == 1 {
-                "coil.pitch_m"
-            } else {
-                pitches_key
-            };
-            return Err(bad(
-                key,
-                format!(
-                    "the head's way in is {} m, longer than the {} m a contact search walks",
-                    short_count(w.head_travel_m),
-                    short_count(MAX_SEARCH_TRAVEL_M)
-                ),
-            ));
-        }
-        let total: f64 = works.iter().map(|w| w.handle_m()).sum();
-        if total <= MAX_SEARCH_HANDLE_M {
-            return Ok(());
-        }
-        let travel_m = works.iter().map(|w| w.head_travel_m).sum::<f64>() / works.len() as f64;
-        let factors = [
-            (
-                coil.dragon.handles() as f64 / contest.handles as f64,
-                "dragon.benches",
-            ),
-            (
-                (coil.start_turn / CoilIn::CONTEST.start_turn).powi(2),
-                "coil.start_turn",
-            ),
-            (
-                travel_m / contest.head_travel_m / (coil.start_turn / 16.0).powi(2),
-                if pitches.len() == 1 {
-                    "coil.pitch_m"
-                } else {
-                    pitches_key
-                },
-            ),
-            (pitches.len() as f64 / SEARCH_PITCHES, pitches_key),
-        ];
-        let key = factors
-            .iter()
-            .max_by(|a, b| a.0.total_cmp(&b.0))
-            .map_or(pitches_key, |f| f.1);
-        Err(bad(
-            key,
-            format!(
-                "the contact search needs about {} handle-metres ({} pitch{} × {} m of head travel × {} handles); at most {} are computed",
-                short_count(total),
-                pitches.len(),
-                if pitches.len() == 1 { "" } else { "es" },
-                short_count(travel_m),
-                coil.dragon.handles(),
-                short_count(MAX_SEARCH_HANDLE_M)
-            ),
-        ))
+        limits::check_search_work(&self.coil_in()?, pitches, pitches_key)
     }
 
     /// Refuse a shortest-turn search whose passages are estimated past
-    /// [`MAX_PASSAGE_HANDLE_M`]: the passage grows with the dragon, so the key is
-    /// `dragon.benches`.
+    /// [`MAX_PASSAGE_HANDLE_M`](limits::MAX_PASSAGE_HANDLE_M).
     pub fn check_shortest_work(&self) -> Result<(), ConfigError> {
-        let work = self
-            .turnaround()?
-            .passage_work_estimate()
-            .map_err(ConfigError::Invalid)?;
-        if work.handle_m() <= MAX_PASSAGE_HANDLE_M {
-            return Ok(());
-        }
-        Err(bad(
-            "dragon.benches",
-            format!(
-                "the shortest-turn search needs about {} handle-metres a passage ({} m of head travel × {} handles); at most {} are computed",
-                short_count(work.handle_m()),
-                short_count(work.head_travel_m),
-                work.handles,
-                short_count(MAX_PASSAGE_HANDLE_M)
-            ),
-        ))
+        limits::check_shortest_work(&self.turnaround()?)
     }
 
     /// The turnaround setting of questions 4–5.
@@ -788,7 +448,7 @@ impl Config {
         // cannot follow, refused before the searches shrink their steps without end.
         let dragon = setup.dragon;
         let spacing_m = dragon.spacing_m(0).min(dragon.spacing_m(1));
-        let smallest_m = crate::limits::MIN_ARC_FRACTION_OF_BENCH * spacing_m;
+        let smallest_m = MIN_ARC_FRACTION_OF_BENCH * spacing_m;
         let geometry = setup.geometry()?;
         let radius_m = geometry
             .arcs()
@@ -812,6 +472,64 @@ impl Config {
             ));
         }
         Ok(setup)
+    }
+
+    /// The route table in force: the configured `[route]`, or the contest route of question 4
+    /// built from `[turn]` (its pitch, radius, ratio, head speed and limit; 10 turns out).
+    pub fn route_config(&self) -> RouteConfig {
+        if let Some(r) = &self.route {
+            return r.clone();
+        }
+        let t = &self.turn;
+        let far = 10.0 * t.pitch_m;
+        RouteConfig {
+            name: Some("contest route of question 4".into()),
+            head_speed_m_s: t.head_speed_m_s,
+            clock_segment: 2,
+            max_handle_speed_m_s: t.max_handle_speed_m_s,
+            step_s: t.step_s,
+            segment: [
+                SegmentShape::SpiralIn {
+                    pitch_m: t.pitch_m,
+                    from_r_m: far,
+                    to_r_m: t.radius_m,
+                    turn: TurnSense::Right,
+                    centre_m: None,
+                    start_deg: None,
+                },
+                SegmentShape::STurn { ratio: t.ratio },
+                SegmentShape::SpiralOut { to_r_m: far },
+            ]
+            .iter()
+            .map(table_of)
+            .collect(),
+            ..RouteConfig::default()
+        }
+    }
+
+    /// The segments of the route in force as described, with the route segments each became.
+    pub fn described_segments(&self) -> Result<Vec<dragon_core::DescribedSegment>, ConfigError> {
+        self.route_config().described_segments()
+    }
+
+    /// The dragon performing the route in force, every key checked.
+    pub fn performance(&self) -> Result<Performance, ConfigError> {
+        let r = self.route_config();
+        r.performance(self.dragon()?, self.route.is_none())
+    }
+
+    /// The limits of `[tempo]`, with the handle limit of the route in force by default.
+    pub fn tempo_limits(&self) -> TempoLimits {
+        self.tempo.limits(self.route_config().max_handle_speed_m_s)
+    }
+
+    /// The hall of `[venue]`, if the configuration has one, every key checked.
+    pub fn venue(&self) -> Result<Option<Venue>, ConfigError> {
+        let Some(v) = &self.venue else {
+            return Ok(None);
+        };
+        let longest = self.dragon.head_length_m.max(self.dragon.body_length_m);
+        v.venue(longest).map(Some)
     }
 
     /// A configuration from a JSON object with the TOML file's tables and keys (the explorer's
@@ -855,7 +573,7 @@ fn toml_error(
     if let Some((typed, known)) = crate::suggest::from_serde_message(&message) {
         // The key as written, with the table it is in: `coil.pitch`, or `coill` at the top.
         // The error points at the key's line (`coil.pitch`) or at its table's header.
-        let table = match key_at(text, at) {
+        let table = match error::key_at(text, at) {
             Some(k) if k == typed => None,
             Some(k) => Some(match k.strip_suffix(&format!(".{typed}")) {
                 Some(t) => t.to_string(),
@@ -870,7 +588,7 @@ fn toml_error(
         let reason = crate::suggest::unknown_key(typed, &known, &of);
         return ConfigError::Parse(format!("{key}: {reason} ({origin} line {line})"));
     }
-    let Some(key) = key_at(text, at).filter(|key| !message.contains(key)) else {
+    let Some(key) = error::key_at(text, at).filter(|key| !message.contains(key)) else {
         return ConfigError::Parse(format!("{origin} line {line}: {message}"));
     };
     let value = tables.and_then(|t| crate::shape::value_at(t, &key));
@@ -886,113 +604,6 @@ fn toml_error(
         },
         _ => ConfigError::Parse(format!("{key}: {message} ({origin} line {line})")),
     }
-}
-
-/// A fault of a key of `[route]` (a segment's, found after the tables were read) with the
-/// line of `text` that holds it: the key's own line, or for a key the segment lacks its
-/// `[[route.segment]]` line.
-fn cite_route_line(e: ConfigError, text: &str, origin: &str) -> ConfigError {
-    let line_of = |key: &str| {
-        let (table, _) = key.rsplit_once('.')?;
-        line_of_key(text, key).or_else(|| line_of_key(text, table))
-    };
-    match e {
-        ConfigError::Value { key, reason } if key.starts_with("route.") => {
-            let cited = reason.contains(&format!("{origin} line "));
-            match line_of(&key).filter(|_| !cited) {
-                Some(line) => ConfigError::Value {
-                    reason: format!("{reason} ({origin} line {line})"),
-                    key,
-                },
-                None => ConfigError::Value { key, reason },
-            }
-        }
-        ConfigError::WrongType {
-            key,
-            wants,
-            holds,
-            at: None,
-        } if key.starts_with("route.") => ConfigError::WrongType {
-            at: line_of(&key).map(|line| format!("{origin} line {line}")),
-            key,
-            wants,
-            holds,
-        },
-        other => other,
-    }
-}
-
-/// The line (from 1) of a TOML text where the dotted `key` (`route.segment[2].radius_m`) is
-/// written, or where the table `key` (`route.segment[2]`) opens; the inverse of [`key_at`].
-fn line_of_key(text: &str, key: &str) -> Option<usize> {
-    let mut table = String::new();
-    let mut counts: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
-    for (i, raw) in text.lines().enumerate() {
-        let line = raw.trim();
-        if let Some(name) = line.strip_prefix("[[").and_then(|l| l.split("]]").next()) {
-            let name = name.trim().to_string();
-            let n = counts.entry(name.clone()).or_insert(0);
-            *n += 1;
-            table = format!("{name}[{n}]");
-            if table == key {
-                return Some(i + 1);
-            }
-            continue;
-        }
-        if let Some(name) = line.strip_prefix('[').and_then(|l| l.split(']').next()) {
-            table = name.trim().to_string();
-            if table == key {
-                return Some(i + 1);
-            }
-            continue;
-        }
-        let Some((name, _)) = line.split_once('=') else {
-            continue;
-        };
-        let name = name.trim().trim_matches('"');
-        let dotted = if table.is_empty() {
-            name.to_string()
-        } else {
-            format!("{table}.{name}")
-        };
-        if dotted == key {
-            return Some(i + 1);
-        }
-    }
-    None
-}
-
-/// The dotted key whose line holds byte `at` of a TOML text: the table header above it (an
-/// array of tables counted from 1) and the key on that line.
-fn key_at(text: &str, at: usize) -> Option<String> {
-    let mut table = String::new();
-    let mut counts: std::collections::HashMap<String, usize> = std::collections::HashMap::new();
-    let mut offset = 0;
-    for raw in text.split_inclusive('\n') {
-        let end = offset + raw.len();
-        let line = raw.trim();
-        if let Some(name) = line.strip_prefix("[[").and_then(|l| l.split("]]").next()) {
-            let name = name.trim().to_string();
-            let n = counts.entry(name.clone()).or_insert(0);
-            *n += 1;
-            table = format!("{name}[{n}]");
-        } else if let Some(name) = line.strip_prefix('[').and_then(|l| l.split(']').next()) {
-            table = name.trim().to_string();
-        }
-        if at < end || end == text.len() {
-            let key = line.split('=').next()?.trim();
-            if line.starts_with('[') || !line.contains('=') || key.is_empty() {
-                return (!table.is_empty()).then_some(table);
-            }
-            return Some(if table.is_empty() {
-                key.to_string()
-            } else {
-                format!("{table}.{key}")
-            });
-        }
-        offset = end;
-    }
-    None
 }
 
 #[cfg(test)]

@@ -1,7 +1,15 @@
 //! The documented limits on input: what a configuration may ask for before any work starts.
 //! Each comes from what can be written (Excel's sheet size) or from what finishes in
 //! reasonable time on a small machine; past a limit the input is refused with the key, the
-//! limit and the estimate, never run for minutes or hours.
+//! limit and the estimate, never run for minutes or hours. The checks of the work and memory
+//! budgets (a table's size, an animation's frames, a contact search's and a shortest-turn
+//! search's work) are here beside their limits.
+
+use dragon_core::CoilIn;
+use dragon_core::solve::turnaround::Turnaround;
+
+use crate::error::{ConfigError, bad, finite};
+pub use crate::numbers::{readable_numbers, round_trip, short, short_count};
 
 /// Largest configuration file read, in bytes.
 pub const MAX_CONFIG_BYTES: u64 = 1 << 20;
@@ -127,162 +135,200 @@ pub const SEARCH_PITCHES: f64 = 90.0;
 /// an analysis too large: the way or the dragon.
 pub const CONTEST_TRAVEL_M: f64 = 600.0;
 
-/// A count for a message, two significant figures past ten million (`2.3e10`).
-pub fn short_count(v: f64) -> String {
-    if v.is_finite() && v.abs() >= 1e7 {
-        format!("{v:.1e}")
-    } else {
-        format!("{v:.0}")
+/// The columns of a table from `from` to `to` every `step`, refused past what a result
+/// workbook can hold: Excel's columns, and [`MAX_TABLE_CELLS`] cells for `handles` handles.
+pub fn table_columns(
+    key: &'static str,
+    from: f64,
+    to: f64,
+    step: f64,
+    handles: f64,
+) -> Result<f64, ConfigError> {
+    let columns = ((to - from) / step).floor() + 1.0;
+    if columns + 1.0 > XLSX_MAX_COLUMNS {
+        return Err(bad(
+            key,
+            format!(
+                "gives {} table columns; a result sheet holds at most {} (raise the step or shorten the range)",
+                short(columns),
+                XLSX_MAX_COLUMNS - 1.0
+            ),
+        ));
     }
+    let cells = columns * handles * 3.0;
+    if cells > MAX_TABLE_CELLS {
+        return Err(bad(
+            key,
+            format!(
+                "gives {} cells for {} handles; at most {} are written (raise the step)",
+                short(cells),
+                handles,
+                short(MAX_TABLE_CELLS)
+            ),
+        ));
+    }
+    Ok(columns)
 }
 
-/// A number for a message: short, whatever its size (no 300-digit echoes), and rounded where
-/// it was computed. A value as written (`1000.0000001`, `0.55`) is given as it reads back;
-/// one whose shortest exact form needs more than 12 significant digits is a computed one
-/// (`1.6500000000000001`, `0.30000000000000004`), and the reader needs 6 of them.
-pub fn short(v: f64) -> String {
-    let v = if significant_digits(v) > 12 {
-        format!("{v:.5e}").parse().unwrap_or(v)
-    } else {
-        v
-    };
-    if v != 0.0 && v.is_finite() && !(1e-4..1e7).contains(&v.abs()) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
+/// Bytes in a mebibyte, for messages.
+const MIB: f64 = 1024.0 * 1024.0;
+
+/// The workbook of `handles` handles from `from_s` to `to_s` every `step_s` (x, y and speed
+/// for each), within [`MAX_TABLE_BYTES`] of memory or refused naming `step_key`.
+pub fn check_workbook_memory(
+    step_key: &'static str,
+    from_s: f64,
+    to_s: f64,
+    step_s: f64,
+    handles: f64,
+) -> Result<(), ConfigError> {
+    let cells = (((to_s - from_s) / step_s).floor() + 1.0) * handles * 3.0;
+    let bytes = cells * TABLE_BYTES_PER_CELL;
+    if bytes > MAX_TABLE_BYTES {
+        return Err(bad(
+            step_key,
+            format!(
+                "gives {} cells for {} handles, about {} MiB of memory to build the workbook; at most {} MiB (raise the step)",
+                short(cells),
+                handles,
+                (bytes / MIB).ceil(),
+                MAX_TABLE_BYTES / MIB
+            ),
+        ));
     }
+    Ok(())
 }
 
-/// A number as a file writes it (`map.csv`, `stakes.csv`): the shortest text that reads back
-/// as the same value, with an exponent from 1e16 up and under 1e-5 (`1e308`, `2.5e-7`, as
-/// JSON writes them), never a run of hundreds of digits.
-pub fn round_trip(v: f64) -> String {
-    if v != 0.0 && v.is_finite() && !(1e-5..1e16).contains(&v.abs()) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
+/// Check an animation's range and its frame count at `fps` frames per second and `speedup`
+/// (past [`MAX_FRAMES`] it is refused), naming the `[animate]` key; the number of frames.
+pub fn check_animation(
+    fps: f64,
+    speedup: f64,
+    from_s: f64,
+    to_s: f64,
+) -> Result<usize, ConfigError> {
+    finite("animate.from_s", from_s)?;
+    finite("animate.to_s", to_s)?;
+    if to_s <= from_s {
+        return Err(bad(
+            "animate.to_s",
+            format!(
+                "must be after animate.from_s ({} ≤ {})",
+                short(to_s),
+                short(from_s)
+            ),
+        ));
     }
+    let frames = (to_s - from_s) * fps / speedup;
+    if frames > MAX_FRAMES {
+        return Err(bad(
+            "animate.speedup",
+            format!(
+                "{} s at {} frames per second and speedup {} gives {} frames; at most {} are drawn (raise animate.speedup or lower animate.fps)",
+                short(to_s - from_s),
+                short(fps),
+                short(speedup),
+                short(frames.ceil()),
+                MAX_FRAMES
+            ),
+        ));
+    }
+    Ok(frames.ceil() as usize + 1)
 }
 
-/// How many significant digits the shortest exact form of `v` has (0 for 0 and non-finite).
-fn significant_digits(v: f64) -> usize {
-    if v == 0.0 || !v.is_finite() {
-        return 0;
+/// Refuse contact searches along the coil-in `coil` at each of `pitches` (one for question 2,
+/// a pitch search's grid or a scan for question 3) whose estimated work passes
+/// [`MAX_SEARCH_HANDLE_M`], naming the key that makes it large: the dragon, the way in
+/// (start turn or pitch), or `pitches_key`, the flag or key that chose the pitches.
+pub fn check_search_work(
+    coil: &CoilIn,
+    pitches: &[f64],
+    pitches_key: &str,
+) -> Result<(), ConfigError> {
+    let works: Vec<_> = pitches
+        .iter()
+        .map(|&pitch_m| CoilIn { pitch_m, ..*coil }.work_estimate())
+        .collect();
+    let contest = CoilIn::CONTEST.work_estimate();
+    if let Some(w) = works.iter().find(|w| w.head_travel_m > MAX_SEARCH_TRAVEL_M) {
+        // The way is π·pitch·N²: name the factor that is further from the contest's.
+        let turns = (coil.start_turn / CoilIn::CONTEST.start_turn).powi(2);
+        let key = if turns * contest.head_travel_m >= w.head_travel_m / turns {
+            "coil.start_turn"
+        } else if pitches.len() == 1 {
+            "coil.pitch_m"
+        } else {
+            pitches_key
+        };
+        return Err(bad(
+            key,
+            format!(
+                "the head's way in is {} m, longer than the {} m a contact search walks",
+                short_count(w.head_travel_m),
+                short_count(MAX_SEARCH_TRAVEL_M)
+            ),
+        ));
     }
-    let text = format!("{:e}", v.abs());
-    let mantissa = text.split('e').next().unwrap_or("");
-    mantissa.chars().filter(char::is_ascii_digit).count()
+    let total: f64 = works.iter().map(|w| w.handle_m()).sum();
+    if total <= MAX_SEARCH_HANDLE_M {
+        return Ok(());
+    }
+    let travel_m = works.iter().map(|w| w.head_travel_m).sum::<f64>() / works.len() as f64;
+    let factors = [
+        (
+            coil.dragon.handles() as f64 / contest.handles as f64,
+            "dragon.benches",
+        ),
+        (
+            (coil.start_turn / CoilIn::CONTEST.start_turn).powi(2),
+            "coil.start_turn",
+        ),
+        (
+            travel_m / contest.head_travel_m / (coil.start_turn / 16.0).powi(2),
+            if pitches.len() == 1 {
+                "coil.pitch_m"
+            } else {
+                pitches_key
+            },
+        ),
+        (pitches.len() as f64 / SEARCH_PITCHES, pitches_key),
+    ];
+    let key = factors
+        .iter()
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .map_or(pitches_key, |f| f.1);
+    Err(bad(
+        key,
+        format!(
+            "the contact search needs about {} handle-metres ({} pitch{} × {} m of head travel × {} handles); at most {} are computed",
+            short_count(total),
+            pitches.len(),
+            if pitches.len() == 1 { "" } else { "es" },
+            short_count(travel_m),
+            coil.dragon.handles(),
+            short_count(MAX_SEARCH_HANDLE_M)
+        ),
+    ))
 }
 
-/// `text` with every number longer than 17 characters (`1000…000` as Rust writes 1e300,
-/// `0.000…0001`) written short, as [`short`] does: the last guard of a one-line message,
-/// whichever layer wrote the number.
-pub fn readable_numbers(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    let mut rest = text;
-    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
-        let (before, from) = rest.split_at(start);
-        out.push_str(before);
-        let len = from
-            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
-            .unwrap_or(from.len());
-        let token = from[..len].trim_end_matches('.');
-        match token.parse::<f64>() {
-            Ok(v) if token.len() > 17 && v.is_finite() => out.push_str(&short(v)),
-            Ok(_) if token.len() > 17 => out.push_str(&beyond_floats(token)),
-            _ => out.push_str(token),
-        }
-        rest = &from[token.len()..];
+/// Refuse a shortest-turn search of `turnaround` whose passages are estimated past
+/// [`MAX_PASSAGE_HANDLE_M`]: the passage grows with the dragon, so the key is
+/// `dragon.benches`.
+pub fn check_shortest_work(turnaround: &Turnaround) -> Result<(), ConfigError> {
+    let work = turnaround
+        .passage_work_estimate()
+        .map_err(ConfigError::Invalid)?;
+    if work.handle_m() <= MAX_PASSAGE_HANDLE_M {
+        return Ok(());
     }
-    out.push_str(rest);
-    out
-}
-
-/// A run of digits too large for any float, written short from its digits: `1e400`,
-/// `2.5e312`.
-fn beyond_floats(token: &str) -> String {
-    let whole = token
-        .split('.')
-        .next()
-        .unwrap_or(token)
-        .trim_start_matches('0');
-    let exponent = whole.len().saturating_sub(1);
-    let lead = whole.get(..1).unwrap_or("0");
-    let rest = whole.get(1..4).unwrap_or("").trim_end_matches('0');
-    if rest.is_empty() {
-        format!("{lead}e{exponent}")
-    } else {
-        format!("{lead}.{rest}e{exponent}")
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn long_numbers_in_messages_are_written_short() {
-        let huge = format!("{}", 1e300);
-        assert!(huge.len() > 300);
-        assert_eq!(
-            readable_numbers(&format!("turn.to_s: got {huge} and -{huge}.")),
-            "turn.to_s: got 1e300 and -1e300."
-        );
-        let tiny = format!("{}", 1e-300);
-        assert_eq!(readable_numbers(&format!("x = {tiny} m")), "x = 1e-300 m");
-        let beyond = format!("1{}", "0".repeat(400));
-        assert_eq!(readable_numbers(&format!("got {beyond}")), "got 1e400");
-        let beyond = format!("25{}", "0".repeat(311));
-        assert_eq!(readable_numbers(&format!("got {beyond}.")), "got 2.5e312.");
-        let kept = "segment[2] at 0.55 m, 16 turns, 2026-12-21, 3.141592653589793";
-        assert_eq!(readable_numbers(kept), kept);
-    }
-
-    #[test]
-    fn huge_and_tiny_numbers_stay_short() {
-        assert_eq!(short(1e300), "1e300");
-        assert_eq!(short(0.55), "0.55");
-        assert_eq!(short(-2.5e-9), "-2.5e-9");
-        assert_eq!(short(f64::NAN), "NaN");
-    }
-
-    #[test]
-    fn computed_values_in_messages_are_rounded_and_typed_ones_kept() {
-        assert_eq!(short(1.65 + 1e-16), "1.65");
-        assert_eq!(short(0.1 + 0.2), "0.3");
-        assert_eq!(short(2.0 / 3.0), "0.666667");
-        assert_eq!(short(1e300 / 3.0), "3.33333e299");
-        assert_eq!(short(1000.0000001), "1000.0000001");
-        assert_eq!(short(0.123456789012), "0.123456789012");
-    }
-
-    #[test]
-    fn numbers_in_files_read_back_exactly_in_few_characters() {
-        for v in [
-            1e308,
-            -1e308,
-            f64::MAX,
-            f64::MIN_POSITIVE,
-            5e-324,
-            1.6500000000000001,
-            0.1,
-            2.5e-7,
-            123456789.125,
-            1e15,
-            0.0,
-            -0.0,
-        ] {
-            let text = round_trip(v);
-            assert_eq!(
-                text.parse::<f64>().unwrap().to_bits(),
-                v.to_bits(),
-                "{text}"
-            );
-            assert!(text.len() <= 24, "{text}");
-        }
-        assert_eq!(round_trip(1e308), "1e308");
-        assert_eq!(round_trip(4.25), "4.25");
-        assert_eq!(round_trip(3.0), "3");
-        assert_eq!(round_trip(1e-7), "1e-7");
-    }
+    Err(bad(
+        "dragon.benches",
+        format!(
+            "the shortest-turn search needs about {} handle-metres a passage ({} m of head travel × {} handles); at most {} are computed",
+            short_count(work.handle_m()),
+            short_count(work.head_travel_m),
+            work.handles,
+            short_count(MAX_PASSAGE_HANDLE_M)
+        ),
+    ))
 }

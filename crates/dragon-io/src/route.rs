@@ -5,10 +5,10 @@
 
 use dragon_core::DVec2;
 use dragon_core::solve::perform::{Performance, head_sigma_with_handle_at};
-use dragon_core::{RouteDescription, RouteError, SegmentShape, TurnSense};
+use dragon_core::{Dragon, RouteDescription, RouteError, SegmentShape};
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Config, ConfigError};
+use crate::error::{ConfigError, Wanted};
 use crate::limits::{
     CONTEST_TRAVEL_M, HEAD_SPEED_RANGE_M_S, MAX_COORDINATE_M, MAX_LENGTH_M, MAX_PERFORM_HANDLE_M,
     MAX_SEGMENTS, MIN_ARC_FRACTION_OF_BENCH, RATIO_RANGE, short, short_count,
@@ -192,7 +192,7 @@ fn shape_of(n: usize, table: &SegmentTable) -> Result<SegmentShape, ConfigError>
         } else {
             ConfigError::WrongType {
                 key: format!("route.segment[{n}].{field}"),
-                wants: crate::config::Wanted::Number,
+                wants: Wanted::Number,
                 holds: shown(&field),
                 at: None,
             }
@@ -201,7 +201,7 @@ fn shape_of(n: usize, table: &SegmentTable) -> Result<SegmentShape, ConfigError>
 }
 
 /// A segment shape as the table a description writes.
-fn table_of(shape: &SegmentShape) -> SegmentTable {
+pub(crate) fn table_of(shape: &SegmentShape) -> SegmentTable {
     match toml::Value::try_from(shape) {
         Ok(toml::Value::Table(table)) => table,
         _ => unreachable!("a segment shape serialises to a table"),
@@ -300,56 +300,23 @@ impl RouteConfig {
             segments,
         })
     }
-}
 
-impl Config {
-    /// The route table in force: the configured `[route]`, or the contest route of question 4
-    /// built from `[turn]` (its pitch, radius, ratio, head speed and limit; 10 turns out).
-    pub fn route_config(&self) -> RouteConfig {
-        if let Some(r) = &self.route {
-            return r.clone();
-        }
-        let t = &self.turn;
-        let far = 10.0 * t.pitch_m;
-        RouteConfig {
-            name: Some("contest route of question 4".into()),
-            head_speed_m_s: t.head_speed_m_s,
-            clock_segment: 2,
-            max_handle_speed_m_s: t.max_handle_speed_m_s,
-            step_s: t.step_s,
-            segment: [
-                SegmentShape::SpiralIn {
-                    pitch_m: t.pitch_m,
-                    from_r_m: far,
-                    to_r_m: t.radius_m,
-                    turn: TurnSense::Right,
-                    centre_m: None,
-                    start_deg: None,
-                },
-                SegmentShape::STurn { ratio: t.ratio },
-                SegmentShape::SpiralOut { to_r_m: far },
-            ]
-            .iter()
-            .map(table_of)
-            .collect(),
-            ..RouteConfig::default()
-        }
-    }
-
-    /// The segments of the route in force as described, with the route segments each became.
-    pub fn described_segments(&self) -> Result<Vec<dragon_core::DescribedSegment>, ConfigError> {
-        let (_, described) = self
-            .route_config()
-            .description()?
-            .build_described()
-            .map_err(route_error)?;
+    /// The segments of this route as described, with the route segments each became.
+    pub(crate) fn described_segments(
+        &self,
+    ) -> Result<Vec<dragon_core::DescribedSegment>, ConfigError> {
+        let (_, described) = self.description()?.build_described().map_err(route_error)?;
         Ok(described)
     }
 
-    /// The dragon performing the route in force, every key checked.
-    pub fn performance(&self) -> Result<Performance, ConfigError> {
-        let r = self.route_config();
-        let dragon = self.dragon()?;
+    /// `dragon` performing this route, every key checked. `from_turn`: the route is the
+    /// contest route built from `[turn]`, whose segments' keys are the turn keys they came from.
+    pub(crate) fn performance(
+        &self,
+        dragon: Dragon,
+        from_turn: bool,
+    ) -> Result<Performance, ConfigError> {
+        let r = self;
         let bad = |key: &str, reason: String| ConfigError::Value {
             key: format!("route.{key}"),
             reason,
@@ -401,7 +368,7 @@ impl Config {
             }
         }
         let (route, described) = r.description()?.build_described().map_err(route_error)?;
-        self.followable(&route, &described, &dragon)?;
+        followable(&route, &described, &dragon, from_turn)?;
         let firsts: Vec<usize> = described.iter().map(|d| d.first).collect();
         let mut p = Performance {
             route,
@@ -457,59 +424,8 @@ impl Config {
             }
             p.span_s = Some(span);
         }
-        self.performance_work(&p, &described)?;
+        self.performance_work(&p, &described, from_turn)?;
         Ok(p)
-    }
-
-    /// The key of described segment `n` (from 1) and field: the route's own, or, on the
-    /// contest route built from `[turn]`, the turn key it came from.
-    fn segment_key(&self, n: usize, field: &str) -> String {
-        match (&self.route, n, field) {
-            (None, 1, "pitch_m") => "turn.pitch_m".into(),
-            (None, 1, "to_r_m") => "turn.radius_m".into(),
-            (None, 2, "ratio") => "turn.ratio".into(),
-            _ => format!("route.segment[{n}].{field}"),
-        }
-    }
-
-    /// Refuse a route with an arc far smaller than a bench ([`MIN_ARC_FRACTION_OF_BENCH`] of
-    /// the shortest handle spacing): the chain cannot follow it, and the searches for where
-    /// it jumps would shrink their steps without end.
-    fn followable(
-        &self,
-        route: &dragon_core::Route,
-        described: &[dragon_core::DescribedSegment],
-        dragon: &dragon_core::Dragon,
-    ) -> Result<(), ConfigError> {
-        let spacing_m = dragon.spacing_m(0).min(dragon.spacing_m(1));
-        let smallest_m = MIN_ARC_FRACTION_OF_BENCH * spacing_m;
-        for (k, d) in described.iter().enumerate() {
-            let arcs = route.segments()[d.first..d.first + d.count]
-                .iter()
-                .filter_map(|s| match s {
-                    dragon_core::Segment::Arc(a) => Some(a.arc.radius_m),
-                    _ => None,
-                });
-            if let Some(radius_m) = arcs.reduce(f64::min)
-                && radius_m < smallest_m
-            {
-                let field = if d.kind == "s_turn" {
-                    "ratio"
-                } else {
-                    "radius_m"
-                };
-                return Err(ConfigError::Value {
-                    key: self.segment_key(k + 1, field),
-                    reason: format!(
-                        "gives an arc of radius {} m, far smaller than a bench ({} m between handles): the chain cannot follow it; an arc needs a radius of at least {} m",
-                        short(radius_m),
-                        short(spacing_m),
-                        short(smallest_m)
-                    ),
-                });
-            }
-        }
-        Ok(())
     }
 
     /// Refuse a performance whose analysis is estimated past [`MAX_PERFORM_HANDLE_M`], naming the
@@ -518,6 +434,7 @@ impl Config {
         &self,
         p: &Performance,
         described: &[dragon_core::DescribedSegment],
+        from_turn: bool,
     ) -> Result<(), ConfigError> {
         let work = p.work_estimate().map_err(|e| ConfigError::Value {
             key: "route".into(),
@@ -526,7 +443,7 @@ impl Config {
         if work.handle_m() <= MAX_PERFORM_HANDLE_M {
             return Ok(());
         }
-        let r = self.route_config();
+        let r = self;
         let handles = p.dragon.handles() as f64;
         // Which factor is past its share: the dragon (against the contest's 224 handles) or
         // the way the head travels (against the contest route's length).
@@ -552,7 +469,8 @@ impl Config {
                 })
                 .max_by(|a, b| a.2.total_cmp(&b.2));
             match longest {
-                Some((k, kind, _)) => self.segment_key(
+                Some((k, kind, _)) => segment_key(
+                    from_turn,
                     k + 1,
                     match kind {
                         "line" => "length_m",
@@ -578,9 +496,61 @@ impl Config {
     }
 }
 
+/// The key of described segment `n` (from 1) and field: the route's own, or, on the contest
+/// route built from `[turn]` (`from_turn`), the turn key it came from.
+fn segment_key(from_turn: bool, n: usize, field: &str) -> String {
+    match (from_turn, n, field) {
+        (true, 1, "pitch_m") => "turn.pitch_m".into(),
+        (true, 1, "to_r_m") => "turn.radius_m".into(),
+        (true, 2, "ratio") => "turn.ratio".into(),
+        _ => format!("route.segment[{n}].{field}"),
+    }
+}
+
+/// Refuse a route with an arc far smaller than a bench ([`MIN_ARC_FRACTION_OF_BENCH`] of
+/// the shortest handle spacing): the chain cannot follow it, and the searches for where
+/// it jumps would shrink their steps without end.
+fn followable(
+    route: &dragon_core::Route,
+    described: &[dragon_core::DescribedSegment],
+    dragon: &Dragon,
+    from_turn: bool,
+) -> Result<(), ConfigError> {
+    let spacing_m = dragon.spacing_m(0).min(dragon.spacing_m(1));
+    let smallest_m = MIN_ARC_FRACTION_OF_BENCH * spacing_m;
+    for (k, d) in described.iter().enumerate() {
+        let arcs = route.segments()[d.first..d.first + d.count]
+            .iter()
+            .filter_map(|s| match s {
+                dragon_core::Segment::Arc(a) => Some(a.arc.radius_m),
+                _ => None,
+            });
+        if let Some(radius_m) = arcs.reduce(f64::min)
+            && radius_m < smallest_m
+        {
+            let field = if d.kind == "s_turn" {
+                "ratio"
+            } else {
+                "radius_m"
+            };
+            return Err(ConfigError::Value {
+                key: segment_key(from_turn, k + 1, field),
+                reason: format!(
+                    "gives an arc of radius {} m, far smaller than a bench ({} m between handles): the chain cannot follow it; an arc needs a radius of at least {} m",
+                    short(radius_m),
+                    short(spacing_m),
+                    short(smallest_m)
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use dragon_core::TurnSense;
 
     /// One shape of every kind the description declares.
     fn every_kind() -> Vec<SegmentShape> {

@@ -3,7 +3,7 @@
 //! TOML's words (`a date-time`, `an array of tables`) rather than in the words of the Rust
 //! type it was read into (`map`, `expected i64`).
 
-use crate::config::{ConfigError, Wanted};
+use crate::error::{ConfigError, Wanted};
 
 /// The configuration's tables: each must be written as one table.
 const TABLES: [&str; 7] = [

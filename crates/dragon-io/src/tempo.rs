@@ -6,8 +6,6 @@ use dragon_core::solve::tempo::{SectionCount, TempoLimits, TempoPlan};
 use dragon_core::{Formation, StateTable};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use crate::config::Config;
-
 /// The `[tempo]` table.
 #[derive(Clone, Debug, Deserialize, PartialEq, Serialize)]
 #[serde(deny_unknown_fields, default)]
@@ -123,17 +121,17 @@ impl Default for TempoConfig {
     }
 }
 
-impl Config {
-    /// The limits of `[tempo]`, with the handle limit of the route in force by default.
-    pub fn tempo_limits(&self) -> TempoLimits {
-        let t = &self.tempo;
+impl TempoConfig {
+    /// The limits of `[tempo]`, with `route_max_handle_speed_m_s`, the handle limit of the
+    /// route in force, by default.
+    pub fn limits(&self, route_max_handle_speed_m_s: f64) -> TempoLimits {
         TempoLimits {
-            max_handle_speed_m_s: t
+            max_handle_speed_m_s: self
                 .max_handle_speed_m_s
-                .unwrap_or(self.route_config().max_handle_speed_m_s),
-            max_handle_accel_m_s2: t.max_handle_accel_m_s2,
-            max_head_speed_m_s: t.max_head_speed_m_s,
-            from_rest: t.from_rest,
+                .unwrap_or(route_max_handle_speed_m_s),
+            max_handle_accel_m_s2: self.max_handle_accel_m_s2,
+            max_head_speed_m_s: self.max_head_speed_m_s,
+            from_rest: self.from_rest,
         }
     }
 }

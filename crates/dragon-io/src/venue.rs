@@ -8,7 +8,7 @@ use dragon_core::DVec2;
 use dragon_core::solve::venue::{Entrance, Obstacle, Venue, Wall};
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Config, ConfigError};
+use crate::error::{ConfigError, bad, finite};
 use crate::limits::{MAX_LENGTH_M, short};
 
 /// Obstacles a venue may list.
@@ -67,25 +67,6 @@ pub struct EntranceConfig {
     pub y_m: f64,
     /// Its width along the wall.
     pub width_m: f64,
-}
-
-fn bad(key: impl Into<String>, reason: impl Into<String>) -> ConfigError {
-    ConfigError::Value {
-        key: key.into(),
-        reason: reason.into(),
-    }
-}
-
-/// A finite value, or an error naming `key`.
-fn finite(key: &str, v: f64) -> Result<f64, ConfigError> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(bad(
-            key,
-            format!("must be a finite number, got {}", short(v)),
-        ))
-    }
 }
 
 /// A finite positive length of at most [`MAX_LENGTH_M`].
@@ -250,20 +231,9 @@ impl EntranceConfig {
     }
 }
 
-impl Config {
-    /// The hall of `[venue]`, if the configuration has one, every key checked.
-    pub fn venue(&self) -> Result<Option<Venue>, ConfigError> {
-        let Some(v) = &self.venue else {
-            return Ok(None);
-        };
-        let longest = self.dragon.head_length_m.max(self.dragon.body_length_m);
-        v.venue(longest).map(Some)
-    }
-}
-
 #[cfg(test)]
 mod tests {
-    use super::*;
+    use crate::Config;
 
     fn message(toml: &str) -> String {
         Config::from_toml(toml, "hall.toml")
