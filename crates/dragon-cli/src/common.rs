@@ -7,7 +7,7 @@ use dragon_core::Dragon;
 use dragon_io::Config;
 use dragon_io::layers::Layers;
 
-use crate::flags::{MotionKeys, Settings};
+use crate::flags::{FlagGroup, FlagSet, MotionKeys, Settings, Sources, sources_of};
 
 pub use dragon_answers::Problem;
 use dragon_answers::{Form, ProblemKind, Question, Report};
@@ -21,20 +21,7 @@ pub fn exit_code(problem: &Problem) -> i32 {
     }
 }
 
-/// Where the configuration comes from and where results go: what the file flags give.
-#[derive(Clone, Debug, Default)]
-pub struct Sources {
-    /// TOML configuration file.
-    pub config: Option<PathBuf>,
-    /// A TOML file laid over the configuration: its `[route]` replaces the configuration's,
-    /// its other tables merge key by key.
-    pub route: Option<PathBuf>,
-    /// Print exactly one JSON document on stdout instead of tables.
-    pub json: bool,
-    /// Directory for result files.
-    pub out: PathBuf,
-}
-
+/// Reading what the file flags name.
 impl Sources {
     /// The tables of `--config` with every table of `--route` laid over them.
     pub fn layers(&self) -> Result<Layers, Problem> {
@@ -103,6 +90,27 @@ impl Context {
         })
     }
 }
+
+/// The run's context built from a subcommand's flags: [`Context::build`] from the sources of a
+/// [`FlagSet`], with its groups' keys and the subcommand's own written in.
+pub trait FlagContext: FlagSet + Sized {
+    /// The run's context: the configuration read, these flags and the subcommand's own
+    /// (`own`) written into it, then validated once.
+    fn context(&self, own: &dyn FlagGroup) -> Result<Context, Problem> {
+        self.context_for(Self::MOTION, own)
+    }
+
+    /// [`Self::context`] with `--pitch` and `--head-speed` in the section `motion` (a map
+    /// asks the question of its answer kind).
+    fn context_for(&self, motion: MotionKeys, own: &dyn FlagGroup) -> Result<Context, Problem> {
+        Context::build(&sources_of(self), motion, |settings| {
+            self.apply(settings);
+            own.apply(settings);
+        })
+    }
+}
+
+impl<T: FlagSet> FlagContext for T {}
 
 /// The line naming what `--route FILE` gave, held until the input is accepted: a run refused
 /// later (a route the chain cannot follow, a table too large) says only why, on one line.

@@ -9,7 +9,19 @@ use std::path::PathBuf;
 use clap::Args;
 use dragon_io::Config;
 
-use crate::common::{Context, Problem, Sources};
+/// Where the configuration comes from and where results go: what the file flags give.
+#[derive(Clone, Debug, Default)]
+pub struct Sources {
+    /// TOML configuration file.
+    pub config: Option<PathBuf>,
+    /// A TOML file laid over the configuration: its `[route]` replaces the configuration's,
+    /// its other tables merge key by key.
+    pub route: Option<PathBuf>,
+    /// Print exactly one JSON document on stdout instead of tables.
+    pub json: bool,
+    /// Directory for result files.
+    pub out: PathBuf,
+}
 
 /// Which section `--pitch` and `--head-speed` write: `[coil]` for questions 1–3, `[turn]` for
 /// questions 4–5 and the route commands.
@@ -249,8 +261,21 @@ impl FlagGroup for RouteFlag {
 /// No flags of a subcommand's own.
 impl FlagGroup for () {}
 
-/// A set of groups, as one flattened struct, and the section its `--pitch` and
-/// `--head-speed` write.
+/// Where the configuration comes from and where results go, as `group`'s flags say.
+pub fn sources_of(group: &dyn FlagGroup) -> Sources {
+    let mut sources = Sources::default();
+    group.sources(&mut sources);
+    sources
+}
+
+/// A set of groups, a subcommand's flags: the groups' sources and keys, and the section its
+/// `--pitch` and `--head-speed` write.
+pub trait FlagSet: FlagGroup {
+    /// Which section `--pitch` and `--head-speed` write.
+    const MOTION: MotionKeys;
+}
+
+/// A set of groups, as one flattened struct: a [`FlagGroup`] of its groups, and a [`FlagSet`].
 macro_rules! flag_set {
     ($(#[$doc:meta])* $name:ident ($motion:ident) { $($field:ident: $group:ty),* $(,)? }) => {
         $(#[$doc])*
@@ -263,36 +288,18 @@ macro_rules! flag_set {
             )*
         }
 
-        impl $name {
-            /// Which section `--pitch` and `--head-speed` write.
-            pub const MOTION: MotionKeys = MotionKeys::$motion;
-
-            /// Where the configuration comes from and where results go.
-            pub fn sources(&self) -> Sources {
-                let mut sources = Sources::default();
-                $(self.$field.sources(&mut sources);)*
-                sources
+        impl FlagGroup for $name {
+            fn sources(&self, to: &mut Sources) {
+                $(self.$field.sources(to);)*
             }
 
-            /// The run's context: the configuration read, these flags and the subcommand's
-            /// own (`own`) written into it, then validated once.
-            pub fn context(&self, own: &dyn FlagGroup) -> Result<Context, Problem> {
-                self.context_for(Self::MOTION, own)
+            fn apply(&self, settings: &mut Settings) {
+                $(self.$field.apply(settings);)*
             }
+        }
 
-            /// [`Self::context`] with `--pitch` and `--head-speed` in the section `motion`
-            /// (a map asks the question of its answer kind).
-            pub fn context_for(
-                &self,
-                motion: MotionKeys,
-                own: &dyn FlagGroup,
-            ) -> Result<Context, Problem> {
-                let sources = self.sources();
-                Context::build(&sources, motion, |settings| {
-                    $(self.$field.apply(settings);)*
-                    own.apply(settings);
-                })
-            }
+        impl FlagSet for $name {
+            const MOTION: MotionKeys = MotionKeys::$motion;
         }
     };
 }

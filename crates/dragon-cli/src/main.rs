@@ -7,7 +7,7 @@ mod flags;
 
 use clap::{Parser, Subcommand};
 
-use common::Problem;
+use common::{FlagContext as _, Problem};
 use flags::{AllQuestionsSet, CoilSet, EverySet, PitchSet, RouteSet, TurnSet};
 
 /// Exact motion of a bench dragon (板凳龙): positions, speeds, collisions, turnaround.
@@ -182,7 +182,7 @@ fn run(cli: Cli) -> Result<(), Problem> {
         Command::Man { command, dir } => man_pages(command.as_deref(), dir.as_deref()),
         Command::Serve { args, flags } => {
             let ctx = flags.context_for(flags::MotionKeys::Coil, &())?;
-            cmd::serve::run(args, ctx, &flags.sources())
+            cmd::serve::run(args, ctx, &flags::sources_of(flags))
         }
     }
 }

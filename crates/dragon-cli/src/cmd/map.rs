@@ -23,7 +23,7 @@ use rayon::prelude::*;
 use serde_json::{Value, json};
 
 use crate::cmd::plot::plot_problem;
-use crate::common::{Context, Problem, emit, print_json};
+use crate::common::{Context, FlagContext as _, Problem, emit, print_json};
 use crate::flags::{EverySet, MotionKeys};
 
 /// Flags of `dragon map`.

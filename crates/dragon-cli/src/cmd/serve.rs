@@ -4,7 +4,8 @@
 use clap::Args;
 use dragon_serve::Server;
 
-use crate::common::{Context, Problem, Sources};
+use crate::common::{Context, Problem};
+use crate::flags::Sources;
 
 /// Flags of `dragon serve`.
 #[derive(Args, Clone, Debug)]
