@@ -45,14 +45,14 @@ fn esc(s: &str) -> String {
 }
 
 /// The SVG writer: a string, the font family, its metrics, and the labels placed so far.
-struct Sheet {
+struct Pen {
     out: String,
     family: String,
     metrics: Metrics,
     placer: Placer,
 }
 
-impl Sheet {
+impl Pen {
     fn line(&mut self, a: DVec2, b: DVec2, stroke: &str, width_mm: f64, extra: &str) {
         let _ = writeln!(
             self.out,
@@ -227,428 +227,953 @@ fn num(v: f64, decimals: usize) -> String {
 
 /// The whole sheet as an SVG document, labelled in `lang` with `font`.
 pub fn sheet_svg(plan: &FloorPlan, lang: Lang, font: &Font) -> String {
-    let pick = |en: &'static str, zh: &'static str| lang.pick(en, zh);
-    let (w_mm, h_mm) = plan.options.paper.size_mm();
-    let map = &plan.map;
-    let mut s = Sheet {
-        out: String::with_capacity(1 << 20),
-        family: esc(&font.family),
-        metrics: Metrics::new(font.data),
-        placer: Placer::default(),
-    };
-    let _ = writeln!(
-        s.out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w_mm}mm" height="{h_mm}mm" viewBox="0 0 {w_mm} {h_mm}">"#
-    );
-    s.rect(
-        DVec2::ZERO,
-        DVec2::new(w_mm, h_mm),
-        "#ffffff",
-        "none",
-        0.0,
-        "",
-    );
-    s.rect(
-        DVec2::splat(MARGIN_MM * 0.5),
-        DVec2::new(w_mm - MARGIN_MM * 0.5, h_mm - MARGIN_MM * 0.5),
-        "none",
-        "#000000",
-        0.35,
-        "",
-    );
-    let regions = Regions::of(plan);
-    let drawing = regions.drawing;
-    let _ = writeln!(
-        s.out,
-        r#"<clipPath id="drawing"><rect x="{:.3}" y="{:.3}" width="{:.3}" height="{:.3}"/></clipPath>"#,
-        drawing.lo.x,
-        drawing.lo.y,
-        drawing.hi.x - drawing.lo.x,
-        drawing.hi.y - drawing.lo.y
-    );
-    let to = |p: DVec2| map.to_sheet_mm(p);
+    let mut s = Sheet::new(plan, lang, font);
+    s.frame();
+    s.grid();
+    s.footprint();
+    s.leads();
+    s.route();
+    let station_labels = s.station_ticks();
+    let head = s.dragon();
+    let hazard_labels = s.hazards();
+    let (centres, joins) = s.centres_and_joins();
+    s.labels(&joins, &centres, &hazard_labels, head, station_labels);
+    let mut y = s.title_block();
+    y = s.banner(y);
+    y = s.scale_bar(y);
+    y = s.legend(y, &centres);
+    s.cue_sheet(y);
+    s.pen.out.push_str("</svg>\n");
+    s.pen.out
+}
 
-    // Grid, every metre; every fifth line darker; axes through the origin.
-    let [gx0, gy0, gx1, gy1] = map.grid_m;
-    let (ix0, ix1, iy0, iy1) = (gx0 as i64, gx1 as i64, gy0 as i64, gy1 as i64);
-    for x in ix0..=ix1 {
-        let (a, b) = (to(DVec2::new(x as f64, gy0)), to(DVec2::new(x as f64, gy1)));
-        let (c, wd) = if x % 5 == 0 {
-            ("#b0b0b0", 0.15)
-        } else {
-            ("#dcdcdc", 0.08)
-        };
-        s.line(a, b, c, wd, "");
-    }
-    for y in iy0..=iy1 {
-        let (a, b) = (to(DVec2::new(gx0, y as f64)), to(DVec2::new(gx1, y as f64)));
-        let (c, wd) = if y % 5 == 0 {
-            ("#b0b0b0", 0.15)
-        } else {
-            ("#dcdcdc", 0.08)
-        };
-        s.line(a, b, c, wd, "");
-    }
-    let step = label_step_m(map.mm_per_m, 8.0);
-    let bottom = to(DVec2::new(gx0, gy0)).y;
-    let left = to(DVec2::new(gx0, gy0)).x;
-    let mut x = (gx0 / step).ceil() * step;
-    while x <= gx1 + 1e-9 {
-        let p = to(DVec2::new(x, gy0));
-        s.line(p, p + DVec2::new(0.0, 1.2), "#000000", 0.15, "");
-        s.put(
-            p + DVec2::new(0.0, 4.0),
-            2.4,
-            Anchor::Middle,
-            &num(x, 0),
-            "",
-        );
-        x += step;
-    }
-    let mut y = (gy0 / step).ceil() * step;
-    while y <= gy1 + 1e-9 {
-        let p = to(DVec2::new(gx0, y));
-        s.line(p, p - DVec2::new(1.2, 0.0), "#000000", 0.15, "");
-        s.put(p + DVec2::new(-1.8, 0.85), 2.4, Anchor::End, &num(y, 0), "");
-        y += step;
-    }
-    let grid_right = to(DVec2::new(gx1, gy0)).x;
-    s.put(
-        DVec2::new(grid_right, bottom + 7.5),
-        2.6,
-        Anchor::End,
-        pick("x (m) →", "x（米）→"),
-        "",
-    );
-    s.put(
-        DVec2::new(left - 1.5, to(DVec2::new(gx0, gy1)).y - 2.8),
-        2.6,
-        Anchor::End,
-        pick("y (m) ↑", "y（米）↑"),
-        "",
-    );
-    s.rect(
-        to(DVec2::new(gx0, gy1)),
-        to(DVec2::new(gx1, gy0)),
-        "none",
-        "#606060",
-        0.2,
-        "",
-    );
-    if gx0 <= 0.0 && 0.0 <= gx1 && gy0 <= 0.0 && 0.0 <= gy1 {
-        let o = to(DVec2::ZERO);
-        s.arrow(
-            to(DVec2::new(gx0, 0.0)),
-            to(DVec2::new(gx1, 0.0)),
-            "#404040",
-            0.25,
-            2.5,
-        );
-        s.arrow(
-            to(DVec2::new(0.0, gy0)),
-            to(DVec2::new(0.0, gy1)),
-            "#404040",
-            0.25,
-            2.5,
-        );
-        s.put(
-            to(DVec2::new(gx1, 0.0)) + DVec2::new(-1.0, -1.6),
-            3.0,
-            Anchor::End,
-            "x",
-            "font-style=\"italic\"",
-        );
-        s.put(
-            to(DVec2::new(0.0, gy1)) + DVec2::new(1.6, 3.0),
-            3.0,
-            Anchor::Start,
-            "y",
-            "font-style=\"italic\"",
-        );
-        s.put(o + DVec2::new(-1.0, 3.2), 2.6, Anchor::End, "O", "");
+/// The panel's line spacing, in sheet millimetres.
+const PANEL_ROW_MM: f64 = 4.0;
+
+/// A station tick that is labelled: where (sheet mm), the tick's normal, and its station.
+type StationLabel = (DVec2, DVec2, f64);
+
+/// The head's arrow at the start: where it ends (sheet mm) and the way it points.
+#[derive(Clone, Copy)]
+struct HeadArrow {
+    tip: DVec2,
+    dir: DVec2,
+}
+
+/// A distinct centre of the route (ground m) and the segments (from 1) that turn about it.
+type Centre = (DVec2, Vec<usize>);
+
+/// One sheet being drawn, a method for each of its parts in drawing order: the writer, the
+/// plan it draws, the labels' language, the regions labels go in, and how the dragon at its
+/// start is drawn (the drawing and the legend both say).
+struct Sheet<'a> {
+    pen: Pen,
+    plan: &'a FloorPlan,
+    lang: Lang,
+    regions: Regions,
+    drawn: DragonDrawing,
+}
+
+impl<'a> Sheet<'a> {
+    fn new(plan: &'a FloorPlan, lang: Lang, font: &Font) -> Self {
+        Self {
+            pen: Pen {
+                out: String::with_capacity(1 << 20),
+                family: esc(&font.family),
+                metrics: Metrics::new(font.data),
+                placer: Placer::default(),
+            },
+            plan,
+            lang,
+            regions: Regions::of(plan),
+            drawn: dragon_drawing(plan),
+        }
     }
 
-    // The footprint the plan counts, and the plaza with the clearance.
-    let f = plan.footprint;
-    let c = plan.cleared();
-    s.rect(
-        to(DVec2::new(c.min_x_m, c.max_y_m)),
-        to(DVec2::new(c.max_x_m, c.min_y_m)),
-        "none",
-        "#c0392b",
-        0.35,
-        r#"stroke-dasharray="3 1.5""#,
-    );
-    s.rect(
-        to(DVec2::new(f.min_x_m, f.max_y_m)),
-        to(DVec2::new(f.max_x_m, f.min_y_m)),
-        "#f39c12",
-        "#e67e22",
-        0.25,
-        r#"fill-opacity="0.06" stroke-dasharray="1.5 1""#,
-    );
+    /// What a part of the drawing draws with: the plan, its map from ground metres to sheet
+    /// millimetres, and the writer.
+    fn tools(&mut self) -> (&'a FloorPlan, impl Fn(DVec2) -> DVec2 + use<'a>, &mut Pen) {
+        let plan = self.plan;
+        (plan, move |p| plan.map.to_sheet_mm(p), &mut self.pen)
+    }
 
-    // The run-up the dragon lines up on and the run-out it walks off on, clipped to the
-    // drawing: neither is staked nor counted.
-    let route = &plan.route;
-    let flatness = Flatness::for_scale(map.mm_per_m, ROUTE_TOLERANCE_MM, 0.0);
-    let sample = |a: f64, b: f64| -> Vec<DVec2> {
-        route
+    /// Of an English and a Chinese label, the one in the sheet's language.
+    fn picker(&self) -> impl Fn(&'static str, &'static str) -> &'static str + use<> {
+        let lang = self.lang;
+        move |en, zh| lang.pick(en, zh)
+    }
+
+    /// The route from `a` to `b` (m along it) as sheet points, within [`ROUTE_TOLERANCE_MM`].
+    fn sample(&self, a: f64, b: f64) -> Vec<DVec2> {
+        let map = &self.plan.map;
+        let flatness = Flatness::for_scale(map.mm_per_m, ROUTE_TOLERANCE_MM, 0.0);
+        self.plan
+            .route
             .polyline(a, b, &flatness)
             .into_iter()
-            .map(to)
+            .map(|p| map.to_sheet_mm(p))
             .collect()
-    };
-    s.out.push_str("<g clip-path=\"url(#drawing)\">\n");
-    for (la, lb) in [plan.lead_in_m, plan.lead_out_m] {
-        if lb > la {
-            s.polyline(
-                &sample(la, lb),
-                LEAD_COLOUR,
-                0.3,
-                r#"stroke-dasharray="1 0.8""#,
-            );
-        }
     }
-    s.out.push_str("</g>\n");
 
-    // The route, each segment in its colour.
-    for k in 0..route.segments().len() {
-        let colour = SEGMENT_COLOURS[k % SEGMENT_COLOURS.len()];
-        s.polyline(
-            &sample(route.segment_start_m(k), route.segment_end_m(k)),
-            colour,
-            0.45,
+    /// The document's head, the paper, its border and the drawing's clip.
+    fn frame(&mut self) {
+        let (w_mm, h_mm) = self.plan.options.paper.size_mm();
+        let drawing = self.regions.drawing;
+        let s = &mut self.pen;
+
+        let _ = writeln!(
+            s.out,
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w_mm}mm" height="{h_mm}mm" viewBox="0 0 {w_mm} {h_mm}">"#
+        );
+        s.rect(
+            DVec2::ZERO,
+            DVec2::new(w_mm, h_mm),
+            "#ffffff",
+            "none",
+            0.0,
             "",
+        );
+        s.rect(
+            DVec2::splat(MARGIN_MM * 0.5),
+            DVec2::new(w_mm - MARGIN_MM * 0.5, h_mm - MARGIN_MM * 0.5),
+            "none",
+            "#000000",
+            0.35,
+            "",
+        );
+        let _ = writeln!(
+            s.out,
+            r#"<clipPath id="drawing"><rect x="{:.3}" y="{:.3}" width="{:.3}" height="{:.3}"/></clipPath>"#,
+            drawing.lo.x,
+            drawing.lo.y,
+            drawing.hi.x - drawing.lo.x,
+            drawing.hi.y - drawing.lo.y
         );
     }
 
-    // Station ticks; their labels come last, where they fit.
-    let every = plan.options.label_every;
-    let mut station_labels = Vec::new();
-    let stations = plan.stakes.iter().filter(|s| s.kind == StakeKind::Station);
-    for (index, st) in stations.enumerate() {
-        let labelled = index.is_multiple_of(every);
-        let p = to(st.position_m);
-        let h = st.heading_deg.to_radians();
-        let n = map.dir(DVec2::new(-h.sin(), h.cos()));
-        let half = if labelled { 1.3 } else { 0.7 };
-        let colour = SEGMENT_COLOURS[st.at.segment % SEGMENT_COLOURS.len()];
-        s.line(p - n * half, p + n * half, colour, 0.2, "");
-        if labelled {
-            station_labels.push((p, n, st.station_m));
+    /// Grid, every metre; every fifth line darker; axes through the origin.
+    fn grid(&mut self) {
+        let pick = self.picker();
+        let (plan, to, s) = self.tools();
+        let map = &plan.map;
+        let [gx0, gy0, gx1, gy1] = map.grid_m;
+        let (ix0, ix1, iy0, iy1) = (gx0 as i64, gx1 as i64, gy0 as i64, gy1 as i64);
+        for x in ix0..=ix1 {
+            let (a, b) = (to(DVec2::new(x as f64, gy0)), to(DVec2::new(x as f64, gy1)));
+            let (c, wd) = if x % 5 == 0 {
+                ("#b0b0b0", 0.15)
+            } else {
+                ("#dcdcdc", 0.08)
+            };
+            s.line(a, b, c, wd, "");
+        }
+        for y in iy0..=iy1 {
+            let (a, b) = (to(DVec2::new(gx0, y as f64)), to(DVec2::new(gx1, y as f64)));
+            let (c, wd) = if y % 5 == 0 {
+                ("#b0b0b0", 0.15)
+            } else {
+                ("#dcdcdc", 0.08)
+            };
+            s.line(a, b, c, wd, "");
+        }
+        let step = label_step_m(map.mm_per_m, 8.0);
+        let bottom = to(DVec2::new(gx0, gy0)).y;
+        let left = to(DVec2::new(gx0, gy0)).x;
+        let mut x = (gx0 / step).ceil() * step;
+        while x <= gx1 + 1e-9 {
+            let p = to(DVec2::new(x, gy0));
+            s.line(p, p + DVec2::new(0.0, 1.2), "#000000", 0.15, "");
+            s.put(
+                p + DVec2::new(0.0, 4.0),
+                2.4,
+                Anchor::Middle,
+                &num(x, 0),
+                "",
+            );
+            x += step;
+        }
+        let mut y = (gy0 / step).ceil() * step;
+        while y <= gy1 + 1e-9 {
+            let p = to(DVec2::new(gx0, y));
+            s.line(p, p - DVec2::new(1.2, 0.0), "#000000", 0.15, "");
+            s.put(p + DVec2::new(-1.8, 0.85), 2.4, Anchor::End, &num(y, 0), "");
+            y += step;
+        }
+        let grid_right = to(DVec2::new(gx1, gy0)).x;
+        s.put(
+            DVec2::new(grid_right, bottom + 7.5),
+            2.6,
+            Anchor::End,
+            pick("x (m) →", "x（米）→"),
+            "",
+        );
+        s.put(
+            DVec2::new(left - 1.5, to(DVec2::new(gx0, gy1)).y - 2.8),
+            2.6,
+            Anchor::End,
+            pick("y (m) ↑", "y（米）↑"),
+            "",
+        );
+        s.rect(
+            to(DVec2::new(gx0, gy1)),
+            to(DVec2::new(gx1, gy0)),
+            "none",
+            "#606060",
+            0.2,
+            "",
+        );
+        if gx0 <= 0.0 && 0.0 <= gx1 && gy0 <= 0.0 && 0.0 <= gy1 {
+            let o = to(DVec2::ZERO);
+            s.arrow(
+                to(DVec2::new(gx0, 0.0)),
+                to(DVec2::new(gx1, 0.0)),
+                "#404040",
+                0.25,
+                2.5,
+            );
+            s.arrow(
+                to(DVec2::new(0.0, gy0)),
+                to(DVec2::new(0.0, gy1)),
+                "#404040",
+                0.25,
+                2.5,
+            );
+            s.put(
+                to(DVec2::new(gx1, 0.0)) + DVec2::new(-1.0, -1.6),
+                3.0,
+                Anchor::End,
+                "x",
+                "font-style=\"italic\"",
+            );
+            s.put(
+                to(DVec2::new(0.0, gy1)) + DVec2::new(1.6, 3.0),
+                3.0,
+                Anchor::Start,
+                "y",
+                "font-style=\"italic\"",
+            );
+            s.put(o + DVec2::new(-1.0, 3.2), 2.6, Anchor::End, "O", "");
         }
     }
 
-    // The dragon at the start: every bench to scale, or, where that would be a hairline,
-    // the chain of its handles at a visible width; the head in red, and the way it goes.
-    let d = &plan.dragon;
-    let drawn = dragon_drawing(plan);
-    s.out.push_str("<g clip-path=\"url(#drawing)\">\n");
-    match drawn {
-        DragonDrawing::ToScale => {
-            for bench in (0..d.benches()).rev() {
-                let outline = plan.start.outline(d, bench);
-                let corners: Vec<DVec2> = outline.corners().iter().map(|&c| to(c)).collect();
-                if bench == 0 {
-                    s.polygon(&corners, "#e02020", "#7a0000", 0.12);
-                } else {
-                    s.polygon(&corners, "#f2d9a0", "#8a6a2a", 0.08);
+    /// The footprint the plan counts, and the plaza with the clearance.
+    fn footprint(&mut self) {
+        let (plan, to, s) = self.tools();
+        let f = plan.footprint;
+        let c = plan.cleared();
+        s.rect(
+            to(DVec2::new(c.min_x_m, c.max_y_m)),
+            to(DVec2::new(c.max_x_m, c.min_y_m)),
+            "none",
+            "#c0392b",
+            0.35,
+            r#"stroke-dasharray="3 1.5""#,
+        );
+        s.rect(
+            to(DVec2::new(f.min_x_m, f.max_y_m)),
+            to(DVec2::new(f.max_x_m, f.min_y_m)),
+            "#f39c12",
+            "#e67e22",
+            0.25,
+            r#"fill-opacity="0.06" stroke-dasharray="1.5 1""#,
+        );
+    }
+
+    /// The run-up the dragon lines up on and the run-out it walks off on, clipped to the
+    /// drawing: neither is staked nor counted.
+    fn leads(&mut self) {
+        let plan = self.plan;
+        let leads: Vec<_> = [plan.lead_in_m, plan.lead_out_m]
+            .into_iter()
+            .filter(|(la, lb)| lb > la)
+            .map(|(la, lb)| self.sample(la, lb))
+            .collect();
+        let s = &mut self.pen;
+        s.out.push_str("<g clip-path=\"url(#drawing)\">\n");
+        for lines in &leads {
+            s.polyline(lines, LEAD_COLOUR, 0.3, r#"stroke-dasharray="1 0.8""#);
+        }
+        s.out.push_str("</g>\n");
+    }
+
+    /// The route, each segment in its colour.
+    fn route(&mut self) {
+        let route = &self.plan.route;
+        for k in 0..route.segments().len() {
+            let colour = SEGMENT_COLOURS[k % SEGMENT_COLOURS.len()];
+            let points = self.sample(route.segment_start_m(k), route.segment_end_m(k));
+            self.pen.polyline(&points, colour, 0.45, "");
+        }
+    }
+
+    /// Station ticks; their labels come last, where they fit ([`Self::labels`]).
+    fn station_ticks(&mut self) -> Vec<StationLabel> {
+        let (plan, to, s) = self.tools();
+        let map = &plan.map;
+        let every = plan.options.label_every;
+        let mut station_labels = Vec::new();
+        let stations = plan.stakes.iter().filter(|s| s.kind == StakeKind::Station);
+        for (index, st) in stations.enumerate() {
+            let labelled = index.is_multiple_of(every);
+            let p = to(st.position_m);
+            let h = st.heading_deg.to_radians();
+            let n = map.dir(DVec2::new(-h.sin(), h.cos()));
+            let half = if labelled { 1.3 } else { 0.7 };
+            let colour = SEGMENT_COLOURS[st.at.segment % SEGMENT_COLOURS.len()];
+            s.line(p - n * half, p + n * half, colour, 0.2, "");
+            if labelled {
+                station_labels.push((p, n, st.station_m));
+            }
+        }
+        station_labels
+    }
+
+    /// The dragon at the start: every bench to scale, or, where that would be a hairline,
+    /// the chain of its handles at a visible width; the head in red, and the way it goes.
+    fn dragon(&mut self) -> HeadArrow {
+        let drawn = self.drawn;
+        let (plan, to, s) = self.tools();
+        let map = &plan.map;
+        let d = &plan.dragon;
+        s.out.push_str("<g clip-path=\"url(#drawing)\">\n");
+        match drawn {
+            DragonDrawing::ToScale => {
+                for bench in (0..d.benches()).rev() {
+                    let outline = plan.start.outline(d, bench);
+                    let corners: Vec<DVec2> = outline.corners().iter().map(|&c| to(c)).collect();
+                    if bench == 0 {
+                        s.polygon(&corners, "#e02020", "#7a0000", 0.12);
+                    } else {
+                        s.polygon(&corners, "#f2d9a0", "#8a6a2a", 0.08);
+                    }
+                }
+            }
+            DragonDrawing::Widened { width_mm, .. } => {
+                let handles: Vec<DVec2> = plan
+                    .start
+                    .handles()
+                    .iter()
+                    .map(|h| to(h.position))
+                    .collect();
+                let round = r#"stroke-linecap="round""#;
+                s.polyline(&handles[1..], "#b08a3a", width_mm, round);
+                s.polyline(&handles[..2], "#e02020", width_mm, round);
+            }
+        }
+        s.out.push_str("</g>\n");
+        let head = &plan.start.handles()[0];
+        let a = to(head.position);
+        let dir = map.dir(head.tangent);
+        let len = (3.0 * map.mm_per_m).max(8.0);
+        s.arrow(a, a + dir * len, "#e02020", 0.45, 2.4);
+        HeadArrow {
+            tip: a + dir * len,
+            dir,
+        }
+    }
+
+    /// Where the dragon touches itself or its chain cannot follow: the stakes ringed, and
+    /// their labels (sheet mm) for [`Self::labels`].
+    fn hazards(&mut self) -> Vec<(DVec2, String)> {
+        let pick = self.picker();
+        let (plan, to, s) = self.tools();
+        let ring_at = |station_m: f64| -> DVec2 {
+            let near = plan.stakes.iter().min_by(|a, b| {
+                (a.station_m - station_m)
+                    .abs()
+                    .total_cmp(&(b.station_m - station_m).abs())
+            });
+            near.map_or(DVec2::ZERO, |st| to(st.position_m))
+        };
+        let mut hazard_labels = Vec::new();
+        for (k, m) in plan.contacts.iter().enumerate() {
+            let (pa, pb) = (ring_at(m.stations_m.0), ring_at(m.stations_m.1));
+            s.line(pa, pb, WARNING_COLOUR, 0.3, r#"stroke-dasharray="0.8 0.5""#);
+            for p in [pa, pb] {
+                s.ring(p, 1.8, WARNING_COLOUR, 0.45);
+            }
+            hazard_labels.push((pa, format!("X{}", k + 1)));
+            hazard_labels.push((pb, format!("X{}", k + 1)));
+        }
+        for m in &plan.jumps {
+            let p = ring_at(m.station_m);
+            s.ring(p, 1.8, WARNING_COLOUR, 0.45);
+            s.ring(p, 2.6, WARNING_COLOUR, 0.3);
+            hazard_labels.push((p, pick("jump", "跳跃").to_string()));
+        }
+        hazard_labels
+    }
+
+    /// Centres (one marker per distinct centre) and joins (ground m, and their numbers), on
+    /// top.
+    fn centres_and_joins(&mut self) -> (Vec<Centre>, Vec<(DVec2, usize)>) {
+        let (plan, to, s) = self.tools();
+        let route = &plan.route;
+        let mut centres: Vec<Centre> = Vec::new();
+        for (k, seg) in route.segments().iter().enumerate() {
+            if let Some(c) = seg.centre() {
+                match centres.iter_mut().find(|(p, _)| p.distance(c) < 1e-9) {
+                    Some((_, ks)) => ks.push(k + 1),
+                    None => centres.push((c, vec![k + 1])),
                 }
             }
         }
-        DragonDrawing::Widened { width_mm, .. } => {
-            let handles: Vec<DVec2> = plan
-                .start
-                .handles()
-                .iter()
-                .map(|h| to(h.position))
-                .collect();
-            let round = r#"stroke-linecap="round""#;
-            s.polyline(&handles[1..], "#b08a3a", width_mm, round);
-            s.polyline(&handles[..2], "#e02020", width_mm, round);
+        for (c, _) in &centres {
+            let p = to(*c);
+            s.line(
+                p - DVec2::new(2.0, 0.0),
+                p + DVec2::new(2.0, 0.0),
+                "#000000",
+                0.12,
+                "",
+            );
+            s.line(
+                p - DVec2::new(0.0, 2.0),
+                p + DVec2::new(0.0, 2.0),
+                "#000000",
+                0.12,
+                "",
+            );
+            s.disc(p, MARKER_RADIUS_MM, CENTRE_COLOUR);
         }
-    }
-    s.out.push_str("</g>\n");
-    let head = &plan.start.handles()[0];
-    let a = to(head.position);
-    let dir = map.dir(head.tangent);
-    let len = (3.0 * map.mm_per_m).max(8.0);
-    s.arrow(a, a + dir * len, "#e02020", 0.45, 2.4);
-
-    // Where the dragon touches itself or its chain cannot follow: the stakes ringed.
-    let ring_at = |station_m: f64| -> DVec2 {
-        let near = plan.stakes.iter().min_by(|a, b| {
-            (a.station_m - station_m)
-                .abs()
-                .total_cmp(&(b.station_m - station_m).abs())
-        });
-        near.map_or(DVec2::ZERO, |st| to(st.position_m))
-    };
-    let mut hazard_labels = Vec::new();
-    for (k, m) in plan.contacts.iter().enumerate() {
-        let (pa, pb) = (ring_at(m.stations_m.0), ring_at(m.stations_m.1));
-        s.line(pa, pb, WARNING_COLOUR, 0.3, r#"stroke-dasharray="0.8 0.5""#);
-        for p in [pa, pb] {
-            s.ring(p, 1.8, WARNING_COLOUR, 0.45);
-        }
-        hazard_labels.push((pa, format!("X{}", k + 1)));
-        hazard_labels.push((pb, format!("X{}", k + 1)));
-    }
-    for m in &plan.jumps {
-        let p = ring_at(m.station_m);
-        s.ring(p, 1.8, WARNING_COLOUR, 0.45);
-        s.ring(p, 2.6, WARNING_COLOUR, 0.3);
-        hazard_labels.push((p, pick("jump", "跳跃").to_string()));
-    }
-
-    // Centres (one marker per distinct centre) and joins, on top.
-    let mut centres: Vec<(DVec2, Vec<usize>)> = Vec::new();
-    for (k, seg) in route.segments().iter().enumerate() {
-        if let Some(c) = seg.centre() {
-            match centres.iter_mut().find(|(p, _)| p.distance(c) < 1e-9) {
-                Some((_, ks)) => ks.push(k + 1),
-                None => centres.push((c, vec![k + 1])),
-            }
-        }
-    }
-    for (c, _) in &centres {
-        let p = to(*c);
-        s.line(
-            p - DVec2::new(2.0, 0.0),
-            p + DVec2::new(2.0, 0.0),
-            "#000000",
-            0.12,
-            "",
-        );
-        s.line(
-            p - DVec2::new(0.0, 2.0),
-            p + DVec2::new(0.0, 2.0),
-            "#000000",
-            0.12,
-            "",
-        );
-        s.disc(p, MARKER_RADIUS_MM, CENTRE_COLOUR);
-    }
-    let joins: Vec<(DVec2, usize)> = plan
-        .stakes
-        .iter()
-        .filter_map(|st| match st.kind {
-            StakeKind::Join(j) => Some((st.position_m, j)),
-            StakeKind::Station => None,
-        })
-        .collect();
-    for &(p, _) in &joins {
-        s.disc(to(p), MARKER_RADIUS_MM, JOIN_COLOUR);
-    }
-
-    // Labels, most important first, each where it fits.
-    for &(p, j) in &joins {
-        let text = format!("J{j} ({}, {})", num(p.x, 3), num(p.y, 3));
-        s.place(
-            &drawing,
-            &around(to(p), 1.6, 2.1),
-            2.1,
-            &text,
-            r##"fill="#900090""##,
-        );
-    }
-    for (i, (c, _)) in centres.iter().enumerate() {
-        s.place(
-            &drawing,
-            &around(to(*c), 1.4, 2.3),
-            2.3,
-            &format!("C{}", i + 1),
-            r##"fill="#005a90" font-weight="bold""##,
-        );
-    }
-    for (p, text) in &hazard_labels {
-        s.place(
-            &drawing,
-            &around(*p, 2.2, 2.6),
-            2.6,
-            text,
-            &format!(r#"fill="{WARNING_COLOUR}" font-weight="bold""#),
-        );
-    }
-    let tip = a + dir * len;
-    let mut head_spots = vec![(tip + dir.perp() * -3.0, Anchor::Middle)];
-    head_spots.extend(around(tip, 2.0, 2.4));
-    s.place(
-        &drawing,
-        &head_spots,
-        2.4,
-        pick("head, direction of travel", "龙头，前进方向"),
-        r##"fill="#e02020""##,
-    );
-    let (fw, fh) = f.size_m();
-    let (cw, ch) = c.size_m();
-    let corner = |x: f64, y: f64| to(DVec2::new(x, y));
-    let spots = [
-        (
-            corner(c.min_x_m, c.max_y_m) + DVec2::new(1.5, 3.5),
-            Anchor::Start,
-        ),
-        (
-            corner(c.max_x_m, c.max_y_m) + DVec2::new(-1.5, 3.5),
-            Anchor::End,
-        ),
-        (
-            corner(c.min_x_m, c.min_y_m) + DVec2::new(1.5, -1.5),
-            Anchor::Start,
-        ),
-        (
-            corner(c.max_x_m, c.min_y_m) + DVec2::new(-1.5, -1.5),
-            Anchor::End,
-        ),
-        (
-            corner(c.min_x_m, c.max_y_m) + DVec2::new(0.0, -1.2),
-            Anchor::Start,
-        ),
-    ];
-    let long = match lang {
-        Lang::Zh => format!(
-            "路线占地 {} × {} 米；含 {} 米余量 {} × {} 米",
-            num(fw, 2),
-            num(fh, 2),
-            num(plan.options.clearance_m, 2),
-            num(cw, 2),
-            num(ch, 2)
-        ),
-        Lang::En => format!(
-            "footprint on the route {} m × {} m; with {} m clearance {} m × {} m",
-            num(fw, 2),
-            num(fh, 2),
-            num(plan.options.clearance_m, 2),
-            num(cw, 2),
-            num(ch, 2)
-        ),
-    };
-    let short = match lang {
-        Lang::Zh => format!("占地 {} × {} 米", num(fw, 2), num(fh, 2)),
-        Lang::En => format!("footprint {} m × {} m", num(fw, 2), num(fh, 2)),
-    };
-    let footprint_colour = r##"fill="#c0392b""##;
-    if !s.place(&drawing, &spots, 2.6, &long, footprint_colour) {
-        s.place(&drawing, &spots, 2.2, &short, footprint_colour);
-    }
-    let decimals = if plan.options.station_m.fract() == 0.0 {
-        0
-    } else {
-        1
-    };
-    for (p, n, station_m) in station_labels {
-        let text = num(station_m, decimals);
-        let spots: Vec<(DVec2, Anchor)> = [2.6, -2.6, 3.8, -3.8]
+        let joins: Vec<(DVec2, usize)> = plan
+            .stakes
             .iter()
-            .map(|&k| (p + n * k + DVec2::new(0.0, 0.7), Anchor::Middle))
+            .filter_map(|st| match st.kind {
+                StakeKind::Join(j) => Some((st.position_m, j)),
+                StakeKind::Station => None,
+            })
             .collect();
-        s.place(&drawing, &spots, 1.9, &text, "");
+        for &(p, _) in &joins {
+            s.disc(to(p), MARKER_RADIUS_MM, JOIN_COLOUR);
+        }
+        (centres, joins)
     }
 
-    panel(&mut s, plan, lang, &centres, &regions, drawn);
-    s.out.push_str("</svg>\n");
-    s.out
+    /// Labels, most important first, each where it fits.
+    fn labels(
+        &mut self,
+        joins: &[(DVec2, usize)],
+        centres: &[Centre],
+        hazard_labels: &[(DVec2, String)],
+        head: HeadArrow,
+        station_labels: Vec<StationLabel>,
+    ) {
+        let (lang, pick) = (self.lang, self.picker());
+        let drawing = self.regions.drawing;
+        let (plan, to, s) = self.tools();
+        let (f, c) = (plan.footprint, plan.cleared());
+        for &(p, j) in joins {
+            let text = format!("J{j} ({}, {})", num(p.x, 3), num(p.y, 3));
+            s.place(
+                &drawing,
+                &around(to(p), 1.6, 2.1),
+                2.1,
+                &text,
+                r##"fill="#900090""##,
+            );
+        }
+        for (i, (c, _)) in centres.iter().enumerate() {
+            s.place(
+                &drawing,
+                &around(to(*c), 1.4, 2.3),
+                2.3,
+                &format!("C{}", i + 1),
+                r##"fill="#005a90" font-weight="bold""##,
+            );
+        }
+        for (p, text) in hazard_labels {
+            s.place(
+                &drawing,
+                &around(*p, 2.2, 2.6),
+                2.6,
+                text,
+                &format!(r#"fill="{WARNING_COLOUR}" font-weight="bold""#),
+            );
+        }
+        let (tip, dir) = (head.tip, head.dir);
+        let mut head_spots = vec![(tip + dir.perp() * -3.0, Anchor::Middle)];
+        head_spots.extend(around(tip, 2.0, 2.4));
+        s.place(
+            &drawing,
+            &head_spots,
+            2.4,
+            pick("head, direction of travel", "龙头，前进方向"),
+            r##"fill="#e02020""##,
+        );
+        let (fw, fh) = f.size_m();
+        let (cw, ch) = c.size_m();
+        let corner = |x: f64, y: f64| to(DVec2::new(x, y));
+        let spots = [
+            (
+                corner(c.min_x_m, c.max_y_m) + DVec2::new(1.5, 3.5),
+                Anchor::Start,
+            ),
+            (
+                corner(c.max_x_m, c.max_y_m) + DVec2::new(-1.5, 3.5),
+                Anchor::End,
+            ),
+            (
+                corner(c.min_x_m, c.min_y_m) + DVec2::new(1.5, -1.5),
+                Anchor::Start,
+            ),
+            (
+                corner(c.max_x_m, c.min_y_m) + DVec2::new(-1.5, -1.5),
+                Anchor::End,
+            ),
+            (
+                corner(c.min_x_m, c.max_y_m) + DVec2::new(0.0, -1.2),
+                Anchor::Start,
+            ),
+        ];
+        let long = match lang {
+            Lang::Zh => format!(
+                "路线占地 {} × {} 米；含 {} 米余量 {} × {} 米",
+                num(fw, 2),
+                num(fh, 2),
+                num(plan.options.clearance_m, 2),
+                num(cw, 2),
+                num(ch, 2)
+            ),
+            Lang::En => format!(
+                "footprint on the route {} m × {} m; with {} m clearance {} m × {} m",
+                num(fw, 2),
+                num(fh, 2),
+                num(plan.options.clearance_m, 2),
+                num(cw, 2),
+                num(ch, 2)
+            ),
+        };
+        let short = match lang {
+            Lang::Zh => format!("占地 {} × {} 米", num(fw, 2), num(fh, 2)),
+            Lang::En => format!("footprint {} m × {} m", num(fw, 2), num(fh, 2)),
+        };
+        let footprint_colour = r##"fill="#c0392b""##;
+        if !s.place(&drawing, &spots, 2.6, &long, footprint_colour) {
+            s.place(&drawing, &spots, 2.2, &short, footprint_colour);
+        }
+        let decimals = if plan.options.station_m.fract() == 0.0 {
+            0
+        } else {
+            1
+        };
+        for (p, n, station_m) in station_labels {
+            let text = num(station_m, decimals);
+            let spots: Vec<(DVec2, Anchor)> = [2.6, -2.6, 3.8, -3.8]
+                .iter()
+                .map(|&k| (p + n * k + DVec2::new(0.0, 0.7), Anchor::Middle))
+                .collect();
+            s.place(&drawing, &spots, 1.9, &text, "");
+        }
+    }
+
+    /// The panel's left and right edges and its foot, in sheet mm.
+    fn panel_edges(&self) -> (f64, f64, f64) {
+        let panel = self.regions.panel;
+        (panel.lo.x, panel.hi.x, panel.hi.y - 1.0)
+    }
+
+    /// The title block at the panel's top: the route's name, the dragon, the speed and the
+    /// scale; where the next part starts.
+    fn title_block(&mut self) -> f64 {
+        let (x0, right, _) = self.panel_edges();
+        let mut y = MARGIN_MM + 4.0;
+        let row = PANEL_ROW_MM;
+        let plan = self.plan;
+        let d = &plan.dragon;
+        let map = &plan.map;
+        let (lang, pick) = (self.lang, self.picker());
+        let s = &mut self.pen;
+        s.fit(
+            DVec2::new(x0, y),
+            4.2,
+            right,
+            &format!(
+                "{}{}",
+                pick("Floor plan: ", "场地图："),
+                plan.options.route_name
+            ),
+            r#"font-weight="bold""#,
+        );
+        y += 6.5;
+        let benches = d.benches();
+        let (head, body, width) = (
+            num(d.head_length_m(), 2),
+            num(d.body_length_m(), 2),
+            num(d.width_m(), 2),
+        );
+        let (speed, length, duration) = (
+            num(plan.head_speed_m_s, 3),
+            num(plan.route.length_m(), 3),
+            num(plan.duration_s(), 1),
+        );
+        let (scale, paper, mm) = (
+            plan.scale_text(),
+            plan.options.paper.name(),
+            num(map.mm_per_m, 2),
+        );
+        let (station, every, date) = (
+            num(plan.options.station_m, 2),
+            plan.options.label_every,
+            &plan.options.generated,
+        );
+        let lines = match lang {
+            Lang::Zh => [
+                format!(
+                    "板凳龙：{benches} 节（龙头 {head} 米，龙身与龙尾 {body} 米，宽 {width} 米）"
+                ),
+                format!("龙头速度 {speed} 米/秒；路线全长 {length} 米；历时 {duration} 秒"),
+                format!("比例 {scale}（{paper} 纸横向，1 米 = {mm} 毫米）；网格 1 米"),
+                format!("桩点每 {station} 米，每 {every} 个标注；生成于 {date}"),
+            ],
+            Lang::En => [
+                format!(
+                    "Dragon: {benches} benches (head {head} m, body and tail {body} m, width {width} m)"
+                ),
+                format!("Head speed {speed} m/s; route length {length} m; duration {duration} s"),
+                format!("Scale {scale} on {paper} landscape (1 m = {mm} mm); grid 1 m"),
+                format!("Stakes every {station} m, labelled every {every}; generated {date}"),
+            ],
+        };
+        for l in &lines {
+            s.fit(DVec2::new(x0, y), 2.6, right, l, "");
+            y += row;
+        }
+        y
+    }
+
+    /// The banner: a contact or a chain jump is never left out of the sheet.
+    fn banner(&mut self, mut y: f64) -> f64 {
+        let (x0, right, _) = self.panel_edges();
+        let plan = self.plan;
+        let s = &mut self.pen;
+        if plan.has_hazards() {
+            let lines = banner_lines(plan, self.lang);
+            let (size, step) = (2.4, 3.3);
+            let top = y - 1.0;
+            let height = 1.4 + step * lines.len() as f64;
+            s.rect(
+                DVec2::new(x0 - 1.0, top),
+                DVec2::new(right, top + height),
+                WARNING_COLOUR,
+                "none",
+                0.0,
+                "",
+            );
+            y = top + 1.0 + 0.8 * size;
+            for (i, l) in lines.iter().enumerate() {
+                let weight = if i == 0 { r#" font-weight="bold""# } else { "" };
+                s.fit(
+                    DVec2::new(x0, y),
+                    size,
+                    right - 1.0,
+                    l,
+                    &format!(r##"fill="#ffffff"{weight}"##),
+                );
+                y += step;
+            }
+            y = top + height + 4.0;
+        }
+        y
+    }
+
+    /// Scale bar: whole metres, alternately filled, as long as fits in 70 mm.
+    fn scale_bar(&mut self, mut y: f64) -> f64 {
+        let (x0, _, _) = self.panel_edges();
+        let plan = self.plan;
+        let map = &plan.map;
+        let s = &mut self.pen;
+        // Scale bar: whole metres, alternately filled, as long as fits in 70 mm.
+        y += 2.0;
+        let unit = label_step_m(map.mm_per_m, 4.0);
+        let count = ((70.0 / (unit * map.mm_per_m)).floor() as usize).clamp(1, 10);
+        for i in 0..count {
+            let a = DVec2::new(x0 + i as f64 * unit * map.mm_per_m, y);
+            let b = a + DVec2::new(unit * map.mm_per_m, 2.0);
+            let fill = if i % 2 == 0 { "#000000" } else { "#ffffff" };
+            s.rect(a, b, fill, "#000000", 0.15, "");
+        }
+        for i in [0, count] {
+            s.put(
+                DVec2::new(x0 + i as f64 * unit * map.mm_per_m, y + 5.5),
+                2.4,
+                if i == 0 {
+                    Anchor::Start
+                } else {
+                    Anchor::Middle
+                },
+                &format!("{} m", num(i as f64 * unit, 0)),
+                "",
+            );
+        }
+        s.put(
+            DVec2::new(x0 + count as f64 * unit * map.mm_per_m + 6.0, y + 2.0),
+            3.4,
+            Anchor::Start,
+            &plan.scale_text(),
+            r#"font-weight="bold""#,
+        );
+        y += 10.0;
+        y
+    }
+
+    /// Legend: segments, markers, the dragon at its start, and the notes on the run-up, the
+    /// run-out and the footprint.
+    fn legend(&mut self, mut y: f64, centres: &[Centre]) -> f64 {
+        let (x0, right, bottom) = self.panel_edges();
+        let plan = self.plan;
+        let drawn = self.drawn;
+        let row = PANEL_ROW_MM;
+        let (lang, pick) = (self.lang, self.picker());
+        let s = &mut self.pen;
+        // Legend: segments.
+        let legend_row = row * 0.85;
+        s.fit(
+            DVec2::new(x0, y),
+            2.8,
+            right,
+            pick("Route segments", "路线分段"),
+            r#"font-weight="bold""#,
+        );
+        y += row;
+        let segments = plan.route.segments();
+        for (k, seg) in segments.iter().enumerate() {
+            if y > bottom {
+                break;
+            }
+            let colour = SEGMENT_COLOURS[k % SEGMENT_COLOURS.len()];
+            s.line(
+                DVec2::new(x0, y - 0.8),
+                DVec2::new(x0 + 6.0, y - 0.8),
+                colour,
+                0.8,
+                "",
+            );
+            let a = seg.point(seg.start_param());
+            s.fit(
+                DVec2::new(x0 + 8.0, y),
+                2.4,
+                right,
+                &format!(
+                    "{} {}: {} m, J{} ({}, {}) → J{}",
+                    k + 1,
+                    seg.kind_name(),
+                    num(seg.length_m(), 3),
+                    k + 1,
+                    num(a.x, 2),
+                    num(a.y, 2),
+                    k + 2
+                ),
+                "",
+            );
+            y += legend_row;
+        }
+        let legend = [
+            (JOIN_COLOUR, pick("J: join (stake)", "J：分段点（立桩）")),
+            (
+                CENTRE_COLOUR,
+                pick("centre of an arc or spiral", "圆弧或螺线的圆心"),
+            ),
+        ];
+        for (colour, what) in legend {
+            s.disc(DVec2::new(x0 + 3.0, y - 0.8), MARKER_RADIUS_MM, colour);
+            s.fit(DVec2::new(x0 + 8.0, y), 2.4, right, what, "");
+            y += legend_row;
+        }
+        for (i, (c, ks)) in centres.iter().enumerate() {
+            if y > bottom {
+                break;
+            }
+            let which: Vec<String> = ks.iter().map(|k| k.to_string()).collect();
+            let kinds: Vec<&str> = ks.iter().map(|&k| segments[k - 1].kind_name()).collect();
+            s.fit(
+                DVec2::new(x0 + 8.0, y),
+                2.4,
+                right,
+                &format!(
+                    "C{}: {} {} ({}) at ({}, {})",
+                    i + 1,
+                    pick("centre of segment", "圆心，段"),
+                    which.join(", "),
+                    kinds.join(", "),
+                    num(c.x, 3),
+                    num(c.y, 3)
+                ),
+                "",
+            );
+            y += legend_row;
+        }
+        s.polygon(
+            &[
+                DVec2::new(x0 + 1.0, y - 1.6),
+                DVec2::new(x0 + 5.0, y - 1.6),
+                DVec2::new(x0 + 5.0, y),
+                DVec2::new(x0 + 1.0, y),
+            ],
+            "#e02020",
+            "#7a0000",
+            0.12,
+        );
+        let dragon_note = match (drawn, lang) {
+            (DragonDrawing::ToScale, Lang::En) => {
+                "the dragon at the start, to scale (head red)".to_string()
+            }
+            (DragonDrawing::ToScale, Lang::Zh) => {
+                "起始位置的整条龙，按比例（龙头红色）".to_string()
+            }
+            (
+                DragonDrawing::Widened {
+                    width_mm,
+                    to_scale_mm,
+                },
+                Lang::En,
+            ) => format!(
+                "the dragon at the start, its handles joined, drawn {} mm wide (to scale {} mm)",
+                num(width_mm, 1),
+                num(to_scale_mm, 2)
+            ),
+            (
+                DragonDrawing::Widened {
+                    width_mm,
+                    to_scale_mm,
+                },
+                Lang::Zh,
+            ) => format!(
+                "起始位置的整条龙，把手连线，画宽 {} 毫米（按比例应为 {} 毫米）",
+                num(width_mm, 1),
+                num(to_scale_mm, 2)
+            ),
+        };
+        s.fit(DVec2::new(x0 + 8.0, y), 2.4, right, &dragon_note, "");
+        y += legend_row;
+        s.line(
+            DVec2::new(x0, y - 0.8),
+            DVec2::new(x0 + 6.0, y - 0.8),
+            LEAD_COLOUR,
+            0.3,
+            r#"stroke-dasharray="1 0.8""#,
+        );
+        let (run_up, run_out) = plan.lead_lengths_m();
+        let (run_up, run_out) = (num(run_up, 1), num(run_out, 1));
+        let last = segments.len() + 1;
+        let notes = match lang {
+            Lang::En => [
+                format!("run-up: the dragon lines up {run_up} m behind J1;"),
+                format!("run-out: the head walks {run_out} m past J{last}; neither is staked"),
+                "The footprint counts each bench while it is on the marked route".to_string(),
+            ],
+            Lang::Zh => [
+                format!("起步段：龙在 J1 之后排开 {run_up} 米；"),
+                format!("收尾段：龙头走过 J{last} 之后 {run_out} 米；两段均不立桩"),
+                "占地只计算每节板凳位于所标路线上的时刻".to_string(),
+            ],
+        };
+        for (i, note) in notes.iter().enumerate() {
+            let at = if i == 2 { x0 } else { x0 + 8.0 };
+            s.fit(DVec2::new(at, y), 2.4, right, note, "");
+            y += legend_row;
+        }
+        y += row - legend_row;
+        y
+    }
+
+    /// Cue sheet: the joins' cues, the fastest handles and the contacts, in time order, down
+    /// to the panel's foot.
+    fn cue_sheet(&mut self, mut y: f64) {
+        let (x0, right, bottom) = self.panel_edges();
+        let plan = self.plan;
+        let d = &plan.dragon;
+        let row = PANEL_ROW_MM;
+        let (lang, pick) = (self.lang, self.picker());
+        let s = &mut self.pen;
+        // Cue sheet.
+        y += 2.0;
+        s.fit(
+            DVec2::new(x0, y),
+            2.8,
+            right,
+            pick(
+                "Cue sheet (t = 0: clock segment starts)",
+                "口令表（t = 0：计时段开始）",
+            ),
+            r#"font-weight="bold""#,
+        );
+        y += row;
+        let mut rows: Vec<(f64, String)> = Vec::new();
+        for c in &plan.cues {
+            let what = match (c.event, lang) {
+                (CueEvent::HeadReachesJoin(j), Lang::En) => format!("head reaches J{j}"),
+                (CueEvent::TailReachesJoin(j), Lang::En) => format!("tail reaches J{j}"),
+                (CueEvent::TailLeavesJoin(j), Lang::En) => format!("tail leaves J{j}"),
+                (CueEvent::HeadReachesJoin(j), Lang::Zh) => format!("龙头到达 J{j}"),
+                (CueEvent::TailReachesJoin(j), Lang::Zh) => format!("龙尾到达 J{j}"),
+                (CueEvent::TailLeavesJoin(j), Lang::Zh) => format!("龙尾离开 J{j}"),
+                (CueEvent::HeadReachesStation, _) => continue,
+            };
+            rows.push((c.time_s, what));
+        }
+        for (i, p) in plan.fastest.iter().enumerate() {
+            let (rank, h) = (i + 1, p.handle);
+            let (speed, x, y) = (
+                num(p.speed_m_s, 3),
+                num(p.position_m.x, 2),
+                num(p.position_m.y, 2),
+            );
+            let what = match lang {
+                Lang::En => {
+                    let name = d.handle_name_en(h);
+                    format!("fastest {rank}: handle {h} ({name}) {speed} m/s at ({x}, {y})")
+                }
+                Lang::Zh => {
+                    let name = d.handle_name(h);
+                    format!("最快 {rank}：把手 {h}（{name}）{speed} 米/秒，位于 ({x}, {y})")
+                }
+            };
+            rows.push((p.time_s, what));
+        }
+        for (k, m) in plan.contacts.iter().enumerate() {
+            let (a, b) = (m.benches.0 + 1, m.benches.1 + 1);
+            rows.push((
+                m.from_s,
+                match lang {
+                    Lang::En => format!("X{}: bench {a} touches bench {b}", k + 1),
+                    Lang::Zh => format!("X{}：第 {a} 节碰到第 {b} 节", k + 1),
+                },
+            ));
+        }
+        rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+        rows.push((
+            plan.span_s.1,
+            match lang {
+                Lang::En => format!("end; duration {} s", num(plan.duration_s(), 1)),
+                Lang::Zh => format!("结束；历时 {} 秒", num(plan.duration_s(), 1)),
+            },
+        ));
+        let cue_row = row * 0.8;
+        let count = rows.len();
+        for (i, (t, what)) in rows.into_iter().enumerate() {
+            // The last line that fits says where the rest is, unless it is the last row.
+            if y + cue_row > bottom && i + 1 < count {
+                s.fit(
+                    DVec2::new(x0, y),
+                    2.3,
+                    right,
+                    pick("… (all in cues.csv)", "……（全部见 cues.csv）"),
+                    "",
+                );
+                break;
+            }
+            s.put(
+                DVec2::new(x0 + 16.0, y),
+                2.3,
+                Anchor::End,
+                &format!("{} s", num(t, 1)),
+                "",
+            );
+            s.fit(DVec2::new(x0 + 18.0, y), 2.3, right, &what, "");
+            y += cue_row;
+        }
+    }
 }
 
 /// The parts of the sheet labels go in, inside the border.
@@ -761,376 +1286,6 @@ fn banner_lines(plan: &FloorPlan, lang: Lang) -> Vec<String> {
         });
     }
     lines
-}
-
-/// The side panel: title block, the warning banner, scale bar, legend, notes and cue sheet,
-/// each line fitted to the panel's width and none below its foot.
-fn panel(
-    s: &mut Sheet,
-    plan: &FloorPlan,
-    lang: Lang,
-    centres: &[(DVec2, Vec<usize>)],
-    regions: &Regions,
-    drawn: DragonDrawing,
-) {
-    let pick = |en: &'static str, zh: &'static str| lang.pick(en, zh);
-    let x0 = regions.panel.lo.x;
-    let right = regions.panel.hi.x;
-    let bottom = regions.panel.hi.y - 1.0;
-    let mut y = MARGIN_MM + 4.0;
-    let d = &plan.dragon;
-    let map = &plan.map;
-    let row = 4.0;
-
-    s.fit(
-        DVec2::new(x0, y),
-        4.2,
-        right,
-        &format!(
-            "{}{}",
-            pick("Floor plan: ", "场地图："),
-            plan.options.route_name
-        ),
-        r#"font-weight="bold""#,
-    );
-    y += 6.5;
-    let benches = d.benches();
-    let (head, body, width) = (
-        num(d.head_length_m(), 2),
-        num(d.body_length_m(), 2),
-        num(d.width_m(), 2),
-    );
-    let (speed, length, duration) = (
-        num(plan.head_speed_m_s, 3),
-        num(plan.route.length_m(), 3),
-        num(plan.duration_s(), 1),
-    );
-    let (scale, paper, mm) = (
-        plan.scale_text(),
-        plan.options.paper.name(),
-        num(map.mm_per_m, 2),
-    );
-    let (station, every, date) = (
-        num(plan.options.station_m, 2),
-        plan.options.label_every,
-        &plan.options.generated,
-    );
-    let lines = match lang {
-        Lang::Zh => [
-            format!("板凳龙：{benches} 节（龙头 {head} 米，龙身与龙尾 {body} 米，宽 {width} 米）"),
-            format!("龙头速度 {speed} 米/秒；路线全长 {length} 米；历时 {duration} 秒"),
-            format!("比例 {scale}（{paper} 纸横向，1 米 = {mm} 毫米）；网格 1 米"),
-            format!("桩点每 {station} 米，每 {every} 个标注；生成于 {date}"),
-        ],
-        Lang::En => [
-            format!(
-                "Dragon: {benches} benches (head {head} m, body and tail {body} m, width {width} m)"
-            ),
-            format!("Head speed {speed} m/s; route length {length} m; duration {duration} s"),
-            format!("Scale {scale} on {paper} landscape (1 m = {mm} mm); grid 1 m"),
-            format!("Stakes every {station} m, labelled every {every}; generated {date}"),
-        ],
-    };
-    for l in &lines {
-        s.fit(DVec2::new(x0, y), 2.6, right, l, "");
-        y += row;
-    }
-
-    // The banner: a contact or a chain jump is never left out of the sheet.
-    if plan.has_hazards() {
-        let lines = banner_lines(plan, lang);
-        let (size, step) = (2.4, 3.3);
-        let top = y - 1.0;
-        let height = 1.4 + step * lines.len() as f64;
-        s.rect(
-            DVec2::new(x0 - 1.0, top),
-            DVec2::new(right, top + height),
-            WARNING_COLOUR,
-            "none",
-            0.0,
-            "",
-        );
-        y = top + 1.0 + 0.8 * size;
-        for (i, l) in lines.iter().enumerate() {
-            let weight = if i == 0 { r#" font-weight="bold""# } else { "" };
-            s.fit(
-                DVec2::new(x0, y),
-                size,
-                right - 1.0,
-                l,
-                &format!(r##"fill="#ffffff"{weight}"##),
-            );
-            y += step;
-        }
-        y = top + height + 4.0;
-    }
-
-    // Scale bar: whole metres, alternately filled, as long as fits in 70 mm.
-    y += 2.0;
-    let unit = label_step_m(map.mm_per_m, 4.0);
-    let count = ((70.0 / (unit * map.mm_per_m)).floor() as usize).clamp(1, 10);
-    for i in 0..count {
-        let a = DVec2::new(x0 + i as f64 * unit * map.mm_per_m, y);
-        let b = a + DVec2::new(unit * map.mm_per_m, 2.0);
-        let fill = if i % 2 == 0 { "#000000" } else { "#ffffff" };
-        s.rect(a, b, fill, "#000000", 0.15, "");
-    }
-    for i in [0, count] {
-        s.put(
-            DVec2::new(x0 + i as f64 * unit * map.mm_per_m, y + 5.5),
-            2.4,
-            if i == 0 {
-                Anchor::Start
-            } else {
-                Anchor::Middle
-            },
-            &format!("{} m", num(i as f64 * unit, 0)),
-            "",
-        );
-    }
-    s.put(
-        DVec2::new(x0 + count as f64 * unit * map.mm_per_m + 6.0, y + 2.0),
-        3.4,
-        Anchor::Start,
-        &plan.scale_text(),
-        r#"font-weight="bold""#,
-    );
-    y += 10.0;
-
-    // Legend: segments.
-    let legend_row = row * 0.85;
-    s.fit(
-        DVec2::new(x0, y),
-        2.8,
-        right,
-        pick("Route segments", "路线分段"),
-        r#"font-weight="bold""#,
-    );
-    y += row;
-    let segments = plan.route.segments();
-    for (k, seg) in segments.iter().enumerate() {
-        if y > bottom {
-            break;
-        }
-        let colour = SEGMENT_COLOURS[k % SEGMENT_COLOURS.len()];
-        s.line(
-            DVec2::new(x0, y - 0.8),
-            DVec2::new(x0 + 6.0, y - 0.8),
-            colour,
-            0.8,
-            "",
-        );
-        let a = seg.point(seg.start_param());
-        s.fit(
-            DVec2::new(x0 + 8.0, y),
-            2.4,
-            right,
-            &format!(
-                "{} {}: {} m, J{} ({}, {}) → J{}",
-                k + 1,
-                seg.kind_name(),
-                num(seg.length_m(), 3),
-                k + 1,
-                num(a.x, 2),
-                num(a.y, 2),
-                k + 2
-            ),
-            "",
-        );
-        y += legend_row;
-    }
-    let legend = [
-        (JOIN_COLOUR, pick("J: join (stake)", "J：分段点（立桩）")),
-        (
-            CENTRE_COLOUR,
-            pick("centre of an arc or spiral", "圆弧或螺线的圆心"),
-        ),
-    ];
-    for (colour, what) in legend {
-        s.disc(DVec2::new(x0 + 3.0, y - 0.8), MARKER_RADIUS_MM, colour);
-        s.fit(DVec2::new(x0 + 8.0, y), 2.4, right, what, "");
-        y += legend_row;
-    }
-    for (i, (c, ks)) in centres.iter().enumerate() {
-        if y > bottom {
-            break;
-        }
-        let which: Vec<String> = ks.iter().map(|k| k.to_string()).collect();
-        let kinds: Vec<&str> = ks.iter().map(|&k| segments[k - 1].kind_name()).collect();
-        s.fit(
-            DVec2::new(x0 + 8.0, y),
-            2.4,
-            right,
-            &format!(
-                "C{}: {} {} ({}) at ({}, {})",
-                i + 1,
-                pick("centre of segment", "圆心，段"),
-                which.join(", "),
-                kinds.join(", "),
-                num(c.x, 3),
-                num(c.y, 3)
-            ),
-            "",
-        );
-        y += legend_row;
-    }
-    s.polygon(
-        &[
-            DVec2::new(x0 + 1.0, y - 1.6),
-            DVec2::new(x0 + 5.0, y - 1.6),
-            DVec2::new(x0 + 5.0, y),
-            DVec2::new(x0 + 1.0, y),
-        ],
-        "#e02020",
-        "#7a0000",
-        0.12,
-    );
-    let dragon_note = match (drawn, lang) {
-        (DragonDrawing::ToScale, Lang::En) => {
-            "the dragon at the start, to scale (head red)".to_string()
-        }
-        (DragonDrawing::ToScale, Lang::Zh) => "起始位置的整条龙，按比例（龙头红色）".to_string(),
-        (
-            DragonDrawing::Widened {
-                width_mm,
-                to_scale_mm,
-            },
-            Lang::En,
-        ) => format!(
-            "the dragon at the start, its handles joined, drawn {} mm wide (to scale {} mm)",
-            num(width_mm, 1),
-            num(to_scale_mm, 2)
-        ),
-        (
-            DragonDrawing::Widened {
-                width_mm,
-                to_scale_mm,
-            },
-            Lang::Zh,
-        ) => format!(
-            "起始位置的整条龙，把手连线，画宽 {} 毫米（按比例应为 {} 毫米）",
-            num(width_mm, 1),
-            num(to_scale_mm, 2)
-        ),
-    };
-    s.fit(DVec2::new(x0 + 8.0, y), 2.4, right, &dragon_note, "");
-    y += legend_row;
-    s.line(
-        DVec2::new(x0, y - 0.8),
-        DVec2::new(x0 + 6.0, y - 0.8),
-        LEAD_COLOUR,
-        0.3,
-        r#"stroke-dasharray="1 0.8""#,
-    );
-    let (run_up, run_out) = plan.lead_lengths_m();
-    let (run_up, run_out) = (num(run_up, 1), num(run_out, 1));
-    let last = segments.len() + 1;
-    let notes = match lang {
-        Lang::En => [
-            format!("run-up: the dragon lines up {run_up} m behind J1;"),
-            format!("run-out: the head walks {run_out} m past J{last}; neither is staked"),
-            "The footprint counts each bench while it is on the marked route".to_string(),
-        ],
-        Lang::Zh => [
-            format!("起步段：龙在 J1 之后排开 {run_up} 米；"),
-            format!("收尾段：龙头走过 J{last} 之后 {run_out} 米；两段均不立桩"),
-            "占地只计算每节板凳位于所标路线上的时刻".to_string(),
-        ],
-    };
-    for (i, note) in notes.iter().enumerate() {
-        let at = if i == 2 { x0 } else { x0 + 8.0 };
-        s.fit(DVec2::new(at, y), 2.4, right, note, "");
-        y += legend_row;
-    }
-    y += row - legend_row;
-
-    // Cue sheet.
-    y += 2.0;
-    s.fit(
-        DVec2::new(x0, y),
-        2.8,
-        right,
-        pick(
-            "Cue sheet (t = 0: clock segment starts)",
-            "口令表（t = 0：计时段开始）",
-        ),
-        r#"font-weight="bold""#,
-    );
-    y += row;
-    let mut rows: Vec<(f64, String)> = Vec::new();
-    for c in &plan.cues {
-        let what = match (c.event, lang) {
-            (CueEvent::HeadReachesJoin(j), Lang::En) => format!("head reaches J{j}"),
-            (CueEvent::TailReachesJoin(j), Lang::En) => format!("tail reaches J{j}"),
-            (CueEvent::TailLeavesJoin(j), Lang::En) => format!("tail leaves J{j}"),
-            (CueEvent::HeadReachesJoin(j), Lang::Zh) => format!("龙头到达 J{j}"),
-            (CueEvent::TailReachesJoin(j), Lang::Zh) => format!("龙尾到达 J{j}"),
-            (CueEvent::TailLeavesJoin(j), Lang::Zh) => format!("龙尾离开 J{j}"),
-            (CueEvent::HeadReachesStation, _) => continue,
-        };
-        rows.push((c.time_s, what));
-    }
-    for (i, p) in plan.fastest.iter().enumerate() {
-        let (rank, h) = (i + 1, p.handle);
-        let (speed, x, y) = (
-            num(p.speed_m_s, 3),
-            num(p.position_m.x, 2),
-            num(p.position_m.y, 2),
-        );
-        let what = match lang {
-            Lang::En => {
-                let name = d.handle_name_en(h);
-                format!("fastest {rank}: handle {h} ({name}) {speed} m/s at ({x}, {y})")
-            }
-            Lang::Zh => {
-                let name = d.handle_name(h);
-                format!("最快 {rank}：把手 {h}（{name}）{speed} 米/秒，位于 ({x}, {y})")
-            }
-        };
-        rows.push((p.time_s, what));
-    }
-    for (k, m) in plan.contacts.iter().enumerate() {
-        let (a, b) = (m.benches.0 + 1, m.benches.1 + 1);
-        rows.push((
-            m.from_s,
-            match lang {
-                Lang::En => format!("X{}: bench {a} touches bench {b}", k + 1),
-                Lang::Zh => format!("X{}：第 {a} 节碰到第 {b} 节", k + 1),
-            },
-        ));
-    }
-    rows.sort_by(|a, b| a.0.total_cmp(&b.0));
-    rows.push((
-        plan.span_s.1,
-        match lang {
-            Lang::En => format!("end; duration {} s", num(plan.duration_s(), 1)),
-            Lang::Zh => format!("结束；历时 {} 秒", num(plan.duration_s(), 1)),
-        },
-    ));
-    let cue_row = row * 0.8;
-    let count = rows.len();
-    for (i, (t, what)) in rows.into_iter().enumerate() {
-        // The last line that fits says where the rest is, unless it is the last row.
-        if y + cue_row > bottom && i + 1 < count {
-            s.fit(
-                DVec2::new(x0, y),
-                2.3,
-                right,
-                pick("… (all in cues.csv)", "……（全部见 cues.csv）"),
-                "",
-            );
-            break;
-        }
-        s.put(
-            DVec2::new(x0 + 16.0, y),
-            2.3,
-            Anchor::End,
-            &format!("{} s", num(t, 1)),
-            "",
-        );
-        s.fit(DVec2::new(x0 + 18.0, y), 2.3, right, &what, "");
-        y += cue_row;
-    }
 }
 
 #[cfg(test)]
