@@ -1446,3 +1446,196 @@ fn designer_an_emptied_card_asks_the_server_nothing_and_keeps_the_path_at_a_desk
         page.close();
     }
 }
+
+/// The straights of [`STRAIGHTS_TOML`] with a drum of three beats to the bar.
+fn straights_in_three() -> String {
+    format!("{STRAIGHTS_TOML}\n[tempo]\nbeats_per_bar = 3\n")
+}
+
+/// Where `DRAGON_SCREENSHOTS=docs` asks for the designer's screenshots to be written: the
+/// repository's docs/ (CI leaves it unset, so the repository is never rewritten there).
+fn screenshot_dir() -> Option<std::path::PathBuf> {
+    (std::env::var("DRAGON_SCREENSHOTS").as_deref() == Ok("docs"))
+        .then(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs"))
+}
+
+#[test]
+fn designer_plays_a_sectioned_tempo_with_a_drum_click_at_a_desk_or_on_a_phone() {
+    for (w, h) in SIZES {
+        let Some(mut page) = DesignerPage::open_sized(
+            "designer_plays_a_sectioned_tempo_with_a_drum_click_at_a_desk_or_on_a_phone",
+            w,
+            h,
+        ) else {
+            return;
+        };
+        page.load_route_toml(&straights_in_three());
+        let (b, api) = (&mut page.b, &mut page.api);
+        let config = b.execute("return explorer.state.config;", json!([]));
+        assert_eq!(config["tempo"]["beats_per_bar"], json!(3), "{w}×{h}");
+        let plan = api
+            .post_json("/api/tempo", &json!({ "config": config, "sections": 3 }))
+            .unwrap()
+            .json();
+        let sections = plan["sections"].as_array().expect("sections").clone();
+        // The plan chosen on the page, then played at its tempo.
+        b.execute(
+            "const s = document.getElementById('tempo-sections'); s.value = '3'; s.dispatchEvent(new Event('change'));
+             const r = document.getElementById('rate'); r.value = '1'; r.dispatchEvent(new Event('change'));",
+            json!([]),
+        );
+        let tick = b.find("#tempo-play");
+        b.click(&tick);
+        let msg = b.wait_for(
+            "return explorer.state.tempo && explorer.state.tempo.sections && document.getElementById('tempo-msg').textContent;",
+            Duration::from_secs(120),
+        );
+        let msg = msg.as_str().unwrap().to_string();
+        let time_s = plan["time_s"].as_f64().unwrap();
+        let exact_s = plan["exact_time_s"].as_f64().unwrap();
+        let n = sections.len();
+        assert!(
+            msg.starts_with(&format!(
+                "tempo plan in {n} section{}: {time_s:.3} s (the exact plan {exact_s:.3} s) instead of ",
+                if n > 1 { "s" } else { "" }
+            )),
+            "{w}×{h}: /api/tempo says {time_s} s in {n} sections (exact {exact_s} s); the page: {msg:?}"
+        );
+        let shown = b.execute("return explorer.state.tempo.duration_s;", json!([]));
+        assert_eq!(shown.as_f64(), Some(time_s), "{w}×{h}");
+
+        // Played from the middle of the longest steady stretch at 1×.
+        let f = |c: &Value, k: &str| c[k].as_f64().unwrap();
+        let (k, steady) = sections
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| !c["steady_from_s"].is_null())
+            .max_by(|(_, a), (_, b)| {
+                let len = |c: &Value| f(c, "steady_to_s") - f(c, "steady_from_s");
+                len(a).total_cmp(&len(b))
+            })
+            .expect("a section that holds its speed");
+        let (from, to) = (f(steady, "steady_from_s"), f(steady, "steady_to_s"));
+        let bpm = f(steady, "beats_per_minute");
+        let beat_s = 60.0 / bpm;
+        assert!(
+            to - from > 12.0 * beat_s,
+            "{w}×{h}: a steady stretch of {from}–{to} s"
+        );
+        let start = from + 0.25 * (to - from);
+        b.execute(
+            "explorer.setPlanTime(arguments[0]); explorer.setPlaying(true);",
+            json!([start]),
+        );
+        b.wait_for(
+            "return explorer.clickLog().length >= 8;",
+            Duration::from_secs(30),
+        );
+        let r = b.execute(
+            "explorer.setPlaying(false); const s = explorer.state;
+             return { plan_s: s.planTime_s, label: document.getElementById('beat-label').textContent,
+                      audio: explorer.audioState(), clicks: explorer.clickLog() };",
+            json!([]),
+        );
+        assert_eq!(r["audio"], json!("running"), "{w}×{h}: the AudioContext");
+        // The label: the section played and its BPM, the bar and the beat the head has come to.
+        let plan_s = r["plan_s"].as_f64().unwrap();
+        assert!(
+            from <= plan_s && plan_s <= to,
+            "{w}×{h}: played to {plan_s} s"
+        );
+        let profile = plan["profile"].as_array().unwrap();
+        let column = |key: &str| -> Vec<f64> {
+            profile
+                .iter()
+                .map(|row| row[key].as_f64().unwrap())
+                .collect()
+        };
+        let station = interpolate(&column("time_s"), &column("station_m"), plan_s);
+        let stride = plan["drum"]["stride_m"].as_f64().unwrap();
+        assert_eq!(plan["drum"]["beats_per_bar"], json!(3));
+        let beat = ((station - plan["span_m"][0].as_f64().unwrap()) / stride).floor() as u64;
+        assert_eq!(
+            r["label"],
+            json!(format!(
+                "section {}/{n}: {bpm:.1} BPM · bar {}, beat {}",
+                k + 1,
+                beat / 3 + 1,
+                beat % 3 + 1
+            )),
+            "{w}×{h}: at plan time {plan_s} s"
+        );
+        // The clicks: one a beat, 60 / BPM apart on the audio clock at 1×, the first of each
+        // bar of three accented.
+        let clicks = r["clicks"].as_array().unwrap();
+        assert!(clicks.len() >= 8, "{w}×{h}: {clicks:?}");
+        for c in clicks {
+            let n = c["beat"].as_u64().unwrap();
+            assert_eq!(c["accent"], json!(n % 3 == 0), "{w}×{h}: {c}");
+            assert_eq!(c["bar"], json!(n / 3 + 1), "{w}×{h}: {c}");
+            assert_eq!(c["rate"].as_f64(), Some(1.0), "{w}×{h}: {c}");
+            assert_eq!(c["bpm"].as_f64(), Some(bpm), "{w}×{h}: {c}");
+        }
+        for pair in clicks.windows(2) {
+            assert_eq!(
+                pair[1]["beat"].as_u64(),
+                pair[0]["beat"].as_u64().map(|n| n + 1),
+                "{w}×{h}: every beat clicks once: {pair:?}"
+            );
+            let gap = f(&pair[1], "audio_s") - f(&pair[0], "audio_s");
+            assert!(
+                (gap - beat_s).abs() < 1e-3,
+                "{w}×{h}: clicks {gap} s apart, 60 / {bpm} BPM = {beat_s} s"
+            );
+        }
+        let accents = clicks.iter().filter(|c| c["accent"] == json!(true)).count();
+        assert!(
+            accents >= 2,
+            "{w}×{h}: {accents} accents in {} clicks",
+            clicks.len()
+        );
+
+        // Muted, the drum still keeps the beat; its clicks are silenced.
+        let mute = b.find("#tempo-mute");
+        b.click(&mute);
+        let before = clicks.len();
+        b.execute("explorer.setPlaying(true);", json!([]));
+        b.wait_for(
+            &format!("return explorer.clickLog().length >= {};", before + 2),
+            Duration::from_secs(30),
+        );
+        let later = b.execute(
+            "explorer.setPlaying(false); return explorer.clickLog().slice(arguments[0]);",
+            json!([before]),
+        );
+        for c in later.as_array().unwrap() {
+            assert_eq!(c["muted"], json!(true), "{w}×{h}: {c}");
+        }
+        b.click(&mute);
+
+        if let Some(dir) = screenshot_dir() {
+            b.execute(
+                "for (const d of document.querySelectorAll('#panel > details, #config-form > details')) d.open = d.id === 'designer-box';
+                 document.getElementById('venue-width').value = '140'; document.getElementById('venue-depth').value = '30';
+                 document.getElementById('venue-width').dispatchEvent(new Event('input'));
+                 document.getElementById('fit').click();
+                 document.getElementById('tempo-play').scrollIntoView({ block: 'center' });",
+                json!([]),
+            );
+            b.wait_for(
+                "const s = explorer.state; return s.frame && Math.abs(s.frame.time_s - s.time_s) < 1e-9;",
+                Duration::from_secs(10),
+            );
+            std::thread::sleep(Duration::from_millis(500));
+            let name = if w < 500 {
+                "designer-phone.png"
+            } else {
+                "designer-desktop.png"
+            };
+            let out = dir.join(name);
+            std::fs::write(&out, b.screenshot()).unwrap();
+            eprintln!("wrote {}", out.display());
+        }
+        page.close();
+    }
+}

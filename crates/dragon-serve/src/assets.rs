@@ -23,7 +23,7 @@ pub const APP_CSS: &str = include_str!("page/app.css");
 pub const APP_JS: &str = include_str!("page/app.js");
 /// The page's ES modules by their path, the main one first: the drawing module is the one
 /// `dragon animate`'s page inlines, so the drawing code exists once.
-pub const MODULES: [(&str, &str); 9] = [
+pub const MODULES: [(&str, &str); 10] = [
     ("/app.js", APP_JS),
     ("/api.js", include_str!("page/api.js")),
     ("/draw.js", dragon_plot::animate::DRAW_JS),
@@ -33,6 +33,7 @@ pub const MODULES: [(&str, &str); 9] = [
     ("/examples.js", include_str!("page/examples.js")),
     ("/toml.js", include_str!("page/toml.js")),
     ("/ahead.js", include_str!("page/ahead.js")),
+    ("/drum.js", include_str!("page/drum.js")),
 ];
 /// The CJK subset font, WOFF2.
 pub const CJK_FONT_WOFF2: &[u8] = include_bytes!("page/fonts/wqy-microhei-subset.woff2");

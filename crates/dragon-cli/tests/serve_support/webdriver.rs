@@ -114,6 +114,9 @@ impl Browser {
             "--disable-sync".into(),
             "--disable-dev-shm-usage".into(),
             "--force-device-scale-factor=1".into(),
+            // The tempo plan's drum: an AudioContext runs (its clock advances) without a
+            // click on the page first.
+            "--autoplay-policy=no-user-gesture-required".into(),
             format!("--window-size={width},{height}"),
             format!("--user-data-dir={}", profile.path().display()),
         ];

@@ -5,7 +5,8 @@
 // a stream), `draw.js` (the canvas drawing, shared with `dragon animate`'s page),
 // `colours.js` (speed colours), `label.js` (the closest pair's label), `designer.js` (the
 // segment cards), `examples.js` (built-in figures), `toml.js` (the downloads' TOML),
-// `ahead.js` (the formations fetched ahead of the clock while playing).
+// `ahead.js` (the formations fetched ahead of the clock while playing), `drum.js` (the tempo
+// plan's click on every beat).
 
 import { post, Latest, download } from "./api.js";
 import * as draw from "./draw.js";
@@ -15,6 +16,7 @@ import { Designer } from "./designer.js";
 import { BUILT_IN } from "./examples.js";
 import { toToml } from "./toml.js";
 import { FramesAhead, FRAMES_PER_S } from "./ahead.js";
+import { Drum } from "./drum.js";
 
 // ---- the configuration form: every key of [dragon], [coil], [turn] ------------------------
 const FIELDS = {
@@ -78,7 +80,7 @@ const state = {
   performVersion: 0,
   performError: null,
   jumpPoint: null,     // where the handle stood just before the chain jump
-  tempo: null,         // the tempo plan's profile while playing at its tempo
+  tempo: null,         // the tempo plan (profile, sections, beats) while playing at its tempo
   planTime_s: 0,
   timings: { changedAt: 0, previewShownAt: 0, performShownAt: 0 },
 };
@@ -183,6 +185,7 @@ async function applyConfig(config, keepTime, restore) {
   const first = state.info === null;
   const sameMotion = state.info && state.info.motion === info.motion;
   const answersChanged = withoutRoute(config) !== withoutRoute(state.config) || first;
+  const configChanged = JSON.stringify(config) !== JSON.stringify(state.config);
   state.config = config;
   state.info = info;
   state.generation += 1;
@@ -207,6 +210,8 @@ async function applyConfig(config, keepTime, restore) {
   else findFirstContact();
   placeTimeline();
   if (state.motion === "route") checkPerformance(config);
+  // The tempo plan is of the configuration in force: a new one is planned.
+  if (configChanged && $("tempo-play").checked) setTempo(true);
   if ($("auto-answers").checked && answersChanged) {
     // Answers take up to a few seconds: wait until the typing stops.
     clearTimeout(answersTimer);
@@ -518,6 +523,24 @@ function setTime(t) {
   const [from, to] = state.info.span_s;
   state.time_s = Math.min(Math.max(t, from), to);
   ahead.clear();
+  if (state.tempo) {
+    state.planTime_s = planTimeAt(state.time_s);
+    if (state.playing && tempoActive()) drum.start(state.planTime_s, state.rate);
+    showBeat();
+  }
+  updateTimeUi();
+  requestFrame(state.time_s);
+}
+
+// The tempo plan's clock set to plan time `tau` (s from the plan's start): the dragon is
+// placed where the plan has the head then.
+function setPlanTime(tau) {
+  if (!state.tempo || !state.info) return;
+  state.planTime_s = Math.min(Math.max(tau, 0), state.tempo.duration_s);
+  state.time_s = Math.min(motionTimeAtPlan(state.planTime_s), state.info.span_s[1]);
+  ahead.clear();
+  if (state.playing && tempoActive()) drum.start(state.planTime_s, state.rate);
+  showBeat();
   updateTimeUi();
   requestFrame(state.time_s);
 }
@@ -539,6 +562,8 @@ function setPlaying(on) {
   ahead.clear();
   if (on && state.info && state.time_s >= state.info.span_s[1]) setTime(state.info.span_s[0]);
   if (on && state.tempo) state.planTime_s = planTimeAt(state.time_s);
+  if (on && tempoActive()) drum.start(state.planTime_s, state.rate);
+  else drum.stop();
   // Stopped: the formation at the very time the clock stopped at.
   if (was && !on && state.info) requestFrame(state.time_s);
 }
@@ -577,23 +602,97 @@ function tempoChange(saving) {
   return `${Math.abs(100 * saving).toFixed(1)} % ${saving < 0 ? "longer" : "shorter"}`;
 }
 
+// The drum: a click on every beat of the plan played, through the Web Audio API.
+const drum = new Drum();
+drum.onRestart = () => state.planTime_s;
+let tempoSeq = 0;
+
+// Whether the page plays at the tempo plan's tempo now (a route, a plan in).
+function tempoActive() {
+  return !!state.tempo && state.motion === "route";
+}
+
+// The section holding plan time `tau`: the last one begun by then.
+function sectionAt(sections, tau) {
+  let k = 0;
+  while (k + 1 < sections.length && sections[k + 1].from_s <= tau) k += 1;
+  return k;
+}
+
+// The plan's tempo at plan time `tau`, BPM: the current section's, or on the exact plan the
+// head's speed then, 60·v / stride.
+function bpmAt(tau) {
+  const p = state.tempo;
+  if (p.sections) return p.sections[sectionAt(p.sections, tau)].beats_per_minute;
+  return (60 * interpolate(p.time_s, p.speed, tau)) / p.stride_m;
+}
+
+// The current section's tempo and the bar and beat the head has come to: beat n (from 0)
+// sounds when the head has come n strides from the span's start, bar 1 is beats 0 to
+// beats_per_bar − 1.
+function showBeat() {
+  const p = state.tempo;
+  const label = $("beat-label");
+  if (!p || state.motion !== "route") { label.textContent = ""; return; }
+  const tau = state.planTime_s;
+  const station = interpolate(p.time_s, p.station_m, tau);
+  const beat = Math.max(0, Math.floor((station - p.span_m[0]) / p.stride_m));
+  const bar = Math.floor(beat / p.beats_per_bar) + 1, inBar = (beat % p.beats_per_bar) + 1;
+  const where = p.sections ? `section ${sectionAt(p.sections, tau) + 1}/${p.sections.length}: ` : "";
+  label.textContent = `${where}${bpmAt(tau).toFixed(1)} BPM · bar ${bar}, beat ${inBar}`;
+}
+
+// The plan asked for: the exact plan (null), "auto" or a number of sections.
+function sectionsAsked() {
+  const v = $("tempo-sections").value;
+  return v === "" ? null : v === "auto" ? "auto" : Number(v);
+}
+
 async function setTempo(on) {
   const msg = $("tempo-msg");
+  const seq = ++tempoSeq;
   state.tempo = null;
+  drum.clearPlan();
   ahead.clear();
   $("tempo-label").textContent = "";
+  $("beat-label").textContent = "";
+  $("tempo-sections-info").textContent = "";
   if (!on) { msg.textContent = ""; return; }
+  msg.className = "msg note";
   msg.textContent = "planning the tempo…";
+  const sections = sectionsAsked();
   try {
-    const d = await post("tempo", { config: state.config }, { timeoutMs: 60000 });
+    const body = { config: state.config };
+    if (sections !== null) body.sections = sections;
+    const d = await post("tempo", body, { timeoutMs: 120000 });
+    if (seq !== tempoSeq) return; // a newer plan was asked for meanwhile
     const station_m = new Float64Array(d.profile.length), time_s = new Float64Array(d.profile.length), speed = new Float64Array(d.profile.length);
     d.profile.forEach((row, i) => { station_m[i] = row.station_m; time_s[i] = row.time_s; speed[i] = row.head_speed_m_s; });
-    state.tempo = { station_m, time_s, speed, span_m: d.span_m, duration_s: d.time_s, constant: d.constant };
+    const stride_m = d.drum.stride_m, beats_per_bar = d.drum.beats_per_bar;
+    // The plan's time at every beat: when the head has come a whole number of strides.
+    const count = Math.floor((d.span_m[1] - d.span_m[0]) / stride_m) + 1;
+    const beats = new Float64Array(count);
+    for (let n = 0; n < count; n++) beats[n] = interpolate(station_m, time_s, d.span_m[0] + n * stride_m);
+    state.tempo = {
+      station_m, time_s, speed, span_m: d.span_m, duration_s: d.time_s, constant: d.constant,
+      sections: d.sections, exact_time_s: d.exact_time_s, stride_m, beats_per_bar, beats,
+    };
+    drum.setPlan(beats, beats_per_bar, bpmAt);
     state.planTime_s = planTimeAt(state.time_s);
     ahead.clear();
-    msg.className = "msg note";
-    msg.textContent = `tempo plan: ${d.time_s.toFixed(1)} s instead of ${d.constant.time_s.toFixed(1)} s at a constant ${d.constant.head_speed_m_s.toFixed(4)} m/s (${tempoChange(d.saving)})`;
+    const constant = `instead of ${d.constant.time_s.toFixed(1)} s at a constant ${d.constant.head_speed_m_s.toFixed(4)} m/s (${tempoChange(d.saving)})`;
+    if (d.sections) {
+      const n = d.sections.length;
+      msg.textContent = `tempo plan in ${n} section${n > 1 ? "s" : ""}${sections === "auto" ? " (auto)" : ""}: ${d.time_s.toFixed(3)} s (the exact plan ${d.exact_time_s.toFixed(3)} s) ${constant}`;
+      $("tempo-sections-info").textContent = d.sections.map((c, k) =>
+        `${k + 1}. ${c.from_s.toFixed(1)}–${c.to_s.toFixed(1)} s: ${c.beats_per_minute.toFixed(1)} BPM (${c.head_speed_m_s.toFixed(3)} m/s)`).join("\n");
+    } else {
+      msg.textContent = `tempo plan: ${d.time_s.toFixed(1)} s ${constant}`;
+    }
+    showBeat();
+    if (state.playing && tempoActive()) drum.start(state.planTime_s, state.rate);
   } catch (e) {
+    if (seq !== tempoSeq) return;
     msg.className = "msg";
     msg.textContent = e.message;
     $("tempo-play").checked = false;
@@ -1055,6 +1154,7 @@ document.querySelectorAll(".dl-xlsx").forEach((button) => {
 function encodeState() {
   const s = { c: baseConfig(), m: state.motion, v: { ...state.view }, t: state.time_s };
   if (state.designed) s.r = designer.table();
+  if ($("tempo-sections").value) s.k = $("tempo-sections").value;
   const bytes = new TextEncoder().encode(JSON.stringify(s));
   let bin = "";
   for (const b of bytes) bin += String.fromCharCode(b);
@@ -1120,10 +1220,16 @@ $("route-apply").addEventListener("click", async () => {
 });
 ["venue-width", "venue-depth", "venue-clearance"].forEach((id) => $(id).addEventListener("input", showVenue));
 $("tempo-play").addEventListener("change", () => setTempo($("tempo-play").checked));
+$("tempo-sections").addEventListener("change", () => { if ($("tempo-play").checked) setTempo(true); });
+$("tempo-mute").addEventListener("change", () => drum.setMuted($("tempo-mute").checked));
 $("play").addEventListener("click", () => setPlaying(!state.playing));
 $("step-back").addEventListener("click", () => { setPlaying(false); setTime(state.time_s - tableStep()); });
 $("step-forward").addEventListener("click", () => { setPlaying(false); setTime(state.time_s + tableStep()); });
-$("rate").addEventListener("change", () => { state.rate = Number($("rate").value); ahead.clear(); });
+$("rate").addEventListener("change", () => {
+  state.rate = Number($("rate").value);
+  ahead.clear();
+  if (state.playing && tempoActive()) drum.start(state.planTime_s, state.rate);
+});
 $("scrubber").addEventListener("input", () => setTime(Number($("scrubber").value)));
 $("contact-mark").addEventListener("click", () => {
   if (state.firstContact) { setPlaying(false); setTime(state.firstContact.time_s); }
@@ -1152,10 +1258,14 @@ function tick(now) {
     const dt = Math.min((now - last) / 1000, 0.25);
     const end = state.info.span_s[1];
     if (state.tempo && state.motion === "route") {
-      state.planTime_s = Math.min(state.planTime_s + dt * state.rate, state.tempo.duration_s);
+      // The audio clock, once it runs, keeps the time (so that the click and the drawing
+      // agree); until then the page's frames do.
+      const heard = drum.planTime();
+      state.planTime_s = Math.min(heard !== null ? heard : state.planTime_s + dt * state.rate, state.tempo.duration_s);
       state.time_s = Math.min(motionTimeAtPlan(state.planTime_s), end);
       const speed = interpolate(state.tempo.time_s, state.tempo.speed, state.planTime_s);
       $("tempo-label").textContent = `plan t = ${state.planTime_s.toFixed(2)} s, head ${speed.toFixed(3)} m/s`;
+      showBeat();
       if (state.planTime_s >= state.tempo.duration_s) state.time_s = end;
     } else {
       state.time_s = Math.min(state.time_s + dt * state.rate, end);
@@ -1221,7 +1331,12 @@ window.explorer = {
   scrubberX,
   setTime,
   setPlaying,
+  setPlanTime,
   loadExample,
+  // The clicks scheduled so far (the latest 4,000): audio_s (on the AudioContext's clock),
+  // plan_s, beat (from 0), bar (from 1), accent, rate, bpm, muted.
+  clickLog: () => drum.log.map((c) => ({ ...c })),
+  audioState: () => (drum.ctx ? drum.ctx.state : "none"),
 };
 
 (async function start() {
@@ -1250,6 +1365,7 @@ window.explorer = {
   designer.load(route || BUILT_IN[0].route);
   if (route) state.designed = true;
   if (restored && restored.m) state.motion = restored.m;
+  if (restored && restored.k && [...$("tempo-sections").options].some((o) => o.value === String(restored.k))) $("tempo-sections").value = String(restored.k);
   else if (route) state.motion = "route";
   $("motion").value = state.motion;
   if (state.designed) await designChanged();
