@@ -1616,11 +1616,10 @@ fn designer_plays_a_sectioned_tempo_with_a_drum_click_at_a_desk_or_on_a_phone() 
         if let Some(dir) = screenshot_dir() {
             b.execute(
                 "for (const d of document.querySelectorAll('#panel > details, #config-form > details')) d.open = d.id === 'designer-box';
-                 document.getElementById('venue-width').value = '140'; document.getElementById('venue-depth').value = '30';
-                 document.getElementById('venue-width').dispatchEvent(new Event('input'));
                  document.getElementById('fit').click();
-                 document.getElementById('tempo-play').scrollIntoView({ block: 'center' });",
-                json!([]),
+                 if (arguments[0]) document.getElementById('tempo-play').scrollIntoView({ block: 'center' });
+                 else document.getElementById('designer-box').scrollIntoView();",
+                json!([w < 500]),
             );
             b.wait_for(
                 "const s = explorer.state; return s.frame && Math.abs(s.frame.time_s - s.time_s) < 1e-9;",
