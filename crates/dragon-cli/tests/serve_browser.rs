@@ -18,7 +18,11 @@
 //! zoomed out; the status lines separate their parts; the tempo line says "longer" for a
 //! plan longer than the constant speed's and "shorter" for a shorter one; and a card emptied
 //! or holding a half-typed or out-of-range value asks the server nothing, is marked, and
-//! leaves the last valid path drawn.
+//! leaves the last valid path drawn; and a tempo plan of 3 sections played shows the time
+//! /api/tempo gives it, the current section's BPM with the bar and beat, and schedules a drum
+//! click on every beat, 60 / BPM apart on the audio clock (to 1 ms) at 1×, accented every
+//! `beats_per_bar` (and, with `DRAGON_SCREENSHOTS=docs`, writes docs/designer-desktop.png and
+//! docs/designer-phone.png).
 //! Under `CI=true` a missing chromium or chromedriver fails the tests instead of skipping them.
 
 mod serve_support;
