@@ -1617,6 +1617,40 @@ fn designer_plays_a_sectioned_tempo_with_a_drum_click_at_a_desk_or_on_a_phone() 
         }
         b.click(&mute);
 
+        // At 2× the clicks come twice as fast.
+        let before = b
+            .execute("return explorer.clickLog().length;", json!([]))
+            .as_u64()
+            .unwrap();
+        b.execute(
+            "const r = document.getElementById('rate'); r.value = '2'; r.dispatchEvent(new Event('change'));
+             explorer.setPlaying(true);",
+            json!([]),
+        );
+        b.wait_for(
+            &format!("return explorer.clickLog().length >= {};", before + 6),
+            Duration::from_secs(30),
+        );
+        let fast = b.execute(
+            "explorer.setPlaying(false); return explorer.clickLog().slice(arguments[0]);",
+            json!([before]),
+        );
+        let fast = fast.as_array().unwrap();
+        for pair in fast.windows(2) {
+            assert_eq!(pair[0]["rate"].as_f64(), Some(2.0), "{w}×{h}: {pair:?}");
+            assert_eq!(
+                pair[1]["beat"].as_u64(),
+                pair[0]["beat"].as_u64().map(|n| n + 1),
+                "{w}×{h}: {pair:?}"
+            );
+            let gap = f(&pair[1], "audio_s") - f(&pair[0], "audio_s");
+            assert!(
+                (gap - beat_s / 2.0).abs() < 1e-3,
+                "{w}×{h}: at 2× clicks {gap} s apart, want {} s",
+                beat_s / 2.0
+            );
+        }
+
         if let Some(dir) = screenshot_dir() {
             b.execute(
                 "for (const d of document.querySelectorAll('#panel > details, #config-form > details')) d.open = d.id === 'designer-box';

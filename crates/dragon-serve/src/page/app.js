@@ -1202,6 +1202,10 @@ function loadExample(id) {
 document.querySelectorAll("input[data-key]").forEach((input) => input.addEventListener("input", () => scheduleApply()));
 $("motion").addEventListener("change", () => {
   state.motion = $("motion").value;
+  // The drum plays the route's tempo plan only.
+  if (!tempoActive()) drum.stop();
+  else if (state.playing) drum.start(state.planTime_s, state.rate);
+  showBeat();
   applyConfig(formConfig());
 });
 $("example").addEventListener("change", () => {
@@ -1333,8 +1337,9 @@ window.explorer = {
   setPlaying,
   setPlanTime,
   loadExample,
-  // The clicks scheduled so far (the latest 4,000): audio_s (on the AudioContext's clock),
-  // plan_s, beat (from 0), bar (from 1), accent, rate, bpm, muted.
+  // The clicks scheduled so far (the latest 4,000): audio_s (when it sounds, on the
+  // AudioContext's clock), late_s (after its beat: 0 unless the page fell behind), plan_s,
+  // beat (from 0), bar (from 1), accent, rate, bpm, muted.
   clickLog: () => drum.log.map((c) => ({ ...c })),
   audioState: () => (drum.ctx ? drum.ctx.state : "none"),
 };

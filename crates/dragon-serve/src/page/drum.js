@@ -5,8 +5,11 @@
 // runs steadily whatever the page's frames do; the playing clock is read from it too, so the
 // dragon drawn and the click heard keep together.
 
-// How far ahead clicks are scheduled, s of audio time, and how often the schedule is topped up.
-const AHEAD_S = 0.15;
+// How far ahead clicks are scheduled, s of audio time, and how often the schedule is topped
+// up: a busy page may miss a few top-ups without a click coming late.
+const AHEAD_S = 0.3;
+// A click found later than this (the page was away) is not played at all.
+const LATE_S = 0.1;
 const TOP_UP_MS = 25;
 // The click: a short sine burst falling in pitch, higher and louder on the bar's first beat.
 const CLICK_S = 0.045;
@@ -52,8 +55,11 @@ export class Drum {
     this.master = this.ctx.createGain();
     this.master.gain.value = this.muted ? 0 : 1;
     this.master.connect(this.ctx.destination);
+    // A drum started while the context was suspended starts again once its clock runs.
     this.ctx.addEventListener("statechange", () => {
-      if (this.anchor && this.running()) this.restart(this.onRestart ? this.onRestart() : this.anchor.plan, this.anchor.rate);
+      if (this.anchor && !this.anchor.running && this.running()) {
+        this.restart(this.onRestart ? this.onRestart() : this.anchor.plan, this.anchor.rate);
+      }
     });
     return this.ctx;
   }
@@ -75,17 +81,19 @@ export class Drum {
     this.silencePending();
     const ctx = this.ctx;
     // A few milliseconds' margin, so that a beat right at the start is not already late.
-    this.anchor = { plan, audio: ctx.currentTime + 0.02, rate };
+    this.anchor = { plan, audio: ctx.currentTime + 0.02, rate, running: this.running() };
     this.next = firstAtOrAfter(this.beats, plan);
     if (this.timer === null) this.timer = setInterval(() => this.topUp(), TOP_UP_MS);
     this.topUp();
   }
 
-  // The plan's time now by the audio clock, or null when the drum does not keep the time.
+  // The plan's time now by the audio clock, or null when the drum does not keep the time:
+  // the time of the sound being heard, the output's latency after it was played.
   planTime() {
     if (!this.anchor || !this.running()) return null;
     const a = this.anchor;
-    return a.plan + Math.max(0, this.ctx.currentTime - a.audio) * a.rate;
+    const heard = this.ctx.currentTime - (this.ctx.outputLatency || 0);
+    return a.plan + Math.max(0, heard - a.audio) * a.rate;
   }
 
   stop() {
@@ -111,19 +119,21 @@ export class Drum {
       const at = a.audio + (this.beats[n] - a.plan) / a.rate;
       if (at > horizon) break;
       this.next += 1;
-      if (at < now - 0.005) continue; // long past (the page was away): not played late
+      if (at < now - LATE_S) continue; // long past: not played late
       const spacing = n + 1 < this.beats.length ? (this.beats[n + 1] - this.beats[n]) / a.rate : CLICK_S * 2;
       const accent = n % this.beatsPerBar === 0;
-      this.click(Math.max(at, now), accent, Math.min(CLICK_S, 0.6 * spacing));
-      this.log.push({
-        audio_s: at, plan_s: this.beats[n], beat: n, bar: Math.floor(n / this.beatsPerBar) + 1,
+      const when = Math.max(at, now);
+      const entry = {
+        audio_s: when, late_s: when - at, plan_s: this.beats[n], beat: n, bar: Math.floor(n / this.beatsPerBar) + 1,
         accent, rate: a.rate, bpm: this.bpmAt ? this.bpmAt(this.beats[n]) : null, muted: this.muted,
-      });
+      };
+      this.click(when, accent, Math.min(CLICK_S, 0.6 * spacing), entry);
+      this.log.push(entry);
       if (this.log.length > LOG_MAX) this.log.splice(0, this.log.length - LOG_MAX);
     }
   }
 
-  click(at, accent, length) {
+  click(at, accent, length, entry) {
     const ctx = this.ctx;
     const osc = ctx.createOscillator();
     const gain = ctx.createGain();
@@ -138,15 +148,20 @@ export class Drum {
     gain.connect(this.master);
     osc.start(at);
     osc.stop(at + length + 0.005);
-    this.pending.push({ osc, gain, end: at + length + 0.005 });
+    this.pending.push({ osc, gain, at, end: at + length + 0.005, entry });
   }
 
-  // Clicks scheduled but not yet heard are dropped (a pause, a new rate, a jump).
+  // Clicks scheduled but not yet heard are dropped (a pause, a new rate, a jump), and taken
+  // off the log.
   silencePending() {
+    const now = this.ctx ? this.ctx.currentTime : 0;
+    const dropped = new Set();
     for (const p of this.pending) {
       try { p.osc.stop(); } catch (e) { /* already over */ }
       p.gain.disconnect();
+      if (p.at > now) dropped.add(p.entry);
     }
+    if (dropped.size) this.log = this.log.filter((e) => !dropped.has(e));
     this.pending = [];
   }
 }
