@@ -1531,10 +1531,13 @@ fn designer_plays_a_sectioned_tempo_with_a_drum_click_at_a_desk_or_on_a_phone() 
             "explorer.setPlanTime(arguments[0]); explorer.setPlaying(true);",
             json!([start]),
         );
-        b.wait_for(
-            "return explorer.clickLog().length >= 8;",
-            Duration::from_secs(30),
-        );
+        // Clicks heard (those scheduled ahead are dropped by the pause).
+        let heard = |n: usize| {
+            format!(
+                "return explorer.clickLog().filter((c) => c.audio_s < explorer.audioTime()).length >= {n};"
+            )
+        };
+        b.wait_for(&heard(8), Duration::from_secs(30));
         let r = b.execute(
             "explorer.setPlaying(false); const s = explorer.state;
              return { plan_s: s.planTime_s, label: document.getElementById('beat-label').textContent,
@@ -1579,6 +1582,11 @@ fn designer_plays_a_sectioned_tempo_with_a_drum_click_at_a_desk_or_on_a_phone() 
             assert_eq!(c["bar"], json!(n / 3 + 1), "{w}×{h}: {c}");
             assert_eq!(c["rate"].as_f64(), Some(1.0), "{w}×{h}: {c}");
             assert_eq!(c["bpm"].as_f64(), Some(bpm), "{w}×{h}: {c}");
+            assert_eq!(
+                c["late_s"].as_f64(),
+                Some(0.0),
+                "{w}×{h}: scheduled ahead, no click sounds late: {c}"
+            );
         }
         for pair in clicks.windows(2) {
             assert_eq!(
@@ -1604,10 +1612,7 @@ fn designer_plays_a_sectioned_tempo_with_a_drum_click_at_a_desk_or_on_a_phone() 
         b.click(&mute);
         let before = clicks.len();
         b.execute("explorer.setPlaying(true);", json!([]));
-        b.wait_for(
-            &format!("return explorer.clickLog().length >= {};", before + 2),
-            Duration::from_secs(30),
-        );
+        b.wait_for(&heard(before + 2), Duration::from_secs(30));
         let later = b.execute(
             "explorer.setPlaying(false); return explorer.clickLog().slice(arguments[0]);",
             json!([before]),
@@ -1621,16 +1626,13 @@ fn designer_plays_a_sectioned_tempo_with_a_drum_click_at_a_desk_or_on_a_phone() 
         let before = b
             .execute("return explorer.clickLog().length;", json!([]))
             .as_u64()
-            .unwrap();
+            .unwrap() as usize;
         b.execute(
             "const r = document.getElementById('rate'); r.value = '2'; r.dispatchEvent(new Event('change'));
              explorer.setPlaying(true);",
             json!([]),
         );
-        b.wait_for(
-            &format!("return explorer.clickLog().length >= {};", before + 6),
-            Duration::from_secs(30),
-        );
+        b.wait_for(&heard(before + 6), Duration::from_secs(30));
         let fast = b.execute(
             "explorer.setPlaying(false); return explorer.clickLog().slice(arguments[0]);",
             json!([before]),

@@ -1342,6 +1342,7 @@ window.explorer = {
   // beat (from 0), bar (from 1), accent, rate, bpm, muted.
   clickLog: () => drum.log.map((c) => ({ ...c })),
   audioState: () => (drum.ctx ? drum.ctx.state : "none"),
+  audioTime: () => (drum.ctx ? drum.ctx.currentTime : 0),
 };
 
 (async function start() {

@@ -6,8 +6,9 @@
 // dragon drawn and the click heard keep together.
 
 // How far ahead clicks are scheduled, s of audio time, and how often the schedule is topped
-// up: a busy page may miss a few top-ups without a click coming late.
-const AHEAD_S = 0.3;
+// up: a page busy for most of a second still has every click on time (a pause, a jump or a
+// new rate drops those not yet heard, and the mute acts at once, so nothing waits on it).
+const AHEAD_S = 1.0;
 // A click found later than this (the page was away) is not played at all.
 const LATE_S = 0.1;
 const TOP_UP_MS = 25;
