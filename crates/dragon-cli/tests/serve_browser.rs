@@ -1545,6 +1545,24 @@ fn designer_plays_a_sectioned_tempo_with_a_drum_click_at_a_desk_or_on_a_phone() 
             json!([]),
         );
         assert_eq!(r["audio"], json!("running"), "{w}×{h}: the AudioContext");
+        // The labels wrap within the toolbar: nothing is wider than the window.
+        let widths = b.execute(
+            "return [document.documentElement.scrollWidth, window.innerWidth, document.getElementById('beat-label').getBoundingClientRect().right];",
+            json!([]),
+        );
+        let widths: Vec<f64> = widths
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        assert!(
+            widths[0] <= widths[1] && widths[2] <= widths[1],
+            "{w}×{h}: page {} px wide, beat label ends at {} px, window {} px",
+            widths[0],
+            widths[2],
+            widths[1]
+        );
         // The label: the section played and its BPM, the bar and the beat the head has come to.
         let plan_s = r["plan_s"].as_f64().unwrap();
         assert!(
