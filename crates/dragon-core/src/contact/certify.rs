@@ -58,7 +58,7 @@ use glam::DVec2;
 use crate::chain::{Dragon, Handle, Motion};
 use crate::collide::{BroadPhase, PairFilter, cross_axis_gap_m, sat_axis_gaps_m};
 use crate::geometry::Rect;
-use crate::route::Route;
+use crate::route::{Route, RoutePoint};
 
 use super::curvature_bound::{PairSide, StepRates, turning_frame_lower_bound_m};
 use super::snapshot::NearPair;
@@ -86,6 +86,8 @@ pub(super) enum Verdict {
 #[derive(Clone, Copy, Debug)]
 pub(super) struct StepEnd<'a> {
     pub(super) time_s: f64,
+    /// Per handle, its place on the route (segment and parameter) and its route station.
+    pub(super) points: &'a [RoutePoint],
     pub(super) stations_m: &'a [f64],
     pub(super) tangents: &'a [DVec2],
     /// Per handle, its speed along the route over the head's.
@@ -102,6 +104,7 @@ pub(super) struct StepEnd<'a> {
 /// snapshots and by the window closer alike.
 #[derive(Clone, Debug, Default)]
 pub(super) struct HandleStates {
+    points: Vec<RoutePoint>,
     stations_m: Vec<f64>,
     tangents: Vec<DVec2>,
     speed_ratios: Vec<f64>,
@@ -111,11 +114,13 @@ pub(super) struct HandleStates {
 impl HandleStates {
     /// Record `handles`, reusing the storage.
     pub(super) fn record(&mut self, route: &Route, handles: &[Handle]) {
+        self.points.clear();
         self.stations_m.clear();
         self.tangents.clear();
         self.speed_ratios.clear();
         self.curvatures_per_m.clear();
         for h in handles {
+            self.points.push(h.at);
             self.stations_m.push(route.sigma_m(h.at));
             self.tangents.push(h.tangent);
             self.speed_ratios.push(h.speed_ratio);
@@ -132,6 +137,7 @@ impl HandleStates {
     ) -> StepEnd<'a> {
         StepEnd {
             time_s,
+            points: &self.points,
             stations_m: &self.stations_m,
             tangents: &self.tangents,
             speed_ratios: &self.speed_ratios,
@@ -325,7 +331,7 @@ impl Certifier {
             }
         }
         // The bend of the whole stretch the chain covers settles most steps at once.
-        let whole = route.bend(start.stations_m[benches], end.stations_m[0]);
+        let whole = route.bend_between(start.points[benches], end.points[0]);
         let widest = (0..benches)
             .map(|k| dragon.spacing_m(k))
             .fold(0.0, f64::max);
@@ -335,7 +341,7 @@ impl Certifier {
             let kappa = if all_follow {
                 whole.max_curvature_per_m
             } else {
-                let bend = route.bend(start.stations_m[k + 1], end.stations_m[k]);
+                let bend = route.bend_between(start.points[k + 1], end.points[k]);
                 if !follows(bend.max_curvature_per_m, bend.turning_rad, spacing) {
                     return Err(Verdict::Unfollowable { bench: k });
                 }

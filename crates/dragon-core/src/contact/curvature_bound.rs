@@ -72,6 +72,8 @@
 //!
 //! Every bound is checked to be finite where it is formed; one that is not certifies nothing.
 
+use glam::DVec2;
+
 use crate::chain::Motion;
 use crate::geometry::{Rect, signed_angle_rad};
 
@@ -160,7 +162,7 @@ impl StepRates {
         }
         let front = self.handles[k];
         let spacing = motion.dragon.spacing_m(k);
-        let bend = route.bend(start.stations_m[k + 1], end.stations_m[k]);
+        let bend = route.bend_between(start.points[k + 1], end.points[k]);
         let kappa = bend.max_curvature_per_m;
         let x = 0.5 * kappa * spacing;
         if !(kappa.is_finite() && x < 1.0) {
@@ -412,24 +414,51 @@ pub(super) fn turning_frame_lower_bound_m(x: PairSide<'_>, y: PairSide<'_>, h_s:
         return f64::NEG_INFINITY;
     }
     let spin_accel = x.rates.spin_accel_rad_s2 + y.rates.spin_accel_rad_s2;
+    // The other bench's direction, measured from the frame's axis, strays from the interval
+    // between its end values by at most this (its second derivative is below `spin_accel`).
+    let wobble_rad = spin_accel * h_s * h_s / 8.0;
+    let wobble = DVec2::from_angle(wobble_rad);
     let mut best = f64::NEG_INFINITY;
     for (frame, other) in [(x, y), (y, x)] {
+        // Both axes fixed to the frame turn as it does.
+        let turned_rad = signed_angle_rad(frame.start.axis, frame.end.axis).abs();
         for across in [false, true] {
-            best = best.max(axis_bound(frame, other, across, spin_accel, h_s));
+            let shared = Shared {
+                spin_accel,
+                turned_rad,
+                wobble_rad,
+                wobble,
+                h_s,
+            };
+            best = best.max(axis_bound(frame, other, across, shared));
         }
     }
     best
 }
 
+/// What the four axis bounds of one pair and step share.
+#[derive(Clone, Copy)]
+struct Shared {
+    /// Bound of |γ̈|, the sum of the two benches' spin accelerations.
+    spin_accel: f64,
+    /// How far the frame turned from the step's start to its end.
+    turned_rad: f64,
+    /// sup|γ̈| h²/8, and the unit vector at that angle.
+    wobble_rad: f64,
+    wobble: DVec2,
+    h_s: f64,
+}
+
 /// The bound along one axis fixed to `frame`: its width direction if `across`, else its
 /// length.
-fn axis_bound(
-    frame: PairSide<'_>,
-    other: PairSide<'_>,
-    across: bool,
-    spin_accel: f64,
-    h_s: f64,
-) -> f64 {
+fn axis_bound(frame: PairSide<'_>, other: PairSide<'_>, across: bool, shared: Shared) -> f64 {
+    let Shared {
+        spin_accel,
+        turned_rad,
+        wobble_rad,
+        wobble,
+        h_s,
+    } = shared;
     let axis = |r: &Rect| if across { r.axis.perp() } else { r.axis };
     let (u0, u1) = (axis(frame.start), axis(frame.end));
     let (d0, d1) = (
@@ -445,8 +474,7 @@ fn axis_bound(
     let rel_accel = f.centre_accel_m_s2 + o.centre_accel_m_s2;
     let rel_speed = ((d1 - d0).length() / h_s + 0.5 * h_s * rel_accel)
         .min(f.centre_speed_m_s + o.centre_speed_m_s);
-    let spin =
-        (signed_angle_rad(u0, u1).abs() / h_s + 0.5 * h_s * f.spin_accel_rad_s2).min(f.spin_rad_s);
+    let spin = (turned_rad / h_s + 0.5 * h_s * f.spin_accel_rad_s2).min(f.spin_rad_s);
     let m_q = (f.spin_accel_rad_s2 + spin * spin) * reach + 2.0 * spin * rel_speed + rel_accel;
     let q_min = chord_less_parabola_min(q0, q1, 0.5 * m_q * h_s * h_s);
     let own = if across {
@@ -454,29 +482,30 @@ fn axis_bound(
     } else {
         frame.start.half_length_m
     };
-    // The other's direction measured from the axis, at the start and at the end. The pair's
-    // relative turn over the step is below π when their spins say so, and then the end value
-    // is the one within π of the start's.
-    let g0 = signed_angle_rad(u0, other.start.axis);
-    let turn = signed_angle_rad(u1, other.end.axis) - g0;
-    let g1 =
-        g0 + (turn + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
-    let wobble = spin_accel * h_s * h_s / 8.0;
-    let (g_lo, g_hi) = (g0.min(g1) - wobble, g0.max(g1) + wobble);
-    let extent = |g: f64| {
-        let (s, c) = g.sin_cos();
-        other.start.half_length_m * c.abs() + other.start.half_width_m * s.abs()
-    };
+    // The other's direction measured from the axis, as (cos γ, sin γ), at the start and at
+    // the end. The pair's relative turn over the step is below π when their spins say so,
+    // and then it is the signed angle between the two.
+    let at = |u: DVec2, e: DVec2| DVec2::new(u.dot(e), u.perp_dot(e));
+    let (r0, r1) = (at(u0, other.start.axis), at(u1, other.end.axis));
+    let turn_rad = signed_angle_rad(r0, r1);
+    // The ends of the interval γ keeps to, widened by the wobble on either side.
+    let (lo, hi) = if turn_rad >= 0.0 { (r0, r1) } else { (r1, r0) };
+    let (lo, hi) = (
+        DVec2::new(wobble.x, -wobble.y).rotate(lo),
+        wobble.rotate(hi),
+    );
+    let extent =
+        |r: DVec2| other.start.half_length_m * r.x.abs() + other.start.half_width_m * r.y.abs();
     let rho = other.start.circumradius_m();
-    let other_extent = 0.5 * (extent(g_lo) + extent(g_hi) + rho * (g_hi - g_lo));
+    let other_extent = 0.5 * (extent(lo) + extent(hi) + rho * (turn_rad.abs() + 2.0 * wobble_rad));
     // The same gap as one function (see the module doc): it keeps a gap that closes as the
     // benches turn from losing the turn's first-order change of the extent.
-    let turn_rate = ((g1 - g0).abs() / h_s + 0.5 * h_s * spin_accel)
+    let turn_rate = (turn_rad.abs() / h_s + 0.5 * h_s * spin_accel)
         .min(frame.rates.spin_rad_s + other.rates.spin_rad_s);
     let m_gap = m_q + rho * (turn_rate * turn_rate + spin_accel);
     let whole = chord_less_parabola_min(
-        q0 - own - extent(g0),
-        q1 - own - extent(g1),
+        q0 - own - extent(r0),
+        q1 - own - extent(r1),
         0.5 * m_gap * h_s * h_s,
     );
     let bound = (q_min - own - other_extent).max(whole);
@@ -513,6 +542,7 @@ mod tests {
     /// One moment of a motion, as the certificate reads it, with the handles' positions and
     /// speeds the checks below compare against.
     struct Moment {
+        points: Vec<crate::route::RoutePoint>,
         stations_m: Vec<f64>,
         tangents: Vec<DVec2>,
         speed_ratios: Vec<f64>,
@@ -528,6 +558,7 @@ mod tests {
             motion.place(&mut f, time_s).expect("placeable");
             let hs = f.handles();
             Self {
+                points: hs.iter().map(|h| h.at).collect(),
                 stations_m: hs.iter().map(|h| motion.route.sigma_m(h.at)).collect(),
                 tangents: hs.iter().map(|h| h.tangent).collect(),
                 speed_ratios: hs.iter().map(|h| h.speed_ratio).collect(),
@@ -549,6 +580,7 @@ mod tests {
         fn end(&self) -> StepEnd<'_> {
             StepEnd {
                 time_s: self.time_s,
+                points: &self.points,
                 stations_m: &self.stations_m,
                 tangents: &self.tangents,
                 speed_ratios: &self.speed_ratios,
