@@ -1,6 +1,6 @@
 //! Runs the question-2 first contact (`contact`), N closest-pair queries on one formation
-//! (`pair N`), or every contact window of the contest route's whole passage (`windows`) for
-//! the contest dragon, for instruction counting under
+//! (`pair N`), every contact window of the contest route's whole passage (`windows`), or
+//! question 3's first contact on the way in at one pitch (`pitch P`) for the contest dragon, for instruction counting under
 //! `valgrind --tool=callgrind` (load-independent, unlike wall time).
 
 use dragon_core::CoilIn;
@@ -13,6 +13,25 @@ fn main() {
     let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(1);
     let setup = CoilIn::CONTEST;
     let motion = setup.motion();
+    if what == "pitch" {
+        let pitch_m: f64 = std::env::args()
+            .nth(2)
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(0.45);
+        let problem = dragon_core::solve::min_pitch::PitchProblem {
+            coil: setup,
+            radius_m: 4.5,
+        };
+        let e = dragon_core::solve::min_pitch::evaluate_pitch(
+            &problem,
+            pitch_m,
+            None,
+            &ContactOptions::default(),
+        )
+        .expect("walk");
+        println!("{:?}", e.contact);
+        return;
+    }
     if what == "windows" {
         let (route, firsts) = dragon_core::RouteDescription::contest()
             .build_indexed()
