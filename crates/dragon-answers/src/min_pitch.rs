@@ -434,10 +434,16 @@ fn answer_text(problem: &PitchProblem, r: &MinPitch) -> String {
         "  closest approach on the way at {:.10} m: {closest}",
         r.pitch_m
     );
+    // The deepest overlap is certified to the same 1e-10 m.
+    let worst = if r.worst_overlap_m < 1e-10 {
+        "0 to within 1e-10 m".to_string()
+    } else {
+        format!("{:.3e} m", r.worst_overlap_m)
+    };
     let _ = writeln!(
         out,
-        "  worst overlap on the way at {:.10} m: {:.3e} m (≤ 1e-9 m)",
-        r.pitch_m, r.worst_overlap_m
+        "  worst overlap on the way at {:.10} m: {worst} (≤ 1e-9 m)",
+        r.pitch_m
     );
     let _ = writeln!(
         out,
