@@ -31,9 +31,9 @@ pub use paper::{Paper, STANDARD_SCALES, largest_scale};
 pub use pdf::{PdfError, svg_to_pdf};
 pub use plan::{FloorPlan, MAX_CLEARANCE_M, PlanError, PlanOptions, SheetMap};
 pub use question::{FloorPlanAnswer, FloorPlanQuestion, Sheet};
-pub use svg::sheet_svg;
+pub use svg::{sheet_svg, sheet_svg_on};
 pub use tables::{cue_rows, cue_table, cue_table_of, cues_csv, cues_csv_of, stakes_csv};
-pub use tempo_cues::on_tempo;
+pub use tempo_cues::{DrumCue, TEMPO_CLOCK_EN, TempoClock, on_tempo};
 
 /// Today's date (UTC) as `YYYY-MM-DD`, for the title block.
 pub fn today_utc() -> String {

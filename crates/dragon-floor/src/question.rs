@@ -14,6 +14,7 @@ use serde::Serialize;
 use crate::paper::Paper;
 use crate::plan::{FloorPlan, PlanError, PlanOptions};
 use crate::tables::{CueRow, cue_rows, cue_table_of};
+use crate::tempo_cues::{TEMPO_CLOCK_EN, TempoClock};
 
 /// The floor plan of the route in force, with the choices of the sheet.
 #[derive(Clone, Debug, PartialEq)]
@@ -50,6 +51,9 @@ pub struct FloorPlanAnswer {
     pub plan: FloorPlan,
     /// The tempo plan the cues follow, when asked.
     pub tempo: Option<TempoPlan>,
+    /// Its clock (t from the head's first step), sections, drum and drum cues, when asked:
+    /// the sheet, the cue sheet and the warnings all read the time by it.
+    pub clock: Option<TempoClock>,
     /// The cue sheet's rows, in time order.
     pub cue_rows: Vec<CueRow>,
     /// The performance checked against the configuration's `[venue]`, when it has one.
@@ -100,19 +104,30 @@ impl Question for FloorPlanQuestion {
         let performed = PerformQuestion.solve(config, progress)?;
         let plan = FloorPlan::new(&performed.performance, &performed.report, options)
             .map_err(plan_problem)?;
-        let tempo = if self.tempo {
-            Some(TempoQuestion.solve(config, &Quiet)?.plan)
+        let motion = performed.performance.motion();
+        let clock = if self.tempo {
+            let t = TempoQuestion.solve(config, &Quiet)?;
+            let sections = t.sectioned.map(|s| s.sections).unwrap_or_default();
+            Some(TempoClock::new(
+                &motion,
+                t.plan,
+                sections,
+                t.drum,
+                &plan.stakes,
+            ))
         } else {
             None
         };
-        // With a tempo plan every cue is moved onto its clock (t = 0 at the span's start).
-        let cue_rows = match &tempo {
-            Some(t) => crate::on_tempo(cue_rows(&plan), &performed.performance.motion(), t),
+        // With a tempo plan every cue is moved onto its clock (t = 0 at the head's first
+        // step, the span's start).
+        let cue_rows = match &clock {
+            Some(c) => crate::on_tempo(cue_rows(&plan), &motion, c),
             None => cue_rows(&plan),
         };
         Ok(FloorPlanAnswer {
             plan,
-            tempo,
+            tempo: clock.as_ref().map(|c| c.plan.clone()),
+            clock,
             cue_rows,
             venue: performed.venue,
         })
@@ -123,7 +138,7 @@ impl FloorPlanAnswer {
     /// Draw the sheet with labels in `lang`.
     pub fn sheet(&self, lang: Lang) -> Result<Sheet, Problem> {
         let theme = Theme::new(lang).map_err(|e| Problem::failure(e.to_string()))?;
-        let svg = crate::sheet_svg(&self.plan, lang, theme.font);
+        let svg = crate::sheet_svg_on(&self.plan, self.clock.as_ref(), lang, theme.font);
         let pdf = crate::svg_to_pdf(&svg, &theme.font.family, theme.font.data)
             .map_err(|e| Problem::failure(e.to_string()))?;
         Ok(Sheet { svg, pdf, theme })
@@ -145,14 +160,16 @@ impl FloorPlanAnswer {
         if !plan.has_hazards() {
             return None;
         }
+        // On a tempo plan the times are read by its clock, as on the sheet.
+        let time = |t: f64| self.clock.as_ref().map_or(t, |c| c.at(t).0);
         let mut parts = Vec::new();
         for m in &plan.contacts {
             parts.push(format!(
                 "benches {} and {} touch from t = {:.3} s to {:.3} s at stations {:.1} m and {:.1} m",
                 m.benches.0 + 1,
                 m.benches.1 + 1,
-                m.from_s,
-                m.to_s,
+                time(m.from_s),
+                time(m.to_s),
                 m.stations_m.0,
                 m.stations_m.1
             ));
@@ -160,11 +177,18 @@ impl FloorPlanAnswer {
         for m in &plan.jumps {
             parts.push(format!(
                 "handle {} cannot follow the route from t = {:.3} s at station {:.1} m",
-                m.handle, m.time_s, m.station_m
+                m.handle,
+                time(m.time_s),
+                m.station_m
             ));
         }
+        let clock = if self.clock.is_some() {
+            format!(" ({TEMPO_CLOCK_EN}, at the planned tempo)")
+        } else {
+            String::new()
+        };
         Some(format!(
-            "this figure cannot be performed as planned: {}; the sheet marks it in red",
+            "this figure cannot be performed as planned: {}{clock}; the sheet marks it in red",
             parts.join("; ")
         ))
     }
@@ -202,7 +226,9 @@ impl Report for FloorPlanAnswer {
             ch,
             plan.options.clearance_m,
             plan.stakes.len(),
-            plan.duration_s()
+            self.clock
+                .as_ref()
+                .map_or(plan.duration_s(), |c| c.plan.time_s)
         )
     }
 
@@ -220,10 +246,11 @@ impl Report for FloorPlanAnswer {
             text.push_str(&v.lines());
             text.push('\n');
         }
-        if let Some(t) = &self.tempo {
+        if let Some(c) = &self.clock {
+            let t = &c.plan;
             text.push_str(&format!(
-                "Cues at the planned tempo: {:.3} s from rest to rest (one constant speed takes {:.3} s)\n",
-                t.time_s, t.constant_time_s
+                "Cues at the planned tempo ({TEMPO_CLOCK_EN}; bar of {} beats, {} m a beat): {:.3} s from rest to rest (one constant speed takes {:.3} s)\n",
+                c.drum.beats_per_bar, c.drum.stride_m, t.time_s, t.constant_time_s
             ));
         }
         text.push_str(&cue_table_of(&self.plan, &self.cue_rows));
@@ -302,6 +329,11 @@ struct TempoDocument {
     time_s: f64,
     constant: ConstantDocument,
     cue_rows: usize,
+    clock: &'static str,
+    sections: usize,
+    stride_m: f64,
+    beats_per_bar: u32,
+    bars: u64,
 }
 
 /// The JSON document of `dragon floor-plan --json` (the front end adds `files`).
@@ -392,13 +424,18 @@ impl Serialize for FloorPlanAnswer {
             duration_s: plan.duration_s(),
             time_s: [plan.span_s.0, plan.span_s.1],
             cues: plan.cues.len(),
-            tempo: self.tempo.as_ref().map(|t| TempoDocument {
-                time_s: t.time_s,
+            tempo: self.clock.as_ref().map(|c| TempoDocument {
+                time_s: c.plan.time_s,
                 constant: ConstantDocument {
-                    head_speed_m_s: t.constant_head_speed_m_s,
-                    time_s: t.constant_time_s,
+                    head_speed_m_s: c.plan.constant_head_speed_m_s,
+                    time_s: c.plan.constant_time_s,
                 },
                 cue_rows: self.cue_rows.len(),
+                clock: TEMPO_CLOCK_EN,
+                sections: c.sections.len(),
+                stride_m: c.drum.stride_m,
+                beats_per_bar: c.drum.beats_per_bar,
+                bars: c.last_bar(),
             }),
             venue: self.venue.as_ref(),
         }

@@ -8,6 +8,7 @@
 use std::fmt::Write as _;
 
 use crate::stations::{CueEvent, StakeKind};
+use crate::tempo_cues::{TEMPO_CLOCK_EN, TEMPO_CLOCK_ZH, TempoClock};
 use dragon_core::{DVec2, Flatness, SegmentCurve};
 use dragon_plot::{Font, Lang};
 
@@ -227,7 +228,20 @@ fn num(v: f64, decimals: usize) -> String {
 
 /// The whole sheet as an SVG document, labelled in `lang` with `font`.
 pub fn sheet_svg(plan: &FloorPlan, lang: Lang, font: &Font) -> String {
+    sheet_svg_on(plan, None, lang, font)
+}
+
+/// The whole sheet as an SVG document, its duration and cue times on `clock` when given (a
+/// tempo plan: t from the head's first step, with each cue's bar and a drum cue where each
+/// section begins), else at the constant head speed.
+pub fn sheet_svg_on(
+    plan: &FloorPlan,
+    clock: Option<&TempoClock>,
+    lang: Lang,
+    font: &Font,
+) -> String {
     let mut s = Sheet::new(plan, lang, font);
+    s.clock = clock;
     s.frame();
     s.grid();
     s.footprint();
@@ -272,6 +286,7 @@ struct Sheet<'a> {
     lang: Lang,
     regions: Regions,
     drawn: DragonDrawing,
+    clock: Option<&'a TempoClock>,
 }
 
 impl<'a> Sheet<'a> {
@@ -287,6 +302,7 @@ impl<'a> Sheet<'a> {
             lang,
             regions: Regions::of(plan),
             drawn: dragon_drawing(plan),
+            clock: None,
         }
     }
 
@@ -817,12 +833,42 @@ impl<'a> Sheet<'a> {
             plan.options.label_every,
             &plan.options.generated,
         );
+        let tempo = self.clock.map(|c| {
+            let duration = num(c.plan.time_s, 1);
+            let bpms: Vec<f64> = c.drums.iter().map(|d| d.bpm).collect();
+            let (lo, hi) = bpms
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                    (a.min(v), b.max(v))
+                });
+            let n = c.sections.len();
+            match (lang, n) {
+                (Lang::En, 0) => format!(
+                    "Head speed by the tempo plan; route length {length} m; duration {duration} s"
+                ),
+                (Lang::En, _) => format!(
+                    "Head speed by the tempo plan, {n} sections, {} to {} BPM; route length {length} m; duration {duration} s",
+                    num(lo, 0),
+                    num(hi, 0)
+                ),
+                (Lang::Zh, 0) => {
+                    format!("龙头速度按节奏计划；路线全长 {length} 米；历时 {duration} 秒")
+                }
+                (Lang::Zh, _) => format!(
+                    "龙头速度按节奏计划，{n} 段，每分钟 {} 至 {} 拍；路线全长 {length} 米；历时 {duration} 秒",
+                    num(lo, 0),
+                    num(hi, 0)
+                ),
+            }
+        });
         let lines = match lang {
             Lang::Zh => [
                 format!(
                     "板凳龙：{benches} 节（龙头 {head} 米，龙身与龙尾 {body} 米，宽 {width} 米）"
                 ),
-                format!("龙头速度 {speed} 米/秒；路线全长 {length} 米；历时 {duration} 秒"),
+                tempo.clone().unwrap_or_else(|| {
+                    format!("龙头速度 {speed} 米/秒；路线全长 {length} 米；历时 {duration} 秒")
+                }),
                 format!("比例 {scale}（{paper} 纸横向，1 米 = {mm} 毫米）；网格 1 米"),
                 format!("桩点每 {station} 米，每 {every} 个标注；生成于 {date}"),
             ],
@@ -830,7 +876,11 @@ impl<'a> Sheet<'a> {
                 format!(
                     "Dragon: {benches} benches (head {head} m, body and tail {body} m, width {width} m)"
                 ),
-                format!("Head speed {speed} m/s; route length {length} m; duration {duration} s"),
+                tempo.clone().unwrap_or_else(|| {
+                    format!(
+                        "Head speed {speed} m/s; route length {length} m; duration {duration} s"
+                    )
+                }),
                 format!("Scale {scale} on {paper} landscape (1 m = {mm} mm); grid 1 m"),
                 format!("Stakes every {station} m, labelled every {every}; generated {date}"),
             ],
@@ -1085,19 +1135,26 @@ impl<'a> Sheet<'a> {
         let d = &plan.dragon;
         let row = PANEL_ROW_MM;
         let (lang, pick) = (self.lang, self.picker());
+        let clock = self.clock;
         let s = &mut self.pen;
         // Cue sheet.
         y += 2.0;
-        s.fit(
-            DVec2::new(x0, y),
-            2.8,
-            right,
-            pick(
+        let title = match (clock, lang) {
+            (None, _) => pick(
                 "Cue sheet (t = 0: clock segment starts)",
                 "口令表（t = 0：计时段开始）",
+            )
+            .to_string(),
+            (Some(c), Lang::En) => format!(
+                "Cue sheet at the planned tempo ({TEMPO_CLOCK_EN}; bar of {} beats, {} m a beat)",
+                c.drum.beats_per_bar, c.drum.stride_m
             ),
-            r#"font-weight="bold""#,
-        );
+            (Some(c), Lang::Zh) => format!(
+                "口令表，按节奏计划（{TEMPO_CLOCK_ZH}；每小节 {} 拍，每拍 {} 米）",
+                c.drum.beats_per_bar, c.drum.stride_m
+            ),
+        };
+        s.fit(DVec2::new(x0, y), 2.8, right, &title, r#"font-weight="bold""#);
         y += row;
         let mut rows: Vec<(f64, String)> = Vec::new();
         for c in &plan.cues {
@@ -1114,8 +1171,12 @@ impl<'a> Sheet<'a> {
         }
         for (i, p) in plan.fastest.iter().enumerate() {
             let (rank, h) = (i + 1, p.handle);
+            // On a tempo plan a handle's speed scales with the head's.
+            let scaled = clock.map_or(p.speed_m_s, |c| {
+                p.speed_m_s * c.at(p.time_s).1 / plan.head_speed_m_s
+            });
             let (speed, x, y) = (
-                num(p.speed_m_s, 3),
+                num(scaled, 3),
                 num(p.position_m.x, 2),
                 num(p.position_m.y, 2),
             );
@@ -1141,17 +1202,49 @@ impl<'a> Sheet<'a> {
                 },
             ));
         }
+        // On a tempo plan: each time on its clock, with its bar, and the drum's cues.
+        let mut rows: Vec<(f64, Option<u64>, String)> = match clock {
+            None => rows.into_iter().map(|(t, w)| (t, None, w)).collect(),
+            Some(c) => {
+                let mut on: Vec<(f64, Option<u64>, String)> = rows
+                    .into_iter()
+                    .map(|(t, w)| (c.at(t).0, Some(c.bar(t)), w))
+                    .collect();
+                on.extend(c.drums.iter().map(|d| {
+                    let (bpm, stake) = (num(d.bpm, 0), d.stake);
+                    (
+                        d.time_s,
+                        Some(d.bar),
+                        match lang {
+                            Lang::En => format!("drum to {bpm} BPM at stake {stake}"),
+                            Lang::Zh => format!("鼓点改为每分钟 {bpm} 拍，于第 {stake} 号桩"),
+                        },
+                    )
+                }));
+                on
+            }
+        };
         rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (end_s, duration) = match clock {
+            None => (plan.span_s.1, plan.duration_s()),
+            Some(c) => (c.plan.time_s, c.plan.time_s),
+        };
         rows.push((
-            plan.span_s.1,
+            end_s,
+            clock.map(TempoClock::last_bar),
             match lang {
-                Lang::En => format!("end; duration {} s", num(plan.duration_s(), 1)),
-                Lang::Zh => format!("结束；历时 {} 秒", num(plan.duration_s(), 1)),
+                Lang::En => format!("end; duration {} s", num(duration, 1)),
+                Lang::Zh => format!("结束；历时 {} 秒", num(duration, 1)),
             },
         ));
         let cue_row = row * 0.8;
         let count = rows.len();
-        for (i, (t, what)) in rows.into_iter().enumerate() {
+        for (i, (t, bar, what)) in rows.into_iter().enumerate() {
+            let what = match (bar, lang) {
+                (None, _) => what,
+                (Some(b), Lang::En) => format!("bar {b}: {what}"),
+                (Some(b), Lang::Zh) => format!("第 {b} 小节：{what}"),
+            };
             // The last line that fits says where the rest is, unless it is the last row.
             if y + cue_row > bottom && i + 1 < count {
                 s.fit(

@@ -66,6 +66,12 @@ pub struct CueRow {
     pub y_m: Option<f64>,
     /// The handle's speed, for the fastest moments.
     pub speed_m_s: Option<f64>,
+    /// On a tempo plan, the bar (from 1) the head is in: its distance so far over the
+    /// stride is the beats, `beats_per_bar` of them a bar.
+    pub bar: Option<u64>,
+    /// On a tempo plan, the drum's beats per minute then: the section's in force, or
+    /// without sections the head's speed as beats.
+    pub bpm: Option<f64>,
 }
 
 /// Every cue, the fastest moments, every contact window's opening and closing, the chain
@@ -90,6 +96,8 @@ pub fn cue_rows(plan: &FloorPlan) -> Vec<CueRow> {
             x_m: Some(c.position_m.x),
             y_m: Some(c.position_m.y),
             speed_m_s: None,
+            bar: None,
+            bpm: None,
         });
     }
     for (i, p) in plan.fastest.iter().enumerate() {
@@ -102,6 +110,8 @@ pub fn cue_rows(plan: &FloorPlan) -> Vec<CueRow> {
             x_m: Some(p.position_m.x),
             y_m: Some(p.position_m.y),
             speed_m_s: Some(p.speed_m_s),
+            bar: None,
+            bpm: None,
         });
     }
     // A contact or a jump is a cue too: the moment the figure fails.
@@ -120,6 +130,8 @@ pub fn cue_rows(plan: &FloorPlan) -> Vec<CueRow> {
                 x_m: Some(m.position_m.x),
                 y_m: Some(m.position_m.y),
                 speed_m_s: None,
+                bar: None,
+                bpm: None,
             });
         }
     }
@@ -133,6 +145,8 @@ pub fn cue_rows(plan: &FloorPlan) -> Vec<CueRow> {
             x_m: Some(m.position_m.x),
             y_m: Some(m.position_m.y),
             speed_m_s: None,
+            bar: None,
+            bpm: None,
         });
     }
     rows.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
@@ -148,6 +162,8 @@ pub fn cue_rows(plan: &FloorPlan) -> Vec<CueRow> {
         x_m: None,
         y_m: None,
         speed_m_s: None,
+        bar: None,
+        bpm: None,
     });
     rows
 }
@@ -168,11 +184,12 @@ pub fn cues_csv(plan: &FloorPlan) -> String {
 
 /// `cues.csv` of these rows.
 pub fn cues_csv_of(rows: &[CueRow]) -> String {
-    let mut out = String::from("time_s,event,handle,handle_name,station_m,x_m,y_m,speed_m_s\n");
+    let mut out =
+        String::from("time_s,event,handle,handle_name,station_m,x_m,y_m,speed_m_s,bar,bpm\n");
     for r in rows {
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{}",
             round_trip(r.time_s),
             r.event,
             r.handle.map(|h| h.to_string()).unwrap_or_default(),
@@ -180,7 +197,9 @@ pub fn cues_csv_of(rows: &[CueRow]) -> String {
             opt(r.station_m),
             opt(r.x_m),
             opt(r.y_m),
-            opt(r.speed_m_s)
+            opt(r.speed_m_s),
+            r.bar.map(|b| b.to_string()).unwrap_or_default(),
+            opt(r.bpm)
         );
     }
     out
@@ -195,11 +214,17 @@ pub fn cue_table(plan: &FloorPlan) -> String {
 /// The cue sheet of these rows for the terminal.
 pub fn cue_table_of(plan: &FloorPlan, rows: &[CueRow]) -> String {
     let mut out = String::new();
-    let _ = writeln!(
+    // On a tempo plan every row has its bar and tempo: two more columns.
+    let beats = rows.iter().any(|r| r.bar.is_some());
+    let _ = write!(
         out,
         "{:>12}  {:<44}  {:<24}  {:>20}  {:>9}",
         "t (s)", "cue", "handle", "at (m)", "speed"
     );
+    if beats {
+        let _ = write!(out, "  {:>5}  {:>5}", "bar", "BPM");
+    }
+    out.push('\n');
     for r in rows {
         if r.event.starts_with("head reaches station") {
             continue;
@@ -216,11 +241,20 @@ pub fn cue_table_of(plan: &FloorPlan, rows: &[CueRow]) -> String {
             Some(h) => format!("{h} {}", plan.dragon.handle_name_en(h)),
             None => String::new(),
         };
-        let _ = writeln!(
+        let _ = write!(
             out,
             "{:>12.3}  {:<44}  {:<24}  {:>20}  {:>9}",
             r.time_s, r.event, handle, at, speed
         );
+        if beats {
+            let _ = write!(
+                out,
+                "  {:>5}  {:>5}",
+                r.bar.map(|b| b.to_string()).unwrap_or_default(),
+                r.bpm.map(|b| format!("{b:.1}")).unwrap_or_default()
+            );
+        }
+        out.push('\n');
     }
     out
 }
