@@ -171,7 +171,7 @@ fn run(cli: Cli) -> Result<(), Problem> {
         Command::Perform { args, flags } => cmd::perform::run(args, flags.context(&())?),
         Command::Tempo { args, flags } => cmd::tempo::run(args, flags.context(args)?),
         Command::Map { args, flags } => cmd::map::run(args, flags),
-        Command::FloorPlan { args, flags } => cmd::floor_plan::run(args, flags.context(&())?),
+        Command::FloorPlan { args, flags } => cmd::floor_plan::run(args, flags.context(args)?),
         Command::Completions { shell } => {
             use clap::CommandFactory as _;
             let mut out = Vec::new();

@@ -844,18 +844,16 @@ impl<'a> Sheet<'a> {
             let n = c.sections.len();
             match (lang, n) {
                 (Lang::En, 0) => format!(
-                    "Head speed by the tempo plan; route length {length} m; duration {duration} s"
+                    "Duration {duration} s at the tempo plan; route length {length} m"
                 ),
                 (Lang::En, _) => format!(
-                    "Head speed by the tempo plan, {n} sections, {} to {} BPM; route length {length} m; duration {duration} s",
+                    "Duration {duration} s at the tempo plan ({n} sections, {}–{} BPM); route length {length} m",
                     num(lo, 0),
                     num(hi, 0)
                 ),
-                (Lang::Zh, 0) => {
-                    format!("龙头速度按节奏计划；路线全长 {length} 米；历时 {duration} 秒")
-                }
+                (Lang::Zh, 0) => format!("按节奏计划历时 {duration} 秒；路线全长 {length} 米"),
                 (Lang::Zh, _) => format!(
-                    "龙头速度按节奏计划，{n} 段，每分钟 {} 至 {} 拍；路线全长 {length} 米；历时 {duration} 秒",
+                    "按节奏计划历时 {duration} 秒（{n} 段，每分钟 {}–{} 拍）；路线全长 {length} 米",
                     num(lo, 0),
                     num(hi, 0)
                 ),

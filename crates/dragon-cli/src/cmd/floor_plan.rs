@@ -47,10 +47,32 @@ pub struct FloorPlanArgs {
     /// cannot follow the route; without it such a plan is written, marked, and exits 0.
     #[arg(long)]
     pub strict: bool,
-    /// Time the cue sheet (cues.csv and the printed cues) by the tempo plan of `[tempo]`
-    /// instead of the constant head speed, with a cue at each change of tempo.
+    /// Time the sheet and the cue sheet (cues.csv and the printed cues) by the tempo plan of
+    /// `[tempo]` instead of the constant head speed, t from the head's first step, with each
+    /// cue's bar and tempo and a cue at each change of tempo.
     #[arg(long)]
     pub tempo: bool,
+    /// With --tempo, plan at most K constant head speeds, or with `auto` the fewest within
+    /// 2 % of the exact plan (tempo.sections); each section's start is a drum cue.
+    #[arg(
+        long,
+        value_name = "K|auto",
+        allow_negative_numbers = true,
+        requires = "tempo"
+    )]
+    pub sections: Option<dragon_io::tempo::Sections>,
+}
+
+/// `--sections` writes `tempo.sections`.
+impl crate::flags::FlagGroup for FloorPlanArgs {
+    fn apply(&self, to: &mut crate::flags::Settings) {
+        to.put(
+            self.sections.map(Some),
+            "--sections",
+            "tempo.sections",
+            |c| &mut c.tempo.sections,
+        );
+    }
 }
 
 /// Parse `--paper`.
