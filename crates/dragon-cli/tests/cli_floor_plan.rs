@@ -171,3 +171,157 @@ fn a_plan_without_contacts_has_empty_lists_no_warning_and_passes_strict() {
     assert!(whole["min_x_m"].as_f64().unwrap() < f["min_x_m"].as_f64().unwrap() - 80.0);
     assert!(doc["run_up_m"].as_f64().unwrap() > 80.0);
 }
+
+/// The sheet with its generation date blanked, as the stored sheet has it.
+fn undated(svg: &str) -> String {
+    match svg.find("generated ") {
+        Some(k) => {
+            let at = k + "generated ".len();
+            format!("{}YYYY-MM-DD{}", &svg[..at], &svg[at + 10..])
+        }
+        None => svg.to_string(),
+    }
+}
+
+#[test]
+fn without_tempo_the_sheet_is_unchanged() {
+    let dir = tempfile::tempdir().unwrap();
+    let route = routes_dir().join("parade.toml");
+    let out = dragon(
+        dir.path(),
+        &[
+            "floor-plan",
+            "--paper",
+            "a4",
+            "--route",
+            route.to_str().unwrap(),
+            "--out",
+            "res",
+        ],
+    );
+    assert_eq!(out.status.code(), Some(0));
+    let svg = std::fs::read_to_string(dir.path().join("res/floor-plan.svg")).unwrap();
+    let stored = include_str!("data/parade-a4-floor-plan.svg");
+    assert!(undated(&svg) == stored, "the sheet without --tempo changed");
+    let cues = std::fs::read_to_string(dir.path().join("res/cues.csv")).unwrap();
+    let mut lines = cues.lines();
+    assert_eq!(
+        lines.next(),
+        Some("time_s,event,handle,handle_name,station_m,x_m,y_m,speed_m_s,bar,bpm")
+    );
+    // Without a tempo plan the bar and the tempo are empty.
+    assert!(lines.all(|l| l.ends_with(",,")), "{cues}");
+}
+
+#[test]
+fn with_tempo_and_sections_the_sheet_and_the_cues_are_in_beats() {
+    let dir = tempfile::tempdir().unwrap();
+    let route = routes_dir().join("parade.toml");
+    let route = route.to_str().unwrap();
+    let tempo = dragon(
+        dir.path(),
+        &[
+            "tempo",
+            "--json",
+            "--no-table",
+            "--sections",
+            "3",
+            "--route",
+            route,
+            "--out",
+            "tempo",
+        ],
+    );
+    let plan = json_of(&tempo);
+    let out = dragon(
+        dir.path(),
+        &[
+            "floor-plan",
+            "--tempo",
+            "--sections",
+            "3",
+            "--paper",
+            "a4",
+            "--route",
+            route,
+            "--out",
+            "res",
+        ],
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(stdout.contains("t from the head's first step"), "{stdout}");
+    let stride = plan["drum"]["stride_m"].as_f64().unwrap();
+    let per_bar = plan["drum"]["beats_per_bar"].as_f64().unwrap();
+    let span0 = plan["span_m"][0].as_f64().unwrap();
+    let sections = plan["sections"].as_array().unwrap();
+    assert_eq!(sections.len(), 3, "{plan}");
+    let bpm_of = |v: f64| 60.0 * v / stride;
+
+    let cues = std::fs::read_to_string(dir.path().join("res/cues.csv")).unwrap();
+    let mut lines = cues.lines();
+    let header = lines.next().unwrap();
+    assert!(header.ends_with(",bar,bpm"), "{header}");
+    let rows: Vec<(f64, String, u64, f64)> = lines
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            let n = f.len();
+            (
+                f[0].parse().unwrap(),
+                f[1].to_string(),
+                f[n - 2].parse().unwrap(),
+                f[n - 1].parse().unwrap(),
+            )
+        })
+        .collect();
+    let mut last_bar = 1;
+    for (t, event, bar, bpm) in &rows {
+        // The section in force: the last one begun by then.
+        let k = sections
+            .iter()
+            .filter(|s| s["from_s"].as_f64().unwrap() <= t + 1e-9)
+            .count()
+            .max(1);
+        let v = sections[k - 1]["head_speed_m_s"].as_f64().unwrap();
+        assert!((bpm - bpm_of(v)).abs() < 1e-9, "{event} at {t}: {bpm}");
+        assert!(*bar >= last_bar, "{event} at {t}: bar {bar} after {last_bar}");
+        last_bar = *bar;
+    }
+    assert!(last_bar > 1);
+    let svg = std::fs::read_to_string(dir.path().join("res/floor-plan.svg")).unwrap();
+    assert!(svg.contains("t from the head's first step"));
+    let planned = format!(
+        "Duration {:.1} s at the tempo plan",
+        plan["time_s"].as_f64().unwrap()
+    );
+    assert!(svg.contains(&planned), "{planned}");
+    for s in sections {
+        let (from_s, v) = (
+            s["from_s"].as_f64().unwrap(),
+            s["head_speed_m_s"].as_f64().unwrap(),
+        );
+        let cue = format!("drum to {:.0} BPM at stake ", bpm_of(v));
+        let row = rows
+            .iter()
+            .find(|r| r.1.starts_with(&cue) && (r.0 - from_s).abs() < 1e-9)
+            .unwrap_or_else(|| panic!("no `{cue}` at {from_s} s in {cues}"));
+        let beats = ((s["from_station_m"].as_f64().unwrap() - span0) / stride).floor();
+        assert_eq!(row.2, (beats / per_bar).floor() as u64 + 1);
+        assert!(svg.contains(&cue), "{cue}");
+        assert!(stdout.contains(&cue), "{cue}");
+    }
+}
+
+#[test]
+fn floor_plan_sections_zero_exits_2_naming_the_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dragon(
+        dir.path(),
+        &["floor-plan", "--tempo", "--sections", "0", "--out", "res"],
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("tempo.sections"), "{err}");
+    assert!(!dir.path().join("res").exists());
+}

@@ -6,7 +6,7 @@
 use dragon_answers::{
     Form, PerformQuestion, Problem, Progress, Question, Quiet, Report, TempoQuestion,
 };
-use dragon_core::solve::tempo::TempoPlan;
+use dragon_core::solve::tempo::{MAX_SECTIONS, TempoPlan};
 use dragon_io::Config;
 use dragon_plot::{Lang, Theme};
 use serde::Serialize;
@@ -101,6 +101,16 @@ impl Question for FloorPlanQuestion {
 
     fn solve(&self, config: &Config, progress: &dyn Progress) -> Result<FloorPlanAnswer, Problem> {
         let options = self.options(config)?;
+        // The tempo's sections are checked before the long work, as the plan's options are.
+        if self.tempo
+            && let Some(dragon_io::tempo::Sections::AtMost(k)) = config.tempo.sections
+            && !(1..=MAX_SECTIONS as u64).contains(&k)
+        {
+            return Err(Problem::bad_input(
+                "tempo.sections",
+                format!("must be a whole number from 1 to {MAX_SECTIONS} or \"auto\", got {k}"),
+            ));
+        }
         let performed = PerformQuestion.solve(config, progress)?;
         let plan = FloorPlan::new(&performed.performance, &performed.report, options)
             .map_err(plan_problem)?;
