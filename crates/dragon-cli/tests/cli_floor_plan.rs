@@ -249,7 +249,12 @@ fn with_tempo_and_sections_the_sheet_and_the_cues_are_in_beats() {
         ],
     );
     let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(stdout.contains("t from the head's first step"), "{stdout}");
     let stride = plan["drum"]["stride_m"].as_f64().unwrap();
     let per_bar = plan["drum"]["beats_per_bar"].as_f64().unwrap();
@@ -284,7 +289,10 @@ fn with_tempo_and_sections_the_sheet_and_the_cues_are_in_beats() {
             .max(1);
         let v = sections[k - 1]["head_speed_m_s"].as_f64().unwrap();
         assert!((bpm - bpm_of(v)).abs() < 1e-9, "{event} at {t}: {bpm}");
-        assert!(*bar >= last_bar, "{event} at {t}: bar {bar} after {last_bar}");
+        assert!(
+            *bar >= last_bar,
+            "{event} at {t}: bar {bar} after {last_bar}"
+        );
         last_bar = *bar;
     }
     assert!(last_bar > 1);

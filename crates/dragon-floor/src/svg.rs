@@ -1152,7 +1152,13 @@ impl<'a> Sheet<'a> {
                 c.drum.beats_per_bar, c.drum.stride_m
             ),
         };
-        s.fit(DVec2::new(x0, y), 2.8, right, &title, r#"font-weight="bold""#);
+        s.fit(
+            DVec2::new(x0, y),
+            2.8,
+            right,
+            &title,
+            r#"font-weight="bold""#,
+        );
         y += row;
         let mut rows: Vec<(f64, String)> = Vec::new();
         for c in &plan.cues {
