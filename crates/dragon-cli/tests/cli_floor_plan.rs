@@ -333,3 +333,48 @@ fn floor_plan_sections_zero_exits_2_naming_the_key() {
     assert!(err.contains("tempo.sections"), "{err}");
     assert!(!dir.path().join("res").exists());
 }
+
+#[test]
+fn with_tempo_the_warnings_read_the_same_clock_as_the_cues() {
+    let dir = tempfile::tempdir().unwrap();
+    let route = routes_dir().join("parade.toml");
+    let out = dragon(
+        dir.path(),
+        &[
+            "floor-plan",
+            "--tempo",
+            "--sections",
+            "2",
+            "--benches",
+            "223",
+            "--route",
+            route.to_str().unwrap(),
+            "--out",
+            "res",
+        ],
+    );
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    let warning = err
+        .lines()
+        .find(|l| l.starts_with("dragon: warning: this figure cannot be performed"))
+        .unwrap_or_else(|| panic!("no warning: {err}"));
+    assert!(
+        warning.contains("t from the head's first step"),
+        "{warning}"
+    );
+    let cues = std::fs::read_to_string(dir.path().join("res/cues.csv")).unwrap();
+    let opens: f64 = cues
+        .lines()
+        .find(|l| l.contains("contact X1 opens"))
+        .and_then(|l| l.split(',').next())
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        warning.contains(&format!("touch from t = {opens:.3} s")),
+        "{warning} vs {opens}"
+    );
+    let svg = std::fs::read_to_string(dir.path().join("res/floor-plan.svg")).unwrap();
+    assert!(svg.contains(&format!("{opens:.1}")), "the banner's time");
+}

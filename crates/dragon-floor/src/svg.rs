@@ -896,7 +896,7 @@ impl<'a> Sheet<'a> {
         let plan = self.plan;
         let s = &mut self.pen;
         if plan.has_hazards() {
-            let lines = banner_lines(plan, self.lang);
+            let lines = banner_lines(plan, self.clock, self.lang);
             let (size, step) = (2.4, 3.3);
             let top = y - 1.0;
             let height = 1.4 + step * lines.len() as f64;
@@ -1323,7 +1323,9 @@ fn dragon_drawing(plan: &FloorPlan) -> DragonDrawing {
 }
 
 /// The banner's lines: what cannot be performed as drawn, each window and jump.
-fn banner_lines(plan: &FloorPlan, lang: Lang) -> Vec<String> {
+fn banner_lines(plan: &FloorPlan, clock: Option<&TempoClock>, lang: Lang) -> Vec<String> {
+    // On a tempo plan the times are on its clock, as in the cue sheet.
+    let time = |t: f64| clock.map_or(t, |c| c.at(t).0);
     let d = &plan.dragon;
     let mut lines = vec![match lang {
         Lang::En => "NOT PERFORMABLE AS DRAWN: fix the route or the dragon first".to_string(),
@@ -1332,7 +1334,7 @@ fn banner_lines(plan: &FloorPlan, lang: Lang) -> Vec<String> {
     const SHOWN: usize = 6;
     for (k, m) in plan.contacts.iter().take(SHOWN).enumerate() {
         let (a, b) = m.benches;
-        let (from, to) = (num(m.from_s, 1), num(m.to_s, 1));
+        let (from, to) = (num(time(m.from_s), 1), num(time(m.to_s), 1));
         let (sa, sb) = (num(m.stations_m.0, 1), num(m.stations_m.1, 1));
         let open = if m.open_at_end {
             lang.pick(" (still open at the end)", "（至结束仍接触）")
@@ -1368,7 +1370,7 @@ fn banner_lines(plan: &FloorPlan, lang: Lang) -> Vec<String> {
         });
     }
     for m in &plan.jumps {
-        let (t, st) = (num(m.time_s, 1), num(m.station_m, 1));
+        let (t, st) = (num(time(m.time_s), 1), num(m.station_m, 1));
         lines.push(match lang {
             Lang::En => format!(
                 "jump: t = {t} s: handle {} ({}) cannot follow the route, at station {st} m",
