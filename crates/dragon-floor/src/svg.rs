@@ -1210,21 +1210,26 @@ impl<'a> Sheet<'a> {
         let mut rows: Vec<(f64, Option<u64>, String)> = match clock {
             None => rows.into_iter().map(|(t, w)| (t, None, w)).collect(),
             Some(c) => {
-                let mut on: Vec<(f64, Option<u64>, String)> = rows
-                    .into_iter()
-                    .map(|(t, w)| (c.at(t).0, Some(c.bar(t)), w))
+                // The drum's cues first, so that one leads the cues at its moment.
+                let mut on: Vec<(f64, Option<u64>, String)> = c
+                    .drums
+                    .iter()
+                    .map(|d| {
+                        let (bpm, stake) = (num(d.bpm, 0), d.stake);
+                        (
+                            d.time_s,
+                            Some(d.bar),
+                            match lang {
+                                Lang::En => format!("drum to {bpm} BPM at stake {stake}"),
+                                Lang::Zh => format!("鼓点改为每分钟 {bpm} 拍，于第 {stake} 号桩"),
+                            },
+                        )
+                    })
                     .collect();
-                on.extend(c.drums.iter().map(|d| {
-                    let (bpm, stake) = (num(d.bpm, 0), d.stake);
-                    (
-                        d.time_s,
-                        Some(d.bar),
-                        match lang {
-                            Lang::En => format!("drum to {bpm} BPM at stake {stake}"),
-                            Lang::Zh => format!("鼓点改为每分钟 {bpm} 拍，于第 {stake} 号桩"),
-                        },
-                    )
-                }));
+                on.extend(
+                    rows.into_iter()
+                        .map(|(t, w)| (c.at(t).0, Some(c.bar(t)), w)),
+                );
                 on
             }
         };

@@ -218,7 +218,14 @@ pub fn on_tempo(rows: Vec<CueRow>, motion: &Motion, clock: &TempoClock) -> Vec<C
             }
         }));
     }
-    out.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
+    // A drum cue comes first among cues at its moment: the drum leads.
+    out.sort_by(|a, b| {
+        a.time_s.total_cmp(&b.time_s).then_with(|| {
+            b.event
+                .starts_with("drum to ")
+                .cmp(&a.event.starts_with("drum to "))
+        })
+    });
     // The end stays last.
     if let Some(k) = out
         .iter()
