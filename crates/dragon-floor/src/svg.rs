@@ -8,6 +8,7 @@
 use std::fmt::Write as _;
 
 use crate::stations::{CueEvent, StakeKind};
+use crate::tempo_cues::{TEMPO_CLOCK_EN, TEMPO_CLOCK_ZH, TempoClock};
 use dragon_core::{DVec2, Flatness, SegmentCurve};
 use dragon_plot::{Font, Lang};
 
@@ -227,7 +228,20 @@ fn num(v: f64, decimals: usize) -> String {
 
 /// The whole sheet as an SVG document, labelled in `lang` with `font`.
 pub fn sheet_svg(plan: &FloorPlan, lang: Lang, font: &Font) -> String {
+    sheet_svg_on(plan, None, lang, font)
+}
+
+/// The whole sheet as an SVG document, its duration and cue times on `clock` when given (a
+/// tempo plan: t from the head's first step, with each cue's bar and a drum cue where each
+/// section begins), else at the constant head speed.
+pub fn sheet_svg_on(
+    plan: &FloorPlan,
+    clock: Option<&TempoClock>,
+    lang: Lang,
+    font: &Font,
+) -> String {
     let mut s = Sheet::new(plan, lang, font);
+    s.clock = clock;
     s.frame();
     s.grid();
     s.footprint();
@@ -272,6 +286,7 @@ struct Sheet<'a> {
     lang: Lang,
     regions: Regions,
     drawn: DragonDrawing,
+    clock: Option<&'a TempoClock>,
 }
 
 impl<'a> Sheet<'a> {
@@ -287,6 +302,7 @@ impl<'a> Sheet<'a> {
             lang,
             regions: Regions::of(plan),
             drawn: dragon_drawing(plan),
+            clock: None,
         }
     }
 
@@ -817,12 +833,40 @@ impl<'a> Sheet<'a> {
             plan.options.label_every,
             &plan.options.generated,
         );
+        let tempo = self.clock.map(|c| {
+            let duration = num(c.plan.time_s, 1);
+            let bpms: Vec<f64> = c.drums.iter().map(|d| d.bpm).collect();
+            let (lo, hi) = bpms
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                    (a.min(v), b.max(v))
+                });
+            let n = c.sections.len();
+            match (lang, n) {
+                (Lang::En, 0) => format!(
+                    "Duration {duration} s at the tempo plan; route length {length} m"
+                ),
+                (Lang::En, _) => format!(
+                    "Duration {duration} s at the tempo plan ({n} sections, {}–{} BPM); route length {length} m",
+                    num(lo, 0),
+                    num(hi, 0)
+                ),
+                (Lang::Zh, 0) => format!("按节奏计划历时 {duration} 秒；路线全长 {length} 米"),
+                (Lang::Zh, _) => format!(
+                    "按节奏计划历时 {duration} 秒（{n} 段，每分钟 {}–{} 拍）；路线全长 {length} 米",
+                    num(lo, 0),
+                    num(hi, 0)
+                ),
+            }
+        });
         let lines = match lang {
             Lang::Zh => [
                 format!(
                     "板凳龙：{benches} 节（龙头 {head} 米，龙身与龙尾 {body} 米，宽 {width} 米）"
                 ),
-                format!("龙头速度 {speed} 米/秒；路线全长 {length} 米；历时 {duration} 秒"),
+                tempo.clone().unwrap_or_else(|| {
+                    format!("龙头速度 {speed} 米/秒；路线全长 {length} 米；历时 {duration} 秒")
+                }),
                 format!("比例 {scale}（{paper} 纸横向，1 米 = {mm} 毫米）；网格 1 米"),
                 format!("桩点每 {station} 米，每 {every} 个标注；生成于 {date}"),
             ],
@@ -830,7 +874,11 @@ impl<'a> Sheet<'a> {
                 format!(
                     "Dragon: {benches} benches (head {head} m, body and tail {body} m, width {width} m)"
                 ),
-                format!("Head speed {speed} m/s; route length {length} m; duration {duration} s"),
+                tempo.clone().unwrap_or_else(|| {
+                    format!(
+                        "Head speed {speed} m/s; route length {length} m; duration {duration} s"
+                    )
+                }),
                 format!("Scale {scale} on {paper} landscape (1 m = {mm} mm); grid 1 m"),
                 format!("Stakes every {station} m, labelled every {every}; generated {date}"),
             ],
@@ -848,7 +896,7 @@ impl<'a> Sheet<'a> {
         let plan = self.plan;
         let s = &mut self.pen;
         if plan.has_hazards() {
-            let lines = banner_lines(plan, self.lang);
+            let lines = banner_lines(plan, self.clock, self.lang);
             let (size, step) = (2.4, 3.3);
             let top = y - 1.0;
             let height = 1.4 + step * lines.len() as f64;
@@ -1085,17 +1133,30 @@ impl<'a> Sheet<'a> {
         let d = &plan.dragon;
         let row = PANEL_ROW_MM;
         let (lang, pick) = (self.lang, self.picker());
+        let clock = self.clock;
         let s = &mut self.pen;
         // Cue sheet.
         y += 2.0;
+        let title = match (clock, lang) {
+            (None, _) => pick(
+                "Cue sheet (t = 0: clock segment starts)",
+                "口令表（t = 0：计时段开始）",
+            )
+            .to_string(),
+            (Some(c), Lang::En) => format!(
+                "Cue sheet at the planned tempo ({TEMPO_CLOCK_EN}; bar of {} beats, {} m a beat)",
+                c.drum.beats_per_bar, c.drum.stride_m
+            ),
+            (Some(c), Lang::Zh) => format!(
+                "口令表，按节奏计划（{TEMPO_CLOCK_ZH}；每小节 {} 拍，每拍 {} 米）",
+                c.drum.beats_per_bar, c.drum.stride_m
+            ),
+        };
         s.fit(
             DVec2::new(x0, y),
             2.8,
             right,
-            pick(
-                "Cue sheet (t = 0: clock segment starts)",
-                "口令表（t = 0：计时段开始）",
-            ),
+            &title,
             r#"font-weight="bold""#,
         );
         y += row;
@@ -1114,8 +1175,12 @@ impl<'a> Sheet<'a> {
         }
         for (i, p) in plan.fastest.iter().enumerate() {
             let (rank, h) = (i + 1, p.handle);
+            // On a tempo plan a handle's speed scales with the head's.
+            let scaled = clock.map_or(p.speed_m_s, |c| {
+                p.speed_m_s * c.at(p.time_s).1 / plan.head_speed_m_s
+            });
             let (speed, x, y) = (
-                num(p.speed_m_s, 3),
+                num(scaled, 3),
                 num(p.position_m.x, 2),
                 num(p.position_m.y, 2),
             );
@@ -1141,17 +1206,54 @@ impl<'a> Sheet<'a> {
                 },
             ));
         }
+        // On a tempo plan: each time on its clock, with its bar, and the drum's cues.
+        let mut rows: Vec<(f64, Option<u64>, String)> = match clock {
+            None => rows.into_iter().map(|(t, w)| (t, None, w)).collect(),
+            Some(c) => {
+                // The drum's cues first, so that one leads the cues at its moment.
+                let mut on: Vec<(f64, Option<u64>, String)> = c
+                    .drums
+                    .iter()
+                    .map(|d| {
+                        let (bpm, stake) = (num(d.bpm, 0), d.stake);
+                        (
+                            d.time_s,
+                            Some(d.bar),
+                            match lang {
+                                Lang::En => format!("drum to {bpm} BPM at stake {stake}"),
+                                Lang::Zh => format!("鼓点改为每分钟 {bpm} 拍，于第 {stake} 号桩"),
+                            },
+                        )
+                    })
+                    .collect();
+                on.extend(
+                    rows.into_iter()
+                        .map(|(t, w)| (c.at(t).0, Some(c.bar(t)), w)),
+                );
+                on
+            }
+        };
         rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (end_s, duration) = match clock {
+            None => (plan.span_s.1, plan.duration_s()),
+            Some(c) => (c.plan.time_s, c.plan.time_s),
+        };
         rows.push((
-            plan.span_s.1,
+            end_s,
+            clock.map(TempoClock::last_bar),
             match lang {
-                Lang::En => format!("end; duration {} s", num(plan.duration_s(), 1)),
-                Lang::Zh => format!("结束；历时 {} 秒", num(plan.duration_s(), 1)),
+                Lang::En => format!("end; duration {} s", num(duration, 1)),
+                Lang::Zh => format!("结束；历时 {} 秒", num(duration, 1)),
             },
         ));
         let cue_row = row * 0.8;
         let count = rows.len();
-        for (i, (t, what)) in rows.into_iter().enumerate() {
+        for (i, (t, bar, what)) in rows.into_iter().enumerate() {
+            let what = match (bar, lang) {
+                (None, _) => what,
+                (Some(b), Lang::En) => format!("bar {b}: {what}"),
+                (Some(b), Lang::Zh) => format!("第 {b} 小节：{what}"),
+            };
             // The last line that fits says where the rest is, unless it is the last row.
             if y + cue_row > bottom && i + 1 < count {
                 s.fit(
@@ -1226,7 +1328,9 @@ fn dragon_drawing(plan: &FloorPlan) -> DragonDrawing {
 }
 
 /// The banner's lines: what cannot be performed as drawn, each window and jump.
-fn banner_lines(plan: &FloorPlan, lang: Lang) -> Vec<String> {
+fn banner_lines(plan: &FloorPlan, clock: Option<&TempoClock>, lang: Lang) -> Vec<String> {
+    // On a tempo plan the times are on its clock, as in the cue sheet.
+    let time = |t: f64| clock.map_or(t, |c| c.at(t).0);
     let d = &plan.dragon;
     let mut lines = vec![match lang {
         Lang::En => "NOT PERFORMABLE AS DRAWN: fix the route or the dragon first".to_string(),
@@ -1235,7 +1339,7 @@ fn banner_lines(plan: &FloorPlan, lang: Lang) -> Vec<String> {
     const SHOWN: usize = 6;
     for (k, m) in plan.contacts.iter().take(SHOWN).enumerate() {
         let (a, b) = m.benches;
-        let (from, to) = (num(m.from_s, 1), num(m.to_s, 1));
+        let (from, to) = (num(time(m.from_s), 1), num(time(m.to_s), 1));
         let (sa, sb) = (num(m.stations_m.0, 1), num(m.stations_m.1, 1));
         let open = if m.open_at_end {
             lang.pick(" (still open at the end)", "（至结束仍接触）")
@@ -1271,7 +1375,7 @@ fn banner_lines(plan: &FloorPlan, lang: Lang) -> Vec<String> {
         });
     }
     for m in &plan.jumps {
-        let (t, st) = (num(m.time_s, 1), num(m.station_m, 1));
+        let (t, st) = (num(time(m.time_s), 1), num(m.station_m, 1));
         lines.push(match lang {
             Lang::En => format!(
                 "jump: t = {t} s: handle {} ({}) cannot follow the route, at station {st} m",
