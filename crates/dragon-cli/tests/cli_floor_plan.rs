@@ -211,6 +211,24 @@ fn without_tempo_the_sheet_is_unchanged() {
     );
     // Without a tempo plan the bar and the tempo are empty.
     assert!(lines.all(|l| l.ends_with(",,")), "{cues}");
+    // Every row has the header's ten fields, a comma inside a quoted event included.
+    for line in cues.lines() {
+        assert_eq!(csv_fields(line), 10, "{line}");
+    }
+    assert!(cues.contains("\"end of the performance, duration"), "{cues}");
+}
+
+/// The number of fields of one CSV line (RFC 4180 quoting, no line breaks inside).
+fn csv_fields(line: &str) -> usize {
+    let (mut fields, mut quoted) = (1, false);
+    for c in line.chars() {
+        match c {
+            '"' => quoted = !quoted,
+            ',' if !quoted => fields += 1,
+            _ => {}
+        }
+    }
+    fields
 }
 
 #[test]

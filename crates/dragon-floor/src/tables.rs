@@ -182,6 +182,16 @@ pub fn cues_csv(plan: &FloorPlan) -> String {
     cues_csv_of(&cue_rows(plan))
 }
 
+/// A text field as CSV writes it (RFC 4180): quoted, with its quotes doubled, when it holds
+/// a comma, a quote or a line break ("end of the performance, duration …" does).
+fn csv_field(text: &str) -> std::borrow::Cow<'_, str> {
+    if text.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", text.replace('"', "\"\"")).into()
+    } else {
+        text.into()
+    }
+}
+
 /// `cues.csv` of these rows.
 pub fn cues_csv_of(rows: &[CueRow]) -> String {
     let mut out =
@@ -191,9 +201,9 @@ pub fn cues_csv_of(rows: &[CueRow]) -> String {
             out,
             "{},{},{},{},{},{},{},{},{},{}",
             round_trip(r.time_s),
-            r.event,
+            csv_field(&r.event),
             r.handle.map(|h| h.to_string()).unwrap_or_default(),
-            r.handle_name,
+            csv_field(&r.handle_name),
             opt(r.station_m),
             opt(r.x_m),
             opt(r.y_m),
