@@ -215,7 +215,10 @@ fn without_tempo_the_sheet_is_unchanged() {
     for line in cues.lines() {
         assert_eq!(csv_fields(line), 10, "{line}");
     }
-    assert!(cues.contains("\"end of the performance, duration"), "{cues}");
+    assert!(
+        cues.contains("\"end of the performance, duration"),
+        "{cues}"
+    );
 }
 
 /// The number of fields of one CSV line (RFC 4180 quoting, no line breaks inside).
