@@ -38,6 +38,42 @@ pub struct TempoAnswer {
     /// Every contact window over the span, as `dragon perform` reports them: the plan times
     /// the route whether or not benches touch on it.
     pub windows: Vec<ContactWindow>,
+    /// Whether the route in force is the contest route (no `[route]`), whose best constant
+    /// speed is question 5's.
+    pub contest_route: bool,
+    /// A name for each route segment, from the description: `segment 2 · arc r 15 m`.
+    pub segment_names: Vec<String>,
+}
+
+/// A name for each route segment of the route in force, by the described segment it came
+/// from (an S-turn's two arcs are its first and second arc).
+fn segment_names(config: &Config) -> Result<Vec<String>, Problem> {
+    use dragon_core::SegmentShape as S;
+    let shapes = config.route_config().description()?.segments;
+    let described = config.described_segments()?;
+    let mut names = Vec::new();
+    for (k, (d, shape)) in described.iter().zip(&shapes).enumerate() {
+        let what = match shape {
+            S::SpiralIn { pitch_m, .. } => format!("spiral in, pitch {pitch_m} m"),
+            S::STurn { .. } => "S-turn".to_string(),
+            S::SpiralOut { .. } => "spiral out".to_string(),
+            S::Line { length_m } => format!("line {length_m} m"),
+            S::Arc {
+                radius_m,
+                angle_deg,
+                ..
+            } => format!("arc r {radius_m} m, {angle_deg}°"),
+        };
+        for part in 0..d.count {
+            let arc = match (d.count, part) {
+                (1, _) => String::new(),
+                (_, 0) => " (first arc)".to_string(),
+                _ => " (second arc)".to_string(),
+            };
+            names.push(format!("segment {} · {what}{arc}", k + 1));
+        }
+    }
+    Ok(names)
 }
 
 /// The sections of a sectioned plan and what they are measured against.
@@ -131,6 +167,8 @@ impl Question for TempoQuestion {
         let windows = contact_windows(&performance.motion(), t0, t1, &ContactOptions::default())
             .map_err(|e| perform_problem(PerformError::Contact(e)))?;
         Ok(TempoAnswer {
+            contest_route: config.route.is_none(),
+            segment_names: segment_names(config)?,
             performance,
             limits,
             plan,

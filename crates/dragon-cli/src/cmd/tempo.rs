@@ -97,6 +97,9 @@ pub fn figure_profile(p: &Performance, plan: &TempoPlan, accel: f64) -> TempoPro
             .map(|k| p.route.segment_start_m(k) - s0)
             .filter(|&j| j > 0.0 && j < plan.span_m.1 - s0)
             .collect(),
+        segment_names: Vec::new(),
+        accel_bands_m: Vec::new(),
+        contest_route: false,
         times: (plan.time_s, plan.constant_time_s, plan.envelope_time_s),
         max_handle_accel_m_s2: accel,
         exact: None,
@@ -120,16 +123,58 @@ pub fn figure_profile(p: &Performance, plan: &TempoPlan, accel: f64) -> TempoPro
     profile
 }
 
+/// The stretches of `exact` (m from its span's start) where the handle-acceleration limit
+/// holds it, runs of stations whose binding is `handle_accel`; runs closer than a metre are
+/// one, and runs shorter than a tenth of a metre are left out.
+fn accel_bands(exact: &TempoPlan) -> Vec<(f64, f64)> {
+    let s0 = exact.span_m.0;
+    let mut bands: Vec<(f64, f64)> = Vec::new();
+    let mut run: Option<(f64, f64)> = None;
+    for st in &exact.stations {
+        let accel = matches!(
+            st.binding,
+            dragon_core::solve::tempo::Binding::HandleAccel { .. }
+        );
+        let s = st.station_m - s0;
+        run = match (run, accel) {
+            (Some((a, _)), true) => Some((a, s)),
+            (None, true) => Some((s, s)),
+            (Some(r), false) => {
+                bands.push(r);
+                None
+            }
+            (None, false) => None,
+        };
+    }
+    bands.extend(run);
+    let mut merged: Vec<(f64, f64)> = Vec::new();
+    for b in bands {
+        match merged.last_mut() {
+            Some(last) if b.0 - last.1 < 1.0 => last.1 = b.1,
+            _ => merged.push(b),
+        }
+    }
+    merged.retain(|b| b.1 - b.0 >= 0.1);
+    merged
+}
+
 /// The exact plan beside a sectioned one: the least and the largest head speed of each run of
 /// about 1/2,000 of its stations, in station order, so that its ripples draw as a band.
-fn exact_profile(exact: &TempoPlan, sections: usize) -> dragon_plot::ExactProfile {
+fn exact_profile(
+    exact: &TempoPlan,
+    sections: &[dragon_core::solve::tempo::Section],
+) -> dragon_plot::ExactProfile {
     let s0 = exact.span_m.0;
     let every = (exact.stations.len() / 2000).max(1);
     let mut out = dragon_plot::ExactProfile {
         station_m: Vec::new(),
         head_speed_m_s: Vec::new(),
         time_s: exact.time_s,
-        sections,
+        sections: sections.len(),
+        steps: sections
+            .iter()
+            .map(|c| (c.from_station_m - s0, c.to_station_m - s0, c.head_speed_m_s))
+            .collect(),
     };
     for chunk in exact.stations.chunks(every) {
         let by_speed = |a: &&dragon_core::solve::tempo::TempoStation,
@@ -181,7 +226,27 @@ pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
     profile.exact = answer
         .sectioned
         .as_ref()
-        .map(|s| exact_profile(&s.exact, s.sections.len()));
+        .map(|s| exact_profile(&s.exact, &s.sections));
+    let exact = answer.sectioned.as_ref().map_or(plan, |s| &s.exact);
+    profile.accel_bands_m = accel_bands(exact);
+    profile.contest_route = answer.contest_route;
+    // The names of the segments the span starts on and of those starting at its joins.
+    let s0 = plan.span_m.0;
+    let segments = p.route.segments().len();
+    let first = (0..segments)
+        .rev()
+        .find(|&k| p.route.segment_start_m(k) <= s0)
+        .unwrap_or(0);
+    profile.segment_names = std::iter::once(first)
+        .chain((1..segments).filter(|&k| {
+            let j = p.route.segment_start_m(k) - s0;
+            j > 0.0 && j < plan.span_m.1 - s0
+        }))
+        .filter_map(|k| answer.segment_names.get(k).cloned())
+        .collect();
+    if profile.segment_names.len() != profile.joins_m.len() + 1 {
+        profile.segment_names.clear();
+    }
     let figure = TempoFigure {
         stem: "tempo".into(),
         profile: &profile,

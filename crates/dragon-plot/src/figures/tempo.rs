@@ -6,7 +6,9 @@ use glam::DVec2;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};
 
-use super::{Margins, Swatch, axes, check_series, decimals, frame, label, legend, value_chart};
+use super::{
+    Chart, Margins, Swatch, axes, band, check_series, decimals, frame, label, legend, value_chart,
+};
 use crate::colour;
 use crate::error::{Result, draw_err};
 use crate::render::{Area, Figure, Layout, Theme};
@@ -26,6 +28,14 @@ pub struct TempoProfile {
     pub constant_m_s: f64,
     /// Stations of the route's joins within the span, m from the span's start.
     pub joins_m: Vec<f64>,
+    /// The name of the segment that starts at each join (`joins_m`'s order), and first the
+    /// name of the segment the span starts on; empty for no names.
+    pub segment_names: Vec<String>,
+    /// Stretches of the exact plan where the handle-acceleration limit holds it below the
+    /// speed envelope, m from the span's start.
+    pub accel_bands_m: Vec<(f64, f64)>,
+    /// Whether the route is the contest route, whose best constant speed is question 5.
+    pub contest_route: bool,
     /// The planned, constant-speed and envelope durations, s.
     pub times: (f64, f64, f64),
     /// The acceleration limit, m/s² (infinite for none).
@@ -45,6 +55,8 @@ pub struct ExactProfile {
     pub time_s: f64,
     /// How many sections the sectioned plan has.
     pub sections: usize,
+    /// Each section's stretch (m from the span's start) and the head speed it holds, m/s.
+    pub steps: Vec<(f64, f64, f64)>,
 }
 
 /// The tempo figure.
@@ -77,8 +89,10 @@ impl Figure for TempoFigure<'_> {
         };
         let title = match (theme.lang, &p.exact) {
             (crate::Lang::En, Some(e)) => format!(
-                "Tempo in {} sections: {planned:.1} s against {:.1} s exact and {constant:.1} s at one speed (handle acceleration {accel})",
-                e.sections, e.time_s
+                "Tempo in {} section{}: {planned:.1} s against {:.1} s exact and {constant:.1} s at one speed (handle acceleration {accel})",
+                e.sections,
+                if e.sections == 1 { "" } else { "s" },
+                e.time_s
             ),
             (crate::Lang::Zh, Some(e)) => format!(
                 "分 {} 段的变速方案：{planned:.1} s，精确方案 {:.1} s，匀速 {constant:.1} s（把手加速度 {accel}）",
@@ -92,6 +106,9 @@ impl Figure for TempoFigure<'_> {
             ),
         };
         let (body, legend_area) = frame(root, theme, &title, 50)?;
+        // Room above the chart for the time axis: its ticks and labels stand outside the
+        // plotting area, clear of the curves.
+        let (_, body) = body.split_vertically(TIME_AXIS_PX);
         let (x0, x1) = (p.station_m[0], p.station_m[p.station_m.len() - 1]);
         let top = p
             .envelope_m_s
@@ -114,6 +131,25 @@ impl Figure for TempoFigure<'_> {
             decimals(x1 - x0),
             2,
         )?;
+        // Where the acceleration limit binds: shaded under everything else.
+        for &(a, b) in &p.accel_bands_m {
+            band(&mut chart, a, b, ACCEL_SHADE)?;
+        }
+        let band_label = theme.pick("acceleration limit binds", "加速度限制起作用");
+        if let Some(&(a, b)) = p
+            .accel_bands_m
+            .iter()
+            .max_by(|x, y| (x.1 - x.0).total_cmp(&(y.1 - y.0)))
+        {
+            label(
+                &mut chart,
+                theme,
+                band_label,
+                DVec2::new(0.5 * (a + b), y1),
+                (0, 6),
+                (HPos::Center, VPos::Top),
+            )?;
+        }
         let dashed = |c: colour::Rgb| c.plotters().stroke_width(1);
         for &j in &p.joins_m {
             chart
@@ -131,7 +167,7 @@ impl Figure for TempoFigure<'_> {
                     .iter()
                     .copied()
                     .zip(p.envelope_m_s.iter().copied()),
-                colour::series(2).plotters().stroke_width(1),
+                envelope_colour().plotters().stroke_width(6),
             ))
             .map_err(draw_err)?;
         chart
@@ -150,7 +186,7 @@ impl Figure for TempoFigure<'_> {
                         .iter()
                         .copied()
                         .zip(e.head_speed_m_s.iter().copied()),
-                    colour::series(3).plotters().stroke_width(1),
+                    colour::series(3).plotters().stroke_width(3),
                 ))
                 .map_err(draw_err)?;
         }
@@ -163,28 +199,25 @@ impl Figure for TempoFigure<'_> {
                 colour::series(0).plotters().stroke_width(2),
             ))
             .map_err(draw_err)?;
-        // The time axis along the top: a tick every round number of seconds.
-        let step = nice_step(planned / 8.0);
-        let mut t = 0.0;
-        while t <= planned {
-            let k = p.time_s.partition_point(|&x| x < t).min(p.time_s.len() - 1);
-            let s = p.station_m[k];
-            chart
-                .draw_series(std::iter::once(PathElement::new(
-                    [(s, y1), (s, y1 * 0.985)],
-                    colour::INK.plotters().stroke_width(1),
-                )))
-                .map_err(draw_err)?;
-            label(
-                &mut chart,
-                theme,
-                &format!("{t:.0} s"),
-                DVec2::new(s, y1),
-                (0, 4),
-                (HPos::Center, VPos::Top),
-            )?;
-            t += step;
+        // The sections as steps: each one's speed across its stretch, over the exact plan.
+        if let Some(e) = &p.exact {
+            let steps: Vec<(f64, f64)> = e
+                .steps
+                .iter()
+                .flat_map(|&(a, b, v)| [(a, v), (b, v)])
+                .collect();
+            if !steps.is_empty() {
+                chart
+                    .draw_series(LineSeries::new(
+                        steps,
+                        colour::INK.plotters().stroke_width(1),
+                    ))
+                    .map_err(draw_err)?;
+            }
         }
+        // The segments' names, each beside the join it starts at, in rows so none overlap.
+        segment_names(&mut chart, &body, theme, p, x0)?;
+        time_axis(&mut chart, &body, theme, p, planned, y1)?;
         let mut entries = vec![
             (
                 Swatch::Line(colour::series(0), 3, false),
@@ -195,7 +228,7 @@ impl Figure for TempoFigure<'_> {
                 .to_string(),
             ),
             (
-                Swatch::Line(colour::series(2), 2, false),
+                Swatch::Line(envelope_colour(), 6, false),
                 theme
                     .pick(
                         "speed envelope V / max ratio (unlimited acceleration)",
@@ -205,20 +238,45 @@ impl Figure for TempoFigure<'_> {
             ),
             (
                 Swatch::Line(colour::series(1), 3, true),
-                theme
-                    .pick("best constant speed (question 5)", "最佳匀速（问题 5）")
-                    .to_string(),
+                if p.contest_route {
+                    theme.pick("best constant speed (question 5)", "最佳匀速（问题 5）")
+                } else {
+                    theme.pick("best constant speed", "最佳匀速")
+                }
+                .to_string(),
             ),
             (
                 Swatch::Line(colour::PATH, 1, true),
                 theme.pick("segment joins", "路线分段处").to_string(),
             ),
         ];
+        if !p.accel_bands_m.is_empty() {
+            entries.push((
+                Swatch::Fill(ACCEL_SHADE, ACCEL_SHADE),
+                theme
+                    .pick(
+                        "handle acceleration limit binds (below the envelope)",
+                        "把手加速度限制起作用（低于包络）",
+                    )
+                    .to_string(),
+            ));
+        }
+        if let Some(e) = &p.exact
+            && !e.steps.is_empty()
+        {
+            entries.insert(
+                1,
+                (
+                    Swatch::Line(colour::INK, 1, false),
+                    theme.pick("section speeds", "各段速度").to_string(),
+                ),
+            );
+        }
         if p.exact.is_some() {
             entries.insert(
                 1,
                 (
-                    Swatch::Line(colour::series(3), 2, false),
+                    Swatch::Line(colour::series(3), 3, false),
                     theme
                         .pick("exact plan's head speed", "精确方案的龙头速度")
                         .to_string(),
@@ -228,6 +286,106 @@ impl Figure for TempoFigure<'_> {
         legend(&legend_area, theme, &entries)?;
         Ok(Layout::default())
     }
+}
+
+/// The envelope's colour: light, and drawn wide beneath the plans, so that it shows where
+/// they run along it.
+fn envelope_colour() -> colour::Rgb {
+    colour::series(2).mix(colour::BACKGROUND, 0.45)
+}
+
+/// Height of the strip above the chart that holds the time axis, SVG units.
+const TIME_AXIS_PX: u32 = 30;
+
+/// The shade of the stretches where the acceleration limit binds.
+const ACCEL_SHADE: colour::Rgb = colour::Rgb(255, 228, 196);
+
+/// The planned time along the top, outside the plotting area: a tick every round number of
+/// seconds pointing up, its label above it; a label that would run into the one before is
+/// left out (the head is slow there, so the seconds crowd), its tick kept.
+fn time_axis(
+    chart: &mut Chart<'_, '_>,
+    area: &Area<'_>,
+    theme: &Theme,
+    p: &TempoProfile,
+    planned: f64,
+    y1: f64,
+) -> Result<()> {
+    let step = nice_step(planned / 8.0);
+    let style = theme.tick();
+    let mut last_right = i32::MIN;
+    let mut k = 0;
+    loop {
+        let t = k as f64 * step;
+        if t > planned + 1e-9 {
+            break;
+        }
+        k += 1;
+        let i = p.time_s.partition_point(|&x| x < t).min(p.time_s.len() - 1);
+        let s = p.station_m[i];
+        chart
+            .draw_series(std::iter::once(
+                EmptyElement::at((s, y1))
+                    + PathElement::new(vec![(0, 0), (0, -6)], colour::INK.plotters()),
+            ))
+            .map_err(draw_err)?;
+        let text = format!("{t:.0} s");
+        let (w, _) = area.estimate_text_size(&text, &style).map_err(draw_err)?;
+        let x = chart.backend_coord(&(s, y1)).0;
+        let (left, right) = (x - w as i32 / 2, x + w as i32 / 2);
+        if left < last_right + 8 {
+            continue;
+        }
+        last_right = right;
+        label(
+            chart,
+            theme,
+            &text,
+            DVec2::new(s, y1),
+            (0, -8),
+            (HPos::Center, VPos::Bottom),
+        )?;
+    }
+    Ok(())
+}
+
+/// The segments' names near the foot of the chart, each just right of the join where its
+/// segment starts (the first at the span's start), in the lowest row where it clears the
+/// names before it.
+fn segment_names(
+    chart: &mut Chart<'_, '_>,
+    area: &Area<'_>,
+    theme: &Theme,
+    p: &TempoProfile,
+    x0: f64,
+) -> Result<()> {
+    if p.segment_names.is_empty() {
+        return Ok(());
+    }
+    let style = theme.tick();
+    let starts = std::iter::once(x0).chain(p.joins_m.iter().copied());
+    let mut rows: Vec<i32> = Vec::new();
+    for (s, name) in starts.zip(&p.segment_names) {
+        let (w, h) = area.estimate_text_size(name, &style).map_err(draw_err)?;
+        let x = chart.backend_coord(&(s, 0.0)).0 + 4;
+        let row = match rows.iter().position(|&r| r + 8 <= x) {
+            Some(r) => r,
+            None => {
+                rows.push(i32::MIN);
+                rows.len() - 1
+            }
+        };
+        rows[row] = x + w as i32;
+        label(
+            chart,
+            theme,
+            name,
+            DVec2::new(s, 0.0),
+            (4, -6 - row as i32 * (h as i32 + 4)),
+            (HPos::Left, VPos::Bottom),
+        )?;
+    }
+    Ok(())
 }
 
 /// 1, 2 or 5 times a power of ten, at least `raw`.
