@@ -10,9 +10,9 @@ use dragon_plot::colour;
 use dragon_plot::figures::contact::{MAIN_PANEL, ZOOM_PANEL};
 use dragon_plot::figures::formation::panel_name;
 use dragon_plot::{
-    ContactFigure, DEFAULT_PNG_SCALE, Figure, FormationFigure, Lang, PitchScan, PitchScanFigure,
-    RatioFigure, RatioProfile, SeparationFigure, SeparationTrace, SpeedFigure, Theme, TurnFigure,
-    TurnShape, Written, snapshots, write_figure,
+    ContactFigure, DEFAULT_PNG_SCALE, ExactProfile, Figure, FormationFigure, Lang, PitchScan,
+    PitchScanFigure, RatioFigure, RatioProfile, SeparationFigure, SeparationTrace, SpeedFigure,
+    TempoFigure, TempoProfile, Theme, TurnFigure, TurnShape, Written, snapshots, write_figure,
 };
 use glam::DVec2;
 
@@ -402,4 +402,149 @@ fn bad_input_is_an_error_not_a_panic() {
         stacked: false,
     };
     assert!(dragon_plot::render(&fig, &theme, 1.0).is_err());
+}
+
+/// A sectioned plan over 400 m: a crawl over the first 5 m (so that its seconds crowd the
+/// time axis), then two sections, the acceleration limit binding where the speed changes.
+fn tempo_profile(contest_route: bool) -> TempoProfile {
+    let station_m: Vec<f64> = (0..=400).map(f64::from).collect();
+    let envelope_m_s: Vec<f64> = station_m
+        .iter()
+        .map(|&s| {
+            if (150.0..250.0).contains(&s) {
+                1.2
+            } else {
+                2.0
+            }
+        })
+        .collect();
+    let head_speed_m_s: Vec<f64> = station_m
+        .iter()
+        .map(|&s| match s {
+            s if s <= 5.0 => 0.05,
+            s if (140.0..260.0).contains(&s) => 1.2,
+            _ => 1.9,
+        })
+        .collect();
+    let mut time_s = vec![0.0];
+    for k in 1..station_m.len() {
+        let dt = (station_m[k] - station_m[k - 1]) / head_speed_m_s[k - 1];
+        time_s.push(time_s[k - 1] + dt);
+    }
+    let planned = *time_s.last().unwrap();
+    TempoProfile {
+        station_m: station_m.clone(),
+        head_speed_m_s: head_speed_m_s.clone(),
+        envelope_m_s,
+        time_s,
+        constant_m_s: 1.2,
+        joins_m: vec![150.0, 250.0],
+        segment_names: vec![
+            "segment 1 · line 150 m".into(),
+            "segment 2 · arc r 2.5 m, 90°".into(),
+            "segment 3 · line 150 m".into(),
+        ],
+        accel_bands_m: vec![(140.0, 150.0), (250.0, 260.0)],
+        contest_route,
+        times: (planned, 400.0 / 1.2, planned - 5.0),
+        max_handle_accel_m_s2: 0.5,
+        exact: Some(ExactProfile {
+            station_m,
+            head_speed_m_s: head_speed_m_s.iter().map(|v| v + 0.02).collect(),
+            time_s: planned - 3.0,
+            sections: 3,
+            steps: vec![(0.0, 140.0, 1.9), (140.0, 260.0, 1.2), (260.0, 400.0, 1.9)],
+        }),
+    }
+}
+
+/// The texts of an SVG with their anchor points and font sizes.
+fn svg_texts(svg: &str) -> Vec<(String, f64, f64, f64)> {
+    let doc = roxmltree::Document::parse(svg).unwrap();
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .map(|n| {
+            let num = |k: &str| n.attribute(k).and_then(|v| v.parse().ok()).unwrap_or(0.0);
+            (
+                n.text().unwrap_or("").trim().to_string(),
+                num("x"),
+                num("y"),
+                num("font-size"),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn tempo_figure_explains_its_sections_bands_segments_and_time_axis() {
+    let theme = Theme::new(Lang::En).unwrap();
+    for contest in [true, false] {
+        let (dir, _keep) = out_dir(if contest { "tempo-contest" } else { "tempo" });
+        let profile = tempo_profile(contest);
+        let figure = TempoFigure {
+            stem: "tempo".into(),
+            profile: &profile,
+        };
+        let w = write_figure(&figure, &theme, &dir, DEFAULT_PNG_SCALE).unwrap();
+        check_files(&w);
+        let svg = std::fs::read_to_string(&w.svg).unwrap();
+        let texts = svg_texts(&svg);
+        let has = |t: &str| texts.iter().any(|x| x.0 == t);
+        // The three plans, the band and the segments, in the legend and on the chart.
+        for entry in [
+            "section speeds",
+            "exact plan's head speed",
+            "speed envelope V / max ratio (unlimited acceleration)",
+            "handle acceleration limit binds (below the envelope)",
+            "acceleration limit binds",
+            "segment 1 · line 150 m",
+            "segment 2 · arc r 2.5 m, 90°",
+            "segment 3 · line 150 m",
+        ] {
+            assert!(has(entry), "{entry} missing");
+        }
+        assert_eq!(has("best constant speed (question 5)"), contest);
+        assert_eq!(has("best constant speed"), !contest);
+        // The segment names sit at their joins.
+        let chart_x = |name: &str| texts.iter().find(|x| x.0 == name).unwrap().1;
+        let (a, b) = (
+            chart_x("segment 2 · arc r 2.5 m, 90°"),
+            chart_x("segment 3 · line 150 m"),
+        );
+        let first = chart_x("segment 1 · line 150 m");
+        let per_m = (b - a) / 100.0;
+        assert!(per_m > 0.0);
+        assert!((a - first - 150.0 * per_m).abs() < 2.0, "{first} {a} {b}");
+        // The time labels stand above the chart's top, clear of its tick marks, and do not
+        // run into each other although the crawl crowds the first seconds.
+        let top = svg
+            .lines()
+            .filter(|l| l.contains("stroke=\"#E1E1E1\""))
+            .filter_map(|l| {
+                let y1: f64 = l.split("y1=\"").nth(1)?.split('"').next()?.parse().ok()?;
+                let y2: f64 = l.split("y2=\"").nth(1)?.split('"').next()?.parse().ok()?;
+                Some(y1.min(y2))
+            })
+            .fold(f64::INFINITY, f64::min);
+        let mut times: Vec<_> = texts
+            .iter()
+            .filter(|x| {
+                x.0.strip_suffix(" s")
+                    .is_some_and(|n| n.parse::<u32>().is_ok())
+            })
+            .collect();
+        assert!(times.len() >= 4, "{times:?}");
+        times.sort_by(|p, q| p.1.total_cmp(&q.1));
+        for t in &times {
+            assert!(t.2 <= top - 6.0, "{t:?} against the top at {top}");
+        }
+        for pair in times.windows(2) {
+            let width = |t: &(String, f64, f64, f64)| t.0.chars().count() as f64 * 0.62 * t.3;
+            let gap = pair[1].1 - pair[0].1;
+            assert!(
+                gap >= 0.5 * (width(pair[0]) + width(pair[1])),
+                "{pair:?} overlap"
+            );
+        }
+    }
 }

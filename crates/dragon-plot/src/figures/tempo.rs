@@ -105,7 +105,9 @@ impl Figure for TempoFigure<'_> {
                 "变速方案：{planned:.1} s，匀速 {constant:.1} s（把手加速度 {accel}；速度上限包络 {envelope:.1} s）"
             ),
         };
-        let (body, legend_area) = frame(root, theme, &title, 50)?;
+        // The legend's rows: three when the sectioned plan's entries join the others.
+        let legend_h = if p.exact.is_some() { 96 } else { 66 };
+        let (body, legend_area) = frame(root, theme, &title, legend_h)?;
         // Room above the chart for the time axis: its ticks and labels stand outside the
         // plotting area, clear of the curves.
         let (_, body) = body.split_vertically(TIME_AXIS_PX);
@@ -141,12 +143,23 @@ impl Figure for TempoFigure<'_> {
             .iter()
             .max_by(|x, y| (x.1 - x.0).total_cmp(&(y.1 - y.0)))
         {
+            // Centred over the band, but kept inside the plotting area.
+            let (w, _) = body
+                .estimate_text_size(band_label, &theme.tick())
+                .map_err(draw_err)?;
+            let half = w as i32 / 2 + 4;
+            let centre = chart.backend_coord(&(0.5 * (a + b), y1)).0;
+            let (left, right) = (
+                chart.backend_coord(&(x0, y1)).0,
+                chart.backend_coord(&(x1, y1)).0,
+            );
+            let shift = centre.clamp(left + half, (right - half).max(left + half)) - centre;
             label(
                 &mut chart,
                 theme,
                 band_label,
                 DVec2::new(0.5 * (a + b), y1),
-                (0, 6),
+                (shift, 6),
                 (HPos::Center, VPos::Top),
             )?;
         }
