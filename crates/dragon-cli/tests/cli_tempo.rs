@@ -360,6 +360,22 @@ fn sections_are_in_the_json_and_the_drum_files_are_written() {
     let last = csv.lines().last().unwrap();
     let t: f64 = last.split(',').nth(1).unwrap().parse().unwrap();
     assert_eq!(t, time);
+    // The figure draws the sections over the exact plan and the envelope, names the
+    // segments at their joins, and, off the contest route, leaves question 5 out.
+    let svg = std::fs::read_to_string(dir.path().join("out/tempo.svg")).unwrap();
+    for text in [
+        "section speeds",
+        "exact plan&apos;s head speed",
+        "speed envelope V / max ratio",
+        "segment 1 · line 20 m",
+        "segment 2 · arc r 6 m, 180°",
+        "segment 3 · line 20 m",
+        "best constant speed",
+    ] {
+        let plain = text.replace("&apos;", "'");
+        assert!(svg.contains(text) || svg.contains(&plain), "{text}");
+    }
+    assert!(!svg.contains("question 5"));
     // Without sections there are none, and the exact plan is the plan.
     let out = dragon(
         dir.path(),
