@@ -322,7 +322,7 @@ impl Config {
     }
 
     /// Refuse a question-1 table (`result1.xlsx`) whose workbook would need more than
-    /// [`MAX_TABLE_BYTES`] of memory to build, naming `coil.step_s`. Checked by the commands
+    /// [`MAX_TABLE_BYTES`](crate::limits::MAX_TABLE_BYTES) of memory to build, naming `coil.step_s`. Checked by the commands
     /// that write one; the others never build it.
     pub fn check_coil_table_memory(&self) -> Result<(), ConfigError> {
         let c = &self.coil;
@@ -330,7 +330,7 @@ impl Config {
     }
 
     /// Refuse a question-4 table (`result4.xlsx`) that would need more than
-    /// [`MAX_TABLE_BYTES`] to build, naming `turn.step_s`.
+    /// [`MAX_TABLE_BYTES`](crate::limits::MAX_TABLE_BYTES) to build, naming `turn.step_s`.
     pub fn check_turn_table_memory(&self) -> Result<(), ConfigError> {
         let t = &self.turn;
         self.check_workbook_memory("turn.step_s", t.from_s, t.to_s, t.step_s)
