@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use dragon_core::DescribedSegment;
 use dragon_core::solve::footprint::{Footprint, Side};
 use dragon_core::solve::perform::{ChainJump, PerformError, PerformReport, Performance, perform};
-use dragon_core::{ContactWindow, Route, SegmentCurvature, SegmentCurve};
+use dragon_core::{ContactWindow, Jump, Route, SegmentCurvature, SegmentCurve};
 use dragon_io::Config;
 use dragon_io::route::Placement;
 use serde::{Serialize, Serializer};
@@ -184,7 +184,7 @@ pub(crate) struct JumpDocument {
 
 impl JumpDocument {
     pub(crate) fn new(route: &Route, described: &[DescribedSegment], j: &ChainJump) -> Self {
-        let k = jump_segment(route, j);
+        let k = jump_segment(route, &j.jump);
         let segment = if described.is_empty() {
             k + 1
         } else {
@@ -207,8 +207,8 @@ impl JumpDocument {
 /// the bench, within reach behind its front handle (the core's scan looks up to four spacings
 /// past a tight segment's end), so the tightest segment there; the front handle's own
 /// segment if none curves at all.
-fn jump_segment(route: &Route, j: &ChainJump) -> usize {
-    let (front, reach) = (j.jump.front_sigma_m, 4.0 * j.jump.spacing_m);
+pub(crate) fn jump_segment(route: &Route, j: &Jump) -> usize {
+    let (front, reach) = (j.front_sigma_m, 4.0 * j.spacing_m);
     let radius = |k: usize| {
         let seg = &route.segments()[k];
         let curvature = seg

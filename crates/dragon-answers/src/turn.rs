@@ -6,7 +6,7 @@ use dragon_core::solve::turnaround::{
     Obstacle, RATIO_TABLE, RatioStudy, ShortestOptions, ShortestTurn, Turnaround, first_jump,
     shortest_turn,
 };
-use dragon_core::{StateTable, TurnGeometry};
+use dragon_core::{Jump, StateTable, TurnGeometry};
 use dragon_io::Config;
 use serde::{Serialize, Serializer};
 
@@ -47,6 +47,47 @@ pub struct TurnAnswer {
     /// Where the chain first fails to follow the turn continuously, described; speeds in the
     /// table are unbounded around that moment.
     pub jump: Option<String>,
+    /// The same place, with the segment it comes from.
+    pub jump_place: Option<TurnJump>,
+}
+
+/// Where the chain first fails to follow the turnaround: the bench that cannot follow, and
+/// the segment of the turnaround's route to blame (1 coiling in, 2 the first arc, 3 the
+/// second, 4 coiling out), with its radius when it is an arc.
+#[derive(Clone, Debug, Serialize)]
+pub struct TurnJump {
+    /// The first bench (1-based) whose rear handle cannot follow.
+    pub bench: usize,
+    /// Its spacing, m.
+    pub spacing_m: f64,
+    /// The route station of its front handle there, m (0 at the turn's entry).
+    pub front_station_m: f64,
+    /// The segment to blame, 1-based.
+    pub segment: usize,
+    /// That segment's name.
+    pub segment_name: &'static str,
+    /// Its radius, m, when it is an arc.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub radius_m: Option<f64>,
+    /// The whole place in words.
+    pub description: String,
+}
+
+impl TurnJump {
+    fn new(geometry: &TurnGeometry, j: Jump) -> Self {
+        let route = geometry.route();
+        let k = crate::perform::jump_segment(&route, &j);
+        const NAMES: [&str; 4] = ["coiling in", "first arc", "second arc", "coiling out"];
+        Self {
+            bench: j.bench + 1,
+            spacing_m: j.spacing_m,
+            front_station_m: j.front_sigma_m,
+            segment: k + 1,
+            segment_name: NAMES.get(k).copied().unwrap_or("route"),
+            radius_m: route.segments()[k].circle().map(|a| a.radius_m),
+            description: Obstacle::Jump(j).to_string(),
+        }
+    }
 }
 
 impl Question for TurnQuestion {
@@ -72,7 +113,17 @@ impl Question for TurnQuestion {
         );
         let (shortest, shortest_equal_arcs) = (shortest?, shortest_equal_arcs?);
         let columns = spread_columns(table.times_s.len(), 5);
-        let jump = first_jump(&setup)?.map(|j| Obstacle::Jump(j).to_string());
+        let jump_place = first_jump(&setup)?.map(|j| TurnJump::new(&geometry, j));
+        let jump = jump_place.as_ref().map(|j| match j.radius_m {
+            Some(r) => format!(
+                "{} (route segment {}, the {} of radius {r:.3} m)",
+                j.description, j.segment, j.segment_name
+            ),
+            None => format!(
+                "{} (route segment {}, {})",
+                j.description, j.segment, j.segment_name
+            ),
+        });
         Ok(TurnAnswer {
             setup,
             geometry,
@@ -82,6 +133,7 @@ impl Question for TurnQuestion {
             shortest,
             shortest_equal_arcs,
             jump,
+            jump_place,
         })
     }
 }
@@ -210,7 +262,7 @@ struct TurnDocument<'a> {
     length_independent_of_ratio: bool,
     conclusion: String,
     shortest: Option<ShortestDocument>,
-    chain_jump: Option<&'a str>,
+    chain_jump: Option<&'a TurnJump>,
     shortest_equal_arcs: Option<ShortestDocument>,
     summary: Vec<SummaryHandle>,
 }
@@ -243,7 +295,7 @@ impl Serialize for TurnAnswer {
             length_independent_of_ratio: self.study.length_is_independent_of_ratio(),
             conclusion: self.study.conclusion().to_string(),
             shortest: self.shortest.as_ref().map(Into::into),
-            chain_jump: self.jump.as_deref(),
+            chain_jump: self.jump_place.as_ref(),
             shortest_equal_arcs: self.shortest_equal_arcs.as_ref().map(Into::into),
             summary: summary(&self.table, &self.setup.dragon, &self.columns),
         }

@@ -106,6 +106,38 @@ fn turn_json_carries_the_interface_fields() {
 }
 
 #[test]
+fn a_turn_too_tight_names_the_bench_and_the_segment_that_jump() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dragon(dir.path(), &["turn", "--radius", "1.5", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON document");
+    let j = &v["chain_jump"];
+    // The 1.65 m body benches cannot follow the second arc, whose diameter is below that.
+    assert_eq!(j["bench"], 2, "{j}");
+    assert_eq!(j["segment"], 3, "{j}");
+    assert_eq!(j["segment_name"], "second arc", "{j}");
+    let r2 = v["radii_m"][1].as_f64().unwrap();
+    assert_eq!(j["radius_m"].as_f64().unwrap(), r2);
+    assert!(2.0 * r2 < j["spacing_m"].as_f64().unwrap(), "{j}");
+    assert!(j["description"].as_str().unwrap().contains("bench 2"));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains(&format!(
+            "(route segment 3, the second arc of radius {r2:.3} m)"
+        )),
+        "{stderr}"
+    );
+    // A turn the chain follows has none.
+    let out = dragon(dir.path(), &["turn", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON document");
+    assert!(v["chain_jump"].is_null());
+}
+
+#[test]
 fn max_speed_json_and_profile() {
     let dir = tempfile::tempdir().unwrap();
     let out = dragon(dir.path(), &["max-speed", "--json", "--profile", "q5.csv"]);
