@@ -194,43 +194,26 @@ impl StepRates {
         let mut v_rear = v_front / psi.cos();
         let mut spin = (v_front + v_rear) * psi.sin() / spacing;
         let mut bound = None;
-        // The sum X = v_f²κ_f e·N_f + ω²L − v_r²κ_r e·N_r nearly cancels on a steady coil:
-        // within one segment, where the curvature is continuous and X Lipschitz, it is
-        // bounded by its exact end values and its rate, not term by term.
-        let sum_at = |at: &StepEnd<'_>| {
-            let e = at.rects[k].axis;
-            let (tf, tr) = (at.tangents[k], at.tangents[k + 1]);
-            let (vf, vr) = (head * at.speed_ratios[k], head * at.speed_ratios[k + 1]);
-            let (kf, kr) = (at.curvatures_per_m[k], at.curvatures_per_m[k + 1]);
-            let omega = e.perp().dot(tf * vf - tr * vr) / spacing;
-            vf * vf * kf * e.dot(tf.perp()) + omega * omega * spacing
-                - vr * vr * kr * e.dot(tr.perp())
-        };
-        let sum_ends = bend
-            .one_segment
-            .then(|| sum_at(&start).abs() + sum_at(&end).abs());
-        let y_at = |at: &StepEnd<'_>| {
-            let e = at.rects[k].axis;
-            let (tf, tr) = (at.tangents[k], at.tangents[k + 1]);
-            let (vf, vr) = (head * at.speed_ratios[k], head * at.speed_ratios[k + 1]);
-            let (kf, kr) = (at.curvatures_per_m[k], at.curvatures_per_m[k + 1]);
-            vf * vf * kf * e.dot(tf) - vr * vr * kr * e.dot(tr)
-        };
-        let y_ends = bend
-            .one_segment
-            .then(|| y_at(&start).abs() + y_at(&end).abs());
-        // The angles' exact rates at the two ends, α̇ = κ_f v_f − ω (β̇ likewise).
-        let turn_at = |at: &StepEnd<'_>, h: usize| {
-            let e = at.rects[k].axis;
-            let (tf, tr) = (at.tangents[k], at.tangents[k + 1]);
-            let (vf, vr) = (head * at.speed_ratios[k], head * at.speed_ratios[k + 1]);
-            let omega = e.perp().dot(tf * vf - tr * vr) / spacing;
-            at.curvatures_per_m[h] * head * at.speed_ratios[h] - omega
-        };
-        let turn_ends = [
-            turn_at(&start, k).abs() + turn_at(&end, k).abs(),
-            turn_at(&start, k + 1).abs() + turn_at(&end, k + 1).abs(),
-        ];
+        // Within one segment, where the curvature is continuous, the sums X and Y and the
+        // angles' rates are bounded from their exact end values and their rates (see the
+        // module doc); elsewhere term by term.
+        let exact = bend.one_segment.then(|| {
+            let (a, b) = (
+                EndTerms::at(&start, k, head, spacing),
+                EndTerms::at(&end, k, head, spacing),
+            );
+            EndTerms {
+                x: a.x.abs() + b.x.abs(),
+                y: a.y.abs() + b.y.abs(),
+                turns: [
+                    a.turns[0].abs() + b.turns[0].abs(),
+                    a.turns[1].abs() + b.turns[1].abs(),
+                ],
+            }
+        });
+        let sum_ends = exact.map(|e| e.x);
+        let y_ends = exact.map(|e| e.y);
+        let turn_ends = exact.map_or([f64::INFINITY; 2], |e| e.turns);
         // Bounds of |α̇| and |β̇|: |ω| + κv, or within one segment, from their exact end
         // values and |α̈|, |β̈| once a pass has bounded those.
         let turn_bounds = |spin: f64, v_rear: f64, accels: Option<(f64, f64)>| {
@@ -366,6 +349,36 @@ impl StepRates {
         });
         self.benches.push(bench);
         true
+    }
+}
+
+/// Exact values at one end of a step, for bench `k`, of the terms that nearly cancel on a
+/// coil: X = v_f²κ_f e·N_f + ω²L − v_r²κ_r e·N_r, Y = v_f²κ_f cos α − v_r²κ_r cos β and the
+/// angles' rates α̇ = κ_f v_f − ω, β̇ = κ_r v_r − ω (signed; a sum of two ends' magnitudes when
+/// built from two of them).
+#[derive(Clone, Copy, Debug)]
+struct EndTerms {
+    x: f64,
+    y: f64,
+    turns: [f64; 2],
+}
+
+impl EndTerms {
+    fn at(at: &StepEnd<'_>, k: usize, head_m_s: f64, spacing_m: f64) -> Self {
+        let e = at.rects[k].axis;
+        let (tf, tr) = (at.tangents[k], at.tangents[k + 1]);
+        let (vf, vr) = (
+            head_m_s * at.speed_ratios[k],
+            head_m_s * at.speed_ratios[k + 1],
+        );
+        let (kf, kr) = (at.curvatures_per_m[k], at.curvatures_per_m[k + 1]);
+        let omega = e.perp().dot(tf * vf - tr * vr) / spacing_m;
+        Self {
+            x: vf * vf * kf * e.dot(tf.perp()) + omega * omega * spacing_m
+                - vr * vr * kr * e.dot(tr.perp()),
+            y: vf * vf * kf * e.dot(tf) - vr * vr * kr * e.dot(tr),
+            turns: [kf * vf - omega, kr * vr - omega],
+        }
     }
 }
 
