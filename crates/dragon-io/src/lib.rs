@@ -14,6 +14,7 @@ pub mod numbers;
 pub mod package;
 pub mod read;
 pub mod route;
+pub mod route_placement;
 pub mod shape;
 pub mod suggest;
 pub mod tempo;

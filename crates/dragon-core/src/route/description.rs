@@ -138,6 +138,36 @@ impl SegmentShape {
         }
     }
 
+    /// The same shape with every length times `factor` (angles, senses and ratios kept): the
+    /// route it describes is the original scaled about the origin, when its start and a first
+    /// spiral's centre are scaled alike.
+    pub fn scaled(&self, factor: f64) -> Self {
+        let mut s = *self;
+        match &mut s {
+            Self::SpiralIn {
+                pitch_m,
+                from_r_m,
+                to_r_m,
+                centre_m,
+                ..
+            } => {
+                *pitch_m *= factor;
+                *from_r_m *= factor;
+                *to_r_m *= factor;
+                if let Some(c) = centre_m {
+                    *c *= factor;
+                }
+            }
+            Self::STurn { .. } => {}
+            Self::SpiralOut { to_r_m } => *to_r_m *= factor,
+            Self::Line { length_m } => *length_m *= factor,
+            Self::Arc { radius_m, .. } => *radius_m *= factor,
+            #[cfg(test)]
+            Self::Probe { length_m } => *length_m *= factor,
+        }
+        s
+    }
+
     /// The kind's lengths, by field name, for a reader that bounds every length it is given.
     pub fn lengths_m(&self) -> Vec<(&'static str, f64)> {
         match *self {

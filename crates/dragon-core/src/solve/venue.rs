@@ -520,6 +520,24 @@ fn touches_of(
     Ok(touches)
 }
 
+/// The least distance from the performance `motion`, with the head between route σ `s0` and
+/// `s1`, to each wall (from the footprint `found` of that span) and each obstacle of `venue`:
+/// the check without its touches, walls first in [`Wall::ALL`]'s order.
+pub fn venue_gaps(
+    motion: &Motion,
+    s0: f64,
+    s1: f64,
+    venue: &Venue,
+    found: &FootprintFound,
+) -> Result<Vec<VenueGap>, FootprintError> {
+    let safety = ContactOptions::default().safety;
+    let mut gaps: Vec<VenueGap> = wall_gaps(venue, found).to_vec();
+    for k in 0..venue.obstacles.len() {
+        gaps.push(obstacle_gap(motion, venue, k, s0, s1, safety)?);
+    }
+    Ok(gaps)
+}
+
 /// The performance `motion` with the head between route σ `s0` and `s1` checked against
 /// `venue`, its walls from the footprint `found` of that span (see the module doc).
 pub fn venue_check(
@@ -530,10 +548,7 @@ pub fn venue_check(
     found: &FootprintFound,
 ) -> Result<VenueCheck, FootprintError> {
     let safety = ContactOptions::default().safety;
-    let mut gaps: Vec<VenueGap> = wall_gaps(venue, found).to_vec();
-    for k in 0..venue.obstacles.len() {
-        gaps.push(obstacle_gap(motion, venue, k, s0, s1, safety)?);
-    }
+    let gaps = venue_gaps(motion, s0, s1, venue, found)?;
     let worst = *gaps
         .iter()
         .min_by(|a, b| a.distance_m.total_cmp(&b.distance_m))
