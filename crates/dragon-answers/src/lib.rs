@@ -21,6 +21,7 @@ pub mod coil;
 pub mod collide;
 pub mod explorer;
 pub mod figure_data;
+pub mod fit;
 pub mod formation;
 pub mod map_file;
 pub mod max_speed;
@@ -42,6 +43,7 @@ pub mod venue;
 pub use catalogue::Asked;
 pub use coil::{CoilAnswer, CoilQuestion};
 pub use collide::{Collide, Collision};
+pub use fit::{FitAnswer, FitFor, FitQuestion};
 pub use explorer::{FirstContact, FirstContactQuestion, MotionInfo, MotionInfoQuestion};
 pub use max_speed::{
     MaxSpeedAnswer, MaxSpeedQuestion, RouteMaxSpeed, RouteMaxSpeedQuestion, TurnChoice,

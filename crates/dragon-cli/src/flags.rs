@@ -338,6 +338,11 @@ flag_set! {
 }
 
 flag_set! {
+    /// `dragon fit`, whose `--benches` also takes `max`.
+    FitSet (Turn) { files: FileFlags, route: RouteFlag }
+}
+
+flag_set! {
     /// Every question at once.
     AllQuestionsSet (Coil) {
         files: FileFlags,

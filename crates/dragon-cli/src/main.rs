@@ -8,7 +8,7 @@ mod flags;
 use clap::{Parser, Subcommand};
 
 use common::{FlagContext as _, Problem};
-use flags::{AllQuestionsSet, CoilSet, EverySet, PitchSet, RouteSet, TurnSet};
+use flags::{AllQuestionsSet, CoilSet, EverySet, FitSet, PitchSet, RouteSet, TurnSet};
 
 /// Exact motion of a bench dragon (板凳龙): positions, speeds, collisions, turnaround.
 #[derive(Parser, Debug)]
@@ -131,6 +131,17 @@ enum Command {
         #[command(flatten)]
         flags: RouteSet,
     },
+    /// The largest size of a figure that fits the [venue] hall, and where it stands:
+    /// fit.toml, fit.csv, fit.svg, fit.png.
+    #[command(
+        after_help = "Example:\n  dragon fit --figure eight --config hall.toml --benches 40\n  dragon fit --route routes/hall.toml --benches max"
+    )]
+    Fit {
+        #[command(flatten)]
+        args: cmd::fit::FitArgs,
+        #[command(flatten)]
+        flags: FitSet,
+    },
     /// Shell completions for dragon, on stdout.
     #[command(after_help = "Example:\n  dragon completions bash > /etc/bash_completion.d/dragon")]
     Completions {
@@ -172,6 +183,7 @@ fn run(cli: Cli) -> Result<(), Problem> {
         Command::Tempo { args, flags } => cmd::tempo::run(args, flags.context(args)?),
         Command::Map { args, flags } => cmd::map::run(args, flags),
         Command::FloorPlan { args, flags } => cmd::floor_plan::run(args, flags.context(args)?),
+        Command::Fit { args, flags } => cmd::fit::run(args, flags.context(args)?),
         Command::Completions { shell } => {
             use clap::CommandFactory as _;
             let mut out = Vec::new();

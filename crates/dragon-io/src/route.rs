@@ -201,7 +201,7 @@ fn shape_of(n: usize, table: &SegmentTable) -> Result<SegmentShape, ConfigError>
 }
 
 /// A segment shape as the table a description writes.
-pub(crate) fn table_of(shape: &SegmentShape) -> SegmentTable {
+pub fn table_of(shape: &SegmentShape) -> SegmentTable {
     match toml::Value::try_from(shape) {
         Ok(toml::Value::Table(table)) => table,
         _ => unreachable!("a segment shape serialises to a table"),

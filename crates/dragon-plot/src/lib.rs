@@ -21,6 +21,7 @@ pub mod render;
 pub use animate::{Animation, GifOptions, HtmlOptions, write_gif, write_html};
 pub use error::PlotError;
 pub use figures::contact::ContactFigure;
+pub use figures::fit::{FitFigure, FitMark, FitTrials};
 pub use figures::formation::{FormationFigure, Snapshot, snapshots};
 pub use figures::map::{MapData, MapFigure};
 pub use figures::pitch_scan::{PitchScan, PitchScanFigure};

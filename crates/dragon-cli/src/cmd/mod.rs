@@ -4,6 +4,7 @@ pub mod animate;
 pub mod coil;
 pub mod collide;
 pub mod figure_data;
+pub mod fit;
 pub mod floor_plan;
 pub mod map;
 pub mod max_speed;

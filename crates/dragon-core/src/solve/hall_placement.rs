@@ -8,8 +8,9 @@
 
 use glam::DVec2;
 
-use crate::chain::Motion;
-use crate::solve::footprint::{FootprintError, FootprintFound, FootprintSide, Side};
+use crate::chain::{Formation, Motion};
+use crate::geometry::Rect;
+use crate::solve::footprint::{FOOTPRINT_STEP_M, FootprintError, FootprintFound, FootprintSide, Side};
 use crate::solve::venue::{Obstacle, Venue, VenueGap, venue_gaps};
 
 /// A route placed in the hall: hall point = turn(route point) + `offset_m`.
@@ -126,7 +127,7 @@ impl HallPlacement {
 /// The gaps of [`venue_gaps`] for the performance `motion` (its footprint `found`, both in the
 /// route's frame) placed in `venue` by `placement`: walls and obstacles in the same order,
 /// the same distances as the check of the moved route would find, up to the rounding of the
-/// move.
+/// move; an obstacle's search stops at `floor_m` as [`venue_gaps`] says.
 pub fn placed_gaps(
     motion: &Motion,
     s0: f64,
@@ -134,6 +135,7 @@ pub fn placed_gaps(
     venue: &Venue,
     found: &FootprintFound,
     placement: &HallPlacement,
+    floor_m: f64,
 ) -> Result<Vec<VenueGap>, FootprintError> {
     let in_hall = placement.footprint_in_hall(found);
     // Walls are read from the moved footprint against the hall; obstacles are moved back to
@@ -146,7 +148,41 @@ pub fn placed_gaps(
             .collect(),
         ..venue.clone()
     };
-    venue_gaps(motion, s0, s1, &framed, &in_hall)
+    venue_gaps(motion, s0, s1, &framed, &in_hall, floor_m)
+}
+
+/// The bench outlines of a performance at every [`FOOTPRINT_STEP_M`] of head travel, in the
+/// route's frame: a quick upper bound on the least distance to an obstacle in any placement.
+/// A sampled distance is one the dragon attains, so the true least distance is at most it; a
+/// placement whose sampled margin is negative does not fit, and only the others need the
+/// certified search of [`placed_gaps`].
+#[derive(Clone, Debug)]
+pub struct SampledOutlines {
+    outlines: Vec<Rect>,
+}
+
+impl SampledOutlines {
+    /// Sample `motion` with the head between route σ `s0` and `s1`.
+    pub fn new(motion: &Motion, s0: f64, s1: f64) -> Result<Self, FootprintError> {
+        let n = ((s1 - s0) / FOOTPRINT_STEP_M).ceil().max(1.0) as usize;
+        let mut f = Formation::new(&motion.dragon);
+        let mut outlines = Vec::with_capacity((n + 1) * motion.dragon.benches());
+        for k in 0..=n {
+            let sigma = s0 + (s1 - s0) * k as f64 / n as f64;
+            f.place(&motion.route, &motion.dragon, sigma)?;
+            outlines.extend((0..motion.dragon.benches()).map(|b| f.outline(&motion.dragon, b)));
+        }
+        Ok(Self { outlines })
+    }
+
+    /// The least sampled signed distance to `obstacle` of the hall placed by `placement`.
+    pub fn least_distance_m(&self, obstacle: &Obstacle, placement: &HallPlacement) -> f64 {
+        let o = placement.obstacle_in_route(obstacle);
+        self.outlines
+            .iter()
+            .map(|r| o.signed_distance_m(r))
+            .fold(f64::INFINITY, f64::min)
+    }
 }
 
 #[cfg(test)]

@@ -354,6 +354,7 @@ fn obstacle_gap(
     s0: f64,
     s1: f64,
     safety: f64,
+    floor_m: f64,
 ) -> Result<VenueGap, FootprintError> {
     let what = Against::Obstacle(k);
     let cancel = Cancel::current();
@@ -383,8 +384,11 @@ fn obstacle_gap(
             .map(|j| 0.5 * (a.1[j] + b.1[j] - safety * a.2[j].max(b.2[j]) * w))
             .fold(f64::INFINITY, f64::min)
     };
+    // An interval is done when its bound is within the tolerance of the least distance, or
+    // when it is at least the floor.
+    let done = |lower: f64, best: f64| lower >= (best - VENUE_TOL_M).min(floor_m);
     let mut open: Vec<usize> = (0..n)
-        .filter(|&i| bound(&coarse[i], &coarse[i + 1]) < best.0 - VENUE_TOL_M)
+        .filter(|&i| !done(bound(&coarse[i], &coarse[i + 1]), best.0))
         .collect();
     let first = coarse
         .iter()
@@ -397,7 +401,7 @@ fn obstacle_gap(
         let mut stack = vec![(coarse[i].clone(), coarse[i + 1].clone())];
         while let Some((a, b)) = stack.pop() {
             let lower = bound(&a, &b);
-            if lower >= best.0 - VENUE_TOL_M {
+            if done(lower, best.0) {
                 continue;
             }
             if b.0 - a.0 < MIN_WIDTH_M || formations >= MAX_FORMATIONS {
@@ -434,7 +438,9 @@ fn obstacle_gap(
         head_sigma_m: best.1,
         bench: best.2,
         corner: nearest_corner(&p.outlines[best.2], &venue.obstacles[k]),
-        undershoot_m: VENUE_TOL_M.max(capped_m),
+        undershoot_m: VENUE_TOL_M
+            .max(capped_m)
+            .max(best.0 - floor_m.max(best.0 - VENUE_TOL_M)),
     })
 }
 
@@ -522,18 +528,23 @@ fn touches_of(
 
 /// The least distance from the performance `motion`, with the head between route σ `s0` and
 /// `s1`, to each wall (from the footprint `found` of that span) and each obstacle of `venue`:
-/// the check without its touches, walls first in [`Wall::ALL`]'s order.
+/// the check without its touches, walls first in [`Wall::ALL`]'s order. An obstacle's
+/// search stops once it has shown the distance to be at least `floor_m`: a distance at or
+/// above the floor is then one attained, with the true least one somewhere between the floor
+/// and it ([`VenueGap::undershoot_m`] says how far); below the floor it is exact to
+/// [`VENUE_TOL_M`]. `f64::NEG_INFINITY` asks for the exact least distance everywhere.
 pub fn venue_gaps(
     motion: &Motion,
     s0: f64,
     s1: f64,
     venue: &Venue,
     found: &FootprintFound,
+    floor_m: f64,
 ) -> Result<Vec<VenueGap>, FootprintError> {
     let safety = ContactOptions::default().safety;
     let mut gaps: Vec<VenueGap> = wall_gaps(venue, found).to_vec();
     for k in 0..venue.obstacles.len() {
-        gaps.push(obstacle_gap(motion, venue, k, s0, s1, safety)?);
+        gaps.push(obstacle_gap(motion, venue, k, s0, s1, safety, floor_m)?);
     }
     Ok(gaps)
 }
@@ -548,7 +559,7 @@ pub fn venue_check(
     found: &FootprintFound,
 ) -> Result<VenueCheck, FootprintError> {
     let safety = ContactOptions::default().safety;
-    let gaps = venue_gaps(motion, s0, s1, venue, found)?;
+    let gaps = venue_gaps(motion, s0, s1, venue, found, f64::NEG_INFINITY)?;
     let worst = *gaps
         .iter()
         .min_by(|a, b| a.distance_m.total_cmp(&b.distance_m))

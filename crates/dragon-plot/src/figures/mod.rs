@@ -2,6 +2,7 @@
 //! with equal axis scales for plans of the dragon, value charts, bench outlines, legends.
 
 pub mod contact;
+pub mod fit;
 pub mod formation;
 pub mod map;
 pub mod pitch_scan;

@@ -1,0 +1,346 @@
+//! `fit`: which figure the team can perform in its hall, how large, and where it stands. Given
+//! a route (a built-in [`Family`] or the configuration's own) and the `[venue]`, it finds the
+//! largest uniform scale of the route that keeps the clearance from every wall and obstacle
+//! with no contact and no chain jump, placed by a shift and a quarter turn; or, with
+//! `benches = max`, the most benches that fit the route as given. The search and why it does
+//! not stop at a false largest are in [`search`]; the answer is checked once more, in full, as
+//! the route that is written out.
+
+pub mod family;
+pub mod files;
+pub mod search;
+
+use dragon_core::solve::hall_placement::HallPlacement;
+use dragon_core::solve::venue::Venue;
+use dragon_io::Config;
+use serde::Serialize;
+
+pub use family::{FAMILY_NAMES, Family};
+pub use search::{Fitting, Trial};
+
+use crate::perform::{PerformAnswer, PerformQuestion};
+use crate::problem::Problem;
+use crate::question::{Progress, Question, Quiet};
+use crate::report::{Form, Report};
+
+/// What is searched.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FitFor {
+    /// The largest scale for the configured number of benches.
+    Scale,
+    /// The most benches for the route as given.
+    MostBenches,
+}
+
+/// The question: fit `figure` (or the configuration's route) to the configuration's hall.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FitQuestion {
+    /// A built-in figure, or `None` for the route in force.
+    pub figure: Option<Family>,
+    /// What is searched.
+    pub wanted: FitFor,
+}
+
+/// The fitted performance.
+#[derive(Clone, Debug)]
+pub struct Fitted {
+    /// The route's scale (for a figure, its sizing length in metres).
+    pub scale: f64,
+    /// Where it stands.
+    pub placement: HallPlacement,
+    /// Benches.
+    pub benches: usize,
+    /// The configuration of the fitted route, with its `[venue]`: `fit.toml`.
+    pub config: Config,
+    /// The whole performance of it, checked against the hall.
+    pub performance: PerformAnswer,
+}
+
+impl Fitted {
+    /// Its margin, from the full check of the fitted route.
+    pub fn margin_m(&self) -> f64 {
+        self.performance
+            .venue
+            .as_ref()
+            .map_or(f64::NAN, |v| v.check.margin_m)
+    }
+}
+
+/// Another figure that fits the same dragon, named when the one asked does not.
+#[derive(Clone, Debug, Serialize)]
+pub struct Alternative {
+    /// Its name.
+    pub figure: String,
+    /// What sizes it.
+    pub sized_by: &'static str,
+    /// The largest size that fits, metres.
+    pub size_m: f64,
+    /// Its margin.
+    pub margin_m: Option<f64>,
+}
+
+/// The answer of [`FitQuestion`].
+#[derive(Clone, Debug)]
+pub struct FitAnswer {
+    /// The figure's name ("figure-eight", or the route's name).
+    pub figure: String,
+    /// What its scale is: a length of the figure, or a factor of the route as written.
+    pub sized_by: Option<&'static str>,
+    /// The hall.
+    pub venue: Venue,
+    /// The benches asked for (for [`FitFor::Scale`]).
+    pub benches_asked: usize,
+    /// What was searched.
+    pub wanted: FitFor,
+    /// The fit found, if any.
+    pub fitted: Option<Fitted>,
+    /// When nothing fits: the most benches that fit at the largest scale the hall allows.
+    pub most_benches: Option<Trial>,
+    /// When nothing fits: other figures that fit these benches.
+    pub alternatives: Vec<Alternative>,
+    /// Every trial, in the order made.
+    pub trials: Vec<Trial>,
+}
+
+impl FitAnswer {
+    /// The figure's size at `scale`, in words ("loop radius 3.120 m", "scale 0.850").
+    fn size(&self, scale: f64) -> String {
+        match self.sized_by {
+            Some(by) => format!("{by} {scale:.3} m"),
+            None => format!("scale {scale:.4}"),
+        }
+    }
+
+    /// The hall in words.
+    fn hall(&self) -> String {
+        format!(
+            "{} × {} m with {} m clearance",
+            self.venue.width_m, self.venue.depth_m, self.venue.clearance_m
+        )
+    }
+
+    /// The one-line answer.
+    pub fn sentence(&self) -> String {
+        if let Some(f) = &self.fitted {
+            return format!(
+                "a {} of {} benches fits {} at {}, turned {}° and shifted by ({:.3}, {:.3}) m: margin {:.6} m",
+                self.figure,
+                f.benches,
+                self.hall(),
+                self.size(f.scale),
+                f.placement.rotation_deg(),
+                f.placement.offset_m.x,
+                f.placement.offset_m.y,
+                f.margin_m()
+            );
+        }
+        let mut s = match self.wanted {
+            FitFor::Scale => format!(
+                "no {} of {} benches fits {}",
+                self.figure,
+                self.benches_asked,
+                self.hall()
+            ),
+            FitFor::MostBenches => format!("no dragon fits the {} as given in {}", self.figure, self.hall()),
+        };
+        match &self.most_benches {
+            Some(t) => s.push_str(&format!(
+                "; the most that fits is {} benches, at {}",
+                t.benches,
+                self.size(t.scale)
+            )),
+            None if self.wanted == FitFor::Scale => {
+                s.push_str("; no smaller dragon fits it either");
+            }
+            None => {}
+        }
+        for a in &self.alternatives {
+            s.push_str(&format!(
+                "; a {} fits at {} {:.3} m",
+                a.figure, a.sized_by, a.size_m
+            ));
+        }
+        s
+    }
+}
+
+impl Question for FitQuestion {
+    type Answer = FitAnswer;
+    const NAME: &'static str = "fit";
+
+    fn steps(&self) -> Option<(u64, &'static str)> {
+        Some(((search::SCAN_TRIALS + 9) as u64, "trials"))
+    }
+
+    fn solve(&self, config: &Config, progress: &dyn Progress) -> Result<FitAnswer, Problem> {
+        let venue = config.venue()?.ok_or_else(|| {
+            Problem::bad_input(
+                "venue",
+                "fit needs the hall: a [venue] table with width_m and depth_m",
+            )
+        })?;
+        let route = match self.figure {
+            Some(f) => f.unit_route(),
+            None => config.route_config(),
+        };
+        let fitting = Fitting {
+            config,
+            route: &route,
+            venue: &venue,
+        };
+        let benches = config.dragon()?.benches();
+        let (figure, sized_by) = match self.figure {
+            Some(f) => (f.title(), Some(f.sized_by())),
+            None => (route.name.clone().unwrap_or_else(|| "route".into()), None),
+        };
+        let (best, mut trials) = match self.wanted {
+            FitFor::Scale => fitting.largest_scale(benches, progress)?,
+            FitFor::MostBenches => fitting.most_benches(1.0, search::MAX_BENCHES_TRIED, progress)?,
+        };
+        let mut answer = FitAnswer {
+            figure,
+            sized_by,
+            venue: venue.clone(),
+            benches_asked: benches,
+            wanted: self.wanted,
+            fitted: None,
+            most_benches: None,
+            alternatives: Vec::new(),
+            trials: Vec::new(),
+        };
+        match best {
+            Some(t) => {
+                let placement = t.placement.expect("a fitting trial was placed");
+                let fitted_config = fitting.config_at(t.scale, t.benches, &placement)?;
+                let performance = PerformQuestion.solve(&fitted_config, &Quiet)?;
+                trials.push(final_trial(&t, &performance));
+                answer.fitted = Some(Fitted {
+                    scale: t.scale,
+                    placement,
+                    benches: t.benches,
+                    config: fitted_config,
+                    performance,
+                });
+            }
+            None if self.wanted == FitFor::Scale => {
+                let (most, tried) = fitting.most_benches_at_any_scale(benches, progress)?;
+                trials.extend(tried);
+                answer.most_benches = most;
+                if self.figure.is_some() {
+                    for other in [Family::Serpentine { lanes: 3 }, Family::Circle] {
+                        if Some(other) == self.figure {
+                            continue;
+                        }
+                        let r = other.unit_route();
+                        let f = Fitting {
+                            config,
+                            route: &r,
+                            venue: &venue,
+                        };
+                        if let (Some(t), _) = f.largest_scale(benches, progress)? {
+                            answer.alternatives.push(Alternative {
+                                figure: other.title(),
+                                sized_by: other.sized_by(),
+                                size_m: t.scale,
+                                margin_m: t.margin_m,
+                            });
+                        }
+                    }
+                }
+            }
+            None => {}
+        }
+        answer.trials = trials;
+        Ok(answer)
+    }
+}
+
+/// The fitted route's own check, as a trial.
+fn final_trial(t: &Trial, p: &PerformAnswer) -> Trial {
+    let v = p.venue.as_ref();
+    Trial {
+        stage: "final",
+        fits: v.is_some_and(|v| v.fits())
+            && p.report.windows.is_empty()
+            && p.report.chain_jump.is_none(),
+        margin_m: v.map(|v| v.check.margin_m),
+        margin_certified: v.is_some(),
+        against: v.map(|v| v.check.worst.against.to_string()),
+        contacts: p.report.windows.len(),
+        chain_jump: p.report.chain_jump.as_ref().map(|j| j.jump.bench + 1),
+        head_speed_limit_m_s: p.report.head_speed_limit_m_s,
+        ..t.clone()
+    }
+}
+
+#[derive(Serialize)]
+struct FitDocument<'a> {
+    figure: &'a str,
+    sized_by: Option<&'static str>,
+    fits: bool,
+    scale: Option<f64>,
+    rotation_deg: Option<f64>,
+    offset: Option<[f64; 2]>,
+    margin_m: Option<f64>,
+    benches: Option<usize>,
+    length_m: Option<f64>,
+    head_speed_limit_m_s: Option<f64>,
+    venue: Option<&'a crate::venue::VenueAnswer>,
+    most_benches: Option<usize>,
+    alternatives: &'a [Alternative],
+    message: String,
+    trials: usize,
+}
+
+impl Serialize for FitAnswer {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let f = self.fitted.as_ref();
+        FitDocument {
+            figure: &self.figure,
+            sized_by: self.sized_by,
+            fits: f.is_some(),
+            scale: f.map(|f| f.scale),
+            rotation_deg: f.map(|f| f.placement.rotation_deg()),
+            offset: f.map(|f| f.placement.offset_m.into()),
+            margin_m: f.map(Fitted::margin_m),
+            benches: f.map(|f| f.benches),
+            length_m: f.map(|f| f.performance.performance.route.length_m()),
+            head_speed_limit_m_s: f.and_then(|f| f.performance.report.head_speed_limit_m_s),
+            venue: f.and_then(|f| f.performance.venue.as_ref()),
+            most_benches: self.most_benches.as_ref().map(|t| t.benches),
+            alternatives: &self.alternatives,
+            message: self.sentence(),
+            trials: self.trials.len(),
+        }
+        .serialize(s)
+    }
+}
+
+impl Report for FitAnswer {
+    fn title(&self) -> String {
+        format!("Fit of the {} to the hall", self.figure)
+    }
+
+    fn headline(&self) -> String {
+        self.sentence()
+    }
+
+    fn report(&self, _form: Form) -> String {
+        let mut out = format!("Fit: {}\n", self.sentence());
+        if let Some(f) = &self.fitted {
+            let p = &f.performance;
+            out.push_str(&format!(
+                "Route length {:.6} m, {} trials; head speed limit {}\n",
+                p.performance.route.length_m(),
+                self.trials.len(),
+                p.report
+                    .head_speed_limit_m_s
+                    .map_or("none".into(), |v| format!("{v:.6} m/s"))
+            ));
+            if let Some(v) = &p.venue {
+                out.push_str(&v.lines());
+            }
+        }
+        out
+    }
+}
