@@ -43,8 +43,8 @@ pub mod venue;
 pub use catalogue::Asked;
 pub use coil::{CoilAnswer, CoilQuestion};
 pub use collide::{Collide, Collision};
-pub use fit::{FitAnswer, FitFor, FitQuestion};
 pub use explorer::{FirstContact, FirstContactQuestion, MotionInfo, MotionInfoQuestion};
+pub use fit::{FitAnswer, FitFor, FitQuestion};
 pub use max_speed::{
     MaxSpeedAnswer, MaxSpeedQuestion, RouteMaxSpeed, RouteMaxSpeedQuestion, TurnChoice,
 };

@@ -19,13 +19,13 @@ pub enum Family {
     /// Two loops of equal radius whose centres are two radii from the crossing, joined by
     /// two straights that cross at 60°.
     Eight,
-    /// `lanes` parallel straights a quarter of their length apart, joined by half circles.
+    /// `lanes` parallel straights a third of their length apart, joined by half circles.
     Serpentine {
         /// How many straights.
         lanes: u32,
     },
-    /// The contest's route scaled: a coil in, the S-turn (radius ratio 2) and the coil out,
-    /// ten turns' radius out from the centre and a turnaround radius of 4.5/1.7 pitches.
+    /// The contest's route of question 4 scaled: a coil in from five pitches out, the S-turn
+    /// (radius ratio 2) in a turnaround circle of 4.5/1.7 pitches, and the coil out.
     Coil,
     /// The double spiral of `routes/double-spiral.toml` scaled: a coil in and out, a straight,
     /// and a second coil in the other sense.
@@ -125,7 +125,7 @@ impl Family {
                     } else {
                         TurnSense::Right
                     };
-                    s.push(arc(0.125, 180.0, turn));
+                    s.push(arc(1.0 / 6.0, 180.0, turn));
                     s.push(line(1.0));
                 }
                 (0.0, s)
@@ -133,9 +133,9 @@ impl Family {
             Self::Coil => (
                 0.0,
                 vec![
-                    spiral(10.0, 4.5 / 1.7, TurnSense::Right),
+                    spiral(5.0, 4.5 / 1.7, TurnSense::Right),
                     S::STurn { ratio: 2.0 },
-                    S::SpiralOut { to_r_m: 10.0 },
+                    S::SpiralOut { to_r_m: 5.0 },
                 ],
             ),
             Self::DoubleSpiral => (

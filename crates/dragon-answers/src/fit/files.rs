@@ -11,7 +11,10 @@ pub fn fit_toml(answer: &FitAnswer, fitted: &Fitted) -> Result<String, Problem> 
     let as_value = |what: &str, v: Result<toml::Value, toml::ser::Error>| {
         v.map_err(|e| Problem::failure(format!("fit.toml: {what}: {e}")))
     };
-    doc.insert("dragon".into(), as_value("dragon", toml::Value::try_from(&c.dragon))?);
+    doc.insert(
+        "dragon".into(),
+        as_value("dragon", toml::Value::try_from(&c.dragon))?,
+    );
     if let Some(v) = &c.venue {
         doc.insert("venue".into(), as_value("venue", toml::Value::try_from(v))?);
     }

@@ -141,7 +141,11 @@ impl FitAnswer {
                 self.benches_asked,
                 self.hall()
             ),
-            FitFor::MostBenches => format!("no dragon fits the {} as given in {}", self.figure, self.hall()),
+            FitFor::MostBenches => format!(
+                "no dragon fits the {} as given in {}",
+                self.figure,
+                self.hall()
+            ),
         };
         match &self.most_benches {
             Some(t) => s.push_str(&format!(
@@ -195,7 +199,9 @@ impl Question for FitQuestion {
         };
         let (best, mut trials) = match self.wanted {
             FitFor::Scale => fitting.largest_scale(benches, progress)?,
-            FitFor::MostBenches => fitting.most_benches(1.0, search::MAX_BENCHES_TRIED, progress)?,
+            FitFor::MostBenches => {
+                fitting.most_benches(1.0, search::MAX_BENCHES_TRIED, progress)?
+            }
         };
         let mut answer = FitAnswer {
             figure,
@@ -227,25 +233,8 @@ impl Question for FitQuestion {
                 trials.extend(tried);
                 answer.most_benches = most;
                 if self.figure.is_some() {
-                    for other in [Family::Serpentine { lanes: 3 }, Family::Circle] {
-                        if Some(other) == self.figure {
-                            continue;
-                        }
-                        let r = other.unit_route();
-                        let f = Fitting {
-                            config,
-                            route: &r,
-                            venue: &venue,
-                        };
-                        if let (Some(t), _) = f.largest_scale(benches, progress)? {
-                            answer.alternatives.push(Alternative {
-                                figure: other.title(),
-                                sized_by: other.sized_by(),
-                                size_m: t.scale,
-                                margin_m: t.margin_m,
-                            });
-                        }
-                    }
+                    answer.alternatives =
+                        alternatives(self.figure, config, &venue, benches, progress)?;
                 }
             }
             None => {}
@@ -253,6 +242,42 @@ impl Question for FitQuestion {
         answer.trials = trials;
         Ok(answer)
     }
+}
+
+/// Other figures that fit `benches` benches when `asked` does not: the serpentine of fewest
+/// lanes (3 to 6) that fits, and the circle.
+fn alternatives(
+    asked: Option<Family>,
+    config: &Config,
+    venue: &Venue,
+    benches: usize,
+    progress: &dyn Progress,
+) -> Result<Vec<Alternative>, Problem> {
+    let mut out = Vec::new();
+    let serpentines = (3..=6).map(|lanes| Family::Serpentine { lanes });
+    let mut serpentine_found = false;
+    for other in serpentines.chain(std::iter::once(Family::Circle)) {
+        let is_serpentine = matches!(other, Family::Serpentine { .. });
+        if Some(other) == asked || (is_serpentine && serpentine_found) {
+            continue;
+        }
+        let r = other.unit_route();
+        let f = Fitting {
+            config,
+            route: &r,
+            venue,
+        };
+        if let (Some(t), _) = f.largest_scale(benches, progress)? {
+            serpentine_found |= is_serpentine;
+            out.push(Alternative {
+                figure: other.title(),
+                sized_by: other.sized_by(),
+                size_m: t.scale,
+                margin_m: t.margin_m,
+            });
+        }
+    }
+    Ok(out)
 }
 
 /// The fitted route's own check, as a trial.

@@ -157,9 +157,11 @@ impl Fitting<'_> {
     /// The route's length at scale 1 and the box of its centre line, sampled at 1/4,000 of
     /// its length (for the scan's range only).
     pub fn unit_extent(&self) -> Result<(f64, DVec2), Problem> {
-        let route = self.route.description()?.build().map_err(|e| {
-            Problem::bad_input(format!("route.{}", e.field), e.reason)
-        })?;
+        let route = self
+            .route
+            .description()?
+            .build()
+            .map_err(|e| Problem::bad_input(format!("route.{}", e.field), e.reason))?;
         let (a, b) = (route.sigma_start_m(), route.sigma_end_m());
         let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
         for k in 0..=4000 {
@@ -187,7 +189,12 @@ impl Fitting<'_> {
         let report = match perform(&p, &mut |_, _| {}) {
             Ok(r) => r,
             Err(e @ (PerformError::Place(_) | PerformError::Span(_))) => {
-                return Ok(Trial::cannot(scale, benches, stage, perform_problem(e).to_string()));
+                return Ok(Trial::cannot(
+                    scale,
+                    benches,
+                    stage,
+                    perform_problem(e).to_string(),
+                ));
             }
             Err(e) => return Err(perform_problem(e)),
         };
@@ -226,8 +233,16 @@ impl Fitting<'_> {
                     break;
                 }
                 // Whether it fits is all a trial needs: the search stops at the clearance.
-                let gaps = placed_gaps(&motion, s0, s1, self.venue, &found, p, self.venue.clearance_m)
-                    .map_err(|e| perform_problem(e.into()))?;
+                let gaps = placed_gaps(
+                    &motion,
+                    s0,
+                    s1,
+                    self.venue,
+                    &found,
+                    p,
+                    self.venue.clearance_m,
+                )
+                .map_err(|e| perform_problem(e.into()))?;
                 let worst = *gaps
                     .iter()
                     .min_by(|a, b| a.distance_m.total_cmp(&b.distance_m))
@@ -389,7 +404,13 @@ impl Fitting<'_> {
 
     /// Trisection of a stretch from a fitting scale `a` to a failing one `b`, two trials at
     /// a time, following the largest fitting third.
-    fn refine(&self, mut a: f64, mut b: f64, benches: usize, progress: &dyn Progress) -> Vec<Trial> {
+    fn refine(
+        &self,
+        mut a: f64,
+        mut b: f64,
+        benches: usize,
+        progress: &dyn Progress,
+    ) -> Vec<Trial> {
         let mut out = Vec::new();
         while b / a - 1.0 > SCALE_TOL {
             let r = (b / a).powf(1.0 / 3.0);
@@ -468,7 +489,11 @@ impl Fitting<'_> {
                 t
             })
             .collect();
-        let best = trials.iter().filter(|t| t.fits).max_by_key(|t| t.benches).cloned();
+        let best = trials
+            .iter()
+            .filter(|t| t.fits)
+            .max_by_key(|t| t.benches)
+            .cloned();
         Ok((best, trials))
     }
 }

@@ -76,7 +76,11 @@ fn mark(t: &dragon_answers::fit::Trial) -> FitMark {
 fn figure_data(answer: &FitAnswer) -> FitTrials {
     let by_benches = answer.wanted == FitFor::MostBenches;
     let x = |t: &dragon_answers::fit::Trial| {
-        if by_benches { t.benches as f64 } else { t.scale }
+        if by_benches {
+            t.benches as f64
+        } else {
+            t.scale
+        }
     };
     let wanted_stage = |t: &&dragon_answers::fit::Trial| {
         if by_benches {
@@ -102,7 +106,11 @@ fn figure_data(answer: &FitAnswer) -> FitTrials {
             .filter_map(|t| t.margin_m.map(|m| (x(t), m, mark(t))))
             .collect(),
         chosen: answer.fitted.as_ref().map(|f| {
-            let at = if by_benches { f.benches as f64 } else { f.scale };
+            let at = if by_benches {
+                f.benches as f64
+            } else {
+                f.scale
+            };
             (at, f.margin_m())
         }),
     }

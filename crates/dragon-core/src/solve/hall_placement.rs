@@ -10,7 +10,9 @@ use glam::DVec2;
 
 use crate::chain::{Formation, Motion};
 use crate::geometry::Rect;
-use crate::solve::footprint::{FOOTPRINT_STEP_M, FootprintError, FootprintFound, FootprintSide, Side};
+use crate::solve::footprint::{
+    FOOTPRINT_STEP_M, FootprintError, FootprintFound, FootprintSide, Side,
+};
 use crate::solve::venue::{Obstacle, Venue, VenueGap, venue_gaps};
 
 /// A route placed in the hall: hall point = turn(route point) + `offset_m`.

@@ -6,8 +6,8 @@ use glam::DVec2;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};
 
-use super::{Margins, Swatch, axes, decimals, dot_value, frame, label, legend, padded_range};
 use super::value_chart;
+use super::{Margins, Swatch, axes, decimals, dot_value, frame, label, legend, padded_range};
 use crate::colour::{self, Rgb};
 use crate::error::{Result, draw_err};
 use crate::render::{Area, Figure, Layout, Theme};
@@ -70,14 +70,19 @@ impl Figure for FitFigure<'_> {
     fn draw(&self, root: &Area<'_>, theme: &Theme) -> Result<Layout> {
         let d = self.data;
         if d.trials.is_empty() {
-            return Err(crate::PlotError::BadInput("fit: no trial has a margin".into()));
+            return Err(crate::PlotError::BadInput(
+                "fit: no trial has a margin".into(),
+            ));
         }
         let title = match d.chosen {
             Some((s, m)) => format!(
                 "{}: margin to the hall against size (chosen {s:.3}, margin {m:.3} m)",
                 d.figure
             ),
-            None => format!("{}: margin to the hall against size (nothing fits)", d.figure),
+            None => format!(
+                "{}: margin to the hall against size (nothing fits)",
+                d.figure
+            ),
         };
         let (body, legend_area) = frame(root, theme, &title, 50)?;
         let (x0, x1) = padded_range(d.trials.iter().map(|t| t.0), 0.04, 1e-3);
@@ -129,13 +134,22 @@ impl Figure for FitFigure<'_> {
         let entries = [
             (FitMark::Fits, theme.pick("fits", "可容纳")),
             (FitMark::Collides, theme.pick("benches touch", "板凳相碰")),
-            (FitMark::Jumps, theme.pick("chain cannot follow", "龙身无法跟随")),
-            (FitMark::Outside, theme.pick("too close to a wall or obstacle", "离墙或障碍物太近")),
+            (
+                FitMark::Jumps,
+                theme.pick("chain cannot follow", "龙身无法跟随"),
+            ),
+            (
+                FitMark::Outside,
+                theme.pick("too close to a wall or obstacle", "离墙或障碍物太近"),
+            ),
         ]
         .map(|(m, text)| (Swatch::Dot(m.colour()), text.to_string()));
         let mut entries = entries.to_vec();
         if d.chosen.is_some() {
-            entries.push((Swatch::Dot(colour::MARK), theme.pick("chosen", "选定").into()));
+            entries.push((
+                Swatch::Dot(colour::MARK),
+                theme.pick("chosen", "选定").into(),
+            ));
         }
         legend(&legend_area, theme, &entries)?;
         Ok(Layout::default())
