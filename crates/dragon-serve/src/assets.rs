@@ -23,8 +23,20 @@ pub const APP_CSS: &str = include_str!("page/app.css");
 pub const APP_JS: &str = include_str!("page/app.js");
 /// The page's ES modules by their path, the main one first: the drawing module is the one
 /// `dragon animate`'s page inlines, so the drawing code exists once.
-pub const MODULES: [(&str, &str); 10] = [
+pub const MODULES: [(&str, &str); 22] = [
     ("/app.js", APP_JS),
+    ("/form.js", include_str!("page/form.js")),
+    ("/view.js", include_str!("page/view.js")),
+    ("/pointer.js", include_str!("page/pointer.js")),
+    ("/scene.js", include_str!("page/scene.js")),
+    ("/frames.js", include_str!("page/frames.js")),
+    ("/clock.js", include_str!("page/clock.js")),
+    ("/tempo.js", include_str!("page/tempo.js")),
+    ("/perform.js", include_str!("page/perform.js")),
+    ("/venue.js", include_str!("page/venue.js")),
+    ("/answers.js", include_str!("page/answers.js")),
+    ("/downloads.js", include_str!("page/downloads.js")),
+    ("/share.js", include_str!("page/share.js")),
     ("/api.js", include_str!("page/api.js")),
     ("/draw.js", dragon_plot::animate::DRAW_JS),
     ("/colours.js", include_str!("page/colours.js")),
