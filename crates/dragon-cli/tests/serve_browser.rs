@@ -11,6 +11,7 @@
 //! changes in a second end showing the last route's answer; playing at the tempo plan's tempo
 //! follows the plan's clock; a chain jump is marked on the scrubber at its time and at the
 //! handle's place; the page says when the footprint with its clearance does not fit the hall;
+//! a route file's `[venue]` is drawn: its walls, obstacles and door where the view puts them;
 //! and `perform.json` and the floor-plan PDF downloaded are the API's answers.
 //! At a desk's window (1400 × 900) and a phone's viewport (390 × 844) alike: the legend's
 //! tick labels never overlap, whatever the scale; the status line and its contact text lie
@@ -877,6 +878,141 @@ fn designer_says_when_the_footprint_with_its_clearance_does_not_fit_the_hall() {
             "fits: the footprint with 0 m clearance is {width:.2} × {depth:.2} m in the {hall_w} × {hall_d} m hall"
         )
     );
+    page.close();
+}
+
+/// The hall of `docs/venue.md`: 24 m × 18 m, a pillar, a stage along the north wall and a door
+/// in the south wall.
+const HALL_TOML: &str = include_str!("../../../routes/hall.toml");
+
+#[test]
+fn designer_draws_the_venue_s_walls_obstacles_and_door() {
+    let Some(mut page) = DesignerPage::open("designer_draws_the_venue_s_walls_obstacles_and_door")
+    else {
+        return;
+    };
+    let shown = page.load_route_toml(HALL_TOML);
+    let b = &mut page.b;
+    assert_eq!(
+        b.execute("return explorer.state.config.venue.width_m;", json!([]))
+            .as_f64(),
+        Some(24.0)
+    );
+    next_frames(b);
+    let hall = b.execute("return explorer.hall();", json!([]));
+    assert!(hall.is_object(), "no hall drawn: {hall}");
+    let to_screen = |b: &mut Browser, x: f64, y: f64| -> (f64, f64) {
+        let p = b.execute(
+            "return explorer.worldToScreen(arguments[0], arguments[1]);",
+            json!([x, y]),
+        );
+        (p[0].as_f64().unwrap(), p[1].as_f64().unwrap())
+    };
+    let scale = b
+        .execute("return explorer.view().scale;", json!([]))
+        .as_f64()
+        .unwrap();
+    let near = |a: f64, b: f64| (a - b).abs() < 1e-6;
+    let g = |v: &Value, k: &str| v[k].as_f64().unwrap();
+    // The walls, the pillar, the stage and the door where the view puts the hall's own
+    // coordinates.
+    let (wx, wy) = to_screen(b, 0.0, 18.0);
+    let walls = &hall["walls"];
+    assert!(
+        near(g(walls, "x"), wx)
+            && near(g(walls, "y"), wy)
+            && near(g(walls, "w"), 24.0 * scale)
+            && near(g(walls, "h"), 18.0 * scale),
+        "walls {walls}, the view puts (0, 18) at ({wx}, {wy}), {scale} px/m"
+    );
+    let obstacles = hall["obstacles"].as_array().unwrap();
+    assert_eq!(obstacles.len(), 2, "{hall}");
+    let (px, py) = to_screen(b, 12.0, 4.5);
+    let pillar = &obstacles[0];
+    assert_eq!(pillar["kind"], "circle");
+    assert!(
+        near(g(pillar, "x"), px) && near(g(pillar, "y"), py) && near(g(pillar, "r"), 0.3 * scale),
+        "pillar {pillar}"
+    );
+    let stage = &obstacles[1];
+    assert_eq!(stage["kind"], "rect");
+    assert!(
+        near(g(stage, "x"), wx)
+            && near(g(stage, "y"), wy)
+            && near(g(stage, "w"), 24.0 * scale)
+            && near(g(stage, "h"), 2.0 * scale),
+        "stage {stage}"
+    );
+    let door = &hall["entrance"];
+    let ((ax, ay), (bx, by)) = (to_screen(b, 10.5, 0.0), to_screen(b, 13.5, 0.0));
+    assert!(
+        near(g(door, "x0"), ax)
+            && near(g(door, "y0"), ay)
+            && near(g(door, "x1"), bx)
+            && near(g(door, "y1"), by),
+        "door {door}"
+    );
+    // The pixels there: the obstacles' grey, the door's amber, the walls' near-black, the
+    // floor's cream inside the walls and white outside them.
+    let canvas = b.find("#view");
+    let (w, h, rgba) = decode_png(&b.element_screenshot(&canvas));
+    let at = |x: f64, y: f64| -> [u8; 3] {
+        let (x, y) = (x.floor() as usize, y.floor() as usize);
+        assert!(
+            x < w as usize && y < h as usize,
+            "({x}, {y}) off the {w} × {h} canvas"
+        );
+        let i = (y * w as usize + x) * 4;
+        [rgba[i], rgba[i + 1], rgba[i + 2]]
+    };
+    let is = |px: [u8; 3], rgb: [u8; 3]| px.iter().zip(rgb).all(|(&a, b)| a.abs_diff(b) <= 8);
+    const OBSTACLE: [u8; 3] = [0xa0, 0xae, 0xc0];
+    const DOOR: [u8; 3] = [0xd6, 0x9e, 0x2e];
+    const FLOOR: [u8; 3] = [0xf7, 0xf5, 0xef];
+    const WHITE: [u8; 3] = [0xff, 0xff, 0xff];
+    let pillar_px = at(px, py);
+    assert!(
+        is(pillar_px, OBSTACLE),
+        "the pillar's middle is {pillar_px:?}"
+    );
+    let (sx, sy) = to_screen(b, 18.0, 17.0);
+    assert!(is(at(sx, sy), OBSTACLE), "the stage is {:?}", at(sx, sy));
+    let (dx, dy) = to_screen(b, 12.0, 0.0);
+    assert!(
+        is(at(dx, dy), DOOR),
+        "the door's middle is {:?}",
+        at(dx, dy)
+    );
+    // Along the west, east and south walls (a segment number may lie over one spot).
+    let mut dark = Vec::new();
+    for (x, y) in [
+        (0.0, 3.0),
+        (0.0, 9.0),
+        (0.0, 13.0),
+        (24.0, 3.0),
+        (24.0, 9.0),
+        (24.0, 13.0),
+        (4.0, 0.0),
+        (20.0, 0.0),
+    ] {
+        let (ex, ey) = to_screen(b, x, y);
+        let wall = at(ex, ey);
+        dark.push((x, y, wall, wall.iter().all(|&c| c < 60)));
+    }
+    assert!(
+        dark.iter().filter(|d| d.3).count() >= dark.len() - 1,
+        "the walls are not drawn: {dark:?}"
+    );
+    let (fx, fy) = to_screen(b, 22.6, 1.6);
+    assert!(is(at(fx, fy), FLOOR), "the floor is {:?}", at(fx, fy));
+    let (ox, oy) = to_screen(b, -0.6, 9.0);
+    assert!(
+        is(at(ox, oy), WHITE),
+        "outside the walls is {:?}",
+        at(ox, oy)
+    );
+    // The performance of the route is the one the page checks, with its hall.
+    assert!(shown["footprint"].is_object(), "{shown}");
     page.close();
 }
 

@@ -306,6 +306,7 @@ window.explorer = {
   view: () => ({ ...state.view, ...view.size() }),
   closestLabel: scene.closestLabel,
   segmentLabels: scene.segmentLabels,
+  hall: scene.hall,
   measureFps,
   configToml: () => configToml(state),
   routeToml: () => routeToml(state, designer),

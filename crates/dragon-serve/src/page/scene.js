@@ -1,5 +1,6 @@
-// The canvas drawing: the route, the designer's preview with its start, joins, end and
-// segment numbers, the footprint, the hall and the chain jump's handle, drawn once into a
+// The canvas drawing: the route's hall (a `[venue]`: walls, obstacles, clearance, door), the
+// route, the designer's preview with its start, joins, end and segment numbers, the
+// footprint, the venue fields' hall and the chain jump's handle, drawn once into a
 // layer while the view and the answers stay the same; over it, every frame, the benches in
 // their speed colours, the pairs in contact in red, the closest pair in orange with its
 // separation in a box beside it, and the bench under the pointer.
@@ -13,6 +14,83 @@ import { currentPerformance } from "./perform.js";
 import { venue } from "./venue.js";
 
 const SEGMENT_LABEL_H = 13;
+
+// The hall's colours: the floor, the walls, the obstacles, the clearance kept from both,
+// and the door.
+const FLOOR = "#f7f5ef", WALL = "#1a202c", OBSTACLE = "#a0aec0", CLEARANCE = "#a0aec0", DOOR = "#d69e2e";
+
+// Where the door of `hall` lies: its two ends on the wall that holds its middle, or null.
+function doorEnds(hall) {
+  const e = hall.entrance;
+  if (!e) return null;
+  const half = e.width_m / 2, eps = 1e-9;
+  if (Math.abs(e.y_m) < eps || Math.abs(e.y_m - hall.depth_m) < eps) return [[e.x_m - half, e.y_m], [e.x_m + half, e.y_m]];
+  if (Math.abs(e.x_m) < eps || Math.abs(e.x_m - hall.width_m) < eps) return [[e.x_m, e.y_m - half], [e.x_m, e.y_m + half]];
+  return null;
+}
+
+/**
+ * The hall of a `[venue]` table drawn on `g` through `toScreen` at `scale` px per metre:
+ * its floor inside the walls, the walls, each obstacle (a circle { x_m, y_m, radius_m } or a
+ * rectangle { x_m, y_m, width_m, depth_m } from its corner of least x and y), the clearance
+ * kept from walls and obstacles dashed, and the door on its wall. Returns what was drawn,
+ * in the canvas's CSS pixels.
+ */
+function drawHall(g, toScreen, scale, hall) {
+  const c = hall.clearance_m === undefined ? 1 : hall.clearance_m;
+  const [x0, y0] = toScreen(0, hall.depth_m);
+  const walls = { x: x0, y: y0, w: hall.width_m * scale, h: hall.depth_m * scale };
+  g.fillStyle = FLOOR;
+  g.fillRect(walls.x, walls.y, walls.w, walls.h);
+  // The clearance is floor the dragon keeps off: only what lies inside the walls is drawn.
+  g.save();
+  g.beginPath();
+  g.rect(walls.x, walls.y, walls.w, walls.h);
+  g.clip();
+  g.setLineDash([5, 4]);
+  g.strokeStyle = CLEARANCE;
+  g.lineWidth = 1;
+  if (2 * c < Math.min(hall.width_m, hall.depth_m)) {
+    g.strokeRect(walls.x + c * scale, walls.y + c * scale, walls.w - 2 * c * scale, walls.h - 2 * c * scale);
+  }
+  const obstacles = [];
+  for (const o of hall.obstacles || []) {
+    g.beginPath();
+    if (o.radius_m !== undefined) {
+      const [x, y] = toScreen(o.x_m, o.y_m);
+      g.arc(x, y, (o.radius_m + c) * scale, 0, 2 * Math.PI);
+      obstacles.push({ kind: "circle", x, y, r: o.radius_m * scale });
+    } else {
+      const [x, y] = toScreen(o.x_m, o.y_m + o.depth_m);
+      g.roundRect(x - c * scale, y - c * scale, (o.width_m + 2 * c) * scale, (o.depth_m + 2 * c) * scale, c * scale);
+      obstacles.push({ kind: "rect", x, y, w: o.width_m * scale, h: o.depth_m * scale });
+    }
+    g.stroke();
+  }
+  g.restore();
+  g.fillStyle = OBSTACLE;
+  g.strokeStyle = WALL;
+  g.lineWidth = 1;
+  for (const o of obstacles) {
+    g.beginPath();
+    if (o.kind === "circle") g.arc(o.x, o.y, o.r, 0, 2 * Math.PI);
+    else g.rect(o.x, o.y, o.w, o.h);
+    g.fill();
+    g.stroke();
+  }
+  g.lineWidth = 3;
+  g.strokeRect(walls.x, walls.y, walls.w, walls.h);
+  let entrance = null;
+  const door = doorEnds(hall);
+  if (door) {
+    const [a, b] = door.map(([x, y]) => toScreen(x, y));
+    g.strokeStyle = DOOR;
+    g.lineWidth = 5;
+    g.beginPath(); g.moveTo(...a); g.lineTo(...b); g.stroke();
+    entrance = { x0: a[0], y0: a[1], x1: b[0], y1: b[1] };
+  }
+  return { walls, obstacles, entrance };
+}
 
 function interleaved(path) {
   const xy = new Float64Array(2 * path.x_m.length);
@@ -35,6 +113,9 @@ export function createScene(canvas, state, view) {
   // tests read, through explorer.segmentLabels(), to see that no two overlap.
   let segmentLabels = [];
   let routeXy = null, routeXyOf = null, previewXy = null, previewXyOf = null;
+  // The hall of the configuration's `[venue]` as last drawn (see drawHall), or null: what
+  // the browser tests read, through explorer.hall(), with the pixels there.
+  let hallDrawn = null;
   function background(w, h, dpr) {
     const v = state.view;
     const p = currentPerformance(state);
@@ -48,6 +129,9 @@ export function createScene(canvas, state, view) {
     g.fillStyle = "#ffffff";
     g.fillRect(0, 0, w, h);
     const sv = screenView();
+    // The route's hall, under everything else.
+    const hall = state.motion === "route" ? state.config.venue : null;
+    hallDrawn = hall ? drawHall(g, worldToScreen, v.scale, hall) : null;
     const designing = state.motion === "route" && state.designed && state.preview;
     if (!designing) draw.strokeCircle(g, sv, 0, 0, state.info.turn_radius_m, "#b8c0cc", 1, [6, 5]);
     if (routeXyOf !== state.info) { routeXy = interleaved(state.info.route); routeXyOf = state.info; }
@@ -195,5 +279,6 @@ export function createScene(canvas, state, view) {
     render,
     closestLabel: () => closestLabel && { ...closestLabel },
     segmentLabels: () => segmentLabels.map((b) => ({ ...b })),
+    hall: () => hallDrawn && JSON.parse(JSON.stringify(hallDrawn)),
   };
 }

@@ -57,7 +57,8 @@ export function createView(canvas, legend, state) {
     return [v.cx + (px - w / 2) / v.scale, v.cy - (py - h / 2) / v.scale];
   }
 
-  // The route in view: the designer's preview while designing, else the motion's route.
+  // The route in view (the designer's preview while designing, else the motion's route),
+  // with its hall when it has one.
   function fit() {
     if (!state.info) return;
     const { x_m, y_m } = state.motion === "route" && state.preview ? state.preview.path : state.info.route;
@@ -67,6 +68,12 @@ export function createView(canvas, legend, state) {
       y0 = Math.min(y0, y_m[i]); y1 = Math.max(y1, y_m[i]);
     }
     if (!Number.isFinite(x0)) { x0 = -10; x1 = 10; y0 = -10; y1 = 10; }
+    // On a route with a hall (a `[venue]` of the configuration), the hall's walls too.
+    const hall = state.motion === "route" ? state.extra.venue : null;
+    if (hall && hall.width_m > 0 && hall.depth_m > 0) {
+      x0 = Math.min(x0, 0); x1 = Math.max(x1, hall.width_m);
+      y0 = Math.min(y0, 0); y1 = Math.max(y1, hall.depth_m);
+    }
     const pad = 2;
     const { w, h } = size();
     state.view.cx = (x0 + x1) / 2;
