@@ -218,8 +218,12 @@ fn motion_first_contact_workbook_toml_and_the_page() {
             .unwrap()
             .starts_with("text/html")
     );
-    for asset in ["/", "/app.js", "/app.css"] {
-        let text = String::from_utf8(api.request("GET", asset, None).unwrap().body).unwrap();
+    // The page, its style sheet and every ES module it loads.
+    let modules = dragon_serve::assets::MODULES.map(|(path, _)| path);
+    for asset in ["/", "/app.css"].into_iter().chain(modules) {
+        let answer = api.request("GET", asset, None).unwrap();
+        assert_eq!(answer.status, 200, "{asset}");
+        let text = String::from_utf8(answer.body).unwrap();
         for external in ["src=\"http", "href=\"http", "url(http", "//cdn", "https://"] {
             assert!(
                 !text.contains(external),
