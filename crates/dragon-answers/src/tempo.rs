@@ -43,6 +43,10 @@ pub struct TempoAnswer {
     pub contest_route: bool,
     /// A name for each route segment, from the description: `segment 2 · arc r 15 m`.
     pub segment_names: Vec<String>,
+    /// The performance over the planned span checked against the configuration's
+    /// `[venue]`, when it has one: `perform`'s check, on its clock (the constant head
+    /// speed's); the hall is the same whatever the tempo.
+    pub venue: Option<crate::venue::VenueAnswer>,
 }
 
 /// A name for each route segment of the route in force, by the described segment it came
@@ -166,7 +170,12 @@ impl Question for TempoQuestion {
         let (t0, t1) = performance.span_s().map_err(perform_problem)?;
         let windows = contact_windows(&performance.motion(), t0, t1, &ContactOptions::default())
             .map_err(|e| perform_problem(PerformError::Contact(e)))?;
+        let venue = config
+            .venue()?
+            .map(|v| crate::venue::VenueAnswer::over_span(&performance, v))
+            .transpose()?;
         Ok(TempoAnswer {
+            venue,
             contest_route: config.route.is_none(),
             segment_names: segment_names(config)?,
             performance,
@@ -230,7 +239,7 @@ struct StationDocument {
 }
 
 #[derive(Serialize)]
-struct TempoDocument {
+struct TempoDocument<'a> {
     time_s: f64,
     exact_time_s: f64,
     /// Null unless sections are asked.
@@ -248,6 +257,8 @@ struct TempoDocument {
     contacts: Vec<WindowDocument>,
     /// Always null: a route the chain cannot follow has no plan.
     chain_jump: Option<JumpDocument>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    venue: Option<&'a crate::venue::VenueAnswer>,
 }
 
 impl Serialize for TempoAnswer {
@@ -316,6 +327,7 @@ impl Serialize for TempoAnswer {
                 .collect(),
             contacts: self.windows.iter().map(Into::into).collect(),
             chain_jump: None,
+            venue: self.venue.as_ref(),
         }
         .serialize(s)
     }

@@ -4,7 +4,7 @@
 //! clearance of, with when. Asked once here; `perform` and `floor-plan` carry the same answer
 //! as their `venue`.
 
-use dragon_core::solve::footprint::FootprintFound;
+use dragon_core::solve::footprint::{FootprintFound, footprint};
 use dragon_core::solve::perform::{PerformReport, Performance};
 use dragon_core::solve::venue::{Venue, VenueCheck, VenueGap, venue_check};
 use dragon_io::Config;
@@ -45,8 +45,30 @@ impl VenueAnswer {
             footprint: report.footprint,
             sides: report.footprint_sides,
         };
+        Self::checked(p, s0, s1, &found, venue)
+    }
+
+    /// Check the performance `p` over its span against `venue` when no analysis of it is at
+    /// hand (the tempo plan): the footprint is found first, as `perform` finds it, then the
+    /// obstacles; the same answer as [`VenueAnswer::new`] on `perform`'s report.
+    pub fn over_span(p: &Performance, venue: Venue) -> Result<Self, Problem> {
+        let (t0, t1) = p.span_s().map_err(perform_problem)?;
+        let motion = p.motion();
+        let (s0, s1) = (motion.head_sigma_m(t0), motion.head_sigma_m(t1));
+        let found = footprint(&motion, s0, s1).map_err(|e| perform_problem(e.into()))?;
+        Self::checked(p, s0, s1, &found, venue)
+    }
+
+    fn checked(
+        p: &Performance,
+        s0: f64,
+        s1: f64,
+        found: &FootprintFound,
+        venue: Venue,
+    ) -> Result<Self, Problem> {
+        let motion = p.motion();
         let check =
-            venue_check(&motion, s0, s1, &venue, &found).map_err(|e| perform_problem(e.into()))?;
+            venue_check(&motion, s0, s1, &venue, found).map_err(|e| perform_problem(e.into()))?;
         Ok(Self {
             venue,
             check,

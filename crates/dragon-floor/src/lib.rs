@@ -29,7 +29,7 @@ pub use footprint::on_route_footprint;
 pub use hazards::{ContactMark, JumpMark};
 pub use paper::{Paper, STANDARD_SCALES, largest_scale};
 pub use pdf::{PdfError, svg_to_pdf};
-pub use plan::{FloorPlan, MAX_CLEARANCE_M, PlanError, PlanOptions, SheetMap};
+pub use plan::{FloorPlan, MAX_CLEARANCE_M, PlanError, PlanOptions, SheetMap, VenueMark};
 pub use question::{FloorPlanAnswer, FloorPlanQuestion, Sheet};
 pub use svg::{sheet_svg, sheet_svg_on};
 pub use tables::{cue_rows, cue_table, cue_table_of, cues_csv, cues_csv_of, stakes_csv};

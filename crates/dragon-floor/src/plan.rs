@@ -5,7 +5,8 @@
 
 use crate::stations::{Cue, SpeedCue, Stake, StakeError, cues, fastest_handles, stakes};
 use dragon_core::solve::perform::{Footprint, PerformReport, Performance};
-use dragon_core::{DVec2, Formation, PlaceError, Route};
+use dragon_core::solve::venue::{Against, Obstacle, Venue, VenueCheck, Wall};
+use dragon_core::{DVec2, Formation, PlaceError, Rect, Route};
 
 use crate::footprint::on_route_footprint;
 use crate::hazards::{ContactMark, JumpMark, hazards};
@@ -199,6 +200,147 @@ pub struct FloorPlan {
     pub lead_out_m: (f64, f64),
     /// Ground to sheet.
     pub map: SheetMap,
+    /// The hall of the configuration's `[venue]` and where the dragon comes nearest it, when
+    /// it has one.
+    pub venue: Option<VenueMark>,
+}
+
+/// The hall as the sheet draws it, and the least gap of the venue check placed on the ground.
+#[derive(Clone, Debug)]
+pub struct VenueMark {
+    /// The hall: walls, obstacles, door, clearance.
+    pub venue: Venue,
+    /// Whether every outline keeps the clearance throughout.
+    pub fits: bool,
+    /// The least distance minus the clearance.
+    pub margin_m: f64,
+    /// What the least distance is to.
+    pub against: Against,
+    /// The bench attaining it (0-based).
+    pub bench: usize,
+    /// Its corner that the check names, on the ground at that moment.
+    pub corner_m: DVec2,
+    /// The bench's outline at that moment.
+    pub outline: Rect,
+    /// The least gap's two ends: on the outline and on the wall or obstacle.
+    pub gap_m: (DVec2, DVec2),
+    /// When it is attained (t of the performance's clock).
+    pub time_s: f64,
+}
+
+/// The point of the axis-aligned box `lo`..`hi` nearest `p` (`p` itself inside it).
+fn nearest_in_box(lo: DVec2, hi: DVec2, p: DVec2) -> DVec2 {
+    p.clamp(lo, hi)
+}
+
+/// The point of the outline `r` (filled) nearest `p`.
+fn nearest_on_outline(r: &Rect, p: DVec2) -> DVec2 {
+    let (u, v) = (r.axis, r.axis.perp());
+    let l = p - r.centre;
+    let a = l.dot(u).clamp(-r.half_length_m, r.half_length_m);
+    let b = l.dot(v).clamp(-r.half_width_m, r.half_width_m);
+    r.centre + u * a + v * b
+}
+
+/// The least gap between the outline `r` and what the check measured against, as its two
+/// ends (outline first). For a wall, `corner` (the attaining corner) and its foot on the
+/// wall; for an obstacle apart from the outline, the nearest pair of points (a convex pair's
+/// nearest points include a vertex of one of them); overlapping, `corner` and the
+/// obstacle's point nearest it.
+fn gap_ends(venue: &Venue, against: Against, r: &Rect, corner: DVec2) -> (DVec2, DVec2) {
+    match against {
+        Against::Wall(Wall::West) => (corner, DVec2::new(0.0, corner.y)),
+        Against::Wall(Wall::East) => (corner, DVec2::new(venue.width_m, corner.y)),
+        Against::Wall(Wall::South) => (corner, DVec2::new(corner.x, 0.0)),
+        Against::Wall(Wall::North) => (corner, DVec2::new(corner.x, venue.depth_m)),
+        Against::Obstacle(k) => {
+            let mut pairs: Vec<(DVec2, DVec2)> = Vec::new();
+            match venue.obstacles[k] {
+                Obstacle::Circle { centre_m, radius_m } => {
+                    let near = nearest_on_outline(r, centre_m);
+                    let d = near - centre_m;
+                    if d.length() > radius_m {
+                        pairs.push((near, centre_m + d.normalize() * radius_m));
+                    }
+                }
+                Obstacle::Rect {
+                    corner_m,
+                    width_m,
+                    depth_m,
+                } => {
+                    let hi = corner_m + DVec2::new(width_m, depth_m);
+                    for c in r.corners() {
+                        pairs.push((c, nearest_in_box(corner_m, hi, c)));
+                    }
+                    for c in [
+                        corner_m,
+                        DVec2::new(hi.x, corner_m.y),
+                        hi,
+                        DVec2::new(corner_m.x, hi.y),
+                    ] {
+                        pairs.push((nearest_on_outline(r, c), c));
+                    }
+                }
+            }
+            let apart = pairs
+                .into_iter()
+                .filter(|(a, b)| a.distance(*b) > 0.0)
+                .min_by(|x, y| x.0.distance(x.1).total_cmp(&y.0.distance(y.1)));
+            apart.unwrap_or_else(|| {
+                let on = match venue.obstacles[k] {
+                    Obstacle::Circle { centre_m, radius_m } => {
+                        let d = corner - centre_m;
+                        centre_m + d.normalize_or(DVec2::X) * radius_m
+                    }
+                    Obstacle::Rect {
+                        corner_m,
+                        width_m,
+                        depth_m,
+                    } => {
+                        // The nearest point of the rectangle's boundary.
+                        let hi = corner_m + DVec2::new(width_m, depth_m);
+                        let sides = [
+                            (corner.x - corner_m.x, DVec2::new(corner_m.x, corner.y)),
+                            (hi.x - corner.x, DVec2::new(hi.x, corner.y)),
+                            (corner.y - corner_m.y, DVec2::new(corner.x, corner_m.y)),
+                            (hi.y - corner.y, DVec2::new(corner.x, hi.y)),
+                        ];
+                        sides
+                            .into_iter()
+                            .min_by(|a, b| a.0.total_cmp(&b.0))
+                            .map_or(corner, |(_, p)| p)
+                    }
+                };
+                (corner, on)
+            })
+        }
+    }
+}
+
+impl VenueMark {
+    /// The check `check` of the performance `motion` against `venue`, placed on the ground.
+    pub fn new(
+        motion: &dragon_core::Motion,
+        venue: &Venue,
+        check: &VenueCheck,
+    ) -> Result<Self, PlaceError> {
+        let w = &check.worst;
+        let mut f = Formation::new(&motion.dragon);
+        f.place(&motion.route, &motion.dragon, w.head_sigma_m)?;
+        let outline = f.outline(&motion.dragon, w.bench);
+        let corner_m = outline.corners()[w.corner.min(3)];
+        Ok(Self {
+            venue: venue.clone(),
+            fits: check.fits(),
+            margin_m: check.margin_m,
+            against: w.against,
+            bench: w.bench,
+            corner_m,
+            gap_m: gap_ends(venue, w.against, &outline, corner_m),
+            outline,
+            time_s: motion.time_at_sigma_s(w.head_sigma_m),
+        })
+    }
 }
 
 impl FloorPlan {
@@ -210,6 +352,18 @@ impl FloorPlan {
         p: &Performance,
         report: &PerformReport,
         options: PlanOptions,
+    ) -> Result<Self, PlanError> {
+        Self::in_venue(p, report, options, None)
+    }
+
+    /// [`FloorPlan::new`] in the hall `venue`, checked as `check` (the answers layer's venue
+    /// check of this performance): the sheet draws the hall and its least gap, and its grid
+    /// holds the whole hall. With `None` it is [`FloorPlan::new`].
+    pub fn in_venue(
+        p: &Performance,
+        report: &PerformReport,
+        options: PlanOptions,
+        venue: Option<(&Venue, &VenueCheck)>,
     ) -> Result<Self, PlanError> {
         options.check()?;
         let stakes = stakes(&p.route, options.station_m)?;
@@ -236,7 +390,13 @@ impl FloorPlan {
             max_y_m: f.max_y_m.min(whole.max_y_m),
         });
         let (contacts, jumps) = hazards(&motion, report)?;
-        let map = layout(&p.route, &footprint, &stakes, &options);
+        let venue = venue
+            .map(|(v, check)| VenueMark::new(&motion, v, check))
+            .transpose()?;
+        let hall = venue
+            .as_ref()
+            .map(|v| (DVec2::ZERO, DVec2::new(v.venue.width_m, v.venue.depth_m)));
+        let map = layout(&p.route, &footprint, &stakes, hall, &options);
         Ok(Self {
             options,
             route: p.route.clone(),
@@ -254,6 +414,7 @@ impl FloorPlan {
             lead_in_m,
             lead_out_m,
             map,
+            venue,
         })
     }
 
@@ -313,12 +474,14 @@ pub fn drawing_area_mm(paper: Paper) -> [f64; 4] {
     ]
 }
 
-/// Choose the scale and place the grid: the grid covers the cleared footprint, every stake
-/// and every centre, rounded out to whole metres, and is centred in the drawing area.
+/// Choose the scale and place the grid: the grid covers the cleared footprint, every stake,
+/// every centre and the hall (its two opposite corners) when there is one, rounded out to
+/// whole metres, and is centred in the drawing area.
 fn layout(
     route: &Route,
     footprint: &Footprint,
     stakes: &[Stake],
+    hall: Option<(DVec2, DVec2)>,
     options: &PlanOptions,
 ) -> SheetMap {
     let c = options.clearance_m;
@@ -327,7 +490,8 @@ fn layout(
     let extra = stakes
         .iter()
         .map(|s| s.position_m)
-        .chain(route.segments().iter().filter_map(|s| s.centre()));
+        .chain(route.segments().iter().filter_map(|s| s.centre()))
+        .chain(hall.into_iter().flat_map(|(a, b)| [a, b]));
     for p in extra {
         lo = lo.min(p);
         hi = hi.max(p);

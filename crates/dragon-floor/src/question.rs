@@ -112,8 +112,13 @@ impl Question for FloorPlanQuestion {
             ));
         }
         let performed = PerformQuestion.solve(config, progress)?;
-        let plan = FloorPlan::new(&performed.performance, &performed.report, options)
-            .map_err(plan_problem)?;
+        let plan = FloorPlan::in_venue(
+            &performed.performance,
+            &performed.report,
+            options,
+            performed.venue.as_ref().map(|v| (&v.venue, &v.check)),
+        )
+        .map_err(plan_problem)?;
         let motion = performed.performance.motion();
         let clock = if self.tempo {
             let t = TempoQuestion.solve(config, &Quiet)?;

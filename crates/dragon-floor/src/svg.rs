@@ -1,9 +1,16 @@
 //! The sheet as SVG, written directly in millimetres (`viewBox` = the paper in mm), so that
 //! every ground point lands exactly where the scale puts it, with no rounding to pixels.
 //!
-//! Drawing order, bottom to top: grid and axes, footprint, the lead-in, the route coloured by
-//! segment, station ticks and labels, the dragon at its start, joins and centres (marked last
-//! so nothing covers them), scale bar, title block, legend and cue sheet.
+//! Drawing order, bottom to top: grid and axes, the hall of a `[venue]` (obstacles, walls,
+//! door), footprint, the lead-in, the route coloured by segment, station ticks and labels, the
+//! dragon at its start, the venue's least gap, joins and centres (marked last so nothing covers
+//! them), scale bar, title block, legend and cue sheet.
+//!
+//! The hall's parts carry ids and classes for whoever reads the SVG: `wall-west`, `wall-east`,
+//! `wall-south`, `wall-north` (class `venue-wall`), `entrance` (class `venue-entrance`),
+//! `obstacle-N` (N from 1, class `venue-obstacle`), `venue-margin` (the least gap) and, when
+//! the dragon does not fit, `venue-warning` (the banner's lines). Without a venue none is
+//! written and the sheet is as before.
 
 use std::fmt::Write as _;
 
@@ -13,7 +20,8 @@ use dragon_core::{DVec2, Flatness, SegmentCurve};
 use dragon_plot::{Font, Lang};
 
 use crate::labels::{Anchor, Metrics, Placer, TextBox};
-use crate::plan::{FloorPlan, MARGIN_MM, panel_width_mm};
+use crate::plan::{FloorPlan, MARGIN_MM, VenueMark, panel_width_mm};
+use dragon_core::solve::venue::{Obstacle, Wall};
 
 /// Colour of the join markers (a test looks for it in the rendering).
 pub const JOIN_COLOUR: &str = "#ff00ff";
@@ -28,6 +36,14 @@ pub const WARNING_COLOUR: &str = "#d00000";
 pub const MIN_DRAGON_MM: f64 = 0.6;
 /// Colour of the run-up and the run-out.
 const LEAD_COLOUR: &str = "#909090";
+/// Colour of the hall's walls and the obstacles' edges.
+pub const WALL_COLOUR: &str = "#303030";
+/// Fill of the obstacles.
+const OBSTACLE_FILL: &str = "#b0b0b0";
+/// Colour of the door.
+pub const DOOR_COLOUR: &str = "#2a9d3a";
+/// Colour of the least gap of a dragon that fits (one that does not is in [`WARNING_COLOUR`]).
+const MARGIN_COLOUR: &str = "#00796b";
 
 /// One colour per segment, cycled.
 const SEGMENT_COLOURS: [&str; 6] = [
@@ -244,12 +260,14 @@ pub fn sheet_svg_on(
     s.clock = clock;
     s.frame();
     s.grid();
+    s.hall();
     s.footprint();
     s.leads();
     s.route();
     let station_labels = s.station_ticks();
     let head = s.dragon();
     let hazard_labels = s.hazards();
+    s.venue_gap();
     let (centres, joins) = s.centres_and_joins();
     s.labels(&joins, &centres, &hazard_labels, head, station_labels);
     let mut y = s.title_block();
@@ -287,7 +305,13 @@ struct Sheet<'a> {
     regions: Regions,
     drawn: DragonDrawing,
     clock: Option<&'a TempoClock>,
+    /// The hall's labels, for [`Self::labels`]: where they may go, their size, text and
+    /// attributes.
+    venue_labels: Vec<VenueLabel>,
 }
+
+/// A label of the hall waiting for its place: candidate spots, size, text, attributes.
+type VenueLabel = (Vec<(DVec2, Anchor)>, f64, String, String);
 
 impl<'a> Sheet<'a> {
     fn new(plan: &'a FloorPlan, lang: Lang, font: &Font) -> Self {
@@ -303,6 +327,7 @@ impl<'a> Sheet<'a> {
             regions: Regions::of(plan),
             drawn: dragon_drawing(plan),
             clock: None,
+            venue_labels: Vec::new(),
         }
     }
 
@@ -470,6 +495,158 @@ impl<'a> Sheet<'a> {
             );
             s.put(o + DVec2::new(-1.0, 3.2), 2.6, Anchor::End, "O", "");
         }
+    }
+
+    /// The hall of a `[venue]`: the obstacles, the four walls (broken by the door where it
+    /// is) and the door; nothing without a venue.
+    fn hall(&mut self) {
+        let pick = self.picker();
+        let (plan, to, s) = self.tools();
+        let Some(mark) = &plan.venue else {
+            return;
+        };
+        let v = &mark.venue;
+        let mut labels: Vec<VenueLabel> = Vec::new();
+        let grey = r##"fill="#404040""##.to_string();
+        for (k, o) in v.obstacles.iter().enumerate() {
+            let n = k + 1;
+            let (centre, r_mm) = match *o {
+                Obstacle::Circle { centre_m, radius_m } => {
+                    let c = to(centre_m);
+                    let r = radius_m * plan.map.mm_per_m;
+                    let _ = writeln!(
+                        s.out,
+                        r#"<circle id="obstacle-{n}" class="venue-obstacle" cx="{:.3}" cy="{:.3}" r="{r:.3}" fill="{OBSTACLE_FILL}" fill-opacity="0.6" stroke="{WALL_COLOUR}" stroke-width="0.25"/>"#,
+                        c.x, c.y
+                    );
+                    (c, r)
+                }
+                Obstacle::Rect {
+                    corner_m,
+                    width_m,
+                    depth_m,
+                } => {
+                    let (a, b) = (
+                        to(corner_m + DVec2::new(0.0, depth_m)),
+                        to(corner_m + DVec2::new(width_m, 0.0)),
+                    );
+                    s.rect(
+                        a,
+                        b,
+                        OBSTACLE_FILL,
+                        WALL_COLOUR,
+                        0.25,
+                        &format!(r#"id="obstacle-{n}" class="venue-obstacle" fill-opacity="0.6""#),
+                    );
+                    (0.5 * (a + b), 0.5 * (b.x - a.x).min(b.y - a.y))
+                }
+            };
+            let mut spots = vec![(centre + DVec2::new(0.0, 0.8), Anchor::Middle)];
+            spots.extend(around(centre, r_mm.max(1.0) + 0.8, 2.2));
+            labels.push((spots, 2.2, format!("obstacle[{n}]"), grey.clone()));
+        }
+        let (w, d) = (v.width_m, v.depth_m);
+        let door = v
+            .entrance
+            .and_then(|e| Wall::at(e.centre_m, w, d).map(|wall| (wall, e.centre_m, e.width_m)));
+        for wall in Wall::ALL {
+            let (a, b) = match wall {
+                Wall::West => (DVec2::ZERO, DVec2::new(0.0, d)),
+                Wall::East => (DVec2::new(w, 0.0), DVec2::new(w, d)),
+                Wall::South => (DVec2::ZERO, DVec2::new(w, 0.0)),
+                Wall::North => (DVec2::new(0.0, d), DVec2::new(w, d)),
+            };
+            let _ = writeln!(s.out, r#"<g id="wall-{}" class="venue-wall">"#, wall.name());
+            match door.filter(|(on, _, _)| *on == wall) {
+                Some((_, c, width)) => {
+                    let along = (b - a).normalize();
+                    let half = along * (0.5 * width);
+                    s.line(to(a), to(c - half), WALL_COLOUR, 0.7, "");
+                    s.line(to(c + half), to(b), WALL_COLOUR, 0.7, "");
+                }
+                None => s.line(to(a), to(b), WALL_COLOUR, 0.7, ""),
+            }
+            s.out.push_str("</g>\n");
+        }
+        if let Some((wall, c, width)) = door {
+            let along = match wall {
+                Wall::South | Wall::North => DVec2::X,
+                Wall::West | Wall::East => DVec2::Y,
+            };
+            let half = along * (0.5 * width);
+            s.line(
+                to(c - half),
+                to(c + half),
+                DOOR_COLOUR,
+                0.7,
+                r#"id="entrance" class="venue-entrance" stroke-dasharray="1.2 0.6""#,
+            );
+            let p = to(c);
+            // Outside the hall first, then along the wall.
+            let out = match wall {
+                Wall::South => DVec2::new(0.0, 3.2),
+                Wall::North => DVec2::new(0.0, -1.6),
+                Wall::West => DVec2::new(-1.6, 0.8),
+                Wall::East => DVec2::new(1.6, 0.8),
+            };
+            let anchor = match wall {
+                Wall::West => Anchor::End,
+                Wall::East => Anchor::Start,
+                _ => Anchor::Middle,
+            };
+            let mut spots = vec![(p + out, anchor), (p - out, anchor)];
+            spots.extend(around(p, 2.0, 2.2));
+            labels.push((
+                spots,
+                2.2,
+                pick("entrance", "入口").to_string(),
+                format!(r#"fill="{DOOR_COLOUR}""#),
+            ));
+        }
+        self.venue_labels.extend(labels);
+    }
+
+    /// The venue check's least gap: the bench that comes nearest at that moment (dashed),
+    /// its corner ringed, and the gap to the wall or obstacle, with its label for
+    /// [`Self::labels`].
+    fn venue_gap(&mut self) {
+        let lang = self.lang;
+        let (plan, to, s) = self.tools();
+        let Some(mark) = &plan.venue else {
+            return;
+        };
+        let colour = if mark.fits {
+            MARGIN_COLOUR
+        } else {
+            WARNING_COLOUR
+        };
+        s.out.push_str(
+            "<g id=\"venue-margin\" class=\"venue-margin\" clip-path=\"url(#drawing)\">\n",
+        );
+        let corners: Vec<DVec2> = mark.outline.corners().iter().map(|&c| to(c)).collect();
+        let _ = write!(
+            s.out,
+            r#"<polygon fill="none" stroke="{colour}" stroke-width="0.2" stroke-dasharray="0.8 0.4" points=""#
+        );
+        for p in &corners {
+            let _ = write!(s.out, "{:.3},{:.3} ", p.x, p.y);
+        }
+        s.out.push_str("\"/>\n");
+        let (a, b) = (to(mark.gap_m.0), to(mark.gap_m.1));
+        s.line(a, b, colour, 0.35, "");
+        s.ring(to(mark.corner_m), 1.2, colour, 0.35);
+        s.disc(b, 0.5, colour);
+        s.out.push_str("</g>\n");
+        let text = venue_margin_text(mark, lang);
+        let mid = 0.5 * (a + b);
+        let mut spots = around(mid, 2.0, 2.4);
+        spots.extend(around(to(mark.corner_m), 3.0, 2.4));
+        self.venue_labels.push((
+            spots,
+            2.4,
+            text,
+            format!(r#"fill="{colour}" font-weight="bold""#),
+        ));
     }
 
     /// The footprint the plan counts, and the plaza with the clearance.
@@ -677,6 +854,7 @@ impl<'a> Sheet<'a> {
     ) {
         let (lang, pick) = (self.lang, self.picker());
         let drawing = self.regions.drawing;
+        let venue_labels = std::mem::take(&mut self.venue_labels);
         let (plan, to, s) = self.tools();
         let (f, c) = (plan.footprint, plan.cleared());
         for &(p, j) in joins {
@@ -706,6 +884,10 @@ impl<'a> Sheet<'a> {
                 text,
                 &format!(r#"fill="{WARNING_COLOUR}" font-weight="bold""#),
             );
+        }
+        // The least gap's label first: it is the venue's answer.
+        for (spots, size, text, extra) in venue_labels.iter().rev() {
+            s.place(&drawing, spots, *size, text, extra);
         }
         let (tip, dir) = (head.tip, head.dir);
         let mut head_spots = vec![(tip + dir.perp() * -3.0, Anchor::Middle)];
@@ -890,13 +1072,23 @@ impl<'a> Sheet<'a> {
         y
     }
 
-    /// The banner: a contact or a chain jump is never left out of the sheet.
+    /// The banner: a contact, a chain jump or a hall the dragon does not fit is never left
+    /// out of the sheet.
     fn banner(&mut self, mut y: f64) -> f64 {
         let (x0, right, _) = self.panel_edges();
         let plan = self.plan;
         let s = &mut self.pen;
-        if plan.has_hazards() {
-            let lines = banner_lines(plan, self.clock, self.lang);
+        let mut lines = if plan.has_hazards() {
+            banner_lines(plan, self.clock, self.lang)
+        } else {
+            Vec::new()
+        };
+        // The venue's lines, marked by the id prefix they are written with.
+        let first_venue_line = lines.len();
+        if let Some(mark) = plan.venue.as_ref().filter(|m| !m.fits) {
+            lines.extend(venue_banner_lines(mark, self.clock, self.lang));
+        }
+        if !lines.is_empty() {
             let (size, step) = (2.4, 3.3);
             let top = y - 1.0;
             let height = 1.4 + step * lines.len() as f64;
@@ -910,13 +1102,19 @@ impl<'a> Sheet<'a> {
             );
             y = top + 1.0 + 0.8 * size;
             for (i, l) in lines.iter().enumerate() {
-                let weight = if i == 0 { r#" font-weight="bold""# } else { "" };
+                let bold = i == 0 || i == first_venue_line;
+                let weight = if bold { r#" font-weight="bold""# } else { "" };
+                let id = match i.checked_sub(first_venue_line) {
+                    Some(0) => r#" id="venue-warning""#.to_string(),
+                    Some(k) => format!(r#" id="venue-warning-{}""#, k + 1),
+                    None => String::new(),
+                };
                 s.fit(
                     DVec2::new(x0, y),
                     size,
                     right - 1.0,
                     l,
-                    &format!(r##"fill="#ffffff"{weight}"##),
+                    &format!(r##"fill="#ffffff"{weight}{id}"##),
                 );
                 y += step;
             }
@@ -1094,6 +1292,52 @@ impl<'a> Sheet<'a> {
         };
         s.fit(DVec2::new(x0 + 8.0, y), 2.4, right, &dragon_note, "");
         y += legend_row;
+        if let Some(mark) = &plan.venue {
+            let v = &mark.venue;
+            s.line(
+                DVec2::new(x0, y - 0.8),
+                DVec2::new(x0 + 6.0, y - 0.8),
+                WALL_COLOUR,
+                0.7,
+                "",
+            );
+            let (w, d, c) = (num(v.width_m, 2), num(v.depth_m, 2), num(v.clearance_m, 2));
+            let hall = match lang {
+                Lang::En => format!(
+                    "hall {w} m × {d} m, walls and obstacles (grey); door dashed green; clearance {c} m"
+                ),
+                Lang::Zh => {
+                    format!("场地 {w} × {d} 米，墙与障碍物（灰）；入口绿色虚线；余量要求 {c} 米")
+                }
+            };
+            s.fit(DVec2::new(x0 + 8.0, y), 2.4, right, &hall, "");
+            y += legend_row;
+            let colour = if mark.fits {
+                MARGIN_COLOUR
+            } else {
+                WARNING_COLOUR
+            };
+            s.line(
+                DVec2::new(x0, y - 0.8),
+                DVec2::new(x0 + 6.0, y - 0.8),
+                colour,
+                0.35,
+                "",
+            );
+            let t = num(self.clock.map_or(mark.time_s, |k| k.at(mark.time_s).0), 1);
+            let text = match lang {
+                Lang::En => format!(
+                    "least gap: {} at t = {t} s (that bench dashed)",
+                    venue_margin_text(mark, lang)
+                ),
+                Lang::Zh => format!(
+                    "最小间距：{}，t = {t} 秒（该节虚线）",
+                    venue_margin_text(mark, lang)
+                ),
+            };
+            s.fit(DVec2::new(x0 + 8.0, y), 2.4, right, &text, "");
+            y += legend_row;
+        }
         s.line(
             DVec2::new(x0, y - 0.8),
             DVec2::new(x0 + 6.0, y - 0.8),
@@ -1324,6 +1568,33 @@ fn dragon_drawing(plan: &FloorPlan) -> DragonDrawing {
             width_mm: MIN_DRAGON_MM,
             to_scale_mm,
         }
+    }
+}
+
+/// The least gap's label: "margin 0.242 m, bench 4 against obstacle[2]".
+fn venue_margin_text(mark: &VenueMark, lang: Lang) -> String {
+    let (m, b, a) = (num(mark.margin_m, 3), mark.bench + 1, mark.against);
+    match lang {
+        Lang::En => format!("margin {m} m, bench {b} against {a}"),
+        Lang::Zh => format!("余量 {m} 米，第 {b} 节，对 {a}"),
+    }
+}
+
+/// The banner's lines of a dragon that does not keep its clearance in the hall.
+fn venue_banner_lines(mark: &VenueMark, clock: Option<&TempoClock>, lang: Lang) -> Vec<String> {
+    let v = &mark.venue;
+    let (w, d, c) = (num(v.width_m, 2), num(v.depth_m, 2), num(v.clearance_m, 2));
+    let t = num(clock.map_or(mark.time_s, |k| k.at(mark.time_s).0), 1);
+    let gap = venue_margin_text(mark, lang);
+    match lang {
+        Lang::En => vec![
+            format!("DOES NOT FIT THE HALL ({w} m × {d} m, {c} m clearance)"),
+            format!("{gap}, at t = {t} s"),
+        ],
+        Lang::Zh => vec![
+            format!("场地放不下（{w} × {d} 米，余量要求 {c} 米）"),
+            format!("{gap}，t = {t} 秒"),
+        ],
     }
 }
 

@@ -265,5 +265,8 @@ pub fn run(args: &TempoArgs, ctx: Context) -> Result<(), Problem> {
     if let Some(line) = answer.hazard_line() {
         crate::common::emit_err(&format!("dragon: warning: {line}"));
     }
+    if let Some(line) = answer.venue.as_ref().and_then(|v| v.warning()) {
+        crate::common::emit_err(&format!("dragon: warning: {line}"));
+    }
     crate::common::tell(&ctx, &answer, &files)
 }
