@@ -278,7 +278,7 @@ paths:
   /api/route:
     post:
       operationId: route
-      summary: The route itself for a live preview (length, segments, joins, path, box); `route` replaces the configuration's `[route]`.
+      summary: The route itself for a live preview (length, segments, joins, path, box); `route` replaces the configuration's `[route]`. With a `[venue]` in `config` it also carries `venue`, the check `perform` makes, and is answered in the slow class (under its deadline).
       requestBody:
         required: true
         content:
@@ -292,7 +292,11 @@ paths:
                   type: object
       responses:
         "200":
-          $ref: "#/components/responses/Object"
+          description: The route preview.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/RoutePreview"
         "400":
           $ref: "#/components/responses/BadInput"
         "413":
@@ -467,6 +471,62 @@ components:
           schema:
             $ref: "#/components/schemas/Error"
   schemas:
+    RoutePreview:
+      type: object
+      required: [length_m, segments, joins, path, box]
+      properties:
+        length_m: {type: number}
+        segments: {type: array, items: {type: object}}
+        joins: {type: array, items: {type: object}}
+        path:
+          type: object
+          required: [x_m, y_m]
+          properties:
+            x_m: {type: array, items: {type: number}}
+            y_m: {type: array, items: {type: number}}
+        box: {type: object}
+        venue:
+          $ref: "#/components/schemas/VenueCheck"
+    VenueCheck:
+      description: The performance checked against the configuration's `[venue]` (docs/interface.md), as `perform`, `tempo` and `floor-plan` carry it; present only with a `[venue]`.
+      type: object
+      required: [width_m, depth_m, clearance_m, fits, margin_m, worst, gaps, touches]
+      properties:
+        width_m: {type: number}
+        depth_m: {type: number}
+        clearance_m: {type: number}
+        fits: {type: boolean}
+        margin_m: {type: number}
+        worst:
+          type: object
+          required: [bench, corner, time_s, station_m, against, distance_m]
+          properties:
+            bench: {type: integer, minimum: 1}
+            corner: {type: integer, minimum: 0, maximum: 3}
+            time_s: {type: number}
+            station_m: {type: number}
+            against: {type: string}
+            distance_m: {type: number}
+        gaps:
+          type: array
+          items:
+            type: object
+            required: [against, distance_m, time_s, bench, within_m]
+            properties:
+              against: {type: string}
+              distance_m: {type: number}
+              time_s: {type: number}
+              bench: {type: integer, minimum: 1}
+              within_m: {type: number}
+        touches:
+          type: array
+          items:
+            type: object
+            required: [against, from_s, to_s]
+            properties:
+              against: {type: string}
+              from_s: {type: number}
+              to_s: {type: number}
     Error:
       type: object
       required: [error]
@@ -522,6 +582,36 @@ components:
             to_s: {type: number, minimum: -1000, maximum: 1000}
             step_s: {type: number, minimum: 0.1, maximum: 100}
             max_handle_speed_m_s: {type: number, minimum: 0.001, maximum: 1000}
+        venue:
+          description: The hall (docs/interface.md, "The venue"); with it `perform`, `tempo` and `route` carry `venue`.
+          type: object
+          additionalProperties: false
+          required: [width_m, depth_m]
+          properties:
+            width_m: {type: number, minimum: 0.01, maximum: 1000}
+            depth_m: {type: number, minimum: 0.01, maximum: 1000}
+            clearance_m: {type: number, minimum: 0, maximum: 100}
+            obstacles:
+              type: array
+              maxItems: 4
+              items:
+                type: object
+                additionalProperties: false
+                required: [x_m, y_m]
+                properties:
+                  x_m: {type: number, minimum: 0, maximum: 1000}
+                  y_m: {type: number, minimum: 0, maximum: 1000}
+                  radius_m: {type: number, minimum: 0.01, maximum: 100}
+                  width_m: {type: number, minimum: 0.01, maximum: 1000}
+                  depth_m: {type: number, minimum: 0.01, maximum: 1000}
+            entrance:
+              type: object
+              additionalProperties: false
+              required: [x_m, y_m, width_m]
+              properties:
+                x_m: {type: number, minimum: 0, maximum: 1000}
+                y_m: {type: number, minimum: 0, maximum: 1000}
+                width_m: {type: number, minimum: 0.01, maximum: 1000}
         route:
           type: object
           properties:

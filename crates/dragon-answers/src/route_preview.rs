@@ -3,6 +3,10 @@
 //! (the core's one sampler, [`Route::polyline`]) and the box the path fills. No dragon is
 //! placed and no motion solved, so the answer takes about a millisecond: it can follow every
 //! keystroke of an editor, while the performance (`perform`) is asked for apart.
+//!
+//! With a `[venue]` the answer also carries `venue`, the answers layer's venue check of the
+//! performance ([`crate::VenueAnswer::over_span`], `perform`'s own `venue`): that one places
+//! the dragon over the whole span, and takes as long as the footprint does.
 
 use dragon_core::{DescribedSegment, Flatness, Route, SegmentCurve};
 use dragon_io::Config;
@@ -100,6 +104,9 @@ pub struct RoutePreview {
     /// The box of the path (the route's own box to the flatness asked for).
     #[serde(rename = "box")]
     pub bounds: BoxM,
+    /// The performance checked against the configuration's `[venue]`, when it has one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub venue: Option<crate::venue::VenueAnswer>,
 }
 
 impl Question for RoutePreviewQuestion {
@@ -109,9 +116,14 @@ impl Question for RoutePreviewQuestion {
     fn solve(&self, config: &Config, _: &dyn Progress) -> Result<RoutePreview, Problem> {
         // The whole `[route]` table is checked (speed, clock segment, span), not only its
         // segments, so that the preview refuses what `perform` would.
-        let route = config.performance()?.route;
+        let performance = config.performance()?;
         let described = config.described_segments()?;
-        Ok(preview(&route, &described, &self.flatness))
+        let mut answer = preview(&performance.route, &described, &self.flatness);
+        answer.venue = config
+            .venue()?
+            .map(|v| crate::venue::VenueAnswer::over_span(&performance, v))
+            .transpose()?;
+        Ok(answer)
     }
 }
 
@@ -186,6 +198,7 @@ pub fn preview(route: &Route, described: &[DescribedSegment], flatness: &Flatnes
         joins,
         path,
         bounds,
+        venue: None,
     }
 }
 

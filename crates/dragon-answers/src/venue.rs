@@ -20,7 +20,7 @@ use crate::report::{Form, Report};
 pub struct VenueQuestion;
 
 /// The check, with what it was made of.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct VenueAnswer {
     /// The hall.
     pub venue: Venue,

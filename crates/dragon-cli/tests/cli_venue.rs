@@ -1,6 +1,8 @@
-//! `[venue]` as a user meets it: `perform` and `floor-plan` carry the same `venue` document,
-//! a dragon that leaves the hall is warned of, `start_at`/`end_at = "on-route"` keep it inside,
-//! and each bad venue exits 2 with one line naming its key and writes nothing.
+//! `[venue]` as a user meets it: `perform`, `floor-plan` and `tempo` carry the same `venue`
+//! document, a dragon that leaves the hall is warned of (on stderr and on the floor-plan
+//! sheet), `start_at`/`end_at = "on-route"` keep it inside, the sheet draws the walls, the
+//! door, each obstacle and the least gap, and each bad venue exits 2 with one line naming its
+//! key and writes nothing.
 
 mod common;
 
@@ -103,7 +105,7 @@ fn each_bad_venue_exits_2_naming_its_key_and_writes_nothing() {
         let dir = tempfile::tempdir().unwrap();
         assert!(HALL.contains(from), "{from}");
         let hall = write(dir.path(), "hall.toml", &HALL.replacen(from, to, 1));
-        for cmd in ["perform", "floor-plan"] {
+        for cmd in ["perform", "floor-plan", "tempo"] {
             let out = dragon(dir.path(), &[cmd, "--config", &hall, "--out", "out"]);
             let err = String::from_utf8_lossy(&out.stderr);
             assert_eq!(out.status.code(), Some(2), "{cmd} {to}: {err}");
@@ -115,4 +117,123 @@ fn each_bad_venue_exits_2_naming_its_key_and_writes_nothing() {
             assert!(!dir.path().join("out").exists(), "{cmd} {to}: wrote out/");
         }
     }
+}
+
+fn lined_up() -> String {
+    HALL.replace("start_at = \"on-route\"", "")
+        .replace("end_at = \"on-route\"", "")
+}
+
+#[test]
+fn tempo_carries_the_same_venue_as_perform_and_warns_when_it_does_not_fit() {
+    let dir = tempfile::tempdir().unwrap();
+    let hall = write(dir.path(), "hall.toml", HALL);
+    let (perform, _) = json(dir.path(), &["perform", "--json", "--config", &hall]);
+    let (tempo, err) = json(
+        dir.path(),
+        &[
+            "tempo",
+            "--json",
+            "--no-table",
+            "--config",
+            &hall,
+            "--out",
+            "t",
+        ],
+    );
+    assert_eq!(tempo["venue"], perform["venue"], "{}", tempo["venue"]);
+    assert_eq!(tempo["venue"]["fits"], true);
+    assert!(!err.contains("does not fit"), "{err}");
+    let outside = write(dir.path(), "lined-up.toml", &lined_up());
+    let (tempo, err) = json(
+        dir.path(),
+        &[
+            "tempo",
+            "--json",
+            "--no-table",
+            "--config",
+            &outside,
+            "--out",
+            "u",
+        ],
+    );
+    assert_eq!(tempo["venue"]["fits"], false, "{}", tempo["venue"]);
+    assert!(
+        err.contains("dragon: warning: the dragon does not fit the 24 m × 18 m hall"),
+        "{err}"
+    );
+    // Without a [venue] the document has no `venue`.
+    let (before, rest) = HALL.split_once("[venue]").unwrap();
+    let (_, after) = rest.split_once("[route]").unwrap();
+    let bare = write(dir.path(), "bare.toml", &format!("{before}[route]{after}"));
+    let (tempo, _) = json(
+        dir.path(),
+        &[
+            "tempo",
+            "--json",
+            "--no-table",
+            "--config",
+            &bare,
+            "--out",
+            "v",
+        ],
+    );
+    assert!(tempo.get("venue").is_none(), "{}", tempo["venue"]);
+}
+
+/// The floor plan's sheet of `config`, written to `out/`.
+fn sheet(dir: &Path, config: &str, out: &str) -> (serde_json::Value, String) {
+    let (doc, _) = json(
+        dir,
+        &["floor-plan", "--json", "--config", config, "--out", out],
+    );
+    let svg = std::fs::read_to_string(dir.join(out).join("floor-plan.svg")).unwrap();
+    (doc, svg)
+}
+
+#[test]
+fn the_sheet_draws_the_walls_the_door_each_obstacle_and_the_least_gap() {
+    let dir = tempfile::tempdir().unwrap();
+    let hall = write(dir.path(), "hall.toml", HALL);
+    let (doc, svg) = sheet(dir.path(), &hall, "plan");
+    for wall in ["west", "east", "south", "north"] {
+        assert!(
+            svg.contains(&format!(r#"<g id="wall-{wall}" class="venue-wall">"#)),
+            "no wall-{wall}"
+        );
+    }
+    assert!(svg.contains(r#"id="entrance" class="venue-entrance""#));
+    // The pillar is a circle, the stage a rectangle.
+    assert!(svg.contains(r#"<circle id="obstacle-1" class="venue-obstacle""#));
+    assert!(svg.contains(r#"<rect "#) && svg.contains(r#"id="obstacle-2" class="venue-obstacle""#));
+    assert!(!svg.contains(r#"id="obstacle-3""#));
+    assert!(svg.contains(r#"id="venue-margin""#));
+    assert!(
+        svg.contains("margin 0.242 m, bench 4 against obstacle[2]"),
+        "the least gap's label is not on the sheet"
+    );
+    assert!(
+        !svg.contains("venue-warning"),
+        "a hall that fits is warned of"
+    );
+    assert!(!svg.contains("DOES NOT FIT THE HALL"));
+    // The grid holds the whole hall: from the origin to (24, 18).
+    assert_eq!(doc["venue"]["fits"], true);
+    assert!(svg.contains(">24</text>") && svg.contains(">18</text>"));
+    assert!(dir.path().join("plan/floor-plan.pdf").exists());
+}
+
+#[test]
+fn a_dragon_that_does_not_fit_is_warned_of_on_the_sheet() {
+    let dir = tempfile::tempdir().unwrap();
+    let outside = write(dir.path(), "lined-up.toml", &lined_up());
+    let (doc, svg) = sheet(dir.path(), &outside, "plan");
+    assert_eq!(doc["venue"]["fits"], false);
+    assert!(svg.contains(r#"id="venue-warning""#), "no venue warning");
+    assert!(svg.contains("DOES NOT FIT THE HALL (24.00 m × 18.00 m, 1.00 m clearance)"));
+    let margin = doc["venue"]["margin_m"].as_f64().unwrap();
+    let line = format!("margin {:.3} m, bench 1 against wall:west", margin).replace('-', "−");
+    assert!(svg.contains(&line), "{line} is not on the sheet");
+    // The banner is the contacts' red banner.
+    assert!(svg.contains(r##"fill="#d00000""##));
 }

@@ -493,7 +493,10 @@ impl<'a> Sheet<'a> {
                 "y",
                 "font-style=\"italic\"",
             );
-            s.put(o + DVec2::new(-1.0, 3.2), 2.6, Anchor::End, "O", "");
+            // At the grid's corner (a hall's origin) the axes' own "0" labels mark it.
+            if !(gx0 == 0.0 && gy0 == 0.0) {
+                s.put(o + DVec2::new(-1.0, 3.2), 2.6, Anchor::End, "O", "");
+            }
         }
     }
 

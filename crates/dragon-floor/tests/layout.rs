@@ -90,7 +90,18 @@ fn plan_of(config: &Config, paper: Paper) -> FloorPlan {
         generated: "2026-01-01".into(),
         ..PlanOptions::default()
     };
-    FloorPlan::new(&p, &report, options).unwrap()
+    // A route file's hall is drawn too, from the answers layer's venue check.
+    let venue = config
+        .venue()
+        .unwrap()
+        .map(|v| dragon_answers::VenueAnswer::new(&p, &report, v).unwrap());
+    FloorPlan::in_venue(
+        &p,
+        &report,
+        options,
+        venue.as_ref().map(|v| (&v.venue, &v.check)),
+    )
+    .unwrap()
 }
 
 fn routes() -> Vec<(String, Config)> {
@@ -187,4 +198,54 @@ fn a_dragon_too_narrow_to_see_at_the_scale_is_drawn_at_the_minimum_stroke_with_a
     let svg = sheet_svg(&plan, Lang::En, theme.font);
     assert!(svg.contains("the dragon at the start, to scale (head red)"));
     assert!(!svg.contains(&format!(r#"stroke-width="{MIN_DRAGON_MM}""#)));
+}
+
+#[test]
+fn the_hall_is_drawn_inside_the_grid_and_a_plan_without_one_is_unchanged() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../routes/hall.toml");
+    let config = Config::load(&path).unwrap();
+    let plan = plan_of(&config, Paper::A3);
+    let mark = plan.venue.as_ref().expect("the hall's plan has its venue");
+    let [x0, y0, x1, y1] = plan.map.grid_m;
+    assert!(
+        x0 <= 0.0 && y0 <= 0.0 && x1 >= 24.0 && y1 >= 18.0,
+        "{:?}",
+        plan.map.grid_m
+    );
+    assert!(mark.fits);
+    assert_eq!(mark.bench, 3);
+    // The least gap is the stage's edge (y = 16) from the corner it names, 1.242 m away.
+    assert!((mark.gap_m.1.y - 16.0).abs() < 1e-9, "{:?}", mark.gap_m);
+    assert!((mark.gap_m.0.distance(mark.gap_m.1) - 1.242_025).abs() < 1e-5);
+    let theme = Theme::new(Lang::En).unwrap();
+    let svg = sheet_svg(&plan, Lang::En, theme.font);
+    assert!(svg.contains("margin 0.242 m, bench 4 against obstacle[2]"));
+    // The same performance without its venue draws no hall.
+    let p = config.performance().unwrap();
+    let report = perform(&p, &mut |_, _| {}).unwrap();
+    let bare = FloorPlan::new(&p, &report, plan.options.clone()).unwrap();
+    assert!(bare.venue.is_none());
+    let svg = sheet_svg(&bare, Lang::En, theme.font);
+    assert!(!svg.contains("venue") && !svg.contains("wall-") && !svg.contains("obstacle"));
+}
+
+#[test]
+fn a_hall_the_dragon_does_not_fit_is_bannered_and_the_layout_holds() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../routes/hall.toml");
+    let text = std::fs::read_to_string(path)
+        .unwrap()
+        .replace("start_at = \"on-route\"", "")
+        .replace("end_at = \"on-route\"", "");
+    let config = Config::from_toml(&text, "hall.toml").unwrap();
+    for paper in [Paper::A4, Paper::A3] {
+        let plan = plan_of(&config, paper);
+        assert!(!plan.venue.as_ref().unwrap().fits);
+        let theme = Theme::new(Lang::En).unwrap();
+        let svg = sheet_svg(&plan, Lang::En, theme.font);
+        assert!(svg.contains(r#"id="venue-warning""#));
+        for lang in [Lang::En, Lang::Zh] {
+            let faults = layout_faults(&plan, lang);
+            assert!(faults.is_empty(), "{}", faults.join("\n"));
+        }
+    }
 }

@@ -98,6 +98,21 @@ impl Endpoint {
         }
     }
 
+    /// Its class for this request: the route preview is fast unless the request's
+    /// configuration has a `[venue]`, whose check places the dragon over the whole span (the
+    /// slow class's deadline then stops it as it stops `perform`).
+    pub fn class_of(self, request: &serde_json::Value) -> Class {
+        let venue = request
+            .get("config")
+            .and_then(|c| c.get("venue"))
+            .is_some_and(|v| !v.is_null());
+        if self == Self::Route && venue {
+            Class::Slow
+        } else {
+            self.class()
+        }
+    }
+
     /// The names of all, comma-separated, for messages.
     pub fn list() -> String {
         Self::all()
@@ -125,6 +140,12 @@ mod tests {
         assert_eq!(Endpoint::Formation.class(), Class::Fast);
         assert_eq!(Endpoint::Workbook.class(), Class::Slow);
         assert_eq!(Endpoint::Route.class(), Class::Fast);
+        let hall = serde_json::json!({ "config": { "venue": { "width_m": 24.0 } } });
+        assert_eq!(Endpoint::Route.class_of(&hall), Class::Slow);
+        assert_eq!(
+            Endpoint::Route.class_of(&serde_json::json!({})),
+            Class::Fast
+        );
         assert_eq!(Endpoint::FloorPlan.class(), Class::Slow);
     }
 }

@@ -211,7 +211,7 @@ async fn post(
     let body = read_body(s, body).await?;
     let request = parse_request(&body)?;
     let endpoint = Endpoint::parse(name).ok_or_else(|| no_such_endpoint(name))?;
-    match endpoint.class() {
+    match endpoint.class_of(&request) {
         Class::Fast => fast(s, endpoint, request).await,
         Class::Slow => {
             let key = format!("{name}\n{}", String::from_utf8_lossy(&body));
