@@ -220,7 +220,9 @@ fn max_speed<'py>(
 /// ``segments`` (``kind``, ``length_m``, ``start``, ``end``), ``time_s`` ``[from, to]``,
 /// ``first_contact`` (``None`` or ``{"time_s", "benches"}``), every contact window in
 /// ``contacts``, ``chain_jump``, ``max_ratio``, ``max_ratio_time_s``, ``max_ratio_handle``,
-/// ``head_speed_limit_m_s`` and the ``footprint`` of every bench outline over the span.
+/// ``head_speed_limit_m_s`` and the ``footprint`` of every bench outline over the span; with a
+/// ``[venue]`` in ``config``, ``venue``: the performance checked against the hall (``fits``,
+/// ``margin_m``, ``worst``, ``gaps``, ``touches``), the CLI's document.
 #[pyfunction]
 #[pyo3(signature = (config=None))]
 fn perform<'py>(
@@ -236,7 +238,8 @@ fn perform<'py>(
 /// Returns the document of ``dragon tempo --json`` (without ``files``): ``time_s``,
 /// ``exact_time_s``, ``constant`` (``head_speed_m_s``, ``time_s``), ``envelope_time_s``,
 /// ``saving`` and the ``profile`` (``station_m``, ``time_s``, ``head_speed_m_s``,
-/// ``binding``) at every station.
+/// ``binding``) at every station; with a ``[venue]`` in ``config``, ``venue``, the same check
+/// of the hall as :func:`perform`'s.
 ///
 /// With ``sections=K`` (a whole number from 1 to 12, or ``"auto"``; ``tempo.sections``
 /// otherwise) the plan is the fastest of at most K constant head speeds, the document that of

@@ -11,7 +11,9 @@ dragon; handle 0 is the head's front handle).
 
 The answers of questions 2 to 5 and of a whole performance (``collide``, ``min_pitch``,
 ``turn``, ``max_speed``, ``perform``) come back as dicts: the same documents as
-``dragon SUBCOMMAND --json``, without its ``files``. ``route_table`` tabulates the route in
+``dragon SUBCOMMAND --json``, without its ``files``; with a ``[venue]`` (the hall) in
+``config``, ``perform``'s and ``tempo``'s carry its check as ``venue``, as the CLI's do.
+``route_table`` tabulates the route in
 force (``config["route"]``, or the contest route of question 4).
 ``load_config(path)`` and ``parse_config(toml_text)`` turn a TOML configuration into such a
 dict, checked as the command line checks it.

@@ -85,10 +85,10 @@ def max_speed(config: _Config = None) -> Dict[str, Any]:
     """Question 5: the document of ``dragon max-speed --json`` (``head_speed_m_s``, ``max_ratio``, ``time_s``, ``handle``, ...)."""
 
 def perform(config: _Config = None) -> Dict[str, Any]:
-    """The document of ``dragon perform --json`` for the route in force (``length_m``, ``segments``, ``contacts``, ...)."""
+    """The document of ``dragon perform --json`` for the route in force (``length_m``, ``segments``, ``contacts``, ...; ``venue`` with a ``[venue]``)."""
 
 def tempo(config: _Config = None, sections: Union[int, Literal["auto"], None] = None) -> Dict[str, Any]:
-    """The document of ``dragon tempo --json`` for the route in force (``time_s``, ``exact_time_s``, ``constant``, ``envelope_time_s``, ``saving``, ``profile``).
+    """The document of ``dragon tempo --json`` for the route in force (``time_s``, ``exact_time_s``, ``constant``, ``envelope_time_s``, ``saving``, ``profile``; ``venue`` with a ``[venue]``).
 
     With ``sections=K`` (1 to 12, or ``"auto"``), that of ``dragon tempo --sections K --json``
     (the fastest of at most K constant head speeds, listed in ``sections``)."""
