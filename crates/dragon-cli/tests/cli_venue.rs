@@ -234,6 +234,8 @@ fn a_dragon_that_does_not_fit_is_warned_of_on_the_sheet() {
     let margin = doc["venue"]["margin_m"].as_f64().unwrap();
     let line = format!("margin {:.3} m, bench 1 against wall:west", margin).replace('-', "−");
     assert!(svg.contains(&line), "{line} is not on the sheet");
+    // The corner that leaves the hall is on the run-out, past the plan's grid.
+    assert!(svg.contains(&format!("{line} (beyond the plan)")));
     // The banner is the contacts' red banner.
     assert!(svg.contains(r##"fill="#d00000""##));
 }

@@ -611,7 +611,8 @@ impl<'a> Sheet<'a> {
 
     /// The venue check's least gap: the bench that comes nearest at that moment (dashed),
     /// its corner ringed, and the gap to the wall or obstacle, with its label for
-    /// [`Self::labels`].
+    /// [`Self::labels`]; where that corner lies beyond the grid (on the run-up or the
+    /// run-out), an arrow at the grid's edge points to it and the label says so.
     fn venue_gap(&mut self) {
         let lang = self.lang;
         let (plan, to, s) = self.tools();
@@ -640,10 +641,24 @@ impl<'a> Sheet<'a> {
         s.ring(to(mark.corner_m), 1.2, colour, 0.35);
         s.disc(b, 0.5, colour);
         s.out.push_str("</g>\n");
-        let text = venue_margin_text(mark, lang);
+        let mut text = venue_margin_text(mark, lang);
+        let corner = to(mark.corner_m);
+        // The grid's box on the sheet; a worst point beyond it (on a run-up or run-out the
+        // plan does not draw) gets an arrow at the grid's edge pointing to it.
+        let [gx0, gy0, gx1, gy1] = plan.map.grid_m;
+        let (lo, hi) = (to(DVec2::new(gx0, gy1)), to(DVec2::new(gx1, gy0)));
+        let inside = corner.clamp(lo + DVec2::splat(3.0), hi - DVec2::splat(3.0));
+        let mut spots = Vec::new();
+        if corner.distance(inside) > 3.0 {
+            let d = (corner - inside).normalize();
+            let tail = inside - d * 8.0;
+            s.arrow(tail, inside, colour, 0.45, 2.4);
+            text.push_str(lang.pick(" (beyond the plan)", "（在图外）"));
+            spots.extend(around(tail, 2.0, 2.4));
+        }
         let mid = 0.5 * (a + b);
-        let mut spots = around(mid, 2.0, 2.4);
-        spots.extend(around(to(mark.corner_m), 3.0, 2.4));
+        spots.extend(around(mid, 2.0, 2.4));
+        spots.extend(around(corner, 3.0, 2.4));
         self.venue_labels.push((
             spots,
             2.4,
