@@ -142,16 +142,7 @@ fn a_placed_check_equals_the_check_of_the_moved_route() {
             quarter_turns,
             offset_m: DVec2::new(7.0, 5.5),
         };
-        let gaps = placed_gaps(
-            &motion,
-            s0,
-            s1,
-            &venue,
-            &found,
-            &placement,
-            f64::NEG_INFINITY,
-        )
-        .unwrap();
+        let gaps = placed_gaps(&motion, s0, s1, &venue, &found, &placement, f64::INFINITY).unwrap();
         let moved = fitting.config_at(2.0, 6, &placement).unwrap();
         let check = PerformQuestion
             .solve(&moved, &Quiet)

@@ -532,7 +532,7 @@ fn touches_of(
 /// search stops once it has shown the distance to be at least `floor_m`: a distance at or
 /// above the floor is then one attained, with the true least one somewhere between the floor
 /// and it ([`VenueGap::undershoot_m`] says how far); below the floor it is exact to
-/// [`VENUE_TOL_M`]. `f64::NEG_INFINITY` asks for the exact least distance everywhere.
+/// [`VENUE_TOL_M`]. `f64::INFINITY` asks for the exact least distance everywhere.
 pub fn venue_gaps(
     motion: &Motion,
     s0: f64,
@@ -559,7 +559,7 @@ pub fn venue_check(
     found: &FootprintFound,
 ) -> Result<VenueCheck, FootprintError> {
     let safety = ContactOptions::default().safety;
-    let gaps = venue_gaps(motion, s0, s1, venue, found, f64::NEG_INFINITY)?;
+    let gaps = venue_gaps(motion, s0, s1, venue, found, f64::INFINITY)?;
     let worst = *gaps
         .iter()
         .min_by(|a, b| a.distance_m.total_cmp(&b.distance_m))
