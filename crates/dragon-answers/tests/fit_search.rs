@@ -143,6 +143,28 @@ fn a_placed_check_equals_the_check_of_the_moved_route() {
             offset_m: DVec2::new(7.0, 5.5),
         };
         let gaps = placed_gaps(&motion, s0, s1, &venue, &found, &placement, f64::INFINITY).unwrap();
+        // Stopped at the clearance, each obstacle's search still decides which side of it
+        // the least distance lies on, and below it gives the distance itself.
+        let floored = placed_gaps(
+            &motion,
+            s0,
+            s1,
+            &venue,
+            &found,
+            &placement,
+            venue.clearance_m,
+        )
+        .unwrap();
+        for (exact, quick) in gaps.iter().zip(&floored) {
+            if exact.distance_m >= venue.clearance_m {
+                assert!(quick.distance_m >= venue.clearance_m, "{exact:?} {quick:?}");
+            } else {
+                assert!(
+                    (exact.distance_m - quick.distance_m).abs() < 2e-6,
+                    "{exact:?} {quick:?}"
+                );
+            }
+        }
         let moved = fitting.config_at(2.0, 6, &placement).unwrap();
         let check = PerformQuestion
             .solve(&moved, &Quiet)
