@@ -100,6 +100,9 @@ pub struct FitAnswer {
     pub alternatives: Vec<Alternative>,
     /// Every trial, in the order made.
     pub trials: Vec<Trial>,
+    /// Whether the route lines the dragon up behind its start or beyond its end, outside the
+    /// figure, which a hall seldom holds.
+    pub lined_up: bool,
 }
 
 impl FitAnswer {
@@ -164,6 +167,11 @@ impl FitAnswer {
                 a.figure, a.sized_by, a.size_m
             ));
         }
+        if self.lined_up {
+            s.push_str(
+                " (the route lines the dragon up on a straight outside the figure: route.start_at and route.end_at = \"on-route\" keep it on the route)",
+            );
+        }
         s
     }
 }
@@ -213,6 +221,7 @@ impl Question for FitQuestion {
             most_benches: None,
             alternatives: Vec::new(),
             trials: Vec::new(),
+            lined_up: route.start_at.is_line_up() || route.end_at.is_line_up(),
         };
         match best {
             Some(t) => {
