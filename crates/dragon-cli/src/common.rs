@@ -293,8 +293,11 @@ struct ProgressState {
 impl ProgressState {
     fn line(&self, done: u64) -> String {
         let elapsed = self.started.elapsed().as_secs_f64();
-        let counted = if self.len == 0 {
+        let counted = if self.len == 0 && self.what.is_empty() {
             "working".to_string()
+        } else if self.len == 0 {
+            // Counted, with no total known beforehand (the trials of a fit).
+            format!("{done} {} done", self.what)
         } else {
             format!("{done}/{} {} done", self.len, self.what)
         };
@@ -316,7 +319,7 @@ impl dragon_answers::Progress for Progress {
 
 impl Progress {
     /// Progress of `who`'s work over `len` steps called `what`; `len` 0 for work that is not
-    /// counted in steps.
+    /// counted in steps, or, with a `what`, counted with no total known beforehand.
     pub fn new(who: &'static str, len: u64, what: &'static str) -> Self {
         use std::io::IsTerminal as _;
         let state = std::sync::Arc::new(ProgressState {
@@ -338,8 +341,10 @@ impl Progress {
                     ticker: None,
                 };
             }
-            let template = if len == 0 {
+            let template = if len == 0 && what.is_empty() {
                 "{spinner} {prefix}: working, {elapsed}"
+            } else if len == 0 {
+                "{spinner} {prefix}: {pos} {msg} done, {elapsed}"
             } else {
                 "{spinner} {prefix}: {pos}/{len} {msg} done, {elapsed}"
             };

@@ -181,7 +181,8 @@ impl Question for FitQuestion {
     const NAME: &'static str = "fit";
 
     fn steps(&self) -> Option<(u64, &'static str)> {
-        Some(((search::SCAN_TRIALS + 9) as u64, "trials"))
+        // How many trials a fit makes is known only as it goes.
+        Some((0, "trials"))
     }
 
     fn solve(&self, config: &Config, progress: &dyn Progress) -> Result<FitAnswer, Problem> {
