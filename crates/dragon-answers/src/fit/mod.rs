@@ -186,6 +186,12 @@ impl Question for FitQuestion {
     }
 
     fn solve(&self, config: &Config, progress: &dyn Progress) -> Result<FitAnswer, Problem> {
+        if self.figure.is_some() && self.wanted == FitFor::MostBenches {
+            return Err(Problem::bad_input(
+                "benches",
+                "`max` finds the most benches for a route as given; a figure has no given size, so give it a number of benches",
+            ));
+        }
         let venue = config.venue()?.ok_or_else(|| {
             Problem::bad_input(
                 "venue",

@@ -129,6 +129,12 @@ pub fn run(args: &FitArgs, ctx: Context) -> Result<(), Problem> {
             format!("fit needs a figure ({FAMILY_NAMES}) or a route file (--route FILE)"),
         ));
     }
+    if figure.is_some() && args.benches == Some(BenchesFlag::Max) {
+        return Err(Problem::bad_input(
+            "--benches",
+            "`max` finds the most benches for a route as given (--route FILE); a figure has no given size, so give it a number of benches",
+        ));
+    }
     let question = FitQuestion {
         figure,
         wanted: if args.benches == Some(BenchesFlag::Max) {
