@@ -81,6 +81,19 @@ impl Question for PerformQuestion {
             (None, Placement::LineUp, Placement::OnRoute) => {
                 Some("head at the route's start until it reaches the end")
             }
+            (None, Placement::Entrance, Placement::OnRoute) => {
+                Some("in through the door: head at the route's start until it reaches the end")
+            }
+            (None, Placement::OnRoute, Placement::Entrance) => Some(
+                "whole dragon on the route at the start, until the tail's rear handle has left through the door",
+            ),
+            (
+                None,
+                Placement::Entrance | Placement::LineUp,
+                Placement::Entrance | Placement::LineUp,
+            ) => Some(
+                "in through the door or out through it: head at the route's start until the tail's rear handle reaches the end",
+            ),
         };
         Ok(PerformAnswer {
             performance,

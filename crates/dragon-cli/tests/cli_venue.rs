@@ -239,3 +239,100 @@ fn a_dragon_that_does_not_fit_is_warned_of_on_the_sheet() {
     // The banner is the contacts' red banner.
     assert!(svg.contains(r##"fill="#d00000""##));
 }
+
+/// A 12-bench dragon that comes in through the south door of a 24 m × 18 m hall.
+const DOOR: &str = r#"[dragon]
+benches = 12
+
+[venue]
+width_m = 24.0
+depth_m = 18.0
+clearance_m = 1.0
+entrance = { x_m = 12.0, y_m = 0.0, width_m = 3.0 }
+
+[route]
+start = [12.0, 0.0]
+heading_deg = 90.0
+start_at = "entrance"
+end_at = "on-route"
+
+[[route.segment]]
+kind = "line"
+length_m = 8.0
+
+[[route.segment]]
+kind = "arc"
+radius_m = 4.0
+angle_deg = 270.0
+turn = "left"
+
+[[route.segment]]
+kind = "line"
+length_m = 6.0
+"#;
+
+#[test]
+fn through_the_door_the_line_up_outside_is_not_held_to_the_door_s_wall() {
+    let dir = tempfile::tempdir().unwrap();
+    let door = write(dir.path(), "door.toml", DOOR);
+    let (doc, err) = json(dir.path(), &["perform", "--json", "--config", &door]);
+    let venue = &doc["venue"];
+    assert_eq!(venue["fits"], true, "{venue} {err}");
+    // The closest is a bench in the doorway, 1.5 − 0.15 m from either jamb.
+    assert_eq!(venue["worst"]["against"], "wall:south", "{venue}");
+    let least = venue["worst"]["distance_m"].as_f64().unwrap();
+    assert!((least - 1.35).abs() < 1e-6, "{venue}");
+    // The span is the line-up's: the head starts in the door, the tail outside.
+    assert!(
+        doc["footprint"]["min_y_m"].as_f64().unwrap() < -15.0,
+        "{doc}"
+    );
+    // Lined up without the door, the same dragon stands through the south wall.
+    let walled = write(
+        dir.path(),
+        "walled.toml",
+        &DOOR.replace("start_at = \"entrance\"", "start_at = \"line-up\""),
+    );
+    let (doc, _) = json(dir.path(), &["perform", "--json", "--config", &walled]);
+    assert_eq!(doc["venue"]["fits"], false);
+    assert!(doc["venue"]["margin_m"].as_f64().unwrap() < -15.0);
+}
+
+#[test]
+fn an_entrance_the_route_does_not_pass_through_exits_2_naming_the_key() {
+    let dir = tempfile::tempdir().unwrap();
+    for (text, key, why) in [
+        (
+            DOOR.replace("entrance = { x_m = 12.0, y_m = 0.0, width_m = 3.0 }\n", ""),
+            "route.start_at",
+            "venue.entrance",
+        ),
+        (
+            DOOR.replace("start = [12.0, 0.0]", "start = [10.0, 0.0]"),
+            "route.start_at",
+            "in the doorway",
+        ),
+        (
+            DOOR.replace("heading_deg = 90.0", "heading_deg = 0.0"),
+            "route.start_at",
+            "cross the door's wall into the hall",
+        ),
+        (
+            DOOR.replace("end_at = \"on-route\"", "end_at = \"entrance\""),
+            "route.end_at",
+            "in the doorway",
+        ),
+        (
+            DOOR[DOOR.find("[route]").unwrap()..].to_string(),
+            "route.start_at",
+            "[venue]",
+        ),
+    ] {
+        let path = write(dir.path(), "bad.toml", &text);
+        let out = dragon(dir.path(), &["perform", "--config", &path]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{key} {why}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(key) && err.contains(why), "{key} {why}: {err}");
+    }
+}

@@ -246,6 +246,7 @@ fn generated(draw: &mut Draw) -> Option<(Motion, Venue, f64, f64)> {
         clearance_m: draw.within(0.0, 1.5),
         obstacles,
         entrance: None,
+        door_open: false,
     };
     Some((motion, venue, s0, s1))
 }

@@ -16,7 +16,7 @@ use crate::limits::{
     self, HEAD_SPEED_RANGE_M_S, MAX_BENCHES, MAX_CONFIG_BYTES, MAX_FRAME_PX, MAX_LENGTH_M,
     MAX_START_TURN, MIN_ARC_FRACTION_OF_BENCH, MIN_FRAME_PX, RATIO_RANGE, short,
 };
-use crate::route::{RouteConfig, table_of};
+use crate::route::{Placement, RouteConfig, table_of};
 use serde::{Deserialize, Serialize};
 
 /// The `[dragon]` table.
@@ -526,10 +526,25 @@ impl Config {
     /// The hall of `[venue]`, if the configuration has one, every key checked.
     pub fn venue(&self) -> Result<Option<Venue>, ConfigError> {
         let Some(v) = &self.venue else {
+            let r = self.route_config();
+            for (key, at) in [("route.start_at", r.start_at), ("route.end_at", r.end_at)] {
+                if at == Placement::Entrance {
+                    return Err(bad(
+                        key,
+                        "\"entrance\" comes in through the venue's door: give a [venue] with an entrance",
+                    ));
+                }
+            }
             return Ok(None);
         };
         let longest = self.dragon.head_length_m.max(self.dragon.body_length_m);
-        v.venue(longest).map(Some)
+        let mut venue = v.venue(longest)?;
+        let r = self.route_config();
+        if r.start_at == Placement::Entrance || r.end_at == Placement::Entrance {
+            crate::entrance::check_door(&r, &venue, self.dragon.width_m)?;
+            venue.door_open = true;
+        }
+        Ok(Some(venue))
     }
 
     /// A configuration from a JSON object with the TOML file's tables and keys (the explorer's

@@ -5,6 +5,7 @@ pub mod atomic;
 pub mod beats;
 pub mod config;
 pub mod csv;
+pub mod entrance;
 pub mod error;
 pub mod keys;
 pub mod labels;

@@ -58,6 +58,10 @@ pub enum Placement {
     /// Wholly on the route: the span starts with the tail's rear handle at the route's start
     /// and ends with the head at its end.
     OnRoute,
+    /// Through the venue's door: lined up outside the hall on the straight behind the route's
+    /// start (or beyond its end), which must lie in the door and lead across its wall; the
+    /// door's wall is open across the doorway while the dragon passes through it.
+    Entrance,
 }
 
 impl Placement {

@@ -149,6 +149,7 @@ impl VenueConfig {
             clearance_m,
             obstacles,
             entrance,
+            door_open: false,
         })
     }
 }

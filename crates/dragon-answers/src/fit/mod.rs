@@ -192,16 +192,30 @@ impl Question for FitQuestion {
                 "`max` finds the most benches for a route as given; a figure has no given size, so give it a number of benches",
             ));
         }
-        let venue = config.venue()?.ok_or_else(|| {
+        let route = match self.figure {
+            Some(f) => f.unit_route(),
+            None => config.route_config(),
+        };
+        for (key, at) in [
+            ("route.start_at", route.start_at),
+            ("route.end_at", route.end_at),
+        ] {
+            if at == dragon_io::route::Placement::Entrance {
+                return Err(Problem::bad_input(
+                    key,
+                    "fit moves and resizes the route, so it cannot keep it in the door: use \"on-route\" or \"line-up\"",
+                ));
+            }
+        }
+        // The hall, read with the route fitted in force.
+        let mut with_route = config.clone();
+        with_route.route = Some(route.clone());
+        let venue = with_route.venue()?.ok_or_else(|| {
             Problem::bad_input(
                 "venue",
                 "fit needs the hall: a [venue] table with width_m and depth_m",
             )
         })?;
-        let route = match self.figure {
-            Some(f) => f.unit_route(),
-            None => config.route_config(),
-        };
         let fitting = Fitting {
             config,
             route: &route,

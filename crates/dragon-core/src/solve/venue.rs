@@ -155,6 +155,56 @@ pub struct Venue {
     pub obstacles: Vec<Obstacle>,
     /// An optional door.
     pub entrance: Option<Entrance>,
+    /// Whether the dragon comes in or goes out through the door: its wall is then open across
+    /// the doorway (see [`Venue::door_wall`]).
+    pub door_open: bool,
+}
+
+impl Venue {
+    /// With the door open, its wall and the two stretches of it beside the doorway, as
+    /// rectangles of no thickness (a stretch of no length left out). An outline is then
+    /// measured against those stretches instead of the whole wall: an outline in the doorway
+    /// or outside the hall beyond it is not held to the wall, and one beside the doorway is
+    /// held to the wall and to the door's jambs. The distance to a segment is continuous, so
+    /// the obstacles' bound holds for it.
+    pub fn door_wall(&self) -> Option<(Wall, Vec<Obstacle>)> {
+        let e = self.entrance.filter(|_| self.door_open)?;
+        let (w, d) = (self.width_m, self.depth_m);
+        let half = 0.5 * e.width_m;
+        let c = e.centre_m;
+        let on = |v: f64| v.abs() <= 1e-9 * (1.0 + w.max(d));
+        let (wall, along, length, fixed) = if on(c.y) {
+            (Wall::South, c.x, w, DVec2::ZERO)
+        } else if on(c.y - d) {
+            (Wall::North, c.x, w, DVec2::new(0.0, d))
+        } else if on(c.x) {
+            (Wall::West, c.y, d, DVec2::ZERO)
+        } else if on(c.x - w) {
+            (Wall::East, c.y, d, DVec2::new(w, 0.0))
+        } else {
+            return None;
+        };
+        let horizontal = matches!(wall, Wall::South | Wall::North);
+        let stretch = |from: f64, to: f64| {
+            (to > from).then(|| {
+                let (corner_m, width_m, depth_m) = if horizontal {
+                    (fixed + DVec2::new(from, 0.0), to - from, 0.0)
+                } else {
+                    (fixed + DVec2::new(0.0, from), 0.0, to - from)
+                };
+                Obstacle::Rect {
+                    corner_m,
+                    width_m,
+                    depth_m,
+                }
+            })
+        };
+        let stretches = [stretch(0.0, along - half), stretch(along + half, length)]
+            .into_iter()
+            .flatten()
+            .collect();
+        Some((wall, stretches))
+    }
 }
 
 /// One of the hall's four walls.
@@ -546,7 +596,33 @@ pub fn venue_gaps(
     for k in 0..venue.obstacles.len() {
         gaps.push(obstacle_gap(motion, venue, k, s0, s1, safety, floor_m)?);
     }
+    if let Some((wall, stretches)) = venue.door_wall() {
+        // The door's wall is measured by its stretches beside the doorway.
+        let (walled, first) = with_stretches(venue, stretches);
+        let mut least: Option<VenueGap> = None;
+        for k in first..walled.obstacles.len() {
+            let mut g = obstacle_gap(motion, &walled, k, s0, s1, safety, floor_m)?;
+            g.against = Against::Wall(wall);
+            if least.is_none_or(|l| g.distance_m < l.distance_m) {
+                least = Some(g);
+            }
+        }
+        let at = Wall::ALL.iter().position(|&w| w == wall).expect("a wall");
+        gaps[at] = least.unwrap_or(VenueGap {
+            against: Against::Wall(wall),
+            distance_m: f64::INFINITY,
+            ..gaps[at]
+        });
+    }
     Ok(gaps)
+}
+
+/// `venue` with `stretches` appended to its obstacles, and the index of the first.
+fn with_stretches(venue: &Venue, stretches: Vec<Obstacle>) -> (Venue, usize) {
+    let first = venue.obstacles.len();
+    let mut walled = venue.clone();
+    walled.obstacles.extend(stretches);
+    (walled, first)
 }
 
 /// The performance `motion` with the head between route σ `s0` and `s1` checked against
@@ -565,9 +641,23 @@ pub fn venue_check(
         .min_by(|a, b| a.distance_m.total_cmp(&b.distance_m))
         .expect("four walls at least");
     let mut touches = Vec::new();
+    let door = venue.door_wall();
     for gap in &gaps {
-        if gap.distance_m < venue.clearance_m {
-            touches.extend(touches_of(motion, venue, gap.against, s0, s1, safety)?);
+        if gap.distance_m >= venue.clearance_m {
+            continue;
+        }
+        match &door {
+            Some((wall, stretches)) if gap.against == Against::Wall(*wall) => {
+                let (walled, first) = with_stretches(venue, stretches.clone());
+                for k in first..walled.obstacles.len() {
+                    let found = touches_of(motion, &walled, Against::Obstacle(k), s0, s1, safety)?;
+                    touches.extend(found.into_iter().map(|t| Touch {
+                        against: gap.against,
+                        ..t
+                    }));
+                }
+            }
+            _ => touches.extend(touches_of(motion, venue, gap.against, s0, s1, safety)?),
         }
     }
     Ok(VenueCheck {
@@ -582,6 +672,44 @@ pub fn venue_check(
 mod tests {
     use super::*;
     use crate::testutil::{assert_close, rect};
+
+    #[test]
+    fn an_open_door_leaves_its_wall_as_the_stretches_beside_the_doorway() {
+        let mut v = Venue {
+            width_m: 24.0,
+            depth_m: 18.0,
+            clearance_m: 1.0,
+            obstacles: Vec::new(),
+            entrance: Some(Entrance {
+                centre_m: DVec2::new(12.0, 0.0),
+                width_m: 3.0,
+            }),
+            door_open: false,
+        };
+        assert!(v.door_wall().is_none());
+        v.door_open = true;
+        let (wall, stretches) = v.door_wall().unwrap();
+        assert_eq!(wall, Wall::South);
+        assert_eq!(stretches.len(), 2);
+        // A bench in the doorway is 1.35 m from either jamb; one beside it touches the wall.
+        let doorway = rect(12.0, 0.0, std::f64::consts::FRAC_PI_2, 1.0, 0.15);
+        let beside = rect(6.0, 0.0, std::f64::consts::FRAC_PI_2, 1.0, 0.15);
+        let least = |r: &Rect| {
+            stretches
+                .iter()
+                .map(|o| o.signed_distance_m(r))
+                .fold(f64::INFINITY, f64::min)
+        };
+        assert_close(least(&doorway), 1.35, 1e-12);
+        assert!(least(&beside) <= 0.0);
+        // A door in the corner leaves one stretch.
+        v.entrance = Some(Entrance {
+            centre_m: DVec2::new(0.0, 1.5),
+            width_m: 3.0,
+        });
+        let (wall, stretches) = v.door_wall().unwrap();
+        assert_eq!((wall, stretches.len()), (Wall::West, 1));
+    }
 
     #[test]
     fn a_point_inside_a_rectangle_is_as_deep_as_its_nearest_side() {
