@@ -108,6 +108,7 @@ impl Api {
                     serde_json::to_vec(&preview).map_err(|e| ApiError::failure(e.to_string()))?;
                 Ok(Reply::json_bytes(body))
             }
+            Endpoint::Fit => Ok(Reply::json(&crate::fit::fit(self, request, &self.limits)?)),
             Endpoint::FloorPlan => {
                 let config = self.config(request)?;
                 Ok(Reply {

@@ -19,6 +19,8 @@ pub enum Endpoint {
     /// A question's document, `dragon <name> --json` without `files`: every question the
     /// answers layer has a document for, under its own name.
     Document(Asked),
+    /// The largest size of a figure that fits the configuration's hall (`dragon fit`).
+    Fit,
     /// The result workbooks.
     Workbook,
     /// The floor plan's PDF.
@@ -42,7 +44,7 @@ pub enum Class {
 
 impl Endpoint {
     /// Every endpoint, in the order the "no such endpoint" message lists them: the page's
-    /// four, every question document of the answers layer, then the helpers.
+    /// four, every question document of the answers layer, the fit, then the helpers.
     pub fn all() -> Vec<Endpoint> {
         let mut all = vec![
             Self::Formation,
@@ -52,6 +54,7 @@ impl Endpoint {
         ];
         all.extend(Asked::ALL.map(Self::Document));
         all.extend([
+            Self::Fit,
             Self::Workbook,
             Self::FloorPlan,
             Self::ParseToml,
@@ -69,6 +72,7 @@ impl Endpoint {
             Self::FirstContact => "first-contact",
             Self::Route => "route",
             Self::Document(asked) => asked.name(),
+            Self::Fit => "fit",
             Self::Workbook => "workbook",
             Self::FloorPlan => "floor-plan",
             Self::ParseToml => "parse-toml",
@@ -90,7 +94,10 @@ impl Endpoint {
     /// Its class.
     pub fn class(self) -> Class {
         if self.is_document()
-            || matches!(self, Self::FirstContact | Self::Workbook | Self::FloorPlan)
+            || matches!(
+                self,
+                Self::FirstContact | Self::Fit | Self::Workbook | Self::FloorPlan
+            )
         {
             Class::Slow
         } else {
@@ -120,11 +127,12 @@ mod tests {
         assert_eq!(Endpoint::parse("nope"), None);
         assert_eq!(
             Endpoint::list(),
-            "formation, motion, first-contact, route, coil, collide, min-pitch, turn, max-speed, perform, tempo, workbook, floor-plan, parse-toml, initial-config, examples"
+            "formation, motion, first-contact, route, coil, collide, min-pitch, turn, max-speed, perform, tempo, fit, workbook, floor-plan, parse-toml, initial-config, examples"
         );
         assert_eq!(Endpoint::Formation.class(), Class::Fast);
         assert_eq!(Endpoint::Workbook.class(), Class::Slow);
         assert_eq!(Endpoint::Route.class(), Class::Fast);
         assert_eq!(Endpoint::FloorPlan.class(), Class::Slow);
+        assert_eq!(Endpoint::Fit.class(), Class::Slow);
     }
 }

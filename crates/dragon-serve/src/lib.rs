@@ -7,7 +7,7 @@
 //! [`connections`]); [`service`] checks each request's `Host` and reads its body within
 //! [`Limits`], and computes its answer in its [`endpoint`]'s class ([`shed`], with slow
 //! answers under a deadline and computed once for identical requests, [`flight`]); [`api`]
-//! turns a request into its answer and [`formation`] computes the live view's; [`assets`]
+//! turns a request into its answer and [`formation`] computes the live view's and [`fit`] the fit of a figure to the hall; [`assets`]
 //! holds the page (HTML, CSS and JavaScript compiled into the binary, no network needed).
 //! The server writes no files and serves no path but its own assets.
 
@@ -16,6 +16,7 @@ pub mod assets;
 pub mod connections;
 pub mod endpoint;
 pub mod error;
+pub mod fit;
 pub mod flight;
 pub mod floor_plan;
 pub mod formation;

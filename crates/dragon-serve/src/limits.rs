@@ -12,6 +12,9 @@ pub struct Limits {
     pub max_body_bytes: usize,
     /// Most benches one request may compute with.
     pub max_benches: usize,
+    /// Most benches one fit (`/api/fit`) may compute with: a fit performs the route dozens
+    /// of times.
+    pub max_fit_benches: usize,
     /// Most frames one formation request may ask for.
     pub max_frames: usize,
     /// Most handle states (frames × handles) one formation request may ask for.
@@ -43,6 +46,7 @@ impl Default for Limits {
         Self {
             max_body_bytes: 4 << 20,
             max_benches: 10_000,
+            max_fit_benches: 1_000,
             max_frames: 100_000,
             max_handle_states: 2_000_000,
             slow_at_once: 2,
