@@ -242,6 +242,62 @@ paths:
           $ref: "#/components/responses/TooMuch"
         "503":
           $ref: "#/components/responses/Unavailable"
+  /api/fit:
+    post:
+      operationId: fit
+      summary: >-
+        The largest size of a built-in figure, or of the route in force, that the dragon
+        performs inside the configuration's hall (`[venue]`) with no contact and no chain jump,
+        and where it stands: the document of `dragon fit --json` (without `files`), with the
+        fitted route's `fit.toml` as text under `toml` when something fits. `route` replaces
+        the configuration's `[route]`, as for /api/route. A fit performs the route dozens of
+        times: at most 1,000 benches (422 past it), and it is stopped at the slow answers'
+        deadline (503).
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              required: [config]
+              properties:
+                config:
+                  $ref: "#/components/schemas/FitConfig"
+                route:
+                  $ref: "#/components/schemas/Config/properties/route"
+                figure:
+                  description: A built-in figure to size; absent or null for the route in force.
+                  type: string
+                  enum: [circle, eight, figure-eight, serpentine, coil, double-spiral]
+                  nullable: true
+                lanes:
+                  description: The serpentine's lanes (3 unless given).
+                  type: integer
+                  minimum: 1
+                  maximum: 20
+                  nullable: true
+                benches:
+                  description: The benches of the dragon (`dragon.benches`), or `max` for the most that fit the route as given; absent or null for the configuration's.
+                  oneOf:
+                    - {type: integer, minimum: 2, maximum: 400}
+                    - {type: string, enum: [max]}
+                    - {type: "null"}
+      responses:
+        "200":
+          description: The fit document; `fits` says whether anything fits, and `message` says it in one line.
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/FitDocument"
+        "400":
+          $ref: "#/components/responses/BadInput"
+        "413":
+          $ref: "#/components/responses/TooLarge"
+        "422":
+          $ref: "#/components/responses/TooMuch"
+        "503":
+          $ref: "#/components/responses/Unavailable"
   /api/workbook:
     post:
       operationId: workbook
@@ -487,6 +543,91 @@ components:
         from_m: {type: number, minimum: 0.4, maximum: 0.6}
         to_m: {type: number, minimum: 0.4, maximum: 0.6}
         step_m: {type: number, minimum: 0.02, maximum: 0.2}
+    FitConfig:
+      description: The configuration's tables, as Config, with the hall a fit needs.
+      type: object
+      additionalProperties: false
+      required: [venue]
+      properties:
+        dragon:
+          $ref: "#/components/schemas/Config/properties/dragon"
+        coil:
+          $ref: "#/components/schemas/Config/properties/coil"
+        turn:
+          $ref: "#/components/schemas/Config/properties/turn"
+        route:
+          $ref: "#/components/schemas/Config/properties/route"
+        venue:
+          $ref: "#/components/schemas/Venue"
+    Venue:
+      description: The hall (`[venue]`, docs/venue.md), metres, its south-west corner at the origin.
+      type: object
+      additionalProperties: false
+      required: [width_m, depth_m]
+      properties:
+        width_m: {type: number, minimum: 1, maximum: 200}
+        depth_m: {type: number, minimum: 1, maximum: 200}
+        clearance_m: {type: number, minimum: 0, maximum: 10}
+        obstacles:
+          type: array
+          maxItems: 4
+          items:
+            description: A pillar (`radius_m`) or a rectangle (`width_m`, `depth_m`, from its south-west corner at `x_m`, `y_m`).
+            type: object
+            additionalProperties: false
+            required: [x_m, y_m]
+            properties:
+              x_m: {type: number, minimum: -200, maximum: 200}
+              y_m: {type: number, minimum: -200, maximum: 200}
+              radius_m: {type: number, minimum: 0, maximum: 200}
+              width_m: {type: number, minimum: 0, maximum: 200}
+              depth_m: {type: number, minimum: 0, maximum: 200}
+        entrance:
+          type: object
+          additionalProperties: false
+          required: [x_m, y_m, width_m]
+          properties:
+            x_m: {type: number, minimum: -200, maximum: 200}
+            y_m: {type: number, minimum: -200, maximum: 200}
+            width_m: {type: number, minimum: 0, maximum: 200}
+    FitDocument:
+      description: The document of `dragon fit --json` without `files`, and the fitted route's TOML.
+      type: object
+      required: [figure, fits, message, trials, alternatives, toml]
+      properties:
+        figure: {type: string}
+        sized_by: {type: string, nullable: true}
+        fits: {type: boolean}
+        scale: {type: number, nullable: true}
+        rotation_deg: {type: number, nullable: true}
+        offset:
+          type: array
+          nullable: true
+          minItems: 2
+          maxItems: 2
+          items: {type: number}
+        margin_m: {type: number, nullable: true}
+        benches: {type: integer, nullable: true}
+        length_m: {type: number, nullable: true}
+        head_speed_limit_m_s: {type: number, nullable: true}
+        venue: {type: object, nullable: true}
+        most_benches: {type: integer, nullable: true}
+        alternatives:
+          type: array
+          items:
+            type: object
+            required: [figure, sized_by, size_m]
+            properties:
+              figure: {type: string}
+              sized_by: {type: string}
+              size_m: {type: number}
+              margin_m: {type: number, nullable: true}
+        message: {type: string}
+        trials: {type: integer}
+        toml:
+          description: "`fit.toml`: the fitted `[dragon]`, `[venue]` and `[route]`, which `dragon perform --config` performs as fitted; null when nothing fits."
+          type: string
+          nullable: true
     Config:
       description: The configuration file's tables (docs/interface.md); every key optional.
       type: object
