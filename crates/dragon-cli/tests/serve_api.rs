@@ -434,3 +434,94 @@ fn min_pitch_scans_a_range_of_pitches() {
     assert_eq!(r.status, 400);
     assert_eq!(r.json()["key"], "scan");
 }
+
+#[test]
+fn fit_answers_the_cli_document_and_the_fitted_route_as_toml() {
+    let served = Served::start(&[]);
+    let mut api = Client::new(served.address);
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../routes/hall.toml"
+    ))
+    .unwrap();
+    let tables = api
+        .post_json("/api/parse-toml", &json!({ "toml": text }))
+        .unwrap()
+        .json()["config"]
+        .clone();
+    // The route in force, scaled to the hall: the CLI's document, and its fit.toml.
+    let r = api
+        .post_json("/api/fit", &json!({ "config": tables }))
+        .unwrap();
+    assert_eq!(r.status, 200, "{}", String::from_utf8_lossy(&r.body));
+    let mut doc = r.json();
+    let toml = doc.as_object_mut().unwrap().remove("toml").unwrap();
+    assert_eq!(doc, cli_json(&["fit"], &text));
+    assert_eq!(doc["fits"], true);
+    let toml = toml.as_str().unwrap();
+    assert!(
+        toml.contains("[venue]") && toml.contains("[[route.segment]]"),
+        "{toml}"
+    );
+    // The fitted route is performed, as the CLI performs fit.toml, with the fit's margin.
+    let fitted = api
+        .post_json("/api/parse-toml", &json!({ "toml": toml }))
+        .unwrap()
+        .json()["config"]
+        .clone();
+    let p = api
+        .post_json("/api/perform", &json!({ "config": fitted }))
+        .unwrap()
+        .json();
+    assert_eq!(p["venue"]["margin_m"], doc["margin_m"], "{}", p["venue"]);
+    // A figure for fewer benches, the route and the count given apart from the config.
+    let mut hall_only = tables.clone();
+    hall_only.as_object_mut().unwrap().remove("route");
+    let r = api
+        .post_json(
+            "/api/fit",
+            &json!({ "config": hall_only, "figure": "serpentine", "lanes": 4, "benches": 30 }),
+        )
+        .unwrap();
+    assert_eq!(r.status, 200, "{}", String::from_utf8_lossy(&r.body));
+    let v = r.json();
+    assert_eq!(
+        (v["fits"].clone(), v["benches"].clone()),
+        (json!(true), json!(30))
+    );
+    assert_eq!(v["figure"], "serpentine of 4 lanes");
+    // Bad input names its key; too many benches is refused before any work.
+    for (body, status, key) in [
+        (
+            json!({ "config": hall_only, "figure": "square" }),
+            400,
+            "figure",
+        ),
+        (
+            json!({ "config": hall_only, "figure": "serpentine", "lanes": 99 }),
+            400,
+            "lanes",
+        ),
+        (
+            json!({ "config": hall_only, "figure": "circle", "benches": "all" }),
+            400,
+            "benches",
+        ),
+        (json!({ "config": {}, "figure": "circle" }), 400, "venue"),
+        (json!({ "config": hall_only }), 400, "figure"),
+        (
+            json!({ "config": hall_only, "figure": "circle", "benches": 5000 }),
+            422,
+            "dragon.benches",
+        ),
+    ] {
+        let r = api.post_json("/api/fit", &body).unwrap();
+        assert_eq!(
+            r.status,
+            status,
+            "{body}: {}",
+            String::from_utf8_lossy(&r.body)
+        );
+        assert_eq!(r.json()["key"], key, "{body}");
+    }
+}

@@ -37,9 +37,9 @@ fn figure(request: &Value) -> Result<Option<Family>, ApiError> {
     };
     match request.get("figure") {
         None | Some(Value::Null) => Ok(None),
-        Some(Value::String(name)) => Family::parse(name, lanes).map(Some).map_err(|p| {
-            ApiError::input(format!("figure: {}", p.reason)).with_key("figure")
-        }),
+        Some(Value::String(name)) => Family::parse(name, lanes)
+            .map(Some)
+            .map_err(|p| ApiError::input(format!("figure: {}", p.reason)).with_key("figure")),
         Some(other) => Err(ApiError::input(format!(
             "figure: must be the name of a figure ({FAMILY_NAMES}) or null, got {other}"
         ))
@@ -164,7 +164,8 @@ mod tests {
         assert!(e.message.contains("circle, eight"), "{}", e.message);
         let e = err(json!({ "config": { "venue": hall() }, "figure": "serpentine", "lanes": 0 }));
         assert_eq!((e.status, e.key.as_deref()), (400, Some("lanes")));
-        let e = err(json!({ "config": { "venue": hall() }, "figure": "circle", "benches": "most" }));
+        let e =
+            err(json!({ "config": { "venue": hall() }, "figure": "circle", "benches": "most" }));
         assert_eq!((e.status, e.key.as_deref()), (400, Some("benches")));
         let e = err(json!({ "config": {}, "figure": "circle" }));
         assert_eq!((e.status, e.key.as_deref()), (400, Some("venue")));
