@@ -12,7 +12,8 @@
 //! follows the plan's clock; a chain jump is marked on the scrubber at its time and at the
 //! handle's place; the page says when the footprint with its clearance does not fit the hall;
 //! a route file's `[venue]` is drawn: its walls, obstacles and door where the view puts them;
-//! and `perform.json` and the floor-plan PDF downloaded are the API's answers.
+//! and `perform.json` and the floor-plan PDF downloaded are the API's answers; "fit to the
+//! hall" loads the route fitted to the `[venue]` into the designer and says its margin.
 //! At a desk's window (1400 × 900) and a phone's viewport (390 × 844) alike: the legend's
 //! tick labels never overlap, whatever the scale; the status line and its contact text lie
 //! off the canvas and + and - share a row; the segment numbers never overlap, fitted or
@@ -1013,6 +1014,64 @@ fn designer_draws_the_venue_s_walls_obstacles_and_door() {
     );
     // The performance of the route is the one the page checks, with its hall.
     assert!(shown["footprint"].is_object(), "{shown}");
+    page.close();
+}
+
+#[test]
+fn designer_fits_the_route_to_the_hall_and_loads_the_fitted_route() {
+    let Some(mut page) =
+        DesignerPage::open("designer_fits_the_route_to_the_hall_and_loads_the_fitted_route")
+    else {
+        return;
+    };
+    // No hall, no button.
+    let hidden = "return document.getElementById('fit-hall-row').hidden;";
+    assert_eq!(page.b.execute(hidden, json!([])), json!(true));
+    page.load_route_toml(HALL_TOML);
+    let b = &mut page.b;
+    b.wait_for(
+        "return !document.getElementById('fit-hall-row').hidden;",
+        Duration::from_secs(30),
+    );
+    let before = b.execute("return explorer.designer.table();", json!([]));
+    let button = b.find("#fit-hall");
+    b.click(&button);
+    b.wait_for(
+        "const m = document.getElementById('fit-hall-msg'); return m.classList.contains('ok') || (m.textContent && !m.classList.contains('note'));",
+        Duration::from_secs(180),
+    );
+    let doc = b.execute("return explorer.hallFit();", json!([]));
+    assert_eq!(doc["fits"], true, "{doc}");
+    let msg = b.find("#fit-hall-msg");
+    let text = b.text(&msg);
+    let margin = doc["margin_m"].as_f64().unwrap();
+    assert!(
+        text.starts_with("fitted to the 24 × 18 m hall: scale ")
+            && text.ends_with(&format!("margin {margin:.3} m")),
+        "{text}"
+    );
+    // The fitted route is the designer's now: its lanes scaled, it starts where the fit
+    // placed it, and the page performs it with the fit's margin in the hall.
+    let shown = wait_for_current_perform(b);
+    let after = b.execute("return explorer.designer.table();", json!([]));
+    let scale = doc["scale"].as_f64().unwrap();
+    let lane = |r: &Value| r["segment"][0]["length_m"].as_f64().unwrap();
+    assert!(
+        (lane(&after) - scale * lane(&before)).abs() < 1e-9,
+        "{before} → {after}"
+    );
+    assert_ne!(after["start"], before["start"]);
+    assert_eq!(
+        b.execute("return explorer.state.config.venue.width_m;", json!([]))
+            .as_f64(),
+        Some(24.0)
+    );
+    let performed = shown["venue"]["margin_m"].as_f64().unwrap_or(f64::NAN);
+    assert!(
+        (performed - margin).abs() < 1e-9,
+        "the page performs the fitted route with margin {performed}, the fit said {margin}: {}",
+        shown["venue"]
+    );
     page.close();
 }
 

@@ -23,7 +23,7 @@ pub const APP_CSS: &str = include_str!("page/app.css");
 pub const APP_JS: &str = include_str!("page/app.js");
 /// The page's ES modules by their path, the main one first: the drawing module is the one
 /// `dragon animate`'s page inlines, so the drawing code exists once.
-pub const MODULES: [(&str, &str); 22] = [
+pub const MODULES: [(&str, &str); 23] = [
     ("/app.js", APP_JS),
     ("/form.js", include_str!("page/form.js")),
     ("/view.js", include_str!("page/view.js")),
@@ -34,6 +34,7 @@ pub const MODULES: [(&str, &str); 22] = [
     ("/tempo.js", include_str!("page/tempo.js")),
     ("/perform.js", include_str!("page/perform.js")),
     ("/venue.js", include_str!("page/venue.js")),
+    ("/hall_fit.js", include_str!("page/hall_fit.js")),
     ("/answers.js", include_str!("page/answers.js")),
     ("/downloads.js", include_str!("page/downloads.js")),
     ("/share.js", include_str!("page/share.js")),

@@ -8,7 +8,8 @@
 // (panning, pinching, hovering and tapping), `scene.js` (the canvas drawing), `frames.js`
 // (the formations drawn), `clock.js` (the time, play and the scrubber's marks), `tempo.js`
 // (playing at the tempo plan's tempo), `perform.js` (the designer's preview and
-// performance), `venue.js` (the hall's fit), `answers.js` (the contest's answers),
+// performance), `venue.js` (the hall's fit), `hall_fit.js` (the route fitted to the
+// hall, /api/fit), `answers.js` (the contest's answers),
 // `downloads.js` (the files), `share.js` (the state in the URL). Beneath them: `api.js`
 // (requests, the latest of a stream), `draw.js` (the canvas drawing, shared with `dragon
 // animate`'s page), `colours.js` (speed colours), `label.js` (the closest pair's label),
@@ -29,6 +30,7 @@ import { createTempo } from "./tempo.js";
 import { createClock } from "./clock.js";
 import { createPerformance, currentPerformance } from "./perform.js";
 import { venue, showVenue } from "./venue.js";
+import { createHallFit } from "./hall_fit.js";
 import { computeAnswers } from "./answers.js";
 import { attachDownloads, configToml, routeToml } from "./downloads.js";
 import { createShare, decodeState } from "./share.js";
@@ -85,6 +87,11 @@ const scene = createScene(canvas, state, view);
 attachPointer(canvas, $("tooltip"), $("canvas-wrap"), state, view);
 const downloads = attachDownloads(state, designer);
 const share = createShare(state, designer);
+// A fitted route is loaded as a route file is (see loadExample).
+const hallFit = createHallFit(state, designer, (tables) => {
+  examples.fitted = { tables, route: tables.route };
+  return loadExample("fitted");
+});
 
 // The route in view, and the first contact's mark placed again.
 function fit() {
@@ -124,6 +131,7 @@ async function applyConfig(config, keepTime, restore) {
   const answersChanged = withoutRoute(config) !== withoutRoute(state.config) || first;
   const configChanged = JSON.stringify(config) !== JSON.stringify(state.config);
   state.config = config;
+  hallFit.show();
   state.info = info;
   state.generation += 1;
   state.firstContact = null;
@@ -182,7 +190,7 @@ function loadExample(id) {
   }
   designer.load(e.route);
   state.preview = null;
-  perform.designChanged().then(() => fit());
+  return perform.designChanged().then(() => fit());
 }
 
 // ---- controls -----------------------------------------------------------------------------
@@ -311,6 +319,7 @@ window.explorer = {
   configToml: () => configToml(state),
   routeToml: () => routeToml(state, designer),
   downloads,
+  hallFit: () => hallFit.last(),
   scrubberX: clock.scrubberX,
   setTime,
   setPlaying,
