@@ -19,6 +19,10 @@ dict, checked as the command line checks it.
 ``tempo`` plans the fastest head-speed schedule under handle speed and acceleration limits
 (``[tempo]``): its dict is ``dragon tempo --json``'s, plus ``arrays``, the profile as numpy
 arrays ``station_m``, ``time_s`` and ``head_speed_m_s``.
+
+``fit(config, figure=None, lanes=3, benches=None)`` finds the largest size of a built-in
+figure, or of the route in force, that fits the hall of ``config["venue"]``: the document of
+``dragon fit --json``, without its ``files``.
 """
 
 import numpy as _np
@@ -28,6 +32,7 @@ from ._native import (
     coil_table,
     collide,
     document_json,
+    fit,
     formation,
     load_config,
     max_speed,
@@ -45,6 +50,7 @@ __all__ = [
     "coil_table",
     "collide",
     "document_json",
+    "fit",
     "formation",
     "load_config",
     "max_speed",

@@ -13,6 +13,7 @@ __all__ = [
     "coil_table",
     "collide",
     "document_json",
+    "fit",
     "formation",
     "load_config",
     "max_speed",
@@ -92,6 +93,14 @@ def tempo(config: _Config = None, sections: Union[int, Literal["auto"], None] = 
 
     With ``sections=K`` (1 to 12, or ``"auto"``), that of ``dragon tempo --sections K --json``
     (the fastest of at most K constant head speeds, listed in ``sections``)."""
+
+def fit(
+    config: _Config = None,
+    figure: Optional[str] = None,
+    lanes: int = 3,
+    benches: Union[int, Literal["max"], None] = None,
+) -> Dict[str, Any]:
+    """The document of ``dragon fit --json``: the largest size of ``figure`` (``circle``, ``eight``, ``serpentine``, ``coil``, ``double-spiral``; ``None`` for the route in force) that fits ``config["venue"]`` (``fits``, ``scale``, ``rotation_deg``, ``offset``, ``margin_m``, ``message``, ...); ``benches="max"`` for the most benches instead."""
 
 def document_json(question: str, config: _Config = None) -> str:
     """A question's document as JSON text, byte for byte what ``dragon serve`` answers at ``/api/<question>``."""
