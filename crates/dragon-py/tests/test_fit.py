@@ -1,12 +1,14 @@
 """fit: the document of `dragon fit --json` (files removed) for the same configuration and
 flags, on the hall of routes/hall.toml; bad arguments raise ValueError naming the key."""
 
+import pathlib
+
 import pytest
 
 import bench_dragon as bd
-from conftest import REPO
 
-HALL = REPO / "routes" / "hall.toml"
+
+HALL = pathlib.Path(__file__).resolve().parents[3] / "routes" / "hall.toml"
 
 
 def test_fit_of_the_route_in_force_equals_the_cli_json(run_cli):
