@@ -9,7 +9,7 @@ use crate::config;
 use crate::error::{Error, guarded};
 
 /// `benches`: `None` (the configuration's), a whole number, or `"max"`.
-fn benches(benches: Option<&Bound<'_, PyAny>>) -> Result<(Option<i64>, FitFor), Error> {
+fn benches_wanted(benches: Option<&Bound<'_, PyAny>>) -> Result<(Option<i64>, FitFor), Error> {
     let Some(b) = benches.filter(|b| !b.is_none()) else {
         return Ok((None, FitFor::Scale));
     };
@@ -59,17 +59,20 @@ pub fn fit<'py>(
     lanes: i64,
     benches: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let lanes = u32::try_from(lanes).map_err(|_| {
-        Error::input(format!("lanes: {lanes} lanes; a serpentine has 1 to 20"))
-    })?;
+    let lanes = u32::try_from(lanes)
+        .map_err(|_| Error::input(format!("lanes: {lanes} lanes; a serpentine has 1 to 20")))?;
     let figure = figure
         .map(|name| Family::parse(name, lanes))
         .transpose()
         .map_err(|p| {
-            let key = p.key.as_deref().unwrap_or("figure").trim_start_matches("--");
+            let key = p
+                .key
+                .as_deref()
+                .unwrap_or("figure")
+                .trim_start_matches("--");
             Error::input(format!("{key}: {}", p.reason))
         })?;
-    let (count, wanted) = benches(benches)?;
+    let (count, wanted) = benches_wanted(benches)?;
     let mut config = config::from_py(config)?;
     if let Some(n) = count {
         config.dragon.benches = n;
