@@ -131,7 +131,7 @@ enum Command {
         #[command(flatten)]
         flags: RouteSet,
     },
-    /// The largest size of a figure that fits the [venue] hall, and where it stands:
+    /// The largest size of a figure that fits the `[venue]` hall, and where it stands:
     /// fit.toml, fit.csv, fit.svg, fit.png.
     #[command(
         after_help = "Example:\n  dragon fit --figure eight --config hall.toml --benches 40\n  dragon fit --route routes/hall.toml --benches max"
