@@ -251,8 +251,9 @@ paths:
         and where it stands: the document of `dragon fit --json` (without `files`), with the
         fitted route's `fit.toml` as text under `toml` when something fits. `route` replaces
         the configuration's `[route]`, as for /api/route. A fit performs the route dozens of
-        times: at most 1,000 benches (422 past it), and it is stopped at the slow answers'
-        deadline (503).
+        times: a fit of the size is refused (422, key `dragon.benches`) past 5,000
+        bench-metres, the benches times the hall's longer side, and any fit is stopped at the
+        slow answers' deadline (503).
       requestBody:
         required: true
         content:

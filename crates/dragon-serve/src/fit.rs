@@ -8,7 +8,8 @@
 //! [`FAMILY_NAMES`], absent or null for the route in force), `lanes` (a serpentine's, 3
 //! unless given) and `benches` (a number for `dragon.benches`, or `"max"` for the most that
 //! fit the route as given). A fit performs the route dozens of times, so it is bounded
-//! further than one performance: at most [`Limits::max_fit_benches`] benches.
+//! further than one performance: at most [`Limits::max_fit_bench_metres`], the benches times
+//! the hall's longer side.
 
 use dragon_answers::fit::family::MAX_LANES;
 use dragon_answers::fit::files::fit_toml;
@@ -115,11 +116,18 @@ fn question(
         ))
         .with_key("figure"));
     }
-    let benches = config.dragon.benches;
-    if wanted == FitFor::Scale && benches > limits.max_fit_benches as i64 {
+    // The search for the most benches bisects on the count, up to 300, on the route as
+    // given: a few dozen performances, bounded by the search itself and the deadline.
+    let benches = config.dragon.benches as f64;
+    let side = config
+        .venue
+        .as_ref()
+        .map_or(0.0, |v| v.width_m.max(v.depth_m));
+    let work = benches * side;
+    if wanted == FitFor::Scale && work > limits.max_fit_bench_metres {
         return Err(ApiError::too_much(format!(
-            "dragon.benches: a fit performs the route dozens of times, and the explorer fits at most {} benches per request, got {benches}",
-            limits.max_fit_benches
+            "dragon.benches: a fit performs the route dozens of times, and the explorer fits at most {} bench-metres (benches × the hall's longer side) per request, got {benches} × {side} m",
+            limits.max_fit_bench_metres
         ))
         .with_key("dragon.benches"));
     }
@@ -176,8 +184,12 @@ mod tests {
         let e = err(json!({ "config": { "venue": hall() }, "figure": "circle", "benches": 1 }));
         assert_eq!(e.status, 400);
         assert!(e.message.starts_with("dragon.benches:"), "{}", e.message);
-        let many = l.max_fit_benches + 1;
-        let e = err(json!({ "config": { "venue": hall() }, "figure": "circle", "benches": many }));
+        // 209 benches × 24 m is more than 5,000 bench-metres; so is the contest's 223 in a
+        // hall of 30 m.
+        let e = err(json!({ "config": { "venue": hall() }, "figure": "circle", "benches": 209 }));
+        assert_eq!((e.status, e.key.as_deref()), (422, Some("dragon.benches")));
+        let wide = json!({ "width_m": 30.0, "depth_m": 18.0 });
+        let e = err(json!({ "config": { "venue": wide }, "figure": "circle" }));
         assert_eq!((e.status, e.key.as_deref()), (422, Some("dragon.benches")));
     }
 

@@ -12,9 +12,13 @@ pub struct Limits {
     pub max_body_bytes: usize,
     /// Most benches one request may compute with.
     pub max_benches: usize,
-    /// Most benches one fit (`/api/fit`) may compute with: a fit performs the route dozens
-    /// of times.
-    pub max_fit_benches: usize,
+    /// Most work one fit (`/api/fit`) may ask for, in bench-metres: the benches times the
+    /// hall's longer side. A fit performs the route dozens of times (two hundred when
+    /// nothing fits), each performance about as long as the benches and the route, which the
+    /// hall sizes; 5,000 is the contest's 223 benches in a hall of 22 m, answered in about
+    /// 25 s when nothing fits. A search for the most benches (`benches = "max"`) bisects on
+    /// the count on the route as given and is not counted so.
+    pub max_fit_bench_metres: f64,
     /// Most frames one formation request may ask for.
     pub max_frames: usize,
     /// Most handle states (frames × handles) one formation request may ask for.
@@ -46,7 +50,7 @@ impl Default for Limits {
         Self {
             max_body_bytes: 4 << 20,
             max_benches: 10_000,
-            max_fit_benches: 1_000,
+            max_fit_bench_metres: 5_000.0,
             max_frames: 100_000,
             max_handle_states: 2_000_000,
             slow_at_once: 2,
