@@ -404,6 +404,8 @@ mod tests {
             "en|zh",
             "a4|a3|a2|a1",
             "K|auto",
+            "N|max",
+            "circle|eight|serpentine|coil|double-spiral",
         ];
         for sub in Cli::command().get_subcommands() {
             let takes_value =

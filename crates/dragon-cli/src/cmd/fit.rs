@@ -38,7 +38,7 @@ impl std::str::FromStr for BenchesFlag {
 pub struct FitArgs {
     /// A built-in figure to size (circle, eight, serpentine, coil, double-spiral); without
     /// one, the route in force (--route FILE) is scaled.
-    #[arg(long, value_name = "FIGURE")]
+    #[arg(long, value_name = "circle|eight|serpentine|coil|double-spiral")]
     pub figure: Option<String>,
     /// The serpentine's lanes.
     #[arg(long, value_name = "N", default_value_t = 3)]
