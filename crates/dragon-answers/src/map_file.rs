@@ -291,7 +291,7 @@ impl MapSpec {
                 s,
                 ",{},{}",
                 r.outcome.status.name(),
-                quote(&r.outcome.reason)
+                dragon_io::csv::csv_field(&r.outcome.reason)
             );
         }
         s
@@ -463,16 +463,7 @@ pub fn first_difference(a: &serde_json::Value, b: &serde_json::Value) -> Option<
     }
 }
 
-/// A CSV field, quoted when it needs to be.
-fn quote(s: &str) -> String {
-    if s.contains([',', '"', '\n']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
-/// Split one CSV line into fields, undoing [`quote`]; `None` on unbalanced quotes.
+/// Split one CSV line into fields, undoing [`dragon_io::csv::csv_field`]; `None` on unbalanced quotes.
 fn split_csv(line: &str) -> Option<Vec<String>> {
     let mut fields = vec![String::new()];
     let mut chars = line.chars().peekable();

@@ -37,14 +37,8 @@ impl VenueAnswer {
     /// from the report's footprint, so only the obstacles are searched again.
     pub fn new(p: &Performance, report: &PerformReport, venue: Venue) -> Result<Self, Problem> {
         let motion = p.motion();
-        let (s0, s1) = (
-            motion.head_sigma_m(report.span_s.0),
-            motion.head_sigma_m(report.span_s.1),
-        );
-        let found = FootprintFound {
-            footprint: report.footprint,
-            sides: report.footprint_sides,
-        };
+        let (s0, s1) = report.span_sigma_m(&motion);
+        let found = report.footprint_found();
         Self::checked(p, s0, s1, &found, venue)
     }
 

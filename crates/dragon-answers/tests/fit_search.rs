@@ -7,7 +7,6 @@
 use dragon_answers::fit::{Family, Fitting};
 use dragon_answers::{FitFor, FitQuestion, PerformQuestion, Question, Quiet};
 use dragon_core::DVec2;
-use dragon_core::solve::footprint::FootprintFound;
 use dragon_core::solve::hall_placement::{HallPlacement, placed_gaps};
 use dragon_core::solve::perform::perform;
 use dragon_io::Config;
@@ -129,14 +128,8 @@ fn a_placed_check_equals_the_check_of_the_moved_route() {
     let p = at_origin.performance().unwrap();
     let report = perform(&p, &mut |_, _| {}).unwrap();
     let motion = p.motion();
-    let (s0, s1) = (
-        motion.head_sigma_m(report.span_s.0),
-        motion.head_sigma_m(report.span_s.1),
-    );
-    let found = FootprintFound {
-        footprint: report.footprint,
-        sides: report.footprint_sides,
-    };
+    let (s0, s1) = report.span_sigma_m(&motion);
+    let found = report.footprint_found();
     for quarter_turns in 0..4 {
         let placement = HallPlacement {
             quarter_turns,

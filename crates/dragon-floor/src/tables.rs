@@ -4,6 +4,7 @@
 
 use std::fmt::Write as _;
 
+use dragon_io::csv::csv_field;
 use dragon_io::limits::round_trip;
 
 use crate::stations::{CueEvent, StakeKind};
@@ -180,16 +181,6 @@ fn opt(v: Option<f64>) -> String {
 /// `cues.csv`.
 pub fn cues_csv(plan: &FloorPlan) -> String {
     cues_csv_of(&cue_rows(plan))
-}
-
-/// A text field as CSV writes it (RFC 4180): quoted, with its quotes doubled, when it holds
-/// a comma, a quote or a line break ("end of the performance, duration …" does).
-fn csv_field(text: &str) -> std::borrow::Cow<'_, str> {
-    if text.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", text.replace('"', "\"\"")).into()
-    } else {
-        text.into()
-    }
 }
 
 /// `cues.csv` of these rows.

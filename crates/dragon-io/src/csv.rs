@@ -1,11 +1,22 @@
 //! CSV versions of the result tables, laid out like the workbooks (first row the headers,
-//! first column the labels), values rounded to 6 decimals.
+//! first column the labels), values rounded to 6 decimals; and the quoting of a text field,
+//! which every CSV the toolkit writes shares.
 
 use std::fmt::Write;
 
 use dragon_core::{Dragon, StateTable};
 
 use crate::labels::{position_labels, round6, speed_labels, time_header};
+
+/// A text field as CSV writes it (RFC 4180): quoted, with its quotes doubled, when it holds
+/// a comma, a quote or a line break; as it is otherwise.
+pub fn csv_field(text: &str) -> std::borrow::Cow<'_, str> {
+    if text.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", text.replace('"', "\"\"")).into()
+    } else {
+        text.into()
+    }
+}
 
 fn header_row(table: &StateTable) -> String {
     let mut s = String::new();

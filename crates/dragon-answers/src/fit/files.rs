@@ -1,6 +1,8 @@
 //! The files of a fit as text: `fit.toml`, the fitted route with its dragon and `[venue]`,
 //! which `dragon perform --config fit.toml` performs as fitted; and `fit.csv`, every trial.
 
+use dragon_io::csv::csv_field;
+
 use super::{FitAnswer, Fitted};
 use crate::problem::Problem;
 
@@ -28,15 +30,6 @@ pub fn fit_toml(answer: &FitAnswer, fitted: &Fitted) -> Result<String, Problem> 
     ))
 }
 
-/// A CSV field, quoted when it holds a comma, a quote or a line break (RFC 4180).
-fn field(text: &str) -> String {
-    if text.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", text.replace('"', "\"\""))
-    } else {
-        text.to_string()
-    }
-}
-
 fn number(v: Option<f64>) -> String {
     v.map_or(String::new(), |v| v.to_string())
 }
@@ -55,14 +48,14 @@ pub fn fit_csv(answer: &FitAnswer) -> String {
             t.fits.to_string(),
             number(t.margin_m),
             t.margin_certified.to_string(),
-            field(t.against.as_deref().unwrap_or("")),
+            csv_field(t.against.as_deref().unwrap_or("")).into_owned(),
             number(t.rotation_deg()),
             number(offset.map(|o| o.x)),
             number(offset.map(|o| o.y)),
             t.contacts.to_string(),
             t.chain_jump.map_or(String::new(), |b| b.to_string()),
             number(t.head_speed_limit_m_s),
-            field(t.cannot.as_deref().unwrap_or("")),
+            csv_field(t.cannot.as_deref().unwrap_or("")).into_owned(),
         ];
         out.push_str(&row.join(","));
         out.push('\n');

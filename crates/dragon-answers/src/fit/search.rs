@@ -199,14 +199,8 @@ impl Fitting<'_> {
             Err(e) => return Err(perform_problem(e)),
         };
         let motion = p.motion();
-        let (s0, s1) = (
-            motion.head_sigma_m(report.span_s.0),
-            motion.head_sigma_m(report.span_s.1),
-        );
-        let found = FootprintFound {
-            footprint: report.footprint,
-            sides: report.footprint_sides,
-        };
+        let (s0, s1) = report.span_sigma_m(&motion);
+        let found = report.footprint_found();
         let samples = if self.venue.obstacles.is_empty() {
             None
         } else {

@@ -139,6 +139,22 @@ pub struct PerformReport {
 }
 
 impl PerformReport {
+    /// The span as the head's route σ under `motion`, the performance's.
+    pub fn span_sigma_m(&self, motion: &Motion) -> (f64, f64) {
+        (
+            motion.head_sigma_m(self.span_s.0),
+            motion.head_sigma_m(self.span_s.1),
+        )
+    }
+
+    /// The footprint with its sides, as the footprint search gave them.
+    pub fn footprint_found(&self) -> crate::solve::footprint::FootprintFound {
+        crate::solve::footprint::FootprintFound {
+            footprint: self.footprint,
+            sides: self.footprint_sides,
+        }
+    }
+
     /// The first contact, if any.
     pub fn first_contact(&self) -> Option<&Contact> {
         self.windows.first().map(|w| &w.contact)
