@@ -60,14 +60,18 @@ fn main() {
         }
         println!("{acc}");
     } else {
+        // `contact [T0 [T1]]`: the walk over [T0, T1], by default the whole way in.
+        let t0: f64 = std::env::args()
+            .nth(2)
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(0.0);
+        let t1: f64 = std::env::args()
+            .nth(3)
+            .and_then(|s| s.parse().ok())
+            .unwrap_or_else(|| setup.time_to_centre_s());
         let mut search = ContactSearch::new(&setup.dragon);
         let found = search
-            .first_contact(
-                &motion,
-                0.0,
-                setup.time_to_centre_s(),
-                &ContactOptions::default(),
-            )
+            .first_contact(&motion, t0, t1, &ContactOptions::default())
             .expect("walk");
         println!("{found:?}");
     }

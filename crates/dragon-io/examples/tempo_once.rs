@@ -1,10 +1,12 @@
 //! Plans one tempo, for instruction counting under `valgrind --tool=callgrind` or
 //! `perf stat` (load-independent, unlike wall time) and for grid-convergence runs:
-//! `tempo_once [contest|parade] [A m/s² or inf] [station step m]`. It also prints a digest of
+//! `tempo_once [contest|parade] [A m/s² or inf] [station step m] [sections K or auto]`. It also prints a digest of
 //! every station of the plan (its place, time, speeds and binding, bit for bit), so that two
 //! builds can be shown to plan alike.
 
-use dragon_core::solve::tempo::{STATION_STEP_M, TempoLimits, plan_tempo};
+use dragon_core::solve::tempo::{
+    STATION_STEP_M, SectionCount, TempoLimits, plan_sections, plan_tempo,
+};
 use dragon_io::config::Config;
 
 /// The 400-bench, 1 km parade of the tempo bench.
@@ -27,8 +29,23 @@ fn main() {
         max_handle_accel_m_s2: accel,
         ..TempoLimits::default()
     };
+    let sections = args.get(4).map(|s| match s.as_str() {
+        "auto" => SectionCount::Auto,
+        k => SectionCount::AtMost(k.parse().expect("sections: a count or auto")),
+    });
     let started = std::time::Instant::now();
-    let plan = plan_tempo(&p, &limits, step).expect("a plan");
+    let plan = match sections {
+        None => plan_tempo(&p, &limits, step).expect("a plan"),
+        Some(count) => {
+            let (exact, sectioned) = plan_sections(&p, &limits, step, count).expect("a plan");
+            println!(
+                "exact {:.9} s; {} sections",
+                exact.time_s,
+                sectioned.sections.len()
+            );
+            sectioned.plan
+        }
+    };
     println!(
         "{route}, A = {accel}, step {step} m: time {:.9} s, envelope {:.9} s, {} stations, {} refinements, {:.3} s",
         plan.time_s,
@@ -57,4 +74,19 @@ fn main() {
         "profile digest {digest:016x} over {} stations",
         plan.stations.len()
     );
+    // `TEMPO_DUMP=FILE`: every station's place, time and head speed, to compare two builds
+    // that do not plan bit for bit alike.
+    if let Some(path) = std::env::var_os("TEMPO_DUMP") {
+        let rows: String = plan
+            .stations
+            .iter()
+            .map(|st| {
+                format!(
+                    "{:e} {:e} {:e}\n",
+                    st.station_m, st.time_s, st.head_speed_m_s
+                )
+            })
+            .collect();
+        std::fs::write(path, rows).expect("the dump is written");
+    }
 }

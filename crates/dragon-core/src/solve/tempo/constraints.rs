@@ -127,24 +127,32 @@ impl EndLimits {
             lower: envelope(lower, 2.0 * reach, true),
             feasible_x: reach,
         };
-        let gap = |x: f64| end.upper_at(x, 1.0).0 - end.lower_at(x, 1.0).0;
-        if gap(reach) < 0.0 {
-            // The gap is concave with gap(0) = 2A/r > 0: one root in (0, reach).
-            let (mut lo, mut hi) = (0.0, reach);
-            for _ in 0..100 {
-                let mid = 0.5 * (lo + hi);
-                if gap(mid) >= 0.0 {
-                    lo = mid
-                } else {
-                    hi = mid
-                }
-                if hi - lo <= 1e-15 * hi {
-                    break;
-                }
-            }
-            end.feasible_x = lo;
-        }
+        end.feasible_x = end.feasible_below(reach);
         end
+    }
+
+    /// The largest x ≤ `reach` that leaves an admissible α, at `scale` = 1: `reach` itself, or
+    /// the root of the gap between the envelopes below it. `reach` must be at most the one the
+    /// lines were kept over, where they give the envelopes exactly.
+    fn feasible_below(&self, reach: f64) -> f64 {
+        let gap = |x: f64| self.upper_at(x, 1.0).0 - self.lower_at(x, 1.0).0;
+        if gap(reach) >= 0.0 {
+            return reach;
+        }
+        // The gap is concave with gap(0) = 2A/r > 0: one root in (0, reach).
+        let (mut lo, mut hi) = (0.0, reach);
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if gap(mid) >= 0.0 {
+                lo = mid
+            } else {
+                hi = mid
+            }
+            if hi - lo <= 1e-15 * hi {
+                break;
+            }
+        }
+        lo
     }
 }
 
@@ -220,6 +228,30 @@ impl End {
             accel,
             side: st.kink,
         }
+    }
+}
+
+impl End {
+    /// These limits with the head's speed also capped at `head_cap_m_s` (infinite for no
+    /// cap): the same as [`End::of`] gives for the station with that cap, from the limits
+    /// without it. The cap only lowers x's ceiling, and the envelope lines were kept over twice
+    /// the old ceiling, so on the new range they are the envelopes still.
+    pub(super) fn under_head_cap(&self, head_cap_m_s: f64) -> Self {
+        let capped = head_cap_m_s * head_cap_m_s;
+        // As in `cap`: a head cap binds where it is at most the handles' (or the head's own,
+        // which already bound where its square is this end's cap).
+        if !(capped.is_finite() && capped <= self.cap) {
+            return self.clone();
+        }
+        let mut end = self.clone();
+        end.cap = capped;
+        end.cap_by = Binding::HeadSpeed;
+        end.slope_inv = 0.0;
+        if self.accel.feasible_x.is_finite() {
+            end.accel.feasible_x = self.accel.feasible_below(capped);
+        }
+        end.feasible = end.accel.feasible_x;
+        end
     }
 }
 

@@ -372,3 +372,141 @@ impl Planner<'_> {
         })
     }
 }
+
+/// The coarse grid and the intervals built on it, before any plan refined them: what a
+/// stepped plan on the same span starts from instead of placing every formation again.
+#[derive(Clone, Debug)]
+pub(super) struct BuiltGrid {
+    pub(super) grid: Vec<f64>,
+    pub(super) intervals: Vec<Interval>,
+}
+
+impl Planner<'_> {
+    /// The intervals a stepped plan on `base`'s grid with a station at every inner bound of
+    /// `steps` would build: `base`'s, each end under the cap of its own side, where no bound
+    /// falls inside a coarse interval; the coarse intervals a bound cuts are built again, cut
+    /// there. The grid's formations, kinks and corners do not depend on the cap, so the two
+    /// agree ([`End::under_head_cap`](super::constraints::End::under_head_cap)).
+    pub(super) fn intervals_under_steps(
+        &self,
+        base: &BuiltGrid,
+        steps: &HeadSteps,
+    ) -> Result<Vec<Interval>, PlaceError> {
+        let grid = &base.grid;
+        let bounds = steps.inner_bounds();
+        let mut out = Vec::with_capacity(base.intervals.len() + 16 * bounds.len());
+        let mut next = 0;
+        for k in 0..grid.len() - 1 {
+            let (a, b) = (grid[k], grid[k + 1]);
+            // The base's intervals of this coarse interval: those from its start to its end.
+            let from = next;
+            while next < base.intervals.len() && base.intervals[next].ends[1].sigma <= b {
+                next += 1;
+            }
+            let inside: Vec<f64> = bounds.iter().copied().filter(|&x| x > a && x < b).collect();
+            if inside.is_empty() {
+                out.extend(base.intervals[from..next].iter().map(|iv| {
+                    let mut iv = iv.clone();
+                    let [start, end] = &iv.ends;
+                    iv.ends = [
+                        start.under_head_cap(steps.around(start.sigma)[1]),
+                        end.under_head_cap(steps.around(end.sigma)[0]),
+                    ];
+                    iv
+                }));
+            } else {
+                let mut cut = Vec::with_capacity(inside.len() + 2);
+                cut.push(a);
+                cut.extend(inside);
+                cut.push(b);
+                out.extend(self.build_intervals(&cut)?);
+            }
+        }
+        debug_assert_eq!(next, base.intervals.len(), "every base interval is used");
+        Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solve::tempo::tests::{bend, limits};
+
+    /// A stepped plan's intervals taken from the exact plan's grid are those it would build
+    /// afresh on the grid with its bounds added: bounds on a grid station, inside a coarse
+    /// interval, and two inside one.
+    #[test]
+    fn stepped_intervals_from_the_built_grid_match_a_fresh_build() {
+        let p = bend();
+        let l = limits(2.0, 0.5);
+        let motion = p.motion();
+        let (t0, t1) = p.span_s().expect("a span");
+        let (s0, s1) = (motion.head_sigma_m(t0), motion.head_sigma_m(t1));
+        let coarse = 120;
+        let grid: Vec<f64> = (0..=coarse)
+            .map(|k| s0 + (s1 - s0) * k as f64 / coarse as f64)
+            .collect();
+        let inner = |k: usize, t: f64| grid[k] + t * (grid[k + 1] - grid[k]);
+        let bounds = vec![
+            s0,
+            grid[17],
+            inner(40, 0.3),
+            inner(61, 0.25),
+            inner(61, 0.7),
+            s1,
+        ];
+        let steps = HeadSteps::new(bounds.clone(), vec![1.3, 0.6, 2.5, 0.45, 3.0]);
+        let planner = |steps| Planner {
+            route: &p.route,
+            dragon: &p.dragon,
+            limits: &l,
+            steps,
+        };
+        let base = BuiltGrid {
+            intervals: planner(None).build_intervals(&grid).expect("built"),
+            grid: grid.clone(),
+        };
+        let reused = planner(Some(&steps))
+            .intervals_under_steps(&base, &steps)
+            .expect("reused");
+        let mut with_bounds = grid.clone();
+        with_bounds.extend_from_slice(&bounds[1..bounds.len() - 1]);
+        with_bounds.sort_by(f64::total_cmp);
+        with_bounds.dedup();
+        let fresh = planner(Some(&steps))
+            .build_intervals(&with_bounds)
+            .expect("fresh");
+        assert_eq!(reused.len(), fresh.len());
+        let mut head_bound = 0;
+        for (a, b) in reused.iter().zip(&fresh) {
+            for (x, y) in a.ends.iter().zip(&b.ends) {
+                assert_eq!(x.sigma, y.sigma);
+                assert_eq!(
+                    (x.cap, x.cap_by, x.slope_inv),
+                    (y.cap, y.cap_by, y.slope_inv)
+                );
+                assert_eq!(x.feasible, y.feasible, "at {}", x.sigma);
+                assert_eq!(x.side, y.side);
+                for share in [0.0, 0.3, 0.7, 1.0, 1.6] {
+                    let at = share * x.cap;
+                    assert_eq!(x.accel.upper_at(at, 1.0).0, y.accel.upper_at(at, 1.0).0);
+                    assert_eq!(x.accel.lower_at(at, 1.0).0, y.accel.lower_at(at, 1.0).0);
+                }
+                head_bound += usize::from(x.cap_by == crate::solve::tempo::Binding::HeadSpeed);
+            }
+            assert_eq!(
+                a.top.iter().map(|h| h.handle).collect::<Vec<_>>(),
+                b.top.iter().map(|h| h.handle).collect::<Vec<_>>()
+            );
+            assert_eq!(
+                (a.ends_at_kink, a.refinable, a.piece),
+                (b.ends_at_kink, b.refinable, b.piece)
+            );
+        }
+        // The steps bind somewhere, and not everywhere.
+        assert!(
+            head_bound > 0 && head_bound < 2 * fresh.len(),
+            "{head_bound}"
+        );
+    }
+}

@@ -76,7 +76,7 @@ use crate::solve::perform::{ChainJump, PerformError, Performance, SpeedLimit, sp
 
 use accel_check::AccelCheck;
 use constraints::Interval;
-use grid::COARSE_FACTOR;
+use grid::{BuiltGrid, COARSE_FACTOR};
 use head_steps::HeadSteps;
 use passes::{Passes, passes};
 
@@ -287,7 +287,7 @@ pub fn plan_tempo(
     limits: &TempoLimits,
     station_step_m: f64,
 ) -> Result<TempoPlan, TempoError> {
-    plan_stepped(p, limits, station_step_m, None).map(|(plan, _)| plan)
+    plan_stepped(p, limits, station_step_m, None, false).map(|(plan, _, _)| plan)
 }
 
 /// The span of `p` as head stations, and the number of stations `station_step_m` apart over
@@ -319,39 +319,34 @@ fn span_and_count(
     Ok(((s0, s1), count))
 }
 
-/// What [`plan_stepped`] is given besides the limits: the head's stepped cap and the best
-/// constant speed already found (the exact plan's), or neither.
+/// What [`plan_stepped`] is given besides the limits: the head's stepped cap, the best
+/// constant speed already found (the exact plan's) and the grid the exact plan built, or
+/// none of them.
 struct Stepped<'a> {
     steps: &'a HeadSteps,
     constant_head_speed_m_s: f64,
+    built: &'a BuiltGrid,
 }
 
-/// The plan of [`plan_tempo`], under the stepped head cap of `stepped` when given, and its
-/// final intervals. With a stepped cap the grid also has a station at every inner bound, and
-/// the best constant speed is the one given instead of a search of its own.
+/// The plan of [`plan_tempo`], under the stepped head cap of `stepped` when given, its final
+/// intervals and, when `keep_built`, the grid as built before the plan refined it. With a
+/// stepped cap the grid also has a station at every inner bound, its intervals come from the
+/// exact plan's grid, and the best constant speed is the one given instead of a search of its
+/// own.
 fn plan_stepped(
     p: &Performance,
     limits: &TempoLimits,
     station_step_m: f64,
     stepped: Option<Stepped>,
-) -> Result<(TempoPlan, Vec<Interval>), TempoError> {
+    keep_built: bool,
+) -> Result<(TempoPlan, Vec<Interval>, Option<BuiltGrid>), TempoError> {
     let ((s0, s1), count) = span_and_count(p, limits, station_step_m)?;
     let mut held = p.clone();
     held.max_handle_speed_m_s = limits.max_handle_speed_m_s;
     let coarse = ((count / COARSE_FACTOR as f64).ceil() as usize).max(1);
-    let mut grid: Vec<f64> = (0..=coarse)
+    let grid: Vec<f64> = (0..=coarse)
         .map(|k| s0 + (s1 - s0) * k as f64 / coarse as f64)
         .collect();
-    if let Some(st) = &stepped {
-        grid.extend(
-            st.steps
-                .inner_bounds()
-                .iter()
-                .filter(|&&b| b > s0 && b < s1),
-        );
-        grid.sort_by(f64::total_cmp);
-        grid.dedup();
-    }
     let planner = Planner {
         route: &p.route,
         dragon: &p.dragon,
@@ -370,7 +365,16 @@ fn plan_stepped(
                 SpeedLimit::Unbounded(j) => Err(j),
             }),
         });
-        let intervals = planner.build_intervals(&grid);
+        let intervals = match &stepped {
+            Some(st) => {
+                debug_assert_eq!(
+                    st.built.grid, grid,
+                    "a stepped plan keeps the exact one's span"
+                );
+                planner.intervals_under_steps(st.built, st.steps)
+            }
+            None => planner.build_intervals(&grid),
+        };
         let constant = constant.join().expect("the constant-speed search panicked");
         (constant, intervals)
     });
@@ -384,6 +388,10 @@ fn plan_stepped(
     let kink_stations = intervals.iter().filter(|iv| iv.ends_at_kink).count();
     let envelope_time_s = intervals.iter().map(Interval::envelope_time_s).sum();
 
+    let built = keep_built.then(|| BuiltGrid {
+        grid,
+        intervals: intervals.clone(),
+    });
     let (intervals, plan, refinements) = planner.refine(intervals)?;
     let profile = profile::Profile::of(&intervals, &plan, s1);
     if !profile.time_s.is_finite() {
@@ -402,7 +410,7 @@ fn plan_stepped(
         refinements,
         kink_stations,
     };
-    Ok((plan, intervals))
+    Ok((plan, intervals, built))
 }
 
 impl Planner<'_> {

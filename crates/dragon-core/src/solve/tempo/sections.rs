@@ -52,6 +52,7 @@
 //! that starts a ramp while w is still below the next speed is not in it.
 
 use super::ceiling::Ceiling;
+use super::grid::BuiltGrid;
 use super::head_steps::HeadSteps;
 use super::{Binding, Stepped, TempoError, TempoLimits, TempoPlan, bad_limit, plan_stepped};
 use crate::error::Role;
@@ -246,7 +247,8 @@ pub fn plan_sections(
             format!("must be a whole number from 1 to {MAX_SECTIONS} or \"auto\", got {k}"),
         ));
     }
-    let (exact, intervals) = plan_stepped(p, limits, station_step_m, None)?;
+    let (exact, intervals, built) = plan_stepped(p, limits, station_step_m, None, true)?;
+    let built = built.expect("the exact plan keeps its grid when asked");
     let ceiling = Ceiling::of(&intervals, exact.span_m, BOUND_STEP_M);
     drop(intervals);
     let most = match count {
@@ -277,6 +279,7 @@ pub fn plan_sections(
             limits,
             station_step_m,
             &exact,
+            &built,
             &ceiling,
             &cells,
             model,
@@ -318,6 +321,7 @@ fn sectioned(
     limits: &TempoLimits,
     station_step_m: f64,
     exact: &TempoPlan,
+    built: &BuiltGrid,
     ceiling: &Ceiling,
     cells: &[usize],
     model_time_s: f64,
@@ -329,14 +333,16 @@ fn sectioned(
         .map(|w| ceiling.least(w[0], w[1]))
         .collect();
     let steps = HeadSteps::new(bounds_m.clone(), least.iter().map(|l| l.0).collect());
-    let (mut plan, _) = plan_stepped(
+    let (mut plan, _, _) = plan_stepped(
         p,
         limits,
         station_step_m,
         Some(Stepped {
             steps: &steps,
             constant_head_speed_m_s: exact.constant_head_speed_m_s,
+            built,
         }),
+        false,
     )?;
     // Its own intervals' envelope has the steps in it: the route's is the exact plan's.
     plan.envelope_time_s = exact.envelope_time_s;
