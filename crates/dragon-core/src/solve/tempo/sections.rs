@@ -190,28 +190,92 @@ impl Choices {
         let b = &ceiling.bounds_m;
         let span_m = (b[0], b[n]);
         let w = &ceiling.speed_m_s;
+        // floor[j]: the model time over cells 0..j with every cell at its own ceiling, which
+        // no choice of stretches beats.
+        let mut floor = vec![0.0; n + 1];
+        for c in 0..n {
+            let cell = if w[c] > 0.0 {
+                stretch_time(b[c], b[c + 1], w[c], span_m, accel, from_rest)
+            } else {
+                f64::INFINITY
+            };
+            floor[c + 1] = floor[c] + cell;
+        }
         // best[j]: the least time over cells 0..j with the stretches so far.
         let mut best = vec![f64::INFINITY; n + 1];
         best[0] = 0.0;
         let mut model = Vec::with_capacity(most);
         let mut from = Vec::with_capacity(most);
-        for _ in 0..most {
+        // The stretches ending at each bound j depend only on the last level, so the bounds
+        // are shared out among threads, in ranges of about equal work (it grows with j).
+        let threads = std::thread::available_parallelism()
+            .map_or(1, |t| t.get())
+            .clamp(1, 8)
+            .min(n.div_ceil(256));
+        let cuts: Vec<usize> = (0..=threads)
+            .map(|t| 1 + ((n as f64) * (t as f64 / threads as f64).sqrt()).round() as usize)
+            .map(|j| j.min(n + 1))
+            .collect();
+        // ahead[j]: the least ceiling over cells 0..j, the speed of one stretch to bound j.
+        let mut ahead = vec![f64::INFINITY; n + 1];
+        for c in 0..n {
+            ahead[c + 1] = ahead[c].min(w[c]);
+        }
+        for level in 0..most {
             let mut next = vec![f64::INFINITY; n + 1];
             let mut start = vec![0; n + 1];
-            for j in 1..=n {
+            let (before, floor) = (&best, &floor);
+            // The least time to bound j with one more stretch, and where that stretch starts.
+            let last_stretch = |j: usize| -> (f64, usize) {
+                if level == 0 {
+                    // One stretch starts at the span's start, at its least ceiling.
+                    let v = ahead[j];
+                    return if v > 0.0 {
+                        (stretch_time(b[0], b[j], v, span_m, accel, from_rest), 0)
+                    } else {
+                        (f64::INFINITY, 0)
+                    };
+                }
+                let mut found = (f64::INFINITY, 0);
                 let mut v = f64::INFINITY;
                 for i in (0..j).rev() {
                     v = v.min(w[i]);
-                    if !best[i].is_finite() || v <= 0.0 {
+                    if v <= 0.0 {
+                        break;
+                    }
+                    let last = stretch_time(b[i], b[j], v, span_m, accel, from_rest);
+                    // Every earlier start costs at least floor[i] + last: the model adds up
+                    // over cells, and a longer last stretch is no faster on the cells it
+                    // gains than their own ceilings, nor on the rest. The margin covers
+                    // rounding, so no start that could win is passed over.
+                    if floor[i] + last > found.0 * (1.0 + 1e-9) {
+                        break;
+                    }
+                    if !before[i].is_finite() {
                         continue;
                     }
-                    let t = best[i] + stretch_time(b[i], b[j], v, span_m, accel, from_rest);
-                    if t < next[j] {
-                        next[j] = t;
-                        start[j] = i;
+                    let t = before[i] + last;
+                    if t < found.0 {
+                        found = (t, i);
                     }
                 }
-            }
+                found
+            };
+            std::thread::scope(|scope| {
+                let (mut next_rest, mut start_rest) = (&mut next[1..], &mut start[1..]);
+                for range in cuts.windows(2) {
+                    let (lo, hi) = (range[0], range[1]);
+                    let (next_here, n_tail) = next_rest.split_at_mut(hi - lo);
+                    let (start_here, s_tail) = start_rest.split_at_mut(hi - lo);
+                    (next_rest, start_rest) = (n_tail, s_tail);
+                    let last_stretch = &last_stretch;
+                    scope.spawn(move || {
+                        for (k, j) in (lo..hi).enumerate() {
+                            (next_here[k], start_here[k]) = last_stretch(j);
+                        }
+                    });
+                }
+            });
             model.push(next[n]);
             from.push(start);
             best = next;
@@ -539,5 +603,140 @@ mod tests {
             );
         }
         close(stretch_time(4.0, 6.0, 2.0, span, 0.5, true), 1.0);
+    }
+
+    /// The programme's model times against every choice of bounds, on small ceilings with
+    /// dips, plateaus, a zero and both rest models: its pruning and its threads pass over no
+    /// better choice.
+    #[test]
+    fn the_programme_finds_the_best_bounds_of_every_count() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..60 {
+            let n = 3 + case % 9;
+            let mut bounds_m = vec![0.0];
+            for _ in 0..n {
+                let last = *bounds_m.last().unwrap();
+                bounds_m.push(last + 0.25 + 3.0 * next());
+            }
+            let speed_m_s: Vec<f64> = (0..n)
+                .map(|_| match (next() * 4.0) as u32 {
+                    0 => 0.4,
+                    1 => 2.0,
+                    _ => 0.3 + 1.7 * next(),
+                })
+                .collect();
+            let ceiling = Ceiling {
+                binding: vec![(Binding::HeadSpeed, 0.0); n],
+                bounds_m,
+                speed_m_s,
+            };
+            let (accel, from_rest) = if case % 2 == 0 {
+                (0.5, true)
+            } else {
+                (0.5, false)
+            };
+            let most = 4.min(n);
+            let choices = Choices::of(&ceiling, most, accel, from_rest);
+            let b = &ceiling.bounds_m;
+            let span = (b[0], b[n]);
+            // Every set of k − 1 inner bounds among the n − 1 cell bounds.
+            for k in 1..=most {
+                let mut best = f64::INFINITY;
+                for mask in 0u32..(1 << (n - 1)) {
+                    if mask.count_ones() as usize != k - 1 {
+                        continue;
+                    }
+                    let mut cuts = vec![0];
+                    cuts.extend((1..n).filter(|c| mask & (1 << (c - 1)) != 0));
+                    cuts.push(n);
+                    let t: f64 = cuts
+                        .windows(2)
+                        .map(|w| {
+                            let v = ceiling.least(w[0], w[1]).0;
+                            stretch_time(b[w[0]], b[w[1]], v, span, accel, from_rest)
+                        })
+                        .sum();
+                    best = best.min(t);
+                }
+                let found = choices.model[k - 1];
+                assert!(
+                    (found - best).abs() <= 1e-12 * best,
+                    "case {case}, {k} stretches: {found} against {best}"
+                );
+                // Its bounds give its time.
+                let cells = choices.bounds(k, n);
+                let t: f64 = cells
+                    .windows(2)
+                    .map(|w| {
+                        let v = ceiling.least(w[0], w[1]).0;
+                        stretch_time(b[w[0]], b[w[1]], v, span, accel, from_rest)
+                    })
+                    .sum();
+                assert!(
+                    (t - found).abs() <= 1e-12 * found,
+                    "case {case}, {k}: {t} against {found}"
+                );
+            }
+        }
+    }
+
+    /// On ceilings long enough to be shared among threads, the programme gives the model times
+    /// and bounds of the plain programme over every start, without pruning.
+    #[test]
+    fn the_shared_pruned_programme_is_the_plain_one() {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for (n, from_rest) in [(700, true), (1100, false)] {
+            let bounds_m: Vec<f64> = (0..=n).map(|c| 0.25 * c as f64).collect();
+            // A slow coil-like drift with sharp dips.
+            let speed_m_s: Vec<f64> = (0..n)
+                .map(|c| {
+                    if next() < 0.01 {
+                        0.4 + next()
+                    } else {
+                        2.0 - 0.5 * c as f64 / n as f64
+                    }
+                })
+                .collect();
+            let ceiling = Ceiling {
+                binding: vec![(Binding::HeadSpeed, 0.0); n],
+                bounds_m,
+                speed_m_s,
+            };
+            let most = 6;
+            let choices = Choices::of(&ceiling, most, 0.5, from_rest);
+            let (b, w) = (&ceiling.bounds_m, &ceiling.speed_m_s);
+            let span = (b[0], b[n]);
+            let mut best = vec![f64::INFINITY; n + 1];
+            best[0] = 0.0;
+            for level in 0..most {
+                let mut plain = vec![f64::INFINITY; n + 1];
+                let mut from = vec![0; n + 1];
+                for j in 1..=n {
+                    let mut v = f64::INFINITY;
+                    for i in (0..j).rev() {
+                        v = v.min(w[i]);
+                        let t = best[i] + stretch_time(b[i], b[j], v, span, 0.5, from_rest);
+                        if t < plain[j] {
+                            (plain[j], from[j]) = (t, i);
+                        }
+                    }
+                }
+                assert_eq!(choices.model[level], plain[n], "{n} cells, level {level}");
+                assert_eq!(choices.from[level][n], from[n], "{n} cells, level {level}");
+                best = plain;
+            }
+        }
     }
 }
