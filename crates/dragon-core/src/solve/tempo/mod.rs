@@ -47,7 +47,8 @@
 //! - `sections`: the family of sectioned schedules, the choice of bounds and speeds, and how
 //!   far from optimal it is, with its driver [`plan_sections`];
 //! - `ceiling`: the constant-speed ceiling along the span, from the exact plan's intervals;
-//! - `head_steps`: the stepped cap on the head's speed the planner runs under.
+//! - `head_steps`: the stepped cap on the head's speed the planner runs under;
+//! - `range_min`: the least of any run of a list, which the choice of sections asks.
 
 mod accel_check;
 mod ceiling;
@@ -58,6 +59,7 @@ mod head_steps;
 mod hermite;
 mod passes;
 mod profile;
+mod range_min;
 mod sections;
 mod speed_check;
 mod subdivision;

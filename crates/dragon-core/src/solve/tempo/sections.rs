@@ -24,8 +24,11 @@
 //!
 //!   Σₖ ∫ over stretch k of dσ / min(vₖ, √(2A·(σ − s₀)), √(2A·(s₁ − σ))),
 //!
-//! in O(K·n²) for n lattice cells, keeping a running least ceiling as a stretch grows
-//! backwards. The model leaves out the ramps between stretches and charges the ramps from
+//! over n lattice cells. Each run of cells of one ceiling is one cell of the programme (a
+//! bound inside a run can always move into the slower stretch at no loss; see [`Choices`]),
+//! and the start of each last stretch is found by branch and bound over runs of starts, with
+//! a bound that never passes over a start that could win, so the programme gives the plain
+//! O(K·n²) programme's choice, bit for bit, in a small share of its time. The model leaves out the ramps between stretches and charges the ramps from
 //! and to rest at A, the most any handle lets the head accelerate (the head is handle 0,
 //! r₀ = 1, r′₀ = 0): every schedule of the family takes at least its model time, so the model
 //! is a lower bound, and it adds up stretch by stretch, as the programme needs.
@@ -54,6 +57,7 @@
 use super::ceiling::Ceiling;
 use super::grid::BuiltGrid;
 use super::head_steps::HeadSteps;
+use super::range_min::RangeMin;
 use super::{Binding, Stepped, TempoError, TempoLimits, TempoPlan, bad_limit, plan_stepped};
 use crate::error::Role;
 use crate::solve::perform::Performance;
@@ -143,11 +147,21 @@ pub fn check_beats(stride_m: f64, beats_per_bar: u32) -> Result<(), TempoError> 
 
 /// The bounds of the best choice of at most `k` stretches on a lattice, by dynamic
 /// programming, for every k up to a most: model times and bounds (cell indices).
+///
+/// A bound is only ever worth placing where the ceiling changes: inside a run of cells of one
+/// ceiling, moving a bound one cell into the slower stretch keeps both speeds (the faster
+/// stretch's least ceiling is no lower, the slower one loses a cell) and runs that cell
+/// faster, and a bound between equal speeds can go. So each run of equal ceilings is one cell
+/// of the programme, with the same least model time for at most k stretches; on a coil, where
+/// the handles' speed limit sets the ceiling, a run is hundreds of cells.
 struct Choices {
-    /// `model[k - 1]`: the least model time with exactly k stretches (∞ where fewer cells).
+    /// `model[k - 1]`: the least model time with exactly k stretches over the runs (∞ where
+    /// fewer runs).
     model: Vec<f64>,
-    /// `from[k - 1][j]`: where the last of k stretches ending at cell bound j starts.
+    /// `from[k - 1][j]`: where the last of k stretches ending at run bound j starts.
     from: Vec<Vec<usize>>,
+    /// Each run bound's lattice bound.
+    cell_of: Vec<usize>,
 }
 
 /// ∫ max(1/v, 1/√(2·A·u)) du over [u1, u2]: the least time to cover distances u1 to u2 from a
@@ -186,113 +200,159 @@ impl Choices {
     /// The choices on `ceiling` for every k ≤ `most`, with rest ramps at `accel` where
     /// `from_rest`.
     fn of(ceiling: &Ceiling, most: usize, accel: f64, from_rest: bool) -> Self {
-        let n = ceiling.cells();
-        let b = &ceiling.bounds_m;
+        let cells = ceiling.cells();
+        let cell_of: Vec<usize> = (0..=cells)
+            .filter(|&c| c == 0 || c == cells || ceiling.speed_m_s[c - 1] != ceiling.speed_m_s[c])
+            .collect();
+        let n = cell_of.len() - 1;
+        let b: &Vec<f64> = &cell_of.iter().map(|&c| ceiling.bounds_m[c]).collect();
+        let w: &Vec<f64> = &cell_of[..n].iter().map(|&c| ceiling.speed_m_s[c]).collect();
         let span_m = (b[0], b[n]);
-        let w = &ceiling.speed_m_s;
-        // floor[j]: the model time over cells 0..j with every cell at its own ceiling, which
-        // no choice of stretches beats.
-        let mut floor = vec![0.0; n + 1];
-        for c in 0..n {
-            let cell = if w[c] > 0.0 {
-                stretch_time(b[c], b[c + 1], w[c], span_m, accel, from_rest)
-            } else {
-                f64::INFINITY
-            };
-            floor[c + 1] = floor[c] + cell;
-        }
         // best[j]: the least time over cells 0..j with the stretches so far.
         let mut best = vec![f64::INFINITY; n + 1];
         best[0] = 0.0;
         let mut model = Vec::with_capacity(most);
         let mut from = Vec::with_capacity(most);
-        // The stretches ending at each bound j depend only on the last level, so the bounds
-        // are shared out among threads, in ranges of about equal work (it grows with j).
-        let threads = std::thread::available_parallelism()
-            .map_or(1, |t| t.get())
-            .clamp(1, 8)
-            .min(n.div_ceil(256));
-        let cuts: Vec<usize> = (0..=threads)
-            .map(|t| 1 + ((n as f64) * (t as f64 / threads as f64).sqrt()).round() as usize)
-            .map(|j| j.min(n + 1))
-            .collect();
         // ahead[j]: the least ceiling over cells 0..j, the speed of one stretch to bound j.
         let mut ahead = vec![f64::INFINITY; n + 1];
         for c in 0..n {
             ahead[c + 1] = ahead[c].min(w[c]);
         }
+        let ceilings = RangeMin::new(w);
+        // s/m at the fastest ceiling.
+        let pace = 1.0 / w.iter().copied().fold(0.0, f64::max);
         for level in 0..most {
             let mut next = vec![f64::INFINITY; n + 1];
             let mut start = vec![0; n + 1];
-            let (before, floor) = (&best, &floor);
-            // The least time to bound j with one more stretch, and where that stretch starts.
-            let last_stretch = |j: usize| -> (f64, usize) {
-                if level == 0 {
+            // What a start i saves by starting at b[i] rather than at the span's start, at
+            // the fastest ceiling: see `last_stretch`.
+            let ahead_of: Vec<f64> = best.iter().zip(b).map(|(t, x)| t - x * pace).collect();
+            let times = RangeMin::new(&ahead_of);
+            for j in 1..=n {
+                (next[j], start[j]) = if level == 0 {
                     // One stretch starts at the span's start, at its least ceiling.
                     let v = ahead[j];
-                    return if v > 0.0 {
+                    if v > 0.0 {
                         (stretch_time(b[0], b[j], v, span_m, accel, from_rest), 0)
                     } else {
                         (f64::INFINITY, 0)
+                    }
+                } else {
+                    let stretch =
+                        |i: usize, v: f64| stretch_time(b[i], b[j], v, span_m, accel, from_rest);
+                    let runs = Runs {
+                        best: &best,
+                        w,
+                        b,
+                        pace,
+                        ceilings: &ceilings,
+                        times: &times,
                     };
-                }
-                let mut found = (f64::INFINITY, 0);
-                let mut v = f64::INFINITY;
-                for i in (0..j).rev() {
-                    v = v.min(w[i]);
-                    if v <= 0.0 {
-                        break;
-                    }
-                    let last = stretch_time(b[i], b[j], v, span_m, accel, from_rest);
-                    // Every earlier start costs at least floor[i] + last: the model adds up
-                    // over cells, and a longer last stretch is no faster on the cells it
-                    // gains than their own ceilings, nor on the rest. The margin covers
-                    // rounding, so no start that could win is passed over.
-                    if floor[i] + last > found.0 * (1.0 + 1e-9) {
-                        break;
-                    }
-                    if !before[i].is_finite() {
-                        continue;
-                    }
-                    let t = before[i] + last;
-                    if t < found.0 {
-                        found = (t, i);
-                    }
-                }
-                found
-            };
-            std::thread::scope(|scope| {
-                let (mut next_rest, mut start_rest) = (&mut next[1..], &mut start[1..]);
-                for range in cuts.windows(2) {
-                    let (lo, hi) = (range[0], range[1]);
-                    let (next_here, n_tail) = next_rest.split_at_mut(hi - lo);
-                    let (start_here, s_tail) = start_rest.split_at_mut(hi - lo);
-                    (next_rest, start_rest) = (n_tail, s_tail);
-                    let last_stretch = &last_stretch;
-                    scope.spawn(move || {
-                        for (k, j) in (lo..hi).enumerate() {
-                            (next_here[k], start_here[k]) = last_stretch(j);
-                        }
-                    });
-                }
-            });
+                    runs.last_stretch(j, start[j - 1], stretch)
+                };
+            }
             model.push(next[n]);
             from.push(start);
             best = next;
         }
-        Self { model, from }
+        Self {
+            model,
+            from,
+            cell_of,
+        }
     }
 
-    /// The cell bounds of the best choice of exactly `k` stretches, first to last.
-    fn bounds(&self, k: usize, cells: usize) -> Vec<usize> {
-        let mut out = vec![cells];
-        let mut j = cells;
+    /// The lattice bounds of the best choice of exactly `k` stretches, first to last.
+    fn bounds(&self, k: usize) -> Vec<usize> {
+        let mut j = self.cell_of.len() - 1;
+        let mut out = vec![self.cell_of[j]];
         for level in (0..k).rev() {
             j = self.from[level][j];
-            out.push(j);
+            out.push(self.cell_of[j]);
         }
         out.reverse();
         out
+    }
+}
+
+/// What the branch and bound of [`Runs::last_stretch`] reads: the last level's times `best`
+/// at each bound `b`, the ceilings `w`, the pace 1/max w, and the least of the ceilings and of
+/// `best[i] − pace·b[i]` over any run of starts `i`.
+struct Runs<'a> {
+    best: &'a [f64],
+    w: &'a [f64],
+    b: &'a [f64],
+    pace: f64,
+    ceilings: &'a RangeMin,
+    times: &'a RangeMin,
+}
+
+impl Runs<'_> {
+    /// The least time to bound `j` with one more stretch after the last level, and where that
+    /// stretch starts (the latest start of the least time), by branch and bound over runs of
+    /// starts. A start `i` in `lo..=hi` takes `best[i] + S(i..j, vᵢ)`, and the stretch from
+    /// `i` covers `b[hi] − b[i]` more than the one from `hi` at a speed no higher than that
+    /// one's nor than the fastest ceiling, so it takes at least
+    ///
+    /// ```text
+    /// (best[i] − pace·b[i]) + pace·b[hi] + S(hi..j, v_hi),
+    /// ```
+    ///
+    /// whose least over the run bounds them all. `hint`, the start that served the bound
+    /// before, is tried first. `stretch(i, v)` is the model time of the stretch from i to j
+    /// at v.
+    fn last_stretch(
+        &self,
+        j: usize,
+        hint: usize,
+        stretch: impl Fn(usize, f64) -> f64,
+    ) -> (f64, usize) {
+        /// Runs this short are scanned start by start.
+        const SCAN: usize = 16;
+        let (best, w) = (self.best, self.w);
+        let better =
+            |t: f64, i: usize, found: (f64, usize)| t < found.0 || (t == found.0 && i > found.1);
+        let mut found = (f64::INFINITY, 0);
+        if hint < j && best[hint].is_finite() {
+            let v = self.ceilings.least(hint, j);
+            if v > 0.0 {
+                found = (best[hint] + stretch(hint, v), hint);
+            }
+        }
+        let mut runs = vec![(0, j - 1)];
+        while let Some((lo, hi)) = runs.pop() {
+            let v_hi = self.ceilings.least(hi, j);
+            if v_hi.is_nan() || v_hi <= 0.0 {
+                // Every start up to hi has a cell it cannot cross.
+                continue;
+            }
+            // The margin covers rounding, so no start that could win is passed over.
+            let lower = self.times.least(lo, hi + 1) + self.pace * self.b[hi] + stretch(hi, v_hi);
+            if lower > found.0 * (1.0 + 1e-9) {
+                continue;
+            }
+            if hi - lo < SCAN {
+                let mut v = v_hi;
+                for i in (lo..=hi).rev() {
+                    v = v.min(w[i]);
+                    if v.is_nan() || v <= 0.0 {
+                        break;
+                    }
+                    if best[i].is_finite() {
+                        let t = best[i] + stretch(i, v);
+                        if better(t, i, found) {
+                            found = (t, i);
+                        }
+                    }
+                }
+            } else {
+                let mid = lo + (hi - lo) / 2;
+                // The later starts first.
+                runs.push((lo, mid));
+                runs.push((mid + 1, hi));
+            }
+        }
+        found
     }
 }
 
@@ -336,7 +396,7 @@ pub fn plan_sections(
     };
     let planned = |k: usize| -> Result<SectionedPlan, TempoError> {
         let (model, exactly) = at_most(k);
-        let cells = choices.bounds(exactly, ceiling.cells());
+        let cells = choices.bounds(exactly);
         let lower = model - (k - 1) as f64 * BOUND_STEP_M * lattice;
         sectioned(
             p,
@@ -617,8 +677,8 @@ mod tests {
             seed ^= seed << 17;
             (seed >> 11) as f64 / (1u64 << 53) as f64
         };
-        for case in 0..60 {
-            let n = 3 + case % 9;
+        for case in 0..300 {
+            let n = 3 + case % 12;
             let mut bounds_m = vec![0.0];
             for _ in 0..n {
                 let last = *bounds_m.last().unwrap();
@@ -641,13 +701,15 @@ mod tests {
             } else {
                 (0.5, false)
             };
-            let most = 4.min(n);
+            let most = 5.min(n);
             let choices = Choices::of(&ceiling, most, accel, from_rest);
             let b = &ceiling.bounds_m;
             let span = (b[0], b[n]);
-            // Every set of k − 1 inner bounds among the n − 1 cell bounds.
+            // Every set of k − 1 inner bounds among the n − 1 cell bounds; the programme
+            // answers for at most k stretches (each run of equal ceilings is one of its
+            // cells), and its bounds give its time.
+            let mut at_most = f64::INFINITY;
             for k in 1..=most {
-                let mut best = f64::INFINITY;
                 for mask in 0u32..(1 << (n - 1)) {
                     if mask.count_ones() as usize != k - 1 {
                         continue;
@@ -662,15 +724,16 @@ mod tests {
                             stretch_time(b[w[0]], b[w[1]], v, span, accel, from_rest)
                         })
                         .sum();
-                    best = best.min(t);
+                    at_most = at_most.min(t);
                 }
-                let found = choices.model[k - 1];
+                let (found, exactly) = (1..=k)
+                    .map(|j| (choices.model[j - 1], j))
+                    .fold((f64::INFINITY, 1), |a, b| if b.0 < a.0 { b } else { a });
                 assert!(
-                    (found - best).abs() <= 1e-12 * best,
-                    "case {case}, {k} stretches: {found} against {best}"
+                    (found - at_most).abs() <= 1e-12 * at_most,
+                    "case {case}, {k} stretches: {found} against {at_most}"
                 );
-                // Its bounds give its time.
-                let cells = choices.bounds(k, n);
+                let cells = choices.bounds(exactly);
                 let t: f64 = cells
                     .windows(2)
                     .map(|w| {
@@ -686,10 +749,10 @@ mod tests {
         }
     }
 
-    /// On ceilings long enough to be shared among threads, the programme gives the model times
-    /// and bounds of the plain programme over every start, without pruning.
+    /// On long ceilings without plateaus, the branch and bound gives the model times and the
+    /// last stretch's start of the plain programme over every start.
     #[test]
-    fn the_shared_pruned_programme_is_the_plain_one() {
+    fn the_branch_and_bound_is_the_plain_programme() {
         let mut seed = 0x2545_f491_4f6c_dd1d_u64;
         let mut next = move || {
             seed ^= seed << 13;
