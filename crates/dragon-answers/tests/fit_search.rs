@@ -44,6 +44,7 @@ fn every_figure_fits_as_fitted_and_not_one_percent_larger() {
         let q = FitQuestion {
             figure: Some(figure),
             wanted: FitFor::Scale,
+            rotate: false,
         };
         let answer = q.solve(&config, &Quiet).unwrap();
         let f = answer
@@ -58,6 +59,7 @@ fn every_figure_fits_as_fitted_and_not_one_percent_larger() {
             config: &config,
             route: &route,
             venue: &venue,
+            rotate: false,
         };
         let larger = fitting.trial(f.scale * 1.01, 8, "test");
         assert!(!larger.fits, "{figure:?} 1 % larger: {larger:?}");
@@ -70,6 +72,7 @@ fn every_trial_agrees_with_the_performance_of_its_route() {
     let q = FitQuestion {
         figure: Some(Family::Serpentine { lanes: 3 }),
         wanted: FitFor::Scale,
+        rotate: false,
     };
     let answer = q.solve(&config, &Quiet).unwrap();
     let route = Family::Serpentine { lanes: 3 }.unit_route();
@@ -78,6 +81,7 @@ fn every_trial_agrees_with_the_performance_of_its_route() {
         config: &config,
         route: &route,
         venue: &venue,
+        rotate: false,
     };
     let mut checked = 0;
     for t in answer.trials.iter().filter(|t| t.placement.is_some()) {
@@ -123,6 +127,7 @@ fn a_placed_check_equals_the_check_of_the_moved_route() {
         config: &config,
         route: &route,
         venue: &venue,
+        rotate: false,
     };
     let at_origin = fitting.config_at(2.0, 6, &HallPlacement::IDENTITY).unwrap();
     let p = at_origin.performance().unwrap();
@@ -134,6 +139,7 @@ fn a_placed_check_equals_the_check_of_the_moved_route() {
         let placement = HallPlacement {
             quarter_turns,
             offset_m: DVec2::new(7.0, 5.5),
+            ..HallPlacement::IDENTITY
         };
         let gaps = placed_gaps(&motion, s0, s1, &venue, &found, &placement, f64::INFINITY).unwrap();
         // Stopped at the clearance, each obstacle's search still decides which side of it
@@ -190,6 +196,7 @@ fn the_most_benches_fit_and_one_more_does_not() {
                 &HallPlacement {
                     quarter_turns: 0,
                     offset_m: DVec2::new(2.0, 3.0),
+                    ..HallPlacement::IDENTITY
                 },
             )
             .unwrap(),
@@ -197,6 +204,7 @@ fn the_most_benches_fit_and_one_more_does_not() {
     let q = FitQuestion {
         figure: None,
         wanted: FitFor::MostBenches,
+        rotate: false,
     };
     let answer = q.solve(&c, &Quiet).unwrap();
     let f = answer.fitted.as_ref().expect("some dragon fits");
@@ -204,5 +212,134 @@ fn the_most_benches_fit_and_one_more_does_not() {
     let more = answer.trials.iter().find(|t| t.benches == f.benches + 1);
     if let Some(t) = more {
         assert!(!t.fits, "{t:?}");
+    }
+}
+
+#[test]
+fn turning_freely_fits_a_long_serpentine_larger_than_any_quarter_turn() {
+    let config = hall(12, 14.0, 12.0, "");
+    let figure = Family::Serpentine { lanes: 2 };
+    let fit = |rotate| {
+        FitQuestion {
+            figure: Some(figure),
+            wanted: FitFor::Scale,
+            rotate,
+        }
+        .solve(&config, &Quiet)
+        .unwrap()
+        .fitted
+        .expect("it fits")
+    };
+    let (square, free) = (fit(false), fit(true));
+    assert!(
+        free.scale > 1.05 * square.scale,
+        "{} {}",
+        free.scale,
+        square.scale
+    );
+    assert!(free.placement.tilt_rad > 0.0, "{:?}", free.placement);
+    assert!(performs_inside(&free.config), "as fitted, turned");
+    let venue = config.venue().unwrap().unwrap();
+    let route = figure.unit_route();
+    let fitting = Fitting {
+        config: &config,
+        route: &route,
+        venue: &venue,
+        rotate: true,
+    };
+    // 1 % larger: no rotation tried fits, and at the fitted one the footprint itself is
+    // wider or deeper than the room the walls leave, wherever it is shifted.
+    let larger = fitting.trial(free.scale * 1.01, 12, "test");
+    assert!(!larger.fits, "1 % larger: {larger:?}");
+    let turned = fitting
+        .config_at(free.scale * 1.01, 12, &free.placement.tilt())
+        .unwrap();
+    let p = turned.performance().unwrap();
+    let (w, d) = perform(&p, &mut |_, _| {}).unwrap().footprint.size_m();
+    let (w, d) = if free.placement.quarter_turns % 2 == 1 {
+        (d, w)
+    } else {
+        (w, d)
+    };
+    let c = venue.clearance_m;
+    assert!(
+        w > venue.width_m - 2.0 * c || d > venue.depth_m - 2.0 * c,
+        "{w} × {d}"
+    );
+}
+
+#[test]
+fn a_turned_trial_keeps_the_margin_the_check_of_the_turned_route_finds() {
+    let config = hall(12, 14.0, 12.0, "");
+    let route = Family::Serpentine { lanes: 2 }.unit_route();
+    let venue = config.venue().unwrap().unwrap();
+    let fitting = Fitting {
+        config: &config,
+        route: &route,
+        venue: &venue,
+        rotate: true,
+    };
+    for scale in [9.0, 11.0, 11.5] {
+        let t = fitting.trial(scale, 12, "test");
+        let placement = t.placement.unwrap();
+        assert!(t.margin_certified, "{t:?}");
+        let moved = fitting.config_at(scale, 12, &placement).unwrap();
+        let check = PerformQuestion
+            .solve(&moved, &Quiet)
+            .unwrap()
+            .venue
+            .unwrap()
+            .check;
+        let margin = t.margin_m.unwrap();
+        assert!(
+            (margin - check.margin_m).abs() < 2e-6,
+            "{scale}: trial {margin} check {}",
+            check.margin_m
+        );
+    }
+}
+
+#[test]
+fn a_tilted_placed_check_equals_the_check_of_the_moved_route() {
+    let config = hall(
+        6,
+        14.0,
+        11.0,
+        "{ x_m = 5.0, y_m = 4.0, radius_m = 0.3 }, { x_m = 8.0, y_m = 6.0, width_m = 2.0, depth_m = 1.5 }",
+    );
+    let route = Family::Eight.unit_route();
+    let venue = config.venue().unwrap().unwrap();
+    let fitting = Fitting {
+        config: &config,
+        route: &route,
+        venue: &venue,
+        rotate: true,
+    };
+    for rotation_deg in [23.0, 137.0] {
+        let placement = HallPlacement::turned(f64::to_radians(rotation_deg), DVec2::new(7.0, 5.5));
+        let tilted = fitting.config_at(2.0, 6, &placement.tilt()).unwrap();
+        let p = tilted.performance().unwrap();
+        let report = perform(&p, &mut |_, _| {}).unwrap();
+        let motion = p.motion();
+        let (s0, s1) = report.span_sigma_m(&motion);
+        let found = report.footprint_found();
+        let gaps = placed_gaps(&motion, s0, s1, &venue, &found, &placement, f64::INFINITY).unwrap();
+        let moved = fitting.config_at(2.0, 6, &placement).unwrap();
+        let check = PerformQuestion
+            .solve(&moved, &Quiet)
+            .unwrap()
+            .venue
+            .unwrap()
+            .check;
+        for (a, b) in gaps.iter().zip(&check.gaps) {
+            assert_eq!(a.against, b.against);
+            assert!(
+                (a.distance_m - b.distance_m).abs() < 2e-6,
+                "{rotation_deg}°, {}: placed {} moved {}",
+                a.against,
+                a.distance_m,
+                b.distance_m
+            );
+        }
     }
 }

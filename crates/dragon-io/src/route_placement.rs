@@ -1,6 +1,6 @@
 //! A route resized and moved into its hall: every length of the description times one factor
-//! (a uniform scale about the route's origin), then turned by quarter turns about that origin
-//! and shifted, as [`HallPlacement`] places it. The result is a `[route]` table again, so that
+//! (a uniform scale about the route's origin), then turned about that origin (by quarter turns,
+//! or by any angle) and shifted, as [`HallPlacement`] places it. The result is a `[route]` table again, so that
 //! it is checked, solved and written like any route the user wrote.
 
 use dragon_core::solve::hall_placement::HallPlacement;
@@ -70,6 +70,7 @@ mod tests {
         let p = HallPlacement {
             quarter_turns: 1,
             offset_m: DVec2::new(10.0, 0.0),
+            ..HallPlacement::IDENTITY
         };
         let r = c.route_config().placed(2.0, &p).unwrap();
         assert_eq!(r.start, [6.0, 2.0]);
@@ -91,6 +92,7 @@ mod tests {
         let p = HallPlacement {
             quarter_turns: 3,
             offset_m: DVec2::new(-2.0, 5.0),
+            ..HallPlacement::IDENTITY
         };
         let r = c.route_config().placed(0.5, &p).unwrap();
         let before = c.route_config().description().unwrap().build().unwrap();
@@ -100,6 +102,30 @@ mod tests {
             let want = p.to_hall(along(&before, f) * 0.5);
             let got = along(&after, f);
             assert!((want - got).length() < 1e-9, "{want} {got} at {f}");
+        }
+    }
+
+    #[test]
+    fn a_route_turned_by_any_angle_is_the_route_turned() {
+        for c in [
+            Config::default(),
+            Config::from_toml(
+                "[route]\nstart = [1.0, 2.0]\n[[route.segment]]\nkind = \"line\"\nlength_m = 4.0\n\
+                 [[route.segment]]\nkind = \"arc\"\nradius_m = 2.0\nangle_deg = 90.0\n",
+                "test",
+            )
+            .unwrap(),
+        ] {
+            let p = HallPlacement::turned(0.6, DVec2::new(3.0, -1.0));
+            let r = c.route_config().placed(1.5, &p).unwrap();
+            let before = c.route_config().description().unwrap().build().unwrap();
+            let after = r.description().unwrap().build().unwrap();
+            for k in 0..=10 {
+                let f = f64::from(k) / 10.0;
+                let want = p.to_hall(along(&before, f) * 1.5);
+                let got = along(&after, f);
+                assert!((want - got).length() < 1e-9, "{want} {got} at {f}");
+            }
         }
     }
 }

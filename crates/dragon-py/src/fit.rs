@@ -43,7 +43,8 @@ fn benches_wanted(benches: Option<&Bound<'_, PyAny>>) -> Result<(Option<i64>, Fi
 /// ``obstacles``, ``entrance``). ``figure`` is a built-in figure (``circle``, ``eight``,
 /// ``serpentine`` of ``lanes`` straights, ``coil``, ``double-spiral``), or ``None`` to scale
 /// the route in force (``config["route"]``); ``benches`` sets ``dragon.benches``, or with
-/// ``"max"`` the most benches that fit the route as given are found instead.
+/// ``"max"`` the most benches that fit the route as given are found instead; ``rotate=True``
+/// searches the rotation continuously, not in quarter turns only.
 ///
 /// Returns the document of ``dragon fit --json`` (without ``files``): ``fits``, ``figure``,
 /// ``sized_by``, ``scale``, ``rotation_deg``, ``offset``, ``margin_m``, ``benches``,
@@ -51,13 +52,14 @@ fn benches_wanted(benches: Option<&Bound<'_, PyAny>>) -> Result<(Option<i64>, Fi
 /// ``most_benches`` and ``alternatives`` when nothing fits, ``message`` (the one-line answer)
 /// and ``trials``.
 #[pyfunction]
-#[pyo3(signature = (config=None, figure=None, lanes=3, benches=None))]
+#[pyo3(signature = (config=None, figure=None, lanes=3, benches=None, rotate=false))]
 pub fn fit<'py>(
     py: Python<'py>,
     config: Option<&Bound<'py, PyAny>>,
     figure: Option<&str>,
     lanes: i64,
     benches: Option<&Bound<'py, PyAny>>,
+    rotate: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     let lanes = u32::try_from(lanes)
         .map_err(|_| Error::input(format!("lanes: {lanes} lanes; a serpentine has 1 to 20")))?;
@@ -84,7 +86,11 @@ pub fn fit<'py>(
         ))
         .into());
     }
-    let question = FitQuestion { figure, wanted };
+    let question = FitQuestion {
+        figure,
+        wanted,
+        rotate,
+    };
     let value = py.detach(|| guarded(|| Ok(answer_document(&question, &config)?)))?;
     pythonize::pythonize(py, &value)
         .map_err(|e| Error::failure(format!("cannot convert the document: {e}")).into())

@@ -7,7 +7,8 @@
 //! takes it, an optional `route` laid over it; then `figure` (one of
 //! [`FAMILY_NAMES`], absent or null for the route in force), `lanes` (a serpentine's, 3
 //! unless given) and `benches` (a number for `dragon.benches`, or `"max"` for the most that
-//! fit the route as given). A fit performs the route dozens of times, so it is bounded
+//! fit the route as given) and `rotate` (`true` to search the rotation continuously, not in
+//! quarter turns only). A fit performs the route dozens of times, so it is bounded
 //! further than one performance: at most [`Limits::max_fit_bench_metres`], the benches times
 //! the hall's longer side.
 
@@ -20,7 +21,7 @@ use serde_json::Value;
 use crate::api::{Api, ApiError, Limits, with_route};
 
 /// The keys a fit request may carry.
-const KEYS: [&str; 5] = ["config", "route", "figure", "lanes", "benches"];
+const KEYS: [&str; 6] = ["config", "route", "figure", "lanes", "benches", "rotate"];
 
 /// The request's `figure` and `lanes` as a built-in figure (`None`: the route in force).
 fn figure(request: &Value) -> Result<Option<Family>, ApiError> {
@@ -45,6 +46,18 @@ fn figure(request: &Value) -> Result<Option<Family>, ApiError> {
             "figure: must be the name of a figure ({FAMILY_NAMES}) or null, got {other}"
         ))
         .with_key("figure")),
+    }
+}
+
+/// The request's `rotate`: whether the rotation is searched continuously.
+fn rotate(request: &Value) -> Result<bool, ApiError> {
+    match request.get("rotate") {
+        None | Some(Value::Null) => Ok(false),
+        Some(Value::Bool(b)) => Ok(*b),
+        Some(other) => Err(
+            ApiError::input(format!("rotate: must be true or false, got {other}"))
+                .with_key("rotate"),
+        ),
     }
 }
 
@@ -81,6 +94,7 @@ fn question(
     }
     let figure = figure(request)?;
     let (count, wanted) = benches(request)?;
+    let rotate = rotate(request)?;
     let mut request = with_route(request)?;
     if let Some(n) = count {
         let config = match request.get_mut("config") {
@@ -131,7 +145,14 @@ fn question(
         ))
         .with_key("dragon.benches"));
     }
-    Ok((FitQuestion { figure, wanted }, config))
+    Ok((
+        FitQuestion {
+            figure,
+            wanted,
+            rotate,
+        },
+        config,
+    ))
 }
 
 /// The fit document, with the fitted route's TOML under `toml` (null when nothing fits).

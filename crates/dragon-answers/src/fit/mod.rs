@@ -1,7 +1,8 @@
 //! `fit`: which figure the team can perform in its hall, how large, and where it stands. Given
 //! a route (a built-in [`Family`] or the configuration's own) and the `[venue]`, it finds the
 //! largest uniform scale of the route that keeps the clearance from every wall and obstacle
-//! with no contact and no chain jump, placed by a shift and a quarter turn; or, with
+//! with no contact and no chain jump, placed by a shift and a quarter turn (or, with `rotate`,
+//! a turn by any angle); or, with
 //! `benches = max`, the most benches that fit the route as given. The search and why it does
 //! not stop at a false largest are in [`search`]; the answer is checked once more, in full, as
 //! the route that is written out.
@@ -39,6 +40,8 @@ pub struct FitQuestion {
     pub figure: Option<Family>,
     /// What is searched.
     pub wanted: FitFor,
+    /// Whether the rotation is searched continuously, not in quarter turns only.
+    pub rotate: bool,
 }
 
 /// The fitted performance.
@@ -131,7 +134,7 @@ impl FitAnswer {
                 f.benches,
                 self.hall(),
                 self.size(f.scale),
-                f.placement.rotation_deg(),
+                turn_words(&f.placement),
                 f.placement.offset_m.x,
                 f.placement.offset_m.y,
                 f.margin_m()
@@ -220,6 +223,7 @@ impl Question for FitQuestion {
             config,
             route: &route,
             venue: &venue,
+            rotate: self.rotate,
         };
         let benches = config.dragon()?.benches();
         let (figure, sized_by) = match self.figure {
@@ -264,7 +268,7 @@ impl Question for FitQuestion {
                 answer.most_benches = most;
                 if self.figure.is_some() {
                     answer.alternatives =
-                        alternatives(self.figure, config, &venue, benches, progress)?;
+                        alternatives(self.figure, config, &venue, benches, self.rotate, progress)?;
                 }
             }
             None => {}
@@ -281,6 +285,7 @@ fn alternatives(
     config: &Config,
     venue: &Venue,
     benches: usize,
+    rotate: bool,
     progress: &dyn Progress,
 ) -> Result<Vec<Alternative>, Problem> {
     let mut out = Vec::new();
@@ -296,6 +301,7 @@ fn alternatives(
             config,
             route: &r,
             venue,
+            rotate,
         };
         if let (Some(t), _) = f.largest_scale(benches, progress)? {
             serpentine_found |= is_serpentine;
@@ -308,6 +314,16 @@ fn alternatives(
         }
     }
     Ok(out)
+}
+
+/// The turn of `p` in degrees for the sentence: a quarter turn as it is (`90`), any other
+/// angle to a thousandth of a degree.
+fn turn_words(p: &HallPlacement) -> String {
+    if p.tilt_rad == 0.0 {
+        p.rotation_deg().to_string()
+    } else {
+        format!("{:.3}", p.rotation_deg())
+    }
 }
 
 /// The fitted route's own check, as a trial.

@@ -11,6 +11,24 @@
 //! margin is the certified least distance of [`placed_gaps`], so the margin of the placement
 //! kept is exact to the venue check's 1e-6 m; the grid only chooses which placement that is.
 //!
+//! **Rotation** (`rotate`). Any angle is tried as well, in three steps. The bench outlines
+//! every [`FOOTPRINT_STEP_M`](dragon_core::solve::footprint::FOOTPRINT_STEP_M) of head travel
+//! are sampled once ([`SampledOutlines`]) and kept as the convex hull of their corners, so
+//! the box of the route turned by any angle costs a pass over the hull. The walls-only margin
+//! of that box, centred, is scanned every [`ROTATION_SCAN_DEG`] over a half turn (the box of
+//! a half turn more is the same box, and the quarter turns swap its sides); the
+//! [`ROTATION_CANDIDATES`] best local maxima of the scan are each refined by golden-section
+//! search over the scan step either side to [`ROTATION_TOL_RAD`]. Fitting is not unimodal in
+//! angle (a long figure fits near a diagonal of the hall, of which there are two, and the
+//! corners of its box pass from one bench to another as it turns), which is why every scanned peak is a candidate and not only the best one; a
+//! peak narrower than the scan's spacing whose neighbours both lie below a higher peak's, or
+//! the fourth best peak, is what the scan cannot see. A sampled box lies inside the true
+//! one, so its margin is an upper bound: each refined angle's placements are tried with the
+//! quarter turns' exact ones, best bound first, and before one is kept the route turned by
+//! its angle is built and its footprint searched ([`footprint`], exact to 1e-6 m), which
+//! with [`placed_gaps`] certifies its margin. No symmetry of the figure is assumed, and a
+//! figure that fits no better turned keeps its quarter turn with its exact coordinates.
+//!
 //! **Scale.** Fitting is not monotone in scale: a tight figure collides or its chain jumps, a
 //! large one meets the walls, and between them contacts can come and go. So the search first
 //! scans [`SCAN_TRIALS`] scales spaced evenly in ratio from the least that holds the dragon to
@@ -22,9 +40,10 @@
 //! is checked again, in full, as the route the user gets. What the scan cannot see is a
 //! fitting island narrower than its spacing between two failing scan trials.
 
-use dragon_core::solve::footprint::FootprintFound;
-use dragon_core::solve::hall_placement::{HallPlacement, SampledOutlines, placed_gaps};
+use dragon_core::solve::footprint::{Footprint, FootprintFound, footprint};
+use dragon_core::solve::hall_placement::{HallPlacement, placed_gaps};
 use dragon_core::solve::perform::{PerformError, perform};
+use dragon_core::solve::sampled_outlines::SampledOutlines;
 use dragon_core::solve::venue::Venue;
 use dragon_core::{DVec2, Dragon};
 use dragon_io::Config;
@@ -49,6 +68,16 @@ pub const GRID: usize = 7;
 /// Placements, best estimate first, given the certified search before a trial is called
 /// one that does not fit.
 pub const CERTIFIED_PLACEMENTS: usize = 3;
+
+/// The spacing of the rotations scanned with `--rotate`, degrees, over a half turn (a half turn
+/// more turns the box into itself).
+pub const ROTATION_SCAN_DEG: f64 = 1.0;
+
+/// The best scanned rotations refined and placed with `--rotate`.
+pub const ROTATION_CANDIDATES: usize = 3;
+
+/// The width, radians, to which golden-section search refines a scanned rotation.
+pub const ROTATION_TOL_RAD: f64 = 1e-9;
 
 /// The most benches `--benches max` tries.
 pub const MAX_BENCHES_TRIED: usize = 300;
@@ -126,6 +155,26 @@ pub struct Fitting<'a> {
     pub route: &'a RouteConfig,
     /// The hall.
     pub venue: &'a Venue,
+    /// Whether rotations are searched continuously, not in quarter turns only.
+    pub rotate: bool,
+}
+
+/// A placement tried, with its margin: exact when `exact`, otherwise an upper bound (sampled).
+#[derive(Clone, Debug)]
+struct Estimate {
+    margin_m: f64,
+    against: String,
+    placement: HallPlacement,
+    exact: bool,
+}
+
+/// The motion of the route turned by a tilt, with its span and footprint, for certifying
+/// the tilt's placements.
+struct TiltedMotion {
+    tilt_rad: f64,
+    motion: dragon_core::Motion,
+    span: (f64, f64),
+    found: FootprintFound,
 }
 
 /// The length along its handles of a dragon of `benches` benches shaped like `config`'s.
@@ -201,52 +250,88 @@ impl Fitting<'_> {
         let motion = p.motion();
         let (s0, s1) = report.span_sigma_m(&motion);
         let found = report.footprint_found();
-        let samples = if self.venue.obstacles.is_empty() {
-            None
-        } else {
+        let obstacles = !self.venue.obstacles.is_empty();
+        let samples = if obstacles || self.rotate {
             Some(SampledOutlines::new(&motion, s0, s1).map_err(|e| perform_problem(e.into()))?)
+        } else {
+            None
         };
-        let mut estimates: Vec<(f64, String, HallPlacement)> = self
-            .placements(&found)
+        let mut placements: Vec<(HallPlacement, Footprint)> = self
+            .placements(0.0, &found.footprint)
             .into_iter()
-            .map(|p| {
-                let (m, against) = self.estimate(&found, samples.as_ref(), &p);
-                (m, against, p)
+            .map(|p| (p, found.footprint))
+            .collect();
+        if let (true, Some(samples)) = (self.rotate, samples.as_ref()) {
+            for rotation_rad in self.best_rotations(samples) {
+                let tilt_rad = HallPlacement::turned(rotation_rad, DVec2::ZERO).tilt_rad;
+                if tilt_rad == 0.0 {
+                    // A whole quarter turn: placed above from the exact footprint.
+                    continue;
+                }
+                let turned = samples.box_turned(tilt_rad);
+                placements.extend(
+                    self.placements(tilt_rad, &turned)
+                        .into_iter()
+                        .map(|p| (p, turned)),
+                );
+            }
+        }
+        let mut estimates: Vec<Estimate> = placements
+            .into_iter()
+            .map(|(p, turned)| {
+                let (m, against) = self.estimate(&turned, samples.as_ref(), &p);
+                Estimate {
+                    margin_m: m,
+                    against,
+                    placement: p,
+                    exact: !obstacles && p.tilt_rad == 0.0,
+                }
             })
             .collect();
-        estimates.sort_by(|a, b| b.0.total_cmp(&a.0));
+        estimates.sort_by(|a, b| b.margin_m.total_cmp(&a.margin_m));
         let contacts = report.windows.len();
         let chain_jump = report.chain_jump.as_ref().map(|j| j.jump.bench + 1);
-        let (mut margin, mut against, mut placement) = estimates[0].clone();
-        // Without obstacles the estimate is the footprint's exact margin; with them it is an
-        // upper bound, certified where it could fit, best estimate first.
-        let mut certified = samples.is_none();
-        if samples.is_some() && contacts == 0 && chain_jump.is_none() {
-            for (m, _, p) in estimates.iter().take(CERTIFIED_PLACEMENTS) {
-                if *m < 0.0 {
+        let first = &estimates[0];
+        let (mut margin, mut against, mut placement) =
+            (first.margin_m, first.against.clone(), first.placement);
+        // An exact estimate is the footprint's margin; the others are upper bounds, certified
+        // where they could fit, best estimate first.
+        let mut certified = first.exact;
+        if !certified && contacts == 0 && chain_jump.is_none() {
+            let mut tilted: Vec<TiltedMotion> = Vec::new();
+            let mut searched = 0;
+            for e in &estimates {
+                if certified && !obstacles && e.margin_m <= margin {
+                    // An exact margin that no bound below it can beat. (With obstacles a
+                    // certified margin stops at the clearance: the first fitting is kept.)
                     break;
                 }
-                // Whether it fits is all a trial needs: the search stops at the clearance.
-                let gaps = placed_gaps(
-                    &motion,
-                    s0,
-                    s1,
-                    self.venue,
-                    &found,
-                    p,
-                    self.venue.clearance_m,
-                )
-                .map_err(|e| perform_problem(e.into()))?;
-                let worst = *gaps
-                    .iter()
-                    .min_by(|a, b| a.distance_m.total_cmp(&b.distance_m))
-                    .expect("four walls at least");
-                let m = worst.distance_m - self.venue.clearance_m;
+                if obstacles && e.margin_m < 0.0 {
+                    break;
+                }
+                let (m, by) = if e.exact {
+                    (e.margin_m, e.against.clone())
+                } else {
+                    if searched == CERTIFIED_PLACEMENTS {
+                        break;
+                    }
+                    searched += 1;
+                    self.certify(
+                        e,
+                        scale,
+                        benches,
+                        &motion,
+                        (s0, s1),
+                        &found,
+                        &report,
+                        &mut tilted,
+                    )?
+                };
                 if !certified || m > margin {
-                    (margin, against, placement) = (m, worst.against.to_string(), *p);
+                    (margin, against, placement) = (m, by, e.placement);
                     certified = true;
                 }
-                if m >= 0.0 {
+                if obstacles && m >= 0.0 {
                     break;
                 }
             }
@@ -267,16 +352,17 @@ impl Fitting<'_> {
         })
     }
 
-    /// The margin of `placement`: exact against the walls (the moved footprint), and against
-    /// the obstacles the least sampled distance, which the true one does not exceed.
+    /// The margin of `placement`, whose tilted route's box is `turned`: against the walls
+    /// exact when that box is the footprint's, and against the obstacles the least sampled
+    /// distance, which the true one does not exceed.
     fn estimate(
         &self,
-        found: &FootprintFound,
+        turned: &Footprint,
         samples: Option<&SampledOutlines>,
         placement: &HallPlacement,
     ) -> (f64, String) {
         let v = self.venue;
-        let b = placement.footprint_in_hall(found).footprint;
+        let b = placement.box_in_hall(turned);
         let mut least = [
             (b.min_x_m, "wall:west".to_string()),
             (v.width_m - b.max_x_m, "wall:east".to_string()),
@@ -297,23 +383,24 @@ impl Fitting<'_> {
         (least.0 - v.clearance_m, least.1)
     }
 
-    /// The placements tried for a footprint: each quarter turn centred, and with obstacles a
-    /// grid of shifts over the room the walls leave.
-    fn placements(&self, found: &FootprintFound) -> Vec<HallPlacement> {
+    /// The placements tried for the box `tilted` of the route turned by `tilt_rad`: each
+    /// quarter turn centred, and with obstacles a grid of shifts over the room the walls leave.
+    fn placements(&self, tilt_rad: f64, tilted: &Footprint) -> Vec<HallPlacement> {
         let v = self.venue;
         let hall = DVec2::new(v.width_m, v.depth_m);
         let mut out = Vec::new();
         for quarter_turns in 0..4u8 {
             let turned = HallPlacement {
+                tilt_rad,
                 quarter_turns,
                 offset_m: DVec2::ZERO,
             }
-            .footprint_in_hall(found)
-            .footprint;
+            .box_in_hall(tilted);
             let lo = DVec2::new(turned.min_x_m, turned.min_y_m);
             let hi = DVec2::new(turned.max_x_m, turned.max_y_m);
             let centred = (hall - lo - hi) / 2.0;
             out.push(HallPlacement {
+                tilt_rad,
                 quarter_turns,
                 offset_m: centred,
             });
@@ -328,6 +415,7 @@ impl Fitting<'_> {
                     let offset_m = centred + f * room;
                     if (i, j) != (GRID / 2, GRID / 2) && room != DVec2::ZERO {
                         out.push(HallPlacement {
+                            tilt_rad,
                             quarter_turns,
                             offset_m,
                         });
@@ -338,9 +426,123 @@ impl Fitting<'_> {
         out
     }
 
+    /// The walls-only margin of the sampled box of the route turned by `rotation_rad`, centred.
+    fn walls_margin_m(&self, samples: &SampledOutlines, rotation_rad: f64) -> f64 {
+        let v = self.venue;
+        let (w, d) = samples.box_turned(rotation_rad).size_m();
+        0.5 * (v.width_m - w).min(v.depth_m - d) - v.clearance_m
+    }
+
+    /// The rotations, radians in [0, π), whose sampled box fits the hall best against the
+    /// walls: each of the [`ROTATION_CANDIDATES`] best local maxima of the scan every
+    /// [`ROTATION_SCAN_DEG`], refined by golden-section search over the scan steps either
+    /// side of it to [`ROTATION_TOL_RAD`].
+    fn best_rotations(&self, samples: &SampledOutlines) -> Vec<f64> {
+        let n = (180.0 / ROTATION_SCAN_DEG).round() as usize;
+        let step = std::f64::consts::PI / n as f64;
+        let g = |r: f64| self.walls_margin_m(samples, r);
+        let scan: Vec<f64> = (0..n).map(|k| g(step * k as f64)).collect();
+        // Local maxima on the circle of rotations (a half turn is the same box).
+        let mut peaks: Vec<usize> = (0..n)
+            .filter(|&k| scan[k] >= scan[(k + n - 1) % n] && scan[k] >= scan[(k + 1) % n])
+            .collect();
+        peaks.sort_by(|&a, &b| scan[b].total_cmp(&scan[a]));
+        peaks.truncate(ROTATION_CANDIDATES);
+        let phi = (5f64.sqrt() - 1.0) / 2.0;
+        peaks
+            .into_iter()
+            .map(|k| {
+                let (mut a, mut b) = (step * (k as f64 - 1.0), step * (k as f64 + 1.0));
+                let (mut x1, mut x2) = (b - phi * (b - a), a + phi * (b - a));
+                let (mut g1, mut g2) = (g(x1), g(x2));
+                while b - a > ROTATION_TOL_RAD {
+                    if g1 >= g2 {
+                        (b, x2, g2) = (x2, x1, g1);
+                        x1 = b - phi * (b - a);
+                        g1 = g(x1);
+                    } else {
+                        (a, x1, g1) = (x1, x2, g2);
+                        x2 = a + phi * (b - a);
+                        g2 = g(x2);
+                    }
+                }
+                // The refined point, unless the scan's own was better.
+                let (_, at) = [(scan[k], step * k as f64), (g1, x1), (g2, x2)]
+                    .into_iter()
+                    .fold(
+                        (f64::NEG_INFINITY, 0.0),
+                        |m, c| if c.0 > m.0 { c } else { m },
+                    );
+                at.rem_euclid(std::f64::consts::PI)
+            })
+            .collect()
+    }
+
+    /// The certified margin of the placement of `e` and what sets it: the gaps of
+    /// [`placed_gaps`] in the frame of the route turned by its tilt, that motion's footprint
+    /// searched once per tilt (kept in `tilted`).
+    #[allow(clippy::too_many_arguments)]
+    fn certify(
+        &self,
+        e: &Estimate,
+        scale: f64,
+        benches: usize,
+        motion: &dragon_core::Motion,
+        span: (f64, f64),
+        found: &FootprintFound,
+        report: &dragon_core::solve::perform::PerformReport,
+        tilted: &mut Vec<TiltedMotion>,
+    ) -> Result<(f64, String), Problem> {
+        let tilt_rad = e.placement.tilt_rad;
+        let (motion, (s0, s1), found) = if tilt_rad == 0.0 {
+            (motion, span, found)
+        } else {
+            if !tilted.iter().any(|t| t.tilt_rad == tilt_rad) {
+                let p = self
+                    .config_at(scale, benches, &e.placement.tilt())?
+                    .performance()?;
+                let motion = p.motion();
+                let span = report.span_sigma_m(&motion);
+                let found =
+                    footprint(&motion, span.0, span.1).map_err(|e| perform_problem(e.into()))?;
+                tilted.push(TiltedMotion {
+                    tilt_rad,
+                    motion,
+                    span,
+                    found,
+                });
+            }
+            let t = tilted
+                .iter()
+                .find(|t| t.tilt_rad == tilt_rad)
+                .expect("searched above");
+            (&t.motion, t.span, &t.found)
+        };
+        // Whether it fits is all a trial needs: an obstacle's search stops at the clearance.
+        let gaps = placed_gaps(
+            motion,
+            s0,
+            s1,
+            self.venue,
+            found,
+            &e.placement,
+            self.venue.clearance_m,
+        )
+        .map_err(|e| perform_problem(e.into()))?;
+        let worst = *gaps
+            .iter()
+            .min_by(|a, b| a.distance_m.total_cmp(&b.distance_m))
+            .expect("four walls at least");
+        Ok((
+            worst.distance_m - self.venue.clearance_m,
+            worst.against.to_string(),
+        ))
+    }
+
     /// The scales the scan covers for `benches` benches: from the least whose route holds
     /// the dragon (when it must stand on the route) to 1.25 times the largest whose route box
-    /// fits the hall in some quarter turn.
+    /// fits the hall in some quarter turn (with `rotate`, at any angle: the largest whose box's
+    /// longer side is the hall's diagonal).
     pub fn scan_range(&self, benches: usize) -> Result<(f64, f64), Problem> {
         let (length, size) = self.unit_extent()?;
         let on_route =
@@ -353,7 +555,12 @@ impl Fitting<'_> {
         let v = self.venue;
         let room = DVec2::new(v.width_m, v.depth_m) - 2.0 * v.clearance_m;
         let fit_of = |w: f64, d: f64| (room.x / w.max(1e-9)).min(room.y / d.max(1e-9));
-        let largest = fit_of(size.x, size.y).max(fit_of(size.y, size.x));
+        let mut largest = fit_of(size.x, size.y).max(fit_of(size.y, size.x));
+        if self.rotate {
+            // Turned, the route still spans its box's longer side, and no segment longer
+            // than the hall's diagonal fits.
+            largest = largest.max(room.length() / size.max_element().max(1e-9));
+        }
         Ok((least, (1.25 * largest).max(least * 1.5)))
     }
 

@@ -47,6 +47,9 @@ pub struct FitArgs {
     /// given.
     #[arg(long, value_name = "N|max", allow_negative_numbers = true)]
     pub benches: Option<BenchesFlag>,
+    /// Search the rotation continuously, not in quarter turns only.
+    #[arg(long)]
+    pub rotate: bool,
 }
 
 impl crate::flags::FlagGroup for FitArgs {
@@ -142,6 +145,7 @@ pub fn run(args: &FitArgs, ctx: Context) -> Result<(), Problem> {
         } else {
             FitFor::Scale
         },
+        rotate: args.rotate,
     };
     let answer = crate::common::ask(&question, &ctx.config)?;
     let mut files = Vec::new();
