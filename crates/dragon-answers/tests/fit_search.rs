@@ -45,6 +45,7 @@ fn every_figure_fits_as_fitted_and_not_one_percent_larger() {
             figure: Some(figure),
             wanted: FitFor::Scale,
             rotate: false,
+            through_door: false,
         };
         let answer = q.solve(&config, &Quiet).unwrap();
         let f = answer
@@ -60,6 +61,7 @@ fn every_figure_fits_as_fitted_and_not_one_percent_larger() {
             route: &route,
             venue: &venue,
             rotate: false,
+            door: None,
         };
         let larger = fitting.trial(f.scale * 1.01, 8, "test");
         assert!(!larger.fits, "{figure:?} 1 % larger: {larger:?}");
@@ -73,6 +75,7 @@ fn every_trial_agrees_with_the_performance_of_its_route() {
         figure: Some(Family::Serpentine { lanes: 3 }),
         wanted: FitFor::Scale,
         rotate: false,
+        through_door: false,
     };
     let answer = q.solve(&config, &Quiet).unwrap();
     let route = Family::Serpentine { lanes: 3 }.unit_route();
@@ -82,6 +85,7 @@ fn every_trial_agrees_with_the_performance_of_its_route() {
         route: &route,
         venue: &venue,
         rotate: false,
+        door: None,
     };
     let mut checked = 0;
     for t in answer.trials.iter().filter(|t| t.placement.is_some()) {
@@ -128,6 +132,7 @@ fn a_placed_check_equals_the_check_of_the_moved_route() {
         route: &route,
         venue: &venue,
         rotate: false,
+        door: None,
     };
     let at_origin = fitting.config_at(2.0, 6, &HallPlacement::IDENTITY).unwrap();
     let p = at_origin.performance().unwrap();
@@ -205,6 +210,7 @@ fn the_most_benches_fit_and_one_more_does_not() {
         figure: None,
         wanted: FitFor::MostBenches,
         rotate: false,
+        through_door: false,
     };
     let answer = q.solve(&c, &Quiet).unwrap();
     let f = answer.fitted.as_ref().expect("some dragon fits");
@@ -224,6 +230,7 @@ fn turning_freely_fits_a_long_serpentine_larger_than_any_quarter_turn() {
             figure: Some(figure),
             wanted: FitFor::Scale,
             rotate,
+            through_door: false,
         }
         .solve(&config, &Quiet)
         .unwrap()
@@ -246,6 +253,7 @@ fn turning_freely_fits_a_long_serpentine_larger_than_any_quarter_turn() {
         route: &route,
         venue: &venue,
         rotate: true,
+        door: None,
     };
     // 1 % larger: no rotation tried fits, and at the fitted one the footprint itself is
     // wider or deeper than the room the walls leave, wherever it is shifted.
@@ -278,6 +286,7 @@ fn a_turned_trial_keeps_the_margin_the_check_of_the_turned_route_finds() {
         route: &route,
         venue: &venue,
         rotate: true,
+        door: None,
     };
     for scale in [9.0, 11.0, 11.5] {
         let t = fitting.trial(scale, 12, "test");
@@ -314,6 +323,7 @@ fn a_tilted_placed_check_equals_the_check_of_the_moved_route() {
         route: &route,
         venue: &venue,
         rotate: true,
+        door: None,
     };
     for rotation_deg in [23.0, 137.0] {
         let placement = HallPlacement::turned(f64::to_radians(rotation_deg), DVec2::new(7.0, 5.5));
@@ -342,4 +352,42 @@ fn a_tilted_placed_check_equals_the_check_of_the_moved_route() {
             );
         }
     }
+}
+
+#[test]
+fn a_figure_through_the_door_starts_in_the_doorway_and_performs_inside_the_hall() {
+    let config = Config::from_toml(
+        "[dragon]\nbenches = 12\n[venue]\nwidth_m = 14.0\ndepth_m = 12.0\nclearance_m = 0.5\n\
+         entrance = { x_m = 2.5, y_m = 0.0, width_m = 2.5 }\n",
+        "test",
+    )
+    .unwrap();
+    let figure = Family::Serpentine { lanes: 2 };
+    let answer = FitQuestion {
+        figure: Some(figure),
+        wanted: FitFor::Scale,
+        rotate: false,
+        through_door: true,
+    }
+    .solve(&config, &Quiet)
+    .unwrap();
+    let f = answer.fitted.as_ref().expect("it fits through the door");
+    let route = f.config.route.as_ref().unwrap();
+    assert_eq!(route.start_at, dragon_io::route::Placement::Entrance);
+    assert!((DVec2::from(route.start) - DVec2::new(2.5, 0.0)).length() < 1e-9);
+    assert!(f.lead_in_m.is_some());
+    assert!(performs_inside(&f.config), "as fitted, through the door");
+    let toml = dragon_answers::fit::files::fit_toml(&answer, f).unwrap();
+    assert!(toml.contains("start_at = \"entrance\""), "{toml}");
+    let venue = config.venue().unwrap().unwrap();
+    let unit = figure.unit_route();
+    let fitting = Fitting {
+        config: &config,
+        route: &unit,
+        venue: &venue,
+        rotate: false,
+        door: dragon_answers::fit::Door::of(&venue),
+    };
+    let larger = fitting.trial(f.scale * 1.01, 12, "test");
+    assert!(!larger.fits, "1 % larger: {larger:?}");
 }

@@ -140,6 +140,15 @@ fn each_bad_input_exits_2_naming_its_key() {
         &hall(12, 20.0, 14.0).replace("width_m = 20", "width_m = nan"),
     );
     let none = write(dir.path(), "none.toml", "[dragon]\nbenches = 12\n");
+    let door = write(
+        dir.path(),
+        "door.toml",
+        &format!(
+            "{}entrance = {{ x_m = 2.0, y_m = 0.0, width_m = 2.5 }}\n\
+             [route]\n[[route.segment]]\nkind = \"line\"\nlength_m = 40.0\n",
+            hall(12, 20.0, 14.0)
+        ),
+    );
     for (args, key) in [
         (vec!["fit", "--figure", "eight", "--config", &none], "venue"),
         (
@@ -178,6 +187,33 @@ fn each_bad_input_exits_2_naming_its_key() {
         (
             vec!["fit", "--figure", "eight", "--benches", "many"],
             "--benches",
+        ),
+        (
+            vec![
+                "fit",
+                "--figure",
+                "eight",
+                "--entrance",
+                "--config",
+                &config,
+            ],
+            "venue.entrance",
+        ),
+        (
+            vec![
+                "fit",
+                "--figure",
+                "eight",
+                "--entrance",
+                "--rotate",
+                "--config",
+                &door,
+            ],
+            "--rotate",
+        ),
+        (
+            vec!["fit", "--entrance", "--route", &door, "--config", &door],
+            "--entrance",
         ),
     ] {
         let out = dragon(dir.path(), &args);

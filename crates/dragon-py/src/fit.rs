@@ -90,6 +90,7 @@ pub fn fit<'py>(
         figure,
         wanted,
         rotate,
+        through_door: false,
     };
     let value = py.detach(|| guarded(|| Ok(answer_document(&question, &config)?)))?;
     pythonize::pythonize(py, &value)

@@ -150,6 +150,7 @@ fn question(
             figure,
             wanted,
             rotate,
+            through_door: false,
         },
         config,
     ))

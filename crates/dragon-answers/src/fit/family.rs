@@ -2,7 +2,8 @@
 //! unit size, one length of 1 m, and a figure of any size is that route scaled: a circle by
 //! its radius, an eight by its loops' radius, a serpentine by its lanes' length, the coil and
 //! the double spiral by their pitch. Every figure starts and ends with the whole dragon on the
-//! route (`"on-route"`), so that it is performed inside the hall.
+//! route (`"on-route"`), so that it is performed inside the hall; brought in through the door
+//! ([`door`](super::door)), it starts `"entrance"` instead.
 
 use dragon_core::{SegmentShape, TurnSense};
 use dragon_io::route::{Placement, RouteConfig};

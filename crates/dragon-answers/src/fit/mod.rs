@@ -7,6 +7,7 @@
 //! not stop at a false largest are in [`search`]; the answer is checked once more, in full, as
 //! the route that is written out.
 
+pub mod door;
 pub mod family;
 pub mod files;
 pub mod search;
@@ -16,6 +17,7 @@ use dragon_core::solve::venue::Venue;
 use dragon_io::Config;
 use serde::Serialize;
 
+pub use door::Door;
 pub use family::{FAMILY_NAMES, Family};
 pub use search::{Fitting, Trial};
 
@@ -42,6 +44,9 @@ pub struct FitQuestion {
     pub wanted: FitFor,
     /// Whether the rotation is searched continuously, not in quarter turns only.
     pub rotate: bool,
+    /// Whether a built-in figure comes in through the venue's entrance
+    /// ([`door`]), not placed freely.
+    pub through_door: bool,
 }
 
 /// The fitted performance.
@@ -51,6 +56,10 @@ pub struct Fitted {
     pub scale: f64,
     /// Where it stands.
     pub placement: HallPlacement,
+    /// Through the door: the lead-in's length, metres.
+    pub lead_in_m: Option<f64>,
+    /// Through the door: whether the figure is its mirror image.
+    pub mirrored: bool,
     /// Benches.
     pub benches: usize,
     /// The configuration of the fitted route, with its `[venue]`: `fit.toml`.
@@ -127,6 +136,23 @@ impl FitAnswer {
 
     /// The one-line answer.
     pub fn sentence(&self) -> String {
+        if let Some(f) = &self.fitted
+            && let Some(lead_in_m) = f.lead_in_m
+        {
+            return format!(
+                "a {} of {} benches fits {} at {}, in through the door at ({:.3}, {:.3}) m with a {:.3} m lead-in, turned {}°{}: margin {:.6} m",
+                self.figure,
+                f.benches,
+                self.hall(),
+                self.size(f.scale),
+                f.placement.offset_m.x,
+                f.placement.offset_m.y,
+                lead_in_m,
+                turn_words(&f.placement),
+                if f.mirrored { ", mirrored" } else { "" },
+                f.margin_m()
+            );
+        }
         if let Some(f) = &self.fitted {
             return format!(
                 "a {} of {} benches fits {} at {}, turned {}° and shifted by ({:.3}, {:.3}) m: margin {:.6} m",
@@ -219,11 +245,33 @@ impl Question for FitQuestion {
                 "fit needs the hall: a [venue] table with width_m and depth_m",
             )
         })?;
+        let door = Door::of(&venue);
+        if self.through_door {
+            if self.figure.is_none() {
+                return Err(Problem::bad_input(
+                    "--entrance",
+                    "a route file keeps its own start: set route.start_at = \"entrance\" and perform it, or fit a built-in figure through the door",
+                ));
+            }
+            if door.is_none() {
+                return Err(Problem::bad_input(
+                    "venue.entrance",
+                    "a figure comes in through the door only when the venue has one: give venue.entrance",
+                ));
+            }
+            if self.rotate {
+                return Err(Problem::bad_input(
+                    "--rotate",
+                    "the door fixes the figure's turn: its start heading is the door wall's inward normal",
+                ));
+            }
+        }
         let fitting = Fitting {
             config,
             route: &route,
             venue: &venue,
             rotate: self.rotate,
+            door: door.filter(|_| self.through_door),
         };
         let benches = config.dragon()?.benches();
         let (figure, sized_by) = match self.figure {
@@ -251,12 +299,14 @@ impl Question for FitQuestion {
         match best {
             Some(t) => {
                 let placement = t.placement.expect("a fitting trial was placed");
-                let fitted_config = fitting.config_at(t.scale, t.benches, &placement)?;
+                let fitted_config = fitting.config_of(&t)?;
                 let performance = PerformQuestion.solve(&fitted_config, &Quiet)?;
                 trials.push(final_trial(&t, &performance));
                 answer.fitted = Some(Fitted {
                     scale: t.scale,
                     placement,
+                    lead_in_m: t.lead_in_m,
+                    mirrored: t.mirrored,
                     benches: t.benches,
                     config: fitted_config,
                     performance,
@@ -267,8 +317,15 @@ impl Question for FitQuestion {
                 trials.extend(tried);
                 answer.most_benches = most;
                 if self.figure.is_some() {
-                    answer.alternatives =
-                        alternatives(self.figure, config, &venue, benches, self.rotate, progress)?;
+                    answer.alternatives = alternatives(
+                        self.figure,
+                        config,
+                        &venue,
+                        benches,
+                        self.rotate,
+                        door.filter(|_| self.through_door),
+                        progress,
+                    )?;
                 }
             }
             None => {}
@@ -286,6 +343,7 @@ fn alternatives(
     venue: &Venue,
     benches: usize,
     rotate: bool,
+    door: Option<Door>,
     progress: &dyn Progress,
 ) -> Result<Vec<Alternative>, Problem> {
     let mut out = Vec::new();
@@ -302,6 +360,7 @@ fn alternatives(
             route: &r,
             venue,
             rotate,
+            door,
         };
         if let (Some(t), _) = f.largest_scale(benches, progress)? {
             serpentine_found |= is_serpentine;
@@ -328,20 +387,11 @@ fn turn_words(p: &HallPlacement) -> String {
 
 /// The fitted route's own check, as a trial.
 fn final_trial(t: &Trial, p: &PerformAnswer) -> Trial {
-    let v = p.venue.as_ref();
     Trial {
         stage: "final",
-        fits: v.is_some_and(|v| v.fits())
-            && p.report.windows.is_empty()
-            && p.report.chain_jump.is_none(),
-        margin_m: v.map(|v| v.check.margin_m),
-        margin_certified: v.is_some(),
-        against: v.map(|v| v.check.worst.against.to_string()),
-        contacts: p.report.windows.len(),
-        chain_jump: p.report.chain_jump.as_ref().map(|j| j.jump.bench + 1),
-        head_speed_limit_m_s: p.report.head_speed_limit_m_s,
         ..t.clone()
     }
+    .performed(p)
 }
 
 #[derive(Serialize)]
@@ -352,6 +402,8 @@ struct FitDocument<'a> {
     scale: Option<f64>,
     rotation_deg: Option<f64>,
     offset: Option<[f64; 2]>,
+    lead_in_m: Option<f64>,
+    mirrored: Option<bool>,
     margin_m: Option<f64>,
     benches: Option<usize>,
     length_m: Option<f64>,
@@ -373,6 +425,8 @@ impl Serialize for FitAnswer {
             scale: f.map(|f| f.scale),
             rotation_deg: f.map(|f| f.placement.rotation_deg()),
             offset: f.map(|f| f.placement.offset_m.into()),
+            lead_in_m: f.and_then(|f| f.lead_in_m),
+            mirrored: f.and_then(|f| f.lead_in_m.map(|_| f.mirrored)),
             margin_m: f.map(Fitted::margin_m),
             benches: f.map(|f| f.benches),
             length_m: f.map(|f| f.performance.performance.route.length_m()),

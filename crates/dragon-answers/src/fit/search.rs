@@ -51,9 +51,11 @@ use dragon_io::route::{Placement, RouteConfig};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::perform::perform_problem;
+use super::door::{Door, DoorRoute, start_frame_box};
+use crate::perform::{PerformAnswer, PerformQuestion, perform_problem};
 use crate::problem::Problem;
 use crate::question::Progress;
+use crate::question::{Question, Quiet};
 
 /// Scales tried before refining.
 pub const SCAN_TRIALS: usize = 16;
@@ -115,6 +117,12 @@ pub struct Trial {
     pub head_speed_limit_m_s: Option<f64>,
     /// Why the dragon could not be performed at all, if it could not.
     pub cannot: Option<String>,
+    /// Through the door: the lead-in's length, metres.
+    #[serde(skip)]
+    pub lead_in_m: Option<f64>,
+    /// Through the door: whether the figure is its mirror image.
+    #[serde(skip)]
+    pub mirrored: bool,
 }
 
 impl Trial {
@@ -132,6 +140,27 @@ impl Trial {
             chain_jump: None,
             head_speed_limit_m_s: None,
             cannot: Some(why),
+            lead_in_m: None,
+            mirrored: false,
+        }
+    }
+
+    /// This trial as the full performance `p` of its route found it: the venue check's
+    /// certified margin, contacts, jump and speed.
+    pub fn performed(self, p: &PerformAnswer) -> Self {
+        let v = p.venue.as_ref();
+        Self {
+            fits: v.is_some_and(|v| v.fits())
+                && p.report.windows.is_empty()
+                && p.report.chain_jump.is_none(),
+            margin_m: v.map(|v| v.check.margin_m),
+            margin_certified: v.is_some(),
+            against: v.map(|v| v.check.worst.against.to_string()),
+            contacts: p.report.windows.len(),
+            chain_jump: p.report.chain_jump.as_ref().map(|j| j.jump.bench + 1),
+            head_speed_limit_m_s: p.report.head_speed_limit_m_s,
+            cannot: None,
+            ..self
         }
     }
 
@@ -157,6 +186,9 @@ pub struct Fitting<'a> {
     pub venue: &'a Venue,
     /// Whether rotations are searched continuously, not in quarter turns only.
     pub rotate: bool,
+    /// The door a built-in figure comes in through, which fixes its turn and start
+    /// ([`door`](super::door)); `None` to place it freely.
+    pub door: Option<Door>,
 }
 
 /// A placement tried, with its margin: exact when `exact`, otherwise an upper bound (sampled).
@@ -224,8 +256,72 @@ impl Fitting<'_> {
         Ok((b - a, hi - lo))
     }
 
+    /// The configuration of `door`'s route of the figure at `scale` with `benches` benches,
+    /// `mirrored` or not.
+    pub fn door_config(
+        &self,
+        door: &Door,
+        scale: f64,
+        benches: usize,
+        mirrored: bool,
+    ) -> Result<(Config, DoorRoute), Problem> {
+        let frame = start_frame_box(self.route)?;
+        let r = door.route(self.route, frame, scale, mirrored)?;
+        let mut c = with_benches(self.config, benches);
+        c.route = Some(r.unit.placed(scale, &r.placement)?);
+        Ok((c, r))
+    }
+
+    /// The configuration of what trial `t` tried: its route placed, or through the door.
+    pub fn config_of(&self, t: &Trial) -> Result<Config, Problem> {
+        match &self.door {
+            Some(door) => Ok(self.door_config(door, t.scale, t.benches, t.mirrored)?.0),
+            None => self.config_at(
+                t.scale,
+                t.benches,
+                &t.placement.expect("a trial that was performed was placed"),
+            ),
+        }
+    }
+
+    /// A trial through the door: both mirror images performed in full against the hall with
+    /// its door open, the better kept (one that fits, then the larger margin).
+    fn door_trial(&self, door: &Door, scale: f64, benches: usize, stage: &'static str) -> Trial {
+        let mut best: Option<Trial> = None;
+        for mirrored in [false, true] {
+            let t = match self.door_config(door, scale, benches, mirrored) {
+                Ok((config, r)) => match PerformQuestion.solve(&config, &Quiet) {
+                    Ok(p) => Trial {
+                        placement: Some(r.placement),
+                        lead_in_m: Some(r.lead_in_m),
+                        mirrored,
+                        ..Trial::cannot(scale, benches, stage, String::new())
+                    }
+                    .performed(&p),
+                    Err(p) => Trial::cannot(scale, benches, stage, p.to_string()),
+                },
+                Err(p) => Trial::cannot(scale, benches, stage, p.to_string()),
+            };
+            // One that fits first, then the larger margin.
+            let better = |t: &Trial, b: &Trial| {
+                let (m, n) = (
+                    t.margin_m.unwrap_or(f64::NEG_INFINITY),
+                    b.margin_m.unwrap_or(f64::NEG_INFINITY),
+                );
+                (t.fits && !b.fits) || (t.fits == b.fits && m > n)
+            };
+            if best.as_ref().is_none_or(|b| better(&t, b)) {
+                best = Some(t);
+            }
+        }
+        best.expect("two mirror images tried")
+    }
+
     /// One trial, performed in full and placed as well as it goes.
     pub fn trial(&self, scale: f64, benches: usize, stage: &'static str) -> Trial {
+        if let Some(door) = &self.door {
+            return self.door_trial(door, scale, benches, stage);
+        }
         match self.try_trial(scale, benches, stage) {
             Ok(t) => t,
             Err(p) => Trial::cannot(scale, benches, stage, p.to_string()),
@@ -349,6 +445,8 @@ impl Fitting<'_> {
             chain_jump,
             head_speed_limit_m_s: report.head_speed_limit_m_s,
             cannot: None,
+            lead_in_m: None,
+            mirrored: false,
         })
     }
 

@@ -50,6 +50,10 @@ pub struct FitArgs {
     /// Search the rotation continuously, not in quarter turns only.
     #[arg(long)]
     pub rotate: bool,
+    /// Bring a built-in figure in through the venue's entrance: a straight lead-in from the
+    /// doorway, the figure turned to it, `route.start_at = "entrance"`.
+    #[arg(long)]
+    pub entrance: bool,
 }
 
 impl crate::flags::FlagGroup for FitArgs {
@@ -146,6 +150,7 @@ pub fn run(args: &FitArgs, ctx: Context) -> Result<(), Problem> {
             FitFor::Scale
         },
         rotate: args.rotate,
+        through_door: args.entrance,
     };
     let answer = crate::common::ask(&question, &ctx.config)?;
     let mut files = Vec::new();
