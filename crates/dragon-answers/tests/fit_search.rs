@@ -70,11 +70,18 @@ fn every_figure_fits_as_fitted_and_not_one_percent_larger() {
 
 #[test]
 fn every_trial_agrees_with_the_performance_of_its_route() {
+    // Turned to any angle as well: the pillar is then taken into the turned route's frame.
+    for rotate in [false, true] {
+        every_trial_agrees(rotate);
+    }
+}
+
+fn every_trial_agrees(rotate: bool) {
     let config = hall(8, 12.0, 10.0, "{ x_m = 6.0, y_m = 5.0, radius_m = 0.4 }");
     let q = FitQuestion {
         figure: Some(Family::Serpentine { lanes: 3 }),
         wanted: FitFor::Scale,
-        rotate: false,
+        rotate,
         through_door: false,
     };
     let answer = q.solve(&config, &Quiet).unwrap();
@@ -84,7 +91,7 @@ fn every_trial_agrees_with_the_performance_of_its_route() {
         config: &config,
         route: &route,
         venue: &venue,
-        rotate: false,
+        rotate,
         door: None,
     };
     let mut checked = 0;
@@ -115,6 +122,15 @@ fn every_trial_agrees_with_the_performance_of_its_route() {
         checked += 1;
     }
     assert!(checked >= 10, "{checked} trials");
+    if rotate {
+        assert!(
+            answer
+                .trials
+                .iter()
+                .any(|t| t.placement.is_some_and(|p| p.tilt_rad > 0.0)),
+            "some trial is turned off the quarter turns"
+        );
+    }
 }
 
 #[test]
