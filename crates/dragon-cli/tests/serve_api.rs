@@ -490,6 +490,34 @@ fn fit_answers_the_cli_document_and_the_fitted_route_as_toml() {
         (json!(true), json!(30))
     );
     assert_eq!(v["figure"], "serpentine of 4 lanes");
+    // Turned to any angle: the CLI's `--rotate` document.
+    let gym = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../routes/gym.toml"
+    ))
+    .unwrap();
+    let gym_tables = api
+        .post_json("/api/parse-toml", &json!({ "toml": gym }))
+        .unwrap()
+        .json()["config"]
+        .clone();
+    let r = api
+        .post_json(
+            "/api/fit",
+            &json!({ "config": gym_tables, "figure": "serpentine", "lanes": 2, "rotate": true }),
+        )
+        .unwrap();
+    assert_eq!(r.status, 200, "{}", String::from_utf8_lossy(&r.body));
+    let mut turned = r.json();
+    turned.as_object_mut().unwrap().remove("toml");
+    assert_eq!(
+        turned,
+        cli_json(
+            &["fit", "--figure", "serpentine", "--lanes", "2", "--rotate"],
+            &gym
+        )
+    );
+    assert_ne!(turned["rotation_deg"].as_f64().unwrap() % 90.0, 0.0);
     // Bad input names its key; too many benches is refused before any work.
     for (body, status, key) in [
         (
@@ -509,6 +537,11 @@ fn fit_answers_the_cli_document_and_the_fitted_route_as_toml() {
         ),
         (json!({ "config": {}, "figure": "circle" }), 400, "venue"),
         (json!({ "config": hall_only }), 400, "figure"),
+        (
+            json!({ "config": hall_only, "figure": "circle", "rotate": "yes" }),
+            400,
+            "rotate",
+        ),
         (
             json!({ "config": hall_only, "figure": "circle", "benches": 5000 }),
             422,
