@@ -409,7 +409,9 @@ impl Fitting<'_> {
                     (e.margin_m, e.against.clone())
                 } else {
                     if searched == CERTIFIED_PLACEMENTS {
-                        break;
+                        // The exact placements below are still taken: a turned placement
+                        // whose sampled bound is high never hides a quarter turn that fits.
+                        continue;
                     }
                     searched += 1;
                     self.certify(
