@@ -47,6 +47,13 @@ pub struct FitArgs {
     /// given.
     #[arg(long, value_name = "N|max", allow_negative_numbers = true)]
     pub benches: Option<BenchesFlag>,
+    /// Search the rotation continuously, not in quarter turns only.
+    #[arg(long)]
+    pub rotate: bool,
+    /// Bring a built-in figure in through the venue's entrance: a straight lead-in from the
+    /// doorway, the figure turned to it, `route.start_at = "entrance"`.
+    #[arg(long)]
+    pub entrance: bool,
 }
 
 impl crate::flags::FlagGroup for FitArgs {
@@ -142,6 +149,8 @@ pub fn run(args: &FitArgs, ctx: Context) -> Result<(), Problem> {
         } else {
             FitFor::Scale
         },
+        rotate: args.rotate,
+        through_door: args.entrance,
     };
     let answer = crate::common::ask(&question, &ctx.config)?;
     let mut files = Vec::new();
