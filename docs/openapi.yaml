@@ -284,6 +284,14 @@ paths:
                     - {type: integer, minimum: 2, maximum: 400}
                     - {type: string, enum: [max]}
                     - {type: "null"}
+                rotate:
+                  description: "`true` to search the rotation continuously (`dragon fit --rotate`), not in quarter turns only."
+                  type: boolean
+                  nullable: true
+                entrance:
+                  description: "`true` to bring a built-in figure in through the venue's door (`dragon fit --entrance`): a straight lead-in from the doorway, the figure turned to its heading; 400 naming `venue.entrance` without a door, `rotate` with it."
+                  type: boolean
+                  nullable: true
       responses:
         "200":
           description: The fit document; `fits` says whether anything fits, and `message` says it in one line.

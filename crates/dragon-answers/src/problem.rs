@@ -71,6 +71,19 @@ impl Problem {
     }
 }
 
+impl Problem {
+    /// The problem as a request names its keys: a command-line flag's key (`--rotate`) as the
+    /// request's own (`rotate`), for the API and Python, which take the flags as keys.
+    pub fn for_request(mut self) -> Self {
+        if let Some(key) = &mut self.key
+            && let Some(bare) = key.strip_prefix("--")
+        {
+            *key = bare.to_string();
+        }
+        self
+    }
+}
+
 impl std::fmt::Display for Problem {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         // Whichever layer wrote a number into the reason, no 300-digit echo reaches a line.

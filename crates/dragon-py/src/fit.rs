@@ -2,7 +2,7 @@
 //! `dragon fit --json` asks it.
 
 use dragon_answers::fit::{FAMILY_NAMES, Family};
-use dragon_answers::{FitFor, FitQuestion, answer_document};
+use dragon_answers::{FitFor, FitQuestion, Problem, answer_document};
 use pyo3::prelude::*;
 
 use crate::config;
@@ -44,7 +44,8 @@ fn benches_wanted(benches: Option<&Bound<'_, PyAny>>) -> Result<(Option<i64>, Fi
 /// ``serpentine`` of ``lanes`` straights, ``coil``, ``double-spiral``), or ``None`` to scale
 /// the route in force (``config["route"]``); ``benches`` sets ``dragon.benches``, or with
 /// ``"max"`` the most benches that fit the route as given are found instead; ``rotate=True``
-/// searches the rotation continuously, not in quarter turns only.
+/// searches the rotation continuously, not in quarter turns only; ``entrance=True`` brings a
+/// built-in figure in through the venue's door (``dragon fit --entrance``).
 ///
 /// Returns the document of ``dragon fit --json`` (without ``files``): ``fits``, ``figure``,
 /// ``sized_by``, ``scale``, ``rotation_deg``, ``offset``, ``margin_m``, ``benches``,
@@ -52,7 +53,7 @@ fn benches_wanted(benches: Option<&Bound<'_, PyAny>>) -> Result<(Option<i64>, Fi
 /// ``most_benches`` and ``alternatives`` when nothing fits, ``message`` (the one-line answer)
 /// and ``trials``.
 #[pyfunction]
-#[pyo3(signature = (config=None, figure=None, lanes=3, benches=None, rotate=false))]
+#[pyo3(signature = (config=None, figure=None, lanes=3, benches=None, rotate=false, entrance=false))]
 pub fn fit<'py>(
     py: Python<'py>,
     config: Option<&Bound<'py, PyAny>>,
@@ -60,6 +61,7 @@ pub fn fit<'py>(
     lanes: i64,
     benches: Option<&Bound<'py, PyAny>>,
     rotate: bool,
+    entrance: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     let lanes = u32::try_from(lanes)
         .map_err(|_| Error::input(format!("lanes: {lanes} lanes; a serpentine has 1 to 20")))?;
@@ -90,9 +92,11 @@ pub fn fit<'py>(
         figure,
         wanted,
         rotate,
-        through_door: false,
+        through_door: entrance,
     };
-    let value = py.detach(|| guarded(|| Ok(answer_document(&question, &config)?)))?;
+    let value = py.detach(|| {
+        guarded(|| Ok(answer_document(&question, &config).map_err(Problem::for_request)?))
+    })?;
     pythonize::pythonize(py, &value)
         .map_err(|e| Error::failure(format!("cannot convert the document: {e}")).into())
 }

@@ -48,3 +48,17 @@ def test_bad_arguments_name_their_key():
     no_route = {k: v for k, v in hall.items() if k != "route"}
     with pytest.raises(ValueError, match="^figure: "):
         bd.fit(no_route)
+
+
+def test_the_door_refusals_name_their_key_without_dashes():
+    hall = bd.load_config(HALL)
+    with_door = dict(hall)
+    with_door["venue"] = dict(hall["venue"], entrance={"x_m": 12.0, "y_m": 0.0, "width_m": 2.5})
+    no_door = dict(hall)
+    no_door["venue"] = {k: v for k, v in hall["venue"].items() if k != "entrance"}
+    with pytest.raises(ValueError, match="^rotate: "):
+        bd.fit(with_door, figure="circle", entrance=True, rotate=True)
+    with pytest.raises(ValueError, match="^entrance: "):
+        bd.fit(with_door, entrance=True)
+    with pytest.raises(ValueError, match="^venue.entrance: "):
+        bd.fit(no_door, figure="circle", entrance=True)

@@ -7,21 +7,24 @@
 //! takes it, an optional `route` laid over it; then `figure` (one of
 //! [`FAMILY_NAMES`], absent or null for the route in force), `lanes` (a serpentine's, 3
 //! unless given) and `benches` (a number for `dragon.benches`, or `"max"` for the most that
-//! fit the route as given) and `rotate` (`true` to search the rotation continuously, not in
-//! quarter turns only). A fit performs the route dozens of times, so it is bounded
+//! fit the route as given), `rotate` (`true` to search the rotation continuously, not in
+//! quarter turns only) and `entrance` (`true` to bring a built-in figure in through the
+//! venue's door). A fit performs the route dozens of times, so it is bounded
 //! further than one performance: at most [`Limits::max_fit_bench_metres`], the benches times
 //! the hall's longer side.
 
 use dragon_answers::fit::family::MAX_LANES;
 use dragon_answers::fit::files::fit_toml;
 use dragon_answers::fit::{FAMILY_NAMES, Family};
-use dragon_answers::{FitFor, FitQuestion, Question, Quiet, document};
+use dragon_answers::{FitFor, FitQuestion, Problem, Question, Quiet, document};
 use serde_json::Value;
 
 use crate::api::{Api, ApiError, Limits, with_route};
 
 /// The keys a fit request may carry.
-const KEYS: [&str; 6] = ["config", "route", "figure", "lanes", "benches", "rotate"];
+const KEYS: [&str; 7] = [
+    "config", "route", "figure", "lanes", "benches", "rotate", "entrance",
+];
 
 /// The request's `figure` and `lanes` as a built-in figure (`None`: the route in force).
 fn figure(request: &Value) -> Result<Option<Family>, ApiError> {
@@ -49,15 +52,15 @@ fn figure(request: &Value) -> Result<Option<Family>, ApiError> {
     }
 }
 
-/// The request's `rotate`: whether the rotation is searched continuously.
-fn rotate(request: &Value) -> Result<bool, ApiError> {
-    match request.get("rotate") {
+/// The request's switch `key` (`rotate`: the rotation is searched continuously; `entrance`:
+/// a built-in figure comes in through the venue's door), false when absent.
+fn switch(request: &Value, key: &str) -> Result<bool, ApiError> {
+    match request.get(key) {
         None | Some(Value::Null) => Ok(false),
         Some(Value::Bool(b)) => Ok(*b),
-        Some(other) => Err(
-            ApiError::input(format!("rotate: must be true or false, got {other}"))
-                .with_key("rotate"),
-        ),
+        Some(other) => {
+            Err(ApiError::input(format!("{key}: must be true or false, got {other}")).with_key(key))
+        }
     }
 }
 
@@ -94,7 +97,8 @@ fn question(
     }
     let figure = figure(request)?;
     let (count, wanted) = benches(request)?;
-    let rotate = rotate(request)?;
+    let rotate = switch(request, "rotate")?;
+    let through_door = switch(request, "entrance")?;
     let mut request = with_route(request)?;
     if let Some(n) = count {
         let config = match request.get_mut("config") {
@@ -150,7 +154,7 @@ fn question(
             figure,
             wanted,
             rotate,
-            through_door: false,
+            through_door,
         },
         config,
     ))
@@ -159,7 +163,9 @@ fn question(
 /// The fit document, with the fitted route's TOML under `toml` (null when nothing fits).
 pub fn fit(api: &Api, request: &Value, limits: &Limits) -> Result<Value, ApiError> {
     let (question, config) = question(api, request, limits)?;
-    let answer = question.solve(&config, &Quiet)?;
+    let answer = question
+        .solve(&config, &Quiet)
+        .map_err(Problem::for_request)?;
     let mut doc = document(&answer)?;
     let toml = match &answer.fitted {
         Some(f) => Value::String(fit_toml(&answer, f)?),
@@ -213,6 +219,33 @@ mod tests {
         let wide = json!({ "width_m": 30.0, "depth_m": 18.0 });
         let e = err(json!({ "config": { "venue": wide }, "figure": "circle" }));
         assert_eq!((e.status, e.key.as_deref()), (422, Some("dragon.benches")));
+    }
+
+    /// The door's refusals name the request's keys, without the command line's dashes.
+    #[test]
+    fn an_entrance_request_names_its_keys() {
+        let a = api();
+        let l = Limits::default();
+        let small = json!({ "benches": 12 });
+        let err = |r: Value| fit(&a, &r, &l).unwrap_err();
+        let e = err(json!({ "config": { "venue": hall() }, "figure": "circle", "entrance": 1 }));
+        assert_eq!((e.status, e.key.as_deref()), (400, Some("entrance")));
+        let e = err(json!({
+            "config": { "venue": hall(), "dragon": small },
+            "figure": "circle",
+            "entrance": true,
+        }));
+        assert_eq!((e.status, e.key.as_deref()), (400, Some("venue.entrance")));
+        let mut door = hall();
+        door["entrance"] = json!({ "x_m": 12.0, "y_m": 0.0, "width_m": 2.5 });
+        let e = err(json!({
+            "config": { "venue": door, "dragon": small },
+            "figure": "circle",
+            "entrance": true,
+            "rotate": true,
+        }));
+        assert_eq!((e.status, e.key.as_deref()), (400, Some("rotate")));
+        assert!(e.message.starts_with("rotate: "), "{}", e.message);
     }
 
     #[test]

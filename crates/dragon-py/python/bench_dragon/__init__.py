@@ -22,7 +22,7 @@ dict, checked as the command line checks it.
 (``[tempo]``): its dict is ``dragon tempo --json``'s, plus ``arrays``, the profile as numpy
 arrays ``station_m``, ``time_s`` and ``head_speed_m_s``.
 
-``fit(config, figure=None, lanes=3, benches=None, rotate=False)`` finds the largest size of a built-in
+``fit(config, figure=None, lanes=3, benches=None, rotate=False, entrance=False)`` finds the largest size of a built-in
 figure, or of the route in force, that fits the hall of ``config["venue"]``: the document of
 ``dragon fit --json``, without its ``files``.
 """

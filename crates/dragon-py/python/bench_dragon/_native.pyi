@@ -100,8 +100,9 @@ def fit(
     lanes: int = 3,
     benches: Union[int, Literal["max"], None] = None,
     rotate: bool = False,
+    entrance: bool = False,
 ) -> Dict[str, Any]:
-    """The document of ``dragon fit --json``: the largest size of ``figure`` (``circle``, ``eight``, ``serpentine``, ``coil``, ``double-spiral``; ``None`` for the route in force) that fits ``config["venue"]`` (``fits``, ``scale``, ``rotation_deg``, ``offset``, ``margin_m``, ``message``, ...); ``benches="max"`` for the most benches instead; ``rotate=True`` searches the rotation continuously (``--rotate``)."""
+    """The document of ``dragon fit --json``: the largest size of ``figure`` (``circle``, ``eight``, ``serpentine``, ``coil``, ``double-spiral``; ``None`` for the route in force) that fits ``config["venue"]`` (``fits``, ``scale``, ``rotation_deg``, ``offset``, ``margin_m``, ``message``, ...); ``benches="max"`` for the most benches instead; ``rotate=True`` searches the rotation continuously (``--rotate``); ``entrance=True`` brings the figure in through the venue's door (``--entrance``)."""
 
 def document_json(question: str, config: _Config = None) -> str:
     """A question's document as JSON text, byte for byte what ``dragon serve`` answers at ``/api/<question>``."""
