@@ -111,7 +111,7 @@ pub fn workbook(config: &Config, request: &Value) -> Result<Vec<u8>, ApiError> {
 }
 
 /// The project's example routes (`routes/*.toml`), compiled in.
-pub const EXAMPLE_ROUTES: [(&str, &str); 6] = [
+pub const EXAMPLE_ROUTES: [(&str, &str); 7] = [
     ("contest.toml", include_str!("../../../routes/contest.toml")),
     (
         "figure-eight.toml",
@@ -124,6 +124,7 @@ pub const EXAMPLE_ROUTES: [(&str, &str); 6] = [
     ),
     ("u-turn.toml", include_str!("../../../routes/u-turn.toml")),
     ("hall.toml", include_str!("../../../routes/hall.toml")),
+    ("gym.toml", include_str!("../../../routes/gym.toml")),
 ];
 
 /// One example route: its file name, its title and its text.
