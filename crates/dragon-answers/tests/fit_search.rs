@@ -260,6 +260,26 @@ fn turning_freely_fits_a_long_serpentine_larger_than_any_quarter_turn() {
         free.scale,
         square.scale
     );
+    // Turning freely searches every scale the quarter turns search, and more.
+    let scales = |rotate| {
+        let q = FitQuestion {
+            figure: Some(figure),
+            wanted: FitFor::Scale,
+            rotate,
+            through_door: false,
+        }
+        .solve(&config, &Quiet)
+        .unwrap();
+        q.trials
+            .iter()
+            .map(|t| t.scale.to_bits())
+            .collect::<Vec<_>>()
+    };
+    let (square_scales, free_scales) = (scales(false), scales(true));
+    assert!(
+        square_scales.iter().all(|s| free_scales.contains(s)),
+        "every quarter-turn scale is tried turned too"
+    );
     assert!(free.placement.tilt_rad > 0.0, "{:?}", free.placement);
     assert!(performs_inside(&free.config), "as fitted, turned");
     let venue = config.venue().unwrap().unwrap();

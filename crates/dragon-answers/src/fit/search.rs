@@ -666,7 +666,40 @@ impl Fitting<'_> {
 
     /// The largest scale that fits with `benches` benches, with every trial made; `None`
     /// when no scale tried fits.
+    ///
+    /// With `rotate` the search in quarter turns is made as well, and its trials kept: the
+    /// turned search scans a wider range of scales, so its trials fall elsewhere and its
+    /// scan may miss a fitting stretch the other finds. A turned trial also tries every
+    /// quarter turn, so with both, turning freely never fits a smaller scale, and the most
+    /// benches found by bisection on the count are never fewer (the two bisections go alike
+    /// until the first count that fits only turned, where the turned one goes higher).
     pub fn largest_scale(
+        &self,
+        benches: usize,
+        progress: &dyn Progress,
+    ) -> Result<(Option<Trial>, Vec<Trial>), Problem> {
+        let (best, mut trials) = self.largest_scale_by_scan(benches, progress)?;
+        if !self.rotate {
+            return Ok((best, trials));
+        }
+        let square = Fitting {
+            config: self.config,
+            route: self.route,
+            venue: self.venue,
+            rotate: false,
+            door: self.door,
+        };
+        let (square_best, square_trials) = square.largest_scale_by_scan(benches, progress)?;
+        trials.extend(square_trials);
+        let best = match (best, square_best) {
+            (Some(a), Some(b)) => Some(if b.scale > a.scale { b } else { a }),
+            (a, b) => a.or(b),
+        };
+        Ok((best, trials))
+    }
+
+    /// [`Self::largest_scale`]'s scan and refinement in this fitting's placements alone.
+    fn largest_scale_by_scan(
         &self,
         benches: usize,
         progress: &dyn Progress,
