@@ -9,6 +9,7 @@ use dragon_answers::{FitFor, FitQuestion, PerformQuestion, Question, Quiet};
 use dragon_core::DVec2;
 use dragon_core::solve::hall_placement::{HallPlacement, placed_gaps};
 use dragon_core::solve::perform::perform;
+use dragon_core::solve::venue::{VenueCheck, VenueGap};
 use dragon_io::Config;
 
 fn hall(benches: usize, width_m: f64, depth_m: f64, obstacles: &str) -> Config {
@@ -28,6 +29,32 @@ fn performs_inside(config: &Config) -> bool {
     p.report.windows.is_empty()
         && p.report.chain_jump.is_none()
         && p.venue.as_ref().is_some_and(|v| v.fits())
+}
+
+/// The full venue check of `config` as performed.
+fn venue_check(config: &Config) -> VenueCheck {
+    PerformQuestion
+        .solve(config, &Quiet)
+        .unwrap()
+        .venue
+        .unwrap()
+        .check
+}
+
+/// Each of `gaps`, found for a placement, is the gap the full check of `moved`, the route so
+/// placed, finds, to 2e-6 m.
+fn assert_gaps_are_the_moved_routes(gaps: &[VenueGap], moved: &Config, label: &str) {
+    let check = venue_check(moved);
+    for (a, b) in gaps.iter().zip(&check.gaps) {
+        assert_eq!(a.against, b.against);
+        assert!(
+            (a.distance_m - b.distance_m).abs() < 2e-6,
+            "{label}, {}: placed {} moved {}",
+            a.against,
+            a.distance_m,
+            b.distance_m
+        );
+    }
 }
 
 #[test]
@@ -186,22 +213,7 @@ fn a_placed_check_equals_the_check_of_the_moved_route() {
             }
         }
         let moved = fitting.config_at(2.0, 6, &placement).unwrap();
-        let check = PerformQuestion
-            .solve(&moved, &Quiet)
-            .unwrap()
-            .venue
-            .unwrap()
-            .check;
-        for (a, b) in gaps.iter().zip(&check.gaps) {
-            assert_eq!(a.against, b.against);
-            assert!(
-                (a.distance_m - b.distance_m).abs() < 2e-6,
-                "{quarter_turns} quarter turns, {}: placed {} moved {}",
-                a.against,
-                a.distance_m,
-                b.distance_m
-            );
-        }
+        assert_gaps_are_the_moved_routes(&gaps, &moved, &format!("{quarter_turns} quarter turns"));
     }
 }
 
@@ -329,12 +341,7 @@ fn a_turned_trial_keeps_the_margin_the_check_of_the_turned_route_finds() {
         let placement = t.placement.unwrap();
         assert!(t.margin_certified, "{t:?}");
         let moved = fitting.config_at(scale, 12, &placement).unwrap();
-        let check = PerformQuestion
-            .solve(&moved, &Quiet)
-            .unwrap()
-            .venue
-            .unwrap()
-            .check;
+        let check = venue_check(&moved);
         let margin = t.margin_m.unwrap();
         assert!(
             (margin - check.margin_m).abs() < 2e-6,
@@ -371,22 +378,7 @@ fn a_tilted_placed_check_equals_the_check_of_the_moved_route() {
         let found = report.footprint_found();
         let gaps = placed_gaps(&motion, s0, s1, &venue, &found, &placement, f64::INFINITY).unwrap();
         let moved = fitting.config_at(2.0, 6, &placement).unwrap();
-        let check = PerformQuestion
-            .solve(&moved, &Quiet)
-            .unwrap()
-            .venue
-            .unwrap()
-            .check;
-        for (a, b) in gaps.iter().zip(&check.gaps) {
-            assert_eq!(a.against, b.against);
-            assert!(
-                (a.distance_m - b.distance_m).abs() < 2e-6,
-                "{rotation_deg}°, {}: placed {} moved {}",
-                a.against,
-                a.distance_m,
-                b.distance_m
-            );
-        }
+        assert_gaps_are_the_moved_routes(&gaps, &moved, &format!("{rotation_deg}°"));
     }
 }
 

@@ -20,3 +20,14 @@ pub fn rect(cx: f64, cy: f64, angle: f64, hl: f64, hw: f64) -> crate::Rect {
         half_width_m: hw,
     }
 }
+
+/// A reproducible stream of numbers uniform in [0, 1) from `seed` (nonzero), by xorshift: for
+/// generated test cases that must be the same on every run.
+pub fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+    move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    }
+}

@@ -186,13 +186,7 @@ mod tests {
     /// straight, where every handle has the same ratio).
     #[test]
     fn the_walked_envelope_is_the_sorted_hull() {
-        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
-        let mut uniform = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = crate::testutil::uniform(0x2545_f491_4f6c_dd1d_u64);
         for trial in 0..400 {
             let spread = [1.0, 1e-3, 1e-7, 0.0][trial % 4];
             let count = [2, 3, 7, 224][trial / 4 % 4];

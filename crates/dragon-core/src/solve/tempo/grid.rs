@@ -403,7 +403,9 @@ impl Planner<'_> {
             while next < base.intervals.len() && base.intervals[next].ends[1].sigma <= b {
                 next += 1;
             }
-            let inside: Vec<f64> = bounds.iter().copied().filter(|&x| x > a && x < b).collect();
+            // The bounds strictly inside (a, b); they are increasing.
+            let inside =
+                &bounds[bounds.partition_point(|&x| x <= a)..bounds.partition_point(|&x| x < b)];
             if inside.is_empty() {
                 out.extend(base.intervals[from..next].iter().map(|iv| {
                     let mut iv = iv.clone();
@@ -417,7 +419,7 @@ impl Planner<'_> {
             } else {
                 let mut cut = Vec::with_capacity(inside.len() + 2);
                 cut.push(a);
-                cut.extend(inside);
+                cut.extend_from_slice(inside);
                 cut.push(b);
                 out.extend(self.build_intervals(&cut)?);
             }

@@ -228,6 +228,8 @@ impl Choices {
             // the fastest ceiling: see `last_stretch`.
             let ahead_of: Vec<f64> = best.iter().zip(b).map(|(t, x)| t - x * pace).collect();
             let times = RangeMin::new(&ahead_of);
+            // The runs of starts still to search, one buffer for every bound.
+            let mut pending = Vec::new();
             for j in 1..=n {
                 (next[j], start[j]) = if level == 0 {
                     // One stretch starts at the span's start, at its least ceiling.
@@ -248,7 +250,7 @@ impl Choices {
                         ceilings: &ceilings,
                         times: &times,
                     };
-                    runs.last_stretch(j, start[j - 1], stretch)
+                    runs.last_stretch(j, start[j - 1], &mut pending, stretch)
                 };
             }
             model.push(next[n]);
@@ -300,11 +302,12 @@ impl Runs<'_> {
     ///
     /// whose least over the run bounds them all. `hint`, the start that served the bound
     /// before, is tried first. `stretch(i, v)` is the model time of the stretch from i to j
-    /// at v.
+    /// at v; `runs` is storage for the runs still to search.
     fn last_stretch(
         &self,
         j: usize,
         hint: usize,
+        runs: &mut Vec<(usize, usize)>,
         stretch: impl Fn(usize, f64) -> f64,
     ) -> (f64, usize) {
         /// Runs this short are scanned start by start.
@@ -319,7 +322,8 @@ impl Runs<'_> {
                 found = (best[hint] + stretch(hint, v), hint);
             }
         }
-        let mut runs = vec![(0, j - 1)];
+        runs.clear();
+        runs.push((0, j - 1));
         while let Some((lo, hi)) = runs.pop() {
             let v_hi = self.ceilings.least(hi, j);
             if v_hi.is_nan() || v_hi <= 0.0 {
@@ -670,13 +674,7 @@ mod tests {
     /// better choice.
     #[test]
     fn the_programme_finds_the_best_bounds_of_every_count() {
-        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::testutil::uniform(0x9e37_79b9_7f4a_7c15_u64);
         for case in 0..300 {
             let n = 3 + case % 12;
             let mut bounds_m = vec![0.0];
@@ -753,13 +751,7 @@ mod tests {
     /// last stretch's start of the plain programme over every start.
     #[test]
     fn the_branch_and_bound_is_the_plain_programme() {
-        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::testutil::uniform(0x2545_f491_4f6c_dd1d_u64);
         for (n, from_rest) in [(700, true), (1100, false)] {
             let bounds_m: Vec<f64> = (0..=n).map(|c| 0.25 * c as f64).collect();
             // A slow coil-like drift with sharp dips.
