@@ -44,7 +44,9 @@
 //! A pair none of the eight bounds clears is tried once more in a frame turning with one of
 //! its benches, to second order (the `curvature_bound` module): two benches that swing round
 //! a coil together lose their whole travel across a fixed axis, but almost nothing in a frame
-//! that swings with them.
+//! that swings with them. A pair whose crude bound falls short by most of the two benches'
+//! travel is such a pair, so it tries the turning frame first. The order only saves work:
+//! each bound is valid alone, and the pair is safe if any clears the level.
 //!
 //! From a full snapshot whose broad-phase growths cover every bench's displacement bound (plus
 //! half the level), only the snapshot's near pairs are judged: every other pair the filter
@@ -62,10 +64,15 @@ use crate::route::{Route, RoutePoint};
 
 use super::curvature_bound::{PairSide, StepRates, turning_frame_lower_bound_m};
 use super::snapshot::NearPair;
+use super::station_rates::EndShape;
 
 /// Rounding slack when a handle's station is compared at the two ends of a step: a station
 /// may come out a few ulps behind its earlier value where the handle barely moves.
 const STATION_SLACK_M: f64 = 1e-9;
+
+/// A pair whose crude bound falls below the level by more than this share of its benches'
+/// displacement bounds tries the turning frame first.
+const NEAR_SHARE: f64 = 0.8;
 
 /// What the two ends of a step show.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -94,6 +101,8 @@ pub(super) struct StepEnd<'a> {
     pub(super) speed_ratios: &'a [f64],
     /// Per handle, the route's signed curvature there, 1/m.
     pub(super) curvatures_per_m: &'a [f64],
+    /// Per bench, its shape against the route.
+    pub(super) shapes: &'a [EndShape],
     /// For a full snapshot, its near pairs (see [`NearList`]).
     pub(super) near: Option<NearList<'a>>,
     pub(super) rects: &'a [Rect],
@@ -109,11 +118,13 @@ pub(super) struct HandleStates {
     tangents: Vec<DVec2>,
     speed_ratios: Vec<f64>,
     curvatures_per_m: Vec<f64>,
+    shapes: Vec<EndShape>,
 }
 
 impl HandleStates {
-    /// Record `handles`, reusing the storage.
-    pub(super) fn record(&mut self, route: &Route, handles: &[Handle]) {
+    /// Record `handles` of `dragon`, reusing the storage.
+    pub(super) fn record(&mut self, route: &Route, dragon: &Dragon, handles: &[Handle]) {
+        self.shapes.clear();
         self.points.clear();
         self.stations_m.clear();
         self.tangents.clear();
@@ -125,6 +136,16 @@ impl HandleStates {
             self.tangents.push(h.tangent);
             self.speed_ratios.push(h.speed_ratio);
             self.curvatures_per_m.push(route.curvature_per_m(h.at));
+        }
+        for (k, pair) in handles.windows(2).enumerate() {
+            let spacing_m = dragon.spacing_m(k);
+            let e = (pair[0].position - pair[1].position) / spacing_m;
+            self.shapes.push(EndShape::of(
+                e,
+                (pair[0].tangent, pair[1].tangent),
+                (self.curvatures_per_m[k], self.curvatures_per_m[k + 1]),
+                spacing_m,
+            ));
         }
     }
 
@@ -142,6 +163,7 @@ impl HandleStates {
             tangents: &self.tangents,
             speed_ratios: &self.speed_ratios,
             curvatures_per_m: &self.curvatures_per_m,
+            shapes: &self.shapes,
             near,
             rects,
         }
@@ -240,34 +262,48 @@ impl Certifier {
             let (ra, rb) = (&start.rects[i], &start.rects[j]);
             // One cross-axis gap less the two displacement bounds settles most pairs at a
             // third of the cost; then the start's four axes, then the end's, then the
-            // turning frame's.
+            // turning frame's (first, for a pair that moves alongside the other).
             let crude = cross_axis_gap_m(ra, rb).max(cross_axis_gap_m(rb, ra))
                 - from_start[i].displacement_m
                 - from_start[j].displacement_m;
             if crude > level_m {
                 return;
             }
-            let mut lower = pair_lower_bound(start, &from_start[..], i, j, 1.0);
-            if lower.is_nan() || lower <= level_m {
-                lower = lower.max(pair_lower_bound(end, &from_end[..], i, j, -1.0));
+            let mut turning = || match (
+                rates.bench(motion, start, end, h_s, i),
+                rates.bench(motion, start, end, h_s, j),
+            ) {
+                (Some(a), Some(b)) => {
+                    let side = |k: usize, rates| PairSide {
+                        start: &start.rects[k],
+                        end: &end.rects[k],
+                        rates,
+                        displacement_m: from_start[k].displacement_m,
+                    };
+                    turning_frame_lower_bound_m(side(i, a), side(j, b), h_s, level_m)
+                }
+                _ => f64::NEG_INFINITY,
+            };
+            // A pair the crude bound misses by far more than the benches' travel is one
+            // that moves alongside the other: the turning frame usually settles it, and the
+            // fixed axes seldom do.
+            let alongside =
+                crude < -NEAR_SHARE * (from_start[i].displacement_m + from_start[j].displacement_m);
+            let mut lower = f64::NEG_INFINITY;
+            let cleared = |lower: f64| lower > level_m;
+            if alongside {
+                lower = tighter(lower, turning());
             }
-            if (lower.is_nan() || lower <= level_m)
-                && let (Some(a), Some(b)) = (
-                    rates.bench(motion, start, end, h_s, i),
-                    rates.bench(motion, start, end, h_s, j),
-                )
-            {
-                let side = |k: usize, rates| PairSide {
-                    start: &start.rects[k],
-                    end: &end.rects[k],
-                    rates,
-                    displacement_m: from_start[k].displacement_m,
-                };
-                lower = lower.max(turning_frame_lower_bound_m(side(i, a), side(j, b), h_s));
+            if !cleared(lower) {
+                lower = tighter(lower, pair_lower_bound(start, &from_start[..], i, j, 1.0));
             }
-            debug_assert!(!lower.is_nan(), "a pair's lower bound is NaN");
-            // A NaN bound certifies nothing.
-            if lower.is_nan() || lower <= level_m {
+            if !cleared(lower) {
+                lower = tighter(lower, pair_lower_bound(end, &from_end[..], i, j, -1.0));
+            }
+            if !cleared(lower) && !alongside {
+                lower = tighter(lower, turning());
+            }
+            if !cleared(lower) {
                 safe = false;
             }
         };
@@ -380,6 +416,13 @@ impl Certifier {
         }
         Ok(())
     }
+}
+
+/// The better of a pair's lower bound so far and a new one. A NaN bound certifies nothing, so
+/// `max` passes over it.
+#[inline]
+fn tighter(lower: f64, bound: f64) -> f64 {
+    lower.max(bound)
 }
 
 /// Whether a bench of spacing `spacing_m` follows a stretch of largest curvature

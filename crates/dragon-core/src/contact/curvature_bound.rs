@@ -47,6 +47,13 @@
 //!
 //! Each pass uses the previous pass's bounds, all valid, so none of this is circular.
 //!
+//! These bounds, carried from the head, still compound: each bench's angles swing by its
+//! spin over the step, and the rear speed ratio cos α / cos β takes the worst of both, so
+//! by the chain's tail they can be tens of times the truth. Within one segment the bench's
+//! shape is therefore bounded in its own station instead (the `station_rates` module), where
+//! it changes only as fast as the route's curvature does; the term-by-term bounds above
+//! serve the benches that span a join.
+//!
 //! # A pair in a turning frame
 //!
 //! Take a unit axis u fixed to bench X (its length or its width direction), pointing at the
@@ -75,37 +82,41 @@
 use glam::DVec2;
 
 use crate::chain::Motion;
+use crate::collide::sat_axis_gaps_m;
 use crate::geometry::{Rect, signed_angle_rad};
 
 use super::certify::StepEnd;
+use super::station_rates::bench_by_station;
 
 /// A rear angle whose cosine may fall below this leaves the bench's rates unbounded: the
 /// certificate is not used there.
-const MIN_COS: f64 = 0.05;
+pub(super) const MIN_COS: f64 = 0.05;
 
 /// How many times a bench's angles and rates are bounded from each other.
 const PASSES: usize = 3;
 
 /// Bounds over a step of one handle's motion.
 #[derive(Clone, Copy, Debug, Default)]
-struct HandleRates {
+pub(super) struct HandleRates {
     /// sup of the speed along the route.
-    speed_m_s: f64,
+    pub(super) speed_m_s: f64,
     /// sup of |v̇|, the acceleration along the route.
-    tangential_m_s2: f64,
+    pub(super) tangential_m_s2: f64,
 }
 
 /// Bounds over a step of one bench's motion.
 #[derive(Clone, Copy, Debug, Default)]
 pub(super) struct BenchRates {
     /// sup |ω|.
-    spin_rad_s: f64,
+    pub(super) spin_rad_s: f64,
     /// sup |ω̇|.
-    spin_accel_rad_s2: f64,
+    pub(super) spin_accel_rad_s2: f64,
     /// sup |ċ| of the outline's centre.
-    centre_speed_m_s: f64,
+    pub(super) centre_speed_m_s: f64,
     /// sup |c̈| of the outline's centre.
-    centre_accel_m_s2: f64,
+    pub(super) centre_accel_m_s2: f64,
+    /// The signed angle from the bench's direction at the step's start to that at its end.
+    pub(super) turned_rad: f64,
 }
 
 /// The rates of the first benches over one step, extended bench by bench as pairs need them.
@@ -172,6 +183,26 @@ impl StepRates {
         let psi = 2.0 * x.asin();
         if psi.cos() <= MIN_COS {
             return false;
+        }
+        let turned_rad = signed_angle_rad(start.rects[k].axis, end.rects[k].axis);
+        // Within one segment, the bench's shape bounded in its own station (the
+        // `station_rates` module) keeps the bounds from compounding down the chain.
+        if let Some((rear, bench)) = bench_by_station(
+            front,
+            start,
+            end,
+            k,
+            spacing,
+            &bend,
+            motion.head_speed_m_s.abs(),
+            h_s,
+        ) {
+            self.handles.push(rear);
+            self.benches.push(BenchRates {
+                turned_rad,
+                ..bench
+            });
+            return true;
         }
         let signed_at =
             |at: &StepEnd<'_>, h: usize| signed_angle_rad(at.rects[k].axis, at.tangents[h]);
@@ -330,6 +361,7 @@ impl StepRates {
             spin_accel_rad_s2: spin_accel,
             centre_speed_m_s: 0.5 * (v_front + v_rear),
             centre_accel_m_s2: 0.5 * (accel_front + accel_rear),
+            turned_rad,
         };
         let finite = [
             v_rear,
@@ -419,9 +451,16 @@ pub(super) struct PairSide<'a> {
 }
 
 /// A lower bound of the signed distance of `x` and `y` throughout a step of `h_s` seconds,
-/// from the gaps along the four axes fixed to either bench (see the module doc).
-pub(super) fn turning_frame_lower_bound_m(x: PairSide<'_>, y: PairSide<'_>, h_s: f64) -> f64 {
-    // Below π/2 of turn each, the end directions unwrap to the true turns (their mean spins).
+/// from the gaps along the four axes fixed to either bench (see the module doc): the best
+/// of the four, or the first found above `level_m`.
+pub(super) fn turning_frame_lower_bound_m(
+    x: PairSide<'_>,
+    y: PairSide<'_>,
+    h_s: f64,
+    level_m: f64,
+) -> f64 {
+    // Below π/2 of turn each, the end directions unwrap to the true turns (their mean spins),
+    // and the relative turn of the two is the difference of their own.
     if (x.rates.spin_rad_s + y.rates.spin_rad_s) * h_s >= std::f64::consts::FRAC_PI_2 || h_s <= 0.0
     {
         return f64::NEG_INFINITY;
@@ -430,20 +469,49 @@ pub(super) fn turning_frame_lower_bound_m(x: PairSide<'_>, y: PairSide<'_>, h_s:
     // The other bench's direction, measured from the frame's axis, strays from the interval
     // between its end values by at most this (its second derivative is below `spin_accel`).
     let wobble_rad = spin_accel * h_s * h_s / 8.0;
-    let wobble = DVec2::from_angle(wobble_rad);
+    let (d0, d1) = (y.start.centre - x.start.centre, y.end.centre - x.end.centre);
+    // What the four axes share: how far the centres can be apart and how fast they part.
+    let reach = d0.length() + x.displacement_m + y.displacement_m;
+    // A rate differs from its mean over the step by at most its derivative's bound times h/2.
+    let rel_accel = x.rates.centre_accel_m_s2 + y.rates.centre_accel_m_s2;
+    let rel_speed = ((d1 - d0).length() / h_s + 0.5 * h_s * rel_accel)
+        .min(x.rates.centre_speed_m_s + y.rates.centre_speed_m_s);
+    let rel_turn_rad = y.rates.turned_rad - x.rates.turned_rad;
+    let turn_rate = (rel_turn_rad.abs() / h_s + 0.5 * h_s * spin_accel)
+        .min(x.rates.spin_rad_s + y.rates.spin_rad_s);
+    let shared = Shared {
+        wobble_rad,
+        wobble: DVec2::from_angle(wobble_rad),
+        turn_rate_rad_s: turn_rate,
+        spin_accel,
+        h_s,
+    };
+    let seen = [
+        (x, y, (d0, d1), rel_turn_rad),
+        (y, x, (-d0, -d1), -rel_turn_rad),
+    ]
+    .map(|(frame, other, (d0, d1), turn_rad)| {
+        let f = frame.rates;
+        let spin = (f.turned_rad.abs() / h_s + 0.5 * h_s * f.spin_accel_rad_s2).min(f.spin_rad_s);
+        Seen {
+            frame,
+            other,
+            d0,
+            d1,
+            turn_rad,
+            m_q: (f.spin_accel_rad_s2 + spin * spin) * reach + 2.0 * spin * rel_speed + rel_accel,
+        }
+    });
+    // The axes in the order of their gaps at the start (x's length and width, then y's):
+    // the widest usually bounds best, and once one clears the level the rest need no look.
+    let gaps = sat_axis_gaps_m(x.start, y.start);
+    let mut order = [0usize, 1, 2, 3];
+    order.sort_unstable_by(|&a, &b| gaps[b].total_cmp(&gaps[a]));
     let mut best = f64::NEG_INFINITY;
-    for (frame, other) in [(x, y), (y, x)] {
-        // Both axes fixed to the frame turn as it does.
-        let turned_rad = signed_angle_rad(frame.start.axis, frame.end.axis).abs();
-        for across in [false, true] {
-            let shared = Shared {
-                spin_accel,
-                turned_rad,
-                wobble_rad,
-                wobble,
-                h_s,
-            };
-            best = best.max(axis_bound(frame, other, across, shared));
+    for axis in order {
+        best = best.max(axis_bound(&seen[axis / 2], axis % 2 == 1, &shared));
+        if best > level_m {
+            break;
         }
     }
     best
@@ -452,43 +520,45 @@ pub(super) fn turning_frame_lower_bound_m(x: PairSide<'_>, y: PairSide<'_>, h_s:
 /// What the four axis bounds of one pair and step share.
 #[derive(Clone, Copy)]
 struct Shared {
-    /// Bound of |γ̈|, the sum of the two benches' spin accelerations.
-    spin_accel: f64,
-    /// How far the frame turned from the step's start to its end.
-    turned_rad: f64,
     /// sup|γ̈| h²/8, and the unit vector at that angle.
     wobble_rad: f64,
     wobble: DVec2,
+    /// Bound of |γ̇|, the pair's relative turning rate.
+    turn_rate_rad_s: f64,
+    /// Bound of |γ̈|, the sum of the two benches' spin accelerations.
+    spin_accel: f64,
     h_s: f64,
 }
 
-/// The bound along one axis fixed to `frame`: its width direction if `across`, else its
+/// The pair seen from one of its benches, `frame`: the other's centre relative to the frame's
+/// at the two ends, the other's turn relative to the frame and the bound of q̈.
+#[derive(Clone, Copy)]
+struct Seen<'a> {
+    frame: PairSide<'a>,
+    other: PairSide<'a>,
+    d0: DVec2,
+    d1: DVec2,
+    turn_rad: f64,
+    m_q: f64,
+}
+
+/// The bound along one axis fixed to `seen.frame`: its width direction if `across`, else its
 /// length.
-fn axis_bound(frame: PairSide<'_>, other: PairSide<'_>, across: bool, shared: Shared) -> f64 {
-    let Shared {
-        spin_accel,
-        turned_rad,
-        wobble_rad,
-        wobble,
-        h_s,
-    } = shared;
+fn axis_bound(seen: &Seen<'_>, across: bool, shared: &Shared) -> f64 {
+    let Seen {
+        frame,
+        other,
+        d0,
+        d1,
+        turn_rad,
+        m_q,
+    } = *seen;
+    let h_s = shared.h_s;
     let axis = |r: &Rect| if across { r.axis.perp() } else { r.axis };
     let (u0, u1) = (axis(frame.start), axis(frame.end));
-    let (d0, d1) = (
-        other.start.centre - frame.start.centre,
-        other.end.centre - frame.end.centre,
-    );
     // The axis keeps, fixed to the bench, the orientation it had at the start.
     let sign = if u0.dot(d0) >= 0.0 { 1.0 } else { -1.0 };
     let (q0, q1) = (sign * u0.dot(d0), sign * u1.dot(d1));
-    let (f, o) = (frame.rates, other.rates);
-    let reach = d0.length() + frame.displacement_m + other.displacement_m;
-    // A rate differs from its mean over the step by at most its derivative's bound times h/2.
-    let rel_accel = f.centre_accel_m_s2 + o.centre_accel_m_s2;
-    let rel_speed = ((d1 - d0).length() / h_s + 0.5 * h_s * rel_accel)
-        .min(f.centre_speed_m_s + o.centre_speed_m_s);
-    let spin = (turned_rad / h_s + 0.5 * h_s * f.spin_accel_rad_s2).min(f.spin_rad_s);
-    let m_q = (f.spin_accel_rad_s2 + spin * spin) * reach + 2.0 * spin * rel_speed + rel_accel;
     let q_min = chord_less_parabola_min(q0, q1, 0.5 * m_q * h_s * h_s);
     let own = if across {
         frame.start.half_width_m
@@ -496,13 +566,12 @@ fn axis_bound(frame: PairSide<'_>, other: PairSide<'_>, across: bool, shared: Sh
         frame.start.half_length_m
     };
     // The other's direction measured from the axis, as (cos γ, sin γ), at the start and at
-    // the end. The pair's relative turn over the step is below π when their spins say so,
-    // and then it is the signed angle between the two.
+    // the end; γ turns by `turn_rad` in between.
     let at = |u: DVec2, e: DVec2| DVec2::new(u.dot(e), u.perp_dot(e));
     let (r0, r1) = (at(u0, other.start.axis), at(u1, other.end.axis));
-    let turn_rad = signed_angle_rad(r0, r1);
     // The ends of the interval γ keeps to, widened by the wobble on either side.
     let (lo, hi) = if turn_rad >= 0.0 { (r0, r1) } else { (r1, r0) };
+    let wobble = shared.wobble;
     let (lo, hi) = (
         DVec2::new(wobble.x, -wobble.y).rotate(lo),
         wobble.rotate(hi),
@@ -510,12 +579,12 @@ fn axis_bound(frame: PairSide<'_>, other: PairSide<'_>, across: bool, shared: Sh
     let extent =
         |r: DVec2| other.start.half_length_m * r.x.abs() + other.start.half_width_m * r.y.abs();
     let rho = other.start.circumradius_m();
-    let other_extent = 0.5 * (extent(lo) + extent(hi) + rho * (turn_rad.abs() + 2.0 * wobble_rad));
+    let other_extent =
+        0.5 * (extent(lo) + extent(hi) + rho * (turn_rad.abs() + 2.0 * shared.wobble_rad));
     // The same gap as one function (see the module doc): it keeps a gap that closes as the
     // benches turn from losing the turn's first-order change of the extent.
-    let turn_rate = (turn_rad.abs() / h_s + 0.5 * h_s * spin_accel)
-        .min(frame.rates.spin_rad_s + other.rates.spin_rad_s);
-    let m_gap = m_q + rho * (turn_rate * turn_rate + spin_accel);
+    let turn_rate = shared.turn_rate_rad_s;
+    let m_gap = m_q + rho * (turn_rate * turn_rate + shared.spin_accel);
     let whole = chord_less_parabola_min(
         q0 - own - extent(r0),
         q1 - own - extent(r1),
@@ -548,6 +617,7 @@ mod tests {
     use super::*;
     use crate::chain::Formation;
     use crate::collide::separation;
+    use crate::contact::station_rates::EndShape;
     use crate::solve::perform::Performance;
     use crate::{CoilIn, RouteDescription};
     use glam::DVec2;
@@ -561,6 +631,7 @@ mod tests {
         speed_ratios: Vec<f64>,
         curvatures_per_m: Vec<f64>,
         rects: Vec<Rect>,
+        shapes: Vec<EndShape>,
         speeds_m_s: Vec<f64>,
         time_s: f64,
     }
@@ -570,18 +641,31 @@ mod tests {
             let mut f = Formation::new(&motion.dragon);
             motion.place(&mut f, time_s).expect("placeable");
             let hs = f.handles();
+            let curvatures_per_m: Vec<f64> = hs
+                .iter()
+                .map(|h| motion.route.curvature_per_m(h.at))
+                .collect();
+            let rects: Vec<Rect> = (0..motion.dragon.benches())
+                .map(|b| f.outline(&motion.dragon, b))
+                .collect();
+            let shapes = (0..motion.dragon.benches())
+                .map(|b| {
+                    EndShape::of(
+                        rects[b].axis,
+                        (hs[b].tangent, hs[b + 1].tangent),
+                        (curvatures_per_m[b], curvatures_per_m[b + 1]),
+                        motion.dragon.spacing_m(b),
+                    )
+                })
+                .collect();
             Self {
                 points: hs.iter().map(|h| h.at).collect(),
                 stations_m: hs.iter().map(|h| motion.route.sigma_m(h.at)).collect(),
                 tangents: hs.iter().map(|h| h.tangent).collect(),
                 speed_ratios: hs.iter().map(|h| h.speed_ratio).collect(),
-                curvatures_per_m: hs
-                    .iter()
-                    .map(|h| motion.route.curvature_per_m(h.at))
-                    .collect(),
-                rects: (0..motion.dragon.benches())
-                    .map(|b| f.outline(&motion.dragon, b))
-                    .collect(),
+                curvatures_per_m,
+                rects,
+                shapes,
                 speeds_m_s: hs
                     .iter()
                     .map(|h| h.speed_ratio * motion.head_speed_m_s)
@@ -598,6 +682,7 @@ mod tests {
                 tangents: &self.tangents,
                 speed_ratios: &self.speed_ratios,
                 curvatures_per_m: &self.curvatures_per_m,
+                shapes: &self.shapes,
                 near: None,
                 rects: &self.rects,
             }
@@ -636,33 +721,38 @@ mod tests {
 
     /// Over dense samples of steps on the contest coil and through its S-turn: every handle's
     /// speed and acceleration, every bench's spin and centre acceleration stay within the
-    /// bounds, and the turning-frame bound of every near pair stays below its true distance.
+    /// bounds, down the whole chain, and the turning-frame bound of every near pair stays
+    /// below its true distance.
     #[test]
     fn the_bounds_hold_inside_sampled_steps() {
         let mut checked_pairs = 0usize;
         let mut bounded = 0usize;
+        let mut tail_bounded = 0usize;
         for (motion, times) in motions() {
+            let n = motion.dragon.benches();
             for &t0 in &times {
                 for &h in &[0.01, 0.1, 0.4, 1.5] {
                     let (start, end) = (Moment::at(&motion, t0), Moment::at(&motion, t0 + h));
                     let mut rates = StepRates::default();
-                    let n = 40.min(motion.dragon.benches());
                     let benches: Vec<Option<BenchRates>> = (0..n)
                         .map(|k| rates.bench(&motion, start.end(), end.end(), h, k))
                         .collect();
-                    let samples: Vec<Moment> = (0..=100)
-                        .map(|i| Moment::at(&motion, t0 + h * f64::from(i) / 100.0))
-                        .collect();
+                    // Each sample with a moment either side, for rates by central differences.
                     let dt = 1e-4;
+                    let samples: Vec<[Moment; 3]> = (0..=100)
+                        .map(|i| {
+                            let t = t0 + h * f64::from(i) / 100.0;
+                            [-dt, 0.0, dt].map(|d| Moment::at(&motion, t + d))
+                        })
+                        .collect();
                     for (k, b) in benches.iter().enumerate() {
                         let Some(b) = b else { continue };
                         bounded += 1;
+                        if k >= 100 {
+                            tail_bounded += 1;
+                        }
                         let handle = rates.handles[k + 1];
-                        for m in &samples {
-                            let (before, after) = (
-                                Moment::at(&motion, m.time_s - dt),
-                                Moment::at(&motion, m.time_s + dt),
-                            );
+                        for [before, m, after] in &samples {
                             let speed = m.speeds_m_s[k + 1];
                             assert!(
                                 speed <= handle.speed_m_s * (1.0 + 1e-9) + 1e-12,
@@ -681,12 +771,16 @@ mod tests {
                             // rounding once the bounds are tight.
                             let velocity = |x: &Moment, h: usize| x.tangents[h] * x.speeds_m_s[h];
                             let centre_v = |x: &Moment| 0.5 * (velocity(x, k) + velocity(x, k + 1));
-                            let c_acc =
-                                (centre_v(&after) - centre_v(&before)).length() / (2.0 * dt);
+                            let c_acc = (centre_v(after) - centre_v(before)).length() / (2.0 * dt);
                             assert!(
                                 c_acc <= b.centre_accel_m_s2 * 1.01 + 1e-6,
                                 "bench {k} at {}: centre acceleration {c_acc} > {b:?}",
                                 m.time_s
+                            );
+                            let c_speed = centre_v(m).length();
+                            assert!(
+                                c_speed <= b.centre_speed_m_s * (1.0 + 1e-9) + 1e-12,
+                                "bench {k}: centre speed {c_speed} > {b:?}"
                             );
                             let spin = signed_angle_rad(before.rects[k].axis, after.rects[k].axis)
                                 .abs()
@@ -702,7 +796,7 @@ mod tests {
                                     .dot(velocity(x, k) - velocity(x, k + 1))
                                     / motion.dragon.spacing_m(k)
                             };
-                            let spin_acc = (omega(&after) - omega(&before)).abs() / (2.0 * dt);
+                            let spin_acc = (omega(after) - omega(before)).abs() / (2.0 * dt);
                             assert!(
                                 spin_acc <= b.spin_accel_rad_s2 * 1.01 + 1e-6,
                                 "bench {k}: spin acceleration {spin_acc} > {b:?}"
@@ -714,9 +808,12 @@ mod tests {
                             let (Some(a), Some(b)) = (benches[i], benches[j]) else {
                                 continue;
                             };
+                            if separation(&start.rects[i], &start.rects[j]).distance_m > 3.0 {
+                                continue;
+                            }
                             let truth = samples
                                 .iter()
-                                .map(|m| separation(&m.rects[i], &m.rects[j]).distance_m)
+                                .map(|[_, m, _]| separation(&m.rects[i], &m.rects[j]).distance_m)
                                 .fold(f64::INFINITY, f64::min);
                             if truth > 1.0 {
                                 continue;
@@ -724,7 +821,7 @@ mod tests {
                             let moved = |k: usize| {
                                 samples
                                     .iter()
-                                    .flat_map(|m| {
+                                    .flat_map(|[_, m, _]| {
                                         let (c0, c1) =
                                             (start.rects[k].corners(), m.rects[k].corners());
                                         (0..4).map(move |c| (c1[c] - c0[c]).length())
@@ -739,7 +836,12 @@ mod tests {
                                 rates,
                                 displacement_m: moved(k),
                             };
-                            let bound = turning_frame_lower_bound_m(side(i, a), side(j, b), h);
+                            let bound = turning_frame_lower_bound_m(
+                                side(i, a),
+                                side(j, b),
+                                h,
+                                f64::INFINITY,
+                            );
                             assert!(
                                 bound <= truth + 1e-9,
                                 "pair ({i}, {j}) from {t0} s over {h} s: bound {bound} > {truth}"
@@ -751,8 +853,8 @@ mod tests {
             }
         }
         assert!(
-            bounded > 500 && checked_pairs > 200,
-            "{bounded} benches, {checked_pairs} pairs checked"
+            bounded > 5_000 && tail_bounded > 2_000 && checked_pairs > 2_000,
+            "{bounded} benches ({tail_bounded} from the 100th on), {checked_pairs} pairs checked"
         );
     }
 

@@ -47,6 +47,7 @@ mod certify;
 mod curvature_bound;
 mod refine;
 mod snapshot;
+mod station_rates;
 mod walk;
 mod windows;
 

@@ -118,7 +118,7 @@ impl Snapshot {
     ) {
         self.rects.clear();
         self.motions.clear();
-        self.handles.record(route, handles);
+        self.handles.record(route, dragon, handles);
         for bench in 0..handles.len() - 1 {
             let r = dragon.outline(bench, handles[bench].position, handles[bench + 1].position);
             self.rects.push(r);

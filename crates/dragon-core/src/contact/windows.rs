@@ -136,7 +136,7 @@ impl<'a> Closer<'a> {
         let f = if ahead { &self.ahead } else { &self.formation };
         let (d, route) = (&self.motion.dragon, &self.motion.route);
         let h = &f.handles()[..=benches];
-        self.handles[slot].record(route, h);
+        self.handles[slot].record(route, d, h);
         self.rects[slot].clear();
         self.rects[slot].extend((0..benches).map(|k| f.outline(d, k)));
     }
