@@ -269,6 +269,7 @@ impl Certifier {
             if crude > level_m {
                 return;
             }
+            let known = rates.has(j);
             let mut turning = || match (
                 rates.bench(motion, start, end, h_s, i),
                 rates.bench(motion, start, end, h_s, j),
@@ -286,9 +287,11 @@ impl Certifier {
             };
             // A pair the crude bound misses by far more than the benches' travel is one
             // that moves alongside the other: the turning frame usually settles it, and the
-            // fixed axes seldom do.
-            let alongside =
-                crude < -NEAR_SHARE * (from_start[i].displacement_m + from_start[j].displacement_m);
+            // fixed axes seldom do. Tried first only once the step's rates reach its benches,
+            // so that a step the fixed axes settle never bounds the rates at all.
+            let alongside = known
+                && crude
+                    < -NEAR_SHARE * (from_start[i].displacement_m + from_start[j].displacement_m);
             let mut lower = f64::NEG_INFINITY;
             let cleared = |lower: f64| lower > level_m;
             if alongside {

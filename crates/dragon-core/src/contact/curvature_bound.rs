@@ -137,6 +137,11 @@ impl StepRates {
         self.stuck = None;
     }
 
+    /// Whether bench `k`'s rates over this step are already bounded.
+    pub(super) fn has(&self, k: usize) -> bool {
+        k < self.benches.len()
+    }
+
     /// The rates of bench `k` over the step from `start` to `end` (of `h_s` seconds), if
     /// they can be bounded.
     pub(super) fn bench(
