@@ -101,22 +101,36 @@ impl BroadPhase {
         rects: &[Rect],
         grow: impl Fn(usize) -> f64,
         filter: PairFilter,
+        f: impl FnMut(usize, usize),
+    ) {
+        self.for_each_pair_in_boxes(
+            rects.len(),
+            |k| {
+                let r = &rects[k];
+                let ext = half_extents(r) + grow(k);
+                (r.centre - ext, r.centre + ext)
+            },
+            filter,
+            f,
+        );
+    }
+
+    /// Call `f(i, j)` (i < j) for every accepted pair of the first `n` items whose boxes
+    /// `bounds(k)` = (lower corner, upper corner) overlap.
+    pub fn for_each_pair_in_boxes(
+        &mut self,
+        n: usize,
+        bounds: impl Fn(usize) -> (DVec2, DVec2),
+        filter: PairFilter,
         mut f: impl FnMut(usize, usize),
     ) {
-        let n = rects.len();
         if self.order.len() != n {
             self.order = (0..n as u32).collect();
         }
         self.lo.resize(n, DVec2::ZERO);
         self.hi.resize(n, DVec2::ZERO);
-        for (k, r) in rects.iter().enumerate() {
-            let (ax, ay) = (r.axis.x.abs(), r.axis.y.abs());
-            let ext = DVec2::new(
-                r.half_length_m * ax + r.half_width_m * ay,
-                r.half_length_m * ay + r.half_width_m * ax,
-            ) + grow(k);
-            self.lo[k] = r.centre - ext;
-            self.hi[k] = r.centre + ext;
+        for k in 0..n {
+            (self.lo[k], self.hi[k]) = bounds(k);
         }
         // Insertion sort of the persistent order by lower x bound.
         let lo = &self.lo;
@@ -177,6 +191,16 @@ impl BroadPhase {
             }
         }
     }
+}
+
+/// Half the width and height of a rectangle's axis-aligned bounds.
+#[inline]
+pub(crate) fn half_extents(r: &Rect) -> DVec2 {
+    let (ax, ay) = (r.axis.x.abs(), r.axis.y.abs());
+    DVec2::new(
+        r.half_length_m * ax + r.half_width_m * ay,
+        r.half_length_m * ay + r.half_width_m * ax,
+    )
 }
 
 #[cfg(test)]

@@ -16,6 +16,7 @@ mod broad;
 mod closest;
 mod narrow;
 
+pub(crate) use broad::half_extents;
 pub use broad::{BroadPhase, PairFilter};
 pub use closest::{Collider, PairSeparation};
 pub(crate) use narrow::cross_axis_gap_m;

@@ -58,7 +58,7 @@
 use glam::DVec2;
 
 use crate::chain::{Dragon, Handle, Motion};
-use crate::collide::{BroadPhase, PairFilter, cross_axis_gap_m, sat_axis_gaps_m};
+use crate::collide::{BroadPhase, PairFilter, cross_axis_gap_m, half_extents, sat_axis_gaps_m};
 use crate::geometry::Rect;
 use crate::route::{Route, RoutePoint};
 
@@ -225,6 +225,8 @@ pub(super) struct Certifier {
     from_start: Vec<Drift>,
     from_end: Vec<Drift>,
     grow_m: Vec<f64>,
+    /// Per bench, a box that holds its outline throughout the step (see [`swept_boxes`]).
+    boxes: Vec<(DVec2, DVec2)>,
     broad: BroadPhase,
     rates: StepRates,
 }
@@ -254,6 +256,21 @@ impl Certifier {
         let rates = &mut self.rates;
         rates.clear();
         let h_s = end.time_s - start.time_s;
+        let grow_m = &self.grow_m;
+        let listed = start.near.filter(|n| {
+            n.grow_m.len() >= benches && (0..benches).all(|k| grow_m[k] <= n.grow_m[k])
+        });
+        if listed.is_none() {
+            swept_boxes(
+                &mut self.boxes,
+                motion,
+                (start, end),
+                benches,
+                rates,
+                grow_m,
+                lift,
+            );
+        }
         let mut safe = true;
         let mut judge = |i: usize, j: usize| {
             if !safe || !select(i, j) {
@@ -310,10 +327,6 @@ impl Certifier {
                 safe = false;
             }
         };
-        let grow_m = &self.grow_m;
-        let listed = start.near.filter(|n| {
-            n.grow_m.len() >= benches && (0..benches).all(|k| grow_m[k] <= n.grow_m[k])
-        });
         match listed {
             Some(n) => {
                 for p in n.pairs {
@@ -323,9 +336,11 @@ impl Certifier {
                     }
                 }
             }
-            None => self
-                .broad
-                .for_each_pair_grown(&start.rects[..benches], grow_m, pairs, judge),
+            None => {
+                let boxes = &self.boxes;
+                self.broad
+                    .for_each_pair_in_boxes(benches, |k| boxes[k], pairs, judge)
+            }
         }
         if safe {
             Verdict::Safe
@@ -418,6 +433,50 @@ impl Certifier {
             }
         }
         Ok(())
+    }
+}
+
+/// Per bench, an axis-aligned box holding its outline throughout the step from `start` to
+/// `end`, grown by `lift_m`: the start's box grown by the bench's displacement bound
+/// (`grow_m`, which includes the lift), cut down, where the step's rates bound the bench, to
+/// the box swept between its two ends. Benches whose boxes do not meet stay more than twice
+/// the lift apart throughout.
+///
+/// The swept box: the centre stays within sup|c̈| h²/8 of the chord between its end values
+/// (so of the segment between them), and each point's offset from the centre turns on a
+/// circle of radius at most ρ through an angle that stays within sup|ω̇| h²/8 of the
+/// interval between its end values (below π, since sup|ω| h < π/2), so within ρ(Δθ²/8 +
+/// sup|ω̇| h²/8) of the chord of its two end offsets. Every point then stays near the
+/// parallelogram of the two segments, inside the centres' box widened by the larger of the
+/// two ends' half-extents.
+pub(super) fn swept_boxes(
+    boxes: &mut Vec<(DVec2, DVec2)>,
+    motion: &Motion,
+    (start, end): (StepEnd<'_>, StepEnd<'_>),
+    benches: usize,
+    rates: &mut StepRates,
+    grow_m: &[f64],
+    lift_m: f64,
+) {
+    let h_s = end.time_s - start.time_s;
+    boxes.clear();
+    for (k, grow) in grow_m.iter().enumerate().take(benches) {
+        let (r0, r1) = (&start.rects[k], &end.rects[k]);
+        let grown = half_extents(r0) + grow;
+        let (mut lo, mut hi) = (r0.centre - grown, r0.centre + grown);
+        if let Some(b) = rates.bench(motion, start, end, h_s, k)
+            && b.spin_rad_s * h_s < std::f64::consts::FRAC_PI_2
+        {
+            let turn = b.turned_rad.abs();
+            let stray = b.centre_accel_m_s2 * h_s * h_s / 8.0
+                + r0.circumradius_m() * (turn * turn / 8.0 + b.spin_accel_rad_s2 * h_s * h_s / 8.0);
+            if stray.is_finite() {
+                let ext = half_extents(r0).max(half_extents(r1)) + stray + lift_m;
+                lo = lo.max(r0.centre.min(r1.centre) - ext);
+                hi = hi.min(r0.centre.max(r1.centre) + ext);
+            }
+        }
+        boxes.push((lo, hi));
     }
 }
 

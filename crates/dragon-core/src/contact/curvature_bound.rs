@@ -863,6 +863,51 @@ mod tests {
         );
     }
 
+    /// Every bench's swept box holds its outline at dense samples inside steps on the contest
+    /// coil and through its S-turn, down the whole chain.
+    #[test]
+    fn swept_boxes_hold_the_benches_inside_sampled_steps() {
+        let mut held = 0usize;
+        for (motion, times) in motions() {
+            let n = motion.dragon.benches();
+            for &t0 in &times {
+                for &h in &[0.01, 0.1, 0.4, 1.5, 4.0] {
+                    let (start, end) = (Moment::at(&motion, t0), Moment::at(&motion, t0 + h));
+                    let mut rates = StepRates::default();
+                    let mut boxes = Vec::new();
+                    let unbounded = vec![f64::INFINITY; n];
+                    crate::contact::certify::swept_boxes(
+                        &mut boxes,
+                        &motion,
+                        (start.end(), end.end()),
+                        n,
+                        &mut rates,
+                        &unbounded,
+                        0.0,
+                    );
+                    let finite: Vec<usize> = (0..n).filter(|&k| boxes[k].1.is_finite()).collect();
+                    held += finite.len();
+                    for i in 0..=50 {
+                        let m = Moment::at(&motion, t0 + h * f64::from(i) / 50.0);
+                        for &k in &finite {
+                            let (lo, hi) = boxes[k];
+                            for c in m.rects[k].corners() {
+                                assert!(
+                                    c.x >= lo.x - 1e-12
+                                        && c.y >= lo.y - 1e-12
+                                        && c.x <= hi.x + 1e-12
+                                        && c.y <= hi.y + 1e-12,
+                                    "bench {k} from {t0} s over {h} s: corner {c} outside {lo} to {hi}"
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(held > 5_000, "{held} boxes checked");
+    }
+
     #[test]
     fn the_parabola_minimum_is_the_least_of_dense_samples() {
         for &(q0, q1, m) in &[
