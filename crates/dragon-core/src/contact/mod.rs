@@ -123,7 +123,8 @@ pub enum ContactError {
     /// below half its spacing, turning by a right angle or more) for the search to prove
     /// that its handles keep moving forwards; this happens next to a chain jump.
     Unfollowable {
-        /// Where the walk was.
+        /// How far the walk certified the motion: within the time tolerance of the moment
+        /// the bench began to span that stretch.
         time_s: f64,
         /// The bench, 0-based.
         bench: usize,
@@ -463,6 +464,32 @@ mod tests {
             }
             None => assert!(trace.iter().all(|p| p.separation_m >= 0.0)),
         }
+    }
+
+    #[test]
+    fn an_unfollowable_stretch_is_met_where_it_begins_whatever_the_steps() {
+        // The search certifies the motion up to the moment the head bench begins to span the
+        // second arc of r = 2.5 m, tighter than half its spacing: to the time tolerance, and
+        // alike for steps of any length.
+        let geometry = crate::TurnGeometry::new(1.7, 2.5, 2.0).unwrap();
+        let m = Motion {
+            route: geometry.route(),
+            dragon: crate::Dragon::CONTEST,
+            head_sigma_at_zero_m: 0.0,
+            head_speed_m_s: 1.0,
+        };
+        let reached = |max_step_s: f64| {
+            let opts = ContactOptions {
+                max_step_s,
+                ..ContactOptions::default()
+            };
+            match first_contact(&m, -20.0, 60.0, &opts) {
+                Err(ContactError::Unfollowable { time_s, bench: 0 }) => time_s,
+                other => panic!("the head bench cannot be certified on the tight arc: {other:?}"),
+            }
+        };
+        let (long, short) = (reached(2.0), reached(0.05));
+        assert!((long - short).abs() < 1e-8, "{long} against {short}");
     }
 
     #[test]

@@ -376,13 +376,16 @@ impl ContactSearch {
                     }
                     return Ok(taken);
                 }
-                Verdict::Unfollowable { bench } => {
+                // Shorter steps close in on the moment a bench begins to span a stretch too
+                // tight to follow, so the span certified ends there, to the time tolerance,
+                // wherever the steps happened to fall.
+                Verdict::Unfollowable { bench } if taken <= opts.time_tol_s => {
                     return Err(ContactError::Unfollowable { time_s: t, bench });
                 }
                 Verdict::TooLong if taken <= 1e-15 * t.abs().max(1.0) => {
                     return Err(ContactError::StepLimit { time_s: t });
                 }
-                Verdict::TooLong => {
+                Verdict::TooLong | Verdict::Unfollowable { .. } => {
                     // The first refusal of a step trims it (the certificate's limit is
                     // usually near); later ones halve it, to reach a far smaller limit fast.
                     let cut = if first { 0.8 } else { 0.5 };
