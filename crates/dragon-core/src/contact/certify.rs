@@ -227,7 +227,10 @@ pub(super) struct Certifier {
     grow_m: Vec<f64>,
     /// Per bench, a box that holds its outline throughout the step (see [`swept_boxes`]).
     boxes: Vec<(DVec2, DVec2)>,
+    /// Whether the last step's pairs needed the turning frame.
+    turning_wanted: bool,
     broad: BroadPhase,
+    broad_swept: BroadPhase,
     rates: StepRates,
 }
 
@@ -261,16 +264,20 @@ impl Certifier {
             n.grow_m.len() >= benches && (0..benches).all(|k| grow_m[k] <= n.grow_m[k])
         });
         if listed.is_none() {
+            // Bounding every bench's rates pays only where the turning frame needs them too:
+            // where the last step's pairs did.
+            let rated = self.turning_wanted.then_some(&mut *rates);
             swept_boxes(
                 &mut self.boxes,
                 motion,
                 (start, end),
                 benches,
-                rates,
+                rated,
                 grow_m,
                 lift,
             );
         }
+        let mut turned = false;
         let mut safe = true;
         let mut judge = |i: usize, j: usize| {
             if !safe || !select(i, j) {
@@ -298,6 +305,7 @@ impl Certifier {
                         rates,
                         displacement_m: from_start[k].displacement_m,
                     };
+                    turned = true;
                     turning_frame_lower_bound_m(side(i, a), side(j, b), h_s, level_m)
                 }
                 _ => f64::NEG_INFINITY,
@@ -338,10 +346,17 @@ impl Certifier {
             }
             None => {
                 let boxes = &self.boxes;
-                self.broad
-                    .for_each_pair_in_boxes(benches, |k| boxes[k], pairs, judge)
+                // Each kind of box keeps its own sweep order, which then changes little from
+                // one step to the next.
+                let broad = if self.turning_wanted {
+                    &mut self.broad_swept
+                } else {
+                    &mut self.broad
+                };
+                broad.for_each_pair_in_boxes(benches, |k| boxes[k], pairs, judge)
             }
         }
+        self.turning_wanted = turned;
         if safe {
             Verdict::Safe
         } else {
@@ -438,8 +453,8 @@ impl Certifier {
 
 /// Per bench, an axis-aligned box holding its outline throughout the step from `start` to
 /// `end`, grown by `lift_m`: the start's box grown by the bench's displacement bound
-/// (`grow_m`, which includes the lift), cut down, where the step's rates bound the bench, to
-/// the box swept between its two ends. Benches whose boxes do not meet stay more than twice
+/// (`grow_m`, which includes the lift), cut down, where the step's `rates` (if given) bound
+/// the bench, to the box swept between its two ends. Benches whose boxes do not meet stay more than twice
 /// the lift apart throughout.
 ///
 /// The swept box: the centre stays within sup|c̈| h²/8 of the chord between its end values
@@ -454,7 +469,7 @@ pub(super) fn swept_boxes(
     motion: &Motion,
     (start, end): (StepEnd<'_>, StepEnd<'_>),
     benches: usize,
-    rates: &mut StepRates,
+    mut rates: Option<&mut StepRates>,
     grow_m: &[f64],
     lift_m: f64,
 ) {
@@ -464,7 +479,9 @@ pub(super) fn swept_boxes(
         let (r0, r1) = (&start.rects[k], &end.rects[k]);
         let grown = half_extents(r0) + grow;
         let (mut lo, mut hi) = (r0.centre - grown, r0.centre + grown);
-        if let Some(b) = rates.bench(motion, start, end, h_s, k)
+        if let Some(b) = rates
+            .as_deref_mut()
+            .and_then(|r| r.bench(motion, start, end, h_s, k))
             && b.spin_rad_s * h_s < std::f64::consts::FRAC_PI_2
         {
             let turn = b.turned_rad.abs();

@@ -881,7 +881,7 @@ mod tests {
                         &motion,
                         (start.end(), end.end()),
                         n,
-                        &mut rates,
+                        Some(&mut rates),
                         &unbounded,
                         0.0,
                     );
