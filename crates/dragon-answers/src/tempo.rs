@@ -134,6 +134,34 @@ pub fn tempo_problem(e: TempoError) -> Problem {
     }
 }
 
+impl TempoQuestion {
+    /// The exact plan, or with `sections` the sectioned one beside the exact plan.
+    fn plan(
+        &self,
+        performance: &Performance,
+        limits: &TempoLimits,
+        station_step_m: f64,
+        sections: Option<dragon_io::tempo::Sections>,
+    ) -> Result<(TempoPlan, Option<Sectioning>), Problem> {
+        match sections {
+            None => Ok((
+                plan_tempo(performance, limits, station_step_m).map_err(tempo_problem)?,
+                None,
+            )),
+            Some(count) => {
+                let (exact, s) = plan_sections(performance, limits, station_step_m, count.count())
+                    .map_err(tempo_problem)?;
+                let sectioning = Sectioning {
+                    sections: s.sections,
+                    exact,
+                    lower_bound_s: s.lower_bound_s,
+                };
+                Ok((s.plan, Some(sectioning)))
+            }
+        }
+    }
+}
+
 impl Question for TempoQuestion {
     type Answer = TempoAnswer;
     const NAME: &'static str = "tempo";
@@ -147,29 +175,25 @@ impl Question for TempoQuestion {
             stride_m: t.stride_m,
             beats_per_bar: t.beats_per_bar,
         };
-        let (plan, sectioned) = match t.sections {
-            None => (
-                plan_tempo(&performance, &limits, t.station_step_m).map_err(tempo_problem)?,
-                None,
-            ),
-            Some(count) => {
-                let (exact, s) =
-                    plan_sections(&performance, &limits, t.station_step_m, count.count())
-                        .map_err(tempo_problem)?;
-                let sectioning = Sectioning {
-                    sections: s.sections,
-                    exact,
-                    lower_bound_s: s.lower_bound_s,
-                };
-                (s.plan, Some(sectioning))
-            }
-        };
-        // The plan exists only where the chain follows the whole span (a chain jump is
-        // refused above), so these are the windows `dragon perform` finds: the same search
-        // over the same span.
-        let (t0, t1) = performance.span_s().map_err(perform_problem)?;
-        let windows = contact_windows(&performance.motion(), t0, t1, &ContactOptions::default())
-            .map_err(|e| perform_problem(PerformError::Contact(e)))?;
+        // The contact search needs no plan: it runs on a thread of its own beside the
+        // planner's, which keeps both cores busy to the end. The plan's errors come first, as
+        // if it had run first.
+        let (planned, windows) = std::thread::scope(|scope| {
+            let performance = &performance;
+            let windows = scope.spawn(move || {
+                // The plan exists only where the chain follows the whole span (a chain jump
+                // is refused by the planner), so these are the windows `dragon perform`
+                // finds: the same search over the same span.
+                let (t0, t1) = performance.span_s().map_err(perform_problem)?;
+                contact_windows(&performance.motion(), t0, t1, &ContactOptions::default())
+                    .map_err(|e| perform_problem(PerformError::Contact(e)))
+            });
+            let planned = self.plan(performance, &limits, t.station_step_m, t.sections);
+            let windows = windows.join().expect("the contact search panicked");
+            (planned, windows)
+        });
+        let (plan, sectioned) = planned?;
+        let windows = windows?;
         let venue = config
             .venue()?
             .map(|v| crate::venue::VenueAnswer::over_span(&performance, v))
