@@ -6,7 +6,7 @@ use dragon_core::solve::perform::{PerformError, Performance};
 use dragon_core::solve::tempo::{
     Section, TempoError, TempoLimits, TempoPlan, check_beats, plan_sections, plan_tempo,
 };
-use dragon_core::{ContactOptions, ContactWindow, contact_windows};
+use dragon_core::{Cancel, ContactOptions, ContactWindow, contact_windows};
 use dragon_io::Config;
 use dragon_io::beats::Drum;
 use serde::{Serialize, Serializer};
@@ -177,16 +177,20 @@ impl Question for TempoQuestion {
         };
         // The contact search needs no plan: it runs on a thread of its own beside the
         // planner's, which keeps both cores busy to the end. The plan's errors come first, as
-        // if it had run first.
+        // if it had run first. The request's cancel token lives on this thread, so the
+        // search's thread installs it too.
+        let cancel = Cancel::current();
         let (planned, windows) = std::thread::scope(|scope| {
             let performance = &performance;
             let windows = scope.spawn(move || {
-                // The plan exists only where the chain follows the whole span (a chain jump
-                // is refused by the planner), so these are the windows `dragon perform`
-                // finds: the same search over the same span.
-                let (t0, t1) = performance.span_s().map_err(perform_problem)?;
-                contact_windows(&performance.motion(), t0, t1, &ContactOptions::default())
-                    .map_err(|e| perform_problem(PerformError::Contact(e)))
+                cancel.run(|| {
+                    // The plan exists only where the chain follows the whole span (a chain
+                    // jump is refused by the planner), so these are the windows `dragon
+                    // perform` finds: the same search over the same span.
+                    let (t0, t1) = performance.span_s().map_err(perform_problem)?;
+                    contact_windows(&performance.motion(), t0, t1, &ContactOptions::default())
+                        .map_err(|e| perform_problem(PerformError::Contact(e)))
+                })
             });
             let planned = self.plan(performance, &limits, t.station_step_m, t.sections);
             let windows = windows.join().expect("the contact search panicked");
@@ -519,6 +523,35 @@ mod tests {
         )
         .unwrap();
         TempoQuestion.solve(&config, &Quiet).unwrap()
+    }
+
+    #[test]
+    fn a_cancelled_request_stops_the_contact_search_beside_the_plan() {
+        // Two laps of a 3 m circle: a walk of many steps, which checks its token as it goes.
+        let config = Config::from_toml(
+            r#"
+            [dragon]
+            benches = 12
+            [route]
+            [[route.segment]]
+            kind = "line"
+            length_m = 5.0
+            [[route.segment]]
+            kind = "arc"
+            radius_m = 3.0
+            angle_deg = 720.0
+            turn = "left"
+            [[route.segment]]
+            kind = "line"
+            length_m = 20.0
+            "#,
+            "test",
+        )
+        .unwrap();
+        assert!(TempoQuestion.solve(&config, &Quiet).is_ok());
+        let expired = Cancel::at(std::time::Instant::now());
+        let cancelled = expired.run(|| TempoQuestion.solve(&config, &Quiet));
+        assert!(cancelled.is_err(), "the search ran past its deadline");
     }
 
     #[test]
