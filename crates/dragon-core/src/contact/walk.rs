@@ -379,7 +379,9 @@ impl ContactSearch {
                 // Shorter steps close in on the moment a bench begins to span a stretch too
                 // tight to follow, so the span certified ends there, to the time tolerance,
                 // wherever the steps happened to fall.
-                Verdict::Unfollowable { bench } if taken <= opts.time_tol_s => {
+                Verdict::Unfollowable { bench }
+                    if taken <= opts.time_tol_s.max(1e-15 * t.abs().max(1.0)) =>
+                {
                     return Err(ContactError::Unfollowable { time_s: t, bench });
                 }
                 Verdict::TooLong if taken <= 1e-15 * t.abs().max(1.0) => {
