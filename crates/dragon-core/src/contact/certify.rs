@@ -454,8 +454,8 @@ impl Certifier {
 /// Per bench, an axis-aligned box holding its outline throughout the step from `start` to
 /// `end`, grown by `lift_m`: the start's box grown by the bench's displacement bound
 /// (`grow_m`, which includes the lift), cut down, where the step's `rates` (if given) bound
-/// the bench, to the box swept between its two ends. Benches whose boxes do not meet stay more than twice
-/// the lift apart throughout.
+/// the bench, to the box swept between its two ends. Benches whose boxes do not meet stay
+/// more than twice the lift apart throughout.
 ///
 /// The swept box: the centre stays within sup|c̈| h²/8 of the chord between its end values
 /// (so of the segment between them), and each point's offset from the centre turns on a

@@ -432,10 +432,11 @@ fn within(at_start: f64, at_end: f64, swing: f64, cap: f64) -> (f64, f64) {
     (lo, hi)
 }
 
-/// Bounds of |θ| over a step, from the exact signed values `at_start` and `at_end` of θ and
-/// `sag` = sup|θ̈| h²/8: θ stays within `sag` of the chord between them.
+/// Bounds (least, largest) of |θ| over a step, from the exact signed values `at_start` and
+/// `at_end` of θ and `sag`, the most θ strays outside the interval between them (sup|θ̈| h²/8
+/// for a chord in time or station; sup|θ̇| h/2 for a value from its rate).
 #[inline]
-fn curved_within(at_start: f64, at_end: f64, sag: f64) -> (f64, f64) {
+pub(super) fn curved_within(at_start: f64, at_end: f64, sag: f64) -> (f64, f64) {
     let (lo, hi) = (at_start.min(at_end) - sag, at_start.max(at_end) + sag);
     let abs_lo = if lo <= 0.0 && hi >= 0.0 {
         0.0

@@ -422,24 +422,34 @@ mod tests {
     use super::*;
     use crate::solve::coil::CoilIn;
 
-    #[test]
-    fn first_contact_works_on_a_turnaround_route() {
-        // Any motion will do: here the question-4 route with a tight turn (tangent points on
-        // r = 2.5 m), where the tighter S-curve makes benches meet.
+    /// The question-4 route with a tight turn (tangent points on r = 2.5 m), where the tighter
+    /// S-curve makes benches meet. Its second arc is tighter than half the head bench's
+    /// spacing.
+    fn tight_turn() -> Motion {
         let geometry = crate::TurnGeometry::new(1.7, 2.5, 2.0).unwrap();
-        let m = Motion {
+        Motion {
             route: geometry.route(),
             dragon: crate::Dragon::CONTEST,
             head_sigma_at_zero_m: 0.0,
             head_speed_m_s: 1.0,
-        };
-        // On r = 2.5 m the second arc is tighter than half the head bench's spacing: the
-        // search certifies the motion up to where the head bench spans it, and says so.
-        let opts = ContactOptions::default();
-        let to = match first_contact(&m, -20.0, 60.0, &opts) {
+        }
+    }
+
+    /// How far the search certifies `m` from t = −20 s: up to where the head bench spans a
+    /// stretch too tight to follow, which it says.
+    fn certified_to(m: &Motion, opts: &ContactOptions) -> f64 {
+        match first_contact(m, -20.0, 60.0, opts) {
             Err(ContactError::Unfollowable { time_s, bench: 0 }) => time_s,
             other => panic!("the head bench cannot be certified on the tight arc: {other:?}"),
-        };
+        }
+    }
+
+    #[test]
+    fn first_contact_works_on_a_turnaround_route() {
+        // Any motion will do: here the tight turn.
+        let m = tight_turn();
+        let opts = ContactOptions::default();
+        let to = certified_to(&m, &opts);
         assert!(to > 0.0, "the head enters the turn at t = 0");
         let found = first_contact(&m, -20.0, to, &opts).unwrap();
         let times: Vec<f64> = (0..)
@@ -471,22 +481,13 @@ mod tests {
         // The search certifies the motion up to the moment the head bench begins to span the
         // second arc of r = 2.5 m, tighter than half its spacing: to the time tolerance, and
         // alike for steps of any length.
-        let geometry = crate::TurnGeometry::new(1.7, 2.5, 2.0).unwrap();
-        let m = Motion {
-            route: geometry.route(),
-            dragon: crate::Dragon::CONTEST,
-            head_sigma_at_zero_m: 0.0,
-            head_speed_m_s: 1.0,
-        };
+        let m = tight_turn();
         let reached = |max_step_s: f64| {
             let opts = ContactOptions {
                 max_step_s,
                 ..ContactOptions::default()
             };
-            match first_contact(&m, -20.0, 60.0, &opts) {
-                Err(ContactError::Unfollowable { time_s, bench: 0 }) => time_s,
-                other => panic!("the head bench cannot be certified on the tight arc: {other:?}"),
-            }
+            certified_to(&m, &opts)
         };
         let (long, short) = (reached(2.0), reached(0.05));
         assert!((long - short).abs() < 1e-8, "{long} against {short}");

@@ -51,7 +51,7 @@ use glam::DVec2;
 use crate::route::Bend;
 
 use super::certify::StepEnd;
-use super::curvature_bound::{BenchRates, HandleRates, MIN_COS};
+use super::curvature_bound::{BenchRates, HandleRates, MIN_COS, curved_within};
 
 /// How many times the angles and their rates are bounded from each other.
 const PASSES: usize = 3;
@@ -88,23 +88,6 @@ impl EndShape {
             beta_rate: kr * ratio - theta_rate,
         }
     }
-}
-
-/// Bounds of a signed quantity over the step: its values at the two ends, widened by `slack`.
-#[inline]
-fn between(at_start: f64, at_end: f64, slack: f64) -> (f64, f64) {
-    (at_start.min(at_end) - slack, at_start.max(at_end) + slack)
-}
-
-/// The least and the largest magnitude of a value in `[lo, hi]`.
-#[inline]
-fn magnitudes((lo, hi): (f64, f64)) -> (f64, f64) {
-    let least = if lo <= 0.0 && hi >= 0.0 {
-        0.0
-    } else {
-        lo.abs().min(hi.abs())
-    };
-    (least, lo.abs().max(hi.abs()))
 }
 
 /// Bench `k`'s rates over the step from `start` to `end` (`h_s` seconds), given its front
@@ -164,12 +147,12 @@ pub(super) fn bench_by_station(
         }
         shape = Some((ratio_hi, ratio_rate, theta_rate, theta_accel));
         let sag = span_m * span_m / 8.0;
-        let a = magnitudes(between(e0.alpha, e1.alpha, alpha_accel * sag));
-        let b = magnitudes(between(e0.beta, e1.beta, beta_accel * sag));
+        let a = curved_within(e0.alpha, e1.alpha, alpha_accel * sag);
+        let b = curved_within(e0.beta, e1.beta, beta_accel * sag);
         alpha = (alpha.0.max(a.0), alpha.1.min(a.1));
         beta = (beta.0.max(b.0), beta.1.min(b.1));
         let half = 0.5 * span_m;
-        let rate = |r0: f64, r1: f64, accel: f64| magnitudes(between(r0, r1, accel * half)).1;
+        let rate = |r0: f64, r1: f64, accel: f64| curved_within(r0, r1, accel * half).1;
         alpha_rate = alpha_rate.min(rate(e0.alpha_rate, e1.alpha_rate, alpha_accel));
         beta_rate = beta_rate.min(rate(e0.beta_rate, e1.beta_rate, beta_accel));
         rate_gap = rate_gap.min(rate(
